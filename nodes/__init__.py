@@ -1,0 +1,1 @@
+"""LangGraph stages of the WORLDS flow: thin functions  state, runtime -> partial update."""

@@ -1,0 +1,1 @@
+"""Role prompts as versioned templates (reasoner, examiner, judge)."""

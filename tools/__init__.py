@@ -1,0 +1,1 @@
+"""Tool nodes: SWS retrieval (Find, Inspect, record), perception (observe), the MAVLink actuator."""

@@ -1,0 +1,5 @@
+import sys
+
+from worlds_flow.cli import main
+
+sys.exit(main())

@@ -1,0 +1,140 @@
+"""Records of the Structured World State (paper §III-B).
+
+A node of the SWS is a `WorldObject`: stable id, semantic class (and subtype), names and tags,
+footprint in the local ENU frame, centroid, area, provenance and an evidence summary. Prior objects
+come from OpenStreetMap and are immutable; runtime objects come from perception only.
+
+Class names are shared by the loader, the planner, the renderer, the segmenter and the agents, so
+they are listed here once. The OSM tag -> class mapping itself lives in `sws.classify`.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+from dataclasses import dataclass, field
+from enum import StrEnum
+from types import MappingProxyType
+
+from pydantic import BaseModel, ConfigDict, Field
+from shapely.geometry.base import BaseGeometry
+
+# Semantic classes of prior (OSM) objects.
+PRIOR_CLASSES: tuple[str, ...] = (
+    "building",  # subtype: building=* value (house, apartments, commercial, garage, ...)
+    "parking",  # subtype: surface | multi-storey | underground | rooftop | ...
+    "road",  # subtype: highway=* value (primary, residential, footway, ...)
+    "railway",  # subtype: railway=* value
+    "waterway",  # subtype: waterway=* value
+    "water",  # natural=water, landuse=reservoir, ...
+    "park",  # leisure=park | garden
+    "grass",  # landuse=grass | meadow, leisure=common
+    "forest",  # landuse=forest, natural=wood
+    "pitch",  # leisure=pitch | sports_centre | track (subtype: sport=*)
+    "swimming_pool",  # leisure=swimming_pool
+    "place_of_worship",  # amenity=place_of_worship
+    "school",  # amenity=school | college | university | kindergarten
+    "shop",  # shop=*
+    "amenity",  # other amenity=* (subtype: the value)
+    "plaza",  # highway=pedestrian area, place=square
+    "landuse",  # other landuse=* (subtype: the value)
+    "tree",  # natural=tree (points)
+    "poi",  # other named points (tourism, historic, office, ...)
+)
+
+# Semantic classes that perception writes as runtime nodes.
+RUNTIME_CLASSES: tuple[str, ...] = (
+    "vehicle",  # subtype: car | suv | van | truck | bus
+    "building",  # a roof seen from above (subtype: flat | gable | hip)
+    "swimming_pool",
+    "tree",
+    "pitch",
+    "parking",
+    "water",
+    "grass",
+    "road",
+)
+
+
+class Provenance(StrEnum):
+    PRIOR = "prior"
+    RUNTIME = "runtime"
+
+
+class EvidenceSummary(BaseModel):
+    """How much perception has seen of a node: count, confidence, and references to observations."""
+
+    model_config = ConfigDict(frozen=True, extra="forbid")
+
+    observation_count: int = 0
+    confidence: float = 0.0
+    observation_refs: tuple[str, ...] = ()
+
+
+NO_EVIDENCE = EvidenceSummary()
+
+
+@dataclass(frozen=True, slots=True, eq=False)
+class WorldObject:
+    """One node of the SWS. Geometry is in the local ENU frame (metres)."""
+
+    id: str
+    cls: str
+    subtype: str | None
+    footprint: BaseGeometry
+    names: Mapping[str, str] = field(default_factory=lambda: MappingProxyType({}))
+    tags: Mapping[str, str] = field(default_factory=lambda: MappingProxyType({}))
+    provenance: Provenance = Provenance.PRIOR
+    evidence: EvidenceSummary = NO_EVIDENCE
+    attributes: Mapping[str, str | float] = field(default_factory=lambda: MappingProxyType({}))
+
+    @property
+    def name(self) -> str | None:
+        return self.names.get("name")
+
+    @property
+    def centroid(self) -> tuple[float, float]:
+        c = self.footprint.centroid if not self.footprint.is_empty else None
+        if c is None or c.is_empty:
+            return (float("nan"), float("nan"))
+        if self.footprint.geom_type in ("Polygon", "MultiPolygon") and not self.footprint.contains(c):
+            c = self.footprint.representative_point()
+        return (float(c.x), float(c.y))
+
+    @property
+    def area(self) -> float:
+        return float(self.footprint.area)
+
+    def label(self) -> str:
+        """Short human label: 'building (church) "St Paul"'."""
+        s = self.cls if not self.subtype else f"{self.cls} ({self.subtype})"
+        return f'{s} "{self.name}"' if self.name else s
+
+
+class ObjectSummary(BaseModel):
+    """A serialisable, agent-facing summary of a node (what Find returns per hit)."""
+
+    model_config = ConfigDict(frozen=True, extra="forbid")
+
+    id: str
+    cls: str
+    subtype: str | None = None
+    name: str | None = None
+    provenance: Provenance = Provenance.PRIOR
+    centroid: tuple[float, float]
+    area_m2: float = 0.0
+    distance_m: float | None = Field(default=None, description="to the query's anchor, if any")
+    bearing: str | None = Field(default=None, description="compass bearing from the anchor, if any")
+    score: float | None = Field(default=None, description="name match score, if a name was queried")
+
+    @classmethod
+    def of(cls, obj: WorldObject, **extra: object) -> ObjectSummary:
+        return cls(
+            id=obj.id,
+            cls=obj.cls,
+            subtype=obj.subtype,
+            name=obj.name,
+            provenance=obj.provenance,
+            centroid=tuple(round(v, 2) for v in obj.centroid),  # type: ignore[arg-type]
+            area_m2=round(obj.area, 1),
+            **extra,  # type: ignore[arg-type]
+        )
