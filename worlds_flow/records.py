@@ -1,0 +1,175 @@
+"""Small typed records shared by the stages and stored in checkpointed state (ids, never maps or
+images). Every record is a frozen pydantic model; the flow's state schema versions them as a whole.
+
+Paper terms: a *request* is a yes/no question a Reasoner attaches to a graph object; a *view* is a
+north-up orthographic observation geometry (centre, height above ground); a *stop* is a view in the
+tour's order; a *pass* is one traversal of the tour; an *extension* appends centroid stops between
+passes; a *commitment* is the Judge's selected target.
+"""
+
+from __future__ import annotations
+
+from enum import StrEnum
+from typing import Literal
+
+from pydantic import BaseModel, ConfigDict, Field
+from shapely.geometry import Polygon, box
+
+
+class Record(BaseModel):
+    model_config = ConfigDict(frozen=True, extra="forbid")
+
+
+class Pose(Record):
+    """A vehicle pose in the local ENU frame: metres, z = height above ground, yaw in degrees
+    counter-clockwise from +x (east), as CityNav's trajectories use it."""
+
+    x: float
+    y: float
+    z: float
+    yaw_deg: float = 0.0
+
+
+class View(Record):
+    """A north-up orthographic view centred at (x, y), ``alt`` metres above ground.
+
+    Its square footprint has width 2 × alt (nominal 90° field of view, per the contract)."""
+
+    view_id: str
+    x: float
+    y: float
+    alt: float = Field(gt=0)
+
+    @property
+    def width(self) -> float:
+        return 2.0 * self.alt
+
+    def footprint(self) -> Polygon:
+        h = self.alt
+        return box(self.x - h, self.y - h, self.x + h, self.y + h)
+
+
+class Request(Record):
+    """A Reasoner's yes/no question about one graph object (Ask)."""
+
+    request_id: str  # e.g. "r2:q3"
+    reasoner_id: str
+    object_id: str
+    question: str
+    concept: str | None = None  # segmentation concept the answer depends on, if any
+    kind: Literal["visual", "geometric"] = "visual"
+
+
+class Stop(Record):
+    """A view in the tour's order, with the requests it serves."""
+
+    index: int
+    view: View
+    request_ids: tuple[str, ...] = ()
+    pass_index: int = 0
+    origin: Literal["cover", "extension"] = "cover"
+
+
+class Observation(Record):
+    """What the observer returned for a stop: an image file, its hash and georeference.
+
+    Georeference is north-up: pixel (col, row) centre maps to
+    x = x_min + (col + 0.5) * gsd_m,  y = y_max - (row + 0.5) * gsd_m."""
+
+    ref: str  # e.g. "p0s3" (pass 0, stop 3)
+    view: View
+    image_path: str
+    sha256: str
+    width_px: int
+    height_px: int
+    x_min: float
+    y_max: float
+    gsd_m: float
+    source: str = "synthetic"  # synthetic | geotiff | mavlink
+
+
+class Candidate(Record):
+    object_id: str
+    score: float
+    justification: str
+
+
+class Anchor(Record):
+    phrase: str
+    relation: str | None = None  # next_to | inside | contains | north_of ... | near | on_top_of
+    object_ids: tuple[str, ...] = ()
+
+
+class Interpretation(Record):
+    """What is sought, where (anchors), how it differs (attributes), alternative readings, concepts."""
+
+    target: str
+    target_class: str | None = None
+    target_subtype: str | None = None
+    attributes: dict[str, str] = Field(default_factory=dict)
+    anchors: tuple[Anchor, ...] = ()
+    readings: tuple[str, ...] = ()
+    concepts: tuple[str, ...] = ()
+    in_prior: bool = True  # False when the target class is not in the map (e.g. a vehicle)
+
+
+class EvidenceNote(Record):
+    object_id: str
+    note: str
+    weight: float = 0.0
+    source: str = ""  # verdict id, observation ref, ...
+
+
+class ReasonerRecord(Record):
+    """A Reasoner's own record: its reading, ranked candidates, requests and evidence."""
+
+    reasoner_id: str
+    seed: int
+    interpretation: Interpretation
+    candidates: tuple[Candidate, ...] = ()
+    requests: tuple[Request, ...] = ()
+    evidence: tuple[EvidenceNote, ...] = ()
+    unresolved: tuple[str, ...] = ()
+    context_ids: tuple[str, ...] = ()  # grounded context when the target is absent from the prior
+    finished_order: int = 0  # completion order among the L launched
+
+    @property
+    def valid(self) -> bool:
+        """A plan is valid when it has at least one request naming a graph object."""
+        return len(self.requests) > 0
+
+    @property
+    def leading(self) -> Candidate | None:
+        return self.candidates[0] if self.candidates else None
+
+
+class Outcome(StrEnum):
+    PASS = "PASS"
+    FAIL = "FAIL"
+    UNKNOWN = "UNKNOWN"
+
+
+class Verdict(Record):
+    """The Examiner's grade of one request at one stop (visual) or on the graph (geometric)."""
+
+    request_id: str
+    object_id: str
+    observation_ref: str
+    outcome: Outcome
+    confidence: float = Field(ge=0.0, le=1.0)
+    other_object_id: str | None = None  # a different object that satisfies the question
+    source: Literal["visual", "geometric"] = "visual"
+    rationale: str = ""
+
+
+class JudgeDecision(Record):
+    """After a pass: commit to a target, extend with more stops, or make no commitment."""
+
+    pass_index: int
+    action: Literal["commit", "extend", "none"]
+    target_id: str | None = None
+    target_xy: tuple[float, float] | None = None
+    extension_object_ids: tuple[str, ...] = ()
+    ranking: tuple[Candidate, ...] = ()
+    rationale: str = ""
+    via: str = "judge"  # judge | judge_tight | agreement | prior_rank | none (fallback chain)
