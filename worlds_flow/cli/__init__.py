@@ -12,7 +12,7 @@ import sys
 
 from worlds_flow.errors import WorldsError
 
-_COMMAND_MODULES = ("sws", "tour", "sensing", "flow", "evaluate")
+_COMMAND_MODULES = ("sws", "tour", "sensing", "agents", "flow", "evaluate")
 
 
 def _load_commands():
