@@ -4,6 +4,10 @@ PY ?= python3
 VENV := .venv
 BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed
+TEST_STAMP := $(VENV)/.installed-test
+# The tests exercise the optional adapters too: LLM backend (scripted chat model), SAM 3 (tiny
+# random model), Ray executor. `make demo` needs none of them.
+TEST_EXTRAS := dev,llm,sam3,ray
 
 .PHONY: demo test lint install clean
 
@@ -13,12 +17,16 @@ $(STAMP): pyproject.toml
 	$(BIN)/python -m pip install -q -e ".[dev]"
 	touch $(STAMP)
 
+$(TEST_STAMP): $(STAMP)
+	$(BIN)/python -m pip install -q -e ".[$(TEST_EXTRAS)]" -c constraints/test.txt
+	touch $(TEST_STAMP)
+
 install: $(STAMP)
 
 demo: $(STAMP)
 	$(BIN)/worlds sws stats demo
 
-test: $(STAMP)
+test: $(TEST_STAMP)
 	$(BIN)/python -m pytest -q
 
 lint: $(STAMP)
