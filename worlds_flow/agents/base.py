@@ -1,0 +1,305 @@
+"""The agent roles of WORLDS (paper §III-C) as protocols, their configuration, and the factory.
+
+Nodes call `make_agents(cfg)` once per run and then only the role methods below, so they never know
+which backend runs: `heuristic` (deterministic, offline, the embedded default) or `llm` (a LangChain
+chat model over an OpenAI-compatible server or a hosted provider).
+
+Every object id an agent cites is validated against the SWS (`validate_record`); an invalid id is an
+error handed back to the agent (a tool message in the `llm` backend), never stored in a record.
+"""
+
+from __future__ import annotations
+
+import threading
+import time
+from collections.abc import Iterator, Sequence
+from contextlib import contextmanager
+from dataclasses import dataclass, field
+from typing import TYPE_CHECKING, Literal, Protocol, runtime_checkable
+
+import numpy as np
+from pydantic import BaseModel, ConfigDict, Field
+
+from worlds_flow.errors import AgentError, ConfigError, UnknownIdError
+from worlds_flow.records import (
+    JudgeDecision,
+    Observation,
+    ReasonerRecord,
+    Request,
+    Verdict,
+)
+
+if TYPE_CHECKING:
+    from worlds_flow.sws.runtime import Detection
+    from worlds_flow.sws.state import StructuredWorldState
+
+
+# --------------------------------------------------------------------------------------------
+# Configuration
+# --------------------------------------------------------------------------------------------
+class AgentsConfig(BaseModel):
+    """Which backend plays the roles, and the knobs both backends share.
+
+    Turn caps are the paper's (§IV-A "Implementation"): grounding 60, per-stop Reasoner 6,
+    Examiner 16.
+    ``examiner=False`` is the no-Examiner ablation: no visual verdicts; Reasoners update from the
+    geometric checks and the runtime nodes perception added (verdict-free stop logic), and the Judge
+    prompt says the Examiner is absent.
+    """
+
+    model_config = ConfigDict(extra="forbid", frozen=True)
+
+    backend: Literal["heuristic", "llm"] = "heuristic"
+    # --- llm backend --------------------------------------------------------------------------
+    model: str | None = Field(None, description="chat model, e.g. 'Qwen/Qwen2.5-VL-7B-Instruct'")
+    model_provider: str = Field("openai", description="init_chat_model provider ('openai' for "
+                                "any OpenAI-compatible server: SGLang, vLLM, ...)")
+    base_url: str | None = Field(None, description="OpenAI-compatible endpoint, e.g. http://localhost:30000/v1")
+    api_key_env: str = Field("OPENAI_API_KEY", description="environment variable holding the key")
+    temperature: float = Field(0.7, ge=0.0, le=2.0)
+    max_tokens: int = Field(4096, gt=0)
+    timeout_s: float = Field(120.0, gt=0)
+    examiner_model: str | None = Field(None, description="multimodal Examiner model (or model)")
+    judge_model: str | None = Field(None, description="model for the Judge (default: model)")
+    max_invalid_replies: int = Field(3, ge=0, description="bounded retries after a reply that is "
+                                     "not valid JSON / cites an unknown id")
+    # --- turn caps (paper) ---------------------------------------------------------------------
+    grounding_turns: int = Field(60, gt=0)
+    stop_turns: int = Field(6, gt=0)
+    examiner_turns: int = Field(16, gt=0)
+    # --- shared behaviour ------------------------------------------------------------------------
+    examiner: bool = Field(True, description="False = the no-Examiner ablation")
+    max_candidates: int = Field(8, gt=0)
+    max_requests: int = Field(12, gt=0)
+    search_radius_m: float = Field(120.0, gt=0, description="'near' / default anchor radius")
+    commit_margin: float = Field(0.15, ge=0.0, description="Judge: lead over the runner-up needed "
+                                 "to commit while extensions are left")
+    commit_min_score: float = Field(0.35, ge=0.0, description="Judge: score needed to commit while "
+                                    "extensions are left")
+    prompts_dir: str | None = Field(None, description="folder of role prompts (default: prompts/)")
+
+
+# --------------------------------------------------------------------------------------------
+# Role protocols
+# --------------------------------------------------------------------------------------------
+@runtime_checkable
+class Reasoner(Protocol):
+    """Interpret -> Ground (Find/Inspect loop) -> Ask before flight; update after each stop."""
+
+    def plan(
+        self, instruction: str, sws: StructuredWorldState, *, reasoner_id: str, seed: int
+    ) -> ReasonerRecord: ...
+
+    def update(
+        self, record: ReasonerRecord, verdicts: Sequence[Verdict], sws: StructuredWorldState
+    ) -> ReasonerRecord:
+        """Revise leading candidate, alternatives and evidence; verdicts are weighted evidence."""
+        ...
+
+
+@runtime_checkable
+class Examiner(Protocol):
+    """Grades, for one observed object, all questions about it in one round."""
+
+    def grade(
+        self,
+        *,
+        instruction: str,
+        object_id: str,
+        requests: Sequence[Request],
+        sws: StructuredWorldState,
+        observation: Observation,
+        image: np.ndarray,
+        detections: Sequence[tuple[str, Detection]],
+        memory: Sequence[Verdict],
+    ) -> list[Verdict]: ...
+
+
+@runtime_checkable
+class Judge(Protocol):
+    """After each pass: commit to any object with a world position, extend, or commit to none."""
+
+    def decide(
+        self,
+        *,
+        instruction: str,
+        records: Sequence[ReasonerRecord],
+        verdicts: Sequence[Verdict],
+        sws: StructuredWorldState,
+        pass_index: int,
+        extensions_left: int,
+        tighter: bool = False,
+    ) -> JudgeDecision: ...
+
+
+# --------------------------------------------------------------------------------------------
+# Usage accounting
+# --------------------------------------------------------------------------------------------
+@dataclass
+class RoleUsage:
+    requests: int = 0
+    input_tokens: int = 0
+    output_tokens: int = 0
+    latency_s: float = 0.0
+    tool_calls: int = 0
+    invalid_replies: int = 0
+
+
+@dataclass
+class Usage:
+    """Requests, tokens and latency per role; thread-safe (Reasoners run in parallel)."""
+
+    roles: dict[str, RoleUsage] = field(default_factory=dict)
+    _lock: threading.Lock = field(default_factory=threading.Lock, repr=False, compare=False)
+
+    def add(
+        self,
+        role: str,
+        *,
+        requests: int = 0,
+        input_tokens: int = 0,
+        output_tokens: int = 0,
+        latency_s: float = 0.0,
+        tool_calls: int = 0,
+        invalid_replies: int = 0,
+    ) -> None:
+        with self._lock:
+            u = self.roles.setdefault(role, RoleUsage())
+            u.requests += requests
+            u.input_tokens += input_tokens
+            u.output_tokens += output_tokens
+            u.latency_s += latency_s
+            u.tool_calls += tool_calls
+            u.invalid_replies += invalid_replies
+
+    @contextmanager
+    def timed(self, role: str) -> Iterator[None]:
+        """Count one request of `role` and its wall time (heuristic backend: no tokens)."""
+        t0 = time.perf_counter()
+        try:
+            yield
+        finally:
+            self.add(role, requests=1, latency_s=time.perf_counter() - t0)
+
+    def total(self) -> RoleUsage:
+        with self._lock:
+            t = RoleUsage()
+            for u in self.roles.values():
+                t.requests += u.requests
+                t.input_tokens += u.input_tokens
+                t.output_tokens += u.output_tokens
+                t.latency_s += u.latency_s
+                t.tool_calls += u.tool_calls
+                t.invalid_replies += u.invalid_replies
+            return t
+
+    def as_dict(self) -> dict[str, dict[str, float]]:
+        with self._lock:
+            out = {r: dict(vars(u)) for r, u in sorted(self.roles.items())}
+        out["total"] = dict(vars(self.total()))
+        return out
+
+
+# --------------------------------------------------------------------------------------------
+# The backend bundle
+# --------------------------------------------------------------------------------------------
+@dataclass
+class AgentBackend:
+    """What the nodes get from the runtime context: three roles plus provenance for checkpoints."""
+
+    reasoner: Reasoner
+    examiner: Examiner
+    judge: Judge
+    name: str
+    config: AgentsConfig
+    model_ids: dict[str, str] = field(default_factory=dict)  # role -> model id
+    prompt_hashes: dict[str, str] = field(default_factory=dict)  # prompt name -> sha256
+    usage: Usage = field(default_factory=Usage)
+
+    def metadata(self) -> dict[str, object]:
+        """Small, JSON-able provenance for checkpoint metadata / trace.jsonl."""
+        return {
+            "agents_backend": self.name,
+            "model_ids": dict(self.model_ids),
+            "prompt_hashes": dict(self.prompt_hashes),
+            "examiner_enabled": self.config.examiner,
+        }
+
+
+def make_agents(cfg: AgentsConfig | None = None) -> AgentBackend:
+    """Build the configured backend. The heuristic one needs nothing; the llm one needs `[llm]`."""
+    cfg = cfg or AgentsConfig()
+    if cfg.backend == "heuristic":
+        from worlds_flow.agents.heuristic import make_heuristic_agents
+
+        return make_heuristic_agents(cfg)
+    if cfg.backend == "llm":
+        from worlds_flow.agents.llm import make_llm_agents
+
+        return make_llm_agents(cfg)
+    raise ConfigError(f"unknown agents backend {cfg.backend!r}", where="agents.backend",
+                      fix="use 'heuristic' or 'llm'")
+
+
+# --------------------------------------------------------------------------------------------
+# Validation: every id an agent cites must exist in the SWS
+# --------------------------------------------------------------------------------------------
+def check_id(sws: StructuredWorldState, object_id: str, *, where: str) -> str:
+    """Return the id if it names an SWS object, else raise AgentError with close matches."""
+    try:
+        sws.get(object_id)
+    except UnknownIdError as e:
+        raise AgentError(e.what, where=where, fix=e.fix) from e
+    return object_id
+
+
+def validate_record(record: ReasonerRecord, sws: StructuredWorldState) -> ReasonerRecord:
+    """Raise AgentError naming the first unknown id in a record (candidates, requests, anchors,
+    evidence, context); a record that passes cites only graph objects."""
+    rid = record.reasoner_id
+    for i, a in enumerate(record.interpretation.anchors):
+        for oid in a.object_ids:
+            check_id(sws, oid, where=f"{rid}.anchors[{i}]")
+    for i, c in enumerate(record.candidates):
+        check_id(sws, c.object_id, where=f"{rid}.candidates[{i}]")
+    for i, r in enumerate(record.requests):
+        check_id(sws, r.object_id, where=f"{rid}.requests[{i}] ({r.request_id})")
+    for i, n in enumerate(record.evidence):
+        check_id(sws, n.object_id, where=f"{rid}.evidence[{i}]")
+    for i, oid in enumerate(record.context_ids):
+        check_id(sws, oid, where=f"{rid}.context_ids[{i}]")
+    return record
+
+
+def validate_verdict(verdict: Verdict, sws: StructuredWorldState) -> Verdict:
+    check_id(sws, verdict.object_id, where=f"verdict {verdict.request_id}.object_id")
+    if verdict.other_object_id is not None:
+        check_id(sws, verdict.other_object_id,
+                 where=f"verdict {verdict.request_id}.other_object_id")
+    return verdict
+
+
+def validate_decision(decision: JudgeDecision, sws: StructuredWorldState) -> JudgeDecision:
+    if decision.target_id is not None:
+        check_id(sws, decision.target_id, where="judge.target_id")
+    for i, oid in enumerate(decision.extension_object_ids):
+        check_id(sws, oid, where=f"judge.extension_object_ids[{i}]")
+    for i, c in enumerate(decision.ranking):
+        check_id(sws, c.object_id, where=f"judge.ranking[{i}]")
+    return decision
+
+
+__all__ = [
+    "AgentBackend",
+    "AgentsConfig",
+    "Examiner",
+    "Judge",
+    "Reasoner",
+    "RoleUsage",
+    "Usage",
+    "check_id",
+    "make_agents",
+    "validate_decision",
+    "validate_record",
+    "validate_verdict",
+]
