@@ -1,0 +1,103 @@
+"""Checkpointers: SQLite on ``<runs>/checkpoints.sqlite`` by default, PostgreSQL when the config
+names a DSN (extra ``postgres``, imported lazily).
+
+Checkpoint metadata (`run_metadata`) records what a run needs to be inspected and reproduced: the
+config hash, prompt hashes, model ids, seed and the prior's content hash (the prior itself is
+never in a checkpoint), plus fork provenance for branches made by `worlds fork`.
+"""
+
+from __future__ import annotations
+
+import sqlite3
+from collections.abc import Iterator
+from contextlib import contextmanager
+from pathlib import Path
+from typing import Any
+
+from langgraph.checkpoint.base import BaseCheckpointSaver
+
+from worlds_flow.config import CheckpointConfig
+from worlds_flow.errors import ConfigError
+from worlds_flow.paths import runs_dir
+
+
+def sqlite_path(cfg: CheckpointConfig | None = None) -> Path:
+    if cfg is not None and cfg.path:
+        return Path(cfg.path).expanduser()
+    return runs_dir() / "checkpoints.sqlite"
+
+
+@contextmanager
+def open_saver(cfg: CheckpointConfig | None = None) -> Iterator[BaseCheckpointSaver]:
+    """A ready checkpointer (tables set up) for the duration of the block."""
+    if cfg is not None and cfg.dsn:
+        try:
+            from langgraph.checkpoint.postgres import PostgresSaver  # type: ignore[import-not-found]
+        except ImportError as e:
+            raise ConfigError(
+                "checkpoint.dsn names PostgreSQL but langgraph-checkpoint-postgres is missing",
+                where="checkpoint.dsn",
+                fix="pip install 'worlds-flow[postgres]', or remove checkpoint.dsn to use SQLite",
+            ) from e
+        with PostgresSaver.from_conn_string(cfg.dsn) as saver:
+            saver.setup()
+            yield saver
+        return
+    from langgraph.checkpoint.sqlite import SqliteSaver
+
+    path = sqlite_path(cfg)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    # timeout: several evaluation workers may share one file; WAL lets readers run beside a writer.
+    conn = sqlite3.connect(str(path), check_same_thread=False, timeout=60.0)
+    try:
+        conn.execute("PRAGMA journal_mode=WAL")
+        saver = SqliteSaver(conn)
+        saver.setup()
+        yield saver
+    finally:
+        conn.close()
+
+
+def run_metadata(
+    *,
+    run_id: str,
+    config_hash: str,
+    seed: int,
+    scene_seed: int,
+    prior_hash: str,
+    agents_meta: dict[str, Any],
+    fork: dict[str, Any] | None = None,
+) -> dict[str, Any]:
+    """Metadata written on every checkpoint of the run (``config["metadata"]``)."""
+    meta: dict[str, Any] = {
+        "run_id": run_id,
+        "config_hash": config_hash,
+        "seed": seed,
+        "scene_seed": scene_seed,
+        "prior_hash": prior_hash,
+        **agents_meta,
+    }
+    if fork:
+        meta["forked_from"] = fork
+    return meta
+
+
+def checkpoint_stats(saver: BaseCheckpointSaver, thread_id: str) -> dict[str, int]:
+    """Rows and bytes of one thread in a SQLite checkpointer (for `worlds bench flow`)."""
+    conn = getattr(saver, "conn", None)
+    if not isinstance(conn, sqlite3.Connection):
+        return {"checkpoint_rows": -1, "write_rows": -1, "bytes": -1}
+    c_rows, c_bytes = conn.execute(
+        "SELECT COUNT(*), COALESCE(SUM(LENGTH(checkpoint) + LENGTH(metadata)), 0) FROM checkpoints"
+        " WHERE thread_id = ?",
+        (thread_id,),
+    ).fetchone()
+    w_rows, w_bytes = conn.execute(
+        "SELECT COUNT(*), COALESCE(SUM(LENGTH(value)), 0) FROM writes WHERE thread_id = ?",
+        (thread_id,),
+    ).fetchone()
+    return {
+        "checkpoint_rows": int(c_rows),
+        "write_rows": int(w_rows),
+        "bytes": int(c_bytes) + int(w_bytes),
+    }
