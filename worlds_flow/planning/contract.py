@@ -1,5 +1,7 @@
-"""The sensing/navigation contract κ (paper §III-A): observation geometry, allowed motion, and the
-map-to-world transform. YAML-configurable; every stage that needs one of these numbers reads it here.
+"""The sensing/navigation contract κ (paper §III-A): observation geometry, allowed motion, the
+coverage rule the tour planner applies, and the map-to-world transform. YAML-configurable
+(`load_contract`, ``configs/contract/default.yaml``); every stage that needs one of these numbers
+reads it here.
 
 (Initial version written by the coordinator so sensing and planning share one definition; the tour
 issue owns it from here.)
@@ -7,7 +9,10 @@ issue owns it from here.)
 
 from __future__ import annotations
 
-from pydantic import BaseModel, ConfigDict, Field, model_validator
+from pathlib import Path
+from typing import Any
+
+from pydantic import BaseModel, ConfigDict, Field, ValidationError, model_validator
 
 from worlds_flow.geo import LocalFrame
 
@@ -43,6 +48,17 @@ class ObservationGeometry(_Strict):
         """Metres per delivered pixel after the cap and the resample to image_px."""
         return self.footprint_width(alt_m) / self.image_px
 
+    def alt_for_width(self, width_m: float) -> float:
+        """Height above ground whose footprint is ``width_m`` wide (not clamped to the bounds)."""
+        return width_m / self.footprint_factor
+
+    def resolvable_alt(self, size_m: float, min_px: float) -> float:
+        """Highest altitude at which ``size_m`` still spans ``min_px`` delivered pixels.
+
+        From size / effective_gsd(alt) >= min_px:
+        alt <= size * image_px / (min_px * factor)."""
+        return size_m * self.image_px / (min_px * self.footprint_factor)
+
 
 class Motion(_Strict):
     """CityNav's discrete action space (turn applied before the move) and a speed for estimates."""
@@ -52,11 +68,34 @@ class Motion(_Strict):
     vertical_m: float = Field(2.0, gt=0)
     speed_m_s: float = Field(5.0, gt=0, description="cruise speed for flight-time estimates")
     climb_m_s: float = Field(2.0, gt=0)
+    dwell_s: float = Field(2.0, ge=0, description="hover time per stop to capture a view")
+
+    def leg_time_s(self, horizontal_m: float, vertical_m: float) -> float:
+        """A multirotor climbs while it cruises: a leg takes the longer of the two motions."""
+        return max(horizontal_m / self.speed_m_s, abs(vertical_m) / self.climb_m_s)
+
+
+class Coverage(_Strict):
+    """The tour planner's coverage rule (`worlds_flow.planning.views` states it in full)."""
+
+    margin_m: float = Field(
+        2.0, ge=0, description="object bbox must lie this far inside the footprint"
+    )
+    point_radius_m: float = Field(5.0, gt=0, description="a point object is a disc of this radius")
+    line_halfwidth_m: float = Field(
+        4.0, gt=0, description="a line object is a corridor this wide/2"
+    )
+    min_object_px: float = Field(
+        16.0, gt=0, description="an object's smallest dimension must span this many delivered px"
+    )
+    tile_overlap_m: float = Field(5.0, ge=0, description="overlap between tiles of a large object")
+    merge_steps: int = Field(16, ge=0, description="growth steps per seed for merged views")
 
 
 class Contract(_Strict):
     observation: ObservationGeometry = ObservationGeometry()
     motion: Motion = Motion()
+    coverage: Coverage = Coverage()
     # Map-to-world transform: origin of the local ENU frame (normally taken from the prior's frame).
     origin_lat: float | None = None
     origin_lon: float | None = None
@@ -74,3 +113,51 @@ class Contract(_Strict):
                 fix="build it with Contract.with_frame(prior.frame) or set both fields",
             )
         return LocalFrame(self.origin_lat, self.origin_lon)
+
+    @classmethod
+    def from_mapping(cls, data: Any, *, where: str = "contract") -> Contract:
+        """Validate a plain mapping (parsed YAML/JSON); errors name the offending key."""
+        from worlds_flow.errors import ConfigError
+
+        if data is None:
+            data = {}
+        if not isinstance(data, dict):
+            raise ConfigError(
+                f"the contract must be a mapping, got {type(data).__name__}",
+                where=where,
+                fix="write keys observation:, motion:, coverage: (configs/contract/default.yaml)",
+            )
+        try:
+            return cls.model_validate(data)
+        except ValidationError as e:
+            err = e.errors()[0]
+            loc = ".".join(str(p) for p in err["loc"])
+            raise ConfigError(
+                err["msg"],
+                where=f"{where}:{loc}" if loc else where,
+                fix="see configs/contract/default.yaml for the keys, their meaning and defaults",
+            ) from None
+
+
+def load_contract(path: str | Path | None = None) -> Contract:
+    """The contract from a YAML file (None: the defaults, which default.yaml spells out)."""
+    import yaml
+
+    from worlds_flow.errors import ConfigError
+
+    if path is None:
+        return Contract()
+    p = Path(path)
+    if not p.is_file():
+        raise ConfigError(
+            f"contract file not found: {p}",
+            where=str(p),
+            fix="pass an existing YAML file, e.g. configs/contract/default.yaml",
+        )
+    try:
+        data = yaml.safe_load(p.read_text())
+    except yaml.YAMLError as e:
+        raise ConfigError(f"not valid YAML: {e}", where=str(p), fix="fix the YAML syntax") from None
+    if isinstance(data, dict) and "contract" in data and len(data) == 1:
+        data = data["contract"]
+    return Contract.from_mapping(data, where=str(p))
