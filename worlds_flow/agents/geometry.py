@@ -1,0 +1,254 @@
+"""Deterministic geometric checks on the graph (paper §III-B/§III-C): the spatial questions a
+Reasoner asks ("does it border the river road?") are answered by computation on footprints,
+independently of the vision model, and accompany the Examiner's visual verdicts.
+
+A geometric request carries its predicate in a machine-readable tag at the end of its question,
+e.g. ``"Is the building adjacent to Priory Road? [geo:adjacent osm:way/7]"`` or
+``"... [geo:within=50 osm:way/7]"``; `geo_tag` writes it, `parse_geo` reads it, so both backends
+(rules and an LLM whose structured reply names the relation and anchor ids) produce the same thing.
+
+Relations (all in the local ENU frame, metres):
+- adjacent / next_to: footprint gap <= ADJACENT_GAP_M (the SWS relation's gap);
+- inside / on_top_of / in_parking_of: >= 50 % of the object's footprint lies in the anchor
+  (in_parking_of also passes when the object is a parking area within NEAR_M of the anchor);
+- contains, overlaps: shapely predicates;
+- within=D, near (=NEAR_M), along (=ALONG_M): footprint distance <= D;
+- <dir>_of (north_of ... northwest_of): bearing from the anchor's centroid to the object's within
+  ±45° of the direction (PASS), ±67.5° (UNKNOWN), else FAIL;
+- between (two anchors): the object's centroid projects inside the segment joining the anchors'
+  centroids and lies within max(30 m, half its length) of it;
+- across_from: within ACROSS_M, not adjacent, and a road line crosses the segment between them;
+- at_end_of (a line anchor): within END_M of one of the line's end points.
+Relations that need a viewpoint (behind, in front of, facing) have no geometric check (None).
+"""
+
+from __future__ import annotations
+
+import math
+import re
+from collections.abc import Sequence
+from typing import TYPE_CHECKING
+
+import shapely
+from shapely.geometry import LineString, Point
+from shapely.geometry.base import BaseGeometry
+
+from worlds_flow.errors import UnknownIdError
+from worlds_flow.geo import bearing_deg
+from worlds_flow.records import Outcome, Request, Verdict
+from worlds_flow.sws.relations import ADJACENT_GAP_M
+
+if TYPE_CHECKING:
+    from worlds_flow.sws.model import WorldObject
+    from worlds_flow.sws.state import StructuredWorldState
+
+NEAR_M = 60.0
+ALONG_M = 15.0
+ACROSS_M = 80.0
+END_M = 30.0
+_DIRS = {
+    "north": 0.0,
+    "northeast": 45.0,
+    "east": 90.0,
+    "southeast": 135.0,
+    "south": 180.0,
+    "southwest": 225.0,
+    "west": 270.0,
+    "northwest": 315.0,
+}
+GEOMETRIC_RELATIONS = (
+    "adjacent",
+    "next_to",
+    "inside",
+    "on_top_of",
+    "in_parking_of",
+    "contains",
+    "overlaps",
+    "within",
+    "near",
+    "along",
+    "between",
+    "across_from",
+    "at_end_of",
+    "at_corner_of",
+    *(f"{d}_of" for d in _DIRS),
+)
+_TAG_RE = re.compile(r"\[geo:([a-z_]+)(?:=([0-9.]+))?((?:\s+[^\s\]]+)+)\]\s*$")
+
+
+def geo_tag(relation: str, anchor_ids: Sequence[str], param: float | None = None) -> str:
+    """The machine-readable predicate tag appended to a geometric request's question."""
+    if relation not in GEOMETRIC_RELATIONS:
+        raise ValueError(f"no geometric check for relation {relation!r}")
+    p = "" if param is None else f"={param:g}"
+    return f"[geo:{relation}{p} {' '.join(anchor_ids)}]"
+
+
+def parse_geo(question: str) -> tuple[str, tuple[str, ...], float | None] | None:
+    """(relation, anchor ids, parameter) from a question's tag, or None if it has none."""
+    m = _TAG_RE.search(question)
+    if m is None or m.group(1) not in GEOMETRIC_RELATIONS:
+        return None
+    return m.group(1), tuple(m.group(3).split()), None if m.group(2) is None else float(m.group(2))
+
+
+def has_geometric_check(relation: str | None) -> bool:
+    return relation in GEOMETRIC_RELATIONS
+
+
+def _end_points(g: BaseGeometry) -> list[Point]:
+    if g.geom_type == "LineString":
+        return [Point(g.coords[0]), Point(g.coords[-1])]
+    if g.geom_type == "MultiLineString":
+        return [p for part in g.geoms for p in _end_points(part)]
+    return []
+
+
+def _fraction_inside(obj: BaseGeometry, anchor: BaseGeometry) -> float:
+    if obj.geom_type in ("Point", "MultiPoint", "LineString", "MultiLineString") or obj.area <= 0:
+        return 1.0 if anchor.buffer(0.5).covers(obj) else 0.0
+    if not obj.intersects(anchor):
+        return 0.0
+    return float(obj.intersection(anchor).area / obj.area)
+
+
+def check_relation(
+    obj: WorldObject,
+    anchors: Sequence[WorldObject],
+    relation: str,
+    param: float | None = None,
+    sws: StructuredWorldState | None = None,
+) -> tuple[Outcome, float, str]:
+    """Outcome, confidence and a one-line rationale for `obj <relation> anchors`."""
+    g = obj.footprint
+    a = anchors[0].footprint
+    ox, oy = obj.centroid
+    ax, ay = anchors[0].centroid
+    gap = float(shapely.distance(g, a))
+    if relation in ("adjacent", "next_to"):
+        limit = ADJACENT_GAP_M if param is None else param
+        if gap <= limit:
+            return Outcome.PASS, 0.95, f"footprint gap {gap:.1f} m <= {limit:g} m"
+        if gap <= 3 * limit:
+            return Outcome.UNKNOWN, 0.5, f"footprint gap {gap:.1f} m, just over {limit:g} m"
+        return Outcome.FAIL, 0.95, f"footprint gap {gap:.1f} m > {limit:g} m"
+    if relation in ("inside", "on_top_of", "in_parking_of"):
+        f = _fraction_inside(g, a)
+        if relation == "in_parking_of" and obj.cls == "parking" and gap <= NEAR_M:
+            return Outcome.PASS, 0.8, f"a parking area {gap:.1f} m from the anchor"
+        if f >= 0.5:
+            return Outcome.PASS, round(0.6 + 0.4 * f, 3), f"{100 * f:.0f} % of it inside the anchor"
+        if f > 0.1:
+            return Outcome.UNKNOWN, 0.5, f"only {100 * f:.0f} % of it inside the anchor"
+        return Outcome.FAIL, 0.9, f"{100 * f:.0f} % of it inside the anchor"
+    if relation == "contains":
+        ok = bool(shapely.covers(g, a))
+        return (Outcome.PASS if ok else Outcome.FAIL), 0.95, f"covers the anchor: {ok}"
+    if relation == "overlaps":
+        ok = bool(shapely.intersects(g, a)) and (g.intersection(a).area > 0 or g.area == 0)
+        return (Outcome.PASS if ok else Outcome.FAIL), 0.95, f"footprints overlap: {ok}"
+    if relation in ("within", "near", "along"):
+        limit = (
+            param if param is not None else {"near": NEAR_M, "along": ALONG_M}.get(relation, NEAR_M)
+        )
+        if gap <= limit:
+            return Outcome.PASS, 0.9, f"{gap:.1f} m from the anchor <= {limit:g} m"
+        if gap <= 1.5 * limit:
+            return Outcome.UNKNOWN, 0.5, f"{gap:.1f} m from the anchor, near the {limit:g} m limit"
+        return Outcome.FAIL, 0.9, f"{gap:.1f} m from the anchor > {limit:g} m"
+    if relation.endswith("_of") and relation[:-3] in _DIRS:
+        want = _DIRS[relation[:-3]]
+        if math.hypot(ox - ax, oy - ay) < 1e-6:
+            return Outcome.UNKNOWN, 0.3, "same centroid as the anchor"
+        got = bearing_deg(ox - ax, oy - ay)
+        off = abs((got - want + 180.0) % 360.0 - 180.0)
+        if off <= 45.0:
+            return (
+                Outcome.PASS,
+                round(0.95 - 0.4 * off / 45.0, 3),
+                f"bearing {got:.0f}° ({off:.0f}° off)",
+            )
+        if off <= 67.5:
+            return Outcome.UNKNOWN, 0.4, f"bearing {got:.0f}° ({off:.0f}° off)"
+        return (
+            Outcome.FAIL,
+            round(min(0.95, 0.5 + off / 360.0), 3),
+            f"bearing {got:.0f}° ({off:.0f}° off)",
+        )
+    if relation == "between":
+        if len(anchors) < 2:
+            return Outcome.UNKNOWN, 0.2, "between needs two anchors"
+        bx, by = anchors[1].centroid
+        seg = LineString([(ax, ay), (bx, by)])
+        length = seg.length
+        if length < 1e-6:
+            return Outcome.UNKNOWN, 0.2, "the two anchors coincide"
+        t = seg.project(Point(ox, oy)) / length
+        d = seg.distance(Point(ox, oy))
+        limit = max(30.0, 0.5 * length)
+        if 0.0 < t < 1.0 and d <= limit:
+            return Outcome.PASS, 0.85, f"projects at {t:.2f} of the segment, {d:.1f} m off it"
+        return Outcome.FAIL, 0.8, f"projects at {t:.2f} of the segment, {d:.1f} m off it"
+    if relation == "across_from":
+        if gap > ACROSS_M:
+            return Outcome.FAIL, 0.85, f"{gap:.1f} m apart > {ACROSS_M:g} m"
+        if gap <= ADJACENT_GAP_M:
+            return Outcome.FAIL, 0.7, "adjacent, not across"
+        if sws is None:
+            return Outcome.UNKNOWN, 0.3, "no graph to look for a road between them"
+        seg = LineString([(ox, oy), (ax, ay)])
+        roads = [
+            o
+            for o in sws.prior.query_geometry(seg)
+            if o.cls == "road" and o.id not in (obj.id, anchors[0].id)
+        ]
+        if roads:
+            return Outcome.PASS, 0.8, f"{len(roads)} road(s) between them, {gap:.1f} m apart"
+        return Outcome.FAIL, 0.6, f"no road between them ({gap:.1f} m apart)"
+    if relation in ("at_end_of", "at_corner_of"):
+        ends = _end_points(a)
+        if not ends:  # an area anchor: its boundary corners are not modelled; use proximity
+            return check_relation(obj, anchors, "near", END_M, sws)
+        d = min(float(shapely.distance(g, p)) for p in ends)
+        if d <= END_M:
+            return Outcome.PASS, 0.8, f"{d:.1f} m from an end of the anchor"
+        return Outcome.FAIL, 0.7, f"{d:.1f} m from the nearest end of the anchor"
+    raise ValueError(f"no geometric check for relation {relation!r}")
+
+
+def geometric_verdicts(
+    request: Request, sws: StructuredWorldState, observation_ref: str = "graph"
+) -> Verdict | None:
+    """The deterministic verdict of a geometric request, or None when it carries no check.
+
+    Unknown ids (object or anchors) give UNKNOWN with the error as rationale, never an exception:
+    the flow calls this alongside the Examiner for every geometric request at a stop."""
+    if request.kind != "geometric":
+        return None
+    spec = parse_geo(request.question)
+    if spec is None:
+        return None
+    relation, anchor_ids, param = spec
+    try:
+        obj = sws.get(request.object_id)
+        anchors = [sws.get(i) for i in anchor_ids]
+    except UnknownIdError as e:
+        return Verdict(
+            request_id=request.request_id,
+            object_id=request.object_id,
+            observation_ref=observation_ref,
+            outcome=Outcome.UNKNOWN,
+            confidence=0.0,
+            source="geometric",
+            rationale=e.message,
+        )
+    outcome, conf, why = check_relation(obj, anchors, relation, param, sws)
+    return Verdict(
+        request_id=request.request_id,
+        object_id=request.object_id,
+        observation_ref=observation_ref,
+        outcome=outcome,
+        confidence=conf,
+        source="geometric",
+        rationale=f"{relation}: {why}",
+    )
