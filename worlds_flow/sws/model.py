@@ -86,17 +86,32 @@ class WorldObject:
     provenance: Provenance = Provenance.PRIOR
     evidence: EvidenceSummary = NO_EVIDENCE
     attributes: Mapping[str, str | float] = field(default_factory=lambda: MappingProxyType({}))
+    # Secondary classes: a church footprint is a place_of_worship that is also a building, so
+    # find(cls="building") returns it (see sws.classify).
+    also: tuple[str, ...] = ()
+    # The loader computes centroids for all objects at once (vectorised) and stores them here;
+    # None means "compute from the footprint on access".
+    centroid_xy: tuple[float, float] | None = field(default=None, repr=False, compare=False)
 
     @property
     def name(self) -> str | None:
         return self.names.get("name")
 
+    def is_a(self, cls: str) -> bool:
+        """True when ``cls`` is this object's class or one of its secondary classes."""
+        return self.cls == cls or cls in self.also
+
     @property
     def centroid(self) -> tuple[float, float]:
+        """A point on the object: the centroid, or for a concave polygon a point inside it."""
+        if self.centroid_xy is not None:
+            return self.centroid_xy
         c = self.footprint.centroid if not self.footprint.is_empty else None
         if c is None or c.is_empty:
             return (float("nan"), float("nan"))
-        if self.footprint.geom_type in ("Polygon", "MultiPolygon") and not self.footprint.contains(c):
+        if self.footprint.geom_type in ("Polygon", "MultiPolygon") and not self.footprint.contains(
+            c
+        ):
             c = self.footprint.representative_point()
         return (float(c.x), float(c.y))
 

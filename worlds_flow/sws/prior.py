@@ -2,12 +2,17 @@
 
 Built once per (map file, loader options, code version) by `sws.osm.load_prior` and cached on disk;
 a run refers to it by `content_hash`. Nothing here changes after construction.
+
+Column arrays aligned with ``objects`` (centroids, areas, footprints, class masks) are kept beside
+the objects so Find / Inspect filter with numpy instead of looping over the city; the STRtree and the
+name index are built lazily on first use, so a warm load from the cache pays only for what it uses.
 """
 
 from __future__ import annotations
 
-from collections.abc import Iterator, Sequence
+from collections.abc import Iterator, Mapping, Sequence
 from dataclasses import dataclass, field
+from typing import Any
 
 import numpy as np
 import shapely
@@ -15,8 +20,9 @@ from shapely.strtree import STRtree
 
 from worlds_flow.geo import LocalFrame
 from worlds_flow.sws.model import WorldObject
+from worlds_flow.sws.relations import RELATIONS, RelationIndex
 
-RELATIONS = ("contains", "inside", "overlaps", "adjacent")
+__all__ = ["RELATIONS", "PriorLayer"]
 
 
 @dataclass(frozen=True, eq=False)
@@ -24,7 +30,9 @@ class PriorLayer:
     """Objects of the prior map in the local ENU frame, with an STRtree over their footprints.
 
     ``relations[name]`` maps an object id to the ids it stands in that relation to
-    (``contains``/``inside`` are each other's inverse; ``overlaps`` and ``adjacent`` are symmetric).
+    (``contains``/``inside`` are each other's inverse; ``overlaps`` and ``adjacent`` are symmetric);
+    see `sws.relations` for the rule. A plain ``{relation: {id: ids}}`` dict is accepted and
+    converted to a `RelationIndex`.
     """
 
     objects: tuple[WorldObject, ...]
@@ -32,17 +40,20 @@ class PriorLayer:
     content_hash: str = "memory"
     source: str = "memory"
     bbox_wgs84: tuple[float, float, float, float] | None = None
-    relations: dict[str, dict[str, tuple[str, ...]]] = field(default_factory=dict)
+    relations: Mapping[str, Mapping[str, tuple[str, ...]]] = field(default_factory=dict)
     stats: dict[str, object] = field(default_factory=dict)
     _index: dict[str, int] = field(init=False, repr=False)
-    _tree: STRtree = field(init=False, repr=False)
     _centroids: np.ndarray = field(init=False, repr=False)
+    _cache: dict[str, Any] = field(init=False, repr=False)
 
     def __post_init__(self) -> None:
+        object.__setattr__(self, "objects", tuple(self.objects))
         object.__setattr__(self, "_index", {o.id: i for i, o in enumerate(self.objects)})
-        object.__setattr__(self, "_tree", STRtree([o.footprint for o in self.objects]))
         cents = np.array([o.centroid for o in self.objects], dtype=float).reshape(-1, 2)
         object.__setattr__(self, "_centroids", cents)
+        object.__setattr__(self, "_cache", {})
+        if not isinstance(self.relations, RelationIndex):
+            object.__setattr__(self, "relations", RelationIndex.from_dict(self.ids, self.relations))
 
     # --- access -----------------------------------------------------------------------------
     def __len__(self) -> int:
@@ -63,30 +74,100 @@ class PriorLayer:
 
     @property
     def ids(self) -> Sequence[str]:
-        return [o.id for o in self.objects]
+        ids = self._cache.get("ids")
+        if ids is None:
+            ids = self._cache["ids"] = [o.id for o in self.objects]
+        return ids
+
+    @property
+    def footprints(self) -> np.ndarray:
+        """Object array of footprints aligned with ``objects``."""
+        g = self._cache.get("footprints")
+        if g is None:
+            g = self._cache["footprints"] = np.array(
+                [o.footprint for o in self.objects], dtype=object
+            )
+        return g
 
     @property
     def tree(self) -> STRtree:
-        """STRtree over footprints; result indices index ``objects``."""
-        return self._tree
+        """STRtree over footprints; result indices index ``objects`` (built on first use)."""
+        t = self._cache.get("tree")
+        if t is None:
+            t = self._cache["tree"] = STRtree(self.footprints)
+        return t
 
     @property
     def centroids(self) -> np.ndarray:
         """(n, 2) array of object centroids (metres), aligned with ``objects``."""
         return self._centroids
 
-    def related(self, object_id: str, relation: str) -> tuple[str, ...]:
-        return self.relations.get(relation, {}).get(object_id, ())
+    @property
+    def areas(self) -> np.ndarray:
+        """(n,) footprint areas in m² (0 for lines and points)."""
+        a = self._cache.get("areas")
+        if a is None:
+            a = self._cache["areas"] = shapely.area(self.footprints) if len(self) else np.zeros(0)
+        return a
 
-    def query_geometry(self, geom: shapely.Geometry, predicate: str | None = "intersects") -> list[WorldObject]:
-        idx = self._tree.query(geom, predicate=predicate)
+    def class_mask(self, cls: str) -> np.ndarray:
+        """Boolean mask of objects of class ``cls`` (primary or secondary class)."""
+        masks: dict[str, np.ndarray] = self._cache.setdefault("class_masks", {})
+        m = masks.get(cls)
+        if m is None:
+            m = np.fromiter(
+                (o.is_a(cls) for o in self.objects), dtype=bool, count=len(self.objects)
+            )
+            masks[cls] = m
+        return m
+
+    def subtype_mask(self, subtype: str) -> np.ndarray:
+        masks: dict[str, np.ndarray] = self._cache.setdefault("subtype_masks", {})
+        m = masks.get(subtype)
+        if m is None:
+            s = subtype.casefold()
+            m = np.fromiter(
+                ((o.subtype or "").casefold() == s for o in self.objects),
+                dtype=bool,
+                count=len(self.objects),
+            )
+            masks[subtype] = m
+        return m
+
+    def classes(self) -> list[str]:
+        """Classes present in this prior (primary and secondary), sorted."""
+        return sorted({o.cls for o in self.objects} | {c for o in self.objects for c in o.also})
+
+    def related(self, object_id: str, relation: str) -> tuple[str, ...]:
+        rel = self.relations
+        assert isinstance(rel, RelationIndex)
+        i = self._index.get(object_id)
+        if i is None or relation not in rel.csr:
+            return ()
+        return rel.ids_of(relation, i)
+
+    def related_indices(self, i: int, relation: str) -> np.ndarray:
+        """Positions related to position ``i`` (fast path for Find)."""
+        rel = self.relations
+        assert isinstance(rel, RelationIndex)
+        return rel.indices_of(relation, i)
+
+    def relation_counts(self) -> dict[str, int]:
+        rel = self.relations
+        assert isinstance(rel, RelationIndex)
+        return rel.pair_counts()
+
+    def query_geometry(
+        self, geom: shapely.Geometry, predicate: str | None = "intersects"
+    ) -> list[WorldObject]:
+        idx = self.tree.query(geom, predicate=predicate)
         return [self.objects[i] for i in np.sort(idx)]
 
     def bounds(self) -> tuple[float, float, float, float]:
         """Local-frame bounds (minx, miny, maxx, maxy) of all footprints."""
         if not self.objects:
             return (0.0, 0.0, 0.0, 0.0)
-        b = shapely.total_bounds([o.footprint for o in self.objects])
+        b = shapely.total_bounds(self.footprints)
         return tuple(float(v) for v in b)  # type: ignore[return-value]
 
     @classmethod

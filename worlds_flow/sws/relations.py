@@ -1,44 +1,221 @@
-"""Precomputed footprint relations over prior objects: contains / inside / overlaps / adjacent.
+"""Precomputed footprint relations over prior objects (paper §III-B, "Spatial relations").
 
-(Initial version; the foundation issue owns and documents the final rule and gap.)
+The rule, for two prior objects A and B with footprints in the local ENU frame (metres):
+
+- ``contains`` (A, B): A is an area (polygon) and B lies inside it (``shapely.contains``: no point of
+  B outside A, boundaries may touch). ``inside`` is its inverse. Equal footprints contain each other.
+- ``overlaps`` (A, B): the interiors of A and B intersect and neither contains the other (two
+  buildings that share floor area, a road line running through a park, two crossing roads).
+  Symmetric.
+- ``adjacent`` (A, B): they do not share interior, and the gap between them is at most
+  ``ADJACENT_GAP_M`` plus the half-widths of any road/rail/water *lines* among them (a road is stored
+  as its centreline; ``HALF_WIDTH_M`` estimates its half carriageway by highway kind, so "the
+  building next to the road" holds for a facade on the kerb). Touching footprints (a shared wall,
+  two road segments meeting at a junction) are adjacent. Symmetric.
+
+Everything is computed in bulk: one ``STRtree.query(..., predicate="dwithin")`` over all footprints
+for candidate pairs, then vectorised ``shapely.distance`` / ``contains`` / ``touches`` over the pair
+arrays; the result is stored as CSR integer arrays (`RelationIndex`), never as an n² table.
 """
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+from collections.abc import Iterator, Mapping, Sequence
 
 import numpy as np
+import shapely
 from shapely.strtree import STRtree
 
 from worlds_flow.sws.model import WorldObject
 
+RELATIONS: tuple[str, ...] = ("contains", "inside", "overlaps", "adjacent")
+"""Precomputed relations (``near`` is computed at query time from ``within_m``)."""
+
 ADJACENT_GAP_M = 3.0
+"""Largest gap (metres) between two footprints that still counts as adjacent (a narrow alley)."""
+
+# Half carriageway width (metres) of line objects, by (class, subtype); lines not listed use the
+# class default. Areas and points have 0.
+HALF_WIDTH_M: dict[tuple[str, str | None], float] = {
+    ("road", "motorway"): 10.0,
+    ("road", "trunk"): 9.0,
+    ("road", "primary"): 7.0,
+    ("road", "secondary"): 6.0,
+    ("road", "tertiary"): 5.0,
+    ("road", "motorway_link"): 4.0,
+    ("road", "trunk_link"): 4.0,
+    ("road", "primary_link"): 4.0,
+    ("road", "secondary_link"): 4.0,
+    ("road", "tertiary_link"): 4.0,
+    ("road", "residential"): 4.0,
+    ("road", "unclassified"): 4.0,
+    ("road", "living_street"): 3.5,
+    ("road", "service"): 3.0,
+    ("road", "pedestrian"): 3.0,
+    ("road", "busway"): 3.5,
+    ("road", "track"): 2.0,
+    ("road", "cycleway"): 1.5,
+    ("road", "footway"): 1.0,
+    ("road", "path"): 1.0,
+    ("road", "steps"): 1.0,
+    ("road", "bridleway"): 1.0,
+    ("road", "corridor"): 1.0,
+    ("railway", "tram"): 1.5,
+    ("waterway", "river"): 8.0,
+    ("waterway", "canal"): 6.0,
+}
+_CLASS_HALF_WIDTH = {"road": 2.5, "railway": 2.0, "waterway": 1.5}
 
 
-def compute_relations(objects: Sequence[WorldObject]) -> dict[str, dict[str, tuple[str, ...]]]:
-    geoms = [o.footprint for o in objects]
-    ids = [o.id for o in objects]
-    tree = STRtree(geoms)
-    out: dict[str, dict[str, list[str]]] = {r: {} for r in ("contains", "inside", "overlaps", "adjacent")}
-    if not geoms:
-        return {r: {} for r in out}
-    a, b = tree.query(geoms, predicate="contains_properly")
-    for i, j in zip(a.tolist(), b.tolist(), strict=True):
-        if i != j:
-            out["contains"].setdefault(ids[i], []).append(ids[j])
-            out["inside"].setdefault(ids[j], []).append(ids[i])
-    a, b = tree.query(geoms, predicate="dwithin", distance=ADJACENT_GAP_M)
-    for i, j in zip(a.tolist(), b.tolist(), strict=True):
-        if i >= j:
-            continue
-        gi, gj = geoms[i], geoms[j]
-        if ids[j] in out["contains"].get(ids[i], ()) or ids[i] in out["contains"].get(ids[j], ()):
-            continue
-        if gi.intersects(gj) and gi.intersection(gj).area > 0:
-            out["overlaps"].setdefault(ids[i], []).append(ids[j])
-            out["overlaps"].setdefault(ids[j], []).append(ids[i])
-        else:
-            out["adjacent"].setdefault(ids[i], []).append(ids[j])
-            out["adjacent"].setdefault(ids[j], []).append(ids[i])
-    _ = np  # vectorised refinements come with the foundation issue
-    return {r: {k: tuple(v) for k, v in m.items()} for r, m in out.items()}
+def half_widths(
+    classes: Sequence[str], subtypes: Sequence[str | None], geoms: np.ndarray
+) -> np.ndarray:
+    """Per-object half-width (m): nonzero only for line footprints of roads, railways, waterways."""
+    hw = np.array(
+        [
+            HALF_WIDTH_M.get((c, s), _CLASS_HALF_WIDTH.get(c, 0.0))
+            for c, s in zip(classes, subtypes, strict=True)
+        ],
+        dtype=float,
+    )
+    if len(hw):
+        lineal = np.isin(shapely.get_type_id(geoms), (1, 5))  # LineString, MultiLineString
+        hw[~lineal] = 0.0
+    return hw
+
+
+class _RelationView(Mapping[str, tuple[str, ...]]):
+    """``relations[name]``: object id -> related ids (only ids with at least one)."""
+
+    def __init__(self, index: RelationIndex, name: str) -> None:
+        self._ix = index
+        self._name = name
+
+    def __getitem__(self, object_id: str) -> tuple[str, ...]:
+        i = self._ix.position.get(object_id)
+        if i is None:
+            raise KeyError(object_id)
+        out = self._ix.ids_of(self._name, i)
+        if not out:
+            raise KeyError(object_id)
+        return out
+
+    def __iter__(self) -> Iterator[str]:
+        indptr = self._ix.csr[self._name][0]
+        ids = self._ix.ids
+        for i in np.flatnonzero(np.diff(indptr)).tolist():
+            yield ids[i]
+
+    def __len__(self) -> int:
+        return int(np.count_nonzero(np.diff(self._ix.csr[self._name][0])))
+
+
+class RelationIndex(Mapping[str, Mapping[str, tuple[str, ...]]]):
+    """All precomputed relations as CSR arrays over object positions (compact, cacheable, fast)."""
+
+    def __init__(self, ids: Sequence[str], csr: dict[str, tuple[np.ndarray, np.ndarray]]) -> None:
+        self.ids = list(ids)
+        self.position = {k: i for i, k in enumerate(self.ids)}
+        self.csr = csr
+
+    def __getitem__(self, name: str) -> Mapping[str, tuple[str, ...]]:
+        if name not in self.csr:
+            raise KeyError(name)
+        return _RelationView(self, name)
+
+    def __iter__(self) -> Iterator[str]:
+        return iter(self.csr)
+
+    def __len__(self) -> int:
+        return len(self.csr)
+
+    def indices_of(self, name: str, i: int) -> np.ndarray:
+        """Positions related to position ``i`` by ``name``."""
+        indptr, indices = self.csr[name]
+        return indices[indptr[i] : indptr[i + 1]]
+
+    def ids_of(self, name: str, i: int) -> tuple[str, ...]:
+        ids = self.ids
+        return tuple(ids[j] for j in self.indices_of(name, i).tolist())
+
+    def pair_counts(self) -> dict[str, int]:
+        """Number of directed (A, B) pairs per relation (symmetric ones count each pair twice)."""
+        return {k: int(v[1].size) for k, v in self.csr.items()}
+
+    @classmethod
+    def from_dict(
+        cls, ids: Sequence[str], rel: Mapping[str, Mapping[str, Sequence[str]]]
+    ) -> RelationIndex:
+        """From a plain ``{relation: {id: [ids]}}`` mapping (hand-built priors in tests)."""
+        pos = {k: i for i, k in enumerate(ids)}
+        csr = {}
+        for name in RELATIONS:
+            src: list[int] = []
+            dst: list[int] = []
+            for a, bs in rel.get(name, {}).items():
+                for b in bs:
+                    if a in pos and b in pos:
+                        src.append(pos[a])
+                        dst.append(pos[b])
+            csr[name] = _csr(np.array(src, dtype=np.int64), np.array(dst, dtype=np.int64), len(ids))
+        return cls(ids, csr)
+
+
+def _csr(src: np.ndarray, dst: np.ndarray, n: int) -> tuple[np.ndarray, np.ndarray]:
+    order = np.lexsort((dst, src))
+    src, dst = src[order], dst[order]
+    indptr = np.zeros(n + 1, dtype=np.int64)
+    np.cumsum(np.bincount(src, minlength=n), out=indptr[1:])
+    return indptr, dst.astype(np.int32)
+
+
+def compute_relation_index(
+    ids: Sequence[str], geoms: np.ndarray, hw: np.ndarray | None = None, tree: STRtree | None = None
+) -> RelationIndex:
+    """Bulk relations over footprints ``geoms`` (local metres), per the module rule."""
+    n = len(ids)
+    empty = np.zeros(0, dtype=np.int64)
+    if n == 0:
+        return RelationIndex(ids, {r: _csr(empty, empty, 0) for r in RELATIONS})
+    geoms = np.asarray(geoms, dtype=object)
+    hw = np.zeros(n) if hw is None else np.asarray(hw, dtype=float)
+    shapely.prepare(geoms)
+    tree = tree if tree is not None else STRtree(geoms)
+    qi, qj = tree.query(geoms, predicate="dwithin", distance=ADJACENT_GAP_M + hw + float(hw.max()))
+    keep = qi < qj
+    qi, qj = qi[keep], qj[keep]
+    gi, gj = geoms[qi], geoms[qj]
+    dist = shapely.distance(gi, gj)
+    near = dist <= ADJACENT_GAP_M + hw[qi] + hw[qj]
+    qi, qj, gi, gj, dist = qi[near], qj[near], gi[near], gj[near], dist[near]
+
+    touching = dist == 0.0
+    ti, tj = qi[touching], qj[touching]
+    tgi, tgj = gi[touching], gj[touching]
+    areal = np.isin(shapely.get_type_id(geoms), (3, 6))  # Polygon, MultiPolygon
+    c_ij = areal[ti] & shapely.contains(tgi, tgj)
+    c_ji = areal[tj] & shapely.contains(tgj, tgi)
+    shares_interior = ~shapely.touches(tgi, tgj)
+    contained = c_ij | c_ji
+    ov = shares_interior & ~contained
+    adj_touch = ~shares_interior & ~contained
+
+    cont_src = np.concatenate([ti[c_ij], tj[c_ji]])
+    cont_dst = np.concatenate([tj[c_ij], ti[c_ji]])
+    ov_a, ov_b = ti[ov], tj[ov]
+    adj_a = np.concatenate([qi[~touching], ti[adj_touch]])
+    adj_b = np.concatenate([qj[~touching], tj[adj_touch]])
+    csr = {
+        "contains": _csr(cont_src, cont_dst, n),
+        "inside": _csr(cont_dst, cont_src, n),
+        "overlaps": _csr(np.concatenate([ov_a, ov_b]), np.concatenate([ov_b, ov_a]), n),
+        "adjacent": _csr(np.concatenate([adj_a, adj_b]), np.concatenate([adj_b, adj_a]), n),
+    }
+    return RelationIndex(ids, csr)
+
+
+def compute_relations(objects: Sequence[WorldObject]) -> RelationIndex:
+    """Relations of ready objects (``PriorLayer.from_objects``)."""
+    geoms = np.array([o.footprint for o in objects], dtype=object)
+    hw = half_widths([o.cls for o in objects], [o.subtype for o in objects], geoms)
+    return compute_relation_index([o.id for o in objects], geoms, hw)

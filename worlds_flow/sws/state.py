@@ -10,6 +10,7 @@ import difflib
 from collections.abc import Iterator
 
 from worlds_flow.errors import UnknownIdError
+from worlds_flow.geo import LocalFrame
 from worlds_flow.sws.model import Provenance, WorldObject
 from worlds_flow.sws.prior import PriorLayer
 from worlds_flow.sws.runtime import RuntimeLayer
@@ -24,7 +25,7 @@ class StructuredWorldState:
         self._runtime_objs = {o.id: o for o in self.runtime.world_objects()}
 
     @property
-    def frame(self):
+    def frame(self) -> LocalFrame:
         return self.prior.frame
 
     def with_runtime(self, runtime: RuntimeLayer) -> StructuredWorldState:
@@ -40,13 +41,24 @@ class StructuredWorldState:
         return obj
 
     def close_matches(self, object_id: str, n: int = 5) -> list[str]:
-        pool = list(self._runtime_objs) if object_id.startswith("rt:") else None
-        if pool is None:
-            # Same id kind first (osm:way/ ...), then numeric closeness via difflib on the tail.
-            prefix = object_id.rsplit("/", 1)[0] + "/" if "/" in object_id else ""
-            pool = [i for i in self.prior.ids if i.startswith(prefix)] or list(self.prior.ids)
-            pool += list(self._runtime_objs)
-        return difflib.get_close_matches(object_id, pool, n=n, cutoff=0.5)
+        """Ids that look like ``object_id``: the same id with an ``osm:`` prefix or other case, then
+        difflib over the ids next to it in sorted order (same kind, nearby numbers): fast on a city."""
+        import bisect
+
+        out: list[str] = []
+        for alias in (f"osm:{object_id}", object_id.lower(), f"osm:{object_id.lower()}"):
+            if alias != object_id and self.exists(alias) and alias not in out:
+                out.append(alias)
+        pool_sorted = self.prior._cache.get("sorted_ids")  # noqa: SLF001 - the prior's lazy cache
+        if pool_sorted is None:
+            pool_sorted = self.prior._cache["sorted_ids"] = sorted(self.prior.ids)  # noqa: SLF001
+        key = out[0] if out else object_id
+        at = bisect.bisect_left(pool_sorted, key)
+        window = pool_sorted[max(0, at - 200) : at + 200] + list(self._runtime_objs)
+        for m in difflib.get_close_matches(object_id, window, n=n, cutoff=0.5):
+            if m not in out:
+                out.append(m)
+        return out[:n]
 
     def objects(self, provenance: Provenance | None = None) -> Iterator[WorldObject]:
         if provenance in (None, Provenance.PRIOR):

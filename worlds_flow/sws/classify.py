@@ -1,0 +1,254 @@
+"""The documented OSM tag -> SWS semantic class mapping (classes listed in `sws.model.PRIOR_CLASSES`).
+
+One function per geometry kind, each a pure function of a tag dict, so the loader, the tests and a
+reader of this file agree on exactly one rule.
+
+Areas (closed ways and multipolygon relations), first match wins:
+
+====================  ========================================================  =====================
+class                 tags                                                      subtype
+====================  ========================================================  =====================
+parking               amenity=parking | parking_space, building=parking         parking=* mapped to
+                                                                                surface | multi-storey
+                                                                                | underground | rooftop
+                                                                                (building=parking ->
+                                                                                multi-storey; default
+                                                                                surface)
+swimming_pool         leisure=swimming_pool                                     None
+place_of_worship      amenity=place_of_worship                                  religion=*
+school                amenity=school | college | university | kindergarten      the amenity value
+building              building=* (not "no")                                     the building value
+pitch                 leisure=pitch | sports_centre | track | stadium           sport=* (else leisure)
+water                 natural=water, landuse=reservoir | basin,                 water=* else the
+                      waterway=riverbank | dock, amenity=fountain               tag value
+park                  leisure=park | garden | playground | dog_park             the leisure value
+grass                 landuse=grass | meadow | village_green |                  the tag value
+                      recreation_ground, leisure=common, natural=grassland
+forest                landuse=forest, natural=wood | scrub                      the tag value
+plaza                 highway=pedestrian (as an area), place=square             "pedestrian"/"square"
+road                  any other highway=* drawn as an area (area=yes)           the highway value
+railway               railway=* area (platform, station, ...)                   the railway value
+shop                  shop=*                                                    the shop value
+amenity               any other amenity=*                                       the amenity value
+landuse               any other landuse=*, other natural=* (not coastline),     the value
+                      other leisure=*, man_made=* areas
+poi                   any other area with a name (tourism, historic, office)    the first of tourism/
+                                                                                historic/office value
+====================  ========================================================  =====================
+
+Administrative and other ``boundary=*`` multipolygons, and unnamed areas with none of the tags above,
+are not SWS objects (``None``).
+
+A footprint that is both a building and something more specific (a church: ``building=church`` +
+``amenity=place_of_worship``; a multi-storey car park: ``building=parking``) gets the specific class
+and keeps ``building`` as a secondary class, so ``find(cls="building")`` still returns it.
+
+Lines (ways that are not areas): ``highway=*`` -> road (subtype the highway value), ``railway=*``
+(rail, tram, subway, light_rail, ...; not platforms or stations) -> railway, ``waterway=*``
+(river, stream, canal, drain, ditch, ...; not riverbank/dock) -> waterway. A closed highway way is a
+line (a roundabout) unless it carries ``area=yes``.
+
+Points (nodes): ``natural=tree`` -> tree; any other node with a ``name`` (or ``brand``) gets the area
+rule's class when it has one (shop, amenity, place_of_worship, parking, ...), else ``poi``.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+
+# Keys copied into WorldObject.names (plus every addr:* key).
+NAME_KEYS: tuple[str, ...] = (
+    "name",
+    "alt_name",
+    "old_name",
+    "official_name",
+    "short_name",
+    "loc_name",
+    "name:en",
+    "ref",
+    "operator",
+    "brand",
+)
+
+_PARKING_SUBTYPES = {
+    "surface": "surface",
+    "multi-storey": "multi-storey",
+    "multistorey": "multi-storey",
+    "multi_storey": "multi-storey",
+    "underground": "underground",
+    "rooftop": "rooftop",
+    "lane": "surface",
+    "street_side": "surface",
+    "layby": "surface",
+    "carports": "surface",
+    "garage_boxes": "multi-storey",
+    "sheds": "surface",
+}
+_SCHOOLS = frozenset({"school", "college", "university", "kindergarten"})
+_PITCH = frozenset({"pitch", "sports_centre", "track", "stadium"})
+_PARK = frozenset({"park", "garden", "playground", "dog_park"})
+_GRASS_LANDUSE = frozenset({"grass", "meadow", "village_green", "recreation_ground"})
+_FOREST_NATURAL = frozenset({"wood", "scrub"})
+_WATER_WATERWAY = frozenset({"riverbank", "dock"})
+_LINE_RAILWAY_SKIP = frozenset(
+    {
+        "platform",
+        "station",
+        "halt",
+        "stop",
+        "signal",
+        "switch",
+        "level_crossing",
+        "crossing",
+        "buffer_stop",
+        "turntable",
+        "roundhouse",
+        "construction_area",
+    }
+)
+_LINE_WATERWAY_SKIP = frozenset(
+    {"riverbank", "dock", "boatyard", "fuel", "lock_gate", "weir", "waterfall"}
+)
+_POI_KEYS = (
+    "tourism",
+    "historic",
+    "office",
+    "craft",
+    "man_made",
+    "leisure",
+    "place",
+    "public_transport",
+)
+
+Classified = tuple[str, str | None, tuple[str, ...]]
+"""(class, subtype, secondary classes)."""
+
+
+def names_of(tags: Mapping[str, str]) -> dict[str, str]:
+    """The name fields Find searches: NAME_KEYS and every ``addr:*`` key."""
+    out = {k: tags[k] for k in NAME_KEYS if k in tags}
+    for k, v in tags.items():
+        if k.startswith("addr:"):
+            out[k] = v
+    return out
+
+
+def _parking_subtype(tags: Mapping[str, str]) -> str:
+    p = tags.get("parking")
+    if p is not None:
+        return _PARKING_SUBTYPES.get(p, p)
+    if tags.get("building") in ("parking", "garages"):
+        return "multi-storey"
+    return "surface"
+
+
+def classify_area(tags: Mapping[str, str]) -> Classified | None:
+    """Class of a closed way / multipolygon with these tags, or None when it is not an SWS object."""
+    building = tags.get("building")
+    is_building = building is not None and building != "no"
+    also: tuple[str, ...] = ("building",) if is_building else ()
+    amenity = tags.get("amenity")
+    leisure = tags.get("leisure")
+    landuse = tags.get("landuse")
+    natural = tags.get("natural")
+
+    if amenity in ("parking", "parking_space") or building == "parking":
+        return ("parking", _parking_subtype(tags), also)
+    if leisure == "swimming_pool":
+        return ("swimming_pool", None, also)
+    if amenity == "place_of_worship":
+        return ("place_of_worship", tags.get("religion"), also)
+    if amenity in _SCHOOLS:
+        return ("school", amenity, also)
+    if is_building:
+        return ("building", building, ())
+    if leisure in _PITCH:
+        return ("pitch", tags.get("sport") or leisure, ())
+    if (
+        natural == "water"
+        or landuse in ("reservoir", "basin")
+        or tags.get("waterway") in _WATER_WATERWAY
+        or amenity == "fountain"
+    ):
+        return (
+            "water",
+            tags.get("water") or natural or landuse or tags.get("waterway") or amenity,
+            (),
+        )
+    if leisure in _PARK:
+        return ("park", leisure, ())
+    if landuse in _GRASS_LANDUSE or leisure == "common" or natural == "grassland":
+        return ("grass", landuse or leisure or natural, ())
+    if landuse == "forest" or natural in _FOREST_NATURAL:
+        return ("forest", landuse or natural, ())
+    highway = tags.get("highway")
+    if highway == "pedestrian" or tags.get("place") == "square":
+        return ("plaza", "pedestrian" if highway == "pedestrian" else "square", ())
+    if highway is not None:
+        return ("road", highway, ())
+    railway = tags.get("railway")
+    if railway is not None:
+        return ("railway", railway, ())
+    if "shop" in tags:
+        return ("shop", tags["shop"], ())
+    if amenity is not None:
+        return ("amenity", amenity, ())
+    if landuse is not None:
+        return ("landuse", landuse, ())
+    if natural is not None and natural != "coastline":
+        return ("landuse", natural, ())
+    if leisure is not None:
+        return ("landuse", leisure, ())
+    if "boundary" in tags or tags.get("type") == "boundary":
+        return None
+    if "man_made" in tags:
+        return ("landuse", tags["man_made"], ())
+    if "name" in tags:
+        for k in _POI_KEYS:
+            if k in tags:
+                return ("poi", tags[k], ())
+        return ("poi", None, ())
+    return None
+
+
+def is_line_way(tags: Mapping[str, str]) -> bool:
+    """True for ways drawn as lines (roads, railways, waterways), so their closed-way area is not used."""
+    if tags.get("area") == "yes":
+        return False
+    if "highway" in tags:
+        return True
+    r = tags.get("railway")
+    if r is not None and r not in _LINE_RAILWAY_SKIP:
+        return True
+    w = tags.get("waterway")
+    return w is not None and w not in _LINE_WATERWAY_SKIP
+
+
+def classify_line(tags: Mapping[str, str]) -> Classified | None:
+    """Class of a line way (road / railway / waterway); None for other ways."""
+    h = tags.get("highway")
+    if h is not None:
+        return ("road", h, ())
+    r = tags.get("railway")
+    if r is not None and r not in _LINE_RAILWAY_SKIP:
+        return ("railway", r, ())
+    w = tags.get("waterway")
+    if w is not None and w not in _LINE_WATERWAY_SKIP:
+        return ("waterway", w, ())
+    return None
+
+
+def classify_point(tags: Mapping[str, str]) -> Classified | None:
+    """Class of a node: trees always, other nodes only when named (a named POI)."""
+    if tags.get("natural") == "tree":
+        return ("tree", tags.get("leaf_type") or tags.get("species") or tags.get("genus"), ())
+    if "name" not in tags and "brand" not in tags:
+        return None
+    c = classify_area(tags)
+    if c is None or c[0] in ("road", "railway"):  # bus stops, stations, crossings
+        for k in _POI_KEYS:
+            if k in tags:
+                return ("poi", tags[k], ())
+        sub = tags.get("highway") or tags.get("railway")
+        return ("poi", sub, ())
+    return c

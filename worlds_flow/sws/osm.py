@@ -1,0 +1,437 @@
+"""OpenStreetMap -> prior layer: one streaming pyosmium pass, then vectorised shapely.
+
+Pipeline (timings of each phase land in ``prior.stats["timings_s"]``):
+
+1. parse: ``osmium.FileProcessor(...).with_locations().with_areas()`` streams nodes, ways and the
+   areas libosmium assembles from closed ways and multipolygon relations. Untagged nodes are dropped
+   in C++ (``EmptyTagFilter``); geometry is built in C++ as WKB (``osmium.geom.WKBFactory``). Each
+   way is checked for nodes missing from the file (clipped extracts): those ways are skipped and
+   counted in ``stats["incomplete_ways"]``.
+2. classify: `sws.classify` (documented tag -> class rule) on the tag dict of each candidate.
+3. clip: to the area of interest (explicit bbox, else the file header's bbox: real extracts spill
+   far beyond it), in WGS84, with vectorised ``shapely.contains``/``intersection``.
+4. project: all coordinates at once through `LocalFrame.to_local` (ENU metres around the bbox
+   centre), ``shapely.set_coordinates``.
+5. relations: `sws.relations.compute_relation_index` (bulk STRtree query).
+
+`load_prior` wraps this with the on-disk cache (`sws.cache`), keyed by the content hash of
+(file bytes, loader options, code version).
+"""
+
+from __future__ import annotations
+
+import hashlib
+import json
+import math
+import time
+from pathlib import Path
+from types import MappingProxyType
+from typing import Any
+
+import numpy as np
+import shapely
+
+from worlds_flow.errors import MapError
+from worlds_flow.geo import LocalFrame
+from worlds_flow.sws.classify import (
+    classify_area,
+    classify_line,
+    classify_point,
+    is_line_way,
+    names_of,
+)
+from worlds_flow.sws.model import Provenance, WorldObject
+from worlds_flow.sws.prior import PriorLayer
+from worlds_flow.sws.relations import compute_relation_index, half_widths
+
+BBox = tuple[float, float, float, float]
+SUFFIXES = (".osm", ".osm.pbf", ".pbf", ".osm.bz2", ".osm.gz", ".osm.xml")
+LOADER_VERSION = 1
+_LINE_KEYS = ("highway", "railway", "waterway")
+_SOURCE_FILES = ("osm.py", "classify.py", "relations.py", "model.py", "prior.py", "cache.py")
+
+
+def code_version() -> str:
+    """Hash of the loader's own source: editing the rule invalidates every cached prior."""
+    h = hashlib.sha256(f"loader-v{LOADER_VERSION}".encode())
+    here = Path(__file__).parent
+    for name in _SOURCE_FILES:
+        h.update((here / name).read_bytes())
+    return h.hexdigest()[:16]
+
+
+def parse_bbox(spec: str | BBox | None, *, where: str = "--bbox") -> BBox | None:
+    """``"W,S,E,N"`` or a 4-tuple -> a validated WGS84 bbox (MapError naming the argument)."""
+    if spec is None:
+        return None
+    if isinstance(spec, str):
+        parts = [p for p in spec.replace(" ", "").split(",") if p]
+        try:
+            vals = [float(p) for p in parts]
+        except ValueError:
+            vals = []
+        if len(vals) != 4:
+            raise MapError(
+                f"bbox {spec!r} is not four numbers",
+                where=where,
+                fix="write it as W,S,E,N in degrees, e.g. -0.11,51.51,-0.09,51.52",
+            )
+    else:
+        vals = [float(v) for v in spec]
+        if len(vals) != 4:
+            raise MapError(
+                f"bbox {spec!r} does not have 4 values", where=where, fix="pass (W, S, E, N)"
+            )
+    w, s, e, n = vals
+    if not all(math.isfinite(v) for v in vals) or not (-180 <= w < e <= 180 and -90 <= s < n <= 90):
+        raise MapError(
+            f"bbox {tuple(vals)} is not a valid W,S,E,N box",
+            where=where,
+            fix="need -180 <= W < E <= 180 and -90 <= S < N <= 90 (degrees)",
+        )
+    return (w, s, e, n)
+
+
+def _check_path(path: str | Path) -> Path:
+    p = Path(path)
+    if not p.exists():
+        raise MapError(
+            "map file not found",
+            where=str(p),
+            fix="pass an .osm / .osm.pbf / .osm.bz2 / .osm.gz file, 'demo', or a ../shared map stem "
+            "such as london_city",
+        )
+    if not p.is_file():
+        raise MapError("map path is not a file", where=str(p), fix="pass the path of an OSM file")
+    if not p.name.lower().endswith(SUFFIXES):
+        raise MapError(
+            f"unsupported map file type {p.suffix!r}",
+            where=str(p),
+            fix=f"use one of {', '.join(SUFFIXES)}",
+        )
+    return p
+
+
+def content_hash(path: Path, bbox: BBox | None) -> str:
+    """sha256 over (file bytes, loader options, code version): the prior's identity."""
+    h = hashlib.sha256()
+    with path.open("rb") as f:
+        while chunk := f.read(1 << 20):
+            h.update(chunk)
+    h.update(json.dumps({"bbox": bbox, "code": code_version()}, sort_keys=True).encode())
+    return h.hexdigest()
+
+
+def load_prior(
+    path: str | Path, bbox: BBox | str | None = None, *, use_cache: bool = True
+) -> PriorLayer:
+    """Load (or fetch from the cache) the prior layer of an OSM file, clipped to ``bbox``.
+
+    ``bbox`` is (W, S, E, N) in WGS84 degrees; default: the file header's bbox. Raises MapError for a
+    missing, unsupported or corrupt file and for a bbox with nothing in it.
+    """
+    from worlds_flow.sws import cache
+
+    t0 = time.perf_counter()
+    p = _check_path(path)
+    box = parse_bbox(bbox, where="bbox")
+    key = content_hash(p, box)
+    if use_cache:
+        hit = cache.load(key)
+        if hit is not None:
+            hit.stats["cache"] = "hit"
+            hit.stats["load_s"] = round(time.perf_counter() - t0, 4)
+            return hit
+    prior = build_prior(p, box, content_hash=key)
+    prior.stats["cache"] = "miss" if use_cache else "off"
+    if use_cache:
+        cache.save(prior)
+    prior.stats["load_s"] = round(time.perf_counter() - t0, 4)
+    return prior
+
+
+class _Collected:
+    """Columns gathered during the pyosmium pass (WGS84 geometry as WKB)."""
+
+    def __init__(self) -> None:
+        self.ids: list[str] = []
+        self.cls: list[str] = []
+        self.sub: list[str | None] = []
+        self.also: list[tuple[str, ...]] = []
+        self.tags: list[dict[str, str]] = []
+        self.wkb: list[str] = []
+        self.pt_ids: list[str] = []
+        self.pt_cls: list[str] = []
+        self.pt_sub: list[str | None] = []
+        self.pt_also: list[tuple[str, ...]] = []
+        self.pt_tags: list[dict[str, str]] = []
+        self.pt_lon: list[float] = []
+        self.pt_lat: list[float] = []
+        self.ways = 0
+        self.incomplete_ways = 0
+        self.areas_seen = 0
+
+
+def _parse(path: Path) -> tuple[_Collected, BBox | None]:
+    import osmium
+
+    col = _Collected()
+    wkb = osmium.geom.WKBFactory()
+    node_filter = osmium.filter.EmptyTagFilter().enable_for(osmium.osm.NODE)
+    kinds = osmium.filter.EntityFilter(osmium.osm.NODE | osmium.osm.WAY | osmium.osm.AREA)
+    try:
+        fp = (
+            osmium.FileProcessor(str(path))
+            .with_locations()
+            .with_areas()
+            .with_filter(node_filter)
+            .with_filter(kinds)
+        )
+        hb = fp.header.box()
+        header_bbox: BBox | None = None
+        if hb.valid():
+            header_bbox = (
+                hb.bottom_left.lon,
+                hb.bottom_left.lat,
+                hb.top_right.lon,
+                hb.top_right.lat,
+            )
+        for o in fp:
+            if o.is_way():
+                col.ways += 1
+                try:
+                    g = wkb.create_linestring(o)
+                    complete = int.from_bytes(bytes.fromhex(g[10:18]), "little") == len(
+                        o.nodes
+                    ) or all(n.location.valid() for n in o.nodes)
+                except Exception:  # fewer than 2 valid nodes
+                    g, complete = "", False
+                if not complete:
+                    col.incomplete_ways += 1
+                    continue
+                tags = o.tags
+                if not ("highway" in tags or "railway" in tags or "waterway" in tags):
+                    continue
+                d = {t.k: t.v for t in tags}
+                if not is_line_way(d):
+                    continue
+                c = classify_line(d)
+                if c is None:
+                    continue
+                col.ids.append(f"osm:way/{o.id}")
+                col.cls.append(c[0])
+                col.sub.append(c[1])
+                col.also.append(c[2])
+                col.tags.append(d)
+                col.wkb.append(g)
+            elif o.is_area():
+                col.areas_seen += 1
+                d = {t.k: t.v for t in o.tags}
+                from_way = o.from_way()
+                if from_way and is_line_way(d):
+                    continue
+                c = classify_area(d)
+                if c is None:
+                    continue
+                try:
+                    g = wkb.create_multipolygon(o)
+                except Exception:  # ring assembly produced nothing usable
+                    continue
+                col.ids.append(f"osm:{'way' if from_way else 'relation'}/{o.orig_id()}")
+                col.cls.append(c[0])
+                col.sub.append(c[1])
+                col.also.append(c[2])
+                col.tags.append(d)
+                col.wkb.append(g)
+            else:  # tagged node
+                tags = o.tags
+                if not ("name" in tags or "natural" in tags or "brand" in tags):
+                    continue
+                d = {t.k: t.v for t in tags}
+                c = classify_point(d)
+                if c is None or not o.location.valid():
+                    continue
+                col.pt_ids.append(f"osm:node/{o.id}")
+                col.pt_cls.append(c[0])
+                col.pt_sub.append(c[1])
+                col.pt_also.append(c[2])
+                col.pt_tags.append(d)
+                col.pt_lon.append(o.location.lon)
+                col.pt_lat.append(o.location.lat)
+    except MapError:
+        raise
+    except Exception as e:  # osmium raises RuntimeError for unreadable / corrupt input
+        raise MapError(
+            f"cannot read OSM data: {e}",
+            where=str(path),
+            fix="check that the file is a complete .osm XML or .osm.pbf file (re-download it)",
+        ) from e
+    return col, header_bbox
+
+
+def _clip(geoms: np.ndarray, box: BBox) -> tuple[np.ndarray, np.ndarray]:
+    """Geometries clipped to ``box`` (WGS84); returns (clipped, kept mask). Areas stay areas, lines lines."""
+    aoi = shapely.box(*box)
+    shapely.prepare(aoi)
+    inside = shapely.contains(aoi, geoms)
+    hit = shapely.intersects(aoi, geoms)
+    spill = hit & ~inside
+    out = geoms.copy()
+    if spill.any():
+        dims = shapely.get_dimensions(geoms[spill])
+        cut = shapely.intersection(geoms[spill], aoi)
+        # Keep only the part of the original dimension (an intersection may add stray points/lines).
+        fixed = np.array([_same_dim(g, d) for g, d in zip(cut, dims, strict=True)], dtype=object)
+        out[spill] = fixed
+    keep = hit & ~shapely.is_empty(out)
+    return out, keep
+
+
+def _same_dim(g: shapely.Geometry, dim: int) -> shapely.Geometry:
+    if shapely.get_dimensions(g) == dim and g.geom_type != "GeometryCollection":
+        return g
+    parts = [p for p in shapely.get_parts(g) if shapely.get_dimensions(p) == dim]
+    if not parts:
+        return shapely.Polygon() if dim == 2 else shapely.LineString()
+    if dim == 2:
+        return shapely.union_all(parts)
+    return shapely.line_merge(shapely.multilinestrings(parts)) if len(parts) > 1 else parts[0]
+
+
+def _centroids(geoms: np.ndarray) -> np.ndarray:
+    """A point on each object: centroid; mid-length point for lines; inside point for concave areas."""
+    n = len(geoms)
+    out = np.zeros((n, 2))
+    if n == 0:
+        return out
+    tid = shapely.get_type_id(geoms)
+    c = shapely.get_coordinates(shapely.centroid(geoms))
+    out[:] = c
+    lineal = np.isin(tid, (1, 5))
+    if lineal.any():
+        out[lineal] = shapely.get_coordinates(
+            shapely.line_interpolate_point(geoms[lineal], 0.5, normalized=True)
+        )
+    areal = np.isin(tid, (3, 6))
+    if areal.any():
+        idx = np.flatnonzero(areal)
+        ok = shapely.contains_xy(geoms[idx], out[idx, 0], out[idx, 1])
+        bad = idx[~ok]
+        if bad.size:
+            out[bad] = shapely.get_coordinates(shapely.point_on_surface(geoms[bad]))
+    return out
+
+
+def build_prior(path: Path, bbox: BBox | None, *, content_hash: str = "uncached") -> PriorLayer:
+    """Parse, classify, clip, project and relate (no cache). See the module docstring."""
+    t = time.perf_counter()
+    timings: dict[str, float] = {}
+    col, header_bbox = _parse(path)
+    timings["parse"] = time.perf_counter() - t
+
+    t1 = time.perf_counter()
+    line_area = shapely.from_wkb(col.wkb) if col.wkb else np.zeros(0, dtype=object)
+    pts = (
+        shapely.points(np.column_stack([col.pt_lon, col.pt_lat]))
+        if col.pt_ids
+        else np.zeros(0, dtype=object)
+    )
+    geoms = np.concatenate([np.asarray(line_area, dtype=object), np.asarray(pts, dtype=object)])
+    ids = col.ids + col.pt_ids
+    classes = col.cls + col.pt_cls
+    subs = col.sub + col.pt_sub
+    alsos = col.also + col.pt_also
+    tags = col.tags + col.pt_tags
+    invalid = ~shapely.is_valid(geoms) if len(geoms) else np.zeros(0, dtype=bool)
+    if invalid.any():
+        geoms[invalid] = shapely.make_valid(geoms[invalid])
+    timings["geometry"] = time.perf_counter() - t1
+
+    box = bbox or header_bbox
+    if box is None:  # an .osm without <bounds>: the data's own extent
+        if not len(geoms):
+            raise MapError(
+                "the file holds no mappable objects",
+                where=str(path),
+                fix="use an extract with buildings, roads or named places",
+            )
+        b = shapely.total_bounds(geoms)
+        box = (float(b[0]), float(b[1]), float(b[2]), float(b[3]))
+    t2 = time.perf_counter()
+    if len(geoms):
+        geoms, keep = _clip(geoms, box)
+    else:
+        keep = np.zeros(0, dtype=bool)
+    if not keep.any():
+        where = f"{path} (bbox {','.join(f'{v:.5f}' for v in box)})"
+        raise MapError(
+            "no map objects inside the area of interest",
+            where=where,
+            fix="pass a --bbox W,S,E,N that overlaps the map (the file header's bbox is the default)",
+        )
+    kidx = np.flatnonzero(keep)
+    geoms = geoms[kidx]
+    timings["clip"] = time.perf_counter() - t2
+
+    t3 = time.perf_counter()
+    frame = LocalFrame.around_bbox(*box)
+    coords = shapely.get_coordinates(geoms)
+    x, y = frame.to_local(coords[:, 0], coords[:, 1])
+    geoms = shapely.set_coordinates(geoms.copy(), np.column_stack([x, y]))
+    timings["project"] = time.perf_counter() - t3
+
+    t4 = time.perf_counter()
+    k = kidx.tolist()
+    ids = [ids[i] for i in k]
+    classes = [classes[i] for i in k]
+    subs = [subs[i] for i in k]
+    alsos = [alsos[i] for i in k]
+    tags = [tags[i] for i in k]
+    cents = _centroids(geoms).tolist()
+    objects = tuple(
+        WorldObject(
+            id=ids[i],
+            cls=classes[i],
+            subtype=subs[i],
+            footprint=geoms[i],
+            names=MappingProxyType(names_of(tags[i])),
+            tags=MappingProxyType(tags[i]),
+            provenance=Provenance.PRIOR,
+            also=alsos[i],
+            centroid_xy=(cents[i][0], cents[i][1]),
+        )
+        for i in range(len(ids))
+    )
+    timings["objects"] = time.perf_counter() - t4
+
+    t5 = time.perf_counter()
+    hw = half_widths(classes, subs, geoms)
+    relations = compute_relation_index(ids, geoms, hw)
+    timings["relations"] = time.perf_counter() - t5
+
+    by_class: dict[str, int] = {}
+    for c in classes:
+        by_class[c] = by_class.get(c, 0) + 1
+    stats: dict[str, Any] = {
+        "objects": len(objects),
+        "by_class": dict(sorted(by_class.items(), key=lambda kv: (-kv[1], kv[0]))),
+        "relations": relations.pair_counts(),
+        "ways": col.ways,
+        "incomplete_ways": col.incomplete_ways,
+        "areas_assembled": col.areas_seen,
+        "dropped_outside_bbox": int(len(keep) - keep.sum()),
+        "bbox_source": "argument" if bbox else ("header" if header_bbox else "data extent"),
+        "timings_s": {k2: round(v, 4) for k2, v in timings.items()},
+        "build_s": round(time.perf_counter() - t, 4),
+    }
+    prior = PriorLayer(
+        objects=objects,
+        frame=frame,
+        content_hash=content_hash,
+        source=str(path),
+        bbox_wgs84=box,
+        relations=relations,
+        stats=stats,
+    )
+    prior._cache["footprints"] = geoms  # noqa: SLF001 - same package; prepared by the relation pass
+    return prior
