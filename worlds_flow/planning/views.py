@@ -36,7 +36,6 @@ from dataclasses import dataclass, field
 
 import numpy as np
 import shapely
-from shapely.geometry import box
 from shapely.geometry.base import BaseGeometry
 from shapely.strtree import STRtree
 
@@ -300,15 +299,13 @@ def _with_coverage(
 
 
 def map_area_of(prior: object) -> BaseGeometry | None:
-    """The map area in the local frame: the prior's WGS84 bbox when known, else its bounds."""
+    """The map area in the local frame: the prior's WGS84 bbox (what the loader clipped to).
+
+    None when the prior has no bbox (hand-built worlds): then nothing counts as outside."""
     frame = getattr(prior, "frame", None)
     bb = getattr(prior, "bbox_wgs84", None)
-    if bb is not None and frame is not None:
-        w, s, e, n = bb
-        x, y = frame.to_local(np.array([w, e, e, w]), np.array([s, s, n, n]))
-        return shapely.Polygon(np.column_stack([x, y]))
-    bounds = getattr(prior, "bounds", None)
-    if callable(bounds) and len(prior) > 0:  # type: ignore[arg-type]
-        minx, miny, maxx, maxy = bounds()
-        return box(minx, miny, maxx, maxy)
-    return None
+    if bb is None or frame is None:
+        return None
+    w, s, e, n = bb
+    x, y = frame.to_local(np.array([w, e, e, w]), np.array([s, s, n, n]))
+    return shapely.Polygon(np.column_stack([x, y]))
