@@ -25,12 +25,15 @@ K = Contract()
 
 
 def test_extension_orders_centroid_stops_from_the_last_pose() -> None:
-    objs = [house(f"h{k}", 200.0 * k - 4, -4) for k in range(4)]  # centroids at x = 0, 200, 400, 600
+    objs = [
+        house(f"h{k}", 200.0 * k - 4, -4) for k in range(4)
+    ]  # centroids at x = 0, 200, 400, 600
     sws = world(objs)
     reqs = requests_for(["h1", "h3"])
     last = Pose(x=700.0, y=0.0, z=10.0)
-    ext = extension_stops(["h0", "h3", "h1", "h3"], sws, K, last, pass_index=1, first_stop_index=5,
-                          requests=reqs)
+    ext = extension_stops(
+        ["h0", "h3", "h1", "h3"], sws, K, last, pass_index=1, first_stop_index=5, requests=reqs
+    )
     assert [s.view.x for s in ext.stops] == pytest.approx([600.0, 200.0, 0.0])  # duplicates once
     assert [s.index for s in ext.stops] == [5, 6, 7]
     assert all(s.origin == "extension" and s.pass_index == 1 for s in ext.stops)
@@ -45,8 +48,9 @@ def test_extension_orders_centroid_stops_from_the_last_pose() -> None:
 
 def test_extension_centroid_stop_of_a_large_object_is_capped() -> None:
     park = obj("park", box(0, 0, 500, 300), cls="park")
-    ext = extension_stops(["park"], world([park]), K, Pose(x=0, y=0, z=0), pass_index=1,
-                          first_stop_index=0)
+    ext = extension_stops(
+        ["park"], world([park]), K, Pose(x=0, y=0, z=0), pass_index=1, first_stop_index=0
+    )
     (s,) = ext.stops
     assert (s.view.x, s.view.y, s.view.alt) == pytest.approx((250.0, 150.0, 120.0))
 

@@ -100,15 +100,20 @@ def test_object_larger_than_the_largest_footprint_is_tiled() -> None:
 def test_points_and_lines_use_their_documented_buffers() -> None:
     """A POI is a 5 m disc (10 m across + margins -> lowest view 10 m up); a 500 m road corridor
     of half-width 4 m is tiled along its length."""
-    sws = world([obj("poi", Point(0, 0), cls="poi"), obj("road", LineString([(200, 0), (700, 0)]),
-                                                         cls="road")])
+    sws = world(
+        [
+            obj("poi", Point(0, 0), cls="poi"),
+            obj("road", LineString([(200, 0), (700, 0)]), cls="road"),
+        ]
+    )
     tour = plan_tour(requests_for(["poi", "road"]), sws, K, START, **FAST)
     poi = [s for s in tour.stops if "r0" in s.request_ids]
     assert len(poi) == 1 and poi[0].view.alt == pytest.approx(10.0)
     road = [s for s in tour.stops if "r1" in s.request_ids]
     assert len(road) == 3
     assert unary_union([s.view.footprint() for s in road]).contains(
-        LineString([(200, 0), (700, 0)]).buffer(4.0, cap_style="flat"))
+        LineString([(200, 0), (700, 0)]).buffer(4.0, cap_style="flat")
+    )
 
 
 def test_unresolvable_object_is_reported_not_dropped() -> None:
@@ -143,7 +148,9 @@ def test_object_outside_the_map_is_uncovered_with_reason() -> None:
     sws = world([house("in", 0, 0), house("far", 2000, 2000)], bbox_wgs84=bbox)
     tour = plan_tour(requests_for(["in", "far"]), sws, K, START, **FAST)
     assert [s.request_ids for s in tour.stops] == [("r0",)]
-    assert [(u.object_id, u.reason.split(":")[0]) for u in tour.uncovered] == [("far", "outside_map")]
+    assert [(u.object_id, u.reason.split(":")[0]) for u in tour.uncovered] == [
+        ("far", "outside_map")
+    ]
 
 
 def test_everything_uncoverable_gives_an_empty_tour_that_says_why() -> None:
@@ -186,8 +193,15 @@ def test_default_yaml_is_the_default_contract() -> None:
 
 def test_pass_and_stop_numbering_and_state_round_trip() -> None:
     objs = three_clusters()
-    tour = plan_tour(requests_for([o.id for o in objs]), world(objs), K, START, pass_index=1,
-                     first_stop_index=7, **FAST)
+    tour = plan_tour(
+        requests_for([o.id for o in objs]),
+        world(objs),
+        K,
+        START,
+        pass_index=1,
+        first_stop_index=7,
+        **FAST,
+    )
     assert [s.index for s in tour.stops] == [7, 8, 9]
     assert [s.view.view_id for s in tour.stops] == ["p1s7", "p1s8", "p1s9"]
     assert all(s.pass_index == 1 and s.origin == "cover" for s in tour.stops)

@@ -73,7 +73,8 @@ def test_routing_handles_larger_tours_as_an_open_path() -> None:
     # On a small instance routing finds the exact optimum too (the open-path model is right).
     small = pts[:7]
     assert path_length(start, small, routing_order(start, small, 0.1)) == pytest.approx(
-        path_length(start, small, held_karp(start, small)), rel=1e-4)
+        path_length(start, small, held_karp(start, small)), rel=1e-4
+    )
 
 
 def test_open_path_does_not_return_to_start() -> None:

@@ -1,4 +1,4 @@
-"""Hand-built worlds for the planning tests: objects placed so the answer is known by construction."""
+"""Hand-built worlds for the planning tests: objects placed so the answer is known by design."""
 
 from __future__ import annotations
 
@@ -25,11 +25,18 @@ def house(oid: str, x: float, y: float, w: float = 8.0, h: float = 8.0) -> World
     return obj(oid, box(x, y, x + w, y + h))
 
 
-def world(objects: Iterable[WorldObject], bbox_wgs84: tuple[float, float, float, float] | None = None
-          ) -> StructuredWorldState:
-    return StructuredWorldState(PriorLayer.from_objects(list(objects), FRAME, bbox_wgs84=bbox_wgs84))
+def world(
+    objects: Iterable[WorldObject], bbox_wgs84: tuple[float, float, float, float] | None = None
+) -> StructuredWorldState:
+    return StructuredWorldState(
+        PriorLayer.from_objects(list(objects), FRAME, bbox_wgs84=bbox_wgs84)
+    )
 
 
 def requests_for(object_ids: Iterable[str], prefix: str = "r") -> list[Request]:
-    return [Request(request_id=f"{prefix}{i}", reasoner_id="r0", object_id=o,
-                    question=f"is {o} the target?") for i, o in enumerate(object_ids)]
+    return [
+        Request(
+            request_id=f"{prefix}{i}", reasoner_id="r0", object_id=o, question=f"is {o} the target?"
+        )
+        for i, o in enumerate(object_ids)
+    ]

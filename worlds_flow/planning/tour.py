@@ -13,6 +13,7 @@ from __future__ import annotations
 
 import time
 from collections.abc import Sequence
+from dataclasses import dataclass
 from typing import Literal
 
 import numpy as np
@@ -23,6 +24,9 @@ from worlds_flow.planning.contract import Contract
 from worlds_flow.planning.cover import solve_cover
 from worlds_flow.planning.order import solve_open_path
 from worlds_flow.planning.views import (
+    Candidates,
+    ObjectTargets,
+    Targets,
     _fit_alt,
     build_targets,
     coverage_geometry,
@@ -158,6 +162,23 @@ def _ordered_stops(
     return tuple(stops), res.method, res.optimal, res.length_m
 
 
+@dataclass(frozen=True)
+class Prepared:
+    """The cover problem of a request set: per-object targets and the candidate views."""
+
+    objects: list[ObjectTargets]
+    targets: Targets
+    candidates: Candidates
+
+
+def prepare(requests: Sequence[Request], sws: StructuredWorldState, contract: Contract) -> Prepared:
+    """Validate the requests, resolve their objects, apply the coverage rule, build candidates."""
+    _validate(requests)
+    objs = _objects_for(requests, sws)
+    per_obj, targets = build_targets(list(objs.values()), contract, map_area_of(sws.prior))
+    return Prepared(per_obj, targets, generate_candidates(targets, contract))
+
+
 def plan_tour(
     requests: Sequence[Request],
     sws: StructuredWorldState,
@@ -175,10 +196,9 @@ def plan_tour(
     ``time_limit_s`` bounds the CP-SAT cover; ``order_time_limit_s`` the routing search for more
     than 12 stops (default scales with n, at most 0.5 s)."""
     t0 = time.perf_counter()
-    _validate(requests)
-    objs = _objects_for(requests, sws)
-    per_obj, targets = build_targets(list(objs.values()), contract, map_area_of(sws.prior))
-    info = {o.object_id: o for o in per_obj}
+    prep = prepare(requests, sws, contract)
+    targets, cands = prep.targets, prep.candidates
+    info = {o.object_id: o for o in prep.objects}
     uncovered = tuple(
         UncoveredRequest(
             request_id=r.request_id, object_id=r.object_id, reason=info[r.object_id].reason or ""
@@ -186,7 +206,6 @@ def plan_tour(
         for r in requests
         if info[r.object_id].reason is not None
     )
-    cands = generate_candidates(targets, contract)
     cover = solve_cover(
         cands.covers, len(targets), cands.alt, time_limit_s=time_limit_s, num_workers=num_workers
     )
