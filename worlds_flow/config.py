@@ -348,7 +348,7 @@ def load_config(path: str | Path, overrides: list[str] | None = None) -> Mission
         raise ConfigError(
             f"config file {str(p)!r} not found",
             where="CONFIG",
-            fix="pass a mission YAML such as configs/missions/helsinki_cathedral.yaml",
+            fix="pass a mission YAML such as configs/missions/helsinki_yellow_suv.yaml",
         )
     try:
         doc = yaml.safe_load(p.read_text(encoding="utf-8"))

@@ -1,0 +1,80 @@
+"""Judge (Algorithm 1, lines 12-16): after each pass, read the Reasoners' latest records and all
+verdicts; commit to any object with a world position, request another pass (at most
+``flow.max_extensions``, each appending centroid stops), or make no commitment. The decision's ids
+are validated against the SWS; an invalid one is recorded and handled by finalize's fallbacks."""
+
+from __future__ import annotations
+
+from typing import Any
+
+from langgraph.runtime import Runtime
+from worlds_flow.nodes.common import ctx_of
+
+from worlds_flow.agents.base import validate_decision
+from worlds_flow.context import FlowContext
+from worlds_flow.errors import WorldsError
+from worlds_flow.records import JudgeDecision
+from worlds_flow.state import FlowState
+
+
+def extends(state: FlowState) -> bool:
+    """True when the last decision opened a new pass (the judge node advanced pass_index)."""
+    d = state.decisions[-1] if state.decisions else None
+    return d is not None and d.action == "extend" and d.pass_index < state.pass_index
+
+
+def judge(state: FlowState, runtime: Runtime[FlowContext]) -> dict[str, Any]:
+    ctx = ctx_of(runtime)
+    ctx.count("judge")
+    sws = ctx.sws(state.runtime)
+    left = ctx.cfg.flow.max_extensions - state.extensions_used
+    records = [state.records[rid] for rid in state.retained]
+    error: str | None = None
+    try:
+        d = ctx.agents.judge.decide(
+            instruction=ctx.cfg.mission.instruction,
+            records=records,
+            verdicts=list(state.verdicts),
+            sws=sws,
+            pass_index=state.pass_index,
+            extensions_left=left,
+        )
+        d = validate_decision(d, sws)
+        if d.action == "extend" and (left <= 0 or not d.extension_object_ids):
+            error = (
+                "the Judge asked for another pass with no extension left"
+                if left <= 0
+                else "the Judge asked for another pass naming no objects"
+            )
+    except WorldsError as e:
+        error = e.message
+        d = JudgeDecision(
+            pass_index=state.pass_index, action="none", rationale=error, via="invalid"
+        )
+    out: dict[str, Any] = {"decisions": [*state.decisions, d]}
+    if error is not None:
+        out["judge_errors"] = [*state.judge_errors, error]
+    elif d.action == "extend":
+        out["pass_index"] = state.pass_index + 1
+        out["extensions_used"] = state.extensions_used + 1
+    ctx.run.trace(
+        "judge",
+        pass_index=state.pass_index,
+        action=d.action,
+        target_id=d.target_id,
+        extension_object_ids=list(d.extension_object_ids),
+        ranking=[[c.object_id, round(c.score, 3)] for c in d.ranking[:8]],
+        verdicts=len(state.verdicts),
+        extensions_left=left,
+        error=error,
+    )
+    what = {
+        "commit": f"commit {d.target_id}",
+        "extend": f"extend over {len(d.extension_object_ids)} objects",
+        "none": "no commitment",
+    }
+    ctx.say(
+        f"judge    pass {state.pass_index}: {what[d.action]}"
+        + (f" [invalid: {error.splitlines()[0]}]" if error else "")
+    )
+    return out

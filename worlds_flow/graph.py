@@ -1,0 +1,112 @@
+"""The WORLDS flow as a LangGraph state machine; it reads like Algorithm 1 of the paper.
+
+    START ─▶ reason ×L (Send: Interpret → Ground → Ask, seeds differ)
+          ─▶ retain (first M valid plans; freeze the concept union ≤ 32) ─┬─ none valid ─▶ finalize
+          ─▶ tour (cover + open path; on an extension: centroid stops)     │
+          ─▶ for each stop: observe (perception writes runtime nodes)
+                            ─▶ examine (Examiner + geometric checks) ─▶ update (Reasoners)
+          ─▶ judge ─┬─ extend (≤ 2) ─▶ tour
+                    └─ commit / none ─▶ finalize (validate target, fallback chain) ─▶ END
+
+Nodes live in ``worlds_flow.nodes`` (one module per stage); services come from the runtime context
+(`worlds_flow.context.FlowContext`), never from the state.
+"""
+
+from __future__ import annotations
+
+import functools
+from typing import Any
+
+from langgraph.graph import END, START, StateGraph
+from langgraph.types import Send
+
+from worlds_flow.context import FlowContext
+from worlds_flow.nodes.examine import examine
+from worlds_flow.nodes.finalize import finalize
+from worlds_flow.nodes.judge import extends, judge
+from worlds_flow.nodes.observe import observe
+from worlds_flow.nodes.reason import reason
+from worlds_flow.nodes.retain import retain
+from worlds_flow.nodes.tour import tour
+from worlds_flow.nodes.update import update
+from worlds_flow.state import FlowState
+
+NODES = ("reason", "retain", "tour", "observe", "examine", "update", "judge", "finalize")
+
+
+def reasoner_seed(flow_seed: int, index: int) -> int:
+    """Reasoners differ only in their sampling seed (deterministic from the flow seed)."""
+    return (flow_seed * 1_000_003 + 7919 * index) % (2**32)
+
+
+# --- edges: Algorithm 1's control flow ----------------------------------------------------------
+def launch_reasoners(state: FlowState) -> list[Send]:
+    """Fan out L Reasoners; each Send carries only ids and a seed."""
+    return [
+        Send("reason", {"reasoner_id": rid, "index": i, "seed": reasoner_seed(state.seed, i)})
+        for i, rid in enumerate(state.launched)
+    ]
+
+
+def after_retain(state: FlowState) -> str:
+    return "finalize" if state.aborted else "tour"
+
+
+def next_stop_or_judge(state: FlowState) -> str:
+    return "observe" if state.stop_cursor < len(state.stops) else "judge"
+
+
+def after_judge(state: FlowState) -> str:
+    return "tour" if extends(state) else "finalize"
+
+
+def build_graph() -> StateGraph:
+    g = StateGraph(FlowState, context_schema=FlowContext)
+    g.add_node("reason", reason)
+    g.add_node("retain", retain)
+    g.add_node("tour", tour)
+    g.add_node("observe", observe)
+    g.add_node("examine", examine)
+    g.add_node("update", update)
+    g.add_node("judge", judge)
+    g.add_node("finalize", finalize)
+
+    g.add_conditional_edges(START, launch_reasoners, ["reason"])
+    g.add_edge("reason", "retain")
+    g.add_conditional_edges("retain", after_retain, ["tour", "finalize"])
+    g.add_conditional_edges("tour", next_stop_or_judge, ["observe", "judge"])
+    g.add_edge("observe", "examine")
+    g.add_edge("examine", "update")
+    g.add_conditional_edges("update", next_stop_or_judge, ["observe", "judge"])
+    g.add_conditional_edges("judge", after_judge, ["tour", "finalize"])
+    g.add_edge("finalize", END)
+    return g
+
+
+def compile_graph(checkpointer: Any = None):
+    return build_graph().compile(checkpointer=checkpointer, name="worlds")
+
+
+# --- LangGraph Studio / `langgraph dev` -----------------------------------------------------------
+DEFAULT_STUDIO_MISSION = "configs/missions/helsinki_yellow_suv.yaml"
+
+
+@functools.lru_cache(maxsize=1)
+def studio_context() -> FlowContext:
+    """Services for a graph opened by `langgraph dev` (no runner to inject them): built once from
+    $WORLDS_MISSION (default: the demo mission), with a run folder named 'studio'."""
+    import os
+
+    from worlds_flow.config import load_config
+    from worlds_flow.paths import REPO_ROOT
+    from worlds_flow.runfolder import RunFolder
+    from worlds_flow.runner import build_context
+
+    path = os.environ.get("WORLDS_MISSION", str(REPO_ROOT / DEFAULT_STUDIO_MISSION))
+    cfg = load_config(path)
+    return build_context(cfg, RunFolder("studio"))
+
+
+def studio_graph(config: Any = None):
+    """Graph factory named in langgraph.json (the server provides persistence)."""
+    return compile_graph()

@@ -1,0 +1,560 @@
+"""The Python API of missions: run, resume, inspect, fork, list. The CLI and the evaluation
+harness (process pool / Ray) call these; they take a config (or a run id) and return plain,
+picklable results, and each run is one LangGraph thread whose id is the run id.
+
+- `run_mission(cfg, run_id)`: a finished run is never re-run (its stored result comes back); an
+  interrupted one with the same config resumes from its last checkpoint.
+- `resume(run_id)`: rebuilds the services from the run folder's config copy and continues; only
+  unfinished tasks run again (checked by the kill -9 test through trace.jsonl call counts).
+- `inspect_run(run_id)`: stage history with checkpoint ids, per-Reasoner candidates and requests,
+  the tour, verdicts per stop, the Judge's decisions and the result.
+- `fork(run_id, checkpoint_id, overrides)`: copies that checkpoint into a new thread (a new run id)
+  and runs on with the changed settings; the new run's metadata says where it branched from.
+
+Scoring against the mission's target happens here, after the graph ended: the target never enters
+the graph state or the runtime context.
+"""
+
+from __future__ import annotations
+
+import math
+import secrets
+import time
+from dataclasses import asdict, dataclass, field
+from pathlib import Path
+from typing import Any
+
+from worlds_flow.checkpoint import checkpoint_stats, open_saver, run_metadata
+from worlds_flow.config import MissionConfig, config_from_dict, load_config
+from worlds_flow.context import FlowContext
+from worlds_flow.errors import ConfigError, WorldsError
+from worlds_flow.graph import NODES, compile_graph
+from worlds_flow.records import Pose
+from worlds_flow.runfolder import RunFolder, list_run_folders, render_run_map
+from worlds_flow.state import STATE_SCHEMA_VERSION, check_schema
+
+SUCCESS_RADIUS_M = 20.0  # CityNav's success region (scoring only)
+
+
+@dataclass
+class RunResult:
+    """What a run decided, where its folder is, and (when the mission names a target) its score."""
+
+    run_id: str
+    status: str  # committed | no_commitment | aborted | interrupted
+    target_id: str | None = None
+    target_xy: tuple[float, float] | None = None
+    via: str = "none"
+    passes: int = 0
+    stops: int = 0
+    requests: int = 0
+    retained: tuple[str, ...] = ()
+    run_dir: str = ""
+    config_hash: str = ""
+    wall_s: float = 0.0
+    resumed: bool = False
+    reused: bool = False  # a finished run: result read back, nothing re-ran
+    forked_from: dict[str, str] | None = None
+    scoring: dict[str, Any] | None = None
+    usage: dict[str, Any] = field(default_factory=dict)
+
+    def to_dict(self) -> dict[str, Any]:
+        d = asdict(self)
+        d["retained"] = list(self.retained)
+        return d
+
+    @classmethod
+    def from_dict(cls, d: dict[str, Any]) -> RunResult:
+        known = {k: v for k, v in d.items() if k in cls.__dataclass_fields__}
+        if known.get("target_xy") is not None:
+            known["target_xy"] = tuple(known["target_xy"])
+        known["retained"] = tuple(known.get("retained") or ())
+        return cls(**known)
+
+
+# --------------------------------------------------------------------------------------------
+# Services
+# --------------------------------------------------------------------------------------------
+def _prior(cfg: MissionConfig):
+    from worlds_flow.sws.osm import load_prior
+
+    return load_prior(cfg.map_path(), cfg.mission.bbox)
+
+
+def start_pose(cfg: MissionConfig, prior: Any) -> Pose:
+    s = cfg.mission.start
+    if s.x is not None and s.y is not None:
+        return Pose(x=s.x, y=s.y, z=s.z, yaw_deg=s.yaw_deg)
+    x, y = prior.frame.to_local(s.lon, s.lat)
+    return Pose(x=round(float(x), 3), y=round(float(y), 3), z=s.z, yaw_deg=s.yaw_deg)
+
+
+def target_xy(cfg: MissionConfig, prior: Any, scene: Any = None) -> tuple[float, float] | None:
+    """The scoring target's position (object id in the prior or the scene, or coordinates)."""
+    t = cfg.mission.target
+    if t is None:
+        return None
+    if t.x is not None and t.y is not None:
+        return (t.x, t.y)
+    if t.lat is not None and t.lon is not None:
+        x, y = prior.frame.to_local(t.lon, t.lat)
+        return (float(x), float(y))
+    obj = prior.get(t.object_id) if t.object_id else None
+    if obj is not None:
+        return obj.centroid
+    if scene is not None and t.object_id:
+        try:
+            return scene.get(t.object_id).centroid
+        except WorldsError:
+            return None
+    return None
+
+
+def build_context(
+    cfg: MissionConfig, run: RunFolder, progress=None, prior: Any = None
+) -> FlowContext:
+    """Services for one run, from the config's policy view (the scoring target removed)."""
+    from worlds_flow.agents.base import make_agents
+    from worlds_flow.perception import make_observer, make_segmenter
+    from worlds_flow.sim import generate_scene
+
+    policy = cfg.policy_view()
+    prior = prior if prior is not None else _prior(cfg)
+    contract = cfg.contract.with_frame(prior.frame)
+    scene = generate_scene(prior, cfg.mission.scene_seed)
+    pcfg = cfg.perception_config()
+    observer = make_observer(pcfg, prior=prior, scene=scene, contract=contract)
+    segmenter = make_segmenter(pcfg)
+    return FlowContext(
+        cfg=policy,
+        prior=prior,
+        observer=observer,
+        segmenter=segmenter,
+        agents=make_agents(cfg.agents),
+        contract=contract,
+        planner=cfg.planner,
+        run=run,
+        start=start_pose(cfg, prior),
+        scene=scene,
+        progress=progress,
+    )
+
+
+# --------------------------------------------------------------------------------------------
+# Driving the graph
+# --------------------------------------------------------------------------------------------
+def _thread(run_id: str, checkpoint_id: str | None = None) -> dict[str, Any]:
+    c: dict[str, Any] = {"thread_id": run_id, "checkpoint_ns": ""}
+    if checkpoint_id:
+        c["checkpoint_id"] = checkpoint_id
+    return {"configurable": c}
+
+
+def _meta(cfg: MissionConfig, ctx: FlowContext, run_id: str, fork: dict | None) -> dict[str, Any]:
+    return run_metadata(
+        run_id=run_id,
+        config_hash=cfg.config_hash(),
+        seed=cfg.flow.seed,
+        scene_seed=cfg.mission.scene_seed,
+        prior_hash=ctx.prior.content_hash,
+        agents_meta=ctx.agents.metadata(),
+        fork=fork,
+    )
+
+
+def _drive(graph: Any, inp: Any, config: dict[str, Any], ctx: FlowContext) -> None:
+    for _ in graph.stream(inp, config, context=ctx, stream_mode="updates", durability="sync"):
+        pass
+
+
+def _finish(
+    cfg: MissionConfig,
+    ctx: FlowContext,
+    graph: Any,
+    run: RunFolder,
+    t0: float,
+    *,
+    resumed: bool,
+    forked_from: dict | None = None,
+) -> RunResult:
+    snap = graph.get_state(_thread(run.run_id))
+    values = check_schema(dict(snap.values))
+    res = values.get("result")
+    if res is None or snap.next:
+        raise WorldsError(
+            f"run {run.run_id!r} stopped before finalize (next: {snap.next})",
+            where=str(run.root),
+            fix=f"worlds resume {run.run_id}",
+        )
+    scoring = None
+    txy = target_xy(cfg, ctx.prior, ctx.scene)
+    if txy is not None:
+        start = values.get("start") or ctx.start
+        d_start = math.dist((start.x, start.y), txy)
+        d = math.dist(res.target_xy, txy) if res.target_xy else None
+        scoring = {
+            "target_xy": [round(txy[0], 3), round(txy[1], 3)],
+            "target_object_id": cfg.mission.target.object_id if cfg.mission.target else None,
+            "commit_error_m": round(d, 3) if d is not None else None,
+            "commit_success": bool(d is not None and d <= SUCCESS_RADIUS_M),
+            "start_distance_m": round(d_start, 3),
+            "note": "distance from the committed object's centroid; trajectory metrics (SR, OSR, "
+            "SPL) come from worlds_flow.eval replaying the recorded stops",
+        }
+    result = RunResult(
+        run_id=run.run_id,
+        status=res.status,
+        target_id=res.target_id,
+        target_xy=res.target_xy,
+        via=res.via,
+        passes=res.passes,
+        stops=res.stops,
+        requests=res.requests,
+        retained=tuple(res.retained),
+        run_dir=str(run.root),
+        config_hash=cfg.config_hash(),
+        wall_s=round(time.perf_counter() - t0, 3),
+        resumed=resumed,
+        forked_from=forked_from,
+        scoring=scoring,
+        usage=ctx.agents.usage.as_dict(),
+    )
+    run.write_result(result.to_dict())
+    try:
+        render_run_map(
+            run.map_path,
+            ctx.prior,
+            values,
+            title=f"{run.run_id}: {cfg.mission.instruction[:90]}",
+            scoring_target_xy=txy,
+        )
+    except Exception as e:  # a plot must never lose a finished run's result
+        run.trace("map_error", error=repr(e))
+    run.update_manifest(
+        status="finished",
+        result_status=result.status,
+        target_id=result.target_id,
+        finished=time.time(),
+    )
+    return result
+
+
+def new_run_id(cfg: MissionConfig) -> str:
+    return f"{cfg.mission.name}-{time.strftime('%Y%m%d-%H%M%S')}-{secrets.token_hex(2)}"
+
+
+def run_mission(
+    cfg: MissionConfig | str | Path,
+    run_id: str | None = None,
+    *,
+    overrides: list[str] | None = None,
+    progress=None,
+) -> RunResult:
+    """Run one mission to its end (or return the stored result of a finished run)."""
+    if not isinstance(cfg, MissionConfig):
+        cfg = load_config(cfg, overrides)
+    elif overrides:
+        cfg = config_from_dict(cfg.model_dump(mode="json"), source="<config>", overrides=overrides)
+    run_id = run_id or new_run_id(cfg)
+    run = RunFolder(run_id)
+    if run.exists():
+        prev = run.manifest()
+        if prev.get("config_hash") != cfg.config_hash():
+            raise ConfigError(
+                f"run {run_id!r} exists with another config (hash {prev.get('config_hash')})",
+                where="--run-id",
+                fix="pick a new run id, or `worlds resume` / `worlds fork` it",
+            )
+        return resume(run_id, progress=progress)
+    t0 = time.perf_counter()
+    prior = _prior(cfg)
+    run.create(
+        cfg.to_yaml(),
+        {
+            "status": "running",
+            "config_hash": cfg.config_hash(),
+            "seed": cfg.flow.seed,
+            "scene_seed": cfg.mission.scene_seed,
+            "mission": cfg.mission.name,
+            "prior_hash": prior.content_hash,
+            "schema_version": STATE_SCHEMA_VERSION,
+        },
+    )
+    ctx = build_context(cfg, run, progress, prior=prior)
+    launched = [f"r{i}" for i in range(cfg.flow.reasoners.launched)]
+    inp = {
+        "run_id": run_id,
+        "instruction": cfg.mission.instruction,
+        "seed": cfg.flow.seed,
+        "prior_hash": prior.content_hash,
+        "start": ctx.start,
+        "launched": launched,
+    }
+    with open_saver(cfg.checkpoint) as saver:
+        graph = compile_graph(saver)
+        config = {**_thread(run_id), "metadata": _meta(cfg, ctx, run_id, None)}
+        ctx.say(
+            f"run      {run_id}: {cfg.mission.instruction!r} on {cfg.mission.map} "
+            f"(L={cfg.flow.reasoners.launched}, M={cfg.flow.reasoners.m}, "
+            f"seed {cfg.flow.seed}, scene {cfg.mission.scene_seed})"
+        )
+        _drive(graph, inp, config, ctx)
+        return _finish(cfg, ctx, graph, run, t0, resumed=False)
+
+
+def _load_run(run_id: str) -> tuple[RunFolder, MissionConfig]:
+    run = RunFolder(run_id)
+    if not run.exists():
+        known = [r.run_id for r in list_run_folders()][-5:]
+        raise ConfigError(
+            f"no run {run_id!r} in {run.root.parent}",
+            where="RUN_ID",
+            fix="list runs with `worlds runs`"
+            + (f" (recent: {', '.join(known)})" if known else ""),
+        )
+    cfg = load_config(run.config_path)
+    return run, cfg
+
+
+def resume(run_id: str, *, progress=None) -> RunResult:
+    """Continue an interrupted run from its last checkpoint; a finished run is returned as is."""
+    run, cfg = _load_run(run_id)
+    stored = run.result()
+    if stored is not None:
+        r = RunResult.from_dict(stored)
+        r.reused = True
+        return r
+    t0 = time.perf_counter()
+    ctx = build_context(cfg, run, progress)
+    manifest = run.manifest()
+    if manifest.get("prior_hash") not in (None, ctx.prior.content_hash):
+        raise ConfigError(
+            f"the map changed since run {run_id!r} started (prior hash "
+            f"{manifest.get('prior_hash')} -> {ctx.prior.content_hash})",
+            where=str(run.config_path),
+            fix="restore the map file or start a new run",
+        )
+    with open_saver(cfg.checkpoint) as saver:
+        graph = compile_graph(saver)
+        snap = graph.get_state(_thread(run_id))
+        if not snap.values:
+            raise WorldsError(
+                f"run {run_id!r} has no checkpoint yet",
+                where=str(run.root),
+                fix=f"start it again: worlds run {run.config_path} --run-id NEW",
+            )
+        check_schema(dict(snap.values))
+        run.update_manifest(status="running", resumed=time.time())
+        ctx.say(
+            f"resume   {run_id} at {', '.join(snap.next) or 'end'} "
+            f"(checkpoint {snap.config['configurable']['checkpoint_id']})"
+        )
+        config = {
+            **_thread(run_id),
+            "metadata": {**_meta(cfg, ctx, run_id, manifest.get("forked_from")), "resumed": True},
+        }
+        if snap.next:
+            _drive(graph, None, config, ctx)
+        return _finish(
+            cfg, ctx, graph, run, t0, resumed=True, forked_from=manifest.get("forked_from")
+        )
+
+
+def fork(
+    run_id: str,
+    checkpoint_id: str,
+    overrides: list[str] | None = None,
+    *,
+    new_run_id: str | None = None,
+    progress=None,
+) -> RunResult:
+    """Run on from a past checkpoint of ``run_id`` with changed settings, as a new run (thread)."""
+    run, cfg = _load_run(run_id)
+    new_cfg = config_from_dict(
+        cfg.model_dump(mode="json"), source=f"fork of {run_id}", overrides=overrides
+    )
+    if new_cfg.map_path() != cfg.map_path() or new_cfg.mission.bbox != cfg.mission.bbox:
+        raise ConfigError(
+            "a fork cannot change the map (its checkpoints refer to the prior by hash)",
+            where="--set mission.map",
+            fix="start a new run on the other map",
+        )
+    new_id = new_run_id or f"{run_id}-fork-{secrets.token_hex(2)}"
+    new = RunFolder(new_id)
+    if new.exists():
+        raise ConfigError(f"run {new_id!r} already exists", where="--run-id", fix="pick a new id")
+    t0 = time.perf_counter()
+    with open_saver(cfg.checkpoint) as saver:
+        src = saver.get_tuple(_thread(run_id, checkpoint_id))
+        if src is None or src.config["configurable"].get("checkpoint_id") != checkpoint_id:
+            ids = [
+                t.config["configurable"]["checkpoint_id"]
+                for t in saver.list(_thread(run_id), limit=5)
+            ]
+            raise ConfigError(
+                f"run {run_id!r} has no checkpoint {checkpoint_id!r}",
+                where="--checkpoint",
+                fix=f"pick one from `worlds inspect {run_id} --history` (latest: {', '.join(ids)})",
+            )
+        provenance = {
+            "run_id": run_id,
+            "checkpoint_id": checkpoint_id,
+            "overrides": list(overrides or []),
+            "config_hash": cfg.config_hash(),
+        }
+        prior = _prior(new_cfg)
+        new.create(
+            new_cfg.to_yaml(),
+            {
+                "status": "running",
+                "config_hash": new_cfg.config_hash(),
+                "seed": new_cfg.flow.seed,
+                "scene_seed": new_cfg.mission.scene_seed,
+                "mission": new_cfg.mission.name,
+                "prior_hash": prior.content_hash,
+                "schema_version": STATE_SCHEMA_VERSION,
+                "forked_from": provenance,
+            },
+        )
+        ctx = build_context(new_cfg, new, progress, prior=prior)
+        # Copy the checkpoint (and its pending writes) into the new thread: an exact branch point.
+        meta = {**dict(src.metadata), **_meta(new_cfg, ctx, new_id, provenance), "source": "fork"}
+        dst = saver.put(_thread(new_id), src.checkpoint, meta, src.checkpoint["channel_versions"])
+        if src.pending_writes:
+            by_task: dict[str, list[tuple[str, Any]]] = {}
+            for task_id, channel, value in src.pending_writes:
+                by_task.setdefault(task_id, []).append((channel, value))
+            for task_id, writes in by_task.items():
+                saver.put_writes(dst, writes, task_id)
+        new.trace(
+            "fork", source_run=run_id, checkpoint_id=checkpoint_id, overrides=list(overrides or [])
+        )
+        graph = compile_graph(saver)
+        ctx.say(
+            f"fork     {run_id}@{checkpoint_id} -> {new_id} "
+            f"({', '.join(overrides or []) or 'no overrides'})"
+        )
+        config = {**_thread(new_id), "metadata": _meta(new_cfg, ctx, new_id, provenance)}
+        _drive(graph, None, config, ctx)
+        return _finish(new_cfg, ctx, graph, new, t0, resumed=False, forked_from=provenance)
+
+
+# --------------------------------------------------------------------------------------------
+# Reading runs
+# --------------------------------------------------------------------------------------------
+def _jsonable(v: Any) -> Any:
+    if hasattr(v, "model_dump"):
+        return v.model_dump(mode="json")
+    if isinstance(v, dict):
+        return {k: _jsonable(x) for k, x in v.items()}
+    if isinstance(v, list | tuple):
+        return [_jsonable(x) for x in v]
+    return v
+
+
+def inspect_run(run_id: str, *, history: bool = True) -> dict[str, Any]:
+    """Everything recorded about a run, as JSON-able data."""
+    run, cfg = _load_run(run_id)
+    with open_saver(cfg.checkpoint) as saver:
+        graph = compile_graph(saver)
+        snap = graph.get_state(_thread(run_id))
+        values = dict(snap.values)
+        hist: list[dict[str, Any]] = []
+        if history:
+            for s in graph.get_state_history(_thread(run_id)):
+                md = s.metadata or {}
+                hist.append(
+                    {
+                        "checkpoint_id": s.config["configurable"]["checkpoint_id"],
+                        "step": md.get("step"),
+                        "source": md.get("source"),
+                        "wrote": sorted((md.get("writes") or {}).keys())
+                        if md.get("writes")
+                        else _tasks_before(s),
+                        "next": list(s.next),
+                        "created_at": s.created_at,
+                    }
+                )
+            hist.reverse()
+        stats = checkpoint_stats(saver, run_id)
+        meta = dict(snap.metadata or {})
+    plans = values.get("plans") or []
+    records = values.get("records") or {}
+    reasoners = []
+    for p in plans:
+        rec = records.get(p.reasoner_id) or p.record
+        reasoners.append(
+            {
+                "reasoner_id": p.reasoner_id,
+                "seed": p.seed,
+                "valid": p.valid,
+                "retained": p.reasoner_id in (values.get("retained") or []),
+                "errors": list(p.errors),
+                "candidates_before_flight": [
+                    [c.object_id, round(c.score, 3)]
+                    for c in (p.record.candidates if p.record else ())
+                ],
+                "candidates_now": [
+                    [c.object_id, round(c.score, 3)] for c in (rec.candidates if rec else ())
+                ],
+                "requests": [
+                    {
+                        "request_id": r.request_id,
+                        "object_id": r.object_id,
+                        "question": r.question,
+                        "kind": r.kind,
+                    }
+                    for r in (rec.requests if rec else ())
+                ],
+            }
+        )
+    verdicts_by_stop: dict[str, list[dict[str, Any]]] = {}
+    for v in values.get("verdicts") or []:
+        verdicts_by_stop.setdefault(v.observation_ref, []).append(_jsonable(v))
+    return {
+        "run_id": run_id,
+        "run_dir": str(run.root),
+        "manifest": run.manifest(),
+        "metadata": {k: v for k, v in meta.items() if k not in ("writes", "parents")},
+        "next": list(snap.next),
+        "checkpoint_id": (snap.config or {}).get("configurable", {}).get("checkpoint_id"),
+        "concepts": values.get("concepts") or [],
+        "reasoners": reasoners,
+        "tours": _jsonable(values.get("tours") or []),
+        "stops": [_jsonable(s) for s in values.get("stop_logs") or []],
+        "verdicts_by_stop": verdicts_by_stop,
+        "decisions": _jsonable(values.get("decisions") or []),
+        "judge_errors": values.get("judge_errors") or [],
+        "result": run.result() or _jsonable(values.get("result")),
+        "history": hist,
+        "checkpoint_stats": stats,
+        "trace_counts": dict(run.node_counts()),
+    }
+
+
+def _tasks_before(snap: Any) -> list[str]:
+    return [t.name for t in getattr(snap, "tasks", ()) if t.name in NODES]
+
+
+def list_runs() -> list[dict[str, Any]]:
+    out = []
+    for r in list_run_folders():
+        m = r.manifest()
+        res = r.result() or {}
+        out.append(
+            {
+                "run_id": r.run_id,
+                "mission": m.get("mission"),
+                "status": "finished"
+                if res
+                else ("interrupted" if m.get("status") == "running" else m.get("status")),
+                "result": res.get("status"),
+                "target_id": res.get("target_id"),
+                "via": res.get("via"),
+                "commit_error_m": (res.get("scoring") or {}).get("commit_error_m"),
+                "forked_from": (m.get("forked_from") or {}).get("run_id"),
+                "created": m.get("created"),
+                "run_dir": str(r.root),
+            }
+        )
+    return out
