@@ -8,7 +8,8 @@ e.g. ``"Is the building adjacent to Priory Road? [geo:adjacent osm:way/7]"`` or
 (rules and an LLM whose structured reply names the relation and anchor ids) produce the same thing.
 
 Relations (all in the local ENU frame, metres):
-- adjacent / next_to: footprint gap <= ADJACENT_GAP_M (the SWS relation's gap);
+- adjacent / next_to: the SWS `adjacent`/`overlaps` relation, or a footprint gap (lines measured
+  from their kerb, `sws.relations.half_widths`) <= ADJACENT_GAP_M;
 - inside / on_top_of / in_parking_of: >= 50 % of the object's footprint lies in the anchor
   (in_parking_of also passes when the object is a parking area within NEAR_M of the anchor);
 - contains, overlaps: shapely predicates;
@@ -29,6 +30,7 @@ import re
 from collections.abc import Sequence
 from typing import TYPE_CHECKING
 
+import numpy as np
 import shapely
 from shapely.geometry import LineString, Point
 from shapely.geometry.base import BaseGeometry
@@ -36,7 +38,7 @@ from shapely.geometry.base import BaseGeometry
 from worlds_flow.errors import UnknownIdError
 from worlds_flow.geo import bearing_deg
 from worlds_flow.records import Outcome, Request, Verdict
-from worlds_flow.sws.relations import ADJACENT_GAP_M
+from worlds_flow.sws.relations import ADJACENT_GAP_M, half_widths
 
 if TYPE_CHECKING:
     from worlds_flow.sws.model import WorldObject
@@ -125,8 +127,15 @@ def check_relation(
     ox, oy = obj.centroid
     ax, ay = anchors[0].centroid
     gap = float(shapely.distance(g, a))
+    # Roads, railways and waterways are centrelines: measure from their kerb (the SWS rule).
+    hw = half_widths([obj.cls, anchors[0].cls], [obj.subtype, anchors[0].subtype],
+                     np.array([g, a], dtype=object))
+    gap = max(0.0, gap - float(hw.sum()))
     if relation in ("adjacent", "next_to"):
         limit = ADJACENT_GAP_M if param is None else param
+        if sws is not None and param is None and anchors[0].id in (
+                *sws.prior.related(obj.id, "adjacent"), *sws.prior.related(obj.id, "overlaps")):
+            return Outcome.PASS, 0.95, "adjacent in the SWS relations"
         if gap <= limit:
             return Outcome.PASS, 0.95, f"footprint gap {gap:.1f} m <= {limit:g} m"
         if gap <= 3 * limit:

@@ -1,0 +1,98 @@
+"""Ask (heuristic backend): yes/no questions about specific graph objects (paper §III-C).
+
+Visual questions for the features the map cannot settle (colour, roof shape, presence of a vehicle,
+the object type when the map's tags do not say), each with the segmentation concept its answer
+depends on; geometric questions for the relations the instruction states, tagged with their
+predicate so `agents.geometry.geometric_verdicts` can answer them on the graph.
+"""
+
+from __future__ import annotations
+
+from worlds_flow.agents.geometry import geo_tag, has_geometric_check
+from worlds_flow.records import Anchor, Candidate, Interpretation, Request
+from worlds_flow.sws.state import StructuredWorldState
+
+_REL_WORDS = {
+    "next_to": "next to", "adjacent": "adjacent to", "inside": "inside", "on_top_of": "on",
+    "in_parking_of": "in the parking area of", "near": "near", "along": "along",
+    "between": "between", "across_from": "across the road from", "at_end_of": "at the end of",
+    "at_corner_of": "at the corner of", "contains": "containing", "overlaps": "overlapping",
+}
+
+
+def _label(sws: StructuredWorldState, object_id: str) -> str:
+    o = sws.get(object_id)
+    return f"{o.label()} ({o.id})"
+
+
+def _rel_words(rel: str) -> str:
+    if rel.endswith("_of") and rel[:-3] in ("north", "south", "east", "west", "northeast",
+                                             "northwest", "southeast", "southwest"):
+        return rel.replace("_", " ")
+    return _REL_WORDS.get(rel, rel.replace("_", " "))
+
+
+def ask(
+    interp: Interpretation,
+    anchors: tuple[Anchor, ...],
+    candidates: tuple[Candidate, ...],
+    sws: StructuredWorldState,
+    *,
+    reasoner_id: str,
+    max_requests: int = 12,
+    per_candidate: int = 3,
+) -> tuple[Request, ...]:
+    """Requests for the leading candidates (best first), capped at `max_requests`."""
+    out: list[Request] = []
+
+    def add(object_id: str, question: str, concept: str | None, kind: str) -> None:
+        if len(out) < max_requests:
+            out.append(Request(request_id=f"{reasoner_id}:q{len(out) + 1}",
+                               reasoner_id=reasoner_id, object_id=object_id, question=question,
+                               concept=concept, kind=kind))  # type: ignore[arg-type]
+
+    attrs = interp.attributes
+    grounded = [a for a in anchors if a.object_ids]
+    n_cand = max(1, min(len(candidates), max(1, max_requests // max(1, per_candidate))))
+    for cand in candidates[:n_cand]:
+        oid = cand.object_id
+        label = _label(sws, oid)
+        obj = sws.get(oid)
+        n_before = len(out)
+        if not interp.in_prior:
+            vt = attrs.get("vehicle_type") or "car"
+            concept = " ".join(w for w in (attrs.get("colour"), vt) if w)
+            add(oid, f"Is there a {concept} in or at {label}?", concept, "visual")
+        else:
+            if "roof_colour" in attrs:
+                c = attrs["roof_colour"]
+                add(oid, f"Is the roof of {label} {c}?", f"{c} roof", "visual")
+            if "roof_shape" in attrs:
+                sh = attrs["roof_shape"]
+                add(oid, f"Does {label} have a {sh} roof?", f"{sh} roof", "visual")
+            if "colour" in attrs and "roof_colour" not in attrs:
+                c = attrs["colour"]
+                add(oid, f"Is {label} {c} seen from above?", f"{c} roof", "visual")
+            sub = interp.target_subtype
+            if sub and sub not in (obj.subtype, obj.tags.get("building")):
+                add(oid, f"Is {label} a {sub.replace('_', ' ')}?", None, "visual")
+        for a in grounded:
+            if len(out) - n_before >= per_candidate:
+                break
+            rel = a.relation or "near"
+            if not has_geometric_check(rel) or oid in a.object_ids:
+                continue
+            ids = a.object_ids[:2] if rel == "between" else a.object_ids[:1]
+            if rel == "between" and len(ids) < 2:
+                others = [x.object_ids[0] for x in grounded if x is not a and x.object_ids]
+                ids = (*ids, *others[:1])
+                if len(ids) < 2:
+                    continue
+            anchor_label = _label(sws, ids[0])
+            add(oid, f"Is {label} {_rel_words(rel)} {anchor_label}? {geo_tag(rel, ids)}",
+                None, "geometric")
+        if len(out) == n_before:
+            # Nothing distinguishing stated: ask whether it is what is sought at all.
+            concept = interp.concepts[0] if interp.concepts else None
+            add(oid, f"Is {label} the {interp.target}?", concept, "visual")
+    return tuple(out)

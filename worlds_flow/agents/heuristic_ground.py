@@ -1,0 +1,283 @@
+"""Ground (heuristic backend): resolve anchors to graph objects and enumerate ranked candidates with
+justifications (paper §III-C), through the same retrieval the LLM backend's tools use
+(`worlds_flow.tools.sws.sws_find` / `sws_inspect` over `worlds_flow.sws` find/inspect).
+
+- Named anchors ("Priory Road", "the One Stop building") are matched by name (fuzzy, accent- and
+  case-insensitive); a road name keeps all segments of the best-matching name. When several objects
+  match about equally well, the Reasoner's seed picks which one leads (diversity across Reasoners).
+- Generic anchors ("the parking lot", "the park") are resolved near the named ones.
+- Candidates of a target the prior holds are objects of its class near the anchors, scored by the
+  geometric checks of the stated relations (`agents.geometry.check_relation`).
+- A target the prior cannot hold (a vehicle) is grounded through its context: parking areas and the
+  road or building the anchors name; those context objects become the candidates and `context_ids`.
+- Phrases that resolve to nothing are recorded in `unresolved`.
+"""
+
+from __future__ import annotations
+
+import math
+import random
+from collections.abc import Sequence
+from dataclasses import dataclass, field
+
+from worlds_flow.agents.geometry import NEAR_M, check_relation, has_geometric_check
+from worlds_flow.agents.heuristic_interpret import Parse, ParsedAnchor
+from worlds_flow.records import Anchor, Candidate, Interpretation, Outcome
+from worlds_flow.sws.model import WorldObject
+from worlds_flow.sws.state import StructuredWorldState
+from worlds_flow.tools.sws import find_objects
+
+NAME_MIN_SCORE = 0.72
+TIE_MARGIN = 0.06
+_CONTEXT_CLASSES = ("parking", "road")
+
+
+@dataclass
+class Grounding:
+    anchors: list[Anchor] = field(default_factory=list)
+    candidates: list[Candidate] = field(default_factory=list)
+    context_ids: list[str] = field(default_factory=list)
+    unresolved: list[str] = field(default_factory=list)
+    anchor_objects: dict[str, list[WorldObject]] = field(default_factory=dict)  # phrase -> objects
+    relation_used: dict[str, str] = field(default_factory=dict)  # phrase -> relation read
+
+
+def _resolve_named(sws: StructuredWorldState, a: ParsedAnchor, rng: random.Random,
+                   turns: list[int]) -> list[WorldObject]:
+    turns[0] += 1
+    hits = [(o, s.score or 0.0) for o, s in find_objects(sws, name=a.phrase, limit=25)]
+    hits = [(o, s) for o, s in hits if s >= NAME_MIN_SCORE]
+    if not hits and len(a.phrase.split()) > 1:
+        # "Police Custody Suite parking" -> try without the generic last word(s).
+        words = a.phrase.split()
+        for k in range(len(words) - 1, 0, -1):
+            turns[0] += 1
+            hits = [(o, s.score or 0.0)
+                    for o, s in find_objects(sws, name=" ".join(words[:k]), limit=25)
+                    if (s.score or 0.0) >= NAME_MIN_SCORE]
+            if hits:
+                break
+    if not hits:
+        return []
+    if a.head_class is not None:
+        same = [(o, s + 0.05) for o, s in hits if o.cls == a.head_class]
+        hits = sorted(same + [(o, s) for o, s in hits if o.cls != a.head_class],
+                      key=lambda t: (-t[1], t[0].id))
+    best = hits[0][1]
+    tied = [o for o, s in hits if s >= best - TIE_MARGIN]
+    # A place is named by its footprint first: stops and stands named after it (points) come
+    # last; among equally good footprints the seed picks which leads.
+    kinds = [_extent_rank(o) for o in tied]
+    top = min(kinds)
+    tied = [o for o, k in zip(tied, kinds, strict=True) if k == top]
+    if a.head_class is not None and any(o.is_a(a.head_class) for o in tied):
+        tied = [o for o in tied if o.is_a(a.head_class)]
+    tied.sort(key=lambda o: (-o.area, o.id))
+    lead = tied[rng.randrange(min(len(tied), 3))] if len(tied) > 1 else tied[0]
+    if lead.cls in ("road", "railway", "waterway"):
+        # A street is many segments sharing one name: keep them all (bounded).
+        same_name = [o for o, _s in hits if o.name == lead.name and o.cls == lead.cls]
+        return [lead, *[o for o in same_name if o is not lead][:7]]
+    return [lead]
+
+
+def _extent_rank(o: WorldObject) -> int:
+    """0 areas, 1 lines, 2 points (and transit stops / stands named after a place)."""
+    t = o.footprint.geom_type
+    if t in ("Polygon", "MultiPolygon") and o.area > 0:
+        return 0
+    if t in ("LineString", "MultiLineString"):
+        return 1
+    return 2
+
+
+def _resolve_generic(sws: StructuredWorldState, a: ParsedAnchor,
+                     around: Sequence[WorldObject], turns: list[int],
+                     radius: float) -> list[WorldObject]:
+    if a.head_class is None or not around:
+        return []
+    out: dict[str, tuple[float, WorldObject]] = {}
+    for anchor in around[:4]:
+        turns[0] += 1
+        for o, s in find_objects(sws, cls=a.head_class, near=anchor.id, within_m=radius,
+                                 limit=10):
+            d = s.distance_m or 0.0
+            if o.id not in out or d < out[o.id][0]:
+                out[o.id] = (d, o)
+    return [o for _d, o in sorted(out.values(), key=lambda t: (t[0], t[1].id))][:3]
+
+
+def _relation_for(a: ParsedAnchor, rng: random.Random) -> str:
+    """The relation to check; viewpoint relations (behind, in front of, facing) have two readings
+    (next to / near) and the seed picks one."""
+    if a.relation in ("behind", "in_front_of", "facing"):
+        return rng.choice(("next_to", "near"))
+    if a.relation in ("under", "on", "at"):
+        return "near"
+    return a.relation
+
+
+def ground(
+    interp: Interpretation,
+    parse: Parse,
+    sws: StructuredWorldState,
+    *,
+    seed: int,
+    max_candidates: int = 8,
+    radius_m: float = 120.0,
+    max_turns: int = 60,
+) -> Grounding:
+    """Resolve anchors and enumerate ranked candidates (deterministic for a seed)."""
+    rng = random.Random(seed * 7919 + 17)
+    g = Grounding()
+    turns = [0]
+    named = [a for a in parse.anchors if a.named]
+    generic = [a for a in parse.anchors if not a.named]
+    resolved: list[WorldObject] = []
+    for a in named:
+        if turns[0] >= max_turns:
+            g.unresolved.append(a.phrase)
+            continue
+        objs = _resolve_named(sws, a, rng, turns)
+        if objs:
+            g.anchor_objects[a.phrase] = objs
+            resolved.extend(objs[:1])
+        else:
+            g.unresolved.append(a.phrase)
+    for a in generic:
+        objs = _resolve_generic(sws, a, resolved, turns, radius_m) if turns[0] < max_turns else []
+        if objs:
+            g.anchor_objects[a.phrase] = objs
+        else:
+            g.unresolved.append(a.phrase)
+    for a in parse.anchors:
+        rel = _relation_for(a, rng)
+        g.relation_used[a.phrase] = rel
+        g.anchors.append(Anchor(phrase=a.phrase, relation=rel, object_ids=tuple(
+            o.id for o in g.anchor_objects.get(a.phrase, ()))))
+    grounded = [(a, g.anchor_objects[a.phrase]) for a in parse.anchors if a.phrase in g.anchor_objects]
+    if interp.in_prior and interp.target_class is not None:
+        pool = _target_pool(sws, interp, grounded, turns, radius_m, max_candidates)
+        scored = [_score_candidate(o, interp, grounded, g.relation_used, sws) for o in pool]
+    else:
+        pool = _context_pool(sws, grounded, turns, radius_m, max_candidates)
+        scored = [_score_context(o, grounded, g.relation_used, sws) for o in pool]
+        g.context_ids = [o.id for o in pool]
+    # Seeded jitter breaks ties differently per Reasoner, deterministically.
+    scored = [(s + rng.uniform(0.0, 0.02), o, why) for s, o, why in scored]
+    scored.sort(key=lambda t: (-t[0], t[1].id))
+    for s, o, why in scored[:max_candidates]:
+        g.candidates.append(Candidate(object_id=o.id, score=round(max(0.0, min(1.0, s)), 4),
+                                      justification=why))
+    if interp.in_prior:
+        g.context_ids = []
+    else:
+        g.context_ids = [c.object_id for c in g.candidates]
+    return g
+
+
+def _target_pool(sws: StructuredWorldState, interp: Interpretation,
+                 grounded: list[tuple[ParsedAnchor, list[WorldObject]]], turns: list[int],
+                 radius: float, cap: int) -> list[WorldObject]:
+    cls = interp.target_class
+    assert cls is not None
+    pool: dict[str, WorldObject] = {}
+    for a, objs in grounded:
+        # A named anchor of the target's own class may be the target itself ("Peterhouse Chapel").
+        for o in objs[:1]:
+            if o.cls == cls or cls in (o.tags.get("building"), o.subtype):
+                pool[o.id] = o
+        for o in objs[:3]:
+            turns[0] += 1
+            for hit, _d in find_objects(sws, cls=cls, near=o.id, within_m=radius, limit=4 * cap):
+                if hit.id not in {x.id for x in objs}:
+                    pool[hit.id] = hit
+    if not pool:
+        turns[0] += 1
+        hits = find_objects(sws, cls=cls, subtype=interp.target_subtype, limit=4 * cap)
+        if not hits and interp.target_subtype:
+            hits = find_objects(sws, cls=cls, limit=4 * cap)
+        pool = {o.id: o for o, _ in hits}
+    return list(pool.values())
+
+
+def _context_pool(sws: StructuredWorldState,
+                  grounded: list[tuple[ParsedAnchor, list[WorldObject]]], turns: list[int],
+                  radius: float, cap: int) -> list[WorldObject]:
+    pool: dict[str, WorldObject] = {}
+    for a, objs in grounded:
+        lead = objs[0]
+        if lead.cls in _CONTEXT_CLASSES or a.relation in ("along", "at_end_of", "at_corner_of"):
+            for o in objs[:3]:
+                pool[o.id] = o
+        # Parking areas near the anchor: "in the parking lot of X", "next to X", "on the top deck".
+        limit = NEAR_M if a.relation in ("in_parking_of", "inside", "on_top_of") else radius
+        turns[0] += 1
+        for hit, _d in find_objects(sws, cls="parking", near=lead.id, within_m=limit, limit=cap):
+            if hit.subtype != "underground":  # not visible from above
+                pool[hit.id] = hit
+        if lead.cls not in _CONTEXT_CLASSES and lead.id not in pool and len(pool) < 2:
+            pool[lead.id] = lead  # nothing around it: look at the anchor itself
+    if not pool:
+        turns[0] += 1
+        pool = {o.id: o for o, _ in find_objects(sws, cls="parking", limit=2 * cap)
+                if o.subtype != "underground"}
+    return list(pool.values())
+
+
+def _relation_score(o: WorldObject, grounded, relation_used, sws) -> tuple[float, list[str]]:
+    total, n, why = 0.0, 0, []
+    for a, objs in grounded:
+        rel = relation_used.get(a.phrase, a.relation)
+        if o.id in {x.id for x in objs}:
+            continue
+        if not has_geometric_check(rel):
+            rel = "near"
+        anchors = objs if rel != "between" else objs[:2]
+        best = None
+        for anchor in (objs[:3] if rel != "between" else [objs[0]]):
+            use = [anchor, *anchors[1:2]] if rel == "between" else [anchor]
+            out, conf, text = check_relation(o, use, rel, None, sws)
+            val = conf if out is Outcome.PASS else (0.35 if out is Outcome.UNKNOWN else 0.0)
+            # People say "next to" of things tens of metres apart: closeness still ranks.
+            gap = float(o.footprint.distance(anchor.footprint))
+            val = max(val, 0.3 * math.exp(-gap / 80.0))
+            if best is None or val > best[0]:
+                best = (val, f"{rel.replace('_', ' ')} {a.phrase}: {out.value.lower()} ({text})")
+        if best is not None:
+            total += best[0]
+            n += 1
+            why.append(best[1])
+    return (total / n if n else 0.0), why
+
+
+def _score_candidate(o: WorldObject, interp: Interpretation, grounded, relation_used,
+                     sws) -> tuple[float, WorldObject, str]:
+    rel, why = _relation_score(o, grounded, relation_used, sws)
+    s = 0.25 + 0.6 * rel if grounded else 0.3
+    if interp.target_subtype and interp.target_subtype in (o.subtype, o.tags.get("building")):
+        s += 0.1
+        why.append(f"its map subtype is {interp.target_subtype}")
+    for a, objs in grounded:
+        if o.id == objs[0].id and a.named:
+            s += 0.3  # the instruction names it
+            why.append(f"named in the instruction ({a.phrase!r})")
+    size = interp.attributes.get("size")
+    if size == "large" and o.area > 1500:
+        s += 0.05
+    if not why:
+        why.append(f"a {o.label()} (no anchor to rank it by)")
+    return s, o, "; ".join(why)
+
+
+def _score_context(o: WorldObject, grounded, relation_used, sws) -> tuple[float, WorldObject, str]:
+    rel, why = _relation_score(o, grounded, relation_used, sws)
+    s = 0.2 + 0.6 * rel
+    if o.cls == "parking":
+        s += 0.15
+        why.insert(0, "parking area: where a vehicle would stand")
+    elif o.cls == "road":
+        why.insert(0, "road the instruction names: a vehicle may be parked along it")
+    if not why:
+        why.append(f"context {o.label()} for a target the map does not hold")
+    return s, o, "; ".join(why)

@@ -1,0 +1,145 @@
+"""Judge (heuristic backend): after each pass, rank candidates on the observed evidence and commit,
+extend, or make no commitment (paper §III-C "Adjudication").
+
+Score of an object (any object with a world position, prior or runtime):
+
+    score = W_VOTE * vote + Σ_verdicts w(source) * s(outcome) * confidence
+
+- vote: the Reasoners' initial agreement, mean over records of 1 / (1 + rank) (0 when unranked);
+- a verdict about the object counts +1 (PASS) / -1 (FAIL) / 0 (UNKNOWN), visual weight 1.0,
+  geometric 0.6; the object a verdict names as ``other_object_id`` receives PASS credit at
+  ``W_OTHER`` (a detected vehicle in a requested parking lot, a different building that has the
+  asked roof), which is how the Judge can select an object absent from every initial ranking;
+- when the target is absent from the prior (a vehicle), only objects of its class are committable
+  while one is known; context objects (parking lots, roads) remain a fallback.
+
+Commit when the best score >= ``commit_min_score`` and leads the runner-up by ``commit_margin``;
+otherwise, with extensions left, extend over the leading objects whose questions are still open;
+with none left, commit to the best positive object, else make no commitment. ``tighter=True`` (the
+first fallback re-run) only admits objects with at least one PASS and never extends.
+"""
+
+from __future__ import annotations
+
+import math
+from collections import defaultdict
+from collections.abc import Sequence
+
+from worlds_flow.agents.base import AgentsConfig
+from worlds_flow.errors import UnknownIdError
+from worlds_flow.records import Candidate, JudgeDecision, Outcome, ReasonerRecord, Verdict
+from worlds_flow.sws.model import WorldObject
+from worlds_flow.sws.state import StructuredWorldState
+
+W_VOTE = 0.3
+W_OTHER = 0.9
+W_SOURCE = {"visual": 1.0, "geometric": 0.6}
+_SIGN = {Outcome.PASS: 1.0, Outcome.FAIL: -1.0, Outcome.UNKNOWN: 0.0}
+
+
+def _position(obj: WorldObject) -> tuple[float, float] | None:
+    x, y = obj.centroid
+    return (x, y) if math.isfinite(x) and math.isfinite(y) else None
+
+
+def score_objects(
+    records: Sequence[ReasonerRecord],
+    verdicts: Sequence[Verdict],
+    *,
+    use_visual: bool = True,
+) -> tuple[dict[str, float], dict[str, int], dict[str, list[str]]]:
+    """Per object: score, number of PASS verdicts, and the reasons (for the ranking)."""
+    score: dict[str, float] = defaultdict(float)
+    passes: dict[str, int] = defaultdict(int)
+    why: dict[str, list[str]] = defaultdict(list)
+    n = max(1, len(records))
+    for r in records:
+        for rank, c in enumerate(r.candidates):
+            score[c.object_id] += W_VOTE / (1 + rank) / n
+    for oid in list(score):
+        why[oid].append(f"vote {score[oid]:.2f}")
+    # The latest verdict per (request, observation) counts once.
+    for v in verdicts:
+        if v.source == "visual" and not use_visual:
+            continue
+        w = W_SOURCE.get(v.source, 0.5) * v.confidence
+        s = _SIGN[v.outcome]
+        score[v.object_id] += s * w
+        if v.outcome is Outcome.PASS:
+            passes[v.object_id] += 1
+        if s:
+            why[v.object_id].append(f"{v.request_id} {v.outcome.value} {v.confidence:.2f}")
+        if v.other_object_id and v.other_object_id != v.object_id:
+            credit = W_OTHER * w * (1.0 if v.outcome is Outcome.PASS else 0.6)
+            score[v.other_object_id] += credit
+            passes[v.other_object_id] += 1
+            why[v.other_object_id].append(f"named by {v.request_id} ({v.outcome.value})")
+    return dict(score), dict(passes), dict(why)
+
+
+class HeuristicJudge:
+    def __init__(self, cfg: AgentsConfig) -> None:
+        self.cfg = cfg
+
+    def decide(
+        self,
+        *,
+        instruction: str,
+        records: Sequence[ReasonerRecord],
+        verdicts: Sequence[Verdict],
+        sws: StructuredWorldState,
+        pass_index: int,
+        extensions_left: int,
+        tighter: bool = False,
+    ) -> JudgeDecision:
+        score, passes, why = score_objects(records, verdicts, use_visual=self.cfg.examiner)
+        # Only objects that exist and have a world position can be selected.
+        objs: dict[str, WorldObject] = {}
+        for oid in score:
+            try:
+                o = sws.get(oid)
+            except UnknownIdError:
+                continue
+            if _position(o) is not None:
+                objs[oid] = o
+        target_cls = next((r.interpretation.target_class for r in records
+                           if r.interpretation.target_class), None)
+        absent = any(not r.interpretation.in_prior for r in records)
+        pool = list(objs)
+        if absent and target_cls:
+            of_cls = [i for i in pool if objs[i].is_a(target_cls)]
+            if of_cls:
+                pool = of_cls
+        if tighter:
+            pool = [i for i in pool if passes.get(i, 0) > 0] or pool
+        ranked = sorted(pool, key=lambda i: (-score[i], i))
+        ranking = tuple(
+            Candidate(object_id=i, score=round(max(0.0, min(1.0, score[i])), 4),
+                      justification="; ".join(why.get(i, [])[:6]) or "vote")
+            for i in ranked[:10])
+        via = "judge_tight" if tighter else "judge"
+        if not ranked:
+            return JudgeDecision(pass_index=pass_index, action="none", ranking=(),
+                                 rationale="no candidate with a world position", via=via)
+        best = ranked[0]
+        lead = score[best] - (score[ranked[1]] if len(ranked) > 1 else 0.0)
+        confident = score[best] >= self.cfg.commit_min_score and lead >= self.cfg.commit_margin
+        if not confident and extensions_left > 0 and not tighter:
+            open_ids = self._open_objects(ranked[:4], verdicts)
+            if open_ids:
+                return JudgeDecision(
+                    pass_index=pass_index, action="extend", extension_object_ids=tuple(open_ids),
+                    ranking=ranking, via=via,
+                    rationale=(f"best {best} at {score[best]:.2f}, lead {lead:.2f}: "
+                               f"insufficient; more views of {len(open_ids)} object(s)"))
+        return JudgeDecision(
+            pass_index=pass_index, action="commit", target_id=best,
+            target_xy=_position(objs[best]), ranking=ranking, via=via,
+            rationale=(f"{objs[best].label()} scores {score[best]:.2f} "
+                       f"(lead {lead:.2f}; {'confident' if confident else 'best available'})"))
+
+    @staticmethod
+    def _open_objects(ids: Sequence[str], verdicts: Sequence[Verdict]) -> list[str]:
+        """Leading objects with no decisive verdict yet (never graded, or only UNKNOWN)."""
+        decided = {v.object_id for v in verdicts if v.outcome is not Outcome.UNKNOWN}
+        return [i for i in ids if i not in decided]

@@ -1,0 +1,160 @@
+"""Reasoner (heuristic backend): Interpret -> Ground -> Ask before flight, and the per-stop update
+that treats verdicts as weighted evidence (paper §III-C).
+
+Every id the Reasoner writes goes through its own `AgentRecordStore` (`sws.records`): an unknown id
+comes back as an error and is never stored; the final record is validated once more
+(`agents.base.validate_record`) before it leaves the backend.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+
+from worlds_flow.agents.base import AgentsConfig, Usage, validate_record
+from worlds_flow.agents.heuristic_ask import ask
+from worlds_flow.agents.heuristic_ground import ground
+from worlds_flow.agents.heuristic_interpret import interpret
+from worlds_flow.errors import UnknownIdError
+from worlds_flow.perception import lexicon
+from worlds_flow.records import (
+    Anchor,
+    Candidate,
+    EvidenceNote,
+    Outcome,
+    ReasonerRecord,
+    Request,
+    Verdict,
+)
+from worlds_flow.sws.records import AgentRecordStore
+from worlds_flow.sws.state import StructuredWorldState
+
+W_VISUAL = 1.0
+W_GEOMETRIC = 0.5
+W_RUNTIME = 0.4  # a matching runtime node near a candidate, without any verdict
+RUNTIME_AT_M = 5.0
+_SIGN = {Outcome.PASS: 1.0, Outcome.FAIL: -1.0, Outcome.UNKNOWN: 0.0}
+
+
+def cite(
+    store: AgentRecordStore, agent_id: str, candidates: Sequence[Candidate]
+) -> tuple[list[Candidate], list[str]]:
+    """Record candidates through the store: valid ones come back, unknown ids as error texts."""
+    kept: list[Candidate] = []
+    errors: list[str] = []
+    for c in candidates:
+        res = store.try_add_candidate(agent_id, c.object_id, c.score, c.justification)
+        if isinstance(res, UnknownIdError):
+            errors.append(res.message)
+        else:
+            kept.append(res)
+    return kept, errors
+
+
+class HeuristicReasoner:
+    def __init__(self, cfg: AgentsConfig, usage: Usage) -> None:
+        self.cfg = cfg
+        self.usage = usage
+
+    # --- before flight ------------------------------------------------------------------------
+    def plan(
+        self, instruction: str, sws: StructuredWorldState, *, reasoner_id: str, seed: int
+    ) -> ReasonerRecord:
+        with self.usage.timed("reasoner"):
+            interp, parse = interpret(instruction, seed=seed)
+            g = ground(interp, parse, sws, seed=seed, max_candidates=self.cfg.max_candidates,
+                       radius_m=self.cfg.search_radius_m, max_turns=self.cfg.grounding_turns)
+            store = AgentRecordStore(sws)
+            cands, errors = cite(store, reasoner_id, g.candidates)
+            anchors = tuple(Anchor(phrase=a.phrase, relation=a.relation,
+                                   object_ids=tuple(i for i in a.object_ids if sws.exists(i)))
+                            for a in g.anchors)
+            interp = interp.model_copy(update={"anchors": anchors})
+            requests = ask(interp, anchors, tuple(cands), sws, reasoner_id=reasoner_id,
+                           max_requests=self.cfg.max_requests)
+            record = ReasonerRecord(
+                reasoner_id=reasoner_id, seed=seed, interpretation=interp,
+                candidates=tuple(cands), requests=requests,
+                unresolved=tuple(g.unresolved) + tuple(errors),
+                context_ids=tuple(i for i in g.context_ids if sws.exists(i)),
+            )
+            return validate_record(record, sws)
+
+    # --- after each stop ----------------------------------------------------------------------
+    def update(
+        self, record: ReasonerRecord, verdicts: Sequence[Verdict], sws: StructuredWorldState
+    ) -> ReasonerRecord:
+        with self.usage.timed("reasoner_update"):
+            return validate_record(self._update(record, verdicts, sws), sws)
+
+    def _update(self, record: ReasonerRecord, verdicts: Sequence[Verdict],
+                sws: StructuredWorldState) -> ReasonerRecord:
+        mine: dict[str, Request] = {r.request_id: r for r in record.requests}
+        cand_ids = {c.object_id for c in record.candidates}
+        seen = {n.source for n in record.evidence}
+        notes: list[EvidenceNote] = list(record.evidence)
+
+        def note(object_id: str, text: str, weight: float, source: str) -> None:
+            if source in seen or not sws.exists(object_id):
+                return
+            seen.add(source)
+            notes.append(EvidenceNote(object_id=object_id, note=text, weight=round(weight, 4),
+                                      source=source))
+
+        for v in verdicts:
+            if v.source == "visual" and not self.cfg.examiner:
+                continue
+            if v.request_id not in mine and v.object_id not in cand_ids:
+                continue
+            w = (W_VISUAL if v.source == "visual" else W_GEOMETRIC) * v.confidence
+            src = f"{v.request_id}@{v.observation_ref}"
+            q = mine[v.request_id].question if v.request_id in mine else v.request_id
+            note(v.object_id, f"{v.outcome.value}: {q}", _SIGN[v.outcome] * w, src)
+            if v.other_object_id and v.other_object_id != v.object_id:
+                credit = w * (1.0 if v.outcome is Outcome.PASS else 0.6)
+                note(v.other_object_id, f"satisfies {v.request_id} per the Examiner", credit,
+                     src + ":other")
+        self._runtime_evidence(record, sws, note)
+        # Re-rank: initial score (without evidence) + the evidence now held.
+        old_ev: dict[str, float] = {}
+        for n in record.evidence:
+            old_ev[n.object_id] = old_ev.get(n.object_id, 0.0) + n.weight
+        new_ev: dict[str, float] = {}
+        for n in notes:
+            new_ev[n.object_id] = new_ev.get(n.object_id, 0.0) + n.weight
+        scored: dict[str, Candidate] = {}
+        for c in record.candidates:
+            base = c.score - old_ev.get(c.object_id, 0.0)
+            scored[c.object_id] = c.model_copy(
+                update={"score": round(base + new_ev.get(c.object_id, 0.0), 4)})
+        for oid, w in new_ev.items():
+            if oid not in scored and w > 0:
+                o = sws.get(oid)
+                scored[oid] = Candidate(object_id=oid, score=round(w, 4),
+                                        justification=f"added from evidence: {o.label()}")
+        ranked = tuple(sorted(scored.values(), key=lambda c: (-c.score, c.object_id)))
+        return record.model_copy(update={"candidates": ranked, "evidence": tuple(notes)})
+
+    def _runtime_evidence(self, record: ReasonerRecord, sws: StructuredWorldState, note) -> None:
+        """Verdict-free evidence: runtime nodes perception added that match the Reasoner's own
+        concepts, in or at one of its candidates (or context objects)."""
+        specs = [s for s in (lexicon.parse_concept(c) for c in record.interpretation.concepts)
+                 if s is not None and s.kind in ("vehicle", "pool", "tree", "court")]
+        if not specs:
+            return
+        places = [sws.get(i) for i in {*record.context_ids, *(c.object_id for c in
+                                                              record.candidates)}
+                  if sws.exists(i)]
+        for node in sws.runtime_objects():
+            spec = next((s for s in specs if node.cls == s.cls and (
+                s.subtype is None or node.subtype in (None, s.subtype)) and s.accepts_colour(
+                    str(node.attributes.get("colour")) if node.attributes.get("colour") else None)),
+                None)
+            if spec is None:
+                continue
+            at = [p for p in places if p.id != node.id
+                  and p.footprint.distance(node.footprint) <= RUNTIME_AT_M]
+            if not at:
+                continue
+            conf = node.evidence.confidence
+            note(node.id, f"perception found a {spec.canonical} at {at[0].label()}",
+                 W_RUNTIME * conf, f"runtime:{node.id}")
