@@ -99,6 +99,9 @@ def solve_cover(
     solver = cp_model.CpSolver()
     solver.parameters.max_time_in_seconds = max(0.01, float(time_limit_s))
     solver.parameters.num_workers = max(1, int(num_workers))
+    # One worker is deterministic; full LP relaxation (level 2) gives it the set-cover bound that
+    # proves optimality in milliseconds (level 1 stalls for seconds on 100-object sets).
+    solver.parameters.linearization_level = 2
     status = solver.solve(model)
     name = solver.status_name(status)
     ms = (time.perf_counter() - t0) * 1000.0
