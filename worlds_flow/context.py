@@ -48,6 +48,8 @@ class FlowContext:
     scene: Any = None
     progress: Callable[[str], None] | None = None
     calls: Counter[str] = field(default_factory=Counter)  # per-process node call counter
+    stage_s: dict[str, float] = field(default_factory=dict)  # wall per stage (runner fills it)
+    setup_s: float = 0.0
     _lock: threading.Lock = field(default_factory=threading.Lock, repr=False)
 
     def sws(self, runtime: RuntimeLayer | None = None) -> StructuredWorldState:

@@ -28,7 +28,7 @@ from worlds_flow.checkpoint import checkpoint_stats, open_saver, run_metadata
 from worlds_flow.config import MissionConfig, config_from_dict, load_config
 from worlds_flow.context import FlowContext
 from worlds_flow.errors import ConfigError, WorldsError
-from worlds_flow.graph import NODES, compile_graph
+from worlds_flow.graph import compile_graph
 from worlds_flow.records import Pose
 from worlds_flow.runfolder import RunFolder, list_run_folders, render_run_map
 from worlds_flow.state import STATE_SCHEMA_VERSION, check_schema
@@ -57,6 +57,8 @@ class RunResult:
     forked_from: dict[str, str] | None = None
     scoring: dict[str, Any] | None = None
     usage: dict[str, Any] = field(default_factory=dict)
+    setup_s: float = 0.0  # building services (map, scene, agents) and loading the checkpoint
+    stage_s: dict[str, float] = field(default_factory=dict)  # wall per stage, this process
 
     def to_dict(self) -> dict[str, Any]:
         d = asdict(self)
@@ -163,8 +165,15 @@ def _meta(cfg: MissionConfig, ctx: FlowContext, run_id: str, fork: dict | None) 
 
 
 def _drive(graph: Any, inp: Any, config: dict[str, Any], ctx: FlowContext) -> None:
-    for _ in graph.stream(inp, config, context=ctx, stream_mode="updates", durability="sync"):
-        pass
+    """Run to the end (or the next crash), writing every step before the next (durability sync);
+    wall time per stage is summed from the step boundaries (node work + checkpoint write)."""
+    t = time.perf_counter()
+    for chunk in graph.stream(inp, config, context=ctx, stream_mode="updates", durability="sync"):
+        now = time.perf_counter()
+        names = [k for k in chunk if not k.startswith("__")] if isinstance(chunk, dict) else []
+        for name in set(names):
+            ctx.stage_s[name] = ctx.stage_s.get(name, 0.0) + (now - t) / len(set(names))
+        t = now
 
 
 def _finish(
@@ -218,6 +227,8 @@ def _finish(
         forked_from=forked_from,
         scoring=scoring,
         usage=ctx.agents.usage.as_dict(),
+        setup_s=round(ctx.setup_s, 4),
+        stage_s={k: round(v, 4) for k, v in ctx.stage_s.items()},
     )
     run.write_result(result.to_dict())
     try:
@@ -281,6 +292,7 @@ def run_mission(
         },
     )
     ctx = build_context(cfg, run, progress, prior=prior)
+    ctx.setup_s = time.perf_counter() - t0
     launched = [f"r{i}" for i in range(cfg.flow.reasoners.launched)]
     inp = {
         "run_id": run_id,
@@ -344,6 +356,7 @@ def resume(run_id: str, *, progress=None) -> RunResult:
                 fix=f"start it again: worlds run {run.config_path} --run-id NEW",
             )
         check_schema(dict(snap.values))
+        ctx.setup_s = time.perf_counter() - t0
         run.update_manifest(status="running", resumed=time.time())
         ctx.say(
             f"resume   {run_id} at {', '.join(snap.next) or 'end'} "
@@ -461,21 +474,22 @@ def inspect_run(run_id: str, *, history: bool = True) -> dict[str, Any]:
         values = dict(snap.values)
         hist: list[dict[str, Any]] = []
         if history:
-            for s in graph.get_state_history(_thread(run_id)):
+            snaps = list(graph.get_state_history(_thread(run_id)))
+            snaps.reverse()  # oldest first; what a checkpoint wrote = the tasks due before it
+            prev_next: list[str] = []
+            for s in snaps:
                 md = s.metadata or {}
                 hist.append(
                     {
                         "checkpoint_id": s.config["configurable"]["checkpoint_id"],
                         "step": md.get("step"),
                         "source": md.get("source"),
-                        "wrote": sorted((md.get("writes") or {}).keys())
-                        if md.get("writes")
-                        else _tasks_before(s),
+                        "wrote": sorted(set(prev_next)) if md.get("source") == "loop" else [],
                         "next": list(s.next),
                         "created_at": s.created_at,
                     }
                 )
-            hist.reverse()
+                prev_next = list(s.next)
         stats = checkpoint_stats(saver, run_id)
         meta = dict(snap.metadata or {})
     plans = values.get("plans") or []
@@ -530,10 +544,6 @@ def inspect_run(run_id: str, *, history: bool = True) -> dict[str, Any]:
         "checkpoint_stats": stats,
         "trace_counts": dict(run.node_counts()),
     }
-
-
-def _tasks_before(snap: Any) -> list[str]:
-    return [t.name for t in getattr(snap, "tasks", ()) if t.name in NODES]
 
 
 def list_runs() -> list[dict[str, Any]]:

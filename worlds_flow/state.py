@@ -19,6 +19,7 @@ from typing import Annotated, Any, Literal
 from pydantic import BaseModel, ConfigDict, Field
 
 from worlds_flow.errors import ConfigError
+from worlds_flow.planning.tour import TourPlan, UncoveredRequest
 from worlds_flow.records import (
     Anchor,
     Candidate,
@@ -60,20 +61,6 @@ class PlanEntry(_Rec):
     @property
     def valid(self) -> bool:
         return self.record is not None and self.record.valid
-
-
-class TourSummary(_Rec):
-    """The tour of one pass: its stops in order and how it was solved (from planning.TourPlan)."""
-
-    pass_index: int
-    origin: Literal["cover", "extension"] = "cover"
-    stops: tuple[Stop, ...] = ()
-    length_m: float = 0.0
-    est_time_s: float = 0.0
-    optimal: bool = False
-    solver: str = ""
-    uncovered: tuple[str, ...] = ()  # request ids the tour could not cover
-    uncovered_reasons: tuple[str, ...] = ()
 
 
 class StopLog(_Rec):
@@ -121,7 +108,7 @@ class FlowState(BaseModel):
     concepts: list[str] = Field(default_factory=list)  # frozen union, <= 32
     aborted: bool = False
 
-    tours: list[TourSummary] = Field(default_factory=list)
+    tours: list[TourPlan] = Field(default_factory=list)  # one per pass (cover, extensions)
     stops: list[Stop] = Field(default_factory=list)  # every stop of every pass, in order
     stop_cursor: int = 0  # index into stops of the next stop to observe
     pass_index: int = 0
@@ -151,7 +138,8 @@ class FlowState(BaseModel):
 STATE_TYPES: tuple[type[BaseModel], ...] = (
     FlowState,
     PlanEntry,
-    TourSummary,
+    TourPlan,
+    UncoveredRequest,
     StopLog,
     FlowResult,
     Pose,
