@@ -8,6 +8,8 @@ precomputed relations; runtime nodes (few, perception-written) are tested with s
 
 Rules (documented, tested):
 
+- ``relation="inside", anchors=[park]`` returns objects X with "X inside park" (X is the subject,
+  the anchor the object of the relation).
 - Several anchors: an object qualifies when it satisfies the relation for *any* anchor; distance and
   bearing are measured from the *nearest* anchor's centroid. Anchors themselves are never returned.
 - ``near``: footprint-to-footprint distance <= ``within_m`` (default ``NEAR_M``). ``within_m`` alone
@@ -16,7 +18,8 @@ Rules (documented, tested):
   seen from the anchor's centroid.
 - Fuzzy name score in [0, 1]: 1 exact (normalised) match; 0.9 every query word is a word of the
   name; 0.8 the query is a substring of the name; else the trigram Dice coefficient x 0.75, kept when
-  >= ``FUZZY_MIN``. An object's score is the best over its name fields.
+  >= ``FUZZY_MIN``; times the field weight (`field_weight`: 1 for name/alt_name/..., 0.95 ref and
+  brand, 0.85 operator and addr:*). An object's score is the best over its name fields.
 - Order: by name score (if a name was queried), then distance to the nearest anchor (if any), then
   area (largest first), then id.
 """
@@ -47,6 +50,7 @@ from worlds_flow.sws.relations import ADJACENT_GAP_M, HALF_WIDTH_M, RELATIONS
 from worlds_flow.sws.state import StructuredWorldState
 
 FIND_RELATIONS: tuple[str, ...] = (*RELATIONS, "near")
+_INVERSE = {"contains": "inside", "inside": "contains"}
 NEAR_M = 50.0
 FUZZY_MIN = 0.3
 ALL_CLASSES: tuple[str, ...] = tuple(dict.fromkeys(PRIOR_CLASSES + RUNTIME_CLASSES))
@@ -54,10 +58,23 @@ _WORD = re.compile(r"[^\w]+", re.UNICODE)
 
 
 def normalize_name(s: str) -> str:
-    """Case-, accent- and punctuation-insensitive form of a name ("Café  Müller" -> "cafe muller")."""
+    """Case-, accent- and punctuation-insensitive form of a name ("Café  Müller" -> "cafe muller",
+    "St Paul's" -> "st pauls")."""
     d = unicodedata.normalize("NFKD", s)
     d = "".join(ch for ch in d if not unicodedata.combining(ch)).casefold()
+    d = d.replace("'", "").replace("\u2019", "")  # St Paul's == St Pauls
     return " ".join(_WORD.sub(" ", d).split())
+
+
+_FIELD_WEIGHT = {"ref": 0.95, "brand": 0.95, "operator": 0.85}
+
+
+def field_weight(key: str) -> float:
+    """How much a match on this name field counts: the object's own names 1, ref/brand 0.95,
+    operator and addr:* 0.85 (a road *operated by* St Paul's is not St Paul's)."""
+    if key.startswith("addr:"):
+        return 0.85
+    return _FIELD_WEIGHT.get(key, 1.0)
 
 
 def _trigrams(norm: str) -> set[str]:
@@ -71,14 +88,23 @@ class _NameIndex:
     def __init__(self, prior: PriorLayer) -> None:
         pos: list[int] = []
         norms: list[str] = []
+        weights: list[float] = []
         for i, o in enumerate(prior.objects):
-            seen: set[str] = set()
-            for v in o.names.values():
+            seen: dict[str, int] = {}
+            for key, v in o.names.items():
                 n = normalize_name(v)
-                if n and n not in seen:
-                    seen.add(n)
+                if not n:
+                    continue
+                w = field_weight(key)
+                e = seen.get(n)
+                if e is None:
+                    seen[n] = len(norms)
                     pos.append(i)
                     norms.append(n)
+                    weights.append(w)
+                elif w > weights[e]:
+                    weights[e] = w
+        self.weights = weights
         self.pos = np.array(pos, dtype=np.int64)
         self.norms = norms
         self.exact: dict[str, list[int]] = {}
@@ -100,7 +126,8 @@ class _NameIndex:
         if not q:
             return out
         for e in self.exact.get(q, ()):
-            out[int(self.pos[e])] = 1.0
+            p = int(self.pos[e])
+            out[p] = max(out.get(p, 0.0), self.weights[e])
         if not fuzzy or not self.norms:
             return out
         qt = _trigrams(q)
@@ -124,6 +151,7 @@ class _NameIndex:
                 s = 0.75 * float(dice[e])
                 if s < FUZZY_MIN:
                     continue
+            s *= self.weights[e]
             p = int(self.pos[e])
             if s > out.get(p, 0.0):
                 out[p] = s
@@ -230,8 +258,8 @@ def _prior_related_mask(
         idx = prior.tree.query(anchor.footprint, predicate="dwithin", distance=near_m)
         m[idx] = True
         return m
-    if i is not None:
-        m[prior.related_indices(i, relation)] = True
+    if i is not None:  # X rel A  <=>  A inverse(rel) X
+        m[prior.related_indices(i, _INVERSE.get(relation, relation))] = True
         return m
     # runtime anchor: candidates from the tree, then the on-the-fly rule
     reach = ADJACENT_GAP_M + _half_width(anchor) + 10.0

@@ -1,0 +1,62 @@
+"""The documented OSM tag -> class rule (sws.classify)."""
+
+from __future__ import annotations
+
+import pytest
+
+from worlds_flow.sws.classify import classify_area, classify_line, classify_point, is_line_way, names_of
+from worlds_flow.sws.model import PRIOR_CLASSES
+
+
+@pytest.mark.parametrize(
+    ("tags", "expected"),
+    [
+        ({"building": "yes"}, ("building", "yes", ())),
+        ({"building": "church", "amenity": "place_of_worship", "religion": "christian"},
+         ("place_of_worship", "christian", ("building",))),
+        ({"amenity": "parking"}, ("parking", "surface", ())),
+        ({"amenity": "parking", "parking": "multi-storey"}, ("parking", "multi-storey", ())),
+        ({"building": "parking"}, ("parking", "multi-storey", ("building",))),
+        ({"amenity": "parking", "parking": "underground"}, ("parking", "underground", ())),
+        ({"leisure": "swimming_pool"}, ("swimming_pool", None, ())),
+        ({"leisure": "pitch", "sport": "tennis"}, ("pitch", "tennis", ())),
+        ({"natural": "water", "water": "pond"}, ("water", "pond", ())),
+        ({"leisure": "park"}, ("park", "park", ())),
+        ({"landuse": "grass"}, ("grass", "grass", ())),
+        ({"landuse": "forest"}, ("forest", "forest", ())),
+        ({"amenity": "school"}, ("school", "school", ())),
+        ({"shop": "bakery"}, ("shop", "bakery", ())),
+        ({"amenity": "cafe"}, ("amenity", "cafe", ())),
+        ({"highway": "pedestrian", "area": "yes"}, ("plaza", "pedestrian", ())),
+        ({"landuse": "residential"}, ("landuse", "residential", ())),
+        ({"tourism": "attraction", "name": "X"}, ("poi", "attraction", ())),
+    ],
+)
+def test_area_rule(tags: dict[str, str], expected: tuple) -> None:
+    assert classify_area(tags) == expected
+    assert expected[0] in PRIOR_CLASSES
+
+
+def test_not_objects() -> None:
+    assert classify_area({"boundary": "administrative", "type": "boundary"}) is None
+    assert classify_area({"building": "no"}) is None
+    assert classify_area({"note": "x"}) is None
+    assert classify_point({"amenity": "bench"}) is None  # unnamed POI
+
+
+def test_lines() -> None:
+    assert classify_line({"highway": "primary"}) == ("road", "primary", ())
+    assert classify_line({"railway": "tram"}) == ("railway", "tram", ())
+    assert classify_line({"waterway": "river"}) == ("waterway", "river", ())
+    assert classify_line({"railway": "platform"}) is None
+    assert is_line_way({"highway": "primary", "junction": "roundabout"})  # closed, still a line
+    assert not is_line_way({"highway": "pedestrian", "area": "yes"})
+    assert not is_line_way({"waterway": "riverbank"})
+
+
+def test_points_and_names() -> None:
+    assert classify_point({"natural": "tree"}) == ("tree", None, ())
+    assert classify_point({"name": "Bus", "highway": "bus_stop"}) == ("poi", "bus_stop", ())
+    assert classify_point({"name": "Deli", "shop": "deli"}) == ("shop", "deli", ())
+    tags = {"name": "A", "brand": "B", "ref": "7", "addr:street": "S", "colour": "red"}
+    assert names_of(tags) == {"name": "A", "brand": "B", "ref": "7", "addr:street": "S"}

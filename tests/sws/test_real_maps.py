@@ -1,0 +1,55 @@
+"""Loader and tools on real extracts: the bundled demo map, and ../shared maps (skipped when absent)."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+import pytest
+import shapely
+
+from worlds_flow.sws import PriorLayer, StructuredWorldState, find, inspect, load_prior
+
+
+@pytest.fixture(scope="module")
+def demo_prior() -> PriorLayer:
+    from worlds_flow import paths
+
+    return load_prior(paths.demo_map(), use_cache=False)
+
+
+def _inside_bbox(prior: PriorLayer) -> bool:
+    w, s, e, n = prior.bbox_wgs84 or (0, 0, 0, 0)
+    lon, lat = prior.frame.to_wgs84(*shapely.get_coordinates(prior.footprints).T)
+    eps = 1e-6
+    return bool(np.all((lon >= w - eps) & (lon <= e + eps) & (lat >= s - eps) & (lat <= n + eps)))
+
+
+def test_demo_map(demo_prior: PriorLayer) -> None:
+    st = demo_prior.stats
+    assert st["incomplete_ways"] == 421 and st["ways"] == 5130  # clipped extract: skipped and counted
+    by_class = st["by_class"]
+    assert by_class["building"] > 400 and by_class["road"] > 2000 and by_class["tree"] > 100
+    assert len({o.id for o in demo_prior}) == len(demo_prior)  # ids are unique
+    assert _inside_bbox(demo_prior)
+    sws = StructuredWorldState(demo_prior)
+    park = find(sws, name="Esplanadinpuisto", cls="park")
+    assert park and park[0].score == 1.0
+    inside = find(sws, relation="inside", anchors=[park[0].id], limit=500)
+    assert inside and all(demo_prior.get(park[0].id).footprint.contains(  # type: ignore[union-attr]
+        demo_prior.get(h.id).footprint) for h in inside)  # type: ignore[union-attr]
+    r = inspect(sws, park[0].id)
+    assert r.relation_counts["contains"] == len(inside) and len(r.neighbours) == 8
+
+
+def test_london(london_map: Path) -> None:
+    prior = load_prior(london_map, use_cache=False)
+    assert prior.stats["incomplete_ways"] == 0 and prior.stats["dropped_outside_bbox"] > 0
+    assert _inside_bbox(prior)  # objects spilling beyond the header bbox are clipped to it
+    sws = StructuredWorldState(prior)
+    cathedral = find(sws, name="st pauls cathedral")
+    assert cathedral[0].cls == "place_of_worship" and cathedral[0].score == 1.0
+    assert find(sws, cls="parking", subtype="multi-storey")
+    assert prior.stats["by_class"]["building"] > 1500
+    counts = prior.relation_counts()
+    assert counts["contains"] == counts["inside"] > 0 and counts["adjacent"] % 2 == 0
