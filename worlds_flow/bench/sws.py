@@ -1,0 +1,314 @@
+"""`worlds bench sws`: how fast the SWS prior is built, loaded and queried, against baselines.
+
+Per map (default london_city, monaco, vancouver from ../shared; absent ones are skipped):
+
+- cold build (parse + classify + clip + project + relations, no cache), each run in a fresh
+  subprocess so peak RSS (``resource.getrusage``) is per map; median of ``runs``;
+- warm load from the on-disk cache (median of 7, in this process);
+- Find p50 / p99 over name queries (exact, fuzzy with a typo) and class + relation / distance /
+  bearing queries around real anchors; Inspect p50;
+- baselines measured in the same run: pyosmium alone (the same FileProcessor pass with areas and
+  no per-object work; the floor of any pyosmium pipeline) and OSMnx ``features_from_xml`` on the
+  same data (PBF converted to .osm XML with pyosmium first), as ratios;
+- linearity: (build time ratio) vs (object count ratio) of the largest to the smallest map.
+
+Figures are printed as a table (``--json`` for machine use). Never run as a test.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import random
+import statistics
+import subprocess
+import sys
+import tempfile
+import time
+from pathlib import Path
+from typing import Any
+
+import typer
+
+from worlds_flow import paths
+
+DEFAULT_MAPS = ("london_city", "monaco", "vancouver")
+LARGE_BYTES = 2_500_000  # maps above this get 3 cold runs by default, others 5
+OSMNX_TAGS = ("building", "highway", "amenity", "leisure", "landuse", "natural", "shop", "railway",
+              "waterway")
+
+
+def _median(xs: list[float]) -> float:
+    return float(statistics.median(xs)) if xs else float("nan")
+
+
+def _pct(xs: list[float], q: float) -> float:
+    if not xs:
+        return float("nan")
+    s = sorted(xs)
+    return s[min(len(s) - 1, int(round(q * (len(s) - 1))))]
+
+
+def _child_build(path: str) -> dict[str, Any]:
+    """One cold build in this (fresh) process: time and peak RSS."""
+    import resource
+
+    from worlds_flow.sws.osm import build_prior, content_hash
+
+    rss0 = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss
+    t = time.perf_counter()
+    p = Path(path)
+    key = content_hash(p, None)
+    prior = build_prior(p, None, content_hash=key)
+    dt = time.perf_counter() - t
+    rss = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss
+    return {"build_s": dt, "rss_mb": rss / 1024.0, "rss_before_mb": rss0 / 1024.0, "objects": len(prior),
+            "timings": prior.stats["timings_s"], "relations": prior.relation_counts(),
+            "incomplete_ways": prior.stats["incomplete_ways"]}
+
+
+def _cold_runs(path: Path, runs: int) -> list[dict[str, Any]]:
+    out = []
+    for _ in range(runs):
+        r = subprocess.run([sys.executable, "-m", "worlds_flow.bench.sws", "--child", str(path)],
+                           capture_output=True, text=True, check=False)
+        if r.returncode != 0:
+            raise RuntimeError(f"cold build of {path} failed:\n{r.stderr[-2000:]}")
+        out.append(json.loads(r.stdout.strip().splitlines()[-1]))
+    return out
+
+
+def _pyosmium_baseline(path: Path, runs: int) -> float:
+    """Parse + assemble areas with pyosmium only: the same pass the loader makes, doing nothing."""
+    import osmium
+
+    ts = []
+    for _ in range(runs):
+        t = time.perf_counter()
+        n = 0
+        fp = osmium.FileProcessor(str(path)).with_locations().with_areas() \
+            .with_filter(osmium.filter.EmptyTagFilter().enable_for(osmium.osm.NODE)) \
+            .with_filter(osmium.filter.EntityFilter(osmium.osm.NODE | osmium.osm.WAY | osmium.osm.AREA))
+        for _o in fp:
+            n += 1
+        ts.append(time.perf_counter() - t)
+    return _median(ts)
+
+
+def _osmnx(path: Path, runs: int, workdir: Path) -> tuple[float, int] | str:
+    """OSMnx features_from_xml on the same data (converted to XML first, not timed)."""
+    try:
+        import osmium
+        import osmnx as ox
+    except ImportError as e:  # benchmark-only dependency
+        return f"osmnx not installed ({e})"
+    xml = workdir / (path.name.replace(".pbf", "") if path.name.endswith(".pbf") else path.name + ".osm")
+    if not xml.name.endswith(".osm"):
+        xml = xml.with_suffix(".osm")
+    with osmium.SimpleWriter(str(xml), overwrite=True) as w:
+        for o in osmium.FileProcessor(str(path)):
+            w.add(o)
+    tags: dict[str, bool | str | list[str]] = {k: True for k in OSMNX_TAGS}
+    ts = []
+    n = 0
+    for _ in range(runs):
+        t = time.perf_counter()
+        try:
+            gdf = ox.features_from_xml(str(xml), tags=tags)
+        except Exception as e:  # osmnx raises its own errors on odd data
+            return f"osmnx failed: {e}"
+        ts.append(time.perf_counter() - t)
+        n = len(gdf)
+    return _median(ts), n
+
+
+def _queries(sws: Any, seed: int = 0) -> tuple[list[dict[str, Any]], list[dict[str, Any]], list[str]]:
+    """Realistic Find queries drawn from the map itself (deterministic), and ids for Inspect."""
+    from worlds_flow.sws import find
+
+    rng = random.Random(seed)
+    prior = sws.prior
+    named = [o for o in prior if o.name]
+    rng.shuffle(named)
+    name_q: list[dict[str, Any]] = []
+    for o in named[:40]:
+        nm = o.name or ""
+        name_q.append({"name": nm, "fuzzy": False})
+        typo = nm[:-2] + nm[-1] if len(nm) > 4 else nm
+        name_q.append({"name": typo})
+    anchors = [h.id for h in find(sws, cls="park", limit=10)] + [h.id for h in find(sws, cls="building",
+                                                                                     min_area=2000, limit=10)]
+    rel_q: list[dict[str, Any]] = []
+    for a in anchors:
+        rel_q += [
+            {"cls": "building", "relation": "adjacent", "anchors": [a]},
+            {"cls": "road", "relation": "adjacent", "anchors": [a]},
+            {"cls": "tree", "relation": "inside", "anchors": [a]},
+            {"relation": "overlaps", "anchors": [a]},
+            {"cls": "building", "anchors": [a], "within_m": 200.0, "bearing": "W"},
+            {"cls": "parking", "relation": "near", "anchors": [a], "within_m": 300.0},
+        ]
+    ids = [o.id for o in rng.sample(list(prior.objects), min(200, len(prior)))]
+    return name_q, rel_q, ids
+
+
+def _time_calls(fn: Any, args: list[dict[str, Any]], repeat: int = 3) -> list[float]:
+    out = []
+    for kw in args:
+        best = float("inf")
+        for _ in range(repeat):
+            t = time.perf_counter()
+            fn(**kw)
+            best = min(best, time.perf_counter() - t)
+        out.append(best)
+    return out
+
+
+def bench_map(path: Path, runs: int, *, osmnx: bool, workdir: Path) -> dict[str, Any]:
+    from worlds_flow.sws import StructuredWorldState, find, inspect, load_prior
+
+    res: dict[str, Any] = {"map": path.stem.replace(".osm", ""), "file_mb": path.stat().st_size / 1e6,
+                           "runs": runs}
+    base = _pyosmium_baseline(path, runs)
+    cold = _cold_runs(path, runs)
+    res["pyosmium_s"] = base
+    res["cold_s"] = _median([c["build_s"] for c in cold])
+    res["rss_mb"] = max(c["rss_mb"] for c in cold)
+    res["rss_python_mb"] = min(c["rss_before_mb"] for c in cold)
+    res["objects"] = cold[0]["objects"]
+    res["relations"] = cold[0]["relations"]
+    res["incomplete_ways"] = cold[0]["incomplete_ways"]
+    res["phases_s"] = {k: _median([c["timings"][k] for c in cold]) for k in cold[0]["timings"]}
+    res["ratio_vs_pyosmium"] = res["cold_s"] / base if base else float("nan")
+
+    os.environ["WORLDS_CACHE"] = str(workdir / "cache")
+    load_prior(path)  # populate the cache
+    warm = []
+    for _ in range(7):
+        t = time.perf_counter()
+        prior = load_prior(path)
+        warm.append(time.perf_counter() - t)
+        assert prior.stats["cache"] == "hit"
+    res["warm_s"] = _median(warm)
+
+    sws = StructuredWorldState(prior)
+    t = time.perf_counter()
+    name_q, rel_q, ids = _queries(sws)
+    find(sws, name="warm up the name index")
+    res["first_query_s"] = time.perf_counter() - t  # lazy indices (names, class masks, tree)
+    _time_calls(lambda **kw: find(sws, **kw), name_q + rel_q, repeat=1)  # warm every lazy mask
+    tn = _time_calls(lambda **kw: find(sws, **kw), name_q)
+    tr = _time_calls(lambda **kw: find(sws, **kw), rel_q)
+    res["find_name_p50_ms"], res["find_name_p99_ms"] = _pct(tn, 0.5) * 1e3, _pct(tn, 0.99) * 1e3
+    res["find_rel_p50_ms"], res["find_rel_p99_ms"] = _pct(tr, 0.5) * 1e3, _pct(tr, 0.99) * 1e3
+    res["find_all_p50_ms"], res["find_all_p99_ms"] = _pct(tn + tr, 0.5) * 1e3, _pct(tn + tr, 0.99) * 1e3
+    res["find_queries"] = len(tn) + len(tr)
+    ti = _time_calls(lambda object_id: inspect(sws, object_id), [{"object_id": i} for i in ids])
+    res["inspect_p50_ms"] = _pct(ti, 0.5) * 1e3
+    res["inspect_p99_ms"] = _pct(ti, 0.99) * 1e3
+
+    if osmnx:
+        ox = _osmnx(path, 1 if path.stat().st_size > LARGE_BYTES else 3, workdir)
+        if isinstance(ox, str):
+            res["osmnx"] = ox
+        else:
+            res["osmnx_s"], res["osmnx_features"] = ox
+            res["osmnx_ratio"] = ox[0] / res["cold_s"]
+    return res
+
+
+def _fmt(v: Any, nd: int = 3) -> str:
+    if isinstance(v, float):
+        return f"{v:.{nd}f}"
+    return str(v)
+
+
+def print_table(results: list[dict[str, Any]]) -> None:
+    rows = [
+        ("objects", "objects", 0), ("incomplete ways skipped", "incomplete_ways", 0),
+        ("relation pairs (directed)", "rel_total", 0),
+        ("pyosmium pass alone (s)", "pyosmium_s", 3), ("cold build (s)", "cold_s", 3),
+        ("  cold / pyosmium", "ratio_vs_pyosmium", 2), ("warm load from cache (s)", "warm_s", 4),
+        ("peak RSS, cold build (MB)", "rss_mb", 0), ("  of which python+imports (MB)", "rss_python_mb", 0),
+        ("Find p50 all (ms)", "find_all_p50_ms", 3), ("Find p99 all (ms)", "find_all_p99_ms", 3),
+        ("Find p50 name (ms)", "find_name_p50_ms", 3), ("Find p99 name (ms)", "find_name_p99_ms", 3),
+        ("Find p50 class+relation (ms)", "find_rel_p50_ms", 3),
+        ("Find p99 class+relation (ms)", "find_rel_p99_ms", 3),
+        ("Inspect p50 (ms)", "inspect_p50_ms", 3), ("first query, lazy indices (s)", "first_query_s", 3),
+        ("OSMnx features_from_xml (s)", "osmnx_s", 2), ("  OSMnx / cold build", "osmnx_ratio", 1),
+        ("cold runs (median of)", "runs", 0),
+    ]
+    for r in results:
+        r["rel_total"] = sum(r["relations"].values())
+    w0 = max(len(r[0]) for r in rows)
+    cols = [r["map"] for r in results]
+    cw = max(12, *(len(c) for c in cols))
+    typer.echo(f"{'':<{w0}}  " + "  ".join(f"{c:>{cw}}" for c in cols))
+    for label, key, nd in rows:
+        vals = []
+        for r in results:
+            v = r.get(key, r.get("osmnx", "-") if key.startswith("osmnx") else "-")
+            vals.append((f"{v:.{nd}f}" if isinstance(v, float) else str(v))[:cw])
+        typer.echo(f"{label:<{w0}}  " + "  ".join(f"{v:>{cw}}" for v in vals))
+    typer.echo("\nphases of the cold build (median s): " + "; ".join(
+        f"{r['map']}: " + ", ".join(f"{k} {v:.3f}" for k, v in r["phases_s"].items()) for r in results))
+    by = {r["map"]: r for r in results}
+    small = min(results, key=lambda r: r["objects"]) if results else None
+    large = max(results, key=lambda r: r["objects"]) if results else None
+    if small and large and small is not large:
+        tr = large["cold_s"] / small["cold_s"]
+        orat = large["objects"] / small["objects"]
+        typer.echo(f"linearity {large['map']}/{small['map']}: build time x{tr:.2f} for objects x{orat:.2f}"
+                   f" (time/object ratio {tr / orat:.2f}; 1.0 = linear)")
+    targets = []
+    if "london_city" in by:
+        r = by["london_city"]
+        targets += [("london_city cold build <= 2 s", r["cold_s"] <= 2.0, f"{r['cold_s']:.3f} s"),
+                    ("london_city warm load <= 0.3 s", r["warm_s"] <= 0.3, f"{r['warm_s']:.4f} s"),
+                    ("london_city Find p50 <= 1 ms", r["find_all_p50_ms"] <= 1.0, f"{r['find_all_p50_ms']:.3f} ms")]
+    if "vancouver" in by:
+        r = by["vancouver"]
+        targets += [("vancouver cold build <= 30 s", r["cold_s"] <= 30.0, f"{r['cold_s']:.3f} s"),
+                    ("vancouver peak RSS <= 3 GB", r["rss_mb"] <= 3072, f"{r['rss_mb']:.0f} MB")]
+    for name, ok, val in targets:
+        typer.echo(f"target {name:<34} {'met' if ok else 'MISSED':<6} ({val})")
+
+
+def run_bench(maps: list[str] | None, *, runs: int | None = None, osmnx: bool = True,
+              as_json: bool = False) -> list[dict[str, Any]]:
+    from worlds_flow.errors import MapError
+
+    chosen: list[Path] = []
+    for m in maps or list(DEFAULT_MAPS):
+        p = paths.resolve_map(m)
+        if not p.is_file():
+            if maps:
+                raise MapError("map not found", where=m, fix="pass a path, 'demo' or a ../shared map stem")
+            typer.echo(f"skipping {m}: ../shared/data/osm/{m}.osm.pbf is absent")
+            continue
+        chosen.append(p)
+    results = []
+    with tempfile.TemporaryDirectory(prefix="worlds-bench-") as tmp:
+        old = os.environ.get("WORLDS_CACHE")
+        try:
+            for p in chosen:
+                n = runs or (3 if p.stat().st_size > LARGE_BYTES else 5)
+                typer.echo(f"benchmarking {p.name} ({n} cold runs) ...", err=True)
+                results.append(bench_map(p, n, osmnx=osmnx, workdir=Path(tmp)))
+        finally:
+            if old is None:
+                os.environ.pop("WORLDS_CACHE", None)
+            else:
+                os.environ["WORLDS_CACHE"] = old
+    if as_json:
+        typer.echo(json.dumps(results, indent=2))
+    elif results:
+        print_table(results)
+    return results
+
+
+if __name__ == "__main__":
+    if len(sys.argv) == 3 and sys.argv[1] == "--child":
+        print(json.dumps(_child_build(sys.argv[2])))
+    else:
+        sys.exit("usage: python -m worlds_flow.bench.sws --child MAP  (internal; use `worlds bench sws`)")
