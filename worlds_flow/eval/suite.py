@@ -1,0 +1,365 @@
+"""Running benchmark arms over episode sets, in parallel, resumably.
+
+A *task* is one (episode, arm). Its run id derives from the bench name, the arm and the episode id
+(`arms.run_id_for`), so each task is its own LangGraph thread and a rerun finds it: a task with a
+``done`` row in results.jsonl is skipped; an interrupted flow run resumes from its checkpoint
+(`runner.run_mission` does that for a known run id); a failed task runs again.
+
+Executors:
+- ``local``: in this process for one worker, else a process pool (``spawn``: no forked threads or
+  sqlite handles) of N workers;
+- ``ray``: the same task function as Ray tasks; ``ray.init(address=...)`` joins a cluster when an
+  address is given (or RAY_ADDRESS is set), otherwise starts a local Ray instance with N CPUs. On a
+  cluster every node must see the same runs folder and map files (a shared file system) and, for
+  many workers, a PostgreSQL checkpointer (`checkpoint.dsn`) instead of one SQLite file.
+
+Only the driver appends to results.jsonl (one JSON line per finished task, flushed), so workers
+never contend for it; a line cut by a kill is ignored on read and its task runs again.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import sys
+import time
+from collections.abc import Callable, Iterable, Sequence
+from concurrent.futures import FIRST_COMPLETED, ProcessPoolExecutor, wait
+from multiprocessing import get_context
+from pathlib import Path
+from typing import Any, Literal
+
+import yaml
+from pydantic import BaseModel, ConfigDict, Field, ValidationError
+
+from worlds_flow.errors import ConfigError, WorldsError
+from worlds_flow.eval.arms import ARMS, ArmSpec, resolve_arms, run_arm, run_id_for
+from worlds_flow.eval.episodes import Episode, load_episode_set
+from worlds_flow.eval.executor import DEFAULT_BUDGET, SHORT_BUDGET
+from worlds_flow.eval.outcome import score_outcome
+from worlds_flow.eval.report import read_results
+
+RESULTS_FILE = "results.jsonl"
+
+
+class BenchConfig(BaseModel):
+    """A benchmark config (configs/bench/*.yaml)."""
+
+    model_config = ConfigDict(extra="forbid", frozen=True)
+
+    name: str = Field(min_length=1, pattern=r"^[A-Za-z0-9][A-Za-z0-9._-]*$")
+    episodes: tuple[str, ...] = Field(min_length=1, description="episode set files")
+    episodes_per_set: int | None = Field(None, ge=1, description="first N of each set")
+    arms: tuple[str, ...] = tuple(ARMS)
+    budgets: tuple[int, ...] = (DEFAULT_BUDGET, SHORT_BUDGET)
+    out: str | None = Field(None, description="output folder (default runs/bench/<name>)")
+    workers: int = Field(1, ge=1)
+    executor: Literal["local", "ray"] = "local"
+    ray_address: str | None = None
+    mission: dict[str, Any] = Field(
+        default_factory=dict,
+        description="base mission keys (flow, agents, perception, contract, planner, checkpoint)",
+    )
+
+
+def load_bench_config(path: str | Path) -> tuple[BenchConfig, Path]:
+    p = Path(path)
+    if not p.is_file():
+        raise ConfigError(
+            f"bench config {p} not found",
+            where="CONFIG",
+            fix="pass a file such as configs/bench/synthetic.yaml",
+        )
+    try:
+        doc = yaml.safe_load(p.read_text(encoding="utf-8"))
+        cfg = BenchConfig.model_validate(doc)
+    except yaml.YAMLError as e:
+        raise ConfigError(f"not valid YAML: {e}", where=str(p), fix="fix the YAML syntax") from e
+    except ValidationError as e:
+        err = e.errors()[0]
+        loc = ".".join(str(x) for x in err["loc"]) or "(top level)"
+        raise ConfigError(
+            f"{loc}: {err['msg']}",
+            where=str(p),
+            fix="see worlds_flow/eval/suite.py BenchConfig for the keys",
+        ) from e
+    for a in cfg.arms:
+        if a not in ARMS:
+            raise ConfigError(
+                f"unknown arm {a!r}", where=f"{p}: arms", fix=f"choose from {', '.join(ARMS)}"
+            )
+    return cfg, p.parent
+
+
+def _resolve_episode_file(spec: str, base_dir: Path) -> Path:
+    from worlds_flow.paths import REPO_ROOT
+
+    for cand in (Path(spec), base_dir / spec, REPO_ROOT / spec):
+        if cand.is_file():
+            return cand
+    raise ConfigError(
+        f"episode set {spec!r} not found",
+        where="episodes",
+        fix="paths are tried as given, beside the config, and from the repo root",
+    )
+
+
+def load_episodes(cfg: BenchConfig, base_dir: Path, limit: int | None = None) -> list[Episode]:
+    """The config's episode sets, the first ``limit`` (or episodes_per_set) of each."""
+    n = limit or cfg.episodes_per_set
+    out: list[Episode] = []
+    for spec in cfg.episodes:
+        es = load_episode_set(_resolve_episode_file(spec, base_dir))
+        out.extend(es.episodes[:n] if n else es.episodes)
+    ids = [e.episode_id for e in out]
+    if len(set(ids)) != len(ids):
+        raise ConfigError(
+            "episode ids repeat across sets",
+            where="episodes",
+            fix="give each set its own name prefix",
+        )
+    return out
+
+
+# --------------------------------------------------------------------------------------------
+# One task (runs in a worker)
+# --------------------------------------------------------------------------------------------
+def run_task(task: dict[str, Any]) -> dict[str, Any]:
+    """Run one (episode, arm) and score it; returns a results.jsonl row (never raises)."""
+    ep = Episode.model_validate(task["episode"])
+    arm = ArmSpec.model_validate(task["arm"])
+    os.environ["WORLDS_RUNS"] = task["runs_dir"]
+    run_id = run_id_for(task["bench"], arm.name, ep)
+    row: dict[str, Any] = {
+        "episode_id": ep.episode_id,
+        "arm": arm.name,
+        "run_id": run_id,
+        "map": ep.map,
+        "target_kind": ep.target_kind,
+        "pid": os.getpid(),
+    }
+    t0 = time.perf_counter()
+    try:
+        out = run_arm(ep, arm, run_id, task.get("mission"))
+        target = ep.target_position()
+        scores, legs = score_outcome(out, target, task["budgets"])
+        row.update(
+            status="done",
+            scores={k: v.model_dump(mode="json") for k, v in scores.items()},
+            committed=out.committed,
+            via=out.via,
+            commit_leg=out.commitment_leg_xy is not None,
+            selected_provenance=out.selected_provenance,
+            stops=len(out.stops),
+            initial_stops=out.initial_stops,
+            requested_objects=out.requested_objects,
+            coverage=out.coverage(target),
+            requests=out.requests,
+            input_tokens=out.input_tokens,
+            output_tokens=out.output_tokens,
+            wall_s=round(out.wall_s, 3),
+            sensing_leg_errors=[[round(a, 3), round(b, 3)] for a, b in legs],
+            policy_status=out.status,
+        )
+    except WorldsError as e:
+        row.update(status="error", error=e.message)
+    except Exception as e:  # a task's crash must not end the benchmark
+        row.update(status="error", error=f"{type(e).__name__}: {e}")
+    row["task_wall_s"] = round(time.perf_counter() - t0, 3)
+    return row
+
+
+# --------------------------------------------------------------------------------------------
+# Progress
+# --------------------------------------------------------------------------------------------
+class Progress:
+    """A plain stderr progress line with rate and ETA (a tty gets it redrawn in place)."""
+
+    def __init__(self, total: int, *, stream: Any = None, label: str = "bench") -> None:
+        self.total = total
+        self.done = 0
+        self.errors = 0
+        self.t0 = time.perf_counter()
+        self.stream = stream or sys.stderr
+        self.label = label
+        self.tty = hasattr(self.stream, "isatty") and self.stream.isatty()
+
+    def update(self, row: dict[str, Any]) -> None:
+        self.done += 1
+        self.errors += row.get("status") != "done"
+        el = time.perf_counter() - self.t0
+        rate = self.done / el * 60.0 if el > 0 else 0.0
+        eta = (self.total - self.done) / (self.done / el) if self.done and el > 0 else 0.0
+        line = (
+            f"[{self.label}] {self.done}/{self.total} ({100 * self.done / max(1, self.total):.0f}%)"
+            f" {rate:.1f} tasks/min, ETA {int(eta // 60)}m{int(eta % 60):02d}s"
+            f"{f', {self.errors} errors' if self.errors else ''}"
+            f" | {row['arm']} {row['episode_id']} {row.get('status')}"
+        )
+        end = "\r" if self.tty and self.done < self.total else "\n"
+        print(line.ljust(100) if self.tty else line, end=end, file=self.stream, flush=True)
+
+
+# --------------------------------------------------------------------------------------------
+# The suite
+# --------------------------------------------------------------------------------------------
+def plan_tasks(
+    bench: str,
+    episodes: Sequence[Episode],
+    arms: Sequence[ArmSpec],
+    results_path: Path,
+    *,
+    budgets: Sequence[int],
+    mission: dict[str, Any],
+    runs_dir: Path,
+) -> tuple[list[dict[str, Any]], int]:
+    """Tasks still to run (episode-major order, so arms stay paired while a run is partial) and
+    how many were skipped as already done."""
+    done = {
+        (r["episode_id"], r["arm"]) for r in read_results(results_path) if r.get("status") == "done"
+    }
+    tasks: list[dict[str, Any]] = []
+    skipped = 0
+    for ep in episodes:
+        for arm in arms:
+            if (ep.episode_id, arm.name) in done:
+                skipped += 1
+                continue
+            tasks.append(
+                {
+                    "bench": bench,
+                    "episode": ep.model_dump(mode="json"),
+                    "arm": arm.model_dump(mode="json"),
+                    "budgets": list(budgets),
+                    "mission": mission,
+                    "runs_dir": str(runs_dir),
+                }
+            )
+    return tasks, skipped
+
+
+def _append(path: Path, row: dict[str, Any]) -> None:
+    with path.open("a", encoding="utf-8") as f:
+        f.write(json.dumps(row, default=str) + "\n")
+        f.flush()
+        os.fsync(f.fileno())
+
+
+def _local(tasks: list[dict[str, Any]], workers: int) -> Iterable[dict[str, Any]]:
+    if workers <= 1:
+        for t in tasks:
+            yield run_task(t)
+        return
+    with ProcessPoolExecutor(max_workers=workers, mp_context=get_context("spawn")) as pool:
+        pending = {pool.submit(run_task, t) for t in tasks}
+        while pending:
+            finished, pending = wait(pending, return_when=FIRST_COMPLETED)
+            for f in finished:
+                yield f.result()
+
+
+def _ray(
+    tasks: list[dict[str, Any]], workers: int, address: str | None
+) -> Iterable[dict[str, Any]]:
+    try:
+        import ray
+    except ImportError as e:
+        raise ConfigError(
+            "--executor ray needs the ray package",
+            where="--executor",
+            fix="pip install 'worlds-flow[ray]'",
+        ) from e
+    env = {k: v for k, v in os.environ.items() if k.startswith("WORLDS_")}
+    started = False
+    if not ray.is_initialized():
+        address = address or os.environ.get("RAY_ADDRESS")
+        if address:
+            ray.init(address=address, runtime_env={"env_vars": env}, log_to_driver=False)
+        else:
+            ray.init(
+                num_cpus=workers,
+                include_dashboard=False,
+                log_to_driver=False,
+                runtime_env={"env_vars": env},
+            )
+        started = True
+    try:
+        remote = ray.remote(num_cpus=1, max_retries=1)(run_task)
+        pending = [remote.remote(t) for t in tasks]
+        while pending:
+            ready, pending = ray.wait(pending, num_returns=1)
+            for ref in ready:
+                yield ray.get(ref)
+    finally:
+        if started:
+            ray.shutdown()
+
+
+def run_suite(
+    cfg: BenchConfig,
+    base_dir: Path,
+    *,
+    arms: Sequence[str] | None = None,
+    episodes_limit: int | None = None,
+    workers: int | None = None,
+    executor: Literal["local", "ray"] | None = None,
+    out_dir: str | Path | None = None,
+    progress: bool = True,
+    on_row: Callable[[dict[str, Any]], None] | None = None,
+) -> dict[str, Any]:
+    """Run every pending (episode, arm) task and write results.jsonl; returns a run summary."""
+    arm_specs = resolve_arms(list(arms) if arms else list(cfg.arms))
+    episodes = load_episodes(cfg, base_dir, episodes_limit)
+    out = Path(out_dir or cfg.out or Path("runs") / "bench" / cfg.name)
+    out.mkdir(parents=True, exist_ok=True)
+    runs = (out / "runs").resolve()
+    runs.mkdir(parents=True, exist_ok=True)
+    results = out / RESULTS_FILE
+    tasks, skipped = plan_tasks(
+        cfg.name,
+        episodes,
+        arm_specs,
+        results,
+        budgets=cfg.budgets,
+        mission=cfg.mission,
+        runs_dir=runs,
+    )
+    n_workers = workers or cfg.workers
+    kind = executor or cfg.executor
+    bar = Progress(len(tasks)) if progress else None
+    if progress:
+        print(
+            f"[bench] {cfg.name}: {len(episodes)} episodes x {len(arm_specs)} arms, "
+            f"{len(tasks)} to run, {skipped} already done; {kind} executor, "
+            f"{n_workers} worker(s); results in {results}",
+            file=sys.stderr,
+            flush=True,
+        )
+    t0 = time.perf_counter()
+    stream = (
+        _ray(tasks, n_workers, cfg.ray_address)
+        if kind == "ray" and tasks
+        else _local(tasks, n_workers)
+    )
+    errors = 0
+    for row in stream:
+        _append(results, row)
+        errors += row.get("status") != "done"
+        if bar is not None:
+            bar.update(row)
+        if on_row is not None:
+            on_row(row)
+    wall = time.perf_counter() - t0
+    return {
+        "out": str(out),
+        "results": str(results),
+        "episodes": len(episodes),
+        "arms": [a.name for a in arm_specs],
+        "ran": len(tasks),
+        "skipped": skipped,
+        "errors": errors,
+        "wall_s": round(wall, 3),
+        "executor": kind,
+        "workers": n_workers,
+        "tasks_per_min": round(len(tasks) / wall * 60.0, 2) if tasks and wall > 0 else None,
+    }
