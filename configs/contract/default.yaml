@@ -23,7 +23,7 @@ coverage:                  # the tour planner's coverage rule (worlds_flow/plann
   line_halfwidth_m: 4.0    # a line object (road, waterway) is a corridor of this half-width
   min_object_px: 16.0      # its smallest dimension must span this many delivered pixels
   tile_overlap_m: 5.0      # overlap between tiles of an object larger than the largest footprint
-  merge_steps: 16          # growth steps per seed when building merged (multi-object) views
+  merge_steps: 64          # growth steps per seed when building merged (multi-object) views
 
 # Map-to-world transform: the local ENU frame's origin. Normally left out and taken from the
 # prior map's frame (Contract.with_frame(prior.frame)).

@@ -89,7 +89,7 @@ class Coverage(_Strict):
         16.0, gt=0, description="an object's smallest dimension must span this many delivered px"
     )
     tile_overlap_m: float = Field(5.0, ge=0, description="overlap between tiles of a large object")
-    merge_steps: int = Field(16, ge=0, description="growth steps per seed for merged views")
+    merge_steps: int = Field(64, ge=0, description="growth steps per seed for merged views")
 
 
 class Contract(_Strict):

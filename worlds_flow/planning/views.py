@@ -241,27 +241,39 @@ def generate_candidates(targets: Targets, contract: Contract) -> Candidates:
         order = np.argsort(src, kind="stable")
         src, nbr = src[order], nbr[order]
         splits = np.searchsorted(src, np.arange(n + 1))
+        # alt(side) <= cap  <=>  side <= cap * factor - 2 * margin  (cap >= alt_min always).
+        max_side = cap * obs.footprint_factor - 2.0 * contract.coverage.margin_m + EPS
         for i in range(n):
             nb = nbr[splits[i] : splits[i + 1]]
             nb = nb[nb != i]
             if nb.size == 0:
                 continue
+            nb_lo, nb_hi, nb_max = b[nb, :2], b[nb, 2:], max_side[nb]
+            alive = np.ones(nb.size, dtype=bool)
             u = b[i].copy()
-            limit = cap[i]
-            for _ in range(min(steps, nb.size)):
-                lo = np.minimum(u[:2], b[nb, :2])
-                hi = np.maximum(u[2:], b[nb, 2:])
+            limit = max_side[i]
+            for _ in range(steps):
+                lo = np.minimum(u[:2], nb_lo)
+                hi = np.maximum(u[2:], nb_hi)
                 side = (hi - lo).max(axis=1)
-                alt = _fit_alt(side, contract)
-                ok = alt <= np.minimum(limit, cap[nb]) + EPS
+                ok = alive & (side <= np.minimum(limit, nb_max))
                 if not ok.any():
                     break
                 k = int(np.argmin(np.where(ok, side, np.inf)))
                 u = np.concatenate([lo[k], hi[k]])
-                limit = min(limit, cap[nb[k]])
+                # Absorb every neighbour the new square already holds (same square, no new step).
+                inside = (
+                    ok
+                    & (lo[:, 0] >= u[0])
+                    & (lo[:, 1] >= u[1])
+                    & (hi[:, 0] <= u[2])
+                    & (hi[:, 1] <= u[3])
+                )
+                inside[k] = True
+                limit = min(limit, float(nb_max[inside].min()))
+                alive &= ~inside
                 sq.append(tuple(u))
-                nb = np.delete(nb, k)
-                if nb.size == 0:
+                if not alive.any():
                     break
     u = np.asarray(sq, dtype=float)
     cx = (u[:, 0] + u[:, 2]) / 2.0
