@@ -48,12 +48,16 @@ def judge(state: FlowState, runtime: Runtime[FlowContext]) -> dict[str, Any]:
             )
     except WorldsError as e:
         error = e.message
+        # The message may name an unknown id: it goes to the trace, not into the state.
         d = JudgeDecision(
-            pass_index=state.pass_index, action="none", rationale=error, via="invalid"
+            pass_index=state.pass_index,
+            action="none",
+            rationale="invalid Judge decision (see trace.jsonl)",
+            via="invalid",
         )
     out: dict[str, Any] = {"decisions": [*state.decisions, d]}
     if error is not None:
-        out["judge_errors"] = [*state.judge_errors, error]
+        out["judge_errors"] = state.judge_errors + 1
     elif d.action == "extend":
         out["pass_index"] = state.pass_index + 1
         out["extensions_used"] = state.extensions_used + 1

@@ -39,7 +39,7 @@ def reason(task: dict[str, Any], runtime: Runtime[FlowContext]) -> dict[str, Any
         seed=seed,
         finished_ns=time.time_ns(),
         record=record,
-        errors=tuple(errors),
+        failed=record is None,
         rejected_items=rejected,
     )
     ctx.run.trace(

@@ -15,10 +15,21 @@ from pathlib import Path
 from typing import Any
 
 from langgraph.checkpoint.base import BaseCheckpointSaver
+from langgraph.checkpoint.serde.jsonplus import JsonPlusSerializer
 
 from worlds_flow.config import CheckpointConfig
 from worlds_flow.errors import ConfigError
 from worlds_flow.paths import runs_dir
+
+
+def flow_serde() -> JsonPlusSerializer:
+    """A serializer that allow-lists exactly the flow's state types (and their enums), so loading
+    never falls back to 'unregistered type' and anything else is blocked, strict mode or not."""
+    from worlds_flow.records import Outcome
+    from worlds_flow.state import STATE_TYPES
+
+    allowed = [(t.__module__, t.__name__) for t in (*STATE_TYPES, Outcome)]
+    return JsonPlusSerializer(allowed_msgpack_modules=allowed)
 
 
 def sqlite_path(cfg: CheckpointConfig | None = None) -> Path:
@@ -40,6 +51,7 @@ def open_saver(cfg: CheckpointConfig | None = None) -> Iterator[BaseCheckpointSa
                 fix="pip install 'worlds-flow[postgres]', or remove checkpoint.dsn to use SQLite",
             ) from e
         with PostgresSaver.from_conn_string(cfg.dsn) as saver:
+            saver.serde = flow_serde()
             saver.setup()
             yield saver
         return
@@ -51,7 +63,7 @@ def open_saver(cfg: CheckpointConfig | None = None) -> Iterator[BaseCheckpointSa
     conn = sqlite3.connect(str(path), check_same_thread=False, timeout=60.0)
     try:
         conn.execute("PRAGMA journal_mode=WAL")
-        saver = SqliteSaver(conn)
+        saver = SqliteSaver(conn, serde=flow_serde())
         saver.setup()
         yield saver
     finally:

@@ -493,6 +493,10 @@ def inspect_run(run_id: str, *, history: bool = True) -> dict[str, Any]:
         stats = checkpoint_stats(saver, run_id)
         meta = dict(snap.metadata or {})
     plans = values.get("plans") or []
+    errors_by_reasoner: dict[str, list[str]] = {}
+    for e in run.read_trace():
+        if e.get("node") == "reason" and e.get("errors"):
+            errors_by_reasoner.setdefault(e["reasoner_id"], []).extend(e["errors"])
     records = values.get("records") or {}
     reasoners = []
     for p in plans:
@@ -503,7 +507,7 @@ def inspect_run(run_id: str, *, history: bool = True) -> dict[str, Any]:
                 "seed": p.seed,
                 "valid": p.valid,
                 "retained": p.reasoner_id in (values.get("retained") or []),
-                "errors": list(p.errors),
+                "errors": errors_by_reasoner.get(p.reasoner_id, []),
                 "candidates_before_flight": [
                     [c.object_id, round(c.score, 3)]
                     for c in (p.record.candidates if p.record else ())
@@ -538,7 +542,8 @@ def inspect_run(run_id: str, *, history: bool = True) -> dict[str, Any]:
         "stops": [_jsonable(s) for s in values.get("stop_logs") or []],
         "verdicts_by_stop": verdicts_by_stop,
         "decisions": _jsonable(values.get("decisions") or []),
-        "judge_errors": values.get("judge_errors") or [],
+        "judge_errors": [e.get("error") for e in run.read_trace()
+                         if e.get("node") == "judge" and e.get("error")],
         "result": run.result() or _jsonable(values.get("result")),
         "history": hist,
         "checkpoint_stats": stats,

@@ -47,15 +47,16 @@ class _Rec(BaseModel):
 class PlanEntry(_Rec):
     """One launched Reasoner's pre-flight plan (Interpret -> Ground -> Ask), as it finished.
 
-    ``record`` is None when the Reasoner failed; ``errors`` are the validation errors handed back
-    (unknown ids are dropped from the record, so they are never stored as facts or candidates)."""
+    ``record`` is None when the Reasoner failed. Validation errors (unknown ids) were handed back to
+    the Reasoner and the offending items dropped; only their count is kept here (the messages, which
+    name the unknown ids, go to trace.jsonl), so an unknown id is never stored in the state."""
 
     reasoner_id: str
     index: int
     seed: int
     finished_ns: int
     record: ReasonerRecord | None = None
-    errors: tuple[str, ...] = ()
+    failed: bool = False
     rejected_items: int = 0
 
     @property
@@ -121,7 +122,7 @@ class FlowState(BaseModel):
     pending_verdicts: list[Verdict] = Field(default_factory=list)  # this stop's, for the update
 
     decisions: list[JudgeDecision] = Field(default_factory=list)
-    judge_errors: list[str] = Field(default_factory=list)
+    judge_errors: int = 0  # invalid Judge decisions (messages in trace.jsonl)
     result: FlowResult | None = None
 
     def all_requests(self) -> list[Request]:

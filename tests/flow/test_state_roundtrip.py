@@ -1,0 +1,113 @@
+"""Every state type through a real SqliteSaver on disk, read back in a fresh process: same class,
+same value (no silent plain dicts), with and without LANGGRAPH_STRICT_MSGPACK."""
+
+from __future__ import annotations
+
+import os
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+from pydantic import BaseModel
+
+from worlds_flow.checkpoint import open_saver
+from worlds_flow.config import CheckpointConfig
+from worlds_flow.errors import ConfigError
+from worlds_flow.graph import compile_graph
+from worlds_flow.state import STATE_TYPES, FlowState, check_schema
+
+HERE = Path(__file__).parent
+
+READER = r"""
+import sys
+sys.path.insert(0, sys.argv[2])
+from samples import sample_values
+from worlds_flow.checkpoint import open_saver
+from worlds_flow.config import CheckpointConfig
+from worlds_flow.graph import compile_graph
+from worlds_flow.state import check_schema
+from pydantic import BaseModel
+
+want = sample_values()
+with open_saver(CheckpointConfig(path=sys.argv[1])) as saver:
+    got = compile_graph(saver).get_state({"configurable": {"thread_id": "roundtrip"}}).values
+check_schema(dict(got))
+
+def same(a, b, path):
+    assert type(a) is type(b), f"{path}: {type(a).__name__} != {type(b).__name__}"
+    if isinstance(a, dict):
+        assert a.keys() == b.keys(), path
+        for k in a:
+            same(a[k], b[k], f"{path}.{k}")
+    elif isinstance(a, (list, tuple)):
+        assert len(a) == len(b), path
+        for i, (x, y) in enumerate(zip(a, b)):
+            same(x, y, f"{path}[{i}]")
+    elif isinstance(a, BaseModel):
+        for f in type(a).model_fields:
+            same(getattr(a, f), getattr(b, f), f"{path}.{f}")
+    else:
+        assert a == b, f"{path}: {a!r} != {b!r}"
+
+for key, value in want.items():
+    same(got[key], value, key)
+print("ROUNDTRIP-OK", len(want))
+"""
+
+
+def _write(db: Path) -> None:
+    sys.path.insert(0, str(HERE))
+    from samples import sample_values
+
+    with open_saver(CheckpointConfig(path=str(db))) as saver:
+        g = compile_graph(saver)
+        g.update_state({"configurable": {"thread_id": "roundtrip"}}, sample_values(),
+                       as_node="finalize")
+
+
+@pytest.mark.parametrize("strict", ["true", "false"])
+def test_every_state_type_roundtrips_in_fresh_process(tmp_path: Path, strict: str) -> None:
+    db = tmp_path / "ck.sqlite"
+    _write(db)
+    env = {**os.environ, "LANGGRAPH_STRICT_MSGPACK": strict}
+    out = subprocess.run([sys.executable, "-c", READER, str(db), str(HERE)], env=env,
+                         capture_output=True, text=True, timeout=120)
+    assert out.returncode == 0, out.stderr[-3000:]
+    assert "ROUNDTRIP-OK" in out.stdout
+    assert "Deserializing unregistered type" not in out.stderr
+    assert "Blocked deserialization" not in out.stderr
+
+
+def test_sample_covers_every_state_type() -> None:
+    sys.path.insert(0, str(HERE))
+    from samples import sample_values
+
+    seen: set[type] = set()
+
+    def walk(v: object) -> None:
+        if isinstance(v, dict):
+            for x in v.values():
+                walk(x)
+        elif isinstance(v, list | tuple):
+            for x in v:
+                walk(x)
+        elif isinstance(v, BaseModel):
+            seen.add(type(v))
+            for f in type(v).model_fields:
+                walk(getattr(v, f))
+
+    values = sample_values()
+    walk(values)
+    missing = {t.__name__ for t in STATE_TYPES if t is not FlowState} - {t.__name__ for t in seen}
+    assert not missing, f"sample lacks {missing}"
+    assert set(values) == set(FlowState.model_fields) - {"schema_version", "pending_verdicts",
+                                                          "pass_index", "extensions_used",
+                                                          "aborted"}
+
+
+def test_older_schema_version_is_refused_clearly() -> None:
+    with pytest.raises(ConfigError, match="schema_version 0.*no migration"):
+        check_schema({"schema_version": 0, "run_id": "x"})
+    with pytest.raises(ConfigError, match="plain dict"):
+        check_schema({"schema_version": 1, "result": {"status": "committed"}})
