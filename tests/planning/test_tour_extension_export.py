@@ -109,3 +109,24 @@ def _check_round_trip(m, tour, home: Pose, hold: float) -> None:
         assert (float(x), float(y)) == pytest.approx((s.view.x, s.view.y), abs=0.01)
         assert it.alt == pytest.approx(s.view.alt - home.z)
         assert it.params[0] == pytest.approx(hold)
+
+
+def test_wpl_loads_in_pymavlink_waypoint_loader(tmp_path) -> None:
+    """pymavlink's MAVWPLoader is what MAVProxy's `wp load` uses: it must accept the file."""
+    from pymavlink import mavwp
+
+    tour = _tour()
+    path = write_wpl(tmp_path / "t.txt", tour, FRAME, Pose(x=0, y=0, z=0), hold_s=2.0)
+    loader = mavwp.MAVWPLoader()
+    assert loader.load(str(path)) == len(tour.stops) + 1  # home + one waypoint per stop
+    lon, lat = FRAME.to_wgs84([s.view.x for s in tour.stops], [s.view.y for s in tour.stops])
+    for k, s in enumerate(tour.stops, start=1):
+        w = loader.wp(k)
+        assert (w.seq, w.command, w.frame) == (
+            k,
+            MAV_CMD_NAV_WAYPOINT,
+            MAV_FRAME_GLOBAL_RELATIVE_ALT,
+        )
+        # MISSION_ITEM carries float32 coordinates (~1e-5 deg at London's latitude).
+        assert abs(w.x - lat[k - 1]) < 1e-5 and abs(w.y - lon[k - 1]) < 1e-5
+        assert w.z == pytest.approx(s.view.alt, abs=1e-3) and w.param1 == pytest.approx(2.0)
