@@ -22,7 +22,7 @@ from pydantic import BaseModel, ConfigDict
 from worlds_flow.errors import PlanningError, UnknownIdError
 from worlds_flow.planning.contract import Contract
 from worlds_flow.planning.cover import solve_cover
-from worlds_flow.planning.order import solve_open_path
+from worlds_flow.planning.order import path_length, solve_open_path
 from worlds_flow.planning.views import (
     Candidates,
     ObjectTargets,
@@ -159,7 +159,10 @@ def _ordered_stops(
                 origin=origin,
             )
         )
-    return tuple(stops), res.method, res.optimal, res.length_m
+    # Length of the stops as recorded (rounded to mm), so it matches what a replay measures.
+    flown = np.array([[s.view.x, s.view.y, s.view.alt] for s in stops]).reshape(-1, 3)
+    length = path_length((start.x, start.y, start.z), flown, list(range(len(stops))))
+    return tuple(stops), res.method, res.optimal, length
 
 
 @dataclass(frozen=True)
