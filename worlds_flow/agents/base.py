@@ -67,6 +67,7 @@ class AgentsConfig(BaseModel):
     grounding_turns: int = Field(60, gt=0)
     stop_turns: int = Field(6, gt=0)
     examiner_turns: int = Field(16, gt=0)
+    judge_turns: int = Field(16, gt=0)
     # --- shared behaviour ------------------------------------------------------------------------
     examiner: bool = Field(True, description="False = the no-Examiner ablation")
     max_candidates: int = Field(8, gt=0)

@@ -92,6 +92,8 @@ class HeuristicReasoner:
         cand_ids = {c.object_id for c in record.candidates}
         seen = {n.source for n in record.evidence}
         notes: list[EvidenceNote] = list(record.evidence)
+        absent = not record.interpretation.in_prior
+        target_cls = record.interpretation.target_class
 
         def note(object_id: str, text: str, weight: float, source: str) -> None:
             if source in seen or not sws.exists(object_id):
@@ -108,7 +110,11 @@ class HeuristicReasoner:
             w = (W_VISUAL if v.source == "visual" else W_GEOMETRIC) * v.confidence
             src = f"{v.request_id}@{v.observation_ref}"
             q = mine[v.request_id].question if v.request_id in mine else v.request_id
-            note(v.object_id, f"{v.outcome.value}: {q}", _SIGN[v.outcome] * w, src)
+            named_other = bool(v.other_object_id and v.other_object_id != v.object_id)
+            # For a target the map cannot hold, a PASS at a context object (the lot) is evidence
+            # for the object it names (the vehicle), and only a little for the lot itself.
+            w_self = w * (0.3 if absent and named_other and v.outcome is Outcome.PASS else 1.0)
+            note(v.object_id, f"{v.outcome.value}: {q}", _SIGN[v.outcome] * w_self, src)
             if v.other_object_id and v.other_object_id != v.object_id:
                 credit = w * (1.0 if v.outcome is Outcome.PASS else 0.6)
                 note(v.other_object_id, f"satisfies {v.request_id} per the Examiner", credit,
@@ -131,7 +137,12 @@ class HeuristicReasoner:
                 o = sws.get(oid)
                 scored[oid] = Candidate(object_id=oid, score=round(w, 4),
                                         justification=f"added from evidence: {o.label()}")
-        ranked = tuple(sorted(scored.values(), key=lambda c: (-c.score, c.object_id)))
+        def is_target(oid: str) -> bool:
+            return bool(absent and target_cls and sws.get(oid).is_a(target_cls))
+
+        # Once an object of an absent target's class has support, it leads the context objects.
+        ranked = tuple(sorted(scored.values(), key=lambda c: (
+            -(is_target(c.object_id) and c.score > 0), -c.score, c.object_id)))
         return record.model_copy(update={"candidates": ranked, "evidence": tuple(notes)})
 
     def _runtime_evidence(self, record: ReasonerRecord, sws: StructuredWorldState, note) -> None:

@@ -1,0 +1,126 @@
+"""Heuristic Reasoner on the hand-built world: grounding, Ask, seeds, update, id validation."""
+
+from __future__ import annotations
+
+from worlds_flow.agents.base import AgentsConfig, make_agents
+from worlds_flow.agents.geometry import parse_geo
+from worlds_flow.agents.heuristic_reasoner import cite
+from worlds_flow.records import Candidate, Outcome, Verdict
+from worlds_flow.sws.records import AgentRecordStore
+from worlds_flow.sws.runtime import Detection, PerceptionWriter, RuntimeLayer
+
+
+def _plan(sws, text: str, seed: int = 0, **cfg):
+    agents = make_agents(AgentsConfig(**cfg))
+    return agents.reasoner.plan(text, sws, reasoner_id=f"r{seed}", seed=seed), agents
+
+
+def test_ground_named_anchor_and_relation(sws) -> None:
+    rec, agents = _plan(sws, "the church west of Hotel Alpha")
+    anchors = {a.phrase: a for a in rec.interpretation.anchors}
+    assert anchors["Hotel Alpha"].object_ids == ("osm:way/1",)
+    assert rec.leading is not None and rec.leading.object_id == "osm:way/2"
+    assert "west of Hotel Alpha: pass" in rec.leading.justification
+    assert agents.usage.as_dict()["reasoner"]["requests"] == 1
+
+
+def test_ground_road_keeps_all_segments(sws) -> None:
+    rec, _ = _plan(sws, "a house on Priory Road")
+    ids = next(a.object_ids for a in rec.interpretation.anchors if a.phrase == "Priory Road")
+    assert set(ids) == {"osm:way/7", "osm:way/8"}
+
+
+def test_absent_target_is_grounded_through_context(sws) -> None:
+    rec, _ = _plan(sws, "find my red SUV in the parking lot next to Hotel Alpha")
+    assert not rec.interpretation.in_prior
+    assert rec.leading is not None and rec.leading.object_id == "osm:way/3"  # the adjacent lot
+    assert rec.context_ids and rec.context_ids[0] == "osm:way/3"
+    vis = [r for r in rec.requests if r.kind == "visual" and r.object_id == "osm:way/3"]
+    assert vis and vis[0].concept == "red suv" and "red suv" in vis[0].question
+
+
+def test_requests_name_existing_objects_and_parse(sws) -> None:
+    for text in ("the church west of Hotel Alpha", "a house with a red roof north of Hotel Alpha",
+                 "the building between St Mary and the parking lot next to Hotel Alpha",
+                 "a white van on Mill Lane"):
+        rec, _ = _plan(sws, text)
+        assert rec.valid, text
+        for r in rec.requests:
+            assert sws.exists(r.object_id)
+            assert r.request_id.startswith(f"{rec.reasoner_id}:q")
+            if r.kind == "geometric":
+                spec = parse_geo(r.question)
+                assert spec is not None and all(sws.exists(i) for i in spec[1])
+    rec, _ = _plan(sws, "a house with a red roof north of Hotel Alpha")
+    assert rec.leading.object_id == "osm:way/5"
+    assert any(r.concept == "red roof" and r.object_id == "osm:way/5" for r in rec.requests)
+
+
+def test_seeds_diversify_deterministically(sws) -> None:
+    text = "a car parked next to the Kiosk"  # two kiosks of equal name and size
+    picks = {s: _plan(sws, text, seed=s)[0] for s in range(6)}
+    leads = {next(a.object_ids for a in r.interpretation.anchors)[0] for r in picks.values()}
+    assert leads == {"osm:way/10", "osm:way/11"}
+    again = _plan(sws, text, seed=3)[0]
+    assert again == picks[3]
+
+
+def test_unknown_id_is_returned_and_never_stored(sws) -> None:
+    store = AgentRecordStore(sws)
+    kept, errors = cite(store, "r0", [Candidate(object_id="osm:way/3", score=0.5, justification="x"),
+                                      Candidate(object_id="osm:way/33", score=0.9, justification="y")])
+    assert [c.object_id for c in kept] == ["osm:way/3"]
+    assert errors and "osm:way/33" in errors[0] and "did you mean" in errors[0]
+    assert [c.object_id for c in store.record("r0").candidates] == ["osm:way/3"]
+
+
+def test_plan_drops_a_cited_unknown_id(sws, monkeypatch) -> None:
+    import worlds_flow.agents.heuristic_reasoner as hr
+
+    real = hr.ground
+
+    def bad_ground(*a, **k):
+        g = real(*a, **k)
+        g.candidates.insert(0, Candidate(object_id="osm:way/404", score=1.0, justification="bad"))
+        return g
+
+    monkeypatch.setattr(hr, "ground", bad_ground)
+    rec, _ = _plan(sws, "the church west of Hotel Alpha")
+    assert "osm:way/404" not in {c.object_id for c in rec.candidates}
+    assert any("osm:way/404" in u for u in rec.unresolved)
+
+
+def _with_red_suv(sws, at=(30.0, 10.0)):
+    x, y = at
+    det = Detection(concept="red suv", cls="vehicle", subtype="suv", attributes={"colour": "red"},
+                    footprint_wkt=f"POLYGON(({x-1} {y-2},{x+1} {y-2},{x+1} {y+2},{x-1} {y+2},"
+                                  f"{x-1} {y-2}))", score=0.9, observation_ref="p0s0")
+    layer, ids = PerceptionWriter().apply(RuntimeLayer(), [det])
+    return sws.with_runtime(layer), ids[0], det
+
+
+def test_update_promotes_the_object_a_verdict_names(sws) -> None:
+    rec, agents = _plan(sws, "find my red SUV in the parking lot next to Hotel Alpha")
+    sws2, rt, _det = _with_red_suv(sws)
+    q = next(r for r in rec.requests if r.object_id == "osm:way/3" and r.kind == "visual")
+    v = Verdict(request_id=q.request_id, object_id="osm:way/3", observation_ref="p0s0",
+                outcome=Outcome.PASS, confidence=0.9, other_object_id=rt)
+    new = agents.reasoner.update(rec, [v], sws2)
+    assert new.leading.object_id == rt
+    assert any(n.object_id == rt for n in new.evidence)
+    # idempotent: the same verdict again adds nothing
+    again = agents.reasoner.update(new, [v], sws2)
+    assert len(again.evidence) == len(new.evidence)
+
+
+def test_update_without_examiner_uses_perception_only(sws) -> None:
+    rec, agents = _plan(sws, "find my red SUV in the parking lot next to Hotel Alpha",
+                        examiner=False)
+    sws2, rt, _ = _with_red_suv(sws)
+    q = next(r for r in rec.requests if r.kind == "visual")
+    v = Verdict(request_id=q.request_id, object_id=q.object_id, observation_ref="p0s0",
+                outcome=Outcome.FAIL, confidence=1.0)
+    new = agents.reasoner.update(rec, [v], sws2)
+    assert all(n.source != f"{q.request_id}@p0s0" for n in new.evidence)  # visual ignored
+    assert any(n.source == f"runtime:{rt}" and n.weight > 0 for n in new.evidence)
+    assert new.leading.object_id in (rt, "osm:way/3")
