@@ -92,9 +92,9 @@ def held_karp(start: Sequence[float], pts: np.ndarray) -> tuple[int, ...]:
     for j in range(n):
         dp[1 << j, j] = d0[j]
     masks = np.arange(full)
-    popcount = np.array([bin(m).count("1") for m in range(full)]) if n <= 12 else None
-    if popcount is None:  # pragma: no cover - EXACT_MAX keeps n small
-        popcount = np.vectorize(lambda m: bin(m).count("1"))(masks)
+    popcount = np.zeros(full, dtype=np.int64)
+    for b in range(n):
+        popcount += (masks >> b) & 1
     bits = 1 << np.arange(n)
     dmt = dm.T  # dmt[j, i] = D[i, j]
     for k in range(2, n + 1):

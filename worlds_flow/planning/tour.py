@@ -29,7 +29,6 @@ from worlds_flow.planning.views import (
     Targets,
     _fit_alt,
     build_targets,
-    coverage_geometry,
     generate_candidates,
     map_area_of,
 )
@@ -297,16 +296,11 @@ def extension_stops(
                     UncoveredRequest(request_id=rid, object_id=obj.id, reason=info.reason)
                 )
             continue
-        g, _d = (
-            (info.geometry, info.smallest_m)
-            if info.geometry is not None
-            else coverage_geometry(obj, contract)
-        )
-        c = (
-            g.centroid
-            if g.geom_type not in ("Polygon", "MultiPolygon") or g.contains(g.centroid)
-            else g.representative_point()
-        )
+        g = info.geometry  # set whenever the object is coverable (clipped to the map area)
+        assert g is not None
+        c = g.centroid
+        if g.geom_type in ("Polygon", "MultiPolygon") and not g.contains(c):
+            c = g.representative_point()  # a point inside, as WorldObject.centroid does
         minx, miny, maxx, maxy = g.bounds
         half = max(abs(c.x - minx), abs(maxx - c.x), abs(c.y - miny), abs(maxy - c.y))
         a = float(_fit_alt(2.0 * half, contract))
