@@ -131,7 +131,9 @@ def _resolve(map_spec: str) -> str:
 @tour_app.command("plan")
 def plan_cmd(
     map_spec: MapArg,
-    requests_file: Annotated[Path, typer.Argument(help="REQUESTS.json (see `worlds tour --help`)")],
+    requests_file: Annotated[
+        Path, typer.Argument(help="REQUESTS.json: list of {object_id, question[, reasoner_id]}")
+    ],
     start: Annotated[
         str, typer.Option("--start", help="start pose x,y,z[,yaw] (local metres)")
     ] = "0,0,0",
@@ -145,7 +147,11 @@ def plan_cmd(
         bool, typer.Option("--takeoff", help="exports start with NAV_TAKEOFF")
     ] = False,
 ) -> None:
-    """Print the views, which requests each covers, the order, length and flight time."""
+    """Print the views, which requests each covers, the order, length and flight time.
+
+    REQUESTS.json: a JSON list of {"object_id": ..., "question": ...} with optional reasoner_id,
+    request_id, concept, kind (full Request records work as they are).
+    """
     from worlds_flow.planning.contract import load_contract
     from worlds_flow.planning.export import write_qgc_plan, write_wpl
     from worlds_flow.planning.tour import plan_tour
