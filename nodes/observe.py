@@ -14,7 +14,7 @@ from worlds_flow.state import FlowState, StopLog
 
 
 def observe(state: FlowState, runtime: Runtime[FlowContext]) -> dict[str, Any]:
-    from worlds_flow.perception import project
+    from worlds_flow.perception.project import project
 
     ctx = ctx_of(runtime)
     stop = state.stops[state.stop_cursor]

@@ -59,6 +59,7 @@ class RunResult:
     usage: dict[str, Any] = field(default_factory=dict)
     setup_s: float = 0.0  # building services (map, scene, agents) and loading the checkpoint
     stage_s: dict[str, float] = field(default_factory=dict)  # wall per stage, this process
+    calls: dict[str, int] = field(default_factory=dict)  # node calls made by this process
 
     def to_dict(self) -> dict[str, Any]:
         d = asdict(self)
@@ -112,27 +113,44 @@ def target_xy(cfg: MissionConfig, prior: Any, scene: Any = None) -> tuple[float,
     return None
 
 
+def _sensing(cfg: MissionConfig, prior: Any, scene: Any, contract: Any) -> tuple[Any, Any]:
+    """The observer and segmenter the perception config names (synthetic + OpenCV by default)."""
+    try:
+        from worlds_flow.perception import make_observer, make_segmenter  # type: ignore[attr-defined]
+    except ImportError:
+        from worlds_flow.perception.segment_cv import OpenCVSegmenter
+        from worlds_flow.sim.observers import SyntheticObserver
+
+        if cfg.perception:
+            raise ConfigError(
+                "perception settings need the perception factories",
+                where="perception",
+                fix="remove the perception section",
+            ) from None
+        return SyntheticObserver(prior, scene, contract), OpenCVSegmenter()
+    pcfg = cfg.perception_config()
+    return (make_observer(pcfg, prior=prior, scene=scene, contract=contract), make_segmenter(pcfg))
+
+
 def build_context(
-    cfg: MissionConfig, run: RunFolder, progress=None, prior: Any = None
+    cfg: MissionConfig, run: RunFolder, progress=None, prior: Any = None, agents: Any = None
 ) -> FlowContext:
-    """Services for one run, from the config's policy view (the scoring target removed)."""
+    """Services for one run, from the config's policy view (the scoring target removed).
+    ``agents`` replaces the configured backend (a custom AgentBackend from Python)."""
     from worlds_flow.agents.base import make_agents
-    from worlds_flow.perception import make_observer, make_segmenter
-    from worlds_flow.sim import generate_scene
+    from worlds_flow.sim.scene import generate_scene
 
     policy = cfg.policy_view()
     prior = prior if prior is not None else _prior(cfg)
     contract = cfg.contract.with_frame(prior.frame)
     scene = generate_scene(prior, cfg.mission.scene_seed)
-    pcfg = cfg.perception_config()
-    observer = make_observer(pcfg, prior=prior, scene=scene, contract=contract)
-    segmenter = make_segmenter(pcfg)
+    observer, segmenter = _sensing(cfg, prior, scene, contract)
     return FlowContext(
         cfg=policy,
         prior=prior,
         observer=observer,
         segmenter=segmenter,
-        agents=make_agents(cfg.agents),
+        agents=agents if agents is not None else make_agents(cfg.agents),
         contract=contract,
         planner=cfg.planner,
         run=run,
@@ -229,6 +247,7 @@ def _finish(
         usage=ctx.agents.usage.as_dict(),
         setup_s=round(ctx.setup_s, 4),
         stage_s={k: round(v, 4) for k, v in ctx.stage_s.items()},
+        calls=dict(ctx.calls),
     )
     run.write_result(result.to_dict())
     try:
@@ -260,8 +279,10 @@ def run_mission(
     *,
     overrides: list[str] | None = None,
     progress=None,
+    agents: Any = None,
 ) -> RunResult:
-    """Run one mission to its end (or return the stored result of a finished run)."""
+    """Run one mission to its end (or return the stored result of a finished run).
+    ``agents``: an AgentBackend to use instead of the configured one (Python callers only)."""
     if not isinstance(cfg, MissionConfig):
         cfg = load_config(cfg, overrides)
     elif overrides:
@@ -276,7 +297,7 @@ def run_mission(
                 where="--run-id",
                 fix="pick a new run id, or `worlds resume` / `worlds fork` it",
             )
-        return resume(run_id, progress=progress)
+        return resume(run_id, progress=progress, agents=agents)
     t0 = time.perf_counter()
     prior = _prior(cfg)
     run.create(
@@ -291,7 +312,7 @@ def run_mission(
             "schema_version": STATE_SCHEMA_VERSION,
         },
     )
-    ctx = build_context(cfg, run, progress, prior=prior)
+    ctx = build_context(cfg, run, progress, prior=prior, agents=agents)
     ctx.setup_s = time.perf_counter() - t0
     launched = [f"r{i}" for i in range(cfg.flow.reasoners.launched)]
     inp = {
@@ -328,7 +349,7 @@ def _load_run(run_id: str) -> tuple[RunFolder, MissionConfig]:
     return run, cfg
 
 
-def resume(run_id: str, *, progress=None) -> RunResult:
+def resume(run_id: str, *, progress=None, agents: Any = None) -> RunResult:
     """Continue an interrupted run from its last checkpoint; a finished run is returned as is."""
     run, cfg = _load_run(run_id)
     stored = run.result()
@@ -337,7 +358,7 @@ def resume(run_id: str, *, progress=None) -> RunResult:
         r.reused = True
         return r
     t0 = time.perf_counter()
-    ctx = build_context(cfg, run, progress)
+    ctx = build_context(cfg, run, progress, agents=agents)
     manifest = run.manifest()
     if manifest.get("prior_hash") not in (None, ctx.prior.content_hash):
         raise ConfigError(
@@ -380,6 +401,7 @@ def fork(
     *,
     new_run_id: str | None = None,
     progress=None,
+    agents: Any = None,
 ) -> RunResult:
     """Run on from a past checkpoint of ``run_id`` with changed settings, as a new run (thread)."""
     run, cfg = _load_run(run_id)
@@ -429,7 +451,7 @@ def fork(
                 "forked_from": provenance,
             },
         )
-        ctx = build_context(new_cfg, new, progress, prior=prior)
+        ctx = build_context(new_cfg, new, progress, prior=prior, agents=agents)
         # Copy the checkpoint (and its pending writes) into the new thread: an exact branch point.
         meta = {**dict(src.metadata), **_meta(new_cfg, ctx, new_id, provenance), "source": "fork"}
         dst = saver.put(_thread(new_id), src.checkpoint, meta, src.checkpoint["channel_versions"])
@@ -542,8 +564,9 @@ def inspect_run(run_id: str, *, history: bool = True) -> dict[str, Any]:
         "stops": [_jsonable(s) for s in values.get("stop_logs") or []],
         "verdicts_by_stop": verdicts_by_stop,
         "decisions": _jsonable(values.get("decisions") or []),
-        "judge_errors": [e.get("error") for e in run.read_trace()
-                         if e.get("node") == "judge" and e.get("error")],
+        "judge_errors": [
+            e.get("error") for e in run.read_trace() if e.get("node") == "judge" and e.get("error")
+        ],
         "result": run.result() or _jsonable(values.get("result")),
         "history": hist,
         "checkpoint_stats": stats,
