@@ -296,7 +296,7 @@ def set_of_mark_views(
     views = [img]
     rows, cols = np.nonzero(fp)
     if rows.size:
-        pad = max(32, int(0.25 * max(rows.ptp(), cols.ptp())))
+        pad = max(32, int(0.25 * max(np.ptp(rows), np.ptp(cols))))
         r0, r1 = max(0, rows.min() - pad), min(shape[0], rows.max() + pad)
         c0, c1 = max(0, cols.min() - pad), min(shape[1], cols.max() + pad)
         if (r1 - r0) * (c1 - c0) < 0.6 * shape[0] * shape[1]:

@@ -1,0 +1,168 @@
+"""Heuristic Examiner on drawn and rendered images; heuristic Judge on weighted evidence."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from worlds_flow.agents.base import AgentsConfig, make_agents
+from worlds_flow.agents.heuristic_examiner import HeuristicExaminer, footprint_mask
+from worlds_flow.perception import lexicon
+from worlds_flow.records import (
+    Candidate,
+    Interpretation,
+    Observation,
+    Outcome,
+    ReasonerRecord,
+    Request,
+    Verdict,
+    View,
+)
+from worlds_flow.sws.runtime import Detection, PerceptionWriter, RuntimeLayer
+
+GSD = 0.25
+
+
+def _obs(cx: float, cy: float, alt: float = 30.0, ref: str = "p0s0") -> Observation:
+    px = int(round(2 * alt / GSD))
+    return Observation(ref=ref, view=View(view_id=ref, x=cx, y=cy, alt=alt), image_path="mem",
+                       sha256="0", width_px=px, height_px=px, x_min=cx - alt, y_max=cy + alt,
+                       gsd_m=GSD)
+
+
+def _req(oid: str, q: str, concept: str | None, rid: str = "r0:q1") -> Request:
+    return Request(request_id=rid, reasoner_id="r0", object_id=oid, question=q, concept=concept)
+
+
+def _grade(sws, oid, reqs, obs, image, dets=()):
+    return HeuristicExaminer().grade(instruction="x", object_id=oid, requests=reqs, sws=sws,
+                                     observation=obs, image=image, detections=list(dets),
+                                     memory=[])
+
+
+def test_roof_colour_pass_and_fail_on_a_drawn_image(sws) -> None:
+    obs = _obs(10, 10)
+    img = np.full((obs.height_px, obs.width_px, 3), 128, np.uint8)
+    hotel = sws.get("osm:way/1")
+    img[footprint_mask(hotel.footprint, obs, img.shape[:2])] = lexicon.COLOUR_BY_NAME["red"].rgb
+    red = _req("osm:way/1", "Is the roof red?", "red roof", "r0:q1")
+    blue = _req("osm:way/1", "Is the roof blue?", "blue roof", "r0:q2")
+    v_red, v_blue = _grade(sws, "osm:way/1", [red, blue], obs, img)
+    assert v_red.outcome is Outcome.PASS and v_red.confidence > 0.8
+    assert v_blue.outcome is Outcome.FAIL
+    # out of view: UNKNOWN, never a guess
+    far = _obs(300, 300)
+    (v,) = _grade(sws, "osm:way/1", [red], far, np.zeros((far.height_px, far.width_px, 3), np.uint8))
+    assert v.outcome is Outcome.UNKNOWN
+
+
+def _det(x: float, y: float, colour: str) -> Detection:
+    return Detection(concept=f"{colour} suv", cls="vehicle", subtype="suv",
+                     attributes={"colour": colour}, score=0.8, observation_ref="p0s0",
+                     footprint_wkt=f"POLYGON(({x-1} {y-2},{x+1} {y-2},{x+1} {y+2},{x-1} {y+2},"
+                                   f"{x-1} {y-2}))")
+
+
+def test_vehicle_presence_names_the_detected_node(sws) -> None:
+    obs = _obs(30, 10)
+    img = np.zeros((obs.height_px, obs.width_px, 3), np.uint8)
+    q = _req("osm:way/3", "Is there a red suv in the lot?", "red suv")
+    layer, ids = PerceptionWriter().apply(RuntimeLayer(), [_det(30, 10, "red"),
+                                                           _det(10, 30, "red")])
+    sws2 = sws.with_runtime(layer)
+    dets = list(zip(ids, [_det(30, 10, "red"), _det(10, 30, "red")], strict=True))
+    (v,) = _grade(sws2, "osm:way/3", [q], obs, img, dets)
+    assert v.outcome is Outcome.PASS and v.other_object_id == ids[0]
+    # only a blue SUV in the lot and the red one elsewhere: FAIL, naming the red one
+    layer, ids = PerceptionWriter().apply(RuntimeLayer(), [_det(30, 10, "blue"),
+                                                           _det(10, 30, "red")])
+    dets = list(zip(ids, [_det(30, 10, "blue"), _det(10, 30, "red")], strict=True))
+    (v,) = _grade(sws.with_runtime(layer), "osm:way/3", [q], obs, img, dets)
+    assert v.outcome is Outcome.FAIL and v.other_object_id == ids[1]
+
+
+def test_roof_colour_on_a_synthetic_render(prior, sws, tmp_path) -> None:
+    from worlds_flow.sim.observers import SyntheticObserver
+    from worlds_flow.sim.scene import generate_scene
+
+    scene = generate_scene(prior, seed=3)
+    roof = scene.roofs.get("osm:way/12")
+    assert roof is not None
+    obs, image = SyntheticObserver(prior, scene).observe(
+        View(view_id="v", x=80.0, y=-10.0, alt=20.0), ref="p0s0", out_dir=tmp_path)
+    fam = lexicon.colour_family(roof.colour)
+    other = next(f for f in ("blue", "green", "red", "white") if f != fam)
+    good = _req("osm:way/12", "roof colour?", f"{fam} roof", "r0:q1")
+    bad = _req("osm:way/12", "roof colour?", f"{other} roof", "r0:q2")
+    v_good, v_bad = _grade(sws, "osm:way/12", [good, bad], obs, image)
+    assert v_good.outcome is Outcome.PASS, v_good.rationale
+    assert v_bad.outcome is Outcome.FAIL, v_bad.rationale
+
+
+# --- Judge ---------------------------------------------------------------------------------------
+def _record(rid: str, ids: list[str], in_prior: bool = True, cls: str = "building"):
+    return ReasonerRecord(
+        reasoner_id=rid, seed=0,
+        interpretation=Interpretation(target="t", target_class=cls, in_prior=in_prior),
+        candidates=tuple(Candidate(object_id=i, score=0.5, justification="") for i in ids))
+
+
+def _v(rid: str, oid: str, out: Outcome, conf: float, other: str | None = None,
+       source: str = "visual") -> Verdict:
+    return Verdict(request_id=rid, object_id=oid, observation_ref="p0s0", outcome=out,
+                   confidence=conf, other_object_id=other, source=source)  # type: ignore[arg-type]
+
+
+def test_judge_picks_best_weighted_evidence_over_the_vote(sws) -> None:
+    judge = make_agents().judge
+    recs = [_record("r0", ["osm:way/5", "osm:way/6"]), _record("r1", ["osm:way/5", "osm:way/6"])]
+    vs = [_v("r0:q1", "osm:way/5", Outcome.FAIL, 0.9), _v("r0:q2", "osm:way/6", Outcome.PASS, 0.9)]
+    d = judge.decide(instruction="x", records=recs, verdicts=vs, sws=sws, pass_index=0,
+                     extensions_left=2)
+    assert d.action == "commit" and d.target_id == "osm:way/6"
+    assert d.target_xy == sws.get("osm:way/6").centroid
+    assert d.ranking[0].object_id == "osm:way/6"
+
+
+def test_judge_extends_when_undecided_and_commits_when_out_of_extensions(sws) -> None:
+    judge = make_agents().judge
+    recs = [_record("r0", ["osm:way/5", "osm:way/6"]), _record("r1", ["osm:way/6", "osm:way/5"])]
+    vs = [_v("r0:q1", "osm:way/5", Outcome.UNKNOWN, 0.3)]
+    d = judge.decide(instruction="x", records=recs, verdicts=vs, sws=sws, pass_index=0,
+                     extensions_left=1)
+    assert d.action == "extend" and set(d.extension_object_ids) == {"osm:way/5", "osm:way/6"}
+    d = judge.decide(instruction="x", records=recs, verdicts=vs, sws=sws, pass_index=1,
+                     extensions_left=0)
+    assert d.action == "commit" and d.target_id in ("osm:way/5", "osm:way/6")
+
+
+def test_judge_selects_a_runtime_node_named_by_the_examiner(sws) -> None:
+    layer, ids = PerceptionWriter().apply(RuntimeLayer(), [_det(30, 10, "red")])
+    sws2 = sws.with_runtime(layer)
+    recs = [_record("r0", ["osm:way/3", "osm:way/4"], in_prior=False, cls="vehicle")]
+    vs = [_v("r0:q1", "osm:way/3", Outcome.PASS, 0.9, other=ids[0])]
+    d = make_agents().judge.decide(instruction="x", records=recs, verdicts=vs, sws=sws2,
+                                   pass_index=0, extensions_left=2)
+    assert d.action == "commit" and d.target_id == ids[0]  # absent from every initial ranking
+
+
+def test_no_examiner_switch_ignores_visual_verdicts(sws) -> None:
+    recs = [_record("r0", ["osm:way/5", "osm:way/6"]), _record("r1", ["osm:way/5", "osm:way/6"])]
+    vs = [_v("r0:q1", "osm:way/6", Outcome.PASS, 1.0),
+          _v("r0:q2", "osm:way/5", Outcome.PASS, 0.9, source="geometric")]
+    with_ex = make_agents().judge.decide(instruction="x", records=recs, verdicts=vs, sws=sws,
+                                         pass_index=0, extensions_left=0)
+    no_ex = make_agents(AgentsConfig(examiner=False)).judge.decide(
+        instruction="x", records=recs, verdicts=vs, sws=sws, pass_index=0, extensions_left=0)
+    assert with_ex.target_id == "osm:way/6"
+    assert no_ex.target_id == "osm:way/5"
+
+
+def test_judge_tighter_only_admits_supported_objects_and_never_extends(sws) -> None:
+    recs = [_record("r0", ["osm:way/5", "osm:way/6"])]
+    vs = [_v("r0:q2", "osm:way/6", Outcome.PASS, 0.3)]
+    d = make_agents().judge.decide(instruction="x", records=recs, verdicts=vs, sws=sws,
+                                   pass_index=0, extensions_left=2, tighter=True)
+    assert d.action == "commit" and d.target_id == "osm:way/6" and d.via == "judge_tight"
+    empty = make_agents().judge.decide(instruction="x", records=[], verdicts=[], sws=sws,
+                                       pass_index=0, extensions_left=2)
+    assert empty.action == "none" and empty.target_id is None
