@@ -1,0 +1,391 @@
+"""The offline segmenter: colour and shape rules over the concept lexicon, on pixels only.
+
+Every pixel gets a palette colour name (`lexicon.label_colours`, a Lab nearest-prototype lookup
+table). Per object kind:
+
+- vehicles: connected regions of one colour group (thin lines removed by an opening, holes such as
+  windows filled) whose minimum rotated rectangle has a vehicle's size (1.3-3 m wide, 2.8-13.5 m
+  long), is filled to >= 72 % and (unless the body is black) shows dark glass inside; the type
+  comes from the measured size (length + 2 x width, then length), the colour from the majority of
+  body pixels;
+- pools: compact cyan / light-blue regions of 6-2500 m2;
+- trees: dark-green canopies of 3-2000 m2;
+- courts: rectangular regions of a court colour (green, blue, terracotta, orange) of 150-3500 m2
+  with white line markings inside;
+- parking lots: areas covered by thin white stall lines (closed into one region);
+- roofs: compact regions (>= 15 m2) of one colour group; the roof shape is estimated from the
+  shading of the planes inside (see `regions.roof_shape`).
+
+Sizes need the image scale: pass ``gsd_m`` (metres per pixel); without it the contract's source
+GSD (0.1 m) is assumed. Work happens at about 0.1 m per pixel (larger images are reduced first), so
+a 2016 px view costs the same at every altitude. The segmenter never sees the scene truth.
+"""
+
+from __future__ import annotations
+
+import logging
+from collections.abc import Sequence
+from dataclasses import dataclass
+
+import cv2
+import numpy as np
+
+from worlds_flow.perception.lexicon import (
+    COLOUR_NAMES,
+    ConceptSpec,
+    colour_matches,
+    label_colours,
+    parse_concept,
+)
+from worlds_flow.perception.types import Instance, SegmentResult, check_inputs
+from worlds_flow.planning.contract import ObservationGeometry
+
+log = logging.getLogger(__name__)
+WORK_GSD_M = 0.1
+_IDX = {n: i for i, n in enumerate(COLOUR_NAMES)}
+
+# Colour groups a region is grown in: shades that blur into each other at object edges, but never
+# a ground colour (asphalt is dark gray, pavements light gray, lawns light green).
+VEHICLE_GROUPS: tuple[tuple[str, ...], ...] = (
+    ("black",), ("gray",), ("silver",), ("white",), ("red", "dark red"), ("orange",),
+    ("yellow",), ("beige",), ("brown",), ("green",), ("blue", "dark blue"), ("light blue",),
+    ("purple",), ("pink",), ("cyan",), ("terracotta",), ("olive",),
+)
+ROOF_GROUPS: tuple[tuple[str, ...], ...] = (
+    ("dark gray",), ("gray",), ("light gray",), ("silver", "white"),
+    ("red", "dark red", "terracotta"), ("brown",), ("beige",), ("green", "olive"),
+    ("orange",), ("blue", "dark blue", "light blue"),
+)
+COURT_COLOURS = ("green", "blue", "terracotta", "orange")
+
+
+def vehicle_type_from_size(length_m: float, width_m: float) -> str:
+    """Vehicle type from its measured body size (metres)."""
+    s = length_m + 2.0 * width_m
+    if s < 8.5:
+        return "car"
+    if s < 9.45:
+        return "suv"
+    if length_m < 6.5:
+        return "van"
+    if length_m < 10.0:
+        return "truck"
+    return "bus"
+
+
+@dataclass
+class _Blob:
+    """A candidate region at working scale: filled mask in its bbox, stats, colour."""
+
+    crop: np.ndarray  # bool, filled
+    bbox: tuple[int, int, int, int]  # working-scale c0, r0, c1, r1
+    colour: str
+    length_m: float
+    width_m: float
+    fill: float
+    inner_dark: float
+    inner_white: float
+    area_m2: float
+
+
+def _lut(names: Sequence[str]) -> np.ndarray:
+    lut = np.zeros(256, dtype=np.uint8)
+    for n in names:
+        lut[_IDX[n]] = 255
+    return lut
+
+
+class OpenCVSegmenter:
+    """Colour/shape rules with the lexicon; see the module doc. Stateless and thread-safe."""
+
+    name = "opencv"
+
+    def __init__(self, default_gsd_m: float | None = None) -> None:
+        self.default_gsd_m = default_gsd_m or ObservationGeometry().gsd_m
+
+    # --- public ----------------------------------------------------------------------------
+    def segment(self, image: np.ndarray, concepts: Sequence[str], *,
+                gsd_m: float | None = None) -> SegmentResult:
+        check_inputs(image, concepts)
+        gsd = float(gsd_m or self.default_gsd_m)
+        specs: list[ConceptSpec] = []
+        unsupported: list[str] = []
+        for c in concepts:
+            spec = parse_concept(str(c))
+            if spec is None:
+                unsupported.append(str(c))
+                log.warning("concept %r is not in the lexicon: reported as unsupported", c)
+                continue
+            if spec.ignored:
+                log.info("concept %r: words %s are not used by the opencv segmenter", c,
+                         list(spec.ignored))
+            specs.append(spec)
+        if not specs:
+            return SegmentResult([], unsupported)
+        ctx = _Context(image, gsd)
+        instances: list[Instance] = []
+        for spec in specs:
+            instances += self._segment_spec(ctx, spec)
+        return SegmentResult(instances, unsupported)
+
+    # --- per kind --------------------------------------------------------------------------
+    def _segment_spec(self, ctx: _Context, spec: ConceptSpec) -> list[Instance]:
+        out: list[Instance] = []
+        if spec.kind == "vehicle":
+            for b in ctx.vehicles():
+                vtype = vehicle_type_from_size(b.length_m, b.width_m)
+                if spec.subtype and vtype != spec.subtype:
+                    continue
+                if not spec.accepts_colour(b.colour):
+                    continue
+                score = 0.55 + 0.25 * min(1.0, max(0.0, (b.fill - 0.72) / 0.2)) + (
+                    0.15 if b.inner_dark >= 0.05 or b.colour == "black" else 0.0)
+                out.append(ctx.instance(spec, b, "vehicle", vtype, min(score, 0.95), {
+                    "colour": b.colour, "vehicle_type": vtype,
+                    "length_m": f"{b.length_m:.2f}", "width_m": f"{b.width_m:.2f}"}))
+        elif spec.kind == "pool":
+            for b in ctx.pools():
+                if spec.accepts_colour(b.colour):
+                    out.append(ctx.instance(spec, b, "swimming_pool", None,
+                                            min(0.95, 0.5 + 0.45 * b.fill), {"colour": b.colour}))
+        elif spec.kind == "tree":
+            for b in ctx.trees():
+                out.append(ctx.instance(spec, b, "tree", None, 0.7, {"colour": b.colour}))
+        elif spec.kind == "court":
+            for b in ctx.courts():
+                if spec.accepts_colour(b.colour):
+                    out.append(ctx.instance(spec, b, "pitch", spec.subtype,
+                                            min(0.95, 0.5 + 0.4 * b.fill), {"colour": b.colour}))
+        elif spec.kind == "parking":
+            for b in ctx.parking():
+                out.append(ctx.instance(spec, b, "parking", None, 0.6, {}))
+        elif spec.kind == "roof":
+            from worlds_flow.perception.regions import roof_shape_from_pixels
+
+            for b in ctx.roofs():
+                if not spec.accepts_colour(b.colour):
+                    continue
+                c0, r0, c1, r1 = b.bbox
+                shape, conf = roof_shape_from_pixels(ctx.work[r0:r1, c0:c1], b.crop)
+                if spec.subtype and shape != spec.subtype:
+                    continue
+                out.append(ctx.instance(spec, b, "building", shape, 0.5 + 0.3 * conf,
+                                        {"colour": b.colour, "roof_shape": shape}))
+        return out
+
+
+class _Context:
+    """Per-image working state, shared by the concepts of one call (labels computed once)."""
+
+    def __init__(self, image: np.ndarray, gsd: float) -> None:
+        self.image = image
+        self.gsd = gsd
+        h, w = image.shape[:2]
+        self.s = max(1, int(WORK_GSD_M / gsd + 0.25))
+        if self.s > 1:
+            self.work = cv2.resize(image, (w // self.s, h // self.s), interpolation=cv2.INTER_AREA)
+        else:
+            self.work = image
+        self.wg = gsd * (w / self.work.shape[1])
+        self.labels = label_colours(self.work)
+        self._cache: dict[str, list[_Blob]] = {}
+
+    # blobs ----------------------------------------------------------------------------------
+    def _blobs(self, groups: Sequence[Sequence[str]], *, min_m2: float, max_m2: float,
+               open_px: int, max_extent_m: float) -> list[_Blob]:
+        out: list[_Blob] = []
+        px2 = self.wg * self.wg
+        kernel = np.ones((open_px, open_px), np.uint8) if open_px > 1 else None
+        black = self.labels == _IDX["black"]
+        white = self.labels == _IDX["white"]
+        for group in groups:
+            mask = _lut(group)[self.labels]
+            if kernel is not None:
+                mask = cv2.morphologyEx(mask, cv2.MORPH_OPEN, kernel)
+            n, cc, stats, _ = cv2.connectedComponentsWithStats(mask, connectivity=4)
+            if n <= 1:
+                continue
+            area_m2 = stats[1:, cv2.CC_STAT_AREA] * px2
+            ext = np.maximum(stats[1:, cv2.CC_STAT_WIDTH], stats[1:, cv2.CC_STAT_HEIGHT]) * self.wg
+            ok = np.flatnonzero((area_m2 >= min_m2 * 0.7) & (area_m2 <= max_m2) &
+                                (ext <= max_extent_m))
+            for k in ok + 1:
+                x, y, bw, bh = (int(v) for v in stats[k, :4])
+                comp = cc[y:y + bh, x:x + bw] == k
+                filled = _fill_holes(comp)
+                farea = int(filled.sum())
+                if farea * px2 < min_m2:
+                    continue
+                cnts, _ = cv2.findContours(filled.astype(np.uint8), cv2.RETR_EXTERNAL,
+                                           cv2.CHAIN_APPROX_SIMPLE)
+                (_, _), (rw, rh), _ = cv2.minAreaRect(max(cnts, key=cv2.contourArea))
+                rw, rh = rw + 1.0, rh + 1.0
+                length, width = max(rw, rh) * self.wg, min(rw, rh) * self.wg
+                labs = self.labels[y:y + bh, x:x + bw]
+                names, counts = np.unique(labs[comp], return_counts=True)
+                colour = COLOUR_NAMES[int(names[np.argmax(counts)])]
+                inner = filled & ~comp
+                out.append(_Blob(
+                    crop=filled, bbox=(x, y, x + bw, y + bh), colour=colour, length_m=length,
+                    width_m=width, fill=farea / max(rw * rh, 1.0),
+                    inner_dark=float((black[y:y + bh, x:x + bw] & inner).sum()) / farea,
+                    inner_white=float((white[y:y + bh, x:x + bw] & filled).sum()) / farea,
+                    area_m2=farea * px2))
+        return out
+
+    def vehicles(self) -> list[_Blob]:
+        """Vehicle bodies: connected components over the union of vehicle colours (body and dark
+        glass together), then size, fill and glass tests per region. A region too large to be a
+        vehicle (a body touching a paint line, say) is opened by ~0.4 m, which removes thin lines
+        and their blended fringes, and its parts are tested again."""
+        if "vehicle" not in self._cache:
+            names = sorted({n for g in VEHICLE_GROUPS for n in g})
+            mask = _lut(names)[self.labels]
+            k = max(2, int(round(0.4 / self.wg)))
+            blobs = self._components(mask, min_m2=3.5, max_m2=36.0, max_extent_m=14.5,
+                                     split_open_px=k)
+            self._cache["vehicle"] = [b for b in blobs if _is_vehicle(b)]
+        return self._cache["vehicle"]
+
+    def _components(self, mask: np.ndarray, *, min_m2: float, max_m2: float,
+                    max_extent_m: float, split_open_px: int = 0, x0: int = 0,
+                    y0: int = 0) -> list[_Blob]:
+        px2 = self.wg * self.wg
+        n, cc, stats, _ = cv2.connectedComponentsWithStats(mask, connectivity=4)
+        if n <= 1:
+            return []
+        area_m2 = stats[1:, cv2.CC_STAT_AREA] * px2
+        ext = np.maximum(stats[1:, cv2.CC_STAT_WIDTH], stats[1:, cv2.CC_STAT_HEIGHT]) * self.wg
+        ok = (area_m2 >= min_m2) & (area_m2 <= max_m2) & (ext <= max_extent_m)
+        out: list[_Blob] = []
+        for k in np.flatnonzero(ok) + 1:
+            x, y, bw, bh = (int(v) for v in stats[k, :4])
+            blob = self._blob(cc[y:y + bh, x:x + bw] == k, x + x0, y + y0)
+            if split_open_px and not _is_vehicle(blob):
+                out += self._split(cc[y:y + bh, x:x + bw] == k, x + x0, y + y0, min_m2, max_m2,
+                                   max_extent_m, split_open_px)
+            else:
+                out.append(blob)
+        if split_open_px:
+            big = np.flatnonzero(~ok & (area_m2 <= 60 * max_m2) & (ext <= 12 * max_extent_m)) + 1
+            for k in big:
+                x, y, bw, bh = (int(v) for v in stats[k, :4])
+                out += self._split(cc[y:y + bh, x:x + bw] == k, x + x0, y + y0, min_m2, max_m2,
+                                   max_extent_m, split_open_px)
+        return out
+
+    def _split(self, comp: np.ndarray, x: int, y: int, min_m2: float, max_m2: float,
+               max_extent_m: float, k: int) -> list[_Blob]:
+        opened = cv2.morphologyEx(comp.astype(np.uint8) * 255, cv2.MORPH_OPEN,
+                                  np.ones((k, k), np.uint8))
+        return self._components(opened, min_m2=min_m2, max_m2=max_m2,
+                                max_extent_m=max_extent_m, x0=x, y0=y)
+
+    def _blob(self, comp: np.ndarray, x: int, y: int) -> _Blob:
+        """Measure one region (``comp``: its mask in its bbox at (x, y), working scale)."""
+        bh, bw = comp.shape
+        filled = _fill_holes(comp)
+        farea = int(filled.sum())
+        cnts, _ = cv2.findContours(filled.astype(np.uint8), cv2.RETR_EXTERNAL,
+                                   cv2.CHAIN_APPROX_SIMPLE)
+        (_, _), (rw, rh), _ = cv2.minAreaRect(max(cnts, key=cv2.contourArea))
+        rw, rh = rw + 1.0, rh + 1.0
+        labs = self.labels[y:y + bh, x:x + bw][comp]
+        counts = np.bincount(labs, minlength=len(COLOUR_NAMES))
+        colour = COLOUR_NAMES[int(np.argmax(counts))]
+        dark = float(counts[_IDX["black"]]) / max(len(labs), 1) if colour != "black" else 0.0
+        return _Blob(crop=filled, bbox=(x, y, x + bw, y + bh), colour=colour,
+                     length_m=max(rw, rh) * self.wg, width_m=min(rw, rh) * self.wg,
+                     fill=farea / max(rw * rh, 1.0), inner_dark=dark, inner_white=0.0,
+                     area_m2=farea * self.wg * self.wg)
+
+    def pools(self) -> list[_Blob]:
+        if "pool" not in self._cache:
+            blobs = self._blobs((("cyan", "light blue"),), min_m2=6.0, max_m2=2500.0,
+                                open_px=3, max_extent_m=120.0)
+            self._cache["pool"] = [b for b in blobs if b.fill >= 0.6]
+        return self._cache["pool"]
+
+    def trees(self) -> list[_Blob]:
+        if "tree" not in self._cache:
+            self._cache["tree"] = self._blobs((("dark green",),), min_m2=3.0, max_m2=2000.0,
+                                              open_px=3, max_extent_m=80.0)
+        return self._cache["tree"]
+
+    def courts(self) -> list[_Blob]:
+        if "court" not in self._cache:
+            blobs = self._blobs([(c,) for c in COURT_COLOURS], min_m2=150.0, max_m2=3500.0,
+                                open_px=3, max_extent_m=90.0)
+            self._cache["court"] = [b for b in blobs if b.fill >= 0.8 and b.inner_white >= 0.004]
+        return self._cache["court"]
+
+    def roofs(self) -> list[_Blob]:
+        if "roof" not in self._cache:
+            blobs = self._blobs(ROOF_GROUPS, min_m2=15.0, max_m2=6000.0, open_px=5,
+                                max_extent_m=150.0)
+            self._cache["roof"] = [b for b in blobs if b.fill >= 0.7 and b.inner_white < 0.01]
+        return self._cache["roof"]
+
+    def parking(self) -> list[_Blob]:
+        if "parking" not in self._cache:
+            white = _lut(("white", "silver"))[self.labels]
+            k = max(3, int(round(0.5 / self.wg)) | 1)
+            thin = cv2.subtract(white, cv2.morphologyEx(white, cv2.MORPH_OPEN,
+                                                        np.ones((k, k), np.uint8)))
+            d = max(3, int(round(1.6 / self.wg)) | 1)
+            region = cv2.morphologyEx(thin, cv2.MORPH_CLOSE, np.ones((d, d), np.uint8))
+            n, cc, stats, _ = cv2.connectedComponentsWithStats(region, connectivity=8)
+            out = []
+            px2 = self.wg * self.wg
+            for i in range(1, n):
+                x, y, bw, bh, a = (int(v) for v in stats[i])
+                if a * px2 < 40.0:
+                    continue
+                comp = _fill_holes(cc[y:y + bh, x:x + bw] == i)
+                lines = thin[y:y + bh, x:x + bw] > 0
+                if lines.sum() < 0.04 * comp.sum():  # a few stray lines are not a lot
+                    continue
+                out.append(_Blob(comp, (x, y, x + bw, y + bh), "white", bw * self.wg,
+                                 bh * self.wg, 1.0, 0.0, float(lines.mean()), a * px2))
+            self._cache["parking"] = out
+        return self._cache["parking"]
+
+    # output ---------------------------------------------------------------------------------
+    def instance(self, spec: ConceptSpec, b: _Blob, cls: str, subtype: str | None,
+                 score: float, attrs: dict[str, str]) -> Instance:
+        """Scale a working-scale blob back to a full-resolution instance."""
+        h, w = self.image.shape[:2]
+        c0, r0, c1, r1 = b.bbox
+        fx = w / self.work.shape[1]
+        fy = h / self.work.shape[0]
+        C0, R0 = int(round(c0 * fx)), int(round(r0 * fy))
+        C1, R1 = min(w, int(round(c1 * fx))), min(h, int(round(r1 * fy)))
+        if (fx, fy) == (1.0, 1.0):
+            crop = b.crop
+        else:
+            up = cv2.resize(b.crop.astype(np.uint8) * 255, (C1 - C0, R1 - R0),
+                            interpolation=cv2.INTER_LINEAR)
+            crop = up > 127
+        attrs = {**attrs, "concept_kind": spec.kind}
+        return Instance(spec.text, cls, subtype, attrs, crop, float(score), (C0, R0, C1, R1),
+                        (h, w))
+
+
+def _is_vehicle(b: _Blob) -> bool:
+    return (1.3 <= b.width_m <= 3.0 and 2.8 <= b.length_m <= 13.5
+            and b.length_m / b.width_m >= 1.6 and b.fill >= 0.72 and 3.5 <= b.area_m2 <= 36.0
+            and (b.colour == "black" or b.inner_dark >= 0.04))
+
+
+def _fill_holes(comp: np.ndarray) -> np.ndarray:
+    """Fill interior holes of a binary region (windows, court lines) via its outer contours."""
+    m = comp.astype(np.uint8)
+    cnts, _ = cv2.findContours(m, cv2.RETR_EXTERNAL, cv2.CHAIN_APPROX_SIMPLE)
+    out = np.zeros_like(m)
+    cv2.drawContours(out, cnts, -1, 1, thickness=cv2.FILLED)
+    return out.astype(bool) | comp
+
+
+def colour_answers(asked: str, observed: str) -> bool:
+    """Re-exported for callers that grade colours of instances (see `lexicon.colour_matches`)."""
+    return colour_matches(asked, observed)
