@@ -15,6 +15,7 @@ import time
 from collections.abc import Iterator, Sequence
 from contextlib import contextmanager
 from dataclasses import dataclass, field
+from pathlib import Path
 from typing import TYPE_CHECKING, Literal, Protocol, runtime_checkable
 
 import numpy as np
@@ -78,6 +79,30 @@ class AgentsConfig(BaseModel):
     commit_min_score: float = Field(0.35, ge=0.0, description="Judge: score needed to commit while "
                                     "extensions are left")
     prompts_dir: str | None = Field(None, description="folder of role prompts (default: prompts/)")
+
+
+def load_agents_config(path: str | Path) -> AgentsConfig:
+    """An AgentsConfig from a YAML file (configs/models/*.yaml); errors name the key."""
+    import yaml
+    from pydantic import ValidationError
+
+    p = Path(path)
+    if not p.is_file():
+        raise ConfigError("no such agents config file", where=str(p),
+                          fix="pass e.g. configs/models/heuristic.yaml")
+    try:
+        doc = yaml.safe_load(p.read_text(encoding="utf-8")) or {}
+    except yaml.YAMLError as e:
+        raise ConfigError(f"not valid YAML: {e}", where=str(p)) from e
+    if not isinstance(doc, dict):
+        raise ConfigError("expected a mapping of AgentsConfig fields", where=str(p))
+    try:
+        return AgentsConfig.model_validate(doc)
+    except ValidationError as e:
+        err = e.errors()[0]
+        key = ".".join(str(x) for x in err["loc"])
+        raise ConfigError(err["msg"], where=f"{p}: {key}",
+                          fix="see worlds_flow.agents.base.AgentsConfig for the fields") from e
 
 
 # --------------------------------------------------------------------------------------------
@@ -299,6 +324,7 @@ __all__ = [
     "RoleUsage",
     "Usage",
     "check_id",
+    "load_agents_config",
     "make_agents",
     "validate_decision",
     "validate_record",

@@ -102,6 +102,8 @@ def _resolve_generic(sws: StructuredWorldState, a: ParsedAnchor,
         for o, s in find_objects(sws, cls=a.head_class, near=anchor.id, within_m=radius,
                                  limit=10):
             d = s.distance_m or 0.0
+            if o.subtype == "underground":  # not visible from above
+                continue
             if o.id not in out or d < out[o.id][0]:
                 out[o.id] = (d, o)
     return [o for _d, o in sorted(out.values(), key=lambda t: (t[0], t[1].id))][:3]
