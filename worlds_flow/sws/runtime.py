@@ -2,14 +2,24 @@
 perception").
 
 A `RuntimeLayer` is an immutable, serialisable snapshot (it lives in the LangGraph state). The only
-way to get a new one is `PerceptionWriter.apply(layer, detections)`, which the perception step holds;
-agents get read access through the SWS facade and have no method that changes a fact.
+way to get a new one is `PerceptionWriter.apply(layer, detections)`, which the perception step
+holds; agents get read access through the SWS facade and have no method that changes a fact.
 
-Merge rule (documented, tested): a detection merges into an existing runtime node when both have
-the same class, compatible subtypes (equal, or either unknown), and either their footprints overlap
-with IoU >= ``MERGE_IOU`` or their centroids lie within ``max(MERGE_MIN_DIST_M, MERGE_SIZE_FACTOR *
-sqrt(smaller area))`` metres. Among several matches the nearest wins. Detections are never merged
-into prior features: the prior layer is not an input of the writer.
+Merge rule (documented, tested): a detection merges into an existing runtime node when
+
+1. both have the same class, compatible subtypes (equal, or either unknown) and compatible colours
+   (same colour family, or either unknown: a red car is never merged into a blue one);
+2. the node has no evidence from the detection's own observation yet (two instances in one image
+   are two objects; duplicates inside an image are the segmenter's NMS to remove);
+3. and either their footprints overlap with IoU >= ``MERGE_IOU``, or their centroids lie within
+   ``clamp(MERGE_SIZE_FACTOR * sqrt(smaller area), MERGE_MIN_DIST_M, MERGE_MAX_DIST_M)`` metres
+   (for two cars 1 m; neighbours in a parking row, 2.5-3 m apart, stay apart).
+
+Among several matches the highest IoU wins, then the nearest. Unmatched detections create new nodes.
+A merge refines the node: its footprint becomes the one of the stronger evidence (score x count),
+shifted to the evidence-weighted centroid; confidence is combined by noisy-OR; observation refs,
+concepts and attributes accumulate. Detections are never merged into prior features: the prior
+layer is not an input of the writer.
 """
 
 from __future__ import annotations
@@ -26,9 +36,10 @@ from shapely.geometry.base import BaseGeometry
 from worlds_flow.sws.model import EvidenceSummary, Provenance, WorldObject
 
 RUNTIME_SCHEMA_VERSION = 1
-MERGE_IOU = 0.25
-MERGE_MIN_DIST_M = 2.5
-MERGE_SIZE_FACTOR = 0.5
+MERGE_IOU = 0.3
+MERGE_MIN_DIST_M = 1.0
+MERGE_MAX_DIST_M = 5.0
+MERGE_SIZE_FACTOR = 0.35
 
 
 def _wkt(geom: BaseGeometry) -> str:
@@ -107,7 +118,29 @@ class RuntimeLayer(BaseModel):
 
 
 def _match_radius(a: BaseGeometry, b: BaseGeometry) -> float:
-    return max(MERGE_MIN_DIST_M, MERGE_SIZE_FACTOR * math.sqrt(max(min(a.area, b.area), 0.0)))
+    r = MERGE_SIZE_FACTOR * math.sqrt(max(min(a.area, b.area), 0.0))
+    return min(MERGE_MAX_DIST_M, max(MERGE_MIN_DIST_M, r))
+
+
+def _colour_family(attrs: dict[str, str]) -> str | None:
+    c = attrs.get("colour")
+    if not c:
+        return None
+    from worlds_flow.perception.lexicon import colour_family
+
+    return colour_family(c) or c
+
+
+def compatible(node: RuntimeNode, det: Detection) -> bool:
+    """Rule parts 1 and 2 of the module doc (class, subtype, colour, not the same observation)."""
+    if node.cls != det.cls:
+        return False
+    if node.subtype and det.subtype and node.subtype != det.subtype:
+        return False
+    a, b = _colour_family(node.attributes), _colour_family(det.attributes)
+    if a and b and a != b:
+        return False
+    return det.observation_ref not in node.evidence.observation_refs
 
 
 def _iou(a: BaseGeometry, b: BaseGeometry) -> float:
@@ -124,23 +157,25 @@ class PerceptionWriter:
     def apply(
         self, layer: RuntimeLayer, detections: Iterable[Detection]
     ) -> tuple[RuntimeLayer, list[str]]:
-        """Merge detections into the layer. Returns the new layer and, per detection, its node id."""
+        """Merge detections into the layer; return the new layer and each detection's node id."""
         nodes: list[RuntimeNode] = list(layer.nodes)
+        geoms: list[BaseGeometry] = [n.footprint for n in nodes]  # parsed once per call
         next_index = layer.next_index
         assigned: list[str] = []
         for det in detections:
             geom = det.footprint
-            best: tuple[float, int] | None = None
+            best: tuple[float, float, int] | None = None  # (-iou, dist, index)
+            reach = geom.buffer(MERGE_MAX_DIST_M)
             for i, node in enumerate(nodes):
-                if node.cls != det.cls:
+                ngeom = geoms[i]
+                if not reach.intersects(ngeom) or not compatible(node, det):
                     continue
-                if node.subtype and det.subtype and node.subtype != det.subtype:
-                    continue
-                ngeom = node.footprint
+                iou = _iou(ngeom, geom)
                 dist = ngeom.centroid.distance(geom.centroid)
-                if _iou(ngeom, geom) >= MERGE_IOU or dist <= _match_radius(ngeom, geom):
-                    if best is None or dist < best[0]:
-                        best = (dist, i)
+                if iou >= MERGE_IOU or dist <= _match_radius(ngeom, geom):
+                    key = (-iou, dist, i)
+                    if best is None or key < best:
+                        best = key
             if best is None:
                 node = RuntimeNode(
                     id=f"rt:{next_index}",
@@ -157,16 +192,18 @@ class PerceptionWriter:
                 )
                 next_index += 1
                 nodes.append(node)
+                geoms.append(geom)
                 assigned.append(node.id)
             else:
-                i = best[1]
+                i = best[2]
                 nodes[i] = _merge(nodes[i], det, geom)
+                geoms[i] = nodes[i].footprint
                 assigned.append(nodes[i].id)
         return RuntimeLayer(nodes=tuple(nodes), next_index=next_index), assigned
 
 
 def _merge(node: RuntimeNode, det: Detection, geom: BaseGeometry) -> RuntimeNode:
-    """Refine a node with one more observation: confidence-weighted footprint, noisy-OR confidence."""
+    """Refine a node with one more observation: weighted footprint, noisy-OR confidence."""
     ev = node.evidence
     w_old = max(ev.confidence, 1e-3) * ev.observation_count
     w_new = max(det.score, 1e-3)

@@ -1,0 +1,100 @@
+"""Perception settings (the ``perception:`` section of a mission YAML) and the service factories."""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Any, Literal
+
+from pydantic import BaseModel, ConfigDict, Field, model_validator
+
+from worlds_flow.errors import ConfigError
+
+
+class _Strict(BaseModel):
+    model_config = ConfigDict(extra="forbid", frozen=True)
+
+
+class SceneDensity(_Strict):
+    """Scene generator knobs (see `sim.scene.DEFAULT_DENSITY`)."""
+
+    parking_occupancy: float = Field(0.55, ge=0, le=1)
+    street_parking: float = Field(1.0, ge=0, le=3)
+    pool_prob: float = Field(0.2, ge=0, le=1)
+    park_trees_per_ha: float = Field(40.0, ge=0)
+    forest_trees_per_ha: float = Field(120.0, ge=0)
+    grass_trees_per_ha: float = Field(8.0, ge=0)
+    street_trees: float = Field(0.35, ge=0, le=1)
+    park_courts: float = Field(0.15, ge=0, le=1)
+
+
+class Sam3Settings(_Strict):
+    model_path: str | None = Field(None, description="local Sam3Model folder (from_pretrained)")
+    tile_px: int = Field(1008, gt=0)
+    overlap: float = Field(0.2, ge=0, lt=1)
+    nms_iou: float = Field(0.5, gt=0, le=1)
+    score_threshold: float = Field(0.5, ge=0, le=1)
+    device: str = "cpu"
+
+
+class PerceptionConfig(_Strict):
+    observer: Literal["synthetic", "geotiff"] = "synthetic"
+    geotiff_path: str | None = None
+    segmenter: Literal["opencv", "sam3"] = "opencv"
+    sam3: Sam3Settings = Sam3Settings()
+    image_format: Literal["png", "jpeg"] = "png"
+    scene: SceneDensity = SceneDensity()
+
+    @model_validator(mode="after")
+    def _geotiff(self) -> PerceptionConfig:
+        if self.observer == "geotiff" and not self.geotiff_path:
+            raise ValueError("observer: geotiff needs geotiff_path")
+        if self.segmenter == "sam3" and not self.sam3.model_path:
+            raise ValueError("segmenter: sam3 needs sam3.model_path (a local Sam3Model folder)")
+        return self
+
+
+def load_perception_config(path: str | Path) -> PerceptionConfig:
+    import yaml
+    from pydantic import ValidationError
+
+    p = Path(path)
+    try:
+        doc: Any = yaml.safe_load(p.read_text()) or {}
+        return PerceptionConfig.model_validate(doc.get("perception", doc))
+    except (OSError, yaml.YAMLError) as e:
+        raise ConfigError(f"cannot read the perception config ({e})", where=str(p),
+                          fix="pass a readable YAML file") from e
+    except ValidationError as e:
+        err = e.errors()[0]
+        raise ConfigError(err["msg"], where=f"{p}: perception." + ".".join(
+            str(x) for x in err["loc"]), fix="see configs/perception/default.yaml") from e
+
+
+def make_observer(cfg: PerceptionConfig, prior: Any, scene: Any = None, contract: Any = None):
+    """The observer the config names (synthetic needs the scene; geotiff the raster path)."""
+    from worlds_flow.planning.contract import Contract
+
+    contract = contract or Contract().with_frame(prior.frame)
+    if cfg.observer == "geotiff":
+        from worlds_flow.sim.observers import GeoTiffObserver
+
+        return GeoTiffObserver(cfg.geotiff_path or "", prior.frame, contract, cfg.image_format)
+    from worlds_flow.sim.observers import SyntheticObserver
+    from worlds_flow.sim.scene import generate_scene
+
+    if scene is None:
+        scene = generate_scene(prior, 0, **cfg.scene.model_dump())
+    return SyntheticObserver(prior, scene, contract, image_format=cfg.image_format)
+
+
+def make_segmenter(cfg: PerceptionConfig):
+    if cfg.segmenter == "sam3":
+        from worlds_flow.perception.sam3 import Sam3Segmenter
+
+        s = cfg.sam3
+        return Sam3Segmenter.from_pretrained(s.model_path or "", tile_px=s.tile_px,
+                                             overlap=s.overlap, nms_iou=s.nms_iou,
+                                             score_threshold=s.score_threshold, device=s.device)
+    from worlds_flow.perception.segment_cv import OpenCVSegmenter
+
+    return OpenCVSegmenter()
