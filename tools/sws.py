@@ -33,7 +33,8 @@ def find_objects(
 ) -> list[tuple[WorldObject, ObjectSummary]]:
     """`sws.find` returning the objects with their summaries (score, distance, bearing).
 
-    ``near=id`` is shorthand for ``relation="near", anchors=[id]`` (footprint distance <= within_m)."""
+    ``near=id`` is shorthand for ``relation="near", anchors=[id]`` (footprint distance <=
+    within_m)."""
     if near is not None:
         filters.setdefault("relation", "near")
         filters["anchors"] = [near] if isinstance(near, str) else list(near)

@@ -5,12 +5,12 @@ from __future__ import annotations
 import json
 
 import pytest
+from worlds_flow.prompts import PROMPT_NAMES, load_prompt, load_prompts, prompt_hashes
+from worlds_flow.tools.sws import run_find, run_inspect, run_record
 
 from worlds_flow.cli import main
 from worlds_flow.errors import AgentError, ConfigError
-from worlds_flow.prompts import PROMPT_NAMES, load_prompt, load_prompts, prompt_hashes
 from worlds_flow.sws.records import AgentRecordStore
-from worlds_flow.tools.sws import run_find, run_inspect, run_record
 
 
 def test_agents_interpret_cli_json(capsys) -> None:

@@ -51,7 +51,8 @@ def test_roof_colour_pass_and_fail_on_a_drawn_image(sws) -> None:
     assert v_blue.outcome is Outcome.FAIL
     # out of view: UNKNOWN, never a guess
     far = _obs(300, 300)
-    (v,) = _grade(sws, "osm:way/1", [red], far, np.zeros((far.height_px, far.width_px, 3), np.uint8))
+    dark = np.zeros((far.height_px, far.width_px, 3), np.uint8)
+    (v,) = _grade(sws, "osm:way/1", [red], far, dark)
     assert v.outcome is Outcome.UNKNOWN
 
 

@@ -67,8 +67,9 @@ def test_seeds_diversify_deterministically(sws) -> None:
 
 def test_unknown_id_is_returned_and_never_stored(sws) -> None:
     store = AgentRecordStore(sws)
-    kept, errors = cite(store, "r0", [Candidate(object_id="osm:way/3", score=0.5, justification="x"),
-                                      Candidate(object_id="osm:way/33", score=0.9, justification="y")])
+    kept, errors = cite(store, "r0", [
+        Candidate(object_id="osm:way/3", score=0.5, justification="x"),
+        Candidate(object_id="osm:way/33", score=0.9, justification="y")])
     assert [c.object_id for c in kept] == ["osm:way/3"]
     assert errors and "osm:way/33" in errors[0] and "did you mean" in errors[0]
     assert [c.object_id for c in store.record("r0").candidates] == ["osm:way/3"]

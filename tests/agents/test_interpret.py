@@ -1,4 +1,4 @@
-"""Interpret: crafted instructions (colour + type + relation + named anchor) and real CityNav text."""
+"""Interpret: crafted instructions (colour, type, relation, named anchor) and real CityNav text."""
 
 from __future__ import annotations
 

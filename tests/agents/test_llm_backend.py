@@ -68,7 +68,8 @@ def test_plan_with_tools_rejects_unknown_ids_and_stores_none(sws) -> None:
     ground_msgs = model.seen[4]
     tool_out = [m.content for m in ground_msgs if isinstance(m, ToolMessage)]
     assert '"osm:way/1"' in tool_out[0]
-    assert "unknown object id 'osm:way/999'" in tool_out[1] and "nothing was recorded" in tool_out[1]
+    assert "unknown object id 'osm:way/999'" in tool_out[1]
+    assert "nothing was recorded" in tool_out[1]
     errors = [m.content for m in model.seen[5] if isinstance(m, HumanMessage)]
     assert any("osm:way/33" in str(e) and "did you mean" in str(e) for e in errors)
     u = agents.usage.as_dict()

@@ -157,7 +157,8 @@ def ground(
         g.relation_used[a.phrase] = rel
         g.anchors.append(Anchor(phrase=a.phrase, relation=rel, object_ids=tuple(
             o.id for o in g.anchor_objects.get(a.phrase, ()))))
-    grounded = [(a, g.anchor_objects[a.phrase]) for a in parse.anchors if a.phrase in g.anchor_objects]
+    grounded = [(a, g.anchor_objects[a.phrase]) for a in parse.anchors
+                if a.phrase in g.anchor_objects]
     if interp.in_prior and interp.target_class is not None:
         pool = _target_pool(sws, interp, grounded, turns, radius_m, max_candidates)
         scored = [_score_candidate(o, interp, grounded, g.relation_used, sws) for o in pool]
@@ -184,7 +185,7 @@ def _target_pool(sws: StructuredWorldState, interp: Interpretation,
     cls = interp.target_class
     assert cls is not None
     pool: dict[str, WorldObject] = {}
-    for a, objs in grounded:
+    for _a, objs in grounded:
         # A named anchor of the target's own class may be the target itself ("Peterhouse Chapel").
         for o in objs[:1]:
             if o.cls == cls or cls in (o.tags.get("building"), o.subtype):

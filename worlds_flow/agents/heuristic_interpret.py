@@ -1,14 +1,15 @@
 """Interpret (heuristic backend): a lexicon-and-rule reading of an instruction (paper §III-C).
 
-It finds what is sought (the first object noun of the instruction with its modifiers), the features
-that distinguish it (colour, vehicle type, roof colour/shape, size, shape), the anchors that locate it
-(a relation phrase followed by a noun phrase: named places such as "Priory Road" or the "One Stop
-building", or generic ones such as "the parking lot"), alternative readings where the language is
-ambiguous (two colours, an unnamed "in front of"), and short segmentation concepts ("red suv").
+It finds what is sought (the first object noun of the instruction with its modifiers), the
+features that distinguish it (colour, vehicle type, roof colour/shape, size, shape), the anchors
+that locate it (a relation phrase followed by a noun phrase: named places such as "Priory Road"
+or the "One Stop building", or generic ones such as "the parking lot"), alternative readings where
+the language is ambiguous (two colours, an unnamed "in front of"), and short segmentation concepts
+("red suv").
 
-Vocabulary (colour words, vehicle types, roof shapes) comes from the perception lexicon when it is
-installed (`worlds_flow.perception.lexicon`), so that the concepts the Reasoners propose are the ones
-the segmenter knows; the small tables below only fill what that lexicon does not define.
+Colour words and vehicle types come from the perception lexicon (`worlds_flow.perception.lexicon`),
+so the concepts the Reasoners propose are the ones the segmenter knows; the tables below only add
+what that lexicon does not define (prior object nouns, relations, sizes, shapes).
 """
 
 from __future__ import annotations
@@ -464,7 +465,7 @@ def _is_det(w: _Tok) -> bool:
 
 
 def _noun_phrase(toks: list[_Tok], start: int, text: str) -> tuple[str, int, bool, tuple | None]:
-    """The noun phrase starting at `start`: (phrase, end index, named?, (class, subtype) of head)."""
+    """The noun phrase at `start`: (phrase, end index, named?, (class, subtype) of its head)."""
     end = _clause_end(toks, start)
     words = toks[start:end]
     # Drop leading determiners ("One" in "One Stop building" is a name, not a determiner).
@@ -606,11 +607,12 @@ def parse_instruction(text: str) -> Parse:
         words = [w for w in phrase.lower().split() if w not in _STOP]
         if not words:
             continue
-        if tgt_i is not None and toks[tgt_i].start >= m.start() + len(m.group(0)) and not named:
-            # A relation before the target's own noun ("Next to the school, a red car") still counts;
-            # a generic phrase equal to the target itself does not.
-            if head is not None and (p.target_class, p.target_subtype) == head:
-                continue
+        # A relation before the target's own noun ("Next to the school, a red car") still counts;
+        # a generic phrase equal to the target itself does not.
+        before_target = tgt_i is not None and toks[tgt_i].start >= m.start() + len(m.group(0))
+        if before_target and not named and head is not None and (
+                p.target_class, p.target_subtype) == head:
+            continue
         if rel in ("on", "at") and head is not None and head[0] == "road":
             rel = "along"
         if head is not None and head[0] == "vehicle":
@@ -728,7 +730,8 @@ def concepts_for(p: Parse) -> tuple[str, ...]:
 def interpret(text: str, *, seed: int = 0) -> tuple[Interpretation, Parse]:
     """The Interpretation record (anchors not yet grounded) and the raw parse.
 
-    The seed picks which alternative reading leads (e.g. which of two colours), deterministically."""
+    The seed picks which alternative reading leads (e.g. which of two colours), deterministically.
+    """
     p = parse_instruction(text)
     attrs = dict(p.attributes)
     readings = list(p.readings)

@@ -337,7 +337,7 @@ class LLMReasoner(_Role):
                                    max_invalid=self.cfg.max_invalid_replies, role="reasoner",
                                    usage=self.usage, bind=bind)
         interp_json = interp_out.model_dump_json()
-        # --- Ground (find / inspect / record) ------------------------------------------------------
+        # --- Ground (find / inspect / record) ---------------------------------------------------
         store = AgentRecordStore(sws)
         tools = make_sws_tools(lambda: sws, store=store, agent_id=reasoner_id)
         msgs = self._system(self.prompts["reasoner_ground"].render(
@@ -371,9 +371,10 @@ class LLMReasoner(_Role):
             target_subtype=interp_out.target_subtype, attributes=interp_out.attributes,
             anchors=anchors, readings=tuple(interp_out.readings),
             concepts=tuple(interp_out.concepts[:8]), in_prior=interp_out.in_prior)
-        # --- Ask ------------------------------------------------------------------------------------
+        # --- Ask -----------------------------------------------------------------------------
         msgs = self._system(self.prompts["reasoner_ask"].render(
-            reasoner_id=reasoner_id, instruction=instruction, interpretation=interp.model_dump_json(),
+            reasoner_id=reasoner_id, instruction=instruction,
+            interpretation=interp.model_dump_json(),
             candidates=json.dumps([c.model_dump() for c in ranked]),
             geo_relations=", ".join(GEOMETRIC_RELATIONS), max_requests=self.cfg.max_requests))
 
@@ -477,8 +478,9 @@ class LLMExaminer(_Role):
         def check(o: ExamineOut) -> None:
             for i, v in enumerate(o.verdicts):
                 if v.request_id not in asked:
-                    raise AgentError(f"verdicts[{i}]: request {v.request_id!r} was not asked here",
-                                     where="examiner", fix=f"grade only: {', '.join(sorted(asked))}")
+                    raise AgentError(f"verdicts[{i}]: request {v.request_id!r} was not asked",
+                                     where="examiner",
+                                     fix=f"grade only: {', '.join(sorted(asked))}")
                 _ids_exist(sws, [v.other_object_id], f"verdicts[{i}].other_object_id")
 
         out = run_tool_loop(self.model, msgs, tools=make_sws_tools(lambda: sws),

@@ -137,8 +137,9 @@ def _keyword_baseline(text: str) -> bool:
 
 @bench_app.command("interpret")
 def bench_interpret_cmd(
-    file: Annotated[str | None, typer.Option("--file", help="descriptions JSON (default: "
-                                             "../shared/data/citynav/descriptions_dev.json)")] = None,
+    file: Annotated[str | None, typer.Option(
+        "--file", help="descriptions JSON (default: ../shared/data/citynav/descriptions_dev.json)"
+    )] = None,
     runs: Annotated[int, typer.Option("--runs", min=1, help="timing repetitions")] = 5,
     as_json: JsonOpt = False,
 ) -> None:
