@@ -26,7 +26,9 @@ def test_cache_hit_and_miss(small_world_path: Path, tmp_path: Path) -> None:
     for a, b in zip(first, second, strict=True):
         assert a.cls == b.cls and dict(a.tags) == dict(b.tags) and a.also == b.also
         assert shapely.equals_exact(a.footprint, b.footprint, 1e-9) and a.centroid == b.centroid
-    assert {r: dict(m) for r, m in second.relations.items()} == {r: dict(m) for r, m in first.relations.items()}
+    assert {r: dict(m) for r, m in second.relations.items()} == {
+        r: dict(m) for r, m in first.relations.items()
+    }
     assert second.stats["incomplete_ways"] == 1
     assert find(StructuredWorldState(second), name="Alpha House")[0].id == "osm:way/1"
     # changed options: miss
@@ -47,8 +49,14 @@ def test_cache_hit_and_miss(small_world_path: Path, tmp_path: Path) -> None:
 
 
 def test_geojson_round_trip(small_sws: StructuredWorldState, tmp_path: Path) -> None:
-    det = Detection(concept="car", cls="vehicle", subtype="car", footprint_wkt="POLYGON ((1 1, 3 1, 3 2, 1 2, 1 1))",
-                    score=0.7, observation_ref="p0s0")
+    det = Detection(
+        concept="car",
+        cls="vehicle",
+        subtype="car",
+        footprint_wkt="POLYGON ((1 1, 3 1, 3 2, 1 2, 1 1))",
+        score=0.7,
+        observation_ref="p0s0",
+    )
     layer, _ = PerceptionWriter().apply(small_sws.runtime, [det])
     sws = small_sws.with_runtime(layer)
     out = tmp_path / "sws.geojson"
@@ -60,13 +68,17 @@ def test_geojson_round_trip(small_sws: StructuredWorldState, tmp_path: Path) -> 
     assert set(by_id) == {o.id for o in sws.objects()}
     for o in sws.objects():
         f = by_id[o.id]
-        assert f["properties"]["class"] == o.cls and f["properties"]["provenance"] == str(o.provenance)
+        assert f["properties"]["class"] == o.cls and f["properties"]["provenance"] == str(
+            o.provenance
+        )
         g = shapely.from_geojson(json.dumps(f["geometry"]))
         lon, lat = shapely.get_coordinates(g).T
         x, y = sws.frame.to_local(lon, lat)
         back = shapely.set_coordinates(g, list(zip(x, y, strict=True)))
         assert back.geom_type == o.footprint.geom_type
-        assert shapely.hausdorff_distance(back, o.footprint) < 0.05  # within 5 cm after 7-decimal rounding
+        assert (
+            shapely.hausdorff_distance(back, o.footprint) < 0.05
+        )  # within 5 cm after 7-decimal rounding
     assert by_id["rt:1"]["properties"]["observation_count"] == 1
     with pytest.raises(Exception, match="folder"):
         export_geojson(sws, tmp_path / "missing" / "x.geojson")
@@ -96,7 +108,9 @@ def test_records_validate_ids(small_sws: StructuredWorldState) -> None:
     # records never reach the SWS facts
     assert small_sws.get("osm:way/9").evidence.observation_count == 0
     # a runtime node becomes citable once perception wrote it
-    det = Detection(concept="car", cls="vehicle", footprint_wkt="POINT (5 5)", score=0.6, observation_ref="p0s0")
+    det = Detection(
+        concept="car", cls="vehicle", footprint_wkt="POINT (5 5)", score=0.6, observation_ref="p0s0"
+    )
     layer, assigned = PerceptionWriter().apply(small_sws.runtime, [det])
     store.update_sws(small_sws.with_runtime(layer))
     assert store.add_candidate("r2", assigned[0], 0.6, "seen").object_id == assigned[0]

@@ -4,7 +4,13 @@ from __future__ import annotations
 
 import pytest
 
-from worlds_flow.sws.classify import classify_area, classify_line, classify_point, is_line_way, names_of
+from worlds_flow.sws.classify import (
+    classify_area,
+    classify_line,
+    classify_point,
+    is_line_way,
+    names_of,
+)
 from worlds_flow.sws.model import PRIOR_CLASSES
 
 
@@ -12,8 +18,10 @@ from worlds_flow.sws.model import PRIOR_CLASSES
     ("tags", "expected"),
     [
         ({"building": "yes"}, ("building", "yes", ())),
-        ({"building": "church", "amenity": "place_of_worship", "religion": "christian"},
-         ("place_of_worship", "christian", ("building",))),
+        (
+            {"building": "church", "amenity": "place_of_worship", "religion": "christian"},
+            ("place_of_worship", "christian", ("building",)),
+        ),
         ({"amenity": "parking"}, ("parking", "surface", ())),
         ({"amenity": "parking", "parking": "multi-storey"}, ("parking", "multi-storey", ())),
         ({"building": "parking"}, ("parking", "multi-storey", ("building",))),

@@ -1,4 +1,5 @@
-"""`worlds sws ...` through the real entry point: output, and every bad input as exit 2 + a message."""
+"""`worlds sws ...` through the real entry point: output, and every bad input as exit 2 + a
+message."""
 
 from __future__ import annotations
 
@@ -19,21 +20,52 @@ def run(capsys: pytest.CaptureFixture[str], *argv: str) -> tuple[int, str, str]:
 def test_stats_demo(capsys: pytest.CaptureFixture[str]) -> None:
     rc, out, _ = run(capsys, "sws", "stats", "demo")
     assert rc == 0
-    assert "incomplete ways skipped" in out and "421" in out and "building" in out and "adjacent" in out
+    assert (
+        "incomplete ways skipped" in out
+        and "421" in out
+        and "building" in out
+        and "adjacent" in out
+    )
     assert "OpenStreetMap contributors" in out and "cache miss" in out
     rc, out, _ = run(capsys, "sws", "stats", "demo", "--json")
     doc = json.loads(out)
     assert rc == 0 and doc["cache"] == "hit" and doc["incomplete_ways"] == 421
 
 
-def test_find_inspect_export(capsys: pytest.CaptureFixture[str], small_world_path: Path, tmp_path: Path) -> None:
+def test_find_inspect_export(
+    capsys: pytest.CaptureFixture[str], small_world_path: Path, tmp_path: Path
+) -> None:
     m = str(small_world_path)
-    rc, out, _ = run(capsys, "sws", "find", m, "--class", "building", "--anchor", "osm:way/1", "--within", "25",
-                     "--bearing", "E", "--json")
+    rc, out, _ = run(
+        capsys,
+        "sws",
+        "find",
+        m,
+        "--class",
+        "building",
+        "--anchor",
+        "osm:way/1",
+        "--within",
+        "25",
+        "--bearing",
+        "E",
+        "--json",
+    )
     assert rc == 0 and [h["id"] for h in json.loads(out)] == ["osm:way/2"]
     rc, out, _ = run(capsys, "sws", "find", m, "--name", "beta hall")
     assert rc == 0 and "osm:way/2" in out
-    rc, out, _ = run(capsys, "sws", "find", m, "--relation", "inside", "--anchor", "osm:way/4", "--tag", "natural=water")
+    rc, out, _ = run(
+        capsys,
+        "sws",
+        "find",
+        m,
+        "--relation",
+        "inside",
+        "--anchor",
+        "osm:way/4",
+        "--tag",
+        "natural=water",
+    )
     assert rc == 0 and "osm:way/5" in out
     rc, out, _ = run(capsys, "sws", "inspect", m, "osm:way/4", "--json")
     assert rc == 0 and json.loads(out)["relations"]["contains"] == ["osm:way/5"]
@@ -52,15 +84,23 @@ def test_find_inspect_export(capsys: pytest.CaptureFixture[str], small_world_pat
         (["sws", "stats", "{small}", "--bbox", "1,2,3"], "four numbers"),
         (["sws", "stats", "{corrupt}"], "cannot read OSM data"),
         (["sws", "find", "{small}", "--class", "castle"], "unknown class"),
-        (["sws", "find", "{small}", "--relation", "beside", "--anchor", "osm:way/1"], "unknown relation"),
+        (
+            ["sws", "find", "{small}", "--relation", "beside", "--anchor", "osm:way/1"],
+            "unknown relation",
+        ),
         (["sws", "find", "{small}", "--relation", "inside"], "need at least one anchor"),
         (["sws", "find", "{small}", "--bearing", "up", "--anchor", "osm:way/1"], "unknown bearing"),
         (["sws", "inspect", "{small}", "osm:way/44"], "did you mean: osm:way/4"),
         (["sws", "export", "{small}", "/no/such/dir/out.geojson"], "does not exist"),
     ],
 )
-def test_bad_input_exit_2(capsys: pytest.CaptureFixture[str], small_world_path: Path, tmp_path: Path,
-                          args: list[str], message: str) -> None:
+def test_bad_input_exit_2(
+    capsys: pytest.CaptureFixture[str],
+    small_world_path: Path,
+    tmp_path: Path,
+    args: list[str],
+    message: str,
+) -> None:
     corrupt = tmp_path / "corrupt.osm"
     corrupt.write_text(small_world_path.read_text()[:1500])
     argv = [a.format(small=small_world_path, corrupt=corrupt) for a in args]

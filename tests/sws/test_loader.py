@@ -1,4 +1,5 @@
-"""Loader on the hand-written small world: classes, geometry, relations, clipping, formats, bad input."""
+"""Loader on the hand-written small world: classes, geometry, relations, clipping, formats and
+bad input."""
 
 from __future__ import annotations
 
@@ -20,8 +21,18 @@ TOL = 0.05  # metres: OSM stores 7 decimals (~1 cm)
 def test_objects_classes_and_ids(small_prior: PriorLayer) -> None:
     by_id = {o.id: o for o in small_prior}
     assert set(by_id) == {
-        "osm:way/1", "osm:way/2", "osm:way/3", "osm:way/4", "osm:way/5", "osm:relation/10",
-        "osm:node/500", "osm:node/501", "osm:way/6", "osm:way/7", "osm:way/9", "osm:way/11",
+        "osm:way/1",
+        "osm:way/2",
+        "osm:way/3",
+        "osm:way/4",
+        "osm:way/5",
+        "osm:relation/10",
+        "osm:node/500",
+        "osm:node/501",
+        "osm:way/6",
+        "osm:way/7",
+        "osm:way/9",
+        "osm:way/11",
     }
     assert by_id["osm:way/1"].cls == "building" and by_id["osm:way/1"].subtype == "yes"
     assert by_id["osm:way/9"].cls == "parking" and by_id["osm:way/9"].subtype == "multi-storey"
@@ -29,7 +40,9 @@ def test_objects_classes_and_ids(small_prior: PriorLayer) -> None:
     assert by_id["osm:way/11"].footprint.geom_type == "LineString"  # roundabout stays a line
     assert by_id["osm:node/500"].cls == "tree"
     assert by_id["osm:way/2"].names["addr:street"] == "Main Street"
-    assert all(o.provenance == Provenance.PRIOR and o.evidence.observation_count == 0 for o in small_prior)
+    assert all(
+        o.provenance == Provenance.PRIOR and o.evidence.observation_count == 0 for o in small_prior
+    )
     # the unnamed bench (node 502) and the multipolygon's untagged member ways are not objects
     assert "osm:node/502" not in small_prior and "osm:way/20" not in small_prior
 
@@ -56,7 +69,9 @@ def test_geometry_in_local_metres(small_prior: PriorLayer) -> None:
 
 def test_frame_round_trip(small_prior: PriorLayer) -> None:
     w, s, e, n = small_prior.bbox_wgs84 or (0, 0, 0, 0)
-    assert small_prior.frame.lat0 == pytest.approx((s + n) / 2) and small_prior.frame.lon0 == pytest.approx((w + e) / 2)
+    assert small_prior.frame.lat0 == pytest.approx(
+        (s + n) / 2
+    ) and small_prior.frame.lon0 == pytest.approx((w + e) / 2)
     lon, lat = small_prior.frame.to_wgs84([5.0], [5.0])
     x, y = small_prior.frame.to_local(lon, lat)
     assert (float(x[0]), float(y[0])) == pytest.approx((5.0, 5.0), abs=1e-6)
@@ -71,7 +86,10 @@ def test_relations_exact(small_prior: PriorLayer) -> None:
     assert rel("osm:way/1", "adjacent") == ("osm:way/3",)  # 2 m gap <= ADJACENT_GAP_M
     assert "osm:way/2" not in rel("osm:way/1", "adjacent")  # 10 m apart: not adjacent
     assert rel("osm:way/7", "overlaps") == ("osm:way/4",)  # footway runs through the park
-    assert set(rel("osm:way/6", "adjacent")) == {"osm:way/4", "osm:way/7"}  # road 5 m from park; junction
+    assert set(rel("osm:way/6", "adjacent")) == {
+        "osm:way/4",
+        "osm:way/7",
+    }  # road 5 m from park; junction
     assert rel("osm:way/4", "adjacent") == ("osm:way/6",)
     for name in ("overlaps", "adjacent"):  # symmetric
         for a, bs in small_prior.relations[name].items():

@@ -1,4 +1,5 @@
-"""Find / Inspect on the small world: names, filters, relations, distances, bearings, runtime nodes."""
+"""Find / Inspect on the small world: names, filters, relations, distances, bearings, runtime
+nodes."""
 
 from __future__ import annotations
 
@@ -16,7 +17,9 @@ def ids(hits) -> list[str]:
 
 
 def test_name_exact_fuzzy_accents(small_sws: StructuredWorldState) -> None:
-    assert ids(find(small_sws, name="beta hall", fuzzy=False)) == ["osm:way/2"]  # accent/case-insensitive
+    assert ids(find(small_sws, name="beta hall", fuzzy=False)) == [
+        "osm:way/2"
+    ]  # accent/case-insensitive
     assert ids(find(small_sws, name="CAFE MÜLLER", fuzzy=False)) == ["osm:node/501"]
     assert find(small_sws, name="Beta", fuzzy=False) == []
     hits = find(small_sws, name="Beta")
@@ -30,12 +33,21 @@ def test_name_exact_fuzzy_accents(small_sws: StructuredWorldState) -> None:
 
 def test_class_subtype_tag_area(small_sws: StructuredWorldState) -> None:
     b = ids(find(small_sws, cls="building"))
-    assert set(b) == {"osm:way/1", "osm:way/2", "osm:way/3", "osm:relation/10", "osm:way/9"}  # garage too
+    assert set(b) == {
+        "osm:way/1",
+        "osm:way/2",
+        "osm:way/3",
+        "osm:relation/10",
+        "osm:way/9",
+    }  # garage too
     assert b[0] == "osm:relation/10"  # no name, no anchor: largest first
     assert ids(find(small_sws, cls="parking", subtype="multi-storey")) == ["osm:way/9"]
     assert ids(find(small_sws, tags={"building": "house"})) == ["osm:way/2"]
     assert set(ids(find(small_sws, tags=["highway"]))) == {"osm:way/6", "osm:way/7", "osm:way/11"}
-    assert set(ids(find(small_sws, cls="building", min_area=500))) == {"osm:relation/10", "osm:way/9"}
+    assert set(ids(find(small_sws, cls="building", min_area=500))) == {
+        "osm:relation/10",
+        "osm:way/9",
+    }
     assert ids(find(small_sws, cls="building", max_area=90)) == ["osm:way/3"]
     assert len(find(small_sws, limit=3)) == 3
 
@@ -43,8 +55,13 @@ def test_class_subtype_tag_area(small_sws: StructuredWorldState) -> None:
 def test_relations_and_metric(small_sws: StructuredWorldState) -> None:
     assert ids(find(small_sws, relation="inside", anchors=["osm:way/4"])) == ["osm:way/5"]
     assert ids(find(small_sws, relation="contains", anchors=["osm:way/5"])) == ["osm:way/4"]
-    assert ids(find(small_sws, cls="road", relation="overlaps", anchors="osm:way/4")) == ["osm:way/7"]
-    assert set(ids(find(small_sws, relation="adjacent", anchors=["osm:way/6"]))) == {"osm:way/4", "osm:way/7"}
+    assert ids(find(small_sws, cls="road", relation="overlaps", anchors="osm:way/4")) == [
+        "osm:way/7"
+    ]
+    assert set(ids(find(small_sws, relation="adjacent", anchors=["osm:way/6"]))) == {
+        "osm:way/4",
+        "osm:way/7",
+    }
     # several anchors: any of them
     both = find(small_sws, relation="inside", anchors=["osm:way/4", "osm:way/1"])
     assert set(ids(both)) == {"osm:way/5", "osm:node/501"}
@@ -52,13 +69,17 @@ def test_relations_and_metric(small_sws: StructuredWorldState) -> None:
     assert set(ids(near)) == {"osm:way/2", "osm:way/3"}  # footprint gaps 10 m and 2 m
     w = find(small_sws, cls="building", anchors=["osm:way/1"], within_m=20.5)
     assert ids(w) == ["osm:way/3", "osm:way/2"]  # sorted by centroid distance (11 m, 20 m)
-    assert w[0].distance_m == pytest.approx(11.0, abs=TOL) and w[1].distance_m == pytest.approx(20.0, abs=TOL)
+    assert w[0].distance_m == pytest.approx(11.0, abs=TOL) and w[1].distance_m == pytest.approx(
+        20.0, abs=TOL
+    )
 
 
 def test_bearings(small_sws: StructuredWorldState) -> None:
     east = find(small_sws, cls="building", anchors=["osm:way/1"], bearing="E", within_m=25)
     assert ids(east) == ["osm:way/2"] and east[0].bearing == "E"
-    assert ids(find(small_sws, cls="building", anchors=["osm:way/1"], bearing="n", within_m=25)) == ["osm:way/3"]
+    assert ids(
+        find(small_sws, cls="building", anchors=["osm:way/1"], bearing="n", within_m=25)
+    ) == ["osm:way/3"]
     sw = find(small_sws, cls="water", anchors=["osm:way/4"], bearing="SW")
     assert ids(sw) == ["osm:way/5"]
     assert sw[0].distance_m == pytest.approx(14.14, abs=TOL)
@@ -88,12 +109,22 @@ def test_bad_queries(small_sws: StructuredWorldState) -> None:
 
 def test_inspect(small_sws: StructuredWorldState) -> None:
     r = inspect(small_sws, "osm:way/1")
-    assert r.cls == "building" and r.names == {"name": "Alpha House"} and r.area_m2 == pytest.approx(100, abs=0.2)
+    assert (
+        r.cls == "building"
+        and r.names == {"name": "Alpha House"}
+        and r.area_m2 == pytest.approx(100, abs=0.2)
+    )
     assert r.relations["contains"] == ["osm:node/501"] and r.relations["adjacent"] == ["osm:way/3"]
     nb = {n.id: n for n in r.neighbours}
     assert nb["osm:node/501"].distance_m == pytest.approx(0.0, abs=TOL)
-    assert nb["osm:way/3"].distance_m == pytest.approx(11.0, abs=TOL) and nb["osm:way/3"].bearing == "N"
-    assert nb["osm:way/2"].distance_m == pytest.approx(20.0, abs=TOL) and nb["osm:way/2"].bearing == "E"
+    assert (
+        nb["osm:way/3"].distance_m == pytest.approx(11.0, abs=TOL)
+        and nb["osm:way/3"].bearing == "N"
+    )
+    assert (
+        nb["osm:way/2"].distance_m == pytest.approx(20.0, abs=TOL)
+        and nb["osm:way/2"].bearing == "E"
+    )
     assert [n.distance_m for n in r.neighbours] == sorted(n.distance_m for n in r.neighbours)
     lon, lat = r.centroid_wgs84
     assert lon == pytest.approx(25.0, abs=1e-3) and lat == pytest.approx(60.0, abs=1e-3)
@@ -103,9 +134,15 @@ def test_inspect(small_sws: StructuredWorldState) -> None:
 
 
 def test_runtime_nodes_searchable(small_sws: StructuredWorldState) -> None:
-    det = Detection(concept="red suv", cls="vehicle", subtype="suv", attributes={"colour": "red"},
-                    footprint_wkt="POLYGON ((110 10, 114 10, 114 12, 110 12, 110 10))", score=0.8,
-                    observation_ref="p0s1")
+    det = Detection(
+        concept="red suv",
+        cls="vehicle",
+        subtype="suv",
+        attributes={"colour": "red"},
+        footprint_wkt="POLYGON ((110 10, 114 10, 114 12, 110 12, 110 10))",
+        score=0.8,
+        observation_ref="p0s1",
+    )
     layer, assigned = PerceptionWriter().apply(small_sws.runtime, [det])
     sws = small_sws.with_runtime(layer)
     rt = assigned[0]

@@ -1,4 +1,5 @@
-"""Loader and tools on real extracts: the bundled demo map, and ../shared maps (skipped when absent)."""
+"""Loader and tools on real extracts: the bundled demo map, and ../shared maps (skipped when
+absent)."""
 
 from __future__ import annotations
 
@@ -27,7 +28,9 @@ def _inside_bbox(prior: PriorLayer) -> bool:
 
 def test_demo_map(demo_prior: PriorLayer) -> None:
     st = demo_prior.stats
-    assert st["incomplete_ways"] == 421 and st["ways"] == 5130  # clipped extract: skipped and counted
+    assert (
+        st["incomplete_ways"] == 421 and st["ways"] == 5130
+    )  # clipped extract: skipped and counted
     by_class = st["by_class"]
     assert by_class["building"] > 400 and by_class["road"] > 2000 and by_class["tree"] > 100
     assert len({o.id for o in demo_prior}) == len(demo_prior)  # ids are unique
@@ -36,8 +39,12 @@ def test_demo_map(demo_prior: PriorLayer) -> None:
     park = find(sws, name="Esplanadinpuisto", cls="park")
     assert park and park[0].score == 1.0
     inside = find(sws, relation="inside", anchors=[park[0].id], limit=500)
-    assert inside and all(demo_prior.get(park[0].id).footprint.contains(  # type: ignore[union-attr]
-        demo_prior.get(h.id).footprint) for h in inside)  # type: ignore[union-attr]
+    assert inside and all(
+        demo_prior.get(park[0].id).footprint.contains(  # type: ignore[union-attr]
+            demo_prior.get(h.id).footprint
+        )
+        for h in inside
+    )  # type: ignore[union-attr]
     r = inspect(sws, park[0].id)
     assert r.relation_counts["contains"] == len(inside) and len(r.neighbours) == 8
 

@@ -34,8 +34,17 @@ from worlds_flow import paths
 
 DEFAULT_MAPS = ("london_city", "monaco", "vancouver")
 LARGE_BYTES = 2_500_000  # maps above this get 3 cold runs by default, others 5
-OSMNX_TAGS = ("building", "highway", "amenity", "leisure", "landuse", "natural", "shop", "railway",
-              "waterway")
+OSMNX_TAGS = (
+    "building",
+    "highway",
+    "amenity",
+    "leisure",
+    "landuse",
+    "natural",
+    "shop",
+    "railway",
+    "waterway",
+)
 
 
 def _median(xs: list[float]) -> float:
@@ -62,16 +71,26 @@ def _child_build(path: str) -> dict[str, Any]:
     prior = build_prior(p, None, content_hash=key)
     dt = time.perf_counter() - t
     rss = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss
-    return {"build_s": dt, "rss_mb": rss / 1024.0, "rss_before_mb": rss0 / 1024.0, "objects": len(prior),
-            "timings": prior.stats["timings_s"], "relations": prior.relation_counts(),
-            "incomplete_ways": prior.stats["incomplete_ways"]}
+    return {
+        "build_s": dt,
+        "rss_mb": rss / 1024.0,
+        "rss_before_mb": rss0 / 1024.0,
+        "objects": len(prior),
+        "timings": prior.stats["timings_s"],
+        "relations": prior.relation_counts(),
+        "incomplete_ways": prior.stats["incomplete_ways"],
+    }
 
 
 def _cold_runs(path: Path, runs: int) -> list[dict[str, Any]]:
     out = []
     for _ in range(runs):
-        r = subprocess.run([sys.executable, "-m", "worlds_flow.bench.sws", "--child", str(path)],
-                           capture_output=True, text=True, check=False)
+        r = subprocess.run(
+            [sys.executable, "-m", "worlds_flow.bench.sws", "--child", str(path)],
+            capture_output=True,
+            text=True,
+            check=False,
+        )
         if r.returncode != 0:
             raise RuntimeError(f"cold build of {path} failed:\n{r.stderr[-2000:]}")
         out.append(json.loads(r.stdout.strip().splitlines()[-1]))
@@ -86,11 +105,17 @@ def _pyosmium_baseline(path: Path, runs: int) -> float:
     for _ in range(runs):
         t = time.perf_counter()
         n = 0
-        fp = osmium.FileProcessor(str(path)).with_locations().with_areas() \
-            .with_filter(osmium.filter.EmptyTagFilter().enable_for(osmium.osm.NODE)) \
-            .with_filter(osmium.filter.EntityFilter(osmium.osm.NODE | osmium.osm.WAY | osmium.osm.AREA))
-        for _o in fp:
-            n += 1
+        fp = (
+            osmium.FileProcessor(str(path))
+            .with_locations()
+            .with_areas()
+            .with_filter(osmium.filter.EmptyTagFilter().enable_for(osmium.osm.NODE))
+            .with_filter(
+                osmium.filter.EntityFilter(osmium.osm.NODE | osmium.osm.WAY | osmium.osm.AREA)
+            )
+        )
+        for n, _o in enumerate(fp, 1):  # noqa: B007 - the pass itself is what is timed
+            pass
         ts.append(time.perf_counter() - t)
     return _median(ts)
 
@@ -102,7 +127,9 @@ def _osmnx(path: Path, runs: int, workdir: Path) -> tuple[float, int] | str:
         import osmnx as ox
     except ImportError as e:  # benchmark-only dependency
         return f"osmnx not installed ({e})"
-    xml = workdir / (path.name.replace(".pbf", "") if path.name.endswith(".pbf") else path.name + ".osm")
+    xml = workdir / (
+        path.name.replace(".pbf", "") if path.name.endswith(".pbf") else path.name + ".osm"
+    )
     if not xml.name.endswith(".osm"):
         xml = xml.with_suffix(".osm")
     with osmium.SimpleWriter(str(xml), overwrite=True) as w:
@@ -122,7 +149,9 @@ def _osmnx(path: Path, runs: int, workdir: Path) -> tuple[float, int] | str:
     return _median(ts), n
 
 
-def _queries(sws: Any, seed: int = 0) -> tuple[list[dict[str, Any]], list[dict[str, Any]], list[str]]:
+def _queries(
+    sws: Any, seed: int = 0
+) -> tuple[list[dict[str, Any]], list[dict[str, Any]], list[str]]:
     """Realistic Find queries drawn from the map itself (deterministic), and ids for Inspect."""
     from worlds_flow.sws import find
 
@@ -136,8 +165,9 @@ def _queries(sws: Any, seed: int = 0) -> tuple[list[dict[str, Any]], list[dict[s
         name_q.append({"name": nm, "fuzzy": False})
         typo = nm[:-2] + nm[-1] if len(nm) > 4 else nm
         name_q.append({"name": typo})
-    anchors = [h.id for h in find(sws, cls="park", limit=10)] + [h.id for h in find(sws, cls="building",
-                                                                                     min_area=2000, limit=10)]
+    anchors = [h.id for h in find(sws, cls="park", limit=10)] + [
+        h.id for h in find(sws, cls="building", min_area=2000, limit=10)
+    ]
     rel_q: list[dict[str, Any]] = []
     for a in anchors:
         rel_q += [
@@ -167,8 +197,11 @@ def _time_calls(fn: Any, args: list[dict[str, Any]], repeat: int = 3) -> list[fl
 def bench_map(path: Path, runs: int, *, osmnx: bool, workdir: Path) -> dict[str, Any]:
     from worlds_flow.sws import StructuredWorldState, find, inspect, load_prior
 
-    res: dict[str, Any] = {"map": path.stem.replace(".osm", ""), "file_mb": path.stat().st_size / 1e6,
-                           "runs": runs}
+    res: dict[str, Any] = {
+        "map": path.stem.replace(".osm", ""),
+        "file_mb": path.stat().st_size / 1e6,
+        "runs": runs,
+    }
     base = _pyosmium_baseline(path, runs)
     cold = _cold_runs(path, runs)
     res["pyosmium_s"] = base
@@ -201,7 +234,10 @@ def bench_map(path: Path, runs: int, *, osmnx: bool, workdir: Path) -> dict[str,
     tr = _time_calls(lambda **kw: find(sws, **kw), rel_q)
     res["find_name_p50_ms"], res["find_name_p99_ms"] = _pct(tn, 0.5) * 1e3, _pct(tn, 0.99) * 1e3
     res["find_rel_p50_ms"], res["find_rel_p99_ms"] = _pct(tr, 0.5) * 1e3, _pct(tr, 0.99) * 1e3
-    res["find_all_p50_ms"], res["find_all_p99_ms"] = _pct(tn + tr, 0.5) * 1e3, _pct(tn + tr, 0.99) * 1e3
+    res["find_all_p50_ms"], res["find_all_p99_ms"] = (
+        _pct(tn + tr, 0.5) * 1e3,
+        _pct(tn + tr, 0.99) * 1e3,
+    )
     res["find_queries"] = len(tn) + len(tr)
     ti = _time_calls(lambda object_id: inspect(sws, object_id), [{"object_id": i} for i in ids])
     res["inspect_p50_ms"] = _pct(ti, 0.5) * 1e3
@@ -225,17 +261,25 @@ def _fmt(v: Any, nd: int = 3) -> str:
 
 def print_table(results: list[dict[str, Any]]) -> None:
     rows = [
-        ("objects", "objects", 0), ("incomplete ways skipped", "incomplete_ways", 0),
+        ("objects", "objects", 0),
+        ("incomplete ways skipped", "incomplete_ways", 0),
         ("relation pairs (directed)", "rel_total", 0),
-        ("pyosmium pass alone (s)", "pyosmium_s", 3), ("cold build (s)", "cold_s", 3),
-        ("  cold / pyosmium", "ratio_vs_pyosmium", 2), ("warm load from cache (s)", "warm_s", 4),
-        ("peak RSS, cold build (MB)", "rss_mb", 0), ("  of which python+imports (MB)", "rss_python_mb", 0),
-        ("Find p50 all (ms)", "find_all_p50_ms", 3), ("Find p99 all (ms)", "find_all_p99_ms", 3),
-        ("Find p50 name (ms)", "find_name_p50_ms", 3), ("Find p99 name (ms)", "find_name_p99_ms", 3),
+        ("pyosmium pass alone (s)", "pyosmium_s", 3),
+        ("cold build (s)", "cold_s", 3),
+        ("  cold / pyosmium", "ratio_vs_pyosmium", 2),
+        ("warm load from cache (s)", "warm_s", 4),
+        ("peak RSS, cold build (MB)", "rss_mb", 0),
+        ("  of which python+imports (MB)", "rss_python_mb", 0),
+        ("Find p50 all (ms)", "find_all_p50_ms", 3),
+        ("Find p99 all (ms)", "find_all_p99_ms", 3),
+        ("Find p50 name (ms)", "find_name_p50_ms", 3),
+        ("Find p99 name (ms)", "find_name_p99_ms", 3),
         ("Find p50 class+relation (ms)", "find_rel_p50_ms", 3),
         ("Find p99 class+relation (ms)", "find_rel_p99_ms", 3),
-        ("Inspect p50 (ms)", "inspect_p50_ms", 3), ("first query, lazy indices (s)", "first_query_s", 3),
-        ("OSMnx features_from_xml (s)", "osmnx_s", 2), ("  OSMnx / cold build", "osmnx_ratio", 1),
+        ("Inspect p50 (ms)", "inspect_p50_ms", 3),
+        ("first query, lazy indices (s)", "first_query_s", 3),
+        ("OSMnx features_from_xml (s)", "osmnx_s", 2),
+        ("  OSMnx / cold build", "osmnx_ratio", 1),
         ("cold runs (median of)", "runs", 0),
     ]
     for r in results:
@@ -250,32 +294,48 @@ def print_table(results: list[dict[str, Any]]) -> None:
             v = r.get(key, r.get("osmnx", "-") if key.startswith("osmnx") else "-")
             vals.append((f"{v:.{nd}f}" if isinstance(v, float) else str(v))[:cw])
         typer.echo(f"{label:<{w0}}  " + "  ".join(f"{v:>{cw}}" for v in vals))
-    typer.echo("\nphases of the cold build (median s): " + "; ".join(
-        f"{r['map']}: " + ", ".join(f"{k} {v:.3f}" for k, v in r["phases_s"].items()) for r in results))
+    typer.echo(
+        "\nphases of the cold build (median s): "
+        + "; ".join(
+            f"{r['map']}: " + ", ".join(f"{k} {v:.3f}" for k, v in r["phases_s"].items())
+            for r in results
+        )
+    )
     by = {r["map"]: r for r in results}
     small = min(results, key=lambda r: r["objects"]) if results else None
     large = max(results, key=lambda r: r["objects"]) if results else None
     if small and large and small is not large:
         tr = large["cold_s"] / small["cold_s"]
         orat = large["objects"] / small["objects"]
-        typer.echo(f"linearity {large['map']}/{small['map']}: build time x{tr:.2f} for objects x{orat:.2f}"
-                   f" (time/object ratio {tr / orat:.2f}; 1.0 = linear)")
+        typer.echo(
+            f"linearity {large['map']}/{small['map']}: build time x{tr:.2f} for objects x{orat:.2f}"
+            f" (time/object ratio {tr / orat:.2f}; 1.0 = linear)"
+        )
     targets = []
     if "london_city" in by:
         r = by["london_city"]
-        targets += [("london_city cold build <= 2 s", r["cold_s"] <= 2.0, f"{r['cold_s']:.3f} s"),
-                    ("london_city warm load <= 0.3 s", r["warm_s"] <= 0.3, f"{r['warm_s']:.4f} s"),
-                    ("london_city Find p50 <= 1 ms", r["find_all_p50_ms"] <= 1.0, f"{r['find_all_p50_ms']:.3f} ms")]
+        targets += [
+            ("london_city cold build <= 2 s", r["cold_s"] <= 2.0, f"{r['cold_s']:.3f} s"),
+            ("london_city warm load <= 0.3 s", r["warm_s"] <= 0.3, f"{r['warm_s']:.4f} s"),
+            (
+                "london_city Find p50 <= 1 ms",
+                r["find_all_p50_ms"] <= 1.0,
+                f"{r['find_all_p50_ms']:.3f} ms",
+            ),
+        ]
     if "vancouver" in by:
         r = by["vancouver"]
-        targets += [("vancouver cold build <= 30 s", r["cold_s"] <= 30.0, f"{r['cold_s']:.3f} s"),
-                    ("vancouver peak RSS <= 3 GB", r["rss_mb"] <= 3072, f"{r['rss_mb']:.0f} MB")]
+        targets += [
+            ("vancouver cold build <= 30 s", r["cold_s"] <= 30.0, f"{r['cold_s']:.3f} s"),
+            ("vancouver peak RSS <= 3 GB", r["rss_mb"] <= 3072, f"{r['rss_mb']:.0f} MB"),
+        ]
     for name, ok, val in targets:
         typer.echo(f"target {name:<34} {'met' if ok else 'MISSED':<6} ({val})")
 
 
-def run_bench(maps: list[str] | None, *, runs: int | None = None, osmnx: bool = True,
-              as_json: bool = False) -> list[dict[str, Any]]:
+def run_bench(
+    maps: list[str] | None, *, runs: int | None = None, osmnx: bool = True, as_json: bool = False
+) -> list[dict[str, Any]]:
     from worlds_flow.errors import MapError
 
     chosen: list[Path] = []
@@ -283,7 +343,9 @@ def run_bench(maps: list[str] | None, *, runs: int | None = None, osmnx: bool = 
         p = paths.resolve_map(m)
         if not p.is_file():
             if maps:
-                raise MapError("map not found", where=m, fix="pass a path, 'demo' or a ../shared map stem")
+                raise MapError(
+                    "map not found", where=m, fix="pass a path, 'demo' or a ../shared map stem"
+                )
             typer.echo(f"skipping {m}: ../shared/data/osm/{m}.osm.pbf is absent")
             continue
         chosen.append(p)
@@ -311,4 +373,6 @@ if __name__ == "__main__":
     if len(sys.argv) == 3 and sys.argv[1] == "--child":
         print(json.dumps(_child_build(sys.argv[2])))
     else:
-        sys.exit("usage: python -m worlds_flow.bench.sws --child MAP  (internal; use `worlds bench sws`)")
+        sys.exit(
+            "usage: python -m worlds_flow.bench.sws --child MAP  (internal; use `worlds bench sws`)"
+        )

@@ -19,7 +19,9 @@ sws_app = typer.Typer(
 )
 app.add_typer(sws_app, name="sws")
 
-MapArg = Annotated[str, typer.Argument(help="map file, 'demo', or a ../shared map stem (london_city)")]
+MapArg = Annotated[
+    str, typer.Argument(help="map file, 'demo', or a ../shared map stem (london_city)")
+]
 BBoxOpt = Annotated[
     str | None, typer.Option("--bbox", help="area of interest W,S,E,N (default: the file header's)")
 ]
@@ -35,8 +37,9 @@ def _load(map_spec: str, bbox: str | None, no_cache: bool = False):  # -> Struct
 
 
 @sws_app.command("stats")
-def stats_cmd(map_spec: MapArg, bbox: BBoxOpt = None, as_json: JsonOpt = False,
-              no_cache: NoCacheOpt = False) -> None:
+def stats_cmd(
+    map_spec: MapArg, bbox: BBoxOpt = None, as_json: JsonOpt = False, no_cache: NoCacheOpt = False
+) -> None:
     """Counts by class, relation counts, incomplete ways skipped, build time, cache hit/miss."""
     from worlds_flow.sws.export import ATTRIBUTION
 
@@ -59,17 +62,22 @@ def stats_cmd(map_spec: MapArg, bbox: BBoxOpt = None, as_json: JsonOpt = False,
     lines = [
         f"SWS prior of {prior.source}",
         f"  content hash   {prior.content_hash[:16]}  (cache {st.get('cache', '?')})",
-        f"  area           W {w:.5f}  S {s:.5f}  E {e:.5f}  N {n:.5f}  ({st.get('bbox_source', '?')} bbox)",
+        f"  area           W {w:.5f}  S {s:.5f}  E {e:.5f}  N {n:.5f}"
+        f"  ({st.get('bbox_source', '?')} bbox)",
         f"  local frame    ENU around lat {prior.frame.lat0:.6f}, lon {prior.frame.lon0:.6f};"
         f" extent {x1 - x0:.0f} m x {y1 - y0:.0f} m",
         f"  objects        {len(prior)}",
-        f"  ways read      {st.get('ways', '?')}; incomplete ways skipped (nodes missing from the file):"
-        f" {st.get('incomplete_ways', '?')}",
+        f"  ways read      {st.get('ways', '?')}; incomplete ways skipped"
+        f" (nodes missing from the file): {st.get('incomplete_ways', '?')}",
         f"  outside bbox   {st.get('dropped_outside_bbox', '?')} objects dropped",
         f"  load           {st.get('load_s', 0.0):.3f} s"
-        + (f" (from cache; original build {st.get('build_s', 0.0):.3f} s)" if st.get("cache") == "hit"
-           else f" (build {st.get('build_s', 0.0):.3f} s: "
-           + ", ".join(f"{k} {v:.3f}" for k, v in dict(st.get("timings_s", {})).items()) + ")"),
+        + (
+            f" (from cache; original build {st.get('build_s', 0.0):.3f} s)"
+            if st.get("cache") == "hit"
+            else f" (build {st.get('build_s', 0.0):.3f} s: "
+            + ", ".join(f"{k} {v:.3f}" for k, v in dict(st.get("timings_s", {})).items())
+            + ")"
+        ),
         "",
         "  objects by class",
     ]
@@ -78,7 +86,10 @@ def stats_cmd(map_spec: MapArg, bbox: BBoxOpt = None, as_json: JsonOpt = False,
     for c, k in by_class.items():
         lines.append(f"    {c:<{width}}  {k:>7}")
     rel = dict(st.get("relations", {}))
-    lines += ["", "  relations (directed pairs; overlaps/adjacent are symmetric, so each pair counts twice)"]
+    lines += [
+        "",
+        "  relations (directed pairs; overlaps/adjacent are symmetric, so each pair counts twice)",
+    ]
     for r, k in rel.items():
         lines.append(f"    {r:<9}  {k:>8}")
     lines += ["", f"  data {ATTRIBUTION}"]
@@ -89,16 +100,28 @@ def stats_cmd(map_spec: MapArg, bbox: BBoxOpt = None, as_json: JsonOpt = False,
 def find_cmd(
     map_spec: MapArg,
     name: Annotated[str | None, typer.Option("--name", help="name (fuzzy unless --exact)")] = None,
-    exact: Annotated[bool, typer.Option("--exact", help="exact (normalised) name match only")] = False,
-    cls: Annotated[str | None, typer.Option("--class", help="semantic class (building, park, ...)")] = None,
-    subtype: Annotated[str | None, typer.Option("--subtype", help="subtype (e.g. multi-storey)")] = None,
-    tag: Annotated[list[str] | None, typer.Option("--tag", help="tag filter key=value or key")] = None,
+    exact: Annotated[
+        bool, typer.Option("--exact", help="exact (normalised) name match only")
+    ] = False,
+    cls: Annotated[
+        str | None, typer.Option("--class", help="semantic class (building, park, ...)")
+    ] = None,
+    subtype: Annotated[
+        str | None, typer.Option("--subtype", help="subtype (e.g. multi-storey)")
+    ] = None,
+    tag: Annotated[
+        list[str] | None, typer.Option("--tag", help="tag filter key=value or key")
+    ] = None,
     relation: Annotated[
         str | None, typer.Option("--relation", help="contains|inside|overlaps|adjacent|near")
     ] = None,
-    anchor: Annotated[list[str] | None, typer.Option("--anchor", help="anchor object id (repeatable)")] = None,
+    anchor: Annotated[
+        list[str] | None, typer.Option("--anchor", help="anchor object id (repeatable)")
+    ] = None,
     within: Annotated[float | None, typer.Option("--within", help="metres from the anchor")] = None,
-    bearing: Annotated[str | None, typer.Option("--bearing", help="N, NE, E, SE, S, SW, W, NW")] = None,
+    bearing: Annotated[
+        str | None, typer.Option("--bearing", help="N, NE, E, SE, S, SW, W, NW")
+    ] = None,
     provenance: Annotated[str | None, typer.Option("--provenance", help="prior | runtime")] = None,
     min_area: Annotated[float | None, typer.Option("--min-area", help="m²")] = None,
     max_area: Annotated[float | None, typer.Option("--max-area", help="m²")] = None,
@@ -110,9 +133,22 @@ def find_cmd(
     from worlds_flow.sws import find
 
     sws = _load(map_spec, bbox)
-    hits = find(sws, name=name, fuzzy=not exact, cls=cls, subtype=subtype, tags=tag or None,
-                provenance=provenance, min_area=min_area, max_area=max_area, relation=relation,
-                anchors=anchor or None, within_m=within, bearing=bearing, limit=limit)
+    hits = find(
+        sws,
+        name=name,
+        fuzzy=not exact,
+        cls=cls,
+        subtype=subtype,
+        tags=tag or None,
+        provenance=provenance,
+        min_area=min_area,
+        max_area=max_area,
+        relation=relation,
+        anchors=anchor or None,
+        within_m=within,
+        bearing=bearing,
+        limit=limit,
+    )
     if as_json:
         typer.echo(json.dumps([h.model_dump(mode="json") for h in hits], indent=2))
         return
@@ -129,7 +165,9 @@ def find_cmd(
             extra.append(f"{h.area_m2:.0f} m²")
         label = h.cls if not h.subtype else f"{h.cls} ({h.subtype})"
         nm = f' "{h.name}"' if h.name else ""
-        typer.echo(f"{h.id:<24} {label}{nm}  [{', '.join(extra)}]" if extra else f"{h.id:<24} {label}{nm}")
+        typer.echo(
+            f"{h.id:<24} {label}{nm}  [{', '.join(extra)}]" if extra else f"{h.id:<24} {label}{nm}"
+        )
     typer.echo(f"{len(hits)} objects" + (f" (limit {limit})" if len(hits) == limit else ""))
 
 
@@ -140,7 +178,8 @@ def inspect_cmd(
     bbox: BBoxOpt = None,
     as_json: JsonOpt = False,
 ) -> None:
-    """Attributes, neighbours (distance, bearing), relations and observation context of one object."""
+    """Attributes, neighbours (distance, bearing), relations and observation context of one
+    object."""
     from worlds_flow.sws import inspect
 
     r = inspect(_load(map_spec, bbox), object_id)
@@ -152,17 +191,25 @@ def inspect_cmd(
         lines.append(f"  also        {', '.join(r.also)}")
     for k, v in r.names.items():
         lines.append(f"  {k:<11} {v}")
-    lines.append(f"  geometry    {r.geometry_type}, area {r.area_m2:.0f} m², length {r.length_m:.0f} m")
-    lines.append(f"  centroid    ({r.centroid[0]:.1f}, {r.centroid[1]:.1f}) m;"
-                 f" lon {r.centroid_wgs84[0]:.6f}, lat {r.centroid_wgs84[1]:.6f}")
+    lines.append(
+        f"  geometry    {r.geometry_type}, area {r.area_m2:.0f} m², length {r.length_m:.0f} m"
+    )
+    lines.append(
+        f"  centroid    ({r.centroid[0]:.1f}, {r.centroid[1]:.1f}) m;"
+        f" lon {r.centroid_wgs84[0]:.6f}, lat {r.centroid_wgs84[1]:.6f}"
+    )
     ev = r.evidence
-    lines.append(f"  evidence    {ev.observation_count} observations, confidence {ev.confidence:.2f}")
+    lines.append(
+        f"  evidence    {ev.observation_count} observations, confidence {ev.confidence:.2f}"
+    )
     lines.append("  tags        " + ", ".join(f"{k}={v}" for k, v in r.tags.items()))
     lines.append("  relations   " + ", ".join(f"{k} {v}" for k, v in r.relation_counts.items()))
     for rel, ids in r.relations.items():
         if ids:
             more = r.relation_counts.get(rel, 0) - len(ids)
-            lines.append(f"    {rel:<9} {', '.join(ids)}" + (f" (+{more} more)" if more > 0 else ""))
+            lines.append(
+                f"    {rel:<9} {', '.join(ids)}" + (f" (+{more} more)" if more > 0 else "")
+            )
     lines.append("  neighbours")
     for nb in r.neighbours:
         nm = f' "{nb.name}"' if nb.name else ""
@@ -171,8 +218,10 @@ def inspect_cmd(
     if r.observed:
         lines.append("  observed nearby")
         for o in r.observed:
-            lines.append(f"    {o.id} {o.cls} {o.relation} {o.distance_m:.1f} m,"
-                         f" {o.evidence.observation_count} obs")
+            lines.append(
+                f"    {o.id} {o.cls} {o.relation} {o.distance_m:.1f} m,"
+                f" {o.evidence.observation_count} obs"
+            )
     typer.echo("\n".join(lines))
 
 
@@ -191,8 +240,12 @@ def export_cmd(
 
 @bench_app.command("sws")
 def bench_sws_cmd(
-    maps: Annotated[list[str] | None, typer.Argument(help="maps (default london_city monaco vancouver)")] = None,
-    runs: Annotated[int | None, typer.Option("--runs", help="cold builds per map (default 5, 3 for large)")] = None,
+    maps: Annotated[
+        list[str] | None, typer.Argument(help="maps (default london_city monaco vancouver)")
+    ] = None,
+    runs: Annotated[
+        int | None, typer.Option("--runs", help="cold builds per map (default 5, 3 for large)")
+    ] = None,
     no_osmnx: Annotated[bool, typer.Option("--no-osmnx", help="skip the OSMnx comparison")] = False,
     as_json: JsonOpt = False,
 ) -> None:

@@ -41,7 +41,8 @@ from worlds_flow.sws.state import StructuredWorldState
 def load_prior(
     path: str | Path, bbox: BBox | str | None = None, *, use_cache: bool = True
 ) -> PriorLayer:
-    """Load the prior layer of a map: a path, ``demo`` or a ../shared map stem (see `paths.resolve_map`).
+    """Load the prior layer of a map: a path, ``demo`` or a ../shared map stem (see
+    `paths.resolve_map`).
 
     Cached on disk by content hash; MapError for a missing/corrupt file or an empty bbox."""
     from worlds_flow import paths

@@ -1,8 +1,9 @@
 """On-disk cache of prior layers, keyed by content hash (file bytes, loader options, code version).
 
 One file per prior under `paths.cache_dir()`: ``prior-<hash[:32]>.pkl``, a pickle of plain columns
-(ids, classes, tags, names, WKB footprints in the local frame, centroids, relation CSR arrays, frame,
-stats). Columns rather than pickled shapely objects keep it compact and fast to load: footprints come
+(ids, classes, tags, names, WKB footprints in the local frame, centroids, relation CSR
+arrays, frame, stats). Columns rather than pickled shapely objects keep it compact and fast to
+load: footprints come
 back with one vectorised ``shapely.from_wkb``. Writes are atomic (temp file + rename); an unreadable
 or stale entry is a miss, never an error.
 """
@@ -68,6 +69,13 @@ def save(prior: PriorLayer) -> Path:
 
 def load(content_hash: str) -> PriorLayer | None:
     """The cached prior for ``content_hash``, or None (absent, unreadable, other format)."""
+    from worlds_flow.sws.osm import no_gc
+
+    with no_gc():
+        return _load(content_hash)
+
+
+def _load(content_hash: str) -> PriorLayer | None:
     p = cache_path(content_hash)
     try:
         with p.open("rb") as f:

@@ -1,42 +1,34 @@
-"""The documented OSM tag -> SWS semantic class mapping (classes listed in `sws.model.PRIOR_CLASSES`).
+"""The documented OSM tag -> SWS semantic class mapping (classes listed in
+`sws.model.PRIOR_CLASSES`).
 
 One function per geometry kind, each a pure function of a tag dict, so the loader, the tests and a
 reader of this file agree on exactly one rule.
 
-Areas (closed ways and multipolygon relations), first match wins:
+Areas (closed ways and multipolygon relations), first match wins; ``class <- tags [subtype]``:
 
-====================  ========================================================  =====================
-class                 tags                                                      subtype
-====================  ========================================================  =====================
-parking               amenity=parking | parking_space, building=parking         parking=* mapped to
-                                                                                surface | multi-storey
-                                                                                | underground | rooftop
-                                                                                (building=parking ->
-                                                                                multi-storey; default
-                                                                                surface)
-swimming_pool         leisure=swimming_pool                                     None
-place_of_worship      amenity=place_of_worship                                  religion=*
-school                amenity=school | college | university | kindergarten      the amenity value
-building              building=* (not "no")                                     the building value
-pitch                 leisure=pitch | sports_centre | track | stadium           sport=* (else leisure)
-water                 natural=water, landuse=reservoir | basin,                 water=* else the
-                      waterway=riverbank | dock, amenity=fountain               tag value
-park                  leisure=park | garden | playground | dog_park             the leisure value
-grass                 landuse=grass | meadow | village_green |                  the tag value
-                      recreation_ground, leisure=common, natural=grassland
-forest                landuse=forest, natural=wood | scrub                      the tag value
-plaza                 highway=pedestrian (as an area), place=square             "pedestrian"/"square"
-road                  any other highway=* drawn as an area (area=yes)           the highway value
-railway               railway=* area (platform, station, ...)                   the railway value
-shop                  shop=*                                                    the shop value
-amenity               any other amenity=*                                       the amenity value
-landuse               any other landuse=*, other natural=* (not coastline),     the value
-                      other leisure=*, man_made=* areas
-poi                   any other area with a name (tourism, historic, office)    the first of tourism/
-                                                                                historic/office value
-====================  ========================================================  =====================
+- parking <- amenity=parking | parking_space, building=parking [parking=* normalised to surface |
+  multi-storey | underground | rooftop; building=parking -> multi-storey; default surface]
+- swimming_pool <- leisure=swimming_pool [None]
+- place_of_worship <- amenity=place_of_worship [religion=*]
+- school <- amenity=school | college | university | kindergarten [the amenity value]
+- building <- building=* other than "no" [the building value]
+- pitch <- leisure=pitch | sports_centre | track | stadium [sport=*, else the leisure value]
+- water <- natural=water, landuse=reservoir | basin, waterway=riverbank | dock, amenity=fountain
+  [water=*, else the tag value]
+- park <- leisure=park | garden | playground | dog_park [the leisure value]
+- grass <- landuse=grass | meadow | village_green | recreation_ground, leisure=common,
+  natural=grassland [the tag value]
+- forest <- landuse=forest, natural=wood | scrub [the tag value]
+- plaza <- highway=pedestrian drawn as an area, place=square [pedestrian | square]
+- road <- any other highway=* drawn as an area (area=yes) [the highway value]
+- railway <- railway=* areas (platforms, stations) [the railway value]
+- shop <- shop=* [the shop value]
+- amenity <- any other amenity=* [the amenity value]
+- landuse <- any other landuse=*, natural=* (not coastline), leisure=*, man_made=* [the value]
+- poi <- any other area with a name [tourism / historic / office / ... value]
 
-Administrative and other ``boundary=*`` multipolygons, and unnamed areas with none of the tags above,
+Administrative and other ``boundary=*`` multipolygons, and unnamed areas with none of the tags
+above,
 are not SWS objects (``None``).
 
 A footprint that is both a building and something more specific (a church: ``building=church`` +
@@ -48,7 +40,8 @@ Lines (ways that are not areas): ``highway=*`` -> road (subtype the highway valu
 (river, stream, canal, drain, ditch, ...; not riverbank/dock) -> waterway. A closed highway way is a
 line (a roundabout) unless it carries ``area=yes``.
 
-Points (nodes): ``natural=tree`` -> tree; any other node with a ``name`` (or ``brand``) gets the area
+Points (nodes): ``natural=tree`` -> tree; any other node with a ``name`` (or ``brand``) gets the
+area
 rule's class when it has one (shop, amenity, place_of_worship, parking, ...), else ``poi``.
 """
 
@@ -143,7 +136,8 @@ def _parking_subtype(tags: Mapping[str, str]) -> str:
 
 
 def classify_area(tags: Mapping[str, str]) -> Classified | None:
-    """Class of a closed way / multipolygon with these tags, or None when it is not an SWS object."""
+    """Class of a closed way / multipolygon with these tags, or None when it is not an SWS
+    object."""
     building = tags.get("building")
     is_building = building is not None and building != "no"
     also: tuple[str, ...] = ("building",) if is_building else ()
@@ -212,7 +206,8 @@ def classify_area(tags: Mapping[str, str]) -> Classified | None:
 
 
 def is_line_way(tags: Mapping[str, str]) -> bool:
-    """True for ways drawn as lines (roads, railways, waterways), so their closed-way area is not used."""
+    """True for ways drawn as lines (roads, railways, waterways), so their closed-way area is not
+    used."""
     if tags.get("area") == "yes":
         return False
     if "highway" in tags:

@@ -20,10 +20,13 @@ Pipeline (timings of each phase land in ``prior.stats["timings_s"]``):
 
 from __future__ import annotations
 
+import gc
 import hashlib
 import json
 import math
 import time
+from collections.abc import Iterator
+from contextlib import contextmanager
 from pathlib import Path
 from types import MappingProxyType
 from typing import Any
@@ -98,7 +101,8 @@ def _check_path(path: str | Path) -> Path:
         raise MapError(
             "map file not found",
             where=str(p),
-            fix="pass an .osm / .osm.pbf / .osm.bz2 / .osm.gz file, 'demo', or a ../shared map stem "
+            fix="pass an .osm / .osm.pbf / .osm.bz2 / .osm.gz file, 'demo', or a ../shared map "
+            "stem "
             "such as london_city",
         )
     if not p.is_file():
@@ -127,7 +131,8 @@ def load_prior(
 ) -> PriorLayer:
     """Load (or fetch from the cache) the prior layer of an OSM file, clipped to ``bbox``.
 
-    ``bbox`` is (W, S, E, N) in WGS84 degrees; default: the file header's bbox. Raises MapError for a
+    ``bbox`` is (W, S, E, N) in WGS84 degrees; default: the file header's bbox. Raises MapError for
+    a
     missing, unsupported or corrupt file and for a bbox with nothing in it.
     """
     from worlds_flow.sws import cache
@@ -172,6 +177,16 @@ class _Collected:
         self.areas_seen = 0
 
 
+def _tags(o: object) -> dict[str, str]:
+    """All tags of an osmium object as a dict. Reads exactly ``tags_size()`` entries from the C++
+    iterator: TagList's own iteration ends on a StopIteration thrown through pybind11, which costs
+    more than reading the tags themselves (2.5x slower over a city)."""
+    data = o.tags._pyosmium_data  # type: ignore[attr-defined]
+    it = data.tags_begin()
+    nxt = data.tags_next
+    return dict([nxt(it) for _ in range(data.tags_size())])
+
+
 def _parse(path: Path) -> tuple[_Collected, BBox | None]:
     import osmium
 
@@ -199,20 +214,22 @@ def _parse(path: Path) -> tuple[_Collected, BBox | None]:
         for o in fp:
             if o.is_way():
                 col.ways += 1
+                # Fast path: the WKB has as many points as the way has nodes (the factory drops
+                # nodes without a location, and repeated nodes); else check every node.
                 try:
                     g = wkb.create_linestring(o)
-                    complete = int.from_bytes(bytes.fromhex(g[10:18]), "little") == len(
-                        o.nodes
-                    ) or all(n.location.valid() for n in o.nodes)
-                except Exception:  # fewer than 2 valid nodes
-                    g, complete = "", False
-                if not complete:
+                    npts = int.from_bytes(bytes.fromhex(g[10:18]), "little")
+                except Exception:  # fewer than 2 usable nodes
+                    g, npts = "", -1
+                if npts != len(o.nodes) and not all(n.location.valid() for n in o.nodes):
                     col.incomplete_ways += 1
+                    continue
+                if not g:  # a degenerate way (one node): nothing to draw
                     continue
                 tags = o.tags
                 if not ("highway" in tags or "railway" in tags or "waterway" in tags):
                     continue
-                d = {t.k: t.v for t in tags}
+                d = _tags(o)
                 if not is_line_way(d):
                     continue
                 c = classify_line(d)
@@ -226,7 +243,7 @@ def _parse(path: Path) -> tuple[_Collected, BBox | None]:
                 col.wkb.append(g)
             elif o.is_area():
                 col.areas_seen += 1
-                d = {t.k: t.v for t in o.tags}
+                d = _tags(o)
                 from_way = o.from_way()
                 if from_way and is_line_way(d):
                     continue
@@ -247,7 +264,7 @@ def _parse(path: Path) -> tuple[_Collected, BBox | None]:
                 tags = o.tags
                 if not ("name" in tags or "natural" in tags or "brand" in tags):
                     continue
-                d = {t.k: t.v for t in tags}
+                d = _tags(o)
                 c = classify_point(d)
                 if c is None or not o.location.valid():
                     continue
@@ -270,7 +287,8 @@ def _parse(path: Path) -> tuple[_Collected, BBox | None]:
 
 
 def _clip(geoms: np.ndarray, box: BBox) -> tuple[np.ndarray, np.ndarray]:
-    """Geometries clipped to ``box`` (WGS84); returns (clipped, kept mask). Areas stay areas, lines lines."""
+    """Geometries clipped to ``box`` (WGS84); returns (clipped, kept mask). Areas stay areas, lines
+    lines."""
     aoi = shapely.box(*box)
     shapely.prepare(aoi)
     inside = shapely.contains(aoi, geoms)
@@ -299,7 +317,8 @@ def _same_dim(g: shapely.Geometry, dim: int) -> shapely.Geometry:
 
 
 def _centroids(geoms: np.ndarray) -> np.ndarray:
-    """A point on each object: centroid; mid-length point for lines; inside point for concave areas."""
+    """A point on each object: centroid; mid-length point for lines; inside point for concave
+    areas."""
     n = len(geoms)
     out = np.zeros((n, 2))
     if n == 0:
@@ -324,13 +343,36 @@ def _centroids(geoms: np.ndarray) -> np.ndarray:
 
 def build_prior(path: Path, bbox: BBox | None, *, content_hash: str = "uncached") -> PriorLayer:
     """Parse, classify, clip, project and relate (no cache). See the module docstring."""
+    with no_gc():
+        return _build_prior(path, bbox, content_hash=content_hash)
+
+
+@contextmanager
+def no_gc() -> Iterator[None]:
+    """Pause the cyclic GC while allocating tens of thousands of long-lived objects (the objects,
+    their tag dicts): its generation-0 scans would otherwise cost more than building them."""
+    was = gc.isenabled()
+    gc.disable()
+    try:
+        yield
+    finally:
+        if was:
+            gc.enable()
+
+
+def _build_prior(path: Path, bbox: BBox | None, *, content_hash: str) -> PriorLayer:
     t = time.perf_counter()
     timings: dict[str, float] = {}
     col, header_bbox = _parse(path)
     timings["parse"] = time.perf_counter() - t
 
     t1 = time.perf_counter()
-    line_area = shapely.from_wkb(col.wkb) if col.wkb else np.zeros(0, dtype=object)
+    # hex -> bytes in Python, then one from_wkb: 4x faster than shapely's hex path
+    line_area = (
+        shapely.from_wkb([bytes.fromhex(h) for h in col.wkb])
+        if col.wkb
+        else np.zeros(0, dtype=object)
+    )
     pts = (
         shapely.points(np.column_stack([col.pt_lon, col.pt_lat]))
         if col.pt_ids
@@ -342,9 +384,13 @@ def build_prior(path: Path, bbox: BBox | None, *, content_hash: str = "uncached"
     subs = col.sub + col.pt_sub
     alsos = col.also + col.pt_also
     tags = col.tags + col.pt_tags
-    invalid = ~shapely.is_valid(geoms) if len(geoms) else np.zeros(0, dtype=bool)
-    if invalid.any():
-        geoms[invalid] = shapely.make_valid(geoms[invalid])
+    if len(geoms):
+        # libosmium writes every area as a MultiPolygon: single-part ones become plain Polygons
+        single = (shapely.get_type_id(geoms) == 6) & (shapely.get_num_geometries(geoms) == 1)
+        geoms[single] = shapely.get_geometry(geoms[single], 0)
+        invalid = ~shapely.is_valid(geoms)
+        if invalid.any():
+            geoms[invalid] = shapely.make_valid(geoms[invalid])
     timings["geometry"] = time.perf_counter() - t1
 
     box = bbox or header_bbox
@@ -367,7 +413,8 @@ def build_prior(path: Path, bbox: BBox | None, *, content_hash: str = "uncached"
         raise MapError(
             "no map objects inside the area of interest",
             where=where,
-            fix="pass a --bbox W,S,E,N that overlaps the map (the file header's bbox is the default)",
+            fix="pass a --bbox W,S,E,N that overlaps the map "
+            "(the file header's bbox is the default)",
         )
     kidx = np.flatnonzero(keep)
     geoms = geoms[kidx]

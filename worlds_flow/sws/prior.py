@@ -4,8 +4,9 @@ Built once per (map file, loader options, code version) by `sws.osm.load_prior` 
 a run refers to it by `content_hash`. Nothing here changes after construction.
 
 Column arrays aligned with ``objects`` (centroids, areas, footprints, class masks) are kept beside
-the objects so Find / Inspect filter with numpy instead of looping over the city; the STRtree and the
-name index are built lazily on first use, so a warm load from the cache pays only for what it uses.
+the objects so Find / Inspect filter with numpy instead of looping over the city; the STRtree
+and the name index are built lazily on first use, so a warm load from the cache pays only for
+what it uses.
 """
 
 from __future__ import annotations

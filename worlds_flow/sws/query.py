@@ -1,27 +1,28 @@
 """The SWS retrieval tools of the paper (§III-B, "Agentic retrieval"): Find and Inspect.
 
-``find`` filters objects by name (exact or fuzzy, case- and accent-insensitive, over every name field:
-name, alt_name, ref, operator, brand, addr:*, ...), class, subtype, tags, provenance, size, and spatial
-relation to one or more anchors (contains / inside / overlaps / adjacent / near), centroid distance
-and compass bearing. Prior objects are filtered with numpy masks over column arrays and the
-precomputed relations; runtime nodes (few, perception-written) are tested with shapely on the fly.
+``find`` filters objects by name (exact or fuzzy, case- and accent-insensitive, over every name
+field: name, alt_name, ref, operator, brand, addr:*, ...), class, subtype, tags, provenance,
+size, and spatial relation to one or more anchors (contains / inside / overlaps / adjacent /
+near), centroid distance and compass bearing. Prior objects are filtered with numpy masks over
+column arrays and the precomputed relations; runtime nodes (few, perception-written) are tested
+with shapely on the fly.
 
 Rules (documented, tested):
 
-- ``relation="inside", anchors=[park]`` returns objects X with "X inside park" (X is the subject,
-  the anchor the object of the relation).
-- Several anchors: an object qualifies when it satisfies the relation for *any* anchor; distance and
-  bearing are measured from the *nearest* anchor's centroid. Anchors themselves are never returned.
-- ``near``: footprint-to-footprint distance <= ``within_m`` (default ``NEAR_M``). ``within_m`` alone
-  filters by centroid distance to the nearest anchor.
+- ``relation="inside", anchors=[park]`` returns objects X with "X inside park" (X is the
+  subject, the anchor the object of the relation).
+- Several anchors: an object qualifies when it satisfies the relation for *any* anchor; distance
+  and bearing are measured from the *nearest* anchor's centroid. Anchors are never returned.
+- ``near``: footprint-to-footprint distance <= ``within_m`` (default ``NEAR_M``). ``within_m``
+  alone filters by centroid distance to the nearest anchor.
 - ``bearing``: the object's centroid lies in the 45° sector centred on that compass direction,
   seen from the anchor's centroid.
 - Fuzzy name score in [0, 1]: 1 exact (normalised) match; 0.9 every query word is a word of the
-  name; 0.8 the query is a substring of the name; else the trigram Dice coefficient x 0.75, kept when
-  >= ``FUZZY_MIN``; times the field weight (`field_weight`: 1 for name/alt_name/..., 0.95 ref and
-  brand, 0.85 operator and addr:*). An object's score is the best over its name fields.
-- Order: by name score (if a name was queried), then distance to the nearest anchor (if any), then
-  area (largest first), then id.
+  name; 0.8 the query is a substring of the name; else the trigram Dice coefficient x 0.75, kept
+  when >= ``FUZZY_MIN``; times the field weight (`field_weight`: 1 for name/alt_name/..., 0.95
+  ref and brand, 0.85 operator and addr:*). An object's score is the best over its name fields.
+- Order: by name score (if a name was queried), then distance to the nearest anchor (if any),
+  then area (largest first), then id.
 """
 
 from __future__ import annotations
@@ -250,7 +251,8 @@ def relation_holds(
 def _prior_related_mask(
     sws: StructuredWorldState, relation: str, anchor: WorldObject, near_m: float
 ) -> np.ndarray:
-    """Prior objects in ``relation`` to one anchor: precomputed for prior anchors, STRtree otherwise."""
+    """Prior objects in ``relation`` to one anchor: precomputed for prior anchors,
+    STRtree otherwise."""
     prior = sws.prior
     m = np.zeros(len(prior), dtype=bool)
     i = prior.index_of(anchor.id) if anchor.provenance == Provenance.PRIOR else None
@@ -545,8 +547,9 @@ def inspect(
     radius_m: float = 150.0,
     max_related: int = 25,
 ) -> InspectResult:
-    """Attributes, the ``k`` nearest neighbours within ``radius_m`` (centroid distance, with bearings),
-    relations and observation context of one object. Unknown ids raise UnknownIdError."""
+    """Attributes, the ``k`` nearest neighbours within ``radius_m`` (centroid distance, with
+    bearings), relations and observation context of one object. Unknown ids raise
+    UnknownIdError."""
     if isinstance(sws, PriorLayer):
         sws = StructuredWorldState(sws)
     obj = sws.get(object_id)

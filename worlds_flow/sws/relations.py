@@ -2,19 +2,21 @@
 
 The rule, for two prior objects A and B with footprints in the local ENU frame (metres):
 
-- ``contains`` (A, B): A is an area (polygon) and B lies inside it (``shapely.contains``: no point of
-  B outside A, boundaries may touch). ``inside`` is its inverse. Equal footprints contain each other.
+- ``contains`` (A, B): A is an area (polygon) and B lies inside it (``shapely.contains``: no
+  point of B outside A, boundaries may touch). ``inside`` is its inverse. Equal footprints contain
+  each other.
 - ``overlaps`` (A, B): the interiors of A and B intersect and neither contains the other (two
   buildings that share floor area, a road line running through a park, two crossing roads).
   Symmetric.
 - ``adjacent`` (A, B): they do not share interior, and the gap between them is at most
-  ``ADJACENT_GAP_M`` plus the half-widths of any road/rail/water *lines* among them (a road is stored
-  as its centreline; ``HALF_WIDTH_M`` estimates its half carriageway by highway kind, so "the
+  ``ADJACENT_GAP_M`` plus the half-widths of any road/rail/water *lines* among them (a road is
+  stored as its centreline; ``HALF_WIDTH_M`` estimates its half carriageway by highway kind, so "the
   building next to the road" holds for a facade on the kerb). Touching footprints (a shared wall,
   two road segments meeting at a junction) are adjacent. Symmetric.
 
-Everything is computed in bulk: one ``STRtree.query(..., predicate="dwithin")`` over all footprints
-for candidate pairs, then vectorised ``shapely.distance`` / ``contains`` / ``touches`` over the pair
+Everything is computed in bulk: one bbox ``STRtree.query`` of all envelopes grown by the largest
+threshold gives candidate pairs, an exact per-pair envelope-gap test prunes them, then vectorised
+(prepared) ``shapely.intersects`` / ``dwithin`` / ``contains`` / ``touches`` run over the pair
 arrays; the result is stored as CSR integer arrays (`RelationIndex`), never as an n² table.
 """
 
@@ -181,30 +183,40 @@ def compute_relation_index(
     hw = np.zeros(n) if hw is None else np.asarray(hw, dtype=float)
     shapely.prepare(geoms)
     tree = tree if tree is not None else STRtree(geoms)
-    qi, qj = tree.query(geoms, predicate="dwithin", distance=ADJACENT_GAP_M + hw + float(hw.max()))
+    # candidate pairs: envelopes grown by the largest possible threshold, bbox-only tree query
+    b = shapely.bounds(geoms)
+    reach = ADJACENT_GAP_M + hw + float(hw.max())
+    grown = shapely.box(b[:, 0] - reach, b[:, 1] - reach, b[:, 2] + reach, b[:, 3] + reach)
+    qi, qj = tree.query(grown)
     keep = qi < qj
     qi, qj = qi[keep], qj[keep]
-    gi, gj = geoms[qi], geoms[qj]
-    dist = shapely.distance(gi, gj)
-    near = dist <= ADJACENT_GAP_M + hw[qi] + hw[qj]
-    qi, qj, gi, gj, dist = qi[near], qj[near], gi[near], gj[near], dist[near]
+    # exact per-pair threshold on the envelope gap (a lower bound of the footprint gap)
+    thr = ADJACENT_GAP_M + hw[qi] + hw[qj]
+    gx = np.maximum(0.0, np.maximum(b[qj, 0] - b[qi, 2], b[qi, 0] - b[qj, 2]))
+    gy = np.maximum(0.0, np.maximum(b[qj, 1] - b[qi, 3], b[qi, 1] - b[qj, 3]))
+    keep = gx * gx + gy * gy <= thr * thr
+    qi, qj, thr = qi[keep], qj[keep], thr[keep]
+    touching = shapely.intersects(geoms[qi], geoms[qj])
+    ni, nj = qi[~touching], qj[~touching]
+    close = shapely.dwithin(geoms[ni], geoms[nj], thr[~touching])
+    ni, nj = ni[close], nj[close]
 
-    touching = dist == 0.0
     ti, tj = qi[touching], qj[touching]
-    tgi, tgj = gi[touching], gj[touching]
+    tgi, tgj = geoms[ti], geoms[tj]
     areal = np.isin(shapely.get_type_id(geoms), (3, 6))  # Polygon, MultiPolygon
     c_ij = areal[ti] & shapely.contains(tgi, tgj)
     c_ji = areal[tj] & shapely.contains(tgj, tgi)
-    shares_interior = ~shapely.touches(tgi, tgj)
     contained = c_ij | c_ji
+    shares_interior = np.zeros(ti.size, dtype=bool)
+    shares_interior[~contained] = ~shapely.touches(tgi[~contained], tgj[~contained])
     ov = shares_interior & ~contained
     adj_touch = ~shares_interior & ~contained
 
     cont_src = np.concatenate([ti[c_ij], tj[c_ji]])
     cont_dst = np.concatenate([tj[c_ij], ti[c_ji]])
     ov_a, ov_b = ti[ov], tj[ov]
-    adj_a = np.concatenate([qi[~touching], ti[adj_touch]])
-    adj_b = np.concatenate([qj[~touching], tj[adj_touch]])
+    adj_a = np.concatenate([ni, ti[adj_touch]])
+    adj_b = np.concatenate([nj, tj[adj_touch]])
     csr = {
         "contains": _csr(cont_src, cont_dst, n),
         "inside": _csr(cont_dst, cont_src, n),

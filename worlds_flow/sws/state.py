@@ -42,7 +42,8 @@ class StructuredWorldState:
 
     def close_matches(self, object_id: str, n: int = 5) -> list[str]:
         """Ids that look like ``object_id``: the same id with an ``osm:`` prefix or other case, then
-        difflib over the ids next to it in sorted order (same kind, nearby numbers): fast on a city."""
+        difflib over the ids next to it in sorted order (same kind, nearby numbers): fast on a
+        city."""
         import bisect
 
         out: list[str] = []
