@@ -8,9 +8,10 @@ never in a checkpoint), plus fork provenance for branches made by `worlds fork`.
 
 from __future__ import annotations
 
+import json
 import sqlite3
 from collections.abc import Iterator
-from contextlib import contextmanager
+from contextlib import contextmanager, suppress
 from pathlib import Path
 from typing import Any
 
@@ -80,8 +81,12 @@ def run_metadata(
     agents_meta: dict[str, Any],
     fork: dict[str, Any] | None = None,
 ) -> dict[str, Any]:
-    """Metadata written on every checkpoint of the run (``config["metadata"]``)."""
-    meta: dict[str, Any] = {
+    """Metadata written on every checkpoint of the run (``config["metadata"]``).
+
+    LangGraph keeps only scalar metadata values, so a mapping (model ids, prompt hashes, fork
+    provenance) is stored twice: as canonical JSON under its key (read back by `decode_metadata`)
+    and flattened as ``key.sub`` scalars that `get_state_history(filter=...)` can select on."""
+    raw: dict[str, Any] = {
         "run_id": run_id,
         "config_hash": config_hash,
         "seed": seed,
@@ -90,8 +95,30 @@ def run_metadata(
         **agents_meta,
     }
     if fork:
-        meta["forked_from"] = fork
+        raw["forked_from"] = fork
+    meta: dict[str, Any] = {}
+    for k, v in raw.items():
+        if isinstance(v, dict):
+            meta[k] = json.dumps(v, sort_keys=True, default=str)
+            for sk, sv in v.items():
+                if isinstance(sv, str | int | float | bool):
+                    meta[f"{k}.{sk}"] = sv
+        else:
+            meta[k] = v
     return meta
+
+
+def decode_metadata(md: dict[str, Any]) -> dict[str, Any]:
+    """Checkpoint metadata with the JSON-encoded mappings decoded and the flat copies dropped."""
+    out: dict[str, Any] = {}
+    for k, v in md.items():
+        if "." in k:
+            continue
+        if isinstance(v, str) and v.startswith("{"):
+            with suppress(json.JSONDecodeError):
+                v = json.loads(v)
+        out[k] = v
+    return out
 
 
 def checkpoint_stats(saver: BaseCheckpointSaver, thread_id: str) -> dict[str, int]:

@@ -24,7 +24,7 @@ from dataclasses import asdict, dataclass, field
 from pathlib import Path
 from typing import Any
 
-from worlds_flow.checkpoint import checkpoint_stats, open_saver, run_metadata
+from worlds_flow.checkpoint import checkpoint_stats, decode_metadata, open_saver, run_metadata
 from worlds_flow.config import MissionConfig, config_from_dict, load_config
 from worlds_flow.context import FlowContext
 from worlds_flow.errors import ConfigError, WorldsError
@@ -452,15 +452,11 @@ def fork(
             },
         )
         ctx = build_context(new_cfg, new, progress, prior=prior, agents=agents)
-        # Copy the checkpoint (and its pending writes) into the new thread: an exact branch point.
+        # Copy the checkpoint into the new thread: an exact branch point. Its pending writes are
+        # left behind on purpose: they are the results of the tasks that ran *after* it under the
+        # old settings, and a fork re-runs those tasks under the new ones.
         meta = {**dict(src.metadata), **_meta(new_cfg, ctx, new_id, provenance), "source": "fork"}
-        dst = saver.put(_thread(new_id), src.checkpoint, meta, src.checkpoint["channel_versions"])
-        if src.pending_writes:
-            by_task: dict[str, list[tuple[str, Any]]] = {}
-            for task_id, channel, value in src.pending_writes:
-                by_task.setdefault(task_id, []).append((channel, value))
-            for task_id, writes in by_task.items():
-                saver.put_writes(dst, writes, task_id)
+        saver.put(_thread(new_id), src.checkpoint, meta, src.checkpoint["channel_versions"])
         new.trace(
             "fork", source_run=run_id, checkpoint_id=checkpoint_id, overrides=list(overrides or [])
         )
@@ -506,7 +502,9 @@ def inspect_run(run_id: str, *, history: bool = True) -> dict[str, Any]:
                         "checkpoint_id": s.config["configurable"]["checkpoint_id"],
                         "step": md.get("step"),
                         "source": md.get("source"),
-                        "wrote": sorted(set(prev_next)) if md.get("source") == "loop" else [],
+                        "wrote": sorted({n for n in prev_next if not n.startswith("__")})
+                        if md.get("source") == "loop"
+                        else [],
                         "next": list(s.next),
                         "created_at": s.created_at,
                     }
@@ -555,7 +553,9 @@ def inspect_run(run_id: str, *, history: bool = True) -> dict[str, Any]:
         "run_id": run_id,
         "run_dir": str(run.root),
         "manifest": run.manifest(),
-        "metadata": {k: v for k, v in meta.items() if k not in ("writes", "parents")},
+        "metadata": {
+            k: v for k, v in decode_metadata(meta).items() if k not in ("writes", "parents")
+        },
         "next": list(snap.next),
         "checkpoint_id": (snap.config or {}).get("configurable", {}).get("checkpoint_id"),
         "concepts": values.get("concepts") or [],
