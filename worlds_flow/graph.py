@@ -18,6 +18,7 @@ import functools
 from typing import Any
 
 from langgraph.graph import END, START, StateGraph
+from langgraph.runtime import Runtime
 from langgraph.types import Send
 
 from worlds_flow.context import FlowContext
@@ -40,11 +41,17 @@ def reasoner_seed(flow_seed: int, index: int) -> int:
 
 
 # --- edges: Algorithm 1's control flow ----------------------------------------------------------
-def launch_reasoners(state: FlowState) -> list[Send]:
-    """Fan out L Reasoners; each Send carries only ids and a seed."""
+def launch_reasoners(state: FlowState, runtime: Runtime[FlowContext]) -> list[Send]:
+    """Fan out L Reasoners; each Send carries only ids and a seed. (The runner names them in the
+    input; a graph started from Studio with an empty input takes L from the config.)"""
+    launched = state.launched
+    if not launched:
+        from worlds_flow.nodes.common import ctx_of
+
+        launched = [f"r{i}" for i in range(ctx_of(runtime).cfg.flow.reasoners.launched)]
     return [
         Send("reason", {"reasoner_id": rid, "index": i, "seed": reasoner_seed(state.seed, i)})
-        for i, rid in enumerate(state.launched)
+        for i, rid in enumerate(launched)
     ]
 
 
@@ -108,5 +115,6 @@ def studio_context() -> FlowContext:
 
 
 def studio_graph(config: Any = None):
-    """Graph factory named in langgraph.json (the server provides persistence)."""
+    """Graph factory named in langgraph.json (the server provides persistence). Runs started
+    there get their services from `studio_context` ($WORLDS_MISSION)."""
     return compile_graph()

@@ -1,0 +1,65 @@
+"""Graph shape (Algorithm 1), retention order and concept cap, and the Studio entry point."""
+
+from __future__ import annotations
+
+import importlib.util
+import json
+
+from worlds_flow.nodes.retain import concept_union, ordered_plans
+
+from tests.flow.support import MISSION
+from worlds_flow.graph import build_graph, reasoner_seed
+from worlds_flow.paths import REPO_ROOT
+from worlds_flow.records import Interpretation, ReasonerRecord, Request
+from worlds_flow.state import PlanEntry
+
+
+def _entry(i: int, finished: int, concepts: tuple[str, ...] = (), valid: bool = True):
+    rid = f"r{i}"
+    reqs = (Request(request_id=f"{rid}:q0", reasoner_id=rid, object_id="osm:way/1",
+                    question="?"),) if valid else ()
+    rec = ReasonerRecord(reasoner_id=rid, seed=i, interpretation=Interpretation(
+        target="x", concepts=concepts), requests=reqs)
+    return PlanEntry(reasoner_id=rid, index=i, seed=i, finished_ns=finished, record=rec)
+
+
+def test_graph_reads_like_algorithm_1() -> None:
+    g = build_graph().compile().get_graph()
+    edges = {(e.source, e.target) for e in g.edges}
+    for e in [("__start__", "reason"), ("reason", "retain"), ("retain", "tour"),
+              ("retain", "finalize"), ("tour", "observe"), ("observe", "examine"),
+              ("examine", "update"), ("update", "observe"), ("update", "judge"),
+              ("judge", "tour"), ("judge", "finalize"), ("finalize", "__end__")]:
+        assert e in edges, e
+
+
+def test_retention_order_and_concept_cap() -> None:
+    plans = [_entry(0, 30, ("red car",)), _entry(1, 10, ("Red  Car", "suv"), valid=False),
+             _entry(2, 20, tuple(f"c{k}" for k in range(40)))]
+    assert [p.reasoner_id for p in ordered_plans(plans, "completion")] == ["r1", "r2", "r0"]
+    assert [p.reasoner_id for p in ordered_plans(plans, "deterministic")] == ["r0", "r1", "r2"]
+    # First M *valid* plans: r1 finished first but asked nothing.
+    valid = [p.reasoner_id for p in ordered_plans(plans, "completion") if p.valid][:1]
+    assert valid == ["r2"]
+    cs = concept_union(plans, 32)
+    assert len(cs) == 32 and cs[0] == "red car" and cs.count("red car") == 1
+    assert len({reasoner_seed(0, i) for i in range(8)}) == 8  # seeds differ per Reasoner
+
+
+def test_langgraph_json_points_at_a_graph_factory(monkeypatch) -> None:
+    spec = json.loads((REPO_ROOT / "langgraph.json").read_text())
+    path, name = spec["graphs"]["worlds"].split(":")
+    mod_spec = importlib.util.spec_from_file_location("studio_graph_mod", REPO_ROOT / path)
+    mod = importlib.util.module_from_spec(mod_spec)
+    mod_spec.loader.exec_module(mod)
+    graph = getattr(mod, name)()
+    assert set(graph.get_graph().nodes) >= {"reason", "retain", "tour", "judge", "finalize"}
+    # A run started the way Studio starts one: empty input, services from $WORLDS_MISSION.
+    monkeypatch.setenv("WORLDS_MISSION", str(MISSION))
+    from worlds_flow.graph import studio_context
+
+    studio_context.cache_clear()
+    out = graph.invoke({"seed": 0}, {"recursion_limit": 200})
+    studio_context.cache_clear()
+    assert out["result"].status in ("committed", "no_commitment")
+    assert len(out["plans"]) == 5
