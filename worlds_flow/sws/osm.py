@@ -212,7 +212,8 @@ def _parse(path: Path) -> tuple[_Collected, BBox | None]:
                 hb.top_right.lat,
             )
         for o in fp:
-            if o.is_way():
+            kind = o.type_str()  # one call instead of is_way() and is_area()
+            if kind == "w":
                 col.ways += 1
                 # Fast path: the WKB has as many points as the way has nodes (the factory drops
                 # nodes without a location, and repeated nodes); else check every node.
@@ -241,7 +242,7 @@ def _parse(path: Path) -> tuple[_Collected, BBox | None]:
                 col.also.append(c[2])
                 col.tags.append(d)
                 col.wkb.append(g)
-            elif o.is_area():
+            elif kind == "a":
                 col.areas_seen += 1
                 d = _tags(o)
                 from_way = o.from_way()
@@ -480,5 +481,5 @@ def _build_prior(path: Path, bbox: BBox | None, *, content_hash: str) -> PriorLa
         relations=relations,
         stats=stats,
     )
-    prior._cache["footprints"] = geoms  # noqa: SLF001 - same package; prepared by the relation pass
+    prior._cache["footprints"] = geoms  # noqa: SLF001 - same package
     return prior

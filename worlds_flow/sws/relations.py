@@ -16,7 +16,7 @@ The rule, for two prior objects A and B with footprints in the local ENU frame (
 
 Everything is computed in bulk: one bbox ``STRtree.query`` of all envelopes grown by the largest
 threshold gives candidate pairs, an exact per-pair envelope-gap test prunes them, then vectorised
-(prepared) ``shapely.intersects`` / ``dwithin`` / ``contains`` / ``touches`` run over the pair
+``shapely.distance`` / ``contains`` / ``touches`` run over the pair
 arrays; the result is stored as CSR integer arrays (`RelationIndex`), never as an n² table.
 """
 
@@ -181,7 +181,6 @@ def compute_relation_index(
         return RelationIndex(ids, {r: _csr(empty, empty, 0) for r in RELATIONS})
     geoms = np.asarray(geoms, dtype=object)
     hw = np.zeros(n) if hw is None else np.asarray(hw, dtype=float)
-    shapely.prepare(geoms)
     tree = tree if tree is not None else STRtree(geoms)
     # candidate pairs: envelopes grown by the largest possible threshold, bbox-only tree query
     b = shapely.bounds(geoms)
@@ -196,10 +195,12 @@ def compute_relation_index(
     gy = np.maximum(0.0, np.maximum(b[qj, 1] - b[qi, 3], b[qi, 1] - b[qj, 3]))
     keep = gx * gx + gy * gy <= thr * thr
     qi, qj, thr = qi[keep], qj[keep], thr[keep]
-    touching = shapely.intersects(geoms[qi], geoms[qj])
-    ni, nj = qi[~touching], qj[~touching]
-    close = shapely.dwithin(geoms[ni], geoms[nj], thr[~touching])
-    ni, nj = ni[close], nj[close]
+    # One distance per pair answers both "do they touch" (0) and "within the gap": cheaper than
+    # intersects + distance, or prepared dwithin (each footprint is in only a few pairs).
+    dist = shapely.distance(geoms[qi], geoms[qj])
+    touching = dist == 0.0
+    close = ~touching & (dist <= thr)
+    ni, nj = qi[close], qj[close]
 
     ti, tj = qi[touching], qj[touching]
     tgi, tgj = geoms[ti], geoms[tj]
