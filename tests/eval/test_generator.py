@@ -129,3 +129,24 @@ def test_bad_request_is_an_error(world) -> None:
     prior, scene = world
     with pytest.raises(ConfigError):
         G.generate(prior, map_spec="demo", name="t", n=2, kinds=("castle",), scene=scene)
+
+
+def test_fixed_demo_set_still_matches_the_truth_layer(world) -> None:
+    """configs/bench/episodes/demo-v1.json was generated against today's scene; if the truth
+    layer changes, regenerate the set under a new version (`worlds eval episodes make demo`)."""
+    from worlds_flow.paths import REPO_ROOT
+
+    prior, scene = world
+    es = load_episode_set(REPO_ROOT / "configs" / "bench" / "episodes" / "demo-v1.json")
+    assert es.generator["scene_seed"] == 1 and len(es.episodes) == 24
+    for e in es.episodes:
+        attrs = e.meta["attributes"]
+        if e.target_kind == "building":
+            roof = scene.roofs[e.target_id]
+            assert (roof.colour, roof.shape) == (attrs["colour"], attrs["shape"]), e.episode_id
+        elif e.target_kind == "vehicle":
+            v = scene.get(e.target_id)
+            assert (v.colour, v.subtype) == (attrs["colour"], attrs["vehicle_type"])
+            assert v.centroid == pytest.approx(e.target_xy, abs=0.01)
+        else:
+            assert prior.get(e.target_id).centroid == pytest.approx(e.target_xy, abs=0.01)

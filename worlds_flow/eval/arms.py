@@ -43,10 +43,10 @@ class ArmSpec(BaseModel):
 
 ARMS: dict[str, ArmSpec] = {
     "control": ArmSpec(name="control", kind="flow", label="WORLDS (control)"),
-    "k1": ArmSpec(name="k1", kind="flow", label="K=1", launched=1, retained=None),
-    "k2": ArmSpec(name="k2", kind="flow", label="K=2", launched=2, retained=None),
-    "k4": ArmSpec(name="k4", kind="flow", label="K=4", launched=4, retained=None),
-    "k8": ArmSpec(name="k8", kind="flow", label="K=8", launched=8, retained=None),
+    "k1": ArmSpec(name="k1", kind="flow", label="K=1", launched=1, retained=1),
+    "k2": ArmSpec(name="k2", kind="flow", label="K=2", launched=2, retained=2),
+    "k4": ArmSpec(name="k4", kind="flow", label="K=4", launched=4, retained=4),
+    "k8": ArmSpec(name="k8", kind="flow", label="K=8", launched=8, retained=8),
     "no_examiner": ArmSpec(name="no_examiner", kind="flow", label="No Examiner", examiner=False),
     "commit_first": ArmSpec(
         name="commit_first",
@@ -350,7 +350,7 @@ def run_commit_first(
     import shapely
 
     from worlds_flow.config import config_from_dict
-    from worlds_flow.perception import project
+    from worlds_flow.perception.project import project
     from worlds_flow.sws.runtime import PerceptionWriter, RuntimeLayer
     from worlds_flow.sws.state import StructuredWorldState
 

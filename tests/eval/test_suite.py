@@ -1,0 +1,165 @@
+"""The suite: paired tasks, results.jsonl, skip of finished tasks, resume of an interrupted flow
+run (killed mid-tour), the Ray executor, and the CLI end to end on tiny demo episodes."""
+
+from __future__ import annotations
+
+import json
+import os
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+import yaml
+
+from worlds_flow.eval.arms import ARMS, run_id_for
+from worlds_flow.eval.episodes import Episode, EpisodeSet, save_episode_set
+from worlds_flow.eval.report import read_results
+from worlds_flow.eval.suite import load_bench_config, plan_tasks, run_suite
+from worlds_flow.paths import REPO_ROOT
+from worlds_flow.records import Pose
+
+# Two tiny demo episodes: a building and a vehicle, starts ~150 m from the target.
+_EPISODES = [
+    Episode(
+        episode_id="tiny/0",
+        instruction="the building with a white roof next to Ateneum",
+        map="demo",
+        scene_seed=1,
+        start=Pose(x=0.0, y=0.0, z=50.0, yaw_deg=0.0),
+        target_xy=(60.0, 120.0),
+        target_kind="building",
+    ),
+    Episode(
+        episode_id="tiny/1",
+        instruction="a red car parked near Kiasma",
+        map="demo",
+        scene_seed=1,
+        start=Pose(x=-100.0, y=50.0, z=50.0, yaw_deg=90.0),
+        target_xy=(-150.0, 180.0),
+        target_kind="vehicle",
+    ),
+]
+
+
+def _bench(tmp_path: Path, arms: list[str], **extra) -> Path:
+    save_episode_set(
+        EpisodeSet(name="tiny", map="demo", episodes=tuple(_EPISODES)), tmp_path / "tiny.json"
+    )
+    doc = {
+        "name": "tiny",
+        "episodes": ["tiny.json"],
+        "arms": arms,
+        "budgets": [200, 100],
+        "out": str(tmp_path / "out"),
+        "mission": {"flow": {"seed": 0}},
+        **extra,
+    }
+    p = tmp_path / "bench.yaml"
+    p.write_text(yaml.safe_dump(doc))
+    return p
+
+
+def test_run_ids_derive_from_episode_and_arm() -> None:
+    ids = {run_id_for("b", a, e) for a in ARMS for e in _EPISODES}
+    assert len(ids) == len(ARMS) * len(_EPISODES)
+    assert run_id_for("b", "k4", _EPISODES[0]) == "b.k4.tiny_0"
+
+
+def test_suite_writes_rows_and_skips_finished(tmp_path: Path) -> None:
+    cfg, base = load_bench_config(_bench(tmp_path, ["nearest_match", "commit_first"]))
+    s = run_suite(cfg, base, progress=False)
+    assert s["ran"] == 4 and s["errors"] == 0, read_results(Path(s["results"]))
+    rows = read_results(Path(s["results"]))
+    assert {(r["episode_id"], r["arm"]) for r in rows} == {
+        (e.episode_id, a) for e in _EPISODES for a in ("nearest_match", "commit_first")
+    }
+    for r in rows:
+        assert r["status"] == "done" and set(r["scores"]) == {"200", "100"}
+        assert (Path(s["out"]) / "runs" / r["run_id"] / "outcome.json").is_file()
+    cf = [r for r in rows if r["arm"] == "commit_first"]
+    assert all(r["stops"] == 1 for r in cf if r["committed"])
+    again = run_suite(cfg, base, progress=False)
+    assert again["ran"] == 0 and again["skipped"] == 4
+    # A lost row (or an error row) runs again; nothing else does.
+    lines = Path(s["results"]).read_text().splitlines()
+    Path(s["results"]).write_text("\n".join(lines[1:]) + "\n")
+    third = run_suite(cfg, base, progress=False)
+    assert third["ran"] == 1 and third["skipped"] == 3
+    tasks, skipped = plan_tasks(
+        "tiny",
+        _EPISODES,
+        [ARMS["control"]],
+        Path(s["results"]),
+        budgets=[200],
+        mission={},
+        runs_dir=tmp_path,
+    )
+    assert len(tasks) == 2 and skipped == 0
+
+
+def test_interrupted_flow_run_resumes(tmp_path: Path) -> None:
+    """Kill a k1 task at its first stop; the rerun resumes that thread, no stage runs twice."""
+    cfg, base = load_bench_config(_bench(tmp_path, ["k1"]))
+    tasks, _ = plan_tasks(
+        cfg.name,
+        _EPISODES[:1],
+        [ARMS["k1"]],
+        tmp_path / "none.jsonl",
+        budgets=[200],
+        mission=cfg.mission,
+        runs_dir=tmp_path / "out" / "runs",
+    )
+    code = (
+        "import json, sys; from worlds_flow.eval.suite import run_task; "
+        "run_task(json.loads(sys.argv[1]))"
+    )
+    env = {**os.environ, "WORLDS_KILL_AT_STOP": "0"}
+    proc = subprocess.run(
+        [sys.executable, "-c", code, json.dumps(tasks[0])],
+        env=env,
+        cwd=REPO_ROOT,
+        capture_output=True,
+        text=True,
+        timeout=300,
+    )
+    assert proc.returncode == -9, proc.stderr[-2000:]
+    run_root = tmp_path / "out" / "runs" / run_id_for("tiny", "k1", _EPISODES[0])
+    assert not (run_root / "result.json").exists()
+    s = run_suite(cfg, base, episodes_limit=1, progress=False)
+    assert s["ran"] == 1 and s["errors"] == 0, read_results(Path(s["results"]))
+    manifest = json.loads((run_root / "run.json").read_text())
+    assert "resumed" in manifest
+    trace = [json.loads(ln) for ln in (run_root / "trace.jsonl").read_text().splitlines()]
+    reason_calls = [t for t in trace if t["node"] == "reason"]
+    assert len(reason_calls) == 1  # the Reasoner finished before the kill and did not re-run
+
+
+def test_ray_executor_runs_the_same_tasks(tmp_path: Path) -> None:
+    ray = pytest.importorskip("ray", reason="ray is not installed (pip install 'worlds-flow[ray]')")
+    cfg, base = load_bench_config(_bench(tmp_path, ["nearest_match"]))
+    s = run_suite(cfg, base, executor="ray", workers=1, progress=False)
+    assert not ray.is_initialized()
+    rows = read_results(Path(s["results"]))
+    assert s["ran"] == 2 and all(r["status"] == "done" for r in rows), rows
+    assert all(r["pid"] != os.getpid() for r in rows)  # ran in Ray workers
+
+
+def test_cli_bench_run_and_eval_score(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str], monkeypatch: pytest.MonkeyPatch
+) -> None:
+    from worlds_flow.cli import main
+
+    cfg = _bench(tmp_path, ["k1", "nearest_match"])
+    assert main(["bench", "run", str(cfg), "--episodes", "1", "-q"]) == 0
+    out = capsys.readouterr().out
+    assert "| K=1 | 1 |" in out and "Nearest map match" in out
+    assert (tmp_path / "out" / "sr_by_arm.png").is_file()
+    monkeypatch.setenv("WORLDS_RUNS", str(tmp_path / "out" / "runs"))
+    rid = run_id_for("tiny", "k1", _EPISODES[0])
+    assert main(["eval", "score", rid, "--budget", "200", "--budget", "50", "--json"]) == 0
+    res = json.loads(capsys.readouterr().out)
+    row = next(r for r in read_results(tmp_path / "out" / "results.jsonl") if r["arm"] == "k1")
+    assert res["scores"]["200"] == row["scores"]["200"]
+    assert res["scores"]["50"]["actions"] <= 50
+    assert main(["eval", "score", "no-such-run"]) == 2
