@@ -106,6 +106,8 @@ class _NameIndex:
                 elif w > weights[e]:
                     weights[e] = w
         self.weights = weights
+        self.weight_arr = np.array(weights, dtype=float)
+        self.n_objects = len(prior)
         self.pos = np.array(pos, dtype=np.int64)
         self.norms = norms
         self.exact: dict[str, list[int]] = {}
@@ -120,15 +122,15 @@ class _NameIndex:
         self.ntri = ntri
         self.post = {t: np.array(v, dtype=np.int64) for t, v in post.items()}
 
-    def scores(self, query: str, fuzzy: bool) -> dict[int, float]:
-        """Object position -> best name score for ``query``."""
+    def scores(self, query: str, fuzzy: bool) -> np.ndarray:
+        """Best name score per object position for ``query`` (0 = no match)."""
+        out = np.zeros(self.n_objects)
         q = normalize_name(query)
-        out: dict[int, float] = {}
         if not q:
             return out
         for e in self.exact.get(q, ()):
             p = int(self.pos[e])
-            out[p] = max(out.get(p, 0.0), self.weights[e])
+            out[p] = max(out[p], self.weights[e])
         if not fuzzy or not self.norms:
             return out
         qt = _trigrams(q)
@@ -136,26 +138,22 @@ class _NameIndex:
         if not lists:
             return out
         shared = np.bincount(np.concatenate(lists), minlength=len(self.norms))
-        dice = 2.0 * shared / (len(qt) + self.ntri)
+        # trigram similarity for every name at once
+        entry = 0.75 * 2.0 * shared / (len(qt) + self.ntri)
+        entry[entry < FUZZY_MIN] = 0.0
+        # word / substring matches need every inner trigram of the query: check only those
         inner = {q[i : i + 3] for i in range(max(len(q) - 2, 0))} or {q}
-        cand = np.flatnonzero((dice >= FUZZY_MIN / 0.75) | (shared >= len(inner)))
         qwords = set(q.split())
-        for e in cand.tolist():
+        for e in np.flatnonzero(shared >= len(inner)).tolist():
             n = self.norms[e]
             if n == q:
-                s = 1.0
+                entry[e] = 1.0
             elif qwords <= set(n.split()):
-                s = 0.9
+                entry[e] = 0.9
             elif q in n:
-                s = 0.8
-            else:
-                s = 0.75 * float(dice[e])
-                if s < FUZZY_MIN:
-                    continue
-            s *= self.weights[e]
-            p = int(self.pos[e])
-            if s > out.get(p, 0.0):
-                out[p] = s
+                entry[e] = 0.8
+        entry *= self.weight_arr
+        np.maximum.at(out, self.pos, entry)
         return out
 
 
@@ -249,16 +247,26 @@ def relation_holds(
 
 
 def _prior_related_mask(
-    sws: StructuredWorldState, relation: str, anchor: WorldObject, near_m: float
+    sws: StructuredWorldState,
+    relation: str,
+    anchor: WorldObject,
+    near_m: float,
+    among: np.ndarray | None = None,
 ) -> np.ndarray:
     """Prior objects in ``relation`` to one anchor: precomputed for prior anchors,
-    STRtree otherwise."""
+    STRtree otherwise. ``among`` (a mask of the other filters) limits the exact distance tests
+    of ``near`` to the candidates still in play."""
     prior = sws.prior
     m = np.zeros(len(prior), dtype=bool)
     i = prior.index_of(anchor.id) if anchor.provenance == Provenance.PRIOR else None
     if relation == "near":
-        idx = prior.tree.query(anchor.footprint, predicate="dwithin", distance=near_m)
-        m[idx] = True
+        x0, y0, x1, y1 = anchor.footprint.bounds
+        idx = prior.tree.query(shapely.box(x0 - near_m, y0 - near_m, x1 + near_m, y1 + near_m))
+        if among is not None:
+            idx = idx[among[idx]]
+        if idx.size:
+            d = shapely.distance(prior.footprints[idx], anchor.footprint)
+            m[idx[d <= near_m]] = True
         return m
     if i is not None:  # X rel A  <=>  A inverse(rel) X
         m[prior.related_indices(i, _INVERSE.get(relation, relation))] = True
@@ -351,16 +359,16 @@ def find(
         if relation is not None:
             rel_mask = np.zeros(len(prior), dtype=bool)
             for a in anchor_objs:
-                rel_mask |= _prior_related_mask(sws, relation, a, near_m)
+                rel_mask |= _prior_related_mask(sws, relation, a, near_m, mask)
             mask &= rel_mask
         for a in anchor_objs:
             j = prior.index_of(a.id)
             if j is not None:
                 mask[j] = False
-        scores: dict[int, float] | None = None
+        scores: np.ndarray | None = None
         if name is not None:
             scores = _name_index(prior).scores(name, fuzzy)
-            sel = np.array(sorted(p for p in scores if mask[p]), dtype=np.int64)
+            sel = np.flatnonzero(mask & (scores > 0))
         else:
             sel = np.flatnonzero(mask)
         dist = bidx = None
@@ -385,14 +393,14 @@ def find(
             if dist is not None:
                 keys.append(dist)
             if scores is not None:
-                keys.append(-np.array([scores[p] for p in sel.tolist()]))
+                keys.append(-scores[sel])
             order = np.lexsort(keys)[:limit]
             for r in order.tolist():
                 p = int(sel[r])
                 hits.append(
                     (
                         prior.objects[p],
-                        None if scores is None else scores[p],
+                        None if scores is None else float(scores[p]),
                         None if dist is None else float(dist[r]),
                         None if bidx is None else BEARINGS[int(bidx[r])],
                     )
@@ -456,9 +464,16 @@ def find(
         hits.sort(key=sort_key)
     out: list[ObjectSummary] = []
     for o, s, d, b in hits[:limit]:
+        cx, cy = o.centroid
         out.append(
-            ObjectSummary.of(
-                o,
+            ObjectSummary(
+                id=o.id,
+                cls=o.cls,
+                subtype=o.subtype,
+                name=o.names.get("name"),
+                provenance=o.provenance,
+                centroid=(round(cx, 2), round(cy, 2)),
+                area_m2=round(o.area, 1),
                 distance_m=None if d is None else round(d, 2),
                 bearing=b,
                 score=None if s is None else round(s, 3),
