@@ -3,8 +3,8 @@
 Pipeline (timings of each phase land in ``prior.stats["timings_s"]``):
 
 1. parse: ``osmium.FileProcessor(...).with_locations().with_areas()`` streams nodes, ways and the
-   areas libosmium assembles from closed ways and multipolygon relations. Untagged nodes are dropped
-   in C++ (``EmptyTagFilter``); geometry is built in C++ as WKB (``osmium.geom.WKBFactory``). Each
+   areas libosmium assembles from closed ways and multipolygon relations. Nodes that cannot be
+   objects (no name, brand or natural=* tag) are dropped in C++ (``KeyFilter``); geometry is built in C++ as WKB (``osmium.geom.WKBFactory``). Each
    way is checked for nodes missing from the file (clipped extracts): those ways are skipped and
    counted in ``stats["incomplete_ways"]``.
 2. classify: `sws.classify` (documented tag -> class rule) on the tag dict of each candidate.
@@ -192,7 +192,8 @@ def _parse(path: Path) -> tuple[_Collected, BBox | None]:
 
     col = _Collected()
     wkb = osmium.geom.WKBFactory()
-    node_filter = osmium.filter.EmptyTagFilter().enable_for(osmium.osm.NODE)
+    # only nodes that can become objects (named POIs, trees) reach Python
+    node_filter = osmium.filter.KeyFilter("name", "brand", "natural").enable_for(osmium.osm.NODE)
     kinds = osmium.filter.EntityFilter(osmium.osm.NODE | osmium.osm.WAY | osmium.osm.AREA)
     try:
         fp = (
@@ -261,10 +262,7 @@ def _parse(path: Path) -> tuple[_Collected, BBox | None]:
                 col.also.append(c[2])
                 col.tags.append(d)
                 col.wkb.append(g)
-            else:  # tagged node
-                tags = o.tags
-                if not ("name" in tags or "natural" in tags or "brand" in tags):
-                    continue
+            else:  # a node with a name, brand or natural=* tag
                 d = _tags(o)
                 c = classify_point(d)
                 if c is None or not o.location.valid():
