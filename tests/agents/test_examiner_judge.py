@@ -167,3 +167,16 @@ def test_judge_tighter_only_admits_supported_objects_and_never_extends(sws) -> N
     empty = make_agents().judge.decide(instruction="x", records=[], verdicts=[], sws=sws,
                                        pass_index=0, extensions_left=2)
     assert empty.action == "none" and empty.target_id is None
+
+
+def test_judge_extends_while_an_absent_target_is_unseen(sws) -> None:
+    recs = [_record("r0", ["osm:way/3", "osm:way/4"], in_prior=False, cls="vehicle")]
+    vs = [_v("r0:q1", "osm:way/3", Outcome.FAIL, 0.6),
+          _v("r0:q2", "osm:way/3", Outcome.PASS, 0.9, source="geometric")]
+    judge = make_agents().judge
+    d = judge.decide(instruction="x", records=recs, verdicts=vs, sws=sws, pass_index=0,
+                     extensions_left=1)
+    assert d.action == "extend" and d.extension_object_ids[0] == "osm:way/3"
+    d = judge.decide(instruction="x", records=recs, verdicts=vs, sws=sws, pass_index=1,
+                     extensions_left=0)
+    assert d.action == "commit" and d.target_id == "osm:way/3"  # the context, as a fallback

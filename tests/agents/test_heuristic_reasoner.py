@@ -125,3 +125,17 @@ def test_update_without_examiner_uses_perception_only(sws) -> None:
     assert all(n.source != f"{q.request_id}@p0s0" for n in new.evidence)  # visual ignored
     assert any(n.source == f"runtime:{rt}" and n.weight > 0 for n in new.evidence)
     assert new.leading.object_id in (rt, "osm:way/3")
+
+
+def test_runtime_evidence_needs_every_feature(sws) -> None:
+    """A blue SUV in the lot is no evidence for the red SUV sought (concept "suv" alone is not)."""
+    rec, agents = _plan(sws, "find my red SUV in the parking lot next to Hotel Alpha",
+                        examiner=False)
+    assert "suv" in rec.interpretation.concepts  # the generic concept is proposed too
+    det = Detection(concept="suv", cls="vehicle", subtype="suv", attributes={"colour": "blue"},
+                    footprint_wkt="POLYGON((29 8,31 8,31 12,29 12,29 8))", score=0.9,
+                    observation_ref="p0s0")
+    layer, _ids = PerceptionWriter().apply(RuntimeLayer(), [det])
+    new = agents.reasoner.update(rec, [], sws.with_runtime(layer))
+    assert not any(n.source.startswith("runtime:") for n in new.evidence)
+    assert new.leading.object_id == "osm:way/3"

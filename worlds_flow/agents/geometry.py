@@ -106,7 +106,7 @@ def _end_points(g: BaseGeometry) -> list[Point]:
     return []
 
 
-def _fraction_inside(obj: BaseGeometry, anchor: BaseGeometry) -> float:
+def fraction_inside(obj: BaseGeometry, anchor: BaseGeometry) -> float:
     if obj.geom_type in ("Point", "MultiPoint", "LineString", "MultiLineString") or obj.area <= 0:
         return 1.0 if anchor.buffer(0.5).covers(obj) else 0.0
     if not obj.intersects(anchor):
@@ -142,7 +142,7 @@ def check_relation(
             return Outcome.UNKNOWN, 0.5, f"footprint gap {gap:.1f} m, just over {limit:g} m"
         return Outcome.FAIL, 0.95, f"footprint gap {gap:.1f} m > {limit:g} m"
     if relation in ("inside", "on_top_of", "in_parking_of"):
-        f = _fraction_inside(g, a)
+        f = fraction_inside(g, a)
         if relation == "in_parking_of" and obj.cls == "parking" and gap <= NEAR_M:
             return Outcome.PASS, 0.8, f"a parking area {gap:.1f} m from the anchor"
         if f >= 0.5:

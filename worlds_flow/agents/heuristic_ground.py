@@ -18,9 +18,14 @@ from __future__ import annotations
 import math
 import random
 from collections.abc import Sequence
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 
-from worlds_flow.agents.geometry import NEAR_M, check_relation, has_geometric_check
+from worlds_flow.agents.geometry import (
+    NEAR_M,
+    check_relation,
+    fraction_inside,
+    has_geometric_check,
+)
 from worlds_flow.agents.heuristic_interpret import Parse, ParsedAnchor
 from worlds_flow.records import Anchor, Candidate, Interpretation, Outcome
 from worlds_flow.sws.model import WorldObject
@@ -39,7 +44,6 @@ class Grounding:
     context_ids: list[str] = field(default_factory=list)
     unresolved: list[str] = field(default_factory=list)
     anchor_objects: dict[str, list[WorldObject]] = field(default_factory=dict)  # phrase -> objects
-    relation_used: dict[str, str] = field(default_factory=dict)  # phrase -> relation read
 
 
 def _resolve_named(sws: StructuredWorldState, a: ParsedAnchor, rng: random.Random,
@@ -152,19 +156,19 @@ def ground(
             g.anchor_objects[a.phrase] = objs
         else:
             g.unresolved.append(a.phrase)
+    grounded: list[tuple[ParsedAnchor, list[WorldObject]]] = []
     for a in parse.anchors:
-        rel = _relation_for(a, rng)
-        g.relation_used[a.phrase] = rel
-        g.anchors.append(Anchor(phrase=a.phrase, relation=rel, object_ids=tuple(
+        read = replace(a, relation=_relation_for(a, rng))  # the reading this Reasoner checks
+        g.anchors.append(Anchor(phrase=a.phrase, relation=read.relation, object_ids=tuple(
             o.id for o in g.anchor_objects.get(a.phrase, ()))))
-    grounded = [(a, g.anchor_objects[a.phrase]) for a in parse.anchors
-                if a.phrase in g.anchor_objects]
+        if a.phrase in g.anchor_objects:
+            grounded.append((read, g.anchor_objects[a.phrase]))
     if interp.in_prior and interp.target_class is not None:
         pool = _target_pool(sws, interp, grounded, turns, radius_m, max_candidates)
-        scored = [_score_candidate(o, interp, grounded, g.relation_used, sws) for o in pool]
+        scored = [_score_candidate(o, interp, grounded, sws, pool) for o in pool]
     else:
         pool = _context_pool(sws, grounded, turns, radius_m, max_candidates)
-        scored = [_score_context(o, grounded, g.relation_used, sws) for o in pool]
+        scored = [_score_context(o, grounded, sws) for o in pool]
         g.context_ids = [o.id for o in pool]
     # Seeded jitter breaks ties differently per Reasoner, deterministically.
     scored = [(s + rng.uniform(0.0, 0.02), o, why) for s, o, why in scored]
@@ -185,16 +189,24 @@ def _target_pool(sws: StructuredWorldState, interp: Interpretation,
     cls = interp.target_class
     assert cls is not None
     pool: dict[str, WorldObject] = {}
-    for _a, objs in grounded:
-        # A named anchor of the target's own class may be the target itself ("Peterhouse Chapel").
-        for o in objs[:1]:
-            if o.cls == cls or cls in (o.tags.get("building"), o.subtype):
-                pool[o.id] = o
+    noun = interp.target.split()[-1].lower() if interp.target else ""
+    anchor_geoms = [objs[0].footprint for _a, objs in grounded]
+    for a, objs in grounded:
+        # A named anchor that carries the target's noun may be the target itself
+        # ("Peterhouse Chapel" for "the chapel ...").
+        lead = objs[0]
+        if a.named and noun and noun in a.phrase.lower() and lead.is_a(cls):
+            pool[lead.id] = lead
         for o in objs[:3]:
             turns[0] += 1
             for hit, _d in find_objects(sws, cls=cls, near=o.id, within_m=radius, limit=4 * cap):
-                if hit.id not in {x.id for x in objs}:
-                    pool[hit.id] = hit
+                if hit.id in {x.id for x in objs}:
+                    continue
+                # Parts of an anchor (building:part pieces of the cathedral) are not beside it.
+                if a.relation not in ("inside", "on_top_of") and any(
+                        fraction_inside(hit.footprint, ag) >= 0.5 for ag in anchor_geoms):
+                    continue
+                pool[hit.id] = hit
     if not pool:
         turns[0] += 1
         hits = find_objects(sws, cls=cls, subtype=interp.target_subtype, limit=4 * cap)
@@ -228,12 +240,15 @@ def _context_pool(sws: StructuredWorldState,
     return list(pool.values())
 
 
-def _relation_score(o: WorldObject, grounded, relation_used, sws) -> tuple[float, list[str]]:
+def _relation_score(o: WorldObject, grounded, sws, *,
+                    skip_context_class: bool = False) -> tuple[float, list[str]]:
     total, n, why = 0.0, 0, []
     for a, objs in grounded:
-        rel = relation_used.get(a.phrase, a.relation)
+        rel = a.relation
         if o.id in {x.id for x in objs}:
             continue
+        if skip_context_class and not a.named and a.head_class == o.cls:
+            continue  # "the parking lot": it defines the context pool, not a relation to check
         if not has_geometric_check(rel):
             rel = "near"
         anchors = objs if rel != "between" else objs[:2]
@@ -254,9 +269,9 @@ def _relation_score(o: WorldObject, grounded, relation_used, sws) -> tuple[float
     return (total / n if n else 0.0), why
 
 
-def _score_candidate(o: WorldObject, interp: Interpretation, grounded, relation_used,
-                     sws) -> tuple[float, WorldObject, str]:
-    rel, why = _relation_score(o, grounded, relation_used, sws)
+def _score_candidate(o: WorldObject, interp: Interpretation, grounded, sws,
+                     pool: Sequence[WorldObject]) -> tuple[float, WorldObject, str]:
+    rel, why = _relation_score(o, grounded, sws)
     s = 0.25 + 0.6 * rel if grounded else 0.3
     if interp.target_subtype and interp.target_subtype in (o.subtype, o.tags.get("building")):
         s += 0.1
@@ -265,16 +280,23 @@ def _score_candidate(o: WorldObject, interp: Interpretation, grounded, relation_
         if o.id == objs[0].id and a.named:
             s += 0.3  # the instruction names it
             why.append(f"named in the instruction ({a.phrase!r})")
+            break
+    if o.subtype == "underground":
+        s -= 0.15  # nothing of it can be seen from above
+        why.append("underground: not visible from above")
     size = interp.attributes.get("size")
-    if size == "large" and o.area > 1500:
-        s += 0.05
+    if size in ("large", "small") and pool:
+        biggest = max(p.area for p in pool) or 1.0
+        frac = o.area / biggest
+        s += 0.1 * (frac if size == "large" else 1.0 - frac)
+        why.append(f"{o.area:.0f} m² ({size} asked)")
     if not why:
         why.append(f"a {o.label()} (no anchor to rank it by)")
     return s, o, "; ".join(why)
 
 
-def _score_context(o: WorldObject, grounded, relation_used, sws) -> tuple[float, WorldObject, str]:
-    rel, why = _relation_score(o, grounded, relation_used, sws)
+def _score_context(o: WorldObject, grounded, sws) -> tuple[float, WorldObject, str]:
+    rel, why = _relation_score(o, grounded, sws, skip_context_class=True)
     s = 0.2 + 0.6 * rel
     if o.cls == "parking":
         s += 0.15

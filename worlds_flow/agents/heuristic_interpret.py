@@ -144,6 +144,9 @@ _SHAPE_WORDS = {
     "oval": "round",
 }
 
+_DIR_WORDS = ("north", "south", "east", "west", "northeast", "northwest", "southeast", "southwest")
+_SIDE_RE = re.compile(r"\b(?:on|to|at)\s+(?:its|the|their)\s+(north|south|east|west|northeast|"
+                      r"northwest|southeast|southwest)(?:ern)?\s+side\b(?!\s+of)")
 # Relation phrases (longest first) -> relation key of `records.Anchor.relation`.
 _RELATIONS: tuple[tuple[str, str], ...] = (
     ("across the street from", "across_from"),
@@ -157,6 +160,8 @@ _RELATIONS: tuple[tuple[str, str], ...] = (
     ("to the northwest of", "northwest_of"),
     ("to the southeast of", "southeast_of"),
     ("to the southwest of", "southwest_of"),
+    *((f"{pre} {d}{ern} side of", f"{d}_of") for d in _DIR_WORDS for ern in ("", "ern")
+      for pre in ("on the", "at the", "to the", "the", "on")),
     ("north of", "north_of"),
     ("south of", "south_of"),
     ("east of", "east_of"),
@@ -351,7 +356,7 @@ def canonical_colour(word: str) -> str:
 # --------------------------------------------------------------------------------------------
 # Parsing
 # --------------------------------------------------------------------------------------------
-_TOKEN_RE = re.compile(r"[A-Za-z][A-Za-z'\-]*|\d+|[.,;:!?()]")
+_TOKEN_RE = re.compile(r"[^\W\d_][\w'\-]*|\d+|[.,;:!?()]")  # unicode letters (päärautatieasema)
 
 
 @dataclass
@@ -423,7 +428,7 @@ def _is_colour(low: str) -> bool:
     return low in _COLOUR_WORDS
 
 
-def _clause_end(toks: list[_Tok], i: int) -> int:
+def _clause_end(toks: list[_Tok], i: int, rel_starts: frozenset[int] = frozenset()) -> int:
     """Index of the first token after i that ends a phrase (punctuation, relation, clause word)."""
     j = i
     while j < len(toks):
@@ -453,7 +458,7 @@ def _clause_end(toks: list[_Tok], i: int) -> int:
         }:
             # "and" ends a phrase unless it joins two names ("Beche Street and ..."): keep simple.
             return j
-        if j > i and _RELATION_RE.fullmatch(t.low) and t.low not in {"of"}:
+        if j > i and (j in rel_starts or _RELATION_RE.fullmatch(t.low)):
             return j
         j += 1
     return j
@@ -464,9 +469,10 @@ def _is_det(w: _Tok) -> bool:
     return w.low in _DETERMINERS and not (w.low == "one" and w.text[:1].isupper())
 
 
-def _noun_phrase(toks: list[_Tok], start: int, text: str) -> tuple[str, int, bool, tuple | None]:
+def _noun_phrase(toks: list[_Tok], start: int, text: str,
+                 rel_starts: frozenset[int] = frozenset()) -> tuple[str, int, bool, tuple | None]:
     """The noun phrase at `start`: (phrase, end index, named?, (class, subtype) of its head)."""
-    end = _clause_end(toks, start)
+    end = _clause_end(toks, start, rel_starts)
     words = toks[start:end]
     # Drop leading determiners ("One" in "One Stop building" is a name, not a determiner).
     while words and _is_det(words[0]):
@@ -595,14 +601,17 @@ def parse_instruction(text: str) -> Parse:
     # --- anchors: relation phrase + noun phrase --------------------------------------------------
     starts = {t.start: k for k, t in enumerate(toks)}
     seen: set[str] = set()
+    seen_rel: set[tuple[str, str]] = set()
+    rel_starts = frozenset(starts[m.start()] for m in _RELATION_RE.finditer(low)
+                           if m.start() in starts)
     for m in _RELATION_RE.finditer(low):
         k = starts.get(m.start())
         if k is None:
             continue
         rel = _RELATION_KEY[m.group(1)]
         n_words = len(m.group(1).split())
-        phrase, _end, named, head = _noun_phrase(toks, k + n_words, norm)
-        if not phrase or phrase.lower() in seen or phrase.lower() in {"it", "them"}:
+        phrase, _end, named, head = _noun_phrase(toks, k + n_words, norm, rel_starts)
+        if not phrase or (phrase.lower(), rel) in seen_rel or phrase.lower() in {"it", "them"}:
             continue
         words = [w for w in phrase.lower().split() if w not in _STOP]
         if not words:
@@ -622,6 +631,7 @@ def parse_instruction(text: str) -> Parse:
         if not named and head is None:
             continue  # "on the middle lane", "in colour": nothing the map can resolve
         seen.add(phrase.lower())
+        seen_rel.add((phrase.lower(), rel))
         if head is not None and head[0] == "parking_of":
             p.anchors.append(
                 ParsedAnchor(
@@ -670,6 +680,14 @@ def parse_instruction(text: str) -> Parse:
                     else None,
                 )
             )
+    # "next to X, on its east side": the side qualifies the anchor named before it.
+    for m in _SIDE_RE.finditer(low):
+        before = [a for a in p.anchors if low.find(a.phrase.lower()) < m.start()]
+        if before:
+            a = before[-1]
+            p.anchors.append(ParsedAnchor(phrase=a.phrase, relation=f"{m.group(1)}_of",
+                                          named=a.named, head_class=a.head_class,
+                                          head_subtype=a.head_subtype))
     if p.context:
         p.attributes["context"] = "; ".join(p.context[:3])
     for a in p.anchors:

@@ -106,8 +106,10 @@ class HeuristicJudge:
                            if r.interpretation.target_class), None)
         absent = any(not r.interpretation.in_prior for r in records)
         pool = list(objs)
+        found = True
         if absent and target_cls:
-            of_cls = [i for i in pool if objs[i].is_a(target_cls)]
+            of_cls = [i for i in pool if objs[i].is_a(target_cls) and score[i] > 0]
+            found = bool(of_cls)
             if of_cls:
                 pool = of_cls
         if tighter:
@@ -124,8 +126,12 @@ class HeuristicJudge:
         best = ranked[0]
         lead = score[best] - (score[ranked[1]] if len(ranked) > 1 else 0.0)
         confident = score[best] >= self.cfg.commit_min_score and lead >= self.cfg.commit_margin
+        # A target the map cannot hold is only found once perception has seen it: until then
+        # the context (the lot) is a fallback, and another look at it is worth an extension.
+        confident = confident and found
         if not confident and extensions_left > 0 and not tighter:
-            open_ids = self._open_objects(ranked[:4], verdicts)
+            open_ids = (self._open_objects(ranked[:4], verdicts) if found
+                        else list(ranked[:3]))
             if open_ids:
                 return JudgeDecision(
                     pass_index=pass_index, action="extend", extension_object_ids=tuple(open_ids),

@@ -152,6 +152,11 @@ class HeuristicReasoner:
                  if s is not None and s.kind in ("vehicle", "pool", "tree", "court")]
         if not specs:
             return
+        # Only the most specific concept counts ("yellow suv", not "suv"): a runtime node is
+        # evidence when it has every feature the Reasoner is looking for.
+        best = max(specs, key=lambda s: (s.colour is not None, s.subtype is not None))
+        specs = [s for s in specs if (s.colour is not None, s.subtype is not None)
+                 == (best.colour is not None, best.subtype is not None)]
         places = [sws.get(i) for i in {*record.context_ids, *(c.object_id for c in
                                                               record.candidates)}
                   if sws.exists(i)]
