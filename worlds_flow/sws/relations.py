@@ -22,7 +22,9 @@ arrays; the result is stored as CSR integer arrays (`RelationIndex`), never as a
 
 from __future__ import annotations
 
-from collections.abc import Iterator, Mapping, Sequence
+import os
+from collections.abc import Callable, Iterator, Mapping, Sequence
+from concurrent.futures import ThreadPoolExecutor
 
 import numpy as np
 import shapely
@@ -171,6 +173,33 @@ def _csr(src: np.ndarray, dst: np.ndarray, n: int) -> tuple[np.ndarray, np.ndarr
     return indptr, dst.astype(np.int32)
 
 
+_MIN_CHUNK = 25_000  # pairs per thread below which threads cost more than they save
+_POOL: ThreadPoolExecutor | None = None
+
+
+def _pairwise(
+    fn: Callable[[np.ndarray, np.ndarray], np.ndarray], a: np.ndarray, b: np.ndarray
+) -> np.ndarray:
+    """``fn(a, b)`` over pair arrays, split across threads when large: shapely releases the GIL
+    inside vectorised GEOS calls, so a city's pairs use every core. Prepared geometries (whose GEOS
+    index is built lazily, not thread-safe) are never split across threads."""
+    global _POOL
+    n = len(a)
+    k = min(os.cpu_count() or 1, 8, n // _MIN_CHUNK)
+    if k <= 1 or shapely.is_prepared(a).any() or shapely.is_prepared(b).any():
+        return fn(a, b)
+    if _POOL is None:
+        _POOL = ThreadPoolExecutor(
+            max_workers=min(os.cpu_count() or 1, 8), thread_name_prefix="sws-relations"
+        )
+    cuts = np.linspace(0, n, k + 1).astype(int)
+    parts = _POOL.map(
+        lambda lo_hi: fn(a[lo_hi[0] : lo_hi[1]], b[lo_hi[0] : lo_hi[1]]),
+        zip(cuts[:-1], cuts[1:], strict=True),
+    )
+    return np.concatenate(list(parts))
+
+
 def compute_relation_index(
     ids: Sequence[str], geoms: np.ndarray, hw: np.ndarray | None = None, tree: STRtree | None = None
 ) -> RelationIndex:
@@ -197,7 +226,7 @@ def compute_relation_index(
     qi, qj, thr = qi[keep], qj[keep], thr[keep]
     # One distance per pair answers both "do they touch" (0) and "within the gap": cheaper than
     # intersects + distance, or prepared dwithin (each footprint is in only a few pairs).
-    dist = shapely.distance(geoms[qi], geoms[qj])
+    dist = _pairwise(shapely.distance, geoms[qi], geoms[qj])
     touching = dist == 0.0
     close = ~touching & (dist <= thr)
     ni, nj = qi[close], qj[close]
@@ -205,11 +234,11 @@ def compute_relation_index(
     ti, tj = qi[touching], qj[touching]
     tgi, tgj = geoms[ti], geoms[tj]
     areal = np.isin(shapely.get_type_id(geoms), (3, 6))  # Polygon, MultiPolygon
-    c_ij = areal[ti] & shapely.contains(tgi, tgj)
-    c_ji = areal[tj] & shapely.contains(tgj, tgi)
+    c_ij = areal[ti] & _pairwise(shapely.contains, tgi, tgj)
+    c_ji = areal[tj] & _pairwise(shapely.contains, tgj, tgi)
     contained = c_ij | c_ji
     shares_interior = np.zeros(ti.size, dtype=bool)
-    shares_interior[~contained] = ~shapely.touches(tgi[~contained], tgj[~contained])
+    shares_interior[~contained] = ~_pairwise(shapely.touches, tgi[~contained], tgj[~contained])
     ov = shares_interior & ~contained
     adj_touch = ~shares_interior & ~contained
 
