@@ -114,3 +114,17 @@ def test_records_validate_ids(small_sws: StructuredWorldState) -> None:
     layer, assigned = PerceptionWriter().apply(small_sws.runtime, [det])
     store.update_sws(small_sws.with_runtime(layer))
     assert store.add_candidate("r2", assigned[0], 0.6, "seen").object_id == assigned[0]
+
+
+def test_prior_by_hash_and_sws_methods(small_world_path: Path) -> None:
+    from worlds_flow.errors import MapError
+    from worlds_flow.sws.cache import prior_by_hash
+
+    prior = load_prior(small_world_path)
+    again = prior_by_hash(prior.content_hash)
+    assert [o.id for o in again] == [o.id for o in prior]
+    with pytest.raises(MapError, match="no cached prior"):
+        prior_by_hash("0" * 64)
+    sws = StructuredWorldState(again)
+    assert [h.id for h in sws.find(name="Duck Pond")] == ["osm:way/5"]
+    assert sws.inspect("osm:way/5").relations["inside"] == ["osm:way/4"]

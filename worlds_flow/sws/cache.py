@@ -67,6 +67,22 @@ def save(prior: PriorLayer) -> Path:
     return target
 
 
+def prior_by_hash(content_hash: str) -> PriorLayer:
+    """The cached prior a run refers to by its content hash (MapError when it is not cached)."""
+    from worlds_flow.errors import MapError
+
+    prior = load(content_hash)
+    if prior is None:
+        raise MapError(
+            f"no cached prior with content hash {content_hash[:16]}...",
+            where=str(paths.cache_dir()),
+            fix="load the map once with load_prior(path) (it caches the prior), "
+            "or check WORLDS_CACHE",
+        )
+    prior.stats["cache"] = "hit"
+    return prior
+
+
 def load(content_hash: str) -> PriorLayer | None:
     """The cached prior for ``content_hash``, or None (absent, unreadable, other format)."""
     from worlds_flow.sws.osm import no_gc

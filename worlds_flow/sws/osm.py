@@ -2,11 +2,12 @@
 
 Pipeline (timings of each phase land in ``prior.stats["timings_s"]``):
 
-1. parse: ``osmium.FileProcessor(...).with_locations().with_areas()`` streams nodes, ways and the
-   areas libosmium assembles from closed ways and multipolygon relations. Nodes that cannot be
-   objects (no name, brand or natural=* tag) are dropped in C++ (``KeyFilter``); geometry is built in C++ as WKB (``osmium.geom.WKBFactory``). Each
-   way is checked for nodes missing from the file (clipped extracts): those ways are skipped and
-   counted in ``stats["incomplete_ways"]``.
+1. parse: ``osmium.FileProcessor(...).with_locations().with_areas()`` streams nodes, ways and
+   the areas libosmium assembles from closed ways and multipolygon relations. Nodes that cannot
+   be objects (no name, brand or natural=* tag) are dropped in C++ (``KeyFilter``); geometry is
+   built in C++ as WKB (``osmium.geom.WKBFactory``). Each way is checked for nodes missing from
+   the file (clipped extracts): those ways are skipped and counted in
+   ``stats["incomplete_ways"]``.
 2. classify: `sws.classify` (documented tag -> class rule) on the tag dict of each candidate.
 3. clip: to the area of interest (explicit bbox, else the file header's bbox: real extracts spill
    far beyond it), in WGS84, with vectorised ``shapely.contains``/``intersection``.

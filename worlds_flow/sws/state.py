@@ -8,12 +8,17 @@ from __future__ import annotations
 
 import difflib
 from collections.abc import Iterator
+from typing import TYPE_CHECKING, Any
 
 from worlds_flow.errors import UnknownIdError
 from worlds_flow.geo import LocalFrame
 from worlds_flow.sws.model import Provenance, WorldObject
 from worlds_flow.sws.prior import PriorLayer
 from worlds_flow.sws.runtime import RuntimeLayer
+
+if TYPE_CHECKING:
+    from worlds_flow.sws.model import ObjectSummary
+    from worlds_flow.sws.query import InspectResult
 
 
 class StructuredWorldState:
@@ -72,3 +77,16 @@ class StructuredWorldState:
 
     def __len__(self) -> int:
         return len(self.prior) + len(self._runtime_objs)
+
+    # --- retrieval tools as methods (same functions as worlds_flow.sws.find / inspect) -------
+    def find(self, **filters: Any) -> list[ObjectSummary]:
+        """`worlds_flow.sws.query.find` on this state (name, cls, relation, anchors, ...)."""
+        from worlds_flow.sws.query import find
+
+        return find(self, **filters)
+
+    def inspect(self, object_id: str, **options: Any) -> InspectResult:
+        """`worlds_flow.sws.query.inspect` on this state."""
+        from worlds_flow.sws.query import inspect
+
+        return inspect(self, object_id, **options)
