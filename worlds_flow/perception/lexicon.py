@@ -182,8 +182,9 @@ def colour_lut() -> np.ndarray:
 
 def label_colours(image: np.ndarray) -> np.ndarray:
     """Per-pixel palette index (uint8, HxW) of an RGB uint8 image; names in `COLOUR_NAMES`."""
-    q = image >> 3
-    return colour_lut()[q[..., 0], q[..., 1], q[..., 2]]
+    q = (image >> 3).astype(np.uint16)
+    idx = (q[..., 0] << 10) | (q[..., 1] << 5) | q[..., 2]
+    return colour_lut().reshape(-1)[idx]
 
 
 def name_rgb(rgb: tuple[float, float, float] | np.ndarray) -> str:

@@ -152,7 +152,7 @@ class OpenCVSegmenter:
             for b in ctx.trees():
                 out.append(ctx.instance(spec, b, "tree", None, 0.7, {"colour": b.colour}))
         elif spec.kind == "court":
-            for b in ctx.courts():
+            for b in ctx.courts(spec.colour):
                 if spec.accepts_colour(b.colour):
                     out.append(ctx.instance(spec, b, "pitch", spec.subtype,
                                             min(0.95, 0.5 + 0.4 * b.fill), {"colour": b.colour}))
@@ -162,7 +162,7 @@ class OpenCVSegmenter:
         elif spec.kind == "roof":
             from worlds_flow.perception.regions import roof_shape_from_pixels
 
-            for b in ctx.roofs():
+            for b in ctx.roofs(spec.colour):
                 if not spec.accepts_colour(b.colour):
                     continue
                 c0, r0, c1, r1 = b.bbox
@@ -267,7 +267,9 @@ class _Context:
             else:
                 out.append(blob)
         if split_open_px:
-            big = np.flatnonzero(~ok & (area_m2 <= 60 * max_m2) & (ext <= 12 * max_extent_m)) + 1
+            too_big = (area_m2 > max_m2) | (ext > max_extent_m)
+            splittable = (area_m2 <= 60 * max_m2) & (ext <= 12 * max_extent_m)
+            big = np.flatnonzero(too_big & splittable) + 1
             for k in big:
                 x, y, bw, bh = (int(v) for v in stats[k, :4])
                 out += self._split(cc[y:y + bh, x:x + bw] == k, x + x0, y + y0, min_m2, max_m2,
@@ -312,19 +314,32 @@ class _Context:
                                               open_px=3, max_extent_m=80.0)
         return self._cache["tree"]
 
-    def courts(self) -> list[_Blob]:
-        if "court" not in self._cache:
-            blobs = self._blobs([(c,) for c in COURT_COLOURS], min_m2=150.0, max_m2=3500.0,
-                                open_px=3, max_extent_m=90.0)
-            self._cache["court"] = [b for b in blobs if b.fill >= 0.8 and b.inner_white >= 0.004]
-        return self._cache["court"]
+    def courts(self, colour: str | None = None) -> list[_Blob]:
+        out: list[_Blob] = []
+        for group in [(c,) for c in COURT_COLOURS]:
+            if colour and not any(colour_matches(colour, n) for n in group):
+                continue
+            key = f"court:{group}"
+            if key not in self._cache:
+                blobs = self._blobs([group], min_m2=150.0, max_m2=3500.0, open_px=3,
+                                    max_extent_m=90.0)
+                self._cache[key] = [b for b in blobs if b.fill >= 0.8 and b.inner_white >= 0.004]
+            out += self._cache[key]
+        return out
 
-    def roofs(self) -> list[_Blob]:
-        if "roof" not in self._cache:
-            blobs = self._blobs(ROOF_GROUPS, min_m2=15.0, max_m2=6000.0, open_px=5,
-                                max_extent_m=150.0)
-            self._cache["roof"] = [b for b in blobs if b.fill >= 0.7 and b.inner_white < 0.01]
-        return self._cache["roof"]
+    def roofs(self, colour: str | None = None) -> list[_Blob]:
+        """Roof regions, grown only in the colour groups an asked colour can match."""
+        out: list[_Blob] = []
+        for group in ROOF_GROUPS:
+            if colour and not any(colour_matches(colour, n) for n in group):
+                continue
+            key = f"roof:{group}"
+            if key not in self._cache:
+                blobs = self._blobs([group], min_m2=15.0, max_m2=6000.0, open_px=5,
+                                    max_extent_m=150.0)
+                self._cache[key] = [b for b in blobs if b.fill >= 0.7 and b.inner_white < 0.01]
+            out += self._cache[key]
+        return out
 
     def parking(self) -> list[_Blob]:
         if "parking" not in self._cache:

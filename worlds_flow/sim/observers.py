@@ -170,7 +170,7 @@ class GeoTiffObserver:
 
     def observe(self, view: View, *, ref: str, out_dir: Path) -> tuple[Observation, np.ndarray]:
         import rasterio
-        from rasterio.transform import from_origin
+        from affine import Affine
         from rasterio.warp import Resampling, reproject
 
         check_altitude(view, self.contract)
@@ -188,10 +188,11 @@ class GeoTiffObserver:
         bands = [1, 2, 3] if ds.count >= 3 else [1]
         dst = np.zeros((len(bands), px, px), dtype=ds.dtypes[0])
         t = time.perf_counter()
+        dst_transform = Affine(gsd, 0.0, x_min, 0.0, -gsd, y_max)
         for k, band in enumerate(bands):
             reproject(source=rasterio.band(ds, band), destination=dst[k],
                       src_transform=ds.transform, src_crs=ds.crs,
-                      dst_transform=from_origin(x_min, y_max, gsd, gsd), dst_crs=self.local_crs,
+                      dst_transform=dst_transform, dst_crs=self.local_crs,
                       resampling=Resampling.bilinear, src_nodata=ds.nodata, dst_nodata=0)
         self.last_render_s = time.perf_counter() - t
         if dst.shape[0] == 1:
