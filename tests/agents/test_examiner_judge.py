@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 
 from worlds_flow.agents.base import AgentsConfig, make_agents
-from worlds_flow.agents.heuristic_examiner import HeuristicExaminer, footprint_mask
+from worlds_flow.agents.heuristic_examiner import HeuristicExaminer, full_mask
 from worlds_flow.perception import lexicon
 from worlds_flow.records import (
     Candidate,
@@ -43,7 +43,7 @@ def test_roof_colour_pass_and_fail_on_a_drawn_image(sws) -> None:
     obs = _obs(10, 10)
     img = np.full((obs.height_px, obs.width_px, 3), 128, np.uint8)
     hotel = sws.get("osm:way/1")
-    img[footprint_mask(hotel.footprint, obs, img.shape[:2])] = lexicon.COLOUR_BY_NAME["red"].rgb
+    img[full_mask(hotel.footprint, obs, img.shape[:2])] = lexicon.COLOUR_BY_NAME["red"].rgb
     red = _req("osm:way/1", "Is the roof red?", "red roof", "r0:q1")
     blue = _req("osm:way/1", "Is the roof blue?", "blue roof", "r0:q2")
     v_red, v_blue = _grade(sws, "osm:way/1", [red, blue], obs, img)

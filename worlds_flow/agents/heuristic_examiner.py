@@ -12,23 +12,26 @@ alongside; the Examiner leaves them alone):
   ``other_object_id`` (the thing that satisfies the question). Otherwise FAIL, with confidence
   growing with coverage; if a matching detection is elsewhere in the view, its node is named as
   ``other_object_id``.
-- Colour ("is the roof red?"): the lexicon's palette labels of the pixels inside the footprint;
-  PASS when the asked colour (family rules of `lexicon.colour_matches`) covers >= ``COLOUR_PASS`` of
-  them, FAIL below ``COLOUR_FAIL``, UNKNOWN between.
-- Roof shape / building type: a roof detection with that subtype on the footprint passes, one with
-  another subtype fails, none is UNKNOWN (top-down views rarely settle facades or uses).
+- Colour ("is the roof red?"): perception's region description of the footprint
+  (`perception.regions.describe_region`: palette labels of its pixels); PASS when the asked
+  colour (family rules of `lexicon.colour_matches`) covers >= ``COLOUR_PASS`` of them, FAIL below
+  ``COLOUR_FAIL``, UNKNOWN between.
+- Roof shape: a roof detection with that subtype on the footprint passes, one with another subtype
+  fails; without one, the region description's shading estimate decides (UNKNOWN if it cannot).
+- Vehicles the region description finds in the footprint's pixels (no runtime node) also pass.
+- Building type / use: only a detection of the class passes; otherwise UNKNOWN (top-down views
+  rarely settle facades or uses).
 """
 
 from __future__ import annotations
 
 from collections.abc import Sequence
 
-import cv2
 import numpy as np
 import shapely
 from shapely.geometry.base import BaseGeometry
 
-from worlds_flow.perception import lexicon
+from worlds_flow.perception import lexicon, regions
 from worlds_flow.records import Observation, Outcome, Request, Verdict
 from worlds_flow.sws.relations import HALF_WIDTH_M
 from worlds_flow.sws.runtime import Detection
@@ -50,23 +53,13 @@ def area_geometry(obj_cls: str, subtype: str | None, geom: BaseGeometry) -> Base
     return geom
 
 
-def footprint_mask(geom: BaseGeometry, obs: Observation, shape: tuple[int, int]) -> np.ndarray:
-    """Bool HxW mask of a map-frame geometry in the observation's pixel grid (north-up)."""
-    h, w = shape
-    sx = w / obs.width_px * 1.0
-    sy = h / obs.height_px * 1.0
-    mask = np.zeros((h, w), dtype=np.uint8)
-    polys = getattr(geom, "geoms", [geom])
-    for poly in polys:
-        if poly.geom_type != "Polygon" or poly.is_empty:
-            continue
-        for k, ring in enumerate([poly.exterior, *poly.interiors]):
-            xy = np.asarray(ring.coords, dtype=float)
-            col = ((xy[:, 0] - obs.x_min) / obs.gsd_m - 0.5) * sx
-            row = ((obs.y_max - xy[:, 1]) / obs.gsd_m - 0.5) * sy
-            pts = np.round(np.stack([col, row], axis=1)).astype(np.int32)
-            cv2.fillPoly(mask, [pts], 1 if k == 0 else 0)
-    return mask.astype(bool)
+def full_mask(geom: BaseGeometry, obs: Observation, shape: tuple[int, int]) -> np.ndarray:
+    """Bool HxW mask of a map-frame geometry in the image (perception's rasteriser, placed)."""
+    crop, (c0, r0, c1, r1) = regions.footprint_mask(obs, geom, shape)
+    out = np.zeros(shape, dtype=bool)
+    if crop.size:
+        out[r0:r1, c0:c1] = crop
+    return out
 
 
 def view_box(obs: Observation) -> BaseGeometry:
@@ -117,7 +110,7 @@ class HeuristicExaminer:
         geom = area_geometry(obj.cls, obj.subtype, obj.footprint)
         cover = coverage(geom, observation)
         out: list[Verdict] = []
-        labels: np.ndarray | None = None
+        region: regions.RegionDescription | None = None
         for req in requests:
             if req.kind != "visual" or req.object_id != object_id:
                 continue
@@ -126,21 +119,25 @@ class HeuristicExaminer:
                                     f"only {100 * cover:.0f} % of the object is in view"))
                 continue
             spec = lexicon.parse_concept(req.concept) if req.concept else None
-            if spec is not None and spec.kind in _PRESENCE_KINDS and not (
-                    spec.kind == "parking" and obj.cls == "parking"):
-                out.append(self._presence(req, spec, geom, cover, observation, detections))
+            presence = spec is not None and spec.kind in _PRESENCE_KINDS and not (
+                spec.kind == "parking" and obj.cls == "parking")
+            if region is None and (presence or spec is not None):
+                region = regions.describe_region(image, observation, geom,
+                                                 with_vehicles=presence)
+            if presence:
+                out.append(self._presence(req, spec, geom, cover, observation, detections,
+                                          region))
             elif spec is not None and spec.colour is not None:
-                if labels is None:
-                    labels = self._labels(image, geom, observation)
-                out.append(self._colour(req, spec.colour, labels, observation))
+                out.append(self._colour(req, spec.colour, region, observation))
             elif spec is not None and spec.kind == "roof" and spec.subtype:
-                out.append(self._roof_shape(req, spec.subtype, geom, observation, detections))
+                out.append(self._roof_shape(req, spec.subtype, geom, observation, detections,
+                                            region))
             else:
                 out.append(self._type(req, obj.cls, geom, observation, detections))
         return out
 
     # --- rules ---------------------------------------------------------------------------------
-    def _presence(self, req, spec, geom, cover, obs, detections) -> Verdict:
+    def _presence(self, req, spec, geom, cover, obs, detections, region) -> Verdict:
         at = geom.buffer(AT_M)
         inside: list[tuple[float, str, Detection]] = []
         elsewhere: list[tuple[float, str, Detection]] = []
@@ -157,6 +154,13 @@ class HeuristicExaminer:
             return _verdict(req, obs, Outcome.PASS, 0.5 + 0.5 * score,
                             f"{det.concept} detected at the object (score {score:.2f})",
                             other=node_id)
+        if region is not None and spec.kind == "vehicle":
+            seen = region.vehicles_matching(spec.subtype, spec.colour)
+            if seen:  # the region's own vehicle rules see it, perception wrote no node for it
+                best = max(seen, key=lambda v: v.score)
+                return _verdict(req, obs, Outcome.PASS, 0.4 + 0.4 * best.score,
+                                f"a {best.colour} {best.subtype} in the footprint's pixels "
+                                f"at ({best.x:.0f}, {best.y:.0f})")
         conf = 0.4 + 0.5 * min(1.0, cover)
         if elsewhere:
             d, node_id, det = min(elsewhere, key=lambda t: (t[0], t[1]))
@@ -165,32 +169,27 @@ class HeuristicExaminer:
         return _verdict(req, obs, Outcome.FAIL, conf,
                         f"no {spec.canonical} detected; {100 * cover:.0f} % of the object in view")
 
-    def _labels(self, image: np.ndarray, geom, obs) -> np.ndarray:
-        if image.ndim != 3 or image.shape[2] < 3:
-            return np.zeros(0, dtype=np.uint8)
-        mask = footprint_mask(geom, obs, image.shape[:2])
-        if not mask.any():
-            return np.zeros(0, dtype=np.uint8)
-        return lexicon.label_colours(np.ascontiguousarray(image[..., :3][mask])[None, ...])[0]
-
-    def _colour(self, req, colour: str, labels: np.ndarray, obs) -> Verdict:
-        if labels.size == 0:
+    def _colour(self, req, colour: str, region: regions.RegionDescription | None,
+                obs) -> Verdict:
+        if region is None or region.pixel_count == 0:
             return _verdict(req, obs, Outcome.UNKNOWN, 0.1, "no pixels of the footprint in view")
-        counts = np.bincount(labels, minlength=len(lexicon.COLOURS)) / labels.size
-        frac = float(sum(counts[i] for i, c in enumerate(lexicon.COLOURS)
-                         if lexicon.colour_matches(colour, c.name)))
-        top = lexicon.COLOURS[int(counts.argmax())].name
-        why = f"{100 * frac:.0f} % of the footprint is {colour}; dominant {top}"
+        frac = region.colour_share(colour)
+        why = f"{100 * frac:.0f} % of the footprint is {colour}; dominant {region.dominant_colour}"
         if frac >= COLOUR_PASS:
             return _verdict(req, obs, Outcome.PASS, 0.55 + 0.45 * min(1.0, frac / 0.8), why)
         if frac <= COLOUR_FAIL:
             return _verdict(req, obs, Outcome.FAIL, 0.9 - 2.0 * frac, why)
         return _verdict(req, obs, Outcome.UNKNOWN, 0.4, why)
 
-    def _roof_shape(self, req, shape: str, geom, obs, detections) -> Verdict:
+    def _roof_shape(self, req, shape: str, geom, obs, detections, region) -> Verdict:
         seen = [(det.score, det.subtype, nid) for nid, det in detections
                 if det.cls == "building" and det.subtype and det.footprint.intersects(geom)]
         if not seen:
+            if region is not None and region.roof_shape != "unknown":
+                c = region.roof_shape_confidence
+                ok = region.roof_shape == shape
+                return _verdict(req, obs, Outcome.PASS if ok else Outcome.FAIL,
+                                0.3 + 0.5 * c, f"roof shading reads {region.roof_shape} ({c:.2f})")
             return _verdict(req, obs, Outcome.UNKNOWN, 0.2, "no roof shape detected on it")
         score, sub, _nid = max(seen, key=lambda t: (t[0], str(t[1])))
         if sub == shape:

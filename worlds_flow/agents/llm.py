@@ -33,7 +33,7 @@ from pydantic import BaseModel, ConfigDict, Field, ValidationError
 
 from worlds_flow.agents.base import AgentBackend, AgentsConfig, Usage, check_id
 from worlds_flow.agents.geometry import GEOMETRIC_RELATIONS, geo_tag
-from worlds_flow.agents.heuristic_examiner import area_geometry, footprint_mask
+from worlds_flow.agents.heuristic_examiner import area_geometry, full_mask
 from worlds_flow.errors import AgentError, ConfigError, WorldsError
 from worlds_flow.prompts import Prompt, load_prompts
 from worlds_flow.records import (
@@ -281,12 +281,12 @@ def set_of_mark_views(
     img = np.ascontiguousarray(image[..., :3]).copy()
     obj = sws.get(object_id)
     shape = img.shape[:2]
-    fp = footprint_mask(area_geometry(obj.cls, obj.subtype, obj.footprint), observation, shape)
+    fp = full_mask(area_geometry(obj.cls, obj.subtype, obj.footprint), observation, shape)
     thick = max(2, shape[0] // 400)
     cnts, _ = cv2.findContours(fp.astype(np.uint8), cv2.RETR_EXTERNAL, cv2.CHAIN_APPROX_SIMPLE)
     cv2.drawContours(img, cnts, -1, (255, 230, 0), thick)
     for node_id, det in detections:
-        m = footprint_mask(det.footprint, observation, shape)
+        m = full_mask(det.footprint, observation, shape)
         c2, _ = cv2.findContours(m.astype(np.uint8), cv2.RETR_EXTERNAL, cv2.CHAIN_APPROX_SIMPLE)
         cv2.drawContours(img, c2, -1, (0, 230, 255), thick)
         if c2:
