@@ -33,8 +33,8 @@ def make_heuristic_agents(cfg: AgentsConfig) -> AgentBackend:
     rid = f"heuristic-rules@{rules_hash()}"
     return AgentBackend(
         reasoner=HeuristicReasoner(cfg, usage),
-        examiner=HeuristicExaminer(),
-        judge=HeuristicJudge(cfg),
+        examiner=HeuristicExaminer(usage),
+        judge=HeuristicJudge(cfg, usage),
         name="heuristic",
         config=cfg,
         model_ids={"reasoner": rid, "examiner": rid, "judge": rid},

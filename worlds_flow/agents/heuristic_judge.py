@@ -25,7 +25,7 @@ import math
 from collections import defaultdict
 from collections.abc import Sequence
 
-from worlds_flow.agents.base import AgentsConfig
+from worlds_flow.agents.base import AgentsConfig, Usage
 from worlds_flow.errors import UnknownIdError
 from worlds_flow.records import Candidate, JudgeDecision, Outcome, ReasonerRecord, Verdict
 from worlds_flow.sws.model import WorldObject
@@ -78,10 +78,27 @@ def score_objects(
 
 
 class HeuristicJudge:
-    def __init__(self, cfg: AgentsConfig) -> None:
+    def __init__(self, cfg: AgentsConfig, usage: Usage | None = None) -> None:
         self.cfg = cfg
+        self.usage = usage or Usage()
 
     def decide(
+        self,
+        *,
+        instruction: str,
+        records: Sequence[ReasonerRecord],
+        verdicts: Sequence[Verdict],
+        sws: StructuredWorldState,
+        pass_index: int,
+        extensions_left: int,
+        tighter: bool = False,
+    ) -> JudgeDecision:
+        with self.usage.timed("judge"):
+            return self._decide(instruction=instruction, records=records, verdicts=verdicts,
+                                sws=sws, pass_index=pass_index, extensions_left=extensions_left,
+                                tighter=tighter)
+
+    def _decide(
         self,
         *,
         instruction: str,
