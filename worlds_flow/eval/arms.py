@@ -393,15 +393,19 @@ def run_commit_first(
     layer, node_ids = PerceptionWriter().apply(RuntimeLayer(), detections)
     sws_rt = sws.with_runtime(layer)
     svc.run.trace("observe", stop=0, ref="p0s0", detections=len(detections), node_ids=node_ids)
-    # Pick the best local detection of the target class (no competing hypotheses, no Examiner).
+    # Pick the best local detection of the described target (no competing hypotheses, no
+    # Examiner): the most specific concept first (the interpreter lists attribute-bearing
+    # concepts such as "brown roof" before the bare class), then the segmenter's score.
     want = interp.target_class
-    best: tuple[float, str] | None = None
+    rank = {c: i for i, c in enumerate(concepts)}
+    best: tuple[int, float, str] | None = None
     for det, nid in zip(detections, node_ids, strict=False):
         if want is not None and det.cls != want:
             continue
-        if best is None or det.score > best[0]:
-            best = (det.score, nid)
-    pick = best[1] if best else None
+        key = (-rank.get(det.concept, len(rank)), det.score, nid)
+        if best is None or key[:2] > best[:2]:
+            best = key
+    pick = best[2] if best else None
     via_note = "best local detection"
     if pick is None:
         fp = view.footprint()
