@@ -268,8 +268,7 @@ class _Context:
                 out.append(blob)
         if split_open_px:
             too_big = (area_m2 > max_m2) | (ext > max_extent_m)
-            splittable = (area_m2 <= 60 * max_m2) & (ext <= 12 * max_extent_m)
-            big = np.flatnonzero(too_big & splittable) + 1
+            big = np.flatnonzero(too_big) + 1
             for k in big:
                 x, y, bw, bh = (int(v) for v in stats[k, :4])
                 out += self._split(cc[y:y + bh, x:x + bw] == k, x + x0, y + y0, min_m2, max_m2,
@@ -278,7 +277,8 @@ class _Context:
 
     def _split(self, comp: np.ndarray, x: int, y: int, min_m2: float, max_m2: float,
                max_extent_m: float, k: int) -> list[_Blob]:
-        opened = cv2.morphologyEx(comp.astype(np.uint8) * 255, cv2.MORPH_OPEN,
+        # holes first (glass cut off by blended rings), so the opening cannot hollow a body
+        opened = cv2.morphologyEx(_fill_holes(comp).astype(np.uint8) * 255, cv2.MORPH_OPEN,
                                   np.ones((k, k), np.uint8))
         return self._components(opened, min_m2=min_m2, max_m2=max_m2,
                                 max_extent_m=max_extent_m, x0=x, y0=y)
@@ -292,10 +292,14 @@ class _Context:
                                    cv2.CHAIN_APPROX_SIMPLE)
         (_, _), (rw, rh), _ = cv2.minAreaRect(max(cnts, key=cv2.contourArea))
         rw, rh = rw + 1.0, rh + 1.0
-        labs = self.labels[y:y + bh, x:x + bw][comp]
+        box = self.labels[y:y + bh, x:x + bw]
+        labs = box[comp]
         counts = np.bincount(labs, minlength=len(COLOUR_NAMES))
         colour = COLOUR_NAMES[int(np.argmax(counts))]
-        dark = float(counts[_IDX["black"]]) / max(len(labs), 1) if colour != "black" else 0.0
+        # dark glass anywhere inside the outline (a window may be its own component, cut off
+        # from the body by a ring of blended pixels)
+        dark = float((box[filled] == _IDX["black"]).sum()) / max(farea, 1) if colour != "black" \
+            else 0.0
         return _Blob(crop=filled, bbox=(x, y, x + bw, y + bh), colour=colour,
                      length_m=max(rw, rh) * self.wg, width_m=min(rw, rh) * self.wg,
                      fill=farea / max(rw * rh, 1.0), inner_dark=dark, inner_white=0.0,
@@ -389,7 +393,7 @@ class _Context:
 def _is_vehicle(b: _Blob) -> bool:
     return (1.3 <= b.width_m <= 3.0 and 2.8 <= b.length_m <= 13.5
             and b.length_m / b.width_m >= 1.6 and b.fill >= 0.72 and 3.5 <= b.area_m2 <= 36.0
-            and (b.colour == "black" or b.inner_dark >= 0.04))
+            and (b.colour == "black" or b.inner_dark >= 0.025))
 
 
 def _fill_holes(comp: np.ndarray) -> np.ndarray:

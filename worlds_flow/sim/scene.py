@@ -133,6 +133,7 @@ class Scene:
     surfaces: Mapping[str, str]
     markings: Mapping[str, BaseGeometry] = field(default_factory=dict)  # parking lot id -> lines
     density: Mapping[str, float] = field(default_factory=dict)
+    map_bbox: tuple[float, float, float, float] | None = None  # the loader's bbox option, if any
     _index: dict[str, int] = field(init=False, repr=False)
     _tree: STRtree = field(init=False, repr=False)
 
@@ -193,7 +194,8 @@ class Scene:
             "type": "FeatureCollection",
             "worlds_scene": {
                 "version": SCENE_VERSION, "seed": self.seed, "map_hash": self.map_hash,
-                "map_source": self.map_source, "frame": frame.as_dict(),
+                "map_source": self.map_source, "map_bbox": self.map_bbox,
+                "frame": frame.as_dict(),
                 "density": dict(self.density), "counts": self.counts(),
                 "attribution": "map data (c) OpenStreetMap contributors, ODbL",
             },
@@ -239,7 +241,8 @@ class Scene:
         return cls(seed=int(head["seed"]), map_hash=head["map_hash"], map_source=head["map_source"],
                    items=tuple(items), roofs=MappingProxyType(roofs),
                    surfaces=MappingProxyType(surfaces), markings=MappingProxyType(markings),
-                   density=MappingProxyType(dict(head.get("density", {}))))
+                   density=MappingProxyType(dict(head.get("density", {}))),
+                   map_bbox=tuple(head["map_bbox"]) if head.get("map_bbox") else None)
 
     @staticmethod
     def header(path: str | Path) -> dict[str, Any]:
