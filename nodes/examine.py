@@ -14,6 +14,7 @@ from typing import Any
 import numpy as np
 from langgraph.runtime import Runtime
 from worlds_flow.nodes.common import ctx_of
+from worlds_flow.nodes.observe import read_detections
 
 from worlds_flow.agents.base import validate_verdict
 from worlds_flow.agents.geometry import geometric_verdicts
@@ -68,7 +69,7 @@ def examine(state: FlowState, runtime: Runtime[FlowContext]) -> dict[str, Any]:
     requests = state.all_requests()
     objects = observed_objects(requests, sws, observation)
     graded_geo = {v.request_id for v in state.verdicts if v.source == "geometric"}
-    dets = list(zip(log.node_ids, log.detections, strict=True))
+    dets = read_detections(log)
     use_examiner = ctx.agents.config.examiner
     image = _load_image(observation.image_path) if (use_examiner and objects) else None
     new: list[Verdict] = []
@@ -125,10 +126,4 @@ def examine(state: FlowState, runtime: Runtime[FlowContext]) -> dict[str, Any]:
         f"examine  stop {log.stop_index}: {len(objects)} observed objects, "
         f"{len(new)} verdicts" + ("" if use_examiner else " (no Examiner: geometric only)")
     )
-    logs = [
-        *state.stop_logs[:-1],
-        log.model_copy(
-            update={"examined_object_ids": tuple(sorted(objects)), "verdict_count": len(new)}
-        ),
-    ]
-    return {"verdicts": [*state.verdicts, *new], "pending_verdicts": new, "stop_logs": logs}
+    return {"verdicts": new, "pending_verdicts": new}

@@ -55,7 +55,7 @@ def judge(state: FlowState, runtime: Runtime[FlowContext]) -> dict[str, Any]:
             rationale="invalid Judge decision (see trace.jsonl)",
             via="invalid",
         )
-    out: dict[str, Any] = {"decisions": [*state.decisions, d]}
+    out: dict[str, Any] = {"decisions": [d]}
     if error is not None:
         out["judge_errors"] = state.judge_errors + 1
     elif d.action == "extend":

@@ -73,7 +73,7 @@ def tour(state: FlowState, runtime: Runtime[FlowContext]) -> dict[str, Any]:
         f"{plan.length_m:.0f} m" + (f", {len(plan.uncovered)} uncovered" if plan.uncovered else "")
     )
     return {
-        "tours": [*state.tours, plan],
-        "stops": [*state.stops, *plan.stops],
+        "tours": [plan],
+        "stops": list(plan.stops),
         "stop_cursor": first,
     }

@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import json
 import sqlite3
+import zlib
 from collections.abc import Iterator
 from contextlib import contextmanager, suppress
 from pathlib import Path
@@ -22,6 +23,29 @@ from worlds_flow.config import CheckpointConfig
 from worlds_flow.errors import ConfigError
 from worlds_flow.paths import runs_dir
 
+ZLIB_SUFFIX = "+zlib"
+ZLIB_MIN_BYTES = 512
+
+
+class CompressedSerializer(JsonPlusSerializer):
+    """LangGraph's msgpack serializer, with blobs over 512 bytes zlib-compressed.
+
+    SQLite keeps every channel value inline in every checkpoint; the state's records repeat their
+    field names, so compression cuts a run's checkpoint bytes several times over. The type tag
+    gets a ``+zlib`` suffix, so uncompressed blobs (older checkpoints) still load."""
+
+    def dumps_typed(self, obj: Any) -> tuple[str, bytes]:
+        kind, data = super().dumps_typed(obj)
+        if len(data) >= ZLIB_MIN_BYTES and not kind.endswith(ZLIB_SUFFIX):
+            return kind + ZLIB_SUFFIX, zlib.compress(data, 6)
+        return kind, data
+
+    def loads_typed(self, data: tuple[str, bytes]) -> Any:
+        kind, blob = data
+        if kind.endswith(ZLIB_SUFFIX):
+            return super().loads_typed((kind.removesuffix(ZLIB_SUFFIX), zlib.decompress(blob)))
+        return super().loads_typed(data)
+
 
 def flow_serde() -> JsonPlusSerializer:
     """A serializer that allow-lists exactly the flow's state types (and their enums), so loading
@@ -30,7 +54,7 @@ def flow_serde() -> JsonPlusSerializer:
     from worlds_flow.state import STATE_TYPES
 
     allowed = [(t.__module__, t.__name__) for t in (*STATE_TYPES, Outcome)]
-    return JsonPlusSerializer(allowed_msgpack_modules=allowed)
+    return CompressedSerializer(allowed_msgpack_modules=allowed)
 
 
 def sqlite_path(cfg: CheckpointConfig | None = None) -> Path:

@@ -35,7 +35,7 @@ from worlds_flow.records import (
     View,
 )
 from worlds_flow.sws.model import EvidenceSummary
-from worlds_flow.sws.runtime import Detection, RuntimeLayer, RuntimeNode
+from worlds_flow.sws.runtime import RuntimeLayer, RuntimeNode
 
 STATE_SCHEMA_VERSION = 1
 
@@ -65,17 +65,17 @@ class PlanEntry(_Rec):
 
 
 class StopLog(_Rec):
-    """What happened at one stop: the observation, perception's runtime node ids, the detections
-    (projected, small WKT), and which objects the Examiner graded."""
+    """What perception did at one stop: the observation, the runtime node id of each detection,
+    and the projected detections as a JSON file beside the image (path + sha256: like images,
+    detections are bulky and immutable, so the state refers to them instead of holding them)."""
 
     stop_index: int
     pass_index: int
     observation_ref: str
     node_ids: tuple[str, ...] = ()
-    detections: tuple[Detection, ...] = ()
+    detections_path: str = ""
+    detections_sha256: str = ""
     unsupported_concepts: tuple[str, ...] = ()
-    examined_object_ids: tuple[str, ...] = ()
-    verdict_count: int = 0
 
 
 class FlowResult(_Rec):
@@ -109,19 +109,20 @@ class FlowState(BaseModel):
     concepts: list[str] = Field(default_factory=list)  # frozen union, <= 32
     aborted: bool = False
 
-    tours: list[TourPlan] = Field(default_factory=list)  # one per pass (cover, extensions)
-    stops: list[Stop] = Field(default_factory=list)  # every stop of every pass, in order
+    # Append-only lists carry an add reducer so each step writes only its delta.
+    tours: Annotated[list[TourPlan], operator.add] = Field(default_factory=list)  # one per pass
+    stops: Annotated[list[Stop], operator.add] = Field(default_factory=list)  # all passes, in order
     stop_cursor: int = 0  # index into stops of the next stop to observe
     pass_index: int = 0
     extensions_used: int = 0
 
-    observations: list[Observation] = Field(default_factory=list)
-    stop_logs: list[StopLog] = Field(default_factory=list)
+    observations: Annotated[list[Observation], operator.add] = Field(default_factory=list)
+    stop_logs: Annotated[list[StopLog], operator.add] = Field(default_factory=list)
     runtime: RuntimeLayer = Field(default_factory=RuntimeLayer)
-    verdicts: list[Verdict] = Field(default_factory=list)
+    verdicts: Annotated[list[Verdict], operator.add] = Field(default_factory=list)
     pending_verdicts: list[Verdict] = Field(default_factory=list)  # this stop's, for the update
 
-    decisions: list[JudgeDecision] = Field(default_factory=list)
+    decisions: Annotated[list[JudgeDecision], operator.add] = Field(default_factory=list)
     judge_errors: int = 0  # invalid Judge decisions (messages in trace.jsonl)
     result: FlowResult | None = None
 
@@ -155,7 +156,6 @@ STATE_TYPES: tuple[type[BaseModel], ...] = (
     ReasonerRecord,
     Verdict,
     JudgeDecision,
-    Detection,
     RuntimeNode,
     RuntimeLayer,
     EvidenceSummary,

@@ -8,7 +8,7 @@ from pathlib import Path
 from worlds_flow.paths import REPO_ROOT
 
 MISSIONS_DIR = REPO_ROOT / "configs" / "missions"
-MISSION = MISSIONS_DIR / "helsinki_station_parking.yaml"  # 2 stops, a few seconds
+MISSION = MISSIONS_DIR / "helsinki_cathedral_east.yaml"  # 2 stops, a few seconds
 
 
 @dataclass
@@ -16,3 +16,4 @@ class Finished:
     runs: Path
     run_id: str
     result: object
+FAST_MISSION = MISSIONS_DIR / "helsinki_station_parking.yaml"  # 1 stop: the quickest mission

@@ -7,7 +7,7 @@ import json
 
 from worlds_flow.nodes.retain import concept_union, ordered_plans
 
-from tests.flow.support import MISSION
+from tests.flow.support import FAST_MISSION as MISSION
 from worlds_flow.graph import build_graph, reasoner_seed
 from worlds_flow.paths import REPO_ROOT
 from worlds_flow.records import Interpretation, ReasonerRecord, Request

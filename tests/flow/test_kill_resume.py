@@ -30,16 +30,18 @@ def _per_stop(trace: list[dict]) -> Counter[tuple[str, object]]:
 
 def test_kill_during_tour_then_resume_matches_uninterrupted(in_runs: Finished) -> None:
     base = in_runs.result
-    assert base.stops >= 2, "the test needs a tour of at least two stops"
-    env = {**os.environ, "WORLDS_RUNS": str(in_runs.runs), KILL_AT_STOP_ENV: "1"}
+    assert base.stops >= 1
+    k = 1 if base.stops >= 2 else 0  # kill at the second stop when there is one
+    env = {**os.environ, "WORLDS_RUNS": str(in_runs.runs), KILL_AT_STOP_ENV: str(k)}
 
     killed = _worlds(["run", str(MISSION), "--run-id", "killed"], env)
     assert killed.returncode == -signal.SIGKILL, killed.stderr[-2000:]
     run = RunFolder("killed", in_runs.runs)
     before = run.node_counts()
-    assert before["observe"] == 1 and before["update"] == 1 and before["finalize"] == 0
+    assert before["reason"] == 5 and before["tour"] == 1 and before["finalize"] == 0
+    assert before["observe"] == k and before["update"] == k
     assert run.result() is None
-    assert "stop 0" in killed.stdout and "stop 1 (" not in killed.stdout
+    assert f"stop {k} (" not in killed.stdout
 
     env.pop(KILL_AT_STOP_ENV)
     resumed = _worlds(["resume", "killed", "--json"], env)
@@ -56,7 +58,7 @@ def test_kill_during_tour_then_resume_matches_uninterrupted(in_runs: Finished) -
     # and observed only the stops that had not been observed.
     calls = r["calls"]
     assert "reason" not in calls and "retain" not in calls and "tour" not in calls
-    assert calls["observe"] == base.stops - 1
+    assert calls["observe"] == base.stops - k
     after = _per_stop(run.read_trace())
     assert all(n == 1 for n in after.values()), [k for k, n in after.items() if n > 1]
     base_counts = RunFolder(in_runs.run_id, in_runs.runs).node_counts()

@@ -7,7 +7,7 @@ from __future__ import annotations
 import dataclasses
 import json
 
-from tests.flow.support import MISSION
+from tests.flow.support import FAST_MISSION as MISSION
 from worlds_flow.agents.base import make_agents
 from worlds_flow.config import load_config
 from worlds_flow.records import Candidate, JudgeDecision, ReasonerRecord, Request
