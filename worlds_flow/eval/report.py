@@ -105,6 +105,9 @@ def summarise(
             "worker_min": sum(float(r.get("wall_s", 0.0)) for r in rs) / 60.0,
             "runtime_selected": sum(r.get("selected_provenance") == "runtime" for r in rs),
         }
+        # Among episodes whose trajectory enters the target region, the share that finish there.
+        pb = per_b[str(primary)]
+        main[a]["finish_given_enter"] = 100.0 * pb["sr"] / pb["osr"] if pb["osr"] else float("nan")
     out["main"] = main
     # Paired counts against the control, on episode ids both arms finished.
     paired = {}
@@ -172,14 +175,15 @@ def render_markdown(
         "",
         "## Results",
         "",
-        "| Arm | n | SR | OSR | SPL | NE med (m) | no commit |",
-        "|---|---:|---:|---:|---:|---:|---:|",
+        "| Arm | n | SR | OSR | SPL | NE med (m) | finish / enter (%) | no commit |",
+        "|---|---:|---:|---:|---:|---:|---:|---:|",
     ]
     for a in arms:
         r = m[a]
         lines.append(
             f"| {labels.get(a, a)} | {r['n']} | {_fmt(r['sr'])} | {_fmt(r['osr'])} | "
-            f"{r['spl']:.3f} | {_fmt(r['ne_median_m'])} | {r['no_commitment']} |"
+            f"{r['spl']:.3f} | {_fmt(r['ne_median_m'])} | {_fmt(r['finish_given_enter'])} | "
+            f"{r['no_commitment']} |"
         )
     ks = [a for a in arms if a in K_ARMS]
     if ks:
