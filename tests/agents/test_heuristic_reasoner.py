@@ -139,3 +139,36 @@ def test_runtime_evidence_needs_every_feature(sws) -> None:
     new = agents.reasoner.update(rec, [], sws.with_runtime(layer))
     assert not any(n.source.startswith("runtime:") for n in new.evidence)
     assert new.leading.object_id == "osm:way/3"
+
+
+_SCRIPT = """
+from tests.agents.conftest import build_prior
+from tests.agents.test_heuristic_reasoner import _with_red_suv
+from worlds_flow.agents import make_agents
+from worlds_flow.sws.state import StructuredWorldState
+sws = StructuredWorldState(build_prior())
+a = make_agents()
+rec = a.reasoner.plan("find my red SUV in the parking lot next to Hotel Alpha or Mill Lane", sws,
+                      reasoner_id="r2", seed=2)
+sws2, _rt, _d = _with_red_suv(sws, at=(43.5, 10.0))  # by the lot and the lane
+print(a.reasoner.update(rec, [], sws2).model_dump_json())
+"""
+
+
+def test_same_record_in_processes_with_other_hash_seeds() -> None:
+    """Checkpoint resume re-runs agents in a new process: their output must not depend on
+    PYTHONHASHSEED (set iteration order)."""
+    import os
+    import subprocess
+    import sys
+    from pathlib import Path
+
+    root = Path(__file__).resolve().parents[2]
+    outs = []
+    for hs in ("1", "2"):
+        env = {**os.environ, "PYTHONHASHSEED": hs, "PYTHONPATH": str(root)}
+        p = subprocess.run([sys.executable, "-c", _SCRIPT], env=env, cwd=root,
+                           capture_output=True, text=True, timeout=120)
+        assert p.returncode == 0, p.stderr[-2000:]
+        outs.append(p.stdout)
+    assert outs[0] == outs[1] and '"runtime:rt:1"' in outs[0]

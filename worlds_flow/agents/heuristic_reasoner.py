@@ -157,9 +157,8 @@ class HeuristicReasoner:
         best = max(specs, key=lambda s: (s.colour is not None, s.subtype is not None))
         specs = [s for s in specs if (s.colour is not None, s.subtype is not None)
                  == (best.colour is not None, best.subtype is not None)]
-        places = [sws.get(i) for i in {*record.context_ids, *(c.object_id for c in
-                                                              record.candidates)}
-                  if sws.exists(i)]
+        ids = dict.fromkeys([*record.context_ids, *(c.object_id for c in record.candidates)])
+        places = [sws.get(i) for i in ids if sws.exists(i)]  # ordered: same text every process
         for node in sws.runtime_objects():
             spec = next((s for s in specs if node.cls == s.cls and (
                 s.subtype is None or node.subtype in (None, s.subtype)) and s.accepts_colour(
