@@ -328,12 +328,16 @@ def write_report(
     results_path: str | Path,
     out_dir: str | Path,
     *,
-    budgets: Sequence[int] = (200, 100),
+    budgets: Sequence[int] | None = None,
     title: str = "Benchmark",
     labels: dict[str, str] | None = None,
 ) -> dict[str, Any]:
-    """Read results.jsonl, write report.md, report.json and the PNG plots; return the summary."""
+    """Read results.jsonl, write report.md, report.json and the PNG plots; return the summary.
+    Budgets default to those the rows were scored under, the largest (primary) first."""
     rows = read_results(results_path)
+    if budgets is None:
+        seen = {int(b) for r in _ok(rows) for b in r.get("scores", {})}
+        budgets = sorted(seen, reverse=True) or [200]
     s = summarise(rows, budgets)
     out = Path(out_dir)
     out.mkdir(parents=True, exist_ok=True)
