@@ -189,3 +189,22 @@ def test_llm_backend_config_errors(monkeypatch) -> None:
     b = make_agents(AgentsConfig(backend="llm", model="Qwen/Qwen2.5-VL-7B-Instruct",
                                  base_url="http://127.0.0.1:30000/v1"))
     assert b.model_ids["reasoner"].startswith("Qwen/Qwen2.5-VL-7B-Instruct@http://127.0.0.1")
+
+
+def test_revise_hands_node_errors_back(sws) -> None:
+    from worlds_flow.records import Candidate, Interpretation, ReasonerRecord
+
+    rec = ReasonerRecord(reasoner_id="r0", seed=0,
+                         interpretation=Interpretation(target="house", target_class="building"),
+                         candidates=(Candidate(object_id="osm:way/55", score=0.5,
+                                               justification=""),))
+    agents, model = _agents([
+        call("find", {"cls": "building", "subtype": "house"}),
+        final({"candidates": [{"object_id": "osm:way/5", "score": 0.6, "justification": "house"}],
+               "requests": [{"object_id": "osm:way/5", "question": "Is its roof red?",
+                             "concept": "red roof", "kind": "visual"}]}),
+    ])
+    new = agents.reasoner.revise(rec, ["r0.candidates[0]: unknown object id 'osm:way/55'"], sws)
+    assert [c.object_id for c in new.candidates] == ["osm:way/5"]
+    assert new.requests[0].request_id == "r0:q1" and new.requests[0].concept == "red roof"
+    assert "osm:way/55" in str(model.seen[0][0].content)

@@ -449,6 +449,50 @@ class LLMReasoner(_Role):
                                          "evidence": notes})
 
 
+    def revise(self, record: ReasonerRecord, errors: Sequence[str],
+               sws: StructuredWorldState) -> ReasonerRecord:
+        """The node boundary found unknown ids: hand the errors back once for a corrected record
+        (candidates and requests); whatever is still invalid is then dropped by the caller."""
+        from langchain_core.messages import HumanMessage
+
+        msgs = [HumanMessage(
+            f"You are Reasoner {record.reasoner_id}. Your record cites ids the graph does not "
+            "hold:\n" + "\n".join(f"- {e}" for e in errors) + "\nUse find/inspect to correct "
+            "them and reply with one JSON object only: {\"candidates\": [{\"object_id\", "
+            "\"score\", \"justification\"}], \"requests\": [{\"object_id\", \"question\", "
+            "\"concept\", \"kind\", \"relation\", \"anchor_ids\"}]}\nYour record: "
+            + json.dumps({"candidates": [c.model_dump() for c in record.candidates],
+                          "requests": [r.model_dump() for r in record.requests]}))]
+
+        class ReviseOut(_Out):
+            candidates: list[CandidateOut] = Field(default_factory=list)
+            requests: list[RequestOut] = Field(default_factory=list)
+
+        def check(o: ReviseOut) -> None:
+            _ids_exist(sws, [c.object_id for c in o.candidates], "candidates")
+            _ids_exist(sws, [r.object_id for r in o.requests], "requests")
+            for r in o.requests:
+                _ids_exist(sws, r.anchor_ids, "requests.anchor_ids")
+
+        out = run_tool_loop(self.model, msgs, tools=make_sws_tools(lambda: sws), schema=ReviseOut,
+                            check=check, max_turns=self.cfg.stop_turns,
+                            max_invalid=self.cfg.max_invalid_replies, role="reasoner",
+                            usage=self.usage)
+        reqs = []
+        for r in out.requests[: self.cfg.max_requests]:
+            q = r.question.strip()
+            if r.kind == "geometric" and r.relation in GEOMETRIC_RELATIONS and r.anchor_ids:
+                q = f"{q} {geo_tag(r.relation, r.anchor_ids[:2])}"
+            reqs.append(Request(request_id=f"{record.reasoner_id}:q{len(reqs) + 1}",
+                                reasoner_id=record.reasoner_id, object_id=r.object_id,
+                                question=q, concept=r.concept, kind=r.kind))
+        return record.model_copy(update={
+            "candidates": tuple(Candidate(object_id=c.object_id, score=c.score,
+                                          justification=c.justification)
+                                for c in out.candidates) or record.candidates,
+            "requests": tuple(reqs) or record.requests})
+
+
 class LLMExaminer(_Role):
     def grade(self, *, instruction: str, object_id: str, requests: Sequence[Request],
               sws: StructuredWorldState, observation: Observation, image: np.ndarray,
