@@ -7,7 +7,7 @@ Layout of a mission YAML (every section but ``mission`` is optional)::
     mission:   name, instruction, map, bbox, scene_seed, start, target (scoring only)
     flow:      seed, reasoners {launched L, retained M, order}, max_extensions, concept_cap
     agents:    worlds_flow.agents.base.AgentsConfig (backend, examiner ablation switch, ...)
-    perception: worlds_flow.perception PerceptionConfig (observer / segmenter settings)
+    perception: worlds_flow.perception.PerceptionConfig (observer, segmenter, scene density)
     contract:  worlds_flow.planning.contract.Contract (observation geometry, motion)
     planner:   time_limit_s
     checkpoint: path (SQLite file) or dsn (PostgreSQL)
@@ -30,6 +30,7 @@ from pydantic import BaseModel, ConfigDict, Field, ValidationError, field_valida
 
 from worlds_flow.agents.base import AgentsConfig
 from worlds_flow.errors import ConfigError
+from worlds_flow.perception.config import PerceptionConfig
 from worlds_flow.planning.contract import Contract
 
 MAX_SEED = 2**32 - 1
@@ -146,28 +147,16 @@ class MissionConfig(_Strict):
     mission: MissionSpec
     flow: FlowConfig = FlowConfig()
     agents: AgentsConfig = AgentsConfig()
-    perception: dict[str, Any] = Field(default_factory=dict)
+    perception: PerceptionConfig = PerceptionConfig()
     contract: Contract = Contract()
     planner: PlannerConfig = PlannerConfig()
     checkpoint: CheckpointConfig = CheckpointConfig()
-
-    @field_validator("perception")
-    @classmethod
-    def _perception(cls, v: dict[str, Any]) -> dict[str, Any]:
-        pc = _perception_config_type()
-        if pc is not None:
-            pc.model_validate(v)  # errors surface with the perception.* path
-        return v
 
     # --- derived ---------------------------------------------------------------------------
     def map_path(self) -> Path:
         from worlds_flow.paths import resolve_map
 
         return resolve_map(self.mission.map)
-
-    def perception_config(self) -> Any:
-        pc = _perception_config_type()
-        return pc.model_validate(self.perception) if pc is not None else dict(self.perception)
 
     def policy_view(self) -> MissionConfig:
         """The config the policy may see: the scoring target removed (agents never see it)."""
@@ -181,14 +170,6 @@ class MissionConfig(_Strict):
 
     def to_yaml(self) -> str:
         return yaml.safe_dump(self.model_dump(mode="json", exclude_none=True), sort_keys=False)
-
-
-def _perception_config_type() -> type[BaseModel] | None:
-    try:
-        from worlds_flow.perception import PerceptionConfig  # type: ignore[attr-defined]
-    except ImportError:
-        return None
-    return PerceptionConfig
 
 
 # --------------------------------------------------------------------------------------------

@@ -113,38 +113,22 @@ def target_xy(cfg: MissionConfig, prior: Any, scene: Any = None) -> tuple[float,
     return None
 
 
-def _sensing(cfg: MissionConfig, prior: Any, scene: Any, contract: Any) -> tuple[Any, Any]:
-    """The observer and segmenter the perception config names (synthetic + OpenCV by default)."""
-    try:
-        from worlds_flow.perception import make_observer, make_segmenter  # type: ignore[attr-defined]
-    except ImportError:
-        from worlds_flow.perception.segment_cv import OpenCVSegmenter
-        from worlds_flow.sim.observers import SyntheticObserver
-
-        if cfg.perception:
-            raise ConfigError(
-                "perception settings need the perception factories",
-                where="perception",
-                fix="remove the perception section",
-            ) from None
-        return SyntheticObserver(prior, scene, contract), OpenCVSegmenter()
-    pcfg = cfg.perception_config()
-    return (make_observer(pcfg, prior=prior, scene=scene, contract=contract), make_segmenter(pcfg))
-
-
 def build_context(
     cfg: MissionConfig, run: RunFolder, progress=None, prior: Any = None, agents: Any = None
 ) -> FlowContext:
     """Services for one run, from the config's policy view (the scoring target removed).
     ``agents`` replaces the configured backend (a custom AgentBackend from Python)."""
     from worlds_flow.agents.base import make_agents
+    from worlds_flow.perception import make_observer, make_segmenter
     from worlds_flow.sim.scene import generate_scene
 
     policy = cfg.policy_view()
     prior = prior if prior is not None else _prior(cfg)
     contract = cfg.contract.with_frame(prior.frame)
-    scene = generate_scene(prior, cfg.mission.scene_seed)
-    observer, segmenter = _sensing(cfg, prior, scene, contract)
+    pcfg = cfg.perception
+    scene = generate_scene(prior, cfg.mission.scene_seed, **pcfg.scene.model_dump())
+    observer = make_observer(pcfg, prior, scene, contract)
+    segmenter = make_segmenter(pcfg)
     return FlowContext(
         cfg=policy,
         prior=prior,

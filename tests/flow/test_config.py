@@ -123,3 +123,12 @@ def test_roundtrip_through_yaml_copy(tmp_path: Path) -> None:
     copy = tmp_path / "copy.yaml"
     copy.write_text(cfg.to_yaml(), encoding="utf-8")
     assert load_config(copy).config_hash() == cfg.config_hash()
+
+
+def test_perception_section_is_validated_with_its_path(tmp_path: Path) -> None:
+    p = write(tmp_path, BASE)
+    with pytest.raises(ConfigError, match="perception.segmenter: input should be 'opencv' or"):
+        load_config(p, ["perception.segmenter=sam4"])
+    with pytest.raises(ConfigError, match="perception.scene.pool_prob"):
+        load_config(p, ["perception.scene.pool_prob=3"])
+    assert load_config(p, ["perception.image_format=jpeg"]).perception.image_format == "jpeg"
