@@ -9,6 +9,7 @@ attribution that any output derived from OSM must keep.
 from __future__ import annotations
 
 import json
+from collections.abc import Iterator
 from pathlib import Path
 from typing import Any
 
@@ -33,51 +34,53 @@ def to_wgs84(sws: StructuredWorldState, geoms: np.ndarray) -> np.ndarray:
     return shapely.transform(geoms, fn)
 
 
+def _render(sws: StructuredWorldState, include_runtime: bool, precision: int) -> Iterator[str]:
+    """The FeatureCollection as JSON text chunks: geometry is transformed, rounded and serialised
+    for all objects at once (vectorised shapely), only the properties go through ``json``."""
+    objs: list[WorldObject] = list(sws.objects(None if include_runtime else Provenance.PRIOR))
+    geoms = np.array([o.footprint for o in objs], dtype=object)
+    if len(objs):
+        wgs = shapely.set_precision(to_wgs84(sws, geoms), 10.0**-precision, mode="pointwise")
+        gj = shapely.to_geojson(wgs)
+    else:
+        gj = np.zeros(0, dtype=object)
+    meta = {
+        "attribution": ATTRIBUTION,
+        "content_hash": sws.prior.content_hash,
+        "source": sws.prior.source,
+        "frame": sws.frame.as_dict(),
+        "bbox_wgs84": sws.prior.bbox_wgs84,
+    }
+    dumps = json.JSONEncoder(ensure_ascii=False, separators=(",", ":")).encode
+    yield '{"type":"FeatureCollection","properties":' + dumps(meta) + ',"features":['
+    for k, (o, g) in enumerate(zip(objs, gj, strict=True)):
+        props = {
+            "id": o.id,
+            "class": o.cls,
+            "subtype": o.subtype,
+            "name": o.name,
+            "provenance": str(o.provenance),
+            "area_m2": round(o.area, 2),
+            "names": dict(o.names),
+            "tags": dict(o.tags),
+            "attributes": dict(o.attributes),
+            "observation_count": o.evidence.observation_count,
+            "confidence": o.evidence.confidence,
+            "observation_refs": list(o.evidence.observation_refs),
+        }
+        sep = "," if k else ""
+        head = f'{sep}{{"type":"Feature","id":{dumps(o.id)},"geometry":{g}'
+        yield f'{head},"properties":{dumps(props)}}}'
+    yield "]}"
+
+
 def to_geojson(
     sws: StructuredWorldState | PriorLayer, *, include_runtime: bool = True, precision: int = 7
 ) -> dict[str, Any]:
     """The SWS as a GeoJSON FeatureCollection dict."""
     if isinstance(sws, PriorLayer):
         sws = StructuredWorldState(sws)
-    objs: list[WorldObject] = list(sws.objects(None if include_runtime else Provenance.PRIOR))
-    geoms = np.array([o.footprint for o in objs], dtype=object)
-    wgs = to_wgs84(sws, geoms) if len(objs) else geoms
-    feats = []
-    for o, g in zip(objs, wgs, strict=True):
-        feats.append(
-            {
-                "type": "Feature",
-                "id": o.id,
-                "geometry": json.loads(
-                    shapely.to_geojson(shapely.set_precision(g, 10.0**-precision))
-                ),
-                "properties": {
-                    "id": o.id,
-                    "class": o.cls,
-                    "subtype": o.subtype,
-                    "name": o.name,
-                    "provenance": str(o.provenance),
-                    "area_m2": round(o.area, 2),
-                    "names": dict(o.names),
-                    "tags": dict(o.tags),
-                    "attributes": dict(o.attributes),
-                    "observation_count": o.evidence.observation_count,
-                    "confidence": o.evidence.confidence,
-                    "observation_refs": list(o.evidence.observation_refs),
-                },
-            }
-        )
-    return {
-        "type": "FeatureCollection",
-        "features": feats,
-        "properties": {
-            "attribution": ATTRIBUTION,
-            "content_hash": sws.prior.content_hash,
-            "source": sws.prior.source,
-            "frame": sws.frame.as_dict(),
-            "bbox_wgs84": sws.prior.bbox_wgs84,
-        },
-    }
+    return json.loads("".join(_render(sws, include_runtime, precision)))
 
 
 def export_geojson(
@@ -95,7 +98,8 @@ def export_geojson(
             where=str(p.parent),
             fix="create it first or pick another path",
         )
-    doc = to_geojson(sws, include_runtime=include_runtime)
+    if isinstance(sws, PriorLayer):
+        sws = StructuredWorldState(sws)
     with p.open("w", encoding="utf-8") as f:
-        json.dump(doc, f, ensure_ascii=False, separators=(",", ":"))
-    return len(doc["features"])
+        f.writelines(_render(sws, include_runtime, precision=7))
+    return len(sws)
