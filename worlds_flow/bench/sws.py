@@ -221,7 +221,8 @@ def bench_map(path: Path, runs: int, *, osmnx: bool, workdir: Path) -> dict[str,
         t = time.perf_counter()
         prior = load_prior(path)
         warm.append(time.perf_counter() - t)
-        assert prior.stats["cache"] == "hit"
+        if prior.stats["cache"] != "hit":  # the loader source changed mid-run, or a bad cache dir
+            raise RuntimeError(f"warm load of {path} missed the cache")
     res["warm_s"] = _median(warm)
 
     sws = StructuredWorldState(prior)

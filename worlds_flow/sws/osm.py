@@ -181,8 +181,11 @@ class _Collected:
 def _tags(o: object) -> dict[str, str]:
     """All tags of an osmium object as a dict. Reads exactly ``tags_size()`` entries from the C++
     iterator: TagList's own iteration ends on a StopIteration thrown through pybind11, which costs
-    more than reading the tags themselves (2.5x slower over a city)."""
-    data = o.tags._pyosmium_data  # type: ignore[attr-defined]
+    more than reading the tags themselves (2.5x slower over a city). Falls back to the public
+    TagList iteration if a pyosmium version lacks that internal."""
+    data = getattr(o.tags, "_pyosmium_data", None)  # type: ignore[attr-defined]
+    if data is None:
+        return {t.k: t.v for t in o.tags}  # type: ignore[attr-defined]
     it = data.tags_begin()
     nxt = data.tags_next
     return dict([nxt(it) for _ in range(data.tags_size())])
