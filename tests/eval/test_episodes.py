@@ -176,3 +176,15 @@ def test_citynav_record_missing_keys(tmp_path: Path) -> None:
     p.write_text(json.dumps([{"area": "a", "trajectory": [[0, 0, 0, 0, 0]]}]))
     with pytest.raises(ConfigError, match="lacks"):
         load_episode_set(p)
+
+
+def test_example_objects_file_binds_the_fixture(shared_data_dir: Path) -> None:
+    from worlds_flow.paths import REPO_ROOT
+
+    es = load_episode_set(
+        shared_data_dir / "citynav" / "sample_episodes.json",
+        citynav_objects=REPO_ROOT / "configs" / "bench" / "citynav-objects.example.yaml",
+    )
+    assert all(e.map == "demo" and e.frame == "local" for e in es.episodes)
+    assert es.episodes[0].start.z == pytest.approx(50.0)
+    assert es.episodes[0].target_kind == "building" and es.episodes[1].target_kind is None
