@@ -35,6 +35,10 @@ def bench_run(
     workers: Annotated[int | None, typer.Option("--workers", help="parallel workers")] = None,
     executor: Annotated[str | None, typer.Option("--executor", help="local | ray")] = None,
     out: Annotated[str | None, typer.Option("--out", help="output folder")] = None,
+    ray_address: Annotated[
+        str | None,
+        typer.Option("--ray-address", help="join a Ray cluster (auto, ray://host:10001)"),
+    ] = None,
     quiet: Annotated[bool, typer.Option("--quiet", "-q", help="no progress line")] = False,
 ) -> None:
     """Run arms over the episode sets (resumable), then write results.jsonl, report.md, plots."""
@@ -48,6 +52,8 @@ def bench_run(
             f"unknown executor {executor!r}", where="--executor", fix="use local or ray"
         )
     cfg, base = load_bench_config(config)
+    if ray_address:
+        cfg = cfg.model_copy(update={"ray_address": ray_address})
     summary = run_suite(
         cfg,
         base,
@@ -189,8 +195,7 @@ def episodes_show(
         typer.Option(
             "--citynav-objects",
             help=(
-                "objects file binding CityNav blocks to maps "
-                "(format: worlds_flow/eval/episodes.py)"
+                "objects file binding CityNav blocks to maps (format: worlds_flow/eval/episodes.py)"
             ),
         ),
     ] = None,
