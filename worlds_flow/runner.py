@@ -78,10 +78,35 @@ class RunResult:
 # --------------------------------------------------------------------------------------------
 # Services
 # --------------------------------------------------------------------------------------------
+# Per-process memo of immutable services: an evaluation worker runs many episodes on one map and
+# scene seed, and both the prior and the scene are frozen objects (safe to share between runs).
+_MEMO: dict[tuple[Any, ...], Any] = {}
+_MEMO_MAX = 8
+
+
+def _memo(key: tuple[Any, ...], build):
+    if key not in _MEMO:
+        if len(_MEMO) >= _MEMO_MAX:
+            _MEMO.pop(next(iter(_MEMO)))
+        _MEMO[key] = build()
+    return _MEMO[key]
+
+
 def _prior(cfg: MissionConfig):
     from worlds_flow.sws.osm import load_prior
 
-    return load_prior(cfg.map_path(), cfg.mission.bbox)
+    path = cfg.map_path()
+    st = path.stat() if path.exists() else None
+    key = ("prior", str(path.resolve()), cfg.mission.bbox, st and (st.st_size, st.st_mtime_ns))
+    return _memo(key, lambda: load_prior(path, cfg.mission.bbox))
+
+
+def _scene(cfg: MissionConfig, prior: Any):
+    from worlds_flow.sim.scene import generate_scene
+
+    density = cfg.perception.scene.model_dump()
+    key = ("scene", prior.content_hash, cfg.mission.scene_seed, tuple(sorted(density.items())))
+    return _memo(key, lambda: generate_scene(prior, cfg.mission.scene_seed, **density))
 
 
 def start_pose(cfg: MissionConfig, prior: Any) -> Pose:
@@ -120,13 +145,12 @@ def build_context(
     ``agents`` replaces the configured backend (a custom AgentBackend from Python)."""
     from worlds_flow.agents.base import make_agents
     from worlds_flow.perception import make_observer, make_segmenter
-    from worlds_flow.sim.scene import generate_scene
 
     policy = cfg.policy_view()
     prior = prior if prior is not None else _prior(cfg)
     contract = cfg.contract.with_frame(prior.frame)
     pcfg = cfg.perception
-    scene = generate_scene(prior, cfg.mission.scene_seed, **pcfg.scene.model_dump())
+    scene = _scene(cfg, prior)
     observer = make_observer(pcfg, prior, scene, contract)
     segmenter = make_segmenter(pcfg)
     return FlowContext(

@@ -7,7 +7,7 @@ import pytest
 from tests.flow.support import MISSION, Finished
 
 
-@pytest.fixture(scope="module")
+@pytest.fixture(scope="session")
 def finished_run(tmp_path_factory: pytest.TempPathFactory) -> Finished:
     from worlds_flow.runner import run_mission
 

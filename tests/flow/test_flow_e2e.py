@@ -11,7 +11,7 @@ from pathlib import Path
 
 import pytest
 
-from tests.flow.support import MISSION, MISSIONS_DIR, Finished
+from tests.flow.support import FAST_MISSION, MISSION, MISSIONS_DIR, Finished
 from worlds_flow.checkpoint import sqlite_path
 from worlds_flow.cli import main
 from worlds_flow.graph import compile_graph
@@ -137,7 +137,7 @@ def test_fork_runs_on_from_a_past_checkpoint_as_a_new_branch(in_runs: Finished) 
 
 def test_k_arm_and_completion_order(in_runs: Finished) -> None:
     r = run_mission(
-        MISSION,
+        FAST_MISSION,
         "k2",
         overrides=[
             "flow.reasoners.launched=2",

@@ -64,7 +64,7 @@ def _checkpoint_blobs() -> bytes:
 
 
 def _small(overrides=()) -> list[str]:
-    return ["flow.reasoners.launched=2", "flow.reasoners.retained=2", *overrides]
+    return ["flow.reasoners.launched=1", "flow.reasoners.retained=1", *overrides]
 
 
 def test_unknown_id_is_handed_back_and_never_stored() -> None:
