@@ -257,7 +257,7 @@ def _finish(
         stage_s={k: round(v, 4) for k, v in ctx.stage_s.items()},
         calls=dict(ctx.calls),
     )
-    run.write_result(result.to_dict())
+    t_map = time.perf_counter()
     try:
         render_run_map(
             run.map_path,
@@ -268,6 +268,9 @@ def _finish(
         )
     except Exception as e:  # a plot must never lose a finished run's result
         run.trace("map_error", error=repr(e))
+    result.stage_s["map_png"] = round(time.perf_counter() - t_map, 4)
+    result.wall_s = round(time.perf_counter() - t0, 3)
+    run.write_result(result.to_dict())
     run.update_manifest(
         status="finished",
         result_status=result.status,

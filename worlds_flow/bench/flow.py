@@ -26,6 +26,7 @@ def _p50(xs: list[float]) -> float:
 
 
 def bench_flow(config: str | Path, *, runs: int = 3) -> dict[str, Any]:
+    from worlds_flow import runner
     from worlds_flow.checkpoint import checkpoint_stats, open_saver
     from worlds_flow.config import load_config
     from worlds_flow.context import KILL_AT_STOP_ENV
@@ -42,6 +43,7 @@ def bench_flow(config: str | Path, *, runs: int = 3) -> dict[str, Any]:
         nbytes: list[int] = []
         results = []
         for i in range(runs):
+            runner._MEMO.clear()  # each run builds its services as a fresh `worlds run` does
             t0 = time.perf_counter()
             r = run_mission(cfg, f"bench-{i}")
             walls.append(time.perf_counter() - t0)
@@ -53,7 +55,15 @@ def bench_flow(config: str | Path, *, runs: int = 3) -> dict[str, Any]:
                 st = checkpoint_stats(saver, r.run_id)
             rows.append(st["checkpoint_rows"] + st["write_rows"])
             nbytes.append(st["bytes"])
+        # A cold `worlds run` in a fresh process (imports, map cache load, scene, graph).
+        t0 = time.perf_counter()
+        cold = subprocess.run([sys.executable, "-m", "worlds_flow", "run", str(config),
+                               "--run-id", "bench-cold", "--quiet"],
+                              env={**os.environ, "WORLDS_RUNS": tmp}, capture_output=True,
+                              text=True, timeout=300)
+        cold_s = time.perf_counter() - t0
         # Resume latency: SIGKILL at stop 1 in a subprocess, then resume here.
+        runner._MEMO.clear()
         env = {**os.environ, KILL_AT_STOP_ENV: "1", "WORLDS_RUNS": tmp}
         proc = subprocess.run(
             [
@@ -90,6 +100,8 @@ def bench_flow(config: str | Path, *, runs: int = 3) -> dict[str, Any]:
         "checkpoint_rows_p50": _p50([float(x) for x in rows]),
         "checkpoint_bytes_p50": _p50([float(x) for x in nbytes]),
         "checkpoint_bytes_target": TARGET_BYTES,
+        "cold_cli_s": round(cold_s, 3),
+        "cold_cli_rc": cold.returncode,
         "killed_rc": proc.returncode,
         "resume_setup_s": round(rr.setup_s, 3),
         "resume_total_s": round(resume_total, 3),
@@ -107,6 +119,8 @@ def print_report(rep: dict[str, Any]) -> None:
         f"  wall per run   p50 {w:7.2f} s   target <= {tw:.0f} s: "
         f"{'met' if w <= tw else 'NOT met'}  (runs: {', '.join(f'{x:.2f}' for x in rep['wall_s'])})"
     )
+    print(f"  cold `worlds run` in a fresh process (imports included): {rep['cold_cli_s']:.2f} s"
+          f" (rc {rep['cold_cli_rc']})")
     print("  wall per stage p50 (node work + checkpoint write):")
     for k, v in sorted(rep["stage_p50_s"].items(), key=lambda kv: -kv[1]):
         print(f"    {k:<10} {v:8.3f} s  ({100 * v / w:4.1f} % of the run)")
