@@ -58,23 +58,35 @@ def _pct(xs: list[float], q: float) -> float:
     return s[min(len(s) - 1, int(round(q * (len(s) - 1))))]
 
 
-def _child_build(path: str) -> dict[str, Any]:
-    """One cold build in this (fresh) process: time and peak RSS."""
+def _peak_rss_mb() -> float:
+    """Peak RSS of this process in MB. Linux: VmHWM, which belongs to the address space exec made;
+    ``ru_maxrss`` would carry the parent's peak across fork + exec and blur the per-map figure."""
+    try:
+        for line in Path("/proc/self/status").read_text().splitlines():
+            if line.startswith("VmHWM:"):
+                return int(line.split()[1]) / 1024.0
+    except OSError:
+        pass
     import resource
 
+    return resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024.0
+
+
+def _child_build(path: str) -> dict[str, Any]:
+    """One cold build in this (fresh) process: time and peak RSS."""
     from worlds_flow.sws.osm import build_prior, content_hash
 
-    rss0 = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss
+    rss0 = _peak_rss_mb()
     t = time.perf_counter()
     p = Path(path)
     key = content_hash(p, None)
     prior = build_prior(p, None, content_hash=key)
     dt = time.perf_counter() - t
-    rss = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss
+    rss = _peak_rss_mb()
     return {
         "build_s": dt,
-        "rss_mb": rss / 1024.0,
-        "rss_before_mb": rss0 / 1024.0,
+        "rss_mb": rss,
+        "rss_before_mb": rss0,
         "objects": len(prior),
         "timings": prior.stats["timings_s"],
         "relations": prior.relation_counts(),
@@ -120,33 +132,59 @@ def _pyosmium_baseline(path: Path, runs: int) -> float:
     return _median(ts)
 
 
-def _osmnx(path: Path, runs: int, workdir: Path) -> tuple[float, int] | str:
-    """OSMnx features_from_xml on the same data (converted to XML first, not timed)."""
+def _to_xml(path: Path, xml: Path, *, complete_only: bool) -> None:
+    """Write ``path`` as .osm XML with pyosmium; ``complete_only`` drops ways with nodes missing
+    from the file and relations with missing members (clipped extracts), which OSMnx cannot
+    parse."""
+    import osmium
+
+    keep_ways: set[int] = set()
+    nodes: set[int] = set()
+    if complete_only:
+        for o in osmium.FileProcessor(str(path), osmium.osm.NODE | osmium.osm.WAY).with_locations():
+            if o.is_node():
+                nodes.add(o.id)
+            elif all(n.location.valid() for n in o.nodes):
+                keep_ways.add(o.id)
+    with osmium.SimpleWriter(str(xml), overwrite=True) as w:
+        for o in osmium.FileProcessor(str(path)):
+            if complete_only:
+                if o.is_way() and o.id not in keep_ways:
+                    continue
+                if o.is_relation() and not all(
+                    (m.type == "w" and m.ref in keep_ways) or (m.type == "n" and m.ref in nodes)
+                    for m in o.members
+                ):
+                    continue
+            w.add(o)
+
+
+def _osmnx(path: Path, runs: int, workdir: Path) -> tuple[float, int, bool] | str:
+    """OSMnx features_from_xml on the same data (converted to XML first, not timed). Returns
+    (median s, features, whether incomplete ways/relations had to be removed for OSMnx)."""
     try:
-        import osmium
         import osmnx as ox
     except ImportError as e:  # benchmark-only dependency
         return f"osmnx not installed ({e})"
-    xml = workdir / (
-        path.name.replace(".pbf", "") if path.name.endswith(".pbf") else path.name + ".osm"
-    )
-    if not xml.name.endswith(".osm"):
-        xml = xml.with_suffix(".osm")
-    with osmium.SimpleWriter(str(xml), overwrite=True) as w:
-        for o in osmium.FileProcessor(str(path)):
-            w.add(o)
+    stem = path.name.removesuffix(".pbf").removesuffix(".osm")
     tags: dict[str, bool | str | list[str]] = {k: True for k in OSMNX_TAGS}
-    ts = []
-    n = 0
-    for _ in range(runs):
-        t = time.perf_counter()
+    error = ""
+    for cleaned in (False, True):
+        xml = workdir / f"{stem}{'.complete' if cleaned else ''}.osm"
+        _to_xml(path, xml, complete_only=cleaned)
+        ts: list[float] = []
+        n = 0
         try:
-            gdf = ox.features_from_xml(str(xml), tags=tags)
-        except Exception as e:  # osmnx raises its own errors on odd data
-            return f"osmnx failed: {e}"
-        ts.append(time.perf_counter() - t)
-        n = len(gdf)
-    return _median(ts), n
+            for _ in range(runs):
+                t = time.perf_counter()
+                gdf = ox.features_from_xml(str(xml), tags=tags)
+                ts.append(time.perf_counter() - t)
+                n = len(gdf)
+        except Exception as e:  # osmnx raises its own errors on clipped data
+            error = f"osmnx failed: {e}"
+            continue
+        return _median(ts), n, cleaned
+    return error
 
 
 def _queries(
@@ -249,7 +287,7 @@ def bench_map(path: Path, runs: int, *, osmnx: bool, workdir: Path) -> dict[str,
         if isinstance(ox, str):
             res["osmnx"] = ox
         else:
-            res["osmnx_s"], res["osmnx_features"] = ox
+            res["osmnx_s"], res["osmnx_features"], res["osmnx_input_cleaned"] = ox
             res["osmnx_ratio"] = ox[0] / res["cold_s"]
     return res
 
@@ -270,7 +308,7 @@ def print_table(results: list[dict[str, Any]]) -> None:
         ("  cold / pyosmium", "ratio_vs_pyosmium", 2),
         ("warm load from cache (s)", "warm_s", 4),
         ("peak RSS, cold build (MB)", "rss_mb", 0),
-        ("  of which python+imports (MB)", "rss_python_mb", 0),
+        ("  before the build: python+imports (MB)", "rss_python_mb", 0),
         ("Find p50 all (ms)", "find_all_p50_ms", 3),
         ("Find p99 all (ms)", "find_all_p99_ms", 3),
         ("Find p50 name (ms)", "find_name_p50_ms", 3),
@@ -280,6 +318,7 @@ def print_table(results: list[dict[str, Any]]) -> None:
         ("Inspect p50 (ms)", "inspect_p50_ms", 3),
         ("first query, lazy indices (s)", "first_query_s", 3),
         ("OSMnx features_from_xml (s)", "osmnx_s", 2),
+        ("  OSMnx features", "osmnx_features", 0),
         ("  OSMnx / cold build", "osmnx_ratio", 1),
         ("cold runs (median of)", "runs", 0),
     ]
@@ -302,6 +341,14 @@ def print_table(results: list[dict[str, Any]]) -> None:
             for r in results
         )
     )
+    for r in results:
+        if r.get("osmnx_input_cleaned"):
+            typer.echo(
+                f"note: OSMnx fails on {r['map']} as given (a clipped extract); it was timed on the"
+                " same data with incomplete ways and relations removed"
+            )
+        elif "osmnx" in r:
+            typer.echo(f"note: {r['map']}: {r['osmnx']}")
     by = {r["map"]: r for r in results}
     small = min(results, key=lambda r: r["objects"]) if results else None
     large = max(results, key=lambda r: r["objects"]) if results else None
