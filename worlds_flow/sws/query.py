@@ -372,20 +372,32 @@ def find(
         else:
             sel = np.flatnonzero(mask)
         dist = bidx = None
+        if anchor_objs and sel.size and within_m is not None and relation != "near":
+            # cheap square prefilter on centroids before any distance is computed
+            cx, cy = prior.centroids[sel, 0], prior.centroids[sel, 1]
+            box = np.zeros(sel.size, dtype=bool)
+            for ax, ay in anchor_xy.tolist():
+                box |= (np.abs(cx - ax) <= within_m) & (np.abs(cy - ay) <= within_m)
+            sel = sel[box]
         if anchor_objs and sel.size:
             d = prior.centroids[sel][:, None, :] - anchor_xy[None, :, :]
             dd = np.hypot(d[..., 0], d[..., 1])
             nearest = dd.argmin(axis=1)
-            dist = dd[np.arange(sel.size), nearest]
-            bidx = _bearing_index(
-                d[np.arange(sel.size), nearest, 0], d[np.arange(sel.size), nearest, 1]
-            )
+            rows = np.arange(sel.size)
+            dist = dd[rows, nearest]
             keep = np.ones(sel.size, dtype=bool)
             if within_m is not None and relation != "near":
                 keep &= dist <= within_m
+            sel, dist, dx, dy = (
+                sel[keep],
+                dist[keep],
+                d[rows, nearest, 0][keep],
+                d[rows, nearest, 1][keep],
+            )
+            bidx = _bearing_index(dx, dy)
             if bearing is not None:
-                keep &= bidx == BEARINGS.index(bearing)
-            sel, dist, bidx = sel[keep], dist[keep], bidx[keep]
+                keep = bidx == BEARINGS.index(bearing)
+                sel, dist, bidx = sel[keep], dist[keep], bidx[keep]
         # order before building summaries, so only `limit` objects are materialised
         if sel.size:
             areas = prior.areas[sel]
