@@ -585,12 +585,15 @@ def inspect(
     # neighbours: prior centroids (vectorised) + runtime nodes
     cand: list[tuple[float, WorldObject]] = []
     if len(prior):
-        d = np.hypot(prior.centroids[:, 0] - cx, prior.centroids[:, 1] - cy)
+        xs, ys = prior.centroids[:, 0], prior.centroids[:, 1]
+        idx = np.flatnonzero((np.abs(xs - cx) <= radius_m) & (np.abs(ys - cy) <= radius_m))
+        d = np.hypot(xs[idx] - cx, ys[idx] - cy)
         kk = min(k + 1, d.size)
         near = np.argpartition(d, kk - 1)[:kk] if d.size > kk else np.arange(d.size)
-        for j in near.tolist():
-            if d[j] <= radius_m and prior.objects[j].id != obj.id:
-                cand.append((float(d[j]), prior.objects[j]))
+        for r in near.tolist():
+            j = int(idx[r])
+            if d[r] <= radius_m and prior.objects[j].id != obj.id:
+                cand.append((float(d[r]), prior.objects[j]))
     runtime = sws.runtime_objects()
     for o in runtime:
         if o.id != obj.id:
@@ -618,10 +621,12 @@ def inspect(
     relations: dict[str, list[str]] = {}
     counts: dict[str, int] = {}
     if obj.provenance == Provenance.PRIOR and obj.id in prior:
+        pos = prior.index_of(obj.id)
+        assert pos is not None
         for r in RELATIONS:
-            ids = prior.related(obj.id, r)
-            counts[r] = len(ids)
-            relations[r] = list(ids[:max_related])
+            rel_idx = prior.related_indices(pos, r)
+            counts[r] = int(rel_idx.size)
+            relations[r] = [prior.objects[j].id for j in rel_idx[:max_related].tolist()]
     else:  # runtime node: relations to prior objects on the fly
         reach = ADJACENT_GAP_M + 10.0
         idx = (
