@@ -174,7 +174,6 @@ def _csr(src: np.ndarray, dst: np.ndarray, n: int) -> tuple[np.ndarray, np.ndarr
 
 
 _MIN_CHUNK = 25_000  # pairs per thread below which threads cost more than they save
-_POOL: ThreadPoolExecutor | None = None
 
 
 def _pairwise(
@@ -182,22 +181,16 @@ def _pairwise(
 ) -> np.ndarray:
     """``fn(a, b)`` over pair arrays, split across threads when large: shapely releases the GIL
     inside vectorised GEOS calls, so a city's pairs use every core. Prepared geometries (whose GEOS
-    index is built lazily, not thread-safe) are never split across threads."""
-    global _POOL
+    index is built lazily, not thread-safe) are never split across threads. The pool lives for
+    one call only, so a process that forks later (a worker pool) inherits no dead threads."""
     n = len(a)
     k = min(os.cpu_count() or 1, 8, n // _MIN_CHUNK)
     if k <= 1 or shapely.is_prepared(a).any() or shapely.is_prepared(b).any():
         return fn(a, b)
-    if _POOL is None:
-        _POOL = ThreadPoolExecutor(
-            max_workers=min(os.cpu_count() or 1, 8), thread_name_prefix="sws-relations"
-        )
     cuts = np.linspace(0, n, k + 1).astype(int)
-    parts = _POOL.map(
-        lambda lo_hi: fn(a[lo_hi[0] : lo_hi[1]], b[lo_hi[0] : lo_hi[1]]),
-        zip(cuts[:-1], cuts[1:], strict=True),
-    )
-    return np.concatenate(list(parts))
+    with ThreadPoolExecutor(max_workers=k, thread_name_prefix="sws-relations") as pool:
+        parts = list(pool.map(lambda lo, hi: fn(a[lo:hi], b[lo:hi]), cuts[:-1], cuts[1:]))
+    return np.concatenate(parts)
 
 
 def compute_relation_index(
