@@ -60,3 +60,30 @@ def test_london(london_map: Path) -> None:
     assert prior.stats["by_class"]["building"] > 1500
     counts = prior.relation_counts()
     assert counts["contains"] == counts["inside"] > 0 and counts["adjacent"] % 2 == 0
+
+
+def test_on_the_fly_rule_matches_precomputed(demo_prior: PriorLayer) -> None:
+    """Runtime nodes get relations from `relation_holds`; it must agree with the bulk pass."""
+    import random
+
+    from worlds_flow.sws import RELATIONS
+    from worlds_flow.sws.query import relation_holds
+
+    rng = random.Random(7)
+    objs = demo_prior.objects
+    checked = 0
+    for i in rng.sample(range(len(objs)), 250):
+        a = objs[i]
+        near = demo_prior.tree.query(a.footprint, predicate="dwithin", distance=25.0)
+        for j in near.tolist():
+            if j == i:
+                continue
+            b = objs[j]
+            for r in RELATIONS:
+                assert relation_holds(r, a, b) == (b.id in demo_prior.related(a.id, r)), (
+                    r,
+                    a.id,
+                    b.id,
+                )
+                checked += 1
+    assert checked > 1000

@@ -47,7 +47,7 @@ from worlds_flow.sws.model import (
     WorldObject,
 )
 from worlds_flow.sws.prior import PriorLayer
-from worlds_flow.sws.relations import ADJACENT_GAP_M, HALF_WIDTH_M, RELATIONS
+from worlds_flow.sws.relations import ADJACENT_GAP_M, RELATIONS, half_width
 from worlds_flow.sws.state import StructuredWorldState
 
 FIND_RELATIONS: tuple[str, ...] = (*RELATIONS, "near")
@@ -208,14 +208,6 @@ def _bearing_index(dx: np.ndarray, dy: np.ndarray) -> np.ndarray:
     return (((deg + 22.5) // 45.0) % 8).astype(np.int64)
 
 
-def _half_width(o: WorldObject) -> float:
-    if o.footprint.geom_type not in ("LineString", "MultiLineString"):
-        return 0.0
-    return HALF_WIDTH_M.get(
-        (o.cls, o.subtype), {"road": 2.5, "railway": 2.0, "waterway": 1.5}.get(o.cls, 0.0)
-    )
-
-
 def relation_holds(
     relation: str, obj: WorldObject, anchor: WorldObject, *, near_m: float = NEAR_M
 ) -> bool:
@@ -238,7 +230,7 @@ def relation_holds(
     if relation == "adjacent":
         if d == 0.0:
             return bool(a.touches(b))
-        return d <= ADJACENT_GAP_M + _half_width(obj) + _half_width(anchor)
+        return d <= ADJACENT_GAP_M + half_width(obj) + half_width(anchor)
     raise QueryError(
         f"unknown relation {relation!r}",
         where="relation",
@@ -272,7 +264,7 @@ def _prior_related_mask(
         m[prior.related_indices(i, _INVERSE.get(relation, relation))] = True
         return m
     # runtime anchor: candidates from the tree, then the on-the-fly rule
-    reach = ADJACENT_GAP_M + _half_width(anchor) + 10.0
+    reach = ADJACENT_GAP_M + half_width(anchor) + 10.0
     idx = prior.tree.query(anchor.footprint, predicate="dwithin", distance=reach)
     for j in idx.tolist():
         if relation_holds(relation, prior.objects[j], anchor, near_m=near_m):

@@ -71,6 +71,13 @@ HALF_WIDTH_M: dict[tuple[str, str | None], float] = {
 _CLASS_HALF_WIDTH = {"road": 2.5, "railway": 2.0, "waterway": 1.5}
 
 
+def half_width(obj: WorldObject) -> float:
+    """Half-width (m) of one object: nonzero only for a road/rail/water line (see HALF_WIDTH_M)."""
+    if obj.footprint.geom_type not in ("LineString", "MultiLineString"):
+        return 0.0
+    return HALF_WIDTH_M.get((obj.cls, obj.subtype), _CLASS_HALF_WIDTH.get(obj.cls, 0.0))
+
+
 def half_widths(
     classes: Sequence[str], subtypes: Sequence[str | None], geoms: np.ndarray
 ) -> np.ndarray:
