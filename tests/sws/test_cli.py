@@ -108,3 +108,13 @@ def test_bad_input_exit_2(
     assert rc == 2
     assert err.startswith("error: ") and message in err and "fix:" in err
     assert "Traceback" not in err
+
+
+def test_bench_sws_smoke(capsys: pytest.CaptureFixture[str], small_world_path: Path) -> None:
+    """The benchmark command runs end to end on a tiny map (figures are not asserted: not a timed
+    test)."""
+    rc, out, _ = run(capsys, "bench", "sws", str(small_world_path), "--runs", "1", "--no-osmnx")
+    assert rc == 0
+    assert "cold build (s)" in out and "Find p50 all (ms)" in out and "pyosmium pass alone" in out
+    rc, _out, err = run(capsys, "bench", "sws", "/no/such.osm.pbf", "--runs", "1", "--no-osmnx")
+    assert rc == 2 and "map not found" in err
