@@ -40,6 +40,8 @@ class PerceptionConfig(_Strict):
     observer: Literal["synthetic", "geotiff"] = "synthetic"
     geotiff_path: str | None = None
     segmenter: Literal["opencv", "sam3"] = "opencv"
+    embed_routing: bool = Field(False, description="route free-text concepts to the lexicon with "
+                                "the packaged sentence-embedding model (extra `embed`)")
     sam3: Sam3Settings = Sam3Settings()
     image_format: Literal["png", "jpeg"] = "png"
     scene: SceneDensity = SceneDensity()
@@ -97,4 +99,8 @@ def make_segmenter(cfg: PerceptionConfig):
                                              score_threshold=s.score_threshold, device=s.device)
     from worlds_flow.perception.segment_cv import OpenCVSegmenter
 
+    if cfg.embed_routing:
+        from worlds_flow.perception.embed import ConceptRouter
+
+        return OpenCVSegmenter(router=ConceptRouter())
     return OpenCVSegmenter()

@@ -26,6 +26,7 @@ from __future__ import annotations
 import logging
 from collections.abc import Sequence
 from dataclasses import dataclass
+from typing import Any
 
 import cv2
 import numpy as np
@@ -42,6 +43,10 @@ from worlds_flow.planning.contract import ObservationGeometry
 
 log = logging.getLogger(__name__)
 WORK_GSD_M = 0.1
+# Regions include the blended edge pixels around an object, so the rotated rectangle of a mask is
+# about one source pixel too large; measured against synthetic renders at 30-120 m (mean +0.1 m in
+# length, +0.14 m in width). Real cameras blur differently: recalibrate for real imagery.
+SIZE_BIAS_M = 0.12
 _IDX = {n: i for i, n in enumerate(COLOUR_NAMES)}
 
 # Colour groups a region is grown in: shades that blur into each other at object edges, but never
@@ -62,9 +67,9 @@ COURT_COLOURS = ("green", "blue", "terracotta", "orange")
 def vehicle_type_from_size(length_m: float, width_m: float) -> str:
     """Vehicle type from its measured body size (metres)."""
     s = length_m + 2.0 * width_m
-    if s < 8.5:
+    if s < 8.35:
         return "car"
-    if s < 9.45:
+    if s < 9.32:
         return "suv"
     if length_m < 6.5:
         return "van"
@@ -100,18 +105,26 @@ class OpenCVSegmenter:
 
     name = "opencv"
 
-    def __init__(self, default_gsd_m: float | None = None) -> None:
+    def __init__(self, default_gsd_m: float | None = None, router: Any = None) -> None:
+        """``router``: an optional `embed.ConceptRouter` for concepts outside the lexicon."""
         self.default_gsd_m = default_gsd_m or ObservationGeometry().gsd_m
+        self.router = router
 
     # --- public ----------------------------------------------------------------------------
     def segment(self, image: np.ndarray, concepts: Sequence[str], *,
                 gsd_m: float | None = None) -> SegmentResult:
         check_inputs(image, concepts)
+        self._routed: dict[str, tuple[str, float]] = {}
         gsd = float(gsd_m or self.default_gsd_m)
         specs: list[ConceptSpec] = []
         unsupported: list[str] = []
         for c in concepts:
             spec = parse_concept(str(c))
+            routed_sim = None
+            if spec is None and self.router is not None:
+                hit = self.router.route(str(c))
+                if hit is not None:
+                    spec, routed_sim = hit
             if spec is None:
                 unsupported.append(str(c))
                 log.warning("concept %r is not in the lexicon: reported as unsupported", c)
@@ -120,12 +133,19 @@ class OpenCVSegmenter:
                 log.info("concept %r: words %s are not used by the opencv segmenter", c,
                          list(spec.ignored))
             specs.append(spec)
+            if routed_sim is not None:
+                self._routed[spec.text] = (spec.canonical, routed_sim)
         if not specs:
             return SegmentResult([], unsupported)
         ctx = _Context(image, gsd)
         instances: list[Instance] = []
         for spec in specs:
-            instances += self._segment_spec(ctx, spec)
+            found = self._segment_spec(ctx, spec)
+            if spec.text in self._routed:
+                to, sim = self._routed[spec.text]
+                for inst in found:
+                    inst.attributes.update({"routed_to": to, "routed_cosine": f"{sim:.2f}"})
+            instances += found
         return SegmentResult(instances, unsupported)
 
     # --- per kind --------------------------------------------------------------------------
@@ -301,7 +321,8 @@ class _Context:
         dark = float((box[filled] == _IDX["black"]).sum()) / max(farea, 1) if colour != "black" \
             else 0.0
         return _Blob(crop=filled, bbox=(x, y, x + bw, y + bh), colour=colour,
-                     length_m=max(rw, rh) * self.wg, width_m=min(rw, rh) * self.wg,
+                     length_m=max(rw, rh) * self.wg - SIZE_BIAS_M,
+                     width_m=min(rw, rh) * self.wg - SIZE_BIAS_M,
                      fill=farea / max(rw * rh, 1.0), inner_dark=dark, inner_white=0.0,
                      area_m2=farea * self.wg * self.wg)
 
