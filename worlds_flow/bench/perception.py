@@ -117,14 +117,24 @@ def _score(dets: list[Detection], truth: list[tuple[str, BaseGeometry]], view_fp
 
 def _views(scene: Scene, rng: np.random.Generator, n: int, alt: float,
            extent: tuple[float, float, float, float]) -> list[tuple[View, View]]:
-    vehicles = scene.of_kind("vehicle")
+    """``n`` pairs centred on random vehicles, plus up to two each on courts, pools and
+    buses/trucks (rare objects a vehicle-centred draw would seldom see)."""
     x0, y0, x1, y1 = extent
-    pool = [v for v in vehicles if x0 + alt < v.centroid[0] < x1 - 2 * alt
-            and y0 + alt < v.centroid[1] < y1 - alt] or vehicles
-    picks = rng.choice(len(pool), size=min(n, len(pool)), replace=False) if pool else []
+
+    def inside(items):
+        return [v for v in items if x0 + alt < v.centroid[0] < x1 - 2 * alt
+                and y0 + alt < v.centroid[1] < y1 - alt]
+
+    vehicles = scene.of_kind("vehicle")
+    centres = []
+    for group, k in ((inside(vehicles) or vehicles, n), (inside(scene.of_kind("court")), 2),
+                     (inside(scene.of_kind("pool")), 2),
+                     (inside([v for v in vehicles if v.subtype in ("bus", "truck")]), 2)):
+        if group:
+            picks = rng.choice(len(group), size=min(k, len(group)), replace=False)
+            centres += [group[int(i)].centroid for i in picks]
     out = []
-    for k, i in enumerate(picks):
-        cx, cy = pool[int(i)].centroid
+    for k, (cx, cy) in enumerate(centres):
         a = View(view_id=f"v{k}a", x=round(cx, 2), y=round(cy, 2), alt=alt)
         b = View(view_id=f"v{k}b", x=round(cx + alt, 2), y=round(cy, 2), alt=alt)  # half overlap
         out.append((a, b))

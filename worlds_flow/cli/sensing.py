@@ -185,7 +185,8 @@ def bench_perception(
     map_spec: Annotated[str, typer.Option("--map", help="map (default london_city, else demo)")]
     = "london_city",
     seeds: Annotated[int, typer.Option("--seeds", help="scenes (seeds 0..N-1)")] = 2,
-    views: Annotated[int, typer.Option("--views", help="views per scene")] = 6,
+    views: Annotated[int, typer.Option(
+        "--views", help="vehicle-centred view pairs per scene (plus courts, pools, buses)")] = 6,
     alt: Annotated[float, typer.Option("--alt", help="view altitude (m)")] = 60.0,
     as_json: Annotated[bool, typer.Option("--json", help="print JSON")] = False,
 ) -> None:

@@ -13,12 +13,16 @@ table). Per object kind:
 - courts: rectangular regions of a court colour (green, blue, terracotta, orange) of 150-3500 m2
   with white line markings inside;
 - parking lots: areas covered by thin white stall lines (closed into one region);
-- roofs: compact regions (>= 15 m2) of one colour group; the roof shape is estimated from the
-  shading of the planes inside (see `regions.roof_shape`).
+- roofs: compact regions (>= 15 m2) of one colour group, at least 40 % of whose outline is a thin
+  dark eaves line; the roof shape is estimated from the shading of the planes inside
+  (`regions.roof_shape_from_pixels`). This is the weakest rule (shaded planes of one roof can fall
+  in different colour groups): to grade a mapped building, use `regions.describe_region` on its
+  prior footprint instead.
 
 Sizes need the image scale: pass ``gsd_m`` (metres per pixel); without it the contract's source
-GSD (0.1 m) is assumed. Work happens at about 0.1 m per pixel (larger images are reduced first), so
-a 2016 px view costs the same at every altitude. The segmenter never sees the scene truth.
+GSD (0.1 m) is assumed. Work happens at about 0.1 m per pixel (0.2 m for pools, trees and roofs;
+finer images are reduced first), so a 2016 px view costs about the same at every altitude.
+The segmenter never sees the scene truth.
 """
 
 from __future__ import annotations
@@ -43,6 +47,7 @@ from worlds_flow.planning.contract import ObservationGeometry
 
 log = logging.getLogger(__name__)
 WORK_GSD_M = 0.1
+COARSE_GSD_M = 0.2  # pools, trees and roofs: objects of several m2 need no finer pixels
 # Regions include the blended edge pixels around an object, so the rotated rectangle of a mask is
 # about one source pixel too large; measured against synthetic renders at 30-120 m (mean +0.1 m in
 # length, +0.14 m in width). Real cameras blur differently: recalibrate for real imagery.
@@ -62,6 +67,7 @@ ROOF_GROUPS: tuple[tuple[str, ...], ...] = (
     ("orange",), ("blue", "dark blue", "light blue"),
 )
 COURT_COLOURS = ("green", "blue", "terracotta", "orange")
+ROOF_EAVES_SHARE = 0.4  # share of the outline that must be an eaves line (precision vs recall)
 
 
 def vehicle_type_from_size(length_m: float, width_m: float) -> str:
@@ -137,9 +143,14 @@ class OpenCVSegmenter:
                 self._routed[spec.text] = (spec.canonical, routed_sim)
         if not specs:
             return SegmentResult([], unsupported)
-        ctx = _Context(image, gsd)
+        fine = _Context(image, gsd, WORK_GSD_M)
+        coarse: _Context | None = None
         instances: list[Instance] = []
         for spec in specs:
+            ctx = fine
+            if spec.kind in ("pool", "tree", "roof"):
+                coarse = coarse or _Context(image, gsd, COARSE_GSD_M)
+                ctx = coarse
             found = self._segment_spec(ctx, spec)
             if spec.text in self._routed:
                 to, sim = self._routed[spec.text]
@@ -197,11 +208,11 @@ class OpenCVSegmenter:
 class _Context:
     """Per-image working state, shared by the concepts of one call (labels computed once)."""
 
-    def __init__(self, image: np.ndarray, gsd: float) -> None:
+    def __init__(self, image: np.ndarray, gsd: float, work_gsd: float = WORK_GSD_M) -> None:
         self.image = image
         self.gsd = gsd
         h, w = image.shape[:2]
-        self.s = max(1, int(WORK_GSD_M / gsd + 0.25))
+        self.s = max(1, int(work_gsd / gsd + 0.25))
         if self.s > 1:
             self.work = cv2.resize(image, (w // self.s, h // self.s), interpolation=cv2.INTER_AREA)
         else:
@@ -209,6 +220,7 @@ class _Context:
         self.wg = gsd * (w / self.work.shape[1])
         self.labels = label_colours(self.work)
         self._cache: dict[str, list[_Blob]] = {}
+        self._lum: np.ndarray | None = None
 
     # blobs ----------------------------------------------------------------------------------
     def _blobs(self, groups: Sequence[Sequence[str]], *, min_m2: float, max_m2: float,
@@ -362,9 +374,38 @@ class _Context:
             if key not in self._cache:
                 blobs = self._blobs([group], min_m2=15.0, max_m2=6000.0, open_px=5,
                                     max_extent_m=150.0)
-                self._cache[key] = [b for b in blobs if b.fill >= 0.7 and b.inner_white < 0.01]
+                self._cache[key] = [b for b in blobs if b.fill >= 0.7 and b.inner_white < 0.01
+                                    and self._eaves_line(b) >= ROOF_EAVES_SHARE]
             out += self._cache[key]
         return out
+
+    def _eaves_line(self, b: _Blob) -> float:
+        """Share of a region's outline that is a thin dark line (eaves / parapet seen from
+        above): just outside it the image is darker than the region, a little further out it
+        is lighter again. Open ground between roads fails (the road beyond is as dark)."""
+        if self._lum is None:
+            self._lum = cv2.cvtColor(self.work, cv2.COLOR_RGB2GRAY).astype(np.int16)
+        c0, r0, c1, r1 = b.bbox
+        pad = 6
+        H, W = self._lum.shape
+        R0, C0, R1, C1 = max(0, r0 - pad), max(0, c0 - pad), min(H, r1 + pad), min(W, c1 + pad)
+        m = np.zeros((R1 - R0, C1 - C0), np.uint8)
+        m[r0 - R0:r1 - R0, c0 - C0:c1 - C0] = b.crop
+        lum = self._lum[R0:R1, C0:C1]
+        d1 = cv2.dilate(m, np.ones((3, 3), np.uint8))
+        d2 = cv2.dilate(m, np.ones((7, 7), np.uint8))
+        ring1 = (d1 > 0) & (m == 0)
+        if not ring1.any():
+            return 0.0
+        inside = float(np.median(lum[m > 0]))
+        # for each ring pixel, the pixel 2-3 px further out along the outward direction is
+        # approximated by the maximum over the outer band in its 5x5 neighbourhood
+        outer = cv2.dilate(np.where((d2 > 0) & (d1 == 0), lum, 0).astype(np.uint8),
+                           np.ones((5, 5), np.uint8)).astype(np.int16)
+        r1v = lum[ring1]
+        dark = r1v < 0.86 * inside
+        thin = outer[ring1] > r1v + 12
+        return float((dark & thin).mean())
 
     def parking(self) -> list[_Blob]:
         if "parking" not in self._cache:
