@@ -1,13 +1,14 @@
 """`worlds bench perception`: the synthetic sensing stack measured against its truth layer.
 
 For each scene seed of the map (london_city when ../shared is present, else the bundled demo map),
-views are centred on randomly drawn vehicles, plus a second view shifted by half a footprint for
-each (overlapping pairs). Per concept: precision and recall at IoU >= 0.5 between projected masks
-and truth footprints. Truth objects cut by the image edge, and vehicles under a tree canopy or a
-building edge, are "don't care": they count neither as misses nor, when detected, as false
-positives. Also: localisation error of matched vehicles after projection, merge correctness of the
-perception writer across each overlapping pair (exactly one runtime node per true vehicle seen in
-both), and render / segment time per 2016 px view (p50).
+views are centred on randomly drawn vehicles (and on a few courts, pools and buses/trucks), plus a
+second view shifted by half a footprint for each (overlapping pairs). Per concept: precision and
+recall at IoU >= 0.5 between projected masks and truth footprints. Truth objects cut by the image
+edge, vehicles touching a tree canopy or a roof, and pools or courts more than 10 % covered are
+"don't care": they count neither as misses nor, when detected, as false positives. Also:
+localisation error of matched vehicles after projection, merge correctness of the perception
+writer across each overlapping pair (exactly one runtime node per true vehicle seen in both), and
+render / segment time per 2016 px view (p50).
 
 Synthetic renders say nothing about accuracy on real imagery: the renderer and the segmenter share
 the colour palette and the object models, so these figures are an upper bound that checks the
@@ -40,6 +41,7 @@ CONCEPTS: tuple[str, ...] = (
     "vehicle", "car", "suv", "van", "truck", "bus", "red vehicle", "white car", "black suv",
     "gray vehicle", "swimming pool", "tree", "court", "flat roof", "gable roof", "hip roof",
 )
+HIDDEN_SHARE = {"vehicle": 0.0, "pool": 0.1, "court": 0.1}  # occluded beyond this: don't care
 RENDER_TARGET_S = 0.3
 SEGMENT_TARGET_S = 0.5
 
@@ -77,16 +79,22 @@ def _iou(a: BaseGeometry, b: BaseGeometry) -> float:
 
 
 def _score(dets: list[Detection], truth: list[tuple[str, BaseGeometry]], view_fp: BaseGeometry,
-           occ: list[BaseGeometry], is_vehicle: bool) -> tuple[int, int, int, list[float]]:
-    """(tp, fp, fn, centroid errors) with don't-care truths (cut by the edge, occluded)."""
+           occ: list[BaseGeometry], hidden_share: float | None) -> tuple[int, int, int,
+                                                                       list[float]]:
+    """(tp, fp, fn, centroid errors) with don't-care truths: cut by the image edge, or covered
+    by trees / roofs beyond ``hidden_share`` of their area (0: any contact; None: never)."""
     inner = view_fp.buffer(-0.5)
     care: list[tuple[str, BaseGeometry]] = []
     dontcare: list[BaseGeometry] = []
     occ_tree = shapely.STRtree(occ) if occ else None
     for tid, g in truth:
         cut = not inner.contains(g)
-        hidden = bool(is_vehicle and occ_tree is not None and len(occ_tree.query(
-            g, predicate="intersects")))
+        hidden = False
+        if hidden_share is not None and occ_tree is not None:
+            near = occ_tree.query(g, predicate="intersects")
+            if len(near):
+                cover = shapely.union_all([occ[i] for i in near]).intersection(g).area
+                hidden = cover > hidden_share * g.area
         if cut or hidden:
             dontcare.append(g)
         else:
@@ -187,8 +195,9 @@ def run_perception_bench(map_spec: str = "london_city", *, seeds: int = 2, views
                 occ = _occluders(scene, prior, fp)
                 for c in CONCEPTS:
                     dets = project(res.by_concept(c), obs)
+                    share = HIDDEN_SHARE.get(specs[c].kind)
                     tp, fpos, fn, errs = _score(dets, _truth(specs[c], scene, prior, fp), fp, occ,
-                                                specs[c].kind == "vehicle")
+                                                share)
                     counts[c][0] += tp
                     counts[c][1] += fpos
                     counts[c][2] += fn

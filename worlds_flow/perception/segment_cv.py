@@ -455,7 +455,7 @@ class _Context:
 def _is_vehicle(b: _Blob) -> bool:
     return (1.3 <= b.width_m <= 3.0 and 2.8 <= b.length_m <= 13.5
             and b.length_m / b.width_m >= 1.6 and b.fill >= 0.72 and 3.5 <= b.area_m2 <= 36.0
-            and (b.colour == "black" or b.inner_dark >= 0.025))
+            and (b.colour == "black" or b.inner_dark >= (0.025 if b.length_m < 7.0 else 0.018)))
 
 
 def _fill_holes(comp: np.ndarray) -> np.ndarray:

@@ -268,8 +268,8 @@ class SceneRenderer:
             "car": [(0.12, 0.26), (-0.32, -0.2)],
             "suv": [(0.15, 0.29), (-0.45, -0.39)],
             "van": [(0.3, 0.41)],
-            "truck": [(0.41, 0.46)],
-            "bus": [(0.44, 0.48)],
+            "truck": [(0.40, 0.46)],
+            "bus": [(0.43, 0.485)],
         }.get(it.subtype or "car", [(0.12, 0.26)])
         for a0, a1 in layout:
             self._add(prims, band(a0, a1), WINDOW, Z_VEHICLE)
