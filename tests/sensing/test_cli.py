@@ -54,3 +54,16 @@ def test_bad_inputs(scene_file, tmp_path, capsys, argv, needle):
     args = [a.format(scene=scene_file, out=tmp_path / "o.png", bad=bad) for a in argv]
     assert main(args) == 2
     assert needle in capsys.readouterr().err
+
+
+def test_bench_perception_report(world):
+    """The benchmark's plumbing on the small world (figures come from `worlds bench perception`)."""
+    from worlds_flow.bench.perception import format_table, run_perception_bench
+
+    r = run_perception_bench(seeds=1, views=2, alt=40.0, prior=world, say=lambda s: None)
+    rows = {row["concept"]: row for row in r["concepts"]}
+    assert r["views"] >= 4 and rows["vehicle"]["tp"] > 10
+    assert rows["vehicle"]["recall"] >= 0.8 and rows["vehicle"]["precision"] >= 0.9
+    assert r["merge"]["truth_in_overlap"] > 0 and r["merge"]["correct_share"] >= 0.8
+    assert r["localisation_error_m"]["median"] < 0.2
+    assert "precision" in format_table(r) and "synthetic renders" in format_table(r)

@@ -150,15 +150,18 @@ def _views(scene: Scene, rng: np.random.Generator, n: int, alt: float,
 
 
 def run_perception_bench(map_spec: str = "london_city", *, seeds: int = 2, views: int = 6,
-                         alt: float = 60.0, say: Callable[[str], Any] = print) -> dict[str, Any]:
+                         alt: float = 60.0, say: Callable[[str], Any] = print,
+                         prior: PriorLayer | None = None) -> dict[str, Any]:
+    """The benchmark report (see the module doc); ``prior`` replaces the map (tests)."""
     from worlds_flow import paths
     from worlds_flow.sws import load_prior
 
-    spec = map_spec
-    if map_spec == "london_city" and paths.shared_map("london_city") is None:
-        say("london_city is absent (no ../shared/data/osm): using the bundled demo map instead")
-        spec = "demo"
-    prior = load_prior(spec)
+    if prior is None:
+        spec = map_spec
+        if map_spec == "london_city" and paths.shared_map("london_city") is None:
+            say("london_city is absent (no ../shared/data/osm): using the bundled demo map")
+            spec = "demo"
+        prior = load_prior(spec)
     seg = OpenCVSegmenter()
     specs = {c: parse_concept(c) for c in CONCEPTS}
     counts = {c: [0, 0, 0] for c in CONCEPTS}
