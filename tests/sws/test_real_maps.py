@@ -87,3 +87,46 @@ def test_on_the_fly_rule_matches_precomputed(demo_prior: PriorLayer) -> None:
                 )
                 checked += 1
     assert checked > 1000
+
+
+def fingerprint(prior: PriorLayer) -> str:
+    """Digest of what the loader produced: ids, classes, tags, rounded geometry, relations."""
+    import hashlib
+
+    h = hashlib.sha256()
+    for o in sorted(prior, key=lambda o: o.id):
+        cx, cy = o.centroid
+        h.update(
+            repr(
+                (
+                    o.id,
+                    o.cls,
+                    o.subtype,
+                    o.also,
+                    sorted(o.tags.items()),
+                    o.footprint.geom_type,
+                    round(o.area),
+                    round(cx, 1),
+                    round(cy, 1),
+                )
+            ).encode()
+        )
+        for r in ("contains", "inside", "overlaps", "adjacent"):
+            h.update(repr((r, sorted(prior.related(o.id, r)))).encode())
+    return h.hexdigest()[:16]
+
+
+# Fingerprints of the loader output per LOADER_VERSION. When a change to the loader changes its
+# output, this test fails: bump LOADER_VERSION (it is part of every content hash) and record the
+# new fingerprints here.
+FINGERPRINTS = {2: {"small_world": "821f027a83a06b3d", "demo": "68c93b5f7df1c6f9"}}
+
+
+def test_loader_output_pinned_to_version(demo_prior: PriorLayer, small_prior: PriorLayer) -> None:
+    from worlds_flow.sws.osm import LOADER_VERSION
+
+    got = {"small_world": fingerprint(small_prior), "demo": fingerprint(demo_prior)}
+    assert FINGERPRINTS.get(LOADER_VERSION) == got, (
+        f"loader output changed ({got}): bump LOADER_VERSION in worlds_flow/sws/osm.py and record "
+        "the new fingerprints in FINGERPRINTS"
+    )

@@ -50,18 +50,18 @@ from worlds_flow.sws.relations import compute_relation_index, half_widths
 
 BBox = tuple[float, float, float, float]
 SUFFIXES = (".osm", ".osm.pbf", ".pbf", ".osm.bz2", ".osm.gz", ".osm.xml")
-LOADER_VERSION = 1
-_LINE_KEYS = ("highway", "railway", "waterway")
-_SOURCE_FILES = ("osm.py", "classify.py", "relations.py", "model.py", "prior.py", "cache.py")
+LOADER_VERSION = 2
+"""Version of what the loader produces (ids, classes, names, tags, geometry, relations). Bump it
+whenever that output changes: it is part of every prior's content hash, so cached priors and the
+hashes that runs and episode sets record stay honest, while refactors that change nothing keep
+the hash. tests/sws/test_real_maps.py pins a fingerprint of the output to this number."""
 
 
 def code_version() -> str:
-    """Hash of the loader's own source: editing the rule invalidates every cached prior."""
-    h = hashlib.sha256(f"loader-v{LOADER_VERSION}".encode())
-    here = Path(__file__).parent
-    for name in _SOURCE_FILES:
-        h.update((here / name).read_bytes())
-    return h.hexdigest()[:16]
+    """The code part of the content hash: loader output version and cache format."""
+    from worlds_flow.sws.cache import CACHE_FORMAT
+
+    return f"loader-v{LOADER_VERSION}-cache-v{CACHE_FORMAT}"
 
 
 def parse_bbox(spec: str | BBox | None, *, where: str = "--bbox") -> BBox | None:
