@@ -8,7 +8,15 @@ import random
 import pytest
 
 from worlds_flow.errors import ConfigError
-from worlds_flow.eval.executor import Action, ExecPose, execute, next_action, step, wrap_angle
+from worlds_flow.eval.executor import (
+    Action,
+    ExecPose,
+    execute,
+    next_action,
+    plan_leg,
+    step,
+    wrap_angle,
+)
 from worlds_flow.planning.contract import Motion
 from worlds_flow.records import Pose, View
 
@@ -149,3 +157,24 @@ def test_arrival_error_bounded_by_the_lattice() -> None:
 def test_negative_budget_is_a_config_error() -> None:
     with pytest.raises(ConfigError):
         execute(START, [], budget=-1)
+
+
+def test_off_lattice_bearing_uses_two_runs_and_one_turn() -> None:
+    # Goal 100 m at bearing 15°, exactly between the 0° and 30° headings: D = 51.76 m along each.
+    # Step counts (10, 11) end at (97.63, 27.50), 1.922 m from (96.59, 25.88); (11, 10) end at
+    # (98.30, 25.00), 1.925 m away; (10, 10) 3.41 m; (11, 11) 6.3 m.
+    g = (100 * math.cos(math.radians(15)), 100 * math.sin(math.radians(15)), 50.0)
+    t = execute(START, [g])
+    assert t.actions == [F] * 10 + [L] + [F] * 11 + [S]
+    assert t.legs[0].planar_error_m == pytest.approx(1.922, abs=0.001)
+
+
+def test_long_legs_spend_few_turns() -> None:
+    """No zig-zag: a leg's turns are the initial alignment (<= 6), one switch and a short
+    correction, whatever its length."""
+    rng = random.Random(11)
+    for _ in range(200):
+        goal = (rng.uniform(-600, 600), rng.uniform(-600, 600), 50.0)
+        acts = plan_leg(START, goal, Motion())
+        turns = sum(a in (L, R) for a in acts)
+        assert turns <= 12, (goal, turns)

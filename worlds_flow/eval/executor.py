@@ -13,16 +13,22 @@ Action space (CityNav's public code; ``planning.contract.Motion`` holds the numb
 Yaw is CityNav's convention: radians counter-clockwise from +x (east). ``records.Pose`` stores
 degrees in the same convention; `ExecPose.from_pose` / `to_pose` convert explicitly.
 
-How a leg turns a goal (x, y, z) into actions (deterministic, greedy, documented so results are
-reproducible):
+How a leg turns a goal (x, y, z) into actions (`plan_leg`; deterministic, documented so results
+are reproducible and budgets comparable):
 
-1. Horizontal. While the planar distance d to the goal exceeds half a forward step (2.5 m):
-   if the bearing to the goal differs from the yaw by more than half a turn step (15°), turn
-   toward it (TURN_LEFT when the goal lies counter-clockwise, ties to the left); otherwise
-   MOVE_FORWARD if that strictly reduces d, else the leg is as close as a 30°/5 m lattice gets
-   (this happens only for d <= 2.5 / cos 15° = 2.59 m, the paper's reported maximum arrival
-   error).
-2. Vertical. While the altitude error exceeds half a vertical step (1 m): GO_UP / GO_DOWN.
+1. Planar, few turns. The yaw can only take the current heading plus multiples of 30°. The two
+   lattice headings that bracket the bearing to the goal span the displacement D: solve
+   D = a·u1 + b·u2 (a, b >= 0 metres) and round a/5, b/5 to the integer step counts (floor or
+   ceil each) whose end point lies closest to the goal (ties: fewer actions). Turn to the heading
+   that needs fewer turns (TURN_LEFT for counter-clockwise, ties to the left), fly its steps, turn
+   once (30°) and fly the other's. A goal on a lattice heading is one straight run.
+2. Planar correction (greedy). While the planar distance d exceeds half a forward step (2.5 m):
+   if the bearing differs from the yaw by more than half a turn step (15°), turn toward it;
+   otherwise MOVE_FORWARD if that strictly reduces d, else stop: the leg is as close as the
+   lattice gets (only for d <= 2.5 / cos 15° = 2.59 m, the paper's reported maximum arrival
+   error). Re-aiming at every step instead (greedy from the start) zig-zags between the two
+   bracketing headings and spends about one turn per two or three forward steps.
+3. Vertical. While the altitude error exceeds half a vertical step (1 m): GO_UP / GO_DOWN.
 
 An episode's trajectory is: every recorded sensing stop in its original order (goal = the
 view's centre and height), then a commitment leg to the committed target's planar position at
@@ -126,6 +132,59 @@ def next_action(pose: ExecPose, goal: tuple[float, float, float], motion: Motion
     return None
 
 
+def _lattice_run(pose: ExecPose, goal: tuple[float, float, float], motion: Motion) -> list[Action]:
+    """Step 1 of a leg: turns and forward steps along the two bracketing lattice headings."""
+    gx, gy, _ = goal
+    dx, dy = gx - pose.x, gy - pose.y
+    if math.hypot(dx, dy) <= motion.forward_m / 2.0 + _EPS:
+        return []
+    turn = math.radians(motion.turn_deg)
+    err = wrap_angle(math.atan2(dy, dx) - pose.yaw)
+    k1 = math.floor(err / turn + _EPS)
+    best: tuple[float, int, list[Action]] | None = None
+    h1, h2 = pose.yaw + k1 * turn, pose.yaw + (k1 + 1) * turn
+    u1, u2 = (math.cos(h1), math.sin(h1)), (math.cos(h2), math.sin(h2))
+    det = u1[0] * u2[1] - u1[1] * u2[0]
+    a = (dx * u2[1] - dy * u2[0]) / det
+    b = (u1[0] * dy - u1[1] * dx) / det
+    f = motion.forward_m
+    for n1 in {max(0, math.floor(a / f)), max(0, math.ceil(a / f))}:
+        for n2 in {max(0, math.floor(b / f)), max(0, math.ceil(b / f))}:
+            ex = dx - f * (n1 * u1[0] + n2 * u2[0])
+            ey = dy - f * (n1 * u1[1] + n2 * u2[1])
+            runs = [(k, n) for k, n in ((k1, n1), (k1 + 1, n2)) if n > 0]
+            if len(runs) == 2 and abs(runs[1][0]) < abs(runs[0][0]):
+                runs.reverse()  # start with the heading that needs fewer turns
+            acts: list[Action] = []
+            yaw_k = 0
+            for k, n in runs:
+                dk = k - yaw_k
+                acts += [Action.TURN_LEFT if dk > 0 else Action.TURN_RIGHT] * abs(dk)
+                acts += [Action.MOVE_FORWARD] * n
+                yaw_k = k
+            key = (round(math.hypot(ex, ey), 9), len(acts), acts)
+            if best is None or key[:2] < best[:2]:
+                best = key
+    return best[2] if best else []
+
+
+def plan_leg(
+    pose: ExecPose, goal: tuple[float, float, float], motion: Motion, *, max_actions: int = 100_000
+) -> list[Action]:
+    """The full action sequence of one leg (see the module doc), simulated from ``pose``."""
+    acts = _lattice_run(pose, goal, motion)
+    p = pose
+    for a in acts:
+        p = step(p, a, motion)
+    while len(acts) < max_actions:
+        a = next_action(p, goal, motion)
+        if a is None:
+            break
+        acts.append(a)
+        p = step(p, a, motion)
+    return acts
+
+
 class LegReport(BaseModel):
     """One leg's outcome: where it was asked to go and where it got (arrival error)."""
 
@@ -217,13 +276,10 @@ def execute(
         if kind == "commitment":
             goal = (goal[0], goal[1], pose.z)  # planar leg: keep the altitude reached
         start_step = used
-        completed = False
-        while True:
-            a = next_action(pose, goal, motion)
-            if a is None:
-                completed = True
-                break
+        completed = True
+        for a in plan_leg(pose, goal, motion):
             if used >= budget:
+                completed = False
                 traj.budget_exhausted = True
                 traj.exhausted_during = traj.exhausted_during or kind
                 break
