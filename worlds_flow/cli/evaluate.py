@@ -84,6 +84,32 @@ def bench_run(
     )
 
 
+@bench_app.command("rescore")
+def bench_rescore(
+    config: Annotated[str, typer.Argument(help="benchmark YAML")],
+    out: Annotated[str | None, typer.Option("--out", help="output folder of the run")] = None,
+    budget: Annotated[
+        list[int] | None, typer.Option("--budget", help="budgets (repeatable)")
+    ] = None,
+) -> None:
+    """Replay every recorded outcome again (no policy runs) and rebuild the report."""
+    from worlds_flow.eval.arms import LABELS
+    from worlds_flow.eval.report import write_report
+    from worlds_flow.eval.suite import load_bench_config, rescore
+
+    cfg, base = load_bench_config(config)
+    s = rescore(cfg, base, out_dir=out, budgets=budget)
+    write_report(
+        s["results"],
+        s["out"],
+        budgets=budget or cfg.budgets,
+        title=f"Benchmark {cfg.name}",
+        labels=LABELS,
+    )
+    print((Path(s["out"]) / "report.md").read_text(encoding="utf-8"))
+    print(f"rescored {s['rescored']} of {s['rows']} rows in {s['results']}")
+
+
 @bench_app.command("scaling")
 def bench_scaling(
     config: Annotated[str, typer.Argument(help="benchmark YAML")],

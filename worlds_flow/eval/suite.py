@@ -363,3 +363,42 @@ def run_suite(
         "workers": n_workers,
         "tasks_per_min": round(len(tasks) / wall * 60.0, 2) if tasks and wall > 0 else None,
     }
+
+
+def rescore(
+    cfg: BenchConfig,
+    base_dir: Path,
+    *,
+    out_dir: str | Path | None = None,
+    budgets: Sequence[int] | None = None,
+) -> dict[str, Any]:
+    """Score every finished task again from its recorded outcome (outcome.json), without running
+    any policy: after an executor change, or for another budget. Rewrites results.jsonl."""
+    from worlds_flow.eval.arms import read_outcome
+    from worlds_flow.runfolder import RunFolder
+
+    out = Path(out_dir or cfg.out or Path("runs") / "bench" / cfg.name)
+    results = out / RESULTS_FILE
+    rows = read_results(results)
+    eps = {e.episode_id: e for e in load_episodes(cfg, base_dir)}
+    bud = list(budgets or cfg.budgets)
+    runs = out / "runs"
+    n = 0
+    new_rows = []
+    for r in rows:
+        if r.get("status") == "done" and r["episode_id"] in eps:
+            o = read_outcome(RunFolder(r["run_id"], runs))
+            if o is not None:
+                target = eps[r["episode_id"]].target_position()
+                scores, legs = score_outcome(o, target, bud)
+                r = {
+                    **r,
+                    "scores": {k: v.model_dump(mode="json") for k, v in scores.items()},
+                    "sensing_leg_errors": [[round(a, 3), round(b, 3)] for a, b in legs],
+                }
+                n += 1
+        new_rows.append(r)
+    tmp = results.with_suffix(".jsonl.tmp")
+    tmp.write_text("".join(json.dumps(r, default=str) + "\n" for r in new_rows), encoding="utf-8")
+    tmp.replace(results)
+    return {"results": str(results), "out": str(out), "rescored": n, "rows": len(new_rows)}
