@@ -86,6 +86,12 @@ def test_suite_writes_rows_and_skips_finished(tmp_path: Path) -> None:
     Path(s["results"]).write_text("\n".join(lines[1:]) + "\n")
     third = run_suite(cfg, base, progress=False)
     assert third["ran"] == 1 and third["skipped"] == 3
+    # Rescoring replays the recorded outcomes under other budgets; no policy runs.
+    from worlds_flow.eval.suite import rescore
+
+    r = rescore(cfg, base, budgets=[50])
+    assert r["rescored"] == 4
+    assert all(set(x["scores"]) == {"50"} for x in read_results(Path(s["results"])))
     tasks, skipped = plan_tasks(
         "tiny",
         _EPISODES,
