@@ -114,3 +114,16 @@ def test_overlapping_views_merge_per_object(world, tmp_path):
     assert len(truth) > 10
     assert abs(len(nodes) - len(truth)) <= max(1, int(0.1 * len(truth)))
     assert len(twice) >= 0.85 * len(truth)
+
+
+def test_same_instance_under_two_concepts_is_one_node():
+    """"red car" and "car" prompt the same mask in one image: one node, both concepts, and it
+    counts as one observation (not two)."""
+    w = PerceptionWriter()
+    a = _det(0, 0, w=2.0, h=5.0)
+    b = a.model_copy(update={"concept": "car"})
+    layer, ids = w.apply(RuntimeLayer(), [a, b])
+    assert ids == ["rt:1", "rt:1"] and len(layer.nodes) == 1
+    node = layer.nodes[0]
+    assert set(node.concepts) == {"red car", "car"}
+    assert node.evidence.observation_count == 1

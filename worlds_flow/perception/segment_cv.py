@@ -28,6 +28,7 @@ The segmenter never sees the scene truth.
 from __future__ import annotations
 
 import logging
+import math
 from collections.abc import Sequence
 from dataclasses import dataclass
 from typing import Any
@@ -70,18 +71,42 @@ COURT_COLOURS = ("green", "blue", "terracotta", "orange")
 ROOF_EAVES_SHARE = 0.4  # share of the outline that must be an eaves line (precision vs recall)
 
 
+# Size boundaries between neighbouring vehicle types: (type below, type above, measure, boundary).
+# The measure "girth" is length + 2 × width (metres); "length" is the body length.
+_TYPE_BOUNDARIES = (
+    ("car", "suv", "girth", 8.35),
+    ("suv", "van", "girth", 9.32),
+    ("van", "truck", "length", 6.5),
+    ("truck", "bus", "length", 10.0),
+)
+# How soft a boundary is (metres): a body measured within about this much of a boundary could be
+# either type (measurement noise of a few pixels, real bodies vary), so a prompt for the other type
+# still matches it, at a lower score, instead of the instance vanishing.
+TYPE_SOFTNESS_M = 0.12
+TYPE_MATCH_MIN = 0.2
+
+
 def vehicle_type_from_size(length_m: float, width_m: float) -> str:
-    """Vehicle type from its measured body size (metres)."""
-    s = length_m + 2.0 * width_m
-    if s < 8.35:
-        return "car"
-    if s < 9.32:
-        return "suv"
-    if length_m < 6.5:
-        return "van"
-    if length_m < 10.0:
-        return "truck"
-    return "bus"
+    """Vehicle type from its measured body size (metres): the most likely one."""
+    lik = vehicle_type_likelihoods(length_m, width_m)
+    return max(lik, key=lik.__getitem__)
+
+
+def vehicle_type_likelihoods(length_m: float, width_m: float) -> dict[str, float]:
+    """Soft type assignment along the ordered size boundaries (sums to 1)."""
+    measures = {"girth": length_m + 2.0 * width_m, "length": length_m}
+    above = [
+        1.0 / (1.0 + math.exp(-(measures[m] - b) / TYPE_SOFTNESS_M))
+        for _lo, _hi, m, b in _TYPE_BOUNDARIES
+    ]
+    types = [lo for lo, _hi, _m, _b in _TYPE_BOUNDARIES] + [_TYPE_BOUNDARIES[-1][1]]
+    probs: dict[str, float] = {}
+    reach = 1.0  # probability of being at least this big
+    for t, p_above in zip(types, [*above, 0.0], strict=True):
+        probs[t] = reach * (1.0 - p_above)
+        reach *= p_above
+    total = sum(probs.values()) or 1.0
+    return {t: v / total for t, v in probs.items()}
 
 
 @dataclass
@@ -164,15 +189,23 @@ class OpenCVSegmenter:
         out: list[Instance] = []
         if spec.kind == "vehicle":
             for b in ctx.vehicles():
-                vtype = vehicle_type_from_size(b.length_m, b.width_m)
-                if spec.subtype and vtype != spec.subtype:
-                    continue
+                lik = vehicle_type_likelihoods(b.length_m, b.width_m)
+                vtype = max(lik, key=lik.__getitem__)
+                type_match = 1.0
+                if spec.subtype and spec.subtype != vtype:
+                    # A body near a size boundary still answers the other type's prompt, weaker.
+                    if lik.get(spec.subtype, 0.0) < TYPE_MATCH_MIN:
+                        continue
+                    type_match = lik[spec.subtype] / lik[vtype]
+                    vtype = spec.subtype
                 if not spec.accepts_colour(b.colour):
                     continue
                 score = 0.55 + 0.25 * min(1.0, max(0.0, (b.fill - 0.72) / 0.2)) + (
                     0.15 if b.inner_dark >= 0.05 or b.colour == "black" else 0.0)
-                out.append(ctx.instance(spec, b, "vehicle", vtype, min(score, 0.95), {
+                score = min(score, 0.95) * type_match
+                out.append(ctx.instance(spec, b, "vehicle", vtype, score, {
                     "colour": b.colour, "vehicle_type": vtype,
+                    "type_likelihood": f"{lik[vtype]:.2f}",
                     "length_m": f"{b.length_m:.2f}", "width_m": f"{b.width_m:.2f}"}))
         elif spec.kind == "pool":
             for b in ctx.pools():

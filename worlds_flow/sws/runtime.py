@@ -10,7 +10,11 @@ Merge rule (documented, tested): a detection merges into an existing runtime nod
 1. both have the same class, compatible subtypes (equal, or either unknown) and compatible colours
    (same colour family, or either unknown: a red car is never merged into a blue one);
 2. the node has no evidence from the detection's own observation yet (two instances in one image
-   are two objects; duplicates inside an image are the segmenter's NMS to remove);
+   are two objects) -- except the same instance found under another concept: a detection from an
+   observation the node already holds, for a concept the node does not have yet, whose footprint
+   matches with IoU >= ``SAME_INSTANCE_IOU``, is that instance again ("yellow suv" and "suv"
+   prompt the same mask); it adds its concept to the node and does not count as another
+   observation;
 3. and either their footprints overlap with IoU >= ``MERGE_IOU``, or their centroids lie within
    ``clamp(MERGE_SIZE_FACTOR * sqrt(smaller area), MERGE_MIN_DIST_M, MERGE_MAX_DIST_M)`` metres
    (for two cars 1 m; neighbours in a parking row, 2.5-3 m apart, stay apart).
@@ -37,6 +41,7 @@ from worlds_flow.sws.model import EvidenceSummary, Provenance, WorldObject
 
 RUNTIME_SCHEMA_VERSION = 1
 MERGE_IOU = 0.3
+SAME_INSTANCE_IOU = 0.8
 MERGE_MIN_DIST_M = 1.0
 MERGE_MAX_DIST_M = 5.0
 MERGE_SIZE_FACTOR = 0.35
@@ -131,7 +136,7 @@ def _colour_family(attrs: dict[str, str]) -> str | None:
     return colour_family(c) or c
 
 
-def compatible(node: RuntimeNode, det: Detection) -> bool:
+def compatible(node: RuntimeNode, det: Detection, *, same_observation_ok: bool = False) -> bool:
     """Rule parts 1 and 2 of the module doc (class, subtype, colour, not the same observation)."""
     if node.cls != det.cls:
         return False
@@ -140,7 +145,7 @@ def compatible(node: RuntimeNode, det: Detection) -> bool:
     a, b = _colour_family(node.attributes), _colour_family(det.attributes)
     if a and b and a != b:
         return False
-    return det.observation_ref not in node.evidence.observation_refs
+    return same_observation_ok or det.observation_ref not in node.evidence.observation_refs
 
 
 def _iou(a: BaseGeometry, b: BaseGeometry) -> float:
@@ -166,9 +171,21 @@ class PerceptionWriter:
             geom = det.footprint
             best: tuple[float, float, int] | None = None  # (-iou, dist, index)
             reach = geom.buffer(MERGE_MAX_DIST_M)
+            same_instance: int | None = None
             for i, node in enumerate(nodes):
                 ngeom = geoms[i]
-                if not reach.intersects(ngeom) or not compatible(node, det):
+                if not reach.intersects(ngeom):
+                    continue
+                if det.observation_ref in node.evidence.observation_refs:
+                    if (
+                        det.concept not in node.concepts
+                        and compatible(node, det, same_observation_ok=True)
+                        and _iou(ngeom, geom) >= SAME_INSTANCE_IOU
+                    ):
+                        same_instance = i
+                        break
+                    continue
+                if not compatible(node, det):
                     continue
                 iou = _iou(ngeom, geom)
                 dist = ngeom.centroid.distance(geom.centroid)
@@ -176,7 +193,10 @@ class PerceptionWriter:
                     key = (-iou, dist, i)
                     if best is None or key < best:
                         best = key
-            if best is None:
+            if same_instance is not None:
+                nodes[same_instance] = _add_concept(nodes[same_instance], det)
+                assigned.append(nodes[same_instance].id)
+            elif best is None:
                 node = RuntimeNode(
                     id=f"rt:{next_index}",
                     cls=det.cls,
@@ -200,6 +220,17 @@ class PerceptionWriter:
                 geoms[i] = nodes[i].footprint
                 assigned.append(nodes[i].id)
         return RuntimeLayer(nodes=tuple(nodes), next_index=next_index), assigned
+
+
+def _add_concept(node: RuntimeNode, det: Detection) -> RuntimeNode:
+    """The same instance of the same observation under another concept: no new evidence count."""
+    attrs = dict(node.attributes)
+    for k, v in det.attributes.items():
+        attrs.setdefault(k, v)
+    concepts = node.concepts if det.concept in node.concepts else (*node.concepts, det.concept)
+    return node.model_copy(
+        update={"subtype": node.subtype or det.subtype, "concepts": concepts, "attributes": attrs}
+    )
 
 
 def _merge(node: RuntimeNode, det: Detection, geom: BaseGeometry) -> RuntimeNode:
