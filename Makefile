@@ -24,7 +24,7 @@ $(TEST_STAMP): $(STAMP)
 install: $(STAMP)
 
 demo: $(STAMP)
-	$(BIN)/worlds sws stats demo
+	$(BIN)/worlds run configs/missions/helsinki_yellow_suv.yaml
 
 test: $(TEST_STAMP)
 	$(BIN)/python -m pytest -q
