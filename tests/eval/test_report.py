@@ -54,7 +54,8 @@ def test_paired_counts_and_tables(tmp_path: Path) -> None:
     assert s["main"]["k1"]["coverage"] == pytest.approx(50.0)
     assert s["n_errors"] == 1
     md = render_markdown(s)
-    assert "| control | 5 | 60.0 |" in md and "finish / enter" in md and "Paired counts" in md and "SR@100" in md
+    assert "| control | 5 | 60.0 |" in md and "finish / enter" in md
+    assert "Paired counts" in md and "SR@100" in md
     res = tmp_path / "results.jsonl"
     res.write_text("\n".join(json.dumps(r) for r in rows) + '\n{"cut": ')
     assert len(read_results(res)) == len(rows)  # the cut line is ignored
