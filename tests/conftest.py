@@ -1,4 +1,4 @@
-"""Shared fixtures: the demo map, the ../shared maps (skipped with a reason when absent), tmp caches."""
+"""Shared fixtures: the demo map, ../shared maps (skipped with a reason when absent), tmp dirs."""
 
 from __future__ import annotations
 
@@ -12,7 +12,9 @@ FIXTURES = Path(__file__).parent / "fixtures"
 
 
 @pytest.fixture(autouse=True)
-def _isolated_dirs(tmp_path_factory: pytest.TempPathFactory, monkeypatch: pytest.MonkeyPatch) -> None:
+def _isolated_dirs(
+    tmp_path_factory: pytest.TempPathFactory, monkeypatch: pytest.MonkeyPatch
+) -> None:
     """Every test gets its own cache and runs folder, so no test depends on another's leftovers."""
     base = tmp_path_factory.mktemp("worlds")
     monkeypatch.setenv("WORLDS_CACHE", str(base / "cache"))
@@ -27,7 +29,10 @@ def demo_map() -> Path:
 def shared_map_or_skip(name: str) -> Path:
     p = paths.shared_map(name)
     if p is None:
-        pytest.skip(f"../shared/data/osm/{name}.osm.pbf is absent (a fresh clone has no ../shared; CI has it)")
+        pytest.skip(
+            f"../shared/data/osm/{name}.osm.pbf is absent"
+            " (a fresh clone has no ../shared; CI has it)"
+        )
     return p
 
 

@@ -39,7 +39,7 @@ class QueryError(WorldsError):
 
 
 class UnknownIdError(QueryError):
-    """An object id that is not in the Structured World State (never stored, returned to the caller)."""
+    """An object id that is not in the SWS (never stored; returned to the caller)."""
 
     def __init__(self, object_id: str, close_matches: list[str] | None = None) -> None:
         self.object_id = object_id

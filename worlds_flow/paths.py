@@ -50,7 +50,10 @@ def resolve_map(spec: str | os.PathLike[str]) -> Path:
 def cache_dir() -> Path:
     """Prior-layer cache ($WORLDS_CACHE, else ~/.cache/worlds-flow)."""
     env = os.environ.get("WORLDS_CACHE")
-    p = Path(env) if env else Path(os.environ.get("XDG_CACHE_HOME", Path.home() / ".cache")) / "worlds-flow"
+    if env:
+        p = Path(env)
+    else:
+        p = Path(os.environ.get("XDG_CACHE_HOME", Path.home() / ".cache")) / "worlds-flow"
     p.mkdir(parents=True, exist_ok=True)
     return p
 

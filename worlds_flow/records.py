@@ -101,7 +101,7 @@ class Anchor(Record):
 
 
 class Interpretation(Record):
-    """What is sought, where (anchors), how it differs (attributes), alternative readings, concepts."""
+    """What is sought, where (anchors), how it differs (attributes), other readings, concepts."""
 
     target: str
     target_class: str | None = None
