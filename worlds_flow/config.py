@@ -169,7 +169,7 @@ class MissionConfig(_Strict):
         return hashlib.sha256(blob).hexdigest()[:16]
 
     def to_yaml(self) -> str:
-        return yaml.safe_dump(self.model_dump(mode="json", exclude_none=True), sort_keys=False)
+        return yaml.safe_dump(self.model_dump(mode="json", exclude_none=False), sort_keys=False)
 
 
 # --------------------------------------------------------------------------------------------

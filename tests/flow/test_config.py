@@ -132,3 +132,16 @@ def test_perception_section_is_validated_with_its_path(tmp_path: Path) -> None:
     with pytest.raises(ConfigError, match="perception.scene.pool_prob"):
         load_config(p, ["perception.scene.pool_prob=3"])
     assert load_config(p, ["perception.image_format=jpeg"]).perception.image_format == "jpeg"
+
+
+@pytest.mark.parametrize("mission", MISSIONS, ids=lambda p: p.stem)
+def test_run_config_copy_round_trips(tmp_path: Path, mission: Path):
+    """The run folder's config copy must load back to the same config (resume and scoring read
+    it): a null such as `retained: null` (keep all L, the K arms) must survive the copy."""
+    cfg = load_config(mission, ["flow.reasoners.launched=4", "flow.reasoners.retained=null"])
+    assert cfg.flow.reasoners.retained is None
+    copy = tmp_path / "config.yaml"
+    copy.write_text(cfg.to_yaml(), encoding="utf-8")
+    again = load_config(copy)
+    assert again == cfg
+    assert again.config_hash() == cfg.config_hash()
