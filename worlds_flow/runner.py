@@ -101,7 +101,8 @@ def _prior(cfg: MissionConfig):
     return _memo(key, lambda: load_prior(path, cfg.mission.bbox))
 
 
-def _scene(cfg: MissionConfig, prior: Any):
+def scene_of(cfg: MissionConfig, prior: Any):
+    """The mission's truth layer (scene seed and density knobs), built once per process."""
     from worlds_flow.sim.scene import generate_scene
 
     density = cfg.perception.scene.model_dump()
@@ -150,7 +151,7 @@ def build_context(
     prior = prior if prior is not None else _prior(cfg)
     contract = cfg.contract.with_frame(prior.frame)
     pcfg = cfg.perception
-    scene = _scene(cfg, prior)
+    scene = scene_of(cfg, prior)
     observer = make_observer(pcfg, prior, scene, contract)
     segmenter = make_segmenter(pcfg)
     return FlowContext(

@@ -52,9 +52,8 @@ def score_run(
         )
     target = runner.target_xy(cfg, prior)
     if target is None and cfg.mission.target is not None:
-        from worlds_flow.sim import generate_scene
-
-        target = runner.target_xy(cfg, prior, generate_scene(prior, cfg.mission.scene_seed))
+        # The same truth layer the run observed (seed and the mission's density knobs).
+        target = runner.target_xy(cfg, prior, runner.scene_of(cfg, prior))
     if target is None:
         raise ConfigError(
             f"run {run_id!r} has no scoring target",
