@@ -66,3 +66,44 @@ def test_all_citynav_descriptions(shared_data_dir) -> None:
         assert interp.target
     print(f"CityNav descriptions parsed: {parsed}/{len(items)}")
     assert parsed >= 0.85 * len(items)
+
+
+def test_distance_hedges_and_a_relation_in_a_second_sentence() -> None:
+    """Distance hedges ("not far from", "a short walk from") read as near, also later on."""
+    for text in ("Where is the brown SUV? It should be not far from Hotel Alpha",
+                 "Go to the swimming pool a short walk from Hotel Alpha",
+                 "I left my green hatchback somewhere close to Hotel Alpha, find it",
+                 "The white bus parked within walking distance of Hotel Alpha"):
+        it, _ = interpret(text)
+        assert [(a.phrase, a.relation) for a in it.anchors] == [("Hotel Alpha", "near")], text
+
+
+def test_roof_stated_in_its_own_clause() -> None:
+    it, _ = interpret("Please locate the building beside Hotel Alpha, the one whose roof is "
+                      "grey and gable")
+    assert it.attributes["roof_colour"] == "gray" and it.attributes["roof_shape"] == "gable"
+    it, _ = interpret("I'm looking for a building next to Casa Othello, Lda.. Its roof is green")
+    assert it.attributes["roof_colour"] == "green"
+    assert [a.phrase for a in it.anchors] == ["Casa Othello"]
+
+
+def test_a_later_request_names_the_sought_class_and_the_vehicle_becomes_a_feature() -> None:
+    it, _ = interpret("There is a black SUV parked in a parking area near Hotel Alpha; take me "
+                      "to that parking area")
+    assert it.target_class == "parking" and it.in_prior
+    assert it.attributes["contains"] == "black suv"
+    assert "black suv" in it.concepts
+    assert [(a.phrase, a.relation) for a in it.anchors] == [("Hotel Alpha", "near")]
+    it, _ = interpret("There is a house with a pool near Hotel Alpha; find the pool")
+    assert it.target_class == "swimming_pool"
+    # A definite reference to the first noun keeps it: the car is sought.
+    it, _ = interpret("Find the red car in the parking lot next to Hotel Alpha; find the car")
+    assert it.target_class == "vehicle"
+    it, _ = interpret("The parking not far from Hotel Alpha, the one with the red hatchback")
+    assert it.target_class == "parking" and it.attributes["contains"] == "red car"
+
+
+def test_an_initial_glued_to_a_name_stays_in_the_anchor() -> None:
+    it, _ = interpret("The parking area near to C.Hóspedes Miguel Bombarda with an orange suv")
+    assert [a.phrase for a in it.anchors] == ["C.Hóspedes Miguel Bombarda"]
+    assert it.attributes["contains"] == "orange suv"

@@ -181,6 +181,21 @@ _RELATIONS: tuple[tuple[str, str], ...] = (
     ("in between", "between"),
     ("next to", "next_to"),
     ("adjacent to", "next_to"),
+    # Distance hedges: all mean "near" ("not far from X", "a short walk from X").
+    ("not far from", "near"),
+    ("not too far from", "near"),
+    ("not very far from", "near"),
+    ("a short walk from", "near"),
+    ("a short distance from", "near"),
+    ("a few steps from", "near"),
+    ("a stone's throw from", "near"),
+    ("within walking distance of", "near"),
+    ("in the vicinity of", "near"),
+    ("in the neighbourhood of", "near"),
+    ("in the neighborhood of", "near"),
+    ("close by", "near"),
+    ("closeby", "near"),
+    ("near by", "near"),
     ("close to", "near"),
     ("near to", "near"),
     ("across from", "across_from"),
@@ -433,6 +448,9 @@ def _clause_end(toks: list[_Tok], i: int, rel_starts: frozenset[int] = frozenset
     j = i
     while j < len(toks):
         t = toks[j]
+        if _abbreviation_dot(toks, j):
+            j += 1
+            continue  # "C.Hóspedes Miguel Bombarda": an initial, not the end of a sentence
         if t.low in {
             ".",
             ",",
@@ -462,6 +480,15 @@ def _clause_end(toks: list[_Tok], i: int, rel_starts: frozenset[int] = frozenset
             return j
         j += 1
     return j
+
+
+def _abbreviation_dot(toks: list[_Tok], j: int) -> bool:
+    """A "." glued between a one-letter capital and the next word ("C.Hóspedes", "S.Bento")."""
+    if toks[j].low != "." or j == 0 or j + 1 >= len(toks):
+        return False
+    prev, nxt = toks[j - 1], toks[j + 1]
+    return (len(prev.text) == 1 and prev.text.isupper() and prev.start + 1 == toks[j].start
+            and nxt.start == toks[j].start + 1 and nxt.text[:1].isupper())
 
 
 def _is_det(w: _Tok) -> bool:
@@ -495,6 +522,8 @@ def _noun_phrase(toks: list[_Tok], start: int, text: str,
     if not words:
         return "", end, False, None
     phrase = " ".join(w.text for w in words)
+    if any(w.low == "." for w in words):  # keep an initial's spelling: "C.Hóspedes ..."
+        phrase = text[words[0].start:words[-1].start + len(words[-1].text)]
     caps = [w for w in words if w.text[:1].isupper() and not _is_det(w)]
     suffix_named = any(w.low in _NAMED_SUFFIX for w in words) and any(
         w.low not in _STOP and _object_word(w.low) is None and not _is_colour(w.low) for w in words
@@ -509,6 +538,43 @@ def _noun_phrase(toks: list[_Tok], start: int, text: str,
     if via is not None and via[0] == "parking":
         head = ("parking_of", head[0] if head else None)  # the parking of a named place
     return phrase, end, named, head
+
+
+_VEHICLE_PLACES = ("parking", "road", "plaza")
+_SOUGHT_VERBS = (("take", "me", "to"), ("bring", "me", "to"), ("fly", "to"), ("go", "to"),
+                 ("head", "to"), ("find",), ("locate",), ("show", "me"), ("search", "for"),
+                 ("look", "for"), ("looking", "for"))
+_SOUGHT_DETS = {"that", "this", "the", "said"}
+
+
+def _sought_index(toks: list[_Tok], first: int | None) -> int | None:
+    """The object noun a request after the first mention names, when it differs from the first
+    noun: "...; take me to that parking area", "...; find the pool". Only a definite reference
+    ("that X", "the X") in a clause after the first noun counts, so "Find the red car in the lot"
+    keeps the car."""
+    if first is None:
+        return None
+    first_cls = _object_word(toks[first].low)
+    found: int | None = None
+    for i in range(first + 1, len(toks)):
+        for verb in _SOUGHT_VERBS:
+            n = len(verb)
+            if tuple(t.low for t in toks[i:i + n]) != verb:
+                continue
+            k = i + n
+            if k >= len(toks) or toks[k].low not in _SOUGHT_DETS:
+                continue
+            # The head noun of the referring phrase: the last object noun before the clause ends.
+            head = None
+            for j in range(k + 1, min(len(toks), k + 5)):
+                if toks[j].low in {".", ",", ";", ":", "!", "?"} or _RELATION_RE.fullmatch(
+                        toks[j].low):
+                    break
+                if _object_word(toks[j].low) is not None:
+                    head = j
+            if head is not None and _object_word(toks[head].low) != first_cls:
+                found = head
+    return found
 
 
 def parse_instruction(text: str) -> Parse:
@@ -537,6 +603,12 @@ def parse_instruction(text: str) -> Parse:
         tgt_i = i
         p.target_class, p.target_subtype = ow
         break
+    # "There is a black SUV in a parking area near X; take me to that parking area": a later
+    # request names what is sought; the object mentioned first is a distinguishing feature.
+    sought = _sought_index(toks, tgt_i)
+    if sought is not None:
+        tgt_i = sought
+        p.target_class, p.target_subtype = _object_word(toks[sought].low)  # type: ignore[misc]
     if tgt_i is None and any(c in norm.lower() for c in _VEHICLE_CUES):
         p.target_class, p.target_subtype = "vehicle", None  # "A black cat parked ..." (typo)
         for i, t in enumerate(toks):
@@ -589,6 +661,19 @@ def parse_instruction(text: str) -> Parse:
                 p.attributes["roof_colour"] = canonical_colour(w)
             elif w in _ROOF_SHAPE_WORDS:
                 p.attributes["roof_shape"] = _ROOF_SHAPE_WORDS[w]
+    # The roof stated in a clause of its own: "the one whose roof is grey and gable",
+    # "Its roof is green".
+    for m in re.finditer(r"\broofs?\s+(?:is|are|looks|appears)\s+((?:[\w\-]+\s*(?:,|and|or)?\s*)"
+                         r"{1,4})", low) if p.target_class not in (None, "vehicle") else ():
+        for w in re.findall(r"[\w\-]+", m.group(1)):
+            if w in {"and", "or", "a", "an", "the", "very", "quite"}:
+                continue
+            if _is_colour(w):
+                p.attributes.setdefault("roof_colour", canonical_colour(w))
+            elif w in _ROOF_SHAPE_WORDS:
+                p.attributes.setdefault("roof_shape", _ROOF_SHAPE_WORDS[w])
+            else:
+                break
     for m in re.finditer(r"\b(\w+)\s+(?:in colou?r|colou?red)\b", low):
         if not colours and _is_colour(m.group(1)):
             colours.append(canonical_colour(m.group(1)))
@@ -688,6 +773,14 @@ def parse_instruction(text: str) -> Parse:
             p.anchors.append(ParsedAnchor(phrase=a.phrase, relation=f"{m.group(1)}_of",
                                           named=a.named, head_class=a.head_class,
                                           head_subtype=a.head_subtype))
+    # A vehicle mentioned with a place where vehicles stand ("the parking area with the beige
+    # SUV", "There is a black SUV in a parking area ...; take me to that parking area") is a
+    # feature of it: perception should find the vehicle in it. A car "in front of" a building
+    # stands outside its footprint, so buildings get no such feature.
+    if p.target_class in _VEHICLE_PLACES:
+        feature = _vehicle_feature(toks, tgt_i, p.context)
+        if feature:
+            p.attributes["contains"] = feature
     if p.context:
         p.attributes["context"] = "; ".join(p.context[:3])
     for a in p.anchors:
@@ -696,6 +789,35 @@ def parse_instruction(text: str) -> Parse:
             p.readings.append(f"{a.relation}({a.phrase})=next_to")
             p.readings.append(f"{a.relation}({a.phrase})=near")
     return p
+
+
+def _vehicle_feature(toks: list[_Tok], tgt_i: int | None, context: list[str]) -> str | None:
+    """The concept ("beige suv", "red car") of the first vehicle mentioned besides the target,
+    unless it is a neighbour stated as visual context ("between a white car and ...")."""
+    for i, t in enumerate(toks):
+        ow = _object_word(t.low)
+        if i == tgt_i or ow is None or ow[0] != "vehicle":
+            continue
+        if any(t.low in c.split() for c in context):
+            continue
+        if i and t.text[:1].isupper() and not t.text.isupper() and (
+                toks[i - 1].text[:1].isupper() or toks[i - 1].low == "."):
+            continue  # part of a name ("W. D. M. Cars building")
+        vt = ow[1] if ow[1] in lexicon.VEHICLE_TYPES else "car"
+        colour = None
+        j = i - 1
+        while j >= 0 and toks[j].low not in _DETERMINERS and toks[j].low not in {".", ",", ";"}:
+            w = toks[j].low
+            two = f"{toks[j - 1].low} {w}" if j else ""
+            if two in _COLOUR_WORDS:
+                colour = canonical_colour(two)
+                break
+            if _is_colour(w):
+                colour = canonical_colour(w)
+                break
+            j -= 1
+        return f"{colour} {vt}" if colour else vt
+    return None
 
 
 def _norm_relation(rel: str, head: tuple[str, str | None] | None) -> str:
@@ -733,6 +855,8 @@ def concepts_for(p: Parse) -> tuple[str, ...]:
             "water": "water",
             "park": "grass",
         }.get(p.target_class, p.target_class.replace("_", " "))
+        if "contains" in p.attributes:
+            out.append(p.attributes["contains"])
         if "roof_colour" in p.attributes:
             out.append(f"{p.attributes['roof_colour']} roof")
         if "roof_shape" in p.attributes:
