@@ -132,7 +132,9 @@ def test_fork_runs_on_from_a_past_checkpoint_as_a_new_branch(in_runs: Finished) 
     with pytest.raises(Exception, match="no checkpoint"):
         fork(in_runs.run_id, "not-a-checkpoint")
     with pytest.raises(Exception, match="cannot change the map"):
-        fork(in_runs.run_id, after_retain["checkpoint_id"], ["mission.map=london_city"])
+        # another map that exists everywhere (no ../shared needed): a small test fixture
+        other = Path(__file__).parent.parent / "fixtures" / "small_world.osm"
+        fork(in_runs.run_id, after_retain["checkpoint_id"], [f"mission.map={other}"])
 
 
 def test_k_arm_and_completion_order(in_runs: Finished) -> None:
