@@ -6,8 +6,8 @@ BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed
 TEST_STAMP := $(VENV)/.installed-test
 # The tests exercise the optional adapters too: LLM backend (scripted chat model), SAM 3 (tiny
-# random model), Ray executor. `make demo` needs none of them.
-TEST_EXTRAS := dev,llm,sam3,ray
+# random model), MiniLM concept routing, Ray executor. `make demo` needs none of them.
+TEST_EXTRAS := dev,llm,sam3,embed,ray
 
 .PHONY: demo test lint install clean
 
