@@ -83,7 +83,7 @@ _TYPE_BOUNDARIES = (
 # either type (measurement noise of a few pixels, real bodies vary), so a prompt for the other type
 # still matches it, at a lower score, instead of the instance vanishing.
 TYPE_SOFTNESS_M = 0.12
-TYPE_MATCH_MIN = 0.2
+TYPE_MATCH_MIN = 0.3
 
 
 def vehicle_type_from_size(length_m: float, width_m: float) -> str:
