@@ -64,6 +64,9 @@ def ask(
             concept = " ".join(w for w in (attrs.get("colour"), vt) if w)
             add(oid, f"Is there a {concept} in or at {label}?", concept, "visual")
         else:
+            if "contains" in attrs:  # "the parking area with the beige SUV"
+                c = attrs["contains"]
+                add(oid, f"Is there a {c} in or at {label}?", c, "visual")
             if "roof_colour" in attrs:
                 c = attrs["roof_colour"]
                 add(oid, f"Is the roof of {label} {c}?", f"{c} roof", "visual")
