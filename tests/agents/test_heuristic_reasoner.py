@@ -172,3 +172,32 @@ def test_same_record_in_processes_with_other_hash_seeds() -> None:
         assert p.returncode == 0, p.stderr[-2000:]
         outs.append(p.stdout)
     assert outs[0] == outs[1] and '"runtime:rt:1"' in outs[0]
+
+
+def test_a_vehicle_near_a_place_is_looked_for_at_the_kerb_of_nearby_streets(sws) -> None:
+    """"parked near X": the drivable streets around X are context, not only the lots."""
+    rec, _ = _plan(sws, "Find the black van parked not far from Hotel Alpha")
+    ctx = set(rec.context_ids)
+    assert "osm:way/3" in ctx  # the lot beside the hotel
+    assert ctx & {"osm:way/7", "osm:way/8"} and "osm:way/9" in ctx  # Priory Road, Mill Lane
+    asked = {r.object_id for r in rec.requests if r.kind == "visual"}
+    assert asked & {"osm:way/7", "osm:way/8", "osm:way/9"}
+    # "in the parking lot of X" keeps the lots only.
+    rec, _ = _plan(sws, "my red SUV in the parking lot next to Hotel Alpha")
+    assert not set(rec.context_ids) & {"osm:way/7", "osm:way/8", "osm:way/9"}
+
+
+def test_seeds_lead_with_different_context_objects(sws) -> None:
+    """Context guesses are near-equal: Reasoners with other seeds lead with other ones."""
+    text = "a white van parked near Hotel Alpha"
+    leads = {_plan(sws, text, seed=s)[0].candidates[0].object_id for s in range(8)}
+    assert len(leads) >= 2
+    assert _plan(sws, text, seed=5)[0] == _plan(sws, text, seed=5)[0]
+
+
+def test_parking_with_a_vehicle_feature_asks_for_the_vehicle_in_it(sws) -> None:
+    rec, _ = _plan(sws, "There is a red SUV parked in a parking area near Hotel Alpha; take me "
+                        "to that parking area")
+    assert rec.interpretation.in_prior and rec.leading.object_id == "osm:way/3"
+    vis = [r for r in rec.requests if r.kind == "visual" and r.object_id == "osm:way/3"]
+    assert vis and vis[0].concept == "red suv"

@@ -33,8 +33,13 @@ from worlds_flow.sws.state import StructuredWorldState
 from worlds_flow.tools.sws import find_objects
 
 NAME_MIN_SCORE = 0.72
+CONTEXT_JITTER = 0.12
 TIE_MARGIN = 0.06
 _CONTEXT_CLASSES = ("parking", "road")
+_LOT_RELATIONS = ("in_parking_of", "inside", "on_top_of")
+# Streets where cars stand at the kerb (not footways, paths, motorways or steps).
+_PARKABLE_ROADS = ("primary", "secondary", "tertiary", "residential", "unclassified",
+                   "living_street", "service")
 
 
 @dataclass
@@ -170,8 +175,12 @@ def ground(
         pool = _context_pool(sws, grounded, turns, radius_m, max_candidates)
         scored = [_score_context(o, grounded, sws) for o in pool]
         g.context_ids = [o.id for o in pool]
-    # Seeded jitter breaks ties differently per Reasoner, deterministically.
-    scored = [(s + rng.uniform(0.0, 0.02), o, why) for s, o, why in scored]
+    # Seeded jitter breaks ties differently per Reasoner, deterministically. Context objects of
+    # a target the map cannot hold are near-equal guesses (any street or lot around the anchor
+    # may hold the vehicle): a wider jitter makes each Reasoner lead with a different subset, so
+    # K Reasoners cover more of the surroundings.
+    spread = CONTEXT_JITTER if not interp.in_prior else 0.02
+    scored = [(s + rng.uniform(0.0, spread), o, why) for s, o, why in scored]
     scored.sort(key=lambda t: (-t[0], t[1].id))
     for s, o, why in scored[:max_candidates]:
         g.candidates.append(Candidate(object_id=o.id, score=round(max(0.0, min(1.0, s)), 4),
@@ -220,17 +229,30 @@ def _context_pool(sws: StructuredWorldState,
                   grounded: list[tuple[ParsedAnchor, list[WorldObject]]], turns: list[int],
                   radius: float, cap: int) -> list[WorldObject]:
     pool: dict[str, WorldObject] = {}
+    # "in the parking lot next to X": the instruction puts the vehicle in a lot, not at a kerb.
+    in_lot = any(a.relation in _LOT_RELATIONS or (not a.named and a.head_class == "parking")
+                 for a, _objs in grounded)
     for a, objs in grounded:
         lead = objs[0]
         if lead.cls in _CONTEXT_CLASSES or a.relation in ("along", "at_end_of", "at_corner_of"):
             for o in objs[:3]:
                 pool[o.id] = o
         # Parking areas near the anchor: "in the parking lot of X", "next to X", "on the top deck".
-        limit = NEAR_M if a.relation in ("in_parking_of", "inside", "on_top_of") else radius
+        limit = NEAR_M if a.relation in _LOT_RELATIONS else radius
         turns[0] += 1
         for hit, _d in find_objects(sws, cls="parking", near=lead.id, within_m=limit, limit=cap):
             if hit.subtype != "underground":  # not visible from above
                 pool[hit.id] = hit
+        if lead.cls not in _CONTEXT_CLASSES and not in_lot:
+            # "parked near X": most vehicles stand at the kerb of a street around X, not only
+            # in a lot; the drivable streets within reach are context too (closest first).
+            turns[0] += 1
+            streets = [hit for hit, _d in find_objects(sws, cls="road", near=lead.id,
+                                                       within_m=limit, limit=50)
+                       if hit.subtype in _PARKABLE_ROADS and hit.tags.get("tunnel") in
+                       (None, "no")]
+            for hit in streets[:cap]:
+                pool.setdefault(hit.id, hit)
         if lead.cls not in _CONTEXT_CLASSES and lead.id not in pool and len(pool) < 2:
             pool[lead.id] = lead  # nothing around it: look at the anchor itself
     if not pool:
@@ -299,7 +321,7 @@ def _score_context(o: WorldObject, grounded, sws) -> tuple[float, WorldObject, s
     rel, why = _relation_score(o, grounded, sws, skip_context_class=True)
     s = 0.2 + 0.6 * rel
     if o.cls == "parking":
-        s += 0.15
+        s += 0.05  # a lot holds many vehicles, but most stand at the kerb of the streets
         why.insert(0, "parking area: where a vehicle would stand")
     elif o.cls == "road":
         why.insert(0, "road the instruction names: a vehicle may be parked along it")
