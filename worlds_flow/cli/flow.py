@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import json
 import sys
+from pathlib import Path
 from typing import Annotated
 
 import typer
@@ -207,7 +208,10 @@ def bench_flow_cmd(
 ) -> None:
     """One demo mission end to end: wall time per stage (p50), checkpoint rows/bytes, resume."""
     from worlds_flow.bench.flow import bench_flow, print_report
+    from worlds_flow.paths import REPO_ROOT
 
+    if not Path(config).exists() and (REPO_ROOT / config).exists():
+        config = str(REPO_ROOT / config)  # the default mission, from any working directory
     rep = bench_flow(config, runs=runs)
     if json_out:
         json.dump(rep, sys.stdout, indent=2, default=str)
