@@ -12,6 +12,7 @@ from collections.abc import Sequence
 
 from worlds_flow.agents.base import AgentsConfig, Usage, validate_record
 from worlds_flow.agents.heuristic_ask import ask
+from worlds_flow.agents.heuristic_examiner import area_geometry
 from worlds_flow.agents.heuristic_ground import ground
 from worlds_flow.agents.heuristic_interpret import interpret
 from worlds_flow.errors import UnknownIdError
@@ -25,6 +26,7 @@ from worlds_flow.records import (
     Request,
     Verdict,
 )
+from worlds_flow.sws.model import WorldObject
 from worlds_flow.sws.records import AgentRecordStore
 from worlds_flow.sws.state import StructuredWorldState
 
@@ -147,29 +149,47 @@ class HeuristicReasoner:
 
     def _runtime_evidence(self, record: ReasonerRecord, sws: StructuredWorldState, note) -> None:
         """Verdict-free evidence: runtime nodes perception added that match the Reasoner's own
-        concepts, in or at one of its candidates (or context objects)."""
-        specs = [s for s in (lexicon.parse_concept(c) for c in record.interpretation.concepts)
-                 if s is not None and s.kind in ("vehicle", "pool", "tree", "court")]
+        concepts, in or at one of its candidates (or context objects). A node of another class
+        than the target ("the parking area with the beige SUV") is evidence for the place."""
+        specs = sought_specs(record.interpretation.concepts)
         if not specs:
             return
-        # Only the most specific concept counts ("yellow suv", not "suv"): a runtime node is
-        # evidence when it has every feature the Reasoner is looking for.
-        best = max(specs, key=lambda s: (s.colour is not None, s.subtype is not None))
-        specs = [s for s in specs if (s.colour is not None, s.subtype is not None)
-                 == (best.colour is not None, best.subtype is not None)]
         ids = dict.fromkeys([*record.context_ids, *(c.object_id for c in record.candidates)])
         places = [sws.get(i) for i in ids if sws.exists(i)]  # ordered: same text every process
         for node in sws.runtime_objects():
-            spec = next((s for s in specs if node.cls == s.cls and (
-                s.subtype is None or node.subtype in (None, s.subtype)) and s.accepts_colour(
-                    str(node.attributes.get("colour")) if node.attributes.get("colour") else None)),
-                None)
+            spec = matching_spec(node, specs)
             if spec is None:
                 continue
-            at = [p for p in places if p.id != node.id
-                  and p.footprint.distance(node.footprint) <= RUNTIME_AT_M]
+            at = [p for p in places if p.id != node.id and area_geometry(
+                p.cls, p.subtype, p.footprint).distance(node.footprint) <= RUNTIME_AT_M]
             if not at:
                 continue
             conf = node.evidence.confidence
-            note(node.id, f"perception found a {spec.canonical} at {at[0].label()}",
-                 W_RUNTIME * conf, f"runtime:{node.id}")
+            target_cls = record.interpretation.target_class
+            if record.interpretation.in_prior and target_cls and not node.is_a(target_cls):
+                note(at[0].id, f"perception found a {spec.canonical} in it ({node.id})",
+                     W_RUNTIME * conf, f"runtime:{node.id}")
+            else:
+                note(node.id, f"perception found a {spec.canonical} at {at[0].label()}",
+                     W_RUNTIME * conf, f"runtime:{node.id}")
+
+
+def sought_specs(concepts: Sequence[str]) -> list[lexicon.ConceptSpec]:
+    """The most specific presence concepts a record looks for ("yellow suv", not "suv"): a runtime
+    node is evidence only when it has every feature asked."""
+    specs = [s for s in (lexicon.parse_concept(c) for c in concepts)
+             if s is not None and s.kind in ("vehicle", "pool", "tree", "court")]
+    if not specs:
+        return []
+    best = max(specs, key=lambda s: (s.colour is not None, s.subtype is not None))
+    return [s for s in specs if (s.colour is not None, s.subtype is not None)
+            == (best.colour is not None, best.subtype is not None)]
+
+
+def matching_spec(node: WorldObject,
+                  specs: Sequence[lexicon.ConceptSpec]) -> lexicon.ConceptSpec | None:
+    """The first spec a runtime node satisfies (class, type, colour per the lexicon)."""
+    colour = node.attributes.get("colour")
+    return next((s for s in specs if node.cls == s.cls and (
+        s.subtype is None or node.subtype in (None, s.subtype))
+        and s.accepts_colour(str(colour) if colour else None)), None)
