@@ -8,6 +8,7 @@ from worlds_flow.agents.base import AgentsConfig, make_agents
 from worlds_flow.agents.heuristic_examiner import HeuristicExaminer, full_mask
 from worlds_flow.perception import lexicon
 from worlds_flow.records import (
+    Anchor,
     Candidate,
     Interpretation,
     Observation,
@@ -180,3 +181,46 @@ def test_judge_extends_while_an_absent_target_is_unseen(sws) -> None:
     d = judge.decide(instruction="x", records=recs, verdicts=vs, sws=sws, pass_index=1,
                      extensions_left=0)
     assert d.action == "commit" and d.target_id == "osm:way/3"  # the context, as a fallback
+
+
+def test_judge_commits_to_the_class_sought_not_the_vehicle_found_in_it(sws) -> None:
+    """'the parking area with the red SUV': the SUV the Examiner found makes the lot the answer."""
+    layer, ids = PerceptionWriter().apply(RuntimeLayer(), [_det(30, 10, "red")])
+    sws2 = sws.with_runtime(layer)
+    rec = ReasonerRecord(
+        reasoner_id="r0", seed=0,
+        interpretation=Interpretation(target="parking", target_class="parking", in_prior=True,
+                                      concepts=("red suv", "parking lot")),
+        candidates=(Candidate(object_id=ids[0], score=0.6, justification="perception"),
+                    Candidate(object_id="osm:way/3", score=0.5, justification=""),
+                    Candidate(object_id="osm:way/4", score=0.4, justification="")))
+    vs = [_v("r0:q1", "osm:way/3", Outcome.PASS, 0.9, other=ids[0])]
+    d = make_agents().judge.decide(instruction="x", records=[rec], verdicts=vs, sws=sws2,
+                                   pass_index=0, extensions_left=0)
+    assert d.action == "commit" and d.target_id == "osm:way/3"
+
+
+def test_judge_commits_to_a_matching_vehicle_perception_saw_near_the_anchor(sws) -> None:
+    """No verdict names it (it stands at a kerb beside the lot asked about), but perception found
+    a red SUV 20 m from the hotel: the Judge commits to it rather than to the empty lot."""
+    layer, ids = PerceptionWriter().apply(RuntimeLayer(), [_det(10, -20, "red"),
+                                                           _det(150, 150, "red"),
+                                                           _det(12, -14, "blue")])
+    sws2 = sws.with_runtime(layer)
+    rec = ReasonerRecord(
+        reasoner_id="r0", seed=0,
+        interpretation=Interpretation(
+            target="red suv", target_class="vehicle", in_prior=False,
+            concepts=("red suv", "suv"),
+            anchors=(Anchor(phrase="Hotel Alpha", relation="near", object_ids=("osm:way/1",)),)),
+        candidates=(Candidate(object_id="osm:way/3", score=0.5, justification=""),),
+        context_ids=("osm:way/3",))
+    vs = [_v("r0:q1", "osm:way/3", Outcome.FAIL, 0.9)]
+    d = make_agents().judge.decide(instruction="x", records=[rec], verdicts=vs, sws=sws2,
+                                   pass_index=0, extensions_left=0)
+    assert d.action == "commit" and d.target_id == ids[0]  # not the far red one, not the blue one
+    # The same world with no matching vehicle near the anchor falls back to the lot.
+    layer, _ = PerceptionWriter().apply(RuntimeLayer(), [_det(150, 150, "red")])
+    d = make_agents().judge.decide(instruction="x", records=[rec], verdicts=vs,
+                                   sws=sws.with_runtime(layer), pass_index=0, extensions_left=0)
+    assert d.target_id == "osm:way/3"

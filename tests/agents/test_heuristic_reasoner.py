@@ -201,3 +201,13 @@ def test_parking_with_a_vehicle_feature_asks_for_the_vehicle_in_it(sws) -> None:
     assert rec.interpretation.in_prior and rec.leading.object_id == "osm:way/3"
     vis = [r for r in rec.requests if r.kind == "visual" and r.object_id == "osm:way/3"]
     assert vis and vis[0].concept == "red suv"
+
+
+def test_a_vehicle_in_a_place_sought_is_evidence_for_the_place(sws) -> None:
+    rec, agents = _plan(sws, "The parking area near Hotel Alpha, the one with the red SUV",
+                        examiner=False)
+    sws2, rt, _det = _with_red_suv(sws)
+    new = agents.reasoner.update(rec, [], sws2)
+    assert any(n.source == f"runtime:{rt}" and n.object_id == "osm:way/3" for n in new.evidence)
+    assert rt not in {c.object_id for c in new.candidates}
+    assert new.leading.object_id == "osm:way/3"

@@ -26,12 +26,14 @@ from collections import defaultdict
 from collections.abc import Sequence
 
 from worlds_flow.agents.base import AgentsConfig, Usage
+from worlds_flow.agents.heuristic_reasoner import matching_spec, sought_specs
 from worlds_flow.errors import UnknownIdError
 from worlds_flow.records import Candidate, JudgeDecision, Outcome, ReasonerRecord, Verdict
 from worlds_flow.sws.model import WorldObject
 from worlds_flow.sws.state import StructuredWorldState
 
 W_VOTE = 0.3
+W_SEEN = 0.4  # a runtime node with every sought feature near the anchors, no verdict naming it
 W_OTHER = 0.9
 W_SOURCE = {"visual": 1.0, "geometric": 0.6}
 _SIGN = {Outcome.PASS: 1.0, Outcome.FAIL: -1.0, Outcome.UNKNOWN: 0.0}
@@ -122,11 +124,20 @@ class HeuristicJudge:
         target_cls = next((r.interpretation.target_class for r in records
                            if r.interpretation.target_class), None)
         absent = any(not r.interpretation.in_prior for r in records)
+        if absent and target_cls:
+            for oid, add in self._seen_near_anchors(records, sws).items():
+                o = sws.get(oid)
+                objs[oid] = o
+                score[oid] = score.get(oid, 0.0) + add
+                passes[oid] = passes.get(oid, 0) + 1
+                why.setdefault(oid, []).append(f"perception saw it near the anchors (+{add:.2f})")
         pool = list(objs)
         found = True
-        if absent and target_cls:
+        if target_cls:
+            # Commit to the class sought: a vehicle the Examiner found in the lot sought is
+            # evidence for the lot, not a target; a lot is only the fallback for a vehicle.
             of_cls = [i for i in pool if objs[i].is_a(target_cls) and score[i] > 0]
-            found = bool(of_cls)
+            found = bool(of_cls) or not absent
             if of_cls:
                 pool = of_cls
         if tighter:
@@ -160,6 +171,28 @@ class HeuristicJudge:
             target_xy=_position(objs[best]), ranking=ranking, via=via,
             rationale=(f"{objs[best].label()} scores {score[best]:.2f} "
                        f"(lead {lead:.2f}; {'confident' if confident else 'best available'})"))
+
+    def _seen_near_anchors(self, records: Sequence[ReasonerRecord],
+                           sws: StructuredWorldState) -> dict[str, float]:
+        """Runtime nodes with every feature sought (type and colour per perception) that lie
+        within the search radius of an anchor the Reasoners grounded: perception's own support
+        for committing to a vehicle no verdict named (it was seen beside the object asked)."""
+        specs = sought_specs([c for r in records for c in r.interpretation.concepts])
+        if not specs:
+            return {}
+        anchor_ids = dict.fromkeys(i for r in records for a in r.interpretation.anchors
+                                   for i in a.object_ids[:1])
+        anchors = [sws.get(i) for i in anchor_ids if sws.exists(i)]
+        if not anchors:
+            return {}
+        radius = self.cfg.search_radius_m
+        out: dict[str, float] = {}
+        for node in sws.runtime_objects():
+            if matching_spec(node, specs) is None:
+                continue
+            if any(a.footprint.distance(node.footprint) <= radius for a in anchors):
+                out[node.id] = round(W_SEEN * node.evidence.confidence, 4)
+        return out
 
     @staticmethod
     def _open_objects(ids: Sequence[str], verdicts: Sequence[Verdict]) -> list[str]:
