@@ -211,3 +211,28 @@ def test_a_vehicle_in_a_place_sought_is_evidence_for_the_place(sws) -> None:
     assert any(n.source == f"runtime:{rt}" and n.object_id == "osm:way/3" for n in new.evidence)
     assert rt not in {c.object_id for c in new.candidates}
     assert new.leading.object_id == "osm:way/3"
+
+
+def test_a_building_standing_in_an_anchor_park_is_a_candidate() -> None:
+    """Only parts of an anchor building are left out; a pavilion in the named garden is not."""
+    from shapely.geometry import box
+
+    from tests.agents.conftest import FRAME, obj
+    from worlds_flow.sws.prior import PriorLayer
+    from worlds_flow.sws.state import StructuredWorldState
+
+    prior = PriorLayer.from_objects([
+        obj("osm:way/1", "park", None, box(0, 0, 100, 100), "Botanic Garden", leisure="garden"),
+        obj("osm:way/2", "building", "yes", box(40, 40, 52, 50), building="yes"),
+        obj("osm:way/3", "building", "yes", box(130, 0, 140, 10), building="yes"),
+        obj("osm:way/4", "building", "cathedral", box(200, 0, 240, 40), "Great Minster",
+            building="cathedral"),
+        obj("osm:way/5", "building", "yes", box(210, 10, 220, 20), building="yes"),  # a part
+        obj("osm:way/6", "building", "yes", box(250, 0, 260, 10), building="yes"),
+    ], FRAME, source="memory:park-world", content_hash="parkworld01")
+    world = StructuredWorldState(prior)
+    rec, _ = _plan(world, "the building adjacent to Botanic Garden that has a brown hip roof")
+    assert "osm:way/2" in {c.object_id for c in rec.candidates}
+    rec, _ = _plan(world, "the building next to Great Minster")
+    ids = {c.object_id for c in rec.candidates}
+    assert "osm:way/6" in ids and "osm:way/5" not in ids

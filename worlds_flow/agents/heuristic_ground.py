@@ -199,7 +199,9 @@ def _target_pool(sws: StructuredWorldState, interp: Interpretation,
     assert cls is not None
     pool: dict[str, WorldObject] = {}
     noun = interp.target.split()[-1].lower() if interp.target else ""
-    anchor_geoms = [objs[0].footprint for _a, objs in grounded]
+    # Parts of an anchor building (building:part pieces of the cathedral) are not beside it; a
+    # building standing in an anchor park or square is.
+    anchor_geoms = [objs[0].footprint for _a, objs in grounded if objs[0].is_a("building")]
     for a, objs in grounded:
         # A named anchor that carries the target's noun may be the target itself
         # ("Peterhouse Chapel" for "the chapel ...").
@@ -211,7 +213,6 @@ def _target_pool(sws: StructuredWorldState, interp: Interpretation,
             for hit, _d in find_objects(sws, cls=cls, near=o.id, within_m=radius, limit=4 * cap):
                 if hit.id in {x.id for x in objs}:
                     continue
-                # Parts of an anchor (building:part pieces of the cathedral) are not beside it.
                 if a.relation not in ("inside", "on_top_of") and any(
                         fraction_inside(hit.footprint, ag) >= 0.5 for ag in anchor_geoms):
                     continue
