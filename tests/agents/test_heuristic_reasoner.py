@@ -236,3 +236,23 @@ def test_a_building_standing_in_an_anchor_park_is_a_candidate() -> None:
     rec, _ = _plan(world, "the building next to Great Minster")
     ids = {c.object_id for c in rec.candidates}
     assert "osm:way/6" in ids and "osm:way/5" not in ids
+
+
+def test_an_unmapped_pool_is_sought_beside_the_houses_near_the_anchor(sws) -> None:
+    """The map holds no pool near Hotel Alpha: the houses around it are asked about instead."""
+    rec, agents = _plan(sws, "There is a house with a pool near Hotel Alpha; find the pool")
+    assert rec.interpretation.target_class == "swimming_pool"
+    ids = {c.object_id for c in rec.candidates}
+    assert {"osm:way/5", "osm:way/6"} <= ids and set(rec.context_ids) == ids
+    vis = [r for r in rec.requests if r.kind == "visual" and r.object_id == "osm:way/5"]
+    assert vis and vis[0].concept == "pool" and "Is there a pool" in vis[0].question
+    # A pool perception found beside a house near the anchor is what the Judge commits to.
+    det = Detection(concept="pool", cls="swimming_pool", subtype=None, attributes={},
+                    footprint_wkt="POLYGON((2 44,8 44,8 48,2 48,2 44))", score=0.9,
+                    observation_ref="p0s0")
+    layer, nodes = PerceptionWriter().apply(RuntimeLayer(), [det])
+    sws2 = sws.with_runtime(layer)
+    new = agents.reasoner.update(rec, [], sws2)
+    d = agents.judge.decide(instruction="x", records=[new], verdicts=[], sws=sws2, pass_index=0,
+                            extensions_left=0)
+    assert d.action == "commit" and d.target_id == nodes[0]

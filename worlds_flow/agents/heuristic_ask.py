@@ -41,8 +41,11 @@ def ask(
     reasoner_id: str,
     max_requests: int = 12,
     per_candidate: int = 3,
+    context_ids: tuple[str, ...] = (),
 ) -> tuple[Request, ...]:
-    """Requests for the leading candidates (best first), capped at `max_requests`."""
+    """Requests for the leading candidates (best first), capped at `max_requests`. Context
+    objects (``context_ids``) of a target the map holds no instance of get a presence question."""
+    context = set(context_ids)
     out: list[Request] = []
 
     def add(object_id: str, question: str, concept: str | None, kind: str) -> None:
@@ -59,10 +62,15 @@ def ask(
         label = _label(sws, oid)
         obj = sws.get(oid)
         n_before = len(out)
+        unmapped = bool(interp.target_class and not obj.is_a(interp.target_class)
+                        and oid in context)
         if not interp.in_prior:
             vt = attrs.get("vehicle_type") or "car"
             concept = " ".join(w for w in (attrs.get("colour"), vt) if w)
             add(oid, f"Is there a {concept} in or at {label}?", concept, "visual")
+        elif unmapped:  # an unmapped pool sought at the house or garden it would be beside
+            concept = interp.concepts[0] if interp.concepts else interp.target
+            add(oid, f"Is there a {concept} in or beside {label}?", concept, "visual")
         else:
             if "contains" in attrs:  # "the parking area with the beige SUV"
                 c = attrs["contains"]

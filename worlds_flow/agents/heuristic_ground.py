@@ -37,6 +37,9 @@ CONTEXT_JITTER = 0.12
 TIE_MARGIN = 0.06
 _CONTEXT_CLASSES = ("parking", "road")
 _LOT_RELATIONS = ("in_parking_of", "inside", "on_top_of")
+# Target classes perception detects that maps often lack, and where they would be found.
+_DETECTABLE = ("swimming_pool", "tree", "pitch")
+_PLACE_CLASSES = ("building", "park", "grass")
 # Streets where cars stand at the kerb (not footways, paths, motorways or steps).
 _PARKABLE_ROADS = ("primary", "secondary", "tertiary", "residential", "unclassified",
                    "living_street", "service")
@@ -168,9 +171,18 @@ def ground(
             o.id for o in g.anchor_objects.get(a.phrase, ()))))
         if a.phrase in g.anchor_objects:
             grounded.append((read, g.anchor_objects[a.phrase]))
+    unmapped = False
     if interp.in_prior and interp.target_class is not None:
         pool = _target_pool(sws, interp, grounded, turns, radius_m, max_candidates)
-        scored = [_score_candidate(o, interp, grounded, sws, pool) for o in pool]
+        if grounded and interp.target_class in _DETECTABLE and not _near_any(pool, grounded,
+                                                                            radius_m):
+            # Pools, trees and courts are often unmapped (a pool in a back yard): with none
+            # mapped near the anchors, look for it at the places it would be in or beside.
+            unmapped = True
+            pool = _places_pool(sws, grounded, turns, radius_m, max_candidates)
+            scored = [_score_context(o, grounded, sws) for o in pool]
+        else:
+            scored = [_score_candidate(o, interp, grounded, sws, pool) for o in pool]
     else:
         pool = _context_pool(sws, grounded, turns, radius_m, max_candidates)
         scored = [_score_context(o, grounded, sws) for o in pool]
@@ -179,17 +191,37 @@ def ground(
     # a target the map cannot hold are near-equal guesses (any street or lot around the anchor
     # may hold the vehicle): a wider jitter makes each Reasoner lead with a different subset, so
     # K Reasoners cover more of the surroundings.
-    spread = CONTEXT_JITTER if not interp.in_prior else 0.02
+    spread = CONTEXT_JITTER if not interp.in_prior or unmapped else 0.02
     scored = [(s + rng.uniform(0.0, spread), o, why) for s, o, why in scored]
     scored.sort(key=lambda t: (-t[0], t[1].id))
     for s, o, why in scored[:max_candidates]:
         g.candidates.append(Candidate(object_id=o.id, score=round(max(0.0, min(1.0, s)), 4),
                                       justification=why))
-    if interp.in_prior:
+    if interp.in_prior and not unmapped:
         g.context_ids = []
     else:
         g.context_ids = [c.object_id for c in g.candidates]
     return g
+
+
+def _near_any(pool: Sequence[WorldObject], grounded, radius: float) -> bool:
+    return any(o.footprint.distance(objs[0].footprint) <= radius
+               for o in pool for _a, objs in grounded)
+
+
+def _places_pool(sws: StructuredWorldState,
+                 grounded: list[tuple[ParsedAnchor, list[WorldObject]]], turns: list[int],
+                 radius: float, cap: int) -> list[WorldObject]:
+    """Houses, gardens and grounds near the anchors: where an unmapped pool, tree or court is."""
+    pool: dict[str, WorldObject] = {}
+    for _a, objs in grounded:
+        for cls in _PLACE_CLASSES:
+            turns[0] += 1
+            for hit, _d in find_objects(sws, cls=cls, near=objs[0].id, within_m=radius,
+                                        limit=3 * cap):
+                if hit.id != objs[0].id:
+                    pool.setdefault(hit.id, hit)
+    return list(pool.values())
 
 
 def _target_pool(sws: StructuredWorldState, interp: Interpretation,

@@ -124,8 +124,8 @@ class HeuristicJudge:
         target_cls = next((r.interpretation.target_class for r in records
                            if r.interpretation.target_class), None)
         absent = any(not r.interpretation.in_prior for r in records)
-        if absent and target_cls:
-            for oid, add in self._seen_near_anchors(records, sws).items():
+        if target_cls:
+            for oid, add in self._seen_near_anchors(records, sws, target_cls).items():
                 o = sws.get(oid)
                 objs[oid] = o
                 score[oid] = score.get(oid, 0.0) + add
@@ -173,7 +173,7 @@ class HeuristicJudge:
                        f"(lead {lead:.2f}; {'confident' if confident else 'best available'})"))
 
     def _seen_near_anchors(self, records: Sequence[ReasonerRecord],
-                           sws: StructuredWorldState) -> dict[str, float]:
+                           sws: StructuredWorldState, target_cls: str) -> dict[str, float]:
         """Runtime nodes with every feature sought (type and colour per perception) that lie
         within the search radius of an anchor the Reasoners grounded: perception's own support
         for committing to a vehicle no verdict named (it was seen beside the object asked)."""
@@ -188,7 +188,7 @@ class HeuristicJudge:
         radius = self.cfg.search_radius_m
         out: dict[str, float] = {}
         for node in sws.runtime_objects():
-            if matching_spec(node, specs) is None:
+            if not node.is_a(target_cls) or matching_spec(node, specs) is None:
                 continue
             if any(a.footprint.distance(node.footprint) <= radius for a in anchors):
                 out[node.id] = round(W_SEEN * node.evidence.confidence, 4)

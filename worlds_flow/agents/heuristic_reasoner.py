@@ -72,7 +72,8 @@ class HeuristicReasoner:
                             for a in g.anchors)
             interp = interp.model_copy(update={"anchors": anchors})
             requests = ask(interp, anchors, tuple(cands), sws, reasoner_id=reasoner_id,
-                           max_requests=self.cfg.max_requests)
+                           max_requests=self.cfg.max_requests,
+                           context_ids=tuple(g.context_ids) if interp.in_prior else ())
             record = ReasonerRecord(
                 reasoner_id=reasoner_id, seed=seed, interpretation=interp,
                 candidates=tuple(cands), requests=requests,
