@@ -324,21 +324,8 @@ def config_from_dict(
 
 def load_config(path: str | Path, overrides: list[str] | None = None) -> MissionConfig:
     """Load a mission YAML; every error names the file and the YAML path."""
+    from worlds_flow.yaml_io import read_yaml
+
     p = Path(path)
-    if not p.is_file():
-        raise ConfigError(
-            f"config file {str(p)!r} not found",
-            where="CONFIG",
-            fix="pass a mission YAML such as configs/missions/helsinki_yellow_suv.yaml",
-        )
-    try:
-        doc = yaml.safe_load(p.read_text(encoding="utf-8"))
-    except yaml.YAMLError as e:
-        mark = getattr(e, "problem_mark", None)
-        where = f"{p}:{mark.line + 1}" if mark is not None else str(p)
-        raise ConfigError(
-            f"not valid YAML: {getattr(e, 'problem', e)}",
-            where=where,
-            fix="fix the YAML syntax at that line",
-        ) from None
+    doc = read_yaml(p, example="configs/missions/helsinki_yellow_suv.yaml")
     return config_from_dict(doc, source=str(p), overrides=overrides, base_dir=p.parent)

@@ -83,26 +83,9 @@ class AgentsConfig(BaseModel):
 
 def load_agents_config(path: str | Path) -> AgentsConfig:
     """An AgentsConfig from a YAML file (configs/models/*.yaml); errors name the key."""
-    import yaml
-    from pydantic import ValidationError
+    from worlds_flow.yaml_io import load_model
 
-    p = Path(path)
-    if not p.is_file():
-        raise ConfigError("no such agents config file", where=str(p),
-                          fix="pass e.g. configs/models/heuristic.yaml")
-    try:
-        doc = yaml.safe_load(p.read_text(encoding="utf-8")) or {}
-    except yaml.YAMLError as e:
-        raise ConfigError(f"not valid YAML: {e}", where=str(p)) from e
-    if not isinstance(doc, dict):
-        raise ConfigError("expected a mapping of AgentsConfig fields", where=str(p))
-    try:
-        return AgentsConfig.model_validate(doc)
-    except ValidationError as e:
-        err = e.errors()[0]
-        key = ".".join(str(x) for x in err["loc"])
-        raise ConfigError(err["msg"], where=f"{p}: {key}",
-                          fix="see worlds_flow.agents.base.AgentsConfig for the fields") from e
+    return load_model(path, AgentsConfig, section="agents", example="configs/models/heuristic.yaml")
 
 
 # --------------------------------------------------------------------------------------------

@@ -29,8 +29,7 @@ from multiprocessing import get_context
 from pathlib import Path
 from typing import Any, Literal
 
-import yaml
-from pydantic import BaseModel, ConfigDict, Field, ValidationError
+from pydantic import BaseModel, ConfigDict, Field
 
 from worlds_flow.errors import ConfigError, WorldsError
 from worlds_flow.eval.arms import ARMS, ArmSpec, resolve_arms, run_arm, run_id_for
@@ -63,26 +62,10 @@ class BenchConfig(BaseModel):
 
 
 def load_bench_config(path: str | Path) -> tuple[BenchConfig, Path]:
+    from worlds_flow.yaml_io import load_model
+
     p = Path(path)
-    if not p.is_file():
-        raise ConfigError(
-            f"bench config {p} not found",
-            where="CONFIG",
-            fix="pass a file such as configs/bench/synthetic.yaml",
-        )
-    try:
-        doc = yaml.safe_load(p.read_text(encoding="utf-8"))
-        cfg = BenchConfig.model_validate(doc)
-    except yaml.YAMLError as e:
-        raise ConfigError(f"not valid YAML: {e}", where=str(p), fix="fix the YAML syntax") from e
-    except ValidationError as e:
-        err = e.errors()[0]
-        loc = ".".join(str(x) for x in err["loc"]) or "(top level)"
-        raise ConfigError(
-            f"{loc}: {err['msg']}",
-            where=str(p),
-            fix="see worlds_flow/eval/suite.py BenchConfig for the keys",
-        ) from e
+    cfg = load_model(p, BenchConfig, example="configs/bench/synthetic.yaml")
     for a in cfg.arms:
         if a not in ARMS:
             raise ConfigError(

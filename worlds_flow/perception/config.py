@@ -7,8 +7,6 @@ from typing import Any, Literal
 
 from pydantic import BaseModel, ConfigDict, Field, model_validator
 
-from worlds_flow.errors import ConfigError
-
 
 class _Strict(BaseModel):
     model_config = ConfigDict(extra="forbid", frozen=True)
@@ -56,20 +54,11 @@ class PerceptionConfig(_Strict):
 
 
 def load_perception_config(path: str | Path) -> PerceptionConfig:
-    import yaml
-    from pydantic import ValidationError
+    """A PerceptionConfig from a YAML file (configs/perception/*.yaml); errors name the key."""
+    from worlds_flow.yaml_io import load_model
 
-    p = Path(path)
-    try:
-        doc: Any = yaml.safe_load(p.read_text()) or {}
-        return PerceptionConfig.model_validate(doc.get("perception", doc))
-    except (OSError, yaml.YAMLError) as e:
-        raise ConfigError(f"cannot read the perception config ({e})", where=str(p),
-                          fix="pass a readable YAML file") from e
-    except ValidationError as e:
-        err = e.errors()[0]
-        raise ConfigError(err["msg"], where=f"{p}: perception." + ".".join(
-            str(x) for x in err["loc"]), fix="see configs/perception/default.yaml") from e
+    return load_model(path, PerceptionConfig, section="perception",
+                      example="configs/perception/default.yaml")
 
 
 def make_observer(cfg: PerceptionConfig, prior: Any, scene: Any = None, contract: Any = None):

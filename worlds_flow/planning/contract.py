@@ -130,34 +130,18 @@ class Contract(_Strict):
         try:
             return cls.model_validate(data)
         except ValidationError as e:
-            err = e.errors()[0]
-            loc = ".".join(str(p) for p in err["loc"])
-            raise ConfigError(
-                err["msg"],
-                where=f"{where}:{loc}" if loc else where,
+            from worlds_flow.yaml_io import validation_error
+
+            raise validation_error(
+                e, where=where,
                 fix="see configs/contract/default.yaml for the keys, their meaning and defaults",
             ) from None
 
 
 def load_contract(path: str | Path | None = None) -> Contract:
     """The contract from a YAML file (None: the defaults, which default.yaml spells out)."""
-    import yaml
-
-    from worlds_flow.errors import ConfigError
+    from worlds_flow.yaml_io import load_model
 
     if path is None:
         return Contract()
-    p = Path(path)
-    if not p.is_file():
-        raise ConfigError(
-            f"contract file not found: {p}",
-            where=str(p),
-            fix="pass an existing YAML file, e.g. configs/contract/default.yaml",
-        )
-    try:
-        data = yaml.safe_load(p.read_text())
-    except yaml.YAMLError as e:
-        raise ConfigError(f"not valid YAML: {e}", where=str(p), fix="fix the YAML syntax") from None
-    if isinstance(data, dict) and "contract" in data and len(data) == 1:
-        data = data["contract"]
-    return Contract.from_mapping(data, where=str(p))
+    return load_model(path, Contract, section="contract", example="configs/contract/default.yaml")
