@@ -256,3 +256,28 @@ def test_an_unmapped_pool_is_sought_beside_the_houses_near_the_anchor(sws) -> No
     d = agents.judge.decide(instruction="x", records=[new], verdicts=[], sws=sws2, pass_index=0,
                             extensions_left=0)
     assert d.action == "commit" and d.target_id == nodes[0]
+
+
+def test_seeds_order_equally_plausible_candidates_differently() -> None:
+    """Three houses beside the shop, a few hundredths apart in score ("large": 100, 75, 50 m²):
+    each seed leads with its own one instead of every Reasoner probing the same; a house far
+    beyond the band never leads."""
+    from shapely.geometry import box
+
+    from tests.agents.conftest import FRAME, obj
+    from worlds_flow.sws.prior import PriorLayer
+    from worlds_flow.sws.state import StructuredWorldState
+
+    prior = PriorLayer.from_objects([
+        obj("osm:way/1", "shop", "bakery", box(0, 0, 20, 10), "Corner Bakery", shop="bakery"),
+        obj("osm:way/10", "building", "yes", box(0, 12, 10, 22), building="yes"),  # 100 m²
+        obj("osm:way/11", "building", "yes", box(12, 12, 22, 19.5), building="yes"),  # 75 m²
+        obj("osm:way/12", "building", "yes", box(-12, 0, -2, 5), building="yes"),  # 50 m²
+        obj("osm:way/13", "building", "yes", box(22, 0, 24, 2), building="yes"),  # 4 m²
+    ], FRAME, source="memory:terrace-world", content_hash="terraceworld01")
+    world = StructuredWorldState(prior)
+    text = "the large building next to Corner Bakery"
+    leads = {_plan(world, text, seed=s, max_requests=3)[0].candidates[0].object_id
+             for s in range(0, 8 * 7919, 7919)}
+    assert len(leads) >= 2 and leads <= {"osm:way/10", "osm:way/11", "osm:way/12"}
+    assert _plan(world, text, seed=7919)[0] == _plan(world, text, seed=7919)[0]

@@ -34,6 +34,7 @@ from worlds_flow.tools.sws import find_objects
 
 NAME_MIN_SCORE = 0.72
 CONTEXT_JITTER = 0.12
+TIE_BAND = 0.08
 TIE_MARGIN = 0.06
 _CONTEXT_CLASSES = ("parking", "road")
 _LOT_RELATIONS = ("in_parking_of", "inside", "on_top_of")
@@ -194,6 +195,7 @@ def ground(
     spread = CONTEXT_JITTER if not interp.in_prior or unmapped else 0.02
     scored = [(s + rng.uniform(0.0, spread), o, why) for s, o, why in scored]
     scored.sort(key=lambda t: (-t[0], t[1].id))
+    scored = _shuffle_ties(scored, rng)
     for s, o, why in scored[:max_candidates]:
         g.candidates.append(Candidate(object_id=o.id, score=round(max(0.0, min(1.0, s)), 4),
                                       justification=why))
@@ -202,6 +204,26 @@ def ground(
     else:
         g.context_ids = [c.object_id for c in g.candidates]
     return g
+
+
+def _shuffle_ties(scored: list[tuple[float, WorldObject, str]],
+                  rng: random.Random) -> list[tuple[float, WorldObject, str]]:
+    """Candidates within ``TIE_BAND`` of the best of their band are equally plausible on the map
+    (five houses that all pass "next to X"): the seed orders each band, so Reasoners lead with,
+    and ask about, different members instead of all probing the same few. Bands keep their
+    order, so a clearly better candidate still leads every Reasoner."""
+    out: list[tuple[float, WorldObject, str]] = []
+    i = 0
+    while i < len(scored):
+        top = scored[i][0]
+        j = i
+        while j < len(scored) and scored[j][0] >= top - TIE_BAND:
+            j += 1
+        band = scored[i:j]
+        rng.shuffle(band)
+        out.extend(band)
+        i = j
+    return out
 
 
 def _near_any(pool: Sequence[WorldObject], grounded, radius: float) -> bool:
