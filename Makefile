@@ -1,5 +1,5 @@
 # The two commands of the README:  `make demo`  runs a mission on the embedded default,
-# `make test`  runs the test suite. Both create .venv and install what they need.
+# `make test`  runs ruff and the test suite. Both create .venv and install what they need.
 PY ?= python3
 VENV := .venv
 BIN := $(VENV)/bin
@@ -27,6 +27,7 @@ demo: $(STAMP)
 	$(BIN)/worlds run configs/missions/helsinki_yellow_suv.yaml
 
 test: $(TEST_STAMP)
+	$(BIN)/ruff check .
 	$(BIN)/python -m pytest -q
 
 lint: $(STAMP)
