@@ -10,13 +10,14 @@ error handed back to the agent (a tool message in the `llm` backend), never stor
 
 from __future__ import annotations
 
+import functools
 import threading
 import time
-from collections.abc import Iterator, Sequence
+from collections.abc import Callable, Iterator, Sequence
 from contextlib import contextmanager
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import TYPE_CHECKING, Literal, Protocol, runtime_checkable
+from typing import TYPE_CHECKING, Any, Literal, Protocol, TypeVar, runtime_checkable
 
 import numpy as np
 from pydantic import BaseModel, ConfigDict, Field
@@ -152,6 +153,23 @@ class RoleUsage:
     latency_s: float = 0.0
     tool_calls: int = 0
     invalid_replies: int = 0
+
+
+F = TypeVar("F", bound=Callable[..., Any])
+
+
+def timed_role(role: str) -> Callable[[F], F]:
+    """Method decorator: count one request of ``role`` and its wall time on ``self.usage``."""
+
+    def wrap(method: F) -> F:
+        @functools.wraps(method)
+        def timed_method(self: Any, *args: Any, **kwargs: Any) -> Any:
+            with self.usage.timed(role):
+                return method(self, *args, **kwargs)
+
+        return timed_method  # type: ignore[return-value]
+
+    return wrap
 
 
 @dataclass

@@ -31,7 +31,7 @@ import numpy as np
 import shapely
 from shapely.geometry.base import BaseGeometry
 
-from worlds_flow.agents.base import Usage
+from worlds_flow.agents.base import Usage, timed_role
 from worlds_flow.perception import lexicon, regions
 from worlds_flow.records import Observation, Outcome, Request, Verdict
 from worlds_flow.sws.relations import HALF_WIDTH_M
@@ -98,24 +98,8 @@ class HeuristicExaminer:
     def __init__(self, usage: Usage | None = None) -> None:
         self.usage = usage or Usage()
 
+    @timed_role("examiner")
     def grade(
-        self,
-        *,
-        instruction: str,
-        object_id: str,
-        requests: Sequence[Request],
-        sws: StructuredWorldState,
-        observation: Observation,
-        image: np.ndarray,
-        detections: Sequence[tuple[str, Detection]],
-        memory: Sequence[Verdict],
-    ) -> list[Verdict]:
-        with self.usage.timed("examiner"):
-            return self._grade(instruction=instruction, object_id=object_id, requests=requests,
-                               sws=sws, observation=observation, image=image,
-                               detections=detections, memory=memory)
-
-    def _grade(
         self,
         *,
         instruction: str,

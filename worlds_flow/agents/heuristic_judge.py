@@ -25,7 +25,7 @@ import math
 from collections import defaultdict
 from collections.abc import Sequence
 
-from worlds_flow.agents.base import AgentsConfig, Usage
+from worlds_flow.agents.base import AgentsConfig, Usage, timed_role
 from worlds_flow.agents.heuristic_reasoner import matching_spec, sought_specs
 from worlds_flow.errors import UnknownIdError
 from worlds_flow.records import Candidate, JudgeDecision, Outcome, ReasonerRecord, Verdict
@@ -84,23 +84,8 @@ class HeuristicJudge:
         self.cfg = cfg
         self.usage = usage or Usage()
 
+    @timed_role("judge")
     def decide(
-        self,
-        *,
-        instruction: str,
-        records: Sequence[ReasonerRecord],
-        verdicts: Sequence[Verdict],
-        sws: StructuredWorldState,
-        pass_index: int,
-        extensions_left: int,
-        tighter: bool = False,
-    ) -> JudgeDecision:
-        with self.usage.timed("judge"):
-            return self._decide(instruction=instruction, records=records, verdicts=verdicts,
-                                sws=sws, pass_index=pass_index, extensions_left=extensions_left,
-                                tighter=tighter)
-
-    def _decide(
         self,
         *,
         instruction: str,
