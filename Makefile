@@ -9,7 +9,7 @@ TEST_STAMP := $(VENV)/.installed-test
 # random model), MiniLM concept routing, Ray executor. `make demo` needs none of them.
 TEST_EXTRAS := dev,llm,sam3,embed,ray
 
-.PHONY: demo test lint install clean
+.PHONY: demo test lint install clean system-deps
 
 $(STAMP): pyproject.toml
 	$(PY) -m venv $(VENV)
@@ -26,7 +26,11 @@ install: $(STAMP)
 demo: $(STAMP)
 	$(BIN)/worlds run configs/missions/helsinki_yellow_suv.yaml
 
-test: $(TEST_STAMP)
+# Real peers from Debian (.ci/system-packages.txt), installed when root; their tests skip otherwise.
+system-deps:
+	@bash .ci/install-system-packages
+
+test: $(TEST_STAMP) system-deps
 	$(BIN)/ruff check .
 	$(BIN)/python -m pytest -q
 
