@@ -94,10 +94,62 @@ class Candidate(Record):
     justification: str
 
 
+# The relation vocabulary of `Anchor.relation` (how the target stands to the anchor). Viewer-frame
+# relations (left_of, right_of, in_front_of, behind, facing) have no absolute frame from above:
+# grounding reads them as "next to" unless a frame is stated. ``between`` and ``across_from`` may
+# carry a second object (`Anchor.second`): between A and B; across the street B from A.
+RELATIONS: tuple[str, ...] = (
+    "near", "next_to", "next_door", "inside", "contains", "on_top_of", "on_side_of", "along",
+    "at_end_of", "at_corner_of", "in_front_of", "behind", "facing", "across_from", "between",
+    "left_of", "right_of", "under", "attached_to", "in_parking_of",
+    "north_of", "south_of", "east_of", "west_of",
+    "northeast_of", "northwest_of", "southeast_of", "southwest_of",
+)
+# Keys of `Interpretation.attributes` (values are strings; colours are lexicon palette or family
+# names, several colours of one surface joined by " and ": "brown and gray").
+ATTRIBUTE_KEYS: tuple[str, ...] = (
+    "colour", "roof_colour", "wall_colour", "roof_shape", "material", "levels", "size", "shape",
+    "vehicle_type", "contains", "context",
+)
+SUPERLATIVE_KINDS: tuple[str, ...] = (
+    "closest_to", "farthest_from", "largest", "smallest", "tallest", "lowest", "longest",
+    "shortest", "widest", "narrowest",
+)
+
+
 class Anchor(Record):
+    """A map object (or visual context) that locates the target, and how the target relates to it.
+
+    ``named`` anchors carry a proper name to match against OSM names ("Priory Road", "St. John's
+    Road"); generic ones a class ("the parking lot" -> parking). ``second`` is the other object of
+    a two-place relation ("between A and B", "across B from A")."""
+
     phrase: str
-    relation: str | None = None  # next_to | inside | contains | north_of ... | near | on_top_of
+    relation: str | None = None  # one of RELATIONS
     object_ids: tuple[str, ...] = ()
+    named: bool = False
+    cls: str | None = None  # SWS class of the anchor (road, building, ...), when the words say it
+    subtype: str | None = None
+    second: Anchor | None = None
+
+
+class Superlative(Record):
+    """"the one closest to A", "the larger of the two", "the tallest": a predicate over the
+    candidate set, not over one candidate. ``anchor`` indexes `Interpretation.anchors`."""
+
+    kind: str  # one of SUPERLATIVE_KINDS
+    anchor: int | None = None
+
+
+class Ordinal(Record):
+    """"the third house from the left", "2 houses to the right of A", "the 8th row": the n-th
+    ``unit`` counted from ``side`` (left | right | top | bottom | north | ... | anchor) or from
+    the anchor ``anchor`` (an index into `Interpretation.anchors`)."""
+
+    n: int = Field(ge=1)
+    unit: str | None = None  # house | building | car | row | column | ...
+    side: str | None = None
+    anchor: int | None = None
 
 
 class Interpretation(Record):
@@ -106,11 +158,14 @@ class Interpretation(Record):
     target: str
     target_class: str | None = None
     target_subtype: str | None = None
-    attributes: dict[str, str] = Field(default_factory=dict)
+    attributes: dict[str, str] = Field(default_factory=dict)  # keys: ATTRIBUTE_KEYS
     anchors: tuple[Anchor, ...] = ()
     readings: tuple[str, ...] = ()
     concepts: tuple[str, ...] = ()
     in_prior: bool = True  # False when the target class is not in the map (e.g. a vehicle)
+    superlative: Superlative | None = None
+    ordinals: tuple[Ordinal, ...] = ()
+    count: int = Field(1, ge=1)  # "two buildings", "the six houses": how many objects are sought
 
 
 class EvidenceNote(Record):

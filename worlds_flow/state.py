@@ -27,17 +27,20 @@ from worlds_flow.records import (
     Interpretation,
     JudgeDecision,
     Observation,
+    Ordinal,
     Pose,
     ReasonerRecord,
     Request,
     Stop,
+    Superlative,
     Verdict,
     View,
 )
 from worlds_flow.sws.model import EvidenceSummary
 from worlds_flow.sws.runtime import RuntimeLayer, RuntimeNode
 
-STATE_SCHEMA_VERSION = 1
+STATE_SCHEMA_VERSION = 2
+# 2: Interpretation.superlative/ordinals/count, Anchor.named/cls/subtype/second (all defaulted).
 
 
 class _Rec(BaseModel):
@@ -151,6 +154,8 @@ STATE_TYPES: tuple[type[BaseModel], ...] = (
     Observation,
     Candidate,
     Anchor,
+    Superlative,
+    Ordinal,
     Interpretation,
     EvidenceNote,
     ReasonerRecord,
@@ -163,7 +168,13 @@ STATE_TYPES: tuple[type[BaseModel], ...] = (
 
 
 def _migrate(values: dict[str, Any], version: int) -> dict[str, Any]:
-    """Migrations from older schema versions (none yet: version 1 is the first)."""
+    """Migrations from older schema versions.
+
+    1 -> 2 only added defaulted fields to Interpretation and Anchor, so version-1 records
+    deserialise into the version-2 classes unchanged; only the version number moves."""
+    if version == 1:
+        values["schema_version"] = STATE_SCHEMA_VERSION
+        return values
     raise ConfigError(
         f"checkpointed state has schema_version {version}, this code reads {STATE_SCHEMA_VERSION}"
         " and has no migration for it",

@@ -111,3 +111,10 @@ def test_older_schema_version_is_refused_clearly() -> None:
         check_schema({"schema_version": 0, "run_id": "x"})
     with pytest.raises(ConfigError, match="plain dict"):
         check_schema({"schema_version": 1, "result": {"status": "committed"}})
+
+
+def test_version_1_state_migrates_to_current() -> None:
+    from worlds_flow.state import STATE_SCHEMA_VERSION
+
+    out = check_schema({"schema_version": 1, "run_id": "x"})
+    assert out["schema_version"] == STATE_SCHEMA_VERSION == 2

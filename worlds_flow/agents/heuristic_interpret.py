@@ -389,6 +389,7 @@ class ParsedAnchor:
     head_class: str | None = None  # SWS class of the anchor's head noun, if generic
     head_subtype: str | None = None
     vehicle: bool = False  # a neighbouring vehicle ("between a white car and ..."): visual context
+    second: ParsedAnchor | None = None  # the other object of "between A and B" / "across B from A"
 
 
 @dataclass
@@ -892,3 +893,18 @@ def interpret(text: str, *, seed: int = 0) -> tuple[Interpretation, Parse]:
         in_prior=p.in_prior,
     )
     return interp, p
+
+
+def _parsed_anchor(a: Anchor) -> ParsedAnchor:
+    return ParsedAnchor(phrase=a.phrase, relation=a.relation or "near", named=a.named,
+                        head_class=a.cls, head_subtype=a.subtype,
+                        second=None if a.second is None else _parsed_anchor(a.second))
+
+
+def parse_from_interpretation(interp: Interpretation) -> Parse:
+    """The Parse grounding consumes, rebuilt from any backend's reading (`agents.interpreter`)."""
+    return Parse(target=interp.target, target_class=interp.target_class,
+                 target_subtype=interp.target_subtype, attributes=dict(interp.attributes),
+                 colour_options=tuple(c for c in (interp.attributes.get("colour"),) if c),
+                 anchors=[_parsed_anchor(a) for a in interp.anchors],
+                 readings=list(interp.readings))
