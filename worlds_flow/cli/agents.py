@@ -141,10 +141,16 @@ def bench_interpret_cmd(
         "--file", help="descriptions JSON (default: ../shared/data/citynav/descriptions_dev.json)"
     )] = None,
     runs: Annotated[int, typer.Option("--runs", min=1, help="timing repetitions")] = 5,
+    gold: Annotated[str | None, typer.Option(
+        "--gold", help="gold readings of --file (default: the project's CityNav dev gold, "
+        "tests/fixtures/citynav_gold/gold_dev.json, when --file is the default)")] = None,
+    failures_out: Annotated[int, typer.Option(
+        "--show-failures", min=0, help="print this many wrong readings with their errors")] = 0,
     as_json: JsonOpt = False,
 ) -> None:
-    """Parse report of the heuristic Interpret on real CityNav descriptions: how many yield a target
-    class plus at least one anchor or attribute, what they contain, and parse time."""
+    """Field-level accuracy of the heuristic Interpret against hand-made gold readings of real
+    CityNav descriptions (target class, attributes, anchors, relations, whole reading), beside the
+    keyword baseline and the old strict-parse counter; and parse time."""
     from collections import Counter
 
     from worlds_flow import paths
@@ -165,6 +171,20 @@ def bench_interpret_cmd(
         texts = [str(it["description"]) if isinstance(it, dict) else str(it) for it in items]
     except (json.JSONDecodeError, KeyError, TypeError) as e:
         raise ConfigError(f"not a JSON list of descriptions: {e}", where=str(path)) from e
+    from worlds_flow.bench import interpret as bi
+
+    gold_path = Path(gold) if gold else (bi.default_gold_path() if file is None else None)
+    scored: dict[str, Any] = {}
+    wrong: list[str] = []
+    if gold_path is not None:
+        readings = bi.load_gold(gold_path, texts)
+        for name, reader in (("heuristic", bi.heuristic_reading),
+                             ("keyword_baseline", bi.keyword_reading)):
+            sc, n_crash = bi.score_reader(reader, texts, readings)
+            scored[name] = {**bi.summarise(sc), "crashes": n_crash,
+                            "failure_classes": bi.failure_classes(sc)}
+            if name == "heuristic":
+                wrong = [f"#{x.index}: " + "; ".join(x.errors) for x in sc if not x.whole]
     classes: Counter[str] = Counter()
     relations: Counter[str] = Counter()
     n_parsed = n_anchor = n_named = n_attr = n_target = n_both = crashes = 0
@@ -210,7 +230,8 @@ def bench_interpret_cmd(
            "keyword_baseline_parsed": base,
            "parse_ms_p50": round(med * 1000, 3), "baseline_ms_p50": round(bmed * 1000, 3),
            "time_ratio_vs_baseline": round(med / bmed, 1) if bmed > 0 else None,
-           "not_parsed_examples": failures}
+           "not_parsed_examples": failures, "gold": str(gold_path) if gold_path else None,
+           "scores": scored, "wrong_readings": wrong}
     if as_json:
         typer.echo(json.dumps(doc, indent=2, ensure_ascii=False))
         return
@@ -226,3 +247,33 @@ def bench_interpret_cmd(
                f"(baseline {bmed * 1000:.3f} ms, ratio {med / bmed if bmed else float('nan'):.1f})")
     for f in failures:
         typer.echo(f"  not parsed: {f}")
+    if scored:
+        _print_scores(scored, n_parsed, base, n)
+        for w in wrong[:failures_out]:
+            typer.echo(f"  wrong {w}")
+
+
+_SCORE_ROWS = (("whole reading correct", "whole_reading"), ("target class", "target_class"),
+               ("attribute precision", "attribute_precision"),
+               ("attribute recall", "attribute_recall"),
+               ("anchor precision", "anchor_precision"), ("anchor recall", "anchor_recall"),
+               ("relation accuracy", "relation_accuracy"),
+               ("superlative accuracy", "superlative_accuracy"),
+               ("ordinal precision", "ordinal_precision"), ("ordinal recall", "ordinal_recall"),
+               ("count accuracy", "count_accuracy"))
+
+
+def _print_scores(scored: dict[str, Any], n_parsed: int, base: int, n: int) -> None:
+    def pct(v: float | None) -> str:
+        return "   -" if v is None else f"{100 * v:5.1f} %"
+
+    typer.echo(f"\nagainst the gold readings ({n} descriptions):")
+    typer.echo(f"  {'field':<24} {'heuristic':>10} {'keyword':>10}")
+    h, k = scored["heuristic"], scored["keyword_baseline"]
+    for label, key in _SCORE_ROWS:
+        typer.echo(f"  {label:<24} {pct(h[key]):>10} {pct(k[key]):>10}")
+    typer.echo(f"  {'old strict-parse counter':<24} {pct(n_parsed / max(1, n)):>10} "
+               f"{pct(base / max(1, n)):>10}")
+    typer.echo(f"  crashes: heuristic {h['crashes']}, keyword {k['crashes']}")
+    typer.echo("  heuristic failure classes (readings): " + ", ".join(
+        f"{c} {v}" for c, v in h["failure_classes"].items()))
