@@ -6,8 +6,9 @@ BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed
 TEST_STAMP := $(VENV)/.installed-test
 # The tests exercise the optional adapters too: LLM backend (scripted chat model), SAM 3 (tiny
-# random model), MiniLM concept routing, Ray executor. `make demo` needs none of them.
-TEST_EXTRAS := dev,llm,sam3,embed,ray
+# random model), MiniLM concept routing, Ray executor, the HTML report in chromium (selenium),
+# LangGraph Studio's `langgraph dev` server. `make demo` needs none of them.
+TEST_EXTRAS := dev,llm,sam3,embed,ray,report,studio
 
 .PHONY: demo test lint install clean system-deps
 

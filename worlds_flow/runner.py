@@ -580,6 +580,12 @@ def inspect_run(run_id: str, *, history: bool = True) -> dict[str, Any]:
             e.get("error") for e in run.read_trace() if e.get("node") == "judge" and e.get("error")
         ],
         "result": run.result() or _jsonable(values.get("result")),
+        "start": _jsonable(values.get("start")),
+        "observations": _jsonable(values.get("observations") or []),
+        "runtime_nodes": _jsonable(list(rt.nodes) if (rt := values.get("runtime")) else []),
+        "finalize": next(
+            (e for e in reversed(run.read_trace()) if e.get("node") == "finalize"), None
+        ),
         "history": hist,
         "checkpoint_stats": stats,
         "trace_counts": dict(run.node_counts()),

@@ -12,7 +12,7 @@ import sys
 
 from worlds_flow.errors import WorldsError
 
-_COMMAND_MODULES = ("sws", "tour", "sensing", "agents", "flow", "evaluate")
+_COMMAND_MODULES = ("sws", "tour", "sensing", "agents", "flow", "evaluate", "report")
 
 
 def _load_commands():
