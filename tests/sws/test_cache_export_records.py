@@ -12,7 +12,7 @@ import shapely
 from worlds_flow import paths
 from worlds_flow.errors import QueryError, UnknownIdError
 from worlds_flow.sws import AgentRecordStore, StructuredWorldState, export_geojson, find, load_prior
-from worlds_flow.sws.cache import cache_path
+from worlds_flow.sws.cache import CacheWarning, cache_path
 from worlds_flow.sws.runtime import Detection, PerceptionWriter
 
 
@@ -44,7 +44,8 @@ def test_cache_hit_and_miss(small_world_path: Path, tmp_path: Path) -> None:
     assert changed.stats["cache"] == "miss" and changed.get("osm:way/1").name == "Alpha Hall"  # type: ignore[union-attr]
     # a corrupt cache entry is a miss, not an error
     cache_path(first.content_hash).write_bytes(b"garbage")
-    assert load_prior(small_world_path).stats["cache"] == "miss"
+    with pytest.warns(CacheWarning, match="not usable"):
+        assert load_prior(small_world_path).stats["cache"] == "miss"
     assert load_prior(small_world_path, use_cache=False).stats["cache"] == "off"
 
 

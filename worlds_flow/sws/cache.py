@@ -1,72 +1,228 @@
 """On-disk cache of prior layers, keyed by content hash (file bytes, loader options, code version).
 
-One file per prior under `paths.cache_dir()`: ``prior-<hash[:32]>.pkl``, a pickle of plain columns
-(ids, classes, tags, names, WKB footprints in the local frame, centroids, relation CSR
-arrays, frame, stats). Columns rather than pickled shapely objects keep it compact and fast to
-load: footprints come
-back with one vectorised ``shapely.from_wkb``. Writes are atomic (temp file + rename); an unreadable
-or stale entry is a miss, never an error.
+One file per prior under `paths.cache_dir()`: ``prior-<hash[:32]>.wfp``, a data-only document:
+the magic line ``WFPRIOR2`` then one MessagePack map of plain values (strings, numbers, lists, maps,
+bytes): ids, classes, names, tags, WKB footprints in the local frame, and numpy arrays stored as
+(dtype, shape, raw bytes) for centroids, the relation CSR arrays and the name index. Reading it
+runs no code: the decoder refuses MessagePack extension types, every array's dtype must be one of
+a few plain numeric ones, and the document is checked field by field before anything is built.
+A cache directory anyone can write to can therefore at worst make a prior *wrong* for that hash,
+never run code; a corrupt, truncated, planted or other-format entry is a cache miss with a
+`CacheWarning`, and the loader rebuilds and overwrites it. (Format 1 was a pickle; those
+``prior-*.pkl`` files are never opened, and `prune` deletes them.)
+
+The cache is bounded: after each write, entries are removed least recently used first (a hit
+refreshes the entry's mtime) until the total is at most ``$WORLDS_CACHE_MAX_MB`` (default
+`DEFAULT_MAX_MB`). Writes are atomic (temp file + rename).
 """
 
 from __future__ import annotations
 
+import contextlib
 import os
-import pickle
 import tempfile
+import time
+import warnings
+from dataclasses import dataclass
+from itertools import chain
 from pathlib import Path
-from types import MappingProxyType
 from typing import Any
 
 import numpy as np
+import ormsgpack
 import shapely
 
 from worlds_flow import paths
+from worlds_flow.errors import ConfigError
 from worlds_flow.geo import LocalFrame
-from worlds_flow.sws.model import Provenance, WorldObject
+from worlds_flow.sws.model import prior_objects
+from worlds_flow.sws.names import NameIndex
 from worlds_flow.sws.prior import PriorLayer
-from worlds_flow.sws.relations import RelationIndex
+from worlds_flow.sws.relations import RELATIONS, RelationIndex
 
-CACHE_FORMAT = 1
+CACHE_FORMAT = 2
+MAGIC = b"WFPRIOR2\n"
+SUFFIX = ".wfp"
+DEFAULT_MAX_MB = 2048.0
+MAX_MB_ENV = "WORLDS_CACHE_MAX_MB"
+_DTYPES = frozenset({"<i8", "<i4", "<f8"})
+_STALE_TMP_S = 3600.0
+
+
+class CacheWarning(UserWarning):
+    """A cache entry could not be used (corrupt, planted, other format): it is rebuilt."""
+
+
+class _Bad(Exception):
+    """Why a cache document is refused."""
 
 
 def cache_path(content_hash: str) -> Path:
-    return paths.cache_dir() / f"prior-{content_hash[:32]}.pkl"
+    return paths.cache_dir() / f"prior-{content_hash[:32]}{SUFFIX}"
 
 
+def max_bytes() -> int:
+    """The cache bound in bytes, from ``$WORLDS_CACHE_MAX_MB`` (ConfigError when unparsable)."""
+    raw = os.environ.get(MAX_MB_ENV, "").strip()
+    if not raw:
+        return int(DEFAULT_MAX_MB * 1e6)
+    try:
+        mb = float(raw)
+    except ValueError:
+        mb = float("nan")
+    if not (mb >= 0 and mb != float("inf")):
+        raise ConfigError(
+            f"{MAX_MB_ENV}={raw!r} is not a size in MB",
+            where=MAX_MB_ENV,
+            fix=f"set it to a number of megabytes >= 0 (default {DEFAULT_MAX_MB:.0f}), or unset it",
+        )
+    return int(mb * 1e6)
+
+
+# --- arrays as plain data ---------------------------------------------------------------------
+def _enc(a: np.ndarray) -> dict[str, Any]:
+    a = np.ascontiguousarray(a)
+    dt = a.dtype.newbyteorder("<") if a.dtype.byteorder == ">" else a.dtype
+    code = np.dtype(dt).str
+    if code not in _DTYPES:
+        raise TypeError(f"cache arrays are {sorted(_DTYPES)}, not {code}")
+    return {"dtype": code, "shape": list(a.shape), "data": a.astype(dt, copy=False).tobytes()}
+
+
+def _dec(v: Any, name: str, *, ndim: int = 1) -> np.ndarray:
+    if not isinstance(v, dict) or set(v) != {"dtype", "shape", "data"}:
+        raise _Bad(f"array {name} is not a (dtype, shape, data) map")
+    dt, shape, data = v["dtype"], v["shape"], v["data"]
+    if dt not in _DTYPES:
+        raise _Bad(f"array {name} has dtype {dt!r}")
+    if (
+        not isinstance(shape, list)
+        or len(shape) != ndim
+        or not all(isinstance(s, int) and s >= 0 for s in shape)
+        or not isinstance(data, bytes)
+    ):
+        raise _Bad(f"array {name} has a bad shape or payload")
+    a = np.frombuffer(data, dtype=np.dtype(dt))
+    if a.size != int(np.prod(shape)):
+        raise _Bad(f"array {name} holds {a.size} values, not {shape}")
+    return a.reshape(shape)
+
+
+# --- write ------------------------------------------------------------------------------------
 def save(prior: PriorLayer) -> Path:
-    """Write ``prior`` under its content hash (atomic). Returns the file path."""
+    """Write ``prior`` under its content hash (atomic), then bound the cache. Returns the path."""
     rel = prior.relations
     assert isinstance(rel, RelationIndex)
     objs = prior.objects
-    payload: dict[str, Any] = {
+    ni = prior.name_index
+    arrays: dict[str, Any] = {"centroids": _enc(np.asarray(prior.centroids, dtype="<f8"))}
+    for r in RELATIONS:
+        ptr, idx = rel.csr[r]
+        arrays[f"{r}.ptr"] = _enc(ptr.astype("<i8"))
+        arrays[f"{r}.idx"] = _enc(idx.astype("<i4"))
+    arrays |= {
+        "names.pos": _enc(ni.pos.astype("<i8")),
+        "names.weights": _enc(ni.weight_arr.astype("<f8")),
+        "names.ntri": _enc(ni.ntri.astype("<i8")),
+        "names.post_ptr": _enc(ni.post_ptr.astype("<i8")),
+        "names.post_idx": _enc(ni.post_idx.astype("<i8")),
+    }
+    doc: dict[str, Any] = {
         "format": CACHE_FORMAT,
         "content_hash": prior.content_hash,
         "source": prior.source,
-        "bbox": prior.bbox_wgs84,
-        "frame": prior.frame.as_dict(),
+        "bbox": list(prior.bbox_wgs84) if prior.bbox_wgs84 else None,
+        "frame": {k: float(v) for k, v in prior.frame.as_dict().items()},
+        "stats": {k: v for k, v in prior.stats.items() if k not in ("cache", "load_s")},
         "ids": [o.id for o in objs],
         "cls": [o.cls for o in objs],
         "sub": [o.subtype for o in objs],
-        "also": [o.also for o in objs],
+        "also": [list(o.also) for o in objs],
         "names": [dict(o.names) for o in objs],
         "tags": [dict(o.tags) for o in objs],
-        "wkb": shapely.to_wkb(prior.footprints) if objs else np.zeros(0, dtype=object),
-        "centroids": prior.centroids,
-        "relations": rel.csr,
-        "stats": {k: v for k, v in prior.stats.items() if k not in ("cache", "load_s")},
+        "wkb": list(shapely.to_wkb(prior.footprints)) if objs else [],
+        "name_norms": list(ni.norms),
+        "name_tri": list(ni.tri_keys),
+        "arrays": arrays,
     }
+    blob = MAGIC + ormsgpack.packb(doc)
     target = cache_path(prior.content_hash)
     fd, tmp = tempfile.mkstemp(dir=target.parent, prefix=".prior-", suffix=".tmp")
     try:
         with os.fdopen(fd, "wb") as f:
-            pickle.dump(payload, f, protocol=pickle.HIGHEST_PROTOCOL)
+            f.write(blob)
         os.replace(tmp, target)
     except BaseException:
         Path(tmp).unlink(missing_ok=True)
         raise
+    prune(keep=target)
     return target
 
 
+# --- bound ------------------------------------------------------------------------------------
+@dataclass(frozen=True)
+class PruneReport:
+    kept: int
+    kept_bytes: int
+    removed: tuple[str, ...]
+    removed_bytes: int
+
+
+def entries() -> list[tuple[Path, int, float]]:
+    """Cache entries as (path, bytes, last use), most recently used first."""
+    out = []
+    for p in paths.cache_dir().glob(f"prior-*{SUFFIX}"):
+        try:
+            st = p.stat()
+        except OSError:
+            continue
+        out.append((p, st.st_size, st.st_mtime))
+    return sorted(out, key=lambda e: -e[2])
+
+
+def prune(limit: int | None = None, *, keep: Path | None = None) -> PruneReport:
+    """Remove least recently used entries until the cache holds at most ``limit`` bytes (default
+    `max_bytes`); ``keep`` (the entry just written) is never removed. Also removes format-1
+    pickles (never loaded) and temp files left by a crashed write."""
+    limit = max_bytes() if limit is None else limit
+    d = paths.cache_dir()
+    removed: list[str] = []
+    removed_bytes = 0
+    now = time.time()
+    stale = [*d.glob("prior-*.pkl")]
+    for t in d.glob(".prior-*.tmp"):
+        try:
+            if now - t.stat().st_mtime > _STALE_TMP_S:
+                stale.append(t)
+        except OSError:
+            continue
+    for p in stale:
+        try:
+            size = p.stat().st_size
+            p.unlink()
+        except OSError:
+            continue
+        removed.append(p.name)
+        removed_bytes += size
+    total = 0
+    kept = 0
+    for p, size, _ in entries():  # most recent first: keep while under the limit
+        if p == keep or total + size <= limit:
+            total += size
+            kept += 1
+            continue
+        try:
+            p.unlink()
+        except OSError:
+            total += size
+            kept += 1
+            continue
+        removed.append(p.name)
+        removed_bytes += size
+    return PruneReport(kept, total, tuple(removed), removed_bytes)
+
+
+# --- read -------------------------------------------------------------------------------------
 def prior_by_hash(content_hash: str) -> PriorLayer:
     """The cached prior a run refers to by its content hash (MapError when it is not cached)."""
     from worlds_flow.errors import MapError
@@ -84,59 +240,147 @@ def prior_by_hash(content_hash: str) -> PriorLayer:
 
 
 def load(content_hash: str) -> PriorLayer | None:
-    """The cached prior for ``content_hash``, or None (absent, unreadable, other format)."""
+    """The cached prior for ``content_hash``, or None: absent (silently) or unusable (with a
+    `CacheWarning` that says why)."""
     from worlds_flow.sws.osm import no_gc
 
-    with no_gc():
-        return _load(content_hash)
-
-
-def _load(content_hash: str) -> PriorLayer | None:
     p = cache_path(content_hash)
     try:
-        with p.open("rb") as f:
-            d = pickle.load(f)
-    except (OSError, pickle.UnpicklingError, EOFError, AttributeError, ValueError, ImportError):
+        blob = p.read_bytes()
+    except FileNotFoundError:
         return None
-    if (
-        not isinstance(d, dict)
-        or d.get("format") != CACHE_FORMAT
-        or d.get("content_hash") != content_hash
-    ):
-        return None
-    geoms = shapely.from_wkb(d["wkb"]) if len(d["ids"]) else np.zeros(0, dtype=object)
-    cents = d["centroids"].tolist()
-    ids, cls, sub, also, names, tags = (
-        d["ids"],
-        d["cls"],
-        d["sub"],
-        d["also"],
-        d["names"],
-        d["tags"],
-    )
-    prior_ = Provenance.PRIOR
-    objects = tuple(
-        WorldObject(
-            id=ids[i],
-            cls=cls[i],
-            subtype=sub[i],
-            footprint=geoms[i],
-            names=MappingProxyType(names[i]),
-            tags=MappingProxyType(tags[i]),
-            provenance=prior_,
-            also=also[i],
-            centroid_xy=(cents[i][0], cents[i][1]),
+    except OSError as e:
+        warnings.warn(
+            f"prior cache entry {p} is unreadable ({e}); rebuilding", CacheWarning, stacklevel=2
         )
-        for i in range(len(ids))
-    )
+        return None
+    try:
+        with no_gc():
+            prior = _from_blob(blob, content_hash)
+    except Exception as e:  # a corrupt or planted entry must never stop a run: it is a miss
+        warnings.warn(
+            f"prior cache entry {p} is not usable ({e}); rebuilding", CacheWarning, stacklevel=2
+        )
+        return None
+    with contextlib.suppress(OSError):
+        os.utime(p)  # last use, for the LRU bound
+    return prior
+
+
+def _types(items: Any) -> set[type]:
+    return set(map(type, items))
+
+
+def _strs(v: Any, name: str, n: int | None, *, none_ok: bool = False) -> list[Any]:
+    """A list of ``n`` strings (type checks run in C: map/set, no per-item Python)."""
+    if not isinstance(v, list) or (n is not None and len(v) != n):
+        raise _Bad(f"{name} is not a list of {n} strings")
+    if not _types(v) <= ({str, type(None)} if none_ok else {str}):
+        raise _Bad(f"{name} holds something other than strings")
+    return v
+
+
+def _str_maps(v: Any, name: str, n: int) -> list[dict[str, str]]:
+    """A list of ``n`` str -> str maps."""
+    if not isinstance(v, list) or len(v) != n or not _types(v) <= {dict}:
+        raise _Bad(f"{name} is not a list of {n} maps")
+    if not _types(chain.from_iterable(v)) <= {str} or not _types(
+        chain.from_iterable(map(dict.values, v))
+    ) <= {str}:
+        raise _Bad(f"{name} holds something other than string maps")
+    return v
+
+
+def _from_blob(blob: bytes, content_hash: str) -> PriorLayer:
+    if not blob.startswith(MAGIC):
+        raise _Bad("not a worlds-flow prior (format 2) file")
+    d = ormsgpack.unpackb(blob[len(MAGIC) :])  # refuses extension types: data only
+    if not isinstance(d, dict) or d.get("format") != CACHE_FORMAT:
+        raise _Bad("other cache format")
+    if d.get("content_hash") != content_hash:
+        raise _Bad("entry belongs to another content hash")
+    ids = _strs(d.get("ids"), "ids", None)
+    n = len(ids)
+    cls = _strs(d.get("cls"), "cls", n)
+    sub = _strs(d.get("sub"), "sub", n, none_ok=True)
+    also_raw = d.get("also")
+    if not isinstance(also_raw, list) or len(also_raw) != n or not _types(also_raw) <= {list}:
+        raise _Bad("also is not a list per object")
+    _strs(list(chain.from_iterable(also_raw)), "also", None)
+    also = list(map(tuple, also_raw))
+    names = _str_maps(d.get("names"), "names", n)
+    tags = _str_maps(d.get("tags"), "tags", n)
+    wkb = d.get("wkb")
+    if not isinstance(wkb, list) or len(wkb) != n or not _types(wkb) <= {bytes}:
+        raise _Bad("wkb is not a list of byte strings per object")
+    arrays = d.get("arrays")
+    if not isinstance(arrays, dict):
+        raise _Bad("no arrays")
+    cents = _dec(arrays.get("centroids"), "centroids", ndim=2)
+    if cents.shape != (n, 2):
+        raise _Bad("centroids do not match the objects")
+    csr: dict[str, tuple[np.ndarray, np.ndarray]] = {}
+    for r in RELATIONS:
+        ptr = _dec(arrays.get(f"{r}.ptr"), f"{r}.ptr")
+        idx = _dec(arrays.get(f"{r}.idx"), f"{r}.idx")
+        if (
+            ptr.size != n + 1
+            or (n and (ptr[0] != 0 or ptr[-1] != idx.size or np.any(np.diff(ptr) < 0)))
+            or (idx.size and (idx.min() < 0 or idx.max() >= n))
+        ):
+            raise _Bad(f"relation {r} arrays are inconsistent")
+        csr[r] = (ptr, idx)
+    names_index = _name_index(d, arrays, n)
+    frame_d = d.get("frame")
+    if not isinstance(frame_d, dict) or not all(
+        isinstance(k, str) and isinstance(v, float) for k, v in frame_d.items()
+    ):
+        raise _Bad("frame is not a map of numbers")
+    bbox = d.get("bbox")
+    if bbox is not None and (
+        not isinstance(bbox, list) or len(bbox) != 4 or not all(isinstance(v, float) for v in bbox)
+    ):
+        raise _Bad("bbox is not four numbers")
+    stats, source = d.get("stats"), d.get("source")
+    if not isinstance(stats, dict) or not isinstance(source, str):
+        raise _Bad("stats or source missing")
+    geoms = shapely.from_wkb(wkb) if n else np.zeros(0, dtype=object)
+    if n and np.any(shapely.is_missing(geoms)):
+        raise _Bad("a footprint is not valid WKB")
+    objects = prior_objects(ids, cls, sub, geoms, names, tags, also, cents.tolist())
     prior = PriorLayer(
         objects=objects,
-        frame=LocalFrame(**d["frame"]),
+        frame=LocalFrame(**frame_d),
         content_hash=content_hash,
-        source=d["source"],
-        bbox_wgs84=tuple(d["bbox"]) if d["bbox"] else None,
-        relations=RelationIndex(ids, d["relations"]),
-        stats=dict(d["stats"]),
+        source=source,
+        bbox_wgs84=tuple(bbox) if bbox else None,  # type: ignore[arg-type]
+        relations=RelationIndex(ids, csr),
+        stats=dict(stats),
     )
+    if len(prior._index) != n:  # noqa: SLF001 - duplicate ids
+        raise _Bad("ids are not unique")
     prior._cache["footprints"] = np.asarray(geoms, dtype=object)  # noqa: SLF001 - same package
+    prior._cache["name_index"] = names_index  # noqa: SLF001
     return prior
+
+
+def _name_index(d: dict[str, Any], arrays: dict[str, Any], n: int) -> NameIndex:
+    norms = _strs(d.get("name_norms"), "name_norms", None)
+    keys = _strs(d.get("name_tri"), "name_tri", None)
+    e = len(norms)
+    pos = _dec(arrays.get("names.pos"), "names.pos")
+    weights = _dec(arrays.get("names.weights"), "names.weights")
+    ntri = _dec(arrays.get("names.ntri"), "names.ntri")
+    ptr = _dec(arrays.get("names.post_ptr"), "names.post_ptr")
+    idx = _dec(arrays.get("names.post_idx"), "names.post_idx")
+    if (
+        pos.size != e
+        or weights.size != e
+        or ntri.size != e
+        or ptr.size != len(keys) + 1
+        or (keys and (ptr[0] != 0 or ptr[-1] != idx.size or np.any(np.diff(ptr) < 0)))
+        or (pos.size and (pos.min() < 0 or pos.max() >= n))
+        or (idx.size and (idx.min() < 0 or idx.max() >= e))
+    ):
+        raise _Bad("name index arrays are inconsistent")
+    return NameIndex(n, pos, norms, weights, ntri, keys, ptr, idx)

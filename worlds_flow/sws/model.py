@@ -10,8 +10,8 @@ they are listed here once. The OSM tag -> class mapping itself lives in `sws.cla
 
 from __future__ import annotations
 
-from collections.abc import Mapping
-from dataclasses import dataclass, field
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass, field, fields
 from enum import StrEnum
 from types import MappingProxyType
 
@@ -153,3 +153,51 @@ class ObjectSummary(BaseModel):
             area_m2=round(obj.area, 1),
             **extra,  # type: ignore[arg-type]
         )
+
+
+_EMPTY_ATTRIBUTES: Mapping[str, str | float] = MappingProxyType({})
+_FIELDS = tuple(f.name for f in fields(WorldObject))
+assert _FIELDS == (
+    "id", "cls", "subtype", "footprint", "names", "tags", "provenance", "evidence", "attributes",
+    "also", "centroid_xy",
+), "WorldObject fields changed: update prior_objects"  # fmt: skip
+
+
+def prior_objects(
+    ids: Sequence[str],
+    classes: Sequence[str],
+    subtypes: Sequence[str | None],
+    footprints: Sequence[BaseGeometry],
+    names: Sequence[Mapping[str, str]],
+    tags: Sequence[Mapping[str, str]],
+    also: Sequence[tuple[str, ...]],
+    centroids: Sequence[Sequence[float]],
+) -> tuple[WorldObject, ...]:
+    """Prior objects from aligned columns, equal to ``WorldObject(...)`` field by field but 3x
+    faster: the slots are set through their descriptors, skipping the frozen dataclass's
+    per-field ``object.__setattr__`` and default factories (a city has 10^4-10^5 objects, and
+    this is most of a warm cache load)."""
+    d = WorldObject.__dict__
+    s_id, s_cls, s_sub, s_fp, s_names, s_tags, s_prov, s_ev, s_attr, s_also, s_cent = (
+        d[f].__set__ for f in _FIELDS
+    )
+    new = object.__new__
+    prior, ev, attr = Provenance.PRIOR, NO_EVIDENCE, _EMPTY_ATTRIBUTES
+    out = []
+    append = out.append
+    for i in range(len(ids)):
+        o = new(WorldObject)
+        s_id(o, ids[i])
+        s_cls(o, classes[i])
+        s_sub(o, subtypes[i])
+        s_fp(o, footprints[i])
+        s_names(o, MappingProxyType(names[i]))
+        s_tags(o, MappingProxyType(tags[i]))
+        s_prov(o, prior)
+        s_ev(o, ev)
+        s_attr(o, attr)
+        s_also(o, also[i])
+        c = centroids[i]
+        s_cent(o, (c[0], c[1]))
+        append(o)
+    return tuple(out)

@@ -14,6 +14,7 @@ Pipeline (timings of each phase land in ``prior.stats["timings_s"]``):
 4. project: all coordinates at once through `LocalFrame.to_local` (ENU metres around the bbox
    centre), ``shapely.set_coordinates``.
 5. relations: `sws.relations.compute_relation_index` (bulk STRtree query).
+6. names: the name index (`sws.names.NameIndex`), cached with the prior so no query builds it.
 
 `load_prior` wraps this with the on-disk cache (`sws.cache`), keyed by the content hash of
 (file bytes, loader options, code version).
@@ -29,7 +30,6 @@ import time
 from collections.abc import Iterator
 from contextlib import contextmanager
 from pathlib import Path
-from types import MappingProxyType
 from typing import Any
 
 import numpy as np
@@ -44,7 +44,8 @@ from worlds_flow.sws.classify import (
     is_line_way,
     names_of,
 )
-from worlds_flow.sws.model import Provenance, WorldObject
+from worlds_flow.sws.model import prior_objects
+from worlds_flow.sws.names import NameIndex
 from worlds_flow.sws.prior import PriorLayer
 from worlds_flow.sws.relations import compute_relation_index, half_widths
 
@@ -438,26 +439,18 @@ def _build_prior(path: Path, bbox: BBox | None, *, content_hash: str) -> PriorLa
     alsos = [alsos[i] for i in k]
     tags = [tags[i] for i in k]
     cents = _centroids(geoms).tolist()
-    objects = tuple(
-        WorldObject(
-            id=ids[i],
-            cls=classes[i],
-            subtype=subs[i],
-            footprint=geoms[i],
-            names=MappingProxyType(names_of(tags[i])),
-            tags=MappingProxyType(tags[i]),
-            provenance=Provenance.PRIOR,
-            also=alsos[i],
-            centroid_xy=(cents[i][0], cents[i][1]),
-        )
-        for i in range(len(ids))
-    )
+    names = [names_of(d) for d in tags]
+    objects = prior_objects(ids, classes, subs, geoms, names, tags, alsos, cents)
     timings["objects"] = time.perf_counter() - t4
 
     t5 = time.perf_counter()
     hw = half_widths(classes, subs, geoms)
     relations = compute_relation_index(ids, geoms, hw)
     timings["relations"] = time.perf_counter() - t5
+
+    t6 = time.perf_counter()
+    name_index = NameIndex.build(names, len(objects))
+    timings["names"] = time.perf_counter() - t6
 
     by_class: dict[str, int] = {}
     for c in classes:
@@ -484,4 +477,5 @@ def _build_prior(path: Path, bbox: BBox | None, *, content_hash: str) -> PriorLa
         stats=stats,
     )
     prior._cache["footprints"] = geoms  # noqa: SLF001 - same package
+    prior._cache["name_index"] = name_index  # noqa: SLF001
     return prior

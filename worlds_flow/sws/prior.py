@@ -5,8 +5,8 @@ a run refers to it by `content_hash`. Nothing here changes after construction.
 
 Column arrays aligned with ``objects`` (centroids, areas, footprints, class masks) are kept beside
 the objects so Find / Inspect filter with numpy instead of looping over the city; the STRtree
-and the name index are built lazily on first use, so a warm load from the cache pays only for
-what it uses.
+is built lazily on first use, so a warm load from the cache pays only for what it uses; the name
+index is built with the prior and cached with it (`name_index`).
 """
 
 from __future__ import annotations
@@ -21,6 +21,7 @@ from shapely.strtree import STRtree
 
 from worlds_flow.geo import LocalFrame
 from worlds_flow.sws.model import WorldObject
+from worlds_flow.sws.names import NameIndex
 from worlds_flow.sws.relations import RELATIONS, RelationIndex
 
 __all__ = ["RELATIONS", "PriorLayer"]
@@ -89,6 +90,17 @@ class PriorLayer:
                 [o.footprint for o in self.objects], dtype=object
             )
         return g
+
+    @property
+    def name_index(self) -> NameIndex:
+        """Normalised names and trigram postings of every object (`sws.names`). The loader builds
+        it with the prior and the cache stores it; hand-built priors build it on first use."""
+        ix = self._cache.get("name_index")
+        if ix is None:
+            ix = self._cache["name_index"] = NameIndex.build(
+                (o.names for o in self.objects), len(self)
+            )
+        return ix
 
     @property
     def tree(self) -> STRtree:

@@ -28,8 +28,6 @@ Rules (documented, tested):
 from __future__ import annotations
 
 import math
-import re
-import unicodedata
 from collections.abc import Iterable, Mapping, Sequence
 
 import numpy as np
@@ -46,6 +44,7 @@ from worlds_flow.sws.model import (
     Provenance,
     WorldObject,
 )
+from worlds_flow.sws.names import NameIndex, normalize_name
 from worlds_flow.sws.prior import PriorLayer
 from worlds_flow.sws.relations import ADJACENT_GAP_M, RELATIONS, half_width
 from worlds_flow.sws.state import StructuredWorldState
@@ -53,115 +52,11 @@ from worlds_flow.sws.state import StructuredWorldState
 FIND_RELATIONS: tuple[str, ...] = (*RELATIONS, "near")
 _INVERSE = {"contains": "inside", "inside": "contains"}
 NEAR_M = 50.0
-FUZZY_MIN = 0.3
 ALL_CLASSES: tuple[str, ...] = tuple(dict.fromkeys(PRIOR_CLASSES + RUNTIME_CLASSES))
-_WORD = re.compile(r"[^\w]+", re.UNICODE)
 
 
-def normalize_name(s: str) -> str:
-    """Case-, accent- and punctuation-insensitive form of a name ("Café  Müller" -> "cafe muller",
-    "St Paul's" -> "st pauls")."""
-    d = unicodedata.normalize("NFKD", s)
-    d = "".join(ch for ch in d if not unicodedata.combining(ch)).casefold()
-    d = d.replace("'", "").replace("\u2019", "")  # St Paul's == St Pauls
-    return " ".join(_WORD.sub(" ", d).split())
-
-
-_FIELD_WEIGHT = {"ref": 0.95, "brand": 0.95, "operator": 0.85}
-
-
-def field_weight(key: str) -> float:
-    """How much a match on this name field counts: the object's own names 1, ref/brand 0.95,
-    operator and addr:* 0.85 (a road *operated by* St Paul's is not St Paul's)."""
-    if key.startswith("addr:"):
-        return 0.85
-    return _FIELD_WEIGHT.get(key, 1.0)
-
-
-def _trigrams(norm: str) -> set[str]:
-    p = f"  {norm} "
-    return {p[i : i + 3] for i in range(len(p) - 2)}
-
-
-class _NameIndex:
-    """Normalised names of every prior object, an exact map and trigram postings (built once)."""
-
-    def __init__(self, prior: PriorLayer) -> None:
-        pos: list[int] = []
-        norms: list[str] = []
-        weights: list[float] = []
-        for i, o in enumerate(prior.objects):
-            seen: dict[str, int] = {}
-            for key, v in o.names.items():
-                n = normalize_name(v)
-                if not n:
-                    continue
-                w = field_weight(key)
-                e = seen.get(n)
-                if e is None:
-                    seen[n] = len(norms)
-                    pos.append(i)
-                    norms.append(n)
-                    weights.append(w)
-                elif w > weights[e]:
-                    weights[e] = w
-        self.weights = weights
-        self.weight_arr = np.array(weights, dtype=float)
-        self.n_objects = len(prior)
-        self.pos = np.array(pos, dtype=np.int64)
-        self.norms = norms
-        self.exact: dict[str, list[int]] = {}
-        post: dict[str, list[int]] = {}
-        ntri = np.zeros(len(norms), dtype=np.int64)
-        for e, n in enumerate(norms):
-            self.exact.setdefault(n, []).append(e)
-            tris = _trigrams(n)
-            ntri[e] = len(tris)
-            for t in tris:
-                post.setdefault(t, []).append(e)
-        self.ntri = ntri
-        self.post = {t: np.array(v, dtype=np.int64) for t, v in post.items()}
-
-    def scores(self, query: str, fuzzy: bool) -> np.ndarray:
-        """Best name score per object position for ``query`` (0 = no match)."""
-        out = np.zeros(self.n_objects)
-        q = normalize_name(query)
-        if not q:
-            return out
-        for e in self.exact.get(q, ()):
-            p = int(self.pos[e])
-            out[p] = max(out[p], self.weights[e])
-        if not fuzzy or not self.norms:
-            return out
-        qt = _trigrams(q)
-        lists = [self.post[t] for t in qt if t in self.post]
-        if not lists:
-            return out
-        shared = np.bincount(np.concatenate(lists), minlength=len(self.norms))
-        # trigram similarity for every name at once
-        entry = 0.75 * 2.0 * shared / (len(qt) + self.ntri)
-        entry[entry < FUZZY_MIN] = 0.0
-        # word / substring matches need every inner trigram of the query: check only those
-        inner = {q[i : i + 3] for i in range(max(len(q) - 2, 0))} or {q}
-        qwords = set(q.split())
-        for e in np.flatnonzero(shared >= len(inner)).tolist():
-            n = self.norms[e]
-            if n == q:
-                entry[e] = 1.0
-            elif qwords <= set(n.split()):
-                entry[e] = 0.9
-            elif q in n:
-                entry[e] = 0.8
-        entry *= self.weight_arr
-        np.maximum.at(out, self.pos, entry)
-        return out
-
-
-def _name_index(prior: PriorLayer) -> _NameIndex:
-    ix = prior._cache.get("name_index")  # noqa: SLF001 - the prior's lazy column cache
-    if ix is None:
-        ix = prior._cache["name_index"] = _NameIndex(prior)  # noqa: SLF001
-    return ix
+def _name_index(prior: PriorLayer) -> NameIndex:
+    return prior.name_index
 
 
 def _tag_mask(prior: PriorLayer, key: str, value: str | None) -> np.ndarray:

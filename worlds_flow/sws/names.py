@@ -1,0 +1,158 @@
+"""The name index of a prior: normalised names of every object, an exact map and trigram postings.
+
+Built once with the prior (`sws.osm` builds it eagerly, `sws.cache` stores it as plain arrays), so
+the first name query of a run pays nothing. The scoring rule is documented in `sws.query`.
+"""
+
+from __future__ import annotations
+
+import re
+import unicodedata
+from collections.abc import Iterable, Mapping
+
+import numpy as np
+
+FUZZY_MIN = 0.3
+_WORD = re.compile(r"[^\w]+", re.UNICODE)
+_FIELD_WEIGHT = {"ref": 0.95, "brand": 0.95, "operator": 0.85}
+
+
+def normalize_name(s: str) -> str:
+    """Case-, accent- and punctuation-insensitive form of a name ("Café  Müller" -> "cafe muller",
+    "St Paul's" -> "st pauls")."""
+    d = unicodedata.normalize("NFKD", s)
+    d = "".join(ch for ch in d if not unicodedata.combining(ch)).casefold()
+    d = d.replace("'", "").replace("\u2019", "")  # St Paul's == St Pauls
+    return " ".join(_WORD.sub(" ", d).split())
+
+
+def field_weight(key: str) -> float:
+    """How much a match on this name field counts: the object's own names 1, ref/brand 0.95,
+    operator and addr:* 0.85 (a road *operated by* St Paul's is not St Paul's)."""
+    if key.startswith("addr:"):
+        return 0.85
+    return _FIELD_WEIGHT.get(key, 1.0)
+
+
+def trigrams(norm: str) -> set[str]:
+    p = f"  {norm} "
+    return {p[i : i + 3] for i in range(len(p) - 2)}
+
+
+class NameIndex:
+    """Name entries (one per distinct normalised name of an object) with trigram postings.
+
+    ``pos[e]`` is the object position of entry ``e``; postings are CSR arrays over the sorted
+    trigram list (``tri_keys``, ``post_ptr``, ``post_idx``), which is what the cache stores."""
+
+    def __init__(
+        self,
+        n_objects: int,
+        pos: np.ndarray,
+        norms: list[str],
+        weights: np.ndarray,
+        ntri: np.ndarray,
+        tri_keys: list[str],
+        post_ptr: np.ndarray,
+        post_idx: np.ndarray,
+    ) -> None:
+        self.n_objects = n_objects
+        self.pos = pos
+        self.norms = norms
+        self.weight_arr = weights
+        self.ntri = ntri
+        self.tri_keys = tri_keys
+        self.post_ptr = post_ptr
+        self.post_idx = post_idx
+        self._tri = {t: k for k, t in enumerate(tri_keys)}
+        self.exact: dict[str, list[int]] = {}
+        for e, n in enumerate(norms):
+            self.exact.setdefault(n, []).append(e)
+
+    @classmethod
+    def build(cls, names: Iterable[Mapping[str, str]], n_objects: int) -> NameIndex:
+        """From each object's name fields (aligned with the prior's objects)."""
+        pos: list[int] = []
+        norms: list[str] = []
+        weights: list[float] = []
+        for i, nm in enumerate(names):
+            seen: dict[str, int] = {}
+            for key, v in nm.items():
+                n = normalize_name(v)
+                if not n:
+                    continue
+                w = field_weight(key)
+                e = seen.get(n)
+                if e is None:
+                    seen[n] = len(norms)
+                    pos.append(i)
+                    norms.append(n)
+                    weights.append(w)
+                elif w > weights[e]:
+                    weights[e] = w
+        post: dict[str, list[int]] = {}
+        ntri = np.zeros(len(norms), dtype=np.int64)
+        for e, n in enumerate(norms):
+            tris = trigrams(n)
+            ntri[e] = len(tris)
+            for t in tris:
+                post.setdefault(t, []).append(e)
+        keys = sorted(post)
+        lens = np.array([len(post[k]) for k in keys], dtype=np.int64)
+        ptr = np.zeros(len(keys) + 1, dtype=np.int64)
+        np.cumsum(lens, out=ptr[1:])
+        idx = (
+            np.concatenate([np.array(post[k], dtype=np.int64) for k in keys])
+            if keys
+            else np.zeros(0, dtype=np.int64)
+        )
+        return cls(
+            n_objects,
+            np.array(pos, dtype=np.int64),
+            norms,
+            np.array(weights, dtype=float),
+            ntri,
+            keys,
+            ptr,
+            idx,
+        )
+
+    def postings(self, tri: str) -> np.ndarray | None:
+        k = self._tri.get(tri)
+        if k is None:
+            return None
+        return self.post_idx[self.post_ptr[k] : self.post_ptr[k + 1]]
+
+    def scores(self, query: str, fuzzy: bool) -> np.ndarray:
+        """Best name score per object position for ``query`` (0 = no match)."""
+        out = np.zeros(self.n_objects)
+        q = normalize_name(query)
+        if not q:
+            return out
+        for e in self.exact.get(q, ()):
+            p = int(self.pos[e])
+            out[p] = max(out[p], float(self.weight_arr[e]))
+        if not fuzzy or not self.norms:
+            return out
+        qt = trigrams(q)
+        lists = [pl for t in qt if (pl := self.postings(t)) is not None]
+        if not lists:
+            return out
+        shared = np.bincount(np.concatenate(lists), minlength=len(self.norms))
+        # trigram similarity for every name at once
+        entry = 0.75 * 2.0 * shared / (len(qt) + self.ntri)
+        entry[entry < FUZZY_MIN] = 0.0
+        # word / substring matches need every inner trigram of the query: check only those
+        inner = {q[i : i + 3] for i in range(max(len(q) - 2, 0))} or {q}
+        qwords = set(q.split())
+        for e in np.flatnonzero(shared >= len(inner)).tolist():
+            n = self.norms[e]
+            if n == q:
+                entry[e] = 1.0
+            elif qwords <= set(n.split()):
+                entry[e] = 0.9
+            elif q in n:
+                entry[e] = 0.8
+        entry *= self.weight_arr
+        np.maximum.at(out, self.pos, entry)
+        return out
