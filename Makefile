@@ -7,8 +7,9 @@ STAMP := $(VENV)/.installed
 TEST_STAMP := $(VENV)/.installed-test
 # The tests exercise the optional adapters too: LLM backend (scripted chat model), SAM 3 (tiny
 # random model), MiniLM concept routing, Ray executor, the HTML report in chromium (selenium),
-# LangGraph Studio's `langgraph dev` server. `make demo` needs none of them.
-TEST_EXTRAS := dev,llm,sam3,embed,ray,report,studio
+# LangGraph Studio's `langgraph dev` server, PostgreSQL checkpointer (against a real server from
+# .ci/system-packages.txt). `make demo` needs none of them.
+TEST_EXTRAS := dev,llm,sam3,embed,ray,report,studio,postgres
 
 .PHONY: demo test lint install clean system-deps
 

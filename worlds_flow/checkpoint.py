@@ -12,7 +12,7 @@ import json
 import sqlite3
 import zlib
 from collections.abc import Iterator
-from contextlib import contextmanager, suppress
+from contextlib import ExitStack, contextmanager, suppress
 from pathlib import Path
 from typing import Any
 
@@ -63,21 +63,57 @@ def sqlite_path(cfg: CheckpointConfig | None = None) -> Path:
     return runs_dir() / "checkpoints.sqlite"
 
 
+# pg_advisory_lock key of the schema set-up ("WRLD"): PostgresSaver.setup() reads the migration
+# version, then creates tables and inserts the version rows, with nothing held in between; workers
+# starting together on a fresh database both see version -1 and all but one fail on a duplicate key.
+PG_SETUP_LOCK = 0x57524C44
+
+
+def redact_dsn(dsn: str) -> str:
+    """The DSN with any password masked (for messages)."""
+    import re
+
+    dsn = re.sub(r"(://[^:/@]*:)[^@]*@", r"\1***@", dsn)
+    return re.sub(r"(password\s*=\s*)\S+", r"\1***", dsn)
+
+
+@contextmanager
+def _postgres_saver(dsn: str) -> Iterator[BaseCheckpointSaver]:
+    try:
+        import psycopg
+        from langgraph.checkpoint.postgres import PostgresSaver  # type: ignore[import-not-found]
+    except ImportError as e:
+        raise ConfigError(
+            "checkpoint.dsn names PostgreSQL but langgraph-checkpoint-postgres is missing",
+            where="checkpoint.dsn",
+            fix="pip install 'worlds-flow[postgres]', or remove checkpoint.dsn to use SQLite",
+        ) from e
+    with ExitStack() as stack:
+        try:
+            saver = stack.enter_context(PostgresSaver.from_conn_string(dsn))
+        except psycopg.OperationalError as e:
+            first = (str(e).strip().splitlines() or [type(e).__name__])[0]
+            raise ConfigError(
+                f"cannot connect to the PostgreSQL checkpointer {redact_dsn(dsn)}: {first}",
+                where="checkpoint.dsn",
+                fix="start the server or correct host, port, user and database in the DSN "
+                "(postgresql://USER@HOST:PORT/DB); give a password through PGPASSWORD or "
+                "~/.pgpass rather than in the config",
+            ) from None
+        saver.serde = flow_serde()
+        saver.conn.execute("SELECT pg_advisory_lock(%s)", (PG_SETUP_LOCK,))
+        try:
+            saver.setup()
+        finally:
+            saver.conn.execute("SELECT pg_advisory_unlock(%s)", (PG_SETUP_LOCK,))
+        yield saver
+
+
 @contextmanager
 def open_saver(cfg: CheckpointConfig | None = None) -> Iterator[BaseCheckpointSaver]:
     """A ready checkpointer (tables set up) for the duration of the block."""
     if cfg is not None and cfg.dsn:
-        try:
-            from langgraph.checkpoint.postgres import PostgresSaver  # type: ignore[import-not-found]
-        except ImportError as e:
-            raise ConfigError(
-                "checkpoint.dsn names PostgreSQL but langgraph-checkpoint-postgres is missing",
-                where="checkpoint.dsn",
-                fix="pip install 'worlds-flow[postgres]', or remove checkpoint.dsn to use SQLite",
-            ) from e
-        with PostgresSaver.from_conn_string(cfg.dsn) as saver:
-            saver.serde = flow_serde()
-            saver.setup()
+        with _postgres_saver(cfg.dsn) as saver:
             yield saver
         return
     from langgraph.checkpoint.sqlite import SqliteSaver
@@ -146,10 +182,16 @@ def decode_metadata(md: dict[str, Any]) -> dict[str, Any]:
 
 
 def checkpoint_stats(saver: BaseCheckpointSaver, thread_id: str) -> dict[str, int]:
-    """Rows and bytes of one thread in a SQLite checkpointer (for `worlds bench flow`)."""
+    """Rows and stored bytes of one thread (SQLite or PostgreSQL; -1 for other savers)."""
     conn = getattr(saver, "conn", None)
-    if not isinstance(conn, sqlite3.Connection):
-        return {"checkpoint_rows": -1, "write_rows": -1, "bytes": -1}
+    if isinstance(conn, sqlite3.Connection):
+        return _sqlite_stats(conn, thread_id)
+    if type(saver).__name__ == "PostgresSaver":
+        return _postgres_stats(saver, thread_id)
+    return {"checkpoint_rows": -1, "write_rows": -1, "bytes": -1}
+
+
+def _sqlite_stats(conn: sqlite3.Connection, thread_id: str) -> dict[str, int]:
     c_rows, c_bytes = conn.execute(
         "SELECT COUNT(*), COALESCE(SUM(LENGTH(checkpoint) + LENGTH(metadata)), 0) FROM checkpoints"
         " WHERE thread_id = ?",
@@ -163,4 +205,28 @@ def checkpoint_stats(saver: BaseCheckpointSaver, thread_id: str) -> dict[str, in
         "checkpoint_rows": int(c_rows),
         "write_rows": int(w_rows),
         "bytes": int(c_bytes) + int(w_bytes),
+    }
+
+
+def _postgres_stats(saver: Any, thread_id: str) -> dict[str, int]:
+    """PostgresSaver keeps channel values apart from the checkpoint (checkpoint_blobs, one row per
+    channel version), so its bytes are the three tables' stored sizes for the thread."""
+    with saver._cursor() as cur:
+        cur.execute(
+            "SELECT"
+            " (SELECT COUNT(*) FROM checkpoints WHERE thread_id = %(t)s) AS c_rows,"
+            " (SELECT COALESCE(SUM(pg_column_size(checkpoint) + pg_column_size(metadata)), 0)"
+            "    FROM checkpoints WHERE thread_id = %(t)s) AS c_bytes,"
+            " (SELECT COALESCE(SUM(pg_column_size(blob)), 0) FROM checkpoint_blobs"
+            "    WHERE thread_id = %(t)s) AS b_bytes,"
+            " (SELECT COUNT(*) FROM checkpoint_writes WHERE thread_id = %(t)s) AS w_rows,"
+            " (SELECT COALESCE(SUM(pg_column_size(blob)), 0) FROM checkpoint_writes"
+            "    WHERE thread_id = %(t)s) AS w_bytes",
+            {"t": thread_id},
+        )
+        row = cur.fetchone()
+    return {
+        "checkpoint_rows": int(row["c_rows"]),
+        "write_rows": int(row["w_rows"]),
+        "bytes": int(row["c_bytes"]) + int(row["b_bytes"]) + int(row["w_bytes"]),
     }

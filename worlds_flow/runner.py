@@ -311,6 +311,9 @@ def run_mission(
             )
         return resume(run_id, progress=progress, agents=agents)
     t0 = time.perf_counter()
+    if cfg.checkpoint.dsn:  # an unreachable server fails before a run folder (with its DSN) exists
+        with open_saver(cfg.checkpoint):
+            pass
     prior = _prior(cfg)
     run.create(
         cfg.to_yaml(),

@@ -1,5 +1,8 @@
 """Every state type through a real SqliteSaver on disk, read back in a fresh process: same class,
-same value (no silent plain dicts), with and without LANGGRAPH_STRICT_MSGPACK."""
+same value (no silent plain dicts), with and without LANGGRAPH_STRICT_MSGPACK.
+
+`write_samples` and `read_back_in_fresh_process` take any checkpointer config, so the PostgreSQL
+tests (tests/scale) run the same cases against a real server."""
 
 from __future__ import annotations
 
@@ -30,7 +33,7 @@ from worlds_flow.state import check_schema
 from pydantic import BaseModel
 
 want = sample_values()
-with open_saver(CheckpointConfig(path=sys.argv[1])) as saver:
+with open_saver(CheckpointConfig.model_validate_json(sys.argv[1])) as saver:
     got = compile_graph(saver).get_state({"configurable": {"thread_id": "roundtrip"}}).values
 check_schema(dict(got))
 
@@ -56,27 +59,33 @@ print("ROUNDTRIP-OK", len(want))
 """
 
 
-def _write(db: Path) -> None:
+def write_samples(ck: CheckpointConfig) -> None:
+    """One checkpoint holding a sample of every state type, in thread ``roundtrip``."""
     sys.path.insert(0, str(HERE))
     from samples import sample_values
 
-    with open_saver(CheckpointConfig(path=str(db))) as saver:
+    with open_saver(ck) as saver:
         g = compile_graph(saver)
         g.update_state({"configurable": {"thread_id": "roundtrip"}}, sample_values(),
                        as_node="finalize")
 
 
-@pytest.mark.parametrize("strict", ["true", "false"])
-def test_every_state_type_roundtrips_in_fresh_process(tmp_path: Path, strict: str) -> None:
-    db = tmp_path / "ck.sqlite"
-    _write(db)
+def read_back_in_fresh_process(ck: CheckpointConfig, strict: str) -> None:
+    """Load that checkpoint in a new interpreter and compare every value, class for class."""
     env = {**os.environ, "LANGGRAPH_STRICT_MSGPACK": strict}
-    out = subprocess.run([sys.executable, "-c", READER, str(db), str(HERE)], env=env,
+    out = subprocess.run([sys.executable, "-c", READER, ck.model_dump_json(), str(HERE)], env=env,
                          capture_output=True, text=True, timeout=120)
     assert out.returncode == 0, out.stderr[-3000:]
     assert "ROUNDTRIP-OK" in out.stdout
     assert "Deserializing unregistered type" not in out.stderr
     assert "Blocked deserialization" not in out.stderr
+
+
+@pytest.mark.parametrize("strict", ["true", "false"])
+def test_every_state_type_roundtrips_in_fresh_process(tmp_path: Path, strict: str) -> None:
+    ck = CheckpointConfig(path=str(tmp_path / "ck.sqlite"))
+    write_samples(ck)
+    read_back_in_fresh_process(ck, strict)
 
 
 def test_sample_covers_every_state_type() -> None:
