@@ -67,6 +67,7 @@ def sqlite_path(cfg: CheckpointConfig | None = None) -> Path:
 # version, then creates tables and inserts the version rows, with nothing held in between; workers
 # starting together on a fresh database both see version -1 and all but one fail on a duplicate key.
 PG_SETUP_LOCK = 0x57524C44
+PG_SETUP_TIMEOUT_S = 120.0
 
 
 def redact_dsn(dsn: str) -> str:
@@ -101,12 +102,33 @@ def _postgres_saver(dsn: str) -> Iterator[BaseCheckpointSaver]:
                 "~/.pgpass rather than in the config",
             ) from None
         saver.serde = flow_serde()
-        saver.conn.execute("SELECT pg_advisory_lock(%s)", (PG_SETUP_LOCK,))
-        try:
-            saver.setup()
-        finally:
-            saver.conn.execute("SELECT pg_advisory_unlock(%s)", (PG_SETUP_LOCK,))
+        _setup_serialised(saver, dsn)
         yield saver
+
+
+def _setup_serialised(saver: Any, dsn: str) -> None:
+    """PostgresSaver.setup() under the advisory lock. The lock is polled with the non-blocking
+    try-lock: a session blocked in pg_advisory_lock() holds a snapshot, and the migrations' CREATE
+    INDEX CONCURRENTLY (run by the lock holder) waits for every snapshot, a deadlock."""
+    import time
+
+    deadline = time.monotonic() + PG_SETUP_TIMEOUT_S
+    while not saver.conn.execute(
+        "SELECT pg_try_advisory_lock(%s) AS ok", (PG_SETUP_LOCK,)
+    ).fetchone()["ok"]:
+        if time.monotonic() > deadline:
+            raise ConfigError(
+                f"the checkpoint schema set-up on {redact_dsn(dsn)} did not finish in "
+                f"{PG_SETUP_TIMEOUT_S:.0f} s (another process holds advisory lock {PG_SETUP_LOCK})",
+                where="checkpoint.dsn",
+                fix="find the session holding it (SELECT pid FROM pg_locks WHERE locktype = "
+                "'advisory'), end that process and run again",
+            )
+        time.sleep(0.05)
+    try:
+        saver.setup()
+    finally:
+        saver.conn.execute("SELECT pg_advisory_unlock(%s)", (PG_SETUP_LOCK,))
 
 
 @contextmanager
