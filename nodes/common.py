@@ -21,10 +21,10 @@ from worlds_flow.sws.state import StructuredWorldState
 
 def ctx_of(runtime: Runtime[FlowContext] | Any) -> FlowContext:
     ctx = getattr(runtime, "context", None)
-    if not isinstance(ctx, FlowContext):
-        from worlds_flow.graph import studio_context
+    if not isinstance(ctx, FlowContext):  # a run the Agent Server (`langgraph dev`) started
+        from worlds_flow.studio import context_for
 
-        return studio_context()
+        return context_for(ctx)
     return ctx
 
 

@@ -14,7 +14,6 @@ Nodes live in ``worlds_flow.nodes`` (one module per stage); services come from t
 
 from __future__ import annotations
 
-import functools
 from typing import Any
 
 from langgraph.graph import END, START, StateGraph
@@ -67,8 +66,10 @@ def after_judge(state: FlowState) -> str:
     return "tour" if extends(state) else "finalize"
 
 
-def build_graph() -> StateGraph:
-    g = StateGraph(FlowState, context_schema=FlowContext)
+def build_graph(context_schema: type = FlowContext) -> StateGraph:
+    """``context_schema``: FlowContext for the runner; Studio's server passes its own small schema
+    (`worlds_flow.studio.StudioContext`) that the nodes turn into a FlowContext."""
+    g = StateGraph(FlowState, context_schema=context_schema)
     g.add_node("reason", reason)
     g.add_node("retain", retain)
     g.add_node("tour", tour)
@@ -92,29 +93,3 @@ def build_graph() -> StateGraph:
 
 def compile_graph(checkpointer: Any = None):
     return build_graph().compile(checkpointer=checkpointer, name="worlds")
-
-
-# --- LangGraph Studio / `langgraph dev` -----------------------------------------------------------
-DEFAULT_STUDIO_MISSION = "configs/missions/helsinki_yellow_suv.yaml"
-
-
-@functools.lru_cache(maxsize=1)
-def studio_context() -> FlowContext:
-    """Services for a graph opened by `langgraph dev` (no runner to inject them): built once from
-    $WORLDS_MISSION (default: the demo mission), with a run folder named 'studio'."""
-    import os
-
-    from worlds_flow.config import load_config
-    from worlds_flow.paths import REPO_ROOT
-    from worlds_flow.runfolder import RunFolder
-    from worlds_flow.runner import build_context
-
-    path = os.environ.get("WORLDS_MISSION", str(REPO_ROOT / DEFAULT_STUDIO_MISSION))
-    cfg = load_config(path)
-    return build_context(cfg, RunFolder("studio"))
-
-
-def studio_graph(config: Any = None):
-    """Graph factory named in langgraph.json (the server provides persistence). Runs started
-    there get their services from `studio_context` ($WORLDS_MISSION)."""
-    return compile_graph()

@@ -48,15 +48,12 @@ def test_retention_order_and_concept_cap() -> None:
 
 def test_langgraph_json_points_at_a_graph_factory(monkeypatch) -> None:
     spec = json.loads((REPO_ROOT / "langgraph.json").read_text())
-    path, name = spec["graphs"]["worlds"].split(":")
-    mod_spec = importlib.util.spec_from_file_location("studio_graph_mod", REPO_ROOT / path)
-    mod = importlib.util.module_from_spec(mod_spec)
-    mod_spec.loader.exec_module(mod)
-    graph = getattr(mod, name)()
+    module, name = spec["graphs"]["worlds"].split(":")
+    graph = getattr(importlib.import_module(module), name)()
     assert set(graph.get_graph().nodes) >= {"reason", "retain", "tour", "judge", "finalize"}
     # A run started the way Studio starts one: empty input, services from $WORLDS_MISSION.
     monkeypatch.setenv("WORLDS_MISSION", str(MISSION))
-    from worlds_flow.graph import studio_context
+    from worlds_flow.studio import studio_context
 
     studio_context.cache_clear()
     out = graph.invoke({"seed": 0}, {"recursion_limit": 200})
