@@ -66,3 +66,8 @@ class AgentError(WorldsError):
 
 class LinkError(WorldsError):
     """A MAVLink link was lost or a vehicle did not acknowledge a command."""
+
+
+class FlightError(WorldsError):
+    """A vehicle refused a command, or a safety rule (geofence, battery, leg timeout) stopped
+    the flight; the message names the command and the vehicle's own answer."""

@@ -1,0 +1,1 @@
+"""Flight settings and the ArduPilot SITL launcher (the real peer the actuator flies against)."""
