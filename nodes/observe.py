@@ -26,6 +26,9 @@ def observe(state: FlowState, runtime: Runtime[FlowContext]) -> dict[str, Any]:
     ctx.fault_hook(stop.index)
     ctx.count("observe")
     ref = f"p{stop.pass_index}s{stop.index}"
+    prepare = getattr(ctx.observer, "prepare_tour", None)
+    if prepare is not None:  # a flying observer checks the rest of the pass (geofence) first
+        prepare(state.stops[state.stop_cursor:])
     observation, image = ctx.observer.observe(stop.view, ref=ref, out_dir=ctx.run.images_dir)
     detections = []
     unsupported: list[str] = []

@@ -163,8 +163,10 @@ class MissionConfig(_Strict):
         return self.model_copy(update={"mission": self.mission.model_copy(update={"target": None})})
 
     def config_hash(self) -> str:
-        """sha256 over everything that changes decisions (not the checkpoint location)."""
-        doc = self.model_dump(mode="json", exclude={"checkpoint"})
+        """sha256 over everything that changes decisions (not the checkpoint location, nor the
+        vehicle URL: a resumed flight may reach the same vehicle another way)."""
+        doc = self.model_dump(mode="json", exclude={"checkpoint": True,
+                                                    "perception": {"mavlink": {"connect"}}})
         blob = json.dumps(doc, sort_keys=True, separators=(",", ":")).encode()
         return hashlib.sha256(blob).hexdigest()[:16]
 

@@ -28,6 +28,7 @@ from worlds_flow.checkpoint import checkpoint_stats, decode_metadata, open_saver
 from worlds_flow.config import MissionConfig, config_from_dict, load_config
 from worlds_flow.context import FlowContext
 from worlds_flow.errors import ConfigError, WorldsError
+from worlds_flow.flight.guard import flight_guard
 from worlds_flow.graph import compile_graph
 from worlds_flow.records import Pose
 from worlds_flow.runfolder import RunFolder, list_run_folders, render_run_map
@@ -152,7 +153,7 @@ def build_context(
     contract = cfg.contract.with_frame(prior.frame)
     pcfg = cfg.perception
     scene = scene_of(cfg, prior)
-    observer = make_observer(pcfg, prior, scene, contract)
+    observer = make_observer(pcfg, prior, scene, contract, run=run)
     segmenter = make_segmenter(pcfg)
     return FlowContext(
         cfg=policy,
@@ -309,7 +310,8 @@ def run_mission(
                 where="--run-id",
                 fix="pick a new run id, or `worlds resume` / `worlds fork` it",
             )
-        return resume(run_id, progress=progress, agents=agents)
+        return resume(run_id, progress=progress, agents=agents,
+                      connect=cfg.perception.mavlink.connect)
     t0 = time.perf_counter()
     if cfg.checkpoint.dsn:  # an unreachable server fails before a run folder (with its DSN) exists
         with open_saver(cfg.checkpoint):
@@ -346,7 +348,8 @@ def run_mission(
             f"(L={cfg.flow.reasoners.launched}, M={cfg.flow.reasoners.m}, "
             f"seed {cfg.flow.seed}, scene {cfg.mission.scene_seed})"
         )
-        _drive(graph, inp, config, ctx)
+        with flight_guard(ctx.observer):
+            _drive(graph, inp, config, ctx)
         return _finish(cfg, ctx, graph, run, t0, resumed=False)
 
 
@@ -364,9 +367,18 @@ def _load_run(run_id: str) -> tuple[RunFolder, MissionConfig]:
     return run, cfg
 
 
-def resume(run_id: str, *, progress=None, agents: Any = None) -> RunResult:
-    """Continue an interrupted run from its last checkpoint; a finished run is returned as is."""
+def resume(
+    run_id: str, *, progress=None, agents: Any = None, connect: str | None = None
+) -> RunResult:
+    """Continue an interrupted run from its last checkpoint; a finished run is returned as is.
+    ``connect``: the vehicle's URL now (observer mavlink), when it differs from the recorded one."""
     run, cfg = _load_run(run_id)
+    if connect:
+        cfg = config_from_dict(
+            cfg.model_dump(mode="json"),
+            source=str(run.config_path),
+            overrides=[f"perception.mavlink.connect={connect}"],
+        )
     stored = run.result()
     if stored is not None:
         r = RunResult.from_dict(stored)
@@ -403,7 +415,8 @@ def resume(run_id: str, *, progress=None, agents: Any = None) -> RunResult:
             "metadata": {**_meta(cfg, ctx, run_id, manifest.get("forked_from")), "resumed": True},
         }
         if snap.next:
-            _drive(graph, None, config, ctx)
+            with flight_guard(ctx.observer):
+                _drive(graph, None, config, ctx)
         return _finish(
             cfg, ctx, graph, run, t0, resumed=True, forked_from=manifest.get("forked_from")
         )
@@ -481,7 +494,8 @@ def fork(
             f"({', '.join(overrides or []) or 'no overrides'})"
         )
         config = {**_thread(new_id), "metadata": _meta(new_cfg, ctx, new_id, provenance)}
-        _drive(graph, None, config, ctx)
+        with flight_guard(ctx.observer):
+            _drive(graph, None, config, ctx)
         return _finish(new_cfg, ctx, graph, new, t0, resumed=False, forked_from=provenance)
 
 

@@ -12,7 +12,7 @@ import sys
 
 from worlds_flow.errors import WorldsError
 
-_COMMAND_MODULES = ("sws", "tour", "sensing", "agents", "flow", "evaluate", "report")
+_COMMAND_MODULES = ("sws", "tour", "sensing", "agents", "flow", "evaluate", "report", "fly")
 
 
 def _load_commands():

@@ -7,6 +7,8 @@ from typing import Any, Literal
 
 from pydantic import BaseModel, ConfigDict, Field, model_validator
 
+from worlds_flow.flight.config import FlightSettings
+
 
 class _Strict(BaseModel):
     model_config = ConfigDict(extra="forbid", frozen=True)
@@ -35,8 +37,10 @@ class Sam3Settings(_Strict):
 
 
 class PerceptionConfig(_Strict):
-    observer: Literal["synthetic", "geotiff"] = "synthetic"
+    observer: Literal["synthetic", "geotiff", "mavlink"] = "synthetic"
     geotiff_path: str | None = None
+    mavlink: FlightSettings = Field(FlightSettings(), description="observer: mavlink (the "
+                                    "synthetic scene rendered at the vehicle's reported pose)")
     segmenter: Literal["opencv", "sam3"] = "opencv"
     embed_routing: bool = Field(False, description="route free-text concepts to the lexicon with "
                                 "the packaged sentence-embedding model (extra `embed`)")
@@ -61,11 +65,21 @@ def load_perception_config(path: str | Path) -> PerceptionConfig:
                       example="configs/perception/default.yaml")
 
 
-def make_observer(cfg: PerceptionConfig, prior: Any, scene: Any = None, contract: Any = None):
-    """The observer the config names (synthetic needs the scene; geotiff the raster path)."""
+def make_observer(cfg: PerceptionConfig, prior: Any, scene: Any = None, contract: Any = None,
+                  run: Any = None):
+    """The observer the config names (synthetic needs the scene; geotiff the raster path;
+    mavlink a vehicle URL, and the run folder for its telemetry log and vehicle state)."""
     from worlds_flow.planning.contract import Contract
 
     contract = contract or Contract().with_frame(prior.frame)
+    if cfg.observer == "mavlink":
+        from worlds_flow.sim.scene import generate_scene
+        from worlds_flow.tools.mavlink.observer import FlightObserver
+
+        if scene is None:
+            scene = generate_scene(prior, 0, **cfg.scene.model_dump())
+        return FlightObserver(cfg.mavlink, prior, scene, contract, run=run,
+                              image_format=cfg.image_format)
     if cfg.observer == "geotiff":
         from worlds_flow.sim.observers import GeoTiffObserver
 

@@ -1,0 +1,151 @@
+"""A whole demo mission flown on ArduCopter SITL (home at the mission's start, speedup 20):
+in-flight perception commits like the synthetic run of the same mission; post-landing mode too;
+kill -9 of `worlds fly` mid-tour while SITL keeps flying, then `worlds resume` reconnects and
+continues from the next stop with the same decisions."""
+
+from __future__ import annotations
+
+import json
+import os
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import pytest
+
+from worlds_flow.config import load_config
+
+MISSION = "configs/missions/helsinki_yellow_suv.yaml"
+SPEEDUP = 20.0
+
+
+@pytest.fixture(scope="module")
+def sitl(sitl_factory):
+    from worlds_flow.flight.fly import mission_home
+
+    # a 10 Ah pack (copter.parm's 3.3 Ah lasts ~6 simulated minutes): a resume's start-up hover
+    # at speedup 20 costs a simulated minute or two
+    return sitl_factory(mission_home(load_config(MISSION)), SPEEDUP, {"BATT_CAPACITY": 10000})
+
+
+@pytest.fixture(scope="module")
+def synthetic(tmp_path_factory):
+    from worlds_flow.runner import run_mission
+
+    runs = tmp_path_factory.mktemp("synthetic-runs")
+    with pytest.MonkeyPatch.context() as mp:
+        mp.setenv("WORLDS_RUNS", str(runs))
+        return run_mission(MISSION, "synthetic")
+
+
+def _trace(run_dir: str | Path) -> list[dict]:
+    lines = (Path(run_dir) / "trace.jsonl").read_text().splitlines()
+    return [json.loads(ln) for ln in lines if ln.strip()]
+
+
+def _vehicle_state(url: str, *, fresh_battery: bool = False) -> dict:
+    """Armed/altitude as the vehicle reports them; ``fresh_battery``: a battery swap on the
+    ground (MAV_CMD_BATTERY_RESET), as a person does between flights (SITL drains its battery)."""
+    from worlds_flow.tools.mavlink.commands import Commander
+    from worlds_flow.tools.mavlink.link import MAV, Link
+
+    link = Link(url, connect_timeout_s=15).open()
+    try:
+        link.until(lambda t: t.position is not None, 5.0, wall_s=5.0)
+        state = {"armed": link.tel.armed, "alt": link.tel.rel_alt_m}
+        if fresh_battery and not link.tel.armed:
+            Commander(link).long(MAV.MAV_CMD_BATTERY_RESET, 0xFFFF, 100)
+            link.until(lambda t: t.battery_pct >= 99, 10.0, wall_s=5.0)
+        return state
+    finally:
+        link.close()
+
+
+@pytest.fixture(autouse=True)
+def _fresh_battery(sitl) -> None:
+    assert not _vehicle_state(sitl.url, fresh_battery=True)["armed"]
+
+
+def _same_decisions(a, b) -> None:
+    assert (a.status, a.target_id, a.via, a.passes, a.stops) == \
+        (b.status, b.target_id, b.via, b.passes, b.stops)
+    assert a.retained == b.retained
+    assert a.scoring["commit_success"] == b.scoring["commit_success"]
+
+
+def test_demo_mission_in_flight_commits_like_synthetic(sitl, synthetic) -> None:
+    from pymavlink import mavutil
+
+    from worlds_flow.flight.fly import fly
+
+    r, flight = fly(MISSION, connect=sitl.url, run_id="flown")
+    _same_decisions(r, synthetic)
+    run_dir = Path(r.run_dir)
+    assert (run_dir / "result.json").is_file() and (run_dir / "map.png").is_file()
+    legs = [e for e in _trace(run_dir) if e["node"] == "flight"]
+    assert [e["stop"] for e in legs] == list(range(r.stops))
+    assert all(e["mode"] == "in-flight" and e["arrival_error_m"] <= 2.0 for e in legs)
+    assert flight["end"] == "RTL and disarmed" and not flight["error"]
+    assert flight["arrival_error_m"]["n"] == r.stops
+    assert flight["commands"]["sent"]["MAV_CMD_NAV_TAKEOFF"] == 1
+    # images rendered at the reported pose: their georeference is the vehicle's, not the plan's
+    obs = [e for e in _trace(run_dir) if e["node"] == "observe"]
+    assert len(obs) == r.stops
+    log = mavutil.mavlink_connection(str(run_dir / "flight.tlog"))
+    n = 0
+    while log.recv_match(type="GLOBAL_POSITION_INT") is not None:
+        n += 1
+    assert n > 20
+    assert not _vehicle_state(sitl.url)["armed"]
+
+
+def test_post_landing_mode_flies_the_pass_then_perceives(sitl, synthetic) -> None:
+    from worlds_flow.flight.fly import fly
+
+    r, flight = fly(MISSION, connect=sitl.url, post_landing=True, run_id="post-landing")
+    _same_decisions(r, synthetic)
+    trace = _trace(r.run_dir)
+    nodes = [e["node"] for e in trace]
+    legs = [e for e in trace if e["node"] == "flight"]
+    assert len(legs) == r.stops and all(e["mode"] == "post-landing" for e in legs)
+    # the whole pass was flown and the vehicle landed before the first observation
+    assert nodes.index("flight_landed") < nodes.index("observe")
+    assert flight["commands"]["sent"]["MISSION_COUNT"] >= 1
+    assert not _vehicle_state(sitl.url)["armed"]
+
+
+def test_kill_9_mid_tour_then_resume_reconnects_and_finishes(sitl, synthetic, tmp_path) -> None:
+    env = {**os.environ, "WORLDS_KILL_AT_STOP": "1"}
+    worlds = [sys.executable, "-m", "worlds_flow"]
+    p = subprocess.run([*worlds, "fly", MISSION, "--connect", sitl.url, "--run-id", "killed",
+                        "-q"], env=env, capture_output=True, text=True, timeout=240)
+    assert p.returncode == -9, p.stderr[-2000:]
+    state = _vehicle_state(sitl.url)  # SITL kept flying: hovering at stop 0, armed
+    assert state["armed"] and state["alt"] > 5.0
+    runs = Path(os.environ["WORLDS_RUNS"])
+    vj = json.loads((runs / "killed" / "vehicle.json").read_text())
+    assert vj["last_reached"]["stop"] == 0 and vj["armed"] is True
+    env.pop("WORLDS_KILL_AT_STOP")
+    q = subprocess.run([*worlds, "resume", "killed", "--json"], env=env, capture_output=True,
+                       text=True, timeout=240)
+    assert q.returncode == 0, q.stderr[-2000:]
+    from worlds_flow.runner import RunResult
+
+    r = RunResult.from_dict(json.loads(q.stdout))
+    assert r.resumed
+    _same_decisions(r, synthetic)
+    trace = _trace(r.run_dir)
+    resumed = [e for e in trace if e["node"] == "flight_resume"]
+    assert len(resumed) == 1
+    assert resumed[0]["vehicle"]["armed"] and resumed[0]["vehicle"]["airborne"]
+    assert resumed[0]["last_reached"]["stop"] == 0
+    legs = [e["stop"] for e in trace if e["node"] == "flight"]
+    assert legs == [0, 1]  # stop 0 before the kill, then straight on to stop 1 (no re-takeoff)
+    end = [e for e in trace if e["node"] == "flight_end"]
+    assert end and end[-1]["end"] == "RTL and disarmed"
+    assert "MAV_CMD_NAV_TAKEOFF" not in end[-1]["commands"]["sent"]
+    deadline = time.monotonic() + 5
+    while time.monotonic() < deadline and _vehicle_state(sitl.url)["armed"]:
+        time.sleep(0.5)
+    assert not _vehicle_state(sitl.url)["armed"]

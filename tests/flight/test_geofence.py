@@ -1,0 +1,86 @@
+"""Geofence rules and the flight settings/launcher errors (no SITL needed)."""
+
+from __future__ import annotations
+
+import pytest
+from worlds_flow.tools.mavlink.geofence import Geofence
+
+from worlds_flow.errors import ConfigError, FlightError
+from worlds_flow.records import Stop, View
+
+FENCE = Geofence.from_extent((-100.0, -100.0, 100.0, 100.0), 10.0, 120.0)
+
+
+def _stop(i: int, x: float, y: float, alt: float) -> Stop:
+    return Stop(index=i, view=View(view_id=f"v{i}", x=x, y=y, alt=alt))
+
+
+def test_inside_tour_passes_and_boundary_counts_as_inside() -> None:
+    FENCE.check([_stop(0, 0, 0, 50), _stop(1, 100, -100, 10), _stop(2, -99, 99, 120)])
+
+
+def test_outside_and_altitude_violations_are_all_named() -> None:
+    with pytest.raises(FlightError) as e:
+        FENCE.check([_stop(0, 0, 0, 50), _stop(1, 150, 0, 50), _stop(2, 0, 0, 130),
+                     _stop(3, 0, 0, 5)])
+    msg = str(e.value)
+    assert "3 problem(s)" in msg
+    assert "v1 at (150, 0) m is outside" in msg
+    assert "v2 altitude 130 m" in msg and "v3 altitude 5 m" in msg
+    assert "nothing was armed" in msg
+
+
+def test_margin_shrinks_the_fence() -> None:
+    fence = Geofence.from_extent((-100.0, -100.0, 100.0, 100.0), 10.0, 120.0, margin_m=10.0)
+    assert fence.violations([View(view_id="a", x=95, y=0, alt=50)])
+    assert not fence.violations([View(view_id="b", x=85, y=0, alt=50)])
+
+
+def test_violating_tour_refused_before_connecting(demo_map) -> None:
+    """The flight observer checks the pass before it arms or even connects."""
+    from worlds_flow.tools.mavlink.observer import FlightObserver
+
+    from worlds_flow.flight.config import FlightSettings
+    from worlds_flow.planning.contract import Contract
+    from worlds_flow.sim.scene import generate_scene
+    from worlds_flow.sws.osm import load_prior
+
+    prior = load_prior(demo_map)
+    obs = FlightObserver(FlightSettings(connect="tcp:127.0.0.1:9"), prior,
+                         generate_scene(prior, 0), Contract().with_frame(prior.frame))
+    with pytest.raises(FlightError, match="violates the geofence"):
+        obs.prepare_tour([_stop(0, 0, 0, 50), _stop(1, 50_000, 0, 50)])
+    assert obs.vehicle is None and obs.link is None  # nothing connected, nothing armed
+
+
+def test_mavlink_observer_needs_a_url(demo_map) -> None:
+    from worlds_flow.config import load_config
+    from worlds_flow.runfolder import RunFolder
+    from worlds_flow.runner import build_context
+
+    cfg = load_config("configs/missions/helsinki_yellow_suv.yaml",
+                      ["perception.observer=mavlink"])
+    with pytest.raises(ConfigError, match="no vehicle URL"):
+        build_context(cfg, RunFolder("no-url"))
+
+
+def test_missing_sitl_binary_is_a_clear_error(monkeypatch, tmp_path) -> None:
+    from worlds_flow.flight import sitl
+
+    monkeypatch.setenv("ARDUPILOT_SITL", str(tmp_path / "nope"))
+    with pytest.raises(ConfigError, match="not an executable"):
+        sitl.find_binary()
+    monkeypatch.delenv("ARDUPILOT_SITL")
+    monkeypatch.setattr(sitl, "default_binary", lambda: None)
+    with pytest.raises(ConfigError, match="no ArduCopter SITL binary") as e:
+        sitl.find_binary()
+    assert "sim_vehicle" in str(e.value) or "waf" in str(e.value)
+
+
+def test_cli_fly_bad_speedup_and_sim_home_exit_2(capsys) -> None:
+    from worlds_flow.cli import main
+
+    assert main(["fly", "configs/missions/helsinki_yellow_suv.yaml", "--speedup", "0"]) == 2
+    assert "--speedup" in capsys.readouterr().err
+    assert main(["sim", "ardupilot", "--home", "north pole"]) == 2
+    assert "lat,lon" in capsys.readouterr().err
