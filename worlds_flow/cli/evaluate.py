@@ -168,6 +168,9 @@ def eval_score(
 def eval_report(
     results: Annotated[str, typer.Argument(help="results.jsonl of a bench run")],
     out: Annotated[str | None, typer.Option("--out", help="folder (default: beside it)")] = None,
+    html: Annotated[
+        bool, typer.Option("--html", help="also report.html, linking each episode's run report")
+    ] = False,
 ) -> None:
     """Rebuild report.md, report.json and the plots from a results.jsonl."""
     from worlds_flow.eval.arms import LABELS
@@ -175,8 +178,13 @@ def eval_report(
 
     p = Path(results)
     folder = Path(out) if out else p.parent
-    write_report(p, folder, labels=LABELS)
+    summary = write_report(p, folder, labels=LABELS)
     print((folder / "report.md").read_text(encoding="utf-8"))
+    if html:
+        from worlds_flow.report.bench import write_bench_html
+
+        page = write_bench_html(p, folder, summary, title=f"Benchmark {p.parent.name}")
+        print(f"html report: {page.resolve()} (with a run report per flow episode)")
 
 
 @episodes_app.command("make")
