@@ -115,6 +115,7 @@ def test_bench_sws_smoke(capsys: pytest.CaptureFixture[str], small_world_path: P
     test)."""
     rc, out, _ = run(capsys, "bench", "sws", str(small_world_path), "--runs", "1", "--no-osmnx")
     assert rc == 0
-    assert "cold build (s)" in out and "Find p50 all (ms)" in out and "pyosmium pass alone" in out
+    assert "cold build (s)" in out and "Find p50 all (ms)" in out
+    assert "floor: pyosmium pass" in out and "cold / floor" in out
     rc, _out, err = run(capsys, "bench", "sws", "/no/such.osm.pbf", "--runs", "1", "--no-osmnx")
     assert rc == 2 and "map not found" in err

@@ -2,14 +2,17 @@
 
 Per map (default london_city, monaco, vancouver from ../shared; absent ones are skipped):
 
-- cold build (parse + classify + clip + project + relations, no cache), each run in a fresh
-  subprocess so peak RSS (``resource.getrusage``) is per map; median of ``runs``;
-- warm load from the on-disk cache (median of 7, in this process);
+- cold build (parse + classify + clip + project + relations + name index, no cache), each run in
+  a fresh subprocess so peak RSS (``VmHWM``) is per map; median of ``runs`` (default 5);
+- the floor, in the same run and also in fresh subprocesses, interleaved with the cold builds: one
+  pyosmium pass with location index, area assembly and WKB geometry of every way, area and tagged
+  node, and nothing else (`_floor`). Printed: cold / floor, relations / parse;
+- warm load from the on-disk cache (median of 7, in this process), and the first name query on
+  the warm prior (the name index comes from the cache: no query builds it);
 - Find p50 / p99 over name queries (exact, fuzzy with a typo) and class + relation / distance /
   bearing queries around real anchors; Inspect p50;
-- baselines measured in the same run: pyosmium alone (the same FileProcessor pass with areas and
-  no per-object work; the floor of any pyosmium pipeline) and OSMnx ``features_from_xml`` on the
-  same data (PBF converted to .osm XML with pyosmium first), as ratios;
+- OSMnx ``features_from_xml`` on the same data (PBF converted to .osm XML with pyosmium first), as
+  a ratio;
 - linearity: (build time ratio) vs (object count ratio) of the largest to the smallest map.
 
 Figures are printed as a table (``--json`` for machine use). Never run as a test.
@@ -33,7 +36,8 @@ import typer
 from worlds_flow import paths
 
 DEFAULT_MAPS = ("london_city", "monaco", "vancouver")
-LARGE_BYTES = 2_500_000  # maps above this get 3 cold runs by default, others 5
+DEFAULT_RUNS = 5
+LARGE_BYTES = 2_500_000  # OSMnx runs once on maps above this (it takes minutes)
 OSMNX_TAGS = (
     "building",
     "highway",
@@ -94,42 +98,57 @@ def _child_build(path: str) -> dict[str, Any]:
     }
 
 
-def _cold_runs(path: Path, runs: int) -> list[dict[str, Any]]:
-    out = []
+def _child(kind: str, path: Path) -> dict[str, Any]:
+    r = subprocess.run(
+        [sys.executable, "-m", "worlds_flow.bench.sws", f"--{kind}", str(path)],
+        capture_output=True,
+        text=True,
+        check=False,
+        timeout=600,
+    )
+    if r.returncode != 0:
+        raise RuntimeError(f"{kind} of {path} failed:\n{r.stderr[-2000:]}")
+    return json.loads(r.stdout.strip().splitlines()[-1])
+
+
+def _cold_runs(path: Path, runs: int) -> tuple[list[dict[str, Any]], list[dict[str, Any]]]:
+    """``runs`` pairs of (floor, cold build), each in a fresh process, interleaved so that load
+    on the machine hits both alike."""
+    floors, builds = [], []
     for _ in range(runs):
-        r = subprocess.run(
-            [sys.executable, "-m", "worlds_flow.bench.sws", "--child", str(path)],
-            capture_output=True,
-            text=True,
-            check=False,
-        )
-        if r.returncode != 0:
-            raise RuntimeError(f"cold build of {path} failed:\n{r.stderr[-2000:]}")
-        out.append(json.loads(r.stdout.strip().splitlines()[-1]))
-    return out
+        floors.append(_child("floor", path))
+        builds.append(_child("child", path))
+    return floors, builds
 
 
-def _pyosmium_baseline(path: Path, runs: int) -> float:
-    """Parse + assemble areas with pyosmium only: the same pass the loader makes, doing nothing."""
+def _floor(path: str) -> dict[str, Any]:
+    """The floor of any pyosmium loader: one pass with locations and area assembly that makes
+    the WKB of every way, assembled area and tagged node, and nothing else."""
     import osmium
 
-    ts = []
-    for _ in range(runs):
-        t = time.perf_counter()
-        n = 0
-        fp = (
-            osmium.FileProcessor(str(path))
-            .with_locations()
-            .with_areas()
-            .with_filter(osmium.filter.EmptyTagFilter().enable_for(osmium.osm.NODE))
-            .with_filter(
-                osmium.filter.EntityFilter(osmium.osm.NODE | osmium.osm.WAY | osmium.osm.AREA)
-            )
-        )
-        for n, _o in enumerate(fp, 1):  # noqa: B007 - the pass itself is what is timed
+    t = time.perf_counter()
+    wkb = osmium.geom.WKBFactory()
+    fp = (
+        osmium.FileProcessor(path)
+        .with_locations()
+        .with_areas()
+        .with_filter(osmium.filter.EmptyTagFilter().enable_for(osmium.osm.NODE))
+        .with_filter(osmium.filter.EntityFilter(osmium.osm.NODE | osmium.osm.WAY | osmium.osm.AREA))
+    )
+    n = 0
+    for o in fp:
+        kind = o.type_str()
+        try:
+            if kind == "w":
+                wkb.create_linestring(o)
+            elif kind == "a":
+                wkb.create_multipolygon(o)
+            else:
+                wkb.create_point(o)
+        except Exception:  # noqa: S110 - degenerate geometry: the loader skips it too
             pass
-        ts.append(time.perf_counter() - t)
-    return _median(ts)
+        n += 1
+    return {"floor_s": time.perf_counter() - t, "objects": n, "rss_mb": _peak_rss_mb()}
 
 
 def _to_xml(path: Path, xml: Path, *, complete_only: bool) -> None:
@@ -240,8 +259,8 @@ def bench_map(path: Path, runs: int, *, osmnx: bool, workdir: Path) -> dict[str,
         "file_mb": path.stat().st_size / 1e6,
         "runs": runs,
     }
-    base = _pyosmium_baseline(path, runs)
-    cold = _cold_runs(path, runs)
+    floors, cold = _cold_runs(path, runs)
+    base = _median([f["floor_s"] for f in floors])
     res["pyosmium_s"] = base
     res["cold_s"] = _median([c["build_s"] for c in cold])
     res["rss_mb"] = max(c["rss_mb"] for c in cold)
@@ -251,6 +270,8 @@ def bench_map(path: Path, runs: int, *, osmnx: bool, workdir: Path) -> dict[str,
     res["incomplete_ways"] = cold[0]["incomplete_ways"]
     res["phases_s"] = {k: _median([c["timings"][k] for c in cold]) for k in cold[0]["timings"]}
     res["ratio_vs_pyosmium"] = res["cold_s"] / base if base else float("nan")
+    ph = res["phases_s"]
+    res["relations_vs_parse"] = ph["relations"] / ph["parse"] if ph.get("parse") else float("nan")
 
     os.environ["WORLDS_CACHE"] = str(workdir / "cache")
     load_prior(path)  # populate the cache
@@ -265,9 +286,11 @@ def bench_map(path: Path, runs: int, *, osmnx: bool, workdir: Path) -> dict[str,
 
     sws = StructuredWorldState(prior)
     t = time.perf_counter()
+    find(sws, name="first name query on the warm prior")
+    res["first_name_query_s"] = time.perf_counter() - t  # the name index comes from the cache
+    t = time.perf_counter()
     name_q, rel_q, ids = _queries(sws)
-    find(sws, name="warm up the name index")
-    res["first_query_s"] = time.perf_counter() - t  # lazy indices (names, class masks, tree)
+    res["first_query_s"] = time.perf_counter() - t  # lazy indices (class masks, tree)
     _time_calls(lambda **kw: find(sws, **kw), name_q + rel_q, repeat=1)  # warm every lazy mask
     tn = _time_calls(lambda **kw: find(sws, **kw), name_q)
     tr = _time_calls(lambda **kw: find(sws, **kw), rel_q)
@@ -303,9 +326,10 @@ def print_table(results: list[dict[str, Any]]) -> None:
         ("objects", "objects", 0),
         ("incomplete ways skipped", "incomplete_ways", 0),
         ("relation pairs (directed)", "rel_total", 0),
-        ("pyosmium pass alone (s)", "pyosmium_s", 3),
+        ("floor: pyosmium pass + areas + WKB (s)", "pyosmium_s", 3),
         ("cold build (s)", "cold_s", 3),
-        ("  cold / pyosmium", "ratio_vs_pyosmium", 2),
+        ("  cold / floor", "ratio_vs_pyosmium", 2),
+        ("  relations / parse", "relations_vs_parse", 2),
         ("warm load from cache (s)", "warm_s", 4),
         ("peak RSS, cold build (MB)", "rss_mb", 0),
         ("  before the build: python+imports (MB)", "rss_python_mb", 0),
@@ -316,7 +340,8 @@ def print_table(results: list[dict[str, Any]]) -> None:
         ("Find p50 class+relation (ms)", "find_rel_p50_ms", 3),
         ("Find p99 class+relation (ms)", "find_rel_p99_ms", 3),
         ("Inspect p50 (ms)", "inspect_p50_ms", 3),
-        ("first query, lazy indices (s)", "first_query_s", 3),
+        ("first name query, warm prior (s)", "first_name_query_s", 4),
+        ("first class/relation queries (s)", "first_query_s", 3),
         ("OSMnx features_from_xml (s)", "osmnx_s", 2),
         ("  OSMnx features", "osmnx_features", 0),
         ("  OSMnx / cold build", "osmnx_ratio", 1),
@@ -360,23 +385,29 @@ def print_table(results: list[dict[str, Any]]) -> None:
             f" (time/object ratio {tr / orat:.2f}; 1.0 = linear)"
         )
     targets = []
-    if "london_city" in by:
-        r = by["london_city"]
+    for r in results:
         targets += [
-            ("london_city cold build <= 2 s", r["cold_s"] <= 2.0, f"{r['cold_s']:.3f} s"),
-            ("london_city warm load <= 0.3 s", r["warm_s"] <= 0.3, f"{r['warm_s']:.4f} s"),
             (
-                "london_city Find p50 <= 1 ms",
-                r["find_all_p50_ms"] <= 1.0,
-                f"{r['find_all_p50_ms']:.3f} ms",
+                f"{r['map']} cold <= 2x floor",
+                r["ratio_vs_pyosmium"] <= 2.0,
+                f"{r['ratio_vs_pyosmium']:.2f}x",
+            ),
+            (
+                f"{r['map']} relations <= parse",
+                r["relations_vs_parse"] <= 1.0,
+                f"{r['relations_vs_parse']:.2f}x",
             ),
         ]
+    if "london_city" in by:
+        r = by["london_city"]
+        targets.append(
+            ("london_city warm load <= 0.05 s", r["warm_s"] <= 0.05, f"{r['warm_s']:.4f} s")
+        )
     if "vancouver" in by:
         r = by["vancouver"]
-        targets += [
-            ("vancouver cold build <= 30 s", r["cold_s"] <= 30.0, f"{r['cold_s']:.3f} s"),
-            ("vancouver peak RSS <= 3 GB", r["rss_mb"] <= 3072, f"{r['rss_mb']:.0f} MB"),
-        ]
+        targets.append(
+            ("vancouver peak RSS <= 300 MB", r["rss_mb"] <= 300, f"{r['rss_mb']:.0f} MB")
+        )
     for name, ok, val in targets:
         typer.echo(f"target {name:<34} {'met' if ok else 'MISSED':<6} ({val})")
 
@@ -402,7 +433,7 @@ def run_bench(
         old = os.environ.get("WORLDS_CACHE")
         try:
             for p in chosen:
-                n = runs or (3 if p.stat().st_size > LARGE_BYTES else 5)
+                n = runs or DEFAULT_RUNS
                 typer.echo(f"benchmarking {p.name} ({n} cold runs) ...", err=True)
                 results.append(bench_map(p, n, osmnx=osmnx, workdir=Path(tmp)))
         finally:
@@ -420,7 +451,9 @@ def run_bench(
 if __name__ == "__main__":
     if len(sys.argv) == 3 and sys.argv[1] == "--child":
         print(json.dumps(_child_build(sys.argv[2])))
+    elif len(sys.argv) == 3 and sys.argv[1] == "--floor":
+        print(json.dumps(_floor(sys.argv[2])))
     else:
         sys.exit(
-            "usage: python -m worlds_flow.bench.sws --child MAP  (internal; use `worlds bench sws`)"
+            "usage: python -m worlds_flow.bench.sws --child|--floor MAP (see `worlds bench sws`)"
         )

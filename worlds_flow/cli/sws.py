@@ -244,7 +244,8 @@ def bench_sws_cmd(
         list[str] | None, typer.Argument(help="maps (default london_city monaco vancouver)")
     ] = None,
     runs: Annotated[
-        int | None, typer.Option("--runs", help="cold builds per map (default 5, 3 for large)")
+        int | None,
+        typer.Option("--runs", help="cold builds and floor passes per map (fresh processes; 5)"),
     ] = None,
     no_osmnx: Annotated[bool, typer.Option("--no-osmnx", help="skip the OSMnx comparison")] = False,
     as_json: JsonOpt = False,

@@ -16,8 +16,9 @@ The rule, for two prior objects A and B with footprints in the local ENU frame (
 
 Everything is computed in bulk: one bbox ``STRtree.query`` of all envelopes grown by the largest
 threshold gives candidate pairs, an exact per-pair envelope-gap test prunes them, then vectorised
-``shapely.distance`` / ``contains`` / ``touches`` run over the pair
-arrays; the result is stored as CSR integer arrays (`RelationIndex`), never as an n² table.
+``shapely.distance`` (all pairs) and ``shapely.relate`` (touching pairs: contains both ways and
+touches from one DE-9IM matrix) run over the pair arrays; the result is stored as CSR integer
+arrays (`RelationIndex`), never as an n² table.
 """
 
 from __future__ import annotations
@@ -200,6 +201,13 @@ def _pairwise(
     return np.concatenate(parts)
 
 
+def _de9im(matrices: np.ndarray) -> np.ndarray:
+    """(n, 9) uint32 code points of DE-9IM strings (``"212101212"``), for vectorised tests."""
+    if len(matrices) == 0:
+        return np.zeros((0, 9), dtype=np.uint32)
+    return np.asarray(matrices, dtype="U9").view(np.uint32).reshape(-1, 9)
+
+
 def compute_relation_index(
     ids: Sequence[str], geoms: np.ndarray, hw: np.ndarray | None = None, tree: STRtree | None = None
 ) -> RelationIndex:
@@ -232,15 +240,17 @@ def compute_relation_index(
     ni, nj = qi[close], qj[close]
 
     ti, tj = qi[touching], qj[touching]
-    tgi, tgj = geoms[ti], geoms[tj]
+    # One DE-9IM matrix per touching pair answers contains both ways and touches (the same
+    # patterns GEOS's predicates test): one GEOS relate instead of three predicate calls.
+    m = _de9im(_pairwise(shapely.relate, geoms[ti], geoms[tj]))
     areal = np.isin(shapely.get_type_id(geoms), (3, 6))  # Polygon, MultiPolygon
-    c_ij = areal[ti] & _pairwise(shapely.contains, tgi, tgj)
-    c_ji = areal[tj] & _pairwise(shapely.contains, tgj, tgi)
+    f = ord("F")
+    ii_ = m[:, 0] != f  # interiors intersect
+    c_ij = areal[ti] & ii_ & (m[:, 6] == f) & (m[:, 7] == f)  # T*****FF*
+    c_ji = areal[tj] & ii_ & (m[:, 2] == f) & (m[:, 5] == f)  # T*F**F***
     contained = c_ij | c_ji
-    shares_interior = np.zeros(ti.size, dtype=bool)
-    shares_interior[~contained] = ~_pairwise(shapely.touches, tgi[~contained], tgj[~contained])
-    ov = shares_interior & ~contained
-    adj_touch = ~shares_interior & ~contained
+    ov = ii_ & ~contained
+    adj_touch = ~ii_ & ~contained  # intersecting without shared interior: they touch
 
     cont_src = np.concatenate([ti[c_ij], tj[c_ji]])
     cont_dst = np.concatenate([tj[c_ij], ti[c_ji]])
