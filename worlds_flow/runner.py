@@ -103,12 +103,13 @@ def _prior(cfg: MissionConfig):
 
 
 def scene_of(cfg: MissionConfig, prior: Any):
-    """The mission's truth layer (scene seed and density knobs), built once per process."""
-    from worlds_flow.sim.scene import generate_scene
+    """The mission's truth layer (scene seed and density knobs), built once per process and
+    cached on disk beside the prior (`sim.setup_cache`)."""
+    from worlds_flow.sim.setup_cache import scene_for
 
     density = cfg.perception.scene.model_dump()
     key = ("scene", prior.content_hash, cfg.mission.scene_seed, tuple(sorted(density.items())))
-    return _memo(key, lambda: generate_scene(prior, cfg.mission.scene_seed, **density))
+    return _memo(key, lambda: scene_for(prior, cfg.mission.scene_seed, **density))
 
 
 def start_pose(cfg: MissionConfig, prior: Any) -> Pose:

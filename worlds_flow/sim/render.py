@@ -28,6 +28,7 @@ from shapely.strtree import STRtree
 
 from worlds_flow.perception.lexicon import COLOUR_BY_NAME
 from worlds_flow.planning.contract import Contract
+from worlds_flow.sim import setup_cache
 from worlds_flow.sim.scene import Scene, SceneItem, _long_axis, _rects, is_building, road_width
 from worlds_flow.sws.prior import PriorLayer
 
@@ -90,30 +91,40 @@ class SceneRenderer:
         self.scene = scene
         self.contract = contract or Contract()
         self.noise_amp = noise_amp
-        prims: list[Primitive] = []
-        self._add_prior(prims)
-        self._add_scene(prims)
-        order = sorted(range(len(prims)), key=lambda i: (prims[i].z, i))
-        self.prims = [prims[i] for i in order]
-        geoms = np.array([p.geom for p in self.prims], dtype=object)
-        # cv2.fillPoly fills every pixel whose centre is on or inside the outline, i.e. half a
-        # pixel too much all round; shrink by half a source pixel (thin lines excepted) so that
-        # drawn objects have their true size.
-        half = self.contract.observation.gsd_m / 2
-        thin = np.isin(np.array([p.z for p in self.prims]), [Z_LOT_LINE, Z_DECK_LINE,
-                                                              Z_COURT_LINE])
-        shrunk = shapely.buffer(geoms, -half, join_style="mitre")
-        keep = ~thin & ~shapely.is_empty(shrunk)
-        geoms[keep] = shrunk[keep]
-        self._geoms = np.array([shapely.get_parts(g)[0] if g.geom_type != "Polygon" else g
-                                for g in geoms], dtype=object)
-        self._z = np.array([p.z for p in self.prims])
-        self._rgb = np.array([p.rgb for p in self.prims], dtype=np.uint8).reshape(-1, 3)
+        gsd = self.contract.observation.gsd_m
+        cached = setup_cache.load_primitives(scene, gsd)
+        if cached is None:
+            cached = self._primitives(gsd)
+            setup_cache.save_primitives(scene, gsd, *cached)
+        self._geoms, self._z, self._rgb = cached
         self.tree = STRtree(self._geoms)
         rng = np.random.default_rng([scene.seed, 99])
         tile = rng.normal(0.0, 1.0, (512, 512)).astype(np.float32)
         tile = cv2.GaussianBlur(tile, (0, 0), 1.2) * 2.2 + rng.normal(0, 0.6, (512, 512))
         self._noise = np.clip(tile * noise_amp, -127, 127).astype(np.int16)
+
+    def _primitives(self, gsd_m: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """Every drawn polygon in paint order, with its z and colour (what the set-up cache
+        stores: `sim.setup_cache`)."""
+        prims: list[Primitive] = []
+        self._add_prior(prims)
+        self._add_scene(prims)
+        order = sorted(range(len(prims)), key=lambda i: (prims[i].z, i))
+        prims = [prims[i] for i in order]
+        geoms = np.array([p.geom for p in prims], dtype=object)
+        # cv2.fillPoly fills every pixel whose centre is on or inside the outline, i.e. half a
+        # pixel too much all round; shrink by half a source pixel (thin lines excepted) so that
+        # drawn objects have their true size.
+        half = gsd_m / 2
+        thin = np.isin(np.array([p.z for p in prims]), [Z_LOT_LINE, Z_DECK_LINE, Z_COURT_LINE])
+        shrunk = shapely.buffer(geoms, -half, join_style="mitre")
+        keep = ~thin & ~shapely.is_empty(shrunk)
+        geoms[keep] = shrunk[keep]
+        polys = np.array([shapely.get_parts(g)[0] if g.geom_type != "Polygon" else g
+                          for g in geoms], dtype=object)
+        z = np.array([p.z for p in prims], dtype=np.int64)
+        rgb = np.array([p.rgb for p in prims], dtype=np.uint8).reshape(-1, 3)
+        return polys, z, rgb
 
     # --- building the primitives ----------------------------------------------------------------
     def _add(self, prims: list[Primitive], geom: BaseGeometry | None, rgb: RGB, z: int) -> None:

@@ -20,7 +20,6 @@ from __future__ import annotations
 
 import contextlib
 import os
-import tempfile
 import time
 import warnings
 from dataclasses import dataclass
@@ -29,10 +28,19 @@ from pathlib import Path
 from typing import Any
 
 import numpy as np
-import ormsgpack
 import shapely
 
-from worlds_flow import paths
+from worlds_flow import datafile, paths
+from worlds_flow.datafile import (
+    BadDataFile,
+    check_bytes,
+    check_csr,
+    check_str_maps,
+    check_strs,
+    dec,
+    enc,
+    types,
+)
 from worlds_flow.errors import ConfigError
 from worlds_flow.geo import LocalFrame
 from worlds_flow.sws.model import prior_objects
@@ -45,16 +53,14 @@ MAGIC = b"WFPRIOR2\n"
 SUFFIX = ".wfp"
 DEFAULT_MAX_MB = 2048.0
 MAX_MB_ENV = "WORLDS_CACHE_MAX_MB"
-_DTYPES = frozenset({"<i8", "<i4", "<f8"})
 _STALE_TMP_S = 3600.0
+ENTRY_GLOBS = (f"prior-*{SUFFIX}", "scene-*.wfs", "render-*.wfr")
+"""Every kind of entry in the cache folder (priors here, scenes and renderers in
+`sim.setup_cache`): the LRU bound counts them all."""
 
 
 class CacheWarning(UserWarning):
     """A cache entry could not be used (corrupt, planted, other format): it is rebuilt."""
-
-
-class _Bad(Exception):
-    """Why a cache document is refused."""
 
 
 def cache_path(content_hash: str) -> Path:
@@ -79,35 +85,6 @@ def max_bytes() -> int:
     return int(mb * 1e6)
 
 
-# --- arrays as plain data ---------------------------------------------------------------------
-def _enc(a: np.ndarray) -> dict[str, Any]:
-    a = np.ascontiguousarray(a)
-    dt = a.dtype.newbyteorder("<") if a.dtype.byteorder == ">" else a.dtype
-    code = np.dtype(dt).str
-    if code not in _DTYPES:
-        raise TypeError(f"cache arrays are {sorted(_DTYPES)}, not {code}")
-    return {"dtype": code, "shape": list(a.shape), "data": a.astype(dt, copy=False).tobytes()}
-
-
-def _dec(v: Any, name: str, *, ndim: int = 1) -> np.ndarray:
-    if not isinstance(v, dict) or set(v) != {"dtype", "shape", "data"}:
-        raise _Bad(f"array {name} is not a (dtype, shape, data) map")
-    dt, shape, data = v["dtype"], v["shape"], v["data"]
-    if dt not in _DTYPES:
-        raise _Bad(f"array {name} has dtype {dt!r}")
-    if (
-        not isinstance(shape, list)
-        or len(shape) != ndim
-        or not all(isinstance(s, int) and s >= 0 for s in shape)
-        or not isinstance(data, bytes)
-    ):
-        raise _Bad(f"array {name} has a bad shape or payload")
-    a = np.frombuffer(data, dtype=np.dtype(dt))
-    if a.size != int(np.prod(shape)):
-        raise _Bad(f"array {name} holds {a.size} values, not {shape}")
-    return a.reshape(shape)
-
-
 # --- write ------------------------------------------------------------------------------------
 def save(prior: PriorLayer) -> Path:
     """Write ``prior`` under its content hash (atomic), then bound the cache. Returns the path."""
@@ -115,17 +92,17 @@ def save(prior: PriorLayer) -> Path:
     assert isinstance(rel, RelationIndex)
     objs = prior.objects
     ni = prior.name_index
-    arrays: dict[str, Any] = {"centroids": _enc(np.asarray(prior.centroids, dtype="<f8"))}
+    arrays: dict[str, Any] = {"centroids": enc(np.asarray(prior.centroids, dtype="<f8"))}
     for r in RELATIONS:
         ptr, idx = rel.csr[r]
-        arrays[f"{r}.ptr"] = _enc(ptr.astype("<i8"))
-        arrays[f"{r}.idx"] = _enc(idx.astype("<i4"))
+        arrays[f"{r}.ptr"] = enc(ptr.astype("<i8"))
+        arrays[f"{r}.idx"] = enc(idx.astype("<i4"))
     arrays |= {
-        "names.pos": _enc(ni.pos.astype("<i8")),
-        "names.weights": _enc(ni.weight_arr.astype("<f8")),
-        "names.ntri": _enc(ni.ntri.astype("<i8")),
-        "names.post_ptr": _enc(ni.post_ptr.astype("<i8")),
-        "names.post_idx": _enc(ni.post_idx.astype("<i8")),
+        "names.pos": enc(ni.pos.astype("<i8")),
+        "names.weights": enc(ni.weight_arr.astype("<f8")),
+        "names.ntri": enc(ni.ntri.astype("<i8")),
+        "names.post_ptr": enc(ni.post_ptr.astype("<i8")),
+        "names.post_idx": enc(ni.post_idx.astype("<i8")),
     }
     doc: dict[str, Any] = {
         "format": CACHE_FORMAT,
@@ -145,16 +122,7 @@ def save(prior: PriorLayer) -> Path:
         "name_tri": list(ni.tri_keys),
         "arrays": arrays,
     }
-    blob = MAGIC + ormsgpack.packb(doc)
-    target = cache_path(prior.content_hash)
-    fd, tmp = tempfile.mkstemp(dir=target.parent, prefix=".prior-", suffix=".tmp")
-    try:
-        with os.fdopen(fd, "wb") as f:
-            f.write(blob)
-        os.replace(tmp, target)
-    except BaseException:
-        Path(tmp).unlink(missing_ok=True)
-        raise
+    target = datafile.write(cache_path(prior.content_hash), MAGIC, doc)
     prune(keep=target)
     return target
 
@@ -169,9 +137,11 @@ class PruneReport:
 
 
 def entries() -> list[tuple[Path, int, float]]:
-    """Cache entries as (path, bytes, last use), most recently used first."""
+    """Cache entries (every kind in `ENTRY_GLOBS`) as (path, bytes, last use), most recently used
+    first."""
     out = []
-    for p in paths.cache_dir().glob(f"prior-*{SUFFIX}"):
+    d = paths.cache_dir()
+    for p in chain.from_iterable(d.glob(g) for g in ENTRY_GLOBS):
         try:
             st = p.stat()
         except OSError:
@@ -190,7 +160,7 @@ def prune(limit: int | None = None, *, keep: Path | None = None) -> PruneReport:
     removed_bytes = 0
     now = time.time()
     stale = [*d.glob("prior-*.pkl")]
-    for t in d.glob(".prior-*.tmp"):
+    for t in d.glob(".*.tmp"):
         try:
             if now - t.stat().st_mtime > _STALE_TMP_S:
                 stale.append(t)
@@ -267,86 +237,53 @@ def load(content_hash: str) -> PriorLayer | None:
     return prior
 
 
-def _types(items: Any) -> set[type]:
-    return set(map(type, items))
-
-
-def _strs(v: Any, name: str, n: int | None, *, none_ok: bool = False) -> list[Any]:
-    """A list of ``n`` strings (type checks run in C: map/set, no per-item Python)."""
-    if not isinstance(v, list) or (n is not None and len(v) != n):
-        raise _Bad(f"{name} is not a list of {n} strings")
-    if not _types(v) <= ({str, type(None)} if none_ok else {str}):
-        raise _Bad(f"{name} holds something other than strings")
-    return v
-
-
-def _str_maps(v: Any, name: str, n: int) -> list[dict[str, str]]:
-    """A list of ``n`` str -> str maps."""
-    if not isinstance(v, list) or len(v) != n or not _types(v) <= {dict}:
-        raise _Bad(f"{name} is not a list of {n} maps")
-    if not _types(chain.from_iterable(v)) <= {str} or not _types(
-        chain.from_iterable(map(dict.values, v))
-    ) <= {str}:
-        raise _Bad(f"{name} holds something other than string maps")
-    return v
-
-
 def _from_blob(blob: bytes, content_hash: str) -> PriorLayer:
-    if not blob.startswith(MAGIC):
-        raise _Bad("not a worlds-flow prior (format 2) file")
-    d = ormsgpack.unpackb(blob[len(MAGIC) :])  # refuses extension types: data only
-    if not isinstance(d, dict) or d.get("format") != CACHE_FORMAT:
-        raise _Bad("other cache format")
+    d = datafile.decode(blob, MAGIC)
+    if d.get("format") != CACHE_FORMAT:
+        raise BadDataFile("other cache format")
     if d.get("content_hash") != content_hash:
-        raise _Bad("entry belongs to another content hash")
-    ids = _strs(d.get("ids"), "ids", None)
+        raise BadDataFile("entry belongs to another content hash")
+    ids = check_strs(d.get("ids"), "ids", None)
     n = len(ids)
-    cls = _strs(d.get("cls"), "cls", n)
-    sub = _strs(d.get("sub"), "sub", n, none_ok=True)
+    cls = check_strs(d.get("cls"), "cls", n)
+    sub = check_strs(d.get("sub"), "sub", n, none_ok=True)
     also_raw = d.get("also")
-    if not isinstance(also_raw, list) or len(also_raw) != n or not _types(also_raw) <= {list}:
-        raise _Bad("also is not a list per object")
-    _strs(list(chain.from_iterable(also_raw)), "also", None)
+    if not isinstance(also_raw, list) or len(also_raw) != n or not types(also_raw) <= {list}:
+        raise BadDataFile("also is not a list per object")
+    check_strs(list(chain.from_iterable(also_raw)), "also", None)
     also = list(map(tuple, also_raw))
-    names = _str_maps(d.get("names"), "names", n)
-    tags = _str_maps(d.get("tags"), "tags", n)
-    wkb = d.get("wkb")
-    if not isinstance(wkb, list) or len(wkb) != n or not _types(wkb) <= {bytes}:
-        raise _Bad("wkb is not a list of byte strings per object")
+    names = check_str_maps(d.get("names"), "names", n)
+    tags = check_str_maps(d.get("tags"), "tags", n)
+    wkb = check_bytes(d.get("wkb"), "wkb", n)
     arrays = d.get("arrays")
     if not isinstance(arrays, dict):
-        raise _Bad("no arrays")
-    cents = _dec(arrays.get("centroids"), "centroids", ndim=2)
+        raise BadDataFile("no arrays")
+    cents = dec(arrays.get("centroids"), "centroids", ndim=2)
     if cents.shape != (n, 2):
-        raise _Bad("centroids do not match the objects")
+        raise BadDataFile("centroids do not match the objects")
     csr: dict[str, tuple[np.ndarray, np.ndarray]] = {}
     for r in RELATIONS:
-        ptr = _dec(arrays.get(f"{r}.ptr"), f"{r}.ptr")
-        idx = _dec(arrays.get(f"{r}.idx"), f"{r}.idx")
-        if (
-            ptr.size != n + 1
-            or (n and (ptr[0] != 0 or ptr[-1] != idx.size or np.any(np.diff(ptr) < 0)))
-            or (idx.size and (idx.min() < 0 or idx.max() >= n))
-        ):
-            raise _Bad(f"relation {r} arrays are inconsistent")
+        ptr = dec(arrays.get(f"{r}.ptr"), f"{r}.ptr")
+        idx = dec(arrays.get(f"{r}.idx"), f"{r}.idx")
+        check_csr(ptr, idx, n, n, f"relation {r}")
         csr[r] = (ptr, idx)
     names_index = _name_index(d, arrays, n)
     frame_d = d.get("frame")
     if not isinstance(frame_d, dict) or not all(
         isinstance(k, str) and isinstance(v, float) for k, v in frame_d.items()
     ):
-        raise _Bad("frame is not a map of numbers")
+        raise BadDataFile("frame is not a map of numbers")
     bbox = d.get("bbox")
     if bbox is not None and (
         not isinstance(bbox, list) or len(bbox) != 4 or not all(isinstance(v, float) for v in bbox)
     ):
-        raise _Bad("bbox is not four numbers")
+        raise BadDataFile("bbox is not four numbers")
     stats, source = d.get("stats"), d.get("source")
     if not isinstance(stats, dict) or not isinstance(source, str):
-        raise _Bad("stats or source missing")
+        raise BadDataFile("stats or source missing")
     geoms = shapely.from_wkb(wkb) if n else np.zeros(0, dtype=object)
     if n and np.any(shapely.is_missing(geoms)):
-        raise _Bad("a footprint is not valid WKB")
+        raise BadDataFile("a footprint is not valid WKB")
     objects = prior_objects(ids, cls, sub, geoms, names, tags, also, cents.tolist())
     prior = PriorLayer(
         objects=objects,
@@ -358,29 +295,24 @@ def _from_blob(blob: bytes, content_hash: str) -> PriorLayer:
         stats=dict(stats),
     )
     if len(prior._index) != n:  # noqa: SLF001 - duplicate ids
-        raise _Bad("ids are not unique")
+        raise BadDataFile("ids are not unique")
     prior._cache["footprints"] = np.asarray(geoms, dtype=object)  # noqa: SLF001 - same package
     prior._cache["name_index"] = names_index  # noqa: SLF001
     return prior
 
 
 def _name_index(d: dict[str, Any], arrays: dict[str, Any], n: int) -> NameIndex:
-    norms = _strs(d.get("name_norms"), "name_norms", None)
-    keys = _strs(d.get("name_tri"), "name_tri", None)
+    norms = check_strs(d.get("name_norms"), "name_norms", None)
+    keys = check_strs(d.get("name_tri"), "name_tri", None)
     e = len(norms)
-    pos = _dec(arrays.get("names.pos"), "names.pos")
-    weights = _dec(arrays.get("names.weights"), "names.weights")
-    ntri = _dec(arrays.get("names.ntri"), "names.ntri")
-    ptr = _dec(arrays.get("names.post_ptr"), "names.post_ptr")
-    idx = _dec(arrays.get("names.post_idx"), "names.post_idx")
-    if (
-        pos.size != e
-        or weights.size != e
-        or ntri.size != e
-        or ptr.size != len(keys) + 1
-        or (keys and (ptr[0] != 0 or ptr[-1] != idx.size or np.any(np.diff(ptr) < 0)))
-        or (pos.size and (pos.min() < 0 or pos.max() >= n))
-        or (idx.size and (idx.min() < 0 or idx.max() >= e))
-    ):
-        raise _Bad("name index arrays are inconsistent")
+    pos = dec(arrays.get("names.pos"), "names.pos")
+    weights = dec(arrays.get("names.weights"), "names.weights")
+    ntri = dec(arrays.get("names.ntri"), "names.ntri")
+    ptr = dec(arrays.get("names.post_ptr"), "names.post_ptr")
+    idx = dec(arrays.get("names.post_idx"), "names.post_idx")
+    if pos.size != e or weights.size != e or ntri.size != e:
+        raise BadDataFile("name index arrays do not match the names")
+    if pos.size and (pos.min() < 0 or pos.max() >= n):
+        raise BadDataFile("name index points outside the objects")
+    check_csr(ptr, idx, len(keys), e, "name postings")
     return NameIndex(n, pos, norms, weights, ntri, keys, ptr, idx)

@@ -1,0 +1,123 @@
+"""Data-only cache files: a magic line, then one MessagePack document of plain values.
+
+Used by the prior cache (`sws.cache`) and the scene/renderer cache (`sim.setup_cache`). Reading a
+file runs no code, whoever wrote it: the decoder refuses MessagePack extension types, numpy
+arrays travel as (dtype, shape, raw bytes) with the dtype from a short numeric allowlist, and the
+``check_*`` helpers validate lists of strings/maps at C speed (``map(type, ...)``) before anything
+is built from them. Anything wrong raises `BadDataFile`; callers turn it into a cache miss.
+"""
+
+from __future__ import annotations
+
+import os
+import tempfile
+from itertools import chain
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import ormsgpack
+
+DTYPES = frozenset({"<i8", "<i4", "<f8", "|u1"})
+
+
+class BadDataFile(Exception):
+    """Why a data file is refused (corrupt, truncated, other format, planted)."""
+
+
+def write(path: Path, magic: bytes, doc: dict[str, Any]) -> Path:
+    """Write ``magic + msgpack(doc)`` atomically (temp file in the same folder + rename)."""
+    blob = magic + ormsgpack.packb(doc)
+    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
+    try:
+        with os.fdopen(fd, "wb") as f:
+            f.write(blob)
+        os.replace(tmp, path)
+    except BaseException:
+        Path(tmp).unlink(missing_ok=True)
+        raise
+    return path
+
+
+def decode(blob: bytes, magic: bytes) -> dict[str, Any]:
+    """The document of a file's bytes (BadDataFile unless it is a magic-prefixed msgpack map)."""
+    if not blob.startswith(magic):
+        raise BadDataFile(f"not a {magic.strip().decode(errors='replace')} file")
+    try:
+        d = ormsgpack.unpackb(blob[len(magic) :])  # no ext_hook: extension types are refused
+    except (ValueError, TypeError) as e:
+        raise BadDataFile(f"undecodable ({e})") from e
+    if not isinstance(d, dict):
+        raise BadDataFile("the document is not a map")
+    return d
+
+
+def enc(a: np.ndarray) -> dict[str, Any]:
+    """A numpy array as plain data (little-endian, allowlisted dtype)."""
+    a = np.ascontiguousarray(a)
+    if a.dtype.byteorder == ">":
+        a = a.astype(a.dtype.newbyteorder("<"))
+    code = a.dtype.str
+    if code not in DTYPES:
+        raise TypeError(f"data-file arrays are {sorted(DTYPES)}, not {code}")
+    return {"dtype": code, "shape": list(a.shape), "data": a.tobytes()}
+
+
+def dec(v: Any, name: str, *, ndim: int = 1) -> np.ndarray:
+    """The array `enc` wrote (read-only view on the bytes); BadDataFile when malformed."""
+    if not isinstance(v, dict) or set(v) != {"dtype", "shape", "data"}:
+        raise BadDataFile(f"array {name} is not a (dtype, shape, data) map")
+    dt, shape, data = v["dtype"], v["shape"], v["data"]
+    if dt not in DTYPES:
+        raise BadDataFile(f"array {name} has dtype {dt!r}")
+    if (
+        not isinstance(shape, list)
+        or len(shape) != ndim
+        or not all(isinstance(s, int) and s >= 0 for s in shape)
+        or not isinstance(data, bytes)
+    ):
+        raise BadDataFile(f"array {name} has a bad shape or payload")
+    a = np.frombuffer(data, dtype=np.dtype(dt))
+    if a.size != int(np.prod(shape)):
+        raise BadDataFile(f"array {name} holds {a.size} values, not {shape}")
+    return a.reshape(shape)
+
+
+def types(items: Any) -> set[type]:
+    return set(map(type, items))
+
+
+def check_strs(v: Any, name: str, n: int | None = None, *, none_ok: bool = False) -> list[Any]:
+    """``v`` is a list of (``n``) strings (or None where ``none_ok``)."""
+    if not isinstance(v, list) or (n is not None and len(v) != n):
+        raise BadDataFile(f"{name} is not a list of {n if n is not None else ''} strings")
+    if not types(v) <= ({str, type(None)} if none_ok else {str}):
+        raise BadDataFile(f"{name} holds something other than strings")
+    return v
+
+
+def check_str_maps(v: Any, name: str, n: int) -> list[dict[str, str]]:
+    """``v`` is a list of ``n`` str -> str maps."""
+    if not isinstance(v, list) or len(v) != n or not types(v) <= {dict}:
+        raise BadDataFile(f"{name} is not a list of {n} maps")
+    if not types(chain.from_iterable(v)) <= {str} or not types(
+        chain.from_iterable(map(dict.values, v))
+    ) <= {str}:
+        raise BadDataFile(f"{name} holds something other than string maps")
+    return v
+
+
+def check_bytes(v: Any, name: str, n: int) -> list[bytes]:
+    if not isinstance(v, list) or len(v) != n or not types(v) <= {bytes}:
+        raise BadDataFile(f"{name} is not a list of {n} byte strings")
+    return v
+
+
+def check_csr(ptr: np.ndarray, idx: np.ndarray, rows: int, cols: int, name: str) -> None:
+    """CSR arrays with ``rows`` rows whose column indices lie in [0, cols)."""
+    if (
+        ptr.size != rows + 1
+        or (rows and (ptr[0] != 0 or ptr[-1] != idx.size or np.any(np.diff(ptr) < 0)))
+        or (idx.size and (idx.min() < 0 or idx.max() >= cols))
+    ):
+        raise BadDataFile(f"{name} arrays are inconsistent")
