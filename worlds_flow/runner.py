@@ -260,18 +260,6 @@ def _finish(
         stage_s={k: round(v, 4) for k, v in ctx.stage_s.items()},
         calls=dict(ctx.calls),
     )
-    t_map = time.perf_counter()
-    try:
-        render_run_map(
-            run.map_path,
-            ctx.prior,
-            values,
-            title=f"{run.run_id}: {cfg.mission.instruction[:90]}",
-            scoring_target_xy=txy,
-        )
-    except Exception as e:  # a plot must never lose a finished run's result
-        run.trace("map_error", error=repr(e))
-    result.stage_s["map_png"] = round(time.perf_counter() - t_map, 4)
     result.wall_s = round(time.perf_counter() - t0, 3)
     run.write_result(result.to_dict())
     run.update_manifest(
@@ -281,6 +269,28 @@ def _finish(
         finished=time.time(),
     )
     return result
+
+
+def draw_run_map(run_id: str, out: Path | None = None) -> Path:
+    """Draw ``map.png`` of a finished run from its checkpointed final state (`worlds map`). A run
+    does not draw it (0.5-1 s of matplotlib per mission; the HTML run report does not need it)."""
+    run, cfg = _load_run(run_id)
+    with open_saver(cfg.checkpoint) as saver:
+        values = check_schema(dict(compile_graph(saver).get_state(_thread(run_id)).values))
+    if values.get("result") is None:
+        raise WorldsError(
+            f"run {run_id!r} has not finished: no map to draw yet",
+            where=str(run.root),
+            fix=f"worlds resume {run_id}",
+        )
+    prior = _prior(cfg)
+    return render_run_map(
+        out or run.map_path,
+        prior,
+        values,
+        title=f"{run_id}: {cfg.mission.instruction[:90]}",
+        scoring_target_xy=target_xy(cfg, prior, scene_of(cfg, prior)),
+    )
 
 
 def new_run_id(cfg: MissionConfig) -> str:

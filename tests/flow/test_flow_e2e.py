@@ -26,7 +26,7 @@ def test_run_folder_holds_everything(in_runs: Finished) -> None:
     run = RunFolder(in_runs.run_id, in_runs.runs)
     assert r.status in ("committed", "no_commitment")
     assert r.wall_s < 60
-    assert run.config_path.is_file() and run.map_path.stat().st_size > 10_000
+    assert run.config_path.is_file() and not run.map_path.exists()  # drawn on request only
     stored = json.loads(run.result_path.read_text())
     assert stored["target_id"] == r.target_id and stored["scoring"]["target_object_id"]
     counts = run.node_counts()

@@ -4,6 +4,12 @@ Figures: total wall per run (p50) against the 15 s target, wall per stage (p50 o
 time is its steps' node work plus the checkpoint write), checkpoint rows and bytes per run against
 the 2 MB target, and resume latency: a run is killed (SIGKILL, in a subprocess) at its second stop,
 then `resume` is timed: setup (map, scene, agents, checkpoint load) and the rest of the run.
+
+Set-up (prior, scene, renderer, agents: everything before the first stage) is measured against an
+empty cache (the first run: it builds and caches the prior, scene and renderer primitives) and a
+warm one (the other runs, each with the in-process memo cleared, as a fresh `worlds run` sees it),
+against the 0.3 s target. map.png is not drawn by runs; `worlds map` draws it on request, timed
+here once.
 """
 
 from __future__ import annotations
@@ -19,6 +25,7 @@ from typing import Any
 
 TARGET_WALL_S = 15.0
 TARGET_BYTES = 2 * 1024 * 1024
+TARGET_SETUP_S = 0.3
 
 
 def _p50(xs: list[float]) -> float:
@@ -34,8 +41,11 @@ def bench_flow(config: str | Path, *, runs: int = 3) -> dict[str, Any]:
 
     cfg = load_config(config)
     old = os.environ.get("WORLDS_RUNS")
+    old_cache = os.environ.get("WORLDS_CACHE")
     tmp = tempfile.mkdtemp(prefix="worlds-bench-flow-")
     os.environ["WORLDS_RUNS"] = tmp
+    os.environ["WORLDS_CACHE"] = str(Path(tmp) / "cache")  # the first run starts cold
+    runs = max(runs, 2)
     try:
         walls: list[float] = []
         stages: dict[str, list[float]] = {}
@@ -55,6 +65,9 @@ def bench_flow(config: str | Path, *, runs: int = 3) -> dict[str, Any]:
                 st = checkpoint_stats(saver, r.run_id)
             rows.append(st["checkpoint_rows"] + st["write_rows"])
             nbytes.append(st["bytes"])
+        t0 = time.perf_counter()
+        runner.draw_run_map("bench-0")
+        map_s = time.perf_counter() - t0
         # A cold `worlds run` in a fresh process (imports, map cache load, scene, graph).
         t0 = time.perf_counter()
         cold = subprocess.run([sys.executable, "-m", "worlds_flow", "run", str(config),
@@ -86,10 +99,12 @@ def bench_flow(config: str | Path, *, runs: int = 3) -> dict[str, Any]:
         resume_total = time.perf_counter() - t0
         same = (rr.status, rr.target_id) == results[0]
     finally:
-        if old is None:
-            os.environ.pop("WORLDS_RUNS", None)
-        else:
-            os.environ["WORLDS_RUNS"] = old
+        for k, v in (("WORLDS_RUNS", old), ("WORLDS_CACHE", old_cache)):
+            if v is None:
+                os.environ.pop(k, None)
+            else:
+                os.environ[k] = v
+    setups = stages["setup"]
     return {
         "config": str(config),
         "runs": runs,
@@ -97,6 +112,10 @@ def bench_flow(config: str | Path, *, runs: int = 3) -> dict[str, Any]:
         "wall_p50_s": round(_p50(walls), 3),
         "wall_target_s": TARGET_WALL_S,
         "stage_p50_s": {k: round(_p50(v), 4) for k, v in stages.items()},
+        "setup_cold_cache_s": round(setups[0], 4),
+        "setup_warm_cache_p50_s": round(_p50(setups[1:]), 4),
+        "setup_target_s": TARGET_SETUP_S,
+        "map_png_on_request_s": round(map_s, 3),
         "checkpoint_rows_p50": _p50([float(x) for x in rows]),
         "checkpoint_bytes_p50": _p50([float(x) for x in nbytes]),
         "checkpoint_bytes_target": TARGET_BYTES,
@@ -121,7 +140,17 @@ def print_report(rep: dict[str, Any]) -> None:
     )
     print(f"  cold `worlds run` in a fresh process (imports included): {rep['cold_cli_s']:.2f} s"
           f" (rc {rep['cold_cli_rc']})")
-    print("  wall per stage p50 (node work + checkpoint write):")
+    sw, sc = rep["setup_warm_cache_p50_s"], rep["setup_cold_cache_s"]
+    print(
+        f"  set-up         warm cache p50 {sw:.3f} s   target <= {rep['setup_target_s']} s: "
+        f"{'met' if sw <= rep['setup_target_s'] else 'NOT met'}  (cold cache {sc:.3f} s: "
+        f"warm/cold {sw / sc:.2f}; {100 * sw / w:.1f} % of a run)"
+    )
+    print(
+        f"  map.png        not drawn by runs; `worlds map` on request: "
+        f"{rep['map_png_on_request_s']:.2f} s"
+    )
+    print("  wall per stage p50 (node work + checkpoint write; setup over all runs):")
     for k, v in sorted(rep["stage_p50_s"].items(), key=lambda kv: -kv[1]):
         print(f"    {k:<10} {v:8.3f} s  ({100 * v / w:4.1f} % of the run)")
     print(

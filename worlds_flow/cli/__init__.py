@@ -12,7 +12,9 @@ import sys
 
 from worlds_flow.errors import WorldsError
 
-_COMMAND_MODULES = ("sws", "tour", "sensing", "agents", "flow", "evaluate", "report", "fly")
+_COMMAND_MODULES = (
+    "sws", "tour", "sensing", "agents", "flow", "evaluate", "report", "fly", "runmap",
+)
 
 
 def _load_commands():
