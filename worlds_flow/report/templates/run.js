@@ -32,8 +32,9 @@ function value(k, v) {
   if (Array.isArray(v)) {
     if (v.every(x => typeof x === "string")) return h("span", {}, v.map((x, i) => [i ? ", " : "", M.records[x] ? oidLink(x) : x]));
     if (v.every(x => typeof x === "number")) return h("span", {class: "mono"}, v.map(x => fmt(x, 2)).join(", "));
-    if (k === "neighbours") return table(["id", "class", "name", "m", "bearing"],
-      v.map(n => [oidLink(n.id), n.subtype ? n.cls + " (" + n.subtype + ")" : n.cls, n.name || "", fmt(n.distance_m, 1), n.bearing]), [3]);
+    if (k === "neighbours") return table(["id", "what", "m", "bearing"],
+      v.map(n => [oidLink(n.id), (n.subtype ? n.cls + " (" + n.subtype + ")" : n.cls) + (n.name ? " “" + n.name + "”" : ""),
+        fmt(n.distance_m, 1), n.bearing]), [2]);
     return h("div", {}, v.map(x => typeof x === "object" ? kv(x) : h("div", {}, String(x))));
   }
   if (typeof v === "object") return kv(v);
@@ -304,7 +305,9 @@ const chips = document.getElementById("chips");
 function chip(text, cls) { chips.appendChild(h("span", {class: "chip " + (cls || "")}, text)); }
 chip(R.status ? R.status + (R.target_id ? " " + R.target_id : "") + (R.via ? " via " + R.via : "") : "unfinished (next: " + D.next.join(", ") + ")",
   R.status === "committed" ? "good" : "bad");
-chip(`${R.passes ?? "?"} pass(es), ${R.stops ?? D.stops.length} stops, ${R.requests ?? "?"} requests`);
+const planned = (D.tours || []).reduce((a, t) => a + t.stops.length, 0);
+if (R.status) chip(`${R.passes} pass(es), ${R.stops} stops, ${R.requests} requests`);
+else chip(`${D.stops.length} of ${planned} planned stops observed; resume: worlds resume ${D.run_id}`);
 if (R.scoring) {
   const sc = R.scoring;
   chip(sc.commit_error_m === null || sc.commit_error_m === undefined ? "no commitment to score" :
