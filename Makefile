@@ -19,8 +19,13 @@ $(STAMP): pyproject.toml
 	$(BIN)/python -m pip install -q -e ".[dev]"
 	touch $(STAMP)
 
+# MAVProxy (extra `gcs`, GPLv3, a separate program the flight tests drive) goes in without its
+# dependencies: they include opencv-python (the GUI build, which would overwrite the cv2 package of
+# our opencv-python-headless) and vtk, both only for its map/camera modules; headless it needs
+# only pymavlink and pyserial.
 $(TEST_STAMP): $(STAMP)
 	$(BIN)/python -m pip install -q -e ".[$(TEST_EXTRAS)]" -c constraints/test.txt
+	$(BIN)/python -m pip install -q --no-deps "mavproxy>=1.8.70" "pyserial>=3.5"
 	touch $(TEST_STAMP)
 
 install: $(STAMP)

@@ -7,9 +7,11 @@ from __future__ import annotations
 import queue
 import time
 from collections import Counter
+from collections.abc import Callable
 from dataclasses import dataclass, field
+from typing import Any
 
-from worlds_flow.tools.mavlink.link import MAV, Link
+from worlds_flow.tools.mavlink.link import MAV, Link, Telemetry
 
 from worlds_flow.errors import FlightError, LinkError
 
@@ -18,6 +20,9 @@ ARDUCOPTER_MODES = {"STABILIZE": 0, "AUTO": 3, "GUIDED": 4, "LOITER": 5, "RTL": 
 # PX4 custom_mode = main_mode << 16 | sub_mode << 24 (px4_custom_mode.h)
 PX4_MODES = {"AUTO": (4 << 16) | (4 << 24), "GUIDED": (4 << 16) | (3 << 24),
              "RTL": (4 << 16) | (5 << 24), "LAND": (4 << 16) | (6 << 24)}
+
+
+CONFIRMED = object()  # a command seen to take effect in telemetry before its ACK arrived
 
 
 def result_name(result: int | None) -> str:
@@ -63,8 +68,11 @@ class Commander:
                            "limits are the usual causes")
 
     def long(self, cmd: int, *params: float, retries: int | None = None,
-             accept_in_progress: bool = True, raise_on_deny: bool = True) -> int:
-        """COMMAND_LONG, retried (confirmation counter incremented) until a COMMAND_ACK for it."""
+             accept_in_progress: bool = True, raise_on_deny: bool = True,
+             confirm: Callable[[Telemetry], bool] | None = None) -> int:
+        """COMMAND_LONG, retried (confirmation counter incremented) until a COMMAND_ACK for it,
+        or until ``confirm(telemetry)`` shows it took effect (a lost ACK must not cost a retry
+        round: at SITL speedup 10 one wall second is ten of the vehicle's)."""
         p = [float(x) for x in params] + [0.0] * (7 - len(params))
         name = command_name(cmd)
         tries = 1 + (self.retries if retries is None else retries)
@@ -76,7 +84,9 @@ class Commander:
                     self.stats.retries[name] += 1
                 self.link.send("command_long_send", self.link.target_system,
                                self.link.target_component, cmd, k, *p)
-                ack = self._wait_ack(q, cmd)
+                ack = self._wait_ack(q, cmd, confirm)
+                if ack is CONFIRMED:
+                    return int(MAV.MAV_RESULT_ACCEPTED)
                 if ack is None:
                     continue
                 ok = ack.result == MAV.MAV_RESULT_ACCEPTED or (
@@ -109,13 +119,18 @@ class Commander:
         raise LinkError(f"{name}: no COMMAND_ACK", where=f"vehicle {self.link.url}",
                         fix="check the link and retry")
 
-    def _wait_ack(self, q: queue.Queue, cmd: int):  # type: ignore[type-arg]
+    def _wait_ack(self, q: queue.Queue, cmd: int,  # type: ignore[type-arg]
+                  confirm: Callable[[Telemetry], bool] | None = None) -> Any:
         end = time.monotonic() + self.timeout_s
         while (left := end - time.monotonic()) > 0:
             try:
-                ack = q.get(timeout=left)
+                ack = q.get(timeout=min(left, 0.05))
             except queue.Empty:
-                return None
+                if confirm is not None:
+                    with self.link.lock:
+                        if confirm(self.link.tel):
+                            return CONFIRMED
+                continue
             if ack.command == cmd:
                 return ack
         return None
@@ -138,7 +153,7 @@ class Commander:
             main, sub = (mode >> 16) & 0xFF, (mode >> 24) & 0xFF
             self.long(MAV.MAV_CMD_DO_SET_MODE, flag, main, sub)
         else:
-            self.long(MAV.MAV_CMD_DO_SET_MODE, flag, mode)
+            self.long(MAV.MAV_CMD_DO_SET_MODE, flag, mode, confirm=lambda t: t.custom_mode == mode)
         if not self.link.until(lambda t: t.custom_mode == mode, 10.0, wall_s=10.0):
             raise FlightError(f"mode {name} acknowledged but not entered (heartbeat still shows "
                               f"custom_mode {self.link.tel.custom_mode})",
@@ -147,7 +162,8 @@ class Commander:
     def arm(self, *, attempts: int = 1) -> None:
         """Arm (pre-arm refusals retried ``attempts`` times, 1 s apart, then reported)."""
         for k in range(attempts):
-            res = self.long(MAV.MAV_CMD_COMPONENT_ARM_DISARM, 1, raise_on_deny=k == attempts - 1)
+            res = self.long(MAV.MAV_CMD_COMPONENT_ARM_DISARM, 1, raise_on_deny=k == attempts - 1,
+                            confirm=lambda t: t.armed)
             if res == MAV.MAV_RESULT_ACCEPTED:
                 break
             time.sleep(1.0)
@@ -156,4 +172,4 @@ class Commander:
                               where=f"vehicle {self.link.url}", fix="check pre-arm messages")
 
     def disarm(self) -> None:
-        self.long(MAV.MAV_CMD_COMPONENT_ARM_DISARM, 0)
+        self.long(MAV.MAV_CMD_COMPONENT_ARM_DISARM, 0, confirm=lambda t: not t.armed)

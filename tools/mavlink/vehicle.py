@@ -180,20 +180,28 @@ class Vehicle:
 
     # --- flight -----------------------------------------------------------------------------
     def takeoff(self, alt_m: float) -> None:
-        """GUIDED, arm, NAV_TAKEOFF at once (ArduCopter disarms 10 s after an idle arm)."""
-        self.guard()
-        self.cmd.set_mode("GUIDED")
-        self.cmd.arm(attempts=3)
-        try:
-            if self.link.flavour == "px4":
-                amsl = self.tel.position.alt / 1000.0 - self.tel.rel_alt_m + alt_m
-                self.cmd.long(MAV.MAV_CMD_NAV_TAKEOFF, 0, 0, 0, math.nan, math.nan, math.nan,
-                              amsl)
-            else:
-                self.cmd.long(MAV.MAV_CMD_NAV_TAKEOFF, 0, 0, 0, 0, 0, 0, alt_m)
-        except (FlightError, LinkError):
+        """GUIDED, arm, NAV_TAKEOFF at once (ArduCopter disarms 10 s after an idle arm: at
+        speedup 10 that is one wall second, so a lost takeoff can find it disarmed again; the
+        sequence is retried then, at most three times)."""
+        for attempt in range(3):
+            self.guard()
+            self.cmd.set_mode("GUIDED")
+            self.cmd.arm(attempts=3)
+            try:
+                self._takeoff_command(alt_m)
+            except (FlightError, LinkError):
+                if not self.tel.armed and attempt < 2:
+                    self.event("takeoff_retry", reason="disarmed before NAV_TAKEOFF took")
+                    continue
+                self._disarm_if_grounded()
+                raise
+            if self.wait(lambda t: t.rel_alt_m > 0.5 or not t.armed, 10.0) and self.tel.armed:
+                break
+            self.event("takeoff_retry", reason="no climb after NAV_TAKEOFF")
+        else:
             self._disarm_if_grounded()
-            raise
+            raise FlightError("takeoff failed three times (the vehicle disarmed each time)",
+                              where="NAV_TAKEOFF", fix="check the link and the vehicle's messages")
         self.event("takeoff", alt_m=alt_m)
         ok = self.wait(lambda t: t.rel_alt_m >= alt_m - self.s.alt_tolerance_m,
                        self.s.leg_timeout_s)
@@ -201,6 +209,15 @@ class Vehicle:
             raise FlightError(f"takeoff to {alt_m:g} m not reached in {self.s.leg_timeout_s:g} s "
                               f"(at {self.tel.rel_alt_m:.1f} m)", where="NAV_TAKEOFF",
                               fix="check the vehicle (motors, pre-arm, EKF)")
+
+    def _takeoff_command(self, alt_m: float) -> None:
+        climbing = lambda t: t.rel_alt_m > 0.3  # noqa: E731
+        if self.link.flavour == "px4":
+            amsl = self.tel.position.alt / 1000.0 - self.tel.rel_alt_m + alt_m
+            self.cmd.long(MAV.MAV_CMD_NAV_TAKEOFF, 0, 0, 0, math.nan, math.nan, math.nan, amsl,
+                          confirm=climbing)
+        else:
+            self.cmd.long(MAV.MAV_CMD_NAV_TAKEOFF, 0, 0, 0, 0, 0, 0, alt_m, confirm=climbing)
 
     def _target(self, lat: float, lon: float, alt: float) -> None:
         if self.link.flavour == "px4":

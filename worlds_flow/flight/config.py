@@ -42,7 +42,7 @@ class FlightSettings(_Strict):
     link_timeout_s: float = Field(3.0, gt=0, description="no heartbeat this long (wall s) = lost")
     link_return_timeout_s: float = Field(60.0, gt=0, description="wait (wall s) for a lost link")
     land_timeout_s: float = Field(300.0, gt=0, description="RTL/LAND until disarmed (simulated s)")
-    command_timeout_s: float = Field(3.0, gt=0, description="ACK wait per try (wall s)")
+    command_timeout_s: float = Field(1.5, gt=0, description="ACK wait per try (wall s)")
     command_retries: int = Field(3, ge=0, le=10)
     battery_floor_pct: float = Field(25.0, ge=0, le=100, description="RTL below this charge")
     fence_margin_m: float = Field(0.0, ge=0, description="stops must lie this far inside the AOI")
