@@ -20,8 +20,10 @@ from langgraph.checkpoint.base import BaseCheckpointSaver
 from langgraph.checkpoint.serde.jsonplus import JsonPlusSerializer
 
 from worlds_flow.config import CheckpointConfig
-from worlds_flow.errors import ConfigError
+from worlds_flow.errors import ConfigError, StorageError
 from worlds_flow.paths import runs_dir
+from worlds_flow.redact import redact
+from worlds_flow.runstore import RunStore, postgres_store, sqlite_store
 
 ZLIB_SUFFIX = "+zlib"
 ZLIB_MIN_BYTES = 512
@@ -71,7 +73,7 @@ PG_SETUP_TIMEOUT_S = 120.0
 
 
 def redact_dsn(dsn: str) -> str:
-    """The DSN with any password masked (for messages)."""
+    """The DSN with any password masked (for messages; stored copies drop it: redact.redact)."""
     import re
 
     dsn = re.sub(r"(://[^:/@]*:)[^@]*@", r"\1***@", dsn)
@@ -131,9 +133,63 @@ def _setup_serialised(saver: Any, dsn: str) -> None:
         saver.conn.execute("SELECT pg_advisory_unlock(%s)", (PG_SETUP_LOCK,))
 
 
+def db_label(cfg: CheckpointConfig | None = None) -> str:
+    """The checkpoint database for messages: the SQLite path, or the DSN without credentials."""
+    if cfg is not None and cfg.dsn:
+        return redact_dsn(cfg.dsn)
+    return str(sqlite_path(cfg))
+
+
+def _storage_error(e: BaseException, cfg: CheckpointConfig | None) -> StorageError:
+    where = db_label(cfg)
+    if isinstance(e, sqlite3.DatabaseError) and not isinstance(e, sqlite3.OperationalError):
+        return StorageError(
+            f"the checkpoint database is corrupt or not a SQLite file ({e})",
+            where=where,
+            fix=f"move it aside (mv {where} {where}.broken) and start new runs; run folders keep "
+            "their result.json and trace.jsonl",
+        )
+    text = str(e)
+    if "readonly" in text or "read-only" in text or isinstance(e, PermissionError):
+        fix = "make the runs folder writable, or point checkpoint.path / $WORLDS_RUNS elsewhere"
+    elif "disk" in text and "full" in text:
+        fix = "free disk space, or point checkpoint.path / $WORLDS_RUNS at another disk"
+    elif "locked" in text:
+        fix = "another process holds the database for too long; retry when it is done"
+    else:
+        fix = "check that the file is a readable, writable SQLite database"
+    return StorageError(f"cannot use the checkpoint database: {text}", where=where, fix=fix)
+
+
+def _open_sqlite(path: Path, *, read_only: bool) -> sqlite3.Connection:
+    if read_only:
+        if not path.is_file():
+            raise StorageError("no checkpoint database", where=str(path),
+                               fix="run a mission first (worlds run ...)")
+        uri = f"file:{path.resolve()}?mode=ro"
+        try:
+            conn = sqlite3.connect(uri, uri=True, check_same_thread=False, timeout=60.0)
+            conn.execute("SELECT count(*) FROM sqlite_master").fetchone()
+            return conn
+        except sqlite3.OperationalError:
+            # A read-only folder: no -shm file can be made beside a WAL database. No writer can
+            # work there either, so reading the file as immutable is exact.
+            return sqlite3.connect(uri + "&immutable=1", uri=True, check_same_thread=False,
+                                   timeout=60.0)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    # timeout: several evaluation workers may share one file; WAL lets readers run beside a writer.
+    conn = sqlite3.connect(str(path), check_same_thread=False, timeout=60.0)
+    conn.execute("PRAGMA journal_mode=WAL")
+    return conn
+
+
 @contextmanager
-def open_saver(cfg: CheckpointConfig | None = None) -> Iterator[BaseCheckpointSaver]:
-    """A ready checkpointer (tables set up) for the duration of the block."""
+def open_saver(
+    cfg: CheckpointConfig | None = None, *, read_only: bool = False
+) -> Iterator[BaseCheckpointSaver]:
+    """A ready checkpointer (tables set up) for the duration of the block. ``read_only`` opens a
+    SQLite file without writing to it or its folder (`worlds inspect` on a read-only runs folder).
+    A corrupt, read-only or full database is a StorageError, not a traceback."""
     if cfg is not None and cfg.dsn:
         with _postgres_saver(cfg.dsn) as saver:
             yield saver
@@ -141,16 +197,41 @@ def open_saver(cfg: CheckpointConfig | None = None) -> Iterator[BaseCheckpointSa
     from langgraph.checkpoint.sqlite import SqliteSaver
 
     path = sqlite_path(cfg)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    # timeout: several evaluation workers may share one file; WAL lets readers run beside a writer.
-    conn = sqlite3.connect(str(path), check_same_thread=False, timeout=60.0)
     try:
-        conn.execute("PRAGMA journal_mode=WAL")
+        conn = _open_sqlite(path, read_only=read_only)
+    except (sqlite3.Error, OSError) as e:
+        raise _storage_error(e, cfg) from None
+    try:
         saver = SqliteSaver(conn, serde=flow_serde())
-        saver.setup()
+        if read_only:
+            saver.is_setup = True  # tables are there (or the queries fail as StorageError below)
+        else:
+            saver.setup()
         yield saver
+    except sqlite3.Error as e:
+        raise _storage_error(e, cfg) from None
     finally:
         conn.close()
+
+
+@contextmanager
+def open_run_store(cfg: CheckpointConfig | None = None) -> Iterator[RunStore]:
+    """The run bindings and writer locks (worlds_flow.runstore) in the checkpoint database."""
+    if cfg is not None and cfg.dsn:
+        store = postgres_store(cfg.dsn, db_label(cfg))
+    else:
+        path = sqlite_path(cfg)
+        try:
+            path.parent.mkdir(parents=True, exist_ok=True)
+            store = sqlite_store(path)
+        except (sqlite3.Error, OSError) as e:
+            raise _storage_error(e, cfg) from None
+    try:
+        yield store
+    except sqlite3.Error as e:
+        raise _storage_error(e, cfg) from None
+    finally:
+        store.conn.close()
 
 
 def run_metadata(
@@ -162,18 +243,21 @@ def run_metadata(
     prior_hash: str,
     agents_meta: dict[str, Any],
     fork: dict[str, Any] | None = None,
+    mission: str = "",
 ) -> dict[str, Any]:
     """Metadata written on every checkpoint of the run (``config["metadata"]``).
 
     LangGraph keeps only scalar metadata values, so a mapping (model ids, prompt hashes, fork
     provenance) is stored twice: as canonical JSON under its key (read back by `decode_metadata`)
-    and flattened as ``key.sub`` scalars that `get_state_history(filter=...)` can select on."""
+    and flattened as ``key.sub`` scalars that `get_state_history(filter=...)` can select on.
+    String values are redacted (no password of a DSN or base URL reaches the database)."""
     raw: dict[str, Any] = {
         "run_id": run_id,
         "config_hash": config_hash,
         "seed": seed,
         "scene_seed": scene_seed,
         "prior_hash": prior_hash,
+        "mission": mission,
         **agents_meta,
     }
     if fork:
@@ -181,12 +265,12 @@ def run_metadata(
     meta: dict[str, Any] = {}
     for k, v in raw.items():
         if isinstance(v, dict):
-            meta[k] = json.dumps(v, sort_keys=True, default=str)
+            meta[k] = redact(json.dumps(v, sort_keys=True, default=str))
             for sk, sv in v.items():
                 if isinstance(sv, str | int | float | bool):
-                    meta[f"{k}.{sk}"] = sv
+                    meta[f"{k}.{sk}"] = redact(sv) if isinstance(sv, str) else sv
         else:
-            meta[k] = v
+            meta[k] = redact(v) if isinstance(v, str) else v
     return meta
 
 

@@ -19,6 +19,7 @@ decisions (the checkpoint location does not).
 
 from __future__ import annotations
 
+import datetime as _dt
 import hashlib
 import json
 import math
@@ -48,15 +49,18 @@ def _check_seed(v: int) -> int:
     return v
 
 
+MAX_ALTITUDE_M = 1000.0  # above ground; a small UAS flies far lower (the contract caps views)
+
+
 class StartPose(_Strict):
     """Start pose: local ENU metres (x, y) or WGS84 (lat, lon); z is height above ground."""
 
     x: float | None = None
     y: float | None = None
-    lat: float | None = None
-    lon: float | None = None
-    z: float = Field(50.0, gt=0)
-    yaw_deg: float = 0.0
+    lat: float | None = Field(None, ge=-90.0, le=90.0)
+    lon: float | None = Field(None, ge=-180.0, le=180.0)
+    z: float = Field(50.0, gt=0, le=MAX_ALTITUDE_M)
+    yaw_deg: float = Field(0.0, ge=-360.0, le=360.0)
 
     @model_validator(mode="after")
     def _one_position(self) -> StartPose:
@@ -75,8 +79,8 @@ class TargetSpec(_Strict):
     object_id: str | None = None
     x: float | None = None
     y: float | None = None
-    lat: float | None = None
-    lon: float | None = None
+    lat: float | None = Field(None, ge=-90.0, le=90.0)
+    lon: float | None = Field(None, ge=-180.0, le=180.0)
     description: str = ""
 
     @model_validator(mode="after")
@@ -100,6 +104,28 @@ class MissionSpec(_Strict):
     target: TargetSpec | None = None
 
     _seed = field_validator("scene_seed")(_check_seed)
+
+    @field_validator("name", "instruction")
+    @classmethod
+    def _not_blank(cls, v: str) -> str:
+        if not v.strip():
+            raise ValueError("must not be blank (only whitespace)")
+        return v
+
+    @field_validator("bbox")
+    @classmethod
+    def _bbox_wgs84(
+        cls, v: tuple[float, float, float, float] | None
+    ) -> tuple[float, float, float, float] | None:
+        if v is None:
+            return v
+        w, s_, e, n = v
+        if not (-180.0 <= w < e <= 180.0 and -90.0 <= s_ < n <= 90.0):
+            raise ValueError(
+                f"bbox must be west,south,east,north in degrees with west < east within "
+                f"[-180, 180] and south < north within [-90, 90], got {list(v)}"
+            )
+        return v
 
 
 class ReasonersConfig(_Strict):
@@ -164,14 +190,27 @@ class MissionConfig(_Strict):
 
     def config_hash(self) -> str:
         """sha256 over everything that changes decisions (not the checkpoint location, nor the
-        vehicle URL: a resumed flight may reach the same vehicle another way)."""
-        doc = self.model_dump(mode="json", exclude={"checkpoint": True,
-                                                    "perception": {"mavlink": {"connect"}}})
+        vehicle URL: a resumed flight may reach the same vehicle another way), taken on the
+        redacted document so a run folder's config copy hashes the same as the original."""
+        exclude = {"checkpoint": True, "perception": {"mavlink": {"connect"}}}
+        doc = _redacted(self.model_dump(mode="json", exclude=exclude))
         blob = json.dumps(doc, sort_keys=True, separators=(",", ":")).encode()
         return hashlib.sha256(blob).hexdigest()[:16]
 
     def to_yaml(self) -> str:
-        return yaml.safe_dump(self.model_dump(mode="json", exclude_none=False), sort_keys=False)
+        """The config as YAML, credentials in URLs/DSNs removed (see worlds_flow.redact)."""
+        doc = _redacted(self.model_dump(mode="json", exclude_none=False))
+        return yaml.safe_dump(doc, sort_keys=False, allow_unicode=True)
+
+
+def _redacted(doc: Any) -> Any:
+    from worlds_flow.redact import redact
+
+    if isinstance(doc, dict):
+        return {k: _redacted(v) for k, v in doc.items()}
+    if isinstance(doc, list):
+        return [_redacted(v) for v in doc]
+    return redact(doc) if isinstance(doc, str) else doc
 
 
 # --------------------------------------------------------------------------------------------
@@ -249,7 +288,9 @@ def parse_overrides(items: list[str] | None) -> dict[str, Any]:
                 where="--set",
                 fix="use a dotted path such as flow.reasoners.launched",
             )
-        value = yaml.safe_load(raw) if raw.strip() else ""
+        from worlds_flow.yaml_io import parse_yaml
+
+        value = parse_yaml(raw, where=f"--set {key}") if raw.strip() else ""
         node = out
         parts = key.split(".")
         for p in parts[:-1]:
@@ -275,14 +316,27 @@ def _merge(base: dict[str, Any], over: dict[str, Any]) -> dict[str, Any]:
 
 
 def _reject_nonfinite(doc: Any, path: str = "") -> None:
+    """Non-finite numbers and values JSON cannot hold (a YAML date, binary) are refused here,
+    with their key path, before validation."""
     if isinstance(doc, dict):
         for k, v in doc.items():
+            if not isinstance(k, str):
+                raise ConfigError(f"{path or '(top level)'}: key {k!r} is a {type(k).__name__}, "
+                                  "not a string", fix="quote the key")
             _reject_nonfinite(v, f"{path}.{k}" if path else str(k))
     elif isinstance(doc, list):
         for i, v in enumerate(doc):
             _reject_nonfinite(v, f"{path}[{i}]")
     elif isinstance(doc, float) and not math.isfinite(doc):
         raise ConfigError(f"{path}: value must be finite, got {doc}", fix="use a finite number")
+    elif isinstance(doc, _dt.date | _dt.datetime | _dt.time):
+        raise ConfigError(
+            f"{path}: YAML read {doc} as a {type(doc).__name__}, not text",
+            fix=f"quote it: '{doc}'",
+        )
+    elif doc is not None and not isinstance(doc, str | int | float | bool | dict | list):
+        raise ConfigError(f"{path}: a {type(doc).__name__} value is not allowed here",
+                          fix="use plain text, numbers, lists and mappings")
 
 
 def config_from_dict(
@@ -291,8 +345,10 @@ def config_from_dict(
     source: str = "<config>",
     overrides: list[str] | None = None,
     base_dir: Path | None = None,
+    check_map: bool = True,
 ) -> MissionConfig:
-    """Validate a raw document (after applying overrides); check the map exists."""
+    """Validate a raw document (after applying overrides); check the map exists (unless
+    ``check_map`` is off: reading a finished run needs no map)."""
     if not isinstance(doc, dict):
         raise ConfigError(
             "the top level must be a mapping with a 'mission' section",
@@ -309,6 +365,8 @@ def config_from_dict(
         cfg = MissionConfig.model_validate_json(json.dumps(doc), strict=True)
     except ValidationError as e:
         raise _validation_error(e, source) from None
+    if not check_map:
+        return cfg
     # Missing map: relative paths are tried against the YAML's folder too.
     path = cfg.map_path()
     if not path.exists() and base_dir is not None and (base_dir / cfg.mission.map).exists():
@@ -324,10 +382,14 @@ def config_from_dict(
     return cfg
 
 
-def load_config(path: str | Path, overrides: list[str] | None = None) -> MissionConfig:
+def load_config(
+    path: str | Path, overrides: list[str] | None = None, *, check_map: bool = True
+) -> MissionConfig:
     """Load a mission YAML; every error names the file and the YAML path."""
     from worlds_flow.yaml_io import read_yaml
 
     p = Path(path)
     doc = read_yaml(p, example="configs/missions/helsinki_yellow_suv.yaml")
-    return config_from_dict(doc, source=str(p), overrides=overrides, base_dir=p.parent)
+    return config_from_dict(
+        doc, source=str(p), overrides=overrides, base_dir=p.parent, check_map=check_map
+    )

@@ -64,6 +64,10 @@ class AgentError(WorldsError):
     """An agent backend returned something invalid (bad JSON, unknown id, wrong schema)."""
 
 
+class StorageError(WorldsError):
+    """A run folder or checkpoint database cannot be read or written (corrupt, read-only, full)."""
+
+
 class LinkError(WorldsError):
     """A MAVLink link was lost or a vehicle did not acknowledge a command."""
 

@@ -9,6 +9,8 @@ and its stops, runtime detections, the committed target, the start pose).
 
 from __future__ import annotations
 
+import hashlib
+import io
 import json
 import re
 import threading
@@ -17,14 +19,15 @@ from collections import Counter
 from pathlib import Path
 from typing import Any
 
-from worlds_flow.errors import ConfigError
+from worlds_flow.errors import ConfigError, StorageError
+from worlds_flow.fileio import atomic_write_bytes, atomic_write_text, dumps_json
 from worlds_flow.paths import runs_dir
 
-_RUN_ID = re.compile(r"^[A-Za-z0-9][A-Za-z0-9._-]{0,127}$")
+_RUN_ID = re.compile(r"[A-Za-z0-9][A-Za-z0-9._-]{0,127}")
 
 
 def check_run_id(run_id: str) -> str:
-    if not _RUN_ID.match(run_id):
+    if not isinstance(run_id, str) or not _RUN_ID.fullmatch(run_id):
         raise ConfigError(
             f"run id {run_id!r} is not a valid name",
             where="--run-id",
@@ -73,12 +76,24 @@ class RunFolder:
 
     # --- writing ---------------------------------------------------------------------------
     def create(self, config_yaml: str, manifest: dict[str, Any]) -> None:
+        """Write config.yaml and run.json (with the config file's sha256, so a later edit of the
+        copy is detected by `worlds resume`)."""
         self.root.mkdir(parents=True, exist_ok=True)
-        self.config_path.write_text(config_yaml, encoding="utf-8")
-        self.write_manifest({"run_id": self.run_id, "created": time.time(), **manifest})
+        atomic_write_text(self.config_path, config_yaml)
+        self.write_manifest({
+            "run_id": self.run_id,
+            "created": time.time(),
+            "config_sha256": self.config_sha256(),
+            **manifest,
+        })
+
+    def config_sha256(self) -> str | None:
+        if not self.config_path.is_file():
+            return None
+        return hashlib.sha256(self.config_path.read_bytes()).hexdigest()
 
     def write_manifest(self, manifest: dict[str, Any]) -> None:
-        _atomic_write(self.manifest_path, json.dumps(manifest, indent=2, default=str))
+        atomic_write_text(self.manifest_path, dumps_json(manifest, indent=2))
 
     def update_manifest(self, **changes: Any) -> dict[str, Any]:
         m = self.manifest()
@@ -89,11 +104,28 @@ class RunFolder:
     def manifest(self) -> dict[str, Any]:
         if not self.manifest_path.is_file():
             return {"run_id": self.run_id}
-        return json.loads(self.manifest_path.read_text(encoding="utf-8"))
+        return self._read_json(self.manifest_path)
+
+    def _read_json(self, path: Path) -> dict[str, Any]:
+        try:
+            doc = json.loads(path.read_text(encoding="utf-8"))
+        except (json.JSONDecodeError, UnicodeDecodeError) as e:
+            raise StorageError(
+                f"{path.name} is not valid JSON ({e})",
+                where=str(path),
+                fix=f"restore it from a backup, or remove the run: rm -r {self.root}",
+            ) from None
+        except OSError as e:
+            raise StorageError(f"cannot read {path.name}: {e.strerror}", where=str(path),
+                               fix="check the file's permissions") from None
+        if not isinstance(doc, dict):
+            raise StorageError(f"{path.name} holds a {type(doc).__name__}, not an object",
+                               where=str(path), fix=f"remove the run: rm -r {self.root}")
+        return doc
 
     def trace(self, node: str, **entry: Any) -> None:
         """Append one decision record: node, wall time, and the ids of its inputs/outputs."""
-        line = json.dumps({"t": round(time.time(), 4), "node": node, **entry}, default=str)
+        line = dumps_json({"t": round(time.time(), 4), "node": node, **entry})
         with self._lock:
             self.root.mkdir(parents=True, exist_ok=True)
             with self.trace_path.open("a", encoding="utf-8") as f:
@@ -101,7 +133,7 @@ class RunFolder:
                 f.flush()
 
     def write_result(self, result: dict[str, Any]) -> None:
-        _atomic_write(self.result_path, json.dumps(result, indent=2, default=str))
+        atomic_write_text(self.result_path, dumps_json(result, indent=2))
 
     # --- reading ---------------------------------------------------------------------------
     def read_trace(self) -> list[dict[str, Any]]:
@@ -123,26 +155,29 @@ class RunFolder:
     def result(self) -> dict[str, Any] | None:
         if not self.result_path.is_file():
             return None
-        return json.loads(self.result_path.read_text(encoding="utf-8"))
+        return self._read_json(self.result_path)
 
 
-def _atomic_write(path: Path, text: str) -> None:
-    path.parent.mkdir(parents=True, exist_ok=True)
-    tmp = path.with_suffix(path.suffix + ".tmp")
-    tmp.write_text(text, encoding="utf-8")
-    tmp.replace(path)
+def _created(r: RunFolder) -> float:
+    try:
+        c = r.manifest().get("created", 0)
+        return float(c) if isinstance(c, int | float) else 0.0
+    except StorageError:  # listed (as broken) by its folder's time
+        return r.root.stat().st_mtime
 
 
 def list_run_folders(base: Path | None = None) -> list[RunFolder]:
+    """Run folders oldest first; one with a corrupt run.json is still listed (callers show it as
+    broken) and a folder whose name is no valid run id is skipped."""
     root = base or runs_dir()
     if not root.is_dir():
         return []
     out = [
         RunFolder(p.name, root)
         for p in sorted(root.iterdir())
-        if p.is_dir() and (p / "run.json").is_file()
+        if p.is_dir() and (p / "run.json").is_file() and _RUN_ID.fullmatch(p.name)
     ]
-    return sorted(out, key=lambda r: r.manifest().get("created", 0))
+    return sorted(out, key=_created)
 
 
 # --------------------------------------------------------------------------------------------
@@ -308,7 +343,8 @@ def render_run_map(
     ax.set_title(title, fontsize=9)
     ax.legend(loc="upper right", fontsize=7)
     fig.tight_layout()
-    out.parent.mkdir(parents=True, exist_ok=True)
-    fig.savefig(out)
+    buf = io.BytesIO()
+    fig.savefig(buf, format="png")
     plt.close(fig)
+    atomic_write_bytes(out, buf.getvalue())
     return out

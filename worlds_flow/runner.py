@@ -18,20 +18,32 @@ the graph state or the runtime context.
 from __future__ import annotations
 
 import math
+import re
 import secrets
+import shutil
 import time
+import unicodedata
+from collections.abc import Iterator
+from contextlib import contextmanager
 from dataclasses import asdict, dataclass, field
 from pathlib import Path
 from typing import Any
 
-from worlds_flow.checkpoint import checkpoint_stats, decode_metadata, open_saver, run_metadata
+from worlds_flow.checkpoint import (
+    checkpoint_stats,
+    decode_metadata,
+    open_run_store,
+    open_saver,
+    run_metadata,
+)
 from worlds_flow.config import MissionConfig, config_from_dict, load_config
 from worlds_flow.context import FlowContext
 from worlds_flow.errors import ConfigError, WorldsError
 from worlds_flow.flight.guard import flight_guard
 from worlds_flow.graph import compile_graph
 from worlds_flow.records import Pose
-from worlds_flow.runfolder import RunFolder, list_run_folders, render_run_map
+from worlds_flow.runfolder import RunFolder, check_run_id, list_run_folders, render_run_map
+from worlds_flow.runstore import Binding, RunBindingError, RunStore
 from worlds_flow.state import STATE_SCHEMA_VERSION, check_schema
 
 SUCCESS_RADIUS_M = 20.0  # CityNav's success region (scoring only)
@@ -190,6 +202,7 @@ def _meta(cfg: MissionConfig, ctx: FlowContext, run_id: str, fork: dict | None) 
         prior_hash=ctx.prior.content_hash,
         agents_meta=ctx.agents.metadata(),
         fork=fork,
+        mission=cfg.mission.name,
     )
 
 
@@ -294,7 +307,57 @@ def draw_run_map(run_id: str, out: Path | None = None) -> Path:
 
 
 def new_run_id(cfg: MissionConfig) -> str:
-    return f"{cfg.mission.name}-{time.strftime('%Y%m%d-%H%M%S')}-{secrets.token_hex(2)}"
+    """``<mission slug>-<UTC time>-<4 hex>``: the mission name folded to ASCII letters, digits and
+    '-' (a natural name with spaces or accents still makes a valid id)."""
+    ascii_name = unicodedata.normalize("NFKD", cfg.mission.name).encode("ascii", "ignore").decode()
+    slug = re.sub(r"[^A-Za-z0-9._-]+", "-", ascii_name).strip("-._")[:64] or "run"
+    return f"{slug}-{time.strftime('%Y%m%d-%H%M%S', time.gmtime())}-{secrets.token_hex(2)}"
+
+
+def _binding(cfg: MissionConfig, run_id: str, prior_hash: str) -> Binding:
+    return Binding(
+        thread_id=run_id,
+        config_hash=cfg.config_hash(),
+        prior_hash=prior_hash,
+        mission=cfg.mission.name,
+    )
+
+
+def _stored_binding(store: RunStore, saver: Any, want: Binding) -> Binding | None:
+    """The thread's recorded binding; for threads older than the bindings table, the one its
+    latest checkpoint's metadata implies (config and prior hash)."""
+    b = store.binding(want.thread_id)
+    if b is not None:
+        return b
+    tup = saver.get_tuple(_thread(want.thread_id))
+    if tup is None:
+        return None
+    md = tup.metadata or {}
+    return Binding(
+        thread_id=want.thread_id,
+        config_hash=str(md.get("config_hash", "?")),
+        prior_hash=str(md.get("prior_hash", "?")),
+        mission=str(md.get("mission", want.mission)),
+    )
+
+
+@contextmanager
+def _writer(cfg: MissionConfig, run_id: str, progress=None) -> Iterator[tuple[Any, RunStore]]:
+    """The checkpointer and run store, with this process holding the run's writer lock."""
+    with (
+        open_saver(cfg.checkpoint) as saver,  # an unreachable server fails before any run folder
+        open_run_store(cfg.checkpoint) as store,
+        store.lock(run_id, notify=progress),
+    ):
+        yield saver, store
+
+
+def _discard_unstarted(run: RunFolder, saver: Any, store: RunStore) -> None:
+    """A run that failed before its first checkpoint leaves nothing behind (no orphan
+    'interrupted' folder, no binding): there is nothing to resume."""
+    if saver.get_tuple(_thread(run.run_id)) is None:
+        shutil.rmtree(run.root, ignore_errors=True)
+        store.unbind(run.run_id)
 
 
 def run_mission(
@@ -306,65 +369,84 @@ def run_mission(
     agents: Any = None,
 ) -> RunResult:
     """Run one mission to its end (or return the stored result of a finished run).
-    ``agents``: an AgentBackend to use instead of the configured one (Python callers only)."""
+    ``agents``: an AgentBackend to use instead of the configured one (Python callers only).
+
+    The run id is bound to this mission in the checkpoint database: an id whose thread was
+    started by another mission, config or map is refused (RunBindingError), and only one process
+    writes a run at a time (RunBusyError names the holder)."""
     if not isinstance(cfg, MissionConfig):
         cfg = load_config(cfg, overrides)
     elif overrides:
         cfg = config_from_dict(cfg.model_dump(mode="json"), source="<config>", overrides=overrides)
-    run_id = run_id or new_run_id(cfg)
+    run_id = check_run_id(run_id) if run_id is not None else new_run_id(cfg)
     run = RunFolder(run_id)
-    if run.exists():
-        prev = run.manifest()
-        if prev.get("config_hash") != cfg.config_hash():
-            raise ConfigError(
-                f"run {run_id!r} exists with another config (hash {prev.get('config_hash')})",
-                where="--run-id",
-                fix="pick a new run id, or `worlds resume` / `worlds fork` it",
-            )
-        return resume(run_id, progress=progress, agents=agents,
-                      connect=cfg.perception.mavlink.connect)
     t0 = time.perf_counter()
-    if cfg.checkpoint.dsn:  # an unreachable server fails before a run folder (with its DSN) exists
-        with open_saver(cfg.checkpoint):
-            pass
-    prior = _prior(cfg)
-    run.create(
-        cfg.to_yaml(),
-        {
-            "status": "running",
-            "config_hash": cfg.config_hash(),
-            "seed": cfg.flow.seed,
-            "scene_seed": cfg.mission.scene_seed,
-            "mission": cfg.mission.name,
-            "prior_hash": prior.content_hash,
-            "schema_version": STATE_SCHEMA_VERSION,
-        },
-    )
-    ctx = build_context(cfg, run, progress, prior=prior, agents=agents)
-    ctx.setup_s = time.perf_counter() - t0
-    launched = [f"r{i}" for i in range(cfg.flow.reasoners.launched)]
-    inp = {
-        "run_id": run_id,
-        "instruction": cfg.mission.instruction,
-        "seed": cfg.flow.seed,
-        "prior_hash": prior.content_hash,
-        "start": ctx.start,
-        "launched": launched,
-    }
-    with open_saver(cfg.checkpoint) as saver:
-        graph = compile_graph(saver)
-        config = {**_thread(run_id), "metadata": _meta(cfg, ctx, run_id, None)}
-        ctx.say(
-            f"run      {run_id}: {cfg.mission.instruction!r} on {cfg.mission.map} "
-            f"(L={cfg.flow.reasoners.launched}, M={cfg.flow.reasoners.m}, "
-            f"seed {cfg.flow.seed}, scene {cfg.mission.scene_seed})"
-        )
-        with flight_guard(ctx.observer):
-            _drive(graph, inp, config, ctx)
+    with _writer(cfg, run_id, progress) as (saver, store):  # one writer, set-up included
+        stored = _stored_binding(store, saver, _binding(cfg, run_id, ""))
+        if stored is not None:  # mission and config first: no map needed to refuse
+            store.check_binding(_binding(cfg, run_id, stored.prior_hash), stored=stored)
+        if run.exists():
+            prev = run.manifest()
+            if prev.get("config_hash") != cfg.config_hash():
+                raise ConfigError(
+                    f"run {run_id!r} exists with another config (hash {prev.get('config_hash')})",
+                    where="--run-id",
+                    fix="pick a new run id, or `worlds resume` / `worlds fork` it",
+                )
+            return _resume_locked(run, cfg, saver, store, progress=progress, agents=agents)
+        if stored is not None:
+            raise RunBindingError(
+                f"run id {run_id!r} already has a checkpoint thread but no run folder in "
+                f"{run.root.parent}",
+                where=f"--run-id {run_id} in {store.where}",
+                fix="pick a new --run-id, or run from the folder where that run was made "
+                "($WORLDS_RUNS)",
+            )
+        prior = _prior(cfg)
+        want = _binding(cfg, run_id, prior.content_hash)
+        # Services first: a config error found while building them leaves no run folder.
+        ctx = build_context(cfg, run, progress, prior=prior, agents=agents)
+        try:
+            run.create(
+                cfg.to_yaml(),
+                {
+                    "status": "running",
+                    "config_hash": cfg.config_hash(),
+                    "seed": cfg.flow.seed,
+                    "scene_seed": cfg.mission.scene_seed,
+                    "mission": cfg.mission.name,
+                    "prior_hash": prior.content_hash,
+                    "schema_version": STATE_SCHEMA_VERSION,
+                    "checkpoint_db": store.where,
+                },
+            )
+            store.bind(want)
+            ctx.setup_s = time.perf_counter() - t0
+            launched = [f"r{i}" for i in range(cfg.flow.reasoners.launched)]
+            inp = {
+                "run_id": run_id,
+                "instruction": cfg.mission.instruction,
+                "seed": cfg.flow.seed,
+                "prior_hash": prior.content_hash,
+                "start": ctx.start,
+                "launched": launched,
+            }
+            graph = compile_graph(saver)
+            config = {**_thread(run_id), "metadata": _meta(cfg, ctx, run_id, None)}
+            ctx.say(
+                f"run      {run_id}: {cfg.mission.instruction!r} on {cfg.mission.map} "
+                f"(L={cfg.flow.reasoners.launched}, M={cfg.flow.reasoners.m}, "
+                f"seed {cfg.flow.seed}, scene {cfg.mission.scene_seed})"
+            )
+            with flight_guard(ctx.observer):
+                _drive(graph, inp, config, ctx)
+        except BaseException:
+            _discard_unstarted(run, saver, store)
+            raise
         return _finish(cfg, ctx, graph, run, t0, resumed=False)
 
 
-def _load_run(run_id: str) -> tuple[RunFolder, MissionConfig]:
+def _load_run(run_id: str, *, check_map: bool = True) -> tuple[RunFolder, MissionConfig]:
     run = RunFolder(run_id)
     if not run.exists():
         known = [r.run_id for r in list_run_folders()][-5:]
@@ -374,15 +456,45 @@ def _load_run(run_id: str) -> tuple[RunFolder, MissionConfig]:
             fix="list runs with `worlds runs`"
             + (f" (recent: {', '.join(known)})" if known else ""),
         )
-    cfg = load_config(run.config_path)
+    cfg = load_config(run.config_path, check_map=check_map)
     return run, cfg
 
 
+def _check_config_unchanged(run: RunFolder, cfg: MissionConfig, *, allow: bool) -> str | None:
+    """The config hash the run started with, when its config.yaml was edited since (None when
+    unchanged); refused unless ``allow`` (``worlds resume --allow-config-change``). The edit is
+    seen in the file's sha256 recorded at creation (older runs: in the config hash)."""
+    m = run.manifest()
+    recorded = m.get("config_sha256")
+    if recorded is not None:
+        changed = recorded != run.config_sha256()
+    else:
+        changed = m.get("config_hash") not in (None, cfg.config_hash())
+    if not changed:
+        return None
+    if not allow:
+        raise ConfigError(
+            f"{run.config_path.name} was edited since run {run.run_id!r} started (config hash "
+            f"{m.get('config_hash')} -> {cfg.config_hash()}); resuming would mix two configs "
+            "in one run",
+            where=str(run.config_path),
+            fix="restore the file, fork the run with --set overrides, or pass "
+            "--allow-config-change to resume under the edited config (recorded in run.json)",
+        )
+    return str(m.get("config_hash"))
+
+
 def resume(
-    run_id: str, *, progress=None, agents: Any = None, connect: str | None = None
+    run_id: str,
+    *,
+    progress=None,
+    agents: Any = None,
+    connect: str | None = None,
+    allow_config_change: bool = False,
 ) -> RunResult:
     """Continue an interrupted run from its last checkpoint; a finished run is returned as is.
-    ``connect``: the vehicle's URL now (observer mavlink), when it differs from the recorded one."""
+    ``connect``: the vehicle's URL now (observer mavlink), when it differs from the recorded one.
+    An edited config.yaml is refused unless ``allow_config_change`` (then recorded)."""
     run, cfg = _load_run(run_id)
     if connect:
         cfg = config_from_dict(
@@ -391,6 +503,35 @@ def resume(
             overrides=[f"perception.mavlink.connect={connect}"],
         )
     stored = run.result()
+    if stored is not None:
+        r = RunResult.from_dict(stored)
+        r.reused = True
+        return r
+    old_hash = _check_config_unchanged(run, cfg, allow=allow_config_change)
+    with _writer(cfg, run_id, progress) as (saver, store):
+        if old_hash is not None:
+            prev = store.binding(run_id)
+            note = f"config changed on resume: {old_hash} -> {cfg.config_hash()}"
+            if prev is not None:
+                store.rebind(
+                    Binding(run_id, cfg.config_hash(), prev.prior_hash, cfg.mission.name), note
+                )
+            changes = [*run.manifest().get("config_changes", [])]
+            changes.append({"from": old_hash, "to": cfg.config_hash(), "at": time.time()})
+            run.update_manifest(
+                config_hash=cfg.config_hash(),
+                config_sha256=run.config_sha256(),
+                config_changes=changes,
+            )
+            run.trace("config_change", old=old_hash, new=cfg.config_hash())
+        return _resume_locked(run, cfg, saver, store, progress=progress, agents=agents)
+
+
+def _resume_locked(
+    run: RunFolder, cfg: MissionConfig, saver: Any, store: RunStore, *, progress, agents
+) -> RunResult:
+    run_id = run.run_id
+    stored = run.result()  # another writer may have finished it while we waited
     if stored is not None:
         r = RunResult.from_dict(stored)
         r.reused = True
@@ -405,32 +546,39 @@ def resume(
             where=str(run.config_path),
             fix="restore the map file or start a new run",
         )
-    with open_saver(cfg.checkpoint) as saver:
-        graph = compile_graph(saver)
-        snap = graph.get_state(_thread(run_id))
-        if not snap.values:
-            raise WorldsError(
-                f"run {run_id!r} has no checkpoint yet",
-                where=str(run.root),
-                fix=f"start it again: worlds run {run.config_path} --run-id NEW",
-            )
-        check_schema(dict(snap.values))
-        ctx.setup_s = time.perf_counter() - t0
-        run.update_manifest(status="running", resumed=time.time())
-        ctx.say(
-            f"resume   {run_id} at {', '.join(snap.next) or 'end'} "
-            f"(checkpoint {snap.config['configurable']['checkpoint_id']})"
+    # The identity the run folder records (config hash at creation, or after a recorded change).
+    want = Binding(
+        run_id,
+        str(manifest.get("config_hash") or cfg.config_hash()),
+        ctx.prior.content_hash,
+        str(manifest.get("mission") or cfg.mission.name),
+    )
+    store.check_binding(want, stored=_stored_binding(store, saver, want))
+    graph = compile_graph(saver)
+    snap = graph.get_state(_thread(run_id))
+    if not snap.values:
+        raise WorldsError(
+            f"run {run_id!r} has no checkpoint yet",
+            where=str(run.root),
+            fix=f"start it again: worlds run {run.config_path} --run-id NEW",
         )
-        config = {
-            **_thread(run_id),
-            "metadata": {**_meta(cfg, ctx, run_id, manifest.get("forked_from")), "resumed": True},
-        }
-        if snap.next:
-            with flight_guard(ctx.observer):
-                _drive(graph, None, config, ctx)
-        return _finish(
-            cfg, ctx, graph, run, t0, resumed=True, forked_from=manifest.get("forked_from")
-        )
+    check_schema(dict(snap.values))
+    if store.binding(run_id) is None:
+        store.bind(want)  # a thread from before bindings existed: bind it now
+    ctx.setup_s = time.perf_counter() - t0
+    run.update_manifest(status="running", resumed=time.time())
+    ctx.say(
+        f"resume   {run_id} at {', '.join(snap.next) or 'end'} "
+        f"(checkpoint {snap.config['configurable']['checkpoint_id']})"
+    )
+    config = {
+        **_thread(run_id),
+        "metadata": {**_meta(cfg, ctx, run_id, manifest.get("forked_from")), "resumed": True},
+    }
+    if snap.next:
+        with flight_guard(ctx.observer):
+            _drive(graph, None, config, ctx)
+    return _finish(cfg, ctx, graph, run, t0, resumed=True, forked_from=manifest.get("forked_from"))
 
 
 def fork(
@@ -453,12 +601,29 @@ def fork(
             where="--set mission.map",
             fix="start a new run on the other map",
         )
-    new_id = new_run_id or f"{run_id}-fork-{secrets.token_hex(2)}"
+    _check_config_unchanged(run, cfg, allow=False)
+    new_id = check_run_id(new_run_id or f"{run_id}-fork-{secrets.token_hex(2)}")
     new = RunFolder(new_id)
     if new.exists():
         raise ConfigError(f"run {new_id!r} already exists", where="--run-id", fix="pick a new id")
     t0 = time.perf_counter()
-    with open_saver(cfg.checkpoint) as saver:
+    prior = _prior(new_cfg)
+    started_on = run.manifest().get("prior_hash")
+    if started_on not in (None, prior.content_hash):
+        raise ConfigError(
+            f"the map changed since run {run_id!r} was made (prior hash {started_on} -> "
+            f"{prior.content_hash}); its checkpoints refer to objects of the old map",
+            where=str(new_cfg.map_path()),
+            fix="restore the map file, or start a new run on the new map",
+        )
+    want = _binding(new_cfg, new_id, prior.content_hash)
+    with _writer(cfg, new_id, progress) as (saver, store):
+        if _stored_binding(store, saver, want) is not None:
+            raise RunBindingError(
+                f"run id {new_id!r} already names a checkpoint thread",
+                where=f"--run-id {new_id} in {store.where}",
+                fix="pick a new --run-id for the fork",
+            )
         src = saver.get_tuple(_thread(run_id, checkpoint_id))
         if src is None or src.config["configurable"].get("checkpoint_id") != checkpoint_id:
             ids = [
@@ -470,13 +635,21 @@ def fork(
                 where="--checkpoint",
                 fix=f"pick one from `worlds inspect {run_id} --history` (latest: {', '.join(ids)})",
             )
+        src_prior = (src.metadata or {}).get("prior_hash")
+        if src_prior not in (None, prior.content_hash):
+            raise ConfigError(
+                f"checkpoint {checkpoint_id} was made on another map (prior hash {src_prior}, "
+                f"the map now gives {prior.content_hash})",
+                where=str(new_cfg.map_path()),
+                fix="restore the map file, or start a new run on the new map",
+            )
         provenance = {
             "run_id": run_id,
             "checkpoint_id": checkpoint_id,
             "overrides": list(overrides or []),
             "config_hash": cfg.config_hash(),
         }
-        prior = _prior(new_cfg)
+        ctx = build_context(new_cfg, new, progress, prior=prior, agents=agents)
         new.create(
             new_cfg.to_yaml(),
             {
@@ -488,14 +661,19 @@ def fork(
                 "prior_hash": prior.content_hash,
                 "schema_version": STATE_SCHEMA_VERSION,
                 "forked_from": provenance,
+                "checkpoint_db": store.where,
             },
         )
-        ctx = build_context(new_cfg, new, progress, prior=prior, agents=agents)
+        store.bind(want)
         # Copy the checkpoint into the new thread: an exact branch point. Its pending writes are
         # left behind on purpose: they are the results of the tasks that ran *after* it under the
         # old settings, and a fork re-runs those tasks under the new ones.
         meta = {**dict(src.metadata), **_meta(new_cfg, ctx, new_id, provenance), "source": "fork"}
-        saver.put(_thread(new_id), src.checkpoint, meta, src.checkpoint["channel_versions"])
+        try:
+            saver.put(_thread(new_id), src.checkpoint, meta, src.checkpoint["channel_versions"])
+        except BaseException:
+            _discard_unstarted(new, saver, store)
+            raise
         new.trace(
             "fork", source_run=run_id, checkpoint_id=checkpoint_id, overrides=list(overrides or [])
         )
@@ -525,8 +703,8 @@ def _jsonable(v: Any) -> Any:
 
 def inspect_run(run_id: str, *, history: bool = True) -> dict[str, Any]:
     """Everything recorded about a run, as JSON-able data."""
-    run, cfg = _load_run(run_id)
-    with open_saver(cfg.checkpoint) as saver:
+    run, cfg = _load_run(run_id, check_map=False)  # reading needs no map
+    with open_saver(cfg.checkpoint, read_only=True) as saver:
         graph = compile_graph(saver)
         snap = graph.get_state(_thread(run_id))
         values = dict(snap.values)
@@ -621,10 +799,22 @@ def inspect_run(run_id: str, *, history: bool = True) -> dict[str, Any]:
 
 
 def list_runs() -> list[dict[str, Any]]:
+    """One row per run folder; a folder whose run.json or result.json cannot be read is listed
+    with status ``broken`` and the reason, and never hides the other runs."""
     out = []
     for r in list_run_folders():
-        m = r.manifest()
-        res = r.result() or {}
+        try:
+            m = r.manifest()
+            res = r.result() or {}
+        except WorldsError as e:
+            out.append(
+                {
+                    "run_id": r.run_id, "mission": None, "status": "broken", "result": None,
+                    "target_id": None, "via": None, "commit_error_m": None, "forked_from": None,
+                    "created": None, "run_dir": str(r.root), "error": e.what,
+                }
+            )
+            continue
         out.append(
             {
                 "run_id": r.run_id,

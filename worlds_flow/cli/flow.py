@@ -1,15 +1,15 @@
-"""Mission commands: `worlds run`, `resume`, `inspect`, `fork`, `runs`, and `worlds bench flow`."""
+"""Mission commands: `worlds run`, `resume`, `inspect`, `fork`, and `worlds bench flow`
+(`worlds runs` lives in cli/runs.py)."""
 
 from __future__ import annotations
 
-import json
-import sys
 from pathlib import Path
 from typing import Annotated
 
 import typer
 
 from worlds_flow.cli.app import app, bench_app
+from worlds_flow.fileio import dumps_json
 
 
 def _progress(line: str) -> None:
@@ -18,7 +18,7 @@ def _progress(line: str) -> None:
 
 def _print_result(r, *, as_json: bool = False) -> None:
     if as_json:
-        print(json.dumps(r.to_dict(), indent=2, default=str))
+        print(dumps_json(r.to_dict(), indent=2))
         return
     if r.status == "committed":
         x, y = r.target_xy
@@ -71,11 +71,15 @@ def run_cmd(
 def resume_cmd(
     run_id: Annotated[str, typer.Argument(help="run id")],
     json_out: Annotated[bool, typer.Option("--json")] = False,
+    allow_config_change: Annotated[bool, typer.Option(
+        "--allow-config-change",
+        help="resume although runs/ID/config.yaml was edited (recorded in run.json)")] = False,
 ) -> None:
     """Continue an interrupted run from its last checkpoint (completed stages do not re-run)."""
     from worlds_flow.runner import resume
 
-    r = resume(run_id, progress=None if json_out else _progress)
+    r = resume(run_id, progress=None if json_out else _progress,
+               allow_config_change=allow_config_change)
     _print_result(r, as_json=json_out)
 
 
@@ -111,7 +115,7 @@ def inspect_cmd(
     if json_out:
         if not history:
             info = {**info, "history": info["history"][-1:]}
-        print(json.dumps(info, indent=2, default=str))
+        print(dumps_json(info, indent=2))
         return
     m = info["metadata"]
     print(f"run {info['run_id']}  ({info['run_dir']})")
@@ -176,28 +180,6 @@ def inspect_cmd(
     )
 
 
-@app.command("runs")
-def runs_cmd(json_out: Annotated[bool, typer.Option("--json")] = False) -> None:
-    """List runs with status and result."""
-    from worlds_flow.runner import list_runs
-
-    rows = list_runs()
-    if json_out:
-        print(json.dumps(rows, indent=2, default=str))
-        return
-    if not rows:
-        print("no runs yet (worlds run configs/missions/helsinki_yellow_suv.yaml)")
-        return
-    for r in rows:
-        err = r["commit_error_m"]
-        print(
-            f"{r['run_id']:<48} {r['status']:<11} {r['result'] or '-':<14} "
-            f"{r['target_id'] or '-':<22} {r['via'] or '':<12}"
-            + (f" {err:.1f} m" if err is not None else "")
-            + (f"  (fork of {r['forked_from']})" if r["forked_from"] else "")
-        )
-
-
 @bench_app.command("flow")
 def bench_flow_cmd(
     config: Annotated[
@@ -214,7 +196,6 @@ def bench_flow_cmd(
         config = str(REPO_ROOT / config)  # the default mission, from any working directory
     rep = bench_flow(config, runs=runs)
     if json_out:
-        json.dump(rep, sys.stdout, indent=2, default=str)
-        print()
+        print(dumps_json(rep, indent=2))
     else:
         print_report(rep)

@@ -53,7 +53,6 @@ from collections.abc import Iterable, Sequence
 from pathlib import Path
 from typing import Any, Literal
 
-import yaml
 from pydantic import BaseModel, ConfigDict, Field, ValidationError, model_validator
 
 from worlds_flow.errors import ConfigError
@@ -126,12 +125,14 @@ def _read_structured(path: Path) -> Any:
             where=str(path),
             fix="give the path of a .json or .yaml episode file",
         )
+    if path.suffix.lower() in (".yaml", ".yml"):
+        from worlds_flow.yaml_io import read_yaml
+
+        return read_yaml(path, example="an episode file written by `worlds eval episodes`")
     text = path.read_text(encoding="utf-8")
     try:
-        if path.suffix.lower() in (".yaml", ".yml"):
-            return yaml.safe_load(text)
         return json.loads(text)
-    except (json.JSONDecodeError, yaml.YAMLError) as e:
+    except json.JSONDecodeError as e:
         raise ConfigError(
             f"cannot parse {path.name}: {e}", where=str(path), fix="fix the JSON/YAML syntax"
         ) from e
@@ -201,11 +202,10 @@ def load_episode_set(path: str | Path, *, citynav_objects: str | Path | None = N
 
 def save_episode_set(es: EpisodeSet, path: str | Path) -> Path:
     """Write a set as stable, diff-friendly JSON (sorted keys, two-space indent)."""
-    p = Path(path)
-    p.parent.mkdir(parents=True, exist_ok=True)
+    from worlds_flow.fileio import write_json
+
     doc = es.model_dump(mode="json", exclude_none=True)
-    p.write_text(json.dumps(doc, indent=2, sort_keys=True) + "\n", encoding="utf-8")
-    return p
+    return write_json(path, doc, indent=2, sort_keys=True)
 
 
 # --- CityNav -------------------------------------------------------------------------------------

@@ -22,6 +22,7 @@ from pathlib import Path
 from typing import Any
 
 from worlds_flow.eval.metrics import EpisodeScore, aggregate
+from worlds_flow.fileio import write_json
 
 ARM_ORDER = ("control", "k1", "k2", "k4", "k8", "no_examiner", "commit_first", "nearest_match")
 K_ARMS = {"k1": 1, "k2": 2, "k4": 4, "k8": 8}
@@ -342,6 +343,6 @@ def write_report(
     out = Path(out_dir)
     out.mkdir(parents=True, exist_ok=True)
     (out / "report.md").write_text(render_markdown(s, title=title, labels=labels), encoding="utf-8")
-    (out / "report.json").write_text(json.dumps(s, indent=2, default=str), encoding="utf-8")
+    write_json(out / "report.json", s, indent=2)
     s["plots"] = [str(p) for p in plot(s, out, labels)]
     return s

@@ -19,7 +19,6 @@ never contend for it; a line cut by a kill is ignored on read and its task runs 
 
 from __future__ import annotations
 
-import json
 import os
 import sys
 import time
@@ -37,6 +36,7 @@ from worlds_flow.eval.episodes import Episode, load_episode_set
 from worlds_flow.eval.executor import DEFAULT_BUDGET, SHORT_BUDGET
 from worlds_flow.eval.outcome import score_outcome
 from worlds_flow.eval.report import read_results
+from worlds_flow.fileio import atomic_write_text, dumps_json
 
 RESULTS_FILE = "results.jsonl"
 
@@ -223,7 +223,7 @@ def plan_tasks(
 
 def _append(path: Path, row: dict[str, Any]) -> None:
     with path.open("a", encoding="utf-8") as f:
-        f.write(json.dumps(row, default=str) + "\n")
+        f.write(dumps_json(row) + "\n")
         f.flush()
         os.fsync(f.fileno())
 
@@ -381,7 +381,5 @@ def rescore(
                 }
                 n += 1
         new_rows.append(r)
-    tmp = results.with_suffix(".jsonl.tmp")
-    tmp.write_text("".join(json.dumps(r, default=str) + "\n" for r in new_rows), encoding="utf-8")
-    tmp.replace(results)
+    atomic_write_text(results, "".join(dumps_json(r) + "\n" for r in new_rows))
     return {"results": str(results), "out": str(out), "rescored": n, "rows": len(new_rows)}

@@ -152,9 +152,9 @@ def to_qgc_plan(
 def write_qgc_plan(
     path: str | Path, tour: TourPlan, frame: LocalFrame, home: Pose, **kw: Any
 ) -> Path:
-    p = Path(path)
-    p.write_text(json.dumps(to_qgc_plan(tour, frame, home, **kw), indent=2) + "\n")
-    return p
+    from worlds_flow.fileio import write_json
+
+    return write_json(path, to_qgc_plan(tour, frame, home, **kw), indent=2)
 
 
 def parse_qgc_plan(doc: dict[str, Any] | str | Path) -> Mission:

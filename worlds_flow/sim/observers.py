@@ -18,6 +18,7 @@ import cv2
 import numpy as np
 
 from worlds_flow.errors import SensingError
+from worlds_flow.fileio import atomic_write_bytes
 from worlds_flow.geo import LocalFrame
 from worlds_flow.planning.contract import Contract
 from worlds_flow.records import Observation, View
@@ -75,7 +76,7 @@ def write_image(rgb: np.ndarray, out_dir: Path, ref: str, image_format: ImageFor
         raise SensingError("image encoding failed", where=ref, fix="check the image array")
     data = buf.tobytes()
     path = out_dir / f"{ref}.{'png' if image_format == 'png' else 'jpg'}"
-    path.write_bytes(data)
+    atomic_write_bytes(path, data)  # a full disk leaves no partial image behind
     return path, hashlib.sha256(data).hexdigest(), np.ascontiguousarray(disk)
 
 

@@ -201,10 +201,9 @@ class Scene:
             },
             "features": feats,
         }
-        p = Path(path)
-        p.parent.mkdir(parents=True, exist_ok=True)
-        p.write_text(json.dumps(doc, separators=(",", ":")))
-        return p
+        from worlds_flow.fileio import write_json
+
+        return write_json(path, doc, indent=None, separators=(",", ":"))
 
     @classmethod
     def load_geojson(cls, path: str | Path, frame: LocalFrame | None = None) -> Scene:

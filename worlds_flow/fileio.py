@@ -1,0 +1,71 @@
+"""One way to write files the project produces: atomically (a temp file beside the target, fsync,
+rename), so a full disk or a kill leaves the old file or none, never a truncated one; and JSON that
+is always valid JSON (no bare ``NaN`` / ``Infinity``: non-finite numbers become ``null``).
+
+Any writer of a run folder, a plan, a report or an image goes through here.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+import os
+import tempfile
+from pathlib import Path
+from typing import Any
+
+
+def finite(obj: Any) -> Any:
+    """``obj`` with every non-finite float replaced by None (recursively; tuples become lists)."""
+    if isinstance(obj, float):
+        return obj if math.isfinite(obj) else None
+    if isinstance(obj, dict):
+        return {k: finite(v) for k, v in obj.items()}
+    if isinstance(obj, list | tuple):
+        return [finite(v) for v in obj]
+    if hasattr(obj, "item") and callable(obj.item) and getattr(obj, "shape", None) == ():
+        return finite(obj.item())  # numpy scalars
+    return obj
+
+
+def dumps_json(obj: Any, **kw: Any) -> str:
+    """json.dumps that never writes NaN/Infinity (``allow_nan=False`` after `finite`)."""
+    kw.setdefault("default", str)
+    if hasattr(obj, "model_dump"):
+        obj = obj.model_dump(mode="json")
+    return json.dumps(finite(obj), allow_nan=False, **kw)
+
+
+def atomic_write_bytes(path: str | Path, data: bytes) -> Path:
+    p = Path(path)
+    p.parent.mkdir(parents=True, exist_ok=True)
+    fd, tmp = tempfile.mkstemp(prefix=f".{p.name}.", suffix=".tmp", dir=p.parent)
+    try:
+        with os.fdopen(fd, "wb") as f:
+            f.write(data)
+            f.flush()
+            os.fsync(f.fileno())
+        os.replace(tmp, p)
+    except BaseException:
+        with _quiet():
+            os.unlink(tmp)
+        raise
+    return p
+
+
+def atomic_write_text(path: str | Path, text: str) -> Path:
+    return atomic_write_bytes(path, text.encode("utf-8"))
+
+
+def write_json(path: str | Path, obj: Any, **kw: Any) -> Path:
+    """``obj`` as finite JSON, atomically (``indent=2`` unless told otherwise), newline-ended."""
+    kw.setdefault("indent", 2)
+    return atomic_write_text(path, dumps_json(obj, **kw) + "\n")
+
+
+class _quiet:
+    def __enter__(self) -> None:
+        return None
+
+    def __exit__(self, *exc: Any) -> bool:
+        return exc[0] is not None and issubclass(exc[0], OSError)
