@@ -157,9 +157,13 @@ def test_two_runs_with_one_id_at_once_run_each_stage_once(tmp_path: Path) -> Non
     second = subprocess.run(cmd, env=env, capture_output=True, text=True, timeout=180)
     out1, err1 = first.communicate(timeout=180)
     assert first.returncode == 0 and "decision: commit" in out1, err1[-2000:]
-    assert second.returncode == 2, second.stdout + second.stderr
-    assert "is being written by" in second.stderr and f"pid {first.pid}" in second.stderr
+    # The second either met the lock (told who holds it) or came after the first had finished
+    # (then it got the stored result); it never ran a stage of its own.
     assert "Traceback" not in second.stderr
+    if second.returncode == 2:
+        assert "is being written by" in second.stderr and f"pid {first.pid}" in second.stderr
+    else:
+        assert second.returncode == 0 and "stored result" in second.stdout, second.stderr
     counts = RunFolder("race", runs).node_counts()
     assert counts["reason"] == 5 and counts["tour"] == 1 and counts["finalize"] == 1, counts
 
