@@ -1,0 +1,207 @@
+"""The target's attributes: colours (of the whole, of the roof, of the walls), size, shape,
+material, storey count, vehicle type.
+
+Only the target's words count: its modifiers ("A small white three level building"), what follows
+its head ("with a black roof and brown walls"), and clauses whose subject is the target ("It has
+a brown and gray roof", "Its hood is blue and the roof is white", "it's a red car"). A colour of an
+anchor building or a neighbour car is never the target's.
+"""
+
+from __future__ import annotations
+
+import re
+from dataclasses import dataclass, field
+
+from worlds_flow.agents.reading import vocab as V
+from worlds_flow.agents.reading.mentions import colour_of
+
+_NUM = {**V.NUMBER_WORDS, **{str(i): i for i in range(1, 100)}}
+
+
+@dataclass
+class Attrs:
+    colours: list[str] = field(default_factory=list)  # the whole (one surface, in order)
+    colour_options: list[str] = field(default_factory=list)  # "blue/gray": alternatives
+    roof: list[str] = field(default_factory=list)
+    wall: list[str] = field(default_factory=list)
+    size: str | None = None
+    shape: str | None = None
+    roof_shape: str | None = None
+    material: str | None = None
+    levels: int | None = None
+    superlative: str | None = None
+
+    def merge(self, other: Attrs) -> None:
+        for k in ("size", "shape", "roof_shape", "material", "levels", "superlative"):
+            if getattr(self, k) is None:
+                setattr(self, k, getattr(other, k))
+        if not self.colours and not self.colour_options:
+            self.colours, self.colour_options = other.colours, other.colour_options
+        if not self.roof:
+            self.roof = other.roof
+        if not self.wall:
+            self.wall = other.wall
+
+
+def colour_runs(words: list[str]) -> list[tuple[int, int, list[str], bool]]:
+    """Runs of colour words: (start, end, canonical colours, alternatives?) — "white and brown",
+    "Brown, Gray and white", "blue or gray", "dark blue", "very light grey"."""
+    out: list[tuple[int, int, list[str], bool]] = []
+    i = 0
+    n = len(words)
+    while i < n:
+        c, k = _colour_at(words, i)
+        if c is None:
+            i += 1
+            continue
+        start, cols, alt = i, [c], False
+        i = k
+        while i < n:
+            j = i
+            if words[j] in (",", "and", "or"):
+                alt = alt or words[j] == "or"
+                j += 1
+                if j < n and words[j] in ("and", "or"):
+                    alt = alt or words[j] == "or"
+                    j += 1
+            else:
+                break
+            c2, k2 = _colour_at(words, j)
+            if c2 is None:
+                break
+            cols.append(c2)
+            i = k2
+        out.append((start, i, list(dict.fromkeys(cols)), alt))
+    return out
+
+
+def _colour_at(words: list[str], i: int) -> tuple[str | None, int]:
+    w = words[i]
+    if w in ("very", "bright", "pale", "deep") and i + 1 < len(words):
+        c, k = _colour_at(words, i + 1)
+        return c, k
+    if i + 1 < len(words):
+        two = f"{w} {words[i + 1]}"
+        if two in V.COLOUR_WORDS:
+            return V.COLOUR_WORDS[two], i + 2
+    if w in ("light", "dark") and i + 1 < len(words) and words[i + 1] in (
+            "colored", "coloured", "color", "colour"):
+        return None, i + 2
+    return colour_of(w), i + 1
+
+
+def _levels(words: list[str]) -> int | None:
+    for i, w in enumerate(words):
+        m = re.fullmatch(r"(\w+)-(storey|story|level|floor)s?", w)
+        if m and m.group(1) in _NUM:
+            return _NUM[m.group(1)]
+        if w in V.LEVEL_WORDS and i and words[i - 1] in _NUM and words[i - 1] not in ("a", "an"):
+            return _NUM[words[i - 1]]
+    return None
+
+
+def from_words(words: list[str], *, vehicle: bool, post: bool = False) -> Attrs:
+    """Attributes in a run of lower-case words: the target's modifiers, or (``post``) what
+    follows its head or a clause about it, where only roof / wall colours and size words count
+    ("with a red line on the roof" gives no colour of the whole)."""
+    a = Attrs()
+    roof_idx = {i for i, w in enumerate(words) if w in ("roof", "roofs", "roofed", "rooftop")}
+    wall_idx = {i for i, w in enumerate(words) if w in ("wall", "walls", "brick", "bricks",
+                                                       "facade", "siding")}
+    for _s, e, cols, alt in colour_runs(words):
+        nxt = words[e] if e < len(words) else ""
+        nxt2 = words[e + 1] if e + 1 < len(words) else ""
+        if vehicle:
+            target = a.colours
+        elif e in roof_idx or ((nxt in ("tiled", "tile") or nxt in V.ROOF_SHAPE_WORDS)
+                                and e + 1 in roof_idx):
+            target = a.roof
+        elif e in wall_idx and nxt not in ("building", "house") and nxt2 not in (
+                "building", "house"):
+            target = a.wall if nxt in ("wall", "walls") else a.colours
+        else:
+            target = a.colours
+        if post and target is a.colours:
+            continue
+        if target:
+            continue
+        if alt and len(cols) > 1:
+            a.colour_options = cols
+            target.append(cols[0])
+        else:
+            target.extend(cols)
+    for i, w in enumerate(words):
+        if post:
+            if w in V.ROOF_SHAPE_WORDS and not vehicle and (i + 1 in roof_idx or i + 2 in roof_idx):
+                a.roof_shape = V.ROOF_SHAPE_WORDS[w]
+            continue
+        if w in V.SIZE_WORDS and a.size is None:
+            if w == "short" or (w == "long" and i + 1 < len(words) and words[i + 1] in (
+                    "side", "windows")):
+                continue
+            a.size = V.SIZE_WORDS[w]
+        elif (w in V.SHAPE_WORDS and a.shape is None and len(w) > 1
+              or re.fullmatch(r"[lut]-shaped", w)):
+            a.shape = V.SHAPE_WORDS[w]
+        elif w in V.MATERIAL_WORDS and not vehicle and a.material is None:
+            a.material = V.MATERIAL_WORDS[w]
+        elif w in V.ROOF_SHAPE_WORDS and not vehicle and (i + 1 in roof_idx or i + 2 in roof_idx):
+            a.roof_shape = V.ROOF_SHAPE_WORDS[w]
+        elif w in V.SUPERLATIVE_WORDS and a.superlative is None and not (
+                i + 1 < len(words) and words[i + 1] in ("to", "from")):
+            a.superlative = V.SUPERLATIVE_WORDS[w]
+    if not vehicle and not post:
+        a.levels = _levels(words)
+    return a
+
+
+def to_dict(a: Attrs, *, vehicle: bool) -> dict[str, str]:
+    out: dict[str, str] = {}
+    if a.roof and a.colours and not vehicle:
+        out["wall_colour"] = " and ".join(a.colours)  # "a white building with a brown roof"
+    elif a.colours:
+        out["colour"] = " and ".join(a.colours)
+    if a.roof and not vehicle:
+        out["roof_colour"] = " and ".join(a.roof)
+    if a.wall and not vehicle:
+        out["wall_colour"] = " and ".join(a.wall)
+    if a.size:
+        out["size"] = a.size
+    if a.shape:
+        out["shape"] = a.shape
+    if a.roof_shape:
+        out["roof_shape"] = a.roof_shape
+    if a.material:
+        out["material"] = a.material
+    if a.levels:
+        out["levels"] = str(a.levels)
+    return out
+
+
+def vehicle_part_colours(words: list[str]) -> list[str]:
+    """"Its hood is blue and the roof is white" -> [blue, white] (a two-tone vehicle)."""
+    out: list[str] = []
+    for i, w in enumerate(words):
+        if w in ("hood", "bonnet", "roof", "top", "body", "trunk", "boot", "side", "doors") and \
+                i + 2 < len(words) and words[i + 1] in ("is", "are"):
+            c, _ = _colour_at(words, i + 2)
+            if c and c not in out:
+                out.append(c)
+    return out
+
+
+def roof_predicate(words: list[str]) -> Attrs:
+    """"its roof is grey and gable", "the one whose roof is green": the roof stated in a clause
+    of its own."""
+    a = Attrs()
+    for i, w in enumerate(words):
+        if w in ("roof", "roofs") and i and words[i - 1] in ("its", "whose", "their") and \
+                i + 1 < len(words) and words[i + 1] in ("is", "are", "looks", "appears"):
+            rest = words[i + 2:i + 8]
+            for _s, _e, cols, _alt in colour_runs(rest)[:1]:
+                a.roof = cols
+            for x in rest:
+                if x in V.ROOF_SHAPE_WORDS:
+                    a.roof_shape = V.ROOF_SHAPE_WORDS[x]
+            break
+    return a

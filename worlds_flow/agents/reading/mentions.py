@@ -1,0 +1,345 @@
+"""Mentions: the noun phrases of a sentence, named or generic, with their head's class.
+
+A *name* is a run of capitalised words (connectors "of", "the", "and" inside it when a capital
+follows; an "and" after a complete name such as "... Road and ..." joins two names), possibly with
+unknown lower-case words ("Helsingin tuomiokirkko", "West Midlands police custody Suite") and a
+generic head after it ("the One Stop building"); or a lower-case run ending in a name head
+("leslie road", "silver street", "the jesus college squash courts building"). Class words inside
+a name ("Temple Place", "Tennis Court Terrace", "One Stop") are part of it: the name's class is
+its last head word's.
+
+A *generic* mention is [determiner] [modifiers] head noun, the head being the LAST object noun of
+the noun run ("the orange roof building", "brick houses"), unless a feature noun follows it
+("garage doors", "parking space": not a map object).
+"""
+
+from __future__ import annotations
+
+import re
+from dataclasses import dataclass, field
+
+from worlds_flow.agents.reading import vocab as V
+from worlds_flow.agents.reading.tokens import Tok
+
+_CONNECTORS = {"of", "the", "and", "de", "la", "le", "du", "del", "da", "von", "der", "des"}
+_MOD_OK = {"very", "multi", "light", "dark", "bright", "big", "large", "small", "long",
+           "narrow", "tall", "open", "massive", "other", "another", "same", "identically",
+           "colored", "coloured", "color", "colour", "first", "second", "third", "last",
+           "final", "few", "lower", "upper", "roofed", "roof", "lane", "one", "two", "three",
+           "both", "multiple", "several", "many", "lot", "little"}
+_CAP_PART_BREAK = {"side", "edge", "corner", "front", "back", "part", "section", "entrance",
+                   "top", "bottom", "middle", "center", "centre", "half"}
+_NO_MENTION_BEFORE = {"empty", "free", "vacant"}  # "an empty lot": a free parking spot
+
+
+@dataclass
+class Mention:
+    start: int  # token index in the sentence
+    end: int  # exclusive
+    kind: str  # name | generic | pronoun
+    phrase: str
+    cls: str | None = None
+    subtype: str | None = None
+    det: str | None = None
+    mods: list[str] = field(default_factory=list)  # lower-case modifier words before the head
+    head: str = ""
+    plural: bool = False
+    number: int | None = None
+    part: str | None = None  # "the grass edge": a part noun right after the head
+
+    @property
+    def vehicle(self) -> bool:
+        return self.cls == "vehicle"
+
+    @property
+    def named(self) -> bool:
+        return self.kind == "name"
+
+
+def object_word(low: str) -> tuple[str, str | None] | None:
+    """(class, subtype) of a single object noun, vehicles first; plurals too."""
+    low = low.rstrip("'")
+    for w in (low, low[:-1] if low.endswith("s") else None,
+              low[:-2] if low.endswith("es") else None):
+        if not w:
+            continue
+        if w in V._VEHICLES:
+            return ("vehicle", V._VEHICLES[w])
+        lex = V.lexicon.vehicle_type_words().get(w)
+        if lex is not None:
+            return ("vehicle", lex)
+        if w in V._PRIOR:
+            return V._PRIOR[w]
+    return None
+
+
+def colour_of(low: str) -> str | None:
+    """A colour word ("grey", "reddish", "bluish") -> its palette or family name."""
+    if low in V.COLOUR_WORDS:
+        return V.COLOUR_WORDS[low]
+    m = re.fullmatch(r"([a-z]+?)(?:d?ish)", low)
+    if m:
+        base = {"redd": "red", "blu": "blue", "purpl": "purple", "whit": "white"}.get(
+            m.group(1), m.group(1))
+        return V.COLOUR_WORDS.get(base)
+    return None
+
+
+def _is_modifier_word(low: str) -> bool:
+    return (colour_of(low) is not None or low in V.SIZE_WORDS or low in V.SHAPE_WORDS
+            or low in V.MATERIAL_WORDS or low in V.ROOF_SHAPE_WORDS or low in _MOD_OK
+            or low in V.NUMBER_WORDS or low in V.ORDINAL_WORDS or low in V.SUPERLATIVE_WORDS
+            or low in V.EXTREME_WORDS or bool(re.fullmatch(r"\d+(st|nd|rd|th)?", low))
+            or bool(re.fullmatch(r"[\w]+-(shaped|storey|story|level|colou?red)", low))
+            or low.endswith("-colored") or low.endswith("-coloured") or low in V.LEVEL_WORDS)
+
+
+def _known(low: str) -> bool:
+    """A word of the reading's vocabulary (not a name word when lower-case)."""
+    return (low in V.COMMON or low in V.DETERMINERS or object_word(low) is not None
+            or _is_modifier_word(low) or low in V.FEATURE_NOUNS or low in V.PART_NOUNS
+            or low in V.DIRECTIONS)
+
+
+def _name_head(low: str) -> tuple[str, str | None] | None:
+    low = low.rstrip("'")
+    return V.NAME_HEADS.get(low) or (V.NAME_HEADS.get(low[:-1]) if low.endswith("s") else None)
+
+
+def _span_text(text: str, toks: list[Tok], a: int, b: int) -> str:
+    return text[toks[a].start:toks[b - 1].end]
+
+
+class Chunker:
+    """Finds the mentions of one sentence (token list) of the normalised text."""
+
+    def __init__(self, text: str, toks: list[Tok], is_relation_start) -> None:
+        self.text = text
+        self.toks = toks
+        self.rel_start = is_relation_start  # index -> bool: a relation phrase starts here
+
+    # -- names ----------------------------------------------------------------------------------
+    def _name_start_ok(self, i: int) -> bool:
+        t = self.toks[i]
+        if not t.cap or t.punct or t.low.endswith("."):
+            return t.cap and t.low.endswith(".") and len(t.low) <= 4  # "St." "W."
+        first = i == 0 or self.toks[i - 1].low in {".", "!", "?", ":", ";", "("}
+        if t.low in ("the", "one") and not first:
+            return i + 1 < len(self.toks) and self.toks[i + 1].cap and not self.toks[i + 1].punct
+        if t.low in V.COMMON or t.low in V.DETERMINERS or t.low in V.PART_NOUNS:
+            return False
+        return True
+
+    def _name_at(self, i: int) -> Mention | None:
+        toks = self.toks
+        if not self._name_start_ok(i):
+            return None
+        j = i + 1
+        while j < len(toks):
+            t = toks[j]
+            if t.punct:
+                break
+            if t.low == "parking" and j + 1 < len(toks) and toks[j + 1].low in ("lot", "area"):
+                break  # "the Police Custody Suite Parking lot": the name, then its parking
+            if t.cap:
+                if t.low in _CAP_PART_BREAK:
+                    break  # "the Botolph Lane Side", "the building Edge"
+                j += 1
+                continue
+            if t.low in _CONNECTORS and j + 1 < len(toks):
+                nxt = toks[j + 1]
+                after_head = _name_head(toks[j - 1].low) is not None
+                if t.low == "and" and (after_head or "of" not in [x.low for x in toks[i:j]]):
+                    break  # "Birchfield Road and Wellington Road", "Hotel A and St B": two names
+                if t.low == "of" and toks[j - 1].low in V.PART_NOUNS:
+                    break
+                if nxt.cap and not nxt.punct:
+                    j += 1
+                    continue
+                if (t.low == "of" and not _known(nxt.low) and j + 2 < len(toks)
+                        and not toks[j + 2].punct):
+                    j += 1
+                    continue
+                if t.low in ("and", "of") and nxt.low == "the" and j + 2 < len(toks) and \
+                        toks[j + 2].cap:
+                    j += 2  # "St. Teresa of the Child Jesus", "Our Lady and the English Martyrs"
+                    continue
+                break
+            if _name_head(t.low) is not None:
+                j += 1  # "Holford drive", "One Stop building", "Castle street road"
+                continue
+            if not _known(t.low) and not self.rel_start(j) and not t.low[:1].isdigit():
+                j += 1  # "Helsingin tuomiokirkko", "West Midlands police custody Suite"
+                continue
+            break
+        # trim trailing connectors
+        while j > i + 1 and toks[j - 1].low in _CONNECTORS:
+            j -= 1
+        words = [t.low for t in toks[i:j]]
+        if all(_known(w) or w in V.NAME_HEADS for w in words) and not any(
+                toks[k].cap and k > 0 and not _known(toks[k].low) for k in range(i, j)):
+            # only vocabulary words: "Brown buildings", "The Avenue" (a capitalised head alone)
+            caps_heads = [toks[k] for k in range(i, j) if toks[k].cap and
+                          _name_head(toks[k].low)]
+            if not (caps_heads and toks[i].low == "the" and i > 0):
+                return None
+        # left extension over unknown lower-case words ("gonville Place Road")
+        a = i
+        while a > 0 and not toks[a - 1].punct and not toks[a - 1].cap and not _known(
+                toks[a - 1].low) and not self.rel_start(a - 1):
+            a -= 1
+        return self._make_name(a, j)
+
+    def _make_name(self, a: int, b: int) -> Mention:
+        toks = self.toks
+        cls = sub = None
+        for k in range(b - 1, a - 1, -1):
+            h = _name_head(toks[k].low)
+            if h is not None and toks[k].low.rstrip(".") in ("st", "ave", "rd") and k < b - 1:
+                continue  # "St Mary": Saint, not Street
+            if h is not None:
+                cls, sub = h
+                break
+        if cls is None:
+            for k in range(b - 1, a - 1, -1):
+                ow = object_word(toks[k].low)
+                if ow is not None and ow[0] != "vehicle":
+                    cls, sub = ow
+                    break
+        if toks[a].text == "the" and b > a + 1:
+            a += 1  # a lower-case article is not part of the name; "The Broadway" keeps it
+        phrase = _span_text(self.text, toks, a, b)
+        return Mention(a, b, "name", phrase, cls, sub, head=toks[b - 1].low)
+
+    def _lower_name_at(self, i: int) -> Mention | None:
+        """A lower-case name ending in a name head: "leslie road", "silver street", "the jesus
+        college squash courts building" (the longest run that ends in a head)."""
+        toks = self.toks
+        t = toks[i]
+        if t.cap or t.punct or _known(t.low) and colour_of(t.low) is None:
+            return None
+        best = None
+        j = i
+        while j < len(toks) and j - i < 7 and not toks[j].punct and not toks[j].cap \
+                and not self.rel_start(j):
+            h = _name_head(toks[j].low)
+            if h is not None and j > i:
+                words = [x.low for x in toks[i:j]]
+                road = toks[j].low.rstrip("s") in V.ROAD_HEADS or toks[j].low in V.ROAD_HEADS
+                if road or any(not _known(w) for w in words):
+                    best = j + 1
+            elif _known(toks[j].low) and colour_of(toks[j].low) is None and \
+                    object_word(toks[j].low) is None:
+                break
+            j += 1
+        return self._make_name(i, best) if best is not None else None
+
+    # -- generic noun phrases ---------------------------------------------------------------------
+    def _generic_at(self, i: int) -> Mention | None:
+        toks = self.toks
+        k = i
+        det = None
+        if toks[k].low in V.DETERMINERS and not (toks[k].low == "one" and toks[k].cap and k > 0):
+            det = toks[k].low
+            k += 1
+        mods: list[str] = []
+        start_mods = k
+        while k < len(toks) and k - start_mods <= 9:
+            t = toks[k]
+            if t.punct and not (t.low == "," and mods and colour_of(mods[-1]) is not None):
+                return None
+            if self.rel_start(k) and k > start_mods and object_word(t.low) is None:
+                return None
+            if t.low in _NO_MENTION_BEFORE:
+                return None
+            ow = self._compound(k) or (object_word(t.low), 1)
+            if ow[0] is not None:
+                # the head is the last object noun of the run ("brick houses", "duplex house")
+                n = ow[1]
+                end = k + n
+                head_cls = ow[0]
+                while end < len(toks):
+                    nxt = self._compound(end) or (object_word(toks[end].low), 1)
+                    if nxt[0] is None or toks[end].cap and not toks[k].cap:
+                        break
+                    mods.extend(x.low for x in toks[k:end])
+                    k, end, head_cls = end, end + nxt[1], nxt[0]
+                if end < len(toks) and toks[end].low in V.FEATURE_NOUNS and \
+                        toks[end].low not in V.PART_NOUNS:
+                    return None  # "garage doors", "parking space"
+                if head_cls[0] == "parking" and toks[end - 1].low == "parking" and \
+                        end < len(toks) and (toks[end].low in V.PART_NOUNS
+                                             or toks[end].low in V.UNIT_WORDS):
+                    return None  # "the rearmost parking row"
+                part = toks[end].low if end < len(toks) and toks[end].low in V.PART_NOUNS \
+                    and toks[end].low not in {"row", "lane", "area"} else None
+                head = toks[end - 1].low
+                if head == "lot" and end < len(toks) and toks[end].low == "of" and \
+                        end - k == 1:
+                    return None  # "a lot of trees": a quantity
+                number = next((V.NUMBER_WORDS[m] for m in mods if m in V.NUMBER_WORDS
+                               and m not in ("a", "an", "one")), None)
+                if number is None:
+                    number = next((int(m) for m in mods if m.isdigit()), None)
+                plural = head.endswith("s") and not head.endswith("ss") and head not in (
+                    "bus", "gas") or (number or 1) > 1 or head == "flats"
+                phrase = _span_text(self.text, toks, start_mods, end)
+                return Mention(i, end + (1 if part else 0), "generic", phrase, head_cls[0],
+                               head_cls[1], det, mods, head, plural, number, part)
+            if not _is_modifier_word(t.low) and t.low not in ("and", ",", "or") and (
+                    _known(t.low) or t.cap):
+                return None
+            if t.low in ("and", "or") and not (mods and (colour_of(mods[-1]) is not None
+                                                         or mods[-1] == ",")):
+                return None
+            mods.append(t.low)
+            k += 1
+        return None
+
+    def _compound(self, k: int) -> tuple[tuple[str, str | None], int] | None:
+        toks = self.toks
+        for n in (2,):
+            if k + n <= len(toks):
+                key = tuple(t.low for t in toks[k:k + n])
+                if key in V.COMPOUNDS:
+                    return V.COMPOUNDS[key], n
+        return None
+
+    # -- all -------------------------------------------------------------------------------
+    def mentions(self) -> list[Mention]:
+        out: list[Mention] = []
+        i = 0
+        toks = self.toks
+        while i < len(toks):
+            t = toks[i]
+            if t.punct:
+                i += 1
+                continue
+            m = self._name_at(i) or self._lower_name_at(i)
+            if m is None and t.low in V.PRONOUNS and not (
+                    t.low in ("this", "these", "those") and i + 1 < len(toks)
+                    and not toks[i + 1].punct and toks[i + 1].low not in V.COMMON):
+                m = Mention(i, i + 1, "pronoun", t.text, head=t.low)
+            if m is None and t.low in _NO_MENTION_BEFORE:
+                k = i + 1
+                while k < len(toks) and k - i < 4 and object_word(toks[k].low) is None:
+                    k += 1
+                i = k + 1  # "an empty lot", "free parking space": a spot, not a map object
+                continue
+            if m is None:
+                m = self._generic_at(i)
+                if m is not None:
+                    # a name right after a generic head: "the road named X" is handled by the
+                    # structure; "the orange Friars' Building": the name wins over the modifier.
+                    inner = next((self._name_at(k) for k in range(m.start, m.end)
+                                  if k > m.start and self._name_at(k)), None)
+                    if inner is not None:
+                        m = inner
+            if m is None:
+                i += 1
+                continue
+            if out and m.start < out[-1].end:
+                m.start = out[-1].end
+            out.append(m)
+            i = max(m.end, i + 1)
+        return out

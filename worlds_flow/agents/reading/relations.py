@@ -1,0 +1,253 @@
+"""Relation phrases (how the target stands to an anchor), superlatives and ordinals.
+
+`find_relations` marks every relation phrase of a sentence, longest first; each names a relation
+of `records.RELATIONS`, or a superlative ("closest to" -> SUP closest_to). A relation phrase with
+no object after it ("to the left", "on the side") is *bare*: it says where the mention BEFORE it
+stands to the target ("There is Holford Drive to the left", "with Z on the left").
+`find_ordinals` reads counts and positions ("10th from the right in the 10th row", "2 houses to
+the right of X", "the top row", "the leftmost column").
+"""
+
+from __future__ import annotations
+
+import re
+from dataclasses import dataclass
+
+from worlds_flow.agents.reading import vocab as V
+from worlds_flow.agents.reading.tokens import Tok
+
+_D = V.DIRECTIONS
+
+
+def _dir_phrases() -> list[tuple[str, str]]:
+    out = []
+    for d in _D:
+        for ern in ("", "ern"):
+            for pre in ("on the", "at the", "to the", "the", "on", "in the"):
+                out.append((f"{pre} {d}{ern} side of", f"{d}_of"))
+        out += [(f"to the {d} of", f"{d}_of"), (f"{d} of", f"{d}_of"),
+                (f"on the {d} of", f"{d}_of")]
+    return out
+
+
+_SIDES = [(f"{pre} {side}{s} of", rel) for side, rel in (("left", "left_of"),
+                                                         ("right", "right_of"))
+          for pre in ("to the", "on the", "at the", "to", "on", "at the very", "off to the")
+          for s in (" side", "", " hand side", "-hand side")]
+
+# (phrase, relation). "SUP:" = a superlative; "PART" phrases are handled by the structure.
+RELATION_PHRASES: tuple[tuple[str, str], ...] = (
+    *_dir_phrases(), *_SIDES,
+    ("left of", "left_of"), ("right of", "right_of"),
+    ("across the street from", "across_from"), ("across the road from", "across_from"),
+    ("across the intersection with", "across_from"),
+    ("across the intersection from", "across_from"),
+    ("on the other side of", "across_from"), ("on the opposite side of", "across_from"),
+    ("across from", "across_from"), ("opposite of", "across_from"), ("opposite to", "across_from"),
+    ("opposite", "across_from"), ("across", "across_from"),
+    ("at the intersection of", "at_corner_of"), ("at the intersection with", "at_corner_of"),
+    ("at the junction of", "at_corner_of"), ("at the junction with", "at_corner_of"),
+    ("close to the intersection of", "at_corner_of"), ("near the intersection of", "at_corner_of"),
+    ("at the corner of", "at_corner_of"), ("on the corner of", "at_corner_of"),
+    ("at the very end of", "at_end_of"), ("at the end of", "at_end_of"),
+    ("on the end of", "at_end_of"), ("touching the end of", "at_end_of"),
+    ("on top of", "on_top_of"), ("on the roof of", "on_top_of"), ("on the top of", "on_top_of"),
+    ("on the side of", "on_side_of"), ("on side of", "on_side_of"),
+    ("in the parking lot of", "in_parking_of"), ("in the car park of", "in_parking_of"),
+    ("in the parking area of", "in_parking_of"), ("in the parking space of", "in_parking_of"),
+    ("in front of", "in_front_of"), ("at the front of", "in_front_of"), ("front of", "in_front_of"),
+    ("at the back of", "behind"), ("in the back of", "behind"), ("at the rear of", "behind"),
+    ("back side of", "behind"), ("back side from", "behind"),
+    ("in between", "between"), ("between", "between"),
+    ("next door to", "next_door"), ("right next to", "next_to"), ("next to", "next_to"),
+    ("adjacent to", "next_to"), ("beside", "next_to"), ("alongside", "along"),
+    ("attached to", "attached_to"), ("connected to", "attached_to"), ("joined to", "attached_to"),
+    ("touching", "attached_to"),
+    ("covered by", "under"), ("covered in", "contains"), ("covered with", "contains"),
+    ("surrounded by", "near"),
+    ("not far from", "near"), ("not too far from", "near"), ("not very far from", "near"),
+    ("a short walk from", "near"), ("a short distance from", "near"), ("a few steps from", "near"),
+    ("a stone's throw from", "near"), ("within walking distance of", "near"),
+    ("in the vicinity of", "near"), ("in the neighbourhood of", "near"),
+    ("in the neighborhood of", "near"), ("close by", "near"), ("near by", "near"),
+    ("close to", "near"), ("near to", "near"), ("right near", "near"),
+    ("the one closest to", "SUP:closest_to"), ("closest to", "SUP:closest_to"),
+    ("nearest to", "SUP:closest_to"), ("farthest from", "SUP:farthest_from"),
+    ("furthest from", "SUP:farthest_from"), ("farthest away from", "SUP:farthest_from"),
+    ("along", "along"), ("behind", "behind"), ("inside", "inside"), ("within", "inside"),
+    ("near", "near"), ("nearby", "near"), ("by", "next_to"), ("beneath", "under"),
+    ("under", "under"), ("underneath", "under"), ("below", "south_of"), ("above", "north_of"),
+    ("off of", "along"), ("off", "along"), ("on", "on"), ("in", "inside"), ("at", "at"),
+    ("facing", "facing"), ("faces", "facing"), ("face", "facing"), ("towards", "near"),
+    ("toward", "near"), ("outside", "near"), ("around", "near"), ("from", "from"),
+    ("for", "for"), ("with", "with"), ("include", "contains"), ("includes", "contains"),
+    ("including", "contains"),
+)
+_BY_FIRST: dict[str, list[tuple[tuple[str, ...], str]]] = {}
+for _p, _r in sorted(RELATION_PHRASES, key=lambda t: -len(t[0].split())):
+    _w = tuple(_p.split())
+    _BY_FIRST.setdefault(_w[0], []).append((_w, _r))
+
+# Bare side phrases (no object): the mention before them stands there relative to the target.
+BARE_SIDES: tuple[tuple[tuple[str, ...], str], ...] = tuple(
+    (tuple(p.split()), r) for p, r in (
+        *((f"{pre} {side}{s}", rel) for side, rel in (("left", "left_of"), ("right", "right_of"))
+          for pre in ("to the", "on the", "at the", "on its", "at its", "to its", "on their")
+          for s in (" side", "", " hand side")),
+        ("on the side", "next_to"), ("on one side", "next_to"), ("on the other side", "next_to"),
+        ("on its side", "next_to"), ("on the front", "in_front_of"),
+        ("in the front", "in_front_of"), ("in front", "in_front_of"),
+        ("out front", "in_front_of"), ("at the front", "in_front_of"),
+        ("on the back", "behind"), ("at the back", "behind"), ("in the back", "behind"),
+        ("behind", "behind"), ("nearby", "near"), ("next to it", "next_to"),
+        ("above", "north_of"), ("below", "south_of"),
+        *((f"{pre} {d}{e} side", f"{d}_of") for d in _D for e in ("", "ern")
+          for pre in ("on its", "on the", "at its", "on their", "to its")),
+        *((f"to the {d}", f"{d}_of") for d in _D), *((f"in the {d}", f"{d}_of") for d in _D)))
+
+
+@dataclass
+class RelOcc:
+    start: int
+    end: int
+    relation: str  # a records relation, "on"/"at"/"from"/"for"/"with", or "SUP:kind"
+    words: str
+
+
+def find_relations(toks: list[Tok], blocked: set[int]) -> list[RelOcc]:
+    """Relation phrases of one sentence, longest first, never inside a name (``blocked``)."""
+    out: list[RelOcc] = []
+    i = 0
+    while i < len(toks):
+        if i in blocked:
+            i += 1
+            continue
+        hit = None
+        for words, rel in _BY_FIRST.get(toks[i].low, ()):
+            n = len(words)
+            if tuple(t.low for t in toks[i:i + n]) == words and not any(
+                    k in blocked for k in range(i, i + n)):
+                hit = RelOcc(i, i + n, rel, " ".join(words))
+                break
+        if hit:
+            out.append(hit)
+            i = hit.end
+        else:
+            i += 1
+    return out
+
+
+def bare_side_at(toks: list[Tok], i: int) -> tuple[int, str] | None:
+    """(end, relation) of a bare side phrase at i ("to the left", "on the side")."""
+    best = None
+    for words, rel in BARE_SIDES:
+        n = len(words)
+        if tuple(t.low for t in toks[i:i + n]) == words:
+            nxt = toks[i + n].low if i + n < len(toks) else "."
+            if nxt in ("of", "from"):
+                continue
+            if best is None or n > best[0] - i:
+                best = (i + n, rel)
+    return best
+
+
+# --------------------------------------------------------------------------------------------
+# Ordinals
+# --------------------------------------------------------------------------------------------
+@dataclass
+class OrdOcc:
+    n: int
+    unit: str | None
+    side: str | None
+    start: int
+    end: int
+    anchor_tok: int | None = None  # token index where the anchor mention starts ("... of X")
+
+
+def _num(low: str) -> int | None:
+    if low in V.ORDINAL_WORDS:
+        return V.ORDINAL_WORDS[low]
+    m = re.fullmatch(r"(\d+)(st|nd|rd|th)", low)
+    return int(m.group(1)) if m else None
+
+
+def _card(low: str) -> int | None:
+    if low.isdigit():
+        return int(low)
+    return V.NUMBER_WORDS.get(low) if low not in ("a", "an") else None
+
+
+def find_ordinals(toks: list[Tok]) -> list[OrdOcc]:
+    low = [t.low for t in toks]
+    out: list[OrdOcc] = []
+    n_t = len(toks)
+    i = 0
+    while i < n_t:
+        w = low[i]
+        n = _num(w)
+        if n is not None and n > 0:
+            # ORD [and ORD] [mods] [UNIT] [of X] [from the SIDE]
+            nums = [n]
+            j = i + 1
+            while j + 1 < n_t and low[j] == "and" and _num(low[j + 1]):
+                nums.append(_num(low[j + 1]) or 0)
+                j += 2
+            unit = None
+            k = j
+            while k < n_t and k - j <= 3 and not toks[k].punct:
+                if low[k] in V.UNIT_WORDS:
+                    unit = V.UNIT_WORDS[low[k]]
+                    k += 1
+                    break
+                if low[k] in ("from", "of", "in", "on", "to", "and", "that", "is"):
+                    break
+                k += 1
+            if unit is None:
+                k = j
+            side = None
+            m = k
+            # "3rd column of cars from the left", "the first of three spots"
+            if m + 1 < n_t and low[m] == "of" and m + 2 < n_t and (
+                    low[m + 1] in V.UNIT_WORDS or _card(low[m + 1]) is not None):
+                m += 2
+                if unit is None and low[m - 1] in V.UNIT_WORDS:
+                    unit = V.UNIT_WORDS[low[m - 1]]
+                elif unit is None and m < n_t and low[m] in V.UNIT_WORDS:
+                    unit = V.UNIT_WORDS[low[m]]
+                    m += 1
+            if m + 2 < n_t and low[m] == "from" and low[m + 1] == "the" and low[m + 2] in \
+                    V.SIDE_WORDS and not (toks[m + 2].cap and m + 3 < n_t and toks[m + 3].cap):
+                side = low[m + 2]
+                m += 3
+            elif m + 2 < n_t and low[m] == "on" and low[m + 1] in ("your", "the") and \
+                    low[m + 2] in ("left", "right"):
+                side = low[m + 2]
+            if unit is not None or side is not None:
+                anchor = m + 1 if m < n_t and low[m] == "from" else None
+                for x in nums:
+                    out.append(OrdOcc(x, unit, side, i, m, anchor))
+                i = max(m, i + 1)
+                continue
+        c = _card(w)
+        if c is not None and i + 1 < n_t and low[i + 1] in V.UNIT_WORDS and low[i + 1] not in (
+                "row", "column", "lane", "aisle"):
+            # "2 houses to the right of X", "two buildings down from X"
+            k = i + 2
+            rest = low[k:k + 5]
+            for pre, side in ((("to", "the", "right", "of"), "right"),
+                              (("to", "the", "left", "of"), "left"), (("down", "from"), None),
+                              (("up", "from"), None), (("away", "from"), None),
+                              (("from",), None)):
+                if tuple(rest[:len(pre)]) == pre:
+                    out.append(OrdOcc(c, V.UNIT_WORDS[low[i + 1]], side, i, k + len(pre),
+                                      k + len(pre)))
+                    break
+        if w in ("top", "bottom", "front", "back", "rear", "last") and i + 1 < n_t and \
+                low[i + 1] in ("row", "column", "lane"):
+            side = {"rear": "back", "last": "back"}.get(w, w)
+            out.append(OrdOcc(1, V.UNIT_WORDS[low[i + 1]], side, i, i + 2))
+        if w in V.EXTREME_WORDS:
+            unit = next((V.UNIT_WORDS[x] for x in low[i + 1:i + 3] if x in V.UNIT_WORDS), None)
+            out.append(OrdOcc(1, unit, V.EXTREME_WORDS[w], i, i + 1))
+        i += 1
+    return out

@@ -1,0 +1,526 @@
+"""The structure of a description: which mention is sought, and how every anchor relates to it.
+
+Per sentence: mentions (`mentions.Chunker`) and relation phrases (`relations.find_relations`).
+The *sought object* is the first generic mention of the first sentence that has one, skipping a
+locating opener ("On the north side of X, ...", "If you're facing X, ...") and every mention that
+is the object of a relation. A clause's *subject* decides whose relations it states: clauses about
+the target (its own sentence, "It ...", "This ...", "These cars ...") give anchors; clauses about
+a neighbour car ("There is a blue car parked in front of it") give visual context; a clause that
+places something relative to the target ("There is Holford Drive to the left", "Next to this
+building is X", "It has a tree behind it") gives that thing as an anchor with the inverse
+relation.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+from worlds_flow.agents.reading import vocab as V
+from worlds_flow.agents.reading.mentions import Chunker, Mention
+from worlds_flow.agents.reading.relations import (
+    OrdOcc,
+    RelOcc,
+    bare_side_at,
+    find_ordinals,
+    find_relations,
+)
+from worlds_flow.agents.reading.tokens import Tok
+
+_FRAME_START = {"if", "when", "while", "whilst"}
+_PARTICIPLES = {"parked", "located", "situated", "sitting", "standing", "found", "placed",
+                "is", "are", "was", "were", "that", "which", "directly", "right", "just", "also",
+                "pulled", "up", "straight", "ahead", "into", "being", "covered", "mostly",
+                "accessible"}
+_PART_REL = {"end": "at_end_of", "corner": "at_corner_of", "front": "in_front_of",
+             "back": "behind", "rear": "behind", "top": "on_top_of", "roof": "on_top_of",
+             "driveway": "next_to", "middle": "inside", "center": "inside", "centre": "inside"}
+
+
+@dataclass
+class Found:
+    """An anchor as the structure found it (before de-duplication)."""
+
+    mention: Mention
+    relation: str
+    weak: bool = False  # from a view frame or a bare mention: loses to a stated relation
+    second: Mention | None = None
+    context: bool = False
+
+
+@dataclass
+class SentenceParse:
+    toks: list[Tok]
+    mentions: list[Mention]
+    relations: list[RelOcc]
+    ordinals: list[OrdOcc]
+
+
+@dataclass
+class Structure:
+    target: Mention | None = None
+    target_sent: int = -1
+    anchors: list[Found] = field(default_factory=list)
+    context: list[str] = field(default_factory=list)
+    superlative: tuple[str, Mention | None] | None = None
+    ordinals: list[tuple[OrdOcc, Mention | None]] = field(default_factory=list)
+    target_clauses: list[list[str]] = field(default_factory=list)  # words of clauses about it
+    copula: list[Mention] = field(default_factory=list)  # "it is a large block", "it's a red car"
+    post_words: list[str] = field(default_factory=list)  # what follows the target head
+    with_words: list[list[str]] = field(default_factory=list)  # "..., with a grey roof"
+    sentences: list[SentenceParse] = field(default_factory=list)
+
+
+def parse_sentence(text: str, toks: list[Tok]) -> SentenceParse:
+    blocked = {i for i, t in enumerate(toks) if t.cap and i > 0
+               and toks[i - 1].low not in {".", "!", "?"} and t.low not in ("in", "on", "at")}
+    rels = find_relations(toks, blocked)
+    starts = {r.start for r in rels if r.relation not in ("with", "for", "from")}
+    mentions = Chunker(text, toks, lambda k: k in starts).mentions()
+    inside = set()
+    for m in mentions:
+        inside.update(range(m.start, m.end))
+    rels = [r for r in rels if r.start not in inside]
+    return SentenceParse(toks, mentions, rels, find_ordinals(toks))
+
+
+def _mention_at(sp: SentenceParse, k: int) -> Mention | None:
+    """The mention starting at token k (a lower-case article before a name is skipped), seen
+    through "the road named X" to the name."""
+    m = next((m for m in sp.mentions if m.start == k), None)
+    if m is None and k < len(sp.toks) and sp.toks[k].low in ("the", "a", "an"):
+        m = next((x for x in sp.mentions if x.start == k + 1 and x.kind == "name"), None)
+    if m is not None and m.kind == "generic" and m.end + 1 < len(sp.toks) and \
+            sp.toks[m.end].low in ("named", "called"):
+        name = next((x for x in sp.mentions if x.start in (m.end + 1, m.end + 2)
+                     and x.kind == "name"), None)
+        if name is not None:
+            if name.cls is None or name.cls == "building" and m.cls != "building":
+                name.cls, name.subtype = m.cls, m.subtype
+            return name
+    return m
+
+
+def _mention_before(sp: SentenceParse, k: int) -> Mention | None:
+    """The mention ending right before token k, skipping participles ("a black car parked")."""
+    j = k
+    while j > 0 and sp.toks[j - 1].low in _PARTICIPLES:
+        j -= 1
+    return next((m for m in reversed(sp.mentions) if m.end == j), None)
+
+
+class Reader:
+    """Reads one normalised text (its sentences) into a `Structure`."""
+
+    def __init__(self, text: str, sents: list[list[Tok]]) -> None:
+        self.text = text
+        self.sp = [parse_sentence(text, s) for s in sents]
+        self.s = Structure(sentences=self.sp)
+
+    # ------------------------------------------------------------------ target ------------------
+    def _opener_end(self, sp: SentenceParse) -> int:
+        """End of a locating opener: "On the north side of X," / "If you're facing X ..."."""
+        toks = sp.toks
+        if not toks:
+            return 0
+        first = toks[0].low
+        starts_rel = any(r.start == 0 for r in sp.relations) and first not in ("with",)
+        if first in _FRAME_START or starts_rel or first == "with":
+            for k, t in enumerate(toks):
+                if k and (t.low == "," or t.low in ("this", "there") and k > 1):
+                    return k + (1 if t.low == "," else 0)
+        return 0
+
+    def _relation_objects(self, sp: SentenceParse) -> set[int]:
+        objs: set[int] = set()
+        for r in sp.relations:
+            m = self._object_of(sp, r)
+            if m is not None:
+                objs.add(m.start)
+        for k, t in enumerate(sp.toks):
+            if t.low in ("named", "called", "as", "than"):
+                m = _mention_at(sp, k + 1)
+                if m:
+                    objs.add(m.start)
+        return objs
+
+    def find_target(self) -> None:
+        for si, sp in enumerate(self.sp):
+            start = self._opener_end(sp)
+            objs = self._relation_objects(sp)
+            cands = [m for m in sp.mentions if m.start >= start and m.kind == "generic"
+                     and m.start not in objs]
+            # "The centre part of The Bridge of Sighs": a part of a named object is sought
+            lead = [t.low for t in sp.toks[:4]]
+            if not cands and any(w in V.PART_NOUNS for w in lead) and "of" in lead:
+                named = [m for m in sp.mentions if m.kind == "name"]
+                if named and named[0].cls:
+                    self.s.target, self.s.target_sent = named[0], si
+                    self.s.anchors.append(Found(named[0], "inside"))
+                    return
+            if not cands:
+                # a generic after "of" at the start: "A row of storage units"
+                cands = [m for m in sp.mentions if m.kind == "generic" and m.start >= start
+                         and sp.toks[m.start - 1].low == "of" and m.start <= 4] if sp.toks else []
+            if cands:
+                self.s.target, self.s.target_sent = cands[0], si
+                return
+
+    # ------------------------------------------------------------------ helpers -----------------
+    def target_ref(self, m: Mention | None) -> bool:
+        """Is this mention the target itself ("it", "this house", "the car")?"""
+        t = self.s.target
+        if m is None or t is None:
+            return False
+        if m is t:
+            return True
+        if m.kind == "pronoun":
+            return m.head in ("it", "this", "these", "they", "them", "itself")
+        if m.kind != "generic":
+            return False
+        same = m.cls == t.cls or (t.cls == "grass" and m.head in ("area", "ground"))
+        if m.det in ("this", "these", "its", "that") and same:
+            return True
+        return m.det == "the" and same and not [w for w in m.mods if w not in ("very",)] and (
+            t.subtype is None or m.subtype in (None, t.subtype))
+
+    def _object_of(self, sp: SentenceParse, r: RelOcc) -> Mention | None:
+        """The object mention of a relation phrase, through part / row chains ("at the end of
+        X", "in the 3rd row from the west of the parking lot", "the parking lot of X")."""
+        k = r.end
+        m = _mention_at(sp, k)
+        if m is not None:
+            return m
+        toks = sp.toks
+        j = k
+        while j < len(toks) and j - k < 9 and not toks[j].punct:
+            w = toks[j].low
+            if w in ("of", "for") and j > k:
+                return _mention_at(sp, j + 1)
+            if (w in V.DETERMINERS or w in V.PART_NOUNS or w in V.UNIT_WORDS
+                    or w in V.ORDINAL_WORDS or w in V.SIDE_WORDS or w in V.EXTREME_WORDS
+                    or w in V.FEATURE_NOUNS or w in V.NUMBER_WORDS
+                    or w in ("from", "far", "very", "back", "left", "right", "one", "other",
+                             "first", "middle") or w[:1].isdigit()):
+                j += 1
+                continue
+            return None
+        return None
+
+    def _part_relation(self, sp: SentenceParse, r: RelOcc, obj: Mention) -> str:
+        words = [t.low for t in sp.toks[r.end:obj.start]]
+        rel = r.relation
+        for w in words:
+            if w in _PART_REL:
+                rel = _PART_REL[w]
+        if "side" in words:
+            for w in words:
+                if w in ("left", "right"):
+                    rel = f"{w}_of"
+                if w in V.DIRECTIONS:
+                    rel = f"{w}_of"
+        if "back" in words and "side" in words:
+            rel = "behind"
+        return rel
+
+    # ------------------------------------------------------------------ anchors -----------------
+    def _add(self, f: Found, replace: bool = False) -> None:
+        if f.mention.vehicle or (f.second is not None and f.second.vehicle):
+            self.s.context.append(f.mention.phrase)
+            return
+        if replace:  # "in the parking lot in front of it": the stated side wins over "in"
+            for i, g in enumerate(self.s.anchors):
+                if g.mention is f.mention:
+                    self.s.anchors[i] = f
+                    return
+        self.s.anchors.append(f)
+
+    def _second(self, sp: SentenceParse, m: Mention) -> Mention | None:
+        """B of "between A and B" / "the corner of A and B" (A may carry "with ..." words)."""
+        toks = sp.toks
+        for j in range(m.end, min(len(toks), m.end + 12)):
+            if toks[j].low == "and":
+                b = _mention_at(sp, j + 1)
+                return b if b is not None and b.kind != "pronoun" else None
+            if toks[j].low in (";", ".", "that", "which") or any(
+                    r.start == j and r.relation not in ("with",) for r in sp.relations):
+                return None
+            if toks[j].low == "," and not (j + 1 < len(toks) and toks[j + 1].low == "and"):
+                return None
+        return None
+
+    def _sentence_subject(self, si: int, sp: SentenceParse) -> tuple[str, Mention | None]:
+        """(kind, subject mention): kind target | other | fronted."""
+        if si == self.s.target_sent:
+            return "target", self.s.target
+        toks = sp.toks
+        if not toks:
+            return "other", None
+        if any(r.start == 0 for r in sp.relations) and toks[0].low not in ("with",):
+            return "fronted", None
+        k = 0
+        if toks[0].low == "there" and len(toks) > 1 and toks[1].low in ("is", "are", "'s"):
+            k = 2
+        m = _mention_at(sp, k)
+        if m is None and k == 0 and toks[0].low in ("it's", "its"):
+            return "target", None
+        if m is None:
+            return "other", None
+        if self.target_ref(m) or (m.kind == "pronoun" and m.head in ("they", "these")):
+            return "target", m
+        if m.kind == "generic" and m.vehicle and m.det in ("these", "those") or (
+                m.kind == "generic" and m.head in ("cars",) and m.det in ("these", "the", "they")
+                and self.s.target is not None and self.s.target.vehicle and m.det != "the"):
+            return "target", m
+        return "other", m
+
+    def _frame_first(self, sp: SentenceParse) -> Mention | None:
+        """The first mention of a view-frame opener ("If you're facing X from Y, ...")."""
+        if sp.toks and sp.toks[0].low in _FRAME_START:
+            end = self._opener_end(sp) or len(sp.toks)
+            ms = [m for m in sp.mentions if m.end <= end and not self.target_ref(m)]
+            return ms[0] if ms else None
+        return None
+
+    def _in_frame(self, sp: SentenceParse, k: int) -> bool:
+        toks = sp.toks
+        for j in range(k - 1, -1, -1):
+            if toks[j].low in (",", ";"):
+                return False
+            if toks[j].low in _FRAME_START or toks[j].low in ("viewed", "looking"):
+                return True
+        return False
+
+    def _vehicle_clause(self, sp: SentenceParse, r: RelOcc) -> bool:
+        """A relation inside a relative clause of a neighbour car ("the blue car that is parked
+        on the curb at ...") describes that car."""
+        toks = sp.toks
+        for m in reversed(sp.mentions):
+            if m.end > r.start:
+                continue
+            between = [t.low for t in toks[m.end:r.start]]
+            if "," in between or ";" in between:
+                return False
+            if m.vehicle and not self.target_ref(m):
+                return any(w in ("that", "which", "who") for w in between)
+            if m is self.s.target:
+                return False
+        return False
+
+    def anchors_of_sentence(self, si: int, sp: SentenceParse) -> None:
+        kind, subj = self._sentence_subject(si, sp)
+        frame_obj = self._frame_first(sp)
+        used: set[int] = set()
+        if kind == "other" and subj is not None and subj.vehicle:
+            self.s.context.append(" ".join(t.text for t in sp.toks)[:80])
+            return
+        if kind == "fronted":
+            r = sp.relations[0]
+            obj = self._object_of(sp, r)
+            rest = [t.low for t in sp.toks]
+            k = next((j for j in range(r.end, len(rest)) if rest[j] in ("is", "are")), None)
+            if obj is not None and self.target_ref(obj) and k is not None:
+                x = _mention_at(sp, k + 1)
+                if x is not None and not self.target_ref(x):
+                    rel = V.INVERSE.get(self._part_relation(sp, r, obj), r.relation)
+                    self._add(Found(x, _norm_relation(rel, x, self.s.target)))
+            return
+        if kind == "other":
+            for r in sp.relations:
+                obj = self._object_of(sp, r)
+                if obj is not None and self.target_ref(obj) and subj is not None:
+                    rel = V.INVERSE.get(self._part_relation(sp, r, obj),
+                                        self._part_relation(sp, r, obj))
+                    named = self._copula_name(sp, obj)
+                    self._add(Found(named or subj, _norm_relation(rel, named or subj,
+                                                                  self.s.target)))
+                    break
+            self._bare_sides(sp, set())
+            return
+        # --- a clause about the target ---------------------------------------------------------
+        self.s.target_clauses.append([t.low for t in sp.toks])
+        for r in sp.relations:
+            if r.relation in ("with", "for") or self._vehicle_clause(sp, r):
+                continue
+            obj = self._object_of(sp, r)
+            if obj is None or obj is self.s.target:
+                continue
+            if r.relation.startswith("SUP:"):
+                ref = self._coref(obj)
+                if ref is None and not self.target_ref(obj):
+                    self._add(Found(obj, "near"))
+                    ref = obj
+                self.s.superlative = (r.relation[4:], ref)
+                used.add(obj.start)
+                continue
+            if obj.kind == "pronoun" or self.target_ref(obj):
+                if frame_obj is not None and obj.kind == "pronoun" and obj.head == "it":
+                    self._add(Found(frame_obj, self._part_relation(sp, r, obj)))
+                    continue
+                prev = _mention_before(sp, r.start)
+                if prev is not None and not self.target_ref(prev) and prev.start not in used:
+                    rel = self._part_relation(sp, r, obj)
+                    rel = V.INVERSE.get(rel, rel)
+                    named = self._copula_name(sp, obj) if prev.kind == "generic" else None
+                    x = named or prev
+                    self._add(Found(x, _norm_relation(rel, x, self.s.target)), replace=True)
+                    used.add(prev.start)
+                continue
+            if r.relation == "from" and obj.kind != "name":
+                continue
+            if obj.kind == "generic" and self._coref(obj) is not None and obj.det == "the":
+                used.add(obj.start)
+                continue
+            rel = self._part_relation(sp, r, obj)
+            nxt_m = _mention_at(sp, obj.end)
+            if obj.kind == "name" and nxt_m is not None and nxt_m.kind == "generic" and \
+                    nxt_m.cls == "parking" and rel in ("inside", "on", "at", "near"):
+                self._add(Found(obj, "in_parking_of"))  # "in the Custody Suite parking lot"
+                used.update({obj.start, nxt_m.start})
+                continue
+            # "the parking lot of X" / "... for X": X's parking
+            if obj.cls == "parking" and obj.kind == "generic":
+                nxt = sp.toks[obj.end].low if obj.end < len(sp.toks) else ""
+                owner = _mention_at(sp, obj.end + 1) if nxt in ("of", "for") else None
+                if owner is not None and owner.cls != "parking" and not owner.vehicle:
+                    self._add(Found(owner, "in_parking_of"))
+                    used.update({obj.start, owner.start})
+                    continue
+            if rel == "across_from" and obj.end + 1 < len(sp.toks) and \
+                    sp.toks[obj.end].low == "from":
+                y = _mention_at(sp, obj.end + 1)
+                if y is not None:
+                    self._add(Found(y, "across_from", second=obj))
+                    used.update({obj.start, y.start})
+                    continue
+            second = self._second(sp, obj) if rel in ("between", "at_corner_of") else None
+            f = Found(obj, _norm_relation(rel, obj, self.s.target), weak=self._in_frame(
+                sp, r.start), second=second)
+            self._add(f)
+            used.add(obj.start)
+            if second is not None:
+                used.add(second.start)
+        self._bare_sides(sp, used)
+        # named mentions stated without a relation: "these cars are on X", "... as the X"
+        for m in sp.mentions:
+            if m.kind == "name" and m.start not in used and m is not self.s.target and not any(
+                    f.mention is m or f.second is m for f in self.s.anchors):
+                prev = sp.toks[m.start - 1].low if m.start else ""
+                if prev in ("named", "called"):
+                    continue
+                if prev == "," and m.start >= 2 and any(f.mention.end == m.start - 1
+                                                        for f in self.s.anchors):
+                    continue
+                self._add(Found(m, "near", weak=True))
+
+    def _copula_name(self, sp: SentenceParse, after: Mention) -> Mention | None:
+        """"The road in front of the building is Regent Street": the subject's name."""
+        toks = sp.toks
+        for j in range(after.end, len(toks) - 1):
+            if toks[j].low in ("is", "are"):
+                m = _mention_at(sp, j + 1)
+                return m if m is not None and m.kind == "name" else None
+        return None
+
+    def _bare_sides(self, sp: SentenceParse, used: set[int]) -> None:
+        for k in range(len(sp.toks)):
+            hit = bare_side_at(sp.toks, k)
+            if hit is None or any(r.start == k and self._object_of(sp, r) for r in sp.relations):
+                continue
+            prev = _mention_before(sp, k)
+            if prev is None or self.target_ref(prev) or prev.start in used or prev.kind == \
+                    "pronoun":
+                continue
+            rel = V.INVERSE.get(hit[1], hit[1])
+            self._add(Found(prev, _norm_relation(rel, prev, self.s.target), weak=self._in_frame(
+                sp, k)))
+            used.add(prev.start)
+
+    def _coref(self, m: Mention) -> Mention | None:
+        """An earlier anchor a definite bare generic refers to ("the building" after "the One
+        Stop building")."""
+        if m.kind != "generic" or m.det not in ("the", "that") or [
+                w for w in m.mods if w not in ("very",)]:
+            return None
+        for f in self.s.anchors:
+            if f.mention.cls == m.cls and f.mention is not m:
+                return f.mention
+        return None
+
+    def ordinals(self) -> None:
+        for sp in self.sp:
+            for o in sp.ordinals:
+                anchor = _mention_at(sp, o.anchor_tok) if o.anchor_tok is not None else None
+                if anchor is None and o.anchor_tok is not None:
+                    anchor = next((m for m in sp.mentions if m.start >= o.anchor_tok), None)
+                self.s.ordinals.append((o, anchor))
+
+    def read(self) -> Structure:
+        self.find_target()
+        t = self.s.target
+        if t is not None:
+            sp = self.sp[self.s.target_sent]
+            end = next((r.start for r in sp.relations if r.start >= t.end and r.relation not in (
+                "with",)), len(sp.toks))
+            self.s.post_words = [x.low for x in sp.toks[t.end:end]]
+        for si, sp in enumerate(self.sp):
+            if si < self.s.target_sent:
+                continue
+            self.anchors_of_sentence(si, sp)
+            kind, _subj = self._sentence_subject(si, sp)
+            if kind == "target" and si > self.s.target_sent:
+                for j, tk in enumerate(sp.toks):
+                    if tk.low in ("is", "'s", "it's", "are") and j + 1 < len(sp.toks):
+                        m = _mention_at(sp, j + 1)
+                        if m is not None and m.kind == "generic" and not m.vehicle or (
+                                m is not None and m.vehicle and t is not None and t.vehicle):
+                            self.s.copula.append(m)
+            if kind == "target" and si == self.s.target_sent and t is not None:
+                # apposition: "this is a car in that row, a black car, parked ..."
+                for j, tk in enumerate(sp.toks):
+                    if tk.low in (",", "'s", "it's") and j + 1 < len(sp.toks) and j > t.end:
+                        m = _mention_at(sp, j + 1)
+                        if m is not None and m.cls == t.cls and m.det in ("a", "an"):
+                            self.s.copula.append(m)
+        self._with_phrases()
+        self.ordinals()
+        return self.s
+
+    def _with_phrases(self) -> None:
+        """"with/has/having ..." stated of the target later in its sentence ("this is the
+        building attached to it directly to the left with a grey roof")."""
+        if self.s.target is None:
+            return
+        sp = self.sp[self.s.target_sent]
+        toks = sp.toks
+        for k, tk in enumerate(toks):
+            if tk.low not in ("with", "has", "having") or k < self.s.target.end:
+                continue
+            prev = _mention_before(sp, k)
+            if prev is not None and not self.target_ref(prev) and prev.kind != "pronoun":
+                continue
+            end = k + 1
+            while end < len(toks) and not toks[end].punct and not any(
+                    r.start == end and r.relation not in ("with",) for r in sp.relations):
+                end += 1
+            self.s.with_words.append([t.low for t in toks[k:end]])
+
+
+def _norm_relation(rel: str, m: Mention, target: Mention | None) -> str:
+    """Class-dependent readings of the weak prepositions (on / at / in / off / from)."""
+    cls = m.cls
+    vehicle_target = target is not None and target.vehicle
+    if cls == "road" and rel in ("on", "at", "inside", "along", "left_of", "right_of"):
+        return "along"
+    if rel == "on":
+        if cls == "parking":
+            return "inside"
+        if cls == "building" and vehicle_target:
+            return "on_top_of"
+        return "inside" if cls in ("grass", "park", "plaza") else "near"
+    if rel == "at":
+        return "inside" if cls in ("parking", "park", "plaza", "grass") else "near"
+    if rel == "along" and cls not in ("road", "waterway", "railway", "grass"):
+        return "near"
+    if rel in ("from", "for"):
+        return "near"
+    return rel

@@ -1,0 +1,83 @@
+"""Normalise and tokenise an instruction; split it into sentences.
+
+A period ends a sentence unless it belongs to an abbreviation ("St. Mary-Le-Bow", "W. D. M.
+Cars", "C.Hóspedes"): such tokens keep their period, so names are not cut at it.
+"""
+
+from __future__ import annotations
+
+import re
+from dataclasses import dataclass
+
+# Misspellings of function words seen in how people write (not names: names are matched fuzzily
+# by grounding).
+_TYPOS = {"acroos": "across", "accross": "across", "acorss": "across", "th": "the",
+          "teh": "the", "infront": "in front", "besides": "beside", "nextto": "next to",
+          "opposit": "opposite", "behing": "behind", "inbetween": "in between",
+          "respectivly": "respectively", "collage": "college"}
+_ABBREV = ("st", "dr", "mt", "rd", "ave", "jr", "sr", "ft", "no", "nr", "sq", "ln")
+
+_TOKEN_RE = re.compile(
+    r"(?:(?<![\w.])[A-Z]\.(?=\s?[A-Z\u00C0-\u024F]))"  # an initial: "W." "C."
+    r"|(?:(?<![\w.])(?:" + "|".join(a.capitalize() for a in _ABBREV) + r")\.(?=\s+[A-Z]))"
+    r"|[^\W_][\w'\-]*(?<!-)"  # words: "Mary-Le-Bow", "Kettle's", "Friars'", "18-storey", "3rd"
+    r"|[.,;:!?()]"
+)
+
+
+@dataclass(frozen=True, slots=True)
+class Tok:
+    text: str  # original spelling
+    low: str  # lower case, typos fixed
+    start: int
+    end: int
+    sent: int  # sentence index
+
+    @property
+    def cap(self) -> bool:
+        return self.text[:1].isupper()
+
+    @property
+    def punct(self) -> bool:
+        return self.low in {".", ",", ";", ":", "!", "?", "(", ")"}
+
+
+def normalise(text: str) -> str:
+    t = text.replace("\u2019", "'").replace("\u2018", "'").replace("\u201c", '"')
+    t = t.replace("\u201d", '"').replace("&", " and ")
+    t = re.sub(r"(?<=\w)/(?=\w)", " or ", t)  # "blue/gray" -> two readings
+    t = re.sub(r"(?<=[a-z])\.(?=[a-z])", ". ", t)  # "lot.in the" -> "lot. in the"
+    t = re.sub(r"\b(\d+)\s+(st|nd|rd|th)\b", r"\1\2", t)  # "3 rd row" -> "3rd row"
+    t = re.sub(r"\b(multi|light|dark|single|two|three|four|five)\s*-\s*", r"\1-", t, flags=re.I)
+    return re.sub(r"\s+", " ", t).strip()
+
+
+def tokenise(text: str) -> list[Tok]:
+    """Tokens of the normalised text with sentence indices."""
+    out: list[Tok] = []
+    sent = 0
+    for m in _TOKEN_RE.finditer(text):
+        s = m.group(0)
+        low = s.lower()
+        if low in _TYPOS and " " not in _TYPOS[low]:
+            low = _TYPOS[low]
+        out.append(Tok(s, low, m.start(), m.end(), sent))
+        if s in {".", "!", "?"}:
+            sent += 1
+    # Multi-word typo fixes ("infront" -> "in front") split into tokens.
+    fixed: list[Tok] = []
+    for t in out:
+        rep = _TYPOS.get(t.low) if t.low not in _TYPOS.values() else None
+        if rep and " " in rep:
+            for w in rep.split():
+                fixed.append(Tok(w, w, t.start, t.end, t.sent))
+        else:
+            fixed.append(t)
+    return fixed
+
+
+def sentences(toks: list[Tok]) -> list[list[Tok]]:
+    by: dict[int, list[Tok]] = {}
+    for t in toks:
+        by.setdefault(t.sent, []).append(t)
+    return [s for _, s in sorted(by.items()) if any(not t.punct for t in s)]

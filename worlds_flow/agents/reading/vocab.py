@@ -1,0 +1,193 @@
+"""The reading's vocabulary: object nouns (-> SWS class), name heads, modifiers, relation phrases.
+
+Colours and vehicle types are the perception lexicon's (`worlds_flow.perception.lexicon`), so the
+concepts the Reasoners propose are the ones the segmenter knows; this table adds what the map and
+the grammar need. Entries are general English, never words of one description.
+"""
+
+from __future__ import annotations
+
+from worlds_flow.perception import lexicon
+
+COLOUR_WORDS: dict[str, str] = lexicon.colour_words()  # word or two-word phrase -> palette name
+VEHICLE_TYPES = lexicon.VEHICLE_TYPES
+
+# --- object nouns -> (class, subtype); "vehicle" is not in the prior ---------------------------
+_VEHICLES = {
+    "car": "car", "sedan": "car", "hatchback": "car", "coupe": "car", "taxi": "car", "cab": "car",
+    "vehicle": None, "automobile": "car", "wagon": "car", "suv": "suv", "jeep": "suv",
+    "van": "van", "minivan": "van", "minibus": "van", "truck": "truck", "lorry": "truck",
+    "pickup": "truck", "bus": "bus", "coach": "bus",
+}
+_PRIOR: dict[str, tuple[str, str | None]] = {
+    "building": ("building", None), "structure": ("building", None), "block": ("building", None),
+    "house": ("building", "house"), "home": ("building", "house"),
+    "townhouse": ("building", "house"), "bungalow": ("building", "house"),
+    "cottage": ("building", "house"), "duplex": ("building", "house"),
+    "apartment": ("building", "apartments"), "flats": ("building", "apartments"),
+    "tower": ("building", None), "warehouse": ("building", "warehouse"),
+    "garage": ("building", "garage"), "shed": ("building", "shed"),
+    "hotel": ("building", "hotel"), "office": ("building", "office"),
+    "hospital": ("building", "hospital"), "station": ("building", "train_station"),
+    "church": ("place_of_worship", None), "chapel": ("place_of_worship", None),
+    "cathedral": ("place_of_worship", None), "mosque": ("place_of_worship", None),
+    "temple": ("place_of_worship", None), "synagogue": ("place_of_worship", None),
+    "school": ("school", None), "college": ("school", None), "university": ("school", None),
+    "shop": ("shop", None), "store": ("shop", None), "supermarket": ("shop", "supermarket"),
+    "parking": ("parking", None), "lot": ("parking", "surface"), "carpark": ("parking", None),
+    "park": ("park", None), "garden": ("park", None), "playground": ("park", "playground"),
+    "pool": ("swimming_pool", None), "tree": ("tree", None),
+    "pitch": ("pitch", None), "court": ("pitch", None), "field": ("pitch", None),
+    "stadium": ("pitch", "stadium"),
+    "pond": ("water", None), "lake": ("water", None), "fountain": ("amenity", "fountain"),
+    "square": ("plaza", None), "plaza": ("plaza", None),
+    "road": ("road", None), "street": ("road", None), "avenue": ("road", None),
+    "bridge": ("road", None), "drive": ("road", "service"), "footpath": ("road", "footway"),
+    "path": ("road", "footway"), "sidewalk": ("road", "footway"), "alley": ("road", "service"),
+    "grass": ("grass", None), "lawn": ("grass", None), "meadow": ("grass", "meadow"),
+    "ground": ("grass", None),
+    "river": ("waterway", "river"), "canal": ("waterway", "canal"),
+    "restaurant": ("amenity", "restaurant"), "pub": ("amenity", "pub"),
+    "cafe": ("amenity", "cafe"), "library": ("amenity", "library"), "museum": ("poi", "museum"),
+    "gallery": ("poi", "gallery"), "barrier": ("amenity", "barrier"),
+}
+# Multi-word object nouns (matched before single words; the last word is the head).
+COMPOUNDS: dict[tuple[str, ...], tuple[str, str | None]] = {
+    ("parking", "lot"): ("parking", "surface"), ("parking", "area"): ("parking", "surface"),
+    ("parking", "garage"): ("parking", "multi-storey"), ("parking", "deck"): ("parking", None),
+    ("parking", "structure"): ("parking", "multi-storey"), ("car", "park"): ("parking", None),
+    ("housing", "complex"): ("building", "apartments"),
+    ("apartment", "complex"): ("building", "apartments"),
+    ("apartment", "building"): ("building", "apartments"),
+    ("storage", "units"): ("building", "garages"), ("storage", "unit"): ("building", "garages"),
+    ("football", "ground"): ("pitch", "soccer"), ("football", "pitch"): ("pitch", "soccer"),
+    ("football", "field"): ("pitch", "soccer"), ("soccer", "field"): ("pitch", "soccer"),
+    ("sports", "ground"): ("pitch", None), ("sports", "field"): ("pitch", None),
+    ("tennis", "court"): ("pitch", "tennis"), ("tennis", "courts"): ("pitch", "tennis"),
+    ("basketball", "court"): ("pitch", "basketball"),
+    ("swimming", "pool"): ("swimming_pool", None),
+    ("green", "area"): ("grass", None), ("grassy", "area"): ("grass", None),
+    ("grassed", "area"): ("grass", None), ("grass", "area"): ("grass", None),
+    ("lawn", "area"): ("grass", None), ("ground", "area"): ("grass", None),
+    ("open", "ground"): ("grass", None), ("open", "space"): ("grass", None),
+    ("green", "space"): ("grass", None), ("play", "area"): ("park", "playground"),
+    ("train", "station"): ("building", "train_station"),
+    ("railway", "station"): ("building", "train_station"),
+    ("petrol", "station"): ("amenity", "fuel"), ("gas", "station"): ("amenity", "fuel"),
+}
+# Places where a vehicle stands: a vehicle mentioned with one of these is a feature of it.
+VEHICLE_PLACES = ("parking", "road", "plaza")
+
+# Nouns that are part of an object ("the edge of the building", "the grass edge") and nouns that
+# are a feature of one ("garage doors", "parking space"): neither is an object of the map.
+PART_NOUNS = {"edge", "side", "end", "corner", "front", "back", "rear", "top", "bottom", "part",
+              "section", "middle", "center", "centre", "half", "entrance", "driveway",
+              "roof", "curb", "kerb", "row", "column", "lane", "aisle", "line", "area"}
+FEATURE_NOUNS = {"door", "doors", "window", "windows", "roof", "roofs", "wall", "walls", "panel",
+                 "panels", "trim", "space", "spaces", "spot", "spots", "bin", "bins", "light",
+                 "lights", "design", "designs", "chimney", "sign", "lines", "marking", "markings",
+                 "entrance", "units", "bed", "box", "object", "container", "containers"}
+UNIT_WORDS = {"car": "car", "cars": "car", "vehicle": "car", "vehicles": "car", "house": "house",
+              "houses": "house", "home": "house", "homes": "house", "building": "building",
+              "buildings": "building", "row": "row", "rows": "row", "column": "column",
+              "columns": "column", "lane": "lane", "lanes": "lane", "aisle": "row",
+              "spot": "spot", "spots": "spot", "space": "spot", "spaces": "spot",
+              "parking": "parking", "lot": "parking", "van": "car", "door": "building"}
+
+# --- name heads: the last word of a proper name says its class ----------------------------------
+ROAD_HEADS = {"road", "roads", "street", "st", "drive", "lane", "avenue", "ave", "way", "close",
+              "place", "crescent", "terrace", "gardens", "grove", "walk", "row", "hill",
+              "parade", "causeway", "boulevard", "highway", "mews", "rd"}
+NAME_HEADS: dict[str, tuple[str, str | None]] = {
+    **{w: ("road", None) for w in ROAD_HEADS},
+    "square": ("plaza", None), "plaza": ("plaza", None), "bridge": ("road", None),
+    "building": ("building", None), "buildings": ("building", None), "house": ("building", None),
+    "hall": ("building", None), "tower": ("building", None), "lodge": ("building", None),
+    "cottage": ("building", None), "court": ("building", None), "suite": ("building", None),
+    "centre": ("building", None), "center": ("building", None), "hotel": ("building", "hotel"),
+    "station": ("building", "train_station"), "market": ("building", None),
+    "hospital": ("building", "hospital"), "yard": ("building", None),
+    "library": ("building", None), "museum": ("building", None), "gallery": ("building", None),
+    "laboratory": ("building", None), "school": ("school", None), "college": ("school", None),
+    "university": ("school", None), "church": ("place_of_worship", None),
+    "chapel": ("place_of_worship", None), "cathedral": ("place_of_worship", None),
+    "mosque": ("place_of_worship", None), "temple": ("place_of_worship", None),
+    "park": ("park", None), "gardens_park": ("park", None), "river": ("waterway", "river"),
+    "canal": ("waterway", "canal"), "lake": ("water", None), "pond": ("water", None),
+}
+# Heads that close a name but may follow it as a generic noun ("the One Stop building").
+GENERIC_NAME_TAILS = {"building", "buildings", "road", "street"}
+
+# --- modifiers ---------------------------------------------------------------------------
+SIZE_WORDS = {"big": "large", "large": "large", "huge": "large", "massive": "large",
+              "giant": "large", "enormous": "large", "small": "small", "little": "small",
+              "tiny": "small", "long": "long", "narrow": "narrow", "thin": "narrow",
+              "tall": "tall", "high": "tall", "wide": "large", "short": "small"}
+SHAPE_WORDS = {"square": "square", "rectangular": "rectangular", "round": "round",
+               "circular": "round", "boxy": "rectangular", "oval": "round",
+               "triangular": "triangular", "l-shaped": "l_shaped", "u-shaped": "u_shaped",
+               "t-shaped": "t_shaped", "l": "l_shaped", "u": "u_shaped", "t": "t_shaped"}
+ROOF_SHAPE_WORDS = {"flat": "flat", "gable": "gable", "gabled": "gable", "pitched": "gable",
+                    "peaked": "gable", "hip": "hip", "hipped": "hip", "dome": "dome",
+                    "domed": "dome", "slanted": "gable", "sloped": "gable"}
+MATERIAL_WORDS = {"brick": "brick", "glass": "glass", "stone": "stone", "concrete": "concrete",
+                  "wooden": "wood", "wood": "wood", "metal": "metal", "timber": "wood"}
+SUPERLATIVE_WORDS = {"largest": "largest", "biggest": "largest", "smallest": "smallest",
+                     "tallest": "tallest", "highest": "tallest", "lowest": "lowest",
+                     "longest": "longest", "shortest": "shortest", "widest": "widest",
+                     "narrowest": "narrowest", "closest": "closest_to", "nearest": "closest_to",
+                     "farthest": "farthest_from", "furthest": "farthest_from"}
+COMPARATIVE_WORDS = {"larger": "largest", "bigger": "largest", "smaller": "smallest",
+                     "taller": "tallest", "longer": "longest", "shorter": "shortest"}
+NUMBER_WORDS = {"one": 1, "two": 2, "three": 3, "four": 4, "five": 5, "six": 6, "seven": 7,
+                "eight": 8, "nine": 9, "ten": 10, "eleven": 11, "twelve": 12, "single": 1,
+                "a": 1, "an": 1}
+ORDINAL_WORDS = {"first": 1, "second": 2, "third": 3, "fourth": 4, "fifth": 5, "sixth": 6,
+                 "seventh": 7, "eighth": 8, "ninth": 9, "tenth": 10, "eleventh": 11,
+                 "twelfth": 12, "last": -1, "final": -1}
+EXTREME_WORDS = {"leftmost": "left", "rightmost": "right", "topmost": "top",
+                 "bottommost": "bottom", "rearmost": "back", "frontmost": "front",
+                 "uppermost": "top", "lowermost": "bottom"}
+SIDE_WORDS = {"left", "right", "top", "bottom", "front", "back", "rear", "north", "south",
+              "east", "west", "start", "end"}
+LEVEL_WORDS = {"storey", "storeys", "story", "stories", "level", "levels", "floor", "floors"}
+
+DIRECTIONS = ("north", "south", "east", "west", "northeast", "northwest", "southeast",
+              "southwest")
+INVERSE = {"behind": "in_front_of", "in_front_of": "behind", "left_of": "right_of",
+           "right_of": "left_of", "north_of": "south_of", "south_of": "north_of",
+           "east_of": "west_of", "west_of": "east_of", "northeast_of": "southwest_of",
+           "southwest_of": "northeast_of", "northwest_of": "southeast_of",
+           "southeast_of": "northwest_of", "under": "on_top_of", "on_top_of": "under",
+           "inside": "contains", "contains": "inside"}
+
+DETERMINERS = {"a", "an", "the", "this", "that", "these", "those", "my", "your", "its", "their",
+               "his", "her", "our", "another", "one", "some", "any", "each", "every", "said"}
+PRONOUNS = {"it", "them", "they", "this", "these", "those", "itself"}
+# Words that never belong to a proper name (function words, verbs and adjectives of
+# descriptions); unknown lowercase words may continue a name ("Helsingin tuomiokirkko").
+COMMON = {
+    "a", "an", "the", "this", "that", "these", "those", "of", "and", "or", "with", "which", "who",
+    "whose", "is", "are", "was", "were", "be", "been", "being", "there", "here", "to", "from",
+    "for", "in", "on", "at", "by", "near", "it", "its", "it's", "they", "them", "their", "you",
+    "your", "you're", "i", "my", "me", "we", "our", "has", "have", "had", "having", "not", "no",
+    "very", "just", "also", "right", "left", "directly", "parked", "located", "situated",
+    "sitting", "standing", "found", "covered", "pulled", "pointed", "facing", "faces", "looking",
+    "viewed", "traveling", "travelling", "going", "coming", "leads", "lead", "include",
+    "includes", "connected", "connecting", "attached", "touching", "adjacent", "next", "across",
+    "between", "behind", "front", "back", "side", "end", "corner", "top", "bottom", "middle",
+    "center", "centre", "edge", "row", "lane", "spot", "spots", "space", "spaces", "empty",
+    "free", "other", "another", "same", "few", "lot", "lots", "many", "multiple", "several",
+    "both", "either", "each", "every", "all", "some", "any", "one", "ones", "two", "three",
+    "first", "second", "third", "last", "final", "far", "close", "up", "down", "off", "out",
+    "into", "onto", "over", "under", "above", "below", "along", "around", "toward", "towards",
+    "when", "where", "while", "if", "then", "than", "as", "so", "but", "because", "like",
+    "looks", "look", "visible", "seen", "named", "called", "entrance", "opposite", "part",
+    "section", "area", "type", "kind", "identically", "colored", "coloured", "color", "colour",
+    "multi", "light", "dark", "bright", "big", "large", "small", "long", "narrow", "tall",
+    "open", "massive", "aerially", "straight", "ahead", "inset", "marked", "respectively",
+    "can", "will", "would", "should", "could", "get", "see", "find", "go", "fly", "take",
+    "please", "lower", "upper", "roofed", "windows", "doors", "roof", "walls", "wall", "bin",
+    "that's", "there's", "what's", "who's", "aren't", "isn't", "don't",
+}
+CLAUSE_WORDS = {"which", "that", "who", "where", "while", "but", "whose"}
