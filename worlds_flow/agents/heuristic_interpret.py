@@ -95,8 +95,11 @@ def _key(phrase: str) -> str:
 
 def _near_same(a: str, b: str) -> bool:
     """Two spellings of one name: equal, one a word-prefix of the other, or one typo apart."""
-    if a == b or a.startswith(b + " ") or b.startswith(a + " "):
+    if a == b:
         return True
+    long, short = (a, b) if len(a) > len(b) else (b, a)
+    if long.startswith(short + " ") and long[len(short) + 1:] in V.ROAD_HEADS | {"side"}:
+        return True  # "Pentlands Close" / "Pentlands Close Road"
     if min(len(a), len(b)) < 6 or abs(len(a) - len(b)) > 1:
         return False
     # edit distance <= 1
@@ -107,22 +110,29 @@ def _near_same(a: str, b: str) -> bool:
 
 
 def _dedupe(found: list[Found]) -> list[Found]:
+    """One anchor per object: a name mentioned again (or misspelt: "Botolph Laine") is the same
+    anchor, and its first stated relation stands; a frame or bare mention gives way to a stated
+    one. A refinement ("on its east side") is kept beside the relation it refines."""
     out: list[Found] = []
+
+    def same(m: Mention, g: Found) -> bool:
+        for x in (g.mention, g.second):
+            if x is None:
+                continue
+            if x is m or m.named and x.named and _near_same(_key(m.phrase), _key(x.phrase)):
+                return True
+        return False
+
     for f in found:
         m = f.mention
-        clash = None
-        for i, g in enumerate(out):
-            if m.named and g.mention.named and _near_same(_key(m.phrase), _key(g.mention.phrase)):
-                if f.relation == g.relation or f.weak or g.weak:
-                    clash = i
-                    break
-            if not m.named and not g.mention.named and m.cls == g.mention.cls and (
-                    f.relation == g.relation or f.weak):
-                clash = i
-                break
-            if g.mention is m:
-                clash = i
-                break
+        if f.refine:
+            out.append(f)
+            continue
+        clash = next((i for i, g in enumerate(out) if not g.refine and same(m, g)), None)
+        if clash is None and not m.named:
+            clash = next((i for i, g in enumerate(out) if not g.mention.named and not g.refine
+                          and g.mention.cls == m.cls and (g.relation == f.relation or f.weak)),
+                         None)
         if clash is None:
             out.append(f)
         elif out[clash].weak and not f.weak:

@@ -126,9 +126,7 @@ class Chunker:
         first = i == 0 or self.toks[i - 1].low in {".", "!", "?", ":", ";", "("}
         if t.low in ("the", "one") and not first:
             return i + 1 < len(self.toks) and self.toks[i + 1].cap and not self.toks[i + 1].punct
-        if t.low in V.COMMON or t.low in V.DETERMINERS or t.low in V.PART_NOUNS:
-            return False
-        return True
+        return not (t.low in V.COMMON or t.low in V.DETERMINERS or t.low in V.PART_NOUNS)
 
     def _name_at(self, i: int) -> Mention | None:
         toks = self.toks
@@ -232,7 +230,9 @@ class Chunker:
                     object_word(toks[j].low) is None:
                 break
             j += 1
-        return self._make_name(i, best) if best is not None else None
+        if best is None or tuple(x.low for x in toks[best - 2:best]) in V.COMPOUNDS:
+            return None  # "the tennis courts": a generic compound, not a name
+        return self._make_name(i, best)
 
     # -- generic noun phrases ---------------------------------------------------------------------
     def _generic_at(self, i: int) -> Mention | None:
@@ -316,6 +316,8 @@ class Chunker:
                 i += 1
                 continue
             m = self._name_at(i) or self._lower_name_at(i)
+            if m is None and t.low in ("the", "a", "an") and i + 1 < len(toks):
+                m = self._lower_name_at(i + 1)  # "the jesus college squash courts building"
             if m is None and t.low in V.PRONOUNS and not (
                     t.low in ("this", "these", "those") and i + 1 < len(toks)
                     and not toks[i + 1].punct and toks[i + 1].low not in V.COMMON):

@@ -33,7 +33,8 @@ _PARTICIPLES = {"parked", "located", "situated", "sitting", "standing", "found",
                 "accessible"}
 _PART_REL = {"end": "at_end_of", "corner": "at_corner_of", "front": "in_front_of",
              "back": "behind", "rear": "behind", "top": "on_top_of", "roof": "on_top_of",
-             "driveway": "next_to", "middle": "inside", "center": "inside", "centre": "inside"}
+             "driveway": "next_to", "middle": "inside", "center": "inside", "centre": "inside",
+             "intersection": "at_corner_of", "junction": "at_corner_of"}
 
 
 @dataclass
@@ -43,6 +44,7 @@ class Found:
     mention: Mention
     relation: str
     weak: bool = False  # from a view frame or a bare mention: loses to a stated relation
+    refine: bool = False  # "X, on its east side": a second relation to the same anchor
     second: Mention | None = None
     context: bool = False
 
@@ -133,6 +135,8 @@ class Reader:
     def _relation_objects(self, sp: SentenceParse) -> set[int]:
         objs: set[int] = set()
         for r in sp.relations:
+            if r.relation in ("for",):
+                continue  # "I'm looking for a building ..."
             m = self._object_of(sp, r)
             if m is not None:
                 objs.add(m.start)
@@ -199,6 +203,7 @@ class Reader:
             if (w in V.DETERMINERS or w in V.PART_NOUNS or w in V.UNIT_WORDS
                     or w in V.ORDINAL_WORDS or w in V.SIDE_WORDS or w in V.EXTREME_WORDS
                     or w in V.FEATURE_NOUNS or w in V.NUMBER_WORDS
+                    or w in ("intersection", "junction", "point", "crossing")
                     or w in ("from", "far", "very", "back", "left", "right", "one", "other",
                              "first", "middle") or w[:1].isdigit()):
                 j += 1
@@ -256,7 +261,10 @@ class Reader:
         if not toks:
             return "other", None
         if any(r.start == 0 for r in sp.relations) and toks[0].low not in ("with",):
-            return "fronted", None
+            low = [t.low for t in toks]
+            if "is" in low or "are" in low or "there" in low:
+                return "fronted", None
+            return "target", None  # a fragment that goes on describing the target
         k = 0
         if toks[0].low == "there" and len(toks) > 1 and toks[1].low in ("is", "are", "'s"):
             k = 2
@@ -295,15 +303,14 @@ class Reader:
         on the curb at ...") describes that car."""
         toks = sp.toks
         for m in reversed(sp.mentions):
-            if m.end > r.start:
+            if m.end > r.start or m.kind == "pronoun":
                 continue
             between = [t.low for t in toks[m.end:r.start]]
             if "," in between or ";" in between:
                 return False
             if m.vehicle and not self.target_ref(m):
                 return any(w in ("that", "which", "who") for w in between)
-            if m is self.s.target:
-                return False
+            return False
         return False
 
     def anchors_of_sentence(self, si: int, sp: SentenceParse) -> None:
@@ -357,7 +364,12 @@ class Reader:
                     self._add(Found(frame_obj, self._part_relation(sp, r, obj)))
                     continue
                 prev = _mention_before(sp, r.start)
-                if prev is not None and not self.target_ref(prev) and prev.start not in used:
+                held = next((g for g in self.s.anchors if g.mention is prev
+                             or g.second is prev), None)
+                if held is not None and (held.second is prev or held.relation not in (
+                        "inside", "near", "at")):
+                    continue  # "between X and the lower building next to it": about X
+                if prev is not None and not self.target_ref(prev):
                     rel = self._part_relation(sp, r, obj)
                     rel = V.INVERSE.get(rel, rel)
                     named = self._copula_name(sp, obj) if prev.kind == "generic" else None
@@ -399,6 +411,10 @@ class Reader:
             used.add(obj.start)
             if second is not None:
                 used.add(second.start)
+            else:
+                for other in self._coordinated(sp, obj):  # "next to X and a tree"
+                    self._add(Found(other, _norm_relation(rel, other, self.s.target)))
+                    used.add(other.start)
         self._bare_sides(sp, used)
         # named mentions stated without a relation: "these cars are on X", "... as the X"
         for m in sp.mentions:
@@ -411,6 +427,25 @@ class Reader:
                                                         for f in self.s.anchors):
                     continue
                 self._add(Found(m, "near", weak=True))
+
+    def _coordinated(self, sp: SentenceParse, m: Mention) -> list[Mention]:
+        """Mentions joined to m by "and" (past a bare side phrase: "X on one side and Y")."""
+        out: list[Mention] = []
+        k = m.end
+        while k < len(sp.toks):
+            side = bare_side_at(sp.toks, k)
+            if side is not None:
+                k = side[0]
+                continue
+            if sp.toks[k].low != "and":
+                break
+            b = _mention_at(sp, k + 1)
+            if b is None or b.kind == "pronoun" or (b.end < len(sp.toks)
+                                                    and sp.toks[b.end].low in ("is", "are")):
+                break
+            out.append(b)
+            k = b.end
+        return out
 
     def _copula_name(self, sp: SentenceParse, after: Mention) -> Mention | None:
         """"The road in front of the building is Regent Street": the subject's name."""
@@ -426,6 +461,16 @@ class Reader:
             hit = bare_side_at(sp.toks, k)
             if hit is None or any(r.start == k and self._object_of(sp, r) for r in sp.relations):
                 continue
+            if k + 1 < len(sp.toks) and sp.toks[k + 1].low in ("its", "their") and \
+                    self.s.anchors and hit[1].endswith("_of") and hit[1] not in (
+                        "left_of", "right_of"):
+                # "next to X, the white cathedral, on its east side": the target is on X's side
+                last = next((f for f in reversed(self.s.anchors) if f.mention.named),
+                            self.s.anchors[-1])
+                self._add(Found(last.mention, hit[1], refine=True))
+                continue
+            if any(f.mention is _mention_before(sp, k) for f in self.s.anchors):
+                continue  # "next to X on the left side": qualifies the stated relation
             prev = _mention_before(sp, k)
             if prev is None or self.target_ref(prev) or prev.start in used or prev.kind == \
                     "pronoun":
@@ -444,6 +489,8 @@ class Reader:
         for f in self.s.anchors:
             if f.mention.cls == m.cls and f.mention is not m:
                 return f.mention
+            if m.cls == "parking" and f.relation == "in_parking_of":
+                return f.mention  # "the parking lot" after "the parking lot of X"
         return None
 
     def ordinals(self) -> None:
@@ -474,7 +521,7 @@ class Reader:
                         if m is not None and m.kind == "generic" and not m.vehicle or (
                                 m is not None and m.vehicle and t is not None and t.vehicle):
                             self.s.copula.append(m)
-            if kind == "target" and si == self.s.target_sent and t is not None:
+            if kind == "target" and t is not None:
                 # apposition: "this is a car in that row, a black car, parked ..."
                 for j, tk in enumerate(sp.toks):
                     if tk.low in (",", "'s", "it's") and j + 1 < len(sp.toks) and j > t.end:

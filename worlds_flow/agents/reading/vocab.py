@@ -189,5 +189,6 @@ COMMON = {
     "can", "will", "would", "should", "could", "get", "see", "find", "go", "fly", "take",
     "please", "lower", "upper", "roofed", "windows", "doors", "roof", "walls", "wall", "bin",
     "that's", "there's", "what's", "who's", "aren't", "isn't", "don't",
+    "i'm", "im", "we're", "they're", "let's", "want", "need", "searching", "trying",
 }
 CLAUSE_WORDS = {"which", "that", "who", "where", "while", "but", "whose"}
