@@ -110,7 +110,15 @@ def _run(coro):
 
 def _trace_counts(runs: Path, thread_id: str) -> Counter[str]:
     p = runs / thread_id / "trace.jsonl"
-    return Counter(json.loads(ln)["node"] for ln in p.read_text().splitlines() if ln.strip())
+    if not p.is_file():
+        return Counter()
+    out: Counter[str] = Counter()
+    for ln in p.read_text().splitlines():
+        try:
+            out[json.loads(ln)["node"]] += 1
+        except (json.JSONDecodeError, KeyError):  # a line being written right now
+            continue
+    return out
 
 
 def test_stream_a_demo_mission_and_read_the_final_state(server) -> None:
@@ -213,3 +221,37 @@ def test_bad_mission_in_the_context_is_a_clear_run_error(server) -> None:
 
     errors = _run(go())
     assert errors and "no/such/mission.yaml" in json.dumps(errors)
+
+
+def test_run_cancelled_mid_tour_resumes_from_its_last_checkpoint(server) -> None:
+    """A run stopped in flight (cancel with action=interrupt, as Studio's stop button does): the
+    thread keeps its checkpoints; a new run with no input continues, finished stages stay done."""
+    from langgraph_sdk import get_client
+
+    runs = server["runs"]
+
+    async def go():
+        client = get_client(url=server["url"])
+        thread = await client.threads.create()
+        tid = thread["thread_id"]
+        run = await client.runs.create(tid, "worlds", input={}, context={"mission": MISSION})
+        t0 = time.monotonic()
+        while _trace_counts(runs, tid)["observe"] < 1:
+            assert time.monotonic() - t0 < 120, "the run never reached its first stop"
+            await asyncio.sleep(0.05)
+        await client.runs.cancel(tid, run["run_id"], wait=True, action="interrupt")
+        stopped = await client.runs.get(tid, run["run_id"])
+        paused = await client.threads.get_state(tid)
+        await client.runs.wait(tid, "worlds", input=None, context={"mission": MISSION})
+        final = await client.threads.get_state(tid)
+        return tid, stopped, paused, final
+
+    tid, stopped, paused, final = _run(go())
+    assert stopped["status"] == "interrupted"
+    assert paused["next"] and paused["values"].get("result") is None
+    counts = _trace_counts(runs, tid)
+    # stages finished before the cancel never ran again; at most the task in flight re-ran
+    assert (counts["reason"], counts["retain"], counts["tour"]) == (5, 1, 1)
+    res = final["values"]["result"]
+    assert final["next"] == [] and res["status"] == "committed"
+    assert res["stops"] <= counts["observe"] <= res["stops"] + 1
