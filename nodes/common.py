@@ -14,7 +14,7 @@ from langgraph.runtime import Runtime
 
 from worlds_flow.agents.base import validate_record
 from worlds_flow.context import FlowContext
-from worlds_flow.errors import AgentError, WorldsError
+from worlds_flow.errors import AgentError, ServiceError, WorldsError
 from worlds_flow.records import ReasonerRecord
 from worlds_flow.sws.state import StructuredWorldState
 
@@ -92,6 +92,8 @@ def checked_record(
             revised = revise(record, list(errors), sws)
             if isinstance(revised, ReasonerRecord) and revised.reasoner_id == record.reasoner_id:
                 record = revised
+        except ServiceError:  # the model server is down: stop, resumable
+            raise
         except WorldsError as e:
             errors.append(e.message)
     record, stripped = strip_unknown_ids(record, sws)

@@ -19,7 +19,7 @@ from worlds_flow.nodes.observe import read_detections
 from worlds_flow.agents.base import validate_verdict
 from worlds_flow.agents.geometry import geometric_verdicts
 from worlds_flow.context import FlowContext
-from worlds_flow.errors import WorldsError
+from worlds_flow.errors import ServiceError, WorldsError
 from worlds_flow.records import Observation, Request, Verdict
 from worlds_flow.state import FlowState
 from worlds_flow.sws.state import StructuredWorldState
@@ -95,6 +95,8 @@ def examine(state: FlowState, runtime: Runtime[FlowContext]) -> dict[str, Any]:
                 detections=dets,
                 memory=memory,
             )
+        except ServiceError:  # the model server is down: stop, resumable
+            raise
         except WorldsError as e:
             errors.append(e.message)
             continue

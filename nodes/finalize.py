@@ -15,7 +15,7 @@ from worlds_flow.nodes.common import ctx_of
 
 from worlds_flow.agents.base import validate_decision
 from worlds_flow.context import FlowContext
-from worlds_flow.errors import WorldsError
+from worlds_flow.errors import ServiceError, WorldsError
 from worlds_flow.state import FlowResult, FlowState
 from worlds_flow.sws.state import StructuredWorldState
 
@@ -97,6 +97,8 @@ def finalize(state: FlowState, runtime: Runtime[FlowContext]) -> dict[str, Any]:
                     target, via, why = tight.target_id, "judge_tight", tight.rationale
                 else:
                     chain.append(f"judge_tight: {tight.action}, no valid target")
+            except ServiceError:  # the model server is down: stop, resumable
+                raise
             except WorldsError as e:
                 chain.append(f"judge_tight: {e.message.splitlines()[0]}")
             if target is None:

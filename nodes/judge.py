@@ -12,7 +12,7 @@ from worlds_flow.nodes.common import ctx_of
 
 from worlds_flow.agents.base import validate_decision
 from worlds_flow.context import FlowContext
-from worlds_flow.errors import WorldsError
+from worlds_flow.errors import ServiceError, WorldsError
 from worlds_flow.records import JudgeDecision
 from worlds_flow.state import FlowState
 
@@ -46,6 +46,8 @@ def judge(state: FlowState, runtime: Runtime[FlowContext]) -> dict[str, Any]:
                 if left <= 0
                 else "the Judge asked for another pass naming no objects"
             )
+    except ServiceError:  # the model server is down: stop, resumable
+        raise
     except WorldsError as e:
         error = e.message
         # The message may name an unknown id: it goes to the trace, not into the state.

@@ -14,7 +14,7 @@ from langgraph.runtime import Runtime
 from worlds_flow.nodes.common import checked_record, ctx_of
 
 from worlds_flow.context import FlowContext
-from worlds_flow.errors import WorldsError
+from worlds_flow.errors import ServiceError, WorldsError
 from worlds_flow.state import PlanEntry
 
 
@@ -31,6 +31,8 @@ def reason(task: dict[str, Any], runtime: Runtime[FlowContext]) -> dict[str, Any
         raw = ctx.agents.reasoner.plan(ctx.cfg.mission.instruction, sws, reasoner_id=rid, seed=seed)
         record, errors = checked_record(raw, sws, ctx.agents.reasoner)
         rejected = len(errors)
+    except ServiceError:  # the model server is down: stop, resumable
+        raise
     except WorldsError as e:
         errors = [e.message]
     entry = PlanEntry(

@@ -9,7 +9,7 @@ from langgraph.runtime import Runtime
 from worlds_flow.nodes.common import checked_record, ctx_of
 
 from worlds_flow.context import FlowContext
-from worlds_flow.errors import WorldsError
+from worlds_flow.errors import ServiceError, WorldsError
 from worlds_flow.state import FlowState
 
 
@@ -25,6 +25,8 @@ def update(state: FlowState, runtime: Runtime[FlowContext]) -> dict[str, Any]:
             rec, errs = checked_record(new, sws, ctx.agents.reasoner)
             records[rid] = rec
             errors += errs
+        except ServiceError:  # the model server is down: stop, resumable
+            raise
         except WorldsError as e:  # keep the previous record; the error is traced
             errors.append(e.message)
     stop = state.stops[state.stop_cursor]

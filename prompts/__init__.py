@@ -80,8 +80,36 @@ def load_prompt(name: str, folder: str | Path | None = None) -> Prompt:
                   path=str(path))
 
 
-def load_prompts(folder: str | Path | None = None) -> dict[str, Prompt]:
-    return {n: load_prompt(n, folder) for n in PROMPT_NAMES}
+def load_prompt_file(name: str, path: str | Path) -> Prompt:
+    """A replacement for prompt `name` from any Markdown file (``worlds fork --prompt``)."""
+    p = Path(path).expanduser()
+    if name not in PROMPT_NAMES:
+        raise ConfigError(f"no prompt named {name!r}", where=f"agents.prompts.{name}",
+                          fix=f"prompts are: {', '.join(PROMPT_NAMES)}")
+    if not p.is_file():
+        raise ConfigError(f"prompt file {str(p)!r} not found", where=f"agents.prompts.{name}",
+                          fix="pass an existing Markdown file (copy prompts/NAME.md and edit it)")
+    data = p.read_bytes()
+    meta, body = _front_matter(data.decode("utf-8"), p)
+    return Prompt(name=name, version=meta["version"], role=meta.get("role", ""),
+                  text=body.strip() + "\n", sha256=hashlib.sha256(data).hexdigest(), path=str(p))
+
+
+def load_prompts(folder: str | Path | None = None,
+                 overrides: dict[str, str] | None = None) -> dict[str, Prompt]:
+    """Every role prompt; ``overrides`` (name -> file) replace single ones. A replacement may use
+    only the placeholders the role fills in (it would fail at its first render otherwise)."""
+    out = {n: load_prompt(n, folder) for n in PROMPT_NAMES}
+    for name, path in (overrides or {}).items():
+        new = load_prompt_file(name, path)
+        extra = new.placeholders - out[name].placeholders
+        if extra:
+            raise ConfigError(f"prompt {name!r} uses unknown placeholders "
+                              f"{', '.join('$' + x for x in sorted(extra))}", where=new.path,
+                              fix="available: " + ", ".join(
+                                  "$" + x for x in sorted(out[name].placeholders)))
+        out[name] = new
+    return out
 
 
 def prompt_hashes(folder: str | Path | None = None) -> dict[str, str]:
@@ -89,4 +117,6 @@ def prompt_hashes(folder: str | Path | None = None) -> dict[str, str]:
     return {n: f"v{p.version}:{p.sha256[:16]}" for n, p in load_prompts(folder).items()}
 
 
-__all__ = ["PROMPT_NAMES", "PROMPTS_DIR", "Prompt", "load_prompt", "load_prompts", "prompt_hashes"]
+__all__ = ["PROMPT_NAMES", "PROMPTS_DIR", "Prompt", "load_prompt", "load_prompt_file",
+           "load_prompts",
+           "prompt_hashes"]

@@ -67,6 +67,14 @@ class AgentError(WorldsError):
 class StorageError(WorldsError):
     """A run folder or checkpoint database cannot be read or written (corrupt, read-only, full)."""
 
+class ServiceError(WorldsError):
+    """A peer service (the model server) is unreachable or refuses requests after bounded retries:
+    the run stops with its checkpoints intact (``worlds resume`` once the service is back)."""
+
+
+class ContextOverflowError(AgentError):
+    """A prompt longer than the model server's context window (sizes named in the message)."""
+
 
 class LinkError(WorldsError):
     """A MAVLink link was lost or a vehicle did not acknowledge a command."""

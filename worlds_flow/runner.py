@@ -168,12 +168,15 @@ def build_context(
     scene = scene_of(cfg, prior)
     observer = make_observer(pcfg, prior, scene, contract, run=run)
     segmenter = make_segmenter(pcfg)
+    agents = agents if agents is not None else make_agents(cfg.agents)
+    if hasattr(agents, "attach"):  # llm backend: reply journal + model-call trace
+        agents.attach(run.root, run.trace)
     return FlowContext(
         cfg=policy,
         prior=prior,
         observer=observer,
         segmenter=segmenter,
-        agents=agents if agents is not None else make_agents(cfg.agents),
+        agents=agents,
         contract=contract,
         planner=cfg.planner,
         run=run,

@@ -46,7 +46,8 @@ def test_prompts_are_versioned_and_hashed(tmp_path) -> None:
     ps = load_prompts()
     assert set(ps) == set(PROMPT_NAMES)
     h = prompt_hashes()
-    assert all(v.startswith("v1:") and len(v) == 19 for v in h.values())
+    assert all(v[0] == "v" and v.split(":")[0][1:].isdigit() and len(v.split(":")[1]) == 16
+               for v in h.values())
     text = ps["judge"].render(instruction="i", records="[]", verdicts="[]", context="[]",
                               evidence_note="", pass_index=0, extensions_left=2, max_turns=16)
     assert '"action": "commit"|"extend"|"none"' in text  # JSON braces survive templating

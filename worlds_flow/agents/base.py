@@ -65,6 +65,25 @@ class AgentsConfig(BaseModel):
     judge_model: str | None = Field(None, description="model for the Judge (default: model)")
     max_invalid_replies: int = Field(3, ge=0, description="bounded retries after a reply that is "
                                      "not valid JSON / cites an unknown id")
+    tool_mode: Literal["native", "json"] = Field(
+        "native", description="native: OpenAI tool calls (vLLM, SGLang, llama.cpp with a tool "
+        "template); json: each turn one schema-constrained {tool, args} object or the final answer")
+    response_format: Literal["json_schema", "none"] = Field(
+        "json_schema", description="json mode: constrain replies with response_format json_schema; "
+        "none = the server lacks it, validate the reply and repair (bounded)")
+    max_retries: int = Field(3, ge=0, le=10, description="transport retries (unreachable, 429, "
+                             "5xx, timeout) with exponential backoff and jitter")
+    retry_backoff_s: float = Field(0.5, ge=0.0, le=60.0, description="first backoff; doubles")
+    fallback: Literal["none", "heuristic"] | dict[Literal["reasoner", "examiner", "judge"],
+                                                  Literal["none", "heuristic"]] = Field(
+        "none", description="a role whose model still fails hands over to the heuristic role "
+        "(recorded in trace.jsonl and result.json); one value or per role")
+    context_items: int = Field(30, gt=0, description="at most this many runtime objects, "
+                               "detections and earlier verdicts in a prompt (small models: fewer)")
+    vision: bool = Field(True, description="the Examiner model takes image content parts (two "
+                         "set-of-mark views); false = a text-only model grades from the detections")
+    prompts: dict[str, str] = Field(default_factory=dict, description="prompt name -> Markdown "
+                                    "file replacing it (worlds fork --prompt examiner=FILE)")
     # --- turn caps (paper) ---------------------------------------------------------------------
     grounding_turns: int = Field(60, gt=0)
     stop_turns: int = Field(6, gt=0)
@@ -80,6 +99,12 @@ class AgentsConfig(BaseModel):
     commit_min_score: float = Field(0.35, ge=0.0, description="Judge: score needed to commit while "
                                     "extensions are left")
     prompts_dir: str | None = Field(None, description="folder of role prompts (default: prompts/)")
+
+    def fallback_for(self, role: str) -> str:
+        """The fallback of one role ('none' or 'heuristic')."""
+        if isinstance(self.fallback, str):
+            return self.fallback
+        return self.fallback.get(role, "none")  # type: ignore[call-overload]
 
 
 def load_agents_config(path: str | Path) -> AgentsConfig:
@@ -147,12 +172,30 @@ class Judge(Protocol):
 # --------------------------------------------------------------------------------------------
 @dataclass
 class RoleUsage:
+    """Counts of one role (or stage). Tokens are the server's own usage fields."""
+
     requests: int = 0
     input_tokens: int = 0
     output_tokens: int = 0
+    cached_tokens: int = 0  # prompt tokens the server reused from its prefix cache
     latency_s: float = 0.0
     tool_calls: int = 0
     invalid_replies: int = 0
+    retries: int = 0  # transport retries (unreachable, 429, 5xx, timeouts)
+    replayed: int = 0  # replies answered from the run's journal on resume (not re-sent)
+    dropped_items: int = 0  # invalid items dropped from a salvaged reply
+    fallbacks: int = 0  # calls a heuristic role answered after the model failed
+
+    def add(self, other: RoleUsage | dict[str, Any]) -> None:
+        for k, v in (vars(other) if isinstance(other, RoleUsage) else other).items():
+            setattr(self, k, getattr(self, k) + v)
+
+    def as_dict(self) -> dict[str, float]:
+        d = dict(vars(self))
+        d["latency_s"] = round(d["latency_s"], 4)
+        d["cached_fraction"] = round(self.cached_tokens / self.input_tokens, 4) if (
+            self.input_tokens) else 0.0
+        return d
 
 
 F = TypeVar("F", bound=Callable[..., Any])
@@ -174,30 +217,18 @@ def timed_role(role: str) -> Callable[[F], F]:
 
 @dataclass
 class Usage:
-    """Requests, tokens and latency per role; thread-safe (Reasoners run in parallel)."""
+    """Requests, tokens and latency per role and per stage; thread-safe (Reasoners run in
+    parallel). Stages are the llm backend's steps (interpret, ground, ask, update, examine, ...)."""
 
     roles: dict[str, RoleUsage] = field(default_factory=dict)
+    stages: dict[str, RoleUsage] = field(default_factory=dict)
     _lock: threading.Lock = field(default_factory=threading.Lock, repr=False, compare=False)
 
-    def add(
-        self,
-        role: str,
-        *,
-        requests: int = 0,
-        input_tokens: int = 0,
-        output_tokens: int = 0,
-        latency_s: float = 0.0,
-        tool_calls: int = 0,
-        invalid_replies: int = 0,
-    ) -> None:
+    def add(self, role: str, *, stage: str | None = None, **counts: float) -> None:
         with self._lock:
-            u = self.roles.setdefault(role, RoleUsage())
-            u.requests += requests
-            u.input_tokens += input_tokens
-            u.output_tokens += output_tokens
-            u.latency_s += latency_s
-            u.tool_calls += tool_calls
-            u.invalid_replies += invalid_replies
+            self.roles.setdefault(role, RoleUsage()).add(counts)
+            if stage is not None:
+                self.stages.setdefault(stage, RoleUsage()).add(counts)
 
     @contextmanager
     def timed(self, role: str) -> Iterator[None]:
@@ -212,18 +243,18 @@ class Usage:
         with self._lock:
             t = RoleUsage()
             for u in self.roles.values():
-                t.requests += u.requests
-                t.input_tokens += u.input_tokens
-                t.output_tokens += u.output_tokens
-                t.latency_s += u.latency_s
-                t.tool_calls += u.tool_calls
-                t.invalid_replies += u.invalid_replies
+                t.add(u)
             return t
 
-    def as_dict(self) -> dict[str, dict[str, float]]:
+    def as_dict(self) -> dict[str, Any]:
+        """role -> counts, "total", and "stages" (stage -> counts) when any were recorded."""
+        total = self.total()
         with self._lock:
-            out = {r: dict(vars(u)) for r, u in sorted(self.roles.items())}
-        out["total"] = dict(vars(self.total()))
+            out: dict[str, Any] = {r: u.as_dict() for r, u in sorted(self.roles.items())}
+            stages = {s: u.as_dict() for s, u in sorted(self.stages.items())}
+        out["total"] = total.as_dict()
+        if stages:
+            out["stages"] = stages
         return out
 
 
@@ -242,15 +273,27 @@ class AgentBackend:
     model_ids: dict[str, str] = field(default_factory=dict)  # role -> model id
     prompt_hashes: dict[str, str] = field(default_factory=dict)  # prompt name -> sha256
     usage: Usage = field(default_factory=Usage)
+    session: Any = None  # llm backend: the ModelSession (journal, trace, retries)
+
+    def attach(self, root: Path, trace: Callable[..., None] | None) -> None:
+        """Bind to a run folder (the llm backend's reply journal and model-call trace)."""
+        if self.session is not None:
+            self.session.attach(root, trace)
 
     def metadata(self) -> dict[str, object]:
         """Small, JSON-able provenance for checkpoint metadata / trace.jsonl."""
-        return {
+        meta: dict[str, object] = {
             "agents_backend": self.name,
             "model_ids": dict(self.model_ids),
             "prompt_hashes": dict(self.prompt_hashes),
             "examiner_enabled": self.config.examiner,
         }
+        if self.name == "llm":
+            meta["tool_mode"] = self.config.tool_mode
+            meta["response_format"] = self.config.response_format
+            meta["fallback"] = {r: self.config.fallback_for(r)
+                                for r in ("reasoner", "examiner", "judge")}
+        return meta
 
 
 def make_agents(cfg: AgentsConfig | None = None) -> AgentBackend:

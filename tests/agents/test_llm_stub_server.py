@@ -1,0 +1,260 @@
+"""The llm backend over real HTTP against a loopback OpenAI-compatible stub: native tool calls,
+json mode's schema-constrained turns, the Examiner's two image parts, 429/500 retries with backoff,
+an unreachable server, context overflow, malformed JSON, unknown ids handed back and salvaged, a
+turn-cap hit, the reply journal, and the heuristic fallback."""
+
+from __future__ import annotations
+
+import json
+
+import numpy as np
+import pytest
+
+pytest.importorskip("langchain_openai", reason="the llm extra is not installed")
+
+from langchain_core.messages import HumanMessage  # noqa: E402
+from worlds_flow.tools.sws import make_sws_tools  # noqa: E402
+
+from worlds_flow.agents.base import AgentsConfig, Usage  # noqa: E402
+from worlds_flow.agents.llm import chat_model, make_llm_agents  # noqa: E402
+from worlds_flow.agents.llm_loop import run_tool_loop  # noqa: E402
+from worlds_flow.agents.llm_schemas import GroundOut  # noqa: E402
+from worlds_flow.agents.llm_server import free_port  # noqa: E402
+from worlds_flow.agents.llm_transport import ModelSession  # noqa: E402
+from worlds_flow.errors import AgentError, ContextOverflowError, ServiceError  # noqa: E402
+from worlds_flow.records import Observation, Request, View  # noqa: E402
+
+from .stub_server import StubServer, chat, error  # noqa: E402
+
+INTERPRET = {"target": "red SUV", "target_class": "vehicle", "attributes": {"colour": "red"},
+             "anchors": [{"phrase": "Hotel Alpha", "relation": "next_to"}],
+             "concepts": ["red suv"], "in_prior": False}
+
+
+@pytest.fixture(scope="module")
+def stub():
+    with StubServer() as s:
+        yield s
+
+
+def _cfg(stub: StubServer, **kw) -> AgentsConfig:
+    base = dict(backend="llm", model="stub-model", base_url=stub.base_url, grounding_turns=3,
+                stop_turns=2, examiner_turns=2, judge_turns=2, max_invalid_replies=1,
+                max_retries=2, retry_backoff_s=0.01, timeout_s=10)
+    return AgentsConfig(**{**base, **kw})
+
+
+class Recorder:
+    def __init__(self) -> None:
+        self.entries: list[dict] = []
+
+    def __call__(self, node: str, **e) -> None:
+        self.entries.append({"node": node, **e})
+
+    def of(self, node: str) -> list[dict]:
+        return [e for e in self.entries if e["node"] == node]
+
+
+def _loop(stub, cfg, sws, *, tools=None, session=None, **kw):
+    usage = Usage()
+    session = session or ModelSession(cfg, usage, sleep=lambda s: None)
+    session.usage = usage
+    out = run_tool_loop(chat_model(cfg, cfg.model), [HumanMessage("ground it")],
+                        tools=make_sws_tools(lambda: sws) if tools is None else tools,
+                        schema=GroundOut, max_turns=cfg.grounding_turns,
+                        max_invalid=cfg.max_invalid_replies, role="reasoner", usage=usage,
+                        stage="ground", mode=cfg.tool_mode, response_format=cfg.response_format,
+                        session=session, model_name=cfg.model, valid_id=sws.exists, **kw)
+    return out, usage
+
+
+def test_native_tool_calls_round_trip(stub, sws) -> None:
+    stub.script(chat(tool_calls=[{"name": "find", "args": {"name": "Hotel Alpha"}}]),
+                chat(json.dumps({"candidates": [{"object_id": "osm:way/3", "score": 0.7}]}),
+                     prompt_tokens=120, cached=100))
+    out, usage = _loop(stub, _cfg(stub), sws)
+    assert out.candidates[0].object_id == "osm:way/3"
+    first, second = stub.requests
+    assert {t["function"]["name"] for t in first["tools"]} >= {"find", "inspect"}
+    assert first["model"] == "stub-model" and "response_format" not in first
+    tool_msgs = [m for m in second["messages"] if m["role"] == "tool"]
+    assert tool_msgs and '"osm:way/1"' in tool_msgs[0]["content"]  # find's result went back
+    u = usage.roles["reasoner"]
+    assert (u.requests, u.input_tokens, u.cached_tokens, u.tool_calls) == (2, 170, 100, 1)
+
+
+def test_json_mode_constrains_each_turn_and_hits_the_turn_cap(stub, sws) -> None:
+    cfg = _cfg(stub, tool_mode="json", grounding_turns=2)
+    call = json.dumps({"tool": "find", "args": {"cls": "parking"}})
+    stub.script(chat(call), chat(call),
+                chat(json.dumps({"tool": "final", "args": {
+                    "candidates": [{"object_id": "osm:way/3", "score": 0.6}]}})))
+    out, usage = _loop(stub, cfg, sws)
+    assert out.candidates[0].object_id == "osm:way/3"
+    assert len(stub.requests) == 3 and all("tools" not in r for r in stub.requests)
+    schemas = [r["response_format"]["json_schema"]["schema"] for r in stub.requests]
+    tools_offered = [{o["properties"]["tool"]["const"] for o in s.get("anyOf", [s])}
+                     for s in schemas]
+    assert tools_offered[0] == {"find", "inspect", "final"}
+    assert tools_offered[2] == {"final"}  # after the cap only the final answer is allowed
+    # ids are limited to those the conversation has shown: find's results are in turn 2's grammar
+    final_ids = json.dumps(schemas[2])
+    assert "osm:way/3" in final_ids and "osm:way/999" not in final_ids
+    system = stub.requests[0]["messages"][0]
+    assert system["role"] == "system" and '"tool": "final"' in system["content"]
+    assert "Turn cap reached (2 turns)" in json.dumps(stub.requests[2]["messages"])
+    assert usage.roles["reasoner"].tool_calls == 2
+
+
+def test_json_mode_without_response_format_repairs_malformed_json(stub, sws) -> None:
+    cfg = _cfg(stub, tool_mode="json", response_format="none")
+    stub.script(chat('{"tool": "final", "args": {"candidates": [ oops'),
+                chat(json.dumps({"tool": "final", "args": {
+                    "candidates": [{"object_id": "osm:way/3", "score": 0.6}]}})))
+    out, usage = _loop(stub, cfg, sws)
+    assert out.candidates[0].object_id == "osm:way/3"
+    assert "response_format" not in stub.requests[0]
+    assert "not valid JSON" in json.dumps(stub.requests[1]["messages"])
+    assert usage.roles["reasoner"].invalid_replies == 1
+
+
+def test_unknown_ids_are_handed_back_then_the_valid_part_is_kept(stub, sws) -> None:
+    cfg = _cfg(stub, max_invalid_replies=1)
+    bad = {"anchors": [{"phrase": "Hotel Alpha", "object_ids": ["rt:4"]}],
+           "candidates": [{"object_id": "osm:way/3", "score": 0.7},
+                          {"object_id": "osm:way/33", "score": 0.5}]}
+    stub.script(chat(json.dumps(bad)), chat(json.dumps(bad)))
+    rec = Recorder()
+    session = ModelSession(cfg, Usage(), sleep=lambda s: None)
+    session.trace = rec
+    out, usage = _loop(stub, cfg, sws, tools=[], session=session,
+                       prune=lambda o: _prune(o, sws))
+    # the repair message named each bad id, the namespaces that exist and close valid ids
+    repair = json.dumps(stub.requests[1]["messages"])
+    assert "unknown object id 'rt:4'" in repair and "no rt: ids exist yet" in repair
+    assert "osm:way/1" in repair  # Find on 'Hotel Alpha' handed back
+    assert "osm:way/33" in repair and "did you mean" in repair
+    # after the bounded repairs: the valid candidate and anchor are kept, the rest dropped
+    assert [c.object_id for c in out.candidates] == ["osm:way/3"]
+    assert out.anchors[0].object_ids == []
+    (salvaged,) = rec.of("salvaged")
+    assert len(salvaged["dropped"]) == 2 and usage.roles["reasoner"].dropped_items == 2
+
+
+def _prune(o, sws):
+    from worlds_flow.agents.llm_schemas import IdHints
+
+    h = IdHints(sws)
+    probs: list[str] = []
+    anchors = [a.model_copy(update={"object_ids": h.keep(a.object_ids, f"anchors[{i}]", probs,
+                                                         hint=a.phrase)})
+               for i, a in enumerate(o.anchors)]
+    keep = set(h.keep([c.object_id for c in o.candidates], "candidates", probs))
+    return o.model_copy(update={"anchors": anchors, "candidates": [
+        c for c in o.candidates if c.object_id in keep]}), probs
+
+
+def test_429_and_500_are_retried_with_backoff(stub, sws) -> None:
+    cfg = _cfg(stub, max_retries=3, retry_backoff_s=0.2)
+    stub.script(error(429, "slow down"), error(500, "boom"),
+                chat(json.dumps({"candidates": [{"object_id": "osm:way/3", "score": 0.6}]})))
+    slept: list[float] = []
+    rec = Recorder()
+    session = ModelSession(cfg, Usage(), sleep=slept.append)
+    session.trace = rec
+    out, usage = _loop(stub, cfg, sws, tools=[], session=session)
+    assert out.candidates and len(stub.requests) == 3
+    assert [e["status"] for e in rec.of("model_error")] == [429, 500]
+    assert rec.of("model_call")[0]["attempts"] == 3 and usage.roles["reasoner"].retries == 2
+    assert 0.1 <= slept[0] <= 0.2 and 0.2 <= slept[1] <= 0.4  # exponential, jittered, bounded
+
+
+def test_persistent_500_and_unreachable_server_are_clear_errors(stub, sws) -> None:
+    cfg = _cfg(stub, max_retries=2)
+    stub.script(*[error(503, "overloaded")] * 3)
+    with pytest.raises(ServiceError, match="HTTP 503 3 times") as e:
+        _loop(stub, cfg, sws, tools=[])
+    assert "worlds resume" in e.value.message and len(stub.requests) == 3
+    dead = _cfg(stub, base_url=f"http://127.0.0.1:{free_port()}/v1", max_retries=1)
+    with pytest.raises(ServiceError, match="unreachable or timed out after 2 attempts") as e:
+        _loop(stub, dead, sws, tools=[])
+    assert "worlds model serve" in e.value.message
+    stub.script(error(404, "model 'stub-model' not found"))
+    with pytest.raises(ServiceError, match="HTTP 404") as e:  # not retried
+        _loop(stub, cfg, sws, tools=[])
+    assert len(stub.requests) == 1 and "/v1/models" in e.value.message
+
+
+def test_context_overflow_names_both_sizes(stub, sws) -> None:
+    stub.script(error(400, "request (5031 tokens) exceeds the available context size (4096 "
+                      "tokens), try increasing it", type="exceed_context_size_error",
+                      n_prompt_tokens=5031, n_ctx=4096))
+    with pytest.raises(ContextOverflowError, match="5031 tokens.*4096 tokens") as e:
+        _loop(stub, _cfg(stub), sws, tools=[])
+    assert "--ctx" in e.value.message and len(stub.requests) == 1
+
+
+def test_examiner_sends_two_image_parts_over_http(stub, sws) -> None:
+    from worlds_flow.sws.runtime import Detection, PerceptionWriter, RuntimeLayer
+
+    det = Detection(concept="red suv", cls="vehicle", subtype="suv", attributes={"colour": "red"},
+                    footprint_wkt="POLYGON((29 8,31 8,31 12,29 12,29 8))", score=0.8,
+                    observation_ref="p0s0")
+    layer, ids = PerceptionWriter().apply(RuntimeLayer(), [det])
+    sws2 = sws.with_runtime(layer)
+    obs = Observation(ref="p0s0", view=View(view_id="v", x=30, y=10, alt=40), image_path="m",
+                      sha256="0", width_px=320, height_px=320, x_min=-10, y_max=50, gsd_m=0.25)
+    req = Request(request_id="r0:q1", reasoner_id="r0", object_id="osm:way/3",
+                  question="Is there a red SUV in the lot?", concept="red suv")
+    stub.script(chat(json.dumps({"verdicts": [{"request_id": "r0:q1", "outcome": "PASS",
+                                               "confidence": 0.9, "other_object_id": ids[0]}]})))
+    agents = make_llm_agents(_cfg(stub))
+    vs = agents.examiner.grade(instruction="red SUV", object_id="osm:way/3", requests=[req],
+                               sws=sws2, observation=obs,
+                               image=np.full((320, 320, 3), 90, np.uint8),
+                               detections=[(ids[0], det)], memory=[])
+    assert vs[0].other_object_id == ids[0]
+    parts = stub.requests[0]["messages"][0]["content"]
+    images = [p for p in parts if p["type"] == "image_url"]
+    assert len(images) == 2
+    assert all(p["image_url"]["url"].startswith("data:image/png;base64,") for p in images)
+
+
+def test_journal_answers_a_resumed_run_and_only_new_calls_are_sent(stub, sws, tmp_path) -> None:
+    cfg = _cfg(stub)
+    reply = chat(json.dumps({"candidates": [{"object_id": "osm:way/3", "score": 0.6}]}),
+                 prompt_tokens=80)
+    stub.script(reply)
+    s1 = ModelSession(cfg, Usage())
+    s1.attach(tmp_path, None)
+    _loop(stub, cfg, sws, tools=[], session=s1)
+    assert len(stub.requests) == 1
+    # a new process on the same run folder: the same request is answered from the journal
+    stub.script()
+    u2 = Usage()
+    s2 = ModelSession(cfg, u2)
+    s2.attach(tmp_path, None)
+    out, usage = _loop(stub, cfg, sws, tools=[], session=s2)
+    assert out.candidates[0].object_id == "osm:way/3" and stub.requests == []
+    assert usage.roles["reasoner"].replayed == 1
+    assert u2.roles["reasoner"].input_tokens == 80  # the journal's call counted once
+
+
+def test_fallback_to_heuristic_is_recorded(stub, sws) -> None:
+    cfg = _cfg(stub, fallback={"judge": "heuristic"}, max_invalid_replies=0)
+    stub.script(chat("no json here"))
+    agents = make_llm_agents(cfg)
+    rec = Recorder()
+    agents.session.trace = rec
+    d = agents.judge.decide(instruction="x", records=[], verdicts=[], sws=sws, pass_index=0,
+                            extensions_left=0)
+    assert d.action in ("commit", "none", "extend")
+    (fb,) = rec.of("fallback")
+    assert fb["role"] == "judge" and "no valid reply" in fb["error"]
+    assert agents.usage.as_dict()["judge"]["fallbacks"] == 1
+    assert agents.metadata()["fallback"] == {"reasoner": "none", "examiner": "none",
+                                             "judge": "heuristic"}
+    with pytest.raises(AgentError):  # without a fallback the failure is the role's
+        stub.script(chat("no json here"))
+        make_llm_agents(_cfg(stub, max_invalid_replies=0)).judge.decide(
+            instruction="x", records=[], verdicts=[], sws=sws, pass_index=0, extensions_left=0)
