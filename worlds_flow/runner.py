@@ -593,7 +593,10 @@ def fork(
     progress=None,
     agents: Any = None,
 ) -> RunResult:
-    """Run on from a past checkpoint of ``run_id`` with changed settings, as a new run (thread)."""
+    """Run on from a past checkpoint of ``run_id`` with changed settings, as a new run (thread);
+    ``forked_from.changed`` names the prompts (hashes) and models that differ."""
+    from worlds_flow.agents.provenance import agents_changes
+
     run, cfg = _load_run(run_id)
     new_cfg = config_from_dict(
         cfg.model_dump(mode="json"), source=f"fork of {run_id}", overrides=overrides
@@ -651,6 +654,7 @@ def fork(
             "checkpoint_id": checkpoint_id,
             "overrides": list(overrides or []),
             "config_hash": cfg.config_hash(),
+            "changed": agents_changes(cfg.agents, new_cfg.agents),
         }
         ctx = build_context(new_cfg, new, progress, prior=prior, agents=agents)
         new.create(

@@ -14,8 +14,6 @@ import sys
 from worlds_flow.errors import WorldsError
 
 _COMMAND_MODULES = (
-    "sws", "tour", "sensing", "agents", "flow", "runs", "evaluate", "report", "fly", "runmap",
-    "model",
 )
 
 

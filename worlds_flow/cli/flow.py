@@ -92,12 +92,18 @@ def fork_cmd(
     set_: SetOpt = None,
     new_run_id: Annotated[str | None, typer.Option("--run-id", help="id of the new run")] = None,
     json_out: Annotated[bool, typer.Option("--json")] = False,
+    prompt: Annotated[
+        list[str] | None,
+        typer.Option("--prompt", help="NAME=FILE: replace a role prompt (repeatable)"),
+    ] = None,
 ) -> None:
     """Run on from a past checkpoint with changed settings, as a new run that records its origin."""
+    from worlds_flow.agents.provenance import prompt_overrides
     from worlds_flow.runner import fork
 
+    sets = [*(set_ or []), *prompt_overrides(prompt)]
     r = fork(
-        run_id, checkpoint, set_, new_run_id=new_run_id, progress=None if json_out else _progress
+        run_id, checkpoint, sets, new_run_id=new_run_id, progress=None if json_out else _progress
     )
     _print_result(r, as_json=json_out)
 
