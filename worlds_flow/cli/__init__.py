@@ -14,6 +14,8 @@ import sys
 from worlds_flow.errors import WorldsError
 
 _COMMAND_MODULES = (
+    "sws", "tour", "sensing", "agents", "flow", "runs", "evaluate", "report", "fly", "runmap",
+    "model", "iterate",
 )
 
 
