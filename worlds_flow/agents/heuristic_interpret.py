@@ -211,11 +211,10 @@ def parse_instruction(text: str) -> Parse:
     attrs = A.Attrs()
     if t is None:
         fb = _vehicle_fallback(norm, st)
-        if fb is None:
-            return p
-        p.target, cols = fb
-        p.target_class = "vehicle"
-        attrs.colours = cols
+        if fb is not None:
+            p.target, cols = fb
+            p.target_class = "vehicle"
+            attrs.colours = cols
     else:
         p.target_class, p.target_subtype = t.cls, t.subtype
         p.target = " ".join([*t.mods, t.head]).strip()

@@ -66,6 +66,8 @@ def colour_runs(words: list[str]) -> list[tuple[int, int, list[str], bool]]:
                     j += 1
             else:
                 break
+            if j >= n:
+                break
             c2, k2 = _colour_at(words, j)
             if c2 is None:
                 break

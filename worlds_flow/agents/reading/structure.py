@@ -148,6 +148,7 @@ class Reader:
         return objs
 
     def find_target(self) -> None:
+        self.s.target_sent = 0  # with no sought object found, the first sentence is still read
         for si, sp in enumerate(self.sp):
             start = self._opener_end(sp)
             objs = self._relation_objects(sp)
@@ -475,9 +476,8 @@ class Reader:
             if prev is None or self.target_ref(prev) or prev.start in used or prev.kind == \
                     "pronoun":
                 continue
-            rel = V.INVERSE.get(hit[1], hit[1])
-            self._add(Found(prev, _norm_relation(rel, prev, self.s.target), weak=self._in_frame(
-                sp, k)))
+            rel = V.INVERSE.get(hit[1], hit[1])  # "There is Elm Drive to the left": right_of
+            self._add(Found(prev, rel, weak=self._in_frame(sp, k)))
             used.add(prev.start)
 
     def _coref(self, m: Mention) -> Mention | None:

@@ -114,6 +114,9 @@ NAME_HEADS: dict[str, tuple[str, str | None]] = {
     "mosque": ("place_of_worship", None), "temple": ("place_of_worship", None),
     "park": ("park", None), "gardens_park": ("park", None), "river": ("waterway", "river"),
     "canal": ("waterway", "canal"), "lake": ("water", None), "pond": ("water", None),
+    "store": ("shop", None), "shop": ("shop", None), "supermarket": ("shop", "supermarket"),
+    "pub": ("amenity", "pub"), "inn": ("amenity", "pub"), "cafe": ("amenity", "cafe"),
+    "restaurant": ("amenity", "restaurant"), "motors": ("shop", "car"),
 }
 # Heads that close a name but may follow it as a generic noun ("the One Stop building").
 GENERIC_NAME_TAILS = {"building", "buildings", "road", "street"}
