@@ -155,8 +155,8 @@ def write_bench_html(
 ) -> Path:
     """report.html beside report.md (which `write_report` wrote from the same summary)."""
     from worlds_flow.eval.report import read_results
+    from worlds_flow.fileio import atomic_write_text
     from worlds_flow.report.html import render_page
-    from worlds_flow.runfolder import _atomic_write
 
     out = Path(out_dir)
     results = Path(results_path)
@@ -181,5 +181,5 @@ def write_bench_html(
         ),
     }
     path = out / "report.html"
-    _atomic_write(path, render_page("bench", title, data))
+    atomic_write_text(path, render_page("bench", title, data))
     return path

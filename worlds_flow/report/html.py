@@ -5,33 +5,20 @@ forbids any fetch)."""
 from __future__ import annotations
 
 import html
-import json
-import math
 from importlib import resources
 from pathlib import Path
 from typing import Any
 
-from worlds_flow.runfolder import _atomic_write
+from worlds_flow.fileio import atomic_write_text, dumps_json
 
 
 def _template(name: str) -> str:
     return (resources.files("worlds_flow.report") / "templates" / name).read_text(encoding="utf-8")
 
 
-def _finite(v: Any) -> Any:
-    """NaN and infinities (a metric over no episodes) become null: JSON.parse rejects them."""
-    if isinstance(v, float):
-        return v if math.isfinite(v) else None
-    if isinstance(v, dict):
-        return {k: _finite(x) for k, x in v.items()}
-    if isinstance(v, list | tuple):
-        return [_finite(x) for x in v]
-    return v
-
-
 def _script_json(data: Any) -> str:
-    """JSON safe inside a <script> element (no '</script>', no HTML comment openers)."""
-    s = json.dumps(_finite(data), separators=(",", ":"), default=str, allow_nan=False)
+    """Finite JSON safe inside a <script> element (no '</script>', no HTML comment openers)."""
+    s = dumps_json(data, separators=(",", ":"))
     return s.replace("<", "\\u003c").replace(">", "\\u003e").replace("&", "\\u0026")
 
 
@@ -53,5 +40,5 @@ def write_run_report(run_id: str, out: str | Path | None = None) -> Path:
 
     data = collect_run(run_id)
     path = Path(out) if out else Path(data["run_dir"]) / "report.html"
-    _atomic_write(path, render_page("run", f"worlds-flow run {run_id}", data))
+    atomic_write_text(path, render_page("run", f"worlds-flow run {run_id}", data))
     return path
