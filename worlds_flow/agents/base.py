@@ -52,6 +52,9 @@ class AgentsConfig(BaseModel):
     model_config = ConfigDict(extra="forbid", frozen=True)
 
     backend: Literal["heuristic", "llm"] = "heuristic"
+    interpreter: Literal["heuristic", "llm"] = Field(
+        "heuristic", description="who reads the instruction for the heuristic Reasoner: the rule "
+        "grammar, or the llm backend's Interpret step (needs the llm keys: model, base_url, ...)")
     # --- llm backend --------------------------------------------------------------------------
     model: str | None = Field(None, description="chat model, e.g. 'Qwen/Qwen2.5-VL-7B-Instruct'")
     model_provider: str = Field("openai", description="init_chat_model provider ('openai' for "

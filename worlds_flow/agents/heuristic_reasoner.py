@@ -14,7 +14,7 @@ from worlds_flow.agents.base import AgentsConfig, Usage, validate_record
 from worlds_flow.agents.heuristic_ask import ask
 from worlds_flow.agents.heuristic_examiner import area_geometry
 from worlds_flow.agents.heuristic_ground import ground
-from worlds_flow.agents.heuristic_interpret import interpret
+from worlds_flow.agents.interpreters import make_interpreter
 from worlds_flow.errors import UnknownIdError
 from worlds_flow.perception import lexicon
 from worlds_flow.records import (
@@ -56,13 +56,15 @@ class HeuristicReasoner:
     def __init__(self, cfg: AgentsConfig, usage: Usage) -> None:
         self.cfg = cfg
         self.usage = usage
+        self.interpreter = make_interpreter(cfg, usage)  # agents.interpreter: heuristic | llm
 
     # --- before flight ------------------------------------------------------------------------
     def plan(
         self, instruction: str, sws: StructuredWorldState, *, reasoner_id: str, seed: int
     ) -> ReasonerRecord:
         with self.usage.timed("reasoner"):
-            interp, parse = interpret(instruction, seed=seed)
+            interp, parse = self.interpreter.interpret(instruction, sws,
+                                                       reasoner_id=reasoner_id, seed=seed)
             g = ground(interp, parse, sws, seed=seed, max_candidates=self.cfg.max_candidates,
                        radius_m=self.cfg.search_radius_m, max_turns=self.cfg.grounding_turns)
             store = AgentRecordStore(sws)

@@ -1,0 +1,66 @@
+"""`agents.interpreter`: the heuristic Reasoner takes its reading from the rule grammar or from
+the llm backend's Interpret step, by configuration only."""
+
+from __future__ import annotations
+
+import pytest
+
+from worlds_flow.agents.base import AgentsConfig, make_agents
+from worlds_flow.agents.interpreters import (
+    HeuristicInterpreter,
+    LLMInterpreter,
+    interpretation_from_llm,
+)
+from worlds_flow.errors import ConfigError
+
+
+def test_default_reader_is_the_rule_grammar(sws) -> None:
+    agents = make_agents(AgentsConfig())
+    assert isinstance(agents.reasoner.interpreter, HeuristicInterpreter)
+    rec = agents.reasoner.plan("the red car next to Hotel Alpha", sws, reasoner_id="r0", seed=0)
+    assert rec.interpretation.target_class == "vehicle"
+
+
+def test_llm_reader_feeds_the_heuristic_reasoner(sws) -> None:
+    pytest.importorskip("langchain_core", reason="the llm extra is not installed")
+    from .scripted import ScriptedChatModel, final
+
+    reply = {"target": "the parking lot", "target_class": "parking",
+             "anchors": [{"phrase": "Hotel Alpha", "relation": "next_to"}], "in_prior": True}
+    model = ScriptedChatModel(steps=[final(reply)])
+    cfg = AgentsConfig(interpreter="llm", model="scripted")
+    agents = make_agents(cfg.model_copy(update={"interpreter": "heuristic"}))
+    agents.reasoner.interpreter = LLMInterpreter(cfg, usage=agents.usage, chat_model_obj=model)
+    # the words say "car"; the scripted reader says parking: the reading comes from the reader
+    rec = agents.reasoner.plan("the red car next to Hotel Alpha", sws, reasoner_id="r0", seed=0)
+    assert rec.interpretation.target_class == "parking"
+    a = rec.interpretation.anchors[0]
+    assert a.phrase == "Hotel Alpha" and a.relation == "next_to"
+    assert rec.candidates and all(sws.get(c.object_id).is_a("parking") for c in rec.candidates)
+    assert len(model.seen) == 1  # one Interpret turn, grounding stays with the rules
+    assert agents.usage.as_dict()  # the model's turn is accounted in the run's usage
+
+
+def test_llm_reader_needs_a_model() -> None:
+    pytest.importorskip("langchain_core", reason="the llm extra is not installed")
+    with pytest.raises(ConfigError, match="model"):
+        make_agents(AgentsConfig(interpreter="llm"))
+
+
+def test_llm_anchor_phrases_get_name_and_class() -> None:
+    class Out:
+        target, target_class, target_subtype = "car", "vehicle", None
+        attributes: dict = {}
+        readings: list = []
+        concepts: list = []
+        in_prior = False
+
+        class A:
+            def __init__(self, p: str, r: str | None) -> None:
+                self.phrase, self.relation = p, r
+
+        anchors = [A("the Old Mill", "behind"), A("a parking lot", None), A(" ", "near")]
+
+    it = interpretation_from_llm(Out())
+    assert [(a.phrase, a.named, a.cls, a.relation) for a in it.anchors] == [
+        ("Old Mill", True, None, "behind"), ("parking lot", False, "parking", "near")]
