@@ -13,6 +13,8 @@ from typing import Any
 
 import numpy as np
 from pyproj import Transformer
+from shapely.geometry.base import BaseGeometry
+from shapely.ops import nearest_points
 
 BEARINGS = ("N", "NE", "E", "SE", "S", "SW", "W", "NW")
 
@@ -71,3 +73,21 @@ def bearing_deg(dx: float, dy: float) -> float:
 def bearing_name(deg: float) -> str:
     """One of the eight compass bearings N, NE, ..., NW (45° sectors centred on each)."""
     return BEARINGS[int(((deg % 360.0) + 22.5) // 45.0) % 8]
+
+
+def commitment_point(geom: BaseGeometry) -> tuple[float, float]:
+    """Where a commitment to an object aims, and where CityNav measures success for it: the
+    object's centroid when the centroid lies inside its footprint, else the point of the footprint
+    nearest to that centroid (nudged 0.5 m inside when the footprint allows). Not shapely's
+    ``point_on_surface``, which is some interior point, possibly far from the centroid of an L- or
+    U-shaped building. Points and lines: their centroid (a line's nearest point to it)."""
+    c = geom.centroid
+    if geom.geom_type in ("Point", "MultiPoint") or geom.covers(c):
+        return (float(c.x), float(c.y))
+    if geom.geom_type in ("Polygon", "MultiPolygon"):
+        inner = geom.buffer(-0.5)
+        target = inner if not inner.is_empty else geom
+        p = nearest_points(target, c)[0]
+        return (float(p.x), float(p.y))
+    p = nearest_points(geom, c)[0]  # a line: its point nearest the centroid
+    return (float(p.x), float(p.y))

@@ -155,6 +155,8 @@ def outcome_from_state(
         selected_provenance=prov,
         requested_objects=len(requested),
         candidate_xys=candidate_positions(sws, cands),
+        candidate_ids=tuple(dict.fromkeys(
+            [c.object_id for rec in pre for c in rec.candidates] + cands)),
         requests=int(total.get("requests", 0)),
         input_tokens=int(total.get("input_tokens", 0)),
         output_tokens=int(total.get("output_tokens", 0)),
@@ -279,6 +281,7 @@ def _finish(
         selected_provenance=prov,
         requested_objects=len({r.object_id for r in record.requests}) if record else 0,
         candidate_xys=candidate_positions(sws, cands),
+        candidate_ids=tuple(dict.fromkeys(cands)),
         requests=usage.requests,
         input_tokens=usage.input_tokens,
         output_tokens=usage.output_tokens,

@@ -40,6 +40,7 @@ class ArmOutcome(BaseModel):
     selected_provenance: str | None = None  # prior | runtime
     requested_objects: int = 0  # distinct map objects named by retained pre-flight requests
     candidate_xys: tuple[tuple[float, float], ...] = ()  # Reasoner-ranked at adjudication
+    candidate_ids: tuple[str, ...] = ()  # every object any Reasoner ranked (plans and updates)
     requests: int = 0
     input_tokens: int = 0
     output_tokens: int = 0
@@ -57,6 +58,18 @@ class ArmOutcome(BaseModel):
         """Some Reasoner-ranked candidate lies inside the target's 20 m region (positional)."""
         tx, ty = target_xy
         return any(math.hypot(x - tx, y - ty) <= radius_m for x, y in self.candidate_xys)
+
+    def identity(self, target_id: str | None) -> bool | None:
+        """The committed object is the episode's target object (None: the target has no id)."""
+        if target_id is None:
+            return None
+        return self.committed and self.target_id == target_id
+
+    def candidate_recall(self, target_id: str | None) -> bool | None:
+        """The target object is among some Reasoner's candidates (None: no target id)."""
+        if target_id is None:
+            return None
+        return target_id in self.candidate_ids
 
 
 def score_outcome(

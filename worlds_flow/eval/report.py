@@ -64,6 +64,12 @@ def _median(xs: Sequence[float]) -> float:
     return statistics.median(xs) if xs else float("nan")
 
 
+def _pct(flags: Sequence[bool | None]) -> float:
+    """Percent true among the defined flags (NaN when none is defined)."""
+    xs = [bool(f) for f in flags if f is not None]
+    return 100.0 * sum(xs) / len(xs) if xs else float("nan")
+
+
 def _mean(xs: Sequence[float]) -> float:
     return sum(xs) / len(xs) if xs else float("nan")
 
@@ -96,6 +102,9 @@ def summarise(
             "by_budget": per_b,
             "no_commitment": sum(not r.get("committed") for r in rs),
             "coverage": 100.0 * _mean([float(bool(r.get("coverage"))) for r in rs]),
+            # Object-level metrics, over episodes whose target is a map object id.
+            "identity": _pct([r.get("identity") for r in rs]),
+            "candidate_recall": _pct([r.get("candidate_recall") for r in rs]),
             "requested_objects": _mean([float(r.get("requested_objects", 0)) for r in rs]),
             "initial_stops": _mean([float(r.get("initial_stops", 0)) for r in rs]),
             "stops": _mean([float(r.get("stops", 0)) for r in rs]),
@@ -172,19 +181,22 @@ def render_markdown(
         "",
         f"Primary budget {budgets[0]} actions; {summary['n_rows']} rows, "
         f"{summary['n_errors']} errors. SR/OSR in %, SPL a fraction; positional metrics "
-        "(20 m planar radius), not object identity.",
+        "(20 m planar radius); identity (committed object == target object) and candidate "
+        "recall (target among any Reasoner's candidates) in %, over episodes with a target id.",
         "",
         "## Results",
         "",
-        "| Arm | n | SR | OSR | SPL | NE med (m) | finish / enter (%) | no commit |",
-        "|---|---:|---:|---:|---:|---:|---:|---:|",
+        "| Arm | n | SR | OSR | SPL | NE med (m) | finish / enter (%) | no commit "
+        "| identity | cand. recall |",
+        "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|",
     ]
     for a in arms:
         r = m[a]
         lines.append(
             f"| {labels.get(a, a)} | {r['n']} | {_fmt(r['sr'])} | {_fmt(r['osr'])} | "
             f"{r['spl']:.3f} | {_fmt(r['ne_median_m'])} | {_fmt(r['finish_given_enter'])} | "
-            f"{r['no_commitment']} |"
+            f"{r['no_commitment']} | {_fmt(r.get('identity', float('nan')))} "
+            f"| {_fmt(r.get('candidate_recall', float('nan')))} |"
         )
     ks = [a for a in arms if a in K_ARMS]
     if ks:
