@@ -16,6 +16,7 @@ from worlds_flow.nodes.common import ctx_of
 from worlds_flow.agents.base import validate_decision
 from worlds_flow.context import FlowContext
 from worlds_flow.errors import ServiceError, WorldsError
+from worlds_flow.geo import commitment_point
 from worlds_flow.state import FlowResult, FlowState
 from worlds_flow.sws.state import StructuredWorldState
 
@@ -23,7 +24,10 @@ from worlds_flow.sws.state import StructuredWorldState
 def position(sws: StructuredWorldState, oid: str | None) -> tuple[float, float] | None:
     if oid is None or not sws.exists(oid):
         return None
-    x, y = sws.get(oid).centroid
+    fp = sws.get(oid).footprint
+    if fp.is_empty:
+        return None
+    x, y = commitment_point(fp)  # CityNav's success point of an area (geo.commitment_point)
     return (round(x, 3), round(y, 3)) if math.isfinite(x) and math.isfinite(y) else None
 
 

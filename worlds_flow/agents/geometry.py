@@ -20,6 +20,10 @@ Relations (all in the local ENU frame, metres):
   centroids and lies within max(30 m, half its length) of it;
 - across_from: within ACROSS_M, not adjacent, and a road line crosses the segment between them;
 - at_end_of (a line anchor): within END_M of one of the line's end points.
+- <kind>_of (largest, smallest, tallest, lowest, longest, shortest) and closest_to /
+  farthest_from: superlatives as predicates over a candidate set (`superlative_rank`); the
+  anchors are the other members (after the reference object for the distance ones); PASS when the
+  object is the extreme of the set, UNKNOWN when its measure is not mapped (untagged storeys).
 Relations that need a viewpoint (behind, in front of, facing) have no geometric check (None).
 """
 
@@ -74,7 +78,20 @@ GEOMETRIC_RELATIONS = (
     "at_end_of",
     "at_corner_of",
     *(f"{d}_of" for d in _DIRS),
+    *(f"{k}_of" for k in ("largest", "smallest", "tallest", "lowest", "longest", "shortest",
+                          "widest", "narrowest")),
+    "closest_to",
+    "farthest_from",
 )
+# Superlatives over a set: the anchors of ``<kind>_of`` are the other members of the set; those of
+# closest_to / farthest_from are the reference object first, then the other members.
+_SET_MEASURES = {
+    "largest": ("area", True), "smallest": ("area", False),
+    "tallest": ("levels", True), "lowest": ("levels", False),
+    "longest": ("length", True), "shortest": ("length", False),
+    "widest": ("width", True), "narrowest": ("width", False),
+    "closest_to": ("distance", False), "farthest_from": ("distance", True),
+}
 _TAG_RE = re.compile(r"\[geo:([a-z_]+)(?:=([0-9.]+))?((?:\s+[^\s\]]+)+)\]\s*$")
 
 
@@ -106,6 +123,53 @@ def _end_points(g: BaseGeometry) -> list[Point]:
     return []
 
 
+def _levels(o: WorldObject) -> float | None:
+    raw = o.tags.get("building:levels")
+    try:
+        v = float(str(raw).split(";")[0]) if raw is not None else None
+    except ValueError:
+        return None
+    return v if v is not None and math.isfinite(v) else None
+
+
+def _extent(o: WorldObject) -> tuple[float, float]:
+    """(length, width) of the object's minimum rotated rectangle."""
+    r = o.footprint.minimum_rotated_rectangle
+    if r.geom_type != "Polygon":
+        return (float(o.footprint.length), 0.0)
+    xs, ys = r.exterior.coords.xy
+    a = math.hypot(xs[1] - xs[0], ys[1] - ys[0])
+    b = math.hypot(xs[2] - xs[1], ys[2] - ys[1])
+    return (max(a, b), min(a, b))
+
+
+def superlative_rank(objs: Sequence[WorldObject], kind: str,
+                     ref: WorldObject | None = None) -> list[WorldObject]:
+    """``objs`` ordered best first for a superlative ("largest", "tallest", "closest_to" ...);
+    objects the measure cannot be read for (untagged storeys) are left out; [] for an unknown
+    kind or a distance superlative without its reference object."""
+    if kind not in _SET_MEASURES:
+        return []
+    measure, high = _SET_MEASURES[kind]
+    if measure == "distance" and ref is None:
+        return []
+    vals: list[tuple[float, WorldObject]] = []
+    for o in objs:
+        if measure == "area":
+            v: float | None = o.area
+        elif measure == "levels":
+            v = _levels(o)
+        elif measure in ("length", "width"):
+            v = _extent(o)[0 if measure == "length" else 1]
+        else:
+            assert ref is not None
+            v = float(shapely.distance(o.footprint, ref.footprint))
+        if v is not None:
+            vals.append((v, o))
+    vals.sort(key=lambda t: ((-t[0] if high else t[0]), t[1].id))
+    return [o for _v, o in vals]
+
+
 def fraction_inside(obj: BaseGeometry, anchor: BaseGeometry) -> float:
     if obj.geom_type in ("Point", "MultiPoint", "LineString", "MultiLineString") or obj.area <= 0:
         return 1.0 if anchor.buffer(0.5).covers(obj) else 0.0
@@ -122,6 +186,20 @@ def check_relation(
     sws: StructuredWorldState | None = None,
 ) -> tuple[Outcome, float, str]:
     """Outcome, confidence and a one-line rationale for `obj <relation> anchors`."""
+    kind = relation[:-3] if relation.endswith("_of") else relation
+    if kind in _SET_MEASURES:
+        if kind in ("closest_to", "farthest_from") and not anchors:
+            return Outcome.UNKNOWN, 0.2, f"{kind.replace('_', ' ')} needs its reference object"
+        ref = anchors[0] if kind in ("closest_to", "farthest_from") else None
+        others = list(anchors[1:] if ref is not None else anchors)
+        ranked = superlative_rank([obj, *others], kind, ref)
+        if not ranked or obj not in ranked:
+            return Outcome.UNKNOWN, 0.3, f"{kind.replace('_', ' ')}: the measure is not mapped"
+        pos = ranked.index(obj)
+        n = len(others) + 1
+        if pos == 0:
+            return Outcome.PASS, 0.9, f"{kind.replace('_', ' ')} of the {n}"
+        return Outcome.FAIL, 0.85, f"number {pos + 1} of the {n} by {kind.replace('_', ' ')}"
     g = obj.footprint
     a = anchors[0].footprint
     ox, oy = obj.centroid

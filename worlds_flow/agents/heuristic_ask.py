@@ -32,6 +32,27 @@ def _rel_words(rel: str) -> str:
     return _REL_WORDS.get(rel, rel.replace("_", " "))
 
 
+def _superlative_request(interp: Interpretation, grounded: list[Anchor],
+                         candidates: tuple[Candidate, ...], oid: str) -> str | None:
+    """The geometric tag of "is it the largest / tallest / closest to A of the candidates?":
+    a superlative is a predicate over the candidate set, answered on the graph."""
+    sup = interp.superlative
+    if sup is None:
+        return None
+    others = [c.object_id for c in candidates if c.object_id != oid][:7]
+    if sup.kind in ("closest_to", "farthest_from"):
+        k = sup.anchor if sup.anchor is not None else 0
+        ref = (interp.anchors[k].object_ids[:1] if 0 <= k < len(interp.anchors) else ()) or \
+            next((a.object_ids[:1] for a in grounded), ())
+        if not ref or not others:
+            return None
+        return geo_tag(sup.kind, [*ref, *others])
+    rel = f"{sup.kind}_of"
+    if not others or not has_geometric_check(rel):
+        return None
+    return geo_tag(rel, others)
+
+
 def ask(
     interp: Interpretation,
     anchors: tuple[Anchor, ...],
@@ -87,6 +108,10 @@ def ask(
             sub = interp.target_subtype
             if sub and sub not in (obj.subtype, obj.tags.get("building")):
                 add(oid, f"Is {label} a {sub.replace('_', ' ')}?", None, "visual")
+        sup = _superlative_request(interp, grounded, candidates, oid)
+        if sup is not None:
+            what = interp.superlative.kind.replace("_", " ") if interp.superlative else ""
+            add(oid, f"Is {label} the {what} of the candidates? {sup}", None, "geometric")
         for a in grounded:
             if len(out) - n_before >= per_candidate:
                 break

@@ -25,14 +25,19 @@ from worlds_flow.agents.geometry import (
     check_relation,
     fraction_inside,
     has_geometric_check,
+    superlative_rank,
 )
 from worlds_flow.agents.heuristic_interpret import Parse, ParsedAnchor
 from worlds_flow.records import Anchor, Candidate, Interpretation, Outcome
 from worlds_flow.sws.model import WorldObject
+from worlds_flow.sws.names import normalize_name
 from worlds_flow.sws.state import StructuredWorldState
 from worlds_flow.tools.sws import find_objects
 
 NAME_MIN_SCORE = 0.72
+# The justification of a candidate that is the object the instruction names (the target itself,
+# not an anchor): the Judge may commit to such an object even though it is also an anchor.
+NAMED_TARGET_NOTE = "named in the instruction"
 CONTEXT_JITTER = 0.12
 TIE_BAND = 0.08
 TIE_MARGIN = 0.06
@@ -55,19 +60,68 @@ class Grounding:
     anchor_objects: dict[str, list[WorldObject]] = field(default_factory=dict)  # phrase -> objects
 
 
+def edit_distance(a: str, b: str) -> int:
+    """Levenshtein distance (insert, delete, substitute: 1 each)."""
+    if len(a) < len(b):
+        a, b = b, a
+    prev = list(range(len(b) + 1))
+    for i, ca in enumerate(a, 1):
+        cur = [i]
+        for j, cb in enumerate(b, 1):
+            cur.append(min(prev[j] + 1, cur[j - 1] + 1, prev[j - 1] + (ca != cb)))
+        prev = cur
+    return prev[-1]
+
+
+def typo_budget(norm: str) -> int:
+    """Edits a name may carry and still be the same name: 1 up to 8 letters, 2 up to 16, 3 beyond
+    ("Marstalplatz" is Marstallplatz; "Hotel Alfa" is Hotel Alpha)."""
+    n = len(norm)
+    return 1 if n <= 8 else (2 if n <= 16 else 3)
+
+
+def _phrase_forms(phrase: str) -> set[str]:
+    """The normalised phrase, also without a leading article ("the Ateneum")."""
+    q = normalize_name(phrase)
+    forms = {q}
+    for art in ("the ", "a ", "an "):
+        if q.startswith(art):
+            forms.add(q[len(art):])
+    return {f for f in forms if f}
+
+
+def _name_match(sws: StructuredWorldState, phrase: str,
+                turns: list[int]) -> list[tuple[WorldObject, float]]:
+    """Objects named ``phrase``: exact (normalised) names only when any exists, so a near-homonym
+    never competes with the named object ("New Square" vs "New Street Square"); else fuzzy hits
+    >= NAME_MIN_SCORE; else names within the typo budget of the phrase."""
+    turns[0] += 1
+    forms = _phrase_forms(phrase)
+    hits = [(o, s.score or 0.0) for o, s in find_objects(sws, name=phrase, limit=40)]
+    exact = [(o, 1.0) for o, _s in hits
+             if any(normalize_name(v) in forms for v in o.names.values())]
+    if exact:
+        return exact
+    good = [(o, s) for o, s in hits if s >= NAME_MIN_SCORE]
+    if good:
+        return good
+    q = max(forms, key=len)
+    near = []
+    for o, _s in hits:
+        d = min((edit_distance(q, normalize_name(v)) for v in o.names.values()), default=99)
+        if d <= typo_budget(q):
+            near.append((o, NAME_MIN_SCORE + 0.05 * (typo_budget(q) - d)))
+    return near
+
+
 def _resolve_named(sws: StructuredWorldState, a: ParsedAnchor, rng: random.Random,
                    turns: list[int]) -> list[WorldObject]:
-    turns[0] += 1
-    hits = [(o, s.score or 0.0) for o, s in find_objects(sws, name=a.phrase, limit=25)]
-    hits = [(o, s) for o, s in hits if s >= NAME_MIN_SCORE]
+    hits = _name_match(sws, a.phrase, turns)
     if not hits and len(a.phrase.split()) > 1:
         # "Police Custody Suite parking" -> try without the generic last word(s).
         words = a.phrase.split()
         for k in range(len(words) - 1, 0, -1):
-            turns[0] += 1
-            hits = [(o, s.score or 0.0)
-                    for o, s in find_objects(sws, name=" ".join(words[:k]), limit=25)
-                    if (s.score or 0.0) >= NAME_MIN_SCORE]
+            hits = _name_match(sws, " ".join(words[:k]), turns)
             if hits:
                 break
     if not hits:
@@ -92,6 +146,18 @@ def _resolve_named(sws: StructuredWorldState, a: ParsedAnchor, rng: random.Rando
         same_name = [o for o, _s in hits if o.name == lead.name and o.cls == lead.cls]
         return [lead, *[o for o in same_name if o is not lead][:7]]
     return [lead]
+
+
+def _second_object(sws: StructuredWorldState, a: ParsedAnchor, first: WorldObject,
+                   rng: random.Random, turns: list[int], radius: float) -> WorldObject | None:
+    """The second object of "between A and B" (named, or a generic one near A)."""
+    b = a.second
+    if a.relation != "between" or b is None:
+        return None
+    objs = (_resolve_named(sws, b, rng, turns) if b.named
+            else _resolve_generic(sws, b, [first], turns, radius))
+    objs = [o for o in objs if o.id != first.id]
+    return objs[0] if objs else None
 
 
 def _extent_rank(o: WorldObject) -> int:
@@ -157,6 +223,9 @@ def ground(
         if objs:
             g.anchor_objects[a.phrase] = objs
             resolved.extend(objs[:1])
+            pair = _second_object(sws, a, objs[0], rng, turns, radius_m)
+            if pair is not None:  # "between A and B": the two objects, in order
+                g.anchor_objects[a.phrase] = [objs[0], pair]
         else:
             g.unresolved.append(a.phrase)
     for a in generic:
@@ -184,6 +253,8 @@ def ground(
             scored = [_score_context(o, grounded, sws) for o in pool]
         else:
             scored = [_score_candidate(o, interp, grounded, sws, pool) for o in pool]
+            if interp.superlative is not None:
+                scored = _apply_superlative(scored, interp, grounded)
     else:
         pool = _context_pool(sws, grounded, turns, radius_m, max_candidates)
         scored = [_score_context(o, grounded, sws) for o in pool]
@@ -204,6 +275,47 @@ def ground(
     else:
         g.context_ids = [c.object_id for c in g.candidates]
     return g
+
+
+SUPERLATIVE_BONUS = 0.25
+
+
+def superlative_set(scored: list[tuple[float, WorldObject, str]]) -> list[WorldObject]:
+    """The objects a superlative ranks ("the larger of the two next to X"): those satisfying every
+    stated map fact; when none does, the leading band (within 2 x TIE_BAND of the best)."""
+    full = [o for _s, o, why in scored if "stated map fact" in why]
+    if full:
+        return full
+    if not scored:
+        return []
+    top = max(t[0] for t in scored)
+    return [o for s, o, _w in scored if s >= top - 2 * TIE_BAND]
+
+
+def _apply_superlative(scored: list[tuple[float, WorldObject, str]], interp: Interpretation,
+                       grounded) -> list[tuple[float, WorldObject, str]]:
+    """The superlative as a predicate over the candidate set (`geometry.superlative_rank`): the
+    extreme member of the set gets SUPERLATIVE_BONUS, the rest of the set keeps its score."""
+    sup = interp.superlative
+    assert sup is not None
+    members = superlative_set(scored)
+    ref = None
+    if sup.kind in ("closest_to", "farthest_from") and grounded:
+        k = sup.anchor if sup.anchor is not None else 0
+        phrases = [a.phrase for a in interp.anchors]
+        want = phrases[k] if 0 <= k < len(phrases) else None
+        ref = next((objs[0] for a, objs in grounded if a.phrase == want), grounded[0][1][0])
+    ranked = superlative_rank(members, sup.kind, ref)
+    if not ranked or len(members) < 2:
+        return scored
+    win = ranked[0].id
+    out = []
+    for s, o, why in scored:
+        if o.id == win:
+            s += SUPERLATIVE_BONUS
+            why = f"{why}; {sup.kind.replace('_', ' ')} of the {len(members)} matching"
+        out.append((s, o, why))
+    return out
 
 
 def _shuffle_ties(scored: list[tuple[float, WorldObject, str]],
@@ -319,7 +431,16 @@ def _context_pool(sws: StructuredWorldState,
 
 def _relation_score(o: WorldObject, grounded, sws, *,
                     skip_context_class: bool = False) -> tuple[float, list[str]]:
-    total, n, why = 0.0, 0, []
+    vals, why = _relation_values(o, grounded, sws, skip_context_class=skip_context_class)
+    return (sum(vals) / len(vals) if vals else 0.0), why
+
+
+def _relation_values(o: WorldObject, grounded, sws, *,
+                     skip_context_class: bool = False) -> tuple[list[float], list[str]]:
+    """One value in [0, 1] per stated relation (PASS confidence, 0.35 UNKNOWN, 0 FAIL, with a
+    closeness floor), and its reason."""
+    vals: list[float] = []
+    why: list[str] = []
     for a, objs in grounded:
         rel = a.relation
         if o.id in {x.id for x in objs}:
@@ -340,33 +461,90 @@ def _relation_score(o: WorldObject, grounded, sws, *,
             if best is None or val > best[0]:
                 best = (val, f"{rel.replace('_', ' ')} {a.phrase}: {out.value.lower()} ({text})")
         if best is not None:
-            total += best[0]
-            n += 1
+            vals.append(best[0])
             why.append(best[1])
-    return (total / n if n else 0.0), why
+    return vals, why
+
+
+def levels_of(o: WorldObject) -> float | None:
+    """building:levels as a number (None when untagged or unreadable)."""
+    raw = o.tags.get("building:levels")
+    if raw is None:
+        return None
+    try:
+        v = float(str(raw).split(";")[0].strip())
+    except ValueError:
+        return None
+    return v if math.isfinite(v) else None
+
+
+def _levels_wanted(interp: Interpretation) -> float | None:
+    raw = interp.attributes.get("levels")
+    if not raw:
+        return None
+    digits = "".join(c for c in str(raw) if c.isdigit() or c == ".")
+    try:
+        return float(digits) if digits else None
+    except ValueError:
+        return None
+
+
+def _subtype_fact(o: WorldObject, sub: str) -> float:
+    """The subtype the words imply (house, office, hotel ...), read from the map's tags: 1 when a
+    tag says it, 0.5 when the map leaves it open (building=yes), else 0.1."""
+    tagged = {o.subtype, o.tags.get("building"), o.tags.get("amenity"), o.tags.get("tourism"),
+              o.tags.get("shop"), o.tags.get("leisure"), o.tags.get("parking")}
+    if sub in tagged:
+        return 1.0
+    return 0.5 if o.subtype in (None, "yes") else 0.1
+
+
+FACT_OK = 0.75  # a stated fact counts as satisfied at or above this value
+ALL_FACTS_BONUS = 0.2  # candidates satisfying every stated map fact stand clear of the rest
 
 
 def _score_candidate(o: WorldObject, interp: Interpretation, grounded, sws,
                      pool: Sequence[WorldObject]) -> tuple[float, WorldObject, str]:
-    rel, why = _relation_score(o, grounded, sws)
-    s = 0.25 + 0.6 * rel if grounded else 0.3
-    if interp.target_subtype and interp.target_subtype in (o.subtype, o.tags.get("building")):
-        s += 0.1
-        why.append(f"its map subtype is {interp.target_subtype}")
+    """Score = 0.2 + 0.55 x mean over the stated map facts (relations to anchors, storeys,
+    subtype, size) + ALL_FACTS_BONUS when every fact is satisfied: a candidate that matches all
+    the map says ranks clearly above one that misses a fact, before anything flies."""
+    vals, why = _relation_values(o, grounded, sws)
+    want_levels = _levels_wanted(interp)
+    if want_levels is not None:
+        have = levels_of(o)
+        if have is None:
+            vals.append(0.4)
+            why.append(f"storeys not mapped ({want_levels:g} asked)")
+        else:
+            vals.append(1.0 if have == want_levels else (0.15 if abs(have - want_levels) <= 1
+                                                         else 0.0))
+            why.append(f"{have:g} storeys ({want_levels:g} asked)")
+    if interp.target_subtype:
+        v = _subtype_fact(o, interp.target_subtype)
+        vals.append(v)
+        if v >= 1.0:
+            why.append(f"its map subtype is {interp.target_subtype}")
+    size = interp.attributes.get("size")
+    if size in ("large", "small") and pool and interp.superlative is None:
+        biggest = max(p.area for p in pool) or 1.0
+        frac = o.area / biggest
+        vals.append(frac if size == "large" else 1.0 - frac)
+        why.append(f"{o.area:.0f} m² ({size} asked)")
+    if vals:
+        s = 0.2 + 0.55 * sum(vals) / len(vals)
+        if all(v >= FACT_OK for v in vals):
+            s += ALL_FACTS_BONUS
+            why.append(f"satisfies all {len(vals)} stated map fact(s)")
+    else:
+        s = 0.3
     for a, objs in grounded:
         if o.id == objs[0].id and a.named:
             s += 0.3  # the instruction names it
-            why.append(f"named in the instruction ({a.phrase!r})")
+            why.append(f"{NAMED_TARGET_NOTE} ({a.phrase!r})")
             break
     if o.subtype == "underground":
         s -= 0.15  # nothing of it can be seen from above
         why.append("underground: not visible from above")
-    size = interp.attributes.get("size")
-    if size in ("large", "small") and pool:
-        biggest = max(p.area for p in pool) or 1.0
-        frac = o.area / biggest
-        s += 0.1 * (frac if size == "large" else 1.0 - frac)
-        why.append(f"{o.area:.0f} m² ({size} asked)")
     if not why:
         why.append(f"a {o.label()} (no anchor to rank it by)")
     return s, o, "; ".join(why)

@@ -26,8 +26,10 @@ from collections import defaultdict
 from collections.abc import Sequence
 
 from worlds_flow.agents.base import AgentsConfig, Usage, timed_role
+from worlds_flow.agents.heuristic_ground import NAMED_TARGET_NOTE
 from worlds_flow.agents.heuristic_reasoner import matching_spec, sought_specs
 from worlds_flow.errors import UnknownIdError
+from worlds_flow.geo import commitment_point
 from worlds_flow.records import Candidate, JudgeDecision, Outcome, ReasonerRecord, Verdict
 from worlds_flow.sws.model import WorldObject
 from worlds_flow.sws.state import StructuredWorldState
@@ -40,8 +42,26 @@ _SIGN = {Outcome.PASS: 1.0, Outcome.FAIL: -1.0, Outcome.UNKNOWN: 0.0}
 
 
 def _position(obj: WorldObject) -> tuple[float, float] | None:
-    x, y = obj.centroid
+    """Where the commitment aims: `geo.commitment_point` (CityNav's success point of an area)."""
+    if obj.footprint.is_empty:
+        return None
+    x, y = commitment_point(obj.footprint)
     return (x, y) if math.isfinite(x) and math.isfinite(y) else None
+
+
+def _anchor_only(records: Sequence[ReasonerRecord]) -> set[str]:
+    """Objects the instruction uses to locate the target (anchors) that no Reasoner proposes as
+    the target itself (a named target: "Lasipalatsi on Postikatu"). They are never committed."""
+    anchors = {i for r in records for a in r.interpretation.anchors for i in a.object_ids}
+    named = {c.object_id for r in records for c in r.candidates
+             if NAMED_TARGET_NOTE in c.justification}
+    return anchors - named
+
+
+def _readable(records: Sequence[ReasonerRecord]) -> bool:
+    """Some Reasoner read what is sought (a class) or where (a grounded anchor)."""
+    return any(r.interpretation.target_class or any(a.object_ids for a in r.interpretation.anchors)
+               for r in records)
 
 
 def score_objects(
@@ -96,6 +116,12 @@ class HeuristicJudge:
         extensions_left: int,
         tighter: bool = False,
     ) -> JudgeDecision:
+        via = "judge_tight" if tighter else "judge"
+        if not _readable(records):
+            # Nothing says what is sought nor where: any object would be a guess.
+            return JudgeDecision(pass_index=pass_index, action="none", ranking=(), via=via,
+                                 rationale="no readable target class and no anchor: "
+                                           "no commitment")
         score, passes, why = score_objects(records, verdicts, use_visual=self.cfg.examiner)
         # Only objects that exist and have a world position can be selected.
         objs: dict[str, WorldObject] = {}
@@ -125,6 +151,9 @@ class HeuristicJudge:
             found = bool(of_cls) or not absent
             if of_cls:
                 pool = of_cls
+        # An anchor locates the target; it is not the target (while anything else is left).
+        anchors = _anchor_only(records)
+        pool = [i for i in pool if i not in anchors] or pool
         if tighter:
             pool = [i for i in pool if passes.get(i, 0) > 0] or pool
         ranked = sorted(pool, key=lambda i: (-score[i], i))
@@ -132,7 +161,6 @@ class HeuristicJudge:
             Candidate(object_id=i, score=round(max(0.0, min(1.0, score[i])), 4),
                       justification="; ".join(why.get(i, [])[:6]) or "vote")
             for i in ranked[:10])
-        via = "judge_tight" if tighter else "judge"
         if not ranked:
             return JudgeDecision(pass_index=pass_index, action="none", ranking=(),
                                  rationale="no candidate with a world position", via=via)
@@ -145,6 +173,11 @@ class HeuristicJudge:
         if not confident and extensions_left > 0 and not tighter:
             open_ids = (self._open_objects(ranked[:4], verdicts) if found
                         else list(ranked[:3]))
+            tied = [i for i in ranked[:4] if score[best] - score[i] < self.cfg.commit_margin]
+            if not open_ids and len(tied) > 1:
+                # A tie with an extension left is never committed: look again at the tied
+                # objects (closer views) so the next verdicts can separate them.
+                open_ids = tied
             if open_ids:
                 return JudgeDecision(
                     pass_index=pass_index, action="extend", extension_object_ids=tuple(open_ids),

@@ -67,6 +67,14 @@ def levels_of(o: WorldObject) -> float | None:
     return v if math.isfinite(v) else None
 
 
+def same_line(a: WorldObject, sws: StructuredWorldState) -> list[WorldObject]:
+    """A named road, railway or waterway with all its segments of the same name within 1 km."""
+    if a.cls not in ("road", "railway", "waterway") or not a.name:
+        return [a]
+    near = sws.prior.query_geometry(a.footprint.buffer(1000.0))
+    return [a, *(o for o in near if o.id != a.id and o.cls == a.cls and o.name == a.name)]
+
+
 def _measure(o: WorldObject, f: dict[str, Any], sws: StructuredWorldState) -> float | None:
     m = f.get("measure", "area")
     if m == "area":
@@ -104,6 +112,10 @@ def fact_holds(o: WorldObject, f: dict[str, Any], sws: StructuredWorldState) -> 
         anchors = [sws.get(i) for i in f["anchors"]]
         if o.id in {a.id for a in anchors}:
             return False
+        if len(anchors) == 1 and f["relation"] != "between":
+            # A named street is every segment of that name: "on Weinstraße" holds along any.
+            return any(check_relation(o, [a], f["relation"], f.get("param"), sws)[0]
+                       is Outcome.PASS for a in same_line(anchors[0], sws))
         out, _c, _w = check_relation(o, anchors, f["relation"], f.get("param"), sws)
         return out is Outcome.PASS
     raise ValueError(f"unknown fact kind {k!r}")
@@ -162,3 +174,17 @@ def check_episode(ep: Episode, sws: StructuredWorldState) -> CheckResult:
         res.problems.append(f"start altitude {ep.start.z} m AGL (want 50 m)")
     res.ok = not res.problems
     return res
+
+
+def check_episode_set(episodes: Sequence[Episode]) -> list[CheckResult]:
+    """Check every mission of a set, loading each map once (prior cache)."""
+    from worlds_flow.paths import resolve_map
+    from worlds_flow.sws.osm import load_prior
+
+    by_map: dict[str, StructuredWorldState] = {}
+    out = []
+    for ep in episodes:
+        if ep.map not in by_map:
+            by_map[ep.map] = StructuredWorldState(load_prior(resolve_map(ep.map)))
+        out.append(check_episode(ep, by_map[ep.map]))
+    return out

@@ -1,0 +1,202 @@
+"""Resolving a reading on the map (issue 11): exact names before fuzzy, typo-tolerant names, map
+facts (storeys, subtype) that separate candidates, superlatives as predicates over the candidate
+set, the Judge's tie / anchor / unreadable rules and the commitment point of an area."""
+
+from __future__ import annotations
+
+from types import MappingProxyType
+
+import pytest
+from shapely.geometry import Polygon, box
+
+from worlds_flow.agents.base import make_agents
+from worlds_flow.agents.geometry import check_relation, geo_tag, parse_geo
+from worlds_flow.agents.heuristic_ground import ground
+from worlds_flow.agents.heuristic_interpret import parse_from_interpretation
+from worlds_flow.geo import LocalFrame, commitment_point
+from worlds_flow.records import (
+    Anchor,
+    Candidate,
+    Interpretation,
+    Outcome,
+    ReasonerRecord,
+    Superlative,
+    Verdict,
+)
+from worlds_flow.sws.model import WorldObject
+from worlds_flow.sws.prior import PriorLayer
+from worlds_flow.sws.state import StructuredWorldState
+
+
+def _o(oid: str, cls: str, geom, name: str | None = None, subtype: str | None = "yes",
+       **tags: str) -> WorldObject:
+    return WorldObject(id=oid, cls=cls, subtype=subtype, footprint=geom,
+                       names=MappingProxyType({"name": name} if name else {}),
+                       tags=MappingProxyType(dict(tags)))
+
+
+@pytest.fixture(scope="module")
+def world() -> StructuredWorldState:
+    """Plaza 'New Street Square' with buildings on its east edge (5, 3 and 5 storeys; the last
+    one an office); a far-away plaza 'New Square' with its own building; 'Hotel Alpha'."""
+    objs = [
+        _o("osm:way/100", "plaza", box(0, 0, 40, 40), "New Street Square", "pedestrian"),
+        _o("osm:way/101", "building", box(41, 0, 51, 10), None, "yes",
+           **{"building": "yes", "building:levels": "5"}),
+        _o("osm:way/102", "building", box(41, 12, 61, 30), None, "yes",
+           **{"building": "yes", "building:levels": "3"}),
+        _o("osm:way/103", "building", box(41, 31, 49, 39), None, "office",
+           **{"building": "office", "building:levels": "5"}),
+        _o("osm:way/200", "plaza", box(600, 600, 640, 640), "New Square", "pedestrian"),
+        _o("osm:way/201", "building", box(641, 600, 651, 610), None, "yes",
+           **{"building": "yes", "building:levels": "5"}),
+        _o("osm:way/300", "building", box(-200, -200, -180, -180), "Hotel Alpha", "hotel",
+           building="hotel"),
+        _o("osm:way/301", "building", box(-178, -200, -170, -190), None, "yes", building="yes"),
+    ]
+    prior = PriorLayer.from_objects(objs, LocalFrame(48.1, 11.5), source="memory:resolve",
+                                    content_hash="resolve0001")
+    return StructuredWorldState(prior)
+
+
+def _interp(target_class: str = "building", anchors=(), **kw) -> Interpretation:
+    return Interpretation(target="building", target_class=target_class,
+                          anchors=tuple(anchors), **kw)
+
+
+def _ground(interp: Interpretation, sws, seed: int = 0):
+    return ground(interp, parse_from_interpretation(interp), sws, seed=seed)
+
+
+def _nss(rel: str = "next_to") -> Anchor:
+    return Anchor(phrase="New Street Square", relation=rel, named=True, cls="plaza")
+
+
+# --- names ---------------------------------------------------------------------------------------
+def test_an_exact_name_beats_a_near_homonym_for_every_seed(world) -> None:
+    ns = Anchor(phrase="New Square", relation="next_to", named=True, cls="plaza")
+    for seed in range(6):
+        g = _ground(_interp(anchors=[ns]), world, seed)
+        assert g.anchors[0].object_ids[0] == "osm:way/200", seed
+        g = _ground(_interp(anchors=[_nss()]), world, seed)
+        assert g.anchors[0].object_ids[0] == "osm:way/100", seed
+
+
+def test_a_typo_in_a_name_is_matched_by_edit_distance(world) -> None:
+    typo = Anchor(phrase="Hotel Alfa", relation="next_to", named=True)
+    g = _ground(_interp(anchors=[typo]), world)
+    assert g.anchors[0].object_ids[:1] == ("osm:way/300",)
+    far = Anchor(phrase="Hostel Omega", relation="next_to", named=True)
+    assert not _ground(_interp(anchors=[far]), world).anchors[0].object_ids
+
+
+# --- map facts -----------------------------------------------------------------------------------
+def test_candidates_with_every_stated_fact_rank_clearly_above(world) -> None:
+    interp = _interp(anchors=[_nss()], attributes={"levels": "5"}, target_subtype="office")
+    for seed in range(4):
+        g = _ground(interp, world, seed)
+        scores = {c.object_id: c.score for c in g.candidates}
+        assert g.candidates[0].object_id == "osm:way/103", (seed, scores)
+        others = [s for i, s in scores.items() if i != "osm:way/103"]
+        assert scores["osm:way/103"] - max(others) >= 0.1, scores
+    g = _ground(_interp(anchors=[_nss()], attributes={"levels": "3"}), world)
+    assert g.candidates[0].object_id == "osm:way/102"
+    assert "3 storeys" in g.candidates[0].justification
+
+
+# --- superlatives --------------------------------------------------------------------------------
+def test_superlative_is_a_predicate_over_the_candidate_set(world) -> None:
+    members = [world.get(i) for i in ("osm:way/101", "osm:way/102", "osm:way/103")]
+    big = world.get("osm:way/102")
+    others = [m.id for m in members if m is not big]
+    out, _c, _w = check_relation(big, [world.get(i) for i in others], "largest_of", None, world)
+    assert out is Outcome.PASS
+    out, _c, _w = check_relation(members[0], [big, members[2]], "largest_of", None, world)
+    assert out is Outcome.FAIL
+    tag = geo_tag("smallest_of", others)
+    assert parse_geo(f"Is it the smallest? {tag}") == ("smallest_of", tuple(others), None)
+
+
+def test_ground_and_ask_use_the_superlative(world) -> None:
+    for kind, want in (("largest", "osm:way/102"), ("smallest", "osm:way/103")):
+        interp = _interp(anchors=[_nss()], superlative=Superlative(kind=kind))
+        g = _ground(interp, world)
+        assert g.candidates[0].object_id == want, (kind, g.candidates)
+    rec = make_agents().reasoner.plan("the largest building next to New Street Square", world,
+                                      reasoner_id="r0", seed=0)
+    geo = [parse_geo(r.question) for r in rec.requests if r.kind == "geometric"]
+    if rec.interpretation.superlative is not None:
+        assert any(g and g[0] == "largest_of" for g in geo)
+
+
+# --- Judge ---------------------------------------------------------------------------------------
+def _rec(rid: str, ids, anchors=(), cls: str | None = "building",
+         notes: dict[str, str] | None = None) -> ReasonerRecord:
+    notes = notes or {}
+    return ReasonerRecord(
+        reasoner_id=rid, seed=0,
+        interpretation=Interpretation(target="t", target_class=cls, anchors=tuple(anchors)),
+        candidates=tuple(Candidate(object_id=i, score=0.5, justification=notes.get(i, ""))
+                         for i in ids))
+
+
+def _v(rid: str, oid: str, out: Outcome) -> Verdict:
+    return Verdict(request_id=rid, object_id=oid, observation_ref="p0s0", outcome=out,
+                   confidence=0.9, source="visual")
+
+
+def test_judge_never_commits_on_a_tie_while_an_extension_is_left(world) -> None:
+    judge = make_agents().judge
+    recs = [_rec("r0", ["osm:way/101", "osm:way/103"]), _rec("r1", ["osm:way/103", "osm:way/101"])]
+    vs = [_v("r0:q1", "osm:way/101", Outcome.PASS), _v("r1:q1", "osm:way/103", Outcome.PASS)]
+    d = judge.decide(instruction="x", records=recs, verdicts=vs, sws=world, pass_index=0,
+                     extensions_left=1)
+    assert d.action == "extend", d.rationale
+    assert set(d.extension_object_ids) == {"osm:way/101", "osm:way/103"}
+    d = judge.decide(instruction="x", records=recs, verdicts=vs, sws=world, pass_index=1,
+                     extensions_left=0)
+    assert d.action == "commit"
+
+
+def test_judge_never_commits_to_an_anchor(world) -> None:
+    judge = make_agents().judge
+    anchor = Anchor(phrase="the hotel", relation="next_to", object_ids=("osm:way/300",))
+    recs = [_rec("r0", ["osm:way/300", "osm:way/301"], anchors=[anchor])]
+    vs = [_v("r0:q1", "osm:way/300", Outcome.PASS), _v("r0:q2", "osm:way/300", Outcome.PASS)]
+    d = judge.decide(instruction="x", records=recs, verdicts=vs, sws=world, pass_index=0,
+                     extensions_left=0)
+    assert d.action == "commit" and d.target_id == "osm:way/301"
+    # ...unless a Reasoner proposes it as the named target itself.
+    named = [_rec("r0", ["osm:way/300", "osm:way/301"], anchors=[anchor],
+                  notes={"osm:way/300": "named in the instruction ('Hotel Alpha')"})]
+    d = judge.decide(instruction="x", records=named, verdicts=vs, sws=world, pass_index=0,
+                     extensions_left=0)
+    assert d.target_id == "osm:way/300"
+
+
+def test_an_unreadable_instruction_is_never_committed(world) -> None:
+    judge = make_agents().judge
+    recs = [_rec("r0", ["osm:way/101"], cls=None)]
+    d = judge.decide(instruction="zzz", records=recs, verdicts=[], sws=world, pass_index=0,
+                     extensions_left=0)
+    assert d.action == "none" and d.target_id is None
+    rec = make_agents().reasoner.plan("qwxz plorb", world, reasoner_id="r0", seed=0)
+    d = judge.decide(instruction="qwxz plorb", records=[rec], verdicts=[], sws=world,
+                     pass_index=0, extensions_left=0)
+    assert d.action == "none"
+
+
+# --- commitment point ----------------------------------------------------------------------------
+def test_commitment_point_is_the_centroid_inside_else_the_nearest_interior_point() -> None:
+    sq = box(0, 0, 10, 10)
+    assert commitment_point(sq) == (5.0, 5.0)
+    # A U: two 10 m legs joined at the bottom; the centroid falls in the empty middle.
+    u = Polygon([(0, 0), (30, 0), (30, 30), (20, 30), (20, 10), (10, 10), (10, 30), (0, 30)])
+    c = u.centroid
+    assert not u.contains(c)
+    x, y = commitment_point(u)
+    assert u.contains(type(c)(x, y))
+    best = u.exterior.distance(c)
+    assert abs(type(c)(x, y).distance(c) - best) <= 0.6  # the nearest interior point (0.5 m in)
+    rp = u.representative_point()
+    assert rp.distance(c) > type(c)(x, y).distance(c) + 1.0  # not point_on_surface
