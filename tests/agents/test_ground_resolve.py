@@ -35,10 +35,16 @@ def _o(oid: str, cls: str, geom, name: str | None = None, subtype: str | None = 
                        tags=MappingProxyType(dict(tags)))
 
 
+# A U-shaped building far from the rest: its centroid falls in the empty courtyard.
+_U = Polygon([(1000, 1000), (1030, 1000), (1030, 1030), (1020, 1030), (1020, 1010), (1010, 1010),
+              (1010, 1030), (1000, 1030)])
+
+
 @pytest.fixture(scope="module")
 def world() -> StructuredWorldState:
     """Plaza 'New Street Square' with buildings on its east edge (5, 3 and 5 storeys; the last
-    one an office); a far-away plaza 'New Square' with its own building; 'Hotel Alpha'."""
+    one an office); far away the garden 'New Square' (as in London: a garden, not a plaza) with
+    its own building; 'Hotel Alpha' with a shed beside it."""
     objs = [
         _o("osm:way/100", "plaza", box(0, 0, 40, 40), "New Street Square", "pedestrian"),
         _o("osm:way/101", "building", box(41, 0, 51, 10), None, "yes",
@@ -47,12 +53,14 @@ def world() -> StructuredWorldState:
            **{"building": "yes", "building:levels": "3"}),
         _o("osm:way/103", "building", box(41, 31, 49, 39), None, "office",
            **{"building": "office", "building:levels": "5"}),
-        _o("osm:way/200", "plaza", box(600, 600, 640, 640), "New Square", "pedestrian"),
+        _o("osm:way/200", "park", box(600, 600, 640, 640), "New Square", "garden",
+           leisure="garden"),
         _o("osm:way/201", "building", box(641, 600, 651, 610), None, "yes",
            **{"building": "yes", "building:levels": "5"}),
         _o("osm:way/300", "building", box(-200, -200, -180, -180), "Hotel Alpha", "hotel",
            building="hotel"),
         _o("osm:way/301", "building", box(-178, -200, -170, -190), None, "yes", building="yes"),
+        _o("osm:way/500", "building", _U, None, "yes", building="yes"),
     ]
     prior = PriorLayer.from_objects(objs, LocalFrame(48.1, 11.5), source="memory:resolve",
                                     content_hash="resolve0001")
@@ -74,6 +82,7 @@ def _nss(rel: str = "next_to") -> Anchor:
 
 # --- names ---------------------------------------------------------------------------------------
 def test_an_exact_name_beats_a_near_homonym_for_every_seed(world) -> None:
+    # The words say "Square" (class plaza); the exact name is a garden, the homonym a plaza.
     ns = Anchor(phrase="New Square", relation="next_to", named=True, cls="plaza")
     for seed in range(6):
         g = _ground(_interp(anchors=[ns]), world, seed)
@@ -83,7 +92,7 @@ def test_an_exact_name_beats_a_near_homonym_for_every_seed(world) -> None:
 
 
 def test_a_typo_in_a_name_is_matched_by_edit_distance(world) -> None:
-    typo = Anchor(phrase="Hotel Alfa", relation="next_to", named=True)
+    typo = Anchor(phrase="Hotle Alpha", relation="next_to", named=True)
     g = _ground(_interp(anchors=[typo]), world)
     assert g.anchors[0].object_ids[:1] == ("osm:way/300",)
     far = Anchor(phrase="Hostel Omega", relation="next_to", named=True)
@@ -200,3 +209,13 @@ def test_commitment_point_is_the_centroid_inside_else_the_nearest_interior_point
     assert abs(type(c)(x, y).distance(c) - best) <= 0.6  # the nearest interior point (0.5 m in)
     rp = u.representative_point()
     assert rp.distance(c) > type(c)(x, y).distance(c) + 1.0  # not point_on_surface
+
+
+def test_the_judge_commits_at_the_commitment_point_of_an_area(world) -> None:
+    judge = make_agents().judge
+    recs = [_rec("r0", ["osm:way/500"])]
+    d = judge.decide(instruction="x", records=recs, verdicts=[_v("r0:q1", "osm:way/500",
+                                                               Outcome.PASS)],
+                     sws=world, pass_index=0, extensions_left=0)
+    assert d.action == "commit" and d.target_xy == commitment_point(_U)
+    assert d.target_xy != (_U.representative_point().x, _U.representative_point().y)
