@@ -13,8 +13,9 @@ Pipeline (timings of each phase land in ``prior.stats["timings_s"]``):
    far beyond it), in WGS84, with vectorised ``shapely.contains``/``intersection``.
 4. project: all coordinates at once through `LocalFrame.to_local` (ENU metres around the bbox
    centre), ``shapely.set_coordinates``.
-5. relations: `sws.relations.compute_relation_index` (bulk STRtree query).
-6. names: the name index (`sws.names.NameIndex`), cached with the prior so no query builds it.
+5. relations: `sws.relations.compute_relation_index` (bulk STRtree query), in a thread beside
+6. objects and names: the `WorldObject` records and the name index (`sws.names.NameIndex`), cached
+   with the prior so no query builds it.
 
 `load_prior` wraps this with the on-disk cache (`sws.cache`), keyed by the content hash of
 (file bytes, loader options, code version).
@@ -27,10 +28,11 @@ import hashlib
 import json
 import math
 import time
-from collections.abc import Iterator
+from collections.abc import Callable, Iterator
+from concurrent.futures import ThreadPoolExecutor
 from contextlib import contextmanager
 from pathlib import Path
-from typing import Any
+from typing import Any, TypeVar
 
 import numpy as np
 import shapely
@@ -50,6 +52,7 @@ from worlds_flow.sws.prior import PriorLayer
 from worlds_flow.sws.relations import compute_relation_index, half_widths
 
 BBox = tuple[float, float, float, float]
+T = TypeVar("T")
 SUFFIXES = (".osm", ".osm.pbf", ".pbf", ".osm.bz2", ".osm.gz", ".osm.xml")
 LOADER_VERSION = 2
 """Version of what the loader produces (ids, classes, names, tags, geometry, relations). Bump it
@@ -364,6 +367,12 @@ def no_gc() -> Iterator[None]:
             gc.enable()
 
 
+def _timed(fn: Callable[..., T], *args: Any) -> tuple[T, float]:
+    t = time.perf_counter()
+    out = fn(*args)
+    return out, time.perf_counter() - t
+
+
 def _build_prior(path: Path, bbox: BBox | None, *, content_hash: str) -> PriorLayer:
     t = time.perf_counter()
     timings: dict[str, float] = {}
@@ -438,19 +447,20 @@ def _build_prior(path: Path, bbox: BBox | None, *, content_hash: str) -> PriorLa
     subs = [subs[i] for i in k]
     alsos = [alsos[i] for i in k]
     tags = [tags[i] for i in k]
-    cents = _centroids(geoms).tolist()
-    names = [names_of(d) for d in tags]
-    objects = prior_objects(ids, classes, subs, geoms, names, tags, alsos, cents)
-    timings["objects"] = time.perf_counter() - t4
-
-    t5 = time.perf_counter()
     hw = half_widths(classes, subs, geoms)
-    relations = compute_relation_index(ids, geoms, hw)
-    timings["relations"] = time.perf_counter() - t5
-
-    t6 = time.perf_counter()
-    name_index = NameIndex.build(names, len(objects))
-    timings["names"] = time.perf_counter() - t6
+    # Relations are GEOS work that releases the GIL: run them beside the Python-bound objects
+    # and name index instead of after them (each phase's own time is still reported).
+    with ThreadPoolExecutor(max_workers=1, thread_name_prefix="sws-relations") as pool:
+        rel_job = pool.submit(_timed, compute_relation_index, ids, geoms, hw)
+        cents = _centroids(geoms).tolist()
+        names = [names_of(d) for d in tags]
+        objects = prior_objects(ids, classes, subs, geoms, names, tags, alsos, cents)
+        timings["objects"] = time.perf_counter() - t4
+        t6 = time.perf_counter()
+        name_index = NameIndex.build(names, len(objects))
+        timings["names"] = time.perf_counter() - t6
+        relations, timings["relations"] = rel_job.result()
+    timings["objects+names+relations"] = time.perf_counter() - t4
 
     by_class: dict[str, int] = {}
     for c in classes:
