@@ -215,3 +215,16 @@ def test_odd_inputs_never_crash() -> None:
         assert parse_from_interpretation(it).target_class == it.target_class
         for a in it.anchors:
             assert a.phrase.strip(), t
+
+
+def test_a_misspelt_vehicle_with_a_cue_is_still_the_target() -> None:
+    it, _ = interpret("A silver cra parked next to Rose Cottage. There is a red van behind it.")
+    assert it.target_class == "vehicle" and it.attributes.get("colour") == "silver"
+    assert _rels(it) == {"Rose Cottage": "next_to"}
+
+
+def test_a_part_of_a_named_object_and_its_size_said_later() -> None:
+    it, _ = interpret("The middle part of The Old Mill House. It is a large block next to Elm "
+                      "Road.")
+    assert it.target_class == "building" and it.attributes.get("size") == "large"
+    assert _rels(it) == {"The Old Mill House": "inside", "Elm Road": "next_to"}

@@ -225,8 +225,10 @@ def parse_instruction(text: str) -> Parse:
         attrs = A.from_words(t.mods, vehicle=vehicle)
         attrs.merge(A.from_words(st.post_words, vehicle=vehicle, post=True))
         for m in st.copula:
-            if m.cls == t.cls or m.cls == "building" and t.cls == "building":
-                attrs.merge(A.from_words(m.mods, vehicle=vehicle))
+            said = A.from_words(m.mods, vehicle=vehicle)
+            if m.cls != t.cls:  # "It is a large block": its size, not another thing's colour
+                said.colours, said.colour_options = [], []
+            attrs.merge(said)
             if t.head in ("ground", "area") and m.cls not in (None, "vehicle", t.cls):
                 p.target_class, p.target_subtype = m.cls, m.subtype  # "this area is the footpath"
                 attrs.merge(A.from_words(m.mods, vehicle=vehicle))

@@ -17,6 +17,7 @@ from __future__ import annotations
 
 import re
 from dataclasses import dataclass, field
+from functools import lru_cache
 
 from worlds_flow.agents.reading import vocab as V
 from worlds_flow.agents.reading.tokens import Tok
@@ -27,6 +28,7 @@ _MOD_OK = {"very", "multi", "light", "dark", "bright", "big", "large", "small", 
            "colored", "coloured", "color", "colour", "first", "second", "third", "last",
            "final", "few", "lower", "upper", "roofed", "roof", "lane", "one", "two", "three",
            "both", "multiple", "several", "many", "lot", "little"}
+_LEX_VEHICLES = V.lexicon.vehicle_type_words()
 _CAP_PART_BREAK = {"side", "edge", "corner", "front", "back", "part", "section", "entrance",
                    "top", "bottom", "middle", "center", "centre", "half"}
 _NO_MENTION_BEFORE = {"empty", "free", "vacant"}  # "an empty lot": a free parking spot
@@ -56,6 +58,7 @@ class Mention:
         return self.kind == "name"
 
 
+@lru_cache(maxsize=4096)
 def object_word(low: str) -> tuple[str, str | None] | None:
     """(class, subtype) of a single object noun, vehicles first; plurals too."""
     low = low.rstrip("'")
@@ -65,7 +68,7 @@ def object_word(low: str) -> tuple[str, str | None] | None:
             continue
         if w in V._VEHICLES:
             return ("vehicle", V._VEHICLES[w])
-        lex = V.lexicon.vehicle_type_words().get(w)
+        lex = _LEX_VEHICLES.get(w)
         if lex is not None:
             return ("vehicle", lex)
         if w in V._PRIOR:
@@ -73,6 +76,7 @@ def object_word(low: str) -> tuple[str, str | None] | None:
     return None
 
 
+@lru_cache(maxsize=4096)
 def colour_of(low: str) -> str | None:
     """A colour word ("grey", "reddish", "bluish") -> its palette or family name."""
     if low in V.COLOUR_WORDS:
@@ -85,6 +89,7 @@ def colour_of(low: str) -> str | None:
     return None
 
 
+@lru_cache(maxsize=4096)
 def _is_modifier_word(low: str) -> bool:
     return (colour_of(low) is not None or low in V.SIZE_WORDS or low in V.SHAPE_WORDS
             or low in V.MATERIAL_WORDS or low in V.ROOF_SHAPE_WORDS or low in _MOD_OK
@@ -94,6 +99,7 @@ def _is_modifier_word(low: str) -> bool:
             or low.endswith("-colored") or low.endswith("-coloured") or low in V.LEVEL_WORDS)
 
 
+@lru_cache(maxsize=4096)
 def _known(low: str) -> bool:
     """A word of the reading's vocabulary (not a name word when lower-case)."""
     return (low in V.COMMON or low in V.DETERMINERS or object_word(low) is not None
@@ -101,6 +107,7 @@ def _known(low: str) -> bool:
             or low in V.DIRECTIONS)
 
 
+@lru_cache(maxsize=4096)
 def _name_head(low: str) -> tuple[str, str | None] | None:
     low = low.rstrip("'")
     return V.NAME_HEADS.get(low) or (V.NAME_HEADS.get(low[:-1]) if low.endswith("s") else None)

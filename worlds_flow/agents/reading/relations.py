@@ -137,10 +137,17 @@ def find_relations(toks: list[Tok], blocked: set[int]) -> list[RelOcc]:
     return out
 
 
+_BARE_BY_FIRST: dict[str, list[tuple[tuple[str, ...], str]]] = {}
+for _w, _r in BARE_SIDES:
+    _BARE_BY_FIRST.setdefault(_w[0], []).append((_w, _r))
+
+
 def bare_side_at(toks: list[Tok], i: int) -> tuple[int, str] | None:
     """(end, relation) of a bare side phrase at i ("to the left", "on the side")."""
     best = None
-    for words, rel in BARE_SIDES:
+    if i >= len(toks):
+        return None
+    for words, rel in _BARE_BY_FIRST.get(toks[i].low, ()):
         n = len(words)
         if tuple(t.low for t in toks[i:i + n]) == words:
             nxt = toks[i + n].low if i + n < len(toks) else "."

@@ -159,16 +159,40 @@ class Reader:
             if not cands and any(w in V.PART_NOUNS for w in lead) and "of" in lead:
                 named = [m for m in sp.mentions if m.kind == "name"]
                 if named and named[0].cls:
-                    self.s.target, self.s.target_sent = named[0], si
-                    self.s.anchors.append(Found(named[0], "inside"))
+                    whole = named[0]
+                    part = Mention(whole.start, whole.end, "generic", whole.phrase, whole.cls,
+                                   whole.subtype, "the", [], whole.head)
+                    self.s.target, self.s.target_sent = part, si
+                    self.s.anchors.append(Found(whole, "inside"))  # the part is inside the whole
                     return
             if not cands:
                 # a generic after "of" at the start: "A row of storage units"
                 cands = [m for m in sp.mentions if m.kind == "generic" and m.start >= start
                          and sp.toks[m.start - 1].low == "of" and m.start <= 4] if sp.toks else []
+            if not cands and si == 0:
+                typo = self._vehicle_by_cue(sp)
+                if typo is not None:
+                    cands = [typo]
             if cands:
                 self.s.target, self.s.target_sent = cands[0], si
                 return
+
+    def _vehicle_by_cue(self, sp: SentenceParse) -> Mention | None:
+        """"A black cat parked with ...": a colour and an unknown noun in a sentence that says
+        "parked" / "driving" is a (misspelt) vehicle, not a reason to look elsewhere."""
+        low = [t.low for t in sp.toks]
+        if not any(w in ("parked", "driving", "headlights", "windshield") for w in low):
+            return None
+        from worlds_flow.agents.reading.mentions import colour_of, object_word
+
+        for k in range(1, min(len(low), 6)):
+            if colour_of(low[k - 1]) is not None and object_word(low[k]) is None and \
+                    low[k] not in V.COMMON and not sp.toks[k].punct:
+                m = Mention(k - 1, k + 1, "generic", f"{sp.toks[k - 1].text} {sp.toks[k].text}",
+                            "vehicle", None, None, [low[k - 1]], low[k])
+                sp.mentions = sorted([*sp.mentions, m], key=lambda x: x.start)
+                return m
+        return None
 
     # ------------------------------------------------------------------ helpers -----------------
     def target_ref(self, m: Mention | None) -> bool:
