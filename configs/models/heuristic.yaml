@@ -1,6 +1,7 @@
 # The embedded default: deterministic, offline agents (lexicon/rule Reasoners, perception-based
 # Examiner, weighted-verdict Judge). Fields are worlds_flow.agents.base.AgentsConfig.
 backend: heuristic
+interpreter: heuristic   # heuristic | llm (the llm backend's Interpret step; needs model, base_url)
 examiner: true          # false = the no-Examiner ablation
 max_candidates: 8
 max_requests: 12

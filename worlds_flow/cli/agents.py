@@ -98,7 +98,20 @@ def _print_interp(interp) -> None:
         typer.echo("attributes: " + ", ".join(f"{k}={v}" for k, v in interp.attributes.items()))
     for a in interp.anchors:
         ids = f" -> {', '.join(a.object_ids)}" if a.object_ids else ""
-        typer.echo(f"anchor: {a.relation or '?'} {a.phrase!r}{ids}")
+        kind = "name" if a.named else (a.cls or "?")
+        second = f" and {a.second.phrase!r}" if a.second is not None else ""
+        typer.echo(f"anchor: {a.relation or '?'} {a.phrase!r}{second} [{kind}]{ids}")
+    if interp.superlative is not None:
+        s = interp.superlative
+        ref = f" {interp.anchors[s.anchor].phrase!r}" if s.anchor is not None and \
+            s.anchor < len(interp.anchors) else ""
+        typer.echo(f"superlative: {s.kind}{ref}")
+    for o in interp.ordinals:
+        typer.echo(f"ordinal: {o.n} {o.unit or ''} from {o.side or '?'}"
+                   + (f" of {interp.anchors[o.anchor].phrase!r}" if o.anchor is not None
+                      and o.anchor < len(interp.anchors) else ""))
+    if interp.count > 1:
+        typer.echo(f"count: {interp.count}")
     if interp.readings:
         typer.echo(f"readings: {'; '.join(interp.readings)}")
     typer.echo(f"concepts: {', '.join(interp.concepts)}")
