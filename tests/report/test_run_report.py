@@ -80,6 +80,12 @@ def test_browser_no_console_errors_and_map_counts(page, run_report) -> None:
     assert page.find_elements(By.CSS_SELECTOR, "#map #truth")  # the demo mission names its target
     cards = page.find_elements(By.CSS_SELECTOR, "#stops .stop-card")
     assert len(cards) == len(info["observations"])
+    # one usage row per accounted role, one timeline row per checkpoint, one row per decision
+    usage = page.find_elements(By.CSS_SELECTOR, "#usage tbody tr")
+    assert len(usage) == len(run_report["result"].usage) > 0
+    assert len(page.find_elements(By.CSS_SELECTOR, "#timeline tbody tr")) >= len(info["history"])
+    judge_rows = page.find_elements(By.CSS_SELECTOR, "#judge table")[0]
+    assert len(judge_rows.find_elements(By.CSS_SELECTOR, "tbody tr")) == len(info["decisions"])
 
 
 def test_browser_click_stop_shows_its_image_and_verdicts(page, run_report) -> None:

@@ -379,11 +379,16 @@ if (st.length) {
 
 /* --- usage -------------------------------------------------------------------------------------- */
 const models = (D.metadata || {}).model_ids || {};
-const usage = Object.entries(D.usage || {});
+const usage = Object.entries(D.usage || {}).filter(([, u]) => u && typeof u === "object" && "requests" in u);
+/* every counter the accounting records, the usual ones first (new counters show up by themselves) */
+const firstCols = ["requests", "input_tokens", "output_tokens", "cached_tokens", "latency_s", "tool_calls", "invalid_replies"];
+const cols = [...firstCols.filter(c => usage.some(([, u]) => c in u)),
+  ...[...new Set(usage.flatMap(([, u]) => Object.keys(u)))].filter(c => !firstCols.includes(c) && usage.some(([, u]) => typeof u[c] !== "object"))];
 document.getElementById("usage").appendChild(usage.length ? table(
-  ["role", "model", "requests", "input tokens", "output tokens", "latency (s)", "tool calls", "invalid replies"],
+  ["role", "model", ...cols.map(c => c.replace(/_/g, " ").replace("latency s", "latency (s)"))],
   usage.map(([role, u]) => [role, models[role] || models[role.replace(/_.*/, "")] || (role === "total" ? "" : (D.metadata || {}).agents_backend || ""),
-    u.requests, u.input_tokens, u.output_tokens, fmt(u.latency_s, 3), u.tool_calls, u.invalid_replies]), [2, 3, 4, 5, 6, 7])
+    ...cols.map(c => typeof u[c] === "number" && !Number.isInteger(u[c]) ? fmt(u[c], 3) : fmt(u[c]))]),
+  cols.map((_, i) => i + 2))
   : h("p", {class: "hint"}, "no usage recorded (unfinished run)"));
 
 /* --- run ------------------------------------------------------------------------------------------ */
