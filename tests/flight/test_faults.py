@@ -8,8 +8,8 @@ import threading
 
 import pytest
 
-from tests.flight.relay import Relay
 from worlds_flow.flight.config import FlightSettings
+from worlds_flow.flight.relay import Relay
 from worlds_flow.geo import LocalFrame
 from worlds_flow.planning.export import (
     MAV_CMD_NAV_WAYPOINT,

@@ -82,7 +82,7 @@ def test_demo_mission_in_flight_commits_like_synthetic(sitl, synthetic) -> None:
     r, flight = fly(MISSION, connect=sitl.url, run_id="flown")
     _same_decisions(r, synthetic)
     run_dir = Path(r.run_dir)
-    assert (run_dir / "result.json").is_file() and (run_dir / "map.png").is_file()
+    assert (run_dir / "result.json").is_file() and (run_dir / "config.yaml").is_file()
     legs = [e for e in _trace(run_dir) if e["node"] == "flight"]
     assert [e["stop"] for e in legs] == list(range(r.stops))
     assert all(e["mode"] == "in-flight" and e["arrival_error_m"] <= 2.0 for e in legs)
@@ -149,3 +149,31 @@ def test_kill_9_mid_tour_then_resume_reconnects_and_finishes(sitl, synthetic, tm
     while time.monotonic() < deadline and _vehicle_state(sitl.url)["armed"]:
         time.sleep(0.5)
     assert not _vehicle_state(sitl.url)["armed"]
+
+
+def test_sigint_mid_tour_sends_the_vehicle_home_then_exits_130(sitl) -> None:
+    import signal
+
+    worlds = [sys.executable, "-m", "worlds_flow"]
+    p = subprocess.Popen([*worlds, "fly", MISSION, "--connect", sitl.url, "--run-id", "aborted"],
+                         stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    try:
+        assert p.stdout is not None
+        deadline = time.monotonic() + 180
+        for line in p.stdout:  # the first stop captured: the vehicle is up and flying on
+            if line.startswith("observe  stop 0") or time.monotonic() > deadline:
+                break
+        p.send_signal(signal.SIGINT)  # by its PID
+        rc = p.wait(timeout=240)
+    finally:
+        if p.poll() is None:
+            p.kill()
+    err = p.stderr.read() if p.stderr else ""
+    assert rc == 130, err[-2000:]
+    assert "sending the vehicle home" in err
+    runs = Path(os.environ["WORLDS_RUNS"])
+    flight = json.loads((runs / "aborted" / "flight.json").read_text())
+    assert flight["end"] == "RTL and disarmed"
+    assert flight["arrivals"] and flight["arrivals"][0]["stop"] == 0
+    assert not _vehicle_state(sitl.url)["armed"]
+    assert not (runs / "aborted" / "result.json").exists()  # interrupted, resumable

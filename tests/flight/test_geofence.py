@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+from pathlib import Path
+
 import pytest
 from worlds_flow.tools.mavlink.geofence import Geofence
 
@@ -84,3 +86,30 @@ def test_cli_fly_bad_speedup_and_sim_home_exit_2(capsys) -> None:
     assert "--speedup" in capsys.readouterr().err
     assert main(["sim", "ardupilot", "--home", "north pole"]) == 2
     assert "lat,lon" in capsys.readouterr().err
+
+
+def _sigint_caught() -> bool:
+    """Whether this process really catches SIGINT (the kernel's view, not Python's table)."""
+    line = next(ln for ln in Path("/proc/self/status").read_text().splitlines()
+                if ln.startswith("SigCgt"))
+    return bool(int(line.split()[1], 16) & (1 << (2 - 1)))
+
+
+def test_a_tour_solve_keeps_the_operators_sigint_handler() -> None:
+    """CP-SAT used to reset SIGINT to SIG_DFL after every solve, so Ctrl-C during a flight killed
+    the process instead of sending the vehicle home."""
+    import signal
+
+    import numpy as np
+
+    from worlds_flow.planning.cover import solve_cover
+
+    prev = signal.signal(signal.SIGINT, lambda *_: None)
+    try:
+        assert _sigint_caught()
+        covers = [np.array([0, 1]), np.array([1, 2]), np.array([2])]
+        res = solve_cover(covers, 3, np.array([50.0, 50.0, 50.0]))
+        assert len(res.chosen) == 2
+        assert _sigint_caught()
+    finally:
+        signal.signal(signal.SIGINT, prev)

@@ -113,8 +113,9 @@ class Vehicle:
 
     # --- the guard every wait runs ----------------------------------------------------------
     def guard(self) -> None:
-        if self._finishing:
-            return
+        if self._finishing:  # another thread is landing the vehicle: no new targets
+            raise FlightAborted("the vehicle is returning home", where="worlds fly",
+                                fix="wait for the landing")
         if self.abort_reason is not None:
             raise FlightAborted(f"flight aborted by the operator ({self.abort_reason})",
                                 where="worlds fly", fix="the vehicle was sent home (RTL/LAND); "

@@ -74,12 +74,15 @@ def resume_cmd(
     allow_config_change: Annotated[bool, typer.Option(
         "--allow-config-change",
         help="resume although runs/ID/config.yaml was edited (recorded in run.json)")] = False,
+    connect: Annotated[
+        str | None, typer.Option("--connect", help="vehicle URL now (a flown run)")
+    ] = None,
 ) -> None:
     """Continue an interrupted run from its last checkpoint (completed stages do not re-run)."""
     from worlds_flow.runner import resume
 
     r = resume(run_id, progress=None if json_out else _progress,
-               allow_config_change=allow_config_change)
+               allow_config_change=allow_config_change, connect=connect)
     _print_result(r, as_json=json_out)
 
 

@@ -20,7 +20,7 @@ def flight_guard(observer: Any) -> Iterator[None]:
         return
     on_signal = getattr(observer, "on_signal", None)
     installed: dict[int, Any] = {}
-    state = {"aborting": False}
+    state: dict[str, Any] = {"aborting": False, "signal": None}
 
     def handler(signum: int, _frame: Any) -> None:
         if state["aborting"]:
@@ -28,7 +28,8 @@ def flight_guard(observer: Any) -> Iterator[None]:
                   "own failsafe)", file=sys.stderr, flush=True)
             return
         state["aborting"] = True
-        print(f"worlds: {signal.Signals(signum).name}: sending the vehicle home, then exiting",
+        state["signal"] = signal.Signals(signum).name
+        print(f"worlds: {state['signal']}: sending the vehicle home, then exiting",
               file=sys.stderr, flush=True)
         if on_signal is None or not on_signal(signum):
             raise KeyboardInterrupt  # not inside a flight wait: stop the run here
@@ -41,11 +42,17 @@ def flight_guard(observer: Any) -> Iterator[None]:
         yield
     except BaseException as e:
         error = e
-        raise
+    state["aborting"] = True  # a signal now only says "landing in progress"
+    try:
+        summary = end(error) or {}
     finally:
-        state["aborting"] = True  # a signal now only says "landing in progress"
-        try:
-            end(error)
-        finally:
-            for sig, prev in installed.items():
-                signal.signal(sig, prev)
+        for sig, prev in installed.items():
+            signal.signal(sig, prev)
+    if isinstance(error, KeyboardInterrupt) and state["signal"]:
+        from worlds_flow.tools.mavlink.vehicle import FlightAborted
+
+        raise FlightAborted(f"flight aborted by the operator ({state['signal']}); vehicle: "
+                            f"{summary.get('end', 'not flying')}", where="worlds fly",
+                            fix="`worlds resume RUN_ID` continues the mission") from error
+    if error is not None:
+        raise error

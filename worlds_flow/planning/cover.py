@@ -102,6 +102,10 @@ def solve_cover(
     # One worker is deterministic; full LP relaxation (level 2) gives it the set-cover bound that
     # proves optimality in milliseconds (level 1 stalls for seconds on 100-object sets).
     solver.parameters.linearization_level = 2
+    # CP-SAT's own SIGINT catcher resets SIGINT to SIG_DFL when the solve ends, so a Ctrl-C
+    # after any tour killed the process outright instead of reaching the caller's handler (a
+    # flight's "send the vehicle home first"). The time limit bounds the solve anyway.
+    solver.parameters.catch_sigint_signal = False
     status = solver.solve(model)
     name = solver.status_name(status)
     ms = (time.perf_counter() - t0) * 1000.0

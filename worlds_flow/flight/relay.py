@@ -1,6 +1,7 @@
-"""A loopback MAVLink relay for fault tests: a TCP proxy between the actuator and SITL that
-forwards whole MAVLink frames, drops each with probability ``loss`` (seeded), and can withhold
-everything for a while (a link cut: the TCP connection stays up, nothing gets through)."""
+"""A loopback MAVLink relay for fault injection (the flight tests, `worlds bench fly`): a TCP
+proxy between the actuator and SITL that forwards whole MAVLink frames, drops each with
+probability ``loss`` (seeded), and can withhold everything for a while (a link cut: the TCP
+connection stays up, nothing gets through). Binds 127.0.0.1 only."""
 
 from __future__ import annotations
 
