@@ -56,6 +56,8 @@ def test_class_words_inside_names_stay_names() -> None:
     it, _ = interpret("A red car parked in the car park of the One Stop store")
     assert it.target_class == "vehicle"
     assert [(a.phrase, a.relation) for a in it.anchors] == [("One Stop store", "in_parking_of")]
+    it, _ = interpret("The van parked on Church Lane near Park Road")
+    assert _rels(it) == {"Church Lane": "along", "Park Road": "near"}
     it, _ = interpret("The small house behind Elm Football Ground")
     assert it.target_class == "building" and it.target_subtype == "house"
     assert _rels(it) == {"Elm Football Ground": "behind"}

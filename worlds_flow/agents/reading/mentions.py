@@ -186,7 +186,15 @@ class Chunker:
             # only vocabulary words: "Brown buildings", "The Avenue" (a capitalised head alone)
             caps_heads = [toks[k] for k in range(i, j) if toks[k].cap and
                           _name_head(toks[k].low)]
-            if not (caps_heads and toks[i].low == "the" and i > 0):
+            last = toks[j - 1]
+            all_caps = all(toks[k].cap for k in range(i, j))
+            road = last.low.rstrip("s") in V.ROAD_HEADS or last.low in V.ROAD_HEADS
+            titled = (j - i >= 2 and all_caps and last.cap and _name_head(last.low) is not None
+                      and (road or colour_of(toks[i].low) is None and toks[i].low not in
+                           V.SIZE_WORDS) and not (i == 0 or toks[i - 1].low in {".", "!", "?"})
+                      and object_word(last.low) is None or j - i >= 2 and all_caps and road)
+            # "Church Lane", "Park Road", "Green Street" are names; "Brown Buildings" is not
+            if not (caps_heads and toks[i].low == "the" and i > 0) and not titled:
                 return None
         # left extension over unknown lower-case words ("gonville Place Road")
         a = i

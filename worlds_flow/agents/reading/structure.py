@@ -13,101 +13,25 @@ relation.
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
-
 from worlds_flow.agents.reading import vocab as V
-from worlds_flow.agents.reading.mentions import Chunker, Mention
-from worlds_flow.agents.reading.relations import (
-    OrdOcc,
-    RelOcc,
-    bare_side_at,
-    find_ordinals,
-    find_relations,
+from worlds_flow.agents.reading.mentions import Mention
+from worlds_flow.agents.reading.relations import RelOcc, bare_side_at
+from worlds_flow.agents.reading.sentence import (
+    Found,
+    SentenceParse,
+    Structure,
+    mention_at,
+    mention_before,
+    norm_relation,
+    parse_sentence,
 )
 from worlds_flow.agents.reading.tokens import Tok
 
 _FRAME_START = {"if", "when", "while", "whilst"}
-_PARTICIPLES = {"parked", "located", "situated", "sitting", "standing", "found", "placed",
-                "is", "are", "was", "were", "that", "which", "directly", "right", "just", "also",
-                "pulled", "up", "straight", "ahead", "into", "being", "covered", "mostly",
-                "accessible"}
 _PART_REL = {"end": "at_end_of", "corner": "at_corner_of", "front": "in_front_of",
              "back": "behind", "rear": "behind", "top": "on_top_of", "roof": "on_top_of",
              "driveway": "next_to", "middle": "inside", "center": "inside", "centre": "inside",
              "intersection": "at_corner_of", "junction": "at_corner_of"}
-
-
-@dataclass
-class Found:
-    """An anchor as the structure found it (before de-duplication)."""
-
-    mention: Mention
-    relation: str
-    weak: bool = False  # from a view frame or a bare mention: loses to a stated relation
-    refine: bool = False  # "X, on its east side": a second relation to the same anchor
-    second: Mention | None = None
-    context: bool = False
-
-
-@dataclass
-class SentenceParse:
-    toks: list[Tok]
-    mentions: list[Mention]
-    relations: list[RelOcc]
-    ordinals: list[OrdOcc]
-
-
-@dataclass
-class Structure:
-    target: Mention | None = None
-    target_sent: int = -1
-    anchors: list[Found] = field(default_factory=list)
-    context: list[str] = field(default_factory=list)
-    superlative: tuple[str, Mention | None] | None = None
-    ordinals: list[tuple[OrdOcc, Mention | None]] = field(default_factory=list)
-    target_clauses: list[list[str]] = field(default_factory=list)  # words of clauses about it
-    copula: list[Mention] = field(default_factory=list)  # "it is a large block", "it's a red car"
-    post_words: list[str] = field(default_factory=list)  # what follows the target head
-    with_words: list[list[str]] = field(default_factory=list)  # "..., with a grey roof"
-    sentences: list[SentenceParse] = field(default_factory=list)
-
-
-def parse_sentence(text: str, toks: list[Tok]) -> SentenceParse:
-    blocked = {i for i, t in enumerate(toks) if t.cap and i > 0
-               and toks[i - 1].low not in {".", "!", "?"} and t.low not in ("in", "on", "at")}
-    rels = find_relations(toks, blocked)
-    starts = {r.start for r in rels if r.relation not in ("with", "for", "from")}
-    mentions = Chunker(text, toks, lambda k: k in starts).mentions()
-    inside = set()
-    for m in mentions:
-        inside.update(range(m.start, m.end))
-    rels = [r for r in rels if r.start not in inside]
-    return SentenceParse(toks, mentions, rels, find_ordinals(toks))
-
-
-def _mention_at(sp: SentenceParse, k: int) -> Mention | None:
-    """The mention starting at token k (a lower-case article before a name is skipped), seen
-    through "the road named X" to the name."""
-    m = next((m for m in sp.mentions if m.start == k), None)
-    if m is None and k < len(sp.toks) and sp.toks[k].low in ("the", "a", "an"):
-        m = next((x for x in sp.mentions if x.start == k + 1 and x.kind == "name"), None)
-    if m is not None and m.kind == "generic" and m.end + 1 < len(sp.toks) and \
-            sp.toks[m.end].low in ("named", "called"):
-        name = next((x for x in sp.mentions if x.start in (m.end + 1, m.end + 2)
-                     and x.kind == "name"), None)
-        if name is not None:
-            if name.cls is None or name.cls == "building" and m.cls != "building":
-                name.cls, name.subtype = m.cls, m.subtype
-            return name
-    return m
-
-
-def _mention_before(sp: SentenceParse, k: int) -> Mention | None:
-    """The mention ending right before token k, skipping participles ("a black car parked")."""
-    j = k
-    while j > 0 and sp.toks[j - 1].low in _PARTICIPLES:
-        j -= 1
-    return next((m for m in reversed(sp.mentions) if m.end == j), None)
 
 
 class Reader:
@@ -142,7 +66,7 @@ class Reader:
                 objs.add(m.start)
         for k, t in enumerate(sp.toks):
             if t.low in ("named", "called", "as", "than"):
-                m = _mention_at(sp, k + 1)
+                m = mention_at(sp, k + 1)
                 if m:
                     objs.add(m.start)
         return objs
@@ -216,7 +140,7 @@ class Reader:
         """The object mention of a relation phrase, through part / row chains ("at the end of
         X", "in the 3rd row from the west of the parking lot", "the parking lot of X")."""
         k = r.end
-        m = _mention_at(sp, k)
+        m = mention_at(sp, k)
         if m is not None:
             return m
         toks = sp.toks
@@ -224,7 +148,7 @@ class Reader:
         while j < len(toks) and j - k < 9 and not toks[j].punct:
             w = toks[j].low
             if w in ("of", "for") and j > k:
-                return _mention_at(sp, j + 1)
+                return mention_at(sp, j + 1)
             if (w in V.DETERMINERS or w in V.PART_NOUNS or w in V.UNIT_WORDS
                     or w in V.ORDINAL_WORDS or w in V.SIDE_WORDS or w in V.EXTREME_WORDS
                     or w in V.FEATURE_NOUNS or w in V.NUMBER_WORDS
@@ -269,7 +193,7 @@ class Reader:
         toks = sp.toks
         for j in range(m.end, min(len(toks), m.end + 12)):
             if toks[j].low == "and":
-                b = _mention_at(sp, j + 1)
+                b = mention_at(sp, j + 1)
                 return b if b is not None and b.kind != "pronoun" else None
             if toks[j].low in (";", ".", "that", "which") or any(
                     r.start == j and r.relation not in ("with",) for r in sp.relations):
@@ -293,7 +217,7 @@ class Reader:
         k = 0
         if toks[0].low == "there" and len(toks) > 1 and toks[1].low in ("is", "are", "'s"):
             k = 2
-        m = _mention_at(sp, k)
+        m = mention_at(sp, k)
         if m is None and k == 0 and toks[0].low in ("it's", "its"):
             return "target", None
         if m is None:
@@ -351,10 +275,10 @@ class Reader:
             rest = [t.low for t in sp.toks]
             k = next((j for j in range(r.end, len(rest)) if rest[j] in ("is", "are")), None)
             if obj is not None and self.target_ref(obj) and k is not None:
-                x = _mention_at(sp, k + 1)
+                x = mention_at(sp, k + 1)
                 if x is not None and not self.target_ref(x):
                     rel = V.INVERSE.get(self._part_relation(sp, r, obj), r.relation)
-                    self._add(Found(x, _norm_relation(rel, x, self.s.target)))
+                    self._add(Found(x, norm_relation(rel, x, self.s.target)))
             return
         if kind == "other":
             for r in sp.relations:
@@ -363,7 +287,7 @@ class Reader:
                     rel = V.INVERSE.get(self._part_relation(sp, r, obj),
                                         self._part_relation(sp, r, obj))
                     named = self._copula_name(sp, obj)
-                    self._add(Found(named or subj, _norm_relation(rel, named or subj,
+                    self._add(Found(named or subj, norm_relation(rel, named or subj,
                                                                   self.s.target)))
                     break
             self._bare_sides(sp, set())
@@ -388,7 +312,7 @@ class Reader:
                 if frame_obj is not None and obj.kind == "pronoun" and obj.head == "it":
                     self._add(Found(frame_obj, self._part_relation(sp, r, obj)))
                     continue
-                prev = _mention_before(sp, r.start)
+                prev = mention_before(sp, r.start)
                 held = next((g for g in self.s.anchors if g.mention is prev
                              or g.second is prev), None)
                 if held is not None and (held.second is prev or held.relation not in (
@@ -399,7 +323,7 @@ class Reader:
                     rel = V.INVERSE.get(rel, rel)
                     named = self._copula_name(sp, obj) if prev.kind == "generic" else None
                     x = named or prev
-                    self._add(Found(x, _norm_relation(rel, x, self.s.target)), replace=True)
+                    self._add(Found(x, norm_relation(rel, x, self.s.target)), replace=True)
                     used.add(prev.start)
                 continue
             if r.relation == "from" and obj.kind != "name":
@@ -408,7 +332,7 @@ class Reader:
                 used.add(obj.start)
                 continue
             rel = self._part_relation(sp, r, obj)
-            nxt_m = _mention_at(sp, obj.end)
+            nxt_m = mention_at(sp, obj.end)
             if obj.kind == "name" and nxt_m is not None and nxt_m.kind == "generic" and \
                     nxt_m.cls == "parking" and rel in ("inside", "on", "at", "near"):
                 self._add(Found(obj, "in_parking_of"))  # "in the Custody Suite parking lot"
@@ -417,20 +341,20 @@ class Reader:
             # "the parking lot of X" / "... for X": X's parking
             if obj.cls == "parking" and obj.kind == "generic":
                 nxt = sp.toks[obj.end].low if obj.end < len(sp.toks) else ""
-                owner = _mention_at(sp, obj.end + 1) if nxt in ("of", "for") else None
+                owner = mention_at(sp, obj.end + 1) if nxt in ("of", "for") else None
                 if owner is not None and owner.cls != "parking" and not owner.vehicle:
                     self._add(Found(owner, "in_parking_of"))
                     used.update({obj.start, owner.start})
                     continue
             if rel == "across_from" and obj.end + 1 < len(sp.toks) and \
                     sp.toks[obj.end].low == "from":
-                y = _mention_at(sp, obj.end + 1)
+                y = mention_at(sp, obj.end + 1)
                 if y is not None:
                     self._add(Found(y, "across_from", second=obj))
                     used.update({obj.start, y.start})
                     continue
             second = self._second(sp, obj) if rel in ("between", "at_corner_of") else None
-            f = Found(obj, _norm_relation(rel, obj, self.s.target), weak=self._in_frame(
+            f = Found(obj, norm_relation(rel, obj, self.s.target), weak=self._in_frame(
                 sp, r.start), second=second)
             self._add(f)
             used.add(obj.start)
@@ -438,7 +362,7 @@ class Reader:
                 used.add(second.start)
             else:
                 for other in self._coordinated(sp, obj):  # "next to X and a tree"
-                    self._add(Found(other, _norm_relation(rel, other, self.s.target)))
+                    self._add(Found(other, norm_relation(rel, other, self.s.target)))
                     used.add(other.start)
         self._bare_sides(sp, used)
         # named mentions stated without a relation: "these cars are on X", "... as the X"
@@ -464,7 +388,7 @@ class Reader:
                 continue
             if sp.toks[k].low != "and":
                 break
-            b = _mention_at(sp, k + 1)
+            b = mention_at(sp, k + 1)
             if b is None or b.kind == "pronoun" or (b.end < len(sp.toks)
                                                     and sp.toks[b.end].low in ("is", "are")):
                 break
@@ -477,7 +401,7 @@ class Reader:
         toks = sp.toks
         for j in range(after.end, len(toks) - 1):
             if toks[j].low in ("is", "are"):
-                m = _mention_at(sp, j + 1)
+                m = mention_at(sp, j + 1)
                 return m if m is not None and m.kind == "name" else None
         return None
 
@@ -494,9 +418,9 @@ class Reader:
                             self.s.anchors[-1])
                 self._add(Found(last.mention, hit[1], refine=True))
                 continue
-            if any(f.mention is _mention_before(sp, k) for f in self.s.anchors):
+            if any(f.mention is mention_before(sp, k) for f in self.s.anchors):
                 continue  # "next to X on the left side": qualifies the stated relation
-            prev = _mention_before(sp, k)
+            prev = mention_before(sp, k)
             if prev is None or self.target_ref(prev) or prev.start in used or prev.kind == \
                     "pronoun":
                 continue
@@ -520,7 +444,7 @@ class Reader:
     def ordinals(self) -> None:
         for sp in self.sp:
             for o in sp.ordinals:
-                anchor = _mention_at(sp, o.anchor_tok) if o.anchor_tok is not None else None
+                anchor = mention_at(sp, o.anchor_tok) if o.anchor_tok is not None else None
                 if anchor is None and o.anchor_tok is not None:
                     anchor = next((m for m in sp.mentions if m.start >= o.anchor_tok), None)
                 self.s.ordinals.append((o, anchor))
@@ -541,7 +465,7 @@ class Reader:
             if kind == "target" and si > self.s.target_sent:
                 for j, tk in enumerate(sp.toks):
                     if tk.low in ("is", "'s", "it's", "are") and j + 1 < len(sp.toks):
-                        m = _mention_at(sp, j + 1)
+                        m = mention_at(sp, j + 1)
                         if m is not None and m.kind == "generic" and not m.vehicle or (
                                 m is not None and m.vehicle and t is not None and t.vehicle):
                             self.s.copula.append(m)
@@ -549,7 +473,7 @@ class Reader:
                 # apposition: "this is a car in that row, a black car, parked ..."
                 for j, tk in enumerate(sp.toks):
                     if tk.low in (",", "'s", "it's") and j + 1 < len(sp.toks) and j > t.end:
-                        m = _mention_at(sp, j + 1)
+                        m = mention_at(sp, j + 1)
                         if m is not None and m.cls == t.cls and m.det in ("a", "an"):
                             self.s.copula.append(m)
         self._with_phrases()
@@ -566,7 +490,7 @@ class Reader:
         for k, tk in enumerate(toks):
             if tk.low not in ("with", "has", "having") or k < self.s.target.end:
                 continue
-            prev = _mention_before(sp, k)
+            prev = mention_before(sp, k)
             if prev is not None and not self.target_ref(prev) and prev.kind != "pronoun":
                 continue
             end = k + 1
@@ -574,24 +498,3 @@ class Reader:
                     r.start == end and r.relation not in ("with",) for r in sp.relations):
                 end += 1
             self.s.with_words.append([t.low for t in toks[k:end]])
-
-
-def _norm_relation(rel: str, m: Mention, target: Mention | None) -> str:
-    """Class-dependent readings of the weak prepositions (on / at / in / off / from)."""
-    cls = m.cls
-    vehicle_target = target is not None and target.vehicle
-    if cls == "road" and rel in ("on", "at", "inside", "along", "left_of", "right_of"):
-        return "along"
-    if rel == "on":
-        if cls == "parking":
-            return "inside"
-        if cls == "building" and vehicle_target:
-            return "on_top_of"
-        return "inside" if cls in ("grass", "park", "plaza") else "near"
-    if rel == "at":
-        return "inside" if cls in ("parking", "park", "plaza", "grass") else "near"
-    if rel == "along" and cls not in ("road", "waterway", "railway", "grass"):
-        return "near"
-    if rel in ("from", "for"):
-        return "near"
-    return rel

@@ -44,6 +44,8 @@ _PRIOR: dict[str, tuple[str, str | None]] = {
     "road": ("road", None), "street": ("road", None), "avenue": ("road", None),
     "bridge": ("road", None), "drive": ("road", "service"), "footpath": ("road", "footway"),
     "path": ("road", "footway"), "sidewalk": ("road", "footway"), "alley": ("road", "service"),
+    "footbridge": ("road", "footway"), "walkway": ("road", "footway"),
+    "cycleway": ("road", "cycleway"), "pavement": ("road", "footway"),
     "grass": ("grass", None), "lawn": ("grass", None), "meadow": ("grass", "meadow"),
     "ground": ("grass", None),
     "river": ("waterway", "river"), "canal": ("waterway", "canal"),

@@ -1,0 +1,109 @@
+"""One sentence as the structure sees it: its mentions, relation phrases and ordinals, the
+lookups between them, and the class-dependent reading of the weak prepositions."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+from worlds_flow.agents.reading.mentions import Chunker, Mention
+from worlds_flow.agents.reading.relations import OrdOcc, RelOcc, find_ordinals, find_relations
+from worlds_flow.agents.reading.tokens import Tok
+
+_PARTICIPLES = {"parked", "located", "situated", "sitting", "standing", "found", "placed",
+                "is", "are", "was", "were", "that", "which", "directly", "right", "just", "also",
+                "pulled", "up", "straight", "ahead", "into", "being", "covered", "mostly",
+                "accessible"}
+
+@dataclass
+class Found:
+    """An anchor as the structure found it (before de-duplication)."""
+
+    mention: Mention
+    relation: str
+    weak: bool = False  # from a view frame or a bare mention: loses to a stated relation
+    refine: bool = False  # "X, on its east side": a second relation to the same anchor
+    second: Mention | None = None
+    context: bool = False
+
+
+@dataclass
+class SentenceParse:
+    toks: list[Tok]
+    mentions: list[Mention]
+    relations: list[RelOcc]
+    ordinals: list[OrdOcc]
+
+
+@dataclass
+class Structure:
+    target: Mention | None = None
+    target_sent: int = -1
+    anchors: list[Found] = field(default_factory=list)
+    context: list[str] = field(default_factory=list)
+    superlative: tuple[str, Mention | None] | None = None
+    ordinals: list[tuple[OrdOcc, Mention | None]] = field(default_factory=list)
+    target_clauses: list[list[str]] = field(default_factory=list)  # words of clauses about it
+    copula: list[Mention] = field(default_factory=list)  # "it is a large block", "it's a red car"
+    post_words: list[str] = field(default_factory=list)  # what follows the target head
+    with_words: list[list[str]] = field(default_factory=list)  # "..., with a grey roof"
+    sentences: list[SentenceParse] = field(default_factory=list)
+
+
+def parse_sentence(text: str, toks: list[Tok]) -> SentenceParse:
+    blocked = {i for i, t in enumerate(toks) if t.cap and i > 0
+               and toks[i - 1].low not in {".", "!", "?"} and t.low not in ("in", "on", "at")}
+    rels = find_relations(toks, blocked)
+    starts = {r.start for r in rels if r.relation not in ("with", "for", "from")}
+    mentions = Chunker(text, toks, lambda k: k in starts).mentions()
+    inside = set()
+    for m in mentions:
+        inside.update(range(m.start, m.end))
+    rels = [r for r in rels if r.start not in inside]
+    return SentenceParse(toks, mentions, rels, find_ordinals(toks))
+
+
+def mention_at(sp: SentenceParse, k: int) -> Mention | None:
+    """The mention starting at token k (a lower-case article before a name is skipped), seen
+    through "the road named X" to the name."""
+    m = next((m for m in sp.mentions if m.start == k), None)
+    if m is None and k < len(sp.toks) and sp.toks[k].low in ("the", "a", "an"):
+        m = next((x for x in sp.mentions if x.start == k + 1 and x.kind == "name"), None)
+    if m is not None and m.kind == "generic" and m.end + 1 < len(sp.toks) and \
+            sp.toks[m.end].low in ("named", "called"):
+        name = next((x for x in sp.mentions if x.start in (m.end + 1, m.end + 2)
+                     and x.kind == "name"), None)
+        if name is not None:
+            if name.cls is None or name.cls == "building" and m.cls != "building":
+                name.cls, name.subtype = m.cls, m.subtype
+            return name
+    return m
+
+
+def mention_before(sp: SentenceParse, k: int) -> Mention | None:
+    """The mention ending right before token k, skipping participles ("a black car parked")."""
+    j = k
+    while j > 0 and sp.toks[j - 1].low in _PARTICIPLES:
+        j -= 1
+    return next((m for m in reversed(sp.mentions) if m.end == j), None)
+
+
+
+def norm_relation(rel: str, m: Mention, target: Mention | None) -> str:
+    """Class-dependent readings of the weak prepositions (on / at / in / off / from)."""
+    cls = m.cls
+    vehicle_target = target is not None and target.vehicle
+    if cls == "road" and rel in ("on", "at", "inside", "along", "left_of", "right_of"):
+        return "along"
+    if rel == "on":
+        if cls == "parking":
+            return "inside"
+        if cls == "building" and vehicle_target:
+            return "on_top_of"
+        return "inside" if cls in ("grass", "park", "plaza") else "near"
+    if rel == "at":
+        return "inside" if cls in ("parking", "park", "plaza", "grass") else "near"
+    if rel == "along" and cls not in ("road", "waterway", "railway", "grass"):
+        return "near"
+    if rel in ("from", "for"):
+        return "near"
+    return rel
