@@ -117,11 +117,18 @@ for (const r of M.runtime) {
   const p = svg("path", {d: r.d, class: "runtime"}, layers.runtime);
   clickable(p, r.id);
 }
-const requested = new Set();
-for (const r of reasoners) for (const q of r.requests) requested.add(q.object_id);
-for (const oid of requested) {
+/* requested objects: one outline each; its tooltip lists every Reasoner's question about it */
+const requested = new Map();
+for (const r of reasoners) for (const q of r.requests) {
+  if (!requested.has(q.object_id)) requested.set(q.object_id, []);
+  requested.get(q.object_id).push(`${q.request_id}: ${q.question}` + (r.retained ? "" : " (not retained: not toured)"));
+}
+for (const [oid, questions] of requested) {
   const s = M.shapes[oid];
-  if (s && s.d) clickable(svg("path", {d: s.d, class: "request"}, layers.requests), oid);
+  if (!s || !s.d) continue;
+  const p = svg("path", {d: s.d, class: "request", "data-oid": oid}, layers.requests);
+  hoverable(p, () => objectLabel(oid) + "\n" + questions.join("\n"));
+  p.addEventListener("click", ev => { if (!dragMoved) { ev.stopPropagation(); inspect(oid); } });
 }
 
 /* candidates: one marker per (Reasoner, candidate); markers of different Reasoners on the same
