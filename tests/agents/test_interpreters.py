@@ -64,3 +64,21 @@ def test_llm_anchor_phrases_get_name_and_class() -> None:
     it = interpretation_from_llm(Out())
     assert [(a.phrase, a.named, a.cls, a.relation) for a in it.anchors] == [
         ("Old Mill", True, None, "behind"), ("parking lot", False, "parking", "near")]
+
+
+def test_bench_scores_an_llm_reader_against_gold() -> None:
+    pytest.importorskip("langchain_core", reason="the llm extra is not installed")
+    from worlds_flow.bench import interpret as bi
+
+    from .scripted import ScriptedChatModel, final
+
+    reply = {"target": "car", "target_class": "vehicle", "attributes": {"colour": "red"},
+             "anchors": [{"phrase": "Elm Road", "relation": "along"}], "in_prior": False}
+    model = ScriptedChatModel(steps=[final(reply), final(reply)])
+    read = bi.llm_reader(AgentsConfig(interpreter="llm", model="scripted"), "probe",
+                         chat_model_obj=model)
+    gold = {"index": 0, "target": {"class": "vehicle"}, "attributes": {"colour": "red"},
+            "anchors": [{"phrase": "Elm Road", "named": True, "class": "road",
+                         "relation": "along"}], "superlative": None, "ordinals": []}
+    scores, crashes = bi.score_reader(read, ["A red car on Elm Road"], [gold])
+    assert crashes == 0 and scores[0].whole, scores[0].errors

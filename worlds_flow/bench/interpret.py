@@ -336,3 +336,20 @@ def heuristic_reading(text: str) -> Interpretation:
             a.model_copy(update={"named": pa.named, "cls": pa.head_class})
             for a, pa in zip(interp.anchors, p.anchors, strict=True))})
     return interp
+
+
+def llm_reader(cfg: Any, probe: str, *, chat_model_obj: Any = None) -> Reader:
+    """The llm backend's Interpret step as a reader (on the demo map's graph, which the step only
+    uses to check ids). One probe call first, so an unreachable server is one clear error rather
+    than 106 slow failures."""
+    from worlds_flow.agents.interpreters import LLMInterpreter
+    from worlds_flow.sws import StructuredWorldState, load_prior
+
+    sws = StructuredWorldState(load_prior("demo"))
+    llm = LLMInterpreter(cfg, chat_model_obj=chat_model_obj)
+    llm.interpret(probe, sws, reasoner_id="bench", seed=0)  # raises WorldsError when it cannot
+
+    def read(text: str) -> Interpretation:
+        return llm.interpret(text, sws, reasoner_id="bench", seed=0)[0]
+
+    return read

@@ -159,6 +159,9 @@ def bench_interpret_cmd(
         "tests/fixtures/citynav_gold/gold_dev.json, when --file is the default)")] = None,
     failures_out: Annotated[int, typer.Option(
         "--show-failures", min=0, help="print this many wrong readings with their errors")] = 0,
+    agents_yaml: Annotated[str | None, typer.Option(
+        "--agents", help="also score the llm backend's Interpret step configured here "
+        "(configs/models/*.yaml with backend: llm or interpreter: llm)")] = None,
     as_json: JsonOpt = False,
 ) -> None:
     """Field-level accuracy of the heuristic Interpret against hand-made gold readings of real
@@ -191,8 +194,11 @@ def bench_interpret_cmd(
     wrong: list[str] = []
     if gold_path is not None:
         readings = bi.load_gold(gold_path, texts)
-        for name, reader in (("heuristic", bi.heuristic_reading),
-                             ("keyword_baseline", bi.keyword_reading)):
+        readers: list[tuple[str, Any]] = [("heuristic", bi.heuristic_reading),
+                                          ("keyword_baseline", bi.keyword_reading)]
+        if agents_yaml is not None:
+            readers.append(("llm", bi.llm_reader(_agents_cfg(agents_yaml), texts[0])))
+        for name, reader in readers:
             sc, n_crash = bi.score_reader(reader, texts, readings)
             scored[name] = {**bi.summarise(sc), "crashes": n_crash,
                             "failure_classes": bi.failure_classes(sc)}
@@ -281,12 +287,16 @@ def _print_scores(scored: dict[str, Any], n_parsed: int, base: int, n: int) -> N
         return "   -" if v is None else f"{100 * v:5.1f} %"
 
     typer.echo(f"\nagainst the gold readings ({n} descriptions):")
-    typer.echo(f"  {'field':<24} {'heuristic':>10} {'keyword':>10}")
+    llm = scored.get("llm")
+    typer.echo(f"  {'field':<24} {'heuristic':>10} {'keyword':>10}" + (
+        f" {'llm':>10}" if llm else ""))
     h, k = scored["heuristic"], scored["keyword_baseline"]
     for label, key in _SCORE_ROWS:
-        typer.echo(f"  {label:<24} {pct(h[key]):>10} {pct(k[key]):>10}")
+        typer.echo(f"  {label:<24} {pct(h[key]):>10} {pct(k[key]):>10}" + (
+            f" {pct(llm[key]):>10}" if llm else ""))
     typer.echo(f"  {'old strict-parse counter':<24} {pct(n_parsed / max(1, n)):>10} "
                f"{pct(base / max(1, n)):>10}")
-    typer.echo(f"  crashes: heuristic {h['crashes']}, keyword {k['crashes']}")
+    typer.echo(f"  crashes: heuristic {h['crashes']}, keyword {k['crashes']}"
+               + (f", llm {llm['crashes']}" if llm else ""))
     typer.echo("  heuristic failure classes (readings): " + ", ".join(
         f"{c} {v}" for c, v in h["failure_classes"].items()))
