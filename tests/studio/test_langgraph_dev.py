@@ -130,6 +130,11 @@ def test_stream_a_demo_mission_and_read_the_final_state(server) -> None:
         client = get_client(url=server["url"])
         assistants = await client.assistants.search(graph_id="worlds")
         assert assistants, "langgraph.json's graph 'worlds' is not served"
+        # what Studio's context form shows: the StudioContext fields, all optional
+        schemas = await client.assistants.get_schemas(assistants[0]["assistant_id"])
+        ctx = schemas["context_schema"]
+        assert set(ctx["properties"]) == {"mission", "instruction", "overrides"}
+        assert not ctx.get("required")
         thread = await client.threads.create()
         nodes: list[str] = []
         async for ev in client.runs.stream(
