@@ -44,7 +44,8 @@ def decode(blob: bytes, magic: bytes) -> dict[str, Any]:
     if not blob.startswith(magic):
         raise BadDataFile(f"not a {magic.strip().decode(errors='replace')} file")
     try:
-        d = ormsgpack.unpackb(blob[len(magic) :])  # no ext_hook: extension types are refused
+        # no ext_hook: extension types are refused; a memoryview skips copying the payload
+        d = ormsgpack.unpackb(memoryview(blob)[len(magic) :])
     except (ValueError, TypeError) as e:
         raise BadDataFile(f"undecodable ({e})") from e
     if not isinstance(d, dict):

@@ -1,6 +1,7 @@
 """`worlds bench sws`: how fast the SWS prior is built, loaded and queried, against baselines.
 
-Per map (default london_city, monaco, vancouver from ../shared; absent ones are skipped):
+Per map (default: every map in ../shared/data/osm, else london_city, monaco, vancouver; absent
+ones are skipped):
 
 - cold build (parse + classify + clip + project + relations + name index, no cache), each run in
   a fresh subprocess so peak RSS (``VmHWM``) is per map; median of ``runs`` (default 5);
@@ -49,6 +50,17 @@ OSMNX_TAGS = (
     "railway",
     "waterway",
 )
+
+
+def _shared_maps() -> list[str]:
+    """Every map in ../shared/data/osm (the issue-14 targets are per map), else the defaults."""
+    d = paths.shared_dir()
+    found = (
+        sorted(p.name.removesuffix(".osm.pbf") for p in (d / "data" / "osm").glob("*.osm.pbf"))
+        if d
+        else []
+    )
+    return found or list(DEFAULT_MAPS)
 
 
 def _median(xs: list[float]) -> float:
@@ -418,7 +430,7 @@ def run_bench(
     from worlds_flow.errors import MapError
 
     chosen: list[Path] = []
-    for m in maps or list(DEFAULT_MAPS):
+    for m in maps or _shared_maps():
         p = paths.resolve_map(m)
         if not p.is_file():
             if maps:

@@ -241,7 +241,7 @@ def export_cmd(
 @bench_app.command("sws")
 def bench_sws_cmd(
     maps: Annotated[
-        list[str] | None, typer.Argument(help="maps (default london_city monaco vancouver)")
+        list[str] | None, typer.Argument(help="maps (default: every ../shared map)")
     ] = None,
     runs: Annotated[
         int | None,
