@@ -154,6 +154,7 @@ reasoners.forEach((r, k) => {
 const observedByRef = {};
 for (const s of D.stops) observedByRef[s.ref] = s;
 let stopNumber = 0;
+const markerAt = [];
 for (const t of D.tours || []) {
   const pts = [[t.start.x, t.start.y], ...t.stops.map(s => [s.view.x, s.view.y])];
   if (t.stops.length)
@@ -164,8 +165,14 @@ for (const t of D.tours || []) {
     const obs = observedByRef[v.view_id];
     const g = svg("g", {class: "stop pass-" + t.pass_index + (obs ? "" : " planned"), "data-stop": stopNumber,
       "data-ref": v.view_id}, layers.stops);
-    svg("circle", {cx: v.x, cy: -v.y, r: 2.2 * unit}, g);
-    const tx = svg("text", {x: v.x, y: -v.y, "font-size": 2.4 * unit}, g);
+    /* a stop where an earlier one stands (an extension revisiting a view) moves aside, with a
+       leader line to its true position */
+    let [mx, my] = [v.x, v.y];
+    while (markerAt.some(([ax, ay]) => Math.hypot(ax - mx, ay - my) < 4.4 * unit)) mx += 4.6 * unit;
+    markerAt.push([mx, my]);
+    if (mx !== v.x) svg("line", {x1: v.x, y1: -v.y, x2: mx, y2: -my, class: "leader"}, g);
+    svg("circle", {cx: mx, cy: -my, r: 2.2 * unit}, g);
+    const tx = svg("text", {x: mx, y: -my, "font-size": 2.4 * unit}, g);
     tx.textContent = String(stopNumber);
     const n = stopNumber;
     hoverable(g, () => `stop ${n} (pass ${t.pass_index}, ${s.origin}) at (${fmt(v.x, 1)}, ${fmt(v.y, 1)}), ` +
