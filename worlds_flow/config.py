@@ -49,6 +49,7 @@ def _check_seed(v: int) -> int:
     return v
 
 
+MAX_START_DISTANCE_M = 5000.0  # start pose to the map's area: farther is a wrong map or a typo
 MAX_ALTITUDE_M = 1000.0  # above ground; a small UAS flies far lower (the contract caps views)
 
 

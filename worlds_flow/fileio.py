@@ -36,6 +36,24 @@ def dumps_json(obj: Any, **kw: Any) -> str:
     return json.dumps(finite(obj), allow_nan=False, **kw)
 
 
+def check_output_path(path: str | Path, *, where: str) -> Path:
+    """A file path a user named for output: its folder must exist and be writable (a typo in a
+    folder name is refused, not created), and it must not be a folder itself."""
+    from worlds_flow.errors import ConfigError
+
+    p = Path(path)
+    parent = p.parent if str(p.parent) else Path(".")
+    if p.is_dir():
+        raise ConfigError(f"{p} is a folder", where=where, fix="name a file inside it")
+    if not parent.is_dir():
+        raise ConfigError(f"folder {parent} does not exist", where=where,
+                          fix=f"create it first (mkdir -p {parent}) or pick another path")
+    if not os.access(parent, os.W_OK):
+        raise ConfigError(f"folder {parent} is not writable", where=where,
+                          fix="pick a folder you can write to")
+    return p
+
+
 def atomic_write_bytes(path: str | Path, data: bytes) -> Path:
     p = Path(path)
     p.parent.mkdir(parents=True, exist_ok=True)

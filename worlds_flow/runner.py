@@ -125,11 +125,29 @@ def scene_of(cfg: MissionConfig, prior: Any):
 
 
 def start_pose(cfg: MissionConfig, prior: Any) -> Pose:
+    """The start in the map's frame; refused when not finite or farther than
+    MAX_START_DISTANCE_M from the map's area (Sydney on the Helsinki map)."""
+    from worlds_flow.config import MAX_START_DISTANCE_M
+    from worlds_flow.sim.observers import map_extent
+
     s = cfg.mission.start
     if s.x is not None and s.y is not None:
-        return Pose(x=s.x, y=s.y, z=s.z, yaw_deg=s.yaw_deg)
-    x, y = prior.frame.to_local(s.lon, s.lat)
-    return Pose(x=round(float(x), 3), y=round(float(y), 3), z=s.z, yaw_deg=s.yaw_deg)
+        x, y = float(s.x), float(s.y)
+    else:
+        lx, ly = prior.frame.to_local(s.lon, s.lat)
+        x, y = round(float(lx), 3), round(float(ly), 3)
+    x0, y0, x1, y1 = map_extent(prior)
+    off = math.hypot(max(x0 - x, 0.0, x - x1), max(y0 - y, 0.0, y - y1))
+    if not (math.isfinite(x) and math.isfinite(y)) or off > MAX_START_DISTANCE_M:
+        where = f"lat {s.lat}, lon {s.lon}" if s.lat is not None else f"x {s.x}, y {s.y}"
+        raise ConfigError(
+            f"the start ({where}) is {off / 1000:.1f} km outside the map's area "
+            f"({cfg.mission.map}); the limit is {MAX_START_DISTANCE_M / 1000:g} km",
+            where="mission.start",
+            fix="check the start coordinates (lat/lon order?) and that mission.map is the map of "
+            "that place",
+        )
+    return Pose(x=x, y=y, z=s.z, yaw_deg=s.yaw_deg)
 
 
 def target_xy(cfg: MissionConfig, prior: Any, scene: Any = None) -> tuple[float, float] | None:

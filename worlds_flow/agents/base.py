@@ -11,6 +11,7 @@ error handed back to the agent (a tool message in the `llm` backend), never stor
 from __future__ import annotations
 
 import functools
+import re
 import threading
 import time
 from collections.abc import Callable, Iterator, Sequence
@@ -20,7 +21,7 @@ from pathlib import Path
 from typing import TYPE_CHECKING, Any, Literal, Protocol, TypeVar, runtime_checkable
 
 import numpy as np
-from pydantic import BaseModel, ConfigDict, Field
+from pydantic import BaseModel, ConfigDict, Field, field_validator
 
 from worlds_flow.errors import AgentError, ConfigError, UnknownIdError
 from worlds_flow.records import (
@@ -39,6 +40,9 @@ if TYPE_CHECKING:
 # --------------------------------------------------------------------------------------------
 # Configuration
 # --------------------------------------------------------------------------------------------
+_API_KEY_VAR = re.compile(r"[A-Z][A-Z0-9_]*_API_KEY")
+
+
 class AgentsConfig(BaseModel):
     """Which backend plays the roles, and the knobs both backends share.
 
@@ -108,6 +112,18 @@ class AgentsConfig(BaseModel):
         if isinstance(self.fallback, str):
             return self.fallback
         return self.fallback.get(role, "none")  # type: ignore[call-overload]
+
+    @field_validator("api_key_env")
+    @classmethod
+    def _key_variable(cls, v: str) -> str:
+        """Only a variable named like an API key may be read and sent to base_url: a mission
+        file must not be able to ship $AWS_SECRET_ACCESS_KEY or $HOME to an arbitrary server."""
+        if not _API_KEY_VAR.fullmatch(v):
+            raise ValueError(
+                f"{v!r} does not look like an API-key variable (an upper-case name ending in "
+                "_API_KEY, e.g. OPENAI_API_KEY)"
+            )
+        return v
 
 
 def load_agents_config(path: str | Path) -> AgentsConfig:

@@ -59,11 +59,16 @@ def run_cmd(
     quiet: Annotated[bool, typer.Option("--quiet", "-q", help="no progress lines")] = False,
 ) -> None:
     """Run a mission: reason, retain, tour, observe/examine/update per stop, judge, finalize."""
+    from worlds_flow.config import load_config
+    from worlds_flow.runfolder import check_run_id
+
+    # Validate before importing the flow (LangGraph, OR-Tools): a bad file is refused at once.
+    cfg = load_config(config, set_)
+    if run_id is not None:
+        check_run_id(run_id)
     from worlds_flow.runner import run_mission
 
-    r = run_mission(
-        config, run_id, overrides=set_, progress=None if (quiet or json_out) else _progress
-    )
+    r = run_mission(cfg, run_id, progress=None if (quiet or json_out) else _progress)
     _print_result(r, as_json=json_out)
 
 

@@ -13,6 +13,7 @@ from __future__ import annotations
 
 import dataclasses
 import json
+import math
 import sys
 from pathlib import Path
 from typing import Annotated
@@ -52,9 +53,15 @@ def scene_make(
         "--density", help="generator knob KEY=VALUE (repeatable)")] = None,
 ) -> None:
     """Generate the seeded truth layer of a map and save it as GeoJSON."""
+    from worlds_flow.config import MAX_SEED
+    from worlds_flow.fileio import check_output_path
     from worlds_flow.sim.scene import generate_scene
     from worlds_flow.sws import load_prior, parse_bbox
 
+    if not 0 <= seed <= MAX_SEED:
+        raise ConfigError(f"seed {seed} is out of range", where="--seed",
+                          fix=f"use an integer in [0, {MAX_SEED}]")
+    check_output_path(out, where="OUT")
     box = parse_bbox(bbox, where="--bbox")
     prior = load_prior(map_spec, box)
     scene = generate_scene(prior, seed, **_parse_density(density or []))
@@ -72,6 +79,12 @@ def _parse_at(at: str) -> tuple[float, float, float]:
     except ValueError:
         raise ConfigError(f"bad view {at!r}", where="--at",
                           fix="write x,y,alt in local metres, e.g. --at 120,-40,60") from None
+    if not all(math.isfinite(v) for v in (x, y, alt)):
+        raise ConfigError(f"view {at!r} has a non-finite number", where="--at",
+                          fix="write finite x,y,alt in local metres, e.g. --at 120,-40,60")
+    if alt <= 0:
+        raise ConfigError(f"view altitude {alt:g} m is not above ground", where="--at",
+                          fix="alt is the height above ground in metres (> 0), e.g. 60")
     return x, y, alt
 
 
@@ -101,11 +114,13 @@ def observe_cmd(
     """Render (or crop) one north-up view; writes OUT and OUT.json (the observation record)."""
     import tempfile
 
+    from worlds_flow.fileio import check_output_path
     from worlds_flow.planning.contract import Contract
     from worlds_flow.records import View
     from worlds_flow.sim.observers import GeoTiffObserver, SyntheticObserver
 
     x, y, alt = _parse_at(at)
+    check_output_path(out, where="OUT")
     fmt = "jpeg" if out.suffix.lower() in (".jpg", ".jpeg") else "png"
     scene, prior = _scene_and_prior(scene_path, map_spec)
     contract = Contract().with_frame(prior.frame)
@@ -139,6 +154,7 @@ def segment_cmd(
     import cv2
     import numpy as np
 
+    from worlds_flow.fileio import atomic_write_bytes, check_output_path
     from worlds_flow.perception.project import project
     from worlds_flow.perception.segment_cv import OpenCVSegmenter
     from worlds_flow.records import Observation
@@ -147,6 +163,14 @@ def segment_cmd(
     if not concept:
         raise SensingError("empty concept list", where="--concept",
                            fix='pass at least one, e.g. --concept "red SUV"')
+    if gsd is not None and (not math.isfinite(gsd) or gsd <= 0):
+        raise ConfigError(f"ground sampling distance {gsd} is not a positive number",
+                          where="--gsd", fix="metres per pixel > 0, e.g. --gsd 0.1")
+    out = overlay or image.with_name(image.stem + ".overlay.png")
+    if out.suffix.lower() != ".png":
+        raise ConfigError(f"overlay {out} is not a .png file", where="--overlay",
+                          fix="name a .png file")
+    check_output_path(out, where="--overlay")
     rgb = load_image(image)
     meta = image.with_suffix(image.suffix + ".json")
     obs = Observation.model_validate_json(meta.read_text()) if meta.is_file() else None
@@ -161,14 +185,17 @@ def segment_cmd(
             c = dets[k].footprint.centroid
             row["map_xy"] = [round(c.x, 2), round(c.y, 2)]
         rows.append(row)
-    out = overlay or image.with_name(image.stem + ".overlay.png")
     vis = rgb.copy()
     for inst in res.instances:
         c0, r0, c1, r1 = inst.bbox
         sub = vis[r0:r1, c0:c1]
         sub[inst.crop] = (0.5 * sub[inst.crop] + np.array([255, 0, 255]) * 0.5).astype(np.uint8)
         cv2.rectangle(vis, (c0, r0), (c1 - 1, r1 - 1), (255, 0, 255), 2)
-    cv2.imwrite(str(out), vis[..., ::-1])
+    ok, buf = cv2.imencode(".png", np.ascontiguousarray(vis[..., ::-1]))
+    if not ok:
+        raise SensingError("the overlay could not be encoded", where=str(out),
+                           fix="check the image (its size and channels)")
+    atomic_write_bytes(out, buf.tobytes())  # only after this is the overlay reported written
     if as_json:
         typer.echo(json.dumps({"instances": rows, "unsupported": res.unsupported}, indent=2))
         return

@@ -16,6 +16,7 @@ WorldsError printed as what / where / fix, exit 2.
 from __future__ import annotations
 
 import json
+import math
 from pathlib import Path
 from typing import Annotated, Any
 
@@ -44,7 +45,7 @@ def parse_start(spec: str) -> Any:  # -> Pose
         vals = [float(p) for p in parts]
     except ValueError:
         vals = []
-    if len(vals) not in (3, 4) or any(v != v for v in vals):
+    if len(vals) not in (3, 4) or not all(math.isfinite(v) for v in vals):
         raise ConfigError(
             f"start {spec!r} is not x,y,z[,yaw]",
             where="--start",
@@ -152,12 +153,19 @@ def plan_cmd(
     REQUESTS.json: a JSON list of {"object_id": ..., "question": ...} with optional reasoner_id,
     request_id, concept, kind (full Request records work as they are).
     """
+    from worlds_flow.fileio import check_output_path
     from worlds_flow.planning.contract import load_contract
     from worlds_flow.planning.export import write_qgc_plan, write_wpl
     from worlds_flow.planning.tour import plan_tour
     from worlds_flow.records import Pose
 
     pose = parse_start(start)
+    for opt, p in (("--plan", plan_out), ("--wpl", wpl_out)):
+        if p is not None:
+            check_output_path(p, where=opt)  # before planning: a typo costs no solve
+    if not math.isfinite(time_limit) or time_limit <= 0:
+        raise ConfigError(f"time limit {time_limit} is not a positive number of seconds",
+                          where="--time-limit", fix="e.g. --time-limit 2")
     reqs = load_requests(requests_file)
     sws = _load_sws(_resolve(map_spec), bbox)
     contract = load_contract(contract_file).with_frame(sws.frame)

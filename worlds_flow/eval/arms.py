@@ -170,7 +170,7 @@ def final_state(cfg: Any, run_id: str) -> dict[str, Any]:
     from worlds_flow.checkpoint import open_saver
     from worlds_flow.graph import compile_graph
 
-    with open_saver(cfg.checkpoint) as saver:
+    with open_saver(cfg.checkpoint, read_only=True) as saver:
         snap = compile_graph(saver).get_state(
             {"configurable": {"thread_id": run_id, "checkpoint_ns": ""}}
         )

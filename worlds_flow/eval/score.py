@@ -31,7 +31,14 @@ def score_run(
             where="RUN_ID",
             fix="list runs with `worlds runs` (set WORLDS_RUNS for a bench's runs)",
         )
-    cfg = load_config(run.config_path)
+    cfg = load_config(run.config_path, check_map=False)
+    if not cfg.map_path().is_file():
+        raise ConfigError(
+            f"map file {cfg.mission.map!r} of run {run_id!r} is gone; scoring places the target "
+            "and the candidates on it",
+            where=f"{run.config_path}: mission.map",
+            fix="restore the map file (`worlds inspect` and `worlds runs` work without it)",
+        )
     prior = load_prior(cfg.map_path(), cfg.mission.bbox)
     outcome = read_outcome(run)
     if outcome is None:

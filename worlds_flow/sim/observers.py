@@ -205,9 +205,29 @@ class GeoTiffObserver:
         return obs, disk
 
 
+MAX_IMAGE_PIXELS = 50_000_000  # 50 MP (~150 MB as RGB): far above any view the observer writes
+
+
+def image_size(path: Path) -> tuple[int, int] | None:
+    """(width, height) from the file header, without decoding the pixels (None if unknown)."""
+    try:
+        from PIL import Image
+
+        with Image.open(path) as im:
+            return int(im.width), int(im.height)
+    except Exception:  # not an image PIL knows: OpenCV's own check below decides
+        return None
+
+
 def load_image(path: str | Path) -> np.ndarray:
-    """Read an image file as RGB uint8, or raise SensingError saying why."""
+    """Read an image file as RGB uint8, or raise SensingError saying why. The pixel count is read
+    from the header first: a small file that decodes to gigabytes is refused, not decoded."""
     p = Path(path)
+    size = image_size(p) if p.is_file() else None
+    if size is not None and size[0] * size[1] > MAX_IMAGE_PIXELS:
+        raise SensingError(
+            f"image is {size[0]} x {size[1]} px, over the {MAX_IMAGE_PIXELS // 1_000_000} MP cap",
+            where=str(p), fix="crop or downscale it (views the observer writes are a few MP)")
     img = cv2.imread(str(p), cv2.IMREAD_COLOR) if p.is_file() else None
     if img is None:
         raise SensingError("cannot read the image" if p.is_file() else "no such image file",
