@@ -105,6 +105,8 @@ def cases(f: dict[str, Path]) -> dict[str, tuple[list[str], tuple[str, ...]]]:
         "whitespace-only instruction": (["run", str(f["blank.yaml"])], ("instruction", "blank")),
         "date-typed name": (["run", str(f["datename.yaml"])], ("mission.name", "date", "quote")),
         "unparsable --set value": (["run", m, "--set", "flow.seed=[1"], ("--set flow.seed",)),
+        "llm backend without a model (no orphan run)": (
+            ["run", m, "--set", "agents.backend=llm", "--run-id", "orphan"], ("agents.model",)),
         "api_key_env not a key": (["run", str(f["apikey.yaml"])], ("api_key_env",)),
         "unknown key": (["run", str(f["unknown.yaml"])], ("unknown key", "reasonerz")),
         "missing mission file": (["run", str(f["dir"] / "nope.yaml")], ("not found",)),
@@ -169,3 +171,4 @@ def test_no_output_claimed_or_left_behind(ran: dict[str, Ran], files: dict[str, 
     assert not list(Path(d).glob("*.overlay.png"))
     runs = Path(__import__("os").environ["WORLDS_RUNS"])
     assert not (runs / "syd").exists()  # config errors leave no orphan run folder
+    assert not (runs / "orphan").exists()
