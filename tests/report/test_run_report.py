@@ -156,3 +156,23 @@ def test_report_unknown_run_is_a_clear_error(capsys) -> None:
     assert cli_main(["report", "no-such-run"]) == 2
     err = capsys.readouterr().err
     assert "no run 'no-such-run'" in err and "Traceback" not in err
+
+
+def test_report_of_a_run_whose_map_changed_is_a_clear_error(run_report, capsys) -> None:
+    """The report draws the prior the run's config names; a different map is refused, not drawn."""
+    from worlds_flow.runfolder import RunFolder
+
+    base = run_report["base"]
+    with pytest.MonkeyPatch.context() as mp:
+        mp.setenv("WORLDS_RUNS", str(base / "runs"))
+        mp.setenv("WORLDS_CACHE", str(base / "cache"))
+        run = RunFolder("report-demo")
+        saved = run.manifest_path.read_bytes()
+        try:
+            run.update_manifest(prior_hash="0" * 64)
+            assert cli_main(["report", "report-demo", "--out", str(base / "x.html")]) == 2
+        finally:
+            run.manifest_path.write_bytes(saved)
+    err = capsys.readouterr().err
+    assert "the map changed" in err and "fix:" in err and "Traceback" not in err
+    assert not (base / "x.html").exists()
