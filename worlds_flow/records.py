@@ -158,6 +158,7 @@ class Interpretation(Record):
     target: str
     target_class: str | None = None
     target_subtype: str | None = None
+    target_name: str | None = None  # the target's own name ("Lasipalatsi on Postikatu")
     attributes: dict[str, str] = Field(default_factory=dict)  # keys: ATTRIBUTE_KEYS
     anchors: tuple[Anchor, ...] = ()
     readings: tuple[str, ...] = ()

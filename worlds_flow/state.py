@@ -39,8 +39,9 @@ from worlds_flow.records import (
 from worlds_flow.sws.model import EvidenceSummary
 from worlds_flow.sws.runtime import RuntimeLayer, RuntimeNode
 
-STATE_SCHEMA_VERSION = 2
+STATE_SCHEMA_VERSION = 3
 # 2: Interpretation.superlative/ordinals/count, Anchor.named/cls/subtype/second (all defaulted).
+# 3: Interpretation.target_name (defaulted).
 
 
 class _Rec(BaseModel):
@@ -170,9 +171,9 @@ STATE_TYPES: tuple[type[BaseModel], ...] = (
 def _migrate(values: dict[str, Any], version: int) -> dict[str, Any]:
     """Migrations from older schema versions.
 
-    1 -> 2 only added defaulted fields to Interpretation and Anchor, so version-1 records
-    deserialise into the version-2 classes unchanged; only the version number moves."""
-    if version == 1:
+    1 -> 2 -> 3 only added defaulted fields to Interpretation and Anchor, so older records
+    deserialise into the current classes unchanged; only the version number moves."""
+    if version in (1, 2):
         values["schema_version"] = STATE_SCHEMA_VERSION
         return values
     raise ConfigError(

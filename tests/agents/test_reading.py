@@ -230,3 +230,37 @@ def test_a_part_of_a_named_object_and_its_size_said_later() -> None:
                       "Road.")
     assert it.target_class == "building" and it.attributes.get("size") == "large"
     assert _rels(it) == {"The Old Mill House": "inside", "Elm Road": "next_to"}
+
+
+@pytest.mark.parametrize(("text", "cls", "name"), [
+    ("Find the Grosse Kornhalle, a six-storey building close to the church of St. Peter.",
+     "building", "Grosse Kornhalle"),
+    ("Go to Kornmarktplatz, the large open square next to the Old Mill House.", "plaza",
+     "Kornmarktplatz"),
+    ("The Escola Velha school, near the Capela Nova.", "school", "Escola Velha"),
+    ("The Zeta Bank office building, six storeys high.", "building", "Zeta Bank"),
+    ("Go to the little park called Elm Gardens; the Old Mill House is right next to it.", "park",
+     "Elm Gardens"),
+    ("Kivitalo on Rantakatu.", None, "Kivitalo"),
+])
+def test_a_description_that_names_its_target(text: str, cls: str | None, name: str) -> None:
+    it, _ = interpret(text)
+    assert it.target_class == cls and it.target_name == name
+
+
+def test_comparatives_and_storeys_after_the_noun_pick_among_candidates() -> None:
+    for text, kind in (("The bigger of the two buildings right beside the Old Mill.", "largest"),
+                       ("A public building near Elm Square; pick the smaller one.", "smallest"),
+                       ("Among the four-storey buildings near the Old Mill, find the smallest "
+                        "one.", "smallest"),
+                       ("The larger park near the Old Mill.", "largest")):
+        it, _ = interpret(text)
+        assert it.target_class in ("building", "park"), text
+        assert it.superlative is not None and it.superlative.kind == kind, text
+        assert "size" not in it.attributes, text
+    it, _ = interpret("The tall office building of nine storeys along Elm Road.")
+    assert it.attributes.get("levels") == "9"
+    it, _ = interpret("Adjoining both the Old Mill and Rose Cottage there is a building.")
+    assert it.target_class == "building"
+    assert {a.phrase: a.relation for a in it.anchors} == {"Old Mill": "attached_to",
+                                                         "Rose Cottage": "attached_to"}

@@ -49,6 +49,7 @@ def sample_values() -> dict[str, Any]:
         target="red SUV",
         target_class="vehicle",
         target_subtype="suv",
+        target_name="Old Mill car park",
         attributes={"colour": "red"},
         anchors=(Anchor(phrase="the garage", relation="on_top_of", object_ids=("osm:way/1",)),
                  Anchor(phrase="Leslie Road", relation="between", named=True, cls="road",

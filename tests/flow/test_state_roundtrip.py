@@ -122,8 +122,9 @@ def test_older_schema_version_is_refused_clearly() -> None:
         check_schema({"schema_version": 1, "result": {"status": "committed"}})
 
 
-def test_version_1_state_migrates_to_current() -> None:
+def test_older_additive_versions_migrate_to_current() -> None:
     from worlds_flow.state import STATE_SCHEMA_VERSION
 
-    out = check_schema({"schema_version": 1, "run_id": "x"})
-    assert out["schema_version"] == STATE_SCHEMA_VERSION == 2
+    for old in (1, 2):
+        out = check_schema({"schema_version": old, "run_id": "x"})
+        assert out["schema_version"] == STATE_SCHEMA_VERSION == 3

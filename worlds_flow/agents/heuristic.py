@@ -18,7 +18,7 @@ from worlds_flow.agents.heuristic_reasoner import HeuristicReasoner
 _RULE_MODULES = ("heuristic_interpret", "heuristic_ground", "heuristic_ask", "heuristic_reasoner",
                  "heuristic_examiner", "heuristic_judge", "geometry", "reading/tokens",
                  "reading/vocab", "reading/mentions", "reading/relations", "reading/sentence",
-                 "reading/structure", "reading/attributes")
+                 "reading/structure", "reading/target", "reading/attributes")
 
 
 def rules_hash() -> str:

@@ -71,6 +71,7 @@ class Parse:
     context: list[str] = field(default_factory=list)  # visual context (neighbour vehicles)
     readings: list[str] = field(default_factory=list)
     superlative: tuple[str, int | None] | None = None  # (kind, anchor index)
+    target_name: str | None = None
     ordinals: list[Ordinal] = field(default_factory=list)
     count: int = 1
 
@@ -267,6 +268,13 @@ def parse_instruction(text: str) -> Parse:
         p.superlative = (kind, index.get(id(ref)) if ref is not None else None)
     elif attrs.superlative is not None:
         p.superlative = (attrs.superlative, None)
+    else:
+        kind = next((k for w in st.target_clauses if (k := A.superlative_in(w))), None)
+        if kind is not None:  # "the larger of the two", "pick the smaller one"
+            p.superlative = (kind, None)
+    if st.target_name is not None:  # without a generic tail: "the X school" is named "X"
+        p.target_name = re.sub(r"\s+(building|buildings|school|church|house|hotel|park)$", "",
+                               st.target_name.phrase)
     for o, anchor in st.ordinals:
         if o.n < 1:
             continue
@@ -338,6 +346,7 @@ def interpret(text: str, *, seed: int = 0) -> tuple[Interpretation, Parse]:
         target=p.target or (text.strip()[:60] if text.strip() else "?"),
         target_class=p.target_class,
         target_subtype=p.target_subtype,
+        target_name=p.target_name,
         attributes=attrs,
         anchors=tuple(_anchor_record(a) for a in p.anchors),
         readings=tuple(p.readings),
@@ -361,7 +370,8 @@ def parse_from_interpretation(interp: Interpretation) -> Parse:
     sup = None if interp.superlative is None else (interp.superlative.kind,
                                                    interp.superlative.anchor)
     return Parse(target=interp.target, target_class=interp.target_class,
-                 target_subtype=interp.target_subtype, attributes=dict(interp.attributes),
+                 target_subtype=interp.target_subtype, target_name=interp.target_name,
+                 attributes=dict(interp.attributes),
                  colour_options=tuple(c for c in (interp.attributes.get("colour"),) if c),
                  anchors=[_parsed_anchor(a) for a in interp.anchors],
                  readings=list(interp.readings), superlative=sup,

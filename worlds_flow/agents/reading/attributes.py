@@ -137,6 +137,9 @@ def from_words(words: list[str], *, vehicle: bool, post: bool = False) -> Attrs:
             if w in V.ROOF_SHAPE_WORDS and not vehicle and (i + 1 in roof_idx or i + 2 in roof_idx):
                 a.roof_shape = V.ROOF_SHAPE_WORDS[w]
             continue
+        if w in V.COMPARATIVE_WORDS and a.superlative is None:
+            a.superlative = V.COMPARATIVE_WORDS[w]  # "the larger park": of the candidates
+            continue
         if w in V.SIZE_WORDS and a.size is None:
             if w == "short" or (w == "long" and i + 1 < len(words) and words[i + 1] in (
                     "side", "windows")):
@@ -152,8 +155,8 @@ def from_words(words: list[str], *, vehicle: bool, post: bool = False) -> Attrs:
         elif w in V.SUPERLATIVE_WORDS and a.superlative is None and not (
                 i + 1 < len(words) and words[i + 1] in ("to", "from")):
             a.superlative = V.SUPERLATIVE_WORDS[w]
-    if not vehicle and not post:
-        a.levels = _levels(words)
+    if not vehicle:
+        a.levels = _levels(words)  # "a six-storey building", "... of nine storeys"
     return a
 
 
@@ -207,3 +210,19 @@ def roof_predicate(words: list[str]) -> Attrs:
                     a.roof_shape = V.ROOF_SHAPE_WORDS[x]
             break
     return a
+
+
+def superlative_in(words: list[str]) -> str | None:
+    """"the larger of the two", "pick the smaller one", "find the smallest one" in a clause about
+    the target (not "closest to X": that one has an anchor and is a relation)."""
+    for i, w in enumerate(words):
+        nxt = words[i + 1] if i + 1 < len(words) else ""
+        if nxt in ("to", "from", "away"):
+            continue
+        if w in V.SUPERLATIVE_WORDS and V.SUPERLATIVE_WORDS[w] not in ("closest_to",
+                                                                       "farthest_from"):
+            return V.SUPERLATIVE_WORDS[w]
+        if w in V.COMPARATIVE_WORDS and (nxt in ("of", "one", "ones") or i and words[i - 1] in (
+                "the",)):
+            return V.COMPARATIVE_WORDS[w]
+    return None

@@ -30,7 +30,7 @@ _MOD_OK = {"very", "multi", "light", "dark", "bright", "big", "large", "small", 
            "both", "multiple", "several", "many", "lot", "little"}
 _LEX_VEHICLES = V.lexicon.vehicle_type_words()
 _CAP_PART_BREAK = {"side", "edge", "corner", "front", "back", "part", "section", "entrance",
-                   "top", "bottom", "middle", "center", "centre", "half"}
+                   "top", "bottom", "middle", "half"}
 _NO_MENTION_BEFORE = {"empty", "free", "vacant"}  # "an empty lot": a free parking spot
 
 
@@ -94,7 +94,8 @@ def _is_modifier_word(low: str) -> bool:
     return (colour_of(low) is not None or low in V.SIZE_WORDS or low in V.SHAPE_WORDS
             or low in V.MATERIAL_WORDS or low in V.ROOF_SHAPE_WORDS or low in _MOD_OK
             or low in V.NUMBER_WORDS or low in V.ORDINAL_WORDS or low in V.SUPERLATIVE_WORDS
-            or low in V.EXTREME_WORDS or bool(re.fullmatch(r"\d+(st|nd|rd|th)?", low))
+            or low in V.EXTREME_WORDS or low in V.COMPARATIVE_WORDS
+            or bool(re.fullmatch(r"\d+(st|nd|rd|th)?", low))
             or bool(re.fullmatch(r"[\w]+-(shaped|storey|story|level|colou?red)", low))
             or low.endswith("-colored") or low.endswith("-coloured") or low in V.LEVEL_WORDS)
 
@@ -239,7 +240,8 @@ class Chunker:
             if h is not None and j > i:
                 words = [x.low for x in toks[i:j]]
                 road = toks[j].low.rstrip("s") in V.ROAD_HEADS or toks[j].low in V.ROAD_HEADS
-                if road or any(not _known(w) for w in words):
+                unknown = sum(not _known(w) for w in words)
+                if road or unknown >= 2:  # "the public building" is no name; "leslie road" is
                     best = j + 1
             elif _known(toks[j].low) and colour_of(toks[j].low) is None and \
                     object_word(toks[j].low) is None:

@@ -38,6 +38,7 @@ class SentenceParse:
 class Structure:
     target: Mention | None = None
     target_sent: int = -1
+    target_name: Mention | None = None  # "Find the X, a six-storey building", "the park called X"
     anchors: list[Found] = field(default_factory=list)
     context: list[str] = field(default_factory=list)
     superlative: tuple[str, Mention | None] | None = None

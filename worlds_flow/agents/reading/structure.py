@@ -25,6 +25,7 @@ from worlds_flow.agents.reading.sentence import (
     norm_relation,
     parse_sentence,
 )
+from worlds_flow.agents.reading.target import name_of_target, named_target, vehicle_by_cue
 from worlds_flow.agents.reading.tokens import Tok
 
 _FRAME_START = {"if", "when", "while", "whilst"}
@@ -94,29 +95,17 @@ class Reader:
                 cands = [m for m in sp.mentions if m.kind == "generic" and m.start >= start
                          and sp.toks[m.start - 1].low == "of" and m.start <= 4] if sp.toks else []
             if not cands and si == 0:
-                typo = self._vehicle_by_cue(sp)
+                typo = vehicle_by_cue(sp)
                 if typo is not None:
                     cands = [typo]
+            named = named_target(self.s, sp, start, objs, cands)
+            if named is not None:
+                self.s.target_sent = si
+                return
             if cands:
                 self.s.target, self.s.target_sent = cands[0], si
+                name_of_target(self.s, sp)
                 return
-
-    def _vehicle_by_cue(self, sp: SentenceParse) -> Mention | None:
-        """"A black cat parked with ...": a colour and an unknown noun in a sentence that says
-        "parked" / "driving" is a (misspelt) vehicle, not a reason to look elsewhere."""
-        low = [t.low for t in sp.toks]
-        if not any(w in ("parked", "driving", "headlights", "windshield") for w in low):
-            return None
-        from worlds_flow.agents.reading.mentions import colour_of, object_word
-
-        for k in range(1, min(len(low), 6)):
-            if colour_of(low[k - 1]) is not None and object_word(low[k]) is None and \
-                    low[k] not in V.COMMON and not sp.toks[k].punct:
-                m = Mention(k - 1, k + 1, "generic", f"{sp.toks[k - 1].text} {sp.toks[k].text}",
-                            "vehicle", None, None, [low[k - 1]], low[k])
-                sp.mentions = sorted([*sp.mentions, m], key=lambda x: x.start)
-                return m
-        return None
 
     # ------------------------------------------------------------------ helpers -----------------
     def target_ref(self, m: Mention | None) -> bool:
@@ -149,12 +138,16 @@ class Reader:
             w = toks[j].low
             if w in ("of", "for") and j > k:
                 return mention_at(sp, j + 1)
+            if j > k and all(t.low in ("both", "either", "the", "a", "an") for t in toks[k:j]):
+                m = mention_at(sp, j)
+                if m is not None:
+                    return m  # "adjoining both the Old Mill and ..."
             if (w in V.DETERMINERS or w in V.PART_NOUNS or w in V.UNIT_WORDS
                     or w in V.ORDINAL_WORDS or w in V.SIDE_WORDS or w in V.EXTREME_WORDS
                     or w in V.FEATURE_NOUNS or w in V.NUMBER_WORDS
                     or w in ("intersection", "junction", "point", "crossing")
                     or w in ("from", "far", "very", "back", "left", "right", "one", "other",
-                             "first", "middle") or w[:1].isdigit()):
+                             "first", "middle", "both") or w[:1].isdigit()):
                 j += 1
                 continue
             return None
@@ -370,7 +363,7 @@ class Reader:
             if m.kind == "name" and m.start not in used and m is not self.s.target and not any(
                     f.mention is m or f.second is m for f in self.s.anchors):
                 prev = sp.toks[m.start - 1].low if m.start else ""
-                if prev in ("named", "called"):
+                if prev in ("named", "called") and m is not self.s.target_name:
                     continue
                 if prev == "," and m.start >= 2 and any(f.mention.end == m.start - 1
                                                         for f in self.s.anchors):

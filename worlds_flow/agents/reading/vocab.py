@@ -74,6 +74,12 @@ COMPOUNDS: dict[tuple[str, ...], tuple[str, str | None]] = {
     ("open", "ground"): ("grass", None), ("open", "space"): ("grass", None),
     ("green", "space"): ("grass", None), ("play", "area"): ("park", "playground"),
     ("train", "station"): ("building", "train_station"),
+    ("car", "parks"): ("parking", None), ("shopping", "centre"): ("building", "retail"),
+    ("shopping", "center"): ("building", "retail"), ("shopping", "mall"): ("building", "retail"),
+    ("pedestrian", "area"): ("plaza", "pedestrian"),
+    ("pedestrian", "zone"): ("plaza", "pedestrian"),
+    ("pedestrian", "square"): ("plaza", "pedestrian"),
+    ("pedestrian", "street"): ("plaza", "pedestrian"),
     ("railway", "station"): ("building", "train_station"),
     ("petrol", "station"): ("amenity", "fuel"), ("gas", "station"): ("amenity", "fuel"),
 }
@@ -195,5 +201,9 @@ COMMON = {
     "please", "lower", "upper", "roofed", "windows", "doors", "roof", "walls", "wall", "bin",
     "that's", "there's", "what's", "who's", "aren't", "isn't", "don't",
     "i'm", "im", "we're", "they're", "let's", "want", "need", "searching", "trying",
+    "public", "private", "pedestrian", "residential", "commercial", "historic", "modern",
+    "shopping", "among", "amongst", "pick", "choose", "high", "storeys", "stories", "floors",
+    "adjoining", "stands", "stand", "lies", "lie", "sits", "sit", "touch", "touches", "do",
+    "does",
 }
 CLAUSE_WORDS = {"which", "that", "who", "where", "while", "but", "whose"}

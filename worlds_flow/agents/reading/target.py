@@ -1,0 +1,63 @@
+"""Who the sought object is when the words do not say it with a plain noun phrase: a target
+named first ("Find the X, a six-storey building"), a name given to it ("the park called X"), a
+misspelt vehicle ("A black cat parked ...")."""
+
+from __future__ import annotations
+
+from worlds_flow.agents.reading import vocab as V
+from worlds_flow.agents.reading.mentions import Mention, colour_of, object_word
+from worlds_flow.agents.reading.sentence import SentenceParse, Structure, mention_at
+
+
+def named_target(s: Structure, sp: SentenceParse, start: int, objs: set[int],
+                  cands: list[Mention]) -> Mention | None:
+    """A description that opens with the target's own name: "Find the Erzbischöfliche
+    Finanzkammer, a six-storey building ...", "Lasipalatsi on Postikatu", "The Escolas
+    Primárias school, near X". The class comes from an apposition or the name's head."""
+    first = next((m for m in sp.mentions if m.start >= start and m.start not in objs
+                  and m.kind != "pronoun"), None)
+    if first is None or first.kind != "name":
+        return None
+    appos = next((m for m in cands if m.start == first.end or m.start > first.end
+                  and m.start > 0 and sp.toks[m.start - 1].low == ","), None)
+    s.target_name = first
+    if appos is not None:
+        s.target = appos
+    elif first.cls is not None:
+        s.target = Mention(first.start, first.end, "generic", first.phrase, first.cls,
+                                first.subtype, None, [], first.head)
+    return first
+
+def name_of_target(s: Structure, sp: SentenceParse) -> None:
+    """"the little park called X", "the KPMG office building", "..., named X"."""
+    t = s.target
+    if t is None:
+        return
+    toks = sp.toks
+    before = next((m for m in sp.mentions if m.kind == "name" and m.end == t.start + (
+        1 if t.det else 0) and m.start >= t.start), None)
+    if before is not None:
+        s.target_name = before
+        return
+    for k in range(t.end, len(toks) - 1):
+        if toks[k].low in ("called", "named") and (k == t.end or toks[k - 1].low == ","):
+            m = mention_at(sp, k + 1)
+            if m is not None and m.kind == "name":
+                s.target_name = m
+            return
+
+def vehicle_by_cue(sp: SentenceParse) -> Mention | None:
+    """"A black cat parked with ...": a colour and an unknown noun in a sentence that says
+    "parked" / "driving" is a (misspelt) vehicle, not a reason to look elsewhere."""
+    low = [t.low for t in sp.toks]
+    if not any(w in ("parked", "driving", "headlights", "windshield") for w in low):
+        return None
+
+    for k in range(1, min(len(low), 6)):
+        if colour_of(low[k - 1]) is not None and object_word(low[k]) is None and \
+                low[k] not in V.COMMON and not sp.toks[k].punct:
+            m = Mention(k - 1, k + 1, "generic", f"{sp.toks[k - 1].text} {sp.toks[k].text}",
+                        "vehicle", None, None, [low[k - 1]], low[k])
+            sp.mentions = sorted([*sp.mentions, m], key=lambda x: x.start)
+            return m
+    return None
