@@ -34,11 +34,14 @@ def render_page(page: str, title: str, data: Any) -> str:
     )
 
 
-def write_run_report(run_id: str, out: str | Path | None = None) -> Path:
-    """`worlds report RUN_ID`: the run's report (default ``<run folder>/report.html``)."""
-    from worlds_flow.report.collect import collect_run
+def write_run_report(
+    run_id: str, out: str | Path | None = None, *, image_px: int | None = None
+) -> Path:
+    """`worlds report RUN_ID`: the run's report (default ``<run folder>/report.html``);
+    ``image_px``: longest side of the embedded observation images."""
+    from worlds_flow.report.collect import IMAGE_PX, collect_run
 
-    data = collect_run(run_id)
+    data = collect_run(run_id, image_px=image_px or IMAGE_PX)
     path = Path(out) if out else Path(data["run_dir"]) / "report.html"
     atomic_write_text(path, render_page("run", f"worlds-flow run {run_id}", data))
     return path
