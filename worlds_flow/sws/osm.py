@@ -169,7 +169,7 @@ class _Collected:
         self.sub: list[str | None] = []
         self.also: list[tuple[str, ...]] = []
         self.tags: list[dict[str, str]] = []
-        self.wkb: list[str] = []
+        self.wkb: list[bytes] = []  # hex from osmium, stored as bytes: half the memory
         self.pt_ids: list[str] = []
         self.pt_cls: list[str] = []
         self.pt_sub: list[str | None] = []
@@ -250,7 +250,7 @@ def _parse(path: Path) -> tuple[_Collected, BBox | None]:
                 col.sub.append(c[1])
                 col.also.append(c[2])
                 col.tags.append(d)
-                col.wkb.append(g)
+                col.wkb.append(bytes.fromhex(g))
             elif kind == "a":
                 col.areas_seen += 1
                 d = _tags(o)
@@ -269,7 +269,7 @@ def _parse(path: Path) -> tuple[_Collected, BBox | None]:
                 col.sub.append(c[1])
                 col.also.append(c[2])
                 col.tags.append(d)
-                col.wkb.append(g)
+                col.wkb.append(bytes.fromhex(g))
             else:  # a node with a name, brand or natural=* tag
                 d = _tags(o)
                 c = classify_point(d)
@@ -380,12 +380,9 @@ def _build_prior(path: Path, bbox: BBox | None, *, content_hash: str) -> PriorLa
     timings["parse"] = time.perf_counter() - t
 
     t1 = time.perf_counter()
-    # hex -> bytes in Python, then one from_wkb: 4x faster than shapely's hex path
-    line_area = (
-        shapely.from_wkb([bytes.fromhex(h) for h in col.wkb])
-        if col.wkb
-        else np.zeros(0, dtype=object)
-    )
+    # one vectorised from_wkb over the bytes (4x faster than shapely's hex path)
+    line_area = shapely.from_wkb(col.wkb) if col.wkb else np.zeros(0, dtype=object)
+    col.wkb.clear()  # the geometries hold it now: lower peak RSS
     pts = (
         shapely.points(np.column_stack([col.pt_lon, col.pt_lat]))
         if col.pt_ids
