@@ -146,3 +146,17 @@ def test_prior_objects_equal_dataclass_objects(small_prior) -> None:  # type: ig
         )
         for f in ref.__slots__:
             assert getattr(ref, f) == getattr(b, f), f
+
+
+def test_cache_cli(small_world_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    from worlds_flow.cli import main
+
+    prior = load_prior(small_world_path)
+    assert main(["cache", "info"]) == 0
+    out = capsys.readouterr().out
+    assert "1 entries" in out and cache_path(prior.content_hash).name in out
+    assert main(["cache", "prune", "--max-mb", "-1"]) == 2
+    assert "--max-mb" in capsys.readouterr().err
+    assert main(["cache", "prune", "--max-mb", "0"]) == 0
+    assert "removed 1 entries" in capsys.readouterr().out
+    assert not cache_path(prior.content_hash).exists()

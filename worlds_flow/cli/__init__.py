@@ -15,7 +15,7 @@ from worlds_flow.errors import WorldsError
 
 _COMMAND_MODULES = (
     "sws", "tour", "sensing", "agents", "flow", "runs", "evaluate", "report", "fly", "runmap",
-    "model", "iterate", "missions",
+    "model", "iterate", "missions", "cache",
 )
 
 
