@@ -160,3 +160,14 @@ def test_cache_cli(small_world_path: Path, capsys: pytest.CaptureFixture[str]) -
     assert main(["cache", "prune", "--max-mb", "0"]) == 0
     assert "removed 1 entries" in capsys.readouterr().out
     assert not cache_path(prior.content_hash).exists()
+
+
+def test_unusable_cache_folder_is_a_warning_not_an_error(
+    small_world_path: Path, tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    blocker = tmp_path / "not-a-dir"
+    blocker.write_text("a file where the cache folder should be")
+    monkeypatch.setenv("WORLDS_CACHE", str(blocker / "cache"))
+    with pytest.warns(CacheWarning, match="unavailable"):
+        prior = load_prior(small_world_path)
+    assert prior.stats["cache"] == "unavailable" and len(prior) > 0

@@ -28,6 +28,7 @@ import hashlib
 import json
 import math
 import time
+import warnings
 from collections.abc import Callable, Iterator
 from concurrent.futures import ThreadPoolExecutor
 from contextlib import contextmanager
@@ -146,16 +147,25 @@ def load_prior(
     p = _check_path(path)
     box = parse_bbox(bbox, where="bbox")
     key = content_hash(p, box)
+    state = "miss" if use_cache else "off"
     if use_cache:
-        hit = cache.load(key)
+        try:
+            hit = cache.load(key)
+        except OSError as e:  # no usable cache folder: build without it (slower, same prior)
+            warnings.warn(f"prior cache unavailable ({e}); building without it",
+                          cache.CacheWarning, stacklevel=2)
+            hit, state = None, "unavailable"
         if hit is not None:
             hit.stats["cache"] = "hit"
             hit.stats["load_s"] = round(time.perf_counter() - t0, 4)
             return hit
     prior = build_prior(p, box, content_hash=key)
-    prior.stats["cache"] = "miss" if use_cache else "off"
-    if use_cache:
-        cache.save(prior)
+    prior.stats["cache"] = state
+    if state == "miss":
+        try:
+            cache.save(prior)
+        except OSError as e:  # a read-only or full cache folder costs speed, not the load
+            warnings.warn(f"cannot write the prior cache ({e})", cache.CacheWarning, stacklevel=2)
     prior.stats["load_s"] = round(time.perf_counter() - t0, 4)
     return prior
 
