@@ -241,13 +241,18 @@ def _parse(path: Path) -> tuple[_Collected, BBox | None]:
                     npts = int.from_bytes(bytes.fromhex(g[10:18]), "little")
                 except Exception:  # fewer than 2 usable nodes
                     g, npts = "", -1
-                if npts != len(o.nodes) and not all(n.location.valid() for n in o.nodes):
+                data = getattr(o, "_pyosmium_data", None)
+                if data is None:  # a pyosmium without the internals: the public API
+                    nn, tags = len(o.nodes), o.tags
+                    has = tags.__contains__
+                else:  # skip the Python wrappers (WayNodeList, TagList.__contains__)
+                    nn, has = data.nodes().size(data), data.tags_has_key
+                if npts != nn and not all(n.location.valid() for n in o.nodes):
                     col.incomplete_ways += 1
                     continue
                 if not g:  # a degenerate way (one node): nothing to draw
                     continue
-                tags = o.tags
-                if not ("highway" in tags or "railway" in tags or "waterway" in tags):
+                if not (has("highway") or has("railway") or has("waterway")):
                     continue
                 d = _tags(o)
                 if not is_line_way(d):
