@@ -102,12 +102,15 @@ def test_mission_finishes_with_a_decision_or_a_recorded_fallback(resumed) -> Non
     judge_calls = [e for e in _calls(trace) if e["role"] == "judge"]
     fallbacks = [e for e in trace if e["node"] == "fallback"]
     assert judge_calls  # the Judge was the model's to play
-    assert r["usage"]["total"]["fallbacks"] >= len({(e["role"], e["method"]) for e in fallbacks
-                                                    if e in resumed["trace_after"]}) > -1
+    # fallbacks are counted by the process that made them (the resumed one here)
+    assert r["usage"]["total"]["fallbacks"] == len([e for e in resumed["trace_after"]
+                                                    if e["node"] == "fallback"])
+    assert "finalize" in [e["node"] for e in trace]
     if any(e["role"] == "judge" for e in fallbacks):
         assert r["usage"]["judge"]["fallbacks"] >= 1  # never silently heuristic
-    meta = json.loads((resumed["folder"] / "manifest.json").read_text())
-    assert meta["status"] == "finished"
+    from worlds_flow.runfolder import RunFolder
+
+    assert RunFolder("llm", resumed["runs"]).manifest()["status"] == "finished"
 
 
 def test_every_request_was_accepted_and_usage_comes_from_the_server(resumed) -> None:

@@ -60,7 +60,7 @@ def content_text(content: Any) -> str:
 # JSON-mode schemas
 # --------------------------------------------------------------------------------------------
 MAX_ITEMS = 3  # grammar bounds: a small model under a grammar can otherwise list or babble
-MAX_CHARS = 80  # until max_tokens cuts the JSON (pydantic still validates the reply's values)
+MAX_CHARS = 48  # until max_tokens cuts the JSON (pydantic still validates the reply's values)
 _STR = {"type": "string", "maxLength": 60}
 ATTRIBUTE_KEYS = {k: _STR for k in ("colour", "roof_colour", "roof_shape", "vehicle_type", "size")}
 EVIDENCE_KEYS = {"object_id": _STR, "note": _STR, "weight": {"type": "number"}}
@@ -96,6 +96,10 @@ def constrain_ids(schema: Any, ids: Sequence[str], request_ids: Sequence[str]) -
                 node["items"].get("type") == "string") and key and key.endswith(
                 ("ids", "anchors", "ranking")):
             return {**node, "items": id_enum(node["items"], ids)}
+        if request_ids and node.get("type") == "array" and "request_id" in (
+                node.get("items") or {}).get("properties", {}):
+            # one verdict per question asked
+            node = {**node, "maxItems": min(node.get("maxItems", MAX_ITEMS), len(request_ids))}
         out = {}
         for k, v in node.items():
             if k == "properties" and isinstance(v, dict):

@@ -132,7 +132,8 @@ class LLMReasoner(_Role):
 
         g = self._loop(self._msgs(self.prompts["reasoner_ground"].render(
             reasoner_id=reasoner_id, instruction=instruction,
-            interpretation=interp_out.model_dump_json(), max_turns=self.cfg.grounding_turns)),
+            interpretation=interp_out.model_dump_json(), max_turns=self.cfg.grounding_turns,
+            hints=json.dumps(self._anchor_hints(sws, interp_out), ensure_ascii=False))),
             sws=sws, tools=tools, schema=GroundOut, role="reasoner", stage="ground",
             max_turns=self.cfg.grounding_turns, bind=bind, prune=prune_ground,
             essential=has_candidate, agent=reasoner_id)
@@ -161,6 +162,18 @@ class LLMReasoner(_Role):
         return ReasonerRecord(reasoner_id=reasoner_id, seed=seed, interpretation=interp,
                               candidates=ranked, requests=self._requests(reasoner_id, ask),
                               unresolved=tuple(g.unresolved), context_ids=tuple(g.context_ids))
+
+    def _anchor_hints(self, sws: StructuredWorldState, interp: InterpretOut) -> list[dict]:
+        """Find by name for each anchor phrase: ids to start from (what a first find returns)."""
+        out: list[dict] = []
+        for a in interp.anchors[:4]:
+            try:
+                hits = sws.find(name=a.phrase, limit=3)
+            except Exception:  # a phrase that is no valid name query gives no hint
+                continue
+            out += [{"phrase": a.phrase, "id": h.id, "cls": h.cls, "name": h.name}
+                    for h in hits]
+        return out[: self.cfg.context_items]
 
     @staticmethod
     def _prune_requests(o: Any, hints: IdHints) -> tuple[Any, list[str]]:

@@ -116,6 +116,18 @@ def fork_cmd(
     _print_result(r, as_json=json_out)
 
 
+def _print_usage(usage: dict) -> None:
+    """Model accounting per role and per stage (the server's usage fields; llm backend)."""
+    rows = [(k, u) for k, u in usage.items() if k != "stages"]
+    rows += [(f"stage {k}", u) for k, u in (usage.get("stages") or {}).items()]
+    for name, u in rows:
+        if u.get("input_tokens") or u.get("fallbacks"):
+            print(f"  usage {name:<22} {u.get('requests', 0):>4} requests  "
+                  f"{u.get('input_tokens', 0):>8} in  {u.get('output_tokens', 0):>6} out  "
+                  f"{u.get('cached_tokens', 0):>8} cached ({u.get('cached_fraction', 0):.2f})  "
+                  f"{u.get('latency_s', 0):.1f} s  fallbacks {u.get('fallbacks', 0)}")
+
+
 @app.command("inspect")
 def inspect_cmd(
     run_id: Annotated[str, typer.Argument(help="run id")],
@@ -187,6 +199,7 @@ def inspect_cmd(
         print(f"result: {res.get('status')} {res.get('target_id') or ''} via {res.get('via')}")
         if res.get("scoring"):
             print(f"  scoring: commit error {res['scoring'].get('commit_error_m')} m")
+        _print_usage(res.get("usage") or {})
     st = info["checkpoint_stats"]
     print(
         f"checkpoints: {st['checkpoint_rows']} rows, {st['write_rows']} writes, "
