@@ -25,10 +25,11 @@ agents:
   model_provider: openai
   base_url: http://127.0.0.1:8089/v1
   tool_mode: json
-  response_format: json_schema
+  response_format: llguidance  # llama.cpp's grammar field: the schema as compact JSON
   vision: false                # SmolLM2 is text-only: the Examiner grades from the detections
   temperature: 0.2
   max_tokens: 160
+  tool_result_chars: 1200       # find results are long; the window is 4096 per slot
   context_items: 8             # runtime objects, detections, verdicts per prompt
   timeout_s: 120
   max_retries: 3

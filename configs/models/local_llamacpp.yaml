@@ -11,8 +11,9 @@ model_provider: openai
 base_url: http://127.0.0.1:8089/v1
 tool_mode: json                        # one schema-constrained JSON object per turn (SmolLM2
                                        # cannot emit native tool calls); `native` for vLLM/SGLang
-response_format: json_schema           # llama.cpp enforces it with a grammar; `none` = validate
-                                       # the reply and repair it (bounded) where a server lacks it
+response_format: llguidance            # llama.cpp: the json_schema as a compact grammar (about a
+                                       # third of the tokens); json_schema for vLLM/SGLang;
+                                       # none = validate and repair (bounded) where neither exists
 temperature: 0.2
 max_tokens: 160                        # small model, ~10-30 tokens/s on 2 CPU cores
 timeout_s: 120
@@ -25,5 +26,6 @@ stop_turns: 1
 examiner_turns: 1
 judge_turns: 1
 vision: false                          # SmolLM2 is text-only: the Examiner grades from detections
+tool_result_chars: 1200                       # find results are long; the window is 4096 per slot
 context_items: 8                       # runtime objects, detections, verdicts per prompt
 examiner: true

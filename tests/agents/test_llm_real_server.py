@@ -1,5 +1,5 @@
 """The demo mission on the llm backend against a real llama.cpp server (xllamacpp) running
-SmolLM2-135M-Instruct on loopback, in json tool mode with small caps (L=2, M=1, 3 grounding turns).
+SmolLM2-135M-Instruct on loopback, in json tool mode with small caps (L=2, M=1, 2 grounding turns).
 
 One server per module (started as users start it, stopped by PID). One mission, killed with
 SIGKILL during a model call and resumed, serves the protocol checks: it finishes with a decision
@@ -76,7 +76,9 @@ def resumed(server, tmp_path_factory):
     """The mission killed during its KILL_AT-th model call, then resumed to the end."""
     runs = tmp_path_factory.mktemp("llm-runs")
     env = {**os.environ, "WORLDS_RUNS": str(runs), "WORLDS_CACHE": str(runs.parent / "cache")}
-    sets = ["--set", f"agents.base_url={server}", "--set", "flow.max_extensions=0"]
+    # CI budget on a loaded 2-core machine: 2 grounding turns, no extension pass
+    sets = ["--set", f"agents.base_url={server}", "--set", "flow.max_extensions=0",
+            "--set", "agents.grounding_turns=2"]
     killed = _worlds(["run", str(MISSION), "--run-id", "llm", *sets],
                      {**env, KILL_AT_CALL_ENV: str(KILL_AT)})
     assert killed.returncode == -signal.SIGKILL, killed.stderr[-2000:]

@@ -258,3 +258,18 @@ def test_fallback_to_heuristic_is_recorded(stub, sws) -> None:
         stub.script(chat("no json here"))
         make_llm_agents(_cfg(stub, max_invalid_replies=0)).judge.decide(
             instruction="x", records=[], verdicts=[], sws=sws, pass_index=0, extensions_left=0)
+
+
+def test_llguidance_grammar_asks_for_compact_json_and_tool_results_are_cut(stub, sws) -> None:
+    cfg = _cfg(stub, tool_mode="json", response_format="llguidance", grounding_turns=1)
+    stub.script(chat(json.dumps({"tool": "find", "args": {"cls": "building"}})),
+                chat(json.dumps({"tool": "final", "args": {
+                    "candidates": [{"object_id": "osm:way/5", "score": 0.6}]}})))
+    out, _ = _loop(stub, cfg, sws, tool_result_chars=60)
+    assert out.candidates[0].object_id == "osm:way/5"
+    first = stub.requests[0]
+    assert "response_format" not in first and first["grammar"].startswith("%llguidance")
+    assert '"whitespace_flexible": false' in first["grammar"]
+    result = [m["content"] for m in stub.requests[1]["messages"]
+              if m["role"] == "user" and m["content"].startswith("result of find")]
+    assert result and "[cut at 60 of" in result[0]

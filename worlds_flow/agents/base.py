@@ -75,9 +75,10 @@ class AgentsConfig(BaseModel):
     tool_mode: Literal["native", "json"] = Field(
         "native", description="native: OpenAI tool calls (vLLM, SGLang, llama.cpp with a tool "
         "template); json: each turn one schema-constrained {tool, args} object or the final answer")
-    response_format: Literal["json_schema", "none"] = Field(
+    response_format: Literal["json_schema", "llguidance", "none"] = Field(
         "json_schema", description="json mode: constrain replies with response_format json_schema; "
-        "none = the server lacks it, validate the reply and repair (bounded)")
+        "llguidance = llama.cpp's grammar field with the same schema and compact JSON (no "
+        "whitespace: far fewer tokens); none = validate the reply and repair it (bounded)")
     max_retries: int = Field(3, ge=0, le=10, description="transport retries (unreachable, 429, "
                              "5xx, timeout) with exponential backoff and jitter")
     retry_backoff_s: float = Field(0.5, ge=0.0, le=60.0, description="first backoff; doubles")
@@ -85,6 +86,8 @@ class AgentsConfig(BaseModel):
                                                   Literal["none", "heuristic"]] = Field(
         "none", description="a role whose model still fails hands over to the heuristic role "
         "(recorded in trace.jsonl and result.json); one value or per role")
+    tool_result_chars: int | None = Field(None, gt=0, description="cut each tool result to this "
+                                          "many characters (small context windows)")
     context_items: int = Field(30, gt=0, description="at most this many runtime objects, "
                                "detections and earlier verdicts in a prompt (small models: fewer)")
     vision: bool = Field(True, description="the Examiner model takes image content parts (two "

@@ -161,6 +161,14 @@ def turn_schema(tools: Sequence[Any], final: type[BaseModel], *, final_only: boo
     return options[0] if len(options) == 1 else {"anyOf": options}
 
 
+def llguidance_grammar(schema: dict[str, Any]) -> str:
+    """llama.cpp's ``grammar`` field for `schema` as llguidance JSON with no whitespace: the same
+    constraint as response_format json_schema at about a third of the tokens for pretty JSON."""
+    compact = {**schema, "x-guidance": {"whitespace_flexible": False, "item_separator": ",",
+                                        "key_separator": ":", "whitespace_pattern": ""}}
+    return "%llguidance {}\nstart: %json " + json.dumps(compact)
+
+
 def _signature(tool: Any) -> str:
     props = inline_schema(tool.args_schema).get("properties", {})
     return f"{tool.name}({', '.join(props)}): {(tool.description or '').strip().splitlines()[0]}"
@@ -181,6 +189,12 @@ def json_protocol(tools: Sequence[Any], max_turns: int) -> str:
 # --------------------------------------------------------------------------------------------
 # The loop
 # --------------------------------------------------------------------------------------------
+def _cut(text: str, limit: int | None) -> str:
+    if limit is None or len(text) <= limit:
+        return text
+    return text[:limit] + f" ... [cut at {limit} of {len(text)} characters]"
+
+
 def _schema_error(e: ValidationError) -> str:
     return "your reply does not match the schema: " + "; ".join(
         f"{'.'.join(str(p) for p in err['loc'])}: {err['msg']}" for err in e.errors()[:8])
@@ -207,6 +221,7 @@ def run_tool_loop(
     model_name: str = "",
     agent: str | None = None,
     valid_id: Callable[[str], bool] | None = None,
+    tool_result_chars: int | None = None,
 ) -> T:
     """Drive one role until a final reply that passes `schema`, `prune`, `check`, `essential`.
 
@@ -226,7 +241,7 @@ def run_tool_loop(
     def runner_for(final_only: bool) -> tuple[Any, dict[str, Any]]:
         base = model if final_only else native
         p = dict(params)
-        if mode == "json" and response_format == "json_schema":
+        if mode == "json" and response_format in ("json_schema", "llguidance"):
             ids: list[str] = []
             reqs: list[str] = []
             if valid_id is not None:
@@ -235,9 +250,12 @@ def run_tool_loop(
                 reqs = list(dict.fromkeys(REQUEST_RE.findall(text)))
             # In the request body as-is (extra_body): LangChain's own response_format handling
             # would switch to its parse API, which raises on a reply cut by max_tokens.
-            p["extra_body"] = {"response_format": {"type": "json_schema", "json_schema": {
-                "name": f"{stage}_turn", "schema": turn_schema(
-                    tools, schema, final_only=final_only, ids=ids, request_ids=reqs)}}}
+            turn = turn_schema(tools, schema, final_only=final_only, ids=ids, request_ids=reqs)
+            if response_format == "llguidance":
+                p["extra_body"] = {"grammar": llguidance_grammar(turn)}
+            else:
+                p["extra_body"] = {"response_format": {"type": "json_schema", "json_schema": {
+                    "name": f"{stage}_turn", "schema": turn}}}
         return (base.bind(**p) if p else base), p
 
     invalid = turns = 0
@@ -282,7 +300,8 @@ def run_tool_loop(
             except (ValueError, TypeError) as e:
                 error = f"your reply is not a tool call or final answer: {e}"
         if calls and not final_only:
-            results = [(c, dispatch(tools, c["name"], c["args"])) for c in calls]
+            results = [(c, _cut(dispatch(tools, c["name"], c["args"]), tool_result_chars))
+                       for c in calls]
             if mode == "native":
                 messages.extend(ToolMessage(content=out, tool_call_id=c["id"] or c["name"])
                                 for c, out in results)
@@ -331,5 +350,6 @@ def run_tool_loop(
                                      "object only."))
 
 
-__all__ = ["FINAL", "content_text", "inline_schema", "json_protocol", "parse_json_reply",
+__all__ = ["FINAL", "content_text", "inline_schema", "json_protocol", "llguidance_grammar",
+           "parse_json_reply",
            "run_tool_loop", "turn_schema"]

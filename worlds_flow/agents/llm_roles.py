@@ -90,7 +90,8 @@ class _Role:
                              max_invalid=self.cfg.max_invalid_replies, role=role,
                              usage=self.usage, bind=bind, stage=stage, mode=self.cfg.tool_mode,
                              response_format=self.cfg.response_format, session=self.session,
-                             model_name=self.model_name, valid_id=sws.exists, **kw)
+                             model_name=self.model_name, valid_id=sws.exists,
+                             tool_result_chars=self.cfg.tool_result_chars, **kw)
 
 
 class LLMReasoner(_Role):
