@@ -36,3 +36,22 @@ def sitl_factory() -> Iterator:
     yield start
     for s in started:
         s.stop()
+
+
+def fresh_battery(url: str) -> dict:
+    """Armed/altitude as the vehicle reports them, and a battery swap when it is on the ground
+    (MAV_CMD_BATTERY_RESET), as a person does between flights: SITL drains its simulated pack,
+    and at speedup 20 every wall second of flow work between stops is 20 s of hovering."""
+    from worlds_flow.tools.mavlink.commands import Commander
+    from worlds_flow.tools.mavlink.link import MAV, Link
+
+    link = Link(url, connect_timeout_s=15).open()
+    try:
+        link.until(lambda t: t.position is not None, 5.0, wall_s=5.0)
+        state = {"armed": link.tel.armed, "alt": link.tel.rel_alt_m}
+        if not link.tel.armed:
+            Commander(link).long(MAV.MAV_CMD_BATTERY_RESET, 0xFFFF, 100)
+            link.until(lambda t: t.battery_pct >= 99, 10.0, wall_s=5.0)
+        return state
+    finally:
+        link.close()

@@ -89,3 +89,22 @@ def test_refused_arm_names_command_and_vehicle_reason(vehicle) -> None:
     assert "vehicle said:" in msg and "armable" in msg.lower()
     assert not v.tel.armed
     v.cmd.set_mode("GUIDED")
+
+
+def test_a_late_second_connection_measures_time_from_its_own_start(vehicle) -> None:
+    """A vehicle booted minutes ago: a new link must not count the whole uptime against its
+    first bounded wait (it did: the clock started at 0, so every wait 'timed out' at once)."""
+    import time
+
+    from worlds_flow.tools.mavlink.link import Link
+
+    url = f"tcp:127.0.0.1:{int(vehicle.link.url.rsplit(':', 1)[1]) + 2}"  # SITL's SERIAL1
+    late = Link(url, connect_timeout_s=20).open()
+    try:
+        assert late.sim_time_s() > 60.0  # the vehicle has been up for minutes of its time
+        t0 = time.monotonic()
+        assert not late.until(lambda _t: False, 3.0)  # a 3 s (vehicle time) wait really waits
+        assert time.monotonic() - t0 > 0.1
+        assert late.until(lambda t: t.gps_fix >= 3, 30.0)
+    finally:
+        late.close()

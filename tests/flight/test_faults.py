@@ -8,6 +8,7 @@ import threading
 
 import pytest
 
+from tests.flight.conftest import fresh_battery
 from worlds_flow.flight.config import FlightSettings
 from worlds_flow.flight.relay import Relay
 from worlds_flow.geo import LocalFrame
@@ -25,7 +26,12 @@ SETTINGS = FlightSettings(leg_timeout_s=150, land_timeout_s=240, link_timeout_s=
 
 @pytest.fixture(scope="module")
 def sitl(sitl_factory):
-    return sitl_factory(HOME, 10.0, {"BATT_CAPACITY": 10000})
+    return sitl_factory(HOME, 20.0, {"BATT_CAPACITY": 10000})
+
+
+@pytest.fixture(autouse=True)
+def _fresh_battery(sitl) -> None:
+    assert not fresh_battery(sitl.url)["armed"]
 
 
 def _vehicle(url: str):
@@ -84,3 +90,41 @@ def test_link_cut_longer_than_timeout_takes_the_link_loss_path(sitl) -> None:
     assert back["action"] == "RTL" and back["outage_s"] >= SETTINGS.link_timeout_s
     assert v.link.outages and v.link.outages[0]["seconds"] >= SETTINGS.link_timeout_s
     assert not v.tel.armed and v.tel.rel_alt_m < 1.0  # came home and disarmed
+
+
+def test_worlds_fly_link_loss_is_reported_then_resume_finishes(sitl) -> None:
+    """End to end: the link drops once the first leg starts (8 s > the 3 s default timeout);
+    `worlds fly` brings the vehicle home when the link returns, exits 2 naming the outage and
+    keeps the run resumable; `worlds resume --connect` flies the rest on a direct link."""
+    import json
+    import os
+    import subprocess
+    import sys
+    from pathlib import Path
+
+    mission = "configs/missions/helsinki_station_parking.yaml"
+    worlds = [sys.executable, "-m", "worlds_flow"]
+    with Relay(sitl.port, cut_on=(86, 8.0)) as relay:  # 86: SET_POSITION_TARGET_GLOBAL_INT
+        p = subprocess.run([*worlds, "fly", mission, "--connect", relay.url, "--run-id", "cut",
+                            "-q"], capture_output=True, text=True, timeout=300)
+    assert p.returncode == 2, p.stderr[-2000:]
+    assert "link lost for" in p.stderr and "RTL commanded when it returned" in p.stderr
+    run = Path(os.environ["WORLDS_RUNS"]) / "cut"
+    flight = json.loads((run / "flight.json").read_text())
+    assert flight["link_outages"] and flight["link_outages"][0]["seconds"] >= 3.0
+    assert [e["event"] for e in flight["events"]][-3:] == ["link_lost", "link_back",
+                                                           "link_loss_landed"]
+    assert flight["end"] == "already disarmed"  # landed by the link-loss path itself
+    assert not (run / "result.json").exists()
+    q = subprocess.run([*worlds, "resume", "cut", "--connect", sitl.url, "--json"],
+                       capture_output=True, text=True, timeout=300)
+    assert q.returncode == 0, q.stderr[-2000:]
+    r = json.loads(q.stdout)
+    assert r["resumed"] and r["status"] == "committed" and r["scoring"]["commit_success"]
+    trace = [json.loads(ln) for ln in (run / "trace.jsonl").read_text().splitlines() if ln]
+    resumed = next(e for e in trace if e["node"] == "flight_resume")
+    assert resumed["vehicle"]["armed"] is False  # it had landed: the resume takes off again
+    nodes = [e["node"] for e in trace]
+    legs = [e["stop"] for e in trace if e["node"] == "flight"]
+    assert legs == list(range(r["stops"]))  # the cut leg never arrived: stop 0 flown on resume
+    assert nodes.index("flight_resume") < nodes.index("flight")

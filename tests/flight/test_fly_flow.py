@@ -14,6 +14,7 @@ from pathlib import Path
 
 import pytest
 
+from tests.flight.conftest import fresh_battery
 from worlds_flow.config import load_config
 
 MISSION = "configs/missions/helsinki_yellow_suv.yaml"
@@ -44,27 +45,20 @@ def _trace(run_dir: str | Path) -> list[dict]:
     return [json.loads(ln) for ln in lines if ln.strip()]
 
 
-def _vehicle_state(url: str, *, fresh_battery: bool = False) -> dict:
-    """Armed/altitude as the vehicle reports them; ``fresh_battery``: a battery swap on the
-    ground (MAV_CMD_BATTERY_RESET), as a person does between flights (SITL drains its battery)."""
-    from worlds_flow.tools.mavlink.commands import Commander
-    from worlds_flow.tools.mavlink.link import MAV, Link
+def _vehicle_state(url: str) -> dict:
+    from worlds_flow.tools.mavlink.link import Link
 
     link = Link(url, connect_timeout_s=15).open()
     try:
         link.until(lambda t: t.position is not None, 5.0, wall_s=5.0)
-        state = {"armed": link.tel.armed, "alt": link.tel.rel_alt_m}
-        if fresh_battery and not link.tel.armed:
-            Commander(link).long(MAV.MAV_CMD_BATTERY_RESET, 0xFFFF, 100)
-            link.until(lambda t: t.battery_pct >= 99, 10.0, wall_s=5.0)
-        return state
+        return {"armed": link.tel.armed, "alt": link.tel.rel_alt_m}
     finally:
         link.close()
 
 
 @pytest.fixture(autouse=True)
 def _fresh_battery(sitl) -> None:
-    assert not _vehicle_state(sitl.url, fresh_battery=True)["armed"]
+    assert not fresh_battery(sitl.url)["armed"]
 
 
 def _same_decisions(a, b) -> None:

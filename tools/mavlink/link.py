@@ -37,6 +37,8 @@ STREAMS: tuple[tuple[int, float], ...] = (
     (MAV.MAVLINK_MSG_ID_SYS_STATUS, 1.0),
 )
 
+STREAM_STALE_S = 3.0  # a watched message unseen this long (wall) is asked for again
+
 
 @dataclass
 class Telemetry:
@@ -96,6 +98,7 @@ class Link:
         self.outages: list[dict[str, float]] = []  # {start, end, seconds} (wall, since open)
         self.sent = 0
         self.received = 0
+        self._seen: dict[int, float] = {}  # message id -> wall time last received
         self._t0 = time.monotonic()
 
     # --- connection -------------------------------------------------------------------------
@@ -155,10 +158,19 @@ class Link:
         self._thread = threading.Thread(target=self._reader, name="mavlink-reader", daemon=True)
         self._thread.start()
         self.request_streams()
+        # the vehicle's clock (time_boot_ms) before any simulated-time bound is measured: a
+        # vehicle booted long ago must not look as if all its time had just passed
+        clock_end = time.monotonic() + min(10.0, self.connect_timeout_s)
+        while self.sim_time_s() == 0.0 and time.monotonic() < clock_end:
+            time.sleep(0.02)
         return self
 
-    def request_streams(self) -> None:
+    def request_streams(self, only: set[int] | None = None) -> None:
+        """SET_MESSAGE_INTERVAL for the watched messages (the reader re-asks for any that stop
+        arriving: a request can be lost, or come before the autopilot listens)."""
         for msg_id, hz in STREAMS:
+            if only is not None and msg_id not in only:
+                continue
             self.send("command_long_send", self.target_system, self.target_component,
                       MAV.MAV_CMD_SET_MESSAGE_INTERVAL, 0, msg_id, 1e6 / hz, 0, 0, 0, 0, 0)
 
@@ -183,6 +195,10 @@ class Link:
             if now - last_hb_sent >= 1.0:
                 last_hb_sent = now
                 self.send("heartbeat_send", MAV.MAV_TYPE_GCS, MAV.MAV_AUTOPILOT_INVALID, 0, 0, 0)
+                missing = {m for m, _hz in STREAMS
+                           if now - self._seen.get(m, self._t0) > STREAM_STALE_S}
+                if missing and self.link_ok():
+                    self.request_streams(missing)
             self._watch_link(now)
             if self._eof and now - last_reconnect >= 1.0:
                 last_reconnect = now
@@ -219,6 +235,7 @@ class Link:
         if msg.get_srcSystem() != self.target_system:
             return
         self.received += 1
+        self._seen[msg.get_msgId()] = time.monotonic()
         with self.lock:
             tel = self.tel
             if t == "HEARTBEAT":
@@ -292,7 +309,10 @@ class Link:
                 if cond(self.tel):
                     return True
             now = time.monotonic()
-            if now > end or self.sim_time_s() - t_sim0 > sim_s:
+            sim = self.sim_time_s()
+            if t_sim0 == 0.0:  # no vehicle clock yet: start counting at its first reading
+                t_sim0 = sim
+            if now > end or sim - t_sim0 > sim_s:
                 return False
             if abort is not None:
                 abort()

@@ -1,5 +1,8 @@
 """The MAVLink mission protocol, both directions, with retries.
 
+On a lossy link ArduPilot answers a late duplicate item with MISSION_ACK INVALID_SEQUENCE (not
+final: it re-requests the item it wants) and cancels after ~8 s of silence (the upload restarts).
+
 Upload: MISSION_COUNT, then answer each MISSION_REQUEST (ArduPilot) or MISSION_REQUEST_INT (PX4)
 with MISSION_ITEM_INT, until MISSION_ACK; the count is resent when no request comes. ArduPilot's
 item 0 is home, so its upload starts with a placeholder home item. Download: MISSION_REQUEST_LIST
@@ -81,6 +84,17 @@ class MissionClient:
                 silent_tries = 0
                 if msg.get_type() == "MISSION_ACK":
                     if getattr(msg, "mission_type", 0) != MISSION_TYPE:
+                        continue
+                    if msg.type == MAV.MAV_MISSION_INVALID_SEQUENCE:
+                        # an item arrived out of order (a late duplicate on a lossy link): not
+                        # final, ArduPilot re-requests the item it wants
+                        self.stats.retries["MISSION_ITEM_INT"] += 1
+                        continue
+                    if msg.type == MAV.MAV_MISSION_OPERATION_CANCELLED and \
+                            silent_tries < self.retries:
+                        silent_tries += 1  # the vehicle gave up waiting: start over
+                        self.stats.retries["MISSION_COUNT"] += 1
+                        self._count(n)
                         continue
                     if msg.type != MAV.MAV_MISSION_ACCEPTED:
                         raise FlightError(f"mission upload refused ({_ack_name(msg.type)})",

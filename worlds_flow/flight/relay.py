@@ -33,9 +33,13 @@ def _frames(buf: bytearray) -> list[bytes]:
 class Relay:
     """``with Relay(upstream_port, loss=0.1) as r: connect(r.url)``; ``r.cut(seconds)``."""
 
-    def __init__(self, upstream_port: int, *, loss: float = 0.0, seed: int = 0) -> None:
+    def __init__(self, upstream_port: int, *, loss: float = 0.0, seed: int = 0,
+                 cut_on: tuple[int, float] | None = None) -> None:
         self.upstream = ("127.0.0.1", upstream_port)
         self.loss = loss
+        # (message id, seconds): the first such frame from the client starts a cut (e.g. 86,
+        # SET_POSITION_TARGET_GLOBAL_INT: the link goes down once a leg has begun)
+        self.cut_on = cut_on
         self.rng = random.Random(seed)
         self.cut_until = 0.0
         self.dropped = 0
@@ -66,7 +70,15 @@ class Relay:
             self.forwarded += 1
             return True
 
-    def _pump(self, src: socket.socket, dst: socket.socket) -> None:
+    def _trigger(self, frame: bytes) -> None:
+        if self.cut_on is None:
+            return
+        msgid = int.from_bytes(frame[7:10], "little") if frame[0] == 0xFD else frame[5]
+        if msgid == self.cut_on[0]:
+            self.cut(self.cut_on[1])
+            self.cut_on = None
+
+    def _pump(self, src: socket.socket, dst: socket.socket, from_client: bool) -> None:
         buf = bytearray()
         src.settimeout(0.2)
         while not self._stop.is_set():
@@ -80,6 +92,8 @@ class Relay:
                 break
             buf.extend(data)
             for f in _frames(buf):
+                if from_client:
+                    self._trigger(f)
                 if self._pass():
                     try:
                         dst.sendall(f)
@@ -99,8 +113,8 @@ class Relay:
                 break
             up = socket.create_connection(self.upstream, timeout=5)
             self._socks += [client, up]
-            for a, b in ((client, up), (up, client)):
-                t = threading.Thread(target=self._pump, args=(a, b), daemon=True)
+            for a, b, c in ((client, up, True), (up, client, False)):
+                t = threading.Thread(target=self._pump, args=(a, b, c), daemon=True)
                 t.start()
                 self._threads.append(t)
 
