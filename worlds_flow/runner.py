@@ -93,8 +93,13 @@ class RunResult:
 # --------------------------------------------------------------------------------------------
 # Per-process memo of immutable services: an evaluation worker runs many episodes on one map and
 # scene seed, and both the prior and the scene are frozen objects (safe to share between runs).
+# The observer (its renderer rasterises prior + scene, ~2 s on the demo map) and the segmenter (a
+# SAM 3 model, the MiniLM router) are built once per process too: both are read-only after set-up.
 _MEMO: dict[tuple[Any, ...], Any] = {}
-_MEMO_MAX = 8
+_MEMO_MAX = 16
+
+
+_BUILDS = [0]  # services built by this process (a warmed worker builds none per episode)
 
 
 def _memo(key: tuple[Any, ...], build):
@@ -102,7 +107,13 @@ def _memo(key: tuple[Any, ...], build):
         if len(_MEMO) >= _MEMO_MAX:
             _MEMO.pop(next(iter(_MEMO)))
         _MEMO[key] = build()
+        _BUILDS[0] += 1
     return _MEMO[key]
+
+
+def service_builds() -> int:
+    """How many memoised services (prior, scene, observer, segmenter) this process has built."""
+    return _BUILDS[0]
 
 
 def _prior(cfg: MissionConfig):
@@ -171,21 +182,59 @@ def target_xy(cfg: MissionConfig, prior: Any, scene: Any = None) -> tuple[float,
     return None
 
 
+def warm_services(cfg: MissionConfig) -> None:
+    """An evaluation worker's one-time set-up, ahead of its first run: this process's memoised
+    services for the mission (prior, scene, observer, segmenter), the checkpointer (its tables,
+    a PostgreSQL connection check) and the graph, and the plotting modules map.png needs."""
+    from worlds_flow.perception import make_segmenter
+
+    prior = _prior(cfg)
+    if cfg.perception.observer != "mavlink":
+        _observer(cfg, prior, scene_of(cfg, prior), cfg.contract.with_frame(prior.frame), None)
+    _memo(("segmenter", cfg.perception.model_dump_json()), lambda: make_segmenter(cfg.perception))
+    with open_saver(cfg.checkpoint) as saver:
+        compile_graph(saver)
+    import io
+
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig = plt.figure(figsize=(1, 1))  # loads the fonts and the PNG writer once
+    fig.text(0.5, 0.5, "w")
+    fig.savefig(io.BytesIO(), format="png")
+    plt.close(fig)
+
+
+def _observer(cfg: MissionConfig, prior: Any, scene: Any, contract: Any, run: Any) -> Any:
+    """The run's observer: shared by the runs of a process (the synthetic renderer rasterises
+    the whole map once), except a MAVLink one, which flies a vehicle for this run."""
+    from worlds_flow.perception import make_observer
+
+    pcfg = cfg.perception
+    if pcfg.observer == "mavlink":
+        return make_observer(pcfg, prior, scene, contract, run=run)
+    key = ("observer", prior.content_hash, cfg.mission.scene_seed, pcfg.model_dump_json(),
+           contract.model_dump_json())
+    return _memo(key, lambda: make_observer(pcfg, prior, scene, contract))
+
+
 def build_context(
     cfg: MissionConfig, run: RunFolder, progress=None, prior: Any = None, agents: Any = None
 ) -> FlowContext:
     """Services for one run, from the config's policy view (the scoring target removed).
     ``agents`` replaces the configured backend (a custom AgentBackend from Python)."""
     from worlds_flow.agents.base import make_agents
-    from worlds_flow.perception import make_observer, make_segmenter
+    from worlds_flow.perception import make_segmenter
 
     policy = cfg.policy_view()
     prior = prior if prior is not None else _prior(cfg)
     contract = cfg.contract.with_frame(prior.frame)
     pcfg = cfg.perception
     scene = scene_of(cfg, prior)
-    observer = make_observer(pcfg, prior, scene, contract, run=run)
-    segmenter = make_segmenter(pcfg)
+    observer = _observer(cfg, prior, scene, contract, run)
+    segmenter = _memo(("segmenter", pcfg.model_dump_json()), lambda: make_segmenter(pcfg))
     agents = agents if agents is not None else make_agents(cfg.agents)
     if hasattr(agents, "attach"):  # llm backend: reply journal + model-call trace
         agents.attach(run.root, run.trace)

@@ -141,14 +141,45 @@ def test_interrupted_flow_run_resumes(tmp_path: Path) -> None:
     assert len(reason_calls) == 1  # the Reasoner finished before the kill and did not re-run
 
 
-def test_ray_executor_runs_the_same_tasks(tmp_path: Path) -> None:
+def test_executors_decide_alike_and_warm_each_worker_once(tmp_path: Path) -> None:
+    """A 2-process pool and 2 local Ray actors run the same tasks to the same rows; every worker
+    builds its services (prior, scene, renderer, segmenter) before its first task, so no task
+    builds any."""
     ray = pytest.importorskip("ray", reason="ray is not installed (pip install 'worlds-flow[ray]')")
-    cfg, base = load_bench_config(_bench(tmp_path, ["nearest_match"]))
-    s = run_suite(cfg, base, executor="ray", workers=1, progress=False)
+    from worlds_flow.eval.suite import decision_fields
+
+    cfg, base = load_bench_config(_bench(tmp_path, ["k1", "nearest_match"]))
+    rows: dict[str, dict[tuple[str, str], dict]] = {}
+    for kind, n in (("local", 2), ("ray", 2)):
+        s = run_suite(cfg, base, executor=kind, workers=n, out_dir=tmp_path / f"{kind}-{n}",
+                      progress=False)  # type: ignore[arg-type]
+        got = read_results(Path(s["results"]))
+        assert s["ran"] == 4 and all(r["status"] == "done" for r in got), got
+        assert s["setup_s"] > 0 and s["steady_tasks_per_min"] >= s["tasks_per_min"]
+        assert all(r["service_builds"] == 0 for r in got), [r["service_builds"] for r in got]
+        assert all(r["pid"] != os.getpid() for r in got)  # ran in the workers
+        rows[f"{kind}-{n}"] = {(r["episode_id"], r["arm"]): decision_fields(r) for r in got}
     assert not ray.is_initialized()
-    rows = read_results(Path(s["results"]))
-    assert s["ran"] == 2 and all(r["status"] == "done" for r in rows), rows
-    assert all(r["pid"] != os.getpid() for r in rows)  # ran in Ray workers
+    assert rows["ray-2"] == rows["local-2"]
+
+
+def test_services_are_built_once_per_process(tmp_path: Path) -> None:
+    """Two runs in one worker share the prior, the scene, the observer (its renderer rasterises
+    the whole map) and the segmenter; each gets its own agents (usage is per run)."""
+    from worlds_flow.config import config_from_dict
+    from worlds_flow.eval.arms import mission_doc
+    from worlds_flow.runfolder import RunFolder
+    from worlds_flow.runner import build_context, service_builds, warm_services
+
+    cfg = config_from_dict(mission_doc(_EPISODES[0], ARMS["k1"], {}), source="test")
+    warm_services(cfg)
+    n = service_builds()
+    a = build_context(cfg, RunFolder("a", tmp_path))
+    b = build_context(cfg.model_copy(), RunFolder("b", tmp_path))
+    assert service_builds() == n
+    assert a.prior is b.prior and a.scene is b.scene
+    assert a.observer is b.observer and a.segmenter is b.segmenter
+    assert a.agents is not b.agents
 
 
 def test_cli_bench_run_and_eval_score(

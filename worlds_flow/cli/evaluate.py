@@ -113,15 +113,34 @@ def bench_rescore(
 @bench_app.command("scaling")
 def bench_scaling(
     config: Annotated[str, typer.Argument(help="benchmark YAML")],
-    episodes: Annotated[int, typer.Option("--episodes", help="first N of each set")] = 2,
+    episodes: Annotated[int, typer.Option("--episodes", help="first N of each set")] = 8,
     arms: Annotated[str, typer.Option("--arms", help="comma list")] = "control",
+    repeats: Annotated[int, typer.Option("--repeats", min=1, help="runs per set-up")] = 3,
+    workers: Annotated[str, typer.Option("--workers", help="worker counts, comma list")] = "1,2",
+    executors: Annotated[
+        str, typer.Option("--executors", help="comma list of local, ray")
+    ] = "local,ray",
     out: Annotated[str, typer.Option("--out")] = "runs/bench/scaling",
 ) -> None:
-    """Episodes per minute: local 1 worker, local 2 workers, Ray local (fresh runs each)."""
+    """Episodes per minute for 1 and 2 workers, process pool and Ray (medians, ratios, and a check
+    that every executor decided every task the same way)."""
     from worlds_flow.bench.suite import scaling
+    from worlds_flow.errors import ConfigError
 
-    for line in scaling(config, episodes=episodes, arms=_split(arms) or ["control"], out=out):
-        print(line)
+    kinds = _split(executors) or ["local"]
+    if any(k not in ("local", "ray") for k in kinds):
+        raise ConfigError(f"unknown executor in {executors!r}", where="--executors",
+                          fix="use local and/or ray")
+    try:
+        counts = [int(w) for w in _split(workers) or ["1"]]
+    except ValueError:
+        raise ConfigError(f"--workers {workers!r} is not a comma list of integers",
+                          where="--workers", fix="e.g. --workers 1,2") from None
+    if any(c < 1 for c in counts):
+        raise ConfigError("worker counts must be >= 1", where="--workers", fix="e.g. 1,2")
+    for line in scaling(config, episodes=episodes, arms=_split(arms) or ["control"], out=out,
+                        repeats=repeats, workers=counts, executors=kinds):
+        print(line, flush=True)
 
 
 @eval_app.command("score")

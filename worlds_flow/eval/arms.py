@@ -481,7 +481,8 @@ def read_outcome(run: Any) -> ArmOutcome | None:
 
 
 def default_sws_for(cfg: Any) -> Any:
-    from worlds_flow.sws.osm import load_prior
+    """The run's SWS over the prior the run used (the worker's memoised one, not a reload)."""
+    from worlds_flow import runner
     from worlds_flow.sws.state import StructuredWorldState
 
-    return StructuredWorldState(load_prior(cfg.map_path(), cfg.mission.bbox))
+    return StructuredWorldState(runner._prior(cfg))

@@ -5,13 +5,15 @@ A *task* is one (episode, arm). Its run id derives from the bench name, the arm 
 ``done`` row in results.jsonl is skipped; an interrupted flow run resumes from its checkpoint
 (`runner.run_mission` does that for a known run id); a failed task runs again.
 
-Executors:
+Executors (`eval.workers`): long-lived workers, each warmed once (imports, map/prior, scene,
+renderer, segmenter) before the first task, so per-episode cost is the episode's own work:
 - ``local``: in this process for one worker, else a process pool (``spawn``: no forked threads or
   sqlite handles) of N workers;
-- ``ray``: the same task function as Ray tasks; ``ray.init(address=...)`` joins a cluster when an
-  address is given (or RAY_ADDRESS is set), otherwise starts a local Ray instance with N CPUs. On a
-  cluster every node must see the same runs folder and map files (a shared file system) and, for
-  many workers, a PostgreSQL checkpointer (`checkpoint.dsn`) instead of one SQLite file.
+- ``ray``: N Ray actors running the same task function; ``ray.init(address=...)`` joins a cluster
+  when an address is given (or RAY_ADDRESS is set), otherwise starts a local Ray instance with N
+  CPUs. On a cluster every node must see the same runs folder and map files (a shared file
+  system) and, for many workers, a PostgreSQL checkpointer (`checkpoint.dsn`) instead of one
+  SQLite file.
 
 Only the driver appends to results.jsonl (one JSON line per finished task, flushed), so workers
 never contend for it; a line cut by a kill is ignored on read and its task runs again.
@@ -22,9 +24,7 @@ from __future__ import annotations
 import os
 import sys
 import time
-from collections.abc import Callable, Iterable, Sequence
-from concurrent.futures import FIRST_COMPLETED, ProcessPoolExecutor, wait
-from multiprocessing import get_context
+from collections.abc import Callable, Sequence
 from pathlib import Path
 from typing import Any, Literal
 
@@ -36,6 +36,7 @@ from worlds_flow.eval.episodes import Episode, load_episode_set
 from worlds_flow.eval.executor import DEFAULT_BUDGET, SHORT_BUDGET
 from worlds_flow.eval.outcome import score_outcome
 from worlds_flow.eval.report import read_results
+from worlds_flow.eval.workers import make_executor, setup_keys
 from worlds_flow.fileio import atomic_write_text, dumps_json
 
 RESULTS_FILE = "results.jsonl"
@@ -121,6 +122,9 @@ def run_task(task: dict[str, Any]) -> dict[str, Any]:
         "target_kind": ep.target_kind,
         "pid": os.getpid(),
     }
+    from worlds_flow.runner import service_builds
+
+    builds = service_builds()
     t0 = time.perf_counter()
     try:
         out = run_arm(ep, arm, run_id, task.get("mission"))
@@ -153,6 +157,7 @@ def run_task(task: dict[str, Any]) -> dict[str, Any]:
     except Exception as e:  # a task's crash must not end the benchmark
         row.update(status="error", error=f"{type(e).__name__}: {e}")
     row["task_wall_s"] = round(time.perf_counter() - t0, 3)
+    row["service_builds"] = service_builds() - builds  # 0 once the worker is warm
     return row
 
 
@@ -225,61 +230,20 @@ def plan_tasks(
     return tasks, skipped
 
 
+# Fields of a results row that say where and how fast a task ran, not what it decided.
+RUN_FIELDS = ("pid", "task_wall_s", "wall_s", "service_builds")
+
+
+def decision_fields(row: dict[str, Any]) -> dict[str, Any]:
+    """A results row without its run-placement fields: equal across executors for one task."""
+    return {k: v for k, v in row.items() if k not in RUN_FIELDS}
+
+
 def _append(path: Path, row: dict[str, Any]) -> None:
     with path.open("a", encoding="utf-8") as f:
         f.write(dumps_json(row) + "\n")
         f.flush()
         os.fsync(f.fileno())
-
-
-def _local(tasks: list[dict[str, Any]], workers: int) -> Iterable[dict[str, Any]]:
-    if workers <= 1:
-        for t in tasks:
-            yield run_task(t)
-        return
-    with ProcessPoolExecutor(max_workers=workers, mp_context=get_context("spawn")) as pool:
-        pending = {pool.submit(run_task, t) for t in tasks}
-        while pending:
-            finished, pending = wait(pending, return_when=FIRST_COMPLETED)
-            for f in finished:
-                yield f.result()
-
-
-def _ray(
-    tasks: list[dict[str, Any]], workers: int, address: str | None
-) -> Iterable[dict[str, Any]]:
-    try:
-        import ray
-    except ImportError as e:
-        raise ConfigError(
-            "--executor ray needs the ray package",
-            where="--executor",
-            fix="pip install 'worlds-flow[ray]'",
-        ) from e
-    env = {k: v for k, v in os.environ.items() if k.startswith("WORLDS_")}
-    started = False
-    if not ray.is_initialized():
-        address = address or os.environ.get("RAY_ADDRESS")
-        if address:
-            ray.init(address=address, runtime_env={"env_vars": env}, log_to_driver=False)
-        else:
-            ray.init(
-                num_cpus=workers,
-                include_dashboard=False,
-                log_to_driver=False,
-                runtime_env={"env_vars": env},
-            )
-        started = True
-    try:
-        remote = ray.remote(num_cpus=1, max_retries=1)(run_task)
-        pending = [remote.remote(t) for t in tasks]
-        while pending:
-            ready, pending = ray.wait(pending, num_returns=1)
-            for ref in ready:
-                yield ray.get(ref)
-    finally:
-        if started:
-            ray.shutdown()
 
 
 def run_suite(
@@ -323,20 +287,20 @@ def run_suite(
             flush=True,
         )
     t0 = time.perf_counter()
-    stream = (
-        _ray(tasks, n_workers, cfg.ray_address)
-        if kind == "ray" and tasks
-        else _local(tasks, n_workers)
-    )
     errors = 0
-    for row in stream:
-        _append(results, row)
-        errors += row.get("status") != "done"
-        if bar is not None:
-            bar.update(row)
-        if on_row is not None:
-            on_row(row)
+    setup_s = 0.0
+    if tasks:
+        with make_executor(kind, setup_keys(tasks), n_workers, cfg.ray_address) as ex:
+            setup_s = ex.setup_s
+            for row in ex.run(tasks):
+                _append(results, row)
+                errors += row.get("status") != "done"
+                if bar is not None:
+                    bar.update(row)
+                if on_row is not None:
+                    on_row(row)
     wall = time.perf_counter() - t0
+    work = wall - setup_s
     return {
         "out": str(out),
         "results": str(results),
@@ -349,6 +313,10 @@ def run_suite(
         "executor": kind,
         "workers": n_workers,
         "tasks_per_min": round(len(tasks) / wall * 60.0, 2) if tasks and wall > 0 else None,
+        # Worker start-up (process/Ray start, imports, map, scene, renderer), paid once per
+        # worker, and the throughput after it (what a long benchmark converges to).
+        "setup_s": round(setup_s, 3),
+        "steady_tasks_per_min": round(len(tasks) / work * 60.0, 2) if tasks and work > 0 else None,
     }
 
 

@@ -1,0 +1,239 @@
+"""Long-lived benchmark workers: each pays its set-up once (process start, imports, map/prior load,
+scene, observer/renderer, segmenter) and then runs many (episode, arm) tasks.
+
+- `InProcess`: one worker, the driver itself (warmed up like the others, so 1 vs N compares
+  like with like);
+- `Pool`: N ``spawn`` processes of a `ProcessPoolExecutor` whose initializer warms each worker,
+  then waits at a barrier until all N are warm, so the start-up phase ends at one measured moment;
+- `RayActors`: N Ray actors (one CPU each) warmed in their constructor, fed one task at a time
+  (the next task goes to whichever actor is free); ``address`` joins a running cluster.
+
+Every executor is a context manager: entering starts and warms the workers (`setup_s` is how
+long that took), `run(tasks)` yields result rows as they finish, in any order.
+"""
+
+from __future__ import annotations
+
+import os
+import time
+from collections.abc import Iterator, Sequence
+from concurrent.futures import FIRST_COMPLETED, ProcessPoolExecutor, wait
+from multiprocessing import get_context
+from typing import Any
+
+from worlds_flow.errors import ConfigError
+
+WARM_LIMIT = 2  # distinct mission set-ups (map, scene, perception) warmed per worker
+BARRIER_TIMEOUT_S = 900.0
+_WORKER: dict[str, Any] = {}  # this process's worker record (pid, warm-up seconds)
+
+
+def setup_keys(tasks: Sequence[dict[str, Any]], limit: int = WARM_LIMIT) -> list[dict[str, Any]]:
+    """The first ``limit`` tasks with distinct set-ups (tasks come grouped by episode set, so
+    these are the maps a worker meets first; later maps load once, on first use)."""
+    from worlds_flow.eval.arms import ArmSpec, mission_doc
+    from worlds_flow.eval.episodes import Episode
+
+    seen: set[str] = set()
+    out: list[dict[str, Any]] = []
+    for t in tasks:
+        doc = mission_doc(Episode.model_validate(t["episode"]), ArmSpec.model_validate(t["arm"]),
+                          t.get("mission"))
+        m = doc["mission"]
+        key = repr((m["map"], m.get("bbox"), m["scene_seed"], doc.get("perception"),
+                    doc.get("contract")))
+        if key not in seen:
+            seen.add(key)
+            out.append(t)
+        if len(out) >= limit:
+            break
+    return out
+
+
+def warm_up(samples: Sequence[dict[str, Any]]) -> dict[str, Any]:
+    """Import the flow and build the memoised services of each sample task's mission."""
+    from worlds_flow import runner
+    from worlds_flow.config import config_from_dict
+    from worlds_flow.eval import suite  # noqa: F401  (the task function and its imports)
+    from worlds_flow.eval.arms import ArmSpec, mission_doc
+    from worlds_flow.eval.episodes import Episode
+
+    t0 = time.perf_counter()
+    for t in samples:
+        os.environ["WORLDS_RUNS"] = t["runs_dir"]
+        doc = mission_doc(Episode.model_validate(t["episode"]), ArmSpec.model_validate(t["arm"]),
+                          t.get("mission"))
+        runner.warm_services(config_from_dict(doc, source="bench warm-up"))
+    _WORKER.update(pid=os.getpid(), warm_s=round(time.perf_counter() - t0, 3))
+    return dict(_WORKER)
+
+
+def _run_task(task: dict[str, Any]) -> dict[str, Any]:
+    from worlds_flow.eval.suite import run_task
+
+    return run_task(task)
+
+
+class InProcess:
+    """One worker: the driver process."""
+
+    def __init__(self, samples: Sequence[dict[str, Any]]) -> None:
+        self.samples = list(samples)
+        self.setup_s = 0.0
+
+    def __enter__(self) -> InProcess:
+        t0 = time.perf_counter()
+        warm_up(self.samples)
+        self.setup_s = time.perf_counter() - t0
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        return None
+
+    def run(self, tasks: Sequence[dict[str, Any]]) -> Iterator[dict[str, Any]]:
+        for t in tasks:
+            yield _run_task(t)
+
+
+def _pool_init(samples: list[dict[str, Any]], barrier: Any) -> None:
+    warm_up(samples)
+    barrier.wait(BARRIER_TIMEOUT_S)
+
+
+def _ping() -> int:
+    return os.getpid()
+
+
+class Pool:
+    """N spawned worker processes (no forked threads or sqlite handles), warmed by the
+    initializer; entering returns once every worker is warm."""
+
+    def __init__(self, samples: Sequence[dict[str, Any]], workers: int) -> None:
+        self.samples = list(samples)
+        self.workers = workers
+        self.setup_s = 0.0
+        self._pool: ProcessPoolExecutor | None = None
+
+    def __enter__(self) -> Pool:
+        t0 = time.perf_counter()
+        ctx = get_context("spawn")
+        barrier = ctx.Barrier(self.workers)
+        self._pool = ProcessPoolExecutor(
+            max_workers=self.workers, mp_context=ctx, initializer=_pool_init,
+            initargs=(self.samples, barrier),
+        )
+        # Each worker passes the barrier only when all are warm, so one ping answered means all
+        # are (and submitting `workers` pings makes the pool start all of its processes).
+        pings = [self._pool.submit(_ping) for _ in range(self.workers)]
+        for p in pings:
+            p.result(timeout=BARRIER_TIMEOUT_S)
+        self.setup_s = time.perf_counter() - t0
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        if self._pool is not None:
+            self._pool.shutdown(wait=True, cancel_futures=True)
+            self._pool = None
+
+    def run(self, tasks: Sequence[dict[str, Any]]) -> Iterator[dict[str, Any]]:
+        assert self._pool is not None, "use Pool as a context manager"
+        pending = {self._pool.submit(_run_task, t) for t in tasks}
+        while pending:
+            finished, pending = wait(pending, return_when=FIRST_COMPLETED)
+            for f in finished:
+                yield f.result()
+
+
+class _Actor:
+    """The Ray actor body: warm at construction, then one task per call."""
+
+    def __init__(self, samples: list[dict[str, Any]]) -> None:
+        self.info = warm_up(samples)
+
+    def ready(self) -> dict[str, Any]:
+        return self.info
+
+    def run(self, task: dict[str, Any]) -> dict[str, Any]:
+        return _run_task(task)
+
+
+def _import_ray() -> Any:
+    try:
+        import ray
+    except ImportError as e:
+        raise ConfigError(
+            "--executor ray needs the ray package",
+            where="--executor",
+            fix="pip install 'worlds-flow[ray]'",
+        ) from e
+    return ray
+
+
+class RayActors:
+    """N one-CPU actors on a local Ray instance (``address`` None) or a cluster. The driver's
+    WORLDS_* variables travel to every worker (runs folder, cache, checkpoint DSN)."""
+
+    def __init__(self, samples: Sequence[dict[str, Any]], workers: int,
+                 address: str | None = None) -> None:
+        self.samples = list(samples)
+        self.workers = workers
+        self.address = address or os.environ.get("RAY_ADDRESS")
+        self.setup_s = 0.0
+        self._started = False
+        self._actors: list[Any] = []
+
+    def __enter__(self) -> RayActors:
+        ray = _import_ray()
+        t0 = time.perf_counter()
+        env = {k: v for k, v in os.environ.items() if k.startswith("WORLDS_")}
+        if not ray.is_initialized():
+            kw: dict[str, Any] = {"runtime_env": {"env_vars": env}, "log_to_driver": False}
+            if self.address:
+                ray.init(address=self.address, **kw)
+            else:
+                ray.init(num_cpus=self.workers, include_dashboard=False, **kw)
+            self._started = True
+        try:
+            actor = ray.remote(num_cpus=1, max_restarts=1, max_task_retries=1)(_Actor)
+            self._actors = [actor.remote(self.samples) for _ in range(self.workers)]
+            ray.get([a.ready.remote() for a in self._actors], timeout=BARRIER_TIMEOUT_S)
+        except BaseException:
+            self.__exit__()
+            raise
+        self.setup_s = time.perf_counter() - t0
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        ray = _import_ray()
+        for a in self._actors:
+            ray.kill(a)
+        self._actors = []
+        if self._started and ray.is_initialized():
+            ray.shutdown()
+        self._started = False
+
+    def run(self, tasks: Sequence[dict[str, Any]]) -> Iterator[dict[str, Any]]:
+        ray = _import_ray()
+        queue = list(reversed(tasks))
+        busy: dict[Any, Any] = {}  # object ref -> actor
+        for a in self._actors:
+            if queue:
+                busy[a.run.remote(queue.pop())] = a
+        while busy:
+            ready, _ = ray.wait(list(busy), num_returns=1)
+            for ref in ready:
+                a = busy.pop(ref)
+                if queue:
+                    busy[a.run.remote(queue.pop())] = a
+                yield ray.get(ref)
+
+
+def make_executor(
+    kind: str, samples: Sequence[dict[str, Any]], workers: int, address: str | None = None
+) -> InProcess | Pool | RayActors:
+    if kind == "ray":
+        return RayActors(samples, workers, address)
+    if workers <= 1:
+        return InProcess(samples)
+    return Pool(samples, workers)
+
