@@ -23,6 +23,7 @@ from worlds_flow.errors import ConfigError, StorageError
 from worlds_flow.fileio import atomic_write_bytes, atomic_write_text, dumps_json
 from worlds_flow.paths import runs_dir
 
+USAGE_DIR = "usage"  # one JSON per process that drove the run: its model usage
 _RUN_ID = re.compile(r"[A-Za-z0-9][A-Za-z0-9._-]{0,127}")
 
 
@@ -131,6 +132,23 @@ class RunFolder:
             with self.trace_path.open("a", encoding="utf-8") as f:
                 f.write(line + "\n")
                 f.flush()
+
+    def save_usage(self, session: str, usage: dict[str, Any]) -> None:
+        """One process's model usage on this run so far, rewritten at every step: a resumed
+        run's usage adds up every process that worked on it, killed ones included."""
+        (self.root / USAGE_DIR).mkdir(parents=True, exist_ok=True)
+        atomic_write_text(self.root / USAGE_DIR / f"{session}.json", dumps_json(usage))
+
+    def usage_sessions(self) -> list[dict[str, Any]]:
+        out = []
+        for f in sorted((self.root / USAGE_DIR).glob("*.json")):
+            try:
+                doc = json.loads(f.read_text(encoding="utf-8"))
+            except (OSError, ValueError):
+                continue  # a snapshot cut by a crash: that process's last step re-ran anyway
+            if isinstance(doc, dict):
+                out.append(doc)
+        return out
 
     def write_result(self, result: dict[str, Any]) -> None:
         atomic_write_text(self.result_path, dumps_json(result, indent=2))

@@ -18,6 +18,7 @@ the graph state or the runtime context.
 from __future__ import annotations
 
 import math
+import os
 import re
 import secrets
 import shutil
@@ -285,7 +286,27 @@ def _drive(graph: Any, inp: Any, config: dict[str, Any], ctx: FlowContext) -> No
         names = [k for k in chunk if not k.startswith("__")] if isinstance(chunk, dict) else []
         for name in set(names):
             ctx.stage_s[name] = ctx.stage_s.get(name, 0.0) + (now - t) / len(set(names))
+        ctx.run.save_usage(_session(ctx), ctx.agents.usage.as_dict())
         t = now
+
+
+def _session(ctx: FlowContext) -> str:
+    return f"{os.getpid()}-{id(ctx):x}"
+
+
+def _run_usage(ctx: FlowContext) -> dict[str, Any]:
+    """Model usage of the whole run: this process's plus that of every earlier process that
+    worked on it (a killed one's up to its last finished step; the step it was in re-ran here)."""
+    from worlds_flow.agents.base import RoleUsage, Usage
+
+    ctx.run.save_usage(_session(ctx), ctx.agents.usage.as_dict())
+    total = Usage()
+    fields = set(RoleUsage.__dataclass_fields__)
+    for doc in ctx.run.usage_sessions():
+        for role, u in doc.items():
+            if role != "total" and isinstance(u, dict):
+                total.add(role, **{k: v for k, v in u.items() if k in fields})
+    return total.as_dict()
 
 
 def _finish(
@@ -338,7 +359,7 @@ def _finish(
         resumed=resumed,
         forked_from=forked_from,
         scoring=scoring,
-        usage=ctx.agents.usage.as_dict(),
+        usage=_run_usage(ctx),
         setup_s=round(ctx.setup_s, 4),
         stage_s={k: round(v, 4) for k, v in ctx.stage_s.items()},
         calls=dict(ctx.calls),

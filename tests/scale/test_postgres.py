@@ -86,6 +86,9 @@ def test_kill_then_resume_runs_and_inspect_against_postgres(
         assert r[k] == base[k], k
     assert "reason" not in r["calls"] and "tour" not in r["calls"]
     assert r["calls"]["observe"] == base["stops"] - 1
+    # Model usage adds up the killed process's steps and the resumed one's: the same as one run.
+    assert r["usage"]["total"]["requests"] == base["usage"]["total"]["requests"]
+    assert r["usage"].keys() == base["usage"].keys()
     assert run.node_counts() == RunFolder("whole", Path(env["WORLDS_RUNS"])).node_counts()
 
     rc, out, err = _run(["inspect", "killed", "--history", "--json"], env)

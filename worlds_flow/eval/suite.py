@@ -231,7 +231,7 @@ def plan_tasks(
 
 
 # Fields of a results row that say where and how fast a task ran, not what it decided.
-RUN_FIELDS = ("pid", "task_wall_s", "wall_s", "service_builds")
+RUN_FIELDS = ("pid", "task_wall_s", "wall_s", "service_builds", "ray_node")
 
 
 def decision_fields(row: dict[str, Any]) -> dict[str, Any]:

@@ -154,7 +154,11 @@ class _Actor:
         return self.info
 
     def run(self, task: dict[str, Any]) -> dict[str, Any]:
-        return _run_task(task)
+        import ray
+
+        row = _run_task(task)
+        row["ray_node"] = ray.get_runtime_context().get_node_id()  # where it ran, on a cluster
+        return row
 
 
 def _import_ray() -> Any:
