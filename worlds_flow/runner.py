@@ -302,10 +302,15 @@ def _run_usage(ctx: FlowContext) -> dict[str, Any]:
     ctx.run.save_usage(_session(ctx), ctx.agents.usage.as_dict())
     total = Usage()
     fields = set(RoleUsage.__dataclass_fields__)
+
+    def into(table: dict[str, RoleUsage], rows: Any) -> None:
+        for name, u in rows.items() if isinstance(rows, dict) else ():
+            if isinstance(u, dict):
+                table.setdefault(name, RoleUsage()).add({k: v for k, v in u.items() if k in fields})
+
     for doc in ctx.run.usage_sessions():
-        for role, u in doc.items():
-            if role != "total" and isinstance(u, dict):
-                total.add(role, **{k: v for k, v in u.items() if k in fields})
+        into(total.roles, {k: v for k, v in doc.items() if k not in ("total", "stages")})
+        into(total.stages, doc.get("stages"))
     return total.as_dict()
 
 
