@@ -30,7 +30,7 @@ EPISODE = Episode(
 @pytest.fixture(scope="module")
 def bench(tmp_path_factory: pytest.TempPathFactory):
     """One episode under the control arm (a flow run) and the nearest-match baseline."""
-    from worlds_flow.eval.suite import load_bench_config, run_suite
+    from worlds_flow.eval.report import read_results
 
     base = tmp_path_factory.mktemp("bench-html")
     save_episode_set(
@@ -47,12 +47,15 @@ def bench(tmp_path_factory: pytest.TempPathFactory):
     (base / "bench.yaml").write_text(yaml.safe_dump(doc))
     with pytest.MonkeyPatch.context() as mp:
         mp.setenv("WORLDS_CACHE", str(base / "cache"))
-        cfg, b = load_bench_config(base / "bench.yaml")
-        s = run_suite(cfg, b, progress=False)
-        assert s["errors"] == 0
-        results = Path(s["results"])
-        assert cli_main(["eval", "report", str(results), "--html"]) == 0
-    return {"results": results, "out": Path(s["out"])}
+        # the benchmark command writes the HTML report itself with --html
+        assert cli_main(["bench", "run", str(base / "bench.yaml"), "-q", "--html"]) == 0
+        out = base / "out"
+        assert (out / "report.html").is_file()
+        assert all(r["status"] == "done" for r in read_results(out / "results.jsonl"))
+        # and `eval report --html` rebuilds it from results.jsonl alone
+        (out / "report.html").unlink()
+        assert cli_main(["eval", "report", str(out / "results.jsonl"), "--html"]) == 0
+    return {"results": out / "results.jsonl", "out": out}
 
 
 def _data(page: Path) -> dict:

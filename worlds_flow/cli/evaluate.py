@@ -40,6 +40,9 @@ def bench_run(
         typer.Option("--ray-address", help="join a Ray cluster (auto, ray://host:10001)"),
     ] = None,
     quiet: Annotated[bool, typer.Option("--quiet", "-q", help="no progress line")] = False,
+    html: Annotated[
+        bool, typer.Option("--html", help="also report.html, linking each episode's run report")
+    ] = False,
 ) -> None:
     """Run arms over the episode sets (resumable), then write results.jsonl, report.md, plots."""
     from worlds_flow.errors import ConfigError
@@ -82,6 +85,13 @@ def bench_run(
         f"results: {summary['results']}; report: {summary['out']}/report.md; plots: "
         + ", ".join(Path(p).name for p in rep.get("plots", []))
     )
+    if html:
+        from worlds_flow.report.bench import write_bench_html
+
+        page = write_bench_html(
+            summary["results"], summary["out"], rep, title=f"Benchmark {cfg.name}"
+        )
+        print(f"html report: {page.resolve()} (with a run report per flow episode)")
 
 
 @bench_app.command("rescore")
