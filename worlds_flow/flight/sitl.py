@@ -170,7 +170,9 @@ class Sitl:
                 self.command(), cwd=self.workdir, stdout=log, stderr=subprocess.STDOUT,
                 stdin=subprocess.DEVNULL,
                 preexec_fn=_die_with_parent if self.keep_with_parent else None,
-                start_new_session=not self.keep_with_parent)
+                # its own session: a terminal's Ctrl-C goes to `worlds fly` (which lands the
+                # vehicle first), not straight to the simulator
+                start_new_session=True)
         finally:
             log.close()
         end = time.monotonic() + timeout_s
