@@ -81,8 +81,9 @@ def test_browser_no_console_errors_and_map_counts(page, run_report) -> None:
     cards = page.find_elements(By.CSS_SELECTOR, "#stops .stop-card")
     assert len(cards) == len(info["observations"])
     # one usage row per accounted role, one timeline row per checkpoint, one row per decision
-    usage = page.find_elements(By.CSS_SELECTOR, "#usage tbody tr")
-    assert len(usage) == len(run_report["result"].usage) > 0
+    usage = page.find_elements(By.CSS_SELECTOR, "#usage > table tbody tr")
+    roles = [k for k in run_report["result"].usage if k != "stages"]
+    assert len(usage) == len(roles) > 0
     assert len(page.find_elements(By.CSS_SELECTOR, "#timeline tbody tr")) >= len(info["history"])
     judge_rows = page.find_elements(By.CSS_SELECTOR, "#judge table")[0]
     assert len(judge_rows.find_elements(By.CSS_SELECTOR, "tbody tr")) == len(info["decisions"])

@@ -393,17 +393,27 @@ if (st.length) {
 
 /* --- usage -------------------------------------------------------------------------------------- */
 const models = (D.metadata || {}).model_ids || {};
-const usage = Object.entries(D.usage || {}).filter(([, u]) => u && typeof u === "object" && "requests" in u);
 /* every counter the accounting records, the usual ones first (new counters show up by themselves) */
-const firstCols = ["requests", "input_tokens", "output_tokens", "cached_tokens", "latency_s", "tool_calls", "invalid_replies"];
-const cols = [...firstCols.filter(c => usage.some(([, u]) => c in u)),
-  ...[...new Set(usage.flatMap(([, u]) => Object.keys(u)))].filter(c => !firstCols.includes(c) && usage.some(([, u]) => typeof u[c] !== "object"))];
-document.getElementById("usage").appendChild(usage.length ? table(
-  ["role", "model", ...cols.map(c => c.replace(/_/g, " ").replace("latency s", "latency (s)"))],
-  usage.map(([role, u]) => [role, models[role] || models[role.replace(/_.*/, "")] || (role === "total" ? "" : (D.metadata || {}).agents_backend || ""),
-    ...cols.map(c => typeof u[c] === "number" && !Number.isInteger(u[c]) ? fmt(u[c], 3) : fmt(u[c]))]),
-  cols.map((_, i) => i + 2))
-  : h("p", {class: "hint"}, "no usage recorded (unfinished run)"));
+function usageTable(first, rows, label) {
+  const entries = Object.entries(rows || {}).filter(([, u]) => u && typeof u === "object" && "requests" in u);
+  const firstCols = ["requests", "input_tokens", "output_tokens", "cached_tokens", "latency_s", "tool_calls", "invalid_replies"];
+  const cols = [...firstCols.filter(c => entries.some(([, u]) => c in u)),
+    ...[...new Set(entries.flatMap(([, u]) => Object.keys(u)))].filter(c => !firstCols.includes(c) && entries.some(([, u]) => typeof u[c] !== "object"))];
+  return table([first, ...(label ? ["model"] : []), ...cols.map(c => c.replace(/_/g, " ").replace("latency s", "latency (s)"))],
+    entries.map(([name, u]) => [name, ...(label ? [label(name)] : []),
+      ...cols.map(c => typeof u[c] === "number" && !Number.isInteger(u[c]) ? fmt(u[c], 3) : fmt(u[c]))]),
+    cols.map((_, i) => i + (label ? 2 : 1)));
+}
+const usageBox = document.getElementById("usage");
+const roleRows = Object.fromEntries(Object.entries(D.usage || {}).filter(([k]) => k !== "stages"));
+if (Object.keys(roleRows).length)
+  usageBox.appendChild(usageTable("role", roleRows, role => models[role] || models[role.replace(/_.*/, "")] ||
+    (role === "total" ? "" : (D.metadata || {}).agents_backend || "")));
+else usageBox.appendChild(h("p", {class: "hint"}, "no usage recorded (unfinished run)"));
+if (D.usage && D.usage.stages && Object.keys(D.usage.stages).length) {
+  usageBox.appendChild(h("h3", {}, "Per stage"));
+  usageBox.appendChild(h("div", {id: "usage-stages"}, usageTable("stage", D.usage.stages)));
+}
 
 /* --- run ------------------------------------------------------------------------------------------ */
 const md = D.metadata || {};
