@@ -174,3 +174,43 @@ def test_unreachable_server_is_a_clear_error(
     assert "Traceback" not in err
     # Nothing was left behind: the same run id starts cleanly once the DSN is right.
     assert not (Path(env["WORLDS_RUNS"]) / "x").exists()
+
+
+_HOLD_LOCK = """
+import sys, time
+from worlds_flow.checkpoint import open_run_store
+from worlds_flow.config import CheckpointConfig
+with open_run_store(CheckpointConfig(dsn=sys.argv[1])) as store, store.lock(sys.argv[2]):
+    print("LOCKED", flush=True)
+    time.sleep(600)
+"""
+
+
+def test_run_lock_and_binding_live_in_postgres(
+    pg_dsn: str, env: dict[str, str], tmp_path: Path
+) -> None:
+    """The per-run writer lock and the run/mission binding (issue 12) on the server: a second
+    writer is refused while the first lives, a SIGKILLed holder's lock is taken over, and another
+    runs folder sharing the database cannot reuse a run id for another mission."""
+    ck = f"checkpoint.dsn={pg_dsn}"
+    holder = subprocess.Popen([sys.executable, "-c", _HOLD_LOCK, pg_dsn, "locked"],
+                              stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    try:
+        assert holder.stdout is not None and holder.stdout.readline().strip() == "LOCKED"
+        rc, out, err = _run(["run", str(FAST_MISSION), "--run-id", "locked", "--set", ck], env)
+        assert rc == 2, err[-2000:]
+        assert f"is being written by pid {holder.pid}" in err and "Traceback" not in err
+    finally:
+        holder.send_signal(signal.SIGKILL)
+        holder.communicate(timeout=30)
+    # The holder died without releasing: its row is stale and the next writer takes over.
+    rc, out, err = _run(["run", str(FAST_MISSION), "--run-id", "locked", "--set", ck, "--json"],
+                        env)
+    assert rc == 0, err[-2000:]
+    assert json.loads(out)["status"] in ("committed", "no_commitment")
+
+    other = {**env, "WORLDS_RUNS": str(tmp_path / "other-lab")}
+    rc, out, err = _run(["run", str(MISSION), "--run-id", "locked", "--set", ck], other)
+    assert rc == 2, err[-2000:]
+    assert "run id 'locked'" in err and "Traceback" not in err
+    assert not (tmp_path / "other-lab" / "locked").exists()
