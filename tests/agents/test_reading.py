@@ -264,3 +264,23 @@ def test_comparatives_and_storeys_after_the_noun_pick_among_candidates() -> None
     assert it.target_class == "building"
     assert {a.phrase: a.relation for a in it.anchors} == {"Old Mill": "attached_to",
                                                          "Rose Cottage": "attached_to"}
+
+
+def test_predicates_and_openers_of_a_second_writing_style() -> None:
+    it, _ = interpret("On the north side of Elm Road you will find a tiny green-roofed shed.")
+    assert it.target_class == "building"
+    assert it.attributes == {"size": "small", "roof_colour": "green"}
+    assert _rels(it) == {"Elm Road": "north_of"}
+    it, _ = interpret("Find the biggest block on Elm Square, it is roughly 9 storeys high.")
+    assert it.attributes.get("levels") == "9"
+    assert it.superlative is not None and it.superlative.kind == "largest"
+    it, _ = interpret("Theres a grey shed next to the Old Mill")
+    assert _rels(it) == {"Old Mill": "next_to"}
+    it, _ = interpret("A van parked by the Old Mill, it is red with a white stripe.")
+    assert it.attributes.get("colour") == "red"
+    it, _ = interpret("the pitch west of Elm Park, the one with the blue surface")
+    assert it.attributes.get("colour") == "blue"
+    it, _ = interpret("The parking lot with the fewest spaces near the Old Mill.")
+    assert it.superlative is not None and it.superlative.kind == "smallest"
+    it, _ = interpret("Next to the roundabout on Elm Way there is a small lawn.")
+    assert it.target_class == "grass" and _rels(it).get("roundabout") == "next_to"

@@ -31,7 +31,8 @@ from worlds_flow.perception import lexicon
 from worlds_flow.records import Anchor, Interpretation, Ordinal, Superlative
 
 _VEHICLE_CUES = ("parked", "driving", "headlights", "windshield", "tail lights")
-_SOUGHT = (("take", "me", "to"), ("bring", "me", "to"), ("fly", "to"), ("go", "to"),
+_SOUGHT = (("the", "target", "is"), ("target", "is"), ("take", "me", "to"),
+           ("bring", "me", "to"), ("fly", "to"), ("go", "to"),
            ("head", "to"), ("find",), ("locate",), ("show", "me"), ("search", "for"),
            ("look", "for"), ("looking", "for"))
 _VIEWER_RELATIONS = ("in_front_of", "behind", "facing", "left_of", "right_of")
@@ -241,6 +242,8 @@ def parse_instruction(text: str) -> Parse:
                 attrs.merge(A.roof_predicate(words))
         for words in st.with_words:
             attrs.merge(A.from_words(words, vehicle=vehicle, post=True))
+        for words in st.target_clauses:
+            attrs.merge(A.predicate_attrs(words, vehicle=vehicle))
         if vehicle and not attrs.colours:
             parts = [c for w in st.target_clauses for c in A.vehicle_part_colours(w)]
             attrs.colours = list(dict.fromkeys(parts))

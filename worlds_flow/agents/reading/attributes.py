@@ -16,6 +16,8 @@ from worlds_flow.agents.reading import vocab as V
 from worlds_flow.agents.reading.mentions import colour_of
 
 _NUM = {**V.NUMBER_WORDS, **{str(i): i for i in range(1, 100)}}
+_SURFACES = {"surface", "paint", "paintwork", "finish", "body", "colour", "color"}
+_HEDGES = {"about", "around", "roughly", "some", "approximately", "nearly", "almost", "maybe"}
 
 
 @dataclass
@@ -123,8 +125,8 @@ def from_words(words: list[str], *, vehicle: bool, post: bool = False) -> Attrs:
             target = a.wall if nxt in ("wall", "walls") else a.colours
         else:
             target = a.colours
-        if post and target is a.colours:
-            continue
+        if post and target is a.colours and nxt not in _SURFACES:
+            continue  # "with a red line": no colour of the whole; "with the green surface" is
         if target:
             continue
         if alt and len(cols) > 1:
@@ -226,3 +228,35 @@ def superlative_in(words: list[str]) -> str | None:
                 "the",)):
             return V.COMPARATIVE_WORDS[w]
     return None
+
+
+def predicate_attrs(words: list[str], *, vehicle: bool) -> Attrs:
+    """What a clause about the target predicates of it: "it is white with a blue stripe" (the
+    colour right after the copula), "it is about 12 storeys high", "with the most spaces"."""
+    a = Attrs()
+    for i, w in enumerate(words):
+        if w in ("is", "it's", "'s") and i + 1 < len(words) and (
+                i == 0 or words[i - 1] in ("it", "this", "which", "that", "one")) or w == "it's":
+            k = i + 1
+            while k < len(words) and words[k] in _HEDGES | {"a", "an", "all", "mostly"}:
+                k += 1
+            c, _e = _colour_at(words, k) if k < len(words) else (None, k)
+            nxt = words[_e] if c is not None and _e < len(words) else ""
+            if c is not None and object_free(nxt) and not a.colours:
+                a.colours = [c]
+        if w in ("storeys", "stories", "floors", "levels", "storey", "story") and i:
+            j = i - 1
+            if words[j] in _NUM and words[j] not in ("a", "an"):
+                a.levels = _NUM[words[j]]
+        if w == "most" and i and words[i - 1] == "the" and a.superlative is None:
+            a.superlative = "largest"  # "the car park with the most spaces"
+        if w in ("fewest", "least") and i and words[i - 1] == "the" and a.superlative is None:
+            a.superlative = "smallest"
+    return a
+
+
+def object_free(nxt: str) -> bool:
+    """After "it is white" comes no noun of another thing ("it is white with ..." / end)."""
+    from worlds_flow.agents.reading.mentions import object_word
+
+    return object_word(nxt) is None or nxt in _SURFACES

@@ -55,6 +55,9 @@ class Reader:
             for k, t in enumerate(toks):
                 if k and (t.low == "," or t.low in ("this", "there") and k > 1):
                     return k + (1 if t.low == "," else 0)
+                if k > 1 and t.low == "you" and k + 1 < len(toks) and toks[k + 1].low in (
+                        "will", "'ll", "can", "should", "find", "see", "'ll", "would"):
+                    return k  # "On the east side of X you will find a small house"
         return 0
 
     def _relation_objects(self, sp: SentenceParse) -> set[int]:

@@ -14,7 +14,8 @@ from dataclasses import dataclass
 _TYPOS = {"acroos": "across", "accross": "across", "acorss": "across", "th": "the",
           "teh": "the", "infront": "in front", "besides": "beside", "nextto": "next to",
           "opposit": "opposite", "behing": "behind", "inbetween": "in between",
-          "respectivly": "respectively", "collage": "college"}
+          "respectivly": "respectively", "collage": "college", "theres": "there is",
+          "thats": "that is", "whats": "what is"}
 _ABBREV = ("st", "dr", "mt", "rd", "ave", "jr", "sr", "ft", "no", "nr", "sq", "ln")
 
 _TOKEN_RE = re.compile(
@@ -49,6 +50,9 @@ def normalise(text: str) -> str:
     t = re.sub(r"(?<=[a-z])\.(?=[a-z])", ". ", t)  # "lot.in the" -> "lot. in the"
     t = re.sub(r"\b(\d+)\s+(st|nd|rd|th)\b", r"\1\2", t)  # "3 rd row" -> "3rd row"
     t = re.sub(r"\b(multi|light|dark|single|two|three|four|five)\s*-\s*", r"\1-", t, flags=re.I)
+    # "red-roofed", "brick-walled", "grey-coloured": the colour and its surface as two words
+    t = re.sub(r"(?<=[a-z])-(roofed|roof|roofs|walled|walls|wall|coloured|colored|painted)\b",
+               r" \1", t, flags=re.I)
     return re.sub(r"\s+", " ", t).strip()
 
 

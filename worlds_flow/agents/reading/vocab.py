@@ -45,6 +45,7 @@ _PRIOR: dict[str, tuple[str, str | None]] = {
     "bridge": ("road", None), "drive": ("road", "service"), "footpath": ("road", "footway"),
     "path": ("road", "footway"), "sidewalk": ("road", "footway"), "alley": ("road", "service"),
     "footbridge": ("road", "footway"), "walkway": ("road", "footway"),
+    "roundabout": ("road", None), "junction": ("road", None), "crossroads": ("road", None),
     "cycleway": ("road", "cycleway"), "pavement": ("road", "footway"),
     "grass": ("grass", None), "lawn": ("grass", None), "meadow": ("grass", "meadow"),
     "ground": ("grass", None),
