@@ -19,6 +19,7 @@ import typer
 
 from worlds_flow.cli.app import app, bench_app
 from worlds_flow.errors import ConfigError
+from worlds_flow.fileio import dumps_json
 
 agents_app = typer.Typer(help="Agents (Reasoner / Examiner / Judge): try readings, prompts.",
                          no_args_is_help=True)
@@ -57,7 +58,7 @@ def interpret_cmd(
         doc: dict[str, Any] = {"interpretation": interp.model_dump(mode="json"),
                                "parsed": p.parsed, "context": p.context}
         if as_json:
-            typer.echo(json.dumps(doc, indent=2, ensure_ascii=False))
+            typer.echo(dumps_json(doc, indent=2, ensure_ascii=False))
             return
         _print_interp(interp)
         typer.echo(f"parsed (target class + anchor/attribute): {p.parsed}")
@@ -71,7 +72,7 @@ def interpret_cmd(
     rec = agents.reasoner.plan(text, sws, reasoner_id=f"r{seed}", seed=seed)
     dt = time.perf_counter() - t0
     if as_json:
-        typer.echo(json.dumps({"record": rec.model_dump(mode="json"), "seconds": round(dt, 4),
+        typer.echo(dumps_json({"record": rec.model_dump(mode="json"), "seconds": round(dt, 4),
                                "usage": agents.usage.as_dict(), **agents.metadata()},
                               indent=2, ensure_ascii=False))
         return
@@ -124,7 +125,7 @@ def prompts_cmd(as_json: JsonOpt = False) -> None:
 
     ps = load_prompts()
     if as_json:
-        typer.echo(json.dumps({n: {"version": p.version, "sha256": p.sha256, "role": p.role,
+        typer.echo(dumps_json({n: {"version": p.version, "sha256": p.sha256, "role": p.role,
                                    "placeholders": sorted(p.placeholders)}
                                for n, p in ps.items()}, indent=2))
         return
@@ -252,7 +253,7 @@ def bench_interpret_cmd(
            "not_parsed_examples": failures, "gold": str(gold_path) if gold_path else None,
            "scores": scored, "wrong_readings": wrong}
     if as_json:
-        typer.echo(json.dumps(doc, indent=2, ensure_ascii=False))
+        typer.echo(dumps_json(doc, indent=2, ensure_ascii=False))
         return
     typer.echo(f"CityNav descriptions: {n} from {path}")
     typer.echo(f"parsed into a target class + >= 1 anchor or attribute: {n_parsed}/{n} "

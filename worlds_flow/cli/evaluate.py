@@ -3,13 +3,13 @@
 
 from __future__ import annotations
 
-import json
 from pathlib import Path
 from typing import Annotated
 
 import typer
 
 from worlds_flow.cli.app import app, bench_app
+from worlds_flow.fileio import dumps_json
 
 eval_app = typer.Typer(
     help="Score runs with the discrete executor; make and show episode sets.", no_args_is_help=True
@@ -167,7 +167,7 @@ def eval_score(
 
     res = score_run(run_id, budgets=tuple(budget or (200, 100)))
     if json_out:
-        print(json.dumps(res, indent=2, default=str))
+        print(dumps_json(res, indent=2, default=str))
         return
     print(
         f"run {run_id}: {res['stops']} sensing stops, commitment "
@@ -247,7 +247,7 @@ def episodes_make(
             kinds_n[str(e.target_kind)] = kinds_n.get(str(e.target_kind), 0) + 1
         print(f"wrote {len(es.episodes)} episodes ({kinds_n}) to {p}")
     else:
-        print(json.dumps(es.model_dump(mode="json", exclude_none=True), indent=2))
+        print(dumps_json(es.model_dump(mode="json", exclude_none=True), indent=2))
 
 
 @episodes_app.command("show")

@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import json
 import signal
 import sys
 import time
@@ -13,6 +12,7 @@ import typer
 from worlds_flow.cli.app import app, bench_app
 from worlds_flow.cli.flow import SetOpt, _print_result, _progress
 from worlds_flow.errors import ConfigError
+from worlds_flow.fileio import dumps_json
 
 sim_app = typer.Typer(help="Simulators for other tools (MAVProxy, QGroundControl).",
                       no_args_is_help=True)
@@ -64,7 +64,7 @@ def fly_cmd(
                     overrides=set_, speedup=speedup,
                     progress=None if (quiet or json_out) else _progress)
     if json_out:
-        print(json.dumps({"result": r.to_dict(), "flight": flight}, indent=2, default=str))
+        print(dumps_json({"result": r.to_dict(), "flight": flight}, indent=2, default=str))
         return
     _print_result(r)
     _print_flight(flight)
@@ -139,7 +139,7 @@ def bench_fly_cmd(
     rep = bench_fly(missions or None, speedup=speedup, slow_speedup=slow_speedup, loss=loss,
                     progress=lambda s: print(s, file=sys.stderr, flush=True))
     if json_out:
-        json.dump(rep, sys.stdout, indent=2, default=str)
+        sys.stdout.write(dumps_json(rep, indent=2))
         print()
     else:
         print_report(rep)

@@ -8,12 +8,12 @@
 
 from __future__ import annotations
 
-import json
 from typing import Annotated
 
 import typer
 
 from worlds_flow.cli.app import app
+from worlds_flow.fileio import dumps_json
 
 PromptOpt = Annotated[
     list[str] | None, typer.Option("--prompt", help="NAME=FILE: replace a role prompt (repeatable)")
@@ -30,7 +30,7 @@ def diff_cmd(
     from worlds_flow.rundiff import diff_runs, render
 
     d = diff_runs(run_a, run_b)
-    typer.echo(json.dumps(d, indent=2, default=str) if json_out else render(d))
+    typer.echo(dumps_json(d, indent=2, default=str) if json_out else render(d))
 
 
 @app.command("regrade")
@@ -49,7 +49,7 @@ def regrade_cmd(
     r = regrade(run_id, prompts=prompt, sets=set_, new_run_id=new_run_id,
                 progress=None if json_out else typer.echo)
     if json_out:
-        typer.echo(json.dumps(r, indent=2, default=str))
+        typer.echo(dumps_json(r, indent=2, default=str))
     else:
         o = r["original"]
         typer.echo(f"original: {o['status']} {o['target_id'] or ''} via {o['via']}")

@@ -12,7 +12,6 @@ concept list, a scene file that is not one) is a WorldsError: what / where / fix
 from __future__ import annotations
 
 import dataclasses
-import json
 import math
 import sys
 from pathlib import Path
@@ -22,6 +21,7 @@ import typer
 
 from worlds_flow.cli.app import app, bench_app
 from worlds_flow.errors import ConfigError, SensingError
+from worlds_flow.fileio import dumps_json
 
 scene_app = typer.Typer(help="Scene truth layers (synthetic vehicles, roofs, pools, trees).",
                         no_args_is_help=True)
@@ -197,7 +197,7 @@ def segment_cmd(
                            fix="check the image (its size and channels)")
     atomic_write_bytes(out, buf.tobytes())  # only after this is the overlay reported written
     if as_json:
-        typer.echo(json.dumps({"instances": rows, "unsupported": res.unsupported}, indent=2))
+        typer.echo(dumps_json({"instances": rows, "unsupported": res.unsupported}, indent=2))
         return
     for r in rows:
         where = f" at {tuple(r['map_xy'])}" if "map_xy" in r else ""
@@ -222,4 +222,4 @@ def bench_perception(
     from worlds_flow.bench.perception import format_table, run_perception_bench
 
     report = run_perception_bench(map_spec, seeds=seeds, views=views, alt=alt, say=typer.echo)
-    typer.echo(json.dumps(report, indent=2) if as_json else format_table(report))
+    typer.echo(dumps_json(report, indent=2) if as_json else format_table(report))

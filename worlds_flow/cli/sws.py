@@ -6,13 +6,13 @@ Every bad input is a WorldsError (printed as what / where / fix by `worlds_flow.
 
 from __future__ import annotations
 
-import json
 from pathlib import Path
 from typing import Annotated
 
 import typer
 
 from worlds_flow.cli.app import app, bench_app
+from worlds_flow.fileio import dumps_json
 
 sws_app = typer.Typer(
     help="Structured World State of a map: stats, find, inspect, export.", no_args_is_help=True
@@ -55,7 +55,7 @@ def stats_cmd(
         **st,
     }
     if as_json:
-        typer.echo(json.dumps(doc, indent=2, default=str))
+        typer.echo(dumps_json(doc, indent=2, default=str))
         return
     w, s, e, n = prior.bbox_wgs84 or (0, 0, 0, 0)
     x0, y0, x1, y1 = prior.bounds()
@@ -150,7 +150,7 @@ def find_cmd(
         limit=limit,
     )
     if as_json:
-        typer.echo(json.dumps([h.model_dump(mode="json") for h in hits], indent=2))
+        typer.echo(dumps_json([h.model_dump(mode="json") for h in hits], indent=2))
         return
     if not hits:
         typer.echo("no objects match")
@@ -184,7 +184,7 @@ def inspect_cmd(
 
     r = inspect(_load(map_spec, bbox), object_id)
     if as_json:
-        typer.echo(json.dumps(r.model_dump(mode="json"), indent=2, ensure_ascii=False))
+        typer.echo(dumps_json(r.model_dump(mode="json"), indent=2, ensure_ascii=False))
         return
     lines = [f"{r.id}  {r.label}  [{r.provenance}]"]
     if r.also:

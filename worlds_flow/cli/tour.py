@@ -24,6 +24,7 @@ import typer
 
 from worlds_flow.cli.app import app, bench_app
 from worlds_flow.errors import ConfigError, PlanningError
+from worlds_flow.fileio import dumps_json
 
 tour_app = typer.Typer(
     help="Tour synthesis: fewest views covering the requests, short open path.",
@@ -255,6 +256,6 @@ def bench_tour_cmd(
         log=lambda m: typer.echo(m, err=True),
     )
     if as_json:
-        typer.echo(json.dumps(res, indent=2))
+        typer.echo(dumps_json(res, indent=2))
     else:
         typer.echo(format_table(res))
