@@ -273,3 +273,29 @@ def test_llguidance_grammar_asks_for_compact_json_and_tool_results_are_cut(stub,
     result = [m["content"] for m in stub.requests[1]["messages"]
               if m["role"] == "user" and m["content"].startswith("result of find")]
     assert result and "[cut at 60 of" in result[0]
+
+
+def test_a_mission_against_a_dead_server_stops_with_a_clear_error_and_keeps_its_checkpoints(
+        tmp_path, monkeypatch, capsys) -> None:
+    """issue 12: an unreachable LLM server is a clear error (exit 2, no traceback) and the run
+    keeps its checkpoints (`worlds resume` continues once a server answers)."""
+    from worlds_flow.cli import main
+    from worlds_flow.paths import REPO_ROOT
+    from worlds_flow.runfolder import RunFolder
+
+    monkeypatch.setenv("WORLDS_RUNS", str(tmp_path))
+    mission = REPO_ROOT / "configs" / "missions" / "helsinki_yellow_suv_local_llm.yaml"
+    dead = f"http://127.0.0.1:{free_port()}/v1"
+    rc = main(["run", str(mission), "--run-id", "dead", "-q", "--set", f"agents.base_url={dead}",
+               "--set", "agents.max_retries=1", "--set", "agents.retry_backoff_s=0.01"])
+    err = capsys.readouterr().err
+    assert rc == 2 and "Traceback" not in err
+    assert "unreachable or timed out after 2 attempts" in err and "worlds resume" in err
+    trace = RunFolder("dead", tmp_path).read_trace()
+    errors = [e for e in trace if e["node"] == "model_error"]
+    assert {e["attempt"] for e in errors} == {1, 2}  # bounded: 1 retry per call (parallel L=2)
+    assert [e["retrying"] for e in errors if e["attempt"] == 2] == [False] * len(
+        [e for e in errors if e["attempt"] == 2])
+    assert RunFolder("dead", tmp_path).result() is None
+    assert main(["inspect", "dead", "--json"]) == 0
+    assert json.loads(capsys.readouterr().out)["next"]  # unfinished, resumable
