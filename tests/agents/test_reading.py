@@ -284,3 +284,11 @@ def test_predicates_and_openers_of_a_second_writing_style() -> None:
     assert it.superlative is not None and it.superlative.kind == "smallest"
     it, _ = interpret("Next to the roundabout on Elm Way there is a small lawn.")
     assert it.target_class == "grass" and _rels(it).get("roundabout") == "next_to"
+
+
+def test_a_route_description_names_its_target_at_the_end() -> None:
+    it, _ = interpret("From the town hall walk north until you see a small parking lot next to "
+                      "the canal, the target is the blue car parked there.")
+    assert it.target_class == "vehicle" and it.attributes.get("colour") == "blue"
+    assert _rels(it) == {"small parking lot": "inside", "town hall": "north_of",
+                         "canal": "next_to"}

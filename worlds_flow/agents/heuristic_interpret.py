@@ -206,7 +206,7 @@ def parse_instruction(text: str) -> Parse:
     norm = normalise(text)
     st = Reader(norm, sentences(tokenise(norm))).read()
     p = Parse()
-    t = st.target
+    t = first = st.target
     over = _sought_override(st)
     if over is not None:
         st.target = over
@@ -262,6 +262,10 @@ def parse_instruction(text: str) -> Parse:
     found = [f for f in st.anchors if f.mention is not t]
     if over is not None:  # the sought object was first mentioned as a place of the vehicle
         found = [f for f in found if f.mention.named or f.mention.cls != t.cls]
+        if first is not None and first.cls != t.cls and not first.vehicle:
+            # "... you see a car park by the river, the target is the red van": it holds the van
+            inside = t.vehicle and first.cls in ("parking", "road", "plaza")
+            found.insert(0, Found(first, "inside" if inside else "near"))
     found = _dedupe(found)
     p.anchors = [_parsed(f.mention, f.relation, f.second) for f in found]
     p.context = list(dict.fromkeys(st.context))[:6]

@@ -29,6 +29,11 @@ _MOD_OK = {"very", "multi", "light", "dark", "bright", "big", "large", "small", 
            "final", "few", "lower", "upper", "roofed", "roof", "lane", "one", "two", "three",
            "both", "multiple", "several", "many", "lot", "little"}
 _LEX_VEHICLES = V.lexicon.vehicle_type_words()
+# Road heads that end a lower-case name ("leslie road"); verbs and common words ("walk north",
+# "the way", "close to") only end a capitalised one.
+_LOWER_ROAD_HEADS = {"road", "roads", "street", "streets", "lane", "avenue", "ave", "rd",
+                     "gardens", "crescent", "terrace", "boulevard", "causeway", "parade", "mews",
+                     "drive", "grove"}
 _CAP_PART_BREAK = {"side", "edge", "corner", "front", "back", "part", "section", "entrance",
                    "top", "bottom", "middle", "half"}
 _NO_MENTION_BEFORE = {"empty", "free", "vacant"}  # "an empty lot": a free parking spot
@@ -239,8 +244,8 @@ class Chunker:
             h = _name_head(toks[j].low)
             if h is not None and j > i:
                 words = [x.low for x in toks[i:j]]
-                road = toks[j].low.rstrip("s") in V.ROAD_HEADS or toks[j].low in V.ROAD_HEADS
-                unknown = sum(not _known(w) for w in words)
+                road = toks[j].low in _LOWER_ROAD_HEADS  # not "walk", "way", "close"
+                unknown = sum(not _known(w) and _name_head(w) is None for w in words)
                 if road or unknown >= 2:  # "the public building" is no name; "leslie road" is
                     best = j + 1
             elif _known(toks[j].low) and colour_of(toks[j].low) is None and \

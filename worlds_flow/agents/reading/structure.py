@@ -322,6 +322,11 @@ class Reader:
                     self._add(Found(x, norm_relation(rel, x, self.s.target)), replace=True)
                     used.add(prev.start)
                 continue
+            route = self._route_direction(sp, r, obj)
+            if route is not None:  # "From the cathedral go south until ...": south of it
+                self._add(Found(obj, route))
+                used.add(obj.start)
+                continue
             if r.relation == "from" and obj.kind != "name":
                 continue
             if obj.kind == "generic" and self._coref(obj) is not None and obj.det == "the":
@@ -361,6 +366,8 @@ class Reader:
                     self._add(Found(other, norm_relation(rel, other, self.s.target)))
                     used.add(other.start)
         self._bare_sides(sp, used)
+        if si == self.s.target_sent:
+            self._seen_on_the_way(sp)
         # named mentions stated without a relation: "these cars are on X", "... as the X"
         for m in sp.mentions:
             if m.kind == "name" and m.start not in used and m is not self.s.target and not any(
@@ -372,6 +379,30 @@ class Reader:
                                                         for f in self.s.anchors):
                     continue
                 self._add(Found(m, "near", weak=True))
+
+    def _route_direction(self, sp: SentenceParse, r: RelOcc, obj: Mention) -> str | None:
+        if r.relation != "from":
+            return None
+        words = [t.low for t in sp.toks[obj.end:obj.end + 4]]
+        if words and words[0] in ("go", "head", "walk", "drive", "fly", "travel", "continue"):
+            d = next((w for w in words[1:] if w in V.DIRECTIONS), None)
+            return f"{d}_of" if d else "near"
+        return None
+
+    def _seen_on_the_way(self, sp: SentenceParse) -> None:
+        """"... until you see a long car park beside the river, the target is the red van": the
+        place seen before the target is named holds it (a vehicle) or is near it."""
+        t = self.s.target
+        if t is None:
+            return
+        for k, tk in enumerate(sp.toks[:t.start]):
+            if tk.low not in ("see", "find", "reach", "spot", "notice"):
+                continue
+            m = mention_at(sp, k + 1)
+            if m is None or m.kind != "generic" or m.vehicle or m is t:
+                continue
+            inside = t.vehicle and m.cls in ("parking", "road", "plaza")
+            self._add(Found(m, "inside" if inside else "near"))
 
     def _coordinated(self, sp: SentenceParse, m: Mention) -> list[Mention]:
         """Mentions joined to m by "and" (past a bare side phrase: "X on one side and Y")."""
