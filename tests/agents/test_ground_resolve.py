@@ -7,7 +7,7 @@ from __future__ import annotations
 from types import MappingProxyType
 
 import pytest
-from shapely.geometry import Polygon, box
+from shapely.geometry import LineString, Polygon, box
 
 from worlds_flow.agents.base import make_agents
 from worlds_flow.agents.geometry import check_relation, geo_tag, parse_geo
@@ -219,3 +219,59 @@ def test_the_judge_commits_at_the_commitment_point_of_an_area(world) -> None:
                      sws=world, pass_index=0, extensions_left=0)
     assert d.action == "commit" and d.target_xy == commitment_point(_U)
     assert d.target_xy != (_U.representative_point().x, _U.representative_point().y)
+
+
+# --- streets, named targets, relation synonyms ---------------------------------------------------
+@pytest.fixture(scope="module")
+def street() -> StructuredWorldState:
+    """'Long Lane' in two 400 m segments with two rows of 3-storey houses every 12 m on both
+    sides; one 5-storey house near the far end; the hotel 'Casa Uno' at the start."""
+    objs = [
+        _o("osm:way/1", "road", LineString([(0, 0), (400, 0)]), "Long Lane", "residential",
+           highway="residential"),
+        _o("osm:way/2", "road", LineString([(400, 0), (800, 0)]), "Long Lane", "residential",
+           highway="residential"),
+        _o("osm:way/3", "building", box(-40, 20, -10, 50), "Casa Uno", "hotel", building="hotel"),
+    ]
+    n = 10
+    for x in range(0, 790, 12):
+        for y0 in (6.0, -16.0):
+            n += 1
+            lv = "5" if (x, y0) == (780, 6.0) else "3"
+            objs.append(_o(f"osm:way/{n}", "building", box(x, y0, x + 10, y0 + 10), None, "yes",
+                           **{"building": "yes", "building:levels": lv}))
+    prior = PriorLayer.from_objects(objs, LocalFrame(41.1, -8.6), source="memory:street",
+                                    content_hash="street00001")
+    return StructuredWorldState(prior)
+
+
+def _five_storey(sws: StructuredWorldState) -> str:
+    return next(o.id for o in sws.prior if o.tags.get("building:levels") == "5")
+
+
+def test_every_house_along_a_named_street_is_a_candidate(street) -> None:
+    lane = Anchor(phrase="Long Lane", relation="along", named=True, cls="road")
+    g = _ground(_interp(anchors=[lane], attributes={"levels": "5"}), street)
+    assert g.candidates[0].object_id == _five_storey(street), g.candidates[:3]
+
+
+def test_a_description_that_opens_with_a_name_names_its_target(street) -> None:
+    text = "Casa Uno, the hotel at the start of Long Lane."
+    interp = Interpretation(target="hotel", target_class=None, anchors=(
+        Anchor(phrase="Casa Uno", relation="near", named=True),
+        Anchor(phrase="Long Lane", relation="near", named=True, cls="road")))
+    g = ground(interp, parse_from_interpretation(interp), street, seed=0, instruction=text)
+    assert g.candidates[0].object_id == "osm:way/3" and g.target_class == "building"
+    # The same name after a relation word is an anchor, not the target.
+    text = "A building near Casa Uno."
+    interp = _interp(anchors=[Anchor(phrase="Casa Uno", relation="near", named=True)])
+    g = ground(interp, parse_from_interpretation(interp), street, seed=0, instruction=text)
+    assert g.candidates[0].object_id != "osm:way/3"
+
+
+def test_neighbour_relations_without_their_own_check_read_as_next_to(world) -> None:
+    for rel in ("next_door", "attached_to", "on_side_of", "left_of", "right_of"):
+        hotel = Anchor(phrase="Hotel Alpha", relation=rel, named=True)
+        g = _ground(_interp(anchors=[hotel]), world)
+        assert g.anchors[0].relation == "next_to", rel
+        assert g.candidates[0].object_id == "osm:way/301", rel

@@ -58,6 +58,7 @@ class Grounding:
     context_ids: list[str] = field(default_factory=list)
     unresolved: list[str] = field(default_factory=list)
     anchor_objects: dict[str, list[WorldObject]] = field(default_factory=dict)  # phrase -> objects
+    target_class: str | None = None  # the class sought, when grounding settled it (a named target)
 
 
 def edit_distance(a: str, b: str) -> int:
@@ -195,7 +196,39 @@ def _relation_for(a: ParsedAnchor, rng: random.Random) -> str:
         return rng.choice(("next_to", "near"))
     if a.relation in ("under", "on", "at"):
         return "near"
+    # Neighbour relations of the reading's vocabulary (records.RELATIONS) without a check of
+    # their own: the next house, a building attached to X, the side of X, left / right of X (no
+    # viewer frame from above) are all "next to" on the map.
+    if a.relation in ("next_door", "attached_to", "on_side_of", "left_of", "right_of"):
+        return "next_to"
     return a.relation
+
+
+# How descriptions open before naming their target ("Find the X, ...", "Go to X, the square ...",
+# "X on Y Street"): a proper name there is the sought object itself, not an anchor.
+_OPENERS = frozenset({
+    "", "the", "find", "find the", "go to", "go to the", "locate", "locate the", "fly to",
+    "fly to the", "head to", "head to the", "this is", "this is the", "it is", "it is the",
+    "please find", "please find the", "please locate", "please locate the", "look for",
+    "look for the", "search for", "search for the", "we want", "we want the",
+})
+
+
+def named_target(instruction: str, anchors: Sequence[ParsedAnchor]) -> ParsedAnchor | None:
+    """The named anchor the description opens with ("Lasipalatsi on Postikatu", "Find the
+    Erzbischöfliche Finanzkammer, a six-storey building ..."): the target's own name."""
+    low = instruction.lower()
+    best: tuple[int, ParsedAnchor] | None = None
+    for a in anchors:
+        if not a.named:
+            continue
+        i = low.find(a.phrase.lower())
+        if i < 0:
+            continue
+        prefix = " ".join("".join(c if c.isalpha() else " " for c in low[:i]).split())
+        if prefix in _OPENERS and (best is None or i < best[0]):
+            best = (i, a)
+    return best[1] if best else None
 
 
 def ground(
@@ -207,8 +240,12 @@ def ground(
     max_candidates: int = 8,
     radius_m: float = 120.0,
     max_turns: int = 60,
+    instruction: str = "",
 ) -> Grounding:
-    """Resolve anchors and enumerate ranked candidates (deterministic for a seed)."""
+    """Resolve anchors and enumerate ranked candidates (deterministic for a seed). With the
+    ``instruction`` text, a description that opens with a proper name names its target
+    (`named_target`): that object is a candidate, and its class the class sought when the
+    reading found none."""
     rng = random.Random(seed * 7919 + 17)
     g = Grounding()
     turns = [0]
@@ -238,10 +275,21 @@ def ground(
     for a in parse.anchors:
         read = replace(a, relation=_relation_for(a, rng))  # the reading this Reasoner checks
         g.anchors.append(Anchor(phrase=a.phrase, relation=read.relation, object_ids=tuple(
-            o.id for o in g.anchor_objects.get(a.phrase, ()))))
+            o.id for o in g.anchor_objects.get(a.phrase, ())), named=a.named, cls=a.head_class,
+            subtype=a.head_subtype))
         if a.phrase in g.anchor_objects:
             grounded.append((read, g.anchor_objects[a.phrase]))
     unmapped = False
+    own = named_target(instruction, parse.anchors) if instruction else None
+    own_obj = None
+    if own is not None and g.anchor_objects.get(own.phrase):
+        lead = g.anchor_objects[own.phrase][0]
+        if lead.cls not in ("road", "railway", "waterway") and (
+                interp.target_class is None or lead.is_a(interp.target_class)):
+            own_obj = lead
+            if interp.target_class is None:
+                interp = interp.model_copy(update={"target_class": lead.cls, "in_prior": True})
+                g.target_class = lead.cls
     if interp.in_prior and interp.target_class is not None:
         pool = _target_pool(sws, interp, grounded, turns, radius_m, max_candidates)
         if grounded and interp.target_class in _DETECTABLE and not _near_any(pool, grounded,
@@ -252,7 +300,11 @@ def ground(
             pool = _places_pool(sws, grounded, turns, radius_m, max_candidates)
             scored = [_score_context(o, grounded, sws) for o in pool]
         else:
-            scored = [_score_candidate(o, interp, grounded, sws, pool) for o in pool]
+            if own_obj is not None and own_obj.id not in {o.id for o in pool}:
+                pool.append(own_obj)
+            # The target's own name is not a relation the candidates must satisfy.
+            facts = [(a, objs) for a, objs in grounded if own_obj is None or objs[0] is not own_obj]
+            scored = [_score_candidate(o, interp, facts, sws, pool, own_obj) for o in pool]
             if interp.superlative is not None:
                 scored = _apply_superlative(scored, interp, grounded)
     else:
@@ -278,6 +330,7 @@ def ground(
 
 
 SUPERLATIVE_BONUS = 0.25
+STREET_POOL = 300  # candidates kept per street segment anchor
 
 
 def superlative_set(scored: list[tuple[float, WorldObject, str]]) -> list[WorldObject]:
@@ -374,15 +427,35 @@ def _target_pool(sws: StructuredWorldState, interp: Interpretation,
         lead = objs[0]
         if a.named and noun and noun in a.phrase.lower() and lead.is_a(cls):
             pool[lead.id] = lead
-        for o in objs[:3]:
+        for o in objs:
             turns[0] += 1
-            for hit, _d in find_objects(sws, cls=cls, near=o.id, within_m=radius, limit=4 * cap):
+            # Along a street every house is about as near: keep them all (bounded), the stated
+            # facts rank them; around a place, the nearest few.
+            k = STREET_POOL if o.cls in ("road", "railway", "waterway") else 4 * cap
+            for hit in _nearest(sws, cls, o, radius, k):
                 if hit.id in {x.id for x in objs}:
                     continue
                 if a.relation not in ("inside", "on_top_of") and any(
                         fraction_inside(hit.footprint, ag) >= 0.5 for ag in anchor_geoms):
                     continue
                 pool[hit.id] = hit
+    if len(grounded) >= 2:
+        # Objects near every anchor ("on X Street, close to Y") are kept whatever their rank
+        # by distance to any one of them.
+        near_all: set[str] | None = None
+        objs_by: dict[str, WorldObject] = {}
+        for _a, objs in grounded:
+            ids: set[str] = set()
+            for o in objs:
+                turns[0] += 1
+                for hit in _nearest(sws, cls, o, radius, 300):
+                    ids.add(hit.id)
+                    objs_by[hit.id] = hit
+            near_all = ids if near_all is None else near_all & ids
+        anchor_ids = {x.id for _a, objs in grounded for x in objs}
+        for i in sorted(near_all or ()):
+            if i not in anchor_ids:
+                pool.setdefault(i, objs_by[i])
     if not pool:
         turns[0] += 1
         hits = find_objects(sws, cls=cls, subtype=interp.target_subtype, limit=4 * cap)
@@ -390,6 +463,17 @@ def _target_pool(sws: StructuredWorldState, interp: Interpretation,
             hits = find_objects(sws, cls=cls, limit=4 * cap)
         pool = {o.id: o for o, _ in hits}
     return list(pool.values())
+
+
+def _nearest(sws: StructuredWorldState, cls: str, anchor: WorldObject, radius: float,
+             k: int) -> list[WorldObject]:
+    """The ``k`` objects of ``cls`` whose footprints come closest to the anchor's footprint.
+    Find orders by distance to the anchor's centroid, which for a long street keeps the houses
+    around its middle and drops those along the rest: ask for more and re-rank by footprint gap."""
+    hits = [o for o, _s in find_objects(sws, cls=cls, near=anchor.id, within_m=radius,
+                                        limit=max(k, 200))]
+    hits.sort(key=lambda o: (float(o.footprint.distance(anchor.footprint)), o.id))
+    return hits[:k]
 
 
 def _context_pool(sws: StructuredWorldState,
@@ -451,7 +535,9 @@ def _relation_values(o: WorldObject, grounded, sws, *,
             rel = "near"
         anchors = objs if rel != "between" else objs[:2]
         best = None
-        for anchor in (objs[:3] if rel != "between" else [objs[0]]):
+        # A street is all its segments (`_resolve_named` keeps up to 8): "on X Street" holds
+        # along any of them.
+        for anchor in (objs if rel != "between" else [objs[0]]):
             use = [anchor, *anchors[1:2]] if rel == "between" else [anchor]
             out, conf, text = check_relation(o, use, rel, None, sws)
             val = conf if out is Outcome.PASS else (0.35 if out is Outcome.UNKNOWN else 0.0)
@@ -504,7 +590,8 @@ ALL_FACTS_BONUS = 0.2  # candidates satisfying every stated map fact stand clear
 
 
 def _score_candidate(o: WorldObject, interp: Interpretation, grounded, sws,
-                     pool: Sequence[WorldObject]) -> tuple[float, WorldObject, str]:
+                     pool: Sequence[WorldObject],
+                     own: WorldObject | None = None) -> tuple[float, WorldObject, str]:
     """Score = 0.2 + 0.55 x mean over the stated map facts (relations to anchors, storeys,
     subtype, size) + ALL_FACTS_BONUS when every fact is satisfied: a candidate that matches all
     the map says ranks clearly above one that misses a fact, before anything flies."""
@@ -537,11 +624,15 @@ def _score_candidate(o: WorldObject, interp: Interpretation, grounded, sws,
             why.append(f"satisfies all {len(vals)} stated map fact(s)")
     else:
         s = 0.3
-    for a, objs in grounded:
-        if o.id == objs[0].id and a.named:
-            s += 0.3  # the instruction names it
-            why.append(f"{NAMED_TARGET_NOTE} ({a.phrase!r})")
-            break
+    if own is not None and o.id == own.id:
+        s += 1.0  # the description opens with its name: the target itself, above any look-alike
+        why.append(f"{NAMED_TARGET_NOTE} as the target ({o.name!r})")
+    else:
+        for a, objs in grounded:
+            if o.id == objs[0].id and a.named:
+                s += 0.3  # the instruction names it
+                why.append(f"{NAMED_TARGET_NOTE} ({a.phrase!r})")
+                break
     if o.subtype == "underground":
         s -= 0.15  # nothing of it can be seen from above
         why.append("underground: not visible from above")

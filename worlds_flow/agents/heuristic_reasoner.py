@@ -18,7 +18,6 @@ from worlds_flow.agents.interpreters import make_interpreter
 from worlds_flow.errors import UnknownIdError
 from worlds_flow.perception import lexicon
 from worlds_flow.records import (
-    Anchor,
     Candidate,
     EvidenceNote,
     Outcome,
@@ -66,13 +65,17 @@ class HeuristicReasoner:
             interp, parse = self.interpreter.interpret(instruction, sws,
                                                        reasoner_id=reasoner_id, seed=seed)
             g = ground(interp, parse, sws, seed=seed, max_candidates=self.cfg.max_candidates,
-                       radius_m=self.cfg.search_radius_m, max_turns=self.cfg.grounding_turns)
+                       radius_m=self.cfg.search_radius_m, max_turns=self.cfg.grounding_turns,
+                       instruction=instruction)
             store = AgentRecordStore(sws)
             cands, errors = cite(store, reasoner_id, g.candidates)
-            anchors = tuple(Anchor(phrase=a.phrase, relation=a.relation,
-                                   object_ids=tuple(i for i in a.object_ids if sws.exists(i)))
-                            for a in g.anchors)
-            interp = interp.model_copy(update={"anchors": anchors})
+            anchors = tuple(a.model_copy(update={
+                "object_ids": tuple(i for i in a.object_ids if sws.exists(i))})
+                for a in g.anchors)
+            update: dict = {"anchors": anchors}
+            if g.target_class is not None and interp.target_class is None:
+                update.update(target_class=g.target_class, in_prior=True)  # a named target
+            interp = interp.model_copy(update=update)
             requests = ask(interp, anchors, tuple(cands), sws, reasoner_id=reasoner_id,
                            max_requests=self.cfg.max_requests,
                            context_ids=tuple(g.context_ids) if interp.in_prior else ())
