@@ -1,4 +1,4 @@
-# The real-map mission suite (issue 11): 44 hand-written missions on munich_altstadt, porto_centre
+# The real-map mission suite (issue 11): 43 hand-written missions on munich_altstadt, porto_centre
 # and helsinki_centre, CityRefer-style with map-only cues (names, relations, storey counts, sizes,
 # superlatives; no colours). Each mission's stated facts are verified on the map, with a uniqueness
 # check against look-alikes: `worlds bench check-missions configs/bench/episodes/real-maps-v1.json`.

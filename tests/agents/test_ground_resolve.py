@@ -190,6 +190,8 @@ def test_an_unreadable_instruction_is_never_committed(world) -> None:
                      extensions_left=0)
     assert d.action == "none" and d.target_id is None
     rec = make_agents().reasoner.plan("qwxz plorb", world, reasoner_id="r0", seed=0)
+    # No candidate at all, so no fallback (agreement, prior rank) can commit either.
+    assert not rec.candidates and not rec.requests
     d = judge.decide(instruction="qwxz plorb", records=[rec], verdicts=[], sws=world,
                      pass_index=0, extensions_left=0)
     assert d.action == "none"

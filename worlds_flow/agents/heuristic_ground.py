@@ -290,6 +290,11 @@ def ground(
             if interp.target_class is None:
                 interp = interp.model_copy(update={"target_class": lead.cls, "in_prior": True})
                 g.target_class = lead.cls
+    if interp.target_class is None and not grounded:
+        # Nothing says what is sought nor where: no candidate, no request (no commitment either,
+        # through the Judge or any fallback), instead of guessing the parking lots of the map.
+        g.unresolved.append("no readable target class and no anchor")
+        return g
     if interp.in_prior and interp.target_class is not None:
         pool = _target_pool(sws, interp, grounded, turns, radius_m, max_candidates)
         if grounded and interp.target_class in _DETECTABLE and not _near_any(pool, grounded,

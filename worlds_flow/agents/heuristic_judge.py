@@ -14,8 +14,13 @@ Score of an object (any object with a world position, prior or runtime):
   while one is known; context objects (parking lots, roads) remain a fallback.
 
 Commit when the best score >= ``commit_min_score`` and leads the runner-up by ``commit_margin``;
-otherwise, with extensions left, extend over the leading objects whose questions are still open;
-with none left, commit to the best positive object, else make no commitment. ``tighter=True`` (the
+otherwise, with extensions left, extend over the leading objects whose questions are still open,
+or, when every question is answered but the lead is still a tie, over the tied objects (closer
+views that can separate them): a tie is never committed while an extension is left. With none
+left, commit to the best positive object, else make no commitment. An anchor (an object the
+instruction locates the target by) is never committed unless a Reasoner proposes it as the named
+target; an instruction with no readable class and no grounded anchor gets no commitment. The
+committed position is `geo.commitment_point` (CityNav's success point of an area). ``tighter=True`` (the
 first fallback re-run) only admits objects with at least one PASS and never extends.
 """
 
