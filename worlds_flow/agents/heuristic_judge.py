@@ -20,8 +20,9 @@ views that can separate them): a tie is never committed while an extension is le
 left, commit to the best positive object, else make no commitment. An anchor (an object the
 instruction locates the target by) is never committed unless a Reasoner proposes it as the named
 target; an instruction with no readable class and no grounded anchor gets no commitment. The
-committed position is `geo.commitment_point` (CityNav's success point of an area). ``tighter=True`` (the
-first fallback re-run) only admits objects with at least one PASS and never extends.
+committed position is `geo.commitment_point` (CityNav's success point of an area).
+``tighter=True`` (the first fallback re-run) only admits objects with at least one PASS and never
+extends.
 """
 
 from __future__ import annotations
