@@ -264,6 +264,11 @@ def test_a_description_that_opens_with_a_name_names_its_target(street) -> None:
         Anchor(phrase="Long Lane", relation="near", named=True, cls="road")))
     g = ground(interp, parse_from_interpretation(interp), street, seed=0, instruction=text)
     assert g.candidates[0].object_id == "osm:way/3" and g.target_class == "building"
+    # A reading that gives the target's name (Interpretation.target_name) is used as such.
+    interp = Interpretation(target="hotel", target_class=None, target_name="Casa Uno")
+    g = ground(interp, parse_from_interpretation(interp), street, seed=0)
+    assert g.candidates[0].object_id == "osm:way/3" and g.target_class == "building"
+    assert "named in the instruction" in g.candidates[0].justification
     # The same name after a relation word is an anchor, not the target.
     text = "A building near Casa Uno."
     interp = _interp(anchors=[Anchor(phrase="Casa Uno", relation="near", named=True)])

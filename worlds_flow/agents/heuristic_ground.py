@@ -214,6 +214,27 @@ _OPENERS = frozenset({
 })
 
 
+def _own_name(sws: StructuredWorldState, interp: Interpretation, parse: Parse,
+              instruction: str, g: Grounding, rng: random.Random,
+              turns: list[int]) -> tuple[ParsedAnchor | None, list[WorldObject]]:
+    """The target's own name and the objects it resolves to: the reading's ``target_name``
+    (matched like any named anchor), else a name the description opens with."""
+    if interp.target_name:
+        want = normalize_name(interp.target_name)
+        same = next((a for a in parse.anchors if a.named and normalize_name(a.phrase) == want),
+                    None)
+        if same is not None and g.anchor_objects.get(same.phrase):
+            return same, g.anchor_objects[same.phrase]
+        a = ParsedAnchor(phrase=interp.target_name, relation="near", named=True)
+        objs = _resolve_named(sws, a, rng, turns)
+        if objs:
+            return a, objs
+    own = named_target(instruction, parse.anchors) if instruction else None
+    if own is not None and g.anchor_objects.get(own.phrase):
+        return own, g.anchor_objects[own.phrase]
+    return None, []
+
+
 def named_target(instruction: str, anchors: Sequence[ParsedAnchor]) -> ParsedAnchor | None:
     """The named anchor the description opens with ("Lasipalatsi on Postikatu", "Find the
     Erzbischöfliche Finanzkammer, a six-storey building ..."): the target's own name."""
@@ -280,10 +301,10 @@ def ground(
         if a.phrase in g.anchor_objects:
             grounded.append((read, g.anchor_objects[a.phrase]))
     unmapped = False
-    own = named_target(instruction, parse.anchors) if instruction else None
+    own, own_objs = _own_name(sws, interp, parse, instruction, g, rng, turns)
     own_obj = None
-    if own is not None and g.anchor_objects.get(own.phrase):
-        lead = g.anchor_objects[own.phrase][0]
+    if own is not None and own_objs:
+        lead = own_objs[0]
         if lead.cls not in ("road", "railway", "waterway") and (
                 interp.target_class is None or lead.is_a(interp.target_class)):
             own_obj = lead
