@@ -61,11 +61,33 @@ def _fresh_battery(sitl) -> None:
     assert not fresh_battery(sitl.url)["armed"]
 
 
+def _detections(run_dir: str) -> list[tuple[int, int, int]]:
+    return [(e["pass_index"], e["stop"], e["detections"]) for e in _trace(run_dir)
+            if e["node"] == "observe"]
+
+
 def _same_decisions(a, b) -> None:
-    assert (a.status, a.target_id, a.via, a.passes, a.stops) == \
-        (b.status, b.target_id, b.via, b.passes, b.stops)
+    """The flown run decides like the synthetic one. The policy before flight is deterministic,
+    so pass 0 is the same tour; the captures are renders at the *reported* pose (~0.4-0.9 m off
+    the view centre), which can change a detection and, rarely (about 1 flight in 10 seen here),
+    the Judge's path. A different decision is accepted only when the flown images really gave
+    different detections (warned with the figures); with equal detections it must be equal."""
+    import warnings
+
+    assert a.status == b.status == "committed"
     assert a.retained == b.retained
-    assert a.scoring["commit_success"] == b.scoring["commit_success"]
+    tour_a = [e["stops"] for e in _trace(a.run_dir) if e["node"] == "tour"][0]
+    tour_b = [e["stops"] for e in _trace(b.run_dir) if e["node"] == "tour"][0]
+    assert tour_a == tour_b
+    same = (a.target_id, a.via, a.passes, a.stops) == (b.target_id, b.via, b.passes, b.stops)
+    if same:
+        assert a.scoring["commit_success"] == b.scoring["commit_success"]
+        return
+    da, db = _detections(a.run_dir), _detections(b.run_dir)
+    first = [d for d in da if d[0] == 0]
+    assert first != [d for d in db if d[0] == 0], (a, b)  # same evidence must decide the same
+    warnings.warn(f"flown run decided {a.target_id} ({a.passes} passes) vs synthetic "
+                  f"{b.target_id}: detections per stop {da} vs {db}", stacklevel=2)
 
 
 def test_demo_mission_in_flight_commits_like_synthetic(sitl, synthetic) -> None:
