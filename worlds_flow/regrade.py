@@ -82,9 +82,11 @@ def regrade(run_id: str, *, prompts: list[str] | None = None, sets: list[str] | 
             except WorldsError as e:
                 errors.append(e.message)
         verdicts += graded
+        at_stop = [v for v in verdicts if v.observation_ref == obs.ref and v.source ==
+                   "geometric"] + graded
         new.trace("examine", stop=log.stop_index, ref=obs.ref, regrade=True,
                   verdicts=[[v.request_id, v.object_id, v.outcome.value, round(v.confidence, 3),
-                             v.other_object_id, v.source] for v in graded])
+                             v.other_object_id, v.source] for v in at_stop])
         say(f"examine  stop {log.stop_index}: {len(graded)} verdicts (regraded)")
     records = [state.records[rid] for rid in state.retained]
     try:
@@ -94,7 +96,8 @@ def regrade(run_id: str, *, prompts: list[str] | None = None, sets: list[str] | 
     except WorldsError as e:
         errors.append(e.message)
         d = None
-    new.trace("judge", regrade=True, action=d.action if d else "invalid",
+    new.trace("judge", regrade=True, pass_index=state.pass_index,
+              action=d.action if d else "invalid",
               target_id=d.target_id if d else None, errors=errors)
     old = state.result
     target = d.target_id if d is not None and d.action == "commit" else None
@@ -114,6 +117,7 @@ def regrade(run_id: str, *, prompts: list[str] | None = None, sets: list[str] | 
         "verdicts": {"original": len([v for v in state.verdicts if v.source != "geometric"]),
                      "regraded": len([v for v in verdicts if v.source != "geometric"])},
         "errors": errors, "scoring": scoring, "usage": agents.usage.as_dict(),
+        "model_ids": dict(agents.model_ids), "prompt_hashes": dict(agents.prompt_hashes),
         "wall_s": round(time.perf_counter() - t0, 3),
     }
     new.write_result(result)

@@ -24,14 +24,24 @@ def _side(info: dict[str, Any]) -> dict[str, Any]:
 
     res = info.get("result") or {}
     interp: dict[str, Any] = {}
-    for e in RunFolder(info["run_id"]).read_trace() if info.get("run_id") else []:
+    trace = RunFolder(info["run_id"]).read_trace() if info.get("run_id") else []
+    for e in trace:
         if e.get("node") == "reason":
             interp[e["reasoner_id"]] = {"target_class": e.get("target_class"),
                                         "anchors": e.get("anchors"),
                                         "concepts": e.get("concepts")}
-    return {
-        "prompts": _prompts(info),
-        "models": dict(info["metadata"].get("model_ids") or {}),
+    if res.get("kind") == "regrade":  # no checkpoints: verdicts and decision from its trace
+        regraded = {e["ref"]: e["verdicts"] for e in trace
+                    if e.get("node") == "examine" and e.get("regrade")}
+        info = {**info, "verdicts_by_stop": {ref: [dict(zip(
+            ("request_id", "object_id", "outcome", "confidence", "other_object_id", "source"),
+            v, strict=False)) for v in vs] for ref, vs in regraded.items()},
+            "decisions": [{"pass_index": e.get("pass_index"), "action": e.get("action"),
+                           "target_id": e.get("target_id"), "via": res.get("via")}
+                          for e in trace if e.get("node") == "judge" and e.get("regrade")]}
+    side = {
+        "prompts": res.get("prompt_hashes") or _prompts(info),
+        "models": dict(info["metadata"].get("model_ids") or res.get("model_ids") or {}),
         "interpretations": interp,
         "candidates": {r["reasoner_id"]: r["candidates_before_flight"] for r in info["reasoners"]},
         "requests": {r["reasoner_id"]: [[q["request_id"], q["object_id"], q["question"]]
@@ -49,6 +59,10 @@ def _side(info: dict[str, Any]) -> dict[str, Any]:
                                            "requests")}
         | {"commit_error_m": (res.get("scoring") or {}).get("commit_error_m")},
     }
+    if res.get("kind") == "regrade":  # the plans are the source run's, as recorded
+        src = _side(inspect_run(res["regraded_from"], history=False))
+        side.update({k: src[k] for k in ("interpretations", "candidates", "requests")})
+    return side
 
 
 def _keyed(a: dict[str, Any], b: dict[str, Any]) -> dict[str, Any]:

@@ -104,3 +104,9 @@ def test_regrade_reruns_examiner_and_judge_without_flying(in_runs: Finished, tmp
     nodes = [e["node"] for e in folder.read_trace()]
     assert "observe" not in nodes and "tour" not in nodes and nodes.count("judge") == 1
     assert folder.result()["usage"]["total"]["requests"] == len(stub.requests)
+    # diff reads a regrade run too: same plans (the source's), new verdicts and models
+    assert main(["diff", in_runs.run_id, "regraded", "--json"]) == 0
+    d = json.loads(capsys.readouterr().out)
+    assert d["candidates"] == {} and d["requests"] == {}
+    assert d["verdicts"] and d["models"]["judge"]["b"].startswith("stub@")
+    assert d["tokens"]["b"]["examiner"]["requests"] >= 1
