@@ -186,7 +186,7 @@ def target_xy(cfg: MissionConfig, prior: Any, scene: Any = None) -> tuple[float,
 def warm_services(cfg: MissionConfig) -> None:
     """An evaluation worker's one-time set-up, ahead of its first run: this process's memoised
     services for the mission (prior, scene, observer, segmenter), the checkpointer (its tables,
-    a PostgreSQL connection check) and the graph, and the plotting modules map.png needs."""
+    a PostgreSQL connection check) and the graph."""
     from worlds_flow.perception import make_segmenter
 
     prior = _prior(cfg)
@@ -195,17 +195,6 @@ def warm_services(cfg: MissionConfig) -> None:
     _memo(("segmenter", cfg.perception.model_dump_json()), lambda: make_segmenter(cfg.perception))
     with open_saver(cfg.checkpoint) as saver:
         compile_graph(saver)
-    import io
-
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-
-    fig = plt.figure(figsize=(1, 1))  # loads the fonts and the PNG writer once
-    fig.text(0.5, 0.5, "w")
-    fig.savefig(io.BytesIO(), format="png")
-    plt.close(fig)
 
 
 def _observer(cfg: MissionConfig, prior: Any, scene: Any, contract: Any, run: Any) -> Any:
