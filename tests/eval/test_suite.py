@@ -200,3 +200,18 @@ def test_cli_bench_run_and_eval_score(
     assert res["scores"]["200"] == row["scores"]["200"]
     assert res["scores"]["50"]["actions"] <= 50
     assert main(["eval", "score", "no-such-run"]) == 2
+
+
+def test_worker_setup_error_reaches_the_driver_as_itself(tmp_path: Path) -> None:
+    """A worker that cannot set up (a map missing on that machine) fails the benchmark with the
+    error itself (what / where / fix), not a broken-pool traceback."""
+    from worlds_flow.errors import WorldsError
+
+    bad = _EPISODES[0].model_copy(update={"map": str(tmp_path / "gone.osm.pbf")})
+    save_episode_set(EpisodeSet(name="bad", map="demo", episodes=(bad,)), tmp_path / "bad.json")
+    p = tmp_path / "bad.yaml"
+    p.write_text(yaml.safe_dump({"name": "bad", "episodes": ["bad.json"], "arms": ["k1"],
+                                 "out": str(tmp_path / "out")}))
+    cfg, base = load_bench_config(p)
+    with pytest.raises(WorldsError, match="gone.osm.pbf' not found"):
+        run_suite(cfg, base, executor="local", workers=2, progress=False)

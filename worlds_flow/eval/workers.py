@@ -21,7 +21,7 @@ from concurrent.futures import FIRST_COMPLETED, ProcessPoolExecutor, wait
 from multiprocessing import get_context
 from typing import Any
 
-from worlds_flow.errors import ConfigError
+from worlds_flow.errors import ConfigError, WorldsError
 
 WARM_LIMIT = 2  # distinct mission set-ups (map, scene, perception) warmed per worker
 BARRIER_TIMEOUT_S = 900.0
@@ -96,11 +96,16 @@ class InProcess:
 
 
 def _pool_init(samples: list[dict[str, Any]], barrier: Any) -> None:
-    warm_up(samples)
+    try:
+        warm_up(samples)
+    except WorldsError as e:  # reported by the first ping, as the driver's own error
+        _WORKER["error"] = e
     barrier.wait(BARRIER_TIMEOUT_S)
 
 
 def _ping() -> int:
+    if "error" in _WORKER:
+        raise _WORKER["error"]
     return os.getpid()
 
 
@@ -148,9 +153,15 @@ class _Actor:
     """The Ray actor body: warm at construction, then one task per call."""
 
     def __init__(self, samples: list[dict[str, Any]]) -> None:
-        self.info = warm_up(samples)
+        self.error: WorldsError | None = None
+        try:
+            self.info = warm_up(samples)
+        except WorldsError as e:  # raised by ready(), so the driver gets the error itself
+            self.error = e
 
     def ready(self) -> dict[str, Any]:
+        if self.error is not None:
+            raise self.error
         return self.info
 
     def run(self, task: dict[str, Any]) -> dict[str, Any]:
@@ -201,6 +212,21 @@ class RayActors:
             actor = ray.remote(num_cpus=1, max_restarts=1, max_task_retries=1)(_Actor)
             self._actors = [actor.remote(self.samples) for _ in range(self.workers)]
             ray.get([a.ready.remote() for a in self._actors], timeout=BARRIER_TIMEOUT_S)
+        except ray.exceptions.GetTimeoutError:
+            self.__exit__()
+            cpus = ray.cluster_resources().get("CPU", 0) if ray.is_initialized() else "?"
+            raise ConfigError(
+                f"{self.workers} Ray workers (one CPU each) did not start in "
+                f"{BARRIER_TIMEOUT_S:.0f} s; the cluster has {cpus} CPUs",
+                where="--workers",
+                fix="ask for at most as many workers as the cluster has CPUs, or add nodes",
+            ) from None
+        except ray.exceptions.RayError as e:
+            self.__exit__()
+            cause = getattr(e, "cause", None)
+            if isinstance(cause, WorldsError):  # e.g. a map missing on a node
+                raise cause from None
+            raise
         except BaseException:
             self.__exit__()
             raise
