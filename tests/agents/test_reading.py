@@ -292,3 +292,22 @@ def test_a_route_description_names_its_target_at_the_end() -> None:
     assert it.target_class == "vehicle" and it.attributes.get("colour") == "blue"
     assert _rels(it) == {"small parking lot": "inside", "town hall": "north_of",
                          "canal": "next_to"}
+
+
+# --- interp2: classes a second differently written set showed (invented sentences) --------------
+@pytest.mark.parametrize(("text", "anchor", "rel"), [
+    ("A shed to the north east of the church", "church", "northeast_of"),
+    ("The kiosk just south west of Bell Square", "Bell Square", "southwest_of"),
+])
+def test_a_compass_point_written_as_two_words(text: str, anchor: str, rel: str) -> None:
+    it, _ = interpret(text)
+    assert _rels(it).get(anchor) == rel, it.anchors
+
+
+def test_an_office_block_with_its_floors_in_words() -> None:
+    it, _ = interpret("Look at the tall office block at the south end of Elm Parade; it has about "
+                      "twenty floors.")
+    assert it.target_class == "building"
+    assert it.attributes.get("size") == "tall"
+    assert it.attributes.get("levels") == "20"
+    assert "tall office block" not in _rels(it)

@@ -130,6 +130,9 @@ def find_relations(toks: list[Tok], blocked: set[int]) -> list[RelOcc]:
                     k in blocked for k in range(i, i + n)):
                 hit = RelOcc(i, i + n, rel, " ".join(words))
                 break
+        if hit and hit.relation == "at" and i and toks[i - 1].low == "look" and (
+                i == 1 or toks[i - 2].low in ("please", "and", "then", ",")):
+            hit = None  # imperative "Look at the tall block": its object is the sought one
         if hit:
             out.append(hit)
             i = hit.end

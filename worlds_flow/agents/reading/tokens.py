@@ -53,6 +53,10 @@ def normalise(text: str) -> str:
     # "red-roofed", "brick-walled", "grey-coloured": the colour and its surface as two words
     t = re.sub(r"(?<=[a-z])-(roofed|roof|roofs|walled|walls|wall|coloured|colored|painted)\b",
                r" \1", t, flags=re.I)
+    # "south west of" / "north-east of" -> one compass word (a capitalised pair not followed by
+    # "of" may be a name: "South West Trains")
+    t = re.sub(r"\b(north|south)[\s-]+(east|west)\b", r"\1\2", t)
+    t = re.sub(r"\b(North|South)[\s-]+(East|West)\b(?=\s+of\b)", r"\1\2", t, flags=re.I)
     return re.sub(r"\s+", " ", t).strip()
 
 

@@ -153,7 +153,9 @@ SUPERLATIVE_WORDS = {"largest": "largest", "biggest": "largest", "smallest": "sm
 COMPARATIVE_WORDS = {"larger": "largest", "bigger": "largest", "smaller": "smallest",
                      "taller": "tallest", "longer": "longest", "shorter": "shortest"}
 NUMBER_WORDS = {"one": 1, "two": 2, "three": 3, "four": 4, "five": 5, "six": 6, "seven": 7,
-                "eight": 8, "nine": 9, "ten": 10, "eleven": 11, "twelve": 12, "single": 1,
+                "eight": 8, "nine": 9, "ten": 10, "eleven": 11, "twelve": 12, "thirteen": 13,
+                "fourteen": 14, "fifteen": 15, "sixteen": 16, "seventeen": 17, "eighteen": 18,
+                "nineteen": 19, "twenty": 20, "thirty": 30, "forty": 40, "single": 1,
                 "a": 1, "an": 1}
 ORDINAL_WORDS = {"first": 1, "second": 2, "third": 3, "fourth": 4, "fifth": 5, "sixth": 6,
                  "seventh": 7, "eighth": 8, "ninth": 9, "tenth": 10, "eleventh": 11,
