@@ -299,3 +299,21 @@ def test_a_mission_against_a_dead_server_stops_with_a_clear_error_and_keeps_its_
     assert RunFolder("dead", tmp_path).result() is None
     assert main(["inspect", "dead", "--json"]) == 0
     assert json.loads(capsys.readouterr().out)["next"]  # unfinished, resumable
+
+
+def test_model_serve_bad_input_is_a_clear_error(capsys) -> None:
+    import socket
+
+    from worlds_flow.cli import main
+
+    assert main(["model", "serve", "--model", "/nonexistent/model.gguf", "--port",
+                 str(free_port())]) == 2
+    err = capsys.readouterr().err
+    assert "no model file" in err and "smollm2" in err and "Traceback" not in err
+    with socket.socket() as s:  # a port in use is named, never a bind traceback
+        s.bind(("127.0.0.1", 0))
+        s.listen(1)
+        port = s.getsockname()[1]
+        if __import__("importlib").util.find_spec("xllamacpp") is not None:
+            assert main(["model", "serve", "--port", str(port)]) == 2
+            assert f"port {port}" in capsys.readouterr().err

@@ -92,6 +92,7 @@ def free_port(host: str = "127.0.0.1") -> int:
 
 def start_server(settings: ServeSettings):  # -> xllamacpp.Server
     """Start llama.cpp's server in this process (it serves from its own threads)."""
+    model_path = resolve_model(settings.model)
     if not xllamacpp_available():
         raise ConfigError("the local model server needs xllamacpp", where="worlds model serve",
                           fix="pip install 'worlds-flow[llm-local]'")
@@ -106,7 +107,7 @@ def start_server(settings: ServeSettings):  # -> xllamacpp.Server
     import xllamacpp
 
     p = xllamacpp.CommonParams()
-    p.model.path = str(resolve_model(settings.model))
+    p.model.path = str(model_path)
     p.model_alias = {settings.alias}
     p.hostnames = [settings.host]
     p.port = settings.port
