@@ -445,6 +445,19 @@ def _discard_unstarted(run: RunFolder, saver: Any, store: RunStore) -> None:
         store.unbind(run.run_id)
 
 
+def _discard_killed_in_setup(run: RunFolder, saver: Any, store: RunStore) -> None:
+    """A run killed during set-up (bound, maybe a folder, no checkpoint in this database, no
+    result) has nothing to resume: forget it so the id starts over. We hold the lock, so no other
+    process is setting it up now."""
+    if saver.get_tuple(_thread(run.run_id)) is not None:
+        return
+    if run.exists():
+        if run.result() is not None or run.manifest().get("checkpoint_db") != store.where:
+            return  # finished, or its checkpoints live in another database: leave it alone
+        shutil.rmtree(run.root, ignore_errors=True)
+    store.unbind(run.run_id)
+
+
 def run_mission(
     cfg: MissionConfig | str | Path,
     run_id: str | None = None,
@@ -467,6 +480,7 @@ def run_mission(
     run = RunFolder(run_id)
     t0 = time.perf_counter()
     with _writer(cfg, run_id, progress) as (saver, store):  # one writer, set-up included
+        _discard_killed_in_setup(run, saver, store)
         stored = _stored_binding(store, saver, _binding(cfg, run_id, ""))
         if stored is not None:  # mission and config first: no map needed to refuse
             store.check_binding(_binding(cfg, run_id, stored.prior_hash), stored=stored)

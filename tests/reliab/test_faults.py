@@ -179,3 +179,26 @@ def test_killed_run_resumes_after_taking_over_its_lock(tmp_path: Path) -> None:
     assert r.rc == 0 and "decision: commit" in r.out, str(r)
     assert "took over the stale lock" in r.out
     assert json.loads((runs / "k" / "result.json").read_text())["status"] == "committed"
+
+
+def test_run_killed_during_set_up_starts_over_under_its_id(
+    tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    """Bound and a folder made, but killed before the first checkpoint (what `worlds bench run`
+    meets after a crash): the same id starts over instead of being refused."""
+    from worlds_flow.config import load_config
+    from worlds_flow.runner import _binding, run_mission
+
+    runs = tmp_path / "runs"
+    monkeypatch.setenv("WORLDS_RUNS", str(runs))
+    cfg = load_config(FAST)
+    db = runs / "checkpoints.sqlite"
+    runs.mkdir()
+    with open_run_store(CheckpointConfig(path=str(db))) as store:
+        store.bind(_binding(cfg, "setup", "p" * 64))
+        RunFolder("setup", runs).create(cfg.to_yaml(), {"status": "running",
+                                                       "checkpoint_db": store.where})
+    r = run_mission(cfg, "setup")
+    assert r.status == "committed" and not r.resumed
+    with open_run_store(CheckpointConfig(path=str(db))) as store:
+        assert store.binding("setup").prior_hash != "p" * 64
