@@ -165,6 +165,11 @@ def test_judge_never_commits_on_a_tie_while_an_extension_is_left(world) -> None:
     d = judge.decide(instruction="x", records=recs, verdicts=vs, sws=world, pass_index=1,
                      extensions_left=0)
     assert d.action == "commit"
+    # Seen from two views and still tied: another look gives the same verdicts; commit.
+    again = [v.model_copy(update={"observation_ref": "p1s0"}) for v in vs]
+    d = judge.decide(instruction="x", records=recs, verdicts=vs + again, sws=world,
+                     pass_index=1, extensions_left=1)
+    assert d.action == "commit", d.rationale
 
 
 def test_judge_never_commits_to_an_anchor(world) -> None:

@@ -179,7 +179,12 @@ class HeuristicJudge:
         if not confident and extensions_left > 0 and not tighter:
             open_ids = (self._open_objects(ranked[:4], verdicts) if found
                         else list(ranked[:3]))
-            tied = [i for i in ranked[:4] if score[best] - score[i] < self.cfg.commit_margin]
+            seen = self._views(verdicts)
+            # Another look only helps an object not yet seen twice: the same view of it again
+            # gives the same verdicts, and every extension costs the movement budget.
+            open_ids = [i for i in open_ids if seen.get(i, 0) < 2]
+            tied = [i for i in ranked[:4] if score[best] - score[i] < self.cfg.commit_margin
+                    and seen.get(i, 0) < 2]
             if not open_ids and len(tied) > 1:
                 # A tie with an extension left is never committed: look again at the tied
                 # objects (closer views) so the next verdicts can separate them.
@@ -217,6 +222,15 @@ class HeuristicJudge:
             if any(a.footprint.distance(node.footprint) <= radius for a in anchors):
                 out[node.id] = round(W_SEEN * node.evidence.confidence, 4)
         return out
+
+    @staticmethod
+    def _views(verdicts: Sequence[Verdict]) -> dict[str, int]:
+        """How many distinct observations each object has visual verdicts from."""
+        refs: dict[str, set[str]] = defaultdict(set)
+        for v in verdicts:
+            if v.source == "visual":
+                refs[v.object_id].add(v.observation_ref)
+        return {k: len(r) for k, r in refs.items()}
 
     @staticmethod
     def _open_objects(ids: Sequence[str], verdicts: Sequence[Verdict]) -> list[str]:
