@@ -7,7 +7,9 @@ Two rates per set-up: *overall* (wall clock including worker start-up: process o
 imports, map, scene and renderer, paid once per worker) and *steady* (tasks over the time after
 every worker is warm: what a long benchmark converges to). Each episode is independent (its own
 LangGraph thread and run folder), so steady throughput scales with workers until the CPUs (or,
-with an LLM backend, the model server) saturate.
+with an LLM backend, the model server) saturate. The worker CPU seconds per episode do not depend
+on how loaded the machine is: equal across set-ups means no set-up pays per-episode overhead the
+others do not, and a quiet machine with C free cores then runs about C times one worker's rate.
 """
 
 from __future__ import annotations
@@ -43,6 +45,7 @@ def scaling(
     overall: dict[str, list[float]] = {}
     steady: dict[str, list[float]] = {}
     setup_s: dict[str, list[float]] = {}
+    cpu_s: dict[str, list[float]] = {}
     decisions: dict[str, dict[tuple[str, str], Any]] = {}
     errors = 0
     yield (f"[scaling] {cfg.name}: first {episodes} episode(s) of each set x arms "
@@ -63,6 +66,7 @@ def scaling(
             steady.setdefault(key, []).append(s["steady_tasks_per_min"] or 0.0)
             setup_s.setdefault(key, []).append(s["setup_s"])
             rows = read_results(Path(s["results"]))
+            cpu_s.setdefault(key, []).extend(r["task_cpu_s"] for r in rows if "task_cpu_s" in r)
             decisions.setdefault(key, {}).update(
                 {(r["episode_id"], r["arm"]): decision_fields(r) for r in rows})
             yield (f"  repeat {rep + 1} {key:8s} {s['ran']} tasks: set-up {s['setup_s']:.1f} s, "
@@ -72,13 +76,15 @@ def scaling(
     med_all = {k: statistics.median(v) for k, v in overall.items()}
     base_key = f"{executors[0]}-{workers[0]}"
     yield ""
-    yield "| set-up | worker start-up s | episodes/min overall | episodes/min steady | x vs " \
-          f"{base_key} (steady) |"
-    yield "|---|---|---|---|---|"
+    yield ("| set-up | worker start-up s | episodes/min overall | episodes/min steady | x vs "
+           f"{base_key} (steady) | worker CPU s per episode (median) |")
+    yield "|---|---|---|---|---|---|"
     for kind, n in setups:
         k = f"{kind}-{n}"
+        cpu = f"{statistics.median(cpu_s[k]):.2f}" if cpu_s.get(k) else "-"
+        ratio = f"x{med[k] / med[base_key]:.2f}" if med[base_key] else "-"
         yield (f"| {k} | {statistics.median(setup_s[k]):.1f} | {med_all[k]:.2f} | {med[k]:.2f} "
-               f"| x{med[k] / med[base_key]:.2f} |" if med[base_key] else f"| {k} | - | - | - |")
+               f"| {ratio} | {cpu} |")
     yield ""
     lo, hi = min(workers), max(workers)
     for kind in executors:

@@ -125,7 +125,7 @@ def run_task(task: dict[str, Any]) -> dict[str, Any]:
     from worlds_flow.runner import service_builds
 
     builds = service_builds()
-    t0 = time.perf_counter()
+    t0, c0 = time.perf_counter(), time.process_time()
     try:
         out = run_arm(ep, arm, run_id, task.get("mission"))
         target = ep.target_position()
@@ -157,6 +157,8 @@ def run_task(task: dict[str, Any]) -> dict[str, Any]:
     except Exception as e:  # a task's crash must not end the benchmark
         row.update(status="error", error=f"{type(e).__name__}: {e}")
     row["task_wall_s"] = round(time.perf_counter() - t0, 3)
+    # CPU seconds of this worker process on the task: the per-episode work whatever the load.
+    row["task_cpu_s"] = round(time.process_time() - c0, 3)
     row["service_builds"] = service_builds() - builds  # 0 once the worker is warm
     return row
 
@@ -231,7 +233,7 @@ def plan_tasks(
 
 
 # Fields of a results row that say where and how fast a task ran, not what it decided.
-RUN_FIELDS = ("pid", "task_wall_s", "wall_s", "service_builds", "ray_node")
+RUN_FIELDS = ("pid", "task_wall_s", "task_cpu_s", "wall_s", "service_builds", "ray_node")
 
 
 def decision_fields(row: dict[str, Any]) -> dict[str, Any]:
