@@ -108,3 +108,40 @@ def test_a_late_second_connection_measures_time_from_its_own_start(vehicle) -> N
         assert late.until(lambda t: t.gps_fix >= 3, 30.0)
     finally:
         late.close()
+
+
+def test_worlds_sim_ardupilot_serves_a_vehicle_then_stops_on_sigint() -> None:
+    import os
+    import re
+    import signal
+    import subprocess
+    import sys
+
+    from worlds_flow.tools.mavlink.link import Link
+
+    from tests.flight.conftest import sitl_or_skip
+
+    sitl_or_skip(HOME)  # skips with the reason when there is no binary
+    p = subprocess.Popen([sys.executable, "-m", "worlds_flow", "sim", "ardupilot", "--home",
+                          "60.1699,24.9384", "--speedup", "10"], stdout=subprocess.PIPE,
+                         stderr=subprocess.PIPE, text=True)
+    try:
+        assert p.stdout is not None
+        first = p.stdout.readline()
+        m = re.search(r"pid (\d+): (tcp:\S+)", first)
+        assert m, first
+        pid, url = int(m.group(1)), m.group(2)
+        link = Link(url, connect_timeout_s=20).open()
+        try:
+            assert link.flavour == "ardupilot"
+        finally:
+            link.close()
+        p.send_signal(signal.SIGINT)
+        rc = p.wait(timeout=30)
+    finally:
+        if p.poll() is None:
+            p.kill()
+    assert rc == 0
+    assert "SITL stopped" in p.stdout.read()
+    with pytest.raises(ProcessLookupError):
+        os.kill(pid, 0)  # the simulator went with it
