@@ -311,3 +311,28 @@ def test_an_office_block_with_its_floors_in_words() -> None:
     assert it.attributes.get("size") == "tall"
     assert it.attributes.get("levels") == "20"
     assert "tall office block" not in _rels(it)
+
+
+@pytest.mark.parametrize(("text", "sub", "anchor", "rel"), [
+    ("standing next to the old oak in the car park of the Red Lion there is a green pickup truck",
+     "truck", "Red Lion", "in_parking_of"),
+    ("Walk to the end of Oak Lane, there you will see a blue minivan parked on the right.", "van",
+     "Oak Lane", "at_end_of"),
+])
+def test_a_participle_or_route_opener_puts_the_sought_vehicle_last(
+        text: str, sub: str, anchor: str, rel: str) -> None:
+    it, _ = interpret(text)
+    assert (it.target_class, it.target_subtype) == ("vehicle", sub)
+    assert _rels(it).get(anchor) == rel, it.anchors
+
+
+@pytest.mark.parametrize(("text", "anchor", "rel"), [
+    ("a blue car parked in the loading bay of the old warehouse", "old warehouse", "in_parking_of"),
+    ("a red car parked nose first against the wall of the library", "library", "next_to"),
+    ("There is a square building at the back of the hospital, with a red roof.", "hospital",
+     "behind"),
+])
+def test_generic_anchors_of_yards_walls_and_a_building_with_its_own_use(
+        text: str, anchor: str, rel: str) -> None:
+    it, _ = interpret(text)
+    assert _rels(it).get(anchor) == rel, it.anchors

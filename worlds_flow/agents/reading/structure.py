@@ -29,6 +29,8 @@ from worlds_flow.agents.reading.target import name_of_target, named_target, vehi
 from worlds_flow.agents.reading.tokens import Tok
 
 _FRAME_START = {"if", "when", "while", "whilst"}
+_ROUTE_VERBS = {"go", "walk", "head", "drive", "fly", "follow", "continue", "travel", "move"}
+_PARTICIPLES = {"hidden", "tucked", "set", "built", "sat", "stood"}
 _PART_REL = {"end": "at_end_of", "corner": "at_corner_of", "front": "in_front_of",
              "back": "behind", "rear": "behind", "top": "on_top_of", "roof": "on_top_of",
              "driveway": "next_to", "middle": "inside", "center": "inside", "centre": "inside",
@@ -58,6 +60,16 @@ class Reader:
                 if k > 1 and t.low == "you" and k + 1 < len(toks) and toks[k + 1].low in (
                         "will", "'ll", "can", "should", "find", "see", "'ll", "would"):
                     return k  # "On the east side of X you will find a small house"
+        if first in _ROUTE_VERBS or first in _PARTICIPLES or (
+                len(first) > 4 and first.endswith(("ed", "ing"))):
+            # "Parked beside the shed in the yard of X there is a red van", "Go to the end of
+            # X, there you will see a van": what "there is / you will see" introduces is sought
+            for k in range(2, len(toks) - 1):
+                nxt = toks[k + 1].low
+                if toks[k].low == "there" and nxt in ("is", "are", "'s", "you", "stands", "sits"):
+                    return k
+                if toks[k].low == "you" and nxt in ("will", "'ll", "can", "should", "see", "find"):
+                    return k
         return 0
 
     def _relation_objects(self, sp: SentenceParse) -> set[int]:
@@ -125,8 +137,10 @@ class Reader:
         same = m.cls == t.cls or (t.cls == "grass" and m.head in ("area", "ground"))
         if m.det in ("this", "these", "its", "that") and same:
             return True
+        # "the building" / "the house" refer back to it; "the hospital" (a kind of building with
+        # its own use) is another object
         return m.det == "the" and same and not [w for w in m.mods if w not in ("very",)] and (
-            t.subtype is None or m.subtype in (None, t.subtype))
+            m.subtype in (None, t.subtype) or (t.subtype is None and m.subtype == "house"))
 
     def _object_of(self, sp: SentenceParse, r: RelOcc) -> Mention | None:
         """The object mention of a relation phrase, through part / row chains ("at the end of
