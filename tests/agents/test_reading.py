@@ -336,3 +336,29 @@ def test_generic_anchors_of_yards_walls_and_a_building_with_its_own_use(
         text: str, anchor: str, rel: str) -> None:
     it, _ = interpret(text)
     assert _rels(it).get(anchor) == rel, it.anchors
+
+
+def test_a_roof_colour_in_a_trailing_clause_after_another_coloured_thing() -> None:
+    it, _ = interpret("The house next to the school, it's got a green sign and a red roof.")
+    assert it.attributes.get("roof_colour") == "red"
+    assert "colour" not in it.attributes  # the sign's green is not the house's colour
+
+
+@pytest.mark.parametrize(("text", "kind", "anchor"), [
+    ("Two red cars wait side by side near the bank; pick the one further from the main road.",
+     "farthest_from", "main road"),
+    ("Three vans stand by the church; find the one closer to the river.", "closest_to", "river"),
+])
+def test_a_comparative_with_an_anchor_picks_one_of_the_group(
+        text: str, kind: str, anchor: str) -> None:
+    it, _ = interpret(text)
+    assert it.superlative is not None and it.superlative.kind == kind
+    assert it.superlative.anchor is not None
+    sup_anchor = it.anchors[it.superlative.anchor]
+    assert sup_anchor.phrase == anchor and not sup_anchor.named  # "the main road" is no name
+    assert it.count == 1
+
+
+def test_a_centre_named_by_its_use_is_a_generic_anchor() -> None:
+    it, _ = interpret("a red car parked against the wall of the leisure centre")
+    assert _rels(it).get("leisure centre") == "next_to", it.anchors

@@ -279,6 +279,8 @@ def parse_instruction(text: str) -> Parse:
         kind = next((k for w in st.target_clauses if (k := A.superlative_in(w))), None)
         if kind is not None:  # "the larger of the two", "pick the smaller one"
             p.superlative = (kind, None)
+    if p.superlative is not None:
+        p.count = 1  # "Two white cars ...; find the one closer to X": one of them is sought
     if st.target_name is not None:  # without a generic tail: "the X school" is named "X"
         p.target_name = re.sub(r"\s+(building|buildings|school|church|house|hotel|park)$", "",
                                st.target_name.phrase)

@@ -235,7 +235,8 @@ class Chunker:
         college squash courts building" (the longest run that ends in a head)."""
         toks = self.toks
         t = toks[i]
-        if t.cap or t.punct or _known(t.low) and colour_of(t.low) is None:
+        if t.cap or t.punct or _known(t.low) and colour_of(t.low) is None \
+                or t.low in V.ROAD_MODIFIERS:
             return None
         best = None
         j = i

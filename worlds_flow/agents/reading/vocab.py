@@ -78,6 +78,12 @@ COMPOUNDS: dict[tuple[str, ...], tuple[str, str | None]] = {
     ("car", "parks"): ("parking", None), ("town", "hall"): ("building", "townhall"),
     ("city", "hall"): ("building", "townhall"), ("shopping", "centre"): ("building", "retail"),
     ("shopping", "center"): ("building", "retail"), ("shopping", "mall"): ("building", "retail"),
+    ("sports", "centre"): ("building", "sports_centre"),
+    ("sports", "center"): ("building", "sports_centre"),
+    ("leisure", "centre"): ("building", "sports_centre"),
+    ("leisure", "center"): ("building", "sports_centre"),
+    ("community", "centre"): ("building", None), ("community", "center"): ("building", None),
+    ("office", "block"): ("building", "office"), ("office", "blocks"): ("building", "office"),
     ("pedestrian", "area"): ("plaza", "pedestrian"),
     ("pedestrian", "zone"): ("plaza", "pedestrian"),
     ("pedestrian", "square"): ("plaza", "pedestrian"),
@@ -210,4 +216,7 @@ COMMON = {
     "adjoining", "stands", "stand", "lies", "lie", "sits", "sit", "touch", "touches", "do",
     "does",
 }
+# Lower-case modifiers of a generic road, never the start of a lower-case name ("the main road").
+ROAD_MODIFIERS = {"main", "busy", "major", "minor", "quiet", "local", "side", "back", "little",
+                  "narrow", "wide", "small", "big", "long", "short", "same", "other", "first"}
 CLAUSE_WORDS = {"which", "that", "who", "where", "while", "but", "whose"}
