@@ -287,3 +287,15 @@ def test_neighbour_relations_without_their_own_check_read_as_next_to(world) -> N
         g = _ground(_interp(anchors=[hotel]), world)
         assert g.anchors[0].relation == "next_to", rel
         assert g.candidates[0].object_id == "osm:way/301", rel
+
+
+def test_judge_does_not_extend_again_over_an_object_no_verdict_names(world) -> None:
+    judge = make_agents().judge
+    recs = [_rec("r0", ["osm:way/101", "osm:way/103", "osm:way/102"])]
+    vs = [_v("r0:q1", "osm:way/101", Outcome.UNKNOWN), _v("r0:q2", "osm:way/103", Outcome.UNKNOWN)]
+    d = judge.decide(instruction="x", records=recs, verdicts=vs, sws=world, pass_index=0,
+                     extensions_left=2)
+    assert d.action == "extend" and "osm:way/102" in d.extension_object_ids
+    d = judge.decide(instruction="x", records=recs, verdicts=vs, sws=world, pass_index=1,
+                     extensions_left=1)
+    assert "osm:way/102" not in d.extension_object_ids, d.rationale

@@ -183,6 +183,11 @@ class HeuristicJudge:
             # Another look only helps an object not yet seen twice: the same view of it again
             # gives the same verdicts, and every extension costs the movement budget.
             open_ids = [i for i in open_ids if seen.get(i, 0) < 2]
+            if pass_index >= 1:
+                # After a pass, an object no verdict names could not be judged from its views
+                # (no question about it, or never in a footprint): looking again does not help.
+                judged = {v.object_id for v in verdicts}
+                open_ids = [i for i in open_ids if i in judged]
             tied = [i for i in ranked[:4] if score[best] - score[i] < self.cfg.commit_margin
                     and seen.get(i, 0) < 2]
             if not open_ids and len(tied) > 1:
