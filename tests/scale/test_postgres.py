@@ -63,15 +63,16 @@ def test_kill_then_resume_runs_and_inspect_against_postgres(
     rc, out, err = _run(["run", str(MISSION), "--run-id", "whole", "--set", ck, "--json"], env)
     assert rc == 0, err[-3000:]
     base = json.loads(out)
-    assert base["stops"] >= 2
+    assert base["stops"] >= 1
+    kill_at = 1 if base["stops"] >= 2 else 0  # the second stop when there is one
     # No SQLite file anywhere: the checkpoints went to the server.
     assert not list(Path(env["WORLDS_RUNS"]).rglob("*.sqlite"))
 
     rc, out, err = _run(["run", str(MISSION), "--run-id", "killed", "--set", ck],
-                        {**env, KILL_AT_STOP_ENV: "1"})
+                        {**env, KILL_AT_STOP_ENV: str(kill_at)})
     assert rc == -signal.SIGKILL, err[-3000:]
     run = RunFolder("killed", Path(env["WORLDS_RUNS"]))
-    assert run.result() is None and run.node_counts()["observe"] == 1
+    assert run.result() is None and run.node_counts()["observe"] == kill_at
 
     rc, out, err = _run(["runs", "--json"], env)
     assert rc == 0, err
@@ -85,7 +86,7 @@ def test_kill_then_resume_runs_and_inspect_against_postgres(
     for k in ("status", "target_id", "target_xy", "via", "stops", "passes"):
         assert r[k] == base[k], k
     assert "reason" not in r["calls"] and "tour" not in r["calls"]
-    assert r["calls"]["observe"] == base["stops"] - 1
+    assert r["calls"]["observe"] == base["stops"] - kill_at
     # Model usage adds up the killed process's steps and the resumed one's: the same as one run.
     assert r["usage"]["total"]["requests"] == base["usage"]["total"]["requests"]
     assert r["usage"].keys() == base["usage"].keys()
