@@ -362,3 +362,22 @@ def test_a_comparative_with_an_anchor_picks_one_of_the_group(
 def test_a_centre_named_by_its_use_is_a_generic_anchor() -> None:
     it, _ = interpret("a red car parked against the wall of the leisure centre")
     assert _rels(it).get("leisure centre") == "next_to", it.anchors
+
+
+@pytest.mark.parametrize(("text", "anchor", "rel"), [
+    ("the 3rd car from the right in the back row of the Tesco car park, it is blue", "Tesco",
+     "in_parking_of"),
+    ("a red car parked at the top of Castle Hill", "Castle Hill", "at_end_of"),
+    ("The red car is on the far side of the street from the theatre.", "theatre", "across_from"),
+])
+def test_rows_of_a_named_car_park_the_top_of_a_street_and_its_far_side(
+        text: str, anchor: str, rel: str) -> None:
+    it, _ = interpret(text)
+    assert _rels(it).get(anchor) == rel, it.anchors
+
+
+def test_the_target_stated_after_a_landmark_is_placed_against_it() -> None:
+    it, _ = interpret("There is a statue in the middle of the park; the target is the grassy "
+                      "patch just south of it.")
+    assert it.target_class == "grass"
+    assert _rels(it).get("statue") == "south_of", it.anchors

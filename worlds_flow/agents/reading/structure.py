@@ -184,7 +184,29 @@ class Reader:
                     rel = f"{w}_of"
         if "back" in words and "side" in words:
             rel = "behind"
+        if rel == "on_top_of" and r.relation != "on_top_of" and "top" in words and (
+                obj.cls == "road" or obj.head in ("hill", "rise", "brow")):
+            rel = "at_end_of"  # "at the top of Oak Street / Castle Hill": its upper end
         return rel
+
+    def _antecedent(self, sp: SentenceParse) -> Mention | None:
+        """What "it" names in "the target is X north of it": the object introduced before the
+        target ("there is a fountain"), else the last other object named before it."""
+        t = self.s.target
+        before: list[tuple[SentenceParse, Mention]] = []
+        for q in self.sp:
+            for m in q.mentions:
+                if q is sp and t is not None and m.start >= t.start:
+                    continue
+                if m is not t and m.kind in ("generic", "name") and not m.vehicle:
+                    before.append((q, m))
+            if q is sp:
+                break
+        introduced = [m for q, m in before if m.start >= 2 and q.toks[m.start - 2].low == "there"
+                      or m.start >= 3 and q.toks[m.start - 3].low == "there"]
+        if introduced:
+            return introduced[-1]
+        return before[-1][1] if before else None
 
     # ------------------------------------------------------------------ anchors -----------------
     def _add(self, f: Found, replace: bool = False) -> None:
@@ -323,6 +345,13 @@ class Reader:
                     self._add(Found(frame_obj, self._part_relation(sp, r, obj)))
                     continue
                 prev = mention_before(sp, r.start)
+                ante = self._antecedent(sp) if prev is self.s.target and \
+                    obj.kind == "pronoun" and obj.head == "it" else None
+                if ante is not None:  # "... there is a fountain; the target is the lawn north
+                    # of it": "it" is the fountain, the target stands to it as stated
+                    self._add(Found(ante, self._part_relation(sp, r, obj)), replace=True)
+                    used.add(ante.start)
+                    continue
                 held = next((g for g in self.s.anchors if g.mention is prev
                              or g.second is prev), None)
                 if held is not None and (held.second is prev or held.relation not in (
@@ -349,8 +378,10 @@ class Reader:
             rel = self._part_relation(sp, r, obj)
             nxt_m = mention_at(sp, obj.end)
             if obj.kind == "name" and nxt_m is not None and nxt_m.kind == "generic" and \
-                    nxt_m.cls == "parking" and rel in ("inside", "on", "at", "near"):
-                self._add(Found(obj, "in_parking_of"))  # "in the Custody Suite parking lot"
+                    nxt_m.cls == "parking" and (rel in ("inside", "on", "at", "near") or any(
+                        t.low in ("row", "rows", "section") for t in sp.toks[r.end:obj.start])):
+                # "in the Custody Suite parking lot", "in the back row of the Tesco car park"
+                self._add(Found(obj, "in_parking_of"))
                 used.update({obj.start, nxt_m.start})
                 continue
             # "the parking lot of X" / "... for X": X's parking
@@ -490,8 +521,23 @@ class Reader:
                     anchor = next((m for m in sp.mentions if m.start >= o.anchor_tok), None)
                 self.s.ordinals.append((o, anchor))
 
+    def _stated_target(self) -> None:
+        """"...there is a fountain; the target is the grassy patch north of it": what "the
+        target is" names is sought, so the anchors are read against it, not the fountain."""
+        t = self.s.target
+        for sp in self.sp:
+            low = [x.low for x in sp.toks]
+            for i in range(len(low) - 3):
+                if low[i:i + 3] == ["the", "target", "is"] and low[i + 3] in ("the", "a", "an"):
+                    m = mention_at(sp, i + 3)
+                    if m is not None and m.kind == "generic" and t is not None and m is not t \
+                            and m.cls != t.cls:
+                        self.s.target = m
+                        return
+
     def read(self) -> Structure:
         self.find_target()
+        self._stated_target()
         t = self.s.target
         if t is not None:
             sp = self.sp[self.s.target_sent]

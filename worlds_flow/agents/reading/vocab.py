@@ -52,6 +52,9 @@ _PRIOR: dict[str, tuple[str, str | None]] = {
     "river": ("waterway", "river"), "canal": ("waterway", "canal"),
     "restaurant": ("amenity", "restaurant"), "pub": ("amenity", "pub"),
     "cafe": ("amenity", "cafe"), "library": ("amenity", "library"), "museum": ("poi", "museum"),
+    "statue": ("amenity", "statue"), "monument": ("amenity", "monument"),
+    "cinema": ("amenity", "cinema"), "theatre": ("amenity", "theatre"),
+    "theater": ("amenity", "theatre"),
     "gallery": ("poi", "gallery"), "barrier": ("amenity", "barrier"),
 }
 # Multi-word object nouns (matched before single words; the last word is the head).
@@ -73,7 +76,10 @@ COMPOUNDS: dict[tuple[str, ...], tuple[str, str | None]] = {
     ("grassed", "area"): ("grass", None), ("grass", "area"): ("grass", None),
     ("lawn", "area"): ("grass", None), ("ground", "area"): ("grass", None),
     ("open", "ground"): ("grass", None), ("open", "space"): ("grass", None),
-    ("green", "space"): ("grass", None), ("play", "area"): ("park", "playground"),
+    ("green", "space"): ("grass", None), ("grassy", "patch"): ("grass", None),
+    ("grass", "patch"): ("grass", None),
+    ("grassy", "strip"): ("grass", None), ("grass", "strip"): ("grass", None),
+    ("play", "area"): ("park", "playground"),
     ("train", "station"): ("building", "train_station"),
     ("car", "parks"): ("parking", None), ("town", "hall"): ("building", "townhall"),
     ("city", "hall"): ("building", "townhall"), ("shopping", "centre"): ("building", "retail"),
