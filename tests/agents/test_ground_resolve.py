@@ -299,3 +299,15 @@ def test_judge_does_not_extend_again_over_an_object_no_verdict_names(world) -> N
     d = judge.decide(instruction="x", records=recs, verdicts=vs, sws=world, pass_index=1,
                      extensions_left=1)
     assert "osm:way/102" not in d.extension_object_ids, d.rationale
+
+
+def test_ask_spends_no_stop_on_candidates_the_map_rules_out(world) -> None:
+    from worlds_flow.agents.heuristic_ask import ask
+
+    interp = _interp(anchors=[_nss()])
+    cands = (Candidate(object_id="osm:way/103", score=1.0, justification="all facts"),
+             Candidate(object_id="osm:way/101", score=0.9, justification="all facts"),
+             Candidate(object_id="osm:way/201", score=0.3, justification="far"))
+    reqs = ask(interp, (), cands, world, reasoner_id="r0")
+    asked = {r.object_id for r in reqs}
+    assert asked == {"osm:way/103", "osm:way/101"}

@@ -12,6 +12,8 @@ from worlds_flow.agents.geometry import geo_tag, has_geometric_check
 from worlds_flow.records import Anchor, Candidate, Interpretation, Request
 from worlds_flow.sws.state import StructuredWorldState
 
+ASK_BAND = 0.35  # ask about candidates within this score of the leader
+
 _REL_WORDS = {
     "next_to": "next to", "adjacent": "adjacent to", "inside": "inside", "on_top_of": "on",
     "in_parking_of": "in the parking area of", "near": "near", "along": "along",
@@ -78,7 +80,11 @@ def ask(
     attrs = interp.attributes
     grounded = [a for a in anchors if a.object_ids]
     n_cand = max(1, min(len(candidates), max(1, max_requests // max(1, per_candidate))))
-    for cand in candidates[:n_cand]:
+    # Candidates the map already rules out (far below the leader on the stated facts) are not
+    # worth a sensing stop: every stop costs movement budget before the commitment.
+    best = max((c.score for c in candidates), default=0.0)
+    asked = [c for c in candidates if c.score >= best - ASK_BAND][:n_cand]
+    for cand in asked:
         oid = cand.object_id
         label = _label(sws, oid)
         obj = sws.get(oid)
