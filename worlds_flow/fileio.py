@@ -54,11 +54,24 @@ def check_output_path(path: str | Path, *, where: str) -> Path:
     return p
 
 
+def _read_umask() -> int:
+    mask = os.umask(0)
+    os.umask(mask)
+    return mask
+
+
+_UMASK = _read_umask()  # read once at import: os.umask can only be read by setting it
+
+
 def atomic_write_bytes(path: str | Path, data: bytes) -> Path:
+    """Write beside the target and rename over it, so a crash or a full disk never leaves a partial
+    file. The file gets the mode a plain ``open`` would give (0666 less the umask): mkstemp's 0600
+    would make reports and results unreadable to the rest of a lab."""
     p = Path(path)
     p.parent.mkdir(parents=True, exist_ok=True)
     fd, tmp = tempfile.mkstemp(prefix=f".{p.name}.", suffix=".tmp", dir=p.parent)
     try:
+        os.fchmod(fd, 0o666 & ~_UMASK)
         with os.fdopen(fd, "wb") as f:
             f.write(data)
             f.flush()

@@ -89,3 +89,14 @@ def test_corrupt_result_json_is_a_storage_error(tmp_path: Path) -> None:
     run.result_path.write_text("[1, 2")
     with pytest.raises(WorldsError, match="result.json is not valid JSON"):
         run.result()
+
+
+def test_atomic_write_gives_the_mode_a_plain_open_gives(tmp_path: Path) -> None:
+    """mkstemp's 0600 made run.json, result.json and report.html unreadable to a lab's other
+    users; an atomic write must not change a file's permissions."""
+    import os
+
+    plain = tmp_path / "plain.txt"
+    plain.write_text("x")
+    atomic = atomic_write_bytes(tmp_path / "atomic.txt", b"x")
+    assert os.stat(atomic).st_mode & 0o777 == os.stat(plain).st_mode & 0o777
