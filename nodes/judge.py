@@ -5,14 +5,17 @@ are validated against the SWS; an invalid one is recorded and handled by finaliz
 
 from __future__ import annotations
 
+import math
 from typing import Any
 
 from langgraph.runtime import Runtime
+from worlds_flow.nodes.budget import leader_xy, position, used_actions
 from worlds_flow.nodes.common import ctx_of
 
 from worlds_flow.agents.base import validate_decision
 from worlds_flow.context import FlowContext
 from worlds_flow.errors import ServiceError, WorldsError
+from worlds_flow.planning.budget import path_actions, stop_point
 from worlds_flow.records import JudgeDecision
 from worlds_flow.state import FlowState
 
@@ -23,6 +26,28 @@ def extends(state: FlowState) -> bool:
     return d is not None and d.action == "extend" and d.pass_index < state.pass_index
 
 
+def extension_fits(state: FlowState, ctx: FlowContext, d: JudgeDecision) -> bool:
+    """Whether the extension's stops (over the named objects, from the last stop) and then the
+    commitment leg to the leader fit what is left of the action budget; True when unbounded."""
+    allowance = ctx.contract.action_allowance()
+    if allowance is None:
+        return True
+    start = state.start or ctx.start
+    sws = ctx.sws(state.runtime)
+    records = [state.records[rid] for rid in state.retained if rid in state.records]
+    here = stop_point(state.stops[-1]) if state.stops else (start.x, start.y, start.z)
+    pts = [(*xy, here[2]) for i in d.extension_object_ids if (xy := position(sws, i)) is not None]
+    goal = leader_xy(records, sws)
+    if goal is not None:
+        pts.append((goal[0], goal[1], here[2]))
+    # The yaw after a leg is not tracked across nodes: charge the worst first turn (180°).
+    back = math.radians(start.yaw_deg) + math.pi
+    cost = used_actions(start, state.stops, ctx.contract) + path_actions(
+        here, back, pts, ctx.contract.motion
+    )
+    return cost <= allowance
+
+
 def judge(state: FlowState, runtime: Runtime[FlowContext]) -> dict[str, Any]:
     ctx = ctx_of(runtime)
     ctx.count("judge")
@@ -30,6 +55,7 @@ def judge(state: FlowState, runtime: Runtime[FlowContext]) -> dict[str, Any]:
     left = ctx.cfg.flow.max_extensions - state.extensions_used
     records = [state.records[rid] for rid in state.retained]
     error: str | None = None
+    budget_note: str | None = None
     try:
         d = ctx.agents.judge.decide(
             instruction=ctx.cfg.mission.instruction,
@@ -40,6 +66,21 @@ def judge(state: FlowState, runtime: Runtime[FlowContext]) -> dict[str, Any]:
             extensions_left=left,
         )
         d = validate_decision(d, sws)
+        if d.action == "extend" and left > 0 and not extension_fits(state, ctx, d):
+            # No extension the budget cannot pay for: decide again with none left.
+            budget_note = "extension dropped: it and the commitment leg exceed the action budget"
+            d = validate_decision(
+                ctx.agents.judge.decide(
+                    instruction=ctx.cfg.mission.instruction,
+                    records=records,
+                    verdicts=list(state.verdicts),
+                    sws=sws,
+                    pass_index=state.pass_index,
+                    extensions_left=0,
+                ),
+                sws,
+            )
+            left = 0
         if d.action == "extend" and (left <= 0 or not d.extension_object_ids):
             error = (
                 "the Judge asked for another pass with no extension left"
@@ -73,6 +114,7 @@ def judge(state: FlowState, runtime: Runtime[FlowContext]) -> dict[str, Any]:
         verdicts=len(state.verdicts),
         extensions_left=left,
         error=error,
+        budget=budget_note,
     )
     what = {
         "commit": f"commit {d.target_id}",

@@ -6,6 +6,7 @@ from __future__ import annotations
 from typing import Any
 
 from langgraph.runtime import Runtime
+from worlds_flow.nodes.budget import trim_pass, used_actions
 from worlds_flow.nodes.common import ctx_of
 
 from worlds_flow.context import FlowContext
@@ -47,6 +48,25 @@ def tour(state: FlowState, runtime: Runtime[FlowContext]) -> dict[str, Any]:
             first_stop_index=first,
             requests=requests,
         )
+    dropped: list[list[object]] = []
+    allowance = ctx.contract.action_allowance()
+    if allowance is not None and plan.stops:
+        # Leave the commitment leg its share of the action budget: drop the stops that serve the
+        # lowest-ranked candidates rather than run out on the way to the leader.
+        start = state.start or ctx.start
+        left = allowance - used_actions(start, state.stops, ctx.contract)
+        kept, gone = trim_pass(
+            plan.stops,
+            {r.request_id: r.object_id for r in requests},
+            [state.records[rid] for rid in state.retained if rid in state.records],
+            sws,
+            ctx.contract,
+            last_pose(state, ctx),
+            left,
+        )
+        if gone:
+            plan = plan.model_copy(update={"stops": tuple(kept)})
+            dropped = [[s.view.view_id, list(s.request_ids)] for s in gone]
     ctx.run.trace(
         "tour",
         pass_index=state.pass_index,
@@ -66,6 +86,7 @@ def tour(state: FlowState, runtime: Runtime[FlowContext]) -> dict[str, Any]:
         uncovered=[u.request_id or u.object_id for u in plan.uncovered],
         length_m=plan.length_m,
         optimal=plan.cover_optimal,
+        budget_dropped=dropped,
     )
     ctx.say(
         f"tour     pass {state.pass_index}: {len(plan.stops)} stops for {len(requests)} "

@@ -14,3 +14,7 @@ executor: local
 mission:
   flow: {seed: 0}
   agents: {backend: heuristic}
+  # The policy plans its sensing under the budget it is scored at (budgets[0]): tours drop the
+  # stops over the lowest-ranked candidates and the Judge skips extensions that would leave too
+  # little for the commitment leg (worlds_flow/planning/budget.py).
+  contract: {action_budget: 200}

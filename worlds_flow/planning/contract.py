@@ -96,6 +96,11 @@ class Contract(_Strict):
     observation: ObservationGeometry = ObservationGeometry()
     motion: Motion = Motion()
     coverage: Coverage = Coverage()
+    # The action budget the policy plans under (CityNav: 200); None = unbounded (no trimming).
+    action_budget: int | None = Field(None, ge=1)
+    budget_margin: float = Field(
+        0.1, ge=0, lt=1, description="share of the budget kept in reserve for estimate errors"
+    )
     # Map-to-world transform: origin of the local ENU frame (normally taken from the prior's frame).
     origin_lat: float | None = None
     origin_lon: float | None = None
@@ -113,6 +118,12 @@ class Contract(_Strict):
                 fix="build it with Contract.with_frame(prior.frame) or set both fields",
             )
         return LocalFrame(self.origin_lat, self.origin_lon)
+
+    def action_allowance(self) -> int | None:
+        """Actions the policy may plan for (budget less the reserve); None when unbounded."""
+        if self.action_budget is None:
+            return None
+        return int(self.action_budget * (1.0 - self.budget_margin))
 
     @classmethod
     def from_mapping(cls, data: Any, *, where: str = "contract") -> Contract:
