@@ -25,6 +25,13 @@ coverage:                  # the tour planner's coverage rule (worlds_flow/plann
   tile_overlap_m: 5.0      # overlap between tiles of an object larger than the largest footprint
   merge_steps: 64          # growth steps per seed when building merged (multi-object) views
 
+# The action budget the policy plans its sensing under (CityNav: 200 actions of 5 m / 30° / 2 m).
+# Unset (null): tours and extensions are not trimmed. Set: the tour drops the stops over the
+# lowest-ranked candidates and the Judge skips an extension until the estimated cost of the stops
+# plus the commitment leg fits the budget less budget_margin (worlds_flow/planning/budget.py).
+action_budget: null
+budget_margin: 0.1         # share of the budget kept in reserve for estimate errors
+
 # Map-to-world transform: the local ENU frame's origin. Normally left out and taken from the
 # prior map's frame (Contract.with_frame(prior.frame)).
 # origin_lat: 51.517
