@@ -381,3 +381,21 @@ def test_the_target_stated_after_a_landmark_is_placed_against_it() -> None:
                       "patch just south of it.")
     assert it.target_class == "grass"
     assert _rels(it).get("statue") == "south_of", it.anchors
+
+
+@pytest.mark.parametrize(
+    ("text", "street"),
+    [
+        ("A six floor building on Herrnstraße, not far from the Mandarin Oriental.", "Herrnstraße"),
+        ("A five storey building on Rua do Cativo, close to Zeza Cortinados.", "Rua do Cativo"),
+        ("The shopping centre on Keskuskatu.", "Keskuskatu"),
+        ("A house on Mannerheimintie near the museum.", "Mannerheimintie"),
+    ],
+)
+def test_on_a_street_whose_name_says_street_is_along(text: str, street: str) -> None:
+    """Street names that carry their class in the word (-straße, -katu, -tie) or lead with it
+    (Rua ...) are roads: "on" one reads as along (15 m), not near (60 m), so the houses of
+    the neighbouring streets do not tie with the one on it."""
+    interp, _ = interpret(text)
+    rel = {a.phrase: a.relation for a in interp.anchors}
+    assert rel.get(street) == "along", rel

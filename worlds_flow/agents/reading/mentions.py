@@ -22,7 +22,8 @@ from functools import lru_cache
 from worlds_flow.agents.reading import vocab as V
 from worlds_flow.agents.reading.tokens import Tok
 
-_CONNECTORS = {"of", "the", "and", "de", "la", "le", "du", "del", "da", "von", "der", "des"}
+_CONNECTORS = {"of", "the", "and", "de", "la", "le", "du", "del", "da", "von", "der", "des", "do",
+               "dos", "das"}
 _MOD_OK = {"very", "multi", "light", "dark", "bright", "big", "large", "small", "long",
            "narrow", "tall", "open", "massive", "other", "another", "same", "identically",
            "colored", "coloured", "color", "colour", "first", "second", "third", "last",
@@ -117,6 +118,17 @@ def _known(low: str) -> bool:
 def _name_head(low: str) -> tuple[str, str | None] | None:
     low = low.rstrip("'")
     return V.NAME_HEADS.get(low) or (V.NAME_HEADS.get(low[:-1]) if low.endswith("s") else None)
+
+
+def is_street_name(words: list[str]) -> bool:
+    """A proper name whose own words say it is a street: a street suffix on its last word
+    ("Klenzestraße", "Keskuskatu") or a leading street word ("Rua do Sol")."""
+    words = [w for w in words if w != "the"]
+    if not words:
+        return False
+    last = words[-1]
+    return words[0] in V.STREET_PREFIXES and len(words) >= 2 or any(
+        last.endswith(s) and len(last) >= len(s) + 3 for s in V.STREET_SUFFIXES)
 
 
 def _span_text(text: str, toks: list[Tok], a: int, b: int) -> str:
@@ -219,6 +231,8 @@ class Chunker:
             if h is not None:
                 cls, sub = h
                 break
+        if cls is None and is_street_name([t.low for t in toks[a:b]]):
+            cls = "road"
         if cls is None:
             for k in range(b - 1, a - 1, -1):
                 ow = object_word(toks[k].low)

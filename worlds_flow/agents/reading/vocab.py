@@ -120,6 +120,11 @@ UNIT_WORDS = {"car": "car", "cars": "car", "vehicle": "car", "vehicles": "car", 
 ROAD_HEADS = {"road", "roads", "street", "st", "drive", "lane", "avenue", "ave", "way", "close",
               "place", "crescent", "terrace", "gardens", "grove", "walk", "row", "hill",
               "parade", "causeway", "boulevard", "highway", "mews", "rd"}
+# Street names that carry their class in the word itself (Klenzestraße, Keskuskatu,
+# Mannerheimintie, Kalverstraat) or lead with it (Rua do Sol, Avenida da Liberdade, Rue de Rivoli).
+STREET_SUFFIXES = ("straße", "strasse", "gasse", "allee", "katu", "tie", "kuja", "straat", "gatan",
+                   "vägen", "gade", "vej")
+STREET_PREFIXES = {"rua", "avenida", "travessa", "calçada", "rue", "via", "calle", "viale"}
 NAME_HEADS: dict[str, tuple[str, str | None]] = {
     **{w: ("road", None) for w in ROAD_HEADS},
     "square": ("plaza", None), "plaza": ("plaza", None), "bridge": ("road", None),
