@@ -11,3 +11,6 @@ executor: local
 mission:
   flow: {seed: 0}
   agents: {backend: heuristic}
+  # Same policy settings as the suite (configs/bench/real-maps.yaml): sensing planned under the
+  # budget it is scored at. (Measured once each way at 6a6c685: SR 55.6 % without, 66.7 % with.)
+  contract: {action_budget: 200}
