@@ -33,7 +33,7 @@ KILL_AT_STOP_ENV = "WORLDS_KILL_AT_STOP"
 
 @dataclass
 class FlowContext:
-    """Services for one run. Built by `worlds_flow.runner`; not part of any checkpoint."""
+    """Services for one run. Built by `worlds_flow.services`; not part of any checkpoint."""
 
     cfg: MissionConfig  # policy view (no scoring target)
     prior: PriorLayer

@@ -28,11 +28,12 @@ def regrade(run_id: str, *, prompts: list[str] | None = None, sets: list[str] | 
     from worlds_flow.nodes.examine import _load_image, observed_objects
     from worlds_flow.nodes.observe import read_detections
     from worlds_flow.runfolder import RunFolder
-    from worlds_flow.runner import SUCCESS_RADIUS_M, _load_run, _prior, _thread, target_xy
+    from worlds_flow.runner import SUCCESS_RADIUS_M, load_run, thread_config
+    from worlds_flow.services import prior_of, target_xy
     from worlds_flow.state import FlowState
     from worlds_flow.sws.state import StructuredWorldState
 
-    run, cfg = _load_run(run_id)
+    run, cfg = load_run(run_id)
     overrides = [*(sets or []), *prompt_overrides(prompts)]
     if not overrides:
         raise ConfigError("nothing to change", where="worlds regrade",
@@ -43,7 +44,7 @@ def regrade(run_id: str, *, prompts: list[str] | None = None, sets: list[str] | 
         raise ConfigError("a regrade can change only agents.* (prompts, models)",
                           where="--set", fix="use `worlds fork` for other settings")
     with open_saver(cfg.checkpoint) as saver:
-        snap = compile_graph(saver).get_state(_thread(run_id))
+        snap = compile_graph(saver).get_state(thread_config(run_id))
     if snap.next or not snap.values.get("result"):
         raise WorldsError(f"run {run_id!r} is not finished", where="RUN_ID",
                           fix=f"worlds resume {run_id} first")
@@ -54,7 +55,7 @@ def regrade(run_id: str, *, prompts: list[str] | None = None, sets: list[str] | 
         raise ConfigError(f"run {new_id!r} already exists", where="--run-id", fix="pick a new id")
     changed = agents_changes(cfg.agents, new_cfg.agents)
     t0 = time.perf_counter()
-    prior = _prior(new_cfg)
+    prior = prior_of(new_cfg)
     new.create(new_cfg.to_yaml(), {"status": "running", "kind": "regrade",
                                    "mission": new_cfg.mission.name,
                                    "regraded_from": {"run_id": run_id, "changed": changed}})

@@ -6,7 +6,7 @@ from __future__ import annotations
 
 from typing import Any
 
-from worlds_flow.runner import inspect_run
+from worlds_flow.runs import inspect_run
 
 
 def _prompts(info: dict[str, Any]) -> dict[str, str]:

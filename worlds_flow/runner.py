@@ -1,4 +1,4 @@
-"""The Python API of missions: run, resume, inspect, fork, list. The CLI and the evaluation
+"""The Python API of missions: run, resume, fork. The CLI and the evaluation
 harness (process pool / Ray) call these; they take a config (or a run id) and return plain,
 picklable results, and each run is one LangGraph thread whose id is the run id.
 
@@ -6,10 +6,12 @@ picklable results, and each run is one LangGraph thread whose id is the run id.
   interrupted one with the same config resumes from its last checkpoint.
 - `resume(run_id)`: rebuilds the services from the run folder's config copy and continues; only
   unfinished tasks run again (checked by the kill -9 test through trace.jsonl call counts).
-- `inspect_run(run_id)`: stage history with checkpoint ids, per-Reasoner candidates and requests,
-  the tour, verdicts per stop, the Judge's decisions and the result.
 - `fork(run_id, checkpoint_id, overrides)`: copies that checkpoint into a new thread (a new run id)
   and runs on with the changed settings; the new run's metadata says where it branched from.
+
+Each run id is bound to its mission, config and map in the checkpoint database, and one process at
+a time writes it (its writer lock). The services a run uses come from `worlds_flow.services`;
+reading runs back (`inspect_run`, `list_runs`, `draw_run_map`) is `worlds_flow.runs`.
 
 Scoring against the mission's target happens here, after the graph ended: the target never enters
 the graph state or the runtime context.
@@ -30,21 +32,15 @@ from dataclasses import asdict, dataclass, field
 from pathlib import Path
 from typing import Any
 
-from worlds_flow.checkpoint import (
-    checkpoint_stats,
-    decode_metadata,
-    open_run_store,
-    open_saver,
-    run_metadata,
-)
+from worlds_flow.checkpoint import open_run_store, open_saver, run_metadata
 from worlds_flow.config import MissionConfig, config_from_dict, load_config
 from worlds_flow.context import FlowContext
 from worlds_flow.errors import ConfigError, WorldsError
 from worlds_flow.flight.guard import flight_guard
 from worlds_flow.graph import compile_graph
-from worlds_flow.records import Pose
-from worlds_flow.runfolder import RunFolder, check_run_id, list_run_folders, render_run_map
+from worlds_flow.runfolder import RunFolder, check_run_id, list_run_folders
 from worlds_flow.runstore import Binding, RunBindingError, RunStore
+from worlds_flow.services import build_context, prior_of, target_xy
 from worlds_flow.state import STATE_SCHEMA_VERSION, check_schema
 
 SUCCESS_RADIUS_M = 20.0  # CityNav's success region (scoring only)
@@ -90,163 +86,10 @@ class RunResult:
 
 
 # --------------------------------------------------------------------------------------------
-# Services
-# --------------------------------------------------------------------------------------------
-# Per-process memo of immutable services: an evaluation worker runs many episodes on one map and
-# scene seed, and both the prior and the scene are frozen objects (safe to share between runs).
-# The observer (its renderer rasterises prior + scene, ~2 s on the demo map) and the segmenter (a
-# SAM 3 model, the MiniLM router) are built once per process too: both are read-only after set-up.
-_MEMO: dict[tuple[Any, ...], Any] = {}
-_MEMO_MAX = 16
-
-
-_BUILDS = [0]  # services built by this process (a warmed worker builds none per episode)
-
-
-def _memo(key: tuple[Any, ...], build):
-    if key not in _MEMO:
-        if len(_MEMO) >= _MEMO_MAX:
-            _MEMO.pop(next(iter(_MEMO)))
-        _MEMO[key] = build()
-        _BUILDS[0] += 1
-    return _MEMO[key]
-
-
-def service_builds() -> int:
-    """How many memoised services (prior, scene, observer, segmenter) this process has built."""
-    return _BUILDS[0]
-
-
-def _prior(cfg: MissionConfig):
-    from worlds_flow.sws.osm import load_prior
-
-    path = cfg.map_path()
-    st = path.stat() if path.exists() else None
-    key = ("prior", str(path.resolve()), cfg.mission.bbox, st and (st.st_size, st.st_mtime_ns))
-    return _memo(key, lambda: load_prior(path, cfg.mission.bbox))
-
-
-def scene_of(cfg: MissionConfig, prior: Any):
-    """The mission's truth layer (scene seed and density knobs), built once per process and
-    cached on disk beside the prior (`sim.setup_cache`)."""
-    from worlds_flow.sim.setup_cache import scene_for
-
-    density = cfg.perception.scene.model_dump()
-    key = ("scene", prior.content_hash, cfg.mission.scene_seed, tuple(sorted(density.items())))
-    return _memo(key, lambda: scene_for(prior, cfg.mission.scene_seed, **density))
-
-
-def start_pose(cfg: MissionConfig, prior: Any) -> Pose:
-    """The start in the map's frame; refused when not finite or farther than
-    MAX_START_DISTANCE_M from the map's area (Sydney on the Helsinki map)."""
-    from worlds_flow.config import MAX_START_DISTANCE_M
-    from worlds_flow.sim.observers import map_extent
-
-    s = cfg.mission.start
-    if s.x is not None and s.y is not None:
-        x, y = float(s.x), float(s.y)
-    else:
-        lx, ly = prior.frame.to_local(s.lon, s.lat)
-        x, y = round(float(lx), 3), round(float(ly), 3)
-    x0, y0, x1, y1 = map_extent(prior)
-    off = math.hypot(max(x0 - x, 0.0, x - x1), max(y0 - y, 0.0, y - y1))
-    if not (math.isfinite(x) and math.isfinite(y)) or off > MAX_START_DISTANCE_M:
-        where = f"lat {s.lat}, lon {s.lon}" if s.lat is not None else f"x {s.x}, y {s.y}"
-        raise ConfigError(
-            f"the start ({where}) is {off / 1000:.1f} km outside the map's area "
-            f"({cfg.mission.map}); the limit is {MAX_START_DISTANCE_M / 1000:g} km",
-            where="mission.start",
-            fix="check the start coordinates (lat/lon order?) and that mission.map is the map of "
-            "that place",
-        )
-    return Pose(x=x, y=y, z=s.z, yaw_deg=s.yaw_deg)
-
-
-def target_xy(cfg: MissionConfig, prior: Any, scene: Any = None) -> tuple[float, float] | None:
-    """The scoring target's position (object id in the prior or the scene, or coordinates)."""
-    t = cfg.mission.target
-    if t is None:
-        return None
-    if t.x is not None and t.y is not None:
-        return (t.x, t.y)
-    if t.lat is not None and t.lon is not None:
-        x, y = prior.frame.to_local(t.lon, t.lat)
-        return (float(x), float(y))
-    obj = prior.get(t.object_id) if t.object_id else None
-    if obj is not None:
-        return obj.centroid
-    if scene is not None and t.object_id:
-        try:
-            return scene.get(t.object_id).centroid
-        except WorldsError:
-            return None
-    return None
-
-
-def warm_services(cfg: MissionConfig) -> None:
-    """An evaluation worker's one-time set-up, ahead of its first run: this process's memoised
-    services for the mission (prior, scene, observer, segmenter), the checkpointer (its tables,
-    a PostgreSQL connection check) and the graph."""
-    from worlds_flow.perception import make_segmenter
-
-    prior = _prior(cfg)
-    if cfg.perception.observer != "mavlink":
-        _observer(cfg, prior, scene_of(cfg, prior), cfg.contract.with_frame(prior.frame), None)
-    _memo(("segmenter", cfg.perception.model_dump_json()), lambda: make_segmenter(cfg.perception))
-    with open_saver(cfg.checkpoint) as saver:
-        compile_graph(saver)
-
-
-def _observer(cfg: MissionConfig, prior: Any, scene: Any, contract: Any, run: Any) -> Any:
-    """The run's observer: shared by the runs of a process (the synthetic renderer rasterises
-    the whole map once), except a MAVLink one, which flies a vehicle for this run."""
-    from worlds_flow.perception import make_observer
-
-    pcfg = cfg.perception
-    if pcfg.observer == "mavlink":
-        return make_observer(pcfg, prior, scene, contract, run=run)
-    key = ("observer", prior.content_hash, cfg.mission.scene_seed, pcfg.model_dump_json(),
-           contract.model_dump_json())
-    return _memo(key, lambda: make_observer(pcfg, prior, scene, contract))
-
-
-def build_context(
-    cfg: MissionConfig, run: RunFolder, progress=None, prior: Any = None, agents: Any = None
-) -> FlowContext:
-    """Services for one run, from the config's policy view (the scoring target removed).
-    ``agents`` replaces the configured backend (a custom AgentBackend from Python)."""
-    from worlds_flow.agents.base import make_agents
-    from worlds_flow.perception import make_segmenter
-
-    policy = cfg.policy_view()
-    prior = prior if prior is not None else _prior(cfg)
-    contract = cfg.contract.with_frame(prior.frame)
-    pcfg = cfg.perception
-    scene = scene_of(cfg, prior)
-    observer = _observer(cfg, prior, scene, contract, run)
-    segmenter = _memo(("segmenter", pcfg.model_dump_json()), lambda: make_segmenter(pcfg))
-    agents = agents if agents is not None else make_agents(cfg.agents)
-    if hasattr(agents, "attach"):  # llm backend: reply journal + model-call trace
-        agents.attach(run.root, run.trace)
-    return FlowContext(
-        cfg=policy,
-        prior=prior,
-        observer=observer,
-        segmenter=segmenter,
-        agents=agents,
-        contract=contract,
-        planner=cfg.planner,
-        run=run,
-        start=start_pose(cfg, prior),
-        scene=scene,
-        progress=progress,
-    )
-
-
-# --------------------------------------------------------------------------------------------
 # Driving the graph
 # --------------------------------------------------------------------------------------------
-def _thread(run_id: str, checkpoint_id: str | None = None) -> dict[str, Any]:
+def thread_config(run_id: str, checkpoint_id: str | None = None) -> dict[str, Any]:
+    """The LangGraph config of a run's thread (the run id), at ``checkpoint_id`` when given."""
     c: dict[str, Any] = {"thread_id": run_id, "checkpoint_ns": ""}
     if checkpoint_id:
         c["checkpoint_id"] = checkpoint_id
@@ -313,7 +156,7 @@ def _finish(
     resumed: bool,
     forked_from: dict | None = None,
 ) -> RunResult:
-    snap = graph.get_state(_thread(run.run_id))
+    snap = graph.get_state(thread_config(run.run_id))
     values = check_schema(dict(snap.values))
     res = values.get("result")
     if res is None or snap.next:
@@ -369,28 +212,6 @@ def _finish(
     return result
 
 
-def draw_run_map(run_id: str, out: Path | None = None) -> Path:
-    """Draw ``map.png`` of a finished run from its checkpointed final state (`worlds map`). A run
-    does not draw it (0.5-1 s of matplotlib per mission; the HTML run report does not need it)."""
-    run, cfg = _load_run(run_id)
-    with open_saver(cfg.checkpoint) as saver:
-        values = check_schema(dict(compile_graph(saver).get_state(_thread(run_id)).values))
-    if values.get("result") is None:
-        raise WorldsError(
-            f"run {run_id!r} has not finished: no map to draw yet",
-            where=str(run.root),
-            fix=f"worlds resume {run_id}",
-        )
-    prior = _prior(cfg)
-    return render_run_map(
-        out or run.map_path,
-        prior,
-        values,
-        title=f"{run_id}: {cfg.mission.instruction[:90]}",
-        scoring_target_xy=target_xy(cfg, prior, scene_of(cfg, prior)),
-    )
-
-
 def new_run_id(cfg: MissionConfig) -> str:
     """``<mission slug>-<UTC time>-<4 hex>``: the mission name folded to ASCII letters, digits and
     '-' (a natural name with spaces or accents still makes a valid id)."""
@@ -414,7 +235,7 @@ def _stored_binding(store: RunStore, saver: Any, want: Binding) -> Binding | Non
     b = store.binding(want.thread_id)
     if b is not None:
         return b
-    tup = saver.get_tuple(_thread(want.thread_id))
+    tup = saver.get_tuple(thread_config(want.thread_id))
     if tup is None:
         return None
     md = tup.metadata or {}
@@ -440,7 +261,7 @@ def _writer(cfg: MissionConfig, run_id: str, progress=None) -> Iterator[tuple[An
 def _discard_unstarted(run: RunFolder, saver: Any, store: RunStore) -> None:
     """A run that failed before its first checkpoint leaves nothing behind (no orphan
     'interrupted' folder, no binding): there is nothing to resume."""
-    if saver.get_tuple(_thread(run.run_id)) is None:
+    if saver.get_tuple(thread_config(run.run_id)) is None:
         shutil.rmtree(run.root, ignore_errors=True)
         store.unbind(run.run_id)
 
@@ -449,7 +270,7 @@ def _discard_killed_in_setup(run: RunFolder, saver: Any, store: RunStore) -> Non
     """A run killed during set-up (bound, maybe a folder, no checkpoint in this database, no
     result) has nothing to resume: forget it so the id starts over. We hold the lock, so no other
     process is setting it up now."""
-    if saver.get_tuple(_thread(run.run_id)) is not None:
+    if saver.get_tuple(thread_config(run.run_id)) is not None:
         return
     if run.exists():
         if run.result() is not None or run.manifest().get("checkpoint_db") != store.where:
@@ -501,7 +322,7 @@ def run_mission(
                 fix="pick a new --run-id, or run from the folder where that run was made "
                 "($WORLDS_RUNS)",
             )
-        prior = _prior(cfg)
+        prior = prior_of(cfg)
         want = _binding(cfg, run_id, prior.content_hash)
         # Services first: a config error found while building them leaves no run folder.
         ctx = build_context(cfg, run, progress, prior=prior, agents=agents)
@@ -531,7 +352,7 @@ def run_mission(
                 "launched": launched,
             }
             graph = compile_graph(saver)
-            config = {**_thread(run_id), "metadata": _meta(cfg, ctx, run_id, None)}
+            config = {**thread_config(run_id), "metadata": _meta(cfg, ctx, run_id, None)}
             ctx.say(
                 f"run      {run_id}: {cfg.mission.instruction!r} on {cfg.mission.map} "
                 f"(L={cfg.flow.reasoners.launched}, M={cfg.flow.reasoners.m}, "
@@ -545,7 +366,8 @@ def run_mission(
         return _finish(cfg, ctx, graph, run, t0, resumed=False)
 
 
-def _load_run(run_id: str, *, check_map: bool = True) -> tuple[RunFolder, MissionConfig]:
+def load_run(run_id: str, *, check_map: bool = True) -> tuple[RunFolder, MissionConfig]:
+    """A run's folder and its config copy; an unknown id is a ConfigError naming recent runs."""
     run = RunFolder(run_id)
     if not run.exists():
         known = [r.run_id for r in list_run_folders()][-5:]
@@ -594,7 +416,7 @@ def resume(
     """Continue an interrupted run from its last checkpoint; a finished run is returned as is.
     ``connect``: the vehicle's URL now (observer mavlink), when it differs from the recorded one.
     An edited config.yaml is refused unless ``allow_config_change`` (then recorded)."""
-    run, cfg = _load_run(run_id)
+    run, cfg = load_run(run_id)
     if connect:
         cfg = config_from_dict(
             cfg.model_dump(mode="json"),
@@ -654,7 +476,7 @@ def _resume_locked(
     )
     store.check_binding(want, stored=_stored_binding(store, saver, want))
     graph = compile_graph(saver)
-    snap = graph.get_state(_thread(run_id))
+    snap = graph.get_state(thread_config(run_id))
     if not snap.values:
         raise WorldsError(
             f"run {run_id!r} has no checkpoint yet",
@@ -671,7 +493,7 @@ def _resume_locked(
         f"(checkpoint {snap.config['configurable']['checkpoint_id']})"
     )
     config = {
-        **_thread(run_id),
+        **thread_config(run_id),
         "metadata": {**_meta(cfg, ctx, run_id, manifest.get("forked_from")), "resumed": True},
     }
     if snap.next:
@@ -693,7 +515,7 @@ def fork(
     ``forked_from.changed`` names the prompts (hashes) and models that differ."""
     from worlds_flow.agents.provenance import agents_changes
 
-    run, cfg = _load_run(run_id)
+    run, cfg = load_run(run_id)
     new_cfg = config_from_dict(
         cfg.model_dump(mode="json"), source=f"fork of {run_id}", overrides=overrides
     )
@@ -709,7 +531,7 @@ def fork(
     if new.exists():
         raise ConfigError(f"run {new_id!r} already exists", where="--run-id", fix="pick a new id")
     t0 = time.perf_counter()
-    prior = _prior(new_cfg)
+    prior = prior_of(new_cfg)
     started_on = run.manifest().get("prior_hash")
     if started_on not in (None, prior.content_hash):
         raise ConfigError(
@@ -726,11 +548,11 @@ def fork(
                 where=f"--run-id {new_id} in {store.where}",
                 fix="pick a new --run-id for the fork",
             )
-        src = saver.get_tuple(_thread(run_id, checkpoint_id))
+        src = saver.get_tuple(thread_config(run_id, checkpoint_id))
         if src is None or src.config["configurable"].get("checkpoint_id") != checkpoint_id:
             ids = [
                 t.config["configurable"]["checkpoint_id"]
-                for t in saver.list(_thread(run_id), limit=5)
+                for t in saver.list(thread_config(run_id), limit=5)
             ]
             raise ConfigError(
                 f"run {run_id!r} has no checkpoint {checkpoint_id!r}",
@@ -773,7 +595,9 @@ def fork(
         # old settings, and a fork re-runs those tasks under the new ones.
         meta = {**dict(src.metadata), **_meta(new_cfg, ctx, new_id, provenance), "source": "fork"}
         try:
-            saver.put(_thread(new_id), src.checkpoint, meta, src.checkpoint["channel_versions"])
+            saver.put(
+                thread_config(new_id), src.checkpoint, meta, src.checkpoint["channel_versions"]
+            )
         except BaseException:
             _discard_unstarted(new, saver, store)
             raise
@@ -785,153 +609,7 @@ def fork(
             f"fork     {run_id}@{checkpoint_id} -> {new_id} "
             f"({', '.join(overrides or []) or 'no overrides'})"
         )
-        config = {**_thread(new_id), "metadata": _meta(new_cfg, ctx, new_id, provenance)}
+        config = {**thread_config(new_id), "metadata": _meta(new_cfg, ctx, new_id, provenance)}
         with flight_guard(ctx.observer):
             _drive(graph, None, config, ctx)
         return _finish(new_cfg, ctx, graph, new, t0, resumed=False, forked_from=provenance)
-
-
-# --------------------------------------------------------------------------------------------
-# Reading runs
-# --------------------------------------------------------------------------------------------
-def _jsonable(v: Any) -> Any:
-    if hasattr(v, "model_dump"):
-        return v.model_dump(mode="json")
-    if isinstance(v, dict):
-        return {k: _jsonable(x) for k, x in v.items()}
-    if isinstance(v, list | tuple):
-        return [_jsonable(x) for x in v]
-    return v
-
-
-def inspect_run(run_id: str, *, history: bool = True) -> dict[str, Any]:
-    """Everything recorded about a run, as JSON-able data."""
-    run, cfg = _load_run(run_id, check_map=False)  # reading needs no map
-    with open_saver(cfg.checkpoint, read_only=True) as saver:
-        graph = compile_graph(saver)
-        snap = graph.get_state(_thread(run_id))
-        values = dict(snap.values)
-        hist: list[dict[str, Any]] = []
-        if history:
-            snaps = list(graph.get_state_history(_thread(run_id)))
-            snaps.reverse()  # oldest first; what a checkpoint wrote = the tasks due before it
-            prev_next: list[str] = []
-            for s in snaps:
-                md = s.metadata or {}
-                hist.append(
-                    {
-                        "checkpoint_id": s.config["configurable"]["checkpoint_id"],
-                        "step": md.get("step"),
-                        "source": md.get("source"),
-                        "wrote": sorted({n for n in prev_next if not n.startswith("__")})
-                        if md.get("source") == "loop"
-                        else [],
-                        "next": list(s.next),
-                        "created_at": s.created_at,
-                    }
-                )
-                prev_next = list(s.next)
-        stats = checkpoint_stats(saver, run_id)
-        meta = dict(snap.metadata or {})
-    plans = values.get("plans") or []
-    errors_by_reasoner: dict[str, list[str]] = {}
-    for e in run.read_trace():
-        if e.get("node") == "reason" and e.get("errors"):
-            errors_by_reasoner.setdefault(e["reasoner_id"], []).extend(e["errors"])
-    records = values.get("records") or {}
-    reasoners = []
-    for p in plans:
-        rec = records.get(p.reasoner_id) or p.record
-        reasoners.append(
-            {
-                "reasoner_id": p.reasoner_id,
-                "seed": p.seed,
-                "valid": p.valid,
-                "retained": p.reasoner_id in (values.get("retained") or []),
-                "errors": errors_by_reasoner.get(p.reasoner_id, []),
-                "candidates_before_flight": [
-                    [c.object_id, round(c.score, 3)]
-                    for c in (p.record.candidates if p.record else ())
-                ],
-                "candidates_now": [
-                    [c.object_id, round(c.score, 3)] for c in (rec.candidates if rec else ())
-                ],
-                "requests": [
-                    {
-                        "request_id": r.request_id,
-                        "object_id": r.object_id,
-                        "question": r.question,
-                        "kind": r.kind,
-                    }
-                    for r in (rec.requests if rec else ())
-                ],
-            }
-        )
-    verdicts_by_stop: dict[str, list[dict[str, Any]]] = {}
-    for v in values.get("verdicts") or []:
-        verdicts_by_stop.setdefault(v.observation_ref, []).append(_jsonable(v))
-    return {
-        "run_id": run_id,
-        "run_dir": str(run.root),
-        "manifest": run.manifest(),
-        "metadata": {
-            k: v for k, v in decode_metadata(meta).items() if k not in ("writes", "parents")
-        },
-        "next": list(snap.next),
-        "checkpoint_id": (snap.config or {}).get("configurable", {}).get("checkpoint_id"),
-        "concepts": values.get("concepts") or [],
-        "reasoners": reasoners,
-        "tours": _jsonable(values.get("tours") or []),
-        "stops": [_jsonable(s) for s in values.get("stop_logs") or []],
-        "verdicts_by_stop": verdicts_by_stop,
-        "decisions": _jsonable(values.get("decisions") or []),
-        "judge_errors": [
-            e.get("error") for e in run.read_trace() if e.get("node") == "judge" and e.get("error")
-        ],
-        "result": run.result() or _jsonable(values.get("result")),
-        "start": _jsonable(values.get("start")),
-        "observations": _jsonable(values.get("observations") or []),
-        "runtime_nodes": _jsonable(list(rt.nodes) if (rt := values.get("runtime")) else []),
-        "finalize": next(
-            (e for e in reversed(run.read_trace()) if e.get("node") == "finalize"), None
-        ),
-        "history": hist,
-        "checkpoint_stats": stats,
-        "trace_counts": dict(run.node_counts()),
-    }
-
-
-def list_runs() -> list[dict[str, Any]]:
-    """One row per run folder; a folder whose run.json or result.json cannot be read is listed
-    with status ``broken`` and the reason, and never hides the other runs."""
-    out = []
-    for r in list_run_folders():
-        try:
-            m = r.manifest()
-            res = r.result() or {}
-        except WorldsError as e:
-            out.append(
-                {
-                    "run_id": r.run_id, "mission": None, "status": "broken", "result": None,
-                    "target_id": None, "via": None, "commit_error_m": None, "forked_from": None,
-                    "created": None, "run_dir": str(r.root), "error": e.what,
-                }
-            )
-            continue
-        out.append(
-            {
-                "run_id": r.run_id,
-                "mission": m.get("mission"),
-                "status": "finished"
-                if res
-                else ("interrupted" if m.get("status") == "running" else m.get("status")),
-                "result": res.get("status"),
-                "target_id": res.get("target_id"),
-                "via": res.get("via"),
-                "commit_error_m": (res.get("scoring") or {}).get("commit_error_m"),
-                "forked_from": (m.get("forked_from") or {}).get("run_id"),
-                "created": m.get("created"),
-                "run_dir": str(r.root),
-            }
-        )
-    return out

@@ -61,7 +61,7 @@ def studio_context(
     the usual ConfigError (what / where / fix), which the server shows as the run's error."""
     from worlds_flow.config import config_from_dict
     from worlds_flow.runfolder import RunFolder
-    from worlds_flow.runner import build_context
+    from worlds_flow.services import build_context
     from worlds_flow.yaml_io import read_yaml
 
     path = _mission_path(mission)

@@ -169,7 +169,7 @@ def test_services_are_built_once_per_process(tmp_path: Path) -> None:
     from worlds_flow.config import config_from_dict
     from worlds_flow.eval.arms import mission_doc
     from worlds_flow.runfolder import RunFolder
-    from worlds_flow.runner import build_context, service_builds, warm_services
+    from worlds_flow.services import build_context, service_builds, warm_services
 
     cfg = config_from_dict(mission_doc(_EPISODES[0], ARMS["k1"], {}), source="test")
     warm_services(cfg)

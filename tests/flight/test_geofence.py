@@ -58,7 +58,7 @@ def test_violating_tour_refused_before_connecting(demo_map) -> None:
 def test_mavlink_observer_needs_a_url(demo_map) -> None:
     from worlds_flow.config import load_config
     from worlds_flow.runfolder import RunFolder
-    from worlds_flow.runner import build_context
+    from worlds_flow.services import build_context
 
     cfg = load_config("configs/missions/helsinki_yellow_suv.yaml",
                       ["perception.observer=mavlink"])

@@ -32,14 +32,16 @@ def test_mavproxy_wp_load_of_our_wpl_matches_the_tour(sitl_factory, tmp_path) ->
     from worlds_flow.planning.export import mission_items, write_wpl
     from worlds_flow.planning.tour import TourPlan
     from worlds_flow.records import Pose
-    from worlds_flow.runner import _prior, inspect_run, run_mission
+    from worlds_flow.runner import run_mission
+    from worlds_flow.runs import inspect_run
+    from worlds_flow.services import prior_of
 
     exe = _mavproxy()
     cfg = load_config(MISSION)
     r = run_mission(cfg, "planned")
     tour = TourPlan.model_validate(inspect_run(r.run_id)["tours"][0])
     assert tour.stops
-    frame = _prior(cfg).frame
+    frame = prior_of(cfg).frame
     home = Pose(x=tour.start.x, y=tour.start.y, z=0.0)  # a ground launch under the start pose
     hold = cfg.contract.motion.dwell_s
     wpl = write_wpl(tmp_path / "tour.waypoints", tour, frame, home, hold_s=hold, takeoff=True)

@@ -16,7 +16,8 @@ from worlds_flow.checkpoint import sqlite_path
 from worlds_flow.cli import main
 from worlds_flow.graph import compile_graph
 from worlds_flow.runfolder import RunFolder
-from worlds_flow.runner import fork, inspect_run, list_runs, run_mission
+from worlds_flow.runner import fork, run_mission
+from worlds_flow.runs import inspect_run, list_runs
 
 NODES = ("reason", "retain", "tour", "observe", "examine", "update", "judge", "finalize")
 
@@ -153,12 +154,12 @@ def test_k_arm_and_completion_order(in_runs: Finished) -> None:
 
 def test_all_missions_are_valid_and_demo_scale(in_runs: Finished) -> None:
     from worlds_flow.config import load_config
-    from worlds_flow.runner import _prior, start_pose, target_xy
+    from worlds_flow.services import prior_of, start_pose, target_xy
     from worlds_flow.sim.scene import generate_scene
 
     for p in sorted(MISSIONS_DIR.glob("*.yaml")):
         cfg = load_config(p)
-        prior = _prior(cfg)
+        prior = prior_of(cfg)
         s = start_pose(cfg, prior)
         t = target_xy(cfg, prior, generate_scene(prior, cfg.mission.scene_seed))
         assert t is not None, p

@@ -15,7 +15,7 @@ from pathlib import Path
 from tests.flow.support import MISSION, Finished
 from worlds_flow.context import KILL_AT_STOP_ENV
 from worlds_flow.runfolder import RunFolder
-from worlds_flow.runner import inspect_run
+from worlds_flow.runs import inspect_run
 
 
 def _worlds(args: list[str], env: dict[str, str]) -> subprocess.CompletedProcess[str]:

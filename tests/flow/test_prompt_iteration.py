@@ -14,7 +14,7 @@ from tests.flow.support import MISSIONS_DIR, Finished
 from worlds_flow.cli import main
 from worlds_flow.paths import REPO_ROOT
 from worlds_flow.runfolder import RunFolder
-from worlds_flow.runner import inspect_run
+from worlds_flow.runs import inspect_run
 
 
 @pytest.fixture(scope="module")

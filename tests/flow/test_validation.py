@@ -12,7 +12,8 @@ from worlds_flow.agents.base import make_agents
 from worlds_flow.config import load_config
 from worlds_flow.records import Candidate, JudgeDecision, ReasonerRecord, Request
 from worlds_flow.runfolder import RunFolder
-from worlds_flow.runner import inspect_run, run_mission
+from worlds_flow.runner import run_mission
+from worlds_flow.runs import inspect_run
 
 BAD = "osm:way/27558599999"  # close to real ids, in no map
 

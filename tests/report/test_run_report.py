@@ -20,7 +20,8 @@ MISSION = REPO_ROOT / "configs" / "missions" / "helsinki_yellow_suv.yaml"
 def run_report(tmp_path_factory: pytest.TempPathFactory):
     """Run the demo mission once, drop map.png (a report must not need it), write the report."""
     from worlds_flow.report.html import write_run_report
-    from worlds_flow.runner import inspect_run, run_mission
+    from worlds_flow.runner import run_mission
+    from worlds_flow.runs import inspect_run
 
     base = tmp_path_factory.mktemp("report")
     with pytest.MonkeyPatch.context() as mp:

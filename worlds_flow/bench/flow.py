@@ -33,11 +33,12 @@ def _p50(xs: list[float]) -> float:
 
 
 def bench_flow(config: str | Path, *, runs: int = 3) -> dict[str, Any]:
-    from worlds_flow import runner
     from worlds_flow.checkpoint import checkpoint_stats, open_saver
     from worlds_flow.config import load_config
     from worlds_flow.context import KILL_AT_STOP_ENV
     from worlds_flow.runner import resume, run_mission
+    from worlds_flow.runs import draw_run_map
+    from worlds_flow.services import clear_memo
 
     cfg = load_config(config)
     old = os.environ.get("WORLDS_RUNS")
@@ -53,7 +54,7 @@ def bench_flow(config: str | Path, *, runs: int = 3) -> dict[str, Any]:
         nbytes: list[int] = []
         results = []
         for i in range(runs):
-            runner._MEMO.clear()  # each run builds its services as a fresh `worlds run` does
+            clear_memo()  # each run builds its services as a fresh `worlds run` does
             t0 = time.perf_counter()
             r = run_mission(cfg, f"bench-{i}")
             walls.append(time.perf_counter() - t0)
@@ -66,7 +67,7 @@ def bench_flow(config: str | Path, *, runs: int = 3) -> dict[str, Any]:
             rows.append(st["checkpoint_rows"] + st["write_rows"])
             nbytes.append(st["bytes"])
         t0 = time.perf_counter()
-        runner.draw_run_map("bench-0")
+        draw_run_map("bench-0")
         map_s = time.perf_counter() - t0
         # A cold `worlds run` in a fresh process (imports, map cache load, scene, graph).
         t0 = time.perf_counter()
@@ -76,7 +77,7 @@ def bench_flow(config: str | Path, *, runs: int = 3) -> dict[str, Any]:
                               text=True, timeout=300)
         cold_s = time.perf_counter() - t0
         # Resume latency: SIGKILL at stop 1 in a subprocess, then resume here.
-        runner._MEMO.clear()
+        clear_memo()
         env = {**os.environ, KILL_AT_STOP_ENV: "1", "WORLDS_RUNS": tmp}
         proc = subprocess.run(
             [

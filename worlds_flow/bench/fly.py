@@ -61,7 +61,9 @@ def bench_fly(missions: list[str] | None = None, *, speedup: float = 10.0,
     from worlds_flow.flight.relay import Relay
     from worlds_flow.flight.sitl import Sitl
     from worlds_flow.records import View
-    from worlds_flow.runner import _prior, inspect_run, run_mission, start_pose
+    from worlds_flow.runner import run_mission
+    from worlds_flow.runs import inspect_run
+    from worlds_flow.services import prior_of, start_pose
 
     say = progress or (lambda _s: None)
     paths = [Path(m) for m in missions] if missions else default_missions()
@@ -77,7 +79,7 @@ def bench_fly(missions: list[str] | None = None, *, speedup: float = 10.0,
                 base = run_mission(cfg, f"{name}-synthetic")
                 info = inspect_run(base.run_id, history=False)
                 views = [s["view"] for t in info["tours"] for s in t["stops"]]
-                pose = start_pose(cfg, _prior(cfg))
+                pose = start_pose(cfg, prior_of(cfg))
                 traj = execute(pose, [View.model_validate(v) for v in views],
                                budget=EXECUTOR_BUDGET, motion=cfg.contract.motion)
                 disc = traj.arrival_errors("sensing")

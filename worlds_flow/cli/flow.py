@@ -135,7 +135,7 @@ def inspect_cmd(
     json_out: Annotated[bool, typer.Option("--json")] = False,
 ) -> None:
     """Stage history, per-Reasoner candidates and requests, tour, verdicts, decisions, result."""
-    from worlds_flow.runner import inspect_run
+    from worlds_flow.runs import inspect_run
 
     info = inspect_run(run_id, history=True)
     if json_out:

@@ -21,7 +21,7 @@ def map_cmd(
 ) -> None:
     """Draw the run's map.png from its checkpointed final state."""
     from worlds_flow.runfolder import check_run_id
-    from worlds_flow.runner import draw_run_map
+    from worlds_flow.runs import draw_run_map
 
     path = draw_run_map(check_run_id(run_id), Path(out) if out else None)
     print(f"map: {path.resolve()}")

@@ -20,7 +20,7 @@ def runs_cmd(
     """List runs with status and result (a run whose files are corrupt is listed as broken)."""
     if ctx.invoked_subcommand is not None:
         return
-    from worlds_flow.runner import list_runs
+    from worlds_flow.runs import list_runs
 
     rows = list_runs()
     if json_out:

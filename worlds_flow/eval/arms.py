@@ -216,10 +216,10 @@ def run_flow_arm(
 # --------------------------------------------------------------------------------------------
 def _services(cfg: Any, run_id: str) -> Any:
     """The same services a flow run gets (prior, scene-backed observer, segmenter, agents)."""
-    from worlds_flow import runner
+    from worlds_flow import services
     from worlds_flow.runfolder import RunFolder
 
-    return runner.build_context(cfg, RunFolder(run_id))
+    return services.build_context(cfg, RunFolder(run_id))
 
 
 def _plan_one(svc: Any, instruction: str, seed: int) -> Any:
@@ -482,7 +482,7 @@ def read_outcome(run: Any) -> ArmOutcome | None:
 
 def default_sws_for(cfg: Any) -> Any:
     """The run's SWS over the prior the run used (the worker's memoised one, not a reload)."""
-    from worlds_flow import runner
+    from worlds_flow import services
     from worlds_flow.sws.state import StructuredWorldState
 
-    return StructuredWorldState(runner._prior(cfg))
+    return StructuredWorldState(services.prior_of(cfg))

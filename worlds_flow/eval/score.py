@@ -16,7 +16,7 @@ from worlds_flow.eval.executor import DEFAULT_BUDGET, SHORT_BUDGET
 def score_run(
     run_id: str, budgets: Sequence[int] = (DEFAULT_BUDGET, SHORT_BUDGET)
 ) -> dict[str, Any]:
-    from worlds_flow import runner
+    from worlds_flow import services
     from worlds_flow.config import load_config
     from worlds_flow.eval.arms import final_state, outcome_from_state, read_outcome
     from worlds_flow.eval.outcome import score_outcome
@@ -57,10 +57,10 @@ def score_run(
             wall_s=float(stored.get("wall_s", 0.0)),
             usage=stored.get("usage"),
         )
-    target = runner.target_xy(cfg, prior)
+    target = services.target_xy(cfg, prior)
     if target is None and cfg.mission.target is not None:
         # The same truth layer the run observed (seed and the mission's density knobs).
-        target = runner.target_xy(cfg, prior, runner.scene_of(cfg, prior))
+        target = services.target_xy(cfg, prior, services.scene_of(cfg, prior))
     if target is None:
         raise ConfigError(
             f"run {run_id!r} has no scoring target",

@@ -122,7 +122,7 @@ def run_task(task: dict[str, Any]) -> dict[str, Any]:
         "target_kind": ep.target_kind,
         "pid": os.getpid(),
     }
-    from worlds_flow.runner import service_builds
+    from worlds_flow.services import service_builds
 
     builds = service_builds()
     t0, c0 = time.perf_counter(), time.process_time()

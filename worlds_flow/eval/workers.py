@@ -52,7 +52,7 @@ def setup_keys(tasks: Sequence[dict[str, Any]], limit: int = WARM_LIMIT) -> list
 
 def warm_up(samples: Sequence[dict[str, Any]]) -> dict[str, Any]:
     """Import the flow and build the memoised services of each sample task's mission."""
-    from worlds_flow import runner
+    from worlds_flow import services
     from worlds_flow.config import config_from_dict
     from worlds_flow.eval import suite  # noqa: F401  (the task function and its imports)
     from worlds_flow.eval.arms import ArmSpec, mission_doc
@@ -63,7 +63,7 @@ def warm_up(samples: Sequence[dict[str, Any]]) -> dict[str, Any]:
         os.environ["WORLDS_RUNS"] = t["runs_dir"]
         doc = mission_doc(Episode.model_validate(t["episode"]), ArmSpec.model_validate(t["arm"]),
                           t.get("mission"))
-        runner.warm_services(config_from_dict(doc, source="bench warm-up"))
+        services.warm_services(config_from_dict(doc, source="bench warm-up"))
     _WORKER.update(pid=os.getpid(), warm_s=round(time.perf_counter() - t0, 3))
     return dict(_WORKER)
 

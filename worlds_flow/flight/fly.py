@@ -18,9 +18,9 @@ def mission_home(cfg: MissionConfig, alt_amsl: float = 0.0) -> tuple[float, floa
     s = cfg.mission.start
     if s.lat is not None and s.lon is not None:
         return (s.lat, s.lon, alt_amsl, s.yaw_deg % 360.0)
-    from worlds_flow.runner import _prior
+    from worlds_flow.services import prior_of
 
-    lon, lat = _prior(cfg).frame.to_wgs84(s.x, s.y)
+    lon, lat = prior_of(cfg).frame.to_wgs84(s.x, s.y)
     return (float(lat), float(lon), alt_amsl, s.yaw_deg % 360.0)
 
 

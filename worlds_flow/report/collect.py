@@ -271,7 +271,7 @@ def collect_run(run_id: str, *, image_px: int = IMAGE_PX) -> dict[str, Any]:
     """Everything the run report shows, as JSON-able data."""
     from worlds_flow.config import load_config
     from worlds_flow.runfolder import RunFolder
-    from worlds_flow.runner import inspect_run
+    from worlds_flow.runs import inspect_run
     from worlds_flow.sws.osm import load_prior
     from worlds_flow.sws.runtime import RuntimeLayer, RuntimeNode
     from worlds_flow.sws.state import StructuredWorldState
