@@ -83,9 +83,9 @@ def test_bench_html_holds_the_markdown_tables_and_links(bench) -> None:
 
 
 def test_bench_html_in_chromium_links_to_the_run_report(bench) -> None:
+    chromium_or_skip()  # before importing selenium, so a machine without it skips with the reason
     from selenium.webdriver.common.by import By
 
-    chromium_or_skip()
     with headless_chromium() as d:
         d.get((bench["out"] / "report.html").resolve().as_uri())
         assert console_errors(d) == []
