@@ -29,7 +29,7 @@ from worlds_flow.agents.geometry import (
 )
 from worlds_flow.agents.heuristic_interpret import Parse, ParsedAnchor
 from worlds_flow.records import Anchor, Candidate, Interpretation, Outcome
-from worlds_flow.sws.model import WorldObject
+from worlds_flow.sws.model import WorldObject, building_levels
 from worlds_flow.sws.names import normalize_name
 from worlds_flow.sws.state import StructuredWorldState
 from worlds_flow.tools.sws import find_objects
@@ -578,17 +578,6 @@ def _relation_values(o: WorldObject, grounded, sws, *,
     return vals, why
 
 
-def levels_of(o: WorldObject) -> float | None:
-    """building:levels as a number (None when untagged or unreadable)."""
-    raw = o.tags.get("building:levels")
-    if raw is None:
-        return None
-    try:
-        v = float(str(raw).split(";")[0].strip())
-    except ValueError:
-        return None
-    return v if math.isfinite(v) else None
-
 
 def _levels_wanted(interp: Interpretation) -> float | None:
     raw = interp.attributes.get("levels")
@@ -624,7 +613,7 @@ def _score_candidate(o: WorldObject, interp: Interpretation, grounded, sws,
     vals, why = _relation_values(o, grounded, sws)
     want_levels = _levels_wanted(interp)
     if want_levels is not None:
-        have = levels_of(o)
+        have = building_levels(o)
         if have is None:
             vals.append(0.4)
             why.append(f"storeys not mapped ({want_levels:g} asked)")

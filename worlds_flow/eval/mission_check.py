@@ -24,7 +24,6 @@ contract of the suite: start 150-500 m from the target at 50 m above ground.
 from __future__ import annotations
 
 import math
-import unicodedata
 from collections.abc import Sequence
 from dataclasses import dataclass, field
 from typing import Any
@@ -32,7 +31,8 @@ from typing import Any
 from worlds_flow.agents.geometry import check_relation
 from worlds_flow.eval.episodes import Episode
 from worlds_flow.records import Outcome
-from worlds_flow.sws.model import WorldObject
+from worlds_flow.sws.model import WorldObject, building_levels
+from worlds_flow.sws.names import normalize_name
 from worlds_flow.sws.state import StructuredWorldState
 
 START_MIN_M = 150.0
@@ -49,22 +49,6 @@ class CheckResult:
     satisfying: list[str] = field(default_factory=list)  # objects passing every fact
 
 
-def fold(s: str) -> str:
-    """Case-, accent- and punctuation-insensitive form of a name."""
-    s = unicodedata.normalize("NFKD", s)
-    s = "".join(c for c in s if not unicodedata.combining(c)).lower()
-    return " ".join("".join(c if c.isalnum() else " " for c in s).split())
-
-
-def levels_of(o: WorldObject) -> float | None:
-    raw = o.tags.get("building:levels")
-    if raw is None:
-        return None
-    try:
-        v = float(str(raw).split(";")[0].strip())
-    except ValueError:
-        return None
-    return v if math.isfinite(v) else None
 
 
 def same_line(a: WorldObject, sws: StructuredWorldState) -> list[WorldObject]:
@@ -80,7 +64,7 @@ def _measure(o: WorldObject, f: dict[str, Any], sws: StructuredWorldState) -> fl
     if m == "area":
         return o.area
     if m == "levels":
-        return levels_of(o)
+        return building_levels(o)
     if m == "distance":
         a = sws.get(f["anchors"][0])
         return float(o.footprint.distance(a.footprint))
@@ -96,9 +80,9 @@ def fact_holds(o: WorldObject, f: dict[str, Any], sws: StructuredWorldState) -> 
         sub = f.get("subtype")
         return sub is None or sub in (o.subtype, o.tags.get("building"))
     if k == "name":
-        return any(fold(v) == fold(f["value"]) for v in o.names.values())
+        return any(normalize_name(v) == normalize_name(f["value"]) for v in o.names.values())
     if k in ("levels", "levels_min", "levels_max"):
-        lv = levels_of(o)
+        lv = building_levels(o)
         if lv is None:
             return False
         v = float(f["value"])

@@ -10,6 +10,7 @@ they are listed here once. The OSM tag -> class mapping itself lives in `sws.cla
 
 from __future__ import annotations
 
+import math
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field, fields
 from enum import StrEnum
@@ -201,3 +202,16 @@ def prior_objects(
         s_cent(o, (c[0], c[1]))
         append(o)
     return tuple(out)
+
+
+def building_levels(o: WorldObject) -> float | None:
+    """OSM ``building:levels`` as a number (None when untagged or unreadable): the storey count
+    that grounding scores and the mission checker verifies, read one way."""
+    raw = o.tags.get("building:levels")
+    if raw is None:
+        return None
+    try:
+        v = float(str(raw).split(";")[0].strip())
+    except ValueError:
+        return None
+    return v if math.isfinite(v) else None
