@@ -131,10 +131,31 @@ def test_post_landing_mode_flies_the_pass_then_perceives(sitl, synthetic) -> Non
     assert not _vehicle_state(sitl.url)["armed"]
 
 
-def test_kill_9_mid_tour_then_resume_reconnects_and_finishes(sitl, synthetic, tmp_path) -> None:
+def _multi_stop_variant(tmp_path: Path) -> tuple[str, object]:
+    """The demo mission with views capped at 35 m above ground, so its tour has several stops
+    (at the default ceiling one view covers the lot): a kill after stop 0 leaves stops to fly.
+    Same start (the SITL home) and map; returns the YAML path and its synthetic run."""
+    import yaml
+
+    from worlds_flow.runner import run_mission
+
+    doc = yaml.safe_load(Path(MISSION).read_text())
+    doc.setdefault("contract", {}).setdefault("observation", {})["alt_max_m"] = 35.0
+    path = tmp_path / "multi_stop.yaml"
+    path.write_text(yaml.safe_dump(doc, sort_keys=False))
+    runs = tmp_path / "synthetic-runs"
+    with pytest.MonkeyPatch.context() as mp:
+        mp.setenv("WORLDS_RUNS", str(runs))
+        ref = run_mission(str(path), "synthetic-multi")
+    assert ref.stops >= 2, "the variant must give a tour of several stops"
+    return str(path), ref
+
+
+def test_kill_9_mid_tour_then_resume_reconnects_and_finishes(sitl, tmp_path) -> None:
+    mission, synthetic = _multi_stop_variant(tmp_path)
     env = {**os.environ, "WORLDS_KILL_AT_STOP": "1"}
     worlds = [sys.executable, "-m", "worlds_flow"]
-    p = subprocess.run([*worlds, "fly", MISSION, "--connect", sitl.url, "--run-id", "killed",
+    p = subprocess.run([*worlds, "fly", mission, "--connect", sitl.url, "--run-id", "killed",
                         "-q"], env=env, capture_output=True, text=True, timeout=240)
     assert p.returncode == -9, p.stderr[-2000:]
     state = _vehicle_state(sitl.url)  # SITL kept flying: hovering at stop 0, armed
@@ -144,7 +165,7 @@ def test_kill_9_mid_tour_then_resume_reconnects_and_finishes(sitl, synthetic, tm
     assert vj["last_reached"]["stop"] == 0 and vj["armed"] is True
     env.pop("WORLDS_KILL_AT_STOP")
     q = subprocess.run([*worlds, "resume", "killed", "--json"], env=env, capture_output=True,
-                       text=True, timeout=240)
+                       text=True, timeout=360)
     assert q.returncode == 0, q.stderr[-2000:]
     from worlds_flow.runner import RunResult
 
@@ -157,7 +178,8 @@ def test_kill_9_mid_tour_then_resume_reconnects_and_finishes(sitl, synthetic, tm
     assert resumed[0]["vehicle"]["armed"] and resumed[0]["vehicle"]["airborne"]
     assert resumed[0]["last_reached"]["stop"] == 0
     legs = [e["stop"] for e in trace if e["node"] == "flight"]
-    assert legs == [0, 1]  # stop 0 before the kill, then straight on to stop 1 (no re-takeoff)
+    # stop 0 before the kill, then straight on from stop 1: no stop flown twice, no re-takeoff
+    assert legs == list(range(r.stops))
     end = [e for e in trace if e["node"] == "flight_end"]
     assert end and end[-1]["end"] == "RTL and disarmed"
     assert "MAV_CMD_NAV_TAKEOFF" not in end[-1]["commands"]["sent"]
