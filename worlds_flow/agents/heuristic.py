@@ -16,17 +16,24 @@ from worlds_flow.agents.heuristic_judge import HeuristicJudge
 from worlds_flow.agents.heuristic_reasoner import HeuristicReasoner
 
 _RULE_MODULES = ("heuristic_interpret", "heuristic_ground", "heuristic_ask", "heuristic_reasoner",
-                 "heuristic_examiner", "heuristic_judge", "geometry", "reading/tokens",
-                 "reading/vocab", "reading/mentions", "reading/relations", "reading/sentence",
-                 "reading/structure", "reading/target", "reading/attributes")
+                 "heuristic_examiner", "heuristic_judge", "geometry")
+# Packages whose every module is a rule module (the reading grammar, the grounding stages).
+_RULE_PACKAGES = ("reading", "grounding")
+
+
+def _rule_files() -> list[Path]:
+    here = Path(__file__).parent
+    files = [here / f"{m}.py" for m in _RULE_MODULES]
+    for pkg in _RULE_PACKAGES:
+        files.extend(sorted((here / pkg).glob("*.py")))
+    return files
 
 
 def rules_hash() -> str:
     """sha256 over the rule modules' source: the heuristic backend's 'model id' for provenance."""
     h = hashlib.sha256()
-    here = Path(__file__).parent
-    for m in _RULE_MODULES:
-        h.update((here / f"{m}.py").read_bytes())
+    for f in _rule_files():
+        h.update(f.read_bytes())
     return h.hexdigest()[:16]
 
 

@@ -32,7 +32,7 @@ from collections import defaultdict
 from collections.abc import Sequence
 
 from worlds_flow.agents.base import AgentsConfig, Usage, timed_role
-from worlds_flow.agents.heuristic_ground import NAMED_TARGET_NOTE
+from worlds_flow.agents.grounding.facts import NAMED_TARGET_NOTE
 from worlds_flow.agents.heuristic_reasoner import matching_spec, sought_specs
 from worlds_flow.errors import UnknownIdError
 from worlds_flow.geo import commitment_point

@@ -1,0 +1,156 @@
+"""Anchors: resolve each phrase of the reading to map objects (a named one by its name, a generic
+one near the named ones), the relation a Reasoner checks for it, and the target's own name."""
+
+from __future__ import annotations
+
+import random
+from collections.abc import Sequence
+
+from worlds_flow.agents.grounding.names import name_match
+from worlds_flow.agents.heuristic_interpret import Parse, ParsedAnchor
+from worlds_flow.records import Interpretation
+from worlds_flow.sws.model import WorldObject
+from worlds_flow.sws.names import normalize_name
+from worlds_flow.sws.state import StructuredWorldState
+from worlds_flow.tools.sws import find_objects
+
+TIE_MARGIN = 0.06
+
+
+def resolve_named(sws: StructuredWorldState, a: ParsedAnchor, rng: random.Random,
+                   turns: list[int]) -> list[WorldObject]:
+    hits = name_match(sws, a.phrase, turns)
+    if not hits and len(a.phrase.split()) > 1:
+        # "Police Custody Suite parking" -> try without the generic last word(s).
+        words = a.phrase.split()
+        for k in range(len(words) - 1, 0, -1):
+            hits = name_match(sws, " ".join(words[:k]), turns)
+            if hits:
+                break
+    if not hits:
+        return []
+    if a.head_class is not None:
+        same = [(o, s + 0.05) for o, s in hits if o.cls == a.head_class]
+        hits = sorted(same + [(o, s) for o, s in hits if o.cls != a.head_class],
+                      key=lambda t: (-t[1], t[0].id))
+    best = hits[0][1]
+    tied = [o for o, s in hits if s >= best - TIE_MARGIN]
+    # A place is named by its footprint first: stops and stands named after it (points) come
+    # last; among equally good footprints the seed picks which leads.
+    kinds = [extent_rank(o) for o in tied]
+    top = min(kinds)
+    tied = [o for o, k in zip(tied, kinds, strict=True) if k == top]
+    if a.head_class is not None and any(o.is_a(a.head_class) for o in tied):
+        tied = [o for o in tied if o.is_a(a.head_class)]
+    tied.sort(key=lambda o: (-o.area, o.id))
+    lead = tied[rng.randrange(min(len(tied), 3))] if len(tied) > 1 else tied[0]
+    if lead.cls in ("road", "railway", "waterway"):
+        # A street is many segments sharing one name: keep them all (bounded).
+        same_name = [o for o, _s in hits if o.name == lead.name and o.cls == lead.cls]
+        return [lead, *[o for o in same_name if o is not lead][:7]]
+    return [lead]
+
+
+def second_object(sws: StructuredWorldState, a: ParsedAnchor, first: WorldObject,
+                   rng: random.Random, turns: list[int], radius: float) -> WorldObject | None:
+    """The second object of "between A and B" (named, or a generic one near A)."""
+    b = a.second
+    if a.relation != "between" or b is None:
+        return None
+    objs = (resolve_named(sws, b, rng, turns) if b.named
+            else resolve_generic(sws, b, [first], turns, radius))
+    objs = [o for o in objs if o.id != first.id]
+    return objs[0] if objs else None
+
+
+def extent_rank(o: WorldObject) -> int:
+    """0 areas, 1 lines, 2 points (and transit stops / stands named after a place)."""
+    t = o.footprint.geom_type
+    if t in ("Polygon", "MultiPolygon") and o.area > 0:
+        return 0
+    if t in ("LineString", "MultiLineString"):
+        return 1
+    return 2
+
+
+def resolve_generic(sws: StructuredWorldState, a: ParsedAnchor,
+                     around: Sequence[WorldObject], turns: list[int],
+                     radius: float) -> list[WorldObject]:
+    if a.head_class is None or not around:
+        return []
+    out: dict[str, tuple[float, WorldObject]] = {}
+    for anchor in around[:4]:
+        turns[0] += 1
+        for o, s in find_objects(sws, cls=a.head_class, near=anchor.id, within_m=radius,
+                                 limit=10):
+            d = s.distance_m or 0.0
+            if o.subtype == "underground":  # not visible from above
+                continue
+            if o.id not in out or d < out[o.id][0]:
+                out[o.id] = (d, o)
+    return [o for _d, o in sorted(out.values(), key=lambda t: (t[0], t[1].id))][:3]
+
+
+def relation_for(a: ParsedAnchor, rng: random.Random) -> str:
+    """The relation to check; viewpoint relations (behind, in front of, facing) have two readings
+    (next to / near) and the seed picks one."""
+    if a.relation in ("behind", "in_front_of", "facing"):
+        return rng.choice(("next_to", "near"))
+    if a.relation in ("under", "on", "at"):
+        return "near"
+    # Neighbour relations of the reading's vocabulary (records.RELATIONS) without a check of
+    # their own: the next house, a building attached to X, the side of X, left / right of X (no
+    # viewer frame from above) are all "next to" on the map.
+    if a.relation in ("next_door", "attached_to", "on_side_of", "left_of", "right_of"):
+        return "next_to"
+    return a.relation
+
+
+# How descriptions open before naming their target ("Find the X, ...", "Go to X, the square ...",
+# "X on Y Street"): a proper name there is the sought object itself, not an anchor.
+OPENERS = frozenset({
+    "", "the", "find", "find the", "go to", "go to the", "locate", "locate the", "fly to",
+    "fly to the", "head to", "head to the", "this is", "this is the", "it is", "it is the",
+    "please find", "please find the", "please locate", "please locate the", "look for",
+    "look for the", "search for", "search for the", "we want", "we want the",
+})
+
+
+def own_name(sws: StructuredWorldState, interp: Interpretation, parse: Parse,
+              instruction: str,
+             anchor_objects: dict[str, list[WorldObject]], rng: random.Random,
+              turns: list[int]) -> tuple[ParsedAnchor | None, list[WorldObject]]:
+    """The target's own name and the objects it resolves to: the reading's ``target_name``
+    (matched like any named anchor), else a name the description opens with."""
+    if interp.target_name:
+        want = normalize_name(interp.target_name)
+        same = next((a for a in parse.anchors if a.named and normalize_name(a.phrase) == want),
+                    None)
+        if same is not None and anchor_objects.get(same.phrase):
+            return same, anchor_objects[same.phrase]
+        a = ParsedAnchor(phrase=interp.target_name, relation="near", named=True)
+        objs = resolve_named(sws, a, rng, turns)
+        if objs:
+            return a, objs
+    own = named_target(instruction, parse.anchors) if instruction else None
+    if own is not None and anchor_objects.get(own.phrase):
+        return own, anchor_objects[own.phrase]
+    return None, []
+
+
+def named_target(instruction: str, anchors: Sequence[ParsedAnchor]) -> ParsedAnchor | None:
+    """The named anchor the description opens with ("Lasipalatsi on Postikatu", "Find the
+    Erzbischöfliche Finanzkammer, a six-storey building ..."): the target's own name."""
+    low = instruction.lower()
+    best: tuple[int, ParsedAnchor] | None = None
+    for a in anchors:
+        if not a.named:
+            continue
+        i = low.find(a.phrase.lower())
+        if i < 0:
+            continue
+        prefix = " ".join("".join(c if c.isalpha() else " " for c in low[:i]).split())
+        if prefix in OPENERS and (best is None or i < best[0]):
+            best = (i, a)
+    return best[1] if best else None
+

@@ -1,0 +1,146 @@
+"""Map facts of a candidate: each stated relation, storeys, the implied subtype and size as a
+value in [0, 1]; a candidate that satisfies every fact stands clear of those that miss one."""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Sequence
+
+from worlds_flow.agents.geometry import check_relation, has_geometric_check
+from worlds_flow.records import Interpretation, Outcome
+from worlds_flow.sws.model import WorldObject, building_levels
+
+# The justification of a candidate that is the object the instruction names (the target itself,
+# not an anchor): the Judge may commit to such an object even though it is also an anchor.
+NAMED_TARGET_NOTE = "named in the instruction"
+TIE_BAND = 0.08
+
+
+def relation_score(o: WorldObject, grounded, sws, *,
+                    skip_context_class: bool = False) -> tuple[float, list[str]]:
+    vals, why = relation_values(o, grounded, sws, skip_context_class=skip_context_class)
+    return (sum(vals) / len(vals) if vals else 0.0), why
+
+
+def relation_values(o: WorldObject, grounded, sws, *,
+                     skip_context_class: bool = False) -> tuple[list[float], list[str]]:
+    """One value in [0, 1] per stated relation (PASS confidence, 0.35 UNKNOWN, 0 FAIL, with a
+    closeness floor), and its reason."""
+    vals: list[float] = []
+    why: list[str] = []
+    for a, objs in grounded:
+        rel = a.relation
+        if o.id in {x.id for x in objs}:
+            continue
+        if skip_context_class and not a.named and a.head_class == o.cls:
+            continue  # "the parking lot": it defines the context pool, not a relation to check
+        if not has_geometric_check(rel):
+            rel = "near"
+        anchors = objs if rel != "between" else objs[:2]
+        best = None
+        # A street is all its segments (`resolve_named` keeps up to 8): "on X Street" holds
+        # along any of them.
+        for anchor in (objs if rel != "between" else [objs[0]]):
+            use = [anchor, *anchors[1:2]] if rel == "between" else [anchor]
+            out, conf, text = check_relation(o, use, rel, None, sws)
+            val = conf if out is Outcome.PASS else (0.35 if out is Outcome.UNKNOWN else 0.0)
+            # People say "next to" of things tens of metres apart: closeness still ranks.
+            gap = float(o.footprint.distance(anchor.footprint))
+            val = max(val, 0.3 * math.exp(-gap / 80.0))
+            if best is None or val > best[0]:
+                best = (val, f"{rel.replace('_', ' ')} {a.phrase}: {out.value.lower()} ({text})")
+        if best is not None:
+            vals.append(best[0])
+            why.append(best[1])
+    return vals, why
+
+
+
+def levels_wanted(interp: Interpretation) -> float | None:
+    raw = interp.attributes.get("levels")
+    if not raw:
+        return None
+    digits = "".join(c for c in str(raw) if c.isdigit() or c == ".")
+    try:
+        return float(digits) if digits else None
+    except ValueError:
+        return None
+
+
+def subtype_fact(o: WorldObject, sub: str) -> float:
+    """The subtype the words imply (house, office, hotel ...), read from the map's tags: 1 when a
+    tag says it, 0.5 when the map leaves it open (building=yes), else 0.1."""
+    tagged = {o.subtype, o.tags.get("building"), o.tags.get("amenity"), o.tags.get("tourism"),
+              o.tags.get("shop"), o.tags.get("leisure"), o.tags.get("parking")}
+    if sub in tagged:
+        return 1.0
+    return 0.5 if o.subtype in (None, "yes") else 0.1
+
+
+FACT_OK = 0.75  # a stated fact counts as satisfied at or above this value
+ALL_FACTS_BONUS = 0.2  # candidates satisfying every stated map fact stand clear of the rest
+
+
+def score_candidate(o: WorldObject, interp: Interpretation, grounded, sws,
+                     pool: Sequence[WorldObject],
+                     own: WorldObject | None = None) -> tuple[float, WorldObject, str]:
+    """Score = 0.2 + 0.55 x mean over the stated map facts (relations to anchors, storeys,
+    subtype, size) + ALL_FACTS_BONUS when every fact is satisfied: a candidate that matches all
+    the map says ranks clearly above one that misses a fact, before anything flies."""
+    vals, why = relation_values(o, grounded, sws)
+    want_levels = levels_wanted(interp)
+    if want_levels is not None:
+        have = building_levels(o)
+        if have is None:
+            vals.append(0.4)
+            why.append(f"storeys not mapped ({want_levels:g} asked)")
+        else:
+            vals.append(1.0 if have == want_levels else (0.15 if abs(have - want_levels) <= 1
+                                                         else 0.0))
+            why.append(f"{have:g} storeys ({want_levels:g} asked)")
+    if interp.target_subtype:
+        v = subtype_fact(o, interp.target_subtype)
+        vals.append(v)
+        if v >= 1.0:
+            why.append(f"its map subtype is {interp.target_subtype}")
+    size = interp.attributes.get("size")
+    if size in ("large", "small") and pool and interp.superlative is None:
+        biggest = max(p.area for p in pool) or 1.0
+        frac = o.area / biggest
+        vals.append(frac if size == "large" else 1.0 - frac)
+        why.append(f"{o.area:.0f} m² ({size} asked)")
+    if vals:
+        s = 0.2 + 0.55 * sum(vals) / len(vals)
+        if all(v >= FACT_OK for v in vals):
+            s += ALL_FACTS_BONUS
+            why.append(f"satisfies all {len(vals)} stated map fact(s)")
+    else:
+        s = 0.3
+    if own is not None and o.id == own.id:
+        s += 1.0  # the description opens with its name: the target itself, above any look-alike
+        why.append(f"{NAMED_TARGET_NOTE} as the target ({o.name!r})")
+    else:
+        for a, objs in grounded:
+            if o.id == objs[0].id and a.named:
+                s += 0.3  # the instruction names it
+                why.append(f"{NAMED_TARGET_NOTE} ({a.phrase!r})")
+                break
+    if o.subtype == "underground":
+        s -= 0.15  # nothing of it can be seen from above
+        why.append("underground: not visible from above")
+    if not why:
+        why.append(f"a {o.label()} (no anchor to rank it by)")
+    return s, o, "; ".join(why)
+
+
+def score_context(o: WorldObject, grounded, sws) -> tuple[float, WorldObject, str]:
+    rel, why = relation_score(o, grounded, sws, skip_context_class=True)
+    s = 0.2 + 0.6 * rel
+    if o.cls == "parking":
+        s += 0.05  # a lot holds many vehicles, but most stand at the kerb of the streets
+        why.insert(0, "parking area: where a vehicle would stand")
+    elif o.cls == "road":
+        why.insert(0, "road the instruction names: a vehicle may be parked along it")
+    if not why:
+        why.append(f"context {o.label()} for a target the map does not hold")
+    return s, o, "; ".join(why)

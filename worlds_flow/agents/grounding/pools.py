@@ -1,0 +1,145 @@
+"""Candidate pools: the objects of the class sought near the anchors (every house along a
+street), the places an unmapped pool or tree would be in, the context of a vehicle."""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+
+from worlds_flow.agents.geometry import NEAR_M, fraction_inside
+from worlds_flow.agents.heuristic_interpret import ParsedAnchor
+from worlds_flow.records import Interpretation
+from worlds_flow.sws.model import WorldObject
+from worlds_flow.sws.state import StructuredWorldState
+from worlds_flow.tools.sws import find_objects
+
+CONTEXT_CLASSES = ("parking", "road")
+LOT_RELATIONS = ("in_parking_of", "inside", "on_top_of")
+PLACE_CLASSES = ("building", "park", "grass")
+# Streets where cars stand at the kerb (not footways, paths, motorways or steps).
+PARKABLE_ROADS = ("primary", "secondary", "tertiary", "residential", "unclassified",
+                   "living_street", "service")
+
+STREET_POOL = 300  # candidates kept per street segment anchor
+
+
+def near_any(pool: Sequence[WorldObject], grounded, radius: float) -> bool:
+    return any(o.footprint.distance(objs[0].footprint) <= radius
+               for o in pool for _a, objs in grounded)
+
+
+def places_pool(sws: StructuredWorldState,
+                 grounded: list[tuple[ParsedAnchor, list[WorldObject]]], turns: list[int],
+                 radius: float, cap: int) -> list[WorldObject]:
+    """Houses, gardens and grounds near the anchors: where an unmapped pool, tree or court is."""
+    pool: dict[str, WorldObject] = {}
+    for _a, objs in grounded:
+        for cls in PLACE_CLASSES:
+            turns[0] += 1
+            for hit, _d in find_objects(sws, cls=cls, near=objs[0].id, within_m=radius,
+                                        limit=3 * cap):
+                if hit.id != objs[0].id:
+                    pool.setdefault(hit.id, hit)
+    return list(pool.values())
+
+
+def target_pool(sws: StructuredWorldState, interp: Interpretation,
+                 grounded: list[tuple[ParsedAnchor, list[WorldObject]]], turns: list[int],
+                 radius: float, cap: int) -> list[WorldObject]:
+    cls = interp.target_class
+    assert cls is not None
+    pool: dict[str, WorldObject] = {}
+    noun = interp.target.split()[-1].lower() if interp.target else ""
+    # Parts of an anchor building (building:part pieces of the cathedral) are not beside it; a
+    # building standing in an anchor park or square is.
+    anchor_geoms = [objs[0].footprint for _a, objs in grounded if objs[0].is_a("building")]
+    for a, objs in grounded:
+        # A named anchor that carries the target's noun may be the target itself
+        # ("Peterhouse Chapel" for "the chapel ...").
+        lead = objs[0]
+        if a.named and noun and noun in a.phrase.lower() and lead.is_a(cls):
+            pool[lead.id] = lead
+        for o in objs:
+            turns[0] += 1
+            # Along a street every house is about as near: keep them all (bounded), the stated
+            # facts rank them; around a place, the nearest few.
+            k = STREET_POOL if o.cls in ("road", "railway", "waterway") else 4 * cap
+            for hit in nearest(sws, cls, o, radius, k):
+                if hit.id in {x.id for x in objs}:
+                    continue
+                if a.relation not in ("inside", "on_top_of") and any(
+                        fraction_inside(hit.footprint, ag) >= 0.5 for ag in anchor_geoms):
+                    continue
+                pool[hit.id] = hit
+    if len(grounded) >= 2:
+        # Objects near every anchor ("on X Street, close to Y") are kept whatever their rank
+        # by distance to any one of them.
+        near_all: set[str] | None = None
+        objs_by: dict[str, WorldObject] = {}
+        for _a, objs in grounded:
+            ids: set[str] = set()
+            for o in objs:
+                turns[0] += 1
+                for hit in nearest(sws, cls, o, radius, 300):
+                    ids.add(hit.id)
+                    objs_by[hit.id] = hit
+            near_all = ids if near_all is None else near_all & ids
+        anchor_ids = {x.id for _a, objs in grounded for x in objs}
+        for i in sorted(near_all or ()):
+            if i not in anchor_ids:
+                pool.setdefault(i, objs_by[i])
+    if not pool:
+        turns[0] += 1
+        hits = find_objects(sws, cls=cls, subtype=interp.target_subtype, limit=4 * cap)
+        if not hits and interp.target_subtype:
+            hits = find_objects(sws, cls=cls, limit=4 * cap)
+        pool = {o.id: o for o, _ in hits}
+    return list(pool.values())
+
+
+def nearest(sws: StructuredWorldState, cls: str, anchor: WorldObject, radius: float,
+             k: int) -> list[WorldObject]:
+    """The ``k`` objects of ``cls`` whose footprints come closest to the anchor's footprint.
+    Find orders by distance to the anchor's centroid, which for a long street keeps the houses
+    around its middle and drops those along the rest: ask for more and re-rank by footprint gap."""
+    hits = [o for o, _s in find_objects(sws, cls=cls, near=anchor.id, within_m=radius,
+                                        limit=max(k, 200))]
+    hits.sort(key=lambda o: (float(o.footprint.distance(anchor.footprint)), o.id))
+    return hits[:k]
+
+
+def context_pool(sws: StructuredWorldState,
+                  grounded: list[tuple[ParsedAnchor, list[WorldObject]]], turns: list[int],
+                  radius: float, cap: int) -> list[WorldObject]:
+    pool: dict[str, WorldObject] = {}
+    # "in the parking lot next to X": the instruction puts the vehicle in a lot, not at a kerb.
+    in_lot = any(a.relation in LOT_RELATIONS or (not a.named and a.head_class == "parking")
+                 for a, _objs in grounded)
+    for a, objs in grounded:
+        lead = objs[0]
+        if lead.cls in CONTEXT_CLASSES or a.relation in ("along", "at_end_of", "at_corner_of"):
+            for o in objs[:3]:
+                pool[o.id] = o
+        # Parking areas near the anchor: "in the parking lot of X", "next to X", "on the top deck".
+        limit = NEAR_M if a.relation in LOT_RELATIONS else radius
+        turns[0] += 1
+        for hit, _d in find_objects(sws, cls="parking", near=lead.id, within_m=limit, limit=cap):
+            if hit.subtype != "underground":  # not visible from above
+                pool[hit.id] = hit
+        if lead.cls not in CONTEXT_CLASSES and not in_lot:
+            # "parked near X": most vehicles stand at the kerb of a street around X, not only
+            # in a lot; the drivable streets within reach are context too (closest first).
+            turns[0] += 1
+            streets = [hit for hit, _d in find_objects(sws, cls="road", near=lead.id,
+                                                       within_m=limit, limit=50)
+                       if hit.subtype in PARKABLE_ROADS and hit.tags.get("tunnel") in
+                       (None, "no")]
+            for hit in streets[:cap]:
+                pool.setdefault(hit.id, hit)
+        if lead.cls not in CONTEXT_CLASSES and lead.id not in pool and len(pool) < 2:
+            pool[lead.id] = lead  # nothing around it: look at the anchor itself
+    if not pool:
+        turns[0] += 1
+        pool = {o.id: o for o, _ in find_objects(sws, cls="parking", limit=2 * cap)
+                if o.subtype != "underground"}
+    return list(pool.values())
+

@@ -1,0 +1,241 @@
+"""Anchors of a description: every mention that locates the target, with its relation, from the
+clauses about the target, inverse relations from clauses that place something against it, bare
+sides ("to the left"), coreference, ordinals and trailing "with ..." phrases."""
+
+from __future__ import annotations
+
+from worlds_flow.agents.reading import vocab as V
+from worlds_flow.agents.reading.mentions import Mention
+from worlds_flow.agents.reading.relations import bare_side_at
+from worlds_flow.agents.reading.sentence import (
+    Found,
+    SentenceParse,
+    mention_at,
+    mention_before,
+    norm_relation,
+)
+from worlds_flow.agents.reading.sought import TargetReader
+
+
+class AnchorReader(TargetReader):
+    """Collects `Structure.anchors` / `context` / `ordinals` sentence by sentence."""
+
+    def _add(self, f: Found, replace: bool = False) -> None:
+        if f.mention.vehicle or (f.second is not None and f.second.vehicle):
+            self.s.context.append(f.mention.phrase)
+            return
+        if replace:  # "in the parking lot in front of it": the stated side wins over "in"
+            for i, g in enumerate(self.s.anchors):
+                if g.mention is f.mention:
+                    self.s.anchors[i] = f
+                    return
+        self.s.anchors.append(f)
+
+    def anchors_of_sentence(self, si: int, sp: SentenceParse) -> None:
+        kind, subj = self._sentence_subject(si, sp)
+        frame_obj = self._frame_first(sp)
+        used: set[int] = set()
+        if kind == "other" and subj is not None and subj.vehicle:
+            self.s.context.append(" ".join(t.text for t in sp.toks)[:80])
+            return
+        if kind == "fronted":
+            r = sp.relations[0]
+            obj = self._object_of(sp, r)
+            rest = [t.low for t in sp.toks]
+            k = next((j for j in range(r.end, len(rest)) if rest[j] in ("is", "are")), None)
+            if obj is not None and self.target_ref(obj) and k is not None:
+                x = mention_at(sp, k + 1)
+                if x is not None and not self.target_ref(x):
+                    rel = V.INVERSE.get(self._part_relation(sp, r, obj), r.relation)
+                    self._add(Found(x, norm_relation(rel, x, self.s.target)))
+            return
+        if kind == "other":
+            for r in sp.relations:
+                obj = self._object_of(sp, r)
+                if obj is not None and self.target_ref(obj) and subj is not None:
+                    rel = V.INVERSE.get(self._part_relation(sp, r, obj),
+                                        self._part_relation(sp, r, obj))
+                    named = self._copula_name(sp, obj)
+                    self._add(Found(named or subj, norm_relation(rel, named or subj,
+                                                                  self.s.target)))
+                    break
+            self._bare_sides(sp, set())
+            return
+        # --- a clause about the target ---------------------------------------------------------
+        self.s.target_clauses.append([t.low for t in sp.toks])
+        for r in sp.relations:
+            if r.relation in ("with", "for") or self._vehicle_clause(sp, r):
+                continue
+            obj = self._object_of(sp, r)
+            if obj is None or obj is self.s.target:
+                continue
+            if r.relation.startswith("SUP:"):
+                ref = self._coref(obj)
+                if ref is None and not self.target_ref(obj):
+                    self._add(Found(obj, "near"))
+                    ref = obj
+                self.s.superlative = (r.relation[4:], ref)
+                used.add(obj.start)
+                continue
+            if obj.kind == "pronoun" or self.target_ref(obj):
+                if frame_obj is not None and obj.kind == "pronoun" and obj.head == "it":
+                    self._add(Found(frame_obj, self._part_relation(sp, r, obj)))
+                    continue
+                prev = mention_before(sp, r.start)
+                ante = self._antecedent(sp) if prev is self.s.target and \
+                    obj.kind == "pronoun" and obj.head == "it" else None
+                if ante is not None:  # "... there is a fountain; the target is the lawn north
+                    # of it": "it" is the fountain, the target stands to it as stated
+                    self._add(Found(ante, self._part_relation(sp, r, obj)), replace=True)
+                    used.add(ante.start)
+                    continue
+                held = next((g for g in self.s.anchors if g.mention is prev
+                             or g.second is prev), None)
+                if held is not None and (held.second is prev or held.relation not in (
+                        "inside", "near", "at")):
+                    continue  # "between X and the lower building next to it": about X
+                if prev is not None and not self.target_ref(prev):
+                    rel = self._part_relation(sp, r, obj)
+                    rel = V.INVERSE.get(rel, rel)
+                    named = self._copula_name(sp, obj) if prev.kind == "generic" else None
+                    x = named or prev
+                    self._add(Found(x, norm_relation(rel, x, self.s.target)), replace=True)
+                    used.add(prev.start)
+                continue
+            route = self._route_direction(sp, r, obj)
+            if route is not None:  # "From the cathedral go south until ...": south of it
+                self._add(Found(obj, route))
+                used.add(obj.start)
+                continue
+            if r.relation == "from" and obj.kind != "name":
+                continue
+            if obj.kind == "generic" and self._coref(obj) is not None and obj.det == "the":
+                used.add(obj.start)
+                continue
+            rel = self._part_relation(sp, r, obj)
+            nxt_m = mention_at(sp, obj.end)
+            if obj.kind == "name" and nxt_m is not None and nxt_m.kind == "generic" and \
+                    nxt_m.cls == "parking" and (rel in ("inside", "on", "at", "near") or any(
+                        t.low in ("row", "rows", "section") for t in sp.toks[r.end:obj.start])):
+                # "in the Custody Suite parking lot", "in the back row of the Tesco car park"
+                self._add(Found(obj, "in_parking_of"))
+                used.update({obj.start, nxt_m.start})
+                continue
+            # "the parking lot of X" / "... for X": X's parking
+            if obj.cls == "parking" and obj.kind == "generic":
+                nxt = sp.toks[obj.end].low if obj.end < len(sp.toks) else ""
+                owner = mention_at(sp, obj.end + 1) if nxt in ("of", "for") else None
+                if owner is not None and owner.cls != "parking" and not owner.vehicle:
+                    self._add(Found(owner, "in_parking_of"))
+                    used.update({obj.start, owner.start})
+                    continue
+            if rel == "across_from" and obj.end + 1 < len(sp.toks) and \
+                    sp.toks[obj.end].low == "from":
+                y = mention_at(sp, obj.end + 1)
+                if y is not None:
+                    self._add(Found(y, "across_from", second=obj))
+                    used.update({obj.start, y.start})
+                    continue
+            second = self._second(sp, obj) if rel in ("between", "at_corner_of") else None
+            f = Found(obj, norm_relation(rel, obj, self.s.target), weak=self._in_frame(
+                sp, r.start), second=second)
+            self._add(f)
+            used.add(obj.start)
+            if second is not None:
+                used.add(second.start)
+            else:
+                for other in self._coordinated(sp, obj):  # "next to X and a tree"
+                    self._add(Found(other, norm_relation(rel, other, self.s.target)))
+                    used.add(other.start)
+        self._bare_sides(sp, used)
+        if si == self.s.target_sent:
+            self._seen_on_the_way(sp)
+        # named mentions stated without a relation: "these cars are on X", "... as the X"
+        for m in sp.mentions:
+            if m.kind == "name" and m.start not in used and m is not self.s.target and not any(
+                    f.mention is m or f.second is m for f in self.s.anchors):
+                prev = sp.toks[m.start - 1].low if m.start else ""
+                if prev in ("named", "called") and m is not self.s.target_name:
+                    continue
+                if prev == "," and m.start >= 2 and any(f.mention.end == m.start - 1
+                                                        for f in self.s.anchors):
+                    continue
+                self._add(Found(m, "near", weak=True))
+
+    def _seen_on_the_way(self, sp: SentenceParse) -> None:
+        """"... until you see a long car park beside the river, the target is the red van": the
+        place seen before the target is named holds it (a vehicle) or is near it."""
+        t = self.s.target
+        if t is None:
+            return
+        for k, tk in enumerate(sp.toks[:t.start]):
+            if tk.low not in ("see", "find", "reach", "spot", "notice"):
+                continue
+            m = mention_at(sp, k + 1)
+            if m is None or m.kind != "generic" or m.vehicle or m is t:
+                continue
+            inside = t.vehicle and m.cls in ("parking", "road", "plaza")
+            self._add(Found(m, "inside" if inside else "near"))
+
+    def _bare_sides(self, sp: SentenceParse, used: set[int]) -> None:
+        for k in range(len(sp.toks)):
+            hit = bare_side_at(sp.toks, k)
+            if hit is None or any(r.start == k and self._object_of(sp, r) for r in sp.relations):
+                continue
+            if k + 1 < len(sp.toks) and sp.toks[k + 1].low in ("its", "their") and \
+                    self.s.anchors and hit[1].endswith("_of") and hit[1] not in (
+                        "left_of", "right_of"):
+                # "next to X, the white cathedral, on its east side": the target is on X's side
+                last = next((f for f in reversed(self.s.anchors) if f.mention.named),
+                            self.s.anchors[-1])
+                self._add(Found(last.mention, hit[1], refine=True))
+                continue
+            if any(f.mention is mention_before(sp, k) for f in self.s.anchors):
+                continue  # "next to X on the left side": qualifies the stated relation
+            prev = mention_before(sp, k)
+            if prev is None or self.target_ref(prev) or prev.start in used or prev.kind == \
+                    "pronoun":
+                continue
+            rel = V.INVERSE.get(hit[1], hit[1])  # "There is Elm Drive to the left": right_of
+            self._add(Found(prev, rel, weak=self._in_frame(sp, k)))
+            used.add(prev.start)
+
+    def _coref(self, m: Mention) -> Mention | None:
+        """An earlier anchor a definite bare generic refers to ("the building" after "the One
+        Stop building")."""
+        if m.kind != "generic" or m.det not in ("the", "that") or [
+                w for w in m.mods if w not in ("very",)]:
+            return None
+        for f in self.s.anchors:
+            if f.mention.cls == m.cls and f.mention is not m:
+                return f.mention
+            if m.cls == "parking" and f.relation == "in_parking_of":
+                return f.mention  # "the parking lot" after "the parking lot of X"
+        return None
+
+    def ordinals(self) -> None:
+        for sp in self.sp:
+            for o in sp.ordinals:
+                anchor = mention_at(sp, o.anchor_tok) if o.anchor_tok is not None else None
+                if anchor is None and o.anchor_tok is not None:
+                    anchor = next((m for m in sp.mentions if m.start >= o.anchor_tok), None)
+                self.s.ordinals.append((o, anchor))
+
+    def _with_phrases(self) -> None:
+        """"with/has/having ..." stated of the target later in its sentence ("this is the
+        building attached to it directly to the left with a grey roof")."""
+        if self.s.target is None:
+            return
+        sp = self.sp[self.s.target_sent]
+        toks = sp.toks
+        for k, tk in enumerate(toks):
+            if tk.low not in ("with", "has", "having") or k < self.s.target.end:
+                continue
+            prev = mention_before(sp, k)
+            if prev is not None and not self.target_ref(prev) and prev.kind != "pronoun":
+                continue
+            end = k + 1
+            while end < len(toks) and not toks[end].punct and not any(
+                    r.start == end and r.relation not in ("with",) for r in sp.relations):
+                end += 1
+            self.s.with_words.append([t.low for t in toks[k:end]])

@@ -1,0 +1,227 @@
+"""Clauses of a description: whose clause it is (the target's, a neighbour car's, one fronted by
+a relation), the object of a relation phrase through part and row chains ("at the end of X"), the
+relation a part word implies, coordination ("X and Y"), view frames and route directions."""
+
+from __future__ import annotations
+
+from worlds_flow.agents.reading import vocab as V
+from worlds_flow.agents.reading.mentions import Mention
+from worlds_flow.agents.reading.relations import RelOcc, bare_side_at
+from worlds_flow.agents.reading.sentence import (
+    SentenceParse,
+    Structure,
+    mention_at,
+    parse_sentence,
+)
+from worlds_flow.agents.reading.tokens import Tok
+
+FRAME_START = {"if", "when", "while", "whilst"}
+_PART_REL = {"end": "at_end_of", "corner": "at_corner_of", "front": "in_front_of",
+             "back": "behind", "rear": "behind", "top": "on_top_of", "roof": "on_top_of",
+             "driveway": "next_to", "middle": "inside", "center": "inside", "centre": "inside",
+             "intersection": "at_corner_of", "junction": "at_corner_of"}
+
+
+class ClauseReader:
+    """Per-sentence parses of one normalised text, and what each clause says of whom."""
+
+    def __init__(self, text: str, sents: list[list[Tok]]) -> None:
+        self.text = text
+        self.sp = [parse_sentence(text, s) for s in sents]
+        self.s = Structure(sentences=self.sp)
+
+    def target_ref(self, m: Mention | None) -> bool:
+        """Is this mention the target itself ("it", "this house", "the car")?"""
+        t = self.s.target
+        if m is None or t is None:
+            return False
+        if m is t:
+            return True
+        if m.kind == "pronoun":
+            return m.head in ("it", "this", "these", "they", "them", "itself")
+        if m.kind != "generic":
+            return False
+        same = m.cls == t.cls or (t.cls == "grass" and m.head in ("area", "ground"))
+        if m.det in ("this", "these", "its", "that") and same:
+            return True
+        # "the building" / "the house" refer back to it; "the hospital" (a kind of building with
+        # its own use) is another object
+        return m.det == "the" and same and not [w for w in m.mods if w not in ("very",)] and (
+            m.subtype in (None, t.subtype) or (t.subtype is None and m.subtype == "house"))
+
+    def _object_of(self, sp: SentenceParse, r: RelOcc) -> Mention | None:
+        """The object mention of a relation phrase, through part / row chains ("at the end of
+        X", "in the 3rd row from the west of the parking lot", "the parking lot of X")."""
+        k = r.end
+        m = mention_at(sp, k)
+        if m is not None:
+            return m
+        toks = sp.toks
+        j = k
+        while j < len(toks) and j - k < 9 and not toks[j].punct:
+            w = toks[j].low
+            if w in ("of", "for") and j > k:
+                return mention_at(sp, j + 1)
+            if j > k and all(t.low in ("both", "either", "the", "a", "an") for t in toks[k:j]):
+                m = mention_at(sp, j)
+                if m is not None:
+                    return m  # "adjoining both the Old Mill and ..."
+            if (w in V.DETERMINERS or w in V.PART_NOUNS or w in V.UNIT_WORDS
+                    or w in V.ORDINAL_WORDS or w in V.SIDE_WORDS or w in V.EXTREME_WORDS
+                    or w in V.FEATURE_NOUNS or w in V.NUMBER_WORDS
+                    or w in ("intersection", "junction", "point", "crossing")
+                    or w in ("from", "far", "very", "back", "left", "right", "one", "other",
+                             "first", "middle", "both") or w[:1].isdigit()):
+                j += 1
+                continue
+            return None
+        return None
+
+    def _part_relation(self, sp: SentenceParse, r: RelOcc, obj: Mention) -> str:
+        words = [t.low for t in sp.toks[r.end:obj.start]]
+        rel = r.relation
+        for w in words:
+            if w in _PART_REL:
+                rel = _PART_REL[w]
+        if "side" in words:
+            for w in words:
+                if w in ("left", "right"):
+                    rel = f"{w}_of"
+                if w in V.DIRECTIONS:
+                    rel = f"{w}_of"
+        if "back" in words and "side" in words:
+            rel = "behind"
+        if rel == "on_top_of" and r.relation != "on_top_of" and "top" in words and (
+                obj.cls == "road" or obj.head in ("hill", "rise", "brow")):
+            rel = "at_end_of"  # "at the top of Oak Street / Castle Hill": its upper end
+        return rel
+
+    def _antecedent(self, sp: SentenceParse) -> Mention | None:
+        """What "it" names in "the target is X north of it": the object introduced before the
+        target ("there is a fountain"), else the last other object named before it."""
+        t = self.s.target
+        before: list[tuple[SentenceParse, Mention]] = []
+        for q in self.sp:
+            for m in q.mentions:
+                if q is sp and t is not None and m.start >= t.start:
+                    continue
+                if m is not t and m.kind in ("generic", "name") and not m.vehicle:
+                    before.append((q, m))
+            if q is sp:
+                break
+        introduced = [m for q, m in before if m.start >= 2 and q.toks[m.start - 2].low == "there"
+                      or m.start >= 3 and q.toks[m.start - 3].low == "there"]
+        if introduced:
+            return introduced[-1]
+        return before[-1][1] if before else None
+
+    def _second(self, sp: SentenceParse, m: Mention) -> Mention | None:
+        """B of "between A and B" / "the corner of A and B" (A may carry "with ..." words)."""
+        toks = sp.toks
+        for j in range(m.end, min(len(toks), m.end + 12)):
+            if toks[j].low == "and":
+                b = mention_at(sp, j + 1)
+                return b if b is not None and b.kind != "pronoun" else None
+            if toks[j].low in (";", ".", "that", "which") or any(
+                    r.start == j and r.relation not in ("with",) for r in sp.relations):
+                return None
+            if toks[j].low == "," and not (j + 1 < len(toks) and toks[j + 1].low == "and"):
+                return None
+        return None
+
+    def _sentence_subject(self, si: int, sp: SentenceParse) -> tuple[str, Mention | None]:
+        """(kind, subject mention): kind target | other | fronted."""
+        if si == self.s.target_sent:
+            return "target", self.s.target
+        toks = sp.toks
+        if not toks:
+            return "other", None
+        if any(r.start == 0 for r in sp.relations) and toks[0].low not in ("with",):
+            low = [t.low for t in toks]
+            if "is" in low or "are" in low or "there" in low:
+                return "fronted", None
+            return "target", None  # a fragment that goes on describing the target
+        k = 0
+        if toks[0].low == "there" and len(toks) > 1 and toks[1].low in ("is", "are", "'s"):
+            k = 2
+        m = mention_at(sp, k)
+        if m is None and k == 0 and toks[0].low in ("it's", "its"):
+            return "target", None
+        if m is None:
+            return "other", None
+        if self.target_ref(m) or (m.kind == "pronoun" and m.head in ("they", "these")):
+            return "target", m
+        if m.kind == "generic" and m.vehicle and m.det in ("these", "those") or (
+                m.kind == "generic" and m.head in ("cars",) and m.det in ("these", "the", "they")
+                and self.s.target is not None and self.s.target.vehicle and m.det != "the"):
+            return "target", m
+        return "other", m
+
+    def _frame_first(self, sp: SentenceParse) -> Mention | None:
+        """The first mention of a view-frame opener ("If you're facing X from Y, ...")."""
+        if sp.toks and sp.toks[0].low in FRAME_START:
+            end = self._opener_end(sp) or len(sp.toks)
+            ms = [m for m in sp.mentions if m.end <= end and not self.target_ref(m)]
+            return ms[0] if ms else None
+        return None
+
+    def _in_frame(self, sp: SentenceParse, k: int) -> bool:
+        toks = sp.toks
+        for j in range(k - 1, -1, -1):
+            if toks[j].low in (",", ";"):
+                return False
+            if toks[j].low in FRAME_START or toks[j].low in ("viewed", "looking"):
+                return True
+        return False
+
+    def _vehicle_clause(self, sp: SentenceParse, r: RelOcc) -> bool:
+        """A relation inside a relative clause of a neighbour car ("the blue car that is parked
+        on the curb at ...") describes that car."""
+        toks = sp.toks
+        for m in reversed(sp.mentions):
+            if m.end > r.start or m.kind == "pronoun":
+                continue
+            between = [t.low for t in toks[m.end:r.start]]
+            if "," in between or ";" in between:
+                return False
+            if m.vehicle and not self.target_ref(m):
+                return any(w in ("that", "which", "who") for w in between)
+            return False
+        return False
+
+    def _route_direction(self, sp: SentenceParse, r: RelOcc, obj: Mention) -> str | None:
+        if r.relation != "from":
+            return None
+        words = [t.low for t in sp.toks[obj.end:obj.end + 4]]
+        if words and words[0] in ("go", "head", "walk", "drive", "fly", "travel", "continue"):
+            d = next((w for w in words[1:] if w in V.DIRECTIONS), None)
+            return f"{d}_of" if d else "near"
+        return None
+
+    def _coordinated(self, sp: SentenceParse, m: Mention) -> list[Mention]:
+        """Mentions joined to m by "and" (past a bare side phrase: "X on one side and Y")."""
+        out: list[Mention] = []
+        k = m.end
+        while k < len(sp.toks):
+            side = bare_side_at(sp.toks, k)
+            if side is not None:
+                k = side[0]
+                continue
+            if sp.toks[k].low != "and":
+                break
+            b = mention_at(sp, k + 1)
+            if b is None or b.kind == "pronoun" or (b.end < len(sp.toks)
+                                                    and sp.toks[b.end].low in ("is", "are")):
+                break
+            out.append(b)
+            k = b.end
+        return out
+
+    def _copula_name(self, sp: SentenceParse, after: Mention) -> Mention | None:
+        """"The road in front of the building is Regent Street": the subject's name."""
+        toks = sp.toks
+        for j in range(after.end, len(toks) - 1):
+            if toks[j].low in ("is", "are"):
+                m = mention_at(sp, j + 1)
+                return m if m is not None and m.kind == "name" else None
+        return None

@@ -1,0 +1,112 @@
+"""The sought object of a description: past a locating opener ("On the north side of X, ...",
+"Go to the end of Y, there you will see ..."), never the object of a relation; a target stated
+later ("the target is the grassy patch north of it") replaces the first one."""
+
+from __future__ import annotations
+
+from worlds_flow.agents.reading import vocab as V
+from worlds_flow.agents.reading.clauses import FRAME_START, ClauseReader
+from worlds_flow.agents.reading.mentions import Mention
+from worlds_flow.agents.reading.sentence import (
+    Found,
+    SentenceParse,
+    mention_at,
+)
+from worlds_flow.agents.reading.target import name_of_target, named_target, vehicle_by_cue
+
+_ROUTE_VERBS = {"go", "walk", "head", "drive", "fly", "follow", "continue", "travel", "move"}
+_PARTICIPLES = {"hidden", "tucked", "set", "built", "sat", "stood"}
+
+
+class TargetReader(ClauseReader):
+    """Finds `Structure.target` (and its sentence) over the clause reading."""
+
+    def _opener_end(self, sp: SentenceParse) -> int:
+        """End of a locating opener: "On the north side of X," / "If you're facing X ..."."""
+        toks = sp.toks
+        if not toks:
+            return 0
+        first = toks[0].low
+        starts_rel = any(r.start == 0 for r in sp.relations) and first not in ("with",)
+        if first in FRAME_START or starts_rel or first == "with":
+            for k, t in enumerate(toks):
+                if k and (t.low == "," or t.low in ("this", "there") and k > 1):
+                    return k + (1 if t.low == "," else 0)
+                if k > 1 and t.low == "you" and k + 1 < len(toks) and toks[k + 1].low in (
+                        "will", "'ll", "can", "should", "find", "see", "'ll", "would"):
+                    return k  # "On the east side of X you will find a small house"
+        if first in _ROUTE_VERBS or first in _PARTICIPLES or (
+                len(first) > 4 and first.endswith(("ed", "ing"))):
+            # "Parked beside the shed in the yard of X there is a red van", "Go to the end of
+            # X, there you will see a van": what "there is / you will see" introduces is sought
+            for k in range(2, len(toks) - 1):
+                nxt = toks[k + 1].low
+                if toks[k].low == "there" and nxt in ("is", "are", "'s", "you", "stands", "sits"):
+                    return k
+                if toks[k].low == "you" and nxt in ("will", "'ll", "can", "should", "see", "find"):
+                    return k
+        return 0
+
+    def _relation_objects(self, sp: SentenceParse) -> set[int]:
+        objs: set[int] = set()
+        for r in sp.relations:
+            if r.relation in ("for",):
+                continue  # "I'm looking for a building ..."
+            m = self._object_of(sp, r)
+            if m is not None:
+                objs.add(m.start)
+        for k, t in enumerate(sp.toks):
+            if t.low in ("named", "called", "as", "than"):
+                m = mention_at(sp, k + 1)
+                if m:
+                    objs.add(m.start)
+        return objs
+
+    def find_target(self) -> None:
+        self.s.target_sent = 0  # with no sought object found, the first sentence is still read
+        for si, sp in enumerate(self.sp):
+            start = self._opener_end(sp)
+            objs = self._relation_objects(sp)
+            cands = [m for m in sp.mentions if m.start >= start and m.kind == "generic"
+                     and m.start not in objs]
+            # "The centre part of The Bridge of Sighs": a part of a named object is sought
+            lead = [t.low for t in sp.toks[:4]]
+            if not cands and any(w in V.PART_NOUNS for w in lead) and "of" in lead:
+                named = [m for m in sp.mentions if m.kind == "name"]
+                if named and named[0].cls:
+                    whole = named[0]
+                    part = Mention(whole.start, whole.end, "generic", whole.phrase, whole.cls,
+                                   whole.subtype, "the", [], whole.head)
+                    self.s.target, self.s.target_sent = part, si
+                    self.s.anchors.append(Found(whole, "inside"))  # the part is inside the whole
+                    return
+            if not cands:
+                # a generic after "of" at the start: "A row of storage units"
+                cands = [m for m in sp.mentions if m.kind == "generic" and m.start >= start
+                         and sp.toks[m.start - 1].low == "of" and m.start <= 4] if sp.toks else []
+            if not cands and si == 0:
+                typo = vehicle_by_cue(sp)
+                if typo is not None:
+                    cands = [typo]
+            named = named_target(self.s, sp, start, objs, cands)
+            if named is not None:
+                self.s.target_sent = si
+                return
+            if cands:
+                self.s.target, self.s.target_sent = cands[0], si
+                name_of_target(self.s, sp)
+                return
+
+    def _stated_target(self) -> None:
+        """"...there is a fountain; the target is the grassy patch north of it": what "the
+        target is" names is sought, so the anchors are read against it, not the fountain."""
+        t = self.s.target
+        for sp in self.sp:
+            low = [x.low for x in sp.toks]
+            for i in range(len(low) - 3):
+                if low[i:i + 3] == ["the", "target", "is"] and low[i + 3] in ("the", "a", "an"):
+                    m = mention_at(sp, i + 3)
+                    if m is not None and m.kind == "generic" and t is not None and m is not t \
+                            and m.cls != t.cls:
+                        self.s.target = m
+                        return
