@@ -1,0 +1,76 @@
+"""The held-out reading sets (tests/fixtures/citynav_gold/heldout*/): each gold file annotates the
+descriptions beside it (count and sha256), and
+`worlds bench interpret --file ... --gold ...` scores it; set 3 (written by the heldout3 helper)
+is also checked against the documented vocabulary. The scores themselves are measurements,
+reported in the notes, not asserted here."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import pytest
+
+from worlds_flow.bench import interpret as bi
+from worlds_flow.cli import main
+from worlds_flow.records import ATTRIBUTE_KEYS, RELATIONS, SUPERLATIVE_KINDS
+from worlds_flow.sws.model import PRIOR_CLASSES
+
+FIXTURES = Path(__file__).resolve().parents[1] / "fixtures" / "citynav_gold"
+HELDOUT = sorted(p for p in FIXTURES.glob("heldout*") if (p / "gold.json").is_file())
+CLASSES = {*PRIOR_CLASSES, "vehicle"}
+
+
+def _classes(c: str | list[str] | None) -> set[str]:
+    return set() if c is None else set(c if isinstance(c, list) else [c])
+
+
+def _texts(d: Path) -> list[str]:
+    items = json.loads((d / "descriptions.json").read_text(encoding="utf-8"))
+    return [it["description"] if isinstance(it, dict) else it for it in items]
+
+
+def test_heldout_sets_are_present() -> None:
+    assert any(d.name == "heldout3" for d in HELDOUT)
+    assert len(_texts(FIXTURES / "heldout3")) >= 40
+
+
+@pytest.mark.parametrize("d", HELDOUT, ids=lambda d: d.name)
+def test_heldout_gold_annotates_the_descriptions_beside_it(d: Path) -> None:
+    assert len(bi.load_gold(d / "gold.json", _texts(d))) == len(_texts(d))  # count + sha256
+
+
+def test_heldout3_gold_uses_only_the_documented_vocabulary() -> None:
+    d = FIXTURES / "heldout3"
+    readings = bi.load_gold(d / "gold.json", _texts(d))
+    assert [r["index"] for r in readings] == list(range(len(readings)))
+    for r in readings:
+        where = f"{d.name} reading {r['index']}"
+        assert _classes(r["target"]["class"]) and _classes(r["target"]["class"]) <= CLASSES, where
+        assert set(r["attributes"]) | set(r.get("optional_attributes", {})) <= set(
+            ATTRIBUTE_KEYS), where
+        for a in r["anchors"]:
+            assert a["relation"] in RELATIONS and set(a.get("also", ())) <= set(RELATIONS), where
+            assert _classes(a["class"]) <= CLASSES, where
+            assert a["named"] or a["class"], f"{where}: a generic anchor needs a class"
+            assert a.get("of") is None or 0 <= a["of"] < len(r["anchors"]), where
+        sup = r.get("superlative")
+        if sup:
+            assert sup["kind"] in SUPERLATIVE_KINDS, where
+            assert sup.get("anchor") is None or 0 <= sup["anchor"] < len(r["anchors"]), where
+        assert all(o["n"] >= 1 for o in r.get("ordinals", ())), where
+
+
+def test_bench_interpret_scores_a_heldout_set(capsys) -> None:
+    d = FIXTURES / "heldout3"
+    rc = main(["bench", "interpret", "--file", str(d / "descriptions.json"),
+               "--gold", str(d / "gold.json"), "--runs", "1", "--json"])
+    assert rc in (0, None)
+    doc = json.loads(capsys.readouterr().out)
+    n = len(_texts(d))
+    assert doc["descriptions"] == n and doc["gold"] == str(d / "gold.json")
+    for reader in ("heuristic", "keyword_baseline"):
+        s = doc["scores"][reader]
+        assert s["n"] == n and 0.0 <= s["whole_reading"] <= 1.0
+    # the keyword baseline has no structure: it reads (almost) none of these wholly right
+    assert doc["scores"]["keyword_baseline"]["whole_reading"] < 0.5
