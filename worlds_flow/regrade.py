@@ -27,8 +27,9 @@ def regrade(run_id: str, *, prompts: list[str] | None = None, sets: list[str] | 
     from worlds_flow.graph import compile_graph
     from worlds_flow.nodes.examine import _load_image, observed_objects
     from worlds_flow.nodes.observe import read_detections
+    from worlds_flow.runbinding import load_run, thread_config
+    from worlds_flow.rundrive import SUCCESS_RADIUS_M
     from worlds_flow.runfolder import RunFolder
-    from worlds_flow.runner import SUCCESS_RADIUS_M, load_run, thread_config
     from worlds_flow.services import prior_of, target_xy
     from worlds_flow.state import FlowState
     from worlds_flow.sws.state import StructuredWorldState

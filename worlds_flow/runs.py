@@ -10,8 +10,8 @@ from typing import Any
 from worlds_flow.checkpoint import checkpoint_stats, decode_metadata, open_saver
 from worlds_flow.errors import WorldsError
 from worlds_flow.graph import compile_graph
+from worlds_flow.runbinding import load_run, thread_config
 from worlds_flow.runfolder import list_run_folders, render_run_map
-from worlds_flow.runner import load_run, thread_config
 from worlds_flow.services import prior_of, scene_of, target_xy
 from worlds_flow.state import check_schema
 

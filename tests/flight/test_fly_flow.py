@@ -167,7 +167,7 @@ def test_kill_9_mid_tour_then_resume_reconnects_and_finishes(sitl, tmp_path) -> 
     q = subprocess.run([*worlds, "resume", "killed", "--json"], env=env, capture_output=True,
                        text=True, timeout=360)
     assert q.returncode == 0, q.stderr[-2000:]
-    from worlds_flow.runner import RunResult
+    from worlds_flow.rundrive import RunResult
 
     r = RunResult.from_dict(json.loads(q.stdout))
     assert r.resumed

@@ -187,7 +187,8 @@ def test_run_killed_during_set_up_starts_over_under_its_id(
     """Bound and a folder made, but killed before the first checkpoint (what `worlds bench run`
     meets after a crash): the same id starts over instead of being refused."""
     from worlds_flow.config import load_config
-    from worlds_flow.runner import _binding, run_mission
+    from worlds_flow.runbinding import binding_of
+    from worlds_flow.runner import run_mission
 
     runs = tmp_path / "runs"
     monkeypatch.setenv("WORLDS_RUNS", str(runs))
@@ -195,7 +196,7 @@ def test_run_killed_during_set_up_starts_over_under_its_id(
     db = runs / "checkpoints.sqlite"
     runs.mkdir()
     with open_run_store(CheckpointConfig(path=str(db))) as store:
-        store.bind(_binding(cfg, "setup", "p" * 64))
+        store.bind(binding_of(cfg, "setup", "p" * 64))
         RunFolder("setup", runs).create(cfg.to_yaml(), {"status": "running",
                                                        "checkpoint_db": store.where})
     r = run_mission(cfg, "setup")

@@ -75,7 +75,7 @@ def test_run_ids() -> None:
     for bad in ("abc\n", "a b", "../x", "", "-x", "x" * 129):
         with pytest.raises(ConfigError):
             check_run_id(bad)
-    from worlds_flow.runner import new_run_id
+    from worlds_flow.runbinding import new_run_id
 
     cfg = config_from_dict({**load_config(FAST).model_dump(mode="json")},
                            overrides=["mission.name=Käyttäjän  tehtävä 1 ✈ / äö"])
