@@ -21,15 +21,15 @@ def test_stats_demo(capsys: pytest.CaptureFixture[str]) -> None:
     rc, out, _ = run(capsys, "sws", "stats", "demo")
     assert rc == 0
     assert (
-        "incomplete ways skipped" in out
-        and "421" in out
+        "incomplete ones skipped" in out
+        and "238" in out
         and "building" in out
         and "adjacent" in out
     )
     assert "OpenStreetMap contributors" in out and "cache miss" in out
     rc, out, _ = run(capsys, "sws", "stats", "demo", "--json")
     doc = json.loads(out)
-    assert rc == 0 and doc["cache"] == "hit" and doc["incomplete_ways"] == 421
+    assert rc == 0 and doc["cache"] == "hit" and doc["incomplete_ways"] == 238
 
 
 def test_find_inspect_export(

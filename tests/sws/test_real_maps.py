@@ -29,8 +29,8 @@ def _inside_bbox(prior: PriorLayer) -> bool:
 def test_demo_map(demo_prior: PriorLayer) -> None:
     st = demo_prior.stats
     assert (
-        st["incomplete_ways"] == 421 and st["ways"] == 5130
-    )  # clipped extract: skipped and counted
+        st["incomplete_ways"] == 238 and st["ways"] == 3037
+    )  # clipped extract: line ways (highway/railway/waterway) read, incomplete ones skipped
     by_class = st["by_class"]
     assert by_class["building"] > 400 and by_class["road"] > 2000 and by_class["tree"] > 100
     assert len({o.id for o in demo_prior}) == len(demo_prior)  # ids are unique

@@ -67,7 +67,7 @@ def stats_cmd(
         f"  local frame    ENU around lat {prior.frame.lat0:.6f}, lon {prior.frame.lon0:.6f};"
         f" extent {x1 - x0:.0f} m x {y1 - y0:.0f} m",
         f"  objects        {len(prior)}",
-        f"  ways read      {st.get('ways', '?')}; incomplete ways skipped"
+        f"  line ways read {st.get('ways', '?')}; incomplete ones skipped"
         f" (nodes missing from the file): {st.get('incomplete_ways', '?')}",
         f"  outside bbox   {st.get('dropped_outside_bbox', '?')} objects dropped",
         f"  load           {st.get('load_s', 0.0):.3f} s"

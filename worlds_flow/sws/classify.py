@@ -113,6 +113,10 @@ _POI_KEYS = (
     "public_transport",
 )
 
+LINE_KEYS: tuple[str, ...] = ("highway", "railway", "waterway")
+"""A way is a line object only if it has one of these keys (`is_line_way`): the loader drops
+other ways in C++, before they reach Python."""
+
 Classified = tuple[str, str | None, tuple[str, ...]]
 """(class, subtype, secondary classes)."""
 

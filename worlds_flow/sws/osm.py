@@ -4,10 +4,12 @@ Pipeline (timings of each phase land in ``prior.stats["timings_s"]``):
 
 1. parse: ``osmium.FileProcessor(...).with_locations().with_areas()`` streams nodes, ways and
    the areas libosmium assembles from closed ways and multipolygon relations. Nodes that cannot
-   be objects (no name, brand or natural=* tag) are dropped in C++ (``KeyFilter``); geometry is
-   built in C++ as WKB (``osmium.geom.WKBFactory``). Each way is checked for nodes missing from
-   the file (clipped extracts): those ways are skipped and counted in
-   ``stats["incomplete_ways"]``.
+   be objects (no name, brand or natural=* tag) and ways that cannot be lines (no highway,
+   railway or waterway key) are dropped in C++ (``KeyFilter``, after the area assembler has seen
+   them), so Python touches only candidates; geometry is built in C++ as WKB
+   (``osmium.geom.WKBFactory``). Each line way is checked for nodes missing from the file
+   (clipped extracts): those ways are skipped and counted in ``stats["incomplete_ways"]``
+   (``stats["ways"]``: line ways read).
 2. classify: `sws.classify` (documented tag -> class rule) on the tag dict of each candidate.
 3. clip: to the area of interest (explicit bbox, else the file header's bbox: real extracts spill
    far beyond it), in WGS84, with vectorised ``shapely.contains``/``intersection``.
@@ -41,6 +43,7 @@ import shapely
 from worlds_flow.errors import MapError
 from worlds_flow.geo import LocalFrame
 from worlds_flow.sws.classify import (
+    LINE_KEYS,
     classify_area,
     classify_line,
     classify_point,
@@ -192,12 +195,11 @@ class _Collected:
         self.areas_seen = 0
 
 
-def _tags(o: object) -> dict[str, str]:
-    """All tags of an osmium object as a dict. Reads exactly ``tags_size()`` entries from the C++
-    iterator: TagList's own iteration ends on a StopIteration thrown through pybind11, which costs
-    more than reading the tags themselves (2.5x slower over a city). Falls back to the public
-    TagList iteration if a pyosmium version lacks that internal."""
-    data = getattr(o.tags, "_pyosmium_data", None)  # type: ignore[attr-defined]
+def _tags(o: object, data: Any = None) -> dict[str, str]:
+    """All tags of an osmium object as a dict. ``data`` is its C++ object: reads exactly
+    ``tags_size()`` entries from the C++ iterator, since TagList's own iteration ends on a
+    StopIteration thrown through pybind11, which costs more than reading the tags themselves (2.5x
+    slower over a city). Without it (a pyosmium that lacks that internal): the public TagList."""
     if data is None:
         return {t.k: t.v for t in o.tags}  # type: ignore[attr-defined]
     it = data.tags_begin()
@@ -210,15 +212,21 @@ def _parse(path: Path) -> tuple[_Collected, BBox | None]:
 
     col = _Collected()
     wkb = osmium.geom.WKBFactory()
-    # only nodes that can become objects (named POIs, trees) reach Python
+    line_wkb, area_wkb = wkb.create_linestring, wkb.create_multipolygon
+    # Filters run in C++ after the location and area handlers (which see every object), so only
+    # what can become an object reaches Python: named/branded/natural nodes, ways with a line key
+    # (every closed way still reaches the area assembler), and assembled areas.
     node_filter = osmium.filter.KeyFilter("name", "brand", "natural").enable_for(osmium.osm.NODE)
+    way_filter = osmium.filter.KeyFilter(*LINE_KEYS).enable_for(osmium.osm.WAY)
     kinds = osmium.filter.EntityFilter(osmium.osm.NODE | osmium.osm.WAY | osmium.osm.AREA)
+    ids, cls, sub, also, tags, wkbs = col.ids, col.cls, col.sub, col.also, col.tags, col.wkb
     try:
         fp = (
             osmium.FileProcessor(str(path))
             .with_locations()
             .with_areas()
             .with_filter(node_filter)
+            .with_filter(way_filter)
             .with_filter(kinds)
         )
         hb = fp.header.box()
@@ -232,61 +240,56 @@ def _parse(path: Path) -> tuple[_Collected, BBox | None]:
             )
         for o in fp:
             kind = o.type_str()  # one call instead of is_way() and is_area()
-            if kind == "w":
-                col.ways += 1
-                # Fast path: the WKB has as many points as the way has nodes (the factory drops
-                # nodes without a location, and repeated nodes); else check every node.
-                try:
-                    g = wkb.create_linestring(o)
-                    npts = int.from_bytes(bytes.fromhex(g[10:18]), "little")
-                except Exception:  # fewer than 2 usable nodes
-                    g, npts = "", -1
-                data = getattr(o, "_pyosmium_data", None)
-                if data is None:  # a pyosmium without the internals: the public API
-                    nn, tags = len(o.nodes), o.tags
-                    has = tags.__contains__
-                else:  # skip the Python wrappers (WayNodeList, TagList.__contains__)
-                    nn, has = data.nodes().size(data), data.tags_has_key
-                if npts != nn and not all(n.location.valid() for n in o.nodes):
-                    col.incomplete_ways += 1
-                    continue
-                if not g:  # a degenerate way (one node): nothing to draw
-                    continue
-                if not (has("highway") or has("railway") or has("waterway")):
-                    continue
-                d = _tags(o)
-                if not is_line_way(d):
-                    continue
-                c = classify_line(d)
-                if c is None:
-                    continue
-                col.ids.append(f"osm:way/{o.id}")
-                col.cls.append(c[0])
-                col.sub.append(c[1])
-                col.also.append(c[2])
-                col.tags.append(d)
-                col.wkb.append(bytes.fromhex(g))
-            elif kind == "a":
+            data = getattr(o, "_pyosmium_data", None)  # the C++ object: skips the wrappers
+            if kind == "a":
                 col.areas_seen += 1
-                d = _tags(o)
-                from_way = o.from_way()
+                d = _tags(o, data)
+                from_way = o.from_way() if data is None else data.from_way()
                 if from_way and is_line_way(d):
                     continue
                 c = classify_area(d)
                 if c is None:
                     continue
                 try:
-                    g = wkb.create_multipolygon(o)
+                    g = area_wkb(o)
                 except Exception:  # ring assembly produced nothing usable
                     continue
-                col.ids.append(f"osm:{'way' if from_way else 'relation'}/{o.orig_id()}")
-                col.cls.append(c[0])
-                col.sub.append(c[1])
-                col.also.append(c[2])
-                col.tags.append(d)
-                col.wkb.append(bytes.fromhex(g))
+                oid = o.orig_id() if data is None else data.orig_id()
+                ids.append(f"osm:way/{oid}" if from_way else f"osm:relation/{oid}")
+                cls.append(c[0])
+                sub.append(c[1])
+                also.append(c[2])
+                tags.append(d)
+                wkbs.append(bytes.fromhex(g))
+            elif kind == "w":  # a way with a highway, railway or waterway key
+                col.ways += 1
+                # Fast path: the WKB has as many points as the way has nodes (the factory drops
+                # nodes without a location, and repeated nodes); else check every node.
+                try:
+                    g = line_wkb(o)
+                    npts = int.from_bytes(bytes.fromhex(g[10:18]), "little")
+                except Exception:  # fewer than 2 usable nodes
+                    g, npts = "", -1
+                nn = len(o.nodes) if data is None else data.nodes().size(data)
+                if npts != nn and not all(n.location.valid() for n in o.nodes):
+                    col.incomplete_ways += 1
+                    continue
+                if not g:  # a degenerate way (one node): nothing to draw
+                    continue
+                d = _tags(o, data)
+                if not is_line_way(d):
+                    continue
+                c = classify_line(d)
+                if c is None:
+                    continue
+                ids.append(f"osm:way/{o.id}")
+                cls.append(c[0])
+                sub.append(c[1])
+                also.append(c[2])
+                tags.append(d)
+                wkbs.append(bytes.fromhex(g))
             else:  # a node with a name, brand or natural=* tag
-                d = _tags(o)
+                d = _tags(o, data)
                 c = classify_point(d)
                 if c is None or not o.location.valid():
                     continue
