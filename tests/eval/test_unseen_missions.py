@@ -1,0 +1,57 @@
+"""The unseen london_city mission sets (configs/bench/london-unseen*.yaml): every mission's stated
+facts hold on the map and single out its target, the sets share no target with each other or with
+the generated london_city-v1 set, and both are scored under the suite's CityNav protocol budget."""
+
+from __future__ import annotations
+
+import re
+
+import pytest
+
+from worlds_flow.eval.episodes import load_episode_set
+from worlds_flow.eval.mission_check import check_episode_set
+from worlds_flow.eval.suite import load_bench_config
+from worlds_flow.paths import REPO_ROOT
+
+BENCH = REPO_ROOT / "configs" / "bench"
+V2 = BENCH / "episodes" / "london_city-unseen-v2.json"
+_COLOUR = re.compile(r"\b(red|blue|grey|gray|white|brown|green|black|yellow|orange|beige|silver)\b")
+
+
+def test_v2_shape_and_map_only_cues() -> None:
+    es = load_episode_set(V2)
+    assert len(es.episodes) >= 20
+    assert {e.map for e in es.episodes} == {"london_city"}
+    assert {e.meta["difficulty"] for e in es.episodes} == {"easy", "medium", "hard"}
+    for e in es.episodes:
+        assert e.target_id and e.target_id.startswith("osm:") and e.meta.get("facts"), e.episode_id
+        assert e.start.z == 50.0, e.episode_id
+        # no colour cue (a colour word inside a capitalised name, "Gray's Inn", is a name)
+        assert not _COLOUR.search(e.instruction), e.episode_id
+
+
+def test_unseen_sets_reuse_no_target() -> None:
+    sets = [load_episode_set(BENCH / "episodes" / f) for f in (
+        "london_city-unseen-v2.json", "london_city-unseen-v1.json", "london_city-v1.json")]
+    v2 = [e.target_id for e in sets[0].episodes]
+    assert len(set(v2)) == len(v2)
+    older = {e.target_id for s in sets[1:] for e in s.episodes}
+    assert not set(v2) & older
+
+
+def test_unseen_configs_use_the_protocol_budget() -> None:
+    for name in ("london-unseen.yaml", "london-unseen-v2.yaml"):
+        cfg, _ = load_bench_config(BENCH / name)
+        assert cfg.budgets == (200,), name
+        assert cfg.mission["contract"]["action_budget"] == 200, name
+        assert cfg.mission["agents"] == {"backend": "heuristic"}, name
+
+
+def test_v2_missions_state_true_and_unique_facts(shared_data_dir) -> None:
+    """`worlds bench check-missions` on the set: facts hold, no look-alike satisfies them all,
+    start 150-500 m away at 50 m AGL (needs ../shared's london_city map)."""
+    if not (shared_data_dir / "osm" / "london_city.osm.pbf").is_file():
+        pytest.skip("../shared/data/osm/london_city.osm.pbf is absent")
+    results = check_episode_set(load_episode_set(V2).episodes)
+    bad = [(r.episode_id, r.problems) for r in results if not r.ok]
+    assert not bad
