@@ -9,10 +9,15 @@ predicate so `agents.geometry.geometric_verdicts` can answer them on the graph.
 from __future__ import annotations
 
 from worlds_flow.agents.geometry import geo_tag, has_geometric_check
+from worlds_flow.agents.grounding.facts import FULL_MATCH_NOTE, TIE_BAND
 from worlds_flow.records import Anchor, Candidate, Interpretation, Request
 from worlds_flow.sws.state import StructuredWorldState
 
 ASK_BAND = 0.35  # ask about candidates within this score of the leader
+# Subtypes that say what a building is used for, which nothing seen from above shows: the map's
+# tags settle them (grounding's subtype fact), no visual question does.
+USE_SUBTYPES = frozenset({"public", "residential", "commercial", "retail", "office",
+                          "industrial"})
 
 _REL_WORDS = {
     "next_to": "next to", "adjacent": "adjacent to", "inside": "inside", "on_top_of": "on",
@@ -41,7 +46,14 @@ def _superlative_request(interp: Interpretation, grounded: list[Anchor],
     sup = interp.superlative
     if sup is None:
         return None
-    others = [c.object_id for c in candidates if c.object_id != oid][:7]
+    # Over the set grounding ranked (`grounding.predicates.superlative_set`): the candidates that
+    # satisfy every stated map fact, not every candidate (the largest building of the area is
+    # not "the larger of the two on X Street").
+    members = [c.object_id for c in candidates if FULL_MATCH_NOTE in c.justification]
+    if not members:
+        top = max((c.score for c in candidates), default=0.0)
+        members = [c.object_id for c in candidates if c.score >= top - 2 * TIE_BAND]
+    others = [i for i in members if i != oid][:7]
     if sup.kind in ("closest_to", "farthest_from"):
         k = sup.anchor if sup.anchor is not None else 0
         ref = (interp.anchors[k].object_ids[:1] if 0 <= k < len(interp.anchors) else ()) or \
@@ -112,7 +124,8 @@ def ask(
                 c = attrs["colour"]
                 add(oid, f"Is {label} {c} seen from above?", f"{c} roof", "visual")
             sub = interp.target_subtype
-            if sub and sub not in (obj.subtype, obj.tags.get("building")):
+            if sub and sub not in (obj.subtype, obj.tags.get("building")) and \
+                    sub not in USE_SUBTYPES:
                 add(oid, f"Is {label} a {sub.replace('_', ' ')}?", None, "visual")
         sup = _superlative_request(interp, grounded, candidates, oid)
         if sup is not None:

@@ -76,7 +76,8 @@ def ground(
         objs = resolve_named(sws, a, rng, turns)
         if objs:
             g.anchor_objects[a.phrase] = objs
-            resolved.extend(objs[:1])
+            # generic anchors are sought around it: every segment of a street, else its lead
+            resolved.extend(objs if objs[0].cls in ("road", "railway", "waterway") else objs[:1])
             pair = second_object(sws, a, objs[0], rng, turns, radius_m)
             if pair is not None:  # "between A and B": the two objects, in order
                 g.anchor_objects[a.phrase] = [objs[0], pair]

@@ -73,22 +73,36 @@ def extent_rank(o: WorldObject) -> int:
     return 2
 
 
+# Classes that gather many kinds of things (amenity=bank, =restaurant, =statue; shop=*): their
+# generic anchors are found by the kind the words name, not by the class alone.
+UMBRELLA_CLASSES = ("amenity", "poi", "shop")
+
+
 def resolve_generic(sws: StructuredWorldState, a: ParsedAnchor,
-                     around: Sequence[WorldObject], turns: list[int],
-                     radius: float) -> list[WorldObject]:
+                    around: Sequence[WorldObject], turns: list[int],
+                    radius: float) -> list[WorldObject]:
+    """The nearest few objects of the anchor's class (of its kind, for an umbrella class: "the
+    bank" is amenity=bank, not the nearest amenity) around the named anchors, every segment of a
+    named street included."""
     if a.head_class is None or not around:
         return []
-    out: dict[str, tuple[float, WorldObject]] = {}
-    for anchor in around[:4]:
-        turns[0] += 1
-        for o, s in find_objects(sws, cls=a.head_class, near=anchor.id, within_m=radius,
-                                 limit=10):
-            d = s.distance_m or 0.0
-            if o.subtype == "underground":  # not visible from above
-                continue
-            if o.id not in out or d < out[o.id][0]:
-                out[o.id] = (d, o)
-    return [o for _d, o in sorted(out.values(), key=lambda t: (t[0], t[1].id))][:3]
+    kinds: list[str | None] = [None]
+    if a.head_class in UMBRELLA_CLASSES and a.head_subtype:
+        kinds = [a.head_subtype, None]  # of its kind; any of the class when none is mapped
+    for kind in kinds:
+        out: dict[str, tuple[float, WorldObject]] = {}
+        for anchor in around[:12]:
+            turns[0] += 1
+            for o, s in find_objects(sws, cls=a.head_class, subtype=kind, near=anchor.id,
+                                     within_m=radius, limit=10):
+                d = s.distance_m or 0.0
+                if o.subtype == "underground":  # not visible from above
+                    continue
+                if o.id not in out or d < out[o.id][0]:
+                    out[o.id] = (d, o)
+        if out:
+            return [o for _d, o in sorted(out.values(), key=lambda t: (t[0], t[1].id))][:3]
+    return []
 
 
 def relation_for(a: ParsedAnchor, rng: random.Random) -> str:

@@ -77,6 +77,8 @@ def subtype_fact(o: WorldObject, sub: str) -> float:
     return 0.5 if o.subtype in (None, "yes") else 0.1
 
 
+# The justification of a candidate that satisfies every stated map fact (the superlative set).
+FULL_MATCH_NOTE = "stated map fact(s)"
 FACT_OK = 0.75  # a stated fact counts as satisfied at or above this value
 ALL_FACTS_BONUS = 0.2  # candidates satisfying every stated map fact stand clear of the rest
 
@@ -113,7 +115,7 @@ def score_candidate(o: WorldObject, interp: Interpretation, grounded, sws,
         s = 0.2 + 0.55 * sum(vals) / len(vals)
         if all(v >= FACT_OK for v in vals):
             s += ALL_FACTS_BONUS
-            why.append(f"satisfies all {len(vals)} stated map fact(s)")
+            why.append(f"satisfies all {len(vals)} {FULL_MATCH_NOTE}")
     else:
         s = 0.3
     if own is not None and o.id == own.id:

@@ -1,9 +1,11 @@
-"""Names: exact normalised names before fuzzy ones, then names within a typo distance."""
+"""Names: exact normalised names before fuzzy ones, then names within a typo distance. An
+object's own names (name, alt_name, name:en, ...) name it; its address (addr:street "Rua do Sol")
+names the street it stands on, so an address only answers a phrase nothing is named after."""
 
 from __future__ import annotations
 
 from worlds_flow.sws.model import WorldObject
-from worlds_flow.sws.names import normalize_name
+from worlds_flow.sws.names import field_weight, normalize_name, trigrams
 from worlds_flow.sws.state import StructuredWorldState
 from worlds_flow.tools.sws import find_objects
 
@@ -40,26 +42,56 @@ def phrase_forms(phrase: str) -> set[str]:
     return {f for f in forms if f}
 
 
+def own_names(o: WorldObject) -> list[tuple[str, float]]:
+    """The object's own names (normalised) with their field weight; no addr:* fields."""
+    return [(normalize_name(v), field_weight(k)) for k, v in o.names.items()
+            if not k.startswith("addr:")]
+
+
+def own_name_score(forms: set[str], o: WorldObject) -> float:
+    """The Find scoring rule (`sws.query`) over the object's own names only: 1 exact, 0.9 every
+    word of the phrase is a word of the name, 0.8 a substring, else the trigram Dice x 0.75;
+    times the field weight."""
+    best = 0.0
+    for n, w in own_names(o):
+        for q in forms:
+            if n == q:
+                s = 1.0
+            elif set(q.split()) <= set(n.split()):
+                s = 0.9
+            elif q in n:
+                s = 0.8
+            else:
+                a, b = trigrams(q), trigrams(n)
+                s = 0.75 * 2 * len(a & b) / (len(a) + len(b)) if a and b else 0.0
+            best = max(best, s * w)
+    return best
+
+
 def name_match(sws: StructuredWorldState, phrase: str,
                 turns: list[int]) -> list[tuple[WorldObject, float]]:
     """Objects named ``phrase``: exact (normalised) names only when any exists, so a near-homonym
     never competes with the named object ("New Square" vs "New Street Square"); else fuzzy hits
-    >= NAME_MIN_SCORE; else names within the typo budget of the phrase."""
+    >= NAME_MIN_SCORE; else names within the typo budget of the phrase; own names first, an
+    address last."""
     turns[0] += 1
     forms = phrase_forms(phrase)
     hits = [(o, s.score or 0.0) for o, s in find_objects(sws, name=phrase, limit=40)]
-    exact = [(o, 1.0) for o, _s in hits
-             if any(normalize_name(v) in forms for v in o.names.values())]
+    exact = [(o, 1.0) for o, _s in hits if any(n in forms for n, _w in own_names(o))]
     if exact:
         return exact
-    good = [(o, s) for o, s in hits if s >= NAME_MIN_SCORE]
+    scored = [(o, own_name_score(forms, o)) for o, _s in hits]
+    good = [(o, s) for o, s in scored if s >= NAME_MIN_SCORE]
     if good:
-        return good
+        return sorted(good, key=lambda t: (-t[1], t[0].id))
     q = max(forms, key=len)
     near = []
     for o, _s in hits:
-        d = min((edit_distance(q, normalize_name(v)) for v in o.names.values()), default=99)
+        d = min((edit_distance(q, n) for n, _w in own_names(o)), default=99)
         if d <= typo_budget(q):
             near.append((o, NAME_MIN_SCORE + 0.05 * (typo_budget(q) - d)))
-    return near
+    if near:
+        return near
+    # Nothing is named so: objects whose address is the phrase (find's 0.85 address weight).
+    return [(o, s) for o, s in hits if s >= NAME_MIN_SCORE]
 

@@ -4,7 +4,7 @@ two", "the one closest to A")."""
 from __future__ import annotations
 
 from worlds_flow.agents.geometry import superlative_rank
-from worlds_flow.agents.grounding.facts import TIE_BAND
+from worlds_flow.agents.grounding.facts import FULL_MATCH_NOTE, TIE_BAND
 from worlds_flow.records import Interpretation
 from worlds_flow.sws.model import WorldObject
 
@@ -14,7 +14,7 @@ SUPERLATIVE_BONUS = 0.25
 def superlative_set(scored: list[tuple[float, WorldObject, str]]) -> list[WorldObject]:
     """The objects a superlative ranks ("the larger of the two next to X"): those satisfying every
     stated map fact; when none does, the leading band (within 2 x TIE_BAND of the best)."""
-    full = [o for _s, o, why in scored if "stated map fact" in why]
+    full = [o for _s, o, why in scored if FULL_MATCH_NOTE in why]
     if full:
         return full
     if not scored:

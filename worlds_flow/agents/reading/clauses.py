@@ -69,7 +69,7 @@ class ClauseReader:
             if (w in V.DETERMINERS or w in V.PART_NOUNS or w in V.UNIT_WORDS
                     or w in V.ORDINAL_WORDS or w in V.SIDE_WORDS or w in V.EXTREME_WORDS
                     or w in V.FEATURE_NOUNS or w in V.NUMBER_WORDS
-                    or w in ("intersection", "junction", "point", "crossing")
+                    or w in ("intersection", "junction", "point", "crossing", "bank", "banks")
                     or w in ("from", "far", "very", "back", "left", "right", "one", "other",
                              "first", "middle", "both") or w[:1].isdigit()):
                 j += 1
@@ -91,6 +91,9 @@ class ClauseReader:
                     rel = f"{w}_of"
         if "back" in words and "side" in words:
             rel = "behind"
+        if ("edge" in words or "border" in words) and self.s.target is not None and \
+                not self.s.target.vehicle and rel in ("on", "at", "near", "along", "inside"):
+            rel = "next_to"  # "a building on the edge of the square" borders it
         if rel == "on_top_of" and r.relation != "on_top_of" and "top" in words and (
                 obj.cls == "road" or obj.head in ("hill", "rise", "brow")):
             rel = "at_end_of"  # "at the top of Oak Street / Castle Hill": its upper end
@@ -141,6 +144,8 @@ class ClauseReader:
             if "is" in low or "are" in low or "there" in low:
                 return "fronted", None
             return "target", None  # a fragment that goes on describing the target
+        if self._picks_the_target([t.low for t in toks[:4]]):
+            return "target", None
         k = 0
         if toks[0].low == "there" and len(toks) > 1 and toks[1].low in ("is", "are", "'s"):
             k = 2
@@ -156,6 +161,16 @@ class ClauseReader:
                 and self.s.target is not None and self.s.target.vehicle and m.det != "the"):
             return "target", m
         return "other", m
+
+    @staticmethod
+    def _picks_the_target(lead: list[str]) -> bool:
+        """A sentence that picks the sought object out of a group stated before: "The one we
+        want is the smallest of them", "We want the largest", "Pick the smaller one"."""
+        if lead[:2] == ["the", "one"] or lead[:1] in (["pick"], ["choose"], ["select"]):
+            return True
+        return lead[:1] in (["we"], ["you"], ["i"]) and len(lead) > 1 and lead[1] in (
+            "want", "need", "seek", "mean", "are", "'re", "am", "'m") and (
+            lead[1] not in ("are", "'re", "am", "'m") or lead[2:3] == ["looking"])
 
     def _frame_first(self, sp: SentenceParse) -> Mention | None:
         """The first mention of a view-frame opener ("If you're facing X from Y, ...")."""

@@ -188,8 +188,10 @@ class Chunker:
                     j += 2  # "St. Teresa of the Child Jesus", "Our Lady and the English Martyrs"
                     continue
                 break
-            if _name_head(t.low) is not None:
-                j += 1  # "Holford drive", "One Stop building", "Castle street road"
+            if _name_head(t.low) is not None and not self.rel_start(j):
+                # "Holford drive", "One Stop building", "Castle street road"; not a head word
+                # that opens a relation ("Klenzestraße close to Nero": "close" is no Close)
+                j += 1
                 continue
             if not _known(t.low) and not self.rel_start(j) and not t.low[:1].isdigit():
                 j += 1  # "Helsingin tuomiokirkko", "West Midlands police custody Suite"
@@ -314,6 +316,8 @@ class Chunker:
                 if head == "lot" and end < len(toks) and toks[end].low == "of" and \
                         end - k == 1:
                     return None  # "a lot of trees": a quantity
+                if head in ("bank", "banks") and end < len(toks) and toks[end].low == "of":
+                    return None  # "the bank of the river": its side, not amenity=bank
                 number = next((V.NUMBER_WORDS[m] for m in mods if m in V.NUMBER_WORDS
                                and m not in ("a", "an", "one")), None)
                 if number is None:

@@ -55,7 +55,9 @@ _PRIOR: dict[str, tuple[str, str | None]] = {
     "statue": ("amenity", "statue"), "monument": ("amenity", "monument"),
     "cinema": ("amenity", "cinema"), "theatre": ("amenity", "theatre"),
     "theater": ("amenity", "theatre"),
-    "gallery": ("poi", "gallery"), "barrier": ("amenity", "barrier"),
+    "gallery": ("poi", "gallery"), "bank": ("amenity", "bank"),
+    "pharmacy": ("amenity", "pharmacy"), "kindergarten": ("school", "kindergarten"),
+    "barrier": ("amenity", "barrier"),
 }
 # Multi-word object nouns (matched before single words; the last word is the head).
 COMPOUNDS: dict[tuple[str, ...], tuple[str, str | None]] = {
@@ -65,6 +67,11 @@ COMPOUNDS: dict[tuple[str, ...], tuple[str, str | None]] = {
     ("housing", "complex"): ("building", "apartments"),
     ("apartment", "complex"): ("building", "apartments"),
     ("apartment", "building"): ("building", "apartments"),
+    # the building=* use a plain adjective states ("a public building" is building=public)
+    **{(use, noun): ("building", sub) for use, sub in (
+        ("public", "public"), ("residential", "residential"), ("commercial", "commercial"),
+        ("retail", "retail"), ("industrial", "industrial"), ("office", "office"),
+        ("apartment", "apartments")) for noun in ("building", "buildings")},
     ("storage", "units"): ("building", "garages"), ("storage", "unit"): ("building", "garages"),
     ("football", "ground"): ("pitch", "soccer"), ("football", "pitch"): ("pitch", "soccer"),
     ("football", "field"): ("pitch", "soccer"), ("soccer", "field"): ("pitch", "soccer"),

@@ -1,0 +1,144 @@
+"""Failure classes of candidate recall on real maps (issue 11, third round), one rule per test, on
+invented sentences and an invented map: an address is not a name, a relation word after a street
+name is no part of it, "the edge of" a place borders it, a sentence that picks from a group is
+about the target, building-use adjectives are the map's subtype, generic anchors of an umbrella
+class are found by their kind, and the superlative request ranks the set grounding ranked."""
+
+from __future__ import annotations
+
+from types import MappingProxyType
+
+import pytest
+from shapely.geometry import LineString, box
+
+from worlds_flow.agents.geometry import parse_geo
+from worlds_flow.agents.heuristic_ask import ask
+from worlds_flow.agents.heuristic_ground import ground
+from worlds_flow.agents.heuristic_interpret import interpret, parse_from_interpretation
+from worlds_flow.geo import LocalFrame
+from worlds_flow.records import Anchor, Candidate, Interpretation, Superlative
+from worlds_flow.sws.model import WorldObject
+from worlds_flow.sws.prior import PriorLayer
+from worlds_flow.sws.state import StructuredWorldState
+
+
+def _o(oid: str, cls: str, geom, subtype: str | None = "yes", **names: str) -> WorldObject:
+    tags = {"building": subtype} if cls == "building" and subtype else {}
+    return WorldObject(id=oid, cls=cls, subtype=subtype, footprint=geom,
+                       names=MappingProxyType(dict(names)), tags=MappingProxyType(tags))
+
+
+@pytest.fixture(scope="module")
+def world() -> StructuredWorldState:
+    """"Sunny Lane" (two segments) with houses along it, one of which carries the street in its
+    address; a restaurant beside the lane's west end and a bank at its east end."""
+    objs = [
+        _o("osm:way/1", "road", LineString([(0, 0), (150, 0)]), "residential", name="Sunny Lane"),
+        _o("osm:way/2", "road", LineString([(150, 0), (300, 0)]), "residential",
+           name="Sunny Lane"),
+        _o("osm:way/10", "building", box(10, 5, 30, 20),
+           **{"addr:street": "Sunny Lane", "addr:housenumber": "3"}),
+        _o("osm:way/11", "building", box(40, 5, 60, 20)),
+        _o("osm:way/12", "building", box(270, 5, 290, 20)),
+        _o("osm:way/13", "building", box(240, 5, 262, 20)),
+        _o("osm:node/20", "amenity", box(20, -20, 22, -18), "restaurant", name="Trattoria"),
+        _o("osm:node/21", "amenity", box(280, -20, 282, -18), "bank", name="First Bank"),
+    ]
+    prior = PriorLayer.from_objects(objs, LocalFrame(48.1, 11.5), source="memory:classes",
+                                    content_hash="classes0001")
+    return StructuredWorldState(prior)
+
+
+def _ground(interp: Interpretation, sws: StructuredWorldState, seed: int = 0):
+    return ground(interp, parse_from_interpretation(interp), sws, seed=seed)
+
+
+# --- names: an address names the street the object stands on, not the object -------------------
+def test_a_street_name_resolves_to_the_street_not_to_a_house_with_that_address(world) -> None:
+    lane = Anchor(phrase="Sunny Lane", relation="along", named=True, cls="road")
+    for seed in range(4):
+        g = _ground(Interpretation(target="house", target_class="building", anchors=(lane,)),
+                    world, seed)
+        ids = g.anchors[0].object_ids
+        assert set(ids) == {"osm:way/1", "osm:way/2"}, (seed, ids)
+        assert "osm:way/10" in {c.object_id for c in g.candidates}  # a candidate, not the anchor
+
+
+# --- reading ------------------------------------------------------------------------------------
+@pytest.mark.parametrize(("text", "street", "other", "rel"), [
+    ("A house on Elm Street close to the church.", "Elm Street", "church", "near"),
+    ("The flats on Klenzestraße close to Nero.", "Klenzestraße", "Nero", "near"),
+])
+def test_a_relation_word_after_a_street_name_is_no_part_of_it(text, street, other, rel) -> None:
+    """"close" is also a street word (Priory Close), but "close to" opens a relation."""
+    it, _ = interpret(text)
+    rels = {a.phrase: a.relation for a in it.anchors}
+    assert rels.get(street) == "along", rels
+    assert rels.get(other) == rel, rels
+
+
+def test_the_edge_of_a_place_borders_it_but_a_vehicle_stays_inside() -> None:
+    it, _ = interpret("Of the two buildings on the edge of the Market Square, go to the smaller.")
+    assert [(a.phrase, a.relation) for a in it.anchors] == [("Market Square", "next_to")]
+    assert it.superlative is not None and it.superlative.kind == "smallest"
+    it, _ = interpret("The red car on the edge of the parking lot.")
+    assert [a.relation for a in it.anchors] == ["inside"]
+
+
+@pytest.mark.parametrize(("text", "kind"), [
+    ("There is a row of small houses on Elm Street. The one we want is the smallest of them.",
+     "smallest"),
+    ("Three cottages stand by the church. We want the largest.", "largest"),
+])
+def test_a_sentence_that_picks_from_the_group_is_about_the_target(text: str, kind: str) -> None:
+    it, _ = interpret(text)
+    assert it.superlative is not None and it.superlative.kind == kind, it
+    assert it.count == 1
+
+
+@pytest.mark.parametrize(("text", "sub"), [
+    ("A public building near the Town Hall.", "public"),
+    ("The residential building on Elm Street.", "residential"),
+    ("Two office buildings near the station.", "office"),
+])
+def test_a_building_use_adjective_is_the_maps_subtype(text: str, sub: str) -> None:
+    it, _ = interpret(text)
+    assert (it.target_class, it.target_subtype) == ("building", sub), it
+
+
+def test_a_bank_is_an_anchor_but_the_bank_of_a_river_is_not() -> None:
+    it, _ = interpret("A building on King Street near the bank.")
+    got = {(a.phrase, a.relation, a.cls, a.subtype) for a in it.anchors}
+    assert ("bank", "near", "amenity", "bank") in got, got
+    assert ("King Street", "along", "road", None) in got, got
+    it, _ = interpret("A car parked on the bank of the river.")
+    assert all(a.subtype != "bank" for a in it.anchors), it.anchors
+
+
+# --- generic anchors: by kind, along every segment of a street ----------------------------------
+def test_a_generic_anchor_of_an_umbrella_class_is_found_by_its_kind(world) -> None:
+    """"the bank" is amenity=bank at the far end of the lane, not the restaurant beside the
+    lane's lead segment; and the houses next to it lead."""
+    it, parse = interpret("A building on Sunny Lane near the bank.")
+    for seed in range(3):
+        g = ground(it, parse, world, seed=seed)
+        bank = next(a for a in g.anchors if a.phrase == "bank")
+        assert bank.object_ids[:1] == ("osm:node/21",), (seed, g.anchors)
+        assert g.candidates[0].object_id in ("osm:way/12", "osm:way/13"), g.candidates
+
+
+# --- the superlative request ranks the set grounding ranked --------------------------------------
+def test_the_superlative_request_ranks_only_the_candidates_that_match_every_fact(world) -> None:
+    lane = Anchor(phrase="Sunny Lane", relation="along", named=True, cls="road",
+                  object_ids=("osm:way/1", "osm:way/2"))
+    interp = Interpretation(target="house", target_class="building", anchors=(lane,),
+                            superlative=Superlative(kind="largest"))
+    full = "along Sunny Lane: pass; satisfies all 1 stated map fact(s)"
+    cands = (Candidate(object_id="osm:way/13", score=0.95, justification=full),
+             Candidate(object_id="osm:way/12", score=0.94, justification=full),
+             Candidate(object_id="osm:way/11", score=0.5, justification="along Sunny Lane: fail"))
+    reqs = ask(interp, (lane,), cands, world, reasoner_id="r0")
+    sup = [parse_geo(r.question) for r in reqs if r.object_id == "osm:way/13"
+           and "largest_of" in r.question]
+    assert sup and sup[0] is not None
+    assert sup[0][1] == ("osm:way/12",), sup  # not osm:way/11, which misses the stated fact
