@@ -84,7 +84,7 @@ def test_vehicle_presence_names_the_detected_node(sws) -> None:
 
 def test_roof_colour_on_a_synthetic_render(prior, sws, tmp_path) -> None:
     from worlds_flow.sim.observers import SyntheticObserver
-    from worlds_flow.sim.scene import generate_scene
+    from worlds_flow.sim.scenegen.generate import generate_scene
 
     scene = generate_scene(prior, seed=3)
     roof = scene.roofs.get("osm:way/12")

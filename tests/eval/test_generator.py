@@ -11,7 +11,7 @@ import pytest
 from worlds_flow.eval import generator as G
 from worlds_flow.eval.episodes import load_episode_set, save_episode_set
 from worlds_flow.perception.lexicon import colour_family
-from worlds_flow.sim.scene import generate_scene
+from worlds_flow.sim.scenegen.generate import generate_scene
 from worlds_flow.sws.osm import load_prior
 
 

@@ -44,7 +44,7 @@ def test_violating_tour_refused_before_connecting(demo_map) -> None:
 
     from worlds_flow.flight.config import FlightSettings
     from worlds_flow.planning.contract import Contract
-    from worlds_flow.sim.scene import generate_scene
+    from worlds_flow.sim.scenegen.generate import generate_scene
     from worlds_flow.sws.osm import load_prior
 
     prior = load_prior(demo_map)

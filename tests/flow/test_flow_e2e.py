@@ -155,7 +155,7 @@ def test_k_arm_and_completion_order(in_runs: Finished) -> None:
 def test_all_missions_are_valid_and_demo_scale(in_runs: Finished) -> None:
     from worlds_flow.config import load_config
     from worlds_flow.services import prior_of, start_pose, target_xy
-    from worlds_flow.sim.scene import generate_scene
+    from worlds_flow.sim.scenegen.generate import generate_scene
 
     for p in sorted(MISSIONS_DIR.glob("*.yaml")):
         cfg = load_config(p)

@@ -11,7 +11,7 @@ from worlds_flow.perception.segment_cv import OpenCVSegmenter
 from worlds_flow.perception.types import Instance
 from worlds_flow.records import Observation, View
 from worlds_flow.sim.observers import SyntheticObserver
-from worlds_flow.sim.scene import generate_scene
+from worlds_flow.sim.scenegen.generate import generate_scene
 from worlds_flow.sws.runtime import Detection, PerceptionWriter, RuntimeLayer
 from worlds_flow.sws.state import StructuredWorldState
 

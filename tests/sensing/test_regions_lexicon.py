@@ -13,7 +13,7 @@ from worlds_flow.perception.lexicon import (
 from worlds_flow.perception.regions import describe_region
 from worlds_flow.records import View
 from worlds_flow.sim.observers import SyntheticObserver
-from worlds_flow.sim.scene import generate_scene
+from worlds_flow.sim.scenegen.generate import generate_scene
 
 
 @pytest.mark.parametrize("text,kind,cls,subtype,colour", [

@@ -14,7 +14,7 @@ from worlds_flow.perception.project import map_to_pixels
 from worlds_flow.planning.contract import Contract
 from worlds_flow.records import View
 from worlds_flow.sim.observers import SyntheticObserver, load_image
-from worlds_flow.sim.scene import generate_scene
+from worlds_flow.sim.scenegen.generate import generate_scene
 
 
 @pytest.fixture(scope="module")

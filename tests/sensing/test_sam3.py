@@ -12,7 +12,7 @@ from worlds_flow.perception.sam3 import mask_nms, tile_grid
 from worlds_flow.perception.types import Instance
 from worlds_flow.records import View
 from worlds_flow.sim.observers import SyntheticObserver
-from worlds_flow.sim.scene import generate_scene
+from worlds_flow.sim.scenegen.generate import generate_scene
 
 torch = pytest.importorskip("torch", reason="the sam3 extra (torch) is not installed")
 pytest.importorskip("transformers", reason="the sam3 extra (transformers) is not installed")

@@ -9,7 +9,9 @@ import pytest
 from shapely.strtree import STRtree
 
 from worlds_flow.errors import ConfigError, MapError, UnknownIdError
-from worlds_flow.sim.scene import VEHICLE_SIZES, Scene, generate_scene
+from worlds_flow.sim.scene import Scene
+from worlds_flow.sim.scenegen.generate import generate_scene
+from worlds_flow.sim.scenegen.vehicles import VEHICLE_SIZES
 
 
 def test_deterministic_for_a_seed(world):

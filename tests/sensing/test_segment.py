@@ -14,7 +14,7 @@ from worlds_flow.perception.project import project
 from worlds_flow.perception.segment_cv import OpenCVSegmenter
 from worlds_flow.records import View
 from worlds_flow.sim.observers import SyntheticObserver
-from worlds_flow.sim.scene import generate_scene
+from worlds_flow.sim.scenegen.generate import generate_scene
 
 
 @pytest.fixture(scope="module")

@@ -10,7 +10,7 @@ import shapely
 from worlds_flow import paths
 from worlds_flow.sim import setup_cache
 from worlds_flow.sim.render import SceneRenderer
-from worlds_flow.sim.scene import generate_scene
+from worlds_flow.sim.scenegen.generate import generate_scene
 from worlds_flow.sws import load_prior
 from worlds_flow.sws.cache import CacheWarning
 
@@ -73,3 +73,46 @@ def test_tampered_setup_entry_is_a_miss(kind: str, tmp_path) -> None:  # type: i
         r = SceneRenderer(prior, scene2)
     _same_scene(scene, scene2)
     assert len(r._z) > 0 and not marker.exists()  # noqa: SLF001
+
+
+def test_code_key_covers_every_file_the_generator_and_renderer_live_in() -> None:
+    """The cache key hashes `CODE_FILES`; a generator module missing from it would serve scenes
+    made by old code after an edit. Walk the imports of generate_scene and the renderer inside
+    worlds_flow.sim (where they live) and require each such file, plus the lexicon, in the key."""
+    import ast
+    from pathlib import Path
+
+    import worlds_flow
+
+    root = Path(worlds_flow.__file__).resolve().parent
+    covered = {Path(f).resolve() for f in setup_cache.CODE_FILES}
+    assert all(f.is_file() for f in covered)
+
+    def module_file(name: str) -> Path | None:
+        rel = Path(*name.split(".")[1:])
+        for cand in (root / rel.with_suffix(".py"), root / rel / "__init__.py"):
+            if cand.is_file():
+                return cand.resolve()
+        return None
+
+    todo = [root / "sim" / "scenegen" / "generate.py", root / "sim" / "render.py"]
+    seen: set[Path] = set()
+    while todo:
+        f = todo.pop().resolve()
+        if f in seen:
+            continue
+        seen.add(f)
+        for node in ast.walk(ast.parse(f.read_text())):
+            names: list[str] = []
+            if isinstance(node, ast.ImportFrom) and node.module:
+                names = [node.module] + [f"{node.module}.{a.name}" for a in node.names]
+            elif isinstance(node, ast.Import):
+                names = [a.name for a in node.names]
+            for n in names:
+                dep = module_file(n) if n.startswith("worlds_flow.sim.") else None
+                if dep is not None and dep.name != "setup_cache.py":
+                    todo.append(dep)
+    generator_files = {f for f in seen if f.is_relative_to(root / "sim")}
+    assert root / "sim" / "scenegen" / "vehicles.py" in generator_files  # the walk works
+    assert generator_files <= covered, sorted(str(f) for f in generator_files - covered)
+    assert (root / "perception" / "lexicon.py").resolve() in covered

@@ -33,7 +33,8 @@ from worlds_flow.perception.project import project
 from worlds_flow.perception.segment_cv import OpenCVSegmenter
 from worlds_flow.records import View
 from worlds_flow.sim.observers import SyntheticObserver, write_image
-from worlds_flow.sim.scene import Scene, generate_scene
+from worlds_flow.sim.scene import Scene
+from worlds_flow.sim.scenegen.generate import generate_scene
 from worlds_flow.sws.prior import PriorLayer
 from worlds_flow.sws.runtime import Detection, PerceptionWriter, RuntimeLayer
 

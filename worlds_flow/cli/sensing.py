@@ -55,7 +55,7 @@ def scene_make(
     """Generate the seeded truth layer of a map and save it as GeoJSON."""
     from worlds_flow.config import MAX_SEED
     from worlds_flow.fileio import check_output_path
-    from worlds_flow.sim.scene import generate_scene
+    from worlds_flow.sim.scenegen.generate import generate_scene
     from worlds_flow.sws import load_prior, parse_bbox
 
     if not 0 <= seed <= MAX_SEED:

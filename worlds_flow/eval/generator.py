@@ -394,7 +394,8 @@ def generate(
     scene: Any = None,
 ) -> EpisodeSet:
     """A fixed, versioned episode set on one map: ``n`` episodes, kinds taken in turn."""
-    from worlds_flow.sim.scene import SCENE_VERSION, generate_scene
+    from worlds_flow.sim.scene import SCENE_VERSION
+    from worlds_flow.sim.scenegen.generate import generate_scene
 
     bad = [k for k in kinds if k not in KINDS]
     if bad or n < 1:

@@ -15,7 +15,7 @@ class _Strict(BaseModel):
 
 
 class SceneDensity(_Strict):
-    """Scene generator knobs (see `sim.scene.DEFAULT_DENSITY`)."""
+    """Scene generator knobs (see `sim.scenegen.site.DEFAULT_DENSITY`)."""
 
     parking_occupancy: float = Field(0.55, ge=0, le=1)
     street_parking: float = Field(1.0, ge=0, le=3)
@@ -73,7 +73,7 @@ def make_observer(cfg: PerceptionConfig, prior: Any, scene: Any = None, contract
 
     contract = contract or Contract().with_frame(prior.frame)
     if cfg.observer == "mavlink":
-        from worlds_flow.sim.scene import generate_scene
+        from worlds_flow.sim.scenegen.generate import generate_scene
         from worlds_flow.tools.mavlink.observer import FlightObserver
 
         if scene is None:
@@ -85,7 +85,7 @@ def make_observer(cfg: PerceptionConfig, prior: Any, scene: Any = None, contract
 
         return GeoTiffObserver(cfg.geotiff_path or "", prior.frame, contract, cfg.image_format)
     from worlds_flow.sim.observers import SyntheticObserver
-    from worlds_flow.sim.scene import generate_scene
+    from worlds_flow.sim.scenegen.generate import generate_scene
 
     if scene is None:
         scene = generate_scene(prior, 0, **cfg.scene.model_dump())

@@ -29,7 +29,8 @@ from shapely.strtree import STRtree
 from worlds_flow.perception.lexicon import COLOUR_BY_NAME
 from worlds_flow.planning.contract import Contract
 from worlds_flow.sim import setup_cache
-from worlds_flow.sim.scene import Scene, SceneItem, _long_axis, _rects, is_building, road_width
+from worlds_flow.sim.footprints import is_building, long_axis, rects, road_width
+from worlds_flow.sim.scene import Scene, SceneItem
 from worlds_flow.sws.prior import PriorLayer
 
 RGB = tuple[int, int, int]
@@ -202,7 +203,7 @@ class SceneRenderer:
         if shape == "flat":
             self._add(prims, inner, _shade(base, 1.0), Z_ROOF)
             return
-        ux, uy, length, width = _long_axis(fp)
+        ux, uy, length, width = long_axis(fp)
         vx, vy = -uy, ux
         c = shapely.oriented_envelope(fp).centroid
         hl, hw = length / 2 * 1.02, width / 2 * 1.02
@@ -248,10 +249,10 @@ class SceneRenderer:
             elif it.kind == "court":
                 self._add(prims, it.footprint, _shade(colour_rgb(it.colour), 1.0,
                                                       _jitter(it.id, 3)), Z_COURT)
-                ux, uy, length, width = _long_axis(it.footprint)
+                ux, uy, length, width = long_axis(it.footprint)
                 c = shapely.oriented_envelope(it.footprint).centroid
                 m = min(2.0, 0.12 * width)
-                court = _rects(np.array([c.x]), np.array([c.y]), np.array([length - 2 * m]),
+                court = rects(np.array([c.x]), np.array([c.y]), np.array([length - 2 * m]),
                                np.array([width - 2 * m]), np.array([ux]), np.array([uy]))[0]
                 lines = shapely.union(court.exterior, shapely.LineString(
                     [(c.x - uy * (width / 2 - m), c.y + ux * (width / 2 - m)),

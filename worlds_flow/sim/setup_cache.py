@@ -32,15 +32,21 @@ import shapely
 
 from worlds_flow import datafile, paths
 from worlds_flow.datafile import BadDataFile, check_bytes, check_str_maps, check_strs, dec, enc
-from worlds_flow.sim.scene import Roof, Scene, SceneItem, generate_scene
+from worlds_flow.sim.scene import Roof, Scene, SceneItem
+from worlds_flow.sim.scenegen.generate import generate_scene
 from worlds_flow.sws.cache import CacheWarning, prune
 from worlds_flow.sws.prior import PriorLayer
 
 SCENE_MAGIC = b"WFSCENE1\n"
 RENDER_MAGIC = b"WFRENDER1\n"
 _HERE = Path(__file__).resolve().parent
+# Every file the scene generator and the renderer live in: the truth layer, the footprints both
+# share, each module of the generator package (globbed, so a new one is covered), the renderer and
+# the colour lexicon it paints with.
 CODE_FILES = (
     _HERE / "scene.py",
+    _HERE / "footprints.py",
+    *sorted((_HERE / "scenegen").glob("*.py")),
     _HERE / "render.py",
     _HERE.parent / "perception" / "lexicon.py",
 )
