@@ -1,7 +1,9 @@
 """Judge (Algorithm 1, lines 12-16): after each pass, read the Reasoners' latest records and all
 verdicts; commit to any object with a world position, request another pass (at most
 ``flow.max_extensions``, each appending centroid stops), or make no commitment. The decision's ids
-are validated against the SWS; an invalid one is recorded and handled by finalize's fallbacks."""
+are validated against the SWS; an invalid one is recorded and handled by finalize's fallbacks.
+Whatever the backend, a commitment to an anchor is refused and a commitment on a tie while an
+extension is left becomes an extension over the tied objects (`nodes.judge_guard`)."""
 
 from __future__ import annotations
 
@@ -11,13 +13,15 @@ from typing import Any
 from langgraph.runtime import Runtime
 from worlds_flow.nodes.budget import leader_xy, position, used_actions
 from worlds_flow.nodes.common import ctx_of
+from worlds_flow.nodes.judge_guard import refuse_anchor, tie_extension
 
 from worlds_flow.agents.base import validate_decision
 from worlds_flow.context import FlowContext
 from worlds_flow.errors import ServiceError, WorldsError
 from worlds_flow.planning.budget import path_actions, stop_point
-from worlds_flow.records import JudgeDecision
+from worlds_flow.records import JudgeDecision, ReasonerRecord
 from worlds_flow.state import FlowState
+from worlds_flow.sws.state import StructuredWorldState
 
 
 def extends(state: FlowState) -> bool:
@@ -48,6 +52,25 @@ def extension_fits(state: FlowState, ctx: FlowContext, d: JudgeDecision) -> bool
     return cost <= allowance
 
 
+def _guard(d: JudgeDecision, state: FlowState, ctx: FlowContext,
+           records: list[ReasonerRecord], sws: StructuredWorldState,
+           left: int) -> tuple[JudgeDecision, str | None]:
+    """Any backend's decision, held to the Judge's two rules (`nodes.judge_guard`): never commit
+    to an anchor; never commit on a tie while an extension is left (and fits the budget)."""
+    cfg = ctx.agents.config
+    verdicts = list(state.verdicts)
+    d, anchor_note = refuse_anchor(d, records, verdicts, sws, use_visual=cfg.examiner)
+    ext, tie_note = tie_extension(d, records, verdicts, sws, extensions_left=left,
+                                  margin=cfg.commit_margin, use_visual=cfg.examiner)
+    if tie_note is not None:
+        if extension_fits(state, ctx, ext):
+            d = ext
+        else:
+            tie_note = "commitment on a tie kept: no tie-breaking extension fits the budget"
+    notes = [n for n in (anchor_note, tie_note) if n]
+    return d, "; ".join(notes) if notes else None
+
+
 def judge(state: FlowState, runtime: Runtime[FlowContext]) -> dict[str, Any]:
     ctx = ctx_of(runtime)
     ctx.count("judge")
@@ -56,6 +79,7 @@ def judge(state: FlowState, runtime: Runtime[FlowContext]) -> dict[str, Any]:
     records = [state.records[rid] for rid in state.retained]
     error: str | None = None
     budget_note: str | None = None
+    guard_note: str | None = None
     try:
         d = ctx.agents.judge.decide(
             instruction=ctx.cfg.mission.instruction,
@@ -81,6 +105,7 @@ def judge(state: FlowState, runtime: Runtime[FlowContext]) -> dict[str, Any]:
                 sws,
             )
             left = 0
+        d, guard_note = _guard(d, state, ctx, records, sws, left)
         if d.action == "extend" and (left <= 0 or not d.extension_object_ids):
             error = (
                 "the Judge asked for another pass with no extension left"
@@ -115,6 +140,7 @@ def judge(state: FlowState, runtime: Runtime[FlowContext]) -> dict[str, Any]:
         extensions_left=left,
         error=error,
         budget=budget_note,
+        guard=guard_note,
     )
     what = {
         "commit": f"commit {d.target_id}",

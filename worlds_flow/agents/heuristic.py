@@ -16,7 +16,7 @@ from worlds_flow.agents.heuristic_judge import HeuristicJudge
 from worlds_flow.agents.heuristic_reasoner import HeuristicReasoner
 
 _RULE_MODULES = ("heuristic_interpret", "heuristic_ground", "heuristic_ask", "heuristic_reasoner",
-                 "heuristic_examiner", "heuristic_judge", "geometry")
+                 "heuristic_examiner", "heuristic_judge", "evidence", "geometry")
 # Packages whose every module is a rule module (the reading grammar, the grounding stages).
 _RULE_PACKAGES = ("reading", "grounding")
 

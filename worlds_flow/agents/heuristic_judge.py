@@ -28,11 +28,10 @@ extends.
 from __future__ import annotations
 
 import math
-from collections import defaultdict
 from collections.abc import Sequence
 
 from worlds_flow.agents.base import AgentsConfig, Usage, timed_role
-from worlds_flow.agents.grounding.facts import NAMED_TARGET_NOTE
+from worlds_flow.agents.evidence import anchor_only, readable, score_objects, views
 from worlds_flow.agents.heuristic_reasoner import matching_spec, sought_specs
 from worlds_flow.errors import UnknownIdError
 from worlds_flow.geo import commitment_point
@@ -40,11 +39,7 @@ from worlds_flow.records import Candidate, JudgeDecision, Outcome, ReasonerRecor
 from worlds_flow.sws.model import WorldObject
 from worlds_flow.sws.state import StructuredWorldState
 
-W_VOTE = 0.3
 W_SEEN = 0.4  # a runtime node with every sought feature near the anchors, no verdict naming it
-W_OTHER = 0.9
-W_SOURCE = {"visual": 1.0, "geometric": 0.6}
-_SIGN = {Outcome.PASS: 1.0, Outcome.FAIL: -1.0, Outcome.UNKNOWN: 0.0}
 
 
 def _position(obj: WorldObject) -> tuple[float, float] | None:
@@ -53,56 +48,6 @@ def _position(obj: WorldObject) -> tuple[float, float] | None:
         return None
     x, y = commitment_point(obj.footprint)
     return (x, y) if math.isfinite(x) and math.isfinite(y) else None
-
-
-def _anchor_only(records: Sequence[ReasonerRecord]) -> set[str]:
-    """Objects the instruction uses to locate the target (anchors) that no Reasoner proposes as
-    the target itself (a named target: "Lasipalatsi on Postikatu"). They are never committed."""
-    anchors = {i for r in records for a in r.interpretation.anchors for i in a.object_ids}
-    named = {c.object_id for r in records for c in r.candidates
-             if NAMED_TARGET_NOTE in c.justification}
-    return anchors - named
-
-
-def _readable(records: Sequence[ReasonerRecord]) -> bool:
-    """Some Reasoner read what is sought (a class) or where (a grounded anchor)."""
-    return any(r.interpretation.target_class or any(a.object_ids for a in r.interpretation.anchors)
-               for r in records)
-
-
-def score_objects(
-    records: Sequence[ReasonerRecord],
-    verdicts: Sequence[Verdict],
-    *,
-    use_visual: bool = True,
-) -> tuple[dict[str, float], dict[str, int], dict[str, list[str]]]:
-    """Per object: score, number of PASS verdicts, and the reasons (for the ranking)."""
-    score: dict[str, float] = defaultdict(float)
-    passes: dict[str, int] = defaultdict(int)
-    why: dict[str, list[str]] = defaultdict(list)
-    n = max(1, len(records))
-    for r in records:
-        for rank, c in enumerate(r.candidates):
-            score[c.object_id] += W_VOTE / (1 + rank) / n
-    for oid in list(score):
-        why[oid].append(f"vote {score[oid]:.2f}")
-    # The latest verdict per (request, observation) counts once.
-    for v in verdicts:
-        if v.source == "visual" and not use_visual:
-            continue
-        w = W_SOURCE.get(v.source, 0.5) * v.confidence
-        s = _SIGN[v.outcome]
-        score[v.object_id] += s * w
-        if v.outcome is Outcome.PASS:
-            passes[v.object_id] += 1
-        if s:
-            why[v.object_id].append(f"{v.request_id} {v.outcome.value} {v.confidence:.2f}")
-        if v.other_object_id and v.other_object_id != v.object_id:
-            credit = W_OTHER * w * (1.0 if v.outcome is Outcome.PASS else 0.6)
-            score[v.other_object_id] += credit
-            passes[v.other_object_id] += 1
-            why[v.other_object_id].append(f"named by {v.request_id} ({v.outcome.value})")
-    return dict(score), dict(passes), dict(why)
 
 
 class HeuristicJudge:
@@ -123,7 +68,7 @@ class HeuristicJudge:
         tighter: bool = False,
     ) -> JudgeDecision:
         via = "judge_tight" if tighter else "judge"
-        if not _readable(records):
+        if not readable(records):
             # Nothing says what is sought nor where: any object would be a guess.
             return JudgeDecision(pass_index=pass_index, action="none", ranking=(), via=via,
                                  rationale="no readable target class and no anchor: "
@@ -158,7 +103,7 @@ class HeuristicJudge:
             if of_cls:
                 pool = of_cls
         # An anchor locates the target; it is not the target (while anything else is left).
-        anchors = _anchor_only(records)
+        anchors = anchor_only(records)
         pool = [i for i in pool if i not in anchors] or pool
         if tighter:
             pool = [i for i in pool if passes.get(i, 0) > 0] or pool
@@ -179,7 +124,7 @@ class HeuristicJudge:
         if not confident and extensions_left > 0 and not tighter:
             open_ids = (self._open_objects(ranked[:4], verdicts) if found
                         else list(ranked[:3]))
-            seen = self._views(verdicts)
+            seen = views(verdicts)
             # Another look only helps an object not yet seen twice: the same view of it again
             # gives the same verdicts, and every extension costs the movement budget.
             open_ids = [i for i in open_ids if seen.get(i, 0) < 2]
@@ -227,15 +172,6 @@ class HeuristicJudge:
             if any(a.footprint.distance(node.footprint) <= radius for a in anchors):
                 out[node.id] = round(W_SEEN * node.evidence.confidence, 4)
         return out
-
-    @staticmethod
-    def _views(verdicts: Sequence[Verdict]) -> dict[str, int]:
-        """How many distinct observations each object has visual verdicts from."""
-        refs: dict[str, set[str]] = defaultdict(set)
-        for v in verdicts:
-            if v.source == "visual":
-                refs[v.object_id].add(v.observation_ref)
-        return {k: len(r) for k, r in refs.items()}
 
     @staticmethod
     def _open_objects(ids: Sequence[str], verdicts: Sequence[Verdict]) -> list[str]:

@@ -1,0 +1,105 @@
+"""The judge node's guard on any backend's decision (heuristic, LLM, ...): a commitment to an
+anchor is refused, and a commitment on a tie while an extension is left becomes an extension over
+the tied objects (closer views that can separate them).
+
+Ties and anchors are read from the backend-neutral evidence tally (`agents.evidence`): the
+Reasoners' votes and the Examiner's verdicts, not the Judge's own ranking, so a Judge that reports
+no scores (or all 1.0) is held to the same rule. An anchor is an object the instruction locates
+the target by that no Reasoner proposes as the named target itself. Two objects tie when their
+tallies differ by less than the Judge's ``commit_margin``; an object already seen from two views
+gains nothing from a third, so a tie among such objects stands and the commitment goes ahead.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Sequence
+
+from worlds_flow.agents.evidence import anchor_only, score_objects, views
+from worlds_flow.errors import UnknownIdError
+from worlds_flow.geo import commitment_point
+from worlds_flow.records import JudgeDecision, ReasonerRecord, Verdict
+from worlds_flow.sws.model import WorldObject
+from worlds_flow.sws.state import StructuredWorldState
+
+MAX_TIED = 4  # objects one tie-breaking extension looks at again
+
+
+def _xy(o: WorldObject) -> tuple[float, float] | None:
+    if o.footprint.is_empty:
+        return None
+    x, y = commitment_point(o.footprint)
+    return (x, y) if math.isfinite(x) and math.isfinite(y) else None
+
+
+def _get(sws: StructuredWorldState, oid: str) -> WorldObject | None:
+    try:
+        return sws.get(oid)
+    except UnknownIdError:
+        return None
+
+
+def _sought(records: Sequence[ReasonerRecord]) -> str | None:
+    return next((r.interpretation.target_class for r in records
+                 if r.interpretation.target_class), None)
+
+
+def _committable(oid: str, sws: StructuredWorldState, anchors: set[str],
+                 cls: str | None) -> WorldObject | None:
+    """An object the Judge may commit to: known, positioned, no anchor, of the class sought."""
+    o = _get(sws, oid)
+    if o is None or oid in anchors or _xy(o) is None:
+        return None
+    return o if cls is None or o.is_a(cls) else None
+
+
+def refuse_anchor(d: JudgeDecision, records: Sequence[ReasonerRecord],
+                  verdicts: Sequence[Verdict], sws: StructuredWorldState, *,
+                  use_visual: bool = True) -> tuple[JudgeDecision, str | None]:
+    """A commitment to an anchor goes to the best committable object of the Judge's ranking, else
+    of the evidence tally; with none, no commitment."""
+    anchors = anchor_only(records)
+    if d.action != "commit" or d.target_id not in anchors:
+        return d, None
+    cls = _sought(records)
+    score, _p, _w = score_objects(records, verdicts, use_visual=use_visual)
+    order = [c.object_id for c in d.ranking] + sorted(score, key=lambda i: (-score[i], i))
+    for cls_rule in (cls, None):
+        for oid in order:
+            o = _committable(oid, sws, anchors, cls_rule)
+            if o is not None:
+                note = f"commitment to anchor {d.target_id} refused: {oid} instead"
+                return d.model_copy(update={
+                    "target_id": oid, "target_xy": _xy(o),
+                    "rationale": f"{d.rationale} [{note}]"}), note
+    note = f"commitment to anchor {d.target_id} refused: no other object to commit to"
+    return d.model_copy(update={"action": "none", "target_id": None, "target_xy": None,
+                                "rationale": f"{d.rationale} [{note}]"}), note
+
+
+def tie_extension(d: JudgeDecision, records: Sequence[ReasonerRecord],
+                  verdicts: Sequence[Verdict], sws: StructuredWorldState, *,
+                  extensions_left: int, margin: float,
+                  use_visual: bool = True) -> tuple[JudgeDecision, str | None]:
+    """A commitment whose target ties with other committable objects, while an extension is
+    left, becomes an extension over the tied objects not yet seen from two views."""
+    if d.action != "commit" or d.target_id is None or extensions_left <= 0:
+        return d, None
+    anchors = anchor_only(records)
+    cls = _sought(records)
+    score, _p, _w = score_objects(records, verdicts, use_visual=use_visual)
+    mine = score.get(d.target_id, 0.0)
+    tied = [i for i in sorted(score, key=lambda i: (-score[i], i))
+            if i != d.target_id and abs(score[i] - mine) < margin
+            and _committable(i, sws, anchors, cls) is not None]
+    if not tied:
+        return d, None
+    seen = views(verdicts)
+    look = [i for i in [d.target_id, *tied][:MAX_TIED] if seen.get(i, 0) < 2]
+    if not look:
+        return d, None  # every tied object was seen twice: another pass cannot separate them
+    note = (f"commitment to {d.target_id} on a {len(tied) + 1}-way tie (margin {margin:g}) "
+            f"turned into an extension over {len(look)} object(s)")
+    return JudgeDecision(pass_index=d.pass_index, action="extend", extension_object_ids=tuple(look),
+                         ranking=d.ranking, via=d.via,
+                         rationale=f"{d.rationale} [{note}]"), note

@@ -1,0 +1,150 @@
+"""The judge node's guard holds any Judge backend to the Judge's rules (issue 11): a commitment on
+a tie while an extension is left becomes an extension over the tied objects, and a commitment to
+an anchor is refused. The Judge here is a stub backend that always commits to what it is told;
+the node (worlds_flow.nodes.judge) runs as the graph runs it."""
+
+from __future__ import annotations
+
+from types import MappingProxyType, SimpleNamespace
+
+import pytest
+from shapely.geometry import LineString, box
+from worlds_flow.nodes.judge import judge
+from worlds_flow.nodes.judge_guard import refuse_anchor, tie_extension
+
+from worlds_flow.agents.base import AgentBackend, AgentsConfig
+from worlds_flow.agents.grounding.facts import NAMED_TARGET_NOTE
+from worlds_flow.context import FlowContext
+from worlds_flow.geo import LocalFrame
+from worlds_flow.planning.contract import Contract
+from worlds_flow.records import (
+    Anchor,
+    Candidate,
+    Interpretation,
+    JudgeDecision,
+    Outcome,
+    Pose,
+    ReasonerRecord,
+    Verdict,
+)
+from worlds_flow.state import FlowState
+from worlds_flow.sws.model import WorldObject
+from worlds_flow.sws.prior import PriorLayer
+from worlds_flow.sws.state import StructuredWorldState
+
+STREET = "osm:way/1"
+HOUSES = ("osm:way/11", "osm:way/12", "osm:way/13")
+
+
+def _o(oid: str, cls: str, geom, name: str | None = None) -> WorldObject:
+    return WorldObject(id=oid, cls=cls, subtype="yes", footprint=geom,
+                       names=MappingProxyType({"name": name} if name else {}),
+                       tags=MappingProxyType({}))
+
+
+@pytest.fixture(scope="module")
+def prior() -> PriorLayer:
+    objs = [_o(STREET, "road", LineString([(0, 0), (200, 0)]), "Elm Street"),
+            *[_o(h, "building", box(20 + 40 * i, 5, 45 + 40 * i, 25))
+              for i, h in enumerate(HOUSES)]]
+    return PriorLayer.from_objects(objs, LocalFrame(48.1, 11.5), source="memory:guard",
+                                   content_hash="guard00001")
+
+
+def _record(rid: str, order: tuple[str, ...], named: str | None = None) -> ReasonerRecord:
+    street = Anchor(phrase="Elm Street", relation="along", named=True, cls="road",
+                    object_ids=(STREET,))
+    interp = Interpretation(target="house", target_class="building", anchors=(street,))
+    cands = tuple(Candidate(object_id=o, score=0.9, justification=(
+        f"{NAMED_TARGET_NOTE} as the target" if o == named else "along Elm Street: pass"))
+        for o in order)
+    return ReasonerRecord(reasoner_id=rid, seed=0, interpretation=interp, candidates=cands)
+
+
+def _verdicts(*ids: str, outcome: Outcome = Outcome.PASS) -> list[Verdict]:
+    return [Verdict(request_id=f"q{k}", object_id=i, observation_ref="p0s0", outcome=outcome,
+                    confidence=0.9, source="geometric") for k, i in enumerate(ids)]
+
+
+class StubJudge:
+    """A Judge backend that commits to one fixed object (as an LLM Judge may) and counts calls."""
+
+    def __init__(self, target: str) -> None:
+        self.target = target
+        self.calls: list[int] = []
+
+    def decide(self, *, instruction, records, verdicts, sws, pass_index, extensions_left,
+               tighter=False) -> JudgeDecision:
+        self.calls.append(extensions_left)
+        return JudgeDecision(pass_index=pass_index, action="commit", target_id=self.target,
+                             rationale="stub: always this one", via="judge")
+
+
+def _run_node(prior: PriorLayer, stub: StubJudge, state: FlowState, max_extensions: int = 2):
+    trace: list[dict] = []
+    cfg = SimpleNamespace(flow=SimpleNamespace(max_extensions=max_extensions),
+                          mission=SimpleNamespace(instruction="a house on Elm Street"))
+    ctx = FlowContext(cfg=cfg, prior=prior, observer=None, segmenter=None,  # type: ignore[arg-type]
+                      agents=AgentBackend(reasoner=None, examiner=None, judge=stub,  # type: ignore[arg-type]
+                                          name="stub", config=AgentsConfig()),
+                      contract=Contract(), planner=None,  # type: ignore[arg-type]
+                      run=SimpleNamespace(trace=lambda node, **kw: trace.append(kw)),  # type: ignore[arg-type]
+                      start=Pose(x=0, y=-200, z=50))
+    out = judge(state, SimpleNamespace(context=ctx))  # type: ignore[arg-type]
+    return out, trace[-1]
+
+
+def _state(records: list[ReasonerRecord], verdicts: list[Verdict], used: int = 0) -> FlowState:
+    return FlowState(start=Pose(x=0, y=-200, z=50), retained=[r.reasoner_id for r in records],
+                     records={r.reasoner_id: r for r in records}, verdicts=verdicts,
+                     extensions_used=used)
+
+
+# --- the node with a stub backend ----------------------------------------------------------------
+def test_a_commitment_on_a_tie_becomes_an_extension_over_the_tied_objects(prior) -> None:
+    # Three Reasoners, each leading with a different house; every house passes the same checks.
+    recs = [_record("r0", HOUSES), _record("r1", HOUSES[1:] + HOUSES[:1]),
+            _record("r2", HOUSES[2:] + HOUSES[:2])]
+    stub = StubJudge(HOUSES[0])
+    out, tr = _run_node(prior, stub, _state(recs, _verdicts(*HOUSES)))
+    d = out["decisions"][0]
+    assert d.action == "extend", d
+    assert set(d.extension_object_ids) == set(HOUSES)
+    assert out["pass_index"] == 1 and out["extensions_used"] == 1
+    assert "3-way tie" in tr["guard"]
+
+
+def test_no_extension_left_or_a_clear_lead_keeps_the_commitment(prior) -> None:
+    recs = [_record("r0", HOUSES), _record("r1", HOUSES[1:] + HOUSES[:1])]
+    out, tr = _run_node(prior, StubJudge(HOUSES[0]), _state(recs, _verdicts(*HOUSES), used=2))
+    assert out["decisions"][0].action == "commit" and tr["guard"] is None
+    # House 1 passes; the others fail: no tie.
+    verdicts = _verdicts(HOUSES[0]) + _verdicts(*HOUSES[1:], outcome=Outcome.FAIL)
+    out, tr = _run_node(prior, StubJudge(HOUSES[0]), _state(recs, verdicts))
+    assert out["decisions"][0].action == "commit" and tr["guard"] is None
+
+
+def test_a_commitment_to_an_anchor_is_refused(prior) -> None:
+    recs = [_record("r0", HOUSES)]
+    verdicts = _verdicts(HOUSES[1]) + _verdicts(HOUSES[0], HOUSES[2], outcome=Outcome.FAIL)
+    out, tr = _run_node(prior, StubJudge(STREET), _state(recs, verdicts), max_extensions=0)
+    d = out["decisions"][0]
+    assert d.action == "commit" and d.target_id == HOUSES[1], d
+    assert d.target_xy is not None
+    assert "anchor" in tr["guard"]
+
+
+# --- the guard's rules on their own --------------------------------------------------------------
+def test_a_named_target_is_no_anchor_and_objects_seen_twice_are_not_extended(prior) -> None:
+    sws = StructuredWorldState(prior)
+    # The street itself is proposed as the named target: committing to it is allowed.
+    recs = [_record("r0", (STREET, *HOUSES), named=STREET)]
+    d = JudgeDecision(pass_index=0, action="commit", target_id=STREET)
+    assert refuse_anchor(d, recs, [], sws) == (d, None)
+    # A tie among houses each seen from two views: another pass cannot separate them.
+    recs = [_record("r0", HOUSES), _record("r1", HOUSES[1:] + HOUSES[:1])]
+    seen = [Verdict(request_id=f"v{k}{n}", object_id=h, observation_ref=f"p{n}s0",
+                    outcome=Outcome.PASS, confidence=0.9, source="visual")
+            for k, h in enumerate(HOUSES) for n in range(2)]
+    d = JudgeDecision(pass_index=1, action="commit", target_id=HOUSES[0])
+    assert tie_extension(d, recs, seen, sws, extensions_left=1, margin=0.15) == (d, None)

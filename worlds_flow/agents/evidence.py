@@ -1,0 +1,83 @@
+"""The evidence tally every Judge reads the same way (backend-neutral): the Reasoners' votes and
+the Examiner's verdicts per object, which objects are anchors only, and how many views each object
+has visual verdicts from. The heuristic Judge ranks by it; the judge node's guard
+(`worlds_flow.nodes.judge_guard`) uses it to tell a tie or an anchor in any backend's decision.
+
+    score = W_VOTE * vote + Σ_verdicts w(source) * s(outcome) * confidence
+
+vote is the mean over records of 1 / (1 + rank); a verdict counts +1 (PASS) / -1 (FAIL) / 0
+(UNKNOWN), visual weight 1.0, geometric 0.6; the object a verdict names as ``other_object_id``
+receives PASS credit at ``W_OTHER``.
+"""
+
+from __future__ import annotations
+
+from collections import defaultdict
+from collections.abc import Sequence
+
+from worlds_flow.agents.grounding.facts import NAMED_TARGET_NOTE
+from worlds_flow.records import Outcome, ReasonerRecord, Verdict
+
+W_VOTE = 0.3
+W_OTHER = 0.9
+W_SOURCE = {"visual": 1.0, "geometric": 0.6}
+_SIGN = {Outcome.PASS: 1.0, Outcome.FAIL: -1.0, Outcome.UNKNOWN: 0.0}
+
+
+def anchor_only(records: Sequence[ReasonerRecord]) -> set[str]:
+    """Objects the instruction uses to locate the target (anchors) that no Reasoner proposes as
+    the target itself (a named target: "Lasipalatsi on Postikatu"). They are never committed."""
+    anchors = {i for r in records for a in r.interpretation.anchors for i in a.object_ids}
+    named = {c.object_id for r in records for c in r.candidates
+             if NAMED_TARGET_NOTE in c.justification}
+    return anchors - named
+
+
+def readable(records: Sequence[ReasonerRecord]) -> bool:
+    """Some Reasoner read what is sought (a class) or where (a grounded anchor)."""
+    return any(r.interpretation.target_class or any(a.object_ids for a in r.interpretation.anchors)
+               for r in records)
+
+
+def score_objects(
+    records: Sequence[ReasonerRecord],
+    verdicts: Sequence[Verdict],
+    *,
+    use_visual: bool = True,
+) -> tuple[dict[str, float], dict[str, int], dict[str, list[str]]]:
+    """Per object: score, number of PASS verdicts, and the reasons (for the ranking)."""
+    score: dict[str, float] = defaultdict(float)
+    passes: dict[str, int] = defaultdict(int)
+    why: dict[str, list[str]] = defaultdict(list)
+    n = max(1, len(records))
+    for r in records:
+        for rank, c in enumerate(r.candidates):
+            score[c.object_id] += W_VOTE / (1 + rank) / n
+    for oid in list(score):
+        why[oid].append(f"vote {score[oid]:.2f}")
+    # The latest verdict per (request, observation) counts once.
+    for v in verdicts:
+        if v.source == "visual" and not use_visual:
+            continue
+        w = W_SOURCE.get(v.source, 0.5) * v.confidence
+        s = _SIGN[v.outcome]
+        score[v.object_id] += s * w
+        if v.outcome is Outcome.PASS:
+            passes[v.object_id] += 1
+        if s:
+            why[v.object_id].append(f"{v.request_id} {v.outcome.value} {v.confidence:.2f}")
+        if v.other_object_id and v.other_object_id != v.object_id:
+            credit = W_OTHER * w * (1.0 if v.outcome is Outcome.PASS else 0.6)
+            score[v.other_object_id] += credit
+            passes[v.other_object_id] += 1
+            why[v.other_object_id].append(f"named by {v.request_id} ({v.outcome.value})")
+    return dict(score), dict(passes), dict(why)
+
+
+def views(verdicts: Sequence[Verdict]) -> dict[str, int]:
+    """How many distinct observations each object has visual verdicts from."""
+    refs: dict[str, set[str]] = defaultdict(set)
+    for v in verdicts:
+        if v.source == "visual":
+            refs[v.object_id].add(v.observation_ref)
+    return {k: len(r) for k, r in refs.items()}
