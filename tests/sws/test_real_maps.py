@@ -67,7 +67,7 @@ def test_on_the_fly_rule_matches_precomputed(demo_prior: PriorLayer) -> None:
     import random
 
     from worlds_flow.sws import RELATIONS
-    from worlds_flow.sws.query import relation_holds
+    from worlds_flow.sws.runtime_relations import relation_holds
 
     rng = random.Random(7)
     objs = demo_prior.objects

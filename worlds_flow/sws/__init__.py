@@ -14,6 +14,7 @@ from pathlib import Path
 from worlds_flow.errors import MapError, QueryError, UnknownIdError
 from worlds_flow.sws.classify import classify_area, classify_line, classify_point
 from worlds_flow.sws.export import export_geojson, to_geojson
+from worlds_flow.sws.inspection import InspectResult, Neighbour, inspect
 from worlds_flow.sws.model import (
     PRIOR_CLASSES,
     RUNTIME_CLASSES,
@@ -22,19 +23,14 @@ from worlds_flow.sws.model import (
     Provenance,
     WorldObject,
 )
+from worlds_flow.sws.names import normalize_name
 from worlds_flow.sws.osm import BBox, parse_bbox
 from worlds_flow.sws.osm import load_prior as _load_prior_path
 from worlds_flow.sws.prior import PriorLayer
-from worlds_flow.sws.query import (
-    FIND_RELATIONS,
-    InspectResult,
-    Neighbour,
-    find,
-    inspect,
-    normalize_name,
-)
+from worlds_flow.sws.query import find
 from worlds_flow.sws.records import AgentRecord, AgentRecordStore
 from worlds_flow.sws.relations import ADJACENT_GAP_M, RELATIONS
+from worlds_flow.sws.runtime_relations import FIND_RELATIONS
 from worlds_flow.sws.state import StructuredWorldState
 
 

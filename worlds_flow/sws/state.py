@@ -17,8 +17,8 @@ from worlds_flow.sws.prior import PriorLayer
 from worlds_flow.sws.runtime import RuntimeLayer
 
 if TYPE_CHECKING:
+    from worlds_flow.sws.inspection import InspectResult
     from worlds_flow.sws.model import ObjectSummary
-    from worlds_flow.sws.query import InspectResult
 
 
 class StructuredWorldState:
@@ -86,7 +86,7 @@ class StructuredWorldState:
         return find(self, **filters)
 
     def inspect(self, object_id: str, **options: Any) -> InspectResult:
-        """`worlds_flow.sws.query.inspect` on this state."""
-        from worlds_flow.sws.query import inspect
+        """`worlds_flow.sws.inspection.inspect` on this state."""
+        from worlds_flow.sws.inspection import inspect
 
         return inspect(self, object_id, **options)
