@@ -14,24 +14,22 @@ The rule, for two prior objects A and B with footprints in the local ENU frame (
   building next to the road" holds for a facade on the kerb). Touching footprints (a shared wall,
   two road segments meeting at a junction) are adjacent. Symmetric.
 
-Everything is computed in bulk: one bbox ``STRtree.query`` of all envelopes grown by the largest
-threshold gives candidate pairs, an exact per-pair envelope-gap test prunes them, then vectorised
-``shapely.distance`` (all pairs) and ``shapely.relate`` (touching pairs: contains both ways and
-touches from one DE-9IM matrix) run over the pair arrays; the result is stored as CSR integer
-arrays (`RelationIndex`), never as an n² table.
+Everything is computed in bulk: `sws.nearpairs.near_pairs` gives every pair within its gap with
+its exact GEOS distance (bbox STRtree candidates over pieces of long footprints, pruned by the
+exact envelope gap), then vectorised ``shapely.relate`` over the touching pairs (contains both
+ways and touches from one DE-9IM matrix); the result is stored as CSR integer arrays
+(`RelationIndex`), never as an n² table.
 """
 
 from __future__ import annotations
 
-import os
-from collections.abc import Callable, Iterator, Mapping, Sequence
-from concurrent.futures import ThreadPoolExecutor
+from collections.abc import Iterator, Mapping, Sequence
 
 import numpy as np
 import shapely
-from shapely.strtree import STRtree
 
 from worlds_flow.sws.model import WorldObject
+from worlds_flow.sws.nearpairs import near_pairs, pairwise
 
 RELATIONS: tuple[str, ...] = ("contains", "inside", "overlaps", "adjacent")
 """Precomputed relations (``near`` is computed at query time from ``within_m``)."""
@@ -181,26 +179,6 @@ def _csr(src: np.ndarray, dst: np.ndarray, n: int) -> tuple[np.ndarray, np.ndarr
     return indptr, dst.astype(np.int32)
 
 
-_MIN_CHUNK = 25_000  # pairs per thread below which threads cost more than they save
-
-
-def _pairwise(
-    fn: Callable[[np.ndarray, np.ndarray], np.ndarray], a: np.ndarray, b: np.ndarray
-) -> np.ndarray:
-    """``fn(a, b)`` over pair arrays, split across threads when large: shapely releases the GIL
-    inside vectorised GEOS calls, so a city's pairs use every core. Prepared geometries (whose GEOS
-    index is built lazily, not thread-safe) are never split across threads. The pool lives for
-    one call only, so a process that forks later (a worker pool) inherits no dead threads."""
-    n = len(a)
-    k = min(os.cpu_count() or 1, 8, n // _MIN_CHUNK)
-    if k <= 1 or shapely.is_prepared(a).any() or shapely.is_prepared(b).any():
-        return fn(a, b)
-    cuts = np.linspace(0, n, k + 1).astype(int)
-    with ThreadPoolExecutor(max_workers=k, thread_name_prefix="sws-relations") as pool:
-        parts = list(pool.map(lambda lo, hi: fn(a[lo:hi], b[lo:hi]), cuts[:-1], cuts[1:]))
-    return np.concatenate(parts)
-
-
 def _de9im(matrices: np.ndarray) -> np.ndarray:
     """(n, 9) uint32 code points of DE-9IM strings (``"212101212"``), for vectorised tests."""
     if len(matrices) == 0:
@@ -209,7 +187,7 @@ def _de9im(matrices: np.ndarray) -> np.ndarray:
 
 
 def compute_relation_index(
-    ids: Sequence[str], geoms: np.ndarray, hw: np.ndarray | None = None, tree: STRtree | None = None
+    ids: Sequence[str], geoms: np.ndarray, hw: np.ndarray | None = None
 ) -> RelationIndex:
     """Bulk relations over footprints ``geoms`` (local metres), per the module rule."""
     n = len(ids)
@@ -218,23 +196,10 @@ def compute_relation_index(
         return RelationIndex(ids, {r: _csr(empty, empty, 0) for r in RELATIONS})
     geoms = np.asarray(geoms, dtype=object)
     hw = np.zeros(n) if hw is None else np.asarray(hw, dtype=float)
-    tree = tree if tree is not None else STRtree(geoms)
-    # candidate pairs: envelopes grown by the largest possible threshold, bbox-only tree query
-    b = shapely.bounds(geoms)
-    reach = ADJACENT_GAP_M + hw + float(hw.max())
-    grown = shapely.box(b[:, 0] - reach, b[:, 1] - reach, b[:, 2] + reach, b[:, 3] + reach)
-    qi, qj = tree.query(grown)
-    keep = qi < qj
-    qi, qj = qi[keep], qj[keep]
-    # exact per-pair threshold on the envelope gap (a lower bound of the footprint gap)
+    # every pair within its gap, with its exact GEOS distance (sws.nearpairs): 0 answers "do
+    # they touch", the value "within the gap"
+    qi, qj, dist = near_pairs(geoms, hw, ADJACENT_GAP_M)
     thr = ADJACENT_GAP_M + hw[qi] + hw[qj]
-    gx = np.maximum(0.0, np.maximum(b[qj, 0] - b[qi, 2], b[qi, 0] - b[qj, 2]))
-    gy = np.maximum(0.0, np.maximum(b[qj, 1] - b[qi, 3], b[qi, 1] - b[qj, 3]))
-    keep = gx * gx + gy * gy <= thr * thr
-    qi, qj, thr = qi[keep], qj[keep], thr[keep]
-    # One distance per pair answers both "do they touch" (0) and "within the gap": cheaper than
-    # intersects + distance, or prepared dwithin (each footprint is in only a few pairs).
-    dist = _pairwise(shapely.distance, geoms[qi], geoms[qj])
     touching = dist == 0.0
     close = ~touching & (dist <= thr)
     ni, nj = qi[close], qj[close]
@@ -242,7 +207,7 @@ def compute_relation_index(
     ti, tj = qi[touching], qj[touching]
     # One DE-9IM matrix per touching pair answers contains both ways and touches (the same
     # patterns GEOS's predicates test): one GEOS relate instead of three predicate calls.
-    m = _de9im(_pairwise(shapely.relate, geoms[ti], geoms[tj]))
+    m = _de9im(pairwise(shapely.relate, geoms[ti], geoms[tj]))
     areal = np.isin(shapely.get_type_id(geoms), (3, 6))  # Polygon, MultiPolygon
     f = ord("F")
     ii_ = m[:, 0] != f  # interiors intersect

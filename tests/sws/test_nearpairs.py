@@ -1,0 +1,97 @@
+"""`sws.nearpairs.near_pairs` returns exactly the pairs within their gap that one GEOS distance
+per candidate pair finds, with the same distance bit for bit, including the cases where cutting
+long footprints into pieces could go wrong: a footprint deep inside a large polygon (far from
+its boundary), one inside a hole, multi-part footprints, long lines that pass close to a small
+building, footprints that share a vertex, and gaps exactly at the threshold."""
+
+from __future__ import annotations
+
+import numpy as np
+import shapely
+from shapely.geometry import LineString, MultiLineString, MultiPolygon, Point, Polygon
+
+from worlds_flow.sws.nearpairs import WHOLE_MAX_COORDS, near_pairs
+
+GAP = 3.0
+
+
+def _brute(geoms: np.ndarray, reach: np.ndarray) -> dict[tuple[int, int], float]:
+    n = len(geoms)
+    i, j = np.triu_indices(n, 1)
+    d = shapely.distance(geoms[i], geoms[j])
+    thr = GAP + reach[i] + reach[j]
+    ok = d <= thr
+    return dict(zip(zip(i[ok].tolist(), j[ok].tolist(), strict=True), d[ok].tolist(), strict=True))
+
+
+def _fast(geoms: np.ndarray, reach: np.ndarray) -> dict[tuple[int, int], float]:
+    i, j, d = near_pairs(geoms, reach, GAP)
+    thr = GAP + reach[i] + reach[j]
+    ok = d <= thr
+    return dict(zip(zip(i[ok].tolist(), j[ok].tolist(), strict=True), d[ok].tolist(), strict=True))
+
+
+def _circle(cx: float, cy: float, r: float, k: int = 64) -> list[tuple[float, float]]:
+    t = np.linspace(0, 2 * np.pi, k, endpoint=False)
+    return list(zip((cx + r * np.cos(t)).tolist(), (cy + r * np.sin(t)).tolist(), strict=True))
+
+
+def _scene() -> tuple[np.ndarray, np.ndarray]:
+    park = Polygon(_circle(0, 0, 200), holes=[_circle(50, 0, 20)])  # many vertices: cut
+    assert len(park.exterior.coords) > WHOLE_MAX_COORDS
+    wiggle = LineString([(x, 5 * np.sin(x / 7.0)) for x in np.arange(-300.0, 300.0, 4.0)])
+    geoms = [
+        park,
+        Polygon([(0, 0), (4, 0), (4, 4), (0, 4)]),  # deep inside the park
+        Polygon([(48, -2), (52, -2), (52, 2), (48, 2)]),  # inside the hole
+        Point(-100, 20),  # a point inside the park
+        wiggle,  # long road through everything
+        Polygon([(10, 7), (14, 7), (14, 11), (10, 11)]),  # near the road
+        Polygon([(14, 7), (18, 7), (18, 11), (14, 11)]),  # shares a wall with the previous
+        Polygon([(18 + GAP, 7), (22 + GAP, 7), (22 + GAP, 11), (18 + GAP, 11)]),  # gap = 3 m
+        MultiPolygon([Polygon(_circle(260, 0, 30)), Polygon([(300, 0), (304, 0), (304, 4)])]),
+        MultiLineString([[(150, 150), (160, 160)], [(205, 0), (215, 0), (225, 5)]]),
+        LineString(_circle(400, 400, 50, 80)[:70]),  # long line far from everything else
+        Point(400 + 50 + 2.5, 400),
+        Point(-205, 0),  # just outside the park's ring
+    ]
+    g = np.array(geoms, dtype=object)
+    reach = np.where(np.isin(shapely.get_type_id(g), (1, 5)), 4.0, 0.0)
+    return g, reach
+
+
+def test_near_pairs_equal_one_geos_distance_per_pair() -> None:
+    geoms, reach = _scene()
+    want = _brute(geoms, reach)
+    got = _fast(geoms, reach)
+    assert got == want  # same pairs, same float values
+    assert want[(0, 1)] == 0.0 and want[(0, 3)] == 0.0  # containment far from the park's ring
+    assert (0, 2) not in want  # inside the hole, 18 m from its ring
+    assert want[(5, 6)] == 0.0 and want[(6, 7)] == GAP  # shared wall; exactly at the gap
+
+
+def test_near_pairs_random_city() -> None:
+    rng = np.random.default_rng(7)
+    boxes = []
+    for _ in range(300):
+        x, y = rng.uniform(0, 500, 2)
+        w, h = rng.uniform(3, 20, 2)
+        boxes.append(shapely.box(x, y, x + w, y + h))
+    roads = [
+        LineString(np.cumsum(rng.normal(0, 15, (40, 2)), axis=0) + rng.uniform(0, 500, 2))
+        for _ in range(25)
+    ]
+    blobs = [Polygon(_circle(*rng.uniform(0, 500, 2), rng.uniform(20, 80), 40)) for _ in range(8)]
+    geoms = np.array(boxes + roads + blobs, dtype=object)
+    reach = np.where(np.isin(shapely.get_type_id(geoms), (1, 5)), rng.uniform(1, 10), 0.0)
+    want = _brute(geoms, reach)
+    assert len(want) > 300 and sum(v == 0.0 for v in want.values()) > 50
+    assert _fast(geoms, reach) == want
+
+
+def test_near_pairs_empty_and_all_whole() -> None:
+    empty = np.zeros(0, dtype=object)
+    i, j, d = near_pairs(empty, np.zeros(0), GAP)
+    assert len(i) == len(j) == len(d) == 0
+    geoms = np.array([Point(0, 0), Point(2, 0), Point(10, 0)], dtype=object)
+    assert _fast(geoms, np.zeros(3)) == {(0, 1): 2.0}

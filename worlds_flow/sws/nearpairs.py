@@ -1,0 +1,157 @@
+"""Exact footprint distances for every pair of footprints that may lie within a per-pair gap.
+
+`near_pairs` returns, for each pair of footprints whose distance is at most its threshold, the
+same ``shapely.distance`` value GEOS computes for the whole footprints, bit for bit, at a fraction
+of the cost of one GEOS call per bbox candidate pair. GEOS's ``DistanceOp`` is
+
+1. a containment test: the first point of each component of one geometry (a point, a line's first
+   vertex, a polygon's exterior ring's first vertex) inside a polygon of the other -> 0, else
+2. the facet distance: the minimum of one segment-to-segment distance per pair of segments,
+
+and its cost grows with the number of segment pairs, most of them far apart when a long road or a
+large park meets a small building. Here footprints with many vertices are cut into pieces of a
+few segments of their linework (lines and polygon rings), everything else stays whole;
+candidate pairs of pieces come from one STRtree of piece envelopes, grown by the largest
+threshold and then pruned by the exact per-pair envelope gap (a lower bound of the distance),
+and GEOS computes the distance of each surviving piece pair. The minimum over a pair's pieces is
+the facet minimum over the same segment pairs, so the value is GEOS's own; step 1 is done once,
+exactly as GEOS does it, for the cut polygons (an STRtree ``intersects`` query of every
+component's first point), and whole geometries keep their own containment test inside GEOS.
+A pair farther apart than its threshold may be missing from the result or carry a distance
+above the threshold; nothing within it is missed.
+"""
+
+from __future__ import annotations
+
+import os
+from collections.abc import Callable
+from concurrent.futures import ThreadPoolExecutor
+
+import numpy as np
+import shapely
+from shapely.strtree import STRtree
+
+PIECE_SEGMENTS = 4
+"""Segments per piece of a cut footprint (fewer: more pairs; more: more segment pairs each)."""
+
+WHOLE_MAX_COORDS = 16
+"""Footprints with at most this many vertices stay whole (a typical building): cutting them
+costs more in pairs than it saves in segment pairs. Measured on monaco: 16/4 beat 8/4, 16/6,
+32/6 and 32/8."""
+
+_MARGIN_M = 1e-6
+"""Slack on the envelope-gap pruning, so float rounding of a gap never drops a pair at the
+threshold."""
+
+_MIN_CHUNK = 25_000  # pairs per thread below which threads cost more than they save
+
+
+def pairwise(
+    fn: Callable[[np.ndarray, np.ndarray], np.ndarray], a: np.ndarray, b: np.ndarray
+) -> np.ndarray:
+    """``fn(a, b)`` over pair arrays, split across threads when large: shapely releases the GIL
+    inside vectorised GEOS calls, so a city's pairs use every core. Prepared geometries (whose GEOS
+    index is built lazily, not thread-safe) are never split across threads. The pool lives for
+    one call only, so a process that forks later (a worker pool) inherits no dead threads."""
+    n = len(a)
+    k = min(os.cpu_count() or 1, 8, n // _MIN_CHUNK)
+    if k <= 1 or shapely.is_prepared(a).any() or shapely.is_prepared(b).any():
+        return fn(a, b)
+    cuts = np.linspace(0, n, k + 1).astype(int)
+    with ThreadPoolExecutor(max_workers=k, thread_name_prefix="sws-relations") as pool:
+        parts = list(pool.map(lambda lo, hi: fn(a[lo:hi], b[lo:hi]), cuts[:-1], cuts[1:]))
+    return np.concatenate(parts)
+
+
+def _first_coords(geoms: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """First coordinate of every component (point, line, polygon exterior) and its owner."""
+    parts, owner = shapely.get_parts(geoms, return_index=True)
+    # a polygon's coordinates start with its exterior ring's, a line's with its first vertex
+    starts = np.cumsum(shapely.get_num_coordinates(parts))
+    coords = shapely.get_coordinates(parts)
+    return coords[np.r_[0, starts[:-1]].astype(np.int64)] if len(parts) else coords, owner
+
+
+def _pieces(
+    geoms: np.ndarray, cut: np.ndarray
+) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    """Pieces of PIECE_SEGMENTS segments of the linework of ``geoms[cut]`` (lines and rings),
+    their owners, and the first coordinate of each cut footprint's components with owners."""
+    ci = np.flatnonzero(cut)
+    parts, pown = shapely.get_parts(geoms[ci], return_index=True)
+    pown = ci[pown]
+    poly = shapely.get_type_id(parts) == 3
+    rings, rown = shapely.get_rings(parts[poly], return_index=True)
+    lines = np.concatenate([parts[~poly], rings])
+    lown = np.concatenate([pown[~poly], pown[poly][rown]])
+    coords, cidx = shapely.get_coordinates(lines, return_index=True)
+    nc = np.bincount(cidx, minlength=len(lines))
+    nseg = nc - 1
+    start = np.cumsum(nc) - nc
+    k = PIECE_SEGMENTS
+    per = np.maximum(1, -(-nseg // k))  # pieces per line or ring
+    line_of = np.repeat(np.arange(len(lines)), per)
+    rank = np.arange(len(line_of)) - np.repeat(np.cumsum(per) - per, per)
+    lo = start[line_of] + rank * k
+    cnt = np.minimum(lo + k, start[line_of] + nseg[line_of]) - lo + 1
+    at = np.repeat(lo - (np.cumsum(cnt) - cnt), cnt) + np.arange(int(cnt.sum()))
+    pieces = shapely.linestrings(coords[at], indices=np.repeat(np.arange(len(line_of)), cnt))
+    # components' first points: each line's first vertex, each polygon's first (exterior) ring's
+    n_lines = int((~poly).sum())
+    ext = n_lines + np.flatnonzero(np.r_[True, rown[1:] != rown[:-1]]) if len(rown) else []
+    firsts = np.concatenate([np.arange(n_lines), np.asarray(ext, dtype=np.int64)])
+    return pieces, lown[line_of], coords[start[firsts]], lown[firsts]
+
+
+def near_pairs(
+    geoms: np.ndarray, reach: np.ndarray, gap: float
+) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """(i, j, distance) with i < j for every pair within ``gap + reach[i] + reach[j]`` (see the
+    module docstring), the distance equal to ``shapely.distance(geoms[i], geoms[j])``."""
+    n = len(geoms)
+    tid = shapely.get_type_id(geoms)
+    cut = (shapely.get_num_coordinates(geoms) > WHOLE_MAX_COORDS) & (tid != 0)
+    whole = np.flatnonzero(~cut)
+    pieces, pown, cut_first, cut_first_own = _pieces(geoms, cut)
+    elems = np.concatenate([geoms[whole], pieces])
+    owner = np.concatenate([whole, pown]).astype(np.int64)
+
+    # step 1 of DistanceOp for the cut polygons: a component's first point inside one -> 0
+    cut_areal = np.flatnonzero(cut & np.isin(tid, (3, 6)))
+    whole_first, wown = _first_coords(geoms[whole])
+    probe = shapely.points(np.concatenate([whole_first, cut_first]))
+    probe_own = np.concatenate([whole[wown], cut_first_own]).astype(np.int64)
+    pi, pa = STRtree(geoms[cut_areal]).query(probe, predicate="intersects")
+    ca, cb = probe_own[pi], cut_areal[pa]
+    keep = ca != cb
+    contained = np.minimum(ca[keep], cb[keep]) * n + np.maximum(ca[keep], cb[keep])
+
+    # step 2 over pieces: envelope candidates, pruned by the exact per-pair envelope gap
+    b = shapely.bounds(elems)
+    r = gap + reach[owner] + (float(reach.max()) if n else 0.0) + _MARGIN_M
+    grown = shapely.box(b[:, 0] - r, b[:, 1] - r, b[:, 2] + r, b[:, 3] + r)
+    ea, eb = STRtree(elems).query(grown)
+    keep = ea < eb  # each pair is found from both sides (the reach covers either threshold)
+    ea, eb = ea[keep], eb[keep]
+    oa, ob = owner[ea], owner[eb]
+    keep = oa != ob
+    ea, eb, oa, ob = ea[keep], eb[keep], oa[keep], ob[keep]
+    thr = gap + reach[oa] + reach[ob] + _MARGIN_M
+    ba, bb = b[ea], b[eb]
+    gx = np.maximum(0.0, np.maximum(bb[:, 0] - ba[:, 2], ba[:, 0] - bb[:, 2]))
+    gy = np.maximum(0.0, np.maximum(bb[:, 1] - ba[:, 3], ba[:, 1] - bb[:, 3]))
+    keep = gx * gx + gy * gy <= thr * thr
+    ea, eb, oa, ob = ea[keep], eb[keep], oa[keep], ob[keep]
+    d = pairwise(shapely.distance, elems[ea], elems[eb])
+
+    # per footprint pair: the minimum over its pieces, 0 where step 1 found containment
+    key = np.concatenate([np.minimum(oa, ob) * n + np.maximum(oa, ob), contained])
+    d = np.concatenate([d, np.zeros(len(contained))])
+    if not len(key):
+        empty = np.zeros(0, dtype=np.int64)
+        return empty, empty, np.zeros(0)
+    order = np.argsort(key, kind="stable")
+    key, d = key[order], d[order]
+    first = np.flatnonzero(np.r_[True, key[1:] != key[:-1]])
+    uk = key[first]
+    return uk // n, uk % n, np.minimum.reduceat(d, first)
