@@ -147,10 +147,12 @@ def test_executors_decide_alike_and_warm_each_worker_once(tmp_path: Path) -> Non
     builds any."""
     ray = pytest.importorskip("ray", reason="ray is not installed (pip install 'worlds-flow[ray]')")
     from worlds_flow.eval.suite import decision_fields
+    from worlds_flow.services import service_builds
 
     cfg, base = load_bench_config(_bench(tmp_path, ["k1", "nearest_match"]))
     rows: dict[str, dict[tuple[str, str], dict]] = {}
     for kind, n in (("local", 2), ("ray", 2)):
+        builds = service_builds()
         s = run_suite(cfg, base, executor=kind, workers=n, out_dir=tmp_path / f"{kind}-{n}",
                       progress=False)  # type: ignore[arg-type]
         got = read_results(Path(s["results"]))
@@ -158,6 +160,14 @@ def test_executors_decide_alike_and_warm_each_worker_once(tmp_path: Path) -> Non
         assert s["setup_s"] > 0 and s["steady_tasks_per_min"] >= s["tasks_per_min"]
         assert all(r["service_builds"] == 0 for r in got), [r["service_builds"] for r in got]
         assert all(r["pid"] != os.getpid() for r in got)  # ran in the workers
+        # The driver loads no map, scene or SWS of its own: scoring happens in the workers.
+        assert service_builds() == builds
+        # Each worker runs one native thread per library (OpenCV, both OpenBLAS copies).
+        assert len(s["worker_threads"]) == n
+        for th in s["worker_threads"]:
+            assert th["cv2"] == 1 and len(th) >= 2 and set(th.values()) == {1}, th
+        assert {w["tasks"] for w in s["per_worker"]} <= {1, 2, 3, 4}
+        assert sum(w["tasks"] for w in s["per_worker"]) == 4
         rows[f"{kind}-{n}"] = {(r["episode_id"], r["arm"]): decision_fields(r) for r in got}
     assert not ray.is_initialized()
     assert rows["ray-2"] == rows["local-2"]
@@ -215,3 +225,23 @@ def test_worker_setup_error_reaches_the_driver_as_itself(tmp_path: Path) -> None
     cfg, base = load_bench_config(p)
     with pytest.raises(WorldsError, match="gone.osm.pbf' not found"):
         run_suite(cfg, base, executor="local", workers=2, progress=False)
+
+
+def test_cli_bench_scaling_reports_ratios_ceiling_and_identical_decisions(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    """`worlds bench scaling`: one worker in this process and a 2-process pool on the same tasks,
+    the table (steady rate, CPU per episode in workers and driver, gaps, tail), the machine's
+    own 2-process ceiling, the ratios, and the same decisions from both set-ups."""
+    from worlds_flow.cli import main
+
+    cfg = _bench(tmp_path, ["k1"])
+    assert main(["bench", "scaling", str(cfg), "--episodes", "2", "--repeats", "1",
+                 "--executors", "local", "--out", str(tmp_path / "sc")]) == 0
+    out = capsys.readouterr().out
+    assert "| local-1 |" in out and "| local-2 |" in out, out
+    assert "machine ceiling, python loop: 2 processes / 1 = x" in out
+    assert "machine ceiling, numpy kernel: 2 processes / 1 = x" in out
+    assert "local: 2 workers / 1 worker = x" in out and "FIFO bound" in out
+    assert "decisions identical across set-ups: yes (2 tasks each, 0 errors)" in out
+    assert "'cv2': 1" in out

@@ -1,15 +1,20 @@
 """`worlds bench scaling`: benchmark throughput of the suite's executors, 1 and N workers, process
 pool and Ray, each on fresh run folders (nothing skipped), medians of several repeats in one
 invocation, with the ratios the targets name (two workers vs one; Ray vs the pool at the same
-worker count) and a check that every executor decided every task the same way.
+worker count), the machine's own ceiling for N processes measured in the same run, and a check
+that every executor decided every task the same way.
 
 Two rates per set-up: *overall* (wall clock including worker start-up: process or Ray start,
-imports, map, scene and renderer, paid once per worker) and *steady* (tasks over the time after
-every worker is warm: what a long benchmark converges to). Each episode is independent (its own
-LangGraph thread and run folder), so steady throughput scales with workers until the CPUs (or,
-with an LLM backend, the model server) saturate. The worker CPU seconds per episode do not depend
-on how loaded the machine is: equal across set-ups means no set-up pays per-episode overhead the
-others do not, and a quiet machine with C free cores then runs about C times one worker's rate.
+imports, map, scene and renderer, paid once per worker, and the tail where the last episodes run
+with fewer than N workers busy) and *steady* (`eval.throughput.timeline`: episodes per minute
+while every worker had work, i.e. what a long benchmark converges to). The *FIFO bound* says how
+far the overall ratio can go for these episodes in this order on a perfect machine (one long
+episode near the end of a short list leaves a worker idle; more episodes shrink that).
+
+Per process CPU: each worker's CPU seconds per episode (load-independent; equal across set-ups
+means no set-up pays per-episode work the others do not) and the driver's own CPU per episode
+(result writing, dispatch), which competes with the workers for the same cores. Each worker is
+pinned to one native thread per library (`eval.workers.pin_threads`).
 """
 
 from __future__ import annotations
@@ -26,6 +31,22 @@ def _setups(workers: Sequence[int], executors: Sequence[str]) -> list[tuple[str,
     return [(k, n) for k in executors for n in workers]
 
 
+def _med(xs: Sequence[float | None]) -> float | None:
+    vals = [x for x in xs if x is not None]
+    return statistics.median(vals) if vals else None
+
+
+def _f(x: float | None, fmt: str = ".2f") -> str:
+    return "-" if x is None else format(x, fmt)
+
+
+def _load() -> str:
+    try:
+        return "/".join(f"{v:.1f}" for v in os.getloadavg())
+    except OSError:
+        return "?"
+
+
 def scaling(
     config: str,
     *,
@@ -35,22 +56,26 @@ def scaling(
     repeats: int = 3,
     workers: Sequence[int] = (1, 2),
     executors: Sequence[str] = ("local", "ray"),
+    ceiling: bool = True,
 ) -> Iterator[str]:
+    from worlds_flow.bench.ceiling import ceiling as machine_ceiling
     from worlds_flow.eval.report import read_results
     from worlds_flow.eval.suite import decision_fields, load_bench_config, run_suite
+    from worlds_flow.eval.throughput import fifo_bound
 
     cfg, base = load_bench_config(config)
     root = Path(out)
     setups = _setups(workers, executors)
-    overall: dict[str, list[float]] = {}
-    steady: dict[str, list[float]] = {}
-    setup_s: dict[str, list[float]] = {}
+    base_key = f"{executors[0]}-{workers[0]}"
+    runs: dict[str, list[dict[str, Any]]] = {}
     cpu_s: dict[str, list[float]] = {}
+    bounds: dict[str, list[float]] = {}
     decisions: dict[str, dict[tuple[str, str], Any]] = {}
+    threads: dict[str, Any] = {}
     errors = 0
     yield (f"[scaling] {cfg.name}: first {episodes} episode(s) of each set x arms "
            f"{','.join(arms)}; {repeats} repeat(s) of {', '.join(f'{k}-{n}' for k, n in setups)}"
-           f" on {os.cpu_count()} CPU(s)")
+           f" on {os.cpu_count()} CPU(s); load average {_load()} (1/5/15 min)")
     for rep in range(repeats):
         # Rotate the order each repeat so a change in machine load does not favour one set-up.
         order = setups[rep % len(setups):] + setups[: rep % len(setups)]
@@ -62,44 +87,26 @@ def scaling(
             s = run_suite(cfg, base, arms=list(arms), episodes_limit=episodes, workers=n,
                           executor=kind, out_dir=d, progress=False)  # type: ignore[arg-type]
             errors += s["errors"]
-            overall.setdefault(key, []).append(s["tasks_per_min"] or 0.0)
-            steady.setdefault(key, []).append(s["steady_tasks_per_min"] or 0.0)
-            setup_s.setdefault(key, []).append(s["setup_s"])
+            runs.setdefault(key, []).append(s)
             rows = read_results(Path(s["results"]))
             cpu_s.setdefault(key, []).extend(r["task_cpu_s"] for r in rows if "task_cpu_s" in r)
             decisions.setdefault(key, {}).update(
                 {(r["episode_id"], r["arm"]): decision_fields(r) for r in rows})
+            threads[key] = s.get("worker_threads")
             yield (f"  repeat {rep + 1} {key:8s} {s['ran']} tasks: set-up {s['setup_s']:.1f} s, "
-                   f"{s['tasks_per_min']:.2f}/min overall, {s['steady_tasks_per_min']:.2f}/min "
-                   f"steady ({s['errors']} errors)")
-    med = {k: statistics.median(v) for k, v in steady.items()}
-    med_all = {k: statistics.median(v) for k, v in overall.items()}
-    base_key = f"{executors[0]}-{workers[0]}"
-    yield ""
-    yield ("| set-up | worker start-up s | episodes/min overall | episodes/min steady | x vs "
-           f"{base_key} (steady) | worker CPU s per episode (median) |")
-    yield "|---|---|---|---|---|---|"
-    for kind, n in setups:
-        k = f"{kind}-{n}"
-        cpu = f"{statistics.median(cpu_s[k]):.2f}" if cpu_s.get(k) else "-"
-        ratio = f"x{med[k] / med[base_key]:.2f}" if med[base_key] else "-"
-        yield (f"| {k} | {statistics.median(setup_s[k]):.1f} | {med_all[k]:.2f} | {med[k]:.2f} "
-               f"| {ratio} | {cpu} |")
-    yield ""
-    lo, hi = min(workers), max(workers)
-    for kind in executors:
-        a, b = med.get(f"{kind}-{lo}"), med.get(f"{kind}-{hi}")
-        if a and b and hi != lo:
-            yield (f"{kind}: {hi} workers / {lo} worker = x{b / a:.2f} steady "
-                   f"(x{med_all[f'{kind}-{hi}'] / med_all[f'{kind}-{lo}']:.2f} overall; "
-                   f"target >= x1.8 for 2 vs 1)")
-    if "ray" in executors and "local" in executors:
-        for n in workers:
-            r, p = med.get(f"ray-{n}"), med.get(f"local-{n}")
-            if r and p:
-                yield (f"ray-{n} / local-{n} = {r / p:.2f} steady "
-                       f"({med_all[f'ray-{n}'] / med_all[f'local-{n}']:.2f} overall; "
-                       "target within 10 %)")
+                   f"{_f(s['tasks_per_min'])}/min overall, {_f(s['steady_tasks_per_min'])}/min "
+                   f"steady over {_f(s['window_s'], '.1f')} s, tail {_f(s['tail_s'], '.1f')} s, "
+                   f"driver CPU {s['driver_cpu_s']:.2f} s ({s['errors']} errors)")
+        # One worker's task times (in the order the tasks were dispatched) bound the overall ratio.
+        base_walls = _dispatch_order(root / base_key, read_results)
+        for kind, n in setups:
+            b = fifo_bound(base_walls, n)
+            if b is not None:
+                bounds.setdefault(f"{kind}-{n}", []).append(b)
+    ceil = machine_ceiling(max(workers), repeats=max(1, min(repeats, 3))) if (
+        ceiling and max(workers) > 1) else {}
+    yield from _report(setups, runs, cpu_s, bounds, base_key, workers, executors, ceil)
+    yield f"worker native threads (per library, each worker): {threads.get(base_key)}"
     ref = decisions.get(base_key, {})
     differ = sorted(
         f"{k}: {t[0]} {t[1]}" for k, d in decisions.items() for t, v in d.items()
@@ -108,3 +115,70 @@ def scaling(
     yield (f"decisions identical across set-ups: {'yes' if not differ else 'NO'} "
            f"({len(ref)} tasks each, {errors} errors)" + (f"; differ: {differ[:5]}" if differ
                                                             else ""))
+    yield f"load average at the end {_load()}"
+
+
+def _dispatch_order(folder: Path, read_results: Any) -> list[float]:
+    """Task wall times of a one-worker run in the order its tasks ran."""
+    rows = [r for r in read_results(folder / "results.jsonl") if r.get("task_wall_s") is not None]
+    rows.sort(key=lambda r: r.get("t_start") or 0.0)
+    return [float(r["task_wall_s"]) for r in rows]
+
+
+def _report(
+    setups: Sequence[tuple[str, int]],
+    runs: dict[str, list[dict[str, Any]]],
+    cpu_s: dict[str, list[float]],
+    bounds: dict[str, list[float]],
+    base_key: str,
+    workers: Sequence[int],
+    executors: Sequence[str],
+    ceil: dict[str, dict[str, float]],
+) -> Iterator[str]:
+    def med(key: str, field: str) -> float | None:
+        return _med([s.get(field) for s in runs.get(key, [])])
+
+    def per_task(key: str, field: str) -> float | None:
+        return _med([s[field] / s["ran"] for s in runs.get(key, []) if s.get("ran")])
+
+    def gaps(key: str) -> float | None:
+        return _med([sum(w["gaps_s"] for w in s["per_worker"]) for s in runs.get(key, [])])
+
+    steady = {f"{k}-{n}": med(f"{k}-{n}", "steady_tasks_per_min") for k, n in setups}
+    overall = {f"{k}-{n}": med(f"{k}-{n}", "tasks_per_min") for k, n in setups}
+    yield ""
+    yield ("| set-up | worker start-up s | episodes/min overall | episodes/min steady | x vs "
+           f"{base_key} (steady) | worker CPU s/episode | driver CPU s/episode | worker gaps s "
+           "| tail s |")
+    yield "|---|---|---|---|---|---|---|---|---|"
+    for kind, n in setups:
+        k = f"{kind}-{n}"
+        ratio = (f"x{steady[k] / steady[base_key]:.2f}" if steady[k] and steady[base_key]
+                 else "-")
+        drv = _f(per_task(k, "driver_cpu_s"), ".3f")
+        yield (f"| {k} | {_f(med(k, 'setup_s'), '.1f')} | {_f(overall[k])} | {_f(steady[k])} "
+               f"| {ratio} | {_f(_med(cpu_s.get(k, [])))} | {drv} | {_f(gaps(k))} "
+               f"| {_f(med(k, 'tail_s'), '.1f')} |")
+    yield ""
+    lo, hi = min(workers), max(workers)
+    for kernel, c in ceil.items():
+        yield (f"machine ceiling, {kernel}: {hi} processes / 1 = x{c['ratio']:.2f} "
+               f"(1 process {c['t1_s']:.2f} s, {hi} together {c[f't{hi}_s']:.2f} s)")
+    cap = min((c["ratio"] for c in ceil.values()), default=None)
+    for kind in executors:
+        a, b = steady.get(f"{kind}-{lo}"), steady.get(f"{kind}-{hi}")
+        oa, ob = overall.get(f"{kind}-{lo}"), overall.get(f"{kind}-{hi}")
+        if a and b and oa and ob and hi != lo:
+            bound = _med(bounds.get(f"{kind}-{hi}", []))
+            yield (f"{kind}: {hi} workers / {lo} worker = x{b / a:.2f} steady "
+                   f"(target >= x1.8 for 2 vs 1"
+                   + (f"; this machine's ceiling x{cap:.2f}" if cap is not None else "")
+                   + f"), x{ob / oa:.2f} overall (FIFO bound for these episodes in this order "
+                   f"x{_f(bound)})")
+    if "ray" in executors and "local" in executors:
+        for n in workers:
+            r, p = steady.get(f"ray-{n}"), steady.get(f"local-{n}")
+            ro, po = overall.get(f"ray-{n}"), overall.get(f"local-{n}")
+            if r and p and ro and po:
+                yield (f"ray-{n} / local-{n} = {r / p:.2f} steady ({ro / po:.2f} overall; "
+                       "target within 10 %)")

@@ -131,9 +131,13 @@ def bench_scaling(
         str, typer.Option("--executors", help="comma list of local, ray")
     ] = "local,ray",
     out: Annotated[str, typer.Option("--out")] = "runs/bench/scaling",
+    ceiling: Annotated[
+        bool, typer.Option("--ceiling/--no-ceiling", help="also time N processes of plain CPU work")
+    ] = True,
 ) -> None:
-    """Episodes per minute for 1 and 2 workers, process pool and Ray (medians, ratios, and a check
-    that every executor decided every task the same way)."""
+    """Episodes per minute for 1 and 2 workers, process pool and Ray (medians, ratios, the
+    machine's own N-process ceiling, and a check that every executor decided every task the same
+    way)."""
     from worlds_flow.bench.suite import scaling
     from worlds_flow.errors import ConfigError
 
@@ -149,7 +153,7 @@ def bench_scaling(
     if any(c < 1 for c in counts):
         raise ConfigError("worker counts must be >= 1", where="--workers", fix="e.g. 1,2")
     for line in scaling(config, episodes=episodes, arms=_split(arms) or ["control"], out=out,
-                        repeats=repeats, workers=counts, executors=kinds):
+                        repeats=repeats, workers=counts, executors=kinds, ceiling=ceiling):
         print(line, flush=True)
 
 

@@ -36,6 +36,7 @@ from worlds_flow.eval.episodes import Episode, load_episode_set
 from worlds_flow.eval.executor import DEFAULT_BUDGET, SHORT_BUDGET
 from worlds_flow.eval.outcome import score_outcome
 from worlds_flow.eval.report import read_results
+from worlds_flow.eval.throughput import timeline
 from worlds_flow.eval.workers import make_executor, setup_keys
 from worlds_flow.fileio import atomic_write_text, dumps_json
 
@@ -125,6 +126,7 @@ def run_task(task: dict[str, Any]) -> dict[str, Any]:
     from worlds_flow.services import service_builds
 
     builds = service_builds()
+    row["t_start"] = round(time.time(), 4)  # epoch: a timeline across workers on one host
     t0, c0 = time.perf_counter(), time.process_time()
     try:
         out = run_arm(ep, arm, run_id, task.get("mission"))
@@ -160,6 +162,7 @@ def run_task(task: dict[str, Any]) -> dict[str, Any]:
     # CPU seconds of this worker process on the task: the per-episode work whatever the load.
     row["task_cpu_s"] = round(time.process_time() - c0, 3)
     row["service_builds"] = service_builds() - builds  # 0 once the worker is warm
+    row["t_end"] = round(time.time(), 4)
     return row
 
 
@@ -233,7 +236,8 @@ def plan_tasks(
 
 
 # Fields of a results row that say where and how fast a task ran, not what it decided.
-RUN_FIELDS = ("pid", "task_wall_s", "task_cpu_s", "wall_s", "service_builds", "ray_node")
+RUN_FIELDS = ("pid", "task_wall_s", "task_cpu_s", "wall_s", "service_builds", "ray_node",
+              "t_start", "t_end")
 
 
 def decision_fields(row: dict[str, Any]) -> dict[str, Any]:
@@ -290,19 +294,26 @@ def run_suite(
         )
     t0 = time.perf_counter()
     errors = 0
-    setup_s = 0.0
+    setup_s = ready_at = driver_cpu = 0.0
+    done: list[dict[str, Any]] = []
+    worker_info: list[dict[str, Any]] = []
     if tasks:
         with make_executor(kind, setup_keys(tasks), n_workers, cfg.ray_address) as ex:
-            setup_s = ex.setup_s
+            setup_s, ready_at, worker_info = ex.setup_s, ex.ready_at, ex.info
+            c0 = time.process_time()
             for row in ex.run(tasks):
                 _append(results, row)
+                done.append(row)
                 errors += row.get("status") != "done"
                 if bar is not None:
                     bar.update(row)
                 if on_row is not None:
                     on_row(row)
+            # The driver's own CPU while the workers ran (an in-process worker's tasks aside).
+            driver_cpu = time.process_time() - c0 - sum(
+                float(r.get("task_cpu_s") or 0.0) for r in done if r.get("pid") == os.getpid())
     wall = time.perf_counter() - t0
-    work = wall - setup_s
+    tl = timeline(done, ready_at, n_workers)
     return {
         "out": str(out),
         "results": str(results),
@@ -318,7 +329,15 @@ def run_suite(
         # Worker start-up (process/Ray start, imports, map, scene, renderer), paid once per
         # worker, and the throughput after it (what a long benchmark converges to).
         "setup_s": round(setup_s, 3),
-        "steady_tasks_per_min": round(len(tasks) / work * 60.0, 2) if tasks and work > 0 else None,
+        # ... measured while every worker had work (`eval.throughput.timeline`): no start-up,
+        # no tail where the last tasks run alone.
+        "steady_tasks_per_min": tl["steady_tasks_per_min"],
+        "window_s": tl["window_s"],
+        "tail_s": tl["tail_s"],
+        "per_worker": tl["per_worker"],
+        "ready_at": ready_at,
+        "driver_cpu_s": round(max(0.0, driver_cpu), 3),
+        "worker_threads": [w.get("threads") for w in worker_info],
     }
 
 

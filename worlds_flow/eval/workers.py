@@ -9,23 +9,75 @@ scene, observer/renderer, segmenter) and then runs many (episode, arm) tasks.
   (the next task goes to whichever actor is free); ``address`` joins a running cluster.
 
 Every executor is a context manager: entering starts and warms the workers (`setup_s` is how
-long that took), `run(tasks)` yields result rows as they finish, in any order.
+long that took, `ready_at` the epoch second when the last one was warm), `run(tasks)` yields
+result rows as they finish, in any order.
+
+Each worker is one CPU: its native thread pools (OpenCV's parallel_for, OpenBLAS/OpenMP, torch)
+are pinned to `WORKER_THREADS` before its first task (`pin_threads`), so N workers use N cores
+and the one-worker baseline does not borrow a second core (OpenCV's pool spins with sched_yield
+on every core it has). CP-SAT already runs one search worker (`planning.cover`).
 """
 
 from __future__ import annotations
 
 import os
+import sys
 import time
 from collections.abc import Iterator, Sequence
 from concurrent.futures import FIRST_COMPLETED, ProcessPoolExecutor, wait
+from contextlib import contextmanager
 from multiprocessing import get_context
+from pathlib import Path
 from typing import Any
 
 from worlds_flow.errors import ConfigError, WorldsError
 
 WARM_LIMIT = 2  # distinct mission set-ups (map, scene, perception) warmed per worker
 BARRIER_TIMEOUT_S = 900.0
-_WORKER: dict[str, Any] = {}  # this process's worker record (pid, warm-up seconds)
+WORKER_THREADS = 1  # native threads per worker: one worker, one CPU
+# Read by the native libraries when they load: set in a spawned worker's environment before it
+# imports numpy/cv2 (and re-applied at run time by `pin_threads` for libraries already loaded).
+THREAD_ENV = ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS",
+              "NUMEXPR_NUM_THREADS", "VECLIB_MAXIMUM_THREADS", "OPENCV_FOR_THREADS_NUM")
+_WORKER: dict[str, Any] = {}  # this process's worker record (pid, warm-up seconds, threads)
+
+
+def thread_env(n: int = WORKER_THREADS) -> dict[str, str]:
+    """The environment that gives a new worker process ``n`` native threads per library."""
+    return {k: str(n) for k in THREAD_ENV}
+
+
+@contextmanager
+def spawn_env(env: dict[str, str]) -> Iterator[None]:
+    """``env`` in os.environ while worker processes are spawned (they copy it), then restored."""
+    old = {k: os.environ.get(k) for k in env}
+    os.environ.update(env)
+    try:
+        yield
+    finally:
+        for k, v in old.items():
+            if v is None:
+                os.environ.pop(k, None)
+            else:
+                os.environ[k] = v
+
+
+def pin_threads(n: int = WORKER_THREADS) -> dict[str, Any]:
+    """Limit this process's native thread pools to ``n`` threads; returns what each now has.
+    Only libraries already imported are touched (torch is never imported for this)."""
+    import cv2
+    from threadpoolctl import threadpool_info, threadpool_limits
+
+    cv2.setNumThreads(n)
+    threadpool_limits(n)  # OpenBLAS / OpenMP / MKL loaded so far (numpy's, OpenCV's own)
+    got: dict[str, Any] = {"cv2": cv2.getNumThreads()}
+    for lib in threadpool_info():
+        got[f"{lib['internal_api']}:{Path(lib['filepath']).name}"] = lib["num_threads"]
+    torch = sys.modules.get("torch")
+    if torch is not None:
+        torch.set_num_threads(n)
+        got["torch"] = torch.get_num_threads()
+    return got
 
 
 def setup_keys(tasks: Sequence[dict[str, Any]], limit: int = WARM_LIMIT) -> list[dict[str, Any]]:
@@ -64,7 +116,14 @@ def warm_up(samples: Sequence[dict[str, Any]]) -> dict[str, Any]:
         doc = mission_doc(Episode.model_validate(t["episode"]), ArmSpec.model_validate(t["arm"]),
                           t.get("mission"))
         services.warm_services(config_from_dict(doc, source="bench warm-up"))
-    _WORKER.update(pid=os.getpid(), warm_s=round(time.perf_counter() - t0, 3))
+    # After the warm-up: the segmenter may have loaded torch, the renderer OpenCV's pools.
+    threads = pin_threads()
+    _WORKER.update(pid=os.getpid(), warm_s=round(time.perf_counter() - t0, 3), threads=threads)
+    return dict(_WORKER)
+
+
+def worker_info() -> dict[str, Any]:
+    """This process's worker record (empty before `warm_up`)."""
     return dict(_WORKER)
 
 
@@ -80,11 +139,14 @@ class InProcess:
     def __init__(self, samples: Sequence[dict[str, Any]]) -> None:
         self.samples = list(samples)
         self.setup_s = 0.0
+        self.ready_at = 0.0
+        self.info: list[dict[str, Any]] = []
 
     def __enter__(self) -> InProcess:
         t0 = time.perf_counter()
-        warm_up(self.samples)
+        self.info = [warm_up(self.samples)]
         self.setup_s = time.perf_counter() - t0
+        self.ready_at = time.time()
         return self
 
     def __exit__(self, *exc: object) -> None:
@@ -103,10 +165,10 @@ def _pool_init(samples: list[dict[str, Any]], barrier: Any) -> None:
     barrier.wait(BARRIER_TIMEOUT_S)
 
 
-def _ping() -> int:
+def _ping() -> dict[str, Any]:
     if "error" in _WORKER:
         raise _WORKER["error"]
-    return os.getpid()
+    return worker_info()
 
 
 class Pool:
@@ -117,6 +179,8 @@ class Pool:
         self.samples = list(samples)
         self.workers = workers
         self.setup_s = 0.0
+        self.ready_at = 0.0
+        self.info: list[dict[str, Any]] = []
         self._pool: ProcessPoolExecutor | None = None
 
     def __enter__(self) -> Pool:
@@ -128,11 +192,13 @@ class Pool:
             initargs=(self.samples, barrier),
         )
         # Each worker passes the barrier only when all are warm, so one ping answered means all
-        # are (and submitting `workers` pings makes the pool start all of its processes).
-        pings = [self._pool.submit(_ping) for _ in range(self.workers)]
-        for p in pings:
-            p.result(timeout=BARRIER_TIMEOUT_S)
+        # are (and submitting `workers` pings makes the pool start all of its processes, here,
+        # while the thread limits are in the environment they copy).
+        with spawn_env(thread_env()):
+            pings = [self._pool.submit(_ping) for _ in range(self.workers)]
+        self.info = [p.result(timeout=BARRIER_TIMEOUT_S) for p in pings]
         self.setup_s = time.perf_counter() - t0
+        self.ready_at = time.time()
         return self
 
     def __exit__(self, *exc: object) -> None:
@@ -194,6 +260,8 @@ class RayActors:
         self.workers = workers
         self.address = address or os.environ.get("RAY_ADDRESS")
         self.setup_s = 0.0
+        self.ready_at = 0.0
+        self.info: list[dict[str, Any]] = []
         self._started = False
         self._actors: list[Any] = []
 
@@ -201,6 +269,7 @@ class RayActors:
         ray = _import_ray()
         t0 = time.perf_counter()
         env = {k: v for k, v in os.environ.items() if k.startswith("WORLDS_")}
+        env.update(thread_env())  # one CPU per actor: its native pools too
         if not ray.is_initialized():
             kw: dict[str, Any] = {"runtime_env": {"env_vars": env}, "log_to_driver": False}
             if self.address:
@@ -211,7 +280,8 @@ class RayActors:
         try:
             actor = ray.remote(num_cpus=1, max_restarts=1, max_task_retries=1)(_Actor)
             self._actors = [actor.remote(self.samples) for _ in range(self.workers)]
-            ray.get([a.ready.remote() for a in self._actors], timeout=BARRIER_TIMEOUT_S)
+            self.info = ray.get([a.ready.remote() for a in self._actors],
+                                timeout=BARRIER_TIMEOUT_S)
         except ray.exceptions.GetTimeoutError:
             self.__exit__()
             cpus = ray.cluster_resources().get("CPU", 0) if ray.is_initialized() else "?"
@@ -231,6 +301,7 @@ class RayActors:
             self.__exit__()
             raise
         self.setup_s = time.perf_counter() - t0
+        self.ready_at = time.time()
         return self
 
     def __exit__(self, *exc: object) -> None:

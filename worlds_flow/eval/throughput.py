@@ -1,0 +1,84 @@
+"""Where a benchmark's wall time went, from its rows' start/finish stamps (epoch seconds, one
+host's clock): per worker, how long it worked, idled between tasks and waited at the end; and the
+*steady* rate, measured only while every worker had work.
+
+Why a window: with N workers the last tasks run with fewer than N busy (the tail), and one long
+episode at the end of a short list costs the whole run a large share of its wall time; and the
+start-up (process start, imports, map load) is paid once per worker. Neither says how fast the
+workers turn episodes over, which is what a long benchmark converges to. The window runs from the
+moment every worker is warm (`ready_at`) to the moment the first worker runs out of work (its
+last finish); tasks cut by either end count by the fraction of their wall time inside it, so
+dispatch gaps and driver delays inside the window are paid in full.
+
+`fifo_bound` is the other half of the story: what a perfect N-core machine would give for the
+same tasks in the same order (list scheduling of one worker's task times), i.e. the best ratio
+the *overall* figure can reach with this many episodes.
+"""
+
+from __future__ import annotations
+
+import heapq
+from collections.abc import Sequence
+from typing import Any
+
+
+def _span(r: dict[str, Any]) -> tuple[float, float] | None:
+    a, b = r.get("t_start"), r.get("t_end")
+    if isinstance(a, int | float) and isinstance(b, int | float) and b >= a:
+        return float(a), float(b)
+    return None
+
+
+def timeline(rows: Sequence[dict[str, Any]], ready_at: float, workers: int) -> dict[str, Any]:
+    """Steady rate, tail and per-worker busy/idle seconds of one executor run's rows."""
+    spans = [(r, s) for r in rows if (s := _span(r)) is not None]
+    by_worker: dict[str, list[tuple[dict[str, Any], tuple[float, float]]]] = {}
+    for r, s in spans:
+        key = f"{r.get('ray_node') or ''}:{r.get('pid')}"
+        by_worker.setdefault(key, []).append((r, s))
+    out: dict[str, Any] = {"workers_seen": len(by_worker), "steady_tasks_per_min": None,
+                           "window_s": None, "tail_s": None, "per_worker": []}
+    if not spans:
+        return out
+    end = max(s[1] for _, s in spans)
+    lasts = {k: max(s[1] for _, s in v) for k, v in by_worker.items()}
+    # Every worker must have had work for the window to mean "all busy".
+    w_end = min(lasts.values()) if len(by_worker) >= workers else ready_at
+    window = w_end - ready_at
+    if window > 0:
+        work = 0.0
+        for _, (a, b) in spans:
+            lo, hi = max(a, ready_at), min(b, w_end)
+            if hi > lo:
+                work += (hi - lo) / (b - a) if b > a else 1.0
+        out["steady_tasks_per_min"] = round(work / window * 60.0, 2)
+        out["window_s"] = round(window, 3)
+    out["tail_s"] = round(end - w_end, 3) if window > 0 else None
+    for k, v in sorted(by_worker.items(), key=lambda kv: min(s[0] for _, s in kv[1])):
+        busy = sum(b - a for _, (a, b) in v)
+        cpu = sum(float(r.get("task_cpu_s") or 0.0) for r, _ in v)
+        last = lasts[k]
+        out["per_worker"].append({
+            "worker": k.lstrip(":"),
+            "tasks": len(v),
+            "busy_s": round(busy, 3),
+            "cpu_s": round(cpu, 3),
+            "cpu_per_task_s": round(cpu / len(v), 3),
+            # Idle between its first task's dispatch and its last finish: waits for the driver.
+            "gaps_s": round(max(0.0, last - ready_at - busy), 3),
+            "idle_at_end_s": round(end - last, 3),
+        })
+    return out
+
+
+def fifo_bound(durations: Sequence[float], workers: int) -> float | None:
+    """Sum of task times over the makespan of first-come first-served list scheduling on
+    ``workers`` identical cores (tasks taken in the given order by whichever core is free)."""
+    if not durations or workers < 1:
+        return None
+    free = [0.0] * workers
+    heapq.heapify(free)
+    for d in durations:
+        heapq.heappush(free, heapq.heappop(free) + max(0.0, float(d)))
+    makespan = max(free)
+    return round(sum(durations) / makespan, 3) if makespan > 0 else None
