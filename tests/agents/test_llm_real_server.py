@@ -11,16 +11,14 @@ from __future__ import annotations
 
 import json
 import os
-import select
 import signal
 import subprocess
 import sys
-import time
 from pathlib import Path
 
 import pytest
 
-from worlds_flow.agents.llm_server import bundled_model_path, free_port, xllamacpp_available
+from worlds_flow.agents.llm_server import bundled_model_path, launch_server, xllamacpp_available
 from worlds_flow.agents.llm_transport import JOURNAL, KILL_AT_CALL_ENV
 
 pytestmark = [
@@ -40,30 +38,15 @@ KILL_AT = 3  # the third request sent: both Reasoners have made their first call
 
 @pytest.fixture(scope="module")
 def server():
-    port = free_port()
-    env = {**os.environ, "OMP_WAIT_POLICY": "PASSIVE"}
-    proc = subprocess.Popen([sys.executable, "-m", "worlds_flow.agents.llm_server", "smollm2",
-                             str(port)], stdout=subprocess.PIPE, stderr=subprocess.DEVNULL,
-                            text=True, env=env)
+    """One llama.cpp server for the whole module, started and stopped by the package's launcher."""
+    from worlds_flow.errors import WorldsError
+
     try:
-        deadline = time.monotonic() + 120
-        line = ""
-        while time.monotonic() < deadline and proc.poll() is None:
-            ready, _, _ = select.select([proc.stdout], [], [], 1.0)
-            if ready:
-                line = proc.stdout.readline()
-                if "base_url" in line:
-                    break
-        if "base_url" not in line:
-            pytest.fail(f"the llama.cpp server did not start (rc {proc.poll()})")
-        yield json.loads(line)["base_url"]
-    finally:
-        proc.send_signal(signal.SIGTERM)
-        try:
-            proc.wait(timeout=20)
-        except subprocess.TimeoutExpired:
-            proc.kill()
-            proc.wait(timeout=10)
+        srv = launch_server("smollm2")
+    except WorldsError as e:
+        pytest.fail(f"the llama.cpp server did not start: {e.message}")
+    with srv:
+        yield srv.base_url
 
 
 def _worlds(args: list[str], env: dict[str, str], timeout: int = 600):

@@ -1,10 +1,11 @@
 """`worlds bench prompts`: the llm backend's cost on the demo missions with a real local model.
 
-Starts `worlds model serve` (SmolLM2-135M-Instruct unless --model) in a subprocess — or uses
---base-url — and runs each demo mission (configs/missions/helsinki_*.yaml, bundled map) with the
-agents of configs/models/local_llamacpp.yaml (json tool mode, small caps) and L=2, M=1. Per
-episode: requests and prompt / completion / cached tokens per role (the server's usage fields),
-wall time per model call, the cached-token fraction, fallbacks, and whether it committed within
+Starts `worlds model serve` (SmolLM2-135M-Instruct unless --model) in a subprocess with
+`agents.llm_server.launch_server` — or uses --base-url — and runs each demo mission
+(configs/missions/helsinki_*.yaml, bundled map) with the agents of
+configs/models/local_llamacpp.yaml (json tool mode, small caps) and L=2, M=1. Per episode:
+requests and prompt / completion / cached tokens per role (the server's usage fields), wall time
+per model call, the cached-token fraction, fallbacks, and whether it committed within
 20 m. Printed next to the paper's control (median 115 requests and 1.64 M input tokens per
 episode, GPT-class models with the paper's caps 60 / 6 / 16 and L=5, M=3).
 
@@ -13,54 +14,20 @@ A 135 M model's success is a floor for the protocol on a laptop, not a result fo
 
 from __future__ import annotations
 
-import json
 import os
-import select
-import signal
 import statistics
-import subprocess
-import sys
 import tempfile
 import time
 from collections.abc import Callable
 from pathlib import Path
 from typing import Any
 
-from worlds_flow.errors import WorldsError
+from worlds_flow.agents.llm_server import launch_server
 from worlds_flow.paths import REPO_ROOT
 
 PAPER = {"requests": 115, "input_tokens": 1_640_000}
 MISSIONS = ("helsinki_yellow_suv", "helsinki_station_parking", "helsinki_cathedral_east")
 AGENTS_YAML = REPO_ROOT / "configs" / "models" / "local_llamacpp.yaml"
-
-
-def _start_server(model: str, log: Callable[[str], None]) -> tuple[subprocess.Popen, str]:
-    from worlds_flow.agents.llm_server import free_port
-
-    port = free_port()
-    proc = subprocess.Popen([sys.executable, "-m", "worlds_flow.agents.llm_server", model,
-                             str(port)], stdout=subprocess.PIPE, stderr=subprocess.DEVNULL,
-                            text=True, env={**os.environ, "OMP_WAIT_POLICY": "PASSIVE"})
-    deadline = time.monotonic() + 120
-    while time.monotonic() < deadline and proc.poll() is None:
-        if select.select([proc.stdout], [], [], 1.0)[0]:
-            line = proc.stdout.readline()
-            if "base_url" in line:
-                url = json.loads(line)["base_url"]
-                log(f"server   {model} at {url} (pid {proc.pid})")
-                return proc, url
-    proc.kill()
-    raise WorldsError(f"the model server for {model!r} did not start", where="bench prompts",
-                      fix="try `worlds model serve` by hand to see its error")
-
-
-def _stop(proc: subprocess.Popen) -> None:
-    proc.send_signal(signal.SIGTERM)
-    try:
-        proc.wait(timeout=20)
-    except subprocess.TimeoutExpired:
-        proc.kill()
-        proc.wait(timeout=10)
 
 
 def _episode(mission: str, base_url: str, runs_dir: Path, overrides: list[str]) -> dict[str, Any]:
@@ -102,9 +69,11 @@ def _episode(mission: str, base_url: str, runs_dir: Path, overrides: list[str]) 
 def run_bench(*, model: str = "smollm2", base_url: str | None = None,
               missions: tuple[str, ...] = MISSIONS, overrides: list[str] | None = None,
               log: Callable[[str], None] = print) -> dict[str, Any]:
-    proc = None
+    server = None
     if base_url is None:
-        proc, base_url = _start_server(model, log)
+        server = launch_server(model)
+        base_url = server.base_url
+        log(f"server   {model} at {base_url} (pid {server.pid})")
     old_runs = os.environ.get("WORLDS_RUNS")
     episodes = []
     try:
@@ -118,8 +87,8 @@ def run_bench(*, model: str = "smollm2", base_url: str | None = None,
                     f"{e['cached_tokens']} cached tokens, {e['fallbacks']} fallbacks, "
                     f"{time.perf_counter() - t0:.0f} s")
     finally:
-        if proc is not None:
-            _stop(proc)
+        if server is not None:
+            server.stop()
         if old_runs is None:
             os.environ.pop("WORLDS_RUNS", None)
         else:
@@ -129,7 +98,7 @@ def run_bench(*, model: str = "smollm2", base_url: str | None = None,
         return statistics.median([e[k] for e in episodes])
 
     summary = {
-        "model": model if proc is not None else base_url,
+        "model": model if server is not None else base_url,
         "episodes": len(episodes), "requests_p50": med("requests"),
         "input_tokens_p50": med("input_tokens"), "output_tokens_p50": med("output_tokens"),
         "cached_fraction_p50": med("cached_fraction"),
