@@ -142,3 +142,78 @@ def test_the_superlative_request_ranks_only_the_candidates_that_match_every_fact
            and "largest_of" in r.question]
     assert sup and sup[0] is not None
     assert sup[0][1] == ("osm:way/12",), sup  # not osm:way/11, which misses the stated fact
+
+
+# --- "across X from Y": the named street X must lie between them --------------------------------
+@pytest.fixture(scope="module")
+def crossing() -> StructuredWorldState:
+    """The Grand Hotel between Elm Street (south) and Oak Street (north): one house across Elm
+    Street from it, one across Oak Street; both the same distance away."""
+    objs = [
+        _o("osm:way/1", "road", LineString([(-100, 0), (100, 0)]), "residential",
+           name="Elm Street"),
+        _o("osm:way/2", "road", LineString([(-100, 40), (100, 40)]), "residential",
+           name="Oak Street"),
+        _o("osm:way/10", "building", box(-10, 8, 10, 32), "hotel", name="Grand Hotel"),
+        _o("osm:way/11", "building", box(-10, -30, 10, -8)),  # south, across Elm Street
+        _o("osm:way/12", "building", box(-10, 48, 10, 70)),  # north, across Oak Street
+    ]
+    prior = PriorLayer.from_objects(objs, LocalFrame(48.1, 11.5), source="memory:across",
+                                    content_hash="across0001")
+    return StructuredWorldState(prior)
+
+
+@pytest.mark.parametrize(("street", "want", "other"), [
+    ("Elm Street", "osm:way/11", "osm:way/12"), ("Oak Street", "osm:way/12", "osm:way/11")])
+def test_across_a_named_street_from_a_landmark_crosses_that_street(crossing, street, want,
+                                                                    other) -> None:
+    it, parse = interpret(f"A house across {street} from the Grand Hotel.")
+    for seed in range(3):
+        g = ground(it, parse, crossing, seed=seed)
+        scores = {c.object_id: c.score for c in g.candidates}
+        assert scores[want] - scores.get(other, 0.0) >= 0.1, (seed, g.candidates)
+        hotel = next(a for a in g.anchors if a.phrase == "Grand Hotel")
+        assert hotel.second is not None and hotel.second.phrase == street
+    rec_reqs = ask(it.model_copy(update={"anchors": tuple(g.anchors)}), tuple(g.anchors),
+                   tuple(g.candidates), crossing, reasoner_id="r0")
+    geo = [parse_geo(r.question) for r in rec_reqs if "across_from" in r.question]
+    assert geo and all(len(x[1]) >= 2 for x in geo if x), geo  # the street travels with Y
+
+
+# --- ordinals: the n-th member of the matching set, counted as stated ---------------------------
+@pytest.fixture(scope="module")
+def row() -> StructuredWorldState:
+    """Elm Street (west-east) meets Oak Street (north-south) at its west end; seven buildings in a
+    row on its north side, the fourth the Grand Hotel."""
+    objs = [
+        _o("osm:way/1", "road", LineString([(0, 0), (300, 0)]), "residential", name="Elm Street"),
+        _o("osm:way/2", "road", LineString([(0, -100), (0, 0), (0, 100)]), "residential",
+           name="Oak Street"),
+        *[_o(f"osm:way/{10 + i}", "building", box(x, 5, x + 25, 25))
+          for i, x in enumerate((10, 50, 90))],
+        _o("osm:way/13", "building", box(130, 5, 155, 25), "hotel", name="Grand Hotel"),
+        *[_o(f"osm:way/{14 + i}", "building", box(x, 5, x + 25, 25))
+          for i, x in enumerate((170, 210, 250))],
+    ]
+    prior = PriorLayer.from_objects(objs, LocalFrame(48.1, 11.5), source="memory:row",
+                                    content_hash="row0000001")
+    return StructuredWorldState(prior)
+
+
+@pytest.mark.parametrize(("text", "want"), [
+    ("The second building from the corner of Elm Street and Oak Street.", {"osm:way/11"}),
+    ("On Elm Street, the 3rd building from the west.", {"osm:way/12"}),
+    # left and right are not known from above: the third in each direction along the street
+    ("The third house from the Grand Hotel on Elm Street.", {"osm:way/10", "osm:way/16"}),
+])
+def test_an_ordinal_counts_the_matching_set_from_its_anchor_or_side(row, text, want) -> None:
+    it, parse = interpret(text)
+    assert it.ordinals, it
+    for seed in range(3):
+        g = ground(it, parse, row, seed=seed)
+        lead = {c.object_id for c in g.candidates[:len(want)]}
+        assert lead == want, (seed, g.candidates[:4])
+        assert all("number" in c.justification for c in g.candidates[:len(want)])
+        top = g.candidates[0].score  # scores are capped at 1.0: the lead shows above that band
+        rest = [c.score for c in g.candidates if c.object_id not in want]
+        assert top - max(rest) >= 0.05, g.candidates[:4]

@@ -18,7 +18,8 @@ Relations (all in the local ENU frame, metres):
   ±45° of the direction (PASS), ±67.5° (UNKNOWN), else FAIL;
 - between (two anchors): the object's centroid projects inside the segment joining the anchors'
   centroids and lies within max(30 m, half its length) of it;
-- across_from: within ACROSS_M, not adjacent, and a road line crosses the segment between them;
+- across_from: within ACROSS_M, not adjacent, and a road line crosses the segment between them
+  (with more anchors, "across X from Y" = [Y, X's segments]: X itself must cross it);
 - at_end_of (a line anchor): within END_M of one of the line's end points.
 - <kind>_of (largest, smallest, tallest, lowest, longest, shortest) and closest_to /
   farthest_from: superlatives as predicates over a candidate set (`superlative_rank`); the
@@ -284,6 +285,11 @@ def check_relation(
         if sws is None:
             return Outcome.UNKNOWN, 0.3, "no graph to look for a road between them"
         seg = LineString([(ox, oy), (ax, ay)])
+        if len(anchors) > 1:  # "across X Street from Y": the street named must be crossed
+            named = anchors[1:]
+            if any(seg.intersects(x.footprint) for x in named):
+                return Outcome.PASS, 0.85, f"across {named[0].label()}, {gap:.1f} m apart"
+            return Outcome.FAIL, 0.75, f"{named[0].label()} is not between them"
         roads = [
             o
             for o in sws.prior.query_geometry(seg)
@@ -293,6 +299,14 @@ def check_relation(
             return Outcome.PASS, 0.8, f"{len(roads)} road(s) between them, {gap:.1f} m apart"
         return Outcome.FAIL, 0.6, f"no road between them ({gap:.1f} m apart)"
     if relation in ("at_end_of", "at_corner_of"):
+        if relation == "at_corner_of" and len(anchors) > 1:
+            # "the corner of A and B": where the two streets meet
+            meet = shapely.intersection(a, shapely.union_all([x.footprint for x in anchors[1:]]))
+            if not meet.is_empty:
+                d = float(shapely.distance(g, meet))
+                if d <= END_M:
+                    return Outcome.PASS, 0.85, f"{d:.1f} m from the corner of the two"
+                return Outcome.FAIL, 0.75, f"{d:.1f} m from the corner of the two"
         ends = _end_points(a)
         if not ends:  # an area anchor: its boundary corners are not modelled; use proximity
             return check_relation(obj, anchors, "near", END_M, sws)

@@ -138,6 +138,9 @@ def ask(
             if not has_geometric_check(rel) or oid in a.object_ids:
                 continue
             ids = a.object_ids[:2] if rel == "between" else a.object_ids[:1]
+            if rel in ("across_from", "at_corner_of") and a.second is not None and \
+                    a.second.object_ids:
+                ids = a.object_ids[:9]  # [Y, X's segments] / [A, B's segments]: both places
             if rel == "between" and len(ids) < 2:
                 others = [x.object_ids[0] for x in grounded if x is not a and x.object_ids]
                 ids = (*ids, *others[:1])

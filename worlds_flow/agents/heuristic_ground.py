@@ -23,11 +23,15 @@ from worlds_flow.agents.grounding.anchors import (
     relation_for,
     resolve_generic,
     resolve_named,
-    second_object,
+    second_objects,
 )
 from worlds_flow.agents.grounding.facts import TIE_BAND, score_candidate, score_context
 from worlds_flow.agents.grounding.pools import context_pool, near_any, places_pool, target_pool
-from worlds_flow.agents.grounding.predicates import apply_superlative
+from worlds_flow.agents.grounding.predicates import (
+    apply_ordinal,
+    apply_superlative,
+    counted_from,
+)
 from worlds_flow.agents.heuristic_interpret import Parse, ParsedAnchor
 from worlds_flow.records import Anchor, Candidate, Interpretation
 from worlds_flow.sws.model import WorldObject
@@ -78,23 +82,32 @@ def ground(
             g.anchor_objects[a.phrase] = objs
             # generic anchors are sought around it: every segment of a street, else its lead
             resolved.extend(objs if objs[0].cls in ("road", "railway", "waterway") else objs[:1])
-            pair = second_object(sws, a, objs[0], rng, turns, radius_m)
-            if pair is not None:  # "between A and B": the two objects, in order
-                g.anchor_objects[a.phrase] = [objs[0], pair]
+            pair = second_objects(sws, a, objs[0], rng, turns, radius_m)
+            if pair:  # "between A and B" / "across X from Y": [A, B] / [Y, X's segments]
+                g.anchor_objects[a.phrase] = [objs[0], *pair]
         else:
             g.unresolved.append(a.phrase)
     for a in generic:
-        objs = resolve_generic(sws, a, resolved, turns, radius_m) if turns[0] < max_turns else []
+        # "across Elm Street from the church": the church is sought around the street
+        pair = (second_objects(sws, a, None, rng, turns, radius_m)
+                if a.second is not None and a.second.named else [])
+        objs = (resolve_generic(sws, a, [*resolved, *pair], turns, radius_m)
+                if turns[0] < max_turns else [])
         if objs:
-            g.anchor_objects[a.phrase] = objs
+            g.anchor_objects[a.phrase] = [objs[0], *pair] if pair else objs
         else:
             g.unresolved.append(a.phrase)
     grounded: list[tuple[ParsedAnchor, list[WorldObject]]] = []
     for a in parse.anchors:
         read = replace(a, relation=relation_for(a, rng))  # the reading this Reasoner checks
-        g.anchors.append(Anchor(phrase=a.phrase, relation=read.relation, object_ids=tuple(
-            o.id for o in g.anchor_objects.get(a.phrase, ())), named=a.named, cls=a.head_class,
-            subtype=a.head_subtype))
+        ids = tuple(o.id for o in g.anchor_objects.get(a.phrase, ()))
+        second = None
+        if a.second is not None:  # the second object's own record (B of between, X of across)
+            second = Anchor(phrase=a.second.phrase, relation=a.relation, object_ids=ids[1:],
+                            named=a.second.named, cls=a.second.head_class)
+        g.anchors.append(Anchor(phrase=a.phrase, relation=read.relation, object_ids=ids,
+                                named=a.named, cls=a.head_class, subtype=a.head_subtype,
+                                second=second))
         if a.phrase in g.anchor_objects:
             grounded.append((read, g.anchor_objects[a.phrase]))
     unmapped = False
@@ -126,10 +139,16 @@ def ground(
             if own_obj is not None and own_obj.id not in {o.id for o in pool}:
                 pool.append(own_obj)
             # The target's own name is not a relation the candidates must satisfy.
-            facts = [(a, objs) for a, objs in grounded if own_obj is None or objs[0] is not own_obj]
+            # Nor is the anchor an ordinal counts from ("the third house from the hotel" is
+            # not next to it): the count is its relation (`grounding.predicates.apply_ordinal`).
+            counted = counted_from(interp)
+            facts = [(a, objs) for a, objs in grounded
+                     if (own_obj is None or objs[0] is not own_obj) and a.phrase != counted]
             scored = [score_candidate(o, interp, facts, sws, pool, own_obj) for o in pool]
             if interp.superlative is not None:
                 scored = apply_superlative(scored, interp, grounded)
+            if interp.ordinals:
+                scored = apply_ordinal(scored, interp, grounded)
     else:
         pool = context_pool(sws, grounded, turns, radius_m, max_candidates)
         scored = [score_context(o, grounded, sws) for o in pool]

@@ -51,16 +51,20 @@ def resolve_named(sws: StructuredWorldState, a: ParsedAnchor, rng: random.Random
     return [lead]
 
 
-def second_object(sws: StructuredWorldState, a: ParsedAnchor, first: WorldObject,
-                   rng: random.Random, turns: list[int], radius: float) -> WorldObject | None:
-    """The second object of "between A and B" (named, or a generic one near A)."""
+def second_objects(sws: StructuredWorldState, a: ParsedAnchor, first: WorldObject | None,
+                   rng: random.Random, turns: list[int], radius: float) -> list[WorldObject]:
+    """The second object of a two-place relation: B of "between A and B" (named, or a generic
+    one near A); X of "across X from Y" and B of "the corner of A and B", every segment when it
+    is a street."""
     b = a.second
-    if a.relation != "between" or b is None:
-        return None
-    objs = (resolve_named(sws, b, rng, turns) if b.named
-            else resolve_generic(sws, b, [first], turns, radius))
-    objs = [o for o in objs if o.id != first.id]
-    return objs[0] if objs else None
+    if a.relation not in ("between", "across_from", "at_corner_of") or b is None:
+        return []
+    if b.named:
+        objs = resolve_named(sws, b, rng, turns)
+    else:
+        objs = resolve_generic(sws, b, [first], turns, radius) if first is not None else []
+    objs = [o for o in objs if first is None or o.id != first.id]
+    return objs[:1] if a.relation == "between" else objs
 
 
 def extent_rank(o: WorldObject) -> int:

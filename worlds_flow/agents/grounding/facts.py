@@ -36,12 +36,14 @@ def relation_values(o: WorldObject, grounded, sws, *,
             continue  # "the parking lot": it defines the context pool, not a relation to check
         if not has_geometric_check(rel):
             rel = "near"
-        anchors = objs if rel != "between" else objs[:2]
+        across = rel in ("across_from", "at_corner_of") and a.second is not None and \
+            len(objs) > 1
         best = None
         # A street is all its segments (`resolve_named` keeps up to 8): "on X Street" holds
-        # along any of them.
-        for anchor in (objs if rel != "between" else [objs[0]]):
-            use = [anchor, *anchors[1:2]] if rel == "between" else [anchor]
+        # along any of them. A two-place relation is one check: [A, B] of "between A and B",
+        # [Y, X's segments] of "across X from Y", [A, B's segments] of "the corner of A and B".
+        for anchor in ([objs[0]] if across or rel == "between" else objs):
+            use = objs[:2] if rel == "between" else (objs if across else [anchor])
             out, conf, text = check_relation(o, use, rel, None, sws)
             val = conf if out is Outcome.PASS else (0.35 if out is Outcome.UNKNOWN else 0.0)
             # People say "next to" of things tens of metres apart: closeness still ranks.

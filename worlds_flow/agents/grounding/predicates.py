@@ -1,11 +1,17 @@
 """Predicates over the candidate set (not over one candidate): superlatives ("the larger of the
-two", "the one closest to A")."""
+two", "the one closest to A") and ordinals ("the second building from the corner", "the third
+house from the hotel on Elm Street"), both ranking the members that satisfy every stated fact."""
 
 from __future__ import annotations
 
+from collections.abc import Sequence
+
+import shapely
+from shapely.geometry.base import BaseGeometry
+
 from worlds_flow.agents.geometry import superlative_rank
 from worlds_flow.agents.grounding.facts import FULL_MATCH_NOTE, TIE_BAND
-from worlds_flow.records import Interpretation
+from worlds_flow.records import Interpretation, Ordinal
 from worlds_flow.sws.model import WorldObject
 
 SUPERLATIVE_BONUS = 0.25
@@ -47,3 +53,101 @@ def apply_superlative(scored: list[tuple[float, WorldObject, str]], interp: Inte
             why = f"{why}; {sup.kind.replace('_', ' ')} of the {len(members)} matching"
         out.append((s, o, why))
     return out
+
+
+ORDINAL_BONUS = 0.25
+# Units an ordinal counts that are objects of the class sought (not rows, floors or spaces).
+_COUNTED_UNITS = frozenset({"house", "houses", "building", "buildings", "one", "ones", "home",
+                            "homes", "shop", "shops", "door", "doors", "block", "blocks",
+                            "cottage", "cottages", "property", "properties"})
+# "the 3rd building from the west": counted from that side (unit vector pointing away from it).
+_FROM_SIDE = {"west": (1.0, 0.0), "east": (-1.0, 0.0), "south": (0.0, 1.0), "north": (0.0, -1.0),
+              "southwest": (0.7071, 0.7071), "northeast": (-0.7071, -0.7071),
+              "northwest": (0.7071, -0.7071), "southeast": (-0.7071, 0.7071)}
+_LINES = ("road", "railway", "waterway")
+
+
+def _street_line(grounded) -> BaseGeometry | None:
+    """The street the members stand along ("the third house on Elm Street"): its segments."""
+    for a, objs in grounded:
+        if a.relation == "along" and objs and objs[0].cls in _LINES:
+            return shapely.line_merge(shapely.union_all([o.footprint for o in objs
+                                                         if o.cls in _LINES]))
+    return None
+
+
+def _reference(ordinal: Ordinal, interp: Interpretation, grounded) -> BaseGeometry | None:
+    """What the count starts from: the ordinal's anchor; "the corner of A and B" is the point
+    where the two streets meet."""
+    if ordinal.anchor is None or not 0 <= ordinal.anchor < len(interp.anchors):
+        return None
+    want = interp.anchors[ordinal.anchor].phrase
+    hit = next(((a, objs) for a, objs in grounded if a.phrase == want and objs), None)
+    if hit is None:
+        return None
+    a, objs = hit
+    if a.relation == "at_corner_of" and a.second is not None and len(objs) > 1:
+        meet = shapely.intersection(objs[0].footprint, shapely.union_all(
+            [o.footprint for o in objs[1:]]))
+        if not meet.is_empty:
+            return meet.centroid
+    return objs[0].footprint
+
+
+def ordinal_orders(members: Sequence[WorldObject], ordinal: Ordinal, interp: Interpretation,
+                   grounded) -> list[list[WorldObject]]:
+    """The orders an ordinal counts in, nearest first: from its anchor along the street (both
+    directions: left and right are not known from above), else by distance from the anchor; from
+    a compass side ("from the west"); from either end of the street. [] when nothing says."""
+    line = _street_line(grounded)
+    ref = _reference(ordinal, interp, grounded)
+    side = _FROM_SIDE.get(ordinal.side or "")
+    if side is not None:
+        return [sorted(members, key=lambda o: (side[0] * o.centroid[0] + side[1] * o.centroid[1],
+                                               o.id))]
+    if ref is not None and line is not None and not line.is_empty:
+        t0 = float(line.project(ref.centroid))
+        ts = [(float(line.project(shapely.Point(o.centroid))) - t0, o) for o in members]
+        ahead = [o for t, o in sorted(ts, key=lambda x: (x[0], x[1].id)) if t > 0]
+        behind = [o for t, o in sorted(ts, key=lambda x: (-x[0], x[1].id)) if t < 0]
+        return [x for x in (ahead, behind) if x]
+    if ref is not None:
+        return [sorted(members, key=lambda o: (float(o.footprint.distance(ref)), o.id))]
+    if line is not None and not line.is_empty:
+        ts = sorted(((float(line.project(shapely.Point(o.centroid))), o) for o in members),
+                    key=lambda x: (x[0], x[1].id))
+        return [[o for _t, o in ts], [o for _t, o in reversed(ts)]]
+    return []
+
+
+def counted_ordinal(interp: Interpretation) -> Ordinal | None:
+    """The first ordinal that counts objects of the class sought (not rows or floors)."""
+    return next((o for o in interp.ordinals if o.unit is None or o.unit in _COUNTED_UNITS), None)
+
+
+def counted_from(interp: Interpretation) -> str | None:
+    """The phrase of the anchor the ordinal counts from, if any."""
+    o = counted_ordinal(interp)
+    if o is None or o.anchor is None or not 0 <= o.anchor < len(interp.anchors):
+        return None
+    return interp.anchors[o.anchor].phrase
+
+
+def apply_ordinal(scored: list[tuple[float, WorldObject, str]], interp: Interpretation,
+                  grounded) -> list[tuple[float, WorldObject, str]]:
+    """An ordinal as a predicate over the candidate set ("the second building from the corner",
+    "the third house from the hotel on Elm Street"): the n-th member of the matching set in each
+    order it may count in (`ordinal_orders`) gets ORDINAL_BONUS."""
+    ordinal = counted_ordinal(interp)
+    if ordinal is None:
+        return scored
+    members = superlative_set(scored)
+    winners: dict[str, str] = {}
+    for order in ordinal_orders(members, ordinal, interp, grounded):
+        if len(order) >= ordinal.n:
+            winners.setdefault(order[ordinal.n - 1].id, f"number {ordinal.n} of the "
+                               f"{len(members)} matching, counted as stated")
+    if not winners or len(winners) == len(members):
+        return scored  # every member could be it: the count separates nothing
+    return [(s + ORDINAL_BONUS, o, f"{why}; {winners[o.id]}") if o.id in winners else (s, o, why)
+            for s, o, why in scored]
