@@ -94,6 +94,7 @@ def _child_build(path: str) -> dict[str, Any]:
 
     rss0 = _peak_rss_mb()
     t = time.perf_counter()
+    c = time.process_time()
     p = Path(path)
     key = content_hash(p, None)
     prior = build_prior(p, None, content_hash=key)
@@ -101,6 +102,7 @@ def _child_build(path: str) -> dict[str, Any]:
     rss = _peak_rss_mb()
     return {
         "build_s": dt,
+        "build_cpu_s": time.process_time() - c,
         "rss_mb": rss,
         "rss_before_mb": rss0,
         "objects": len(prior),
@@ -139,6 +141,7 @@ def _floor(path: str) -> dict[str, Any]:
     import osmium
 
     t = time.perf_counter()
+    c = time.process_time()
     wkb = osmium.geom.WKBFactory()
     fp = (
         osmium.FileProcessor(path)
@@ -160,7 +163,12 @@ def _floor(path: str) -> dict[str, Any]:
         except Exception:  # noqa: S110 - degenerate geometry: the loader skips it too
             pass
         n += 1
-    return {"floor_s": time.perf_counter() - t, "objects": n, "rss_mb": _peak_rss_mb()}
+    return {
+        "floor_s": time.perf_counter() - t,
+        "floor_cpu_s": time.process_time() - c,
+        "objects": n,
+        "rss_mb": _peak_rss_mb(),
+    }
 
 
 def _to_xml(path: Path, xml: Path, *, complete_only: bool) -> None:
@@ -282,6 +290,13 @@ def bench_map(path: Path, runs: int, *, osmnx: bool, workdir: Path) -> dict[str,
     res["incomplete_ways"] = cold[0]["incomplete_ways"]
     res["phases_s"] = {k: _median([c["timings"][k] for c in cold]) for k in cold[0]["timings"]}
     res["ratio_vs_pyosmium"] = res["cold_s"] / base if base else float("nan")
+    # CPU seconds (all threads: libosmium's reader pool, the relations threads): steadier than
+    # wall time on a shared machine, and what a busy host pays
+    res["pyosmium_cpu_s"] = _median([f["floor_cpu_s"] for f in floors])
+    res["cold_cpu_s"] = _median([c["build_cpu_s"] for c in cold])
+    res["cpu_ratio_vs_pyosmium"] = (
+        res["cold_cpu_s"] / res["pyosmium_cpu_s"] if res["pyosmium_cpu_s"] else float("nan")
+    )
     ph = res["phases_s"]
     res["relations_vs_parse"] = ph["relations"] / ph["parse"] if ph.get("parse") else float("nan")
 
@@ -342,6 +357,9 @@ def print_table(results: list[dict[str, Any]]) -> None:
         ("cold build (s)", "cold_s", 3),
         ("  cold / floor", "ratio_vs_pyosmium", 2),
         ("  relations / parse", "relations_vs_parse", 2),
+        ("floor CPU (s, all threads)", "pyosmium_cpu_s", 3),
+        ("cold build CPU (s, all threads)", "cold_cpu_s", 3),
+        ("  cold / floor, CPU", "cpu_ratio_vs_pyosmium", 2),
         ("warm load from cache (s)", "warm_s", 4),
         ("peak RSS, cold build (MB)", "rss_mb", 0),
         ("  before the build: python+imports (MB)", "rss_python_mb", 0),

@@ -195,6 +195,10 @@ class _Collected:
         self.areas_seen = 0
 
 
+_ONE_PART_MULTIPOLYGON = "010600000001000000"
+"""Hex WKB header of a little-endian MultiPolygon (type 6) with one part."""
+
+
 def _tags(o: object, data: Any = None) -> dict[str, str]:
     """All tags of an osmium object as a dict. ``data`` is its C++ object: reads exactly
     ``tags_size()`` entries from the C++ iterator, since TagList's own iteration ends on a
@@ -260,7 +264,10 @@ def _parse(path: Path) -> tuple[_Collected, BBox | None]:
                 sub.append(c[1])
                 also.append(c[2])
                 tags.append(d)
-                wkbs.append(bytes.fromhex(g))
+                # libosmium writes every area as a MultiPolygon; a one-part one (nearly all) is
+                # kept as its Polygon's WKB, which follows the 9-byte header: cheaper than
+                # cloning the part out of the parsed geometry afterwards
+                wkbs.append(bytes.fromhex(g[18:] if g.startswith(_ONE_PART_MULTIPOLYGON) else g))
             elif kind == "w":  # a way with a highway, railway or waterway key
                 col.ways += 1
                 # Fast path: the WKB has as many points as the way has nodes (the factory drops
@@ -413,7 +420,7 @@ def _build_prior(path: Path, bbox: BBox | None, *, content_hash: str) -> PriorLa
     alsos = col.also + col.pt_also
     tags = col.tags + col.pt_tags
     if len(geoms):
-        # libosmium writes every area as a MultiPolygon: single-part ones become plain Polygons
+        # single-part MultiPolygons left (the parse unwraps little-endian ones) become Polygons
         single = (shapely.get_type_id(geoms) == 6) & (shapely.get_num_geometries(geoms) == 1)
         geoms[single] = shapely.get_geometry(geoms[single], 0)
         invalid = ~shapely.is_valid(geoms)
