@@ -43,6 +43,8 @@ _MARGIN_M = 1e-6
 """Slack on the envelope-gap pruning, so float rounding of a gap never drops a pair at the
 threshold."""
 
+_QUERY_BATCH = 16_384  # elements per STRtree query batch (bounds the transient pair arrays)
+
 _MIN_CHUNK = 25_000  # pairs per thread below which threads cost more than they save
 
 
@@ -103,6 +105,39 @@ def _pieces(
     return pieces, lown[line_of], coords[start[firsts]], lown[firsts]
 
 
+def _candidates(
+    elems: np.ndarray, owner: np.ndarray, reach: np.ndarray, gap: float
+) -> tuple[np.ndarray, np.ndarray]:
+    """Element pairs (a < b, different owners) whose envelope gap is within their owners'
+    threshold. The STRtree is queried in batches and each batch pruned at once: the raw bbox
+    pairs of a city (10^6) would otherwise all be alive together and set the build's peak RSS."""
+    b = shapely.bounds(elems)
+    r = gap + reach[owner] + (float(reach.max()) if len(reach) else 0.0) + _MARGIN_M
+    tree = STRtree(elems)
+    out_a, out_b = [], []
+    for lo in range(0, len(elems), _QUERY_BATCH):
+        hi = min(lo + _QUERY_BATCH, len(elems))
+        rr = r[lo:hi]
+        bl = b[lo:hi]
+        grown = shapely.box(bl[:, 0] - rr, bl[:, 1] - rr, bl[:, 2] + rr, bl[:, 3] + rr)
+        qa, eb = tree.query(grown)
+        ea = qa + lo
+        keep = ea < eb  # each pair is found from both sides (the reach covers either threshold)
+        ea, eb = ea[keep], eb[keep]
+        oa, ob = owner[ea], owner[eb]
+        keep = oa != ob
+        ea, eb, oa, ob = ea[keep], eb[keep], oa[keep], ob[keep]
+        thr = gap + reach[oa] + reach[ob] + _MARGIN_M
+        gx = np.maximum(0.0, np.maximum(b[eb, 0] - b[ea, 2], b[ea, 0] - b[eb, 2]))
+        gy = np.maximum(0.0, np.maximum(b[eb, 1] - b[ea, 3], b[ea, 1] - b[eb, 3]))
+        keep = gx * gx + gy * gy <= thr * thr
+        out_a.append(ea[keep])
+        out_b.append(eb[keep])
+    if not out_a:
+        return np.zeros(0, dtype=np.int64), np.zeros(0, dtype=np.int64)
+    return np.concatenate(out_a), np.concatenate(out_b)
+
+
 def near_pairs(
     geoms: np.ndarray, reach: np.ndarray, gap: float
 ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
@@ -127,21 +162,8 @@ def near_pairs(
     contained = np.minimum(ca[keep], cb[keep]) * n + np.maximum(ca[keep], cb[keep])
 
     # step 2 over pieces: envelope candidates, pruned by the exact per-pair envelope gap
-    b = shapely.bounds(elems)
-    r = gap + reach[owner] + (float(reach.max()) if n else 0.0) + _MARGIN_M
-    grown = shapely.box(b[:, 0] - r, b[:, 1] - r, b[:, 2] + r, b[:, 3] + r)
-    ea, eb = STRtree(elems).query(grown)
-    keep = ea < eb  # each pair is found from both sides (the reach covers either threshold)
-    ea, eb = ea[keep], eb[keep]
+    ea, eb = _candidates(elems, owner, reach, gap)
     oa, ob = owner[ea], owner[eb]
-    keep = oa != ob
-    ea, eb, oa, ob = ea[keep], eb[keep], oa[keep], ob[keep]
-    thr = gap + reach[oa] + reach[ob] + _MARGIN_M
-    ba, bb = b[ea], b[eb]
-    gx = np.maximum(0.0, np.maximum(bb[:, 0] - ba[:, 2], ba[:, 0] - bb[:, 2]))
-    gy = np.maximum(0.0, np.maximum(bb[:, 1] - ba[:, 3], ba[:, 1] - bb[:, 3]))
-    keep = gx * gx + gy * gy <= thr * thr
-    ea, eb, oa, ob = ea[keep], eb[keep], oa[keep], ob[keep]
     d = pairwise(shapely.distance, elems[ea], elems[eb])
 
     # per footprint pair: the minimum over its pieces, 0 where step 1 found containment
