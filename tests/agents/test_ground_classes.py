@@ -11,12 +11,12 @@ from types import MappingProxyType
 import pytest
 from shapely.geometry import LineString, box
 
-from worlds_flow.agents.geometry import parse_geo
+from worlds_flow.agents.geometry import check_relation, parse_geo
 from worlds_flow.agents.heuristic_ask import ask
 from worlds_flow.agents.heuristic_ground import ground
 from worlds_flow.agents.heuristic_interpret import interpret, parse_from_interpretation
 from worlds_flow.geo import LocalFrame
-from worlds_flow.records import Anchor, Candidate, Interpretation, Superlative
+from worlds_flow.records import Anchor, Candidate, Interpretation, Outcome, Superlative
 from worlds_flow.sws.model import WorldObject
 from worlds_flow.sws.prior import PriorLayer
 from worlds_flow.sws.state import StructuredWorldState
@@ -217,3 +217,58 @@ def test_an_ordinal_counts_the_matching_set_from_its_anchor_or_side(row, text, w
         top = g.candidates[0].score  # scores are capped at 1.0: the lead shows above that band
         rest = [c.score for c in g.candidates if c.object_id not in want]
         assert top - max(rest) >= 0.05, g.candidates[:4]
+
+
+# --- named targets and streets in the requests ----------------------------------------------------
+@pytest.fixture(scope="module")
+def plazas() -> StructuredWorldState:
+    """"Mill Street" is two road segments and also the name of a pedestrian area beside its
+    first segment; the Elm School stands on the second segment, the Oak School on the first,
+    both next to St Anne's church."""
+    objs = [
+        _o("osm:way/1", "road", LineString([(0, 0), (100, 0)]), "residential",
+           name="Mill Street"),
+        _o("osm:way/2", "road", LineString([(100, 0), (200, 0)]), "residential",
+           name="Mill Street"),
+        _o("osm:way/3", "plaza", box(10, -40, 60, -5), "pedestrian", name="Mill Street"),
+        _o("osm:way/10", "school", box(150, 5, 180, 30), "school", name="Elm School"),
+        _o("osm:way/11", "school", box(20, 5, 50, 30), "school", name="Oak School"),
+        _o("osm:way/12", "place_of_worship", box(55, 35, 140, 60), "christian",
+           name="St Anne's"),
+    ]
+    prior = PriorLayer.from_objects(objs, LocalFrame(48.1, 11.5), source="memory:plazas",
+                                    content_hash="plazas0001")
+    return StructuredWorldState(prior)
+
+
+def test_the_class_the_words_say_beats_a_footprint_of_the_same_name(plazas) -> None:
+    street = Anchor(phrase="Mill Street", relation="along", named=True, cls="road")
+    for seed in range(4):
+        g = _ground(Interpretation(target="school", target_class="school", anchors=(street,)),
+                    plazas, seed)
+        assert set(g.anchors[0].object_ids) == {"osm:way/1", "osm:way/2"}, (seed, g.anchors)
+
+
+def test_along_a_street_is_checked_against_every_segment(plazas) -> None:
+    elm = plazas.get("osm:way/10")
+    segs = [plazas.get("osm:way/1"), plazas.get("osm:way/2")]
+    out, _c, _w = check_relation(elm, segs, "along", None, plazas)
+    assert out is Outcome.PASS  # along the second segment, far from the first
+    it, parse = interpret("A school on Mill Street.")
+    g = ground(it, parse, plazas, seed=0)
+    reqs = ask(it.model_copy(update={"anchors": tuple(g.anchors)}), tuple(g.anchors),
+               tuple(g.candidates), plazas, reasoner_id="r0")
+    along = [parse_geo(r.question) for r in reqs if "[geo:along" in r.question]
+    assert along and all(set(x[1]) == {"osm:way/1", "osm:way/2"} for x in along if x), along
+
+
+def test_no_relation_is_asked_to_the_targets_own_name(plazas) -> None:
+    """"The Elm School, near St Anne's": the Oak School must not earn a PASS for being near the
+    Elm School (the target's own name stays in the reading as an anchor)."""
+    it, parse = interpret("The Elm School, near St Anne's.")
+    assert it.target_name == "Elm School"
+    g = ground(it, parse, plazas, seed=0, instruction="The Elm School, near St Anne's.")
+    reqs = ask(it.model_copy(update={"anchors": tuple(g.anchors)}), tuple(g.anchors),
+               tuple(g.candidates), plazas, reasoner_id="r0")
+    geo = [parse_geo(r.question) for r in reqs if r.kind == "geometric"]
+    assert geo and all("osm:way/10" not in x[1] for x in geo if x), geo

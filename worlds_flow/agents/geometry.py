@@ -179,6 +179,17 @@ def fraction_inside(obj: BaseGeometry, anchor: BaseGeometry) -> float:
     return float(obj.intersection(anchor).area / obj.area)
 
 
+_TWO_PLACE = ("between", "across_from", "at_corner_of")
+_LINE_CLASSES = ("road", "railway", "waterway")
+
+
+def _one_line(anchors: Sequence[WorldObject]) -> bool:
+    """All anchors are segments of one named street (or railway, waterway)."""
+    first = anchors[0]
+    return first.cls in _LINE_CLASSES and bool(first.name) and all(
+        a.cls == first.cls and a.name == first.name for a in anchors)
+
+
 def check_relation(
     obj: WorldObject,
     anchors: Sequence[WorldObject],
@@ -186,8 +197,15 @@ def check_relation(
     param: float | None = None,
     sws: StructuredWorldState | None = None,
 ) -> tuple[Outcome, float, str]:
-    """Outcome, confidence and a one-line rationale for `obj <relation> anchors`."""
+    """Outcome, confidence and a one-line rationale for `obj <relation> anchors`. A one-place
+    relation to several segments of one street ("along Elm Street", every way named so) holds
+    when it holds for any of them."""
     kind = relation[:-3] if relation.endswith("_of") else relation
+    if len(anchors) > 1 and kind not in _SET_MEASURES and relation not in _TWO_PLACE and \
+            _one_line(anchors):
+        results = [check_relation(obj, [x], relation, param, sws) for x in anchors]
+        return max(results, key=lambda r: (r[0] is Outcome.PASS, r[0] is Outcome.UNKNOWN,
+                                           r[1]))
     if kind in _SET_MEASURES:
         if kind in ("closest_to", "farthest_from") and not anchors:
             return Outcome.UNKNOWN, 0.2, f"{kind.replace('_', ' ')} needs its reference object"

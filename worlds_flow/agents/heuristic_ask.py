@@ -9,7 +9,7 @@ predicate so `agents.geometry.geometric_verdicts` can answer them on the graph.
 from __future__ import annotations
 
 from worlds_flow.agents.geometry import geo_tag, has_geometric_check
-from worlds_flow.agents.grounding.facts import FULL_MATCH_NOTE, TIE_BAND
+from worlds_flow.agents.grounding.facts import FULL_MATCH_NOTE, OWN_NAME_NOTE, TIE_BAND
 from worlds_flow.records import Anchor, Candidate, Interpretation, Request
 from worlds_flow.sws.state import StructuredWorldState
 
@@ -90,7 +90,10 @@ def ask(
                                concept=concept, kind=kind))  # type: ignore[arg-type]
 
     attrs = interp.attributes
-    grounded = [a for a in anchors if a.object_ids]
+    # The target's own name stays in the reading as an anchor: it is no place to ask relations
+    # to ("is the other school near the school we named?" would credit the look-alike).
+    own = {c.object_id for c in candidates if OWN_NAME_NOTE in c.justification}
+    grounded = [a for a in anchors if a.object_ids and not own & set(a.object_ids)]
     n_cand = max(1, min(len(candidates), max(1, max_requests // max(1, per_candidate))))
     # Candidates the map already rules out (far below the leader on the stated facts) are not
     # worth a sensing stop: every stop costs movement budget before the commitment.
@@ -138,6 +141,9 @@ def ask(
             if not has_geometric_check(rel) or oid in a.object_ids:
                 continue
             ids = a.object_ids[:2] if rel == "between" else a.object_ids[:1]
+            if len(a.object_ids) > 1 and rel not in ("between", "across_from", "at_corner_of") \
+                    and sws.get(a.object_ids[0]).cls in ("road", "railway", "waterway"):
+                ids = a.object_ids[:8]  # a street is all its segments, for the Examiner too
             if rel in ("across_from", "at_corner_of") and a.second is not None and \
                     a.second.object_ids:
                 ids = a.object_ids[:9]  # [Y, X's segments] / [A, B's segments]: both places

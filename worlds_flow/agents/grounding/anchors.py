@@ -35,13 +35,14 @@ def resolve_named(sws: StructuredWorldState, a: ParsedAnchor, rng: random.Random
                       key=lambda t: (-t[1], t[0].id))
     best = hits[0][1]
     tied = [o for o, s in hits if s >= best - TIE_MARGIN]
-    # A place is named by its footprint first: stops and stands named after it (points) come
-    # last; among equally good footprints the seed picks which leads.
+    # The class the words say comes first ("Keskuskatu" is the street, not the pedestrian area
+    # of that name beside it); then a place is named by its footprint: stops and stands named
+    # after it (points) come last; among equally good footprints the seed picks which leads.
+    if a.head_class is not None and any(o.is_a(a.head_class) for o in tied):
+        tied = [o for o in tied if o.is_a(a.head_class)]
     kinds = [extent_rank(o) for o in tied]
     top = min(kinds)
     tied = [o for o, k in zip(tied, kinds, strict=True) if k == top]
-    if a.head_class is not None and any(o.is_a(a.head_class) for o in tied):
-        tied = [o for o in tied if o.is_a(a.head_class)]
     tied.sort(key=lambda o: (-o.area, o.id))
     lead = tied[rng.randrange(min(len(tied), 3))] if len(tied) > 1 else tied[0]
     if lead.cls in ("road", "railway", "waterway"):

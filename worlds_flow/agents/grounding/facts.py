@@ -13,6 +13,8 @@ from worlds_flow.sws.model import WorldObject, building_levels
 # The justification of a candidate that is the object the instruction names (the target itself,
 # not an anchor): the Judge may commit to such an object even though it is also an anchor.
 NAMED_TARGET_NOTE = "named in the instruction"
+# ... and the one whose own name the description gives as the target's ("Lasipalatsi on ...").
+OWN_NAME_NOTE = f"{NAMED_TARGET_NOTE} as the target"
 TIE_BAND = 0.08
 
 
@@ -122,7 +124,7 @@ def score_candidate(o: WorldObject, interp: Interpretation, grounded, sws,
         s = 0.3
     if own is not None and o.id == own.id:
         s += 1.0  # the description opens with its name: the target itself, above any look-alike
-        why.append(f"{NAMED_TARGET_NOTE} as the target ({o.name!r})")
+        why.append(f"{OWN_NAME_NOTE} ({o.name!r})")
     else:
         for a, objs in grounded:
             if o.id == objs[0].id and a.named:
