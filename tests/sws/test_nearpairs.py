@@ -54,6 +54,8 @@ def _scene() -> tuple[np.ndarray, np.ndarray]:
         LineString(_circle(400, 400, 50, 80)[:70]),  # long line far from everything else
         Point(400 + 50 + 2.5, 400),
         Point(-205, 0),  # just outside the park's ring
+        # a small (whole) two-part footprint: first part outside the park, second deep inside
+        MultiPolygon([shapely.box(-290, 0, -286, 4), shapely.box(-100, -100, -96, -96)]),
     ]
     g = np.array(geoms, dtype=object)
     reach = np.where(np.isin(shapely.get_type_id(g), (1, 5)), 4.0, 0.0)
@@ -68,6 +70,7 @@ def test_near_pairs_equal_one_geos_distance_per_pair() -> None:
     assert want[(0, 1)] == 0.0 and want[(0, 3)] == 0.0  # containment far from the park's ring
     assert (0, 2) not in want  # inside the hole, 18 m from its ring
     assert want[(5, 6)] == 0.0 and want[(6, 7)] == GAP  # shared wall; exactly at the gap
+    assert want[(0, 13)] == 0.0  # found through its second part
 
 
 def test_near_pairs_random_city() -> None:

@@ -66,12 +66,20 @@ def pairwise(
 
 
 def _first_coords(geoms: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """First coordinate of every component (point, line, polygon exterior) and its owner."""
-    parts, owner = shapely.get_parts(geoms, return_index=True)
-    # a polygon's coordinates start with its exterior ring's, a line's with its first vertex
-    starts = np.cumsum(shapely.get_num_coordinates(parts))
-    coords = shapely.get_coordinates(parts)
-    return coords[np.r_[0, starts[:-1]].astype(np.int64)] if len(parts) else coords, owner
+    """First coordinate of every component (point, line, polygon exterior) and its owner.
+    Single-part footprints (nearly all) are read straight from their coordinates: a polygon's
+    start with its exterior ring's, a line's with its first vertex; only multi-part ones are
+    split into parts (get_parts copies geometries)."""
+    multi = np.isin(shapely.get_type_id(geoms), (4, 5, 6, 7))
+    single = np.flatnonzero(~multi)
+    parts, powner = shapely.get_parts(geoms[multi], return_index=True)
+    todo = np.concatenate([geoms[single], parts])
+    owner = np.concatenate([single, np.flatnonzero(multi)[powner]]).astype(np.int64)
+    if not len(todo):
+        return np.zeros((0, 2)), owner
+    counts = shapely.get_num_coordinates(todo)
+    coords = shapely.get_coordinates(todo)
+    return coords[np.cumsum(counts) - counts], owner
 
 
 def _pieces(
