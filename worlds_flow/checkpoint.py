@@ -180,6 +180,10 @@ def _open_sqlite(path: Path, *, read_only: bool) -> sqlite3.Connection:
     # timeout: several evaluation workers may share one file; WAL lets readers run beside a writer.
     conn = sqlite3.connect(str(path), check_same_thread=False, timeout=60.0)
     conn.execute("PRAGMA journal_mode=WAL")
+    # WAL + NORMAL: a commit survives a killed process (what resume relies on) without an fsync
+    # per checkpoint write (~50 per demo episode, each holding the write lock other workers on
+    # the same file wait for); only a power loss may roll the newest steps back, consistently.
+    conn.execute("PRAGMA synchronous=NORMAL")
     return conn
 
 

@@ -63,10 +63,12 @@ def _read_umask() -> int:
 _UMASK = _read_umask()  # read once at import: os.umask can only be read by setting it
 
 
-def atomic_write_bytes(path: str | Path, data: bytes) -> Path:
+def atomic_write_bytes(path: str | Path, data: bytes, *, sync: bool = True) -> Path:
     """Write beside the target and rename over it, so a crash or a full disk never leaves a partial
     file. The file gets the mode a plain ``open`` would give (0666 less the umask): mkstemp's 0600
-    would make reports and results unreadable to the rest of a lab."""
+    would make reports and results unreadable to the rest of a lab. ``sync=False`` skips the
+    fsync: still whole-or-old after a killed process (the rename), not after a power loss; for
+    snapshots rewritten at every step, which are as durable as the checkpoints beside them."""
     p = Path(path)
     p.parent.mkdir(parents=True, exist_ok=True)
     fd, tmp = tempfile.mkstemp(prefix=f".{p.name}.", suffix=".tmp", dir=p.parent)
@@ -75,7 +77,8 @@ def atomic_write_bytes(path: str | Path, data: bytes) -> Path:
         with os.fdopen(fd, "wb") as f:
             f.write(data)
             f.flush()
-            os.fsync(f.fileno())
+            if sync:
+                os.fsync(f.fileno())
         os.replace(tmp, p)
     except BaseException:
         with _quiet():
@@ -84,8 +87,8 @@ def atomic_write_bytes(path: str | Path, data: bytes) -> Path:
     return p
 
 
-def atomic_write_text(path: str | Path, text: str) -> Path:
-    return atomic_write_bytes(path, text.encode("utf-8"))
+def atomic_write_text(path: str | Path, text: str, *, sync: bool = True) -> Path:
+    return atomic_write_bytes(path, text.encode("utf-8"), sync=sync)
 
 
 def write_json(path: str | Path, obj: Any, **kw: Any) -> Path:

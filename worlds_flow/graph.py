@@ -91,5 +91,13 @@ def build_graph(context_schema: type = FlowContext) -> StateGraph:
     return g
 
 
+_COMPILED: list[Any] = []  # this process's compiled graph, without a checkpointer
+
+
 def compile_graph(checkpointer: Any = None):
-    return build_graph().compile(checkpointer=checkpointer, name="worlds")
+    """The flow with ``checkpointer``. Compiling walks every node's bytecode (~40-70 ms), and a
+    benchmark worker opens a checkpointer per episode (twice: the run, then its final state), so
+    the graph is compiled once per process and each call gets a copy with its checkpointer."""
+    if not _COMPILED:
+        _COMPILED.append(build_graph().compile(checkpointer=None, name="worlds"))
+    return _COMPILED[0].copy({"checkpointer": checkpointer})

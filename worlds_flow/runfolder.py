@@ -44,6 +44,7 @@ class RunFolder:
         self.run_id = check_run_id(run_id)
         self.root = (base or runs_dir()) / run_id
         self._lock = threading.Lock()
+        self._usage_written: dict[str, str] = {}  # session -> last usage snapshot written
 
     # --- paths -----------------------------------------------------------------------------
     @property
@@ -136,8 +137,14 @@ class RunFolder:
     def save_usage(self, session: str, usage: dict[str, Any]) -> None:
         """One process's model usage on this run so far, rewritten at every step: a resumed
         run's usage adds up every process that worked on it, killed ones included."""
+        text = dumps_json(usage)
+        if self._usage_written.get(session) == text:
+            return  # unchanged since this process's last step (no model call in between)
         (self.root / USAGE_DIR).mkdir(parents=True, exist_ok=True)
-        atomic_write_text(self.root / USAGE_DIR / f"{session}.json", dumps_json(usage))
+        # No fsync (~1.5 ms, ~20 per demo episode): a killed process leaves the old snapshot or
+        # the new one, and the step it counts is in a checkpoint no more durable than this.
+        atomic_write_text(self.root / USAGE_DIR / f"{session}.json", text, sync=False)
+        self._usage_written[session] = text
 
     def usage_sessions(self) -> list[dict[str, Any]]:
         out = []

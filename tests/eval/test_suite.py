@@ -245,3 +245,5 @@ def test_cli_bench_scaling_reports_ratios_ceiling_and_identical_decisions(
     assert "local: 2 workers / 1 worker = x" in out and "FIFO bound" in out
     assert "decisions identical across set-ups: yes (2 tasks each, 0 errors)" in out
     assert "'cv2': 1" in out
+    assert "| set-up | worker CPU | worker blocked | waiting for a CPU |" in out
+    assert "machine load: workers waited" in out

@@ -60,3 +60,21 @@ def test_langgraph_json_points_at_a_graph_factory(monkeypatch) -> None:
     studio_context.cache_clear()
     assert out["result"].status in ("committed", "no_commitment")
     assert len(out["plans"]) == 5
+
+
+def test_compiled_once_per_process_with_each_callers_checkpointer(monkeypatch) -> None:
+    """A benchmark worker asks for the graph twice per episode: it is compiled once, and each
+    copy carries the checkpointer it was asked with."""
+    from langgraph.checkpoint.memory import InMemorySaver
+
+    from worlds_flow import graph
+
+    builds = []
+    real = graph.build_graph
+    monkeypatch.setattr(graph, "build_graph", lambda *a, **k: builds.append(1) or real(*a, **k))
+    monkeypatch.setattr(graph, "_COMPILED", [])
+    s1, s2 = InMemorySaver(), InMemorySaver()
+    g1, g2, g0 = graph.compile_graph(s1), graph.compile_graph(s2), graph.compile_graph()
+    assert len(builds) == 1
+    assert g1.checkpointer is s1 and g2.checkpointer is s2 and g0.checkpointer is None
+    assert g1.get_graph().to_json() == g2.get_graph().to_json()

@@ -41,13 +41,14 @@ def _child(kernel: str, barrier: Any, out: Any) -> None:
 
     fn = _KERNELS[kernel]
     barrier.wait(60.0)
-    a = time.time()
+    a, c = time.time(), time.process_time()
     fn()
-    out.put((a, time.time()))
+    out.put((a, time.time(), time.process_time() - c))
 
 
-def _run(kernel: str, n: int) -> float:
-    """Wall seconds for ``n`` processes to each do the kernel once, started together."""
+def _run(kernel: str, n: int) -> tuple[float, float]:
+    """Wall seconds for ``n`` processes to each do the kernel once, started together, and the
+    mean CPU seconds each took for it."""
     from worlds_flow.eval.workers import spawn_env, thread_env
 
     ctx = get_context("spawn")
@@ -64,19 +65,25 @@ def _run(kernel: str, n: int) -> float:
             p.join(timeout=30.0)
             if p.is_alive():
                 p.kill()
-    return max(b for _, b in spans) - min(a for a, _ in spans)
+    wall = max(b for _, b, _ in spans) - min(a for a, _, _ in spans)
+    return wall, sum(c for _, _, c in spans) / n
 
 
 def ceiling(workers: int = 2, repeats: int = 3) -> dict[str, dict[str, float]]:
-    """Per kernel: median seconds for 1 process and ``workers`` processes, and the throughput
-    ratio ``workers * t1 / tN`` (``workers`` on a machine with that many free cores)."""
+    """Per kernel: median seconds for 1 process and ``workers`` processes, the throughput ratio
+    ``workers * t1 / tN`` (``workers`` on a machine with that many free cores), and how much more
+    CPU the same work took when the processes ran together."""
     res: dict[str, dict[str, float]] = {}
     for kernel in _KERNELS:
         one, many = [], []
         for _ in range(repeats):
             one.append(_run(kernel, 1))
             many.append(_run(kernel, workers))
-        t1, tn = statistics.median(one), statistics.median(many)
+        t1, tn = statistics.median(w for w, _ in one), statistics.median(w for w, _ in many)
+        c1, cn = statistics.median(c for _, c in one), statistics.median(c for _, c in many)
         res[kernel] = {"t1_s": round(t1, 3), f"t{workers}_s": round(tn, 3),
-                       "ratio": round(workers * t1 / tn, 3) if tn > 0 else 0.0}
+                       "ratio": round(workers * t1 / tn, 3) if tn > 0 else 0.0,
+                       # CPU per unit of work together vs alone: shared caches, memory
+                       # bandwidth, sibling hyper-threads (other processes' load aside).
+                       "cpu_inflation": round(cn / c1, 3) if c1 > 0 else 0.0}
     return res

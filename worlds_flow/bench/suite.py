@@ -68,7 +68,7 @@ def scaling(
     setups = _setups(workers, executors)
     base_key = f"{executors[0]}-{workers[0]}"
     runs: dict[str, list[dict[str, Any]]] = {}
-    cpu_s: dict[str, list[float]] = {}
+    task: dict[str, dict[str, list[float]]] = {}  # per set-up: per-task field -> values
     bounds: dict[str, list[float]] = {}
     decisions: dict[str, dict[tuple[str, str], Any]] = {}
     threads: dict[str, Any] = {}
@@ -89,7 +89,8 @@ def scaling(
             errors += s["errors"]
             runs.setdefault(key, []).append(s)
             rows = read_results(Path(s["results"]))
-            cpu_s.setdefault(key, []).extend(r["task_cpu_s"] for r in rows if "task_cpu_s" in r)
+            for f in ("task_cpu_s", "task_blocked_s", "task_runq_s"):
+                task.setdefault(key, {}).setdefault(f, []).extend(r[f] for r in rows if f in r)
             decisions.setdefault(key, {}).update(
                 {(r["episode_id"], r["arm"]): decision_fields(r) for r in rows})
             threads[key] = s.get("worker_threads")
@@ -105,7 +106,8 @@ def scaling(
                 bounds.setdefault(f"{kind}-{n}", []).append(b)
     ceil = machine_ceiling(max(workers), repeats=max(1, min(repeats, 3))) if (
         ceiling and max(workers) > 1) else {}
-    yield from _report(setups, runs, cpu_s, bounds, base_key, workers, executors, ceil)
+    yield from _report(setups, runs, task, bounds, base_key, workers, executors, ceil)
+    yield _load_verdict(task)
     yield f"worker native threads (per library, each worker): {threads.get(base_key)}"
     ref = decisions.get(base_key, {})
     differ = sorted(
@@ -118,6 +120,21 @@ def scaling(
     yield f"load average at the end {_load()}"
 
 
+def _load_verdict(task: dict[str, dict[str, list[float]]]) -> str:
+    """How much of the workers' task time went waiting for a CPU other processes held."""
+    wait = sum(sum(c.get("task_runq_s", [])) for c in task.values())
+    total = wait + sum(sum(c.get("task_cpu_s", [])) + sum(c.get("task_blocked_s", []))
+                       for c in task.values())
+    if total <= 0:
+        return "machine load: not measured (no /proc schedstat)"
+    share = wait / total
+    verdict = ("quiet enough to compare wall-clock rates" if share < 0.05 else
+               "busy: other processes held the CPUs, so the wall-clock ratios above measure "
+               "the machine's load as much as the benchmark (the CPU columns do not)")
+    return (f"machine load: workers waited {100 * share:.0f} % of their task time for a CPU; "
+            f"{verdict}")
+
+
 def _dispatch_order(folder: Path, read_results: Any) -> list[float]:
     """Task wall times of a one-worker run in the order its tasks ran."""
     rows = [r for r in read_results(folder / "results.jsonl") if r.get("task_wall_s") is not None]
@@ -128,7 +145,7 @@ def _dispatch_order(folder: Path, read_results: Any) -> list[float]:
 def _report(
     setups: Sequence[tuple[str, int]],
     runs: dict[str, list[dict[str, Any]]],
-    cpu_s: dict[str, list[float]],
+    task: dict[str, dict[str, list[float]]],
     bounds: dict[str, list[float]],
     base_key: str,
     workers: Sequence[int],
@@ -144,21 +161,40 @@ def _report(
     def gaps(key: str) -> float | None:
         return _med([sum(w["gaps_s"] for w in s["per_worker"]) for s in runs.get(key, [])])
 
+    def others(key: str) -> float | None:
+        """CPU of the benchmark's other processes (a local Ray's daemons) per episode."""
+        return _med([sum(v for n, v in s["process_cpu_s"].items()
+                         if n not in ("driver", "workers")) / s["ran"]
+                     for s in runs.get(key, []) if s.get("ran") and s.get("process_cpu_s")])
+
     steady = {f"{k}-{n}": med(f"{k}-{n}", "steady_tasks_per_min") for k, n in setups}
     overall = {f"{k}-{n}": med(f"{k}-{n}", "tasks_per_min") for k, n in setups}
     yield ""
     yield ("| set-up | worker start-up s | episodes/min overall | episodes/min steady | x vs "
-           f"{base_key} (steady) | worker CPU s/episode | driver CPU s/episode | worker gaps s "
-           "| tail s |")
-    yield "|---|---|---|---|---|---|---|---|---|"
+           f"{base_key} (steady) | tail s |")
+    yield "|---|---|---|---|---|---|"
     for kind, n in setups:
         k = f"{kind}-{n}"
         ratio = (f"x{steady[k] / steady[base_key]:.2f}" if steady[k] and steady[base_key]
                  else "-")
-        drv = _f(per_task(k, "driver_cpu_s"), ".3f")
         yield (f"| {k} | {_f(med(k, 'setup_s'), '.1f')} | {_f(overall[k])} | {_f(steady[k])} "
-               f"| {ratio} | {_f(_med(cpu_s.get(k, [])))} | {drv} | {_f(gaps(k))} "
-               f"| {_f(med(k, 'tail_s'), '.1f')} |")
+               f"| {ratio} | {_f(med(k, 'tail_s'), '.1f')} |")
+    yield ""
+    yield ("Where an episode's time went (medians, seconds per episode): a worker's CPU, its "
+           "blocked time (I/O, fsync, locks) and its wait for a CPU (other processes' load), "
+           "the driver's CPU, the benchmark's other processes' CPU (a local Ray's daemons); "
+           "and the workers' idle gaps waiting for work (seconds per run).")
+    yield ("| set-up | worker CPU | worker blocked | waiting for a CPU | driver CPU | other "
+           "processes CPU | worker gaps s |")
+    yield "|---|---|---|---|---|---|---|"
+    for kind, n in setups:
+        k = f"{kind}-{n}"
+        col = task.get(k, {})
+        yield (f"| {k} | {_f(_med(col.get('task_cpu_s', [])))} "
+               f"| {_f(_med(col.get('task_blocked_s', [])))} "
+               f"| {_f(_med(col.get('task_runq_s', [])))} "
+               f"| {_f(per_task(k, 'driver_cpu_s'), '.3f')} | {_f(others(k), '.3f')} "
+               f"| {_f(gaps(k))} |")
     yield ""
     lo, hi = min(workers), max(workers)
     for kernel, c in ceil.items():

@@ -36,7 +36,7 @@ from worlds_flow.eval.episodes import Episode, load_episode_set
 from worlds_flow.eval.executor import DEFAULT_BUDGET, SHORT_BUDGET
 from worlds_flow.eval.outcome import score_outcome
 from worlds_flow.eval.report import read_results
-from worlds_flow.eval.throughput import timeline
+from worlds_flow.eval.throughput import footprint, thread_sched, timeline, tree_cpu
 from worlds_flow.eval.workers import make_executor, setup_keys
 from worlds_flow.fileio import atomic_write_text, dumps_json
 
@@ -127,7 +127,7 @@ def run_task(task: dict[str, Any]) -> dict[str, Any]:
 
     builds = service_builds()
     row["t_start"] = round(time.time(), 4)  # epoch: a timeline across workers on one host
-    t0, c0 = time.perf_counter(), time.process_time()
+    t0, c0, s0 = time.perf_counter(), time.process_time(), thread_sched()
     try:
         out = run_arm(ep, arm, run_id, task.get("mission"))
         target = ep.target_position()
@@ -161,6 +161,11 @@ def run_task(task: dict[str, Any]) -> dict[str, Any]:
     row["task_wall_s"] = round(time.perf_counter() - t0, 3)
     # CPU seconds of this worker process on the task: the per-episode work whatever the load.
     row["task_cpu_s"] = round(time.process_time() - c0, 3)
+    s1 = thread_sched()
+    if s0 is not None and s1 is not None:  # the task's thread: waiting for a CPU vs blocked
+        row["task_runq_s"] = round(s1[1] - s0[1], 3)
+        row["task_blocked_s"] = round(
+            max(0.0, row["task_wall_s"] - (s1[0] - s0[0]) - (s1[1] - s0[1])), 3)
     row["service_builds"] = service_builds() - builds  # 0 once the worker is warm
     row["t_end"] = round(time.time(), 4)
     return row
@@ -237,7 +242,7 @@ def plan_tasks(
 
 # Fields of a results row that say where and how fast a task ran, not what it decided.
 RUN_FIELDS = ("pid", "task_wall_s", "task_cpu_s", "wall_s", "service_builds", "ray_node",
-              "t_start", "t_end")
+              "t_start", "t_end", "task_runq_s", "task_blocked_s")
 
 
 def decision_fields(row: dict[str, Any]) -> dict[str, Any]:
@@ -295,12 +300,13 @@ def run_suite(
     t0 = time.perf_counter()
     errors = 0
     setup_s = ready_at = driver_cpu = 0.0
+    procs: dict[str, float] = {}
     done: list[dict[str, Any]] = []
     worker_info: list[dict[str, Any]] = []
     if tasks:
         with make_executor(kind, setup_keys(tasks), n_workers, cfg.ray_address) as ex:
             setup_s, ready_at, worker_info = ex.setup_s, ex.ready_at, ex.info
-            c0 = time.process_time()
+            c0, snap0 = time.process_time(), tree_cpu(os.getpid())
             for row in ex.run(tasks):
                 _append(results, row)
                 done.append(row)
@@ -309,7 +315,10 @@ def run_suite(
                     bar.update(row)
                 if on_row is not None:
                     on_row(row)
-            # The driver's own CPU while the workers ran (an in-process worker's tasks aside).
+            # The driver's own CPU while the workers ran (an in-process worker's tasks aside),
+            # and every process's of the benchmark (before the executor's teardown).
+            procs = footprint(snap0, tree_cpu(os.getpid()), os.getpid(),
+                              {r["pid"] for r in done if r.get("pid") != os.getpid()})
             driver_cpu = time.process_time() - c0 - sum(
                 float(r.get("task_cpu_s") or 0.0) for r in done if r.get("pid") == os.getpid())
     wall = time.perf_counter() - t0
@@ -337,6 +346,9 @@ def run_suite(
         "per_worker": tl["per_worker"],
         "ready_at": ready_at,
         "driver_cpu_s": round(max(0.0, driver_cpu), 3),
+        # CPU seconds of each process of the benchmark while the tasks ran (Linux): "driver"
+        # (an in-process worker included), "workers", and the rest by name (Ray's daemons).
+        "process_cpu_s": procs,
         "worker_threads": [w.get("threads") for w in worker_info],
     }
 

@@ -82,3 +82,64 @@ def fifo_bound(durations: Sequence[float], workers: int) -> float | None:
         heapq.heappush(free, heapq.heappop(free) + max(0.0, float(d)))
     makespan = max(free)
     return round(sum(durations) / makespan, 3) if makespan > 0 else None
+
+
+def tree_cpu(root_pid: int) -> dict[int, tuple[str, float]]:
+    """CPU seconds (user + system) so far of ``root_pid`` and every live descendant, by pid, with
+    each process's name: the benchmark's whole footprint (driver, workers, a local Ray's raylet
+    and GCS). Linux /proc only; empty elsewhere."""
+    import os
+
+    tick = os.sysconf("SC_CLK_TCK") if hasattr(os, "sysconf") else 100
+    procs: dict[int, tuple[int, str, float]] = {}
+    try:
+        entries = os.listdir("/proc")
+    except OSError:
+        return {}
+    for e in entries:
+        if not e.isdigit():
+            continue
+        try:
+            with open(f"/proc/{e}/stat", encoding="utf-8", errors="replace") as f:
+                stat = f.read()
+        except OSError:
+            continue
+        name = stat[stat.find("(") + 1: stat.rfind(")")]
+        rest = stat[stat.rfind(")") + 2:].split()
+        procs[int(e)] = (int(rest[1]), name, (int(rest[11]) + int(rest[12])) / tick)
+    keep = {root_pid}
+    grew = True
+    while grew:
+        grew = False
+        for pid, (ppid, _, _) in procs.items():
+            if ppid in keep and pid not in keep:
+                keep.add(pid)
+                grew = True
+    return {p: (procs[p][1], procs[p][2]) for p in keep if p in procs}
+
+
+def footprint(before: dict[int, tuple[str, float]], after: dict[int, tuple[str, float]],
+              driver: int, workers: set[int]) -> dict[str, float]:
+    """CPU seconds between two `tree_cpu` snapshots: the driver, the workers (pids that ran
+    tasks) and every other process of the tree by name (a local Ray's raylet, gcs_server, its
+    idle workers...). Processes that started in between count from zero; ones that ended are
+    lost, so take the second snapshot before the executor shuts down."""
+    out: dict[str, float] = {"driver": 0.0, "workers": 0.0}
+    for pid, (name, cpu) in after.items():
+        prev = before.get(pid)
+        d = max(0.0, cpu - (prev[1] if prev and prev[0] == name else 0.0))
+        key = "driver" if pid == driver else "workers" if pid in workers else name
+        out[key] = round(out.get(key, 0.0) + d, 3)
+    return out
+
+
+def thread_sched() -> tuple[float, float] | None:
+    """(seconds on a CPU, seconds runnable but waiting for one) of the calling thread so far,
+    from /proc/thread-self/schedstat (Linux). Over a task: wall - on CPU - waiting = blocked
+    (I/O, fsync, locks, sleeps), and the waiting part is other processes' load on the machine."""
+    try:
+        with open("/proc/thread-self/schedstat", encoding="ascii") as f:
+            on, wait, _ = f.read().split()
+    except (OSError, ValueError):
+        return None
+    return int(on) / 1e9, int(wait) / 1e9
