@@ -272,3 +272,45 @@ def test_no_relation_is_asked_to_the_targets_own_name(plazas) -> None:
                tuple(g.candidates), plazas, reasoner_id="r0")
     geo = [parse_geo(r.question) for r in reqs if r.kind == "geometric"]
     assert geo and all("osm:way/10" not in x[1] for x in geo if x), geo
+
+
+# --- the more exact name form wins ---------------------------------------------------------------
+@pytest.fixture(scope="module")
+def named() -> StructuredWorldState:
+    """A point named "The Old Archive" (with its article) and a building whose English name is
+    "Old Archive"; a hotel building mapped as "Linden Palace" and a hotel point "Hotel Linden
+    Palace Inn" elsewhere."""
+    objs = [
+        _o("osm:node/1", "amenity", box(0, 0, 1, 1), "public_building", name="The Old Archive"),
+        _o("osm:way/2", "building", box(300, 0, 340, 40), **{"name": "Vanha Arkisto",
+                                                             "name:en": "Old Archive"}),
+        _o("osm:way/3", "building", box(0, 300, 40, 340), name="Linden Palace"),
+        _o("osm:node/4", "poi", box(500, 500, 501, 501), "hotel", name="Hotel Linden Palace Inn"),
+    ]
+    prior = PriorLayer.from_objects(objs, LocalFrame(48.1, 11.5), source="memory:named",
+                                    content_hash="named00001")
+    return StructuredWorldState(prior)
+
+
+@pytest.mark.parametrize(("phrase", "want"), [
+    ("The Old Archive", "osm:node/1"),  # as written, article included
+    ("the old archive", "osm:node/1"),
+    ("Old Archive", "osm:way/2"),
+    ("Linden Palace hotel", "osm:way/3"),  # the building's name without the class noun
+])
+def test_the_more_exact_name_form_wins(named, phrase: str, want: str) -> None:
+    a = Anchor(phrase=phrase, relation="near", named=True)
+    for seed in range(3):
+        g = _ground(Interpretation(target="building", target_class="building", anchors=(a,)),
+                    named, seed)
+        assert g.anchors[0].object_ids[:1] == (want,), (seed, g.anchors)
+
+
+def test_a_use_subtype_gets_no_visual_question(plazas) -> None:
+    """"an apartment building": building=apartments is a map fact; from above it looks like any
+    building, so asking the Examiner "is it an apartments?" only adds noise to the Judge."""
+    it, _ = interpret("An apartment building on Mill Street.")
+    assert it.target_subtype == "apartments"
+    cands = (Candidate(object_id="osm:way/10", score=0.9, justification="along Mill Street"),)
+    reqs = ask(it, (), cands, plazas, reasoner_id="r0")
+    assert not [r for r in reqs if r.kind == "visual" and "apartments" in r.question], reqs

@@ -17,7 +17,8 @@ ASK_BAND = 0.35  # ask about candidates within this score of the leader
 # Subtypes that say what a building is used for, which nothing seen from above shows: the map's
 # tags settle them (grounding's subtype fact), no visual question does.
 USE_SUBTYPES = frozenset({"public", "residential", "commercial", "retail", "office",
-                          "industrial"})
+                          "industrial", "apartments", "hotel", "hospital", "civic",
+                          "government", "university", "college", "dormitory"})
 
 _REL_WORDS = {
     "next_to": "next to", "adjacent": "adjacent to", "inside": "inside", "on_top_of": "on",

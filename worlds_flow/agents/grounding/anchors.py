@@ -136,9 +136,8 @@ OPENERS = frozenset({
 
 
 def own_name(sws: StructuredWorldState, interp: Interpretation, parse: Parse,
-              instruction: str,
-             anchor_objects: dict[str, list[WorldObject]], rng: random.Random,
-              turns: list[int]) -> tuple[ParsedAnchor | None, list[WorldObject]]:
+             instruction: str, anchor_objects: dict[str, list[WorldObject]],
+             rng: random.Random, turns: list[int]) -> tuple[ParsedAnchor | None, list[WorldObject]]:
     """The target's own name and the objects it resolves to: the reading's ``target_name``
     (matched like any named anchor), else a name the description opens with."""
     if interp.target_name:

@@ -4,6 +4,7 @@ names the street it stands on, so an address only answers a phrase nothing is na
 
 from __future__ import annotations
 
+from worlds_flow.agents.reading.mentions import object_word
 from worlds_flow.sws.model import WorldObject
 from worlds_flow.sws.names import field_weight, normalize_name, trigrams
 from worlds_flow.sws.state import StructuredWorldState
@@ -42,6 +43,19 @@ def phrase_forms(phrase: str) -> set[str]:
     return {f for f in forms if f}
 
 
+def bare_forms(forms: set[str]) -> set[str]:
+    """The forms without a class noun at either end ("Mercure München Altstadt hotel" names the
+    building "Mercure München Altstadt"; "Hotel Alpha" may be mapped as "Alpha")."""
+    out: set[str] = set()
+    for f in forms:
+        words = f.split()
+        if len(words) >= 3 and object_word(words[-1]) is not None:
+            out.add(" ".join(words[:-1]))
+        if len(words) >= 3 and object_word(words[0]) is not None:
+            out.add(" ".join(words[1:]))
+    return out - forms
+
+
 def own_names(o: WorldObject) -> list[tuple[str, float]]:
     """The object's own names (normalised) with their field weight; no addr:* fields."""
     return [(normalize_name(v), field_weight(k)) for k, v in o.names.items()
@@ -77,9 +91,21 @@ def name_match(sws: StructuredWorldState, phrase: str,
     turns[0] += 1
     forms = phrase_forms(phrase)
     hits = [(o, s.score or 0.0) for o, s in find_objects(sws, name=phrase, limit=40)]
-    exact = [(o, 1.0) for o, _s in hits if any(n in forms for n, _w in own_names(o))]
-    if exact:
-        return exact
+    # The more exact form wins: the phrase as written ("The National Archives of Finland"),
+    # then without its article, then without a class noun at either end.
+    full = normalize_name(phrase)
+    bare = bare_forms(forms)
+    if bare:
+        seen = {o.id for o, _s in hits}
+        for b in sorted(bare):
+            for o, sc in find_objects(sws, name=b, limit=20):
+                if o.id not in seen:
+                    seen.add(o.id)
+                    hits.append((o, sc.score or 0.0))
+    for tier in ({full}, forms - {full}, bare):
+        exact = [(o, 1.0) for o, _s in hits if any(n in tier for n, _w in own_names(o))]
+        if exact:
+            return exact
     scored = [(o, own_name_score(forms, o)) for o, _s in hits]
     good = [(o, s) for o, s in scored if s >= NAME_MIN_SCORE]
     if good:
