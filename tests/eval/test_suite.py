@@ -168,6 +168,10 @@ def test_executors_decide_alike_and_warm_each_worker_once(tmp_path: Path) -> Non
             assert th["cv2"] == 1 and len(th) >= 2 and set(th.values()) == {1}, th
         assert {w["tasks"] for w in s["per_worker"]} <= {1, 2, 3, 4}
         assert sum(w["tasks"] for w in s["per_worker"]) == 4
+        assert all(r["t_end"] >= r["t_start"] >= s["ready_at"] for r in got)
+        assert all(r["task_blocked_s"] >= 0 and r["task_runq_s"] >= 0 for r in got)
+        assert s["process_cpu_s"]["workers"] > 0
+        assert "ray::IDLE" not in s["process_cpu_s"]  # no idle task workers beside the actors
         rows[f"{kind}-{n}"] = {(r["episode_id"], r["arm"]): decision_fields(r) for r in got}
     assert not ray.is_initialized()
     assert rows["ray-2"] == rows["local-2"]

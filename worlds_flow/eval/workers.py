@@ -275,7 +275,10 @@ class RayActors:
             if self.address:
                 ray.init(address=self.address, **kw)
             else:
-                ray.init(num_cpus=self.workers, include_dashboard=False, **kw)
+                # No pre-started idle task workers: the actors get processes of their own, and
+                # the idle ones would only import Ray on the cores the actors warm up on.
+                ray.init(num_cpus=self.workers, include_dashboard=False, _system_config={
+                    "enable_worker_prestart": False, "prestart_worker_first_driver": False}, **kw)
             self._started = True
         try:
             actor = ray.remote(num_cpus=1, max_restarts=1, max_task_retries=1)(_Actor)
