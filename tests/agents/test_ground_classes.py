@@ -11,7 +11,7 @@ from types import MappingProxyType
 import pytest
 from shapely.geometry import LineString, box
 
-from worlds_flow.agents.geometry import check_relation, parse_geo
+from worlds_flow.agents.geometry import check_relation, parse_geo, superlative_rank
 from worlds_flow.agents.heuristic_ask import ask
 from worlds_flow.agents.heuristic_ground import ground
 from worlds_flow.agents.heuristic_interpret import interpret, parse_from_interpretation
@@ -314,3 +314,23 @@ def test_a_use_subtype_gets_no_visual_question(plazas) -> None:
     cands = (Candidate(object_id="osm:way/10", score=0.9, justification="along Mill Street"),)
     reqs = ask(it, (), cands, plazas, reasoner_id="r0")
     assert not [r for r in reqs if r.kind == "visual" and "apartments" in r.question], reqs
+
+
+def test_a_point_tagged_building_is_no_building_to_find() -> None:
+    """An entrance node tagged building=entrance beside a house is neither a candidate house
+    nor "the smallest building" (a point has no mapped size)."""
+    objs = [
+        _o("osm:way/1", "building", box(0, 0, 20, 20), name="Linden Palace"),
+        _o("osm:way/2", "building", box(25, 0, 40, 12)),
+        _o("osm:way/3", "building", box(45, 0, 70, 25)),
+        _o("osm:node/4", "building", box(41, 5, 41.1, 5.1).centroid, "entrance"),
+    ]
+    sws = StructuredWorldState(PriorLayer.from_objects(
+        objs, LocalFrame(48.1, 11.5), source="memory:entrance", content_hash="entrance01"))
+    out = superlative_rank([sws.get(o.id) for o in objs], "smallest")
+    assert [o.id for o in out] == ["osm:way/2", "osm:way/1", "osm:way/3"]
+    it, parse = interpret("The smallest building near Linden Palace.")
+    for seed in range(3):
+        g = ground(it, parse, sws, seed=seed)
+        ids = [c.object_id for c in g.candidates]
+        assert "osm:node/4" not in ids and ids[0] == "osm:way/2", (seed, g.candidates)

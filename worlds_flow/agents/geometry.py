@@ -157,7 +157,8 @@ def superlative_rank(objs: Sequence[WorldObject], kind: str,
     vals: list[tuple[float, WorldObject]] = []
     for o in objs:
         if measure == "area":
-            v: float | None = o.area
+            # a point has no mapped size (an entrance node tagged building=entrance)
+            v: float | None = o.area if o.area > 0 else None
         elif measure == "levels":
             v = _levels(o)
         elif measure in ("length", "width"):

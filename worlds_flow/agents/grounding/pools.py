@@ -96,13 +96,20 @@ def target_pool(sws: StructuredWorldState, interp: Interpretation,
     return list(pool.values())
 
 
+# Classes whose objects are footprints: one mapped as a lone point is a part or a marker of one
+# (an entrance node tagged building=entrance), not a whole object to find. (Schools, car parks
+# and shops are often mapped as points only: they stay.)
+AREA_CLASSES = ("building",)
+
+
 def nearest(sws: StructuredWorldState, cls: str, anchor: WorldObject, radius: float,
-             k: int) -> list[WorldObject]:
+            k: int) -> list[WorldObject]:
     """The ``k`` objects of ``cls`` whose footprints come closest to the anchor's footprint.
     Find orders by distance to the anchor's centroid, which for a long street keeps the houses
     around its middle and drops those along the rest: ask for more and re-rank by footprint gap."""
     hits = [o for o, _s in find_objects(sws, cls=cls, near=anchor.id, within_m=radius,
-                                        limit=max(k, 200))]
+                                        limit=max(k, 200))
+            if not (cls in AREA_CLASSES and o.footprint.geom_type == "Point")]
     hits.sort(key=lambda o: (float(o.footprint.distance(anchor.footprint)), o.id))
     return hits[:k]
 
