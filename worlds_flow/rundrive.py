@@ -91,7 +91,7 @@ def drive(graph: Any, inp: Any, config: dict[str, Any], ctx: FlowContext) -> Non
         names = [k for k in chunk if not k.startswith("__")] if isinstance(chunk, dict) else []
         for name in set(names):
             ctx.stage_s[name] = ctx.stage_s.get(name, 0.0) + (now - t) / len(set(names))
-        ctx.run.save_usage(_session(ctx), ctx.agents.usage.as_dict())
+        ctx.run.save_usage(_session(ctx), ctx.agents.usage.snapshot())
         t = now
 
 
@@ -101,22 +101,11 @@ def _session(ctx: FlowContext) -> str:
 
 def _run_usage(ctx: FlowContext) -> dict[str, Any]:
     """Model usage of the whole run: this process's plus that of every earlier process that
-    worked on it (a killed one's up to its last finished step; the step it was in re-ran here)."""
-    from worlds_flow.agents.base import RoleUsage, Usage
+    worked on it (a killed one's up to its last finished task; a task it was in re-ran here)."""
+    from worlds_flow.agents.base import Usage
 
-    ctx.run.save_usage(_session(ctx), ctx.agents.usage.as_dict())
-    total = Usage()
-    fields = set(RoleUsage.__dataclass_fields__)
-
-    def into(table: dict[str, RoleUsage], rows: Any) -> None:
-        for name, u in rows.items() if isinstance(rows, dict) else ():
-            if isinstance(u, dict):
-                table.setdefault(name, RoleUsage()).add({k: v for k, v in u.items() if k in fields})
-
-    for doc in ctx.run.usage_sessions():
-        into(total.roles, {k: v for k, v in doc.items() if k not in ("total", "stages")})
-        into(total.stages, doc.get("stages"))
-    return total.as_dict()
+    ctx.run.save_usage(_session(ctx), ctx.agents.usage.snapshot())
+    return Usage.merge_snapshots(ctx.run.usage_sessions()).as_dict()
 
 
 def finish(

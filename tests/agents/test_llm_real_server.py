@@ -87,9 +87,10 @@ def test_mission_finishes_with_a_decision_or_a_recorded_fallback(resumed) -> Non
     judge_calls = [e for e in _calls(trace) if e["role"] == "judge"]
     fallbacks = [e for e in trace if e["node"] == "fallback"]
     assert judge_calls  # the Judge was the model's to play
-    # fallbacks are counted by the process that made them (the resumed one here)
-    assert r["usage"]["total"]["fallbacks"] == len([e for e in resumed["trace_after"]
-                                                    if e["node"] == "fallback"])
+    # every fallback the resumed process made counts, and those of the tasks the killed one
+    # finished; those of the task the kill cut off are replaced by its re-run's
+    assert len([e for e in resumed["trace_after"] if e["node"] == "fallback"]) <= r["usage"][
+        "total"]["fallbacks"] <= len(fallbacks)
     assert "finalize" in [e["node"] for e in trace]
     if any(e["role"] == "judge" for e in fallbacks):
         assert r["usage"]["judge"]["fallbacks"] >= 1  # never silently heuristic

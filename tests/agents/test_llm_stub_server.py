@@ -237,7 +237,10 @@ def test_journal_answers_a_resumed_run_and_only_new_calls_are_sent(stub, sws, tm
     out, usage = _loop(stub, cfg, sws, tools=[], session=s2)
     assert out.candidates[0].object_id == "osm:way/3" and stub.requests == []
     assert usage.roles["reasoner"].replayed == 1
-    assert u2.roles["reasoner"].input_tokens == 80  # the journal's call counted once
+    # the journal's call counted once, when replayed (attaching counts nothing: the killed
+    # process's counts for the task it did not finish are replaced by the re-run's)
+    assert (usage.roles["reasoner"].requests, usage.roles["reasoner"].input_tokens) == (1, 80)
+    assert u2.roles == {}
 
 
 def test_fallback_to_heuristic_is_recorded(stub, sws) -> None:
@@ -317,3 +320,43 @@ def test_model_serve_bad_input_is_a_clear_error(capsys) -> None:
         if __import__("importlib").util.find_spec("xllamacpp") is not None:
             assert main(["model", "serve", "--port", str(port)]) == 2
             assert f"port {port}" in capsys.readouterr().err
+
+
+def test_a_resumed_run_counts_each_request_and_fallback_once(stub, tmp_path) -> None:
+    """A run killed after model fallbacks and resumed reports the usage of the same run made in
+    one go: the fallbacks of the tasks finished before the crash are counted, and each request
+    sent once (the resumed process used to add the whole journal on top of the killed one's
+    counts: 7-9 requests instead of 5)."""
+    import os
+    import signal
+    import subprocess
+    import sys
+
+    from worlds_flow.agents.llm_transport import JOURNAL, KILL_AT_CALL_ENV
+    from worlds_flow.paths import REPO_ROOT
+    from worlds_flow.runfolder import RunFolder
+    from worlds_flow.runner import resume, run_mission
+
+    mission = REPO_ROOT / "configs" / "missions" / "helsinki_yellow_suv_local_llm.yaml"
+    sets = [f"agents.base_url={stub.base_url}", "agents.max_invalid_replies=0",
+            "agents.max_retries=0", "flow.max_extensions=0"]
+    stub.script(*[chat("no json here")] * 400)  # every role fails over to the heuristic one
+    whole = run_mission(mission, "whole", overrides=sets)
+    roles = [e["role"] for e in RunFolder("whole").read_trace() if e["node"] == "model_call"]
+    kill_at = roles.index("reasoner_update") + 1  # after the Reasoners' and Examiner's steps
+    cmd = [sys.executable, "-m", "worlds_flow", "run", str(mission), "--run-id", "cut", "-q"]
+    for s in sets:
+        cmd += ["--set", s]
+    killed = subprocess.run(cmd, env={**os.environ, KILL_AT_CALL_ENV: str(kill_at)},
+                            capture_output=True, text=True, timeout=300)
+    assert killed.returncode == -signal.SIGKILL, killed.stderr[-2000:]
+    assert [e for e in RunFolder("cut").read_trace() if e["node"] == "fallback"]  # before the kill
+    cut = resume("cut")
+    assert cut.resumed and (cut.status, cut.target_id) == (whole.status, whole.target_id)
+    keys = ("requests", "input_tokens", "output_tokens", "fallbacks", "invalid_replies")
+    for role in ("reasoner", "reasoner_update", "examiner", "judge", "total"):
+        assert {k: cut.usage[role][k] for k in keys} == {
+            k: whole.usage[role][k] for k in keys}, role
+    journal = (RunFolder("cut").root / JOURNAL).read_text().splitlines()
+    assert cut.usage["total"]["requests"] == len(journal) == len(roles)
+    assert cut.usage["total"]["fallbacks"] >= 1

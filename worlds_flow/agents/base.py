@@ -237,20 +237,81 @@ def timed_role(role: str) -> Callable[[F], F]:
     return wrap
 
 
+def _task_key() -> str:
+    """The LangGraph task the caller runs in ("" outside one). Task ids are derived from the
+    checkpoint, so a task that a crash interrupted re-runs under the same id on resume."""
+    try:
+        from langgraph.config import get_config
+
+        return str(get_config().get("metadata", {}).get("langgraph_checkpoint_ns") or "")
+    except (ImportError, RuntimeError):
+        return ""
+
+
+def _rows(doc: Any) -> dict[str, dict[str, Any]]:
+    return {k: v for k, v in doc.items() if isinstance(v, dict)} if isinstance(doc, dict) else {}
+
+
 @dataclass
 class Usage:
     """Requests, tokens and latency per role and per stage; thread-safe (Reasoners run in
-    parallel). Stages are the llm backend's steps (interpret, ground, ask, update, examine, ...)."""
+    parallel). Stages are the llm backend's steps (interpret, ground, ask, update, examine, ...).
+
+    Counts are also kept per LangGraph task (`snapshot`), so the usage of a run that several
+    processes drove adds up without double counting (`merge_snapshots`): a task a crash cut off
+    is re-run by the resumed process, whose counts for it replace the killed attempt's."""
 
     roles: dict[str, RoleUsage] = field(default_factory=dict)
     stages: dict[str, RoleUsage] = field(default_factory=dict)
+    started: float = field(default_factory=time.time)  # orders the snapshots of one run
+    _tasks: dict[str, Usage] = field(default_factory=dict, repr=False, compare=False)
     _lock: threading.Lock = field(default_factory=threading.Lock, repr=False, compare=False)
 
     def add(self, role: str, *, stage: str | None = None, **counts: float) -> None:
+        task = _task_key()
         with self._lock:
-            self.roles.setdefault(role, RoleUsage()).add(counts)
-            if stage is not None:
-                self.stages.setdefault(stage, RoleUsage()).add(counts)
+            for u in (self, self._tasks.setdefault(task, Usage())):
+                u.roles.setdefault(role, RoleUsage()).add(counts)
+                if stage is not None:
+                    u.stages.setdefault(stage, RoleUsage()).add(counts)
+
+    def snapshot(self) -> dict[str, Any]:
+        """This process's counts per task (JSON-able), saved in the run folder at every step."""
+        with self._lock:
+            return {"started": self.started,
+                    "tasks": {k: {"roles": {r: dict(vars(u)) for r, u in t.roles.items()},
+                                  "stages": {r: dict(vars(u)) for r, u in t.stages.items()}}
+                              for k, t in self._tasks.items()}}
+
+    @classmethod
+    def merge_snapshots(cls, docs: Sequence[dict[str, Any]]) -> Usage:
+        """The usage of a whole run from the snapshots of every process that drove it: per task
+        the latest process's counts (a re-run task replaces its killed attempt; a task finished
+        before a crash keeps the killed process's counts), outside tasks the sum. Snapshots in
+        the older whole-process format (role -> counts) are summed."""
+        total = cls()
+        names = set(RoleUsage.__dataclass_fields__)
+
+        def into(rows: Any, table: dict[str, RoleUsage]) -> None:
+            for name, u in _rows(rows).items():
+                table.setdefault(name, RoleUsage()).add({k: v for k, v in u.items() if k in names})
+
+        latest: dict[str, dict[str, Any]] = {}
+        for doc in sorted(docs, key=lambda d: float(d.get("started") or 0.0)):
+            if "tasks" not in doc:  # whole-process snapshot
+                into({k: v for k, v in doc.items() if k not in ("total", "stages")}, total.roles)
+                into(doc.get("stages"), total.stages)
+                continue
+            for task, t in _rows(doc.get("tasks")).items():
+                if task:
+                    latest[task] = t
+                else:
+                    into(t.get("roles"), total.roles)
+                    into(t.get("stages"), total.stages)
+        for t in latest.values():
+            into(t.get("roles"), total.roles)
+            into(t.get("stages"), total.stages)
+        return total
 
     @contextmanager
     def timed(self, role: str) -> Iterator[None]:

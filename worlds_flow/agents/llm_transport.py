@@ -113,7 +113,9 @@ class ModelSession:
 
     # --- run binding -------------------------------------------------------------------------
     def attach(self, root: Path, trace: Trace | None) -> None:
-        """Bind to a run folder: load its journal (replies of earlier processes count once)."""
+        """Bind to a run folder: load its journal, whose replies answer the requests of the tasks
+        an earlier process did not finish (those are counted when replayed: the killed attempt's
+        counts are replaced by the re-run's, see `Usage.merge_snapshots`)."""
         self.trace = trace
         self.journal = Path(root) / JOURNAL
         self._replay.clear()
@@ -125,16 +127,15 @@ class ModelSession:
             except json.JSONDecodeError:  # a line cut by kill -9
                 continue
             self._replay[e["key"]].append(e)
-            self._account(e, replayed=False)
 
-    def _account(self, e: dict[str, Any], *, replayed: bool) -> None:
+    def _account(self, e: dict[str, Any]) -> None:
+        """Count one request sent to the server (a journal entry: live, or replayed on resume)."""
         u = e.get("usage") or {}
-        self.usage.add(e["role"], stage=e.get("stage"), requests=0 if replayed else 1,
+        self.usage.add(e["role"], stage=e.get("stage"), requests=1,
                        input_tokens=u.get("prompt_tokens", 0),
                        output_tokens=u.get("completion_tokens", 0),
                        cached_tokens=u.get("cached_tokens", 0),
-                       latency_s=e.get("latency_s", 0.0), retries=max(0, e.get("attempts", 1) - 1),
-                       replayed=1 if replayed else 0)
+                       latency_s=e.get("latency_s", 0.0), retries=max(0, e.get("attempts", 1) - 1))
 
     def _write(self, e: dict[str, Any]) -> None:
         if self.journal is None:
@@ -161,6 +162,7 @@ class ModelSession:
             ai = AIMessage(content=r.get("content", ""), tool_calls=[
                 {"name": c["name"], "args": c.get("args") or {}, "id": c.get("id"),
                  "type": "tool_call"} for c in r.get("tool_calls", [])])
+            self._account(hit)  # sent once, by the process that was killed
             self.usage.add(role, stage=stage, replayed=1)
             self._trace(role=role, stage=stage, agent=agent, mode=mode, replayed=True,
                         attempts=0, usage=hit.get("usage"), latency_s=0.0, key=key[:16])
@@ -192,7 +194,7 @@ class ModelSession:
                                            "id": c.get("id")}
                                           for c in (getattr(ai, "tool_calls", None) or [])]}}
         self._write(entry)
-        self._account(entry, replayed=False)
+        self._account(entry)
         self.usage.add(role, stage=stage,
                        tool_calls=len(getattr(ai, "tool_calls", None) or []))
         self._trace(role=role, stage=stage, agent=agent, mode=mode, replayed=False,
