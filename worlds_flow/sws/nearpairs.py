@@ -11,8 +11,8 @@ of the cost of one GEOS call per bbox candidate pair. GEOS's ``DistanceOp`` is
 and its cost grows with the number of segment pairs, most of them far apart when a long road or a
 large park meets a small building. Here footprints with many vertices are cut into pieces of a
 few segments of their linework (lines and polygon rings), everything else stays whole;
-candidate pairs of pieces come from one STRtree of piece envelopes, grown by the largest
-threshold and then pruned by the exact per-pair envelope gap (a lower bound of the distance),
+candidate pairs of pieces come from one STRtree of piece envelopes, each grown by half the gap
+plus its own reach, then pruned by the exact per-pair envelope gap (a lower bound of the distance),
 and GEOS computes the distance of each surviving piece pair. The minimum over a pair's pieces is
 the facet minimum over the same segment pairs, so the value is GEOS's own; step 1 is done once,
 exactly as GEOS does it, for the cut polygons (an STRtree ``intersects`` query of every
@@ -43,7 +43,7 @@ _MARGIN_M = 1e-6
 """Slack on the envelope-gap pruning, so float rounding of a gap never drops a pair at the
 threshold."""
 
-_QUERY_BATCH = 16_384  # elements per STRtree query batch (bounds the transient pair arrays)
+_QUERY_BATCH = 8_192  # elements per STRtree query batch (bounds the transient pair arrays)
 
 _MIN_CHUNK = 25_000  # pairs per thread below which threads cost more than they save
 
@@ -120,17 +120,16 @@ def _candidates(
     threshold. The STRtree is queried in batches and each batch pruned at once: the raw bbox
     pairs of a city (10^6) would otherwise all be alive together and set the build's peak RSS."""
     b = shapely.bounds(elems)
-    r = gap + reach[owner] + (float(reach.max()) if len(reach) else 0.0) + _MARGIN_M
-    tree = STRtree(elems)
+    # each envelope grown by half the gap plus its own reach: two grown boxes meet exactly when
+    # the envelopes are within gap + reach_a + reach_b on both axes (the pair's threshold)
+    r = gap / 2 + reach[owner] + _MARGIN_M
+    grown = shapely.box(b[:, 0] - r, b[:, 1] - r, b[:, 2] + r, b[:, 3] + r)
+    tree = STRtree(grown)
     out_a, out_b = [], []
     for lo in range(0, len(elems), _QUERY_BATCH):
-        hi = min(lo + _QUERY_BATCH, len(elems))
-        rr = r[lo:hi]
-        bl = b[lo:hi]
-        grown = shapely.box(bl[:, 0] - rr, bl[:, 1] - rr, bl[:, 2] + rr, bl[:, 3] + rr)
-        qa, eb = tree.query(grown)
+        qa, eb = tree.query(grown[lo : lo + _QUERY_BATCH])
         ea = qa + lo
-        keep = ea < eb  # each pair is found from both sides (the reach covers either threshold)
+        keep = ea < eb  # each pair is found from both sides
         ea, eb = ea[keep], eb[keep]
         oa, ob = owner[ea], owner[eb]
         keep = oa != ob
