@@ -334,3 +334,25 @@ def test_a_point_tagged_building_is_no_building_to_find() -> None:
         g = ground(it, parse, sws, seed=seed)
         ids = [c.object_id for c in g.candidates]
         assert "osm:node/4" not in ids and ids[0] == "osm:way/2", (seed, g.candidates)
+
+
+def test_a_subtype_the_map_leaves_open_does_not_hand_the_superlative_to_a_misfit() -> None:
+    """"The smallest of the houses on Elm Street near the bank": the houses are building=yes
+    (the map leaves "house" open). The small shed off the street must not win the superlative
+    over the houses that are on the street and near the bank."""
+    objs = [
+        _o("osm:way/1", "road", LineString([(0, 0), (300, 0)]), "residential", name="Elm Street"),
+        _o("osm:node/2", "amenity", box(100, 30, 101, 31), "bank", name="First Bank"),
+        _o("osm:way/10", "building", box(60, 5, 90, 25)),  # on the street, near the bank: 600 m²
+        _o("osm:way/11", "building", box(110, 5, 130, 25)),  # on the street, near: 400 m²
+        _o("osm:way/12", "building", box(95, 60, 101, 66)),  # 36 m², near the bank, off street
+        _o("osm:way/13", "building", box(150, 5, 185, 25), "house"),  # a tagged house, 700 m²
+    ]
+    sws = StructuredWorldState(PriorLayer.from_objects(
+        objs, LocalFrame(48.1, 11.5), source="memory:open", content_hash="opensub001"))
+    it, parse = interpret("There is a row of houses on Elm Street close to the First Bank. "
+                          "The one we want is the smallest of them.")
+    assert it.target_subtype == "house" and it.superlative is not None
+    for seed in range(3):
+        g = ground(it, parse, sws, seed=seed)
+        assert g.candidates[0].object_id == "osm:way/11", (seed, g.candidates[:3])

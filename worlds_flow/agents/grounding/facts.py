@@ -71,6 +71,9 @@ def levels_wanted(interp: Interpretation) -> float | None:
         return None
 
 
+SUBTYPE_OPEN = 0.5  # the value of a subtype fact the map leaves open (building=yes)
+
+
 def subtype_fact(o: WorldObject, sub: str) -> float:
     """The subtype the words imply (house, office, hotel ...), read from the map's tags: 1 when a
     tag says it, 0.5 when the map leaves it open (building=yes), else 0.1."""
@@ -78,7 +81,7 @@ def subtype_fact(o: WorldObject, sub: str) -> float:
               o.tags.get("shop"), o.tags.get("leisure"), o.tags.get("parking")}
     if sub in tagged:
         return 1.0
-    return 0.5 if o.subtype in (None, "yes") else 0.1
+    return SUBTYPE_OPEN if o.subtype in (None, "yes") else 0.1
 
 
 # The justification of a candidate that satisfies every stated map fact (the superlative set).
@@ -104,9 +107,11 @@ def score_candidate(o: WorldObject, interp: Interpretation, grounded, sws,
             vals.append(1.0 if have == want_levels else (0.15 if abs(have - want_levels) <= 1
                                                          else 0.0))
             why.append(f"{have:g} storeys ({want_levels:g} asked)")
+    open_subtype = False
     if interp.target_subtype:
         v = subtype_fact(o, interp.target_subtype)
         vals.append(v)
+        open_subtype = v == SUBTYPE_OPEN
         if v >= 1.0:
             why.append(f"its map subtype is {interp.target_subtype}")
     size = interp.attributes.get("size")
@@ -117,9 +122,19 @@ def score_candidate(o: WorldObject, interp: Interpretation, grounded, sws,
         why.append(f"{o.area:.0f} m² ({size} asked)")
     if vals:
         s = 0.2 + 0.55 * sum(vals) / len(vals)
-        if all(v >= FACT_OK for v in vals):
-            s += ALL_FACTS_BONUS
-            why.append(f"satisfies all {len(vals)} {FULL_MATCH_NOTE}")
+        # A subtype the map leaves open (building=yes for "the houses") contradicts nothing: a
+        # candidate that satisfies the other facts is a full match (in the superlative set), with
+        # half the bonus, below one whose tags confirm the subtype.
+        known = list(vals)
+        if open_subtype:
+            known.remove(SUBTYPE_OPEN)
+        if known and all(v >= FACT_OK for v in known):
+            if open_subtype:
+                s += ALL_FACTS_BONUS / 2
+                why.append(f"satisfies the {len(known)} {FULL_MATCH_NOTE} the map settles")
+            else:
+                s += ALL_FACTS_BONUS
+                why.append(f"satisfies all {len(known)} {FULL_MATCH_NOTE}")
     else:
         s = 0.3
     if own is not None and o.id == own.id:

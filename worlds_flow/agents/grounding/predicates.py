@@ -29,10 +29,18 @@ def superlative_set(scored: list[tuple[float, WorldObject, str]]) -> list[WorldO
     return [o for s, o, _w in scored if s >= top - 2 * TIE_BAND]
 
 
+def set_top(scored: list[tuple[float, WorldObject, str]], members: Sequence[WorldObject]) -> float:
+    """The best score among the members of the set a predicate ranks."""
+    ids = {m.id for m in members}
+    return max((s for s, o, _w in scored if o.id in ids), default=0.0)
+
+
 def apply_superlative(scored: list[tuple[float, WorldObject, str]], interp: Interpretation,
                        grounded) -> list[tuple[float, WorldObject, str]]:
     """The superlative as a predicate over the candidate set (`geometry.superlative_rank`): the
-    extreme member of the set gets SUPERLATIVE_BONUS, the rest of the set keeps its score."""
+    extreme member of the set is the answer, so it stands SUPERLATIVE_BONUS above the best
+    member of the set (one whose tags confirm more may score higher on its own); the rest of
+    the set keeps its score."""
     sup = interp.superlative
     assert sup is not None
     members = superlative_set(scored)
@@ -46,10 +54,11 @@ def apply_superlative(scored: list[tuple[float, WorldObject, str]], interp: Inte
     if not ranked or len(members) < 2:
         return scored
     win = ranked[0].id
+    top = set_top(scored, members)
     out = []
     for s, o, why in scored:
         if o.id == win:
-            s += SUPERLATIVE_BONUS
+            s = max(s, top) + SUPERLATIVE_BONUS
             why = f"{why}; {sup.kind.replace('_', ' ')} of the {len(members)} matching"
         out.append((s, o, why))
     return out
@@ -137,7 +146,7 @@ def apply_ordinal(scored: list[tuple[float, WorldObject, str]], interp: Interpre
                   grounded) -> list[tuple[float, WorldObject, str]]:
     """An ordinal as a predicate over the candidate set ("the second building from the corner",
     "the third house from the hotel on Elm Street"): the n-th member of the matching set in each
-    order it may count in (`ordinal_orders`) gets ORDINAL_BONUS."""
+    order it may count in (`ordinal_orders`) stands ORDINAL_BONUS above the set's best."""
     ordinal = counted_ordinal(interp)
     if ordinal is None:
         return scored
@@ -149,5 +158,6 @@ def apply_ordinal(scored: list[tuple[float, WorldObject, str]], interp: Interpre
                                f"{len(members)} matching, counted as stated")
     if not winners or len(winners) == len(members):
         return scored  # every member could be it: the count separates nothing
-    return [(s + ORDINAL_BONUS, o, f"{why}; {winners[o.id]}") if o.id in winners else (s, o, why)
-            for s, o, why in scored]
+    top = set_top(scored, members)
+    return [(max(s, top) + ORDINAL_BONUS, o, f"{why}; {winners[o.id]}") if o.id in winners
+            else (s, o, why) for s, o, why in scored]
