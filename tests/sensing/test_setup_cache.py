@@ -116,3 +116,22 @@ def test_code_key_covers_every_file_the_generator_and_renderer_live_in() -> None
     assert root / "sim" / "scenegen" / "vehicles.py" in generator_files  # the walk works
     assert generator_files <= covered, sorted(str(f) for f in generator_files - covered)
     assert (root / "perception" / "lexicon.py").resolve() in covered
+
+
+def test_a_cache_hit_names_the_map_the_caller_loaded(tmp_path) -> None:  # type: ignore[no-untyped-def]
+    """Entries are keyed by content: a hit must not hand back the path of the checkout (or the
+    file location) that built the entry first, or a scene made from it points at a map that is
+    gone ("map file not found" in `worlds observe`)."""
+    import shutil
+
+    first, moved = tmp_path / "a" / "demo.osm.pbf", tmp_path / "b" / "demo.osm.pbf"
+    first.parent.mkdir()
+    moved.parent.mkdir()
+    shutil.copyfile(paths.demo_map(), first)
+    built = load_prior(first)
+    setup_cache.scene_for(built, 5)
+    shutil.move(first, moved)
+    hit = load_prior(moved)
+    assert hit.stats["cache"] == "hit"
+    assert hit.source == str(moved)
+    assert setup_cache.scene_for(hit, 5).map_source == str(moved)

@@ -15,6 +15,7 @@ size bound (`sws.cache.prune`).
 from __future__ import annotations
 
 import contextlib
+import dataclasses
 import hashlib
 import json
 import math
@@ -108,6 +109,9 @@ def scene_for(prior: PriorLayer, seed: int, **density: float) -> Scene:
     key = scene_key(prior, seed, density)
     path = paths.cache_dir() / f"scene-{key[:32]}.wfs"
     scene = _cached(path, SCENE_MAGIC, lambda d: _scene_from(d, key))
+    if scene is not None and scene.map_source != prior.source:
+        # keyed by content: the entry may name the path of whoever generated it first
+        scene = dataclasses.replace(scene, map_source=prior.source)
     if scene is None:
         scene = generate_scene(prior, seed, **density)
         _store(path, SCENE_MAGIC, _scene_doc(scene, key))

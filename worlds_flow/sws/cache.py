@@ -209,9 +209,11 @@ def prior_by_hash(content_hash: str) -> PriorLayer:
     return prior
 
 
-def load(content_hash: str) -> PriorLayer | None:
+def load(content_hash: str, source: str | None = None) -> PriorLayer | None:
     """The cached prior for ``content_hash``, or None: absent (silently) or unusable (with a
-    `CacheWarning` that says why)."""
+    `CacheWarning` that says why). ``source`` is the path the caller loaded: entries are keyed by
+    content, so the path stored by whoever built the entry (another checkout, a moved file) is
+    not the caller's."""
     from worlds_flow.sws.osm import no_gc
 
     p = cache_path(content_hash)
@@ -226,7 +228,7 @@ def load(content_hash: str) -> PriorLayer | None:
         return None
     try:
         with no_gc():
-            prior = _from_blob(blob, content_hash)
+            prior = _from_blob(blob, content_hash, source)
     except Exception as e:  # a corrupt or planted entry must never stop a run: it is a miss
         warnings.warn(
             f"prior cache entry {p} is not usable ({e}); rebuilding", CacheWarning, stacklevel=2
@@ -237,7 +239,7 @@ def load(content_hash: str) -> PriorLayer | None:
     return prior
 
 
-def _from_blob(blob: bytes, content_hash: str) -> PriorLayer:
+def _from_blob(blob: bytes, content_hash: str, caller_source: str | None = None) -> PriorLayer:
     d = datafile.decode(blob, MAGIC)
     if d.get("format") != CACHE_FORMAT:
         raise BadDataFile("other cache format")
@@ -289,7 +291,7 @@ def _from_blob(blob: bytes, content_hash: str) -> PriorLayer:
         objects=objects,
         frame=LocalFrame(**frame_d),
         content_hash=content_hash,
-        source=source,
+        source=source if caller_source is None else caller_source,
         bbox_wgs84=tuple(bbox) if bbox else None,  # type: ignore[arg-type]
         relations=RelationIndex(ids, csr),
         stats=dict(stats),

@@ -153,7 +153,7 @@ def load_prior(
     state = "miss" if use_cache else "off"
     if use_cache:
         try:
-            hit = cache.load(key)
+            hit = cache.load(key, source=str(p))
         except OSError as e:  # no usable cache folder: build without it (slower, same prior)
             warnings.warn(f"prior cache unavailable ({e}); building without it",
                           cache.CacheWarning, stacklevel=2)
