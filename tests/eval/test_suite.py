@@ -247,6 +247,8 @@ def test_cli_bench_scaling_reports_ratios_ceiling_and_identical_decisions(
     assert "machine ceiling, python loop: 2 processes / 1 = x" in out
     assert "machine ceiling, numpy kernel: 2 processes / 1 = x" in out
     assert "local: 2 workers / 1 worker = x" in out and "FIFO bound" in out
+    assert "on an idle machine the same tasks' CPU + blocked time predict x" in out
+    assert "predict x-" not in out  # both set-ups had the per-task split
     assert "decisions identical across set-ups: yes (2 tasks each, 0 errors)" in out
     assert "'cv2': 1" in out
     assert "| set-up | worker CPU | worker blocked | waiting for a CPU |" in out

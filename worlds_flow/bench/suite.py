@@ -70,6 +70,7 @@ def scaling(
     runs: dict[str, list[dict[str, Any]]] = {}
     task: dict[str, dict[str, list[float]]] = {}  # per set-up: per-task field -> values
     bounds: dict[str, list[float]] = {}
+    idle_est: dict[str, list[float]] = {}  # N x one worker's (CPU + blocked) / N workers' same
     decisions: dict[str, dict[tuple[str, str], Any]] = {}
     threads: dict[str, Any] = {}
     errors = 0
@@ -100,13 +101,20 @@ def scaling(
                    f"driver CPU {s['driver_cpu_s']:.2f} s ({s['errors']} errors)")
         # One worker's task times (in the order the tasks were dispatched) bound the overall ratio.
         base_walls = _dispatch_order(root / base_key, read_results)
+        base_busy = _own_time(root / base_key, read_results)
         for kind, n in setups:
             b = fifo_bound(base_walls, n)
             if b is not None:
                 bounds.setdefault(f"{kind}-{n}", []).append(b)
+            own = _own_time(root / f"{kind}-{n}", read_results)
+            common = set(own) & set(base_busy)
+            if common and sum(own[t] for t in common) > 0:
+                idle_est.setdefault(f"{kind}-{n}", []).append(
+                    n * sum(base_busy[t] for t in common) / sum(own[t] for t in common))
     ceil = machine_ceiling(max(workers), repeats=max(1, min(repeats, 3))) if (
         ceiling and max(workers) > 1) else {}
-    yield from _report(setups, runs, task, bounds, base_key, workers, executors, ceil)
+    yield from _report(setups, runs, task, {"bound": bounds, "idle": idle_est}, base_key,
+                       workers, executors, ceil)
     yield _load_verdict(task)
     yield f"worker native threads (per library, each worker): {threads.get(base_key)}"
     ref = decisions.get(base_key, {})
@@ -135,6 +143,13 @@ def _load_verdict(task: dict[str, dict[str, list[float]]]) -> str:
             f"{verdict}")
 
 
+def _own_time(folder: Path, read_results: Any) -> dict[tuple[str, str], float]:
+    """Each task's own time (CPU + blocked, no run-queue wait) in a run folder."""
+    return {(r["episode_id"], r["arm"]): float(r["task_cpu_s"]) + float(r["task_blocked_s"])
+            for r in read_results(folder / "results.jsonl")
+            if r.get("task_cpu_s") is not None and r.get("task_blocked_s") is not None}
+
+
 def _dispatch_order(folder: Path, read_results: Any) -> list[float]:
     """Task wall times of a one-worker run in the order its tasks ran."""
     rows = [r for r in read_results(folder / "results.jsonl") if r.get("task_wall_s") is not None]
@@ -146,7 +161,7 @@ def _report(
     setups: Sequence[tuple[str, int]],
     runs: dict[str, list[dict[str, Any]]],
     task: dict[str, dict[str, list[float]]],
-    bounds: dict[str, list[float]],
+    refs: dict[str, dict[str, list[float]]],
     base_key: str,
     workers: Sequence[int],
     executors: Sequence[str],
@@ -205,12 +220,14 @@ def _report(
         a, b = steady.get(f"{kind}-{lo}"), steady.get(f"{kind}-{hi}")
         oa, ob = overall.get(f"{kind}-{lo}"), overall.get(f"{kind}-{hi}")
         if a and b and oa and ob and hi != lo:
-            bound = _med(bounds.get(f"{kind}-{hi}", []))
+            bound = _med(refs["bound"].get(f"{kind}-{hi}", []))
+            est = _med(refs["idle"].get(f"{kind}-{hi}", []))
             yield (f"{kind}: {hi} workers / {lo} worker = x{b / a:.2f} steady "
                    f"(target >= x1.8 for 2 vs 1"
                    + (f"; this machine's ceiling x{cap:.2f}" if cap is not None else "")
                    + f"), x{ob / oa:.2f} overall (FIFO bound for these episodes in this order "
-                   f"x{_f(bound)})")
+                   f"x{_f(bound)}); on an idle machine the same tasks' CPU + blocked time "
+                   f"predict x{_f(est)} steady")
     if "ray" in executors and "local" in executors:
         for n in workers:
             r, p = steady.get(f"ray-{n}"), steady.get(f"local-{n}")
