@@ -242,13 +242,19 @@ def _parse(path: Path) -> tuple[_Collected, BBox | None]:
                 hb.top_right.lon,
                 hb.top_right.lat,
             )
+        area_t, way_t = osmium.osm.Area, osmium.osm.Way
         for o in fp:
-            kind = o.type_str()  # one call instead of is_way() and is_area()
+            kind = type(o)
             data = getattr(o, "_pyosmium_data", None)  # the C++ object: skips the wrappers
-            if kind == "a":
+            if kind is area_t:
                 col.areas_seen += 1
-                d = _tags(o, data)
-                from_way = o.from_way() if data is None else data.from_way()
+                if data is None:
+                    d = _tags(o, data)
+                    from_way = o.from_way()
+                else:  # _tags inlined: this loop runs once per area of a city
+                    it, nxt = data.tags_begin(), data.tags_next
+                    d = dict([nxt(it) for _ in range(data.tags_size())])
+                    from_way = data.from_way()
                 if from_way and is_line_way(d):
                     continue
                 c = classify_area(d)
@@ -268,7 +274,7 @@ def _parse(path: Path) -> tuple[_Collected, BBox | None]:
                 # kept as its Polygon's WKB, which follows the 9-byte header: cheaper than
                 # cloning the part out of the parsed geometry afterwards
                 wkbs.append(bytes.fromhex(g[18:] if g.startswith(_ONE_PART_MULTIPOLYGON) else g))
-            elif kind == "w":  # a way with a highway, railway or waterway key
+            elif kind is way_t:  # a way with a highway, railway or waterway key
                 col.ways += 1
                 # Fast path: the WKB has as many points as the way has nodes (the factory drops
                 # nodes without a location, and repeated nodes); else check every node.
