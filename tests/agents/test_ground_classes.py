@@ -356,3 +356,24 @@ def test_a_subtype_the_map_leaves_open_does_not_hand_the_superlative_to_a_misfit
     for seed in range(3):
         g = ground(it, parse, sws, seed=seed)
         assert g.candidates[0].object_id == "osm:way/11", (seed, g.candidates[:3])
+
+
+@pytest.mark.parametrize(("text", "street"), [
+    ("The building along the Alameda das Flores, by the old barracks.", "Alameda das Flores"),
+    ("A house on Estrada da Circunvalação near the school.", "Estrada da Circunvalação"),
+    ("The shop on Carrer de Mallorca.", "Carrer de Mallorca"),
+])
+def test_street_words_of_more_languages_make_a_street(text: str, street: str) -> None:
+    """Iberian / Romance street words (Alameda, Estrada, Carrer, ...) lead a street's name like
+    Rua and Avenida: "along" / "on" it reads as along (15 m), not near (60 m)."""
+    it, _ = interpret(text)
+    rels = {a.phrase: a.relation for a in it.anchors}
+    assert rels.get(street) == "along", rels
+
+
+def test_by_a_place_is_near_it_not_touching_it() -> None:
+    """"the building by the old barracks": beside, within sight (near, 60 m), not sharing a wall
+    (next_to, 3 m), which dropped every building a street's width away."""
+    it, _ = interpret("The building along Elm Street, by the Grand Hotel.")
+    rels = {a.phrase: a.relation for a in it.anchors}
+    assert rels == {"Elm Street": "along", "Grand Hotel": "near"}, rels

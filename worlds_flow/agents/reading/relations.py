@@ -87,7 +87,7 @@ RELATION_PHRASES: tuple[tuple[str, str], ...] = (
     ("farther from", "SUP:farthest_from"), ("further away from", "SUP:farthest_from"),
     ("furthest from", "SUP:farthest_from"), ("farthest away from", "SUP:farthest_from"),
     ("along", "along"), ("behind", "behind"), ("inside", "inside"), ("within", "inside"),
-    ("near", "near"), ("nearby", "near"), ("by", "next_to"), ("beneath", "under"),
+    ("near", "near"), ("nearby", "near"), ("by", "near"), ("beneath", "under"),
     ("under", "under"), ("underneath", "under"), ("below", "south_of"), ("above", "north_of"),
     ("off of", "along"), ("off", "along"), ("on", "on"), ("in", "inside"), ("at", "at"),
     ("facing", "facing"), ("faces", "facing"), ("face", "facing"), ("towards", "near"),

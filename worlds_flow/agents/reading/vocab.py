@@ -131,7 +131,9 @@ ROAD_HEADS = {"road", "roads", "street", "st", "drive", "lane", "avenue", "ave",
 # Mannerheimintie, Kalverstraat) or lead with it (Rua do Sol, Avenida da Liberdade, Rue de Rivoli).
 STREET_SUFFIXES = ("straße", "strasse", "gasse", "allee", "katu", "tie", "kuja", "straat", "gatan",
                    "vägen", "gade", "vej")
-STREET_PREFIXES = {"rua", "avenida", "travessa", "calçada", "rue", "via", "calle", "viale"}
+STREET_PREFIXES = {"rua", "avenida", "travessa", "calçada", "rue", "via", "calle", "viale",
+                   "alameda", "estrada", "viela", "beco", "paseo", "carrer", "avinguda", "strada",
+                   "corso", "boulevard", "chemin"}
 NAME_HEADS: dict[str, tuple[str, str | None]] = {
     **{w: ("road", None) for w in ROAD_HEADS},
     "square": ("plaza", None), "plaza": ("plaza", None), "bridge": ("road", None),
