@@ -70,7 +70,7 @@ def scaling(
     runs: dict[str, list[dict[str, Any]]] = {}
     task: dict[str, dict[str, list[float]]] = {}  # per set-up: per-task field -> values
     bounds: dict[str, list[float]] = {}
-    idle_est: dict[str, list[float]] = {}  # N x one worker's (CPU + blocked) / N workers' same
+    idle_est: dict[str, list[float]] = {}  # the ratio an idle machine would give (`_idle_rate`)
     decisions: dict[str, dict[tuple[str, str], Any]] = {}
     threads: dict[str, Any] = {}
     errors = 0
@@ -101,16 +101,18 @@ def scaling(
                    f"driver CPU {s['driver_cpu_s']:.2f} s ({s['errors']} errors)")
         # One worker's task times (in the order the tasks were dispatched) bound the overall ratio.
         base_walls = _dispatch_order(root / base_key, read_results)
-        base_busy = _own_time(root / base_key, read_results)
+        base_own = _own_time(root / base_key, read_results)
+        base_rate = _idle_rate(base_own, set(base_own), workers[0], runs[base_key][-1])
         for kind, n in setups:
             b = fifo_bound(base_walls, n)
             if b is not None:
                 bounds.setdefault(f"{kind}-{n}", []).append(b)
             own = _own_time(root / f"{kind}-{n}", read_results)
-            common = set(own) & set(base_busy)
-            if common and sum(own[t] for t in common) > 0:
-                idle_est.setdefault(f"{kind}-{n}", []).append(
-                    n * sum(base_busy[t] for t in common) / sum(own[t] for t in common))
+            common = set(own) & set(base_own)
+            rate = _idle_rate(own, common, n, runs[f"{kind}-{n}"][-1])
+            ref = _idle_rate(base_own, common, workers[0], runs[base_key][-1]) or base_rate
+            if rate and ref:
+                idle_est.setdefault(f"{kind}-{n}", []).append(rate / ref)
     ceil = machine_ceiling(max(workers), repeats=max(1, min(repeats, 3))) if (
         ceiling and max(workers) > 1) else {}
     yield from _report(setups, runs, task, {"bound": bounds, "idle": idle_est}, base_key,
@@ -143,11 +145,30 @@ def _load_verdict(task: dict[str, dict[str, list[float]]]) -> str:
             f"{verdict}")
 
 
-def _own_time(folder: Path, read_results: Any) -> dict[tuple[str, str], float]:
-    """Each task's own time (CPU + blocked, no run-queue wait) in a run folder."""
-    return {(r["episode_id"], r["arm"]): float(r["task_cpu_s"]) + float(r["task_blocked_s"])
+def _own_time(folder: Path, read_results: Any) -> dict[tuple[str, str], tuple[float, float]]:
+    """Each task's own time in a run folder: (CPU, blocked), no run-queue wait."""
+    return {(r["episode_id"], r["arm"]): (float(r["task_cpu_s"]), float(r["task_blocked_s"]))
             for r in read_results(folder / "results.jsonl")
             if r.get("task_cpu_s") is not None and r.get("task_blocked_s") is not None}
+
+
+def _idle_rate(own: dict[tuple[str, str], tuple[float, float]], tasks: set[tuple[str, str]],
+               workers: int, summary: dict[str, Any]) -> float | None:
+    """Episodes per second these tasks would run at on an otherwise idle machine: each worker
+    takes an episode's CPU + blocked time, and all of them, the driver and the benchmark's
+    other processes (Ray's daemons) share the machine's cores."""
+    if not tasks:
+        return None
+    cpu = sum(own[t][0] for t in tasks) / len(tasks)
+    blocked = sum(own[t][1] for t in tasks) / len(tasks)
+    ran = max(1, int(summary.get("ran") or 1))
+    extra = (float(summary.get("driver_cpu_s") or 0.0) + sum(
+        v for k, v in (summary.get("process_cpu_s") or {}).items()
+        if k not in ("driver", "workers"))) / ran
+    cores = os.cpu_count() or workers
+    if cpu + blocked <= 0:
+        return None
+    return min(workers / (cpu + blocked), cores / (cpu + extra))
 
 
 def _dispatch_order(folder: Path, read_results: Any) -> list[float]:
@@ -227,11 +248,14 @@ def _report(
                    + (f"; this machine's ceiling x{cap:.2f}" if cap is not None else "")
                    + f"), x{ob / oa:.2f} overall (FIFO bound for these episodes in this order "
                    f"x{_f(bound)}); on an idle machine the same tasks' CPU + blocked time "
-                   f"predict x{_f(est)} steady")
+                   f"predict x{_f(est)} steady (with the driver's and Ray's CPU on the cores)")
     if "ray" in executors and "local" in executors:
         for n in workers:
             r, p = steady.get(f"ray-{n}"), steady.get(f"local-{n}")
             ro, po = overall.get(f"ray-{n}"), overall.get(f"local-{n}")
+            er = _med(refs["idle"].get(f"ray-{n}", []))
+            ep = _med(refs["idle"].get(f"local-{n}", []))
             if r and p and ro and po:
                 yield (f"ray-{n} / local-{n} = {r / p:.2f} steady ({ro / po:.2f} overall; "
-                       "target within 10 %)")
+                       "target within 10 %)" + (f"; predicted on an idle machine {er / ep:.2f}"
+                                                if er and ep else ""))
