@@ -237,12 +237,20 @@ def test_cli_bench_scaling_reports_ratios_ceiling_and_identical_decisions(
     """`worlds bench scaling`: one worker in this process and a 2-process pool on the same tasks,
     the table (steady rate, CPU per episode in workers and driver, gaps, tail), the machine's
     own 2-process ceiling, the ratios, and the same decisions from both set-ups."""
+    import re
+
     from worlds_flow.cli import main
 
     cfg = _bench(tmp_path, ["k1"])
+    # This process already holds the episodes' services (as after an earlier repeat): the
+    # in-process worker must still pay its start-up, like the pool's workers.
+    c, base = load_bench_config(cfg)
+    run_suite(c, base, arms=["nearest_match"], out_dir=tmp_path / "warm", progress=False)
     assert main(["bench", "scaling", str(cfg), "--episodes", "2", "--repeats", "1",
                  "--executors", "local", "--out", str(tmp_path / "sc")]) == 0
     out = capsys.readouterr().out
+    setup = re.search(r"repeat 1 local-1 +2 tasks: set-up ([0-9.]+) s", out)
+    assert setup is not None and float(setup.group(1)) > 0.0, out
     assert "| local-1 |" in out and "| local-2 |" in out, out
     assert "machine ceiling, python loop: 2 processes / 1 = x" in out
     assert "machine ceiling, numpy kernel: 2 processes / 1 = x" in out

@@ -62,6 +62,7 @@ def scaling(
     from worlds_flow.eval.report import read_results
     from worlds_flow.eval.suite import decision_fields, load_bench_config, run_suite
     from worlds_flow.eval.throughput import fifo_bound
+    from worlds_flow.services import clear_memo
 
     cfg, base = load_bench_config(config)
     root = Path(out)
@@ -85,6 +86,10 @@ def scaling(
             d = root / key
             if d.exists():
                 shutil.rmtree(d)
+            if kind == "local" and n == 1:
+                # The in-process worker is this process: forget its services, so it pays its
+                # start-up (from the disk cache) in every repeat, as every other set-up does.
+                clear_memo()
             s = run_suite(cfg, base, arms=list(arms), episodes_limit=episodes, workers=n,
                           executor=kind, out_dir=d, progress=False)  # type: ignore[arg-type]
             errors += s["errors"]
