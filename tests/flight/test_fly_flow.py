@@ -105,6 +105,12 @@ def test_demo_mission_in_flight_commits_like_synthetic(sitl, synthetic) -> None:
     assert flight["end"] == "RTL and disarmed" and not flight["error"]
     assert flight["arrival_error_m"]["n"] == r.stops
     assert flight["commands"]["sent"]["MAV_CMD_NAV_TAKEOFF"] == 1
+    # the geofence went onto the vehicle (read back equal) before it was armed
+    fence = [e for e in _trace(run_dir) if e["node"] == "vehicle_fence"]
+    assert fence and fence[0]["uploaded"] and fence[0]["vertices"] == 4
+    assert fence[0]["params"]["FENCE_ENABLE"] == 1
+    ev = [e["event"] for e in flight["events"]]
+    assert ev.index("vehicle_fence") < ev.index("takeoff")
     # images rendered at the reported pose: their georeference is the vehicle's, not the plan's
     obs = [e for e in _trace(run_dir) if e["node"] == "observe"]
     assert len(obs) == r.stops

@@ -24,6 +24,7 @@ from worlds_flow.errors import FlightError, LinkError
 from worlds_flow.planning.export import MAV_CMD_NAV_WAYPOINT, MAV_FRAME_GLOBAL, MissionItem
 
 MISSION_TYPE = MAV.MAV_MISSION_TYPE_MISSION
+FENCE_TYPE = MAV.MAV_MISSION_TYPE_FENCE  # the same protocol carries the geofence (fence.py)
 
 
 def _ack_name(t: int) -> str:
@@ -37,24 +38,31 @@ def _to_int(v: float) -> int:
 
 class MissionClient:
     def __init__(self, link: Link, *, timeout_s: float = 2.0, retries: int = 5,
-                 stats: CommandStats | None = None) -> None:
+                 stats: CommandStats | None = None, mission_type: int = MISSION_TYPE) -> None:
         self.link = link
+        self.mission_type = mission_type
         self.timeout_s = timeout_s
         self.retries = retries
         self.stats = stats or CommandStats()
 
     @property
     def home_slot(self) -> bool:
-        return self.link.flavour == "ardupilot"
+        """ArduPilot's item 0 is home, in the mission list only (not in fence or rally lists)."""
+        return self.link.flavour == "ardupilot" and self.mission_type == MISSION_TYPE
+
+    @property
+    def what(self) -> str:
+        return "fence upload" if self.mission_type == FENCE_TYPE else "mission upload"
 
     def _send_item(self, seq: int, it: MissionItem, current: int = 0) -> None:
         self.stats.sent["MISSION_ITEM_INT"] += 1
         self.link.send("mission_item_int_send", self.link.target_system,
                        self.link.target_component, seq, it.frame, it.command, current,
                        int(it.autocontinue), *it.params, _to_int(it.lat), _to_int(it.lon),
-                       float(it.alt), MISSION_TYPE)
+                       float(it.alt), self.mission_type)
 
-    def upload(self, items: list[MissionItem], home: tuple[float, float, float]) -> int:
+    def upload(self, items: list[MissionItem],
+               home: tuple[float, float, float] = (0.0, 0.0, 0.0)) -> int:
         """Upload ``items`` (home slot added for ArduPilot); returns the count sent."""
         wire = list(items)
         if self.home_slot:
@@ -68,14 +76,14 @@ class MissionClient:
             silent_tries = 0
             while True:
                 if time.monotonic() > deadline:
-                    raise LinkError(f"mission upload of {n} items timed out",
+                    raise LinkError(f"{self.what} of {n} items timed out",
                                     where=f"vehicle {self.link.url}", fix="check the link")
                 try:
                     msg = q.get(timeout=self.timeout_s)
                 except queue.Empty:
                     silent_tries += 1
                     if silent_tries > self.retries:
-                        raise LinkError(f"mission upload: no MISSION_REQUEST after "
+                        raise LinkError(f"{self.what}: no MISSION_REQUEST after "
                                         f"{silent_tries} tries", where=f"vehicle {self.link.url}",
                                         fix="check the link") from None
                     self.stats.retries["MISSION_COUNT"] += 1
@@ -83,7 +91,7 @@ class MissionClient:
                     continue
                 silent_tries = 0
                 if msg.get_type() == "MISSION_ACK":
-                    if getattr(msg, "mission_type", 0) != MISSION_TYPE:
+                    if getattr(msg, "mission_type", 0) != self.mission_type:
                         continue
                     if msg.type == MAV.MAV_MISSION_INVALID_SEQUENCE:
                         # an item arrived out of order (a late duplicate on a lossy link): not
@@ -97,7 +105,7 @@ class MissionClient:
                         self._count(n)
                         continue
                     if msg.type != MAV.MAV_MISSION_ACCEPTED:
-                        raise FlightError(f"mission upload refused ({_ack_name(msg.type)})",
+                        raise FlightError(f"{self.what} refused ({_ack_name(msg.type)})",
                                           where=f"vehicle {self.link.url}",
                                           fix="check item frames, commands and the vehicle's "
                                           "messages")
@@ -109,24 +117,24 @@ class MissionClient:
     def _count(self, n: int) -> None:
         self.stats.sent["MISSION_COUNT"] += 1
         self.link.send("mission_count_send", self.link.target_system,
-                       self.link.target_component, n, MISSION_TYPE)
+                       self.link.target_component, n, self.mission_type)
 
     def download(self) -> list[MissionItem]:
         """The vehicle's mission (without ArduPilot's home slot), read with MISSION_REQUEST_LIST."""
         with self.link.listen("MISSION_COUNT") as q:
             count_msg = self._ask(q, lambda: self.link.send(
                 "mission_request_list_send", self.link.target_system,
-                self.link.target_component, MISSION_TYPE), "MISSION_REQUEST_LIST")
+                self.link.target_component, self.mission_type), "MISSION_REQUEST_LIST")
         n = int(count_msg.count)
         items: list[Any] = []
         with self.link.listen("MISSION_ITEM_INT") as q:
             for seq in range(n):
                 def ask(seq: int = seq) -> None:
                     self.link.send("mission_request_int_send", self.link.target_system,
-                                   self.link.target_component, seq, MISSION_TYPE)
+                                   self.link.target_component, seq, self.mission_type)
                 items.append(self._ask(q, ask, "MISSION_REQUEST_INT", seq=seq))
         self.link.send("mission_ack_send", self.link.target_system, self.link.target_component,
-                       MAV.MAV_MISSION_ACCEPTED, MISSION_TYPE)
+                       MAV.MAV_MISSION_ACCEPTED, self.mission_type)
         out = [MissionItem(int(m.seq), int(m.command), int(m.frame),
                            (float(m.param1), float(m.param2), float(m.param3), float(m.param4)),
                            m.x / 1e7, m.y / 1e7, float(m.z), bool(m.autocontinue))
@@ -148,7 +156,7 @@ class MissionClient:
                     m = q.get(timeout=left)
                 except queue.Empty:
                     break
-                if getattr(m, "mission_type", 0) != MISSION_TYPE:
+                if getattr(m, "mission_type", 0) != self.mission_type:
                     continue
                 if seq is None or int(m.seq) == seq:
                     return m
@@ -164,7 +172,7 @@ class MissionClient:
         for _ in range(self.retries + 1):
             self.stats.sent["MISSION_CLEAR_ALL"] += 1
             self.link.send("mission_clear_all_send", self.link.target_system,
-                           self.link.target_component, MISSION_TYPE)
+                           self.link.target_component, self.mission_type)
             try:
                 q.get(timeout=self.timeout_s)
                 return

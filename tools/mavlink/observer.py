@@ -23,6 +23,7 @@ from pathlib import Path
 from typing import Any
 
 import numpy as np
+from worlds_flow.tools.mavlink.fence import fence_plan, load_fence
 from worlds_flow.tools.mavlink.geofence import Geofence
 from worlds_flow.tools.mavlink.link import Link
 from worlds_flow.tools.mavlink.vehicle import Arrival, FlightAborted, Vehicle
@@ -115,8 +116,24 @@ class FlightObserver:
             self._trace("flight_connect", url=self.s.connect, vehicle=found)
         if not v.airborne():
             v.wait_ready()
+        self._load_vehicle_fence(v)
         self._write_state(url=self.s.connect)
         return v
+
+    def _load_vehicle_fence(self, v: Vehicle) -> None:
+        """The same fence on the vehicle, read back equal, before anything is armed (again on a
+        resume: the vehicle may have been rebooted or re-configured meanwhile)."""
+        vf = self.s.vehicle_fence
+        if not vf.upload:
+            self._trace("vehicle_fence", uploaded=False)
+            return
+        assert self.link is not None
+        plan = fence_plan(self.fence, self.frame, flavour=self.link.flavour, action=vf.action,
+                          alt_headroom_m=vf.alt_headroom_m)
+        got = load_fence(self.link, plan, stats=v.cmd.stats, timeout_s=self.s.command_timeout_s,
+                         retries=self.s.command_retries)
+        v.event("vehicle_fence", **got)
+        self._trace("vehicle_fence", uploaded=True, action=vf.action, **got)
 
     # --- the observe protocol ---------------------------------------------------------------
     def prepare_tour(self, remaining: list[Stop]) -> None:

@@ -25,6 +25,22 @@ class SitlSettings(_Strict):
     home_alt_amsl_m: float = Field(0.0, description="ground height of home above mean sea level")
 
 
+class VehicleFenceSettings(_Strict):
+    """The geofence loaded into the autopilot before arming (tools/mavlink/fence.py), so the
+    vehicle keeps it if our process dies: the map's AOI polygon + the contract's ceiling."""
+
+    upload: bool = Field(
+        True, description="upload, read back and enable the fence on the vehicle before arming "
+        "(ArduPilot flown in tests; PX4 written, untested)"
+    )
+    action: Literal["rtl", "land", "brake"] = Field(
+        "rtl", description="what the vehicle does on a breach (FENCE_ACTION / GF_ACTION)"
+    )
+    alt_headroom_m: float = Field(
+        5.0, ge=0, description="ceiling = contract alt_max_m + this (controller overshoot)"
+    )
+
+
 class FlightSettings(_Strict):
     """How the vehicle flies the tour, and the safety limits that stop it."""
 
@@ -46,4 +62,5 @@ class FlightSettings(_Strict):
     command_retries: int = Field(3, ge=0, le=10)
     battery_floor_pct: float = Field(25.0, ge=0, le=100, description="RTL below this charge")
     fence_margin_m: float = Field(0.0, ge=0, description="stops must lie this far inside the AOI")
+    vehicle_fence: VehicleFenceSettings = VehicleFenceSettings()
     sitl: SitlSettings = SitlSettings()
