@@ -195,6 +195,55 @@ def test_kill_9_mid_tour_then_resume_reconnects_and_finishes(sitl, tmp_path) -> 
     assert not _vehicle_state(sitl.url)["armed"]
 
 
+def test_kill_9_mid_post_landing_mission_then_resume_loses_and_repeats_no_capture(
+        sitl, tmp_path) -> None:
+    """The paper's mode killed while the AUTO mission flies (right after stop 0's capture was
+    persisted): the resume flies only the stops not captured, lands, perceives, and decides like
+    the uninterrupted (synthetic) run; every stop captured exactly once."""
+    mission, synthetic = _multi_stop_variant(tmp_path)
+    env = {**os.environ, "WORLDS_KILL_AT_CAPTURE": "0"}
+    worlds = [sys.executable, "-m", "worlds_flow"]
+    p = subprocess.run([*worlds, "fly", mission, "--connect", sitl.url, "--post-landing",
+                        "--run-id", "pl-killed", "-q"], env=env, capture_output=True, text=True,
+                       timeout=240)
+    assert p.returncode == -9, p.stderr[-2000:]
+    runs = Path(os.environ["WORLDS_RUNS"])
+    vj = json.loads((runs / "pl-killed" / "vehicle.json").read_text())
+    assert set(vj["captures"]) == {"p0s0"}, vj.get("captures")  # persisted before the kill
+    assert _vehicle_state(sitl.url)["armed"]  # SITL flies on (AUTO) with nobody on the link
+    env.pop("WORLDS_KILL_AT_CAPTURE")
+    q = subprocess.run([*worlds, "resume", "pl-killed", "--json"], env=env,
+                       capture_output=True, text=True, timeout=360)
+    assert q.returncode == 0, q.stderr[-2000:]
+    from worlds_flow.rundrive import RunResult
+
+    r = RunResult.from_dict(json.loads(q.stdout))
+    assert r.resumed
+    _same_decisions(r, synthetic)
+    trace = _trace(r.run_dir)
+    legs = [(e["pass_index"], e["stop"]) for e in trace if e["node"] == "flight"]
+    assert len(legs) == len(set(legs)) == r.stops, legs  # each stop captured once
+    assert all(e["mode"] == "post-landing" for e in trace if e["node"] == "flight")
+    vj = json.loads((runs / "pl-killed" / "vehicle.json").read_text())
+    assert set(vj["captures"]) == {f"p{pi}s{si}" for pi, si in legs}
+    # stop 0's image is the pose captured before the kill, not a second flight
+    assert vj["captures"]["p0s0"]["reported"] == pytest.approx(vj_first_reported(trace), abs=0.01)
+    observed = [(e["pass_index"], e["stop"]) for e in trace if e["node"] == "observe"]
+    assert sorted(observed) == sorted(legs)  # perceived once each, after the landing
+    nodes = [e["node"] for e in trace]
+    resumed_at = nodes.index("flight_resume")
+    assert "flight_landed" in nodes[resumed_at:]
+    deadline = time.monotonic() + 5
+    while time.monotonic() < deadline and _vehicle_state(sitl.url)["armed"]:
+        time.sleep(0.5)
+    assert not _vehicle_state(sitl.url)["armed"]
+
+
+def vj_first_reported(trace: list[dict]) -> list[float]:
+    """Stop 0's reported pose as the killed process traced it (the resume must reuse it)."""
+    return [e for e in trace if e["node"] == "flight" and e["stop"] == 0][0]["reported"]
+
+
 def test_sigint_mid_tour_sends_the_vehicle_home_then_exits_130(sitl) -> None:
     import signal
 

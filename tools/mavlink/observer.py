@@ -17,6 +17,7 @@ link outages, events) and one ``flight`` trace line per stop with its arrival er
 from __future__ import annotations
 
 import json
+import os
 import signal
 import time
 from pathlib import Path
@@ -34,6 +35,8 @@ from worlds_flow.planning.contract import Contract
 from worlds_flow.records import Observation, Stop, View
 from worlds_flow.runfolder import RunFolder
 from worlds_flow.sim.observers import SyntheticObserver, map_extent
+
+KILL_AT_CAPTURE_ENV = "WORLDS_KILL_AT_CAPTURE"
 
 
 class FlightObserver:
@@ -187,10 +190,16 @@ class FlightObserver:
         self.fence.check(stops)
         if not v.airborne():
             v.takeoff(stops[0].view.alt)
-        arrivals = v.fly_mission([(s.index, s.view) for s in stops])
-        for s, a in zip(stops, arrivals, strict=True):
+
+        def captured(k: int, a: Arrival) -> None:
+            # persisted before the next leg: a kill mid-mission loses no capture, and a resume
+            # flies only the stops not captured yet
+            s = stops[k]
             self.captures[_ref(s)] = {"reported": list(a.reported), "stop": s.index}
             self._record(a, s, _ref(s))
+            _capture_fault_hook(s.index)
+
+        v.fly_mission([(s.index, s.view) for s in stops], on_arrival=captured)
         how = v.finish()
         self._trace("flight_landed", after="post-landing pass", how=how)
         self._write_state()
@@ -242,6 +251,14 @@ class FlightObserver:
         self.link.close()
         self.vehicle = None
         return summary
+
+
+def _capture_fault_hook(stop_index: int) -> None:
+    """Crash on purpose right after a post-landing capture is persisted (reliability tests only;
+    unset in normal runs), like the observe step's KILL_AT_STOP hook."""
+    at = os.environ.get(KILL_AT_CAPTURE_ENV)
+    if at is not None and at.strip() and int(at) == stop_index:
+        os.kill(os.getpid(), signal.SIGKILL)
 
 
 def _ref(stop: Stop) -> str:

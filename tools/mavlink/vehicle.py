@@ -12,6 +12,7 @@ import math
 import queue
 import threading
 import time
+from collections.abc import Callable
 from dataclasses import asdict, dataclass
 from typing import Any
 
@@ -278,9 +279,11 @@ class Vehicle:
                        math.hypot(x - view.x, y - view.y), z - view.alt, leg_sim_s, leg_wall_s,
                        self.link.sim_time_s())
 
-    def fly_mission(self, views: list[tuple[int, View]]) -> list[Arrival]:
+    def fly_mission(self, views: list[tuple[int, View]],
+                    on_arrival: Callable[[int, Arrival], None] | None = None) -> list[Arrival]:
         """The views as an AUTO mission (hold = dwell at each), captured at MISSION_ITEM_REACHED;
-        the vehicle must be airborne in GUIDED. Returns one arrival per view."""
+        the vehicle must be airborne. ``on_arrival(k, arrival)`` runs at each capture (so it can
+        be persisted before the next leg). Returns one arrival per view."""
         self.fence.check([_stop(i, v) for i, v in views], what="mission")
         items = []
         for k, (_i, v) in enumerate(views):
@@ -288,6 +291,10 @@ class Vehicle:
             items.append(MissionItem(k, MAV_CMD_NAV_WAYPOINT, MAV_FRAME_GLOBAL_RELATIVE_ALT,
                                      (float(self.dwell_s), 0.0, 0.0, 0.0), lat, lon, v.alt))
         ll = self.home or self.tel.lat_lon or (0.0, 0.0)
+        if self.link.flavour == "ardupilot" and self.tel.custom_mode == 3:
+            # still in AUTO (a resumed run: the killed one's mission flies on): hold in GUIDED
+            # first, so the new mission starts at its first item on entering AUTO
+            self.cmd.set_mode("GUIDED")
         self.mission.upload(items, (ll[0], ll[1], 0.0))
         offset = 1 if self.mission.home_slot else 0
         arrivals: list[Arrival] = []
@@ -307,6 +314,8 @@ class Vehicle:
                 self.hold(min(self.dwell_s / 2.0, 1.0))  # mid-hold: the pose the image gets
                 now_sim = self.link.sim_time_s()
                 arrivals.append(self.arrival(v, i, now_sim - t_sim, time.monotonic() - t_wall))
+                if on_arrival is not None:
+                    on_arrival(k, arrivals[-1])
                 t_wall, t_sim = time.monotonic(), now_sim
         if self.link.flavour == "ardupilot":
             self.cmd.set_mode("GUIDED")
