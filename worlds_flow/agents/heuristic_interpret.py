@@ -243,7 +243,7 @@ def parse_instruction(text: str) -> Parse:
         for words in st.with_words:
             attrs.merge(A.from_words(words, vehicle=vehicle, post=True))
         for words in st.target_clauses:
-            attrs.merge(A.predicate_attrs(words, vehicle=vehicle))
+            attrs.merge(A.predicate_attrs(words, vehicle=vehicle, head=t.head))
         if vehicle and not attrs.colours:
             parts = [c for w in st.target_clauses for c in A.vehicle_part_colours(w)]
             attrs.colours = list(dict.fromkeys(parts))

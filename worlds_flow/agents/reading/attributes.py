@@ -18,6 +18,17 @@ from worlds_flow.agents.reading.mentions import colour_of
 _NUM = {**V.NUMBER_WORDS, **{str(i): i for i in range(1, 100)}}
 _SURFACES = {"surface", "paint", "paintwork", "finish", "body", "colour", "color"}
 _HEDGES = {"about", "around", "roughly", "some", "approximately", "nearly", "almost", "maybe"}
+# Words that may stand between a colour and the surface it colours: "a flat grey roof" has the
+# colour first, but "a grey corrugated roof", "green copper roof", "a white rendered front" put a
+# finish or material between them.
+_FINISHES = {"tiled", "tile", "rendered", "corrugated", "painted", "slate", "copper", "metal",
+             "shingled", "clad", "stucco", "plastered", "glass", "brick", "stone", "concrete",
+             "wooden", "wood", "timber", "tin", "zinc", "lead", "pebbledashed", "panelled"}
+_WALL_NOUNS = {"wall", "walls", "brick", "bricks", "facade", "siding", "frontage", "front",
+               "render", "cladding"}
+_NOT_WALL_AFTER_FRONT = {"door", "doors", "garden", "gardens", "yard", "window", "windows",
+                         "porch", "of", "gate", "steps", "entrance", "lawn", "wheel", "wheels"}
+_DEGREE = {"very", "quite", "fairly", "rather", "pretty", "really", "mostly", "mainly", "all"}
 
 
 @dataclass
@@ -110,9 +121,16 @@ def from_words(words: list[str], *, vehicle: bool, post: bool = False) -> Attrs:
     ("with a red line on the roof" gives no colour of the whole)."""
     a = Attrs()
     roof_idx = {i for i, w in enumerate(words) if w in ("roof", "roofs", "roofed", "rooftop")}
-    wall_idx = {i for i, w in enumerate(words) if w in ("wall", "walls", "brick", "bricks",
-                                                       "facade", "siding")}
+    wall_idx = {i for i, w in enumerate(words) if w in _WALL_NOUNS and not (
+        w == "front" and (i + 1 >= len(words) or words[i + 1] in _NOT_WALL_AFTER_FRONT))}
     for _s, e, cols, alt in colour_runs(words):
+        e0 = e
+        while e < len(words) and e - e0 < 2 and words[e] in _FINISHES and (
+                e + 1 in roof_idx or e + 1 in wall_idx or words[e + 1:e + 2] and
+                words[e + 1] in _FINISHES):
+            e += 1  # "a grey corrugated roof": the colour is the roof's
+        if e > e0 and e not in roof_idx and e not in wall_idx:
+            e = e0
         nxt = words[e] if e < len(words) else ""
         nxt2 = words[e + 1] if e + 1 < len(words) else ""
         if vehicle:
@@ -122,7 +140,7 @@ def from_words(words: list[str], *, vehicle: bool, post: bool = False) -> Attrs:
             target = a.roof
         elif e in wall_idx and nxt not in ("building", "house") and nxt2 not in (
                 "building", "house"):
-            target = a.wall if nxt in ("wall", "walls") else a.colours
+            target = a.wall if nxt in _WALL_NOUNS - {"brick", "bricks"} else a.colours
         else:
             target = a.colours
         if post and target is a.colours and nxt not in _SURFACES:
@@ -230,11 +248,51 @@ def superlative_in(words: list[str]) -> str | None:
     return None
 
 
-def predicate_attrs(words: list[str], *, vehicle: bool) -> Attrs:
+def _predicative(words: list[str], k: int, a: Attrs) -> None:
+    """The adjectives a copula predicates of the target: "(it is) small and red", "long and
+    narrow", "fairly big, rectangular": size, shape and the colour of the whole, up to the
+    first word that is none of them (a noun: "it is red brick" is not read here)."""
+    n = len(words)
+    size = shape = None
+    cols: list[str] = []
+    while k < n:
+        w = words[k]
+        if w in _DEGREE or w in _HEDGES or w in ("and", ","):
+            k += 1
+            continue
+        c, e = _colour_at(words, k)
+        if c is not None:
+            cols.append(c)
+            k = e
+            continue
+        if w in V.SIZE_WORDS and w != "short":
+            size = size or V.SIZE_WORDS[w]
+        elif w in V.SHAPE_WORDS and len(w) > 1 or re.fullmatch(r"[lut]-shaped", w):
+            shape = shape or V.SHAPE_WORDS[w]
+        else:
+            break
+        k += 1
+    if not (size or shape or cols):
+        return
+    nxt = words[k] if k < n else ""
+    if not object_free(nxt) or nxt in ("roof", "roofs", "wall", "walls", "brick", "bricks"):
+        return  # "it is a small red car" is the copula mention's; "red brick" is the wall's
+    a.size = a.size or size
+    a.shape = a.shape or shape
+    if cols and not a.colours:
+        a.colours = list(dict.fromkeys(cols))
+
+
+def predicate_attrs(words: list[str], *, vehicle: bool, head: str | None = None) -> Attrs:
     """What a clause about the target predicates of it: "it is white with a blue stripe" (the
-    colour right after the copula), "it is about 12 storeys high", "with the most spaces"."""
+    colour right after the copula), "the house is small and red", "it is about 12 storeys
+    high", "it has only one floor", "with the most spaces". ``head`` is the target's noun."""
     a = Attrs()
+    subjects = {"it", "this", "which", "that", "one"} | ({head} if head else set())
     for i, w in enumerate(words):
+        if w in ("is", "are", "looks") and i and words[i - 1] in subjects or \
+                w == "its" and i + 1 < len(words) and i in (0,) or w == "it's":
+            _predicative(words, i + 1, a)  # "Its rectangular": the apostrophe left out
         if w in ("is", "it's", "'s") and i + 1 < len(words) and (
                 i == 0 or words[i - 1] in ("it", "this", "which", "that", "one")) or w == "it's":
             k = i + 1
@@ -244,7 +302,8 @@ def predicate_attrs(words: list[str], *, vehicle: bool) -> Attrs:
             nxt = words[_e] if c is not None and _e < len(words) else ""
             if c is not None and object_free(nxt) and not a.colours:
                 a.colours = [c]
-        if w in ("storeys", "stories", "floors", "levels", "storey", "story") and i:
+        if w in ("storeys", "stories", "floors", "levels", "storey", "story", "floor",
+                 "level") and i:
             j = i - 1
             if words[j] in _NUM and words[j] not in ("a", "an"):
                 a.levels = _NUM[words[j]]

@@ -28,7 +28,7 @@ _MOD_OK = {"very", "multi", "light", "dark", "bright", "big", "large", "small", 
            "narrow", "tall", "open", "massive", "other", "another", "same", "identically",
            "colored", "coloured", "color", "colour", "first", "second", "third", "last",
            "final", "few", "lower", "upper", "roofed", "roof", "lane", "one", "two", "three",
-           "both", "multiple", "several", "many", "lot", "little"}
+           "both", "multiple", "several", "many", "lot", "little", *V.USE_ADJECTIVES}
 _LEX_VEHICLES = V.lexicon.vehicle_type_words()
 # Road heads that end a lower-case name ("leslie road"); verbs and common words ("walk north",
 # "the way", "close to") only end a capitalised one.
@@ -325,6 +325,9 @@ class Chunker:
                 plural = head.endswith("s") and not head.endswith("ss") and head not in (
                     "bus", "gas") or (number or 1) > 1 or head == "flats"
                 phrase = _span_text(self.text, toks, start_mods, end)
+                use = next((V.USE_ADJECTIVES[m] for m in mods if m in V.USE_ADJECTIVES), None)
+                if head_cls == ("building", None) and use is not None:
+                    head_cls = ("building", use)  # "a 17-storey residential block"
                 return Mention(i, end + (1 if part else 0), "generic", phrase, head_cls[0],
                                head_cls[1], det, mods, head, plural, number, part)
             if not _is_modifier_word(t.low) and t.low not in ("and", ",", "or") and (

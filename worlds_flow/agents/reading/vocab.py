@@ -59,6 +59,10 @@ _PRIOR: dict[str, tuple[str, str | None]] = {
     "pharmacy": ("amenity", "pharmacy"), "kindergarten": ("school", "kindergarten"),
     "barrier": ("amenity", "barrier"),
 }
+# Adjectives of use that state building=* before any building noun, also after another modifier
+# ("a 17-storey residential block", "the tall commercial tower").
+USE_ADJECTIVES = {"public": "public", "residential": "residential", "commercial": "commercial",
+                  "retail": "retail", "industrial": "industrial"}
 # Multi-word object nouns (matched before single words; the last word is the head).
 COMPOUNDS: dict[tuple[str, ...], tuple[str, str | None]] = {
     ("parking", "lot"): ("parking", "surface"), ("parking", "area"): ("parking", "surface"),
