@@ -195,11 +195,35 @@ def test_kill_9_mid_tour_then_resume_reconnects_and_finishes(sitl, tmp_path) -> 
     assert not _vehicle_state(sitl.url)["armed"]
 
 
+def test_a_vehicle_that_never_takes_the_fence_stops_the_run_before_arming(sitl) -> None:
+    """`worlds fly` to a vehicle that never answers the fence upload (a relay withholds
+    MISSION_COUNT, as from firmware without the fence protocol): exit 2 with what/where/fix, no
+    traceback, nothing armed, nothing flown. (A real refusal, MAV_MISSION_ERROR with the
+    vehicle's reason, is tested on the actuator in test_vehicle_fence.py.)"""
+    from worlds_flow.flight.relay import Relay
+
+    worlds = [sys.executable, "-m", "worlds_flow"]
+    with Relay(sitl.port, withhold_ids=frozenset({44})) as relay:
+        p = subprocess.run([*worlds, "fly", MISSION, "--connect", relay.url, "--run-id",
+                            "no-fence"], capture_output=True, text=True, timeout=180)
+        assert relay.dropped > 0
+    assert p.returncode == 2, p.stderr[-2000:]
+    assert "Traceback" not in p.stderr
+    assert "fence upload" in p.stderr and "fix:" in p.stderr, p.stderr[-2000:]
+    runs = Path(os.environ["WORLDS_RUNS"])
+    flight = json.loads((runs / "no-fence" / "flight.json").read_text())
+    assert flight["end"] == "already disarmed" and not flight["arrivals"]
+    assert "COMPONENT_ARM_DISARM" not in str(flight["commands"]["sent"])
+    assert not (runs / "no-fence" / "result.json").exists()
+    assert not _vehicle_state(sitl.url)["armed"]
+
+
 def test_kill_9_mid_post_landing_mission_then_resume_loses_and_repeats_no_capture(
         sitl, tmp_path) -> None:
     """The paper's mode killed while the AUTO mission flies (right after stop 0's capture was
-    persisted): the resume flies only the stops not captured, lands, perceives, and decides like
-    the uninterrupted (synthetic) run; every stop captured exactly once."""
+    persisted): the resume flies only the stops not captured, lands, perceives; every stop is
+    captured exactly once; it decides exactly like an uninterrupted post-landing run over the same
+    captures (and like the synthetic run, under the flight-sensitivity rule of _same_decisions)."""
     mission, synthetic = _multi_stop_variant(tmp_path)
     env = {**os.environ, "WORLDS_KILL_AT_CAPTURE": "0"}
     worlds = [sys.executable, "-m", "worlds_flow"]
@@ -233,6 +257,19 @@ def test_kill_9_mid_post_landing_mission_then_resume_loses_and_repeats_no_captur
     nodes = [e["node"] for e in trace]
     resumed_at = nodes.index("flight_resume")
     assert "flight_landed" in nodes[resumed_at:]
+    # the uninterrupted run with the same evidence: a fresh post-landing run handed these
+    # captures decides exactly alike (it never flies: every stop is captured already)
+    from worlds_flow.flight.fly import flight_config
+    from worlds_flow.runner import run_mission
+
+    replay = runs / "pl-replay"
+    replay.mkdir()
+    (replay / "vehicle.json").write_text(json.dumps({"captures": vj["captures"]}))
+    u = run_mission(flight_config(mission, connect=sitl.url, post_landing=True), "pl-replay")
+    assert (u.status, u.target_id, u.via, u.passes, u.stops) == \
+        (r.status, r.target_id, r.via, r.passes, r.stops)
+    assert _detections(u.run_dir) == _detections(r.run_dir)
+    assert not [e for e in _trace(u.run_dir) if e["node"] in ("flight", "flight_connect")]
     deadline = time.monotonic() + 5
     while time.monotonic() < deadline and _vehicle_state(sitl.url)["armed"]:
         time.sleep(0.5)

@@ -34,8 +34,12 @@ class Relay:
     """``with Relay(upstream_port, loss=0.1) as r: connect(r.url)``; ``r.cut(seconds)``."""
 
     def __init__(self, upstream_port: int, *, loss: float = 0.0, seed: int = 0,
-                 cut_on: tuple[int, float] | None = None) -> None:
+                 cut_on: tuple[int, float] | None = None,
+                 withhold_ids: frozenset[int] = frozenset()) -> None:
         self.upstream = ("127.0.0.1", upstream_port)
+        # message ids from the client that never reach the vehicle (e.g. 44 MISSION_COUNT: a
+        # vehicle that never takes a mission/fence upload)
+        self.withhold_ids = withhold_ids
         self.loss = loss
         # (message id, seconds): the first such frame from the client starts a cut (e.g. 86,
         # SET_POSITION_TARGET_GLOBAL_INT: the link goes down once a leg has begun)
@@ -70,13 +74,19 @@ class Relay:
             self.forwarded += 1
             return True
 
-    def _trigger(self, frame: bytes) -> None:
-        if self.cut_on is None:
-            return
+    def _trigger(self, frame: bytes) -> bool:
+        """Start a cut on the trigger message; False for a frame that is withheld."""
         msgid = int.from_bytes(frame[7:10], "little") if frame[0] == 0xFD else frame[5]
+        if msgid in self.withhold_ids:
+            with self._lock:
+                self.dropped += 1
+            return False
+        if self.cut_on is None:
+            return True
         if msgid == self.cut_on[0]:
             self.cut(self.cut_on[1])
             self.cut_on = None
+        return True
 
     def _pump(self, src: socket.socket, dst: socket.socket, from_client: bool) -> None:
         buf = bytearray()
@@ -92,8 +102,8 @@ class Relay:
                 break
             buf.extend(data)
             for f in _frames(buf):
-                if from_client:
-                    self._trigger(f)
+                if from_client and not self._trigger(f):
+                    continue
                 if self._pass():
                     try:
                         dst.sendall(f)
