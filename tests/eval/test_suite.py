@@ -243,7 +243,7 @@ def test_cli_bench_scaling_reports_ratios_ceiling_and_identical_decisions(
 
     cfg = _bench(tmp_path, ["k1"])
     # This process already holds the episodes' services (as after an earlier repeat): the
-    # in-process worker must still pay its start-up, like the pool's workers.
+    # one-worker baseline is still a fresh worker that pays its start-up, like the pool's.
     c, base = load_bench_config(cfg)
     run_suite(c, base, arms=["nearest_match"], out_dir=tmp_path / "warm", progress=False)
     assert main(["bench", "scaling", str(cfg), "--episodes", "2", "--repeats", "1",
@@ -251,6 +251,8 @@ def test_cli_bench_scaling_reports_ratios_ceiling_and_identical_decisions(
     out = capsys.readouterr().out
     setup = re.search(r"repeat 1 local-1 +2 tasks: set-up ([0-9.]+) s", out)
     assert setup is not None and float(setup.group(1)) > 0.0, out
+    rows = read_results(tmp_path / "sc" / "local-1" / "results.jsonl")
+    assert rows and all(r["pid"] != os.getpid() for r in rows)  # not this driver
     assert "| local-1 |" in out and "| local-2 |" in out, out
     assert "machine ceiling, python loop: 2 processes / 1 = x" in out
     assert "machine ceiling, numpy kernel: 2 processes / 1 = x" in out

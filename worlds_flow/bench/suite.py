@@ -62,7 +62,6 @@ def scaling(
     from worlds_flow.eval.report import read_results
     from worlds_flow.eval.suite import decision_fields, load_bench_config, run_suite
     from worlds_flow.eval.throughput import fifo_bound
-    from worlds_flow.services import clear_memo
 
     cfg, base = load_bench_config(config)
     root = Path(out)
@@ -86,12 +85,12 @@ def scaling(
             d = root / key
             if d.exists():
                 shutil.rmtree(d)
-            if kind == "local" and n == 1:
-                # The in-process worker is this process: forget its services, so it pays its
-                # start-up (from the disk cache) in every repeat, as every other set-up does.
-                clear_memo()
+            # spawn: one local worker is a fresh pool process too (not this driver, whose
+            # services stay warm between repeats and whose heap holds every earlier run), so
+            # 1 vs N compares like with like and every repeat pays its worker start-up.
             s = run_suite(cfg, base, arms=list(arms), episodes_limit=episodes, workers=n,
-                          executor=kind, out_dir=d, progress=False)  # type: ignore[arg-type]
+                          executor=kind, out_dir=d, progress=False,  # type: ignore[arg-type]
+                          spawn=True)
             errors += s["errors"]
             runs.setdefault(key, []).append(s)
             rows = read_results(Path(s["results"]))

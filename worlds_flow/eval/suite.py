@@ -268,6 +268,7 @@ def run_suite(
     out_dir: str | Path | None = None,
     progress: bool = True,
     on_row: Callable[[dict[str, Any]], None] | None = None,
+    spawn: bool = False,
 ) -> dict[str, Any]:
     """Run every pending (episode, arm) task and write results.jsonl; returns a run summary."""
     arm_specs = resolve_arms(list(arms) if arms else list(cfg.arms))
@@ -304,7 +305,8 @@ def run_suite(
     done: list[dict[str, Any]] = []
     worker_info: list[dict[str, Any]] = []
     if tasks:
-        with make_executor(kind, setup_keys(tasks), n_workers, cfg.ray_address) as ex:
+        with make_executor(kind, setup_keys(tasks), n_workers, cfg.ray_address,
+                           spawn=spawn) as ex:
             setup_s, ready_at, worker_info = ex.setup_s, ex.ready_at, ex.info
             c0, snap0 = time.process_time(), tree_cpu(os.getpid())
             for row in ex.run(tasks):

@@ -333,11 +333,14 @@ class RayActors:
 
 
 def make_executor(
-    kind: str, samples: Sequence[dict[str, Any]], workers: int, address: str | None = None
+    kind: str, samples: Sequence[dict[str, Any]], workers: int, address: str | None = None,
+    *, spawn: bool = False,
 ) -> InProcess | Pool | RayActors:
+    """``spawn``: a pool even for one worker (a fresh process like every N-worker one; a
+    throughput baseline), where `worlds bench run` runs a single worker in the driver."""
     if kind == "ray":
         return RayActors(samples, workers, address)
-    if workers <= 1:
+    if workers <= 1 and not spawn:
         return InProcess(samples)
     return Pool(samples, workers)
 
