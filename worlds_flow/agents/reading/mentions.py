@@ -116,7 +116,7 @@ def _known(low: str) -> bool:
 
 @lru_cache(maxsize=4096)
 def _name_head(low: str) -> tuple[str, str | None] | None:
-    low = low.rstrip("'")
+    low = low.rstrip("'.")
     return V.NAME_HEADS.get(low) or (V.NAME_HEADS.get(low[:-1]) if low.endswith("s") else None)
 
 
@@ -153,6 +153,17 @@ class Chunker:
             return i + 1 < len(self.toks) and self.toks[i + 1].cap and not self.toks[i + 1].punct
         return not (t.low in V.COMMON or t.low in V.DETERMINERS or t.low in V.PART_NOUNS)
 
+    def _dedication(self, i: int) -> bool:
+        """A name after "<object noun> of" ("the church of St. Anne and St. Agnes", "the
+        school of Saints Peter and Paul") is a dedication or title that may hold an "and"; a
+        part noun ("the corner of A and B") or "between" is not one."""
+        toks = self.toks
+        if i < 2 or toks[i - 1].low != "of":
+            return False
+        prev = toks[i - 2].low
+        return object_word(prev) is not None and prev not in V.PART_NOUNS and \
+            _name_head(prev) is not None
+
     def _name_at(self, i: int) -> Mention | None:
         toks = self.toks
         if not self._name_start_ok(i):
@@ -169,10 +180,14 @@ class Chunker:
                     break  # "the Botolph Lane Side", "the building Edge"
                 j += 1
                 continue
+            if t.low == "&" and j + 1 < len(toks) and toks[j + 1].cap:
+                j += 1  # "Rose & Crown": one name
+                continue
             if t.low in _CONNECTORS and j + 1 < len(toks):
                 nxt = toks[j + 1]
                 after_head = _name_head(toks[j - 1].low) is not None
-                if t.low == "and" and (after_head or "of" not in [x.low for x in toks[i:j]]):
+                if t.low == "and" and (after_head or "of" not in [x.low for x in toks[i:j]]) \
+                        and not (self._dedication(i) and not after_head):
                     break  # "Birchfield Road and Wellington Road", "Hotel A and St B": two names
                 if t.low == "of" and toks[j - 1].low in V.PART_NOUNS:
                     break
@@ -226,7 +241,16 @@ class Chunker:
     def _make_name(self, a: int, b: int) -> Mention:
         toks = self.toks
         cls = sub = None
+        tail = tuple(t.low for t in toks[max(a, b - 2):b])
+        last = toks[b - 1].low
+        if len(tail) == 2 and tail in V.COMPOUNDS:
+            cls, sub = V.COMPOUNDS[tail]  # "Fenwick Football Ground" is a football ground
+        elif _name_head(last) is None and (ow := object_word(last)) is not None and \
+                ow[0] != "vehicle" and b - a > 1:
+            cls, sub = ow  # "Mill Lane Pool" is a pool, not the lane inside its name
         for k in range(b - 1, a - 1, -1):
+            if cls is not None:
+                break
             h = _name_head(toks[k].low)
             if h is not None and toks[k].low.rstrip(".") in ("st", "ave", "rd") and k < b - 1:
                 continue  # "St Mary": Saint, not Street

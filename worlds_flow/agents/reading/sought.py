@@ -18,6 +18,12 @@ _ROUTE_VERBS = {"go", "walk", "head", "drive", "fly", "follow", "continue", "tra
 _PARTICIPLES = {"hidden", "tucked", "set", "built", "sat", "stood"}
 
 
+def _negated(sp: SentenceParse, m: Mention) -> bool:
+    """"Not the church itself, the garden beside it", "not a house but the shed": a look-alike
+    the description rules out is never the sought object."""
+    return m.start > 0 and sp.toks[m.start - 1].low in ("not", "never")
+
+
 class TargetReader(ClauseReader):
     """Finds `Structure.target` (and its sentence) over the clause reading."""
 
@@ -68,7 +74,7 @@ class TargetReader(ClauseReader):
             start = self._opener_end(sp)
             objs = self._relation_objects(sp)
             cands = [m for m in sp.mentions if m.start >= start and m.kind == "generic"
-                     and m.start not in objs]
+                     and m.start not in objs and not _negated(sp, m)]
             # "The centre part of The Bridge of Sighs": a part of a named object is sought
             lead = [t.low for t in sp.toks[:4]]
             if not cands and any(w in V.PART_NOUNS for w in lead) and "of" in lead:

@@ -16,13 +16,15 @@ _TYPOS = {"acroos": "across", "accross": "across", "acorss": "across", "th": "th
           "opposit": "opposite", "behing": "behind", "inbetween": "in between",
           "respectivly": "respectively", "collage": "college", "theres": "there is",
           "thats": "that is", "whats": "what is"}
-_ABBREV = ("st", "dr", "mt", "rd", "ave", "jr", "sr", "ft", "no", "nr", "sq", "ln")
+_ABBREV = ("st", "dr", "mt", "rd", "ave", "jr", "sr", "ft", "no", "nr", "sq", "ln", "pl", "cres",
+           "ter")
 
 _TOKEN_RE = re.compile(
     r"(?:(?<![\w.])[A-Z]\.(?=\s?[A-Z\u00C0-\u024F]))"  # an initial: "W." "C."
-    r"|(?:(?<![\w.])(?:" + "|".join(a.capitalize() for a in _ABBREV) + r")\.(?=\s+[A-Z]))"
+    r"|(?:(?<![\w.])(?:" + "|".join(a.capitalize() for a in _ABBREV) + r")\.(?=\s+[A-Z]"
+    r"|\s+(?:and|or|&|near|by|next|opposite|on|at|in|to)\b|\s*,))"  # "Hanover St. and X"
     r"|[^\W_][\w'\-]*(?<!-)"  # words: "Mary-Le-Bow", "Kettle's", "Friars'", "18-storey", "3rd"
-    r"|[.,;:!?()]"
+    r"|[.,;:!?()&]"
 )
 
 
@@ -45,7 +47,11 @@ class Tok:
 
 def normalise(text: str) -> str:
     t = text.replace("\u2019", "'").replace("\u2018", "'").replace("\u201c", '"')
-    t = t.replace("\u201d", '"').replace("&", " and ")
+    t = t.replace("\u201d", '"')
+    # "&" between capitalised words is part of one name ("Rose & Crown", "Marks & Spencer");
+    # elsewhere it is "and" ("red & white")
+    t = re.sub(r"\b([A-Z][\w'.]*)\s*&\s*(?=[A-Z])", r"\1 & ", t).replace(" & ", " \x00 ")
+    t = t.replace("&", " and ").replace("\x00", "&")
     t = re.sub(r"(?<=\w)/(?=\w)", " or ", t)  # "blue/gray" -> two readings
     t = re.sub(r"(?<=[a-z])\.(?=[a-z])", ". ", t)  # "lot.in the" -> "lot. in the"
     t = re.sub(r"\b(\d+)\s+(st|nd|rd|th)\b", r"\1\2", t)  # "3 rd row" -> "3rd row"

@@ -62,7 +62,8 @@ _PRIOR: dict[str, tuple[str, str | None]] = {
 # Adjectives of use that state building=* before any building noun, also after another modifier
 # ("a 17-storey residential block", "the tall commercial tower").
 USE_ADJECTIVES = {"public": "public", "residential": "residential", "commercial": "commercial",
-                  "retail": "retail", "industrial": "industrial"}
+                  "retail": "retail", "industrial": "industrial", "office": "office",
+                  "apartment": "apartments"}
 # Multi-word object nouns (matched before single words; the last word is the head).
 COMPOUNDS: dict[tuple[str, ...], tuple[str, str | None]] = {
     ("parking", "lot"): ("parking", "surface"), ("parking", "area"): ("parking", "surface"),
@@ -130,7 +131,7 @@ UNIT_WORDS = {"car": "car", "cars": "car", "vehicle": "car", "vehicles": "car", 
 # --- name heads: the last word of a proper name says its class ----------------------------------
 ROAD_HEADS = {"road", "roads", "street", "st", "drive", "lane", "avenue", "ave", "way", "close",
               "place", "crescent", "terrace", "gardens", "grove", "walk", "row", "hill",
-              "parade", "causeway", "boulevard", "highway", "mews", "rd"}
+              "parade", "causeway", "boulevard", "highway", "mews", "rd", "pl", "cres", "ter"}
 # Street names that carry their class in the word itself (Klenzestraße, Keskuskatu,
 # Mannerheimintie, Kalverstraat) or lead with it (Rua do Sol, Avenida da Liberdade, Rue de Rivoli).
 STREET_SUFFIXES = ("straße", "strasse", "gasse", "allee", "katu", "tie", "kuja", "straat", "gatan",
@@ -157,6 +158,7 @@ NAME_HEADS: dict[str, tuple[str, str | None]] = {
     "store": ("shop", None), "shop": ("shop", None), "supermarket": ("shop", "supermarket"),
     "pub": ("amenity", "pub"), "inn": ("amenity", "pub"), "cafe": ("amenity", "cafe"),
     "restaurant": ("amenity", "restaurant"), "motors": ("shop", "car"),
+    "ground": ("pitch", None),  # "X Recreation Ground", "X Cricket Ground": a sports ground
 }
 # Heads that close a name but may follow it as a generic noun ("the One Stop building").
 GENERIC_NAME_TAILS = {"building", "buildings", "road", "street"}
