@@ -71,6 +71,8 @@ RELATION_PHRASES: tuple[tuple[str, str], ...] = (
     ("attached to", "attached_to"), ("connected to", "attached_to"), ("joined to", "attached_to"),
     ("touching", "attached_to"), ("adjoining", "attached_to"), ("touches", "attached_to"),
     ("touch", "attached_to"), ("abutting", "attached_to"),
+    ("backing onto", "next_to"), ("backs onto", "next_to"), ("back onto", "next_to"),
+    ("overlooking", "near"), ("overlooks", "near"),
     ("covered by", "under"), ("covered in", "contains"), ("covered with", "contains"),
     ("surrounded by", "near"),
     ("not far from", "near"), ("not too far from", "near"), ("not very far from", "near"),

@@ -58,6 +58,11 @@ _PRIOR: dict[str, tuple[str, str | None]] = {
     "gallery": ("poi", "gallery"), "bank": ("amenity", "bank"),
     "pharmacy": ("amenity", "pharmacy"), "kindergarten": ("school", "kindergarten"),
     "barrier": ("amenity", "barrier"),
+    # generic places people locate by, as the map tags them
+    "towpath": ("road", "path"), "railway": ("railway", None), "allotment": ("landuse",
+                                                                         "allotments"),
+    "clubhouse": ("building", None), "pavilion": ("building", None),
+    "memorial": ("poi", "memorial"), "bench": ("amenity", "bench"),
 }
 # Adjectives of use that state building=* before any building noun, also after another modifier
 # ("a 17-storey residential block", "the tall commercial tower").
@@ -108,6 +113,10 @@ COMPOUNDS: dict[tuple[str, ...], tuple[str, str | None]] = {
     ("pedestrian", "street"): ("plaza", "pedestrian"),
     ("railway", "station"): ("building", "train_station"),
     ("petrol", "station"): ("amenity", "fuel"), ("gas", "station"): ("amenity", "fuel"),
+    ("corner", "shop"): ("shop", "convenience"), ("bus", "stop"): ("road", "bus_stop"),
+    ("railway", "line"): ("railway", None), ("railway", "track"): ("railway", None),
+    ("rail", "line"): ("railway", None), ("war", "memorial"): ("poi", "memorial"),
+    ("playing", "fields"): ("pitch", None), ("playing", "field"): ("pitch", None),
 }
 # Places where a vehicle stands: a vehicle mentioned with one of these is a feature of it.
 VEHICLE_PLACES = ("parking", "road", "plaza")
