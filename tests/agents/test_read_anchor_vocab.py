@@ -28,3 +28,18 @@ def test_generic_anchor_is_read_with_its_class(text: str, cls: str, relation: st
 def test_a_bus_stop_is_not_a_bus() -> None:
     p = parse_instruction("The red car near the bus stop.")
     assert p.target_class == "vehicle" and "context" not in p.attributes
+
+
+@pytest.mark.parametrize(("text", "key", "value"), [
+    ("A navy-blue van behind the pub.", "colour", "dark blue"),
+    ("A light-blue car on Mill Road.", "colour", "light blue"),
+    ("A grey-stone chapel by the river.", "material", "stone"),
+])
+def test_hyphenated_colour_compounds(text: str, key: str, value: str) -> None:
+    assert parse_instruction(text).attributes.get(key) == value
+
+
+def test_a_participle_opener_ending_in_theres() -> None:
+    p = parse_instruction("Parked at the end of Kiln Road, next to a patch of grass, there's a "
+                          "white hatchback.")
+    assert p.target_class == "vehicle" and p.attributes.get("colour") == "white"

@@ -47,7 +47,8 @@ class TargetReader(ClauseReader):
             # X, there you will see a van": what "there is / you will see" introduces is sought
             for k in range(2, len(toks) - 1):
                 nxt = toks[k + 1].low
-                if toks[k].low == "there" and nxt in ("is", "are", "'s", "you", "stands", "sits"):
+                if toks[k].low == "there's" or toks[k].low == "there" and nxt in (
+                        "is", "are", "'s", "you", "stands", "sits"):
                     return k
                 if toks[k].low == "you" and nxt in ("will", "'ll", "can", "should", "see", "find"):
                     return k

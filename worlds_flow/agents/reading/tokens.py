@@ -9,6 +9,8 @@ from __future__ import annotations
 import re
 from dataclasses import dataclass
 
+from worlds_flow.agents.reading.vocab import COLOUR_WORDS, MATERIAL_WORDS
+
 # Misspellings of function words seen in how people write (not names: names are matched fuzzily
 # by grounding).
 _TYPOS = {"acroos": "across", "accross": "across", "acorss": "across", "th": "the",
@@ -45,6 +47,14 @@ class Tok:
         return self.low in {".", ",", ";", ":", "!", "?", "(", ")"}
 
 
+def _split_colour_compound(m: re.Match[str]) -> str:
+    a, b = m.group(1).lower(), m.group(2).lower()
+    if a in COLOUR_WORDS and (b in COLOUR_WORDS or b in MATERIAL_WORDS) or \
+            f"{a} {b}" in COLOUR_WORDS:
+        return f"{m.group(1)} {m.group(2)}"
+    return m.group(0)
+
+
 def normalise(text: str) -> str:
     t = text.replace("\u2019", "'").replace("\u2018", "'").replace("\u201c", '"')
     t = t.replace("\u201d", '"')
@@ -56,6 +66,9 @@ def normalise(text: str) -> str:
     t = re.sub(r"(?<=[a-z])\.(?=[a-z])", ". ", t)  # "lot.in the" -> "lot. in the"
     t = re.sub(r"\b(\d+)\s+(st|nd|rd|th)\b", r"\1\2", t)  # "3 rd row" -> "3rd row"
     t = re.sub(r"\b(multi|light|dark|single|two|three|four|five)\s*-\s*", r"\1-", t, flags=re.I)
+    # "navy-blue", "red-brick", "grey-stone": a colour joined to a colour or a material is two
+    # words the attribute reader knows ("dark-red" is already "dark red" above)
+    t = re.sub(r"\b([A-Za-z]+)-([A-Za-z]+)\b", _split_colour_compound, t)
     # "red-roofed", "brick-walled", "grey-coloured": the colour and its surface as two words
     t = re.sub(r"(?<=[a-z])-(roofed|roof|roofs|walled|walls|wall|coloured|colored|painted)\b",
                r" \1", t, flags=re.I)
