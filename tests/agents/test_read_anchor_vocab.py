@@ -43,3 +43,27 @@ def test_a_participle_opener_ending_in_theres() -> None:
     p = parse_instruction("Parked at the end of Kiln Road, next to a patch of grass, there's a "
                           "white hatchback.")
     assert p.target_class == "vehicle" and p.attributes.get("colour") == "white"
+
+
+@pytest.mark.parametrize(("text", "relation"), [
+    ("A grey van parked on the side of Quarry Road.", "along"),
+    ("A car on the side of the road near the school.", "along"),
+])
+def test_on_the_side_of_a_road_is_along_it(text: str, relation: str) -> None:
+    p = parse_instruction(text)
+    assert p.anchors[0].head_class == "road" and p.anchors[0].relation == relation
+
+
+def test_on_the_side_of_a_building_stays_on_its_side() -> None:
+    p = parse_instruction("A van parked on the side of the warehouse.")
+    assert p.anchors[0].relation != "along"
+
+
+@pytest.mark.parametrize("text", [
+    "A green van (maybe dark teal?) behind the pub.",
+    "A silver car (or perhaps grey) behind the pub.",
+])
+def test_a_hedged_aside_keeps_the_relation_after_it(text: str) -> None:
+    p = parse_instruction(text)
+    assert [(a.head_class, a.relation) for a in p.anchors] == [("amenity", "behind")]
+    assert p.target_class == "vehicle"

@@ -93,8 +93,9 @@ def norm_relation(rel: str, m: Mention, target: Mention | None) -> str:
     """Class-dependent readings of the weak prepositions (on / at / in / off / from)."""
     cls = m.cls
     vehicle_target = target is not None and target.vehicle
-    if cls == "road" and rel in ("on", "at", "inside", "along", "left_of", "right_of"):
-        return "along"
+    if cls == "road" and rel in ("on", "at", "inside", "along", "left_of", "right_of",
+                                 "on_side_of"):
+        return "along"  # "on the side of Kiln Road": by the kerb, not on a wall
     if rel == "on":
         if cls == "parking":
             return "inside"

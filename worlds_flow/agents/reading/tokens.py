@@ -58,6 +58,10 @@ def _split_colour_compound(m: re.Match[str]) -> str:
 def normalise(text: str) -> str:
     t = text.replace("\u2019", "'").replace("\u2018", "'").replace("\u201c", '"')
     t = t.replace("\u201d", '"')
+    # a hedged aside ("(maybe dark teal?)", "(or grey)") restates a guess: it neither ends the
+    # sentence at its "?" nor cuts the relation that follows it off the target
+    t = re.sub(r"\(\s*(?:maybe|possibly|perhaps|probably|or|could be)\b[^()]*\)", " ", t,
+               flags=re.I)
     # "&" between capitalised words is part of one name ("Rose & Crown", "Marks & Spencer");
     # elsewhere it is "and" ("red & white")
     t = re.sub(r"\b([A-Z][\w'.]*)\s*&\s*(?=[A-Z])", r"\1 & ", t).replace(" & ", " \x00 ")
