@@ -44,12 +44,17 @@ def _vehicle(url: str):
 
 
 def test_ten_percent_loss_tour_and_mission_still_complete(sitl) -> None:
+    from worlds_flow.tools.mavlink.fence import fence_plan, load_fence
     from worlds_flow.tools.mavlink.mission import same_items
 
     with Relay(sitl.port, loss=0.10, seed=3) as relay:
         v = _vehicle(relay.url)
         try:
             v.wait_ready()
+            # the vehicle's fence goes on over the same lossy link, read back equal
+            plan = fence_plan(v.fence, FRAME, flavour="ardupilot", action="rtl",
+                              alt_headroom_m=5.0)
+            assert load_fence(v.link, plan)["params"]["FENCE_ENABLE"] == 1
             v.takeoff(20.0)
             errs = [v.goto(View(view_id=f"s{i}", x=x, y=y, alt=alt), i).horizontal_error_m
                     for i, (x, y, alt) in enumerate([(60, 0, 20), (60, 60, 30), (0, 60, 25)])]
