@@ -113,3 +113,33 @@ def test_a_tour_solve_keeps_the_operators_sigint_handler() -> None:
         assert _sigint_caught()
     finally:
         signal.signal(signal.SIGINT, prev)
+
+
+def test_vehicle_fence_plan_is_our_fence_in_wgs84_with_the_flavours_parameters() -> None:
+    """The fence sent to the vehicle: the same polygon (closing vertex dropped, back in the local
+    frame within a centimetre), ceiling = alt_max + headroom, parameters per flavour."""
+    import numpy as np
+    from worlds_flow.tools.mavlink.fence import fence_plan
+
+    from worlds_flow.flight.config import FlightSettings
+    from worlds_flow.geo import LocalFrame
+
+    frame = LocalFrame(60.1699, 24.9384)
+    ardu = fence_plan(FENCE, frame, flavour="ardupilot", action="land", alt_headroom_m=5.0)
+    assert len(ardu.vertices) == 4 and ardu.alt_max_m == 125.0
+    lat, lon = np.array(ardu.vertices).T
+    x, y = frame.to_local(lon, lat)
+    assert sorted(zip(np.round(x, 2), np.round(y, 2), strict=True)) == \
+        [(-100, -100), (-100, 100), (100, -100), (100, 100)]
+    items = ardu.items()
+    assert [(i.seq, i.command, i.params[0]) for i in items] == [(k, 5001, 4.0) for k in range(4)]
+    params = {n: v for n, v, _ in ardu.params}
+    assert params == {"FENCE_TYPE": 5.0, "FENCE_ALT_MAX": 125.0, "FENCE_ACTION": 2.0,
+                      "FENCE_ENABLE": 1.0}
+    assert [n for n, _, _ in ardu.params][-1] == "FENCE_ENABLE"  # switched on once complete
+    px4 = fence_plan(FENCE, frame, flavour="px4", action="rtl", alt_headroom_m=0.0)
+    assert {n: v for n, v, _ in px4.params} == {"GF_ACTION": 3.0, "GF_MAX_VER_DIST": 120.0}
+    vf = FlightSettings().vehicle_fence
+    assert vf.upload and vf.action == "rtl" and vf.alt_headroom_m == 5.0
+    with pytest.raises(ValueError):
+        FlightSettings(vehicle_fence={"action": "terminate"})  # type: ignore[arg-type]
