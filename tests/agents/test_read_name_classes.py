@@ -72,3 +72,20 @@ def test_abbreviated_place_is_a_street() -> None:
     p = parse_instruction("A shop on Corn Market Pl. near the bank.")
     street = next(a for a in p.anchors if "Pl" in a.phrase)
     assert street.head_class == "road" and street.relation == "along"
+
+
+@pytest.mark.parametrize(("text", "cls"), [
+    ("Tennis courts. Pick the one nearest to the Oak Road car park.", "pitch"),
+    ("Swimming pool next to the school.", "swimming_pool"),
+])
+def test_a_capitalised_generic_compound_opening_a_sentence_is_no_name(text: str,
+                                                                      cls: str) -> None:
+    p = parse_instruction(text)
+    assert p.target_class == cls
+    named = [a.phrase for a in p.anchors if a.named]
+    assert all(ph.endswith("Road") for ph in named), named
+
+
+def test_a_sentence_first_street_name_stays_a_name() -> None:
+    p = parse_instruction("Church Lane, a red car parked near the school.")
+    assert any(a.phrase == "Church Lane" for a in p.anchors)

@@ -216,6 +216,12 @@ class Chunker:
         while j > i + 1 and toks[j - 1].low in _CONNECTORS:
             j -= 1
         words = [t.low for t in toks[i:j]]
+        sentence_first = i == 0 or toks[i - 1].low in {".", "!", "?", ":", ";"}
+        pair = words if len(words) == 2 else (
+            [words[0], toks[j].low] if len(words) == 1 and j < len(toks) else [])
+        if sentence_first and pair and (tuple(pair) in V.COMPOUNDS or (
+                pair[0], pair[1].rstrip("s")) in V.COMPOUNDS):
+            return None  # "Tennis courts. ...", "Swimming pool next to ...": a generic compound
         if all(_known(w) or w in V.NAME_HEADS for w in words) and not any(
                 toks[k].cap and k > 0 and not _known(toks[k].low) for k in range(i, j)):
             # only vocabulary words: "Brown buildings", "The Avenue" (a capitalised head alone)
