@@ -52,3 +52,19 @@ def test_storey_count_before_a_use_adjective(text: str, levels: str, subtype: st
     assert p.target_class == "building"
     assert p.attributes.get("levels") == levels
     assert p.target_subtype == subtype
+
+
+@pytest.mark.parametrize(("text", "want"), [
+    ("It is a parked van, small and white, right next to the pub.",
+     {"size": "small", "colour": "white"}),
+    ("The cottage, red and tall, beside the school.", {"colour": "red", "size": "tall"}),
+])
+def test_appositive_adjectives_after_the_target(text: str, want: dict[str, str]) -> None:
+    attrs = parse_instruction(text).attributes
+    for k, v in want.items():
+        assert attrs.get(k) == v, (k, attrs)
+
+
+def test_an_appositive_participle_gives_no_attribute() -> None:
+    p = parse_instruction("A van, parked next to the pub.")
+    assert set(p.attributes) <= {"vehicle_type"}

@@ -227,6 +227,7 @@ def parse_instruction(text: str) -> Parse:
     if t is not None:
         attrs = A.from_words(t.mods, vehicle=vehicle)
         attrs.merge(A.from_words(st.post_words, vehicle=vehicle, post=True))
+        attrs.merge(A.appositive_attrs(st.post_words))
         for m in st.copula:
             said = A.from_words(m.mods, vehicle=vehicle)
             if m.cls != t.cls:  # "It is a large block": its size, not another thing's colour

@@ -283,6 +283,15 @@ def _predicative(words: list[str], k: int, a: Attrs) -> None:
         a.colours = list(dict.fromkeys(cols))
 
 
+def appositive_attrs(post: list[str]) -> Attrs:
+    """Adjectives set off by a comma right after the target's head: "a parked car, small and
+    red, outside the shop" (the same reading as "the car is small and red")."""
+    a = Attrs()
+    if post[:1] == [","]:
+        _predicative(post, 1, a)
+    return a
+
+
 def predicate_attrs(words: list[str], *, vehicle: bool, head: str | None = None) -> Attrs:
     """What a clause about the target predicates of it: "it is white with a blue stripe" (the
     colour right after the copula), "the house is small and red", "it is about 12 storeys
