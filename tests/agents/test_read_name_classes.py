@@ -89,3 +89,13 @@ def test_a_capitalised_generic_compound_opening_a_sentence_is_no_name(text: str,
 def test_a_sentence_first_street_name_stays_a_name() -> None:
     p = parse_instruction("Church Lane, a red car parked near the school.")
     assert any(a.phrase == "Church Lane" for a in p.anchors)
+
+
+@pytest.mark.parametrize("text", [
+    "Tennis courts. There are four of them; pick the one nearest to Oak Road.",
+    "Three sheds near Mill Road; I mean the one closest to the pub.",
+])
+def test_a_picking_clause_after_a_semicolon_reads_the_superlative(text: str) -> None:
+    p = parse_instruction(text)
+    assert p.superlative is not None and p.superlative[0] == "closest_to"
+    assert p.count == 1

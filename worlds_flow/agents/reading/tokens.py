@@ -107,7 +107,28 @@ def tokenise(text: str) -> list[Tok]:
                 fixed.append(Tok(w, w, t.start, t.end, t.sent))
         else:
             fixed.append(t)
-    return fixed
+    return _split_picks(fixed)
+
+
+# Openings of a clause that picks the sought object out of a group ("...; I mean the one nearest
+# to X", "...; pick the smaller one"): after a semicolon such a clause is a sentence of its own.
+# (the openings clauses.ClauseReader._picks_the_target reads as a clause about the target)
+_PICK_OPENINGS = (("i", "mean"), ("we", "want"), ("i", "want"), ("we", "mean"), ("pick",),
+                  ("choose",), ("select",), ("the", "one"))
+
+
+def _split_picks(toks: list[Tok]) -> list[Tok]:
+    out: list[Tok] = []
+    shift = 0
+    for k, t in enumerate(toks):
+        if shift:
+            t = Tok(t.text, t.low, t.start, t.end, t.sent + shift)
+        out.append(t)
+        if t.low == ";":
+            nxt = tuple(x.low for x in toks[k + 1:k + 4])
+            if any(nxt[:len(o)] == o for o in _PICK_OPENINGS):
+                shift += 1
+    return out
 
 
 def sentences(toks: list[Tok]) -> list[list[Tok]]:
