@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import json
 import sqlite3
+import time
 import zlib
 from collections.abc import Iterator
 from contextlib import ExitStack, contextmanager, suppress
@@ -179,12 +180,37 @@ def _open_sqlite(path: Path, *, read_only: bool) -> sqlite3.Connection:
     path.parent.mkdir(parents=True, exist_ok=True)
     # timeout: several evaluation workers may share one file; WAL lets readers run beside a writer.
     conn = sqlite3.connect(str(path), check_same_thread=False, timeout=60.0)
-    conn.execute("PRAGMA journal_mode=WAL")
+    _use_wal(conn)
     # WAL + NORMAL: a commit survives a killed process (what resume relies on) without an fsync
     # per checkpoint write (~50 per demo episode, each holding the write lock other workers on
     # the same file wait for); only a power loss may roll the newest steps back, consistently.
     conn.execute("PRAGMA synchronous=NORMAL")
     return conn
+
+
+WAL_SWITCH_WAIT_S = 60.0
+"""How long a new connection retries switching a fresh file to WAL while others do the same."""
+
+
+def _use_wal(conn: sqlite3.Connection) -> None:
+    """Put the file in WAL mode (persistent: done once per file). Switching needs the file to
+    itself, and SQLite answers "database is locked" at once, without its busy timeout, when
+    another process opens or switches the same fresh file at that moment (benchmark workers
+    warming up together): retry, bounded, with a short back-off."""
+    deadline = time.monotonic() + WAL_SWITCH_WAIT_S
+    pause = 0.005
+    while True:
+        try:
+            if conn.execute("PRAGMA journal_mode").fetchone()[0].lower() != "wal":
+                conn.execute("PRAGMA journal_mode=WAL")
+            return
+        except sqlite3.OperationalError as e:
+            if "locked" not in str(e) and "busy" not in str(e):
+                raise
+            if time.monotonic() >= deadline:
+                raise
+            time.sleep(pause)
+            pause = min(pause * 2, 0.2)
 
 
 @contextmanager

@@ -86,3 +86,32 @@ def test_task_rows_split_wall_time_into_cpu_wait_and_blocked() -> None:
     assert s2 is not None
     blocked = wall - (s2[0] - s1[0]) - (s2[1] - s1[1])
     assert blocked >= 0.05  # the sleep counts as blocked, not as CPU or run-queue wait
+
+
+_OPEN_TOGETHER = (
+    "import sys, time\n"
+    "from worlds_flow.checkpoint import open_run_store, open_saver\n"
+    "from worlds_flow.config import CheckpointConfig\n"
+    "cfg = CheckpointConfig(path=sys.argv[1])\n"
+    "t0 = float(sys.argv[2])\n"
+    "while time.time() < t0:\n"
+    "    pass\n"
+    "with open_saver(cfg), open_run_store(cfg):\n"
+    "    pass\n"
+    "print('ok')\n"
+)
+
+
+def test_workers_opening_a_fresh_database_together_all_get_it(tmp_path: Path) -> None:
+    """Benchmark workers warming up at the same instant open one fresh checkpoints.sqlite; the
+    switch to WAL needs the file to itself and SQLite refuses it at once ("database is locked")
+    instead of waiting its busy timeout, so 1 of 4 workers failed on most fresh files."""
+    for trial in range(3):
+        db, t0 = tmp_path / f"fresh{trial}.sqlite", time.time() + 4.0
+        procs = [subprocess.Popen([sys.executable, "-c", _OPEN_TOGETHER, str(db), str(t0)],
+                                  stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+                 for _ in range(4)]
+        outs = [p.communicate(timeout=120) for p in procs]
+        failed = [err[-600:] for (out, err), p in zip(outs, procs, strict=True)
+                  if p.returncode != 0 or out.strip() != "ok"]
+        assert not failed, failed[0]
