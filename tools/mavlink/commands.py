@@ -49,6 +49,28 @@ class CommandStats:
                 "total": sum(self.sent.values()), "total_retries": sum(self.retries.values())}
 
 
+def ask(q: queue.Queue, send: Callable[[], None], accept: Callable[[Any], bool], *,  # type: ignore[type-arg]
+        tries: int, timeout_s: float, stats: CommandStats, what: str) -> Any | None:
+    """Send, then wait up to ``timeout_s`` on ``q`` for a message ``accept`` takes; ``tries``
+    times in all, counted in ``stats`` under ``what``. None when no try was answered: the caller
+    names the error (it knows what the request was). The one request/answer loop of the mission
+    and parameter protocols."""
+    for k in range(tries):
+        stats.sent[what] += 1
+        if k:
+            stats.retries[what] += 1
+        send()
+        end = time.monotonic() + timeout_s
+        while (left := end - time.monotonic()) > 0:
+            try:
+                m = q.get(timeout=left)
+            except queue.Empty:
+                break
+            if accept(m):
+                return m
+    return None
+
+
 class Commander:
     """Sends commands on a `Link` and waits for the vehicle's answer."""
 

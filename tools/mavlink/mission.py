@@ -17,7 +17,7 @@ import queue
 import time
 from typing import Any
 
-from worlds_flow.tools.mavlink.commands import CommandStats
+from worlds_flow.tools.mavlink.commands import CommandStats, ask
 from worlds_flow.tools.mavlink.link import MAV, Link
 
 from worlds_flow.errors import FlightError, LinkError
@@ -145,21 +145,11 @@ class MissionClient:
         return out
 
     def _ask(self, q: queue.Queue, send, what: str, seq: int | None = None):  # type: ignore[no-untyped-def,type-arg]
-        for k in range(self.retries + 1):
-            self.stats.sent[what] += 1
-            if k:
-                self.stats.retries[what] += 1
-            send()
-            end = time.monotonic() + self.timeout_s
-            while (left := end - time.monotonic()) > 0:
-                try:
-                    m = q.get(timeout=left)
-                except queue.Empty:
-                    break
-                if getattr(m, "mission_type", 0) != self.mission_type:
-                    continue
-                if seq is None or int(m.seq) == seq:
-                    return m
+        m = ask(q, send, lambda m: getattr(m, "mission_type", 0) == self.mission_type
+                and (seq is None or int(m.seq) == seq),
+                tries=self.retries + 1, timeout_s=self.timeout_s, stats=self.stats, what=what)
+        if m is not None:
+            return m
         raise LinkError(f"{what}{'' if seq is None else f' {seq}'}: no answer after "
                         f"{self.retries + 1} tries", where=f"vehicle {self.link.url}",
                         fix="check the link")

@@ -6,11 +6,9 @@ so the flavour picks the encoding."""
 
 from __future__ import annotations
 
-import queue
 import struct
-import time
 
-from worlds_flow.tools.mavlink.commands import CommandStats
+from worlds_flow.tools.mavlink.commands import CommandStats, ask
 from worlds_flow.tools.mavlink.link import MAV, Link
 
 from worlds_flow.errors import FlightError, LinkError
@@ -44,19 +42,10 @@ class ParamClient:
 
     def _exchange(self, name: str, send, what: str) -> object:  # type: ignore[no-untyped-def]
         with self.link.listen("PARAM_VALUE") as q:
-            for k in range(self.retries + 1):
-                self.stats.sent[what] += 1
-                if k:
-                    self.stats.retries[what] += 1
-                send()
-                end = time.monotonic() + self.timeout_s
-                while (left := end - time.monotonic()) > 0:
-                    try:
-                        m = q.get(timeout=left)
-                    except queue.Empty:
-                        break
-                    if _name(m.param_id) == name:
-                        return m
+            m = ask(q, send, lambda m: _name(m.param_id) == name, tries=self.retries + 1,
+                    timeout_s=self.timeout_s, stats=self.stats, what=what)
+        if m is not None:
+            return m
         raise LinkError(f"{what} {name}: no PARAM_VALUE after {self.retries + 1} tries",
                         where=f"vehicle {self.link.url}",
                         fix="check the link; an unknown parameter name is not answered either "
