@@ -1,10 +1,11 @@
 """The unseen london_city mission sets (configs/bench/london-unseen*.yaml): every mission's stated
 facts hold on the map and single out its target, the sets share no target with each other or with
-the generated london_city-v1 set, and both are scored under the suite's CityNav protocol budget."""
+the generated london_city-v1 set, and all are scored under the suite's CityNav protocol budget."""
 
 from __future__ import annotations
 
 import re
+from pathlib import Path
 
 import pytest
 
@@ -15,11 +16,13 @@ from worlds_flow.paths import REPO_ROOT
 
 BENCH = REPO_ROOT / "configs" / "bench"
 V2 = BENCH / "episodes" / "london_city-unseen-v2.json"
+V3 = BENCH / "episodes" / "london_city-unseen-v3.json"
 _COLOUR = re.compile(r"\b(red|blue|grey|gray|white|brown|green|black|yellow|orange|beige|silver)\b")
 
 
-def test_v2_shape_and_map_only_cues() -> None:
-    es = load_episode_set(V2)
+@pytest.mark.parametrize("path", [V2, V3], ids=["v2", "v3"])
+def test_shape_and_map_only_cues(path: Path) -> None:
+    es = load_episode_set(path)
     assert len(es.episodes) >= 20
     assert {e.map for e in es.episodes} == {"london_city"}
     assert {e.meta["difficulty"] for e in es.episodes} == {"easy", "medium", "hard"}
@@ -31,27 +34,32 @@ def test_v2_shape_and_map_only_cues() -> None:
 
 
 def test_unseen_sets_reuse_no_target() -> None:
+    """Each set's targets are distinct, and no target of a set appears in any set before it."""
     sets = [load_episode_set(BENCH / "episodes" / f) for f in (
-        "london_city-unseen-v2.json", "london_city-unseen-v1.json", "london_city-v1.json")]
-    v2 = [e.target_id for e in sets[0].episodes]
-    assert len(set(v2)) == len(v2)
-    older = {e.target_id for s in sets[1:] for e in s.episodes}
-    assert not set(v2) & older
+        "london_city-v1.json", "london_city-unseen-v1.json", "london_city-unseen-v2.json",
+        "london_city-unseen-v3.json")]
+    older: set[str | None] = set()
+    for s in sets:
+        ids = [e.target_id for e in s.episodes]
+        assert len(set(ids)) == len(ids), s.name
+        assert not set(ids) & older, s.name
+        older |= set(ids)
 
 
 def test_unseen_configs_use_the_protocol_budget() -> None:
-    for name in ("london-unseen.yaml", "london-unseen-v2.yaml"):
+    for name in ("london-unseen.yaml", "london-unseen-v2.yaml", "london-unseen-v3.yaml"):
         cfg, _ = load_bench_config(BENCH / name)
         assert cfg.budgets == (200,), name
         assert cfg.mission["contract"]["action_budget"] == 200, name
         assert cfg.mission["agents"] == {"backend": "heuristic"}, name
 
 
-def test_v2_missions_state_true_and_unique_facts(shared_data_dir) -> None:
+@pytest.mark.parametrize("path", [V2, V3], ids=["v2", "v3"])
+def test_missions_state_true_and_unique_facts(path: Path, shared_data_dir: Path) -> None:
     """`worlds bench check-missions` on the set: facts hold, no look-alike satisfies them all,
     start 150-500 m away at 50 m AGL (needs ../shared's london_city map)."""
     if not (shared_data_dir / "osm" / "london_city.osm.pbf").is_file():
         pytest.skip("../shared/data/osm/london_city.osm.pbf is absent")
-    results = check_episode_set(load_episode_set(V2).episodes)
+    results = check_episode_set(load_episode_set(path).episodes)
     bad = [(r.episode_id, r.problems) for r in results if not r.ok]
     assert not bad
