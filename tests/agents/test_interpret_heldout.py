@@ -1,8 +1,8 @@
 """The held-out reading sets (tests/fixtures/citynav_gold/heldout*/): each gold file annotates the
 descriptions beside it (count and sha256), and
-`worlds bench interpret --file ... --gold ...` scores it; set 3 (written by the heldout3 helper)
-is also checked against the documented vocabulary. The scores themselves are measurements,
-reported in the notes, not asserted here."""
+`worlds bench interpret --file ... --gold ...` scores it; the blind sets 3 and 4 (each written by
+a helper that had not read the interpreter) are also checked against the documented vocabulary.
+The scores themselves are measurements, reported in the notes, not asserted here."""
 
 from __future__ import annotations
 
@@ -30,9 +30,15 @@ def _texts(d: Path) -> list[str]:
     return [it["description"] if isinstance(it, dict) else it for it in items]
 
 
-def test_heldout_sets_are_present() -> None:
-    assert any(d.name == "heldout3" for d in HELDOUT)
-    assert len(_texts(FIXTURES / "heldout3")) >= 40
+# The blind sets checked against the vocabulary: named, so that a missing set fails rather than
+# being skipped by the glob above.
+BLIND_SETS = ("heldout3", "heldout4")
+
+
+@pytest.mark.parametrize("name", BLIND_SETS)
+def test_heldout_sets_are_present(name: str) -> None:
+    assert any(d.name == name for d in HELDOUT)
+    assert len(_texts(FIXTURES / name)) >= 40
 
 
 @pytest.mark.parametrize("d", HELDOUT, ids=lambda d: d.name)
@@ -40,8 +46,9 @@ def test_heldout_gold_annotates_the_descriptions_beside_it(d: Path) -> None:
     assert len(bi.load_gold(d / "gold.json", _texts(d))) == len(_texts(d))  # count + sha256
 
 
-def test_heldout3_gold_uses_only_the_documented_vocabulary() -> None:
-    d = FIXTURES / "heldout3"
+@pytest.mark.parametrize("name", BLIND_SETS)
+def test_blind_gold_uses_only_the_documented_vocabulary(name: str) -> None:
+    d = FIXTURES / name
     readings = bi.load_gold(d / "gold.json", _texts(d))
     assert [r["index"] for r in readings] == list(range(len(readings)))
     for r in readings:
@@ -58,7 +65,10 @@ def test_heldout3_gold_uses_only_the_documented_vocabulary() -> None:
         if sup:
             assert sup["kind"] in SUPERLATIVE_KINDS, where
             assert sup.get("anchor") is None or 0 <= sup["anchor"] < len(r["anchors"]), where
-        assert all(o["n"] >= 1 for o in r.get("ordinals", ())), where
+        for o in r.get("ordinals", ()):
+            assert o["n"] >= 1, where
+            assert o.get("anchor") is None or 0 <= o["anchor"] < len(r["anchors"]), where
+        assert r["target"].get("count", 1) >= 1, where
 
 
 def test_bench_interpret_scores_a_heldout_set(capsys) -> None:
