@@ -232,8 +232,9 @@ class AnchorReader(TargetReader):
             if tk.low not in ("with", "has", "having") or k < self.s.target.end:
                 continue
             prev = mention_before(sp, k)
-            if prev is not None and not self.target_ref(prev) and prev.kind != "pronoun":
-                continue
+            if prev is not None and not self.target_ref(prev) and prev.kind != "pronoun" and \
+                    not any(prev is m for m in self.s.copula):
+                continue  # (an apposition "..., a tower block with a flat roof" is the target)
             end = k + 1
             while end < len(toks) and not toks[end].punct and not any(
                     r.start == end and r.relation not in ("with",) for r in sp.relations):

@@ -29,6 +29,11 @@ _WALL_NOUNS = {"wall", "walls", "brick", "bricks", "facade", "siding", "frontage
 _NOT_WALL_AFTER_FRONT = {"door", "doors", "garden", "gardens", "yard", "window", "windows",
                          "porch", "of", "gate", "steps", "entrance", "lawn", "wheel", "wheels"}
 _DEGREE = {"very", "quite", "fairly", "rather", "pretty", "really", "mostly", "mainly", "all"}
+# A dome or cupola is the roof seen from above ("it has a big grey dome").
+_ROOF_NOUNS = {"roof", "roofs", "roofed", "rooftop", "dome", "domes", "cupola"}
+# Words that make the colour after them another reading of the one before ("white, possibly
+# cream"): alternatives, not a second colour of the surface.
+_ALTERNATIVE = {"possibly", "maybe", "perhaps", "probably", "or"}
 
 
 @dataclass
@@ -120,7 +125,7 @@ def from_words(words: list[str], *, vehicle: bool, post: bool = False) -> Attrs:
     follows its head or a clause about it, where only roof / wall colours and size words count
     ("with a red line on the roof" gives no colour of the whole)."""
     a = Attrs()
-    roof_idx = {i for i, w in enumerate(words) if w in ("roof", "roofs", "roofed", "rooftop")}
+    roof_idx = {i for i, w in enumerate(words) if w in _ROOF_NOUNS}
     wall_idx = {i for i, w in enumerate(words) if w in _WALL_NOUNS and not (
         w == "front" and (i + 1 >= len(words) or words[i + 1] in _NOT_WALL_AFTER_FRONT))}
     for _s, e, cols, alt in colour_runs(words):
@@ -141,6 +146,8 @@ def from_words(words: list[str], *, vehicle: bool, post: bool = False) -> Attrs:
         elif e in wall_idx and nxt not in ("building", "house") and nxt2 not in (
                 "building", "house"):
             target = a.wall if nxt in _WALL_NOUNS - {"brick", "bricks"} else a.colours
+            if nxt in ("brick", "bricks") and not a.wall and not vehicle:
+                a.wall.extend(cols)  # "a red-brick school": red walls (and, seen whole, red)
         else:
             target = a.colours
         if post and target is a.colours and nxt not in _SURFACES:
@@ -153,6 +160,8 @@ def from_words(words: list[str], *, vehicle: bool, post: bool = False) -> Attrs:
         else:
             target.extend(cols)
     for i, w in enumerate(words):
+        if i in roof_idx and w in V.ROOF_SHAPE_WORDS and not vehicle and a.roof_shape is None:
+            a.roof_shape = V.ROOF_SHAPE_WORDS[w]  # "a grey dome": a domed roof
         if post:
             if w in V.ROOF_SHAPE_WORDS and not vehicle and (i + 1 in roof_idx or i + 2 in roof_idx):
                 a.roof_shape = V.ROOF_SHAPE_WORDS[w]
@@ -165,6 +174,8 @@ def from_words(words: list[str], *, vehicle: bool, post: bool = False) -> Attrs:
                     "side", "windows")):
                 continue
             a.size = V.SIZE_WORDS[w]
+        elif V.MEASURE_NOUNS.get(w) and a.shape is None and words[i + 1:i + 2] == ["of"]:
+            a.shape = V.MEASURE_NOUNS[w]  # "a small triangle of grass" is triangular
         elif (w in V.SHAPE_WORDS and a.shape is None and len(w) > 1
               or re.fullmatch(r"[lut]-shaped", w)):
             a.shape = V.SHAPE_WORDS[w]
@@ -220,7 +231,9 @@ def roof_predicate(words: list[str]) -> Attrs:
     of its own."""
     a = Attrs()
     for i, w in enumerate(words):
-        if w in ("roof", "roofs") and i and words[i - 1] in ("its", "whose", "their") and \
+        owner = i and (words[i - 1] in ("its", "whose", "their") or words[i - 1] == "the" and (
+            i == 1 or words[i - 2] in (",", ";", ".")))  # "...; the roof is red": its roof
+        if w in ("roof", "roofs") and owner and \
                 i + 1 < len(words) and words[i + 1] in ("is", "are", "looks", "appears"):
             rest = words[i + 2:i + 8]
             for _s, _e, cols, _alt in colour_runs(rest)[:1]:
@@ -255,8 +268,13 @@ def _predicative(words: list[str], k: int, a: Attrs) -> None:
     n = len(words)
     size = shape = None
     cols: list[str] = []
+    alt = False
     while k < n:
         w = words[k]
+        if w in _ALTERNATIVE and cols:
+            alt = True
+            k += 1
+            continue
         if w in _DEGREE or w in _HEDGES or w in ("and", ","):
             k += 1
             continue
@@ -279,8 +297,11 @@ def _predicative(words: list[str], k: int, a: Attrs) -> None:
         return  # "it is a small red car" is the copula mention's; "red brick" is the wall's
     a.size = a.size or size
     a.shape = a.shape or shape
-    if cols and not a.colours:
-        a.colours = list(dict.fromkeys(cols))
+    cols = list(dict.fromkeys(cols))
+    if cols and not a.colours and alt and len(cols) > 1:
+        a.colours, a.colour_options = cols[:1], cols  # "white, possibly cream"
+    elif cols and not a.colours:
+        a.colours = cols
 
 
 def appositive_attrs(post: list[str]) -> Attrs:
@@ -298,8 +319,13 @@ def predicate_attrs(words: list[str], *, vehicle: bool, head: str | None = None)
     high", "it has only one floor", "with the most spaces". ``head`` is the target's noun."""
     a = Attrs()
     subjects = {"it", "this", "which", "that", "one"} | ({head} if head else set())
+    if words and adjective_fragment(words):  # a verbless sentence about it: "Long and narrow,"
+        cut = next((k for k, w in enumerate(words) if w in (".", ";", "with") or w == "," and
+                    k + 1 < len(words) and not _adjective(words, k + 1)), len(words))
+        _predicative(words[:cut], 0, a)
     for i, w in enumerate(words):
-        if w in ("is", "are", "looks") and i and words[i - 1] in subjects or \
+        if w in ("is", "are", "looks") and i and (words[i - 1] in subjects or _contact_clause(
+                words[:i])) or \
                 w == "its" and i + 1 < len(words) and i in (0,) or w == "it's":
             _predicative(words, i + 1, a)  # "Its rectangular": the apostrophe left out
         if w in ("is", "it's", "'s") and i + 1 < len(words) and (
@@ -321,6 +347,41 @@ def predicate_attrs(words: list[str], *, vehicle: bool, head: str | None = None)
         if w in ("fewest", "least") and i and words[i - 1] == "the" and a.superlative is None:
             a.superlative = "smallest"
     return a
+
+
+def _contact_clause(before: list[str]) -> bool:
+    """"The car I'm looking for is ...", "the van we want is ...": a relative clause without
+    "that" ends right before the copula, so what follows is said of the head before it."""
+    tail = tuple(before[-2:])
+    return tail in (("looking", "for"), ("searching", "for")) or (
+        len(before) >= 2 and before[-1] in ("want", "need", "mean", "seek") and before[-2] in (
+            "i", "we", "you", "i'm", "we're"))
+
+
+def _adjective(words: list[str], k: int) -> bool:
+    """A size, shape or colour word at k."""
+    w = words[k]
+    return _colour_at(words, k)[0] is not None or w in V.SIZE_WORDS or (
+        w in V.SHAPE_WORDS and len(w) > 1) or bool(re.fullmatch(r"[lut]-shaped", w))
+
+
+def adjective_fragment(words: list[str]) -> bool:
+    """A verbless sentence of the target's adjectives: "Long and narrow, mostly lawn.", "Small
+    and square, with a bench." (size, shape or colour words up to a comma or its end)."""
+    k = 0
+    seen = False
+    while k < len(words):
+        w = words[k]
+        if w in _DEGREE or w in ("and", "or") and seen:
+            k += 1
+            continue
+        c, e = _colour_at(words, k)
+        if _adjective(words, k):
+            seen = True
+            k = e if c is not None else k + 1
+            continue
+        break
+    return seen and (k >= len(words) or words[k] in (",", ".", ";", "with", "!"))
 
 
 def object_free(nxt: str) -> bool:

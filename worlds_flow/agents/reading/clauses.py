@@ -5,6 +5,7 @@ relation a part word implies, coordination ("X and Y"), view frames and route di
 from __future__ import annotations
 
 from worlds_flow.agents.reading import vocab as V
+from worlds_flow.agents.reading.attributes import adjective_fragment
 from worlds_flow.agents.reading.mentions import Mention
 from worlds_flow.agents.reading.relations import RelOcc, bare_side_at
 from worlds_flow.agents.reading.sentence import (
@@ -152,6 +153,10 @@ class ClauseReader:
         m = mention_at(sp, k)
         if m is None and k == 0 and toks[0].low in ("it's", "its"):
             return "target", None
+        low = [t.low for t in toks]
+        if m is None and k == 0 and (adjective_fragment(low) or low[0] == "the" and len(low) > 2
+                                     and low[1] in ("roof", "roofs") and low[2] in ("is", "are")):
+            return "target", None  # "Long and narrow, mostly lawn.", "The roof is red."
         if m is None:
             return "other", None
         if self.target_ref(m) or (m.kind == "pronoun" and m.head in ("they", "these")):

@@ -38,6 +38,8 @@ _LOWER_ROAD_HEADS = {"road", "roads", "street", "streets", "lane", "avenue", "av
 _CAP_PART_BREAK = {"side", "edge", "corner", "front", "back", "part", "section", "entrance",
                    "top", "bottom", "middle", "half"}
 _NO_MENTION_BEFORE = {"empty", "free", "vacant"}  # "an empty lot": a free parking spot
+# "a Transit-type van", "a Tudor-style house": a make or style named as a kind, not a name
+_KIND_OF = re.compile(r"[\w']+-(type|style|like)")
 
 
 @dataclass
@@ -87,6 +89,8 @@ def colour_of(low: str) -> str | None:
     """A colour word ("grey", "reddish", "bluish") -> its palette or family name."""
     if low in V.COLOUR_WORDS:
         return V.COLOUR_WORDS[low]
+    if "-" in low:  # a shade named by a thing: "petrol-blue", "bottle-green" is that colour
+        return colour_of(low.rsplit("-", 1)[1])
     m = re.fullmatch(r"([a-z]+?)(?:d?ish)", low)
     if m:
         base = {"redd": "red", "blu": "blue", "purpl": "purple", "whit": "white"}.get(
@@ -103,6 +107,7 @@ def _is_modifier_word(low: str) -> bool:
             or low in V.EXTREME_WORDS or low in V.COMPARATIVE_WORDS
             or bool(re.fullmatch(r"\d+(st|nd|rd|th)?", low))
             or bool(re.fullmatch(r"[\w]+-(shaped|storey|story|level|colou?red)", low))
+            or bool(_KIND_OF.fullmatch(low)) or low in V.DENOMINATIONS
             or low.endswith("-colored") or low.endswith("-coloured") or low in V.LEVEL_WORDS)
 
 
@@ -149,6 +154,8 @@ class Chunker:
         if not t.cap or t.punct or t.low.endswith("."):
             return t.cap and t.low.endswith(".") and len(t.low) <= 4  # "St." "W."
         first = i == 0 or self.toks[i - 1].low in {".", "!", "?", ":", ";", "("}
+        if _KIND_OF.fullmatch(t.low):
+            return False
         if t.low in ("the", "one") and not first:
             return i + 1 < len(self.toks) and self.toks[i + 1].cap and not self.toks[i + 1].punct
         return not (t.low in V.COMMON or t.low in V.DETERMINERS or t.low in V.PART_NOUNS)
@@ -168,6 +175,9 @@ class Chunker:
         toks = self.toks
         if not self._name_start_ok(i):
             return None
+        if _is_modifier_word(toks[i].low) and i + 1 < len(toks) and not toks[i + 1].cap and \
+                not toks[i + 1].punct and _name_head(toks[i + 1].low) is None:
+            return None  # "An L-shaped housing complex", "Small and square": no name's capital
         j = i + 1
         while j < len(toks):
             t = toks[j]
@@ -321,6 +331,13 @@ class Chunker:
                 return None
             if t.low in _NO_MENTION_BEFORE:
                 return None
+            if t.low in V.MEASURE_NOUNS and self._measure_of(k):
+                mods.extend((t.low, "of"))  # "a little triangle of grass": grass, triangular
+                k += 2
+                continue
+            if t.low == "green" and det is not None and self._noun_green(k):
+                return Mention(i, k + 1, "generic", _span_text(self.text, toks, start_mods, k + 1),
+                               "grass", "village_green", det, mods, "green")
             ow = self._compound(k) or (object_word(t.low), 1)
             if ow[0] is not None:
                 # the head is the last object noun of the run ("brick houses", "duplex house")
@@ -346,8 +363,9 @@ class Chunker:
                 if head == "lot" and end < len(toks) and toks[end].low == "of" and \
                         end - k == 1:
                     return None  # "a lot of trees": a quantity
-                if head in ("bank", "banks") and end < len(toks) and toks[end].low == "of":
-                    return None  # "the bank of the river": its side, not amenity=bank
+                if head in ("bank", "banks", "grounds") and end < len(toks) and \
+                        toks[end].low == "of":
+                    return None  # "the bank of the river", "the grounds of X": a part of it
                 number = next((V.NUMBER_WORDS[m] for m in mods if m in V.NUMBER_WORDS
                                and m not in ("a", "an", "one")), None)
                 if number is None:
@@ -369,6 +387,35 @@ class Chunker:
             mods.append(t.low)
             k += 1
         return None
+
+    def _measure_of(self, k: int) -> bool:
+        """"triangle of grass", "strip of lawn": a measure noun, "of", then (modifiers and) an
+        object noun that is no vehicle."""
+        toks = self.toks
+        if k + 2 >= len(toks) or toks[k + 1].low != "of":
+            return False
+        for j in range(k + 2, min(len(toks), k + 5)):
+            ow = object_word(toks[j].low)
+            if ow is not None:
+                return ow[0] != "vehicle"
+            if not _is_modifier_word(toks[j].low):
+                return False
+        return False
+
+    def _noun_green(self, k: int) -> bool:
+        """"facing the green", "the village green": "green" as a noun (a village green) when no
+        noun or modifier follows it."""
+        toks = self.toks
+        if k + 1 >= len(toks):
+            return True
+        nxt = toks[k + 1]
+        if nxt.low == ",":  # "facing the green, next to ...", not "the green, white car"
+            return k + 2 >= len(toks) or colour_of(toks[k + 2].low) is None
+        if nxt.low in ("and", "or", "one", "ones") or _is_modifier_word(nxt.low) or \
+                self._compound(k) or object_word(nxt.low) is not None or \
+                nxt.low in V.FEATURE_NOUNS or nxt.low in V.PART_NOUNS:
+            return False  # "the green space", "the green roof", "the green one"
+        return nxt.punct or self.rel_start(k + 1) or nxt.low in V.COMMON or nxt.cap
 
     def _compound(self, k: int) -> tuple[tuple[str, str | None], int] | None:
         toks = self.toks

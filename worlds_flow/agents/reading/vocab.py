@@ -43,6 +43,7 @@ _PRIOR: dict[str, tuple[str, str | None]] = {
     "square": ("plaza", None), "plaza": ("plaza", None),
     "road": ("road", None), "street": ("road", None), "avenue": ("road", None),
     "bridge": ("road", None), "drive": ("road", "service"), "footpath": ("road", "footway"),
+    "alleyway": ("road", "service"), "passageway": ("road", "footway"),
     "path": ("road", "footway"), "sidewalk": ("road", "footway"), "alley": ("road", "service"),
     "footbridge": ("road", "footway"), "walkway": ("road", "footway"),
     "roundabout": ("road", None), "junction": ("road", None), "crossroads": ("road", None),
@@ -101,6 +102,9 @@ COMPOUNDS: dict[tuple[str, ...], tuple[str, str | None]] = {
     ("car", "parks"): ("parking", None), ("town", "hall"): ("building", "townhall"),
     ("city", "hall"): ("building", "townhall"), ("shopping", "centre"): ("building", "retail"),
     ("shopping", "center"): ("building", "retail"), ("shopping", "mall"): ("building", "retail"),
+    # a department store fills a building of its own (building=retail under shop=*)
+    ("department", "store"): ("building", "retail"),
+    ("department", "stores"): ("building", "retail"),
     ("sports", "centre"): ("building", "sports_centre"),
     ("sports", "center"): ("building", "sports_centre"),
     ("leisure", "centre"): ("building", "sports_centre"),
@@ -125,7 +129,21 @@ VEHICLE_PLACES = ("parking", "road", "plaza")
 # are a feature of one ("garage doors", "parking space"): neither is an object of the map.
 PART_NOUNS = {"edge", "side", "end", "corner", "front", "back", "rear", "top", "bottom", "part",
               "section", "middle", "center", "centre", "half", "entrance", "driveway",
-              "roof", "curb", "kerb", "row", "column", "lane", "aisle", "line", "area"}
+              "roof", "curb", "kerb", "row", "column", "lane", "aisle", "line", "area",
+              "grounds"}  # "inside the grounds of X": inside X
+# Nouns of a piece of surface with a shape ("a triangle of grass", "a strip of lawn"): the
+# object is what follows "of"; the noun gives its shape (None: no shape word of its own).
+MEASURE_NOUNS: dict[str, str | None] = {
+    "triangle": "triangular", "rectangle": "rectangular", "square": "square", "circle": "round",
+    "strip": None, "patch": None, "plot": None, "stretch": None, "expanse": None,
+    "piece": None, "bit": None}
+# Church denominations: a capitalised adjective of a generic noun ("the Baptist chapel"), not a
+# name of its own.
+DENOMINATIONS = {"baptist", "methodist", "catholic", "anglican", "presbyterian", "lutheran",
+                 "orthodox", "evangelical", "quaker", "unitarian", "pentecostal",
+                 "congregational", "wesleyan", "protestant", "episcopal", "reformed"}
+# Verbs that join two streets at a junction ("the corner where A meets B").
+JUNCTION_VERBS = {"meets", "meet", "joins", "crosses"}
 FEATURE_NOUNS = {"door", "doors", "window", "windows", "roof", "roofs", "wall", "walls", "panel",
                  "panels", "trim", "space", "spaces", "spot", "spots", "bin", "bins", "light",
                  "lights", "design", "designs", "chimney", "sign", "lines", "marking", "markings",
@@ -249,7 +267,7 @@ COMMON = {
     "public", "private", "pedestrian", "residential", "commercial", "historic", "modern",
     "shopping", "among", "amongst", "pick", "choose", "high", "storeys", "stories", "floors",
     "adjoining", "stands", "stand", "lies", "lie", "sits", "sit", "touch", "touches", "do",
-    "does",
+    "does", *JUNCTION_VERBS,
 }
 # Lower-case modifiers of a generic road, never the start of a lower-case name ("the main road").
 ROAD_MODIFIERS = {"main", "busy", "major", "minor", "quiet", "local", "side", "back", "little",
