@@ -9,16 +9,16 @@ of the cost of one GEOS call per bbox candidate pair. GEOS's ``DistanceOp`` is
 2. the facet distance: the minimum of one segment-to-segment distance per pair of segments,
 
 and its cost grows with the number of segment pairs, most of them far apart when a long road or a
-large park meets a small building. Here footprints with many vertices are cut into pieces of a
-few segments of their linework (lines and polygon rings), everything else stays whole;
-candidate pairs of pieces come from one STRtree of piece envelopes, each grown by half the gap
-plus its own reach, then pruned by the exact per-pair envelope gap (a lower bound of the distance),
-and GEOS computes the distance of each surviving piece pair. The minimum over a pair's pieces is
-the facet minimum over the same segment pairs, so the value is GEOS's own; step 1 is done once,
-exactly as GEOS does it, for the cut polygons (an STRtree ``intersects`` query of every
-component's first point), and whole geometries keep their own containment test inside GEOS.
-A pair farther apart than its threshold may be missing from the result or carry a distance
-above the threshold; nothing within it is missed.
+large park meets a small building. Here footprints with many vertices are cut into pieces of a few
+segments of their linework (lines and polygon rings), everything else stays whole; candidate pairs
+of pieces come from one STRtree of piece envelopes, each grown by half the gap plus its own reach,
+then pruned by the exact per-pair envelope gap (a lower bound of the distance), and GEOS computes
+the distance of each surviving piece pair. The minimum over a pair's pieces is the facet minimum
+over the same segment pairs, so the value is GEOS's own; step 1 is done once, exactly as GEOS does
+it, for the cut polygons (an STRtree of every component's first point, queried with each cut
+polygon for ``intersects``), and whole geometries keep their own containment test inside GEOS. A
+pair farther apart than its threshold may be missing from the result or carry a distance above the
+threshold; nothing within it is missed.
 """
 
 from __future__ import annotations
@@ -163,7 +163,9 @@ def near_pairs(
     whole_first, wown = _first_coords(geoms[whole])
     probe = shapely.points(np.concatenate([whole_first, cut_first]))
     probe_own = np.concatenate([whole[wown], cut_first_own]).astype(np.int64)
-    pi, pa = STRtree(geoms[cut_areal]).query(probe, predicate="intersects")
+    # the tree holds the points and each cut polygon queries it: a query geometry is prepared
+    # once for all its hits, which pays for a polygon (point-in-area index) and not for a point
+    pa, pi = STRtree(probe).query(geoms[cut_areal], predicate="intersects")
     ca, cb = probe_own[pi], cut_areal[pa]
     keep = ca != cb
     contained = np.minimum(ca[keep], cb[keep]) * n + np.maximum(ca[keep], cb[keep])
