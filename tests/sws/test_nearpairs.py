@@ -10,6 +10,7 @@ import numpy as np
 import shapely
 from shapely.geometry import LineString, MultiLineString, MultiPolygon, Point, Polygon
 
+from worlds_flow.sws import nearpairs
 from worlds_flow.sws.nearpairs import WHOLE_MAX_COORDS, near_pairs
 
 GAP = 3.0
@@ -98,3 +99,53 @@ def test_near_pairs_empty_and_all_whole() -> None:
     assert len(i) == len(j) == len(d) == 0
     geoms = np.array([Point(0, 0), Point(2, 0), Point(10, 0)], dtype=object)
     assert _fast(geoms, np.zeros(3)) == {(0, 1): 2.0}
+
+
+def _diamond(cx: float, cy: float, r: float) -> Polygon:
+    return Polygon([(cx - r, cy), (cx, cy - r), (cx + r, cy), (cx, cy + r)])
+
+
+def _diagonal_scene() -> tuple[np.ndarray, np.ndarray]:
+    """A diagonal street (cut into pieces) with diamond buildings beside it, their edges parallel
+    to it, at gaps around its threshold, and diamond pairs along x = y at gaps around GAP: pairs
+    whose axis envelopes meet while their diagonal envelopes are apart, and ones at the edge."""
+    t = np.linspace(0.0, 400.0, 60)
+    reach = 4.0
+    geoms: list[shapely.Geometry] = [LineString(np.column_stack([t, t]))]
+    r2 = 1 / np.sqrt(2)
+    for k, off in enumerate((0.0, 1.0, 3.5, GAP + reach, GAP + reach + 1e-9, 9.0, 20.0)):
+        c, h = 20.0 + 50.0 * k, off + 3 * r2  # centre to street: the edge's gap + 3 / sqrt(2)
+        geoms.append(_diamond(c + h * r2, c - h * r2, 3.0))
+    for k, g in enumerate((0.0, GAP, GAP + 0.5, GAP + 2.0)):
+        x0, x1 = 500.0 + 40 * k, 500.0 + 40 * k + 2 + g * r2  # facing edges g apart
+        geoms += [_diamond(x0, x0, 2.0), _diamond(x1, x1, 2.0)]
+    g = np.array(geoms, dtype=object)
+    return g, np.where(np.isin(shapely.get_type_id(g), (1, 5)), reach, 0.0)
+
+
+def test_diagonal_prune_equals_the_axis_only_candidates(monkeypatch) -> None:
+    """The diagonal-envelope prune drops candidate pairs, never a result: the output equals the
+    axis-envelope-only path's (diagonal bounds that never separate anything) and brute force."""
+    geoms, reach = _diagonal_scene()
+    want = _brute(geoms, reach)
+    assert len(want) >= 4 and any(v == 0.0 for v in want.values())
+    fast = _fast(geoms, reach)
+    with_diag = len(nearpairs._candidates(*_elements(geoms), reach, GAP)[0])
+
+    def no_diagonal(elems: np.ndarray) -> np.ndarray:
+        return np.tile([-np.inf, -np.inf, np.inf, np.inf], (len(elems), 1))
+
+    monkeypatch.setattr(nearpairs, "_diagonal_bounds", no_diagonal)
+    axis_only = _fast(geoms, reach)
+    without = len(nearpairs._candidates(*_elements(geoms), reach, GAP)[0])
+    assert with_diag < without  # the diagonal frame prunes here
+    assert fast == axis_only == want  # same pairs within the gap, same float values
+
+
+def _elements(geoms: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """near_pairs' elements (whole footprints and pieces of the cut ones) and their owners."""
+    tid = shapely.get_type_id(geoms)
+    cut = (shapely.get_num_coordinates(geoms) > WHOLE_MAX_COORDS) & (tid != 0)
+    whole = np.flatnonzero(~cut)
+    pieces, pown, _, _ = nearpairs._pieces(geoms, cut)
+    return np.concatenate([geoms[whole], pieces]), np.concatenate([whole, pown]).astype(np.int64)

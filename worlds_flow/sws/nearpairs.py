@@ -12,13 +12,13 @@ and its cost grows with the number of segment pairs, most of them far apart when
 large park meets a small building. Here footprints with many vertices are cut into pieces of a few
 segments of their linework (lines and polygon rings), everything else stays whole; candidate pairs
 of pieces come from one STRtree of piece envelopes, each grown by half the gap plus its own reach,
-then pruned by the exact per-pair envelope gap (a lower bound of the distance), and GEOS computes
-the distance of each surviving piece pair. The minimum over a pair's pieces is the facet minimum
-over the same segment pairs, so the value is GEOS's own; step 1 is done once, exactly as GEOS does
-it, for the cut polygons (an STRtree of every component's first point, queried with each cut
-polygon for ``intersects``), and whole geometries keep their own containment test inside GEOS. A
-pair farther apart than its threshold may be missing from the result or carry a distance above the
-threshold; nothing within it is missed.
+then pruned by the exact per-pair envelope gap, on the axes and on the diagonals (each a lower
+bound of the distance), and GEOS computes the distance of each surviving piece pair. The minimum
+over a pair's pieces is the facet minimum over the same segment pairs, so the value is GEOS's own;
+step 1 is done once, exactly as GEOS does it, for the cut polygons (an STRtree of every component's
+first point, queried with each cut polygon for ``intersects``), and whole geometries keep their own
+containment test inside GEOS. A pair farther apart than its threshold may be missing from the
+result or carry a distance above the threshold; nothing within it is missed.
 """
 
 from __future__ import annotations
@@ -113,13 +113,41 @@ def _pieces(
     return pieces, lown[line_of], coords[start[firsts]], lown[firsts]
 
 
+def _diagonal_bounds(elems: np.ndarray) -> np.ndarray:
+    """(n, 4) bounds of each element in the frame turned by 45 degrees, unscaled: min and max of
+    u = x + y, then of v = x - y (NaN for an empty element, like ``shapely.bounds``)."""
+    out = np.full((len(elems), 4), np.nan)
+    counts = shapely.get_num_coordinates(elems)
+    has = np.flatnonzero(counts > 0)
+    if not len(has):
+        return out
+    xy = shapely.get_coordinates(elems[has])
+    u, v = xy[:, 0] + xy[:, 1], xy[:, 0] - xy[:, 1]
+    start = np.cumsum(counts[has]) - counts[has]
+    out[has, 0], out[has, 1] = np.minimum.reduceat(u, start), np.minimum.reduceat(v, start)
+    out[has, 2], out[has, 3] = np.maximum.reduceat(u, start), np.maximum.reduceat(v, start)
+    return out
+
+
+def _box_gap2(b: np.ndarray, ea: np.ndarray, eb: np.ndarray) -> np.ndarray:
+    """Squared gap between the boxes ``b[ea]`` and ``b[eb]`` (xmin, ymin, xmax, ymax rows)."""
+    gx = np.maximum(0.0, np.maximum(b[eb, 0] - b[ea, 2], b[ea, 0] - b[eb, 2]))
+    gy = np.maximum(0.0, np.maximum(b[eb, 1] - b[ea, 3], b[ea, 1] - b[eb, 3]))
+    return gx * gx + gy * gy
+
+
 def _candidates(
     elems: np.ndarray, owner: np.ndarray, reach: np.ndarray, gap: float
 ) -> tuple[np.ndarray, np.ndarray]:
     """Element pairs (a < b, different owners) whose envelope gap is within their owners'
-    threshold. The STRtree is queried in batches and each batch pruned at once: the raw bbox
-    pairs of a city (10^6) would otherwise all be alive together and set the build's peak RSS."""
+    threshold, both for the envelopes and for the envelopes in the frame turned by 45 degrees:
+    each gap is a lower bound of the distance, and the diagonal one drops a quarter to a third
+    of the pairs the axis one keeps (diagonal streets, their pieces and the buildings along
+    them), each a GEOS distance saved. The STRtree is queried in batches and each batch pruned
+    at once: the raw bbox pairs of a city (10^6) would otherwise all be alive together and set
+    the build's peak RSS."""
     b = shapely.bounds(elems)
+    diag = _diagonal_bounds(elems)
     # each envelope grown by half the gap plus its own reach: two grown boxes meet exactly when
     # the envelopes are within gap + reach_a + reach_b on both axes (the pair's threshold)
     r = gap / 2 + reach[owner] + _MARGIN_M
@@ -135,9 +163,10 @@ def _candidates(
         keep = oa != ob
         ea, eb, oa, ob = ea[keep], eb[keep], oa[keep], ob[keep]
         thr = gap + reach[oa] + reach[ob] + _MARGIN_M
-        gx = np.maximum(0.0, np.maximum(b[eb, 0] - b[ea, 2], b[ea, 0] - b[eb, 2]))
-        gy = np.maximum(0.0, np.maximum(b[eb, 1] - b[ea, 3], b[ea, 1] - b[eb, 3]))
-        keep = gx * gx + gy * gy <= thr * thr
+        keep = _box_gap2(b, ea, eb) <= thr * thr
+        ea, eb, thr = ea[keep], eb[keep], thr[keep]
+        # the diagonal frame's unit is sqrt(2) m: half its squared gap is the squared gap in m
+        keep = 0.5 * _box_gap2(diag, ea, eb) <= thr * thr
         out_a.append(ea[keep])
         out_b.append(eb[keep])
     if not out_a:
