@@ -10,7 +10,7 @@ import numpy as np
 import shapely
 from shapely.geometry import LineString, MultiLineString, MultiPolygon, Point, Polygon
 
-from worlds_flow.sws import nearpairs
+from worlds_flow.sws import nearpairs, relations
 from worlds_flow.sws.nearpairs import WHOLE_MAX_COORDS, near_pairs
 
 GAP = 3.0
@@ -26,7 +26,7 @@ def _brute(geoms: np.ndarray, reach: np.ndarray) -> dict[tuple[int, int], float]
 
 
 def _fast(geoms: np.ndarray, reach: np.ndarray) -> dict[tuple[int, int], float]:
-    i, j, d = near_pairs(geoms, reach, GAP)
+    i, j, d, _ = near_pairs(geoms, reach, GAP)
     thr = GAP + reach[i] + reach[j]
     ok = d <= thr
     return dict(zip(zip(i[ok].tolist(), j[ok].tolist(), strict=True), d[ok].tolist(), strict=True))
@@ -57,6 +57,12 @@ def _scene() -> tuple[np.ndarray, np.ndarray]:
         Point(-205, 0),  # just outside the park's ring
         # a small (whole) two-part footprint: first part outside the park, second deep inside
         MultiPolygon([shapely.box(-290, 0, -286, 4), shapely.box(-100, -100, -96, -96)]),
+        shapely.box(25, -25, 75, 25),  # small, in the park, but around its hole: overlaps it
+        LineString([(-50, -50), (-60, -40), (-70, -50)]),  # a short line deep inside the park
+        shapely.box(-199, -2, -195, 2),  # inside the park, one edge 1 m from its ring
+        Polygon(_circle(-100, 100, 30, 40)),  # a cut polygon deep inside the park
+        shapely.box(-200, -1, -196, 1),  # across the park's ring at one of its vertices
+        LineString([(x, -150 + np.sin(x)) for x in range(-40, 0, 2)]),  # a cut line in the park
     ]
     g = np.array(geoms, dtype=object)
     reach = np.where(np.isin(shapely.get_type_id(g), (1, 5)), 4.0, 0.0)
@@ -95,8 +101,8 @@ def test_near_pairs_random_city() -> None:
 
 def test_near_pairs_empty_and_all_whole() -> None:
     empty = np.zeros(0, dtype=object)
-    i, j, d = near_pairs(empty, np.zeros(0), GAP)
-    assert len(i) == len(j) == len(d) == 0
+    i, j, d, c = near_pairs(empty, np.zeros(0), GAP)
+    assert len(i) == len(j) == len(d) == len(c) == 0
     geoms = np.array([Point(0, 0), Point(2, 0), Point(10, 0)], dtype=object)
     assert _fast(geoms, np.zeros(3)) == {(0, 1): 2.0}
 
@@ -149,3 +155,59 @@ def _elements(geoms: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     whole = np.flatnonzero(~cut)
     pieces, pown, _, _ = nearpairs._pieces(geoms, cut)
     return np.concatenate([geoms[whole], pieces]), np.concatenate([whole, pown]).astype(np.int64)
+
+
+def _all_relate(monkeypatch) -> None:
+    """Make compute_relation_index take the DE-9IM path for every touching pair (the path before
+    near_pairs proved containment): near_pairs proves nothing."""
+    real = nearpairs.near_pairs
+
+    def proves_nothing(*args: object) -> nearpairs.NearPairs:
+        r = real(*args)  # type: ignore[arg-type]
+        return r._replace(container=np.full(len(r.i), -1, dtype=np.int64))
+
+    monkeypatch.setattr(relations, "near_pairs", proves_nothing)
+
+
+def test_container_is_inside_the_interior() -> None:
+    """Every pair near_pairs proves is one footprint in the other's interior (contains_properly),
+    the cases that only look like it are not proved (inside the hole, around the hole, across
+    the ring), and the proved ones include points, lines and polygons."""
+    geoms, reach = _scene()
+    i, j, d, c = near_pairs(geoms, reach, GAP)
+    proved = {(int(a), int(b)): int(k) for a, b, k in zip(i, j, c, strict=True) if k >= 0}
+    for (a, b), k in proved.items():
+        other = b if k == a else a
+        assert d[(i == a) & (j == b)][0] == 0.0
+        assert shapely.contains_properly(geoms[k], geoms[other]), (a, b)
+    assert {(0, 1), (0, 3), (0, 15), (0, 16), (0, 19)} <= set(proved) and proved[(0, 1)] == 0
+    assert (0, 2) not in proved and (0, 14) not in proved and (0, 18) not in proved
+    assert (0, 17) not in proved  # cut: its own linework can hide the park's hole inside it
+    assert not shapely.contains(geoms[0], geoms[14])  # around the hole: not inside the park
+
+
+def test_relations_equal_the_all_relate_path(monkeypatch) -> None:
+    """compute_relation_index with proved containment equals the DE-9IM-for-every-touching-pair
+    path, on the scene, a random city and (when present) a real map."""
+    from worlds_flow import paths
+    from worlds_flow.sws.osm import build_prior
+
+    cases = [_scene(), _diagonal_scene()]
+    m = paths.shared_map("monaco")
+    if m is not None and m.is_file():
+        prior = build_prior(m, None)
+        fp = prior._cache["footprints"]  # noqa: SLF001
+        objs = prior.objects
+        hw = relations.half_widths([o.cls for o in objs], [o.subtype for o in objs], fp)
+        cases.append((fp, hw))
+    for geoms, reach in cases:
+        ids = [str(k) for k in range(len(geoms))]
+        fast = relations.compute_relation_index(ids, geoms, reach)
+        with monkeypatch.context() as mp:
+            _all_relate(mp)
+            slow = relations.compute_relation_index(ids, geoms, reach)
+        assert fast.pair_counts() == slow.pair_counts()
+        for name in relations.RELATIONS:
+            for a, b in zip(fast.csr[name], slow.csr[name], strict=True):
+                assert np.array_equal(a, b), name
+    assert fast.pair_counts()["contains"] > 0

@@ -26,6 +26,7 @@ from __future__ import annotations
 import os
 from collections.abc import Callable
 from concurrent.futures import ThreadPoolExecutor
+from typing import NamedTuple
 
 import numpy as np
 import shapely
@@ -174,11 +175,27 @@ def _candidates(
     return np.concatenate(out_a), np.concatenate(out_b)
 
 
-def near_pairs(
-    geoms: np.ndarray, reach: np.ndarray, gap: float
-) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """(i, j, distance) with i < j for every pair within ``gap + reach[i] + reach[j]`` (see the
-    module docstring), the distance equal to ``shapely.distance(geoms[i], geoms[j])``."""
+class NearPairs(NamedTuple):
+    """Pairs (i < j) within their threshold, their GEOS distance, and for each pair the footprint
+    that holds the other in its interior where step 1 proves it (else -1, see `near_pairs`)."""
+
+    i: np.ndarray
+    j: np.ndarray
+    distance: np.ndarray
+    container: np.ndarray
+
+
+def near_pairs(geoms: np.ndarray, reach: np.ndarray, gap: float) -> NearPairs:
+    """Every pair within ``gap + reach[i] + reach[j]`` (see the module docstring), the distance
+    equal to ``shapely.distance(geoms[i], geoms[j])``.
+
+    ``container`` answers "is one inside the other's interior" for the pairs whose zero comes from
+    step 1 alone: a single-part footprint B (point, line, polygon: connected; whole, or a cut line)
+    whose first point lies in a cut polygon A while no piece of A's boundary is at distance 0 from
+    B lies, all of it, in A's interior (connected, it cannot cross a boundary it never meets); A
+    contains B, B does not contain A, their interiors meet, and no DE-9IM matrix is needed (the
+    footprints inside a park or a large landuse cost a fifth to a third of a city's relate
+    time)."""
     n = len(geoms)
     tid = shapely.get_type_id(geoms)
     cut = (shapely.get_num_coordinates(geoms) > WHOLE_MAX_COORDS) & (tid != 0)
@@ -197,7 +214,8 @@ def near_pairs(
     pa, pi = STRtree(probe).query(geoms[cut_areal], predicate="intersects")
     ca, cb = probe_own[pi], cut_areal[pa]
     keep = ca != cb
-    contained = np.minimum(ca[keep], cb[keep]) * n + np.maximum(ca[keep], cb[keep])
+    ca, cb, pi = ca[keep], cb[keep], pi[keep]
+    contained = np.minimum(ca, cb) * n + np.maximum(ca, cb)
 
     # step 2 over pieces: envelope candidates, pruned by the exact per-pair envelope gap
     ea, eb = _candidates(elems, owner, reach, gap)
@@ -205,13 +223,21 @@ def near_pairs(
     d = pairwise(shapely.distance, elems[ea], elems[eb])
 
     # per footprint pair: the minimum over its pieces, 0 where step 1 found containment
-    key = np.concatenate([np.minimum(oa, ob) * n + np.maximum(oa, ob), contained])
-    d = np.concatenate([d, np.zeros(len(contained))])
+    facet_key = np.minimum(oa, ob) * n + np.maximum(oa, ob)
+    key = np.concatenate([facet_key, contained])
+    empty = np.zeros(0, dtype=np.int64)
     if not len(key):
-        empty = np.zeros(0, dtype=np.int64)
-        return empty, empty, np.zeros(0)
+        return NearPairs(empty, empty, np.zeros(0), empty)
+    # inside A's interior: a single-part footprint's probe (a line also when cut: its pieces
+    # are all of it; a cut polygon's are only its rings), no facet pair at 0
+    from_whole = pi < len(whole_first)
+    inner = (from_whole & np.isin(tid[ca], (0, 1, 3))) | (~from_whole & (tid[ca] == 1))
+    inner &= ~np.isin(contained, facet_key[d == 0.0])
+    d = np.concatenate([d, np.zeros(len(contained))])
     order = np.argsort(key, kind="stable")
     key, d = key[order], d[order]
     first = np.flatnonzero(np.r_[True, key[1:] != key[:-1]])
     uk = key[first]
-    return uk // n, uk % n, np.minimum.reduceat(d, first)
+    container = np.full(len(uk), -1, dtype=np.int64)
+    container[np.searchsorted(uk, contained[inner])] = cb[inner]
+    return NearPairs(uk // n, uk % n, np.minimum.reduceat(d, first), container)

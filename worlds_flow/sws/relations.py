@@ -16,7 +16,8 @@ The rule, for two prior objects A and B with footprints in the local ENU frame (
 
 Everything is computed in bulk: `sws.nearpairs.near_pairs` gives every pair within its gap with
 its exact GEOS distance (bbox STRtree candidates over pieces of long footprints, pruned by the
-exact envelope gap), then vectorised ``shapely.relate`` over the touching pairs (contains both
+exact envelope gap) and the pairs it proves to lie one in the other's interior (contains without
+a DE-9IM matrix), then vectorised ``shapely.relate`` over the other touching pairs (contains both
 ways and touches from one DE-9IM matrix); the result is stored as CSR integer arrays
 (`RelationIndex`), never as an n² table.
 """
@@ -198,12 +199,17 @@ def compute_relation_index(
     hw = np.zeros(n) if hw is None else np.asarray(hw, dtype=float)
     # every pair within its gap, with its exact GEOS distance (sws.nearpairs): 0 answers "do
     # they touch", the value "within the gap"
-    qi, qj, dist = near_pairs(geoms, hw, ADJACENT_GAP_M)
+    qi, qj, dist, container = near_pairs(geoms, hw, ADJACENT_GAP_M)
     thr = ADJACENT_GAP_M + hw[qi] + hw[qj]
     touching = dist == 0.0
     close = ~touching & (dist <= thr)
     ni, nj = qi[close], qj[close]
 
+    # pairs near_pairs proved to lie one in the other's interior: contains, nothing else
+    inside = container >= 0
+    in_src = container[inside]
+    in_dst = np.where(qi[inside] == in_src, qj[inside], qi[inside])
+    touching &= ~inside
     ti, tj = qi[touching], qj[touching]
     # One DE-9IM matrix per touching pair answers contains both ways and touches (the same
     # patterns GEOS's predicates test): one GEOS relate instead of three predicate calls.
@@ -217,8 +223,8 @@ def compute_relation_index(
     ov = ii_ & ~contained
     adj_touch = ~ii_ & ~contained  # intersecting without shared interior: they touch
 
-    cont_src = np.concatenate([ti[c_ij], tj[c_ji]])
-    cont_dst = np.concatenate([tj[c_ij], ti[c_ji]])
+    cont_src = np.concatenate([in_src, ti[c_ij], tj[c_ji]])
+    cont_dst = np.concatenate([in_dst, tj[c_ij], ti[c_ji]])
     ov_a, ov_b = ti[ov], tj[ov]
     adj_a = np.concatenate([ni, ti[adj_touch]])
     adj_b = np.concatenate([nj, tj[adj_touch]])
