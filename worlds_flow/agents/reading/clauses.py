@@ -69,6 +69,7 @@ class ClauseReader:
                     return m  # "adjoining both the Old Mill and ..."
             if (w in V.DETERMINERS or w in V.PART_NOUNS or w in V.UNIT_WORDS
                     or w in V.ORDINAL_WORDS or w in V.SIDE_WORDS or w in V.EXTREME_WORDS
+                    or w in V.DIRECTIONS
                     or w in V.FEATURE_NOUNS or w in V.NUMBER_WORDS
                     or w in ("intersection", "junction", "point", "crossing", "bank", "banks")
                     or w in ("from", "far", "very", "back", "left", "right", "one", "other",
@@ -227,6 +228,10 @@ class ClauseReader:
             if side is not None:
                 k = side[0]
                 continue
+            if sp.toks[k].low == "," and self._listed(sp, k, m):
+                out.append(b := mention_at(sp, k + 1))  # "Elm St, Oak St and 3rd Avenue"
+                k = b.end
+                continue
             if sp.toks[k].low != "and":
                 break
             b = mention_at(sp, k + 1)
@@ -236,6 +241,19 @@ class ClauseReader:
             out.append(b)
             k = b.end
         return out
+
+    @staticmethod
+    def _listed(sp: SentenceParse, k: int, m: Mention) -> bool:
+        """The comma at k joins a list of names of m's class that ends in "and X" ("bounded by
+        Elm St, Oak St and 3rd Avenue"); a comma before a new clause does not."""
+        while k < len(sp.toks) and sp.toks[k].low in (",", "and"):
+            b = mention_at(sp, k + 1)
+            if b is None or b.kind != "name" or not m.named or b.cls != m.cls:
+                return False
+            if sp.toks[k].low == "and":
+                return True
+            k = b.end
+        return False
 
     def _copula_name(self, sp: SentenceParse, after: Mention) -> Mention | None:
         """"The road in front of the building is Regent Street": the subject's name."""

@@ -20,7 +20,8 @@ from dataclasses import dataclass, field
 from functools import lru_cache
 
 from worlds_flow.agents.reading import vocab as V
-from worlds_flow.agents.reading.tokens import Tok
+from worlds_flow.agents.reading.streets import core_end, numbered_street_end
+from worlds_flow.agents.reading.tokens import COMPASS, Tok
 
 _CONNECTORS = {"of", "the", "and", "de", "la", "le", "du", "del", "da", "von", "der", "des", "do",
                "dos", "das"}
@@ -158,7 +159,16 @@ class Chunker:
             return False
         if t.low in ("the", "one") and not first:
             return i + 1 < len(self.toks) and self.toks[i + 1].cap and not self.toks[i + 1].punct
+        if t.text in COMPASS and not self._titled_road_at(i + 1):
+            return False  # "the NE corner": a direction, not a name ("E Main St" is one)
+        if self._titled_road_at(i + 1) and (_is_modifier_word(t.low) or t.low in V.PART_NOUNS):
+            return True  # "High St", "Long Lane", "Back Road": a descriptor word named a street
         return not (t.low in V.COMMON or t.low in V.DETERMINERS or t.low in V.PART_NOUNS)
+
+    def _titled_road_at(self, k: int) -> bool:
+        """A capitalised street suffix at token k ("St", "Lane", "Ave.")."""
+        return k < len(self.toks) and self.toks[k].cap and \
+            self.toks[k].low.rstrip(".") in V.ROAD_HEADS
 
     def _dedication(self, i: int) -> bool:
         """A name after "<object noun> of" ("the church of St. Anne and St. Agnes", "the
@@ -257,6 +267,7 @@ class Chunker:
     def _make_name(self, a: int, b: int) -> Mention:
         toks = self.toks
         cls = sub = None
+        full, b = b, core_end(toks, a, b)  # "Peachtree St NE": a street, by "St"
         tail = tuple(t.low for t in toks[max(a, b - 2):b])
         last = toks[b - 1].low
         if len(tail) == 2 and tail in V.COMPOUNDS:
@@ -281,10 +292,11 @@ class Chunker:
                 if ow is not None and ow[0] != "vehicle":
                     cls, sub = ow
                     break
+        head, b = toks[b - 1].low, full
         if toks[a].text == "the" and b > a + 1:
             a += 1  # a lower-case article is not part of the name; "The Broadway" keeps it
         phrase = _span_text(self.text, toks, a, b)
-        return Mention(a, b, "name", phrase, cls, sub, head=toks[b - 1].low)
+        return Mention(a, b, "name", phrase, cls, sub, head=head)
 
     def _lower_name_at(self, i: int) -> Mention | None:
         """A lower-case name ending in a name head: "leslie road", "silver street", "the jesus
@@ -426,6 +438,12 @@ class Chunker:
                     return V.COMPOUNDS[key], n
         return None
 
+    def _street(self, i: int, end: int) -> Mention:
+        """A numbered street or route ("5th Ave", "Rt. 30"): a name of class road."""
+        m = self._make_name(i, end)
+        m.cls, m.subtype = "road", None
+        return m
+
     # -- all -------------------------------------------------------------------------------
     def mentions(self) -> list[Mention]:
         out: list[Mention] = []
@@ -436,7 +454,8 @@ class Chunker:
             if t.punct:
                 i += 1
                 continue
-            m = self._name_at(i) or self._lower_name_at(i)
+            street = numbered_street_end(toks, i)
+            m = self._street(i, street) if street else self._name_at(i) or self._lower_name_at(i)
             if m is None and t.low in ("the", "a", "an") and i + 1 < len(toks):
                 m = self._lower_name_at(i + 1)  # "the jesus college squash courts building"
             if m is None and t.low in V.PRONOUNS and not (

@@ -19,12 +19,17 @@ _TYPOS = {"acroos": "across", "accross": "across", "acorss": "across", "th": "th
           "respectivly": "respectively", "collage": "college", "theres": "there is",
           "thats": "that is", "whats": "what is"}
 _ABBREV = ("st", "dr", "mt", "rd", "ave", "jr", "sr", "ft", "no", "nr", "sq", "ln", "pl", "cres",
-           "ter")
+           "ter", "blvd", "ct", "hwy", "pkwy", "rt", "rte")
 
+# compass letters ("the NE corner", "W 42nd St", "Peachtree St NE")
+COMPASS = {"N": "north", "S": "south", "E": "east", "W": "west", "NE": "northeast",
+            "NW": "northwest", "SE": "southeast", "SW": "southwest"}
 _TOKEN_RE = re.compile(
     r"(?:(?<![\w.])[A-Z]\.(?=\s?[A-Z\u00C0-\u024F]))"  # an initial: "W." "C."
     r"|(?:(?<![\w.])(?:" + "|".join(a.capitalize() for a in _ABBREV) + r")\.(?=\s+[A-Z]"
-    r"|\s+(?:and|or|&|near|by|next|opposite|on|at|in|to)\b|\s*,))"  # "Hanover St. and X"
+    r"|\s+(?:and|or|&|near|by|next|opposite|on|at|in|to|across|past|behind|between|beside"
+    r"|outside|off|just|from|with|facing)\b|\s*,))"  # "Hanover St. and X", "Elm St. across"
+    r"|(?:(?<![\w.])(?:Rt|Rte|Hwy|No)\.(?=\s*\d))"  # "Rt. 30", "No. 22": before a number
     r"|[^\W_][\w'\-]*(?<!-)"  # words: "Mary-Le-Bow", "Kettle's", "Friars'", "18-storey", "3rd"
     r"|[.,;:!?()&]"
 )
@@ -82,6 +87,9 @@ def normalise(text: str) -> str:
     # "south west of" / "north-east of" -> one compass word (a capitalised pair not followed by
     # "of" may be a name: "South West Trains")
     t = re.sub(r"\b(north|south)[\s-]+(east|west)\b", r"\1\2", t)
+    # "the NE corner of", "the W side": a compass abbreviation before a part word is a direction
+    t = re.sub(r"\b(NE|NW|SE|SW|N|S|E|W)\.?(?=\s+(?:corner|side|end|edge|part|half|entrance)\b)",
+               lambda m: COMPASS[m.group(1)], t)
     t = re.sub(r"\b(North|South)[\s-]+(East|West)\b(?=\s+of\b)", r"\1\2", t, flags=re.I)
     return re.sub(r"\s+", " ", t).strip()
 

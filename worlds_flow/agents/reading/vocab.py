@@ -158,7 +158,11 @@ UNIT_WORDS = {"car": "car", "cars": "car", "vehicle": "car", "vehicles": "car", 
 # --- name heads: the last word of a proper name says its class ----------------------------------
 ROAD_HEADS = {"road", "roads", "street", "st", "drive", "lane", "avenue", "ave", "way", "close",
               "place", "crescent", "terrace", "gardens", "grove", "walk", "row", "hill",
-              "parade", "causeway", "boulevard", "highway", "mews", "rd", "pl", "cres", "ter"}
+              "parade", "causeway", "boulevard", "highway", "mews", "rd", "pl", "cres", "ter",
+              # the North-American street suffixes, written out and abbreviated
+              "blvd", "dr", "ln", "ct", "hwy", "pkwy", "parkway", "freeway", "expressway"}
+# Words that make a route number a road's name ("Route 9", "Rt. 30", "Hwy 101").
+ROUTE_WORDS = {"route", "rt", "rte", "hwy", "highway", "interstate", "us", "sr"}
 # Street names that carry their class in the word itself (Klenzestraße, Keskuskatu,
 # Mannerheimintie, Kalverstraat) or lead with it (Rua do Sol, Avenida da Liberdade, Rue de Rivoli).
 STREET_SUFFIXES = ("straße", "strasse", "gasse", "allee", "katu", "tie", "kuja", "straat", "gatan",

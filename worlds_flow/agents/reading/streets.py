@@ -1,0 +1,75 @@
+"""Street names of the North-American kind, whose words the name grammar would otherwise cut:
+numbered streets ("5th Ave", "W 42nd st", "10th Street"), route numbers ("Rt. 30", "Route 9",
+"Hwy 101", "I-95") and compass affixes ("Peachtree St NE"). An ordinal or a number is a
+modifier elsewhere ("the 3rd row"), and a compass letter a direction ("the NE corner"); followed
+by a street suffix (or after a route word) they are part of one name.
+"""
+
+from __future__ import annotations
+
+import re
+
+from worlds_flow.agents.reading import vocab as V
+from worlds_flow.agents.reading.tokens import COMPASS, Tok
+
+_COMPASS_WORDS = {"north", "south", "east", "west"}
+_ORDINAL = re.compile(r"\d+(st|nd|rd|th)")
+_ROUTE_NUMBER = re.compile(r"\d+[a-z]?")
+_ROUTE_TOKEN = re.compile(r"(i|us|sr|a|m|b)-\d+[a-z]?")  # "I-95", "US-1", "A-40"
+
+
+# Suffixes of a numbered street; in lower case only those that are no counted noun ("42nd st",
+# "5th avenue" are streets; "the 3rd row", "the 2nd road on the left" are counts).
+_NUMBERED_SUFFIXES = {"street", "st", "avenue", "ave", "road", "rd", "boulevard", "blvd", "drive",
+                      "dr", "lane", "ln", "place", "pl", "court", "ct", "way", "terrace",
+                      "parkway", "pkwy", "highway", "hwy"}
+_LOWER_SUFFIXES = {"st", "ave", "street", "avenue", "blvd", "boulevard"}
+
+
+def _suffix(t: Tok) -> bool:
+    return t.low.rstrip(".") in V.ROAD_HEADS and not t.punct
+
+
+def _numbered_suffix(t: Tok) -> bool:
+    w = t.low.rstrip(".")
+    return w in _NUMBERED_SUFFIXES and (t.cap or w in _LOWER_SUFFIXES)
+
+
+def _ordinal_number(t: Tok) -> bool:
+    return bool(_ORDINAL.fullmatch(t.low)) or (t.cap and t.low in V.ORDINAL_WORDS
+                                                and t.low not in ("last", "final"))
+
+
+def numbered_street_end(toks: list[Tok], i: int) -> int | None:
+    """End (exclusive) of a numbered street or route name starting at token i, else None."""
+    n = len(toks)
+    k = i
+    t = toks[k]
+    if _ROUTE_TOKEN.fullmatch(t.low) and t.cap:
+        return compass_suffix_end(toks, k + 1)
+    if t.low.rstrip(".") in V.ROUTE_WORDS and (t.cap or t.low == "route") and k + 1 < n and \
+            _ROUTE_NUMBER.fullmatch(toks[k + 1].low):
+        return compass_suffix_end(toks, k + 2)  # "Rt. 30", "Route 9", "Hwy 101"
+    if (t.text in COMPASS or t.cap and t.low in _COMPASS_WORDS) and k + 1 < n and \
+            _ordinal_number(toks[k + 1]):
+        k += 1  # "W 42nd st", "East 10th Street"
+    if _ordinal_number(toks[k]) and k + 1 < n and _numbered_suffix(toks[k + 1]):
+        return compass_suffix_end(toks, k + 2)  # "5th Ave", "42nd st", "Fifth Avenue"
+    return None
+
+
+def compass_suffix_end(toks: list[Tok], end: int) -> int:
+    """A capital compass abbreviation after a street name is part of it ("Peachtree St NE"),
+    unless it opens a relation ("... St N of the bridge")."""
+    if end < len(toks) and toks[end].text in COMPASS and not (
+            end + 1 < len(toks) and toks[end + 1].low == "of"):
+        return end + 1
+    return end
+
+
+def core_end(toks: list[Tok], a: int, b: int) -> int:
+    """The end of a name without its trailing compass abbreviation: its class is the word
+    before it ("Peachtree St NE" is a street)."""
+    if b - a > 1 and toks[b - 1].text in COMPASS and _suffix(toks[b - 2]):
+        return b - 1
+    return b
