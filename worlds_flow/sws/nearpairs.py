@@ -151,8 +151,10 @@ def _candidates(
     diag = _diagonal_bounds(elems)
     # each envelope grown by half the gap plus its own reach: two grown boxes meet exactly when
     # the envelopes are within gap + reach_a + reach_b on both axes (the pair's threshold)
-    r = gap / 2 + reach[owner] + _MARGIN_M
-    grown = shapely.box(b[:, 0] - r, b[:, 1] - r, b[:, 2] + r, b[:, 3] + r)
+    r = (gap / 2 + reach[owner] + _MARGIN_M)[:, None]
+    # each grown envelope as the diagonal of the box, a 2-point line: the tree and its queries
+    # test envelopes only, and a line costs a fifth of a box polygon to make
+    grown = shapely.linestrings(np.stack([b[:, :2] - r, b[:, 2:] + r], axis=1))
     tree = STRtree(grown)
     out_a, out_b = [], []
     for lo in range(0, len(elems), _QUERY_BATCH):
