@@ -9,6 +9,7 @@ from __future__ import annotations
 import re
 import unicodedata
 from collections.abc import Iterable, Mapping
+from itertools import chain
 
 import numpy as np
 
@@ -71,14 +72,22 @@ class NameIndex:
 
     @classmethod
     def build(cls, names: Iterable[Mapping[str, str]], n_objects: int) -> NameIndex:
-        """From each object's name fields (aligned with the prior's objects)."""
+        """From each object's name fields (aligned with the prior's objects). A city repeats its
+        names (street names in ``addr:street``, cities, postcodes): each distinct value is
+        normalised once and each distinct name's trigrams are found once, and the postings are
+        one sort of (trigram, entry) pairs instead of a dict of Python lists."""
         pos: list[int] = []
         norms: list[str] = []
         weights: list[float] = []
+        norm_of: dict[str, str] = {}
         for i, nm in enumerate(names):
+            if not nm:  # most objects of a city (buildings, roads) carry no name field
+                continue
             seen: dict[str, int] = {}
             for key, v in nm.items():
-                n = normalize_name(v)
+                n = norm_of.get(v)
+                if n is None:
+                    n = norm_of[v] = normalize_name(v)
                 if not n:
                     continue
                 w = field_weight(key)
@@ -90,22 +99,23 @@ class NameIndex:
                     weights.append(w)
                 elif w > weights[e]:
                     weights[e] = w
-        post: dict[str, list[int]] = {}
-        ntri = np.zeros(len(norms), dtype=np.int64)
-        for e, n in enumerate(norms):
-            tris = trigrams(n)
-            ntri[e] = len(tris)
-            for t in tris:
-                post.setdefault(t, []).append(e)
-        keys = sorted(post)
-        lens = np.array([len(post[k]) for k in keys], dtype=np.int64)
+        # trigram ids of each distinct name, then of each entry
+        tri_id: dict[str, int] = {}
+        name_tris: dict[str, list[int]] = {}
+        for n in norms:
+            if n not in name_tris:
+                name_tris[n] = [tri_id.setdefault(t, len(tri_id)) for t in trigrams(n)]
+        per_entry = [name_tris[n] for n in norms]
+        ntri = np.array([len(t) for t in per_entry], dtype=np.int64)
+        keys = sorted(tri_id)
+        rank = np.zeros(len(keys), dtype=np.int64)
+        rank[[tri_id[k] for k in keys]] = np.arange(len(keys))
+        flat = np.fromiter(chain.from_iterable(per_entry), dtype=np.int64, count=int(ntri.sum()))
+        tri = rank[flat]
+        entry = np.repeat(np.arange(len(norms), dtype=np.int64), ntri)
+        order = np.lexsort((entry, tri))  # by trigram, entries ascending within each
         ptr = np.zeros(len(keys) + 1, dtype=np.int64)
-        np.cumsum(lens, out=ptr[1:])
-        idx = (
-            np.concatenate([np.array(post[k], dtype=np.int64) for k in keys])
-            if keys
-            else np.zeros(0, dtype=np.int64)
-        )
+        np.cumsum(np.bincount(tri, minlength=len(keys)), out=ptr[1:])
         return cls(
             n_objects,
             np.array(pos, dtype=np.int64),
@@ -114,7 +124,7 @@ class NameIndex:
             ntri,
             keys,
             ptr,
-            idx,
+            entry[order],
         )
 
     def postings(self, tri: str) -> np.ndarray | None:

@@ -1,0 +1,82 @@
+"""`NameIndex.build` (memoised normalisation, postings from one sort) equals the plain build it
+replaced: one normalisation per value and a dict of posting lists, entry by entry."""
+
+from __future__ import annotations
+
+from collections.abc import Mapping, Sequence
+
+import numpy as np
+
+from worlds_flow import paths
+from worlds_flow.sws.names import NameIndex, field_weight, normalize_name, trigrams
+
+
+def _plain(names: Sequence[Mapping[str, str]], n_objects: int) -> NameIndex:
+    pos: list[int] = []
+    norms: list[str] = []
+    weights: list[float] = []
+    for i, nm in enumerate(names):
+        seen: dict[str, int] = {}
+        for key, v in nm.items():
+            n = normalize_name(v)
+            if not n:
+                continue
+            w = field_weight(key)
+            e = seen.get(n)
+            if e is None:
+                seen[n] = len(norms)
+                pos.append(i)
+                norms.append(n)
+                weights.append(w)
+            elif w > weights[e]:
+                weights[e] = w
+    post: dict[str, list[int]] = {}
+    ntri = np.zeros(len(norms), dtype=np.int64)
+    for e, n in enumerate(norms):
+        tris = trigrams(n)
+        ntri[e] = len(tris)
+        for t in tris:
+            post.setdefault(t, []).append(e)
+    keys = sorted(post)
+    ptr = np.zeros(len(keys) + 1, dtype=np.int64)
+    np.cumsum([len(post[k]) for k in keys], out=ptr[1:])
+    idx = np.array([e for k in keys for e in post[k]], dtype=np.int64)
+    return NameIndex(
+        n_objects, np.array(pos, dtype=np.int64), norms, np.array(weights), ntri, keys, ptr, idx
+    )
+
+
+def _same(a: NameIndex, b: NameIndex) -> None:
+    assert a.n_objects == b.n_objects and a.norms == b.norms and a.tri_keys == b.tri_keys
+    for x, y in (
+        (a.pos, b.pos),
+        (a.weight_arr, b.weight_arr),
+        (a.ntri, b.ntri),
+        (a.post_ptr, b.post_ptr),
+        (a.post_idx, b.post_idx),
+    ):
+        assert x.dtype == y.dtype and np.array_equal(x, y)
+    assert a.exact == b.exact
+
+
+def test_build_equals_the_plain_build() -> None:
+    names = [
+        {"name": "Café Müller", "addr:street": "Rue de la Paix", "brand": "café  müller"},
+        {},
+        {"name": "St Paul's", "operator": "St Pauls", "ref": "!!"},
+        {"addr:street": "Rue de la Paix", "addr:city": "Monaco"},
+        {"name": "Rue de la Paix", "addr:street": "Rue de la Paix"},
+        {"name": "a"},
+    ]
+    _same(NameIndex.build(names, 7), _plain(names, 7))
+    _same(NameIndex.build([], 0), _plain([], 0))
+
+
+def test_build_equals_the_plain_build_on_a_city() -> None:
+    from worlds_flow.sws.osm import build_prior
+
+    m = paths.shared_map("monaco") or paths.demo_map()
+    prior = build_prior(m, None)
+    names = [dict(o.names) for o in prior.objects]
+    assert sum(map(len, names)) > 500
+    _same(NameIndex.build(names, len(names)), _plain(names, len(names)))
