@@ -112,6 +112,12 @@ def _near_same(a: str, b: str) -> bool:
     return any(s == t[:i] + t[i + 1:] for i in range(len(t)))
 
 
+def _the_road(m: Mention) -> bool:
+    """A bare "the road" / "the street": the description's named road, when it has one."""
+    return m.kind == "generic" and m.det == "the" and not m.mods and m.head in (
+        "road", "street")
+
+
 def _dedupe(found: list[Found]) -> list[Found]:
     """One anchor per object: a name mentioned again (or misspelt: "Botolph Laine") is the same
     anchor, and its first stated relation stands; a frame or bare mention gives way to a stated
@@ -126,8 +132,11 @@ def _dedupe(found: list[Found]) -> list[Found]:
                 return True
         return False
 
+    named_road = any(f.mention.named and f.mention.cls == "road" for f in found)
     for f in found:
         m = f.mention
+        if named_road and _the_road(m):
+            continue  # "on the left side of the road ... on Station Road": that road, named
         if f.refine:
             out.append(f)
             continue

@@ -16,6 +16,9 @@ from worlds_flow.agents.reading.sentence import (
 )
 from worlds_flow.agents.reading.sought import TargetReader
 
+_DRIVES = {"drive", "driveway", "forecourt"}  # a private drive of a building is its parking
+_ROAD_PLACES = {"roundabout", "junction", "crossroads", "bridge"}
+
 
 class AnchorReader(TargetReader):
     """Collects `Structure.anchors` / `context` / `ordinals` sentence by sentence."""
@@ -121,11 +124,12 @@ class AnchorReader(TargetReader):
                 self._add(Found(obj, "in_parking_of"))
                 used.update({obj.start, nxt_m.start})
                 continue
-            # "the parking lot of X" / "... for X": X's parking
-            if obj.cls == "parking" and obj.kind == "generic":
+            # "the parking lot of X" / "... for X" / "the drive of X": X's parking
+            if obj.kind == "generic" and (obj.cls == "parking" or obj.head in _DRIVES):
                 nxt = sp.toks[obj.end].low if obj.end < len(sp.toks) else ""
                 owner = mention_at(sp, obj.end + 1) if nxt in ("of", "for") else None
-                if owner is not None and owner.cls != "parking" and not owner.vehicle:
+                if owner is not None and owner.cls not in ("parking", "road") and \
+                        not owner.vehicle:
                     self._add(Found(owner, "in_parking_of"))
                     used.update({obj.start, owner.start})
                     continue
@@ -207,6 +211,8 @@ class AnchorReader(TargetReader):
                 w for w in m.mods if w not in ("very",)]:
             return None
         for f in self.s.anchors:
+            if m.head in _ROAD_PLACES and f.mention.head != m.head:
+                continue  # "the road just before the roundabout": a place on it, another object
             if f.mention.cls == m.cls and f.mention is not m:
                 return f.mention
             if m.cls == "parking" and f.relation == "in_parking_of":

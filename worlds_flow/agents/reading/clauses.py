@@ -17,6 +17,7 @@ from worlds_flow.agents.reading.sentence import (
 from worlds_flow.agents.reading.tokens import Tok
 
 FRAME_START = {"if", "when", "while", "whilst"}
+_JUNCTION_NOUNS = {"corner", "junction", "intersection", "crossroads"}
 _PART_REL = {"end": "at_end_of", "corner": "at_corner_of", "front": "in_front_of",
              "back": "behind", "rear": "behind", "top": "on_top_of", "roof": "on_top_of",
              "driveway": "next_to", "middle": "inside", "center": "inside", "centre": "inside",
@@ -55,14 +56,20 @@ class ClauseReader:
         X", "in the 3rd row from the west of the parking lot", "the parking lot of X")."""
         k = r.end
         m = mention_at(sp, k)
+        toks = sp.toks
+        if m is not None and m.kind == "generic" and m.head in _JUNCTION_NOUNS and \
+                m.end < len(toks) and toks[m.end].low in ("where", "with", "of"):
+            # "at the junction where A crosses B", "closest to the junction with A": A
+            return mention_at(sp, m.end + 1) or m
         if m is not None:
             return m
-        toks = sp.toks
         j = k
         while j < len(toks) and j - k < 9 and not toks[j].punct:
             w = toks[j].low
             if w in ("of", "for") and j > k:
                 return mention_at(sp, j + 1)
+            if w == "where" and any(t.low in _JUNCTION_NOUNS for t in toks[k:j]):
+                return mention_at(sp, j + 1)  # "on the corner where A meets B": A (and B)
             if j > k and all(t.low in ("both", "either", "the", "a", "an") for t in toks[k:j]):
                 m = mention_at(sp, j)
                 if m is not None:
@@ -82,6 +89,8 @@ class ClauseReader:
     def _part_relation(self, sp: SentenceParse, r: RelOcc, obj: Mention) -> str:
         words = [t.low for t in sp.toks[r.end:obj.start]]
         rel = r.relation
+        if rel == "between":
+            return rel  # "between the back of A and B": between A and B, whichever side
         for w in words:
             if w in _PART_REL:
                 rel = _PART_REL[w]
@@ -124,7 +133,7 @@ class ClauseReader:
         """B of "between A and B" / "the corner of A and B" (A may carry "with ..." words)."""
         toks = sp.toks
         for j in range(m.end, min(len(toks), m.end + 12)):
-            if toks[j].low == "and":
+            if toks[j].low == "and" or toks[j].low in V.JUNCTION_VERBS and j == m.end:
                 b = mention_at(sp, j + 1)
                 return b if b is not None and b.kind != "pronoun" else None
             if toks[j].low in (";", ".", "that", "which") or any(

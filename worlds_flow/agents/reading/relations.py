@@ -81,6 +81,8 @@ RELATION_PHRASES: tuple[tuple[str, str], ...] = (
     ("in the vicinity of", "near"), ("in the neighbourhood of", "near"),
     ("in the neighborhood of", "near"), ("close by", "near"), ("near by", "near"),
     ("close to", "near"), ("near to", "near"), ("right near", "near"),
+    ("just before", "near"), ("just past", "near"), ("just after", "near"), ("before", "near"),
+    ("past", "near"),
     ("the one closest to", "SUP:closest_to"), ("closest to", "SUP:closest_to"),
     ("nearest to", "SUP:closest_to"), ("farthest from", "SUP:farthest_from"),
     ("the one closer to", "SUP:closest_to"), ("closer to", "SUP:closest_to"),
@@ -114,6 +116,7 @@ BARE_SIDES: tuple[tuple[tuple[str, ...], str], ...] = tuple(
         ("out front", "in_front_of"), ("at the front", "in_front_of"),
         ("on the back", "behind"), ("at the back", "behind"), ("in the back", "behind"),
         ("behind", "behind"), ("nearby", "near"), ("next to it", "next_to"),
+        ("next door", "next_door"),
         ("above", "north_of"), ("below", "south_of"),
         *((f"{pre} {d}{e} side", f"{d}_of") for d in _D for e in ("", "ern")
           for pre in ("on its", "on the", "at its", "on their", "to its")),
@@ -143,6 +146,10 @@ def find_relations(toks: list[Tok], blocked: set[int]) -> list[RelOcc]:
                     k in blocked for k in range(i, i + n)):
                 hit = RelOcc(i, i + n, rel, " ".join(words))
                 break
+        if hit and hit.relation in ("left_of", "right_of") and i and toks[i - 1].low in (
+                "top", "bottom", "upper", "lower"):
+            # "Bottom right of the playing fields": a corner of X (a map frame), inside it
+            hit = RelOcc(i - 1, hit.end, "inside", f"{toks[i - 1].low} {hit.words}")
         if hit and hit.relation == "at" and i and toks[i - 1].low == "look" and (
                 i == 1 or toks[i - 2].low in ("please", "and", "then", ",")):
             hit = None  # imperative "Look at the tall block": its object is the sought one

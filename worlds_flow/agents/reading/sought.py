@@ -24,6 +24,17 @@ def _negated(sp: SentenceParse, m: Mention) -> bool:
     return m.start > 0 and sp.toks[m.start - 1].low in ("not", "never")
 
 
+def _past_a_count(sp: SentenceParse, cands: list[Mention]) -> list[Mention]:
+    """"Two houses to the left of X, the semi-detached house ...": the counted unit of an
+    ordinal that opens the sentence is how to find the target, not the target; the mention of
+    the same class after it is."""
+    counted = {o.start for o in sp.ordinals if o.anchor_tok is not None}
+    if not cands or cands[0].start not in counted:
+        return cands
+    rest = [m for m in cands[1:] if m.start not in counted and m.cls == cands[0].cls]
+    return rest or cands
+
+
 class TargetReader(ClauseReader):
     """Finds `Structure.target` (and its sentence) over the clause reading."""
 
@@ -76,6 +87,7 @@ class TargetReader(ClauseReader):
             objs = self._relation_objects(sp)
             cands = [m for m in sp.mentions if m.start >= start and m.kind == "generic"
                      and m.start not in objs and not _negated(sp, m)]
+            cands = _past_a_count(sp, cands)
             # "The centre part of The Bridge of Sighs": a part of a named object is sought
             lead = [t.low for t in sp.toks[:4]]
             if not cands and any(w in V.PART_NOUNS for w in lead) and "of" in lead:

@@ -1,0 +1,97 @@
+"""Anchor and relation phrasings found on held-out set 3 (issue 11, read5): "the corner where A
+meets B", "X is next door" in a later sentence, "the drive of X", "between the back of A and
+B", a corner of a place as a map frame ("Top left of the park"), "just before X", "the road"
+before the road's name, and an ordinal count opening the description ("Three houses to the
+right of X, the bungalow ..."). Invented sentences, one failure class per test."""
+
+from __future__ import annotations
+
+import pytest
+
+from worlds_flow.agents.heuristic_interpret import parse_instruction
+
+
+def _anchors(text: str) -> list[tuple[str, str, str | None]]:
+    return [(a.phrase, a.relation, a.head_class) for a in parse_instruction(text).anchors]
+
+
+def _flat(text: str) -> list[tuple[str, str]]:
+    out = []
+    for a in parse_instruction(text).anchors:
+        out.append((a.phrase, a.relation))
+        if a.second is not None:
+            out.append((a.second.phrase, a.second.relation))
+    return out
+
+
+def test_an_ordinal_count_opener_is_no_target() -> None:
+    p = parse_instruction("Three houses to the right of the pub on Elm Road, the bungalow with "
+                          "a green roof.")
+    assert p.attributes.get("roof_colour") == "green"
+    assert p.target_subtype == "house" and p.count == 1
+
+
+
+@pytest.mark.parametrize("text", [
+    "The cafe on the corner where Kings Road meets Baker Street.",
+    "A grey van at the junction where Kings Road crosses Baker Street.",
+])
+
+def test_where_a_meets_b_is_a_corner_of_two_roads(text: str) -> None:
+    flat = _flat(text)
+    assert ("Kings Road", "at_corner_of") in flat and ("Baker Street", "at_corner_of") in flat
+
+
+
+def test_a_later_sentence_x_is_next_door() -> None:
+    assert ("Red Lion", "next_door") in [(p, r) for p, r, _c in _anchors(
+        "A small white cottage on Mill Lane. The Red Lion is next door.")]
+
+
+
+def test_the_drive_of_a_house_is_its_parking() -> None:
+    anchors = _anchors("A silver car on the drive of the bungalow on Ash Close.")
+    assert ("bungalow", "in_parking_of", "building") in anchors
+    assert all(p != "drive" for p, _r, _c in anchors)
+
+
+
+def test_between_the_back_of_a_and_b_keeps_both() -> None:
+    flat = _flat("The footpath between the back of the Town Hall and the library.")
+    assert [r for _p, r in flat] == ["between", "between"]
+
+
+
+@pytest.mark.parametrize("text", [
+    "Top left of the park, the small shed beside the pond.",
+    "Bottom right of the car park, the white van next to the hedge.",
+])
+
+def test_a_corner_of_a_place_is_inside_it(text: str) -> None:
+    assert _anchors(text)[0][1] == "inside"
+
+
+
+def test_just_before_x_is_near_x() -> None:
+    anchors = _anchors("The red van just before the bridge on Mill Road.")
+    assert ("bridge", "near") in [(p, r) for p, r, _c in anchors]
+
+
+
+def test_the_road_before_its_name_is_that_road() -> None:
+    anchors = _anchors("A blue car on the right side of the road next to the school on Kent "
+                       "Street.")
+    assert [p for p, _r, cls in anchors if cls == "road"] == ["Kent Street"]
+
+
+
+def test_a_roundabout_after_the_road_is_another_anchor() -> None:
+    anchors = _anchors("A black taxi on the road just past the roundabout near the station.")
+    assert ("roundabout", "near", "road") in anchors
+
+
+def test_the_junction_with_x_is_x() -> None:
+    p = parse_instruction("A blue van on Hazel Road. It is the one nearest to the junction with "
+                          "Quarry Lane.")
+    assert [a.phrase for a in p.anchors] == ["Hazel Road", "Quarry Lane"]
+    assert p.superlative == ("closest_to", 1)
