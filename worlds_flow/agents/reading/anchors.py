@@ -70,6 +70,9 @@ class AnchorReader(TargetReader):
             if r.relation in ("with", "for") or self._vehicle_clause(sp, r):
                 continue
             obj = self._object_of(sp, r)
+            if obj is None and r.relation.startswith("SUP:") and self.s.superlative is None:
+                # "closest to the dumpsters": the pick stands though its object is no map object
+                self.s.superlative = (r.relation[4:], None)
             if obj is None or obj is self.s.target:
                 continue
             if r.relation.startswith("SUP:"):

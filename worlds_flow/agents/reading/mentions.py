@@ -159,6 +159,8 @@ class Chunker:
             return False
         if t.low in ("the", "one") and not first:
             return i + 1 < len(self.toks) and self.toks[i + 1].cap and not self.toks[i + 1].punct
+        if first and self.rel_start(i):
+            return False  # "Beside the mill there's ...": a capitalised relation opens it
         if t.text in COMPASS and not self._titled_road_at(i + 1):
             return False  # "the NE corner": a direction, not a name ("E Main St" is one)
         if self._titled_road_at(i + 1) and (_is_modifier_word(t.low) or t.low in V.PART_NOUNS):

@@ -99,6 +99,8 @@ RELATION_PHRASES: tuple[tuple[str, str], ...] = (
     ("for", "for"), ("with", "with"), ("include", "contains"), ("includes", "contains"),
     ("including", "contains"),
 )
+_BARE_SUPERLATIVES = {"nearest": "SUP:closest_to", "closest": "SUP:closest_to",
+                      "farthest": "SUP:farthest_from", "furthest": "SUP:farthest_from"}
 _BY_FIRST: dict[str, list[tuple[tuple[str, ...], str]]] = {}
 for _p, _r in sorted(RELATION_PHRASES, key=lambda t: -len(t[0].split())):
     _w = tuple(_p.split())
@@ -153,6 +155,10 @@ def find_relations(toks: list[Tok], blocked: set[int]) -> list[RelOcc]:
         if hit and hit.relation == "at" and i and toks[i - 1].low == "look" and (
                 i == 1 or toks[i - 2].low in ("please", "and", "then", ",")):
             hit = None  # imperative "Look at the tall block": its object is the sought one
+        if hit is None and toks[i].low in _BARE_SUPERLATIVES and i + 1 < len(toks) and (
+                toks[i + 1].low in ("the", "a", "an") or toks[i + 1].cap) and i + 1 not in blocked:
+            # "the end one nearest the bridge": a superlative preposition without its "to"
+            hit = RelOcc(i, i + 1, _BARE_SUPERLATIVES[toks[i].low], toks[i].low)
         if hit:
             out.append(hit)
             i = hit.end

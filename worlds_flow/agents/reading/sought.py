@@ -47,7 +47,7 @@ class TargetReader(ClauseReader):
         starts_rel = any(r.start == 0 for r in sp.relations) and first not in ("with",)
         if first in FRAME_START or starts_rel or first == "with":
             for k, t in enumerate(toks):
-                if k and (t.low == "," or t.low in ("this", "there") and k > 1):
+                if k and (t.low == "," or t.low in ("this", "there", "there's") and k > 1):
                     return k + (1 if t.low == "," else 0)
                 if k > 1 and t.low == "you" and k + 1 < len(toks) and toks[k + 1].low in (
                         "will", "'ll", "can", "should", "find", "see", "'ll", "would"):

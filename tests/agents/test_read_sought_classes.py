@@ -1,0 +1,46 @@
+"""Which object is sought and how it is picked (issue 11, held-out set 4): superlatives without
+"to" or without a map object, openers ended by "there's", form-style labels ("Target:",
+"Location:"), the head noun of a fragment against later context nouns. Invented sentences, one
+failure class per test."""
+
+from __future__ import annotations
+
+import pytest
+
+from worlds_flow.agents.heuristic_interpret import parse_instruction
+
+
+@pytest.mark.parametrize(("text", "kind", "anchor_cls"), [
+    ("Of the three sheds, I want the one nearest the pond.", "closest_to", "water"),
+    ("A row of garages; we need the garage closest the school gate.", "closest_to", "school"),
+    ("Pick the bench farthest the fountain.", "farthest_from", "amenity"),
+])
+def test_a_superlative_without_to_takes_its_object(text: str, kind: str, anchor_cls: str) -> None:
+    p = parse_instruction(text)
+    assert p.superlative is not None and p.superlative[0] == kind, p.superlative
+    i = p.superlative[1]
+    assert i is not None and p.anchors[i].head_class == anchor_cls, p.anchors
+
+
+def test_nearest_before_a_noun_is_no_relation() -> None:
+    p = parse_instruction("The nearest building to the river, a white shed.")
+    assert p.target_class == "building"
+
+
+@pytest.mark.parametrize("text", [
+    "The blue van at the back of the yard, closest to the skips.",
+    "A small car in the lot, the one furthest from the recycling bins.",
+])
+def test_a_superlative_against_context_still_picks(text: str) -> None:
+    p = parse_instruction(text)
+    assert p.superlative is not None and p.superlative[0] in ("closest_to", "farthest_from")
+    assert p.superlative[1] is None
+
+
+@pytest.mark.parametrize(("text", "cls"), [
+    ("Beside the old mill there's a small grey cottage with a red door.", "building"),
+    ("Across the road from the pub there's a narrow footpath, by the hedge.", "road"),
+])
+def test_an_opener_ends_at_theres(text: str, cls: str) -> None:
+    p = parse_instruction(text)
+    assert p.target_class == cls, (p.target, p.target_class)
