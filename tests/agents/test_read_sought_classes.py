@@ -44,3 +44,33 @@ def test_a_superlative_against_context_still_picks(text: str) -> None:
 def test_an_opener_ends_at_theres(text: str, cls: str) -> None:
     p = parse_instruction(text)
     assert p.target_class == cls, (p.target, p.target_class)
+
+
+@pytest.mark.parametrize("text", [
+    "Target: white pickup. Location: second spot from the left, Walmart lot by Route 4.",
+    "Object: blue hatchback. Position: back row of the Aldi lot, near the trolley bay.",
+])
+def test_form_labels_are_no_names_and_locate_the_target(text: str) -> None:
+    p = parse_instruction(text)
+    assert p.target_class == "vehicle", (p.target, p.target_class)
+    phrases = {a.phrase: a.relation for a in p.anchors}
+    assert not {"Target", "Object", "Location", "Position"} & set(phrases), phrases
+    store = next(ph for ph in phrases if ph in ("Walmart", "Aldi"))
+    assert phrases[store] == "in_parking_of", phrases
+
+
+def test_target_is_without_article_states_the_sought_object() -> None:
+    p = parse_instruction("Look at the old stone chapel by the river. Target is the little "
+                          "garden on the chapel's east side.")
+    assert p.target_class == "park", (p.target, p.target_class)
+    assert ("place_of_worship", "east_of") in [(a.head_class, a.relation) for a in p.anchors]
+    assert not any(a.phrase == "Target" for a in p.anchors)
+
+
+@pytest.mark.parametrize(("text", "rel"), [
+    ("The bench on the library's south side.", "south_of"),
+    ("A van parked at the school's far end.", "at_end_of"),
+])
+def test_a_possessed_part_is_read_as_part_of(text: str, rel: str) -> None:
+    rels = [a.relation for a in parse_instruction(text).anchors]
+    assert rel in rels, rels

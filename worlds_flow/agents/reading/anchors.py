@@ -167,6 +167,11 @@ class AnchorReader(TargetReader):
                 if prev == "," and m.start >= 2 and any(f.mention.end == m.start - 1
                                                         for f in self.s.anchors):
                     continue
+                nxt = mention_at(sp, m.end)
+                if nxt is not None and nxt.kind == "generic" and nxt.cls == "parking" and \
+                        self.s.target is not None and self.s.target.vehicle:
+                    self._add(Found(m, "in_parking_of"))  # "..., Costco lot off Route 9"
+                    continue
                 self._add(Found(m, "near", weak=True))
 
     def _seen_on_the_way(self, sp: SentenceParse) -> None:

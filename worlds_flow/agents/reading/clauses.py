@@ -157,6 +157,10 @@ class ClauseReader:
             return "target", None  # a fragment that goes on describing the target
         if self._picks_the_target([t.low for t in toks[:4]]):
             return "target", None
+        lead = [t.low for t in toks[:3]]
+        if toks[0].low in V.LOCATION_LABELS and lead[1:2] == [":"] or lead[:2] == [
+                "target", "is"] or lead == ["the", "target", "is"]:
+            return "target", None  # "Location: 3rd spot ...", "Target is the lot on ..."
         k = 0
         if toks[0].low == "there" and len(toks) > 1 and toks[1].low in ("is", "are", "'s"):
             k = 2

@@ -159,6 +159,10 @@ class Chunker:
             return False
         if t.low in ("the", "one") and not first:
             return i + 1 < len(self.toks) and self.toks[i + 1].cap and not self.toks[i + 1].punct
+        if first and t.low in V.LABEL_WORDS and i + 1 < len(self.toks) and (
+                self.toks[i + 1].low == ":" or t.low == "target" and self.toks[i + 1].low in (
+                    "is", "was")):
+            return False  # "Target: black sedan", "Target is a dark estate car": a field label
         if first and self.rel_start(i):
             return False  # "Beside the mill there's ...": a capitalised relation opens it
         if t.text in COMPASS and not self._titled_road_at(i + 1):

@@ -122,9 +122,11 @@ class TargetReader(ClauseReader):
         t = self.s.target
         for sp in self.sp:
             low = [x.low for x in sp.toks]
-            for i in range(len(low) - 3):
-                if low[i:i + 3] == ["the", "target", "is"] and low[i + 3] in ("the", "a", "an"):
-                    m = mention_at(sp, i + 3)
+            for i in range(len(low) - 2):
+                n = 3 if low[i:i + 3] == ["the", "target", "is"] else 2 if i == 0 and low[:2] == [
+                    "target", "is"] else 0  # "Target is the small parking area ..."
+                if n and i + n < len(low) and low[i + n] in ("the", "a", "an"):
+                    m = mention_at(sp, i + n)
                     if m is not None and m.kind == "generic" and t is not None and m is not t \
                             and m.cls != t.cls:
                         self.s.target = m

@@ -87,6 +87,10 @@ def normalise(text: str) -> str:
     # "south west of" / "north-east of" -> one compass word (a capitalised pair not followed by
     # "of" may be a name: "South West Trains")
     t = re.sub(r"\b(north|south)[\s-]+(east|west)\b", r"\1\2", t)
+    # "on the church's north side" = "on the north side of the church" (a possessed part)
+    t = re.sub(r"\b(the|a|its) ([a-z]+)'s ((?:(?:far|north|south|east|west|northeast|northwest"
+               r"|southeast|southwest|left|right|back|front|rear|near|other)(?:ern)? )?"
+               r"(?:side|end|corner|edge|front|back|rear|entrance))\b", r"the \3 of \1 \2", t)
     # "the NE corner of", "the W side": a compass abbreviation before a part word is a direction
     t = re.sub(r"\b(NE|NW|SE|SW|N|S|E|W)\.?(?=\s+(?:corner|side|end|edge|part|half|entrance)\b)",
                lambda m: COMPASS[m.group(1)], t)

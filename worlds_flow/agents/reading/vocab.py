@@ -273,6 +273,13 @@ COMMON = {
     "adjoining", "stands", "stand", "lies", "lie", "sits", "sit", "touch", "touches", "do",
     "does", *JUNCTION_VERBS,
 }
+# Labels of form-style writing ("Target: black sedan. Location: 3rd spot ..."): before a colon
+# (or "Target is ...") at a sentence start they name a field, not a place. The location labels
+# open a clause about the target.
+LABEL_WORDS = {"target", "object", "location", "position", "where", "landmark", "landmarks",
+               "details", "description", "notes", "note", "place", "spot"}
+LOCATION_LABELS = {"location", "position", "where", "landmark", "landmarks", "details",
+                   "description", "notes", "note", "place", "spot"}
 # Lower-case modifiers of a generic road, never the start of a lower-case name ("the main road").
 ROAD_MODIFIERS = {"main", "busy", "major", "minor", "quiet", "local", "side", "back", "little",
                   "narrow", "wide", "small", "big", "long", "short", "same", "other", "first"}
