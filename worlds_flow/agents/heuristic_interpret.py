@@ -254,6 +254,8 @@ def parse_instruction(text: str) -> Parse:
             attrs.merge(A.from_words(words, vehicle=vehicle, post=True))
         for words in st.target_clauses:
             attrs.merge(A.predicate_attrs(words, vehicle=vehicle, head=t.head))
+        for words in st.target_clauses:
+            attrs.merge(A.fragment_attrs(words, vehicle=vehicle))
         if vehicle and not attrs.colours:
             parts = [c for w in st.target_clauses for c in A.vehicle_part_colours(w)]
             attrs.colours = list(dict.fromkeys(parts))

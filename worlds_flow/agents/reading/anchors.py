@@ -66,6 +66,10 @@ class AnchorReader(TargetReader):
             return
         # --- a clause about the target ---------------------------------------------------------
         self.s.target_clauses.append([t.low for t in sp.toks])
+        owner = self._parking_owner(si, sp)
+        if owner is not None:  # "It's the parking lot for the Baptist church": its parking
+            self._add(Found(owner, "in_parking_of"))
+            used.add(owner.start)
         for r in sp.relations:
             if r.relation in ("with", "for") or self._vehicle_clause(sp, r):
                 continue
@@ -173,6 +177,17 @@ class AnchorReader(TargetReader):
                     self._add(Found(m, "in_parking_of"))  # "..., Costco lot off Route 9"
                     continue
                 self._add(Found(m, "near", weak=True))
+
+    def _parking_owner(self, si: int, sp: SentenceParse) -> Mention | None:
+        """X of a sought "parking lot for X" / "car park of X"."""
+        t = self.s.target
+        if t is None or si != self.s.target_sent or t.cls != "parking" or \
+                t.end + 1 >= len(sp.toks) or sp.toks[t.end].low not in ("for", "of"):
+            return None
+        owner = mention_at(sp, t.end + 1)
+        if owner is None or owner.kind == "pronoun" or owner.cls == "parking" or owner.vehicle:
+            return None
+        return owner
 
     def _seen_on_the_way(self, sp: SentenceParse) -> None:
         """"... until you see a long car park beside the river, the target is the red van": the

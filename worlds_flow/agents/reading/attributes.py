@@ -29,6 +29,7 @@ _WALL_NOUNS = {"wall", "walls", "brick", "bricks", "facade", "siding", "frontage
 _NOT_WALL_AFTER_FRONT = {"door", "doors", "garden", "gardens", "yard", "window", "windows",
                          "porch", "of", "gate", "steps", "entrance", "lawn", "wheel", "wheels"}
 _DEGREE = {"very", "quite", "fairly", "rather", "pretty", "really", "mostly", "mainly", "all"}
+_MODALS = {"might", "may", "could", "must", "should", "would"}
 # A dome or cupola is the roof seen from above ("it has a big grey dome").
 _ROOF_NOUNS = {"roof", "roofs", "roofed", "rooftop", "dome", "domes", "cupola"}
 # Words that make the colour after them another reading of the one before ("white, possibly
@@ -337,6 +338,17 @@ def predicate_attrs(words: list[str], *, vehicle: bool, head: str | None = None)
             nxt = words[_e] if c is not None and _e < len(words) else ""
             if c is not None and object_free(nxt) and not a.colours:
                 a.colours = [c]
+        if w == "be" and i and words[i - 1] in _MODALS and (i < 2 or words[i - 2] in (
+                ",", "it", "which", "that", "and")) and not a.colours:
+            # "a dark estate car, might be navy or black": a guess of its colour, alternatives
+            k = i + 1
+            while k < len(words) and words[k] in _HEDGES | _DEGREE:
+                k += 1
+            runs = [r for r in colour_runs(words[k:k + 6]) if r[0] == 0]
+            if runs and object_free(words[k + runs[0][1]] if k + runs[0][1] < len(words) else ""):
+                cols, alt = runs[0][2], runs[0][3]
+                a.colours = cols[:1] if alt else cols
+                a.colour_options = cols if alt and len(cols) > 1 else []
         if w in ("storeys", "stories", "floors", "levels", "storey", "story", "floor",
                  "level") and i:
             j = i - 1
@@ -389,3 +401,47 @@ def object_free(nxt: str) -> bool:
     from worlds_flow.agents.reading.mentions import object_word
 
     return object_word(nxt) is None or nxt in _SURFACES
+
+
+_FRAGMENT_WORDS = {"with", "a", "an", "and", "or", "roof", "roofs", "roofed", "wall", "walls",
+                   "coloured", "colored", "single", "shaped", "shape"} | _DEGREE | _HEDGES
+
+
+def _fragment_word(words: list[str], i: int) -> int | None:
+    """End of the attribute word at i ("dark green", "two-storey", "L-shaped"), else None."""
+    w = words[i]
+    c, e = _colour_at(words, i)
+    if c is not None:
+        return e
+    if w in V.SIZE_WORDS or w in V.SHAPE_WORDS or w in V.MATERIAL_WORDS or \
+            w in V.ROOF_SHAPE_WORDS or w in V.LEVEL_WORDS or w in _NUM or w in _FRAGMENT_WORDS \
+            or re.fullmatch(r"[lut]-shaped|\w+-(storey|story|level|floor)s?", w):
+        return i + 1
+    return None
+
+
+def fragment_attrs(words: list[str], *, vehicle: bool) -> Attrs:
+    """Attributes listed as comma-separated fragments of a clause about the target, with no
+    noun of their own: "grey roof, L-shaped, single story, looks like a school", "..., beige
+    with brown roofs, right off ...", "the building with solar panels, two-storey, next to X"."""
+    a = Attrs()
+    segs: list[list[str]] = [[]]
+    for w in words:
+        if w in (",", ";", "-", "(", ")", ":"):
+            segs.append([])
+        else:
+            segs[-1].append(w)
+    for seg in segs:
+        i, attr = 0, False
+        while i < len(seg):
+            e = _fragment_word(seg, i)
+            if e is None:
+                break
+            attr = attr or seg[i] not in _FRAGMENT_WORDS or _colour_at(seg, i)[0] is not None
+            i = e
+        if seg and i == len(seg) and attr:
+            said = from_words(seg, vehicle=vehicle)
+            if said.levels is not None:
+                said.size = None  # "five storeys high" states its height in storeys only
+            a.merge(said)
+    return a

@@ -14,6 +14,10 @@ _PARTICIPLES = {"parked", "located", "situated", "sitting", "standing", "found",
                 "pulled", "up", "straight", "ahead", "into", "being", "covered", "mostly",
                 "accessible"}
 
+# Roads with an inner area a non-vehicle can stand in (a roundabout's island)
+_ROAD_AREAS = {"roundabout", "roundabouts"}
+
+
 @dataclass
 class Found:
     """An anchor as the structure found it (before de-duplication)."""
@@ -93,6 +97,8 @@ def norm_relation(rel: str, m: Mention, target: Mention | None) -> str:
     """Class-dependent readings of the weak prepositions (on / at / in / off / from)."""
     cls = m.cls
     vehicle_target = target is not None and target.vehicle
+    if cls == "road" and rel == "inside" and m.head in _ROAD_AREAS and not vehicle_target:
+        return "inside"  # "a kiosk in the middle of the roundabout": on its island
     if cls == "road" and rel in ("on", "at", "inside", "along", "left_of", "right_of",
                                  "on_side_of"):
         return "along"  # "on the side of Kiln Road": by the kerb, not on a wall

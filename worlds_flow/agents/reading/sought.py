@@ -6,7 +6,7 @@ from __future__ import annotations
 
 from worlds_flow.agents.reading import vocab as V
 from worlds_flow.agents.reading.clauses import FRAME_START, ClauseReader
-from worlds_flow.agents.reading.mentions import Mention
+from worlds_flow.agents.reading.mentions import Mention, object_word
 from worlds_flow.agents.reading.sentence import (
     Found,
     SentenceParse,
@@ -53,7 +53,8 @@ class TargetReader(ClauseReader):
                         "will", "'ll", "can", "should", "find", "see", "'ll", "would"):
                     return k  # "On the east side of X you will find a small house"
         if first in _ROUTE_VERBS or first in _PARTICIPLES or (
-                len(first) > 4 and first.endswith(("ed", "ing"))):
+                len(first) > 4 and first.endswith(("ed", "ing")) and object_word(first) is None
+                and tuple(t.low for t in toks[:2]) not in V.COMPOUNDS):  # not "parking lot ..."
             # "Parked beside the shed in the yard of X there is a red van", "Go to the end of
             # X, there you will see a van": what "there is / you will see" introduces is sought
             for k in range(2, len(toks) - 1):

@@ -47,7 +47,9 @@ class Reader(AnchorReader):
                 for j, tk in enumerate(sp.toks):
                     if tk.low in (",", "'s", "it's") and j + 1 < len(sp.toks) and j > t.end:
                         m = mention_at(sp, j + 1)
-                        if m is not None and m.cls == t.cls and m.det in ("a", "an"):
+                        if m is not None and m.cls == t.cls and (m.det in ("a", "an") or (
+                                m.det is None and m.head == t.head and tk.low == ",")):
+                            # "..., a black car, parked", "Bus parked at X, yellow school bus"
                             self.s.copula.append(m)
         self._with_phrases()
         self.ordinals()

@@ -64,6 +64,10 @@ _PRIOR: dict[str, tuple[str, str | None]] = {
                                                                          "allotments"),
     "clubhouse": ("building", None), "pavilion": ("building", None),
     "memorial": ("poi", "memorial"), "bench": ("amenity", "bench"),
+    "highway": ("road", None), "motorway": ("road", "motorway"), "freeway": ("road", "motorway"),
+    "interstate": ("road", "motorway"), "ramp": ("road", "motorway_link"),
+    "barn": ("building", "barn"), "farmhouse": ("building", "farmhouse"),
+    "farm": ("landuse", "farmyard"), "farmyard": ("landuse", "farmyard"),
 }
 # Adjectives of use that state building=* before any building noun, also after another modifier
 # ("a 17-storey residential block", "the tall commercial tower").
@@ -121,6 +125,12 @@ COMPOUNDS: dict[tuple[str, ...], tuple[str, str | None]] = {
     ("railway", "line"): ("railway", None), ("railway", "track"): ("railway", None),
     ("rail", "line"): ("railway", None), ("war", "memorial"): ("poi", "memorial"),
     ("playing", "fields"): ("pitch", None), ("playing", "field"): ("pitch", None),
+    ("golf", "course"): ("landuse", "golf_course"), ("running", "track"): ("pitch", "running"),
+    ("athletics", "track"): ("pitch", "running"), ("housing", "estate"): ("landuse", "residential"),
+    ("industrial", "estate"): ("landuse", "industrial"),
+    ("slip", "road"): ("road", "motorway_link"), ("off", "ramp"): ("road", "motorway_link"),
+    ("on", "ramp"): ("road", "motorway_link"), ("interstate", "exit"): ("road", "motorway_link"),
+    ("highway", "exit"): ("road", "motorway_link"), ("motorway", "exit"): ("road", "motorway_link"),
 }
 # Places where a vehicle stands: a vehicle mentioned with one of these is a feature of it.
 VEHICLE_PLACES = ("parking", "road", "plaza")
