@@ -77,3 +77,65 @@ def test_a_barn_is_a_building() -> None:
     p = parse_instruction("the green roofed barn behind the farmhouse")
     assert (p.target_class, p.target_subtype) == ("building", "barn")
     assert p.attributes.get("roof_colour") == "green"
+
+
+def test_a_sentence_opening_with_a_count_places_the_target() -> None:
+    p = parse_instruction("Silver car. third row from the back, 4th car from the left, in the "
+                          "car park behind the Lidl.")
+    assert ("Lidl", "behind") in [(a.phrase, a.relation) for a in p.anchors], p.anchors
+
+
+def test_the_big_one_picks_the_target_by_its_attributes() -> None:
+    p = parse_instruction("the church. the small one with the graveyard behind it, west of "
+                          "Elm Park")
+    assert p.target_class == "place_of_worship"
+    assert p.attributes.get("size") == "small", p.attributes
+    assert ("Elm Park", "west_of") in [(a.phrase, a.relation) for a in p.anchors], p.anchors
+
+
+def test_past_a_place_locates_near_it() -> None:
+    p = parse_instruction("A black van on the side of the road, just past the school.")
+    assert ("school", "near") in [(a.head_class, a.relation) for a in p.anchors], p.anchors
+
+
+def test_a_roundabout_after_a_road_is_another_object() -> None:
+    p = parse_instruction("A taxi on the left side of the road, past the roundabout.")
+    heads = [(a.phrase, a.relation) for a in p.anchors]
+    assert ("roundabout", "near") in heads, heads
+
+
+@pytest.mark.parametrize(("text", "colour"), [
+    ("Blue Toyota Corolla, parked on the left side of Mill Road.", "blue"),
+    ("A red Ford parked next to the church.", "red"),
+])
+def test_a_car_make_names_a_car(text: str, colour: str) -> None:
+    p = parse_instruction(text)
+    assert p.target_class == "vehicle" and p.attributes.get("colour") == colour, p
+    assert not any(a.phrase.endswith(("Corolla", "Ford")) for a in p.anchors), p.anchors
+
+
+def test_a_make_before_a_lower_case_noun_is_a_name() -> None:
+    p = parse_instruction("The bench at the Ford dealership.")
+    assert p.target_class == "amenity" and p.anchors[0].phrase == "Ford dealership"
+
+
+def test_a_superlatives_object_before_a_parking_noun_holds_the_car() -> None:
+    p = parse_instruction("White van, 3rd from the end of the row closest to the entrance of "
+                          "the Asda car park")
+    assert ("Asda", "in_parking_of") in [(a.phrase, a.relation) for a in p.anchors], p.anchors
+
+
+def test_a_part_of_its_is_a_part_of_the_object_introduced_before() -> None:
+    p = parse_instruction("There's a long car park behind the school - the target is the garden "
+                          "along its north side")
+    assert ("parking", "north_of") in [(a.head_class, a.relation) for a in p.anchors], p.anchors
+
+
+def test_a_place_at_one_end_of_the_target_is_in_it() -> None:
+    p = parse_instruction("A long lawn behind the hall, there's a pond at one end")
+    assert ("water", "contains") in [(a.head_class, a.relation) for a in p.anchors], p.anchors
+
+
+def test_a_grassy_field_is_grass() -> None:
+    p = parse_instruction("The tall oak on the edge of the grassy field by the school.")
+    assert "grass" in [a.head_class for a in p.anchors], p.anchors

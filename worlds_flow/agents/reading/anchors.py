@@ -18,6 +18,8 @@ from worlds_flow.agents.reading.sought import TargetReader
 
 _DRIVES = {"drive", "driveway", "forecourt"}  # a private drive of a building is its parking
 _ROAD_PLACES = {"roundabout", "junction", "crossroads", "bridge"}
+# Nouns that name only a class, so they may refer back to any earlier object of it
+_CLASS_NOUNS = {"building", "buildings", "structure", "road", "street", "lot", "area", "place"}
 
 
 class AnchorReader(TargetReader):
@@ -77,12 +79,21 @@ class AnchorReader(TargetReader):
             if obj is None and r.relation.startswith("SUP:") and self.s.superlative is None:
                 # "closest to the dumpsters": the pick stands though its object is no map object
                 self.s.superlative = (r.relation[4:], None)
+            owned = self._possessed_part(sp, r) if obj is None else None
+            if owned is not None:  # "there's a field ...; the tree line along its east edge"
+                ante, end = owned
+                self._add(Found(ante, norm_relation(self._part_relation(sp, r, ante, end), ante,
+                                                    self.s.target)))
+                used.add(ante.start)
+                continue
             if obj is None or obj is self.s.target:
                 continue
             if r.relation.startswith("SUP:"):
                 ref = self._coref(obj)
                 if ref is None and not self.target_ref(obj):
-                    self._add(Found(obj, "near"))
+                    # "the row nearest to the entrance of the Tesco car park": Tesco's parking
+                    self._add(Found(obj, "in_parking_of" if self._holds_the_vehicle(sp, obj)
+                                    else "near"))
                     ref = obj
                 self.s.superlative = (r.relation[4:], ref)
                 used.add(obj.start)
@@ -171,12 +182,17 @@ class AnchorReader(TargetReader):
                 if prev == "," and m.start >= 2 and any(f.mention.end == m.start - 1
                                                         for f in self.s.anchors):
                     continue
-                nxt = mention_at(sp, m.end)
-                if nxt is not None and nxt.kind == "generic" and nxt.cls == "parking" and \
-                        self.s.target is not None and self.s.target.vehicle:
+                if self._holds_the_vehicle(sp, m):
                     self._add(Found(m, "in_parking_of"))  # "..., Costco lot off Route 9"
                     continue
                 self._add(Found(m, "near", weak=True))
+
+    def _holds_the_vehicle(self, sp: SentenceParse, m: Mention) -> bool:
+        """A name right before a parking noun ("the Tesco car park", "Costco lot") holds a
+        sought vehicle."""
+        nxt = mention_at(sp, m.end)
+        return m.named and nxt is not None and nxt.kind == "generic" and nxt.cls == "parking" \
+            and self.s.target is not None and self.s.target.vehicle
 
     def _parking_owner(self, si: int, sp: SentenceParse) -> Mention | None:
         """X of a sought "parking lot for X" / "car park of X"."""
@@ -236,8 +252,9 @@ class AnchorReader(TargetReader):
         for f in self.s.anchors:
             if m.head in _ROAD_PLACES and f.mention.head != m.head:
                 continue  # "the road just before the roundabout": a place on it, another object
-            if f.mention.cls == m.cls and f.mention is not m:
-                return f.mention
+            if f.mention.cls == m.cls and f.mention is not m and (
+                    f.mention.named or f.mention.head == m.head or m.head in _CLASS_NOUNS):
+                return f.mention  # "the building" after "the One Stop building"
             if m.cls == "parking" and f.relation == "in_parking_of":
                 return f.mention  # "the parking lot" after "the parking lot of X"
         return None

@@ -4,9 +4,11 @@ relation a part word implies, coordination ("X and Y"), view frames and route di
 
 from __future__ import annotations
 
+import re
+
 from worlds_flow.agents.reading import vocab as V
 from worlds_flow.agents.reading.attributes import adjective_fragment
-from worlds_flow.agents.reading.mentions import Mention
+from worlds_flow.agents.reading.mentions import Mention, colour_of
 from worlds_flow.agents.reading.relations import RelOcc, bare_side_at
 from worlds_flow.agents.reading.sentence import (
     SentenceParse,
@@ -22,6 +24,26 @@ _PART_REL = {"end": "at_end_of", "corner": "at_corner_of", "front": "in_front_of
              "back": "behind", "rear": "behind", "top": "on_top_of", "roof": "on_top_of",
              "driveway": "next_to", "middle": "inside", "center": "inside", "centre": "inside",
              "intersection": "at_corner_of", "junction": "at_corner_of"}
+
+
+def one_with_modifiers(lead: list[str]) -> list[str] | None:
+    """The modifiers of a leading "the big one" / "the red one": a pick of the target by its
+    attributes (None if the sentence does not open so)."""
+    if lead[:1] != ["the"] or "one" not in lead[2:4]:
+        return None
+    mods = lead[1:lead.index("one")]
+    ok = all(w in V.SIZE_WORDS or colour_of(w) is not None or w in V.COMPARATIVE_WORDS
+             or w in V.SUPERLATIVE_WORDS or w in V.SHAPE_WORDS for w in mods)
+    return mods if ok else None
+
+
+def ordinal_fragment(lead: list[str]) -> bool:
+    """A sentence opening with a count of rows or cars ("second row from the top, 7th car ...",
+    "3rd spot from the right"): it places the target."""
+    w = lead[0] if lead else ""
+    return len(lead) > 1 and lead[1] in V.UNIT_WORDS and (
+        w in V.ORDINAL_WORDS or bool(re.fullmatch(r"\d+(st|nd|rd|th)", w)) or w in (
+            "front", "back", "top", "bottom", "rear"))
 
 
 class ClauseReader:
@@ -86,8 +108,26 @@ class ClauseReader:
             return None
         return None
 
-    def _part_relation(self, sp: SentenceParse, r: RelOcc, obj: Mention) -> str:
-        words = [t.low for t in sp.toks[r.end:obj.start]]
+    def _possessed_part(self, sp: SentenceParse, r: RelOcc) -> tuple[Mention, int] | None:
+        """"the tree line along its east edge": a relation to a part of "its" with no "of" is
+        to the object "its" names (the one introduced before the target), and where the part
+        words end."""
+        toks = sp.toks
+        k = r.end
+        if k >= len(toks) or toks[k].low not in ("its", "their"):
+            return None
+        j = k + 1
+        while j < len(toks) and (toks[j].low in V.PART_NOUNS or toks[j].low in V.DIRECTIONS
+                                 or toks[j].low in ("far", "near", "other")):
+            j += 1
+        if j == k + 1 or j < len(toks) and not toks[j].punct:
+            return None
+        ante = self._antecedent(sp)
+        return None if ante is None or self.target_ref(ante) else (ante, j)
+
+    def _part_relation(self, sp: SentenceParse, r: RelOcc, obj: Mention,
+                       end: int | None = None) -> str:
+        words = [t.low for t in sp.toks[r.end:obj.start if end is None else end]]
         rel = r.relation
         if rel == "between":
             return rel  # "between the back of A and B": between A and B, whichever side
@@ -124,7 +164,8 @@ class ClauseReader:
             if q is sp:
                 break
         introduced = [m for q, m in before if m.start >= 2 and q.toks[m.start - 2].low == "there"
-                      or m.start >= 3 and q.toks[m.start - 3].low == "there"]
+                      or m.start >= 3 and q.toks[m.start - 3].low == "there"
+                      or m.start >= 1 and q.toks[m.start - 1].low == "there's"]
         if introduced:
             return introduced[-1]
         return before[-1][1] if before else None
@@ -155,7 +196,8 @@ class ClauseReader:
             if "is" in low or "are" in low or "there" in low:
                 return "fronted", None
             return "target", None  # a fragment that goes on describing the target
-        if self._picks_the_target([t.low for t in toks[:4]]):
+        if self._picks_the_target([t.low for t in toks[:4]]) or ordinal_fragment(
+                [t.low for t in toks[:2]]):
             return "target", None
         lead = [t.low for t in toks[:3]]
         if toks[0].low in V.LOCATION_LABELS and lead[1:2] == [":"] or lead[:2] == [
@@ -187,6 +229,8 @@ class ClauseReader:
         want is the smallest of them", "We want the largest", "Pick the smaller one"."""
         if lead[:2] == ["the", "one"] or lead[:1] in (["pick"], ["choose"], ["select"]):
             return True
+        if one_with_modifiers(lead) is not None:
+            return True  # "the school. the big one with the track behind it"
         return lead[:1] in (["we"], ["you"], ["i"]) and len(lead) > 1 and lead[1] in (
             "want", "need", "seek", "mean", "are", "'re", "am", "'m") and (
             lead[1] not in ("are", "'re", "am", "'m") or lead[2:3] == ["looking"])

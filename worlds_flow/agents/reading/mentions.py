@@ -242,6 +242,16 @@ class Chunker:
         while j > i + 1 and toks[j - 1].low in _CONNECTORS:
             j -= 1
         words = [t.low for t in toks[i:j]]
+        make = next((k for k in range(i, j) if words[k - i] in V.CAR_MAKES), None)
+        if make is not None and all(_is_modifier_word(w) for w in words[:make - i]) and all(
+                toks[k].cap for k in range(make, j)):
+            # "Grey Honda Civic", "a red Ford": a car named by its make (and model)
+            a = i
+            while a > 0 and not toks[a - 1].cap and _is_modifier_word(toks[a - 1].low) and \
+                    toks[a - 1].low not in V.DETERMINERS:
+                a -= 1
+            return Mention(a, j, "generic", _span_text(self.text, toks, a, j), "vehicle", "car",
+                           None, [t.low for t in toks[a:make]], words[-1])
         sentence_first = i == 0 or toks[i - 1].low in {".", "!", "?", ":", ";"}
         pair = words if len(words) == 2 else (
             [words[0], toks[j].low] if len(words) == 1 and j < len(toks) else [])

@@ -95,7 +95,8 @@ RELATION_PHRASES: tuple[tuple[str, str], ...] = (
     ("under", "under"), ("underneath", "under"), ("below", "south_of"), ("above", "north_of"),
     ("off of", "along"), ("off", "along"), ("on", "on"), ("in", "inside"), ("at", "at"),
     ("facing", "facing"), ("faces", "facing"), ("face", "facing"), ("towards", "near"),
-    ("toward", "near"), ("outside", "near"), ("around", "near"), ("from", "from"),
+    ("toward", "near"), ("outside", "near"), ("just past", "near"), ("past", "near"),
+    ("around", "near"), ("from", "from"),
     ("for", "for"), ("with", "with"), ("include", "contains"), ("includes", "contains"),
     ("including", "contains"),
 )
@@ -112,6 +113,7 @@ BARE_SIDES: tuple[tuple[tuple[str, ...], str], ...] = tuple(
         *((f"{pre} {side}{s}", rel) for side, rel in (("left", "left_of"), ("right", "right_of"))
           for pre in ("to the", "on the", "at the", "on its", "at its", "to its", "on their")
           for s in (" side", "", " hand side")),
+        ("at one end", "inside"), ("at the other end", "inside"),  # "a playground at one end"
         ("on the side", "next_to"), ("on one side", "next_to"), ("on the other side", "next_to"),
         ("on its side", "next_to"), ("on the front", "in_front_of"),
         ("in the front", "in_front_of"), ("in front", "in_front_of"),

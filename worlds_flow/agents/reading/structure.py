@@ -14,6 +14,8 @@ relation.
 from __future__ import annotations
 
 from worlds_flow.agents.reading.anchors import AnchorReader
+from worlds_flow.agents.reading.clauses import one_with_modifiers
+from worlds_flow.agents.reading.mentions import Mention
 from worlds_flow.agents.reading.sentence import Structure, mention_at
 
 
@@ -35,6 +37,11 @@ class Reader(AnchorReader):
                 continue
             self.anchors_of_sentence(si, sp)
             kind, _subj = self._sentence_subject(si, sp)
+            mods = one_with_modifiers([x.low for x in sp.toks[:4]])
+            if kind == "target" and si > self.s.target_sent and mods and t is not None:
+                # "the school. the big one with ...": what "the big one" says is the target's
+                self.s.copula.append(Mention(1, 1 + len(mods) + 1, "generic", "one", t.cls,
+                                             t.subtype, "the", mods, "one"))
             if kind == "target" and si > self.s.target_sent:
                 for j, tk in enumerate(sp.toks):
                     if tk.low in ("is", "'s", "it's", "are") and j + 1 < len(sp.toks):

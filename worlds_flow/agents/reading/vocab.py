@@ -19,6 +19,10 @@ _VEHICLES = {
     "van": "van", "minivan": "van", "minibus": "van", "truck": "truck", "lorry": "truck",
     "pickup": "truck", "bus": "bus", "coach": "bus",
 }
+# Car makes: a capitalised make ("a grey Honda Civic", "the red Ford") names a car.
+CAR_MAKES = {"honda", "toyota", "ford", "nissan", "volkswagen", "vw", "bmw", "audi", "mercedes",
+             "chevrolet", "chevy", "hyundai", "kia", "mazda", "subaru", "tesla", "volvo", "dodge",
+             "fiat", "peugeot", "renault", "vauxhall", "skoda", "citroen", "lexus"}
 _PRIOR: dict[str, tuple[str, str | None]] = {
     "building": ("building", None), "structure": ("building", None), "block": ("building", None),
     "house": ("building", "house"), "home": ("building", "house"),
@@ -101,6 +105,7 @@ COMPOUNDS: dict[tuple[str, ...], tuple[str, str | None]] = {
     ("green", "space"): ("grass", None), ("grassy", "patch"): ("grass", None),
     ("grass", "patch"): ("grass", None),
     ("grassy", "strip"): ("grass", None), ("grass", "strip"): ("grass", None),
+    ("grassy", "field"): ("grass", None), ("grass", "field"): ("grass", None),
     ("play", "area"): ("park", "playground"),
     ("train", "station"): ("building", "train_station"),
     ("car", "parks"): ("parking", None), ("town", "hall"): ("building", "townhall"),
