@@ -25,6 +25,9 @@ Relations (all in the local ENU frame, metres):
   farthest_from: superlatives as predicates over a candidate set (`superlative_rank`); the
   anchors are the other members (after the reference object for the distance ones); PASS when the
   object is the extreme of the set, UNKNOWN when its measure is not mapped (untagged storeys).
+- levels=N (no anchor): the object's mapped storey count (``building:levels``) is N; UNKNOWN when
+  the map has none. A stated storey count is a map fact like a relation: asked as a check, its
+  verdict reaches the Judge instead of only the Reasoners' prior ranking.
 Relations that need a viewpoint (behind, in front of, facing) have no geometric check (None).
 """
 
@@ -43,6 +46,7 @@ from shapely.geometry.base import BaseGeometry
 from worlds_flow.errors import UnknownIdError
 from worlds_flow.geo import bearing_deg
 from worlds_flow.records import Outcome, Request, Verdict
+from worlds_flow.sws.model import building_levels
 from worlds_flow.sws.relations import ADJACENT_GAP_M, half_widths
 
 if TYPE_CHECKING:
@@ -83,6 +87,7 @@ GEOMETRIC_RELATIONS = (
                           "widest", "narrowest")),
     "closest_to",
     "farthest_from",
+    "levels",
 )
 # Superlatives over a set: the anchors of ``<kind>_of`` are the other members of the set; those of
 # closest_to / farthest_from are the reference object first, then the other members.
@@ -93,7 +98,7 @@ _SET_MEASURES = {
     "widest": ("width", True), "narrowest": ("width", False),
     "closest_to": ("distance", False), "farthest_from": ("distance", True),
 }
-_TAG_RE = re.compile(r"\[geo:([a-z_]+)(?:=([0-9.]+))?((?:\s+[^\s\]]+)+)\]\s*$")
+_TAG_RE = re.compile(r"\[geo:([a-z_]+)(?:=([0-9.]+))?((?:\s+[^\s\]]+)*)\]\s*$")
 
 
 def geo_tag(relation: str, anchor_ids: Sequence[str], param: float | None = None) -> str:
@@ -101,7 +106,7 @@ def geo_tag(relation: str, anchor_ids: Sequence[str], param: float | None = None
     if relation not in GEOMETRIC_RELATIONS:
         raise ValueError(f"no geometric check for relation {relation!r}")
     p = "" if param is None else f"={param:g}"
-    return f"[geo:{relation}{p} {' '.join(anchor_ids)}]"
+    return f"[geo:{relation}{p}{''.join(' ' + i for i in anchor_ids)}]"
 
 
 def parse_geo(question: str) -> tuple[str, tuple[str, ...], float | None] | None:
@@ -122,15 +127,6 @@ def _end_points(g: BaseGeometry) -> list[Point]:
     if g.geom_type == "MultiLineString":
         return [p for part in g.geoms for p in _end_points(part)]
     return []
-
-
-def _levels(o: WorldObject) -> float | None:
-    raw = o.tags.get("building:levels")
-    try:
-        v = float(str(raw).split(";")[0]) if raw is not None else None
-    except ValueError:
-        return None
-    return v if v is not None and math.isfinite(v) else None
 
 
 def _extent(o: WorldObject) -> tuple[float, float]:
@@ -160,7 +156,7 @@ def superlative_rank(objs: Sequence[WorldObject], kind: str,
             # a point has no mapped size (an entrance node tagged building=entrance)
             v: float | None = o.area if o.area > 0 else None
         elif measure == "levels":
-            v = _levels(o)
+            v = building_levels(o)
         elif measure in ("length", "width"):
             v = _extent(o)[0 if measure == "length" else 1]
         else:
@@ -170,6 +166,18 @@ def superlative_rank(objs: Sequence[WorldObject], kind: str,
             vals.append((v, o))
     vals.sort(key=lambda t: ((-t[0] if high else t[0]), t[1].id))
     return [o for _v, o in vals]
+
+
+def _levels_check(obj: WorldObject, want: float | None) -> tuple[Outcome, float, str]:
+    """The stated storey count against the mapped one (``building:levels``)."""
+    have = building_levels(obj)
+    if want is None:
+        return Outcome.UNKNOWN, 0.0, "no storey count asked"
+    if have is None:
+        return Outcome.UNKNOWN, 0.3, f"storeys not mapped ({want:g} asked)"
+    if have == want:
+        return Outcome.PASS, 0.9, f"{have:g} storeys ({want:g} asked)"
+    return Outcome.FAIL, 0.9, f"{have:g} storeys ({want:g} asked)"
 
 
 def fraction_inside(obj: BaseGeometry, anchor: BaseGeometry) -> float:
@@ -201,6 +209,8 @@ def check_relation(
     """Outcome, confidence and a one-line rationale for `obj <relation> anchors`. A one-place
     relation to several segments of one street ("along Elm Street", every way named so) holds
     when it holds for any of them."""
+    if relation == "levels":
+        return _levels_check(obj, param)
     kind = relation[:-3] if relation.endswith("_of") else relation
     if len(anchors) > 1 and kind not in _SET_MEASURES and relation not in _TWO_PLACE and \
             _one_line(anchors):

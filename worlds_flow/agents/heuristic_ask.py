@@ -3,13 +3,19 @@
 Visual questions for the features the map cannot settle (colour, roof shape, presence of a vehicle,
 the object type when the map's tags do not say), each with the segmentation concept its answer
 depends on; geometric questions for the relations the instruction states, tagged with their
-predicate so `agents.geometry.geometric_verdicts` can answer them on the graph.
+predicate so `agents.geometry.geometric_verdicts` can answer them on the graph (the stated storey
+count too: a map fact asked like a relation).
 """
 
 from __future__ import annotations
 
 from worlds_flow.agents.geometry import geo_tag, has_geometric_check
-from worlds_flow.agents.grounding.facts import FULL_MATCH_NOTE, OWN_NAME_NOTE, TIE_BAND
+from worlds_flow.agents.grounding.facts import (
+    FULL_MATCH_NOTE,
+    OWN_NAME_NOTE,
+    TIE_BAND,
+    levels_wanted,
+)
 from worlds_flow.records import Anchor, Candidate, Interpretation, Request
 from worlds_flow.sws.state import StructuredWorldState
 
@@ -135,6 +141,12 @@ def ask(
         if sup is not None:
             what = interp.superlative.kind.replace("_", " ") if interp.superlative else ""
             add(oid, f"Is {label} the {what} of the candidates? {sup}", None, "geometric")
+        storeys = levels_wanted(interp)
+        if storeys is not None and obj.is_a("building"):
+            # The stated storey count is the target's own fact: its check reaches the Judge
+            # (a look-alike that passes every relation but has other storeys is told apart).
+            add(oid, f"Does {label} have {storeys:g} storeys? {geo_tag('levels', (), storeys)}",
+                None, "geometric")
         for a in grounded:
             if len(out) - n_before >= per_candidate:
                 break
