@@ -20,6 +20,7 @@ from worlds_flow.agents.reading.tokens import Tok
 
 FRAME_START = {"if", "when", "while", "whilst"}
 _JUNCTION_NOUNS = {"corner", "junction", "intersection", "crossroads"}
+_MEASURE_NOUNS = {"footprint", "size", "area", "height", "length", "width", "shape"}
 _PART_REL = {"end": "at_end_of", "corner": "at_corner_of", "front": "in_front_of",
              "back": "behind", "rear": "behind", "top": "on_top_of", "roof": "on_top_of",
              "driveway": "next_to", "middle": "inside", "center": "inside", "centre": "inside",
@@ -89,6 +90,11 @@ class ClauseReader:
         while j < len(toks) and j - k < 9 and not toks[j].punct:
             w = toks[j].low
             if w in ("of", "for") and j > k:
+                if [t.low for t in toks[k:j]] in (["that"], ["those"]) and r.start > 0 and \
+                        toks[r.start - 1].low in _MEASURE_NOUNS:
+                    # "a footprint close to that of a pitch": a comparison of sizes ("that" is
+                    # the footprint); the pitch is no place the target is near.
+                    return None
                 return mention_at(sp, j + 1)
             if w == "where" and any(t.low in _JUNCTION_NOUNS for t in toks[k:j]):
                 return mention_at(sp, j + 1)  # "on the corner where A meets B": A (and B)

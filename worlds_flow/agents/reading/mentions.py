@@ -449,9 +449,12 @@ class Chunker:
         toks = self.toks
         for n in (2,):
             if k + n <= len(toks):
-                key = tuple(t.low for t in toks[k:k + n])
-                if key in V.COMPOUNDS:
-                    return V.COMPOUNDS[key], n
+                first, last = (t.low for t in toks[k:k + n])
+                # the head of a compound may be plural: "two football pitches", "tennis courts"
+                for head in (last, last[:-1] if last.endswith("s") else None,
+                             last[:-2] if last.endswith("es") else None):
+                    if head and (first, head) in V.COMPOUNDS:
+                        return V.COMPOUNDS[(first, head)], n
         return None
 
     def _street(self, i: int, end: int) -> Mention:

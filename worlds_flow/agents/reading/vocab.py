@@ -63,6 +63,7 @@ _PRIOR: dict[str, tuple[str, str | None]] = {
     "gallery": ("poi", "gallery"), "bank": ("amenity", "bank"),
     "pharmacy": ("amenity", "pharmacy"), "kindergarten": ("school", "kindergarten"),
     "barrier": ("amenity", "barrier"),
+    "market": ("amenity", "marketplace"), "marketplace": ("amenity", "marketplace"),
     # generic places people locate by, as the map tags them
     "towpath": ("road", "path"), "railway": ("railway", None), "allotment": ("landuse",
                                                                          "allotments"),
