@@ -224,3 +224,18 @@ def test_judge_commits_to_a_matching_vehicle_perception_saw_near_the_anchor(sws)
     d = make_agents().judge.decide(instruction="x", records=[rec], verdicts=vs,
                                    sws=sws.with_runtime(layer), pass_index=0, extensions_left=0)
     assert d.target_id == "osm:way/3"
+
+
+def test_the_ranking_records_the_tally_a_lead_above_one_stays_visible(sws) -> None:
+    """Every check passed for both (tallies above 1): the recorded ranking keeps the lead the
+    Judge committed on, instead of a capped 1.0 / 1.0 that reads as a tie."""
+    judge = make_agents().judge
+    recs = [_record(r, ["osm:way/5", "osm:way/6"]) for r in ("r0", "r1", "r2")]
+    vs = [_v(f"{r}:q{k}", oid, Outcome.PASS, conf, source="geometric")
+          for r in ("r0", "r1", "r2") for k, (oid, conf) in enumerate(
+              [("osm:way/5", 0.95), ("osm:way/5", 0.9), ("osm:way/6", 0.9), ("osm:way/6", 0.6)])]
+    d = judge.decide(instruction="x", records=recs, verdicts=vs, sws=sws, pass_index=0,
+                     extensions_left=2)
+    assert d.action == "commit" and d.target_id == "osm:way/5"
+    top, second = d.ranking[0], d.ranking[1]
+    assert top.score > 1.0 and top.score - second.score >= make_agents().judge.cfg.commit_margin

@@ -108,8 +108,10 @@ class HeuristicJudge:
         if tighter:
             pool = [i for i in pool if passes.get(i, 0) > 0] or pool
         ranked = sorted(pool, key=lambda i: (-score[i], i))
+        # The ranking records the tally itself (not capped at 1): two objects whose every check
+        # passed both read 1.0 capped, and a trace then showed a tie the Judge did not see.
         ranking = tuple(
-            Candidate(object_id=i, score=round(max(0.0, min(1.0, score[i])), 4),
+            Candidate(object_id=i, score=round(max(0.0, score[i]), 4),
                       justification="; ".join(why.get(i, [])[:6]) or "vote")
             for i in ranked[:10])
         if not ranked:
