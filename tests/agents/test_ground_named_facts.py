@@ -2,7 +2,8 @@
 invented sentences and an invented map: a stated storey count is asked as a check (its verdict
 reaches the Judge, not only the prior ranking), the target's own name is resolved to an object of
 the class sought, and an object whose tags state the kind sought is of that kind whatever class the
-SWS filed it under (a theatre building)."""
+SWS filed it under (a theatre building), and a building that houses another use is no open match
+for a subtype."""
 
 from __future__ import annotations
 
@@ -17,6 +18,7 @@ from worlds_flow.agents.heuristic_ground import ground
 from worlds_flow.agents.heuristic_interpret import interpret
 from worlds_flow.geo import LocalFrame
 from worlds_flow.records import Outcome, Request
+from worlds_flow.sws.classify import classify_area
 from worlds_flow.sws.model import WorldObject
 from worlds_flow.sws.prior import PriorLayer
 from worlds_flow.sws.state import StructuredWorldState
@@ -25,9 +27,13 @@ from worlds_flow.sws.state import StructuredWorldState
 def _o(oid: str, cls: str, geom, subtype: str | None = None, *, tags: dict | None = None,
        **names: str) -> WorldObject:
     t = dict(tags or {})
-    if cls == "building":
+    also: tuple[str, ...] = ()
+    if cls == "building":  # classed by the loader's rule (secondary classes included)
         t.setdefault("building", subtype or "yes")
-    return WorldObject(id=oid, cls=cls, subtype=subtype, footprint=geom,
+        classified = classify_area(t)
+        assert classified is not None
+        cls, subtype, also = classified
+    return WorldObject(id=oid, cls=cls, subtype=subtype, footprint=geom, also=also,
                        names=MappingProxyType(dict(names)), tags=MappingProxyType(t))
 
 
@@ -49,7 +55,7 @@ def town() -> StructuredWorldState:
         _o("osm:way/21", "building", box(60, 505, 110, 540), "yes", name="The Lantern",
            tags={"amenity": "theatre", "building:levels": "5"}),
         _o("osm:node/22", "amenity", box(40, 505, 41, 506), "pub", name="The Anchor"),
-        _o("osm:node/23", "amenity", box(120, 505, 121, 506), "cafe", name="Lantern Cafe"),
+        _o("osm:node/23", "amenity", box(120, 505, 121, 506), "cafe", name="Wharf Cafe"),
         _o("osm:way/30", "road", LineString([(0, 1000), (300, 1000)]), "tertiary",
            name="Bell Street"),
         _o("osm:way/31", "park", box(100, 1005, 160, 1040), "garden", name="Orchard Gardens"),
@@ -94,3 +100,43 @@ def test_a_stated_storey_count_is_asked_of_every_candidate(town, text: str) -> N
                 if (parse_geo(r.question) or ("",))[0] == "levels"}
     assert verdicts["osm:way/10"].outcome is Outcome.PASS
     assert verdicts["osm:way/11"].outcome is Outcome.FAIL
+
+
+# --- the target's own name is the target, of the class sought -----------------------------------
+@pytest.mark.parametrize("seed", range(4))
+def test_the_own_name_resolves_to_the_object_of_the_class_sought(town, seed: int) -> None:
+    """Two objects carry the name: the garden and a grass patch inside it. The description's
+    noun says which is sought; the patch is no anchor to check the candidates against."""
+    text = "Orchard Gardens, the garden east of St Olave's Church beside Bell Street."
+    interp, parse = interpret(text)
+    g = ground(interp, parse, town, seed=seed, instruction=text)
+    assert g.candidates[0].object_id == "osm:way/31", g.candidates
+    own = next(a for a in g.anchors if a.phrase == "Orchard Gardens")
+    assert own.object_ids == ("osm:way/31",)
+    assert "near Orchard Gardens" not in g.candidates[0].justification
+
+
+def test_a_building_that_houses_the_kind_sought_is_of_that_kind(town) -> None:
+    """"a theatre" reads as amenity=theatre; the map draws the theatre as a building (building=yes
+    + amenity=theatre): its own name and its footprint make it the target, not a pub node."""
+    text = "The Lantern, a five-storey theatre on Ashby Wharf."
+    interp, parse = interpret(text)
+    assert (interp.target_class, interp.target_subtype) == ("amenity", "theatre")
+    g = ground(interp, parse, town, seed=0, instruction=text)
+    assert g.candidates[0].object_id == "osm:way/21", g.candidates
+    text = "The theatre on Ashby Wharf."
+    interp, parse = interpret(text)
+    g = ground(interp, parse, town, seed=0, instruction=text)
+    assert g.candidates[0].object_id == "osm:way/21", g.candidates
+
+
+def test_a_building_housing_another_use_is_no_open_match_for_a_subtype(town) -> None:
+    """building=yes leaves "the market" open; building=yes + amenity=theatre does not."""
+    from worlds_flow.agents.grounding.facts import SUBTYPE_OPEN, subtype_fact
+
+    assert subtype_fact(town.get("osm:way/10"), "marketplace") < SUBTYPE_OPEN  # commercial
+    assert subtype_fact(town.get("osm:way/21"), "marketplace") < SUBTYPE_OPEN  # a theatre
+    assert subtype_fact(town.get("osm:way/21"), "theatre") == 1.0
+    plain = _o("osm:way/99", "building", box(0, 0, 5, 5))
+    assert subtype_fact(plain, "marketplace") == SUBTYPE_OPEN
+

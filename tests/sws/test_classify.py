@@ -22,6 +22,9 @@ from worlds_flow.sws.model import PRIOR_CLASSES
             {"building": "church", "amenity": "place_of_worship", "religion": "christian"},
             ("place_of_worship", "christian", ("building",)),
         ),
+        # a building that houses a venue or a shop is also found as one ("the theatre")
+        ({"building": "yes", "amenity": "theatre"}, ("building", "yes", ("amenity",))),
+        ({"building": "retail", "shop": "supermarket"}, ("building", "retail", ("shop",))),
         ({"amenity": "parking"}, ("parking", "surface", ())),
         ({"amenity": "parking", "parking": "multi-storey"}, ("parking", "multi-storey", ())),
         ({"building": "parking"}, ("parking", "multi-storey", ("building",))),

@@ -119,7 +119,8 @@ def fingerprint(prior: PriorLayer) -> str:
 # Fingerprints of the loader output per LOADER_VERSION. When a change to the loader changes its
 # output, this test fails: bump LOADER_VERSION (it is part of every content hash) and record the
 # new fingerprints here.
-FINGERPRINTS = {2: {"small_world": "821f027a83a06b3d", "demo": "68c93b5f7df1c6f9"}}
+FINGERPRINTS = {2: {"small_world": "821f027a83a06b3d", "demo": "68c93b5f7df1c6f9"},
+                3: {"small_world": "821f027a83a06b3d", "demo": "35b95d0d154e5a53"}}
 
 
 def test_loader_output_pinned_to_version(demo_prior: PriorLayer, small_prior: PriorLayer) -> None:

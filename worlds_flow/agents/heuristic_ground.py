@@ -121,6 +121,10 @@ def ground(
             if interp.target_class is None:
                 interp = interp.model_copy(update={"target_class": lead.cls, "in_prior": True})
                 g.target_class = lead.cls
+            if own.phrase in g.anchor_objects and g.anchor_objects[own.phrase][0] is not lead:
+                # The name's anchor is the target itself, not another object of that name
+                # (the grass patch inside the garden): no relation is checked against it.
+                _own_anchor(g, grounded, own.phrase, lead)
     if interp.target_class is None and not grounded:
         # Nothing says what is sought nor where: no candidate, no request (no commitment either,
         # through the Judge or any fallback), instead of guessing the parking lots of the map.
@@ -171,6 +175,15 @@ def ground(
     return g
 
 
+
+
+def _own_anchor(g: Grounding, grounded: list[tuple[ParsedAnchor, list[WorldObject]]],
+                phrase: str, own: WorldObject) -> None:
+    """Re-point the anchor of the target's own name at the object grounding took as the target."""
+    g.anchor_objects[phrase] = [own]
+    g.anchors = [x.model_copy(update={"object_ids": (own.id,)}) if x.phrase == phrase else x
+                 for x in g.anchors]
+    grounded[:] = [(a, [own]) if a.phrase == phrase else (a, objs) for a, objs in grounded]
 
 
 def shuffle_ties(scored: list[tuple[float, WorldObject, str]],

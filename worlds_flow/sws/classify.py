@@ -11,7 +11,7 @@ Areas (closed ways and multipolygon relations), first match wins; ``class <- tag
 - swimming_pool <- leisure=swimming_pool [None]
 - place_of_worship <- amenity=place_of_worship [religion=*]
 - school <- amenity=school | college | university | kindergarten [the amenity value]
-- building <- building=* other than "no" [the building value]
+- building <- building=* other than "no" [the building value; secondary amenity / shop when tagged]
 - pitch <- leisure=pitch | sports_centre | track | stadium [sport=*, else the leisure value]
 - water <- natural=water, landuse=reservoir | basin, waterway=riverbank | dock, amenity=fountain
   [water=*, else the tag value]
@@ -34,6 +34,9 @@ are not SWS objects (``None``).
 A footprint that is both a building and something more specific (a church: ``building=church`` +
 ``amenity=place_of_worship``; a multi-storey car park: ``building=parking``) gets the specific class
 and keeps ``building`` as a secondary class, so ``find(cls="building")`` still returns it.
+A building that houses any other amenity or a shop (``building=yes`` + ``amenity=theatre``,
+``building=retail`` + ``shop=supermarket``) stays a building and gets ``amenity`` / ``shop`` as
+secondary classes, so "the theatre" finds its footprint (most venues are mapped on the building).
 
 Lines (ways that are not areas): ``highway=*`` -> road (subtype the highway value), ``railway=*``
 (rail, tram, subway, light_rail, ...; not platforms or stations) -> railway, ``waterway=*``
@@ -159,7 +162,12 @@ def classify_area(tags: Mapping[str, str]) -> Classified | None:
     if amenity in _SCHOOLS:
         return ("school", amenity, also)
     if is_building:
-        return ("building", building, ())
+        # A building that houses an amenity or a shop (a theatre: building=yes + amenity=theatre;
+        # a supermarket: building=retail + shop=supermarket) is also found as that: "the theatre"
+        # is this footprint, seen from above.
+        uses = tuple(c for c, k in (("amenity", amenity), ("shop", tags.get("shop")))
+                     if k is not None)
+        return ("building", building, uses)
     if leisure in _PITCH:
         return ("pitch", tags.get("sport") or leisure, ())
     if (

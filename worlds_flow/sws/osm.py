@@ -58,7 +58,7 @@ from worlds_flow.sws.relations import compute_relation_index, half_widths
 BBox = tuple[float, float, float, float]
 T = TypeVar("T")
 SUFFIXES = (".osm", ".osm.pbf", ".pbf", ".osm.bz2", ".osm.gz", ".osm.xml")
-LOADER_VERSION = 2
+LOADER_VERSION = 3
 """Version of what the loader produces (ids, classes, names, tags, geometry, relations). Bump it
 whenever that output changes: it is part of every prior's content hash, so cached priors and the
 hashes that runs and episode sets record stay honest, while refactors that change nothing keep

@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import random
 from collections.abc import Sequence
+from dataclasses import replace
 
 from worlds_flow.agents.grounding.names import name_match
 from worlds_flow.agents.heuristic_interpret import Parse, ParsedAnchor
@@ -30,8 +31,8 @@ def resolve_named(sws: StructuredWorldState, a: ParsedAnchor, rng: random.Random
     if not hits:
         return []
     if a.head_class is not None:
-        same = [(o, s + 0.05) for o, s in hits if o.cls == a.head_class]
-        hits = sorted(same + [(o, s) for o, s in hits if o.cls != a.head_class],
+        same = [(o, s + 0.05) for o, s in hits if o.is_a(a.head_class)]
+        hits = sorted(same + [(o, s) for o, s in hits if not o.is_a(a.head_class)],
                       key=lambda t: (-t[1], t[0].id))
     best = hits[0][1]
     tied = [o for o, s in hits if s >= best - TIE_MARGIN]
@@ -144,9 +145,18 @@ def own_name(sws: StructuredWorldState, interp: Interpretation, parse: Parse,
         want = normalize_name(interp.target_name)
         same = next((a for a in parse.anchors if a.named and normalize_name(a.phrase) == want),
                     None)
-        if same is not None and anchor_objects.get(same.phrase):
-            return same, anchor_objects[same.phrase]
-        a = ParsedAnchor(phrase=interp.target_name, relation="near", named=True)
+        a = same or ParsedAnchor(phrase=interp.target_name, relation="near", named=True)
+        objs = anchor_objects.get(a.phrase, []) if same is not None else []
+        kind = interp.target_class
+        if kind is not None and not (objs and objs[0].is_a(kind)):
+            # The name is the target's: of the objects so named, the one of the class sought
+            # ("Orchard Gardens, the garden ...": the garden, not the grass patch of that name
+            # in it; the name's own head word, "Gardens", reads as a street).
+            typed = resolve_named(sws, replace(a, head_class=kind), rng, turns)
+            if typed and typed[0].is_a(kind):
+                return a, typed
+        if objs:
+            return a, objs
         objs = resolve_named(sws, a, rng, turns)
         if objs:
             return a, objs

@@ -72,16 +72,17 @@ def levels_wanted(interp: Interpretation) -> float | None:
 
 
 SUBTYPE_OPEN = 0.5  # the value of a subtype fact the map leaves open (building=yes)
+_USE_KEYS = ("amenity", "tourism", "shop", "leisure", "parking")  # tags that say what it is for
 
 
 def subtype_fact(o: WorldObject, sub: str) -> float:
     """The subtype the words imply (house, office, hotel ...), read from the map's tags: 1 when a
-    tag says it, 0.5 when the map leaves it open (building=yes), else 0.1."""
-    tagged = {o.subtype, o.tags.get("building"), o.tags.get("amenity"), o.tags.get("tourism"),
-              o.tags.get("shop"), o.tags.get("leisure"), o.tags.get("parking")}
-    if sub in tagged:
+    tag says it, 0.5 when the map leaves it open (building=yes and no use tag), else 0.1 (a
+    building=yes that houses a pub is no open match for "the market")."""
+    uses = {o.tags.get(k) for k in _USE_KEYS}
+    if sub in {o.subtype, o.tags.get("building"), *uses}:
         return 1.0
-    return SUBTYPE_OPEN if o.subtype in (None, "yes") else 0.1
+    return SUBTYPE_OPEN if o.subtype in (None, "yes") and uses <= {None} else 0.1
 
 
 # The justification of a candidate that satisfies every stated map fact (the superlative set).
