@@ -1,6 +1,7 @@
 """Reading classes of issue 11 (fourth round), on invented sentences: the head of a noun compound
 says what is sought ("the street market" is a market; a plural head keeps the compound: "two
-football pitches"), and a size compared with "that of" something makes no anchor of it."""
+football pitches"; a police station is no train station), and a size compared with "that of"
+something makes no anchor of it."""
 
 from __future__ import annotations
 
@@ -15,6 +16,10 @@ from worlds_flow.agents.heuristic_interpret import interpret
     ("A covered market beside the station.", "amenity", "marketplace"),
     ("The smaller of the two football pitches beside the school.", "pitch", "soccer"),
     ("One of the tennis courts behind the church.", "pitch", "tennis"),
+    # a station that is no railway's is the amenity the map tags
+    ("The four-storey police station on Elm Hill.", "amenity", "police"),
+    ("The fire station next to the school.", "amenity", "fire_station"),
+    ("The railway station beside the river.", "building", "train_station"),
 ])
 def test_the_head_noun_says_what_is_sought(text: str, cls: str, sub: str) -> None:
     """"street" only modifies "market"; a plural compound head ("football pitches") is the

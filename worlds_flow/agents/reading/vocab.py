@@ -126,6 +126,9 @@ COMPOUNDS: dict[tuple[str, ...], tuple[str, str | None]] = {
     ("pedestrian", "square"): ("plaza", "pedestrian"),
     ("pedestrian", "street"): ("plaza", "pedestrian"),
     ("railway", "station"): ("building", "train_station"),
+    # stations that are no railway's: the map tags them amenity=*
+    ("police", "station"): ("amenity", "police"), ("fire", "station"): ("amenity", "fire_station"),
+    ("bus", "station"): ("amenity", "bus_station"),
     ("petrol", "station"): ("amenity", "fuel"), ("gas", "station"): ("amenity", "fuel"),
     ("corner", "shop"): ("shop", "convenience"), ("bus", "stop"): ("road", "bus_stop"),
     ("railway", "line"): ("railway", None), ("railway", "track"): ("railway", None),
