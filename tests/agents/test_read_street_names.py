@@ -73,3 +73,11 @@ def test_a_comma_before_a_new_clause_ends_the_coordination() -> None:
     names = _names("The shop next to Hill Road, Mill Lane is behind it.")
     assert ("Hill Road", "road", "next_to") in names, names
     assert not any(ph == "Mill Lane" and rel == "next_to" for ph, _c, rel in names), names
+
+
+@pytest.mark.parametrize(("text", "name"), [
+    ("A red car parked on E Colfax Ave near the bank.", "E Colfax Ave"),
+    ("The diner on N Main St.", "N Main St"),
+])
+def test_a_compass_letter_before_a_street_name_is_part_of_it(text: str, name: str) -> None:
+    assert (name, "road", "along") in _names(text), _names(text)

@@ -165,8 +165,9 @@ class Chunker:
             return False  # "Target: black sedan", "Target is a dark estate car": a field label
         if first and self.rel_start(i):
             return False  # "Beside the mill there's ...": a capitalised relation opens it
-        if t.text in COMPASS and not self._titled_road_at(i + 1):
-            return False  # "the NE corner": a direction, not a name ("E Main St" is one)
+        if t.text in COMPASS and not (self._titled_road_at(i + 1) or self._titled_road_at(i + 2)
+                                      and self.toks[i + 1].cap):
+            return False  # "the NE corner": a direction, not a name ("E Colfax Ave" is one)
         if self._titled_road_at(i + 1) and (_is_modifier_word(t.low) or t.low in V.PART_NOUNS):
             return True  # "High St", "Long Lane", "Back Road": a descriptor word named a street
         return not (t.low in V.COMMON or t.low in V.DETERMINERS or t.low in V.PART_NOUNS)
