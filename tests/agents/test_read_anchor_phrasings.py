@@ -1,8 +1,9 @@
 """Anchor and relation phrasings found on held-out set 3 (issue 11, read5): "the corner where A
 meets B", "X is next door" in a later sentence, "the drive of X", "between the back of A and
 B", a corner of a place as a map frame ("Top left of the park"), "just before X", "the road"
-before the road's name, and an ordinal count opening the description ("Three houses to the
-right of X, the bungalow ..."). Invented sentences, one failure class per test."""
+before the road's name, an ordinal count opening the description ("Three houses to the
+right of X, the bungalow ..."), "the end one" picked from a plural, "Nth in the row of cars".
+Invented sentences, one failure class per test."""
 
 from __future__ import annotations
 
@@ -95,3 +96,26 @@ def test_the_junction_with_x_is_x() -> None:
                           "Quarry Lane.")
     assert [a.phrase for a in p.anchors] == ["Hazel Road", "Quarry Lane"]
     assert p.superlative == ("closest_to", 1)
+
+
+@pytest.mark.parametrize("text", [
+    "The row of cottages opposite the church, the last one on the left.",
+    "The terraced houses facing the park, the end one.",
+])
+def test_the_one_picked_from_a_plural_is_one(text: str) -> None:
+    assert parse_instruction(text).count == 1
+
+
+def test_a_plural_without_a_pick_stays_plural() -> None:
+    assert parse_instruction("The two garages behind the pub on Mill Lane.").count == 2
+
+
+def test_nth_in_the_row_of_units() -> None:
+    p = parse_instruction("A red estate car, 4th in the line of cars along Hope Street.")
+    assert [(o.n, o.unit) for o in p.ordinals] == [(4, "car")]
+
+
+def test_two_ones_listed_are_the_members() -> None:
+    p = parse_instruction("These are two sheds behind the school, the one with a blue door and "
+                          "the one beside it.")
+    assert p.count == 2

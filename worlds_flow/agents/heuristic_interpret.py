@@ -181,6 +181,19 @@ def _sought_override(st: Structure) -> Mention | None:
     return None
 
 
+def _picks_one(st: Structure) -> bool:
+    """"The row of terraced houses ..., the end one on the right": "the [word] one" after a
+    plural target picks one of them; two of them ("they include the one with X and the one
+    next to it") list the members instead."""
+    t = st.target
+    if t is None:
+        return False
+    low = [x.low for x in st.sentences[st.target_sent].toks[t.end:]]
+    picks = [i for i, w in enumerate(low) if w == "the" and "one" in low[i + 1:i + 3] and not any(
+        x.isdigit() or x in V.NUMBER_WORDS and x != "one" for x in low[i + 1:i + 3])]
+    return len(picks) == 1
+
+
 def _vehicle_fallback(text: str, st: Structure) -> tuple[str, list[str]] | None:
     """"A black cat parked ...": an unknown noun with a colour and a vehicle cue is a vehicle."""
     low = text.lower()
@@ -230,7 +243,7 @@ def parse_instruction(text: str) -> Parse:
     else:
         p.target_class, p.target_subtype = t.cls, t.subtype
         p.target = " ".join([*t.mods, t.head]).strip()
-        if t.plural:
+        if t.plural and not _picks_one(st):
             p.count = max(2, t.number or 2)
     vehicle = p.target_class == "vehicle"
     if t is not None:

@@ -243,6 +243,11 @@ def find_ordinals(toks: list[Tok]) -> list[OrdOcc]:
                 k += 1
             if unit is None:
                 k = j
+            if unit is None and low[j:j + 2] == ["in", "the"] and j + 4 < n_t and low[j + 2] in (
+                    "row", "line", "queue", "column") and low[j + 3] == "of" and \
+                    low[j + 4] in V.UNIT_WORDS:
+                unit = V.UNIT_WORDS[low[j + 4]]  # "3rd in the row of cars": the 3rd car
+                k = j + 5
             side = None
             m = k
             # "3rd column of cars from the left", "the first of three spots"
