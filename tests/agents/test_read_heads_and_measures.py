@@ -1,7 +1,8 @@
 """Reading classes of issue 11 (fourth round), on invented sentences: the head of a noun compound
 says what is sought ("the street market" is a market; a plural head keeps the compound: "two
 football pitches"; a police station is no train station), and a size compared with "that of"
-something makes no anchor of it."""
+something makes no anchor of it; the place a target belongs to ("the pitches of the school")
+is an anchor it is near."""
 
 from __future__ import annotations
 
@@ -41,3 +42,15 @@ def test_a_size_compared_with_that_of_something_is_no_anchor(text: str, places: 
     court is what it measures against, not a place the target is near."""
     interp, _ = interpret(text)
     assert {a.phrase for a in interp.anchors} == places, interp.anchors
+
+
+@pytest.mark.parametrize(("text", "owner", "rel"), [
+    ("The smaller of the two tennis courts of the college, beside Elm Road.", "college", "near"),
+    ("The garden of the chapel on Mill Lane.", "chapel", "near"),
+    ("The car park of the supermarket.", "supermarket", "in_parking_of"),
+])
+def test_the_place_a_target_belongs_to_is_an_anchor(text: str, owner: str, rel: str) -> None:
+    """"the courts of the college": on its grounds, which they may lie in, overlap or border, so
+    the college is an anchor the target is near (a car park is the owner's parking)."""
+    interp, _ = interpret(text)
+    assert {a.phrase: a.relation for a in interp.anchors}.get(owner) == rel, interp.anchors

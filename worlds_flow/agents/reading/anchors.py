@@ -68,9 +68,13 @@ class AnchorReader(TargetReader):
             return
         # --- a clause about the target ---------------------------------------------------------
         self.s.target_clauses.append([t.low for t in sp.toks])
-        owner = self._parking_owner(si, sp)
-        if owner is not None:  # "It's the parking lot for the Baptist church": its parking
-            self._add(Found(owner, "in_parking_of"))
+        owner = self._owner(si, sp)
+        if owner is not None:
+            # "It's the parking lot for the Baptist church": its parking; "the pitches of the
+            # school", "the garden of the church": on its grounds, which they may lie in,
+            # overlap or border (near holds for all three)
+            parking = self.s.target is not None and self.s.target.cls == "parking"
+            self._add(Found(owner, "in_parking_of" if parking else "near"))
             used.add(owner.start)
         for r in sp.relations:
             if r.relation in ("with", "for") or self._vehicle_clause(sp, r):
@@ -194,14 +198,16 @@ class AnchorReader(TargetReader):
         return m.named and nxt is not None and nxt.kind == "generic" and nxt.cls == "parking" \
             and self.s.target is not None and self.s.target.vehicle
 
-    def _parking_owner(self, si: int, sp: SentenceParse) -> Mention | None:
-        """X of a sought "parking lot for X" / "car park of X"."""
+    def _owner(self, si: int, sp: SentenceParse) -> Mention | None:
+        """X of a sought "parking lot for X" / "car park of X" / "the pitches of X"."""
         t = self.s.target
-        if t is None or si != self.s.target_sent or t.cls != "parking" or \
-                t.end + 1 >= len(sp.toks) or sp.toks[t.end].low not in ("for", "of"):
+        if t is None or si != self.s.target_sent or t.end + 1 >= len(sp.toks):
+            return None
+        if sp.toks[t.end].low not in (("for", "of") if t.cls == "parking" else ("of",)):
             return None
         owner = mention_at(sp, t.end + 1)
-        if owner is None or owner.kind == "pronoun" or owner.cls == "parking" or owner.vehicle:
+        if owner is None or owner.kind == "pronoun" or owner.cls == t.cls or \
+                owner.vehicle or t.vehicle:
             return None
         return owner
 
