@@ -74,3 +74,20 @@ def test_target_is_without_article_states_the_sought_object() -> None:
 def test_a_possessed_part_is_read_as_part_of(text: str, rel: str) -> None:
     rels = [a.relation for a in parse_instruction(text).anchors]
     assert rel in rels, rels
+
+
+@pytest.mark.parametrize("text", [
+    "At the end of Mill Road there's a big red warehouse. Find the small shed right behind it.",
+    "There's a big white house by the river. Look for the little house next to it.",
+])
+def test_a_later_request_against_it_seeks_the_new_object(text: str) -> None:
+    p = parse_instruction(text)
+    assert p.target.split()[-1] in ("shed", "house"), p.target
+    assert "size" in p.attributes and p.attributes["size"] == "small", p.attributes
+    assert p.anchors and p.anchors[0].head_class in ("building", "place_of_worship"), p.anchors
+
+
+def test_a_later_request_without_it_keeps_the_first_target() -> None:
+    p = parse_instruction("The tall brick warehouse by the canal. Find the warehouse with the "
+                          "blue door.")
+    assert "tall" in p.target, p.target

@@ -14,6 +14,9 @@ from worlds_flow.agents.reading.sentence import (
 )
 from worlds_flow.agents.reading.target import name_of_target, named_target, vehicle_by_cue
 
+# Requests that name the sought object ("Find the ...", "Look for the ...")
+_REQUESTS = (("find",), ("locate",), ("look", "for"), ("search", "for"), ("show", "me"),
+             ("i", "want"), ("we", "want"), ("pick",))
 _ROUTE_VERBS = {"go", "walk", "head", "drive", "fly", "follow", "continue", "travel", "move"}
 _PARTICIPLES = {"hidden", "tucked", "set", "built", "sat", "stood"}
 
@@ -132,3 +135,24 @@ class TargetReader(ClauseReader):
                             and m.cls != t.cls:
                         self.s.target = m
                         return
+        self._found_against_it()
+
+    def _found_against_it(self) -> None:
+        """"There's a tall tower on the corner. Find the smaller building right behind it": a
+        later request for an object placed against "it" (the one introduced before) seeks that
+        object, also when it is of the same class; the earlier one is its anchor."""
+        t = self.s.target
+        if t is None:
+            return
+        for si in range(self.s.target_sent + 1, len(self.sp)):
+            sp = self.sp[si]
+            low = [x.low for x in sp.toks]
+            verb = next((len(v) for v in _REQUESTS if tuple(low[:len(v)]) == v), 0)
+            m = mention_at(sp, verb) if verb else None
+            if m is None or m.kind != "generic" or m.cls != t.cls:
+                continue
+            objs = [self._object_of(sp, r) for r in sp.relations if r.start >= m.end]
+            if any(o is not None and o.kind == "pronoun" and o.head in ("it", "them")
+                   for o in objs):
+                self.s.target, self.s.target_sent, self.s.target_name = m, si, None
+                return
