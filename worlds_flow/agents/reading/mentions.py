@@ -20,7 +20,7 @@ from dataclasses import dataclass, field
 from functools import lru_cache
 
 from worlds_flow.agents.reading import vocab as V
-from worlds_flow.agents.reading.streets import core_end, numbered_street_end
+from worlds_flow.agents.reading.streets import core_end, is_street_name, numbered_street_end
 from worlds_flow.agents.reading.tokens import COMPASS, Tok
 
 _CONNECTORS = {"of", "the", "and", "de", "la", "le", "du", "del", "da", "von", "der", "des", "do",
@@ -124,17 +124,6 @@ def _known(low: str) -> bool:
 def _name_head(low: str) -> tuple[str, str | None] | None:
     low = low.rstrip("'.")
     return V.NAME_HEADS.get(low) or (V.NAME_HEADS.get(low[:-1]) if low.endswith("s") else None)
-
-
-def is_street_name(words: list[str]) -> bool:
-    """A proper name whose own words say it is a street: a street suffix on its last word
-    ("Klenzestraße", "Keskuskatu") or a leading street word ("Rua do Sol")."""
-    words = [w for w in words if w != "the"]
-    if not words:
-        return False
-    last = words[-1]
-    return words[0] in V.STREET_PREFIXES and len(words) >= 2 or any(
-        last.endswith(s) and len(last) >= len(s) + 3 for s in V.STREET_SUFFIXES)
 
 
 def _span_text(text: str, toks: list[Tok], a: int, b: int) -> str:

@@ -2,7 +2,8 @@
 numbered streets ("5th Ave", "W 42nd st", "10th Street"), route numbers ("Rt. 30", "Route 9",
 "Hwy 101", "I-95") and compass affixes ("Peachtree St NE"). An ordinal or a number is a
 modifier elsewhere ("the 3rd row"), and a compass letter a direction ("the NE corner"); followed
-by a street suffix (or after a route word) they are part of one name.
+by a street suffix (or after a route word) they are part of one name. Also the names whose own
+words say they are streets elsewhere ("Klenzestraße", "Rua do Sol").
 """
 
 from __future__ import annotations
@@ -73,3 +74,14 @@ def core_end(toks: list[Tok], a: int, b: int) -> int:
     if b - a > 1 and toks[b - 1].text in COMPASS and _suffix(toks[b - 2]):
         return b - 1
     return b
+
+
+def is_street_name(words: list[str]) -> bool:
+    """A proper name whose own words say it is a street: a street suffix on its last word
+    ("Klenzestraße", "Keskuskatu") or a leading street word ("Rua do Sol")."""
+    words = [w for w in words if w != "the"]
+    if not words:
+        return False
+    last = words[-1]
+    return words[0] in V.STREET_PREFIXES and len(words) >= 2 or any(
+        last.endswith(s) and len(last) >= len(s) + 3 for s in V.STREET_SUFFIXES)
