@@ -11,18 +11,7 @@ import pytest
 
 from worlds_flow.agents.heuristic_interpret import parse_instruction
 
-
-def _anchors(text: str) -> list[tuple[str, str, str | None]]:
-    return [(a.phrase, a.relation, a.head_class) for a in parse_instruction(text).anchors]
-
-
-def _flat(text: str) -> list[tuple[str, str]]:
-    out = []
-    for a in parse_instruction(text).anchors:
-        out.append((a.phrase, a.relation))
-        if a.second is not None:
-            out.append((a.second.phrase, a.second.relation))
-    return out
+from .reading_views import anchors_of, flat_anchors
 
 
 def test_an_ordinal_count_opener_is_no_target() -> None:
@@ -32,35 +21,30 @@ def test_an_ordinal_count_opener_is_no_target() -> None:
     assert p.target_subtype == "house" and p.count == 1
 
 
-
 @pytest.mark.parametrize("text", [
     "The cafe on the corner where Kings Road meets Baker Street.",
     "A grey van at the junction where Kings Road crosses Baker Street.",
 ])
 
 def test_where_a_meets_b_is_a_corner_of_two_roads(text: str) -> None:
-    flat = _flat(text)
+    flat = flat_anchors(text)
     assert ("Kings Road", "at_corner_of") in flat and ("Baker Street", "at_corner_of") in flat
 
 
-
 def test_a_later_sentence_x_is_next_door() -> None:
-    assert ("Red Lion", "next_door") in [(p, r) for p, r, _c in _anchors(
+    assert ("Red Lion", "next_door") in [(p, r) for p, r, _c in anchors_of(
         "A small white cottage on Mill Lane. The Red Lion is next door.")]
 
 
-
 def test_the_drive_of_a_house_is_its_parking() -> None:
-    anchors = _anchors("A silver car on the drive of the bungalow on Ash Close.")
+    anchors = anchors_of("A silver car on the drive of the bungalow on Ash Close.")
     assert ("bungalow", "in_parking_of", "building") in anchors
     assert all(p != "drive" for p, _r, _c in anchors)
 
 
-
 def test_between_the_back_of_a_and_b_keeps_both() -> None:
-    flat = _flat("The footpath between the back of the Town Hall and the library.")
+    flat = flat_anchors("The footpath between the back of the Town Hall and the library.")
     assert [r for _p, r in flat] == ["between", "between"]
-
 
 
 @pytest.mark.parametrize("text", [
@@ -69,25 +53,22 @@ def test_between_the_back_of_a_and_b_keeps_both() -> None:
 ])
 
 def test_a_corner_of_a_place_is_inside_it(text: str) -> None:
-    assert _anchors(text)[0][1] == "inside"
-
+    assert anchors_of(text)[0][1] == "inside"
 
 
 def test_just_before_x_is_near_x() -> None:
-    anchors = _anchors("The red van just before the bridge on Mill Road.")
+    anchors = anchors_of("The red van just before the bridge on Mill Road.")
     assert ("bridge", "near") in [(p, r) for p, r, _c in anchors]
 
 
-
 def test_the_road_before_its_name_is_that_road() -> None:
-    anchors = _anchors("A blue car on the right side of the road next to the school on Kent "
+    anchors = anchors_of("A blue car on the right side of the road next to the school on Kent "
                        "Street.")
     assert [p for p, _r, cls in anchors if cls == "road"] == ["Kent Street"]
 
 
-
 def test_a_roundabout_after_the_road_is_another_anchor() -> None:
-    anchors = _anchors("A black taxi on the road just past the roundabout near the station.")
+    anchors = anchors_of("A black taxi on the road just past the roundabout near the station.")
     assert ("roundabout", "near", "road") in anchors
 
 

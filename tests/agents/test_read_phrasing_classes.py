@@ -11,18 +11,7 @@ import pytest
 
 from worlds_flow.agents.heuristic_interpret import parse_instruction
 
-
-def _anchors(text: str) -> list[tuple[str, str, str | None]]:
-    return [(a.phrase, a.relation, a.head_class) for a in parse_instruction(text).anchors]
-
-
-def _flat(text: str) -> list[tuple[str, str]]:
-    out = []
-    for a in parse_instruction(text).anchors:
-        out.append((a.phrase, a.relation))
-        if a.second is not None:
-            out.append((a.second.phrase, a.second.relation))
-    return out
+from .reading_views import anchors_of
 
 
 # --- attributes ------------------------------------------------------------------------------
@@ -130,7 +119,7 @@ def test_an_alleyway_is_a_road() -> None:
     "The bench next to a narrow strip of lawn behind the church.",
 ])
 def test_a_shape_noun_of_grass_is_an_anchor(text: str) -> None:
-    assert any(cls == "grass" for _p, _r, cls in _anchors(text))
+    assert any(cls == "grass" for _p, _r, cls in anchors_of(text))
 
 
 @pytest.mark.parametrize(("text", "relation"), [
@@ -138,7 +127,7 @@ def test_a_shape_noun_of_grass_is_an_anchor(text: str) -> None:
     ("A red car parked by the village green.", "near"),
 ])
 def test_the_green_is_grass(text: str, relation: str) -> None:
-    assert any(cls == "grass" and r == relation for _p, r, cls in _anchors(text))
+    assert any(cls == "grass" and r == relation for _p, r, cls in anchors_of(text))
 
 
 def test_a_denomination_before_a_generic_noun_is_no_name() -> None:
@@ -148,11 +137,11 @@ def test_a_denomination_before_a_generic_noun_is_no_name() -> None:
 
 
 def test_a_make_type_modifier_gives_no_anchor() -> None:
-    assert all("Tudor" not in p for p, _r, _c in _anchors(
+    assert all("Tudor" not in p for p, _r, _c in anchors_of(
         "A white Tudor-style house opposite the school."))
 
 
 def test_the_grounds_of_x_are_x() -> None:
-    anchors = _anchors("The chapel inside the grounds of Hillside College.")
+    anchors = anchors_of("The chapel inside the grounds of Hillside College.")
     assert anchors == [("Hillside College", "inside", "school")]
 
