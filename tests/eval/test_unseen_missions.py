@@ -1,6 +1,7 @@
-"""The unseen london_city mission sets (configs/bench/london-unseen*.yaml): every mission's stated
-facts hold on the map and single out its target, the sets share no target with each other or with
-the generated london_city-v1 set, and all are scored under the suite's CityNav protocol budget."""
+"""The unseen mission sets (configs/bench/london-unseen*.yaml, vancouver-unseen.yaml): every
+mission's stated facts hold on the map and single out its target, the sets share no target with each
+other or with the generated london_city-v1 set, and all are scored under the suite's CityNav
+protocol budget."""
 
 from __future__ import annotations
 
@@ -17,14 +18,18 @@ from worlds_flow.paths import REPO_ROOT
 BENCH = REPO_ROOT / "configs" / "bench"
 V2 = BENCH / "episodes" / "london_city-unseen-v2.json"
 V3 = BENCH / "episodes" / "london_city-unseen-v3.json"
+VAN1 = BENCH / "episodes" / "vancouver-unseen-v1.json"
+# Each hand-written set: its map and the fewest missions it holds.
+SETS = {V2: ("london_city", 20), V3: ("london_city", 20), VAN1: ("vancouver", 15)}
 _COLOUR = re.compile(r"\b(red|blue|grey|gray|white|brown|green|black|yellow|orange|beige|silver)\b")
 
 
-@pytest.mark.parametrize("path", [V2, V3], ids=["v2", "v3"])
+@pytest.mark.parametrize("path", list(SETS), ids=["v2", "v3", "vancouver-v1"])
 def test_shape_and_map_only_cues(path: Path) -> None:
     es = load_episode_set(path)
-    assert len(es.episodes) >= 20
-    assert {e.map for e in es.episodes} == {"london_city"}
+    map_name, fewest = SETS[path]
+    assert len(es.episodes) >= fewest
+    assert {e.map for e in es.episodes} == {map_name}
     assert {e.meta["difficulty"] for e in es.episodes} == {"easy", "medium", "hard"}
     for e in es.episodes:
         assert e.target_id and e.target_id.startswith("osm:") and e.meta.get("facts"), e.episode_id
@@ -37,7 +42,7 @@ def test_unseen_sets_reuse_no_target() -> None:
     """Each set's targets are distinct, and no target of a set appears in any set before it."""
     sets = [load_episode_set(BENCH / "episodes" / f) for f in (
         "london_city-v1.json", "london_city-unseen-v1.json", "london_city-unseen-v2.json",
-        "london_city-unseen-v3.json")]
+        "london_city-unseen-v3.json", "vancouver-unseen-v1.json")]
     older: set[str | None] = set()
     for s in sets:
         ids = [e.target_id for e in s.episodes]
@@ -47,19 +52,21 @@ def test_unseen_sets_reuse_no_target() -> None:
 
 
 def test_unseen_configs_use_the_protocol_budget() -> None:
-    for name in ("london-unseen.yaml", "london-unseen-v2.yaml", "london-unseen-v3.yaml"):
+    for name in ("london-unseen.yaml", "london-unseen-v2.yaml", "london-unseen-v3.yaml",
+                 "vancouver-unseen.yaml"):
         cfg, _ = load_bench_config(BENCH / name)
         assert cfg.budgets == (200,), name
         assert cfg.mission["contract"]["action_budget"] == 200, name
         assert cfg.mission["agents"] == {"backend": "heuristic"}, name
 
 
-@pytest.mark.parametrize("path", [V2, V3], ids=["v2", "v3"])
+@pytest.mark.parametrize("path", list(SETS), ids=["v2", "v3", "vancouver-v1"])
 def test_missions_state_true_and_unique_facts(path: Path, shared_data_dir: Path) -> None:
     """`worlds bench check-missions` on the set: facts hold, no look-alike satisfies them all,
-    start 150-500 m away at 50 m AGL (needs ../shared's london_city map)."""
-    if not (shared_data_dir / "osm" / "london_city.osm.pbf").is_file():
-        pytest.skip("../shared/data/osm/london_city.osm.pbf is absent")
+    start 150-500 m away at 50 m AGL (needs ../shared's map of the set)."""
+    map_name, _fewest = SETS[path]
+    if not (shared_data_dir / "osm" / f"{map_name}.osm.pbf").is_file():
+        pytest.skip(f"../shared/data/osm/{map_name}.osm.pbf is absent")
     results = check_episode_set(load_episode_set(path).episodes)
     bad = [(r.episode_id, r.problems) for r in results if not r.ok]
     assert not bad
