@@ -1,7 +1,7 @@
 """The held-out reading sets (tests/fixtures/citynav_gold/heldout*/): each gold file annotates the
 descriptions beside it (count and sha256), and
-`worlds bench interpret --file ... --gold ...` scores it; the blind sets 3 and 4 (each written by
-a helper that had not read the interpreter) are also checked against the documented vocabulary.
+`worlds bench interpret --file ... --gold ...` scores it; the blind sets 3, 4 and 5 (each written
+by a helper that had not read the interpreter) are also checked against the documented vocabulary.
 The scores themselves are measurements, reported in the notes, not asserted here."""
 
 from __future__ import annotations
@@ -30,15 +30,16 @@ def _texts(d: Path) -> list[str]:
     return [it["description"] if isinstance(it, dict) else it for it in items]
 
 
-# The blind sets checked against the vocabulary: named, so that a missing set fails rather than
-# being skipped by the glob above.
-BLIND_SETS = ("heldout3", "heldout4")
+# The blind sets checked against the vocabulary, with the number of descriptions each was written
+# with: named, so that a missing or truncated set fails rather than being skipped by the glob above.
+BLIND_SIZES = {"heldout3": 40, "heldout4": 40, "heldout5": 30}
+BLIND_SETS = tuple(BLIND_SIZES)
 
 
 @pytest.mark.parametrize("name", BLIND_SETS)
 def test_heldout_sets_are_present(name: str) -> None:
     assert any(d.name == name for d in HELDOUT)
-    assert len(_texts(FIXTURES / name)) >= 40
+    assert len(_texts(FIXTURES / name)) >= BLIND_SIZES[name]
 
 
 @pytest.mark.parametrize("d", HELDOUT, ids=lambda d: d.name)
