@@ -179,6 +179,22 @@ class MissionConfig(_Strict):
     planner: PlannerConfig = PlannerConfig()
     checkpoint: CheckpointConfig = CheckpointConfig()
 
+    @model_validator(mode="after")
+    def _reach_window(self) -> MissionConfig:
+        """`perception.scene_extent: reach` sizes the scene by the budget, and renumbers the
+        scene's items: it needs a budget and a target that is not a scene item."""
+        if self.perception.scene_extent != "reach":
+            return self
+        if self.contract.action_budget is None:
+            raise ValueError("perception.scene_extent: reach needs contract.action_budget (the "
+                             "window is what the budget can reach); set one or use "
+                             "scene_extent: map")
+        t = self.mission.target
+        if t is not None and t.object_id and t.object_id.startswith("scene:"):
+            raise ValueError(f"the target {t.object_id} is a scene item, numbered in the "
+                             "whole-map scene; use perception.scene_extent: map")
+        return self
+
     # --- derived ---------------------------------------------------------------------------
     def map_path(self) -> Path:
         from worlds_flow.paths import resolve_map

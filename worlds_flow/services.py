@@ -23,19 +23,33 @@ from worlds_flow.runfolder import RunFolder
 # The observer (its renderer rasterises prior + scene, ~2 s on the demo map) and the segmenter (a
 # SAM 3 model, the MiniLM router) are built once per process too: both are read-only after set-up.
 _MEMO: dict[tuple[Any, ...], Any] = {}
-_MEMO_MAX = 16
+# Entries kept per kind (the least recently used goes first): a scene and its renderer take
+# hundreds of MB on a city map, and a benchmark worker meets a new scene seed per episode, so it
+# keeps the newest two of those (sixteen of any kind grew one worker to 12 GB on vancouver).
+MEMO_LIMITS: dict[str, int] = {"prior": 4, "scene": 2, "observer": 2, "segmenter": 2}
 
 
 _BUILDS = [0]  # services built by this process (a warmed worker builds none per episode)
 
 
 def _memo(key: tuple[Any, ...], build):
-    if key not in _MEMO:
-        if len(_MEMO) >= _MEMO_MAX:
-            _MEMO.pop(next(iter(_MEMO)))
-        _MEMO[key] = build()
-        _BUILDS[0] += 1
+    if key in _MEMO:
+        _MEMO[key] = _MEMO.pop(key)  # most recently used last
+        return _MEMO[key]
+    same = [k for k in _MEMO if k[0] == key[0]]
+    for old in same[: max(0, len(same) - MEMO_LIMITS[key[0]] + 1)]:
+        del _MEMO[old]
+    _MEMO[key] = build()
+    _BUILDS[0] += 1
     return _MEMO[key]
+
+
+def memo_counts() -> dict[str, int]:
+    """How many services of each kind this process holds now."""
+    out: dict[str, int] = {}
+    for k in _MEMO:
+        out[k[0]] = out.get(k[0], 0) + 1
+    return out
 
 
 def clear_memo() -> None:
@@ -59,14 +73,28 @@ def prior_of(cfg: MissionConfig):
     return _memo(key, lambda: load_prior(path, cfg.mission.bbox))
 
 
+def scene_window(cfg: MissionConfig, prior: Any) -> tuple[float, float, float, float] | None:
+    """The local-frame box the mission's scene is generated over: None (the whole map) unless
+    `perception.scene_extent: reach`, then the square the budget can reach from the start."""
+    if cfg.perception.scene_extent == "map":
+        return None
+    from worlds_flow.sim.observers import map_extent
+    from worlds_flow.sim.window import reach_window
+
+    p = start_pose(cfg, prior)
+    return reach_window((p.x, p.y), cfg.contract, map_extent(prior))
+
+
 def scene_of(cfg: MissionConfig, prior: Any):
-    """The mission's truth layer (scene seed and density knobs), built once per process and
-    cached on disk beside the prior (`sim.setup_cache`)."""
+    """The mission's truth layer (scene seed, window and density knobs), built once per process
+    and cached on disk beside the prior (`sim.setup_cache`)."""
     from worlds_flow.sim.setup_cache import scene_for
 
     density = cfg.perception.scene.model_dump()
-    key = ("scene", prior.content_hash, cfg.mission.scene_seed, tuple(sorted(density.items())))
-    return _memo(key, lambda: scene_for(prior, cfg.mission.scene_seed, **density))
+    window = scene_window(cfg, prior)
+    key = ("scene", prior.content_hash, cfg.mission.scene_seed, window,
+           tuple(sorted(density.items())))
+    return _memo(key, lambda: scene_for(prior, cfg.mission.scene_seed, window=window, **density))
 
 
 def start_pose(cfg: MissionConfig, prior: Any) -> Pose:
@@ -138,8 +166,8 @@ def _observer(cfg: MissionConfig, prior: Any, scene: Any, contract: Any, run: An
     pcfg = cfg.perception
     if pcfg.observer == "mavlink":
         return make_observer(pcfg, prior, scene, contract, run=run)
-    key = ("observer", prior.content_hash, cfg.mission.scene_seed, pcfg.model_dump_json(),
-           contract.model_dump_json())
+    key = ("observer", prior.content_hash, cfg.mission.scene_seed, scene.window,
+           pcfg.model_dump_json(), contract.model_dump_json())
     return _memo(key, lambda: make_observer(pcfg, prior, scene, contract))
 
 

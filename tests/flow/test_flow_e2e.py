@@ -152,16 +152,18 @@ def test_k_arm_and_completion_order(in_runs: Finished) -> None:
     assert r.calls["reason"] == 2
 
 
-def test_all_missions_are_valid_and_demo_scale(in_runs: Finished) -> None:
+@pytest.mark.parametrize("path", sorted(MISSIONS_DIR.glob("*.yaml")), ids=lambda p: p.stem)
+def test_all_missions_are_valid_and_demo_scale(path: Path, in_runs: Finished) -> None:
     from worlds_flow.config import load_config
-    from worlds_flow.services import prior_of, start_pose, target_xy
-    from worlds_flow.sim.scenegen.generate import generate_scene
+    from worlds_flow.paths import shared_map
+    from worlds_flow.services import prior_of, scene_of, start_pose, target_xy
 
-    for p in sorted(MISSIONS_DIR.glob("*.yaml")):
-        cfg = load_config(p)
-        prior = prior_of(cfg)
-        s = start_pose(cfg, prior)
-        t = target_xy(cfg, prior, generate_scene(prior, cfg.mission.scene_seed))
-        assert t is not None, p
-        d = ((s.x - t[0]) ** 2 + (s.y - t[1]) ** 2) ** 0.5
-        assert 150 <= d <= 500 and s.z == 50.0, (p, d)
+    cfg = load_config(path)
+    if cfg.mission.map != "demo" and shared_map(cfg.mission.map) is None:
+        pytest.skip(f"map {cfg.mission.map} needs ../shared/data/osm (absent)")
+    prior = prior_of(cfg)
+    s = start_pose(cfg, prior)
+    t = target_xy(cfg, prior, scene_of(cfg, prior))  # the mission's own scene (and window)
+    assert t is not None, path
+    d = ((s.x - t[0]) ** 2 + (s.y - t[1]) ** 2) ** 0.5
+    assert 150 <= d <= 500 and s.z == 50.0, (path, d)

@@ -47,6 +47,11 @@ class PerceptionConfig(_Strict):
     sam3: Sam3Settings = Sam3Settings()
     image_format: Literal["png", "jpeg"] = "png"
     scene: SceneDensity = SceneDensity()
+    scene_extent: Literal["map", "reach"] = Field(
+        "map", description="where the synthetic truth layer is generated: the whole map, or only "
+        "the square the drone can reach and see within contract.action_budget around the start "
+        "(`sim.window`: for city-sized maps; a scene-item target needs `map`, its id is numbered "
+        "in the whole-map scene)")
 
     @model_validator(mode="after")
     def _geotiff(self) -> PerceptionConfig:

@@ -139,7 +139,10 @@ class SceneRenderer:
 
     def _add_prior(self, prims: list[Primitive]) -> None:
         surf = self.scene.surfaces
-        roads = [o for o in self.prior.objects if o.cls in ("road", "railway", "waterway")
+        # The map under the scene's window only (`sim.window`): nothing else can enter a view.
+        objects = self.prior.objects if self.scene.window is None else \
+            self.prior.query_geometry(shapely.box(*self.scene.window))
+        roads = [o for o in objects if o.cls in ("road", "railway", "waterway")
                  and o.footprint.geom_type in ("LineString", "MultiLineString")]
         if roads:
             widths = np.array([road_width(o.subtype) if o.cls == "road" else
@@ -155,7 +158,7 @@ class SceneRenderer:
                     self._add(prims, poly, _shade(ASPHALT, 1.0, _jitter(o.id, 2)), Z_ROAD)
                 else:
                     self._add(prims, poly, _shade(PAVING, 1.0, _jitter(o.id, 3)), Z_PATH)
-        for o in self.prior.objects:
+        for o in objects:
             fp = o.footprint
             if fp.geom_type not in ("Polygon", "MultiPolygon"):
                 continue

@@ -83,6 +83,8 @@ class Scene:
     markings: Mapping[str, BaseGeometry] = field(default_factory=dict)  # parking lot id -> lines
     density: Mapping[str, float] = field(default_factory=dict)
     map_bbox: tuple[float, float, float, float] | None = None  # the loader's bbox option, if any
+    # The local-frame box the scene was generated over (`sim.window`); None = the whole map.
+    window: tuple[float, float, float, float] | None = None
     _index: dict[str, int] = field(init=False, repr=False)
     _tree: STRtree = field(init=False, repr=False)
 
@@ -144,6 +146,7 @@ class Scene:
             "worlds_scene": {
                 "version": SCENE_VERSION, "seed": self.seed, "map_hash": self.map_hash,
                 "map_source": self.map_source, "map_bbox": self.map_bbox,
+                "window": self.window,
                 "frame": frame.as_dict(),
                 "density": dict(self.density), "counts": self.counts(),
                 "attribution": "map data (c) OpenStreetMap contributors, ODbL",
@@ -190,7 +193,8 @@ class Scene:
                    items=tuple(items), roofs=MappingProxyType(roofs),
                    surfaces=MappingProxyType(surfaces), markings=MappingProxyType(markings),
                    density=MappingProxyType(dict(head.get("density", {}))),
-                   map_bbox=tuple(head["map_bbox"]) if head.get("map_bbox") else None)
+                   map_bbox=tuple(head["map_bbox"]) if head.get("map_bbox") else None,
+                   window=tuple(head["window"]) if head.get("window") else None)
 
     @staticmethod
     def header(path: str | Path) -> dict[str, Any]:

@@ -1,7 +1,8 @@
 """On-disk cache of a mission's set-up beyond the prior: the seeded scene and the renderer's
 primitives (both deterministic, both most of a mission's set-up time when built).
 
-- ``scene-<key>.wfs``: the `Scene` of (prior content hash, scene seed, density knobs, code);
+- ``scene-<key>.wfs``: the `Scene` of (prior content hash, scene seed, window, density knobs,
+  code);
 - ``render-<key>.wfr``: `SceneRenderer`'s sorted primitive arrays (polygons as WKB, z order,
   colours) for (that scene, ground sample distance).
 
@@ -35,6 +36,7 @@ from worlds_flow import datafile, paths
 from worlds_flow.datafile import BadDataFile, check_bytes, check_str_maps, check_strs, dec, enc
 from worlds_flow.sim.scene import Roof, Scene, SceneItem
 from worlds_flow.sim.scenegen.generate import generate_scene
+from worlds_flow.sim.window import Box
 from worlds_flow.sws.cache import CacheWarning, prune
 from worlds_flow.sws.prior import PriorLayer
 
@@ -42,11 +44,12 @@ SCENE_MAGIC = b"WFSCENE1\n"
 RENDER_MAGIC = b"WFRENDER1\n"
 _HERE = Path(__file__).resolve().parent
 # Every file the scene generator and the renderer live in: the truth layer, the footprints both
-# share, each module of the generator package (globbed, so a new one is covered), the renderer and
-# the colour lexicon it paints with.
+# share, the window, each module of the generator package (globbed, so a new one is covered), the
+# renderer and the colour lexicon it paints with.
 CODE_FILES = (
     _HERE / "scene.py",
     _HERE / "footprints.py",
+    _HERE / "window.py",
     *sorted((_HERE / "scenegen").glob("*.py")),
     _HERE / "render.py",
     _HERE.parent / "perception" / "lexicon.py",
@@ -67,8 +70,12 @@ def _key(*parts: Any) -> str:
     return hashlib.sha256(json.dumps([*parts, code_hash()], sort_keys=True).encode()).hexdigest()
 
 
-def scene_key(prior: PriorLayer, seed: int, density: Mapping[str, float]) -> str:
-    return _key("scene", prior.content_hash, int(seed), sorted(density.items()))
+def scene_key(prior: PriorLayer, seed: int, density: Mapping[str, float],
+              window: Box | None = None) -> str:
+    parts: list[Any] = ["scene", prior.content_hash, int(seed), sorted(density.items())]
+    if window is not None:  # whole-map keys stay what they were
+        parts.append([float(v) for v in window])
+    return _key(*parts)
 
 
 def _cached(path: Path, magic: bytes, parse: Callable[[dict[str, Any]], T]) -> T | None:
@@ -100,20 +107,21 @@ def _store(path: Path, magic: bytes, doc: dict[str, Any]) -> None:
 
 
 # --- scene ------------------------------------------------------------------------------------
-def scene_for(prior: PriorLayer, seed: int, **density: float) -> Scene:
-    """`generate_scene(prior, seed, **density)`, from the cache when it was generated before.
-    The prior must come from the loader (a real content hash); in-memory priors are generated
-    every time."""
+def scene_for(prior: PriorLayer, seed: int, *, window: Box | None = None,
+              **density: float) -> Scene:
+    """`generate_scene(prior, seed, window=window, **density)`, from the cache when it was
+    generated before. The prior must come from the loader (a real content hash); in-memory priors
+    are generated every time."""
     if prior.content_hash in ("memory", "uncached"):
-        return generate_scene(prior, seed, **density)
-    key = scene_key(prior, seed, density)
+        return generate_scene(prior, seed, window=window, **density)
+    key = scene_key(prior, seed, density, window)
     path = paths.cache_dir() / f"scene-{key[:32]}.wfs"
     scene = _cached(path, SCENE_MAGIC, lambda d: _scene_from(d, key))
     if scene is not None and scene.map_source != prior.source:
         # keyed by content: the entry may name the path of whoever generated it first
         scene = dataclasses.replace(scene, map_source=prior.source)
     if scene is None:
-        scene = generate_scene(prior, seed, **density)
+        scene = generate_scene(prior, seed, window=window, **density)
         _store(path, SCENE_MAGIC, _scene_doc(scene, key))
     _KEYS[scene] = key
     return scene
@@ -127,6 +135,7 @@ def _scene_doc(s: Scene, key: str) -> dict[str, Any]:
         "map_hash": s.map_hash,
         "map_source": s.map_source,
         "map_bbox": list(s.map_bbox) if s.map_bbox else None,
+        "window": [float(v) for v in s.window] if s.window else None,
         "ids": [i.id for i in its],
         "kinds": [i.kind for i in its],
         "subtypes": [i.subtype for i in its],
@@ -187,8 +196,11 @@ def _scene_from(d: dict[str, Any], key: str) -> Scene:
     seed, mh, ms, bbox = d.get("seed"), d.get("map_hash"), d.get("map_source"), d.get("map_bbox")
     if not isinstance(seed, int) or not isinstance(mh, str) or not isinstance(ms, str):
         raise BadDataFile("seed or map identity missing")
-    if bbox is not None and (not isinstance(bbox, list) or len(bbox) != 4):
-        raise BadDataFile("map_bbox is not four numbers")
+    window = d.get("window")
+    for name, box in (("map_bbox", bbox), ("window", window)):
+        if box is not None and (not isinstance(box, list) or len(box) != 4
+                                or not all(isinstance(v, int | float) for v in box)):
+            raise BadDataFile(f"{name} is not four numbers")
     hl = heading.tolist()
     items = tuple(
         SceneItem(ids[i], kinds[i], subtypes[i], colours[i], fps[i],
@@ -203,7 +215,8 @@ def _scene_from(d: dict[str, Any], key: str) -> Scene:
                  roofs=MappingProxyType(roofs), surfaces=MappingProxyType(surfaces),
                  markings=MappingProxyType(dict(zip(mids, marks, strict=True))),
                  density=MappingProxyType(density),
-                 map_bbox=tuple(bbox) if bbox else None)  # type: ignore[arg-type]
+                 map_bbox=tuple(bbox) if bbox else None,  # type: ignore[arg-type]
+                 window=tuple(window) if window else None)  # type: ignore[arg-type]
 
 
 # --- renderer primitives ----------------------------------------------------------------------

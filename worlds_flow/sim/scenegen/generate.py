@@ -8,8 +8,8 @@ from __future__ import annotations
 
 from types import MappingProxyType
 
+import numpy as np
 import shapely
-from shapely.geometry.base import BaseGeometry
 from shapely.strtree import STRtree
 
 from worlds_flow.sim.scene import Scene, SceneItem
@@ -17,11 +17,14 @@ from worlds_flow.sim.scenegen.landscape import place_courts, place_pools, place_
 from worlds_flow.sim.scenegen.site import DEFAULT_DENSITY, Site
 from worlds_flow.sim.scenegen.surfaces import roofs, surfaces
 from worlds_flow.sim.scenegen.vehicles import drop_overlaps, parking_vehicles, street_vehicles
+from worlds_flow.sim.window import Box
 from worlds_flow.sws.prior import PriorLayer
 
 
-def generate_scene(prior: PriorLayer, seed: int, **density: float) -> Scene:
-    """The seeded truth layer over ``prior`` (see the module doc). Deterministic for a seed.
+def generate_scene(prior: PriorLayer, seed: int, *, window: Box | None = None,
+                   **density: float) -> Scene:
+    """The seeded truth layer over ``prior`` (see the module doc). Deterministic for a seed (and
+    window: only the map objects meeting that local-frame box are furnished, `sim.window`).
 
     Density knobs (`DEFAULT_DENSITY`): parking_occupancy, street_parking, pool_prob,
     park_trees_per_ha, forest_trees_per_ha, grass_trees_per_ha, street_trees, park_courts."""
@@ -32,7 +35,7 @@ def generate_scene(prior: PriorLayer, seed: int, **density: float) -> Scene:
         raise ConfigError(f"unknown scene density knob(s) {sorted(unknown)}",
                           where="generate_scene(**density)",
                           fix=f"use some of {sorted(DEFAULT_DENSITY)}")
-    site = Site(prior, int(seed), density)
+    site = Site(prior, int(seed), density, window)
     lot_vehicles, markings = parking_vehicles(site)
     vehicles = drop_overlaps(lot_vehicles + street_vehicles(site))
     courts = place_courts(site)
@@ -41,19 +44,32 @@ def generate_scene(prior: PriorLayer, seed: int, **density: float) -> Scene:
     pools = place_pools(site, taken, taken_geoms)
     taken_geoms += [d.footprint for d in pools]
     trees = place_trees(site, STRtree(taken_geoms))
-    items: list[SceneItem] = []
-    for kind, drafts in (("vehicle", vehicles), ("pool", pools), ("tree", trees),
-                         ("court", courts)):
-        for n, d in enumerate(drafts, start=1):
-            items.append(SceneItem(f"scene:{kind}/{n}", d.kind, d.subtype, d.colour,
-                                   _round_geom(d.footprint),
-                                   None if d.heading is None else round(d.heading, 2), d.on,
-                                   MappingProxyType(dict(d.attrs))))
+    groups = (("vehicle", vehicles), ("pool", pools), ("tree", trees), ("court", courts))
+    if window is not None:  # a long street meeting the window is lined beyond it: cut those off
+        box = shapely.box(*window)
+        groups = tuple((kind, [d for d, k in zip(drafts, shapely.intersects(
+            np.array([d.footprint for d in drafts], dtype=object), box), strict=True) if k])
+            for kind, drafts in groups)
+    numbered = [(f"scene:{kind}/{n}", d) for kind, drafts in groups
+                for n, d in enumerate(drafts, start=1)]
+    # One vectorised call: per item, set_precision was a third of a city's generation time.
+    footprints = _round_geoms(np.array([d.footprint for _, d in numbered], dtype=object))
+    items = [SceneItem(sid, d.kind, d.subtype, d.colour, fp,
+                       None if d.heading is None else round(d.heading, 2), d.on,
+                       MappingProxyType(dict(d.attrs)))
+             for (sid, d), fp in zip(numbered, footprints, strict=True)]
     return Scene(seed=int(seed), map_hash=prior.content_hash, map_source=prior.source,
                  items=tuple(items), roofs=MappingProxyType(roofs(site)),
                  surfaces=MappingProxyType(surfaces(site)), markings=MappingProxyType(markings),
-                 density=MappingProxyType({**DEFAULT_DENSITY, **density}))
+                 density=MappingProxyType({**DEFAULT_DENSITY, **density}),
+                 window=window)
 
 
-def _round_geom(g: BaseGeometry) -> BaseGeometry:
-    return shapely.set_precision(g, 0.001) if not g.is_empty else g
+def _round_geoms(g: np.ndarray) -> np.ndarray:
+    """Footprints on a 1 mm grid (empty ones kept as they are)."""
+    if not len(g):
+        return g
+    out = g.copy()
+    full = ~shapely.is_empty(g)
+    out[full] = shapely.set_precision(g[full], 0.001)
+    return out

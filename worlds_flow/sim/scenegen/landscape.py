@@ -19,13 +19,13 @@ from worlds_flow.sim.scenegen.site import Draft, Site, choice, heading
 def place_pools(site: Site, taken: STRtree, taken_geoms: list[BaseGeometry]) -> list[Draft]:
     rng = site.rng(3)
     out: list[Draft] = []
-    for o in site.prior.objects:
+    for o in site.objects:
         if o.cls == "swimming_pool" and o.footprint.geom_type == "Polygon":
             out.append(Draft("pool", "mapped", choice(rng, {"cyan": 1.0}), o.footprint,
                               None, o.id, {"source": "map"}))
     p_pool = float(site.d["pool_prob"])
     placed: list[BaseGeometry] = []
-    for o in site.prior.objects:
+    for o in site.objects:
         if not (is_building(o) and (o.subtype or "") in HOUSE_TYPES):
             continue
         if rng.random() >= p_pool or o.footprint.area > 600:
@@ -56,7 +56,7 @@ def place_courts(site: Site) -> list[Draft]:
     out: list[Draft] = []
     colours = {"tennis": {"green": 0.4, "blue": 0.35, "terracotta": 0.25},
                "basketball": {"orange": 0.4, "blue": 0.3, "green": 0.3}}
-    for o in site.prior.objects:
+    for o in site.objects:
         if o.cls != "pitch" or o.footprint.geom_type != "Polygon" or o.footprint.area < 150:
             continue
         sport = o.subtype or "pitch"
@@ -66,7 +66,7 @@ def place_courts(site: Site) -> list[Draft]:
         out.append(Draft("court", sport, col, o.footprint, heading(ux, uy), o.id,
                           {"source": "map"}))
     p = float(site.d["park_courts"])
-    for o in site.prior.objects:
+    for o in site.objects:
         if o.cls != "park" or o.footprint.area < 3000 or rng.random() >= p:
             continue
         inner = o.footprint.buffer(-3.0)
@@ -94,7 +94,7 @@ def place_trees(site: Site, taken: STRtree) -> list[Draft]:
     cy: list[float] = []
     rr: list[float] = []
     on: list[str] = []
-    for o in site.prior.objects:
+    for o in site.objects:
         if o.cls == "tree" and o.footprint.geom_type == "Point":
             cx.append(o.footprint.x)
             cy.append(o.footprint.y)
@@ -102,7 +102,7 @@ def place_trees(site: Site, taken: STRtree) -> list[Draft]:
             on.append(o.id)
     per_ha = {"park": site.d["park_trees_per_ha"], "forest": site.d["forest_trees_per_ha"],
               "grass": site.d["grass_trees_per_ha"]}
-    for o in site.prior.objects:
+    for o in site.objects:
         dens = per_ha.get(o.cls)
         if not dens or o.footprint.geom_type not in ("Polygon", "MultiPolygon"):
             continue

@@ -55,14 +55,20 @@ class Draft:
 
 
 class Site:
-    """What every generator reads: the prior, the seed, the density knobs, the roads'
-    carriageways and the footprints nothing may be placed on (each in an STRtree)."""
+    """What every generator reads: the prior and the objects to furnish (the scene window's), the
+    seed, the density knobs, the roads' carriageways and the footprints nothing may be placed on
+    (each in an STRtree)."""
 
-    def __init__(self, prior: PriorLayer, seed: int, density: Mapping[str, float]) -> None:
+    def __init__(self, prior: PriorLayer, seed: int, density: Mapping[str, float],
+                 window: tuple[float, float, float, float] | None = None) -> None:
         self.prior = prior
         self.seed = seed
         self.d = {**DEFAULT_DENSITY, **density}
-        objs = prior.objects
+        # The map objects the generators furnish, in map order: all of them, or those meeting the
+        # scene window (`sim.window`).
+        self.objects = prior.objects if window is None else tuple(
+            prior.query_geometry(shapely.box(*window)))
+        objs = self.objects
         self.roads = [o for o in objs if o.cls == "road" and o.footprint.geom_type
                       in ("LineString", "MultiLineString")]
         widths = np.array([road_width(o.subtype) for o in self.roads])

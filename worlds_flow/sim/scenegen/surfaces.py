@@ -17,7 +17,7 @@ def roofs(site: Site) -> dict[str, Roof]:
     other_col = {"gray": 0.3, "light gray": 0.25, "dark gray": 0.2, "white": 0.1,
                  "beige": 0.05, "brown": 0.05, "green": 0.03, "terracotta": 0.02}
     out: dict[str, Roof] = {}
-    for o in site.prior.objects:
+    for o in site.objects:
         if not is_building(o) or o.footprint.geom_type not in ("Polygon", "MultiPolygon"):
             continue
         house = (o.subtype or "") in HOUSE_TYPES
@@ -45,7 +45,7 @@ def surfaces(site: Site) -> dict[str, str]:
             "construction": {"beige": 0.6, "brown": 0.4}, "cemetery": {"light green": 1.0},
             "allotments": {"light green": 0.6, "brown": 0.4}}
     out: dict[str, str] = {}
-    for o in site.prior.objects:
+    for o in site.objects:
         if is_building(o) or o.footprint.geom_type not in ("Polygon", "MultiPolygon"):
             continue
         w = table.get(o.cls) or (land.get(o.subtype or "") if o.cls == "landuse" else None)

@@ -51,7 +51,7 @@ def parking_vehicles(site: Site) -> tuple[list[Draft], dict[str, BaseGeometry]]:
     out: list[Draft] = []
     markings: dict[str, BaseGeometry] = {}
     occ = float(site.d["parking_occupancy"])
-    for lot in site.prior.objects:
+    for lot in site.objects:
         if lot.cls != "parking" or lot.subtype in ("underground",):
             continue
         poly = lot.footprint
