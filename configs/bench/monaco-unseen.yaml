@@ -22,3 +22,6 @@ mission:
   # The CityNav protocol budget, the same as the suite (configs/bench/real-maps.yaml): the policy
   # plans its sensing under the budget it is scored at (worlds_flow/planning/budget.py).
   contract: {action_budget: 200}
+  # Monaco's extract spans 11 x 6 km: furnish only what the budget can reach and see around each
+  # start (worlds_flow/sim/window.py), not the whole map per scene seed.
+  perception: {scene_extent: reach}
