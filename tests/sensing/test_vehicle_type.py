@@ -5,7 +5,7 @@ from __future__ import annotations
 
 import pytest
 
-from worlds_flow.perception.segment_cv import (
+from worlds_flow.perception.vehicle_size import (
     TYPE_MATCH_MIN,
     vehicle_type_from_size,
     vehicle_type_likelihoods,

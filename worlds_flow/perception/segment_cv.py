@@ -28,7 +28,6 @@ The segmenter never sees the scene truth.
 from __future__ import annotations
 
 import logging
-import math
 from collections.abc import Sequence
 from dataclasses import dataclass
 from typing import Any
@@ -44,6 +43,7 @@ from worlds_flow.perception.lexicon import (
     parse_concept,
 )
 from worlds_flow.perception.types import Instance, SegmentResult, check_inputs
+from worlds_flow.perception.vehicle_size import TYPE_MATCH_MIN, vehicle_type_likelihoods
 from worlds_flow.planning.contract import ObservationGeometry
 
 log = logging.getLogger(__name__)
@@ -69,44 +69,6 @@ ROOF_GROUPS: tuple[tuple[str, ...], ...] = (
 )
 COURT_COLOURS = ("green", "blue", "terracotta", "orange")
 ROOF_EAVES_SHARE = 0.4  # share of the outline that must be an eaves line (precision vs recall)
-
-
-# Size boundaries between neighbouring vehicle types: (type below, type above, measure, boundary).
-# The measure "girth" is length + 2 × width (metres); "length" is the body length.
-_TYPE_BOUNDARIES = (
-    ("car", "suv", "girth", 8.35),
-    ("suv", "van", "girth", 9.32),
-    ("van", "truck", "length", 6.5),
-    ("truck", "bus", "length", 10.0),
-)
-# How soft a boundary is (metres): a body measured within about this much of a boundary could be
-# either type (measurement noise of a few pixels, real bodies vary), so a prompt for the other type
-# still matches it, at a lower score, instead of the instance vanishing.
-TYPE_SOFTNESS_M = 0.12
-TYPE_MATCH_MIN = 0.3
-
-
-def vehicle_type_from_size(length_m: float, width_m: float) -> str:
-    """Vehicle type from its measured body size (metres): the most likely one."""
-    lik = vehicle_type_likelihoods(length_m, width_m)
-    return max(lik, key=lik.__getitem__)
-
-
-def vehicle_type_likelihoods(length_m: float, width_m: float) -> dict[str, float]:
-    """Soft type assignment along the ordered size boundaries (sums to 1)."""
-    measures = {"girth": length_m + 2.0 * width_m, "length": length_m}
-    above = [
-        1.0 / (1.0 + math.exp(-(measures[m] - b) / TYPE_SOFTNESS_M))
-        for _lo, _hi, m, b in _TYPE_BOUNDARIES
-    ]
-    types = [lo for lo, _hi, _m, _b in _TYPE_BOUNDARIES] + [_TYPE_BOUNDARIES[-1][1]]
-    probs: dict[str, float] = {}
-    reach = 1.0  # probability of being at least this big
-    for t, p_above in zip(types, [*above, 0.0], strict=True):
-        probs[t] = reach * (1.0 - p_above)
-        reach *= p_above
-    total = sum(probs.values()) or 1.0
-    return {t: v / total for t, v in probs.items()}
 
 
 @dataclass
