@@ -81,3 +81,31 @@ def test_a_comma_before_a_new_clause_ends_the_coordination() -> None:
 ])
 def test_a_compass_letter_before_a_street_name_is_part_of_it(text: str, name: str) -> None:
     assert (name, "road", "along") in _names(text), _names(text)
+
+
+@pytest.mark.parametrize(("text", "name"), [
+    ("a blue car parked on the corner of oak lane and church st, facing the pub", "church st"),
+    ("the grey van outside the library on school rd", "school rd"),
+    ("the green hatchback on market ave near the bank", "market ave"),
+])
+def test_a_lower_case_street_abbreviation_ends_a_name_after_an_object_noun(
+        text: str, name: str) -> None:
+    names = _names(text)
+    assert any(ph == name and cls == "road" for ph, cls, _rel in names), names
+    assert not any(ph in ("church", "school", "market") for ph, _c, _r in names), names
+
+
+def test_a_lower_case_close_after_a_name_word_is_a_street() -> None:
+    names = _names("the white bungalow after the bend on ashdown close, past the bus stop")
+    assert any(ph == "ashdown close" and cls == "road" for ph, cls, _rel in names), names
+
+
+def test_close_to_stays_a_relation_after_a_lower_case_word() -> None:
+    """Guard (passes before and after): "close to" is no Close."""
+    names = _names("the red kiosk close to the fountain")
+    assert [(ph, rel) for ph, _c, rel in names] == [("fountain", "near")], names
+
+
+def test_a_side_stated_after_a_street_is_the_targets_side_of_it() -> None:
+    names = _names("the 2nd house after the turn onto birch close on the right hand side")
+    assert ("birch close", "road", "along") in names, names

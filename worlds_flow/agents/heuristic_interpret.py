@@ -23,10 +23,11 @@ from dataclasses import dataclass, field
 
 from worlds_flow.agents.reading import attributes as A
 from worlds_flow.agents.reading import vocab as V
-from worlds_flow.agents.reading.mentions import Mention, colour_of, object_word
+from worlds_flow.agents.reading.mentions import Mention
 from worlds_flow.agents.reading.sentence import Found, Structure
 from worlds_flow.agents.reading.structure import Reader
 from worlds_flow.agents.reading.tokens import normalise, sentences, tokenise
+from worlds_flow.agents.reading.words import colour_of, object_word
 from worlds_flow.perception import lexicon
 from worlds_flow.records import Anchor, Interpretation, Ordinal, Superlative
 

@@ -13,7 +13,7 @@ import re
 from typing import TYPE_CHECKING, Any, Protocol
 
 from worlds_flow.agents.heuristic_interpret import Parse, interpret, parse_from_interpretation
-from worlds_flow.agents.reading.mentions import object_word
+from worlds_flow.agents.reading.words import object_word
 from worlds_flow.records import Anchor, Interpretation
 
 if TYPE_CHECKING:

@@ -18,6 +18,8 @@ from worlds_flow.agents.reading.sought import TargetReader
 
 _DRIVES = {"drive", "driveway", "forecourt"}  # a private drive of a building is its parking
 _ROAD_PLACES = {"roundabout", "junction", "crossroads", "bridge"}
+# Prepositions of moving on a road ("turn onto X", "go down X")
+_TRAVEL_WORDS = {"onto", "into", "down", "up", "along"}
 # Nouns that name only a class, so they may refer back to any earlier object of it
 _CLASS_NOUNS = {"building", "buildings", "structure", "road", "street", "lot", "area", "place"}
 
@@ -167,6 +169,10 @@ class AnchorReader(TargetReader):
                 sp, r.start), second=second)
             self._add(f)
             used.add(obj.start)
+            owner = self._owner_of(sp, obj)
+            if owner is not None:  # "next to the gym of the high school": on the school's site
+                self._add(Found(owner, "near"))
+                used.add(owner.start)
             if second is not None:
                 used.add(second.start)
             else:
@@ -211,6 +217,17 @@ class AnchorReader(TargetReader):
             return None
         return owner
 
+    def _owner_of(self, sp: SentenceParse, obj: Mention) -> Mention | None:
+        """Y of an anchor "X of Y" that is an object of its own ("the gym of the school", "the
+        car park of the hotel" is read as Y's parking before): Y locates the target too."""
+        k = obj.end
+        if obj.kind != "generic" or obj.part or k + 1 >= len(sp.toks) or sp.toks[k].low != "of":
+            return None
+        y = mention_at(sp, k + 1)
+        if y is None or y.kind == "pronoun" or y.vehicle or self.target_ref(y):
+            return None
+        return y
+
     def _seen_on_the_way(self, sp: SentenceParse) -> None:
         """"... until you see a long car park beside the river, the target is the red van": the
         place seen before the target is named holds it (a vehicle) or is near it."""
@@ -246,8 +263,20 @@ class AnchorReader(TargetReader):
                     "pronoun":
                 continue
             rel = V.INVERSE.get(hit[1], hit[1])  # "There is Elm Drive to the left": right_of
+            if self._travelled(sp, prev):  # "the 3rd house after the turn onto X on the right"
+                rel = norm_relation(hit[1], prev, self.s.target)  # the target's side of X
             self._add(Found(prev, rel, weak=self._in_frame(sp, k)))
             used.add(prev.start)
+
+    @staticmethod
+    def _travelled(sp: SentenceParse, m: Mention) -> bool:
+        """A road the description moves on ("turn onto X", "down X"): a side stated after it is
+        the side of it the target stands on, not where the road lies ("There is X to the
+        left")."""
+        k = m.start - 1
+        if k >= 0 and sp.toks[k].low == "the":
+            k -= 1
+        return m.cls == "road" and k >= 0 and sp.toks[k].low in _TRAVEL_WORDS
 
     def _coref(self, m: Mention) -> Mention | None:
         """An earlier anchor a definite bare generic refers to ("the building" after "the One

@@ -13,7 +13,7 @@ import re
 from dataclasses import dataclass, field
 
 from worlds_flow.agents.reading import vocab as V
-from worlds_flow.agents.reading.mentions import colour_of
+from worlds_flow.agents.reading.words import colour_of, object_word
 
 _NUM = {**V.NUMBER_WORDS, **{str(i): i for i in range(1, 100)}}
 _SURFACES = {"surface", "paint", "paintwork", "finish", "body", "colour", "color"}
@@ -129,7 +129,7 @@ def from_words(words: list[str], *, vehicle: bool, post: bool = False) -> Attrs:
     roof_idx = {i for i, w in enumerate(words) if w in _ROOF_NOUNS}
     wall_idx = {i for i, w in enumerate(words) if w in _WALL_NOUNS and not (
         w == "front" and (i + 1 >= len(words) or words[i + 1] in _NOT_WALL_AFTER_FRONT))}
-    for _s, e, cols, alt in colour_runs(words):
+    for s, e, cols, alt in colour_runs(words):
         e0 = e
         while e < len(words) and e - e0 < 2 and words[e] in _FINISHES and (
                 e + 1 in roof_idx or e + 1 in wall_idx or words[e + 1:e + 2] and
@@ -141,6 +141,8 @@ def from_words(words: list[str], *, vehicle: bool, post: bool = False) -> Attrs:
         nxt2 = words[e + 1] if e + 1 < len(words) else ""
         if vehicle:
             target = a.colours
+        elif s >= 2 and words[s - 1] in ("is", "are") and s - 2 in roof_idx:
+            target = a.roof  # "... and the roof is brown colour": predicated of the roof
         elif e in roof_idx or ((nxt in ("tiled", "tile") or nxt in V.ROOF_SHAPE_WORDS)
                                 and e + 1 in roof_idx):
             target = a.roof
@@ -398,8 +400,6 @@ def adjective_fragment(words: list[str]) -> bool:
 
 def object_free(nxt: str) -> bool:
     """After "it is white" comes no noun of another thing ("it is white with ..." / end)."""
-    from worlds_flow.agents.reading.mentions import object_word
-
     return object_word(nxt) is None or nxt in _SURFACES
 
 

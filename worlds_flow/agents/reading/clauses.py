@@ -8,7 +8,7 @@ import re
 
 from worlds_flow.agents.reading import vocab as V
 from worlds_flow.agents.reading.attributes import adjective_fragment
-from worlds_flow.agents.reading.mentions import Mention, colour_of
+from worlds_flow.agents.reading.mentions import Mention
 from worlds_flow.agents.reading.relations import RelOcc, bare_side_at
 from worlds_flow.agents.reading.sentence import (
     SentenceParse,
@@ -17,6 +17,7 @@ from worlds_flow.agents.reading.sentence import (
     parse_sentence,
 )
 from worlds_flow.agents.reading.tokens import Tok
+from worlds_flow.agents.reading.words import colour_of
 
 FRAME_START = {"if", "when", "while", "whilst"}
 _JUNCTION_NOUNS = {"corner", "junction", "intersection", "crossroads"}

@@ -15,32 +15,36 @@ the noun run ("the orange roof building", "brick houses"), unless a feature noun
 
 from __future__ import annotations
 
-import re
 from dataclasses import dataclass, field
-from functools import lru_cache
 
 from worlds_flow.agents.reading import vocab as V
 from worlds_flow.agents.reading.streets import core_end, is_street_name, numbered_street_end
 from worlds_flow.agents.reading.tokens import COMPASS, Tok
+from worlds_flow.agents.reading.words import (
+    KIND_OF,
+    colour_of,
+    is_modifier_word,
+    known,
+    name_head,
+    object_word,
+)
 
 _CONNECTORS = {"of", "the", "and", "de", "la", "le", "du", "del", "da", "von", "der", "des", "do",
                "dos", "das"}
-_MOD_OK = {"very", "multi", "light", "dark", "bright", "big", "large", "small", "long",
-           "narrow", "tall", "open", "massive", "other", "another", "same", "identically",
-           "colored", "coloured", "color", "colour", "first", "second", "third", "last",
-           "final", "few", "lower", "upper", "roofed", "roof", "lane", "one", "two", "three",
-           "both", "multiple", "several", "many", "lot", "little", *V.USE_ADJECTIVES}
-_LEX_VEHICLES = V.lexicon.vehicle_type_words()
 # Road heads that end a lower-case name ("leslie road"); verbs and common words ("walk north",
 # "the way", "close to") only end a capitalised one.
 _LOWER_ROAD_HEADS = {"road", "roads", "street", "streets", "lane", "avenue", "ave", "rd",
                      "gardens", "crescent", "terrace", "boulevard", "causeway", "parade", "mews",
                      "drive", "grove"}
+# Abbreviated street suffixes: never a generic noun, so even after an object noun they end a
+# lower-case name ("station rd", "church st", "park ave").
+_LOWER_ROAD_ABBREVIATIONS = {"rd", "st", "ave", "ln", "dr", "blvd", "cres", "ter", "ct", "hwy",
+                             "pkwy", "pl"}
+# Words after "close" that make it the adjective ("close to", "close by"), not a Close.
+_CLOSE_ADVERBS = {"to", "by", "together", "enough", "up", "behind", "beside"}
 _CAP_PART_BREAK = {"side", "edge", "corner", "front", "back", "part", "section", "entrance",
                    "top", "bottom", "middle", "half"}
 _NO_MENTION_BEFORE = {"empty", "free", "vacant"}  # "an empty lot": a free parking spot
-# "a Transit-type van", "a Tudor-style house": a make or style named as a kind, not a name
-_KIND_OF = re.compile(r"[\w']+-(type|style|like)")
 
 
 @dataclass
@@ -67,65 +71,6 @@ class Mention:
         return self.kind == "name"
 
 
-@lru_cache(maxsize=4096)
-def object_word(low: str) -> tuple[str, str | None] | None:
-    """(class, subtype) of a single object noun, vehicles first; plurals too."""
-    low = low.rstrip("'")
-    for w in (low, low[:-1] if low.endswith("s") else None,
-              low[:-2] if low.endswith("es") else None):
-        if not w:
-            continue
-        if w in V._VEHICLES:
-            return ("vehicle", V._VEHICLES[w])
-        lex = _LEX_VEHICLES.get(w)
-        if lex is not None:
-            return ("vehicle", lex)
-        if w in V._PRIOR:
-            return V._PRIOR[w]
-    return None
-
-
-@lru_cache(maxsize=4096)
-def colour_of(low: str) -> str | None:
-    """A colour word ("grey", "reddish", "bluish") -> its palette or family name."""
-    if low in V.COLOUR_WORDS:
-        return V.COLOUR_WORDS[low]
-    if "-" in low:  # a shade named by a thing: "petrol-blue", "bottle-green" is that colour
-        return colour_of(low.rsplit("-", 1)[1])
-    m = re.fullmatch(r"([a-z]+?)(?:d?ish)", low)
-    if m:
-        base = {"redd": "red", "blu": "blue", "purpl": "purple", "whit": "white"}.get(
-            m.group(1), m.group(1))
-        return V.COLOUR_WORDS.get(base)
-    return None
-
-
-@lru_cache(maxsize=4096)
-def _is_modifier_word(low: str) -> bool:
-    return (colour_of(low) is not None or low in V.SIZE_WORDS or low in V.SHAPE_WORDS
-            or low in V.MATERIAL_WORDS or low in V.ROOF_SHAPE_WORDS or low in _MOD_OK
-            or low in V.NUMBER_WORDS or low in V.ORDINAL_WORDS or low in V.SUPERLATIVE_WORDS
-            or low in V.EXTREME_WORDS or low in V.COMPARATIVE_WORDS
-            or bool(re.fullmatch(r"\d+(st|nd|rd|th)?", low))
-            or bool(re.fullmatch(r"[\w]+-(shaped|storey|story|level|colou?red)", low))
-            or bool(_KIND_OF.fullmatch(low)) or low in V.DENOMINATIONS
-            or low.endswith("-colored") or low.endswith("-coloured") or low in V.LEVEL_WORDS)
-
-
-@lru_cache(maxsize=4096)
-def _known(low: str) -> bool:
-    """A word of the reading's vocabulary (not a name word when lower-case)."""
-    return (low in V.COMMON or low in V.DETERMINERS or object_word(low) is not None
-            or _is_modifier_word(low) or low in V.FEATURE_NOUNS or low in V.PART_NOUNS
-            or low in V.DIRECTIONS)
-
-
-@lru_cache(maxsize=4096)
-def _name_head(low: str) -> tuple[str, str | None] | None:
-    low = low.rstrip("'.")
-    return V.NAME_HEADS.get(low) or (V.NAME_HEADS.get(low[:-1]) if low.endswith("s") else None)
-
-
 def _span_text(text: str, toks: list[Tok], a: int, b: int) -> str:
     return text[toks[a].start:toks[b - 1].end]
 
@@ -144,7 +89,7 @@ class Chunker:
         if not t.cap or t.punct or t.low.endswith("."):
             return t.cap and t.low.endswith(".") and len(t.low) <= 4  # "St." "W."
         first = i == 0 or self.toks[i - 1].low in {".", "!", "?", ":", ";", "("}
-        if _KIND_OF.fullmatch(t.low):
+        if KIND_OF.fullmatch(t.low):
             return False
         if t.low in ("the", "one") and not first:
             return i + 1 < len(self.toks) and self.toks[i + 1].cap and not self.toks[i + 1].punct
@@ -157,7 +102,7 @@ class Chunker:
         if t.text in COMPASS and not (self._titled_road_at(i + 1) or self._titled_road_at(i + 2)
                                       and self.toks[i + 1].cap):
             return False  # "the NE corner": a direction, not a name ("E Colfax Ave" is one)
-        if self._titled_road_at(i + 1) and (_is_modifier_word(t.low) or t.low in V.PART_NOUNS):
+        if self._titled_road_at(i + 1) and (is_modifier_word(t.low) or t.low in V.PART_NOUNS):
             return True  # "High St", "Long Lane", "Back Road": a descriptor word named a street
         return not (t.low in V.COMMON or t.low in V.DETERMINERS or t.low in V.PART_NOUNS)
 
@@ -175,14 +120,14 @@ class Chunker:
             return False
         prev = toks[i - 2].low
         return object_word(prev) is not None and prev not in V.PART_NOUNS and \
-            _name_head(prev) is not None
+            name_head(prev) is not None
 
     def _name_at(self, i: int) -> Mention | None:
         toks = self.toks
         if not self._name_start_ok(i):
             return None
-        if _is_modifier_word(toks[i].low) and i + 1 < len(toks) and not toks[i + 1].cap and \
-                not toks[i + 1].punct and _name_head(toks[i + 1].low) is None:
+        if is_modifier_word(toks[i].low) and i + 1 < len(toks) and not toks[i + 1].cap and \
+                not toks[i + 1].punct and name_head(toks[i + 1].low) is None:
             return None  # "An L-shaped housing complex", "Small and square": no name's capital
         j = i + 1
         while j < len(toks):
@@ -201,7 +146,7 @@ class Chunker:
                 continue
             if t.low in _CONNECTORS and j + 1 < len(toks):
                 nxt = toks[j + 1]
-                after_head = _name_head(toks[j - 1].low) is not None
+                after_head = name_head(toks[j - 1].low) is not None
                 if t.low == "and" and (after_head or "of" not in [x.low for x in toks[i:j]]) \
                         and not (self._dedication(i) and not after_head):
                     break  # "Birchfield Road and Wellington Road", "Hotel A and St B": two names
@@ -210,7 +155,7 @@ class Chunker:
                 if nxt.cap and not nxt.punct:
                     j += 1
                     continue
-                if (t.low == "of" and not _known(nxt.low) and j + 2 < len(toks)
+                if (t.low == "of" and not known(nxt.low) and j + 2 < len(toks)
                         and not toks[j + 2].punct):
                     j += 1
                     continue
@@ -219,12 +164,12 @@ class Chunker:
                     j += 2  # "St. Teresa of the Child Jesus", "Our Lady and the English Martyrs"
                     continue
                 break
-            if _name_head(t.low) is not None and not self.rel_start(j):
+            if name_head(t.low) is not None and not self.rel_start(j):
                 # "Holford drive", "One Stop building", "Castle street road"; not a head word
                 # that opens a relation ("Klenzestraße close to Nero": "close" is no Close)
                 j += 1
                 continue
-            if not _known(t.low) and not self.rel_start(j) and not t.low[:1].isdigit():
+            if not known(t.low) and not self.rel_start(j) and not t.low[:1].isdigit():
                 j += 1  # "Helsingin tuomiokirkko", "West Midlands police custody Suite"
                 continue
             break
@@ -233,11 +178,11 @@ class Chunker:
             j -= 1
         words = [t.low for t in toks[i:j]]
         make = next((k for k in range(i, j) if words[k - i] in V.CAR_MAKES), None)
-        if make is not None and all(_is_modifier_word(w) for w in words[:make - i]) and all(
+        if make is not None and all(is_modifier_word(w) for w in words[:make - i]) and all(
                 toks[k].cap for k in range(make, j)):
             # "Grey Honda Civic", "a red Ford": a car named by its make (and model)
             a = i
-            while a > 0 and not toks[a - 1].cap and _is_modifier_word(toks[a - 1].low) and \
+            while a > 0 and not toks[a - 1].cap and is_modifier_word(toks[a - 1].low) and \
                     toks[a - 1].low not in V.DETERMINERS:
                 a -= 1
             return Mention(a, j, "generic", _span_text(self.text, toks, a, j), "vehicle", "car",
@@ -248,15 +193,16 @@ class Chunker:
         if sentence_first and pair and (tuple(pair) in V.COMPOUNDS or (
                 pair[0], pair[1].rstrip("s")) in V.COMPOUNDS):
             return None  # "Tennis courts. ...", "Swimming pool next to ...": a generic compound
-        if all(_known(w) or w in V.NAME_HEADS for w in words) and not any(
-                toks[k].cap and k > 0 and not _known(toks[k].low) for k in range(i, j)):
+        if all(known(w) or w in V.NAME_HEADS for w in words) and not any(
+                toks[k].cap and k > 0 and (not known(toks[k].low) or toks[k].low in
+                                           V.TRADE_NOUNS) for k in range(i, j)):
             # only vocabulary words: "Brown buildings", "The Avenue" (a capitalised head alone)
             caps_heads = [toks[k] for k in range(i, j) if toks[k].cap and
-                          _name_head(toks[k].low)]
+                          name_head(toks[k].low)]
             last = toks[j - 1]
             all_caps = all(toks[k].cap for k in range(i, j))
             road = last.low.rstrip("s") in V.ROAD_HEADS or last.low in V.ROAD_HEADS
-            titled = (j - i >= 2 and all_caps and last.cap and _name_head(last.low) is not None
+            titled = (j - i >= 2 and all_caps and last.cap and name_head(last.low) is not None
                       and (road or colour_of(toks[i].low) is None and toks[i].low not in
                            V.SIZE_WORDS) and not (i == 0 or toks[i - 1].low in {".", "!", "?"})
                       and object_word(last.low) is None or j - i >= 2 and all_caps and road)
@@ -265,7 +211,7 @@ class Chunker:
                 return None
         # left extension over unknown lower-case words ("gonville Place Road")
         a = i
-        while a > 0 and not toks[a - 1].punct and not toks[a - 1].cap and not _known(
+        while a > 0 and not toks[a - 1].punct and not toks[a - 1].cap and not known(
                 toks[a - 1].low) and not self.rel_start(a - 1):
             a -= 1
         return self._make_name(a, j)
@@ -278,13 +224,13 @@ class Chunker:
         last = toks[b - 1].low
         if len(tail) == 2 and tail in V.COMPOUNDS:
             cls, sub = V.COMPOUNDS[tail]  # "Fenwick Football Ground" is a football ground
-        elif _name_head(last) is None and (ow := object_word(last)) is not None and \
+        elif name_head(last) is None and (ow := object_word(last)) is not None and \
                 ow[0] != "vehicle" and b - a > 1:
             cls, sub = ow  # "Mill Lane Pool" is a pool, not the lane inside its name
         for k in range(b - 1, a - 1, -1):
             if cls is not None:
                 break
-            h = _name_head(toks[k].low)
+            h = name_head(toks[k].low)
             if h is not None and toks[k].low.rstrip(".") in ("st", "ave", "rd") and k < b - 1:
                 continue  # "St Mary": Saint, not Street
             if h is not None:
@@ -309,27 +255,43 @@ class Chunker:
         college squash courts building" (the longest run that ends in a head)."""
         toks = self.toks
         t = toks[i]
-        if t.cap or t.punct or _known(t.low) and colour_of(t.low) is None \
+        if self._abbreviated_street_at(i):
+            return self._make_name(i, i + 2)
+        if t.cap or t.punct or known(t.low) and colour_of(t.low) is None \
                 or t.low in V.ROAD_MODIFIERS:
             return None
         best = None
         j = i
         while j < len(toks) and j - i < 7 and not toks[j].punct and not toks[j].cap \
                 and not self.rel_start(j):
-            h = _name_head(toks[j].low)
+            h = name_head(toks[j].low)
             if h is not None and j > i:
                 words = [x.low for x in toks[i:j]]
                 road = toks[j].low in _LOWER_ROAD_HEADS  # not "walk", "way", "close"
-                unknown = sum(not _known(w) and _name_head(w) is None for w in words)
+                unknown = sum(not known(w) and name_head(w) is None for w in words)
+                if toks[j].low == "close" and unknown == len(words) and (
+                        j + 1 >= len(toks) or toks[j + 1].low not in _CLOSE_ADVERBS):
+                    road = True  # "the turn onto elm close": a Close after a name word
                 if road or unknown >= 2:  # "the public building" is no name; "leslie road" is
                     best = j + 1
-            elif _known(toks[j].low) and colour_of(toks[j].low) is None and \
+            elif known(toks[j].low) and colour_of(toks[j].low) is None and \
                     object_word(toks[j].low) is None:
                 break
             j += 1
         if best is None or tuple(x.low for x in toks[best - 2:best]) in V.COMPOUNDS:
             return None  # "the tennis courts": a generic compound, not a name
         return self._make_name(i, best)
+
+    def _abbreviated_street_at(self, i: int) -> bool:
+        """"station rd", "church st": an object noun or unknown word, then a lower-case street
+        abbreviation, is a street name (the noun names the street, it is no anchor itself)."""
+        toks = self.toks
+        if i + 1 >= len(toks) or toks[i].cap or toks[i].punct or toks[i + 1].cap:
+            return False
+        w = toks[i].low
+        if toks[i + 1].low not in _LOWER_ROAD_ABBREVIATIONS or w in V.ROAD_MODIFIERS:
+            return False
+        return object_word(w) is not None and object_word(w)[0] != "vehicle" or not known(w)
 
     # -- generic noun phrases ---------------------------------------------------------------------
     def _generic_at(self, i: int) -> Mention | None:
@@ -396,8 +358,8 @@ class Chunker:
                     head_cls = ("building", use)  # "a 17-storey residential block"
                 return Mention(i, end + (1 if part else 0), "generic", phrase, head_cls[0],
                                head_cls[1], det, mods, head, plural, number, part)
-            if not _is_modifier_word(t.low) and t.low not in ("and", ",", "or") and (
-                    _known(t.low) or t.cap):
+            if not is_modifier_word(t.low) and t.low not in ("and", ",", "or") and (
+                    known(t.low) or t.cap):
                 return None
             if t.low in ("and", "or") and not (mods and (colour_of(mods[-1]) is not None
                                                          or mods[-1] == ",")):
@@ -416,7 +378,7 @@ class Chunker:
             ow = object_word(toks[j].low)
             if ow is not None:
                 return ow[0] != "vehicle"
-            if not _is_modifier_word(toks[j].low):
+            if not is_modifier_word(toks[j].low):
                 return False
         return False
 
@@ -429,7 +391,7 @@ class Chunker:
         nxt = toks[k + 1]
         if nxt.low == ",":  # "facing the green, next to ...", not "the green, white car"
             return k + 2 >= len(toks) or colour_of(toks[k + 2].low) is None
-        if nxt.low in ("and", "or", "one", "ones") or _is_modifier_word(nxt.low) or \
+        if nxt.low in ("and", "or", "one", "ones") or is_modifier_word(nxt.low) or \
                 self._compound(k) or object_word(nxt.low) is not None or \
                 nxt.low in V.FEATURE_NOUNS or nxt.low in V.PART_NOUNS:
             return False  # "the green space", "the green roof", "the green one"

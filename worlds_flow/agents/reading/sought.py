@@ -6,13 +6,14 @@ from __future__ import annotations
 
 from worlds_flow.agents.reading import vocab as V
 from worlds_flow.agents.reading.clauses import FRAME_START, ClauseReader
-from worlds_flow.agents.reading.mentions import Mention, object_word
+from worlds_flow.agents.reading.mentions import Mention
 from worlds_flow.agents.reading.sentence import (
     Found,
     SentenceParse,
     mention_at,
 )
 from worlds_flow.agents.reading.target import name_of_target, named_target, vehicle_by_cue
+from worlds_flow.agents.reading.words import object_word
 
 # Requests that name the sought object ("Find the ...", "Look for the ...")
 _REQUESTS = (("find",), ("locate",), ("look", "for"), ("search", "for"), ("show", "me"),

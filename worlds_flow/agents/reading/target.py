@@ -5,8 +5,9 @@ misspelt vehicle ("A black cat parked ...")."""
 from __future__ import annotations
 
 from worlds_flow.agents.reading import vocab as V
-from worlds_flow.agents.reading.mentions import Mention, colour_of, object_word
+from worlds_flow.agents.reading.mentions import Mention
 from worlds_flow.agents.reading.sentence import SentenceParse, Structure, mention_at
+from worlds_flow.agents.reading.words import colour_of, object_word
 
 
 def named_target(s: Structure, sp: SentenceParse, start: int, objs: set[int],

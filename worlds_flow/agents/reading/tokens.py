@@ -95,7 +95,25 @@ def normalise(text: str) -> str:
     t = re.sub(r"\b(NE|NW|SE|SW|N|S|E|W)\.?(?=\s+(?:corner|side|end|edge|part|half|entrance)\b)",
                lambda m: COMPASS[m.group(1)], t)
     t = re.sub(r"\b(North|South)[\s-]+(East|West)\b(?=\s+of\b)", r"\1\2", t, flags=re.I)
+    t = _learner_grammar(t)
     return re.sub(r"\s+", " ", t).strip()
+
+
+# Relation words written with an "of" they do not take ("beside of", "near of")
+_SPARE_OF = re.compile(r"\b(beside|besides|near|behind|nearby|inside|outside)\s+of\b", re.I)
+_DETERMINER_NEXT = r"(?=\s*(?:the|a|an|this|that|its|his|her|their|my|our|your)\b)"
+# Relation words a verb of placement may be followed by ("it is park in front ...")
+_PLACE_WORDS = (r"(?=\s+(?:in|on|at|near|next|beside|behind|by|outside|opposite|along|between"
+                r"|across|close|under|inside|infront|to|there|here)\b)")
+
+
+def _learner_grammar(t: str) -> str:
+    """The common slips of English written as a second language, read as meant: a spare "of"
+    ("beside of the shop"), "in front" with no "of" before its object ("in front the hospital"),
+    and the bare verb "park" after "is" ("it is park in front of X": it is parked there)."""
+    t = _SPARE_OF.sub(r"\1", t)
+    t = re.sub(r"\bin\s*front\b(?!\s+of\b)" + _DETERMINER_NEXT, "in front of", t, flags=re.I)
+    return re.sub(r"\b(is|are|was|were|be)\s+park\b" + _PLACE_WORDS, r"\1 parked", t)
 
 
 def tokenise(text: str) -> list[Tok]:

@@ -73,7 +73,17 @@ _PRIOR: dict[str, tuple[str, str | None]] = {
     "interstate": ("road", "motorway"), "ramp": ("road", "motorway_link"),
     "barn": ("building", "barn"), "farmhouse": ("building", "farmhouse"),
     "farm": ("landuse", "farmyard"), "farmyard": ("landuse", "farmyard"),
+    "hut": ("building", "hut"), "highschool": ("school", None),  # "high school" as one word
 }
+# Everyday trades people locate by ("facing the bakery", "next to the gym").
+# Capitalised inside a sentence they stay (part of) a name, as before they were known
+# ("next to Corner Bakery").
+TRADE_NOUNS: dict[str, tuple[str, str | None]] = {
+    "bakery": ("shop", "bakery"), "butcher": ("shop", "butcher"), "butchers": ("shop", "butcher"),
+    "newsagent": ("shop", "newsagent"), "florist": ("shop", "florist"),
+    "chemist": ("shop", "chemist"), "grocer": ("shop", "greengrocer"),
+    "gym": ("building", "sports_centre")}
+_PRIOR.update(TRADE_NOUNS)
 # Adjectives of use that state building=* before any building noun, also after another modifier
 # ("a 17-storey residential block", "the tall commercial tower").
 USE_ADJECTIVES = {"public": "public", "residential": "residential", "commercial": "commercial",
@@ -140,6 +150,9 @@ COMPOUNDS: dict[tuple[str, ...], tuple[str, str | None]] = {
     ("slip", "road"): ("road", "motorway_link"), ("off", "ramp"): ("road", "motorway_link"),
     ("on", "ramp"): ("road", "motorway_link"), ("interstate", "exit"): ("road", "motorway_link"),
     ("highway", "exit"): ("road", "motorway_link"), ("motorway", "exit"): ("road", "motorway_link"),
+    # a vehicle word as the modifier of a place: the compound is the place ("a car wash")
+    ("car", "wash"): ("amenity", "car_wash"), ("bus", "shelter"): ("amenity", "shelter"),
+    ("post", "office"): ("amenity", "post_office"), ("high", "school"): ("school", None),
 }
 # Places where a vehicle stands: a vehicle mentioned with one of these is a feature of it.
 VEHICLE_PLACES = ("parking", "road", "plaza")
@@ -209,6 +222,7 @@ NAME_HEADS: dict[str, tuple[str, str | None]] = {
     "pub": ("amenity", "pub"), "inn": ("amenity", "pub"), "cafe": ("amenity", "cafe"),
     "restaurant": ("amenity", "restaurant"), "motors": ("shop", "car"),
     "ground": ("pitch", None),  # "X Recreation Ground", "X Cricket Ground": a sports ground
+    **TRADE_NOUNS,
 }
 # Heads that close a name but may follow it as a generic noun ("the One Stop building").
 GENERIC_NAME_TAILS = {"building", "buildings", "road", "street"}

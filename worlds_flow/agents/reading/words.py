@@ -1,0 +1,81 @@
+"""Single words as the reading sees them: object nouns (-> SWS class), colour words, modifiers,
+name heads, and which words belong to the vocabulary (a lower-case word outside it may be part of
+a name). The phrase grammar (`mentions`) and the later stages build on these."""
+
+from __future__ import annotations
+
+import re
+from functools import lru_cache
+
+from worlds_flow.agents.reading import vocab as V
+
+_MOD_OK = {"very", "multi", "light", "dark", "bright", "big", "large", "small", "long",
+            "narrow", "tall", "open", "massive", "other", "another", "same", "identically",
+            "colored", "coloured", "color", "colour", "first", "second", "third", "last",
+            "final", "few", "lower", "upper", "roofed", "roof", "lane", "one", "two", "three",
+            "both", "multiple", "several", "many", "lot", "little", *V.USE_ADJECTIVES}
+_LEX_VEHICLES = V.lexicon.vehicle_type_words()
+
+# "a Transit-type van", "a Tudor-style house": a make or style named as a kind, not a name
+KIND_OF = re.compile(r"[\w']+-(type|style|like)")
+
+
+@lru_cache(maxsize=4096)
+def object_word(low: str) -> tuple[str, str | None] | None:
+    """(class, subtype) of a single object noun, vehicles first; plurals too."""
+    low = low.rstrip("'")
+    for w in (low, low[:-1] if low.endswith("s") else None,
+              low[:-2] if low.endswith("es") else None):
+        if not w:
+            continue
+        if w in V._VEHICLES:
+            return ("vehicle", V._VEHICLES[w])
+        lex = _LEX_VEHICLES.get(w)
+        if lex is not None:
+            return ("vehicle", lex)
+        if w in V._PRIOR:
+            return V._PRIOR[w]
+    return None
+
+
+@lru_cache(maxsize=4096)
+def colour_of(low: str) -> str | None:
+    """A colour word ("grey", "reddish", "bluish") -> its palette or family name."""
+    if low in V.COLOUR_WORDS:
+        return V.COLOUR_WORDS[low]
+    if "-" in low:  # a shade named by a thing: "petrol-blue", "bottle-green" is that colour
+        return colour_of(low.rsplit("-", 1)[1])
+    m = re.fullmatch(r"([a-z]+?)(?:d?ish)", low)
+    if m:
+        base = {"redd": "red", "blu": "blue", "purpl": "purple", "whit": "white"}.get(
+            m.group(1), m.group(1))
+        return V.COLOUR_WORDS.get(base)
+    return None
+
+
+@lru_cache(maxsize=4096)
+def is_modifier_word(low: str) -> bool:
+    """A word that may stand before a head noun (colour, size, count, material, ...)."""
+    return (colour_of(low) is not None or low in V.SIZE_WORDS or low in V.SHAPE_WORDS
+            or low in V.MATERIAL_WORDS or low in V.ROOF_SHAPE_WORDS or low in _MOD_OK
+            or low in V.NUMBER_WORDS or low in V.ORDINAL_WORDS or low in V.SUPERLATIVE_WORDS
+            or low in V.EXTREME_WORDS or low in V.COMPARATIVE_WORDS
+            or bool(re.fullmatch(r"\d+(st|nd|rd|th)?", low))
+            or bool(re.fullmatch(r"[\w]+-(shaped|storey|story|level|colou?red)", low))
+            or bool(KIND_OF.fullmatch(low)) or low in V.DENOMINATIONS
+            or low.endswith("-colored") or low.endswith("-coloured") or low in V.LEVEL_WORDS)
+
+
+@lru_cache(maxsize=4096)
+def known(low: str) -> bool:
+    """A word of the reading's vocabulary (not a name word when lower-case)."""
+    return (low in V.COMMON or low in V.DETERMINERS or object_word(low) is not None
+            or is_modifier_word(low) or low in V.FEATURE_NOUNS or low in V.PART_NOUNS
+            or low in V.DIRECTIONS)
+
+
+@lru_cache(maxsize=4096)
+def name_head(low: str) -> tuple[str, str | None] | None:
+    """(class, subtype) a proper name ending in this word has ("Road", "Church", "Hotel")."""
+    low = low.rstrip("'.")
+    return V.NAME_HEADS.get(low) or (V.NAME_HEADS.get(low[:-1]) if low.endswith("s") else None)
