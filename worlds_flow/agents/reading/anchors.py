@@ -6,7 +6,7 @@ from __future__ import annotations
 
 from worlds_flow.agents.reading import vocab as V
 from worlds_flow.agents.reading.mentions import Mention
-from worlds_flow.agents.reading.relations import bare_side_at
+from worlds_flow.agents.reading.relations import RelOcc, bare_side_at
 from worlds_flow.agents.reading.sentence import (
     Found,
     SentenceParse,
@@ -92,7 +92,7 @@ class AnchorReader(TargetReader):
                                                     self.s.target)))
                 used.add(ante.start)
                 continue
-            if obj is None or obj is self.s.target:
+            if obj is None or obj is self.s.target or self._arrangement(r, obj):
                 continue
             if r.relation.startswith("SUP:"):
                 ref = self._coref(obj)
@@ -267,6 +267,13 @@ class AnchorReader(TargetReader):
                 rel = norm_relation(hit[1], prev, self.s.target)  # the target's side of X
             self._add(Found(prev, rel, weak=self._in_frame(sp, k)))
             used.add(prev.start)
+
+    def _arrangement(self, r: RelOcc, obj: Mention) -> bool:
+        """"four of them in a square", "set in a circle": how a group of targets is laid out
+        (an indefinite shape noun after "in"), no place of the map."""
+        t = self.s.target
+        return t is not None and t.plural and r.relation == "inside" and obj.det in (
+            "a", "an") and obj.head in V.MEASURE_NOUNS
 
     @staticmethod
     def _travelled(sp: SentenceParse, m: Mention) -> bool:

@@ -329,8 +329,11 @@ def predicate_attrs(words: list[str], *, vehicle: bool, head: str | None = None)
     for i, w in enumerate(words):
         if w in ("is", "are", "looks") and i and (words[i - 1] in subjects or _contact_clause(
                 words[:i])) or \
-                w == "its" and i + 1 < len(words) and i in (0,) or w == "it's":
-            _predicative(words, i + 1, a)  # "Its rectangular": the apostrophe left out
+                w == "its" and i + 1 < len(words) and (i == 0 or words[i - 1] in (
+                    ",", ";", "and") and adjective_fragment(words[i + 1:])) or w == "it's":
+            # "Its rectangular", "..., its white and round": the apostrophe left out (the
+            # possessive "its white roof" has a noun after the adjectives)
+            _predicative(words, i + 1, a)
         if w in ("is", "it's", "'s") and i + 1 < len(words) and (
                 i == 0 or words[i - 1] in ("it", "this", "which", "that", "one")) or w == "it's":
             k = i + 1
@@ -415,6 +418,7 @@ def _fragment_word(words: list[str], i: int) -> int | None:
         return e
     if w in V.SIZE_WORDS or w in V.SHAPE_WORDS or w in V.MATERIAL_WORDS or \
             w in V.ROOF_SHAPE_WORDS or w in V.LEVEL_WORDS or w in _NUM or w in _FRAGMENT_WORDS \
+            or w in V.ATTRIBUTE_LABELS \
             or re.fullmatch(r"[lut]-shaped|\w+-(storey|story|level|floor)s?", w):
         return i + 1
     return None
@@ -425,13 +429,17 @@ def fragment_attrs(words: list[str], *, vehicle: bool) -> Attrs:
     noun of their own: "grey roof, L-shaped, single story, looks like a school", "..., beige
     with brown roofs, right off ...", "the building with solar panels, two-storey, next to X"."""
     a = Attrs()
-    segs: list[list[str]] = [[]]
+    segs: list[tuple[list[str], list[str]]] = [([], [])]  # (label, words) per fragment
     for w in words:
-        if w in (",", ";", "-", "(", ")", ":"):
-            segs.append([])
+        label, seg = segs[-1]
+        if w == ":" and seg and not label and all(x in V.ATTRIBUTE_LABELS for x in seg):
+            segs[-1] = (seg, [])  # "Colour: blue", "Roof colour: grey": a labelled value
+        elif w in (",", ";", "-", "(", ")", ":") or w in (".", "!") and label:
+            segs.append(([], []))
         else:
-            segs[-1].append(w)
-    for seg in segs:
+            seg.append(w)
+    for label, words_of in segs:
+        seg = words_of + label if words_of else []  # read as "blue colour", "grey roof colour"
         i, attr = 0, False
         while i < len(seg):
             e = _fragment_word(seg, i)

@@ -35,7 +35,8 @@ def one_with_modifiers(lead: list[str]) -> list[str] | None:
         return None
     mods = lead[1:lead.index("one")]
     ok = all(w in V.SIZE_WORDS or colour_of(w) is not None or w in V.COMPARATIVE_WORDS
-             or w in V.SUPERLATIVE_WORDS or w in V.SHAPE_WORDS for w in mods)
+             or w in V.SUPERLATIVE_WORDS or w in V.SHAPE_WORDS or w in V.MATERIAL_WORDS
+             for w in mods)  # "the red brick one"
     return mods if ok else None
 
 
@@ -46,6 +47,15 @@ def ordinal_fragment(lead: list[str]) -> bool:
     return len(lead) > 1 and lead[1] in V.UNIT_WORDS and (
         w in V.ORDINAL_WORDS or bool(re.fullmatch(r"\d+(st|nd|rd|th)", w)) or w in (
             "front", "back", "top", "bottom", "rear"))
+
+
+def _of_them(lead: list[str]) -> bool:
+    """A count of the plural target named before: "3 of them", "both of these", "all of
+    them"."""
+    if len(lead) < 3 or lead[1] != "of" or lead[2] not in ("them", "these", "those"):
+        return False
+    w = lead[0]
+    return w.isdigit() or w in V.NUMBER_WORDS or w in ("both", "all", "several", "many", "some")
 
 
 class ClauseReader:
@@ -207,9 +217,10 @@ class ClauseReader:
                 [t.low for t in toks[:2]]):
             return "target", None
         lead = [t.low for t in toks[:3]]
-        if toks[0].low in V.LOCATION_LABELS and lead[1:2] == [":"] or lead[:2] == [
-                "target", "is"] or lead == ["the", "target", "is"]:
-            return "target", None  # "Location: 3rd spot ...", "Target is the lot on ..."
+        labelled = toks[0].low in V.LOCATION_LABELS | V.ATTRIBUTE_LABELS and lead[1:2] == [":"]
+        if labelled or lead[:2] == ["target", "is"] or lead == ["the", "target", "is"]:
+            # "Location: 3rd spot ...", "Colour: blue.", "Target is the lot on ..."
+            return "target", None
         k = 0
         if toks[0].low == "there" and len(toks) > 1 and toks[1].low in ("is", "are", "'s"):
             k = 2
@@ -217,6 +228,8 @@ class ClauseReader:
         if m is None and k == 0 and toks[0].low in ("it's", "its"):
             return "target", None
         low = [t.low for t in toks]
+        if m is None and _of_them(low[k:k + 4]):
+            return "target", None  # "There are 3 of them, green, ...", "Both of them are ..."
         if m is None and k == 0 and (adjective_fragment(low) or low[0] == "the" and len(low) > 2
                                      and low[1] in ("roof", "roofs") and low[2] in ("is", "are")):
             return "target", None  # "Long and narrow, mostly lawn.", "The roof is red."

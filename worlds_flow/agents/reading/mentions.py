@@ -346,10 +346,13 @@ class Chunker:
                 if head in ("bank", "banks", "grounds") and end < len(toks) and \
                         toks[end].low == "of":
                     return None  # "the bank of the river", "the grounds of X": a part of it
-                number = next((V.NUMBER_WORDS[m] for m in mods if m in V.NUMBER_WORDS
+                # a count of the objects, not of their storeys ("the 4 storey office block")
+                counts = [m for k, m in enumerate(mods) if mods[k + 1:k + 2] == [] or
+                          mods[k + 1] not in V.LEVEL_WORDS]
+                number = next((V.NUMBER_WORDS[m] for m in counts if m in V.NUMBER_WORDS
                                and m not in ("a", "an", "one")), None)
                 if number is None:
-                    number = next((int(m) for m in mods if m.isdigit()), None)
+                    number = next((int(m) for m in counts if m.isdigit()), None)
                 plural = head.endswith("s") and not head.endswith("ss") and head not in (
                     "bus", "gas") or (number or 1) > 1 or head == "flats"
                 phrase = _span_text(self.text, toks, start_mods, end)
@@ -409,6 +412,18 @@ class Chunker:
                         return V.COMPOUNDS[(first, head)], n
         return None
 
+    def _house_number_at(self, i: int) -> Mention | None:
+        """"outside number 14", "No. 22": an address names a building (a generic one: the map
+        seldom has the number), unless a vehicle follows ("the number 9 bus")."""
+        toks = self.toks
+        if toks[i].low not in ("number", "no.", "no", "nr") or i + 1 >= len(toks) or \
+                not toks[i + 1].low.isdigit():
+            return None
+        if i + 2 < len(toks) and object_word(toks[i + 2].low) is not None:
+            return None
+        return Mention(i, i + 2, "generic", _span_text(self.text, toks, i, i + 2), "building",
+                       None, None, [], toks[i].low)
+
     def _street(self, i: int, end: int) -> Mention:
         """A numbered street or route ("5th Ave", "Rt. 30"): a name of class road."""
         m = self._make_name(i, end)
@@ -426,7 +441,8 @@ class Chunker:
                 i += 1
                 continue
             street = numbered_street_end(toks, i)
-            m = self._street(i, street) if street else self._name_at(i) or self._lower_name_at(i)
+            m = self._street(i, street) if street else self._house_number_at(i) or \
+                self._name_at(i) or self._lower_name_at(i)
             if m is None and t.low in ("the", "a", "an") and i + 1 < len(toks):
                 m = self._lower_name_at(i + 1)  # "the jesus college squash courts building"
             if m is None and t.low in V.PRONOUNS and not (

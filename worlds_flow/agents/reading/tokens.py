@@ -9,7 +9,7 @@ from __future__ import annotations
 import re
 from dataclasses import dataclass
 
-from worlds_flow.agents.reading.vocab import COLOUR_WORDS, MATERIAL_WORDS
+from worlds_flow.agents.reading.vocab import COLOUR_WORDS, MATERIAL_WORDS, ROAD_HEADS
 
 # Misspellings of function words seen in how people write (not names: names are matched fuzzily
 # by grounding).
@@ -21,12 +21,17 @@ _TYPOS = {"acroos": "across", "accross": "across", "acorss": "across", "th": "th
 _ABBREV = ("st", "dr", "mt", "rd", "ave", "jr", "sr", "ft", "no", "nr", "sq", "ln", "pl", "cres",
            "ter", "blvd", "ct", "hwy", "pkwy", "rt", "rte")
 
+# Capitalised words that open a new sentence after an abbreviation's period ("... Albert Rd.
+# Opposite it is ..."): the period ends the sentence, the name does not run on.
+_OPENERS = ("The", "It", "It's", "Its", "There", "This", "That", "Opposite", "Next", "Behind",
+            "Near", "Across", "Beside", "Between", "Then", "Look", "Find", "Go", "Turn", "Take")
 # compass letters ("the NE corner", "W 42nd St", "Peachtree St NE")
 COMPASS = {"N": "north", "S": "south", "E": "east", "W": "west", "NE": "northeast",
             "NW": "northwest", "SE": "southeast", "SW": "southwest"}
 _TOKEN_RE = re.compile(
     r"(?:(?<![\w.])[A-Z]\.(?=\s?[A-Z\u00C0-\u024F]))"  # an initial: "W." "C."
-    r"|(?:(?<![\w.])(?:" + "|".join(a.capitalize() for a in _ABBREV) + r")\.(?=\s+[A-Z]"
+    r"|(?:(?<![\w.])(?:" + "|".join(a.capitalize() for a in _ABBREV) + r")\.(?=\s+"
+    r"(?!(?:" + "|".join(_OPENERS) + r")\b)[A-Z]"
     r"|\s+(?:and|or|&|near|by|next|opposite|on|at|in|to|across|past|behind|between|beside"
     r"|outside|off|just|from|with|facing)\b|\s*,))"  # "Hanover St. and X", "Elm St. across"
     r"|(?:(?<![\w.])(?:Rt|Rte|Hwy|No)\.(?=\s*\d))"  # "Rt. 30", "No. 22": before a number
@@ -71,6 +76,10 @@ def normalise(text: str) -> str:
     # elsewhere it is "and" ("red & white")
     t = re.sub(r"\b([A-Z][\w'.]*)\s*&\s*(?=[A-Z])", r"\1 & ", t).replace(" & ", " \x00 ")
     t = t.replace("&", " and ").replace("\x00", "&")
+    t = re.sub(r"\s*=\s*", ": ", t)  # form notation: "Target = the office block"
+    # "Queen St / Albert Rd": a slash after a street name joins two streets (a corner)
+    t = re.sub(r"\b(" + "|".join(sorted(ROAD_HEADS)) + r")\.?\s*/\s*(?=[A-Z])", r"\1 and ", t,
+               flags=re.I)
     t = re.sub(r"(?<=\w)/(?=\w)", " or ", t)  # "blue/gray" -> two readings
     t = re.sub(r"(?<=[a-z])\.(?=[a-z])", ". ", t)  # "lot.in the" -> "lot. in the"
     t = re.sub(r"\b(\d+)\s+(st|nd|rd|th)\b", r"\1\2", t)  # "3 rd row" -> "3rd row"

@@ -309,8 +309,12 @@ COMMON = {
 # Labels of form-style writing ("Target: black sedan. Location: 3rd spot ..."): before a colon
 # (or "Target is ...") at a sentence start they name a field, not a place. The location labels
 # open a clause about the target.
+# The attribute labels ("Colour: blue", "Roof: grey") open a clause about the target too, and the
+# value reads as if written before the label ("blue colour", "grey roof").
+ATTRIBUTE_LABELS = {"colour", "color", "colours", "colors", "roof", "walls", "wall", "size",
+                    "shape", "material", "storeys", "stories", "floors", "levels", "height"}
 LABEL_WORDS = {"target", "object", "location", "position", "where", "landmark", "landmarks",
-               "details", "description", "notes", "note", "place", "spot"}
+               "details", "description", "notes", "note", "place", "spot", *ATTRIBUTE_LABELS}
 LOCATION_LABELS = {"location", "position", "where", "landmark", "landmarks", "details",
                    "description", "notes", "note", "place", "spot"}
 # Lower-case modifiers of a generic road, never the start of a lower-case name ("the main road").
