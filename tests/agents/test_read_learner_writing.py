@@ -71,3 +71,30 @@ def test_the_owner_of_an_anchor_is_an_anchor_too() -> None:
     anchors = _anchors("a red bus parked next to the library of the college on Mill Road")
     assert [(c, r) for _p, c, r in anchors] == [("amenity", "next_to"), ("school", "near"),
                                                 ("road", "along")], anchors
+
+
+@pytest.mark.parametrize(("text", "cls", "sub"), [
+    ("the red truk beside the shed", "vehicle", "truck"),
+    ("the grey buildng opposite the church", "building", None),
+    ("the small shcool next to the park", "school", None),
+])
+def test_a_slip_of_an_object_noun_after_an_article_is_the_noun(
+        text: str, cls: str, sub: str | None) -> None:
+    p = parse_instruction(text)
+    assert (p.target_class, p.target_subtype) == (cls, sub), (p.target_class, p.target_subtype)
+
+
+def test_a_slipped_anchor_noun_keeps_its_class() -> None:
+    anchors = _anchors("the blue van in the middle of the feild, next to the shed")
+    assert [(c, r) for _p, c, r in anchors] == [("grass", "inside"), ("building", "next_to")]
+
+
+def test_an_unknown_capitalised_word_is_no_slip() -> None:
+    """Guard (passes before and after): a name one letter from a noun stays a name."""
+    anchors = _anchors("the red car outside the Hostel Lane garage")
+    assert not any(ph == "Hostel" and c == "building" for ph, c, _r in anchors), anchors
+
+
+def test_a_bare_field_is_open_land_and_a_sports_field_a_pitch() -> None:
+    assert _anchors("the white horse box in the field next to the barn")[0][1] == "grass"
+    assert _anchors("the minibus beside the football field")[0][1] == "pitch"

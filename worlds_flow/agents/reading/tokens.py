@@ -9,7 +9,14 @@ from __future__ import annotations
 import re
 from dataclasses import dataclass
 
-from worlds_flow.agents.reading.vocab import COLOUR_WORDS, MATERIAL_WORDS, ROAD_HEADS
+from worlds_flow.agents.reading.spelling import misspelt_noun
+from worlds_flow.agents.reading.vocab import (
+    COLOUR_WORDS,
+    DETERMINERS,
+    MATERIAL_WORDS,
+    ROAD_HEADS,
+    SIZE_WORDS,
+)
 
 # Misspellings of function words seen in how people write (not names: names are matched fuzzily
 # by grounding).
@@ -146,7 +153,21 @@ def tokenise(text: str) -> list[Tok]:
                 fixed.append(Tok(w, w, t.start, t.end, t.sent))
         else:
             fixed.append(t)
-    return _split_picks(fixed)
+    return _split_picks(_fix_nouns(fixed))
+
+
+def _fix_nouns(toks: list[Tok]) -> list[Tok]:
+    """A lower-case slip of an object noun after an article or an adjective ("the white truk",
+    "the feild") reads as the noun; elsewhere an unknown word may be a name."""
+    out = list(toks)
+    for k in range(1, len(toks)):
+        t, prev = toks[k], toks[k - 1].low
+        if t.cap or not (prev in DETERMINERS or prev in COLOUR_WORDS or prev in SIZE_WORDS):
+            continue
+        noun = misspelt_noun(t.low)
+        if noun is not None:
+            out[k] = Tok(t.text, noun, t.start, t.end, t.sent)
+    return out
 
 
 # Openings of a clause that picks the sought object out of a group ("...; I mean the one nearest

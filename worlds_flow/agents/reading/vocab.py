@@ -41,7 +41,8 @@ _PRIOR: dict[str, tuple[str, str | None]] = {
     "parking": ("parking", None), "lot": ("parking", "surface"), "carpark": ("parking", None),
     "park": ("park", None), "garden": ("park", None), "playground": ("park", "playground"),
     "pool": ("swimming_pool", None), "tree": ("tree", None),
-    "pitch": ("pitch", None), "court": ("pitch", None), "field": ("pitch", None),
+    "pitch": ("pitch", None), "court": ("pitch", None),
+    "field": ("grass", "meadow"),  # open land; a sports field names its sport ("football field")
     "stadium": ("pitch", "stadium"),
     "pond": ("water", None), "lake": ("water", None), "fountain": ("amenity", "fountain"),
     "square": ("plaza", None), "plaza": ("plaza", None),

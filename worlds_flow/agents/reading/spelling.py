@@ -1,0 +1,40 @@
+"""Misspelt object nouns ("the white truk", "the middle of the feild"): one slip of the keyboard
+away from exactly one noun of the vocabulary. Names are matched fuzzily by grounding; this is for
+the generic nouns that decide the target's and the anchors' classes."""
+
+from __future__ import annotations
+
+from functools import lru_cache
+
+from worlds_flow.agents.reading import vocab as V
+from worlds_flow.agents.reading.words import known, name_head
+
+# Nouns long enough that one slip cannot turn another word into them by chance ("car", "lot").
+_NOUNS = frozenset(w for w in (*V._VEHICLES, *V._PRIOR) if len(w) >= 4 and " " not in w)
+
+
+def _deletions(w: str) -> set[str]:
+    return {w[:i] + w[i + 1:] for i in range(1, len(w))}  # the first letter is never slipped
+
+
+@lru_cache(maxsize=1)
+def _by_deletion() -> dict[str, frozenset[str]]:
+    out: dict[str, set[str]] = {}
+    for n in _NOUNS:
+        for d in _deletions(n):
+            out.setdefault(d, set()).add(n)
+    return {k: frozenset(v) for k, v in out.items()}
+
+
+@lru_cache(maxsize=4096)
+def misspelt_noun(low: str) -> str | None:
+    """The one noun a word outside the vocabulary is a slip of: a letter left out ("truk"), one
+    too many ("buildding") or two swapped ("feild"); a substitution ("horse"/"house") is a word of
+    its own too often, and the first letter is kept. None when no or several nouns fit."""
+    if len(low) < 4 or not low.isalpha() or known(low) or name_head(low) is not None:
+        return None
+    fits = set(_by_deletion().get(low, ()))  # a letter left out
+    fits |= {d for d in _deletions(low) if d in _NOUNS}  # a letter too many
+    fits |= {s for i in range(1, len(low) - 1)
+             if (s := low[:i] + low[i + 1] + low[i] + low[i + 2:]) in _NOUNS}  # two swapped
+    return next(iter(fits)) if len(fits) == 1 else None
