@@ -89,6 +89,18 @@ def test_unsupported_concepts_are_reported(shot, caplog):
     assert all(i.concept == "red car" for i in res.instances)
 
 
+def test_an_unsupported_concept_is_logged_once_per_segmenter_but_reported_every_time(
+        shot, caplog):
+    """A benchmark asks one segmenter for the same concept view after view: the result says
+    'unsupported' each time, the log says it once (it printed a line per view)."""
+    _, obs, img = shot
+    seg = OpenCVSegmenter()
+    with caplog.at_level(logging.WARNING):
+        results = [seg.segment(img, ["plaza", "red car"], gsd_m=obs.gsd_m) for _ in range(3)]
+    assert all(r.unsupported == ["plaza"] for r in results)
+    assert sum("'plaza'" in r.getMessage() for r in caplog.records) == 1
+
+
 def test_other_kinds(world, tmp_path):
     scene = generate_scene(world, 7)
     o = SyntheticObserver(world, scene)

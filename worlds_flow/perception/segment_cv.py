@@ -102,6 +102,9 @@ class OpenCVSegmenter:
         """``router``: an optional `embed.ConceptRouter` for concepts outside the lexicon."""
         self.default_gsd_m = default_gsd_m or ObservationGeometry().gsd_m
         self.router = router
+        # Concepts already reported as outside the lexicon: each result lists them as
+        # unsupported, so the log says it once per segmenter, not once per view of a benchmark.
+        self._warned: set[str] = set()
 
     # --- public ----------------------------------------------------------------------------
     def segment(self, image: np.ndarray, concepts: Sequence[str], *,
@@ -120,7 +123,10 @@ class OpenCVSegmenter:
                     spec, routed_sim = hit
             if spec is None:
                 unsupported.append(str(c))
-                log.warning("concept %r is not in the lexicon: reported as unsupported", c)
+                if str(c) not in self._warned:
+                    self._warned.add(str(c))
+                    log.warning("concept %r is not in the lexicon: reported as unsupported "
+                                "(said once)", c)
                 continue
             if spec.ignored:
                 log.info("concept %r: words %s are not used by the opencv segmenter", c,
