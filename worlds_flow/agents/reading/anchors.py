@@ -108,6 +108,15 @@ class AnchorReader(TargetReader):
                 if frame_obj is not None and obj.kind == "pronoun" and obj.head == "it":
                     self._add(Found(frame_obj, self._part_relation(sp, r, obj)))
                     continue
+                if obj.kind == "pronoun" and obj.head == "it" and \
+                        mention_at(sp, obj.end) is self.s.target:
+                    # "there is a small island and on it a white building": on the island
+                    ante = self._antecedent(sp)
+                    if ante is not None and not self.target_ref(ante):
+                        rel = self._part_relation(sp, r, obj)
+                        self._add(Found(ante, norm_relation(rel, ante, self.s.target)))
+                        used.add(ante.start)
+                    continue
                 prev = mention_before(sp, r.start)
                 ante = self._antecedent(sp) if prev is self.s.target and \
                     obj.kind == "pronoun" and obj.head == "it" else None
@@ -230,18 +239,24 @@ class AnchorReader(TargetReader):
 
     def _seen_on_the_way(self, sp: SentenceParse) -> None:
         """"... until you see a long car park beside the river, the target is the red van": the
-        place seen before the target is named holds it (a vehicle) or is near it."""
+        place seen before the target is named holds it (a vehicle) or is near it. So does a
+        place the description introduces on the way ("so there is one big park ..., there is a
+        small island and on it a white building"), unless a stated relation says more."""
         t = self.s.target
         if t is None:
             return
-        for k, tk in enumerate(sp.toks[:t.start]):
-            if tk.low not in ("see", "find", "reach", "spot", "notice"):
+        toks = sp.toks
+        for k, tk in enumerate(toks[:t.start]):
+            seen = tk.low in ("see", "find", "reach", "spot", "notice")
+            there = tk.low == "there's" or tk.low == "there" and k + 1 < len(toks) and toks[
+                k + 1].low in ("is", "are")
+            if not (seen or there):
                 continue
-            m = mention_at(sp, k + 1)
-            if m is None or m.kind != "generic" or m.vehicle or m is t:
+            m = mention_at(sp, k + 1 if seen or tk.low == "there's" else k + 2)
+            if m is None or m.kind != "generic" or m.vehicle or m is t or self.target_ref(m):
                 continue
             inside = t.vehicle and m.cls in ("parking", "road", "plaza")
-            self._add(Found(m, "inside" if inside else "near"))
+            self._add(Found(m, "inside" if inside else "near", weak=there))
 
     def _bare_sides(self, sp: SentenceParse, used: set[int]) -> None:
         for k in range(len(sp.toks)):

@@ -168,6 +168,8 @@ def from_words(words: list[str], *, vehicle: bool, post: bool = False) -> Attrs:
         if post:
             if w in V.ROOF_SHAPE_WORDS and not vehicle and (i + 1 in roof_idx or i + 2 in roof_idx):
                 a.roof_shape = V.ROOF_SHAPE_WORDS[w]
+            elif w in V.SHAPE_WORDS and len(w) > 1 and words[i + 1:i + 2] in (["shape"], ["form"]):
+                a.shape = a.shape or V.SHAPE_WORDS[w]  # "with round shape", "of square form"
             continue
         if w in V.COMPARATIVE_WORDS and a.superlative is None:
             a.superlative = V.COMPARATIVE_WORDS[w]  # "the larger park": of the candidates

@@ -18,7 +18,6 @@ from worlds_flow.agents.reading.words import object_word
 # Requests that name the sought object ("Find the ...", "Look for the ...")
 _REQUESTS = (("find",), ("locate",), ("look", "for"), ("search", "for"), ("show", "me"),
              ("i", "want"), ("we", "want"), ("pick",))
-_ROUTE_VERBS = {"go", "walk", "head", "drive", "fly", "follow", "continue", "travel", "move"}
 _PARTICIPLES = {"hidden", "tucked", "set", "built", "sat", "stood"}
 
 
@@ -39,6 +38,13 @@ def _past_a_count(sp: SentenceParse, cands: list[Mention]) -> list[Mention]:
     return rest or cands
 
 
+# Clauses that point back at the sought object ("..., that is the one", "..., this is what I
+# search"): the object named right before them is sought.
+_POINTERS = (("that", "is", "the", "one"), ("this", "is", "the", "one"), ("that's", "the", "one"),
+             ("this", "is", "what"), ("that", "is", "what"), ("this", "is", "the", "building"),
+             ("that", "is", "the", "building"), ("this", "is", "it"), ("that", "is", "it"))
+
+
 class TargetReader(ClauseReader):
     """Finds `Structure.target` (and its sentence) over the clause reading."""
 
@@ -56,7 +62,7 @@ class TargetReader(ClauseReader):
                 if k > 1 and t.low == "you" and k + 1 < len(toks) and toks[k + 1].low in (
                         "will", "'ll", "can", "should", "find", "see", "'ll", "would"):
                     return k  # "On the east side of X you will find a small house"
-        if first in _ROUTE_VERBS or first in _PARTICIPLES or (
+        if first in V.ROUTE_VERBS or first in _PARTICIPLES or (
                 len(first) > 4 and first.endswith(("ed", "ing")) and object_word(first) is None
                 and tuple(t.low for t in toks[:2]) not in V.COMPOUNDS):  # not "parking lot ..."
             # "Parked beside the shed in the yard of X there is a red van", "Go to the end of
@@ -137,6 +143,29 @@ class TargetReader(ClauseReader):
                         self.s.target = m
                         return
         self._found_against_it()
+        self._pointed_target()
+
+    def _pointed_target(self) -> None:
+        """"... there is this long low building with a flat roof, that is the one, ...", "...
+        a white building with round shape, this is what i search": a clause that points back
+        names the sought object, the last one introduced before it (not a relation's object,
+        nor a thing it is compared with: "like a temple", "some kind of gym")."""
+        for si, sp in enumerate(self.sp):
+            low = [x.low for x in sp.toks]
+            p = next((i for i in range(1, len(low)) if low[i - 1] == "," and any(
+                tuple(low[i:i + len(q)]) == q for q in _POINTERS)), None)
+            if p is None:
+                continue
+            objs = self._relation_objects(sp)
+            for m in reversed([m for m in sp.mentions if m.end <= p]):
+                before = [x.low for x in sp.toks[max(0, m.start - 2):m.start]]
+                if m.kind != "generic" or m.start in objs or _negated(sp, m) or any(
+                        w in ("of", "like", "as", "with", "or", "than") for w in before[-1:]) \
+                        or before[-2:-1] == ["like"] and before[-1:] in (["a"], ["an"]):
+                    continue
+                if m is not self.s.target:
+                    self.s.target, self.s.target_sent, self.s.target_name = m, si, None
+                return
 
     def _found_against_it(self) -> None:
         """"There's a tall tower on the corner. Find the smaller building right behind it": a

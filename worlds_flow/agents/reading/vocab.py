@@ -74,7 +74,8 @@ _PRIOR: dict[str, tuple[str, str | None]] = {
     "interstate": ("road", "motorway"), "ramp": ("road", "motorway_link"),
     "barn": ("building", "barn"), "farmhouse": ("building", "farmhouse"),
     "farm": ("landuse", "farmyard"), "farmyard": ("landuse", "farmyard"),
-    "hut": ("building", "hut"), "highschool": ("school", None),  # "high school" as one word
+    "island": ("landuse", "island"), "hut": ("building", "hut"),
+    "highschool": ("school", None),  # "high school" written as one word
 }
 # Everyday trades people locate by ("facing the bakery", "next to the gym").
 # Capitalised inside a sentence they stay (part of) a name, as before they were known
@@ -305,6 +306,7 @@ COMMON = {
     "public", "private", "pedestrian", "residential", "commercial", "historic", "modern",
     "shopping", "among", "amongst", "pick", "choose", "high", "storeys", "stories", "floors",
     "adjoining", "stands", "stand", "lies", "lie", "sits", "sit", "touch", "touches", "do",
+    "pass", "passing", "start", "turn", "keep",
     "does", *JUNCTION_VERBS,
 }
 # Labels of form-style writing ("Target: black sedan. Location: 3rd spot ..."): before a colon
@@ -318,6 +320,10 @@ LABEL_WORDS = {"target", "object", "location", "position", "where", "landmark", 
                "details", "description", "notes", "note", "place", "spot", *ATTRIBUTE_LABELS}
 LOCATION_LABELS = {"location", "position", "where", "landmark", "landmarks", "details",
                    "description", "notes", "note", "place", "spot"}
+# Verbs of directions ("Go east along X", "Start at the town hall", "Take the second left"): a
+# route to the target, never its name, capitalised at a sentence start or not.
+ROUTE_VERBS = {"go", "walk", "head", "drive", "fly", "follow", "continue", "travel", "move",
+               "start", "turn", "take", "keep", "cross", "pass"}
 # Lower-case modifiers of a generic road, never the start of a lower-case name ("the main road").
 ROAD_MODIFIERS = {"main", "busy", "major", "minor", "quiet", "local", "side", "back", "little",
                   "narrow", "wide", "small", "big", "long", "short", "same", "other", "first"}
