@@ -23,9 +23,15 @@ from worlds_flow.agents.grounding.anchors import (
     relation_for,
     resolve_generic,
     resolve_named,
+    same_named,
     second_objects,
 )
-from worlds_flow.agents.grounding.facts import TIE_BAND, score_candidate, score_context
+from worlds_flow.agents.grounding.facts import (
+    TIE_BAND,
+    score_candidate,
+    score_context,
+    separate_own,
+)
 from worlds_flow.agents.grounding.pools import context_pool, near_any, places_pool, target_pool
 from worlds_flow.agents.grounding.predicates import (
     apply_ordinal,
@@ -113,6 +119,7 @@ def ground(
     unmapped = False
     own, own_objs = own_name(sws, interp, parse, instruction, g.anchor_objects, rng, turns)
     own_obj = None
+    own_set: list[WorldObject] = []  # every object that carries the target's own name
     if own is not None and own_objs:
         lead = own_objs[0]
         if lead.cls not in ("road", "railway", "waterway") and (
@@ -121,6 +128,7 @@ def ground(
             if interp.target_class is None:
                 interp = interp.model_copy(update={"target_class": lead.cls, "in_prior": True})
                 g.target_class = lead.cls
+            own_set = same_named(sws, own, lead, interp.target_class or lead.cls, turns)
             if own.phrase in g.anchor_objects and g.anchor_objects[own.phrase][0] is not lead:
                 # The name's anchor is the target itself, not another object of that name
                 # (the grass patch inside the garden): no relation is checked against it.
@@ -140,19 +148,20 @@ def ground(
             pool = places_pool(sws, grounded, turns, radius_m, max_candidates)
             scored = [score_context(o, grounded, sws) for o in pool]
         else:
-            if own_obj is not None and own_obj.id not in {o.id for o in pool}:
-                pool.append(own_obj)
+            in_pool = {o.id for o in pool}
+            pool.extend(o for o in own_set if o.id not in in_pool)
             # The target's own name is not a relation the candidates must satisfy.
             # Nor is the anchor an ordinal counts from ("the third house from the hotel" is
             # not next to it): the count is its relation (`grounding.predicates.apply_ordinal`).
             counted = counted_from(interp)
             facts = [(a, objs) for a, objs in grounded
                      if (own_obj is None or objs[0] is not own_obj) and a.phrase != counted]
-            scored = [score_candidate(o, interp, facts, sws, pool, own_obj) for o in pool]
+            own_ids = frozenset(o.id for o in own_set)
+            scored = [score_candidate(o, interp, facts, sws, pool, own_ids) for o in pool]
             if interp.superlative is not None:
-                scored = apply_superlative(scored, interp, grounded)
+                scored = apply_superlative(scored, interp, grounded, own_ids)
             if interp.ordinals:
-                scored = apply_ordinal(scored, interp, grounded)
+                scored = apply_ordinal(scored, interp, grounded, own_ids)
     else:
         pool = context_pool(sws, grounded, turns, radius_m, max_candidates)
         scored = [score_context(o, grounded, sws) for o in pool]
@@ -164,7 +173,7 @@ def ground(
     spread = CONTEXT_JITTER if not interp.in_prior or unmapped else 0.02
     scored = [(s + rng.uniform(0.0, spread), o, why) for s, o, why in scored]
     scored.sort(key=lambda t: (-t[0], t[1].id))
-    scored = shuffle_ties(scored, rng)
+    scored = separate_own(shuffle_ties(scored, rng), frozenset(o.id for o in own_set))
     for s, o, why in scored[:max_candidates]:
         g.candidates.append(Candidate(object_id=o.id, score=round(max(0.0, min(1.0, s)), 4),
                                       justification=why))

@@ -20,6 +20,24 @@ TIE_MARGIN = 0.06
 
 def resolve_named(sws: StructuredWorldState, a: ParsedAnchor, rng: random.Random,
                    turns: list[int]) -> list[WorldObject]:
+    """The object the name stands for (the seed picks among equally good ones), with every
+    segment of a street."""
+    tied, hits = named_ties(sws, a, turns)
+    if not tied:
+        return []
+    lead = tied[rng.randrange(min(len(tied), 3))] if len(tied) > 1 else tied[0]
+    if lead.cls in ("road", "railway", "waterway"):
+        # A street is many segments sharing one name: keep them all (bounded).
+        same_name = [o for o, _s in hits if o.name == lead.name and o.cls == lead.cls]
+        return [lead, *[o for o in same_name if o is not lead][:7]]
+    return [lead]
+
+
+def named_ties(sws: StructuredWorldState, a: ParsedAnchor, turns: list[int]
+               ) -> tuple[list[WorldObject], list[tuple[WorldObject, float]]]:
+    """Every object the name fits about equally well (two buildings both named "Shaw Tower", the
+    HSBC branches of a city), the class the words say first, footprints before points, largest
+    first; and all name hits."""
     hits = name_match(sws, a.phrase, turns)
     if not hits and len(a.phrase.split()) > 1:
         # "Police Custody Suite parking" -> try without the generic last word(s).
@@ -29,7 +47,7 @@ def resolve_named(sws: StructuredWorldState, a: ParsedAnchor, rng: random.Random
             if hits:
                 break
     if not hits:
-        return []
+        return [], []
     if a.head_class is not None:
         same = [(o, s + 0.05) for o, s in hits if o.is_a(a.head_class)]
         hits = sorted(same + [(o, s) for o, s in hits if not o.is_a(a.head_class)],
@@ -45,12 +63,20 @@ def resolve_named(sws: StructuredWorldState, a: ParsedAnchor, rng: random.Random
     top = min(kinds)
     tied = [o for o, k in zip(tied, kinds, strict=True) if k == top]
     tied.sort(key=lambda o: (-o.area, o.id))
-    lead = tied[rng.randrange(min(len(tied), 3))] if len(tied) > 1 else tied[0]
-    if lead.cls in ("road", "railway", "waterway"):
-        # A street is many segments sharing one name: keep them all (bounded).
-        same_name = [o for o, _s in hits if o.name == lead.name and o.cls == lead.cls]
-        return [lead, *[o for o in same_name if o is not lead][:7]]
-    return [lead]
+    return tied, hits
+
+
+MAX_SIBLINGS = 8  # same-named objects kept as the target's own-name candidates
+
+
+def same_named(sws: StructuredWorldState, a: ParsedAnchor, lead: WorldObject, cls: str,
+               turns: list[int]) -> list[WorldObject]:
+    """The objects of class ``cls`` that carry the target's own name as well as ``lead`` does
+    (the other HSBC, the other piece of a tower mapped in two parts): the name alone cannot tell
+    them apart, so each stays a candidate for the stated facts to separate."""
+    tied, _hits = named_ties(sws, replace(a, head_class=cls), turns)
+    return [lead, *[o for o in tied if o.id != lead.id and o.is_a(cls)
+                    and o.cls == lead.cls][:MAX_SIBLINGS - 1]]
 
 
 def second_objects(sws: StructuredWorldState, a: ParsedAnchor, first: WorldObject | None,

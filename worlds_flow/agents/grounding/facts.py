@@ -93,10 +93,11 @@ ALL_FACTS_BONUS = 0.2  # candidates satisfying every stated map fact stand clear
 
 def score_candidate(o: WorldObject, interp: Interpretation, grounded, sws,
                      pool: Sequence[WorldObject],
-                     own: WorldObject | None = None) -> tuple[float, WorldObject, str]:
+                     own: frozenset[str] = frozenset()) -> tuple[float, WorldObject, str]:
     """Score = 0.2 + 0.55 x mean over the stated map facts (relations to anchors, storeys,
     subtype, size) + ALL_FACTS_BONUS when every fact is satisfied: a candidate that matches all
-    the map says ranks clearly above one that misses a fact, before anything flies."""
+    the map says ranks clearly above one that misses a fact, before anything flies. ``own``:
+    the objects that carry the target's own name (one bonus each; the facts rank them)."""
     vals, why = relation_values(o, grounded, sws)
     want_levels = levels_wanted(interp)
     if want_levels is not None:
@@ -138,7 +139,7 @@ def score_candidate(o: WorldObject, interp: Interpretation, grounded, sws,
                 why.append(f"satisfies all {len(known)} {FULL_MATCH_NOTE}")
     else:
         s = 0.3
-    if own is not None and o.id == own.id:
+    if o.id in own:
         s += 1.0  # the description opens with its name: the target itself, above any look-alike
         why.append(f"{OWN_NAME_NOTE} ({o.name!r})")
     else:
@@ -153,6 +154,18 @@ def score_candidate(o: WorldObject, interp: Interpretation, grounded, sws,
     if not why:
         why.append(f"a {o.label()} (no anchor to rank it by)")
     return s, o, "; ".join(why)
+
+
+def separate_own(scored: list[tuple[float, WorldObject, str]],
+                 own: frozenset[str]) -> list[tuple[float, WorldObject, str]]:
+    """The objects that carry the target's own name stand above the look-alikes (their bonus),
+    yet a record's score is capped at 1: for the record, the best of them on the stated facts is
+    put at 1 and each other one below it by its gap on those facts (the HSBC of the stated
+    storeys above the other HSBCs), so the gap survives the cap. The order stays."""
+    best = max((s for s, o, _w in scored if o.id in own), default=None)
+    if best is None:
+        return scored
+    return [(1.0 - (best - s), o, why) if o.id in own else (s, o, why) for s, o, why in scored]
 
 
 def score_context(o: WorldObject, grounded, sws) -> tuple[float, WorldObject, str]:

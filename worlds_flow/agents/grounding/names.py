@@ -56,6 +56,15 @@ def bare_forms(forms: set[str]) -> set[str]:
     return out - forms
 
 
+def numbers_differ(q: str, n: str) -> bool:
+    """A phrase and a name that both carry numbers and the phrase's are not all the name's
+    ("bentall 4" / "bentall 3 bmo building", "terminal 2" / "terminal 1"): numbered siblings,
+    so a different object however close the letters; never a fuzzy or typo match."""
+    want = {w for w in q.split() if w.isdigit()}
+    have = {w for w in n.split() if w.isdigit()}
+    return bool(want and have and not want <= have)
+
+
 def own_names(o: WorldObject) -> list[tuple[str, float]]:
     """The object's own names (normalised) with their field weight; no addr:* fields."""
     return [(normalize_name(v), field_weight(k)) for k, v in o.names.items()
@@ -69,6 +78,8 @@ def own_name_score(forms: set[str], o: WorldObject) -> float:
     best = 0.0
     for n, w in own_names(o):
         for q in forms:
+            if numbers_differ(q, n):
+                continue
             if n == q:
                 s = 1.0
             elif set(q.split()) <= set(n.split()):
@@ -113,7 +124,8 @@ def name_match(sws: StructuredWorldState, phrase: str,
     q = max(forms, key=len)
     near = []
     for o, _s in hits:
-        d = min((edit_distance(q, n) for n, _w in own_names(o)), default=99)
+        d = min((edit_distance(q, n) for n, _w in own_names(o) if not numbers_differ(q, n)),
+                default=99)
         if d <= typo_budget(q):
             near.append((o, NAME_MIN_SCORE + 0.05 * (typo_budget(q) - d)))
     if near:

@@ -17,9 +17,15 @@ from worlds_flow.sws.model import WorldObject
 SUPERLATIVE_BONUS = 0.25
 
 
-def superlative_set(scored: list[tuple[float, WorldObject, str]]) -> list[WorldObject]:
+def superlative_set(scored: list[tuple[float, WorldObject, str]],
+                    own: frozenset[str] = frozenset()) -> list[WorldObject]:
     """The objects a superlative ranks ("the larger of the two next to X"): those satisfying every
-    stated map fact; when none does, the leading band (within 2 x TIE_BAND of the best)."""
+    stated map fact; when none does, the leading band (within 2 x TIE_BAND of the best). When
+    several objects carry the target's own name, the set is theirs: the name is a stated fact
+    too ("the smaller of its two parts" ranks the parts named so, not every building near)."""
+    named = [t for t in scored if t[1].id in own]
+    if len(named) >= 2:
+        scored = named
     full = [o for _s, o, why in scored if FULL_MATCH_NOTE in why]
     if full:
         return full
@@ -36,14 +42,15 @@ def set_top(scored: list[tuple[float, WorldObject, str]], members: Sequence[Worl
 
 
 def apply_superlative(scored: list[tuple[float, WorldObject, str]], interp: Interpretation,
-                       grounded) -> list[tuple[float, WorldObject, str]]:
+                       grounded, own: frozenset[str] = frozenset()
+                       ) -> list[tuple[float, WorldObject, str]]:
     """The superlative as a predicate over the candidate set (`geometry.superlative_rank`): the
     extreme member of the set is the answer, so it stands SUPERLATIVE_BONUS above the best
     member of the set (one whose tags confirm more may score higher on its own); the rest of
     the set keeps its score."""
     sup = interp.superlative
     assert sup is not None
-    members = superlative_set(scored)
+    members = superlative_set(scored, own)
     ref = None
     if sup.kind in ("closest_to", "farthest_from") and grounded:
         k = sup.anchor if sup.anchor is not None else 0
@@ -143,14 +150,15 @@ def counted_from(interp: Interpretation) -> str | None:
 
 
 def apply_ordinal(scored: list[tuple[float, WorldObject, str]], interp: Interpretation,
-                  grounded) -> list[tuple[float, WorldObject, str]]:
+                  grounded, own: frozenset[str] = frozenset()
+                  ) -> list[tuple[float, WorldObject, str]]:
     """An ordinal as a predicate over the candidate set ("the second building from the corner",
     "the third house from the hotel on Elm Street"): the n-th member of the matching set in each
     order it may count in (`ordinal_orders`) stands ORDINAL_BONUS above the set's best."""
     ordinal = counted_ordinal(interp)
     if ordinal is None:
         return scored
-    members = superlative_set(scored)
+    members = superlative_set(scored, own)
     winners: dict[str, str] = {}
     for order in ordinal_orders(members, ordinal, interp, grounded):
         if len(order) >= ordinal.n:

@@ -15,6 +15,7 @@ the noun run ("the orange roof building", "brick houses"), unless a feature noun
 
 from __future__ import annotations
 
+import re
 from dataclasses import dataclass, field
 
 from worlds_flow.agents.reading import vocab as V
@@ -45,6 +46,7 @@ _CLOSE_ADVERBS = {"to", "by", "together", "enough", "up", "behind", "beside"}
 _CAP_PART_BREAK = {"side", "edge", "corner", "front", "back", "part", "section", "entrance",
                    "top", "bottom", "middle", "half"}
 _NO_MENTION_BEFORE = {"empty", "free", "vacant"}  # "an empty lot": a free parking spot
+_NAME_NUMBER = re.compile(r"\d{1,4}[a-z]?")  # "4", "39", "2b": tells numbered siblings apart
 
 
 @dataclass
@@ -113,6 +115,19 @@ class Chunker:
         return k < len(self.toks) and self.toks[k].cap and \
             self.toks[k].low.rstrip(".") in V.ROAD_HEADS
 
+    def _name_number(self, j: int) -> bool:
+        """A bare number right after a capitalised name word that ends the phrase ("Bentall 4,",
+        "Terminal 2 on X", "Pier 39 Plaza"): it tells that object from its numbered siblings, so
+        it belongs to the name; not a count or a distance ("X Road 3 doors down", "200 m")."""
+        toks = self.toks
+        t = toks[j]
+        if not (_NAME_NUMBER.fullmatch(t.low) and toks[j - 1].cap and not toks[j - 1].punct):
+            return False
+        if j + 1 >= len(toks):
+            return True
+        nxt = toks[j + 1]
+        return nxt.punct or nxt.cap or self.rel_start(j + 1) or nxt.low in ("-", "–", "—")
+
     def _dedication(self, i: int) -> bool:
         """A name after "<object noun> of" ("the church of St. Anne and St. Agnes", "the
         school of Saints Peter and Paul") is a dedication or title that may hold an "and"; a
@@ -173,6 +188,9 @@ class Chunker:
                 continue
             if not known(t.low) and not self.rel_start(j) and not t.low[:1].isdigit():
                 j += 1  # "Helsingin tuomiokirkko", "West Midlands police custody Suite"
+                continue
+            if self._name_number(j):
+                j += 1  # "Bentall 4", "Terminal 2": the number is part of the name
                 continue
             break
         # trim trailing connectors

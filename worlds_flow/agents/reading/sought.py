@@ -13,7 +13,7 @@ from worlds_flow.agents.reading.sentence import (
     mention_at,
 )
 from worlds_flow.agents.reading.target import name_of_target, named_target, vehicle_by_cue
-from worlds_flow.agents.reading.words import object_word
+from worlds_flow.agents.reading.words import is_modifier_word, object_word
 
 # Requests that name the sought object ("Find the ...", "Look for the ...")
 _REQUESTS = (("find",), ("locate",), ("look", "for"), ("search", "for"), ("show", "me"),
@@ -99,17 +99,8 @@ class TargetReader(ClauseReader):
             cands = [m for m in sp.mentions if m.start >= start and m.kind == "generic"
                      and m.start not in objs and not _negated(sp, m)]
             cands = _past_a_count(sp, cands)
-            # "The centre part of The Bridge of Sighs": a part of a named object is sought
-            lead = [t.low for t in sp.toks[:4]]
-            if not cands and any(w in V.PART_NOUNS for w in lead) and "of" in lead:
-                named = [m for m in sp.mentions if m.kind == "name"]
-                if named and named[0].cls:
-                    whole = named[0]
-                    part = Mention(whole.start, whole.end, "generic", whole.phrase, whole.cls,
-                                   whole.subtype, "the", [], whole.head)
-                    self.s.target, self.s.target_sent = part, si
-                    self.s.anchors.append(Found(whole, "inside"))  # the part is inside the whole
-                    return
+            if not cands and self._part_of_named(sp, si):
+                return
             if not cands:
                 # a generic after "of" at the start: "A row of storage units"
                 cands = [m for m in sp.mentions if m.kind == "generic" and m.start >= start
@@ -126,6 +117,27 @@ class TargetReader(ClauseReader):
                 self.s.target, self.s.target_sent = cands[0], si
                 name_of_target(self.s, sp)
                 return
+
+    def _part_of_named(self, sp: SentenceParse, si: int) -> bool:
+        """"The centre part of The Bridge of Sighs", "the lower, 17-storey part of X Tower":
+        a part of a named object is sought. It carries the whole's name (a whole mapped in
+        pieces names each piece so) and lies inside the whole; the words before the part noun
+        are the part's own (its storeys, its size)."""
+        toks = sp.toks
+        k = next((k for k, t in enumerate(toks[:-1]) if t.low in V.PART_NOUNS
+                  and toks[k + 1].low == "of"), None)
+        whole = mention_at(sp, k + 2) if k is not None else None
+        if whole is None or whole.kind != "name" or whole.cls is None or any(
+                m.start < k for m in sp.mentions) or any(
+                not (t.punct or t.low in V.DETERMINERS or t.low in V.PART_NOUNS
+                     or is_modifier_word(t.low)) for t in toks[:k]):
+            return False
+        mods = [t.low for t in toks[:k] if not t.punct and t.low not in V.DETERMINERS]
+        part = Mention(whole.start, whole.end, "generic", whole.phrase, whole.cls,
+                       whole.subtype, "the", mods, whole.head)
+        self.s.target, self.s.target_sent, self.s.target_name = part, si, whole
+        self.s.anchors.append(Found(whole, "inside"))  # the part is inside the whole
+        return True
 
     def _stated_target(self) -> None:
         """"...there is a fountain; the target is the grassy patch north of it": what "the

@@ -7,7 +7,9 @@ from __future__ import annotations
 from worlds_flow.agents.reading import vocab as V
 from worlds_flow.agents.reading.mentions import Mention
 from worlds_flow.agents.reading.sentence import SentenceParse, Structure, mention_at
-from worlds_flow.agents.reading.words import colour_of, object_word
+from worlds_flow.agents.reading.words import colour_of, is_modifier_word, object_word
+
+_APPOSITION_MARKS = (",", ":", "-", "–", "—")  # what sets off a description of the name
 
 
 def named_target(s: Structure, sp: SentenceParse, start: int, objs: set[int],
@@ -19,15 +21,32 @@ def named_target(s: Structure, sp: SentenceParse, start: int, objs: set[int],
                   and m.kind != "pronoun"), None)
     if first is None or first.kind != "name":
         return None
+    # "X, a six-storey building", "X: a 33-storey tower", "X - the old mill": its class
     appos = next((m for m in cands if m.start == first.end or m.start > first.end
-                  and m.start > 0 and sp.toks[m.start - 1].low == ","), None)
+                  and m.start > 0 and sp.toks[m.start - 1].low in _APPOSITION_MARKS), None)
     s.target_name = first
     if appos is not None:
-        s.target = appos
+        s.target = with_words_before_name(sp, first, appos) if appos.start == first.end \
+            else appos
     elif first.cls is not None:
         s.target = Mention(first.start, first.end, "generic", first.phrase, first.cls,
                                 first.subtype, None, [], first.head)
     return first
+
+def with_words_before_name(sp: SentenceParse, name: Mention, target: Mention) -> Mention:
+    """"The 18-storey HSBC bank building": the modifiers before a name that leads the target's
+    noun phrase describe the target (its storeys, size, use), not the name. They join its own
+    modifiers in place: the mention stays the one the sentence holds."""
+    toks = sp.toks
+    k = name.start
+    while k > 0 and not toks[k - 1].punct and toks[k - 1].low not in V.DETERMINERS and \
+            is_modifier_word(toks[k - 1].low):
+        k -= 1
+    words = [x.low for x in toks[k:name.start]]
+    if words and target.mods[:len(words)] != words:
+        target.mods[:0] = words
+    return target
+
 
 def name_of_target(s: Structure, sp: SentenceParse) -> None:
     """"the little park called X", "the KPMG office building", "..., named X"."""
@@ -39,6 +58,7 @@ def name_of_target(s: Structure, sp: SentenceParse) -> None:
         1 if t.det else 0) and m.start >= t.start), None)
     if before is not None:
         s.target_name = before
+        s.target = with_words_before_name(sp, before, t)
         return
     for k in range(t.end, len(toks) - 1):
         if toks[k].low in ("called", "named") and (k == t.end or toks[k - 1].low == ","):
