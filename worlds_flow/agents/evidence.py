@@ -7,7 +7,8 @@ has visual verdicts from. The heuristic Judge ranks by it; the judge node's guar
 
 vote is the mean over records of 1 / (1 + rank); a verdict counts +1 (PASS) / -1 (FAIL) / 0
 (UNKNOWN), visual weight 1.0, geometric 0.6; the object a verdict names as ``other_object_id``
-receives PASS credit at ``W_OTHER``.
+receives PASS credit at ``W_OTHER``. A geometric check of a relation to an object another reading
+takes as the target by its own name carries no weight (`relations_to_own_targets`).
 """
 
 from __future__ import annotations
@@ -15,7 +16,8 @@ from __future__ import annotations
 from collections import defaultdict
 from collections.abc import Sequence
 
-from worlds_flow.agents.grounding.facts import NAMED_TARGET_NOTE
+from worlds_flow.agents.geometry import parse_geo
+from worlds_flow.agents.grounding.facts import NAMED_TARGET_NOTE, OWN_NAME_NOTE
 from worlds_flow.records import Outcome, ReasonerRecord, Verdict
 
 W_VOTE = 0.3
@@ -39,6 +41,22 @@ def readable(records: Sequence[ReasonerRecord]) -> bool:
                for r in records)
 
 
+def relations_to_own_targets(records: Sequence[ReasonerRecord]) -> set[str]:
+    """Geometric requests whose relation is to an object some reading takes as the target by its
+    own name ("near Deloitte Building" asked by a reading that anchored on it while the others
+    read that name as the target's): passing such a check places an object beside the target,
+    which says nothing of whether it is the target."""
+    own = {c.object_id for r in records for c in r.candidates
+           if OWN_NAME_NOTE in c.justification}
+    out: set[str] = set()
+    for r in records:
+        for q in r.requests:
+            geo = parse_geo(q.question)
+            if geo is not None and own & (set(geo[1]) - {q.object_id}):
+                out.add(q.request_id)
+    return out
+
+
 def score_objects(
     records: Sequence[ReasonerRecord],
     verdicts: Sequence[Verdict],
@@ -55,9 +73,13 @@ def score_objects(
             score[c.object_id] += W_VOTE / (1 + rank) / n
     for oid in list(score):
         why[oid].append(f"vote {score[oid]:.2f}")
+    beside_target = relations_to_own_targets(records)
     # The latest verdict per (request, observation) counts once.
     for v in verdicts:
         if v.source == "visual" and not use_visual:
+            continue
+        if v.source == "geometric" and v.request_id in beside_target:
+            why[v.object_id].append(f"{v.request_id}: a relation to a named target, no weight")
             continue
         w = W_SOURCE.get(v.source, 0.5) * v.confidence
         s = _SIGN[v.outcome]

@@ -1,0 +1,44 @@
+"""The Judge and a target named by its own name (issue 11, vancouver set): a geometric check of a
+relation to the object another reading takes as the target by its name places a look-alike beside
+the target, which is no evidence that it is the target."""
+
+from __future__ import annotations
+
+from worlds_flow.agents.base import make_agents
+from worlds_flow.agents.geometry import geo_tag
+from worlds_flow.agents.grounding.facts import OWN_NAME_NOTE
+from worlds_flow.records import (
+    Candidate,
+    Interpretation,
+    Outcome,
+    ReasonerRecord,
+    Request,
+    Verdict,
+)
+
+
+def _rec(rid: str, cands: list[tuple[str, str]], reqs: tuple[Request, ...] = ()
+         ) -> ReasonerRecord:
+    return ReasonerRecord(
+        reasoner_id=rid, seed=0, requests=reqs,
+        interpretation=Interpretation(target="t", target_class="building", in_prior=True),
+        candidates=tuple(Candidate(object_id=i, score=0.9, justification=j) for i, j in cands))
+
+
+def test_a_pass_beside_the_named_target_does_not_outweigh_it(sws) -> None:
+    """Two readings take house 5 as the target by its own name; a third anchored on that name
+    and asked whether house 6 is next to it (PASS). The target itself was only seen UNKNOWN."""
+    named = f"{OWN_NAME_NOTE} ('Rose House')"
+    beside = Request(request_id="r2:q1", reasoner_id="r2", object_id="osm:way/6",
+                     question=f"Is it next to Rose House? {geo_tag('next_to', ['osm:way/5'])}",
+                     kind="geometric")
+    recs = [_rec("r0", [("osm:way/5", named), ("osm:way/6", "")]),
+            _rec("r1", [("osm:way/5", named), ("osm:way/6", "")]),
+            _rec("r2", [("osm:way/6", ""), ("osm:way/5", "")], (beside,))]
+    vs = [Verdict(request_id="r0:q1", object_id="osm:way/5", observation_ref="p0s0",
+                  outcome=Outcome.UNKNOWN, confidence=0.2, source="visual"),
+          Verdict(request_id="r2:q1", object_id="osm:way/6", observation_ref="p0s0",
+                  outcome=Outcome.PASS, confidence=0.9, source="geometric")]
+    d = make_agents().judge.decide(instruction="x", records=recs, verdicts=vs, sws=sws,
+                                   pass_index=0, extensions_left=0)
+    assert d.action == "commit" and d.target_id == "osm:way/5", d.ranking
