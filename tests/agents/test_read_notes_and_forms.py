@@ -94,3 +94,19 @@ def test_a_group_laid_out_in_a_shape_is_no_place() -> None:
 def test_a_storey_number_is_no_count() -> None:
     p = parse_instruction("the 5 storey office block next to the station")
     assert (p.count, p.attributes.get("levels")) == (1, "5"), p
+
+
+@pytest.mark.parametrize(("text", "want"), [
+    ("grey estate car 5th from right, back row, Aldi car park", (5, "right")),
+    ("Car is white colour, stop at parking of the market, third line.", (3, None)),
+    ("Go north along the canal, take the first right, and the shed is at the end.", (1, "right")),
+])
+def test_terse_ordinals_are_read(text: str, want: tuple[int, str | None]) -> None:
+    got = [(o.n, o.side) for o in parse_instruction(text).ordinals]
+    assert want in got, got
+
+
+def test_the_first_left_is_a_turn_not_a_count_of_the_target() -> None:
+    o = [o for o in parse_instruction("take the second left and the red van is on the right")
+         .ordinals if o.n == 2]
+    assert o and o[0].unit == "road", o

@@ -274,6 +274,13 @@ def find_ordinals(toks: list[Tok]) -> list[OrdOcc]:
                     V.SIDE_WORDS and not (toks[m + 2].cap and m + 3 < n_t and toks[m + 3].cap):
                 side = low[m + 2]
                 m += 3
+            elif m + 1 < n_t and low[m] == "from" and low[m + 1] in ("left", "right"):
+                side = low[m + 1]  # "4th from left": the article left out
+                m += 2
+            elif unit is None and m == i + 1 and m < n_t and low[m] in ("left", "right") and (
+                    m + 1 >= n_t or low[m + 1] not in ("of", "side", "hand")):
+                unit, side = "road", low[m]  # "take the second left": the second road there
+                m += 1
             elif m + 2 < n_t and low[m] == "on" and low[m + 1] in ("your", "the") and \
                     low[m + 2] in ("left", "right"):
                 side = low[m + 2]
@@ -285,7 +292,7 @@ def find_ordinals(toks: list[Tok]) -> list[OrdOcc]:
                 continue
         c = _card(w)
         if c is not None and i + 1 < n_t and low[i + 1] in V.UNIT_WORDS and low[i + 1] not in (
-                "row", "column", "lane", "aisle"):
+                "row", "column", "lane", "aisle", "line"):
             # "2 houses to the right of X", "two buildings down from X"
             k = i + 2
             rest = low[k:k + 5]

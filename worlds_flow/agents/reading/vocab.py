@@ -186,6 +186,7 @@ UNIT_WORDS = {"car": "car", "cars": "car", "vehicle": "car", "vehicles": "car", 
               "houses": "house", "home": "house", "homes": "house", "building": "building",
               "buildings": "building", "row": "row", "rows": "row", "column": "column",
               "columns": "column", "lane": "lane", "lanes": "lane", "aisle": "row",
+              "line": "row", "lines": "row",  # "second line" of a car park: its second row
               "spot": "spot", "spots": "spot", "space": "spot", "spaces": "spot",
               "parking": "parking", "lot": "parking", "van": "car", "door": "building"}
 
