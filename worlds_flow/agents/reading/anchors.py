@@ -169,6 +169,7 @@ class AnchorReader(TargetReader):
             if rel == "across_from" and obj.end + 1 < len(sp.toks) and \
                     sp.toks[obj.end].low == "from":
                 y = mention_at(sp, obj.end + 1)
+                y = self._dedicated(sp, y) if y is not None else None
                 if y is not None:
                     self._add(Found(y, "across_from", second=obj))
                     used.update({obj.start, y.start})

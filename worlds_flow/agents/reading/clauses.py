@@ -17,8 +17,10 @@ from worlds_flow.agents.reading.sentence import (
     parse_sentence,
 )
 from worlds_flow.agents.reading.tokens import Tok
-from worlds_flow.agents.reading.words import colour_of
+from worlds_flow.agents.reading.words import colour_of, name_head
 
+# Classes whose objects bear a dedication or title after "of" (churches, schools, halls).
+_DEDICATED = ("place_of_worship", "school", "building")
 FRAME_START = {"if", "when", "while", "whilst"}
 _JUNCTION_NOUNS = {"corner", "junction", "intersection", "crossroads"}
 _MEASURE_NOUNS = {"footprint", "size", "area", "height", "length", "width", "shape"}
@@ -96,7 +98,7 @@ class ClauseReader:
             # "at the junction where A crosses B", "closest to the junction with A": A
             return mention_at(sp, m.end + 1) or m
         if m is not None:
-            return m
+            return self._dedicated(sp, m)
         j = k
         while j < len(toks) and j - k < 9 and not toks[j].punct:
             w = toks[j].low
@@ -124,6 +126,24 @@ class ClauseReader:
                 continue
             return None
         return None
+
+    @staticmethod
+    def _dedicated(sp: SentenceParse, m: Mention) -> Mention:
+        """The name of "the church of Saint Andrew", "the chapel of St Anne": a dedication or
+        title after a definite noun that proper names end in is the name of that very object,
+        so the name (with the noun's class) is the one anchor; "the gym of Ashby School", whose
+        name says another class, keeps both (`AnchorReader._owner_of`)."""
+        k = m.end
+        if m.kind != "generic" or m.det != "the" or m.part or m.plural or \
+                m.cls not in _DEDICATED or name_head(m.head) is None or k + 1 >= len(sp.toks) \
+                or sp.toks[k].low != "of":
+            return m
+        y = mention_at(sp, k + 1)
+        if y is None or y.kind != "name" or y.cls not in (None, m.cls):
+            return m
+        if y.cls is None:
+            y.cls, y.subtype = m.cls, m.subtype
+        return y
 
     def _possessed_part(self, sp: SentenceParse, r: RelOcc) -> tuple[Mention, int] | None:
         """"the tree line along its east edge": a relation to a part of "its" with no "of" is
@@ -249,6 +269,9 @@ class ClauseReader:
         want is the smallest of them", "We want the largest", "Pick the smaller one"."""
         if lead[:2] == ["the", "one"] or lead[:1] in (["pick"], ["choose"], ["select"]):
             return True
+        if lead[:1] in (["find"], ["locate"]) and lead[1:2] == ["the"] and lead[2:3] and (
+                lead[2] in V.SUPERLATIVE_WORDS or lead[2] in V.COMPARATIVE_WORDS):
+            return True  # "Find the smallest of them": a pick out of the group, not a new object
         if one_with_modifiers(lead) is not None:
             return True  # "the school. the big one with the track behind it"
         return lead[:1] in (["we"], ["you"], ["i"]) and len(lead) > 1 and lead[1] in (

@@ -222,10 +222,14 @@ class Chunker:
             last = toks[j - 1]
             all_caps = all(toks[k].cap for k in range(i, j))
             road = last.low.rstrip("s") in V.ROAD_HEADS or last.low in V.ROAD_HEADS
+            # "the Golden Lane Pool", "the Green Street Market": a titled place name inside
+            # a capitalised run that ends in an object noun is a name of its own
+            inner_head = any(name_head(toks[k].low) is not None for k in range(i + 1, j - 1))
             titled = (j - i >= 2 and all_caps and last.cap and name_head(last.low) is not None
                       and (road or colour_of(toks[i].low) is None and toks[i].low not in
                            V.SIZE_WORDS) and not (i == 0 or toks[i - 1].low in {".", "!", "?"})
-                      and object_word(last.low) is None or j - i >= 2 and all_caps and road)
+                      and object_word(last.low) is None or j - i >= 2 and all_caps and road
+                      or j - i >= 3 and all_caps and inner_head and not sentence_first)
             # "Church Lane", "Park Road", "Green Street" are names; "Brown Buildings" is not
             if not (caps_heads and toks[i].low == "the" and i > 0) and not titled:
                 return None

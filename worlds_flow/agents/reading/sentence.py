@@ -93,6 +93,10 @@ def mention_before(sp: SentenceParse, k: int) -> Mention | None:
 
 
 
+# Targets that stand around an open square, not on its paving.
+_BUILT = ("building", "place_of_worship")
+
+
 def norm_relation(rel: str, m: Mention, target: Mention | None) -> str:
     """Class-dependent readings of the weak prepositions (on / at / in / off / from)."""
     cls = m.cls
@@ -102,6 +106,9 @@ def norm_relation(rel: str, m: Mention, target: Mention | None) -> str:
     if cls == "road" and rel in ("on", "at", "inside", "along", "left_of", "right_of",
                                  "on_side_of"):
         return "along"  # "on the side of Kiln Road": by the kerb, not on a wall
+    if rel in ("on", "at") and cls == "plaza" and target is not None and \
+            target.cls in _BUILT:
+        return "next_to"  # "the office block on New Square": it fronts the square, not in it
     if rel == "on":
         if cls == "parking":
             return "inside"
