@@ -16,6 +16,7 @@ from worlds_flow.agents.grounding.facts import (
     TIE_BAND,
     levels_wanted,
 )
+from worlds_flow.agents.grounding.predicates import ranked_from
 from worlds_flow.records import Anchor, Candidate, Interpretation, Request
 from worlds_flow.sws.state import StructuredWorldState
 
@@ -101,6 +102,9 @@ def ask(
     # to ("is the other school near the school we named?" would credit the look-alike).
     own = {c.object_id for c in candidates if OWN_NAME_NOTE in c.justification}
     grounded = [a for a in anchors if a.object_ids and not own & set(a.object_ids)]
+    # The anchor a distance superlative ranks by is asked through the superlative alone.
+    ranked = ranked_from(interp)
+    relations = [a for a in grounded if a.phrase != ranked]
     n_cand = max(1, min(len(candidates), max(1, max_requests // max(1, per_candidate))))
     # Candidates the map already rules out (far below the leader on the stated facts) are not
     # worth a sensing stop: every stop costs movement budget before the commitment.
@@ -147,7 +151,7 @@ def ask(
             # (a look-alike that passes every relation but has other storeys is told apart).
             add(oid, f"Does {label} have {storeys:g} storeys? {geo_tag('levels', (), storeys)}",
                 None, "geometric")
-        for a in grounded:
+        for a in relations:
             if len(out) - n_before >= per_candidate:
                 break
             rel = a.relation or "near"

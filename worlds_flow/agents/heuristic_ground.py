@@ -37,6 +37,7 @@ from worlds_flow.agents.grounding.predicates import (
     apply_ordinal,
     apply_superlative,
     counted_from,
+    ranked_from,
 )
 from worlds_flow.agents.heuristic_interpret import Parse, ParsedAnchor
 from worlds_flow.records import Anchor, Candidate, Interpretation
@@ -153,9 +154,10 @@ def ground(
             # The target's own name is not a relation the candidates must satisfy.
             # Nor is the anchor an ordinal counts from ("the third house from the hotel" is
             # not next to it): the count is its relation (`grounding.predicates.apply_ordinal`).
-            counted = counted_from(interp)
+            # Nor is the anchor a distance superlative ranks by (`ranked_from`).
+            counted = {counted_from(interp), ranked_from(interp)}
             facts = [(a, objs) for a, objs in grounded
-                     if (own_obj is None or objs[0] is not own_obj) and a.phrase != counted]
+                     if (own_obj is None or objs[0] is not own_obj) and a.phrase not in counted]
             own_ids = frozenset(o.id for o in own_set)
             scored = [score_candidate(o, interp, facts, sws, pool, own_ids) for o in pool]
             if interp.superlative is not None:

@@ -6,9 +6,11 @@ from __future__ import annotations
 from collections.abc import Sequence
 
 from worlds_flow.agents.geometry import NEAR_M, fraction_inside
+from worlds_flow.agents.grounding.facts import levels_wanted
+from worlds_flow.agents.grounding.predicates import ranked_from
 from worlds_flow.agents.heuristic_interpret import ParsedAnchor
 from worlds_flow.records import Interpretation
-from worlds_flow.sws.model import WorldObject
+from worlds_flow.sws.model import WorldObject, building_levels
 from worlds_flow.sws.state import StructuredWorldState
 from worlds_flow.tools.sws import find_objects
 
@@ -20,6 +22,7 @@ PARKABLE_ROADS = ("primary", "secondary", "tertiary", "residential", "unclassifi
                    "living_street", "service")
 
 STREET_POOL = 300  # candidates kept per street segment anchor
+STOREY_REACH = 4  # x the radius: how far out objects of a stated storey count are sought
 
 
 def near_any(pool: Sequence[WorldObject], grounded, radius: float) -> bool:
@@ -87,6 +90,18 @@ def target_pool(sws: StructuredWorldState, interp: Interpretation,
         for i in sorted(near_all or ()):
             if i not in anchor_ids:
                 pool.setdefault(i, objs_by[i])
+    storeys = levels_wanted(interp)
+    if storeys is not None and grounded and (ranked_from(interp) is not None or not any(
+            building_levels(o) == storeys for o in pool.values())):
+        # A stated storey count picks its objects wherever they stand ("the one of the two
+        # 42-storey towers farther from the church", "of the 11-storey blocks, the one closest
+        # to X"): those with that mapped count further out join the pool, or the set a distance
+        # superlative ranks is cut short at the radius.
+        for _a, objs in grounded:
+            turns[0] += 1
+            for hit in nearest(sws, cls, objs[0], STOREY_REACH * radius, 300):
+                if building_levels(hit) == storeys and hit.id not in {x.id for x in objs}:
+                    pool.setdefault(hit.id, hit)
     if not pool:
         turns[0] += 1
         hits = find_objects(sws, cls=cls, subtype=interp.target_subtype, limit=4 * cap)

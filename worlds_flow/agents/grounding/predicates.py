@@ -149,6 +149,17 @@ def counted_from(interp: Interpretation) -> str | None:
     return interp.anchors[o.anchor].phrase
 
 
+def ranked_from(interp: Interpretation) -> str | None:
+    """The phrase of the anchor a distance superlative ranks by ("the one farther from the
+    church", "the one closest to the pool"): the ranking is its relation, so no candidate must
+    also be near it (the farther of two towers is not near the church)."""
+    sup = interp.superlative
+    if sup is None or sup.kind not in ("closest_to", "farthest_from"):
+        return None
+    k = sup.anchor if sup.anchor is not None else 0
+    return interp.anchors[k].phrase if 0 <= k < len(interp.anchors) else None
+
+
 def apply_ordinal(scored: list[tuple[float, WorldObject, str]], interp: Interpretation,
                   grounded, own: frozenset[str] = frozenset()
                   ) -> list[tuple[float, WorldObject, str]]:
