@@ -15,6 +15,7 @@ from worlds_flow.agents.grounding.facts import (
     OWN_NAME_NOTE,
     TIE_BAND,
     levels_wanted,
+    subtype_fact,
 )
 from worlds_flow.agents.grounding.predicates import ranked_from
 from worlds_flow.records import Anchor, Candidate, Interpretation, Request
@@ -138,8 +139,9 @@ def ask(
                 c = attrs["colour"]
                 add(oid, f"Is {label} {c} seen from above?", f"{c} roof", "visual")
             sub = interp.target_subtype
-            if sub and sub not in (obj.subtype, obj.tags.get("building")) and \
-                    sub not in USE_SUBTYPES:
+            # A subtype a use tag already states (building=retail + amenity=marketplace for
+            # "the market hall") needs no look: the question would crowd out a relation check.
+            if sub and subtype_fact(obj, sub) < 1.0 and sub not in USE_SUBTYPES:
                 add(oid, f"Is {label} a {sub.replace('_', ' ')}?", None, "visual")
         sup = _superlative_request(interp, grounded, candidates, oid)
         if sup is not None:
