@@ -91,12 +91,11 @@ def target_pool(sws: StructuredWorldState, interp: Interpretation,
             if i not in anchor_ids:
                 pool.setdefault(i, objs_by[i])
     storeys = levels_wanted(interp)
-    if storeys is not None and grounded and (ranked_from(interp) is not None or not any(
-            building_levels(o) == storeys for o in pool.values())):
-        # A stated storey count picks its objects wherever they stand ("the one of the two
-        # 42-storey towers farther from the church", "of the 11-storey blocks, the one closest
-        # to X"): those with that mapped count further out join the pool, or the set a distance
-        # superlative ranks is cut short at the radius.
+    if storeys is not None and grounded and ranked_from(interp) is not None:
+        # The set a distance superlative ranks is every object of a stated storey count ("the
+        # one of the two 42-storey towers farther from the church", "of the 11-storey blocks,
+        # the one closest to X"), not only those within the radius: those further out join.
+        # (Without a superlative the anchors' relations place the target: no far look-alike.)
         for _a, objs in grounded:
             turns[0] += 1
             for hit in nearest(sws, cls, objs[0], STOREY_REACH * radius, 300):
