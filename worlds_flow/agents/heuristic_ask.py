@@ -153,12 +153,15 @@ def ask(
             # (a look-alike that passes every relation but has other storeys is told apart).
             add(oid, f"Does {label} have {storeys:g} storeys? {geo_tag('levels', (), storeys)}",
                 None, "geometric")
+        checked: set[tuple[str, tuple[str, ...]]] = set()
         for a in relations:
             if len(out) - n_before >= per_candidate:
                 break
             rel = a.relation or "near"
-            if not has_geometric_check(rel) or oid in a.object_ids:
-                continue
+            if not has_geometric_check(rel) or oid in a.object_ids or \
+                    (rel, a.object_ids) in checked:
+                continue  # (two phrases of one object, a name split at its "and": one check)
+            checked.add((rel, a.object_ids))
             ids = a.object_ids[:2] if rel == "between" else a.object_ids[:1]
             if len(a.object_ids) > 1 and rel not in ("between", "across_from", "at_corner_of") \
                     and sws.get(a.object_ids[0]).cls in ("road", "railway", "waterway"):

@@ -19,6 +19,7 @@ import random
 from dataclasses import dataclass, field, replace
 
 from worlds_flow.agents.grounding.anchors import (
+    joined_name,
     own_name,
     relation_for,
     resolve_generic,
@@ -94,6 +95,11 @@ def ground(
                 g.anchor_objects[a.phrase] = [objs[0], *pair]
         else:
             g.unresolved.append(a.phrase)
+    for a, b in zip(named, named[1:], strict=False):
+        joined = joined_name(sws, a, b, instruction, rng, turns) if instruction else []
+        if joined:  # one name split at its "and": both halves are that object
+            g.anchor_objects[a.phrase] = g.anchor_objects[b.phrase] = joined
+            g.unresolved = [p for p in g.unresolved if p not in (a.phrase, b.phrase)]
     for a in generic:
         # "across Elm Street from the church": the church is sought around the street
         pair = (second_objects(sws, a, None, rng, turns, radius_m)

@@ -7,8 +7,9 @@ import random
 from collections.abc import Sequence
 from dataclasses import replace
 
-from worlds_flow.agents.grounding.names import name_match
+from worlds_flow.agents.grounding.names import name_match, own_names
 from worlds_flow.agents.heuristic_interpret import Parse, ParsedAnchor
+from worlds_flow.agents.reading.words import object_word
 from worlds_flow.records import Interpretation
 from worlds_flow.sws.model import WorldObject
 from worlds_flow.sws.names import normalize_name
@@ -77,6 +78,32 @@ def same_named(sws: StructuredWorldState, a: ParsedAnchor, lead: WorldObject, cl
     tied, _hits = named_ties(sws, replace(a, head_class=cls), turns)
     return [lead, *[o for o in tied if o.id != lead.id and o.is_a(cls)
                     and o.cls == lead.cls][:MAX_SIBLINGS - 1]]
+
+
+def _proper_words(phrase: str) -> set[str]:
+    """The words of a name that are no class noun or article ("london" of "The London medical
+    school")."""
+    return {w for w in normalize_name(phrase).split()
+            if len(w) > 2 and w not in ("the", "and") and object_word(w) is None}
+
+
+def joined_name(sws: StructuredWorldState, a: ParsedAnchor, b: ParsedAnchor, instruction: str,
+                rng: random.Random, turns: list[int]) -> list[WorldObject]:
+    """The object named "A and B" when the reading split one name at its "and" ("south of the
+    Barts and The London medical school": one school, not a hospital called Barts and another
+    school): the two stand so in the text with one relation, and one object's own name holds
+    proper words of both halves. [] when no such object is mapped."""
+    if not (a.named and b.named) or a.relation != b.relation or a.second or b.second:
+        return []
+    phrase = f"{a.phrase} and {b.phrase}"
+    if phrase.lower() not in instruction.lower():
+        return []
+    objs = resolve_named(sws, replace(a, phrase=phrase, head_class=b.head_class), rng, turns)
+    if not objs:
+        return []
+    words = {w for n, _w in own_names(objs[0]) for w in n.split()}
+    left, right = _proper_words(a.phrase), _proper_words(b.phrase)
+    return objs if left & words and right & words else []
 
 
 def second_objects(sws: StructuredWorldState, a: ParsedAnchor, first: WorldObject | None,
