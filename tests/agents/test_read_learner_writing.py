@@ -98,3 +98,8 @@ def test_an_unknown_capitalised_word_is_no_slip() -> None:
 def test_a_bare_field_is_open_land_and_a_sports_field_a_pitch() -> None:
     assert _anchors("the white horse box in the field next to the barn")[0][1] == "grass"
     assert _anchors("the minibus beside the football field")[0][1] == "pitch"
+
+
+def test_park_after_is_without_a_vehicle_is_the_noun() -> None:
+    p = parse_instruction("This is park next to the river, with a pond.")
+    assert p.target_class == "park", p.target_class

@@ -52,3 +52,8 @@ def test_going_down_a_road_is_along_it() -> None:
 def test_a_shape_named_with_the_word_shape_is_the_targets() -> None:
     p = parse_instruction("the building with round shape next to the lake")
     assert p.attributes.get("shape") == "round", p.attributes
+
+
+def test_a_route_verb_before_a_street_suffix_is_a_street_name() -> None:
+    anchors = _anchors("Cross Street is where the red van is parked, near the bank.")
+    assert ("Cross Street", "road", "near") in anchors, anchors

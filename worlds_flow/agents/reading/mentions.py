@@ -99,8 +99,8 @@ class Chunker:
                 self.toks[i + 1].low == ":" or t.low == "target" and self.toks[i + 1].low in (
                     "is", "was")):
             return False  # "Target: black sedan", "Target is a dark estate car": a field label
-        if first and t.low in V.ROUTE_VERBS:
-            return False  # "Start at the town hall.", "Turn left at X": directions, no name
+        if first and t.low in V.ROUTE_VERBS and not self._titled_road_at(i + 1):
+            return False  # "Start at the town hall.", "Turn left at X" ("Cross Street" is one)
         if first and self.rel_start(i):
             return False  # "Beside the mill there's ...": a capitalised relation opens it
         if t.text in COMPASS and not (self._titled_road_at(i + 1) or self._titled_road_at(i + 2)

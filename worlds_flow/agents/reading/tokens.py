@@ -16,6 +16,7 @@ from worlds_flow.agents.reading.vocab import (
     MATERIAL_WORDS,
     ROAD_HEADS,
     SIZE_WORDS,
+    VEHICLE_NOUNS,
 )
 
 # Misspellings of function words seen in how people write (not names: names are matched fuzzily
@@ -123,13 +124,20 @@ _PLACE_WORDS = (r"(?=\s+(?:in|on|at|near|next|beside|behind|by|outside|opposite|
                 r"|across|close|under|inside|infront|to|there|here)\b)")
 
 
+_VEHICLE_WORD = re.compile(r"\b(?:" + "|".join(VEHICLE_NOUNS) + r")s?\b", re.I)
+
+
 def _learner_grammar(t: str) -> str:
     """The common slips of English written as a second language, read as meant: a spare "of"
     ("beside of the shop"), "in front" with no "of" before its object ("in front the hospital"),
-    and the bare verb "park" after "is" ("it is park in front of X": it is parked there)."""
+    and the bare verb "park" after "is" once a vehicle was named ("the car ..., it is park in
+    front of X": it is parked there)."""
     t = _SPARE_OF.sub(r"\1", t)
     t = re.sub(r"\bin\s*front\b(?!\s+of\b)" + _DETERMINER_NEXT, "in front of", t, flags=re.I)
-    return re.sub(r"\b(is|are|was|were|be)\s+park\b" + _PLACE_WORDS, r"\1 parked", t)
+    verb = re.search(r"\b(is|are|was|were|be)\s+park\b" + _PLACE_WORDS, t)
+    if verb is None or not _VEHICLE_WORD.search(t[:verb.start()]):
+        return t  # "This is park next to the river": a park, the article left out
+    return t[:verb.start()] + verb.group(1) + " parked" + t[verb.end():]
 
 
 def tokenise(text: str) -> list[Tok]:

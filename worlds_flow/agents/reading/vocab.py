@@ -19,6 +19,7 @@ _VEHICLES = {
     "van": "van", "minivan": "van", "minibus": "van", "truck": "truck", "lorry": "truck",
     "pickup": "truck", "bus": "bus", "coach": "bus",
 }
+VEHICLE_NOUNS = tuple(_VEHICLES)
 # Car makes: a capitalised make ("a grey Honda Civic", "the red Ford") names a car.
 CAR_MAKES = {"honda", "toyota", "ford", "nissan", "volkswagen", "vw", "bmw", "audi", "mercedes",
              "chevrolet", "chevy", "hyundai", "kia", "mazda", "subaru", "tesla", "volvo", "dodge",
