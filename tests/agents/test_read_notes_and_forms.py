@@ -110,3 +110,13 @@ def test_the_first_left_is_a_turn_not_a_count_of_the_target() -> None:
     o = [o for o in parse_instruction("take the second left and the red van is on the right")
          .ordinals if o.n == 2]
     assert o and o[0].unit == "road", o
+
+
+def test_a_noun_used_as_a_field_label_is_no_target() -> None:
+    p = parse_instruction("Vehicle: white van. Where: outside the bakery.")
+    assert (p.target_class, p.attributes.get("colour")) == ("vehicle", "white"), p
+
+
+def test_both_before_a_colour_fragment_keeps_the_colour() -> None:
+    p = parse_instruction("Find the garages. There are two of them, both blue, by the hotel.")
+    assert p.attributes.get("colour") == "blue", p.attributes

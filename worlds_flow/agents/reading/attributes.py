@@ -409,7 +409,7 @@ def object_free(nxt: str) -> bool:
 
 
 _FRAGMENT_WORDS = {"with", "a", "an", "and", "or", "roof", "roofs", "roofed", "wall", "walls",
-                   "coloured", "colored", "single", "shaped", "shape"} | _DEGREE | _HEDGES
+                   "coloured", "colored", "single", "shaped", "shape", "both"} | _DEGREE | _HEDGES
 
 
 def _fragment_word(words: list[str], i: int) -> int | None:

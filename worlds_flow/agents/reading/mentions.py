@@ -461,8 +461,9 @@ class Chunker:
         toks = self.toks
         while i < len(toks):
             t = toks[i]
-            if t.punct:
-                i += 1
+            if t.punct or t.low in V.LABEL_WORDS and i + 1 < len(toks) and toks[i + 1].low == ":" \
+                    and (i == 0 or toks[i - 1].low in (".", "!", "?", ";")):
+                i += 1  # "Vehicle: white van": a field label, no object of its own
                 continue
             street = numbered_street_end(toks, i)
             m = self._street(i, street) if street else self._house_number_at(i) or \

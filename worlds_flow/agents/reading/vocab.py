@@ -319,8 +319,9 @@ COMMON = {
 # value reads as if written before the label ("blue colour", "grey roof").
 ATTRIBUTE_LABELS = {"colour", "color", "colours", "colors", "roof", "walls", "wall", "size",
                     "shape", "material", "storeys", "stories", "floors", "levels", "height"}
-LABEL_WORDS = {"target", "object", "location", "position", "where", "landmark", "landmarks",
-               "details", "description", "notes", "note", "place", "spot", *ATTRIBUTE_LABELS}
+LABEL_WORDS = {"target", "object", "vehicle", "item", "location", "position", "where",
+               "landmark", "landmarks", "details", "description", "notes", "note", "place",
+               "spot", *ATTRIBUTE_LABELS}
 LOCATION_LABELS = {"location", "position", "where", "landmark", "landmarks", "details",
                    "description", "notes", "note", "place", "spot"}
 # Verbs of directions ("Go east along X", "Start at the town hall", "Take the second left"): a
