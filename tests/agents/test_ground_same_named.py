@@ -127,3 +127,28 @@ def test_the_smaller_part_ranks_the_pieces_named_so(city, text: str, seed: int) 
     interp, parse = interpret(text)
     g = ground(interp, parse, city, seed=seed, instruction=text)
     assert g.candidates[0].object_id == "osm:way/22", g.candidates
+
+
+def _bank(oid: str, x: float, y: float) -> WorldObject:
+    return WorldObject(id=oid, cls="amenity", subtype="bank", footprint=box(x, y, x + 1, y + 1),
+                       names=MappingProxyType({"name": "Ardent Bank"}),
+                       tags=MappingProxyType({"amenity": "bank"}))
+
+
+@pytest.fixture(scope="module")
+def branches() -> StructuredWorldState:
+    """Twelve branches of "Ardent Bank" far apart; only the last (by id) stands on Quay Street."""
+    objs = [_bank(f"osm:node/{100 + k}", 500.0 * k, 2000.0) for k in range(11)]
+    objs.append(_bank("osm:node/199", 8010.0, 5008.0))
+    objs.append(_road("osm:way/90", LineString([(8000, 5000), (8200, 5000)]), "Quay Street"))
+    prior = PriorLayer.from_objects(objs, LocalFrame(49.28, -123.12), source="memory:branches",
+                                    content_hash="branches01")
+    return StructuredWorldState(prior)
+
+
+@pytest.mark.parametrize("seed", range(3))
+def test_the_stated_relation_picks_the_branch_among_many_of_one_name(branches, seed: int) -> None:
+    text = "Ardent Bank, the bank on Quay Street."
+    interp, parse = interpret(text)
+    g = ground(interp, parse, branches, seed=seed, instruction=text)
+    assert g.candidates[0].object_id == "osm:node/199", g.candidates

@@ -67,17 +67,14 @@ def named_ties(sws: StructuredWorldState, a: ParsedAnchor, turns: list[int]
     return tied, hits
 
 
-MAX_SIBLINGS = 8  # same-named objects kept as the target's own-name candidates
-
-
 def same_named(sws: StructuredWorldState, a: ParsedAnchor, lead: WorldObject, cls: str,
                turns: list[int]) -> list[WorldObject]:
     """The objects of class ``cls`` that carry the target's own name as well as ``lead`` does
     (the other HSBC, the other piece of a tower mapped in two parts): the name alone cannot tell
-    them apart, so each stays a candidate for the stated facts to separate."""
+    them apart, so each stays a candidate for the stated facts to separate (all of them, as many
+    as the name search returns: which one lies by the anchors is for the facts to say)."""
     tied, _hits = named_ties(sws, replace(a, head_class=cls), turns)
-    return [lead, *[o for o in tied if o.id != lead.id and o.is_a(cls)
-                    and o.cls == lead.cls][:MAX_SIBLINGS - 1]]
+    return [lead, *[o for o in tied if o.id != lead.id and o.is_a(cls) and o.cls == lead.cls]]
 
 
 def _proper_words(phrase: str) -> set[str]:
