@@ -57,3 +57,18 @@ def test_a_shape_named_with_the_word_shape_is_the_targets() -> None:
 def test_a_route_verb_before_a_street_suffix_is_a_street_name() -> None:
     anchors = _anchors("Cross Street is where the red van is parked, near the bank.")
     assert ("Cross Street", "road", "near") in anchors, anchors
+
+
+def test_an_object_placed_against_it_after_an_introduction_is_sought() -> None:
+    text = "there is a big church and behind it a small white house."
+    p = parse_instruction(text)
+    assert (p.target_class, p.attributes.get("colour"), p.attributes.get("size")) == (
+        "building", "white", "small"), p
+    assert [(c, r) for _p, c, r in _anchors(text)] == [("place_of_worship", "behind")]
+
+
+def test_it_after_this_is_stays_the_target() -> None:
+    """Guard (passes before and after): "this is a black car, ... behind it are silver cars":
+    "it" is the car itself, the cars behind it are context."""
+    p = parse_instruction("this is a black car, behind it are silver and white cars.")
+    assert p.attributes.get("colour") == "black", p.attributes

@@ -108,8 +108,7 @@ class AnchorReader(TargetReader):
                 if frame_obj is not None and obj.kind == "pronoun" and obj.head == "it":
                     self._add(Found(frame_obj, self._part_relation(sp, r, obj)))
                     continue
-                if obj.kind == "pronoun" and obj.head == "it" and \
-                        mention_at(sp, obj.end) is self.s.target:
+                if obj.kind == "pronoun" and obj.head == "it" and self._target_after(sp, obj):
                     # "there is a small island and on it a white building": on the island
                     ante = self._antecedent(sp)
                     if ante is not None and not self.target_ref(ante):
@@ -283,6 +282,12 @@ class AnchorReader(TargetReader):
                 rel = norm_relation(hit[1], prev, self.s.target)  # the target's side of X
             self._add(Found(prev, rel, weak=self._in_frame(sp, k)))
             used.add(prev.start)
+
+    def _target_after(self, sp: SentenceParse, obj: Mention) -> bool:
+        """The target follows "REL it" ("on it a white building", "next to it is the house")."""
+        k = obj.end + (1 if obj.end < len(sp.toks) and sp.toks[obj.end].low in (
+            "is", "are", "stands", "sits") else 0)
+        return mention_at(sp, k) is self.s.target
 
     def _arrangement(self, r: RelOcc, obj: Mention) -> bool:
         """"four of them in a square", "set in a circle": how a group of targets is laid out

@@ -155,7 +155,33 @@ class TargetReader(ClauseReader):
                         self.s.target = m
                         return
         self._found_against_it()
+        self._placed_against_it()
         self._pointed_target()
+
+    def _placed_against_it(self) -> None:
+        """"there is a big church and behind it a small white house", "There is a school on X
+        and next to it is the house we want": an object placed against "it" in a clause joined
+        to the one that introduced the target is the one the description leads to; the object
+        first introduced is its anchor."""
+        t = self.s.target
+        if t is None:
+            return
+        sp = self.sp[self.s.target_sent]
+        lead = [x.low for x in sp.toks[max(0, t.start - 2):t.start]]
+        if not (lead[-1:] == ["there's"] or lead[-2:-1] == ["there"]):
+            return  # "this is a black car, ... behind it are ...": "it" is the target itself
+        for r in sp.relations:
+            if r.start <= t.end or sp.toks[r.start - 1].low != "and":
+                continue
+            obj = self._object_of(sp, r)
+            if obj is None or obj.kind != "pronoun" or obj.head != "it":
+                continue
+            k = obj.end + (1 if obj.end < len(sp.toks) and sp.toks[obj.end].low in (
+                "is", "are", "stands", "sits") else 0)
+            m = mention_at(sp, k)
+            if m is not None and m.kind == "generic" and (not m.vehicle or t.vehicle):
+                self.s.target, self.s.target_name = m, None
+                return
 
     def _pointed_target(self) -> None:
         """"... there is this long low building with a flat roof, that is the one, ...", "...
