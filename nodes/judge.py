@@ -2,8 +2,9 @@
 verdicts; commit to any object with a world position, request another pass (at most
 ``flow.max_extensions``, each appending centroid stops), or make no commitment. The decision's ids
 are validated against the SWS; an invalid one is recorded and handled by finalize's fallbacks.
-Whatever the backend, a commitment to an anchor is refused and a commitment on a tie while an
-extension is left becomes an extension over the tied objects (`nodes.judge_guard`)."""
+Whatever the backend, a commitment to an anchor is refused, a commitment on a tie while an
+extension is left becomes an extension over the tied objects (`nodes.judge_guard`), and a
+commitment on a tie that the budget cannot fly to goes to a tied object it can reach."""
 
 from __future__ import annotations
 
@@ -13,13 +14,13 @@ from typing import Any
 from langgraph.runtime import Runtime
 from worlds_flow.nodes.budget import leader_xy, position, used_actions
 from worlds_flow.nodes.common import ctx_of
-from worlds_flow.nodes.judge_guard import refuse_anchor, tie_extension
+from worlds_flow.nodes.judge_guard import refuse_anchor, tie_extension, tied_with
 
 from worlds_flow.agents.base import validate_decision
 from worlds_flow.context import FlowContext
 from worlds_flow.errors import ServiceError, WorldsError
 from worlds_flow.planning.budget import path_actions, stop_point
-from worlds_flow.records import JudgeDecision, ReasonerRecord
+from worlds_flow.records import JudgeDecision, ReasonerRecord, Verdict
 from worlds_flow.state import FlowState
 from worlds_flow.sws.state import StructuredWorldState
 
@@ -52,6 +53,41 @@ def extension_fits(state: FlowState, ctx: FlowContext, d: JudgeDecision) -> bool
     return cost <= allowance
 
 
+def leg_fits(state: FlowState, ctx: FlowContext, xy: tuple[float, float]) -> bool:
+    """Whether the commitment leg from the last stop to ``xy`` fits what is left of the action
+    budget; True when unbounded."""
+    allowance = ctx.contract.action_allowance()
+    if allowance is None:
+        return True
+    start = state.start or ctx.start
+    here = stop_point(state.stops[-1]) if state.stops else (start.x, start.y, start.z)
+    back = math.radians(start.yaw_deg) + math.pi  # the worst first turn, as extension_fits
+    cost = used_actions(start, state.stops, ctx.contract) + path_actions(
+        here, back, [(xy[0], xy[1], here[2])], ctx.contract.motion)
+    return cost <= allowance
+
+
+def _reachable_on_tie(d: JudgeDecision, state: FlowState, ctx: FlowContext,
+                      records: list[ReasonerRecord], verdicts: list[Verdict],
+                      sws: StructuredWorldState) -> tuple[JudgeDecision, str | None]:
+    """A commitment the budget cannot fly to scores nothing; when the evidence ties it with an
+    object the budget reaches (a same-named look-alike across the city against the one nearby),
+    the commitment goes to the reachable one."""
+    xy = position(sws, d.target_id) if d.target_id else None
+    if xy is None or leg_fits(state, ctx, xy):
+        return d, None
+    cfg = ctx.agents.config
+    for oid in tied_with(d.target_id, records, verdicts, sws, margin=cfg.commit_margin,
+                         use_visual=cfg.examiner):
+        other = position(sws, oid)
+        if other is not None and leg_fits(state, ctx, other):
+            note = (f"commitment to {d.target_id} is out of the budget's reach; {oid} ties "
+                    "with it and is within reach")
+            return d.model_copy(update={"target_id": oid, "target_xy": other,
+                                        "rationale": f"{d.rationale} [{note}]"}), note
+    return d, None
+
+
 def _guard(d: JudgeDecision, state: FlowState, ctx: FlowContext,
            records: list[ReasonerRecord], sws: StructuredWorldState,
            left: int) -> tuple[JudgeDecision, str | None]:
@@ -67,7 +103,10 @@ def _guard(d: JudgeDecision, state: FlowState, ctx: FlowContext,
             d = ext
         else:
             tie_note = "commitment on a tie kept: no tie-breaking extension fits the budget"
-    notes = [n for n in (anchor_note, tie_note) if n]
+    reach_note = None
+    if d.action == "commit" and d.target_id is not None:
+        d, reach_note = _reachable_on_tie(d, state, ctx, records, verdicts, sws)
+    notes = [n for n in (anchor_note, tie_note, reach_note) if n]
     return d, "; ".join(notes) if notes else None
 
 

@@ -77,6 +77,20 @@ def refuse_anchor(d: JudgeDecision, records: Sequence[ReasonerRecord],
                                 "rationale": f"{d.rationale} [{note}]"}), note
 
 
+def tied_with(target_id: str, records: Sequence[ReasonerRecord], verdicts: Sequence[Verdict],
+              sws: StructuredWorldState, *, margin: float,
+              use_visual: bool = True) -> list[str]:
+    """The committable objects whose tally differs from the target's by less than ``margin``,
+    best first: the evidence does not tell them from it."""
+    anchors = anchor_only(records)
+    cls = _sought(records)
+    score, _p, _w = score_objects(records, verdicts, use_visual=use_visual)
+    mine = score.get(target_id, 0.0)
+    return [i for i in sorted(score, key=lambda i: (-score[i], i))
+            if i != target_id and abs(score[i] - mine) < margin
+            and _committable(i, sws, anchors, cls) is not None]
+
+
 def tie_extension(d: JudgeDecision, records: Sequence[ReasonerRecord],
                   verdicts: Sequence[Verdict], sws: StructuredWorldState, *,
                   extensions_left: int, margin: float,
@@ -85,13 +99,7 @@ def tie_extension(d: JudgeDecision, records: Sequence[ReasonerRecord],
     left, becomes an extension over the tied objects not yet seen from two views."""
     if d.action != "commit" or d.target_id is None or extensions_left <= 0:
         return d, None
-    anchors = anchor_only(records)
-    cls = _sought(records)
-    score, _p, _w = score_objects(records, verdicts, use_visual=use_visual)
-    mine = score.get(d.target_id, 0.0)
-    tied = [i for i in sorted(score, key=lambda i: (-score[i], i))
-            if i != d.target_id and abs(score[i] - mine) < margin
-            and _committable(i, sws, anchors, cls) is not None]
+    tied = tied_with(d.target_id, records, verdicts, sws, margin=margin, use_visual=use_visual)
     if not tied:
         return d, None
     seen = views(verdicts)

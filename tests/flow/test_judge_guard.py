@@ -34,6 +34,7 @@ from worlds_flow.sws.state import StructuredWorldState
 
 STREET = "osm:way/1"
 HOUSES = ("osm:way/11", "osm:way/12", "osm:way/13")
+FAR = "osm:way/19"  # a look-alike 6 km off, past what a 200-action budget can fly
 
 
 def _o(oid: str, cls: str, geom, name: str | None = None) -> WorldObject:
@@ -46,7 +47,8 @@ def _o(oid: str, cls: str, geom, name: str | None = None) -> WorldObject:
 def prior() -> PriorLayer:
     objs = [_o(STREET, "road", LineString([(0, 0), (200, 0)]), "Elm Street"),
             *[_o(h, "building", box(20 + 40 * i, 5, 45 + 40 * i, 25))
-              for i, h in enumerate(HOUSES)]]
+              for i, h in enumerate(HOUSES)],
+            _o(FAR, "building", box(6000, 5, 6025, 25))]
     return PriorLayer.from_objects(objs, LocalFrame(48.1, 11.5), source="memory:guard",
                                    content_hash="guard00001")
 
@@ -80,14 +82,15 @@ class StubJudge:
                              rationale="stub: always this one", via="judge")
 
 
-def _run_node(prior: PriorLayer, stub: StubJudge, state: FlowState, max_extensions: int = 2):
+def _run_node(prior: PriorLayer, stub: StubJudge, state: FlowState, max_extensions: int = 2,
+              contract: Contract | None = None):
     trace: list[dict] = []
     cfg = SimpleNamespace(flow=SimpleNamespace(max_extensions=max_extensions),
                           mission=SimpleNamespace(instruction="a house on Elm Street"))
     ctx = FlowContext(cfg=cfg, prior=prior, observer=None, segmenter=None,  # type: ignore[arg-type]
                       agents=AgentBackend(reasoner=None, examiner=None, judge=stub,  # type: ignore[arg-type]
                                           name="stub", config=AgentsConfig()),
-                      contract=Contract(), planner=None,  # type: ignore[arg-type]
+                      contract=contract or Contract(), planner=None,  # type: ignore[arg-type]
                       run=SimpleNamespace(trace=lambda node, **kw: trace.append(kw)),  # type: ignore[arg-type]
                       start=Pose(x=0, y=-200, z=50))
     out = judge(state, SimpleNamespace(context=ctx))  # type: ignore[arg-type]
@@ -132,6 +135,23 @@ def test_a_commitment_to_an_anchor_is_refused(prior) -> None:
     assert d.action == "commit" and d.target_id == HOUSES[1], d
     assert d.target_xy is not None
     assert "anchor" in tr["guard"]
+
+
+def test_a_tie_out_of_the_budgets_reach_goes_to_the_tied_object_within_it(prior) -> None:
+    """Two readings, each leading with another look-alike (no verdict separates them); the one
+    the Judge picked lies 6 km off, past the budget: the commitment goes to the one within it.
+    A clear lead, or no budget, keeps the commitment."""
+    recs = [_record("r0", (FAR, HOUSES[0])), _record("r1", (HOUSES[0], FAR))]
+    budget = Contract(action_budget=200)
+    out, tr = _run_node(prior, StubJudge(FAR), _state(recs, [], used=2), contract=budget)
+    d = out["decisions"][0]
+    assert d.action == "commit" and d.target_id == HOUSES[0], d
+    assert "reach" in tr["guard"]
+    out, tr = _run_node(prior, StubJudge(FAR), _state(recs, [], used=2))
+    assert out["decisions"][0].target_id == FAR and tr["guard"] is None
+    out, _tr = _run_node(prior, StubJudge(FAR), _state(recs, _verdicts(FAR), used=2),
+                         contract=budget)
+    assert out["decisions"][0].target_id == FAR
 
 
 # --- the guard's rules on their own --------------------------------------------------------------
