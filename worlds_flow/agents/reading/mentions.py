@@ -19,7 +19,13 @@ import re
 from dataclasses import dataclass, field
 
 from worlds_flow.agents.reading import vocab as V
-from worlds_flow.agents.reading.streets import core_end, is_street_name, numbered_street_end
+from worlds_flow.agents.reading.streets import (
+    abbreviated_street_at,
+    core_end,
+    house_number_at,
+    is_street_name,
+    numbered_street_end,
+)
 from worlds_flow.agents.reading.tokens import COMPASS, Tok
 from worlds_flow.agents.reading.words import (
     KIND_OF,
@@ -37,10 +43,6 @@ _CONNECTORS = {"of", "the", "and", "de", "la", "le", "du", "del", "da", "von", "
 _LOWER_ROAD_HEADS = {"road", "roads", "street", "streets", "lane", "avenue", "ave", "rd",
                      "gardens", "crescent", "terrace", "boulevard", "causeway", "parade", "mews",
                      "drive", "grove"}
-# Abbreviated street suffixes: never a generic noun, so even after an object noun they end a
-# lower-case name ("station rd", "church st", "park ave").
-_LOWER_ROAD_ABBREVIATIONS = {"rd", "st", "ave", "ln", "dr", "blvd", "cres", "ter", "ct", "hwy",
-                             "pkwy", "pl"}
 # Words after "close" that make it the adjective ("close to", "close by"), not a Close.
 _CLOSE_ADVERBS = {"to", "by", "together", "enough", "up", "behind", "beside"}
 _CAP_PART_BREAK = {"side", "edge", "corner", "front", "back", "part", "section", "entrance",
@@ -279,7 +281,7 @@ class Chunker:
         college squash courts building" (the longest run that ends in a head)."""
         toks = self.toks
         t = toks[i]
-        if self._abbreviated_street_at(i):
+        if abbreviated_street_at(toks, i):
             return self._make_name(i, i + 2)
         if t.cap or t.punct or known(t.low) and colour_of(t.low) is None \
                 or t.low in V.ROAD_MODIFIERS:
@@ -306,16 +308,6 @@ class Chunker:
             return None  # "the tennis courts": a generic compound, not a name
         return self._make_name(i, best)
 
-    def _abbreviated_street_at(self, i: int) -> bool:
-        """"station rd", "church st": an object noun or unknown word, then a lower-case street
-        abbreviation, is a street name (the noun names the street, it is no anchor itself)."""
-        toks = self.toks
-        if i + 1 >= len(toks) or toks[i].cap or toks[i].punct or toks[i + 1].cap:
-            return False
-        w = toks[i].low
-        if toks[i + 1].low not in _LOWER_ROAD_ABBREVIATIONS or w in V.ROAD_MODIFIERS:
-            return False
-        return object_word(w) is not None and object_word(w)[0] != "vehicle" or not known(w)
 
     # -- generic noun phrases ---------------------------------------------------------------------
     def _generic_at(self, i: int) -> Mention | None:
@@ -437,16 +429,11 @@ class Chunker:
         return None
 
     def _house_number_at(self, i: int) -> Mention | None:
-        """"outside number 14", "No. 22": an address names a building (a generic one: the map
-        seldom has the number), unless a vehicle follows ("the number 9 bus")."""
-        toks = self.toks
-        if toks[i].low not in ("number", "no.", "no", "nr") or i + 1 >= len(toks) or \
-                not toks[i + 1].low.isdigit():
+        """An address ("outside number 14") as a generic building mention."""
+        if not house_number_at(self.toks, i):
             return None
-        if i + 2 < len(toks) and object_word(toks[i + 2].low) is not None:
-            return None
-        return Mention(i, i + 2, "generic", _span_text(self.text, toks, i, i + 2), "building",
-                       None, None, [], toks[i].low)
+        return Mention(i, i + 2, "generic", _span_text(self.text, self.toks, i, i + 2),
+                       "building", None, None, [], self.toks[i].low)
 
     def _street(self, i: int, end: int) -> Mention:
         """A numbered street or route ("5th Ave", "Rt. 30"): a name of class road."""

@@ -1,9 +1,10 @@
-"""Street names of the North-American kind, whose words the name grammar would otherwise cut:
+"""Street names and addresses whose words the name grammar would otherwise cut or misread:
 numbered streets ("5th Ave", "W 42nd st", "10th Street"), route numbers ("Rt. 30", "Route 9",
 "Hwy 101", "I-95") and compass affixes ("Peachtree St NE"). An ordinal or a number is a
 modifier elsewhere ("the 3rd row"), and a compass letter a direction ("the NE corner"); followed
 by a street suffix (or after a route word) they are part of one name. Also the names whose own
-words say they are streets elsewhere ("Klenzestraße", "Rua do Sol").
+words say they are streets elsewhere ("Klenzestraße", "Rua do Sol"), lower-case abbreviated
+street names ("station rd": the noun names the street) and bare house numbers ("number 14").
 """
 
 from __future__ import annotations
@@ -12,6 +13,7 @@ import re
 
 from worlds_flow.agents.reading import vocab as V
 from worlds_flow.agents.reading.tokens import COMPASS, Tok
+from worlds_flow.agents.reading.words import known, object_word
 
 _COMPASS_WORDS = {"north", "south", "east", "west"}
 _ORDINAL = re.compile(r"\d+(st|nd|rd|th)")
@@ -25,6 +27,10 @@ _NUMBERED_SUFFIXES = {"street", "st", "avenue", "ave", "road", "rd", "boulevard"
                       "dr", "lane", "ln", "place", "pl", "court", "ct", "way", "terrace",
                       "parkway", "pkwy", "highway", "hwy"}
 _LOWER_SUFFIXES = {"st", "ave", "street", "avenue", "blvd", "boulevard"}
+# Abbreviated street suffixes: never a generic noun, so even after an object noun they end a
+# lower-case name ("station rd", "church st", "park ave").
+_LOWER_ROAD_ABBREVIATIONS = {"rd", "st", "ave", "ln", "dr", "blvd", "cres", "ter", "ct", "hwy",
+                             "pkwy", "pl"}
 
 
 def _suffix(t: Tok) -> bool:
@@ -85,3 +91,24 @@ def is_street_name(words: list[str]) -> bool:
     last = words[-1]
     return words[0] in V.STREET_PREFIXES and len(words) >= 2 or any(
         last.endswith(s) and len(last) >= len(s) + 3 for s in V.STREET_SUFFIXES)
+
+
+def abbreviated_street_at(toks: list[Tok], i: int) -> bool:
+    """"station rd", "church st": an object noun or unknown word, then a lower-case street
+    abbreviation, is a street name (the noun names the street, it is no anchor itself)."""
+    if i + 1 >= len(toks) or toks[i].cap or toks[i].punct or toks[i + 1].cap:
+        return False
+    w = toks[i].low
+    if toks[i + 1].low not in _LOWER_ROAD_ABBREVIATIONS or w in V.ROAD_MODIFIERS:
+        return False
+    ow = object_word(w)
+    return ow is not None and ow[0] != "vehicle" or not known(w)
+
+
+def house_number_at(toks: list[Tok], i: int) -> bool:
+    """"outside number 14", "No. 22": an address names a building (a generic one: the map
+    seldom has the number), unless a vehicle follows ("the number 9 bus")."""
+    if toks[i].low not in ("number", "no.", "no", "nr") or i + 1 >= len(toks) or \
+            not toks[i + 1].low.isdigit():
+        return False
+    return not (i + 2 < len(toks) and object_word(toks[i + 2].low) is not None)
