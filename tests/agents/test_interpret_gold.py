@@ -105,6 +105,29 @@ def test_scorer_finds_each_kind_of_error() -> None:
     assert not s.superlative_ok and not s.whole
 
 
+def test_scorer_pairs_anchors_to_make_the_fewest_errors_not_first_fit() -> None:
+    """A read optional anchor (a building passed on the way) fits a required gold anchor whose
+    class list holds building too; first-fit let it take that place and then counted the read
+    anchor that fitted the required one as extra, failing a right reading."""
+    g = {**_G, "target": {"class": "building"}, "attributes": {}, "ordinals": [],
+         "anchors": [{"phrase": "the row of shops", "named": False, "class": ["shop", "building"],
+                      "relation": "next_to"},
+                     {"phrase": "the train station", "named": False, "class": "building",
+                      "relation": "near", "optional": True}]}
+    r = Interpretation(target="b", target_class="building", anchors=(
+        Anchor(phrase="the train station", relation="near", cls="building"),
+        Anchor(phrase="shops", relation="next_to", cls="shop")))
+    s = bi.score_reading(g, r)
+    assert s.whole and (s.anchor_tp, s.anchor_fp, s.anchor_fn) == (1, 0, 0), s.errors
+    assert bi.match_anchors(g["anchors"], r.anchors) == [1, 0]
+    # a right relation decides between two fits of equal count
+    r2 = Interpretation(target="b", target_class="building", anchors=(
+        Anchor(phrase="shops", relation="behind", cls="shop"),
+        Anchor(phrase="shops", relation="next_to", cls="shop")))
+    s2 = bi.score_reading({**g, "anchors": g["anchors"][:1]}, r2)
+    assert s2.relation_ok == 1 and s2.anchor_fp == 1
+
+
 def test_scorer_compares_colours_as_sets_and_building_colour_as_roof() -> None:
     g = {**_G, "target": {"class": "building"}, "attributes": {"colour": "brown and gray"},
          "anchors": [], "ordinals": []}

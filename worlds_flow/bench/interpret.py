@@ -17,6 +17,7 @@ import json
 import re
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
+from functools import cache
 from pathlib import Path
 from typing import Any
 
@@ -124,6 +125,34 @@ def _relation_ok(g: dict[str, Any], a: Anchor) -> bool:
     return a.relation in ok
 
 
+def match_anchors(golds: Sequence[dict[str, Any]], pred: Sequence[Anchor]) -> list[int | None]:
+    """The read anchor each gold anchor is scored against (None: unmatched), chosen to make the
+    fewest errors: a matched required anchor saves a miss and an extra, a matched optional one an
+    extra, a right relation breaks ties (then the earlier read anchor). Matching each gold anchor
+    in turn to its first fit let an optional read anchor take a required gold anchor's place and
+    then count the anchor that fitted it as extra. Readings hold a handful of anchors: exact
+    search over the used ones, memoised."""
+    fits = [[i for i, a in enumerate(pred) if _anchor_matches(g, a)] for g in golds]
+
+    @cache
+    def best(k: int, used: int) -> tuple[tuple[int, int], tuple[int | None, ...]]:
+        if k == len(golds):
+            return (0, 0), ()
+        (v, r), rest = best(k + 1, used)
+        out = ((v, r), (None, *rest))
+        gain = 1 if golds[k].get("optional") else 2
+        for i in fits[k]:
+            if used >> i & 1:
+                continue
+            (v2, r2), rest2 = best(k + 1, used | 1 << i)
+            cand = ((v2 + gain, r2 + _relation_ok(golds[k], pred[i])), (i, *rest2))
+            if cand[0] > out[0]:
+                out = cand
+        return out
+
+    return list(best(0, 0)[1])
+
+
 # --------------------------------------------------------------------------------------------
 # Scoring one reading
 # --------------------------------------------------------------------------------------------
@@ -185,23 +214,20 @@ def score_reading(gold: dict[str, Any], interp: Interpretation) -> ReadingScore:
                 s.errors.append(f"missing attribute {k}={req[k]}")
     # --- anchors ------------------------------------------------------------------------------
     pred = _flat_anchors(interp)
-    used: set[int] = set()
     golds = sorted(gold["anchors"], key=lambda g: bool(g.get("optional")))  # required first
-    for g in golds:
-        hits = [i for i, a in enumerate(pred) if i not in used and _anchor_matches(g, a)]
-        if not hits:
+    pairing = match_anchors(golds, pred)
+    used = {i for i in pairing if i is not None}
+    for g, i in zip(golds, pairing, strict=True):
+        if i is None:
             if not g.get("optional"):
                 s.anchor_fn += 1
                 s.errors.append(f"missing anchor {g['phrase']!r} ({g['relation']})")
             continue
-        good = [i for i in hits if _relation_ok(g, pred[i])]
-        i = (good or hits)[0]
-        used.add(i)
         if g.get("optional"):
             continue
         s.anchor_tp += 1
         s.relation_n += 1
-        if good:
+        if _relation_ok(g, pred[i]):
             s.relation_ok += 1
         else:
             s.errors.append(f"relation of {g['phrase']!r}: {pred[i].relation} "
