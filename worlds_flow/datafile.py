@@ -9,8 +9,11 @@ is built from them. Anything wrong raises `BadDataFile`; callers turn it into a 
 
 from __future__ import annotations
 
+import gc
 import os
 import tempfile
+from collections.abc import Iterator
+from contextlib import contextmanager
 from itertools import chain
 from pathlib import Path
 from typing import Any
@@ -23,6 +26,19 @@ DTYPES = frozenset({"<i8", "<i4", "<f8", "|u1"})
 
 class BadDataFile(Exception):
     """Why a data file is refused (corrupt, truncated, other format, planted)."""
+
+
+@contextmanager
+def no_gc() -> Iterator[None]:
+    """Pause the cyclic GC while allocating tens of thousands of long-lived objects (the objects,
+    their tag dicts): its generation-0 scans would otherwise cost more than building them."""
+    was = gc.isenabled()
+    gc.disable()
+    try:
+        yield
+    finally:
+        if was:
+            gc.enable()
 
 
 def write(path: Path, magic: bytes, doc: dict[str, Any]) -> Path:

@@ -88,7 +88,8 @@ def _cached(path: Path, magic: bytes, parse: Callable[[dict[str, Any]], T]) -> T
                       stacklevel=3)
         return None
     try:
-        out = parse(datafile.decode(blob, magic))
+        with datafile.no_gc():  # tens of thousands of items: GC scans over a big prior cost more
+            out = parse(datafile.decode(blob, magic))
     except Exception as e:  # a corrupt or planted entry is a miss, never an error
         warnings.warn(f"cache entry {path} is not usable ({e}); rebuilding", CacheWarning,
                       stacklevel=3)

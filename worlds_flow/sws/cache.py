@@ -214,8 +214,6 @@ def load(content_hash: str, source: str | None = None) -> PriorLayer | None:
     `CacheWarning` that says why). ``source`` is the path the caller loaded: entries are keyed by
     content, so the path stored by whoever built the entry (another checkout, a moved file) is
     not the caller's."""
-    from worlds_flow.sws.osm import no_gc
-
     p = cache_path(content_hash)
     try:
         blob = p.read_bytes()
@@ -227,7 +225,7 @@ def load(content_hash: str, source: str | None = None) -> PriorLayer | None:
         )
         return None
     try:
-        with no_gc():
+        with datafile.no_gc():
             prior = _from_blob(blob, content_hash, source)
     except Exception as e:  # a corrupt or planted entry must never stop a run: it is a miss
         warnings.warn(

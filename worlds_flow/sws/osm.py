@@ -26,21 +26,20 @@ Pipeline (timings of each phase land in ``prior.stats["timings_s"]``):
 
 from __future__ import annotations
 
-import gc
 import hashlib
 import json
 import math
 import time
 import warnings
-from collections.abc import Callable, Iterator
+from collections.abc import Callable
 from concurrent.futures import ThreadPoolExecutor
-from contextlib import contextmanager
 from pathlib import Path
 from typing import Any, TypeVar
 
 import numpy as np
 import shapely
 
+from worlds_flow.datafile import no_gc
 from worlds_flow.errors import MapError
 from worlds_flow.geo import LocalFrame
 from worlds_flow.sws.classify import names_of
@@ -226,19 +225,6 @@ def build_prior(path: Path, bbox: BBox | None, *, content_hash: str = "uncached"
     """Parse, classify, clip, project and relate (no cache). See the module docstring."""
     with no_gc():
         return _build_prior(path, bbox, content_hash=content_hash)
-
-
-@contextmanager
-def no_gc() -> Iterator[None]:
-    """Pause the cyclic GC while allocating tens of thousands of long-lived objects (the objects,
-    their tag dicts): its generation-0 scans would otherwise cost more than building them."""
-    was = gc.isenabled()
-    gc.disable()
-    try:
-        yield
-    finally:
-        if was:
-            gc.enable()
 
 
 def _timed(fn: Callable[..., T], *args: Any) -> tuple[T, float]:
