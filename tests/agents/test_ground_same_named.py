@@ -12,26 +12,14 @@ from types import MappingProxyType
 import pytest
 from shapely.geometry import LineString, box
 
+from tests.agents.invented_maps import building
 from worlds_flow.agents.grounding.names import name_match
 from worlds_flow.agents.heuristic_ground import ground
 from worlds_flow.agents.heuristic_interpret import interpret
 from worlds_flow.geo import LocalFrame
-from worlds_flow.sws.classify import classify_area
 from worlds_flow.sws.model import WorldObject
 from worlds_flow.sws.prior import PriorLayer
 from worlds_flow.sws.state import StructuredWorldState
-
-
-def _b(oid: str, geom, subtype: str = "yes", levels: int | None = None,
-       **names: str) -> WorldObject:
-    t = {"building": subtype}
-    if levels is not None:
-        t["building:levels"] = str(levels)
-    classified = classify_area(t)
-    assert classified is not None
-    cls, sub, also = classified
-    return WorldObject(id=oid, cls=cls, subtype=sub, footprint=geom, also=also,
-                       names=MappingProxyType(dict(names)), tags=MappingProxyType(t))
 
 
 def _road(oid: str, geom, name: str) -> WorldObject:
@@ -46,16 +34,16 @@ def city() -> StructuredWorldState:
     "Kelso Tower" mapped in two pieces along Bell Street (20 and 6 storeys) beside a small
     unnamed shed, the smallest building along the street."""
     objs = [
-        _b("osm:way/1", box(0, 0, 40, 40), "commercial", None, name="Kelso 3 - Arden House"),
-        _b("osm:way/2", box(60, 0, 100, 40), "commercial", 12, name="Kelso 4 - Bryce House"),
-        _b("osm:way/3", box(0, 60, 20, 80), "yes", None, name="Kelso 3"),
-        _b("osm:way/10", box(1000, 0, 1040, 40), "yes", 5, name="Lloyds"),
-        _b("osm:way/11", box(1900, 0, 1930, 30), "yes", 12, name="Lloyds"),
-        _b("osm:way/12", box(1950, 0, 1980, 30), "yes", None),
+        building("osm:way/1", box(0, 0, 40, 40), "commercial", None, name="Kelso 3 - Arden House"),
+        building("osm:way/2", box(60, 0, 100, 40), "commercial", 12, name="Kelso 4 - Bryce House"),
+        building("osm:way/3", box(0, 60, 20, 80), "yes", None, name="Kelso 3"),
+        building("osm:way/10", box(1000, 0, 1040, 40), "yes", 5, name="Lloyds"),
+        building("osm:way/11", box(1900, 0, 1930, 30), "yes", 12, name="Lloyds"),
+        building("osm:way/12", box(1950, 0, 1980, 30), "yes", None),
         _road("osm:way/20", LineString([(3000, 0), (3300, 0)]), "Bell Street"),
-        _b("osm:way/21", box(3050, 5, 3110, 45), "yes", 20, name="Kelso Tower"),
-        _b("osm:way/22", box(3110, 5, 3140, 35), "yes", 6, name="Kelso Tower"),
-        _b("osm:way/23", box(3200, 5, 3210, 13), "yes", None),
+        building("osm:way/21", box(3050, 5, 3110, 45), "yes", 20, name="Kelso Tower"),
+        building("osm:way/22", box(3110, 5, 3140, 35), "yes", 6, name="Kelso Tower"),
+        building("osm:way/23", box(3200, 5, 3210, 13), "yes", None),
     ]
     prior = PriorLayer.from_objects(objs, LocalFrame(49.28, -123.12), source="memory:siblings",
                                     content_hash="siblings01")

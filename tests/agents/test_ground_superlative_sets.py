@@ -10,26 +10,15 @@ from types import MappingProxyType
 import pytest
 from shapely.geometry import box
 
+from tests.agents.invented_maps import building
 from worlds_flow.agents.geometry import parse_geo
 from worlds_flow.agents.heuristic_ask import ask
 from worlds_flow.agents.heuristic_ground import ground
 from worlds_flow.agents.heuristic_interpret import interpret
 from worlds_flow.geo import LocalFrame
-from worlds_flow.sws.classify import classify_area
 from worlds_flow.sws.model import WorldObject
 from worlds_flow.sws.prior import PriorLayer
 from worlds_flow.sws.state import StructuredWorldState
-
-
-def _b(oid: str, geom, levels: int | None = None, use: str = "residential") -> WorldObject:
-    tags = {"building": use}
-    if levels is not None:
-        tags["building:levels"] = str(levels)
-    classified = classify_area(tags)
-    assert classified is not None
-    cls, subtype, also = classified
-    return WorldObject(id=oid, cls=cls, subtype=subtype, footprint=geom, also=also,
-                       names=MappingProxyType({}), tags=MappingProxyType(tags))
 
 
 @pytest.fixture(scope="module")
@@ -48,16 +37,16 @@ def estate() -> StructuredWorldState:
                         tags=MappingProxyType({"leisure": "swimming_pool"}))
     objs = [
         church,
-        _b("osm:way/2", box(40, 0, 60, 20), 4),
-        _b("osm:way/3", box(0, 30, 20, 50)),
-        _b("osm:way/4", box(-40, 0, -20, 20), 5),
-        _b("osm:way/10", box(200, 0, 220, 20), 30),
-        _b("osm:way/11", box(320, 0, 340, 20), 30),
+        building("osm:way/2", box(40, 0, 60, 20), "residential", 4),
+        building("osm:way/3", box(0, 30, 20, 50), "residential"),
+        building("osm:way/4", box(-40, 0, -20, 20), "residential", 5),
+        building("osm:way/10", box(200, 0, 220, 20), "residential", 30),
+        building("osm:way/11", box(320, 0, 340, 20), "residential", 30),
         baths,
-        _b("osm:way/51", box(40, 1000, 60, 1020), use="apartments"),
-        _b("osm:way/52", box(-50, 1000, -30, 1020), use="apartments"),
-        _b("osm:way/60", box(175, 1000, 195, 1020), 9, "apartments"),
-        _b("osm:way/61", box(285, 1000, 305, 1020), 9, "apartments"),
+        building("osm:way/51", box(40, 1000, 60, 1020), "apartments"),
+        building("osm:way/52", box(-50, 1000, -30, 1020), "apartments"),
+        building("osm:way/60", box(175, 1000, 195, 1020), "apartments", 9),
+        building("osm:way/61", box(285, 1000, 305, 1020), "apartments", 9),
     ]
     prior = PriorLayer.from_objects(objs, LocalFrame(51.5, -0.1), source="memory:estate",
                                     content_hash="estate0001")

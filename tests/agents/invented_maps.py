@@ -1,0 +1,24 @@
+"""Objects of the invented maps the grounding tests build (no ../shared needed): a building
+classified from its tags by the loader's own rule, as a real map's would be."""
+
+from __future__ import annotations
+
+from types import MappingProxyType
+
+from shapely.geometry.base import BaseGeometry
+
+from worlds_flow.sws.classify import classify_area
+from worlds_flow.sws.model import WorldObject
+
+
+def building(oid: str, geom: BaseGeometry, use: str = "yes", levels: int | None = None,
+             **names: str) -> WorldObject:
+    """A building=``use`` footprint, with building:levels when given and OSM name keys."""
+    tags = {"building": use}
+    if levels is not None:
+        tags["building:levels"] = str(levels)
+    classified = classify_area(tags)
+    assert classified is not None
+    cls, subtype, also = classified
+    return WorldObject(id=oid, cls=cls, subtype=subtype, footprint=geom, also=also,
+                       names=MappingProxyType(dict(names)), tags=MappingProxyType(tags))
