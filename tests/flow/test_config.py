@@ -7,6 +7,7 @@ from pathlib import Path
 import pytest
 import yaml
 
+from tests.flow.support import skip_without_its_map
 from worlds_flow.config import load_config, parse_overrides
 from worlds_flow.errors import ConfigError
 from worlds_flow.paths import REPO_ROOT
@@ -29,13 +30,17 @@ def write(tmp_path: Path, doc: dict, name: str = "m.yaml") -> Path:
     return p
 
 
-def test_shipped_missions_load_and_name_their_targets() -> None:
+def test_missions_are_shipped() -> None:
     assert len(MISSIONS) >= 3
-    for p in MISSIONS:
-        cfg = load_config(p)
-        assert cfg.mission.target is not None and cfg.mission.target.object_id
-        assert cfg.mission.start.z == 50.0
-        assert cfg.policy_view().mission.target is None  # agents never see the target
+
+
+@pytest.mark.parametrize("p", MISSIONS, ids=lambda p: p.stem)
+def test_shipped_missions_load_and_name_their_targets(p: Path) -> None:
+    skip_without_its_map(p)
+    cfg = load_config(p)
+    assert cfg.mission.target is not None and cfg.mission.target.object_id
+    assert cfg.mission.start.z == 50.0
+    assert cfg.policy_view().mission.target is None  # agents never see the target
 
 
 def test_unknown_key_names_path_and_allowed_keys(tmp_path: Path) -> None:
@@ -138,6 +143,7 @@ def test_perception_section_is_validated_with_its_path(tmp_path: Path) -> None:
 def test_run_config_copy_round_trips(tmp_path: Path, mission: Path):
     """The run folder's config copy must load back to the same config (resume and scoring read
     it): a null such as `retained: null` (keep all L, the K arms) must survive the copy."""
+    skip_without_its_map(mission)
     cfg = load_config(mission, ["flow.reasoners.launched=4", "flow.reasoners.retained=null"])
     assert cfg.flow.reasoners.retained is None
     copy = tmp_path / "config.yaml"

@@ -11,7 +11,7 @@ from pathlib import Path
 
 import pytest
 
-from tests.flow.support import FAST_MISSION, MISSION, MISSIONS_DIR, Finished
+from tests.flow.support import FAST_MISSION, MISSION, MISSIONS_DIR, Finished, skip_without_its_map
 from worlds_flow.checkpoint import sqlite_path
 from worlds_flow.cli import main
 from worlds_flow.graph import compile_graph
@@ -155,12 +155,10 @@ def test_k_arm_and_completion_order(in_runs: Finished) -> None:
 @pytest.mark.parametrize("path", sorted(MISSIONS_DIR.glob("*.yaml")), ids=lambda p: p.stem)
 def test_all_missions_are_valid_and_demo_scale(path: Path, in_runs: Finished) -> None:
     from worlds_flow.config import load_config
-    from worlds_flow.paths import shared_map
     from worlds_flow.services import prior_of, scene_of, start_pose, target_xy
 
+    skip_without_its_map(path)
     cfg = load_config(path)
-    if cfg.mission.map != "demo" and shared_map(cfg.mission.map) is None:
-        pytest.skip(f"map {cfg.mission.map} needs ../shared/data/osm (absent)")
     prior = prior_of(cfg)
     s = start_pose(cfg, prior)
     t = target_xy(cfg, prior, scene_of(cfg, prior))  # the mission's own scene (and window)
