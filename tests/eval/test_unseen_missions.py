@@ -1,4 +1,4 @@
-"""The unseen mission sets (configs/bench/london-unseen*.yaml, vancouver-unseen.yaml,
+"""The unseen mission sets (configs/bench/london-unseen*.yaml, vancouver-unseen*.yaml,
 monaco-unseen.yaml): every mission's stated facts hold on the map and single out its target, the
 sets share no target with each other or with the generated london_city-v1 set, and all are scored
 under the suite's CityNav protocol budget."""
@@ -20,13 +20,15 @@ V2 = BENCH / "episodes" / "london_city-unseen-v2.json"
 V3 = BENCH / "episodes" / "london_city-unseen-v3.json"
 VAN1 = BENCH / "episodes" / "vancouver-unseen-v1.json"
 MON1 = BENCH / "episodes" / "monaco-unseen-v1.json"
+VAN2 = BENCH / "episodes" / "vancouver-unseen-v2.json"
 # Each hand-written set: its map and the fewest missions it holds.
 SETS = {V2: ("london_city", 20), V3: ("london_city", 20), VAN1: ("vancouver", 15),
-        MON1: ("monaco", 12)}
+        MON1: ("monaco", 12), VAN2: ("vancouver", 15)}
+SET_IDS = ["v2", "v3", "vancouver-v1", "monaco-v1", "vancouver-v2"]
 _COLOUR = re.compile(r"\b(red|blue|grey|gray|white|brown|green|black|yellow|orange|beige|silver)\b")
 
 
-@pytest.mark.parametrize("path", list(SETS), ids=["v2", "v3", "vancouver-v1", "monaco-v1"])
+@pytest.mark.parametrize("path", list(SETS), ids=SET_IDS)
 def test_shape_and_map_only_cues(path: Path) -> None:
     es = load_episode_set(path)
     map_name, fewest = SETS[path]
@@ -44,7 +46,8 @@ def test_unseen_sets_reuse_no_target() -> None:
     """Each set's targets are distinct, and no target of a set appears in any set before it."""
     sets = [load_episode_set(BENCH / "episodes" / f) for f in (
         "london_city-v1.json", "london_city-unseen-v1.json", "london_city-unseen-v2.json",
-        "london_city-unseen-v3.json", "vancouver-unseen-v1.json", "monaco-unseen-v1.json")]
+        "london_city-unseen-v3.json", "vancouver-unseen-v1.json", "monaco-unseen-v1.json",
+        "vancouver-unseen-v2.json")]
     older: set[str | None] = set()
     for s in sets:
         ids = [e.target_id for e in s.episodes]
@@ -55,14 +58,14 @@ def test_unseen_sets_reuse_no_target() -> None:
 
 def test_unseen_configs_use_the_protocol_budget() -> None:
     for name in ("london-unseen.yaml", "london-unseen-v2.yaml", "london-unseen-v3.yaml",
-                 "vancouver-unseen.yaml", "monaco-unseen.yaml"):
+                 "vancouver-unseen.yaml", "monaco-unseen.yaml", "vancouver-unseen-v2.yaml"):
         cfg, _ = load_bench_config(BENCH / name)
         assert cfg.budgets == (200,), name
         assert cfg.mission["contract"]["action_budget"] == 200, name
         assert cfg.mission["agents"] == {"backend": "heuristic"}, name
 
 
-@pytest.mark.parametrize("path", list(SETS), ids=["v2", "v3", "vancouver-v1", "monaco-v1"])
+@pytest.mark.parametrize("path", list(SETS), ids=SET_IDS)
 def test_missions_state_true_and_unique_facts(path: Path, shared_data_dir: Path) -> None:
     """`worlds bench check-missions` on the set: facts hold, no look-alike satisfies them all,
     start 150-500 m away at 50 m AGL (needs ../shared's map of the set)."""
