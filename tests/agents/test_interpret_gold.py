@@ -136,6 +136,21 @@ def test_scorer_compares_colours_as_sets_and_building_colour_as_roof() -> None:
     assert bi.score_reading(g, r).whole
 
 
+def test_scorer_compares_roof_shapes_as_one_value_per_shape() -> None:
+    """"gabled" in a gold reading and "gable" in a reading (or "pitched", "hipped" / "hip") are
+    the same roof: the scorer compares canonical shapes, not spellings."""
+    g = {**_G, "target": {"class": "building"}, "attributes": {"roof_shape": "gabled"},
+         "anchors": [], "ordinals": []}
+    for said in ("gable", "Gabled", "pitched"):
+        r = Interpretation(target="b", target_class="building", attributes={"roof_shape": said})
+        assert bi.score_reading(g, r).whole, said
+    r = Interpretation(target="b", target_class="building", attributes={"roof_shape": "flat"})
+    assert not bi.score_reading(g, r).whole
+    g2 = {**g, "attributes": {"roof_shape": ["hip", "flat"]}}
+    r = Interpretation(target="b", target_class="building", attributes={"roof_shape": "hipped"})
+    assert bi.score_reading(g2, r).whole
+
+
 def test_keyword_baseline_and_crash_counting() -> None:
     r = bi.keyword_reading("A red car near Hotel Beta")
     assert r.target_class == "vehicle" and r.attributes == {"colour": "red"}

@@ -94,6 +94,9 @@ def _value_ok(key: str, got: str, want: str | list[str]) -> bool:
         if key in _COLOUR_KEYS:
             if _colour_set(got) == _colour_set(w):
                 return True
+        elif key == "roof_shape":  # "gable" / "gabled" / "pitched": one shape
+            if lexicon.canonical_roof_shape(str(got)) == lexicon.canonical_roof_shape(str(w)):
+                return True
         elif str(got).lower() == str(w).lower():
             return True
     return False

@@ -115,6 +115,12 @@ def canonical_colour(word: str) -> str | None:
     return _FAMILY_WORDS.get(w)
 
 
+def canonical_roof_shape(word: str) -> str:
+    """A roof-shape word -> its one value ("gabled" -> "gable"); an unknown word as written."""
+    w = word.strip().lower()
+    return ROOF_SHAPE_SPELLINGS.get(w, w)
+
+
 def colour_family(name: str) -> str | None:
     """Family of a palette name ("dark red" -> "red"); a family name is its own family."""
     c = canonical_colour(name)
@@ -264,14 +270,17 @@ _KIND_WORDS: dict[str, tuple[str, str | None]] = {
     "basketball court": ("court", "basketball"),
     "sports court": ("court", None),
 }
-_ROOF_SHAPE_WORDS: dict[str, str] = {
-    "flat": "flat",
-    "gable": "gable",
-    "gabled": "gable",
-    "pitched": "gable",
-    "hip": "hip",
-    "hipped": "hip",
+# Every roof-shape spelling people write -> one value ("gabled" and "pitched" are gable roofs; a
+# dome is a domed roof). Readings, gold and scorer compare these values, never the spellings.
+ROOF_SHAPE_SPELLINGS: dict[str, str] = {
+    "flat": "flat", "gable": "gable", "gabled": "gable", "pitched": "gable", "peaked": "gable",
+    "slanted": "gable", "sloped": "gable", "sloping": "gable", "hip": "hip", "hipped": "hip",
+    "dome": "dome", "domed": "dome", "sawtooth": "sawtooth", "saw-tooth": "sawtooth",
 }
+# The shapes the roof segmenter tells apart (the concept words: "gable roof")
+_ROOF_SHAPE_WORDS: dict[str, str] = {
+    w: s for w, s in ROOF_SHAPE_SPELLINGS.items() if s in ROOF_SHAPES and w in (
+        "flat", "gable", "gabled", "pitched", "hip", "hipped")}
 # The SWS class each kind writes (sws.model.RUNTIME_CLASSES).
 KIND_CLASS: dict[str, str] = {
     "vehicle": "vehicle",

@@ -241,9 +241,7 @@ SHAPE_WORDS = {"square": "square", "rectangular": "rectangular", "round": "round
                "circular": "round", "boxy": "rectangular", "oval": "round",
                "triangular": "triangular", "l-shaped": "l_shaped", "u-shaped": "u_shaped",
                "t-shaped": "t_shaped", "l": "l_shaped", "u": "u_shaped", "t": "t_shaped"}
-ROOF_SHAPE_WORDS = {"flat": "flat", "gable": "gable", "gabled": "gable", "pitched": "gable",
-                    "peaked": "gable", "hip": "hip", "hipped": "hip", "dome": "dome",
-                    "domed": "dome", "slanted": "gable", "sloped": "gable"}
+ROOF_SHAPE_WORDS = lexicon.ROOF_SHAPE_SPELLINGS
 MATERIAL_WORDS = {"brick": "brick", "glass": "glass", "stone": "stone", "concrete": "concrete",
                   "wooden": "wood", "wood": "wood", "metal": "metal", "timber": "wood"}
 SUPERLATIVE_WORDS = {"largest": "largest", "biggest": "largest", "smallest": "smallest",
