@@ -13,7 +13,7 @@ import re
 from dataclasses import dataclass, field
 
 from worlds_flow.agents.reading import vocab as V
-from worlds_flow.agents.reading.words import colour_of, object_word
+from worlds_flow.agents.reading.words import colour_of, object_word, shape_of
 
 _NUM = {**V.NUMBER_WORDS, **{str(i): i for i in range(1, 100)}}
 _SURFACES = {"surface", "paint", "paintwork", "finish", "body", "colour", "color"}
@@ -181,9 +181,8 @@ def from_words(words: list[str], *, vehicle: bool, post: bool = False) -> Attrs:
             a.size = V.SIZE_WORDS[w]
         elif V.MEASURE_NOUNS.get(w) and a.shape is None and words[i + 1:i + 2] == ["of"]:
             a.shape = V.MEASURE_NOUNS[w]  # "a small triangle of grass" is triangular
-        elif (w in V.SHAPE_WORDS and a.shape is None and len(w) > 1
-              or re.fullmatch(r"[lut]-shaped", w)):
-            a.shape = V.SHAPE_WORDS[w]
+        elif shape_of(w) is not None and a.shape is None:
+            a.shape = shape_of(w)
         elif w in V.MATERIAL_WORDS and not vehicle and a.material is None:
             a.material = V.MATERIAL_WORDS[w]
         elif w in V.ROOF_SHAPE_WORDS and not vehicle and (i + 1 in roof_idx or i + 2 in roof_idx):
@@ -290,8 +289,8 @@ def _predicative(words: list[str], k: int, a: Attrs) -> None:
             continue
         if w in V.SIZE_WORDS and w != "short":
             size = size or V.SIZE_WORDS[w]
-        elif w in V.SHAPE_WORDS and len(w) > 1 or re.fullmatch(r"[lut]-shaped", w):
-            shape = shape or V.SHAPE_WORDS[w]
+        elif shape_of(w) is not None:
+            shape = shape or shape_of(w)
         else:
             break
         k += 1
@@ -380,8 +379,7 @@ def _contact_clause(before: list[str]) -> bool:
 def _adjective(words: list[str], k: int) -> bool:
     """A size, shape or colour word at k."""
     w = words[k]
-    return _colour_at(words, k)[0] is not None or w in V.SIZE_WORDS or (
-        w in V.SHAPE_WORDS and len(w) > 1) or bool(re.fullmatch(r"[lut]-shaped", w))
+    return _colour_at(words, k)[0] is not None or w in V.SIZE_WORDS or shape_of(w) is not None
 
 
 def adjective_fragment(words: list[str]) -> bool:
@@ -409,7 +407,9 @@ def object_free(nxt: str) -> bool:
 
 
 _FRAGMENT_WORDS = {"with", "a", "an", "and", "or", "roof", "roofs", "roofed", "wall", "walls",
-                   "coloured", "colored", "single", "shaped", "shape", "both"} | _DEGREE | _HEDGES
+                   "coloured", "colored", "single", "shaped", "shape", "both",
+                   # how a material is left ("bare concrete", "exposed brick")
+                   "bare", "exposed", "raw", "plain", "unpainted"} | _DEGREE | _HEDGES
 
 
 def _fragment_word(words: list[str], i: int) -> int | None:
@@ -421,7 +421,7 @@ def _fragment_word(words: list[str], i: int) -> int | None:
     if w in V.SIZE_WORDS or w in V.SHAPE_WORDS or w in V.MATERIAL_WORDS or \
             w in V.ROOF_SHAPE_WORDS or w in V.LEVEL_WORDS or w in _NUM or w in _FRAGMENT_WORDS \
             or w in V.ATTRIBUTE_LABELS \
-            or re.fullmatch(r"[lut]-shaped|\w+-(storey|story|level|floor)s?", w):
+            or shape_of(w) is not None or re.fullmatch(r"\w+-(storey|story|level|floor)s?", w):
         return i + 1
     return None
 
@@ -432,15 +432,23 @@ def fragment_attrs(words: list[str], *, vehicle: bool) -> Attrs:
     with brown roofs, right off ...", "the building with solar panels, two-storey, next to X"."""
     a = Attrs()
     segs: list[tuple[list[str], list[str]]] = [([], [])]  # (label, words) per fragment
+    closed = words[-1:] in (["."], ["!"])
+    if closed:
+        words = words[:-1]  # the sentence's end closes its last fragment ("..., bare concrete.")
+    after_noun: set[int] = set()  # fragments set off by a comma right after another noun
     for w in words:
         label, seg = segs[-1]
         if w == ":" and seg and not label and all(x in V.ATTRIBUTE_LABELS for x in seg):
             segs[-1] = (seg, [])  # "Colour: blue", "Roof colour: grey": a labelled value
         elif w in (",", ";", "-", "(", ")", ":") or w in (".", "!") and label:
+            if w == "," and seg and object_word(seg[-1]) is not None:
+                after_noun.add(len(segs))
             segs.append(([], []))
         else:
             seg.append(w)
-    for label, words_of in segs:
+    for j, (label, words_of) in enumerate(segs):
+        if closed and j == len(segs) - 1 and j in after_noun:
+            continue  # "... there are two cars, green and white.": the cars' colours
         seg = words_of + label if words_of else []  # read as "blue colour", "grey roof colour"
         i, attr = 0, False
         while i < len(seg):

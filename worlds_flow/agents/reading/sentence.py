@@ -16,6 +16,8 @@ _PARTICIPLES = {"parked", "located", "situated", "sitting", "standing", "found",
 
 # Roads with an inner area a non-vehicle can stand in (a roundabout's island)
 _ROAD_AREAS = {"roundabout", "roundabouts"}
+# Points the map files under roads: one waits at them, nobody goes along them
+_ROAD_POINTS = {"bus_stop"}
 
 
 @dataclass
@@ -103,6 +105,8 @@ def norm_relation(rel: str, m: Mention, target: Mention | None) -> str:
     vehicle_target = target is not None and target.vehicle
     if cls == "road" and rel == "inside" and m.head in _ROAD_AREAS and not vehicle_target:
         return "inside"  # "a kiosk in the middle of the roundabout": on its island
+    if cls == "road" and m.subtype in _ROAD_POINTS and rel in ("on", "at", "inside", "along"):
+        return "near"  # "waiting at the bus stop": beside the stop, not along a road
     if cls == "road" and rel in ("on", "at", "inside", "along", "left_of", "right_of",
                                  "on_side_of"):
         return "along"  # "on the side of Kiln Road": by the kerb, not on a wall

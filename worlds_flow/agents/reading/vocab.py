@@ -156,6 +156,11 @@ COMPOUNDS: dict[tuple[str, ...], tuple[str, str | None]] = {
     # a vehicle word as the modifier of a place: the compound is the place ("a car wash")
     ("car", "wash"): ("amenity", "car_wash"), ("bus", "shelter"): ("amenity", "shelter"),
     ("post", "office"): ("amenity", "post_office"), ("high", "school"): ("school", None),
+    # vehicles named by their body ("a white box truck"): the type is the head's
+    ("box", "truck"): ("vehicle", "truck"), ("pickup", "truck"): ("vehicle", "truck"),
+    ("flatbed", "truck"): ("vehicle", "truck"), ("tow", "truck"): ("vehicle", "truck"),
+    ("dump", "truck"): ("vehicle", "truck"), ("delivery", "truck"): ("vehicle", "truck"),
+    ("delivery", "van"): ("vehicle", "van"), ("panel", "van"): ("vehicle", "van"),
 }
 # Places where a vehicle stands: a vehicle mentioned with one of these is a feature of it.
 VEHICLE_PLACES = ("parking", "road", "plaza")
@@ -236,7 +241,9 @@ GENERIC_NAME_TAILS = {"building", "buildings", "road", "street"}
 SIZE_WORDS = {"big": "large", "large": "large", "huge": "large", "massive": "large",
               "giant": "large", "enormous": "large", "small": "small", "little": "small",
               "tiny": "small", "long": "long", "narrow": "narrow", "thin": "narrow",
-              "tall": "tall", "high": "tall", "wide": "large", "short": "small"}
+              "tall": "tall", "high": "tall", "wide": "large", "short": "small",
+              # the informal spellings of texting ("the lil shed", "a wee hut")
+              "lil": "small", "wee": "small", "teeny": "small"}
 SHAPE_WORDS = {"square": "square", "rectangular": "rectangular", "round": "round",
                "circular": "round", "boxy": "rectangular", "oval": "round",
                "triangular": "triangular", "l-shaped": "l_shaped", "u-shaped": "u_shaped",
@@ -250,7 +257,8 @@ SUPERLATIVE_WORDS = {"largest": "largest", "biggest": "largest", "smallest": "sm
                      "narrowest": "narrowest", "closest": "closest_to", "nearest": "closest_to",
                      "farthest": "farthest_from", "furthest": "farthest_from"}
 COMPARATIVE_WORDS = {"larger": "largest", "bigger": "largest", "smaller": "smallest",
-                     "taller": "tallest", "longer": "longest", "shorter": "shortest"}
+                     "taller": "tallest", "longer": "longest", "shorter": "shortest",
+                     "wider": "widest", "narrower": "narrowest"}
 NUMBER_WORDS = {"one": 1, "two": 2, "three": 3, "four": 4, "five": 5, "six": 6, "seven": 7,
                 "eight": 8, "nine": 9, "ten": 10, "eleven": 11, "twelve": 12, "thirteen": 13,
                 "fourteen": 14, "fifteen": 15, "sixteen": 16, "seventeen": 17, "eighteen": 18,

@@ -54,6 +54,18 @@ def colour_of(low: str) -> str | None:
 
 
 @lru_cache(maxsize=4096)
+def shape_of(low: str) -> str | None:
+    """A shape word -> its value: "round", "L-shaped"; any "<thing>-shaped" is that shape
+    ("kidney-shaped" -> kidney_shaped). A lone letter is no shape ("a u cant miss")."""
+    if len(low) > 1 and low in V.SHAPE_WORDS:
+        return V.SHAPE_WORDS[low]
+    m = re.fullmatch(r"([a-z]+)-shaped", low)
+    if m is None:
+        return None
+    return V.SHAPE_WORDS.get(m.group(1), f"{m.group(1)}_shaped")
+
+
+@lru_cache(maxsize=4096)
 def is_modifier_word(low: str) -> bool:
     """A word that may stand before a head noun (colour, size, count, material, ...)."""
     return (colour_of(low) is not None or low in V.SIZE_WORDS or low in V.SHAPE_WORDS
