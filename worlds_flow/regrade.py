@@ -27,7 +27,7 @@ def regrade(run_id: str, *, prompts: list[str] | None = None, sets: list[str] | 
     from worlds_flow.graph import compile_graph
     from worlds_flow.nodes.examine import _load_image, observed_objects
     from worlds_flow.nodes.observe import read_detections
-    from worlds_flow.runbinding import load_run, thread_config
+    from worlds_flow.runbinding import due_tasks, load_run, thread_config
     from worlds_flow.rundrive import SUCCESS_RADIUS_M
     from worlds_flow.runfolder import RunFolder
     from worlds_flow.services import prior_of, target_xy
@@ -46,7 +46,7 @@ def regrade(run_id: str, *, prompts: list[str] | None = None, sets: list[str] | 
                           where="--set", fix="use `worlds fork` for other settings")
     with open_saver(cfg.checkpoint) as saver:
         snap = compile_graph(saver).get_state(thread_config(run_id))
-    if snap.next or not snap.values.get("result"):
+    if due_tasks(snap) or not snap.values.get("result"):
         raise WorldsError(f"run {run_id!r} is not finished", where="RUN_ID",
                           fix=f"worlds resume {run_id} first")
     state = FlowState.model_validate(dict(snap.values))

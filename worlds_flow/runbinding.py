@@ -33,6 +33,15 @@ def thread_config(run_id: str, checkpoint_id: str | None = None) -> dict[str, An
     return {"configurable": c}
 
 
+def due_tasks(snap: Any) -> tuple[str, ...]:
+    """The tasks of a thread's next step, counting those whose writes are already saved.
+    LangGraph saves each task's writes as the task ends and the step's checkpoint after the whole
+    step; a process killed in between leaves every task of the step written but the step not
+    taken, and ``StateSnapshot.next`` (tasks still without writes) is then empty although the run
+    is not finished. Resuming applies the saved writes and goes on."""
+    return tuple(t.name for t in snap.tasks)
+
+
 def new_run_id(cfg: MissionConfig) -> str:
     """``<mission slug>-<UTC time>-<4 hex>``: the mission name folded to ASCII letters, digits and
     '-' (a natural name with spaces or accents still makes a valid id)."""

@@ -19,7 +19,7 @@ from worlds_flow.checkpoint import run_metadata
 from worlds_flow.config import MissionConfig
 from worlds_flow.context import FlowContext
 from worlds_flow.errors import WorldsError
-from worlds_flow.runbinding import thread_config
+from worlds_flow.runbinding import due_tasks, thread_config
 from worlds_flow.runfolder import RunFolder
 from worlds_flow.services import target_xy
 from worlds_flow.state import check_schema
@@ -123,9 +123,9 @@ def finish(
     snap = graph.get_state(thread_config(run.run_id))
     values = check_schema(dict(snap.values))
     res = values.get("result")
-    if res is None or snap.next:
+    if res is None or due_tasks(snap):
         raise WorldsError(
-            f"run {run.run_id!r} stopped before finalize (next: {snap.next})",
+            f"run {run.run_id!r} stopped before finalize (next: {due_tasks(snap)})",
             where=str(run.root),
             fix=f"worlds resume {run.run_id}",
         )

@@ -32,6 +32,7 @@ from worlds_flow.runbinding import (
     check_config_unchanged,
     discard_killed_in_setup,
     discard_unstarted,
+    due_tasks,
     load_run,
     new_run_id,
     stored_binding,
@@ -216,14 +217,14 @@ def _resume_locked(
     ctx.setup_s = time.perf_counter() - t0
     run.update_manifest(status="running", resumed=time.time())
     ctx.say(
-        f"resume   {run_id} at {', '.join(snap.next) or 'end'} "
+        f"resume   {run_id} at {', '.join(due_tasks(snap)) or 'end'} "
         f"(checkpoint {snap.config['configurable']['checkpoint_id']})"
     )
     config = {
         **thread_config(run_id),
         "metadata": {**run_meta(cfg, ctx, run_id, manifest.get("forked_from")), "resumed": True},
     }
-    if snap.next:
+    if due_tasks(snap):
         with flight_guard(ctx.observer):
             drive(graph, None, config, ctx)
     return finish(cfg, ctx, graph, run, t0, resumed=True, forked_from=manifest.get("forked_from"))

@@ -10,7 +10,7 @@ from typing import Any
 from worlds_flow.checkpoint import checkpoint_stats, decode_metadata, open_saver
 from worlds_flow.errors import WorldsError
 from worlds_flow.graph import compile_graph
-from worlds_flow.runbinding import load_run, thread_config
+from worlds_flow.runbinding import due_tasks, load_run, thread_config
 from worlds_flow.runfolder import list_run_folders, render_run_map
 from worlds_flow.services import prior_of, scene_of, target_xy
 from worlds_flow.state import check_schema
@@ -99,7 +99,7 @@ def inspect_run(run_id: str, *, history: bool = True) -> dict[str, Any]:
         "metadata": {
             k: v for k, v in decode_metadata(meta).items() if k not in ("writes", "parents")
         },
-        "next": list(snap.next),
+        "next": list(due_tasks(snap)),
         "checkpoint_id": (snap.config or {}).get("configurable", {}).get("checkpoint_id"),
         "concepts": values.get("concepts") or [],
         "reasoners": reasoners,

@@ -12,6 +12,8 @@ import sys
 from collections import Counter
 from pathlib import Path
 
+import pytest
+
 from tests.flow.support import MISSION, Finished
 from worlds_flow.context import KILL_AT_STOP_ENV
 from worlds_flow.runfolder import RunFolder
@@ -81,3 +83,59 @@ def test_resume_of_finished_run_reruns_nothing(in_runs: Finished) -> None:
     assert resume(in_runs.run_id).reused
     assert run.node_counts() == counts
     assert Path(run.result_path).is_file()
+
+
+class _Killed(BaseException):
+    """Stands for a kill -9: nothing in the runner may catch it as an error of its own."""
+
+
+def test_kill_after_a_step_saved_its_writes_but_not_its_checkpoint_resumes(
+    in_runs: Finished, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    """LangGraph saves each task's writes as the task ends and the step's checkpoint after every
+    task of the step: a kill in between leaves a thread whose next step has all its writes saved,
+    so `next` is empty although the run has not finished. Resume must apply those writes and go on
+    (it used to call the run finished and fail with "stopped before finalize (next: ())")."""
+    from contextlib import contextmanager
+
+    from worlds_flow import runbinding
+    from worlds_flow.checkpoint import open_saver
+    from worlds_flow.graph import compile_graph
+    from worlds_flow.runbinding import thread_config
+    from worlds_flow.runner import resume, run_mission
+
+    with open_saver() as saver:
+        history = list(compile_graph(saver).get_state_history(thread_config(in_runs.run_id)))
+    observe_step = min(s.metadata["step"] for s in history if s.next == ("observe",))
+    real_open = runbinding.open_saver
+
+    @contextmanager
+    def killed_before_the_next_checkpoint(cfg, **kw):  # noqa: ANN001, ANN003, ANN202
+        with real_open(cfg, **kw) as saver:
+            put = saver.put
+
+            def put_or_die(config, checkpoint, metadata, new_versions):  # noqa: ANN001, ANN202
+                if metadata.get("step") == observe_step + 1:
+                    raise _Killed
+                return put(config, checkpoint, metadata, new_versions)
+
+            saver.put = put_or_die
+            yield saver
+
+    monkeypatch.setattr(runbinding, "open_saver", killed_before_the_next_checkpoint)
+    with pytest.raises(_Killed):
+        run_mission(MISSION, "between-writes")
+    monkeypatch.setattr(runbinding, "open_saver", real_open)
+
+    with open_saver() as saver:
+        snap = compile_graph(saver).get_state(thread_config("between-writes"))
+    assert snap.next == () and snap.values.get("result") is None  # the window this test is about
+    assert [t.name for t in snap.tasks] == ["observe"]
+
+    r = resume("between-writes")
+    base = in_runs.result
+    assert (r.status, r.target_id, r.via, r.stops, r.passes) == (
+        base.status, base.target_id, base.via, base.stops, base.passes)
+    assert r.calls.get("observe", 0) == base.stops - 1  # the saved observation is not made again
+    run = RunFolder("between-writes", in_runs.runs)
+    assert run.node_counts() == RunFolder(in_runs.run_id, in_runs.runs).node_counts()
