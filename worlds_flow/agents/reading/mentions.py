@@ -26,7 +26,7 @@ from worlds_flow.agents.reading.streets import (
     is_street_name,
     numbered_street_end,
 )
-from worlds_flow.agents.reading.tokens import COMPASS, Tok
+from worlds_flow.agents.reading.tokens import COMPASS, Tok, field_label_end
 from worlds_flow.agents.reading.words import (
     KIND_OF,
     colour_of,
@@ -34,6 +34,7 @@ from worlds_flow.agents.reading.words import (
     known,
     name_head,
     object_word,
+    route_verb,
 )
 
 _CONNECTORS = {"of", "the", "and", "de", "la", "le", "du", "del", "da", "von", "der", "des", "do",
@@ -75,6 +76,11 @@ class Mention:
         return self.kind == "name"
 
 
+def _verb_or_adverb(low: str) -> bool:
+    """An English participle or adverb ("counting", "-ly"): it follows a name, never ends one."""
+    return len(low) > 4 and low.endswith(("ing", "ly"))
+
+
 def _span_text(text: str, toks: list[Tok], a: int, b: int) -> str:
     return text[toks[a].start:toks[b - 1].end]
 
@@ -101,7 +107,9 @@ class Chunker:
                 self.toks[i + 1].low == ":" or t.low == "target" and self.toks[i + 1].low in (
                     "is", "was")):
             return False  # "Target: black sedan", "Target is a dark estate car": a field label
-        if first and t.low in V.ROUTE_VERBS and not self._titled_road_at(i + 1):
+        if first and field_label_end(self.toks, i) is not None:
+            return False  # "Subject vehicle: white van"
+        if first and route_verb(t.low) and not self._titled_road_at(i + 1):
             return False  # "Start at the town hall.", "Turn left at X" ("Cross Street" is one)
         if first and self.rel_start(i):
             return False  # "Beside the mill there's ...": a capitalised relation opens it
@@ -188,9 +196,10 @@ class Chunker:
                 # that opens a relation ("Klenzestraße close to Nero": "close" is no Close)
                 j += 1
                 continue
-            if not known(t.low) and not self.rel_start(j) and not t.low[:1].isdigit():
+            if not known(t.low) and not self.rel_start(j) and not t.low[:1].isdigit() and \
+                    not _verb_or_adverb(t.low) and toks[j - 1].low not in V.ROAD_HEADS:
                 j += 1  # "Helsingin tuomiokirkko", "West Midlands police custody Suite"
-                continue
+                continue  # (not "Via Roma counting", "until Elm Road ends")
             if self._name_number(j):
                 j += 1  # "Bentall 4", "Terminal 2": the number is part of the name
                 continue
@@ -448,9 +457,9 @@ class Chunker:
         toks = self.toks
         while i < len(toks):
             t = toks[i]
-            if t.punct or t.low in V.LABEL_WORDS and i + 1 < len(toks) and toks[i + 1].low == ":" \
-                    and (i == 0 or toks[i - 1].low in (".", "!", "?", ";")):
-                i += 1  # "Vehicle: white van": a field label, no object of its own
+            label = None if t.punct else field_label_end(toks, i)
+            if t.punct or label is not None:
+                i = label or i + 1  # "Vehicle: white van": a field label, no object of its own
                 continue
             street = numbered_street_end(toks, i)
             m = self._street(i, street) if street else self._house_number_at(i) or \

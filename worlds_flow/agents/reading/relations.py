@@ -15,6 +15,7 @@ from dataclasses import dataclass
 
 from worlds_flow.agents.reading import vocab as V
 from worlds_flow.agents.reading.tokens import Tok
+from worlds_flow.agents.reading.words import route_verb
 
 _D = V.DIRECTIONS
 
@@ -135,13 +136,6 @@ class RelOcc:
     words: str
 
 
-def _moving(low: str) -> bool:
-    """A verb of going ("go", "walking", "drove") before "down"/"up" a road."""
-    return low in V.ROUTE_VERBS or low in ("went", "drove", "come", "came") or any(
-        low == f"{v}ing" or low == f"{v}s" for v in V.ROUTE_VERBS) or low in (
-        "driving", "coming", "moving")
-
-
 def find_relations(toks: list[Tok], blocked: set[int]) -> list[RelOcc]:
     """Relation phrases of one sentence, longest first, never inside a name (``blocked``)."""
     out: list[RelOcc] = []
@@ -168,7 +162,7 @@ def find_relations(toks: list[Tok], blocked: set[int]) -> list[RelOcc]:
                 toks[i + 1].low in ("the", "a", "an") or toks[i + 1].cap) and i + 1 not in blocked:
             # "the end one nearest the bridge": a superlative preposition without its "to"
             hit = RelOcc(i, i + 1, _BARE_SUPERLATIVES[toks[i].low], toks[i].low)
-        if hit is None and toks[i].low in ("down", "up") and i and _moving(toks[i - 1].low) and \
+        if hit is None and toks[i].low in ("down", "up") and i and route_verb(toks[i - 1].low) and \
                 i + 1 < len(toks) and (toks[i + 1].low in ("the", "a", "this", "that") or
                                        toks[i + 1].cap) and i + 1 not in blocked:
             hit = RelOcc(i, i + 1, "along", toks[i].low)  # "go down the main road": along it

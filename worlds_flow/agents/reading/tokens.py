@@ -13,6 +13,7 @@ from worlds_flow.agents.reading.spelling import misspelt_noun
 from worlds_flow.agents.reading.vocab import (
     COLOUR_WORDS,
     DETERMINERS,
+    LABEL_WORDS,
     MATERIAL_WORDS,
     ROAD_HEADS,
     SIZE_WORDS,
@@ -138,6 +139,18 @@ def _learner_grammar(t: str) -> str:
     if verb is None or not _VEHICLE_WORD.search(t[:verb.start()]):
         return t  # "This is park next to the river": a park, the article left out
     return t[:verb.start()] + verb.group(1) + " parked" + t[verb.end():]
+
+
+def field_label_end(toks: list[Tok], i: int) -> int | None:
+    """Where the text after a form field's label begins: one to three words at a sentence start,
+    the last a label word, then a colon ("Vehicle:", "Subject vehicle:", "Target location:").
+    The label names a field, no object of the map."""
+    if i > 0 and toks[i - 1].low not in (".", "!", "?", ";"):
+        return None
+    for k in range(i + 1, min(i + 4, len(toks))):
+        if toks[k].punct:
+            return k + 1 if toks[k].low == ":" and toks[k - 1].low in LABEL_WORDS else None
+    return None
 
 
 def tokenise(text: str) -> list[Tok]:

@@ -317,6 +317,11 @@ COMMON = {
     "adjoining", "stands", "stand", "lies", "lie", "sits", "sit", "touch", "touches", "do",
     "pass", "passing", "start", "turn", "keep",
     "does", *JUNCTION_VERBS,
+    # hedges and words of time: they open or follow a name, never belong to one ("About 50 m
+    # north of ...", "until X ends", "I passed X earlier")
+    "about", "approximately", "roughly", "nearly", "almost", "maybe", "perhaps", "probably",
+    "until", "till", "earlier", "later", "today", "yesterday", "ago", "again", "already",
+    "still",
 }
 # Labels of form-style writing ("Target: black sedan. Location: 3rd spot ..."): before a colon
 # (or "Target is ...") at a sentence start they name a field, not a place. The location labels
@@ -327,7 +332,7 @@ ATTRIBUTE_LABELS = {"colour", "color", "colours", "colors", "roof", "walls", "wa
                     "shape", "material", "storeys", "stories", "floors", "levels", "height"}
 LABEL_WORDS = {"target", "object", "vehicle", "item", "location", "position", "where",
                "landmark", "landmarks", "details", "description", "notes", "note", "place",
-               "spot", *ATTRIBUTE_LABELS}
+               "spot", "subject", *ATTRIBUTE_LABELS}
 LOCATION_LABELS = {"location", "position", "where", "landmark", "landmarks", "details",
                    "description", "notes", "note", "place", "spot"}
 # Verbs of directions ("Go east along X", "Start at the town hall", "Take the second left"): a

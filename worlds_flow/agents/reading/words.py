@@ -53,6 +53,21 @@ def colour_of(low: str) -> str | None:
     return None
 
 
+_GONE = {"went", "drove", "flew", "came", "come", "coming", "moving", "rode"}
+
+
+@lru_cache(maxsize=4096)
+def route_verb(low: str) -> bool:
+    """A verb of going in any form ("head", "heading", "walks", "drove", "travelling")."""
+    if low in V.ROUTE_VERBS or low in _GONE:
+        return True
+    for v in V.ROUTE_VERBS:
+        stem = v[:-1] if v.endswith("e") else v
+        if low in (f"{stem}ing", f"{v}s", f"{stem}ed", f"{v}{v[-1]}ing", f"{v}{v[-1]}ed"):
+            return True
+    return False
+
+
 @lru_cache(maxsize=4096)
 def shape_of(low: str) -> str | None:
     """A shape word -> its value: "round", "L-shaped"; any "<thing>-shaped" is that shape
