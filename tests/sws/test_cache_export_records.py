@@ -23,9 +23,12 @@ def test_cache_hit_and_miss(small_world_path: Path, tmp_path: Path) -> None:
     second = load_prior(small_world_path)
     assert second.stats["cache"] == "hit" and second.content_hash == first.content_hash
     assert [o.id for o in second] == [o.id for o in first]
-    for a, b in zip(first, second, strict=True):
-        assert a.cls == b.cls and dict(a.tags) == dict(b.tags) and a.also == b.also
-        assert shapely.equals_exact(a.footprint, b.footprint, 1e-9) and a.centroid == b.centroid
+    for a, b in zip(first, second, strict=True):  # field by field, maps in their key order
+        assert (a.cls, a.subtype, a.also) == (b.cls, b.subtype, b.also)
+        assert list(a.tags.items()) == list(b.tags.items())
+        assert list(a.names.items()) == list(b.names.items())
+        assert shapely.to_wkb(a.footprint) == shapely.to_wkb(b.footprint)
+        assert a.centroid == b.centroid
     assert {r: dict(m) for r, m in second.relations.items()} == {
         r: dict(m) for r, m in first.relations.items()
     }

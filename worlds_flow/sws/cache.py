@@ -1,9 +1,12 @@
 """On-disk cache of prior layers, keyed by content hash (file bytes, loader options, code version).
 
 One file per prior under `paths.cache_dir()`: ``prior-<hash[:32]>.wfp``, a data-only document:
-the magic line ``WFPRIOR2`` then one MessagePack map of plain values (strings, numbers, lists, maps,
-bytes): ids, classes, names, tags, WKB footprints in the local frame, and numpy arrays stored as
-(dtype, shape, raw bytes) for centroids, the relation CSR arrays and the name index. Reading it
+the magic line ``WFPRIOR3`` then one MessagePack map of plain values (strings, numbers, lists, maps,
+bytes): ids, classes, WKB footprints in the local frame, the distinct name maps, tag maps and
+secondary-class lists once each with one index per object (a city's 53 k objects have ~10 k
+distinct tag maps and mostly no names: fewer maps to decode, check and wrap, and objects with
+equal maps share one read-only view), and numpy arrays stored as (dtype, shape, raw bytes) for
+those indices, centroids, the relation CSR arrays and the name index. Reading it
 runs no code: the decoder refuses MessagePack extension types, every array's dtype must be one of
 a few plain numeric ones, and the document is checked field by field before anything is built.
 A cache directory anyone can write to can therefore at worst make a prior *wrong* for that hash,
@@ -25,6 +28,7 @@ import warnings
 from dataclasses import dataclass
 from itertools import chain
 from pathlib import Path
+from types import MappingProxyType
 from typing import Any
 
 import numpy as np
@@ -49,7 +53,12 @@ from worlds_flow.sws.prior import PriorLayer
 from worlds_flow.sws.relations import RELATIONS, RelationIndex
 
 CACHE_FORMAT = 2
-MAGIC = b"WFPRIOR2\n"
+"""The cache generation named in every prior's content hash (`sws.osm.code_version`): bumping it
+changes every prior's identity, so a new file layout bumps `FILE_FORMAT` instead."""
+FILE_FORMAT = 3
+"""Layout of the entry files (in the magic line, the document and the file name, so an entry of
+another layout is never opened: it ages out under the LRU bound)."""
+MAGIC = b"WFPRIOR3\n"
 SUFFIX = ".wfp"
 DEFAULT_MAX_MB = 2048.0
 MAX_MB_ENV = "WORLDS_CACHE_MAX_MB"
@@ -64,7 +73,7 @@ class CacheWarning(UserWarning):
 
 
 def cache_path(content_hash: str) -> Path:
-    return paths.cache_dir() / f"prior-{content_hash[:32]}{SUFFIX}"
+    return paths.cache_dir() / f"prior-{content_hash[:32]}-f{FILE_FORMAT}{SUFFIX}"
 
 
 def max_bytes() -> int:
@@ -104,8 +113,16 @@ def save(prior: PriorLayer) -> Path:
         "names.post_ptr": enc(ni.post_ptr.astype("<i8")),
         "names.post_idx": enc(ni.post_idx.astype("<i8")),
     }
+    tables: dict[str, list[Any]] = {}
+    for field, values in (
+        ("names", [o.names for o in objs]),
+        ("tags", [o.tags for o in objs]),
+        ("also", [o.also for o in objs]),
+    ):
+        tables[field], of = _distinct(values)
+        arrays[f"{field}.of"] = enc(of)
     doc: dict[str, Any] = {
-        "format": CACHE_FORMAT,
+        "format": FILE_FORMAT,
         "content_hash": prior.content_hash,
         "source": prior.source,
         "bbox": list(prior.bbox_wgs84) if prior.bbox_wgs84 else None,
@@ -114,9 +131,9 @@ def save(prior: PriorLayer) -> Path:
         "ids": [o.id for o in objs],
         "cls": [o.cls for o in objs],
         "sub": [o.subtype for o in objs],
-        "also": [list(o.also) for o in objs],
-        "names": [dict(o.names) for o in objs],
-        "tags": [dict(o.tags) for o in objs],
+        "also": [list(a) for a in tables["also"]],
+        "names": [dict(m) for m in tables["names"]],
+        "tags": [dict(m) for m in tables["tags"]],
         "wkb": list(shapely.to_wkb(prior.footprints)) if objs else [],
         "name_norms": list(ni.norms),
         "name_tri": list(ni.tri_keys),
@@ -125,6 +142,22 @@ def save(prior: PriorLayer) -> Path:
     target = datafile.write(cache_path(prior.content_hash), MAGIC, doc)
     prune(keep=target)
     return target
+
+
+def _distinct(values: list[Any]) -> tuple[list[Any], np.ndarray]:
+    """The distinct values (maps or tuples, in first-seen order, each map's key order kept) and
+    each value's position among them."""
+    first: dict[Any, int] = {}
+    key = (lambda v: tuple(v.items())) if values and not isinstance(values[0], tuple) else None
+    of = np.fromiter(
+        (first.setdefault(v if key is None else key(v), len(first)) for v in values),
+        dtype="<i4",
+        count=len(values),
+    )
+    table: list[Any] = [None] * len(first)
+    for v, i in zip(values, of.tolist(), strict=True):
+        table[i] = v
+    return table, of
 
 
 # --- bound ------------------------------------------------------------------------------------
@@ -239,7 +272,7 @@ def load(content_hash: str, source: str | None = None) -> PriorLayer | None:
 
 def _from_blob(blob: bytes, content_hash: str, caller_source: str | None = None) -> PriorLayer:
     d = datafile.decode(blob, MAGIC)
-    if d.get("format") != CACHE_FORMAT:
+    if d.get("format") != FILE_FORMAT:
         raise BadDataFile("other cache format")
     if d.get("content_hash") != content_hash:
         raise BadDataFile("entry belongs to another content hash")
@@ -247,17 +280,17 @@ def _from_blob(blob: bytes, content_hash: str, caller_source: str | None = None)
     n = len(ids)
     cls = check_strs(d.get("cls"), "cls", n)
     sub = check_strs(d.get("sub"), "sub", n, none_ok=True)
-    also_raw = d.get("also")
-    if not isinstance(also_raw, list) or len(also_raw) != n or not types(also_raw) <= {list}:
-        raise BadDataFile("also is not a list per object")
-    check_strs(list(chain.from_iterable(also_raw)), "also", None)
-    also = list(map(tuple, also_raw))
-    names = check_str_maps(d.get("names"), "names", n)
-    tags = check_str_maps(d.get("tags"), "tags", n)
     wkb = check_bytes(d.get("wkb"), "wkb", n)
     arrays = d.get("arrays")
     if not isinstance(arrays, dict):
         raise BadDataFile("no arrays")
+    also_raw = d.get("also")
+    if not isinstance(also_raw, list) or not types(also_raw) <= {list}:
+        raise BadDataFile("also is not a list of lists")
+    check_strs(list(chain.from_iterable(also_raw)), "also", None)
+    also = _per_object(list(map(tuple, also_raw)), arrays, "also", n)
+    names = _per_object(_views(d.get("names"), "names"), arrays, "names", n)
+    tags = _per_object(_views(d.get("tags"), "tags"), arrays, "tags", n)
     cents = dec(arrays.get("centroids"), "centroids", ndim=2)
     if cents.shape != (n, 2):
         raise BadDataFile("centroids do not match the objects")
@@ -299,6 +332,21 @@ def _from_blob(blob: bytes, content_hash: str, caller_source: str | None = None)
     prior._cache["footprints"] = np.asarray(geoms, dtype=object)  # noqa: SLF001 - same package
     prior._cache["name_index"] = names_index  # noqa: SLF001
     return prior
+
+
+def _views(v: Any, name: str) -> list[Any]:
+    """One read-only view per distinct str -> str map of the entry."""
+    if not isinstance(v, list):
+        raise BadDataFile(f"{name} is not a list of maps")
+    return list(map(MappingProxyType, check_str_maps(v, name, len(v))))
+
+
+def _per_object(table: list[Any], arrays: dict[str, Any], name: str, n: int) -> list[Any]:
+    """Each object's value, from the distinct ``table`` and the ``<name>.of`` index array."""
+    of = dec(arrays.get(f"{name}.of"), f"{name}.of")
+    if of.size != n or (n and (of.min() < 0 or of.max() >= len(table))):
+        raise BadDataFile(f"{name} index does not match the objects")
+    return list(map(table.__getitem__, of.tolist()))
 
 
 def _name_index(d: dict[str, Any], arrays: dict[str, Any], n: int) -> NameIndex:

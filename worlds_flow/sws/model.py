@@ -11,9 +11,11 @@ they are listed here once. The OSM tag -> class mapping itself lives in `sws.cla
 from __future__ import annotations
 
 import math
-from collections.abc import Mapping, Sequence
+from collections import deque
+from collections.abc import Iterable, Mapping, Sequence
 from dataclasses import dataclass, field, fields
 from enum import StrEnum
+from itertools import repeat
 from types import MappingProxyType
 
 from pydantic import BaseModel, ConfigDict, Field
@@ -157,11 +159,19 @@ class ObjectSummary(BaseModel):
 
 
 _EMPTY_ATTRIBUTES: Mapping[str, str | float] = MappingProxyType({})
+_EMPTY_MAP: Mapping[str, str] = MappingProxyType({})
 _FIELDS = tuple(f.name for f in fields(WorldObject))
 assert _FIELDS == (
     "id", "cls", "subtype", "footprint", "names", "tags", "provenance", "evidence", "attributes",
     "also", "centroid_xy",
 ), "WorldObject fields changed: update prior_objects"  # fmt: skip
+
+
+def read_only_maps(maps: Iterable[Mapping[str, str]]) -> list[Mapping[str, str]]:
+    """A read-only view of each map (what `prior_objects` stores); the empty ones share one view:
+    most objects of a city have no name fields, and each view is one more object for the
+    cyclic GC to scan."""
+    return [m and MappingProxyType(m) or _EMPTY_MAP for m in maps]
 
 
 def prior_objects(
@@ -174,33 +184,30 @@ def prior_objects(
     also: Sequence[tuple[str, ...]],
     centroids: Sequence[Sequence[float]],
 ) -> tuple[WorldObject, ...]:
-    """Prior objects from aligned columns, equal to ``WorldObject(...)`` field by field but 3x
-    faster: the slots are set through their descriptors, skipping the frozen dataclass's
-    per-field ``object.__setattr__`` and default factories (a city has 10^4-10^5 objects, and
-    this is most of a warm cache load)."""
+    """Prior objects from aligned columns, equal to ``WorldObject(...)`` field by field but
+    several times faster: each slot is filled for all objects by one ``map`` over its
+    descriptor's ``__set__`` (a loop in C), skipping the frozen dataclass's per-field
+    ``object.__setattr__`` and default factories (a city has 10^4-10^5 objects, and this is most
+    of a warm cache load). ``names`` and ``tags`` are stored as read-only views
+    (`read_only_maps`; views passed in are kept, so equal maps may share one)."""
+    n = len(ids)
     d = WorldObject.__dict__
-    s_id, s_cls, s_sub, s_fp, s_names, s_tags, s_prov, s_ev, s_attr, s_also, s_cent = (
-        d[f].__set__ for f in _FIELDS
-    )
-    new = object.__new__
-    prior, ev, attr = Provenance.PRIOR, NO_EVIDENCE, _EMPTY_ATTRIBUTES
-    out = []
-    append = out.append
-    for i in range(len(ids)):
-        o = new(WorldObject)
-        s_id(o, ids[i])
-        s_cls(o, classes[i])
-        s_sub(o, subtypes[i])
-        s_fp(o, footprints[i])
-        s_names(o, MappingProxyType(names[i]))
-        s_tags(o, MappingProxyType(tags[i]))
-        s_prov(o, prior)
-        s_ev(o, ev)
-        s_attr(o, attr)
-        s_also(o, also[i])
-        c = centroids[i]
-        s_cent(o, (c[0], c[1]))
-        append(o)
+    out = list(map(object.__new__, repeat(WorldObject, n)))
+
+    def fill(name: str, values: Iterable[object]) -> None:
+        deque(map(d[name].__set__, out, values), maxlen=0)
+
+    fill("id", ids)
+    fill("cls", classes)
+    fill("subtype", subtypes)
+    fill("footprint", footprints)
+    for name, maps in (("names", names), ("tags", tags)):
+        fill(name, maps if set(map(type, maps)) <= {MappingProxyType} else read_only_maps(maps))
+    fill("provenance", repeat(Provenance.PRIOR, n))
+    fill("evidence", repeat(NO_EVIDENCE, n))
+    fill("attributes", repeat(_EMPTY_ATTRIBUTES, n))
+    fill("also", also)
+    fill("centroid_xy", map(tuple, centroids))
     return tuple(out)
 
 

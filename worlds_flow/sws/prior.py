@@ -13,6 +13,8 @@ from __future__ import annotations
 
 from collections.abc import Iterator, Mapping, Sequence
 from dataclasses import dataclass, field
+from itertools import chain
+from operator import attrgetter
 from typing import Any
 
 import numpy as np
@@ -25,6 +27,9 @@ from worlds_flow.sws.names import NameIndex
 from worlds_flow.sws.relations import RELATIONS, RelationIndex
 
 __all__ = ["RELATIONS", "PriorLayer"]
+
+_ID = attrgetter("id")
+_CENTROID_XY = attrgetter("centroid_xy")
 
 
 @dataclass(frozen=True, eq=False)
@@ -49,9 +54,15 @@ class PriorLayer:
     _cache: dict[str, Any] = field(init=False, repr=False)
 
     def __post_init__(self) -> None:
-        object.__setattr__(self, "objects", tuple(self.objects))
-        object.__setattr__(self, "_index", {o.id: i for i, o in enumerate(self.objects)})
-        cents = np.array([o.centroid for o in self.objects], dtype=float).reshape(-1, 2)
+        objs = tuple(self.objects)
+        object.__setattr__(self, "objects", objs)
+        # C-level passes over the objects (a warm load of a city spends its time in Python
+        # loops): the loader's objects carry their centroid, others compute it on access
+        object.__setattr__(self, "_index", dict(zip(map(_ID, objs), range(len(objs)), strict=True)))
+        xy = list(map(_CENTROID_XY, objs))
+        if None in xy:
+            xy = [o.centroid for o in objs]
+        cents = np.fromiter(chain.from_iterable(xy), dtype=float, count=2 * len(xy)).reshape(-1, 2)
         object.__setattr__(self, "_centroids", cents)
         object.__setattr__(self, "_cache", {})
         if not isinstance(self.relations, RelationIndex):

@@ -25,6 +25,7 @@ ways and touches from one DE-9IM matrix); the result is stored as CSR integer ar
 from __future__ import annotations
 
 from collections.abc import Iterator, Mapping, Sequence
+from functools import cached_property
 
 import numpy as np
 import shapely
@@ -126,8 +127,13 @@ class RelationIndex(Mapping[str, Mapping[str, tuple[str, ...]]]):
 
     def __init__(self, ids: Sequence[str], csr: dict[str, tuple[np.ndarray, np.ndarray]]) -> None:
         self.ids = list(ids)
-        self.position = {k: i for i, k in enumerate(self.ids)}
         self.csr = csr
+
+    @cached_property
+    def position(self) -> dict[str, int]:
+        """Object id -> position, for the id-keyed views only (built on first use: the prior
+        keeps its own index, and a warm load need not build a second one)."""
+        return dict(zip(self.ids, range(len(self.ids)), strict=True))
 
     def __getitem__(self, name: str) -> Mapping[str, tuple[str, ...]]:
         if name not in self.csr:
