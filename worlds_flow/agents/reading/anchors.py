@@ -182,6 +182,10 @@ class AnchorReader(TargetReader):
             if owner is not None:  # "next to the gym of the high school": on the school's site
                 self._add(Found(owner, "near"))
                 used.add(owner.start)
+            street = self.street_before(sp, obj)
+            if street is not None:  # "behind the Elm Road shops": the shops are along Elm Road
+                self._add(Found(street, "along"))
+                used.add(street.start)
             if second is not None:
                 used.add(second.start)
             else:

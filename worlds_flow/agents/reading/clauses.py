@@ -24,6 +24,8 @@ _DEDICATED = ("place_of_worship", "school", "building")
 FRAME_START = {"if", "when", "while", "whilst"}
 _JUNCTION_NOUNS = {"corner", "junction", "intersection", "crossroads"}
 _MEASURE_NOUNS = {"footprint", "size", "area", "height", "length", "width", "shape"}
+# The levels of a building ("on the top deck of the car park", "the third floor of X"): a part
+_LEVELS = {"deck", "decks", "level", "floor", "storey"}
 _PART_REL = {"end": "at_end_of", "corner": "at_corner_of", "front": "in_front_of",
              "back": "behind", "rear": "behind", "top": "on_top_of", "roof": "on_top_of",
              "driveway": "next_to", "middle": "inside", "center": "inside", "centre": "inside",
@@ -98,7 +100,7 @@ class ClauseReader:
             # "at the junction where A crosses B", "closest to the junction with A": A
             return mention_at(sp, m.end + 1) or m
         if m is not None:
-            return self._dedicated(sp, m)
+            return self._dedicated(sp, self._past_street(sp, m))
         j = k
         while j < len(toks) and j - k < 9 and not toks[j].punct:
             w = toks[j].low
@@ -108,14 +110,15 @@ class ClauseReader:
                     # "a footprint close to that of a pitch": a comparison of sizes ("that" is
                     # the footprint); the pitch is no place the target is near.
                     return None
-                return mention_at(sp, j + 1)
+                y = mention_at(sp, j + 1)
+                return y if y is None else self._past_street(sp, y)
             if w == "where" and any(t.low in _JUNCTION_NOUNS for t in toks[k:j]):
                 return mention_at(sp, j + 1)  # "on the corner where A meets B": A (and B)
             if j > k and all(t.low in ("both", "either", "the", "a", "an") for t in toks[k:j]):
                 m = mention_at(sp, j)
                 if m is not None:
                     return m  # "adjoining both the Old Mill and ..."
-            if (w in V.DETERMINERS or w in V.PART_NOUNS or w in V.UNIT_WORDS
+            if (w in V.DETERMINERS or w in V.PART_NOUNS or w in V.UNIT_WORDS or w in _LEVELS
                     or w in V.ORDINAL_WORDS or w in V.SIDE_WORDS or w in V.EXTREME_WORDS
                     or w in V.DIRECTIONS
                     or w in V.FEATURE_NOUNS or w in V.NUMBER_WORDS
@@ -126,6 +129,22 @@ class ClauseReader:
                 continue
             return None
         return None
+
+    @staticmethod
+    def street_before(sp: SentenceParse, m: Mention) -> Mention | None:
+        """The street whose name stands before a generic noun as its modifier ("the Canterbury
+        Road warehouses", "the High Street shops"): the objects are on that street."""
+        if m.kind != "generic" or m.vehicle or m.cls in ("parking", "road"):
+            return None
+        return next((x for x in sp.mentions if x.end == m.start and x.kind == "name"
+                     and x.cls == "road"), None)
+
+    def _past_street(self, sp: SentenceParse, m: Mention) -> Mention:
+        """The object of "behind the Canterbury Road warehouses" is the warehouses."""
+        if m.kind != "name" or m.cls != "road":
+            return m
+        nxt = next((x for x in sp.mentions if x.start == m.end), None)
+        return nxt if nxt is not None and self.street_before(sp, nxt) is m else m
 
     @staticmethod
     def _dedicated(sp: SentenceParse, m: Mention) -> Mention:

@@ -93,7 +93,8 @@ RELATION_PHRASES: tuple[tuple[str, str], ...] = (
     ("furthest from", "SUP:farthest_from"), ("farthest away from", "SUP:farthest_from"),
     ("along", "along"), ("behind", "behind"), ("inside", "inside"), ("within", "inside"),
     ("near", "near"), ("nearby", "near"), ("by", "near"), ("beneath", "under"),
-    ("under", "under"), ("underneath", "under"), ("below", "south_of"), ("above", "north_of"),
+    ("under", "under"), ("underneath", "under"), ("over", "on_top_of"),
+    ("below", "south_of"), ("above", "north_of"),
     ("off of", "along"), ("off", "along"), ("on", "on"), ("in", "inside"), ("at", "at"),
     ("facing", "facing"), ("faces", "facing"), ("face", "facing"), ("towards", "near"),
     ("toward", "near"), ("outside", "near"), ("just past", "near"), ("past", "near"),
@@ -158,6 +159,8 @@ def find_relations(toks: list[Tok], blocked: set[int]) -> list[RelOcc]:
         if hit and hit.relation == "at" and i and toks[i - 1].low == "look" and (
                 i == 1 or toks[i - 2].low in ("please", "and", "then", ",")):
             hit = None  # imperative "Look at the tall block": its object is the sought one
+        if hit and hit.words == "over" and i and route_verb(toks[i - 1].low):
+            hit = RelOcc(i, i + 1, "near", "over")  # "I flew over X": passed it, not on top
         if hit is None and toks[i].low in _BARE_SUPERLATIVES and i + 1 < len(toks) and (
                 toks[i + 1].low in ("the", "a", "an") or toks[i + 1].cap) and i + 1 not in blocked:
             # "the end one nearest the bridge": a superlative preposition without its "to"

@@ -57,6 +57,8 @@ _PRIOR: dict[str, tuple[str, str | None]] = {
     "grass": ("grass", None), "lawn": ("grass", None), "meadow": ("grass", "meadow"),
     "ground": ("grass", None),
     "river": ("waterway", "river"), "canal": ("waterway", "canal"),
+    "stream": ("waterway", "stream"), "creek": ("waterway", "stream"),
+    "brook": ("waterway", "stream"), "water": ("water", None), "sea": ("water", None),
     "restaurant": ("amenity", "restaurant"), "pub": ("amenity", "pub"),
     "cafe": ("amenity", "cafe"), "library": ("amenity", "library"), "museum": ("poi", "museum"),
     "statue": ("amenity", "statue"), "monument": ("amenity", "monument"),
