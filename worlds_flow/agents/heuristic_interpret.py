@@ -6,7 +6,8 @@ The pipeline (package `worlds_flow.agents.reading`), each stage testable on its 
 1. `tokens`: normalise (apostrophes, "blue/gray", glued periods, typos of function words) and
    tokenise, keeping abbreviations ("St.", "W. D. M.") inside names; split sentences.
 2. `mentions`: the noun phrases of each sentence — names (class words inside them stay part of
-   the name: "Temple Place", "One Stop") and generic phrases with their head's SWS class.
+   the name: "Temple Place", "One Stop") and (`generics`) generic phrases with their head's SWS
+   class.
 3. `relations`: relation phrases, superlatives, bare sides ("to the left") and ordinals.
 4. `structure`: the sought object (not the first noun: openers such as "On the north side of X,"
    are skipped, relation objects never are the target), each clause's subject, and every anchor
@@ -23,7 +24,7 @@ from dataclasses import dataclass, field
 
 from worlds_flow.agents.reading import attributes as A
 from worlds_flow.agents.reading import vocab as V
-from worlds_flow.agents.reading.mentions import Mention
+from worlds_flow.agents.reading.generics import Mention
 from worlds_flow.agents.reading.sentence import Found, Structure
 from worlds_flow.agents.reading.structure import Reader
 from worlds_flow.agents.reading.tokens import normalise, sentences, tokenise

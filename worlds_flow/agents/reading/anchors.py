@@ -5,7 +5,7 @@ sides ("to the left"), coreference, ordinals and trailing "with ..." phrases."""
 from __future__ import annotations
 
 from worlds_flow.agents.reading import vocab as V
-from worlds_flow.agents.reading.mentions import Mention
+from worlds_flow.agents.reading.generics import Mention
 from worlds_flow.agents.reading.relations import RelOcc, bare_side_at
 from worlds_flow.agents.reading.sentence import (
     Found,

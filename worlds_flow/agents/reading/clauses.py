@@ -8,7 +8,7 @@ import re
 
 from worlds_flow.agents.reading import vocab as V
 from worlds_flow.agents.reading.attributes import adjective_fragment
-from worlds_flow.agents.reading.mentions import Mention
+from worlds_flow.agents.reading.generics import Mention
 from worlds_flow.agents.reading.relations import RelOcc, bare_side_at
 from worlds_flow.agents.reading.sentence import (
     SentenceParse,

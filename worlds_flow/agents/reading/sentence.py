@@ -5,7 +5,8 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 
-from worlds_flow.agents.reading.mentions import Chunker, Mention
+from worlds_flow.agents.reading.generics import Mention
+from worlds_flow.agents.reading.mentions import Chunker
 from worlds_flow.agents.reading.relations import OrdOcc, RelOcc, find_ordinals, find_relations
 from worlds_flow.agents.reading.tokens import Tok
 

@@ -6,7 +6,7 @@ from __future__ import annotations
 
 from worlds_flow.agents.reading import vocab as V
 from worlds_flow.agents.reading.clauses import FRAME_START, ClauseReader
-from worlds_flow.agents.reading.mentions import Mention
+from worlds_flow.agents.reading.generics import Mention
 from worlds_flow.agents.reading.sentence import (
     Found,
     SentenceParse,

@@ -15,7 +15,7 @@ from __future__ import annotations
 
 from worlds_flow.agents.reading.anchors import AnchorReader
 from worlds_flow.agents.reading.clauses import one_with_modifiers
-from worlds_flow.agents.reading.mentions import Mention
+from worlds_flow.agents.reading.generics import Mention
 from worlds_flow.agents.reading.sentence import Structure, mention_at
 
 

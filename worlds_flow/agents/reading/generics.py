@@ -1,0 +1,178 @@
+"""Generic mentions: [determiner] [modifiers] head noun, the head being the LAST object noun of
+the noun run ("the orange roof building", "brick houses"), unless a feature noun follows it
+("garage doors", "parking space": not a map object); a bare house number ("outside number 14")
+is a generic building. The `Mention` record is shared with the names (`mentions`)."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+from worlds_flow.agents.reading import vocab as V
+from worlds_flow.agents.reading.streets import house_number_at
+from worlds_flow.agents.reading.tokens import Tok
+from worlds_flow.agents.reading.words import colour_of, is_modifier_word, known, object_word
+
+NO_MENTION_BEFORE = {"empty", "free", "vacant"}  # "an empty lot": a free parking spot
+
+
+@dataclass
+class Mention:
+    start: int  # token index in the sentence
+    end: int  # exclusive
+    kind: str  # name | generic | pronoun
+    phrase: str
+    cls: str | None = None
+    subtype: str | None = None
+    det: str | None = None
+    mods: list[str] = field(default_factory=list)  # lower-case modifier words before the head
+    head: str = ""
+    plural: bool = False
+    number: int | None = None
+    part: str | None = None  # "the grass edge": a part noun right after the head
+
+    @property
+    def vehicle(self) -> bool:
+        return self.cls == "vehicle"
+
+    @property
+    def named(self) -> bool:
+        return self.kind == "name"
+
+
+def span_text(text: str, toks: list[Tok], a: int, b: int) -> str:
+    return text[toks[a].start:toks[b - 1].end]
+
+
+class GenericPhrases:
+    """The generic noun phrases of one sentence (token list) of the normalised text."""
+
+    def __init__(self, text: str, toks: list[Tok], is_relation_start) -> None:
+        self.text = text
+        self.toks = toks
+        self.rel_start = is_relation_start  # index -> bool: a relation phrase starts here
+
+    # -- generic noun phrases ---------------------------------------------------------------------
+    def _generic_at(self, i: int) -> Mention | None:
+        toks = self.toks
+        k = i
+        det = None
+        if toks[k].low in V.DETERMINERS and not (toks[k].low == "one" and toks[k].cap and k > 0):
+            det = toks[k].low
+            k += 1
+        mods: list[str] = []
+        start_mods = k
+        while k < len(toks) and k - start_mods <= 9:
+            t = toks[k]
+            if t.punct and not (t.low == "," and mods and colour_of(mods[-1]) is not None):
+                return None
+            if self.rel_start(k) and k > start_mods and object_word(t.low) is None:
+                return None
+            if t.low in NO_MENTION_BEFORE:
+                return None
+            if t.low in V.MEASURE_NOUNS and self._measure_of(k):
+                mods.extend((t.low, "of"))  # "a little triangle of grass": grass, triangular
+                k += 2
+                continue
+            if t.low == "green" and det is not None and self._noun_green(k):
+                return Mention(i, k + 1, "generic", span_text(self.text, toks, start_mods, k + 1),
+                               "grass", "village_green", det, mods, "green")
+            ow = self._compound(k) or (object_word(t.low), 1)
+            if ow[0] is not None:
+                # the head is the last object noun of the run ("brick houses", "duplex house")
+                n = ow[1]
+                end = k + n
+                head_cls = ow[0]
+                while end < len(toks):
+                    nxt = self._compound(end) or (object_word(toks[end].low), 1)
+                    if nxt[0] is None or toks[end].cap and not toks[k].cap:
+                        break
+                    mods.extend(x.low for x in toks[k:end])
+                    k, end, head_cls = end, end + nxt[1], nxt[0]
+                if end < len(toks) and toks[end].low in V.FEATURE_NOUNS and \
+                        toks[end].low not in V.PART_NOUNS:
+                    return None  # "garage doors", "parking space"
+                if head_cls[0] == "parking" and toks[end - 1].low == "parking" and \
+                        end < len(toks) and (toks[end].low in V.PART_NOUNS
+                                             or toks[end].low in V.UNIT_WORDS):
+                    return None  # "the rearmost parking row"
+                part = toks[end].low if end < len(toks) and toks[end].low in V.PART_NOUNS \
+                    and toks[end].low not in {"row", "lane", "area"} else None
+                head = toks[end - 1].low
+                if head == "lot" and end < len(toks) and toks[end].low == "of" and \
+                        end - k == 1:
+                    return None  # "a lot of trees": a quantity
+                if head in ("bank", "banks", "grounds") and end < len(toks) and \
+                        toks[end].low == "of":
+                    return None  # "the bank of the river", "the grounds of X": a part of it
+                # a count of the objects, not of their storeys ("the 4 storey office block")
+                counts = [m for k, m in enumerate(mods) if mods[k + 1:k + 2] == [] or
+                          mods[k + 1] not in V.LEVEL_WORDS]
+                number = next((V.NUMBER_WORDS[m] for m in counts if m in V.NUMBER_WORDS
+                               and m not in ("a", "an", "one")), None)
+                if number is None:
+                    number = next((int(m) for m in counts if m.isdigit()), None)
+                plural = head.endswith("s") and not head.endswith("ss") and head not in (
+                    "bus", "gas") or (number or 1) > 1 or head == "flats"
+                phrase = span_text(self.text, toks, start_mods, end)
+                use = next((V.USE_ADJECTIVES[m] for m in mods if m in V.USE_ADJECTIVES), None)
+                if head_cls == ("building", None) and use is not None:
+                    head_cls = ("building", use)  # "a 17-storey residential block"
+                return Mention(i, end + (1 if part else 0), "generic", phrase, head_cls[0],
+                               head_cls[1], det, mods, head, plural, number, part)
+            if not is_modifier_word(t.low) and t.low not in ("and", ",", "or") and (
+                    known(t.low) or t.cap):
+                return None
+            if t.low in ("and", "or") and not (mods and (colour_of(mods[-1]) is not None
+                                                         or mods[-1] == ",")):
+                return None
+            mods.append(t.low)
+            k += 1
+        return None
+
+    def _measure_of(self, k: int) -> bool:
+        """"triangle of grass", "strip of lawn": a measure noun, "of", then (modifiers and) an
+        object noun that is no vehicle."""
+        toks = self.toks
+        if k + 2 >= len(toks) or toks[k + 1].low != "of":
+            return False
+        for j in range(k + 2, min(len(toks), k + 5)):
+            ow = object_word(toks[j].low)
+            if ow is not None:
+                return ow[0] != "vehicle"
+            if not is_modifier_word(toks[j].low):
+                return False
+        return False
+
+    def _noun_green(self, k: int) -> bool:
+        """"facing the green", "the village green": "green" as a noun (a village green) when no
+        noun or modifier follows it."""
+        toks = self.toks
+        if k + 1 >= len(toks):
+            return True
+        nxt = toks[k + 1]
+        if nxt.low == ",":  # "facing the green, next to ...", not "the green, white car"
+            return k + 2 >= len(toks) or colour_of(toks[k + 2].low) is None
+        if nxt.low in ("and", "or", "one", "ones") or is_modifier_word(nxt.low) or \
+                self._compound(k) or object_word(nxt.low) is not None or \
+                nxt.low in V.FEATURE_NOUNS or nxt.low in V.PART_NOUNS:
+            return False  # "the green space", "the green roof", "the green one"
+        return nxt.punct or self.rel_start(k + 1) or nxt.low in V.COMMON or nxt.cap
+
+    def _compound(self, k: int) -> tuple[tuple[str, str | None], int] | None:
+        toks = self.toks
+        for n in (2,):
+            if k + n <= len(toks):
+                first, last = (t.low for t in toks[k:k + n])
+                # the head of a compound may be plural: "two football pitches", "tennis courts"
+                for head in (last, last[:-1] if last.endswith("s") else None,
+                             last[:-2] if last.endswith("es") else None):
+                    if head and (first, head) in V.COMPOUNDS:
+                        return V.COMPOUNDS[(first, head)], n
+        return None
+
+    def _house_number_at(self, i: int) -> Mention | None:
+        """An address ("outside number 14") as a generic building mention."""
+        if not house_number_at(self.toks, i):
+            return None
+        return Mention(i, i + 2, "generic", span_text(self.text, self.toks, i, i + 2),
+                       "building", None, None, [], self.toks[i].low)
