@@ -44,3 +44,23 @@ def test_a_name_ends_at_its_road_head_and_before_until() -> None:
 def test_a_word_of_time_after_a_name_is_not_part_of_it() -> None:
     text = "I walked past Elm Park yesterday; the pond beside Elm Park is the one."
     assert "Elm Park" in _phrases(text) and not any("yesterday" in ph for ph in _phrases(text))
+
+
+def test_a_name_led_by_a_square_word_is_a_square() -> None:
+    """(class F) "the statue in Piazza Navona": the name says a square, so the statue stands in
+    it; "Temple Place" stays a street, "Place" is a square only before the French article."""
+    from tests.agents.reading_views import anchors_of
+
+    anchors = anchors_of("A small red kiosk next to the statue in Place de la Concorde.")
+    assert ("Place de la Concorde", "inside", "plaza") in anchors, anchors
+    assert ("Piazza Navona", "inside", "plaza") in anchors_of(
+        "The white van parked in Piazza Navona near the church."), anchors
+    assert ("Marienplatz", "near", "plaza") in anchors_of("the cafe near Marienplatz")
+    assert ("Temple Place", "along", "road") in anchors_of("the pub on Temple Place")
+
+
+def test_a_kiosk_is_a_small_building_and_a_named_kiosk_stays_a_name() -> None:
+    p = parse_instruction("About 20 m west of the pond there is a green kiosk.")
+    assert (p.target_class, p.target_subtype) == ("building", "kiosk"), p.target
+    assert [a.phrase for a in parse_instruction("a red car parked next to the Kiosk").anchors] \
+        == ["Kiosk"]

@@ -26,6 +26,7 @@ from worlds_flow.agents.reading.generics import (
 from worlds_flow.agents.reading.streets import (
     abbreviated_street_at,
     core_end,
+    is_square_name,
     is_street_name,
     numbered_street_end,
 )
@@ -156,10 +157,10 @@ class Chunker(GenericPhrases):
                         and not toks[j + 2].punct):
                     j += 1
                     continue
-                if t.low in ("and", "of") and nxt.low == "the" and j + 2 < len(toks) and \
-                        toks[j + 2].cap:
+                if (t.low in ("and", "of") and nxt.low == "the" or t.low != "and" and nxt.low in
+                        _CONNECTORS - {"and"}) and j + 2 < len(toks) and toks[j + 2].cap:
                     j += 2  # "St. Teresa of the Child Jesus", "Our Lady and the English Martyrs"
-                    continue
+                    continue  # "Place de la Concorde", "Huis van der Valk"
                 break
             if name_head(t.low) is not None and not self.rel_start(j):
                 # "Holford drive", "One Stop building", "Castle street road"; not a head word
@@ -232,6 +233,8 @@ class Chunker(GenericPhrases):
         elif name_head(last) is None and (ow := object_word(last)) is not None and \
                 ow[0] != "vehicle" and b - a > 1:
             cls, sub = ow  # "Mill Lane Pool" is a pool, not the lane inside its name
+        if cls is None and is_square_name([t.low for t in toks[a:b]]):
+            cls = "plaza"  # "Place du Marché", "Piazza Navona": a square, not a street
         for k in range(b - 1, a - 1, -1):
             if cls is not None:
                 break

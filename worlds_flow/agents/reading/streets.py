@@ -93,6 +93,19 @@ def is_street_name(words: list[str]) -> bool:
         last.endswith(s) and len(last) >= len(s) + 3 for s in V.STREET_SUFFIXES)
 
 
+def is_square_name(words: list[str]) -> bool:
+    """A proper name whose own words say it is a square: a leading square word ("Piazza
+    Navona", "Praça do Comércio"; "Place" only before the French article: "Place du Marché",
+    while "Temple Place" is a street) or a square suffix ("Marienplatz", "Rembrandtplein")."""
+    words = [w for w in words if w != "the"]
+    if len(words) < 2:
+        return bool(words) and any(words[0].endswith(s) and len(words[0]) >= len(s) + 3
+                                   for s in V.SQUARE_SUFFIXES)
+    first, nxt = words[0], words[1]
+    return first in V.SQUARE_PREFIXES or first == "place" and (
+        nxt in ("du", "de", "des", "d'") or nxt.startswith("d'"))
+
+
 def abbreviated_street_at(toks: list[Tok], i: int) -> bool:
     """"station rd", "church st": an object noun or unknown word, then a lower-case street
     abbreviation, is a street name (the noun names the street, it is no anchor itself)."""

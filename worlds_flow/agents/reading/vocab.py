@@ -87,7 +87,7 @@ TRADE_NOUNS: dict[str, tuple[str, str | None]] = {
     "bakery": ("shop", "bakery"), "butcher": ("shop", "butcher"), "butchers": ("shop", "butcher"),
     "newsagent": ("shop", "newsagent"), "florist": ("shop", "florist"),
     "chemist": ("shop", "chemist"), "grocer": ("shop", "greengrocer"),
-    "gym": ("building", "sports_centre")}
+    "gym": ("building", "sports_centre"), "kiosk": ("building", "kiosk")}
 _PRIOR.update(TRADE_NOUNS)
 # Adjectives of use that state building=* before any building noun, also after another modifier
 # ("a 17-storey residential block", "the tall commercial tower").
@@ -213,6 +213,10 @@ STREET_SUFFIXES = ("straße", "strasse", "gasse", "allee", "katu", "tie", "kuja"
 STREET_PREFIXES = {"rua", "avenida", "travessa", "calçada", "rue", "via", "calle", "viale",
                    "alameda", "estrada", "viela", "beco", "paseo", "carrer", "avinguda", "strada",
                    "corso", "boulevard", "chemin"}
+# Square names that carry their class in a leading word or a suffix (Piazza Navona, Praça do
+# Comércio, Marienplatz, Rembrandtplein, Kauppatori)
+SQUARE_PREFIXES = {"piazza", "piazzale", "plaza", "praça", "plaça", "largo", "plac", "placa"}
+SQUARE_SUFFIXES = ("platz", "plein", "torget", "tori", "plads")
 NAME_HEADS: dict[str, tuple[str, str | None]] = {
     **{w: ("road", None) for w in ROAD_HEADS},
     "square": ("plaza", None), "plaza": ("plaza", None), "bridge": ("road", None),
