@@ -264,7 +264,7 @@ def parse_instruction(text: str) -> Parse:
             attrs.merge(A.from_words(words, vehicle=vehicle, post=True))
         for words in st.target_clauses:
             if not vehicle:
-                attrs.merge(A.roof_predicate(words))
+                attrs.merge(A.surface_predicate(words))
         for words in st.with_words:
             attrs.merge(A.from_words(words, vehicle=vehicle, post=True))
         for words in st.target_clauses:

@@ -193,6 +193,7 @@ class AnchorReader(TargetReader):
                     self._add(Found(other, norm_relation(rel, other, self.s.target)))
                     used.add(other.start)
         self._bare_sides(sp, used)
+        self._opening_side(si, sp)
         if si == self.s.target_sent:
             self._seen_on_the_way(sp)
         # named mentions stated without a relation: "these cars are on X", "... as the X"
@@ -286,6 +287,18 @@ class AnchorReader(TargetReader):
                 rel = norm_relation(hit[1], prev, self.s.target)  # the target's side of X
             self._add(Found(prev, rel, weak=self._in_frame(sp, k)))
             used.add(prev.start)
+
+    def _opening_side(self, si: int, sp: SentenceParse) -> None:
+        """"The bakery is on the corner. Next door, there's a narrow house": a side phrase with
+        no object that opens the target's sentence places the target against the subject of
+        the sentence before."""
+        hit = bare_side_at(sp.toks, 0) if si and si == self.s.target_sent else None
+        if hit is None or hit[0] >= len(sp.toks) or sp.toks[hit[0]].low != ",":
+            return
+        before = self.sp[si - 1].mentions
+        subj = before[0] if before else None
+        if subj is not None and subj.kind != "pronoun" and not subj.vehicle and subj.start <= 1:
+            self._add(Found(subj, hit[1]))
 
     def _target_after(self, sp: SentenceParse, obj: Mention) -> bool:
         """The target follows "REL it" ("on it a white building", "next to it is the house")."""

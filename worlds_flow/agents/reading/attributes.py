@@ -230,22 +230,32 @@ def vehicle_part_colours(words: list[str]) -> list[str]:
     return out
 
 
-def roof_predicate(words: list[str]) -> Attrs:
-    """"its roof is grey and gable", "the one whose roof is green": the roof stated in a clause
-    of its own."""
+# Wall surfaces a clause of its own may colour ("its front is painted yellow")
+_PREDICATED_WALLS = {"walls", "wall", "front", "facade", "frontage", "siding"}
+
+
+def surface_predicate(words: list[str]) -> Attrs:
+    """"its roof is grey and gable", "the one whose roof is green", "its front is painted
+    yellow": the roof or the walls stated in a clause of their own."""
     a = Attrs()
     for i, w in enumerate(words):
         owner = i and (words[i - 1] in ("its", "whose", "their") or words[i - 1] == "the" and (
             i == 1 or words[i - 2] in (",", ";", ".")))  # "...; the roof is red": its roof
-        if w in ("roof", "roofs") and owner and \
-                i + 1 < len(words) and words[i + 1] in ("is", "are", "looks", "appears"):
-            rest = words[i + 2:i + 8]
+        if not (owner and i + 1 < len(words) and words[i + 1] in ("is", "are", "looks",
+                                                                   "appears")):
+            continue
+        rest = words[i + 2:i + 8]
+        if w in _PREDICATED_WALLS and not a.wall:
+            runs = colour_runs(rest)[:1]
+            if runs and all(x in {"painted", "rendered", "all"} | _DEGREE for x in
+                            rest[:runs[0][0]]):
+                a.wall = runs[0][2]  # "its walls are (painted) white"
+        if w in ("roof", "roofs") and not a.roof:
             for _s, _e, cols, _alt in colour_runs(rest)[:1]:
                 a.roof = cols
             for x in rest:
                 if x in V.ROOF_SHAPE_WORDS:
                     a.roof_shape = V.ROOF_SHAPE_WORDS[x]
-            break
     return a
 
 

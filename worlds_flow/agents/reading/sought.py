@@ -93,6 +93,7 @@ class TargetReader(ClauseReader):
 
     def find_target(self) -> None:
         self.s.target_sent = 0  # with no sought object found, the first sentence is still read
+        held: tuple[int, Mention] | None = None  # a name of no known class that opened it
         for si, sp in enumerate(self.sp):
             start = self._opener_end(sp)
             objs = self._relation_objects(sp)
@@ -109,7 +110,15 @@ class TargetReader(ClauseReader):
                 typo = vehicle_by_cue(sp)
                 if typo is not None:
                     cands = [typo]
-            named = named_target(self.s, sp, start, objs, cands)
+            if held is not None and not (cands and self._introduced(sp, cands[0])):
+                continue
+            named = named_target(self.s, sp, start, objs, cands) if held is None else None
+            if named is not None and self.s.target is None and si + 1 < len(self.sp):
+                # "Marks & Spencer is on the corner. Next door there's a narrow building": a
+                # name of no known class may be the first landmark, if a later sentence
+                # introduces a new object; else it is the target after all
+                held, self.s.target_name = (si, named), None
+                continue
             if named is not None:
                 self.s.target_sent = si
                 return
@@ -117,6 +126,15 @@ class TargetReader(ClauseReader):
                 self.s.target, self.s.target_sent = cands[0], si
                 name_of_target(self.s, sp)
                 return
+        if held is not None:
+            self.s.target_sent, self.s.target_name = held
+
+    @staticmethod
+    def _introduced(sp: SentenceParse, m: Mention) -> bool:
+        """The mention is introduced as a new object: "there is / there's / you'll see a X"."""
+        lead = [t.low for t in sp.toks[max(0, m.start - 2):m.start]]
+        return lead[-1:] in (["there's"], ["see"], ["find"]) or lead == ["there", "is"] or \
+            lead == ["there", "are"]
 
     def _part_of_named(self, sp: SentenceParse, si: int) -> bool:
         """"The centre part of The Bridge of Sighs", "the lower, 17-storey part of X Tower":

@@ -1,0 +1,31 @@
+"""Targets stated late (issue 11, held-out set 6, class A): a landmark name opens the text and
+a later sentence introduces the sought object ("X is on the corner. Next door, there's a ..."),
+a side phrase opening that sentence places it against the landmark, and the walls stated in a
+clause of their own ("its front is painted yellow"). Invented sentences, one failure class per
+test."""
+
+from __future__ import annotations
+
+from tests.agents.reading_views import flat_anchors
+from worlds_flow.agents.heuristic_interpret import parse_instruction
+
+
+def test_a_landmark_name_first_and_the_target_introduced_later() -> None:
+    text = "Costa is at the end of Elm Road. Next door, there's a tall brick building."
+    p = parse_instruction(text)
+    assert (p.target_class, p.attributes.get("size"), p.attributes.get("material")) == (
+        "building", "tall", "brick"), p
+    assert ("Costa", "next_door") in flat_anchors(text), flat_anchors(text)
+
+
+def test_a_name_that_opens_the_text_stays_the_target_without_a_new_object() -> None:
+    """Guard: with no object introduced later, the opening name is the one sought."""
+    p = parse_instruction("Lasipalatsi is on Mannerheimintie. It is a low white building.")
+    assert p.target_name == "Lasipalatsi", p
+
+
+def test_walls_coloured_in_a_clause_of_their_own() -> None:
+    p = parse_instruction("The narrow house on Mill Lane. Its roof is grey, its walls are "
+                          "painted blue.")
+    assert (p.attributes.get("roof_colour"), p.attributes.get("wall_colour")) == (
+        "gray", "blue"), p.attributes
