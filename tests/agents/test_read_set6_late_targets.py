@@ -29,3 +29,17 @@ def test_walls_coloured_in_a_clause_of_their_own() -> None:
                           "painted blue.")
     assert (p.attributes.get("roof_colour"), p.attributes.get("wall_colour")) == (
         "gray", "blue"), p.attributes
+
+
+def test_that_one_after_a_dash_points_back_at_the_object_before() -> None:
+    p = parse_instruction("The row of shops on King Street. The last unit, next to the bank, is a "
+                          "narrow blue shop with a flat roof - that one.")
+    assert (p.target_class, p.attributes.get("size"), p.attributes.get("colour")) == (
+        "shop", "narrow", "blue"), p
+
+
+def test_where_a_route_ends_locates_the_target() -> None:
+    text = "Drive north until Church Lane ends. The grey bungalow there - that one."
+    p = parse_instruction(text)
+    assert p.target_subtype == "house", p.target
+    assert ("Church Lane", "at_end_of") in flat_anchors(text), flat_anchors(text)

@@ -288,6 +288,17 @@ class AnchorReader(TargetReader):
             self._add(Found(prev, rel, weak=self._in_frame(sp, k)))
             used.add(prev.start)
 
+    def route_ends(self) -> None:
+        """"Keep going until Ocean Road ends. The last house there ...": where a route stated
+        up to the target's sentence ends locates the target (at the end of that road)."""
+        for sp in self.sp[:self.s.target_sent + 1]:
+            toks = sp.toks
+            for k in range(len(toks) - 2):
+                m = mention_at(sp, k + 1) if toks[k].low in ("until", "till") else None
+                if m is not None and m.kind != "pronoun" and m.cls == "road" and \
+                        m.end < len(toks) and toks[m.end].low in ("ends", "end", "stops"):
+                    self._add(Found(m, "at_end_of"))
+
     def _opening_side(self, si: int, sp: SentenceParse) -> None:
         """"The bakery is on the corner. Next door, there's a narrow house": a side phrase with
         no object that opens the target's sentence places the target against the subject of

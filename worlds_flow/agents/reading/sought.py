@@ -43,6 +43,8 @@ def _past_a_count(sp: SentenceParse, cands: list[Mention]) -> list[Mention]:
 _POINTERS = (("that", "is", "the", "one"), ("this", "is", "the", "one"), ("that's", "the", "one"),
              ("this", "is", "what"), ("that", "is", "what"), ("this", "is", "the", "building"),
              ("that", "is", "the", "building"), ("this", "is", "it"), ("that", "is", "it"))
+# A comma or a dash sets such a clause off ("..., that is the one"); a bare "that one" points
+# back only after a dash, at the clause's end ("... with a flat roof - that one.")
 
 
 class TargetReader(ClauseReader):
@@ -209,7 +211,10 @@ class TargetReader(ClauseReader):
         for si, sp in enumerate(self.sp):
             low = [x.low for x in sp.toks]
             p = next((i for i in range(1, len(low)) if low[i - 1] == "," and any(
-                tuple(low[i:i + len(q)]) == q for q in _POINTERS)), None)
+                tuple(low[i:i + len(q)]) == q for q in _POINTERS) or self._dashed(sp, i) and (
+                    low[i:i + 2] in (["that", "one"], ["this", "one"]) and (
+                        i + 2 >= len(low) or low[i + 2] in (".", "!", ",", ";")) or any(
+                        tuple(low[i:i + len(q)]) == q for q in _POINTERS))), None)
             if p is None:
                 continue
             objs = self._relation_objects(sp)
@@ -222,6 +227,11 @@ class TargetReader(ClauseReader):
                 if m is not self.s.target:
                     self.s.target, self.s.target_sent, self.s.target_name = m, si, None
                 return
+
+    def _dashed(self, sp: SentenceParse, i: int) -> bool:
+        """A dash stands before token i (dashes set clauses off but are no tokens)."""
+        gap = self.text[sp.toks[i - 1].end:sp.toks[i].start]
+        return any(d in gap for d in ("-", "–", "—"))
 
     def _found_against_it(self) -> None:
         """"There's a tall tower on the corner. Find the smaller building right behind it": a

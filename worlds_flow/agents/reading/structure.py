@@ -58,6 +58,7 @@ class Reader(AnchorReader):
                                 m.det is None and m.head == t.head and tk.low == ",")):
                             # "..., a black car, parked", "Bus parked at X, yellow school bus"
                             self.s.copula.append(m)
+        self.route_ends()
         self._with_phrases()
         self.ordinals()
         return self.s
