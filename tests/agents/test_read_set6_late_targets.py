@@ -43,3 +43,18 @@ def test_where_a_route_ends_locates_the_target() -> None:
     p = parse_instruction(text)
     assert p.target_subtype == "house", p.target
     assert ("Church Lane", "at_end_of") in flat_anchors(text), flat_anchors(text)
+
+
+def test_a_vehicle_said_later_in_the_place_named_first_is_sought() -> None:
+    text = ("Car park next to the Odeon cinema. From the entrance, it's the second row, third car "
+            "from the right: a silver van.")
+    p = parse_instruction(text)
+    assert (p.target_class, p.attributes.get("vehicle_type"), p.attributes.get("colour")) == (
+        "vehicle", "van", "silver"), p
+    assert ("Car park", "inside") in flat_anchors(text), flat_anchors(text)
+
+
+def test_a_place_named_first_stays_the_target_without_a_vehicle_said_later() -> None:
+    """Guard: "it's" a place attribute, no vehicle: the car park is still sought."""
+    p = parse_instruction("Car park next to the Odeon cinema. It's the small one with trees.")
+    assert p.target_class == "parking", p.target

@@ -180,6 +180,24 @@ def _sought_override(st: Structure) -> Mention | None:
                 m = next((x for x in sp.mentions if x.start == i + n), None)
                 if m is not None and m.kind == "generic" and m.cls != t.cls and m is not t:
                     return m
+    return _vehicle_said_later(st)
+
+
+def _vehicle_said_later(st: Structure) -> Mention | None:
+    """"Parking lot behind X. ..., it's the fourth row, sixth car from the left: a dark blue
+    pickup": a place that holds vehicles named first, then "it's" a vehicle in a later
+    sentence: the vehicle is sought (the one a colon sets off names it best), the place holds
+    it."""
+    t = st.target
+    if t is None or t.vehicle or t.cls not in V.VEHICLE_PLACES:
+        return None
+    for sp in st.sentences[st.target_sent + 1:]:
+        low = [x.low for x in sp.toks]
+        k = next((i for i, w in enumerate(low) if w == "it's" or w == "it" and low[i + 1:i + 2]
+                  in (["is"], ["'s"])), None)
+        said = [m for m in sp.mentions if k is not None and m.start > k and m.vehicle]
+        if said:
+            return next((m for m in said if low[m.start - 1] == ":"), said[0])
     return None
 
 
