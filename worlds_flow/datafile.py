@@ -20,6 +20,7 @@ from typing import Any
 
 import numpy as np
 import ormsgpack
+import shapely
 
 DTYPES = frozenset({"<i8", "<i4", "<f8", "|u1"})
 
@@ -138,3 +139,64 @@ def check_csr(ptr: np.ndarray, idx: np.ndarray, rows: int, cols: int, name: str)
         or (idx.size and (idx.min() < 0 or idx.max() >= cols))
     ):
         raise BadDataFile(f"{name} arrays are inconsistent")
+
+
+# --- geometries -------------------------------------------------------------------------------
+_RAGGED = {0: "point", 1: "linestring", 3: "polygon"}  # shapely type id -> document key
+_LEVELS = {0: 0, 1: 1, 3: 2}  # offset arrays of each kind (coords <- lines <- polygons)
+
+
+def enc_geoms(geoms: np.ndarray) -> dict[str, Any]:
+    """Geometries as plain data: the non-empty 2-D points, lines and polygons as coordinate arrays
+    with offsets (shapely's ragged arrays: decoding them is a few array copies, where WKB is one
+    parse per geometry, a third of a warm set-up's decoding on a city map), the rest as WKB."""
+    geoms = np.asarray(geoms, dtype=object)
+    tid = shapely.get_type_id(geoms)
+    ragged = np.isin(tid, list(_RAGGED)) & ~shapely.is_empty(geoms) & ~shapely.has_z(geoms)
+    doc: dict[str, Any] = {"type": enc(np.where(ragged, tid, -1).astype("<i4"))}
+    for t, key in _RAGGED.items():
+        sel = ragged & (tid == t)
+        if sel.any():
+            _, coords, offsets = shapely.to_ragged_array(geoms[sel])
+            doc[key] = {"coords": enc(coords.astype("<f8")),
+                        "offsets": [enc(o.astype("<i8")) for o in offsets]}
+    doc["wkb"] = list(shapely.to_wkb(geoms[~ragged])) if (~ragged).any() else []
+    return doc
+
+
+def dec_geoms(v: Any, name: str, n: int) -> np.ndarray:
+    """The ``n`` geometries `enc_geoms` wrote (BadDataFile when malformed: every offset array
+    is checked before shapely reads it)."""
+    if not isinstance(v, dict):
+        raise BadDataFile(f"{name} is not a geometry map")
+    tid = dec(v.get("type"), f"{name}.type")
+    if tid.size != n or not np.isin(tid, [-1, *_RAGGED]).all():
+        raise BadDataFile(f"{name} geometry types do not match")
+    out = np.empty(n, dtype=object)
+    for t, key in _RAGGED.items():
+        sel = tid == t
+        if not sel.any():
+            continue
+        part = v.get(key)
+        if not isinstance(part, dict) or not isinstance(part.get("offsets"), list):
+            raise BadDataFile(f"{name}: no {key} arrays")
+        coords = dec(part.get("coords"), f"{name}.{key}", ndim=2)
+        offsets = [dec(o, f"{name}.{key}.offsets") for o in part["offsets"]]
+        if coords.shape[1] != 2 or len(offsets) != _LEVELS[t]:
+            raise BadDataFile(f"{name}: {key} arrays have a bad shape")
+        inner = len(coords)
+        for o in offsets:  # each level indexes the one below, from 0 to its length
+            if o.size < 1 or o[0] != 0 or o[-1] != inner or np.any(np.diff(o) < 0):
+                raise BadDataFile(f"{name}: {key} offsets are inconsistent")
+            inner = o.size - 1
+        if int(sel.sum()) != inner:  # points: one coordinate row each
+            raise BadDataFile(f"{name}: {key} count does not match")
+        out[sel] = shapely.from_ragged_array(shapely.GeometryType(t), coords, tuple(offsets))
+    rest = tid == -1
+    wkb = check_bytes(v.get("wkb"), f"{name}.wkb", int(rest.sum()))
+    if wkb:
+        g = shapely.from_wkb(wkb)
+        if np.any(shapely.is_missing(g)):
+            raise BadDataFile(f"{name}: invalid WKB")
+        out[rest] = g
+    return out

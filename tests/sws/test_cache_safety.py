@@ -66,6 +66,7 @@ def _write(path: Path, doc: dict) -> None:
         "tag_not_str",
         "wrong_hash",
         "short_ids",
+        "bad_offsets",
         "bad_wkb",
     ],
 )
@@ -89,8 +90,13 @@ def test_tampered_entry_is_a_miss_with_a_warning(small_world_path: Path, tamper:
             doc["content_hash"] = "0" * 64
         elif tamper == "short_ids":
             doc["ids"] = doc["ids"][:-1]
-        elif tamper == "bad_wkb":
-            doc["wkb"][0] = b"\x01\x02"
+        elif tamper == "bad_offsets":  # a polygon's rings run past its coordinates
+            o = doc["footprints"]["polygon"]["offsets"][0]
+            o["data"] = o["data"][:-8] + (10**6).to_bytes(8, "little")
+        elif tamper == "bad_wkb":  # every footprint kept as (broken) WKB
+            fp = doc["footprints"]
+            fp["wkb"] = [b"\x01\x02"] * len(doc["ids"])
+            fp["type"]["data"] = (-1).to_bytes(4, "little", signed=True) * len(doc["ids"])
         _write(p, doc)
     with pytest.warns(CacheWarning):
         again = load_prior(small_world_path)

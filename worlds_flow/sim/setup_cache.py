@@ -3,11 +3,12 @@ primitives (both deterministic, both most of a mission's set-up time when built)
 
 - ``scene-<key>.wfs``: the `Scene` of (prior content hash, scene seed, window, density knobs,
   code);
-- ``render-<key>.wfr``: `SceneRenderer`'s sorted primitive arrays (polygons as WKB, z order,
-  colours) for (that scene, ground sample distance).
+- ``render-<key>.wfr``: `SceneRenderer`'s sorted primitive arrays (polygons as coordinate arrays,
+  `datafile.enc_geoms`; z order, colours) for (that scene, ground sample distance).
 
-"code" is a sha256 of the source files that generate them (`CODE_FILES`), so an edit to the
-generator or the renderer can never be served a stale entry. Files use the data-only format of
+"code" is a sha256 of the source files that generate them (`CODE_FILES`) and of the entries'
+layout (`ENTRY_FORMAT`), so an edit to the generator, the renderer or the layout can never be
+served a stale entry. Files use the data-only format of
 `worlds_flow.datafile` (no pickle: reading runs no code); a corrupt or planted entry is a miss
 with a `CacheWarning`, rebuilt and overwritten. They share the prior cache's folder and its LRU
 size bound (`sws.cache.prune`).
@@ -33,13 +34,23 @@ import numpy as np
 import shapely
 
 from worlds_flow import datafile, paths
-from worlds_flow.datafile import BadDataFile, check_bytes, check_str_maps, check_strs, dec, enc
+from worlds_flow.datafile import (
+    BadDataFile,
+    check_bytes,
+    check_str_maps,
+    check_strs,
+    dec,
+    dec_geoms,
+    enc,
+    enc_geoms,
+)
 from worlds_flow.sim.scene import Roof, Scene, SceneItem
 from worlds_flow.sim.scenegen.generate import generate_scene
 from worlds_flow.sim.window import Box
 from worlds_flow.sws.cache import CacheWarning, prune
 from worlds_flow.sws.prior import PriorLayer
 
+ENTRY_FORMAT = 2  # footprints and primitives as coordinate arrays (1: WKB)
 SCENE_MAGIC = b"WFSCENE1\n"
 RENDER_MAGIC = b"WFRENDER1\n"
 _HERE = Path(__file__).resolve().parent
@@ -67,7 +78,8 @@ def code_hash() -> str:
 
 
 def _key(*parts: Any) -> str:
-    return hashlib.sha256(json.dumps([*parts, code_hash()], sort_keys=True).encode()).hexdigest()
+    doc = [*parts, code_hash(), ENTRY_FORMAT]
+    return hashlib.sha256(json.dumps(doc, sort_keys=True).encode()).hexdigest()
 
 
 def scene_key(prior: PriorLayer, seed: int, density: Mapping[str, float],
@@ -143,7 +155,7 @@ def _scene_doc(s: Scene, key: str) -> dict[str, Any]:
         "colours": [i.colour for i in its],
         "on": [i.on for i in its],
         "attributes": [dict(i.attributes) for i in its],
-        "footprints": list(shapely.to_wkb([i.footprint for i in its])) if its else [],
+        "footprints": enc_geoms(np.array([i.footprint for i in its], dtype=object)),
         "heading": enc(np.array([math.nan if i.heading_deg is None else i.heading_deg
                                  for i in its], dtype="<f8")),
         "roof_ids": list(s.roofs),
@@ -153,7 +165,7 @@ def _scene_doc(s: Scene, key: str) -> dict[str, Any]:
                             for r in s.roofs.values()],
         "surfaces": dict(s.surfaces),
         "marking_ids": list(s.markings),
-        "markings": [shapely.to_wkb(g) for g in s.markings.values()],
+        "markings": enc_geoms(np.array(list(s.markings.values()), dtype=object)),
         "density": {k: float(v) for k, v in s.density.items()},
     }
 
@@ -177,7 +189,7 @@ def _scene_from(d: dict[str, Any], key: str) -> Scene:
     colours = check_strs(d.get("colours"), "colours", n, none_ok=True)
     on = check_strs(d.get("on"), "on", n, none_ok=True)
     attrs = check_str_maps(d.get("attributes"), "attributes", n)
-    fps = _geoms(check_bytes(d.get("footprints"), "footprints", n), "footprints")
+    fps = dec_geoms(d.get("footprints"), "footprints", n)
     heading = dec(d.get("heading"), "heading")
     if heading.size != n:
         raise BadDataFile("heading does not match the items")
@@ -188,7 +200,7 @@ def _scene_from(d: dict[str, Any], key: str) -> Scene:
     rwkb = check_bytes(d.get("roof_footprints"), "roof_footprints", m)
     surfaces = check_str_maps([d.get("surfaces")], "surfaces", 1)[0]
     mids = check_strs(d.get("marking_ids"), "marking_ids")
-    marks = _geoms(check_bytes(d.get("markings"), "markings", len(mids)), "markings")
+    marks = dec_geoms(d.get("markings"), "markings", len(mids))
     density = d.get("density")
     if not isinstance(density, dict) or not all(
         isinstance(k, str) and isinstance(v, float) for k, v in density.items()
@@ -208,10 +220,11 @@ def _scene_from(d: dict[str, Any], key: str) -> Scene:
                   None if math.isnan(hl[i]) else hl[i], on[i], MappingProxyType(attrs[i]))
         for i in range(n)
     )
-    roofs = {
-        rids[k]: Roof(rcol[k], rshape[k], shapely.from_wkb(rwkb[k]) if rwkb[k] else None)
-        for k in range(m)
-    }
+    drawn = [k for k in range(m) if rwkb[k]]  # one vectorised parse for every roof outline
+    rfp: list[Any] = [None] * m
+    for k, g in zip(drawn, _geoms([rwkb[k] for k in drawn], "roof_footprints"), strict=True):
+        rfp[k] = g
+    roofs = {rids[k]: Roof(rcol[k], rshape[k], rfp[k]) for k in range(m)}
     return Scene(seed=seed, map_hash=mh, map_source=ms, items=items,
                  roofs=MappingProxyType(roofs), surfaces=MappingProxyType(surfaces),
                  markings=MappingProxyType(dict(zip(mids, marks, strict=True))),
@@ -245,7 +258,7 @@ def save_primitives(
     if path is None:
         return
     doc = {
-        "geoms": list(shapely.to_wkb(geoms)) if len(geoms) else [],
+        "geoms": enc_geoms(geoms),
         "z": enc(np.asarray(z, dtype="<i8")),
         "rgb": enc(np.asarray(rgb, dtype=np.uint8).reshape(-1, 3)),
     }
@@ -255,7 +268,7 @@ def save_primitives(
 def _primitives_from(d: dict[str, Any]) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     z = dec(d.get("z"), "z")
     rgb = dec(d.get("rgb"), "rgb", ndim=2)
-    geoms = _geoms(check_bytes(d.get("geoms"), "geoms", z.size), "geoms")
+    geoms = dec_geoms(d.get("geoms"), "geoms", z.size)
     if rgb.shape != (z.size, 3) or not np.all(shapely.get_type_id(geoms) == 3):
         raise BadDataFile("primitive arrays do not match")
     return geoms, z.copy(), rgb.copy()

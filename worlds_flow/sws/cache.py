@@ -1,14 +1,15 @@
 """On-disk cache of prior layers, keyed by content hash (file bytes, loader options, code version).
 
-One file per prior under `paths.cache_dir()`: ``prior-<hash[:32]>.wfp``, a data-only document:
-the magic line ``WFPRIOR3`` then one MessagePack map of plain values (strings, numbers, lists, maps,
-bytes): ids, classes, WKB footprints in the local frame, the distinct name maps, tag maps and
-secondary-class lists once each with one index per object (a city's 53 k objects have ~10 k
-distinct tag maps and mostly no names: fewer maps to decode, check and wrap, and objects with
-equal maps share one read-only view), and numpy arrays stored as (dtype, shape, raw bytes) for
-those indices, centroids, the relation CSR arrays and the name index. Reading it
-runs no code: the decoder refuses MessagePack extension types, every array's dtype must be one of
-a few plain numeric ones, and the document is checked field by field before anything is built.
+One file per prior under `paths.cache_dir()`: ``prior-<hash[:32]>-f4.wfp``, a data-only document:
+the magic line ``WFPRIOR4`` then one MessagePack map of plain values (strings, numbers, lists, maps,
+bytes): ids, classes, footprints in the local frame (coordinate arrays: `datafile.enc_geoms`), the
+distinct name maps, tag maps and secondary-class lists once each with one index per object (a
+city's 53 k objects have ~10 k distinct tag maps and mostly no names: fewer maps to decode, check
+and wrap, and objects with equal maps share one read-only view), and numpy arrays stored as
+(dtype, shape, raw bytes) for those indices, centroids, the relation CSR arrays and the name
+index. Reading it runs no code: the decoder refuses MessagePack extension types, every array's
+dtype must be one of a few plain numeric ones, and the document is checked field by field before
+anything is built.
 A cache directory anyone can write to can therefore at worst make a prior *wrong* for that hash,
 never run code; a corrupt, truncated, planted or other-format entry is a cache miss with a
 `CacheWarning`, and the loader rebuilds and overwrites it. (Format 1 was a pickle; those
@@ -32,17 +33,17 @@ from types import MappingProxyType
 from typing import Any
 
 import numpy as np
-import shapely
 
 from worlds_flow import datafile, paths
 from worlds_flow.datafile import (
     BadDataFile,
-    check_bytes,
     check_csr,
     check_str_maps,
     check_strs,
     dec,
+    dec_geoms,
     enc,
+    enc_geoms,
     types,
 )
 from worlds_flow.errors import ConfigError
@@ -55,10 +56,10 @@ from worlds_flow.sws.relations import RELATIONS, RelationIndex
 CACHE_FORMAT = 2
 """The cache generation named in every prior's content hash (`sws.osm.code_version`): bumping it
 changes every prior's identity, so a new file layout bumps `FILE_FORMAT` instead."""
-FILE_FORMAT = 3
+FILE_FORMAT = 4
 """Layout of the entry files (in the magic line, the document and the file name, so an entry of
 another layout is never opened: it ages out under the LRU bound)."""
-MAGIC = b"WFPRIOR3\n"
+MAGIC = b"WFPRIOR4\n"
 SUFFIX = ".wfp"
 DEFAULT_MAX_MB = 2048.0
 MAX_MB_ENV = "WORLDS_CACHE_MAX_MB"
@@ -134,7 +135,7 @@ def save(prior: PriorLayer) -> Path:
         "also": [list(a) for a in tables["also"]],
         "names": [dict(m) for m in tables["names"]],
         "tags": [dict(m) for m in tables["tags"]],
-        "wkb": list(shapely.to_wkb(prior.footprints)) if objs else [],
+        "footprints": enc_geoms(prior.footprints),
         "name_norms": list(ni.norms),
         "name_tri": list(ni.tri_keys),
         "arrays": arrays,
@@ -280,7 +281,6 @@ def _from_blob(blob: bytes, content_hash: str, caller_source: str | None = None)
     n = len(ids)
     cls = check_strs(d.get("cls"), "cls", n)
     sub = check_strs(d.get("sub"), "sub", n, none_ok=True)
-    wkb = check_bytes(d.get("wkb"), "wkb", n)
     arrays = d.get("arrays")
     if not isinstance(arrays, dict):
         raise BadDataFile("no arrays")
@@ -314,9 +314,7 @@ def _from_blob(blob: bytes, content_hash: str, caller_source: str | None = None)
     stats, source = d.get("stats"), d.get("source")
     if not isinstance(stats, dict) or not isinstance(source, str):
         raise BadDataFile("stats or source missing")
-    geoms = shapely.from_wkb(wkb) if n else np.zeros(0, dtype=object)
-    if n and np.any(shapely.is_missing(geoms)):
-        raise BadDataFile("a footprint is not valid WKB")
+    geoms = dec_geoms(d.get("footprints"), "footprints", n)
     objects = prior_objects(ids, cls, sub, geoms, names, tags, also, cents.tolist())
     prior = PriorLayer(
         objects=objects,
