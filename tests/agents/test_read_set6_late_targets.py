@@ -58,3 +58,25 @@ def test_a_place_named_first_stays_the_target_without_a_vehicle_said_later() -> 
     """Guard: "it's" a place attribute, no vehicle: the car park is still sought."""
     p = parse_instruction("Car park next to the Odeon cinema. It's the small one with trees.")
     assert p.target_class == "parking", p.target
+
+
+def test_a_place_after_a_locative_inversion_in_a_route_is_sought() -> None:
+    text = ("Walk along the towpath until it meets the river; a little further on, on the far "
+            "bank, stands a tall brick factory with a flat roof.")
+    p = parse_instruction(text)
+    assert (p.target_class, p.target_subtype, p.attributes.get("material")) == (
+        "building", "industrial", "brick"), p
+    anchors = flat_anchors(text)
+    assert ("river", "near") in anchors and ("towpath", "along") in anchors, anchors
+    assert not any("bank" in ph for ph, _r in anchors), anchors  # the river's bank, no bank
+
+
+def test_what_a_route_opening_the_sentence_follows_is_near_the_target() -> None:
+    text = "Follow the old canal east; just past the lock, is a white mill."
+    assert ("old canal", "near") in flat_anchors(text), flat_anchors(text)
+
+
+def test_a_street_named_after_a_place_stays_one_street_name() -> None:
+    """Guard: "mill" is a building now, but "mill lane" is still one street."""
+    assert [ph for ph, _r in flat_anchors("a red van at the corner of mill lane and church st")] \
+        == ["mill lane", "church st"]

@@ -244,7 +244,8 @@ class AnchorReader(TargetReader):
 
     def _seen_on_the_way(self, sp: SentenceParse) -> None:
         """"... until you see a long car park beside the river, the target is the red van": the
-        place seen before the target is named holds it (a vehicle) or is near it. So does a
+        place seen before the target is named holds it (a vehicle) or is near it, as does what
+        a route opening the sentence follows or crosses on the way to it. So does a
         place the description introduces on the way ("so there is one big park ..., there is a
         small island and on it a white building"), unless a stated relation says more."""
         t = self.s.target
@@ -252,7 +253,9 @@ class AnchorReader(TargetReader):
             return
         toks = sp.toks
         for k, tk in enumerate(toks[:t.start]):
-            seen = tk.low in ("see", "find", "reach", "spot", "notice")
+            seen = tk.low in ("see", "find", "reach", "spot", "notice") or (
+                k == 0 and tk.low in V.ROUTE_VERBS or tk.low in V.JUNCTION_VERBS)
+            # (also what a route follows or crosses: "Follow the canal until it meets the river")
             there = tk.low == "there's" or tk.low == "there" and k + 1 < len(toks) and toks[
                 k + 1].low in ("is", "are")
             if not (seen or there):

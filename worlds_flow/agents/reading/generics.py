@@ -13,6 +13,7 @@ from worlds_flow.agents.reading.tokens import Tok
 from worlds_flow.agents.reading.words import colour_of, is_modifier_word, known, object_word
 
 NO_MENTION_BEFORE = {"empty", "free", "vacant"}  # "an empty lot": a free parking spot
+_SIDES_OF_WATER = {"far", "near", "other", "opposite", "left", "right"}  # "the far bank"
 
 
 @dataclass
@@ -102,8 +103,9 @@ class GenericPhrases:
                         end - k == 1:
                     return None  # "a lot of trees": a quantity
                 if head in ("bank", "banks", "grounds") and end < len(toks) and \
-                        toks[end].low == "of":
-                    return None  # "the bank of the river", "the grounds of X": a part of it
+                        toks[end].low == "of" or head in ("bank", "banks") and mods[-1:] and (
+                            mods[-1] in V.DIRECTIONS or mods[-1] in _SIDES_OF_WATER):
+                    return None  # "the bank of the river", "on the east bank": a part of it
                 # a count of the objects, not of their storeys ("the 4 storey office block")
                 counts = [m for k, m in enumerate(mods) if mods[k + 1:k + 2] == [] or
                           mods[k + 1] not in V.LEVEL_WORDS]

@@ -19,6 +19,8 @@ from worlds_flow.agents.reading.words import is_modifier_word, object_word
 _REQUESTS = (("find",), ("locate",), ("look", "for"), ("search", "for"), ("show", "me"),
              ("i", "want"), ("we", "want"), ("pick",))
 _PARTICIPLES = {"hidden", "tucked", "set", "built", "sat", "stood"}
+# Verbs of a locative inversion ("..., on the east bank, is a mill"): what follows is placed
+_INVERTED = {"is", "are", "stands", "sits", "lies", "stood", "sat"}
 
 
 def _negated(sp: SentenceParse, m: Mention) -> bool:
@@ -76,6 +78,8 @@ class TargetReader(ClauseReader):
                     return k
                 if toks[k].low == "you" and nxt in ("will", "'ll", "can", "should", "see", "find"):
                     return k
+                if toks[k].low in _INVERTED and toks[k - 1].low == "," and nxt in ("a", "an"):
+                    return k + 1  # "Follow X ...; just past Y, on the east bank, is a mill"
         return 0
 
     def _relation_objects(self, sp: SentenceParse) -> set[int]:

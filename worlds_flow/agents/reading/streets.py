@@ -33,6 +33,13 @@ _LOWER_ROAD_ABBREVIATIONS = {"rd", "st", "ave", "ln", "dr", "blvd", "cres", "ter
                              "pkwy", "pl"}
 
 
+# Street words that, written out after a building or place noun, name a street after it ("mill
+# lane", "church street"); not after a vehicle, a parking place or a road ("the bus lane",
+# "the parking lane").
+_NAMED_BY_A_PLACE = {"lane", "street"}
+_NO_STREET_NAMERS = {"vehicle", "parking", "road", "grass"}
+
+
 def _suffix(t: Tok) -> bool:
     return t.low.rstrip(".") in V.ROAD_HEADS and not t.punct
 
@@ -111,10 +118,12 @@ def abbreviated_street_at(toks: list[Tok], i: int) -> bool:
     abbreviation, is a street name (the noun names the street, it is no anchor itself)."""
     if i + 1 >= len(toks) or toks[i].cap or toks[i].punct or toks[i + 1].cap:
         return False
-    w = toks[i].low
-    if toks[i + 1].low not in _LOWER_ROAD_ABBREVIATIONS or w in V.ROAD_MODIFIERS:
-        return False
+    w, nxt = toks[i].low, toks[i + 1].low
     ow = object_word(w)
+    if nxt in _NAMED_BY_A_PLACE and ow is not None and ow[0] not in _NO_STREET_NAMERS:
+        return True  # "mill lane", "church street": a street named after a place on it
+    if nxt not in _LOWER_ROAD_ABBREVIATIONS or w in V.ROAD_MODIFIERS:
+        return False
     return ow is not None and ow[0] != "vehicle" or not known(w)
 
 

@@ -76,6 +76,7 @@ _PRIOR: dict[str, tuple[str, str | None]] = {
     "highway": ("road", None), "motorway": ("road", "motorway"), "freeway": ("road", "motorway"),
     "interstate": ("road", "motorway"), "ramp": ("road", "motorway_link"),
     "barn": ("building", "barn"), "farmhouse": ("building", "farmhouse"),
+    "mill": ("building", "industrial"), "factory": ("building", "industrial"),
     "farm": ("landuse", "farmyard"), "farmyard": ("landuse", "farmyard"),
     "island": ("landuse", "island"), "hut": ("building", "hut"),
     "highschool": ("school", None),  # "high school" written as one word
