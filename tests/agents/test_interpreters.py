@@ -63,7 +63,8 @@ def test_llm_anchor_phrases_get_name_and_class() -> None:
 
     it = interpretation_from_llm(Out())
     assert [(a.phrase, a.named, a.cls, a.relation) for a in it.anchors] == [
-        ("Old Mill", True, None, "behind"), ("parking lot", False, "parking", "near")]
+        ("Old Mill", True, "building", "behind"),  # a name ending in "Mill": a mill building
+        ("parking lot", False, "parking", "near")]
 
 
 def test_bench_scores_an_llm_reader_against_gold() -> None:
