@@ -80,3 +80,10 @@ def test_a_street_named_after_a_place_stays_one_street_name() -> None:
     """Guard: "mill" is a building now, but "mill lane" is still one street."""
     assert [ph for ph, _r in flat_anchors("a red van at the corner of mill lane and church st")] \
         == ["mill lane", "church st"]
+
+
+def test_an_opening_relation_with_no_object_but_it_refers_to_the_sentence_before() -> None:
+    text = "The Crown is on the left. Behind it, there's a yellow garage."
+    assert flat_anchors(text) == [("Crown", "behind")], flat_anchors(text)
+    text = "Boots is at the corner. Opposite, there's a tall grey block of flats."
+    assert flat_anchors(text) == [("Boots", "across_from")], flat_anchors(text)

@@ -64,3 +64,8 @@ def test_a_kiosk_is_a_small_building_and_a_named_kiosk_stays_a_name() -> None:
     assert (p.target_class, p.target_subtype) == ("building", "kiosk"), p.target
     assert [a.phrase for a in parse_instruction("a red car parked next to the Kiosk").anchors] \
         == ["Kiosk"]
+
+
+def test_a_texting_interjection_is_not_part_of_a_name() -> None:
+    text = "its the lil yellow shed behind the Royal Oak pub lol"
+    assert "Royal Oak pub" in _phrases(text), _phrases(text)

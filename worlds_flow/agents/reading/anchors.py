@@ -303,11 +303,17 @@ class AnchorReader(TargetReader):
                     self._add(Found(m, "at_end_of"))
 
     def _opening_side(self, si: int, sp: SentenceParse) -> None:
-        """"The bakery is on the corner. Next door, there's a narrow house": a side phrase with
-        no object that opens the target's sentence places the target against the subject of
-        the sentence before."""
-        hit = bare_side_at(sp.toks, 0) if si and si == self.s.target_sent else None
-        if hit is None or hit[0] >= len(sp.toks) or sp.toks[hit[0]].low != ",":
+        """"The bakery is on the corner. Next door, there's a narrow house" (also "Opposite,"
+        and "Behind it,"): a relation with no object but "it" that opens the target's sentence
+        places the target against the subject of the sentence before."""
+        toks = sp.toks
+        hit = bare_side_at(toks, 0) if si and si == self.s.target_sent else None
+        r = next((r for r in sp.relations if r.start == 0), None) if si and hit is None else None
+        if r is not None and si == self.s.target_sent and not r.relation.startswith("SUP:"):
+            hit = (r.end, norm_relation(r.relation, Mention(0, 0, "generic", ""), None))
+        if hit is not None and hit[0] < len(toks) and toks[hit[0]].low == "it":
+            hit = (hit[0] + 1, hit[1])  # "Behind it, there's ..."
+        if hit is None or hit[0] >= len(toks) or toks[hit[0]].low != ",":
             return
         before = self.sp[si - 1].mentions
         subj = before[0] if before else None

@@ -329,6 +329,9 @@ COMMON = {
     "about", "approximately", "roughly", "nearly", "almost", "maybe", "perhaps", "probably",
     "until", "till", "earlier", "later", "today", "yesterday", "ago", "again", "already",
     "still",
+    # the interjections and short forms of texting ("... behind the X pub lol", "u cant miss it")
+    "lol", "lmao", "omg", "btw", "pls", "plz", "thx", "idk", "tbh", "imo", "u", "ur", "cant",
+    "dont", "wont",
 }
 # Labels of form-style writing ("Target: black sedan. Location: 3rd spot ..."): before a colon
 # (or "Target is ...") at a sentence start they name a field, not a place. The location labels
