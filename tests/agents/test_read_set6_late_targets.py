@@ -87,3 +87,10 @@ def test_an_opening_relation_with_no_object_but_it_refers_to_the_sentence_before
     assert flat_anchors(text) == [("Crown", "behind")], flat_anchors(text)
     text = "Boots is at the corner. Opposite, there's a tall grey block of flats."
     assert flat_anchors(text) == [("Boots", "across_from")], flat_anchors(text)
+
+
+def test_a_named_street_first_holds_the_vehicle_said_later() -> None:
+    text = "Elm Street, outside the bakery. It's the red car by the lamp post."
+    p = parse_instruction(text)
+    assert (p.target_class, p.target_name) == ("vehicle", None), p
+    assert ("Elm Street", "along") in flat_anchors(text), flat_anchors(text)

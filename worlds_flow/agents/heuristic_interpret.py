@@ -25,7 +25,7 @@ from dataclasses import dataclass, field
 from worlds_flow.agents.reading import attributes as A
 from worlds_flow.agents.reading import vocab as V
 from worlds_flow.agents.reading.generics import Mention
-from worlds_flow.agents.reading.sentence import Found, Structure
+from worlds_flow.agents.reading.sentence import Found, Structure, norm_relation
 from worlds_flow.agents.reading.structure import Reader
 from worlds_flow.agents.reading.tokens import normalise, sentences, tokenise
 from worlds_flow.agents.reading.words import colour_of, object_word
@@ -310,7 +310,10 @@ def parse_instruction(text: str) -> Parse:
         if first is not None and first.cls != t.cls and not first.vehicle:
             # "... you see a car park by the river, the target is the red van": it holds the van
             inside = t.vehicle and first.cls in ("parking", "road", "plaza")
-            found.insert(0, Found(first, "inside" if inside else "near"))
+            named = st.target_name  # "Elm Street, outside X. It's the red car": Elm Street holds it
+            if named is not None and named.phrase == first.phrase:
+                first = named
+            found.insert(0, Found(first, norm_relation("inside", first, t) if inside else "near"))
     found = _dedupe(found)
     p.anchors = [_parsed(f.mention, f.relation, f.second) for f in found]
     p.context = list(dict.fromkeys(st.context))[:6]
@@ -326,7 +329,7 @@ def parse_instruction(text: str) -> Parse:
             p.superlative = (kind, None)
     if p.superlative is not None:
         p.count = 1  # "Two white cars ...; find the one closer to X": one of them is sought
-    if st.target_name is not None:  # without a generic tail: "the X school" is named "X"
+    if st.target_name is not None and over is None:  # "the X school" is named "X"
         p.target_name = re.sub(r"\s+(building|buildings|school|church|house|hotel|park)$", "",
                                st.target_name.phrase)
     for o, anchor in st.ordinals:
