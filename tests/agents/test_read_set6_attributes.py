@@ -57,3 +57,16 @@ def test_a_closing_fragment_after_another_nouns_comma_is_that_nouns() -> None:
                           "and red.")
     assert p.attributes.get("colour") == "gray" and "wall_colour" not in p.attributes, \
         p.attributes
+
+
+def test_a_count_before_a_superlative_picks_that_many() -> None:
+    """(counts, outside whole reading) "I want the three largest": three of the group."""
+    p = parse_instruction("Of all the sheds behind the farmhouse, I want the three largest.")
+    assert (p.count, p.superlative and p.superlative[0]) == (3, "largest"), p
+
+
+def test_one_ordinal_of_a_plural_group_picks_one() -> None:
+    p = parse_instruction("Of the terraced houses along Elm Road, pick the third from the left.")
+    assert p.count == 1 and [o.n for o in p.ordinals] == [3], p
+    p = parse_instruction("The two red cars in the 3rd row of the car park.")
+    assert p.count == 2, p  # Guard: a row is where the group stands, no pick

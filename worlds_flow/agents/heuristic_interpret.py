@@ -183,6 +183,21 @@ def _sought_override(st: Structure) -> Mention | None:
     return _vehicle_said_later(st)
 
 
+_GROUP_UNITS = ("row", "column", "lane", "parking")  # ordinals of a group, not of the target
+
+
+def _picked_number(st: Structure) -> int | None:
+    """"I want the two closest to X", "the three largest": a count right before the superlative
+    picks that many of the group."""
+    for words in st.target_clauses:
+        for i, w in enumerate(words[1:], 1):
+            n = V.NUMBER_WORDS.get(words[i - 1]) or (int(words[i - 1]) if words[i - 1].isdigit()
+                                                      else None)
+            if w in V.SUPERLATIVE_WORDS and words[i - 2:i - 1] == ["the"] and n and n > 1:
+                return n
+    return None
+
+
 def _vehicle_said_later(st: Structure) -> Mention | None:
     """"Parking lot behind X. ..., it's the fourth row, sixth car from the left: a dark blue
     pickup": a place that holds vehicles named first, then "it's" a vehicle in a later
@@ -328,7 +343,9 @@ def parse_instruction(text: str) -> Parse:
         if kind is not None:  # "the larger of the two", "pick the smaller one"
             p.superlative = (kind, None)
     if p.superlative is not None:
-        p.count = 1  # "Two white cars ...; find the one closer to X": one of them is sought
+        # "Two white cars ...; find the one closer to X": one of them is sought ("... I want the
+        # two closest to X": two of them)
+        p.count = _picked_number(st) or 1
     if st.target_name is not None and over is None:  # "the X school" is named "X"
         p.target_name = re.sub(r"\s+(building|buildings|school|church|house|hotel|park)$", "",
                                st.target_name.phrase)
@@ -337,6 +354,9 @@ def parse_instruction(text: str) -> Parse:
             continue
         p.ordinals.append(Ordinal(n=o.n, unit=o.unit, side=o.side,
                                   anchor=index.get(id(anchor)) if anchor is not None else None))
+    places = [o for o in p.ordinals if o.unit not in _GROUP_UNITS and o.anchor is None]
+    if p.count > 1 and len(places) == 1:
+        p.count = 1  # "Of the row of towers ..., pick the second from the right": one of them
     if p.target_class in V.VEHICLE_PLACES and t is not None:
         feature = _vehicle_feature(st, p.context)
         if feature:
