@@ -12,9 +12,10 @@ from worlds_flow.sws.model import WorldObject
 
 
 def building(oid: str, geom: BaseGeometry, use: str = "yes", levels: int | None = None,
-             **names: str) -> WorldObject:
-    """A building=``use`` footprint, with building:levels when given and OSM name keys."""
-    tags = {"building": use}
+             tags: dict[str, str] | None = None, **names: str) -> WorldObject:
+    """A building=``use`` footprint, with building:levels when given, other ``tags`` (what it
+    houses: amenity=school, tourism=museum) and OSM name keys."""
+    tags = {**(tags or {}), "building": use}
     if levels is not None:
         tags["building:levels"] = str(levels)
     classified = classify_area(tags)

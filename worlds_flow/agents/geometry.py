@@ -121,6 +121,11 @@ def has_geometric_check(relation: str | None) -> bool:
     return relation in GEOMETRIC_RELATIONS
 
 
+def is_direction(relation: str | None) -> bool:
+    """A compass relation ("west of X", "northeast of X")."""
+    return relation is not None and relation.endswith("_of") and relation[:-3] in _DIRS
+
+
 def _end_points(g: BaseGeometry) -> list[Point]:
     if g.geom_type == "LineString":
         return [Point(g.coords[0]), Point(g.coords[-1])]

@@ -18,6 +18,7 @@ from worlds_flow.agents.grounding.facts import (
     subtype_fact,
 )
 from worlds_flow.agents.grounding.predicates import ranked_from
+from worlds_flow.agents.reading.vocab import USE_KINDS
 from worlds_flow.records import Anchor, Candidate, Interpretation, Request
 from worlds_flow.sws.state import StructuredWorldState
 
@@ -141,7 +142,10 @@ def ask(
             sub = interp.target_subtype
             # A subtype a use tag already states (building=retail + amenity=marketplace for
             # "the market hall") needs no look: the question would crowd out a relation check.
-            if sub and subtype_fact(obj, sub) < 1.0 and sub not in USE_SUBTYPES:
+            # Nor does what a building houses ("the school building": amenity=school), which
+            # nothing seen from above shows either.
+            if sub and subtype_fact(obj, sub) < 1.0 and sub not in USE_SUBTYPES and not (
+                    obj.is_a("building") and sub in USE_KINDS):
                 add(oid, f"Is {label} a {sub.replace('_', ' ')}?", None, "visual")
         sup = _superlative_request(interp, grounded, candidates, oid)
         if sup is not None:

@@ -3,7 +3,8 @@ justifications (paper §III-C), through the same retrieval the LLM backend's too
 (`worlds_flow.tools.sws.sws_find` / `sws_inspect` over `worlds_flow.sws` find/inspect).
 
 - Named anchors ("Priory Road", "the One Stop building") are matched by name (fuzzy, accent- and
-  case-insensitive); a road name keeps all segments of the best-matching name. When several objects
+  case-insensitive); a road name keeps the segments of the best-matching name (of a long street,
+  those nearest the other places named: `street_part`). When several objects
   match about equally well, the Reasoner's seed picks which one leads (diversity across Reasoners).
 - Generic anchors ("the parking lot", "the park") are resolved near the named ones.
 - Candidates of a target the prior holds are objects of its class near the anchors, scored by the
@@ -19,6 +20,7 @@ import random
 from dataclasses import dataclass, field, replace
 
 from worlds_flow.agents.grounding.anchors import (
+    LINE_CLASSES,
     joined_name,
     own_name,
     relation_for,
@@ -26,9 +28,11 @@ from worlds_flow.agents.grounding.anchors import (
     resolve_named,
     same_named,
     second_objects,
+    street_part,
 )
 from worlds_flow.agents.grounding.facts import (
     TIE_BAND,
+    of_kind,
     score_candidate,
     score_context,
     separate_own,
@@ -85,7 +89,10 @@ def ground(
         if turns[0] >= max_turns:
             g.unresolved.append(a.phrase)
             continue
-        objs = resolve_named(sws, a, rng, turns)
+        objs = resolve_named(sws, a, rng, turns, keep=None)
+        if objs and objs[0].cls in LINE_CLASSES:
+            # every segment of a street, the part nearest the other places named
+            objs = street_part(objs, _other_places(sws, a, parse, turns))
         if objs:
             g.anchor_objects[a.phrase] = objs
             # generic anchors are sought around it: every segment of a street, else its lead
@@ -130,9 +137,12 @@ def ground(
     if own is not None and own_objs:
         lead = own_objs[0]
         if lead.cls not in ("road", "railway", "waterway") and (
-                interp.target_class is None or lead.is_a(interp.target_class)):
+                interp.target_class is None
+                or of_kind(lead, interp.target_class, interp.target_subtype)):
             own_obj = lead
-            if interp.target_class is None:
+            if interp.target_class is None or not lead.is_a(interp.target_class):
+                # No class read, or the class word names what the named object houses (the
+                # museum mapped on its building): the class sought is the named object's own.
                 interp = interp.model_copy(update={"target_class": lead.cls, "in_prior": True})
                 g.target_class = lead.cls
             own_set = same_named(sws, own, lead, interp.target_class or lead.cls, turns)
@@ -192,6 +202,20 @@ def ground(
     return g
 
 
+
+
+def _other_places(sws: StructuredWorldState, a: ParsedAnchor, parse: Parse,
+                  turns: list[int]) -> list[WorldObject]:
+    """The lead objects of the other named places of the description (not streets): where the
+    part of street ``a`` it is about lies."""
+    out: list[WorldObject] = []
+    for b in parse.anchors:
+        if b is a or not b.named or b.phrase == a.phrase:
+            continue
+        objs = resolve_named(sws, b, random.Random(0), turns, keep=1)  # the seed stays unspent
+        if objs and objs[0].cls not in LINE_CLASSES:
+            out.append(objs[0])
+    return out
 
 
 def _own_anchor(g: Grounding, grounded: list[tuple[ParsedAnchor, list[WorldObject]]],

@@ -7,6 +7,7 @@ import random
 from collections.abc import Sequence
 from dataclasses import replace
 
+from worlds_flow.agents.grounding.facts import UMBRELLA_CLASSES, of_kind
 from worlds_flow.agents.grounding.names import name_match, own_names
 from worlds_flow.agents.heuristic_interpret import Parse, ParsedAnchor
 from worlds_flow.agents.reading.words import object_word
@@ -19,19 +20,38 @@ from worlds_flow.tools.sws import find_objects
 TIE_MARGIN = 0.06
 
 
+STREET_SEGMENTS = 8  # segments of a named street kept as its anchor objects
+
+
 def resolve_named(sws: StructuredWorldState, a: ParsedAnchor, rng: random.Random,
-                   turns: list[int]) -> list[WorldObject]:
+                   turns: list[int], keep: int | None = STREET_SEGMENTS) -> list[WorldObject]:
     """The object the name stands for (the seed picks among equally good ones), with every
-    segment of a street."""
+    segment of a street (``keep`` of them; None: all the name search returns)."""
     tied, hits = named_ties(sws, a, turns)
     if not tied:
         return []
     lead = tied[rng.randrange(min(len(tied), 3))] if len(tied) > 1 else tied[0]
-    if lead.cls in ("road", "railway", "waterway"):
+    if lead.cls in LINE_CLASSES:
         # A street is many segments sharing one name: keep them all (bounded).
         same_name = [o for o, _s in hits if o.name == lead.name and o.cls == lead.cls]
-        return [lead, *[o for o in same_name if o is not lead][:7]]
+        rest = [o for o in same_name if o is not lead]
+        return [lead, *(rest if keep is None else rest[:keep - 1])]
     return [lead]
+
+
+LINE_CLASSES = ("road", "railway", "waterway")
+
+
+def street_part(segments: Sequence[WorldObject], refs: Sequence[WorldObject],
+                keep: int = STREET_SEGMENTS) -> list[WorldObject]:
+    """The ``keep`` segments of a long street nearest the other places the description names
+    ("the hotel on Avenue X just west of Y": the part of the avenue by Y), the nearest first;
+    the first ``keep`` when it names no other place. A street mapped as more ways than are kept
+    would otherwise be checked against an arbitrary part of it."""
+    if len(segments) <= keep or not refs:
+        return list(segments[:keep])
+    return sorted(segments, key=lambda o: (min(float(o.footprint.distance(r.footprint))
+                                               for r in refs), o.id))[:keep]
 
 
 def named_ties(sws: StructuredWorldState, a: ParsedAnchor, turns: list[int]
@@ -112,7 +132,9 @@ def second_objects(sws: StructuredWorldState, a: ParsedAnchor, first: WorldObjec
     if a.relation not in ("between", "across_from", "at_corner_of") or b is None:
         return []
     if b.named:
-        objs = resolve_named(sws, b, rng, turns)
+        objs = resolve_named(sws, b, rng, turns, keep=None)
+        # "the corner of A and B": the part of B at A
+        objs = street_part(objs, [first] if first is not None else [])
     else:
         objs = resolve_generic(sws, b, [first], turns, radius) if first is not None else []
     objs = [o for o in objs if first is None or o.id != first.id]
@@ -127,11 +149,6 @@ def extent_rank(o: WorldObject) -> int:
     if t in ("LineString", "MultiLineString"):
         return 1
     return 2
-
-
-# Classes that gather many kinds of things (amenity=bank, =restaurant, =statue; shop=*): their
-# generic anchors are found by the kind the words name, not by the class alone.
-UMBRELLA_CLASSES = ("amenity", "poi", "shop")
 
 
 def resolve_generic(sws: StructuredWorldState, a: ParsedAnchor,
@@ -198,7 +215,7 @@ def own_name(sws: StructuredWorldState, interp: Interpretation, parse: Parse,
         a = same or ParsedAnchor(phrase=interp.target_name, relation="near", named=True)
         objs = anchor_objects.get(a.phrase, []) if same is not None else []
         kind = interp.target_class
-        if kind is not None and not (objs and objs[0].is_a(kind)):
+        if kind is not None and not (objs and of_kind(objs[0], kind, interp.target_subtype)):
             # The name is the target's: of the objects so named, the one of the class sought
             # ("Orchard Gardens, the garden ...": the garden, not the grass patch of that name
             # in it; the name's own head word, "Gardens", reads as a street).

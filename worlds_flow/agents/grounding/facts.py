@@ -6,7 +6,7 @@ from __future__ import annotations
 import math
 from collections.abc import Sequence
 
-from worlds_flow.agents.geometry import check_relation, has_geometric_check
+from worlds_flow.agents.geometry import NEAR_M, check_relation, has_geometric_check, is_direction
 from worlds_flow.records import Interpretation, Outcome
 from worlds_flow.sws.model import WorldObject, building_levels
 
@@ -50,6 +50,10 @@ def relation_values(o: WorldObject, grounded, sws, *,
             val = conf if out is Outcome.PASS else (0.35 if out is Outcome.UNKNOWN else 0.0)
             # People say "next to" of things tens of metres apart: closeness still ranks.
             gap = float(o.footprint.distance(anchor.footprint))
+            if is_direction(rel):
+                # "west of X" locates by X: the side of X it names, near X ("just west of"), not
+                # anything in that compass sector however far; the bearing alone cannot say so.
+                val *= direction_reach(gap)
             val = max(val, 0.3 * math.exp(-gap / 80.0))
             if best is None or val > best[0]:
                 best = (val, f"{rel.replace('_', ' ')} {a.phrase}: {out.value.lower()} ({text})")
@@ -58,6 +62,15 @@ def relation_values(o: WorldObject, grounded, sws, *,
             why.append(best[1])
     return vals, why
 
+
+
+DIRECTION_REACH_M = NEAR_M  # how fast a compass relation fades beyond NEAR_M of its anchor
+
+
+def direction_reach(gap: float) -> float:
+    """1 within NEAR_M of the anchor, fading beyond: a compass relation is said of an object
+    beside the anchor on that side, so of two objects in the sector the nearer fits it better."""
+    return math.exp(-max(0.0, gap - NEAR_M) / DIRECTION_REACH_M)
 
 
 def levels_wanted(interp: Interpretation) -> float | None:
@@ -73,16 +86,35 @@ def levels_wanted(interp: Interpretation) -> float | None:
 
 SUBTYPE_OPEN = 0.5  # the value of a subtype fact the map leaves open (building=yes)
 _USE_KEYS = ("amenity", "tourism", "shop", "leisure", "parking")  # tags that say what it is for
+# Classes that gather many kinds of things (amenity=bank, =restaurant, =statue; shop=*; a
+# tourism=museum point): objects of them are found by the kind the words name, not by the class.
+UMBRELLA_CLASSES = ("amenity", "poi", "shop")
+
+
+def uses_of(o: WorldObject) -> set[str]:
+    """What the map's tags say the object is for (amenity / tourism / shop / ... values)."""
+    return {v for k in _USE_KEYS if (v := o.tags.get(k)) is not None}
+
+
+def of_kind(o: WorldObject, cls: str, subtype: str | None) -> bool:
+    """The object is what the class word names: of that class, or, for a word of an umbrella
+    class with its kind ("museum" reads as poi museum), a building whose tags say it houses that
+    kind (a museum mapped on its building: building=yes + tourism=museum)."""
+    if o.is_a(cls):
+        return True
+    return cls in UMBRELLA_CLASSES and subtype is not None and o.is_a("building") and \
+        subtype in uses_of(o)
 
 
 def subtype_fact(o: WorldObject, sub: str) -> float:
     """The subtype the words imply (house, office, hotel ...), read from the map's tags: 1 when a
-    tag says it, 0.5 when the map leaves it open (building=yes and no use tag), else 0.1 (a
+    tag says it or the object is of the class it names (a "school building" the map classes as a
+    school), 0.5 when the map leaves it open (building=yes and no use tag), else 0.1 (a
     building=yes that houses a pub is no open match for "the market")."""
-    uses = {o.tags.get(k) for k in _USE_KEYS}
-    if sub in {o.subtype, o.tags.get("building"), *uses}:
+    uses = uses_of(o)
+    if sub in {o.subtype, o.tags.get("building"), *uses} or o.is_a(sub):
         return 1.0
-    return SUBTYPE_OPEN if o.subtype in (None, "yes") and uses <= {None} else 0.1
+    return SUBTYPE_OPEN if o.subtype in (None, "yes") and not uses else 0.1
 
 
 # The justification of a candidate that satisfies every stated map fact (the superlative set).

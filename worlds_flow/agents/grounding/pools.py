@@ -6,7 +6,7 @@ from __future__ import annotations
 from collections.abc import Sequence
 
 from worlds_flow.agents.geometry import NEAR_M, fraction_inside
-from worlds_flow.agents.grounding.facts import levels_wanted
+from worlds_flow.agents.grounding.facts import UMBRELLA_CLASSES, levels_wanted, of_kind
 from worlds_flow.agents.grounding.predicates import ranked_from
 from worlds_flow.agents.heuristic_interpret import ParsedAnchor
 from worlds_flow.records import Interpretation
@@ -73,6 +73,16 @@ def target_pool(sws: StructuredWorldState, interp: Interpretation,
                         fraction_inside(hit.footprint, ag) >= 0.5 for ag in anchor_geoms):
                     continue
                 pool[hit.id] = hit
+    if cls in UMBRELLA_CLASSES and interp.target_subtype:
+        # "the museum on X": a museum is often mapped on its building (building=yes +
+        # tourism=museum), not as a point of its umbrella class: those buildings join.
+        for _a, objs in grounded:
+            for o in objs:
+                turns[0] += 1
+                for hit in nearest(sws, "building", o, radius, 4 * cap):
+                    if of_kind(hit, cls, interp.target_subtype) and hit.id not in {
+                            x.id for x in objs}:
+                        pool.setdefault(hit.id, hit)
     if len(grounded) >= 2:
         # Objects near every anchor ("on X Street, close to Y") are kept whatever their rank
         # by distance to any one of them.

@@ -83,11 +83,13 @@ class GenericPhrases:
                 n = ow[1]
                 end = k + n
                 head_cls = ow[0]
+                use_noun: tuple[str, str | None] | None = None  # "the school building"
                 while end < len(toks):
                     nxt = self._compound(end) or (object_word(toks[end].low), 1)
                     if nxt[0] is None or toks[end].cap and not toks[k].cap:
                         break
                     mods.extend(x.low for x in toks[k:end])
+                    use_noun = head_cls
                     k, end, head_cls = end, end + nxt[1], nxt[0]
                 if end < len(toks) and toks[end].low in V.FEATURE_NOUNS and \
                         toks[end].low not in V.PART_NOUNS:
@@ -119,6 +121,8 @@ class GenericPhrases:
                 use = next((V.USE_ADJECTIVES[m] for m in mods if m in V.USE_ADJECTIVES), None)
                 if head_cls == ("building", None) and use is not None:
                     head_cls = ("building", use)  # "a 17-storey residential block"
+                elif head_cls == ("building", None) and use_noun is not None:
+                    head_cls = V.building_use(use_noun) or head_cls
                 return Mention(i, end + (1 if part else 0), "generic", phrase, head_cls[0],
                                head_cls[1], det, mods, head, plural, number, part)
             if not is_modifier_word(t.low) and t.low not in ("and", ",", "or") and (

@@ -95,6 +95,32 @@ _PRIOR.update(TRADE_NOUNS)
 USE_ADJECTIVES = {"public": "public", "residential": "residential", "commercial": "commercial",
                   "retail": "retail", "industrial": "industrial", "office": "office",
                   "apartment": "apartments"}
+# Classes of what a building is for: a noun of one before a building noun says its use ("the
+# school building", "the hotel tower", "the museum building"), which the map states as a tag
+# (amenity=school, building=hotel, tourism=museum): the building's subtype cue, not a modifier.
+_FUNCTION_CLASSES = ("building", "school", "place_of_worship", "amenity", "poi", "shop")
+
+
+def building_use(noun: tuple[str, str | None]) -> tuple[str, str | None] | None:
+    """("building", use) for an object noun's (class, subtype) that names a building's use: the
+    subtype when the noun has one (hotel -> hotel, museum -> museum), else its class (school ->
+    school, church -> place_of_worship); None for other nouns (a car park, a garden)."""
+    cls, sub = noun
+    if cls not in _FUNCTION_CLASSES or (cls == "building" and sub is None):
+        return None
+    return ("building", sub or cls)
+
+
+def _use_kinds() -> frozenset[str]:
+    return frozenset(sub or cls for cls, sub in _PRIOR.values()
+                     if cls in _FUNCTION_CLASSES and cls != "building")
+
+
+# What a building houses (school, place_of_worship, museum, bank ...): tags say it, nothing seen
+# from above does.
+USE_KINDS = _use_kinds()
+
+
 # Multi-word object nouns (matched before single words; the last word is the head).
 COMPOUNDS: dict[tuple[str, ...], tuple[str, str | None]] = {
     ("parking", "lot"): ("parking", "surface"), ("parking", "area"): ("parking", "surface"),

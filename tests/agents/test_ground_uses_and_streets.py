@@ -1,0 +1,141 @@
+"""Failure classes of grounding on a third city (issue 11, the monaco missions), one rule per test,
+on invented sentences and an invented map: a function noun before a building noun is the
+building's use ("the school building"), a class word reaches the buildings whose tags say they
+house that kind (a museum mapped on its building), a long street is checked along the part of it
+by the other places named, and a compass relation prefers objects near its anchor."""
+
+from __future__ import annotations
+
+from types import MappingProxyType
+
+import pytest
+from shapely.geometry import LineString, Point, box
+
+from tests.agents.invented_maps import building
+from worlds_flow.agents.grounding.facts import subtype_fact
+from worlds_flow.agents.heuristic_ask import ask
+from worlds_flow.agents.heuristic_ground import ground
+from worlds_flow.agents.heuristic_interpret import interpret
+from worlds_flow.geo import LocalFrame
+from worlds_flow.records import Candidate, Interpretation
+from worlds_flow.sws.model import WorldObject
+from worlds_flow.sws.prior import PriorLayer
+from worlds_flow.sws.state import StructuredWorldState
+
+
+def _o(oid: str, cls: str, geom, subtype: str | None = None, **names: str) -> WorldObject:
+    return WorldObject(id=oid, cls=cls, subtype=subtype, footprint=geom,
+                       names=MappingProxyType(dict(names)), tags=MappingProxyType({}))
+
+
+@pytest.fixture(scope="module")
+def harbour() -> StructuredWorldState:
+    """"Dock Street" with the "Harbour Museum" (building=yes + tourism=museum) beside the "Rose
+    Garden", a plaque point near it, and along the street a school building (building=yes +
+    amenity=school) among three untagged ones, all near the museum. "Quay Road", mapped as 20
+    ways, with untagged buildings along it and, at its far east end, a hotel (building=hotel +
+    tourism=hotel) just west of "Seaview Tower". "The Lighthouse" with one building close to
+    it, 30 degrees south of west, and one due west further off."""
+    dock = LineString([(0, 0), (300, 0)])
+    objs = [
+        _o("osm:way/1", "road", dock, "residential", name="Dock Street"),
+        building("osm:way/2", box(100, 5, 150, 40), tags={"tourism": "museum"},
+                 name="Harbour Museum"),
+        _o("osm:way/3", "park", box(155, 5, 200, 40), "garden", name="Rose Garden"),
+        _o("osm:node/4", "poi", Point(120, 60).buffer(0.5), "memorial", name="Old Pier"),
+        building("osm:way/10", box(100, -40, 125, -5), tags={"amenity": "school"},
+                 name="Seafarers' Academy"),
+        building("osm:way/11", box(130, -40, 150, -5)),
+        building("osm:way/12", box(70, -40, 95, -5)),
+        building("osm:way/13", box(155, -40, 175, -5)),
+        # Quay Road: 20 ways of 100 m, y = 1000
+        *[_o(f"osm:way/{100 + k}", "road", LineString([(100 * k, 1000), (100 * k + 100, 1000)]),
+             "primary", name="Quay Road") for k in range(20)],
+        *[building(f"osm:way/{200 + k}", box(100 * k + 10, 1005, 100 * k + 30, 1025))
+          for k in range(1, 18)],
+        building("osm:way/300", box(1900, 1020, 1930, 1050), "commercial", name="Seaview Tower"),
+        building("osm:way/301", box(1840, 1005, 1870, 1030), "hotel",
+                 tags={"tourism": "hotel"}),
+        # The Lighthouse, far from the rest
+        building("osm:way/400", box(5000, 5000, 5020, 5020), "yes", name="The Lighthouse"),
+        building("osm:way/401", box(4960, 4977, 4980, 4997)),  # 20 m off, 30 deg south of west
+        building("osm:way/402", box(4870, 5000, 4890, 5020)),  # 110 m off, due west
+    ]
+    prior = PriorLayer.from_objects(objs, LocalFrame(43.7, 7.4), source="memory:harbour",
+                                    content_hash="harbour0001")
+    return StructuredWorldState(prior)
+
+
+def _first(text: str, sws: StructuredWorldState, seed: int) -> tuple[str, object]:
+    interp, parse = interpret(text)
+    g = ground(interp, parse, sws, seed=seed, instruction=text)
+    assert g.candidates, g.unresolved
+    return g.candidates[0].object_id, g
+
+
+# --- a function noun before a building noun is the building's use ------------------------------
+@pytest.mark.parametrize(("text", "sub"), [
+    ("The school building on Dock Street.", "school"),
+    ("the library building next to the pub", "library"),
+    ("The hotel tower on West Street.", "hotel"),
+    ("The church building by the square.", "place_of_worship"),
+])
+def test_a_function_noun_before_a_building_noun_is_its_use(text: str, sub: str) -> None:
+    it, _ = interpret(text)
+    assert it.target_class == "building" and it.target_subtype == sub
+
+
+@pytest.mark.parametrize("seed", range(4))
+def test_the_school_building_is_the_one_the_map_says_is_a_school(harbour, seed: int) -> None:
+    first, _g = _first("The school building on Dock Street, near the Harbour Museum.",
+                       harbour, seed)
+    assert first == "osm:way/10"
+
+
+def test_what_a_building_houses_is_not_asked_of_the_eye(harbour) -> None:
+    """Nothing seen from above shows a school: the map's tags settle it, no visual question
+    crowds out the relation checks (a look-alike would be credited by a guess)."""
+    it = Interpretation(target="school building", target_class="building",
+                        target_subtype="school")
+    reqs = ask(it, (), (Candidate(object_id="osm:way/11", score=0.7, justification="x"),),
+               harbour, reasoner_id="r0")
+    assert not [r for r in reqs if "a school?" in r.question]
+
+
+# --- a class word reaches the buildings that house its kind ------------------------------------
+@pytest.mark.parametrize("seed", range(4))
+def test_a_named_museum_mapped_on_its_building_is_the_target(harbour, seed: int) -> None:
+    first, g = _first("The Harbour Museum, the museum on Dock Street, next to the Rose Garden.",
+                      harbour, seed)
+    assert first == "osm:way/2"
+    assert g.target_class == "building"
+
+
+def test_an_unnamed_museum_is_found_on_its_building(harbour) -> None:
+    first, _g = _first("The museum on Dock Street.", harbour, 0)
+    assert first == "osm:way/2"
+
+
+# --- a long street is checked along the part of it by the other places named -------------------
+@pytest.mark.parametrize("seed", range(4))
+def test_a_long_street_is_checked_where_the_other_place_is(harbour, seed: int) -> None:
+    first, g = _first("The hotel on Quay Road just west of Seaview Tower.", harbour, seed)
+    assert first == "osm:way/301"
+    assert "along Quay Road: pass" in g.candidates[0].justification
+
+
+# --- a compass relation prefers objects near its anchor ----------------------------------------
+@pytest.mark.parametrize("seed", range(4))
+def test_west_of_prefers_the_near_building_to_a_far_one_due_west(harbour, seed: int) -> None:
+    first, _g = _first("The building just west of The Lighthouse.", harbour, seed)
+    assert first == "osm:way/401"
+
+
+def test_a_use_of_the_class_the_map_gives_is_confirmed() -> None:
+    """"The university building": the reading's use is the noun's class (school); a building
+    tagged amenity=university is of that class, so the map confirms the use."""
+    it, _ = interpret("The university building on Dock Street.")
+    uni = building("osm:way/9", box(0, 0, 10, 10), tags={"amenity": "university"})
+    assert it.target_subtype == "school" and uni.is_a("school")
+    assert subtype_fact(uni, it.target_subtype) == 1.0
+
