@@ -2,7 +2,8 @@
 on invented sentences and an invented map: a function noun before a building noun is the
 building's use ("the school building"), a class word reaches the buildings whose tags say they
 house that kind (a museum mapped on its building), a long street is checked along the part of it
-by the other places named, and a compass relation prefers objects near its anchor."""
+by the other places named, a compass relation prefers objects near its anchor, and a candidate
+trailing a full match on the facts is not flown to."""
 
 from __future__ import annotations
 
@@ -12,7 +13,7 @@ import pytest
 from shapely.geometry import LineString, Point, box
 
 from tests.agents.invented_maps import building
-from worlds_flow.agents.grounding.facts import subtype_fact
+from worlds_flow.agents.grounding.facts import FULL_MATCH_NOTE, subtype_fact
 from worlds_flow.agents.heuristic_ask import ask
 from worlds_flow.agents.heuristic_ground import ground
 from worlds_flow.agents.heuristic_interpret import interpret
@@ -139,3 +140,14 @@ def test_a_use_of_the_class_the_map_gives_is_confirmed() -> None:
     assert it.target_subtype == "school" and uni.is_a("school")
     assert subtype_fact(uni, it.target_subtype) == 1.0
 
+
+# --- behind a full match, a candidate that misses a fact by more than the bonus is not flown to --
+def test_a_candidate_trailing_a_full_match_on_the_facts_is_not_asked(harbour) -> None:
+    it = Interpretation(target="building", target_class="building")
+    full = f"along Dock Street: pass; satisfies all 2 {FULL_MATCH_NOTE}"
+    lead = Candidate(object_id="osm:way/11", score=0.9, justification=full)
+    trailing = Candidate(object_id="osm:way/12", score=0.6, justification="along: fail")
+    also_full = Candidate(object_id="osm:way/13", score=0.6, justification=full)
+    reqs = ask(it, (), (lead, trailing, also_full), harbour, reasoner_id="r0")
+    asked = {r.object_id for r in reqs}
+    assert asked == {"osm:way/11", "osm:way/13"}

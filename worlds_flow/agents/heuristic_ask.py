@@ -11,6 +11,7 @@ from __future__ import annotations
 
 from worlds_flow.agents.geometry import geo_tag, has_geometric_check
 from worlds_flow.agents.grounding.facts import (
+    ALL_FACTS_BONUS,
     FULL_MATCH_NOTE,
     OWN_NAME_NOTE,
     TIE_BAND,
@@ -111,7 +112,12 @@ def ask(
     # Candidates the map already rules out (far below the leader on the stated facts) are not
     # worth a sensing stop: every stop costs movement budget before the commitment.
     best = max((c.score for c in candidates), default=0.0)
-    asked = [c for c in candidates if c.score >= best - ASK_BAND][:n_cand]
+    # Behind a leader that satisfies every stated map fact, one that misses a fact and trails by
+    # more than the full-match bonus (and a tie) trails on the facts themselves: ruled out too.
+    full = any(FULL_MATCH_NOTE in c.justification for c in candidates if c.score >= best)
+    asked = [c for c in candidates if c.score >= best - ASK_BAND and not (
+        full and FULL_MATCH_NOTE not in c.justification
+        and c.score < best - ALL_FACTS_BONUS - TIE_BAND)][:n_cand]
     for cand in asked:
         oid = cand.object_id
         label = _label(sws, oid)
