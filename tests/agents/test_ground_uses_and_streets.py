@@ -2,8 +2,9 @@
 on invented sentences and an invented map: a function noun before a building noun is the
 building's use ("the school building"), a class word reaches the buildings whose tags say they
 house that kind (a museum mapped on its building), a long street is checked along the part of it
-by the other places named, a compass relation prefers objects near its anchor, and a candidate
-trailing a full match on the facts is not flown to."""
+by the other places named, a compass relation prefers objects near its anchor, a candidate
+trailing a full match on the facts is not flown to, and "between" two streets holds along the
+whole of both."""
 
 from __future__ import annotations
 
@@ -13,12 +14,13 @@ import pytest
 from shapely.geometry import LineString, Point, box
 
 from tests.agents.invented_maps import building
+from worlds_flow.agents.geometry import check_relation
 from worlds_flow.agents.grounding.facts import FULL_MATCH_NOTE, subtype_fact
 from worlds_flow.agents.heuristic_ask import ask
 from worlds_flow.agents.heuristic_ground import ground
 from worlds_flow.agents.heuristic_interpret import interpret
 from worlds_flow.geo import LocalFrame
-from worlds_flow.records import Candidate, Interpretation
+from worlds_flow.records import Candidate, Interpretation, Outcome
 from worlds_flow.sws.model import WorldObject
 from worlds_flow.sws.prior import PriorLayer
 from worlds_flow.sws.state import StructuredWorldState
@@ -151,3 +153,35 @@ def test_a_candidate_trailing_a_full_match_on_the_facts_is_not_asked(harbour) ->
     reqs = ask(it, (), (lead, trailing, also_full), harbour, reasoner_id="r0")
     asked = {r.object_id for r in reqs}
     assert asked == {"osm:way/11", "osm:way/13"}
+
+
+# --- "between A Street and B Street" holds along the whole of both streets ----------------------
+@pytest.fixture(scope="module")
+def lanes() -> StructuredWorldState:
+    """"North Lane" (y = 100) and "South Lane" (y = 0), each mapped as six ways of 100 m; a
+    building between them at their east end and one north of North Lane there."""
+    objs = [
+        *[_o(f"osm:way/{10 + k}", "road", LineString([(100 * k, 100), (100 * k + 100, 100)]),
+             "residential", name="North Lane") for k in range(1, 7)],
+        *[_o(f"osm:way/{20 + k}", "road", LineString([(100 * k, 0), (100 * k + 100, 0)]),
+             "residential", name="South Lane") for k in range(1, 7)],
+        building("osm:way/30", box(660, 40, 690, 60)),
+        building("osm:way/31", box(660, 130, 690, 150)),
+    ]
+    prior = PriorLayer.from_objects(objs, LocalFrame(43.7, 7.4), source="memory:lanes",
+                                    content_hash="lanes00001")
+    return StructuredWorldState(prior)
+
+
+def test_between_two_streets_is_checked_at_their_nearest_parts(lanes) -> None:
+    west_n, west_s = lanes.get("osm:way/11"), lanes.get("osm:way/21")  # far west ways
+    inside, outside = lanes.get("osm:way/30"), lanes.get("osm:way/31")
+    assert check_relation(inside, [west_n, west_s], "between", None, lanes)[0] is Outcome.PASS
+    assert check_relation(outside, [west_n, west_s], "between", None, lanes)[0] is Outcome.FAIL
+
+
+@pytest.mark.parametrize("seed", range(4))
+def test_the_building_between_two_streets_is_found_far_from_their_lead_ways(lanes,
+                                                                           seed: int) -> None:
+    first, _g = _first("The building between North Lane and South Lane.", lanes, seed)
+    assert first == "osm:way/30"

@@ -42,11 +42,13 @@ import numpy as np
 import shapely
 from shapely.geometry import LineString, Point
 from shapely.geometry.base import BaseGeometry
+from shapely.ops import nearest_points
 
 from worlds_flow.errors import UnknownIdError
 from worlds_flow.geo import bearing_deg
 from worlds_flow.records import Outcome, Request, Verdict
 from worlds_flow.sws.model import building_levels
+from worlds_flow.sws.query import find
 from worlds_flow.sws.relations import ADJACENT_GAP_M, half_widths
 
 if TYPE_CHECKING:
@@ -185,6 +187,26 @@ def _levels_check(obj: WorldObject, want: float | None) -> tuple[Outcome, float,
     return Outcome.FAIL, 0.9, f"{have:g} storeys ({want:g} asked)"
 
 
+_LINES = ("road", "railway", "waterway")
+
+
+def _between_end(obj: WorldObject, anchor: WorldObject,
+                 sws: StructuredWorldState | None) -> tuple[float, float]:
+    """Where an end of "between A and B" lies for ``obj``: a place's centroid; for a street, the
+    point of the whole street (every way of its name, not the one segment grounding led with)
+    nearest the object, so "between X Street and Y Street" holds anywhere along the two."""
+    if anchor.cls not in _LINES:
+        return anchor.centroid
+    ways = [anchor]
+    if sws is not None and anchor.name:
+        ways += [w for h in find(sws, name=anchor.name, fuzzy=False, cls=anchor.cls, limit=60)
+                 if h.id != anchor.id and (w := sws.get(h.id)).name == anchor.name]
+    c = Point(obj.centroid)
+    near = min(ways, key=lambda w: (float(w.footprint.distance(c)), w.id))
+    p = nearest_points(near.footprint, c)[0]
+    return float(p.x), float(p.y)
+
+
 def fraction_inside(obj: BaseGeometry, anchor: BaseGeometry) -> float:
     if obj.geom_type in ("Point", "MultiPoint", "LineString", "MultiLineString") or obj.area <= 0:
         return 1.0 if anchor.buffer(0.5).covers(obj) else 0.0
@@ -300,7 +322,7 @@ def check_relation(
     if relation == "between":
         if len(anchors) < 2:
             return Outcome.UNKNOWN, 0.2, "between needs two anchors"
-        bx, by = anchors[1].centroid
+        (ax, ay), (bx, by) = (_between_end(obj, x, sws) for x in anchors[:2])
         seg = LineString([(ax, ay), (bx, by)])
         length = seg.length
         if length < 1e-6:
