@@ -3,8 +3,8 @@ on invented sentences and an invented map: a function noun before a building nou
 building's use ("the school building"), a class word reaches the buildings whose tags say they
 house that kind (a museum mapped on its building), a long street is checked along the part of it
 by the other places named, a compass relation prefers objects near its anchor, a candidate
-trailing a full match on the facts is not flown to, and "between" two streets holds along the
-whole of both."""
+trailing a full match on the facts is not flown to, "between" two streets holds along the
+whole of both, and a storey count said of grounds is read through the buildings on them."""
 
 from __future__ import annotations
 
@@ -185,3 +185,44 @@ def test_the_building_between_two_streets_is_found_far_from_their_lead_ways(lane
                                                                            seed: int) -> None:
     first, _g = _first("The building between North Lane and South Lane.", lanes, seed)
     assert first == "osm:way/30"
+
+
+# --- a storey count said of grounds is read through the buildings standing on them -------------
+@pytest.fixture(scope="module")
+def campus() -> StructuredWorldState:
+    """"Elm Road" with two school grounds (amenity=school areas, no building themselves): one
+    holds a 5-storey building, the other a 2-storey one; an open-air market area with no building,
+    and a 2-storey market hall (building + amenity=marketplace) on a market area of its own."""
+    objs = [
+        _o("osm:way/1", "road", LineString([(0, 0), (400, 0)]), "residential", name="Elm Road"),
+        _o("osm:way/2", "school", box(10, 5, 110, 80), "school"),
+        building("osm:way/3", box(30, 20, 60, 50), levels=5),
+        _o("osm:way/4", "school", box(130, 5, 230, 80), "school"),
+        building("osm:way/5", box(150, 20, 180, 50), levels=2),
+        _o("osm:way/6", "amenity", box(300, 5, 360, 60), "marketplace"),
+        building("osm:way/7", box(250, 10, 290, 55), levels=2, tags={"amenity": "marketplace"}),
+        _o("osm:way/8", "amenity", box(245, 5, 295, 65), "marketplace"),  # the hall's area
+    ]
+    prior = PriorLayer.from_objects(objs, LocalFrame(43.7, 7.4), source="memory:campus",
+                                    content_hash="campus0001")
+    return StructuredWorldState(prior)
+
+
+@pytest.mark.parametrize("seed", range(4))
+def test_the_storeys_of_a_school_are_those_of_the_building_on_its_grounds(campus,
+                                                                         seed: int) -> None:
+    first, g = _first("The five-storey school on Elm Road.", campus, seed)
+    assert first == "osm:way/2"
+    assert g.candidates[0].score - g.candidates[1].score > 0.08  # clear of the 2-storey one
+
+
+@pytest.mark.parametrize("seed", range(4))
+def test_a_market_area_does_not_take_the_storeys_of_the_market_hall_on_it(campus,
+                                                                          seed: int) -> None:
+    """The 2-storey hall is a market itself, a candidate of its own: the area around it gets no
+    credit from the hall's count, and the open-air market with no building fails the count."""
+    first, g = _first("The two-storey market on Elm Road.", campus, seed)
+    assert first == "osm:way/7"
+    why = {c.object_id: c.justification for c in g.candidates}
+    assert "stands on it" not in why.get("osm:way/8", "")
+    assert "no building stands on it" in why["osm:way/6"]

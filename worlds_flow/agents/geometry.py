@@ -175,6 +175,17 @@ def superlative_rank(objs: Sequence[WorldObject], kind: str,
     return [o for _v, o in vals]
 
 
+def buildings_on(obj: WorldObject, sws: StructuredWorldState | None) -> list[WorldObject] | None:
+    """The building footprints standing on a place that is no building itself (the school's
+    grounds, a market area), from the prior's containment relation; None when it cannot say (a
+    building, a point, an object not in the prior)."""
+    if sws is None or obj.is_a("building") or sws.prior.index_of(obj.id) is None or \
+            obj.footprint.geom_type not in ("Polygon", "MultiPolygon"):
+        return None
+    return [b for i in sws.prior.related(obj.id, "contains")
+            if (b := sws.get(i)).is_a("building") and b.footprint.geom_type != "Point"]
+
+
 def _levels_check(obj: WorldObject, want: float | None) -> tuple[Outcome, float, str]:
     """The stated storey count against the mapped one (``building:levels``)."""
     have = building_levels(obj)

@@ -6,7 +6,13 @@ from __future__ import annotations
 import math
 from collections.abc import Sequence
 
-from worlds_flow.agents.geometry import NEAR_M, check_relation, has_geometric_check, is_direction
+from worlds_flow.agents.geometry import (
+    NEAR_M,
+    buildings_on,
+    check_relation,
+    has_geometric_check,
+    is_direction,
+)
 from worlds_flow.records import Interpretation, Outcome
 from worlds_flow.sws.model import WorldObject, building_levels
 
@@ -73,6 +79,26 @@ def direction_reach(gap: float) -> float:
     return math.exp(-max(0.0, gap - NEAR_M) / DIRECTION_REACH_M)
 
 
+def grounds_storeys(on: Sequence[WorldObject], want: float,
+                    interp: Interpretation) -> tuple[float, str]:
+    """A storey count said of grounds (a school's campus, an open-air market), read through the
+    buildings standing on them (`geometry.buildings_on`): 1 when one has the count, 0 when all
+    have other counts, 0.1 when none stands there (a count is said of a building); a building
+    there of the kind sought is a candidate of its own and keeps its count (the market hall on
+    the market area), so it says nothing of the grounds (0.4, as when unmapped)."""
+    if not on:
+        return 0.1, f"no building stands on it ({want:g} storeys asked)"
+    kind = interp.target_class
+    others = [b for b in on if kind is None or not of_kind(b, kind, interp.target_subtype)]
+    counts = [c for b in others if (c := building_levels(b)) is not None]
+    if want in counts:
+        return 1.0, f"a {want:g}-storey building stands on it"
+    if others and len(counts) == len(others):
+        return 0.0, f"its buildings have {'/'.join(f'{c:g}' for c in counts)} storeys " \
+            f"({want:g} asked)"
+    return 0.4, f"storeys of its buildings not mapped ({want:g} asked)"
+
+
 def levels_wanted(interp: Interpretation) -> float | None:
     raw = interp.attributes.get("levels")
     if not raw:
@@ -134,7 +160,12 @@ def score_candidate(o: WorldObject, interp: Interpretation, grounded, sws,
     want_levels = levels_wanted(interp)
     if want_levels is not None:
         have = building_levels(o)
-        if have is None:
+        on = buildings_on(o, sws) if have is None else None
+        if on is not None:  # grounds, a market area: the buildings standing on it
+            v, text = grounds_storeys(on, want_levels, interp)
+            vals.append(v)
+            why.append(text)
+        elif have is None:
             vals.append(0.4)
             why.append(f"storeys not mapped ({want_levels:g} asked)")
         else:
