@@ -38,6 +38,20 @@ class AnchorReader(TargetReader):
                     return
         self.s.anchors.append(f)
 
+    def _of_a_lookalike(self, sp: SentenceParse, r: RelOcc) -> bool:
+        """The relation places a look-alike the description rules out ("..., not the one by
+        the tennis courts", "not the primary school on Elm Grove"): its object says where the
+        target is not, so it is no anchor of the target. The clause runs back from the relation
+        to "not" with no comma, dash or other relation between."""
+        starts = {o.start for o in sp.relations}
+        for k in range(r.start - 1, max(r.start - 6, -1), -1):
+            t = sp.toks[k]
+            if t.punct or k in starts or self._dashed(sp, k + 1):
+                return False
+            if t.low == "not":
+                return sp.toks[k + 1].low in V.DETERMINERS
+        return False
+
     def anchors_of_sentence(self, si: int, sp: SentenceParse) -> None:
         kind, subj = self._sentence_subject(si, sp)
         frame_obj = self._frame_first(sp)
@@ -80,6 +94,11 @@ class AnchorReader(TargetReader):
             used.add(owner.start)
         for r in sp.relations:
             if r.relation in ("with", "for") or self._vehicle_clause(sp, r):
+                continue
+            if self._of_a_lookalike(sp, r):
+                ruled_out = self._object_of(sp, r)
+                if ruled_out is not None:
+                    used.add(ruled_out.start)  # nor is it a name stated without a relation
                 continue
             obj = self._object_of(sp, r)
             if obj is None and r.relation.startswith("SUP:") and self.s.superlative is None:

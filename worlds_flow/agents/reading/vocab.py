@@ -80,6 +80,12 @@ _PRIOR: dict[str, tuple[str, str | None]] = {
     "farm": ("landuse", "farmyard"), "farmyard": ("landuse", "farmyard"),
     "island": ("landuse", "island"), "hut": ("building", "hut"),
     "highschool": ("school", None),  # "high school" written as one word
+    # everyday nouns of places and things seen from above, informal ones too ("the chippy")
+    "unit": ("building", None), "vicarage": ("building", "house"),
+    "rectory": ("building", "house"), "sawmill": ("building", "industrial"),
+    "chippy": ("amenity", "fast_food"), "takeaway": ("amenity", "fast_food"),
+    "marina": ("water", "marina"), "diamond": ("pitch", "baseball"),
+    "track": ("railway", "rail"),
 }
 # Everyday trades people locate by ("facing the bakery", "next to the gym").
 # Capitalised inside a sentence they stay (part of) a name, as before they were known
@@ -190,6 +196,11 @@ COMPOUNDS: dict[tuple[str, ...], tuple[str, str | None]] = {
     ("flatbed", "truck"): ("vehicle", "truck"), ("tow", "truck"): ("vehicle", "truck"),
     ("dump", "truck"): ("vehicle", "truck"), ("delivery", "truck"): ("vehicle", "truck"),
     ("delivery", "van"): ("vehicle", "van"), ("panel", "van"): ("vehicle", "van"),
+    ("retail", "unit"): ("building", "retail"), ("retail", "units"): ("building", "retail"),
+    ("market", "place"): ("plaza", "marketplace"), ("goods", "yard"): ("landuse", "railway"),
+    ("garden", "centre"): ("shop", "garden_centre"), ("garden", "center"): ("shop",
+                                                                         "garden_centre"),
+    ("baseball", "diamond"): ("pitch", "baseball"), ("baseball", "field"): ("pitch", "baseball"),
 }
 # Places where a vehicle stands: a vehicle mentioned with one of these is a feature of it.
 VEHICLE_PLACES = ("parking", "road", "plaza")
