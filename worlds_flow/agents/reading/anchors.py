@@ -70,6 +70,15 @@ class AnchorReader(TargetReader):
                     rel = V.INVERSE.get(self._part_relation(sp, r, obj), r.relation)
                     self._add(Found(x, norm_relation(rel, x, self.s.target)))
             return
+        if kind == "other" and self._said_of_an_anchor(subj):
+            # "- where: gravel lot beside the mill - lot is off Quarry Road": what a later
+            # sentence says of an anchor places the target too (near what holds it)
+            for r in sp.relations:
+                obj = self._object_of(sp, r)
+                if obj is not None and obj is not subj and not self.target_ref(obj):
+                    self._add(Found(obj, norm_relation(self._part_relation(sp, r, obj), obj,
+                                                       self.s.target)))
+            return
         if kind == "other":
             for r in sp.relations:
                 obj = self._object_of(sp, r)
@@ -84,6 +93,10 @@ class AnchorReader(TargetReader):
             return
         # --- a clause about the target ---------------------------------------------------------
         self.s.target_clauses.append([t.low for t in sp.toks])
+        held = self._labelled_place(si, sp)
+        if held is not None:  # "Where: gravel lot beside the mill": the target is at the lot
+            self._add(Found(held, norm_relation("at", held, self.s.target)))
+            used.add(held.start)
         owner = self._owner(si, sp)
         if owner is not None:
             # "It's the parking lot for the Baptist church": its parking; "the pitches of the
@@ -228,7 +241,32 @@ class AnchorReader(TargetReader):
                 if self._holds_the_vehicle(sp, m):
                     self._add(Found(m, "in_parking_of"))  # "..., Costco lot off Route 9"
                     continue
+                if prev == ":" and m.cls == "road" and sp.toks[0].low in V.ROAD_LABELS:
+                    self._add(Found(m, "along"))  # "Street: Bridgewater Way"
+                    continue
                 self._add(Found(m, "near", weak=True))
+
+    def _labelled_place(self, si: int, sp: SentenceParse) -> Mention | None:
+        """The place a location field names first ("Where: gravel lot beside X", "Location:
+        car park of Y"), in a sentence after the target's: the target is at it."""
+        toks = sp.toks
+        if si == self.s.target_sent or len(toks) < 3 or toks[1].low != ":" or \
+                toks[0].low not in V.LOCATION_LABELS - V.ROAD_LABELS:
+            return None
+        m = mention_at(sp, 2)
+        if m is None or m.kind != "generic" or self.target_ref(m) or m.vehicle:
+            return None
+        return m
+
+    def _said_of_an_anchor(self, subj: Mention | None) -> bool:
+        """The sentence's subject is an anchor named before, by its head noun with no modifier
+        ("the lot", or "lot" in a terse note)."""
+        if subj is None or subj.kind != "generic" or subj.det not in (None, "the", "that") or \
+                subj.mods:
+            return False
+        return any(f.mention is not subj and f.mention.kind == "generic" and
+                   f.mention.head == subj.head and f.mention.cls == subj.cls
+                   for f in self.s.anchors)
 
     def _holds_the_vehicle(self, sp: SentenceParse, m: Mention) -> bool:
         """A name right before a parking noun ("the Tesco car park", "Costco lot") holds a

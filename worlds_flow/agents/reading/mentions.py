@@ -91,6 +91,24 @@ class Chunker(GenericPhrases):
             return True  # "High St", "Long Lane", "Back Road": a descriptor word named a street
         return not (t.low in V.COMMON or t.low in V.DETERMINERS or t.low in V.PART_NOUNS)
 
+    def _descriptor_opening(self, i: int) -> bool:
+        """A capitalised word opening a sentence before two or more lower-case words that end
+        in an object noun is the noun phrase's first modifier, not a name ("Charming detached
+        family home ...", "Waterfront apartment block ...")."""
+        toks = self.toks
+        if i > 0 and toks[i - 1].low not in {".", "!", "?", ":", ";"}:
+            return False
+        if name_head(toks[i].low) is not None or object_word(toks[i].low) is not None:
+            return False
+        k = i + 1
+        while k < len(toks) and k - i <= 4 and not toks[k].cap and not toks[k].punct and \
+                not self.rel_start(k) and toks[k].low not in V.COMMON:
+            k += 1
+        if k - i < 3 or object_word(toks[k - 1].low) is None:
+            return False
+        # "Tesco car park", "Harrods department store": a name before a compound noun keeps it
+        return (toks[i + 1].low, toks[i + 2].low) not in V.COMPOUNDS
+
     def _titled_road_at(self, k: int) -> bool:
         """A capitalised street suffix at token k ("St", "Lane", "Ave.")."""
         return k < len(self.toks) and self.toks[k].cap and \
@@ -127,6 +145,8 @@ class Chunker(GenericPhrases):
         if is_modifier_word(toks[i].low) and i + 1 < len(toks) and not toks[i + 1].cap and \
                 not toks[i + 1].punct and name_head(toks[i + 1].low) is None:
             return None  # "An L-shaped housing complex", "Small and square": no name's capital
+        if self._descriptor_opening(i):
+            return None
         j = i + 1
         while j < len(toks):
             t = toks[j]

@@ -19,6 +19,7 @@ from worlds_flow.agents.reading.vocab import (
     SIZE_WORDS,
     VEHICLE_NOUNS,
 )
+from worlds_flow.agents.reading.words import object_word
 
 # Misspellings of function words seen in how people write (not names: names are matched fuzzily
 # by grounding).
@@ -75,7 +76,11 @@ def _split_colour_compound(m: re.Match[str]) -> str:
 
 
 def normalise(text: str) -> str:
-    t = text.replace("\u2019", "'").replace("\u2018", "'").replace("\u201c", '"')
+    # a bulleted list ("- what: pickup truck\n- where: ..."): each item is a sentence of its own
+    t = re.sub(r"^\s*[-\u2022*\u00b7]\s+", "", text)
+    t = re.sub(r"(?<![.!?;:])\s*\n\s*[-\u2022*\u00b7]\s+", ". ", t)
+    t = re.sub(r"\s*\n\s*[-\u2022*\u00b7]\s+", " ", t)
+    t = t.replace("\u2019", "'").replace("\u2018", "'").replace("\u201c", '"')
     t = t.replace("\u201d", '"')
     # a hedged aside ("(maybe dark teal?)", "(or grey)") restates a guess: it neither ends the
     # sentence at its "?" nor cuts the relation that follows it off the target
@@ -144,13 +149,34 @@ def _learner_grammar(t: str) -> str:
 def field_label_end(toks: list[Tok], i: int) -> int | None:
     """Where the text after a form field's label begins: one to three words at a sentence start,
     the last a label word, then a colon ("Vehicle:", "Subject vehicle:", "Target location:").
-    The label names a field, no object of the map."""
+    The label names a field, no object of the map. So does a heading of up to four words before
+    a colon when the object itself is named after the colon and the heading's last word names no
+    object ("Drop-off: grey van", "Service job: the outdoor pool", "Area for checking: the
+    track"); "Car park: the multi-storey one" names its object before the colon."""
     if i > 0 and toks[i - 1].low not in (".", "!", "?", ";"):
         return None
-    for k in range(i + 1, min(i + 4, len(toks))):
-        if toks[k].punct:
-            return k + 1 if toks[k].low == ":" and toks[k - 1].low in LABEL_WORDS else None
+    for k in range(i + 1, min(i + 5, len(toks))):
+        if not toks[k].punct:
+            continue
+        if toks[k].low != ":":
+            return None
+        if toks[k - 1].low in LABEL_WORDS and k <= i + 3:
+            return k + 1
+        if object_word(toks[k - 1].low) is None and any(
+                object_word(t.low) is not None for t in _clause_after(toks, k + 1)):
+            return k + 1
+        return None
     return None
+
+
+def _clause_after(toks: list[Tok], k: int) -> list[Tok]:
+    """The tokens from k up to the next punctuation mark."""
+    out: list[Tok] = []
+    for t in toks[k:]:
+        if t.punct:
+            break
+        out.append(t)
+    return out
 
 
 def tokenise(text: str) -> list[Tok]:

@@ -365,7 +365,9 @@ COMMON = {
     # north of ...", "until X ends", "I passed X earlier")
     "about", "approximately", "roughly", "nearly", "almost", "maybe", "perhaps", "probably",
     "until", "till", "earlier", "later", "today", "yesterday", "ago", "again", "already",
-    "still",
+    "still", "now", "nowadays", "once", "tonight", "tomorrow",
+    # requests that open a sentence ("Search one house of two floors ..."): a verb, no name
+    "search", "locate", "identify",
     # the interjections and short forms of texting ("... behind the X pub lol", "u cant miss it")
     "lol", "lmao", "omg", "btw", "pls", "plz", "thx", "idk", "tbh", "imo", "u", "ur", "cant",
     "dont", "wont",
@@ -379,9 +381,10 @@ ATTRIBUTE_LABELS = {"colour", "color", "colours", "colors", "roof", "walls", "wa
                     "shape", "material", "storeys", "stories", "floors", "levels", "height"}
 LABEL_WORDS = {"target", "object", "vehicle", "item", "location", "position", "where",
                "landmark", "landmarks", "details", "description", "notes", "note", "place",
-               "spot", "subject", *ATTRIBUTE_LABELS}
+               "spot", "subject", "what", "street", "road", "address", *ATTRIBUTE_LABELS}
 LOCATION_LABELS = {"location", "position", "where", "landmark", "landmarks", "details",
-                   "description", "notes", "note", "place", "spot"}
+                   "description", "notes", "note", "place", "spot", "street", "road", "address"}
+ROAD_LABELS = {"street", "road", "address"}  # "Street: Elm Way": the target is along it
 # Verbs of directions ("Go east along X", "Start at the town hall", "Take the second left"): a
 # route to the target, never its name, capitalised at a sentence start or not.
 ROUTE_VERBS = {"go", "walk", "head", "drive", "fly", "follow", "continue", "travel", "move",
