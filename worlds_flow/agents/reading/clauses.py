@@ -17,8 +17,10 @@ from worlds_flow.agents.reading.sentence import (
     parse_sentence,
 )
 from worlds_flow.agents.reading.tokens import Tok
-from worlds_flow.agents.reading.words import colour_of, name_head
+from worlds_flow.agents.reading.words import colour_of, is_modifier_word, name_head
 
+_VERBS = {"is", "are", "was", "were", "'s", "has", "have", "there", "it", "it's", "its"}
+_CLASS_WORDS = {"place", "one", "thing", "structure", "building"}  # nouns of no one class
 # Classes whose objects bear a dedication or title after "of" (churches, schools, halls).
 _DEDICATED = ("place_of_worship", "school", "building")
 FRAME_START = {"if", "when", "while", "whilst"}
@@ -272,6 +274,8 @@ class ClauseReader:
         if m is None and k == 0 and (adjective_fragment(low) or low[0] == "the" and len(low) > 2
                                      and low[1] in ("roof", "roofs") and low[2] in ("is", "are")):
             return "target", None  # "Long and narrow, mostly lawn.", "The roof is red."
+        if k == 0 and self.describing_fragment(low, m) is not None:
+            return "target", None  # "Small stone place, slate roof.", "Two storeys under ..."
         if m is None:
             return "other", None
         if self.target_ref(m) or (m.kind == "pronoun" and m.head in ("they", "these")):
@@ -281,6 +285,29 @@ class ClauseReader:
                 and self.s.target is not None and self.s.target.vehicle and m.det != "the"):
             return "target", m
         return "other", m
+
+    def describing_fragment(self, low: list[str], m: Mention | None) -> list[str] | None:
+        """A verbless sentence after the target's that describes it: a storey count ("Two
+        storeys under a red roof."), or modifiers before a bare noun of its class or a noun of
+        no class ("Small stone place, slate roof.", "Brick building, flat roof."). Returns the
+        modifiers of its opening noun (none for a storey count); None if it is no such one."""
+        t = self.s.target
+        if t is None or not low:
+            return None
+        end = next((k for k, w in enumerate(low) if w in (",", ".", ";", "!", "?")), len(low))
+        head = low[:end]
+        if any(w in _VERBS for w in head):
+            return None
+        if len(head) >= 2 and (head[0] in V.NUMBER_WORDS or head[0].isdigit()) and \
+                head[1] in V.LEVEL_WORDS:
+            return []
+        if len(head) < 2 or not all(is_modifier_word(w) for w in head[:-1]):
+            return None
+        if m is not None and m.start == 0 and m.kind == "generic":
+            ok = m.det is None and m.cls == t.cls and m.end == end
+        else:
+            ok = head[-1] in _CLASS_WORDS
+        return head[:-1] if ok else None
 
     @staticmethod
     def _picks_the_target(lead: list[str]) -> bool:

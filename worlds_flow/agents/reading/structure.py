@@ -16,7 +16,13 @@ from __future__ import annotations
 from worlds_flow.agents.reading.anchors import AnchorReader
 from worlds_flow.agents.reading.clauses import one_with_modifiers
 from worlds_flow.agents.reading.generics import Mention
-from worlds_flow.agents.reading.sentence import Structure, mention_at
+from worlds_flow.agents.reading.sentence import SentenceParse, Structure, mention_at
+
+
+def _restated(sp: SentenceParse, m: Mention) -> bool:
+    """"The water, the small lake I mean, ...": the mention restates the one before it."""
+    low = [x.low for x in sp.toks[m.end:m.end + 2]]
+    return low == ["i", "mean"]
 
 
 class Reader(AnchorReader):
@@ -37,6 +43,11 @@ class Reader(AnchorReader):
                 continue
             self.anchors_of_sentence(si, sp)
             kind, _subj = self._sentence_subject(si, sp)
+            frag = self.describing_fragment([x.low for x in sp.toks], mention_at(sp, 0)) \
+                if si > self.s.target_sent and t is not None else None
+            if frag:  # "Small stone place, slate roof.": its modifiers are the target's
+                self.s.copula.append(Mention(0, len(frag) + 1, "generic", " ".join(frag), t.cls,
+                                             t.subtype, None, frag, "place"))
             mods = one_with_modifiers([x.low for x in sp.toks[:4]])
             if kind == "target" and si > self.s.target_sent and mods and t is not None:
                 # "the school. the big one with ...": what "the big one" says is the target's
@@ -52,13 +63,40 @@ class Reader(AnchorReader):
             if kind == "target" and t is not None:
                 # apposition: "this is a car in that row, a black car, parked ..."
                 for j, tk in enumerate(sp.toks):
-                    if tk.low in (",", "'s", "it's") and j + 1 < len(sp.toks) and j > t.end:
+                    if tk.low in (",", "'s", "it's") and j + 1 < len(sp.toks) and \
+                            j >= t.end:
                         m = mention_at(sp, j + 1)
+                        lead = [x.low for x in sp.toks[j + 1:j + 8]]
+                        mods = one_with_modifiers(lead) if tk.low == "," else None
+                        if m is None and mods and lead[len(mods) + 2:len(mods) + 4] == [
+                                "i", "mean"]:  # "the pond, the tiny one I mean, ..."
+                            self.s.copula.append(Mention(j + 1, j + 3 + len(mods), "generic",
+                                                         "one", t.cls, t.subtype, "the", mods,
+                                                         "one"))
                         if m is not None and m.cls == t.cls and (m.det in ("a", "an") or (
-                                m.det is None and m.head == t.head and tk.low == ",")):
-                            # "..., a black car, parked", "Bus parked at X, yellow school bus"
+                                m.det is None and m.head == t.head and tk.low == ",") or (
+                                tk.low == "," and _restated(sp, m))):
+                            # "..., a black car, parked", "Bus parked at X, yellow school bus",
+                            # "the pond, the small one I mean, ..."
+                            self.s.copula.append(m)
+                        elif m is not None and tk.low == "," and m.kind == "generic" and \
+                                self._after_a_lookalike(sp, j) and not m.vehicle:
+                            # "the school - not the primary school on X, the big secondary
+                            # school behind Y": what follows the ruled-out one is the target
                             self.s.copula.append(m)
         self.route_ends()
         self._with_phrases()
         self.ordinals()
         return self.s
+
+    @staticmethod
+    def _after_a_lookalike(sp: SentenceParse, comma: int) -> bool:
+        """The comma at token `comma` closes a ruled-out look-alike ("not the primary school on
+        Elm Grove,"): "not" and a determiner open the clause it ends."""
+        for k in range(comma - 1, max(comma - 9, -1), -1):
+            low = sp.toks[k].low
+            if low in (",", ";", ":"):
+                return False
+            if low == "not":
+                return k + 1 < comma and sp.toks[k + 1].low in ("the", "a", "an", "that")
+        return False

@@ -118,6 +118,8 @@ def normalise(text: str) -> str:
     t = re.sub(r"\b(NE|NW|SE|SW|N|S|E|W)\.?(?=\s+(?:corner|side|end|edge|part|half|entrance)\b)",
                lambda m: COMPASS[m.group(1)], t)
     t = re.sub(r"\b(North|South)[\s-]+(East|West)\b(?=\s+of\b)", r"\1\2", t, flags=re.I)
+    # "its a brick bridge": before an article "its" can only be "it's" (no possessive)
+    t = re.sub(r"\b([Ii])ts(?= (?:a|an)\b)", r"\1t's", t)
     t = _learner_grammar(t)
     return re.sub(r"\s+", " ", t).strip()
 
