@@ -1,5 +1,5 @@
 """The unseen mission sets (configs/bench/london-unseen*.yaml, vancouver-unseen*.yaml,
-monaco-unseen.yaml): every mission's stated facts hold on the map and single out its target, the
+monaco-unseen*.yaml): every mission's stated facts hold on the map and single out its target, the
 sets share no target with each other or with the generated london_city-v1 set, and all are scored
 under the suite's CityNav protocol budget."""
 
@@ -21,10 +21,11 @@ V3 = BENCH / "episodes" / "london_city-unseen-v3.json"
 VAN1 = BENCH / "episodes" / "vancouver-unseen-v1.json"
 MON1 = BENCH / "episodes" / "monaco-unseen-v1.json"
 VAN2 = BENCH / "episodes" / "vancouver-unseen-v2.json"
+MON2 = BENCH / "episodes" / "monaco-unseen-v2.json"
 # Each hand-written set: its map and the fewest missions it holds.
 SETS = {V2: ("london_city", 20), V3: ("london_city", 20), VAN1: ("vancouver", 15),
-        MON1: ("monaco", 12), VAN2: ("vancouver", 15)}
-SET_IDS = ["v2", "v3", "vancouver-v1", "monaco-v1", "vancouver-v2"]
+        MON1: ("monaco", 12), VAN2: ("vancouver", 15), MON2: ("monaco", 12)}
+SET_IDS = ["v2", "v3", "vancouver-v1", "monaco-v1", "vancouver-v2", "monaco-v2"]
 _COLOUR = re.compile(r"\b(red|blue|grey|gray|white|brown|green|black|yellow|orange|beige|silver)\b")
 
 
@@ -47,7 +48,7 @@ def test_unseen_sets_reuse_no_target() -> None:
     sets = [load_episode_set(BENCH / "episodes" / f) for f in (
         "london_city-v1.json", "london_city-unseen-v1.json", "london_city-unseen-v2.json",
         "london_city-unseen-v3.json", "vancouver-unseen-v1.json", "monaco-unseen-v1.json",
-        "vancouver-unseen-v2.json")]
+        "vancouver-unseen-v2.json", "monaco-unseen-v2.json")]
     older: set[str | None] = set()
     for s in sets:
         ids = [e.target_id for e in s.episodes]
@@ -58,7 +59,8 @@ def test_unseen_sets_reuse_no_target() -> None:
 
 def test_unseen_configs_use_the_protocol_budget() -> None:
     for name in ("london-unseen.yaml", "london-unseen-v2.yaml", "london-unseen-v3.yaml",
-                 "vancouver-unseen.yaml", "monaco-unseen.yaml", "vancouver-unseen-v2.yaml"):
+                 "vancouver-unseen.yaml", "monaco-unseen.yaml", "vancouver-unseen-v2.yaml",
+                 "monaco-unseen-v2.yaml"):
         cfg, _ = load_bench_config(BENCH / name)
         assert cfg.budgets == (200,), name
         assert cfg.mission["contract"]["action_budget"] == 200, name
