@@ -300,6 +300,8 @@ def parse_instruction(text: str) -> Parse:
                 attrs.merge(A.surface_predicate(words))
         for words in st.with_words:
             attrs.merge(A.from_words(words, vehicle=vehicle, post=True))
+            if not vehicle:  # "with roof of tiles red"
+                attrs.merge(A.appositive_attrs(words[1:]))
         for words in st.target_clauses:
             attrs.merge(A.predicate_attrs(words, vehicle=vehicle, head=t.head))
         for words in st.target_clauses:

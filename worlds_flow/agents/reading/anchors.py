@@ -192,6 +192,7 @@ class AnchorReader(TargetReader):
             if obj.kind == "generic" and (obj.cls == "parking" or obj.head in _DRIVES):
                 nxt = sp.toks[obj.end].low if obj.end < len(sp.toks) else ""
                 owner = mention_at(sp, obj.end + 1) if nxt in ("of", "for") else None
+                owner = self._named_after(sp, owner) if owner is not None else None
                 if owner is not None and owner.cls not in ("parking", "road") and \
                         not owner.vehicle:
                     self._add(Found(owner, "in_parking_of"))
@@ -205,6 +206,7 @@ class AnchorReader(TargetReader):
                     self._add(Found(y, "across_from", second=obj))
                     used.update({obj.start, y.start})
                     continue
+            obj = self._named_after(sp, obj)
             second = self._second(sp, obj) if rel in ("between", "at_corner_of") else None
             f = Found(obj, norm_relation(rel, obj, self.s.target), weak=self._in_frame(
                 sp, r.start), second=second)
@@ -245,6 +247,21 @@ class AnchorReader(TargetReader):
                     self._add(Found(m, "along"))  # "Street: Bridgewater Way"
                     continue
                 self._add(Found(m, "near", weak=True))
+
+    @staticmethod
+    def _named_after(sp: SentenceParse, obj: Mention) -> Mention:
+        """A class noun right before a name is that name ("the supermarket Mercadona", "in the
+        street Calle Mayor", "my school St Anne's"): the name, of the noun's class when it has
+        none of its own (or the noun itself when no name follows)."""
+        if obj.kind != "generic" or obj.mods or obj.det not in ("the", "my", "our", "their"):
+            return obj
+        name = mention_at(sp, obj.end)
+        if name is None or name.kind != "name" or name.start != obj.end or \
+                name.cls not in (None, obj.cls):
+            return obj
+        if name.cls is None:
+            name.cls, name.subtype = obj.cls, obj.subtype
+        return name
 
     def _labelled_place(self, si: int, sp: SentenceParse) -> Mention | None:
         """The place a location field names first ("Where: gravel lot beside X", "Location:

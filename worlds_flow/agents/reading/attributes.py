@@ -324,6 +324,15 @@ def appositive_attrs(post: list[str]) -> Attrs:
     a = Attrs()
     if post[:1] == [","]:
         _predicative(post, 1, a)
+    elif post and _adjective(post, 0):
+        _predicative(post, 0, a)  # the adjectives after the noun: "the car red, small, ..."
+    for i, w in enumerate(post):
+        if w in _ROOF_NOUNS | _WALL_NOUNS and post[i + 1:i + 2] == ["of"] and \
+                post[i + 2:i + 3] and (post[i + 2] in V.MATERIAL_WORDS or
+                                       post[i + 2].removesuffix("s") in _FINISHES):
+            # "with roof of tiles red": the colour after the surface's material is the surface's
+            cols = [c for s, _e, cs, _alt in colour_runs(post) if s == i + 3 for c in cs]
+            (a.roof if w in _ROOF_NOUNS else a.wall).extend(cols)
     return a
 
 
