@@ -277,13 +277,15 @@ class AnchorReader(TargetReader):
 
     def _said_of_an_anchor(self, subj: Mention | None) -> bool:
         """The sentence's subject is an anchor named before, by its head noun with no modifier
-        ("the lot", or "lot" in a terse note)."""
+        ("the lot", or "lot" in a terse note), or by a class noun of a name whose class was not
+        said ("... at the Marriott. The hotel faces X.")."""
         if subj is None or subj.kind != "generic" or subj.det not in (None, "the", "that") or \
                 subj.mods:
             return False
-        return any(f.mention is not subj and f.mention.kind == "generic" and
-                   f.mention.head == subj.head and f.mention.cls == subj.cls
-                   for f in self.s.anchors)
+        return any(f.mention is not subj and (
+            f.mention.kind == "generic" and f.mention.head == subj.head and
+            f.mention.cls == subj.cls or f.mention.kind == "name" and f.mention.cls is None
+            and subj.cls not in (None, "vehicle", "road")) for f in self.s.anchors)
 
     def _holds_the_vehicle(self, sp: SentenceParse, m: Mention) -> bool:
         """A name right before a parking noun ("the Tesco car park", "Costco lot") holds a

@@ -19,6 +19,9 @@ from worlds_flow.agents.reading.sentence import (
 from worlds_flow.agents.reading.tokens import Tok
 from worlds_flow.agents.reading.words import colour_of, is_modifier_word, name_head
 
+# A house's own ground ("in the back garden of my house"): on the way to the house, whose side
+# the part word before it says (behind it)
+_YARDS = {"garden", "gardens", "yard", "yards"}
 _VERBS = {"is", "are", "was", "were", "'s", "has", "have", "there", "it", "it's", "its"}
 _CLASS_WORDS = {"place", "one", "thing", "structure", "building"}  # nouns of no one class
 # Classes whose objects bear a dedication or title after "of" (churches, schools, halls).
@@ -30,6 +33,7 @@ _MEASURE_NOUNS = {"footprint", "size", "area", "height", "length", "width", "sha
 _LEVELS = {"deck", "decks", "level", "floor", "storey"}
 _PART_REL = {"end": "at_end_of", "corner": "at_corner_of", "front": "in_front_of",
              "back": "behind", "rear": "behind", "top": "on_top_of", "roof": "on_top_of",
+             "rooftop": "on_top_of",
              "driveway": "next_to", "middle": "inside", "center": "inside", "centre": "inside",
              "intersection": "at_corner_of", "junction": "at_corner_of"}
 
@@ -123,7 +127,7 @@ class ClauseReader:
             if (w in V.DETERMINERS or w in V.PART_NOUNS or w in V.UNIT_WORDS or w in _LEVELS
                     or w in V.ORDINAL_WORDS or w in V.SIDE_WORDS or w in V.EXTREME_WORDS
                     or w in V.DIRECTIONS
-                    or w in V.FEATURE_NOUNS or w in V.NUMBER_WORDS
+                    or w in V.FEATURE_NOUNS or w in V.NUMBER_WORDS or w in _YARDS
                     or w in ("intersection", "junction", "point", "crossing", "bank", "banks")
                     or w in ("from", "far", "very", "back", "left", "right", "one", "other",
                              "first", "middle", "both") or w[:1].isdigit()):

@@ -209,8 +209,8 @@ VEHICLE_PLACES = ("parking", "road", "plaza")
 # are a feature of one ("garage doors", "parking space"): neither is an object of the map.
 PART_NOUNS = {"edge", "side", "end", "corner", "front", "back", "rear", "top", "bottom", "part",
               "section", "middle", "center", "centre", "half", "entrance", "driveway",
-              "roof", "curb", "kerb", "row", "column", "lane", "aisle", "line", "area",
-              "grounds"}  # "inside the grounds of X": inside X
+              "roof", "rooftop", "curb", "kerb", "row", "column", "lane", "aisle", "line",
+              "area", "grounds"}  # "inside the grounds of X": inside X
 # Nouns of a piece of surface with a shape ("a triangle of grass", "a strip of lawn"): the
 # object is what follows "of"; the noun gives its shape (None: no shape word of its own).
 MEASURE_NOUNS: dict[str, str | None] = {
