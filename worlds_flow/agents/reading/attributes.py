@@ -239,12 +239,15 @@ def surface_predicate(words: list[str]) -> Attrs:
     yellow": the roof or the walls stated in a clause of their own."""
     a = Attrs()
     for i, w in enumerate(words):
-        owner = i and (words[i - 1] in ("its", "whose", "their") or words[i - 1] == "the" and (
-            i == 1 or words[i - 2] in (",", ";", ".")))  # "...; the roof is red": its roof
+        owner = i == 0 or i and (words[i - 1] in ("its", "whose", "their") or words[i - 1] ==
+                                 "the" and (i == 1 or words[i - 2] in (",", ";", "."))) or (
+            i == 1 and object_word(words[0]) is not None)
+        # "...; the roof is red": its roof; "Roof is flat", "Building roof is flat" in a note
         if not (owner and i + 1 < len(words) and words[i + 1] in ("is", "are", "looks",
                                                                    "appears")):
             continue
         rest = words[i + 2:i + 8]
+        rest = rest[:next((k for k, x in enumerate(rest) if x in (",", ";", ".")), len(rest))]
         if w in _PREDICATED_WALLS and not a.wall:
             runs = colour_runs(rest)[:1]
             if runs and all(x in {"painted", "rendered", "all"} | _DEGREE for x in
@@ -355,7 +358,8 @@ def predicate_attrs(words: list[str], *, vehicle: bool, head: str | None = None)
             # possessive "its white roof" has a noun after the adjectives)
             _predicative(words, i + 1, a)
         if w in ("is", "it's", "'s") and i + 1 < len(words) and (
-                i == 0 or words[i - 1] in ("it", "this", "which", "that", "one")) or w == "it's":
+                i == 0 or words[i - 1] in ("it", "this", "which", "that", "one", "colour",
+                                           "color")) or w == "it's":  # "colour is white"
             k = i + 1
             while k < len(words) and words[k] in _HEDGES | {"a", "an", "all", "mostly"}:
                 k += 1

@@ -275,9 +275,10 @@ class ClauseReader:
         low = [t.low for t in toks]
         if m is None and _of_them(low[k:k + 4]):
             return "target", None  # "There are 3 of them, green, ...", "Both of them are ..."
-        if m is None and k == 0 and (adjective_fragment(low) or low[0] == "the" and len(low) > 2
-                                     and low[1] in ("roof", "roofs") and low[2] in ("is", "are")):
-            return "target", None  # "Long and narrow, mostly lawn.", "The roof is red."
+        if k == 0 and self._roof_said(low, m):
+            return "target", None  # "The roof is red.", "Roof is flat.", "Building roof is flat"
+        if m is None and k == 0 and adjective_fragment(low):
+            return "target", None  # "Long and narrow, mostly lawn."
         if k == 0 and self.describing_fragment(low, m) is not None:
             return "target", None  # "Small stone place, slate roof.", "Two storeys under ..."
         if m is None:
@@ -289,6 +290,16 @@ class ClauseReader:
                 and self.s.target is not None and self.s.target.vehicle and m.det != "the"):
             return "target", m
         return "other", m
+
+    def _roof_said(self, low: list[str], m: Mention | None) -> bool:
+        """A sentence predicating the roof: "The roof is red.", "Roof is flat." and, in a terse
+        note, "Building roof is flat" (the target's class noun before it)."""
+        t = self.s.target
+        k = 1 if low[:1] == ["the"] else 0
+        if t is not None and m is not None and m.start == k and m.kind == "generic" and \
+                m.cls == t.cls and not m.mods and m.part in ("roof", "roofs"):
+            return low[m.end:m.end + 1] in (["is"], ["are"])  # "Building roof is ..."
+        return len(low) > k + 1 and low[k] in ("roof", "roofs") and low[k + 1] in ("is", "are")
 
     def describing_fragment(self, low: list[str], m: Mention | None) -> list[str] | None:
         """A verbless sentence after the target's that describes it: a storey count ("Two

@@ -12,11 +12,14 @@ from dataclasses import dataclass
 from worlds_flow.agents.reading.spelling import misspelt_noun
 from worlds_flow.agents.reading.vocab import (
     COLOUR_WORDS,
+    COMPARATIVE_WORDS,
     DETERMINERS,
     LABEL_WORDS,
     MATERIAL_WORDS,
     ROAD_HEADS,
+    ROOF_SHAPE_WORDS,
     SIZE_WORDS,
+    SUPERLATIVE_WORDS,
     VEHICLE_NOUNS,
 )
 from worlds_flow.agents.reading.words import object_word
@@ -118,10 +121,28 @@ def normalise(text: str) -> str:
     t = re.sub(r"\b(NE|NW|SE|SW|N|S|E|W)\.?(?=\s+(?:corner|side|end|edge|part|half|entrance)\b)",
                lambda m: COMPASS[m.group(1)], t)
     t = re.sub(r"\b(North|South)[\s-]+(East|West)\b(?=\s+of\b)", r"\1\2", t, flags=re.I)
+    # "Building top is flat": seen from above, a building's top is its roof
+    t = re.sub(r"\btop (?=(?:is|are) (?:" + "|".join(ROOF_SHAPE_WORDS) + r")\b)", "roof ", t,
+               flags=re.I)
+    # "the most tall", "more big": the comparison of a short adjective written with most/more
+    t = re.sub(r"\b(most|more) ([a-z]+)\b", _graded, t, flags=re.I)
     # "its a brick bridge": before an article "its" can only be "it's" (no possessive)
     t = re.sub(r"\b([Ii])ts(?= (?:a|an)\b)", r"\1t's", t)
     t = _learner_grammar(t)
     return re.sub(r"\s+", " ", t).strip()
+
+
+def _graded(m: re.Match[str]) -> str:
+    """"most tall" -> "tallest", "more big" -> "bigger": the form the reader knows, when the
+    adjective has one ("most beautiful" stays)."""
+    adj = m.group(2).lower()
+    table, suffix = (SUPERLATIVE_WORDS, "est") if m.group(1).lower() == "most" else (
+        COMPARATIVE_WORDS, "er")
+    for form in (adj + suffix, adj + adj[-1] + suffix, adj[:-1] + "i" + suffix,
+                 adj + suffix[1:]):
+        if form in table:
+            return form
+    return m.group(0)
 
 
 # Relation words written with an "of" they do not take ("beside of", "near of")
