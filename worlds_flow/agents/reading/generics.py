@@ -108,6 +108,9 @@ class GenericPhrases:
                         toks[end].low == "of" or head in ("bank", "banks") and mods[-1:] and (
                             mods[-1] in V.DIRECTIONS or mods[-1] in _SIDES_OF_WATER):
                     return None  # "the bank of the river", "on the east bank": a part of it
+                if head in ("lane", "lanes") and (end < len(toks) and toks[end].low == "of" or any(
+                        m in V.ORDINAL_WORDS or m[:1].isdigit() for m in mods)):
+                    return None  # "the third lane (of the car park)": a part; "a narrow lane"
                 # a count of the objects, not of their storeys ("the 4 storey office block")
                 counts = [m for k, m in enumerate(mods) if mods[k + 1:k + 2] == [] or
                           mods[k + 1] not in V.LEVEL_WORDS]

@@ -49,6 +49,16 @@ _POINTERS = (("that", "is", "the", "one"), ("this", "is", "the", "one"), ("that'
 # back only after a dash, at the clause's end ("... with a flat roof - that one.")
 
 
+def _answer_of_which(sp: SentenceParse, cands: list[Mention]) -> list[Mention]:
+    """"Which of the buildings along X is the fire station?": the group after "which of" is the
+    candidate set, the object after the verb is sought."""
+    toks = sp.toks
+    if len(toks) < 3 or toks[0].low != "which" or toks[1].low != "of" or len(cands) < 2:
+        return cands
+    later = [m for m in cands[1:] if m.start > 0 and toks[m.start - 1].low in ("is", "are")]
+    return later + [m for m in cands if m not in later] if later else cands
+
+
 class TargetReader(ClauseReader):
     """Finds `Structure.target` (and its sentence) over the clause reading."""
 
@@ -100,6 +110,7 @@ class TargetReader(ClauseReader):
     def find_target(self) -> None:
         self.s.target_sent = 0  # with no sought object found, the first sentence is still read
         held: tuple[int, Mention] | None = None  # a name of no known class that opened it
+        asked: tuple[int, Mention] | None = None  # the class a question asks for
         for si, sp in enumerate(self.sp):
             start = self._opener_end(sp)
             objs = self._relation_objects(sp)
@@ -116,6 +127,11 @@ class TargetReader(ClauseReader):
                 typo = vehicle_by_cue(sp)
                 if typo is not None:
                     cands = [typo]
+            if cands and self._asks_which(sp, cands[0]):
+                asked = asked or (si, cands[0])  # "Which road are we looking for? The lane ..."
+                if si + 1 < len(self.sp):
+                    continue
+            cands = _answer_of_which(sp, cands)
             if held is not None and not (cands and self._introduced(sp, cands[0])):
                 continue
             named = named_target(self.s, sp, start, objs, cands) if held is None else None
@@ -134,6 +150,16 @@ class TargetReader(ClauseReader):
                 return
         if held is not None:
             self.s.target_sent, self.s.target_name = held
+        elif asked is not None:
+            self.s.target_sent, self.s.target = asked
+
+    @staticmethod
+    def _asks_which(sp: SentenceParse, m: Mention) -> bool:
+        """"Which road are we looking for?": a question that names only the class sought; the
+        sentence that answers it names the object."""
+        toks = sp.toks
+        return bool(toks) and toks[-1].low == "?" and toks[0].low in ("which", "what") and \
+            m.start == 1 and m.det is None and not m.mods
 
     @staticmethod
     def _introduced(sp: SentenceParse, m: Mention) -> bool:

@@ -85,7 +85,7 @@ _PRIOR: dict[str, tuple[str, str | None]] = {
     "rectory": ("building", "house"), "sawmill": ("building", "industrial"),
     "chippy": ("amenity", "fast_food"), "takeaway": ("amenity", "fast_food"),
     "marina": ("water", "marina"), "diamond": ("pitch", "baseball"),
-    "track": ("railway", "rail"),
+    "track": ("railway", "rail"), "lane": ("road", "lane"),
 }
 # Everyday trades people locate by ("facing the bakery", "next to the gym").
 # Capitalised inside a sentence they stay (part of) a name, as before they were known
