@@ -180,7 +180,27 @@ def _sought_override(st: Structure) -> Mention | None:
                 m = next((x for x in sp.mentions if x.start == i + n), None)
                 if m is not None and m.kind == "generic" and m.cls != t.cls and m is not t:
                     return m
-    return _vehicle_said_later(st)
+    return _vehicle_said_later(st) or _picked_from_a_list(st)
+
+
+def _picked_from_a_list(st: Structure) -> Mention | None:
+    """"Three cars on the drive: a red hatchback, a black estate and a white SUV. Ignore the
+    hatchback and the estate; it's the SUV I mean": a group named first, then a later "it's the
+    X" picks one member; the listed mention of X (with its colour) is sought."""
+    t = st.target
+    if t is None or not (t.plural or (t.number or 1) > 1):
+        return None
+    listed = [m for sp in st.sentences for m in sp.mentions
+              if m.kind == "generic" and m.cls == t.cls and m is not t and not m.plural]
+    for sp in st.sentences[st.target_sent + 1:]:
+        low = [x.low for x in sp.toks]
+        for i, w in enumerate(low):
+            if w not in ("it's", "mean") and low[i:i + 2] not in (["it", "is"], ["it", "'s"]):
+                continue
+            m = next((x for x in sp.mentions if x.start in (i + 1, i + 2) and x in listed), None)
+            if m is not None:
+                return next((x for x in listed if x.head == m.head and x.mods), m)
+    return None
 
 
 _GROUP_UNITS = ("row", "column", "lane", "parking")  # ordinals of a group, not of the target

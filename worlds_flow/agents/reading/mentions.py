@@ -72,6 +72,9 @@ class Chunker(GenericPhrases):
         first = i == 0 or self.toks[i - 1].low in {".", "!", "?", ":", ";", "("}
         if KIND_OF.fullmatch(t.low):
             return False
+        if t.text.isupper() and len(t.text) > 1 and (ow := object_word(t.low)) is not None and \
+                ow[0] == "vehicle":
+            return False  # "the SUV": a vehicle type's acronym, no name
         if t.low in ("the", "one") and not first:
             return i + 1 < len(self.toks) and self.toks[i + 1].cap and not self.toks[i + 1].punct
         if first and t.low in V.LABEL_WORDS and i + 1 < len(self.toks) and (

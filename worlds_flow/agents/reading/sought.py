@@ -5,7 +5,7 @@ later ("the target is the grassy patch north of it") replaces the first one."""
 from __future__ import annotations
 
 from worlds_flow.agents.reading import vocab as V
-from worlds_flow.agents.reading.clauses import FRAME_START, ClauseReader
+from worlds_flow.agents.reading.clauses import FRAME_START, ClauseReader, one_with_modifiers
 from worlds_flow.agents.reading.generics import Mention
 from worlds_flow.agents.reading.sentence import (
     Found,
@@ -27,6 +27,23 @@ def _negated(sp: SentenceParse, m: Mention) -> bool:
     """"Not the church itself, the garden beside it", "not a house but the shed": a look-alike
     the description rules out is never the sought object."""
     return m.start > 0 and sp.toks[m.start - 1].low in ("not", "never")
+
+
+def _corrected(sp: SentenceParse) -> Mention | None:
+    """"Not the white car, the silver one next to it": a ruled-out look-alike, then "the <mods>
+    one" after its comma is the sought object, of the look-alike's class (not its colour)."""
+    toks = sp.toks
+    for m in sp.mentions:
+        if m.kind != "generic" or not _negated(sp, m) or m.end + 3 >= len(toks) or \
+                toks[m.end].low != ",":
+            continue
+        lead = [t.low for t in toks[m.end + 1:m.end + 6]]
+        mods = one_with_modifiers(lead)
+        if mods:
+            a, b = m.end + 1, m.end + 3 + len(mods)
+            phrase = " ".join(t.text for t in toks[a:b])
+            return Mention(a, b, "generic", phrase, m.cls, m.subtype, "the", mods, m.head)
+    return None
 
 
 def _past_a_count(sp: SentenceParse, cands: list[Mention]) -> list[Mention]:
@@ -114,6 +131,10 @@ class TargetReader(ClauseReader):
         for si, sp in enumerate(self.sp):
             start = self._opener_end(sp)
             objs = self._relation_objects(sp)
+            fixed = _corrected(sp)
+            if fixed is not None:  # "Not the white car, the silver one next to it, ..."
+                self.s.target, self.s.target_sent = fixed, si
+                return
             cands = [m for m in sp.mentions if m.start >= start and m.kind == "generic"
                      and m.start not in objs and not _negated(sp, m)]
             cands = _past_a_count(sp, cands)

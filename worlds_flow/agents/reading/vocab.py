@@ -367,7 +367,7 @@ COMMON = {
     "until", "till", "earlier", "later", "today", "yesterday", "ago", "again", "already",
     "still", "now", "nowadays", "once", "tonight", "tomorrow",
     # requests that open a sentence ("Search one house of two floors ..."): a verb, no name
-    "search", "locate", "identify",
+    "search", "locate", "identify", "ignore",
     # the interjections and short forms of texting ("... behind the X pub lol", "u cant miss it")
     "lol", "lmao", "omg", "btw", "pls", "plz", "thx", "idk", "tbh", "imo", "u", "ur", "cant",
     "dont", "wont",
