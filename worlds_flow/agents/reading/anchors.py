@@ -176,7 +176,8 @@ class AnchorReader(TargetReader):
                 continue
             if r.relation == "from" and obj.kind != "name":
                 continue
-            if obj.kind == "generic" and self._coref(obj) is not None and obj.det == "the":
+            if obj.kind == "generic" and self._coref(obj) is not None and obj.det == "the" and \
+                    r.relation != "between":  # "between the hotel and X": a second place
                 used.add(obj.start)
                 continue
             rel = self._part_relation(sp, r, obj)
@@ -208,9 +209,10 @@ class AnchorReader(TargetReader):
                     continue
             obj = self._named_after(sp, obj)
             second = self._second(sp, obj) if rel in ("between", "at_corner_of") else None
-            f = Found(obj, norm_relation(rel, obj, self.s.target), weak=self._in_frame(
+            named = self._name_said_before(obj) if second is not None else None
+            f = Found(named or obj, norm_relation(rel, obj, self.s.target), weak=self._in_frame(
                 sp, r.start), second=second)
-            self._add(f)
+            self._add(f, replace=named is not None)
             used.add(obj.start)
             owner = self._owner_of(sp, obj)
             if owner is not None:  # "next to the gym of the high school": on the school's site
@@ -247,6 +249,16 @@ class AnchorReader(TargetReader):
                     self._add(Found(m, "along"))  # "Street: Bridgewater Way"
                     continue
                 self._add(Found(m, "near", weak=True))
+
+    def _name_said_before(self, m: Mention) -> Mention | None:
+        """The named anchor a bare "the <noun>" repeats by its last word ("between the library
+        and X" after "the Central Library"): a two-place relation of it restates where the
+        target is against that name."""
+        if m.kind != "generic" or m.det != "the" or m.mods:
+            return None
+        return next((f.mention for f in self.s.anchors if f.mention.kind == "name" and
+                     f.second is None and (f.mention.head == m.head or self._coref(m) is
+                                           f.mention)), None)
 
     @staticmethod
     def _named_after(sp: SentenceParse, obj: Mention) -> Mention:

@@ -228,6 +228,29 @@ class TargetReader(ClauseReader):
         self._found_against_it()
         self._placed_against_it()
         self._pointed_target()
+        self._pointed_by_noun()
+
+    def _pointed_by_noun(self) -> None:
+        """"... falls across the plaza in front of X - that plaza is what I'm after": a
+        demonstrative with a class noun that points back ("that plaza is what/the one ...")
+        names the sought object: the last one of that noun named before, also a relation's
+        object."""
+        for si, sp in enumerate(self.sp):
+            low = [x.low for x in sp.toks]
+            for m in sp.mentions:
+                if m.kind != "generic" or m.det not in ("that", "this") or \
+                        low[m.end:m.end + 2] not in (["is", "what"], ["is", "the"], ["'s", "the"]):
+                    continue
+                if low[m.end + 1] == "the" and "one" not in low[m.end + 2:m.end + 4]:
+                    continue  # "that plaza is the one", not "that plaza is the market"
+                seen = [x for q in self.sp[:si + 1] for x in q.mentions
+                        if (q is not sp or x.end <= m.start) and x.kind == "generic"
+                        and x.head == m.head and x is not m]
+                if seen:
+                    self.s.target, self.s.target_name = seen[-1], None
+                    self.s.target_sent = next(k for k, q in enumerate(self.sp)
+                                              if seen[-1] in q.mentions)
+                return
 
     def _placed_against_it(self) -> None:
         """"there is a big church and behind it a small white house", "There is a school on X

@@ -121,6 +121,9 @@ def normalise(text: str) -> str:
     t = re.sub(r"\b(NE|NW|SE|SW|N|S|E|W)\.?(?=\s+(?:corner|side|end|edge|part|half|entrance)\b)",
                lambda m: COMPASS[m.group(1)], t)
     t = re.sub(r"\b(North|South)[\s-]+(East|West)\b(?=\s+of\b)", r"\1\2", t, flags=re.I)
+    # a side corrected mid-sentence ("on the left - no, sorry, the right - of the path", "north,
+    # I mean south, of X"): only the corrected side is meant
+    t = _CORRECTED_SIDE.sub(lambda m: m.group(2) + (" " if m.group(3) else ""), t)
     # "Building top is flat": seen from above, a building's top is its roof
     t = re.sub(r"\btop (?=(?:is|are) (?:" + "|".join(ROOF_SHAPE_WORDS) + r")\b)", "roof ", t,
                flags=re.I)
@@ -130,6 +133,14 @@ def normalise(text: str) -> str:
     t = re.sub(r"\b([Ii])ts(?= (?:a|an)\b)", r"\1t's", t)
     t = _learner_grammar(t)
     return re.sub(r"\s+", " ", t).strip()
+
+
+_SIDES = r"(?:left|right|front|back|rear|north|south|east|west|northeast|northwest|southeast" \
+    r"|southwest)"
+_CORRECTED_SIDE = re.compile(
+    r"\b" + _SIDES + r"\s*[-\u2013\u2014,]\s*(?:no|sorry|wait|i mean|or rather)\b"
+    r"(?:[\s,]*(?:no|sorry|wait|i mean|my mistake|my bad)\b)*[\s,]*(the\s+|its\s+)?("
+    + _SIDES + r")\b(\s*[-\u2013\u2014,](?=\s*(?:of|side)\b))?", re.I)
 
 
 def _graded(m: re.Match[str]) -> str:
