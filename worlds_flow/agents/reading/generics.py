@@ -10,7 +10,13 @@ from dataclasses import dataclass, field
 from worlds_flow.agents.reading import vocab as V
 from worlds_flow.agents.reading.streets import house_number_at
 from worlds_flow.agents.reading.tokens import Tok
-from worlds_flow.agents.reading.words import colour_of, is_modifier_word, known, object_word
+from worlds_flow.agents.reading.words import (
+    colour_of,
+    is_modifier_word,
+    known,
+    name_head,
+    object_word,
+)
 
 NO_MENTION_BEFORE = {"empty", "free", "vacant"}  # "an empty lot": a free parking spot
 _SIDES_OF_WATER = {"far", "near", "other", "opposite", "left", "right"}  # "the far bank"
@@ -52,6 +58,18 @@ class GenericPhrases:
         self.toks = toks
         self.rel_start = is_relation_start  # index -> bool: a relation phrase starts here
 
+    def _tree_at(self, k: int) -> tuple[str, str | None] | None:
+        """A lower-case tree kind ending a phrase ("the huge old oak standing ..."), not the
+        start of a street name ("oak grove road")."""
+        t = self.toks[k]
+        if t.cap or t.low not in V.TREE_WORDS or k == 0:
+            return None
+        nxt = self.toks[k + 1] if k + 1 < len(self.toks) else None
+        if nxt is not None and not nxt.punct and (name_head(nxt.low) is not None or
+                                                  not known(nxt.low)):
+            return None
+        return ("tree", V.TREE_WORDS[t.low])
+
     # -- generic noun phrases ---------------------------------------------------------------------
     def _generic_at(self, i: int) -> Mention | None:
         toks = self.toks
@@ -77,7 +95,7 @@ class GenericPhrases:
             if t.low == "green" and det is not None and self._noun_green(k):
                 return Mention(i, k + 1, "generic", span_text(self.text, toks, start_mods, k + 1),
                                "grass", "village_green", det, mods, "green")
-            ow = self._compound(k) or (object_word(t.low), 1)
+            ow = self._compound(k) or (object_word(t.low) or self._tree_at(k), 1)
             if ow[0] is not None:
                 # the head is the last object noun of the run ("brick houses", "duplex house")
                 n = ow[1]

@@ -94,6 +94,22 @@ class Chunker(GenericPhrases):
             return True  # "High St", "Long Lane", "Back Road": a descriptor word named a street
         return not (t.low in V.COMMON or t.low in V.DETERMINERS or t.low in V.PART_NOUNS)
 
+    def _paired_name(self, i: int, j: int) -> bool:
+        """"the Fox and Hounds": after "the", two single capitalised words of no known class
+        joined by "and" (at token j) are one name, as pubs are named; not after "between" ("between
+        the Odeon and Boots" names two places), nor vocabulary words ("the Park and Ride")."""
+        toks = self.toks
+        if j != i + 1 or i == 0 or toks[i - 1].low != "the" or j + 1 >= len(toks):
+            return False
+        a, b = toks[i], toks[j + 1]
+        after = toks[j + 2] if j + 2 < len(toks) else None
+        if not b.cap or b.punct or after is not None and after.cap and not after.punct:
+            return False
+        if any(t.low == "between" for t in toks[:i]):
+            return False
+        return all(not known(w.low) and name_head(w.low) is None and not w.low.endswith(".")
+                   for w in (a, b))
+
     def _descriptor_opening(self, i: int) -> bool:
         """A capitalised word opening a sentence before two or more lower-case words that end
         in an object noun is the noun phrase's first modifier, not a name ("Charming detached
@@ -168,6 +184,9 @@ class Chunker(GenericPhrases):
             if t.low in _CONNECTORS and j + 1 < len(toks):
                 nxt = toks[j + 1]
                 after_head = name_head(toks[j - 1].low) is not None
+                if t.low == "and" and self._paired_name(i, j):
+                    j += 2  # "the Fox and Hounds", "the Horse and Groom": one name
+                    continue
                 if t.low == "and" and (after_head or "of" not in [x.low for x in toks[i:j]]) \
                         and not (self._dedication(i) and not after_head):
                     break  # "Birchfield Road and Wellington Road", "Hotel A and St B": two names

@@ -87,6 +87,12 @@ _PRIOR: dict[str, tuple[str, str | None]] = {
     "marina": ("water", "marina"), "diamond": ("pitch", "baseball"),
     "track": ("railway", "rail"), "lane": ("road", "lane"),
 }
+# Trees by their kind ("the old oak"). They also begin street names ("oak grove road", "Elm
+# Close", "Willow lane"), so they are no vocabulary words: only a lower-case one that no name
+# head follows is a tree (`generics`).
+TREE_WORDS = {"oak": "oak", "beech": "beech", "sycamore": "sycamore", "chestnut": "chestnut",
+              "birch": "birch", "willow": "willow", "elm": "elm", "poplar": "poplar",
+              "yew": "yew", "pine": "pine", "cedar": "cedar", "maple": "maple"}
 # Everyday trades people locate by ("facing the bakery", "next to the gym").
 # Capitalised inside a sentence they stay (part of) a name, as before they were known
 # ("next to Corner Bakery").
