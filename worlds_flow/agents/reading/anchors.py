@@ -381,11 +381,12 @@ class AnchorReader(TargetReader):
 
     def route_ends(self) -> None:
         """"Keep going until Ocean Road ends. The last house there ...": where a route stated
-        up to the target's sentence ends locates the target (at the end of that road)."""
+        up to the target's sentence ends locates the target (at the end of that road), as does
+        "..., where X ends"."""
         for sp in self.sp[:self.s.target_sent + 1]:
             toks = sp.toks
             for k in range(len(toks) - 2):
-                m = mention_at(sp, k + 1) if toks[k].low in ("until", "till") else None
+                m = mention_at(sp, k + 1) if toks[k].low in ("until", "till", "where") else None
                 if m is not None and m.kind != "pronoun" and m.cls == "road" and \
                         m.end < len(toks) and toks[m.end].low in ("ends", "end", "stops"):
                     self._add(Found(m, "at_end_of"))

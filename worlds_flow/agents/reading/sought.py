@@ -131,6 +131,9 @@ class TargetReader(ClauseReader):
         for si, sp in enumerate(self.sp):
             start = self._opener_end(sp)
             objs = self._relation_objects(sp)
+            meet = self._meeting_point(sp)
+            if meet is not None:  # "Meet at the square ...": where to meet is sought
+                objs.discard(meet.start)
             fixed = _corrected(sp)
             if fixed is not None:  # "Not the white car, the silver one next to it, ..."
                 self.s.target, self.s.target_sent = fixed, si
@@ -173,6 +176,15 @@ class TargetReader(ClauseReader):
             self.s.target_sent, self.s.target_name = held
         elif asked is not None:
             self.s.target_sent, self.s.target = asked
+
+    def _meeting_point(self, sp: SentenceParse) -> Mention | None:
+        """The place of "Meet (me/us) at/by/outside X": the description leads there."""
+        toks = sp.toks
+        k = 1 if toks and toks[0].low in ("meet", "meeting") else 0
+        if k and k < len(toks) and toks[k].low in ("me", "us"):
+            k += 1
+        r = next((r for r in sp.relations if r.start == k), None) if k else None
+        return self._object_of(sp, r) if r is not None else None
 
     @staticmethod
     def _asks_which(sp: SentenceParse, m: Mention) -> bool:

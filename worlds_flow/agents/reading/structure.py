@@ -63,16 +63,22 @@ class Reader(AnchorReader):
             if kind == "target" and t is not None:
                 # apposition: "this is a car in that row, a black car, parked ..."
                 for j, tk in enumerate(sp.toks):
-                    if tk.low in (",", "'s", "it's") and j + 1 < len(sp.toks) and \
-                            j >= t.end:
+                    dash = j + 1 < len(sp.toks) and self._dashed(sp, j + 1)
+                    if (tk.low in (",", "'s", "it's") and j >= t.end or dash and
+                            j >= t.end - 1) and j + 1 < len(sp.toks):
                         m = mention_at(sp, j + 1)
                         lead = [x.low for x in sp.toks[j + 1:j + 8]]
-                        mods = one_with_modifiers(lead) if tk.low == "," else None
-                        if m is None and mods and lead[len(mods) + 2:len(mods) + 4] == [
-                                "i", "mean"]:  # "the pond, the tiny one I mean, ..."
+                        mods = one_with_modifiers(lead) if tk.low == "," or dash else None
+                        after = [w for w in lead[len(mods) + 2:len(mods) + 5] if w != ","] \
+                            if mods else []
+                        if m is None and mods and after[:2] == ["i", "mean"]:
+                            # "the pond, the tiny one I mean, ...", "the square - the small
+                            # one, I mean, ..."
                             self.s.copula.append(Mention(j + 1, j + 3 + len(mods), "generic",
                                                          "one", t.cls, t.subtype, "the", mods,
                                                          "one"))
+                        if tk.low not in (",", "'s", "it's"):
+                            continue
                         if m is not None and m.cls == t.cls and (m.det in ("a", "an") or (
                                 m.det is None and m.head == t.head and tk.low == ",") or (
                                 tk.low == "," and _restated(sp, m))):

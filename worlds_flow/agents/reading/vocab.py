@@ -374,6 +374,8 @@ COMMON = {
     "still", "now", "nowadays", "once", "tonight", "tomorrow",
     # requests that open a sentence ("Search one house of two floors ..."): a verb, no name
     "search", "locate", "identify", "ignore",
+    # where a street ends or starts ("where the Rue des Arts ends"): no name word
+    "ends", "stops", "begins", "starts",
     # the interjections and short forms of texting ("... behind the X pub lol", "u cant miss it")
     "lol", "lmao", "omg", "btw", "pls", "plz", "thx", "idk", "tbh", "imo", "u", "ur", "cant",
     "dont", "wont",
