@@ -17,6 +17,7 @@ justifications (paper §III-C), through the same retrieval the LLM backend's too
 from __future__ import annotations
 
 import random
+import re
 from dataclasses import dataclass, field, replace
 
 from worlds_flow.agents.grounding.anchors import (
@@ -47,6 +48,7 @@ from worlds_flow.agents.grounding.predicates import (
 from worlds_flow.agents.heuristic_interpret import Parse, ParsedAnchor
 from worlds_flow.records import Anchor, Candidate, Interpretation
 from worlds_flow.sws.model import WorldObject
+from worlds_flow.sws.names import normalize_name
 from worlds_flow.sws.state import StructuredWorldState
 
 CONTEXT_JITTER = 0.12
@@ -111,7 +113,8 @@ def ground(
         # "across Elm Street from the church": the church is sought around the street
         pair = (second_objects(sws, a, None, rng, turns, radius_m)
                 if a.second is not None and a.second.named else [])
-        objs = (resolve_generic(sws, a, [*resolved, *pair], turns, radius_m)
+        objs = (_capitalised(sws, a, instruction, rng, turns)
+                or resolve_generic(sws, a, [*resolved, *pair], turns, radius_m)
                 if turns[0] < max_turns else [])
         if objs:
             g.anchor_objects[a.phrase] = [objs[0], *pair] if pair else objs
@@ -138,7 +141,8 @@ def ground(
         lead = own_objs[0]
         if lead.cls not in ("road", "railway", "waterway") and (
                 interp.target_class is None
-                or of_kind(lead, interp.target_class, interp.target_subtype)):
+                or of_kind(lead, interp.target_class, interp.target_subtype)
+                or _class_from_name(interp, own, lead)):
             own_obj = lead
             if interp.target_class is None or not lead.is_a(interp.target_class):
                 # No class read, or the class word names what the named object houses (the
@@ -202,6 +206,28 @@ def ground(
     return g
 
 
+
+
+def _capitalised(sws: StructuredWorldState, a: ParsedAnchor, instruction: str,
+                 rng: random.Random, turns: list[int]) -> list[WorldObject]:
+    """A class word written as a name inside a sentence ("close to London Place and the
+    Parkade") names the object the map gives exactly that name, when there is one."""
+    if not a.phrase[:1].isupper() or not re.search(r"[a-z,]\s+(?:the\s+)?" + re.escape(a.phrase)
+                                                   + r"\b", instruction):
+        return []
+    objs = resolve_named(sws, replace(a, named=True), rng, turns, keep=None)
+    return [o for o in objs if o.name and normalize_name(o.name) == normalize_name(a.phrase)]
+
+
+def _class_from_name(interp: Interpretation, own: ParsedAnchor, lead: WorldObject) -> bool:
+    """The class sought is only the head word of the target's own name ("Pigeon Park" read as a
+    park) and the map holds an object of exactly that name: a name is no class statement (the
+    square named a park, the building named a pool), so the named object's class is sought."""
+    if lead.name is None or normalize_name(lead.name) != normalize_name(own.phrase):
+        return False
+    words = normalize_name(own.phrase).split()
+    return (own.head_class == interp.target_class and len(words) > 1
+            and normalize_name(interp.target) == words[-1])
 
 
 def _other_places(sws: StructuredWorldState, a: ParsedAnchor, parse: Parse,

@@ -10,6 +10,7 @@ from dataclasses import replace
 from worlds_flow.agents.grounding.facts import UMBRELLA_CLASSES, of_kind
 from worlds_flow.agents.grounding.names import name_match, own_names
 from worlds_flow.agents.heuristic_interpret import Parse, ParsedAnchor
+from worlds_flow.agents.reading.vocab import ROAD_HEADS
 from worlds_flow.agents.reading.words import object_word
 from worlds_flow.records import Interpretation
 from worlds_flow.sws.model import WorldObject
@@ -24,10 +25,12 @@ STREET_SEGMENTS = 8  # segments of a named street kept as its anchor objects
 
 
 def resolve_named(sws: StructuredWorldState, a: ParsedAnchor, rng: random.Random,
-                   turns: list[int], keep: int | None = STREET_SEGMENTS) -> list[WorldObject]:
+                   turns: list[int], keep: int | None = STREET_SEGMENTS,
+                   corner_second: bool = False) -> list[WorldObject]:
     """The object the name stands for (the seed picks among equally good ones), with every
-    segment of a street (``keep`` of them; None: all the name search returns)."""
-    tied, hits = named_ties(sws, a, turns)
+    segment of a street (``keep`` of them; None: all the name search returns).
+    ``corner_second``: ``a`` is B of "the corner of A and B" (a street)."""
+    tied, hits = named_ties(sws, a, turns, corner_second)
     if not tied:
         return []
     lead = tied[rng.randrange(min(len(tied), 3))] if len(tied) > 1 else tied[0]
@@ -54,7 +57,8 @@ def street_part(segments: Sequence[WorldObject], refs: Sequence[WorldObject],
                                                for r in refs), o.id))[:keep]
 
 
-def named_ties(sws: StructuredWorldState, a: ParsedAnchor, turns: list[int]
+def named_ties(sws: StructuredWorldState, a: ParsedAnchor, turns: list[int],
+               corner_second: bool = False,
                ) -> tuple[list[WorldObject], list[tuple[WorldObject, float]]]:
     """Every object the name fits about equally well (two buildings both named "Shaw Tower", the
     HSBC branches of a city), the class the words say first, footprints before points, largest
@@ -69,6 +73,12 @@ def named_ties(sws: StructuredWorldState, a: ParsedAnchor, turns: list[int]
                 break
     if not hits:
         return [], []
+    if a.relation == "at_corner_of" and a.head_class in (None, "road") and (
+            a.second is not None and a.second.named or corner_second):
+        # "the corner of Burrard and Georgia": a corner of two named places is one of two
+        # streets, "Burrard" the street, not the building called just that
+        hits = [(o, s) for o, s in hits if o.cls == "road"] or _street_of(sws, a.phrase, turns) \
+            or hits
     if a.head_class is not None:
         same = [(o, s + 0.05) for o, s in hits if o.is_a(a.head_class)]
         hits = sorted(same + [(o, s) for o, s in hits if not o.is_a(a.head_class)],
@@ -85,6 +95,18 @@ def named_ties(sws: StructuredWorldState, a: ParsedAnchor, turns: list[int]
     tied = [o for o, k in zip(tied, kinds, strict=True) if k == top]
     tied.sort(key=lambda o: (-o.area, o.id))
     return tied, hits
+
+
+def _street_of(sws: StructuredWorldState, phrase: str,
+               turns: list[int]) -> list[tuple[WorldObject, float]]:
+    """The streets a bare name stands for at a corner: "Burrard" is Burrard Street, a road whose
+    name is the phrase and a street-type word."""
+    turns[0] += 1
+    want = normalize_name(phrase)
+    return [(o, 1.0) for o, _s in find_objects(sws, cls="road", name=phrase, limit=40)
+            if o.name and normalize_name(o.name).startswith(want + " ")
+            and normalize_name(o.name).split()[-1] in ROAD_HEADS
+            and len(normalize_name(o.name).split()) == len(want.split()) + 1]
 
 
 def same_named(sws: StructuredWorldState, a: ParsedAnchor, lead: WorldObject, cls: str,
@@ -132,7 +154,8 @@ def second_objects(sws: StructuredWorldState, a: ParsedAnchor, first: WorldObjec
     if a.relation not in ("between", "across_from", "at_corner_of") or b is None:
         return []
     if b.named:
-        objs = resolve_named(sws, b, rng, turns, keep=None)
+        objs = resolve_named(sws, replace(b, relation=a.relation), rng, turns, keep=None,
+                             corner_second=a.relation == "at_corner_of")
         # "the corner of A and B": the part of B at A
         objs = street_part(objs, [first] if first is not None else [])
     else:

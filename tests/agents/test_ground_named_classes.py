@@ -1,0 +1,95 @@
+"""Failure classes of grounding on the vancouver missions v2 (issue 11), one rule per test, on
+invented sentences and an invented map: a class read only from the head word of the target's
+own name gives way to the class of the object the map gives that exact name (a square named a
+park); a bare name at a corner of two streets is the street ("the corner of Larch and Mill
+Street"), not a building called just that; a class word written as a name inside a sentence ("the
+Parkade") is the object the map so names."""
+
+from __future__ import annotations
+
+from types import MappingProxyType
+
+import pytest
+from shapely.geometry import LineString, box
+
+from tests.agents.invented_maps import building
+from worlds_flow.agents.heuristic_ground import ground
+from worlds_flow.agents.heuristic_interpret import interpret
+from worlds_flow.geo import LocalFrame
+from worlds_flow.sws.model import WorldObject
+from worlds_flow.sws.prior import PriorLayer
+from worlds_flow.sws.state import StructuredWorldState
+
+
+def _o(oid: str, cls: str, geom, subtype: str | None = None, **names: str) -> WorldObject:
+    return WorldObject(id=oid, cls=cls, subtype=subtype, footprint=geom,
+                       names=MappingProxyType(dict(names)), tags=MappingProxyType({}))
+
+
+@pytest.fixture(scope="module")
+def town() -> StructuredWorldState:
+    """"Mill Street" with "Crow Park", a paved pedestrian square (a plaza), at its west end, two
+    unnamed parks along it and a building "Otter Pool" (an office block, no pool)."""
+    objs = [
+        _o("osm:way/1", "road", LineString([(0, 0), (400, 0)]), "residential",
+           name="Mill Street"),
+        _o("osm:way/2", "plaza", box(10, 5, 40, 30), "pedestrian", name="Crow Park"),
+        _o("osm:way/3", "park", box(60, 5, 120, 60), "park"),
+        _o("osm:way/4", "park", box(200, -70, 260, -5), "park"),
+        building("osm:way/5", box(300, 5, 330, 40), "office", name="Otter Pool"),
+        _o("osm:way/6", "swimming_pool", box(340, -40, 360, -20), None),
+        # Larch Street crosses Mill Street at x = 200; a building named just "Larch" far off
+        _o("osm:way/20", "road", LineString([(200, -300), (200, 300)]), "residential",
+           name="Larch Street"),
+        building("osm:way/21", box(2000, 2000, 2030, 2030), name="Larch"),
+        _o("osm:node/22", "shop", box(205, 5, 215, 15), "bakery"),
+        _o("osm:node/23", "shop", box(2040, 2000, 2050, 2010), "bakery"),
+        # "Parkade", a car park so named, and an unnamed one nearer the office block
+        _o("osm:way/30", "parking", box(100, -200, 140, -160), "multi-storey", name="Parkade"),
+        _o("osm:way/31", "parking", box(300, -60, 330, -45), "multi-storey"),
+        building("osm:way/32", box(100, -150, 130, -120), "office"),
+        building("osm:way/33", box(300, -100, 330, -70), "office"),
+    ]
+    prior = PriorLayer.from_objects(objs, LocalFrame(49.28, -123.1), source="memory:town",
+                                    content_hash="town00000001")
+    return StructuredWorldState(prior)
+
+
+@pytest.mark.parametrize("seed", range(3))
+@pytest.mark.parametrize(("text", "target"), [
+    ("Can you find Crow Park? It is on Mill Street.", "osm:way/2"),
+    ("Fly to Crow Park on Mill Street.", "osm:way/2"),
+    ("Head for Otter Pool on Mill Street.", "osm:way/5"),
+])
+def test_a_square_named_a_park_is_the_target(town, text: str, target: str, seed: int) -> None:
+    interp, parse = interpret(text)
+    g = ground(interp, parse, town, seed=seed, instruction=text)
+    assert g.candidates and g.candidates[0].object_id == target
+    assert g.target_class == town.get(target).cls
+
+
+def test_a_name_is_no_class_only_when_the_map_has_that_exact_name(town) -> None:
+    """A near spelling is no evidence against the class read: "Crow Parks" is not the square."""
+    text = "Fly to Crow Parks on Mill Street."
+    interp, parse = interpret(text)
+    g = ground(interp, parse, town, seed=0, instruction=text)
+    assert g.target_class != "plaza"
+    assert all(c.object_id != "osm:way/2" for c in g.candidates[:1])
+
+
+@pytest.mark.parametrize("seed", range(3))
+def test_a_bare_name_at_a_corner_of_two_streets_is_the_street(town, seed: int) -> None:
+    text = "The bakery at the corner of Larch and Mill Street."
+    interp, parse = interpret(text)
+    g = ground(interp, parse, town, seed=seed, instruction=text)
+    assert g.anchor_objects["Larch"][0].id == "osm:way/20"
+    assert g.candidates[0].object_id == "osm:node/22"
+
+
+@pytest.mark.parametrize("seed", range(3))
+def test_a_class_word_written_as_a_name_is_the_object_so_named(town, seed: int) -> None:
+    text = "The office building close to the Parkade, south of Mill Street."
+    interp, parse = interpret(text)
+    g = ground(interp, parse, town, seed=seed, instruction=text)
+    assert [o.id for o in g.anchor_objects["Parkade"]] == ["osm:way/30"]
+    assert g.candidates[0].object_id == "osm:way/32"
