@@ -243,10 +243,25 @@ def _picks_one(st: Structure) -> bool:
     t = st.target
     if t is None:
         return False
-    low = [x.low for x in st.sentences[st.target_sent].toks[t.end:]]
-    picks = [i for i, w in enumerate(low) if w == "the" and "one" in low[i + 1:i + 3] and not any(
-        x.isdigit() or x in V.NUMBER_WORDS and x != "one" for x in low[i + 1:i + 3])]
+    # the pick may come in a later sentence ("... a cluster of blocks. The target is the one ...")
+    low = [x.low for x in st.sentences[st.target_sent].toks[t.end:]] + [
+        x.low for sp in st.sentences[st.target_sent + 1:] for x in sp.toks]
+    picks = [i for i, w in enumerate(low) if w == "the" and "one" in low[i + 1:i + 4] and not any(
+        x.isdigit() or x in V.NUMBER_WORDS and x != "one"
+        for x in low[i + 1:i + 1 + low[i + 1:i + 4].index("one")])]
     return len(picks) == 1
+
+
+def _pick_words(st: Structure) -> list[str]:
+    """The words between "the" and "one" of the pick `_picks_one` found."""
+    t = st.target
+    assert t is not None
+    low = [x.low for x in st.sentences[st.target_sent].toks[t.end:]] + [
+        x.low for sp in st.sentences[st.target_sent + 1:] for x in sp.toks]
+    for i, w in enumerate(low):
+        if w == "the" and "one" in low[i + 1:i + 4]:
+            return low[i + 1:i + 1 + low[i + 1:i + 4].index("one")]
+    return []
 
 
 def _vehicle_fallback(text: str, st: Structure) -> tuple[str, list[str]] | None:
@@ -303,6 +318,14 @@ def parse_instruction(text: str) -> Parse:
     vehicle = p.target_class == "vehicle"
     if t is not None:
         attrs = A.from_words(t.mods, vehicle=vehicle)
+        if t.plural and _picks_one(st):
+            # "Of the buildings along X, the nine-storey commercial one": what the pick's
+            # words say (its storeys, its use) is the picked member's
+            mods = _pick_words(st)
+            attrs.merge(A.from_words(mods, vehicle=vehicle))
+            use = next((V.COMPOUNDS[(w, t.head)] for w in mods if (w, t.head) in V.COMPOUNDS), None)
+            if use is not None and use[0] == t.cls and p.target_subtype is None:
+                p.target_subtype = use[1]
         attrs.merge(A.from_words(st.post_words, vehicle=vehicle, post=True))
         attrs.merge(A.appositive_attrs(st.post_words))
         for m in st.copula:
@@ -322,6 +345,8 @@ def parse_instruction(text: str) -> Parse:
             attrs.merge(A.from_words(words, vehicle=vehicle, post=True))
             if not vehicle:  # "with roof of tiles red"
                 attrs.merge(A.appositive_attrs(words[1:]))
+        if not vehicle and attrs.levels is None:
+            attrs.levels = A.elided_levels([st.post_words, *st.target_clauses])
         for words in st.target_clauses:
             attrs.merge(A.predicate_attrs(words, vehicle=vehicle, head=t.head))
         for words in st.target_clauses:

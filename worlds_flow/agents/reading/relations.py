@@ -70,6 +70,7 @@ RELATION_PHRASES: tuple[tuple[str, str], ...] = (
     ("next door to", "next_door"), ("right next to", "next_to"), ("next to", "next_to"),
     ("adjacent to", "next_to"), ("beside", "next_to"), ("alongside", "along"),
     ("attached to", "attached_to"), ("connected to", "attached_to"), ("joined to", "attached_to"),
+    ("joined onto", "attached_to"), ("joined on to", "attached_to"), ("built onto", "attached_to"),
     ("touching", "attached_to"), ("adjoining", "attached_to"), ("touches", "attached_to"),
     ("touch", "attached_to"), ("abutting", "attached_to"),
     ("backing onto", "next_to"), ("backs onto", "next_to"), ("back onto", "next_to"),

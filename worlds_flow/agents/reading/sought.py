@@ -4,6 +4,8 @@ later ("the target is the grassy patch north of it") replaces the first one."""
 
 from __future__ import annotations
 
+from dataclasses import replace
+
 from worlds_flow.agents.reading import vocab as V
 from worlds_flow.agents.reading.clauses import FRAME_START, ClauseReader, one_with_modifiers
 from worlds_flow.agents.reading.generics import Mention
@@ -21,6 +23,8 @@ _REQUESTS = (("find",), ("locate",), ("look", "for"), ("search", "for"), ("show"
 _PARTICIPLES = {"hidden", "tucked", "set", "built", "sat", "stood"}
 # Verbs of a locative inversion ("..., on the east bank, is a mill"): what follows is placed
 _INVERTED = {"is", "are", "stands", "sits", "lies", "stood", "sat"}
+# Verbs by which a named place holds objects ("X has several courts")
+_HAS = {"has", "have", "contains", "holds"}
 
 
 def _negated(sp: SentenceParse, m: Mention) -> bool:
@@ -85,7 +89,9 @@ class TargetReader(ClauseReader):
         if not toks:
             return 0
         first = toks[0].low
-        starts_rel = any(r.start == 0 for r in sp.relations) and first not in ("with",)
+        # past an adverb of the relation ("Diagonally across X from Y, ...", "Directly opposite")
+        lead = 1 if len(toks) > 1 and first.endswith("ly") and object_word(first) is None else 0
+        starts_rel = any(r.start == lead for r in sp.relations) and first not in ("with",)
         if first in FRAME_START or starts_rel or first == "with":
             for k, t in enumerate(toks):
                 if k and (t.low == "," or t.low in ("this", "there", "there's") and k > 1):
@@ -156,6 +162,8 @@ class TargetReader(ClauseReader):
                 if si + 1 < len(self.sp):
                     continue
             cands = _answer_of_which(sp, cands)
+            if held is None and self._contents_of_named(sp, si):
+                return
             if held is not None and not (cands and self._introduced(sp, cands[0])):
                 continue
             named = named_target(self.s, sp, start, objs, cands) if held is None else None
@@ -220,6 +228,28 @@ class TargetReader(ClauseReader):
                        whole.subtype, "the", mods, whole.head)
         self.s.target, self.s.target_sent, self.s.target_name = part, si, whole
         self.s.anchors.append(Found(whole, "inside"))  # the part is inside the whole
+        return True
+
+    def _contents_of_named(self, sp: SentenceParse, si: int) -> bool:
+        """"John Park has several ball fields. Find the biggest of them.": a named place that
+        has objects a later sentence picks from ("of them", "of these") is where they are,
+        not the target; the plural object is sought, inside the place."""
+        toks, ms = sp.toks, sp.mentions
+        name = ms[0] if ms else None
+        if name is None or name.kind != "name" or name.start > 1 or name.end >= len(toks) or \
+                toks[name.end].low not in _HAS:
+            return False
+        held = next((m for m in ms[1:] if m.start > name.end), None)
+        if held is None or held.kind != "generic" or not held.plural or held.cls is None or \
+                held.start > name.end + 3:
+            return False
+        later = [t.low for p in self.sp[si + 1:] for t in p.toks]
+        if not any(a == "of" and b in ("them", "these", "those")
+                   for a, b in zip(later, later[1:], strict=False)):
+            return False
+        # one of them is sought, not all ("has three courts ... the smallest of them")
+        self.s.target, self.s.target_sent = replace(held, number=None, plural=False), si
+        self.s.anchors.append(Found(name, "inside"))  # the objects it has are inside it
         return True
 
     def _stated_target(self) -> None:

@@ -94,6 +94,14 @@ def normalise(text: str) -> str:
     t = re.sub(r"\b([A-Z][\w'.]*)\s*&\s*(?=[A-Z])", r"\1 & ", t).replace(" & ", " \x00 ")
     t = t.replace("&", " and ").replace("\x00", "&")
     t = re.sub(r"\s*=\s*", ": ", t)  # form notation: "Target = the office block"
+    # "the Burrard and Georgia intersection" is "the intersection of Burrard and Georgia"
+    t = re.sub(r"\bthe ((?:[A-Z][\w'.]*\s+)+)and ((?:[A-Z][\w'.]*\s+)+)"
+               r"(intersection|junction|crossroads|corner)\b",
+               lambda m: f"the {m.group(3)} of {m.group(1)}and {m.group(2).rstrip()}", t)
+    # "Diagonally across ...", "Directly opposite ...": a sentence's capitalised first word is
+    # an adverb, not a name, when it ends in -ly and a lower-case word follows
+    t = re.sub(r"(^|[.!?]\s+)([A-Z][a-z]+ly)(?=\s+[a-z])",
+               lambda m: m.group(1) + m.group(2).lower(), t)
     # "Queen St / Albert Rd": a slash after a street name joins two streets (a corner)
     t = re.sub(r"\b(" + "|".join(sorted(ROAD_HEADS)) + r")\.?\s*/\s*(?=[A-Z])", r"\1 and ", t,
                flags=re.I)

@@ -40,6 +40,7 @@ _PRIOR: dict[str, tuple[str, str | None]] = {
     "school": ("school", None), "college": ("school", None), "university": ("school", None),
     "shop": ("shop", None), "store": ("shop", None), "supermarket": ("shop", "supermarket"),
     "parking": ("parking", None), "lot": ("parking", "surface"), "carpark": ("parking", None),
+    "parkade": ("parking", "multi-storey"),  # the Canadian word for a parking structure
     "park": ("park", None), "garden": ("park", None), "playground": ("park", "playground"),
     "pool": ("swimming_pool", None), "tree": ("tree", None),
     "pitch": ("pitch", None), "court": ("pitch", None),
