@@ -3,7 +3,7 @@ invented sentences and an invented map: a class read only from the head word of 
 own name gives way to the class of the object the map gives that exact name (a square named a
 park); a bare name at a corner of two streets is the street ("the corner of Larch and Mill
 Street"), not a building called just that; a class word written as a name inside a sentence ("the
-Parkade") is the object the map so names."""
+Parkade") is the object the map so names; look-alikes of a named full match are not flown to."""
 
 from __future__ import annotations
 
@@ -13,9 +13,12 @@ import pytest
 from shapely.geometry import LineString, box
 
 from tests.agents.invented_maps import building
+from worlds_flow.agents.grounding.facts import FULL_MATCH_NOTE, OWN_NAME_NOTE
+from worlds_flow.agents.heuristic_ask import ask
 from worlds_flow.agents.heuristic_ground import ground
 from worlds_flow.agents.heuristic_interpret import interpret
 from worlds_flow.geo import LocalFrame
+from worlds_flow.records import Candidate, Interpretation
 from worlds_flow.sws.model import WorldObject
 from worlds_flow.sws.prior import PriorLayer
 from worlds_flow.sws.state import StructuredWorldState
@@ -93,3 +96,20 @@ def test_a_class_word_written_as_a_name_is_the_object_so_named(town, seed: int) 
     g = ground(interp, parse, town, seed=seed, instruction=text)
     assert [o.id for o in g.anchor_objects["Parkade"]] == ["osm:way/30"]
     assert g.candidates[0].object_id == "osm:way/32"
+
+
+def test_look_alikes_of_a_named_full_match_are_not_flown_to(town) -> None:
+    """The one object the description names leads and satisfies every stated fact: unnamed
+    look-alikes that satisfy them too get no question (a stop cannot tell a name); with two
+    objects of that name, both are asked."""
+    it = Interpretation(target="office building", target_class="building")
+    full = f"along Mill Street: pass; satisfies all 1 {FULL_MATCH_NOTE}"
+    lead = Candidate(object_id="osm:way/5", score=1.0,
+                     justification=f"{full}; {OWN_NAME_NOTE} ('Otter Pool')")
+    alike = Candidate(object_id="osm:way/33", score=0.9, justification=full)
+    asked = {r.object_id for r in ask(it, (), (lead, alike), town, reasoner_id="r0")}
+    assert asked == {"osm:way/5"}
+    twin = Candidate(object_id="osm:way/32", score=1.0,
+                     justification=f"{full}; {OWN_NAME_NOTE} ('Otter Pool')")
+    asked = {r.object_id for r in ask(it, (), (lead, twin, alike), town, reasoner_id="r0")}
+    assert asked == {"osm:way/5", "osm:way/32", "osm:way/33"}

@@ -118,6 +118,12 @@ def ask(
     asked = [c for c in candidates if c.score >= best - ASK_BAND and not (
         full and FULL_MATCH_NOTE not in c.justification
         and c.score < best - ALL_FACTS_BONUS - TIE_BAND)][:n_cand]
+    if len(own) == 1 and any(c.object_id in own and c.score >= best and FULL_MATCH_NOTE in
+                             c.justification for c in candidates):
+        # The one object the description names leads and satisfies every stated map fact: an
+        # unnamed look-alike that satisfies them too cannot match better (no eye reads a name
+        # from above), so no stop is spent on it.
+        asked = [c for c in asked if c.object_id in own]
     for cand in asked:
         oid = cand.object_id
         label = _label(sws, oid)
