@@ -26,6 +26,7 @@ from worlds_flow.agents.reading import attributes as A
 from worlds_flow.agents.reading import vocab as V
 from worlds_flow.agents.reading.generics import Mention
 from worlds_flow.agents.reading.sentence import Found, Structure, norm_relation
+from worlds_flow.agents.reading.storeys import elided_levels
 from worlds_flow.agents.reading.structure import Reader
 from worlds_flow.agents.reading.tokens import normalise, sentences, tokenise
 from worlds_flow.agents.reading.words import colour_of, object_word
@@ -346,7 +347,7 @@ def parse_instruction(text: str) -> Parse:
             if not vehicle:  # "with roof of tiles red"
                 attrs.merge(A.appositive_attrs(words[1:]))
         if not vehicle and attrs.levels is None:
-            attrs.levels = A.elided_levels([st.post_words, *st.target_clauses])
+            attrs.levels = elided_levels([st.post_words, *st.target_clauses])
         for words in st.target_clauses:
             attrs.merge(A.predicate_attrs(words, vehicle=vehicle, head=t.head))
         for words in st.target_clauses:

@@ -13,9 +13,10 @@ import re
 from dataclasses import dataclass, field
 
 from worlds_flow.agents.reading import vocab as V
+from worlds_flow.agents.reading.storeys import NUM as _NUM
+from worlds_flow.agents.reading.storeys import group_fact
 from worlds_flow.agents.reading.words import colour_of, object_word, shape_of
 
-_NUM = {**V.NUMBER_WORDS, **{str(i): i for i in range(1, 100)}}
 _SURFACES = {"surface", "paint", "paintwork", "finish", "body", "colour", "color"}
 _HEDGES = {"about", "around", "roughly", "some", "approximately", "nearly", "almost", "maybe"}
 # Words that may stand between a colour and the surface it colours: "a flat grey roof" has the
@@ -111,40 +112,14 @@ def _colour_at(words: list[str], i: int) -> tuple[str | None, int]:
     return colour_of(w), i + 1
 
 
-# Subjects of a group ("most have three storeys", "all of them are four-storey"): what the
-# clause says is the group's, the target's look-alikes', not the target's.
-_GROUP = {"most", "all", "many", "others", "rest", "some", "several", "each", "both"}
-
-
-def _group_fact(words: list[str], k: int) -> bool:
-    """The count at ``k`` is predicated of a group: a group subject, then a verb, right before."""
-    return k > 1 and words[k - 1] in ("have", "has", "are", "is") and any(
-        w in _GROUP for w in words[max(0, k - 5):k - 1])
-
-
 def _levels(words: list[str]) -> int | None:
     for i, w in enumerate(words):
         m = re.fullmatch(r"(\w+)-(storey|story|level|floor)s?", w)
-        if m and m.group(1) in _NUM and not _group_fact(words, i):
+        if m and m.group(1) in _NUM and not group_fact(words, i):
             return _NUM[m.group(1)]
         if w in V.LEVEL_WORDS and i and words[i - 1] in _NUM and words[i - 1] not in (
-                "a", "an") and not _group_fact(words, i - 1):
+                "a", "an") and not group_fact(words, i - 1):
             return _NUM[words[i - 1]]
-    return None
-
-
-def elided_levels(clauses: list[list[str]]) -> int | None:
-    """"...; most have three storeys. The target is the one with only two": after a storey count
-    of the group, a bare number after "with" is the target's own count, its noun left out."""
-    if not any(w in V.LEVEL_WORDS and k and words[k - 1] in _NUM and _group_fact(words, k - 1)
-               for words in clauses for k, w in enumerate(words)):
-        return None
-    for words in clauses:
-        for k, w in enumerate(words[:-1]):
-            j = k + 1 + (words[k + 1] in ("only", "just"))
-            if w == "with" and words[j:j + 1] and words[j] in _NUM and words[j] not in (
-                    "a", "an") and not "".join(words[j + 1:j + 2]).isalpha():
-                return _NUM[words[j]]
     return None
 
 
@@ -408,7 +383,7 @@ def predicate_attrs(words: list[str], *, vehicle: bool, head: str | None = None)
         if w in ("storeys", "stories", "floors", "levels", "storey", "story", "floor",
                  "level") and i:
             j = i - 1
-            if words[j] in _NUM and words[j] not in ("a", "an") and not _group_fact(words, j):
+            if words[j] in _NUM and words[j] not in ("a", "an") and not group_fact(words, j):
                 a.levels = _NUM[words[j]]
         if w == "most" and i and words[i - 1] == "the" and a.superlative is None:
             a.superlative = "largest"  # "the car park with the most spaces"
