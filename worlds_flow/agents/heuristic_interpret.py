@@ -25,6 +25,7 @@ from dataclasses import dataclass, field
 from worlds_flow.agents.reading import attributes as A
 from worlds_flow.agents.reading import vocab as V
 from worlds_flow.agents.reading.generics import Mention
+from worlds_flow.agents.reading.picks import pick_words, picks_one
 from worlds_flow.agents.reading.sentence import Found, Structure, norm_relation
 from worlds_flow.agents.reading.storeys import elided_levels
 from worlds_flow.agents.reading.structure import Reader
@@ -237,34 +238,6 @@ def _vehicle_said_later(st: Structure) -> Mention | None:
     return None
 
 
-def _picks_one(st: Structure) -> bool:
-    """"The row of terraced houses ..., the end one on the right": "the [word] one" after a
-    plural target picks one of them; two of them ("they include the one with X and the one
-    next to it") list the members instead."""
-    t = st.target
-    if t is None:
-        return False
-    # the pick may come in a later sentence ("... a cluster of blocks. The target is the one ...")
-    low = [x.low for x in st.sentences[st.target_sent].toks[t.end:]] + [
-        x.low for sp in st.sentences[st.target_sent + 1:] for x in sp.toks]
-    picks = [i for i, w in enumerate(low) if w == "the" and "one" in low[i + 1:i + 4] and not any(
-        x.isdigit() or x in V.NUMBER_WORDS and x != "one"
-        for x in low[i + 1:i + 1 + low[i + 1:i + 4].index("one")])]
-    return len(picks) == 1
-
-
-def _pick_words(st: Structure) -> list[str]:
-    """The words between "the" and "one" of the pick `_picks_one` found."""
-    t = st.target
-    assert t is not None
-    low = [x.low for x in st.sentences[st.target_sent].toks[t.end:]] + [
-        x.low for sp in st.sentences[st.target_sent + 1:] for x in sp.toks]
-    for i, w in enumerate(low):
-        if w == "the" and "one" in low[i + 1:i + 4]:
-            return low[i + 1:i + 1 + low[i + 1:i + 4].index("one")]
-    return []
-
-
 def _vehicle_fallback(text: str, st: Structure) -> tuple[str, list[str]] | None:
     """"A black cat parked ...": an unknown noun with a colour and a vehicle cue is a vehicle."""
     low = text.lower()
@@ -314,15 +287,15 @@ def parse_instruction(text: str) -> Parse:
     else:
         p.target_class, p.target_subtype = t.cls, t.subtype
         p.target = " ".join([*t.mods, t.head]).strip()
-        if t.plural and not _picks_one(st):
+        if t.plural and not picks_one(st):
             p.count = max(2, t.number or 2)
     vehicle = p.target_class == "vehicle"
     if t is not None:
         attrs = A.from_words(t.mods, vehicle=vehicle)
-        if t.plural and _picks_one(st):
+        if t.plural and picks_one(st):
             # "Of the buildings along X, the nine-storey commercial one": what the pick's
             # words say (its storeys, its use) is the picked member's
-            mods = _pick_words(st)
+            mods = pick_words(st)
             attrs.merge(A.from_words(mods, vehicle=vehicle))
             use = next((V.COMPOUNDS[(w, t.head)] for w in mods if (w, t.head) in V.COMPOUNDS), None)
             if use is not None and use[0] == t.cls and p.target_subtype is None:
