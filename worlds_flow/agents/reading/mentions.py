@@ -125,8 +125,11 @@ class Chunker(GenericPhrases):
             k += 1
         if k - i < 3 or object_word(toks[k - 1].low) is None:
             return False
-        # "Tesco car park", "Harrods department store": a name before a compound noun keeps it
-        return (toks[i + 1].low, toks[i + 2].low) not in V.COMPOUNDS
+        # "Tesco car park", "Harrods department store": a name before a compound noun keeps it,
+        # unless the compound opens with a building's use ("Prime retail unit", "Modern office
+        # block"): a listing's descriptor before a kind of building
+        return (toks[i + 1].low, toks[i + 2].low) not in V.COMPOUNDS or \
+            toks[i + 1].low in V.USE_ADJECTIVES
 
     def _titled_road_at(self, k: int) -> bool:
         """A capitalised street suffix at token k ("St", "Lane", "Ave.")."""

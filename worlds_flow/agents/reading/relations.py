@@ -122,6 +122,8 @@ BARE_SIDES: tuple[tuple[tuple[str, ...], str], ...] = tuple(
         ("in the front", "in_front_of"), ("in front", "in_front_of"),
         ("out front", "in_front_of"), ("at the front", "in_front_of"),
         ("on the back", "behind"), ("at the back", "behind"), ("in the back", "behind"),
+        ("to the rear", "behind"), ("at the rear", "behind"), ("to the back", "behind"),
+        ("round the back", "behind"), ("to the front", "in_front_of"),
         ("behind", "behind"), ("nearby", "near"), ("next to it", "next_to"),
         ("next door", "next_door"),
         ("above", "north_of"), ("below", "south_of"),
