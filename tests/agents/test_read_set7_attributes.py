@@ -39,3 +39,12 @@ def test_the_target_restated_after_a_ruled_out_lookalike() -> None:
                           "behind the market.")
     assert p.attributes.get("size") == "tall", p.attributes
     assert [a.phrase for a in p.anchors] == ["market"], p.anchors
+
+
+def test_its_the_described_one_in_a_later_sentence_is_the_target() -> None:
+    p = parse_instruction("The chapel on Mill Lane. It's the old grey stone one behind the pub.")
+    assert (p.attributes.get("material"), p.attributes.get("colour")) == ("stone", "gray"), \
+        p.attributes
+    # Guard: an ordinal "one" is a pick, no description
+    p = parse_instruction("The cars by the shop. It's the second one from the left.")
+    assert "colour" not in p.attributes, p.attributes

@@ -13,10 +13,26 @@ relation.
 
 from __future__ import annotations
 
+from worlds_flow.agents.reading import vocab as V
 from worlds_flow.agents.reading.anchors import AnchorReader
 from worlds_flow.agents.reading.clauses import one_with_modifiers
 from worlds_flow.agents.reading.generics import Mention
 from worlds_flow.agents.reading.sentence import SentenceParse, Structure, mention_at
+from worlds_flow.agents.reading.words import is_modifier_word
+
+
+def _one_described(lead: list[str]) -> list[str] | None:
+    """The modifiers of "the <modifiers> one" when all of them describe (size, colour, material,
+    shape, age: "the low red brick one"); None otherwise."""
+    if lead[:1] != ["the"] or "one" not in lead[2:6]:
+        return None
+    mods = lead[1:lead.index("one")]
+    ok = all(is_modifier_word(w) and w not in V.ORDINAL_WORDS and w not in V.NUMBER_WORDS
+             or w in _AGE_AND_HEIGHT for w in mods)
+    return mods if ok else None
+
+
+_AGE_AND_HEIGHT = {"low", "old", "new", "older", "newer"}
 
 
 def _restated(sp: SentenceParse, m: Mention) -> bool:
@@ -57,6 +73,12 @@ class Reader(AnchorReader):
                 for j, tk in enumerate(sp.toks):
                     if tk.low in ("is", "'s", "it's", "are") and j + 1 < len(sp.toks):
                         m = mention_at(sp, j + 1)
+                        mods = _one_described([x.low for x in sp.toks[j + 1:j + 8]])
+                        if m is None and mods and t is not None:
+                            # "It's the low red-brick one two doors down": said of the target
+                            self.s.copula.append(Mention(j + 1, j + 3 + len(mods), "generic",
+                                                         "one", t.cls, t.subtype, "the", mods,
+                                                         "one"))
                         if m is not None and m.kind == "generic" and not m.vehicle or (
                                 m is not None and m.vehicle and t is not None and t.vehicle):
                             self.s.copula.append(m)
