@@ -241,7 +241,8 @@ UNIT_WORDS = {"car": "car", "cars": "car", "vehicle": "car", "vehicles": "car", 
               "columns": "column", "lane": "lane", "lanes": "lane", "aisle": "row",
               "line": "row", "lines": "row",  # "second line" of a car park: its second row
               "spot": "spot", "spots": "spot", "space": "spot", "spaces": "spot",
-              "parking": "parking", "lot": "parking", "van": "car", "door": "building"}
+              "parking": "parking", "lot": "parking", "van": "car", "door": "building",
+              "doors": "building"}  # "two doors down from X": the second building from X
 
 # --- name heads: the last word of a proper name says its class ----------------------------------
 ROAD_HEADS = {"road", "roads", "street", "st", "drive", "lane", "avenue", "ave", "way", "close",

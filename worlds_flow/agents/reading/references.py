@@ -1,0 +1,117 @@
+"""References between anchors: which earlier anchor a later phrase means ("the building" after
+"the One Stop building", "the hotel" after "the Marriott", "it" in "two doors down from it"),
+a class noun before its name ("the supermarket Aldi"), a location field's place ("Where: gravel
+lot ..."), and the relations of a ruled-out look-alike ("not the one by X"), which give no
+anchor. `anchors.AnchorReader` builds on these."""
+
+from __future__ import annotations
+
+from worlds_flow.agents.reading import vocab as V
+from worlds_flow.agents.reading.generics import Mention
+from worlds_flow.agents.reading.relations import RelOcc
+from worlds_flow.agents.reading.sentence import SentenceParse, mention_at
+from worlds_flow.agents.reading.sought import TargetReader
+
+_ROAD_PLACES = {"roundabout", "junction", "crossroads", "bridge"}
+# Nouns that name only a class, so they may refer back to any earlier object of it
+_CLASS_NOUNS = {"building", "buildings", "structure", "road", "street", "lot", "area", "place"}
+
+
+class ReferenceReader(TargetReader):
+    """What later phrases refer back to, over the target reading."""
+
+    def _of_a_lookalike(self, sp: SentenceParse, r: RelOcc) -> bool:
+        """The relation places a look-alike the description rules out ("..., not the one by
+        the tennis courts", "not the primary school on Elm Grove"): its object says where the
+        target is not, so it is no anchor of the target. The clause runs back from the relation
+        to "not" with no comma, dash or other relation between."""
+        starts = {o.start for o in sp.relations}
+        for k in range(r.start - 1, max(r.start - 6, -1), -1):
+            t = sp.toks[k]
+            if t.punct or k in starts or self._dashed(sp, k + 1):
+                return False
+            if t.low == "not":
+                return sp.toks[k + 1].low in V.DETERMINERS
+        return False
+
+    def _counted_from(self, sp: SentenceParse, r: RelOcc, obj: Mention) -> Mention | None:
+        """The place a count of buildings starts from ("two doors down from the pub", "3 houses
+        up from it"): an anchor near the target; "it" is the last other object named before
+        the count in the sentence ("that's the old town hall - it's the one two doors down from
+        it")."""
+        toks = sp.toks
+        k = r.start - (1 if r.start and toks[r.start - 1].low in ("down", "up", "along",
+                                                                   "away") else 0)
+        if r.relation != "from" or k < 2 or toks[k - 1].low not in V.UNIT_WORDS or \
+                not (toks[k - 2].low.isdigit() or toks[k - 2].low in V.NUMBER_WORDS):
+            return None
+        if obj.kind != "pronoun":
+            return None if self.target_ref(obj) else obj
+        before = [m for m in sp.mentions if m.end <= k - 2 and m.kind != "pronoun"
+                  and not self.target_ref(m)]
+        return before[-1] if before else None
+
+    def _name_said_before(self, m: Mention) -> Mention | None:
+        """The named anchor a bare "the <noun>" repeats by its last word ("between the library
+        and X" after "the Central Library"): a two-place relation of it restates where the
+        target is against that name."""
+        if m.kind != "generic" or m.det != "the" or m.mods:
+            return None
+        return next((f.mention for f in self.s.anchors if f.mention.kind == "name" and
+                     f.second is None and (f.mention.head == m.head or self._coref(m) is
+                                           f.mention)), None)
+
+    @staticmethod
+    def _named_after(sp: SentenceParse, obj: Mention) -> Mention:
+        """A class noun right before a name is that name ("the supermarket Mercadona", "in the
+        street Calle Mayor", "my school St Anne's"): the name, of the noun's class when it has
+        none of its own (or the noun itself when no name follows)."""
+        if obj.kind != "generic" or obj.mods or obj.det not in ("the", "my", "our", "their"):
+            return obj
+        name = mention_at(sp, obj.end)
+        if name is None or name.kind != "name" or name.start != obj.end or \
+                name.cls not in (None, obj.cls):
+            return obj
+        if name.cls is None:
+            name.cls, name.subtype = obj.cls, obj.subtype
+        return name
+
+    def _labelled_place(self, si: int, sp: SentenceParse) -> Mention | None:
+        """The place a location field names first ("Where: gravel lot beside X", "Location:
+        car park of Y"), in a sentence after the target's: the target is at it."""
+        toks = sp.toks
+        if si == self.s.target_sent or len(toks) < 3 or toks[1].low != ":" or \
+                toks[0].low not in V.LOCATION_LABELS - V.ROAD_LABELS:
+            return None
+        m = mention_at(sp, 2)
+        if m is None or m.kind != "generic" or self.target_ref(m) or m.vehicle:
+            return None
+        return m
+
+    def _said_of_an_anchor(self, subj: Mention | None) -> bool:
+        """The sentence's subject is an anchor named before, by its head noun with no modifier
+        ("the lot", or "lot" in a terse note), or by a class noun of a name whose class was not
+        said ("... at the Marriott. The hotel faces X.")."""
+        if subj is None or subj.kind != "generic" or subj.det not in (None, "the", "that") or \
+                subj.mods:
+            return False
+        return any(f.mention is not subj and (
+            f.mention.kind == "generic" and f.mention.head == subj.head and
+            f.mention.cls == subj.cls or f.mention.kind == "name" and f.mention.cls is None
+            and subj.cls not in (None, "vehicle", "road")) for f in self.s.anchors)
+
+    def _coref(self, m: Mention) -> Mention | None:
+        """An earlier anchor a definite bare generic refers to ("the building" after "the One
+        Stop building")."""
+        if m.kind != "generic" or m.det not in ("the", "that") or [
+                w for w in m.mods if w not in ("very",)]:
+            return None
+        for f in self.s.anchors:
+            if m.head in _ROAD_PLACES and f.mention.head != m.head:
+                continue  # "the road just before the roundabout": a place on it, another object
+            if f.mention.cls == m.cls and f.mention is not m and (
+                    f.mention.named or f.mention.head == m.head or m.head in _CLASS_NOUNS):
+                return f.mention  # "the building" after "the One Stop building"
+            if m.cls == "parking" and f.relation == "in_parking_of":
+                return f.mention  # "the parking lot" after "the parking lot of X"
+        return None
