@@ -89,3 +89,10 @@ def test_joined_onto_attaches() -> None:
 def test_north_american_object_words(text: str, cls: str, sub: str) -> None:
     it, _ = interpret(text)
     assert (it.target_class, it.target_subtype) == (cls, sub)
+
+
+def test_both_the_a_and_b_are_two_places() -> None:
+    """"the A and B" may be one pub's name, but "both the A and B" names two places."""
+    it, parse = interpret("Adjoining both the Grapes and Kemble's there is a shed.")
+    assert [a.phrase for a in parse.anchors] == ["Grapes", "Kemble's"]
+    assert it.target_class == "building"

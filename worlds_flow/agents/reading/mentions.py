@@ -105,8 +105,9 @@ class Chunker(GenericPhrases):
         after = toks[j + 2] if j + 2 < len(toks) else None
         if not b.cap or b.punct or after is not None and after.cap and not after.punct:
             return False
-        if any(t.low == "between" for t in toks[:i]):
-            return False
+        if any(t.low == "between" for t in toks[:i]) or i > 1 and toks[i - 2].low in (
+                "both", "either", "neither"):
+            return False  # "adjoining both the Hofbräuhaus and Schuhbeck's": two places
         return all(not known(w.low) and name_head(w.low) is None and not w.low.endswith(".")
                    for w in (a, b))
 
