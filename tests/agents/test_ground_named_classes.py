@@ -3,7 +3,8 @@ invented sentences and an invented map: a class read only from the head word of 
 own name gives way to the class of the object the map gives that exact name (a square named a
 park); a bare name at a corner of two streets is the street ("the corner of Larch and Mill
 Street"), not a building called just that; a class word written as a name inside a sentence ("the
-Parkade") is the object the map so names; look-alikes of a named full match are not flown to."""
+Parkade") is the object the map so names; look-alikes of a named full match are not flown to;
+the corner of A and B is checked at the part of A that meets B."""
 
 from __future__ import annotations
 
@@ -113,3 +114,30 @@ def test_look_alikes_of_a_named_full_match_are_not_flown_to(town) -> None:
                      justification=f"{full}; {OWN_NAME_NOTE} ('Otter Pool')")
     asked = {r.object_id for r in ask(it, (), (lead, twin, alike), town, reasoner_id="r0")}
     assert asked == {"osm:way/5", "osm:way/32", "osm:way/33"}
+
+
+@pytest.fixture(scope="module")
+def grid() -> StructuredWorldState:
+    """"Ash Street" mapped as four ways along y = 0, of which only the one from x = 600 to 800
+    meets "Pine Street" (x = 700); a cafe at that corner and one by the first way."""
+    objs = [
+        *[_o(f"osm:way/{40 + k}", "road", LineString([(200 * k, 0), (200 * k + 200, 0)]),
+             "residential", name="Ash Street") for k in range(4)],
+        _o("osm:way/50", "road", LineString([(700, -300), (700, 300)]), "residential",
+           name="Pine Street"),
+        _o("osm:node/51", "amenity", box(705, 5, 715, 15), "cafe"),
+        _o("osm:node/52", "amenity", box(100, 5, 110, 15), "cafe"),
+    ]
+    prior = PriorLayer.from_objects(objs, LocalFrame(49.28, -123.1), source="memory:grid",
+                                    content_hash="grid00000001")
+    return StructuredWorldState(prior)
+
+
+@pytest.mark.parametrize("seed", range(8))
+def test_the_corner_of_a_and_b_is_checked_at_the_part_of_a_at_b(grid, seed: int) -> None:
+    """Whichever way of A a Reasoner's seed leads with, the corner is where A meets B."""
+    text = "The cafe at the corner of Ash Street and Pine Street."
+    interp, parse = interpret(text)
+    g = ground(interp, parse, grid, seed=seed, instruction=text)
+    assert g.anchor_objects["Ash Street"][0].id == "osm:way/43"
+    assert g.candidates[0].object_id == "osm:node/51"

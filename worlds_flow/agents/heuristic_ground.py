@@ -95,6 +95,13 @@ def ground(
         if objs and objs[0].cls in LINE_CLASSES:
             # every segment of a street, the part nearest the other places named
             objs = street_part(objs, _other_places(sws, a, parse, turns))
+            if a.relation == "at_corner_of" and a.second is not None and a.second.named:
+                # "the corner of A and B" is where they meet: the part of A at B leads
+                b = resolve_named(sws, replace(a.second, relation=a.relation),
+                                  random.Random(0), turns, keep=None, corner_second=True)
+                if b:
+                    objs = sorted(objs, key=lambda o: min(
+                        float(o.footprint.distance(x.footprint)) for x in b))
         if objs:
             g.anchor_objects[a.phrase] = objs
             # generic anchors are sought around it: every segment of a street, else its lead
