@@ -180,6 +180,25 @@ def test_between_two_streets_is_checked_at_their_nearest_parts(lanes) -> None:
     assert check_relation(outside, [west_n, west_s], "between", None, lanes)[0] is Outcome.FAIL
 
 
+def test_a_street_of_between_is_found_once_per_world_state(lanes, monkeypatch) -> None:
+    """Ranking many candidates against "between A and B" looks each street up once per state
+    (a state is never changed in place), not once per candidate and end."""
+    from worlds_flow.agents import geometry
+
+    calls: list[str] = []
+    real = geometry.find
+    monkeypatch.setattr(geometry, "find", lambda sws, **kw: calls.append(kw["name"]) or real(
+        sws, **kw))
+    state = StructuredWorldState(lanes.prior)
+    ends = [state.get("osm:way/11"), state.get("osm:way/21")]
+    for oid in ("osm:way/30", "osm:way/31", "osm:way/30"):
+        check_relation(state.get(oid), ends, "between", None, state)
+    assert sorted(calls) == ["North Lane", "South Lane"]
+    check_relation(state.get("osm:way/30"), ends, "between", None, StructuredWorldState(
+        lanes.prior))
+    assert len(calls) == 4  # a new state looks again
+
+
 @pytest.mark.parametrize("seed", range(4))
 def test_the_building_between_two_streets_is_found_far_from_their_lead_ways(lanes,
                                                                            seed: int) -> None:

@@ -37,6 +37,7 @@ import math
 import re
 from collections.abc import Sequence
 from typing import TYPE_CHECKING
+from weakref import WeakKeyDictionary
 
 import numpy as np
 import shapely
@@ -200,6 +201,21 @@ def _levels_check(obj: WorldObject, want: float | None) -> tuple[Outcome, float,
 
 _LINES = ("road", "railway", "waterway")
 
+# Every way of a street's name, per world state (a state is never changed in place: perception
+# makes a new one), so ranking a thousand candidates against "between A and B" finds each street
+# once, not once per candidate and end (that was 40 % of a vancouver plan).
+_WAYS: WeakKeyDictionary[StructuredWorldState, dict[tuple[str, str], tuple[WorldObject, ...]]] = (
+    WeakKeyDictionary())
+
+
+def _named_ways(sws: StructuredWorldState, name: str, cls: str) -> tuple[WorldObject, ...]:
+    memo = _WAYS.setdefault(sws, {})
+    if (name, cls) not in memo:
+        memo[name, cls] = tuple(
+            w for h in find(sws, name=name, fuzzy=False, cls=cls, limit=60)
+            if (w := sws.get(h.id)).name == name)
+    return memo[name, cls]
+
 
 def _between_end(obj: WorldObject, anchor: WorldObject,
                  sws: StructuredWorldState | None) -> tuple[float, float]:
@@ -210,8 +226,7 @@ def _between_end(obj: WorldObject, anchor: WorldObject,
         return anchor.centroid
     ways = [anchor]
     if sws is not None and anchor.name:
-        ways += [w for h in find(sws, name=anchor.name, fuzzy=False, cls=anchor.cls, limit=60)
-                 if h.id != anchor.id and (w := sws.get(h.id)).name == anchor.name]
+        ways += [w for w in _named_ways(sws, anchor.name, anchor.cls) if w.id != anchor.id]
     c = Point(obj.centroid)
     near = min(ways, key=lambda w: (float(w.footprint.distance(c)), w.id))
     p = nearest_points(near.footprint, c)[0]
