@@ -134,6 +134,19 @@ def test_west_of_prefers_the_near_building_to_a_far_one_due_west(harbour, seed: 
     assert first == "osm:way/401"
 
 
+def test_west_of_a_large_anchor_reaches_as_far_as_half_its_length() -> None:
+    """Beside a 180 m station, 80 m off is still beside it: the fade starts at half the anchor's
+    longer side when that exceeds the near radius (the demo's lot west of the railway station
+    lost a fifth of its score and cost a second stop); a small anchor fades from 60 m as before."""
+    from worlds_flow.agents.grounding.facts import direction_reach
+
+    station = building("osm:way/900", box(0, 0, 120, 180))
+    kiosk = building("osm:way/901", box(0, 0, 10, 10))
+    assert direction_reach(80.0, station) == 1.0
+    assert direction_reach(80.0, kiosk) < 0.75
+    assert direction_reach(150.0, station) < direction_reach(80.0, station)
+
+
 def test_a_use_of_the_class_the_map_gives_is_confirmed() -> None:
     """"The university building": the reading's use is the noun's class (school); a building
     tagged amenity=university is of that class, so the map confirms the use."""

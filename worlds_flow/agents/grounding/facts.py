@@ -59,7 +59,7 @@ def relation_values(o: WorldObject, grounded, sws, *,
             if is_direction(rel):
                 # "west of X" locates by X: the side of X it names, near X ("just west of"), not
                 # anything in that compass sector however far; the bearing alone cannot say so.
-                val *= direction_reach(gap)
+                val *= direction_reach(gap, anchor)
             val = max(val, 0.3 * math.exp(-gap / 80.0))
             if best is None or val > best[0]:
                 best = (val, f"{rel.replace('_', ' ')} {a.phrase}: {out.value.lower()} ({text})")
@@ -73,10 +73,16 @@ def relation_values(o: WorldObject, grounded, sws, *,
 DIRECTION_REACH_M = NEAR_M  # how fast a compass relation fades beyond NEAR_M of its anchor
 
 
-def direction_reach(gap: float) -> float:
-    """1 within NEAR_M of the anchor, fading beyond: a compass relation is said of an object
-    beside the anchor on that side, so of two objects in the sector the nearer fits it better."""
-    return math.exp(-max(0.0, gap - NEAR_M) / DIRECTION_REACH_M)
+def direction_reach(gap: float, anchor: WorldObject | None = None) -> float:
+    """1 within NEAR_M of the anchor (or half its longer side, for an anchor larger than that),
+    fading beyond: a compass relation is said of an object beside the anchor on that side, so of
+    two objects in the sector the nearer fits it better; beside a 180 m station, 80 m away is
+    still beside it."""
+    reach = NEAR_M
+    if anchor is not None:
+        x0, y0, x1, y1 = anchor.footprint.bounds
+        reach = max(reach, 0.5 * max(x1 - x0, y1 - y0))
+    return math.exp(-max(0.0, gap - reach) / DIRECTION_REACH_M)
 
 
 def grounds_storeys(on: Sequence[WorldObject], want: float,
