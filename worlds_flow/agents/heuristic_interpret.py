@@ -23,6 +23,7 @@ import re
 from dataclasses import dataclass, field
 
 from worlds_flow.agents.reading import attributes as A
+from worlds_flow.agents.reading import surfaces as S
 from worlds_flow.agents.reading import vocab as V
 from worlds_flow.agents.reading.generics import Mention
 from worlds_flow.agents.reading.picks import pick_words, picks_one
@@ -314,7 +315,8 @@ def parse_instruction(text: str) -> Parse:
             attrs.merge(A.from_words(words, vehicle=vehicle, post=True))
         for words in st.target_clauses:
             if not vehicle:
-                attrs.merge(A.surface_predicate(words))
+                attrs.merge(S.surface_predicate(words))
+                attrs.merge(S.built_of(words))
         for words in st.with_words:
             attrs.merge(A.from_words(words, vehicle=vehicle, post=True))
             if not vehicle:  # "with roof of tiles red"
@@ -322,11 +324,12 @@ def parse_instruction(text: str) -> Parse:
         if not vehicle and attrs.levels is None:
             attrs.levels = elided_levels([st.post_words, *st.target_clauses])
         for words in st.target_clauses:
-            attrs.merge(A.predicate_attrs(words, vehicle=vehicle, head=t.head))
+            attrs.merge(A.predicate_attrs(words, vehicle=vehicle, head=t.head,
+                                          plural=t.plural or (t.number or 1) > 1))
         for words in st.target_clauses:
             attrs.merge(A.fragment_attrs(words, vehicle=vehicle))
         if vehicle and not attrs.colours:
-            parts = [c for w in st.target_clauses for c in A.vehicle_part_colours(w)]
+            parts = [c for w in st.target_clauses for c in S.vehicle_part_colours(w)]
             attrs.colours = list(dict.fromkeys(parts))
     p.attributes = A.to_dict(attrs, vehicle=vehicle)
     if attrs.colour_options:

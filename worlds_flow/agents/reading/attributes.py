@@ -29,7 +29,7 @@ _WALL_NOUNS = {"wall", "walls", "brick", "bricks", "facade", "siding", "frontage
                "render", "cladding"}
 _NOT_WALL_AFTER_FRONT = {"door", "doors", "garden", "gardens", "yard", "window", "windows",
                          "porch", "of", "gate", "steps", "entrance", "lawn", "wheel", "wheels"}
-_DEGREE = {"very", "quite", "fairly", "rather", "pretty", "really", "mostly", "mainly", "all"}
+DEGREE = {"very", "quite", "fairly", "rather", "pretty", "really", "mostly", "mainly", "all"}
 _MODALS = {"might", "may", "could", "must", "should", "would"}
 # A dome or cupola is the roof seen from above ("it has a big grey dome").
 _ROOF_NOUNS = {"roof", "roofs", "roofed", "rooftop", "dome", "domes", "cupola"}
@@ -70,7 +70,7 @@ def colour_runs(words: list[str]) -> list[tuple[int, int, list[str], bool]]:
     i = 0
     n = len(words)
     while i < n:
-        c, k = _colour_at(words, i)
+        c, k = colour_at(words, i)
         if c is None:
             i += 1
             continue
@@ -88,7 +88,7 @@ def colour_runs(words: list[str]) -> list[tuple[int, int, list[str], bool]]:
                 break
             if j >= n:
                 break
-            c2, k2 = _colour_at(words, j)
+            c2, k2 = colour_at(words, j)
             if c2 is None:
                 break
             cols.append(c2)
@@ -97,10 +97,10 @@ def colour_runs(words: list[str]) -> list[tuple[int, int, list[str], bool]]:
     return out
 
 
-def _colour_at(words: list[str], i: int) -> tuple[str | None, int]:
+def colour_at(words: list[str], i: int) -> tuple[str | None, int]:
     w = words[i]
     if w in ("very", "bright", "pale", "deep") and i + 1 < len(words):
-        c, k = _colour_at(words, i + 1)
+        c, k = colour_at(words, i + 1)
         return c, k
     if i + 1 < len(words):
         two = f"{w} {words[i + 1]}"
@@ -220,50 +220,6 @@ def to_dict(a: Attrs, *, vehicle: bool) -> dict[str, str]:
     return out
 
 
-def vehicle_part_colours(words: list[str]) -> list[str]:
-    """"Its hood is blue and the roof is white" -> [blue, white] (a two-tone vehicle)."""
-    out: list[str] = []
-    for i, w in enumerate(words):
-        if w in ("hood", "bonnet", "roof", "top", "body", "trunk", "boot", "side", "doors") and \
-                i + 2 < len(words) and words[i + 1] in ("is", "are"):
-            c, _ = _colour_at(words, i + 2)
-            if c and c not in out:
-                out.append(c)
-    return out
-
-
-# Wall surfaces a clause of its own may colour ("its front is painted yellow")
-_PREDICATED_WALLS = {"walls", "wall", "front", "facade", "frontage", "siding"}
-
-
-def surface_predicate(words: list[str]) -> Attrs:
-    """"its roof is grey and gable", "the one whose roof is green", "its front is painted
-    yellow": the roof or the walls stated in a clause of their own."""
-    a = Attrs()
-    for i, w in enumerate(words):
-        owner = i == 0 or i and (words[i - 1] in ("its", "whose", "their") or words[i - 1] ==
-                                 "the" and (i == 1 or words[i - 2] in (",", ";", "."))) or (
-            i == 1 and object_word(words[0]) is not None)
-        # "...; the roof is red": its roof; "Roof is flat", "Building roof is flat" in a note
-        if not (owner and i + 1 < len(words) and words[i + 1] in ("is", "are", "looks",
-                                                                   "appears")):
-            continue
-        rest = words[i + 2:i + 8]
-        rest = rest[:next((k for k, x in enumerate(rest) if x in (",", ";", ".")), len(rest))]
-        if w in _PREDICATED_WALLS and not a.wall:
-            runs = colour_runs(rest)[:1]
-            if runs and all(x in {"painted", "rendered", "all"} | _DEGREE for x in
-                            rest[:runs[0][0]]):
-                a.wall = runs[0][2]  # "its walls are (painted) white"
-        if w in ("roof", "roofs") and not a.roof:
-            for _s, _e, cols, _alt in colour_runs(rest)[:1]:
-                a.roof = cols
-            for x in rest:
-                if x in V.ROOF_SHAPE_WORDS:
-                    a.roof_shape = V.ROOF_SHAPE_WORDS[x]
-    return a
-
-
 def superlative_in(words: list[str]) -> str | None:
     """"the larger of the two", "pick the smaller one", "find the smallest one" in a clause about
     the target (not "closest to X": that one has an anchor and is a relation)."""
@@ -294,10 +250,10 @@ def _predicative(words: list[str], k: int, a: Attrs) -> None:
             alt = True
             k += 1
             continue
-        if w in _DEGREE or w in _HEDGES or w in ("and", ","):
+        if w in DEGREE or w in _HEDGES or w in ("and", ","):
             k += 1
             continue
-        c, e = _colour_at(words, k)
+        c, e = colour_at(words, k)
         if c is not None:
             cols.append(c)
             k = e
@@ -341,12 +297,15 @@ def appositive_attrs(post: list[str]) -> Attrs:
     return a
 
 
-def predicate_attrs(words: list[str], *, vehicle: bool, head: str | None = None) -> Attrs:
+def predicate_attrs(words: list[str], *, vehicle: bool, head: str | None = None,
+                    plural: bool = False) -> Attrs:
     """What a clause about the target predicates of it: "it is white with a blue stripe" (the
     colour right after the copula), "the house is small and red", "it is about 12 storeys
-    high", "it has only one floor", "with the most spaces". ``head`` is the target's noun."""
+    high", "it has only one floor", "with the most spaces". ``head`` is the target's noun;
+    a ``plural`` target is also "they" / "these" ("two courts ... they are green")."""
     a = Attrs()
-    subjects = {"it", "this", "which", "that", "one"} | ({head} if head else set())
+    subjects = {"it", "this", "which", "that", "one"} | ({head} if head else set()) | (
+        {"they", "these"} if plural else set())
     if words and adjective_fragment(words):  # a verbless sentence about it: "Long and narrow,"
         cut = next((k for k, w in enumerate(words) if w in (".", ";", "with") or w == "," and
                     k + 1 < len(words) and not _adjective(words, k + 1)), len(words))
@@ -365,7 +324,7 @@ def predicate_attrs(words: list[str], *, vehicle: bool, head: str | None = None)
             k = i + 1
             while k < len(words) and words[k] in _HEDGES | {"a", "an", "all", "mostly"}:
                 k += 1
-            c, _e = _colour_at(words, k) if k < len(words) else (None, k)
+            c, _e = colour_at(words, k) if k < len(words) else (None, k)
             nxt = words[_e] if c is not None and _e < len(words) else ""
             if c is not None and object_free(nxt) and not a.colours:
                 a.colours = [c]
@@ -373,7 +332,7 @@ def predicate_attrs(words: list[str], *, vehicle: bool, head: str | None = None)
                 ",", "it", "which", "that", "and")) and not a.colours:
             # "a dark estate car, might be navy or black": a guess of its colour, alternatives
             k = i + 1
-            while k < len(words) and words[k] in _HEDGES | _DEGREE:
+            while k < len(words) and words[k] in _HEDGES | DEGREE:
                 k += 1
             runs = [r for r in colour_runs(words[k:k + 6]) if r[0] == 0]
             if runs and object_free(words[k + runs[0][1]] if k + runs[0][1] < len(words) else ""):
@@ -404,7 +363,7 @@ def _contact_clause(before: list[str]) -> bool:
 def _adjective(words: list[str], k: int) -> bool:
     """A size, shape or colour word at k."""
     w = words[k]
-    return _colour_at(words, k)[0] is not None or w in V.SIZE_WORDS or shape_of(w) is not None
+    return colour_at(words, k)[0] is not None or w in V.SIZE_WORDS or shape_of(w) is not None
 
 
 def adjective_fragment(words: list[str]) -> bool:
@@ -414,10 +373,10 @@ def adjective_fragment(words: list[str]) -> bool:
     seen = False
     while k < len(words):
         w = words[k]
-        if w in _DEGREE or w in ("and", "or") and seen:
+        if w in DEGREE or w in ("and", "or") and seen:
             k += 1
             continue
-        c, e = _colour_at(words, k)
+        c, e = colour_at(words, k)
         if _adjective(words, k):
             seen = True
             k = e if c is not None else k + 1
@@ -434,13 +393,13 @@ def object_free(nxt: str) -> bool:
 _FRAGMENT_WORDS = {"with", "a", "an", "and", "or", "roof", "roofs", "roofed", "wall", "walls",
                    "coloured", "colored", "single", "shaped", "shape", "both",
                    # how a material is left ("bare concrete", "exposed brick")
-                   "bare", "exposed", "raw", "plain", "unpainted"} | _DEGREE | _HEDGES
+                   "bare", "exposed", "raw", "plain", "unpainted"} | DEGREE | _HEDGES
 
 
 def _fragment_word(words: list[str], i: int) -> int | None:
     """End of the attribute word at i ("dark green", "two-storey", "L-shaped"), else None."""
     w = words[i]
-    c, e = _colour_at(words, i)
+    c, e = colour_at(words, i)
     if c is not None:
         return e
     if w in V.SIZE_WORDS or w in V.SHAPE_WORDS or w in V.MATERIAL_WORDS or \
@@ -480,7 +439,7 @@ def fragment_attrs(words: list[str], *, vehicle: bool) -> Attrs:
             e = _fragment_word(seg, i)
             if e is None:
                 break
-            attr = attr or seg[i] not in _FRAGMENT_WORDS or _colour_at(seg, i)[0] is not None
+            attr = attr or seg[i] not in _FRAGMENT_WORDS or colour_at(seg, i)[0] is not None
             i = e
         if seg and i == len(seg) and attr:
             said = from_words(seg, vehicle=vehicle)

@@ -54,6 +54,9 @@ class Reader(AnchorReader):
             end = next((r.start for r in sp.relations if r.start >= t.end and r.relation not in (
                 "with",)), len(sp.toks))
             self.s.post_words = [x.low for x in sp.toks[t.end:end]]
+            said = self._copula_of_target(sp, t)
+            if said is not None:  # "The building is a large grey building with ...": its own
+                self.s.copula.append(said)
         for si, sp in enumerate(self.sp):
             if si < self.s.target_sent:
                 continue
@@ -116,6 +119,18 @@ class Reader(AnchorReader):
         self._with_phrases()
         self.ordinals()
         return self.s
+
+    @staticmethod
+    def _copula_of_target(sp: SentenceParse, t: Mention) -> Mention | None:
+        """"The building is a large grey building", "This building is an L-shaped school": a
+        copula right after the target's head, in its own sentence, predicates a noun phrase of
+        it, whose modifiers are the target's (a neighbour vehicle is no predicate of a place)."""
+        if t.end + 1 >= len(sp.toks) or sp.toks[t.end].low not in ("is", "are", "'s"):
+            return None
+        m = mention_at(sp, t.end + 1)
+        if m is None or m.kind != "generic" or m.vehicle and not t.vehicle:
+            return None
+        return m
 
     @staticmethod
     def _after_a_lookalike(sp: SentenceParse, comma: int) -> bool:

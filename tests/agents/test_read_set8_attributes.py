@@ -1,0 +1,36 @@
+"""Attributes said where the reader did not look (issue 11, reading set 8): a copula in the
+target's own sentence ("The shed is a small green hut"), a plural target's pronoun ("They are
+blue"), and what a building is built of. Invented sentences, one failure class per test."""
+
+from __future__ import annotations
+
+from worlds_flow.agents.heuristic_interpret import parse_instruction
+
+
+def test_a_copula_in_the_targets_own_sentence_describes_it() -> None:
+    p = parse_instruction("The shed is a small green hut behind the barn.")
+    assert (p.attributes.get("colour"), p.attributes.get("size")) == ("green", "small"), \
+        p.attributes
+    # a noun of another class (a school) still gives its shape
+    p = parse_instruction("This building is a U-shaped school near the quay.")
+    assert p.attributes.get("shape") == "u_shaped", p.attributes
+    # Guard: a noun phrase after a relation is another object, not a predicate of the target
+    p = parse_instruction("The church is next to a small red house.")
+    assert "colour" not in p.attributes and "size" not in p.attributes, p.attributes
+
+
+def test_a_plural_targets_pronoun_predicates_its_colour() -> None:
+    p = parse_instruction("There are three small huts by the lake. They are blue with white "
+                          "doors.")
+    assert p.attributes.get("colour") == "blue", p.attributes
+    # Guard: "they" of a single target are other things
+    p = parse_instruction("There is a shed by the lake. Two boats lie beside it, they are blue.")
+    assert "colour" not in p.attributes, p.attributes
+
+
+def test_what_a_building_is_built_of_is_its_material() -> None:
+    p = parse_instruction("A barn next to the lane, built of grey stone.")
+    assert (p.attributes.get("material"), p.attributes.get("wall_colour")) == ("stone", "gray"), \
+        p.attributes
+    p = parse_instruction("The chapel made from red brick behind the mill.")
+    assert p.attributes.get("material") == "brick", p.attributes
