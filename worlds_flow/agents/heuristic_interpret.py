@@ -117,10 +117,15 @@ def _near_same(a: str, b: str) -> bool:
     return any(s == t[:i] + t[i + 1:] for i in range(len(t)))
 
 
+# A street's own edges: "half on the pavement on Grange Road" is on that road
+_ROAD_EDGES = ("pavement", "sidewalk")
+
+
 def _the_road(m: Mention) -> bool:
-    """A bare "the road" / "the street": the description's named road, when it has one."""
+    """A bare "the road" / "the street" / "the pavement": the description's named road (or its
+    edge), when it has one."""
     return m.kind == "generic" and m.det == "the" and not m.mods and m.head in (
-        "road", "street")
+        "road", "street", *_ROAD_EDGES)
 
 
 def _dedupe(found: list[Found]) -> list[Found]:

@@ -51,7 +51,9 @@ class AnchorReader(ReferenceReader):
                 x = mention_at(sp, k + 1)
                 if x is not None and not self.target_ref(x):
                     rel = V.INVERSE.get(self._part_relation(sp, r, obj), r.relation)
-                    self._add(Found(x, norm_relation(rel, x, self.s.target)))
+                    # "To the north of the pitch there is a playground and a car park": each
+                    for y in (x, *self._coordinated(sp, x)):
+                        self._add(Found(y, norm_relation(rel, y, self.s.target)))
             return
         if kind == "other" and self._said_of_an_anchor(subj):
             # "- where: gravel lot beside the mill - lot is off Quarry Road": what a later
@@ -65,6 +67,15 @@ class AnchorReader(ReferenceReader):
         if kind == "other":
             for r in sp.relations:
                 obj = self._object_of(sp, r)
+                end = self.possessive_part_end(sp, r) if obj is None else None
+                if end is not None and subj is not None and subj.kind != "pronoun" and \
+                        not subj.vehicle:
+                    # "Colmore Row runs along its north side": "its" is the target's (nothing
+                    # is its own side's), so the target lies south of the subject
+                    rel = self._part_relation(sp, r, subj, end)
+                    self._add(Found(subj, norm_relation(V.INVERSE.get(rel, rel), subj,
+                                                        self.s.target)))
+                    break
                 if obj is not None and self.target_ref(obj) and subj is not None:
                     rel = V.INVERSE.get(self._part_relation(sp, r, obj),
                                         self._part_relation(sp, r, obj))
@@ -100,7 +111,8 @@ class AnchorReader(ReferenceReader):
             if obj is None and r.relation.startswith("SUP:") and self.s.superlative is None:
                 # "closest to the dumpsters": the pick stands though its object is no map object
                 self.s.superlative = (r.relation[4:], None)
-            owned = self._possessed_part(sp, r) if obj is None else None
+            owned = self._possessed_part(sp, r) if obj is None and not self.subject_owns_its(
+                si, sp) else None
             if owned is not None:  # "there's a field ...; the tree line along its east edge"
                 ante, end = owned
                 self._add(Found(ante, norm_relation(self._part_relation(sp, r, ante, end), ante,
@@ -216,7 +228,7 @@ class AnchorReader(ReferenceReader):
                 for other in self._coordinated(sp, obj):  # "next to X and a tree"
                     self._add(Found(other, norm_relation(rel, other, self.s.target)))
                     used.add(other.start)
-        self._bare_sides(sp, used)
+        self._bare_sides(sp, used, own_its=self.subject_owns_its(si, sp))
         self._opening_side(si, sp)
         if si == self.s.target_sent:
             self._seen_on_the_way(sp)
@@ -293,14 +305,16 @@ class AnchorReader(ReferenceReader):
             inside = t.vehicle and m.cls in ("parking", "road", "plaza")
             self._add(Found(m, "inside" if inside else "near", weak=there))
 
-    def _bare_sides(self, sp: SentenceParse, used: set[int]) -> None:
+    def _bare_sides(self, sp: SentenceParse, used: set[int], own_its: bool = False) -> None:
+        """Bare sides ("There is X to the left"); ``own_its``: "its" is the target's, so "on
+        its east side" refines no earlier anchor (`subject_owns_its`)."""
         for k in range(len(sp.toks)):
             hit = bare_side_at(sp.toks, k)
             if hit is None or any(r.start == k and self._object_of(sp, r) for r in sp.relations):
                 continue
             if k + 1 < len(sp.toks) and sp.toks[k + 1].low in ("its", "their") and \
                     self.s.anchors and hit[1].endswith("_of") and hit[1] not in (
-                        "left_of", "right_of"):
+                        "left_of", "right_of") and not own_its:
                 # "next to X, the white cathedral, on its east side": the target is on X's side
                 last = next((f for f in reversed(self.s.anchors) if f.mention.named),
                             self.s.anchors[-1])

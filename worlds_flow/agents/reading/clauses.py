@@ -170,10 +170,10 @@ class ClauseReader:
             y.cls, y.subtype = m.cls, m.subtype
         return y
 
-    def _possessed_part(self, sp: SentenceParse, r: RelOcc) -> tuple[Mention, int] | None:
-        """"the tree line along its east edge": a relation to a part of "its" with no "of" is
-        to the object "its" names (the one introduced before the target), and where the part
-        words end."""
+    @staticmethod
+    def possessive_part_end(sp: SentenceParse, r: RelOcc) -> int | None:
+        """Where the part words of "along its east edge" / "on their north side" end, when the
+        relation's object is a part of "its" / "their" with no "of" after it."""
         toks = sp.toks
         k = r.end
         if k >= len(toks) or toks[k].low not in ("its", "their"):
@@ -184,6 +184,22 @@ class ClauseReader:
             j += 1
         if j == k + 1 or j < len(toks) and not toks[j].punct:
             return None
+        return j
+
+    def subject_owns_its(self, si: int, sp: SentenceParse) -> bool:
+        """"It has vans parked in the yard on its north side": in a later sentence whose
+        subject is the target's pronoun, "its" is the target's own, no earlier object's."""
+        toks = sp.toks
+        return si > self.s.target_sent and bool(toks) and toks[0].low in (
+            "it", "they", "it's") and self.s.target is not None
+
+    def _possessed_part(self, sp: SentenceParse, r: RelOcc) -> tuple[Mention, int] | None:
+        """"the tree line along its east edge": a relation to a part of "its" with no "of" is
+        to the object "its" names (the one introduced before the target), and where the part
+        words end."""
+        j = self.possessive_part_end(sp, r)
+        if j is None:
+            return None
         ante = self._antecedent(sp)
         return None if ante is None or self.target_ref(ante) else (ante, j)
 
@@ -193,8 +209,12 @@ class ClauseReader:
         rel = r.relation
         if rel == "between":
             return rel  # "between the back of A and B": between A and B, whichever side
+        # "in the north corner of the park": a corner of one area, inside it (a corner of two
+        # streets, "in the corner of A and B", is their junction)
+        area_corner = rel == "inside" and obj.cls != "road" and [
+            t.low for t in sp.toks[obj.end:obj.end + 1]] != ["and"]
         for w in words:
-            if w in _PART_REL:
+            if w in _PART_REL and not (w == "corner" and area_corner):
                 rel = _PART_REL[w]
         if "side" in words:
             for w in words:

@@ -208,6 +208,9 @@ COMPOUNDS: dict[tuple[str, ...], tuple[str, str | None]] = {
     ("garden", "centre"): ("shop", "garden_centre"), ("garden", "center"): ("shop",
                                                                          "garden_centre"),
     ("baseball", "diamond"): ("pitch", "baseball"), ("baseball", "field"): ("pitch", "baseball"),
+    # the buildings of a sports ground, which people locate its pitches by
+    ("changing", "room"): ("building", None), ("club", "house"): ("building", None),
+    ("sports", "hall"): ("building", "sports_centre"),
 }
 # Places where a vehicle stands: a vehicle mentioned with one of these is a feature of it.
 VEHICLE_PLACES = ("parking", "road", "plaza")

@@ -1,0 +1,44 @@
+"""Anchors the reader missed, misplaced or invented (issue 11, reading set 8): coordination after
+a fronted relation, a corner of one area, a street's pavement, the buildings of a sports ground,
+and "its" that is the target's own. Invented sentences, one failure class per test."""
+
+from __future__ import annotations
+
+from tests.agents.reading_views import anchors_of, flat_anchors
+
+
+def test_a_fronted_relation_places_every_coordinated_object() -> None:
+    got = anchors_of("The target is a red barn by the river. To the west of the barn there is "
+                     "a pond and a car park.")
+    assert ("pond", "east_of", "water") in got and ("car park", "east_of", "parking") in got, got
+
+
+def test_in_the_corner_of_one_area_is_inside_it() -> None:
+    assert flat_anchors("The bench in the south corner of Parker's Piece.") == [
+        ("Parker's Piece", "inside")]
+    # Guard: the corner of two streets is their junction
+    assert flat_anchors("A kiosk in the corner of Mill Road and Elm Street.") == [
+        ("Mill Road", "at_corner_of"), ("Elm Street", "at_corner_of")]
+
+
+def test_the_pavement_of_a_named_road_is_that_road() -> None:
+    assert flat_anchors("A red van parked on the pavement on Elm Road.") == [("Elm Road", "along")]
+    # Guard: with no named road the pavement is the only street said
+    assert ("pavement", "along") in flat_anchors("A red van parked on the pavement outside "
+                                                 "number 5.")
+
+
+def test_the_changing_rooms_of_a_sports_ground_are_a_building() -> None:
+    got = anchors_of("Find the tennis court nearest the changing rooms at Coldham's Common.")
+    assert ("changing rooms", "near", "building") in got, got
+
+
+def test_its_in_a_sentence_about_the_target_is_the_targets() -> None:
+    # "It has ... on its east side": the yard is the shed's own, no side of Elm Road
+    assert flat_anchors("The target is a low white shed between the canal and Elm Road. It has "
+                        "bins standing in the yard on its east side.") == [
+        ("canal", "between"), ("Elm Road", "between")]
+    # another object's sentence: "its" is still the target's, which lies on that side's far side
+    got = anchors_of("This is a small lawn beside the library. Oak Street runs along its west "
+                     "side.")
+    assert ("Oak Street", "east_of", "road") in got, got
