@@ -5,6 +5,7 @@ sides ("to the left"), coreference, ordinals and trailing "with ..." phrases."""
 from __future__ import annotations
 
 from worlds_flow.agents.reading import vocab as V
+from worlds_flow.agents.reading.access import comes_in_from, entrance_verb
 from worlds_flow.agents.reading.generics import Mention
 from worlds_flow.agents.reading.references import ReferenceReader
 from worlds_flow.agents.reading.relations import RelOcc, bare_side_at
@@ -64,9 +65,24 @@ class AnchorReader(ReferenceReader):
                     self._add(Found(obj, norm_relation(self._part_relation(sp, r, obj), obj,
                                                        self.s.target)))
             return
+        if kind == "other" and subj is None and entrance_verb(sp.toks) is not None:
+            # "The main gate is on Bristol Road": the target's way in is on its edge
+            verb = entrance_verb(sp.toks)
+            r = next((r for r in sp.relations if r.start in (verb, (verb or 0) + 1)), None)
+            obj = self._object_of(sp, r) if r is not None else None
+            if r is not None and obj is not None and not self.target_ref(obj):
+                self._add(Found(obj, norm_relation(r.relation, obj, self.s.target)))
+            return
         if kind == "other":
+            targets = {m.start for m in sp.mentions if self.target_ref(m)}
             for r in sp.relations:
                 obj = self._object_of(sp, r)
+                if obj is not None and r.words in ("from", "off", "off of") and \
+                        not self.target_ref(obj) and comes_in_from(sp.toks, r.start,
+                                                                   targets.__contains__):
+                    # "you drive into it from Vicarage Road": the road one comes in from
+                    self._add(Found(obj, norm_relation(r.relation, obj, self.s.target)))
+                    continue
                 end = self.possessive_part_end(sp, r) if obj is None else None
                 if end is not None and subj is not None and subj.kind != "pronoun" and \
                         not subj.vehicle:

@@ -140,6 +140,21 @@ class RelOcc:
     words: str
 
 
+# Requests whose preposition belongs to the verb ("look at X", "check on X", "zoom in on X"):
+# X is what is sought, not a place of it.
+_REQUEST_PARTICLES = {"look": ("at",), "check": ("on",), "focus": ("on",), "zoom": ("in", "on")}
+
+
+def _request_particle(toks: list[Tok], i: int) -> bool:
+    """Token i is the particle of an imperative request verb (at the start of its clause)."""
+    k = i - 1
+    if k >= 1 and toks[k].low == "in" and toks[k - 1].low == "zoom":
+        k -= 1  # "zoom in on"
+    if k < 0 or toks[i].low not in _REQUEST_PARTICLES.get(toks[k].low, ()):
+        return False
+    return k == 0 or toks[k - 1].low in ("please", "and", "then", ",", "pls", "just")
+
+
 def find_relations(toks: list[Tok], blocked: set[int]) -> list[RelOcc]:
     """Relation phrases of one sentence, longest first, never inside a name (``blocked``)."""
     out: list[RelOcc] = []
@@ -159,9 +174,9 @@ def find_relations(toks: list[Tok], blocked: set[int]) -> list[RelOcc]:
                 "top", "bottom", "upper", "lower"):
             # "Bottom right of the playing fields": a corner of X (a map frame), inside it
             hit = RelOcc(i - 1, hit.end, "inside", f"{toks[i - 1].low} {hit.words}")
-        if hit and hit.relation == "at" and i and toks[i - 1].low == "look" and (
-                i == 1 or toks[i - 2].low in ("please", "and", "then", ",")):
-            hit = None  # imperative "Look at the tall block": its object is the sought one
+        if hit and _request_particle(toks, i):
+            hit = None  # imperative "Look at the tall block", "check on my car": its object
+            # is the sought one
         if hit and hit.words == "over" and i and route_verb(toks[i - 1].low):
             hit = RelOcc(i, i + 1, "near", "over")  # "I flew over X": passed it, not on top
         if hit is None and toks[i].low in _BARE_SUPERLATIVES and i + 1 < len(toks) and (

@@ -1,0 +1,48 @@
+"""The target's way in: "The main gate is on Bristol Road", "you drive into it from Vicarage
+Road". An entrance lies on the target's edge, so the place it is on, or the road one comes in
+from, locates the target itself. Token-level tests here; `anchors.AnchorReader` turns them into
+anchors."""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+
+from worlds_flow.agents.reading.tokens import Tok
+
+# Nouns of a way in; "way" only as "the way in"
+_ENTRANCE_NOUNS = {"entrance", "entrances", "gate", "gates", "access", "entry", "door", "doors",
+                   "gateway", "way"}
+_ENTRANCE_MODS = {"the", "its", "their", "main", "front", "back", "rear", "side", "only",
+                  "vehicle", "car", "pedestrian", "north", "south", "east", "west", "big",
+                  "large", "small", "iron", "double"}
+_ENTRANCE_VERBS = {"is", "are", "faces", "face", "opens", "open", "leads", "lies"}
+# Verbs of coming in ("you drive into it from X")
+_ACCESS_VERBS = {"drive", "drives", "driven", "turn", "turns", "pull", "pulls", "get", "gets",
+                 "come", "comes", "enter", "enters", "entered", "access", "accessed", "reach",
+                 "reached", "approach", "approached", "go", "walk", "walks"}
+
+
+def entrance_verb(toks: list[Tok]) -> int | None:
+    """The index of the verb of a sentence whose subject is the target's way in ("The main
+    gate is on X", "Its entrance faces X", "The way in is from X"); None otherwise."""
+    k = 0
+    while k < len(toks) and toks[k].low in _ENTRANCE_MODS:
+        k += 1
+    if k >= len(toks) or toks[k].low not in _ENTRANCE_NOUNS:
+        return None
+    k += 1
+    if toks[k - 1].low == "way":
+        if k >= len(toks) or toks[k].low != "in":
+            return None
+        k += 1
+    return k if k < len(toks) and toks[k].low in _ENTRANCE_VERBS else None
+
+
+def comes_in_from(toks: list[Tok], k: int, is_target: Callable[[int], bool]) -> bool:
+    """Token k ("from", "off") ends a clause of coming into the target: an access verb, then
+    the target itself ("you drive into it from X", "we turn into the car park off X")."""
+    j = k - 1
+    while j >= 0 and not toks[j].punct:
+        j -= 1
+    verb = next((i for i in range(j + 1, k) if toks[i].low in _ACCESS_VERBS), None)
+    return verb is not None and any(is_target(i) for i in range(verb + 1, k))
