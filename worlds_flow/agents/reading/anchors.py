@@ -248,6 +248,11 @@ class AnchorReader(ReferenceReader):
         self._opening_side(si, sp)
         if si == self.s.target_sent:
             self._seen_on_the_way(sp)
+        for m in self._listed_places(si, sp, used):
+            # "find my car. silver toyota, multi storey on X, top floor": a place listed in a
+            # verbless note about the target is where the target is
+            self._add(Found(m, norm_relation("at", m, self.s.target)))
+            used.add(m.start)
         # named mentions stated without a relation: "these cars are on X", "... as the X"
         for m in sp.mentions:
             if m.kind == "name" and m.start not in used and m is not self.s.target and not any(
@@ -265,6 +270,16 @@ class AnchorReader(ReferenceReader):
                     self._add(Found(m, "along"))  # "Street: Bridgewater Way"
                     continue
                 self._add(Found(m, "near", weak=True))
+
+    def _listed_places(self, si: int, sp: SentenceParse, used: set[int]) -> list[Mention]:
+        """Generic places that open a comma-separated item of a verbless note describing the
+        target (`describing_fragment`), stated without a relation."""
+        low = [t.low for t in sp.toks]
+        if si <= self.s.target_sent or self.describing_fragment(low, mention_at(sp, 0)) is None:
+            return []
+        return [m for m in sp.mentions if m.kind == "generic" and not m.vehicle and m.start
+                and low[m.start - 1] == "," and m.start not in used and not self.target_ref(m)
+                and not any(f.mention is m for f in self.s.anchors)]
 
     def _holds_the_vehicle(self, sp: SentenceParse, m: Mention) -> bool:
         """A name right before a parking noun ("the Tesco car park", "Costco lot") holds a

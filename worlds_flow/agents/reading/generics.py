@@ -46,6 +46,18 @@ class Mention:
         return self.kind == "name"
 
 
+_OWNERS = {"my", "our", "your", "his", "her", "their"}
+
+
+def _make(t: Tok, det: str | None, mods: list[str]) -> tuple[str, str | None] | None:
+    """A car typed by its make in lower case ("silver toyota", "my vw"): a car, when a colour or
+    an owner says so ("past the ford" is a river crossing; a capitalised make is a name's)."""
+    if t.cap or t.low not in V.CAR_MAKES:
+        return None
+    said = det in _OWNERS or bool(mods) and colour_of(mods[-1]) is not None
+    return ("vehicle", "car") if said else None
+
+
 def span_text(text: str, toks: list[Tok], a: int, b: int) -> str:
     return text[toks[a].start:toks[b - 1].end]
 
@@ -95,7 +107,8 @@ class GenericPhrases:
             if t.low == "green" and det is not None and self._noun_green(k):
                 return Mention(i, k + 1, "generic", span_text(self.text, toks, start_mods, k + 1),
                                "grass", "village_green", det, mods, "green")
-            ow = self._compound(k) or (object_word(t.low) or self._tree_at(k), 1)
+            ow = self._compound(k) or (object_word(t.low) or self._tree_at(k)
+                                       or self._elliptic_at(k) or _make(t, det, mods), 1)
             if ow[0] is not None:
                 # the head is the last object noun of the run ("brick houses", "duplex house")
                 n = ow[1]
@@ -155,6 +168,16 @@ class GenericPhrases:
             mods.append(t.low)
             k += 1
         return None
+
+    def _elliptic_at(self, k: int) -> tuple[str, str | None] | None:
+        """"the multi-storey on Bradford Street": a modifier standing for its noun when the
+        phrase ends after it (`vocab.ELLIPTIC_NOUNS`)."""
+        toks = self.toks
+        noun = V.ELLIPTIC_NOUNS.get(toks[k].low)
+        if noun is None:
+            return None
+        ends = k + 1 >= len(toks) or toks[k + 1].punct or self.rel_start(k + 1)
+        return noun if ends else None
 
     def _measure_of(self, k: int) -> bool:
         """"triangle of grass", "strip of lawn": a measure noun, "of", then (modifiers and) an

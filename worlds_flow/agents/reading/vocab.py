@@ -88,6 +88,11 @@ _PRIOR: dict[str, tuple[str, str | None]] = {
     "marina": ("water", "marina"), "diamond": ("pitch", "baseball"),
     "track": ("railway", "rail"), "lane": ("road", "lane"),
 }
+# Modifiers that stand for the whole noun when no noun follows them ("parked in the multi-storey
+# on X"): the object they name (before a noun they stay its modifier: "a multi-storey office").
+ELLIPTIC_NOUNS = {"multi-storey": ("parking", "multi-storey"),
+                  "multi-story": ("parking", "multi-storey"),
+                  "multistorey": ("parking", "multi-storey")}
 # Trees by their kind ("the old oak"). They also begin street names ("oak grove road", "Elm
 # Close", "Willow lane"), so they are no vocabulary words: only a lower-case one that no name
 # head follows is a tree (`generics`).

@@ -1,0 +1,31 @@
+"""Requests typed into a drone app (issue 11, reading set 8): a verbless note after the request
+("find my van. white ford, multi storey by the station, level 3"), a make typed in lower case,
+and "multi storey" for the car park. Invented sentences, one failure class per test."""
+
+from __future__ import annotations
+
+from tests.agents.reading_views import anchors_of
+from worlds_flow.agents.heuristic_interpret import parse_instruction
+
+
+def test_a_lower_case_make_with_a_colour_is_a_car() -> None:
+    p = parse_instruction("find my car. red honda, outside the library")
+    assert (p.target_class, p.attributes.get("colour")) == ("vehicle", "red"), p
+    # Guard: a make-like word without a colour or an owner is no car ("past the ford")
+    p = parse_instruction("The farmhouse past the ford.")
+    assert p.target_class == "building", p
+
+
+def test_multi_storey_alone_is_the_car_park() -> None:
+    got = anchors_of("The blue van in the multi storey behind the station.")
+    assert ("multi-storey", "inside", "parking") in got, got
+    # Guard: before a noun it stays that noun's modifier
+    p = parse_instruction("The multi-storey residential tower by the park.")
+    assert p.target_class == "building", p
+
+
+def test_a_place_listed_in_a_verbless_note_holds_the_target() -> None:
+    got = anchors_of("find my van. white ford, multi storey by the station, level 3")
+    assert ("multi-storey", "inside", "parking") in got, got
+    got = anchors_of("Look for my bike shed. Small wooden hut, car park behind the school.")
+    assert ("car park", "inside", "parking") in got, got
