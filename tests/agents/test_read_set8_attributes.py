@@ -1,6 +1,7 @@
 """Attributes said where the reader did not look (issue 11, reading set 8): a copula in the
 target's own sentence ("The shed is a small green hut"), a plural target's pronoun ("They are
-blue"), and what a building is built of. Invented sentences, one failure class per test."""
+blue"), what a building is built of, and the one line a railway's tracks are. Invented sentences,
+one failure class per test."""
 
 from __future__ import annotations
 
@@ -34,3 +35,9 @@ def test_what_a_building_is_built_of_is_its_material() -> None:
         p.attributes
     p = parse_instruction("The chapel made from red brick behind the mill.")
     assert p.attributes.get("material") == "brick", p.attributes
+
+
+def test_a_railways_tracks_are_one_line() -> None:
+    assert parse_instruction("fly to the railway tracks behind the gasworks").count == 1
+    # Guard: a number still counts lines
+    assert parse_instruction("Two railway lines cross the river.").count == 2

@@ -47,6 +47,7 @@ class Mention:
 
 
 _OWNERS = {"my", "our", "your", "his", "her", "their"}
+_RAIL_PAIRS = {"tracks", "rails"}  # "the railway tracks": the rails of one line, no count
 
 
 def _make(t: Tok, det: str | None, mods: list[str]) -> tuple[str, str | None] | None:
@@ -150,7 +151,8 @@ class GenericPhrases:
                 if number is None:
                     number = next((int(m) for m in counts if m.isdigit()), None)
                 plural = head.endswith("s") and not head.endswith("ss") and head not in (
-                    "bus", "gas") or (number or 1) > 1 or head == "flats"
+                    "bus", "gas") and not (head_cls[0] == "railway" and head in _RAIL_PAIRS) \
+                    or (number or 1) > 1 or head == "flats"
                 phrase = span_text(self.text, toks, start_mods, end)
                 use = next((V.USE_ADJECTIVES[m] for m in mods if m in V.USE_ADJECTIVES), None)
                 if head_cls == ("building", None) and use is not None:
