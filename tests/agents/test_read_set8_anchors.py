@@ -1,6 +1,7 @@
 """Anchors the reader missed, misplaced or invented (issue 11, reading set 8): coordination after
 a fronted relation, a corner of one area, a street's pavement, the buildings of a sports ground,
-and "its" that is the target's own. Invented sentences, one failure class per test."""
+"its" that is the target's own, and "the shop" after a brand name. Invented sentences, one
+failure class per test."""
 
 from __future__ import annotations
 
@@ -42,3 +43,13 @@ def test_its_in_a_sentence_about_the_target_is_the_targets() -> None:
     got = anchors_of("This is a small lawn beside the library. Oak Street runs along its west "
                      "side.")
     assert ("Oak Street", "east_of", "road") in got, got
+
+
+def test_the_shop_after_a_brand_name_is_that_brand() -> None:
+    # "the Lidl" names a shop without saying so; "the shop entrance" later is the Lidl's
+    got = flat_anchors("The white van in the car park of the Lidl on Mill Road, in the row "
+                       "nearest to the shop entrance.")
+    assert [p for p, _ in got] == ["Lidl", "Mill Road"], got
+    # Guard: a noun of another class is another object
+    got = flat_anchors("The bench between McDonalds and the gas station.")
+    assert ("gas station", "between") in got, got

@@ -15,6 +15,9 @@ from worlds_flow.agents.reading.sought import TargetReader
 _ROAD_PLACES = {"roundabout", "junction", "crossroads", "bridge"}
 # Nouns that name only a class, so they may refer back to any earlier object of it
 _CLASS_NOUNS = {"building", "buildings", "structure", "road", "street", "lot", "area", "place"}
+# Classes a brand name of no stated class is read as when a later bare noun says so ("the car
+# park of the Aldi ... the shop entrance": shops are named by their brand)
+_PREMISES = {"shop"}
 
 
 class ReferenceReader(TargetReader):
@@ -114,4 +117,7 @@ class ReferenceReader(TargetReader):
                 return f.mention  # "the building" after "the One Stop building"
             if m.cls == "parking" and f.relation == "in_parking_of":
                 return f.mention  # "the parking lot" after "the parking lot of X"
+        unsaid = [f.mention for f in self.s.anchors if f.mention.named and f.mention.cls is None]
+        if len(unsaid) == 1 and m.cls in _PREMISES:
+            return unsaid[0]  # "the car park of the Aldi ... the shop entrance": the Aldi's
         return None
