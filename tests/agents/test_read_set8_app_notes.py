@@ -29,3 +29,20 @@ def test_a_place_listed_in_a_verbless_note_holds_the_target() -> None:
     assert ("multi-storey", "inside", "parking") in got, got
     got = anchors_of("Look for my bike shed. Small wooden hut, car park behind the school.")
     assert ("car park", "inside", "parking") in got, got
+
+
+def test_a_typed_note_restating_the_vehicle_then_its_place_is_the_targets() -> None:
+    p = parse_instruction("check my car pls. black bmw on Elm Road outside no 12")
+    assert p.attributes.get("colour") == "black" and "context" not in p.attributes, p.attributes
+    assert ("Elm Road", "along") in [(a.phrase, a.relation) for a in p.anchors], p.anchors
+    # Guard: a participle after it makes it a neighbour's clause
+    p = parse_instruction("The target is the white car in the lot. Black car parked on its left "
+                          "side.")
+    assert p.attributes.get("colour") == "white", p.attributes
+
+
+def test_a_lower_case_model_after_the_make_is_part_of_the_car() -> None:
+    p = parse_instruction("where's my van? white ford transit, multi storey by the station")
+    assert p.attributes.get("colour") == "white", p.attributes
+    assert ("multi-storey", "inside", "parking") in anchors_of(
+        "where's my van? white ford transit, multi storey by the station")

@@ -336,13 +336,17 @@ class ClauseReader:
         if len(head) >= 2 and (head[0] in V.NUMBER_WORDS or head[0].isdigit()) and \
                 head[1] in V.LEVEL_WORDS:
             return []
+        if m is not None and m.start == 0 and m.kind == "generic":
+            # "Brick building, flat roof.", and in a typed note the noun then where it is:
+            # "black bmw on Elm Road" (a participle after it, "Black car parked on its left",
+            # is a neighbour's clause)
+            nxt = low[m.end] if m.end < end else ""
+            ok = m.det is None and m.cls == t.cls and bool(m.mods) and all(
+                is_modifier_word(w) for w in m.mods) and not nxt.endswith(("ed", "ing"))
+            return m.mods if ok else None
         if len(head) < 2 or not all(is_modifier_word(w) for w in head[:-1]):
             return None
-        if m is not None and m.start == 0 and m.kind == "generic":
-            ok = m.det is None and m.cls == t.cls and m.end == end
-        else:
-            ok = head[-1] in _CLASS_WORDS
-        return head[:-1] if ok else None
+        return head[:-1] if head[-1] in _CLASS_WORDS else None
 
     @staticmethod
     def _picks_the_target(lead: list[str]) -> bool:

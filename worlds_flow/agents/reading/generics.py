@@ -123,6 +123,8 @@ class GenericPhrases:
                     mods.extend(x.low for x in toks[k:end])
                     use_noun = head_cls
                     k, end, head_cls = end, end + nxt[1], nxt[0]
+                if toks[end - 1].low in V.CAR_MAKES and head_cls[0] == "vehicle":
+                    end = self._model_end(end)  # "white ford transit": the make's model
                 if end < len(toks) and toks[end].low in V.FEATURE_NOUNS and \
                         toks[end].low not in V.PART_NOUNS:
                     return None  # "garage doors", "parking space"
@@ -132,7 +134,7 @@ class GenericPhrases:
                     return None  # "the rearmost parking row"
                 part = toks[end].low if end < len(toks) and toks[end].low in V.PART_NOUNS \
                     and toks[end].low not in {"row", "lane", "area"} else None
-                head = toks[end - 1].low
+                head = toks[end - 1].low if toks[k].low not in V.CAR_MAKES else toks[k].low
                 if head == "lot" and end < len(toks) and toks[end].low == "of" and \
                         end - k == 1:
                     return None  # "a lot of trees": a quantity
@@ -170,6 +172,16 @@ class GenericPhrases:
             mods.append(t.low)
             k += 1
         return None
+
+    def _model_end(self, end: int) -> int:
+        """Past the lower-case model words typed after a make ("vw golf", "ford transit"):
+        words outside the vocabulary, up to two."""
+        toks = self.toks
+        k = end
+        while k < len(toks) and k - end < 2 and not toks[k].punct and not toks[k].cap and \
+                not known(toks[k].low) and not self.rel_start(k) and not toks[k].low[:1].isdigit():
+            k += 1
+        return k
 
     def _elliptic_at(self, k: int) -> tuple[str, str | None] | None:
         """"the multi-storey on Bradford Street": a modifier standing for its noun when the
