@@ -150,6 +150,9 @@ def _request_particle(toks: list[Tok], i: int) -> bool:
     k = i - 1
     if k >= 1 and toks[k].low == "in" and toks[k - 1].low == "zoom":
         k -= 1  # "zoom in on"
+    if k >= 0 and toks[k].low == "eyes" and toks[i].low == "on":
+        # radio talk: "we need eyes on the bus", "get eyes on X": X is the one to watch
+        return k == 0 or toks[k - 1].low in ("need", "get", "put", "keep", "want", "have")
     if k < 0 or toks[i].low not in _REQUEST_PARTICLES.get(toks[k].low, ()):
         return False
     return k == 0 or toks[k - 1].low in ("please", "and", "then", ",", "pls", "just")

@@ -9,6 +9,7 @@ from __future__ import annotations
 import re
 from dataclasses import dataclass
 
+from worlds_flow.agents.reading.speech import fluent
 from worlds_flow.agents.reading.spelling import misspelt_noun
 from worlds_flow.agents.reading.vocab import (
     COLOUR_WORDS,
@@ -79,6 +80,7 @@ def _split_colour_compound(m: re.Match[str]) -> str:
 
 
 def normalise(text: str) -> str:
+    text = fluent(text)  # a transcribed instruction: its fillers, restarts and call signs go
     # a bulleted list ("- what: pickup truck\n- where: ..."): each item is a sentence of its own
     t = re.sub(r"^\s*[-\u2022*\u00b7]\s+", "", text)
     t = re.sub(r"(?<![.!?;:])\s*\n\s*[-\u2022*\u00b7]\s+", ". ", t)
