@@ -22,11 +22,14 @@ from worlds_flow.agents.reading.words import is_modifier_word
 
 
 def _one_described(lead: list[str]) -> list[str] | None:
-    """The modifiers of "the <modifiers> one" when all of them describe (size, colour, material,
-    shape, age: "the low red brick one"); None otherwise."""
-    if lead[:1] != ["the"] or "one" not in lead[2:6]:
+    """The modifiers of "the <modifiers> one" (or "a tall one", "the blue ones") when all of them
+    describe (size, colour, material, shape, age: "the low red brick one"); None otherwise."""
+    if lead[:1] not in (["the"], ["a"], ["an"]):
         return None
-    mods = lead[1:lead.index("one")]
+    one = next((k for k in range(2, min(6, len(lead))) if lead[k] in ("one", "ones")), None)
+    if one is None:
+        return None
+    mods = lead[1:one]
     ok = all(is_modifier_word(w) and w not in V.ORDINAL_WORDS and w not in V.NUMBER_WORDS
              or w in _AGE_AND_HEIGHT for w in mods)
     return mods if ok else None
@@ -72,8 +75,11 @@ class Reader(AnchorReader):
                 # "the school. the big one with ...": what "the big one" says is the target's
                 self.s.copula.append(Mention(1, 1 + len(mods) + 1, "generic", "one", t.cls,
                                              t.subtype, "the", mods, "one"))
-            if kind == "target" and si > self.s.target_sent:
+            if kind == "target" and t is not None and (si > self.s.target_sent or t.end < len(
+                    sp.toks)):
                 for j, tk in enumerate(sp.toks):
+                    if si == self.s.target_sent and j < t.end:
+                        continue  # in the target's own sentence, only what follows it
                     if tk.low in ("is", "'s", "it's", "are") and j + 1 < len(sp.toks):
                         m = mention_at(sp, j + 1)
                         mods = _one_described([x.low for x in sp.toks[j + 1:j + 8]])
@@ -82,6 +88,8 @@ class Reader(AnchorReader):
                             self.s.copula.append(Mention(j + 1, j + 3 + len(mods), "generic",
                                                          "one", t.cls, t.subtype, "the", mods,
                                                          "one"))
+                        if si == self.s.target_sent:
+                            continue  # its own sentence's copula is _copula_of_target's
                         if m is not None and m.kind == "generic" and not m.vehicle or (
                                 m is not None and m.vehicle and t is not None and t.vehicle):
                             self.s.copula.append(m)
@@ -96,6 +104,13 @@ class Reader(AnchorReader):
                         mods = one_with_modifiers(lead) if tk.low == "," or dash else None
                         after = [w for w in lead[len(mods) + 2:len(mods) + 5] if w != ","] \
                             if mods else []
+                        described = _one_described(lead) if tk.low == "," else None
+                        if m is None and described and j >= t.end and lead[0] == "the":
+                            # "the park, the small one, with ...", "the courts, the blue
+                            # ones": a restated target; "not the square one" is a look-alike
+                            self.s.copula.append(Mention(j + 1, j + 3 + len(described),
+                                                         "generic", "one", t.cls, t.subtype,
+                                                         "the", described, "one"))
                         if m is None and mods and after[:2] == ["i", "mean"]:
                             # "the pond, the tiny one I mean, ...", "the square - the small
                             # one, I mean, ..."

@@ -1,0 +1,25 @@
+"""A target restated by "one" in its own sentence (issue 11): "the shed, the small one, ...",
+"the hall, it's a tall one", "the courts, the red ones": what describes "one" describes the
+target; a ruled-out look-alike ("not the square one") does not. Invented sentences."""
+
+from __future__ import annotations
+
+import pytest
+
+from worlds_flow.agents.heuristic_interpret import parse_instruction
+
+
+@pytest.mark.parametrize(("text", "key", "value"), [
+    ("the shed, the small one, near the old barn", "size", "small"),
+    ("the office block, it's a tall one, next to the canal", "size", "tall"),
+    ("the fountain, it's the round one, not the square one, near the church", "shape", "round"),
+    ("the courts, the two of them, the red ones, next to the school", "colour", "red"),
+])
+def test_what_describes_the_restating_one_is_the_targets(text: str, key: str, value: str) -> None:
+    p = parse_instruction(text)
+    assert p.attributes.get(key) == value, p.attributes
+
+
+def test_a_ruled_out_one_describes_nothing() -> None:
+    p = parse_instruction("the fountain, not the square one, near the church")
+    assert "shape" not in p.attributes, p.attributes
