@@ -32,3 +32,10 @@ def test_a_request_whose_preposition_is_the_verbs_seeks_its_object() -> None:
     assert (p.target_class, p.attributes.get("colour")) == ("vehicle", "blue"), p
     p = parse_instruction("zoom in on the white car next to the bins")
     assert (p.target_class, p.attributes.get("colour")) == ("vehicle", "white"), p
+
+
+def test_requests_asked_of_you_or_kept_an_eye_on_seek_their_object() -> None:
+    for text in ("can you check on my white van in the car park of the Crown",
+                 "keep an eye on my white van outside the Plough"):
+        p = parse_instruction(text)
+        assert (p.target_class, p.attributes.get("colour")) == ("vehicle", "white"), (text, p)

@@ -53,3 +53,11 @@ def test_the_shop_after_a_brand_name_is_that_brand() -> None:
     # Guard: a noun of another class is another object
     got = flat_anchors("The bench between McDonalds and the gas station.")
     assert ("gas station", "between") in got, got
+
+
+def test_a_list_of_things_each_with_an_article_is_coordinated() -> None:
+    got = flat_anchors("The park. To the south of it there is a pond, a cafe and a playground.")
+    assert [p for p, _ in got] == ["pond", "cafe", "playground"], got
+    # Guard: an apposition after a comma is no list
+    assert [p for p, _ in flat_anchors("The shed next to the church, a big old building.")] == [
+        "church"]

@@ -41,3 +41,10 @@ def test_a_railways_tracks_are_one_line() -> None:
     assert parse_instruction("fly to the railway tracks behind the gasworks").count == 1
     # Guard: a number still counts lines
     assert parse_instruction("Two railway lines cross the river.").count == 2
+
+
+def test_a_colour_before_a_feature_noun_is_the_features() -> None:
+    p = parse_instruction("The courts are red with white lines.")
+    assert p.attributes.get("colour") == "red", p.attributes
+    p = parse_instruction("There are two sheds at the end of the garden. They are both green.")
+    assert p.attributes.get("colour") == "green", p.attributes

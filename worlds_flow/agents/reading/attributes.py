@@ -250,7 +250,7 @@ def _predicative(words: list[str], k: int, a: Attrs) -> None:
             alt = True
             k += 1
             continue
-        if w in DEGREE or w in _HEDGES or w in ("and", ","):
+        if w in DEGREE or w in _HEDGES or w in ("and", ",", "both"):  # "they are both green"
             k += 1
             continue
         c, e = colour_at(words, k)
@@ -268,8 +268,10 @@ def _predicative(words: list[str], k: int, a: Attrs) -> None:
     if not (size or shape or cols):
         return
     nxt = words[k] if k < n else ""
-    if not object_free(nxt) or nxt in ("roof", "roofs", "wall", "walls", "brick", "bricks"):
-        return  # "it is a small red car" is the copula mention's; "red brick" is the wall's
+    if not object_free(nxt) or nxt in ("roof", "roofs", "wall", "walls", "brick", "bricks") or \
+            nxt in V.FEATURE_NOUNS and nxt not in _SURFACES:
+        return  # "it is a small red car" is the copula mention's; "red brick" is the wall's;
+        # "(with) white lines", "red doors": the colour of a feature of it
     a.size = a.size or size
     a.shape = a.shape or shape
     cols = list(dict.fromkeys(cols))

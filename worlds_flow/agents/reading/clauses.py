@@ -429,11 +429,16 @@ class ClauseReader:
 
     @staticmethod
     def _listed(sp: SentenceParse, k: int, m: Mention) -> bool:
-        """The comma at k joins a list of names of m's class that ends in "and X" ("bounded by
-        Elm St, Oak St and 3rd Avenue"); a comma before a new clause does not."""
+        """The comma at k joins a list that ends in "and X": names of m's class ("bounded by
+        Elm St, Oak St and 3rd Avenue") or things each with an article ("a pond, a cafe and a
+        playground"); a comma before a new clause does not."""
         while k < len(sp.toks) and sp.toks[k].low in (",", "and"):
             b = mention_at(sp, k + 1)
-            if b is None or b.kind != "name" or not m.named or b.cls != m.cls:
+            names = b is not None and b.kind == "name" and m.named and b.cls == m.cls
+            # "there is a pond, a cafe and a playground": objects each with an article
+            things = b is not None and b.kind == "generic" and not m.named and b.det is not None \
+                and m.det is not None and not b.vehicle
+            if not (names or things):
                 return False
             if sp.toks[k].low == "and":
                 return True

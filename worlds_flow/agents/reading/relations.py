@@ -155,7 +155,8 @@ def _request_particle(toks: list[Tok], i: int) -> bool:
         return k == 0 or toks[k - 1].low in ("need", "get", "put", "keep", "want", "have")
     if k < 0 or toks[i].low not in _REQUEST_PARTICLES.get(toks[k].low, ()):
         return False
-    return k == 0 or toks[k - 1].low in ("please", "and", "then", ",", "pls", "just")
+    return k == 0 or toks[k - 1].low in ("please", "and", "then", ",", "pls", "just", "you", "to")
+    # (also "can you check on ...", "I need you to look at ...")
 
 
 def find_relations(toks: list[Tok], blocked: set[int]) -> list[RelOcc]:

@@ -112,6 +112,7 @@ def normalise(text: str) -> str:
     t = re.sub(r"\b(\d+)\s+(st|nd|rd|th)\b", r"\1\2", t)  # "3 rd row" -> "3rd row"
     t = re.sub(r"\b(multi|light|dark|single|two|three|four|five)\s*-\s*", r"\1-", t, flags=re.I)
     t = re.sub(r"\b(multi)\s+(stor(?:e?y|ey))\b", r"\1-\2", t, flags=re.I)  # "multi storey"
+    t = re.sub(r"\bkeep(?:ing)? an eye on\b", "watch", t, flags=re.I)  # a request: its object
     # "navy-blue", "red-brick", "grey-stone": a colour joined to a colour or a material is two
     # words the attribute reader knows ("dark-red" is already "dark red" above)
     t = re.sub(r"\b([A-Za-z]+)-([A-Za-z]+)\b", _split_colour_compound, t)
