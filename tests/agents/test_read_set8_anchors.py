@@ -61,3 +61,9 @@ def test_a_list_of_things_each_with_an_article_is_coordinated() -> None:
     # Guard: an apposition after a comma is no list
     assert [p for p, _ in flat_anchors("The shed next to the church, a big old building.")] == [
         "church"]
+
+
+def test_a_side_of_its_after_another_noun_is_that_nouns_side() -> None:
+    # "a tree in the garden on its south side": the garden is on that side, not the tree twice
+    assert flat_anchors("The target is a house. There is a tree in the garden on its south "
+                        "side.") == [("garden", "north_of")]

@@ -48,3 +48,9 @@ def test_a_colour_before_a_feature_noun_is_the_features() -> None:
     assert p.attributes.get("colour") == "red", p.attributes
     p = parse_instruction("There are two sheds at the end of the garden. They are both green.")
     assert p.attributes.get("colour") == "green", p.attributes
+
+
+def test_a_building_predicated_of_a_kind_of_building_gives_its_colour() -> None:
+    p = parse_instruction("The chapel is a small grey building beside the green.")
+    assert (p.attributes.get("colour"), p.attributes.get("size")) == ("gray", "small"), \
+        p.attributes

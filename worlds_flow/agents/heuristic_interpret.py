@@ -41,6 +41,7 @@ _SOUGHT = (("the", "target", "is"), ("target", "is"), ("take", "me", "to"),
            ("head", "to"), ("find",), ("locate",), ("show", "me"), ("search", "for"),
            ("look", "for"), ("looking", "for"))
 _VIEWER_RELATIONS = ("in_front_of", "behind", "facing", "left_of", "right_of")
+_BUILT_KINDS = {"building", "place_of_worship", "school", "shop"}  # classes of one building
 
 
 def canonical_colour(word: str) -> str:
@@ -310,7 +311,9 @@ def parse_instruction(text: str) -> Parse:
         attrs.merge(A.appositive_attrs(st.post_words))
         for m in st.copula:
             said = A.from_words(m.mods, vehicle=vehicle)
-            if m.cls != t.cls:  # "It is a large block": its size, not another thing's colour
+            if m.cls != t.cls and not {m.cls, t.cls} <= _BUILT_KINDS:
+                # "It is a large block": its size, not another thing's colour ("The chapel is a
+                # small grey building": a building's kind names the same building)
                 said.colours, said.colour_options = [], []
             attrs.merge(said)
             if t.head in ("ground", "area") and m.cls not in (None, "vehicle", t.cls):

@@ -85,7 +85,8 @@ class AnchorReader(ReferenceReader):
                     continue
                 end = self.possessive_part_end(sp, r) if obj is None else None
                 if end is not None and subj is not None and subj.kind != "pronoun" and \
-                        not subj.vehicle:
+                        not subj.vehicle and not any(subj.end <= m.start < r.start
+                                                     for m in sp.mentions):
                     # "Colmore Row runs along its north side": "its" is the target's (nothing
                     # is its own side's), so the target lies south of the subject
                     rel = self._part_relation(sp, r, subj, end)
