@@ -38,3 +38,24 @@ def misspelt_noun(low: str) -> str | None:
     fits |= {s for i in range(1, len(low) - 1)
              if (s := low[:i] + low[i + 1] + low[i] + low[i + 2:]) in _NOUNS}  # two swapped
     return next(iter(fits)) if len(fits) == 1 else None
+
+
+# Street words long enough that one slip of them is no other word ("Stret", "Avenu", "Stree").
+_ROAD_HEADS = frozenset(w for w in V.ROAD_HEADS if len(w) >= 6)
+# Abbreviations of street words as other languages' writers shorten them ("SW 5th Av").
+_ROAD_SHORTS = {"av": "ave", "str": "street"}
+
+
+@lru_cache(maxsize=4096)
+def misspelt_road_head(low: str) -> str | None:
+    """The street word that the last word of a name is a slip or a foreign shortening of
+    ("Burnside Stret" -> street, "5th Av" -> ave); None when it is none or a known word."""
+    if low in _ROAD_SHORTS:
+        return _ROAD_SHORTS[low]
+    if len(low) < 5 or not low.isalpha() or known(low) or name_head(low) is not None:
+        return None
+    fits = {h for h in _ROAD_HEADS if low in _deletions(h)}  # a letter left out
+    fits |= {d for d in _deletions(low) if d in _ROAD_HEADS}  # a letter too many
+    fits |= {s for i in range(1, len(low) - 1)
+             if (s := low[:i] + low[i + 1] + low[i] + low[i + 2:]) in _ROAD_HEADS}
+    return next(iter(fits)) if len(fits) == 1 else None

@@ -10,7 +10,7 @@ import re
 from dataclasses import dataclass
 
 from worlds_flow.agents.reading.speech import fluent
-from worlds_flow.agents.reading.spelling import misspelt_noun
+from worlds_flow.agents.reading.spelling import misspelt_noun, misspelt_road_head
 from worlds_flow.agents.reading.vocab import (
     COLOUR_WORDS,
     COMPARATIVE_WORDS,
@@ -32,8 +32,8 @@ _TYPOS = {"acroos": "across", "accross": "across", "acorss": "across", "th": "th
           "opposit": "opposite", "behing": "behind", "inbetween": "in between",
           "respectivly": "respectively", "collage": "college", "theres": "there is",
           "thats": "that is", "whats": "what is"}
-_ABBREV = ("st", "dr", "mt", "rd", "ave", "jr", "sr", "ft", "no", "nr", "sq", "ln", "pl", "cres",
-           "ter", "blvd", "ct", "hwy", "pkwy", "rt", "rte")
+_ABBREV = ("st", "dr", "mt", "rd", "ave", "av", "jr", "sr", "ft", "no", "nr", "sq", "ln", "pl",
+           "cres", "ter", "blvd", "ct", "hwy", "pkwy", "rt", "rte")
 
 # Capitalised words that open a new sentence after an abbreviation's period ("... Albert Rd.
 # Opposite it is ..."): the period ends the sentence, the name does not run on.
@@ -141,6 +141,7 @@ def normalise(text: str) -> str:
                flags=re.I)
     # "the most tall", "more big": the comparison of a short adjective written with most/more
     t = re.sub(r"\b(most|more) ([a-z]+)\b", _graded, t, flags=re.I)
+    t = re.sub(r"\b([a-z]*[aeiou])([bdgmnpt])(est|er)\b", _undoubled, t, flags=re.I)
     # "its a brick bridge": before an article "its" can only be "it's" (no possessive)
     t = re.sub(r"\b([Ii])ts(?= (?:a|an)\b)", r"\1t's", t)
     t = _learner_grammar(t)
@@ -168,8 +169,24 @@ def _graded(m: re.Match[str]) -> str:
     return m.group(0)
 
 
+def _undoubled(m: re.Match[str]) -> str:
+    """"bigest", "biger", "fatest": a graded short adjective written without its doubled
+    consonant is the form the reader knows ("biggest")."""
+    stem, c, suffix = m.group(1), m.group(2), m.group(3).lower()
+    table = SUPERLATIVE_WORDS if suffix == "est" else COMPARATIVE_WORDS
+    doubled = f"{stem}{c}{c}{suffix}"
+    return doubled if doubled.lower() in table and m.group(0).lower() not in table else m.group(0)
+
+
 # Relation words written with an "of" they do not take ("beside of", "near of")
-_SPARE_OF = re.compile(r"\b(beside|besides|near|behind|nearby|inside|outside)\s+of\b", re.I)
+_SPARE_OF = re.compile(r"\b(beside|besides|near|behind|nearby|inside|outside|between)\s+of\b",
+                       re.I)
+# Prepositions a learner puts for the English ones: "in the left of X" (to the left of), "next
+# of X" (next to), "faced to X" (facing)
+_FOR_PREPOSITION = ((re.compile(r"\bin the (left|right) (?:side )?of\b", re.I), r"to the \1 of"),
+                    (re.compile(r"\bnext of\b", re.I), "next to"),
+                    (re.compile(r"\b(?:faced|faces|facing|face) to\b(?! (?:the )?(?:left|right)\b)",
+                                re.I), "facing"))
 _DETERMINER_NEXT = r"(?=\s*(?:the|a|an|this|that|its|his|her|their|my|our|your)\b)"
 # Relation words a verb of placement may be followed by ("it is park in front ...")
 _PLACE_WORDS = (r"(?=\s+(?:in|on|at|near|next|beside|behind|by|outside|opposite|along|between"
@@ -181,10 +198,15 @@ _VEHICLE_WORD = re.compile(r"\b(?:" + "|".join(VEHICLE_NOUNS) + r")s?\b", re.I)
 
 def _learner_grammar(t: str) -> str:
     """The common slips of English written as a second language, read as meant: a spare "of"
-    ("beside of the shop"), "in front" with no "of" before its object ("in front the hospital"),
-    and the bare verb "park" after "is" once a vehicle was named ("the car ..., it is park in
-    front of X": it is parked there)."""
+    ("beside of the shop", "between of A and B"), a preposition put for another ("in the left
+    of", "next of", "faced to"), "in front" with no "of" before its object ("in front the
+    hospital"), and the bare verb "park" after "is" once a vehicle was named ("the car ..., it is
+    park in front of X": it is parked there)."""
     t = _SPARE_OF.sub(r"\1", t)
+    for said, meant in _FOR_PREPOSITION:
+        t = said.sub(meant, t)
+    # "on the street side of Broadway": along that road (its kerb), no second street
+    t = re.sub(r"\b(?:on|at) the (?:street|road)[\s-]side of\b", "along", t, flags=re.I)
     t = re.sub(r"\bin\s*front\b(?!\s+of\b)" + _DETERMINER_NEXT, "in front of", t, flags=re.I)
     verb = re.search(r"\b(is|are|was|were|be)\s+park\b" + _PLACE_WORDS, t)
     if verb is None or not _VEHICLE_WORD.search(t[:verb.start()]):
@@ -246,7 +268,21 @@ def tokenise(text: str) -> list[Tok]:
                 fixed.append(Tok(w, w, t.start, t.end, t.sent))
         else:
             fixed.append(t)
-    return _split_picks(_fix_nouns(fixed))
+    return _split_picks(_fix_road_heads(_fix_nouns(fixed)))
+
+
+def _fix_road_heads(toks: list[Tok]) -> list[Tok]:
+    """A capitalised slip of a street word after a name's word ("Burnside Stret", "SW 5th Av")
+    reads as the street word, so the name is a road's (its spelling stays as written)."""
+    out = list(toks)
+    for k in range(1, len(toks)):
+        t, prev = toks[k], toks[k - 1]
+        if not t.cap or not (prev.cap or prev.low[:1].isdigit()) or prev.punct:
+            continue
+        head = misspelt_road_head(t.low)
+        if head is not None:
+            out[k] = Tok(t.text, head, t.start, t.end, t.sent)
+    return out
 
 
 def _fix_nouns(toks: list[Tok]) -> list[Tok]:
