@@ -17,7 +17,7 @@ _VEHICLES = {
     "car": "car", "sedan": "car", "hatchback": "car", "coupe": "car", "taxi": "car", "cab": "car",
     "vehicle": None, "automobile": "car", "wagon": "car", "suv": "suv", "jeep": "suv",
     "van": "van", "minivan": "van", "minibus": "van", "truck": "truck", "lorry": "truck",
-    "pickup": "truck", "bus": "bus", "coach": "bus",
+    "pickup": "truck", "ute": "truck", "bus": "bus", "coach": "bus",  # ute: an Australian pickup
 }
 VEHICLE_NOUNS = tuple(_VEHICLES)
 # Car makes: a capitalised make ("a grey Honda Civic", "the red Ford") names a car.
