@@ -23,3 +23,9 @@ def test_what_describes_the_restating_one_is_the_targets(text: str, key: str, va
 def test_a_ruled_out_one_describes_nothing() -> None:
     p = parse_instruction("the fountain, not the square one, near the church")
     assert "shape" not in p.attributes, p.attributes
+
+
+def test_a_restating_one_without_its_article_describes_the_target() -> None:
+    p = parse_instruction("The pond of Elm Park, long green one with reeds, near the cafe")
+    assert (p.attributes.get("colour"), p.attributes.get("size")) == ("green", "long"), \
+        p.attributes

@@ -104,11 +104,14 @@ class Reader(AnchorReader):
                         mods = one_with_modifiers(lead) if tk.low == "," or dash else None
                         after = [w for w in lead[len(mods) + 2:len(mods) + 5] if w != ","] \
                             if mods else []
-                        described = _one_described(lead) if tk.low == "," else None
-                        if m is None and described and j >= t.end and lead[0] == "the":
+                        bare = lead[:1] not in (["the"], ["a"], ["an"], ["not"])
+                        described = _one_described(["the", *lead] if bare else lead) \
+                            if tk.low == "," and lead[:1] != ["a"] else None
+                        if m is None and described and j >= t.end:
                             # "the park, the small one, with ...", "the courts, the blue
-                            # ones": a restated target; "not the square one" is a look-alike
-                            self.s.copula.append(Mention(j + 1, j + 3 + len(described),
+                            # ones", "..., long blue one with 8 lanes": a restated target;
+                            # "not the square one" is a look-alike
+                            self.s.copula.append(Mention(j + 1, j + 3 - bare + len(described),
                                                          "generic", "one", t.cls, t.subtype,
                                                          "the", described, "one"))
                         if m is None and mods and after[:2] == ["i", "mean"]:
