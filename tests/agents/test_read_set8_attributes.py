@@ -54,3 +54,13 @@ def test_a_building_predicated_of_a_kind_of_building_gives_its_colour() -> None:
     p = parse_instruction("The chapel is a small grey building beside the green.")
     assert (p.attributes.get("colour"), p.attributes.get("size")) == ("gray", "small"), \
         p.attributes
+
+
+def test_a_letters_shape_however_typed_is_that_shape() -> None:
+    for text in ("The target is an L shaped building with a grey roof.",
+                 "It is a T-shape building next to the road.",
+                 "The building is shaped like an L, next to Elm Road."):
+        shape = parse_instruction(text).attributes.get("shape")
+        assert shape in ("l_shaped", "t_shaped"), (text, shape)
+    # Guard: an article before "shape" is no letter
+    assert "shape" not in parse_instruction("A shape like a barn by the river.").attributes

@@ -113,6 +113,10 @@ def normalise(text: str) -> str:
     t = re.sub(r"\b(multi|light|dark|single|two|three|four|five)\s*-\s*", r"\1-", t, flags=re.I)
     t = re.sub(r"\b(multi)\s+(stor(?:e?y|ey))\b", r"\1-\2", t, flags=re.I)  # "multi storey"
     t = re.sub(r"\bkeep(?:ing)? an eye on\b", "watch", t, flags=re.I)  # a request: its object
+    # a letter's shape however it is typed: "L shaped", "T-shape", "shaped like an L" -> "L-shaped"
+    t = re.sub(r"\b(?:([B-HJ-Z])\s+|([A-Za-z])-)shaped?\b",  # ("a shape", "I shaped" are words)
+               lambda m: f"{(m.group(1) or m.group(2)).upper()}-shaped", t)
+    t = re.sub(r"\bshaped like (?:an? |the letter )?([A-Z])\b", r"\1-shaped", t)
     # "navy-blue", "red-brick", "grey-stone": a colour joined to a colour or a material is two
     # words the attribute reader knows ("dark-red" is already "dark red" above)
     t = re.sub(r"\b([A-Za-z]+)-([A-Za-z]+)\b", _split_colour_compound, t)
