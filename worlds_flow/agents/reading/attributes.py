@@ -215,7 +215,7 @@ def to_dict(a: Attrs, *, vehicle: bool) -> dict[str, str]:
         out["roof_shape"] = a.roof_shape
     if a.material:
         out["material"] = a.material
-    if a.levels:
+    if a.levels and not vehicle:  # storeys are a building's ("a garage with 6 levels, the SUV")
         out["levels"] = str(a.levels)
     return out
 

@@ -259,10 +259,14 @@ class TargetReader(ClauseReader):
         for sp in self.sp:
             low = [x.low for x in sp.toks]
             for i in range(len(low) - 2):
-                n = 3 if low[i:i + 3] == ["the", "target", "is"] else 2 if i == 0 and low[:2] == [
-                    "target", "is"] else 0  # "Target is the small parking area ..."
+                n = 3 if low[i:i + 3] == ["the", "target", "is"] else 2 if (
+                    i == 0 or low[i - 1] in (",", ";", "and")) and low[i:i + 2] == [
+                    "target", "is"] else 0  # "Target is the small parking area ...", a run-on
+                # "..., target is the bigger one"
                 if n and i + n < len(low) and low[i + n] in ("the", "a", "an"):
                     m = mention_at(sp, i + n)
+                    if m is None or m.cls is None:
+                        m = self._apposed_object(sp, i + n)
                     if m is not None and m.kind == "generic" and t is not None and m is not t \
                             and m.cls != t.cls:
                         self.s.target = m
@@ -271,6 +275,17 @@ class TargetReader(ClauseReader):
         self._placed_against_it()
         self._pointed_target()
         self._pointed_by_noun()
+
+    @staticmethod
+    def _apposed_object(sp: SentenceParse, k: int) -> Mention | None:
+        """"target is the top level, the white SUV": what "the target is" names first is a part
+        of the place before (no object of its own); the object set off by the comma after it is
+        the one sought."""
+        comma = next((j for j in range(k, min(k + 6, len(sp.toks))) if sp.toks[j].punct), None)
+        if comma is None or sp.toks[comma].low != "," or comma + 1 >= len(sp.toks) or \
+                sp.toks[comma + 1].low not in ("the", "a", "an"):
+            return None
+        return mention_at(sp, comma + 1)
 
     def _pointed_by_noun(self) -> None:
         """"... falls across the plaza in front of X - that plaza is what I'm after": a
