@@ -35,3 +35,8 @@ def test_a_corner_with_a_shortened_avenue_keeps_both_roads() -> None:
 def test_an_undoubled_superlative_is_read(text: str, kind: str) -> None:
     p = parse_instruction(text)
     assert (p.superlative[0] if p.superlative else None) == kind, p.superlative
+
+
+def test_its_before_the_is_it_is() -> None:
+    p = parse_instruction("The hut near the pond, its the red one with a flat roof")
+    assert p.attributes.get("colour") == "red", p.attributes

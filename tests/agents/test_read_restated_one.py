@@ -29,3 +29,14 @@ def test_a_restating_one_without_its_article_describes_the_target() -> None:
     p = parse_instruction("The pond of Elm Park, long green one with reeds, near the cafe")
     assert (p.attributes.get("colour"), p.attributes.get("size")) == ("green", "long"), \
         p.attributes
+
+
+def test_it_is_the_same_noun_again_restates_the_target() -> None:
+    p = parse_instruction("The bowling green next to the school, it's the big green lawn with a "
+                          "fence")
+    assert p.attributes.get("colour") == "green", p.attributes
+
+
+def test_a_thing_placed_next_to_it_is_no_restatement() -> None:
+    p = parse_instruction("the pond in the park, next to it is a smaller pond")
+    assert p.superlative is None and "size" not in p.attributes, p

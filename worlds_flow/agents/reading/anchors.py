@@ -354,7 +354,7 @@ class AnchorReader(ReferenceReader):
                 continue
             if any(f.mention is mention_before(sp, k) for f in self.s.anchors):
                 continue  # "next to X on the left side": qualifies the stated relation
-            prev = mention_before(sp, k)
+            prev = _owner_of_with(sp, k) or mention_before(sp, k)
             if prev is None or self.target_ref(prev) or prev.start in used or prev.kind == \
                     "pronoun":
                 continue
@@ -449,3 +449,19 @@ class AnchorReader(ReferenceReader):
                     r.start == end and r.relation not in ("with",) for r in sp.relations):
                 end += 1
             self.s.with_words.append([t.low for t in toks[k:end]])
+
+
+def _owner_of_with(sp: SentenceParse, k: int) -> Mention | None:
+    """"the pavilion with red roof is on the south east side": the side is said of the noun
+    whose "with" phrase stands before the copula, not of the roof."""
+    j = k
+    while j > 0 and sp.toks[j - 1].low in ("is", "are", "stands", "sits"):
+        j -= 1
+    if j == k:
+        return None
+    for w in range(j - 1, max(j - 6, 0), -1):
+        if sp.toks[w].punct:
+            return None
+        if sp.toks[w].low == "with":
+            return mention_before(sp, w)
+    return None

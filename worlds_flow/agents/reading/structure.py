@@ -44,6 +44,15 @@ def _restated(sp: SentenceParse, m: Mention) -> bool:
     return low == ["i", "mean"]
 
 
+def _restating_copula(sp: SentenceParse, j: int) -> bool:
+    """", it's the ...", ", it is the ...": a clause of its own about the target (not "next to
+    it is X", where "it" is a relation's object)."""
+    low = [x.low for x in sp.toks]
+    if low[j] == "it's":
+        return j > 0 and low[j - 1] == ","
+    return low[j] in ("is", "'s") and j > 1 and low[j - 1] == "it" and low[j - 2] == ","
+
+
 class Reader(AnchorReader):
     """Reads one normalised text (its sentences) into a `Structure`: the target first, then the
     anchors of each sentence from the target's on, then "with" phrases and ordinals."""
@@ -88,8 +97,11 @@ class Reader(AnchorReader):
                             self.s.copula.append(Mention(j + 1, j + 3 + len(mods), "generic",
                                                          "one", t.cls, t.subtype, "the", mods,
                                                          "one"))
-                        if si == self.s.target_sent:
-                            continue  # its own sentence's copula is _copula_of_target's
+                        if si == self.s.target_sent and not (
+                                m is not None and m.kind == "generic" and m.cls == t.cls and
+                                _restating_copula(sp, j)):
+                            continue  # its own sentence's copula is _copula_of_target's, but
+                            # "the cricket oval ..., it's the big green oval" restates it
                         if m is not None and m.kind == "generic" and not m.vehicle or (
                                 m is not None and m.vehicle and t is not None and t.vehicle):
                             self.s.copula.append(m)

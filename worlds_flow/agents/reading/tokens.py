@@ -146,8 +146,9 @@ def normalise(text: str) -> str:
     # "the most tall", "more big": the comparison of a short adjective written with most/more
     t = re.sub(r"\b(most|more) ([a-z]+)\b", _graded, t, flags=re.I)
     t = re.sub(r"\b([a-z]*[aeiou])([bdgmnpt])(est|er)\b", _undoubled, t, flags=re.I)
-    # "its a brick bridge": before an article "its" can only be "it's" (no possessive)
-    t = re.sub(r"\b([Ii])ts(?= (?:a|an)\b)", r"\1t's", t)
+    # "its a brick bridge", "its the big one": before an article "its" can only be "it's" (no
+    # possessive)
+    t = re.sub(r"\b([Ii])ts(?= (?:a|an|the)\b)", r"\1t's", t)
     t = _learner_grammar(t)
     return re.sub(r"\s+", " ", t).strip()
 

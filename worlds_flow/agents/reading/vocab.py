@@ -44,6 +44,8 @@ _PRIOR: dict[str, tuple[str, str | None]] = {
     "park": ("park", None), "garden": ("park", None), "playground": ("park", "playground"),
     "pool": ("swimming_pool", None), "tree": ("tree", None),
     "pitch": ("pitch", None), "court": ("pitch", None),
+    "oval": ("pitch", None),  # Australian: the sports ground ("the cricket oval"); before a noun
+    # it is the shape ("an oval building")
     "field": ("grass", "meadow"),  # open land; a sports field names its sport ("football field")
     "stadium": ("pitch", "stadium"),
     "pond": ("water", None), "lake": ("water", None), "fountain": ("amenity", "fountain"),
@@ -156,6 +158,7 @@ COMPOUNDS: dict[tuple[str, ...], tuple[str, str | None]] = {
     ("football", "ground"): ("pitch", "soccer"), ("football", "pitch"): ("pitch", "soccer"),
     ("football", "field"): ("pitch", "soccer"), ("soccer", "field"): ("pitch", "soccer"),
     ("sports", "ground"): ("pitch", None), ("sports", "field"): ("pitch", None),
+    ("cricket", "oval"): ("pitch", "cricket"), ("football", "oval"): ("pitch", "soccer"),
     ("tennis", "court"): ("pitch", "tennis"), ("tennis", "courts"): ("pitch", "tennis"),
     ("basketball", "court"): ("pitch", "basketball"),
     ("swimming", "pool"): ("swimming_pool", None),
