@@ -149,6 +149,18 @@ def subtype_fact(o: WorldObject, sub: str) -> float:
     return SUBTYPE_OPEN if o.subtype in (None, "yes") and not uses else 0.1
 
 
+def size_fact(o: WorldObject, pool: Sequence[WorldObject], size: str) -> float:
+    """How well "large" / "small" fits, against the others of its kind around: its area as a
+    share of the biggest one's, or its rank among them, whichever fits better. The share alone
+    lets one outsized garden make every other "not large" (a 3300 m² garden beside a 7000 m²
+    one); the rank alone calls the middle of a pool of equals small."""
+    biggest = max(p.area for p in pool) or 1.0
+    frac = o.area / biggest
+    others = [p for p in pool if p.id != o.id]
+    rank = sum(p.area < o.area for p in others) / len(others) if others else 1.0
+    return max(frac, rank) if size == "large" else max(1.0 - frac, 1.0 - rank)
+
+
 # The justification of a candidate that satisfies every stated map fact (the superlative set).
 FULL_MATCH_NOTE = "stated map fact(s)"
 FACT_OK = 0.75  # a stated fact counts as satisfied at or above this value
@@ -187,9 +199,7 @@ def score_candidate(o: WorldObject, interp: Interpretation, grounded, sws,
             why.append(f"its map subtype is {interp.target_subtype}")
     size = interp.attributes.get("size")
     if size in ("large", "small") and pool and interp.superlative is None:
-        biggest = max(p.area for p in pool) or 1.0
-        frac = o.area / biggest
-        vals.append(frac if size == "large" else 1.0 - frac)
+        vals.append(size_fact(o, pool, size))
         why.append(f"{o.area:.0f} m² ({size} asked)")
     if vals:
         s = 0.2 + 0.55 * sum(vals) / len(vals)

@@ -337,6 +337,15 @@ class AnchorReader(ReferenceReader):
             inside = t.vehicle and m.cls in ("parking", "road", "plaza")
             self._add(Found(m, "inside" if inside else "near", weak=there))
 
+    def _named_before(self, sp: SentenceParse, m: Mention, k: int) -> bool:
+        """Is the mention named before token `k` of sentence `sp` (in it or an earlier one)?"""
+        for q in self.sp:
+            if q is sp:
+                return any(x is m for x in q.mentions if x.end <= k)
+            if any(x is m for x in q.mentions):
+                return True
+        return False
+
     def _bare_sides(self, sp: SentenceParse, used: set[int], own_its: bool = False) -> None:
         """Bare sides ("There is X to the left"); ``own_its``: "its" is the target's, so "on
         its east side" refines no earlier anchor (`subject_owns_its`)."""
@@ -347,10 +356,14 @@ class AnchorReader(ReferenceReader):
             if k + 1 < len(sp.toks) and sp.toks[k + 1].low in ("its", "their") and \
                     self.s.anchors and hit[1].endswith("_of") and hit[1] not in (
                         "left_of", "right_of") and not own_its:
-                # "next to X, the white cathedral, on its east side": the target is on X's side
-                last = next((f for f in reversed(self.s.anchors) if f.mention.named),
-                            self.s.anchors[-1])
-                self._add(Found(last.mention, hit[1], refine=True))
+                # "next to X, the white cathedral, on its east side": the target is on X's side;
+                # "its" points back, to an anchor named before it ("Of the gardens around X,
+                # the one at its south-west side, on Y": X's side, not Y's)
+                before = [f for f in self.s.anchors if self._named_before(sp, f.mention, k)]
+                last = next((f for f in reversed(before) if f.mention.named),
+                            before[-1] if before else None)
+                if last is not None:
+                    self._add(Found(last.mention, hit[1], refine=True))
                 continue
             if any(f.mention is mention_before(sp, k) for f in self.s.anchors):
                 continue  # "next to X on the left side": qualifies the stated relation

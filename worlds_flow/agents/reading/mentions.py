@@ -52,6 +52,11 @@ _LOWER_ROAD_HEADS = {"road", "roads", "street", "streets", "lane", "avenue", "av
 _CLOSE_ADVERBS = {"to", "by", "together", "enough", "up", "behind", "beside"}
 _CAP_PART_BREAK = {"side", "edge", "corner", "front", "back", "part", "section", "entrance",
                    "top", "bottom", "middle", "half"}
+# Institutions named for whom or what they serve: "School for Girls", "Hospital for Sick
+# Children", "Institute for Fiscal Studies": "for" and a capital after one of these heads go on
+# with the name.
+_SERVING_HEADS = {"school", "college", "academy", "university", "hospital", "institute", "museum",
+                  "centre", "center", "home", "society", "foundation", "library"}
 _NAME_NUMBER = re.compile(r"\d{1,4}[a-z]?")  # "4", "39", "2b": tells numbered siblings apart
 
 
@@ -184,6 +189,10 @@ class Chunker(GenericPhrases):
                 continue
             if t.low == "&" and j + 1 < len(toks) and toks[j + 1].cap:
                 j += 1  # "Rose & Crown": one name
+                continue
+            if t.low == "for" and toks[j - 1].cap and toks[j - 1].low in _SERVING_HEADS and \
+                    j + 1 < len(toks) and toks[j + 1].cap and not toks[j + 1].punct:
+                j += 1  # "City of London School for Girls": one name
                 continue
             if t.low in _CONNECTORS and j + 1 < len(toks):
                 nxt = toks[j + 1]

@@ -232,7 +232,7 @@ class TargetReader(ClauseReader):
 
     def _contents_of_named(self, sp: SentenceParse, si: int) -> bool:
         """"John Park has several ball fields. Find the biggest of them.": a named place that
-        has objects a later sentence picks from ("of them", "of these") is where they are,
+        has objects a later clause picks from ("of them", "of these") is where they are,
         not the target; the plural object is sought, inside the place."""
         toks, ms = sp.toks, sp.mentions
         name = ms[0] if ms else None
@@ -243,12 +243,16 @@ class TargetReader(ClauseReader):
         if held is None or held.kind != "generic" or not held.plural or held.cls is None or \
                 held.start > name.end + 3:
             return False
-        later = [t.low for p in self.sp[si + 1:] for t in p.toks]
+        # the pick may follow in a later sentence or, after a clause break, in the same one
+        # ("X has several lawns inside it; find the biggest of them")
+        later = [t.low for t in toks[held.end:]] + [t.low for p in self.sp[si + 1:] for t in p.toks]
         if not any(a == "of" and b in ("them", "these", "those")
                    for a, b in zip(later, later[1:], strict=False)):
             return False
         # one of them is sought, not all ("has three courts ... the smallest of them")
-        self.s.target, self.s.target_sent = replace(held, number=None, plural=False), si
+        one = replace(held, number=None, plural=False)
+        ms[ms.index(held)] = one  # the mention is the target ("lawns inside it": not an anchor)
+        self.s.target, self.s.target_sent = one, si
         self.s.anchors.append(Found(name, "inside"))  # the objects it has are inside it
         return True
 
