@@ -1,7 +1,7 @@
 """Anchors the reader missed, misplaced or invented (issue 11, reading set 8): coordination after
 a fronted relation, a corner of one area, a street's pavement, the buildings of a sports ground,
-"its" that is the target's own, and "the shop" after a brand name. Invented sentences, one
-failure class per test."""
+"its" that is the target's own, "the shop" after a brand name, and burial grounds. Invented
+sentences, one failure class per test."""
 
 from __future__ import annotations
 
@@ -67,3 +67,10 @@ def test_a_side_of_its_after_another_noun_is_that_nouns_side() -> None:
     # "a tree in the garden on its south side": the garden is on that side, not the tree twice
     assert flat_anchors("The target is a house. There is a tree in the garden on its south "
                         "side.") == [("garden", "north_of")]
+
+
+def test_a_churchyard_or_cemetery_is_a_landuse() -> None:
+    got = anchors_of("The bench in the north-east corner of the churchyard.")
+    assert got == [("churchyard", "inside", "landuse")], got
+    got = anchors_of("the yew tree in the cemetery behind the chapel")
+    assert ("cemetery", "inside", "landuse") in got, got

@@ -88,6 +88,9 @@ _PRIOR: dict[str, tuple[str, str | None]] = {
     "rectory": ("building", "house"), "sawmill": ("building", "industrial"),
     "chippy": ("amenity", "fast_food"), "takeaway": ("amenity", "fast_food"),
     "marina": ("water", "marina"), "diamond": ("pitch", "baseball"),
+    # burial grounds, as the map tags them (landuse=cemetery / religious)
+    "churchyard": ("landuse", "religious"), "graveyard": ("landuse", "cemetery"),
+    "cemetery": ("landuse", "cemetery"),
     "track": ("railway", "rail"), "lane": ("road", "lane"),
 }
 # Modifiers that stand for the whole noun when no noun follows them ("parked in the multi-storey
