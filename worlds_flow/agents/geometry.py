@@ -9,7 +9,7 @@ e.g. ``"Is the building adjacent to Priory Road? [geo:adjacent osm:way/7]"`` or
 
 Relations (all in the local ENU frame, metres):
 - adjacent / next_to: the SWS `adjacent`/`overlaps` relation, or a footprint gap (lines measured
-  from their kerb, `sws.relations.half_widths`) <= ADJACENT_GAP_M;
+  from their kerb, `sws.relations.half_width`) <= ADJACENT_GAP_M;
 - inside / on_top_of / in_parking_of: >= 50 % of the object's footprint lies in the anchor
   (in_parking_of also passes when the object is a parking area within NEAR_M of the anchor);
 - contains, overlaps: shapely predicates;
@@ -50,7 +50,7 @@ from worlds_flow.geo import bearing_deg
 from worlds_flow.records import Outcome, Request, Verdict
 from worlds_flow.sws.model import building_levels
 from worlds_flow.sws.query import find
-from worlds_flow.sws.relations import ADJACENT_GAP_M, half_widths
+from worlds_flow.sws.relations import ADJACENT_GAP_M, half_width
 
 if TYPE_CHECKING:
     from worlds_flow.sws.model import WorldObject
@@ -201,19 +201,24 @@ def _levels_check(obj: WorldObject, want: float | None) -> tuple[Outcome, float,
 
 _LINES = ("road", "railway", "waterway")
 
-# Every way of a street's name, per world state (a state is never changed in place: perception
-# makes a new one), so ranking a thousand candidates against "between A and B" finds each street
-# once, not once per candidate and end (that was 40 % of a vancouver plan).
-_WAYS: WeakKeyDictionary[StructuredWorldState, dict[tuple[str, str], tuple[WorldObject, ...]]] = (
+# Every way of a street's name and their footprints, per world state (a state is never changed
+# in place: perception makes a new one), so ranking a thousand candidates against "between A and
+# B" finds each street once, not once per candidate and end (that was 40 % of a vancouver plan),
+# and measures an object to all its ways in one GEOS call.
+_WAYS: WeakKeyDictionary[StructuredWorldState,
+                         dict[tuple[str, str], tuple[tuple[WorldObject, ...], np.ndarray]]] = (
     WeakKeyDictionary())
 
 
-def _named_ways(sws: StructuredWorldState, name: str, cls: str) -> tuple[WorldObject, ...]:
+def _named_ways(sws: StructuredWorldState, name: str,
+                cls: str) -> tuple[tuple[WorldObject, ...], np.ndarray]:
     memo = _WAYS.setdefault(sws, {})
     if (name, cls) not in memo:
-        memo[name, cls] = tuple(
-            w for h in find(sws, name=name, fuzzy=False, cls=cls, limit=60)
-            if (w := sws.get(h.id)).name == name)
+        ways = tuple(w for h in find(sws, name=name, fuzzy=False, cls=cls, limit=60)
+                     if (w := sws.get(h.id)).name == name)
+        geoms = np.empty(len(ways), dtype=object)
+        geoms[:] = [w.footprint for w in ways]
+        memo[name, cls] = ways, geoms
     return memo[name, cls]
 
 
@@ -224,11 +229,14 @@ def _between_end(obj: WorldObject, anchor: WorldObject,
     nearest the object, so "between X Street and Y Street" holds anywhere along the two."""
     if anchor.cls not in _LINES:
         return anchor.centroid
-    ways = [anchor]
-    if sws is not None and anchor.name:
-        ways += [w for w in _named_ways(sws, anchor.name, anchor.cls) if w.id != anchor.id]
     c = Point(obj.centroid)
-    near = min(ways, key=lambda w: (float(w.footprint.distance(c)), w.id))
+    near, best = anchor, (float(anchor.footprint.distance(c)), anchor.id)
+    if sws is not None and anchor.name:
+        ways, geoms = _named_ways(sws, anchor.name, anchor.cls)
+        # the nearest way, ties to the smaller id
+        for w, d in zip(ways, shapely.distance(geoms, c).tolist(), strict=True):
+            if w.id != anchor.id and (d, w.id) < best:
+                near, best = w, (d, w.id)
     p = nearest_points(near.footprint, c)[0]
     return float(p.x), float(p.y)
 
@@ -289,9 +297,7 @@ def check_relation(
     ax, ay = anchors[0].centroid
     gap = float(shapely.distance(g, a))
     # Roads, railways and waterways are centrelines: measure from their kerb (the SWS rule).
-    hw = half_widths([obj.cls, anchors[0].cls], [obj.subtype, anchors[0].subtype],
-                     np.array([g, a], dtype=object))
-    gap = max(0.0, gap - float(hw.sum()))
+    gap = max(0.0, gap - (half_width(obj) + half_width(anchors[0])))
     if relation in ("adjacent", "next_to"):
         limit = ADJACENT_GAP_M if param is None else param
         if sws is not None and param is None and anchors[0].id in (
