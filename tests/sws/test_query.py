@@ -160,3 +160,32 @@ def test_runtime_nodes_searchable(small_sws: StructuredWorldState) -> None:
     assert g.observed[0].evidence.observation_count == 1
     r = inspect(sws, rt)
     assert r.provenance == "runtime" and r.relations["inside"] == ["osm:way/9"]
+
+
+def test_find_answers_kept_on_the_prior(small_world_path, monkeypatch) -> None:
+    """States over one prior without runtime objects (the L Reasoners of a stage) find each
+    thing once; a state with runtime objects is searched afresh; callers get their own lists."""
+    from worlds_flow.sws import load_prior
+    from worlds_flow.sws.names import NameIndex
+
+    prior = load_prior(small_world_path, use_cache=False)
+    calls: list[str] = []
+    scores = NameIndex.scores
+    monkeypatch.setattr(NameIndex, "scores",
+                        lambda self, name, fuzzy: calls.append(name) or scores(self, name, fuzzy))
+    def beta(**more):
+        return find(StructuredWorldState(prior), name="Beta", **more)
+
+    first = beta(anchors=["osm:way/4"])
+    again = beta(anchors=("osm:way/4",))
+    assert again == first and again is not first and calls == ["Beta"]
+    again.clear()
+    assert ids(beta(anchors=["osm:way/4"])) == ids(first)
+    assert beta(anchors=["osm:way/4"], limit=1) == first[:1]
+    assert calls == ["Beta", "Beta"]  # other filters: another answer
+    det = Detection(concept="beta sign", cls="vehicle", attributes={"name": "Beta"},
+                    footprint_wkt="POLYGON ((110 10, 114 10, 114 12, 110 12, 110 10))",
+                    score=0.8, observation_ref="p0s1")
+    layer, assigned = PerceptionWriter().apply(StructuredWorldState(prior).runtime, [det])
+    seen = find(StructuredWorldState(prior, layer), name="Beta", anchors=["osm:way/4"])
+    assert calls == ["Beta", "Beta", "Beta"] and assigned[0] in ids(seen)

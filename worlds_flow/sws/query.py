@@ -29,7 +29,10 @@ Rules (documented, tested):
 from __future__ import annotations
 
 import math
-from collections.abc import Iterable, Mapping, Sequence
+from collections.abc import Callable, Iterable, Mapping, Sequence
+from functools import wraps
+from threading import Lock
+from typing import Any
 
 import numpy as np
 import shapely
@@ -135,6 +138,58 @@ def _prior_related_mask(
     return m
 
 
+FIND_MEMO_ROWS = 20_000
+"""Summaries the find memo of one prior holds before it starts afresh (a few MB)."""
+
+
+def _key_part(value: object) -> object:
+    if isinstance(value, Mapping):
+        return ("mapping", tuple(value.items()))
+    if isinstance(value, list | tuple):
+        return tuple(value)
+    return value
+
+
+def _per_prior(fn: Callable[..., list[ObjectSummary]]) -> Callable[..., list[ObjectSummary]]:
+    """Answers of a state without runtime objects depend on its prior alone, and a prior never
+    changes: they are kept on the prior, so the L Reasoners of a stage (each with its own state
+    over the same prior) and every later step find each thing once. Summaries are frozen; each
+    caller gets its own list."""
+
+    @wraps(fn)
+    def find(sws: StructuredWorldState | PriorLayer, **filters: Any) -> list[ObjectSummary]:
+        if isinstance(sws, PriorLayer):
+            sws = StructuredWorldState(sws)
+        if sws.runtime_objects():
+            return fn(sws, **filters)
+        key = tuple(sorted((k, _key_part(v)) for k, v in filters.items()))
+        try:
+            hash(key)
+        except TypeError:
+            return fn(sws, **filters)
+        cache = sws.prior._cache  # noqa: SLF001 - the prior's lazy cache
+        with _MEMO_LOCK:
+            memo: dict[tuple, tuple[ObjectSummary, ...]] = cache.setdefault("finds", {})
+            hit = memo.get(key)
+        if hit is not None:
+            return list(hit)
+        out = fn(sws, **filters)
+        with _MEMO_LOCK:
+            rows = cache.get("finds_rows", 0) + len(out)
+            if rows > FIND_MEMO_ROWS:
+                memo.clear()
+                rows = len(out)
+            memo[key] = tuple(out)
+            cache["finds_rows"] = rows
+        return out
+
+    return find
+
+
+_MEMO_LOCK = Lock()
+
+
+@_per_prior
 def find(
     sws: StructuredWorldState,
     *,
