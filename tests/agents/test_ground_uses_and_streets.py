@@ -212,6 +212,25 @@ def test_a_street_of_between_is_found_once_per_world_state(lanes, monkeypatch) -
     assert len(calls) == 4  # a new state looks again
 
 
+def test_the_nearest_of_a_class_are_ranked_by_footprint_gap_then_id() -> None:
+    """`pools.nearest` re-ranks Find's hits (by centroid distance) by the gap to the anchor's
+    footprint, equal gaps by id; a building mapped as a point is no footprint to rank."""
+    from worlds_flow.agents.grounding.pools import nearest
+
+    road = _o("osm:way/1", "road", LineString([(0, 0), (200, 0)]), "residential", name="Long Rd")
+    objs = [road,
+            building("osm:way/5", box(180, 10, 190, 20)),  # gap 10, centroid 90 m off
+            building("osm:way/4", box(95, 30, 105, 40)),  # gap 30, centroid 35 m off
+            building("osm:way/3", box(0, -20, 10, -10)),  # gap 10, the smaller id
+            building("osm:node/6", Point(100, 5))]  # a point: not ranked
+    sws = StructuredWorldState(PriorLayer.from_objects(objs, LocalFrame(43.7, 7.4),
+                                                       source="memory:long", content_hash="long1"))
+    ranked = [o.id for o in nearest(sws, "building", road, 100.0, 3)]
+    assert ranked == ["osm:way/3", "osm:way/5", "osm:way/4"]
+    assert [o.id for o in nearest(sws, "building", road, 100.0, 1)] == ["osm:way/3"]
+    assert nearest(sws, "park", road, 100.0, 3) == []
+
+
 @pytest.mark.parametrize("seed", range(4))
 def test_the_building_between_two_streets_is_found_far_from_their_lead_ways(lanes,
                                                                            seed: int) -> None:

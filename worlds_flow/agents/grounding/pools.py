@@ -5,6 +5,8 @@ from __future__ import annotations
 
 from collections.abc import Sequence
 
+import shapely
+
 from worlds_flow.agents.geometry import NEAR_M, fraction_inside
 from worlds_flow.agents.grounding.facts import UMBRELLA_CLASSES, levels_wanted, of_kind
 from worlds_flow.agents.grounding.predicates import ranked_from
@@ -134,8 +136,11 @@ def nearest(sws: StructuredWorldState, cls: str, anchor: WorldObject, radius: fl
     hits = [o for o, _s in find_objects(sws, cls=cls, near=anchor.id, within_m=radius,
                                         limit=max(k, 200))
             if not (cls in AREA_CLASSES and o.footprint.geom_type == "Point")]
-    hits.sort(key=lambda o: (float(o.footprint.distance(anchor.footprint)), o.id))
-    return hits[:k]
+    if not hits:
+        return []
+    gaps = shapely.distance([o.footprint for o in hits], anchor.footprint).tolist()  # one GEOS call
+    order = sorted(range(len(hits)), key=lambda i: (gaps[i], hits[i].id))
+    return [hits[i] for i in order[:k]]
 
 
 def context_pool(sws: StructuredWorldState,
