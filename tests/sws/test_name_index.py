@@ -80,3 +80,14 @@ def test_build_equals_the_plain_build_on_a_city() -> None:
     names = [dict(o.names) for o in prior.objects]
     assert sum(map(len, names)) > 500
     _same(NameIndex.build(names, len(names)), _plain(names, len(names)))
+
+
+def test_a_name_is_normalised_once_per_process_and_the_build_keeps_out_of_that_memo() -> None:
+    """The agents normalise the same names on every plan: kept per name. A map's build
+    normalises each distinct value once already and must not fill (or evict) that memo."""
+    normalize_name.cache_clear()
+    NameIndex.build([{"name": "Café Müller"}, {"name": "St Paul's"}], 2)
+    assert normalize_name.cache_info().currsize == 0
+    assert normalize_name("Café  Müller") == normalize_name("Café  Müller") == "cafe muller"
+    info = normalize_name.cache_info()
+    assert (info.hits, info.misses) == (1, 1)

@@ -9,6 +9,7 @@ from __future__ import annotations
 import re
 import unicodedata
 from collections.abc import Iterable, Mapping
+from functools import lru_cache
 from itertools import chain
 
 import numpy as np
@@ -18,9 +19,15 @@ _WORD = re.compile(r"[^\w]+", re.UNICODE)
 _FIELD_WEIGHT = {"ref": 0.95, "brand": 0.95, "operator": 0.85}
 
 
+@lru_cache(maxsize=1 << 15)
 def normalize_name(s: str) -> str:
     """Case-, accent- and punctuation-insensitive form of a name ("Café  Müller" -> "cafe muller",
-    "St Paul's" -> "st pauls")."""
+    "St Paul's" -> "st pauls"). Kept per name: every Reasoner's plan normalises the names of the
+    same few hundred objects again (`NameIndex.build` normalises each of a map's once, uncached)."""
+    return _normalized(s)
+
+
+def _normalized(s: str) -> str:
     d = unicodedata.normalize("NFKD", s)
     d = "".join(ch for ch in d if not unicodedata.combining(ch)).casefold()
     d = d.replace("'", "").replace("\u2019", "")  # St Paul's == St Pauls
@@ -87,7 +94,7 @@ class NameIndex:
             for key, v in nm.items():
                 n = norm_of.get(v)
                 if n is None:
-                    n = norm_of[v] = normalize_name(v)
+                    n = norm_of[v] = _normalized(v)
                 if not n:
                     continue
                 w = field_weight(key)
