@@ -4,6 +4,8 @@ sentences."""
 
 from __future__ import annotations
 
+import pytest
+
 from tests.agents.reading_views import flat_anchors
 
 
@@ -11,3 +13,17 @@ def test_a_side_said_of_a_noun_with_a_with_phrase_is_that_nouns() -> None:
     anchors = flat_anchors("The lawn next to the school, the shed with a red roof is on the "
                            "north side")
     assert ("shed", "south_of") in anchors, anchors
+
+
+@pytest.mark.parametrize(("text", "expected"), [
+    ("the old mill, on the north side there is a bakery", ("bakery", "south_of")),
+    ("the old mill, at east side is the Elm Road", ("Elm Road", "west_of")),
+])
+def test_a_fronted_side_places_its_object_on_the_targets_side(
+        text: str, expected: tuple[str, str]) -> None:
+    anchors = flat_anchors(text)
+    assert expected in anchors, anchors
+
+
+def test_a_fronted_side_that_places_the_target_gives_no_anchor() -> None:
+    assert flat_anchors("On the left there is a small white house") == []

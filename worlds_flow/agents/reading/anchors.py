@@ -365,6 +365,14 @@ class AnchorReader(ReferenceReader):
                 if last is not None:
                     self._add(Found(last.mention, hit[1], refine=True))
                 continue
+            placed = _placed_on_side(sp, hit[0])
+            if placed is not None and placed is not self.s.target and not self.target_ref(
+                    placed) and placed.kind != "pronoun" and not placed.vehicle:
+                # "on the north side there is X", "at east side is the X": X stands on the
+                # target's side, so the target is on the opposite side of X
+                self._add(Found(placed, V.INVERSE.get(hit[1], hit[1])))
+                used.add(placed.start)
+                continue
             if any(f.mention is mention_before(sp, k) for f in self.s.anchors):
                 continue  # "next to X on the left side": qualifies the stated relation
             prev = _owner_of_with(sp, k) or mention_before(sp, k)
@@ -478,3 +486,17 @@ def _owner_of_with(sp: SentenceParse, k: int) -> Mention | None:
         if sp.toks[w].low == "with":
             return mention_before(sp, w)
     return None
+
+
+def _placed_on_side(sp: SentenceParse, e: int) -> Mention | None:
+    """The object a fronted side places ("on the north side there is X", "at east side is the
+    X"): the mention right after "there is" or "is" that follows the side phrase."""
+    low = [x.low for x in sp.toks]
+    k = e + (1 if e < len(low) and low[e] == "," else 0)
+    if low[k:k + 2] in (["there", "is"], ["there", "are"]):
+        k += 2
+    elif low[k:k + 1] in (["there's"], ["is"], ["are"], ["stands"], ["lies"]):
+        k += 1
+    else:
+        return None
+    return mention_at(sp, k)

@@ -128,7 +128,8 @@ BARE_SIDES: tuple[tuple[tuple[str, ...], str], ...] = tuple(
         ("next door", "next_door"),
         ("above", "north_of"), ("below", "south_of"),
         *((f"{pre} {d}{e} side", f"{d}_of") for d in _D for e in ("", "ern")
-          for pre in ("on its", "on the", "at its", "on their", "to its")),
+          for pre in ("on its", "on the", "at its", "on their", "to its", "at the",
+                      "at", "on")),  # "at east side": a learner's article left out
         *((f"to the {d}", f"{d}_of") for d in _D), *((f"in the {d}", f"{d}_of") for d in _D)))
 
 
