@@ -272,6 +272,10 @@ def _predicative(words: list[str], k: int, a: Attrs) -> None:
             nxt in V.FEATURE_NOUNS and nxt not in _SURFACES:
         return  # "it is a small red car" is the copula mention's; "red brick" is the wall's;
         # "(with) white lines", "red doors": the colour of a feature of it
+    if words[k - 1] != "," and (nxt in _ROOF_NOUNS or (
+            nxt in V.ROOF_SHAPE_WORDS or nxt in V.MATERIAL_WORDS or nxt in _FINISHES) and any(
+            w in _ROOF_NOUNS for w in words[k + 1:k + 3])):
+        return  # "with green dome roof", "green copper dome roof": the roof's colour
     a.size = a.size or size
     a.shape = a.shape or shape
     cols = list(dict.fromkeys(cols))

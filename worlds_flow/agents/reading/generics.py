@@ -135,6 +135,8 @@ class GenericPhrases:
                 part = toks[end].low if end < len(toks) and toks[end].low in V.PART_NOUNS \
                     and toks[end].low not in {"row", "lane", "area"} else None
                 head = toks[end - 1].low if toks[k].low not in V.CAR_MAKES else toks[k].low
+                if head == "ground" and end < len(toks) and toks[end].low in V.LEVEL_WORDS:
+                    return None  # "on (the) ground floor", "at ground level": a storey
                 if head == "lot" and end < len(toks) and toks[end].low == "of" and \
                         end - k == 1:
                     return None  # "a lot of trees": a quantity
