@@ -43,6 +43,9 @@ def test_its_in_a_sentence_about_the_target_is_the_targets() -> None:
     got = anchors_of("This is a small lawn beside the library. Oak Street runs along its west "
                      "side.")
     assert ("Oak Street", "east_of", "road") in got, got
+    # ... once: the side refines no relation of the subject to the target
+    assert flat_anchors("This is a small lawn. Mill Road is on its north side.") == [
+        ("Mill Road", "south_of")]
 
 
 def test_the_shop_after_a_brand_name_is_that_brand() -> None:

@@ -75,6 +75,7 @@ class AnchorReader(ReferenceReader):
             return
         if kind == "other":
             targets = {m.start for m in sp.mentions if self.target_ref(m)}
+            own_its = False
             for r in sp.relations:
                 obj = self._object_of(sp, r)
                 if obj is not None and r.words in ("from", "off", "off of") and \
@@ -92,6 +93,7 @@ class AnchorReader(ReferenceReader):
                     rel = self._part_relation(sp, r, subj, end)
                     self._add(Found(subj, norm_relation(V.INVERSE.get(rel, rel), subj,
                                                         self.s.target)))
+                    own_its = True  # (nor does the side refine the subject's relation)
                     break
                 if obj is not None and self.target_ref(obj) and subj is not None:
                     rel = V.INVERSE.get(self._part_relation(sp, r, obj),
@@ -100,7 +102,7 @@ class AnchorReader(ReferenceReader):
                     self._add(Found(named or subj, norm_relation(rel, named or subj,
                                                                   self.s.target)))
                     break
-            self._bare_sides(sp, set())
+            self._bare_sides(sp, set(), own_its=own_its)
             return
         # --- a clause about the target ---------------------------------------------------------
         self.s.target_clauses.append([t.low for t in sp.toks])
