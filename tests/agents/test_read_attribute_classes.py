@@ -68,3 +68,9 @@ def test_appositive_adjectives_after_the_target(text: str, want: dict[str, str])
 def test_an_appositive_participle_gives_no_attribute() -> None:
     p = parse_instruction("A van, parked next to the pub.")
     assert set(p.attributes) <= {"vehicle_type"}
+
+
+def test_a_shape_outside_the_vocabulary_does_not_hide_the_colour_after_it() -> None:
+    """(issue 11) "kidney shape and light blue": the predicate runs on past a named shape."""
+    p = parse_instruction("the pond is kidney shape and dark green, near the bench")
+    assert p.attributes.get("colour") == "dark green", p.attributes

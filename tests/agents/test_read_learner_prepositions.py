@@ -20,3 +20,11 @@ from tests.agents.reading_views import flat_anchors
 ])
 def test_a_learners_preposition_reads_as_meant(text: str, expected: list[tuple[str, str]]) -> None:
     assert flat_anchors(text) == expected, flat_anchors(text)
+
+
+@pytest.mark.parametrize("text", [
+    "the small shed in the backyard of the white house",
+    "the small shed in backyard of the white house",  # the article left out
+])
+def test_the_backyard_of_a_house_is_behind_it(text: str) -> None:
+    assert flat_anchors(text) == [("white house", "behind")], flat_anchors(text)

@@ -253,6 +253,10 @@ def _predicative(words: list[str], k: int, a: Attrs) -> None:
         if w in DEGREE or w in _HEDGES or w in ("and", ",", "both"):  # "they are both green"
             k += 1
             continue
+        if words[k + 1:k + 2] in (["shape"], ["shaped"]) and shape_of(w) is None and \
+                colour_at(words, k)[0] is None:
+            k += 2  # "kidney shape and light blue": a shape outside the vocabulary, then more
+            continue
         c, e = colour_at(words, k)
         if c is not None:
             cols.append(c)

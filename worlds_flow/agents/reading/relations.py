@@ -57,6 +57,10 @@ RELATION_PHRASES: tuple[tuple[str, str], ...] = (
     ("in the loading area of", "in_parking_of"), ("in the loading bay of", "in_parking_of"),
     ("in the loading yard of", "in_parking_of"), ("in the service yard of", "in_parking_of"),
     ("in the delivery area of", "in_parking_of"),
+    # a house's own ground: the target stands behind / in front of the house
+    ("in the backyard of", "behind"), ("in the back yard of", "behind"),
+    ("in the back garden of", "behind"), ("in the front yard of", "in_front_of"),
+    ("in the front garden of", "in_front_of"),
     ("against the wall of", "next_to"), ("against the side of", "next_to"),
     ("up against", "next_to"), ("against", "next_to"),
     ("on top of", "on_top_of"), ("on the roof of", "on_top_of"), ("on the top of", "on_top_of"),
@@ -105,8 +109,14 @@ RELATION_PHRASES: tuple[tuple[str, str], ...] = (
 )
 _BARE_SUPERLATIVES = {"nearest": "SUP:closest_to", "closest": "SUP:closest_to",
                       "farthest": "SUP:farthest_from", "furthest": "SUP:farthest_from"}
+_STATED = {p for p, _r in RELATION_PHRASES}
+# A learner leaves the article out of a relation phrase ("at end of X", "in backyard of X", "on
+# corner of X"): each "P the N of" phrase is read without its "the" too.
+_ARTICLE_LEFT_OUT = tuple((p.replace(" the ", " ", 1), r) for p, r in RELATION_PHRASES
+                          if len(p.split()) >= 4 and p.split()[1] == "the" and
+                          p.replace(" the ", " ", 1) not in _STATED)
 _BY_FIRST: dict[str, list[tuple[tuple[str, ...], str]]] = {}
-for _p, _r in sorted(RELATION_PHRASES, key=lambda t: -len(t[0].split())):
+for _p, _r in sorted(RELATION_PHRASES + _ARTICLE_LEFT_OUT, key=lambda t: -len(t[0].split())):
     _w = tuple(_p.split())
     _BY_FIRST.setdefault(_w[0], []).append((_w, _r))
 
