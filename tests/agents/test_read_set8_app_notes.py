@@ -46,3 +46,9 @@ def test_a_lower_case_model_after_the_make_is_part_of_the_car() -> None:
     assert p.attributes.get("colour") == "white", p.attributes
     assert ("multi-storey", "inside", "parking") in anchors_of(
         "where's my van? white ford transit, multi storey by the station")
+
+
+def test_a_model_name_among_the_modifiers_keeps_the_note_the_targets() -> None:
+    p = parse_instruction("find my van. red transit van, car park behind the Swan, near the bins")
+    assert p.attributes.get("colour") == "red" and "context" not in p.attributes, p.attributes
+    assert "parking" in [a.head_class for a in p.anchors], p.anchors

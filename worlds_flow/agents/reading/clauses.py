@@ -17,7 +17,7 @@ from worlds_flow.agents.reading.sentence import (
     parse_sentence,
 )
 from worlds_flow.agents.reading.tokens import Tok
-from worlds_flow.agents.reading.words import colour_of, is_modifier_word, name_head
+from worlds_flow.agents.reading.words import colour_of, is_modifier_word, known, name_head
 
 # A house's own ground ("in the back garden of my house"): on the way to the house, whose side
 # the part word before it says (behind it)
@@ -341,8 +341,9 @@ class ClauseReader:
             # "black bmw on Elm Road" (a participle after it, "Black car parked on its left",
             # is a neighbour's clause)
             nxt = low[m.end] if m.end < end else ""
-            ok = m.det is None and m.cls == t.cls and bool(m.mods) and all(
-                is_modifier_word(w) for w in m.mods) and not nxt.endswith(("ed", "ing"))
+            ok = m.det is None and m.cls == t.cls and any(is_modifier_word(w) for w in m.mods) \
+                and all(is_modifier_word(w) or not known(w) for w in m.mods) and \
+                not nxt.endswith(("ed", "ing"))  # (a model's name is no word: "red transit van")
             return m.mods if ok else None
         if len(head) < 2 or not all(is_modifier_word(w) for w in head[:-1]):
             return None
