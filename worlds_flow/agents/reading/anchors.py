@@ -16,6 +16,7 @@ from worlds_flow.agents.reading.sentence import (
     mention_before,
     norm_relation,
 )
+from worlds_flow.agents.reading.sides import owner_of_with, placed_on_side
 
 _DRIVES = {"drive", "driveway", "forecourt"}  # a private drive of a building is its parking
 # Prepositions of moving on a road ("turn onto X", "go down X")
@@ -367,7 +368,7 @@ class AnchorReader(ReferenceReader):
                 if last is not None:
                     self._add(Found(last.mention, hit[1], refine=True))
                 continue
-            placed = _placed_on_side(sp, hit[0])
+            placed = placed_on_side(sp, hit[0])
             if placed is not None and placed is not self.s.target and not self.target_ref(
                     placed) and placed.kind != "pronoun" and not placed.vehicle:
                 # "on the north side there is X", "at east side is the X": X stands on the
@@ -377,7 +378,7 @@ class AnchorReader(ReferenceReader):
                 continue
             if any(f.mention is mention_before(sp, k) for f in self.s.anchors):
                 continue  # "next to X on the left side": qualifies the stated relation
-            prev = _owner_of_with(sp, k) or mention_before(sp, k)
+            prev = owner_of_with(sp, k) or mention_before(sp, k)
             if prev is None or self.target_ref(prev) or prev.start in used or prev.kind == \
                     "pronoun":
                 continue
@@ -473,32 +474,3 @@ class AnchorReader(ReferenceReader):
                 end += 1
             self.s.with_words.append([t.low for t in toks[k:end]])
 
-
-def _owner_of_with(sp: SentenceParse, k: int) -> Mention | None:
-    """"the pavilion with red roof is on the south east side": the side is said of the noun
-    whose "with" phrase stands before the copula, not of the roof."""
-    j = k
-    while j > 0 and sp.toks[j - 1].low in ("is", "are", "stands", "sits"):
-        j -= 1
-    if j == k:
-        return None
-    for w in range(j - 1, max(j - 6, 0), -1):
-        if sp.toks[w].punct:
-            return None
-        if sp.toks[w].low == "with":
-            return mention_before(sp, w)
-    return None
-
-
-def _placed_on_side(sp: SentenceParse, e: int) -> Mention | None:
-    """The object a fronted side places ("on the north side there is X", "at east side is the
-    X"): the mention right after "there is" or "is" that follows the side phrase."""
-    low = [x.low for x in sp.toks]
-    k = e + (1 if e < len(low) and low[e] == "," else 0)
-    if low[k:k + 2] in (["there", "is"], ["there", "are"]):
-        k += 2
-    elif low[k:k + 1] in (["there's"], ["is"], ["are"], ["stands"], ["lies"]):
-        k += 1
-    else:
-        return None
-    return mention_at(sp, k)

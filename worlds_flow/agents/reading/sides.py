@@ -1,0 +1,38 @@
+"""Whose side a bare side phrase states (issue 11): the noun a "with" phrase belongs to ("the
+pavilion with red roof is on the south east side"), or the object a fronted side places ("on the
+north side there is X")."""
+
+from __future__ import annotations
+
+from worlds_flow.agents.reading.generics import Mention
+from worlds_flow.agents.reading.sentence import SentenceParse, mention_at, mention_before
+
+
+def owner_of_with(sp: SentenceParse, k: int) -> Mention | None:
+    """"the pavilion with red roof is on the south east side": the side is said of the noun
+    whose "with" phrase stands before the copula, not of the roof."""
+    j = k
+    while j > 0 and sp.toks[j - 1].low in ("is", "are", "stands", "sits"):
+        j -= 1
+    if j == k:
+        return None
+    for w in range(j - 1, max(j - 6, 0), -1):
+        if sp.toks[w].punct:
+            return None
+        if sp.toks[w].low == "with":
+            return mention_before(sp, w)
+    return None
+
+
+def placed_on_side(sp: SentenceParse, e: int) -> Mention | None:
+    """The object a fronted side places ("on the north side there is X", "at east side is the
+    X"): the mention right after "there is" or "is" that follows the side phrase."""
+    low = [x.low for x in sp.toks]
+    k = e + (1 if e < len(low) and low[e] == "," else 0)
+    if low[k:k + 2] in (["there", "is"], ["there", "are"]):
+        k += 2
+    elif low[k:k + 1] in (["there's"], ["is"], ["are"], ["stands"], ["lies"]):
+        k += 1
+    else:
+        return None
+    return mention_at(sp, k)
