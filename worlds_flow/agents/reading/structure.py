@@ -13,6 +13,8 @@ relation.
 
 from __future__ import annotations
 
+from dataclasses import replace
+
 from worlds_flow.agents.reading import vocab as V
 from worlds_flow.agents.reading.anchors import AnchorReader
 from worlds_flow.agents.reading.clauses import one_with_modifiers
@@ -145,10 +147,32 @@ class Reader(AnchorReader):
                             # "the school - not the primary school on X, the big secondary
                             # school behind Y": what follows the ruled-out one is the target
                             self.s.copula.append(m)
+        self._apposed_names()
         self.route_ends()
         self._with_phrases()
         self.ordinals()
         return self.s
+
+    def _apposed_names(self) -> None:
+        """"next to the high school, Lincoln High, on ...": a name set off by commas right after
+        a generic anchor names that anchor (the generic's relation and class, the name's
+        words), and is no second anchor."""
+        for sp in self.sp:
+            for m in sp.mentions:
+                f = next((g for g in self.s.anchors if g.mention is m), None)
+                if f is None or m.kind != "generic" or m.end + 1 >= len(sp.toks) or \
+                        sp.toks[m.end].low != ",":
+                    continue
+                n = mention_at(sp, m.end + 1)
+                if n is None or n.kind != "name" or n.cls not in (None, m.cls) or (
+                        n.end < len(sp.toks) and not sp.toks[n.end].punct):
+                    continue
+                g = next((x for x in self.s.anchors if x.mention is n), None)
+                if g is not None and g.relation not in ("near", "at"):
+                    continue
+                if g is not None:
+                    self.s.anchors.remove(g)
+                f.mention = replace(n, cls=m.cls, subtype=m.subtype)
 
     @staticmethod
     def _copula_of_target(sp: SentenceParse, t: Mention) -> Mention | None:
