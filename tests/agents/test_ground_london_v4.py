@@ -3,20 +3,23 @@ sentences and an invented map: the pick of a named place's contents may follow i
 sentence ("X has several lawns inside it; find the biggest of them"); an institution named for
 whom it serves is one name ("the Elm School for Girls"); "its side" after a pick points back to
 the place named before it, not to a street named after it; "large" holds for a garden that is
-large among its kind around, though one outsized garden is twice its size."""
+large among its kind around, though one outsized garden is twice its size; behind a full-match
+leader, a look-alike asked only what the map answers gets no stop."""
 
 from __future__ import annotations
 
 from types import MappingProxyType
 
 import pytest
-from shapely.geometry import box
+from shapely.geometry import LineString, box
 
 from tests.agents.invented_maps import building
 from worlds_flow.agents.grounding.facts import FACT_OK, FULL_MATCH_NOTE, size_fact
+from worlds_flow.agents.heuristic_ask import ask
 from worlds_flow.agents.heuristic_ground import ground
 from worlds_flow.agents.heuristic_interpret import interpret
 from worlds_flow.geo import LocalFrame
+from worlds_flow.records import Candidate
 from worlds_flow.sws.model import WorldObject
 from worlds_flow.sws.prior import PriorLayer
 from worlds_flow.sws.state import StructuredWorldState
@@ -99,3 +102,64 @@ def test_a_large_garden_touching_both_places_is_a_full_match(gardens, seed: int)
     lead = g.candidates[0]
     assert lead.object_id == "osm:way/10"
     assert FULL_MATCH_NOTE in lead.justification
+
+
+@pytest.fixture(scope="module")
+def street() -> StructuredWorldState:
+    """"Mill Street" with six buildings along it: one of 12 storeys, the others of 3 to 5 or of
+    no mapped count."""
+    objs: list[WorldObject] = [
+        _o("osm:way/1", "road", LineString([(0, 0), (600, 0)]), "residential",
+           name="Mill Street"),
+        building("osm:way/10", box(250, 5, 290, 40), "commercial", levels=12),
+    ]
+    for k, lv in enumerate((3, 4, 5, None, 4)):
+        x = 20 + 45 * k if k < 3 else 330 + 45 * (k - 3)
+        objs.append(building(f"osm:way/{11 + k}", box(x, 5, x + 35, 40), levels=lv))
+    prior = PriorLayer.from_objects(objs, LocalFrame(51.5, -0.1), source="memory:street",
+                                    content_hash="street000001")
+    return StructuredWorldState(prior)
+
+
+def _asked(text: str, sws: StructuredWorldState, seed: int = 0) -> tuple[str, set[str]]:
+    interp, parse = interpret(text)
+    g = ground(interp, parse, sws, seed=seed, instruction=text)
+    interp = interp.model_copy(update={"anchors": tuple(g.anchors)})
+    reqs = ask(interp, tuple(g.anchors), tuple(g.candidates), sws, reasoner_id="r0")
+    return g.candidates[0].object_id, {r.object_id for r in reqs}
+
+
+@pytest.mark.parametrize("seed", range(3))
+def test_look_alikes_asked_only_what_the_map_answers_get_no_stop(street, seed: int) -> None:
+    lead, asked = _asked("Which building on Mill Street is the tallest one? Fly to it.", street,
+                         seed)
+    assert lead == "osm:way/10"
+    assert asked == {"osm:way/10"}
+
+
+def test_look_alikes_with_a_question_the_eye_answers_are_still_asked(street) -> None:
+    lead, asked = _asked("The tallest building on Mill Street, the one with a red roof.", street)
+    assert lead == "osm:way/10"
+    assert len(asked) > 1
+
+
+
+
+def test_behind_a_tie_the_look_alikes_are_still_asked(street) -> None:
+    """Two leaders tie: the Judge, which sees no grounding score, tells them from the rest by
+    the map's answers about the rest, so the rest stay asked; behind a lone leader they go."""
+    text = "The building on Mill Street."
+    interp, parse = interpret(text)
+    g = ground(interp, parse, street, seed=0, instruction=text)
+    interp = interp.model_copy(update={"anchors": tuple(g.anchors)})
+    full = f"along Mill Street: pass; satisfies all 1 {FULL_MATCH_NOTE}"
+
+    def cand(oid: str, score: float) -> Candidate:
+        return Candidate(object_id=oid, score=score, justification=full)
+
+    tied = (cand("osm:way/10", 0.95), cand("osm:way/11", 0.94), cand("osm:way/12", 0.8))
+    asked = {r.object_id for r in ask(interp, tuple(g.anchors), tied, street, reasoner_id="r0")}
+    assert asked == {"osm:way/10", "osm:way/11", "osm:way/12"}
+    lone = (cand("osm:way/10", 0.95), cand("osm:way/12", 0.8))
+    asked = {r.object_id for r in ask(interp, tuple(g.anchors), lone, street, reasoner_id="r0")}
+    assert asked == {"osm:way/10"}

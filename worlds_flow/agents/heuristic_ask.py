@@ -124,6 +124,8 @@ def ask(
         # unnamed look-alike that satisfies them too cannot match better (no eye reads a name
         # from above), so no stop is spent on it.
         asked = [c for c in asked if c.object_id in own]
+    scores = sorted((c.score for c in candidates), reverse=True)
+    alone = full and (len(scores) < 2 or scores[0] - scores[1] > TIE_BAND)
     for cand in asked:
         oid = cand.object_id
         label = _label(sws, oid)
@@ -197,4 +199,12 @@ def ask(
             # Nothing distinguishing stated: ask whether it is what is sought at all.
             concept = interp.concepts[0] if interp.concepts else None
             add(oid, f"Is {label} the {interp.target}?", concept, "visual")
+        if alone and cand.score < best - TIE_BAND and all(
+                r.kind == "geometric" for r in out[n_before:]):
+            # Behind a lone leader that satisfies every stated map fact, a look-alike asked only
+            # what the map answers (its relations, storeys, the superlative) gets the map's
+            # answers at any stop, the ones that already ranked it below: no stop is spent on
+            # it. (Behind a tie they stay: the Judge, which sees no grounding score, would take
+            # a look-alike with no verdict for one still open and fly to it.)
+            del out[n_before:]
     return tuple(out)
