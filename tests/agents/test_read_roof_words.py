@@ -28,3 +28,9 @@ def test_a_colour_before_a_roof_compound_is_the_roofs(text: str) -> None:
 def test_a_ground_storey_is_no_anchor(text: str) -> None:
     anchors = anchors_of(text)
     assert [p for p, _r, _c in anchors] == ["station"], anchors
+
+
+def test_a_roof_shape_named_after_the_roof_is_the_roofs() -> None:
+    p = parse_instruction("the cottage with grey slate roof hipped style, near the church")
+    assert (p.attributes.get("roof_colour"), p.attributes.get("roof_shape")) == ("gray", "hip"), \
+        p.attributes

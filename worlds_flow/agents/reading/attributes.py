@@ -167,6 +167,10 @@ def from_words(words: list[str], *, vehicle: bool, post: bool = False) -> Attrs:
     for i, w in enumerate(words):
         if i in roof_idx and w in V.ROOF_SHAPE_WORDS and not vehicle and a.roof_shape is None:
             a.roof_shape = V.ROOF_SHAPE_WORDS[w]  # "a grey dome": a domed roof
+        if w in V.ROOF_SHAPE_WORDS and not vehicle and a.roof_shape is None and (
+                i - 1 in roof_idx or i - 2 in roof_idx) and words[i + 1:i + 2] in (
+                    ["type"], ["style"], ["shape"], ["form"]):
+            a.roof_shape = V.ROOF_SHAPE_WORDS[w]  # "red tile roof gable type": named after it
         if post:
             if w in V.ROOF_SHAPE_WORDS and not vehicle and (i + 1 in roof_idx or i + 2 in roof_idx):
                 a.roof_shape = V.ROOF_SHAPE_WORDS[w]
