@@ -27,3 +27,17 @@ def test_a_fronted_side_places_its_object_on_the_targets_side(
 
 def test_a_fronted_side_that_places_the_target_gives_no_anchor() -> None:
     assert flat_anchors("On the left there is a small white house") == []
+
+
+@pytest.mark.parametrize("text", [
+    "a yellow cottage facing Elm Road, behind it the small garden",
+    "a yellow cottage facing Elm Road, and behind it is the small garden",
+])
+def test_a_clause_opening_with_a_relation_to_it_places_its_object(text: str) -> None:
+    anchors = flat_anchors(text)
+    assert ("small garden", "in_front_of") in anchors, anchors
+
+
+def test_the_group_the_target_belongs_to_is_no_anchor() -> None:
+    anchors = flat_anchors("a blue house, 3rd from the right in the row of 6 cottages on Elm Road")
+    assert anchors == [("Elm Road", "along")], anchors

@@ -16,7 +16,7 @@ from worlds_flow.agents.reading.sentence import (
     mention_before,
     norm_relation,
 )
-from worlds_flow.agents.reading.sides import owner_of_with, placed_on_side
+from worlds_flow.agents.reading.sides import owner_of_with, placed_after_it, placed_on_side
 
 _DRIVES = {"drive", "driveway", "forecourt"}  # a private drive of a building is its parking
 # Prepositions of moving on a road ("turn onto X", "go down X")
@@ -30,6 +30,10 @@ class AnchorReader(ReferenceReader):
         if f.mention.vehicle or (f.second is not None and f.second.vehicle):
             self.s.context.append(f.mention.phrase)
             return
+        t = self.s.target
+        if t is not None and f.relation == "inside" and f.mention.plural and f.second is None \
+                and f.mention.kind == "generic" and f.mention.cls == t.cls and not t.plural:
+            return  # "2nd from the left in the row of 5 townhouses": its group, no place
         if replace:  # "in the parking lot in front of it": the stated side wins over "in"
             for i, g in enumerate(self.s.anchors):
                 if g.mention is f.mention:
@@ -159,6 +163,15 @@ class AnchorReader(ReferenceReader):
             if obj.kind == "pronoun" or self.target_ref(obj):
                 if frame_obj is not None and obj.kind == "pronoun" and obj.head == "it":
                     self._add(Found(frame_obj, self._part_relation(sp, r, obj)))
+                    continue
+                placed = placed_after_it(sp, r, obj)
+                if placed is not None and placed is not self.s.target and not self.target_ref(
+                        placed) and not placed.vehicle:
+                    # ", behind it the small park", "next to it is X": X stands there
+                    rel = self._part_relation(sp, r, obj)
+                    self._add(Found(placed, norm_relation(V.INVERSE.get(rel, rel), placed,
+                                                          self.s.target)))
+                    used.add(placed.start)
                     continue
                 if obj.kind == "pronoun" and obj.head == "it" and self._target_after(sp, obj):
                     # "there is a small island and on it a white building": on the island

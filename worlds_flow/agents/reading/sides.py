@@ -1,10 +1,11 @@
 """Whose side a bare side phrase states (issue 11): the noun a "with" phrase belongs to ("the
 pavilion with red roof is on the south east side"), or the object a fronted side places ("on the
-north side there is X")."""
+north side there is X"), or after "it" ("behind it the small park")."""
 
 from __future__ import annotations
 
 from worlds_flow.agents.reading.generics import Mention
+from worlds_flow.agents.reading.relations import RelOcc
 from worlds_flow.agents.reading.sentence import SentenceParse, mention_at, mention_before
 
 
@@ -35,4 +36,18 @@ def placed_on_side(sp: SentenceParse, e: int) -> Mention | None:
         k += 1
     else:
         return None
+    return mention_at(sp, k)
+
+
+def placed_after_it(sp: SentenceParse, r: RelOcc, obj: Mention) -> Mention | None:
+    """", behind it the small park", "and next to it is X": a clause that opens with a relation
+    to "it" (the target) and names X after it places X there; None when the relation does not
+    open its clause or nothing but the target follows."""
+    low = [x.low for x in sp.toks]
+    if obj.kind != "pronoun" or obj.head != "it" or obj.start != r.end or not (
+            r.start == 0 or low[r.start - 1] in (",", ";", "and")):
+        return None
+    k = obj.end + (1 if obj.end < len(low) and low[obj.end] in ("is", "are", "lies") else 0)
+    if low[k:k + 2] in (["there", "is"], ["there", "are"]):
+        k += 2
     return mention_at(sp, k)
