@@ -189,3 +189,37 @@ def test_find_answers_kept_on_the_prior(small_world_path, monkeypatch) -> None:
     layer, assigned = PerceptionWriter().apply(StructuredWorldState(prior).runtime, [det])
     seen = find(StructuredWorldState(prior, layer), name="Beta", anchors=["osm:way/4"])
     assert calls == ["Beta", "Beta", "Beta"] and assigned[0] in ids(seen)
+
+
+def test_parallel_askers_of_one_question_wait_for_the_first(small_world_path, monkeypatch) -> None:
+    """The L Reasoners run in parallel threads and ask the same question at once: it is
+    computed once, and every asker gets that answer."""
+    import threading
+    import time
+
+    from worlds_flow.sws import load_prior
+    from worlds_flow.sws.names import NameIndex
+
+    prior = load_prior(small_world_path, use_cache=False)
+    calls: list[str] = []
+    scores = NameIndex.scores
+
+    def slow(self, name, fuzzy):
+        calls.append(name)
+        time.sleep(0.05)  # the others arrive while the first computes
+        return scores(self, name, fuzzy)
+
+    monkeypatch.setattr(NameIndex, "scores", slow)
+    start = threading.Barrier(5)
+    answers: list[list[str]] = []
+
+    def ask() -> None:
+        start.wait()
+        answers.append(ids(find(StructuredWorldState(prior), name="Beta")))
+
+    threads = [threading.Thread(target=ask) for _ in range(5)]
+    for t in threads:
+        t.start()
+    for t in threads:
+        t.join()
+    assert calls == ["Beta"] and answers == [["osm:way/2"]] * 5

@@ -31,7 +31,7 @@ from __future__ import annotations
 import math
 from collections.abc import Callable, Iterable, Mapping, Sequence
 from functools import wraps
-from threading import Lock
+from threading import Event, Lock
 from typing import Any
 
 import numpy as np
@@ -153,8 +153,9 @@ def _key_part(value: object) -> object:
 def _per_prior(fn: Callable[..., list[ObjectSummary]]) -> Callable[..., list[ObjectSummary]]:
     """Answers of a state without runtime objects depend on its prior alone, and a prior never
     changes: they are kept on the prior, so the L Reasoners of a stage (each with its own state
-    over the same prior) and every later step find each thing once. Summaries are frozen; each
-    caller gets its own list."""
+    over the same prior) and every later step find each thing once. The Reasoners run in
+    parallel threads and ask the same questions at the same moment: the first to ask computes,
+    the others wait for its answer. Summaries are frozen; each caller gets its own list."""
 
     @wraps(fn)
     def find(sws: StructuredWorldState | PriorLayer, **filters: Any) -> list[ObjectSummary]:
@@ -171,16 +172,33 @@ def _per_prior(fn: Callable[..., list[ObjectSummary]]) -> Callable[..., list[Obj
         with _MEMO_LOCK:
             memo: dict[tuple, tuple[ObjectSummary, ...]] = cache.setdefault("finds", {})
             hit = memo.get(key)
+            asking: dict[tuple, Event] = cache.setdefault("finds_asking", {})
+            first = hit is None and key not in asking
+            if first:
+                asking[key] = Event()
+            answer = asking.get(key)
         if hit is not None:
             return list(hit)
-        out = fn(sws, **filters)
-        with _MEMO_LOCK:
-            rows = cache.get("finds_rows", 0) + len(out)
-            if rows > FIND_MEMO_ROWS:
-                memo.clear()
-                rows = len(out)
-            memo[key] = tuple(out)
-            cache["finds_rows"] = rows
+        if not first and answer is not None:
+            answer.wait()
+            hit = memo.get(key)
+            if hit is not None:
+                return list(hit)
+            return fn(sws, **filters)  # the first asker failed, or the memo started afresh
+        try:
+            out = fn(sws, **filters)
+            with _MEMO_LOCK:
+                rows = cache.get("finds_rows", 0) + len(out)
+                if rows > FIND_MEMO_ROWS:
+                    memo.clear()
+                    rows = len(out)
+                memo[key] = tuple(out)
+                cache["finds_rows"] = rows
+        finally:
+            with _MEMO_LOCK:
+                done = asking.pop(key, None)
+            if done is not None:
+                done.set()
         return out
 
     return find
