@@ -67,3 +67,12 @@ def test_a_hedged_aside_keeps_the_relation_after_it(text: str) -> None:
     p = parse_instruction(text)
     assert [(a.head_class, a.relation) for a in p.anchors] == [("amenity", "behind")]
     assert p.target_class == "vehicle"
+
+
+def test_a_school_yard_is_the_schools_and_of_a_name_that_names_it() -> None:
+    """(issue 11) "inside the school yard of X": the yard is X's ground, one anchor (X); with no
+    owner, "the school yard" is the school."""
+    p = parse_instruction("the pitch inside the school yard of Elm Academy, near the church")
+    assert sorted(a.phrase for a in p.anchors) == ["Elm Academy", "church"], p.anchors
+    p = parse_instruction("the pitch in the school yard near the church")
+    assert [(a.phrase, a.head_class) for a in p.anchors][0] == ("school yard", "school"), p.anchors

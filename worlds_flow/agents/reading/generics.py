@@ -140,10 +140,11 @@ class GenericPhrases:
                 if head == "lot" and end < len(toks) and toks[end].low == "of" and \
                         end - k == 1:
                     return None  # "a lot of trees": a quantity
-                if head in ("bank", "banks", "grounds") and end < len(toks) and \
+                if head in ("bank", "banks", "grounds", "yard") and end < len(toks) and \
                         toks[end].low == "of" or head in ("bank", "banks") and mods[-1:] and (
                             mods[-1] in V.DIRECTIONS or mods[-1] in _SIDES_OF_WATER):
-                    return None  # "the bank of the river", "on the east bank": a part of it
+                    return None  # "the bank of the river", "on the east bank", "the school
+                    # yard of X": a part of it
                 if head in ("lane", "lanes") and (end < len(toks) and toks[end].low == "of" or any(
                         m in V.ORDINAL_WORDS or m[:1].isdigit() for m in mods)):
                     return None  # "the third lane (of the car park)": a part; "a narrow lane"

@@ -161,6 +161,7 @@ COMPOUNDS: dict[tuple[str, ...], tuple[str, str | None]] = {
     ("football", "ground"): ("pitch", "soccer"), ("football", "pitch"): ("pitch", "soccer"),
     ("football", "field"): ("pitch", "soccer"), ("soccer", "field"): ("pitch", "soccer"),
     ("sports", "ground"): ("pitch", None), ("sports", "field"): ("pitch", None),
+    ("school", "yard"): ("school", None), ("school", "playground"): ("school", None),
     ("cricket", "oval"): ("pitch", "cricket"), ("football", "oval"): ("pitch", "soccer"),
     ("tennis", "court"): ("pitch", "tennis"), ("tennis", "courts"): ("pitch", "tennis"),
     ("basketball", "court"): ("pitch", "basketball"),
