@@ -100,3 +100,18 @@ def test_two_ones_listed_are_the_members() -> None:
     p = parse_instruction("These are two sheds behind the school, the one with a blue door and "
                           "the one beside it.")
     assert p.count == 2
+
+
+def test_a_named_car_park_placed_beside_gives_the_car_park_and_its_owner() -> None:
+    """(issue 11) "next to the Lidl car park": the target is next to the car park, which is
+    Lidl's; "in the Lidl car park" stays Lidl's parking alone."""
+    p = parse_instruction("the grey warehouse next to the Lidl car park, on Elm Road")
+    got = [(a.phrase, a.relation) for a in p.anchors]
+    assert got[:2] == [("car park", "next_to"), ("Lidl", "in_parking_of")], got
+
+
+def test_this_block_is_a_city_block_not_a_building() -> None:
+    """(issue 11) "the biggest one of the three sheds in that block": a city block."""
+    p = parse_instruction("the grey shed near the church, it is the biggest one of the three sheds "
+                          "in that block")
+    assert [a.phrase for a in p.anchors] == ["church"], p.anchors

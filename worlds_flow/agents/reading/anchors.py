@@ -18,6 +18,9 @@ from worlds_flow.agents.reading.sentence import (
 )
 from worlds_flow.agents.reading.sides import owner_of_with, placed_after_it, placed_on_side
 
+# Relations that place the target beside a place, not in it
+_PLACING = ("next_to", "behind", "in_front_of", "across_from", "left_of", "right_of", "facing",
+            "north_of", "south_of", "east_of", "west_of")
 _DRIVES = {"drive", "driveway", "forecourt"}  # a private drive of a building is its parking
 # Prepositions of moving on a road ("turn onto X", "go down X")
 _TRAVEL_WORDS = {"onto", "into", "down", "up", "along"}
@@ -145,6 +148,10 @@ class AnchorReader(ReferenceReader):
                 continue
             if obj is None or obj is self.s.target or self._arrangement(r, obj):
                 continue
+            if r.relation == "inside" and obj.head == "block" and not obj.mods and obj.det in (
+                    "this", "that", "the", "same"):
+                used.add(obj.start)
+                continue  # "the tallest building in this block": a city block, no building
             if r.relation.startswith("SUP:"):
                 ref = self._coref(obj)
                 if ref is None and not self.target_ref(obj):
@@ -219,6 +226,13 @@ class AnchorReader(ReferenceReader):
                     nxt_m.cls == "parking" and (rel in ("inside", "on", "at", "near") or any(
                         t.low in ("row", "rows", "section") for t in sp.toks[r.end:obj.start])):
                 # "in the Custody Suite parking lot", "in the back row of the Tesco car park"
+                self._add(Found(obj, "in_parking_of"))
+                used.update({obj.start, nxt_m.start})
+                continue
+            if obj.kind == "name" and nxt_m is not None and nxt_m.kind == "generic" and \
+                    nxt_m.cls == "parking" and rel in _PLACING:
+                # "next to the Bunnings car park": the car park is placed, and it is Bunnings'
+                self._add(Found(nxt_m, norm_relation(rel, nxt_m, self.s.target)))
                 self._add(Found(obj, "in_parking_of"))
                 used.update({obj.start, nxt_m.start})
                 continue
