@@ -76,3 +76,11 @@ def test_a_school_yard_is_the_schools_and_of_a_name_that_names_it() -> None:
     assert sorted(a.phrase for a in p.anchors) == ["Elm Academy", "church"], p.anchors
     p = parse_instruction("the pitch in the school yard near the church")
     assert [(a.phrase, a.head_class) for a in p.anchors][0] == ("school yard", "school"), p.anchors
+
+
+@pytest.mark.parametrize("noun", ["statue", "monument"])
+def test_a_statue_or_monument_is_a_poi_as_the_map_tags_it(noun: str) -> None:
+    """(issue 11) OSM tags statues and monuments historic=* or tourism=artwork, which the SWS
+    classes as poi; no map has amenity=statue."""
+    p = parse_instruction(f"the bench next to the old {noun} in the square")
+    assert [a.head_class for a in p.anchors if a.phrase.endswith(noun)] == ["poi"], p.anchors

@@ -64,7 +64,8 @@ _PRIOR: dict[str, tuple[str, str | None]] = {
     "brook": ("waterway", "stream"), "water": ("water", None), "sea": ("water", None),
     "restaurant": ("amenity", "restaurant"), "pub": ("amenity", "pub"),
     "cafe": ("amenity", "cafe"), "library": ("amenity", "library"), "museum": ("poi", "museum"),
-    "statue": ("amenity", "statue"), "monument": ("amenity", "monument"),
+    # the map tags statues and monuments historic=* / tourism=artwork: the poi class
+    "statue": ("poi", "statue"), "monument": ("poi", "monument"),
     "cinema": ("amenity", "cinema"), "theatre": ("amenity", "theatre"),
     "theater": ("amenity", "theatre"),
     "gallery": ("poi", "gallery"), "bank": ("amenity", "bank"),
