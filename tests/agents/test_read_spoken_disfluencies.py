@@ -68,3 +68,12 @@ def test_radio_eyes_on_asks_for_its_object() -> None:
     p = parse_instruction("we need eyes on the green pickup, it's next to the barn")
     assert (p.target_class, p.attributes.get("colour")) == ("vehicle", "green"), p
     assert [a.phrase for a in p.anchors] == ["barn"], p.anchors
+
+
+@pytest.mark.parametrize("text", ["Copy shop next to the bank", "Well kept garden near the church"])
+def test_a_word_of_the_description_that_could_open_speech_stays(text: str) -> None:
+    assert fluent(text) == text
+
+
+def test_copy_that_is_an_acknowledgement() -> None:
+    assert fluent("Copy that, the red van near the pub") == "the red van near the pub"
