@@ -4,6 +4,7 @@ names the street it stands on, so an address only answers a phrase nothing is na
 
 from __future__ import annotations
 
+from worlds_flow.agents.reading.vocab import ROAD_HEADS, SQUARE_PREFIXES, STREET_PREFIXES
 from worlds_flow.agents.reading.words import object_word
 from worlds_flow.sws.model import WorldObject
 from worlds_flow.sws.names import field_weight, normalize_name, trigrams
@@ -54,6 +55,15 @@ def bare_forms(forms: set[str]) -> set[str]:
         if len(words) >= 3 and object_word(words[0]) is not None:
             out.add(" ".join(words[1:]))
     return out - forms
+
+
+_STREET_WORDS = frozenset({*ROAD_HEADS, *STREET_PREFIXES, *SQUARE_PREFIXES})
+
+
+def street_words_only(form: str) -> bool:
+    """The phrase is only street-type words ("rue", "the avenue"): no street's own name."""
+    words = [w for w in form.split() if w not in ("the", "a", "an")]
+    return bool(words) and all(w in _STREET_WORDS for w in words)
 
 
 def numbers_differ(q: str, n: str) -> bool:
@@ -117,6 +127,8 @@ def name_match(sws: StructuredWorldState, phrase: str,
         exact = [(o, 1.0) for o, _s in hits if any(n in tier for n, _w in own_names(o))]
         if exact:
             return exact
+    if all(street_words_only(f) for f in forms):
+        return []  # "Rue", "Avenue": a word of hundreds of street names names none of them
     scored = [(o, own_name_score(forms, o)) for o, _s in hits]
     good = [(o, s) for o, s in scored if s >= NAME_MIN_SCORE]
     if good:

@@ -54,6 +54,12 @@ _TOKEN_RE = re.compile(
 )
 
 
+# An elided article or preposition joined to a capitalised word ("de l'Abbaye", "Quai d'Orsay",
+# "Via dell'Indipendenza"): the word is a name's, capitalised after the apostrophe.
+_ELIDED_CAPITAL = re.compile(
+    r"(?:l|d|dell|dall|all|nell|sull|degl|j|qu)['\u2019][A-Z\u00C0-\u024F]")
+
+
 @dataclass(frozen=True, slots=True)
 class Tok:
     text: str  # original spelling
@@ -64,7 +70,7 @@ class Tok:
 
     @property
     def cap(self) -> bool:
-        return self.text[:1].isupper()
+        return self.text[:1].isupper() or bool(_ELIDED_CAPITAL.match(self.text))
 
     @property
     def punct(self) -> bool:
