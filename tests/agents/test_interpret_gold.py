@@ -161,3 +161,20 @@ def test_keyword_baseline_and_crash_counting() -> None:
 
     scores, crashes = bi.score_reader(boom, ["a"], [_G])
     assert crashes == 1 and not scores[0].whole
+
+
+def test_scorer_takes_a_second_accepted_relation_to_a_matched_anchor_as_no_extra_place() -> None:
+    """"The car park attached to the west side of X" reads attached_to X and west_of X: the gold
+    reads attached_to with west_of accepted, so both readings are of its one anchor; a second
+    relation the gold does not accept (behind) is still an extra anchor."""
+    g = {**_G, "target": {"class": "parking"}, "attributes": {}, "ordinals": [],
+         "anchors": [{"phrase": "Ely Hospital", "named": True, "class": "building",
+                      "relation": "attached_to", "also": ["west_of", "next_to"]}]}
+    two = Interpretation(target="car park", target_class="parking", anchors=(
+        Anchor(phrase="Ely Hospital", relation="attached_to", named=True),
+        Anchor(phrase="Ely Hospital", relation="west_of", named=True)))
+    s = bi.score_reading(g, two)
+    assert s.whole and (s.anchor_tp, s.anchor_fp, s.anchor_fn) == (1, 0, 0), s.errors
+    wrong = two.model_copy(update={"anchors": (two.anchors[0], two.anchors[1].model_copy(
+        update={"relation": "behind"}))})
+    assert bi.score_reading(g, wrong).anchor_fp == 1

@@ -260,6 +260,28 @@ def _one_line(anchors: Sequence[WorldObject]) -> bool:
         a.cls == first.cls and a.name == first.name for a in anchors)
 
 
+SIDE_CONF = 0.9  # a compass relation held because the area lies straight behind the object
+
+
+def _on_side(obj: WorldObject, anchor: WorldObject, want: float) -> bool:
+    """The object stands on that side of an area: looking back from its centroid (the opposite
+    way), the line of sight meets the area. The bearing from a large area's centroid misjudges
+    this: a building joined onto the north side of a long church, at its north-east end, lies
+    28° off north from the church's middle, yet the church is straight south of it."""
+    a = anchor.footprint
+    if a.geom_type not in ("Polygon", "MultiPolygon"):
+        return False
+    ox, oy = obj.centroid
+    here = Point(ox, oy)
+    if a.contains(here):
+        return False
+    x0, y0, x1, y1 = a.bounds
+    reach = math.hypot(x1 - x0, y1 - y0) + float(a.distance(here)) + 1.0
+    back = math.radians(want + 180.0)
+    sight = LineString([(ox, oy), (ox + reach * math.sin(back), oy + reach * math.cos(back))])
+    return bool(sight.intersects(a))
+
+
 def check_relation(
     obj: WorldObject,
     anchors: Sequence[WorldObject],
@@ -338,12 +360,11 @@ def check_relation(
             return Outcome.UNKNOWN, 0.3, "same centroid as the anchor"
         got = bearing_deg(ox - ax, oy - ay)
         off = abs((got - want + 180.0) % 360.0 - 180.0)
+        conf = round(0.95 - 0.4 * off / 45.0, 3)
+        if conf < SIDE_CONF and _on_side(obj, anchors[0], want):
+            return Outcome.PASS, SIDE_CONF, f"on its {relation[:-3]} side (bearing {got:.0f}°)"
         if off <= 45.0:
-            return (
-                Outcome.PASS,
-                round(0.95 - 0.4 * off / 45.0, 3),
-                f"bearing {got:.0f}° ({off:.0f}° off)",
-            )
+            return Outcome.PASS, conf, f"bearing {got:.0f}° ({off:.0f}° off)"
         if off <= 67.5:
             return Outcome.UNKNOWN, 0.4, f"bearing {got:.0f}° ({off:.0f}° off)"
         return (

@@ -128,6 +128,14 @@ def _relation_ok(g: dict[str, Any], a: Anchor) -> bool:
     return a.relation in ok
 
 
+def _restated(golds: Sequence[dict[str, Any]], pairing: Sequence[int | None], a: Anchor) -> bool:
+    """A read anchor that is a matched gold anchor again, by a second relation the gold accepts
+    for it ("attached to the west side of X": attached_to X and west_of X, where the gold reads
+    attached_to, west_of accepted): one place read with two right relations, no extra place."""
+    return any(i is not None and not g.get("optional") and _anchor_matches(g, a)
+               and _relation_ok(g, a) for g, i in zip(golds, pairing, strict=True))
+
+
 def match_anchors(golds: Sequence[dict[str, Any]], pred: Sequence[Anchor]) -> list[int | None]:
     """The read anchor each gold anchor is scored against (None: unmatched), chosen to make the
     fewest errors: a matched required anchor saves a miss and an extra, a matched optional one an
@@ -236,7 +244,7 @@ def score_reading(gold: dict[str, Any], interp: Interpretation) -> ReadingScore:
             s.errors.append(f"relation of {g['phrase']!r}: {pred[i].relation} "
                             f"(gold {g['relation']})")
     for i, a in enumerate(pred):
-        if i not in used:
+        if i not in used and not _restated(golds, pairing, a):
             s.anchor_fp += 1
             s.errors.append(f"extra anchor {a.phrase!r} ({a.relation})")
     # --- superlative, ordinals, count -----------------------------------------------------------

@@ -257,8 +257,12 @@ class AnchorReader(ReferenceReader):
             obj = self._named_after(sp, obj)
             second = self._second(sp, obj) if rel in ("between", "at_corner_of") else None
             named = self._name_said_before(obj) if second is not None else None
+            # "joined onto the north side of X": attached to X, and on its north side (the
+            # side refines the attachment, it does not replace it)
+            side_of_attached = rel.endswith("_of") and rel[:-3] in V.DIRECTIONS and any(
+                g.mention is obj and g.relation == "attached_to" for g in self.s.anchors)
             f = Found(named or obj, norm_relation(rel, obj, self.s.target), weak=self._in_frame(
-                sp, r.start), second=second)
+                sp, r.start), second=second, refine=side_of_attached)
             self._add(f, replace=named is not None)
             used.add(obj.start)
             owner = self._owner_of(sp, obj)

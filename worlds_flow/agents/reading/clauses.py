@@ -216,7 +216,8 @@ class ClauseReader:
         for w in words:
             if w in _PART_REL and not (w == "corner" and area_corner):
                 rel = _PART_REL[w]
-        if "side" in words:
+        if "side" in words and not (rel == "attached_to" and r.end < obj.start and
+                                    sp.toks[r.end].low == "the"):
             for w in words:
                 if w in ("left", "right"):
                     rel = f"{w}_of"
