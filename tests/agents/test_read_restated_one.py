@@ -40,3 +40,10 @@ def test_it_is_the_same_noun_again_restates_the_target() -> None:
 def test_a_thing_placed_next_to_it_is_no_restatement() -> None:
     p = parse_instruction("the pond in the park, next to it is a smaller pond")
     assert p.superlative is None and "size" not in p.attributes, p
+
+
+@pytest.mark.parametrize("text", ["the pool, the oval one, near the house",
+                                  "the pool, it's the oval one, near the house"])
+def test_a_shape_that_is_also_a_noun_describes_the_restating_one(text: str) -> None:
+    """"oval" names a sports ground too; before "one" it is the shape."""
+    assert parse_instruction(text).attributes.get("shape") == "round"

@@ -94,6 +94,8 @@ class Reader(AnchorReader):
                     if tk.low in ("is", "'s", "it's", "are") and j + 1 < len(sp.toks):
                         m = mention_at(sp, j + 1)
                         mods = _one_described([x.low for x in sp.toks[j + 1:j + 8]])
+                        if mods and m is not None and m.end == j + 2 + len(mods):
+                            m = None  # "the oval one": a shape word read as a noun before "one"
                         if m is None and mods and t is not None:
                             # "It's the low red-brick one two doors down": said of the target
                             self.s.copula.append(Mention(j + 1, j + 3 + len(mods), "generic",
@@ -121,6 +123,9 @@ class Reader(AnchorReader):
                         bare = lead[:1] not in (["the"], ["a"], ["an"], ["not"])
                         described = _one_described(["the", *lead] if bare else lead) \
                             if tk.low == "," and lead[:1] != ["a"] else None
+                        if described and m is not None and m.end == j + 2 - bare + len(
+                                described):
+                            m = None  # "the pool, the oval one": "oval" is no noun here
                         if m is None and described and j >= t.end:
                             # "the park, the small one, with ...", "the courts, the blue
                             # ones", "..., long blue one with 8 lanes": a restated target;
