@@ -4,6 +4,7 @@ sides ("to the left"), coreference, ordinals and trailing "with ..." phrases."""
 
 from __future__ import annotations
 
+from worlds_flow.agents.reading import sides
 from worlds_flow.agents.reading import vocab as V
 from worlds_flow.agents.reading.access import comes_in_from, entrance_verb
 from worlds_flow.agents.reading.generics import Mention
@@ -16,14 +17,12 @@ from worlds_flow.agents.reading.sentence import (
     mention_before,
     norm_relation,
 )
-from worlds_flow.agents.reading.sides import owner_of_with, placed_after_it, placed_on_side
 
 # Relations that place the target beside a place, not in it
 _PLACING = ("next_to", "behind", "in_front_of", "across_from", "left_of", "right_of", "facing",
             "north_of", "south_of", "east_of", "west_of")
 _DRIVES = {"drive", "driveway", "forecourt"}  # a private drive of a building is its parking
 # Prepositions of moving on a road ("turn onto X", "go down X")
-_TRAVEL_WORDS = {"onto", "into", "down", "up", "along"}
 
 
 class AnchorReader(ReferenceReader):
@@ -171,7 +170,7 @@ class AnchorReader(ReferenceReader):
                 if frame_obj is not None and obj.kind == "pronoun" and obj.head == "it":
                     self._add(Found(frame_obj, self._part_relation(sp, r, obj)))
                     continue
-                placed = placed_after_it(sp, r, obj)
+                placed = sides.placed_after_it(sp, r, obj)
                 if placed is not None and placed is not self.s.target and not self.target_ref(
                         placed) and not placed.vehicle:
                     # ", behind it the small park", "next to it is X": X stands there
@@ -399,7 +398,7 @@ class AnchorReader(ReferenceReader):
                 if last is not None:
                     self._add(Found(last.mention, hit[1], refine=True))
                 continue
-            placed = placed_on_side(sp, hit[0])
+            placed = sides.placed_on_side(sp, hit[0])
             if placed is not None and placed is not self.s.target and not self.target_ref(
                     placed) and placed.kind != "pronoun" and not placed.vehicle:
                 # "on the north side there is X", "at east side is the X": X stands on the
@@ -409,12 +408,12 @@ class AnchorReader(ReferenceReader):
                 continue
             if any(f.mention is mention_before(sp, k) for f in self.s.anchors):
                 continue  # "next to X on the left side": qualifies the stated relation
-            prev = owner_of_with(sp, k) or mention_before(sp, k)
+            prev = sides.owner_of_with(sp, k) or mention_before(sp, k)
             if prev is None or self.target_ref(prev) or prev.start in used or prev.kind == \
                     "pronoun":
                 continue
             rel = V.INVERSE.get(hit[1], hit[1])  # "There is Elm Drive to the left": right_of
-            if self._travelled(sp, prev):  # "the 3rd house after the turn onto X on the right"
+            if sides.travelled(sp, prev):  # "the 3rd house after the turn onto X on the right"
                 rel = norm_relation(hit[1], prev, self.s.target)  # the target's side of X
             self._add(Found(prev, rel, weak=self._in_frame(sp, k)))
             used.add(prev.start)
@@ -462,15 +461,6 @@ class AnchorReader(ReferenceReader):
         return t is not None and t.plural and r.relation == "inside" and obj.det in (
             "a", "an") and obj.head in V.MEASURE_NOUNS
 
-    @staticmethod
-    def _travelled(sp: SentenceParse, m: Mention) -> bool:
-        """A road the description moves on ("turn onto X", "down X"): a side stated after it is
-        the side of it the target stands on, not where the road lies ("There is X to the
-        left")."""
-        k = m.start - 1
-        if k >= 0 and sp.toks[k].low == "the":
-            k -= 1
-        return m.cls == "road" and k >= 0 and sp.toks[k].low in _TRAVEL_WORDS
 
     def ordinals(self) -> None:
         for sp in self.sp:

@@ -8,6 +8,8 @@ from worlds_flow.agents.reading.generics import Mention
 from worlds_flow.agents.reading.relations import RelOcc
 from worlds_flow.agents.reading.sentence import SentenceParse, mention_at, mention_before
 
+_TRAVEL_WORDS = {"onto", "into", "down", "up", "along"}
+
 
 def owner_of_with(sp: SentenceParse, k: int) -> Mention | None:
     """"the pavilion with red roof is on the south east side": the side is said of the noun
@@ -51,3 +53,13 @@ def placed_after_it(sp: SentenceParse, r: RelOcc, obj: Mention) -> Mention | Non
     if low[k:k + 2] in (["there", "is"], ["there", "are"]):
         k += 2
     return mention_at(sp, k)
+
+
+def travelled(sp: SentenceParse, m: Mention) -> bool:
+    """A road the description moves on ("turn onto X", "down X"): a side stated after it is
+    the side of it the target stands on, not where the road lies ("There is X to the
+    left")."""
+    k = m.start - 1
+    if k >= 0 and sp.toks[k].low == "the":
+        k -= 1
+    return m.cls == "road" and k >= 0 and sp.toks[k].low in _TRAVEL_WORDS
