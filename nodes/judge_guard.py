@@ -15,7 +15,7 @@ from __future__ import annotations
 import math
 from collections.abc import Sequence
 
-from worlds_flow.agents.evidence import anchor_only, score_objects, views
+from worlds_flow.agents.evidence import anchor_only, asked_kinds, score_objects, views
 from worlds_flow.errors import UnknownIdError
 from worlds_flow.geo import commitment_point
 from worlds_flow.records import JudgeDecision, ReasonerRecord, Verdict
@@ -103,9 +103,12 @@ def tie_extension(d: JudgeDecision, records: Sequence[ReasonerRecord],
     if not tied:
         return d, None
     seen = views(verdicts)
-    look = [i for i in [d.target_id, *tied][:MAX_TIED] if seen.get(i, 0) < 2]
+    asked = asked_kinds(records)
+    # A view answers what the eye is asked; the map's answers (geometric) are the same from any.
+    look = [i for i in [d.target_id, *tied][:MAX_TIED] if seen.get(i, 0) < 2
+            and asked.get(i) != "geometric"]
     if not look:
-        return d, None  # every tied object was seen twice: another pass cannot separate them
+        return d, None  # no tied object can look different: another pass cannot separate them
     note = (f"commitment to {d.target_id} on a {len(tied) + 1}-way tie (margin {margin:g}) "
             f"turned into an extension over {len(look)} object(s)")
     return JudgeDecision(pass_index=d.pass_index, action="extend", extension_object_ids=tuple(look),

@@ -101,11 +101,16 @@ def test_roof_colour_on_a_synthetic_render(prior, sws, tmp_path) -> None:
 
 
 # --- Judge ---------------------------------------------------------------------------------------
-def _record(rid: str, ids: list[str], in_prior: bool = True, cls: str = "building"):
+def _record(rid: str, ids: list[str], in_prior: bool = True, cls: str = "building",
+            kind: str = "visual"):
+    """A Reasoner's record that asks one question (of ``kind``) about each of its candidates."""
     return ReasonerRecord(
         reasoner_id=rid, seed=0,
         interpretation=Interpretation(target="t", target_class=cls, in_prior=in_prior),
-        candidates=tuple(Candidate(object_id=i, score=0.5, justification="") for i in ids))
+        candidates=tuple(Candidate(object_id=i, score=0.5, justification="") for i in ids),
+        requests=tuple(Request(request_id=f"{rid}:q{k + 1}", reasoner_id=rid, object_id=i,
+                               question="?", kind=kind)  # type: ignore[arg-type]
+                       for k, i in enumerate(ids)))
 
 
 def _v(rid: str, oid: str, out: Outcome, conf: float, other: str | None = None,
@@ -239,3 +244,26 @@ def test_the_ranking_records_the_tally_a_lead_above_one_stays_visible(sws) -> No
     assert d.action == "commit" and d.target_id == "osm:way/5"
     top, second = d.ranking[0], d.ranking[1]
     assert top.score > 1.0 and top.score - second.score >= make_agents().judge.cfg.commit_margin
+
+
+def test_judge_does_not_extend_where_no_view_can_answer(sws) -> None:
+    """Another look answers only the questions asked, and a geometric one the same from any
+    view: two objects that passed every map question tie for good (commit the better), and an
+    object no request is about gets no verdict from a view (monaco v2 004 flew two stops to
+    never-asked look-alikes behind two fully checked ones)."""
+    judge = make_agents().judge
+    recs = [_record("r0", ["osm:way/5", "osm:way/6"], kind="geometric"),
+            _record("r1", ["osm:way/6", "osm:way/5"], kind="geometric")]
+    recs.append(_record("r2", ["osm:way/5", "osm:way/6", "osm:way/3"], kind="geometric")
+                .model_copy(update={"requests": ()}))
+    vs = [_v(f"{r}:q{k}", o, Outcome.PASS, 0.9, source="geometric")
+          for r, ks in (("r0", (1, 2)), ("r1", (2, 1)))
+          for k, o in zip(ks, ("osm:way/5", "osm:way/6"), strict=True)]
+    d = judge.decide(instruction="x", records=recs, verdicts=vs, sws=sws, pass_index=0,
+                     extensions_left=2)
+    assert d.action == "commit" and d.target_id in ("osm:way/5", "osm:way/6"), d.rationale
+    # asked for the eye, the same tie is looked at again
+    recs = [_record("r0", ["osm:way/5", "osm:way/6"]), _record("r1", ["osm:way/6", "osm:way/5"])]
+    d = judge.decide(instruction="x", records=recs, verdicts=vs, sws=sws, pass_index=0,
+                     extensions_left=2)
+    assert d.action == "extend" and set(d.extension_object_ids) == {"osm:way/5", "osm:way/6"}

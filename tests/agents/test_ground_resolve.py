@@ -20,6 +20,7 @@ from worlds_flow.records import (
     Interpretation,
     Outcome,
     ReasonerRecord,
+    Request,
     Superlative,
     Verdict,
 )
@@ -146,7 +147,9 @@ def _rec(rid: str, ids, anchors=(), cls: str | None = "building",
         reasoner_id=rid, seed=0,
         interpretation=Interpretation(target="t", target_class=cls, anchors=tuple(anchors)),
         candidates=tuple(Candidate(object_id=i, score=0.5, justification=notes.get(i, ""))
-                         for i in ids))
+                         for i in ids),
+        requests=tuple(Request(request_id=f"{rid}:q{k + 1}", reasoner_id=rid, object_id=i,
+                               question="?") for k, i in enumerate(ids)))
 
 
 def _v(rid: str, oid: str, out: Outcome) -> Verdict:

@@ -25,6 +25,7 @@ from worlds_flow.records import (
     Outcome,
     Pose,
     ReasonerRecord,
+    Request,
     Verdict,
 )
 from worlds_flow.state import FlowState
@@ -168,3 +169,23 @@ def test_a_named_target_is_no_anchor_and_objects_seen_twice_are_not_extended(pri
             for k, h in enumerate(HOUSES) for n in range(2)]
     d = JudgeDecision(pass_index=1, action="commit", target_id=HOUSES[0])
     assert tie_extension(d, recs, seen, sws, extensions_left=1, margin=0.15) == (d, None)
+
+
+def test_a_tie_of_objects_asked_only_map_questions_is_not_looked_at_again(prior) -> None:
+    """A view answers what the eye is asked; a geometric question has the map's answer from
+    any view, so houses asked only those stay tied however often they are flown to (monaco v2
+    004 flew two extensions over two buildings that passed every map fact)."""
+    def asked(r: ReasonerRecord, kind: str) -> ReasonerRecord:
+        return r.model_copy(update={"requests": tuple(
+            Request(request_id=f"{r.reasoner_id}:q{k}", reasoner_id=r.reasoner_id,
+                    object_id=c.object_id, question="?", kind=kind)  # type: ignore[arg-type]
+            for k, c in enumerate(r.candidates))})
+
+    base = [_record("r0", HOUSES), _record("r1", HOUSES[1:] + HOUSES[:1]),
+            _record("r2", HOUSES[2:] + HOUSES[:2])]
+    out, tr = _run_node(prior, StubJudge(HOUSES[0]),
+                        _state([asked(r, "geometric") for r in base], _verdicts(*HOUSES)))
+    assert out["decisions"][0].action == "commit" and tr["guard"] is None
+    out, tr = _run_node(prior, StubJudge(HOUSES[0]),
+                        _state([asked(r, "visual") for r in base], _verdicts(*HOUSES)))
+    assert out["decisions"][0].action == "extend" and "3-way tie" in tr["guard"]

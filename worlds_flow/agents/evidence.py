@@ -103,3 +103,14 @@ def views(verdicts: Sequence[Verdict]) -> dict[str, int]:
         if v.source == "visual":
             refs[v.object_id].add(v.observation_ref)
     return {k: len(r) for k, r in refs.items()}
+
+
+def asked_kinds(records: Sequence[ReasonerRecord]) -> dict[str, str]:
+    """Each object some request is about: "visual" when any question about it is for the eye,
+    else "geometric" (only the map answers it, the same from any view)."""
+    out: dict[str, str] = {}
+    for r in records:
+        for q in r.requests:
+            if out.get(q.object_id) != "visual":
+                out[q.object_id] = q.kind
+    return out

@@ -31,7 +31,13 @@ import math
 from collections.abc import Sequence
 
 from worlds_flow.agents.base import AgentsConfig, Usage, timed_role
-from worlds_flow.agents.evidence import anchor_only, readable, score_objects, views
+from worlds_flow.agents.evidence import (
+    anchor_only,
+    asked_kinds,
+    readable,
+    score_objects,
+    views,
+)
 from worlds_flow.agents.heuristic_reasoner import matching_spec, sought_specs
 from worlds_flow.errors import UnknownIdError
 from worlds_flow.geo import commitment_point
@@ -130,13 +136,20 @@ class HeuristicJudge:
             # Another look only helps an object not yet seen twice: the same view of it again
             # gives the same verdicts, and every extension costs the movement budget.
             open_ids = [i for i in open_ids if seen.get(i, 0) < 2]
+            asked = asked_kinds(records)
+            if found:
+                # Another look answers only the questions asked: an object no request is about
+                # gets no verdict from any view (a look-alike ranked below, never asked).
+                open_ids = [i for i in open_ids if i in asked]
             if pass_index >= 1:
                 # After a pass, an object no verdict names could not be judged from its views
                 # (no question about it, or never in a footprint): looking again does not help.
                 judged = {v.object_id for v in verdicts}
                 open_ids = [i for i in open_ids if i in judged]
+            # A closer view only changes what the eye answers: the map's answers (geometric
+            # verdicts) are the same from any view, so a tie of objects asked only those stays.
             tied = [i for i in ranked[:4] if score[best] - score[i] < self.cfg.commit_margin
-                    and seen.get(i, 0) < 2]
+                    and seen.get(i, 0) < 2 and asked.get(i) != "geometric"]
             if not open_ids and len(tied) > 1:
                 # A tie with an extension left is never committed: look again at the tied
                 # objects (closer views) so the next verdicts can separate them.
