@@ -223,3 +223,39 @@ def test_parallel_askers_of_one_question_wait_for_the_first(small_world_path, mo
     for t in threads:
         t.join()
     assert calls == ["Beta"] and answers == [["osm:way/2"]] * 5
+
+
+def test_an_asker_waits_for_a_slow_first_asker_only_so_long(small_world_path, monkeypatch) -> None:
+    """Every wait is bounded: behind a first asker slower than FIND_WAIT_S, the others compute
+    the answer themselves (the same answer) instead of waiting on."""
+    import threading
+    import time
+
+    from worlds_flow.sws import load_prior, query
+    from worlds_flow.sws.names import NameIndex
+
+    prior = load_prior(small_world_path, use_cache=False)
+    monkeypatch.setattr(query, "FIND_WAIT_S", 0.05)
+    calls: list[float] = []
+    scores = NameIndex.scores
+    first_in = threading.Event()
+
+    def slow_first(self, name, fuzzy):
+        calls.append(time.monotonic())
+        if len(calls) == 1:
+            first_in.set()
+            time.sleep(0.5)  # far beyond the wait
+        return scores(self, name, fuzzy)
+
+    monkeypatch.setattr(NameIndex, "scores", slow_first)
+    answers: dict[str, list[str]] = {}
+    first = threading.Thread(target=lambda: answers.__setitem__(
+        "first", ids(find(StructuredWorldState(prior), name="Beta"))))
+    first.start()
+    assert first_in.wait(5)
+    t0 = time.monotonic()
+    answers["second"] = ids(find(StructuredWorldState(prior), name="Beta"))
+    waited = time.monotonic() - t0
+    first.join(5)
+    assert len(calls) == 2 and waited < 0.4  # computed itself after the bounded wait
+    assert answers == {"first": ["osm:way/2"], "second": ["osm:way/2"]}

@@ -140,6 +140,9 @@ def _prior_related_mask(
 
 FIND_MEMO_ROWS = 20_000
 """Summaries the find memo of one prior holds before it starts afresh (a few MB)."""
+FIND_WAIT_S = 30.0
+"""How long an asker waits for the first asker of the same question before computing it itself
+(every wait is bounded: a stuck first asker costs the others this much, never a hang)."""
 
 
 def _key_part(value: object) -> object:
@@ -180,11 +183,11 @@ def _per_prior(fn: Callable[..., list[ObjectSummary]]) -> Callable[..., list[Obj
         if hit is not None:
             return list(hit)
         if not first and answer is not None:
-            answer.wait()
-            hit = memo.get(key)
-            if hit is not None:
-                return list(hit)
-            return fn(sws, **filters)  # the first asker failed, or the memo started afresh
+            if answer.wait(FIND_WAIT_S):
+                hit = memo.get(key)
+                if hit is not None:
+                    return list(hit)
+            return fn(sws, **filters)  # first asker failed or slow, or memo afresh
         try:
             out = fn(sws, **filters)
             with _MEMO_LOCK:
