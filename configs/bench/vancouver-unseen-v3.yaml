@@ -1,8 +1,8 @@
 # The third unseen check set on vancouver: 15 hand-written missions (5 easy / 5 medium / 5 hard)
 # with map-only cues (names; relations - inside, next to, along, near, at the corner of, west of,
-# south of, on top of, between -; storey counts (4, 8, 10, 13); tags: sport, building; a size
-# against a real area ("big"); superlatives closest to, smallest, biggest, tallest; no colours),
-# ten targets beyond buildings (two lakes, a cricket ground, a plaza, a pool, a church, a car
+# south of, on top of, between -; storey counts (8, 13, 19, 22); tags: sport, building; a size
+# against a real area ("big"); superlatives closest to, smaller, biggest, tallest; no colours),
+# eleven targets beyond buildings (two lakes, a cricket ground, a plaza, a pool, a church, a car
 # park, tennis courts x2, a soccer pitch, a tree) and none reused from vancouver-unseen v1/v2.
 # Written blind to the grounding and reading rules (issue 11) and kept out of rule development.
 # Every stated fact is verified on the map with a uniqueness check against look-alikes:
