@@ -11,6 +11,7 @@ from dataclasses import dataclass
 
 from worlds_flow.agents.reading.speech import fluent
 from worlds_flow.agents.reading.spelling import misspelt_noun, misspelt_road_head
+from worlds_flow.agents.reading.tasking import order_as_description, trade_words
 from worlds_flow.agents.reading.vocab import (
     COLOUR_WORDS,
     COMPARATIVE_WORDS,
@@ -87,6 +88,7 @@ def _split_colour_compound(m: re.Match[str]) -> str:
 
 def normalise(text: str) -> str:
     text = fluent(text)  # a transcribed instruction: its fillers, restarts and call signs go
+    text = order_as_description(trade_words(text))  # a tasking order: its fields and short forms
     # a bulleted list ("- what: pickup truck\n- where: ..."): each item is a sentence of its own
     t = re.sub(r"^\s*[-\u2022*\u00b7]\s+", "", text)
     t = re.sub(r"(?<![.!?;:])\s*\n\s*[-\u2022*\u00b7]\s+", ". ", t)
@@ -140,8 +142,9 @@ def normalise(text: str) -> str:
                r"|southeast|southwest|left|right|back|front|rear|near|other)(?:ern)? )?"
                r"(?:side|end|corner|edge|front|back|rear|entrance))\b", r"the \3 of \1 \2", t)
     # "the NE corner of", "the W side": a compass abbreviation before a part word is a direction
-    t = re.sub(r"\b(NE|NW|SE|SW|N|S|E|W)\.?(?=\s+(?:corner|side|end|edge|part|half|entrance)\b)",
-               lambda m: COMPASS[m.group(1)], t)
+    # ("S of X", "the W shore" in a tasking order)
+    t = re.sub(r"\b(NE|NW|SE|SW|N|S|E|W)\.?(?=\s+(?:corner|side|end|edge|part|half|entrance|shore"
+               r"|bank|of)\b)", lambda m: COMPASS[m.group(1)], t)
     t = re.sub(r"\b(North|South)[\s-]+(East|West)\b(?=\s+of\b)", r"\1\2", t, flags=re.I)
     # a side corrected mid-sentence ("on the left - no, sorry, the right - of the path", "north,
     # I mean south, of X"): only the corrected side is meant

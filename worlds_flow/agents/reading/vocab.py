@@ -18,6 +18,9 @@ _VEHICLES = {
     "vehicle": None, "automobile": "car", "wagon": "car", "suv": "suv", "jeep": "suv",
     "van": "van", "minivan": "van", "minibus": "van", "truck": "truck", "lorry": "truck",
     "pickup": "truck", "ute": "truck", "bus": "bus", "coach": "bus",  # ute: an Australian pickup
+    "ambulance": "van",  # a van-bodied vehicle seen from above
+    # craft on water: sought as vehicles, of no road vehicle's type
+    "boat": None, "dinghy": None, "canoe": None, "kayak": None,
 }
 VEHICLE_NOUNS = tuple(_VEHICLES)
 # Car makes: a capitalised make ("a grey Honda Civic", "the red Ford") names a car.
@@ -93,6 +96,8 @@ _PRIOR: dict[str, tuple[str, str | None]] = {
     "churchyard": ("landuse", "religious"), "graveyard": ("landuse", "cemetery"),
     "cemetery": ("landuse", "cemetery"),
     "track": ("railway", "rail"), "lane": ("road", "lane"),
+    # structures the map tags man_made=* / waterway=* (a weir, a mast)
+    "weir": ("waterway", "weir"), "mast": ("poi", "mast"),
 }
 # Modifiers that stand for the whole noun when no noun follows them ("parked in the multi-storey
 # on X"): the object they name (before a noun they stay its modifier: "a multi-storey office").
