@@ -81,3 +81,25 @@ def test_a_multiplied_noun_is_a_count() -> None:
 def test_a_river_written_short_is_a_river() -> None:
     text = "TASK: flood survey. TARGET: footbridge over R. Frome."
     assert flat_anchors(text) == [("River Frome", "on_top_of")], flat_anchors(text)
+
+
+def test_a_thing_on_a_roof_seeks_the_building_with_that_roof() -> None:
+    p = parse_instruction("TASK: roof check. TARGET: blue sheeting on pitched roof, SE corner. "
+                          "Bldg approx 2 storey, N of the library.")
+    assert (p.target_class, p.attributes.get("roof_shape"), p.attributes.get("levels")) == (
+        "building", "gable", "2"), p
+    assert "roof_colour" not in p.attributes and "colour" not in p.attributes, p.attributes
+    assert [(a.phrase, a.relation) for a in p.anchors] == [("library", "north_of")], p.anchors
+
+
+def test_the_colours_of_a_counted_group_are_theirs() -> None:
+    p = parse_instruction("TASK: locate. TARGET: 2x vans, 1 red 1 white, parked behind the pub.")
+    assert (p.count, p.attributes.get("colour")) == (2, "red and white"), p
+
+
+def test_a_terse_side_and_a_carriageway_locate_the_target() -> None:
+    p = parse_instruction("TASK: locate. TARGET: grey car, W side of A449, S-bound carriageway "
+                          "M5, under Oldbury interchange.")
+    assert [(a.phrase, a.relation) for a in p.anchors] == [
+        ("A449", "west_of"), ("M5", "along"), ("Oldbury Interchange", "under")], p.anchors
+    assert [a.head_class for a in p.anchors[:2]] == ["road", "road"], p.anchors  # road numbers

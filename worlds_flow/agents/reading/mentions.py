@@ -65,6 +65,10 @@ def _verb_or_adverb(low: str) -> bool:
     return len(low) > 4 and low.endswith(("ing", "ly"))
 
 
+# A road's number ("A38", "M6", "B4127", "I-95") or a motorway junction's ("J6")
+_ROAD_NUMBER = re.compile(r"(?:[ABM]\d{1,4}(?:\(M\))?|I-\d{1,3}|J\d{1,2}[a-z]?)")
+
+
 class Chunker(GenericPhrases):
     """Finds the mentions of one sentence (token list) of the normalised text: its names, and
     the generic phrases of `GenericPhrases`."""
@@ -301,6 +305,8 @@ class Chunker(GenericPhrases):
                 break
         if cls is None and is_street_name([t.low for t in toks[a:b]]):
             cls = "road"
+        if cls is None and b - a == 1 and _ROAD_NUMBER.fullmatch(toks[a].text):
+            cls = "road"  # "the A38", "M6", "J6": a numbered road or its junction
         if cls is None:
             for k in range(b - 1, a - 1, -1):
                 ow = object_word(toks[k].low)

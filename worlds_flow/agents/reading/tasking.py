@@ -9,6 +9,8 @@ from __future__ import annotations
 
 import re
 
+from worlds_flow.agents.reading.words import colour_of, object_word
+
 # Field labels by what their value is. Labels the form reader already knows ("Target:",
 # "Location:", "Colour:") stay its own; these are the tasking order's.
 _ORDER_LABELS = ("task", "tasking", "job", "mission", "objective", "request")
@@ -103,6 +105,48 @@ def trade_words(text: str) -> str:
 _WIND = {"N": "north", "S": "south", "E": "east", "W": "west"}
 
 
+def _on_its_roof(value: str) -> str:
+    """"grey tarp on flat roof": what lies on a roof and is no map object is what is to be
+    seen; the building under it is sought, with that roof (the thing's colour is not the
+    roof's)."""
+    m = re.match(r"(?P<thing>[^,]+?)\s+on\s+(?:the\s+|a\s+|its\s+)?(?P<roof>(?:[\w-]+\s+){0,2}"
+                 r"roof)\b(?P<rest>.*)$", value, re.I)
+    if m is None or object_word(m.group("thing").split()[-1].lower()) is not None:
+        return value
+    return f"building with {m.group('roof')}{m.group('rest')}"
+
+
+# a lower-case node of the road network after a name ends that name ("Gravelly Hill
+# interchange" is the interchange called so)
+_ROAD_NODES = ("interchange", "roundabout", "junction", "flyover", "viaduct")
+
+
+def _terse(value: str) -> str:
+    """A target field's telegraphic parts as phrases: "1 silver 1 black" (the colours of a
+    counted group) is "silver and black"; a part opening with a side ("E side of A38") is "on the
+    east side of A38"; "northbound carriageway M6" is on the M6 (the direction of travel
+    locates nothing)."""
+    def colours(m: re.Match[str]) -> str:
+        said = re.findall(r"\d+\s+([a-z]+)", m.group(0))
+        return " and ".join(said) if all(colour_of(c) for c in said) else m.group(0)
+    t = re.sub(r"\b\d+ [a-z]+(?: (?:and )?\d+ [a-z]+)+\b", colours, value)
+    t = re.sub(r"(,\s*)((?:[NSEW]{1,2}|north|south|east|west|northeast|northwest|southeast|"
+               r"southwest)\s+"
+               r"(?:side|end|edge)\s+of)\b", r"\1on the \2", t)
+    t = re.sub(r"(?:(?:north|south|east|west)bound\s+)?carriageway\s+(?:of\s+)?(?:the\s+)?"
+               r"(?=[A-Z0-9])", "on the ", t)
+    return re.sub(r"(\b[A-Z][\w']*\s+)(" + "|".join(_ROAD_NODES) + r")\b",
+                  lambda m: m.group(1) + m.group(2).capitalize(), t)
+
+
+def _restates(seen: str, sentence: str) -> bool:
+    """A terse sentence opening with the sought object's own class noun, no article ("Bldg
+    approx 3 storey, ..." after a target field that sought a building), goes on describing it."""
+    first = sentence.split(maxsplit=1)[0].lower() if sentence.strip() else ""
+    noun = object_word(first)
+    return noun is not None and noun == object_word(seen.split(maxsplit=1)[0].lower())
+
+
 def order_as_description(text: str) -> str:
     """The order written as a description: the sought field first, then each area and where it
     was last seen, then the rest; the task field goes when another field states the target, and
@@ -117,7 +161,10 @@ def order_as_description(text: str) -> str:
         head, *more = re.split(r"(?<=[.!?])\s+", value)
         head = head.rstrip(" .;")
         if label in _SOUGHT_LABELS:
-            first.append(f"Target: {_REGISTRATION.sub('', head)}.")
+            seen = _terse(_on_its_roof(_REGISTRATION.sub('', head)))
+            while seen != head and more and _restates(seen, more[0]):
+                seen += ", " + more.pop(0).rstrip(" .")  # "Bldg approx 3 storey, ...": the same
+            first.append(f"Target: {seen}.")
             first.extend(more)
             continue
         if label in _ORDER_LABELS:
@@ -126,7 +173,8 @@ def order_as_description(text: str) -> str:
         elif label in _AREA_LABELS:
             rest.extend(_areas(head))
         elif label in _SEEN_LABELS:
-            rest.append(f"Location: {head}.")
+            the = "the " if head[:1].isupper() and not head.startswith("The ") else ""
+            rest.append(f"Location: {the}{head}.")
         else:
             rest.append(head + ".")
         rest.extend(more)
