@@ -25,6 +25,7 @@ _HEDGES = {"about", "around", "roughly", "some", "approximately", "nearly", "alm
 _FINISHES = {"tiled", "tile", "rendered", "corrugated", "painted", "slate", "copper", "metal",
              "shingled", "clad", "stucco", "plastered", "glass", "brick", "stone", "concrete",
              "wooden", "wood", "timber", "tin", "zinc", "lead", "pebbledashed", "panelled"}
+_ROOF_KINDS = frozenset(V.ROOF_SHAPE_WORDS)
 _WALL_NOUNS = {"wall", "walls", "brick", "bricks", "facade", "siding", "frontage", "front",
                "render", "cladding"}
 _NOT_WALL_AFTER_FRONT = {"door", "doors", "garden", "gardens", "yard", "window", "windows",
@@ -133,10 +134,10 @@ def from_words(words: list[str], *, vehicle: bool, post: bool = False) -> Attrs:
         w == "front" and (i + 1 >= len(words) or words[i + 1] in _NOT_WALL_AFTER_FRONT))}
     for s, e, cols, alt in colour_runs(words):
         e0 = e
-        while e < len(words) and e - e0 < 2 and words[e] in _FINISHES and (
+        while e < len(words) and e - e0 < 2 and words[e] in _FINISHES | _ROOF_KINDS and (
                 e + 1 in roof_idx or e + 1 in wall_idx or words[e + 1:e + 2] and
-                words[e + 1] in _FINISHES):
-            e += 1  # "a grey corrugated roof": the colour is the roof's
+                words[e + 1] in _FINISHES | _ROOF_KINDS):
+            e += 1  # "a grey corrugated roof", "a brown tiled hip roof": the roof's colour
         if e > e0 and e not in roof_idx and e not in wall_idx:
             e = e0
         nxt = words[e] if e < len(words) else ""
@@ -176,6 +177,9 @@ def from_words(words: list[str], *, vehicle: bool, post: bool = False) -> Attrs:
                 a.roof_shape = V.ROOF_SHAPE_WORDS[w]
             elif w in V.SHAPE_WORDS and len(w) > 1 and words[i + 1:i + 2] in (["shape"], ["form"]):
                 a.shape = a.shape or V.SHAPE_WORDS[w]  # "with round shape", "of square form"
+            elif w in V.MATERIAL_WORDS and i + 1 in wall_idx and not vehicle and \
+                    a.material is None:
+                a.material = V.MATERIAL_WORDS[w]  # "with red brick walls": the walls are its own
             continue
         if w in V.COMPARATIVE_WORDS and a.superlative is None:
             a.superlative = V.COMPARATIVE_WORDS[w]  # "the larger park": of the candidates

@@ -119,7 +119,8 @@ def norm_relation(rel: str, m: Mention, target: Mention | None) -> str:
             return "inside"
         if cls == "building" and vehicle_target:
             return "on_top_of"
-        return "inside" if cls in ("grass", "park", "plaza") else "near"
+        # "on the industrial estate", "on the farm": within the land it names
+        return "inside" if cls in ("grass", "park", "plaza", "landuse") else "near"
     if rel == "at":
         return "inside" if cls in ("parking", "park", "plaza", "grass") else "near"
     if rel == "along" and cls not in ("road", "waterway", "railway", "grass"):
