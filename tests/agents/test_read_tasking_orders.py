@@ -103,3 +103,9 @@ def test_a_terse_side_and_a_carriageway_locate_the_target() -> None:
     assert [(a.phrase, a.relation) for a in p.anchors] == [
         ("A449", "west_of"), ("M5", "along"), ("Oldbury Interchange", "under")], p.anchors
     assert [a.head_class for a in p.anchors[:2]] == ["road", "road"], p.anchors  # road numbers
+
+
+def test_an_initial_r_in_a_name_is_no_river() -> None:
+    """Guard: "R." between a name's initials stays an initial."""
+    assert not any("River" in ph for ph, _r in flat_anchors(
+        "the white building by Bakery J. Lamb & R. Dale"))

@@ -92,7 +92,8 @@ def trade_words(text: str) -> str:
         # after a capitalised word the short form ends its name ("Longbridge rbt")
         t = re.sub(r"(\b[A-Z][\w']* )" + short + r"\b\.?", r"\1" + word.capitalize(), t)
         t = re.sub(r"\b" + short + r"\b\.?", word, t, flags=re.I)
-    t = re.sub(r"\bR\.\s?(?=[A-Z][a-z])", "River ", t)
+    # "over R. Cam": after a lower-case word or a label; "E. Knapp & R. Wenig" are initials
+    t = re.sub(r"((?:\b[a-z]+|:)\s+)R\.\s?(?=[A-Z][a-z])", r"\1River ", t)
     t = re.sub(r"\b(\d+)\s?x\s+(?=[a-z])", r"\1 ", t)  # "2x cars"
     t = re.sub(r"\b([NSEW])-?bound\b", lambda m: _WIND[m.group(1)] + "bound", t)
     # a distance before a side or "off" measures the gap, no object and no count
