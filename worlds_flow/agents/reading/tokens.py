@@ -121,6 +121,10 @@ def normalise(text: str) -> str:
     t = re.sub(r"\b(multi|light|dark|single|two|three|four|five)\s*-\s*", r"\1-", t, flags=re.I)
     t = re.sub(r"\b(multi)\s+(stor(?:e?y|ey))\b", r"\1-\2", t, flags=re.I)  # "multi storey"
     t = re.sub(r"\bkeep(?:ing)? an eye on\b", "watch", t, flags=re.I)  # a request: its object
+    # "a Costa drive through": after a name, the drive-through restaurant (one noun); "drive
+    # through the gate" is a route
+    t = re.sub(r"(\b[A-Z][\w']*\s+)drive[\s-]?(?:through|thru)\b(?!\s+(?:the|a|an|it|this|that)\b)",
+               r"\1drive-through", t)
     # a letter's shape however it is typed: "L shaped", "T-shape", "shaped like an L" -> "L-shaped"
     t = re.sub(r"\b(?:([B-HJ-Z])\s+|([A-Za-z])-)shaped?\b",  # ("a shape", "I shaped" are words)
                lambda m: f"{(m.group(1) or m.group(2)).upper()}-shaped", t)
