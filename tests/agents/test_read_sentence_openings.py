@@ -52,3 +52,13 @@ def test_a_capitalised_descriptor_opening_a_listing_is_no_name() -> None:
     # Guard: a name before a compound noun stays a name
     p = parse_instruction("Harrods department store, the green bus outside.")
     assert any(a.named for a in p.anchors), p.anchors
+
+
+def test_stacked_locating_openers_end_before_what_they_place() -> None:
+    # "In X Park, between A and B, there is ...": the second locating phrase is part of the
+    # opener; B of "between A and B" is no target (issue 11, vancouver v3)
+    p = parse_instruction("In Rook Park, between Mill Lane and Elm Road, there is a kiosk next "
+                          "to a pond.")
+    assert (p.target_class, p.target_subtype, p.target_name) == ("building", "kiosk", None), p
+    assert [(a.phrase, a.relation) for a in p.anchors] == [
+        ("Rook Park", "inside"), ("Mill Lane", "between"), ("pond", "next_to")], p.anchors

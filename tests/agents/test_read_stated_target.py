@@ -20,3 +20,19 @@ def test_target_is_a_part_then_the_object_seeks_the_object() -> None:
     assert (p.target_class, p.attributes) == (
         "vehicle", {"colour": "red", "vehicle_type": "van"}), p
     assert "parking" in [a.head_class for a in p.anchors], p.anchors
+
+
+def test_object_is_the_target_names_the_sought_object() -> None:
+    # the statement the other way round: "<that / the X> is the target" (issue 11, vancouver v3)
+    p = parse_instruction("A shed stands behind the church on Mill Lane. That shed is the target.")
+    assert p.target_class == "building" and p.target_name is None, p
+    p = parse_instruction("There is a pond next to a kiosk in Rook Park. The kiosk is the "
+                          "target.")
+    assert (p.target_class, p.target_subtype) == ("building", "kiosk"), p
+    assert "pond" in [a.phrase for a in p.anchors], p.anchors
+    # the one of its kind, not the last object of that noun
+    p = parse_instruction("There is a tennis court next to a basketball court. That tennis court "
+                          "is the target.")
+    assert (p.target_class, p.target_subtype) == ("pitch", "tennis"), p
+    assert [(a.phrase, a.relation) for a in p.anchors] == [("basketball court", "next_to")], \
+        p.anchors

@@ -14,6 +14,7 @@ from worlds_flow.agents.grounding.facts import (
     ALL_FACTS_BONUS,
     FULL_MATCH_NOTE,
     OWN_NAME_NOTE,
+    STILL_WATERS,
     TIE_BAND,
     levels_wanted,
     subtype_fact,
@@ -159,7 +160,8 @@ def ask(
             # Nor does what a building houses ("the school building": amenity=school), which
             # nothing seen from above shows either.
             if sub and subtype_fact(obj, sub) < 1.0 and sub not in USE_SUBTYPES and not (
-                    obj.is_a("building") and sub in USE_KINDS):
+                    obj.is_a("building") and sub in USE_KINDS) and sub not in STILL_WATERS:
+                # (nor does a lake look unlike a pond from above: the map's tag says it)
                 add(oid, f"Is {label} a {sub.replace('_', ' ')}?", None, "visual")
         sup = _superlative_request(interp, grounded, candidates, oid)
         if sup is not None:

@@ -146,7 +146,14 @@ def subtype_fact(o: WorldObject, sub: str) -> float:
     uses = uses_of(o)
     if sub in {o.subtype, o.tags.get("building"), *uses} or o.is_a(sub):
         return 1.0
+    if sub in STILL_WATERS and o.subtype in STILL_WATERS:
+        return SUBTYPE_OPEN  # people call a small lake a pond, and mappers too: no contradiction
     return SUBTYPE_OPEN if o.subtype in (None, "yes") and not uses else 0.1
+
+
+# Kinds of still water (water=*) the words "lake" / "pond" name: the map's tag confirms the word
+# the description uses, the other kind leaves it open.
+STILL_WATERS = frozenset({"lake", "pond", "reservoir", "basin", "natural"})
 
 
 def size_fact(o: WorldObject, pool: Sequence[WorldObject], size: str) -> float:

@@ -95,6 +95,8 @@ class TargetReader(ClauseReader):
         if first in FRAME_START or starts_rel or first == "with":
             for k, t in enumerate(toks):
                 if k and (t.low == "," or t.low in ("this", "there", "there's") and k > 1):
+                    if t.low == "," and any(r.start == k + 1 for r in sp.relations):
+                        continue  # "In X Park, between A and B, there is ...": one more place
                     return k + (1 if t.low == "," else 0)
                 if k > 1 and t.low == "you" and k + 1 < len(toks) and toks[k + 1].low in (
                         "will", "'ll", "can", "should", "find", "see", "'ll", "would"):
@@ -299,18 +301,28 @@ class TargetReader(ClauseReader):
         for si, sp in enumerate(self.sp):
             low = [x.low for x in sp.toks]
             for m in sp.mentions:
-                if m.kind != "generic" or m.det not in ("that", "this") or \
-                        low[m.end:m.end + 2] not in (["is", "what"], ["is", "the"], ["'s", "the"]):
+                # "That tennis court is the target", "The kiosk is the target": the statement
+                # the other way round names the sought object as well
+                stated = m.kind == "generic" and m.det in ("that", "this", "the") and \
+                    low[m.end:m.end + 3] in (["is", "the", "target"], ["is", "our", "target"])
+                if not stated and (m.kind != "generic" or m.det not in ("that", "this") or
+                        low[m.end:m.end + 2] not in (["is", "what"], ["is", "the"], ["'s", "the"])):
                     continue
-                if low[m.end + 1] == "the" and "one" not in low[m.end + 2:m.end + 4]:
+                if not stated and low[m.end + 1] == "the" and \
+                        "one" not in low[m.end + 2:m.end + 4]:
                     continue  # "that plaza is the one", not "that plaza is the market"
                 seen = [x for q in self.sp[:si + 1] for x in q.mentions
                         if (q is not sp or x.end <= m.start) and x.kind == "generic"
                         and x.head == m.head and x is not m]
-                if seen:
-                    self.s.target, self.s.target_name = seen[-1], None
+                # "that tennis court", after a tennis court and a basketball court: the one of
+                # its kind
+                seen = [x for x in seen if m.subtype in (None, x.subtype)
+                        and set(m.mods) <= set(x.mods)] or seen
+                if seen or stated:
+                    t = seen[-1] if seen else m
+                    self.s.target, self.s.target_name = t, None
                     self.s.target_sent = next(k for k, q in enumerate(self.sp)
-                                              if seen[-1] in q.mentions)
+                                              if t in q.mentions)
                 return
 
     def _placed_against_it(self) -> None:

@@ -51,7 +51,8 @@ _PRIOR: dict[str, tuple[str, str | None]] = {
     # it is the shape ("an oval building")
     "field": ("grass", "meadow"),  # open land; a sports field names its sport ("football field")
     "stadium": ("pitch", "stadium"),
-    "pond": ("water", None), "lake": ("water", None), "fountain": ("amenity", "fountain"),
+    # the kind of still water the map's water=* tag states (Livingstone Lake: water=lake)
+    "pond": ("water", "pond"), "lake": ("water", "lake"), "fountain": ("amenity", "fountain"),
     "square": ("plaza", None), "plaza": ("plaza", None),
     "road": ("road", None), "street": ("road", None), "avenue": ("road", None),
     "bridge": ("road", None), "drive": ("road", "service"), "footpath": ("road", "footway"),
