@@ -174,16 +174,21 @@ def extent_rank(o: WorldObject) -> int:
     return 2
 
 
+# Classes whose kind the map always tags (a pitch's sport): "the basketball court" beside a
+# tennis court is the court tagged basketball, not the nearest pitch (the tennis court itself).
+SPORT_CLASSES = ("pitch",)
+
+
 def resolve_generic(sws: StructuredWorldState, a: ParsedAnchor,
                     around: Sequence[WorldObject], turns: list[int],
                     radius: float) -> list[WorldObject]:
     """The nearest few objects of the anchor's class (of its kind, for an umbrella class: "the
-    bank" is amenity=bank, not the nearest amenity) around the named anchors, every segment of a
-    named street included."""
+    bank" is amenity=bank, not the nearest amenity; for a pitch, its sport) around the named
+    anchors, every segment of a named street included."""
     if a.head_class is None or not around:
         return []
     kinds: list[str | None] = [None]
-    if a.head_class in UMBRELLA_CLASSES and a.head_subtype:
+    if a.head_class in (*UMBRELLA_CLASSES, *SPORT_CLASSES) and a.head_subtype:
         kinds = [a.head_subtype, None]  # of its kind; any of the class when none is mapped
     for kind in kinds:
         out: dict[str, tuple[float, WorldObject]] = {}
