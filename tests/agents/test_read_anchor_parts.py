@@ -29,3 +29,9 @@ def test_a_class_noun_of_a_name_said_before_states_its_relations() -> None:
     # Guard: a road or a vehicle as the subject is no class noun of the name
     anchors = anchors_of("The blue van at the Hilton. The road runs past the station.")
     assert all(p != "station" for p, _r, _c in anchors), anchors
+
+
+def test_the_main_entrance_of_a_place_is_that_place() -> None:
+    """Issue 11: "main" before the part does not cut it off its owner."""
+    assert [ph for ph, _r, _c in anchors_of("the blue van parked outside the main entrance of "
+                                             "the library")] == ["library"]

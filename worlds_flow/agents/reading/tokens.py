@@ -121,6 +121,9 @@ def normalise(text: str) -> str:
     t = re.sub(r"\b(multi|light|dark|single|two|three|four|five)\s*-\s*", r"\1-", t, flags=re.I)
     t = re.sub(r"\b(multi)\s+(stor(?:e?y|ey))\b", r"\1-\2", t, flags=re.I)  # "multi storey"
     t = re.sub(r"\bkeep(?:ing)? an eye on\b", "watch", t, flags=re.I)  # a request: its object
+    # "outside the main entrance of the hospital": "main" says which entrance; it is still the
+    # hospital's
+    t = re.sub(r"\b(?:main|principal)\s+(entrance|gate|door)(?=\s+of\b)", r"\1", t, flags=re.I)
     # "a Costa drive through": after a name, the drive-through restaurant (one noun); "drive
     # through the gate" is a route
     t = re.sub(r"(\b[A-Z][\w']*\s+)drive[\s-]?(?:through|thru)\b(?!\s+(?:the|a|an|it|this|that)\b)",
