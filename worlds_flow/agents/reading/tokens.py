@@ -121,6 +121,10 @@ def normalise(text: str) -> str:
     t = re.sub(r"\b(multi|light|dark|single|two|three|four|five)\s*-\s*", r"\1-", t, flags=re.I)
     t = re.sub(r"\b(multi)\s+(stor(?:e?y|ey))\b", r"\1-\2", t, flags=re.I)  # "multi storey"
     t = re.sub(r"\bkeep(?:ing)? an eye on\b", "watch", t, flags=re.I)  # a request: its object
+    # "there is a Greggs on the opposite side of the road": across the road from the target (the
+    # road only parts them)
+    t = re.sub(r"(\bthere(?: is|'s| are) [^.,;]+?) (?:on the (?:opposite|other|far) side of|across)"
+               r" the (?:road|street)\b", r"\1 opposite it", t, flags=re.I)
     # "outside the main entrance of the hospital": "main" says which entrance; it is still the
     # hospital's
     t = re.sub(r"\b(?:main|principal)\s+(entrance|gate|door)(?=\s+of\b)", r"\1", t, flags=re.I)
