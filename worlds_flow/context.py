@@ -51,6 +51,7 @@ class FlowContext:
     stage_s: dict[str, float] = field(default_factory=dict)  # wall per stage (runner fills it)
     setup_s: float = 0.0
     _lock: threading.Lock = field(default_factory=threading.Lock, repr=False)
+    _say_lock: threading.Lock = field(default_factory=threading.Lock, repr=False)
 
     def sws(self, runtime: RuntimeLayer | None = None) -> StructuredWorldState:
         """The SWS as the agents see it: the prior plus this step's runtime layer."""
@@ -61,8 +62,11 @@ class FlowContext:
             self.calls[node] += 1
 
     def say(self, line: str) -> None:
+        """One progress line, whole: the L Reasoners run in parallel threads, and a printed
+        line is two writes (the text, then its newline) that other threads could split."""
         if self.progress is not None:
-            self.progress(line)
+            with self._say_lock:
+                self.progress(line)
 
     def fault_hook(self, stop_index: int) -> None:
         """Crash on purpose at a given stop (reliability tests only; unset in normal runs)."""
