@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import re
 
+from worlds_flow.agents.reading.vocab import COMPASS
 from worlds_flow.agents.reading.words import colour_of, object_word
 
 # Field labels by what their value is. Labels the form reader already knows ("Target:",
@@ -95,15 +96,12 @@ def trade_words(text: str) -> str:
     # "over R. Cam": after a lower-case word or a label; "E. Knapp & R. Wenig" are initials
     t = re.sub(r"((?:\b[a-z]+|:)\s+)R\.\s?(?=[A-Z][a-z])", r"\1River ", t)
     t = re.sub(r"\b(\d+)\s?x\s+(?=[a-z])", r"\1 ", t)  # "2x cars"
-    t = re.sub(r"\b([NSEW])-?bound\b", lambda m: _WIND[m.group(1)] + "bound", t)
+    t = re.sub(r"\b([NSEW])-?bound\b", lambda m: COMPASS[m.group(1)] + "bound", t)
     # a distance before a side or "off" measures the gap, no object and no count
     t = re.sub(r"\b\d+(?:\.\d+)?\s?(?:m|km|metres|meters|yds|yards|mi|miles)\s+(?=(?:[NSEW]{1,2}|"
                r"north|south|east|west|northeast|northwest|southeast|southwest|off|from)\b)",
                "", t, flags=re.I)
     return t
-
-
-_WIND = {"N": "north", "S": "south", "E": "east", "W": "west"}
 
 
 def _on_its_roof(value: str) -> str:

@@ -15,6 +15,7 @@ from worlds_flow.agents.reading.tasking import order_as_description, trade_words
 from worlds_flow.agents.reading.vocab import (
     COLOUR_WORDS,
     COMPARATIVE_WORDS,
+    COMPASS,
     DETERMINERS,
     LABEL_WORDS,
     MATERIAL_WORDS,
@@ -40,9 +41,6 @@ _ABBREV = ("st", "dr", "mt", "rd", "ave", "av", "jr", "sr", "ft", "no", "nr", "s
 # Opposite it is ..."): the period ends the sentence, the name does not run on.
 _OPENERS = ("The", "It", "It's", "Its", "There", "This", "That", "Opposite", "Next", "Behind",
             "Near", "Across", "Beside", "Between", "Then", "Look", "Find", "Go", "Turn", "Take")
-# compass letters ("the NE corner", "W 42nd St", "Peachtree St NE")
-COMPASS = {"N": "north", "S": "south", "E": "east", "W": "west", "NE": "northeast",
-            "NW": "northwest", "SE": "southeast", "SW": "southwest"}
 _TOKEN_RE = re.compile(
     r"(?:(?<![\w.])[A-Z]\.(?=\s?[A-Z\u00C0-\u024F]))"  # an initial: "W." "C."
     r"|(?:(?<![\w.])(?:" + "|".join(a.capitalize() for a in _ABBREV) + r")\.(?=\s+"

@@ -425,3 +425,8 @@ ROUTE_VERBS = {"go", "walk", "head", "drive", "fly", "follow", "continue", "trav
 ROAD_MODIFIERS = {"main", "busy", "major", "minor", "quiet", "local", "side", "back", "little",
                   "narrow", "wide", "small", "big", "long", "short", "same", "other", "first"}
 CLAUSE_WORDS = {"which", "that", "who", "where", "while", "but", "whose"}
+
+# compass letters, as sides and directions are written out ("the NE corner", "W 42nd St",
+# "Peachtree St NE", "S of X", "N-bound")
+COMPASS = {"N": "north", "S": "south", "E": "east", "W": "west", "NE": "northeast",
+           "NW": "northwest", "SE": "southeast", "SW": "southwest"}
