@@ -1,6 +1,6 @@
 """The held-out reading sets (tests/fixtures/citynav_gold/heldout*/): each gold file annotates the
 descriptions beside it (count and sha256), and
-`worlds bench interpret --file ... --gold ...` scores it; the blind sets 3 to 10 (each written by a
+`worlds bench interpret --file ... --gold ...` scores it; the blind sets 3 to 11 (each written by a
 helper that had not read the interpreter) are also checked against the documented vocabulary.
 The scores themselves are measurements, reported in the notes, not asserted here."""
 
@@ -33,7 +33,8 @@ def _texts(d: Path) -> list[str]:
 # The blind sets checked against the vocabulary, with the number of descriptions each was written
 # with: named, so that a missing or truncated set fails rather than being skipped by the glob above.
 BLIND_SIZES = {"heldout3": 40, "heldout4": 40, "heldout5": 30, "heldout6": 30,
-               "heldout7": 30, "heldout8": 30, "heldout9": 30, "heldout10": 30}
+               "heldout7": 30, "heldout8": 30, "heldout9": 30, "heldout10": 30,
+               "heldout11": 30}
 BLIND_SETS = tuple(BLIND_SIZES)
 
 
