@@ -133,6 +133,25 @@ def footprint(before: dict[int, tuple[str, float]], after: dict[int, tuple[str, 
     return out
 
 
+def process_started_at() -> float | None:
+    """Epoch second this process started (Linux /proc, to 1/100 s; None elsewhere): whether a
+    worker's process was there before its work was asked for (a local Ray's prestarted ones)."""
+    import os
+    import time
+
+    try:
+        with open("/proc/self/stat", encoding="utf-8", errors="replace") as f:
+            stat = f.read()
+        with open("/proc/uptime", encoding="ascii") as f:
+            uptime = float(f.read().split()[0])
+        now = time.time()
+        start_ticks = int(stat[stat.rfind(")") + 2:].split()[19])  # field 22, starttime
+    except (OSError, ValueError, IndexError):
+        return None
+    tick = os.sysconf("SC_CLK_TCK") if hasattr(os, "sysconf") else 100
+    return round(now - (uptime - start_ticks / tick), 2)
+
+
 def thread_sched() -> tuple[float, float] | None:
     """(seconds on a CPU, seconds runnable but waiting for one) of the calling thread so far,
     from /proc/thread-self/schedstat (Linux). Over a task: wall - on CPU - waiting = blocked

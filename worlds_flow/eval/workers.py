@@ -6,7 +6,8 @@ scene, observer/renderer, segmenter) and then runs many (episode, arm) tasks.
 - `Pool`: N ``spawn`` processes of a `ProcessPoolExecutor` whose initializer warms each worker,
   then waits at a barrier until all N are warm, so the start-up phase ends at one measured moment;
 - `RayActors`: N Ray actors (one CPU each) warmed in their constructor, fed one task at a time
-  (the next task goes to whichever actor is free); ``address`` joins a running cluster.
+  (the next task goes to whichever actor is free); ``address`` joins a running cluster. A local
+  instance is started for the actors' start-up (`LOCAL_RAY_CONFIG`, `local_ray_env`).
 
 Every executor is a context manager: entering starts and warms the workers (`setup_s` is how
 long that took, `ready_at` the epoch second when the last one was warm), `run(tasks)` yields
@@ -40,6 +41,19 @@ WORKER_THREADS = 1  # native threads per worker: one worker, one CPU
 THREAD_ENV = ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS",
               "NUMEXPR_NUM_THREADS", "VECLIB_MAXIMUM_THREADS", "OPENCV_FOR_THREADS_NUM")
 _WORKER: dict[str, Any] = {}  # this process's worker record (pid, warm-up seconds, threads)
+# What `warm_up` imports (the flow, the task function): a local Ray's workers import these while
+# they wait for their actor, so the import is off the actors' start-up path.
+WORKER_MODULES = ("worlds_flow.services", "worlds_flow.eval.suite")
+# A local Ray instance's raylet starts one worker process per CPU with itself (prestart), while
+# ray.init still waits for its agents and the dashboard head; the actors then take those
+# processes instead of each waiting for one of its own. They can only because the actors need
+# no runtime_env (`local_ray_env`): a job's runtime_env gives its workers their own environment,
+# so prestarted ones never match. Prestarting for the first driver is a second pool (off).
+LOCAL_RAY_CONFIG: dict[str, Any] = {
+    "enable_worker_prestart": True,
+    "prestart_worker_first_driver": False,
+    "preload_python_modules": list(WORKER_MODULES),
+}
 
 
 def thread_env(n: int = WORKER_THREADS) -> dict[str, str]:
@@ -104,11 +118,13 @@ def setup_keys(tasks: Sequence[dict[str, Any]], limit: int = WARM_LIMIT) -> list
 
 def warm_up(samples: Sequence[dict[str, Any]]) -> dict[str, Any]:
     """Import the flow and build the memoised services of each sample task's mission."""
+    preloaded = all(m in sys.modules for m in WORKER_MODULES)  # imported before we were called
     from worlds_flow import services
     from worlds_flow.config import config_from_dict
-    from worlds_flow.eval import suite  # noqa: F401  (the task function and its imports)
+    from worlds_flow.eval import suite  # noqa: F401  (the task function: WORKER_MODULES)
     from worlds_flow.eval.arms import ArmSpec, mission_doc
     from worlds_flow.eval.episodes import Episode
+    from worlds_flow.eval.throughput import process_started_at
 
     t0 = time.perf_counter()
     for t in samples:
@@ -118,7 +134,8 @@ def warm_up(samples: Sequence[dict[str, Any]]) -> dict[str, Any]:
         services.warm_services(config_from_dict(doc, source="bench warm-up"))
     # After the warm-up: the segmenter may have loaded torch, the renderer OpenCV's pools.
     threads = pin_threads()
-    _WORKER.update(pid=os.getpid(), warm_s=round(time.perf_counter() - t0, 3), threads=threads)
+    _WORKER.update(pid=os.getpid(), warm_s=round(time.perf_counter() - t0, 3), threads=threads,
+                   preloaded=preloaded, started_at=process_started_at())
     return dict(_WORKER)
 
 
@@ -238,6 +255,16 @@ class _Actor:
         return row
 
 
+def local_ray_env() -> dict[str, str]:
+    """The variables every Ray worker needs: the driver's WORLDS_* (runs folder, cache,
+    checkpoint DSN) and one native thread per library. A local instance's workers are its
+    raylet's children and inherit its environment, so `RayActors` sets these while ray.init
+    spawns the raylet; a cluster's get them as the job's runtime_env."""
+    env = {k: v for k, v in os.environ.items() if k.startswith("WORLDS_")}
+    env.update(thread_env())
+    return env
+
+
 def _import_ray() -> Any:
     try:
         import ray
@@ -261,6 +288,7 @@ class RayActors:
         self.address = address or os.environ.get("RAY_ADDRESS")
         self.setup_s = 0.0
         self.ready_at = 0.0
+        self.requested_at = 0.0  # epoch second the actors were asked for (Ray up by then)
         self.info: list[dict[str, Any]] = []
         self._started = False
         self._actors: list[Any] = []
@@ -268,20 +296,18 @@ class RayActors:
     def __enter__(self) -> RayActors:
         ray = _import_ray()
         t0 = time.perf_counter()
-        env = {k: v for k, v in os.environ.items() if k.startswith("WORLDS_")}
-        env.update(thread_env())  # one CPU per actor: its native pools too
         if not ray.is_initialized():
-            kw: dict[str, Any] = {"runtime_env": {"env_vars": env}, "log_to_driver": False}
-            if self.address:
-                ray.init(address=self.address, **kw)
+            if self.address:  # a cluster's workers get the variables through the job
+                ray.init(address=self.address, log_to_driver=False,
+                         runtime_env={"env_vars": local_ray_env()})
             else:
-                # No pre-started idle task workers: the actors get processes of their own, and
-                # the idle ones would only import Ray on the cores the actors warm up on.
-                ray.init(num_cpus=self.workers, include_dashboard=False, _system_config={
-                    "enable_worker_prestart": False, "prestart_worker_first_driver": False}, **kw)
+                with spawn_env(local_ray_env()):
+                    ray.init(num_cpus=self.workers, include_dashboard=False, log_to_driver=False,
+                             _system_config=LOCAL_RAY_CONFIG)
             self._started = True
         try:
             actor = ray.remote(num_cpus=1, max_restarts=1, max_task_retries=1)(_Actor)
+            self.requested_at = time.time()
             self._actors = [actor.remote(self.samples) for _ in range(self.workers)]
             self.info = ray.get([a.ready.remote() for a in self._actors],
                                 timeout=BARRIER_TIMEOUT_S)

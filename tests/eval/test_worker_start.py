@@ -1,0 +1,66 @@
+"""How the benchmark's workers start (`eval.workers`): a local Ray instance hands its actors the
+worker processes its raylet prestarted, which already imported the flow, with the variables in
+their inherited environment (no runtime_env)."""
+
+from __future__ import annotations
+
+import os
+from typing import Any
+
+import pytest
+
+from worlds_flow.eval.workers import WORKER_MODULES, RayActors
+
+
+class _Stop(Exception):
+    pass
+
+
+def test_local_ray_prestarts_preloading_workers_that_inherit_the_variables(
+    monkeypatch: pytest.MonkeyPatch,
+) -> None:
+    """What `RayActors` asks a local ray.init for: one CPU per worker, no dashboard, no logs to
+    the driver, prestarted workers that import the flow, and no runtime_env (a job's runtime_env
+    keeps prestarted workers from matching); the WORLDS_* and thread variables are in the
+    environment the raylet is spawned with, and only while it is."""
+    ray = pytest.importorskip("ray", reason="ray is not installed (pip install 'worlds-flow[ray]')")
+    monkeypatch.setenv("WORLDS_PROBE", "seen")
+    monkeypatch.delenv("OMP_NUM_THREADS", raising=False)
+    monkeypatch.delenv("RAY_ADDRESS", raising=False)
+    seen: dict[str, Any] = {}
+
+    def init(**kw: Any) -> None:
+        seen.update(kw=kw, env={k: os.environ.get(k) for k in ("WORLDS_PROBE", "OMP_NUM_THREADS")})
+        raise _Stop
+
+    monkeypatch.setattr(ray, "is_initialized", lambda: False)
+    monkeypatch.setattr(ray, "init", init)
+    with pytest.raises(_Stop):
+        RayActors([], 2).__enter__()
+    kw = seen["kw"]
+    assert "runtime_env" not in kw and "address" not in kw, kw
+    assert kw["num_cpus"] == 2 and kw["include_dashboard"] is False
+    assert kw["log_to_driver"] is False
+    cfg = kw["_system_config"]
+    assert cfg["enable_worker_prestart"] is True
+    assert set(cfg["preload_python_modules"]) == set(WORKER_MODULES)
+    assert seen["env"] == {"WORLDS_PROBE": "seen", "OMP_NUM_THREADS": "1"}
+    assert "OMP_NUM_THREADS" not in os.environ  # restored once the raylet is spawned
+
+
+def test_ray_actors_run_in_prestarted_workers(monkeypatch: pytest.MonkeyPatch) -> None:
+    """A real local instance: each actor runs in a process that was there before the actors
+    were asked for and had imported the flow, and sees the driver's variables."""
+    ray = pytest.importorskip("ray", reason="ray is not installed (pip install 'worlds-flow[ray]')")
+    monkeypatch.delenv("RAY_ADDRESS", raising=False)
+    monkeypatch.setenv("WORLDS_PROBE", "seen")
+    with RayActors([], 2) as ex:
+        assert len(ex.info) == 2 and len({i["pid"] for i in ex.info}) == 2
+        for info in ex.info:
+            assert info["preloaded"] is True, info
+            assert info["started_at"] is not None and info["started_at"] < ex.requested_at, (
+                info, ex.requested_at)
+        probe = ray.remote(num_cpus=0)(lambda: os.environ.get("WORLDS_PROBE"))
+        assert ray.get(probe.remote()) == "seen"
+    assert not ray.is_initialized()
+
