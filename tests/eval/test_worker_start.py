@@ -1,6 +1,7 @@
-"""How the benchmark's workers start (`eval.workers`): a local Ray instance hands its actors the
-worker processes its raylet prestarted, which already imported the flow, with the variables in
-their inherited environment (no runtime_env)."""
+"""How the benchmark's workers start and end (`eval.workers`): a local Ray instance hands its
+actors the worker processes its raylet prestarted, which already imported the flow, with the
+variables in their inherited environment (no runtime_env), and is stopped without waiting on its
+autoscaler monitor."""
 
 from __future__ import annotations
 
@@ -48,12 +49,25 @@ def test_local_ray_prestarts_preloading_workers_that_inherit_the_variables(
     assert "OMP_NUM_THREADS" not in os.environ  # restored once the raylet is spawned
 
 
-def test_ray_actors_run_in_prestarted_workers(monkeypatch: pytest.MonkeyPatch) -> None:
+def test_ray_actors_run_in_prestarted_workers_and_stop_without_the_monitor(
+    monkeypatch: pytest.MonkeyPatch,
+) -> None:
     """A real local instance: each actor runs in a process that was there before the actors
-    were asked for and had imported the flow, and sees the driver's variables."""
+    were asked for and had imported the flow, and sees the driver's variables; on exit the
+    autoscaler monitor is already gone when ray.shutdown runs (else shutdown stops the GCS first
+    and then waits out the monitor's grace), and nothing of Ray is left."""
     ray = pytest.importorskip("ray", reason="ray is not installed (pip install 'worlds-flow[ray]')")
     monkeypatch.delenv("RAY_ADDRESS", raising=False)
     monkeypatch.setenv("WORLDS_PROBE", "seen")
+    at_shutdown: list[bool] = []
+    shutdown = ray.shutdown
+
+    def recording_shutdown(**kw: Any) -> None:
+        node = ray._private.worker._global_node
+        at_shutdown.extend(i.process.poll() is None for i in node.all_processes["monitor"])
+        shutdown(**kw)
+
+    monkeypatch.setattr(ray, "shutdown", recording_shutdown)
     with RayActors([], 2) as ex:
         assert len(ex.info) == 2 and len({i["pid"] for i in ex.info}) == 2
         for info in ex.info:
@@ -62,5 +76,8 @@ def test_ray_actors_run_in_prestarted_workers(monkeypatch: pytest.MonkeyPatch) -
                 info, ex.requested_at)
         probe = ray.remote(num_cpus=0)(lambda: os.environ.get("WORLDS_PROBE"))
         assert ray.get(probe.remote()) == "seen"
+        monitor = ray._private.worker._global_node.all_processes["monitor"][0].process
+    assert at_shutdown == [False]  # the monitor was stopped before ray.shutdown ran
+    assert monitor.poll() is not None
     assert not ray.is_initialized()
 

@@ -7,7 +7,8 @@ scene, observer/renderer, segmenter) and then runs many (episode, arm) tasks.
   then waits at a barrier until all N are warm, so the start-up phase ends at one measured moment;
 - `RayActors`: N Ray actors (one CPU each) warmed in their constructor, fed one task at a time
   (the next task goes to whichever actor is free); ``address`` joins a running cluster. A local
-  instance is started for the actors' start-up (`LOCAL_RAY_CONFIG`, `local_ray_env`).
+  instance is started for the actors' start-up (`LOCAL_RAY_CONFIG`, `local_ray_env`) and stopped
+  without Ray's one-second wait on its autoscaler monitor (`stop_local_ray`).
 
 Every executor is a context manager: entering starts and warms the workers (`setup_s` is how
 long that took, `ready_at` the epoch second when the last one was warm), `run(tasks)` yields
@@ -265,6 +266,21 @@ def local_ray_env() -> dict[str, str]:
     return env
 
 
+def stop_local_ray(ray: Any) -> None:
+    """``ray.shutdown()`` of the instance this process started, its autoscaler monitor killed
+    first. Shutdown stops the GCS before the monitor, whose SIGTERM handler then reports its own
+    exit to the stopped GCS until Ray gives up after a one-second grace: a second of idle wall
+    time at the end of every run. A local instance has nothing for the monitor to report."""
+    node = getattr(getattr(getattr(ray, "_private", None), "worker", None), "_global_node", None)
+    procs = getattr(node, "all_processes", None)
+    for info in (procs.get("monitor", []) if isinstance(procs, dict) else []):
+        proc = getattr(info, "process", None)
+        if proc is not None and proc.poll() is None:
+            proc.kill()
+            proc.wait(timeout=10)
+    ray.shutdown()
+
+
 def _import_ray() -> Any:
     try:
         import ray
@@ -339,7 +355,10 @@ class RayActors:
             ray.kill(a)
         self._actors = []
         if self._started and ray.is_initialized():
-            ray.shutdown()
+            if self.address:
+                ray.shutdown()  # only disconnects: the cluster keeps running
+            else:
+                stop_local_ray(ray)
         self._started = False
 
     def run(self, tasks: Sequence[dict[str, Any]]) -> Iterator[dict[str, Any]]:
