@@ -1,16 +1,17 @@
 """How the benchmark's workers start and end (`eval.workers`): a local Ray instance hands its
 actors the worker processes its raylet prestarted, which already imported the flow, with the
 variables in their inherited environment (no runtime_env), and is stopped without waiting on its
-autoscaler monitor."""
+autoscaler monitor; a pool worker ends without the interpreter's teardown of its warm heap."""
 
 from __future__ import annotations
 
 import os
+from pathlib import Path
 from typing import Any
 
 import pytest
 
-from worlds_flow.eval.workers import WORKER_MODULES, RayActors
+from worlds_flow.eval.workers import WORKER_MODULES, Pool, RayActors
 
 
 class _Stop(Exception):
@@ -80,4 +81,37 @@ def test_ray_actors_run_in_prestarted_workers_and_stop_without_the_monitor(
     assert at_shutdown == [False]  # the monitor was stopped before ray.shutdown ran
     assert monitor.poll() is not None
     assert not ray.is_initialized()
+
+
+class _AtTeardown:
+    """Writes its file when the interpreter's teardown frees it."""
+
+    def __init__(self, path: str) -> None:
+        self.path = path
+
+    def __del__(self) -> None:
+        Path(self.path).write_text("torn down", encoding="utf-8")
+
+
+_HELD: list[_AtTeardown] = []
+
+
+def _hold_until_exit(path: str) -> int:
+    _HELD.append(_AtTeardown(path))
+    print("written by the worker, unflushed", end="")
+    return os.getpid()
+
+
+def test_pool_workers_end_without_tearing_down_their_heap(
+    tmp_path: Path, capfd: pytest.CaptureFixture[str]
+) -> None:
+    """A pool worker's heap is left to the OS: an object it holds is never finalised, while
+    what the worker printed is still flushed."""
+    marker = tmp_path / "torn-down"
+    with Pool([], 1) as ex:
+        assert ex._pool is not None
+        pid = ex._pool.submit(_hold_until_exit, str(marker)).result(timeout=120)
+    assert pid != os.getpid()
+    assert "written by the worker, unflushed" in capfd.readouterr().out
+    assert not marker.exists()
 

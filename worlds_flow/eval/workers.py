@@ -5,6 +5,7 @@ scene, observer/renderer, segmenter) and then runs many (episode, arm) tasks.
   like with like);
 - `Pool`: N ``spawn`` processes of a `ProcessPoolExecutor` whose initializer warms each worker,
   then waits at a barrier until all N are warm, so the start-up phase ends at one measured moment;
+  a worker ends without the interpreter's teardown of its heap (`end_without_teardown`);
 - `RayActors`: N Ray actors (one CPU each) warmed in their constructor, fed one task at a time
   (the next task goes to whichever actor is free); ``address`` joins a running cluster. A local
   instance is started for the actors' start-up (`LOCAL_RAY_CONFIG`, `local_ray_env`) and stopped
@@ -27,7 +28,7 @@ import sys
 import time
 from collections.abc import Iterator, Sequence
 from concurrent.futures import FIRST_COMPLETED, ProcessPoolExecutor, wait
-from contextlib import contextmanager
+from contextlib import contextmanager, suppress
 from multiprocessing import get_context
 from pathlib import Path
 from typing import Any
@@ -175,7 +176,25 @@ class InProcess:
             yield _run_task(t)
 
 
+def end_without_teardown() -> None:
+    """An atexit handler for a pool worker: flush what it wrote and end the process there, after
+    the exit handlers registered later (they run first), without the interpreter's teardown.
+    That teardown garbage-collects the whole warm heap (priors, scenes, renderers: 0.6 s on a quiet
+    machine, seconds on a busy one) while `Pool.__exit__` waits for it, at the end of every run.
+    The worker has sent its last result by then; a Ray actor is ended by a kill and pays none."""
+    import logging
+
+    logging.shutdown()
+    for stream in (sys.stdout, sys.stderr):
+        with suppress(OSError, ValueError):
+            stream.flush()
+    os._exit(0)
+
+
 def _pool_init(samples: list[dict[str, Any]], barrier: Any) -> None:
+    import atexit
+
+    atexit.register(end_without_teardown)
     try:
         warm_up(samples)
     except WorldsError as e:  # reported by the first ping, as the driver's own error
