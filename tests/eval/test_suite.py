@@ -254,6 +254,9 @@ def test_cli_bench_scaling_reports_ratios_ceiling_and_identical_decisions(
     rows = read_results(tmp_path / "sc" / "local-1" / "results.jsonl")
     assert rows and all(r["pid"] != os.getpid() for r in rows)  # not this driver
     assert "| local-1 |" in out and "| local-2 |" in out, out
+    assert "| worker start-up s | start-up share of the wall |" in out
+    share = re.search(r"\| local-2 \| [0-9.]+ \| ([0-9]+) % \|", out)
+    assert share is not None and 0 < int(share.group(1)) < 100, out
     assert "machine ceiling, python loop: 2 processes / 1 = x" in out
     assert "machine ceiling, numpy kernel: 2 processes / 1 = x" in out
     assert "local: 2 workers / 1 worker = x" in out and "FIFO bound" in out

@@ -5,11 +5,13 @@ worker count), the machine's own ceiling for N processes measured in the same ru
 that every executor decided every task the same way.
 
 Two rates per set-up: *overall* (wall clock including worker start-up: process or Ray start,
-imports, map, scene and renderer, paid once per worker, and the tail where the last episodes run
-with fewer than N workers busy) and *steady* (`eval.throughput.timeline`: episodes per minute
-while every worker had work, i.e. what a long benchmark converges to). The *FIFO bound* says how
-far the overall ratio can go for these episodes in this order on a perfect machine (one long
-episode near the end of a short list leaves a worker idle; more episodes shrink that).
+imports, map, scene and renderer, paid once per worker, its share of the wall shown; the tail
+where the last episodes run with fewer than N workers busy; the teardown) and *steady*
+(`eval.throughput.timeline`: episodes per minute while every worker had work, i.e. what a long
+benchmark converges to). The *FIFO bound* says how far the overall ratio can go for these
+episodes in this order on a perfect machine (one long episode near the end of a short list
+leaves a worker idle; more episodes shrink that, as they shrink the start-up's share:
+configs/bench/throughput-long.yaml lists 139).
 
 Per process CPU: each worker's CPU seconds per episode (load-independent; equal across set-ups
 means no set-up pays per-episode work the others do not) and the driver's own CPU per episode
@@ -210,15 +212,16 @@ def _report(
     steady = {f"{k}-{n}": med(f"{k}-{n}", "steady_tasks_per_min") for k, n in setups}
     overall = {f"{k}-{n}": med(f"{k}-{n}", "tasks_per_min") for k, n in setups}
     yield ""
-    yield ("| set-up | worker start-up s | episodes/min overall | episodes/min steady | x vs "
-           f"{base_key} (steady) | tail s |")
-    yield "|---|---|---|---|---|---|"
+    yield ("| set-up | worker start-up s | start-up share of the wall | episodes/min overall | "
+           f"episodes/min steady | x vs {base_key} (steady) | tail s |")
+    yield "|---|---|---|---|---|---|---|"
     for kind, n in setups:
         k = f"{kind}-{n}"
         ratio = (f"x{steady[k] / steady[base_key]:.2f}" if steady[k] and steady[base_key]
                  else "-")
-        yield (f"| {k} | {_f(med(k, 'setup_s'), '.1f')} | {_f(overall[k])} | {_f(steady[k])} "
-               f"| {ratio} | {_f(med(k, 'tail_s'), '.1f')} |")
+        share = _med([s["setup_s"] / s["wall_s"] for s in runs.get(k, []) if s.get("wall_s")])
+        yield (f"| {k} | {_f(med(k, 'setup_s'), '.1f')} | {_f(share and 100 * share, '.0f')} % "
+               f"| {_f(overall[k])} | {_f(steady[k])} | {ratio} | {_f(med(k, 'tail_s'), '.1f')} |")
     yield ""
     yield ("Where an episode's time went (medians, seconds per episode): a worker's CPU, its "
            "blocked time (I/O, fsync, locks) and its wait for a CPU (other processes' load), "
