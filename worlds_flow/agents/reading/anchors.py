@@ -260,7 +260,8 @@ class AnchorReader(ReferenceReader):
             # side refines the attachment, it does not replace it)
             side_of_attached = rel.endswith("_of") and rel[:-3] in V.DIRECTIONS and any(
                 g.mention is obj and g.relation == "attached_to" for g in self.s.anchors)
-            f = Found(named or obj, norm_relation(rel, obj, self.s.target), weak=self._in_frame(
+            f = Found(named or obj, norm_relation(rel, obj, self.s.target, r.words),
+                      weak=self._in_frame(
                 sp, r.start), second=second, refine=side_of_attached)
             self._add(f, replace=named is not None)
             used.add(obj.start)

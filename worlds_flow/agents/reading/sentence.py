@@ -100,10 +100,15 @@ def mention_before(sp: SentenceParse, k: int) -> Mention | None:
 _BUILT = ("building", "place_of_worship")
 
 
-def norm_relation(rel: str, m: Mention, target: Mention | None) -> str:
-    """Class-dependent readings of the weak prepositions (on / at / in / off / from)."""
+def norm_relation(rel: str, m: Mention, target: Mention | None, words: str = "") -> str:
+    """Class-dependent readings of the weak prepositions (on / at / in / off / from).
+
+    ``words``: the relation phrase as written, where it decides: "on the left side of X Road"
+    is on its kerb (along it), but "to the left of the path" places the target beside it."""
     cls = m.cls
     vehicle_target = target is not None and target.vehicle
+    if cls == "road" and rel in ("left_of", "right_of") and words.split()[:1] == ["to"]:
+        return rel
     if cls == "road" and rel == "inside" and m.head in _ROAD_AREAS and not vehicle_target:
         return "inside"  # "a kiosk in the middle of the roundabout": on its island
     if cls == "road" and m.subtype in _ROAD_POINTS and rel in ("on", "at", "inside", "along"):
