@@ -6,6 +6,7 @@ from __future__ import annotations
 import pytest
 
 from tests.agents.reading_views import flat_anchors
+from worlds_flow.agents.heuristic_interpret import parse_instruction
 
 
 @pytest.mark.parametrize(("text", "side"), [
@@ -21,3 +22,25 @@ def test_to_the_side_of_a_way_places_the_target_beside_it(text: str, side: str) 
 def test_on_the_side_of_a_road_stays_along_it() -> None:
     text = "A blue car parked on the left side of Fenwick Road."
     assert flat_anchors(text) == [("Fenwick Road", "along")], flat_anchors(text)
+
+
+@pytest.mark.parametrize(("text", "side"), [
+    ("The house with a green door on Elm Row that is 3 houses to the left of the house with the "
+     "big hedge.", "left_of"),
+    ("It's the cottage two houses to the right of the cottage with the red gate.", "right_of"),
+])
+def test_where_a_count_of_houses_starts_is_another_house(text: str, side: str) -> None:
+    """"N houses to the right of the house with ...": the house the count starts from shares the
+    target's noun but is another object, an anchor on the stated side (and the count's anchor);
+    it is no mention of the target."""
+    p = parse_instruction(text)
+    counted = [a for a in p.anchors if a.head_class == "building"]
+    assert [(a.relation, a.phrase) for a in counted] == [(side, counted[0].phrase)], p.anchors
+    assert "house" in counted[0].phrase or "cottage" in counted[0].phrase
+    assert [o.anchor for o in p.ordinals] == [p.anchors.index(counted[0])], p.ordinals
+
+
+def test_an_article_before_a_house_is_no_count() -> None:
+    text = "A grey car parked in front of a house at the right side of the road named Pike Lane."
+    assert flat_anchors(text) == [("house", "in_front_of"), ("Pike Lane", "along")], \
+        flat_anchors(text)

@@ -163,7 +163,7 @@ class AnchorReader(ReferenceReader):
                 continue
             counted = self._counted_from(sp, r, obj)
             if counted is not None:  # "two doors down from the pub": counted from the pub
-                self._add(Found(counted, "near"))
+                self._add(Found(counted, "near" if r.relation == "from" else r.relation))
                 used.add(counted.start)
                 continue
             if obj.kind == "pronoun" or self.target_ref(obj):

@@ -39,17 +39,22 @@ class ReferenceReader(TargetReader):
 
     def _counted_from(self, sp: SentenceParse, r: RelOcc, obj: Mention) -> Mention | None:
         """The place a count of buildings starts from ("two doors down from the pub", "3 houses
-        up from it"): an anchor near the target; "it" is the last other object named before
+        up from it", "2 houses to the left of the bakery"): an anchor near the target (on the
+        stated side); "it" is the last other object named before
         the count in the sentence ("that's the old town hall - it's the one two doors down from
         it")."""
         toks = sp.toks
         k = r.start - (1 if r.start and toks[r.start - 1].low in ("down", "up", "along",
                                                                    "away") else 0)
-        if r.relation != "from" or k < 2 or toks[k - 1].low not in V.UNIT_WORDS or \
-                not (toks[k - 2].low.isdigit() or toks[k - 2].low in V.NUMBER_WORDS):
+        if r.relation not in ("from", "left_of", "right_of") or k < 2 or \
+                toks[k - 1].low not in V.UNIT_WORDS or \
+                not (toks[k - 2].low.isdigit() or toks[k - 2].low in V.NUMBER_WORDS and (
+                    r.relation == "from" or toks[k - 2].low not in ("a", "an"))):
             return None
         if obj.kind != "pronoun":
-            return None if self.target_ref(obj) else obj
+            # "2 houses to the right of the house with solar panels": where a count starts is
+            # another object than the counted target, whatever noun it shares with it
+            return obj if r.relation != "from" or not self.target_ref(obj) else None
         before = [m for m in sp.mentions if m.end <= k - 2 and m.kind != "pronoun"
                   and not self.target_ref(m)]
         return before[-1] if before else None
