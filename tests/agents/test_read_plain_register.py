@@ -44,3 +44,20 @@ def test_an_article_before_a_house_is_no_count() -> None:
     text = "A grey car parked in front of a house at the right side of the road named Pike Lane."
     assert flat_anchors(text) == [("house", "in_front_of"), ("Pike Lane", "along")], \
         flat_anchors(text)
+
+
+@pytest.mark.parametrize("text", [
+    "this is a footpath that runs across Elm Common from the bowling green to the car park.",
+    "It's the track that cuts across Elm Common from the bowling green to the car park.",
+])
+def test_a_way_across_an_area_from_a_to_b(text: str) -> None:
+    """"goes / runs / cuts across X": through X (inside), not across from it; "from A to B"
+    after a verb of going or extent: the way lies between A and B."""
+    assert flat_anchors(text) == [("Elm Common", "inside"), ("bowling green", "between"),
+                                  ("car park", "between")], flat_anchors(text)
+
+
+def test_a_route_from_a_to_the_target_is_no_span() -> None:
+    """"go from A to the red van": the target ends the route; no span between A and it."""
+    text = "Go from the church to the red van parked on Hill Street."
+    assert ("church", "between") not in flat_anchors(text), flat_anchors(text)

@@ -208,6 +208,11 @@ class AnchorReader(ReferenceReader):
                     self._add(Found(x, norm_relation(rel, x, self.s.target)), replace=True)
                     used.add(prev.start)
                 continue
+            span = self._span_end(sp, r, obj)
+            if span is not None:  # "runs from the tennis courts to the playground": between
+                self._add(Found(obj, "between", second=span))
+                used.update({obj.start, span.start})
+                continue
             route = self._route_direction(sp, r, obj)
             if route is not None:  # "From the cathedral go south until ...": south of it
                 self._add(Found(obj, route))

@@ -17,7 +17,13 @@ from worlds_flow.agents.reading.sentence import (
     parse_sentence,
 )
 from worlds_flow.agents.reading.tokens import Tok
-from worlds_flow.agents.reading.words import colour_of, is_modifier_word, known, name_head
+from worlds_flow.agents.reading.words import (
+    colour_of,
+    extent_verb,
+    is_modifier_word,
+    known,
+    name_head,
+)
 
 # A house's own ground ("in the back garden of my house"): on the way to the house, whose side
 # the part word before it says (behind it)
@@ -266,6 +272,19 @@ class ClauseReader:
             if toks[j].low == "," and not (j + 1 < len(toks) and toks[j + 1].low == "and"):
                 return None
         return None
+
+    def _span_end(self, sp: SentenceParse, r: RelOcc, obj: Mention) -> Mention | None:
+        """B of "(a path that runs / goes) from A to B": a way stated from A to B lies between
+        them. Only after a verb of going or extent, and never when B is the target ("fly from
+        the church to the red car" is a route to it)."""
+        toks = sp.toks
+        if r.words != "from" or obj.end + 1 >= len(toks) or toks[obj.end].low != "to" or \
+                not any(extent_verb(t.low) for t in toks[max(0, r.start - 6):r.start]):
+            return None
+        b = mention_at(sp, obj.end + 1)
+        if b is None or b.kind == "pronoun" or b.vehicle or self.target_ref(b):
+            return None
+        return b
 
     def _sentence_subject(self, si: int, sp: SentenceParse) -> tuple[str, Mention | None]:
         """(kind, subject mention): kind target | other | fronted."""

@@ -15,7 +15,7 @@ from dataclasses import dataclass
 
 from worlds_flow.agents.reading import vocab as V
 from worlds_flow.agents.reading.tokens import Tok
-from worlds_flow.agents.reading.words import route_verb
+from worlds_flow.agents.reading.words import extent_verb, route_verb
 
 _D = V.DIRECTIONS
 
@@ -192,6 +192,9 @@ def find_relations(toks: list[Tok], blocked: set[int]) -> list[RelOcc]:
         if hit and _request_particle(toks, i):
             hit = None  # imperative "Look at the tall block", "check on my car": its object
             # is the sought one
+        if hit and hit.words == "across" and i and extent_verb(toks[i - 1].low):
+            # "a footpath that goes across the park", "cuts across the green": through it
+            hit = RelOcc(i, i + 1, "inside", "across")
         if hit and hit.words == "over" and i and route_verb(toks[i - 1].low):
             hit = RelOcc(i, i + 1, "near", "over")  # "I flew over X": passed it, not on top
         if hit is None and toks[i].low in _BARE_SUPERLATIVES and i + 1 < len(toks) and (

@@ -68,6 +68,18 @@ def route_verb(low: str) -> bool:
     return False
 
 
+# Verbs of a way's or an area's extent ("a path that runs along X", "it stretches from A to B")
+_EXTENT_VERBS = ("run", "lead", "stretch", "extend", "cut", "wind", "cross")
+
+
+@lru_cache(maxsize=4096)
+def extent_verb(low: str) -> bool:
+    """A verb of going or of a way's extent in any form ("goes", "runs", "leading", "cuts")."""
+    if route_verb(low) or low in ("goes", "gone"):
+        return True
+    return any(low in (v, f"{v}s", f"{v}es", f"{v}ing", f"{v}{v[-1]}ing") for v in _EXTENT_VERBS)
+
+
 @lru_cache(maxsize=4096)
 def shape_of(low: str) -> str | None:
     """A shape word -> its value: "round", "L-shaped"; any "<thing>-shaped" is that shape
