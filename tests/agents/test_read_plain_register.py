@@ -61,3 +61,20 @@ def test_a_route_from_a_to_the_target_is_no_span() -> None:
     """"go from A to the red van": the target ends the route; no span between A and it."""
     text = "Go from the church to the red van parked on Hill Street."
     assert ("church", "between") not in flat_anchors(text), flat_anchors(text)
+
+
+def test_a_drive_down_a_named_street_is_along_it_and_the_count_starts_after_a_place() -> None:
+    """"If you're walking down Holt Street ..., this is the second shop on your left after the
+    pub": the viewer goes along the street (a capitalised name after "down" is the route's
+    object too), and the count of houses starts at the pub, an anchor near the target."""
+    p = parse_instruction("If you're walking down Holt Street towards the station, this is the "
+                          "second house on your left after the pub.")
+    rel = {a.phrase: a.relation for a in p.anchors}
+    assert rel["Holt Street"] == "along" and rel["pub"] == "near", p.anchors
+    assert [(o.n, o.side, o.anchor) for o in p.ordinals] == [
+        (2, "left", [a.phrase for a in p.anchors].index("pub"))], p.ordinals
+
+
+def test_after_a_place_is_near_it() -> None:
+    text = "The bungalow after the petrol station on Fern Road."
+    assert ("petrol station", "near") in flat_anchors(text), flat_anchors(text)

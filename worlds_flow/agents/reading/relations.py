@@ -88,7 +88,7 @@ RELATION_PHRASES: tuple[tuple[str, str], ...] = (
     ("in the neighborhood of", "near"), ("close by", "near"), ("near by", "near"),
     ("close to", "near"), ("near to", "near"), ("right near", "near"),
     ("just before", "near"), ("just past", "near"), ("just after", "near"), ("before", "near"),
-    ("past", "near"),
+    ("past", "near"), ("after", "near"),
     ("the one closest to", "SUP:closest_to"), ("closest to", "SUP:closest_to"),
     ("nearest to", "SUP:closest_to"), ("farthest from", "SUP:farthest_from"),
     ("the one closer to", "SUP:closest_to"), ("closer to", "SUP:closest_to"),
@@ -203,7 +203,7 @@ def find_relations(toks: list[Tok], blocked: set[int]) -> list[RelOcc]:
             hit = RelOcc(i, i + 1, _BARE_SUPERLATIVES[toks[i].low], toks[i].low)
         if hit is None and toks[i].low in ("down", "up") and i and route_verb(toks[i - 1].low) and \
                 i + 1 < len(toks) and (toks[i + 1].low in ("the", "a", "this", "that") or
-                                       toks[i + 1].cap) and i + 1 not in blocked:
+                                       toks[i + 1].cap):
             hit = RelOcc(i, i + 1, "along", toks[i].low)  # "go down the main road": along it
         if hit:
             out.append(hit)
@@ -258,6 +258,10 @@ def _card(low: str) -> int | None:
     if low.isdigit():
         return int(low)
     return V.NUMBER_WORDS.get(low) if low not in ("a", "an") else None
+
+
+# A count of the places one passes starts at what follows these ("the 2nd left after the pub")
+_COUNTED_ON_FROM = ("after", "past")
 
 
 def find_ordinals(toks: list[Tok]) -> list[OrdOcc]:
@@ -317,8 +321,10 @@ def find_ordinals(toks: list[Tok]) -> list[OrdOcc]:
             elif m + 2 < n_t and low[m] == "on" and low[m + 1] in ("your", "the") and \
                     low[m + 2] in ("left", "right"):
                 side = low[m + 2]
+                if m + 3 < n_t and low[m + 3] in _COUNTED_ON_FROM:
+                    m += 3  # "the third house on your right after the church": from the church
             if unit is not None or side is not None:
-                anchor = m + 1 if m < n_t and low[m] == "from" else None
+                anchor = m + 1 if m < n_t and low[m] in ("from", *_COUNTED_ON_FROM) else None
                 for x in nums:
                     out.append(OrdOcc(x, unit, side, i, m, anchor))
                 i = max(m, i + 1)
