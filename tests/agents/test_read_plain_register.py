@@ -78,3 +78,21 @@ def test_a_drive_down_a_named_street_is_along_it_and_the_count_starts_after_a_pl
 def test_after_a_place_is_near_it() -> None:
     text = "The bungalow after the petrol station on Fern Road."
     assert ("petrol station", "near") in flat_anchors(text), flat_anchors(text)
+
+
+@pytest.mark.parametrize("text", [
+    "This is the car park behind the Co-op. It is large and there are about 20 cars parked in it.",
+    "this is a parking lot off Mill Road. it is quite empty but there are 3 vans in the corner.",
+])
+def test_vehicles_a_later_clause_lists_in_a_sought_place_are_its_contents(text: str) -> None:
+    """"It is small and there are about 12 cars parked in it": the copula says the place's size;
+    the vehicles of the clause "there are ..." are what it holds, not what is sought."""
+    p = parse_instruction(text)
+    assert (p.target_class, p.count) == ("parking", 1), (p.target, p.target_class, p.count)
+
+
+def test_a_vehicle_the_later_copula_names_is_still_sought() -> None:
+    p = parse_instruction("Parking lot behind the library. it's the fourth row, sixth car from "
+                          "the left: a dark blue pickup.")
+    assert p.target_class == "vehicle", p.target
+

@@ -212,6 +212,7 @@ def _picked_from_a_list(st: Structure) -> Mention | None:
     return None
 
 
+_NEW_CLAUSE = ("there", "there's", "which", "but")  # words that open a clause of its own
 _GROUP_UNITS = ("row", "column", "lane", "parking")  # ordinals of a group, not of the target
 
 
@@ -239,7 +240,10 @@ def _vehicle_said_later(st: Structure) -> Mention | None:
         low = [x.low for x in sp.toks]
         k = next((i for i, w in enumerate(low) if w == "it's" or w == "it" and low[i + 1:i + 2]
                   in (["is"], ["'s"])), None)
-        said = [m for m in sp.mentions if k is not None and m.start > k and m.vehicle]
+        # the copula's own clause: "It is small and there are 12 cars in it" lists contents
+        stop = next((j for j in range(k + 1, len(low)) if low[j] in _NEW_CLAUSE), len(low)) \
+            if k is not None else 0
+        said = [m for m in sp.mentions if k is not None and k < m.start < stop and m.vehicle]
         if said:
             return next((m for m in said if low[m.start - 1] == ":"), said[0])
     return None
