@@ -96,3 +96,17 @@ def test_a_vehicle_the_later_copula_names_is_still_sought() -> None:
                           "the left: a dark blue pickup.")
     assert p.target_class == "vehicle", p.target
 
+
+@pytest.mark.parametrize(("text", "name"), [
+    ("The red car parked outside Kettle Corner on Mill Road.", "Kettle Corner"),
+    ("It is the shop next to Riverside Front on Quay Street.", "Riverside Front"),
+])
+def test_a_capital_part_word_with_no_article_is_in_the_name(text: str, name: str) -> None:
+    """A singular part noun needs its article ("the Mill Lane side" is a side of Mill Lane);
+    capitalised after a name with no article before it, it is the last word of that name."""
+    assert name in [a[0] for a in flat_anchors(text)], flat_anchors(text)
+
+
+def test_a_part_word_after_the_article_is_a_part_of_the_named_place() -> None:
+    text = "This grassy area is next to the library, with trees on the Mill Lane Side."
+    assert "Mill Lane" in [a[0] for a in flat_anchors(text)], flat_anchors(text)

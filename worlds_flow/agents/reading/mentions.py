@@ -52,6 +52,7 @@ _LOWER_ROAD_HEADS = {"road", "roads", "street", "streets", "lane", "avenue", "av
 _CLOSE_ADVERBS = {"to", "by", "together", "enough", "up", "behind", "beside"}
 _CAP_PART_BREAK = {"side", "edge", "corner", "front", "back", "part", "section", "entrance",
                    "top", "bottom", "middle", "half"}
+_PART_DETERMINERS = {"the", "its", "their", "this", "that", "a", "an"}
 # Institutions named for whom or what they serve: "School for Girls", "Hospital for Sick
 # Children", "Institute for Fiscal Studies": "for" and a capital after one of these heads go on
 # with the name.
@@ -187,8 +188,9 @@ class Chunker(GenericPhrases):
             if t.low == "parking" and j + 1 < len(toks) and toks[j + 1].low in ("lot", "area"):
                 break  # "the Police Custody Suite Parking lot": the name, then its parking
             if t.cap:
-                if t.low in _CAP_PART_BREAK:
-                    break  # "the Botolph Lane Side", "the building Edge"
+                if t.low in _CAP_PART_BREAK and i and toks[i - 1].low in _PART_DETERMINERS:
+                    break  # "the Botolph Lane Side", "the building Edge"; a part noun needs
+                    # its article, so without one it names the place ("next to Bargain Corner")
                 j += 1
                 continue
             if t.low == "&" and j + 1 < len(toks) and toks[j + 1].cap:
