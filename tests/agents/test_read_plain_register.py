@@ -110,3 +110,22 @@ def test_a_capital_part_word_with_no_article_is_in_the_name(text: str, name: str
 def test_a_part_word_after_the_article_is_a_part_of_the_named_place() -> None:
     text = "This grassy area is next to the library, with trees on the Mill Lane Side."
     assert "Mill Lane" in [a[0] for a in flat_anchors(text)], flat_anchors(text)
+
+
+@pytest.mark.parametrize(("text", "phrase"), [
+    ("This is a blue car parked on the drive of a semi detached house on Alder Road.",
+     "semi detached house"),
+    ("a red car in front of a whitewashed thatched cottage.", "whitewashed thatched cottage"),
+])
+def test_participles_before_a_building_noun_describe_it_and_name_nothing(text: str,
+                                                                          phrase: str) -> None:
+    """"a semi detached house": "detached", "thatched", "whitewashed" are English participles,
+    not the unknown words of a lower-case name; the anchor is a generic building."""
+    p = parse_instruction(text)
+    a = next(a for a in p.anchors if a.phrase == phrase)
+    assert (a.named, a.head_class) == (False, "building"), p.anchors
+
+
+def test_a_lower_case_street_name_is_still_a_name() -> None:
+    p = parse_instruction("A white van parked on leslie road.")
+    assert [(a.phrase, a.named) for a in p.anchors] == [("leslie road", True)], p.anchors

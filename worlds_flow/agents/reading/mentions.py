@@ -66,6 +66,12 @@ def _verb_or_adverb(low: str) -> bool:
     return len(low) > 4 and low.endswith(("ing", "ly"))
 
 
+def _participle(low: str) -> bool:
+    """A past participle that describes a building ("detached", "terraced", "thatched",
+    "whitewashed"): an English word of its kind, no unknown word of a lower-case name."""
+    return len(low) > 5 and low.endswith("ed")
+
+
 # A road's number ("A38", "M6", "B4127", "I-95") or a motorway junction's ("J6")
 _ROAD_NUMBER = re.compile(r"(?:[ABM]\d{1,4}(?:\(M\))?|I-\d{1,3}|J\d{1,2}[a-z]?)")
 
@@ -339,7 +345,8 @@ class Chunker(GenericPhrases):
             if h is not None and j > i:
                 words = [x.low for x in toks[i:j]]
                 road = toks[j].low in _LOWER_ROAD_HEADS  # not "walk", "way", "close"
-                unknown = sum(not known(w) and name_head(w) is None for w in words)
+                unknown = sum(not known(w) and name_head(w) is None and not _participle(w)
+                              for w in words)
                 if toks[j].low == "close" and unknown == len(words) and (
                         j + 1 >= len(toks) or toks[j + 1].low not in _CLOSE_ADVERBS):
                     road = True  # "the turn onto elm close": a Close after a name word
