@@ -129,3 +129,16 @@ def test_participles_before_a_building_noun_describe_it_and_name_nothing(text: s
 def test_a_lower_case_street_name_is_still_a_name() -> None:
     p = parse_instruction("A white van parked on leslie road.")
     assert [(a.phrase, a.named) for a in p.anchors] == [("leslie road", True)], p.anchors
+
+
+@pytest.mark.parametrize(("text", "anchor"), [
+    ("A red car beside a church.", ("church", "next_to")),
+    ("the green van parked beside a terraced house.", ("terraced house", "next_to")),
+    ("A tree beside a pond.", ("pond", "next_to")),
+])
+def test_a_relation_word_the_vocabulary_does_not_know_starts_no_noun_phrase(
+        text: str, anchor: tuple[str, str]) -> None:
+    """"beside a church": a relation phrase followed by an article opens the relation's object;
+    it is not an unknown modifier of one noun phrase "beside a church" (which hid the relation
+    and the anchor)."""
+    assert flat_anchors(text) == [anchor], flat_anchors(text)

@@ -97,8 +97,10 @@ class GenericPhrases:
             t = toks[k]
             if t.punct and not (t.low == "," and mods and colour_of(mods[-1]) is not None):
                 return None
-            if self.rel_start(k) and k > start_mods and object_word(t.low) is None:
-                return None
+            if self.rel_start(k) and object_word(t.low) is None and (
+                    k > start_mods or det is None and k + 1 < len(toks)
+                    and toks[k + 1].low in V.DETERMINERS):
+                return None  # "beside a terraced house": the relation's object follows it
             if t.low in NO_MENTION_BEFORE:
                 return None
             if t.low in V.MEASURE_NOUNS and self._measure_of(k):
