@@ -142,3 +142,18 @@ def test_a_relation_word_the_vocabulary_does_not_know_starts_no_noun_phrase(
     it is not an unknown modifier of one noun phrase "beside a church" (which hid the relation
     and the anchor)."""
     assert flat_anchors(text) == [anchor], flat_anchors(text)
+
+
+@pytest.mark.parametrize("text", [
+    "this is a lake in the middle of Alder Park. it has a small island with trees on it.",
+    "this is a field behind the school. it has a small hut with a tree next to it.",
+])
+def test_what_stands_on_a_part_of_the_target_is_no_anchor(text: str) -> None:
+    """"it has a small island with trees on it": "it" is the island (what "with" follows), so
+    the trees stand on the island, not beside the target."""
+    assert "tree" not in " ".join(a[0] for a in flat_anchors(text)), flat_anchors(text)
+
+
+def test_what_the_target_has_beside_itself_is_still_an_anchor() -> None:
+    text = "This is a house with a tree in front of it."
+    assert [a[0] for a in flat_anchors(text)] == ["tree"], flat_anchors(text)

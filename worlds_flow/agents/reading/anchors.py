@@ -188,6 +188,9 @@ class AnchorReader(ReferenceReader):
                         used.add(ante.start)
                     continue
                 prev = mention_before(sp, r.start)
+                if prev is not None and self._with_another(sp, prev):
+                    used.add(prev.start)  # "a small island with trees on it": on the island
+                    continue
                 ante = self._antecedent(sp) if prev is self.s.target and \
                     obj.kind == "pronoun" and obj.head == "it" else None
                 if ante is not None:  # "... there is a fountain; the target is the lawn north
@@ -453,6 +456,15 @@ class AnchorReader(ReferenceReader):
         subj = before[0] if before else None
         if subj is not None and subj.kind != "pronoun" and not subj.vehicle and subj.start <= 1:
             self._add(Found(subj, hit[1]))
+
+    def _with_another(self, sp: SentenceParse, m: Mention) -> bool:
+        """m is what "with" gives another object ("it has a small island with trees on it"):
+        in "N with M on it", "it" is N, so M stands on N, not on the target."""
+        k = m.start
+        if k < 2 or sp.toks[k - 1].low != "with":
+            return False
+        owner = mention_before(sp, k - 1)
+        return owner is not None and owner.kind != "pronoun" and not self.target_ref(owner)
 
     def _target_after(self, sp: SentenceParse, obj: Mention) -> bool:
         """The target follows "REL it" ("on it a white building", "next to it is the house")."""
