@@ -5,7 +5,7 @@ from __future__ import annotations
 
 import pytest
 
-from tests.agents.reading_views import flat_anchors
+from tests.agents.reading_views import anchors_of, flat_anchors
 from worlds_flow.agents.heuristic_interpret import parse_instruction
 
 
@@ -157,3 +157,23 @@ def test_what_stands_on_a_part_of_the_target_is_no_anchor(text: str) -> None:
 def test_what_the_target_has_beside_itself_is_still_an_anchor() -> None:
     text = "This is a house with a tree in front of it."
     assert [a[0] for a in flat_anchors(text)] == ["tree"], flat_anchors(text)
+
+
+@pytest.mark.parametrize(("text", "anchor"), [
+    ("The grey church across the road from the Fern Street car park.",
+     ("Fern Street car park", "across_from", "parking")),
+    ("It is the tall office block next to the Quarry Lane car park.",
+     ("Quarry Lane car park", "next_to", "parking")),
+])
+def test_a_car_park_named_after_its_street_is_one_named_anchor(
+        text: str, anchor: tuple[str, str, str]) -> None:
+    """"the Marsh Lane car park": a street owns no parking; the car park is named after the
+    street it is on, so the relation is to that one named car park (not to a generic car park
+    plus the street as its owner)."""
+    assert anchors_of(text) == [anchor], anchors_of(text)
+
+
+def test_a_car_park_of_a_shop_keeps_its_owner() -> None:
+    text = "It is the tall office block next to the Bunnings car park."
+    assert anchors_of(text) == [("car park", "next_to", "parking"),
+                                ("Bunnings", "in_parking_of", None)], anchors_of(text)

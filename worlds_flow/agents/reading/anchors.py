@@ -4,6 +4,8 @@ sides ("to the left"), coreference, ordinals and trailing "with ..." phrases."""
 
 from __future__ import annotations
 
+from dataclasses import replace
+
 from worlds_flow.agents.reading import sides
 from worlds_flow.agents.reading import vocab as V
 from worlds_flow.agents.reading.access import comes_in_from, entrance_verb
@@ -229,6 +231,15 @@ class AnchorReader(ReferenceReader):
                 continue
             rel = self._part_relation(sp, r, obj)
             nxt_m = mention_at(sp, obj.end)
+            if obj.kind == "name" and obj.cls == "road" and nxt_m is not None and \
+                    nxt_m.kind == "generic" and nxt_m.cls == "parking" and not nxt_m.plural:
+                # "across the road from the Marsh Lane car park": a street owns no parking; the
+                # car park is named after the street it is on, and the relation is to it
+                named = replace(obj, end=nxt_m.end, phrase=f"{obj.phrase} {nxt_m.phrase}",
+                                cls="parking", subtype=nxt_m.subtype, head=nxt_m.head)
+                self._add(Found(named, norm_relation(rel, named, self.s.target)))
+                used.update({obj.start, nxt_m.start})
+                continue
             if obj.kind == "name" and nxt_m is not None and nxt_m.kind == "generic" and \
                     nxt_m.cls == "parking" and (rel in ("inside", "on", "at", "near") or any(
                         t.low in ("row", "rows", "section") for t in sp.toks[r.end:obj.start])):
