@@ -335,37 +335,6 @@ class AnchorReader(ReferenceReader):
                 and low[m.start - 1] == "," and m.start not in used and not self.target_ref(m)
                 and not any(f.mention is m for f in self.s.anchors)]
 
-    def _holds_the_vehicle(self, sp: SentenceParse, m: Mention) -> bool:
-        """A name right before a parking noun ("the Tesco car park", "Costco lot") holds a
-        sought vehicle."""
-        nxt = mention_at(sp, m.end)
-        return m.named and nxt is not None and nxt.kind == "generic" and nxt.cls == "parking" \
-            and self.s.target is not None and self.s.target.vehicle
-
-    def _owner(self, si: int, sp: SentenceParse) -> Mention | None:
-        """X of a sought "parking lot for X" / "car park of X" / "the pitches of X"."""
-        t = self.s.target
-        if t is None or si != self.s.target_sent or t.end + 1 >= len(sp.toks):
-            return None
-        if sp.toks[t.end].low not in (("for", "of") if t.cls == "parking" else ("of",)):
-            return None
-        owner = mention_at(sp, t.end + 1)
-        if owner is None or owner.kind == "pronoun" or owner.cls == t.cls or \
-                owner.vehicle or t.vehicle:
-            return None
-        return owner
-
-    def _owner_of(self, sp: SentenceParse, obj: Mention) -> Mention | None:
-        """Y of an anchor "X of Y" that is an object of its own ("the gym of the school", "the
-        car park of the hotel" is read as Y's parking before): Y locates the target too."""
-        k = obj.end
-        if obj.kind != "generic" or obj.part or k + 1 >= len(sp.toks) or sp.toks[k].low != "of":
-            return None
-        y = mention_at(sp, k + 1)
-        if y is None or y.kind == "pronoun" or y.vehicle or self.target_ref(y):
-            return None
-        return y
-
     def _seen_on_the_way(self, sp: SentenceParse) -> None:
         """"... until you see a long car park beside the river, the target is the red van": the
         place seen before the target is named holds it (a vehicle) or is near it, as does what
@@ -467,21 +436,6 @@ class AnchorReader(ReferenceReader):
         subj = before[0] if before else None
         if subj is not None and subj.kind != "pronoun" and not subj.vehicle and subj.start <= 1:
             self._add(Found(subj, hit[1]))
-
-    def _with_another(self, sp: SentenceParse, m: Mention) -> bool:
-        """m is what "with" gives another object ("it has a small island with trees on it"):
-        in "N with M on it", "it" is N, so M stands on N, not on the target."""
-        k = m.start
-        if k < 2 or sp.toks[k - 1].low != "with":
-            return False
-        owner = mention_before(sp, k - 1)
-        return owner is not None and owner.kind != "pronoun" and not self.target_ref(owner)
-
-    def _target_after(self, sp: SentenceParse, obj: Mention) -> bool:
-        """The target follows "REL it" ("on it a white building", "next to it is the house")."""
-        k = obj.end + (1 if obj.end < len(sp.toks) and sp.toks[obj.end].low in (
-            "is", "are", "stands", "sits") else 0)
-        return mention_at(sp, k) is self.s.target
 
     def _arrangement(self, r: RelOcc, obj: Mention) -> bool:
         """"four of them in a square", "set in a circle": how a group of targets is laid out

@@ -1,15 +1,16 @@
 """References between anchors: which earlier anchor a later phrase means ("the building" after
 "the One Stop building", "the hotel" after "the Marriott", "it" in "two doors down from it"),
 a class noun before its name ("the supermarket Aldi"), a location field's place ("Where: gravel
-lot ..."), and the relations of a ruled-out look-alike ("not the one by X"), which give no
-anchor. `anchors.AnchorReader` builds on these."""
+lot ..."), owners ("the car park of X", "the Tesco car park"), what "it" names after "with" ("an
+island with trees on it"), and the relations of a ruled-out look-alike ("not the one by X"),
+which give no anchor. `anchors.AnchorReader` builds on these."""
 
 from __future__ import annotations
 
 from worlds_flow.agents.reading import vocab as V
 from worlds_flow.agents.reading.generics import Mention
 from worlds_flow.agents.reading.relations import RelOcc
-from worlds_flow.agents.reading.sentence import SentenceParse, mention_at
+from worlds_flow.agents.reading.sentence import SentenceParse, mention_at, mention_before
 from worlds_flow.agents.reading.sought import TargetReader
 
 _ROAD_PLACES = {"roundabout", "junction", "crossroads", "bridge"}
@@ -126,3 +127,49 @@ class ReferenceReader(TargetReader):
         if len(unsaid) == 1 and m.cls in _PREMISES:
             return unsaid[0]  # "the car park of the Aldi ... the shop entrance": the Aldi's
         return None
+
+    def _holds_the_vehicle(self, sp: SentenceParse, m: Mention) -> bool:
+        """A name right before a parking noun ("the Tesco car park", "Costco lot") holds a
+        sought vehicle."""
+        nxt = mention_at(sp, m.end)
+        return m.named and nxt is not None and nxt.kind == "generic" and nxt.cls == "parking" \
+            and self.s.target is not None and self.s.target.vehicle
+
+    def _owner(self, si: int, sp: SentenceParse) -> Mention | None:
+        """X of a sought "parking lot for X" / "car park of X" / "the pitches of X"."""
+        t = self.s.target
+        if t is None or si != self.s.target_sent or t.end + 1 >= len(sp.toks):
+            return None
+        if sp.toks[t.end].low not in (("for", "of") if t.cls == "parking" else ("of",)):
+            return None
+        owner = mention_at(sp, t.end + 1)
+        if owner is None or owner.kind == "pronoun" or owner.cls == t.cls or \
+                owner.vehicle or t.vehicle:
+            return None
+        return owner
+
+    def _owner_of(self, sp: SentenceParse, obj: Mention) -> Mention | None:
+        """Y of an anchor "X of Y" that is an object of its own ("the gym of the school", "the
+        car park of the hotel" is read as Y's parking before): Y locates the target too."""
+        k = obj.end
+        if obj.kind != "generic" or obj.part or k + 1 >= len(sp.toks) or sp.toks[k].low != "of":
+            return None
+        y = mention_at(sp, k + 1)
+        if y is None or y.kind == "pronoun" or y.vehicle or self.target_ref(y):
+            return None
+        return y
+
+    def _with_another(self, sp: SentenceParse, m: Mention) -> bool:
+        """m is what "with" gives another object ("it has a small island with trees on it"):
+        in "N with M on it", "it" is N, so M stands on N, not on the target."""
+        k = m.start
+        if k < 2 or sp.toks[k - 1].low != "with":
+            return False
+        owner = mention_before(sp, k - 1)
+        return owner is not None and owner.kind != "pronoun" and not self.target_ref(owner)
+
+    def _target_after(self, sp: SentenceParse, obj: Mention) -> bool:
+        """The target follows "REL it" ("on it a white building", "next to it is the house")."""
+        k = obj.end + (1 if obj.end < len(sp.toks) and sp.toks[obj.end].low in (
+            "is", "are", "stands", "sits") else 0)
+        return mention_at(sp, k) is self.s.target
