@@ -15,8 +15,8 @@ def test_a_texting_size_word_is_a_size() -> None:
 
 
 def test_any_thing_shaped_word_is_a_shape() -> None:
-    p = parse_instruction("The flower bed in front of the library, heart-shaped, beside a bench.")
-    assert p.attributes.get("shape") == "heart_shaped", p.attributes
+    p = parse_instruction("The lawn in front of the library, heart-shaped, beside a bench.")
+    assert (p.target_class, p.attributes.get("shape")) == ("grass", "heart_shaped"), p.attributes
     p = parse_instruction("A pear-shaped pond behind the school.")
     assert (p.target_class, p.attributes.get("shape")) == ("water", "pear_shaped"), p.attributes
     assert parse_instruction("An L-shaped block on Elm Road.").attributes.get("shape") == \
