@@ -1,17 +1,23 @@
 """How the benchmark's workers start and end (`eval.workers`): a local Ray instance hands its
 actors the worker processes its raylet prestarted, which already imported the flow, with the
 variables in their inherited environment (no runtime_env), and is stopped without waiting on its
-autoscaler monitor; a pool worker ends without the interpreter's teardown of its warm heap."""
+autoscaler monitor; a warm worker's tasks import nothing of the flow; a pool worker ends without
+the interpreter's teardown of its warm heap."""
 
 from __future__ import annotations
 
 import os
+import sys
 from pathlib import Path
 from typing import Any
 
 import pytest
 
-from worlds_flow.eval.workers import WORKER_MODULES, Pool, RayActors
+from worlds_flow.eval.arms import ARMS
+from worlds_flow.eval.episodes import Episode
+from worlds_flow.eval.suite import plan_tasks
+from worlds_flow.eval.workers import WORKER_MODULES, Pool, RayActors, setup_keys
+from worlds_flow.records import Pose
 
 
 class _Stop(Exception):
@@ -115,3 +121,27 @@ def test_pool_workers_end_without_tearing_down_their_heap(
     assert "written by the worker, unflushed" in capfd.readouterr().out
     assert not marker.exists()
 
+
+
+def _flow_modules_a_task_imports(task: dict[str, Any]) -> list[str]:
+    from worlds_flow.eval.workers import _run_task
+
+    before = set(sys.modules)
+    row = _run_task(task)
+    assert row["status"] == "done", row
+    return sorted(m for m in set(sys.modules) - before if m.startswith("worlds_flow"))
+
+
+def test_a_warm_workers_first_task_imports_nothing_of_the_flow(tmp_path: Path) -> None:
+    """The warm-up imports the runner and the agents too, so a worker's first episode pays only
+    its own work (and a local Ray's preload takes those imports off the actors' start-up)."""
+    ep = Episode(episode_id="w/0", instruction="the building with a white roof next to Ateneum",
+                 map="demo", scene_seed=1, start=Pose(x=0.0, y=0.0, z=50.0, yaw_deg=0.0),
+                 target_xy=(60.0, 120.0), target_kind="building")
+    (tmp_path / "runs").mkdir()
+    tasks, _ = plan_tasks("w", [ep], [ARMS["k1"]], tmp_path / "results.jsonl", budgets=[200],
+                          mission={"flow": {"seed": 0}}, runs_dir=tmp_path / "runs")
+    with Pool(setup_keys(tasks), 1) as ex:
+        assert ex._pool is not None
+        new = ex._pool.submit(_flow_modules_a_task_imports, tasks[0]).result(timeout=300)
+    assert new == [], new

@@ -23,6 +23,7 @@ on every core it has). CP-SAT already runs one search worker (`planning.cover`).
 
 from __future__ import annotations
 
+import importlib
 import os
 import sys
 import time
@@ -43,9 +44,11 @@ WORKER_THREADS = 1  # native threads per worker: one worker, one CPU
 THREAD_ENV = ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS",
               "NUMEXPR_NUM_THREADS", "VECLIB_MAXIMUM_THREADS", "OPENCV_FOR_THREADS_NUM")
 _WORKER: dict[str, Any] = {}  # this process's worker record (pid, warm-up seconds, threads)
-# What `warm_up` imports (the flow, the task function): a local Ray's workers import these while
-# they wait for their actor, so the import is off the actors' start-up path.
-WORKER_MODULES = ("worlds_flow.services", "worlds_flow.eval.suite")
+# What `warm_up` imports: the services, the task function, the runner and the heuristic agents
+# (every backend's fallback), so no task imports any of the flow. A local Ray's workers import
+# these while they wait for their actor, off the actors' start-up path.
+WORKER_MODULES = ("worlds_flow.services", "worlds_flow.eval.suite", "worlds_flow.runner",
+                  "worlds_flow.agents.heuristic")
 # A local Ray instance's raylet starts one worker process per CPU with itself (prestart), while
 # ray.init still waits for its agents and the dashboard head; the actors then take those
 # processes instead of each waiting for one of its own. They can only because the actors need
@@ -119,11 +122,13 @@ def setup_keys(tasks: Sequence[dict[str, Any]], limit: int = WARM_LIMIT) -> list
 
 
 def warm_up(samples: Sequence[dict[str, Any]]) -> dict[str, Any]:
-    """Import the flow and build the memoised services of each sample task's mission."""
+    """Import the flow (`WORKER_MODULES`) and build the memoised services of each sample task's
+    mission."""
     preloaded = all(m in sys.modules for m in WORKER_MODULES)  # imported before we were called
+    for m in WORKER_MODULES:
+        importlib.import_module(m)
     from worlds_flow import services
     from worlds_flow.config import config_from_dict
-    from worlds_flow.eval import suite  # noqa: F401  (the task function: WORKER_MODULES)
     from worlds_flow.eval.arms import ArmSpec, mission_doc
     from worlds_flow.eval.episodes import Episode
     from worlds_flow.eval.throughput import process_started_at
