@@ -185,7 +185,7 @@ def ask(
             ids = a.object_ids[:2] if rel == "between" else a.object_ids[:1]
             if len(a.object_ids) > 1 and rel not in ("between", "across_from", "at_corner_of") \
                     and sws.get(a.object_ids[0]).cls in ("road", "railway", "waterway"):
-                ids = a.object_ids[:8]  # a street is all its segments, for the Examiner too
+                ids = a.object_ids  # a street is all its segments, for the Examiner too
             if rel in ("across_from", "at_corner_of") and a.second is not None and \
                     a.second.object_ids:
                 ids = a.object_ids[:9]  # [Y, X's segments] / [A, B's segments]: both places

@@ -21,7 +21,7 @@ from worlds_flow.tools.sws import find_objects
 TIE_MARGIN = 0.06
 
 
-STREET_SEGMENTS = 8  # segments of a named street kept as its anchor objects
+STREET_SEGMENTS = 8  # segments of a long street kept by the part of it near the other places named
 
 
 def resolve_named(sws: StructuredWorldState, a: ParsedAnchor, rng: random.Random,
@@ -49,10 +49,11 @@ def street_part(segments: Sequence[WorldObject], refs: Sequence[WorldObject],
                 keep: int = STREET_SEGMENTS) -> list[WorldObject]:
     """The ``keep`` segments of a long street nearest the other places the description names
     ("the hotel on Avenue X just west of Y": the part of the avenue by Y), the nearest first;
-    the first ``keep`` when it names no other place. A street mapped as more ways than are kept
-    would otherwise be checked against an arbitrary part of it."""
+    every segment when it names no other place ("the tallest building on Fleet Street": the
+    whole street, 16 ways on the map): nothing says which part is meant, and a fixed first few
+    would fail "along" for the objects by the rest of it."""
     if len(segments) <= keep or not refs:
-        return list(segments[:keep])
+        return list(segments)
     return sorted(segments, key=lambda o: (min(float(o.footprint.distance(r.footprint))
                                                for r in refs), o.id))[:keep]
 

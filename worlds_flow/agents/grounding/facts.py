@@ -47,7 +47,7 @@ def relation_values(o: WorldObject, grounded, sws, *,
         across = rel in ("across_from", "at_corner_of") and a.second is not None and \
             len(objs) > 1
         best = None
-        # A street is all its segments (`resolve_named` keeps up to 8): "on X Street" holds
+        # A street is all its segments (`street_part` keeps them): "on X Street" holds
         # along any of them. A two-place relation is one check: [A, B] of "between A and B",
         # [Y, X's segments] of "across X from Y", [A, B's segments] of "the corner of A and B".
         for anchor in ([objs[0]] if across or rel == "between" else objs):
