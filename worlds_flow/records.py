@@ -109,7 +109,7 @@ RELATIONS: tuple[str, ...] = (
 # names, several colours of one surface joined by " and ": "brown and gray").
 ATTRIBUTE_KEYS: tuple[str, ...] = (
     "colour", "roof_colour", "wall_colour", "roof_shape", "material", "levels", "size", "shape",
-    "vehicle_type", "contains", "context",
+    "vehicle_type", "contains", "context", "area",
 )
 SUPERLATIVE_KINDS: tuple[str, ...] = (
     "closest_to", "farthest_from", "largest", "smallest", "tallest", "lowest", "longest",

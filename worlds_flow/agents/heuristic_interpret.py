@@ -26,6 +26,7 @@ from worlds_flow.agents.reading import attributes as A
 from worlds_flow.agents.reading import surfaces as S
 from worlds_flow.agents.reading import vocab as V
 from worlds_flow.agents.reading.generics import Mention
+from worlds_flow.agents.reading.measures import read_area
 from worlds_flow.agents.reading.picks import pick_words, picks_one
 from worlds_flow.agents.reading.sentence import Found, Structure, norm_relation
 from worlds_flow.agents.reading.storeys import elided_levels
@@ -280,6 +281,7 @@ def _vehicle_feature(st: Structure, context: list[str]) -> str | None:
 # --------------------------------------------------------------------------------------------
 def parse_instruction(text: str) -> Parse:
     """Rule-based reading of one instruction. Never raises on free text."""
+    text, area = read_area(text)  # "about 700 square metres": no count, no square to stand on
     norm = normalise(text)
     st = Reader(norm, sentences(tokenise(norm))).read()
     p = Parse()
@@ -344,6 +346,8 @@ def parse_instruction(text: str) -> Parse:
             parts = [c for w in st.target_clauses for c in S.vehicle_part_colours(w)]
             attrs.colours = list(dict.fromkeys(parts))
     p.attributes = A.to_dict(attrs, vehicle=vehicle)
+    if area is not None and not vehicle:
+        p.attributes["area"] = area
     if attrs.colour_options:
         p.colour_options = tuple(attrs.colour_options)
         key = "colour" if "colour" in p.attributes else next(

@@ -1,5 +1,6 @@
-"""Map facts of a candidate: each stated relation, storeys, the implied subtype and size as a
-value in [0, 1]; a candidate that satisfies every fact stands clear of those that miss one."""
+"""Map facts of a candidate: each stated relation, storeys, the implied subtype, size and a
+stated area as a value in [0, 1]; a candidate that satisfies every fact stands clear of those
+that miss one."""
 
 from __future__ import annotations
 
@@ -13,6 +14,7 @@ from worlds_flow.agents.geometry import (
     has_geometric_check,
     is_direction,
 )
+from worlds_flow.agents.reading.measures import area_bounds
 from worlds_flow.records import Interpretation, Outcome
 from worlds_flow.sws.model import WorldObject, building_levels
 
@@ -117,7 +119,8 @@ def levels_wanted(interp: Interpretation) -> float | None:
 
 
 SUBTYPE_OPEN = 0.5  # the value of a subtype fact the map leaves open (building=yes)
-_USE_KEYS = ("amenity", "tourism", "shop", "leisure", "parking")  # tags that say what it is for
+# tags that say what it is for (power=substation on an industrial plot)
+_USE_KEYS = ("amenity", "tourism", "shop", "leisure", "parking", "power")
 # Classes that gather many kinds of things (amenity=bank, =restaurant, =statue; shop=*; a
 # tourism=museum point): objects of them are found by the kind the words name, not by the class.
 UMBRELLA_CLASSES = ("amenity", "poi", "shop")
@@ -168,6 +171,19 @@ def size_fact(o: WorldObject, pool: Sequence[WorldObject], size: str) -> float:
     return max(frac, rank) if size == "large" else max(1.0 - frac, 1.0 - rank)
 
 
+def area_fact(o: WorldObject, bounds: str) -> tuple[float, str]:
+    """A stated area ("about 700 square metres", "more than a hectare": `reading.measures`)
+    against the mapped one: 1 within the bounds, falling to 0 at 1.67 x beyond the nearer end
+    (mapped outlines are not surveys); 0.4 for a point or a line, which maps no area."""
+    lo, hi = area_bounds(bounds)
+    have = o.area
+    asked = f"{bounds} m² asked"
+    if have <= 0.0:
+        return 0.4, f"no area mapped ({asked})"
+    over = max(lo / have if lo else 1.0, have / hi if hi else 1.0)
+    return max(0.0, 1.0 - 1.5 * (over - 1.0)), f"{have:.0f} m² ({asked})"
+
+
 # The justification of a candidate that satisfies every stated map fact (the superlative set).
 FULL_MATCH_NOTE = "stated map fact(s)"
 FACT_OK = 0.75  # a stated fact counts as satisfied at or above this value
@@ -205,9 +221,16 @@ def score_candidate(o: WorldObject, interp: Interpretation, grounded, sws,
         if v >= 1.0:
             why.append(f"its map subtype is {interp.target_subtype}")
     size = interp.attributes.get("size")
-    if size in ("large", "small") and pool and interp.superlative is None:
+    # A stated area is how large it is: "a small plot of about 700 m²" is small by that figure,
+    # not by its rank among the plots around.
+    if size in ("large", "small") and pool and interp.superlative is None and \
+            not interp.attributes.get("area"):
         vals.append(size_fact(o, pool, size))
         why.append(f"{o.area:.0f} m² ({size} asked)")
+    if interp.attributes.get("area"):
+        v, text = area_fact(o, interp.attributes["area"])
+        vals.append(v)
+        why.append(text)
     if vals:
         s = 0.2 + 0.55 * sum(vals) / len(vals)
         # A subtype the map leaves open (building=yes for "the houses") contradicts nothing: a

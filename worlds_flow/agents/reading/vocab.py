@@ -52,6 +52,9 @@ _PRIOR: dict[str, tuple[str, str | None]] = {
     "field": ("grass", "meadow"),  # open land; a sports field names its sport ("football field")
     "stadium": ("pitch", "stadium"),
     # the kind of still water the map's water=* tag states (Livingstone Lake: water=lake)
+    # an electricity substation stands on its own fenced plot (power=substation, mapped with
+    # landuse=industrial)
+    "substation": ("landuse", "substation"),
     "pond": ("water", "pond"), "lake": ("water", "lake"), "fountain": ("amenity", "fountain"),
     "square": ("plaza", None), "plaza": ("plaza", None),
     "road": ("road", None), "street": ("road", None), "avenue": ("road", None),
@@ -211,6 +214,11 @@ COMPOUNDS: dict[tuple[str, ...], tuple[str, str | None]] = {
     ("golf", "course"): ("landuse", "golf_course"), ("running", "track"): ("pitch", "running"),
     ("athletics", "track"): ("pitch", "running"), ("housing", "estate"): ("landuse", "residential"),
     ("industrial", "estate"): ("landuse", "industrial"),
+    # a plot of land named by its use is that landuse=* (a substation's plot: landuse=industrial)
+    **{(use, noun): ("landuse", use) for use in ("industrial", "residential", "commercial",
+                                                  "retail") for noun in ("plot", "site")},
+    ("pedestrian", "walk"): ("plaza", "pedestrian"),
+    ("pedestrian", "precinct"): ("plaza", "pedestrian"),
     ("slip", "road"): ("road", "motorway_link"), ("off", "ramp"): ("road", "motorway_link"),
     ("on", "ramp"): ("road", "motorway_link"), ("interstate", "exit"): ("road", "motorway_link"),
     ("highway", "exit"): ("road", "motorway_link"), ("motorway", "exit"): ("road", "motorway_link"),

@@ -1,0 +1,88 @@
+"""Stated areas ("about 700 square metres", "more than a hectare", "under 1,000 m2"): a measure
+of the target, read as bounds on its map area before the rest of the reading, so that its
+number is no count and its "square" no square (a plaza) the target stands on.
+
+The bounds are the attribute ``area`` as ``"LO..HI"`` in square metres, either end open
+(``"10000.."``: at least a hectare); a bare or hedged figure ("about 700") is a band around it.
+"""
+
+from __future__ import annotations
+
+import re
+
+from worlds_flow.agents.reading import vocab as V
+
+# Square metres per unit as people write them.
+_UNITS: tuple[tuple[str, float], ...] = (
+    (r"square\s+(?:metres?|meters?)", 1.0), (r"sq\.?\s*(?:metres?|meters?|m)\b\.?", 1.0),
+    (r"sqm\b", 1.0), (r"m2\b", 1.0), (r"m\u00b2", 1.0), (r"hectares?|ha\b", 10000.0),
+    (r"acres?", 4046.86), (r"square\s+(?:feet|foot)|sq\.?\s*ft\b\.?", 0.0929),
+)
+_UNIT = "|".join(f"(?:{u})" for u, _f in _UNITS)
+_AT_LEAST = ("more than", "over", "at least", "above", "bigger than", "larger than",
+             "greater than", "upwards of", "in excess of", "no less than", "not less than")
+_AT_MOST = ("less than", "under", "below", "smaller than", "at most", "no more than",
+            "not more than", "up to")
+_ABOUT = ("about", "around", "roughly", "approximately", "some", "nearly", "almost", "circa",
+          "approx.", "approx", "~")
+_BOUND = "|".join(re.escape(b) for b in sorted((*_AT_LEAST, *_AT_MOST, *_ABOUT), key=len,
+                                               reverse=True))
+_WORD_NUMBERS = {k: v for k, v in V.NUMBER_WORDS.items() if k not in ("single",)}
+_NUMBER = r"\d[\d,]*(?:\.\d+)?|half\s+an?|" + "|".join(sorted(_WORD_NUMBERS, key=len,
+                                                                  reverse=True))
+_MEASURE = re.compile(
+    rf"(?:,\s*)?\b(?:(?:of|covering|measuring|with\s+an\s+area\s+of|an\s+area\s+of)\s+)?"
+    rf"(?:(?P<bound>{_BOUND})\s+)?(?P<num>{_NUMBER})\s*(?P<unit>{_UNIT})",
+    re.IGNORECASE)
+BAND = 0.3  # a figure stated without a bound ("about 700 m2") holds within 30 % of it
+
+
+def _number(text: str) -> float | None:
+    t = text.lower().strip()
+    if t.startswith("half"):
+        return 0.5
+    if t in _WORD_NUMBERS:
+        return float(_WORD_NUMBERS[t])
+    try:
+        return float(t.replace(",", ""))
+    except ValueError:
+        return None
+
+
+def _factor(unit: str) -> float:
+    for pattern, f in _UNITS:
+        if re.fullmatch(pattern, unit.strip(), re.IGNORECASE):
+            return f
+    return 1.0
+
+
+def read_area(text: str) -> tuple[str, str | None]:
+    """The text without its first stated area, and that area's bounds (``"LO..HI"`` m²), or the
+    text unchanged and None. A trailing comma pair of an aside ("the walk, over 1000 square
+    metres, between ...") keeps one comma."""
+    m = _MEASURE.search(text)
+    if m is None:
+        return text, None
+    if m.group("num")[:1].isupper() or m.group("unit")[:1].isupper():
+        return text, None  # a name ("Ten Acre Wood", "Half Hectare Farm"), no measure
+    value = _number(m.group("num"))
+    if value is None or value <= 0:
+        return text, None
+    sq_m = value * _factor(m.group("unit"))
+    bound = (m.group("bound") or "").lower()
+    if bound in _AT_LEAST:
+        bounds = f"{sq_m:g}.."
+    elif bound in _AT_MOST:
+        bounds = f"..{sq_m:g}"
+    else:
+        bounds = f"{sq_m * (1 - BAND):g}..{sq_m * (1 + BAND):g}"
+    rest = text[:m.start()] + ("," if m.group(0).startswith(",") else " ") + text[m.end():]
+    rest = re.sub(r",\s*,", ",", rest)
+    rest = re.sub(r"\s+([,.;])", r"\1", rest)
+    return re.sub(r"\s{2,}", " ", rest).strip(), bounds
+
+
+def area_bounds(value: str) -> tuple[float | None, float | None]:
+    """``"LO..HI"`` as numbers (None for an open end)."""
+    lo, _sep, hi = value.partition("..")
+    return (float(lo) if lo else None), (float(hi) if hi else None)
