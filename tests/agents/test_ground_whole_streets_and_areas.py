@@ -59,3 +59,51 @@ def test_a_street_named_alone_is_checked_along_all_of_its_ways(lane, seed: int) 
                tuple(g.candidates), lane, reasoner_id="r0")
     along = [r for r in reqs if r.object_id == "osm:way/300" and "along" in r.question]
     assert along and all("osm:way/115" in r.question for r in along)
+
+
+# --- a stated area ranks the candidates by their mapped area -----------------------------------
+@pytest.fixture(scope="module")
+def works() -> StructuredWorldState:
+    """"Mill Road" (y = 0) with three industrial plots along it (300, 700 and 2000 m²), and "Elm
+    Fields", a park west of "Elm Hall", beside two small grass patches by the hall."""
+    ind = {"landuse": "industrial"}
+    objs = [
+        _o("osm:way/1", "road", LineString([(0, 0), (400, 0)]), "residential", name="Mill Road"),
+        WorldObject(id="osm:way/2", cls="landuse", subtype="industrial",
+                    footprint=box(20, 5, 40, 20), tags=MappingProxyType(ind)),
+        WorldObject(id="osm:way/3", cls="landuse", subtype="industrial",
+                    footprint=box(100, 5, 135, 25), tags=MappingProxyType(ind)),
+        WorldObject(id="osm:way/4", cls="landuse", subtype="industrial",
+                    footprint=box(200, 5, 250, 45), tags=MappingProxyType(ind)),
+        building("osm:way/10", box(1000, 1000, 1040, 1030), name="Elm Hall"),
+        _o("osm:way/11", "park", box(850, 960, 960, 1070), "park", name="Elm Fields"),
+        _o("osm:way/12", "grass", box(1045, 1000, 1060, 1010), "grass"),
+        _o("osm:way/13", "grass", box(1000, 1035, 1020, 1045), "grass"),
+    ]
+    prior = PriorLayer.from_objects(objs, LocalFrame(51.5, -0.1), source="memory:works",
+                                    content_hash="works00001")
+    return StructuredWorldState(prior)
+
+
+@pytest.mark.parametrize("seed", range(4))
+def test_a_stated_area_ranks_the_plot_of_that_size_first(works, seed: int) -> None:
+    """london-unseen-v5/008: "a small industrial plot of about 700 square metres" was read as a
+    plaza ("700 square"); the plot of the stated size satisfies every fact and leads."""
+    text = "The industrial plot on Mill Road, of about 700 square metres."
+    interp, parse = interpret(text)
+    g = ground(interp, parse, works, seed=seed, instruction=text)
+    top = g.candidates[0]
+    assert top.object_id == "osm:way/3"
+    assert "satisfies all" in top.justification
+    assert all(c.score < top.score - 0.2 for c in g.candidates[1:])
+
+
+@pytest.mark.parametrize("seed", range(4))
+def test_a_name_called_by_a_kin_class_word_is_the_target(works, seed: int) -> None:
+    """london-unseen-v5/000: "Gray's Inn Fields, the big lawn ..." (a park called a lawn) kept the
+    name as an anchor of a lawn elsewhere and committed a grass patch 1 km away."""
+    text = "Elm Fields, the big lawn of more than a hectare on the west side of Elm Hall."
+    interp, parse = interpret(text)
+    g = ground(interp, parse, works, seed=seed, instruction=text)
+    assert g.candidates[0].object_id == "osm:way/11"
+    assert g.target_class == "park"

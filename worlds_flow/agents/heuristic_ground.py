@@ -149,7 +149,8 @@ def ground(
         if lead.cls not in ("road", "railway", "waterway") and (
                 interp.target_class is None
                 or of_kind(lead, interp.target_class, interp.target_subtype)
-                or _class_from_name(interp, own, lead)):
+                or _class_from_name(interp, own, lead)
+                or _kin_named(interp, own, lead)):
             own_obj = lead
             if interp.target_class is None or not lead.is_a(interp.target_class):
                 # No class read, or the class word names what the named object houses (the
@@ -235,6 +236,19 @@ def _class_from_name(interp: Interpretation, own: ParsedAnchor, lead: WorldObjec
     words = normalize_name(own.phrase).split()
     return (own.head_class == interp.target_class and len(words) > 1
             and normalize_name(interp.target) == words[-1])
+
+
+# Classes people call one another: a park is "the big lawn", a lawn "the green".
+KIN_CLASSES: tuple[frozenset[str], ...] = (frozenset({"park", "grass"}),)
+
+
+def _kin_named(interp: Interpretation, own: ParsedAnchor, lead: WorldObject) -> bool:
+    """The description opens with an object's exact name and calls it by a word of a kin class
+    ("Gray's Inn Fields, the big lawn ..." for a park): the named object is the target, not an
+    anchor of a lawn somewhere else."""
+    if lead.name is None or normalize_name(lead.name) != normalize_name(own.phrase):
+        return False
+    return any(interp.target_class in kin and lead.cls in kin for kin in KIN_CLASSES)
 
 
 def _other_places(sws: StructuredWorldState, a: ParsedAnchor, parse: Parse,
