@@ -107,3 +107,14 @@ def test_a_name_called_by_a_kin_class_word_is_the_target(works, seed: int) -> No
     g = ground(interp, parse, works, seed=seed, instruction=text)
     assert g.candidates[0].object_id == "osm:way/11"
     assert g.target_class == "park"
+
+
+@pytest.mark.parametrize("seed", range(2))
+def test_a_name_that_holds_the_target_stays_its_anchor(works, seed: int) -> None:
+    """Not in apposition: "Postman's Park has several lawns inside it" (london-unseen-v4/011)
+    seeks a lawn inside the park, not the park."""
+    text = "Elm Fields has several lawns inside it; find the biggest of them."
+    interp, parse = interpret(text)
+    g = ground(interp, parse, works, seed=seed, instruction=text)
+    assert g.candidates and g.candidates[0].object_id != "osm:way/11"
+    assert g.target_class != "park"

@@ -150,7 +150,7 @@ def ground(
                 interp.target_class is None
                 or of_kind(lead, interp.target_class, interp.target_subtype)
                 or _class_from_name(interp, own, lead)
-                or _kin_named(interp, own, lead)):
+                or _kin_named(interp, own, lead, instruction)):
             own_obj = lead
             if interp.target_class is None or not lead.is_a(interp.target_class):
                 # No class read, or the class word names what the named object houses (the
@@ -242,13 +242,21 @@ def _class_from_name(interp: Interpretation, own: ParsedAnchor, lead: WorldObjec
 KIN_CLASSES: tuple[frozenset[str], ...] = (frozenset({"park", "grass"}),)
 
 
-def _kin_named(interp: Interpretation, own: ParsedAnchor, lead: WorldObject) -> bool:
-    """The description opens with an object's exact name and calls it by a word of a kin class
-    ("Gray's Inn Fields, the big lawn ..." for a park): the named object is the target, not an
-    anchor of a lawn somewhere else."""
+def _kin_named(interp: Interpretation, own: ParsedAnchor, lead: WorldObject,
+               instruction: str) -> bool:
+    """The description opens with an object's exact name and, in apposition, calls it by a word
+    of a kin class ("Gray's Inn Fields, the big lawn ..." for a park): the named object is the
+    target, not an anchor of a lawn somewhere else. A name that is the subject of a clause
+    locating the target ("Postman's Park has several lawns inside it") stays an anchor."""
     if lead.name is None or normalize_name(lead.name) != normalize_name(own.phrase):
         return False
-    return any(interp.target_class in kin and lead.cls in kin for kin in KIN_CLASSES)
+    if not any(interp.target_class in kin and lead.cls in kin for kin in KIN_CLASSES):
+        return False
+    i = instruction.lower().find(own.phrase.lower())
+    head = interp.target.split()[-1].lower() if interp.target else ""
+    m = re.match(r"\s*[,:\u2013\u2014-]\s*((?:[\w'-]+\s+){0,4}?)" + re.escape(head) + r"\b",
+                 instruction[i + len(own.phrase):].lower()) if i >= 0 and head else None
+    return m is not None and not any(w in m.group(1).split() for w in ("has", "have", "with"))
 
 
 def _other_places(sws: StructuredWorldState, a: ParsedAnchor, parse: Parse,
