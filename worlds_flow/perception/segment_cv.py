@@ -5,9 +5,10 @@ table). Per object kind:
 
 - vehicles: connected regions of one colour group (thin lines removed by an opening, holes such as
   windows filled) whose minimum rotated rectangle has a vehicle's size (1.3-3 m wide, 2.8-13.5 m
-  long), is filled to >= 72 % and (unless the body is black) shows dark glass inside; the type
-  comes from the measured size (length + 2 x width, then length), the colour from the majority of
-  body pixels;
+  long), is filled to >= 72 % and (unless the body is black) shows dark glass inside; the size is
+  measured to the half-body edge (`body_edge`: the blended rim of a low view does not count), the
+  type comes from it (length + 2 x width, then length), the colour from the majority of body
+  pixels;
 - pools: compact cyan / light-blue regions of 6-2500 m2;
 - trees: dark-green canopies of 3-2000 m2;
 - courts: rectangular regions of a court colour (green, blue, terracotta, orange) of 150-3500 m2
@@ -35,6 +36,7 @@ from typing import Any
 import cv2
 import numpy as np
 
+from worlds_flow.perception.body_edge import half_body
 from worlds_flow.perception.lexicon import (
     COLOUR_NAMES,
     ConceptSpec,
@@ -53,6 +55,10 @@ COARSE_GSD_M = 0.2  # pools, trees and roofs: objects of several m2 need no fine
 # about one source pixel too large; measured against synthetic renders at 30-120 m (mean +0.1 m in
 # length, +0.14 m in width). Real cameras blur differently: recalibrate for real imagery.
 SIZE_BIAS_M = 0.12
+# Measured to the half-body edge (`body_edge.half_body`), a body is still about half a source pixel
+# too large; measured against synthetic renders at 17-100 m (median +0.04..0.07 m in length,
+# +0.06..0.10 m in width, 240 vehicles; with it the medians lie within 0.04 m of zero at each).
+EDGE_BIAS_M = 0.07
 _IDX = {n: i for i, n in enumerate(COLOUR_NAMES)}
 
 # Colour groups a region is grown in: shades that blur into each other at object edges, but never
@@ -91,6 +97,9 @@ def _lut(names: Sequence[str]) -> np.ndarray:
     for n in names:
         lut[_IDX[n]] = 255
     return lut
+
+
+VEHICLE_LUT = _lut(sorted({n for g in VEHICLE_GROUPS for n in g}))
 
 
 class OpenCVSegmenter:
@@ -272,8 +281,7 @@ class _Context:
         vehicle (a body touching a paint line, say) is opened by ~0.4 m, which removes thin lines
         and their blended fringes, and its parts are tested again."""
         if "vehicle" not in self._cache:
-            names = sorted({n for g in VEHICLE_GROUPS for n in g})
-            mask = _lut(names)[self.labels]
+            mask = VEHICLE_LUT[self.labels]
             k = max(2, int(round(0.4 / self.wg)))
             blobs = self._components(mask, min_m2=3.5, max_m2=36.0, max_extent_m=14.5,
                                      split_open_px=k)
@@ -321,10 +329,7 @@ class _Context:
         bh, bw = comp.shape
         filled = _fill_holes(comp)
         farea = int(filled.sum())
-        cnts, _ = cv2.findContours(filled.astype(np.uint8), cv2.RETR_EXTERNAL,
-                                   cv2.CHAIN_APPROX_SIMPLE)
-        (_, _), (rw, rh), _ = cv2.minAreaRect(max(cnts, key=cv2.contourArea))
-        rw, rh = rw + 1.0, rh + 1.0
+        rw, rh = _rect_px(filled)
         box = self.labels[y:y + bh, x:x + bw]
         labs = box[comp]
         counts = np.bincount(labs, minlength=len(COLOUR_NAMES))
@@ -333,9 +338,15 @@ class _Context:
         # from the body by a ring of blended pixels)
         dark = float((box[filled] == _IDX["black"]).sum()) / max(farea, 1) if colour != "black" \
             else 0.0
+        length, width = max(rw, rh) * self.wg - SIZE_BIAS_M, min(rw, rh) * self.wg - SIZE_BIAS_M
+        body = half_body(self.work, self.labels, VEHICLE_LUT, comp, x, y, _IDX[colour],
+                         _IDX["black"]) if colour != "black" else None
+        if body is not None and body.any():
+            bw_px, bh_px = _rect_px(body)
+            length = max(bw_px, bh_px) * self.wg - EDGE_BIAS_M
+            width = min(bw_px, bh_px) * self.wg - EDGE_BIAS_M
         return _Blob(crop=filled, bbox=(x, y, x + bw, y + bh), colour=colour,
-                     length_m=max(rw, rh) * self.wg - SIZE_BIAS_M,
-                     width_m=min(rw, rh) * self.wg - SIZE_BIAS_M,
+                     length_m=length, width_m=width,
                      fill=farea / max(rw * rh, 1.0), inner_dark=dark, inner_white=0.0,
                      area_m2=farea * self.wg * self.wg)
 
@@ -457,6 +468,14 @@ def _is_vehicle(b: _Blob) -> bool:
     return (1.3 <= b.width_m <= 3.0 and 2.8 <= b.length_m <= 13.5
             and b.length_m / b.width_m >= 1.6 and b.fill >= 0.72 and 3.5 <= b.area_m2 <= 36.0
             and (b.colour == "black" or b.inner_dark >= (0.025 if b.length_m < 7.0 else 0.018)))
+
+
+def _rect_px(filled: np.ndarray) -> tuple[float, float]:
+    """Sides (pixels) of a region's minimum rotated rectangle, counting its edge pixels whole."""
+    cnts, _ = cv2.findContours(filled.astype(np.uint8), cv2.RETR_EXTERNAL,
+                               cv2.CHAIN_APPROX_SIMPLE)
+    (_, _), (rw, rh), _ = cv2.minAreaRect(max(cnts, key=cv2.contourArea))
+    return rw + 1.0, rh + 1.0
 
 
 def _fill_holes(comp: np.ndarray) -> np.ndarray:
