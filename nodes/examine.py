@@ -9,6 +9,7 @@ in a verdict is validated against the SWS; a verdict citing an unknown id is dro
 from __future__ import annotations
 
 from collections import defaultdict
+from collections.abc import Collection
 from typing import Any
 
 import numpy as np
@@ -21,14 +22,23 @@ from worlds_flow.agents.geometry import geometric_verdicts
 from worlds_flow.context import FlowContext
 from worlds_flow.errors import ServiceError, WorldsError
 from worlds_flow.records import Observation, Request, Verdict
-from worlds_flow.state import FlowState
+from worlds_flow.state import FlowState, StopLog
 from worlds_flow.sws.state import StructuredWorldState
 
 
+def served_requests(state: FlowState, log: StopLog) -> frozenset[str]:
+    """The requests the tour placed a stop for (its `Stop.request_ids`)."""
+    stop = next((s for s in state.stops if s.index == log.stop_index), None)
+    return frozenset(stop.request_ids) if stop is not None else frozenset()
+
+
 def observed_objects(
-    requests: list[Request], sws: StructuredWorldState, observation: Observation
+    requests: list[Request], sws: StructuredWorldState, observation: Observation,
+    served: Collection[str] = (),
 ) -> dict[str, list[Request]]:
-    """Requested objects whose representative point lies in the view's footprint."""
+    """Requested objects the view observes: those whose representative point lies in its
+    footprint, and those the tour placed the stop for. An object larger than one view (a lot at a
+    low ceiling) is tiled over several stops, most of which hold no centroid; each sees a part."""
     import shapely
 
     box = observation.view.footprint()
@@ -40,7 +50,8 @@ def observed_objects(
         if not sws.exists(oid):
             continue
         x, y = sws.get(oid).centroid
-        if np.isfinite(x) and shapely.contains_xy(box, x, y):
+        if any(r.request_id in served for r in reqs) or (
+                np.isfinite(x) and shapely.contains_xy(box, x, y)):
             out[oid] = reqs
     return out
 
@@ -67,7 +78,7 @@ def examine(state: FlowState, runtime: Runtime[FlowContext]) -> dict[str, Any]:
     log = state.stop_logs[-1]
     sws = ctx.sws(state.runtime)
     requests = state.all_requests()
-    objects = observed_objects(requests, sws, observation)
+    objects = observed_objects(requests, sws, observation, served_requests(state, log))
     graded_geo = {v.request_id for v in state.verdicts if v.source == "geometric"}
     dets = read_detections(log)
     use_examiner = ctx.agents.config.examiner

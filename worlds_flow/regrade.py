@@ -25,7 +25,7 @@ def regrade(run_id: str, *, prompts: list[str] | None = None, sets: list[str] | 
     from worlds_flow.checkpoint import open_saver
     from worlds_flow.config import config_from_dict
     from worlds_flow.graph import compile_graph
-    from worlds_flow.nodes.examine import _load_image, observed_objects
+    from worlds_flow.nodes.examine import _load_image, observed_objects, served_requests
     from worlds_flow.nodes.observe import read_detections
     from worlds_flow.runbinding import due_tasks, load_run, thread_config
     from worlds_flow.rundrive import SUCCESS_RADIUS_M
@@ -68,7 +68,7 @@ def regrade(run_id: str, *, prompts: list[str] | None = None, sets: list[str] | 
     verdicts = [v for v in state.verdicts if v.source == "geometric"]
     errors: list[str] = []
     for obs, log in zip(state.observations, state.stop_logs, strict=False):
-        objects = observed_objects(requests, sws, obs)
+        objects = observed_objects(requests, sws, obs, served_requests(state, log))
         dets = read_detections(log)
         image = _load_image(obs.image_path) if objects else None
         graded = []
