@@ -1,6 +1,7 @@
 """The judge node's guard on any backend's decision (heuristic, LLM, ...): a commitment to an
-anchor is refused, and a commitment on a tie while an extension is left becomes an extension over
-the tied objects (closer views that can separate them).
+anchor is refused (and goes only to an object the evidence speaks of), and a commitment on a tie
+while an extension is left becomes an extension over the tied objects (closer views that can
+separate them).
 
 Ties and anchors are read from the backend-neutral evidence tally (`agents.evidence`): the
 Reasoners' votes and the Examiner's verdicts, not the Judge's own ranking, so a Judge that reports
@@ -15,7 +16,7 @@ from __future__ import annotations
 import math
 from collections.abc import Sequence
 
-from worlds_flow.agents.evidence import anchor_only, asked_kinds, score_objects, views
+from worlds_flow.agents.evidence import anchor_only, asked_kinds, examined, score_objects, views
 from worlds_flow.errors import UnknownIdError
 from worlds_flow.geo import commitment_point
 from worlds_flow.records import JudgeDecision, ReasonerRecord, Verdict
@@ -57,13 +58,17 @@ def refuse_anchor(d: JudgeDecision, records: Sequence[ReasonerRecord],
                   verdicts: Sequence[Verdict], sws: StructuredWorldState, *,
                   use_visual: bool = True) -> tuple[JudgeDecision, str | None]:
     """A commitment to an anchor goes to the best committable object of the Judge's ranking, else
-    of the evidence tally; with none, no commitment."""
+    of the evidence tally, that a verdict speaks of (one nothing examined has the Reasoners' vote
+    alone; a supported one first); with none, no commitment."""
     anchors = anchor_only(records)
     if d.action != "commit" or d.target_id not in anchors:
         return d, None
     cls = _sought(records)
-    score, _p, _w = score_objects(records, verdicts, use_visual=use_visual)
+    score, passes, _w = score_objects(records, verdicts, use_visual=use_visual)
+    seen_of = examined(verdicts, use_visual=use_visual)
     order = [c.object_id for c in d.ranking] + sorted(score, key=lambda i: (-score[i], i))
+    order = sorted(dict.fromkeys(i for i in order if i in seen_of),
+                   key=lambda i: passes.get(i, 0) == 0)  # stable: supported first, else in order
     for cls_rule in (cls, None):
         for oid in order:
             o = _committable(oid, sws, anchors, cls_rule)
@@ -72,7 +77,8 @@ def refuse_anchor(d: JudgeDecision, records: Sequence[ReasonerRecord],
                 return d.model_copy(update={
                     "target_id": oid, "target_xy": _xy(o),
                     "rationale": f"{d.rationale} [{note}]"}), note
-    note = f"commitment to anchor {d.target_id} refused: no other object to commit to"
+    note = (f"commitment to anchor {d.target_id} refused: no other object any evidence speaks "
+            "of to commit to")
     return d.model_copy(update={"action": "none", "target_id": None, "target_xy": None,
                                 "rationale": f"{d.rationale} [{note}]"}), note
 

@@ -267,3 +267,35 @@ def test_judge_does_not_extend_where_no_view_can_answer(sws) -> None:
     d = judge.decide(instruction="x", records=recs, verdicts=vs, sws=sws, pass_index=0,
                      extensions_left=2)
     assert d.action == "extend" and set(d.extension_object_ids) == {"osm:way/5", "osm:way/6"}
+
+
+def test_an_unseen_target_never_falls_back_on_a_candidate_nothing_examined(sws) -> None:
+    """The demo capped at 35 m: no yellow SUV was seen, the lot the instruction names (an anchor)
+    passed its map check and failed its visual ones, and a far lot no request was about led the
+    Reasoners' vote once the others failed: the Judge committed that far lot, on the vote alone.
+    The context committed in the target's place must be one the evidence speaks of (a PASS
+    first); with none examined, the target is not found."""
+    lot = Anchor(phrase="the parking lot", relation="in", named=False, cls="parking",
+                 object_ids=("osm:way/3",))
+    rec = ReasonerRecord(
+        reasoner_id="r0", seed=0,
+        interpretation=Interpretation(target="yellow suv", target_class="vehicle",
+                                      in_prior=False, anchors=(lot,),
+                                      concepts=("yellow suv",)),
+        candidates=(Candidate(object_id="osm:way/4", score=0.33, justification=""),
+                    Candidate(object_id="osm:way/3", score=-1.8, justification="")),
+        requests=(Request(request_id="r0:q1", reasoner_id="r0", object_id="osm:way/3",
+                          question="?", kind="visual"),
+                  Request(request_id="r0:q2", reasoner_id="r0", object_id="osm:way/3",
+                          question="?", kind="geometric")))
+    failed = _v("r0:q1", "osm:way/3", Outcome.FAIL, 0.66)
+    placed = _v("r0:q2", "osm:way/3", Outcome.PASS, 0.91, source="geometric")
+    judge = make_agents().judge
+    d = judge.decide(instruction="x", records=[rec], verdicts=[failed, placed], sws=sws,
+                     pass_index=1, extensions_left=0)
+    assert d.action == "commit" and d.target_id == "osm:way/3", d
+    assert "low confidence" in d.rationale
+    d = judge.decide(instruction="x", records=[rec], verdicts=[], sws=sws, pass_index=1,
+                     extensions_left=0)
+    assert d.action == "none" and d.target_id is None, d
+    assert "not found" in d.rationale

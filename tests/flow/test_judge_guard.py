@@ -138,6 +138,20 @@ def test_a_commitment_to_an_anchor_is_refused(prior) -> None:
     assert "anchor" in tr["guard"]
 
 
+def test_an_anchor_refused_goes_only_to_an_object_the_evidence_speaks_of(prior) -> None:
+    """No verdict is about any house (the Reasoners' vote alone ranks them): refusing the anchor
+    must not move the commitment to an object nothing examined; no commitment instead. A house
+    the evidence speaks of (here: it failed its check, the others were never examined) takes it."""
+    recs = [_record("r0", HOUSES)]
+    out, tr = _run_node(prior, StubJudge(STREET), _state(recs, []), max_extensions=0)
+    d = out["decisions"][0]
+    assert d.action == "none" and d.target_id is None, d
+    assert "no other object any evidence speaks of" in tr["guard"]
+    failed = _verdicts(HOUSES[2], outcome=Outcome.FAIL)
+    out, tr = _run_node(prior, StubJudge(STREET), _state(recs, failed), max_extensions=0)
+    assert out["decisions"][0].target_id == HOUSES[2]
+
+
 def test_a_tie_out_of_the_budgets_reach_goes_to_the_tied_object_within_it(prior) -> None:
     """Two readings, each leading with another look-alike (no verdict separates them); the one
     the Judge picked lies 6 km off, past the budget: the commitment goes to the one within it.

@@ -96,6 +96,19 @@ def score_objects(
     return dict(score), dict(passes), dict(why)
 
 
+def examined(verdicts: Sequence[Verdict], *, use_visual: bool = True) -> set[str]:
+    """Objects some counted verdict is about or names: what the evidence speaks of at all (an
+    object outside it has only the Reasoners' vote)."""
+    out: set[str] = set()
+    for v in verdicts:
+        if v.source == "visual" and not use_visual:
+            continue
+        out.add(v.object_id)
+        if v.other_object_id:
+            out.add(v.other_object_id)
+    return out
+
+
 def views(verdicts: Sequence[Verdict]) -> dict[str, int]:
     """How many distinct observations each object has visual verdicts from."""
     refs: dict[str, set[str]] = defaultdict(set)

@@ -17,7 +17,10 @@ Commit when the best score >= ``commit_min_score`` and leads the runner-up by ``
 otherwise, with extensions left, extend over the leading objects whose questions are still open,
 or, when every question is answered but the lead is still a tie, over the tied objects (closer
 views that can separate them): a tie is never committed while an extension is left. With none
-left, commit to the best positive object, else make no commitment. An anchor (an object the
+left, commit to the best positive object, else make no commitment. When nothing of the class
+sought was seen (a target the map cannot hold), the context committed in its place must be one a
+verdict speaks of, never one with the vote alone: the best-evidenced (a PASS first), at low
+confidence, else no commitment (not found). An anchor (an object the
 instruction locates the target by) is never committed unless a Reasoner proposes it as the named
 target; an instruction with no readable class and no grounded anchor gets no commitment. The
 committed position is `geo.commitment_point` (CityNav's success point of an area).
@@ -34,6 +37,7 @@ from worlds_flow.agents.base import AgentsConfig, Usage, timed_role
 from worlds_flow.agents.evidence import (
     anchor_only,
     asked_kinds,
+    examined,
     readable,
     score_objects,
     views,
@@ -160,6 +164,27 @@ class HeuristicJudge:
                     ranking=ranking, via=via,
                     rationale=(f"best {best} at {score[best]:.2f}, lead {lead:.2f}: "
                                f"insufficient; more views of {len(open_ids)} object(s)"))
+        if not found:
+            # Nothing of the class sought was seen: the context committed in its place must rest
+            # on evidence, the best-supported object a verdict speaks of (a PASS first: the lot
+            # that is where the instruction says, an anchor or not); one nothing examined has the
+            # Reasoners' vote alone. With none, the target is not found.
+            seen_of = examined(verdicts, use_visual=self.cfg.examiner)
+            backed = sorted((i for i in objs if i in seen_of),
+                            key=lambda i: (passes.get(i, 0) == 0, -score[i], i))
+            backed = [i for i in backed if i not in anchors] or backed
+            if not backed:
+                return JudgeDecision(
+                    pass_index=pass_index, action="none", ranking=ranking, via=via,
+                    rationale=(f"no {target_cls} was seen and no candidate was examined: "
+                               "not found, no commitment"))
+            best = backed[0]
+            return JudgeDecision(
+                pass_index=pass_index, action="commit", target_id=best,
+                target_xy=_position(objs[best]), ranking=ranking, via=via,
+                rationale=(f"no {target_cls} was seen: {objs[best].label()}, the best-evidenced "
+                           f"context ({passes.get(best, 0)} PASS, score {score[best]:.2f}; low "
+                           "confidence)"))
         return JudgeDecision(
             pass_index=pass_index, action="commit", target_id=best,
             target_xy=_position(objs[best]), ranking=ranking, via=via,
