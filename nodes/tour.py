@@ -1,16 +1,18 @@
 """Tour (Algorithm 1, lines 6 and 15): one shared tour over all retained requests for pass 0; on an
-extension, centroid stops over the objects the Judge named, ordered from the last pose."""
+extension, centroid stops over the objects the Judge named, ordered from the last pose. The views
+are placed for the route that ends at the leader (where the commitment leg would go), and placed
+again when the action budget drops stops."""
 
 from __future__ import annotations
 
 from typing import Any
 
 from langgraph.runtime import Runtime
-from worlds_flow.nodes.budget import trim_pass, used_actions
+from worlds_flow.nodes.budget import leader_xy, trim_pass, used_actions
 from worlds_flow.nodes.common import ctx_of
 
 from worlds_flow.context import FlowContext
-from worlds_flow.planning.tour import extension_stops, plan_tour
+from worlds_flow.planning.tour import extension_stops, place_tour, plan_tour
 from worlds_flow.records import Pose
 from worlds_flow.state import FlowState
 
@@ -27,6 +29,8 @@ def tour(state: FlowState, runtime: Runtime[FlowContext]) -> dict[str, Any]:
     sws = ctx.sws(state.runtime)
     requests = state.all_requests()
     first = len(state.stops)
+    retained = [state.records[rid] for rid in state.retained if rid in state.records]
+    goal = leader_xy(retained, sws)
     if not state.tours:
         plan = plan_tour(
             requests,
@@ -36,6 +40,7 @@ def tour(state: FlowState, runtime: Runtime[FlowContext]) -> dict[str, Any]:
             pass_index=state.pass_index,
             time_limit_s=ctx.planner.time_limit_s,
             first_stop_index=first,
+            goal=goal,
         )
     else:
         ids = state.decisions[-1].extension_object_ids
@@ -58,13 +63,14 @@ def tour(state: FlowState, runtime: Runtime[FlowContext]) -> dict[str, Any]:
         kept, gone = trim_pass(
             plan.stops,
             {r.request_id: r.object_id for r in requests},
-            [state.records[rid] for rid in state.retained if rid in state.records],
+            retained,
             sws,
             ctx.contract,
             last_pose(state, ctx),
             left,
         )
         if gone:
+            kept = list(place_tour(kept, requests, sws, ctx.contract, last_pose(state, ctx), goal))
             plan = plan.model_copy(update={"stops": tuple(kept)})
             dropped = [[s.view.view_id, list(s.request_ids)] for s in gone]
     ctx.run.trace(

@@ -51,23 +51,25 @@ def test_three_clusters_need_three_views_proven_optimal() -> None:
 
 def test_line_of_stops_is_flown_end_to_end() -> None:
     """Five houses 300 m apart on a line (too far to share a view): the best open path from the
-    west end visits them west to east, length 5 × 300 m when starting at the views' height."""
+    west end visits them west to east, length 5 × 300 m when starting at the views' height, less
+    the last view's slack: with no goal after it, it is placed 4 m back toward the previous one
+    (an 8 m house in a 20 m footprint with 2 m margins; 1 mm inset against rounding)."""
     objs = [house(f"h{k}", 300.0 * (k + 1) - 4, -4) for k in range(5)]
     sws = world(objs)
     reqs = requests_for(["h3", "h0", "h4", "h2", "h1"])
     start = Pose(x=0.0, y=0.0, z=10.0)
     tour = plan_tour(reqs, sws, K, start, **FAST)
     xs = [s.view.x for s in tour.stops]
-    assert xs == pytest.approx([300.0, 600.0, 900.0, 1200.0, 1500.0])
+    assert xs == pytest.approx([300.0, 600.0, 900.0, 1200.0, 1496.001])
     assert [s.index for s in tour.stops] == [0, 1, 2, 3, 4]
-    assert tour.length_m == pytest.approx(1500.0)
+    assert tour.length_m == pytest.approx(1496.001)
     assert tour.order_optimal and tour.order_method == "held-karp"
     # From the east end the order reverses.
     back = plan_tour(reqs, sws, K, Pose(x=1800.0, y=0.0, z=10.0), **FAST)
-    assert [s.view.x for s in back.stops] == pytest.approx(xs[::-1])
-    # Flight time under κ: 1500 m at 5 m/s + 5 dwells of 2 s.
-    assert tour.flight_time_s == pytest.approx(1500 / 5.0 + 5 * 2.0)
-    assert tour.end_pose() == Pose(x=1500.0, y=0.0, z=10.0, yaw_deg=0.0)
+    assert [s.view.x for s in back.stops] == pytest.approx([1500.0, 1200.0, 900.0, 600.0, 303.999])
+    # Flight time under κ: 1496 m at 5 m/s + 5 dwells of 2 s.
+    assert tour.flight_time_s == pytest.approx(1496.001 / 5.0 + 5 * 2.0)
+    assert tour.end_pose() == Pose(x=1496.001, y=0.0, z=10.0, yaw_deg=0.0)
 
 
 def test_several_requests_on_one_object_share_a_view() -> None:

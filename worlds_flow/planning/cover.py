@@ -1,12 +1,25 @@
 """Set cover over candidate views: OR-Tools CP-SAT (exact, with a time limit) and greedy.
 
-CP-SAT minimises the number of views first and the total altitude second, as one weighted
-objective: ``W · Σx + Σ alt_dm · x`` with W larger than any possible altitude sum, which is exactly
-the lexicographic order. ``optimal`` is True only when the solver reports OPTIMAL (the minimum is
-proven over the candidate set). The greedy cover (largest number of newly covered targets per
-view, lower altitude on ties, then a pass that drops views made redundant by later picks) seeds
-CP-SAT as a hint, is the fallback when CP-SAT finds no solution within the limit, and is the
-benchmark's baseline.
+The cover is chosen in this order: fewest views, then (when the start pose is given) the shortest
+tour from the start, then the lowest total altitude. Two CP-SAT solves share the time limit:
+
+1. Count: ``W · Σx + Σ alt_dm · x`` with W larger than any possible altitude sum, which is
+   exactly the lexicographic order (count, altitude). ``optimal`` is True only when the solver
+   reports OPTIMAL here (the fewest views are proven over the candidate set).
+2. Path (when ``start`` and the views' centres are given, the first solve found k views and the
+   problem is small: k <= ``order.EXACT_MAX`` stops, at most ``PATH_MAX_CANDIDATES`` candidates):
+   the same cover constraints with at most k views, plus an open path from the start through the
+   chosen views (``add_circuit`` over the start and the candidates, an unchosen candidate on its
+   self-loop, the leg back to the start free, or the planar leg to the goal when the route goes
+   on to one: `order.end_costs`), minimising the path's 3D length in decimetres (the order's
+   metric, `order.distance_matrix`) and then the total altitude (one view: a direct pick among
+   the candidates that cover everything alone, no model). The first solve's
+   cover in its best order is the hint, so the result is never longer than it; equal-count
+   covers differ only in where the views are, and an SPL episode flies the shorter one.
+
+The greedy cover (largest number of newly covered targets per view, lower altitude on ties, then
+a pass that drops views made redundant by later picks) seeds CP-SAT as a hint, is the fallback
+when CP-SAT finds no solution within the limit, and is the benchmark's baseline.
 """
 
 from __future__ import annotations
@@ -19,6 +32,10 @@ import numpy as np
 from ortools.sat.python import cp_model
 
 from worlds_flow.errors import PlanningError
+from worlds_flow.planning.order import EXACT_MAX, distance_matrix, end_costs, held_karp
+
+# The path solve has one arc literal per ordered pair of candidates: bound the model it builds.
+PATH_MAX_CANDIDATES = 150
 
 
 @dataclass(frozen=True)
@@ -28,6 +45,7 @@ class CoverResult:
     solver: str  # "cp-sat" | "greedy" | "none"
     status: str
     solve_ms: float
+    path_status: str = "not run"  # the second (path) solve's status, or why it did not run
 
 
 def greedy_cover(covers: Sequence[np.ndarray], n_targets: int, alt: np.ndarray) -> list[int]:
@@ -63,19 +81,24 @@ def greedy_cover(covers: Sequence[np.ndarray], n_targets: int, alt: np.ndarray) 
     return sorted(chosen)
 
 
-def solve_cover(
-    covers: Sequence[np.ndarray],
-    n_targets: int,
-    alt: np.ndarray,
-    *,
-    time_limit_s: float = 2.0,
-    num_workers: int = 1,
-) -> CoverResult:
-    """Minimum-cardinality (then minimum total altitude) cover of all targets."""
-    t0 = time.perf_counter()
-    if n_targets == 0:
-        return CoverResult((), True, "none", "EMPTY", 0.0)
-    hint = greedy_cover(covers, n_targets, alt)
+def _solver(time_limit_s: float, num_workers: int) -> cp_model.CpSolver:
+    solver = cp_model.CpSolver()
+    solver.parameters.max_time_in_seconds = max(0.01, float(time_limit_s))
+    solver.parameters.num_workers = max(1, int(num_workers))
+    # One worker is deterministic; full LP relaxation (level 2) gives it the set-cover bound that
+    # proves optimality in milliseconds (level 1 stalls for seconds on 100-object sets).
+    solver.parameters.linearization_level = 2
+    # CP-SAT's own SIGINT catcher resets SIGINT to SIG_DFL when the solve ends, so a Ctrl-C
+    # after any tour killed the process outright instead of reaching the caller's handler (a
+    # flight's "send the vehicle home first"). The time limit bounds the solve anyway.
+    solver.parameters.catch_sigint_signal = False
+    return solver
+
+
+def _cover_model(
+    covers: Sequence[np.ndarray], n_targets: int
+) -> tuple[cp_model.CpModel, list[cp_model.IntVar]]:
+    """One boolean per candidate and one "some chosen view covers it" clause per target."""
     model = cp_model.CpModel()
     x = [model.new_bool_var(f"v{i}") for i in range(len(covers))]
     by_target: list[list[int]] = [[] for _ in range(n_targets)]
@@ -90,26 +113,123 @@ def solve_cover(
                 fix="this is a planner bug; report it",
             )
         model.add_bool_or([x[i] for i in cands])
+    return model, x
+
+
+def _shortest_tour_cover(
+    covers: Sequence[np.ndarray],
+    n_targets: int,
+    cost: np.ndarray,
+    points: np.ndarray,
+    start: Sequence[float],
+    first: tuple[int, ...],
+    time_limit_s: float,
+    num_workers: int,
+    goal: Sequence[float] | None,
+) -> tuple[tuple[int, ...], str]:
+    """Solve 2 of the module docstring: at most len(first) views, the shortest open path from the
+    start, then the lowest altitude. Returns (chosen, status); ``first`` when nothing is found."""
+    d0, dm = distance_matrix(start, points)
+    end = end_costs(points, goal)
+    d0_dm = np.round(d0 * 10.0).astype(np.int64)  # decimetres: ties below 10 cm go to altitude
+    dm_dm = np.round(dm * 10.0).astype(np.int64)
+    m = len(covers)
+    end_dm = np.zeros(m, dtype=np.int64) if end is None else np.round(end * 10.0).astype(np.int64)
+    if len(first) == 1:
+        # One view: the tour is one leg; the candidates that cover everything alone are known.
+        whole = [i for i, c in enumerate(covers) if len(c) == n_targets]
+        best = min(whole, key=lambda i: (int(d0_dm[i] + end_dm[i]), int(cost[i]), i))
+        return (best,), "OPTIMAL"
+    model, x = _cover_model(covers, n_targets)
+    model.add(sum(x) <= len(first))
+    # Node 0 is the start, node i + 1 candidate i; the leg back to the start closes the circuit
+    # at no cost, which makes the circuit an open path from the start.
+    arcs: list[tuple[int, int, cp_model.IntVar]] = []
+    legs: list[tuple[int, cp_model.IntVar]] = []
+    out = [model.new_bool_var(f"s{i}") for i in range(m)]
+    back = [model.new_bool_var(f"e{i}") for i in range(m)]
+    lit: dict[tuple[int, int], cp_model.IntVar] = {}
+    for i in range(m):
+        arcs.append((i + 1, i + 1, ~x[i]))
+        arcs.append((0, i + 1, out[i]))
+        arcs.append((i + 1, 0, back[i]))
+        legs.append((int(d0_dm[i]), out[i]))
+        legs.append((int(end_dm[i]), back[i]))
+        for j in range(m):
+            if i != j:
+                a = model.new_bool_var(f"a{i}_{j}")
+                lit[i, j] = a
+                arcs.append((i + 1, j + 1, a))
+                legs.append((int(dm_dm[i, j]), a))
+    model.add_circuit(arcs)
+    weight = int(np.sort(cost)[::-1][: len(first)].sum()) + 1  # above any altitude sum of <= k
+    model.minimize(
+        sum(weight * c * v for c, v in legs) + sum(int(cost[i]) * x[i] for i in range(m))
+    )
+    # Hint: the first cover in its best order.
+    order = [first[k] for k in held_karp(start, points[list(first)], end_costs(
+        points[list(first)], goal))]
+    chosen_hint = set(first)
+    nxt = dict(zip([-1, *order], order, strict=False))
+    for i in range(m):
+        model.add_hint(x[i], i in chosen_hint)
+        model.add_hint(out[i], nxt.get(-1) == i)
+        model.add_hint(back[i], bool(order) and order[-1] == i)
+    for (i, j), a in lit.items():
+        model.add_hint(a, nxt.get(i) == j)
+    solver = _solver(time_limit_s, num_workers)
+    status = solver.solve(model)
+    name = solver.status_name(status)
+    if status in (cp_model.OPTIMAL, cp_model.FEASIBLE):
+        return tuple(i for i, v in enumerate(x) if solver.boolean_value(v)), name
+    return first, name
+
+
+def solve_cover(
+    covers: Sequence[np.ndarray],
+    n_targets: int,
+    alt: np.ndarray,
+    *,
+    time_limit_s: float = 2.0,
+    num_workers: int = 1,
+    xy: np.ndarray | None = None,
+    start: Sequence[float] | None = None,
+    goal: Sequence[float] | None = None,
+) -> CoverResult:
+    """Fewest views covering all targets; then, given the start pose (x, y, z) and the views'
+    centres ``xy``, the shortest tour from the start (on to ``goal`` (x, y) when given) among
+    covers that few; then lowest altitude. ``time_limit_s`` bounds both solves together."""
+    t0 = time.perf_counter()
+    if n_targets == 0:
+        return CoverResult((), True, "none", "EMPTY", 0.0)
+    hint = greedy_cover(covers, n_targets, alt)
+    model, x = _cover_model(covers, n_targets)
     cost = np.maximum(1, np.round(np.asarray(alt) * 10.0)).astype(np.int64)
     weight = int(cost.sum()) + 1
     model.minimize(sum(weight * x[i] + int(cost[i]) * x[i] for i in range(len(x))))
     hint_set = set(hint)
     for i, v in enumerate(x):
         model.add_hint(v, i in hint_set)
-    solver = cp_model.CpSolver()
-    solver.parameters.max_time_in_seconds = max(0.01, float(time_limit_s))
-    solver.parameters.num_workers = max(1, int(num_workers))
-    # One worker is deterministic; full LP relaxation (level 2) gives it the set-cover bound that
-    # proves optimality in milliseconds (level 1 stalls for seconds on 100-object sets).
-    solver.parameters.linearization_level = 2
-    # CP-SAT's own SIGINT catcher resets SIGINT to SIG_DFL when the solve ends, so a Ctrl-C
-    # after any tour killed the process outright instead of reaching the caller's handler (a
-    # flight's "send the vehicle home first"). The time limit bounds the solve anyway.
-    solver.parameters.catch_sigint_signal = False
+    solver = _solver(time_limit_s, num_workers)
     status = solver.solve(model)
     name = solver.status_name(status)
+    if status not in (cp_model.OPTIMAL, cp_model.FEASIBLE):
+        ms = (time.perf_counter() - t0) * 1000.0
+        return CoverResult(tuple(hint), False, "greedy", name, ms)
+    chosen = tuple(i for i, v in enumerate(x) if solver.boolean_value(v))
+    path_status = "no start"
+    if start is not None and xy is not None:
+        left = float(time_limit_s) - (time.perf_counter() - t0)
+        if len(chosen) > EXACT_MAX or len(x) > PATH_MAX_CANDIDATES:
+            path_status = "too large"
+        elif len(x) == 1:
+            path_status = "one candidate"
+        elif left <= 0.0:
+            path_status = "no time left"
+        else:
+            points = np.column_stack([np.asarray(xy, dtype=float), np.asarray(alt, dtype=float)])
+            chosen, path_status = _shortest_tour_cover(
+                covers, n_targets, cost, points, start, chosen, left, num_workers, goal
+            )
     ms = (time.perf_counter() - t0) * 1000.0
-    if status in (cp_model.OPTIMAL, cp_model.FEASIBLE):
-        chosen = tuple(i for i, v in enumerate(x) if solver.boolean_value(v))
-        return CoverResult(chosen, status == cp_model.OPTIMAL, "cp-sat", name, ms)
-    return CoverResult(tuple(hint), False, "greedy", name, ms)
+    return CoverResult(chosen, status == cp_model.OPTIMAL, "cp-sat", name, ms, path_status)

@@ -1,5 +1,7 @@
 """Open-path ordering of a tour's stops: start at the current pose, visit every view once, end
-anywhere; minimise 3D travel (straight legs between (x, y, height above ground)).
+anywhere; minimise 3D travel (straight legs between (x, y, height above ground)). When the route
+goes on to a known goal after the last stop (the commitment leg's expected end), each stop's leg
+to it is added as its end cost (`end_costs`: planar, since that leg keeps the altitude reached).
 
 Which solver runs:
 - n <= ``EXACT_MAX`` (12) stops: exact Held–Karp dynamic programme over subsets, vectorised per
@@ -44,6 +46,14 @@ def distance_matrix(start: Sequence[float], pts: np.ndarray) -> tuple[np.ndarray
     return d0, dm
 
 
+def end_costs(pts: np.ndarray, goal: Sequence[float] | None) -> np.ndarray | None:
+    """Per stop, the planar leg from it to ``goal`` (x, y); None without a goal."""
+    if goal is None:
+        return None
+    p = np.asarray(pts, dtype=float).reshape(-1, 3)
+    return np.hypot(p[:, 0] - float(goal[0]), p[:, 1] - float(goal[1]))
+
+
 def path_length(start: Sequence[float], pts: np.ndarray, order: Sequence[int]) -> float:
     s, p = _as_arrays(start, pts)
     if len(order) == 0:
@@ -80,8 +90,11 @@ def brute_force_order(start: Sequence[float], pts: np.ndarray) -> tuple[int, ...
     return tuple(best)
 
 
-def held_karp(start: Sequence[float], pts: np.ndarray) -> tuple[int, ...]:
-    """Exact open path by DP over subsets: dp[S, j] = shortest start→…→j visiting exactly S."""
+def held_karp(
+    start: Sequence[float], pts: np.ndarray, end: np.ndarray | None = None
+) -> tuple[int, ...]:
+    """Exact open path by DP over subsets: dp[S, j] = shortest start→…→j visiting exactly S; the
+    last stop minimises dp[all, j] + end[j] (``end``: `end_costs`, zero without a goal)."""
     d0, dm = distance_matrix(start, pts)
     n = len(d0)
     if n == 0:
@@ -110,7 +123,7 @@ def held_karp(start: Sequence[float], pts: np.ndarray) -> tuple[int, ...]:
         dp[layer] = best
         parent[layer] = np.where(has_j, best_i, -1)
     mask = full - 1
-    j = int(np.argmin(dp[mask]))
+    j = int(np.argmin(dp[mask] + (0.0 if end is None else np.asarray(end, dtype=float))))
     order = [j]
     while True:
         i = int(parent[mask, j])
@@ -122,8 +135,11 @@ def held_karp(start: Sequence[float], pts: np.ndarray) -> tuple[int, ...]:
     return tuple(reversed(order))
 
 
-def routing_order(start: Sequence[float], pts: np.ndarray, time_limit_s: float) -> tuple[int, ...]:
-    """OR-Tools routing, start node 0, stops 1..n, dummy end n+1 reachable from every stop at 0."""
+def routing_order(
+    start: Sequence[float], pts: np.ndarray, time_limit_s: float, end: np.ndarray | None = None
+) -> tuple[int, ...]:
+    """OR-Tools routing, start node 0, stops 1..n, dummy end n+1 reachable from every stop at its
+    end cost (0 without a goal)."""
     from ortools.constraint_solver import pywrapcp, routing_enums_pb2
 
     d0, dm = distance_matrix(start, pts)
@@ -133,7 +149,7 @@ def routing_order(start: Sequence[float], pts: np.ndarray, time_limit_s: float) 
     cost = np.full((size, size), big, dtype=np.int64)
     cost[0, 1 : n + 1] = np.round(d0 * 100.0)  # centimetres
     cost[1 : n + 1, 1 : n + 1] = np.round(dm * 100.0)
-    cost[1 : n + 1, n + 1] = 0
+    cost[1 : n + 1, n + 1] = 0 if end is None else np.round(np.asarray(end) * 100.0)
     cost[0, n + 1] = big  # the path must visit the stops
     np.fill_diagonal(cost, 0)
     table = cost.tolist()
@@ -175,15 +191,19 @@ def solve_open_path(
     *,
     time_limit_s: float | None = None,
     exact_max: int = EXACT_MAX,
+    goal: Sequence[float] | None = None,
 ) -> OrderResult:
+    """The order of the stops; ``goal`` (x, y): the route goes on there after the last stop.
+    ``length_m`` is the path through the stops (without the leg to the goal)."""
     s, p = _as_arrays(start, pts)
     n = len(p)
+    end = end_costs(p, goal)
     if n <= 1:
         order: tuple[int, ...] = tuple(range(n))
         return OrderResult(order, path_length(s, p, order), "trivial", True)
     if n <= exact_max:
-        order = held_karp(s, p)
+        order = held_karp(s, p, end)
         return OrderResult(order, path_length(s, p, order), "held-karp", True)
     limit = default_routing_time_s(n) if time_limit_s is None else time_limit_s
-    order = routing_order(s, p, limit)
+    order = routing_order(s, p, limit, end)
     return OrderResult(order, path_length(s, p, order), "routing-gls", False)

@@ -23,6 +23,7 @@ from worlds_flow.errors import PlanningError, UnknownIdError
 from worlds_flow.planning.contract import Contract
 from worlds_flow.planning.cover import solve_cover
 from worlds_flow.planning.order import path_length, solve_open_path
+from worlds_flow.planning.place import place_stops, stop_boxes
 from worlds_flow.planning.views import (
     Candidates,
     ObjectTargets,
@@ -31,6 +32,7 @@ from worlds_flow.planning.views import (
     build_targets,
     generate_candidates,
     map_area_of,
+    seen_only,
 )
 from worlds_flow.records import Pose, Request, Stop, View
 from worlds_flow.sws.model import WorldObject
@@ -137,9 +139,10 @@ def _ordered_stops(
     first_stop_index: int,
     origin: Literal["cover", "extension"],
     time_limit_s: float | None,
+    goal: tuple[float, float] | None = None,
 ) -> tuple[tuple[Stop, ...], str, bool, float]:
     pts = np.column_stack([xy, alt]) if len(alt) else np.zeros((0, 3))
-    res = solve_open_path((start.x, start.y, start.z), pts, time_limit_s=time_limit_s)
+    res = solve_open_path((start.x, start.y, start.z), pts, time_limit_s=time_limit_s, goal=goal)
     stops = []
     for k, c in enumerate(res.order):
         idx = first_stop_index + k
@@ -164,6 +167,37 @@ def _ordered_stops(
     return tuple(stops), res.method, res.optimal, length
 
 
+def _placed(
+    stops: Sequence[Stop],
+    targets: Targets,
+    requests: Sequence[Request],
+    contract: Contract,
+    start: Pose,
+    goal: tuple[float, float] | None,
+) -> tuple[Stop, ...]:
+    boxes = stop_boxes(stops, targets, {r.request_id: r.object_id for r in requests}, contract)
+    return place_stops(stops, boxes, (start.x, start.y), goal)
+
+
+def place_tour(
+    stops: Sequence[Stop],
+    requests: Sequence[Request],
+    sws: StructuredWorldState,
+    contract: Contract,
+    start: Pose,
+    goal: tuple[float, float] | None = None,
+) -> tuple[Stop, ...]:
+    """Cover stops placed again for a changed route (`place`): after the budget drops some, the
+    kept ones may move to where the shorter route runs. Extension stops stay where they are."""
+    if not stops or any(s.origin != "cover" for s in stops):
+        return tuple(stops)
+    objs = _objects_for(requests, sws)
+    _, targets = build_targets(
+        list(objs.values()), contract, map_area_of(sws.prior), seen_only(requests)
+    )
+    return _placed(stops, targets, requests, contract, start, goal)
+
+
 @dataclass(frozen=True)
 class Prepared:
     """The cover problem of a request set: per-object targets and the candidate views."""
@@ -177,7 +211,9 @@ def prepare(requests: Sequence[Request], sws: StructuredWorldState, contract: Co
     """Validate the requests, resolve their objects, apply the coverage rule, build candidates."""
     _validate(requests)
     objs = _objects_for(requests, sws)
-    per_obj, targets = build_targets(list(objs.values()), contract, map_area_of(sws.prior))
+    per_obj, targets = build_targets(
+        list(objs.values()), contract, map_area_of(sws.prior), seen_only(requests)
+    )
     return Prepared(per_obj, targets, generate_candidates(targets, contract))
 
 
@@ -192,8 +228,11 @@ def plan_tour(
     first_stop_index: int = 0,
     num_workers: int = 1,
     order_time_limit_s: float | None = None,
+    goal: tuple[float, float] | None = None,
 ) -> TourPlan:
-    """The fewest views covering all coverable requests, in a short open path from ``start``.
+    """The fewest views covering all coverable requests (then the shortest tour from ``start``),
+    in a short open path from ``start``, each view placed where the route start → stops → ``goal``
+    (the commitment leg's expected end, if known) is shortest (`place`).
 
     ``time_limit_s`` bounds the CP-SAT cover; ``order_time_limit_s`` the routing search for more
     than 12 stops (default scales with n, at most 0.5 s)."""
@@ -209,7 +248,14 @@ def plan_tour(
         if info[r.object_id].reason is not None
     )
     cover = solve_cover(
-        cands.covers, len(targets), cands.alt, time_limit_s=time_limit_s, num_workers=num_workers
+        cands.covers,
+        len(targets),
+        cands.alt,
+        time_limit_s=time_limit_s,
+        num_workers=num_workers,
+        xy=cands.xy,
+        start=(start.x, start.y, start.z),
+        goal=goal,
     )
     chosen = list(cover.chosen)
     reqs_by_obj: dict[str, list[str]] = {}
@@ -228,7 +274,11 @@ def plan_tour(
         first_stop_index=first_stop_index,
         origin="cover",
         time_limit_s=order_time_limit_s,
+        goal=goal,
     )
+    stops = _placed(stops, targets, requests, contract, start, goal)
+    flown = np.array([[s.view.x, s.view.y, s.view.alt] for s in stops]).reshape(-1, 3)
+    length = path_length((start.x, start.y, start.z), flown, list(range(len(stops))))
     return TourPlan(
         stops=stops,
         uncovered=uncovered,

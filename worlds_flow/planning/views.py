@@ -12,11 +12,19 @@ Coverage rule (what "a view covers a request" means, everywhere in the planner):
 3. A view (x, y, a) — north-up square footprint of width observation.footprint_width(a) — covers a
    *target* when the target's axis-aligned bounding box lies inside the footprint shrunk by
    ``coverage.margin_m`` on every side, alt_min <= a <= alt_max, and a <= a_res(d) of its object.
-4. An object is one target when its bbox fits a view at a_fit = min(alt_max, a_res(d)); otherwise
-   it is *tiled*: its bbox is cut into a grid of cells that each fit at a_fit (with
-   ``coverage.tile_overlap_m`` overlap) and every non-empty piece G ∩ cell is a target. A request is
-   covered when every target of its object is covered by some chosen view; all requests on the same
-   object are covered together.
+4. What a request needs decides its object's targets (`needs_footprint`). A visual request (the
+   eye looks for something in or on the object: a car in the car park, the roof's colour) needs
+   the whole footprint: the object is one target when its bbox fits a view at
+   a_fit = min(alt_max, a_res(d)); otherwise it is *tiled*: its bbox is cut into a grid of cells
+   that each fit at a_fit (with ``coverage.tile_overlap_m`` overlap) and every non-empty piece
+   G ∩ cell is a target. A geometric request (the map answers it; the flow grades it at a stop
+   where the object is observed) needs the object *seen*: its one target is the object's
+   representative point (``WorldObject.centroid``), the point the flow's observed rule
+   (nodes/examine.py) tests against a view's footprint, so one view holds it at any size of the
+   object. An object with both kinds of request takes the whole footprint (which holds that point
+   too); one whose point lies outside the map area falls back to the whole footprint. A request is
+   covered when every target of its object is covered by some chosen view; all requests on the
+   same object are covered together.
 5. A request is *uncoverable* (reported, never dropped) when its object has no geometry, lies
    entirely outside the map area, or cannot be resolved even at alt_min (a_res(d) < alt_min).
 
@@ -31,7 +39,7 @@ other target that happens to fall inside it. Candidates with the same coverage k
 from __future__ import annotations
 
 import math
-from collections.abc import Sequence
+from collections.abc import Collection, Sequence
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -40,9 +48,11 @@ from shapely.geometry.base import BaseGeometry
 from shapely.strtree import STRtree
 
 from worlds_flow.planning.contract import Contract
+from worlds_flow.records import Request
 from worlds_flow.sws.model import WorldObject
 
 EPS = 1e-6
+SEEN_HALF_M = 1e-3  # half-side of the target square round a representative point (rule 4)
 
 
 @dataclass(frozen=True)
@@ -56,6 +66,7 @@ class ObjectTargets:
     targets: tuple[int, ...] = ()  # indices into Targets
     reason: str | None = None  # set when uncoverable
     tiled: bool = False
+    seen: bool = False  # one target: the representative point (rule 4, geometric requests only)
 
 
 @dataclass
@@ -84,6 +95,18 @@ class Candidates:
 
     def __len__(self) -> int:
         return len(self.alt)
+
+
+def needs_footprint(request: Request) -> bool:
+    """Rule 4: a visual request needs its object's whole footprint in view; a geometric one, which
+    the map answers, needs the object seen once."""
+    return request.kind == "visual"
+
+
+def seen_only(requests: Sequence[Request]) -> frozenset[str]:
+    """The objects whose every request needs them only seen (rule 4)."""
+    whole = {r.object_id for r in requests if needs_footprint(r)}
+    return frozenset(r.object_id for r in requests if r.object_id not in whole)
 
 
 def coverage_geometry(obj: WorldObject, contract: Contract) -> tuple[BaseGeometry, float]:
@@ -117,9 +140,14 @@ def _fit_alt(width: np.ndarray | float, contract: Contract) -> np.ndarray:
 
 
 def build_targets(
-    objects: Sequence[WorldObject], contract: Contract, map_area: BaseGeometry | None
+    objects: Sequence[WorldObject],
+    contract: Contract,
+    map_area: BaseGeometry | None,
+    seen: Collection[str] = (),
 ) -> tuple[list[ObjectTargets], Targets]:
-    """Apply rules 1, 2, 4 and 5: each object becomes one target, several tiles, or a reason."""
+    """Apply rules 1, 2, 4 and 5: each object becomes one target, several tiles, or a reason.
+    Objects in ``seen`` need only be seen (rule 4): their one target is their representative
+    point."""
     obs, cov = contract.observation, contract.coverage
     out: list[ObjectTargets] = []
     bounds: list[tuple[float, float, float, float]] = []
@@ -165,9 +193,19 @@ def build_targets(
             )
             continue
         a_fit = min(obs.alt_max_m, a_res)
+        start = len(owner)
+        px, py = obj.centroid
+        if obj.id in seen and (map_area is None or map_area.contains(shapely.Point(px, py))):
+            # A square of 2 × SEEN_HALF_M round the point: STRtree predicates fail on a
+            # zero-area box (dwithin finds no neighbour), so merged views never formed.
+            h = SEEN_HALF_M
+            bounds.append((px - h, py - h, px + h, py + h))
+            alt_res.append(a_res)
+            owner.append(obj.id)
+            out.append(ObjectTargets(obj.id, g, d, a_res, targets=(start,), seen=True))
+            continue
         minx, miny, maxx, maxy = g.bounds
         side = max(maxx - minx, maxy - miny)
-        start = len(owner)
         if float(_fit_alt(side, contract)) <= a_fit + EPS:
             bounds.append((minx, miny, maxx, maxy))
             alt_res.append(a_res)
