@@ -13,7 +13,8 @@ tour from the start, then the lowest total altitude. Two CP-SAT solves share the
    self-loop, the leg back to the start free, or the planar leg to the goal when the route goes
    on to one: `order.end_costs`), minimising the path's 3D length in decimetres (the order's
    metric, `order.distance_matrix`) and then the total altitude (one view: a direct pick among
-   the candidates that cover everything alone, no model). The first solve's
+   the candidates that cover everything alone, no model; no other cover that few: nothing to
+   solve). The first solve's
    cover in its best order is the hint, so the result is never longer than it; equal-count
    covers differ only in where the views are, and an SPL episode flies the shorter one.
 
@@ -116,6 +117,23 @@ def _cover_model(
     return model, x
 
 
+def _another_cover(
+    covers: Sequence[np.ndarray],
+    n_targets: int,
+    first: tuple[int, ...],
+    time_limit_s: float,
+    num_workers: int,
+) -> bool:
+    """Whether some other cover of at most len(first) views exists (else the path solve has
+    nothing to choose from: spread-out requests often have one cover only)."""
+    model, x = _cover_model(covers, n_targets)
+    model.add(sum(x) <= len(first))
+    chosen = set(first)
+    model.add_bool_or([~x[i] if i in chosen else x[i] for i in range(len(x))])
+    solver = _solver(time_limit_s, num_workers)
+    return solver.solve(model) in (cp_model.OPTIMAL, cp_model.FEASIBLE)
+
+
 def _shortest_tour_cover(
     covers: Sequence[np.ndarray],
     n_targets: int,
@@ -140,6 +158,8 @@ def _shortest_tour_cover(
         whole = [i for i, c in enumerate(covers) if len(c) == n_targets]
         best = min(whole, key=lambda i: (int(d0_dm[i] + end_dm[i]), int(cost[i]), i))
         return (best,), "OPTIMAL"
+    if not _another_cover(covers, n_targets, first, time_limit_s, num_workers):
+        return first, "OPTIMAL"
     model, x = _cover_model(covers, n_targets)
     model.add(sum(x) <= len(first))
     # Node 0 is the start, node i + 1 candidate i; the leg back to the start closes the circuit
