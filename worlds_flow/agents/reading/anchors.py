@@ -237,6 +237,9 @@ class AnchorReader(ReferenceReader):
                 # car park is named after the street it is on, and the relation is to it
                 named = replace(obj, end=nxt_m.end, phrase=f"{obj.phrase} {nxt_m.phrase}",
                                 cls="parking", subtype=nxt_m.subtype, head=nxt_m.head)
+                # its parts are a car park's: "in the corner of the Mill Street car park" is
+                # inside that area, not at the street's corner
+                rel = self._part_relation(sp, r, named)
                 self._add(Found(named, norm_relation(rel, named, self.s.target)))
                 used.update({obj.start, nxt_m.start})
                 continue

@@ -1,0 +1,26 @@
+"""Failure classes found by blind set 12 (the plain CityNav annotator register, second set),
+each read on invented sentences (issue 11)."""
+
+from __future__ import annotations
+
+import pytest
+
+from tests.agents.reading_views import flat_anchors
+
+
+@pytest.mark.parametrize("text", [
+    "A green shed in the corner of the Mill Street car park.",
+    "This is a small kiosk in the far corner of the Orchard Road car park.",
+])
+def test_the_corner_of_a_car_park_named_after_its_street_is_inside_it(text: str) -> None:
+    """"in the corner of the <Street> car park": the car park named after its street is one
+    area, and a corner of one area lies inside it (a street's corner is a junction)."""
+    anchors = flat_anchors(text)
+    assert len(anchors) == 1 and anchors[0][1] == "inside", anchors
+    assert anchors[0][0].endswith("car park"), anchors
+
+
+def test_the_corner_of_two_streets_is_still_their_junction() -> None:
+    text = "A green shed at the corner of Mill Street and Orchard Road."
+    assert flat_anchors(text) == [("Mill Street", "at_corner_of"),
+                                  ("Orchard Road", "at_corner_of")], flat_anchors(text)
