@@ -24,3 +24,20 @@ def test_the_corner_of_two_streets_is_still_their_junction() -> None:
     text = "A green shed at the corner of Mill Street and Orchard Road."
     assert flat_anchors(text) == [("Mill Street", "at_corner_of"),
                                   ("Orchard Road", "at_corner_of")], flat_anchors(text)
+
+
+@pytest.mark.parametrize("text", [
+    "A white car in the front row of the car park behind the swimming baths.",
+    "The black car parked in the back row of the car park next to Marsh Lane.",
+])
+def test_a_row_of_a_car_park_lies_inside_it(text: str) -> None:
+    """"in the front / back row of the car park": the part word says which row, and every row
+    of the car park lies inside it (not in front of it, behind it or at its end)."""
+    anchors = flat_anchors(text)
+    assert ("car park", "inside") in anchors, anchors
+
+
+def test_the_top_deck_of_a_car_park_is_still_on_top_of_it() -> None:
+    text = "A black SUV on the top deck of the car park on Fore Street."
+    assert flat_anchors(text) == [("car park", "on_top_of"), ("Fore Street", "along")], \
+        flat_anchors(text)

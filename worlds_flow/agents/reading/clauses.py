@@ -37,6 +37,9 @@ _JUNCTION_NOUNS = {"corner", "junction", "intersection", "crossroads"}
 _MEASURE_NOUNS = {"footprint", "size", "area", "height", "length", "width", "shape"}
 # The levels of a building ("on the top deck of the car park", "the third floor of X"): a part
 _LEVELS = {"deck", "decks", "level", "floor", "storey"}
+# The rows of an area ("in the front row of the car park"): the word before says which row, and
+# every row lies inside the area
+_ROWS = {"row", "rows", "line", "lines", "column", "columns", "aisle", "lane"}
 _PART_REL = {"end": "at_end_of", "corner": "at_corner_of", "front": "in_front_of",
              "back": "behind", "rear": "behind", "top": "on_top_of", "roof": "on_top_of",
              "rooftop": "on_top_of",
@@ -219,8 +222,9 @@ class ClauseReader:
         # streets, "in the corner of A and B", is their junction)
         area_corner = rel == "inside" and obj.cls != "road" and [
             t.low for t in sp.toks[obj.end:obj.end + 1]] != ["and"]
-        for w in words:
-            if w in _PART_REL and not (w == "corner" and area_corner):
+        for i, w in enumerate(words):
+            if w in _PART_REL and not (w == "corner" and area_corner) and \
+                    words[i + 1:i + 2] not in ([x] for x in _ROWS):
                 rel = _PART_REL[w]
         if "side" in words and not (rel == "attached_to" and r.end < obj.start and
                                     sp.toks[r.end].low == "the"):
