@@ -6,6 +6,7 @@ from __future__ import annotations
 import pytest
 
 from tests.agents.reading_views import flat_anchors
+from worlds_flow.agents.heuristic_interpret import parse_instruction
 
 
 @pytest.mark.parametrize("text", [
@@ -41,3 +42,27 @@ def test_the_top_deck_of_a_car_park_is_still_on_top_of_it() -> None:
     text = "A black SUV on the top deck of the car park on Fore Street."
     assert flat_anchors(text) == [("car park", "on_top_of"), ("Fore Street", "along")], \
         flat_anchors(text)
+
+
+@pytest.mark.parametrize(("text", "cls", "shape"), [
+    ("A rectangle shaped lawn beside Orchard Road.", "grass", "rectangular"),
+    ("The circle shaped pond in Elm Park.", "water", "round"),
+    ("A square shaped building on Orchard Road.", "building", "square"),
+    ("A triangle-shaped patch of grass at the end of Orchard Road.", "grass", "triangular"),
+    ("A kidney shaped pool behind the hotel.", "swimming_pool", "kidney_shaped"),
+])
+def test_a_shape_noun_before_shaped_is_that_shape(text: str, cls: str, shape: str) -> None:
+    """"a rectangle shaped lawn" (spaced or hyphenated, as letter shapes are): the shape noun
+    names the shape (rectangle -> rectangular), and the target is still the noun it shapes."""
+    p = parse_instruction(text)
+    assert (p.target_class, p.attributes.get("shape")) == (cls, shape), (p.target_class,
+                                                                         p.attributes)
+
+
+@pytest.mark.parametrize("text", [
+    "An oddly shaped plot of grass beside Orchard Road.",
+    "The lawn beside Orchard Road, which was shaped by the old river.",
+])
+def test_an_adverb_or_verb_before_shaped_is_no_shape(text: str) -> None:
+    p = parse_instruction(text)
+    assert p.target_class == "grass" and "shape" not in p.attributes, p.attributes

@@ -84,6 +84,15 @@ def _split_colour_compound(m: re.Match[str]) -> str:
     return m.group(0)
 
 
+# Words before "shaped" that are no shape ("it was shaped by", "an oddly shaped plot")
+_NOT_SHAPES = {"are", "was", "were", "been", "being", "and", "not", "also", "the"}
+
+
+def _joined_shape(m: re.Match[str]) -> str:
+    w = m.group(1)
+    return m.group(0) if w.endswith("ly") or w in _NOT_SHAPES else f"{w}-shaped"
+
+
 def normalise(text: str) -> str:
     text = fluent(text)  # a transcribed instruction: its fillers, restarts and call signs go
     text = order_as_description(trade_words(text))  # a tasking order: its fields and short forms
@@ -134,6 +143,8 @@ def normalise(text: str) -> str:
     t = re.sub(r"\b(?:([B-HJ-Z])\s+|([A-Za-z])-)shaped?\b",  # ("a shape", "I shaped" are words)
                lambda m: f"{(m.group(1) or m.group(2)).upper()}-shaped", t)
     t = re.sub(r"\bshaped like (?:an? |the letter )?([A-Z])\b", r"\1-shaped", t)
+    # any other shape typed with a space ("rectangle shaped", "kidney shaped"): one word too
+    t = re.sub(r"\b([a-z]{3,}) shaped\b(?! like\b)", _joined_shape, t)
     # "navy-blue", "red-brick", "grey-stone": a colour joined to a colour or a material is two
     # words the attribute reader knows ("dark-red" is already "dark red" above)
     t = re.sub(r"\b([A-Za-z]+)-([A-Za-z]+)\b", _split_colour_compound, t)

@@ -89,7 +89,9 @@ def shape_of(low: str) -> str | None:
     m = re.fullmatch(r"([a-z]+)-shaped", low)
     if m is None:
         return None
-    return V.SHAPE_WORDS.get(m.group(1), f"{m.group(1)}_shaped")
+    # a shape noun is the shape it names ("rectangle-shaped" is rectangular)
+    return V.SHAPE_WORDS.get(m.group(1)) or V.MEASURE_NOUNS.get(m.group(1)) or \
+        f"{m.group(1)}_shaped"
 
 
 @lru_cache(maxsize=4096)
