@@ -66,3 +66,23 @@ def test_a_shape_noun_before_shaped_is_that_shape(text: str, cls: str, shape: st
 def test_an_adverb_or_verb_before_shaped_is_no_shape(text: str) -> None:
     p = parse_instruction(text)
     assert p.target_class == "grass" and "shape" not in p.attributes, p.attributes
+
+
+@pytest.mark.parametrize("text", [
+    "This is a netball court next to the Elm Road pavilion. There are three more courts by it.",
+    "A pond next to another pond in Elm Park.",
+    "The third house on Oak Lane, next to the other houses.",
+])
+def test_more_objects_of_the_targets_kind_are_lookalikes(text: str) -> None:
+    """"two more courts beside it", "another pond", "the other houses": more objects of the
+    target's own kind look like it and cannot say where it is, so they are context, no
+    anchor."""
+    p = parse_instruction(text)
+    assert not [a for a in p.anchors if a.head_class == p.target_class], p.anchors
+    assert p.context, p.context
+
+
+def test_an_object_of_another_kind_beside_the_target_is_still_an_anchor() -> None:
+    text = "The church next to the other building on Elm Road."
+    assert flat_anchors(text) == [("other building", "next_to"), ("Elm Road", "along")], \
+        flat_anchors(text)

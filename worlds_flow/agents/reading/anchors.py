@@ -35,6 +35,9 @@ class AnchorReader(ReferenceReader):
             self.s.context.append(f.mention.phrase)
             return
         t = self.s.target
+        if t is not None and self._lookalike(f.mention) and f.second is None:
+            self.s.context.append(f.mention.phrase)  # "two more courts beside it": look-alikes
+            return
         if t is not None and f.relation == "inside" and f.mention.plural and f.second is None \
                 and f.mention.kind == "generic" and f.mention.cls == t.cls and not t.plural:
             return  # "2nd from the left in the row of 5 townhouses": its group, no place
@@ -44,6 +47,13 @@ class AnchorReader(ReferenceReader):
                     self.s.anchors[i] = f
                     return
         self.s.anchors.append(f)
+
+    def _lookalike(self, m: Mention) -> bool:
+        """"another court", "two more courts", "the other houses" of the target's own class:
+        more objects of its kind, which look like it and so cannot tell where it is."""
+        t = self.s.target
+        return t is not None and m.kind == "generic" and m is not t and m.cls == t.cls and (
+            m.det == "another" or any(w in ("more", "other") for w in m.mods))
 
     def anchors_of_sentence(self, si: int, sp: SentenceParse) -> None:
         kind, subj = self._sentence_subject(si, sp)
