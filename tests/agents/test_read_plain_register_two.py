@@ -86,3 +86,24 @@ def test_an_object_of_another_kind_beside_the_target_is_still_an_anchor() -> Non
     text = "The church next to the other building on Elm Road."
     assert flat_anchors(text) == [("other building", "next_to"), ("Elm Road", "along")], \
         flat_anchors(text)
+
+
+@pytest.mark.parametrize(("text", "kept"), [
+    ("A bowling green with a path around it, behind the Elm Road pavilion.",
+     [("pavilion", "behind"), ("Elm Road", "along")]),
+    ("A pond with trees around it in Elm Park.", [("Elm Park", "inside")]),
+    ("The playground has benches around it, next to Elm Road.", [("Elm Road", "next_to")]),
+    ("The church on the square, there are some trees around it.", [("square", "next_to")]),
+])
+def test_what_runs_around_the_target_is_its_rim_no_anchor(
+        text: str, kept: list[tuple[str, str]]) -> None:
+    """"a pitch with a running track around it", "there are trees around it": what encircles
+    the target lies in the same place (its rim), so it says nothing of where the target is;
+    it is context, and the anchors that do locate it stay."""
+    assert flat_anchors(text) == kept, flat_anchors(text)
+    assert parse_instruction(text).context, parse_instruction(text).context
+
+
+def test_what_the_target_stands_around_is_still_an_anchor() -> None:
+    text = "The benches around the fountain in Elm Park."
+    assert ("fountain", "near") in flat_anchors(text), flat_anchors(text)

@@ -23,6 +23,8 @@ from worlds_flow.agents.reading.sentence import (
 # Relations that place the target beside a place, not in it
 _PLACING = ("next_to", "behind", "in_front_of", "across_from", "left_of", "right_of", "facing",
             "north_of", "south_of", "east_of", "west_of")
+# What a thing placed around the target encircles it by ("a fence all around it")
+_AROUND = ("around",)
 _DRIVES = {"drive", "driveway", "forecourt"}  # a private drive of a building is its parking
 # Prepositions of moving on a road ("turn onto X", "go down X")
 
@@ -114,6 +116,10 @@ class AnchorReader(ReferenceReader):
                                                         self.s.target)))
                     own_its = True  # (nor does the side refine the subject's relation)
                     break
+                if obj is not None and self.target_ref(obj) and subj is not None and \
+                        r.words in _AROUND:
+                    self.s.context.append(subj.phrase)  # "the market stalls are around it"
+                    break
                 if obj is not None and self.target_ref(obj) and subj is not None:
                     rel = V.INVERSE.get(self._part_relation(sp, r, obj),
                                         self._part_relation(sp, r, obj))
@@ -200,6 +206,12 @@ class AnchorReader(ReferenceReader):
                         used.add(ante.start)
                     continue
                 prev = mention_before(sp, r.start)
+                if prev is not None and r.words in _AROUND and not self.target_ref(prev):
+                    # "a pitch with a running track around it": what runs round the target is
+                    # its rim, in the same place, and says nothing of where it is
+                    self.s.context.append(prev.phrase)
+                    used.add(prev.start)
+                    continue
                 if prev is not None and self._with_another(sp, prev):
                     used.add(prev.start)  # "a small island with trees on it": on the island
                     continue
