@@ -107,3 +107,24 @@ def test_what_runs_around_the_target_is_its_rim_no_anchor(
 def test_what_the_target_stands_around_is_still_an_anchor() -> None:
     text = "The benches around the fountain in Elm Park."
     assert ("fountain", "near") in flat_anchors(text), flat_anchors(text)
+
+
+@pytest.mark.parametrize(("text", "cls", "size"), [
+    ("A long terrace of cottages on Elm Road.", "building", "long"),
+    ("The long row of terraced houses along the north side of Elm Road.", "building", "long"),
+    ("A small parade of shops at the end of Elm Road.", "shop", "small"),
+    ("A large group of trees in Elm Park.", "tree", "large"),
+])
+def test_what_is_said_of_a_group_is_said_of_the_target(text: str, cls: str, size: str) -> None:
+    """"a long terrace of houses", "a small parade of shops": the target is the group of the
+    objects after "of", so the size stated of the group is the target's."""
+    p = parse_instruction(text)
+    assert (p.target_class, p.attributes.get("size")) == (cls, size), (p.target_class,
+                                                                       p.attributes)
+
+
+def test_a_picked_member_does_not_take_the_groups_size() -> None:
+    text = "Behind the mosque there's a long row of brick houses; it is the end one on the right."
+    p = parse_instruction(text)
+    assert p.target_class == "building" and "size" not in p.attributes, p.attributes
+    assert p.attributes.get("material") == "brick", p.attributes

@@ -27,7 +27,7 @@ from worlds_flow.agents.reading import surfaces as S
 from worlds_flow.agents.reading import vocab as V
 from worlds_flow.agents.reading.generics import Mention
 from worlds_flow.agents.reading.measures import read_area
-from worlds_flow.agents.reading.picks import pick_words, picks_one
+from worlds_flow.agents.reading.picks import member_words, pick_words, picks_one
 from worlds_flow.agents.reading.sentence import Found, Structure, norm_relation
 from worlds_flow.agents.reading.storeys import elided_levels
 from worlds_flow.agents.reading.structure import Reader
@@ -304,8 +304,9 @@ def parse_instruction(text: str) -> Parse:
             p.count = max(2, t.number or 2)
     vehicle = p.target_class == "vehicle"
     if t is not None:
-        attrs = A.from_words(t.mods, vehicle=vehicle)
-        if t.plural and picks_one(st):
+        picked = t.plural and picks_one(st)
+        attrs = A.from_words(member_words(t.mods) if picked else t.mods, vehicle=vehicle)
+        if picked:
             # "Of the buildings along X, the nine-storey commercial one": what the pick's
             # words say (its storeys, its use) is the picked member's
             mods = pick_words(st)

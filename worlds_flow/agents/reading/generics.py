@@ -103,8 +103,9 @@ class GenericPhrases:
                 return None  # "beside a terraced house": the relation's object follows it
             if t.low in NO_MENTION_BEFORE:
                 return None
-            if t.low in V.MEASURE_NOUNS and self._measure_of(k):
-                mods.extend((t.low, "of"))  # "a little triangle of grass": grass, triangular
+            if (t.low in V.MEASURE_NOUNS or t.low in V.GROUP_NOUNS) and self._measure_of(k):
+                # "a little triangle of grass": grass, triangular; "a long terrace of houses"
+                mods.extend((t.low, "of"))
                 k += 2
                 continue
             if t.low == "green" and det is not None and self._noun_green(k):
@@ -208,8 +209,8 @@ class GenericPhrases:
             ow = object_word(toks[j].low)
             if ow is not None:
                 return ow[0] != "vehicle"
-            if not is_modifier_word(toks[j].low):
-                return False
+            if not is_modifier_word(toks[j].low) and (known(toks[j].low) or toks[j].cap):
+                return False  # (an unknown word is a modifier, as in `_generic_at`: "terraced")
         return False
 
     def _noun_green(self, k: int) -> bool:

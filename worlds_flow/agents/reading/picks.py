@@ -34,3 +34,11 @@ def pick_words(st: Structure) -> list[str]:
         if w == "the" and "one" in low[i + 1:i + 4]:
             return low[i + 1:i + 1 + low[i + 1:i + 4].index("one")]
     return []
+
+
+def member_words(mods: list[str]) -> list[str]:
+    """The modifiers of a picked member of "a long row of brick houses": the words after the
+    group noun's "of" ("long" is the row's, "brick" each house's)."""
+    k = next((i for i in range(1, len(mods)) if mods[i] == "of" and mods[i - 1] in
+              V.GROUP_NOUNS), None)
+    return mods if k is None else mods[k + 1:]

@@ -254,6 +254,9 @@ MEASURE_NOUNS: dict[str, str | None] = {
     "triangle": "triangular", "rectangle": "rectangular", "square": "square", "circle": "round",
     "strip": None, "patch": None, "plot": None, "stretch": None, "expanse": None,
     "piece": None, "bit": None}
+# Nouns of a group of like objects ("a long terrace of houses", "a row of garages"): the object is
+# what follows "of", and what is said of the group (its size) is said of the target
+GROUP_NOUNS = {"terrace", "row", "parade", "line", "cluster", "group", "string"}
 # Church denominations: a capitalised adjective of a generic noun ("the Baptist chapel"), not a
 # name of its own.
 DENOMINATIONS = {"baptist", "methodist", "catholic", "anglican", "presbyterian", "lutheran",
