@@ -50,13 +50,6 @@ class AnchorReader(ReferenceReader):
                     return
         self.s.anchors.append(f)
 
-    def _lookalike(self, m: Mention) -> bool:
-        """"another court", "two more courts", "the other houses" of the target's own class:
-        more objects of its kind, which look like it and so cannot tell where it is."""
-        t = self.s.target
-        return t is not None and m.kind == "generic" and m is not t and m.cls == t.cls and (
-            m.det == "another" or any(w in ("more", "other") for w in m.mods))
-
     def anchors_of_sentence(self, si: int, sp: SentenceParse) -> None:
         kind, subj = self._sentence_subject(si, sp)
         frame_obj = self._frame_first(sp)

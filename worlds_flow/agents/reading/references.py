@@ -2,8 +2,9 @@
 "the One Stop building", "the hotel" after "the Marriott", "it" in "two doors down from it"),
 a class noun before its name ("the supermarket Aldi"), a location field's place ("Where: gravel
 lot ..."), owners ("the car park of X", "the Tesco car park"), what "it" names after "with" ("an
-island with trees on it"), and the relations of a ruled-out look-alike ("not the one by X"),
-which give no anchor. `anchors.AnchorReader` builds on these."""
+island with trees on it"), look-alikes of the target's kind ("two more courts") and the
+relations of a ruled-out look-alike ("not the one by X"), which give no anchor.
+`anchors.AnchorReader` builds on these."""
 
 from __future__ import annotations
 
@@ -23,6 +24,13 @@ _PREMISES = {"shop"}
 
 class ReferenceReader(TargetReader):
     """What later phrases refer back to, over the target reading."""
+
+    def _lookalike(self, m: Mention) -> bool:
+        """"another court", "two more courts", "the other houses" of the target's own class:
+        more objects of its kind, which look like it and so cannot tell where it is."""
+        t = self.s.target
+        return t is not None and m.kind == "generic" and m is not t and m.cls == t.cls and (
+            m.det == "another" or any(w in ("more", "other") for w in m.mods))
 
     def _of_a_lookalike(self, sp: SentenceParse, r: RelOcc) -> bool:
         """The relation places a look-alike the description rules out ("..., not the one by
