@@ -136,3 +136,59 @@ def test_placing_recorded_stops_again_keeps_every_served_point() -> None:
         (s,) = place_tour(tour.stops, reqs, sws, K, start, goal)
         inner = s.view.footprint().buffer(-K.coverage.margin_m + 1e-2)
         assert all(inner.contains(Point(*sws.get(o).centroid)) for o in ("a", "b")), goal
+
+
+def _planar(start: Pose, stops: list[tuple[float, float]], goal: tuple[float, float]) -> float:
+    pts = [(start.x, start.y), *stops, goal]
+    return sum(math.dist(a, b) for a, b in itertools.pairwise(pts))
+
+
+def test_a_seen_point_is_viewed_from_the_altitude_flown_not_descended_to() -> None:
+    """A map question on a 40 m square needs its representative point (20, 20) seen: the cover's
+    lowest view is at alt_min (10 m: centres within 8 m of the point), and the commitment point
+    the route goes on to lies 11 m short of it. Flown at 50 m, descending to 10 m and climbing
+    back buys nothing: the view stays at 50 m, where its box holds the straight line to the goal,
+    so the stop adds no planar length (SPL) and no vertical action."""
+    from worlds_flow.planning.budget import path_actions
+
+    sws = world([obj("sq", box(0, 0, 40, 40), cls="plaza")])
+    start, goal = Pose(x=-300, y=23, z=50), (9.0, 20.0)
+    tour = plan_tour([_req("q", "sq")], sws, K, start, goal=goal, **FAST)
+    (s,) = tour.stops
+    v = s.view
+    assert v.alt == pytest.approx(50.0)
+    assert v.footprint().buffer(-K.coverage.margin_m + 1e-3).contains(Point(20, 20))
+    direct = math.dist((start.x, start.y), goal)
+    assert _planar(start, [(v.x, v.y)], goal) == pytest.approx(direct, abs=1e-2)
+    low = path_actions((start.x, start.y, 50.0), 0.0, [(12.0, 20.0, 10.0), (*goal, 10.0)],
+                       K.motion)
+    high = path_actions((start.x, start.y, 50.0), 0.0, [(v.x, v.y, v.alt), (*goal, v.alt)],
+                        K.motion)
+    assert high <= low - 20  # the 40 m descent is 20 actions
+
+
+def test_a_raised_view_stops_at_what_its_object_resolves() -> None:
+    """With 270 px required across an 8 m house, it resolves only up to 8 × 2016 / 540 ≈ 29.9 m:
+    flown at 50 m, its view for a map question rises from 10 m to that bound and no higher, and
+    still holds its point. The 20 m hall after it (resolvable to 74.7 m) is flown to from 29.9 m
+    and the commitment leg keeps the altitude, so it takes 29.9 m too: no stop is climbed above
+    the altitudes it is flown between. A visual question on the house keeps its view at the
+    cover's altitude (the Examiner reads that image)."""
+    from worlds_flow.planning.contract import Coverage
+
+    k = Contract(coverage=Coverage(min_object_px=270.0))
+    a_res = k.observation.resolvable_alt(8.0, 270.0)
+    sws = world([house("h", 0, 0), house("hall", 300, 0, 20, 20)])
+    start, goal = Pose(x=-200, y=4, z=50), (400.0, 0.0)
+    reqs = [_req("q1", "h"), _req("q2", "hall")]
+    h, hall = plan_tour(reqs, sws, k, start, goal=goal, **FAST).stops
+    assert h.request_ids == ("q1",) and hall.request_ids == ("q2",)
+    assert h.view.alt == pytest.approx(a_res, abs=1e-3) and h.view.alt <= a_res
+    for s, o in ((h, "h"), (hall, "hall")):
+        inner = s.view.footprint().buffer(-k.coverage.margin_m + 1e-3)
+        assert inner.contains(Point(*sws.get(o).centroid))
+    assert hall.view.alt == pytest.approx(h.view.alt)
+    reqs[0] = _req("q1", "h", "visual")
+    h, hall = plan_tour(reqs, sws, k, start, goal=goal, **FAST).stops
+    assert h.view.alt == pytest.approx(10.0)  # 8 m + 2 × 2 m margin fits the 20 m footprint
+    assert hall.view.alt == pytest.approx(10.0)  # flown to from 10 m: nothing to rise to

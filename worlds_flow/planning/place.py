@@ -1,5 +1,6 @@
-"""View placement (paper §III-C, "Tour synthesis"; SPL): slide each stop of an ordered tour, at its
-altitude, to where the route through it is shortest while it still covers what it covers.
+"""View placement (paper §III-C, "Tour synthesis"; SPL): slide each stop of an ordered tour to where
+the route through it is shortest while it still covers what it covers; a view only the map's
+questions need is taken at the altitude flown when that is above its own.
 
 A view's targets (`views`, rule 3) fix only a box of centres: at altitude a, the footprint shrunk
 by the margin has half-side a - margin, so the centre may lie anywhere within that distance of
@@ -10,14 +11,29 @@ of metres inside that box. Placement moves it toward the route: start → stops 
 stop). Per stop, with its neighbours fixed, the centre minimising |v - prev| + |next - v| is any
 point of the segment prev–next inside the box (the one nearest the current centre), else a point
 on the box's boundary (each edge is a convex 1-D problem: golden-section search). Two forward
-sweeps. Distances are planar, as SPL measures them; altitudes do not change, so neither does
-what a view resolves, and a moved view never loses a target.
+sweeps. Distances are planar, as SPL measures them.
+
+Altitude: a view only for questions the map answers (rule 4: the object need only be seen) has
+no use for pixels, yet the cover takes the lowest view that holds its point, often below the
+altitude the vehicle flies at (alt_min 10 m; CityNav starts at 50 m): descending to it and
+climbing back costs vertical actions, and its small footprint leaves the centre little room.
+Between the altitudes it is flown from and to (the commitment leg keeps the altitude reached),
+the vertical actions do not change with the stop's altitude and its box only grows, so such a
+stop takes the highest of them, within [its cover altitude, its cap] (alt_max and every kept
+target's resolvability bound, rule 3). Above them a metre of climb costs half a CityNav action
+and buys at most 2 m of planar route (the box grows a metre each side), less than the 2.5 m
+forward a half action is worth, so no stop climbs above them; none is lowered below the cover's
+altitude. A view that serves a visual question stays at the cover's altitude: the Examiner
+reads its image, and what perception measures changes with the view (the low-ceiling demo's SUV
+was found from a 15.9 m tile and missed from the same tile raised to 20 m). A moved or raised
+view never loses a target. The budget trim (nodes/tour.py) still judges the placed pass.
 """
 
 from __future__ import annotations
 
 import math
-from collections.abc import Sequence
+from collections.abc import Collection, Sequence
+from dataclasses import dataclass
 
 import numpy as np
 from shapely.geometry import LineString, Point, box
@@ -48,12 +64,12 @@ def centre_box(x: float, y: float, alt: float, bounds: np.ndarray, contract: Con
     return (min(lo_x, x), min(lo_y, y), max(hi_x, x), max(hi_y, y))
 
 
-def covered_bounds(
+def _covered(
     x: float, y: float, alt: float, targets: Targets, owners: set[str], contract: Contract
 ) -> np.ndarray:
-    """Bboxes of the targets of ``owners`` that the view at (x, y, alt) covers (rule 3)."""
+    """Mask of the targets of ``owners`` that the view at (x, y, alt) covers (rule 3)."""
     if len(targets) == 0:
-        return np.zeros((0, 4))
+        return np.zeros(0, dtype=bool)
     b = targets.bounds
     # Views are recorded to the mm: a target the cover placed exactly at the margin may sit a
     # fraction of a mm outside the recorded view, and still is this view's.
@@ -66,7 +82,23 @@ def covered_bounds(
         & (b[:, 3] <= y + half)
         & (alt <= targets.alt_res + ROUND_M)
     )
-    return b[mine & inside]
+    return mine & inside
+
+
+@dataclass(frozen=True)
+class Slack:
+    """What one stop keeps in view wherever it moves: the bboxes of the targets it covers for the
+    objects it serves, from its recorded centre and altitude (the lowest it may take) up to
+    ``cap``, the highest altitude at which all of them stay resolvable (rule 3)."""
+
+    x: float
+    y: float
+    alt: float
+    bounds: np.ndarray
+    cap: float
+
+    def box(self, alt: float, contract: Contract) -> Box:
+        return centre_box(self.x, self.y, alt, self.bounds, contract)
 
 
 def _shrunk(bx: Box, cur: tuple[float, float]) -> Box:
@@ -121,40 +153,62 @@ def _best_in_box(
     return best
 
 
+def _flown_alt(slack: Slack, flown: Sequence[float]) -> float:
+    """The stop's altitude given the altitudes it is flown from and to (module docstring): the
+    highest of them, within [its cover altitude, its cap]."""
+    return max(slack.alt, min(max(flown), slack.cap))
+
+
 def place_stops(
     stops: Sequence[Stop],
-    boxes: Sequence[Box],
-    start: tuple[float, float],
-    goal: tuple[float, float] | None = None,
+    slack: Sequence[Slack],
+    start: tuple[float, float, float],
+    goal: tuple[float, float] | None,
+    contract: Contract,
 ) -> tuple[Stop, ...]:
-    """The stops, in their order, each moved inside its box to shorten the planar route
-    start → stops → goal (module docstring). Coordinates are rounded to mm like the plan's."""
+    """The stops, in their order, each raised within its slack toward the altitude flown and
+    moved inside its box to shorten the planar route start → stops → goal (module docstring).
+    Coordinates are rounded to mm like the plan's; a raised altitude is floored to the mm, so it
+    never passes its cap."""
     xy = [(s.view.x, s.view.y) for s in stops]
+    alt = [s.view.alt for s in stops]
+    home = (start[0], start[1])
     for _ in range(SWEEPS):
         for i in range(len(xy)):
-            prev = start if i == 0 else xy[i - 1]
+            prev = home if i == 0 else xy[i - 1]
             nxt = xy[i + 1] if i + 1 < len(xy) else (goal if goal is not None else prev)
-            xy[i] = _best_in_box(prev, nxt, boxes[i], xy[i])
+            flown = [start[2] if i == 0 else alt[i - 1]]
+            if i + 1 < len(alt):  # the commitment leg keeps the altitude reached
+                flown.append(alt[i + 1])
+            a = _flown_alt(slack[i], flown)
+            alt[i] = max(slack[i].alt, math.floor(a * 1000.0) / 1000.0)
+            xy[i] = _best_in_box(prev, nxt, slack[i].box(alt[i], contract), xy[i])
     out = []
-    for s, (x, y) in zip(stops, xy, strict=True):
-        view = s.view.model_copy(update={"x": round(float(x), 3), "y": round(float(y), 3)})
+    for s, (x, y), a in zip(stops, xy, alt, strict=True):
+        view = s.view.model_copy(
+            update={"x": round(float(x), 3), "y": round(float(y), 3), "alt": float(a)}
+        )
         out.append(s.model_copy(update={"view": view}))
     return tuple(out)
 
 
-def stop_boxes(
+def stop_slack(
     stops: Sequence[Stop],
     targets: Targets,
     request_object: dict[str, str],
     contract: Contract,
-) -> list[Box]:
-    """Each stop's box of allowed centres: it keeps every target of the objects it serves that
-    it covers where it stands now."""
+    seen: Collection[str] = (),
+) -> list[Slack]:
+    """Each stop's slack: it keeps every target of the objects it serves that it covers where it
+    stands now. Only a stop whose objects all need just to be seen (``seen``, rule 4) may rise:
+    a visual question is answered from the image, and what the eye finds changes with the view."""
     out = []
     for s in stops:
         owners = {request_object[r] for r in s.request_ids if r in request_object}
         v = s.view
-        b = covered_bounds(v.x, v.y, v.alt, targets, owners, contract)
-        out.append(centre_box(v.x, v.y, v.alt, b, contract))
+        mask = _covered(v.x, v.y, v.alt, targets, owners, contract)
+        cap = v.alt
+        if mask.any() and owners <= set(seen):
+            cap = min(contract.observation.alt_max_m, float(targets.alt_res[mask].min()))
+        out.append(Slack(v.x, v.y, v.alt, targets.bounds[mask], max(v.alt, cap)))
     return out
-

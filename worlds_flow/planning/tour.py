@@ -23,7 +23,7 @@ from worlds_flow.errors import PlanningError, UnknownIdError
 from worlds_flow.planning.contract import Contract
 from worlds_flow.planning.cover import solve_cover
 from worlds_flow.planning.order import path_length, solve_open_path
-from worlds_flow.planning.place import place_stops, stop_boxes
+from worlds_flow.planning.place import place_stops, stop_slack
 from worlds_flow.planning.views import (
     Candidates,
     ObjectTargets,
@@ -175,8 +175,11 @@ def _placed(
     start: Pose,
     goal: tuple[float, float] | None,
 ) -> tuple[Stop, ...]:
-    boxes = stop_boxes(stops, targets, {r.request_id: r.object_id for r in requests}, contract)
-    return place_stops(stops, boxes, (start.x, start.y), goal)
+    slack = stop_slack(
+        stops, targets, {r.request_id: r.object_id for r in requests}, contract,
+        seen_only(requests),
+    )
+    return place_stops(stops, slack, (start.x, start.y, start.z), goal, contract)
 
 
 def place_tour(
@@ -232,7 +235,8 @@ def plan_tour(
 ) -> TourPlan:
     """The fewest views covering all coverable requests (then the shortest tour from ``start``),
     in a short open path from ``start``, each view placed where the route start → stops → ``goal``
-    (the commitment leg's expected end, if known) is shortest (`place`).
+    (the commitment leg's expected end, if known) is shortest; a view only the map's questions
+    need is taken at the altitude flown when that is above its own (`place`).
 
     ``time_limit_s`` bounds the CP-SAT cover; ``order_time_limit_s`` the routing search for more
     than 12 stops (default scales with n, at most 0.5 s)."""
