@@ -6,7 +6,8 @@ table). Per object kind:
 - vehicles: connected regions of one colour group (thin lines removed by an opening, holes such as
   windows filled) whose minimum rotated rectangle has a vehicle's size (1.3-3 m wide, 2.8-13.5 m
   long), is filled to >= 72 % and (unless the body is black) shows dark glass inside; the size is
-  measured to the half-body edge (`body_edge`: the blended rim of a low view does not count), the
+  that of the rectangle with the body's area and second moments (`body_edge`: the same at every
+  heading and altitude, the blended rim of a low view does not count), the
   type comes from it (length + 2 x width, then length), the colour from the majority of body
   pixels;
 - pools: compact cyan / light-blue regions of 6-2500 m2;
@@ -36,7 +37,7 @@ from typing import Any
 import cv2
 import numpy as np
 
-from worlds_flow.perception.body_edge import half_body
+from worlds_flow.perception.body_edge import body_size_px
 from worlds_flow.perception.lexicon import (
     COLOUR_NAMES,
     ConceptSpec,
@@ -53,12 +54,10 @@ WORK_GSD_M = 0.1
 COARSE_GSD_M = 0.2  # pools, trees and roofs: objects of several m2 need no finer pixels
 # Regions include the blended edge pixels around an object, so the rotated rectangle of a mask is
 # about one source pixel too large; measured against synthetic renders at 30-120 m (mean +0.1 m in
-# length, +0.14 m in width). Real cameras blur differently: recalibrate for real imagery.
+# length, +0.14 m in width). Real cameras blur differently: recalibrate for real imagery. Used
+# where a body cannot be told from the ground by colour (black ones); the others are measured by
+# `body_edge.body_size_px`, which needs no bias.
 SIZE_BIAS_M = 0.12
-# Measured to the half-body edge (`body_edge.half_body`), a body is still about half a source pixel
-# too large; measured against synthetic renders at 17-100 m (median +0.04..0.07 m in length,
-# +0.06..0.10 m in width, 240 vehicles; with it the medians lie within 0.04 m of zero at each).
-EDGE_BIAS_M = 0.07
 _IDX = {n: i for i, n in enumerate(COLOUR_NAMES)}
 
 # Colour groups a region is grown in: shades that blur into each other at object edges, but never
@@ -339,16 +338,14 @@ class _Context:
         dark = float((box[filled] == _IDX["black"]).sum()) / max(farea, 1) if colour != "black" \
             else 0.0
         length, width = max(rw, rh) * self.wg - SIZE_BIAS_M, min(rw, rh) * self.wg - SIZE_BIAS_M
-        body = half_body(self.work, self.labels, VEHICLE_LUT, comp, x, y, _IDX[colour],
-                         _IDX["black"]) if colour != "black" else None
-        if body is not None and body.any():
-            bw_px, bh_px = _rect_px(body)
-            length = max(bw_px, bh_px) * self.wg - EDGE_BIAS_M
-            width = min(bw_px, bh_px) * self.wg - EDGE_BIAS_M
+        fill, area_m2 = farea / max(rw * rh, 1.0), farea * self.wg * self.wg
+        size = body_size_px(self.work, self.labels, VEHICLE_LUT, comp, x, y, _IDX[colour],
+                            _IDX["black"]) if colour != "black" else None
+        if size is not None:
+            length, width = size[0] * self.wg, size[1] * self.wg
         return _Blob(crop=filled, bbox=(x, y, x + bw, y + bh), colour=colour,
-                     length_m=length, width_m=width,
-                     fill=farea / max(rw * rh, 1.0), inner_dark=dark, inner_white=0.0,
-                     area_m2=farea * self.wg * self.wg)
+                     length_m=length, width_m=width, fill=fill, inner_dark=dark, inner_white=0.0,
+                     area_m2=area_m2)
 
     def pools(self) -> list[_Blob]:
         if "pool" not in self._cache:
