@@ -96,3 +96,19 @@ def test_the_strip_beyond_a_window_is_body(world, alt) -> None:
     girths = _girths(one_suv(world, 290.0, "silver"), alt, n=10)
     assert None not in girths, f"missed in {girths.count(None)} of {len(girths)} placements"
     assert abs(float(np.median(np.array(girths))) - (LENGTH + 2 * WIDTH)) <= 0.3
+
+
+def test_the_counted_median_is_numpys() -> None:
+    """The body and ground colours are medians by counting (no sort): the measured sizes stay
+    bit-for-bit those of ``np.median`` (odd and even counts, ties, one level only)."""
+    from worlds_flow.perception.body_edge import _median_rgb
+
+    rng = np.random.default_rng(0)
+    for n in [*range(1, 30), 500, 501]:
+        for trial in range(20):
+            px = rng.integers(0, 256, (n, 3)).astype(np.uint8)
+            if trial % 3 == 0:
+                px[:, 1] = 7
+            want = np.median(px.astype(np.float32), axis=0)
+            got = _median_rgb(px)
+            assert got.dtype == want.dtype and np.array_equal(got, want), (n, got, want)

@@ -27,17 +27,21 @@ RIM_PX = 2  # the smeared edge: about one source pixel, in working pixels, plus 
 GROUND_PX = 3  # the ground's colour is sampled this far beyond the rim
 MIN_CONTRAST2 = 900.0  # squared RGB distance body-ground below which shares are noise (30 levels)
 _MIN_SAMPLES = 8
+_CHANNEL_OFFSET = np.array([0, 256, 512], np.intp)
 
 
 def body_size_px(rgb: np.ndarray, labels: np.ndarray, vehicle_lut: np.ndarray, comp: np.ndarray,
-                 x: int, y: int, body_label: int, glass_label: int) -> tuple[float, float] | None:
+                 filled: np.ndarray, x: int, y: int, body_label: int,
+                 glass_label: int) -> tuple[float, float] | None:
     """Length and width (working pixels) of the body in ``comp`` (a region's mask in its bbox at
-    (x, y) of the working image): those of the rectangle with the same area and second moments as
-    the body's share of each pixel. A rectangle's drawn outline fixes which pixels fall inside it
-    only up to a pixel, differently at each heading and pixel size; the shares of the edge pixels
-    carry the edge's sub-pixel position, so the moments do not depend on either. None when body
-    and ground cannot be told apart."""
-    found = _half_body_window(rgb, labels, vehicle_lut, comp, x, y, body_label, glass_label)
+    (x, y) of the working image; ``filled``: the same with its holes filled): those of the
+    rectangle with the same area and second moments as the body's share of each pixel. A
+    rectangle's drawn outline fixes which pixels fall inside it only up to a pixel, differently at
+    each heading and pixel size; the shares of the edge pixels carry the edge's sub-pixel
+    position, so the moments do not depend on either. None when body and ground cannot be told
+    apart."""
+    found = _half_body_window(rgb, labels, vehicle_lut, comp, filled, x, y, body_label,
+                              glass_label)
     if found is None:
         return None
     part, share, glass = found
@@ -69,7 +73,7 @@ def body_size_px(rgb: np.ndarray, labels: np.ndarray, vehicle_lut: np.ndarray, c
 
 
 def _half_body_window(rgb: np.ndarray, labels: np.ndarray, vehicle_lut: np.ndarray,
-                      comp: np.ndarray, x: int, y: int, body_label: int,
+                      comp: np.ndarray, filled_comp: np.ndarray, x: int, y: int, body_label: int,
                       glass_label: int) -> tuple[np.ndarray, np.ndarray, np.ndarray] | None:
     """In a window around ``comp`` (padded by the rim and the ground ring): the pixels that are
     at least half body, or glass enclosed by them (the largest such part, holes filled), each
@@ -85,22 +89,23 @@ def _half_body_window(rgb: np.ndarray, labels: np.ndarray, vehicle_lut: np.ndarr
     px = rgb[y0:y1, x0:x1].astype(np.float32)
     k = np.ones((3, 3), np.uint8)
     # the ground just beyond the smeared edge (the pixels next to the region are blends too)
-    ground = ((cv2.dilate(m, k, iterations=pad) > 0) & (cv2.dilate(m, k, iterations=RIM_PX) == 0)
+    rim = cv2.dilate(m, k, iterations=RIM_PX)
+    ground = ((cv2.dilate(rim, k, iterations=GROUND_PX) > 0) & (rim == 0)
               & (vehicle_lut[labs] == 0))
     body = (m > 0) & (labs == body_label)
     if ground.sum() < _MIN_SAMPLES or body.sum() < _MIN_SAMPLES:
         return None
-    g = np.median(px[ground], axis=0)
-    d = np.median(px[body], axis=0) - g
+    window = rgb[y0:y1, x0:x1]
+    g = _median_rgb(window[ground])
+    d = _median_rgb(window[body]) - g
     dd = float(d @ d)
     if dd < MIN_CONTRAST2:
         return None
     share = ((px - g) @ d) / dd
     # glass inside the outline, and its blends with the body (darker than half body, they would
     # cut off the strip of body beyond a window at either end)
-    cnts, _ = cv2.findContours(m, cv2.RETR_EXTERNAL, cv2.CHAIN_APPROX_SIMPLE)
-    filled = m.copy()
-    cv2.drawContours(filled, cnts, -1, 1, thickness=cv2.FILLED)
+    filled = np.zeros_like(m)
+    filled[y - y0:y - y0 + bh, x - x0:x - x0 + bw] = filled_comp
     glass = (filled > 0) & (labs == glass_label)
     near_glass = cv2.dilate(glass.astype(np.uint8), k, iterations=RIM_PX) > 0
     keep = ((filled > 0) & ((share >= 0.5) | near_glass)).astype(np.uint8)
@@ -111,3 +116,14 @@ def _half_body_window(rgb: np.ndarray, labels: np.ndarray, vehicle_lut: np.ndarr
     cnts, _ = cv2.findContours(part, cv2.RETR_EXTERNAL, cv2.CHAIN_APPROX_SIMPLE)
     cv2.drawContours(part, cnts, -1, 1, thickness=cv2.FILLED)
     return part, share, glass
+
+
+def _median_rgb(pixels: np.ndarray) -> np.ndarray:
+    """Per-channel median of uint8 RGB pixels (N x 3) as float32, equal to ``np.median``'s
+    (the mean of the two middle values for an even count), by counting: no sort."""
+    n = pixels.shape[0]
+    counts = np.bincount((pixels + _CHANNEL_OFFSET).ravel(), minlength=768).reshape(3, 256)
+    cum = np.cumsum(counts, axis=1)
+    lo = (cum <= (n - 1) // 2).sum(axis=1)  # the first level past the lower middle rank
+    hi = (cum <= n // 2).sum(axis=1)
+    return (lo.astype(np.float32) + hi.astype(np.float32)) / np.float32(2.0)

@@ -59,6 +59,9 @@ COARSE_GSD_M = 0.2  # pools, trees and roofs: objects of several m2 need no fine
 # `body_edge.body_size_px`, which needs no bias.
 SIZE_BIAS_M = 0.12
 _IDX = {n: i for i, n in enumerate(COLOUR_NAMES)}
+# Share of a (non-black) vehicle's outline that is dark glass: at least this much for a car-sized
+# body, less for a long one (a van, truck or bus has glass at one end only).
+GLASS_MIN, GLASS_MIN_LONG = 0.025, 0.018
 
 # Colour groups a region is grown in: shades that blur into each other at object edges, but never
 # a ground colour (asphalt is dark gray, pavements light gray, lawns light green).
@@ -339,8 +342,11 @@ class _Context:
             else 0.0
         length, width = max(rw, rh) * self.wg - SIZE_BIAS_M, min(rw, rh) * self.wg - SIZE_BIAS_M
         fill, area_m2 = farea / max(rw * rh, 1.0), farea * self.wg * self.wg
-        size = body_size_px(self.work, self.labels, VEHICLE_LUT, comp, x, y, _IDX[colour],
-                            _IDX["black"]) if colour != "black" else None
+        # the body measurement only where the size can still decide (most regions of a view
+        # fail a test that does not depend on it)
+        size = body_size_px(self.work, self.labels, VEHICLE_LUT, comp, filled, x, y,
+                            _IDX[colour], _IDX["black"]) if colour != "black" and _may_be_vehicle(
+                                colour, fill, area_m2, dark) else None
         if size is not None:
             length, width = size[0] * self.wg, size[1] * self.wg
         return _Blob(crop=filled, bbox=(x, y, x + bw, y + bh), colour=colour,
@@ -463,8 +469,16 @@ class _Context:
 
 def _is_vehicle(b: _Blob) -> bool:
     return (1.3 <= b.width_m <= 3.0 and 2.8 <= b.length_m <= 13.5
-            and b.length_m / b.width_m >= 1.6 and b.fill >= 0.72 and 3.5 <= b.area_m2 <= 36.0
-            and (b.colour == "black" or b.inner_dark >= (0.025 if b.length_m < 7.0 else 0.018)))
+            and b.length_m / b.width_m >= 1.6 and _may_be_vehicle(b.colour, b.fill, b.area_m2,
+                                                                  b.inner_dark)
+            and (b.colour == "black" or b.inner_dark >= (GLASS_MIN if b.length_m < 7.0
+                                                         else GLASS_MIN_LONG)))
+
+
+def _may_be_vehicle(colour: str, fill: float, area_m2: float, inner_dark: float) -> bool:
+    """The vehicle tests that do not depend on the measured length and width."""
+    return (fill >= 0.72 and 3.5 <= area_m2 <= 36.0
+            and (colour == "black" or inner_dark >= min(GLASS_MIN, GLASS_MIN_LONG)))
 
 
 def _rect_px(filled: np.ndarray) -> tuple[float, float]:
