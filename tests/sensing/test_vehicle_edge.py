@@ -92,10 +92,12 @@ def test_a_body_measures_the_same_at_every_heading(world, alt) -> None:
 def test_the_strip_beyond_a_window_is_body(world, alt) -> None:
     """A silver body's blend with its dark glass is darker than half body: counted as ground, it
     cut off the strip behind the rear window, and the SUV measured ~0.5 m short (a car, missed by
-    an "suv" prompt in 3-5 of 10 placements)."""
+    an "suv" prompt in 3-5 of 10 placements). And its blend with the asphalt reads light gray,
+    a ground colour, at 60 % body: outside the region, such a pixel's body share was capped at
+    one half, and the body measured ~0.2 m small (median length + 2 x width)."""
     girths = _girths(one_suv(world, 290.0, "silver"), alt, n=10)
     assert None not in girths, f"missed in {girths.count(None)} of {len(girths)} placements"
-    assert abs(float(np.median(np.array(girths))) - (LENGTH + 2 * WIDTH)) <= 0.3
+    assert abs(float(np.median(np.array(girths))) - (LENGTH + 2 * WIDTH)) <= 0.12
 
 
 def test_the_counted_median_is_numpys() -> None:

@@ -44,7 +44,7 @@ def body_size_px(rgb: np.ndarray, labels: np.ndarray, vehicle_lut: np.ndarray, c
                               glass_label)
     if found is None:
         return None
-    part, share, glass = found
+    part, share, glass, outline = found
     k = np.ones((3, 3), np.uint8)
     inner = cv2.erode(part, k) > 0  # body for certain (its darker glass and seams included)
     inside = part > 0
@@ -52,8 +52,14 @@ def body_size_px(rgb: np.ndarray, labels: np.ndarray, vehicle_lut: np.ndarray, c
     weight = np.where(inner | (inside & glass), 1.0, 0.0)
     edge = inside & ~inner & ~glass
     weight[edge] = np.clip(share[edge], 0.0, 1.0)
-    out = rim & (share < 0.5)  # beyond the edge, only the body's part of a blend counts
+    # Just beyond the half-body edge: inside the region's outline a pixel of half body or more
+    # is not this body (it was left out of the part), so only a blend's body share counts;
+    # outside the outline a blend of the body may have taken a ground colour's name (silver on
+    # asphalt reads light gray at 60 % body), so its share counts in full.
+    out = rim & (share < 0.5)
     weight[out] = np.clip(share[out], 0.0, 0.5)
+    beyond = rim & (outline == 0)
+    weight[beyond] = np.clip(share[beyond], 0.0, 1.0)
     rows, cols = np.nonzero(weight)
     wt = weight[rows, cols]
     total = float(wt.sum())
@@ -74,11 +80,11 @@ def body_size_px(rgb: np.ndarray, labels: np.ndarray, vehicle_lut: np.ndarray, c
 
 def _half_body_window(rgb: np.ndarray, labels: np.ndarray, vehicle_lut: np.ndarray,
                       comp: np.ndarray, filled_comp: np.ndarray, x: int, y: int, body_label: int,
-                      glass_label: int) -> tuple[np.ndarray, np.ndarray, np.ndarray] | None:
+                      glass_label: int) -> tuple[np.ndarray, ...] | None:
     """In a window around ``comp`` (padded by the rim and the ground ring): the pixels that are
     at least half body, or glass enclosed by them (the largest such part, holes filled), each
-    pixel's body share on the line from the ground's colour to the body's, and the glass pixels.
-    None when body and ground cannot be told apart."""
+    pixel's body share on the line from the ground's colour to the body's, the glass pixels and
+    the region's outline (``filled_comp``). None when body and ground cannot be told apart."""
     bh, bw = comp.shape
     h, w = labels.shape
     pad = RIM_PX + GROUND_PX
@@ -115,7 +121,7 @@ def _half_body_window(rgb: np.ndarray, labels: np.ndarray, vehicle_lut: np.ndarr
     part = (cc == 1 + int(np.argmax(stats[1:, cv2.CC_STAT_AREA]))).astype(np.uint8)
     cnts, _ = cv2.findContours(part, cv2.RETR_EXTERNAL, cv2.CHAIN_APPROX_SIMPLE)
     cv2.drawContours(part, cnts, -1, 1, thickness=cv2.FILLED)
-    return part, share, glass
+    return part, share, glass, filled
 
 
 def _median_rgb(pixels: np.ndarray) -> np.ndarray:
