@@ -290,6 +290,12 @@ class AnchorReader(ReferenceReader):
                     self._add(Found(y, "across_from", second=obj))
                     used.update({obj.start, y.start})
                     continue
+            if rel == "across_from" and r.words == "across" and obj.kind == "generic" and \
+                    obj.cls == "road":
+                # "the car park across the road": the road is what is crossed, not what the
+                # target is across from (the viewer, or "Standing at X, ...")
+                used.add(obj.start)
+                continue
             obj = self._named_after(sp, obj)
             second = self._second(sp, obj) if rel in ("between", "at_corner_of") else None
             named = self._name_said_before(obj) if second is not None else None

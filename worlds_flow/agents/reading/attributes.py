@@ -400,7 +400,15 @@ def adjective_fragment(words: list[str]) -> bool:
             k = e if c is not None else k + 1
             continue
         break
+    if seen and k >= 2 and words[k - 1] in ("and", "but") and words[k] in _CLAUSE_OPENERS:
+        return True  # "its quite big and there is a shelter": a new clause, not "big and X roof"
     return seen and (k >= len(words) or words[k] in (",", ".", ";", "with", "!"))
+
+
+# Words that open a clause of their own after "and" / "but" (a subject, "there is", a verb
+# whose subject is the target): what precedes them is a whole predicate, not a noun's modifiers.
+_CLAUSE_OPENERS = {"there", "it", "it's", "its", "this", "you", "i", "we", "they", "has", "have",
+                   "had", "is", "was", "sits", "stands", "looks"}
 
 
 def object_free(nxt: str) -> bool:

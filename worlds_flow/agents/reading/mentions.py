@@ -347,18 +347,35 @@ class Chunker(GenericPhrases):
                 road = toks[j].low in _LOWER_ROAD_HEADS  # not "walk", "way", "close"
                 unknown = sum(not known(w) and name_head(w) is None and not _participle(w)
                               for w in words)
-                if toks[j].low == "close" and unknown == len(words) and (
-                        j + 1 >= len(toks) or toks[j + 1].low not in _CLOSE_ADVERBS):
-                    road = True  # "the turn onto elm close": a Close after a name word
+                if h[0] == "road" and unknown == len(words) and not (
+                        toks[j].low == "close" and j + 1 < len(toks)
+                        and toks[j + 1].low in _CLOSE_ADVERBS):
+                    # "the turn onto elm close", "on copperfield way": a street word that is
+                    # also a common word ("close", "way", "walk") after nothing but name words
+                    road = True
                 if road or unknown >= 2:  # "the public building" is no name; "leslie road" is
                     best = j + 1
             elif known(toks[j].low) and colour_of(toks[j].low) is None and \
                     object_word(toks[j].low) is None:
                 break
             j += 1
+        if best is None and self._lone_lower_name(i):
+            best = i + 1
         if best is None or tuple(x.low for x in toks[best - 2:best]) in V.COMPOUNDS:
             return None  # "the tennis courts": a generic compound, not a name
         return self._make_name(i, best)
+
+    def _lone_lower_name(self, i: int) -> bool:
+        """"next to the aldi on copperfield way": in a text written wholly in lower case,
+        capitals tell no name apart, so a word outside the vocabulary (no name head: "the hill"
+        is generic) that is the whole noun phrase after "the" is a name of its own."""
+        toks = self.toks
+        w = toks[i].low
+        if i == 0 or toks[i - 1].low != "the" or self.text != self.text.lower() or \
+                not w.isalpha() or name_head(w) is not None or _participle(w) or \
+                _verb_or_adverb(w):
+            return False
+        return i + 1 >= len(toks) or toks[i + 1].punct or self.rel_start(i + 1)
 
 
     def _street(self, i: int, end: int) -> Mention:
