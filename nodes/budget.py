@@ -6,7 +6,6 @@ from __future__ import annotations
 import math
 from collections.abc import Sequence
 
-from worlds_flow.geo import commitment_point
 from worlds_flow.planning.budget import Point3, fit_stops, path_actions, stop_point
 from worlds_flow.planning.contract import Contract
 from worlds_flow.records import Pose, ReasonerRecord, Stop
@@ -25,11 +24,7 @@ def candidate_scores(records: Sequence[ReasonerRecord]) -> dict[str, float]:
 def position(sws: StructuredWorldState, oid: str) -> tuple[float, float] | None:
     if not sws.exists(oid):
         return None
-    fp = sws.get(oid).footprint
-    if fp.is_empty:
-        return None
-    x, y = commitment_point(fp)
-    return (x, y) if math.isfinite(x) and math.isfinite(y) else None
+    return sws.get(oid).scoring_point
 
 
 def leader_xy(

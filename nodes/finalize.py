@@ -6,7 +6,6 @@ A target is valid when the SWS (prior or runtime) holds it and it has a finite w
 
 from __future__ import annotations
 
-import math
 from collections import defaultdict
 from typing import Any
 
@@ -16,7 +15,6 @@ from worlds_flow.nodes.common import ctx_of
 from worlds_flow.agents.base import validate_decision
 from worlds_flow.context import FlowContext
 from worlds_flow.errors import ServiceError, WorldsError
-from worlds_flow.geo import commitment_point
 from worlds_flow.state import FlowResult, FlowState
 from worlds_flow.sws.state import StructuredWorldState
 
@@ -24,11 +22,8 @@ from worlds_flow.sws.state import StructuredWorldState
 def position(sws: StructuredWorldState, oid: str | None) -> tuple[float, float] | None:
     if oid is None or not sws.exists(oid):
         return None
-    fp = sws.get(oid).footprint
-    if fp.is_empty:
-        return None
-    x, y = commitment_point(fp)  # CityNav's success point of an area (geo.commitment_point)
-    return (round(x, 3), round(y, 3)) if math.isfinite(x) and math.isfinite(y) else None
+    xy = sws.get(oid).scoring_point  # CityNav's success point of an area
+    return None if xy is None else (round(xy[0], 3), round(xy[1], 3))
 
 
 def agreement(state: FlowState, sws: StructuredWorldState) -> str | None:

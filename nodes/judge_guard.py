@@ -13,24 +13,15 @@ gains nothing from a third, so a tie among such objects stands and the commitmen
 
 from __future__ import annotations
 
-import math
 from collections.abc import Sequence
 
 from worlds_flow.agents.evidence import anchor_only, asked_kinds, examined, score_objects, views
 from worlds_flow.errors import UnknownIdError
-from worlds_flow.geo import commitment_point
 from worlds_flow.records import JudgeDecision, ReasonerRecord, Verdict
 from worlds_flow.sws.model import WorldObject
 from worlds_flow.sws.state import StructuredWorldState
 
 MAX_TIED = 4  # objects one tie-breaking extension looks at again
-
-
-def _xy(o: WorldObject) -> tuple[float, float] | None:
-    if o.footprint.is_empty:
-        return None
-    x, y = commitment_point(o.footprint)
-    return (x, y) if math.isfinite(x) and math.isfinite(y) else None
 
 
 def _get(sws: StructuredWorldState, oid: str) -> WorldObject | None:
@@ -49,7 +40,7 @@ def _committable(oid: str, sws: StructuredWorldState, anchors: set[str],
                  cls: str | None) -> WorldObject | None:
     """An object the Judge may commit to: known, positioned, no anchor, of the class sought."""
     o = _get(sws, oid)
-    if o is None or oid in anchors or _xy(o) is None:
+    if o is None or oid in anchors or o.scoring_point is None:
         return None
     return o if cls is None or o.is_a(cls) else None
 
@@ -75,7 +66,7 @@ def refuse_anchor(d: JudgeDecision, records: Sequence[ReasonerRecord],
             if o is not None:
                 note = f"commitment to anchor {d.target_id} refused: {oid} instead"
                 return d.model_copy(update={
-                    "target_id": oid, "target_xy": _xy(o),
+                    "target_id": oid, "target_xy": o.scoring_point,
                     "rationale": f"{d.rationale} [{note}]"}), note
     note = (f"commitment to anchor {d.target_id} refused: no other object any evidence speaks "
             "of to commit to")

@@ -124,7 +124,8 @@ def start_pose(cfg: MissionConfig, prior: Any) -> Pose:
 
 
 def target_xy(cfg: MissionConfig, prior: Any, scene: Any = None) -> tuple[float, float] | None:
-    """The scoring target's position (object id in the prior or the scene, or coordinates)."""
+    """The scoring target's position: coordinates as given, else the scoring point
+    (`WorldObject.scoring_point`) of the object id in the prior or the scene."""
     t = cfg.mission.target
     if t is None:
         return None
@@ -135,10 +136,10 @@ def target_xy(cfg: MissionConfig, prior: Any, scene: Any = None) -> tuple[float,
         return (float(x), float(y))
     obj = prior.get(t.object_id) if t.object_id else None
     if obj is not None:
-        return obj.centroid
+        return obj.scoring_point
     if scene is not None and t.object_id:
         try:
-            return scene.get(t.object_id).centroid
+            return scene.get(t.object_id).scoring_point
         except WorldsError:
             return None
     return None

@@ -188,3 +188,30 @@ def test_example_objects_file_binds_the_fixture(shared_data_dir: Path) -> None:
     assert all(e.map == "demo" and e.frame == "local" for e in es.episodes)
     assert es.episodes[0].start.z == pytest.approx(50.0)
     assert es.episodes[0].target_kind == "building" and es.episodes[1].target_kind is None
+
+
+def test_the_scored_target_of_an_id_is_its_scoring_point_not_the_view_point() -> None:
+    """A U-shaped target: its centroid lies outside, so the loader's view point (``centroid``,
+    some interior point) and the scoring point (the interior point nearest the centroid, where
+    the Judge commits) differ by metres; an episode given only target_id, and a mission's
+    target object, are scored at the scoring point, the same point the commitment aims at."""
+    from shapely.geometry import Polygon
+
+    from worlds_flow.config import MissionConfig
+    from worlds_flow.geo import LocalFrame, commitment_point
+    from worlds_flow.services import target_xy
+    from worlds_flow.sws.model import WorldObject
+    from worlds_flow.sws.prior import PriorLayer
+
+    u = Polygon([(0, 0), (30, 0), (30, 30), (20, 30), (20, 10), (10, 10), (10, 30), (0, 30)])
+    o = WorldObject(id="osm:way/7", cls="building", subtype="yes", footprint=u)
+    prior = PriorLayer.from_objects([o], LocalFrame(48.1, 11.5), source="memory:u",
+                                    content_hash="u0001")
+    assert math.dist(prior.get("osm:way/7").centroid, commitment_point(u)) > 3.0  # metres apart
+    e = _ep(target_xy=None, target_id="osm:way/7")
+    assert e.target_position(prior) == commitment_point(u)
+    cfg = MissionConfig.model_validate(
+        {"mission": {"name": "u", "instruction": "x", "map": "demo",
+                     "start": {"x": 0, "y": 0, "z": 50}, "target": {"object_id": "osm:way/7"}}})
+    assert target_xy(cfg, prior) == commitment_point(u)
+    assert prior.get("osm:way/7").scoring_point == commitment_point(u)

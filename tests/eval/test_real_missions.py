@@ -59,6 +59,27 @@ def test_checker_finds_a_false_fact_and_a_look_alike(helsinki) -> None:
     assert len(check_episode_set(eps[:2])) == 2
 
 
+def test_checker_rejects_a_target_xy_off_the_scoring_point(helsinki, tmp_path, capsys) -> None:
+    """Success is measured at target_xy: a recorded point more than a metre from the target's
+    scoring point is a BAD mission (what, where, the point to write), and the CLI fails."""
+    from worlds_flow.cli import main
+    from worlds_flow.eval.episodes import EpisodeSet, save_episode_set
+    from worlds_flow.geo import commitment_point
+
+    eps, sws = helsinki
+    ep = eps[0]
+    sx, sy = commitment_point(sws.get(ep.target_id).footprint)
+    assert check_episode(ep.model_copy(update={"target_xy": (sx, sy)}), sws).ok
+    off = ep.model_copy(update={"target_xy": (sx + 6.0, sy)})
+    r = check_episode(off, sws)
+    assert not r.ok and any(f"is 6.0 m from the scoring point of {ep.target_id}" in p
+                            and f"[{sx:.2f}, {sy:.2f}]" in p for p in r.problems)
+    f = save_episode_set(EpisodeSet(name="off", episodes=(off,)), tmp_path / "off.json")
+    assert main(["bench", "check-missions", str(f)]) != 0
+    out = capsys.readouterr()
+    assert f"BAD {ep.episode_id}: target_xy" in out.out and "target_xy" in out.err
+
+
 def test_identity_and_candidate_recall() -> None:
     out = ArmOutcome(run_id="r", start=Pose(x=0, y=0, z=50), committed=True, target_id="osm:a",
                      target_xy=(1.0, 1.0), via="judge", candidate_ids=("osm:b", "osm:a"))

@@ -23,14 +23,13 @@ verdict speaks of, never one with the vote alone: the best-evidenced (a PASS fir
 confidence, else no commitment (not found). An anchor (an object the
 instruction locates the target by) is never committed unless a Reasoner proposes it as the named
 target; an instruction with no readable class and no grounded anchor gets no commitment. The
-committed position is `geo.commitment_point` (CityNav's success point of an area).
+committed position is `WorldObject.scoring_point` (CityNav's success point of an area).
 ``tighter=True`` (the first fallback re-run) only admits objects with at least one PASS and never
 extends.
 """
 
 from __future__ import annotations
 
-import math
 from collections.abc import Sequence
 
 from worlds_flow.agents.base import AgentsConfig, Usage, timed_role
@@ -44,20 +43,11 @@ from worlds_flow.agents.evidence import (
 )
 from worlds_flow.agents.heuristic_reasoner import matching_spec, sought_specs
 from worlds_flow.errors import UnknownIdError
-from worlds_flow.geo import commitment_point
 from worlds_flow.records import Candidate, JudgeDecision, Outcome, ReasonerRecord, Verdict
 from worlds_flow.sws.model import WorldObject
 from worlds_flow.sws.state import StructuredWorldState
 
 W_SEEN = 0.4  # a runtime node with every sought feature near the anchors, no verdict naming it
-
-
-def _position(obj: WorldObject) -> tuple[float, float] | None:
-    """Where the commitment aims: `geo.commitment_point` (CityNav's success point of an area)."""
-    if obj.footprint.is_empty:
-        return None
-    x, y = commitment_point(obj.footprint)
-    return (x, y) if math.isfinite(x) and math.isfinite(y) else None
 
 
 class HeuristicJudge:
@@ -91,7 +81,7 @@ class HeuristicJudge:
                 o = sws.get(oid)
             except UnknownIdError:
                 continue
-            if _position(o) is not None:
+            if o.scoring_point is not None:
                 objs[oid] = o
         target_cls = next((r.interpretation.target_class for r in records
                            if r.interpretation.target_class), None)
@@ -181,13 +171,13 @@ class HeuristicJudge:
             best = backed[0]
             return JudgeDecision(
                 pass_index=pass_index, action="commit", target_id=best,
-                target_xy=_position(objs[best]), ranking=ranking, via=via,
+                target_xy=objs[best].scoring_point, ranking=ranking, via=via,
                 rationale=(f"no {target_cls} was seen: {objs[best].label()}, the best-evidenced "
                            f"context ({passes.get(best, 0)} PASS, score {score[best]:.2f}; low "
                            "confidence)"))
         return JudgeDecision(
             pass_index=pass_index, action="commit", target_id=best,
-            target_xy=_position(objs[best]), ranking=ranking, via=via,
+            target_xy=objs[best].scoring_point, ranking=ranking, via=via,
             rationale=(f"{objs[best].label()} scores {score[best]:.2f} "
                        f"(lead {lead:.2f}; {'confident' if confident else 'best available'})"))
 

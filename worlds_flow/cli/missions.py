@@ -15,7 +15,8 @@ def bench_check_missions(
     episodes: Annotated[str, typer.Argument(help="episode set (configs/bench/episodes/*.json)")],
 ) -> None:
     """Every mission's facts (meta.facts) hold for its target and for no look-alike; start pose
-    150-500 m away at 50 m AGL. Exit code 2 when a mission fails."""
+    150-500 m away at 50 m AGL; a recorded target_xy is the target's scoring point. Exit code 2
+    when a mission fails."""
     from worlds_flow.eval.episodes import load_episode_set
     from worlds_flow.eval.mission_check import check_episode_set
 
@@ -27,5 +28,6 @@ def bench_check_missions(
                    + ("" if r.ok else f": {'; '.join(r.problems)}"))
     typer.echo(f"{len(results) - len(bad)}/{len(results)} missions verified")
     if bad:
-        raise ConfigError(f"{len(bad)} mission(s) fail their stated facts",
-                          where=episodes, fix="tighten or correct meta.facts of those missions")
+        raise ConfigError(f"{len(bad)} mission(s) fail their checks", where=episodes,
+                          fix="correct what each BAD line names (meta.facts, target_xy, the "
+                          "start) in those missions")

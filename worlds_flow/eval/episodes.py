@@ -88,7 +88,9 @@ class Episode(BaseModel):
         return self
 
     def target_position(self, prior: Any | None = None) -> tuple[float, float]:
-        """The scored target position: target_xy, else the centroid of target_id in ``prior``."""
+        """The scored target position: target_xy, else the scoring point of target_id in
+        ``prior`` (`WorldObject.scoring_point`; a recorded target_xy must be that point, which
+        `worlds bench check-missions` verifies)."""
         if self.target_xy is not None:
             return self.target_xy
         if prior is None or prior.get(self.target_id) is None:
@@ -97,7 +99,14 @@ class Episode(BaseModel):
                 where=f"episode {self.episode_id}",
                 fix="give target_xy, or score with the episode's map loaded",
             )
-        return prior.get(self.target_id).centroid
+        xy = prior.get(self.target_id).scoring_point
+        if xy is None:
+            raise ConfigError(
+                f"target {self.target_id!r} has an empty footprint",
+                where=f"episode {self.episode_id}",
+                fix="give target_xy, or a target with a geometry",
+            )
+        return xy
 
     @property
     def run_key(self) -> str:

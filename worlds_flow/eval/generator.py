@@ -139,7 +139,7 @@ class EpisodeGenerator:
                 Draft(
                     "building",
                     self.objs[i].id,
-                    self.objs[i].centroid,
+                    self.objs[i].scoring_point,
                     anchor.id,
                     anchor.name or "",
                     "next_to",
@@ -182,7 +182,7 @@ class EpisodeGenerator:
                 Draft(
                     "parking",
                     self.objs[i].id,
-                    self.objs[i].centroid,
+                    self.objs[i].scoring_point,
                     anchor.id,
                     anchor.name or "",
                     "near",
@@ -210,7 +210,7 @@ class EpisodeGenerator:
                 Draft(
                     "vehicle",
                     v.id,
-                    v.centroid,
+                    v.scoring_point,
                     anchor.id,
                     anchor.name or "",
                     "near",
@@ -239,7 +239,7 @@ class EpisodeGenerator:
             Draft(
                 "pool",
                 p.id,
-                p.centroid,
+                p.scoring_point,
                 anchor.id,
                 anchor.name or "",
                 "near",

@@ -18,7 +18,10 @@ are what a reader can verify on OpenStreetMap)::
 Relations are checked with `agents.geometry.check_relation` and must PASS; a superlative is
 applied last, over the objects that pass every other fact (so "the larger of the two buildings
 next to X" reads: next_to X, then superlative area max). The check also validates the pose
-contract of the suite: start 150-500 m from the target at 50 m above ground.
+contract of the suite (start 150-500 m from the target at 50 m above ground) and that a recorded
+``target_xy`` is the target's scoring point (`WorldObject.scoring_point`, within
+``TARGET_XY_TOLERANCE_M``): success is measured at target_xy, so a point elsewhere on the
+footprint (say, the loader's view point ``centroid``) scores a commitment against the wrong spot.
 """
 
 from __future__ import annotations
@@ -39,6 +42,7 @@ START_MIN_M = 150.0
 START_MAX_M = 500.0
 START_AGL_M = 50.0
 _UNIVERSE_M = 2500.0  # look-alikes are searched this far around the target
+TARGET_XY_TOLERANCE_M = 1.0  # recorded target_xy vs the target's scoring point (rounding slack)
 
 
 @dataclass
@@ -122,6 +126,22 @@ def satisfying(facts: Sequence[dict[str, Any]], sws: StructuredWorldState,
     return sorted(o.id for o in keep)
 
 
+def target_xy_problem(ep: Episode, target: WorldObject) -> str | None:
+    """What is wrong with the episode's recorded target_xy (None: it is the target's scoring
+    point, or none is recorded)."""
+    if ep.target_xy is None:
+        return None
+    sp = target.scoring_point
+    if sp is None:
+        return f"target {target.id} has no scoring point (empty footprint)"
+    off = math.dist(ep.target_xy, sp)
+    if off <= TARGET_XY_TOLERANCE_M:
+        return None
+    return (f"target_xy {list(ep.target_xy)} is {off:.1f} m from the scoring point of "
+            f"{target.id}; set target_xy to [{sp[0]:.2f}, {sp[1]:.2f}] "
+            "(WorldObject.scoring_point, where success is measured)")
+
+
 def check_episode(ep: Episode, sws: StructuredWorldState) -> CheckResult:
     """Verify one mission: target exists, facts hold, facts are unique, start pose contract."""
     res = CheckResult(episode_id=ep.episode_id, ok=False)
@@ -133,6 +153,8 @@ def check_episode(ep: Episode, sws: StructuredWorldState) -> CheckResult:
         res.problems.append(f"target {ep.target_id!r} is not in the map")
         return res
     target = sws.get(ep.target_id)
+    if (p := target_xy_problem(ep, target)) is not None:
+        res.problems.append(p)
     for f in facts:
         try:
             if f["kind"] != "superlative" and not fact_holds(target, f, sws):

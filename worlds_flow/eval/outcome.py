@@ -96,11 +96,11 @@ def score_outcome(
 
 
 def object_xy(sws: Any, object_id: str) -> tuple[float, float] | None:
-    """Centroid of a prior or runtime object in the SWS, None when unknown."""
+    """Where a commitment to a prior or runtime object aims (its scoring point), None when
+    unknown."""
     if not sws.exists(object_id):
         return None
-    x, y = sws.get(object_id).centroid
-    return None if math.isnan(x) else (x, y)
+    return sws.get(object_id).scoring_point
 
 
 def candidate_positions(sws: Any, object_ids: Iterable[str]) -> tuple[tuple[float, float], ...]:

@@ -37,7 +37,7 @@ from shapely.geometry.base import BaseGeometry
 from shapely.strtree import STRtree
 
 from worlds_flow.errors import MapError, UnknownIdError
-from worlds_flow.geo import LocalFrame
+from worlds_flow.geo import LocalFrame, commitment_point
 
 SCENE_VERSION = 1
 ITEM_KINDS = ("vehicle", "pool", "tree", "court")
@@ -61,6 +61,12 @@ class SceneItem:
     def centroid(self) -> tuple[float, float]:
         c = self.footprint.centroid
         return (float(c.x), float(c.y))
+
+    @property
+    def scoring_point(self) -> tuple[float, float]:
+        """Where success for this item is measured: `geo.commitment_point`, as for a map object
+        (`WorldObject.scoring_point`)."""
+        return commitment_point(self.footprint)
 
 
 @dataclass(frozen=True)

@@ -21,6 +21,8 @@ from types import MappingProxyType
 from pydantic import BaseModel, ConfigDict, Field
 from shapely.geometry.base import BaseGeometry
 
+from worlds_flow.geo import commitment_point
+
 # Semantic classes of prior (OSM) objects.
 PRIOR_CLASSES: tuple[str, ...] = (
     "building",  # subtype: building=* value (house, apartments, commercial, garage, ...)
@@ -106,7 +108,9 @@ class WorldObject:
 
     @property
     def centroid(self) -> tuple[float, float]:
-        """A point on the object: the centroid, or for a concave polygon a point inside it."""
+        """A point on the object: the centroid, or for a concave polygon a point inside it. The
+        point views, bearings and relations are taken from; not where success is scored (that is
+        `scoring_point`: for a concave footprint the two can be 10-25 m apart)."""
         if self.centroid_xy is not None:
             return self.centroid_xy
         c = self.footprint.centroid if not self.footprint.is_empty else None
@@ -117,6 +121,17 @@ class WorldObject:
         ):
             c = self.footprint.representative_point()
         return (float(c.x), float(c.y))
+
+    @property
+    def scoring_point(self) -> tuple[float, float] | None:
+        """Where a commitment to this object aims and where success for it is measured (an
+        episode's target_xy): `geo.commitment_point` of the footprint, CityNav's success point of
+        an area. One definition for the Judge, finalize, the budget leg, the scorer and the
+        mission writers. None for an empty footprint."""
+        if self.footprint.is_empty:
+            return None
+        x, y = commitment_point(self.footprint)
+        return (x, y) if math.isfinite(x) and math.isfinite(y) else None
 
     @property
     def area(self) -> float:
