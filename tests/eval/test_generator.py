@@ -147,6 +147,6 @@ def test_fixed_demo_set_still_matches_the_truth_layer(world) -> None:
         elif e.target_kind == "vehicle":
             v = scene.get(e.target_id)
             assert (v.colour, v.subtype) == (attrs["colour"], attrs["vehicle_type"])
-            assert v.centroid == pytest.approx(e.target_xy, abs=0.01)
-        else:
-            assert prior.get(e.target_id).centroid == pytest.approx(e.target_xy, abs=0.01)
+            assert v.scoring_point == pytest.approx(e.target_xy, abs=0.01)
+        if e.target_kind != "vehicle":  # scored where the commitment aims (not the view point)
+            assert prior.get(e.target_id).scoring_point == pytest.approx(e.target_xy, abs=0.01)
