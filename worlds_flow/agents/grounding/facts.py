@@ -144,14 +144,15 @@ def of_kind(o: WorldObject, cls: str, subtype: str | None) -> bool:
 def subtype_fact(o: WorldObject, sub: str) -> float:
     """The subtype the words imply (house, office, hotel ...), read from the map's tags: 1 when a
     tag says it or the object is of the class it names (a "school building" the map classes as a
-    school), 0.5 when the map leaves it open (building=yes and no use tag), else 0.1 (a
-    building=yes that houses a pub is no open match for "the market")."""
+    school), 0.5 when the map leaves it open (building=yes, or a subtype that only restates
+    the class: natural=water with no water=* is just "water", any pond or lake; and no use
+    tag), else 0.1 (a building=yes that houses a pub is no open match for "the market")."""
     uses = uses_of(o)
     if sub in {o.subtype, o.tags.get("building"), *uses} or o.is_a(sub):
         return 1.0
     if sub in STILL_WATERS and o.subtype in STILL_WATERS:
         return SUBTYPE_OPEN  # people call a small lake a pond, and mappers too: no contradiction
-    return SUBTYPE_OPEN if o.subtype in (None, "yes") and not uses else 0.1
+    return SUBTYPE_OPEN if o.subtype in (None, "yes", o.cls) and not uses else 0.1
 
 
 # Kinds of still water (water=*) the words "lake" / "pond" name: the map's tag confirms the word

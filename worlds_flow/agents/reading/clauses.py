@@ -115,7 +115,7 @@ class ClauseReader:
             # "at the junction where A crosses B", "closest to the junction with A": A
             return mention_at(sp, m.end + 1) or m
         if m is not None:
-            return self._dedicated(sp, self._past_street(sp, m))
+            return self._dedicated(sp, self._appositive_name(sp, self._past_street(sp, m)))
         j = k
         while j < len(toks) and j - k < 9 and not toks[j].punct:
             w = toks[j].low
@@ -160,6 +160,21 @@ class ClauseReader:
             return m
         nxt = next((x for x in sp.mentions if x.start == m.end), None)
         return nxt if nxt is not None and self.street_before(sp, nxt) is m else m
+
+    @staticmethod
+    def _appositive_name(sp: SentenceParse, m: Mention) -> Mention:
+        """The name of "south of the church St Olaf", "by the square Torget": a name set right
+        after a definite class noun names that very object, so the name (with the noun's class)
+        is the relation's object; the bare noun is no reference back to the target, however
+        alike their classes ("the small plaza north of the square Torget")."""
+        if m.kind != "generic" or m.det != "the" or m.part or m.plural or m.vehicle:
+            return m
+        y = mention_at(sp, m.end)
+        if y is None or y.kind != "name" or y.start != m.end or y.cls not in (None, m.cls):
+            return m
+        if y.cls is None:
+            y.cls, y.subtype = m.cls, m.subtype
+        return y
 
     @staticmethod
     def _dedicated(sp: SentenceParse, m: Mention) -> Mention:

@@ -13,6 +13,7 @@ from worlds_flow.agents.reading.sentence import (
     Found,
     SentenceParse,
     mention_at,
+    mention_before,
 )
 from worlds_flow.agents.reading.target import name_of_target, named_target, vehicle_by_cue
 from worlds_flow.agents.reading.words import is_modifier_word, object_word
@@ -125,6 +126,10 @@ class TargetReader(ClauseReader):
             m = self._object_of(sp, r)
             if m is not None:
                 objs.add(m.start)
+                # "south of the church St Olaf": the class noun before the name is that object
+                noun = mention_before(sp, m.start) if m.kind == "name" else None
+                if noun is not None and noun.kind == "generic" and noun.end == m.start:
+                    objs.add(noun.start)
         for k, t in enumerate(sp.toks):
             if t.low in ("named", "called", "as", "than"):
                 m = mention_at(sp, k + 1)

@@ -57,6 +57,8 @@ _PRIOR: dict[str, tuple[str, str | None]] = {
     "substation": ("landuse", "substation"),
     "pond": ("water", "pond"), "lake": ("water", "lake"), "fountain": ("amenity", "fountain"),
     "square": ("plaza", None), "plaza": ("plaza", None),
+    # an open paved yard people walk through, mapped as a pedestrian area or a square
+    "courtyard": ("plaza", None),
     "road": ("road", None), "street": ("road", None), "avenue": ("road", None),
     "bridge": ("road", None), "drive": ("road", "service"), "footpath": ("road", "footway"),
     "alleyway": ("road", "service"), "passageway": ("road", "footway"),
@@ -201,6 +203,7 @@ COMPOUNDS: dict[tuple[str, ...], tuple[str, str | None]] = {
     ("pedestrian", "area"): ("plaza", "pedestrian"),
     ("pedestrian", "zone"): ("plaza", "pedestrian"),
     ("pedestrian", "square"): ("plaza", "pedestrian"),
+    ("pedestrian", "courtyard"): ("plaza", "pedestrian"),
     ("pedestrian", "street"): ("plaza", "pedestrian"),
     ("railway", "station"): ("building", "train_station"),
     # stations that are no railway's: the map tags them amenity=*
