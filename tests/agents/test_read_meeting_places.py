@@ -11,7 +11,8 @@ from worlds_flow.agents.heuristic_interpret import parse_instruction
 
 def test_a_meeting_place_is_sought() -> None:
     p = parse_instruction("Meet me by the fountain near the bank.")
-    assert p.target_class == "amenity" and [a.phrase for a in p.anchors] == ["bank"], p.anchors
+    # the map classes a fountain as water (amenity=fountain, `sws.classify`)
+    assert p.target_class == "water" and [a.phrase for a in p.anchors] == ["bank"], p.anchors
     p = parse_instruction("Meet at the car park behind the leisure centre.")
     assert p.target_class == "parking", p.target
 

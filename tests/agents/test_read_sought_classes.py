@@ -13,7 +13,7 @@ from worlds_flow.agents.heuristic_interpret import parse_instruction
 @pytest.mark.parametrize(("text", "kind", "anchor_cls"), [
     ("Of the three sheds, I want the one nearest the pond.", "closest_to", "water"),
     ("A row of garages; we need the garage closest the school gate.", "closest_to", "school"),
-    ("Pick the bench farthest the fountain.", "farthest_from", "amenity"),
+    ("Pick the bench farthest the fountain.", "farthest_from", "water"),
 ])
 def test_a_superlative_without_to_takes_its_object(text: str, kind: str, anchor_cls: str) -> None:
     p = parse_instruction(text)

@@ -241,7 +241,18 @@ def _between_end(obj: WorldObject, anchor: WorldObject,
     return float(p.x), float(p.y)
 
 
+def filled(area: BaseGeometry) -> BaseGeometry:
+    """An area with its holes filled: what lies in a hole of a multipolygon (the fountain cut out
+    of the square's paving, the courtyard of a block) is within the area as people see it."""
+    parts = getattr(area, "geoms", [area])
+    if not all(p.geom_type == "Polygon" for p in parts) or not any(p.interiors for p in parts):
+        return area
+    return shapely.union_all([shapely.Polygon(p.exterior) for p in parts])
+
+
 def fraction_inside(obj: BaseGeometry, anchor: BaseGeometry) -> float:
+    """The share of the object within the anchor's outline (holes filled: `filled`)."""
+    anchor = filled(anchor)
     if obj.geom_type in ("Point", "MultiPoint", "LineString", "MultiLineString") or obj.area <= 0:
         return 1.0 if anchor.buffer(0.5).covers(obj) else 0.0
     if not obj.intersects(anchor):

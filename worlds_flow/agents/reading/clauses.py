@@ -33,6 +33,20 @@ _CLASS_WORDS = {"place", "one", "thing", "structure", "building"}  # nouns of no
 # Classes whose objects bear a dedication or title after "of" (churches, schools, halls).
 _DEDICATED = ("place_of_worship", "school", "building")
 FRAME_START = {"if", "when", "while", "whilst"}
+
+
+def dedication(sp: SentenceParse, m: Mention) -> Mention | None:
+    """The name of "the church of Saint Andrew", "the chapel of St Anne": a dedication or
+    title after a definite noun that proper names end in is the name of that very object, so
+    the name (with the noun's class) is the one object meant; None when ``m`` bears none. "the
+    gym of Ashby School", whose name says another class, keeps both (`AnchorReader._owner_of`)."""
+    k = m.end
+    if m.kind != "generic" or m.det != "the" or m.part or m.plural or \
+            m.cls not in _DEDICATED or name_head(m.head) is None or k + 1 >= len(sp.toks) \
+            or sp.toks[k].low != "of":
+        return None
+    y = mention_at(sp, k + 1)
+    return y if y is not None and y.kind == "name" and y.cls in (None, m.cls) else None
 _JUNCTION_NOUNS = {"corner", "junction", "intersection", "crossroads"}
 _MEASURE_NOUNS = {"footprint", "size", "area", "height", "length", "width", "shape"}
 # The levels of a building ("on the top deck of the car park", "the third floor of X"): a part
@@ -178,17 +192,9 @@ class ClauseReader:
 
     @staticmethod
     def _dedicated(sp: SentenceParse, m: Mention) -> Mention:
-        """The name of "the church of Saint Andrew", "the chapel of St Anne": a dedication or
-        title after a definite noun that proper names end in is the name of that very object,
-        so the name (with the noun's class) is the one anchor; "the gym of Ashby School", whose
-        name says another class, keeps both (`AnchorReader._owner_of`)."""
-        k = m.end
-        if m.kind != "generic" or m.det != "the" or m.part or m.plural or \
-                m.cls not in _DEDICATED or name_head(m.head) is None or k + 1 >= len(sp.toks) \
-                or sp.toks[k].low != "of":
-            return m
-        y = mention_at(sp, k + 1)
-        if y is None or y.kind != "name" or y.cls not in (None, m.cls):
+        """The name of "the church of Saint Andrew" stands for the church (`dedication`)."""
+        y = dedication(sp, m)
+        if y is None:
             return m
         if y.cls is None:
             y.cls, y.subtype = m.cls, m.subtype

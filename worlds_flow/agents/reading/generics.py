@@ -63,6 +63,11 @@ def span_text(text: str, toks: list[Tok], a: int, b: int) -> str:
     return text[toks[a].start:toks[b - 1].end]
 
 
+# Nouns of the land an object stands on: after an object noun they name that object's own area
+# ("the school grounds", "the church grounds"), which the map tags as the object (amenity=school).
+_SITE_NOUNS = {"grounds"}
+
+
 class GenericPhrases:
     """The generic noun phrases of one sentence (token list) of the normalised text."""
 
@@ -126,6 +131,8 @@ class GenericPhrases:
                     mods.extend(x.low for x in toks[k:end])
                     use_noun = head_cls
                     k, end, head_cls = end, end + nxt[1], nxt[0]
+                if use_noun is not None and toks[end - 1].low in _SITE_NOUNS:
+                    head_cls = use_noun  # "the school grounds": the school's mapped area
                 if toks[end - 1].low in V.CAR_MAKES and head_cls[0] == "vehicle":
                     end = self._model_end(end)  # "white ford transit": the make's model
                 if end < len(toks) and toks[end].low in V.FEATURE_NOUNS and \
@@ -159,7 +166,8 @@ class GenericPhrases:
                 if number is None:
                     number = next((int(m) for m in counts if m.isdigit()), None)
                 plural = head.endswith("s") and not head.endswith("ss") and head not in (
-                    "bus", "gas") and not (head_cls[0] == "railway" and head in _RAIL_PAIRS) \
+                    "bus", "gas", *_SITE_NOUNS) and not (
+                        head_cls[0] == "railway" and head in _RAIL_PAIRS) \
                     or (number or 1) > 1 or head == "flats"
                 phrase = span_text(self.text, toks, start_mods, end)
                 use = next((V.USE_ADJECTIVES[m] for m in mods if m in V.USE_ADJECTIVES), None)

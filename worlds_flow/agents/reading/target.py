@@ -5,6 +5,7 @@ misspelt vehicle ("A black cat parked ...")."""
 from __future__ import annotations
 
 from worlds_flow.agents.reading import vocab as V
+from worlds_flow.agents.reading.clauses import dedication
 from worlds_flow.agents.reading.generics import Mention
 from worlds_flow.agents.reading.sentence import SentenceParse, Structure, mention_at
 from worlds_flow.agents.reading.words import colour_of, is_modifier_word, object_word
@@ -49,9 +50,16 @@ def with_words_before_name(sp: SentenceParse, name: Mention, target: Mention) ->
 
 
 def name_of_target(s: Structure, sp: SentenceParse) -> None:
-    """"the little park called X", "the KPMG office building", "..., named X"."""
+    """"the little park called X", "the KPMG office building", "..., named X", "the church of
+    Saint X" (a dedication names the target itself, no object beside it)."""
     t = s.target
     if t is None:
+        return
+    own = dedication(sp, t)
+    if own is not None:
+        if own.cls is None:
+            own.cls, own.subtype = t.cls, t.subtype
+        s.target_name = own
         return
     toks = sp.toks
     before = next((m for m in sp.mentions if m.kind == "name" and m.end == t.start + (

@@ -55,7 +55,13 @@ _PRIOR: dict[str, tuple[str, str | None]] = {
     # an electricity substation stands on its own fenced plot (power=substation, mapped with
     # landuse=industrial)
     "substation": ("landuse", "substation"),
-    "pond": ("water", "pond"), "lake": ("water", "lake"), "fountain": ("amenity", "fountain"),
+    "pond": ("water", "pond"), "lake": ("water", "lake"),
+    # the map classes a fountain and its basin as water (amenity=fountain, water=basin); what
+    # kind of water=* it is the map may leave open (natural=water alone)
+    "fountain": ("water", "fountain"), "basin": ("water", "basin"),
+    # woods as the map tags them (natural=wood, landuse=forest)
+    "forest": ("forest", None), "woods": ("forest", None), "woodland": ("forest", None),
+    "copse": ("forest", None),
     "square": ("plaza", None), "plaza": ("plaza", None),
     # an open paved yard people walk through, mapped as a pedestrian area or a square
     "courtyard": ("plaza", None),
@@ -178,6 +184,9 @@ COMPOUNDS: dict[tuple[str, ...], tuple[str, str | None]] = {
     ("tennis", "court"): ("pitch", "tennis"), ("tennis", "courts"): ("pitch", "tennis"),
     ("basketball", "court"): ("pitch", "basketball"),
     ("swimming", "pool"): ("swimming_pool", None),
+    # a fountain's pool is its basin, water the map holds (no swimming pool)
+    ("fountain", "pool"): ("water", "fountain"), ("fountain", "basin"): ("water", "fountain"),
+    ("wooded", "area"): ("forest", None), ("woodland", "area"): ("forest", None),
     ("green", "area"): ("grass", None), ("grassy", "area"): ("grass", None),
     ("grassed", "area"): ("grass", None), ("grass", "area"): ("grass", None),
     ("lawn", "area"): ("grass", None), ("ground", "area"): ("grass", None),
