@@ -93,7 +93,7 @@ def test_superlatives_and_ordinals() -> None:
     it, _ = interpret("The blue car closest to the fountain in the parking lot of Elm Hall")
     assert it.superlative is not None and it.superlative.kind == "closest_to"
     anchored = it.anchors[it.superlative.anchor] if it.superlative.anchor is not None else None
-    assert anchored is not None and anchored.cls == "amenity"
+    assert anchored is not None and anchored.cls == "water"  # amenity=fountain is water
     it, _ = interpret("The tallest building on Elm Road")
     assert it.superlative is not None and it.superlative.kind == "tallest"
     assert "size" not in it.attributes
