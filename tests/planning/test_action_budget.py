@@ -12,6 +12,7 @@ from worlds_flow.nodes.budget import trim_pass
 from worlds_flow.nodes.judge import extension_fits
 
 from worlds_flow.eval.executor import ExecPose, plan_leg
+from worlds_flow.geo import commitment_point
 from worlds_flow.planning.budget import fit_stops, leg_actions
 from worlds_flow.planning.contract import Contract, Motion
 from worlds_flow.records import (
@@ -64,6 +65,11 @@ def test_fit_drops_lowest_value_stops_and_keeps_order() -> None:
 class _Obj:
     def __init__(self, x: float, y: float) -> None:
         self.footprint = Point(x, y).buffer(3.0)
+
+    @property
+    def scoring_point(self) -> tuple[float, float]:
+        """As `WorldObject.scoring_point`: where the commitment leg aims."""
+        return commitment_point(self.footprint)
 
 
 class _Sws:
