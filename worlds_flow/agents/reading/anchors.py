@@ -11,7 +11,7 @@ from worlds_flow.agents.reading import vocab as V
 from worlds_flow.agents.reading.access import comes_in_from, entrance_verb
 from worlds_flow.agents.reading.generics import Mention
 from worlds_flow.agents.reading.references import ReferenceReader
-from worlds_flow.agents.reading.relations import RelOcc, bare_side_at
+from worlds_flow.agents.reading.relations import bare_side_at
 from worlds_flow.agents.reading.sentence import (
     Found,
     SentenceParse,
@@ -23,8 +23,6 @@ from worlds_flow.agents.reading.sentence import (
 # Relations that place the target beside a place, not in it
 _PLACING = ("next_to", "behind", "in_front_of", "across_from", "left_of", "right_of", "facing",
             "north_of", "south_of", "east_of", "west_of")
-# What a thing placed around the target encircles it by ("a fence all around it")
-_AROUND = ("around",)
 _DRIVES = {"drive", "driveway", "forecourt"}  # a private drive of a building is its parking
 # Prepositions of moving on a road ("turn onto X", "go down X")
 
@@ -65,7 +63,7 @@ class AnchorReader(ReferenceReader):
             if obj is not None and self.target_ref(obj) and k is not None:
                 x = mention_at(sp, k + 1)
                 if x is not None and not self.target_ref(x):
-                    rel = V.INVERSE.get(self._part_relation(sp, r, obj), r.relation)
+                    rel = self._converse(r, self._part_relation(sp, r, obj))
                     # "To the north of the pitch there is a playground and a car park": each
                     for y in (x, *self._coordinated(sp, x)):
                         self._add(Found(y, norm_relation(rel, y, self.s.target)))
@@ -100,7 +98,8 @@ class AnchorReader(ReferenceReader):
                     continue
                 end = self.possessive_part_end(sp, r) if obj is None else None
                 if end is not None and subj is not None and subj.kind != "pronoun" and \
-                        not subj.vehicle and not any(subj.end <= m.start < r.start
+                        not subj.vehicle and not any(subj.end <= m.start < r.start and not
+                                                     self._of_the_target(sp, subj, m)
                                                      for m in sp.mentions):
                     # "Colmore Row runs along its north side": "its" is the target's (nothing
                     # is its own side's), so the target lies south of the subject
@@ -110,12 +109,11 @@ class AnchorReader(ReferenceReader):
                     own_its = True  # (nor does the side refine the subject's relation)
                     break
                 if obj is not None and self.target_ref(obj) and subj is not None and \
-                        r.words in _AROUND:
+                        self._rim_or_covered(r, subj):
                     self.s.context.append(subj.phrase)  # "the market stalls are around it"
                     break
                 if obj is not None and self.target_ref(obj) and subj is not None:
-                    rel = V.INVERSE.get(self._part_relation(sp, r, obj),
-                                        self._part_relation(sp, r, obj))
+                    rel = self._converse(r, self._part_relation(sp, r, obj))
                     named = self._copula_name(sp, obj)
                     self._add(Found(named or subj, norm_relation(rel, named or subj,
                                                                   self.s.target)))
@@ -148,6 +146,11 @@ class AnchorReader(ReferenceReader):
             if obj is None and r.relation.startswith("SUP:") and self.s.superlative is None:
                 # "closest to the dumpsters": the pick stands though its object is no map object
                 self.s.superlative = (r.relation[4:], None)
+            spliced = self._spliced(sp, r) if obj is None else None
+            if spliced is not None:  # "..., the car park of the building is at its front"
+                self._add(spliced)
+                used.add(spliced.mention.start)
+                continue
             owned = self._possessed_part(sp, r) if obj is None and not self.subject_owns_its(
                 si, sp) else None
             if owned is not None:  # "there's a field ...; the tree line along its east edge"
@@ -185,9 +188,12 @@ class AnchorReader(ReferenceReader):
                 if placed is not None and placed is not self.s.target and not self.target_ref(
                         placed) and not placed.vehicle:
                     # ", behind it the small park", "next to it is X": X stands there
-                    rel = self._part_relation(sp, r, obj)
-                    self._add(Found(placed, norm_relation(V.INVERSE.get(rel, rel), placed,
-                                                          self.s.target)))
+                    if self._rim_or_covered(r, placed):
+                        self.s.context.append(placed.phrase)  # "under it is a bench"
+                        used.add(placed.start)
+                        continue
+                    rel = self._converse(r, self._part_relation(sp, r, obj))
+                    self._add(Found(placed, norm_relation(rel, placed, self.s.target)))
                     used.add(placed.start)
                     continue
                 if obj.kind == "pronoun" and obj.head == "it" and self._target_after(sp, obj):
@@ -199,7 +205,8 @@ class AnchorReader(ReferenceReader):
                         used.add(ante.start)
                     continue
                 prev = mention_before(sp, r.start)
-                if prev is not None and r.words in _AROUND and not self.target_ref(prev):
+                if prev is not None and self._rim_or_covered(r, prev) and \
+                        not self.target_ref(prev):
                     # "a pitch with a running track around it": what runs round the target is
                     # its rim, in the same place, and says nothing of where it is
                     self.s.context.append(prev.phrase)
@@ -221,8 +228,7 @@ class AnchorReader(ReferenceReader):
                         "inside", "near", "at")):
                     continue  # "between X and the lower building next to it": about X
                 if prev is not None and not self.target_ref(prev):
-                    rel = self._part_relation(sp, r, obj)
-                    rel = V.INVERSE.get(rel, rel)
+                    rel = self._converse(r, self._part_relation(sp, r, obj))
                     named = self._copula_name(sp, obj) if prev.kind == "generic" else None
                     x = named or prev
                     self._add(Found(x, norm_relation(rel, x, self.s.target)), replace=True)
@@ -383,15 +389,6 @@ class AnchorReader(ReferenceReader):
             inside = t.vehicle and m.cls in ("parking", "road", "plaza")
             self._add(Found(m, "inside" if inside else "near", weak=there))
 
-    def _named_before(self, sp: SentenceParse, m: Mention, k: int) -> bool:
-        """Is the mention named before token `k` of sentence `sp` (in it or an earlier one)?"""
-        for q in self.sp:
-            if q is sp:
-                return any(x is m for x in q.mentions if x.end <= k)
-            if any(x is m for x in q.mentions):
-                return True
-        return False
-
     def _bare_sides(self, sp: SentenceParse, used: set[int], own_its: bool = False) -> None:
         """Bare sides ("There is X to the left"); ``own_its``: "its" is the target's, so "on
         its east side" refines no earlier anchor (`subject_owns_its`)."""
@@ -460,14 +457,6 @@ class AnchorReader(ReferenceReader):
         subj = before[0] if before else None
         if subj is not None and subj.kind != "pronoun" and not subj.vehicle and subj.start <= 1:
             self._add(Found(subj, hit[1]))
-
-    def _arrangement(self, r: RelOcc, obj: Mention) -> bool:
-        """"four of them in a square", "set in a circle": how a group of targets is laid out
-        (an indefinite shape noun after "in"), no place of the map."""
-        t = self.s.target
-        return t is not None and t.plural and r.relation == "inside" and obj.det in (
-            "a", "an") and obj.head in V.MEASURE_NOUNS
-
 
     def ordinals(self) -> None:
         for sp in self.sp:

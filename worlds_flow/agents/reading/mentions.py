@@ -372,8 +372,8 @@ class Chunker(GenericPhrases):
         toks = self.toks
         w = toks[i].low
         if i == 0 or toks[i - 1].low != "the" or self.text != self.text.lower() or \
-                not w.isalpha() or name_head(w) is not None or _participle(w) or \
-                _verb_or_adverb(w):
+                not w.isalpha() or known(w) or name_head(w) is not None or _participle(w) or \
+                _verb_or_adverb(w):  # (a vocabulary word used as a noun, "the green", is no name)
             return False
         return i + 1 >= len(toks) or toks[i + 1].punct or self.rel_start(i + 1)
 

@@ -3,7 +3,8 @@
 a class noun before its name ("the supermarket Aldi"), a location field's place ("Where: gravel
 lot ..."), owners ("the car park of X", "the Tesco car park"), what "it" names after "with" ("an
 island with trees on it"), look-alikes of the target's kind ("two more courts") and the
-relations of a ruled-out look-alike ("not the one by X"), which give no anchor.
+relations of a ruled-out look-alike ("not the one by X"), which give no anchor; and how a thing
+said to stand to the target places the target (`_converse`, `_rim_or_covered`).
 `anchors.AnchorReader` builds on these."""
 
 from __future__ import annotations
@@ -11,7 +12,13 @@ from __future__ import annotations
 from worlds_flow.agents.reading import vocab as V
 from worlds_flow.agents.reading.generics import Mention
 from worlds_flow.agents.reading.relations import RelOcc
-from worlds_flow.agents.reading.sentence import SentenceParse, mention_at, mention_before
+from worlds_flow.agents.reading.sentence import (
+    Found,
+    SentenceParse,
+    mention_at,
+    mention_before,
+    norm_relation,
+)
 from worlds_flow.agents.reading.sought import TargetReader
 
 _ROAD_PLACES = {"roundabout", "junction", "crossroads", "bridge"}
@@ -20,6 +27,16 @@ _CLASS_NOUNS = {"building", "buildings", "structure", "road", "street", "lot", "
 # Classes a brand name of no stated class is read as when a later bare noun says so ("the car
 # park of the Aldi ... the shop entrance": shops are named by their brand)
 _PREMISES = {"shop"}
+
+# What a thing placed around the target encircles it by ("a fence all around it")
+_AROUND = ("around",)
+# What lies under the target is covered by it (a bench under the tree, cars under a canopy): in
+# its own place, as its rim is, unless the target spans it (a bridge over a river or a road)
+_UNDER = ("under", "underneath", "beneath")
+_SPANNED = ("road", "waterway", "railway", "water")
+# "X is on the other side of the target": X borders the target on its far side (from the one
+# who speaks or from what was named before), so the target is next to X, not across from it
+_FAR_SIDE = ("on the other side of", "on the far side of")
 
 
 class ReferenceReader(TargetReader):
@@ -181,3 +198,55 @@ class ReferenceReader(TargetReader):
         k = obj.end + (1 if obj.end < len(sp.toks) and sp.toks[obj.end].low in (
             "is", "are", "stands", "sits") else 0)
         return mention_at(sp, k) is self.s.target
+
+    @staticmethod
+    def _converse(r: RelOcc, rel: str) -> str:
+        """How the target stands to a thing said to stand ``rel`` to the target."""
+        return "next_to" if r.words in _FAR_SIDE else V.INVERSE.get(rel, rel)
+
+    @staticmethod
+    def _rim_or_covered(r: RelOcc, m: Mention) -> bool:
+        """``m`` is placed around the target or under it (not a street or water it spans)."""
+        return r.words in _AROUND or (r.words in _UNDER and m.cls not in _SPANNED)
+
+    def _spliced(self, sp: SentenceParse, r: RelOcc) -> Found | None:
+        """"An L-shaped building near X, the car park of the building is at its front": a
+        clause spliced on with a comma whose subject stands at a part of "its" (the target's)
+        places the target on the other side of that subject."""
+        end = self.possessive_part_end(sp, r)
+        if end is None or r.start < 1 or sp.toks[r.start - 1].low not in ("is", "are"):
+            return None
+        for m in sp.mentions:
+            if m.start < 1 or sp.toks[m.start - 1].low != "," or m.end >= r.start or \
+                    self.target_ref(m) or m.kind == "pronoun" or m.vehicle:
+                continue
+            between = [x for x in sp.mentions if m.end <= x.start < r.start]
+            if all(self._of_the_target(sp, m, x) for x in between) and (
+                    m.end == r.start - 1 or between and between[-1].end == r.start - 1):
+                rel = self._part_relation(sp, r, m, end)  # a side: its front, back, north
+                return Found(m, norm_relation(V.INVERSE[rel], m, self.s.target)) \
+                    if rel in V.INVERSE else None
+        return None
+
+    def _of_the_target(self, sp: SentenceParse, subj: Mention, m: Mention) -> bool:
+        """"the car park of the building is at its front": ``m`` is the subject's own "of"
+        phrase, naming the target whose part ("its front") places the subject."""
+        toks = sp.toks
+        return subj.end < len(toks) and toks[subj.end].low == "of" and \
+            m.start <= subj.end + 2 and self.target_ref(m)
+
+    def _named_before(self, sp: SentenceParse, m: Mention, k: int) -> bool:
+        """Is the mention named before token `k` of sentence `sp` (in it or an earlier one)?"""
+        for q in self.sp:
+            if q is sp:
+                return any(x is m for x in q.mentions if x.end <= k)
+            if any(x is m for x in q.mentions):
+                return True
+        return False
+
+    def _arrangement(self, r: RelOcc, obj: Mention) -> bool:
+        """"four of them in a square", "set in a circle": how a group of targets is laid out
+        (an indefinite shape noun after "in"), no place of the map."""
+        t = self.s.target
+        return t is not None and t.plural and r.relation == "inside" and obj.det in (
+            "a", "an") and obj.head in V.MEASURE_NOUNS

@@ -15,7 +15,7 @@ from dataclasses import dataclass
 
 from worlds_flow.agents.reading import vocab as V
 from worlds_flow.agents.reading.tokens import Tok
-from worlds_flow.agents.reading.words import extent_verb, route_verb
+from worlds_flow.agents.reading.words import extent_verb, object_word, route_verb
 
 _D = V.DIRECTIONS
 
@@ -201,6 +201,8 @@ def find_relations(toks: list[Tok], blocked: set[int]) -> list[RelOcc]:
                 toks[i + 1].low in ("the", "a", "an") or toks[i + 1].cap) and i + 1 not in blocked:
             # "the end one nearest the bridge": a superlative preposition without its "to"
             hit = RelOcc(i, i + 1, _BARE_SUPERLATIVES[toks[i].low], toks[i].low)
+        if (hit is None or hit.words == "from") and toks[i].low in ("to", "from"):
+            hit = _split_superlative(toks, i, blocked) or hit
         if hit is None and toks[i].low in ("down", "up") and i and route_verb(toks[i - 1].low) and \
                 i + 1 < len(toks) and (toks[i + 1].low in ("the", "a", "this", "that") or
                                        toks[i + 1].cap):
@@ -211,6 +213,25 @@ def find_relations(toks: list[Tok], blocked: set[int]) -> list[RelOcc]:
         else:
             i += 1
     return out
+
+
+def _split_superlative(toks: list[Tok], i: int, blocked: set[int]) -> RelOcc | None:
+    """"the closest house to the level crossing", "the furthest bench from the gate": the
+    superlative before the noun takes the "to"/"from" after it, and what follows is the anchor
+    it is measured from (as in "the house closest to X")."""
+    want = {"to": ("closest_to",), "from": ("farthest_from",)}[toks[i].low]
+    if i + 1 >= len(toks) or i + 1 in blocked or toks[i + 1].punct:
+        return None
+    for k in range(i - 2, max(-1, i - 6), -1):
+        w = toks[k].low
+        if toks[k].punct or k in blocked:
+            return None
+        if V.SUPERLATIVE_WORDS.get(w) in want:
+            noun = toks[i - 1].low
+            if object_word(noun) is None and noun not in ("one", "ones"):
+                return None  # "the closest I got to it": no noun phrase of the superlative
+            return RelOcc(i, i + 1, f"SUP:{want[0]}", toks[i].low)
+    return None
 
 
 _BARE_BY_FIRST: dict[str, list[tuple[tuple[str, ...], str]]] = {}

@@ -26,6 +26,16 @@ def _by_deletion() -> dict[str, frozenset[str]]:
     return {k: frozenset(v) for k, v in out.items()}
 
 
+def _slips_of(low: str, words: frozenset[str]) -> set[str]:
+    """The words of ``words`` that ``low`` is one slip of: a letter left out, one too many or
+    two swapped (the first letter is kept)."""
+    fits = {w for w in words if low in _deletions(w)}  # a letter left out
+    fits |= {d for d in _deletions(low) if d in words}  # a letter too many
+    fits |= {s for i in range(1, len(low) - 1)
+             if (s := low[:i] + low[i + 1] + low[i] + low[i + 2:]) in words}  # two swapped
+    return fits
+
+
 @lru_cache(maxsize=4096)
 def misspelt_noun(low: str) -> str | None:
     """The one noun a word outside the vocabulary is a slip of: a letter left out ("truk"), one
@@ -33,10 +43,27 @@ def misspelt_noun(low: str) -> str | None:
     its own too often, and the first letter is kept. None when no or several nouns fit."""
     if len(low) < 4 or not low.isalpha() or known(low) or name_head(low) is not None:
         return None
-    fits = set(_by_deletion().get(low, ()))  # a letter left out
+    fits = set(_by_deletion().get(low, ()))  # a letter left out (indexed: many nouns)
     fits |= {d for d in _deletions(low) if d in _NOUNS}  # a letter too many
     fits |= {s for i in range(1, len(low) - 1)
              if (s := low[:i] + low[i + 1] + low[i] + low[i + 2:]) in _NOUNS}  # two swapped
+    return next(iter(fits)) if len(fits) == 1 else None
+
+
+# One-word prepositions of place long enough that one slip of them is no other word
+# ("Oppposite", "bhind", "betwen"); short ones ("near", "by") are not guessed.
+_PREPOSITIONS = frozenset({"opposite", "behind", "beside", "between", "across", "alongside",
+                           "outside", "inside", "underneath", "beneath", "facing", "towards",
+                           "overlooking", "adjacent"})
+
+
+@lru_cache(maxsize=4096)
+def misspelt_preposition(low: str) -> str | None:
+    """The preposition of place a word outside the vocabulary is one slip of ("oppposite" ->
+    opposite); None when it is none, several, or a known word or name head."""
+    if len(low) < 5 or not low.isalpha() or known(low) or name_head(low) is not None:
+        return None
+    fits = _slips_of(low, _PREPOSITIONS)
     return next(iter(fits)) if len(fits) == 1 else None
 
 
@@ -54,8 +81,5 @@ def misspelt_road_head(low: str) -> str | None:
         return _ROAD_SHORTS[low]
     if len(low) < 5 or not low.isalpha() or known(low) or name_head(low) is not None:
         return None
-    fits = {h for h in _ROAD_HEADS if low in _deletions(h)}  # a letter left out
-    fits |= {d for d in _deletions(low) if d in _ROAD_HEADS}  # a letter too many
-    fits |= {s for i in range(1, len(low) - 1)
-             if (s := low[:i] + low[i + 1] + low[i] + low[i + 2:]) in _ROAD_HEADS}
+    fits = _slips_of(low, _ROAD_HEADS)
     return next(iter(fits)) if len(fits) == 1 else None

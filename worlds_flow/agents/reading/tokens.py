@@ -10,7 +10,11 @@ import re
 from dataclasses import dataclass
 
 from worlds_flow.agents.reading.speech import fluent
-from worlds_flow.agents.reading.spelling import misspelt_noun, misspelt_road_head
+from worlds_flow.agents.reading.spelling import (
+    misspelt_noun,
+    misspelt_preposition,
+    misspelt_road_head,
+)
 from worlds_flow.agents.reading.tasking import order_as_description, trade_words
 from worlds_flow.agents.reading.vocab import (
     COLOUR_WORDS,
@@ -302,7 +306,7 @@ def tokenise(text: str) -> list[Tok]:
                 fixed.append(Tok(w, w, t.start, t.end, t.sent))
         else:
             fixed.append(t)
-    return _split_picks(_fix_road_heads(_fix_nouns(fixed)))
+    return _split_picks(_fix_road_heads(_fix_nouns(_fix_prepositions(fixed))))
 
 
 def _fix_road_heads(toks: list[Tok]) -> list[Tok]:
@@ -316,6 +320,21 @@ def _fix_road_heads(toks: list[Tok]) -> list[Tok]:
         head = misspelt_road_head(t.low)
         if head is not None:
             out[k] = Tok(t.text, head, t.start, t.end, t.sent)
+    return out
+
+
+def _fix_prepositions(toks: list[Tok]) -> list[Tok]:
+    """A slip of a preposition of place before an article ("Oppposite the fire station", "bhind
+    the pub") reads as the preposition, so the relation and its object are found; a capital does
+    not make it a name (a sentence opens with it)."""
+    out = list(toks)
+    for k in range(len(toks) - 1):
+        t = toks[k]
+        if toks[k + 1].low not in ("the", "a", "an"):
+            continue
+        prep = misspelt_preposition(t.low)
+        if prep is not None:
+            out[k] = Tok(t.text, prep, t.start, t.end, t.sent)
     return out
 
 

@@ -129,7 +129,14 @@ TRADE_NOUNS: dict[str, tuple[str, str | None]] = {
     "bakery": ("shop", "bakery"), "butcher": ("shop", "butcher"), "butchers": ("shop", "butcher"),
     "newsagent": ("shop", "newsagent"), "florist": ("shop", "florist"),
     "chemist": ("shop", "chemist"), "grocer": ("shop", "greengrocer"),
-    "gym": ("building", "sports_centre"), "kiosk": ("building", "kiosk")}
+    "gym": ("building", "sports_centre"), "kiosk": ("building", "kiosk"),
+    # practices and services, as the map tags them (amenity=dentist, shop=hairdresser ...)
+    "dentist": ("amenity", "dentist"), "dentists": ("amenity", "dentist"),
+    "doctors": ("amenity", "doctors"), "vets": ("amenity", "veterinary"),
+    "optician": ("shop", "optician"), "opticians": ("shop", "optician"),
+    "hairdresser": ("shop", "hairdresser"), "hairdressers": ("shop", "hairdresser"),
+    "barber": ("shop", "hairdresser"), "barbers": ("shop", "hairdresser"),
+    "launderette": ("shop", "laundry")}
 _PRIOR.update(TRADE_NOUNS)
 # Adjectives of use that state building=* before any building noun, also after another modifier
 # ("a 17-storey residential block", "the tall commercial tower").
@@ -221,6 +228,9 @@ COMPOUNDS: dict[tuple[str, ...], tuple[str, str | None]] = {
     ("petrol", "station"): ("amenity", "fuel"), ("gas", "station"): ("amenity", "fuel"),
     ("corner", "shop"): ("shop", "convenience"), ("bus", "stop"): ("road", "bus_stop"),
     ("railway", "line"): ("railway", None), ("railway", "track"): ("railway", None),
+    # where a road crosses a railway (railway=level_crossing, a node of the line)
+    ("level", "crossing"): ("railway", "level_crossing"),
+    ("railway", "crossing"): ("railway", "level_crossing"),
     ("rail", "line"): ("railway", None), ("war", "memorial"): ("poi", "memorial"),
     ("playing", "fields"): ("pitch", None), ("playing", "field"): ("pitch", None),
     ("golf", "course"): ("landuse", "golf_course"), ("running", "track"): ("pitch", "running"),
