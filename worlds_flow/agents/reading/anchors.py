@@ -408,6 +408,11 @@ class AnchorReader(ReferenceReader):
                 if last is not None:
                     self._add(Found(last.mention, hit[1], refine=True))
                 continue
+            if sides.its_side_after_target(sp, k, hit[1], self.target_ref):
+                ante = self._frame_first(sp) or self._antecedent(sp)  # what "its" names
+                if ante is not None and not self.target_ref(ante) and not ante.vehicle:
+                    self._add(Found(ante, hit[1]), replace=True)
+                continue
             placed = sides.placed_on_side(sp, hit[0])
             if placed is not None and placed is not self.s.target and not self.target_ref(
                     placed) and placed.kind != "pronoun" and not placed.vehicle:

@@ -33,6 +33,8 @@ _CLASS_WORDS = {"place", "one", "thing", "structure", "building"}  # nouns of no
 # Classes whose objects bear a dedication or title after "of" (churches, schools, halls).
 _DEDICATED = ("place_of_worship", "school", "building")
 FRAME_START = {"if", "when", "while", "whilst"}
+# Participles that open a view frame without "if" ("Looking at X from Y, this is ...")
+VIEW_OPENERS = {"looking", "facing", "viewed", "seen", "standing"}
 
 
 def dedication(sp: SentenceParse, m: Mention) -> Mention | None:
@@ -410,8 +412,9 @@ class ClauseReader:
             lead[1] not in ("are", "'re", "am", "'m") or lead[2:3] == ["looking"])
 
     def _frame_first(self, sp: SentenceParse) -> Mention | None:
-        """The first mention of a view-frame opener ("If you're facing X from Y, ...")."""
-        if sp.toks and sp.toks[0].low in FRAME_START:
+        """The first mention of a view-frame opener ("If you're facing X from Y, ...", "Looking
+        at X from Y, ..."): what the viewer looks at, so what "it" names after it."""
+        if sp.toks and (sp.toks[0].low in FRAME_START or sp.toks[0].low in VIEW_OPENERS):
             end = self._opener_end(sp) or len(sp.toks)
             ms = [m for m in sp.mentions if m.end <= end and not self.target_ref(m)]
             return ms[0] if ms else None

@@ -15,7 +15,7 @@ from dataclasses import dataclass
 
 from worlds_flow.agents.reading import vocab as V
 from worlds_flow.agents.reading.tokens import Tok
-from worlds_flow.agents.reading.words import extent_verb, object_word, route_verb
+from worlds_flow.agents.reading.words import extent_verb, gaze_verb, object_word, route_verb
 
 _D = V.DIRECTIONS
 
@@ -100,7 +100,8 @@ RELATION_PHRASES: tuple[tuple[str, str], ...] = (
     ("near", "near"), ("nearby", "near"), ("by", "near"), ("beneath", "under"),
     ("under", "under"), ("underneath", "under"), ("over", "on_top_of"),
     ("below", "south_of"), ("above", "north_of"),
-    ("off of", "along"), ("off", "along"), ("on", "on"), ("in", "inside"), ("at", "at"),
+    ("off of", "along"), ("off", "along"), ("onto", "on"), ("on", "on"), ("in", "inside"),
+    ("at", "at"),
     ("facing", "facing"), ("faces", "facing"), ("face", "facing"), ("towards", "near"),
     ("toward", "near"), ("outside", "near"), ("just past", "near"), ("past", "near"),
     ("around", "near"), ("from", "from"),
@@ -170,6 +171,19 @@ def _request_particle(toks: list[Tok], i: int) -> bool:
     # (also "can you check on ...", "I need you to look at ...")
 
 
+_VIEWER = {"you", "you're", "we", "we're", "i", "i'm"}
+_AUXILIARIES = {"are", "am", "will", "'ll", "can", "just", "first", "then", "have", "'ve"}
+
+
+def _viewer_goes(toks: list[Tok], v: int) -> bool:
+    """The verb of going at token v is the viewer's: its subject is "you" / "we" / "I", or it
+    opens its clause (an imperative "Come out of ..." or a participle "Coming out of ...")."""
+    k = v - 1
+    while k >= 0 and toks[k].low in _AUXILIARIES:
+        k -= 1
+    return k < 0 or toks[k].low in _VIEWER or toks[k].low in (",", ";", "and", "then")
+
+
 def find_relations(toks: list[Tok], blocked: set[int]) -> list[RelOcc]:
     """Relation phrases of one sentence, longest first, never inside a name (``blocked``)."""
     out: list[RelOcc] = []
@@ -203,10 +217,18 @@ def find_relations(toks: list[Tok], blocked: set[int]) -> list[RelOcc]:
             hit = RelOcc(i, i + 1, _BARE_SUPERLATIVES[toks[i].low], toks[i].low)
         if (hit is None or hit.words == "from") and toks[i].low in ("to", "from"):
             hit = _split_superlative(toks, i, blocked) or hit
-        if hit is None and toks[i].low in ("down", "up") and i and route_verb(toks[i - 1].low) and \
+        if hit is None and toks[i].low in ("down", "up") and i and (
+                route_verb(toks[i - 1].low) or gaze_verb(toks[i - 1].low)) and \
                 i + 1 < len(toks) and (toks[i + 1].low in ("the", "a", "this", "that") or
                                        toks[i + 1].cap):
-            hit = RelOcc(i, i + 1, "along", toks[i].low)  # "go down the main road": along it
+            # "go down the main road", "looking down Wharf Lane": along it
+            hit = RelOcc(i, i + 1, "along", toks[i].low)
+        if hit is None and toks[i].low == "out" and i and route_verb(toks[i - 1].low) and \
+                toks[i + 1:i + 2] and toks[i + 1].low == "of" and _viewer_goes(toks, i - 1):
+            # "If you come out of the station onto X, ...": where the viewer's way (and the
+            # count) starts, so the target is near it ("four roads come out of it" is no way
+            # of the viewer's: they are the target's own arms)
+            hit = RelOcc(i, i + 2, "near", "out of")
         if hit:
             out.append(hit)
             i = hit.end

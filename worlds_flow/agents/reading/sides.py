@@ -1,8 +1,11 @@
 """Whose side a bare side phrase states (issue 11): the noun a "with" phrase belongs to ("the
 pavilion with red roof is on the south east side"), or the object a fronted side places ("on the
-north side there is X"), or after "it" ("behind it the small park")."""
+north side there is X"), or after "it" ("behind it the small park"); and what "its" is when the
+side follows the target ("the building directly to its left")."""
 
 from __future__ import annotations
+
+from collections.abc import Callable
 
 from worlds_flow.agents.reading.generics import Mention
 from worlds_flow.agents.reading.relations import RelOcc
@@ -53,6 +56,16 @@ def placed_after_it(sp: SentenceParse, r: RelOcc, obj: Mention) -> Mention | Non
     if low[k:k + 2] in (["there", "is"], ["there", "are"]):
         k += 2
     return mention_at(sp, k)
+
+
+def its_side_after_target(sp: SentenceParse, k: int, rel: str,
+                          is_target: Callable[[Mention | None], bool]) -> bool:
+    """"this is the narrow building directly to its left": a left / right side with "its"
+    (the bare side phrase at k) right after the target. Nothing stands on its own left, so
+    "its" names another object, the one a view frame looks at or one named before, and the
+    target stands on that side of it."""
+    return k + 1 < len(sp.toks) and sp.toks[k + 1].low in ("its", "their") and rel in (
+        "left_of", "right_of") and is_target(mention_before(sp, k))
 
 
 def travelled(sp: SentenceParse, m: Mention) -> bool:

@@ -68,6 +68,20 @@ def route_verb(low: str) -> bool:
     return False
 
 
+_GAZE_VERBS = ("look", "face", "gaze", "stare")
+
+
+@lru_cache(maxsize=4096)
+def gaze_verb(low: str) -> bool:
+    """A verb of looking in a direction in any form ("looking", "faces", "stared"): what one
+    looks down or up is a way the viewer stands on ("looking down Wharf Lane")."""
+    for v in _GAZE_VERBS:
+        stem = v[:-1] if v.endswith("e") else v
+        if low in (v, f"{v}s", f"{stem}ing", f"{stem}ed"):
+            return True
+    return False
+
+
 # Verbs of a way's or an area's extent ("a path that runs along X", "it stretches from A to B")
 _EXTENT_VERBS = ("run", "lead", "stretch", "extend", "cut", "wind", "cross")
 
