@@ -56,7 +56,8 @@ def test_an_abbreviation_period_before_a_sentence_opener_ends_the_sentence() -> 
 ])
 def test_a_house_number_is_a_building_anchor(text: str) -> None:
     anchors = _anchors(text)
-    assert anchors[0][1:] == ("building", "near") and "27" in anchors[0][0], anchors
+    # (parked outside a house: at its front, as every gold with "outside number N" has it)
+    assert anchors[0][1:] == ("building", "in_front_of") and "27" in anchors[0][0], anchors
 
 
 def test_a_route_number_before_a_vehicle_is_no_house() -> None:

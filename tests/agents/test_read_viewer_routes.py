@@ -2,7 +2,7 @@
 invented sentences: what one looks or walks down is a street the target stands along; the place
 one comes out of is where the count starts, and the street one comes out onto is the target's
 street; "to its left" after the target puts it beside what "its" names (the object a view
-frame looks at)."""
+frame looks at); "outside X" is in front of X."""
 
 from __future__ import annotations
 
@@ -66,3 +66,17 @@ def test_a_neighbour_to_its_side_is_still_context() -> None:
     got = flat_anchors(text)
     assert all(r != "left_of" for _p, r in got) and ("van" not in " ".join(p for p, _r in got)), \
         got
+
+
+@pytest.mark.parametrize(("text", "anchor"), [
+    ("the blue van parked outside the bakery on fenwick road", "bakery"),
+    ("A silver car parked outside the Lamb and Flag.", "Lamb and Flag"),
+    ("The red car right outside number 12", "number 12"),
+])
+def test_outside_a_building_is_in_front_of_it(text: str, anchor: str) -> None:
+    assert (anchor, "in_front_of") in flat_anchors(text), flat_anchors(text)
+
+
+def test_outside_an_open_area_is_near_it() -> None:
+    text = "The white van parked just outside the car park of the Co-op"
+    assert all(r != "in_front_of" for _p, r in flat_anchors(text)), flat_anchors(text)

@@ -103,7 +103,10 @@ RELATION_PHRASES: tuple[tuple[str, str], ...] = (
     ("off of", "along"), ("off", "along"), ("onto", "on"), ("on", "on"), ("in", "inside"),
     ("at", "at"),
     ("facing", "facing"), ("faces", "facing"), ("face", "facing"), ("towards", "near"),
-    ("toward", "near"), ("outside", "near"), ("just past", "near"), ("past", "near"),
+    # "parked outside the chippy": at its front, on the street side (an open area has none:
+    # `norm_relation` reads "outside the car park" as near it)
+    ("toward", "near"), ("outside of", "in_front_of"), ("outside", "in_front_of"),
+    ("just past", "near"), ("past", "near"),
     ("around", "near"), ("from", "from"),
     ("for", "for"), ("with", "with"), ("include", "contains"), ("includes", "contains"),
     ("including", "contains"),

@@ -17,6 +17,9 @@ _PARTICIPLES = {"parked", "located", "situated", "sitting", "standing", "found",
 
 # Roads with an inner area a non-vehicle can stand in (a roundabout's island)
 _ROAD_AREAS = {"roundabout", "roundabouts"}
+# Open ground with no front: "outside the car park" is just beyond its edge, near it
+_OPEN_AREAS = {"parking", "park", "grass", "forest", "plaza", "landuse", "water", "waterway",
+               "railway", "road"}
 # Points the map files under roads: one waits at them, nobody goes along them
 _ROAD_POINTS = {"bus_stop"}
 
@@ -107,6 +110,8 @@ def norm_relation(rel: str, m: Mention, target: Mention | None, words: str = "")
     is on its kerb (along it), but "to the left of the path" places the target beside it."""
     cls = m.cls
     vehicle_target = target is not None and target.vehicle
+    if rel == "in_front_of" and words.split()[:1] == ["outside"] and cls in _OPEN_AREAS:
+        return "near"
     if cls == "road" and rel in ("left_of", "right_of") and words.split()[:1] == ["to"]:
         return rel
     if cls == "road" and rel == "inside" and m.head in _ROAD_AREAS and not vehicle_target:
