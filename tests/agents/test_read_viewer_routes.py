@@ -2,13 +2,14 @@
 invented sentences: what one looks or walks down is a street the target stands along; the place
 one comes out of is where the count starts, and the street one comes out onto is the target's
 street; "to its left" after the target puts it beside what "its" names (the object a view
-frame looks at); "outside X" is in front of X."""
+frame looks at); "outside X" is in front of X; a British street-type word ("Approach") ends a
+street name, even after a building noun ("Station")."""
 
 from __future__ import annotations
 
 import pytest
 
-from tests.agents.reading_views import flat_anchors
+from tests.agents.reading_views import anchors_of, flat_anchors
 
 
 @pytest.mark.parametrize(("text", "street"), [
@@ -80,3 +81,22 @@ def test_outside_a_building_is_in_front_of_it(text: str, anchor: str) -> None:
 def test_outside_an_open_area_is_near_it() -> None:
     text = "The white van parked just outside the car park of the Co-op"
     assert all(r != "in_front_of" for _p, r in flat_anchors(text)), flat_anchors(text)
+
+
+@pytest.mark.parametrize(("text", "street"), [
+    ("The grey car in the car park behind the Bell on Station Approach", "Station Approach"),
+    ("The white house on Church Rise with a blue door", "Church Rise"),
+    ("A red car parked on Mill Vale", "Mill Vale"),
+])
+def test_a_street_type_word_ends_a_street_name(text: str, street: str) -> None:
+    got = anchors_of(text)
+    assert any(p == street and r == "along" and c == "road" for p, r, c in got), got
+
+
+@pytest.mark.parametrize("text", [
+    "The low-rise flats on Harland Road, next to the bakery",  # inside a compound word
+    "A white van on the approach to the Harland Road bridge",  # lower case: an ordinary noun
+])
+def test_a_street_type_word_used_as_a_common_word_is_no_street(text: str) -> None:
+    got = anchors_of(text)
+    assert all("rise" not in p.lower() and "approach" not in p.lower() for p, _r, _c in got), got

@@ -303,6 +303,9 @@ UNIT_WORDS = {"car": "car", "cars": "car", "vehicle": "car", "vehicles": "car", 
 ROAD_HEADS = {"road", "roads", "street", "st", "drive", "lane", "avenue", "ave", "way", "close",
               "place", "crescent", "terrace", "gardens", "grove", "walk", "row", "hill",
               "parade", "causeway", "boulevard", "highway", "mews", "rd", "pl", "cres", "ter",
+              # British street types that are ordinary words elsewhere ("Station Approach",
+              # "Church Rise", "Mill Vale"): they end a capitalised name only
+              "approach", "rise", "vale",
               # the North-American street suffixes, written out and abbreviated
               "blvd", "dr", "ln", "ct", "hwy", "pkwy", "parkway", "freeway", "expressway"}
 # Words that make a route number a road's name ("Route 9", "Rt. 30", "Hwy 101").
