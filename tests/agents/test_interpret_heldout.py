@@ -34,7 +34,8 @@ def _texts(d: Path) -> list[str]:
 # with: named, so that a missing or truncated set fails rather than being skipped by the glob above.
 BLIND_SIZES = {"heldout3": 40, "heldout4": 40, "heldout5": 30, "heldout6": 30,
                "heldout7": 30, "heldout8": 30, "heldout9": 30, "heldout10": 30,
-               "heldout11": 30, "heldout12": 30, "heldout13": 30, "heldout14": 30}
+               "heldout11": 30, "heldout12": 30, "heldout13": 30, "heldout14": 30,
+               "heldout15": 30}
 BLIND_SETS = tuple(BLIND_SIZES)
 
 
