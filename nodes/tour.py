@@ -38,7 +38,7 @@ def tour(state: FlowState, runtime: Runtime[FlowContext]) -> dict[str, Any]:
             ctx.contract,
             state.start or ctx.start,
             pass_index=state.pass_index,
-            time_limit_s=ctx.planner.time_limit_s,
+            limits=ctx.planner,
             first_stop_index=first,
             goal=goal,
         )
@@ -52,6 +52,7 @@ def tour(state: FlowState, runtime: Runtime[FlowContext]) -> dict[str, Any]:
             pass_index=state.pass_index,
             first_stop_index=first,
             requests=requests,
+            limits=ctx.planner,
         )
     dropped: list[list[object]] = []
     allowance = ctx.contract.action_allowance()
@@ -92,6 +93,9 @@ def tour(state: FlowState, runtime: Runtime[FlowContext]) -> dict[str, Any]:
         uncovered=[u.request_id or u.object_id for u in plan.uncovered],
         length_m=plan.length_m,
         optimal=plan.cover_optimal,
+        cover_ended=plan.cover_ended,
+        order_ended=plan.order_ended,
+        cover_work=plan.cover_work,
         budget_dropped=dropped,
     )
     ctx.say(

@@ -9,7 +9,8 @@ Layout of a mission YAML (every section but ``mission`` is optional)::
     agents:    worlds_flow.agents.base.AgentsConfig (backend, examiner ablation switch, ...)
     perception: worlds_flow.perception.PerceptionConfig (observer, segmenter, scene density)
     contract:  worlds_flow.planning.contract.Contract (observation geometry, motion)
-    planner:   time_limit_s
+    planner:   cover_work, order_solutions, wall_s (`planning.limits.SolveLimits`; the old
+               time_limit_s is read as wall_s)
     checkpoint: path (SQLite file) or dsn (PostgreSQL)
 
 ``--set key=value`` overrides are applied to the raw document before validation, so they get the
@@ -33,6 +34,7 @@ from worlds_flow.agents.base import AgentsConfig
 from worlds_flow.errors import ConfigError
 from worlds_flow.perception.config import PerceptionConfig
 from worlds_flow.planning.contract import Contract
+from worlds_flow.planning.limits import SolveLimits
 
 MAX_SEED = 2**32 - 1
 MAX_CONCEPTS = 32  # the paper's cap on the frozen concept union
@@ -159,8 +161,10 @@ class FlowConfig(_Strict):
     _seed = field_validator("seed")(_check_seed)
 
 
-class PlannerConfig(_Strict):
-    time_limit_s: float = Field(2.0, gt=0)
+class PlannerConfig(SolveLimits):
+    """The tour's solve bounds: deterministic work, a wall-clock safety net (`SolveLimits`)."""
+
+    model_config = ConfigDict(extra="forbid", frozen=True, strict=True)
 
 
 class CheckpointConfig(_Strict):

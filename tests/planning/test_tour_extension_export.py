@@ -58,7 +58,7 @@ def test_extension_centroid_stop_of_a_large_object_is_capped() -> None:
 def _tour():
     objs = [house("a", -4, -4), house("b", 396, 296), house("c", -404, 196)]
     sws = world(objs)
-    return plan_tour(requests_for(["a", "b", "c"]), sws, K, Pose(x=0, y=0, z=0), time_limit_s=1.0)
+    return plan_tour(requests_for(["a", "b", "c"]), sws, K, Pose(x=0, y=0, z=0))
 
 
 def test_qgc_plan_written_and_parsed_back(tmp_path) -> None:

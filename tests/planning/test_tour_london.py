@@ -26,7 +26,7 @@ def test_real_map_tours_cover_what_they_claim(london_map) -> None:
         Request(request_id=f"q{i}", reasoner_id="r0", object_id=o.id, question="?")
         for i, o in enumerate(picks)
     ]
-    tour = plan_tour(reqs, sws, k, Pose(x=0, y=0, z=50), time_limit_s=1.0)
+    tour = plan_tour(reqs, sws, k, Pose(x=0, y=0, z=50))
     assert tour.cover_optimal and tour.solver == "cp-sat"
     area = map_area_of(sws.prior)
     uncovered = {u.request_id for u in tour.uncovered}

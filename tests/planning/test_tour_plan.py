@@ -16,7 +16,6 @@ from worlds_flow.records import Pose, Request
 
 K = Contract()
 START = Pose(x=0.0, y=0.0, z=0.0)
-FAST = {"time_limit_s": 1.0}
 
 
 def three_clusters():
@@ -31,7 +30,7 @@ def three_clusters():
 def test_three_clusters_need_three_views_proven_optimal() -> None:
     objs = three_clusters()
     sws = world(objs)
-    tour = plan_tour(requests_for([o.id for o in objs]), sws, K, START, **FAST)
+    tour = plan_tour(requests_for([o.id for o in objs]), sws, K, START)
     assert tour.cover_size == 3 and len(tour.stops) == 3
     assert tour.solver == "cp-sat" and tour.cover_optimal and tour.solver_status == "OPTIMAL"
     assert tour.uncovered == ()
@@ -58,14 +57,14 @@ def test_line_of_stops_is_flown_end_to_end() -> None:
     sws = world(objs)
     reqs = requests_for(["h3", "h0", "h4", "h2", "h1"])
     start = Pose(x=0.0, y=0.0, z=10.0)
-    tour = plan_tour(reqs, sws, K, start, **FAST)
+    tour = plan_tour(reqs, sws, K, start)
     xs = [s.view.x for s in tour.stops]
     assert xs == pytest.approx([300.0, 600.0, 900.0, 1200.0, 1496.001])
     assert [s.index for s in tour.stops] == [0, 1, 2, 3, 4]
     assert tour.length_m == pytest.approx(1496.001)
     assert tour.order_optimal and tour.order_method == "held-karp"
     # From the east end the order reverses.
-    back = plan_tour(reqs, sws, K, Pose(x=1800.0, y=0.0, z=10.0), **FAST)
+    back = plan_tour(reqs, sws, K, Pose(x=1800.0, y=0.0, z=10.0))
     assert [s.view.x for s in back.stops] == pytest.approx([1500.0, 1200.0, 900.0, 600.0, 303.999])
     # Flight time under κ: 1496 m at 5 m/s + 5 dwells of 2 s.
     assert tour.flight_time_s == pytest.approx(1496.001 / 5.0 + 5 * 2.0)
@@ -79,7 +78,7 @@ def test_several_requests_on_one_object_share_a_view() -> None:
         Request(request_id="r2:q1", reasoner_id="r2", object_id="a", question="car on top?"),
         Request(request_id="r2:q2", reasoner_id="r2", object_id="b", question="flat roof?"),
     ]
-    tour = plan_tour(reqs, sws, K, START, **FAST)
+    tour = plan_tour(reqs, sws, K, START)
     assert tour.cover_size == 2
     assert tour.stops[0].request_ids == ("r1:q1", "r2:q1")
     assert tour.stops[1].request_ids == ("r2:q2",)
@@ -90,7 +89,7 @@ def test_object_larger_than_the_largest_footprint_is_tiled() -> None:
     hold the whole park; the request is served by every tile stop."""
     park = obj("park", box(1000, 1000, 1500, 1300), cls="park")
     sws = world([park, house("h", 0, 0)])
-    tour = plan_tour(requests_for(["park", "h"]), sws, K, START, **FAST)
+    tour = plan_tour(requests_for(["park", "h"]), sws, K, START)
     park_stops = [s for s in tour.stops if "r0" in s.request_ids]
     assert len(park_stops) == 6  # ceil(495/231) × ceil(295/231) = 3 × 2 cells
     assert all(s.view.alt <= K.observation.alt_max_m for s in park_stops)
@@ -108,7 +107,7 @@ def test_points_and_lines_use_their_documented_buffers() -> None:
             obj("road", LineString([(200, 0), (700, 0)]), cls="road"),
         ]
     )
-    tour = plan_tour(requests_for(["poi", "road"]), sws, K, START, **FAST)
+    tour = plan_tour(requests_for(["poi", "road"]), sws, K, START)
     poi = [s for s in tour.stops if "r0" in s.request_ids]
     assert len(poi) == 1 and poi[0].view.alt == pytest.approx(10.0)
     road = [s for s in tour.stops if "r1" in s.request_ids]
@@ -123,7 +122,7 @@ def test_unresolvable_object_is_reported_not_dropped() -> None:
     (a_res = 3 × 2016 / (500 × 2) ≈ 6 m < alt_min), a 30 m hall can."""
     k = Contract(coverage=Coverage(min_object_px=500.0))
     sws = world([house("shed", 0, 0, 3, 5), house("hall", 100, 0, 30, 30)])
-    tour = plan_tour(requests_for(["shed", "hall"]), sws, k, START, **FAST)
+    tour = plan_tour(requests_for(["shed", "hall"]), sws, k, START)
     assert tour.cover_size == 1 and tour.stops[0].request_ids == ("r1",)
     assert len(tour.uncovered) == 1
     u = tour.uncovered[0]
@@ -136,11 +135,11 @@ def test_resolvability_bound_forces_lower_tiles() -> None:
     rule, must be tiled below 75.6 m."""
     k = Contract(coverage=Coverage(min_object_px=160.0))
     row = house("row", 0, 0, 200, 12)  # 204 m + margins fits 120 m (240 m) but not 75.6 m
-    tour = plan_tour(requests_for(["row"]), world([row]), k, START, **FAST)
+    tour = plan_tour(requests_for(["row"]), world([row]), k, START)
     a_res = 12 * 2016 / (160 * 2)
     assert len(tour.stops) == 2
     assert all(s.view.alt <= a_res + 1e-6 for s in tour.stops)
-    loose = plan_tour(requests_for(["row"]), world([row]), K, START, **FAST)
+    loose = plan_tour(requests_for(["row"]), world([row]), K, START)
     assert len(loose.stops) == 1 and loose.stops[0].view.alt == pytest.approx(102.0)
 
 
@@ -148,7 +147,7 @@ def test_object_outside_the_map_is_uncovered_with_reason() -> None:
     lon, lat = FRAME.to_wgs84([-300.0, 300.0], [-300.0, 300.0])
     bbox = (float(lon[0]), float(lat[0]), float(lon[1]), float(lat[1]))
     sws = world([house("in", 0, 0), house("far", 2000, 2000)], bbox_wgs84=bbox)
-    tour = plan_tour(requests_for(["in", "far"]), sws, K, START, **FAST)
+    tour = plan_tour(requests_for(["in", "far"]), sws, K, START)
     assert [s.request_ids for s in tour.stops] == [("r0",)]
     assert [(u.object_id, u.reason.split(":")[0]) for u in tour.uncovered] == [
         ("far", "outside_map")
@@ -157,7 +156,7 @@ def test_object_outside_the_map_is_uncovered_with_reason() -> None:
 
 def test_everything_uncoverable_gives_an_empty_tour_that_says_why() -> None:
     k = Contract(coverage=Coverage(min_object_px=5000.0))
-    tour = plan_tour(requests_for(["a"]), world([house("a", 0, 0)]), k, START, **FAST)
+    tour = plan_tour(requests_for(["a"]), world([house("a", 0, 0)]), k, START)
     assert tour.stops == () and tour.solver == "none" and len(tour.uncovered) == 1
     assert tour.end_pose() == START
 
@@ -202,7 +201,6 @@ def test_pass_and_stop_numbering_and_state_round_trip() -> None:
         START,
         pass_index=1,
         first_stop_index=7,
-        **FAST,
     )
     assert [s.index for s in tour.stops] == [7, 8, 9]
     assert [s.view.view_id for s in tour.stops] == ["p1s7", "p1s8", "p1s9"]

@@ -19,7 +19,6 @@ from worlds_flow.planning.tour import plan_tour
 from worlds_flow.records import Pose, Request
 
 K = Contract()
-FAST = {"time_limit_s": 1.0}
 
 
 def _req(rid: str, oid: str, kind: str = "geometric") -> Request:
@@ -33,13 +32,13 @@ def test_a_map_question_on_a_large_lake_takes_one_view_at_its_point() -> None:
     the flow's observed rule tests; a visual question on it keeps every tile."""
     lake = obj("lake", box(1000, 0, 1400, 200), cls="water")
     sws = world([lake])
-    seen = plan_tour([_req("q1", "lake")], sws, K, Pose(x=0, y=0, z=50), **FAST)
+    seen = plan_tour([_req("q1", "lake")], sws, K, Pose(x=0, y=0, z=50))
     assert len(seen.stops) == 1
     fp = seen.stops[0].view.footprint()
     x, y = sws.get("lake").centroid
     assert fp.buffer(-K.coverage.margin_m + 1e-3).contains(Point(x, y))
     whole = plan_tour(
-        [_req("q1", "lake"), _req("q2", "lake", "visual")], sws, K, Pose(x=0, y=0, z=50), **FAST
+        [_req("q1", "lake"), _req("q2", "lake", "visual")], sws, K, Pose(x=0, y=0, z=50),
     )
     assert len(whole.stops) >= 2
     union = whole.stops[0].view.footprint().union(whole.stops[1].view.footprint())
@@ -55,7 +54,7 @@ def test_seen_points_of_two_large_parks_share_one_merged_view() -> None:
     a = obj("a", box(0, 0, 150, 150), cls="park")
     b = obj("b", box(150, 0, 300, 150), cls="park")
     sws = world([a, b])
-    tour = plan_tour([_req("q1", "a"), _req("q2", "b")], sws, K, Pose(x=-300, y=75, z=50), **FAST)
+    tour = plan_tour([_req("q1", "a"), _req("q2", "b")], sws, K, Pose(x=-300, y=75, z=50))
     assert len(tour.stops) == 1 and set(tour.stops[0].request_ids) == {"q1", "q2"}
     fp = tour.stops[0].view.footprint()
     for o in ("a", "b"):
@@ -69,7 +68,7 @@ def test_equal_count_covers_are_told_apart_by_the_tour_from_the_start() -> None:
     k = Contract(observation=ObservationGeometry(alt_max_m=25.0))
     sws = world([house("h0", 0, 0), house("h1", 30, 0), house("h2", 50, 0)])
     reqs = [_req(f"q{i}", f"h{i}", "visual") for i in range(3)]
-    tour = plan_tour(reqs, sws, k, Pose(x=500, y=4, z=15), **FAST)
+    tour = plan_tour(reqs, sws, k, Pose(x=500, y=4, z=15))
     assert tour.cover_size == 2
     served = sorted(tuple(sorted(s.request_ids)) for s in tour.stops)
     assert ("q0",) not in served and ("q0", "q1") in served
@@ -91,14 +90,13 @@ def test_a_view_slides_within_its_slack_toward_the_route() -> None:
     house with the margin."""
     h = house("h", 0, 0)
     sws = world([h])
-    tour = plan_tour([_req("q", "h", "visual")], sws, K, Pose(x=100, y=-10, z=10), goal=(-100, -10),
-                     **FAST)
+    tour = plan_tour([_req("q", "h", "visual")], sws, K, Pose(x=100, y=-10, z=10), goal=(-100, -10))
     v = tour.stops[0].view
     assert v.alt == pytest.approx(10.0)
     assert v.y == pytest.approx(0.001, abs=1e-6)  # 4 m south, 1 mm inset
     assert v.footprint().buffer(-K.coverage.margin_m + 1e-6).contains(h.footprint)
     # No goal: the single view moves toward the start instead.
-    alone = plan_tour([_req("q", "h", "visual")], sws, K, Pose(x=100, y=4, z=10), **FAST)
+    alone = plan_tour([_req("q", "h", "visual")], sws, K, Pose(x=100, y=4, z=10))
     assert alone.stops[0].view.x == pytest.approx(7.999, abs=1e-6)
 
 
@@ -130,7 +128,7 @@ def test_placing_recorded_stops_again_keeps_every_served_point() -> None:
     sws = world([house("a", 0, 0), house("b", 40.4729, 19.0093)])
     reqs = [_req("q1", "a"), _req("q2", "b")]
     start = Pose(x=-400, y=300, z=50)
-    tour = plan_tour(reqs, sws, K, start, **FAST)
+    tour = plan_tour(reqs, sws, K, start)
     assert len(tour.stops) == 1
     for goal in ((900.0, -700.0), (-900.0, 700.0), (0.0, 900.0), (900.0, 700.0)):
         (s,) = place_tour(tour.stops, reqs, sws, K, start, goal)
@@ -153,7 +151,7 @@ def test_a_seen_point_is_viewed_from_the_altitude_flown_not_descended_to() -> No
 
     sws = world([obj("sq", box(0, 0, 40, 40), cls="plaza")])
     start, goal = Pose(x=-300, y=23, z=50), (9.0, 20.0)
-    tour = plan_tour([_req("q", "sq")], sws, K, start, goal=goal, **FAST)
+    tour = plan_tour([_req("q", "sq")], sws, K, start, goal=goal)
     (s,) = tour.stops
     v = s.view
     assert v.alt == pytest.approx(50.0)
@@ -181,7 +179,7 @@ def test_a_raised_view_stops_at_what_its_object_resolves() -> None:
     sws = world([house("h", 0, 0), house("hall", 300, 0, 20, 20)])
     start, goal = Pose(x=-200, y=4, z=50), (400.0, 0.0)
     reqs = [_req("q1", "h"), _req("q2", "hall")]
-    h, hall = plan_tour(reqs, sws, k, start, goal=goal, **FAST).stops
+    h, hall = plan_tour(reqs, sws, k, start, goal=goal).stops
     assert h.request_ids == ("q1",) and hall.request_ids == ("q2",)
     assert h.view.alt == pytest.approx(a_res, abs=1e-3) and h.view.alt <= a_res
     for s, o in ((h, "h"), (hall, "hall")):
@@ -189,6 +187,6 @@ def test_a_raised_view_stops_at_what_its_object_resolves() -> None:
         assert inner.contains(Point(*sws.get(o).centroid))
     assert hall.view.alt == pytest.approx(h.view.alt)
     reqs[0] = _req("q1", "h", "visual")
-    h, hall = plan_tour(reqs, sws, k, start, goal=goal, **FAST).stops
+    h, hall = plan_tour(reqs, sws, k, start, goal=goal).stops
     assert h.view.alt == pytest.approx(10.0)  # 8 m + 2 × 2 m margin fits the 20 m footprint
     assert hall.view.alt == pytest.approx(10.0)  # flown to from 10 m: nothing to rise to

@@ -28,14 +28,14 @@ def _trap() -> tuple[list[np.ndarray], np.ndarray]:
 def test_cp_sat_beats_greedy_on_its_trap_and_proves_it() -> None:
     covers, alt = _trap()
     assert len(greedy_cover(covers, 6, alt)) == 3
-    res = solve_cover(covers, 6, alt, time_limit_s=1.0)
+    res = solve_cover(covers, 6, alt)
     assert res.chosen == (0, 1) and res.optimal and res.solver == "cp-sat"
 
 
 def test_tie_break_prefers_lower_views() -> None:
     covers = [np.array([0, 1]), np.array([0, 1]), np.array([0]), np.array([1])]
     alt = np.array([80.0, 30.0, 10.0, 10.0])
-    res = solve_cover(covers, 2, alt, time_limit_s=1.0)
+    res = solve_cover(covers, 2, alt)
     assert res.chosen == (1,)  # one view beats two lower ones; of the single views, the lower
 
 
@@ -44,11 +44,13 @@ def test_greedy_is_the_fallback_when_cp_sat_has_no_solution(monkeypatch) -> None
 
     class NoSolution(cp_model.CpSolver):
         def solve(self, model, callback=None):  # noqa: ANN001 - the real signature
+            super().solve(cp_model.CpModel())  # a response to read the work from, no solution
             return cp_model.UNKNOWN
 
     monkeypatch.setattr(cover_mod.cp_model, "CpSolver", NoSolution)
-    res = solve_cover(covers, 6, alt, time_limit_s=0.05)
+    res = solve_cover(covers, 6, alt)
     assert res.solver == "greedy" and not res.optimal and res.status == "UNKNOWN"
+    assert res.ended == "work"  # not proven, and well inside the wall-clock safety net
     assert res.chosen == tuple(sorted(greedy_cover(covers, 6, alt)))
 
 
@@ -67,12 +69,12 @@ def test_routing_handles_larger_tours_as_an_open_path() -> None:
     rng = np.random.default_rng(7)
     pts = np.column_stack([rng.uniform(0, 2000, (30, 2)), np.full(30, 50.0)])
     start = (0.0, 0.0, 0.0)
-    res = solve_open_path(start, pts, time_limit_s=0.1)
+    res = solve_open_path(start, pts)
     assert res.method == "routing-gls" and sorted(res.order) == list(range(30))
     assert res.length_m <= path_length(start, pts, nearest_neighbour_order(start, pts)) + 1e-6
     # On a small instance routing finds the exact optimum too (the open-path model is right).
     small = pts[:7]
-    assert path_length(start, small, routing_order(start, small, 0.1)) == pytest.approx(
+    assert path_length(start, small, routing_order(start, small)[0]) == pytest.approx(
         path_length(start, small, held_karp(start, small)), rel=1e-4
     )
 

@@ -164,7 +164,7 @@ def test_edited_config_on_resume_is_refused_or_recorded(tmp_path: Path) -> None:
     killed = worlds("run", FAST, "--run-id", "ed", env={**env, KILL_AT_STOP_ENV: "0"})
     assert killed.rc == -signal.SIGKILL, str(killed)
     cfg = runs / "ed" / "config.yaml"
-    cfg.write_text(cfg.read_text().replace("time_limit_s: 2.0", "time_limit_s: 3.0"))
+    cfg.write_text(cfg.read_text().replace("wall_s: 30.0", "wall_s: 31.0"))
     r = worlds("resume", "ed", env=env)
     assert_what_where_fix(r, "was edited", "--allow-config-change")
     r = worlds("resume", "ed", "--allow-config-change", "--json", env=env)

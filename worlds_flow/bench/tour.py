@@ -25,6 +25,7 @@ import numpy as np
 
 from worlds_flow.planning.contract import Contract
 from worlds_flow.planning.cover import greedy_cover
+from worlds_flow.planning.limits import SolveLimits
 from worlds_flow.planning.order import brute_force_order, nearest_neighbour_order, path_length
 from worlds_flow.planning.tour import plan_tour, prepare
 from worlds_flow.records import Pose, Request
@@ -92,7 +93,7 @@ def run_tour_bench(
     *,
     seeds: int = 5,
     repeats: int = 3,
-    time_limit_s: float = 2.0,
+    limits: SolveLimits = SolveLimits(),
     modes: Sequence[str] = ("clustered", "uniform"),
     log: Callable[[str], None] = lambda m: None,
 ) -> dict[str, Any]:
@@ -101,6 +102,7 @@ def run_tour_bench(
     ids, cents = _pool(sws)
     start = Pose(x=0.0, y=0.0, z=50.0)
     rows = []
+    bound_hit = False
     for n in sizes:
         if n > len(ids):
             log(f"skipping size {n}: the map has only {len(ids)} eligible objects")
@@ -119,6 +121,7 @@ def run_tour_bench(
                     "nn_ratio",
                     "bf_match",
                     "cands",
+                    "work",
                 )
             }
             for seed in range(seeds):
@@ -130,7 +133,7 @@ def run_tour_bench(
                 ]
                 runs = []
                 for _ in range(repeats):
-                    tour = plan_tour(reqs, sws, contract, start, time_limit_s=time_limit_s)
+                    tour = plan_tour(reqs, sws, contract, start, limits=limits)
                     runs.append(tour.solve_ms)
                 times += runs
                 prep = prepare(reqs, sws, contract)
@@ -141,6 +144,8 @@ def run_tour_bench(
                 acc["optimal"].append(float(tour.cover_optimal))
                 acc["stops"].append(len(tour.stops))
                 acc["cands"].append(tour.candidates)
+                acc["work"].append(tour.cover_work)
+                bound_hit |= tour.cover_ended in ("work", "wall") or tour.order_ended == "wall"
                 pts = np.array([[s.view.x, s.view.y, s.view.alt] for s in tour.stops])
                 s0 = (start.x, start.y, start.z)
                 if len(pts):
@@ -166,6 +171,7 @@ def run_tour_bench(
                     "path_vs_nn": float(np.mean(acc["nn_ratio"])) if acc["nn_ratio"] else math.nan,
                     "bf_checked": len(acc["bf_match"]),
                     "bf_equal": int(sum(acc["bf_match"])),
+                    "work_max": float(np.max(acc["work"])),
                 }
             )
         rows_n = [r for r in rows if r["size"] == n]
@@ -177,7 +183,9 @@ def run_tour_bench(
         "map": name,
         "seeds": seeds,
         "repeats": repeats,
-        "time_limit_s": time_limit_s,
+        "cover_work": limits.cover_work,
+        "wall_s": limits.wall_s,
+        "bound_hit": bound_hit,
         "rows": rows,
         "targets": _check_targets(rows),
     }
@@ -202,11 +210,13 @@ def _check_targets(rows: list[dict[str, Any]]) -> dict[str, Any]:
 def format_table(res: dict[str, Any]) -> str:
     head = (
         f"{'n':>4} {'mode':<9} {'cand':>6} {'CP-SAT':>7} {'greedy':>7} {'ratio':>6} {'min':>5} "
-        f"{'opt%':>5} {'p50 ms':>8} {'p99 ms':>8} {'path/NN':>8} {'=BF':>6}"
+        f"{'opt%':>5} {'p50 ms':>8} {'p99 ms':>8} {'path/NN':>8} {'=BF':>6} {'work':>7}"
     )
     lines = [
         f"tour synthesis on {res['map']}: {res['seeds']} sets per row, {res['repeats']} timed "
-        f"runs per set, CP-SAT limit {res['time_limit_s']:g} s (times per size, both modes)",
+        f"runs per set, CP-SAT work bound {res['cover_work']:g} (deterministic s; wall safety "
+        f"net {res['wall_s']:g} s; a bound ended some solve: {res['bound_hit']}), times per "
+        "size, both modes; work: the most deterministic time a set's solves used",
         head,
         "-" * len(head),
     ]
@@ -216,7 +226,7 @@ def format_table(res: dict[str, Any]) -> str:
             f"{r['size']:>4} {r['mode']:<9} {r['candidates']:>6.0f} {r['cover_cp_sat']:>7.1f} "
             f"{r['cover_greedy']:>7.1f} {r['cover_ratio']:>6.3f} {r['cover_ratio_min']:>5.2f} "
             f"{100 * r['optimal_frac']:>5.0f} {r['plan_ms_p50']:>8.1f} {r['plan_ms_p99']:>8.1f} "
-            f"{r['path_vs_nn']:>8.3f} {bf:>6}"
+            f"{r['path_vs_nn']:>8.3f} {bf:>6} {r['work_max']:>7.3f}"
         )
     t = res["targets"]
     lines += [

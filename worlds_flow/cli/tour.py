@@ -25,6 +25,7 @@ import typer
 from worlds_flow.cli.app import app, bench_app
 from worlds_flow.errors import ConfigError, PlanningError
 from worlds_flow.fileio import dumps_json
+from worlds_flow.planning.limits import DEFAULT_COVER_WORK, DEFAULT_WALL_S, SolveLimits
 
 tour_app = typer.Typer(
     help="Tour synthesis: fewest views covering the requests, short open path.",
@@ -118,6 +119,20 @@ def load_requests(path: Path) -> list[Any]:  # -> list[Request]
     return out
 
 
+WORK_HELP = "CP-SAT bound in deterministic seconds (the same tour under any load)"
+WALL_HELP = "wall-clock safety net per solve (s); a solve it ends is not repeatable"
+
+
+def solve_limits(work: float, time_limit: float) -> SolveLimits:
+    """The solve bounds from ``--work`` and ``--time-limit``, each checked with its option named."""
+    for value, opt, unit, eg in ((work, "--work", "deterministic seconds", "5"),
+                                 (time_limit, "--time-limit", "seconds", "60")):
+        if not math.isfinite(value) or value <= 0:
+            raise ConfigError(f"{opt} {value} is not a positive number of {unit}",
+                              where=opt, fix=f"e.g. {opt} {eg}")
+    return SolveLimits(cover_work=work, wall_s=time_limit)
+
+
 def _load_sws(map_spec: str, bbox: str | None):  # -> StructuredWorldState
     from worlds_flow.sws import StructuredWorldState, load_prior, parse_bbox
 
@@ -144,7 +159,8 @@ def plan_cmd(
     wpl_out: Annotated[Path | None, typer.Option("--wpl", help="write a QGC WPL 110 file")] = None,
     contract_file: Annotated[Path | None, typer.Option("--contract", help="contract YAML")] = None,
     bbox: Annotated[str | None, typer.Option("--bbox", help="area of interest W,S,E,N")] = None,
-    time_limit: Annotated[float, typer.Option("--time-limit", help="CP-SAT limit (s)")] = 2.0,
+    work: Annotated[float, typer.Option("--work", help=WORK_HELP)] = DEFAULT_COVER_WORK,
+    time_limit: Annotated[float, typer.Option("--time-limit", help=WALL_HELP)] = DEFAULT_WALL_S,
     takeoff: Annotated[
         bool, typer.Option("--takeoff", help="exports start with NAV_TAKEOFF")
     ] = False,
@@ -164,13 +180,11 @@ def plan_cmd(
     for opt, p in (("--plan", plan_out), ("--wpl", wpl_out)):
         if p is not None:
             check_output_path(p, where=opt)  # before planning: a typo costs no solve
-    if not math.isfinite(time_limit) or time_limit <= 0:
-        raise ConfigError(f"time limit {time_limit} is not a positive number of seconds",
-                          where="--time-limit", fix="e.g. --time-limit 2")
+    limits = solve_limits(work, time_limit)
     reqs = load_requests(requests_file)
     sws = _load_sws(_resolve(map_spec), bbox)
     contract = load_contract(contract_file).with_frame(sws.frame)
-    tour = plan_tour(reqs, sws, contract, pose, time_limit_s=time_limit)
+    tour = plan_tour(reqs, sws, contract, pose, limits=limits)
     home = Pose(x=pose.x, y=pose.y, z=0.0, yaw_deg=pose.yaw_deg)
     frame = contract.frame()
     kw = {"hold_s": contract.motion.dwell_s, "takeoff": takeoff}
@@ -235,7 +249,8 @@ def bench_tour_cmd(
     ] = "2,5,10,20,50,100",
     seeds: Annotated[int, typer.Option("--seeds", help="random request sets per size")] = 5,
     repeats: Annotated[int, typer.Option("--repeats", help="timed runs per set")] = 3,
-    time_limit: Annotated[float, typer.Option("--time-limit", help="CP-SAT limit (s)")] = 2.0,
+    work: Annotated[float, typer.Option("--work", help=WORK_HELP)] = DEFAULT_COVER_WORK,
+    time_limit: Annotated[float, typer.Option("--time-limit", help=WALL_HELP)] = DEFAULT_WALL_S,
     as_json: Annotated[bool, typer.Option("--json", help="print rows as JSON")] = False,
 ) -> None:
     """CP-SAT vs greedy cover, proven-optimal share, plan time p50/p99, path vs NN/brute force."""
@@ -252,7 +267,7 @@ def bench_tour_cmd(
         size_list,
         seeds=seeds,
         repeats=repeats,
-        time_limit_s=time_limit,
+        limits=solve_limits(work, time_limit),
         log=lambda m: typer.echo(m, err=True),
     )
     if as_json:

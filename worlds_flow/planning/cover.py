@@ -1,7 +1,11 @@
-"""Set cover over candidate views: OR-Tools CP-SAT (exact, with a time limit) and greedy.
+"""Set cover over candidate views: OR-Tools CP-SAT (exact, bounded by deterministic work), greedy.
 
 The cover is chosen in this order: fewest views, then (when the start pose is given) the shortest
-tour from the start, then the lowest total altitude. Two CP-SAT solves share the time limit:
+tour from the start, then the lowest total altitude. Two CP-SAT solves share the work bound
+(`limits.SolveLimits.cover_work`, CP-SAT's deterministic time, one worker): the second gets what
+the first left, as the solver counts it, so the result does not depend on the machine's load.
+Each solve also has the wall-clock safety net ``wall_s``; a solve it ends is not repeatable, and
+the result says which bound ended each solve (`limits.Ended`):
 
 1. Count: ``W · Σx + Σ alt_dm · x`` with W larger than any possible altitude sum, which is
    exactly the lexicographic order (count, altitude). ``optimal`` is True only when the solver
@@ -20,7 +24,7 @@ tour from the start, then the lowest total altitude. Two CP-SAT solves share the
 
 The greedy cover (largest number of newly covered targets per view, lower altitude on ties, then
 a pass that drops views made redundant by later picks) seeds CP-SAT as a hint, is the fallback
-when CP-SAT finds no solution within the limit, and is the benchmark's baseline.
+when CP-SAT finds no solution within its bounds, and is the benchmark's baseline.
 """
 
 from __future__ import annotations
@@ -33,6 +37,7 @@ import numpy as np
 from ortools.sat.python import cp_model
 
 from worlds_flow.errors import PlanningError
+from worlds_flow.planning.limits import Ended, SolveLimits
 from worlds_flow.planning.order import EXACT_MAX, distance_matrix, end_costs, held_karp
 
 # The path solve has one arc literal per ordered pair of candidates: bound the model it builds.
@@ -47,6 +52,9 @@ class CoverResult:
     status: str
     solve_ms: float
     path_status: str = "not run"  # the second (path) solve's status, or why it did not run
+    ended: Ended = "not run"  # which bound ended the cover solve
+    path_ended: Ended = "not run"  # which bound ended the path solves (the worse of the two)
+    work: float = 0.0  # CP-SAT deterministic time used by all solves
 
 
 def greedy_cover(covers: Sequence[np.ndarray], n_targets: int, alt: np.ndarray) -> list[int]:
@@ -82,18 +90,38 @@ def greedy_cover(covers: Sequence[np.ndarray], n_targets: int, alt: np.ndarray) 
     return sorted(chosen)
 
 
-def _solver(time_limit_s: float, num_workers: int) -> cp_model.CpSolver:
+def _solver(work: float, wall_s: float, num_workers: int) -> cp_model.CpSolver:
     solver = cp_model.CpSolver()
-    solver.parameters.max_time_in_seconds = max(0.01, float(time_limit_s))
+    solver.parameters.max_deterministic_time = max(1e-3, float(work))
+    solver.parameters.max_time_in_seconds = max(0.01, float(wall_s))  # the safety net only
     solver.parameters.num_workers = max(1, int(num_workers))
-    # One worker is deterministic; full LP relaxation (level 2) gives it the set-cover bound that
-    # proves optimality in milliseconds (level 1 stalls for seconds on 100-object sets).
+    # One worker is deterministic (more are not: keep 1 for repeatable tours); full LP
+    # relaxation (level 2) gives it the set-cover bound that proves optimality in milliseconds
+    # (level 1 stalls for seconds on 100-object sets).
     solver.parameters.linearization_level = 2
     # CP-SAT's own SIGINT catcher resets SIGINT to SIG_DFL when the solve ends, so a Ctrl-C
     # after any tour killed the process outright instead of reaching the caller's handler (a
-    # flight's "send the vehicle home first"). The time limit bounds the solve anyway.
+    # flight's "send the vehicle home first"). The bounds end the solve anyway.
     solver.parameters.catch_sigint_signal = False
     return solver
+
+
+def _ended(solver: cp_model.CpSolver, status: int) -> Ended:
+    """Which bound ended a solve: proven, else the safety net when its wall time reached it,
+    else the work bound."""
+    if status in (cp_model.OPTIMAL, cp_model.INFEASIBLE):
+        return "proven"
+    if solver.wall_time >= 0.99 * solver.parameters.max_time_in_seconds:
+        return "wall"
+    return "work"
+
+
+_RANK: dict[Ended, int] = {"not run": 0, "exact": 1, "proven": 2, "work": 3, "wall": 4}
+
+
+def worse(a: Ended, b: Ended) -> Ended:
+    """The bound that says less of two solves' results (a wall end over a work end over proof)."""
+    return a if _RANK[a] >= _RANK[b] else b
 
 
 def _cover_model(
@@ -121,17 +149,21 @@ def _another_cover(
     covers: Sequence[np.ndarray],
     n_targets: int,
     first: tuple[int, ...],
-    time_limit_s: float,
+    work: float,
+    limits: SolveLimits,
     num_workers: int,
-) -> bool:
+) -> tuple[bool, float, Ended]:
     """Whether some other cover of at most len(first) views exists (else the path solve has
-    nothing to choose from: spread-out requests often have one cover only)."""
+    nothing to choose from: spread-out requests often have one cover only); the work it used
+    and which bound ended it."""
     model, x = _cover_model(covers, n_targets)
     model.add(sum(x) <= len(first))
     chosen = set(first)
     model.add_bool_or([~x[i] if i in chosen else x[i] for i in range(len(x))])
-    solver = _solver(time_limit_s, num_workers)
-    return solver.solve(model) in (cp_model.OPTIMAL, cp_model.FEASIBLE)
+    solver = _solver(work, limits.wall_s, num_workers)
+    status = solver.solve(model)
+    found = status in (cp_model.OPTIMAL, cp_model.FEASIBLE)
+    return found, solver.deterministic_time, "proven" if found else _ended(solver, status)
 
 
 def _shortest_tour_cover(
@@ -141,12 +173,14 @@ def _shortest_tour_cover(
     points: np.ndarray,
     start: Sequence[float],
     first: tuple[int, ...],
-    time_limit_s: float,
+    work: float,
+    limits: SolveLimits,
     num_workers: int,
     goal: Sequence[float] | None,
-) -> tuple[tuple[int, ...], str]:
+) -> tuple[tuple[int, ...], str, float, Ended]:
     """Solve 2 of the module docstring: at most len(first) views, the shortest open path from the
-    start, then the lowest altitude. Returns (chosen, status); ``first`` when nothing is found."""
+    start, then the lowest altitude, within ``work``. Returns (chosen, status, work used, which
+    bound ended it); ``first`` when nothing is found."""
     d0, dm = distance_matrix(start, points)
     end = end_costs(points, goal)
     d0_dm = np.round(d0 * 10.0).astype(np.int64)  # decimetres: ties below 10 cm go to altitude
@@ -157,9 +191,12 @@ def _shortest_tour_cover(
         # One view: the tour is one leg; the candidates that cover everything alone are known.
         whole = [i for i, c in enumerate(covers) if len(c) == n_targets]
         best = min(whole, key=lambda i: (int(d0_dm[i] + end_dm[i]), int(cost[i]), i))
-        return (best,), "OPTIMAL"
-    if not _another_cover(covers, n_targets, first, time_limit_s, num_workers):
-        return first, "OPTIMAL"
+        return (best,), "OPTIMAL", 0.0, "exact"
+    another, used, ended = _another_cover(covers, n_targets, first, work, limits, num_workers)
+    if not another:
+        return first, "OPTIMAL" if ended == "proven" else "NO OTHER COVER FOUND", used, ended
+    if work - used <= 0.0:
+        return first, "no work left", used, "work"
     model, x = _cover_model(covers, n_targets)
     model.add(sum(x) <= len(first))
     # Node 0 is the start, node i + 1 candidate i; the leg back to the start closes the circuit
@@ -197,12 +234,14 @@ def _shortest_tour_cover(
         model.add_hint(back[i], bool(order) and order[-1] == i)
     for (i, j), a in lit.items():
         model.add_hint(a, nxt.get(i) == j)
-    solver = _solver(time_limit_s, num_workers)
+    solver = _solver(work - used, limits.wall_s, num_workers)
     status = solver.solve(model)
     name = solver.status_name(status)
+    used += solver.deterministic_time
+    ended = worse(ended, _ended(solver, status))
     if status in (cp_model.OPTIMAL, cp_model.FEASIBLE):
-        return tuple(i for i, v in enumerate(x) if solver.boolean_value(v)), name
-    return first, name
+        return tuple(i for i, v in enumerate(x) if solver.boolean_value(v)), name, used, ended
+    return first, name, used, ended
 
 
 def solve_cover(
@@ -210,7 +249,7 @@ def solve_cover(
     n_targets: int,
     alt: np.ndarray,
     *,
-    time_limit_s: float = 2.0,
+    limits: SolveLimits = SolveLimits(),
     num_workers: int = 1,
     xy: np.ndarray | None = None,
     start: Sequence[float] | None = None,
@@ -218,7 +257,7 @@ def solve_cover(
 ) -> CoverResult:
     """Fewest views covering all targets; then, given the start pose (x, y, z) and the views'
     centres ``xy``, the shortest tour from the start (on to ``goal`` (x, y) when given) among
-    covers that few; then lowest altitude. ``time_limit_s`` bounds both solves together."""
+    covers that few; then lowest altitude. ``limits.cover_work`` bounds all solves together."""
     t0 = time.perf_counter()
     if n_targets == 0:
         return CoverResult((), True, "none", "EMPTY", 0.0)
@@ -230,26 +269,34 @@ def solve_cover(
     hint_set = set(hint)
     for i, v in enumerate(x):
         model.add_hint(v, i in hint_set)
-    solver = _solver(time_limit_s, num_workers)
+    solver = _solver(limits.cover_work, limits.wall_s, num_workers)
     status = solver.solve(model)
     name = solver.status_name(status)
+    work = solver.deterministic_time
+    ended = _ended(solver, status)
     if status not in (cp_model.OPTIMAL, cp_model.FEASIBLE):
         ms = (time.perf_counter() - t0) * 1000.0
-        return CoverResult(tuple(hint), False, "greedy", name, ms)
+        return CoverResult(tuple(hint), False, "greedy", name, ms, ended=ended, work=work)
     chosen = tuple(i for i, v in enumerate(x) if solver.boolean_value(v))
-    path_status = "no start"
+    path_status, path_ended = "no start", "not run"
     if start is not None and xy is not None:
-        left = float(time_limit_s) - (time.perf_counter() - t0)
+        # What the cover solve left of the work bound, as the solver counts it: never elapsed
+        # time, which would make the path solve's share depend on the machine's load.
+        left = float(limits.cover_work) - work
         if len(chosen) > EXACT_MAX or len(x) > PATH_MAX_CANDIDATES:
             path_status = "too large"
         elif len(x) == 1:
             path_status = "one candidate"
         elif left <= 0.0:
-            path_status = "no time left"
+            path_status, path_ended = "no work left", "work"
         else:
             points = np.column_stack([np.asarray(xy, dtype=float), np.asarray(alt, dtype=float)])
-            chosen, path_status = _shortest_tour_cover(
-                covers, n_targets, cost, points, start, chosen, left, num_workers, goal
+            chosen, path_status, used, path_ended = _shortest_tour_cover(
+                covers, n_targets, cost, points, start, chosen, left, limits, num_workers, goal
             )
+            work += used
     ms = (time.perf_counter() - t0) * 1000.0
-    return CoverResult(chosen, status == cp_model.OPTIMAL, "cp-sat", name, ms, path_status)
+    return CoverResult(
+        chosen, status == cp_model.OPTIMAL, "cp-sat", name, ms, path_status, ended, path_ended,
+        work,
+    )

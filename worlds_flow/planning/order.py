@@ -8,7 +8,9 @@ Which solver runs:
   subset size with numpy (proven optimal, a few milliseconds).
 - larger n: OR-Tools routing (one vehicle from the start node to a dummy end node that every stop
   reaches at zero cost, which turns the closed routing model into an open path), first solution by
-  PATH_CHEAPEST_ARC, improved by guided local search until its time limit (not proven optimal).
+  PATH_CHEAPEST_ARC, improved by guided local search until it has generated
+  ``SolveLimits.order_solutions`` solutions (a deterministic bound: the same stops give the same
+  order on any machine; not proven optimal), with the wall-clock safety net ``wall_s``.
 Nearest-neighbour and brute force are here too as the benchmark's baseline and reference.
 """
 
@@ -16,10 +18,13 @@ from __future__ import annotations
 
 import itertools
 import math
+import time
 from collections.abc import Sequence
 from dataclasses import dataclass
 
 import numpy as np
+
+from worlds_flow.planning.limits import Ended, SolveLimits
 
 EXACT_MAX = 12
 
@@ -30,6 +35,7 @@ class OrderResult:
     length_m: float
     method: str  # "trivial" | "held-karp" | "routing-gls"
     optimal: bool
+    ended: Ended = "exact"  # which bound ended the search ("work": the solution limit)
 
 
 def _as_arrays(start: Sequence[float], pts: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -136,10 +142,13 @@ def held_karp(
 
 
 def routing_order(
-    start: Sequence[float], pts: np.ndarray, time_limit_s: float, end: np.ndarray | None = None
-) -> tuple[int, ...]:
+    start: Sequence[float],
+    pts: np.ndarray,
+    limits: SolveLimits = SolveLimits(),
+    end: np.ndarray | None = None,
+) -> tuple[tuple[int, ...], Ended]:
     """OR-Tools routing, start node 0, stops 1..n, dummy end n+1 reachable from every stop at its
-    end cost (0 without a goal)."""
+    end cost (0 without a goal). Returns the order and which bound ended the search."""
     from ortools.constraint_solver import pywrapcp, routing_enums_pb2
 
     d0, dm = distance_matrix(start, pts)
@@ -152,24 +161,24 @@ def routing_order(
     cost[1 : n + 1, n + 1] = 0 if end is None else np.round(np.asarray(end) * 100.0)
     cost[0, n + 1] = big  # the path must visit the stops
     np.fill_diagonal(cost, 0)
-    table = cost.tolist()
     manager = pywrapcp.RoutingIndexManager(size, 1, [0], [n + 1])
     routing = pywrapcp.RoutingModel(manager)
-
-    def arc(i: int, j: int) -> int:
-        return table[manager.IndexToNode(i)][manager.IndexToNode(j)]
-
-    cb = routing.RegisterTransitCallback(arc)
+    # The matrix, not a Python callback: the search runs in C++ without taking the GIL per arc
+    # (about four times the solutions per second).
+    cb = routing.RegisterTransitMatrix(cost.tolist())
     routing.SetArcCostEvaluatorOfAllVehicles(cb)
     params = pywrapcp.DefaultRoutingSearchParameters()
     params.first_solution_strategy = routing_enums_pb2.FirstSolutionStrategy.PATH_CHEAPEST_ARC
     params.local_search_metaheuristic = (
         routing_enums_pb2.LocalSearchMetaheuristic.GUIDED_LOCAL_SEARCH
     )
-    params.time_limit.FromMilliseconds(max(10, int(time_limit_s * 1000)))
+    params.solution_limit = int(limits.order_solutions)
+    params.time_limit.FromMilliseconds(max(10, int(limits.wall_s * 1000)))  # the safety net
+    t0 = time.perf_counter()
     sol = routing.SolveWithParameters(params)
+    ended: Ended = "wall" if time.perf_counter() - t0 >= 0.99 * limits.wall_s else "work"
     if sol is None:  # pragma: no cover - a complete graph always has a path
-        return nearest_neighbour_order(start, pts)
+        return nearest_neighbour_order(start, pts), ended
     order: list[int] = []
     idx = routing.Start(0)
     while not routing.IsEnd(idx):
@@ -177,19 +186,14 @@ def routing_order(
         if 1 <= node <= n:
             order.append(node - 1)
         idx = sol.Value(routing.NextVar(idx))
-    return tuple(order)
-
-
-def default_routing_time_s(n: int) -> float:
-    """Guided local search runs to its limit: scale it with n, within [0.05, 0.5] s."""
-    return min(0.5, max(0.05, 0.005 * n))
+    return tuple(order), ended
 
 
 def solve_open_path(
     start: Sequence[float],
     pts: np.ndarray,
     *,
-    time_limit_s: float | None = None,
+    limits: SolveLimits = SolveLimits(),
     exact_max: int = EXACT_MAX,
     goal: Sequence[float] | None = None,
 ) -> OrderResult:
@@ -204,6 +208,5 @@ def solve_open_path(
     if n <= exact_max:
         order = held_karp(s, p, end)
         return OrderResult(order, path_length(s, p, order), "held-karp", True)
-    limit = default_routing_time_s(n) if time_limit_s is None else time_limit_s
-    order = routing_order(s, p, limit, end)
-    return OrderResult(order, path_length(s, p, order), "routing-gls", False)
+    order, ended = routing_order(s, p, limits, end)
+    return OrderResult(order, path_length(s, p, order), "routing-gls", False, ended)

@@ -21,7 +21,8 @@ from pydantic import BaseModel, ConfigDict
 
 from worlds_flow.errors import PlanningError, UnknownIdError
 from worlds_flow.planning.contract import Contract
-from worlds_flow.planning.cover import solve_cover
+from worlds_flow.planning.cover import solve_cover, worse
+from worlds_flow.planning.limits import Ended, SolveLimits
 from worlds_flow.planning.order import path_length, solve_open_path
 from worlds_flow.planning.place import place_stops, stop_slack
 from worlds_flow.planning.views import (
@@ -67,6 +68,11 @@ class TourPlan(BaseModel):
     length_m: float = 0.0
     flight_time_s: float = 0.0
     solve_ms: float = 0.0
+    # Which bound ended the CP-SAT solves (the worse of the cover and the path solves) and the
+    # ordering (`limits.Ended`): "wall" marks a plan that another machine may not repeat.
+    cover_ended: Ended = "not run"
+    order_ended: Ended = "exact"
+    cover_work: float = 0.0  # CP-SAT deterministic time the solves used
 
     def end_pose(self) -> Pose:
         """Where the vehicle is after the last stop (the start pose when there are none)."""
@@ -138,11 +144,11 @@ def _ordered_stops(
     pass_index: int,
     first_stop_index: int,
     origin: Literal["cover", "extension"],
-    time_limit_s: float | None,
+    limits: SolveLimits,
     goal: tuple[float, float] | None = None,
-) -> tuple[tuple[Stop, ...], str, bool, float]:
+) -> tuple[tuple[Stop, ...], str, bool, float, Ended]:
     pts = np.column_stack([xy, alt]) if len(alt) else np.zeros((0, 3))
-    res = solve_open_path((start.x, start.y, start.z), pts, time_limit_s=time_limit_s, goal=goal)
+    res = solve_open_path((start.x, start.y, start.z), pts, limits=limits, goal=goal)
     stops = []
     for k, c in enumerate(res.order):
         idx = first_stop_index + k
@@ -164,7 +170,7 @@ def _ordered_stops(
     # Length of the stops as recorded (rounded to mm), so it matches what a replay measures.
     flown = np.array([[s.view.x, s.view.y, s.view.alt] for s in stops]).reshape(-1, 3)
     length = path_length((start.x, start.y, start.z), flown, list(range(len(stops))))
-    return tuple(stops), res.method, res.optimal, length
+    return tuple(stops), res.method, res.optimal, length, res.ended
 
 
 def _placed(
@@ -227,10 +233,9 @@ def plan_tour(
     start: Pose,
     *,
     pass_index: int = 0,
-    time_limit_s: float = 2.0,
+    limits: SolveLimits = SolveLimits(),
     first_stop_index: int = 0,
     num_workers: int = 1,
-    order_time_limit_s: float | None = None,
     goal: tuple[float, float] | None = None,
 ) -> TourPlan:
     """The fewest views covering all coverable requests (then the shortest tour from ``start``),
@@ -238,8 +243,9 @@ def plan_tour(
     (the commitment leg's expected end, if known) is shortest; a view only the map's questions
     need is taken at the altitude flown when that is above its own (`place`).
 
-    ``time_limit_s`` bounds the CP-SAT cover; ``order_time_limit_s`` the routing search for more
-    than 12 stops (default scales with n, at most 0.5 s)."""
+    ``limits`` bounds the CP-SAT cover by deterministic work and the routing search for more than
+    12 stops by a solution count (`limits`: the same inputs give the same plan under any load);
+    more than one worker makes CP-SAT non-deterministic."""
     t0 = time.perf_counter()
     prep = prepare(requests, sws, contract)
     targets, cands = prep.targets, prep.candidates
@@ -255,7 +261,7 @@ def plan_tour(
         cands.covers,
         len(targets),
         cands.alt,
-        time_limit_s=time_limit_s,
+        limits=limits,
         num_workers=num_workers,
         xy=cands.xy,
         start=(start.x, start.y, start.z),
@@ -269,7 +275,7 @@ def plan_tour(
     for c in chosen:
         owners = dict.fromkeys(targets.owner[t] for t in cands.covers[c].tolist())
         served.append(tuple(rid for o in owners for rid in reqs_by_obj[o]))
-    stops, method, order_opt, length = _ordered_stops(
+    stops, method, order_opt, length, order_ended = _ordered_stops(
         start,
         cands.xy[chosen],
         cands.alt[chosen],
@@ -277,7 +283,7 @@ def plan_tour(
         pass_index=pass_index,
         first_stop_index=first_stop_index,
         origin="cover",
-        time_limit_s=order_time_limit_s,
+        limits=limits,
         goal=goal,
     )
     stops = _placed(stops, targets, requests, contract, start, goal)
@@ -298,6 +304,9 @@ def plan_tour(
         length_m=round(length, 3),
         flight_time_s=round(flight_time_s(start, [s.view for s in stops], contract), 3),
         solve_ms=round((time.perf_counter() - t0) * 1000.0, 3),
+        cover_ended=worse(cover.ended, cover.path_ended),
+        order_ended=order_ended,
+        cover_work=round(cover.work, 6),
     )
 
 
@@ -310,6 +319,7 @@ def extension_stops(
     pass_index: int,
     first_stop_index: int,
     requests: Sequence[Request] = (),
+    limits: SolveLimits = SolveLimits(),
 ) -> TourPlan:
     """The Judge's extension: one centroid stop per named object, ordered from ``last_pose``.
 
@@ -362,7 +372,7 @@ def extension_stops(
         xy.append((c.x, c.y))
         alt.append(max(a, obs.alt_min_m))
         served.append(tuple(reqs_by_obj.get(obj.id, ())))
-    stops, method, order_opt, length = _ordered_stops(
+    stops, method, order_opt, length, order_ended = _ordered_stops(
         last_pose,
         np.asarray(xy, dtype=float).reshape(-1, 2),
         np.asarray(alt, dtype=float),
@@ -370,7 +380,7 @@ def extension_stops(
         pass_index=pass_index,
         first_stop_index=first_stop_index,
         origin="extension",
-        time_limit_s=None,
+        limits=limits,
     )
     return TourPlan(
         stops=stops,
@@ -386,4 +396,5 @@ def extension_stops(
         length_m=round(length, 3),
         flight_time_s=round(flight_time_s(last_pose, [s.view for s in stops], contract), 3),
         solve_ms=round((time.perf_counter() - t0) * 1000.0, 3),
+        order_ended=order_ended,
     )
