@@ -13,10 +13,12 @@ forked run, and the two arms of a pair re-plan the same).
   working machine. A solve it ends is NOT repeatable; the plan records which bound ended each
   solve (`TourPlan.cover_ended`, `TourPlan.order_ended`), so such a plan can be told apart.
 
-Calibration (det15, 2026-12-16): the bench missions' cover solves use at most a few hundredths
-of a deterministic second (see /work/notes/det15.md for the figures); ``cover_work`` leaves them
-two orders of magnitude of room. 200 routing solutions reach the length the old time limit
-reached on 13..50 random stops.
+Calibration (deterministic time the solves used, `TourPlan.cover_work`): the 227 pass-0 tours of
+real-maps and the thirteen unseen sets use at most 1e-4 (every one proven); `worlds bench tour`'s
+random London sets of 2..100 objects at most 0.07, but for one clustered 20-object set whose path
+solve needs 5.0 to prove (the old 2 s wall limit cut it too). 2.0 lets every typical solve finish
+and keeps the worst plan near the old wall limit's length. 200 routing solutions reach or beat the
+length the old time limit (0.005 s per stop) reached on 13..50 random stops (10 sets).
 """
 
 from __future__ import annotations
