@@ -13,11 +13,13 @@ forked run, and the two arms of a pair re-plan the same).
   working machine. A solve it ends is NOT repeatable; the plan records which bound ended each
   solve (`TourPlan.cover_ended`, `TourPlan.order_ended`), so such a plan can be told apart.
 
-Calibration (deterministic time the solves used, `TourPlan.cover_work`): the 227 pass-0 tours of
-real-maps and the thirteen unseen sets use at most 1e-4 (every one proven); `worlds bench tour`'s
-random London sets of 2..100 objects at most 0.07, but for one clustered 20-object set whose path
-solve needs 5.0 to prove (the old 2 s wall limit cut it too). 2.0 lets every typical solve finish
-and keeps the worst plan near the old wall limit's length. 200 routing solutions reach or beat the
+Calibration (deterministic time the solves used, `TourPlan.cover_work`): the 395 cover plans of
+real-maps, the thirteen unseen sets and demo's eight arms, every one proven, use median 0, p99
+0.034, at most 0.49 (demo-v1/015, arm k8: the episode that was not repeatable under the wall
+clock); `worlds bench tour`'s random London sets of 2..100 objects at most 0.07, but for one
+clustered 20-object set whose path solve needs 5.0 to prove (the old 2 s wall limit cut it too).
+2.0 lets every such solve finish, four times over, and keeps the worst plan near the old wall
+limit's length. 200 routing solutions reach or beat the
 length the old time limit (0.005 s per stop) reached on 13..50 random stops (10 sets).
 """
 
