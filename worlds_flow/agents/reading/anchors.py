@@ -18,6 +18,7 @@ from worlds_flow.agents.reading.sentence import (
     mention_at,
     mention_before,
     norm_relation,
+    roofless,
 )
 
 # Relations that place the target beside a place, not in it
@@ -278,10 +279,13 @@ class AnchorReader(ReferenceReader):
                 self._add(Found(obj, "in_parking_of"))
                 used.update({obj.start, nxt_m.start})
                 continue
-            # "the parking lot of X" / "... for X" / "the drive of X": X's parking
+            # "the parking lot of X" / "... for X" / "the drive of X": X's parking; "the car
+            # park at Whitfield Station" is the named place's own ("at the back" is a side)
             if obj.kind == "generic" and (obj.cls == "parking" or obj.head in _DRIVES):
                 nxt = sp.toks[obj.end].low if obj.end < len(sp.toks) else ""
-                owner = mention_at(sp, obj.end + 1) if nxt in ("of", "for") else None
+                owner = mention_at(sp, obj.end + 1) if nxt in ("of", "for", "at") else None
+                owner = None if nxt == "at" and owner is not None and owner.kind != "name" \
+                    else owner
                 owner = self._named_after(sp, owner) if owner is not None else None
                 if owner is not None and owner.cls not in ("parking", "road") and \
                         not owner.vehicle:
@@ -408,7 +412,8 @@ class AnchorReader(ReferenceReader):
                 if last is not None:
                     self._add(Found(last.mention, hit[1], refine=True))
                 continue
-            if sides.its_side_after_target(sp, k, hit[1], self.target_ref):
+            if sides.its_side_after_target(sp, k, hit[1], self.target_ref) and \
+                    self.owner_for_target(sp, mention_before(sp, k)) is mention_before(sp, k):
                 ante = self._frame_first(sp) or self._antecedent(sp)  # what "its" names
                 if ante is not None and not self.target_ref(ante) and not ante.vehicle:
                     self._add(Found(ante, hit[1]), replace=True)
@@ -423,7 +428,7 @@ class AnchorReader(ReferenceReader):
                 continue
             if any(f.mention is mention_before(sp, k) for f in self.s.anchors):
                 continue  # "next to X on the left side": qualifies the stated relation
-            prev = sides.owner_of_with(sp, k) or mention_before(sp, k)
+            prev = self.owner_for_target(sp, sides.owner_of_with(sp, k) or mention_before(sp, k))
             if prev is None or self.target_ref(prev) or prev.start in used or prev.kind == \
                     "pronoun":
                 continue
@@ -486,13 +491,14 @@ class AnchorReader(ReferenceReader):
         for k, tk in enumerate(toks):
             if tk.low not in ("with", "has", "having") or k < self.s.target.end:
                 continue
-            prev = mention_before(sp, k)
-            if prev is not None and not self.target_ref(prev) and prev.kind != "pronoun" and \
-                    not any(prev is m for m in self.s.copula):
-                continue  # (an apposition "..., a tower block with a flat roof" is the target)
             end = k + 1
             while end < len(toks) and not toks[end].punct and not any(
                     r.start == end and r.relation not in ("with",) for r in sp.relations):
                 end += 1
-            self.s.with_words.append([t.low for t in toks[k:end]])
+            words = [t.low for t in toks[k:end]]
+            prev = mention_before(sp, k)
+            if prev is not None and not self.target_ref(prev) and prev.kind != "pronoun" and \
+                    not any(prev is m for m in self.s.copula) and not roofless(prev, words):
+                continue  # (an apposition "..., a tower block with a flat roof" is the target)
+            self.s.with_words.append(words)
 

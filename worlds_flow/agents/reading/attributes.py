@@ -64,6 +64,11 @@ class Attrs:
             self.wall = other.wall
 
 
+def names_roof(words: list[str]) -> bool:
+    """The words speak of a roof (only a built thing has one)."""
+    return any(w in _ROOF_NOUNS for w in words)
+
+
 def colour_runs(words: list[str]) -> list[tuple[int, int, list[str], bool]]:
     """Runs of colour words: (start, end, canonical colours, alternatives?) — "white and brown",
     "Brown, Gray and white", "blue or gray", "dark blue", "very light grey"."""

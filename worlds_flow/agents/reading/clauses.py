@@ -262,8 +262,9 @@ class ClauseReader:
                 not self.s.target.vehicle and rel in ("on", "at", "near", "along", "inside"):
             rel = "next_to"  # "a building on the edge of the square" borders it
         if rel == "on_top_of" and r.relation != "on_top_of" and "top" in words and (
-                obj.cls == "road" or obj.head in ("hill", "rise", "brow")):
-            rel = "at_end_of"  # "at the top of Oak Street / Castle Hill": its upper end
+                obj.cls == "road" or obj.head in ("hill", "rise", "brow") or
+                obj.kind == "name" and obj.cls is None):
+            rel = "at_end_of"  # "at the top of Oak Street / Castle Hill / Northgate": its end
         return rel
 
     def _antecedent(self, sp: SentenceParse) -> Mention | None:

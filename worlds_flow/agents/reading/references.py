@@ -235,6 +235,14 @@ class ReferenceReader(TargetReader):
         return subj.end < len(toks) and toks[subj.end].low == "of" and \
             m.start <= subj.end + 2 and self.target_ref(m)
 
+    def owner_for_target(self, sp: SentenceParse, m: Mention | None) -> Mention | None:
+        """"the car park of the building is at its left side": the mention whose own "of"
+        phrase ``m`` names the target stands where a side of the target puts it."""
+        if m is None or not self.target_ref(m):
+            return m
+        return next((x for x in sp.mentions if x.end < m.start and self._of_the_target(sp, x, m)),
+                    m)
+
     def _named_before(self, sp: SentenceParse, m: Mention, k: int) -> bool:
         """Is the mention named before token `k` of sentence `sp` (in it or an earlier one)?"""
         for q in self.sp:

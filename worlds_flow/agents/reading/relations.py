@@ -237,6 +237,23 @@ def find_relations(toks: list[Tok], blocked: set[int]) -> list[RelOcc]:
             i = hit.end
         else:
             i += 1
+    return _crossed_from_origin(toks, out)
+
+
+def _crossed_from_origin(toks: list[Tok], out: list[RelOcc]) -> list[RelOcc]:
+    """"Coming out of the bank, it is the house straight across the road": a road crossed with
+    no "from" is crossed from where the viewer stands, the place they come out of, so the
+    target is across from that place (not only near it)."""
+    origin = next((k for k, h in enumerate(out) if h.words == "out of"), None)
+    if origin is None:
+        return out
+    for h in out[origin + 1:]:
+        road = [t.low for t in toks[h.end:h.end + 3]]
+        if h.words == "across" and road[:1] == ["the"] and len(road) > 1 and \
+                object_word(road[1]) == ("road", None) and road[2:] != ["from"]:
+            o = out[origin]
+            out[origin] = RelOcc(o.start, o.end, "across_from", o.words)
+            break
     return out
 
 

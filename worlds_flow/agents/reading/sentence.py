@@ -5,6 +5,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 
+from worlds_flow.agents.reading.attributes import names_roof
 from worlds_flow.agents.reading.generics import Mention
 from worlds_flow.agents.reading.mentions import Chunker
 from worlds_flow.agents.reading.relations import OrdOcc, RelOcc, find_ordinals, find_relations
@@ -20,6 +21,14 @@ _ROAD_AREAS = {"roundabout", "roundabouts"}
 # Open ground with no front: "outside the car park" is just beyond its edge, near it
 _OPEN_AREAS = {"parking", "park", "grass", "forest", "plaza", "landuse", "water", "waterway",
                "railway", "road"}
+
+
+def roofless(m: Mention, words: list[str]) -> bool:
+    """"the building across the road with a flat grey roof": open ground has no roof, so a
+    roof said right after it is the target's, not the ground's."""
+    return m.cls in _OPEN_AREAS and names_roof(words)
+
+
 # Points the map files under roads: one waits at them, nobody goes along them
 _ROAD_POINTS = {"bus_stop"}
 

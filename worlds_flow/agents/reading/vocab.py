@@ -45,6 +45,7 @@ _PRIOR: dict[str, tuple[str, str | None]] = {
     "parking": ("parking", None), "lot": ("parking", "surface"), "carpark": ("parking", None),
     "parkade": ("parking", "multi-storey"),  # the Canadian word for a parking structure
     "park": ("park", None), "garden": ("park", None), "playground": ("park", "playground"),
+    "rec": ("park", None),  # British clipping of "recreation ground" ("the rec")
     "pool": ("swimming_pool", None), "tree": ("tree", None),
     "pitch": ("pitch", None), "court": ("pitch", None),
     "oval": ("pitch", None),  # Australian: the sports ground ("the cricket oval"); before a noun
@@ -336,6 +337,7 @@ NAME_HEADS: dict[str, tuple[str, str | None]] = {
     "chapel": ("place_of_worship", None), "cathedral": ("place_of_worship", None),
     "mosque": ("place_of_worship", None), "temple": ("place_of_worship", None),
     "park": ("park", None), "garden": ("park", None), "gardens_park": ("park", None),
+    "rec": ("park", None),  # "Ashfield Rec": a recreation ground
     "river": ("waterway", "river"),
     "canal": ("waterway", "canal"), "lake": ("water", None), "pond": ("water", None),
     "store": ("shop", None), "shop": ("shop", None), "supermarket": ("shop", "supermarket"),
