@@ -2,7 +2,9 @@
 the Judge gave no valid id: re-run the Judge under tighter constraints, then the candidate the
 Reasoners agree on most, then the best-ranked candidate before flight, then no commitment.
 
-A target is valid when the SWS (prior or runtime) holds it and it has a finite world position."""
+A target is valid when the SWS (prior or runtime) holds it and it has a finite world position. A
+runtime node that is a detection of a mapped object (its prior twin, `sws.runtime.twin_of`) is
+committed as that map object: one thing, named by its map id."""
 
 from __future__ import annotations
 
@@ -70,6 +72,7 @@ def finalize(state: FlowState, runtime: Runtime[FlowContext]) -> dict[str, Any]:
         "retained": tuple(state.retained),
     }
     chain: list[str] = []
+    detected: str | None = None  # the runtime node committed as its prior twin
     if state.aborted:
         result = FlowResult(
             status="aborted", via="none", rationale="no valid plan: aborted before flight", **common
@@ -110,6 +113,13 @@ def finalize(state: FlowState, runtime: Runtime[FlowContext]) -> dict[str, Any]:
             if target is None:
                 chain.append("prior_rank: no valid candidate")
                 via, why = "none", "no groundable target"
+        twin = sws.prior_twin(target) if target is not None else None
+        if twin is not None and position(sws, twin.id) is not None:
+            # A detection of a mapped object is evidence about that object: the commitment
+            # names the map object it coincides with (`sws.runtime.twin_of`).
+            detected = target
+            why = f"{why} [{target} coincides with the mapped {twin.cls} {twin.id}]"
+            target = twin.id
         xy = position(sws, target)
         result = FlowResult(
             status="committed" if xy else "no_commitment",
@@ -126,6 +136,7 @@ def finalize(state: FlowState, runtime: Runtime[FlowContext]) -> dict[str, Any]:
         target_xy=result.target_xy,
         via=result.via,
         fallback_chain=chain,
+        detection=detected,
     )
     ctx.say(
         f"finalize {result.status}"

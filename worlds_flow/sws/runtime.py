@@ -23,7 +23,11 @@ Among several matches the highest IoU wins, then the nearest. Unmatched detectio
 A merge refines the node: its footprint becomes the one of the stronger evidence (score x count),
 shifted to the evidence-weighted centroid; confidence is combined by noisy-OR; observation refs,
 concepts and attributes accumulate. Detections are never merged into prior features: the prior
-layer is not an input of the writer.
+layer is not an input of the writer. A runtime node that passes parts 1 and 3 of the rule against
+a prior feature (a point feature, such as a mapped tree, under the node's footprint counts) is a
+detection of that mapped object, its *prior twin* (`twin_of`): the facts stay apart, but a
+commitment names the map object (paper §III-B: a detected node can coincide with an object also
+represented in the prior).
 """
 
 from __future__ import annotations
@@ -146,6 +150,33 @@ def compatible(node: RuntimeNode, det: Detection, *, same_observation_ok: bool =
     if a and b and a != b:
         return False
     return same_observation_ok or det.observation_ref not in node.evidence.observation_refs
+
+
+def twin_of(node: WorldObject, priors: Iterable[WorldObject]) -> WorldObject | None:
+    """The prior feature a runtime node is a detection of (module doc), or None: the same class
+    (or one of the feature's classes), compatible subtypes and colours, and footprints that match
+    as two detections would (IoU, or centroids within the match radius), or a point feature that
+    lies under the node's footprint (the trunk point of a mapped tree under its crown). Among
+    several, the highest IoU wins, then the nearest."""
+    geom = node.footprint
+    best: tuple[float, float, str, WorldObject] | None = None
+    for o in priors:
+        if o.provenance is not Provenance.PRIOR or not o.is_a(node.cls):
+            continue
+        if node.subtype and o.subtype and node.subtype != o.subtype:
+            continue
+        a, b = (_colour_family({k: str(v) for k, v in x.attributes.items()}) for x in (node, o))
+        if a and b and a != b:
+            continue
+        fp = o.footprint
+        iou = _iou(fp, geom)
+        dist = float(fp.centroid.distance(geom.centroid))
+        point_under = fp.geom_type == "Point" and geom.covers(fp)
+        if iou >= MERGE_IOU or dist <= _match_radius(fp, geom) or point_under:
+            key = (-iou, dist, o.id, o)
+            if best is None or key[:3] < best[:3]:
+                best = key
+    return best[3] if best is not None else None
 
 
 def _iou(a: BaseGeometry, b: BaseGeometry) -> float:

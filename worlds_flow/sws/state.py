@@ -14,7 +14,7 @@ from worlds_flow.errors import UnknownIdError
 from worlds_flow.geo import LocalFrame
 from worlds_flow.sws.model import Provenance, WorldObject
 from worlds_flow.sws.prior import PriorLayer
-from worlds_flow.sws.runtime import RuntimeLayer
+from worlds_flow.sws.runtime import MERGE_MAX_DIST_M, RuntimeLayer, twin_of
 
 if TYPE_CHECKING:
     from worlds_flow.sws.inspection import InspectResult
@@ -71,6 +71,14 @@ class StructuredWorldState:
             yield from self.prior
         if provenance in (None, Provenance.RUNTIME):
             yield from self._runtime_objs.values()
+
+    def prior_twin(self, object_id: str) -> WorldObject | None:
+        """The mapped object a runtime node is a detection of (`runtime.twin_of`); None for a
+        prior id, an unknown one, or a node that matches no prior feature."""
+        node = self._runtime_objs.get(object_id)
+        if node is None:
+            return None
+        return twin_of(node, self.prior.query_geometry(node.footprint.buffer(MERGE_MAX_DIST_M)))
 
     def runtime_objects(self) -> list[WorldObject]:
         return list(self._runtime_objs.values())
