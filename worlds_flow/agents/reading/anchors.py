@@ -251,6 +251,12 @@ class AnchorReader(ReferenceReader):
                     r.relation != "between":  # "between the hotel and X": a second place
                 used.add(obj.start)
                 continue
+            located = self.anchors_of_anchor(sp, r, obj)
+            if located:  # "the long park on X": where the park is (`located_anchor`)
+                for f in located:
+                    self._add(f)
+                    used.add(f.mention.start)
+                continue
             rel = self._part_relation(sp, r, obj)
             nxt_m = mention_at(sp, obj.end)
             if obj.kind == "name" and obj.cls == "road" and nxt_m is not None and \

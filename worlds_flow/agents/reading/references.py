@@ -3,8 +3,10 @@
 a class noun before its name ("the supermarket Aldi"), a location field's place ("Where: gravel
 lot ..."), owners ("the car park of X", "the Tesco car park"), what "it" names after "with" ("an
 island with trees on it"), look-alikes of the target's kind ("two more courts") and the
-relations of a ruled-out look-alike ("not the one by X"), which give no anchor; and how a thing
-said to stand to the target places the target (`_converse`, `_rim_or_covered`).
+relations of a ruled-out look-alike ("not the one by X"), which give no anchor; how a thing
+said to stand to the target places the target (`_converse`, `_rim_or_covered`); and phrases
+that locate an anchor rather than the target ("the park on X", "X, the church at the corner of
+A and B").
 `anchors.AnchorReader` builds on these."""
 
 from __future__ import annotations
@@ -27,6 +29,15 @@ _CLASS_NOUNS = {"building", "buildings", "structure", "road", "street", "lot", "
 # Classes a brand name of no stated class is read as when a later bare noun says so ("the car
 # park of the Aldi ... the shop entrance": shops are named by their brand)
 _PREMISES = {"shop"}
+# Classes of lines: a phrase after a street says where the target is on it, not where the street is
+_LINES = ("road", "railway", "waterway")
+# Bare locatives that, right after a noun phrase, say where that object is ("the park on X")
+_LOCATIVES = ("on", "at")
+# The target's relations to an anchor that holds it: where the anchor is, the target is
+_HOLDING = ("inside", "in_parking_of", "on_top_of")
+# Phrases of containment ("in the square", "in the car park of X"): what stands beside a thing
+# inside an area is inside it too
+_CONTAINING = ("inside", "in_parking_of")
 
 # What a thing placed around the target encircles it by ("a fence all around it")
 _AROUND = ("around",)
@@ -258,3 +269,51 @@ class ReferenceReader(TargetReader):
         t = self.s.target
         return t is not None and t.plural and r.relation == "inside" and obj.det in (
             "a", "an") and obj.head in V.MEASURE_NOUNS
+
+    def located_anchor(self, sp: SentenceParse, r: RelOcc) -> Mention | None:
+        """The anchor a relation phrase locates instead of the target: any phrase inside an
+        apposition that restates the anchor ("closest to the Y kirche, the small church at the
+        corner of A and B": the church stands at the corner), and a bare locative "on" / "at"
+        right after the anchor's noun phrase, which says where that anchor is ("at the west end
+        of the long park on X": the park is on X). Stacked placing relations ("east of the
+        cathedral beside Z", "in front of the hotel between the two roads") each place the
+        target. Never a street (a phrase after it places the target along it), the target
+        itself, or a vehicle."""
+        prev = mention_before(sp, r.start)
+        if prev is None or prev.kind == "pronoun" or prev.vehicle or self.target_ref(prev):
+            return None
+        t = self.s.target
+        apposed = None
+        if prev.kind == "generic" and prev.start >= 2 and sp.toks[prev.start - 1].low == "," \
+                and prev.cls is not None and (t is None or prev.cls != t.cls):
+            # an apposition restates the anchor before it (a name of no class read, or one of
+            # its class); one of the target's class restates the target ("..., a tall oak")
+            held = mention_before(sp, prev.start - 1)
+            if held is not None and not self.target_ref(held) and (
+                    held.cls == prev.cls or held.kind == "name" and held.cls is None):
+                prev = apposed = held
+        if apposed is None and r.relation not in _LOCATIVES:
+            return None
+        if prev.cls in _LINES or not any(f.mention is prev and not f.weak for f in self.s.anchors):
+            return None
+        return prev
+
+    def anchors_of_anchor(self, sp: SentenceParse, r: RelOcc, obj: Mention) -> list[Found]:
+        """What a phrase that locates an anchor (`located_anchor`) gives the target when the
+        phrase's relation does not carry over to it: the phrase's objects, read flat as places
+        the target is near (the gold convention for an anchor of an anchor). It carries over,
+        and stands for the target as stated (empty list), when the anchor holds the target ("my
+        SUV in the parking lot next to Hotel Alpha"), when it states containment ("next to the
+        statue in Place X": in the square too) and when it names a street ("the third house
+        from the hotel on Elm Street" is on that street)."""
+        held = self.located_anchor(sp, r)
+        if held is None or r.relation.startswith("SUP:") or r.relation in _CONTAINING:
+            return []
+        if any(f.mention is held and f.relation in _HOLDING for f in self.s.anchors):
+            return []
+        rel = self._part_relation(sp, r, obj)
+        if norm_relation(rel, obj, self.s.target, r.words) == "along":
+            return []
+        second = self._second(sp, obj) if rel in ("between", "at_corner_of") else None
+        objs = [obj, second] if second is not None else [obj, *self._coordinated(sp, obj)]
+        return [Found(m, "near") for m in objs if not self.target_ref(m)]
