@@ -293,6 +293,25 @@ def _on_side(obj: WorldObject, anchor: WorldObject, want: float) -> bool:
     return bool(sight.intersects(a))
 
 
+# A place the map marks with a point only (place=quarter "Temple", a neighbourhood's label):
+# "in the Temple" puts the object within the district the point stands for, so containment is
+# measured as a distance from it, this far.
+PLACE_NODE_M = 300.0
+_AREA_PLACES = frozenset({"quarter", "neighbourhood", "city_block", "locality", "borough",
+                          "suburb", "square"})
+
+
+def _inside_a_point(gap: float, anchor: WorldObject) -> tuple[Outcome, float, str]:
+    """"inside" an anchor mapped as a point: no area to be inside, only the distance to it (a
+    district's radius for a place node, the near distance for any other point)."""
+    limit = PLACE_NODE_M if anchor.subtype in _AREA_PLACES else NEAR_M
+    if gap <= limit:
+        return Outcome.PASS, 0.7, f"{gap:.1f} m from the point that marks it <= {limit:g} m"
+    if gap <= 1.5 * limit:
+        return Outcome.UNKNOWN, 0.4, f"{gap:.1f} m from the point that marks it"
+    return Outcome.FAIL, 0.8, f"{gap:.1f} m from the point that marks it > {limit:g} m"
+
+
 def check_relation(
     obj: WorldObject,
     anchors: Sequence[WorldObject],
@@ -341,6 +360,8 @@ def check_relation(
         if gap <= 3 * limit:
             return Outcome.UNKNOWN, 0.5, f"footprint gap {gap:.1f} m, just over {limit:g} m"
         return Outcome.FAIL, 0.95, f"footprint gap {gap:.1f} m > {limit:g} m"
+    if relation == "inside" and a.geom_type == "Point":
+        return _inside_a_point(gap, anchors[0])
     if relation in ("inside", "on_top_of", "in_parking_of"):
         f = fraction_inside(g, a)
         if relation == "in_parking_of" and obj.cls == "parking" and gap <= NEAR_M:

@@ -275,7 +275,21 @@ def separate_own(scored: list[tuple[float, WorldObject, str]],
     best = max((s for s, o, _w in scored if o.id in own), default=None)
     if best is None:
         return scored
-    return [(1.0 - (best - s), o, why) if o.id in own else (s, o, why) for s, o, why in scored]
+    return [(1.0 - (best - s), o, why) if o.id in own else (below_own(s), o, why)
+            for s, o, why in scored]
+
+
+# How far below the named target a look-alike stays once scores are capped at 1: the Judge's
+# default commit margin, so a look-alike that satisfies every stated fact is no tie for it.
+OWN_LEAD = 0.15
+
+
+def below_own(s: float) -> float:
+    """A look-alike's score beside the target's own name: the top of the scale (from
+    1 - 2 x OWN_LEAD up) is pressed into the band below 1 - OWN_LEAD, order kept. Without it
+    "X, a small square of 500 m2" put every plaza of that size at the capped 1.0 of X itself."""
+    knee = 1.0 - 2 * OWN_LEAD
+    return s if s <= knee else knee + (s - knee) * OWN_LEAD / (1.0 - knee + 0.05)
 
 
 def score_context(o: WorldObject, grounded, sws) -> tuple[float, WorldObject, str]:

@@ -93,6 +93,17 @@ def _of_them(lead: list[str]) -> bool:
     return w.isdigit() or w in V.NUMBER_WORDS or w in ("both", "all", "several", "many", "some")
 
 
+def _side_phrase_end(sp: SentenceParse, k: int) -> int:
+    """The end of "on one side" / "on the one side" / "to one side" at token k (k if none):
+    the side A lies on, no relation of its own."""
+    low = [t.low for t in sp.toks[k:k + 4]]
+    for n, words in ((3, ["on", "one", "side"]), (4, ["on", "the", "one", "side"]),
+                     (3, ["to", "one", "side"])):
+        if low[:n] == words:
+            return k + n
+    return k
+
+
 class ClauseReader:
     """Per-sentence parses of one normalised text, and what each clause says of whom."""
 
@@ -132,6 +143,9 @@ class ClauseReader:
             return mention_at(sp, m.end + 1) or m
         if m is not None:
             return self._dedicated(sp, self._appositive_name(sp, self._past_street(sp, m)))
+        named = self._name_by_its_head(sp, k)
+        if named is not None:
+            return named
         j = k
         while j < len(toks) and j - k < 9 and not toks[j].punct:
             w = toks[j].low
@@ -160,6 +174,19 @@ class ClauseReader:
                 continue
             return None
         return None
+
+    def _name_by_its_head(self, sp: SentenceParse, k: int) -> Mention | None:
+        """"look for Plaisterers' Hall; the target is the garden just south of the hall": a
+        definite "the <word>" that is no object noun, where a name said before ends in that
+        word, is that name (the last one so named)."""
+        toks = sp.toks
+        if k + 1 >= len(toks) or toks[k].low not in ("the", "that") or toks[k + 1].punct or (
+                k + 2 < len(toks) and not toks[k + 2].punct):
+            return None
+        head = toks[k + 1].low
+        named = [x for q in self.sp for x in q.mentions if x.kind == "name" and x.head == head
+                 and len(x.phrase.split()) > 1 and (q is not sp or x.end <= k)]
+        return named[-1] if named else None
 
     @staticmethod
     def street_before(sp: SentenceParse, m: Mention) -> Mention | None:
@@ -290,7 +317,8 @@ class ClauseReader:
     def _second(self, sp: SentenceParse, m: Mention) -> Mention | None:
         """B of "between A and B" / "the corner of A and B" (A may carry "with ..." words)."""
         toks = sp.toks
-        for j in range(m.end, min(len(toks), m.end + 12)):
+        side = _side_phrase_end(sp, m.end)  # "between A on one side and B on the other"
+        for j in range(side, min(len(toks), side + 12)):
             if toks[j].low == "and" or toks[j].low in V.JUNCTION_VERBS and j == m.end:
                 b = mention_at(sp, j + 1)
                 return b if b is not None and b.kind != "pronoun" else None
@@ -403,6 +431,8 @@ class ClauseReader:
         want is the smallest of them", "We want the largest", "Pick the smaller one"."""
         if lead[:2] == ["the", "one"] or lead[:1] in (["pick"], ["choose"], ["select"]):
             return True
+        if lead[:1] in (["take"], ["want"]) and lead[1:3] in (["the", "one"], ["the", "ones"]):
+            return True  # "Take the one that is nearest to X" (not "take the first left")
         if lead[:1] in (["find"], ["locate"]) and lead[1:2] == ["the"] and lead[2:3] and (
                 lead[2] in V.SUPERLATIVE_WORDS or lead[2] in V.COMPARATIVE_WORDS):
             return True  # "Find the smallest of them": a pick out of the group, not a new object

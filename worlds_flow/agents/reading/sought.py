@@ -239,7 +239,7 @@ class TargetReader(ClauseReader):
 
     def _contents_of_named(self, sp: SentenceParse, si: int) -> bool:
         """"John Park has several ball fields. Find the biggest of them.": a named place that
-        has objects a later clause picks from ("of them", "of these") is where they are,
+        has objects a later clause picks from ("of them", "of these", "the one") is where they are,
         not the target; the plural object is sought, inside the place."""
         toks, ms = sp.toks, sp.mentions
         name = ms[0] if ms else None
@@ -253,7 +253,8 @@ class TargetReader(ClauseReader):
         # the pick may follow in a later sentence or, after a clause break, in the same one
         # ("X has several lawns inside it; find the biggest of them")
         later = [t.low for t in toks[held.end:]] + [t.low for p in self.sp[si + 1:] for t in p.toks]
-        if not any(a == "of" and b in ("them", "these", "those")
+        # "... Take the one that is nearest to X": "the one" picks one of them as well
+        if not any(a == "of" and b in ("them", "these", "those") or a == "the" and b == "one"
                    for a, b in zip(later, later[1:], strict=False)):
             return False
         # one of them is sought, not all ("has three courts ... the smallest of them")
@@ -278,8 +279,13 @@ class TargetReader(ClauseReader):
                     m = mention_at(sp, i + n)
                     if m is None or m.cls is None:
                         m = self._apposed_object(sp, i + n)
-                    if m is not None and m.kind == "generic" and t is not None and m is not t \
-                            and m.cls != t.cls:
+                    if m is not None and m.kind == "generic" and m is not t and (
+                            t is not None and m.cls != t.cls or t is None and m.cls is not None):
+                        # "Walking along X, there's the old Y: the target is the paved area
+                        # ...": a name said before it is a landmark, not the target's name
+                        name = self.s.target_name
+                        if name is not None and name.end <= i:
+                            self.s.target_name = None
                         self.s.target = m
                         return
         self._found_against_it()

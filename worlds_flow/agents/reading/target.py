@@ -71,9 +71,17 @@ def name_of_target(s: Structure, sp: SentenceParse) -> None:
     for k in range(t.end, len(toks) - 1):
         if toks[k].low in ("called", "named") and (k == t.end or toks[k - 1].low == ","):
             m = mention_at(sp, k + 1)
-            if m is not None and m.kind == "name":
-                s.target_name = m
+            if m is not None and (m.kind == "name" or _capitalised(sp, m)):
+                # "a paved court called Fountain Court": capitalised object nouns after
+                # "called" are the name, not a second object
+                s.target_name = m if m.kind == "name" else Mention(
+                    m.start, m.end, "name", m.phrase, t.cls, t.subtype, None, [], m.head)
             return
+
+def _capitalised(sp: SentenceParse, m: Mention) -> bool:
+    """A mention written with no determiner and every word capitalised is a proper name."""
+    return m.det is None and all(x.cap for x in sp.toks[m.start:m.end])
+
 
 def vehicle_by_cue(sp: SentenceParse) -> Mention | None:
     """"A black cat parked with ...": a colour and an unknown noun in a sentence that says

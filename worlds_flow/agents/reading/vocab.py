@@ -240,6 +240,9 @@ COMPOUNDS: dict[tuple[str, ...], tuple[str, str | None]] = {
     # a plot of land named by its use is that landuse=* (a substation's plot: landuse=industrial)
     **{(use, noun): ("landuse", use) for use in ("industrial", "residential", "commercial",
                                                   "retail") for noun in ("plot", "site")},
+    # paving makes the open space a square, not a sports court or a lawn ("a paved court")
+    **{("paved", noun): ("plaza", None) for noun in ("area", "court", "space", "yard",
+                                                     "courtyard", "square", "patch")},
     ("pedestrian", "walk"): ("plaza", "pedestrian"),
     ("pedestrian", "precinct"): ("plaza", "pedestrian"),
     ("slip", "road"): ("road", "motorway_link"), ("off", "ramp"): ("road", "motorway_link"),
