@@ -113,3 +113,15 @@ def test_inside_a_district_mapped_as_a_point() -> None:
     # any other point anchor: the near distance, not a district's
     kiosk = _obj("n:k", "amenity", "kiosk", Point(0, 0))
     assert check_relation(near, [kiosk], "inside", None, None)[0] is Outcome.FAIL
+
+
+@pytest.mark.parametrize("text", [
+    "The tallest building around the little square at the end of Rope Walk.",
+    "Biggest house around the village green.",
+])
+def test_buildings_around_an_open_space_border_it(text: str) -> None:
+    """"the buildings around the square" ring it: the superlative's set is the buildings that
+    border it (before: near, 60 m, so a taller block a street away won)."""
+    interp, _ = interpret(text)
+    rels = [a.relation for a in interp.anchors if a.cls in ("plaza", "park", "grass")]
+    assert rels == ["next_to"], interp.anchors

@@ -130,6 +130,9 @@ def norm_relation(rel: str, m: Mention, target: Mention | None, words: str = "")
     if cls == "road" and rel in ("on", "at", "inside", "along", "left_of", "right_of",
                                  "on_side_of"):
         return "along"  # "on the side of Kiln Road": by the kerb, not on a wall
+    if words == "around" and rel == "near" and cls in ("plaza", "park", "grass") and \
+            target is not None and target.cls in _BUILT:
+        return "next_to"  # "the buildings around the square" ring it: they border it
     if rel in ("on", "at") and cls == "plaza" and target is not None and \
             target.cls in _BUILT:
         return "next_to"  # "the office block on New Square": it fronts the square, not in it
