@@ -125,3 +125,13 @@ def test_buildings_around_an_open_space_border_it(text: str) -> None:
     interp, _ = interpret(text)
     rels = [a.relation for a in interp.anchors if a.cls in ("plaza", "park", "grass")]
     assert rels == ["next_to"], interp.anchors
+
+
+def test_touching_it_after_a_relation_is_the_relations_object() -> None:
+    """", touching it" right after "south of the hall": "it" is the hall (before: no mention stood
+    before the comma, so the touch was lost and a garden 40 m off passed as well)."""
+    interp, _ = interpret("Heading east on Mill Lane, look for Tanners' Hall; the target is the "
+                          "garden just south of the hall, touching it.")
+    rels = {(a.phrase, a.relation) for a in interp.anchors}
+    assert ("Tanners' Hall", "south_of") in rels, interp.anchors
+    assert ("Tanners' Hall", "attached_to") in rels, interp.anchors

@@ -206,6 +206,13 @@ class AnchorReader(ReferenceReader):
                         used.add(ante.start)
                     continue
                 prev = mention_before(sp, r.start)
+                said = self._object_just_placed(sp, r) if prev is None and \
+                    obj.kind == "pronoun" and obj.head == "it" else None
+                if said is not None:  # "the garden just south of the hall, touching it"
+                    # (beside the relation it adds to, as "joined onto the north side of X")
+                    self._add(Found(said, norm_relation(self._part_relation(sp, r, obj), said,
+                                                        self.s.target), refine=True))
+                    continue
                 if prev is not None and self._rim_or_covered(r, prev) and \
                         not self.target_ref(prev):
                     # "a pitch with a running track around it": what runs round the target is

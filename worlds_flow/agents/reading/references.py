@@ -317,3 +317,16 @@ class ReferenceReader(TargetReader):
         second = self._second(sp, obj) if rel in ("between", "at_corner_of") else None
         objs = [obj, second] if second is not None else [obj, *self._coordinated(sp, obj)]
         return [Found(m, "near") for m in objs if not self.target_ref(m)]
+
+    def _object_just_placed(self, sp: SentenceParse, r: RelOcc) -> Mention | None:
+        """What ", touching it" refers to when no mention stands before it: the object of the
+        relation right before the comma ("south of the hall, touching it": the hall), which the
+        target is placed against; never the target itself."""
+        toks = sp.toks
+        if r.start < 2 or toks[r.start - 1].low != ",":
+            return None
+        r0 = next((x for x in reversed(sp.relations) if x.end <= r.start - 1), None)
+        if r0 is None or any(t.punct for t in toks[r0.end:r.start - 1]):
+            return None
+        o = self._object_of(sp, r0)
+        return o if o is not None and o.kind != "pronoun" and not self.target_ref(o) else None
