@@ -135,3 +135,12 @@ def test_touching_it_after_a_relation_is_the_relations_object() -> None:
     rels = {(a.phrase, a.relation) for a in interp.anchors}
     assert ("Tanners' Hall", "south_of") in rels, interp.anchors
     assert ("Tanners' Hall", "attached_to") in rels, interp.anchors
+
+
+def test_it_followed_by_more_words_is_not_the_earlier_object() -> None:
+    """", in front of it across the street is X": "it" does not end the clause, so it is not the
+    corner's street (the check that keeps the rule above to clause-final "it")."""
+    interp, _ = interpret("a tall brown building on the corner of Elm Av and Oak street, in "
+                          "front of it across the street is Linden Square")
+    rels = {(a.phrase, a.relation) for a in interp.anchors}
+    assert ("Elm Av", "in_front_of") not in rels, interp.anchors

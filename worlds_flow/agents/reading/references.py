@@ -321,9 +321,11 @@ class ReferenceReader(TargetReader):
     def _object_just_placed(self, sp: SentenceParse, r: RelOcc) -> Mention | None:
         """What ", touching it" refers to when no mention stands before it: the object of the
         relation right before the comma ("south of the hall, touching it": the hall), which the
-        target is placed against; never the target itself."""
+        target is placed against; never the target itself. Only where "it" ends the clause:
+        ", in front of it across the street is X" places X, not the earlier object."""
         toks = sp.toks
-        if r.start < 2 or toks[r.start - 1].low != ",":
+        if r.start < 2 or toks[r.start - 1].low != "," or r.end + 1 < len(toks) and \
+                not toks[r.end + 1].punct:
             return None
         r0 = next((x for x in reversed(sp.relations) if x.end <= r.start - 1), None)
         if r0 is None or any(t.punct for t in toks[r0.end:r.start - 1]):
