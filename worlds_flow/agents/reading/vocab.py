@@ -104,7 +104,9 @@ _PRIOR: dict[str, tuple[str, str | None]] = {
     "unit": ("building", None), "vicarage": ("building", "house"),
     "rectory": ("building", "house"), "sawmill": ("building", "industrial"),
     "chippy": ("amenity", "fast_food"), "takeaway": ("amenity", "fast_food"),
-    "marina": ("water", "marina"), "diamond": ("pitch", "baseball"),
+    # the map tags a marina leisure=marina, a landuse area (its basin may be natural=water
+    # beside it, without the name)
+    "marina": ("landuse", "marina"), "diamond": ("pitch", "baseball"),
     # burial grounds, as the map tags them (landuse=cemetery / religious)
     "churchyard": ("landuse", "religious"), "graveyard": ("landuse", "cemetery"),
     "cemetery": ("landuse", "cemetery"),
@@ -204,6 +206,9 @@ COMPOUNDS: dict[tuple[str, ...], tuple[str, str | None]] = {
     ("grassy", "strip"): ("grass", None), ("grass", "strip"): ("grass", None),
     ("grassy", "field"): ("grass", None), ("grass", "field"): ("grass", None),
     ("play", "area"): ("park", "playground"),
+    # a community garden of plots is mapped landuse=allotments
+    ("community", "garden"): ("landuse", "allotments"),
+    ("community", "gardens"): ("landuse", "allotments"),
     ("train", "station"): ("building", "train_station"),
     ("car", "parks"): ("parking", None), ("town", "hall"): ("building", "townhall"),
     ("city", "hall"): ("building", "townhall"), ("shopping", "centre"): ("building", "retail"),
