@@ -21,3 +21,18 @@ def test_the_class_word_reads_as_the_map_tags_it(text: str, cls: str, sub: str) 
     marina was ever a candidate) and a community garden as a park (it is landuse=allotments)."""
     interp, _ = interpret(text)
     assert (interp.target_class, interp.target_subtype) == (cls, sub), interp
+
+
+@pytest.mark.parametrize(("text", "kind"), [
+    ("Elm School has three pitches on its grounds. The one I mean is the biggest of the three.",
+     "largest"),
+    ("Alder Park has two ponds. Find the smaller of the two.", "smallest"),
+])
+def test_a_pick_of_the_count_said_before_seeks_one_of_the_named_places_objects(
+        text: str, kind: str) -> None:
+    """Before: "X has three pitches ... the biggest of the three" read the named place X as the
+    target (only "of them / these / those" made its objects the group picked from)."""
+    interp, _ = interpret(text)
+    assert interp.target_class in ("pitch", "water"), interp
+    assert interp.superlative is not None and interp.superlative.kind == kind, interp
+    assert [(a.relation, a.named) for a in interp.anchors][:1] == [("inside", True)], interp

@@ -253,9 +253,14 @@ class TargetReader(ClauseReader):
         # the pick may follow in a later sentence or, after a clause break, in the same one
         # ("X has several lawns inside it; find the biggest of them")
         later = [t.low for t in toks[held.end:]] + [t.low for p in self.sp[si + 1:] for t in p.toks]
-        # "... Take the one that is nearest to X": "the one" picks one of them as well
-        if not any(a == "of" and b in ("them", "these", "those") or a == "the" and b == "one"
-                   for a, b in zip(later, later[1:], strict=False)):
+        # "... the biggest of them", or of the count said before ("has three pitches ... the
+        # biggest of the three"); "... Take the one that is nearest to X": "the one" picks one
+        # of them as well
+        counts = {str(held.number), *(w for w, n in V.NUMBER_WORDS.items() if n == held.number)} \
+            if held.number is not None else set()
+        if not any(a == "of" and (b in ("them", "these", "those") or b == "the" and c in counts)
+                   or a == "the" and b == "one"
+                   for a, b, c in zip(later, later[1:], [*later[2:], ""], strict=False)):
             return False
         # one of them is sought, not all ("has three courts ... the smallest of them")
         one = replace(held, number=None, plural=False)
