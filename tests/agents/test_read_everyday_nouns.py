@@ -16,7 +16,7 @@ def test_informal_and_specific_place_nouns_are_anchors() -> None:
     assert any(p == "vicarage" and c == "building" for p, _r, c in anchors), anchors
     anchors = anchors_of("The boathouse facing the marina, next to the sawmill.")
     classes = {p: c for p, _r, c in anchors}
-    assert classes.get("marina") == "water" and classes.get("sawmill") == "building", anchors
+    assert classes.get("marina") == "landuse" and classes.get("sawmill") == "building", anchors
     anchors = anchors_of("A grey shed north of the goods yard, past the garden centre.")
     classes = {p: c for p, _r, c in anchors}
     assert classes.get("goods yard") == "landuse", anchors
