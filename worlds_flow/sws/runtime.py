@@ -126,6 +126,16 @@ class RuntimeLayer(BaseModel):
         return [n.as_world_object() for n in self.nodes]
 
 
+def _footprint_match(a: BaseGeometry, b: BaseGeometry) -> tuple[float, float] | None:
+    """Rule part 3 of the module doc: (IoU, centroid distance) when the footprints match, else
+    None. One test for merging detections and for finding a node's prior twin."""
+    iou = _iou(a, b)
+    dist = float(a.centroid.distance(b.centroid))
+    if iou >= MERGE_IOU or dist <= _match_radius(a, b):
+        return iou, dist
+    return None
+
+
 def _match_radius(a: BaseGeometry, b: BaseGeometry) -> float:
     r = MERGE_SIZE_FACTOR * math.sqrt(max(min(a.area, b.area), 0.0))
     return min(MERGE_MAX_DIST_M, max(MERGE_MIN_DIST_M, r))
@@ -169,11 +179,11 @@ def twin_of(node: WorldObject, priors: Iterable[WorldObject]) -> WorldObject | N
         if a and b and a != b:
             continue
         fp = o.footprint
-        iou = _iou(fp, geom)
-        dist = float(fp.centroid.distance(geom.centroid))
-        point_under = fp.geom_type == "Point" and geom.covers(fp)
-        if iou >= MERGE_IOU or dist <= _match_radius(fp, geom) or point_under:
-            key = (-iou, dist, o.id, o)
+        match = _footprint_match(fp, geom)
+        if match is None and fp.geom_type == "Point" and geom.covers(fp):
+            match = (_iou(fp, geom), float(fp.centroid.distance(geom.centroid)))
+        if match is not None:
+            key = (-match[0], match[1], o.id, o)
             if best is None or key[:3] < best[:3]:
                 best = key
     return best[3] if best is not None else None
@@ -218,10 +228,9 @@ class PerceptionWriter:
                     continue
                 if not compatible(node, det):
                     continue
-                iou = _iou(ngeom, geom)
-                dist = ngeom.centroid.distance(geom.centroid)
-                if iou >= MERGE_IOU or dist <= _match_radius(ngeom, geom):
-                    key = (-iou, dist, i)
+                match = _footprint_match(ngeom, geom)
+                if match is not None:
+                    key = (-match[0], match[1], i)
                     if best is None or key < best:
                         best = key
             if same_instance is not None:
