@@ -7,8 +7,9 @@ from __future__ import annotations
 from dataclasses import replace
 
 from worlds_flow.agents.reading import vocab as V
-from worlds_flow.agents.reading.clauses import FRAME_START, ClauseReader, one_with_modifiers
+from worlds_flow.agents.reading.clauses import FRAME_START, one_with_modifiers
 from worlds_flow.agents.reading.generics import Mention
+from worlds_flow.agents.reading.objects import ObjectReader
 from worlds_flow.agents.reading.sentence import (
     Found,
     SentenceParse,
@@ -81,7 +82,7 @@ def _answer_of_which(sp: SentenceParse, cands: list[Mention]) -> list[Mention]:
     return later + [m for m in cands if m not in later] if later else cands
 
 
-class TargetReader(ClauseReader):
+class TargetReader(ObjectReader):
     """Finds `Structure.target` (and its sentence) over the clause reading."""
 
     def _opener_end(self, sp: SentenceParse) -> int:

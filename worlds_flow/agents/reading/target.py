@@ -5,8 +5,8 @@ misspelt vehicle ("A black cat parked ...")."""
 from __future__ import annotations
 
 from worlds_flow.agents.reading import vocab as V
-from worlds_flow.agents.reading.clauses import dedication
 from worlds_flow.agents.reading.generics import Mention
+from worlds_flow.agents.reading.objects import dedication
 from worlds_flow.agents.reading.sentence import SentenceParse, Structure, mention_at
 from worlds_flow.agents.reading.words import colour_of, is_modifier_word, object_word
 
