@@ -121,11 +121,19 @@ class Chunker(GenericPhrases):
         after = toks[j + 2] if j + 2 < len(toks) else None
         if not b.cap or b.punct or after is not None and after.cap and not after.punct:
             return False
-        if any(t.low == "between" for t in toks[:i]) or i > 1 and toks[i - 2].low in (
-                "both", "either", "neither"):
+        if self._between_open(i) or i > 1 and toks[i - 2].low in ("both", "either", "neither"):
             return False  # "adjoining both the Hofbräuhaus and Schuhbeck's": two places
         return all(not known(w.low) and name_head(w.low) is None and not w.low.endswith(".")
                    for w in (a, b))
+
+    def _between_open(self, i: int) -> bool:
+        """A "between" before token i still waits for its "and": neither an "and" nor another
+        relation stands between them ("between the Odeon and Boots"). One whose pair was closed
+        earlier ("between a red car and a van in the car park of the Fox and Hounds", "between
+        two vans behind the X") does not govern what follows."""
+        k = next((k for k in range(i - 1, -1, -1) if self.toks[k].low == "between"), None)
+        return k is not None and not any(self.toks[j].low in ("and", "&") or self.rel_start(j)
+                                         for j in range(k + 1, i))
 
     def _descriptor_opening(self, i: int) -> bool:
         """A capitalised word opening a sentence before two or more lower-case words that end

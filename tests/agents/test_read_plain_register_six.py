@@ -1,0 +1,25 @@
+"""Reading classes that blind set 16 found misread (issue 11), on invented sentences: a
+"between" whose pair is already closed does not split a later "the X and Y" name."""
+
+from __future__ import annotations
+
+import pytest
+
+from tests.agents.reading_views import flat_anchors
+
+
+@pytest.mark.parametrize(("text", "name"), [
+    ("A grey car in between a white van and a blue car, in the car park of the Horse and Groom "
+     "on Mill Road.", "Horse and Groom"),
+    ("The red hatchback parked between two vans behind the Plough and Harrow.",
+     "Plough and Harrow"),
+])
+def test_a_closed_between_leaves_a_paired_name_whole(text: str, name: str) -> None:
+    got = flat_anchors(text)
+    assert any(p == name for p, _r in got), got
+    assert not any(p in name.split(" and ") for p, _r in got), got
+
+
+def test_an_open_between_still_names_two_places() -> None:
+    got = flat_anchors("The blue car parked between the Odeon and Boots.")
+    assert ("Odeon", "between") in got and ("Boots", "between") in got, got
