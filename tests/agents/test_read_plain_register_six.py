@@ -1,11 +1,13 @@
 """Reading classes that blind set 16 found misread (issue 11), on invented sentences: a
-"between" whose pair is already closed does not split a later "the X and Y" name."""
+"between" whose pair is already closed does not split a later "the X and Y" name; a focusing
+"only" / "just" before a predicative adjective."""
 
 from __future__ import annotations
 
 import pytest
 
 from tests.agents.reading_views import flat_anchors
+from worlds_flow.agents.heuristic_interpret import parse_instruction
 
 
 @pytest.mark.parametrize(("text", "name"), [
@@ -23,3 +25,18 @@ def test_a_closed_between_leaves_a_paired_name_whole(text: str, name: str) -> No
 def test_an_open_between_still_names_two_places() -> None:
     got = flat_anchors("The blue car parked between the Odeon and Boots.")
     assert ("Odeon", "between") in got and ("Boots", "between") in got, got
+
+
+@pytest.mark.parametrize(("text", "size"), [
+    ("This is the playground beside the church hall. It is only small, with a slide.", "small"),
+    ("The house on Kent Street. It's just tiny and white.", "small"),
+    ("This is the pond behind the school. It is only small.", "small"),
+])
+def test_a_focusing_adverb_before_a_predicate_size(text: str, size: str) -> None:
+    assert parse_instruction(text).attributes.get("size") == size, \
+        parse_instruction(text).attributes
+
+
+def test_only_as_a_determiner_word_states_no_size() -> None:
+    p = parse_instruction("It is the only red car in the row behind the bank.")
+    assert "size" not in p.attributes and p.attributes.get("colour") == "red", p.attributes

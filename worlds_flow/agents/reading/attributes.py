@@ -31,6 +31,9 @@ _WALL_NOUNS = {"wall", "walls", "brick", "bricks", "facade", "siding", "frontage
 _NOT_WALL_AFTER_FRONT = {"door", "doors", "garden", "gardens", "yard", "window", "windows",
                          "porch", "of", "gate", "steps", "entrance", "lawn", "wheel", "wheels"}
 DEGREE = {"very", "quite", "fairly", "rather", "pretty", "really", "mostly", "mainly", "all"}
+# Focusing adverbs before a predicative adjective ("it is only small", "it's just tiny"): they
+# weigh the adjective, as a degree word does, and are no part of what is said.
+_FOCUS = {"only", "just"}
 _MODALS = {"might", "may", "could", "must", "should", "would"}
 # A dome or cupola is the roof seen from above ("it has a big grey dome").
 _ROOF_NOUNS = {"roof", "roofs", "roofed", "rooftop", "dome", "domes", "cupola"}
@@ -263,8 +266,8 @@ def _predicative(words: list[str], k: int, a: Attrs) -> None:
             alt = True
             k += 1
             continue
-        if w in DEGREE or w in _HEDGES or w in ("and", ",", "both"):  # "they are both green"
-            k += 1
+        if w in DEGREE or w in _HEDGES or w in _FOCUS or w in ("and", ",", "both"):
+            k += 1  # "they are both green", "it is only small"
             continue
         if words[k + 1:k + 2] in (["shape"], ["shaped"]) and shape_of(w) is None and \
                 colour_at(words, k)[0] is None:
