@@ -1,6 +1,7 @@
 """Reading classes that blind set 16 found misread (issue 11), on invented sentences: a
 "between" whose pair is already closed does not split a later "the X and Y" name; a focusing
-"only" / "just" before a predicative adjective."""
+"only" / "just" before a predicative adjective; a field sport before "ground" / "field" names
+a pitch."""
 
 from __future__ import annotations
 
@@ -40,3 +41,20 @@ def test_a_focusing_adverb_before_a_predicate_size(text: str, size: str) -> None
 def test_only_as_a_determiner_word_states_no_size() -> None:
     p = parse_instruction("It is the only red car in the row behind the bank.")
     assert "size" not in p.attributes and p.attributes.get("colour") == "red", p.attributes
+
+
+@pytest.mark.parametrize(("text", "sport"), [
+    ("A cricket ground behind the church on Elm Road.", "cricket"),
+    ("The rugby field next to the leisure centre.", None),
+    ("The hockey ground at the end of Park Lane.", None),
+    ("A baseball field beside the high school.", "baseball"),
+])
+def test_a_field_sport_before_ground_names_a_pitch(text: str, sport: str | None) -> None:
+    p = parse_instruction(text)
+    assert (p.target_class, p.target_subtype) == ("pitch", sport), (p.target_class,
+                                                                     p.target_subtype)
+
+
+def test_a_ground_of_no_sport_stays_open_land() -> None:
+    p = parse_instruction("The grass field behind the church.")
+    assert p.target_class == "grass", p.target_class

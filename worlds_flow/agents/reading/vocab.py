@@ -172,6 +172,12 @@ def _use_kinds() -> frozenset[str]:
 USE_KINDS = _use_kinds()
 
 
+# Field sports and the sport=* tag their pitch carries (None: the word does not decide it)
+_FIELD_SPORTS: dict[str, str | None] = {
+    "cricket": "cricket", "football": "soccer", "soccer": "soccer", "rugby": None,
+    "hockey": None, "baseball": "baseball", "softball": "softball", "lacrosse": "lacrosse",
+    "polo": "polo", "sports": None}
+
 # Multi-word object nouns (matched before single words; the last word is the head).
 COMPOUNDS: dict[tuple[str, ...], tuple[str, str | None]] = {
     ("parking", "lot"): ("parking", "surface"), ("parking", "area"): ("parking", "surface"),
@@ -186,6 +192,11 @@ COMPOUNDS: dict[tuple[str, ...], tuple[str, str | None]] = {
         ("retail", "retail"), ("industrial", "industrial"), ("office", "office"),
         ("apartment", "apartments")) for noun in ("building", "buildings")},
     ("storage", "units"): ("building", "garages"), ("storage", "unit"): ("building", "garages"),
+    # a field sport before "ground" / "field" names its pitch ("the cricket ground", "a rugby
+    # field"): sport=* as the map tags it, or none where the word leaves it open (rugby union
+    # or league, field or ice hockey)
+    **{(sport, head): ("pitch", tag) for sport, tag in _FIELD_SPORTS.items()
+       for head in ("ground", "field")},
     ("football", "ground"): ("pitch", "soccer"), ("football", "pitch"): ("pitch", "soccer"),
     ("football", "field"): ("pitch", "soccer"), ("soccer", "field"): ("pitch", "soccer"),
     ("sports", "ground"): ("pitch", None), ("sports", "field"): ("pitch", None),
