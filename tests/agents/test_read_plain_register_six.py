@@ -1,7 +1,8 @@
 """Reading classes that blind set 16 found misread (issue 11), on invented sentences: a
 "between" whose pair is already closed does not split a later "the X and Y" name; a focusing
 "only" / "just" before a predicative adjective; a field sport before "ground" / "field" names
-a pitch."""
+a pitch; a part of a car park named for its owner ("at the back of the Lidl car park") holds a
+vehicle in the owner's parking."""
 
 from __future__ import annotations
 
@@ -58,3 +59,18 @@ def test_a_field_sport_before_ground_names_a_pitch(text: str, sport: str | None)
 def test_a_ground_of_no_sport_stays_open_land() -> None:
     p = parse_instruction("The grass field behind the church.")
     assert p.target_class == "grass", p.target_class
+
+
+@pytest.mark.parametrize(("text", "owner"), [
+    ("A black car parked at the back of the Lidl car park next to the bottle bank.", "Lidl"),
+    ("The red hatchback at the front of the Morrisons car park on Park Road.", "Morrisons"),
+    ("A silver estate car in the far corner of the Aldi car park.", "Aldi"),
+])
+def test_a_part_of_a_named_car_park_holds_the_vehicle(text: str, owner: str) -> None:
+    got = flat_anchors(text)
+    assert (owner, "in_parking_of") in got and not any(p == "car park" for p, _r in got), got
+
+
+def test_a_vehicle_behind_a_named_car_park_is_placed_beside_it() -> None:
+    got = flat_anchors("A black car parked behind the Lidl car park.")
+    assert ("car park", "behind") in got and ("Lidl", "in_parking_of") in got, got

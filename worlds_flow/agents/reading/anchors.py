@@ -27,6 +27,13 @@ _PLACING = ("next_to", "behind", "in_front_of", "across_from", "left_of", "right
 _DRIVES = {"drive", "driveway", "forecourt"}  # a private drive of a building is its parking
 
 
+def _part_phrase(words: str) -> bool:
+    """A relation phrase that places the target at a part of its object ("at the back of", "in
+    the far corner of", "at the front of"): within that object, not beside it as "behind" is."""
+    w = words.split()
+    return w[:1] in (["at"], ["in"], ["on"], ["towards"]) and any(x in V.PART_NOUNS for x in w)
+
+
 class AnchorReader(ImplicitAnchorReader):
     """Collects `Structure.anchors` / `context` / `ordinals` sentence by sentence."""
 
@@ -261,8 +268,10 @@ class AnchorReader(ImplicitAnchorReader):
                 continue
             if obj.kind == "name" and nxt_m is not None and nxt_m.kind == "generic" and \
                     nxt_m.cls == "parking" and (rel in ("inside", "on", "at", "near") or any(
-                        t.low in ("row", "rows", "section") for t in sp.toks[r.end:obj.start])):
-                # "in the Custody Suite parking lot", "in the back row of the Tesco car park"
+                        t.low in ("row", "rows", "section") for t in sp.toks[r.end:obj.start])
+                        or _part_phrase(r.words) and self._holds_the_vehicle(sp, obj)):
+                # "in the Custody Suite parking lot", "in the back row of the Tesco car park";
+                # "parked at the back of the Asda car park": a part of the car park holds it
                 self._add(Found(obj, "in_parking_of"))
                 used.update({obj.start, nxt_m.start})
                 continue
