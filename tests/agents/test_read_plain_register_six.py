@@ -2,7 +2,9 @@
 "between" whose pair is already closed does not split a later "the X and Y" name; a focusing
 "only" / "just" before a predicative adjective; a field sport before "ground" / "field" names
 a pitch; a part of a car park named for its owner ("at the back of the Lidl car park") holds a
-vehicle in the owner's parking."""
+vehicle in the owner's parking;
+a feature coordinated after a "has / with" phrase that a relation cut ("that has a van parked
+in front of it and the flat roof") is the target's too."""
 
 from __future__ import annotations
 
@@ -74,3 +76,21 @@ def test_a_part_of_a_named_car_park_holds_the_vehicle(text: str, owner: str) -> 
 def test_a_vehicle_behind_a_named_car_park_is_placed_beside_it() -> None:
     got = flat_anchors("A black car parked behind the Lidl car park.")
     assert ("car park", "behind") in got and ("Lidl", "in_parking_of") in got, got
+
+
+@pytest.mark.parametrize(("text", "key", "value"), [
+    ("The house on Mill Lane that has a blue car parked in front of it and the flat roof.",
+     "roof_shape", "flat"),
+    ("The shop on Kent Street with a bench outside it and a red roof.", "roof_colour", "red"),
+    ("The bungalow that has a hedge in front of it and a gabled roof, next to the church.",
+     "roof_shape", "gable"),
+])
+def test_a_feature_coordinated_after_a_placed_thing_is_the_targets(text: str, key: str,
+                                                                   value: str) -> None:
+    p = parse_instruction(text)
+    assert p.attributes.get(key) == value, p.attributes
+
+
+def test_a_map_object_coordinated_after_a_placed_thing_is_no_feature() -> None:
+    got = flat_anchors("The house that has a van in front of it and the church behind it.")
+    assert any(p == "church" for p, _r in got), got

@@ -20,6 +20,7 @@ from worlds_flow.agents.reading.sentence import (
     norm_relation,
     roofless,
 )
+from worlds_flow.agents.reading.words import is_modifier_word
 
 # Relations that place the target beside a place, not in it
 _PLACING = ("next_to", "behind", "in_front_of", "across_from", "left_of", "right_of", "facing",
@@ -389,9 +390,34 @@ class AnchorReader(ImplicitAnchorReader):
             while end < len(toks) and not toks[end].punct and not any(
                     r.start == end and r.relation not in ("with",) for r in sp.relations):
                 end += 1
-            words = [t.low for t in toks[k:end]]
             prev = mention_before(sp, k)
-            if prev is not None and not self.target_ref(prev) and prev.kind != "pronoun" and \
-                    not any(prev is m for m in self.s.copula) and not roofless(prev, words):
-                continue  # (an apposition "..., a tower block with a flat roof" is the target)
-            self.s.with_words.append(words)
+            for words in ([t.low for t in toks[k:end]], *(
+                    [tk.low, *(t.low for t in toks[a:b])] for a, b in _features_after(sp, end))):
+                if prev is not None and not self.target_ref(prev) and prev.kind != "pronoun" \
+                        and not any(prev is m for m in self.s.copula) and not roofless(prev,
+                                                                                       words):
+                    continue  # (an apposition "..., a tower block with a flat roof" is the
+                    # target's)
+                self.s.with_words.append(words)
+
+
+def _features_after(sp: SentenceParse, end: int) -> list[tuple[int, int]]:
+    """"that has a white van parked in front of it and the flat roof": where a relation cut
+    the "has / with" phrase at token ``end``, each later "and <a feature of it>" before the
+    clause's punctuation is one more thing it has (a map object or a new clause is not)."""
+    toks = sp.toks
+    out: list[tuple[int, int]] = []
+    if end >= len(toks) or toks[end].punct:
+        return out
+    for j in range(end, next((k for k in range(end, len(toks)) if toks[k].punct), len(toks))):
+        if toks[j].low != "and" or mention_at(sp, j + 1) is not None:
+            continue
+        b = j + 1
+        while b < len(toks) and not toks[b].punct and toks[b].low != "and" and not any(
+                r.start == b for r in sp.relations):
+            b += 1
+        low = [t.low for t in toks[j + 1:b]]
+        if low and (low[0] in V.DETERMINERS or is_modifier_word(low[0])) and any(
+                w in V.FEATURE_NOUNS for w in low):
+            out.append((j + 1, b))
+    return out
