@@ -178,3 +178,15 @@ def test_scorer_takes_a_second_accepted_relation_to_a_matched_anchor_as_no_extra
     wrong = two.model_copy(update={"anchors": (two.anchors[0], two.anchors[1].model_copy(
         update={"relation": "behind"}))})
     assert bi.score_reading(g, wrong).anchor_fp == 1
+
+
+def test_failure_classes_order_ties_by_name_whatever_the_hash_seed() -> None:
+    """The bench's failure-class line must not depend on set order (PYTHONHASHSEED): count first,
+    then name, so two runs of the same reader print the same line."""
+    scores = [bi.ReadingScore(index=0, class_ok=True, errors=["missing attribute size=small"]),
+              bi.ReadingScore(index=1, class_ok=False, errors=["class grass != pitch"]),
+              bi.ReadingScore(index=2, class_ok=True, errors=["extra anchor 'X' (near)",
+                                                            "extra anchor 'Y' (near)"]),
+              bi.ReadingScore(index=3, class_ok=True, errors=["extra anchor 'Z' (behind)"])]
+    assert list(bi.failure_classes(scores).items()) == [
+        ("extra", 2), ("class", 1), ("missing attribute", 1)]

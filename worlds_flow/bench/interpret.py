@@ -298,7 +298,8 @@ def summarise(scores: Sequence[ReadingScore]) -> dict[str, Any]:
 
 
 def failure_classes(scores: Sequence[ReadingScore]) -> dict[str, int]:
-    """How many readings fail for each kind of error (a reading may count in several)."""
+    """How many readings fail for each kind of error (a reading may count in several), most
+    first and ties by name, so the line does not change with the hash seed."""
     from collections import Counter
 
     c: Counter[str] = Counter()
@@ -309,7 +310,7 @@ def failure_classes(scores: Sequence[ReadingScore]) -> dict[str, int]:
         if s.relation_ok < s.relation_n:
             kinds.add("relation")
         c.update(kinds)
-    return dict(c.most_common())
+    return dict(sorted(c.items(), key=lambda kv: (-kv[1], kv[0])))
 
 
 # --------------------------------------------------------------------------------------------
