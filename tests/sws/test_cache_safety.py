@@ -82,8 +82,8 @@ def test_tampered_entry_is_a_miss_with_a_warning(small_world_path: Path, tamper:
         if tamper == "object_dtype":
             doc["arrays"]["centroids"]["dtype"] = "|O"
         elif tamper == "bad_index":
-            a = doc["arrays"]["contains.idx"]
-            a["data"] = (10**6).to_bytes(4, "little") * (len(a["data"]) // 4)
+            a = doc["arrays"]["names.post_idx"]
+            a["data"] = (10**6).to_bytes(8, "little") * (len(a["data"]) // 8)
         elif tamper == "tag_not_str":
             doc["tags"][0]["name"] = 7
         elif tamper == "wrong_hash":

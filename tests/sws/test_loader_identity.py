@@ -1,13 +1,14 @@
 """The loader's objects and relations on every ../shared map equal those recorded from the
 previous build (tests/fixtures/sws_fingerprints.json): speed work must not change the output.
-Both the cold build and the prior read back from the cache are checked."""
+Both the cold build and the prior read back from the cache are checked, and the relations
+computed object by object where they are asked equal the whole-map pass on every map."""
 
 from __future__ import annotations
 
 import json
 
 import pytest
-from fingerprints import FIXTURE, fingerprints
+from fingerprints import FIXTURE, fingerprints, relation_triples
 
 from worlds_flow import paths
 from worlds_flow.sws.osm import LOADER_VERSION, build_prior, content_hash
@@ -33,7 +34,15 @@ def test_build_matches_recorded_output(stem: str, tmp_path, monkeypatch) -> None
     monkeypatch.setenv("WORLDS_CACHE", str(tmp_path))
     prior = build_prior(m, None, content_hash=content_hash(m, None))
     want = RECORDED["maps"][stem]
+    # relations as a mission gets them: each object's row computed on first ask
+    rows = relation_triples(prior)
+    assert not prior.relations.complete  # type: ignore[attr-defined]
     assert fingerprints(prior) == want
+    # the whole-map pass (counts, exports) gives the same set, pair for pair
+    prior.relations.force()  # type: ignore[attr-defined]
+    assert relation_triples(prior) == rows
     cache.save(prior)
     back = cache.load(prior.content_hash)
-    assert back is not None and fingerprints(back) == want
+    assert back is not None
+    back.relations.force()  # type: ignore[attr-defined]  # the rows were checked above
+    assert fingerprints(back) == want

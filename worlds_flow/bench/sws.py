@@ -3,8 +3,12 @@
 Per map (default: every map in ../shared/data/osm, else london_city, monaco, vancouver; absent
 ones are skipped):
 
-- cold build (parse + classify + clip + project + relations + name index, no cache), each run in
+- cold build (parse + classify + clip + project + objects + name index, no cache), each run in
   a fresh subprocess so peak RSS (``VmHWM``) is per map; median of ``runs`` (default 5);
+- relations, which the build no longer computes (a prior answers an object's relations when first
+  asked): the whole-map pass forced after each cold build (what a relation count or an export
+  pays), and on the warm prior the rows the Find / Inspect queries below ask, each with its
+  ratio to the parse;
 - the floor, in the same run and also in fresh subprocesses, interleaved with the cold builds: one
   pyosmium pass with location index, area assembly and WKB geometry of every way, area and tagged
   node, and nothing else (`_floor`). Printed: cold / floor, relations / parse;
@@ -99,10 +103,15 @@ def _child_build(path: str) -> dict[str, Any]:
     key = content_hash(p, None)
     prior = build_prior(p, None, content_hash=key)
     dt = time.perf_counter() - t
+    cpu = time.process_time() - c
     rss = _peak_rss_mb()
+    t = time.perf_counter()
+    prior.relations.force()  # type: ignore[attr-defined]  # the whole-map pass, off the build
+    force_s = time.perf_counter() - t
     return {
         "build_s": dt,
-        "build_cpu_s": time.process_time() - c,
+        "build_cpu_s": cpu,
+        "relations_all_s": force_s,
         "rss_mb": rss,
         "rss_before_mb": rss0,
         "objects": len(prior),
@@ -298,7 +307,9 @@ def bench_map(path: Path, runs: int, *, osmnx: bool, workdir: Path) -> dict[str,
         res["cold_cpu_s"] / res["pyosmium_cpu_s"] if res["pyosmium_cpu_s"] else float("nan")
     )
     ph = res["phases_s"]
-    res["relations_vs_parse"] = ph["relations"] / ph["parse"] if ph.get("parse") else float("nan")
+    parse = ph.get("parse") or float("nan")
+    res["relations_all_s"] = _median([c["relations_all_s"] for c in cold])
+    res["relations_all_vs_parse"] = res["relations_all_s"] / parse
 
     os.environ["WORLDS_CACHE"] = str(workdir / "cache")
     load_prior(path)  # populate the cache
@@ -331,6 +342,10 @@ def bench_map(path: Path, runs: int, *, osmnx: bool, workdir: Path) -> dict[str,
     ti = _time_calls(lambda object_id: inspect(sws, object_id), [{"object_id": i} for i in ids])
     res["inspect_p50_ms"] = _pct(ti, 0.5) * 1e3
     res["inspect_p99_ms"] = _pct(ti, 0.99) * 1e3
+    rel = prior.relations
+    res["relation_rows_asked"] = rel.rows_computed  # type: ignore[attr-defined]
+    res["relation_rows_s"] = rel.row_s  # type: ignore[attr-defined]
+    res["relation_rows_vs_parse"] = res["relation_rows_s"] / parse
 
     if osmnx:
         ox = _osmnx(path, 1 if path.stat().st_size > LARGE_BYTES else 3, workdir)
@@ -356,7 +371,11 @@ def print_table(results: list[dict[str, Any]]) -> None:
         ("floor: pyosmium pass + areas + WKB (s)", "pyosmium_s", 3),
         ("cold build (s)", "cold_s", 3),
         ("  cold / floor", "ratio_vs_pyosmium", 2),
-        ("  relations / parse", "relations_vs_parse", 2),
+        ("relations, whole map forced (s)", "relations_all_s", 3),
+        ("  relations all / parse", "relations_all_vs_parse", 2),
+        ("relation rows the queries asked", "relation_rows_asked", 0),
+        ("  their time on demand (s)", "relation_rows_s", 3),
+        ("  rows asked / parse", "relation_rows_vs_parse", 3),
         ("floor CPU (s, all threads)", "pyosmium_cpu_s", 3),
         ("cold build CPU (s, all threads)", "cold_cpu_s", 3),
         ("  cold / floor, CPU", "cpu_ratio_vs_pyosmium", 2),
@@ -423,9 +442,10 @@ def print_table(results: list[dict[str, Any]]) -> None:
                 f"{r['ratio_vs_pyosmium']:.2f}x",
             ),
             (
-                f"{r['map']} relations <= parse",
-                r["relations_vs_parse"] <= 1.0,
-                f"{r['relations_vs_parse']:.2f}x",
+                f"{r['map']} relations, all forced <= parse",
+                r["relations_all_vs_parse"] <= 1.0,
+                f"{r['relations_all_vs_parse']:.2f}x; off the build, asked rows "
+                f"{r['relation_rows_vs_parse']:.3f}x",
             ),
         ]
     if "london_city" in by:
@@ -439,7 +459,7 @@ def print_table(results: list[dict[str, Any]]) -> None:
             ("vancouver peak RSS <= 300 MB", r["rss_mb"] <= 300, f"{r['rss_mb']:.0f} MB")
         )
     for name, ok, val in targets:
-        typer.echo(f"target {name:<34} {'met' if ok else 'MISSED':<6} ({val})")
+        typer.echo(f"target {name:<44} {'met' if ok else 'MISSED':<6} ({val})")
 
 
 def run_bench(

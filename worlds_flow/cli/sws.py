@@ -6,6 +6,7 @@ Every bad input is a WorldsError (printed as what / where / fix by `worlds_flow.
 
 from __future__ import annotations
 
+import time
 from pathlib import Path
 from typing import Annotated
 
@@ -46,6 +47,11 @@ def stats_cmd(
     sws = _load(map_spec, bbox, no_cache)
     prior = sws.prior
     st = dict(prior.stats)
+    # a whole-map figure: the build leaves relations to be computed where asked, so counting
+    # them runs the whole-map pass here (timed, beside the build)
+    t = time.perf_counter()
+    st["relations"] = prior.relation_counts()
+    st["relations_all_s"] = round(time.perf_counter() - t, 4)
     doc = {
         "map": prior.source,
         "content_hash": prior.content_hash,
@@ -88,7 +94,8 @@ def stats_cmd(
     rel = dict(st.get("relations", {}))
     lines += [
         "",
-        "  relations (directed pairs; overlaps/adjacent are symmetric, so each pair counts twice)",
+        "  relations (directed pairs; overlaps/adjacent are symmetric, so each pair counts twice;"
+        f" whole map computed for this count in {st['relations_all_s']:.3f} s)",
     ]
     for r, k in rel.items():
         lines.append(f"    {r:<9}  {k:>8}")

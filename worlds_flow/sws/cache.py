@@ -1,15 +1,15 @@
 """On-disk cache of prior layers, keyed by content hash (file bytes, loader options, code version).
 
-One file per prior under `paths.cache_dir()`: ``prior-<hash[:32]>-f4.wfp``, a data-only document:
-the magic line ``WFPRIOR4`` then one MessagePack map of plain values (strings, numbers, lists, maps,
+One file per prior under `paths.cache_dir()`: ``prior-<hash[:32]>-f5.wfp``, a data-only document:
+the magic line ``WFPRIOR5`` then one MessagePack map of plain values (strings, numbers, lists, maps,
 bytes): ids, classes, footprints in the local frame (coordinate arrays: `datafile.enc_geoms`), the
 distinct name maps, tag maps and secondary-class lists once each with one index per object (a
 city's 53 k objects have ~10 k distinct tag maps and mostly no names: fewer maps to decode, check
 and wrap, and objects with equal maps share one read-only view), and numpy arrays stored as
-(dtype, shape, raw bytes) for those indices, centroids, the relation CSR arrays and the name
-index. Reading it runs no code: the decoder refuses MessagePack extension types, every array's
-dtype must be one of a few plain numeric ones, and the document is checked field by field before
-anything is built.
+(dtype, shape, raw bytes) for those indices, centroids and the name index (no relations: the
+prior computes them where they are asked). Reading it runs no code: the decoder refuses
+MessagePack extension types, every array's dtype must be one of a few plain numeric ones, and the
+document is checked field by field before anything is built.
 A cache directory anyone can write to can therefore at worst make a prior *wrong* for that hash,
 never run code; a corrupt, truncated, planted or other-format entry is a cache miss with a
 `CacheWarning`, and the loader rebuilds and overwrites it. (Format 1 was a pickle; those
@@ -51,15 +51,15 @@ from worlds_flow.geo import LocalFrame
 from worlds_flow.sws.model import prior_objects
 from worlds_flow.sws.names import NameIndex
 from worlds_flow.sws.prior import PriorLayer
-from worlds_flow.sws.relations import RELATIONS, RelationIndex
 
 CACHE_FORMAT = 2
 """The cache generation named in every prior's content hash (`sws.osm.code_version`): bumping it
 changes every prior's identity, so a new file layout bumps `FILE_FORMAT` instead."""
-FILE_FORMAT = 4
+FILE_FORMAT = 5
 """Layout of the entry files (in the magic line, the document and the file name, so an entry of
-another layout is never opened: it ages out under the LRU bound)."""
-MAGIC = b"WFPRIOR4\n"
+another layout is never opened: it ages out under the LRU bound). 5: no relation arrays (a prior
+computes relations where they are asked, `sws.relations.RelationIndex`)."""
+MAGIC = b"WFPRIOR5\n"
 SUFFIX = ".wfp"
 DEFAULT_MAX_MB = 2048.0
 MAX_MB_ENV = "WORLDS_CACHE_MAX_MB"
@@ -98,15 +98,9 @@ def max_bytes() -> int:
 # --- write ------------------------------------------------------------------------------------
 def save(prior: PriorLayer) -> Path:
     """Write ``prior`` under its content hash (atomic), then bound the cache. Returns the path."""
-    rel = prior.relations
-    assert isinstance(rel, RelationIndex)
     objs = prior.objects
     ni = prior.name_index
     arrays: dict[str, Any] = {"centroids": enc(np.asarray(prior.centroids, dtype="<f8"))}
-    for r in RELATIONS:
-        ptr, idx = rel.csr[r]
-        arrays[f"{r}.ptr"] = enc(ptr.astype("<i8"))
-        arrays[f"{r}.idx"] = enc(idx.astype("<i4"))
     arrays |= {
         "names.pos": enc(ni.pos.astype("<i8")),
         "names.weights": enc(ni.weight_arr.astype("<f8")),
@@ -294,12 +288,6 @@ def _from_blob(blob: bytes, content_hash: str, caller_source: str | None = None)
     cents = dec(arrays.get("centroids"), "centroids", ndim=2)
     if cents.shape != (n, 2):
         raise BadDataFile("centroids do not match the objects")
-    csr: dict[str, tuple[np.ndarray, np.ndarray]] = {}
-    for r in RELATIONS:
-        ptr = dec(arrays.get(f"{r}.ptr"), f"{r}.ptr")
-        idx = dec(arrays.get(f"{r}.idx"), f"{r}.idx")
-        check_csr(ptr, idx, n, n, f"relation {r}")
-        csr[r] = (ptr, idx)
     names_index = _name_index(d, arrays, n)
     frame_d = d.get("frame")
     if not isinstance(frame_d, dict) or not all(
@@ -322,7 +310,6 @@ def _from_blob(blob: bytes, content_hash: str, caller_source: str | None = None)
         content_hash=content_hash,
         source=source if caller_source is None else caller_source,
         bbox_wgs84=tuple(bbox) if bbox else None,  # type: ignore[arg-type]
-        relations=RelationIndex(ids, csr),
         stats=dict(stats),
     )
     if len(prior._index) != n:  # noqa: SLF001 - duplicate ids

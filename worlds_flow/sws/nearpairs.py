@@ -40,7 +40,7 @@ WHOLE_MAX_COORDS = 16
 costs more in pairs than it saves in segment pairs. Measured on monaco: 16/4 beat 8/4, 16/6,
 32/6 and 32/8."""
 
-_MARGIN_M = 1e-6
+MARGIN_M = 1e-6
 """Slack on the envelope-gap pruning, so float rounding of a gap never drops a pair at the
 threshold."""
 
@@ -57,6 +57,8 @@ def pairwise(
     index is built lazily, not thread-safe) are never split across threads. The pool lives for
     one call only, so a process that forks later (a worker pool) inherits no dead threads."""
     n = len(a)
+    if n < 2 * _MIN_CHUNK:  # one chunk: no threads (and no per-call cost for a small batch)
+        return fn(a, b)
     k = min(os.cpu_count() or 1, 8, n // _MIN_CHUNK)
     if k <= 1 or shapely.is_prepared(a).any() or shapely.is_prepared(b).any():
         return fn(a, b)
@@ -151,7 +153,7 @@ def _candidates(
     diag = _diagonal_bounds(elems)
     # each envelope grown by half the gap plus its own reach: two grown boxes meet exactly when
     # the envelopes are within gap + reach_a + reach_b on both axes (the pair's threshold)
-    r = (gap / 2 + reach[owner] + _MARGIN_M)[:, None]
+    r = (gap / 2 + reach[owner] + MARGIN_M)[:, None]
     # each grown envelope as the diagonal of the box, a 2-point line: the tree and its queries
     # test envelopes only, and a line costs a fifth of a box polygon to make
     grown = shapely.linestrings(np.stack([b[:, :2] - r, b[:, 2:] + r], axis=1))
@@ -165,7 +167,7 @@ def _candidates(
         oa, ob = owner[ea], owner[eb]
         keep = oa != ob
         ea, eb, oa, ob = ea[keep], eb[keep], oa[keep], ob[keep]
-        thr = gap + reach[oa] + reach[ob] + _MARGIN_M
+        thr = gap + reach[oa] + reach[ob] + MARGIN_M
         keep = _box_gap2(b, ea, eb) <= thr * thr
         ea, eb, thr = ea[keep], eb[keep], thr[keep]
         # the diagonal frame's unit is sqrt(2) m: half its squared gap is the squared gap in m

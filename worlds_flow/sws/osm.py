@@ -16,9 +16,12 @@ Pipeline (timings of each phase land in ``prior.stats["timings_s"]``):
    far beyond it), in WGS84, with vectorised ``shapely.contains``/``intersection``.
 4. project: all coordinates at once through `LocalFrame.to_local` (ENU metres around the bbox
    centre), ``shapely.set_coordinates``.
-5. relations: `sws.relations.compute_relation_index` (bulk STRtree query), in a thread beside
-6. objects and names: the `WorldObject` records and the name index (`sws.names.NameIndex`), cached
+5. objects and names: the `WorldObject` records and the name index (`sws.names.NameIndex`), cached
    with the prior so no query builds it.
+
+Footprint relations are not part of the build: the prior computes an object's relations when they
+are first asked (`sws.relations.RelationIndex`), and a whole-map pass only where a whole-map
+figure is asked for (relation counts, exports).
 
 `load_prior` wraps this with the on-disk cache (`sws.cache`), keyed by the content hash of
 (file bytes, loader options, code version).
@@ -31,10 +34,8 @@ import json
 import math
 import time
 import warnings
-from collections.abc import Callable
-from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
-from typing import Any, TypeVar
+from typing import Any
 
 import numpy as np
 import shapely
@@ -47,9 +48,7 @@ from worlds_flow.sws.model import prior_objects
 from worlds_flow.sws.names import NameIndex
 from worlds_flow.sws.osm_pass import BBox, read_osm
 from worlds_flow.sws.prior import PriorLayer
-from worlds_flow.sws.relations import compute_relation_index, half_widths
 
-T = TypeVar("T")
 SUFFIXES = (".osm", ".osm.pbf", ".pbf", ".osm.bz2", ".osm.gz", ".osm.xml")
 LOADER_VERSION = 3
 """Version of what the loader produces (ids, classes, names, tags, geometry, relations). Bump it
@@ -227,12 +226,6 @@ def build_prior(path: Path, bbox: BBox | None, *, content_hash: str = "uncached"
         return _build_prior(path, bbox, content_hash=content_hash)
 
 
-def _timed(fn: Callable[..., T], *args: Any) -> tuple[T, float]:
-    t = time.perf_counter()
-    out = fn(*args)
-    return out, time.perf_counter() - t
-
-
 def _build_prior(path: Path, bbox: BBox | None, *, content_hash: str) -> PriorLayer:
     t = time.perf_counter()
     timings: dict[str, float] = {}
@@ -304,20 +297,13 @@ def _build_prior(path: Path, bbox: BBox | None, *, content_hash: str) -> PriorLa
     subs = [subs[i] for i in k]
     alsos = [alsos[i] for i in k]
     tags = [tags[i] for i in k]
-    hw = half_widths(classes, subs, geoms)
-    # Relations are GEOS work that releases the GIL: run them beside the Python-bound objects
-    # and name index instead of after them (each phase's own time is still reported).
-    with ThreadPoolExecutor(max_workers=1, thread_name_prefix="sws-relations") as pool:
-        rel_job = pool.submit(_timed, compute_relation_index, ids, geoms, hw)
-        cents = _centroids(geoms).tolist()
-        names = [names_of(d) for d in tags]
-        objects = prior_objects(ids, classes, subs, geoms, names, tags, alsos, cents)
-        timings["objects"] = time.perf_counter() - t4
-        t6 = time.perf_counter()
-        name_index = NameIndex.build(names, len(objects))
-        timings["names"] = time.perf_counter() - t6
-        relations, timings["relations"] = rel_job.result()
-    timings["objects+names+relations"] = time.perf_counter() - t4
+    cents = _centroids(geoms).tolist()
+    names = [names_of(d) for d in tags]
+    objects = prior_objects(ids, classes, subs, geoms, names, tags, alsos, cents)
+    timings["objects"] = time.perf_counter() - t4
+    t6 = time.perf_counter()
+    name_index = NameIndex.build(names, len(objects))
+    timings["names"] = time.perf_counter() - t6
 
     by_class: dict[str, int] = {}
     for c in classes:
@@ -325,7 +311,6 @@ def _build_prior(path: Path, bbox: BBox | None, *, content_hash: str) -> PriorLa
     stats: dict[str, Any] = {
         "objects": len(objects),
         "by_class": dict(sorted(by_class.items(), key=lambda kv: (-kv[1], kv[0]))),
-        "relations": relations.pair_counts(),
         "ways": col.ways,
         "incomplete_ways": col.incomplete_ways,
         "areas_assembled": col.areas_seen,
@@ -340,7 +325,6 @@ def _build_prior(path: Path, bbox: BBox | None, *, content_hash: str) -> PriorLa
         content_hash=content_hash,
         source=str(path),
         bbox_wgs84=box,
-        relations=relations,
         stats=stats,
     )
     prior._cache["footprints"] = geoms  # noqa: SLF001 - same package

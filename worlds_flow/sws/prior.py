@@ -1,4 +1,4 @@
-"""The prior layer: immutable objects from the map, their spatial index and precomputed relations.
+"""The prior layer: immutable objects from the map, their spatial index and footprint relations.
 
 Built once per (map file, loader options, code version) by `sws.osm.load_prior` and cached on disk;
 a run refers to it by `content_hash`. Nothing here changes after construction.
@@ -6,7 +6,8 @@ a run refers to it by `content_hash`. Nothing here changes after construction.
 Column arrays aligned with ``objects`` (centroids, areas, footprints, class masks) are kept beside
 the objects so Find / Inspect filter with numpy instead of looping over the city; the STRtree
 is built lazily on first use, so a warm load from the cache pays only for what it uses; the name
-index is built with the prior and cached with it (`name_index`).
+index is built with the prior and cached with it (`name_index`); the relations of an object are
+computed from the STRtree when first asked and memoised (`sws.relations.RelationIndex`).
 """
 
 from __future__ import annotations
@@ -24,7 +25,7 @@ from shapely.strtree import STRtree
 from worlds_flow.geo import LocalFrame
 from worlds_flow.sws.model import WorldObject
 from worlds_flow.sws.names import NameIndex
-from worlds_flow.sws.relations import RELATIONS, RelationIndex
+from worlds_flow.sws.relations import RELATIONS, RelationIndex, half_widths
 
 __all__ = ["RELATIONS", "PriorLayer"]
 
@@ -38,8 +39,9 @@ class PriorLayer:
 
     ``relations[name]`` maps an object id to the ids it stands in that relation to
     (``contains``/``inside`` are each other's inverse; ``overlaps`` and ``adjacent`` are symmetric);
-    see `sws.relations` for the rule. A plain ``{relation: {id: ids}}`` dict is accepted and
-    converted to a `RelationIndex`.
+    see `sws.relations` for the rule. By default (``None``) each object's relations are computed
+    on first ask from this prior's footprints and STRtree; a plain ``{relation: {id: ids}}`` dict
+    (hand-built priors) is converted to a complete `RelationIndex`.
     """
 
     objects: tuple[WorldObject, ...]
@@ -47,7 +49,7 @@ class PriorLayer:
     content_hash: str = "memory"
     source: str = "memory"
     bbox_wgs84: tuple[float, float, float, float] | None = None
-    relations: Mapping[str, Mapping[str, tuple[str, ...]]] = field(default_factory=dict)
+    relations: Mapping[str, Mapping[str, tuple[str, ...]]] | None = None
     stats: dict[str, object] = field(default_factory=dict)
     _index: dict[str, int] = field(init=False, repr=False)
     _centroids: np.ndarray = field(init=False, repr=False)
@@ -65,7 +67,9 @@ class PriorLayer:
         cents = np.fromiter(chain.from_iterable(xy), dtype=float, count=2 * len(xy)).reshape(-1, 2)
         object.__setattr__(self, "_centroids", cents)
         object.__setattr__(self, "_cache", {})
-        if not isinstance(self.relations, RelationIndex):
+        if self.relations is None:
+            object.__setattr__(self, "relations", RelationIndex.on_demand(self.ids, self))
+        elif not isinstance(self.relations, RelationIndex):
             object.__setattr__(self, "relations", RelationIndex.from_dict(self.ids, self.relations))
 
     # --- access -----------------------------------------------------------------------------
@@ -101,6 +105,18 @@ class PriorLayer:
                 [o.footprint for o in self.objects], dtype=object
             )
         return g
+
+    @property
+    def half_widths(self) -> np.ndarray:
+        """(n,) half carriageway widths (m) of road/rail/water lines, 0 for others (the
+        relation rule's kerb, `sws.relations.HALF_WIDTH_M`)."""
+        hw = self._cache.get("half_widths")
+        if hw is None:
+            objs = self.objects
+            hw = self._cache["half_widths"] = half_widths(
+                [o.cls for o in objs], [o.subtype for o in objs], self.footprints
+            )
+        return hw
 
     @property
     def name_index(self) -> NameIndex:
@@ -166,7 +182,7 @@ class PriorLayer:
         rel = self.relations
         assert isinstance(rel, RelationIndex)
         i = self._index.get(object_id)
-        if i is None or relation not in rel.csr:
+        if i is None or relation not in RELATIONS:
             return ()
         return rel.ids_of(relation, i)
 
@@ -177,6 +193,7 @@ class PriorLayer:
         return rel.indices_of(relation, i)
 
     def relation_counts(self) -> dict[str, int]:
+        """Directed pairs per relation over the whole map (forces every relation)."""
         rel = self.relations
         assert isinstance(rel, RelationIndex)
         return rel.pair_counts()
@@ -205,9 +222,7 @@ class PriorLayer:
         bbox_wgs84: tuple[float, float, float, float] | None = None,
         stats: dict[str, object] | None = None,
     ) -> PriorLayer:
-        """Build a prior from ready objects (tests, synthetic worlds): computes the relations."""
-        from worlds_flow.sws.relations import compute_relations
-
+        """Build a prior from ready objects (tests, synthetic worlds); relations on demand."""
         objs = tuple(objects)
         return cls(
             objects=objs,
@@ -215,6 +230,5 @@ class PriorLayer:
             content_hash=content_hash,
             source=source,
             bbox_wgs84=bbox_wgs84,
-            relations=compute_relations(objs),
             stats=dict(stats or {}),
         )

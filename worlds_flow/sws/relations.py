@@ -14,24 +14,39 @@ The rule, for two prior objects A and B with footprints in the local ENU frame (
   building next to the road" holds for a facade on the kerb). Touching footprints (a shared wall,
   two road segments meeting at a junction) are adjacent. Symmetric.
 
-Everything is computed in bulk: `sws.nearpairs.near_pairs` gives every pair within its gap with
-its exact GEOS distance (bbox STRtree candidates over pieces of long footprints, pruned by the
-exact envelope gap) and the pairs it proves to lie one in the other's interior (contains without
-a DE-9IM matrix), then vectorised ``shapely.relate`` over the other touching pairs (contains both
-ways and touches from one DE-9IM matrix); the result is stored as CSR integer arrays
-(`RelationIndex`), never as an n² table.
+Relations are computed where they are asked, not by the build (a whole-map pass cost more than
+the parse, and a mission asks about a few hundred objects of tens of thousands): `RelationIndex`
+answers an object's row (its four relations) on first ask from the prior's STRtree and memoises it
+(`RelationIndex.on_demand`). Both paths classify pairs with the same function (`_classify`):
+
+- a row: the candidates whose envelope lies within the largest possible threshold, their exact
+  ``shapely.distance`` (in the pair's (lower, higher) position order), then ``shapely.relate`` for
+  the touching ones (distance 0);
+- the whole map (`compute_relation_index`; whole-map counts and exports, `RelationIndex.force`):
+  `sws.nearpairs.near_pairs` gives every pair within its gap with the same GEOS distance (bbox
+  STRtree candidates over pieces of long footprints, pruned by the exact envelope gap) and the
+  pairs it proves to lie one in the other's interior (contains without a DE-9IM matrix), then
+  vectorised ``shapely.relate`` over the other touching pairs (contains both ways and touches
+  from one DE-9IM matrix); the result is stored as CSR integer arrays, never as an n² table.
+
+tests/sws/test_relations_on_demand.py checks on every ../shared map that every row equals the
+whole-map pass.
 """
 
 from __future__ import annotations
 
+import threading
+import time
 from collections.abc import Iterator, Mapping, Sequence
 from functools import cached_property
+from typing import Protocol
 
 import numpy as np
 import shapely
+from shapely.strtree import STRtree
 
 from worlds_flow.sws.model import WorldObject
-from worlds_flow.sws.nearpairs import near_pairs, pairwise
+from worlds_flow.sws.nearpairs import MARGIN_M, near_pairs, pairwise
 
 RELATIONS: tuple[str, ...] = ("contains", "inside", "overlaps", "adjacent")
 """Precomputed relations (``near`` is computed at query time from ``within_m``)."""
@@ -96,8 +111,22 @@ def half_widths(
     return hw
 
 
+class FootprintSource(Protocol):
+    """What on-demand rows read (the prior layer): footprints, half-widths, their STRtree."""
+
+    @property
+    def footprints(self) -> np.ndarray: ...
+
+    @property
+    def half_widths(self) -> np.ndarray: ...
+
+    @property
+    def tree(self) -> STRtree: ...
+
+
 class _RelationView(Mapping[str, tuple[str, ...]]):
-    """``relations[name]``: object id -> related ids (only ids with at least one)."""
+    """``relations[name]``: object id -> related ids (only ids with at least one). Looking one id
+    up computes its row only; iterating or counting walks the whole map (forces the full set)."""
 
     def __init__(self, index: RelationIndex, name: str) -> None:
         self._ix = index
@@ -123,11 +152,34 @@ class _RelationView(Mapping[str, tuple[str, ...]]):
 
 
 class RelationIndex(Mapping[str, Mapping[str, tuple[str, ...]]]):
-    """All precomputed relations as CSR arrays over object positions (compact, cacheable, fast)."""
+    """The relations of a prior: complete CSR arrays over object positions (hand-built or forced),
+    or rows computed on first ask from a `FootprintSource` and memoised (`on_demand`).
 
-    def __init__(self, ids: Sequence[str], csr: dict[str, tuple[np.ndarray, np.ndarray]]) -> None:
-        self.ids = list(ids)
-        self.csr = csr
+    ``rows_computed`` / ``row_s`` count the on-demand rows and their time, ``force_s`` the
+    whole-map pass when one ran: what relations cost where they are asked (`worlds bench`)."""
+
+    def __init__(
+        self,
+        ids: Sequence[str],
+        csr: dict[str, tuple[np.ndarray, np.ndarray]] | None = None,
+        *,
+        source: FootprintSource | None = None,
+    ) -> None:
+        if csr is None and source is None:
+            raise ValueError("a RelationIndex needs its CSR arrays or a footprint source")
+        self.ids = ids if isinstance(ids, list) else list(ids)
+        self._csr = csr
+        self._source = source
+        self._rows: dict[int, dict[str, np.ndarray]] = {}
+        self._lock = threading.Lock()
+        self.rows_computed = 0
+        self.row_s = 0.0
+        self.force_s: float | None = None
+
+    @classmethod
+    def on_demand(cls, ids: Sequence[str], source: FootprintSource) -> RelationIndex:
+        """Rows computed on first ask from ``source`` (aligned with ``ids``), memoised."""
+        return cls(ids, source=source)
 
     @cached_property
     def position(self) -> dict[str, int]:
@@ -135,28 +187,102 @@ class RelationIndex(Mapping[str, Mapping[str, tuple[str, ...]]]):
         keeps its own index, and a warm load need not build a second one)."""
         return dict(zip(self.ids, range(len(self.ids)), strict=True))
 
+    @property
+    def complete(self) -> bool:
+        """Whether every relation is at hand (hand-built, or forced)."""
+        return self._csr is not None
+
+    @property
+    def csr(self) -> dict[str, tuple[np.ndarray, np.ndarray]]:
+        """All relations as (indptr, indices) per name; forces the whole-map pass if needed."""
+        if self._csr is None:
+            self.force()
+        assert self._csr is not None
+        return self._csr
+
+    def force(self) -> None:
+        """Compute every relation in one whole-map pass (counts, exports, whole-map checks)."""
+        with self._lock:
+            if self._csr is not None:
+                return
+            src = self._source
+            assert src is not None
+            t = time.perf_counter()
+            full = compute_relation_index(self.ids, src.footprints, src.half_widths)
+            self._csr = full.csr
+            self.force_s = time.perf_counter() - t
+            self._rows.clear()
+
     def __getitem__(self, name: str) -> Mapping[str, tuple[str, ...]]:
-        if name not in self.csr:
+        if name not in RELATIONS:
             raise KeyError(name)
         return _RelationView(self, name)
 
     def __iter__(self) -> Iterator[str]:
-        return iter(self.csr)
+        return iter(RELATIONS)
 
     def __len__(self) -> int:
-        return len(self.csr)
+        return len(RELATIONS)
 
     def indices_of(self, name: str, i: int) -> np.ndarray:
-        """Positions related to position ``i`` by ``name``."""
-        indptr, indices = self.csr[name]
-        return indices[indptr[i] : indptr[i + 1]]
+        """Positions related to position ``i`` by ``name`` (ascending)."""
+        if self._csr is not None:
+            indptr, indices = self._csr[name]
+            return indices[indptr[i] : indptr[i + 1]]
+        if name not in RELATIONS:
+            raise KeyError(name)
+        row = self._rows.get(i)
+        if row is None:
+            row = self._row(i)
+        return row[name]
 
     def ids_of(self, name: str, i: int) -> tuple[str, ...]:
         ids = self.ids
         return tuple(ids[j] for j in self.indices_of(name, i).tolist())
 
+    def _row(self, i: int) -> dict[str, np.ndarray]:
+        """The four relations of position ``i``: candidates from the STRtree within the largest
+        threshold any partner can have, then the module rule (`_classify`) on each pair."""
+        t = time.perf_counter()
+        src = self._source
+        assert src is not None
+        geoms, hw = src.footprints, src.half_widths
+        b, hw_max = self._bounds
+        reach = ADJACENT_GAP_M + float(hw[i]) + hw_max + MARGIN_M
+        x0, y0, x1, y1 = b[i].tolist()
+        box = shapely.box(x0 - reach, y0 - reach, x1 + reach, y1 + reach)
+        cand = src.tree.query(np.array([box], dtype=object))[1]  # an array: no per-call reshape
+        cand = np.sort(cand[cand != i]).astype(np.int64)
+        # the exact envelope gap is a lower bound of the distance: drop the pairs beyond their
+        # threshold before GEOS measures them
+        thr = ADJACENT_GAP_M + hw[i] + hw[cand] + MARGIN_M
+        bc = b[cand]
+        gx = np.maximum(0.0, np.maximum(bc[:, 0] - x1, x0 - bc[:, 2]))
+        gy = np.maximum(0.0, np.maximum(bc[:, 1] - y1, y0 - bc[:, 3]))
+        cand = cand[gx * gx + gy * gy <= thr * thr]
+        lo, hi = np.minimum(cand, i), np.maximum(cand, i)
+        dist = shapely.distance(geoms[lo], geoms[hi])
+        pairs = _classify(geoms, hw, lo, hi, dist, np.full(len(lo), -1, dtype=np.int64))
+        row = {}
+        for name, (a, b) in pairs.items():
+            row[name] = np.sort(b[a == i]).astype(np.int32)
+        self._rows[i] = row
+        self.rows_computed += 1
+        self.row_s += time.perf_counter() - t
+        return row
+
+    @cached_property
+    def _bounds(self) -> tuple[np.ndarray, float]:
+        """Envelopes of all footprints and the largest half-width (what a row's candidate
+        search reads)."""
+        src = self._source
+        assert src is not None
+        hw = src.half_widths
+        return shapely.bounds(src.footprints), float(hw.max()) if len(hw) else 0.0
+
     def pair_counts(self) -> dict[str, int]:
-        """Number of directed (A, B) pairs per relation (symmetric ones count each pair twice)."""
+        """Number of directed (A, B) pairs per relation (symmetric ones count each pair twice);
+        a whole-map figure, so it forces the full set."""
         return {k: int(v[1].size) for k, v in self.csr.items()}
 
     @classmethod
@@ -193,25 +319,23 @@ def _de9im(matrices: np.ndarray) -> np.ndarray:
     return np.asarray(matrices, dtype="U9").view(np.uint32).reshape(-1, 9)
 
 
-def compute_relation_index(
-    ids: Sequence[str], geoms: np.ndarray, hw: np.ndarray | None = None
-) -> RelationIndex:
-    """Bulk relations over footprints ``geoms`` (local metres), per the module rule."""
-    n = len(ids)
-    empty = np.zeros(0, dtype=np.int64)
-    if n == 0:
-        return RelationIndex(ids, {r: _csr(empty, empty, 0) for r in RELATIONS})
-    geoms = np.asarray(geoms, dtype=object)
-    hw = np.zeros(n) if hw is None else np.asarray(hw, dtype=float)
-    # every pair within its gap, with its exact GEOS distance (sws.nearpairs): 0 answers "do
-    # they touch", the value "within the gap"
-    qi, qj, dist, container = near_pairs(geoms, hw, ADJACENT_GAP_M)
+def _classify(
+    geoms: np.ndarray,
+    hw: np.ndarray,
+    qi: np.ndarray,
+    qj: np.ndarray,
+    dist: np.ndarray,
+    container: np.ndarray,
+) -> dict[str, tuple[np.ndarray, np.ndarray]]:
+    """The module rule over pairs (qi < qj) with their exact distance: directed (src, dst) pairs
+    per relation. ``container`` names, per pair, the footprint proved to hold the other in its
+    interior (contains, nothing else; -1 where not proved: a touching pair gets a DE-9IM
+    matrix)."""
     thr = ADJACENT_GAP_M + hw[qi] + hw[qj]
     touching = dist == 0.0
     close = ~touching & (dist <= thr)
     ni, nj = qi[close], qj[close]
 
-    # pairs near_pairs proved to lie one in the other's interior: contains, nothing else
     inside = container >= 0
     in_src = container[inside]
     in_dst = np.where(qi[inside] == in_src, qj[inside], qi[inside])
@@ -219,13 +343,14 @@ def compute_relation_index(
     ti, tj = qi[touching], qj[touching]
     # One DE-9IM matrix per touching pair answers contains both ways and touches (the same
     # patterns GEOS's predicates test): one GEOS relate instead of three predicate calls.
-    m = _de9im(pairwise(shapely.relate, geoms[ti], geoms[tj]))
-    areal = np.isin(shapely.get_type_id(geoms), (3, 6))  # Polygon, MultiPolygon
+    gi, gj = geoms[ti], geoms[tj]
+    m = _de9im(pairwise(shapely.relate, gi, gj))
     f = ord("F")
     ii_ = m[:, 0] != f  # interiors intersect
-    c_ij = areal[ti] & ii_ & (m[:, 6] == f) & (m[:, 7] == f)  # T*****FF*
-    c_ji = areal[tj] & ii_ & (m[:, 2] == f) & (m[:, 5] == f)  # T*F**F***
-    contained = c_ij | c_ji
+    ti_, tj_ = shapely.get_type_id(gi), shapely.get_type_id(gj)
+    c_ij = ((ti_ == 3) | (ti_ == 6)) & ii_ & (m[:, 6] == f) & (m[:, 7] == f)  # Polygon, Multi-
+    c_ji = ((tj_ == 3) | (tj_ == 6)) & ii_ & (m[:, 2] == f) & (m[:, 5] == f)
+    contained = c_ij | c_ji  # T*****FF* / T*F**F*** of an areal container
     ov = ii_ & ~contained
     adj_touch = ~ii_ & ~contained  # intersecting without shared interior: they touch
 
@@ -234,17 +359,33 @@ def compute_relation_index(
     ov_a, ov_b = ti[ov], tj[ov]
     adj_a = np.concatenate([ni, ti[adj_touch]])
     adj_b = np.concatenate([nj, tj[adj_touch]])
-    csr = {
-        "contains": _csr(cont_src, cont_dst, n),
-        "inside": _csr(cont_dst, cont_src, n),
-        "overlaps": _csr(np.concatenate([ov_a, ov_b]), np.concatenate([ov_b, ov_a]), n),
-        "adjacent": _csr(np.concatenate([adj_a, adj_b]), np.concatenate([adj_b, adj_a]), n),
+    return {
+        "contains": (cont_src, cont_dst),
+        "inside": (cont_dst, cont_src),
+        "overlaps": (np.concatenate([ov_a, ov_b]), np.concatenate([ov_b, ov_a])),
+        "adjacent": (np.concatenate([adj_a, adj_b]), np.concatenate([adj_b, adj_a])),
     }
-    return RelationIndex(ids, csr)
+
+
+def compute_relation_index(
+    ids: Sequence[str], geoms: np.ndarray, hw: np.ndarray | None = None
+) -> RelationIndex:
+    """Every relation over footprints ``geoms`` (local metres) in one whole-map pass."""
+    n = len(ids)
+    empty = np.zeros(0, dtype=np.int64)
+    if n == 0:
+        return RelationIndex(ids, {r: _csr(empty, empty, 0) for r in RELATIONS})
+    geoms = np.asarray(geoms, dtype=object)
+    hw = np.zeros(n) if hw is None else np.asarray(hw, dtype=float)
+    # every pair within its gap, with its exact GEOS distance (sws.nearpairs): 0 answers "do
+    # they touch", the value "within the gap"; and the pairs proved one in the other's interior
+    qi, qj, dist, container = near_pairs(geoms, hw, ADJACENT_GAP_M)
+    pairs = _classify(geoms, hw, qi, qj, dist, container)
+    return RelationIndex(ids, {name: _csr(a, b, n) for name, (a, b) in pairs.items()})
 
 
 def compute_relations(objects: Sequence[WorldObject]) -> RelationIndex:
-    """Relations of ready objects (``PriorLayer.from_objects``)."""
+    """Relations of ready objects in one whole-map pass (a reference for tests)."""
     geoms = np.array([o.footprint for o in objects], dtype=object)
     hw = half_widths([o.cls for o in objects], [o.subtype for o in objects], geoms)
     return compute_relation_index([o.id for o in objects], geoms, hw)
