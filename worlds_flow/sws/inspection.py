@@ -1,7 +1,7 @@
 """The SWS's Inspect tool (paper §III-B, "Agentic retrieval"): everything stored about one object,
-its nearest neighbours with bearings, its relations (precomputed for the prior, on the fly for
-runtime nodes) and its observation context (the runtime nodes in or near it). Find is
-`worlds_flow.sws.query`.
+its nearest neighbours with bearings, its relations (the prior's, computed on first ask, for
+prior objects; on the fly for runtime nodes) and its observation context (the runtime nodes in
+or near it). Find is `worlds_flow.sws.query`.
 """
 
 from __future__ import annotations

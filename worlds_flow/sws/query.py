@@ -5,8 +5,8 @@ and the relation rules for runtime nodes `worlds_flow.sws.runtime_relations`.
 field: name, alt_name, ref, operator, brand, addr:*, ...), class, subtype, tags, provenance,
 size, and spatial relation to one or more anchors (contains / inside / overlaps / adjacent /
 near), centroid distance and compass bearing. Prior objects are filtered with numpy masks over
-column arrays and the precomputed relations; runtime nodes (few, perception-written) are tested
-with shapely on the fly.
+column arrays and the prior's relations (each anchor's row computed on first ask); runtime nodes
+(few, perception-written) are tested with shapely on the fly.
 
 Rules (documented, tested):
 
@@ -111,9 +111,9 @@ def _prior_related_mask(
     near_m: float,
     among: np.ndarray | None = None,
 ) -> np.ndarray:
-    """Prior objects in ``relation`` to one anchor: precomputed for prior anchors,
-    STRtree otherwise. ``among`` (a mask of the other filters) limits the exact distance tests
-    of ``near`` to the candidates still in play."""
+    """Prior objects in ``relation`` to one anchor: the prior's relations for prior
+    anchors, STRtree otherwise. ``among`` (a mask of the other filters) limits the exact distance
+    tests of ``near`` to the candidates still in play."""
     prior = sws.prior
     m = np.zeros(len(prior), dtype=bool)
     i = prior.index_of(anchor.id) if anchor.provenance == Provenance.PRIOR else None

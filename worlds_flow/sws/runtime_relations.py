@@ -1,4 +1,4 @@
-"""Relations evaluated on the fly, for what has no precomputed relations (runtime nodes, which
+"""Relations evaluated on the fly, for what is not in the prior's relations (runtime nodes, which
 perception writes during a mission): the same rules as `worlds_flow.sws.relations` applies to the
 prior, plus ``near``, and the compass sector of an offset. Find and Inspect both use them.
 """
@@ -25,8 +25,8 @@ def bearing_index(dx: np.ndarray, dy: np.ndarray) -> np.ndarray:
 def relation_holds(
     relation: str, obj: WorldObject, anchor: WorldObject, *, near_m: float = NEAR_M
 ) -> bool:
-    """The relation rule of `sws.relations` evaluated on the fly (runtime nodes have no precomputed
-    relations): does ``obj`` stand in ``relation`` to ``anchor``?"""
+    """The relation rule of `sws.relations` evaluated on the fly (runtime nodes are not in the
+    prior's relations): does ``obj`` stand in ``relation`` to ``anchor``?"""
     a, b = obj.footprint, anchor.footprint
     if relation == "near":
         return bool(shapely.distance(a, b) <= near_m)
