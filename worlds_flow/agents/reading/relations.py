@@ -262,18 +262,33 @@ def _split_superlative(toks: list[Tok], i: int, blocked: set[int]) -> RelOcc | N
     superlative before the noun takes the "to"/"from" after it, and what follows is the anchor
     it is measured from (as in "the house closest to X")."""
     want = {"to": ("closest_to",), "from": ("farthest_from",)}[toks[i].low]
-    if i + 1 >= len(toks) or i + 1 in blocked or toks[i + 1].punct:
-        return None
-    for k in range(i - 2, max(-1, i - 6), -1):
+    if i + 1 >= len(toks) or toks[i + 1].punct:
+        return None  # (a name may follow: "the closest park to Hale Square" is measured from it)
+    for k in range(i - 2, max(-1, i - 6 - _OF_PHRASE_WORDS), -1):
         w = toks[k].low
         if toks[k].punct or k in blocked:
             return None
         if V.SUPERLATIVE_WORDS.get(w) in want:
             noun = toks[i - 1].low
-            if object_word(noun) is None and noun not in ("one", "ones"):
-                return None  # "the closest I got to it": no noun phrase of the superlative
-            return RelOcc(i, i + 1, f"SUP:{want[0]}", toks[i].low)
+            if k >= i - 5 and (object_word(noun) is not None or noun in ("one", "ones")) or \
+                    _noun_with_of_phrase(toks, k, i):
+                return RelOcc(i, i + 1, f"SUP:{want[0]}", toks[i].low)
+            return None  # "the closest I got to it": no noun phrase of the superlative
     return None
+
+
+_OF_PHRASE_WORDS = 4  # "of that size", "of about that size", "of the same kind"
+
+
+def _noun_with_of_phrase(toks: list[Tok], k: int, i: int) -> bool:
+    """The superlative at k heads a noun phrase whose noun carries an "of" phrase before the
+    "to"/"from" at i ("the closest park of that size to X", "the nearest one of them to the
+    gate"): the noun stands right after the superlative (or one word later), then "of"."""
+    for n in (k + 1, k + 2):
+        if n + 1 < i and toks[n + 1].low == "of" and i - (n + 2) <= _OF_PHRASE_WORDS and (
+                object_word(toks[n].low) is not None or toks[n].low in ("one", "ones")):
+            return True
+    return False
 
 
 _BARE_BY_FIRST: dict[str, list[tuple[tuple[str, ...], str]]] = {}
