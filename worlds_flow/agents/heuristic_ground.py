@@ -37,6 +37,7 @@ from worlds_flow.agents.grounding.facts import (
     score_candidate,
     score_context,
     separate_own,
+    stated_facts,
 )
 from worlds_flow.agents.grounding.pools import context_pool, near_any, places_pool, target_pool
 from worlds_flow.agents.grounding.predicates import (
@@ -187,9 +188,11 @@ def ground(
             facts = [(a, objs) for a, objs in grounded
                      if (own_obj is None or objs[0] is not own_obj) and a.phrase not in counted]
             own_ids = frozenset(o.id for o in own_set)
-            scored = [score_candidate(o, interp, facts, sws, pool, own_ids) for o in pool]
+            stated = {o.id: stated_facts(o, interp, facts, sws, pool) for o in pool}
+            scored = [score_candidate(o, interp, facts, sws, pool, own_ids, stated[o.id])
+                      for o in pool]
             if interp.superlative is not None:
-                scored = apply_superlative(scored, interp, grounded, own_ids)
+                scored = apply_superlative(scored, interp, grounded, own_ids, stated)
             if interp.ordinals:
                 scored = apply_ordinal(scored, interp, grounded, own_ids)
     else:

@@ -36,8 +36,15 @@ def relation_values(o: WorldObject, grounded, sws, *,
                      skip_context_class: bool = False) -> tuple[list[float], list[str]]:
     """One value in [0, 1] per stated relation (PASS confidence, 0.35 UNKNOWN, 0 FAIL, with a
     closeness floor), and its reason."""
-    vals: list[float] = []
-    why: list[str] = []
+    facts = relation_facts(o, grounded, sws, skip_context_class=skip_context_class)
+    return [v for _k, v, _w in facts], [w for _k, _v, w in facts]
+
+
+def relation_facts(o: WorldObject, grounded, sws, *,
+                   skip_context_class: bool = False) -> list[tuple[str, float, str]]:
+    """`relation_values` as (fact key, value, reason): the key names the anchor, so the same
+    fact can be compared across candidates (`stated_facts`)."""
+    facts: list[tuple[str, float, str]] = []
     for a, objs in grounded:
         rel = a.relation
         if o.id in {x.id for x in objs}:
@@ -66,9 +73,8 @@ def relation_values(o: WorldObject, grounded, sws, *,
             if best is None or val > best[0]:
                 best = (val, f"{rel.replace('_', ' ')} {a.phrase}: {out.value.lower()} ({text})")
         if best is not None:
-            vals.append(best[0])
-            why.append(best[1])
-    return vals, why
+            facts.append((f"{a.relation} {a.phrase}", best[0], best[1]))
+    return facts
 
 
 
@@ -191,14 +197,28 @@ FACT_OK = 0.75  # a stated fact counts as satisfied at or above this value
 ALL_FACTS_BONUS = 0.2  # candidates satisfying every stated map fact stand clear of the rest
 
 
-def score_candidate(o: WorldObject, interp: Interpretation, grounded, sws,
-                     pool: Sequence[WorldObject],
-                     own: frozenset[str] = frozenset()) -> tuple[float, WorldObject, str]:
-    """Score = 0.2 + 0.55 x mean over the stated map facts (relations to anchors, storeys,
-    subtype, size) + ALL_FACTS_BONUS when every fact is satisfied: a candidate that matches all
-    the map says ranks clearly above one that misses a fact, before anything flies. ``own``:
-    the objects that carry the target's own name (one bonus each; the facts rank them)."""
-    vals, why = relation_values(o, grounded, sws)
+def stated_facts(o: WorldObject, interp: Interpretation, grounded, sws,
+                 pool: Sequence[WorldObject]) -> list[tuple[str, float, str]]:
+    """Each stated map fact of a candidate as (key, value in [0, 1], reason): relations to
+    anchors, storeys, subtype, size, area. A fact met counts as ``value >= FACT_OK``; a subtype
+    the map leaves open is SUBTYPE_OPEN (`facts_met`)."""
+    facts = relation_facts(o, grounded, sws)
+    vals = [v for _k, v, _w in facts]
+    why = [w for _k, _v, w in facts]
+    keys = [k for k, _v, _w in facts]
+    _more_facts(o, interp, sws, pool, keys, vals, why)
+    return list(zip(keys, vals, why, strict=True))
+
+
+def facts_met(facts: Sequence[tuple[str, float, str]]) -> set[str]:
+    """The keys of the facts a candidate meets (a subtype the map leaves open contradicts
+    nothing, so it counts as met)."""
+    return {k for k, v, _w in facts if v >= FACT_OK or k == "subtype" and v == SUBTYPE_OPEN}
+
+
+def _more_facts(o: WorldObject, interp: Interpretation, sws, pool: Sequence[WorldObject],
+                keys: list[str], vals: list[float], why: list[str]) -> None:
+    """The facts beside the relations (storeys, subtype, size, area), appended in place."""
     want_levels = levels_wanted(interp)
     if want_levels is not None:
         have = building_levels(o)
@@ -214,24 +234,42 @@ def score_candidate(o: WorldObject, interp: Interpretation, grounded, sws,
             vals.append(1.0 if have == want_levels else (0.15 if abs(have - want_levels) <= 1
                                                          else 0.0))
             why.append(f"{have:g} storeys ({want_levels:g} asked)")
-    open_subtype = False
+        keys.append("levels")
     if interp.target_subtype:
         v = subtype_fact(o, interp.target_subtype)
         vals.append(v)
-        open_subtype = v == SUBTYPE_OPEN
-        if v >= 1.0:
-            why.append(f"its map subtype is {interp.target_subtype}")
+        keys.append("subtype")
+        why.append(f"its map subtype is {interp.target_subtype}" if v >= 1.0 else "")
     size = interp.attributes.get("size")
     # A stated area is how large it is: "a small plot of about 700 m²" is small by that figure,
     # not by its rank among the plots around.
     if size in ("large", "small") and pool and interp.superlative is None and \
             not interp.attributes.get("area"):
         vals.append(size_fact(o, pool, size))
+        keys.append("size")
         why.append(f"{o.area:.0f} m² ({size} asked)")
     if interp.attributes.get("area"):
         v, text = area_fact(o, interp.attributes["area"])
         vals.append(v)
+        keys.append("area")
         why.append(text)
+
+
+def score_candidate(o: WorldObject, interp: Interpretation, grounded, sws,
+                     pool: Sequence[WorldObject],
+                     own: frozenset[str] = frozenset(),
+                     stated: Sequence[tuple[str, float, str]] | None = None,
+                     ) -> tuple[float, WorldObject, str]:
+    """Score = 0.2 + 0.55 x mean over the stated map facts (relations to anchors, storeys,
+    subtype, size) + ALL_FACTS_BONUS when every fact is satisfied: a candidate that matches all
+    the map says ranks clearly above one that misses a fact, before anything flies. ``own``:
+    the objects that carry the target's own name (one bonus each; the facts rank them);
+    ``stated``: its `stated_facts`, when already computed."""
+    if stated is None:
+        stated = stated_facts(o, interp, grounded, sws, pool)
+    vals = [v for _k, v, _w in stated]
+    why = [w for _k, _v, w in stated if w]
+    open_subtype = any(k == "subtype" and v == SUBTYPE_OPEN for k, v, _w in stated)
     if vals:
         s = 0.2 + 0.55 * sum(vals) / len(vals)
         # A subtype the map leaves open (building=yes for "the houses") contradicts nothing: a

@@ -4,13 +4,13 @@ house from the hotel on Elm Street"), both ranking the members that satisfy ever
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+from collections.abc import Mapping, Sequence
 
 import shapely
 from shapely.geometry.base import BaseGeometry
 
 from worlds_flow.agents.geometry import superlative_rank
-from worlds_flow.agents.grounding.facts import FULL_MATCH_NOTE, TIE_BAND
+from worlds_flow.agents.grounding.facts import FULL_MATCH_NOTE, TIE_BAND, facts_met
 from worlds_flow.records import Interpretation, Ordinal
 from worlds_flow.sws.model import WorldObject
 
@@ -18,11 +18,16 @@ SUPERLATIVE_BONUS = 0.25
 
 
 def superlative_set(scored: list[tuple[float, WorldObject, str]],
-                    own: frozenset[str] = frozenset()) -> list[WorldObject]:
+                    own: frozenset[str] = frozenset(),
+                    stated: Mapping[str, Sequence[tuple[str, float, str]]] | None = None,
+                    ) -> list[WorldObject]:
     """The objects a superlative ranks ("the larger of the two next to X"): those satisfying every
-    stated map fact; when none does, the leading band (within 2 x TIE_BAND of the best). When
-    several objects carry the target's own name, the set is theirs: the name is a stated fact
-    too ("the smaller of its two parts" ranks the parts named so, not every building near)."""
+    stated map fact; when none does, those satisfying every fact that some candidate satisfies
+    (``stated``: each one's `stated_facts`; a fact no candidate meets ranks none of them, and
+    the leading band would let one that misses the stated size be "the biggest"); else the
+    leading band (within 2 x TIE_BAND of the best). When several objects carry the target's
+    own name, the set is theirs: the name is a stated fact too ("the smaller of its two parts"
+    ranks the parts named so, not every building near)."""
     named = [t for t in scored if t[1].id in own]
     if len(named) >= 2:
         scored = named
@@ -31,8 +36,26 @@ def superlative_set(scored: list[tuple[float, WorldObject, str]],
         return full
     if not scored:
         return []
+    partial = meeting_what_some_meet(scored, stated)
+    if partial:
+        return partial
     top = max(t[0] for t in scored)
     return [o for s, o, _w in scored if s >= top - 2 * TIE_BAND]
+
+
+def meeting_what_some_meet(scored: list[tuple[float, WorldObject, str]],
+                           stated: Mapping[str, Sequence[tuple[str, float, str]]] | None,
+                           ) -> list[WorldObject]:
+    """The candidates that satisfy every stated fact some candidate satisfies, when a fact is
+    met by none (an anchor read wrong, a thing the map does not hold); [] otherwise."""
+    if stated is None:
+        return []
+    met = {o.id: facts_met(stated.get(o.id, ())) for _s, o, _w in scored}
+    some = set().union(*met.values())
+    keys = {k for _s, o, _w in scored for k, _v, _r in stated.get(o.id, ())}
+    if not some or some == keys:
+        return []
+    return [o for _s, o, _w in scored if some <= met[o.id]]
 
 
 def set_top(scored: list[tuple[float, WorldObject, str]], members: Sequence[WorldObject]) -> float:
@@ -42,15 +65,19 @@ def set_top(scored: list[tuple[float, WorldObject, str]], members: Sequence[Worl
 
 
 def apply_superlative(scored: list[tuple[float, WorldObject, str]], interp: Interpretation,
-                       grounded, own: frozenset[str] = frozenset()
+                       grounded, own: frozenset[str] = frozenset(),
+                       stated: Mapping[str, Sequence[tuple[str, float, str]]] | None = None,
                        ) -> list[tuple[float, WorldObject, str]]:
     """The superlative as a predicate over the candidate set (`geometry.superlative_rank`): the
     extreme member of the set is the answer, so it stands SUPERLATIVE_BONUS above the best
     member of the set (one whose tags confirm more may score higher on its own); the rest of
-    the set keeps its score."""
+    the set keeps its score. A set of one that no full match gave (`superlative_set` with
+    ``stated``) is the answer too: nothing else meets what the candidates can meet."""
     sup = interp.superlative
     assert sup is not None
-    members = superlative_set(scored, own)
+    members = superlative_set(scored, own, stated)
+    alone = len(members) == 1 and not any(FULL_MATCH_NOTE in why for _s, _o, why in scored) \
+        and members == meeting_what_some_meet(scored, stated)
     ref = None
     if sup.kind in ("closest_to", "farthest_from") and grounded:
         k = sup.anchor if sup.anchor is not None else 0
@@ -58,7 +85,7 @@ def apply_superlative(scored: list[tuple[float, WorldObject, str]], interp: Inte
         want = phrases[k] if 0 <= k < len(phrases) else None
         ref = next((objs[0] for a, objs in grounded if a.phrase == want), grounded[0][1][0])
     ranked = superlative_rank(members, sup.kind, ref)
-    if not ranked or len(members) < 2:
+    if not ranked or len(members) < 2 and not alone:
         return scored
     win = ranked[0].id
     top = set_top(scored, members)
