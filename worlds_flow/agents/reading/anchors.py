@@ -15,6 +15,7 @@ from worlds_flow.agents.reading.implicit import ImplicitAnchorReader
 from worlds_flow.agents.reading.sentence import (
     Found,
     SentenceParse,
+    compared_with,
     mention_at,
     mention_before,
     norm_relation,
@@ -350,7 +351,8 @@ class AnchorReader(ImplicitAnchorReader):
             if m.kind == "name" and m.start not in used and m is not self.s.target and not any(
                     f.mention is m or f.second is m for f in self.s.anchors):
                 prev = sp.toks[m.start - 1].low if m.start else ""
-                if prev in ("named", "called") and m is not self.s.target_name:
+                if prev in ("named", "called") and m is not self.s.target_name or \
+                        compared_with(sp, m):
                     continue
                 if prev == "," and m.start >= 2 and any(f.mention.end == m.start - 1
                                                         for f in self.s.anchors):

@@ -112,6 +112,23 @@ def mention_before(sp: SentenceParse, k: int) -> Mention | None:
 _BUILT = ("building", "place_of_worship")
 
 
+_COMPARED_GAP = 3  # words between "than" and the mention: "than the little X courtyard"
+
+
+def compared_with(sp: SentenceParse, m: Mention) -> bool:
+    """The mention is what the target is compared with ("far smaller than St. Michael", "so much
+    bigger than the little X courtyard"): a look-alike set against the target, not a place it
+    stands by nor the target itself. Only the article and describing words of the compared noun
+    phrase stand between "than" and it."""
+    for k in range(m.start - 1, max(-1, m.start - 2 - _COMPARED_GAP), -1):
+        t = sp.toks[k]
+        if t.low == "than":
+            return True
+        if t.punct or not t.low.isalpha() or any(r.start <= k < r.end for r in sp.relations):
+            return False
+    return False
+
+
 def norm_relation(rel: str, m: Mention, target: Mention | None, words: str = "") -> str:
     """Class-dependent readings of the weak prepositions (on / at / in / off / from).
 

@@ -13,6 +13,7 @@ from worlds_flow.agents.reading.objects import ObjectReader
 from worlds_flow.agents.reading.sentence import (
     Found,
     SentenceParse,
+    compared_with,
     mention_at,
     mention_before,
 )
@@ -385,7 +386,8 @@ class TargetReader(ObjectReader):
             for m in reversed([m for m in sp.mentions if m.end <= p]):
                 before = [x.low for x in sp.toks[max(0, m.start - 2):m.start]]
                 if m.kind != "generic" or m.start in objs or _negated(sp, m) or any(
-                        w in ("of", "like", "as", "with", "or", "than") for w in before[-1:]) \
+                        w in ("of", "like", "as", "with", "or") for w in before[-1:]) \
+                        or compared_with(sp, m) \
                         or before[-2:-1] == ["like"] and before[-1:] in (["a"], ["an"]):
                     continue
                 if m is not self.s.target:
