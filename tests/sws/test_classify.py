@@ -41,6 +41,11 @@ from worlds_flow.sws.model import PRIOR_CLASSES
         ({"highway": "pedestrian", "area": "yes"}, ("plaza", "pedestrian", ())),
         ({"landuse": "residential"}, ("landuse", "residential", ())),
         ({"tourism": "attraction", "name": "X"}, ("poi", "attraction", ())),
+        # a courtyard is an open yard, found among the plazas too ("the courtyard")
+        ({"man_made": "courtyard"}, ("landuse", "courtyard", ("plaza",))),
+        ({"man_made": "courtyard", "tourism": "attraction", "name": "X"},
+         ("landuse", "courtyard", ("plaza",))),
+        ({"man_made": "pier"}, ("landuse", "pier", ())),
     ],
 )
 def test_area_rule(tags: dict[str, str], expected: tuple) -> None:

@@ -24,7 +24,8 @@ Areas (closed ways and multipolygon relations), first match wins; ``class <- tag
 - railway <- railway=* areas (platforms, stations) [the railway value]
 - shop <- shop=* [the shop value]
 - amenity <- any other amenity=* [the amenity value]
-- landuse <- any other landuse=*, natural=* (not coastline), leisure=*, man_made=* [the value]
+- landuse <- any other landuse=*, natural=* (not coastline), leisure=*, man_made=* [the value];
+  a man_made=courtyard is also a plaza (secondary class)
 - poi <- any other area with a name [tourism / historic / office / ... value]
 
 Administrative and other ``boundary=*`` multipolygons, and unnamed areas with none of the tags
@@ -208,7 +209,10 @@ def classify_area(tags: Mapping[str, str]) -> Classified | None:
     if "boundary" in tags or tags.get("type") == "boundary":
         return None
     if "man_made" in tags:
-        return ("landuse", tags["man_made"], ())
+        # A courtyard is an open yard people walk through, what other maps draw as a
+        # pedestrian area: "the courtyard" finds it among the plazas too.
+        yard = ("plaza",) if tags["man_made"] == "courtyard" else ()
+        return ("landuse", tags["man_made"], yard)
     if "name" in tags:
         for k in _POI_KEYS:
             if k in tags:
