@@ -49,6 +49,18 @@ def ordinal_fragment(lead: list[str]) -> bool:
             "front", "back", "top", "bottom", "rear"))
 
 
+def _looked_at(toks: list[Tok], k: int) -> bool:
+    """The mention at token k is what a viewer looks at or faces ("looking at the X",
+    "facing X", "looking towards the X"), not where they stand."""
+    j = k - 1
+    while j >= 0 and toks[j].low in ("the", "a", "an"):
+        j -= 1
+    before = [t.low for t in toks[max(0, j - 1):j + 1]]
+    return before[-1:] in (["facing"], ["face"]) or (
+        before[-1:] in (["at"], ["towards"], ["toward"]) and before[:1] in (
+            ["looking"], ["look"], ["facing"], ["staring"], ["see"]))
+
+
 def _of_them(lead: list[str]) -> bool:
     """A count of the plural target named before: "3 of them", "both of these", "all of
     them"."""
@@ -218,7 +230,9 @@ class ClauseReader:
         if sp.toks and (sp.toks[0].low in FRAME_START or sp.toks[0].low in VIEW_OPENERS):
             end = self._opener_end(sp) or len(sp.toks)
             ms = [m for m in sp.mentions if m.end <= end and not self.target_ref(m)]
-            return ms[0] if ms else None
+            # "standing at X looking at Y": the viewer looks at Y; X is only where they stand
+            seen = [m for m in ms if _looked_at(sp.toks, m.start)]
+            return (seen or ms)[0] if ms else None
         return None
 
     def _in_frame(self, sp: SentenceParse, k: int) -> bool:
