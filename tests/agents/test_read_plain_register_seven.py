@@ -8,7 +8,7 @@ from __future__ import annotations
 
 import pytest
 
-from tests.agents.reading_views import flat_anchors
+from tests.agents.reading_views import anchors_of, flat_anchors
 
 
 @pytest.mark.parametrize(("text", "seen", "stood"), [
@@ -22,3 +22,23 @@ def test_its_in_a_view_frame_is_what_the_viewer_looks_at(
     got = flat_anchors(text)
     assert seen in got, got
     assert (stood, seen[1]) not in got, got
+
+
+@pytest.mark.parametrize(("text", "hall"), [
+    ("This is the cottage joined onto the church hall.", "church hall"),
+    ("The bungalow next to the village hall on Mill Lane.", "village hall"),
+])
+def test_a_hall_named_for_its_users_is_a_building_anchor(text: str, hall: str) -> None:
+    got = anchors_of(text)
+    assert any(p == hall and c == "building" for p, _r, c in got), got
+
+
+def test_the_viewers_facing_does_not_make_the_target_face() -> None:
+    got = flat_anchors("If you're facing the Grand Hotel from Kent Road, this is the house "
+                       "joined onto the parish hall on the right.")
+    assert ("parish hall", "attached_to") in got, got
+    assert ("Grand Hotel", "facing") not in got and ("Grand Hotel", "near") in got, got
+
+
+def test_the_target_facing_is_still_read() -> None:
+    assert ("Grand Hotel", "facing") in flat_anchors("The house facing the Grand Hotel.")

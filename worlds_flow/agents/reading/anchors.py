@@ -318,9 +318,12 @@ class AnchorReader(ImplicitAnchorReader):
             # side refines the attachment, it does not replace it)
             side_of_attached = rel.endswith("_of") and rel[:-3] in V.DIRECTIONS and any(
                 g.mention is obj and g.relation == "attached_to" for g in self.s.anchors)
+            framed = self._in_frame(sp, r.start)
+            if rel == "facing" and framed:
+                rel = "near"  # "If you're facing X, this is ...": the viewer faces X, the
+                # target is only in view of it ("Facing X, the tower ...": the tower faces it)
             f = Found(named or obj, norm_relation(rel, obj, self.s.target, r.words),
-                      weak=self._in_frame(
-                sp, r.start), second=second, refine=side_of_attached)
+                      weak=framed, second=second, refine=side_of_attached)
             self._add(f, replace=named is not None)
             used.add(obj.start)
             owner = self._owner_of(sp, obj)

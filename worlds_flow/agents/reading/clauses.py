@@ -93,9 +93,10 @@ class ClauseReader:
         if m.det in ("this", "these", "its", "that") and same:
             return True
         # "the building" / "the house" refer back to it; "the hospital" (a kind of building with
-        # its own use) is another object
+        # its own use) is another object, as is a compound of the class noun ("the church hall")
         return m.det == "the" and same and not [w for w in m.mods if w not in ("very",)] and (
-            m.subtype in (None, t.subtype) or (t.subtype is None and m.subtype == "house"))
+            m.subtype in (None, t.subtype) or (t.subtype is None and m.subtype == "house")) and \
+            not m.compound_of_another(t)
 
     def subject_owns_its(self, si: int, sp: SentenceParse) -> bool:
         """"It has vans parked in the yard on its north side": in a later sentence whose

@@ -45,6 +45,19 @@ class Mention:
     def named(self) -> bool:
         return self.kind == "name"
 
+    def compound_of_another(self, other: Mention) -> bool:
+        """A compound whose first word is no noun of other's class ("the church hall", "the
+        village hall" after a house or a hotel) names another object than a bare "the building"
+        would; "the parking area" or "the car park" after a car park (a vehicle word names no
+        place) and the same compound again do not."""
+        words = self.phrase.lower().split()
+        tail = words[len(self.mods):]
+        if len(tail) < 2 or other.phrase.lower().split()[-len(tail):] == tail or (
+                self.subtype is not None and self.subtype == other.subtype):
+            return False
+        first = object_word(tail[0])
+        return first is None or first[0] not in (other.cls, "vehicle")
+
 
 _OWNERS = {"my", "our", "your", "his", "her", "their"}
 _RAIL_PAIRS = {"tracks", "rails"}  # "the railway tracks": the rails of one line, no count

@@ -155,7 +155,8 @@ class ReferenceReader(TargetReader):
             if m.head in _ROAD_PLACES and f.mention.head != m.head:
                 continue  # "the road just before the roundabout": a place on it, another object
             if f.mention.cls == m.cls and f.mention is not m and (
-                    f.mention.named or f.mention.head == m.head or m.head in _CLASS_NOUNS):
+                    f.mention.named or f.mention.head == m.head or m.head in _CLASS_NOUNS) and \
+                    not m.compound_of_another(f.mention):  # not "the church hall"
                 return f.mention  # "the building" after "the One Stop building"
             if m.cls == "parking" and f.relation == "in_parking_of":
                 return f.mention  # "the parking lot" after "the parking lot of X"

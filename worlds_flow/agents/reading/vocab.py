@@ -280,6 +280,8 @@ COMPOUNDS: dict[tuple[str, ...], tuple[str, str | None]] = {
     # the buildings of a sports ground, which people locate its pitches by
     ("changing", "room"): ("building", None), ("club", "house"): ("building", None),
     ("sports", "hall"): ("building", "sports_centre"),
+    # a hall named for who uses it is a building of its own, not the church or the village
+    **{(user, "hall"): ("building", None) for user in ("church", "village", "parish", "scout")},
 }
 # Places where a vehicle stands: a vehicle mentioned with one of these is a feature of it.
 VEHICLE_PLACES = ("parking", "road", "plaza")
