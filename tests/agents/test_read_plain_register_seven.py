@@ -42,3 +42,19 @@ def test_the_viewers_facing_does_not_make_the_target_face() -> None:
 
 def test_the_target_facing_is_still_read() -> None:
     assert ("Grand Hotel", "facing") in flat_anchors("The house facing the Grand Hotel.")
+
+
+@pytest.mark.parametrize(("text", "road", "rel"), [
+    ("This is an office block. The yard is at the back and the entrance faces Tanner Road.",
+     "Tanner Road", "facing"),
+    ("It is a small chapel. The graveyard is to the side, and the main door is on Fell Lane.",
+     "Fell Lane", "along"),
+])
+def test_a_joined_entrance_clause_places_the_target(text: str, road: str, rel: str) -> None:
+    assert (road, rel) in flat_anchors(text), flat_anchors(text)
+
+
+def test_the_subjects_own_entrance_is_not_the_targets() -> None:
+    got = flat_anchors("This is an office block. The car park is at the back and its entrance "
+                       "is on Tanner Road.")
+    assert ("Tanner Road", "along") not in got, got

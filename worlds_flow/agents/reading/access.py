@@ -22,10 +22,11 @@ _ACCESS_VERBS = {"drive", "drives", "driven", "turn", "turns", "pull", "pulls", 
                  "reached", "approach", "approached", "go", "walk", "walks"}
 
 
-def entrance_verb(toks: list[Tok]) -> int | None:
-    """The index of the verb of a sentence whose subject is the target's way in ("The main
-    gate is on X", "Its entrance faces X", "The way in is from X"); None otherwise."""
-    k = 0
+def entrance_verb(toks: list[Tok], start: int = 0) -> int | None:
+    """The index of the verb of a sentence (or of its clause from token start) whose subject is
+    the target's way in ("The main gate is on X", "Its entrance faces X", "The way in is from
+    X"); None otherwise."""
+    k = start
     while k < len(toks) and toks[k].low in _ENTRANCE_MODS:
         k += 1
     if k >= len(toks) or toks[k].low not in _ENTRANCE_NOUNS:
@@ -36,6 +37,19 @@ def entrance_verb(toks: list[Tok]) -> int | None:
             return None
         k += 1
     return k if k < len(toks) and toks[k].low in _ENTRANCE_VERBS else None
+
+
+def joined_entrance_verb(toks: list[Tok]) -> int | None:
+    """The verb of a clause about the target's way in joined after another clause ("The car
+    park is at the back and the entrance faces X"): what the way in is on locates the target
+    as it does when its own sentence says it."""
+    for k, t in enumerate(toks[1:], 1):
+        if t.low in ("and", "but", ";", ",", "while", "whilst") and k + 1 < len(toks) and \
+                toks[k + 1].low not in ("its", "their"):  # ("and its gate": the subject's)
+            verb = entrance_verb(toks, k + 1)
+            if verb is not None:
+                return verb
+    return None
 
 
 def comes_in_from(toks: list[Tok], k: int, is_target: Callable[[int], bool]) -> bool:

@@ -10,7 +10,11 @@ from dataclasses import replace
 
 from worlds_flow.agents.reading import sides
 from worlds_flow.agents.reading import vocab as V
-from worlds_flow.agents.reading.access import comes_in_from, entrance_verb
+from worlds_flow.agents.reading.access import (
+    comes_in_from,
+    entrance_verb,
+    joined_entrance_verb,
+)
 from worlds_flow.agents.reading.implicit import ImplicitAnchorReader
 from worlds_flow.agents.reading.sentence import (
     Found,
@@ -38,6 +42,17 @@ def _part_phrase(words: str) -> bool:
 
 class AnchorReader(ImplicitAnchorReader):
     """Collects `Structure.anchors` / `context` / `ordinals` sentence by sentence."""
+
+    def _entrance_on(self, sp: SentenceParse, verb: int | None) -> set[int]:
+        """The place the target's way in (whose verb is at token verb) is on or faces places
+        the target; the starts of the mentions it took."""
+        r = next((r for r in sp.relations if r.start in (verb, (verb or 0) + 1)), None) \
+            if verb is not None else None
+        obj = self._object_of(sp, r) if r is not None else None
+        if r is None or obj is None or self.target_ref(obj):
+            return set()
+        self._add(Found(obj, norm_relation(r.relation, obj, self.s.target)))
+        return {obj.start}
 
     def anchors_of_sentence(self, si: int, sp: SentenceParse) -> None:
         kind, subj = self._sentence_subject(si, sp)
@@ -70,12 +85,10 @@ class AnchorReader(ImplicitAnchorReader):
             return
         if kind == "other" and subj is None and entrance_verb(sp.toks) is not None:
             # "The main gate is on Bristol Road": the target's way in is on its edge
-            verb = entrance_verb(sp.toks)
-            r = next((r for r in sp.relations if r.start in (verb, (verb or 0) + 1)), None)
-            obj = self._object_of(sp, r) if r is not None else None
-            if r is not None and obj is not None and not self.target_ref(obj):
-                self._add(Found(obj, norm_relation(r.relation, obj, self.s.target)))
+            self._entrance_on(sp, entrance_verb(sp.toks))
             return
+        if kind == "other":  # "The car park is at the back and the entrance faces X"
+            used.update(self._entrance_on(sp, joined_entrance_verb(sp.toks)))
         if kind == "other":
             targets = {m.start for m in sp.mentions if self.target_ref(m)}
             own_its = False
