@@ -2,7 +2,8 @@
 frame "standing at X looking at Y", "its" is Y, what the viewer looks at; a hall named for who
 uses it ("the church hall") is a building of its own, and the viewer's "If you're facing X" does
 not make the target face X; a clause about the target's way in joined after another clause ("the
-yard is at the back and the entrance faces X")."""
+yard is at the back and the entrance faces X"), and one naming the road by the target ("few cars
+are parked and the road beside it is X")."""
 
 from __future__ import annotations
 
@@ -58,3 +59,14 @@ def test_the_subjects_own_entrance_is_not_the_targets() -> None:
     got = flat_anchors("This is an office block. The car park is at the back and its entrance "
                        "is on Tanner Road.")
     assert ("Tanner Road", "along") not in got, got
+
+
+@pytest.mark.parametrize(("text", "road"), [
+    ("A parking area at the front of the museum. Few cars are parked and the road beside it is "
+     "Tanner Street.", ("Tanner Street", "next_to")),
+    ("A car park behind the surgery. There are a few cars and the lane behind it is Fell Lane.",
+     ("Fell Lane", "in_front_of")),
+])
+def test_a_joined_clause_naming_the_road_by_the_target(text: str, road: tuple[str, str]) -> None:
+    assert road in flat_anchors(text), flat_anchors(text)
+

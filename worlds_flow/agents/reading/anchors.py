@@ -54,12 +54,38 @@ class AnchorReader(ImplicitAnchorReader):
         self._add(Found(obj, norm_relation(r.relation, obj, self.s.target)))
         return {obj.start}
 
+    def _joined_copula_place(self, sp: SentenceParse) -> set[int]:
+        """A clause joined after another whose subject is a place set against the target and
+        named by its copula ("... and the road beside it is Hadfield Street"): that name stands
+        to the target as the place does, as when the clause is its own sentence. The starts of
+        the mentions it took."""
+        toks = sp.toks
+        for k in range(1, len(toks) - 1):
+            if toks[k].low not in ("and", "but", ",", ";"):
+                continue
+            m = mention_at(sp, k + 1)
+            r = next((r for r in sp.relations if m is not None and r.start == m.end), None)
+            if m is None or r is None or m.kind != "generic" or m.vehicle or self.target_ref(m):
+                continue
+            if any(x.end <= k and not x.vehicle and not self.target_ref(x) for x in sp.mentions):
+                continue  # "there is a pond in it, and the road behind it ...": the pond's
+            obj = self._object_of(sp, r)
+            named = self._copula_name(sp, obj) if obj is not None and self.target_ref(obj) \
+                else None
+            if obj is None or named is None:
+                continue
+            rel = self._converse(r, self._part_relation(sp, r, obj))
+            self._add(Found(named, norm_relation(rel, named, self.s.target)), replace=True)
+            return {m.start, named.start}
+        return set()
+
     def anchors_of_sentence(self, si: int, sp: SentenceParse) -> None:
         kind, subj = self._sentence_subject(si, sp)
         frame_obj = self._frame_first(sp)
         used: set[int] = set()
         if kind == "other" and subj is not None and subj.vehicle:
             self.s.context.append(" ".join(t.text for t in sp.toks)[:80])
+            self._joined_copula_place(sp)  # "Few cars are parked and the road beside it is X"
             return
         if kind == "fronted":
             r = sp.relations[0]
@@ -126,6 +152,7 @@ class AnchorReader(ImplicitAnchorReader):
             return
         # --- a clause about the target ---------------------------------------------------------
         self.s.target_clauses.append([t.low for t in sp.toks])
+        used.update(self._joined_copula_place(sp))  # "It is empty and the road beside it is X"
         held = self._labelled_place(si, sp)
         if held is not None:  # "Where: gravel lot beside the mill": the target is at the lot
             self._add(Found(held, norm_relation("at", held, self.s.target)))
