@@ -70,3 +70,13 @@ def test_the_subjects_own_entrance_is_not_the_targets() -> None:
 def test_a_joined_clause_naming_the_road_by_the_target(text: str, road: tuple[str, str]) -> None:
     assert road in flat_anchors(text), flat_anchors(text)
 
+
+
+@pytest.mark.parametrize("text", [
+    "The white car 2nd from the left in the front row of the pay and display car park on Elm Road.",
+    "The blue van in the park and ride car park off Leeds Road.",
+])
+def test_a_car_park_named_by_how_it_is_used_is_one_place(text: str) -> None:
+    got = anchors_of(text)
+    assert [r for _p, r, c in got if c != "road"] == ["inside"], got
+    assert any(c == "parking" and r == "inside" for _p, r, c in got), got

@@ -131,6 +131,9 @@ def normalise(text: str) -> str:
     t = re.sub(r"\b(\d+)\s+(st|nd|rd|th)\b", r"\1\2", t)  # "3 rd row" -> "3rd row"
     t = re.sub(r"\b(multi|light|dark|single|two|three|four|five)\s*-\s*", r"\1-", t, flags=re.I)
     t = re.sub(r"\b(multi)\s+(stor(?:e?y|ey))\b", r"\1-\2", t, flags=re.I)  # "multi storey"
+    # how a car park is used, said as two words joined by "and" ("a pay and display car park",
+    # "the park and ride"): one modifier, so the "and" joins no two objects
+    t = re.sub(r"\b(pay|park)\s+(?:and|&|n)\s+(display|ride)\b", r"\1-and-\2", t, flags=re.I)
     t = re.sub(r"\bkeep(?:ing)? an eye on\b", "watch", t, flags=re.I)  # a request: its object
     # "there is a Greggs on the opposite side of the road": across the road from the target (the
     # road only parts them)
