@@ -10,6 +10,7 @@ from __future__ import annotations
 import pytest
 
 from tests.agents.reading_views import anchors_of, flat_anchors
+from worlds_flow.agents.heuristic_interpret import parse_instruction
 
 
 @pytest.mark.parametrize(("text", "seen", "stood"), [
@@ -80,3 +81,17 @@ def test_a_car_park_named_by_how_it_is_used_is_one_place(text: str) -> None:
     got = anchors_of(text)
     assert [r for _p, r, c in got if c != "road"] == ["inside"], got
     assert any(c == "parking" and r == "inside" for _p, r, c in got), got
+
+
+@pytest.mark.parametrize(("text", "colour"), [
+    ("The building that has the green shop front and the flat roof, next to the bank.", "green"),
+    ("This is the building with a red store front, next to the bank.", "red"),
+    ("A narrow building with a blue shopfront beside the church.", "blue"),
+])
+def test_a_shop_front_colour_is_the_wall_colour(text: str, colour: str) -> None:
+    p = parse_instruction(text)
+    assert p.attributes.get("wall_colour") == colour, p.attributes
+
+
+def test_a_front_door_colour_is_still_no_wall_colour() -> None:
+    assert "wall_colour" not in parse_instruction("The house with a green front door.").attributes

@@ -27,7 +27,9 @@ _FINISHES = {"tiled", "tile", "rendered", "corrugated", "painted", "slate", "cop
              "wooden", "wood", "timber", "tin", "zinc", "lead", "pebbledashed", "panelled"}
 _ROOF_KINDS = frozenset(V.ROOF_SHAPE_WORDS)
 _WALL_NOUNS = {"wall", "walls", "brick", "bricks", "facade", "siding", "frontage", "front",
-               "render", "cladding"}
+               "render", "cladding", "shopfront", "storefront"}
+# What a front is the front of, said before it ("the blue shop front"): still the walls' colour
+_FRONT_KINDS = {"shop", "store"}
 _NOT_WALL_AFTER_FRONT = {"door", "doors", "garden", "gardens", "yard", "window", "windows",
                          "porch", "of", "gate", "steps", "entrance", "lawn", "wheel", "wheels"}
 DEGREE = {"very", "quite", "fairly", "rather", "pretty", "really", "mostly", "mainly", "all"}
@@ -142,9 +144,10 @@ def from_words(words: list[str], *, vehicle: bool, post: bool = False) -> Attrs:
         w == "front" and (i + 1 >= len(words) or words[i + 1] in _NOT_WALL_AFTER_FRONT))}
     for s, e, cols, alt in colour_runs(words):
         e0 = e
-        while e < len(words) and e - e0 < 2 and words[e] in _FINISHES | _ROOF_KINDS and (
+        while e < len(words) and e - e0 < 2 and (words[e] in _FINISHES | _ROOF_KINDS and (
                 e + 1 in roof_idx or e + 1 in wall_idx or words[e + 1:e + 2] and
-                words[e + 1] in _FINISHES | _ROOF_KINDS):
+                words[e + 1] in _FINISHES | _ROOF_KINDS) or words[e] in _FRONT_KINDS and
+                e + 1 in wall_idx and words[e + 1] not in ("brick", "bricks")):
             e += 1  # "a grey corrugated roof", "a brown tiled hip roof": the roof's colour
         if e > e0 and e not in roof_idx and e not in wall_idx:
             e = e0
