@@ -95,3 +95,13 @@ def test_a_shop_front_colour_is_the_wall_colour(text: str, colour: str) -> None:
 
 def test_a_front_door_colour_is_still_no_wall_colour() -> None:
     assert "wall_colour" not in parse_instruction("The house with a green front door.").attributes
+
+
+@pytest.mark.parametrize(("text", "street"), [
+    ("The building on Kirkgate that has a flat roof and a red door.", "Kirkgate"),
+    ("The white van parked on Micklegate outside the bakery.", "Micklegate"),
+])
+def test_a_one_word_gate_street_is_a_road(text: str, street: str) -> None:
+    assert (street, "along", "road") in anchors_of(text), anchors_of(text)
+    if "flat roof" in text:
+        assert parse_instruction(text).attributes.get("roof_shape") == "flat"
