@@ -12,8 +12,9 @@ from worlds_flow.agents.heuristic_interpret import parse_instruction
 def test_a_place_to_the_rear_stands_behind_the_target() -> None:
     anchors = anchors_of("The corner shop on Hill Street. Small car park to the rear.")
     assert any(r == "in_front_of" and c == "parking" for _p, r, c in anchors), anchors
-    anchors = anchors_of("A detached bungalow near the school. Large garden at the rear.")
-    assert any(r == "in_front_of" and c == "park" for _p, r, c in anchors), anchors
+    # (a field: a garden the house has is its own plot, context, as set 7's gold #0 holds it)
+    anchors = anchors_of("A detached bungalow near the school. Large field at the rear.")
+    assert any(r == "in_front_of" and c == "grass" for _p, r, c in anchors), anchors
 
 
 def test_a_descriptor_before_a_buildings_use_is_no_name() -> None:

@@ -105,3 +105,18 @@ def test_a_one_word_gate_street_is_a_road(text: str, street: str) -> None:
     assert (street, "along", "road") in anchors_of(text), anchors_of(text)
     if "flat roof" in text:
         assert parse_instruction(text).attributes.get("roof_shape") == "flat"
+
+
+@pytest.mark.parametrize("text", [
+    "This is a detached house with a grey roof. There is a small garden at the back with a shed.",
+    "A semi-detached house on Moor Lane. There is a long garden in front of it.",
+])
+def test_a_houses_own_garden_is_context_not_an_anchor(text: str) -> None:
+    p = parse_instruction(text)
+    assert not any("garden" in a.phrase for a in p.anchors), p.anchors
+    assert any("garden" in c for c in p.context), p.context
+
+
+def test_a_named_or_definite_garden_still_locates() -> None:
+    got = flat_anchors("The house next to the gardens on Elm Road.")
+    assert ("gardens", "next_to") in got, got

@@ -20,6 +20,14 @@ from worlds_flow.agents.reading.sentence import (
     norm_relation,
 )
 
+# Determiners of a garden said as one the target has ("a small garden at the back", "its garden")
+_HAD = {None, "a", "an", "its", "their", "some"}
+
+
+def _own_garden(m: Mention, target: Mention) -> bool:
+    """A garden said of a house as one it has (no name, no "the"): the house's own."""
+    return target.cls == "building" and target.subtype == "house" and m.kind == "generic" and \
+        m.head in ("garden", "gardens") and m.det in _HAD and m.cls in ("park", "grass")
 
 class ImplicitAnchorReader(ReferenceReader):
     """Admits anchors into `Structure.anchors` / `context`, and reads those stated without a
@@ -33,6 +41,9 @@ class ImplicitAnchorReader(ReferenceReader):
             self.s.context.append(f.mention.phrase)
             return
         t = self.s.target
+        if t is not None and _own_garden(f.mention, t) and f.second is None:
+            self.s.context.append(f.mention.phrase)  # "a small garden at the back": the
+            return  # house's own plot, which the map seldom holds and which locates nothing
         if t is not None and self._lookalike(f.mention) and f.second is None:
             self.s.context.append(f.mention.phrase)  # "two more courts beside it": look-alikes
             return
