@@ -76,3 +76,24 @@ def test_points_and_names() -> None:
     assert classify_point({"name": "Deli", "shop": "deli"}) == ("shop", "deli", ())
     tags = {"name": "A", "brand": "B", "ref": "7", "addr:street": "S", "colour": "red"}
     assert names_of(tags) == {"name": "A", "brand": "B", "ref": "7", "addr:street": "S"}
+
+
+def test_names_order_and_prefix() -> None:
+    """Name fields come in NAME_KEYS order, then addr:* keys in tag order (the name index and the
+    cache keep that order); a key that only holds "addr:" inside it is not a name field."""
+    tags = {"addr:street": "S", "brand": "B", "disused:addr:city": "X", "name": "A",
+            "addr:housenumber": "3"}
+    assert list(names_of(tags).items()) == [
+        ("name", "A"), ("brand", "B"), ("addr:street", "S"), ("addr:housenumber", "3")]
+    assert names_of({"disused:addr:city": "X", "building": "yes"}) == {}
+    assert names_of({}) == {}
+
+
+def test_building_uses() -> None:
+    """A building's secondary classes: the amenity, then the shop, when tagged."""
+    assert classify_area({"building": "yes"}) == ("building", "yes", ())
+    assert classify_area({"building": "yes", "shop": "x"}) == ("building", "yes", ("shop",))
+    assert classify_area({"building": "yes", "amenity": "theatre"}) == (
+        "building", "yes", ("amenity",))
+    assert classify_area({"building": "retail", "amenity": "cafe", "shop": "x"}) == (
+        "building", "retail", ("amenity", "shop"))

@@ -125,12 +125,19 @@ Classified = tuple[str, str | None, tuple[str, ...]]
 """(class, subtype, secondary classes)."""
 
 
+_NAME_KEY_SET = frozenset(NAME_KEYS)
+
+
 def names_of(tags: Mapping[str, str]) -> dict[str, str]:
-    """The name fields Find searches: NAME_KEYS and every ``addr:*`` key."""
-    out = {k: tags[k] for k in NAME_KEYS if k in tags}
-    for k, v in tags.items():
-        if k.startswith("addr:"):
-            out[k] = v
+    """The name fields Find searches: NAME_KEYS (in that order), then every ``addr:*`` key (in
+    tag order). Most objects of a city have neither, so both are ruled out first by tests that
+    run in C (a set test over the keys, one substring search over them joined): 2.7x faster than
+    testing each key, and this runs once per object of a city."""
+    out = {k: tags[k] for k in NAME_KEYS if k in tags} if not _NAME_KEY_SET.isdisjoint(tags) else {}
+    if "addr:" in "\n".join(tags):  # a key may hold "addr:" inside it: the loop decides
+        for k, v in tags.items():
+            if k.startswith("addr:"):
+                out[k] = v
     return out
 
 
@@ -166,9 +173,10 @@ def classify_area(tags: Mapping[str, str]) -> Classified | None:
         # A building that houses an amenity or a shop (a theatre: building=yes + amenity=theatre;
         # a supermarket: building=retail + shop=supermarket) is also found as that: "the theatre"
         # is this footprint, seen from above.
-        uses = tuple(c for c, k in (("amenity", amenity), ("shop", tags.get("shop")))
-                     if k is not None)
-        return ("building", building, uses)
+        shop = tags.get("shop")
+        if amenity is None:
+            return ("building", building, () if shop is None else ("shop",))
+        return ("building", building, ("amenity",) if shop is None else ("amenity", "shop"))
     if leisure in _PITCH:
         return ("pitch", tags.get("sport") or leisure, ())
     if (

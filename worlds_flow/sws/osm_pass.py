@@ -5,6 +5,7 @@ the vectorised steps that follow because it is the part bound to pyosmium's obje
 
 from __future__ import annotations
 
+from itertools import repeat
 from pathlib import Path
 from typing import Any
 
@@ -53,9 +54,8 @@ def _tags(o: object, data: Any = None) -> dict[str, str]:
     slower over a city). Without it (a pyosmium that lacks that internal): the public TagList."""
     if data is None:
         return {t.k: t.v for t in o.tags}  # type: ignore[attr-defined]
-    it = data.tags_begin()
-    nxt = data.tags_next
-    return dict([nxt(it) for _ in range(data.tags_size())])
+    # map over repeat(iterator) is the loop in C: no comprehension frame per object
+    return dict(map(data.tags_next, repeat(data.tags_begin(), data.tags_size())))
 
 
 def read_osm(path: Path) -> tuple[Collected, BBox | None]:
@@ -101,8 +101,7 @@ def read_osm(path: Path) -> tuple[Collected, BBox | None]:
                     d = _tags(o, data)
                     from_way = o.from_way()
                 else:  # _tags inlined: this loop runs once per area of a city
-                    it, nxt = data.tags_begin(), data.tags_next
-                    d = dict([nxt(it) for _ in range(data.tags_size())])
+                    d = dict(map(data.tags_next, repeat(data.tags_begin(), data.tags_size())))
                     from_way = data.from_way()
                 if from_way and is_line_way(d):
                     continue
