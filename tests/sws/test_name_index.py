@@ -3,6 +3,7 @@ replaced: one normalisation per value and a dict of posting lists, entry by entr
 
 from __future__ import annotations
 
+import re
 from collections.abc import Mapping, Sequence
 
 import numpy as np
@@ -91,3 +92,23 @@ def test_a_name_is_normalised_once_per_process_and_the_build_keeps_out_of_that_m
     assert normalize_name("Café  Müller") == normalize_name("Café  Müller") == "cafe muller"
     info = normalize_name.cache_info()
     assert (info.hits, info.misses) == (1, 1)
+
+
+def test_ascii_names_normalise_as_unicode_ones() -> None:
+    """The ASCII shortcut of the normaliser gives what the NFKD / casefold path gives."""
+    import string
+    import unicodedata
+
+    from worlds_flow.sws.names import _normalized
+
+    def full(s: str) -> str:
+        d = unicodedata.normalize("NFKD", s)
+        d = "".join(ch for ch in d if not unicodedata.combining(ch)).casefold()
+        return " ".join(re.sub(r"[^\w]+", " ", d.replace("'", "")).split())
+
+    samples = [string.printable, "ST. PAUL'S  Cathedral", "A_B-c/D 12", "\x00\x7f x"]
+    samples += list(string.printable)
+    for s in samples:
+        assert _normalized(s) == full(s), s
+    assert _normalized("Café  Müller") == "cafe muller"
+    assert _normalized("Straße") == "strasse"

@@ -28,8 +28,11 @@ def normalize_name(s: str) -> str:
 
 
 def _normalized(s: str) -> str:
-    d = unicodedata.normalize("NFKD", s)
-    d = "".join(ch for ch in d if not unicodedata.combining(ch)).casefold()
+    if s.isascii():  # 99 % of a city's names: NFKD changes nothing, no marks, casefold is lower
+        d = s.lower()
+    else:
+        d = unicodedata.normalize("NFKD", s)
+        d = "".join(ch for ch in d if not unicodedata.combining(ch)).casefold()
     d = d.replace("'", "").replace("\u2019", "")  # St Paul's == St Pauls
     return " ".join(_WORD.sub(" ", d).split())
 
