@@ -28,7 +28,7 @@ from worlds_flow.agents.reading import vocab as V
 from worlds_flow.agents.reading.generics import Mention
 from worlds_flow.agents.reading.measures import read_area
 from worlds_flow.agents.reading.picks import member_words, pick_words, picks_one
-from worlds_flow.agents.reading.sentence import Found, Structure, norm_relation
+from worlds_flow.agents.reading.sentence import Found, Structure, norm_relation, pointed_back
 from worlds_flow.agents.reading.storeys import elided_levels
 from worlds_flow.agents.reading.structure import Reader
 from worlds_flow.agents.reading.tokens import normalise, sentences, tokenise
@@ -188,6 +188,9 @@ def _sought_override(st: Structure) -> Mention | None:
                 if low[i + n] not in ("that", "this", "the", "said"):
                     continue
                 m = next((x for x in sp.mentions if x.start == i + n), None)
+                if m is not None and m.det in ("that", "this") and pointed_back(
+                        st.sentences, sp, m) is t:
+                    continue  # "there's a soccer field, ..., find that field": the target
                 if m is not None and m.kind == "generic" and m.cls != t.cls and m is not t:
                     return m
     return _vehicle_said_later(st) or _picked_from_a_list(st)

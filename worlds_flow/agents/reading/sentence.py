@@ -107,6 +107,18 @@ def mention_before(sp: SentenceParse, k: int) -> Mention | None:
     return next((m for m in reversed(sp.mentions) if m.end == j), None)
 
 
+def pointed_back(sents: list[SentenceParse], sp: SentenceParse, m: Mention) -> Mention | None:
+    """"... there's a soccer field, ..., please find that field": the mention a demonstrative
+    "that/this <noun>" points back to, the last one of its head said before it (of its own
+    kind where several are: "that tennis court" after a tennis and a basketball court)."""
+    k = next((i for i, q in enumerate(sents) if q is sp), len(sents) - 1)
+    seen = [x for q in sents[:k + 1] for x in q.mentions if (q is not sp or x.end <= m.start)
+            and x.kind == "generic" and x.head == m.head and x is not m]
+    seen = [x for x in seen if m.subtype in (None, x.subtype) and set(m.mods) <= set(x.mods)
+            ] or seen
+    return seen[-1] if seen else None
+
+
 
 # Targets that stand around an open square, not on its paving.
 _BUILT = ("building", "place_of_worship")

@@ -16,6 +16,7 @@ from worlds_flow.agents.reading.sentence import (
     compared_with,
     mention_at,
     mention_before,
+    pointed_back,
 )
 from worlds_flow.agents.reading.target import name_of_target, named_target, vehicle_by_cue
 from worlds_flow.agents.reading.words import is_modifier_word, object_word
@@ -316,7 +317,7 @@ class TargetReader(ObjectReader):
         demonstrative with a class noun that points back ("that plaza is what/the one ...")
         names the sought object: the last one of that noun named before, also a relation's
         object."""
-        for si, sp in enumerate(self.sp):
+        for sp in self.sp:
             low = [x.low for x in sp.toks]
             for m in sp.mentions:
                 # "That tennis court is the target", "The kiosk is the target": the statement
@@ -329,15 +330,9 @@ class TargetReader(ObjectReader):
                 if not stated and low[m.end + 1] == "the" and \
                         "one" not in low[m.end + 2:m.end + 4]:
                     continue  # "that plaza is the one", not "that plaza is the market"
-                seen = [x for q in self.sp[:si + 1] for x in q.mentions
-                        if (q is not sp or x.end <= m.start) and x.kind == "generic"
-                        and x.head == m.head and x is not m]
-                # "that tennis court", after a tennis court and a basketball court: the one of
-                # its kind
-                seen = [x for x in seen if m.subtype in (None, x.subtype)
-                        and set(m.mods) <= set(x.mods)] or seen
+                seen = pointed_back(self.sp, sp, m)
                 if seen or stated:
-                    t = seen[-1] if seen else m
+                    t = seen or m
                     self.s.target, self.s.target_name = t, None
                     self.s.target_sent = next(k for k, q in enumerate(self.sp)
                                               if t in q.mentions)
