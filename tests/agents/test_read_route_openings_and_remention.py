@@ -22,3 +22,48 @@ def test_a_demonstrative_repeating_the_targets_noun_is_the_target(
     interp, _ = interpret(text)
     assert interp.target_class == cls, interp
     assert anchor in [(a.relation, a.phrase) for a in interp.anchors], interp
+
+
+@pytest.mark.parametrize(("text", "cls", "first", "second"), [
+    ("Head to the corner of Birch Road and Maple Avenue. The small garden on that corner is "
+     "Rowan Square, go there.", "park", "Birch Road", "Maple Avenue"),
+    ("Go along Oak Street until you reach Pine Road. At that corner there is a 12-storey block; "
+     "that block is the target.", "building", "Oak Street", "Pine Road"),
+    ("Walk to the corner of Ash Lane and Hazel Road. There is a small church there.",
+     "place_of_worship", "Ash Lane", "Hazel Road"),
+])
+def test_a_route_directive_locates_the_object_a_later_sentence_introduces(
+        text: str, cls: str, first: str, second: str) -> None:
+    """Before: the way's first sentence, all names, was read as the target (a street) and the
+    later sentence's object never read; or the object was read with no anchor at all, the
+    corner the way reaches lost ("Go along A until you reach B": where A meets B)."""
+    interp, _ = interpret(text)
+    assert interp.target_class == cls, interp
+    corner = [(a.phrase, a.second.phrase if a.second else None) for a in interp.anchors
+              if a.relation == "at_corner_of"]
+    assert corner == [(first, second)], interp
+
+
+def test_the_first_object_met_going_a_way_from_a_start_is_the_nearest_in_that_direction(
+        ) -> None:
+    """Before: "Start from X and go east. The first park you come to ..." kept no anchor (the
+    start lives in the way's sentence) and no superlative ("first" is no ordinal of a row)."""
+    interp, _ = interpret("Start from Alder Marina and go east. The first park you come to, "
+                          "about 300 m on, is the one.")
+    assert interp.target_class == "park", interp
+    assert [(a.relation, a.phrase) for a in interp.anchors] == [("east_of", "Alder Marina")]
+    assert interp.superlative is not None and interp.superlative.kind == "closest_to"
+    assert interp.superlative.anchor == 0, interp
+
+
+@pytest.mark.parametrize(("text", "name"), [
+    ("The little park behind the library is Rowan Square.", "Rowan Square"),
+    ("The small garden on that corner is called Hazel Green, go there.", "Hazel Green"),
+])
+def test_a_copula_closing_on_a_name_names_the_target(text: str, name: str) -> None:
+    """Before: "the little park ... is Rowan Square" left the park unnamed (the name, a Square
+    by its head word, became an anchor near it); "... is called X" named nothing, "called" not
+    standing right after the target's noun."""
+    interp, _ = interpret(text)
+    assert interp.target_class == "park", interp
+    assert interp.target_name == name, interp

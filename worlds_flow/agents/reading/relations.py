@@ -51,6 +51,7 @@ RELATION_PHRASES: tuple[tuple[str, str], ...] = (
     ("at the junction of", "at_corner_of"), ("at the junction with", "at_corner_of"),
     ("close to the intersection of", "at_corner_of"), ("near the intersection of", "at_corner_of"),
     ("at the corner of", "at_corner_of"), ("on the corner of", "at_corner_of"),
+    ("to the corner of", "at_corner_of"),
     ("at the very end of", "at_end_of"), ("at the end of", "at_end_of"),
     ("on the end of", "at_end_of"), ("touching the end of", "at_end_of"),
     ("to the end of", "at_end_of"), ("to the very end of", "at_end_of"),

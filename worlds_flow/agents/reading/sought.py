@@ -19,6 +19,7 @@ from worlds_flow.agents.reading.sentence import (
     pointed_back,
 )
 from worlds_flow.agents.reading.target import name_of_target, named_target, vehicle_by_cue
+from worlds_flow.agents.reading.way import opens_a_way
 from worlds_flow.agents.reading.words import is_modifier_word, object_word
 
 # Requests that name the sought object ("Find the ...", "Look for the ...")
@@ -143,6 +144,7 @@ class TargetReader(ObjectReader):
     def find_target(self) -> None:
         self.s.target_sent = 0  # with no sought object found, the first sentence is still read
         held: tuple[int, Mention] | None = None  # a name of no known class that opened it
+        held_target: Mention | None = None  # the target that name gave, if it had a class
         asked: tuple[int, Mention] | None = None  # the class a question asks for
         for si, sp in enumerate(self.sp):
             start = self._opener_end(sp)
@@ -174,14 +176,18 @@ class TargetReader(ObjectReader):
             cands = _answer_of_which(sp, cands)
             if held is None and self._contents_of_named(sp, si):
                 return
-            if held is not None and not (cands and self._introduced(sp, cands[0])):
+            if held is not None and not (cands and (self._introduced(sp, cands[0]) or
+                                                    opens_a_way(self.sp[held[0]]))):
                 continue
             named = named_target(self.s, sp, start, objs, cands) if held is None else None
-            if named is not None and self.s.target is None and si + 1 < len(self.sp):
+            way = opens_a_way(sp)
+            if named is not None and (self.s.target is None or way) and si + 1 < len(self.sp):
                 # "Marks & Spencer is on the corner. Next door there's a narrow building": a
                 # name of no known class may be the first landmark, if a later sentence
-                # introduces a new object; else it is the target after all
+                # introduces a new object; else it is the target after all. So may any name
+                # of a way ("Head to the corner of A and B. The little park on that corner")
                 held, self.s.target_name = (si, named), None
+                held_target, self.s.target = self.s.target, None
                 continue
             if named is not None:
                 self.s.target_sent = si
@@ -192,6 +198,7 @@ class TargetReader(ObjectReader):
                 return
         if held is not None:
             self.s.target_sent, self.s.target_name = held
+            self.s.target = held_target
         elif asked is not None:
             self.s.target_sent, self.s.target = asked
 

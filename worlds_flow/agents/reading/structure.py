@@ -20,6 +20,7 @@ from worlds_flow.agents.reading.anchors import AnchorReader
 from worlds_flow.agents.reading.clauses import one_with_modifiers
 from worlds_flow.agents.reading.generics import Mention
 from worlds_flow.agents.reading.sentence import SentenceParse, Structure, mention_at
+from worlds_flow.agents.reading.way import first_met, opens_a_way, way_anchors, way_start
 from worlds_flow.agents.reading.words import is_modifier_word
 
 
@@ -152,11 +153,28 @@ class Reader(AnchorReader):
                             # "the school - not the primary school on X, the big secondary
                             # school behind Y": what follows the ruled-out one is the target
                             self.s.copula.append(m)
+        self._way_before()
         self._apposed_names()
         self.route_ends()
         self._with_phrases()
         self.ordinals()
         return self.s
+
+    def _way_before(self) -> None:
+        """"Head to the corner of A and B. The little park on that corner ...": a route
+        directive before the target's sentence says where the target is (`way`); "the first
+        marina you come to" after "Start from X and go west" is the one nearest to X."""
+        t = self.s.target
+        for sp in self.sp[:max(self.s.target_sent, 0)]:
+            if not opens_a_way(sp):
+                continue
+            for f in way_anchors(sp):
+                self._add(f)
+            start = way_start(sp)
+            if t is not None and start is not None and self.s.superlative is None and \
+                    first_met(self.sp[self.s.target_sent], t) and any(
+                        f.mention is start for f in self.s.anchors):
+                self.s.superlative = ("closest_to", start)
 
     def _apposed_names(self) -> None:
         """"next to the high school, Lincoln High, on ...": a name set off by commas right after

@@ -77,6 +77,30 @@ def name_of_target(s: Structure, sp: SentenceParse) -> None:
                 s.target_name = m if m.kind == "name" else Mention(
                     m.start, m.end, "name", m.phrase, t.cls, t.subtype, None, [], m.head)
             return
+    said = _named_by_copula(sp, t)
+    if said is not None:
+        s.target_name = said
+
+
+def _named_by_copula(sp: SentenceParse, t: Mention) -> Mention | None:
+    """"The little park on that corner is Victory Square", "... is called X": a sentence that
+    opens with the target and whose verb says a name that closes the clause names the target
+    (whatever the name's own head word: a park may be called a Square)."""
+    toks = sp.toks
+    if t.start != 0:
+        return None
+    for k in range(t.end, len(toks) - 1):
+        low = toks[k].low
+        # ("that" right after a relation phrase is a determiner: "on that corner")
+        if toks[k].punct or low in V.CLAUSE_WORDS and not (
+                low == "that" and any(r.end == k for r in sp.relations)):
+            return None
+        if low in ("is", "are"):
+            j = k + 2 if toks[k + 1].low in ("called", "named") else k + 1
+            m = mention_at(sp, j)
+            ends = m is not None and (m.end >= len(toks) or toks[m.end].punct)
+            return m if m is not None and m.kind == "name" and ends else None
+    return None
 
 def _capitalised(sp: SentenceParse, m: Mention) -> bool:
     """A mention written with no determiner and every word capitalised is a proper name."""

@@ -450,7 +450,7 @@ COMMON = {
     "public", "private", "pedestrian", "residential", "commercial", "historic", "modern",
     "shopping", "among", "amongst", "pick", "choose", "high", "storeys", "stories", "floors",
     "adjoining", "stands", "stand", "lies", "lie", "sits", "sit", "touch", "touches", "do",
-    "pass", "passing", "start", "turn", "keep",
+    "pass", "passing", "start", "turn", "keep", "reach", "reaches", "hit", "come", "arrive",
     "does", *JUNCTION_VERBS,
     # hedges and words of time: they open or follow a name, never belong to one ("About 50 m
     # north of ...", "until X ends", "I passed X earlier")

@@ -1,0 +1,87 @@
+"""A route directive that opens a description ("Head to the corner of A and B.", "Go along A
+until you reach B.", "Start from X and go west."): it tells the way, not the sought object, which a
+later sentence introduces ("The little park on that corner ...", "At that corner there is ...",
+"The first marina you come to ..."). Where the way ends, or the direction it takes from its
+start, locates that object. Apart from the anchor rules because it reads a sentence that holds no
+target: its places are the target's only through the way."""
+
+from __future__ import annotations
+
+from worlds_flow.agents.reading import vocab as V
+from worlds_flow.agents.reading.generics import Mention
+from worlds_flow.agents.reading.sentence import Found, SentenceParse, mention_at
+
+# Where a way ends: "until you reach / get to / come to / hit B"
+_UNTIL = ("until", "till", "til")
+_ARRIVING = (("reach",), ("hit",), ("get", "to"), ("come", "to"), ("arrive", "at"))
+# A relation phrase that ends a way at its object: the target is there
+_WAY_ENDS = ("at_corner_of", "at_end_of")
+# "the first marina you come to": the first met on the way is the nearest to its start
+_MET = (("you", "come", "to"), ("you", "reach"), ("you", "get", "to"), ("you", "pass"),
+        ("you", "see"), ("you", "meet"))
+
+
+def opens_a_way(sp: SentenceParse) -> bool:
+    """The sentence is an imperative of going ("Head ...", "Go along ...", "Start from ...")."""
+    return bool(sp.toks) and sp.toks[0].low in V.ROUTE_VERBS
+
+
+def _and_next(sp: SentenceParse, m: Mention) -> Mention | None:
+    """"the corner of A and B": the mention joined to m by "and"."""
+    if m.end + 1 < len(sp.toks) and sp.toks[m.end].low == "and":
+        return mention_at(sp, m.end + 1)
+    return None
+
+
+def _arrived_at(sp: SentenceParse, k: int) -> Mention | None:
+    """The place after "until you reach" at token k (the name may have taken the verb in)."""
+    low = [t.low for t in sp.toks]
+    j = k + 2 if low[k + 1:k + 2] == ["you"] else k + 1
+    for verb in _ARRIVING:
+        if tuple(low[j:j + len(verb)]) == verb:
+            return mention_at(sp, j + len(verb)) or next(
+                (m for m in sp.mentions if m.start == j and m.kind == "name"), None)
+    return None
+
+
+def way_start(sp: SentenceParse) -> Mention | None:
+    """"Start from X ...", "Go west from X": where the way starts."""
+    r = next((r for r in sp.relations if r.relation == "from"), None)
+    return mention_at(sp, r.end) if r is not None else None
+
+
+def way_anchors(sp: SentenceParse) -> list[Found]:
+    """The places of a way sentence, as they locate what a later sentence introduces: the
+    corner or end it goes to ("Head to the corner of A and B": at the corner of A and B), the
+    road it follows up to a crossing road ("along A until you reach B": at their corner), the
+    direction it takes from its start ("Start from X and go west": west of X)."""
+    out: list[Found] = []
+    for r in sp.relations:
+        obj = mention_at(sp, r.end)
+        if obj is None or obj.kind == "pronoun":
+            continue
+        if r.relation in _WAY_ENDS:
+            out.append(Found(obj, r.relation, second=_and_next(sp, obj)
+                             if r.relation == "at_corner_of" else None))
+        elif r.relation == "along":
+            k = next((k for k in range(obj.end, len(sp.toks) - 1) if sp.toks[k].low in _UNTIL),
+                     None)
+            end = _arrived_at(sp, k) if k is not None else None
+            if end is not None and end.cls == "road" and obj.cls == "road":
+                out.append(Found(obj, "at_corner_of", second=end))
+            elif end is not None:
+                out.append(Found(end, "near"))
+        elif r.relation == "from":
+            words = [t.low for t in sp.toks[obj.end:obj.end + 5]]
+            verb = next((i for i, w in enumerate(words) if w in V.ROUTE_VERBS), None)
+            d = next((w for w in words[verb + 1:] if w in V.DIRECTIONS), None) \
+                if verb is not None else None
+            if d is not None:
+                out.append(Found(obj, f"{d}_of"))
+    return out
+
+
+def first_met(sp: SentenceParse, t: Mention) -> bool:
+    """"The first marina you come to": the target is the first of its kind on the way."""
+    low = [x.low for x in sp.toks]
+    return "first" in t.mods and any(tuple(low[t.end:t.end + len(m)]) == m for m in _MET)
