@@ -20,6 +20,7 @@ import random
 import re
 from dataclasses import dataclass, field, replace
 
+from worlds_flow.agents.geometry import is_direction
 from worlds_flow.agents.grounding.anchors import (
     LINE_CLASSES,
     joined_name,
@@ -185,10 +186,13 @@ def ground(
             # not next to it): the count is its relation (`grounding.predicates.apply_ordinal`).
             # Nor is the anchor a distance superlative ranks by (`ranked_from`).
             counted = {counted_from(interp), ranked_from(interp)}
+            # (A direction from the ranked anchor stays: "the first marina west of X".)
             facts = [(a, objs) for a, objs in grounded
-                     if (own_obj is None or objs[0] is not own_obj) and a.phrase not in counted]
+                     if (own_obj is None or objs[0] is not own_obj) and (
+                         a.phrase not in counted or is_direction(a.relation))]
             own_ids = frozenset(o.id for o in own_set)
-            stated = {o.id: stated_facts(o, interp, facts, sws, pool) for o in pool}
+            stated = {o.id: stated_facts(o, interp, facts, sws, pool, ranked_from(interp))
+                      for o in pool}
             scored = [score_candidate(o, interp, facts, sws, pool, own_ids, stated[o.id])
                       for o in pool]
             if interp.superlative is not None:

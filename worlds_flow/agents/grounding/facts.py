@@ -40,10 +40,12 @@ def relation_values(o: WorldObject, grounded, sws, *,
     return [v for _k, v, _w in facts], [w for _k, _v, w in facts]
 
 
-def relation_facts(o: WorldObject, grounded, sws, *,
-                   skip_context_class: bool = False) -> list[tuple[str, float, str]]:
+def relation_facts(o: WorldObject, grounded, sws, *, skip_context_class: bool = False,
+                   ranked: str | None = None) -> list[tuple[str, float, str]]:
     """`relation_values` as (fact key, value, reason): the key names the anchor, so the same
-    fact can be compared across candidates (`stated_facts`)."""
+    fact can be compared across candidates (`stated_facts`). ``ranked``: the anchor a distance
+    superlative ranks by; a compass relation to it does not fade with distance ("the first
+    marina west of X": the ranking says how far)."""
     facts: list[tuple[str, float, str]] = []
     for a, objs in grounded:
         rel = a.relation
@@ -65,7 +67,7 @@ def relation_facts(o: WorldObject, grounded, sws, *,
             val = conf if out is Outcome.PASS else (0.35 if out is Outcome.UNKNOWN else 0.0)
             # People say "next to" of things tens of metres apart: closeness still ranks.
             gap = float(o.footprint.distance(anchor.footprint))
-            if is_direction(rel):
+            if is_direction(rel) and a.phrase != ranked:
                 # "west of X" locates by X: the side of X it names, near X ("just west of"), not
                 # anything in that compass sector however far; the bearing alone cannot say so.
                 val *= direction_reach(gap, anchor)
@@ -198,11 +200,12 @@ ALL_FACTS_BONUS = 0.2  # candidates satisfying every stated map fact stand clear
 
 
 def stated_facts(o: WorldObject, interp: Interpretation, grounded, sws,
-                 pool: Sequence[WorldObject]) -> list[tuple[str, float, str]]:
+                 pool: Sequence[WorldObject],
+                 ranked: str | None = None) -> list[tuple[str, float, str]]:
     """Each stated map fact of a candidate as (key, value in [0, 1], reason): relations to
     anchors, storeys, subtype, size, area. A fact met counts as ``value >= FACT_OK``; a subtype
-    the map leaves open is SUBTYPE_OPEN (`facts_met`)."""
-    facts = relation_facts(o, grounded, sws)
+    the map leaves open is SUBTYPE_OPEN (`facts_met`). ``ranked``: as for `relation_facts`."""
+    facts = relation_facts(o, grounded, sws, ranked=ranked)
     vals = [v for _k, v, _w in facts]
     why = [w for _k, _v, w in facts]
     keys = [k for k, _v, _w in facts]

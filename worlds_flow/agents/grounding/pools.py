@@ -7,7 +7,7 @@ from collections.abc import Sequence
 
 import shapely
 
-from worlds_flow.agents.geometry import NEAR_M, fraction_inside
+from worlds_flow.agents.geometry import NEAR_M, fraction_inside, is_direction
 from worlds_flow.agents.grounding.facts import UMBRELLA_CLASSES, levels_wanted, of_kind
 from worlds_flow.agents.grounding.predicates import ranked_from
 from worlds_flow.agents.heuristic_interpret import ParsedAnchor
@@ -25,6 +25,7 @@ PARKABLE_ROADS = ("primary", "secondary", "tertiary", "residential", "unclassifi
 
 STREET_POOL = 300  # candidates kept per street segment anchor
 STOREY_REACH = 4  # x the radius: how far out objects of a stated storey count are sought
+WAY_REACH = 8  # x the radius: how far out "the first marina west of X" is sought
 
 
 def near_any(pool: Sequence[WorldObject], grounded, radius: float) -> bool:
@@ -61,7 +62,9 @@ def target_pool(sws: StructuredWorldState, interp: Interpretation,
         # A named anchor that carries the target's noun may be the target itself
         # ("Peterhouse Chapel" for "the chapel ...").
         lead = objs[0]
-        if a.named and noun and noun in a.phrase.lower() and lead.is_a(cls):
+        # (Not one the target lies west of: a compass relation sets the two apart.)
+        if a.named and noun and noun in a.phrase.lower() and lead.is_a(cls) and \
+                not is_direction(a.relation):
             pool[lead.id] = lead
         for o in objs:
             turns[0] += 1
@@ -112,6 +115,17 @@ def target_pool(sws: StructuredWorldState, interp: Interpretation,
             turns[0] += 1
             for hit in nearest(sws, cls, objs[0], STOREY_REACH * radius, 300):
                 if building_levels(hit) == storeys and hit.id not in {x.id for x in objs}:
+                    pool.setdefault(hit.id, hit)
+    ranked = ranked_from(interp)
+    for a, objs in grounded:
+        if a.phrase == ranked and is_direction(a.relation):
+            # "Start from X and go west. The first marina you come to ...": the nearest one in
+            # that direction, however far the way goes (the direction and the ranking decide)
+            turns[0] += 1
+            hits = find_objects(sws, cls=cls, subtype=interp.target_subtype, near=objs[0].id,
+                                within_m=WAY_REACH * radius, limit=4 * cap)
+            for hit, _s in hits:
+                if hit.id not in {x.id for x in objs}:
                     pool.setdefault(hit.id, hit)
     if not pool:
         turns[0] += 1

@@ -1,0 +1,59 @@
+"""Grounding of "Start from X and go west. The first marina you come to ..." (issue 11, the
+route-directive class of blind vancouver-unseen-v4), on an invented map: the nearest object of
+the class in that direction from the start, however far the way goes; never the start itself."""
+
+from __future__ import annotations
+
+from types import MappingProxyType
+
+import pytest
+from shapely.geometry import box
+
+from worlds_flow.agents.heuristic_ground import ground
+from worlds_flow.agents.heuristic_interpret import interpret
+from worlds_flow.geo import LocalFrame
+from worlds_flow.sws.model import WorldObject
+from worlds_flow.sws.prior import PriorLayer
+from worlds_flow.sws.state import StructuredWorldState
+
+
+def _land(oid: str, geom, sub: str, name: str | None = None) -> WorldObject:
+    tags = {"leisure": "marina"} if sub == "marina" else {"landuse": sub}
+    return WorldObject(id=oid, cls="landuse", subtype=sub, footprint=geom, also=(),
+                       names=MappingProxyType({"name": name} if name else {}),
+                       tags=MappingProxyType(tags))
+
+
+@pytest.fixture(scope="module")
+def shore() -> StructuredWorldState:
+    """"Alder Marina" with marinas 300 m and 700 m west of it, 200 m east and 150 m north, and
+    housing land right beside it on its west."""
+    objs = [
+        _land("osm:way/1", box(0, 0, 100, 100), "marina", "Alder Marina"),
+        _land("osm:way/2", box(-400, 0, -300, 100), "marina"),
+        _land("osm:way/3", box(-800, 0, -700, 100), "marina"),
+        _land("osm:way/4", box(300, 0, 400, 100), "marina"),
+        _land("osm:way/5", box(0, 250, 100, 350), "marina"),
+        _land("osm:way/6", box(-150, -50, -110, 50), "residential"),
+    ]
+    prior = PriorLayer.from_objects(objs, LocalFrame(49.28, -123.12), source="memory:shore",
+                                    content_hash="shore00001")
+    return StructuredWorldState(prior)
+
+
+@pytest.mark.parametrize(("text", "want"), [
+    ("Start from Alder Marina and go west. The first marina you come to is the one.",
+     "osm:way/2"),
+    ("Start from Alder Marina and head east. The first marina you reach is the target.",
+     "osm:way/4"),
+])
+def test_the_first_one_met_is_the_nearest_in_the_ways_direction(shore, text: str,
+                                                                 want: str) -> None:
+    """Before: the start was no anchor and the superlative was not read, so the start marina
+    itself (named in the instruction) led; then, with the anchor, the pool held only what lies
+    within the 120 m radius and the compass relation faded with distance."""
+    interp, parse = interpret(text)
+    g = ground(interp, parse, shore, seed=0, instruction=text)
+    ids = [c.object_id for c in g.candidates]
+    assert ids[0] == want, g.candidates
+    assert "osm:way/1" not in ids[:1]
