@@ -30,6 +30,8 @@ _PARTICIPLES = {"hidden", "tucked", "set", "built", "sat", "stood"}
 _INVERTED = {"is", "are", "stands", "sits", "lies", "stood", "sat"}
 # Verbs by which a named place holds objects ("X has several courts")
 _HAS = {"has", "have", "contains", "holds"}
+# What a named object mapped in several objects is made of ("X is two pieces on the map")
+_PIECES = {"pieces", "parts", "sections", "halves", "bits", "polygons", "areas", "shapes"}
 
 
 def _negated(sp: SentenceParse, m: Mention) -> bool:
@@ -159,7 +161,7 @@ class TargetReader(ObjectReader):
             cands = [m for m in sp.mentions if m.start >= start and m.kind == "generic"
                      and m.start not in objs and not _negated(sp, m)]
             cands = _past_a_count(sp, cands)
-            if not cands and self._part_of_named(sp, si):
+            if self._pieces_of_named(sp, si) or not cands and self._part_of_named(sp, si):
                 return
             if not cands:
                 # a generic after "of" at the start: "A row of storage units"
@@ -246,6 +248,26 @@ class TargetReader(ObjectReader):
         self.s.target, self.s.target_sent, self.s.target_name = part, si, whole
         self.s.anchors.append(Found(whole, "inside"))  # the part is inside the whole
         return True
+
+    def _pieces_of_named(self, sp: SentenceParse, si: int) -> bool:
+        """"X is really two pieces on the map, a big basin and a smaller one; I want the smaller
+        piece": a named object said to be mapped in pieces is what is sought, one of the objects
+        that carry its name (a superlative or the pieces' words pick which)."""
+        toks, ms = sp.toks, sp.mentions
+        name = ms[0] if ms else None
+        if name is None or name.kind != "name" or name.cls is None or name.start > 1:
+            return False
+        for k in range(name.end, min(name.end + 5, len(toks) - 1)):
+            if toks[k].punct or any(m.start == k for m in ms):
+                return False
+            low, nxt = toks[k].low, toks[k + 1].low
+            count = low in V.NUMBER_WORDS or low.isdigit() or low in ("several", "multiple")
+            if count and nxt in _PIECES and k > name.end:
+                self.s.target, self.s.target_sent, self.s.target_name = Mention(
+                    name.start, name.end, "generic", name.phrase, name.cls, name.subtype, "the",
+                    [], name.head), si, name
+                return True
+        return False
 
     def _contents_of_named(self, sp: SentenceParse, si: int) -> bool:
         """"John Park has several ball fields. Find the biggest of them.": a named place that
