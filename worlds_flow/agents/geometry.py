@@ -301,15 +301,18 @@ _AREA_PLACES = frozenset({"quarter", "neighbourhood", "city_block", "locality", 
                           "suburb", "square"})
 
 
-def _inside_a_point(gap: float, anchor: WorldObject) -> tuple[Outcome, float, str]:
-    """"inside" an anchor mapped as a point: no area to be inside, only the distance to it (a
-    district's radius for a place node, the near distance for any other point)."""
-    limit = PLACE_NODE_M if anchor.subtype in _AREA_PLACES else NEAR_M
+def _inside_no_area(gap: float, anchor: WorldObject) -> tuple[Outcome, float, str]:
+    """"inside" an anchor mapped as a point or as lines: no area to be inside, only the distance
+    to it (a district's radius for a place node, the near distance for any other point, and for
+    a square the map names only on the roads that ring it: "in New Square")."""
+    point = anchor.footprint.geom_type == "Point"
+    limit = PLACE_NODE_M if point and anchor.subtype in _AREA_PLACES else NEAR_M
+    what = "the point that marks it" if point else "the lines that mark it"
     if gap <= limit:
-        return Outcome.PASS, 0.7, f"{gap:.1f} m from the point that marks it <= {limit:g} m"
+        return Outcome.PASS, 0.7, f"{gap:.1f} m from {what} <= {limit:g} m"
     if gap <= 1.5 * limit:
-        return Outcome.UNKNOWN, 0.4, f"{gap:.1f} m from the point that marks it"
-    return Outcome.FAIL, 0.8, f"{gap:.1f} m from the point that marks it > {limit:g} m"
+        return Outcome.UNKNOWN, 0.4, f"{gap:.1f} m from {what}"
+    return Outcome.FAIL, 0.8, f"{gap:.1f} m from {what} > {limit:g} m"
 
 
 def check_relation(
@@ -360,8 +363,8 @@ def check_relation(
         if gap <= 3 * limit:
             return Outcome.UNKNOWN, 0.5, f"footprint gap {gap:.1f} m, just over {limit:g} m"
         return Outcome.FAIL, 0.95, f"footprint gap {gap:.1f} m > {limit:g} m"
-    if relation == "inside" and a.geom_type == "Point":
-        return _inside_a_point(gap, anchors[0])
+    if relation == "inside" and a.geom_type in ("Point", "LineString", "MultiLineString"):
+        return _inside_no_area(gap, anchors[0])
     if relation in ("inside", "on_top_of", "in_parking_of"):
         f = fraction_inside(g, a)
         if relation == "in_parking_of" and obj.cls == "parking" and gap <= NEAR_M:
