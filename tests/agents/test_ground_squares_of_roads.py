@@ -1,6 +1,7 @@
 """A square the map names only on the roads that ring it ("In New Square there are two
 gardens": London maps New Square as highway ways named so): "inside" it is a distance from those
-lines, not a share of an area they do not have (issue 11, blind london-unseen-v6 014)."""
+lines, not a share of an area they do not have; and what the target lies in is never the target
+(issue 11, blind london-unseen-v6 014)."""
 
 from __future__ import annotations
 
@@ -27,3 +28,26 @@ def test_inside_a_square_mapped_as_its_roads() -> None:
     away = _obj("w:g2", "park", "garden", box(400, 0, 440, 40))
     assert check_relation(middle, [ring], "inside", None, None)[0] is Outcome.PASS
     assert check_relation(away, [ring], "inside", None, None)[0] is Outcome.FAIL
+
+
+def test_what_the_target_lies_in_is_not_the_target() -> None:
+    """Before: the named park the target is said to lie in was itself a candidate of the class
+    sought, satisfied "inside itself" by skipping the check, and led by the bonus for a name of
+    the instruction (london-unseen-v6 014: the garden named "Lincoln's Inn" for "in Lincoln's
+    Inn")."""
+    from worlds_flow.agents.heuristic_ground import ground
+    from worlds_flow.agents.heuristic_interpret import interpret
+    from worlds_flow.geo import LocalFrame
+    from worlds_flow.sws.prior import PriorLayer
+    from worlds_flow.sws.state import StructuredWorldState
+
+    objs = [_obj("w:p", "park", "park", box(0, 0, 60, 60), name="Elm Park"),
+            _obj("w:g", "park", "garden", box(70, 0, 130, 60)),
+            _obj("w:h", "park", "garden", box(10, 10, 40, 40))]
+    sws = StructuredWorldState(PriorLayer.from_objects(objs, LocalFrame(51.5, -0.1),
+                                                       source="memory:gardens",
+                                                       content_hash="gardens001"))
+    text = "The park in Elm Park, over 800 m2."
+    interp, parse = interpret(text)
+    g = ground(interp, parse, sws, seed=0, instruction=text)
+    assert g.candidates[0].object_id == "w:h", g.candidates

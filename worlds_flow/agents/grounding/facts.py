@@ -50,6 +50,10 @@ def relation_facts(o: WorldObject, grounded, sws, *, skip_context_class: bool = 
     for a, objs in grounded:
         rel = a.relation
         if o.id in {x.id for x in objs}:
+            if apart(rel):  # "In New Square in Lincoln's Inn there are two gardens": what the
+                # target lies in, or west of, is not the target (a garden so named is a sibling)
+                facts.append((f"{a.relation} {a.phrase}", 0.0,
+                              f"{rel.replace('_', ' ')} {a.phrase}: it is that anchor itself"))
             continue
         if skip_context_class and not a.named and a.head_class == o.cls:
             continue  # "the parking lot": it defines the context pool, not a relation to check
@@ -78,6 +82,12 @@ def relation_facts(o: WorldObject, grounded, sws, *, skip_context_class: bool = 
             facts.append((f"{a.relation} {a.phrase}", best[0], best[1]))
     return facts
 
+
+
+def apart(relation: str | None) -> bool:
+    """The relation sets the target apart from its anchor (inside it, west of it): the anchor's
+    object is never the target itself."""
+    return relation == "inside" or is_direction(relation)
 
 
 DIRECTION_REACH_M = NEAR_M  # how fast a compass relation fades beyond NEAR_M of its anchor
@@ -295,7 +305,7 @@ def score_candidate(o: WorldObject, interp: Interpretation, grounded, sws,
         why.append(f"{OWN_NAME_NOTE} ({o.name!r})")
     else:
         for a, objs in grounded:
-            if o.id == objs[0].id and a.named:
+            if o.id == objs[0].id and a.named and not apart(a.relation):
                 s += 0.3  # the instruction names it
                 why.append(f"{NAMED_TARGET_NOTE} ({a.phrase!r})")
                 break

@@ -8,7 +8,7 @@ from collections.abc import Sequence
 import shapely
 
 from worlds_flow.agents.geometry import NEAR_M, fraction_inside, is_direction
-from worlds_flow.agents.grounding.facts import UMBRELLA_CLASSES, levels_wanted, of_kind
+from worlds_flow.agents.grounding.facts import UMBRELLA_CLASSES, apart, levels_wanted, of_kind
 from worlds_flow.agents.grounding.predicates import ranked_from
 from worlds_flow.agents.heuristic_interpret import ParsedAnchor
 from worlds_flow.records import Interpretation
@@ -62,9 +62,9 @@ def target_pool(sws: StructuredWorldState, interp: Interpretation,
         # A named anchor that carries the target's noun may be the target itself
         # ("Peterhouse Chapel" for "the chapel ...").
         lead = objs[0]
-        # (Not one the target lies west of: a compass relation sets the two apart.)
+        # (Not one the target lies in or west of: the relation sets the two apart.)
         if a.named and noun and noun in a.phrase.lower() and lead.is_a(cls) and \
-                not is_direction(a.relation):
+                not apart(a.relation):
             pool[lead.id] = lead
         for o in objs:
             turns[0] += 1
