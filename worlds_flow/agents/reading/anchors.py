@@ -25,6 +25,7 @@ from worlds_flow.agents.reading.sentence import (
     norm_relation,
     roofless,
 )
+from worlds_flow.agents.reading.way import direction_from
 from worlds_flow.agents.reading.words import is_modifier_word
 
 # Relations that place the target beside a place, not in it
@@ -277,7 +278,7 @@ class AnchorReader(ImplicitAnchorReader):
                 self._add(Found(obj, "between", second=span))
                 used.update({obj.start, span.start})
                 continue
-            route = self._route_direction(sp, r, obj)
+            route = direction_from(sp, r, obj)
             if route is not None:  # "From the cathedral go south until ...": south of it
                 self._add(Found(obj, route))
                 used.add(obj.start)

@@ -246,15 +246,6 @@ class ObjectReader(ClauseReader):
             return None
         return b
 
-    def _route_direction(self, sp: SentenceParse, r: RelOcc, obj: Mention) -> str | None:
-        if r.relation != "from":
-            return None
-        words = [t.low for t in sp.toks[obj.end:obj.end + 4]]
-        if words and words[0] in ("go", "head", "walk", "drive", "fly", "travel", "continue"):
-            d = next((w for w in words[1:] if w in V.DIRECTIONS), None)
-            return f"{d}_of" if d else "near"
-        return None
-
     def _coordinated(self, sp: SentenceParse, m: Mention) -> list[Mention]:
         """Mentions joined to m by "and" (past a bare side phrase: "X on one side and Y")."""
         out: list[Mention] = []

@@ -9,6 +9,7 @@ from __future__ import annotations
 
 from worlds_flow.agents.reading import vocab as V
 from worlds_flow.agents.reading.generics import Mention
+from worlds_flow.agents.reading.relations import RelOcc
 from worlds_flow.agents.reading.sentence import Found, SentenceParse, mention_at
 
 # Where a way ends: "until you reach / get to / come to / hit B"
@@ -44,6 +45,23 @@ def _arrived_at(sp: SentenceParse, k: int) -> Mention | None:
     return None
 
 
+_GOING = ("go", "head", "walk", "drive", "fly", "travel", "continue")
+
+
+def direction_from(sp: SentenceParse, r: RelOcc, obj: Mention) -> str | None:
+    """"From the cathedral go south ...", "Start from X and go west": the way leaves its start
+    in that direction, so what it leads to lies that way of the start (near it, with none)."""
+    if r.relation != "from":
+        return None
+    words = [t.low for t in sp.toks[obj.end:obj.end + 5]]
+    if words[:1] in (["and"], ["then"]):
+        words = words[1:]
+    if words and words[0] in _GOING:
+        d = next((w for w in words[1:4] if w in V.DIRECTIONS), None)
+        return f"{d}_of" if d else "near"
+    return None
+
+
 def way_start(sp: SentenceParse) -> Mention | None:
     """"Start from X ...", "Go west from X": where the way starts."""
     r = next((r for r in sp.relations if r.relation == "from"), None)
@@ -71,13 +89,8 @@ def way_anchors(sp: SentenceParse) -> list[Found]:
                 out.append(Found(obj, "at_corner_of", second=end))
             elif end is not None:
                 out.append(Found(end, "near"))
-        elif r.relation == "from":
-            words = [t.low for t in sp.toks[obj.end:obj.end + 5]]
-            verb = next((i for i, w in enumerate(words) if w in V.ROUTE_VERBS), None)
-            d = next((w for w in words[verb + 1:] if w in V.DIRECTIONS), None) \
-                if verb is not None else None
-            if d is not None:
-                out.append(Found(obj, f"{d}_of"))
+        elif direction_from(sp, r, obj) is not None:
+            out.append(Found(obj, direction_from(sp, r, obj) or "near"))
     return out
 
 
