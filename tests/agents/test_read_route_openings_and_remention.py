@@ -67,3 +67,21 @@ def test_a_copula_closing_on_a_name_names_the_target(text: str, name: str) -> No
     interp, _ = interpret(text)
     assert interp.target_class == "park", interp
     assert interp.target_name == name, interp
+
+
+@pytest.mark.parametrize(("text", "anchor"), [
+    ("The tree closest to the Capela de Santa Rita, the chapel just north of Praça do Mercado.",
+     "Capela de Santa Rita"),
+    ("Find the bench nearest to Holm Church, the church just east of Elm Square.",
+     "Holm Church"),
+])
+def test_a_compass_phrase_locating_an_anchor_gives_the_target_nothing(text: str,
+                                                                     anchor: str) -> None:
+    """Before: the apposition's place ('just north of Y') was read flat as a place the target
+    is near, so the tree closest to the church (87 m from Y in porto-unseen-v1 012) failed it
+    and a tree nearer Y won. North of Y says no how far; a corner or "on X" does, and stays
+    read flat (test_read_anchor_of_anchor)."""
+    interp, _ = interpret(text)
+    assert [a.phrase for a in interp.anchors] == [anchor], interp
+    assert interp.superlative is not None and interp.superlative.kind == "closest_to"
+    assert interp.superlative.anchor == 0, interp

@@ -290,10 +290,11 @@ class AnchorReader(ImplicitAnchorReader):
                 used.add(obj.start)
                 continue
             located = self.anchors_of_anchor(sp, r, obj)
-            if located:  # "the long park on X": where the park is (`located_anchor`)
-                for f in located:
+            if located is not None:  # "the long park on X": where the park is
+                for f in located:  # (`located_anchor`)
                     self._add(f)
                     used.add(f.mention.start)
+                used.add(obj.start)
                 continue
             rel = self._part_relation(sp, r, obj)
             nxt_m = mention_at(sp, obj.end)

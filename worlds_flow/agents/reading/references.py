@@ -299,25 +299,31 @@ class ReferenceReader(TargetReader):
             return None
         return prev
 
-    def anchors_of_anchor(self, sp: SentenceParse, r: RelOcc, obj: Mention) -> list[Found]:
+    def anchors_of_anchor(self, sp: SentenceParse, r: RelOcc,
+                          obj: Mention) -> list[Found] | None:
         """What a phrase that locates an anchor (`located_anchor`) gives the target when the
         phrase's relation does not carry over to it: the phrase's objects, read flat as places
-        the target is near (the gold convention for an anchor of an anchor). It carries over,
-        and stands for the target as stated (empty list), when the anchor holds the target ("my
+        the target is near (the gold convention for an anchor of an anchor), where the phrase
+        bounds the distance (at the corner of A and B, on X, next to Y); nothing for a compass
+        phrase ("the tree closest to X, the church just north of Y": north of Y says no how
+        far, and the tree by the church lies 87 m from Y). It carries over,
+        and stands for the target as stated (None), when the anchor holds the target ("my
         SUV in the parking lot next to Hotel Alpha"), when it states containment ("next to the
         statue in Place X": in the square too) and when it names a street ("the third house
         from the hotel on Elm Street" is on that street)."""
         held = self.located_anchor(sp, r)
         if held is None or r.relation.startswith("SUP:") or r.relation in _CONTAINING:
-            return []
+            return None
         if any(f.mention is held and f.relation in _HOLDING for f in self.s.anchors):
-            return []
+            return None
         rel = self._part_relation(sp, r, obj)
         if norm_relation(rel, obj, self.s.target, r.words) == "along":
-            return []
+            return None
+        if rel.endswith("_of") and rel[:-3] in V.DIRECTIONS:
+            return []  # no distance: what lies north of Y may lie far from Y
         second = self._second(sp, obj) if rel in ("between", "at_corner_of") else None
         objs = [obj, second] if second is not None else [obj, *self._coordinated(sp, obj)]
-        return [Found(m, "near") for m in objs if not self.target_ref(m)]
+        return [Found(m, "near") for m in objs if not self.target_ref(m)] or None
 
     def _object_just_placed(self, sp: SentenceParse, r: RelOcc) -> Mention | None:
         """What ", touching it" refers to when no mention stands before it: the object of the
