@@ -73,7 +73,8 @@ class ObjectReader(ClauseReader):
             # "at the junction where A crosses B", "closest to the junction with A": A
             return mention_at(sp, m.end + 1) or m
         if m is not None:
-            return self._dedicated(sp, self._appositive_name(sp, self._past_street(sp, m)))
+            y = self._dedicated(sp, self._appositive_name(sp, self._past_street(sp, m)))
+            return self._of_name_said_before(sp, y) if y is m else y
         named = self._name_by_its_head(sp, k)
         if named is not None:
             return named
@@ -118,6 +119,26 @@ class ObjectReader(ClauseReader):
         named = [x for q in self.sp for x in q.mentions if x.kind == "name" and x.head == head
                  and len(x.phrase.split()) > 1 and (q is not sp or x.end <= k)]
         return named[-1] if named else None
+
+    def _of_name_said_before(self, sp: SentenceParse, m: Mention) -> Mention:
+        """"there's the big statue of Aleksis Kivi ... the tree closest to the statue": a
+        definite noun repeating one said before with a name after "of" (a statue or memorial of
+        someone, the church of a saint) is that named object, not any object of its class."""
+        if m.kind != "generic" or m.det != "the" or m.plural or m.part or m.vehicle or \
+                m.cls not in ("poi", *_DEDICATED):
+            return m
+        named = None
+        for q in self.sp:
+            for x in q.mentions:
+                if q is sp and x.end > m.start:
+                    break
+                if x.kind == "generic" and x is not m and x.head == m.head and \
+                        x.end + 1 < len(q.toks) and q.toks[x.end].low == "of":
+                    y = mention_at(q, x.end + 1)
+                    named = y if y is not None and y.kind == "name" else named
+            if q is sp:
+                break
+        return m if named is None else named
 
     @staticmethod
     def street_before(sp: SentenceParse, m: Mention) -> Mention | None:

@@ -87,6 +87,33 @@ def _answer_of_which(sp: SentenceParse, cands: list[Mention]) -> list[Mention]:
     return later + [m for m in cands if m not in later] if later else cands
 
 
+# Who means the sought one, and the words between them and the copula ("the one I'm after
+# is", "the one we are looking for is")
+_SPEAKERS = {"i", "we", "you", "i'm", "we're", "you're"}
+_STATING_GAP = 4
+
+
+def _states_the_target(low: list[str], i: int) -> int:
+    """Length of the words at i that state the sought object before its copula: "the target
+    is", a run-on "..., target is the bigger one", or "the one I mean / want / am after is"
+    (the speaker picking it out of what was set out before); 0 where none starts at i."""
+    opens = i == 0 or low[i - 1] in (",", ";", "and", ".", ":")
+    if low[i:i + 3] == ["the", "target", "is"]:
+        return 3
+    if opens and low[i:i + 2] == ["target", "is"]:
+        return 2  # "Target is the small parking area ...", a run-on
+    if not opens or low[i:i + 2] != ["the", "one"]:
+        return 0
+    k = i + 2 + (low[i + 2:i + 3] == ["that"])
+    if low[k:k + 1] and low[k] in _SPEAKERS:
+        for j in range(k + 1, min(k + 2 + _STATING_GAP, len(low))):
+            if low[j] == "is":
+                return j + 1 - i if j > k + 1 else 0
+            if low[j] in (",", ";", ":", ".", "?", "!", "the", "a", "an"):
+                return 0
+    return 0
+
+
 class TargetReader(ObjectReader):
     """Finds `Structure.target` (and its sentence) over the clause reading."""
 
@@ -305,13 +332,10 @@ class TargetReader(ObjectReader):
         """"...there is a fountain; the target is the grassy patch north of it": what "the
         target is" names is sought, so the anchors are read against it, not the fountain."""
         t = self.s.target
-        for sp in self.sp:
+        for si, sp in enumerate(self.sp):
             low = [x.low for x in sp.toks]
             for i in range(len(low) - 2):
-                n = 3 if low[i:i + 3] == ["the", "target", "is"] else 2 if (
-                    i == 0 or low[i - 1] in (",", ";", "and")) and low[i:i + 2] == [
-                    "target", "is"] else 0  # "Target is the small parking area ...", a run-on
-                # "..., target is the bigger one"
+                n = _states_the_target(low, i)
                 if n and i + n < len(low) and low[i + n] in ("the", "a", "an"):
                     m = mention_at(sp, i + n)
                     if m is None or m.cls is None:
@@ -321,7 +345,7 @@ class TargetReader(ObjectReader):
                         # "Walking along X, there's the old Y: the target is the paved area
                         # ...": a name said before it is a landmark, not the target's name
                         name = self.s.target_name
-                        if name is not None and name.end <= i:
+                        if name is not None and (si > self.s.target_sent or name.end <= i):
                             self.s.target_name = None
                         self.s.target = m
                         return

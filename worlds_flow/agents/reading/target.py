@@ -68,6 +68,17 @@ def name_of_target(s: Structure, sp: SentenceParse) -> None:
         s.target_name = before
         s.target = with_words_before_name(sp, before, t)
         return
+    colon = next((k for k in range(t.end, len(toks) - 1) if toks[k].low == ":"), None)
+    one = t.number == 1 or t.det == "one" or t.start > 0 and toks[t.start - 1].low in ("one", "1")
+    if colon is not None and (one or not any(t.end <= m.start < colon and m.cls is not None
+                                             for m in sp.mentions)):
+        # "Just one market hall in this part of town: Vanha Kauppahalli": the name a colon
+        # sets after the sought object (counted as the one there is, or with no other object
+        # between them) is its own
+        m = mention_at(sp, colon + 1)
+        if m is not None and m.kind == "name":
+            s.target_name = m
+            return
     for k in range(t.end, len(toks) - 1):
         if toks[k].low in ("called", "named") and (k == t.end or toks[k - 1].low == ","):
             m = mention_at(sp, k + 1)
