@@ -2,9 +2,18 @@
 
 from __future__ import annotations
 
-import pytest
+from types import MappingProxyType
 
+import pytest
+from shapely.geometry import box
+
+from tests.agents.invented_maps import building
+from worlds_flow.agents.heuristic_ground import ground
 from worlds_flow.agents.heuristic_interpret import interpret
+from worlds_flow.geo import LocalFrame
+from worlds_flow.sws.model import WorldObject
+from worlds_flow.sws.prior import PriorLayer
+from worlds_flow.sws.state import StructuredWorldState
 
 
 @pytest.mark.parametrize("text", [
@@ -57,3 +66,36 @@ def test_a_name_after_a_colon_names_the_counted_target(text: str, name: str) -> 
     so the one market hall of the map was never sought by its name."""
     interp, _ = interpret(text)
     assert interp.target_name == name, interp
+
+
+def _water(oid: str, geom, subtype: str | None = "water") -> WorldObject:
+    return WorldObject(id=oid, cls="water", subtype=subtype, footprint=geom,
+                       tags=MappingProxyType({"natural": "water"}))
+
+
+@pytest.fixture(scope="module")
+def museum_pools() -> StructuredWorldState:
+    """"Elm Museum" with two ornamental pools mapped natural=water: one touching it (300 m²),
+    a larger one 5 m off (400 m²); a lake of 20000 m² 40 m off; no swimming pool anywhere."""
+    objs = [
+        building("osm:way/1", box(0, 0, 60, 40), name="Elm Museum"),
+        _water("osm:way/2", box(60, 0, 80, 15)),  # 300 m², touching
+        _water("osm:way/3", box(0, -25, 20, -5)),  # 400 m², 5 m south
+        _water("osm:way/4", box(100, 0, 300, 100), "lake"),  # a lake, no pool
+    ]
+    prior = PriorLayer.from_objects(objs, LocalFrame(60.17, 24.93), source="memory:pools",
+                                    content_hash="pools0000001")
+    return StructuredWorldState(prior)
+
+
+@pytest.mark.parametrize("seed", range(3))
+def test_a_pool_the_map_holds_as_still_water(museum_pools, seed: int) -> None:
+    """Before: with no leisure=swimming_pool near the museum, the pools were sought as unmapped
+    (the lawns and buildings around), never the mapped water; and with one of the two only
+    near the 3 m limit of "next to", "the larger of the two" ranked nothing."""
+    text = "Larger of the two pools next to Elm Museum."
+    interp, parse = interpret(text)
+    assert interp.target_class == "swimming_pool"
+    g = ground(interp, parse, museum_pools, seed=seed, instruction=text)
+    assert g.candidates[0].object_id == "osm:way/3", g.candidates
+    assert "osm:way/4" not in {c.object_id for c in g.candidates}

@@ -40,7 +40,13 @@ from worlds_flow.agents.grounding.facts import (
     separate_own,
     stated_facts,
 )
-from worlds_flow.agents.grounding.pools import context_pool, near_any, places_pool, target_pool
+from worlds_flow.agents.grounding.pools import (
+    basins_pool,
+    context_pool,
+    near_any,
+    places_pool,
+    target_pool,
+)
 from worlds_flow.agents.grounding.predicates import (
     apply_ordinal,
     apply_superlative,
@@ -171,6 +177,13 @@ def ground(
         return g
     if interp.in_prior and interp.target_class is not None:
         pool = target_pool(sws, interp, grounded, turns, radius_m, max_candidates)
+        basins = basins_pool(sws, interp, grounded, turns, radius_m, max_candidates) \
+            if grounded and not near_any(pool, grounded, radius_m) else []
+        if basins:
+            # "the two pools next to X" with no swimming pool mapped there: the map holds an
+            # ornamental pool as still water (natural=water), and those are sought
+            interp = interp.model_copy(update={"target_class": "water", "target_subtype": None})
+            g.target_class, pool = "water", basins
         if grounded and interp.target_class in DETECTABLE and not near_any(pool, grounded,
                                                                             radius_m):
             # Pools, trees and courts are often unmapped (a pool in a back yard): with none

@@ -136,6 +136,29 @@ def target_pool(sws: StructuredWorldState, interp: Interpretation,
     return list(pool.values())
 
 
+# A pool the map holds as still water (an ornamental or reflecting pool: natural=water with no
+# water=* or a pond / basin / pool kind), at most this big: a lake or a harbour basin is no pool
+BASIN_KINDS = (None, "water", "pond", "basin", "pool", "reflecting_pool", "fountain")
+BASIN_MAX_M2 = 2500.0
+
+
+def basins_pool(sws: StructuredWorldState, interp: Interpretation,
+                grounded: list[tuple[ParsedAnchor, list[WorldObject]]], turns: list[int],
+                radius: float, cap: int) -> list[WorldObject]:
+    """The pool-sized still water near the anchors, for a swimming pool sought where the map
+    has none mapped (the caller asks only then)."""
+    if interp.target_class != "swimming_pool":
+        return []
+    found: dict[str, WorldObject] = {}
+    for _a, objs in grounded:
+        turns[0] += 1
+        for hit in nearest(sws, "water", objs[0], radius, 4 * cap):
+            if hit.subtype in BASIN_KINDS and hit.footprint.geom_type != "Point" and \
+                    hit.footprint.area <= BASIN_MAX_M2 and hit.id not in {x.id for x in objs}:
+                found.setdefault(hit.id, hit)
+    return list(found.values())
+
+
 # Classes whose objects are footprints: one mapped as a lone point is a part or a marker of one
 # (an entrance node tagged building=entrance), not a whole object to find. (Schools, car parks
 # and shops are often mapped as points only: they stay.)
