@@ -99,3 +99,31 @@ def test_a_pool_the_map_holds_as_still_water(museum_pools, seed: int) -> None:
     g = ground(interp, parse, museum_pools, seed=seed, instruction=text)
     assert g.candidates[0].object_id == "osm:way/3", g.candidates
     assert "osm:way/4" not in {c.object_id for c in g.candidates}
+
+
+@pytest.mark.parametrize(("text", "cls", "name", "levels"), [
+    ("Walking east along Mill Street from the station, the four-storey Corn Exchange is the "
+     "building on your left.", "building", "Corn Exchange", "4"),
+    ("Heading south down Elm Road from the bridge, the Alder House is the building at the "
+     "corner.", "building", "Alder House", None),
+])
+def test_a_walk_opening_the_sentence_and_a_name_given_a_class_by_its_copula(
+        text: str, cls: str, name: str, levels: str | None) -> None:
+    """Before: the street walked up ("Walking east along Mill Street from ..., ") was read as
+    the target's own name (a road), and "NAME is the building" gave the name no class."""
+    interp, _ = interpret(text)
+    assert (interp.target_class, interp.target_name) == (cls, name), interp
+    assert interp.attributes.get("levels") == levels, interp
+
+
+@pytest.mark.parametrize(("text", "cls"), [
+    ("Coming along Oak Lane from the church, pass the Birch Hall building; the small garden "
+     "on the east side of Birch Hall is the target.", "park"),
+    ("Past the old mill on Corn Street, the little lawn beside the library is the target.",
+     "grass"),
+])
+def test_the_subject_of_is_the_target_is_sought(text: str, cls: str) -> None:
+    """Before: "... is the target" was no statement of the target (only "the target is ..."),
+    so the building passed on the way was sought."""
+    interp, _ = interpret(text)
+    assert interp.target_class == cls, interp

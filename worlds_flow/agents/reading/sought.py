@@ -20,7 +20,7 @@ from worlds_flow.agents.reading.sentence import (
 )
 from worlds_flow.agents.reading.target import name_of_target, named_target, vehicle_by_cue
 from worlds_flow.agents.reading.way import opens_a_way
-from worlds_flow.agents.reading.words import is_modifier_word, object_word
+from worlds_flow.agents.reading.words import is_modifier_word, object_word, route_verb
 
 # Requests that name the sought object ("Find the ...", "Look for the ...")
 _REQUESTS = (("find",), ("locate",), ("look", "for"), ("search", "for"), ("show", "me"),
@@ -149,6 +149,12 @@ class TargetReader(ObjectReader):
                     return k
                 if toks[k].low in _INVERTED and toks[k - 1].low == "," and nxt in ("a", "an"):
                     return k + 1  # "Follow X ...; just past Y, on the east bank, is a mill"
+            if first.endswith("ing") and route_verb(first):
+                # "Walking north up X from Y, the NAME is the building on your right": the
+                # way walked ends at its comma, what follows is about the sought object
+                comma = next((k for k, t in enumerate(toks) if k > 1 and t.low == ","), None)
+                if comma is not None and comma + 1 < len(toks):
+                    return comma + 1
         return 0
 
     def _relation_objects(self, sp: SentenceParse) -> set[int]:
@@ -349,10 +355,35 @@ class TargetReader(ObjectReader):
                             self.s.target_name = None
                         self.s.target = m
                         return
+        if self._target_by_copula_after(t):
+            return
         self._found_against_it()
         self._placed_against_it()
         self._pointed_target()
         self._pointed_by_noun()
+
+    def _target_by_copula_after(self, t: Mention | None) -> bool:
+        """"...; the small park on the north side of X, under 2000 m2, is the target": the
+        subject of a clause that ends "is the target" is what is sought (the first object of
+        the clause that no relation phrase names)."""
+        for sp in self.sp:
+            low = [x.low for x in sp.toks]
+            for j in range(1, len(low) - 2):
+                if low[j:j + 3] != ["is", "the", "target"] or j + 3 < len(low) and \
+                        not sp.toks[j + 3].punct:
+                    continue
+                c = max((k + 1 for k in range(j) if low[k] in (";", ":")), default=0)
+                objs = self._relation_objects(sp)
+                m = next((m for m in sp.mentions if c <= m.start < j and m.kind == "generic"
+                          and m.cls is not None and m.start not in objs), None)
+                if m is not None and (m is t or t is None or m.cls != t.cls):
+                    # stated so, it stays the target (no later rule re-reads it)
+                    name = self.s.target_name
+                    if m is not t and name is not None and name.end <= m.start:
+                        self.s.target_name = None  # a landmark on the way, not its name
+                    self.s.target = m
+                    return True
+        return False
 
     @staticmethod
     def _apposed_object(sp: SentenceParse, k: int) -> Mention | None:

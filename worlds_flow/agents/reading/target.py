@@ -25,10 +25,16 @@ def named_target(s: Structure, sp: SentenceParse, start: int, objs: set[int],
     # "X, a six-storey building", "X: a 33-storey tower", "X - the old mill": its class
     appos = next((m for m in cands if m.start == first.end or m.start > first.end
                   and m.start > 0 and sp.toks[m.start - 1].low in _APPOSITION_MARKS), None)
+    copula = appos is None and first.end + 1 < len(sp.toks) and \
+        sp.toks[first.end].low in ("is", "'s")
+    if copula:
+        # "the seven-storey Rautatalo is the building on your right": the class the copula
+        # gives, described by the words before the name
+        appos = next((m for m in cands if m.start == first.end + 1 and m.det is not None), None)
     s.target_name = first
     if appos is not None:
-        s.target = with_words_before_name(sp, first, appos) if appos.start == first.end \
-            else appos
+        s.target = with_words_before_name(sp, first, appos) if appos.start == first.end or \
+            copula else appos
     elif first.cls is not None:
         s.target = Mention(first.start, first.end, "generic", first.phrase, first.cls,
                                 first.subtype, None, [], first.head)
