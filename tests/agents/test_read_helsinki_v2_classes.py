@@ -127,3 +127,16 @@ def test_the_subject_of_is_the_target_is_sought(text: str, cls: str) -> None:
     so the building passed on the way was sought."""
     interp, _ = interpret(text)
     assert interp.target_class == cls, interp
+
+
+@pytest.mark.parametrize(("text", "cls"), [
+    ("One block north of Elm Hall stands the library.", "amenity"),
+    ("Two streets east of the station is a small park.", "park"),
+    ("1 street north of Elm Hall, across Mill Road, stands the library building.", "building"),
+])
+def test_a_count_of_streets_before_a_relation_is_no_object(text: str, cls: str) -> None:
+    """Before: "1 street north of X" was read as the street sought (or "one block" as a
+    building), not as how far north of X the target stands."""
+    interp, _ = interpret(text)
+    assert interp.target_class == cls, interp
+    assert [a.relation for a in interp.anchors][:1] in (["north_of"], ["east_of"]), interp

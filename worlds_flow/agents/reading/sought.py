@@ -57,6 +57,19 @@ def _corrected(sp: SentenceParse) -> Mention | None:
     return None
 
 
+# Units a way is counted in ("1 street north of it", "two blocks east of X")
+_WAY_UNITS = {"street", "streets", "block", "blocks"}
+
+
+def _counted_way(sp: SentenceParse, m: Mention) -> bool:
+    """"1 street north of it, across X, stands the library": a count of streets or blocks
+    right before a relation says how far along it the target lies; it is no object."""
+    toks = sp.toks
+    counted = m.number is not None or m.start < len(toks) and (
+        toks[m.start].low.isdigit() or toks[m.start].low in V.NUMBER_WORDS)
+    return m.head in _WAY_UNITS and counted and any(r.start == m.end for r in sp.relations)
+
+
 def _past_a_count(sp: SentenceParse, cands: list[Mention]) -> list[Mention]:
     """"Two houses to the left of X, the semi-detached house ...": the counted unit of an
     ordinal that opens the sentence is how to find the target, not the target; the mention of
@@ -192,7 +205,7 @@ class TargetReader(ObjectReader):
                 self.s.target, self.s.target_sent = fixed, si
                 return
             cands = [m for m in sp.mentions if m.start >= start and m.kind == "generic"
-                     and m.start not in objs and not _negated(sp, m)]
+                     and m.start not in objs and not _negated(sp, m) and not _counted_way(sp, m)]
             cands = _past_a_count(sp, cands)
             if self._pieces_of_named(sp, si) or not cands and self._part_of_named(sp, si):
                 return
