@@ -140,3 +140,11 @@ def test_a_count_of_streets_before_a_relation_is_no_object(text: str, cls: str) 
     interp, _ = interpret(text)
     assert interp.target_class == cls, interp
     assert [a.relation for a in interp.anchors][:1] in (["north_of"], ["east_of"]), interp
+
+
+def test_is_the_target_takes_its_own_subject() -> None:
+    """The subject of "is the target" is the object right before it with no other verb
+    between ("The car is not important, the car park is the target": the car park)."""
+    interp, _ = interpret("A grey car park next to the sports hall on Mill Rd. The car is not "
+                          "important, the car park is the target.")
+    assert interp.target_class == "parking", interp

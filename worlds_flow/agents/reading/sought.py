@@ -57,6 +57,8 @@ def _corrected(sp: SentenceParse) -> Mention | None:
     return None
 
 
+# Verbs whose subject a mention before them is (so it is not the subject of a later one)
+_VERBS_OF_SUBJECT = {"is", "are", "was", "were", "'s", "has", "have"}
 # Units a way is counted in ("1 street north of it", "two blocks east of X")
 _WAY_UNITS = {"street", "streets", "block", "blocks"}
 
@@ -387,8 +389,11 @@ class TargetReader(ObjectReader):
                     continue
                 c = max((k + 1 for k in range(j) if low[k] in (";", ":")), default=0)
                 objs = self._relation_objects(sp)
+                # its subject: no other verb stands between it and "is the target" ("The car
+                # is not important, the car park is the target")
                 m = next((m for m in sp.mentions if c <= m.start < j and m.kind == "generic"
-                          and m.cls is not None and m.start not in objs), None)
+                          and m.cls is not None and m.start not in objs
+                          and not any(w in _VERBS_OF_SUBJECT for w in low[m.end:j])), None)
                 if m is not None and (m is t or t is None or m.cls != t.cls):
                     # stated so, it stays the target (no later rule re-reads it)
                     name = self.s.target_name
