@@ -381,7 +381,7 @@ class TargetReader(ObjectReader):
         """"...; the small park on the north side of X, under 2000 m2, is the target": the
         subject of a clause that ends "is the target" is what is sought (the first object of
         the clause that no relation phrase names)."""
-        for sp in self.sp:
+        for si, sp in enumerate(self.sp):
             low = [x.low for x in sp.toks]
             for j in range(1, len(low) - 2):
                 if low[j:j + 3] != ["is", "the", "target"] or j + 3 < len(low) and \
@@ -394,6 +394,10 @@ class TargetReader(ObjectReader):
                 m = next((m for m in sp.mentions if c <= m.start < j and m.kind == "generic"
                           and m.cls is not None and m.start not in objs
                           and not any(w in _VERBS_OF_SUBJECT for w in low[m.end:j])), None)
+                said = [x for q in self.sp[:si + 1] for x in q.mentions
+                        if q is not sp or x.end <= (m.start if m is not None else 0)]
+                if m is not None and any(x.head == m.head for x in said):
+                    return False  # "The kiosk is the target": the one said before (pointed_by_noun)
                 if m is not None and (m is t or t is None or m.cls != t.cls):
                     # stated so, it stays the target (no later rule re-reads it)
                     name = self.s.target_name
