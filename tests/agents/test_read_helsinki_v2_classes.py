@@ -148,3 +148,15 @@ def test_is_the_target_takes_its_own_subject() -> None:
     interp, _ = interpret("A grey car park next to the sports hall on Mill Rd. The car is not "
                           "important, the car park is the target.")
     assert interp.target_class == "parking", interp
+
+
+@pytest.mark.parametrize(("text", "cls"), [
+    ("A 14-storey residential block on Quarry Road.", "building"),
+    ("This is the taller of the two tower blocks at the west end of Elm roundabout.",
+     "building"),
+])
+def test_a_block_sought_is_no_counted_way(text: str, cls: str) -> None:
+    """"A ... block on X" and "the two tower blocks at the west end of X" are the buildings
+    sought: only a count (no article) right before a compass relation measures a way."""
+    interp, _ = interpret(text)
+    assert interp.target_class == cls, interp

@@ -59,6 +59,8 @@ def _corrected(sp: SentenceParse) -> Mention | None:
 
 # Verbs whose subject a mention before them is (so it is not the subject of a later one)
 _VERBS_OF_SUBJECT = {"is", "are", "was", "were", "'s", "has", "have"}
+_COMPASS_RELATIONS = {f"{d}_of" for d in ("north", "south", "east", "west", "northeast",
+                                           "northwest", "southeast", "southwest")}
 # Units a way is counted in ("1 street north of it", "two blocks east of X")
 _WAY_UNITS = {"street", "streets", "block", "blocks"}
 
@@ -67,9 +69,10 @@ def _counted_way(sp: SentenceParse, m: Mention) -> bool:
     """"1 street north of it, across X, stands the library": a count of streets or blocks
     right before a relation says how far along it the target lies; it is no object."""
     toks = sp.toks
-    counted = m.number is not None or m.start < len(toks) and (
-        toks[m.start].low.isdigit() or toks[m.start].low in V.NUMBER_WORDS)
-    return m.head in _WAY_UNITS and counted and any(r.start == m.end for r in sp.relations)
+    w = toks[m.start].low if m.start < len(toks) else ""
+    counted = w.isdigit() or w in V.NUMBER_WORDS and w not in ("a", "an")
+    return m.head in _WAY_UNITS and counted and any(
+        r.start == m.end and r.relation in _COMPASS_RELATIONS for r in sp.relations)
 
 
 def _past_a_count(sp: SentenceParse, cands: list[Mention]) -> list[Mention]:
