@@ -27,6 +27,7 @@ V4 = BENCH / "episodes" / "london_city-unseen-v4.json"
 VAN3 = BENCH / "episodes" / "vancouver-unseen-v3.json"
 V5 = BENCH / "episodes" / "london_city-unseen-v5.json"
 V6 = BENCH / "episodes" / "london_city-unseen-v6.json"
+V7 = BENCH / "episodes" / "london_city-unseen-v7.json"
 MUN1 = BENCH / "episodes" / "munich_altstadt-unseen-v1.json"
 HEL1 = BENCH / "episodes" / "helsinki_centre-unseen-v1.json"
 POR1 = BENCH / "episodes" / "porto_centre-unseen-v1.json"
@@ -40,10 +41,10 @@ SETS = {V2: ("london_city", 20), V3: ("london_city", 20), VAN1: ("vancouver", 15
         MUN1: ("munich_altstadt", 15), HEL1: ("helsinki_centre", 15),
         POR1: ("porto_centre", 15), V6: ("london_city", 20),
         VAN4: ("vancouver", 15), MUN2: ("munich_altstadt", 15),
-        HEL2: ("helsinki_centre", 15)}
+        HEL2: ("helsinki_centre", 15), V7: ("london_city", 20)}
 SET_IDS = ["v2", "v3", "vancouver-v1", "monaco-v1", "vancouver-v2", "monaco-v2", "v4",
            "vancouver-v3", "v5", "munich-v1", "helsinki-v1", "porto-v1", "v6",
-           "vancouver-v4", "munich-v2", "helsinki-v2"]
+           "vancouver-v4", "munich-v2", "helsinki-v2", "v7"]
 _COLOUR = re.compile(r"\b(red|blue|grey|gray|white|brown|green|black|yellow|orange|beige|silver)\b")
 
 
@@ -71,7 +72,7 @@ def test_unseen_sets_reuse_no_target() -> None:
         "munich_altstadt-unseen-v1.json", "helsinki_centre-unseen-v1.json",
         "porto_centre-unseen-v1.json", "london_city-unseen-v6.json",
         "vancouver-unseen-v4.json", "munich_altstadt-v1.json", "munich_altstadt-unseen-v2.json",
-        "helsinki_centre-unseen-v2.json")]
+        "helsinki_centre-unseen-v2.json", "london_city-unseen-v7.json")]
     older: set[str | None] = set()
     for s in sets:
         ids = [e.target_id for e in s.episodes]
@@ -86,7 +87,8 @@ def test_unseen_configs_use_the_protocol_budget() -> None:
                  "monaco-unseen-v2.yaml", "london-unseen-v4.yaml",
                  "vancouver-unseen-v3.yaml", "london-unseen-v5.yaml", "munich-unseen-v1.yaml",
                  "helsinki-unseen-v1.yaml", "porto-unseen-v1.yaml", "london-unseen-v6.yaml",
-                 "vancouver-unseen-v4.yaml", "munich-unseen-v2.yaml", "helsinki-unseen-v2.yaml"):
+                 "vancouver-unseen-v4.yaml", "munich-unseen-v2.yaml", "helsinki-unseen-v2.yaml",
+                 "london-unseen-v7.yaml"):
         cfg, _ = load_bench_config(BENCH / name)
         assert cfg.budgets == (200,), name
         assert cfg.mission["contract"]["action_budget"] == 200, name
