@@ -51,3 +51,37 @@ def test_what_the_target_lies_in_is_not_the_target() -> None:
     interp, parse = interpret(text)
     g = ground(interp, parse, sws, seed=0, instruction=text)
     assert g.candidates[0].object_id == "w:h", g.candidates
+
+
+def test_the_garden_of_a_square_named_after_it_is_the_target() -> None:
+    """A map names a square's garden after the square ("the garden in the middle of Charterhouse
+    Square": the garden carries the name). When nothing of the garden's kind lies inside it, the
+    named anchor the target lies in is the target itself; before, the rule above set it apart
+    and a park 90 m off was committed (london-unseen-v2 006). The grounding case passes both ways
+    in this small world (a guard); the rule's own check below fails before."""
+    from worlds_flow.agents.heuristic_ground import ground
+    from worlds_flow.agents.heuristic_interpret import interpret
+    from worlds_flow.geo import LocalFrame
+    from worlds_flow.sws.prior import PriorLayer
+    from worlds_flow.sws.state import StructuredWorldState
+
+    objs = [_obj("w:sq", "park", "garden", box(0, 0, 60, 60), name="Elm Square"),
+            _obj("w:g", "park", "park", box(90, 0, 150, 60)),
+            _obj("w:s", "school", "school", box(0, 80, 60, 120), name="Elm School")]
+    sws = StructuredWorldState(PriorLayer.from_objects(objs, LocalFrame(51.5, -0.1),
+                                                       source="memory:square",
+                                                       content_hash="square001"))
+    text = "The garden in the middle of Elm Square, south of Elm School."
+    interp, parse = interpret(text)
+    g = ground(interp, parse, sws, seed=0, instruction=text)
+    assert g.candidates[0].object_id == "w:sq", g.candidates
+    # The rule itself: apart when a garden lies inside the named anchor, not when none does.
+    from worlds_flow.agents.grounding.facts import apart
+
+    assert not apart("inside", sws.prior.get("w:sq"), sws)
+    inner = objs + [_obj("w:in", "park", "garden", box(10, 10, 30, 30))]
+    sws2 = StructuredWorldState(PriorLayer.from_objects(inner, LocalFrame(51.5, -0.1),
+                                                        source="memory:square2",
+                                                        content_hash="square002"))
+    assert apart("inside", sws2.prior.get("w:sq"), sws2)
+    assert apart("west_of", sws.prior.get("w:sq"), sws)

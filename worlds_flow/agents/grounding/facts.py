@@ -50,8 +50,9 @@ def relation_facts(o: WorldObject, grounded, sws, *, skip_context_class: bool = 
     for a, objs in grounded:
         rel = a.relation
         if o.id in {x.id for x in objs}:
-            if apart(rel):  # "In New Square in Lincoln's Inn there are two gardens": what the
-                # target lies in, or west of, is not the target (a garden so named is a sibling)
+            if apart(rel, o, sws):  # "In New Square in Lincoln's Inn there are two gardens":
+                # what the target lies in, or west of, is not the target (a garden so named is a
+                # sibling)
                 facts.append((f"{a.relation} {a.phrase}", 0.0,
                               f"{rel.replace('_', ' ')} {a.phrase}: it is that anchor itself"))
             continue
@@ -84,10 +85,19 @@ def relation_facts(o: WorldObject, grounded, sws, *, skip_context_class: bool = 
 
 
 
-def apart(relation: str | None) -> bool:
+def apart(relation: str | None, anchor: WorldObject | None = None, sws=None) -> bool:
     """The relation sets the target apart from its anchor (inside it, west of it): the anchor's
-    object is never the target itself."""
-    return relation == "inside" or is_direction(relation)
+    object is never the target itself. Inside: unless nothing of the anchor's own class lies in
+    it; then the map names the target after the place it lies in (the garden of Charterhouse
+    Square carries the square's name: "the garden in the middle of Charterhouse Square")."""
+    if is_direction(relation):
+        return True
+    if relation != "inside":
+        return False
+    if anchor is None or sws is None or sws.prior.index_of(anchor.id) is None:
+        return True
+    return any(i != anchor.id and (x := sws.prior.get(i)) is not None and x.is_a(anchor.cls)
+               for i in sws.prior.related(anchor.id, "contains"))
 
 
 DIRECTION_REACH_M = NEAR_M  # how fast a compass relation fades beyond NEAR_M of its anchor
@@ -305,7 +315,7 @@ def score_candidate(o: WorldObject, interp: Interpretation, grounded, sws,
         why.append(f"{OWN_NAME_NOTE} ({o.name!r})")
     else:
         for a, objs in grounded:
-            if o.id == objs[0].id and a.named and not apart(a.relation):
+            if o.id == objs[0].id and a.named and not apart(a.relation, o, sws):
                 s += 0.3  # the instruction names it
                 why.append(f"{NAMED_TARGET_NOTE} ({a.phrase!r})")
                 break

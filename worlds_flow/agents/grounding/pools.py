@@ -62,9 +62,9 @@ def target_pool(sws: StructuredWorldState, interp: Interpretation,
         # A named anchor that carries the target's noun may be the target itself
         # ("Peterhouse Chapel" for "the chapel ...").
         lead = objs[0]
-        # (Not one the target lies in or west of: the relation sets the two apart.)
+        # (Not one the target lies in, when its kind lies in it too, or west of: `apart`.)
         if a.named and noun and noun in a.phrase.lower() and lead.is_a(cls) and \
-                not apart(a.relation):
+                not apart(a.relation, lead, sws):
             pool[lead.id] = lead
         for o in objs:
             turns[0] += 1
