@@ -107,6 +107,20 @@ def test_a_one_word_gate_street_is_a_road(text: str, street: str) -> None:
         assert parse_instruction(text).attributes.get("roof_shape") == "flat"
 
 
+@pytest.mark.parametrize(("text", "name"), [
+    ("The tower that is farther from the church of St Giles-without-Cripplegate.",
+     "St Giles-without-Cripplegate"),
+    ("The house next to St Mary Aldgate, with a flat roof.", "St Mary Aldgate"),
+])
+def test_gate_in_a_longer_name_is_no_street(text: str, name: str) -> None:
+    """'-gate' makes a street only as the whole name: a hyphenated or several-word name ending
+    in it is a place or a dedication (london-unseen-v2 003 read 'the church of St
+    Giles-without-Cripplegate' as a church near a street, and ranked by the church)."""
+    found = anchors_of(text)
+    assert any(n == name and cls != "road" for n, _rel, cls in found), found
+    assert not any(cls == "road" for _n, _rel, cls in found), found
+
+
 @pytest.mark.parametrize("text", [
     "This is a detached house with a grey roof. There is a small garden at the back with a shed.",
     "A semi-detached house on Moor Lane. There is a long garden in front of it.",

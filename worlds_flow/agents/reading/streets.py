@@ -97,7 +97,9 @@ def is_street_name(words: list[str]) -> bool:
         return False
     last = words[-1]
     return words[0] in V.STREET_PREFIXES and len(words) >= 2 or any(
-        last.endswith(s) and len(last) >= len(s) + 3 for s in V.STREET_SUFFIXES)
+        last.endswith(s) and len(last) >= len(s) + 3 for s in V.STREET_SUFFIXES) or (
+        len(words) == 1 and "-" not in last and any(
+            last.endswith(s) and len(last) >= len(s) + 3 for s in V.ONE_WORD_STREET_SUFFIXES))
 
 
 def is_square_name(words: list[str]) -> bool:

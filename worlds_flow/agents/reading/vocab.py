@@ -336,10 +336,12 @@ ROAD_HEADS = {"road", "roads", "street", "st", "drive", "lane", "avenue", "ave",
 ROUTE_WORDS = {"route", "rt", "rte", "hwy", "highway", "interstate", "us", "sr"}
 # Street names that carry their class in the word itself (Klenzestraße, Keskuskatu,
 # Mannerheimintie, Kalverstraat) or lead with it (Rua do Sol, Avenida da Liberdade, Rue de Rivoli).
-# ("-gate" is the same Norse street word in the one-word street names of northern English towns:
-# Westgate, Kirkgate, Briggate)
 STREET_SUFFIXES = ("straße", "strasse", "gasse", "allee", "katu", "tie", "kuja", "straat", "gatan",
-                   "vägen", "gade", "vej", "gate")
+                   "vägen", "gade", "vej")
+# "-gate" is the same Norse street word, but only where it is the whole name: the one-word street
+# names of northern English towns (Westgate, Kirkgate, Briggate); in a longer or hyphenated name it
+# is a place or a dedication ("St Giles-without-Cripplegate" is a church).
+ONE_WORD_STREET_SUFFIXES = ("gate",)
 STREET_PREFIXES = {"rua", "avenida", "travessa", "calçada", "rue", "via", "calle", "viale",
                    "alameda", "estrada", "viela", "beco", "paseo", "carrer", "avinguda", "strada",
                    "corso", "boulevard", "chemin"}
