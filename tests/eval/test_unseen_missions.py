@@ -36,6 +36,7 @@ MUN2 = BENCH / "episodes" / "munich_altstadt-unseen-v2.json"
 HEL2 = BENCH / "episodes" / "helsinki_centre-unseen-v2.json"
 POR2 = BENCH / "episodes" / "porto_centre-unseen-v2.json"
 MON3 = BENCH / "episodes" / "monaco-unseen-v3.json"
+VAN5 = BENCH / "episodes" / "vancouver-unseen-v5.json"
 # Each hand-written set: its map and the fewest missions it holds.
 SETS = {V2: ("london_city", 20), V3: ("london_city", 20), VAN1: ("vancouver", 15),
         MON1: ("monaco", 12), VAN2: ("vancouver", 15), MON2: ("monaco", 12),
@@ -44,11 +45,12 @@ SETS = {V2: ("london_city", 20), V3: ("london_city", 20), VAN1: ("vancouver", 15
         POR1: ("porto_centre", 15), V6: ("london_city", 20),
         VAN4: ("vancouver", 15), MUN2: ("munich_altstadt", 15),
         HEL2: ("helsinki_centre", 15), V7: ("london_city", 20),
-        POR2: ("porto_centre", 15), MON3: ("monaco", 15)}
+        POR2: ("porto_centre", 15), MON3: ("monaco", 15),
+        VAN5: ("vancouver", 20)}
 SET_IDS = ["v2", "v3", "vancouver-v1", "monaco-v1", "vancouver-v2", "monaco-v2", "v4",
            "vancouver-v3", "v5", "munich-v1", "helsinki-v1", "porto-v1", "v6",
            "vancouver-v4", "munich-v2", "helsinki-v2", "v7", "porto-v2",
-           "monaco-v3"]
+           "monaco-v3", "vancouver-v5"]
 _COLOUR = re.compile(r"\b(red|blue|grey|gray|white|brown|green|black|yellow|orange|beige|silver)\b")
 
 
@@ -77,7 +79,8 @@ def test_unseen_sets_reuse_no_target() -> None:
         "porto_centre-unseen-v1.json", "london_city-unseen-v6.json",
         "vancouver-unseen-v4.json", "munich_altstadt-v1.json", "munich_altstadt-unseen-v2.json",
         "helsinki_centre-unseen-v2.json", "london_city-unseen-v7.json",
-        "porto_centre-unseen-v2.json", "monaco-unseen-v3.json")]
+        "porto_centre-unseen-v2.json", "monaco-unseen-v3.json",
+        "vancouver-unseen-v5.json")]
     older: set[str | None] = set()
     for s in sets:
         ids = [e.target_id for e in s.episodes]
@@ -94,7 +97,7 @@ def test_unseen_configs_use_the_protocol_budget() -> None:
                  "helsinki-unseen-v1.yaml", "porto-unseen-v1.yaml", "london-unseen-v6.yaml",
                  "vancouver-unseen-v4.yaml", "munich-unseen-v2.yaml", "helsinki-unseen-v2.yaml",
                  "london-unseen-v7.yaml", "porto-unseen-v2.yaml",
-                 "monaco-unseen-v3.yaml"):
+                 "monaco-unseen-v3.yaml", "vancouver-unseen-v5.yaml"):
         cfg, _ = load_bench_config(BENCH / name)
         assert cfg.budgets == (200,), name
         assert cfg.mission["contract"]["action_budget"] == 200, name
