@@ -21,7 +21,7 @@ from worlds_flow.agents.reading.sentence import (
     mention_before,
     norm_relation,
 )
-from worlds_flow.agents.reading.sought import TargetReader
+from worlds_flow.agents.reading.stated import StatedTargetReader
 
 _ROAD_PLACES = {"roundabout", "junction", "crossroads", "bridge"}
 # Nouns that name only a class, so they may refer back to any earlier object of it
@@ -50,7 +50,7 @@ _SPANNED = ("road", "waterway", "railway", "water")
 _FAR_SIDE = ("on the other side of", "on the far side of")
 
 
-class ReferenceReader(TargetReader):
+class ReferenceReader(StatedTargetReader):
     """What later phrases refer back to, over the target reading."""
 
     def _lookalike(self, m: Mention) -> bool:

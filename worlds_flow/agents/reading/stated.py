@@ -1,0 +1,230 @@
+"""The target stated or pointed at after the first reading ("the target is the grassy patch north
+of it", "the one I mean is ...", "..., that is the one", "that plaza is what I'm after", "... and
+next to it is the house we want", "Find the smaller building right behind it"): what these name
+replaces the first object found, which becomes its anchor. Apart from `sought` because they
+re-read the whole description once the first target is known, where `sought` finds that one."""
+
+from __future__ import annotations
+
+from worlds_flow.agents.reading.generics import Mention
+from worlds_flow.agents.reading.sentence import (
+    SentenceParse,
+    compared_with,
+    mention_at,
+    pointed_back,
+)
+from worlds_flow.agents.reading.sought import TargetReader, negated
+
+# Requests that name the sought object ("Find the ...", "Look for the ...")
+_REQUESTS = (("find",), ("locate",), ("look", "for"), ("search", "for"), ("show", "me"),
+             ("i", "want"), ("we", "want"), ("pick",))
+# Verbs whose subject a mention before them is (so it is not the subject of a later one)
+_VERBS_OF_SUBJECT = {"is", "are", "was", "were", "'s", "has", "have"}
+# Clauses that point back at the sought object ("..., that is the one", "..., this is what I
+# search"): the object named right before them is sought.
+_POINTERS = (("that", "is", "the", "one"), ("this", "is", "the", "one"), ("that's", "the", "one"),
+             ("this", "is", "what"), ("that", "is", "what"), ("this", "is", "the", "building"),
+             ("that", "is", "the", "building"), ("this", "is", "it"), ("that", "is", "it"))
+# A comma or a dash sets such a clause off ("..., that is the one"); a bare "that one" points
+# back only after a dash, at the clause's end ("... with a flat roof - that one.")
+
+# Who means the sought one, and the words between them and the copula ("the one I'm after
+# is", "the one we are looking for is")
+_SPEAKERS = {"i", "we", "you", "i'm", "we're", "you're"}
+_STATING_GAP = 4
+
+
+def _states_the_target(low: list[str], i: int) -> int:
+    """Length of the words at i that state the sought object before its copula: "the target
+    is", a run-on "..., target is the bigger one", or "the one I mean / want / am after is"
+    (the speaker picking it out of what was set out before); 0 where none starts at i."""
+    opens = i == 0 or low[i - 1] in (",", ";", "and", ".", ":")
+    if low[i:i + 3] == ["the", "target", "is"]:
+        return 3
+    if opens and low[i:i + 2] == ["target", "is"]:
+        return 2  # "Target is the small parking area ...", a run-on
+    if not opens or low[i:i + 2] != ["the", "one"]:
+        return 0
+    k = i + 2 + (low[i + 2:i + 3] == ["that"])
+    if low[k:k + 1] and low[k] in _SPEAKERS:
+        for j in range(k + 1, min(k + 2 + _STATING_GAP, len(low))):
+            if low[j] == "is":
+                return j + 1 - i if j > k + 1 else 0
+            if low[j] in (",", ";", ":", ".", "?", "!", "the", "a", "an"):
+                return 0
+    return 0
+
+
+class StatedTargetReader(TargetReader):
+    """Replaces `Structure.target` by the object a later statement or pointer names."""
+
+    def _stated_target(self) -> None:
+        """"...there is a fountain; the target is the grassy patch north of it": what "the
+        target is" names is sought, so the anchors are read against it, not the fountain."""
+        t = self.s.target
+        for si, sp in enumerate(self.sp):
+            low = [x.low for x in sp.toks]
+            for i in range(len(low) - 2):
+                n = _states_the_target(low, i)
+                if n and i + n < len(low) and low[i + n] in ("the", "a", "an"):
+                    m = mention_at(sp, i + n)
+                    if m is None or m.cls is None:
+                        m = self._apposed_object(sp, i + n)
+                    if m is not None and m.kind == "generic" and m is not t and (
+                            t is not None and m.cls != t.cls or t is None and m.cls is not None):
+                        # "Walking along X, there's the old Y: the target is the paved area
+                        # ...": a name said before it is a landmark, not the target's name
+                        name = self.s.target_name
+                        if name is not None and (si > self.s.target_sent or name.end <= i):
+                            self.s.target_name = None
+                        self.s.target = m
+                        return
+        if self._target_by_copula_after(t):
+            return
+        self._found_against_it()
+        self._placed_against_it()
+        self._pointed_target()
+        self._pointed_by_noun()
+
+    def _target_by_copula_after(self, t: Mention | None) -> bool:
+        """"...; the small park on the north side of X, under 2000 m2, is the target": the
+        subject of a clause that ends "is the target" is what is sought (the first object of
+        the clause that no relation phrase names)."""
+        for si, sp in enumerate(self.sp):
+            low = [x.low for x in sp.toks]
+            for j in range(1, len(low) - 2):
+                if low[j:j + 3] != ["is", "the", "target"] or j + 3 < len(low) and \
+                        not sp.toks[j + 3].punct:
+                    continue
+                c = max((k + 1 for k in range(j) if low[k] in (";", ":")), default=0)
+                objs = self._relation_objects(sp)
+                # its subject: no other verb stands between it and "is the target" ("The car
+                # is not important, the car park is the target")
+                m = next((m for m in sp.mentions if c <= m.start < j and m.kind == "generic"
+                          and m.cls is not None and m.start not in objs
+                          and not any(w in _VERBS_OF_SUBJECT for w in low[m.end:j])), None)
+                said = [x for q in self.sp[:si + 1] for x in q.mentions
+                        if q is not sp or x.end <= (m.start if m is not None else 0)]
+                if m is not None and any(x.head == m.head for x in said):
+                    return False  # "The kiosk is the target": the one said before (pointed_by_noun)
+                if m is not None and (m is t or t is None or m.cls != t.cls):
+                    # stated so, it stays the target (no later rule re-reads it)
+                    name = self.s.target_name
+                    if m is not t and name is not None and name.end <= m.start:
+                        self.s.target_name = None  # a landmark on the way, not its name
+                    self.s.target = m
+                    return True
+        return False
+
+    @staticmethod
+    def _apposed_object(sp: SentenceParse, k: int) -> Mention | None:
+        """"target is the top level, the white SUV": what "the target is" names first is a part
+        of the place before (no object of its own); the object set off by the comma after it is
+        the one sought."""
+        comma = next((j for j in range(k, min(k + 6, len(sp.toks))) if sp.toks[j].punct), None)
+        if comma is None or sp.toks[comma].low != "," or comma + 1 >= len(sp.toks) or \
+                sp.toks[comma + 1].low not in ("the", "a", "an"):
+            return None
+        return mention_at(sp, comma + 1)
+
+    def _pointed_by_noun(self) -> None:
+        """"... falls across the plaza in front of X - that plaza is what I'm after": a
+        demonstrative with a class noun that points back ("that plaza is what/the one ...")
+        names the sought object: the last one of that noun named before, also a relation's
+        object."""
+        for sp in self.sp:
+            low = [x.low for x in sp.toks]
+            for m in sp.mentions:
+                # "That tennis court is the target", "The kiosk is the target": the statement
+                # the other way round names the sought object as well
+                stated = m.kind == "generic" and m.det in ("that", "this", "the") and \
+                    low[m.end:m.end + 3] in (["is", "the", "target"], ["is", "our", "target"])
+                if not stated and (m.kind != "generic" or m.det not in ("that", "this") or
+                        low[m.end:m.end + 2] not in (["is", "what"], ["is", "the"], ["'s", "the"])):
+                    continue
+                if not stated and low[m.end + 1] == "the" and \
+                        "one" not in low[m.end + 2:m.end + 4]:
+                    continue  # "that plaza is the one", not "that plaza is the market"
+                seen = pointed_back(self.sp, sp, m)
+                if seen or stated:
+                    t = seen or m
+                    self.s.target, self.s.target_name = t, None
+                    self.s.target_sent = next(k for k, q in enumerate(self.sp)
+                                              if t in q.mentions)
+                return
+
+    def _placed_against_it(self) -> None:
+        """"there is a big church and behind it a small white house", "There is a school on X
+        and next to it is the house we want": an object placed against "it" in a clause joined
+        to the one that introduced the target is the one the description leads to; the object
+        first introduced is its anchor."""
+        t = self.s.target
+        if t is None:
+            return
+        sp = self.sp[self.s.target_sent]
+        lead = [x.low for x in sp.toks[max(0, t.start - 2):t.start]]
+        if not (lead[-1:] == ["there's"] or lead[-2:-1] == ["there"]):
+            return  # "this is a black car, ... behind it are ...": "it" is the target itself
+        for r in sp.relations:
+            if r.start <= t.end or sp.toks[r.start - 1].low != "and":
+                continue
+            obj = self._object_of(sp, r)
+            if obj is None or obj.kind != "pronoun" or obj.head != "it":
+                continue
+            k = obj.end + (1 if obj.end < len(sp.toks) and sp.toks[obj.end].low in (
+                "is", "are", "stands", "sits") else 0)
+            m = mention_at(sp, k)
+            if m is not None and m.kind == "generic" and (not m.vehicle or t.vehicle):
+                self.s.target, self.s.target_name = m, None
+                return
+
+    def _pointed_target(self) -> None:
+        """"... there is this long low building with a flat roof, that is the one, ...", "...
+        a white building with round shape, this is what i search": a clause that points back
+        names the sought object, the last one introduced before it (not a relation's object,
+        nor a thing it is compared with: "like a temple", "some kind of gym")."""
+        for si, sp in enumerate(self.sp):
+            low = [x.low for x in sp.toks]
+            p = next((i for i in range(1, len(low)) if low[i - 1] == "," and any(
+                tuple(low[i:i + len(q)]) == q for q in _POINTERS) or self._dashed(sp, i) and (
+                    low[i:i + 2] in (["that", "one"], ["this", "one"]) and (
+                        i + 2 >= len(low) or low[i + 2] in (".", "!", ",", ";")) or any(
+                        tuple(low[i:i + len(q)]) == q for q in _POINTERS))), None)
+            if p is None:
+                continue
+            objs = self._relation_objects(sp)
+            for m in reversed([m for m in sp.mentions if m.end <= p]):
+                before = [x.low for x in sp.toks[max(0, m.start - 2):m.start]]
+                if m.kind != "generic" or m.start in objs or negated(sp, m) or any(
+                        w in ("of", "like", "as", "with", "or") for w in before[-1:]) \
+                        or compared_with(sp, m) \
+                        or before[-2:-1] == ["like"] and before[-1:] in (["a"], ["an"]):
+                    continue
+                if m is not self.s.target:
+                    self.s.target, self.s.target_sent, self.s.target_name = m, si, None
+                return
+
+    def _dashed(self, sp: SentenceParse, i: int) -> bool:
+        """A dash stands before token i (dashes set clauses off but are no tokens)."""
+        gap = self.text[sp.toks[i - 1].end:sp.toks[i].start]
+        return any(d in gap for d in ("-", "–", "—"))
+
+    def _found_against_it(self) -> None:
+        """"There's a tall tower on the corner. Find the smaller building right behind it": a
+        later request for an object placed against "it" (the one introduced before) seeks that
+        object, also when it is of the same class; the earlier one is its anchor."""
+        t = self.s.target
+        if t is None:
+            return
+        for si in range(self.s.target_sent + 1, len(self.sp)):
+            sp = self.sp[si]
+            low = [x.low for x in sp.toks]
+            verb = next((len(v) for v in _REQUESTS if tuple(low[:len(v)]) == v), 0)
+            m = mention_at(sp, verb) if verb else None
+            if m is None or m.kind != "generic" or m.cls != t.cls:
+                continue
+            objs = [self._object_of(sp, r) for r in sp.relations if r.start >= m.end]
+            if any(o is not None and o.kind == "pronoun" and o.head in ("it", "them")
+                   for o in objs):
+                self.s.target, self.s.target_sent, self.s.target_name = m, si, None
+                return

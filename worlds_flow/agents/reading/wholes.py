@@ -1,0 +1,97 @@
+"""Targets that are a part, the pieces or the contents of a named object ("the centre part of The
+Bridge of Sighs", "X is two pieces on the map; I want the smaller piece", "John Park has several
+ball fields. Find the biggest of them."): the name says where the sought object is, not what it
+is called or which object it is. Apart from `sought` because these read the named whole and place
+the target inside it, where `sought` picks the first object past a locating opener."""
+
+from __future__ import annotations
+
+from dataclasses import replace
+
+from worlds_flow.agents.reading import vocab as V
+from worlds_flow.agents.reading.generics import Mention
+from worlds_flow.agents.reading.objects import ObjectReader
+from worlds_flow.agents.reading.sentence import Found, SentenceParse, mention_at
+from worlds_flow.agents.reading.words import is_modifier_word
+
+# Verbs by which a named place holds objects ("X has several courts")
+_HAS = {"has", "have", "contains", "holds"}
+# What a named object mapped in several objects is made of ("X is two pieces on the map")
+_PIECES = {"pieces", "parts", "sections", "halves", "bits", "polygons", "areas", "shapes"}
+
+
+class NamedWholeReader(ObjectReader):
+    """Reads a target sought as a part, a piece or one of the contents of a named object."""
+
+    def _part_of_named(self, sp: SentenceParse, si: int) -> bool:
+        """"The centre part of The Bridge of Sighs", "the lower, 17-storey part of X Tower":
+        a part of a named object is sought. It carries the whole's name (a whole mapped in
+        pieces names each piece so) and lies inside the whole; the words before the part noun
+        are the part's own (its storeys, its size)."""
+        toks = sp.toks
+        k = next((k for k, t in enumerate(toks[:-1]) if t.low in V.PART_NOUNS
+                  and toks[k + 1].low == "of"), None)
+        whole = mention_at(sp, k + 2) if k is not None else None
+        if whole is None or whole.kind != "name" or whole.cls is None or any(
+                m.start < k for m in sp.mentions) or any(
+                not (t.punct or t.low in V.DETERMINERS or t.low in V.PART_NOUNS
+                     or is_modifier_word(t.low)) for t in toks[:k]):
+            return False
+        mods = [t.low for t in toks[:k] if not t.punct and t.low not in V.DETERMINERS]
+        part = Mention(whole.start, whole.end, "generic", whole.phrase, whole.cls,
+                       whole.subtype, "the", mods, whole.head)
+        self.s.target, self.s.target_sent, self.s.target_name = part, si, whole
+        self.s.anchors.append(Found(whole, "inside"))  # the part is inside the whole
+        return True
+
+    def _pieces_of_named(self, sp: SentenceParse, si: int) -> bool:
+        """"X is really two pieces on the map, a big basin and a smaller one; I want the smaller
+        piece": a named object said to be mapped in pieces is what is sought, one of the objects
+        that carry its name (a superlative or the pieces' words pick which)."""
+        toks, ms = sp.toks, sp.mentions
+        name = ms[0] if ms else None
+        if name is None or name.kind != "name" or name.cls is None or name.start > 1:
+            return False
+        for k in range(name.end, min(name.end + 5, len(toks) - 1)):
+            if toks[k].punct or any(m.start == k for m in ms):
+                return False
+            low, nxt = toks[k].low, toks[k + 1].low
+            count = low in V.NUMBER_WORDS or low.isdigit() or low in ("several", "multiple")
+            if count and nxt in _PIECES and k > name.end:
+                self.s.target, self.s.target_sent, self.s.target_name = Mention(
+                    name.start, name.end, "generic", name.phrase, name.cls, name.subtype, "the",
+                    [], name.head), si, name
+                return True
+        return False
+
+    def _contents_of_named(self, sp: SentenceParse, si: int) -> bool:
+        """"John Park has several ball fields. Find the biggest of them.": a named place that
+        has objects a later clause picks from ("of them", "of these", "the one") is where they are,
+        not the target; the plural object is sought, inside the place."""
+        toks, ms = sp.toks, sp.mentions
+        name = ms[0] if ms else None
+        if name is None or name.kind != "name" or name.start > 1 or name.end >= len(toks) or \
+                toks[name.end].low not in _HAS:
+            return False
+        held = next((m for m in ms[1:] if m.start > name.end), None)
+        if held is None or held.kind != "generic" or not held.plural or held.cls is None or \
+                held.start > name.end + 3:
+            return False
+        # the pick may follow in a later sentence or, after a clause break, in the same one
+        # ("X has several lawns inside it; find the biggest of them")
+        later = [t.low for t in toks[held.end:]] + [t.low for p in self.sp[si + 1:] for t in p.toks]
+        # "... the biggest of them", or of the count said before ("has three pitches ... the
+        # biggest of the three"); "... Take the one that is nearest to X": "the one" picks one
+        # of them as well
+        counts = {str(held.number), *(w for w, n in V.NUMBER_WORDS.items() if n == held.number)} \
+            if held.number is not None else set()
+        if not any(a == "of" and (b in ("them", "these", "those") or b == "the" and c in counts)
+                   or a == "the" and b == "one"
+                   for a, b, c in zip(later, later[1:], [*later[2:], ""], strict=False)):
+            return False
+        # one of them is sought, not all ("has three courts ... the smallest of them")
+        one = replace(held, number=None, plural=False)
+        ms[ms.index(held)] = one  # the mention is the target ("lawns inside it": not an anchor)
+        self.s.target, self.s.target_sent = one, si
+        self.s.anchors.append(Found(name, "inside"))  # the objects it has are inside it
+        return True
