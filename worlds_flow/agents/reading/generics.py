@@ -20,6 +20,10 @@ from worlds_flow.agents.reading.words import (
 
 NO_MENTION_BEFORE = {"empty", "free", "vacant"}  # "an empty lot": a free parking spot
 _SIDES_OF_WATER = {"far", "near", "other", "opposite", "left", "right"}  # "the far bank"
+# What a "<goods> bank" collects: a recycling container ("the bottle bank", "a clothes bank"),
+# street furniture as a bin is, no bank and no map place
+_COLLECTED = {"bottle", "bottles", "glass", "clothes", "clothing", "textile", "textiles", "book",
+              "books", "paper", "can", "cans", "recycling", "shoe", "shoes"}
 
 
 @dataclass
@@ -168,6 +172,8 @@ class GenericPhrases:
                             mods[-1] in V.DIRECTIONS or mods[-1] in _SIDES_OF_WATER):
                     return None  # "the bank of the river", "on the east bank", "the school
                     # yard of X": a part of it
+                if head in ("bank", "banks") and mods[-1:] and mods[-1] in _COLLECTED:
+                    return None  # "near the bottle bank": a container, like a bin
                 if head in ("lane", "lanes") and (end < len(toks) and toks[end].low == "of" or any(
                         m in V.ORDINAL_WORDS or m[:1].isdigit() for m in mods)):
                     return None  # "the third lane (of the car park)": a part; "a narrow lane"
