@@ -1,6 +1,7 @@
 """Reading classes that blind set 18 found misread (issue 11), on invented sentences: a
 "<goods> bank" (bottle bank, clothes bank) is a recycling container, street furniture as a bin
-is, and no bank to locate the target by."""
+is, and no bank to locate the target by; a preposition inside a shop's name ("Pets at Home")
+with one capitalised common noun after it and no article is part of the name."""
 
 from __future__ import annotations
 
@@ -21,3 +22,23 @@ def test_a_goods_bank_is_a_container_not_an_anchor(text: str) -> None:
 
 def test_a_bank_is_still_a_bank() -> None:
     assert ("bank", "next_to") in flat_anchors("The building next to the bank on Mill Street.")
+
+
+@pytest.mark.parametrize(("text", "name"), [
+    ("The grey car that is 2nd from the left in the front row of the parking lot of the Pets at "
+     "Home, when viewed aerially with Fenwick Road at the top.", "Pets at Home"),
+    ("A white van parked at the back of the Cats in Home on Mill Road.", "Cats in Home"),
+])
+def test_a_preposition_inside_a_shop_name_keeps_the_name(text: str, name: str) -> None:
+    got = [p for p, _r in flat_anchors(text)]
+    assert name in got, got
+    assert "Home" not in got, got
+
+
+@pytest.mark.parametrize(("text", "two"), [
+    ("The white car in the car park of the Aldi on Kilnsey Road.", ("Aldi", "Kilnsey Road")),
+    ("The black car outside the Costa at Kingsway.", ("Costa", "Kingsway")),
+])
+def test_a_shop_at_a_street_is_still_two_places(text: str, two: tuple[str, str]) -> None:
+    got = [p for p, _r in flat_anchors(text)]
+    assert all(n in got for n in two), got

@@ -58,6 +58,8 @@ _PART_DETERMINERS = {"the", "its", "their", "this", "that", "a", "an"}
 # with the name.
 _SERVING_HEADS = {"school", "college", "academy", "university", "hospital", "institute", "museum",
                   "centre", "center", "home", "society", "foundation", "library"}
+# Prepositions that stand inside a shop's or pub's name ("Pets at Home")
+_TITLE_PREPOSITIONS = {"at", "in", "on"}
 _NAME_NUMBER = re.compile(r"\d{1,4}[a-z]?")  # "4", "39", "2b": tells numbered siblings apart
 
 
@@ -134,6 +136,20 @@ class Chunker(GenericPhrases):
         k = next((k for k in range(i - 1, -1, -1) if self.toks[k].low == "between"), None)
         return k is not None and not any(self.toks[j].low in ("and", "&") or self.rel_start(j)
                                          for j in range(k + 1, i))
+
+    def _titled_phrase(self, j: int) -> bool:
+        """"the Pets at Home": a preposition at token j between a capitalised word and one
+        capitalised common noun that ends the run, with no article (a place after "at" needs
+        one: "at the Home"), is a phrase inside a name; "the Aldi on Kilnsey Road", "the Costa
+        at Kingsway" (a street, a proper word) are two places."""
+        toks = self.toks
+        if not toks[j - 1].cap or toks[j - 1].punct or j + 1 >= len(toks):
+            return False
+        w = toks[j + 1]
+        ow = object_word(w.low)
+        if not w.cap or w.punct or ow is None or ow[0] == "vehicle" or name_head(w.low):
+            return False
+        return j + 2 >= len(toks) or toks[j + 2].punct or not toks[j + 2].cap
 
     def _descriptor_opening(self, i: int) -> bool:
         """A capitalised word opening a sentence before two or more lower-case words that end
@@ -213,6 +229,9 @@ class Chunker(GenericPhrases):
             if t.low == "for" and toks[j - 1].cap and toks[j - 1].low in _SERVING_HEADS and \
                     j + 1 < len(toks) and toks[j + 1].cap and not toks[j + 1].punct:
                 j += 1  # "City of London School for Girls": one name
+                continue
+            if t.low in _TITLE_PREPOSITIONS and self._titled_phrase(j):
+                j += 2  # "Pets at Home": a preposition inside a shop's name
                 continue
             if t.low in _CONNECTORS and j + 1 < len(toks):
                 nxt = toks[j + 1]
