@@ -36,7 +36,7 @@ from typing import Any
 import numpy as np
 
 from worlds_flow.perception.colour_regions import WORK_GSD_M, ColourRegions
-from worlds_flow.perception.lexicon import ConceptSpec, colour_matches, parse_concept
+from worlds_flow.perception.lexicon import ConceptSpec, parse_concept
 from worlds_flow.perception.types import Instance, SegmentResult, check_inputs
 from worlds_flow.perception.vehicle_size import TYPE_MATCH_MIN, vehicle_type_likelihoods
 from worlds_flow.planning.contract import ObservationGeometry
@@ -156,8 +156,3 @@ class OpenCVSegmenter:
                 out.append(ctx.instance(spec, b, "building", shape, 0.5 + 0.3 * conf,
                                         {"colour": b.colour, "roof_shape": shape}))
         return out
-
-
-def colour_answers(asked: str, observed: str) -> bool:
-    """Re-exported for callers that grade colours of instances (see `lexicon.colour_matches`)."""
-    return colour_matches(asked, observed)
