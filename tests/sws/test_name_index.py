@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import re
 from collections.abc import Mapping, Sequence
+from types import MappingProxyType
 
 import numpy as np
 
@@ -68,9 +69,15 @@ def test_build_equals_the_plain_build() -> None:
         {"addr:street": "Rue de la Paix", "addr:city": "Monaco"},
         {"name": "Rue de la Paix", "addr:street": "Rue de la Paix"},
         {"name": "a"},
+        {"ref": "X 1", "name": "x-1", "operator": "X1", "addr:street": "x 1"},  # best weight
+        {"name": "\U00020000\U00020001 Tower", "alt_name": "\U0001f5fc", "brand": "ß"},  # astral
+        {"name": "!!", "ref": "--"},  # only names that normalise to nothing
     ]
-    _same(NameIndex.build(names, 7), _plain(names, 7))
+    _same(NameIndex.build(names, 11), _plain(names, 11))
     _same(NameIndex.build([], 0), _plain([], 0))
+    _same(NameIndex.build([{}, {"name": "?"}], 2), _plain([{}, {"name": "?"}], 2))
+    views = (MappingProxyType(n) for n in names)  # what a hand-built prior passes
+    _same(NameIndex.build(views, 11), _plain(names, 11))
 
 
 def test_build_equals_the_plain_build_on_a_city() -> None:

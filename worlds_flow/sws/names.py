@@ -11,12 +11,14 @@ import unicodedata
 from collections.abc import Iterable, Mapping
 from functools import lru_cache
 from itertools import chain
+from operator import methodcaller
 
 import numpy as np
 
 FUZZY_MIN = 0.3
 _WORD = re.compile(r"[^\w]+", re.UNICODE)
 _FIELD_WEIGHT = {"ref": 0.95, "brand": 0.95, "operator": 0.85}
+_values = methodcaller("values")
 
 
 @lru_cache(maxsize=1 << 15)
@@ -50,6 +52,34 @@ def trigrams(norm: str) -> set[str]:
     return {p[i : i + 3] for i in range(len(p) - 2)}
 
 
+def name_trigrams(norms: list[str]) -> tuple[list[str], np.ndarray, np.ndarray]:
+    """The `trigrams` of each name at once: (the sorted distinct trigrams, CSR pointers per name,
+    each name's trigram ranks ascending). A trigram is three code points (< 2**21 each), so one
+    int64 per trigram orders exactly as the strings do, and the sets are sorts of those."""
+    pad = [f"  {n} " for n in norms]
+    lens = np.fromiter(map(len, pad), dtype=np.int64, count=len(pad))
+    cp = np.frombuffer("".join(pad).encode("utf-32-le", "surrogatepass"), dtype=np.uint32)
+    cp = cp.astype(np.int64)
+    nwin = lens - 2  # each padded name has 3 chars at least
+    win_ptr = np.zeros(len(pad) + 1, dtype=np.int64)
+    np.cumsum(nwin, out=win_ptr[1:])
+    at = np.arange(int(win_ptr[-1]), dtype=np.int64)
+    at += np.repeat(np.cumsum(lens) - lens - win_ptr[:-1], nwin)
+    code = (cp[at] << 42) | (cp[at + 1] << 21) | cp[at + 2]
+    ucode = np.sort(code)
+    ucode = ucode[np.r_[True, ucode[1:] != ucode[:-1]]] if len(ucode) else ucode
+    rank = np.searchsorted(ucode, code)
+    owner = np.repeat(np.arange(len(pad), dtype=np.int64), nwin)
+    pairs = np.sort(owner * len(ucode) + rank)
+    pairs = pairs[np.r_[True, pairs[1:] != pairs[:-1]]] if len(pairs) else pairs
+    p_owner, p_rank = np.divmod(pairs, max(len(ucode), 1))
+    ptr = np.zeros(len(pad) + 1, dtype=np.int64)
+    np.cumsum(np.bincount(p_owner, minlength=len(pad)), out=ptr[1:])
+    chars = np.stack([ucode >> 42, (ucode >> 21) & 0x1FFFFF, ucode & 0x1FFFFF], axis=1)
+    s = chars.astype(np.uint32).tobytes().decode("utf-32-le", "surrogatepass")
+    return [s[i : i + 3] for i in range(0, len(s), 3)], ptr, p_rank
+
+
 class NameIndex:
     """Name entries (one per distinct normalised name of an object) with trigram postings.
 
@@ -75,67 +105,71 @@ class NameIndex:
         self.tri_keys = tri_keys
         self.post_ptr = post_ptr
         self.post_idx = post_idx
-        self._tri = {t: k for k, t in enumerate(tri_keys)}
-        self.exact: dict[str, list[int]] = {}
-        for e, n in enumerate(norms):
-            self.exact.setdefault(n, []).append(e)
+        self._tri = dict(zip(tri_keys, range(len(tri_keys)), strict=True))
+        # the entries of each distinct name, ascending: grouped by one sort, sliced in C (a cache
+        # load builds this too, so no per-entry Python step)
+        distinct = list(dict.fromkeys(norms))
+        of = dict(zip(distinct, range(len(distinct)), strict=True))
+        ids = np.fromiter(map(of.__getitem__, norms), dtype=np.int64, count=len(norms))
+        grouped = np.argsort(ids, kind="stable").tolist()
+        ends = np.cumsum(np.bincount(ids, minlength=len(distinct))).tolist()
+        entries = map(grouped.__getitem__, map(slice, [0, *ends[:-1]], ends))
+        self.exact: dict[str, list[int]] = dict(zip(distinct, entries, strict=True))
 
     @classmethod
     def build(cls, names: Iterable[Mapping[str, str]], n_objects: int) -> NameIndex:
         """From each object's name fields (aligned with the prior's objects). A city repeats its
         names (street names in ``addr:street``, cities, postcodes): each distinct value is
-        normalised once and each distinct name's trigrams are found once, and the postings are
-        one sort of (trigram, entry) pairs instead of a dict of Python lists."""
-        pos: list[int] = []
-        norms: list[str] = []
-        weights: list[float] = []
-        norm_of: dict[str, str] = {}
-        for i, nm in enumerate(names):
-            if not nm:  # most objects of a city (buildings, roads) carry no name field
-                continue
-            seen: dict[str, int] = {}
-            for key, v in nm.items():
-                n = norm_of.get(v)
-                if n is None:
-                    n = norm_of[v] = _normalized(v)
-                if not n:
-                    continue
-                w = field_weight(key)
-                e = seen.get(n)
-                if e is None:
-                    seen[n] = len(norms)
-                    pos.append(i)
-                    norms.append(n)
-                    weights.append(w)
-                elif w > weights[e]:
-                    weights[e] = w
-        # trigram ids of each distinct name, then of each entry
-        tri_id: dict[str, int] = {}
-        name_tris: dict[str, list[int]] = {}
-        for n in norms:
-            if n not in name_tris:
-                name_tris[n] = [tri_id.setdefault(t, len(tri_id)) for t in trigrams(n)]
-        per_entry = [name_tris[n] for n in norms]
-        ntri = np.array([len(t) for t in per_entry], dtype=np.int64)
-        keys = sorted(tri_id)
-        rank = np.zeros(len(keys), dtype=np.int64)
-        rank[[tri_id[k] for k in keys]] = np.arange(len(keys))
-        flat = np.fromiter(chain.from_iterable(per_entry), dtype=np.int64, count=int(ntri.sum()))
-        tri = rank[flat]
-        entry = np.repeat(np.arange(len(norms), dtype=np.int64), ntri)
-        order = np.lexsort((entry, tri))  # by trigram, entries ascending within each
-        ptr = np.zeros(len(keys) + 1, dtype=np.int64)
-        np.cumsum(np.bincount(tri, minlength=len(keys)), out=ptr[1:])
-        return cls(
-            n_objects,
-            np.array(pos, dtype=np.int64),
-            norms,
-            np.array(weights, dtype=float),
-            ntri,
-            keys,
-            ptr,
-            entry[order],
-        )
+        normalised once, and the rest is array work over all fields at once (entries, trigrams,
+        postings), with no Python step per field or per trigram."""
+        names = names if isinstance(names, list) else list(names)
+        keys = list(chain.from_iterable(names))
+        vals = list(chain.from_iterable(map(_values, names)))
+        # each distinct value normalised once; each distinct non-empty name gets an id (-1: none)
+        name_id: dict[str, int] = {}
+        values = list(dict.fromkeys(vals))
+        value_id = {
+            v: name_id.setdefault(n, len(name_id)) if n else -1
+            for v, n in zip(values, map(_normalized, values), strict=True)
+        }
+        distinct = list(name_id)
+        if not distinct:
+            empty = np.zeros(0, dtype=np.int64)
+            return cls(n_objects, empty, [], np.zeros(0), empty, [], np.zeros(1, np.int64), empty)
+        nid = np.fromiter(map(value_id.__getitem__, vals), dtype=np.int64, count=len(vals))
+        weight_of = {k: field_weight(k) for k in dict.fromkeys(keys)}
+        w = np.fromiter(map(weight_of.__getitem__, keys), dtype=float, count=len(keys))
+        counts = np.fromiter(map(len, names), dtype=np.int64, count=len(names))
+        obj = np.repeat(np.arange(len(names), dtype=np.int64), counts)
+        named = nid >= 0
+        nid, w, obj = nid[named], w[named], obj[named]
+        # one entry per (object, name), where its first field is, weighted by its best field
+        nf = len(nid)
+        field = np.arange(nf, dtype=np.int64)
+        by_pair = np.sort((obj * len(distinct) + nid) * nf + field)
+        pair, at = np.divmod(by_pair, nf)
+        first = np.flatnonzero(np.r_[True, pair[1:] != pair[:-1]])
+        best = np.maximum.reduceat(w[at], first)
+        slot = np.full(nf, -1, dtype=np.int64)
+        slot[at[first]] = np.arange(len(first))
+        order = slot[slot >= 0]  # the entries in field order
+        take = at[first][order]
+        e_nid = nid[take]
+        norms = list(map(distinct.__getitem__, e_nid.tolist()))
+        tri_keys, name_ptr, name_tri = name_trigrams(distinct)
+        # each entry's trigrams: its name's slice of name_tri
+        ntri = np.diff(name_ptr)[e_nid]
+        e_ptr = np.zeros(len(ntri) + 1, dtype=np.int64)
+        np.cumsum(ntri, out=e_ptr[1:])
+        src = np.arange(int(e_ptr[-1]), dtype=np.int64)
+        src += np.repeat(name_ptr[:-1][e_nid] - e_ptr[:-1], ntri)
+        tri = name_tri[src]
+        # postings: (trigram, entry) pairs in order, as one sort of a combined key
+        n_e = len(norms)
+        post = np.sort(tri * n_e + np.repeat(np.arange(n_e, dtype=np.int64), ntri))
+        ptr = np.zeros(len(tri_keys) + 1, dtype=np.int64)
+        np.cumsum(np.bincount(tri, minlength=len(tri_keys)), out=ptr[1:])
+        return cls(n_objects, obj[take], norms, best[order], ntri, tri_keys, ptr, post % n_e)
 
     def postings(self, tri: str) -> np.ndarray | None:
         k = self._tri.get(tri)
