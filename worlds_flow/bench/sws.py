@@ -4,7 +4,8 @@ Per map (default: every map in ../shared/data/osm, else london_city, monaco, van
 ones are skipped):
 
 - cold build (parse + classify + clip + project + objects + name index, no cache), each run in
-  a fresh subprocess so peak RSS (``VmHWM``) is per map; median of ``runs`` (default 5);
+  a fresh subprocess so peak RSS (``VmHWM``) is per map; median of ``runs`` (default 5). Like the
+  floor, it is timed after ``import osmium`` (a fixed ~10-20 ms, a tenth of a small map's floor);
 - relations, which the build no longer computes (a prior answers an object's relations when first
   asked): the whole-map pass forced after each cold build (what a relation count or an export
   pays), and on the warm prior the rows the Find / Inspect queries below ask, each with its
@@ -94,7 +95,10 @@ def _peak_rss_mb() -> float:
 
 
 def _child_build(path: str) -> dict[str, Any]:
-    """One cold build in this (fresh) process: time and peak RSS."""
+    """One cold build in this (fresh) process: time and peak RSS. pyosmium is imported before
+    the clock starts, as `_floor` imports it: both time their work, not the library's import."""
+    import osmium  # noqa: F401
+
     from worlds_flow.sws.osm import build_prior, content_hash
 
     rss0 = _peak_rss_mb()
