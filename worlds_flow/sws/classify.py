@@ -121,6 +121,24 @@ LINE_KEYS: tuple[str, ...] = ("highway", "railway", "waterway")
 """A way is a line object only if it has one of these keys (`is_line_way`): the loader drops
 other ways in C++, before they reach Python."""
 
+AREA_KEYS: tuple[str, ...] = (
+    "building",
+    "amenity",
+    "leisure",
+    "landuse",
+    "natural",
+    "waterway",
+    "highway",
+    "place",
+    "railway",
+    "shop",
+    "man_made",
+    "name",
+)
+"""`classify_area` gives a class only to an area with one of these keys (the keys its rules
+test; ``boundary`` / ``type`` only rule areas out): the loader drops other areas in C++, before
+they reach Python. tests/sws/test_classify.py checks it on every area of every ../shared map."""
+
 Classified = tuple[str, str | None, tuple[str, ...]]
 """(class, subtype, secondary classes)."""
 

@@ -5,9 +5,10 @@ Pipeline (timings of each phase land in ``prior.stats["timings_s"]``):
 1. parse (`sws.osm_pass`): ``osmium.FileProcessor(...).with_locations().with_areas()`` streams
    nodes, ways and the areas libosmium assembles from closed ways and multipolygon relations.
    Nodes that cannot
-   be objects (no name, brand or natural=* tag) and ways that cannot be lines (no highway,
-   railway or waterway key) are dropped in C++ (``KeyFilter``, after the area assembler has seen
-   them), so Python touches only candidates; geometry is built in C++ as WKB
+   be objects (no name, brand or natural=* tag), ways that cannot be lines (no highway,
+   railway or waterway key) and areas without a key the area rule reads (`classify.AREA_KEYS`)
+   are dropped in C++ (``KeyFilter``, after the area assembler has seen them), so Python touches
+   only candidates; geometry is built in C++ as WKB
    (``osmium.geom.WKBFactory``). Each line way is checked for nodes missing from the file
    (clipped extracts): those ways are skipped and counted in ``stats["incomplete_ways"]``
    (``stats["ways"]``: line ways read).
@@ -313,7 +314,7 @@ def _build_prior(path: Path, bbox: BBox | None, *, content_hash: str) -> PriorLa
         "by_class": dict(sorted(by_class.items(), key=lambda kv: (-kv[1], kv[0]))),
         "ways": col.ways,
         "incomplete_ways": col.incomplete_ways,
-        "areas_assembled": col.areas_seen,
+        "areas_read": col.areas_read,
         "dropped_outside_bbox": int(len(keep) - keep.sum()),
         "bbox_source": "argument" if bbox else ("header" if header_bbox else "data extent"),
         "timings_s": {k2: round(v, 4) for k2, v in timings.items()},

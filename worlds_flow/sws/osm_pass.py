@@ -11,6 +11,7 @@ from typing import Any
 
 from worlds_flow.errors import MapError
 from worlds_flow.sws.classify import (
+    AREA_KEYS,
     LINE_KEYS,
     classify_area,
     classify_line,
@@ -40,7 +41,7 @@ class Collected:
         self.pt_lat: list[float] = []
         self.ways = 0
         self.incomplete_ways = 0
-        self.areas_seen = 0
+        self.areas_read = 0  # assembled areas with a class key (the others stay in C++)
 
 
 _ONE_PART_MULTIPOLYGON = "010600000001000000"
@@ -68,9 +69,11 @@ def read_osm(path: Path) -> tuple[Collected, BBox | None]:
     line_wkb, area_wkb = wkb.create_linestring, wkb.create_multipolygon
     # Filters run in C++ after the location and area handlers (which see every object), so only
     # what can become an object reaches Python: named/branded/natural nodes, ways with a line key
-    # (every closed way still reaches the area assembler), and assembled areas.
+    # (every closed way still reaches the area assembler), and assembled areas with a key that
+    # classify_area reads.
     node_filter = osmium.filter.KeyFilter("name", "brand", "natural").enable_for(osmium.osm.NODE)
     way_filter = osmium.filter.KeyFilter(*LINE_KEYS).enable_for(osmium.osm.WAY)
+    area_filter = osmium.filter.KeyFilter(*AREA_KEYS).enable_for(osmium.osm.AREA)
     kinds = osmium.filter.EntityFilter(osmium.osm.NODE | osmium.osm.WAY | osmium.osm.AREA)
     ids, cls, sub, also, tags, wkbs = col.ids, col.cls, col.sub, col.also, col.tags, col.wkb
     try:
@@ -80,6 +83,7 @@ def read_osm(path: Path) -> tuple[Collected, BBox | None]:
             .with_areas()
             .with_filter(node_filter)
             .with_filter(way_filter)
+            .with_filter(area_filter)
             .with_filter(kinds)
         )
         hb = fp.header.box()
@@ -96,7 +100,7 @@ def read_osm(path: Path) -> tuple[Collected, BBox | None]:
             kind = type(o)
             data = getattr(o, "_pyosmium_data", None)  # the C++ object: skips the wrappers
             if kind is area_t:
-                col.areas_seen += 1
+                col.areas_read += 1
                 if data is None:
                     d = _tags(o, data)
                     from_way = o.from_way()
