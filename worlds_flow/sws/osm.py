@@ -204,9 +204,11 @@ def _centroids(geoms: np.ndarray) -> np.ndarray:
     if n == 0:
         return out
     tid = shapely.get_type_id(geoms)
-    c = shapely.get_coordinates(shapely.centroid(geoms))
-    out[:] = c
     lineal = np.isin(tid, (1, 5))
+    point = tid == 0
+    rest = ~(lineal | point)  # a point is its own centroid; a line's is not used
+    out[point] = shapely.get_coordinates(geoms[point])
+    out[rest] = shapely.get_coordinates(shapely.centroid(geoms[rest]))
     if lineal.any():
         out[lineal] = shapely.get_coordinates(
             shapely.line_interpolate_point(geoms[lineal], 0.5, normalized=True)
@@ -292,12 +294,11 @@ def _build_prior(path: Path, bbox: BBox | None, *, content_hash: str) -> PriorLa
     timings["project"] = time.perf_counter() - t3
 
     t4 = time.perf_counter()
-    k = kidx.tolist()
-    ids = [ids[i] for i in k]
-    classes = [classes[i] for i in k]
-    subs = [subs[i] for i in k]
-    alsos = [alsos[i] for i in k]
-    tags = [tags[i] for i in k]
+    if len(kidx) < len(ids):  # the clip dropped some: keep the columns aligned with geoms
+        pick = kidx.tolist()
+        ids, classes, subs, alsos, tags = (
+            list(map(col_.__getitem__, pick)) for col_ in (ids, classes, subs, alsos, tags)
+        )
     cents = _centroids(geoms).tolist()
     names = [names_of(d) for d in tags]
     objects = prior_objects(ids, classes, subs, geoms, names, tags, alsos, cents)
