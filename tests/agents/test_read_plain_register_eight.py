@@ -1,7 +1,9 @@
 """Reading classes that blind set 18 found misread (issue 11), on invented sentences: a
 "<goods> bank" (bottle bank, clothes bank) is a recycling container, street furniture as a bin
 is, and no bank to locate the target by; a preposition inside a shop's name ("Pets at Home")
-with one capitalised common noun after it and no article is part of the name."""
+with one capitalised common noun after it and no article is part of the name; a clause joined
+after one about parked cars that names the road at the target's own side ("... and the road at
+the back is X") places the target against that road."""
 
 from __future__ import annotations
 
@@ -42,3 +44,15 @@ def test_a_preposition_inside_a_shop_name_keeps_the_name(text: str, name: str) -
 def test_a_shop_at_a_street_is_still_two_places(text: str, two: tuple[str, str]) -> None:
     got = [p for p, _r in flat_anchors(text)]
     assert all(n in got for n in two), got
+
+
+@pytest.mark.parametrize(("text", "road", "rels"), [
+    ("A car park at the right side of the building named Fern House. Two vans are parked in it "
+     "and the road at the back is Tern Street.", "Tern Street", {"in_front_of"}),
+    ("The small parking area behind the building named Mill House. A red car is parked in it and "
+     "the road at the front is Dale Road.", "Dale Road", {"behind"}),
+])
+def test_a_joined_clause_naming_the_road_at_a_side_places_the_target(
+        text: str, road: str, rels: set[str]) -> None:
+    got = dict(flat_anchors(text))
+    assert got.get(road) in rels, got

@@ -16,6 +16,7 @@ from worlds_flow.agents.reading.access import (
     joined_entrance_verb,
 )
 from worlds_flow.agents.reading.implicit import ImplicitAnchorReader
+from worlds_flow.agents.reading.relations import bare_side_at
 from worlds_flow.agents.reading.sentence import (
     Found,
     SentenceParse,
@@ -57,23 +58,33 @@ class AnchorReader(ImplicitAnchorReader):
 
     def _joined_copula_place(self, sp: SentenceParse) -> set[int]:
         """A clause joined after another whose subject is a place set against the target and
-        named by its copula ("... and the road beside it is Hadfield Street"): that name stands
-        to the target as the place does, as when the clause is its own sentence. The starts of
-        the mentions it took."""
+        named by its copula ("... and the road beside it is Hadfield Street", "... and the road
+        at the back is X", at the target's own side): that name stands to the target as the
+        place does, as when the clause is its own sentence. The starts of the mentions it
+        took."""
         toks = sp.toks
         for k in range(1, len(toks) - 1):
             if toks[k].low not in ("and", "but", ",", ";"):
                 continue
             m = mention_at(sp, k + 1)
             r = next((r for r in sp.relations if m is not None and r.start == m.end), None)
-            if m is None or r is None or m.kind != "generic" or m.vehicle or self.target_ref(m):
+            obj = self._object_of(sp, r) if r is not None else None
+            side = bare_side_at(toks, m.end) if m is not None and obj is None else None
+            if m is None or (obj is None and side is None) or m.kind != "generic" or \
+                    m.vehicle or self.target_ref(m):
                 continue
             if any(x.end <= k and not x.vehicle and not self.target_ref(x) for x in sp.mentions):
                 continue  # "there is a pond in it, and the road behind it ...": the pond's
-            obj = self._object_of(sp, r)
+            if side is not None:  # "... and the road at the back is X": the target's back
+                named = sides.placed_on_side(sp, side[0])
+                if named is None or named.kind != "name":
+                    continue
+                rel = V.INVERSE.get(side[1], side[1])
+                self._add(Found(named, norm_relation(rel, named, self.s.target)), replace=True)
+                return {m.start, named.start}
             named = self._copula_name(sp, obj) if obj is not None and self.target_ref(obj) \
                 else None
-            if obj is None or named is None:
+            if r is None or named is None:
                 continue
             rel = self._converse(r, self._part_relation(sp, r, obj))
             self._add(Found(named, norm_relation(rel, named, self.s.target)), replace=True)
