@@ -3,7 +3,9 @@
 is, and no bank to locate the target by; a preposition inside a shop's name ("Pets at Home")
 with one capitalised common noun after it and no article is part of the name; a clause joined
 after one about parked cars that names the road at the target's own side ("... and the road at
-the back is X") places the target against that road."""
+the back is X") places the target against that road; an opening "Facing X from Y," is the
+viewer's frame (as "If you're facing X from Y" is), so the target stands to X as the main clause
+says, not facing it."""
 
 from __future__ import annotations
 
@@ -56,3 +58,18 @@ def test_a_joined_clause_naming_the_road_at_a_side_places_the_target(
         text: str, road: str, rels: set[str]) -> None:
     got = dict(flat_anchors(text))
     assert got.get(road) in rels, got
+
+
+@pytest.mark.parametrize(("text", "pub", "rel"), [
+    ("Facing the Red Lion from Mill Street, the shop directly to the right of it with the flat "
+     "roof.", "Red Lion", "right_of"),
+    ("Facing the Plough from Dale Road, the cottage just behind it.", "Plough", "behind"),
+])
+def test_facing_x_from_y_is_the_viewers_frame(text: str, pub: str, rel: str) -> None:
+    got = flat_anchors(text)
+    assert (pub, rel) in got and (pub, "facing") not in got, got
+
+
+def test_the_targets_own_facing_opener_is_still_read() -> None:
+    got = flat_anchors("Facing the village green, the tall white house with a slate roof.")
+    assert ("village green", "facing") in got, got

@@ -61,6 +61,16 @@ def _looked_at(toks: list[Tok], k: int) -> bool:
             ["looking"], ["look"], ["facing"], ["staring"], ["see"]))
 
 
+def _faced_from(toks: list[Tok]) -> bool:
+    """"Facing the Woolpack from Kirkgate, the house ...": an opening "Facing X" that says where
+    its subject stands is the viewer's ("If you're facing X from Y"), not the target's own
+    participle ("Facing the war memorial, the tall tower ..." faces it)."""
+    if not toks or toks[0].low != "facing":
+        return False
+    comma = next((j for j, t in enumerate(toks) if t.low in (",", ";")), None)
+    return comma is not None and any(t.low == "from" for t in toks[1:comma])
+
+
 def _of_them(lead: list[str]) -> bool:
     """A count of the plural target named before: "3 of them", "both of these", "all of
     them"."""
@@ -237,11 +247,16 @@ class ClauseReader:
         return None
 
     def _in_frame(self, sp: SentenceParse, k: int) -> bool:
+        """Token k lies in a view frame: after "if / when / while", "viewed", "looking", or in
+        an opening "Facing X from Y," (`_faced_from`), up to the frame's comma."""
         toks = sp.toks
+        if k == 0 and _faced_from(toks):
+            return True
         for j in range(k - 1, -1, -1):
             if toks[j].low in (",", ";"):
                 return False
-            if toks[j].low in FRAME_START or toks[j].low in ("viewed", "looking"):
+            if toks[j].low in FRAME_START or toks[j].low in ("viewed", "looking") or (
+                    j == 0 and _faced_from(toks)):
                 return True
         return False
 
