@@ -5,7 +5,11 @@ with one capitalised common noun after it and no article is part of the name; a 
 after one about parked cars that names the road at the target's own side ("... and the road at
 the back is X") places the target against that road; an opening "Facing X from Y," is the
 viewer's frame (as "If you're facing X from Y" is), so the target stands to X as the main clause
-says, not facing it."""
+says, not facing it; a tree that a remark places on the target or at one of its own parts
+("There are some yew trees at the front", "..., a few trees on it", "big tree in the front
+garden") is a feature of its plot, context, while a tree stated as one it has ("the lawn with
+a tree in it", "It has six trees in it") and a tree beside it ("It has a tree behind it") stay
+anchors."""
 
 from __future__ import annotations
 
@@ -73,3 +77,26 @@ def test_facing_x_from_y_is_the_viewers_frame(text: str, pub: str, rel: str) -> 
 def test_the_targets_own_facing_opener_is_still_read() -> None:
     got = flat_anchors("Facing the village green, the tall white house with a slate roof.")
     assert ("village green", "facing") in got, got
+
+
+@pytest.mark.parametrize("text", [
+    "This is a stone chapel with a slate roof on Kirk Lane. There are some holly trees at the "
+    "front.",
+    "the bungalow on the corner of elm road and ash road, small tree in the back garden",
+    "small grassy area at the end of Mill Lane, a couple of trees on it",
+])
+def test_a_tree_on_the_targets_own_ground_is_context(text: str) -> None:
+    got = anchors_of(text)
+    assert not any(c == "tree" for _p, _r, c in got), got
+
+
+@pytest.mark.parametrize(("text", "anchor"), [
+    ("The square lawn with a tree in it next to the library.", ("tree", "contains")),
+    ("The small garden on Kirk Lane. It has about six trees in it.", ("six trees", "contains")),
+    ("This is a brick house on Kirk Lane. It has a tree behind it.", ("tree", "in_front_of")),
+    ("This is an office block on Kirk Lane. There is a car park at the back.",
+     ("car park", "in_front_of")),
+])
+def test_a_described_tree_a_tree_beside_and_a_car_park_at_the_back_stay_anchors(
+        text: str, anchor: tuple[str, str]) -> None:
+    assert anchor in flat_anchors(text), flat_anchors(text)

@@ -35,13 +35,6 @@ _PLACING = ("next_to", "behind", "in_front_of", "across_from", "left_of", "right
 _DRIVES = {"drive", "driveway", "forecourt"}  # a private drive of a building is its parking
 
 
-def _part_phrase(words: str) -> bool:
-    """A relation phrase that places the target at a part of its object ("at the back of", "in
-    the far corner of", "at the front of"): within that object, not beside it as "behind" is."""
-    w = words.split()
-    return w[:1] in (["at"], ["in"], ["on"], ["towards"]) and any(x in V.PART_NOUNS for x in w)
-
-
 class AnchorReader(ImplicitAnchorReader):
     """Collects `Structure.anchors` / `context` / `ordinals` sentence by sentence."""
 
@@ -265,6 +258,10 @@ class AnchorReader(ImplicitAnchorReader):
                 if prev is not None and self._with_another(sp, prev):
                     used.add(prev.start)  # "a small island with trees on it": on the island
                     continue
+                if prev is not None and r.words in ("on", "in") and self.own_ground(sp, prev):
+                    self.s.context.append(prev.phrase)  # "..., a few trees on it"
+                    used.add(prev.start)
+                    continue
                 ante = self._antecedent(sp) if prev is self.s.target and \
                     obj.kind == "pronoun" and obj.head == "it" else None
                 if ante is not None:  # "... there is a fountain; the target is the lawn north
@@ -324,7 +321,7 @@ class AnchorReader(ImplicitAnchorReader):
             if obj.kind == "name" and nxt_m is not None and nxt_m.kind == "generic" and \
                     nxt_m.cls == "parking" and (rel in ("inside", "on", "at", "near") or any(
                         t.low in ("row", "rows", "section") for t in sp.toks[r.end:obj.start])
-                        or _part_phrase(r.words) and self._holds_the_vehicle(sp, obj)):
+                        or sides.part_phrase(r.words) and self._holds_the_vehicle(sp, obj)):
                 # "in the Custody Suite parking lot", "in the back row of the Tesco car park";
                 # "parked at the back of the Asda car park": a part of the car park holds it
                 self._add(Found(obj, "in_parking_of"))

@@ -20,6 +20,8 @@ from worlds_flow.agents.reading.sentence import (
     norm_relation,
 )
 
+# Words that state what the target has ("with a tree in it", "It has five trees in it")
+_HAVING = {"with", "has", "have", "having", "got"}
 # Determiners of a garden said as one the target has ("a small garden at the back", "its garden")
 _HAD = {None, "a", "an", "its", "their", "some"}
 
@@ -32,6 +34,24 @@ def _own_garden(m: Mention, target: Mention) -> bool:
 class ImplicitAnchorReader(ReferenceReader):
     """Admits anchors into `Structure.anchors` / `context`, and reads those stated without a
     relation phrase to them."""
+
+    def own_ground(self, sp: SentenceParse, m: Mention) -> bool:
+        """``m`` is a tree that a remark ("there is / are", a verbless fragment) places on the
+        target or at one of its own parts ("There are some yew trees at the front", "..., a few
+        trees on it", "big tree in the front garden"): a feature of the target's own plot,
+        which locates nothing beyond it. A tree stated as one it has ("the lawn with a tree in
+        it", "It has five trees in it") is a fact of the target to check and stays an anchor,
+        as one beside it does ("It has a tree behind it")."""
+        t = self.s.target
+        if t is None or t.vehicle or m is t or m.kind != "generic" or m.cls != "tree" or \
+                self.target_ref(m):
+            return False
+        for j in range(m.start - 1, -1, -1):  # "It has about five trees in it"
+            if sp.toks[j].low in _HAVING:
+                return False
+            if sp.toks[j].punct or any(x.start <= j < x.end for x in sp.mentions):
+                break
+        return True
 
     def _add(self, f: Found, replace: bool = False) -> None:
         """The one door to `Structure.anchors`: a vehicle or a look-alike of the target is
@@ -117,6 +137,12 @@ class ImplicitAnchorReader(ReferenceReader):
                     self._add(Found(ante, hit[1]), replace=True)
                 continue
             placed = sides.placed_on_side(sp, hit[0])
+            at_part = sides.part_phrase(" ".join(t.low for t in sp.toks[k:hit[0]]))
+            own = placed if placed is not None else mention_before(sp, k)
+            if at_part and own is not None and self.own_ground(sp, own):
+                self.s.context.append(own.phrase)  # "There are some yew trees at the front"
+                used.add(own.start)
+                continue
             if placed is not None and placed is not self.s.target and not self.target_ref(
                     placed) and placed.kind != "pronoun" and not placed.vehicle:
                 # "on the north side there is X", "at east side is the X": X stands on the

@@ -7,11 +7,20 @@ from __future__ import annotations
 
 from collections.abc import Callable
 
+from worlds_flow.agents.reading import vocab as V
 from worlds_flow.agents.reading.generics import Mention
 from worlds_flow.agents.reading.relations import RelOcc
 from worlds_flow.agents.reading.sentence import SentenceParse, mention_at, mention_before
 
 _TRAVEL_WORDS = {"onto", "into", "down", "up", "along"}
+
+
+def part_phrase(words: str) -> bool:
+    """A relation or side phrase that places the target at a part of its object ("at the back
+    of", "in the far corner of", "at the front"): within that object, not beside it as "behind"
+    is."""
+    w = words.split()
+    return w[:1] in (["at"], ["in"], ["on"], ["towards"]) and any(x in V.PART_NOUNS for x in w)
 
 
 def owner_of_with(sp: SentenceParse, k: int) -> Mention | None:
