@@ -449,7 +449,9 @@ def check_relation(
             if not meet.is_empty:
                 d = float(shapely.distance(g, meet))
                 if d <= END_M:
-                    return Outcome.PASS, 0.85, f"{d:.1f} m from the corner of the two"
+                    # "right on the corner": of two within reach, the nearer fits it better
+                    return Outcome.PASS, 0.85 - 0.2 * d / END_M, \
+                        f"{d:.1f} m from the corner of the two"
                 return Outcome.FAIL, 0.75, f"{d:.1f} m from the corner of the two"
         ends = _end_points(a)
         if not ends:  # an area anchor: its boundary corners are not modelled; use proximity

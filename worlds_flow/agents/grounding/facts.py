@@ -50,7 +50,7 @@ def relation_facts(o: WorldObject, grounded, sws, *, skip_context_class: bool = 
     for a, objs in grounded:
         rel = a.relation
         if o.id in {x.id for x in objs}:
-            if apart(rel, o, sws):  # "In New Square in Lincoln's Inn there are two gardens":
+            if apart(rel, o, sws, named=a.named):  # "In New Square in Lincoln's Inn ...":
                 # what the target lies in, or west of, is not the target (a garden so named is a
                 # sibling)
                 facts.append((f"{a.relation} {a.phrase}", 0.0,
@@ -85,12 +85,21 @@ def relation_facts(o: WorldObject, grounded, sws, *, skip_context_class: bool = 
 
 
 
-def apart(relation: str | None, anchor: WorldObject | None = None, sws=None) -> bool:
-    """The relation sets the target apart from its anchor (inside it, west of it): the anchor's
-    object is never the target itself. Inside: unless nothing of the anchor's own class lies in
-    it; then the map names the target after the place it lies in (the garden of Charterhouse
-    Square carries the square's name: "the garden in the middle of Charterhouse Square")."""
-    if is_direction(relation):
+# Relations said of two objects side by side: "the small hall beside the much bigger X Hall"
+# is never X Hall, whatever noun their names share.
+BESIDE_RELATIONS = ("next_to", "behind", "in_front_of", "across_from", "attached_to", "left_of",
+                    "right_of", "between")
+
+
+def apart(relation: str | None, anchor: WorldObject | None = None, sws=None, *,
+          named: bool = True) -> bool:
+    """The relation sets the target apart from its anchor (inside it, west of it, beside a
+    named one): the anchor's object is never the target itself. Inside: unless nothing of the
+    anchor's own class lies in it; then the map names the target after the place it lies in
+    (the garden of Charterhouse Square carries the square's name: "the garden in the middle of
+    Charterhouse Square"). Beside a generic anchor of its own kind ("next to the two soccer
+    pitches"), the objects found for it may hold the target: no fact either way."""
+    if is_direction(relation) or named and relation in BESIDE_RELATIONS:
         return True
     if relation != "inside":
         return False

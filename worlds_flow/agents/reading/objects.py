@@ -91,17 +91,20 @@ class ObjectReader(ClauseReader):
                 return y if y is None else self._past_street(sp, y)
             if w == "where" and any(t.low in _JUNCTION_NOUNS for t in toks[k:j]):
                 return mention_at(sp, j + 1)  # "on the corner where A meets B": A (and B)
-            if j > k and all(t.low in ("both", "either", "the", "a", "an") for t in toks[k:j]):
+            if j > k and all(t.low in ("both", "either", "the", "a", "an", "much", "far")
+                             or t.low in V.COMPARATIVE_WORDS for t in toks[k:j]):
                 m = mention_at(sp, j)
                 if m is not None:
-                    return m  # "adjoining both the Old Mill and ..."
+                    # "adjoining both the Old Mill and ...", "beside the much bigger X Hall"
+                    return m
             if (w in V.DETERMINERS or w in V.PART_NOUNS or w in V.UNIT_WORDS or w in _LEVELS
                     or w in V.ORDINAL_WORDS or w in V.SIDE_WORDS or w in V.EXTREME_WORDS
                     or w in V.DIRECTIONS
                     or w in V.FEATURE_NOUNS or w in V.NUMBER_WORDS or w in _YARDS
                     or w in ("intersection", "junction", "point", "crossing", "bank", "banks")
                     or w in ("from", "far", "very", "back", "left", "right", "one", "other",
-                             "first", "middle", "both") or w[:1].isdigit()):
+                             "first", "middle", "both", "much") or w[:1].isdigit()
+                    or w in V.COMPARATIVE_WORDS):
                 j += 1
                 continue
             return None

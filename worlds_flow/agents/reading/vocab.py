@@ -92,6 +92,8 @@ _PRIOR: dict[str, tuple[str, str | None]] = {
     "towpath": ("road", "path"), "railway": ("railway", None), "allotment": ("landuse",
                                                                          "allotments"),
     "clubhouse": ("building", None), "pavilion": ("building", None),
+    # a hall is a building of its own (a livery hall, a church hall, a concert hall)
+    "hall": ("building", None),
     "memorial": ("poi", "memorial"), "bench": ("amenity", "bench"),
     "highway": ("road", None), "motorway": ("road", "motorway"), "freeway": ("road", "motorway"),
     "interstate": ("road", "motorway"), "ramp": ("road", "motorway_link"),

@@ -23,8 +23,17 @@ _MET = (("you", "come", "to"), ("you", "reach"), ("you", "get", "to"), ("you", "
 
 
 def opens_a_way(sp: SentenceParse) -> bool:
-    """The sentence is an imperative of going ("Head ...", "Go along ...", "Start from ...")."""
-    return bool(sp.toks) and sp.toks[0].low in V.ROUTE_VERBS
+    """The sentence is an imperative of going ("Head ...", "Go along ...", "Start from ..."),
+    its start perhaps said first ("From X turn into Y", "From the station, walk north")."""
+    if not sp.toks:
+        return False
+    if sp.toks[0].low in V.ROUTE_VERBS:
+        return True
+    start = mention_at(sp, 1) if sp.toks[0].low == "from" else None
+    if start is None:
+        return False
+    k = start.end + (start.end < len(sp.toks) and sp.toks[start.end].low == ",")
+    return k < len(sp.toks) and sp.toks[k].low in V.ROUTE_VERBS
 
 
 def _and_next(sp: SentenceParse, m: Mention) -> Mention | None:

@@ -1,0 +1,98 @@
+"""Reading and grounding classes of issue 11 found by blind london-unseen-v7. Invented
+sentences and invented maps."""
+
+from __future__ import annotations
+
+from types import MappingProxyType
+
+import pytest
+from shapely.geometry import LineString, box
+
+from tests.agents.invented_maps import building
+from worlds_flow.agents.geometry import check_relation
+from worlds_flow.agents.grounding.facts import apart
+from worlds_flow.agents.heuristic_ground import ground
+from worlds_flow.agents.heuristic_interpret import interpret
+from worlds_flow.geo import LocalFrame
+from worlds_flow.records import Outcome
+from worlds_flow.sws.model import WorldObject
+from worlds_flow.sws.prior import PriorLayer
+from worlds_flow.sws.state import StructuredWorldState
+
+
+def _road(oid: str, coords: list[tuple[float, float]], name: str) -> WorldObject:
+    return WorldObject(id=oid, cls="road", subtype="residential", footprint=LineString(coords),
+                       also=(), names=MappingProxyType({"name": name}),
+                       tags=MappingProxyType({"highway": "residential", "name": name}))
+
+
+def _world(objs: list[WorldObject], tag: str) -> StructuredWorldState:
+    return StructuredWorldState(PriorLayer.from_objects(objs, LocalFrame(51.5, -0.1),
+                                                        source=f"memory:{tag}", content_hash=tag))
+
+
+@pytest.mark.parametrize(("text", "cls"), [
+    ("The hall by the church, its height similar to that of the tower.", "building"),
+    ("A small livery hall on the corner of Elm Street and Oak Lane.", "building"),
+])
+def test_a_hall_is_a_building_sought(text: str, cls: str) -> None:
+    """Before: "hall" was a name head only ("Ash Hall"), no object noun, so "the small livery
+    hall" was no mention: the tower compared with, or a street, was sought."""
+    interp, _ = interpret(text)
+    assert (interp.target_class, interp.target.split()[-1]) == (cls, "hall"), interp
+
+
+@pytest.mark.parametrize("text", [
+    "From Elm Street turn into Oak Lane. The small hall right on the corner of Elm Street and "
+    "Oak Lane is the one.",
+    "From Elm Street, turn into Oak Lane. The small hall on the corner of Elm Street and Oak "
+    "Lane is the one.",
+])
+def test_a_way_that_says_its_start_first_is_a_way(text: str) -> None:
+    """Before: only a sentence opening with a verb of going was a way ("Turn into Oak Lane"),
+    so in "From Elm Street turn into Oak Lane." the lane named was taken as the target."""
+    interp, _ = interpret(text)
+    assert interp.target_class == "building", interp
+    assert [(a.relation, a.phrase) for a in interp.anchors][:1] == [
+        ("at_corner_of", "Elm Street")], interp.anchors
+
+
+@pytest.mark.parametrize("text", [
+    "The small hall just beside the much bigger Ash Hall.",
+    "The small hall next to the larger Ash Hall.",
+])
+def test_a_compared_name_after_a_relation_is_its_object(text: str) -> None:
+    """Before: "the much bigger Ash Hall" after "beside" was no object of the relation (only
+    articles were passed over), so the hall was a bare mention, read as the target's name."""
+    interp, _ = interpret(text)
+    assert [(a.relation, a.phrase) for a in interp.anchors] == [("next_to", "Ash Hall")], \
+        interp.anchors
+
+
+def test_what_the_target_stands_beside_is_not_the_target() -> None:
+    """Before: only "inside" and compass relations set the anchor apart, so a named hall the
+    target is beside, carrying the sought noun "hall", was itself a candidate and led by the
+    bonus for a name of the instruction."""
+    assert apart("next_to") and apart("behind") and not apart("near")
+    big = building("w:big", box(0, 0, 40, 40), name="Ash Hall")
+    small = building("w:small", box(42, 0, 52, 12))
+    other = building("w:other", box(80, 30, 90, 40))
+    street = _road("w:st", [(-20, -3), (100, -3)], "Elm Street")
+    text = "The small hall right beside Ash Hall on Elm Street."
+    interp, parse = interpret(text)
+    g = ground(interp, parse, _world([big, small, other, street], "beside01"), seed=0,
+               instruction=text)
+    assert g.candidates[0].object_id == "w:small", g.candidates
+
+
+def test_right_on_the_corner_prefers_the_nearer() -> None:
+    """Before: every object within 30 m of where the two streets meet passed "at the corner of"
+    with the same confidence, so a building 29 m off tied with one on the corner."""
+    a = _road("w:a", [(0, 0), (100, 0)], "Elm Street")
+    b = _road("w:b", [(50, 0), (50, 100)], "Oak Lane")
+    near = building("w:n", box(52, 2, 60, 10))
+    far = building("w:f", box(52, 25, 60, 33))
+    on_near = check_relation(near, [a, b], "at_corner_of", None, None)
+    on_far = check_relation(far, [a, b], "at_corner_of", None, None)
+    assert on_near[0] is Outcome.PASS and on_far[0] is Outcome.PASS
+    assert on_near[1] > on_far[1] + 0.05, (on_near, on_far)
