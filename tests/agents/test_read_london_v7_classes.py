@@ -96,3 +96,12 @@ def test_right_on_the_corner_prefers_the_nearer() -> None:
     on_far = check_relation(far, [a, b], "at_corner_of", None, None)
     assert on_near[0] is Outcome.PASS and on_far[0] is Outcome.PASS
     assert on_near[1] > on_far[1] + 0.05, (on_near, on_far)
+
+
+def test_there_is_introduces_a_new_object_not_the_target() -> None:
+    """Before: "there is a much bigger garden ..., it is not that one" predicated the bigger
+    garden of the target (a copula), so the target was sought as the largest garden."""
+    interp, _ = interpret("A small garden beside Elm Hall. It is tucked against the hall; there "
+                          "is a much bigger garden on the other side of the hall, it is not "
+                          "that one, it is the small one.")
+    assert interp.superlative is None and interp.attributes.get("size") == "small", interp

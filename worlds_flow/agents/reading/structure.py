@@ -93,6 +93,8 @@ class Reader(AnchorReader):
                     if si == self.s.target_sent and j < t.end:
                         continue  # in the target's own sentence, only what follows it
                     if tk.low in ("is", "'s", "it's", "are") and j + 1 < len(sp.toks):
+                        if j and sp.toks[j - 1].low == "there":
+                            continue  # "there is a much bigger garden ...": a new object
                         m = mention_at(sp, j + 1)
                         mods = _one_described([x.low for x in sp.toks[j + 1:j + 8]])
                         if mods and m is not None and m.end == j + 2 + len(mods):
