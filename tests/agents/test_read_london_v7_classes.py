@@ -105,3 +105,24 @@ def test_there_is_introduces_a_new_object_not_the_target() -> None:
                           "is a much bigger garden on the other side of the hall, it is not "
                           "that one, it is the small one.")
     assert interp.superlative is None and interp.attributes.get("size") == "small", interp
+
+
+@pytest.mark.parametrize(("text", "cls"), [
+    ("The school's top playground, an artificial pitch of about 1,600 m2, beside Elm Road.",
+     "pitch"),
+    ("The little park, a lawn of about 300 m2, next to Ash Hall.", "grass"),
+])
+def test_an_appositive_says_which_open_ground_the_map_holds(text: str, cls: str) -> None:
+    """Before: the first noun gave the class (a playground is a park), and the appositive of
+    another open ground ("an artificial pitch") was dropped, so no pitch was sought."""
+    interp, _ = interpret(text)
+    assert interp.target_class == cls, interp
+
+
+def test_a_size_as_a_multiple_of_the_bigger_one_is_no_superlative() -> None:
+    """Before: "about twice the bigger of the two soccer pitches" read "the bigger of" as the
+    target's own superlative (the largest of the candidates)."""
+    interp, _ = interpret("The big pitch, about twice the bigger of the two soccer pitches "
+                          "beside it, on Elm Road.")
+    assert interp.superlative is None, interp
+

@@ -250,7 +250,7 @@ def superlative_in(words: list[str]) -> str | None:
                                                                        "farthest_from"):
             return V.SUPERLATIVE_WORDS[w]
         if w in V.COMPARATIVE_WORDS and (nxt in ("of", "one", "ones") or i and words[i - 1] in (
-                "the",)):
+                "the",)) and not (i > 1 and words[i - 2] in V.MULTIPLIERS):
             return V.COMPARATIVE_WORDS[w]
     return None
 

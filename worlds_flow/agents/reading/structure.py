@@ -150,6 +150,12 @@ class Reader(AnchorReader):
                             # "..., a black car, parked", "Bus parked at X, yellow school bus",
                             # "the pond, the small one I mean, ..."
                             self.s.copula.append(m)
+                        elif m is not None and tk.low == "," and j == t.end and m.det in (
+                                "a", "an") and m.cls != t.cls and {m.cls, t.cls} <= V.OPEN_GROUNDS:
+                            # "The school's top playground, an artificial pitch of about 1,600
+                            # m2": the appositive says which open ground the map holds
+                            t.cls, t.subtype = m.cls, m.subtype
+                            self.s.copula.append(m)
                         elif m is not None and tk.low == "," and m.kind == "generic" and \
                                 self._after_a_lookalike(sp, j) and not m.vehicle:
                             # "the school - not the primary school on X, the big secondary
