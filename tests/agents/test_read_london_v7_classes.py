@@ -126,3 +126,21 @@ def test_a_size_as_a_multiple_of_the_bigger_one_is_no_superlative() -> None:
                           "beside it, on Elm Road.")
     assert interp.superlative is None, interp
 
+
+def test_in_the_gardens_of_a_named_place_is_in_that_place() -> None:
+    """Before: "In the gardens of Ash Churchyard" placed the lawn in any garden ("gardens", a
+    generic anchor) and only near the churchyard; "that garden" was one more generic."""
+    interp, _ = interpret("In the gardens of Ash Churchyard there is a lawn of about 400 m2, "
+                          "the only patch of grass inside that garden.")
+    assert [(a.relation, a.phrase) for a in interp.anchors] == [("inside", "Ash Churchyard")], \
+        interp.anchors
+
+
+def test_a_name_listed_with_the_other_lookalikes_is_no_anchor() -> None:
+    """Before: "the other lawns nearby, and Elm Green, are outside it" left Elm Green a bare
+    name, read as a place the target is near (and, as a lawn, the named target's look-alike
+    led by the bonus for a name of the instruction)."""
+    interp, _ = interpret("Inside Ash Churchyard there is a lawn of about 400 m2; the other "
+                          "lawns nearby, and Elm Green, are outside it.")
+    assert "Elm Green" not in [a.phrase for a in interp.anchors], interp.anchors
+

@@ -158,6 +158,7 @@ class AnchorReader(ImplicitAnchorReader):
         # --- a clause about the target ---------------------------------------------------------
         self.s.target_clauses.append([t.low for t in sp.toks])
         used.update(self._joined_copula_place(sp))  # "It is empty and the road beside it is X"
+        used.update(self.listed_with_lookalikes(sp))
         held = self._labelled_place(si, sp)
         if held is not None:  # "Where: gravel lot beside the mill": the target is at the lot
             self._add(Found(held, norm_relation("at", held, self.s.target)))

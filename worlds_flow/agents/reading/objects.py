@@ -72,6 +72,9 @@ class ObjectReader(ClauseReader):
                 m.end < len(toks) and toks[m.end].low in ("where", "with", "of"):
             # "at the junction where A crosses B", "closest to the junction with A": A
             return mention_at(sp, m.end + 1) or m
+        land = self._grounds_of(sp, m) if m is not None else None
+        if land is not None:
+            return land
         if m is not None:
             y = self._dedicated(sp, self._appositive_name(sp, self._past_street(sp, m)))
             return self._of_name_said_before(sp, y) if y is m else y
@@ -173,6 +176,28 @@ class ObjectReader(ClauseReader):
         if y.cls is None:
             y.cls, y.subtype = m.cls, m.subtype
         return y
+
+    def _grounds_of(self, sp: SentenceParse, m: Mention) -> Mention | None:
+        """"in the gardens of St Paul's Churchyard", and "inside that garden" after it: the
+        land of the named place, so what lies in them lies in it (the name stands for them)."""
+        if m.kind != "generic":
+            return None
+        if m.det == "the" and m.head in V.GROUNDS_OF:
+            k = m.end
+            if k + 1 < len(sp.toks) and sp.toks[k].low == "of":
+                y = mention_at(sp, k + 1)
+                return y if y is not None and y.kind == "name" else None
+            return None
+        if m.det not in ("that", "this"):
+            return None
+        for q in self.sp:
+            for x in q.mentions:
+                if q is sp and x.end > m.start:
+                    break
+                if x.kind == "generic" and x.det == "the" and x.head in V.GROUNDS_OF and \
+                        x.head.rstrip("s") == m.head.rstrip("s"):
+                    return self._grounds_of(q, x)
+        return None
 
     @staticmethod
     def _dedicated(sp: SentenceParse, m: Mention) -> Mention:

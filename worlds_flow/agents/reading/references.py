@@ -60,6 +60,25 @@ class ReferenceReader(StatedTargetReader):
         return t is not None and m.kind == "generic" and m is not t and m.cls == t.cls and (
             m.det == "another" or any(w in ("more", "other") for w in m.mods))
 
+    def listed_with_lookalikes(self, sp: SentenceParse) -> set[int]:
+        """"; the other lawns nearby, and Festival Gardens, are outside it": names listed with
+        the target's look-alikes as one subject are look-alikes too, set against the target,
+        so they are no places it is by. The starts of those names."""
+        out: set[int] = set()
+        toks = sp.toks
+        for m in sp.mentions:
+            if not self._lookalike(m) or m.start and toks[m.start - 1].low not in (
+                    ";", ",", "and", "but"):
+                continue
+            for k in range(m.end, len(toks)):
+                if toks[k].low in ("is", "are", ";", ".", ":") or any(
+                        r.start == k for r in sp.relations) and toks[k].low != "nearby":
+                    break
+                x = next((x for x in sp.mentions if x.start == k), None)
+                if x is not None and x.kind == "name":
+                    out.add(x.start)
+        return out
+
     def _of_a_lookalike(self, sp: SentenceParse, r: RelOcc) -> bool:
         """The relation places a look-alike the description rules out ("..., not the one by
         the tennis courts", "not the primary school on Elm Grove"): its object says where the

@@ -404,6 +404,8 @@ COMPARATIVE_WORDS = {"larger": "largest", "bigger": "largest", "smaller": "small
 # description that restates one as another ("the top playground, an artificial pitch") says
 # which the map holds.
 OPEN_GROUNDS = {"park", "grass", "pitch", "plaza"}
+# The land of a named place ("in the gardens of X", "the grounds of X"): a place in them is in X.
+GROUNDS_OF = {"gardens", "grounds"}
 # A size stated as a multiple of another's ("about twice the bigger of the two pitches", "half
 # the size of X", "three times the larger one"): that other is no superlative of the target's.
 MULTIPLIERS = {"twice", "thrice", "half", "double", "triple", "times"}
