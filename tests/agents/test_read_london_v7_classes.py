@@ -144,3 +144,10 @@ def test_a_name_listed_with_the_other_lookalikes_is_no_anchor() -> None:
                           "lawns nearby, and Elm Green, are outside it.")
     assert "Elm Green" not in [a.phrase for a in interp.anchors], interp.anchors
 
+
+def test_a_paved_open_area_is_a_paved_area() -> None:
+    """Before: "open" between the words of "paved area" broke the compound, so "an unnamed
+    paved open area" was no mention and the whole route sentence became the target."""
+    interp, _ = interpret("Go along Elm Street to where Oak Lane joins it; there is an unnamed "
+                          "paved open area there of about 900 m2, right against Ash Hospital.")
+    assert interp.target_class == "plaza", interp

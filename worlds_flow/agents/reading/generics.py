@@ -256,10 +256,14 @@ class GenericPhrases:
         return nxt.punct or self.rel_start(k + 1) or nxt.low in V.COMMON or nxt.cap
 
     def _compound(self, k: int) -> tuple[tuple[str, str | None], int] | None:
+        """A two-word class noun at k ("paved area", "tennis courts"), also with "open" between
+        its words ("an unnamed paved open area": "open" restates an area or space)."""
         toks = self.toks
-        for n in (2,):
+        for n in (2, 3):
+            if n == 3 and (k + 1 >= len(toks) or toks[k + 1].low != "open"):
+                continue
             if k + n <= len(toks):
-                first, last = (t.low for t in toks[k:k + n])
+                first, last = toks[k].low, toks[k + n - 1].low
                 # the head of a compound may be plural: "two football pitches", "tennis courts"
                 for head in (last, last[:-1] if last.endswith("s") else None,
                              last[:-2] if last.endswith("es") else None):
