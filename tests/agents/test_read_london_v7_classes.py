@@ -151,3 +151,20 @@ def test_a_paved_open_area_is_a_paved_area() -> None:
     interp, _ = interpret("Go along Elm Street to where Oak Lane joins it; there is an unnamed "
                           "paved open area there of about 900 m2, right against Ash Hospital.")
     assert interp.target_class == "plaza", interp
+
+
+def test_the_noun_of_a_dedicated_relation_object_is_no_target() -> None:
+    """Before: "turn left at the church of St Anne" gave the relation the name only, so "the
+    church" before it was still free and taken as the sought object, ahead of the hall."""
+    interp, _ = interpret("Coming up Elm Street, turn left at the church of St Anne; the hall "
+                          "behind the church is the one.")
+    assert (interp.target_class, interp.target) == ("building", "hall"), interp
+
+
+def test_a_clause_after_a_semicolon_named_by_its_copula_names_the_target() -> None:
+    """Before: only a sentence opening with the target and no comma before its "is" was named
+    by its copula, so "...; the hall directly behind the church, north of it on Elm Court, is
+    Ash Hall" left the hall unnamed (Ash Hall only a bare place near it)."""
+    interp, _ = interpret("Coming up Elm Street, turn left at the church of St Anne; the hall "
+                          "directly behind the church, north of it on Elm Court, is Ash Hall.")
+    assert (interp.target, interp.target_name) == ("hall", "Ash Hall"), interp

@@ -134,6 +134,11 @@ class TargetReader(NamedWholeReader):
                 noun = mention_before(sp, m.start) if m.kind == "name" else None
                 if noun is not None and noun.kind == "generic" and noun.end == m.start:
                     objs.add(noun.start)
+                # "turn left at the church of St Martin": the noun before "of NAME" is it too
+                lead = mention_at(sp, r.end)
+                if lead is not None and lead is not m and lead.kind == "generic" and \
+                        lead.end < m.start and sp.toks[lead.end].low == "of":
+                    objs.add(lead.start)
         for k, t in enumerate(sp.toks):
             if t.low in ("named", "called", "as", "than"):
                 m = mention_at(sp, k + 1)

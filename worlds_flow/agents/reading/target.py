@@ -102,14 +102,16 @@ def name_of_target(s: Structure, sp: SentenceParse) -> None:
 def _named_by_copula(sp: SentenceParse, t: Mention) -> Mention | None:
     """"The little park on that corner is Victory Square", "... is called X": a sentence that
     opens with the target and whose verb says a name that closes the clause names the target
-    (whatever the name's own head word: a park may be called a Square)."""
+    (whatever the name's own head word: a park may be called a Square). So does a clause after
+    a semicolon, its places set off by commas ("...; the hall directly behind the church, north
+    of it on X Court, is Stationers' Hall")."""
     toks = sp.toks
-    if t.start != 0:
+    if t.start != 0 and toks[t.start - 1].low != ";":
         return None
     for k in range(t.end, len(toks) - 1):
         low = toks[k].low
         # ("that" right after a relation phrase is a determiner: "on that corner")
-        if toks[k].punct or low in V.CLAUSE_WORDS and not (
+        if toks[k].punct and low != "," or low in V.CLAUSE_WORDS and not (
                 low == "that" and any(r.end == k for r in sp.relations)):
             return None
         if low in ("is", "are"):
