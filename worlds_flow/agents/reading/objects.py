@@ -94,7 +94,7 @@ class ObjectReader(ClauseReader):
                 return y if y is None else self._past_street(sp, y)
             if w == "where" and any(t.low in _JUNCTION_NOUNS for t in toks[k:j]):
                 return mention_at(sp, j + 1)  # "on the corner where A meets B": A (and B)
-            if j > k and all(t.low in ("both", "either", "the", "a", "an", "much", "far")
+            if j > k and all(t.low in ("both", "either", "the", "a", "an", "much")
                              or t.low in V.COMPARATIVE_WORDS for t in toks[k:j]):
                 m = mention_at(sp, j)
                 if m is not None:
