@@ -168,3 +168,44 @@ def test_a_clause_after_a_semicolon_named_by_its_copula_names_the_target() -> No
     interp, _ = interpret("Coming up Elm Street, turn left at the church of St Anne; the hall "
                           "directly behind the church, north of it on Elm Court, is Ash Hall.")
     assert (interp.target, interp.target_name) == ("hall", "Ash Hall"), interp
+
+
+def test_an_open_space_with_garden_beds_and_trees_in_it() -> None:
+    """Before: "open space" read grass (the map's public open spaces are leisure=park), "garden
+    beds" was no noun, and of "four tiny garden beds and four trees inside it" only the trees
+    were held by the target."""
+    interp, _ = interpret("The little open space in the middle of Ash Square. It has four tiny "
+                          "garden beds and four trees inside it.")
+    assert interp.target_class == "park", interp
+    assert {(a.relation, a.cls) for a in interp.anchors} == {
+        ("inside", "plaza"), ("contains", "tree"), ("contains", "park")}, interp.anchors
+
+
+def _park(oid: str, sub: str, geom, **names: str) -> WorldObject:
+    return WorldObject(id=oid, cls="park", subtype=sub, footprint=geom, also=(),
+                       names=MappingProxyType(names), tags=MappingProxyType({"leisure": sub}))
+
+
+def _tree(oid: str, x: float, y: float) -> WorldObject:
+    return WorldObject(id=oid, cls="tree", subtype=None, footprint=box(x, y, x + 0.5, y + 0.5),
+                       also=(), names=MappingProxyType({}),
+                       tags=MappingProxyType({"natural": "tree"}))
+
+
+def test_the_open_space_named_after_its_square_holding_what_is_said_is_the_target() -> None:
+    """Before: the park the map names after the square ("Ash Square") was the anchor only: it
+    was never pooled (the sought noun "space" is not in its name), and the garden beds lying
+    in it set it apart as a sibling; the beds themselves led, holding the trees."""
+    square = _park("w:sq", "park", box(0, 0, 20, 12), name="Ash Square")
+    beds = [_park(f"w:b{i}", "garden", box(x, y, x + 5, y + 4))
+            for i, (x, y) in enumerate([(1, 1), (14, 1), (1, 7), (14, 7)])]
+    trees = [_tree(f"n:t{i}", x + 2, y + 2) for i, (x, y) in
+             enumerate([(1, 1), (14, 1), (1, 7), (14, 7)])]
+    other = _park("w:o", "garden", box(60, 0, 75, 12))
+    text = ("The little open space in the middle of Ash Square. It has four tiny garden beds "
+            "and four trees inside it.")
+    interp, parse = interpret(text)
+    g = ground(interp, parse, _world([square, *beds, *trees, other], "opensq01"), seed=0,
+               instruction=text)
+    assert g.candidates[0].object_id == "w:sq", g.candidates
+

@@ -50,7 +50,8 @@ def relation_facts(o: WorldObject, grounded, sws, *, skip_context_class: bool = 
     for a, objs in grounded:
         rel = a.relation
         if o.id in {x.id for x in objs}:
-            if apart(rel, o, sws, named=a.named):  # "In New Square in Lincoln's Inn ...":
+            if apart(rel, o, sws, named=a.named, holds=stated_contents(grounded)):
+                # "In New Square in Lincoln's Inn ...":
                 # what the target lies in, or west of, is not the target (a garden so named is a
                 # sibling)
                 facts.append((f"{a.relation} {a.phrase}", 0.0,
@@ -91,21 +92,32 @@ BESIDE_RELATIONS = ("next_to", "behind", "in_front_of", "across_from", "attached
                     "right_of", "between")
 
 
+def stated_contents(grounded) -> frozenset[str]:
+    """The classes of what the target is said to hold ("it has four garden beds ... inside
+    it"): such things lying in its anchor are the target's own, no sibling beside it."""
+    return frozenset(a.head_class for a, _objs in grounded
+                     if a.relation == "contains" and a.head_class)
+
+
 def apart(relation: str | None, anchor: WorldObject | None = None, sws=None, *,
-          named: bool = True) -> bool:
+          named: bool = True, holds: frozenset[str] = frozenset()) -> bool:
     """The relation sets the target apart from its anchor (inside it, west of it, beside a
     named one): the anchor's object is never the target itself. Inside: unless nothing of the
     anchor's own class lies in it; then the map names the target after the place it lies in
     (the garden of Charterhouse Square carries the square's name: "the garden in the middle of
-    Charterhouse Square"). Beside a generic anchor of its own kind ("next to the two soccer
-    pitches"), the objects found for it may hold the target: no fact either way."""
-    if is_direction(relation) or named and relation in BESIDE_RELATIONS:
-        return True
+    Charterhouse Square"), or of the kinds the target is said to hold (``holds``: "the little
+    open space in the middle of Salisbury Square; it has four tiny garden beds"). Beside a
+    generic anchor of its own kind ("next to the two soccer pitches"), the objects found for it
+    may hold the target: no fact either way."""
+    if is_direction(relation) or relation == "contains" or named and relation in \
+            BESIDE_RELATIONS:
+        return True  # (nor is it one of the things it holds: "four tiny garden beds")
     if relation != "inside":
         return False
     if anchor is None or sws is None or sws.prior.index_of(anchor.id) is None:
         return True
     return any(i != anchor.id and (x := sws.prior.get(i)) is not None and x.is_a(anchor.cls)
+               and not any(x.is_a(c) for c in holds)
                for i in sws.prior.related(anchor.id, "contains"))
 
 
@@ -324,7 +336,8 @@ def score_candidate(o: WorldObject, interp: Interpretation, grounded, sws,
         why.append(f"{OWN_NAME_NOTE} ({o.name!r})")
     else:
         for a, objs in grounded:
-            if o.id == objs[0].id and a.named and not apart(a.relation, o, sws):
+            if o.id == objs[0].id and a.named and not apart(a.relation, o, sws,
+                                                              holds=stated_contents(grounded)):
                 s += 0.3  # the instruction names it
                 why.append(f"{NAMED_TARGET_NOTE} ({a.phrase!r})")
                 break

@@ -8,7 +8,13 @@ from collections.abc import Sequence
 import shapely
 
 from worlds_flow.agents.geometry import NEAR_M, fraction_inside, is_direction
-from worlds_flow.agents.grounding.facts import UMBRELLA_CLASSES, apart, levels_wanted, of_kind
+from worlds_flow.agents.grounding.facts import (
+    UMBRELLA_CLASSES,
+    apart,
+    levels_wanted,
+    of_kind,
+    stated_contents,
+)
 from worlds_flow.agents.grounding.predicates import ranked_from
 from worlds_flow.agents.heuristic_interpret import ParsedAnchor
 from worlds_flow.records import Interpretation
@@ -64,7 +70,7 @@ def target_pool(sws: StructuredWorldState, interp: Interpretation,
         lead = objs[0]
         # (Not one the target lies in, when its kind lies in it too, or west of: `apart`.)
         if a.named and noun and noun in a.phrase.lower() and lead.is_a(cls) and \
-                not apart(a.relation, lead, sws):
+                not apart(a.relation, lead, sws, holds=stated_contents(grounded)):
             pool[lead.id] = lead
         for o in objs:
             turns[0] += 1

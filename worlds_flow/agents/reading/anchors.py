@@ -281,6 +281,13 @@ class AnchorReader(ImplicitAnchorReader):
                     x = named or prev
                     self._add(Found(x, norm_relation(rel, x, self.s.target)), replace=True)
                     used.add(prev.start)
+                    first = next((y for y in sp.mentions if y.end == prev.start - 1), None) \
+                        if prev.start and sp.toks[prev.start - 1].low == "and" else None
+                    if first is not None and first.kind == "generic" and not self.target_ref(
+                            first) and not first.vehicle:
+                        # "It has four garden beds and four trees inside it": both are in it
+                        self._add(Found(first, norm_relation(rel, first, self.s.target)))
+                        used.add(first.start)
                 continue
             span = self._span_end(sp, r, obj)
             if span is not None:  # "runs from the tennis courts to the playground": between

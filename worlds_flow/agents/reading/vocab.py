@@ -215,7 +215,7 @@ COMPOUNDS: dict[tuple[str, ...], tuple[str, str | None]] = {
     ("green", "area"): ("grass", None), ("grassy", "area"): ("grass", None),
     ("grassed", "area"): ("grass", None), ("grass", "area"): ("grass", None),
     ("lawn", "area"): ("grass", None), ("ground", "area"): ("grass", None),
-    ("open", "ground"): ("grass", None), ("open", "space"): ("grass", None),
+    ("open", "ground"): ("grass", None), ("open", "space"): ("park", None),
     ("green", "space"): ("grass", None), ("grassy", "patch"): ("grass", None),
     ("grass", "patch"): ("grass", None),
     ("grassy", "strip"): ("grass", None), ("grass", "strip"): ("grass", None),
@@ -278,6 +278,7 @@ COMPOUNDS: dict[tuple[str, ...], tuple[str, str | None]] = {
     ("delivery", "van"): ("vehicle", "van"), ("panel", "van"): ("vehicle", "van"),
     ("retail", "unit"): ("building", "retail"), ("retail", "units"): ("building", "retail"),
     ("market", "place"): ("plaza", "marketplace"), ("goods", "yard"): ("landuse", "railway"),
+    ("garden", "bed"): ("park", "garden"),  # a flower bed, mapped as a small garden
     ("garden", "centre"): ("shop", "garden_centre"), ("garden", "center"): ("shop",
                                                                          "garden_centre"),
     ("baseball", "diamond"): ("pitch", "baseball"), ("baseball", "field"): ("pitch", "baseball"),
