@@ -209,3 +209,12 @@ def test_the_open_space_named_after_its_square_holding_what_is_said_is_the_targe
                instruction=text)
     assert g.candidates[0].object_id == "w:sq", g.candidates
 
+
+def test_a_street_walked_before_a_turn_is_near_the_target() -> None:
+    """Before: "Coming up Elm Street, turn left at the church ..." read the target along Elm
+    Street, though the walk leaves the street at the turn (the hall behind the church stood 25
+    m off it and failed "along", 15 m)."""
+    interp, _ = interpret("Coming up Elm Street, turn left at the church of St Anne; the hall "
+                          "directly behind the church is Ash Hall.")
+    assert ("Elm Street", "near") in [(a.phrase, a.relation) for a in interp.anchors], \
+        interp.anchors

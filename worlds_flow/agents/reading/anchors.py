@@ -27,7 +27,7 @@ from worlds_flow.agents.reading.sentence import (
     roofless,
 )
 from worlds_flow.agents.reading.way import direction_from
-from worlds_flow.agents.reading.words import is_modifier_word
+from worlds_flow.agents.reading.words import is_modifier_word, route_verb
 
 # Relations that place the target beside a place, not in it
 _PLACING = ("next_to", "behind", "in_front_of", "across_from", "left_of", "right_of", "facing",
@@ -310,6 +310,14 @@ class AnchorReader(ImplicitAnchorReader):
                 for f in located:  # (`located_anchor`)
                     self._add(f)
                     used.add(f.mention.start)
+                used.add(obj.start)
+                continue
+            if r.start == 1 and obj.cls == "road" and sp.toks[0].low.endswith("ing") and \
+                    route_verb(sp.toks[0].low) and any(t.low in ("turn", "turning")
+                                                       for t in sp.toks[obj.end:]):
+                # "Coming up Ludgate Hill, turn left at the church; the hall behind it": the
+                # street walked is left at the turn, so the target is near it, not along it
+                self._add(Found(obj, "near"))
                 used.add(obj.start)
                 continue
             rel = self._part_relation(sp, r, obj)
