@@ -218,3 +218,28 @@ def test_a_street_walked_before_a_turn_is_near_the_target() -> None:
                           "directly behind the church is Ash Hall.")
     assert ("Elm Street", "near") in [(a.phrase, a.relation) for a in interp.anchors], \
         interp.anchors
+
+
+def test_a_titled_hall_stays_a_name() -> None:
+    """"west of the Memorial Hall": a capitalised run closing in "Hall" is a name, though "hall"
+    is an object noun now (it read as a generic hall with the modifier "memorial")."""
+    interp, _ = interpret("The tennis courts are the target, they lie just west of the "
+                          "Memorial Hall.")
+    assert [(a.phrase, a.relation, a.named) for a in interp.anchors] == [
+        ("Memorial Hall", "west_of", True)], interp.anchors
+
+
+def test_the_noun_of_a_dedication_the_speaker_is_after_is_sought() -> None:
+    """"I'm after the old church of St Anne": the speaker seeks the church; the noun before "of
+    NAME" stays sought, named by the dedication."""
+    interp, _ = interpret("I'm after the old church of St Anne. It's the big church that sits "
+                          "right on Elm Street.")
+    assert (interp.target_class, interp.target_name) == ("place_of_worship", "St Anne"), interp
+
+
+def test_a_new_subject_after_a_comma_does_not_name_the_target() -> None:
+    """"The parking area ..., the road in front of the parking area is Elm Place": the name is
+    the road's (a new subject after the comma), not the target's."""
+    interp, _ = interpret("The parking area at the left side of the building named YMCA, the "
+                          "road in front of the parking area is Elm Place")
+    assert interp.target_name is None, interp

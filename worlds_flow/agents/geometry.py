@@ -449,10 +449,8 @@ def check_relation(
             if not meet.is_empty:
                 d = float(shapely.distance(g, meet))
                 if d <= END_M:
-                    # "right on the corner": of two within reach, the nearer fits it better
-                    # (still a satisfied fact at the limit: facts.FACT_OK is 0.75)
                     return Outcome.PASS, 0.85 - 0.1 * d / END_M, \
-                        f"{d:.1f} m from the corner of the two"
+                        f"{d:.1f} m from the corner of the two"  # the nearer fits it better
                 return Outcome.FAIL, 0.75, f"{d:.1f} m from the corner of the two"
         ends = _end_points(a)
         if not ends:  # an area anchor: its boundary corners are not modelled; use proximity

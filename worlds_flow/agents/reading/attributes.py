@@ -33,6 +33,9 @@ _FRONT_KINDS = {"shop", "store"}
 _NOT_WALL_AFTER_FRONT = {"door", "doors", "garden", "gardens", "yard", "window", "windows",
                          "porch", "of", "gate", "steps", "entrance", "lawn", "wheel", "wheels"}
 DEGREE = {"very", "quite", "fairly", "rather", "pretty", "really", "mostly", "mainly", "all"}
+# A size stated as a multiple of another's ("about twice the bigger of the two pitches", "half
+# the size of X", "three times the larger one"): that other is no superlative of the target's.
+_MULTIPLIERS = {"twice", "thrice", "half", "double", "triple", "times"}
 # Focusing adverbs before a predicative adjective ("it is only small", "it's just tiny"): they
 # weigh the adjective, as a degree word does, and are no part of what is said.
 _FOCUS = {"only", "just"}
@@ -250,7 +253,7 @@ def superlative_in(words: list[str]) -> str | None:
                                                                        "farthest_from"):
             return V.SUPERLATIVE_WORDS[w]
         if w in V.COMPARATIVE_WORDS and (nxt in ("of", "one", "ones") or i and words[i - 1] in (
-                "the",)) and not (i > 1 and words[i - 2] in V.MULTIPLIERS):
+                "the",)) and not (i > 1 and words[i - 2] in _MULTIPLIERS):
             return V.COMPARATIVE_WORDS[w]
     return None
 

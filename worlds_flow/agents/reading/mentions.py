@@ -41,6 +41,9 @@ from worlds_flow.agents.reading.words import (
     route_verb,
 )
 
+# Object nouns that close a titled name all the same ("the Memorial Hall" is a name, as it
+# was before "hall" was a noun of its own)
+_TITLE_HEADS = {"hall", "halls"}
 _CONNECTORS = {"of", "the", "and", "de", "la", "le", "du", "del", "da", "von", "der", "des", "do",
                "dos", "das"}
 # Road heads that end a lower-case name ("leslie road"); verbs and common words ("walk north",
@@ -304,7 +307,8 @@ class Chunker(GenericPhrases):
             titled = (j - i >= 2 and all_caps and last.cap and name_head(last.low) is not None
                       and (road or colour_of(toks[i].low) is None and toks[i].low not in
                            V.SIZE_WORDS) and not (i == 0 or toks[i - 1].low in {".", "!", "?"})
-                      and object_word(last.low) is None or j - i >= 2 and all_caps and road
+                      and (object_word(last.low) is None or last.low in _TITLE_HEADS)
+                      or j - i >= 2 and all_caps and road
                       or j - i >= 3 and all_caps and inner_head and not sentence_first)
             # "Church Lane", "Park Road", "Green Street" are names; "Brown Buildings" is not
             if not (caps_heads and toks[i].low == "the" and i > 0) and not titled:

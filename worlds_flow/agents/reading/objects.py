@@ -20,6 +20,9 @@ _YARDS = {"garden", "gardens", "yard", "yards"}
 # Classes whose objects bear a dedication or title after "of" (churches, schools, halls).
 _DEDICATED = ("place_of_worship", "school", "building")
 _JUNCTION_NOUNS = {"corner", "junction", "intersection", "crossroads"}
+# The land of a named place ("in the gardens of X", "the grounds of X"): a place in them
+# is in X.
+_GROUNDS_OF = {"gardens", "grounds"}
 _MEASURE_NOUNS = {"footprint", "size", "area", "height", "length", "width", "shape"}
 # The levels of a building ("on the top deck of the car park", "the third floor of X"): a part
 _LEVELS = {"deck", "decks", "level", "floor", "storey"}
@@ -75,6 +78,13 @@ class ObjectReader(ClauseReader):
         land = self._grounds_of(sp, m) if m is not None else None
         if land is not None:
             return land
+        if m is not None and m.kind == "generic" and m.det == "the" and not m.mods and \
+                not m.plural:
+            # "look for Tanners' Hall; ... just south of the hall": that hall, though "hall"
+            # is an object noun of its own
+            named = self._name_by_its_head(sp, k)
+            if named is not None:
+                return named
         if m is not None:
             y = self._dedicated(sp, self._appositive_name(sp, self._past_street(sp, m)))
             return self._of_name_said_before(sp, y) if y is m else y
@@ -182,7 +192,7 @@ class ObjectReader(ClauseReader):
         land of the named place, so what lies in them lies in it (the name stands for them)."""
         if m.kind != "generic":
             return None
-        if m.det == "the" and m.head in V.GROUNDS_OF:
+        if m.det == "the" and m.head in _GROUNDS_OF:
             k = m.end
             if k + 1 < len(sp.toks) and sp.toks[k].low == "of":
                 y = mention_at(sp, k + 1)
@@ -194,7 +204,7 @@ class ObjectReader(ClauseReader):
             for x in q.mentions:
                 if q is sp and x.end > m.start:
                     break
-                if x.kind == "generic" and x.det == "the" and x.head in V.GROUNDS_OF and \
+                if x.kind == "generic" and x.det == "the" and x.head in _GROUNDS_OF and \
                         x.head.rstrip("s") == m.head.rstrip("s"):
                     return self._grounds_of(q, x)
         return None

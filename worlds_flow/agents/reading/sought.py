@@ -79,6 +79,10 @@ def _answer_of_which(sp: SentenceParse, cands: list[Mention]) -> list[Mention]:
     return later + [m for m in cands if m not in later] if later else cands
 
 
+# Who means the sought one ("the one I'm after is", "I'm after the old church of X")
+SPEAKERS = {"i", "we", "you", "i'm", "we're", "you're"}
+
+
 class TargetReader(NamedWholeReader):
     """Finds `Structure.target` (and its sentence) over the clause reading."""
 
@@ -135,9 +139,11 @@ class TargetReader(NamedWholeReader):
                 if noun is not None and noun.kind == "generic" and noun.end == m.start:
                     objs.add(noun.start)
                 # "turn left at the church of St Martin": the noun before "of NAME" is it too
+                # (not after a speaker: "I'm after the old church of St X" seeks it)
                 lead = mention_at(sp, r.end)
                 if lead is not None and lead is not m and lead.kind == "generic" and \
-                        lead.end < m.start and sp.toks[lead.end].low == "of":
+                        lead.end < m.start and sp.toks[lead.end].low == "of" and not (
+                            r.start and sp.toks[r.start - 1].low in SPEAKERS):
                     objs.add(lead.start)
         for k, t in enumerate(sp.toks):
             if t.low in ("named", "called", "as", "than"):

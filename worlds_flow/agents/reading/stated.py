@@ -13,7 +13,7 @@ from worlds_flow.agents.reading.sentence import (
     mention_at,
     pointed_back,
 )
-from worlds_flow.agents.reading.sought import TargetReader, negated
+from worlds_flow.agents.reading.sought import SPEAKERS, TargetReader, negated
 
 # Requests that name the sought object ("Find the ...", "Look for the ...")
 _REQUESTS = (("find",), ("locate",), ("look", "for"), ("search", "for"), ("show", "me"),
@@ -28,9 +28,8 @@ _POINTERS = (("that", "is", "the", "one"), ("this", "is", "the", "one"), ("that'
 # A comma or a dash sets such a clause off ("..., that is the one"); a bare "that one" points
 # back only after a dash, at the clause's end ("... with a flat roof - that one.")
 
-# Who means the sought one, and the words between them and the copula ("the one I'm after
-# is", "the one we are looking for is")
-_SPEAKERS = {"i", "we", "you", "i'm", "we're", "you're"}
+# The words between the one who means it (`sought.SPEAKERS`) and the copula ("the one I'm
+# after is", "the one we are looking for is")
 _STATING_GAP = 4
 
 
@@ -46,7 +45,7 @@ def _states_the_target(low: list[str], i: int) -> int:
     if not opens or low[i:i + 2] != ["the", "one"]:
         return 0
     k = i + 2 + (low[i + 2:i + 3] == ["that"])
-    if low[k:k + 1] and low[k] in _SPEAKERS:
+    if low[k:k + 1] and low[k] in SPEAKERS:
         for j in range(k + 1, min(k + 2 + _STATING_GAP, len(low))):
             if low[j] == "is":
                 return j + 1 - i if j > k + 1 else 0

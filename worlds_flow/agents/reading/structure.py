@@ -39,6 +39,10 @@ def _one_described(lead: list[str]) -> list[str] | None:
 
 
 _AGE_AND_HEIGHT = {"low", "old", "new", "older", "newer"}
+# Open grounds the map tells apart by their use (a park, a lawn, a pitch, a square): a
+# description that restates one as another ("the top playground, an artificial pitch") says
+# which the map holds.
+_OPEN_GROUNDS = {"park", "grass", "pitch", "plaza"}
 
 
 def _restated(sp: SentenceParse, m: Mention) -> bool:
@@ -151,7 +155,7 @@ class Reader(AnchorReader):
                             # "the pond, the small one I mean, ..."
                             self.s.copula.append(m)
                         elif m is not None and tk.low == "," and j == t.end and m.det in (
-                                "a", "an") and m.cls != t.cls and {m.cls, t.cls} <= V.OPEN_GROUNDS:
+                                "a", "an") and m.cls != t.cls and {m.cls, t.cls} <= _OPEN_GROUNDS:
                             # "The school's top playground, an artificial pitch of about 1,600
                             # m2": the appositive says which open ground the map holds
                             t.cls, t.subtype = m.cls, m.subtype

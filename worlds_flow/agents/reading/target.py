@@ -111,7 +111,8 @@ def _named_by_copula(sp: SentenceParse, t: Mention) -> Mention | None:
     for k in range(t.end, len(toks) - 1):
         low = toks[k].low
         # ("that" right after a relation phrase is a determiner: "on that corner")
-        if toks[k].punct and low != "," or low in V.CLAUSE_WORDS and not (
+        if toks[k].punct and not (low == "," and _sets_off_a_place(sp, k)) or \
+                low in V.CLAUSE_WORDS and not (
                 low == "that" and any(r.end == k for r in sp.relations)):
             return None
         if low in ("is", "are"):
@@ -120,6 +121,14 @@ def _named_by_copula(sp: SentenceParse, t: Mention) -> Mention | None:
             ends = m is not None and (m.end >= len(toks) or toks[m.end].punct)
             return m if m is not None and m.kind == "name" and ends else None
     return None
+
+def _sets_off_a_place(sp: SentenceParse, k: int) -> bool:
+    """The comma at k sets off a place said of the subject (", north of it on X Court,") or
+    closes it before the verb (", is X"); one before a new noun phrase (", the road in front of
+    it is X") starts another clause."""
+    return k + 1 < len(sp.toks) and (sp.toks[k + 1].low in ("is", "are") or any(
+        r.start == k + 1 for r in sp.relations))
+
 
 def _capitalised(sp: SentenceParse, m: Mention) -> bool:
     """A mention written with no determiner and every word capitalised is a proper name."""

@@ -401,15 +401,6 @@ SUPERLATIVE_WORDS = {"largest": "largest", "biggest": "largest", "smallest": "sm
 COMPARATIVE_WORDS = {"larger": "largest", "bigger": "largest", "smaller": "smallest",
                      "taller": "tallest", "longer": "longest", "shorter": "shortest",
                      "wider": "widest", "narrower": "narrowest"}
-# Open grounds the map tells apart by their use (a park, a lawn, a pitch, a square): a
-# description that restates one as another ("the top playground, an artificial pitch") says
-# which the map holds.
-OPEN_GROUNDS = {"park", "grass", "pitch", "plaza"}
-# The land of a named place ("in the gardens of X", "the grounds of X"): a place in them is in X.
-GROUNDS_OF = {"gardens", "grounds"}
-# A size stated as a multiple of another's ("about twice the bigger of the two pitches", "half
-# the size of X", "three times the larger one"): that other is no superlative of the target's.
-MULTIPLIERS = {"twice", "thrice", "half", "double", "triple", "times"}
 NUMBER_WORDS = {"one": 1, "two": 2, "three": 3, "four": 4, "five": 5, "six": 6, "seven": 7,
                 "eight": 8, "nine": 9, "ten": 10, "eleven": 11, "twelve": 12, "thirteen": 13,
                 "fourteen": 14, "fifteen": 15, "sixteen": 16, "seventeen": 17, "eighteen": 18,
