@@ -62,7 +62,9 @@ def target_pool(sws: StructuredWorldState, interp: Interpretation,
     pool: dict[str, WorldObject] = {}
     noun = interp.target.split()[-1].lower() if interp.target else ""
     # Parts of an anchor building (building:part pieces of the cathedral) are not beside it; a
-    # building standing in an anchor park or square is.
+    # building standing in an anchor park or square is. Only a building is such a part: a tree
+    # or a fountain the map puts within the outline (a churchyard tree drawn under the eaves)
+    # stands by the building, and may be the one closest to it.
     anchor_geoms = [objs[0].footprint for _a, objs in grounded if objs[0].is_a("building")]
     for a, objs in grounded:
         # A named anchor that carries the target's noun may be the target itself
@@ -80,7 +82,7 @@ def target_pool(sws: StructuredWorldState, interp: Interpretation,
             for hit in nearest(sws, cls, o, radius, k):
                 if hit.id in {x.id for x in objs}:
                     continue
-                if a.relation not in ("inside", "on_top_of") and any(
+                if a.relation not in ("inside", "on_top_of") and hit.is_a("building") and any(
                         fraction_inside(hit.footprint, ag) >= 0.5 for ag in anchor_geoms):
                     continue
                 pool[hit.id] = hit
