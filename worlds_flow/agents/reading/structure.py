@@ -182,6 +182,17 @@ class Reader(AnchorReader):
                 continue
             for f in way_anchors(sp):
                 self._add(f)
+                said = next((g for g in self.s.anchors if g is not f and
+                             self._coref(g.mention) is f.mention), None)
+                if f.second is not None or f not in self.s.anchors or said is None:
+                    continue
+                # "Walk down A to the Heilig Geist church. The tree ... closest to the church":
+                # the church said again is the named one the way leads to (the target's
+                # sentence, read first, could not know it); its own relation stays.
+                self.s.anchors.remove(f)
+                if self.s.superlative is not None and self.s.superlative[1] is said.mention:
+                    self.s.superlative = (self.s.superlative[0], f.mention)
+                said.mention = f.mention
             start = way_start(sp)
             if t is not None and start is not None and self.s.superlative is None and \
                     first_met(self.sp[self.s.target_sent], t) and any(

@@ -54,6 +54,14 @@ def _arrived_at(sp: SentenceParse, k: int) -> Mention | None:
     return None
 
 
+def _led_to(sp: SentenceParse, obj: Mention) -> Mention | None:
+    """"Walk down A to B", "Go along A to the church": the place the way along A leads to."""
+    if obj.end + 1 < len(sp.toks) and sp.toks[obj.end].low == "to":
+        end = mention_at(sp, obj.end + 1)
+        return end if end is not None and end.kind != "pronoun" else None
+    return None
+
+
 _GOING = ("go", "head", "walk", "drive", "fly", "travel", "continue")
 
 
@@ -80,8 +88,9 @@ def way_start(sp: SentenceParse) -> Mention | None:
 def way_anchors(sp: SentenceParse) -> list[Found]:
     """The places of a way sentence, as they locate what a later sentence introduces: the
     corner or end it goes to ("Head to the corner of A and B": at the corner of A and B), the
-    road it follows up to a crossing road ("along A until you reach B": at their corner), the
-    direction it takes from its start ("Start from X and go west": west of X)."""
+    road it follows up to a crossing road ("along A until you reach B": at their corner) or to
+    the place it leads to ("Walk down A to the church": near the church), the direction it
+    takes from its start ("Start from X and go west": west of X)."""
     out: list[Found] = []
     for r in sp.relations:
         obj = mention_at(sp, r.end)
@@ -93,7 +102,7 @@ def way_anchors(sp: SentenceParse) -> list[Found]:
         elif r.relation == "along":
             k = next((k for k in range(obj.end, len(sp.toks) - 1) if sp.toks[k].low in _UNTIL),
                      None)
-            end = _arrived_at(sp, k) if k is not None else None
+            end = _arrived_at(sp, k) if k is not None else _led_to(sp, obj)
             if end is not None and end.cls == "road" and obj.cls == "road":
                 out.append(Found(obj, "at_corner_of", second=end))
             elif end is not None:
