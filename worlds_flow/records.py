@@ -135,10 +135,13 @@ class Anchor(Record):
 
 class Superlative(Record):
     """"the one closest to A", "the larger of the two", "the tallest": a predicate over the
-    candidate set, not over one candidate. ``anchor`` indexes `Interpretation.anchors`."""
+    candidate set, not over one candidate. ``anchor`` indexes `Interpretation.anchors`;
+    ``among`` is the size of the group it picks from when the words state it ("the larger of
+    the two pools": 2), which no check of the map may shrink."""
 
     kind: str  # one of SUPERLATIVE_KINDS
     anchor: int | None = None
+    among: int | None = Field(None, ge=2)
 
 
 class Ordinal(Record):

@@ -39,9 +39,10 @@ from worlds_flow.records import (
 from worlds_flow.sws.model import EvidenceSummary
 from worlds_flow.sws.runtime import RuntimeLayer, RuntimeNode
 
-STATE_SCHEMA_VERSION = 3
+STATE_SCHEMA_VERSION = 4
 # 2: Interpretation.superlative/ordinals/count, Anchor.named/cls/subtype/second (all defaulted).
 # 3: Interpretation.target_name (defaulted).
+# 4: Superlative.among (defaulted).
 
 
 class _Rec(BaseModel):
@@ -171,9 +172,10 @@ STATE_TYPES: tuple[type[BaseModel], ...] = (
 def _migrate(values: dict[str, Any], version: int) -> dict[str, Any]:
     """Migrations from older schema versions.
 
-    1 -> 2 -> 3 only added defaulted fields to Interpretation and Anchor, so older records
-    deserialise into the current classes unchanged; only the version number moves."""
-    if version in (1, 2):
+    1 -> 2 -> 3 -> 4 only added defaulted fields to Interpretation, Anchor and Superlative, so
+    older records deserialise into the current classes unchanged; only the version number
+    moves."""
+    if version in (1, 2, 3):
         values["schema_version"] = STATE_SCHEMA_VERSION
         return values
     raise ConfigError(

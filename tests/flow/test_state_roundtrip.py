@@ -125,6 +125,6 @@ def test_older_schema_version_is_refused_clearly() -> None:
 def test_older_additive_versions_migrate_to_current() -> None:
     from worlds_flow.state import STATE_SCHEMA_VERSION
 
-    for old in (1, 2):
+    for old in (1, 2, 3):
         out = check_schema({"schema_version": old, "run_id": "x"})
-        assert out["schema_version"] == STATE_SCHEMA_VERSION == 3
+        assert out["schema_version"] == STATE_SCHEMA_VERSION == 4

@@ -19,7 +19,7 @@ from worlds_flow.agents.grounding.facts import (
     levels_wanted,
     subtype_fact,
 )
-from worlds_flow.agents.grounding.predicates import ranked_from
+from worlds_flow.agents.grounding.predicates import filled_group, ranked_from
 from worlds_flow.agents.reading.vocab import USE_KINDS
 from worlds_flow.records import Anchor, Candidate, Interpretation, Request
 from worlds_flow.sws.state import StructuredWorldState
@@ -65,6 +65,8 @@ def _superlative_request(interp: Interpretation, grounded: list[Anchor],
     if not members:
         top = max((c.score for c in candidates), default=0.0)
         members = [c.object_id for c in candidates if c.score >= top - 2 * TIE_BAND]
+    best_first = [c.object_id for c in sorted(candidates, key=lambda c: (-c.score, c.object_id))]
+    members = filled_group(members, best_first, sup.among)
     others = [i for i in members if i != oid][:7]
     if sup.kind in ("closest_to", "farthest_from"):
         k = sup.anchor if sup.anchor is not None else 0

@@ -79,6 +79,7 @@ class Parse:
     context: list[str] = field(default_factory=list)  # visual context (neighbour vehicles)
     readings: list[str] = field(default_factory=list)
     superlative: tuple[str, int | None] | None = None  # (kind, anchor index)
+    among: int | None = None  # the group the superlative picks from, when stated ("of the two")
     target_name: str | None = None
     ordinals: list[Ordinal] = field(default_factory=list)
     count: int = 1
@@ -230,6 +231,16 @@ def _picked_number(st: Structure) -> int | None:
             if w in V.SUPERLATIVE_WORDS and words[i - 2:i - 1] == ["the"] and n and n > 1:
                 return n
     return None
+
+
+def _group_size(t: Mention | None) -> int | None:
+    """"the larger of the two pools", "the smallest of the three parks": the number said of the
+    plural group the superlative picks one from."""
+    if t is None or not t.plural:
+        return None
+    n = next((V.NUMBER_WORDS.get(w) or (int(w) if w.isdigit() else None) for w in t.mods
+              if w in V.NUMBER_WORDS or w.isdigit()), None)
+    return n if n is not None and n >= 2 else None
 
 
 def _vehicle_said_later(st: Structure) -> Mention | None:
@@ -390,6 +401,7 @@ def parse_instruction(text: str) -> Parse:
         # "Two white cars ...; find the one closer to X": one of them is sought ("... I want the
         # two closest to X": two of them)
         p.count = _picked_number(st) or 1
+        p.among = _group_size(st.target) if p.count == 1 else None
     if st.target_name is not None and over is None:  # "the X school" is named "X"
         p.target_name = re.sub(r"\s+(building|buildings|school|church|house|hotel|park)$", "",
                                st.target_name.phrase)
@@ -462,7 +474,7 @@ def interpret(text: str, *, seed: int = 0) -> tuple[Interpretation, Parse]:
         attrs[key] = p.colour_options[seed % len(p.colour_options)]
     sup = None
     if p.superlative is not None:
-        sup = Superlative(kind=p.superlative[0], anchor=p.superlative[1])
+        sup = Superlative(kind=p.superlative[0], anchor=p.superlative[1], among=p.among)
     interp = Interpretation(
         target=p.target or (text.strip()[:60] if text.strip() else "?"),
         target_class=p.target_class,
@@ -496,4 +508,5 @@ def parse_from_interpretation(interp: Interpretation) -> Parse:
                  colour_options=tuple(c for c in (interp.attributes.get("colour"),) if c),
                  anchors=[_parsed_anchor(a) for a in interp.anchors],
                  readings=list(interp.readings), superlative=sup,
+                 among=None if interp.superlative is None else interp.superlative.among,
                  ordinals=list(interp.ordinals), count=interp.count)

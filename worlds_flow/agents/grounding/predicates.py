@@ -5,6 +5,7 @@ house from the hotel on Elm Street"), both ranking the members that satisfy ever
 from __future__ import annotations
 
 from collections.abc import Mapping, Sequence
+from typing import TypeVar
 
 import shapely
 from shapely.geometry.base import BaseGeometry
@@ -15,12 +16,32 @@ from worlds_flow.records import Interpretation, Ordinal
 from worlds_flow.sws.model import WorldObject
 
 SUPERLATIVE_BONUS = 0.25
+T = TypeVar("T")
+
+
+def filled_group(members: list[T], best_first: Sequence[T], among: int | None) -> list[T]:
+    """A group the words give a size ("the larger of the two pools next to X") has that many
+    members: when fewer meet every check (one pool 5 m from X, a borderline "next to"), the
+    best-scored others make it up; the check may be strict, the count is what was seen."""
+    if among is None or len(members) >= among:
+        return members
+    rest = [m for m in best_first if m not in members]
+    return members + rest[:among - len(members)]
 
 
 def superlative_set(scored: list[tuple[float, WorldObject, str]],
                     own: frozenset[str] = frozenset(),
                     stated: Mapping[str, Sequence[tuple[str, float, str]]] | None = None,
-                    ) -> list[WorldObject]:
+                    among: int | None = None) -> list[WorldObject]:
+    """`superlative_members`, made up to a stated group size (`filled_group`)."""
+    best_first = [o for _s, o, _w in sorted(scored, key=lambda t: (-t[0], t[1].id))]
+    return filled_group(superlative_members(scored, own, stated), best_first, among)
+
+
+def superlative_members(scored: list[tuple[float, WorldObject, str]],
+                        own: frozenset[str] = frozenset(),
+                        stated: Mapping[str, Sequence[tuple[str, float, str]]] | None = None,
+                        ) -> list[WorldObject]:
     """The objects a superlative ranks ("the larger of the two next to X"): those satisfying every
     stated map fact; when none does, those satisfying every fact that some candidate satisfies
     (``stated``: each one's `stated_facts`; a fact no candidate meets ranks none of them, and
@@ -75,7 +96,7 @@ def apply_superlative(scored: list[tuple[float, WorldObject, str]], interp: Inte
     ``stated``) is the answer too: nothing else meets what the candidates can meet."""
     sup = interp.superlative
     assert sup is not None
-    members = superlative_set(scored, own, stated)
+    members = superlative_set(scored, own, stated, sup.among)
     alone = len(members) == 1 and not any(FULL_MATCH_NOTE in why for _s, _o, why in scored) \
         and members == meeting_what_some_meet(scored, stated)
     ref = None

@@ -1,0 +1,67 @@
+"""A superlative over a group whose size the words state ("the larger of the two pools next to
+X"; issue 11, blind helsinki-unseen-v2 010): the group has that many members even when a strict
+map check passes fewer (one pool touches X, the other lies 5 m off, a borderline "next to"), so
+the superlative ranks both and is asked of both. Invented sentences and map."""
+
+from __future__ import annotations
+
+from types import MappingProxyType
+
+import pytest
+from shapely.geometry import box
+
+from tests.agents.invented_maps import building
+from worlds_flow.agents.heuristic_ask import ask
+from worlds_flow.agents.heuristic_ground import ground
+from worlds_flow.agents.heuristic_interpret import interpret
+from worlds_flow.geo import LocalFrame
+from worlds_flow.sws.model import WorldObject
+from worlds_flow.sws.prior import PriorLayer
+from worlds_flow.sws.state import StructuredWorldState
+
+
+def _area(oid: str, cls: str, sub: str, geom) -> WorldObject:
+    return WorldObject(id=oid, cls=cls, subtype=sub, footprint=geom, also=(),
+                       names=MappingProxyType({}), tags=MappingProxyType({}))
+
+
+@pytest.mark.parametrize(("text", "among"), [
+    ("Larger of the two pools next to Halde Gallery.", 2),
+    ("The smallest of the three parks beside the Halde Gallery.", 3),
+    ("Of the four 10-storey buildings, the one closest to the market hall.", 4),
+])
+def test_the_stated_size_of_the_group_is_read(text: str, among: int) -> None:
+    interp, _ = interpret(text)
+    assert interp.superlative is not None and interp.superlative.among == among, interp
+
+
+def test_no_group_size_without_a_number_said_of_the_group() -> None:
+    for text in ("The largest park next to Halde Gallery.",
+                 "I want the two closest to the pub, of the five houses."):
+        interp, _ = interpret(text)
+        assert interp.superlative is not None and interp.superlative.among is None, text
+
+
+def _gallery_world(tag: str, cls: str, sub: str) -> StructuredWorldState:
+    gallery = building("w:gal", box(0, 0, 60, 40), use="public", name="Halde Gallery")
+    touching = _area("w:small", cls, sub, box(60, 0, 78, 20))  # 360 m2, 0 m off
+    off = _area("w:large", cls, sub, box(5, -26, 26, -5))  # 441 m2, 5 m off
+    far = _area("w:far", cls, sub, box(300, 300, 360, 350))
+    return StructuredWorldState(PriorLayer.from_objects(
+        [gallery, touching, off, far], LocalFrame(60.17, 24.94), source=f"memory:{tag}",
+        content_hash=tag))
+
+
+@pytest.mark.parametrize(("cls", "sub", "noun"), [("water", "water", "pools"),
+                                                  ("park", "park", "parks")])
+def test_the_larger_of_the_two_is_ranked_over_both(cls: str, sub: str, noun: str) -> None:
+    """Before: the one full match (the touching one) was the whole set: nothing was ranked, it
+    led, and no superlative was asked of the larger one 5 m off."""
+    text = f"Larger of the two {noun} next to Halde Gallery."
+    sws = _gallery_world(f"group2{cls}", cls, sub)
+    interp, parse = interpret(text)
+    g = ground(interp, parse, sws, seed=0, instruction=text)
+    assert g.candidates[0].object_id == "w:large", g.candidates
+    reqs = ask(interp, tuple(g.anchors), tuple(g.candidates), sws, reasoner_id="r0")
+    asked = {q.object_id for q in reqs if "largest_of" in q.question}
+    assert asked == {"w:large", "w:small"}, [q.question for q in reqs]
