@@ -23,6 +23,7 @@ from dataclasses import dataclass, field, replace
 from worlds_flow.agents.geometry import is_direction
 from worlds_flow.agents.grounding.anchors import (
     LINE_CLASSES,
+    by_the_other_places,
     joined_name,
     own_name,
     relation_for,
@@ -110,6 +111,9 @@ def ground(
                 if b:
                     objs = sorted(objs, key=lambda o: min(
                         float(o.footprint.distance(x.footprint)) for x in b))
+        elif objs and any(b.named and b.phrase != a.phrase for b in parse.anchors):
+            objs = [by_the_other_places(sws, a, objs[0], _other_places(sws, a, parse, turns),
+                                        radius_m, turns)]
         if objs:
             g.anchor_objects[a.phrase] = objs
             # generic anchors are sought around it: every segment of a street, else its lead

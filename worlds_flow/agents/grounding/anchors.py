@@ -165,6 +165,24 @@ def second_objects(sws: StructuredWorldState, a: ParsedAnchor, first: WorldObjec
     return objs[:1] if a.relation == "between" else objs
 
 
+def by_the_other_places(sws: StructuredWorldState, a: ParsedAnchor, lead: WorldObject,
+                        refs: Sequence[WorldObject], radius: float,
+                        turns: list[int]) -> WorldObject:
+    """A name two far-apart places carry (the Wittelsbacherbrunnen of the Residenz courtyard, a
+    point, and the one at Lenbachplatz, an area 690 m off): the one by the description's other
+    places ("Inside the Residenz ... the Wittelsbacherbrunnen fountain") is meant, whatever its
+    extent. ``lead`` stays when it lies within ``radius`` of one of them, or no other does."""
+    def gap(o: WorldObject) -> float:
+        return min(float(o.footprint.distance(r.footprint)) for r in refs)
+
+    if not refs or gap(lead) <= radius:
+        return lead
+    same = [o for o, s in name_match(sws, a.phrase, turns) if s >= 1.0 and o.id != lead.id
+            and o.cls not in LINE_CLASSES and all(r.id != o.id for r in refs)]
+    near = sorted((gap(o), o.id, o) for o in same if gap(o) <= radius)
+    return near[0][2] if near else lead
+
+
 def extent_rank(o: WorldObject) -> int:
     """0 areas, 1 lines, 2 points (and transit stops / stands named after a place)."""
     t = o.footprint.geom_type

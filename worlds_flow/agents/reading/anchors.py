@@ -275,6 +275,12 @@ class AnchorReader(ImplicitAnchorReader):
                 if held is not None and (held.second is prev or held.relation not in (
                         "inside", "near", "at")):
                     continue  # "between X and the lower building next to it": about X
+                if prev is not None and compared_with(sp, prev):
+                    # "much bigger than the little Küchenhof courtyard right beside it": where
+                    # the look-alike lies says which one the target is set against, not a place
+                    # to check it by (a bare "courtyard" is any courtyard, the target's too)
+                    used.add(prev.start)
+                    continue
                 if prev is not None and not self.target_ref(prev):
                     rel = self._converse(r, self._part_relation(sp, r, obj))
                     named = self._copula_name(sp, obj) if prev.kind == "generic" else None
