@@ -65,3 +65,23 @@ def test_the_larger_of_the_two_is_ranked_over_both(cls: str, sub: str, noun: str
     reqs = ask(interp, tuple(g.anchors), tuple(g.candidates), sws, reasoner_id="r0")
     asked = {q.object_id for q in reqs if "largest_of" in q.question}
     assert asked == {"w:large", "w:small"}, [q.question for q in reqs]
+
+
+def test_a_group_is_made_up_only_by_those_of_its_own_kind() -> None:
+    """"There are four 10-storey buildings in the centre; of those, the one closest to X": two
+    of the four lie out of reach; a closer building whose storeys the map leaves open is no
+    member (the first version of the rule made the group up with it, and it was "closest";
+    helsinki-unseen-v2 014)."""
+    hall = building("w:hall", box(0, 0, 40, 30), use="retail", name="Ostro Hall")
+    open_levels = building("w:open", box(45, 0, 60, 15))
+    tall_near = building("w:t1", box(0, 50, 20, 70), levels=10)
+    tall_far = building("w:t2", box(100, 0, 120, 20), levels=10)
+    sws = StructuredWorldState(PriorLayer.from_objects(
+        [hall, open_levels, tall_near, tall_far], LocalFrame(60.17, 24.94),
+        source="memory:four10", content_hash="four10"))
+    text = ("There are four 10-storey buildings in the centre; of those, the one closest to "
+            "Ostro Hall.")
+    interp, parse = interpret(text)
+    assert interp.superlative is not None and interp.superlative.among == 4
+    g = ground(interp, parse, sws, seed=0, instruction=text)
+    assert g.candidates[0].object_id == "w:t1", g.candidates

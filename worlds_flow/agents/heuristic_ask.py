@@ -19,7 +19,7 @@ from worlds_flow.agents.grounding.facts import (
     levels_wanted,
     subtype_fact,
 )
-from worlds_flow.agents.grounding.predicates import filled_group, ranked_from
+from worlds_flow.agents.grounding.predicates import GROUP_NOTE, ranked_from
 from worlds_flow.agents.reading.vocab import USE_KINDS
 from worlds_flow.records import Anchor, Candidate, Interpretation, Request
 from worlds_flow.sws.state import StructuredWorldState
@@ -61,12 +61,11 @@ def _superlative_request(interp: Interpretation, grounded: list[Anchor],
     # Over the set grounding ranked (`grounding.predicates.superlative_set`): the candidates that
     # satisfy every stated map fact, not every candidate (the largest building of the area is
     # not "the larger of the two on X Street").
-    members = [c.object_id for c in candidates if FULL_MATCH_NOTE in c.justification]
+    members = [c.object_id for c in candidates if FULL_MATCH_NOTE in c.justification
+               or GROUP_NOTE in c.justification]
     if not members:
         top = max((c.score for c in candidates), default=0.0)
         members = [c.object_id for c in candidates if c.score >= top - 2 * TIE_BAND]
-    best_first = [c.object_id for c in sorted(candidates, key=lambda c: (-c.score, c.object_id))]
-    members = filled_group(members, best_first, sup.among)
     others = [i for i in members if i != oid][:7]
     if sup.kind in ("closest_to", "farthest_from"):
         k = sup.anchor if sup.anchor is not None else 0

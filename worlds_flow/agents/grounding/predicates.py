@@ -5,7 +5,6 @@ house from the hotel on Elm Street"), both ranking the members that satisfy ever
 from __future__ import annotations
 
 from collections.abc import Mapping, Sequence
-from typing import TypeVar
 
 import shapely
 from shapely.geometry.base import BaseGeometry
@@ -16,17 +15,28 @@ from worlds_flow.records import Interpretation, Ordinal
 from worlds_flow.sws.model import WorldObject
 
 SUPERLATIVE_BONUS = 0.25
-T = TypeVar("T")
+# The note on a candidate that made up a group of a stated size (`filled_group`): the Reasoner
+# asks the superlative of it as of a full match.
+GROUP_NOTE = "one of the group said"
+# Facts that are no placement: a candidate that misses one of these is not of the group said.
+_OWN_FACTS = ("levels", "subtype", "size", "area")
 
 
-def filled_group(members: list[T], best_first: Sequence[T], among: int | None) -> list[T]:
+def filled_group(members: list[WorldObject], scored: list[tuple[float, WorldObject, str]],
+                 stated: Mapping[str, Sequence[tuple[str, float, str]]] | None,
+                 among: int | None) -> list[WorldObject]:
     """A group the words give a size ("the larger of the two pools next to X") has that many
-    members: when fewer meet every check (one pool 5 m from X, a borderline "next to"), the
-    best-scored others make it up; the check may be strict, the count is what was seen."""
-    if among is None or len(members) >= among:
+    members: when fewer meet every fact, the best-scored others that miss only a placement
+    make it up (one pool 5 m from X: a borderline "next to"; the distance check may be strict,
+    the count is what the writer saw). One that misses its own facts (no 10 storeys mapped
+    for "the four 10-storey buildings") is no member: the rest of the group lies out of reach."""
+    if among is None or stated is None or len(members) >= among:
         return members
-    rest = [m for m in best_first if m not in members]
-    return members + rest[:among - len(members)]
+    have = {m.id for m in members}
+    own_ok = [o for _s, o, _w in sorted(scored, key=lambda t: (-t[0], t[1].id))
+              if o.id not in have and all(k in facts_met(stated.get(o.id, ())) for k, _v, _r
+                                          in stated.get(o.id, ()) if k in _OWN_FACTS)]
+    return members + own_ok[:among - len(members)]
 
 
 def superlative_set(scored: list[tuple[float, WorldObject, str]],
@@ -34,8 +44,7 @@ def superlative_set(scored: list[tuple[float, WorldObject, str]],
                     stated: Mapping[str, Sequence[tuple[str, float, str]]] | None = None,
                     among: int | None = None) -> list[WorldObject]:
     """`superlative_members`, made up to a stated group size (`filled_group`)."""
-    best_first = [o for _s, o, _w in sorted(scored, key=lambda t: (-t[0], t[1].id))]
-    return filled_group(superlative_members(scored, own, stated), best_first, among)
+    return filled_group(superlative_members(scored, own, stated), scored, stated, among)
 
 
 def superlative_members(scored: list[tuple[float, WorldObject, str]],
@@ -110,11 +119,14 @@ def apply_superlative(scored: list[tuple[float, WorldObject, str]], interp: Inte
         return scored
     win = ranked[0].id
     top = set_top(scored, members)
+    filled = {m.id for m in members} - {o.id for _s, o, w in scored if FULL_MATCH_NOTE in w}
     out = []
     for s, o, why in scored:
         if o.id == win:
             s = max(s, top) + SUPERLATIVE_BONUS
             why = f"{why}; {sup.kind.replace('_', ' ')} of the {len(members)} matching"
+        if o.id in filled and sup.among is not None:
+            why = f"{why}; {GROUP_NOTE}"
         out.append((s, o, why))
     return out
 
