@@ -85,3 +85,22 @@ def test_a_group_is_made_up_only_by_those_of_its_own_kind() -> None:
     assert interp.superlative is not None and interp.superlative.among == 4
     g = ground(interp, parse, sws, seed=0, instruction=text)
     assert g.candidates[0].object_id == "w:t1", g.candidates
+
+
+def test_a_group_is_not_made_up_by_one_that_fails_a_placement() -> None:
+    """"The larger of the two car parks named X, the one of about 1250 m2 that touches Y": a
+    car park 68 m from Y fails "touches", clearly; it is no member (34d1f5c made the group up
+    with it: 'largest of the 2', tied at the top with the target; porto-unseen-v1 010 flew to
+    both)."""
+    hall = building("w:hall", box(0, 0, 40, 30), use="retail", name="Ostro Hall")
+    target = _area("w:lot", "parking", "surface", box(40, 0, 75, 35))  # 1225 m2, touching
+    away = _area("w:away", "parking", "surface", box(110, 0, 148, 38))  # 1444 m2, 70 m off
+    sws = StructuredWorldState(PriorLayer.from_objects(
+        [hall, target, away], LocalFrame(41.14, -8.61), source="memory:lots2",
+        content_hash="lots2"))
+    text = "The larger of the two car parks, the one of about 1250 m2 that touches Ostro Hall."
+    interp, parse = interpret(text)
+    g = ground(interp, parse, sws, seed=0, instruction=text)
+    assert g.candidates[0].object_id == "w:lot", g.candidates
+    assert not [c for c in g.candidates if c.object_id == "w:away" and "group" in
+                c.justification], g.candidates

@@ -70,7 +70,8 @@ def relation_facts(o: WorldObject, grounded, sws, *, skip_context_class: bool = 
         for anchor in ([objs[0]] if across or rel == "between" else objs):
             use = objs[:2] if rel == "between" else (objs if across else [anchor])
             out, conf, text = check_relation(o, use, rel, None, sws)
-            val = conf if out is Outcome.PASS else (0.35 if out is Outcome.UNKNOWN else 0.0)
+            val = conf if out is Outcome.PASS else (UNKNOWN_FACT if out is Outcome.UNKNOWN
+                                                    else 0.0)
             # People say "next to" of things tens of metres apart: closeness still ranks.
             gap = float(o.footprint.distance(anchor.footprint))
             if is_direction(rel) and a.phrase != ranked:
@@ -237,6 +238,7 @@ def area_fact(o: WorldObject, bounds: str) -> tuple[float, str]:
 # The justification of a candidate that satisfies every stated map fact (the superlative set).
 FULL_MATCH_NOTE = "stated map fact(s)"
 FACT_OK = 0.75  # a stated fact counts as satisfied at or above this value
+UNKNOWN_FACT = 0.35  # a relation the map cannot settle (just over a limit): neither met nor failed
 ALL_FACTS_BONUS = 0.2  # candidates satisfying every stated map fact stand clear of the rest
 
 

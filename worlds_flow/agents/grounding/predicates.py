@@ -10,7 +10,12 @@ import shapely
 from shapely.geometry.base import BaseGeometry
 
 from worlds_flow.agents.geometry import superlative_rank
-from worlds_flow.agents.grounding.facts import FULL_MATCH_NOTE, TIE_BAND, facts_met
+from worlds_flow.agents.grounding.facts import (
+    FULL_MATCH_NOTE,
+    TIE_BAND,
+    UNKNOWN_FACT,
+    facts_met,
+)
 from worlds_flow.records import Interpretation, Ordinal
 from worlds_flow.sws.model import WorldObject
 
@@ -26,17 +31,22 @@ def filled_group(members: list[WorldObject], scored: list[tuple[float, WorldObje
                  stated: Mapping[str, Sequence[tuple[str, float, str]]] | None,
                  among: int | None) -> list[WorldObject]:
     """A group the words give a size ("the larger of the two pools next to X") has that many
-    members: when fewer meet every fact, the best-scored others that miss only a placement
-    make it up (one pool 5 m from X: a borderline "next to"; the distance check may be strict,
-    the count is what the writer saw). One that misses its own facts (no 10 storeys mapped
-    for "the four 10-storey buildings") is no member: the rest of the group lies out of reach."""
+    members: when fewer meet every fact, the best-scored others whose placement the map only
+    cannot settle make it up (one pool 5 m from X: a borderline "next to"; the distance check
+    may be strict, the count is what the writer saw). One that misses its own facts (no 10
+    storeys mapped for "the four 10-storey buildings") or fails a placement (a car park 68 m
+    from what the target touches) is no member: the rest of the group lies out of reach."""
     if among is None or stated is None or len(members) >= among:
         return members
     have = {m.id for m in members}
-    own_ok = [o for _s, o, _w in sorted(scored, key=lambda t: (-t[0], t[1].id))
-              if o.id not in have and all(k in facts_met(stated.get(o.id, ())) for k, _v, _r
-                                          in stated.get(o.id, ()) if k in _OWN_FACTS)]
-    return members + own_ok[:among - len(members)]
+
+    def borderline(facts: Sequence[tuple[str, float, str]]) -> bool:
+        met = facts_met(facts)
+        return all(k in met if k in _OWN_FACTS else v >= UNKNOWN_FACT for k, v, _r in facts)
+
+    rest = [o for _s, o, _w in sorted(scored, key=lambda t: (-t[0], t[1].id))
+            if o.id not in have and borderline(stated.get(o.id, ()))]
+    return members + rest[:among - len(members)]
 
 
 def superlative_set(scored: list[tuple[float, WorldObject, str]],
