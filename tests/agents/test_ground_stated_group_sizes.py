@@ -8,7 +8,7 @@ from __future__ import annotations
 from types import MappingProxyType
 
 import pytest
-from shapely.geometry import box
+from shapely.geometry import LineString, box
 
 from tests.agents.invented_maps import building
 from worlds_flow.agents.heuristic_ask import ask
@@ -104,3 +104,26 @@ def test_a_group_is_not_made_up_by_one_that_fails_a_placement() -> None:
     assert g.candidates[0].object_id == "w:lot", g.candidates
     assert not [c for c in g.candidates if c.object_id == "w:away" and "group" in
                 c.justification], g.candidates
+
+
+def test_a_set_of_full_matches_is_ranked_as_it_is() -> None:
+    """"Four gardens line Elm Street. The one I mean is the smallest of the four, a bit under
+    600 m2, at the Guild Hall end": two gardens meet every fact; the facts pick within the group
+    of four, so a smaller garden only borderline near Guild Hall does not join it (a67010e's
+    rule made the group of four up with it and it was "the smallest"; london-unseen-v6 018)."""
+    elm = WorldObject(id="w:elm", cls="road", subtype="residential",
+                      footprint=LineString([(0, 0), (0, 300)]), also=(),
+                      names=MappingProxyType({"name": "Elm Street"}),
+                      tags=MappingProxyType({"highway": "residential"}))
+    hall = building("w:hall", box(-20, 310, 20, 330), use="public", name="Guild Hall")
+    a = _area("w:g552", "park", "garden", box(2, 270, 26, 293))  # 552 m2, by both
+    b = _area("w:g672", "park", "garden", box(-30, 240, -2, 264))  # 672 m2, by both
+    small = _area("w:g324", "park", "garden", box(40, 230, 58, 248))  # 324 m2, 65 m from hall
+    sws = StructuredWorldState(PriorLayer.from_objects(
+        [elm, hall, a, b, small], LocalFrame(51.5, -0.1), source="memory:four-gardens",
+        content_hash="four-gardens"))
+    text = ("Four gardens line Elm Street. The one I mean is the smallest of the four, a bit "
+            "under 600 m2, at the Guild Hall end.")
+    interp, parse = interpret(text)
+    g = ground(interp, parse, sws, seed=0, instruction=text)
+    assert g.candidates[0].object_id == "w:g552", g.candidates

@@ -30,13 +30,15 @@ _OWN_FACTS = ("levels", "subtype", "size", "area")
 def filled_group(members: list[WorldObject], scored: list[tuple[float, WorldObject, str]],
                  stated: Mapping[str, Sequence[tuple[str, float, str]]] | None,
                  among: int | None) -> list[WorldObject]:
-    """A group the words give a size ("the larger of the two pools next to X") has that many
-    members: when fewer meet every fact, the best-scored others whose placement the map only
-    cannot settle make it up (one pool 5 m from X: a borderline "next to"; the distance check
-    may be strict, the count is what the writer saw). One that misses its own facts (no 10
-    storeys mapped for "the four 10-storey buildings") or fails a placement (a car park 68 m
-    from what the target touches) is no member: the rest of the group lies out of reach."""
-    if among is None or stated is None or len(members) >= among:
+    """A group the words give a size ("the larger of the two pools next to X") has more than one
+    member: when only one meets every fact, a superlative over it says nothing, and the strict
+    check lost the others; the best-scored candidates whose placement the map only cannot settle
+    make the group up (one pool 5 m from X: a borderline "next to"; the count is what the
+    writer saw). One that misses its own facts (no 10 storeys mapped) or fails a placement (a car
+    park 68 m from what the target touches) is no member. A set of two or more that meet every
+    fact is ranked as it is: the facts may pick within the group ("Four gardens line X. The one
+    I mean is the smallest of the four, ... at the Y end": not every one is at the Y end)."""
+    if among is None or stated is None or len(members) != 1:
         return members
     have = {m.id for m in members}
 
