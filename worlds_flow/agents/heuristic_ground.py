@@ -29,6 +29,7 @@ from worlds_flow.agents.grounding.anchors import (
     relation_for,
     resolve_generic,
     resolve_named,
+    said_again,
     same_named,
     second_objects,
     street_part,
@@ -128,7 +129,12 @@ def ground(
         if joined:  # one name split at its "and": both halves are that object
             g.anchor_objects[a.phrase] = g.anchor_objects[b.phrase] = joined
             g.unresolved = [p for p in g.unresolved if p not in (a.phrase, b.phrase)]
+    leads = [(a, g.anchor_objects[a.phrase][0]) for a in named if a.phrase in g.anchor_objects]
     for a in generic:
+        again = said_again(a, leads, instruction) if instruction else None
+        if again is not None:  # "X; ... against the church": the church is X
+            g.anchor_objects[a.phrase] = [again]
+            continue
         # "across Elm Street from the church": the church is sought around the street
         pair = (second_objects(sws, a, None, rng, turns, radius_m)
                 if a.second is not None and a.second.named else [])

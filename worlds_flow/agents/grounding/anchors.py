@@ -296,3 +296,35 @@ def named_target(instruction: str, anchors: Sequence[ParsedAnchor]) -> ParsedAnc
             best = (i, a)
     return best[1] if best else None
 
+
+
+def said_again(a: ParsedAnchor, named: Sequence[tuple[ParsedAnchor, WorldObject]],
+               instruction: str) -> WorldObject | None:
+    """"Walk up to Église Saint-Charles; ... the building pressed against the church": a
+    definite generic anchor said after a name whose object is of its class is that named object
+    again (the name's own words need not say its class), not another object of the class near
+    it. None when no name said before it is of its class."""
+    if a.head_class is None or a.second is not None:
+        return None
+    low = instruction.lower()
+    said = [i for det in ("the", "that", "this")
+            for i in _at_words(low, f"{det} {a.phrase.lower()}")]
+    if not said:
+        return None
+    for b, lead in named:
+        i = low.find(b.phrase.lower())
+        if 0 <= i < said[-1] and of_kind(lead, a.head_class, a.head_subtype):
+            return lead
+    return None
+
+
+def _at_words(low: str, phrase: str) -> list[int]:
+    """Where ``phrase`` stands in ``low`` as whole words."""
+    out: list[int] = []
+    i = low.find(phrase)
+    while i >= 0:
+        end = i + len(phrase)
+        if (i == 0 or not low[i - 1].isalnum()) and (end >= len(low) or not low[end].isalnum()):
+            out.append(i)
+        i = low.find(phrase, i + 1)
+    return out
