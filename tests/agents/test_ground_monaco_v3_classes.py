@@ -55,3 +55,63 @@ def test_the_noun_said_after_a_name_of_its_class_is_that_named_object(
     object of its own neighbourhood), so the house against the other church led, or, with none
     mapped, nothing said which house touched it."""
     assert _leads(two_churches, text, "vito01") == ["w:h1"] * 3
+
+
+@pytest.mark.parametrize(("text", "name"), [
+    ("Look for the small square on the north side of the market, the Piazzetta Rossi.",
+     "Piazzetta Rossi"),
+    ("So there is this lawn sloping down below Eastham, the Prato Lungo, full of picnic "
+     "blankets. That lawn is the one we want.", "Prato Lungo"),
+    ("We want the little pool beside the hotel, the Bagno Blu.", "Bagno Blu"),
+])
+def test_a_name_apposed_at_the_end_of_the_target_clause_names_the_target(text: str,
+                                                                         name: str) -> None:
+    """Before: a bare "the NAME" set off by a comma after the places that locate the target
+    was one more landmark near it, so the named object itself was never sought (and a later
+    "That lawn is the one" pointing back at the target dropped any name it had)."""
+    interp, _ = interpret(text)
+    assert interp.target_name == name, interp
+
+
+def test_a_name_apposed_to_an_anchor_of_its_class_stays_that_anchor() -> None:
+    """Guard: "the cafe beside the river, the Velta": the name is the river's (its object is
+    no cafe), so the cafe by the river is sought, not the river."""
+    objs = [_obj("w:river", "water", "river", box(0, 0, 400, 20), name="Velta"),
+            _obj("n:c1", "amenity", "cafe", box(100, 25, 104, 29), name="Kiosk"),
+            _obj("n:c2", "amenity", "cafe", box(100, 200, 104, 204))]
+    assert _leads(objs, "Find the cafe beside the river, the Velta.", "velta01") == ["n:c1"] * 3
+
+
+@pytest.fixture(scope="module")
+def namesakes() -> list[WorldObject]:
+    """"Giardino Verde": a garden by the district "Oakvale" and a larger park of that name in
+    a town 4 km off; a playground beside the garden."""
+    return [_obj("n:oak", "poi", "suburb", box(0, 0, 1, 1), name="Oakvale"),
+            _obj("w:near", "park", "garden", box(100, 150, 200, 250), name="Giardino Verde"),
+            _obj("w:far", "park", "park", box(4000, 0, 4150, 150), name="Giardino Verde"),
+            _obj("w:play", "park", "playground", box(210, 150, 240, 180))]
+
+
+@pytest.mark.parametrize("text", [
+    "There's this garden up on the hill above Oakvale, the Giardino Verde, all palms.",
+    "Giardino Verde, the garden on the slope above Oakvale.",
+])
+def test_of_two_namesakes_the_one_by_the_places_named_is_the_target(
+        namesakes: list[WorldObject], text: str) -> None:
+    """Before: the seed picked which "Giardino Verde" led (the larger one 4 km off for some
+    Reasoners), and the compass fact to Oakvale, faded with the distance, left them tied."""
+    assert _leads(namesakes, text, "verde01", range(5)) == ["w:near"] * 5
+
+
+def test_a_public_pool_named_by_its_venue_is_the_pool_the_map_tags_as_an_amenity() -> None:
+    """Before: "swimming stadium" read as a stadium (a pitch), and a pool mapped
+    amenity=swimming_pool (the older tag of a public pool) was no swimming pool: the named pool
+    was never the target, the sports centre beside it was."""
+    objs = [_obj("w:pool", "amenity", "swimming_pool", box(0, 0, 60, 40),
+                 {"amenity": "swimming_pool"}, name="Bagni Aurora"),
+            _obj("w:gym", "pitch", "sports_centre", box(65, 0, 90, 30), name="Fit Club"),
+            _obj("n:cafe", "amenity", "cafe", box(0, 45, 4, 49))]
+    for text in ("The old swimming baths by the harbour.", "A swimming complex near X."):
+        assert interpret(text)[0].target_class == "swimming_pool", text
+    text = "Look for the public swimming stadium by the harbour, the Bagni Aurora."
+    assert _leads(objs, text, "aurora01") == ["w:pool"] * 3

@@ -24,6 +24,7 @@ from worlds_flow.agents.geometry import is_direction
 from worlds_flow.agents.grounding.anchors import (
     LINE_CLASSES,
     by_the_other_places,
+    by_the_places,
     joined_name,
     own_name,
     relation_for,
@@ -173,9 +174,15 @@ def ground(
             if interp.target_class is None or not lead.is_a(interp.target_class):
                 # No class read, or the class word names what the named object houses (the
                 # museum mapped on its building): the class sought is the named object's own.
-                interp = interp.model_copy(update={"target_class": lead.cls, "in_prior": True})
+                kind = lead.subtype if lead.subtype == interp.target_class else \
+                    interp.target_subtype  # amenity=swimming_pool for "the swimming pool"
+                interp = interp.model_copy(update={"target_class": lead.cls, "in_prior": True,
+                                                   "target_subtype": kind})
                 g.target_class = lead.cls
-            own_set = same_named(sws, own, lead, interp.target_class or lead.cls, turns)
+            own_set = by_the_places(
+                same_named(sws, own, lead, interp.target_class or lead.cls, turns),
+                [objs for a, objs in grounded if a.named and a.phrase != own.phrase])
+            own_obj = lead = own_set[0]
             if own.phrase in g.anchor_objects and g.anchor_objects[own.phrase][0] is not lead:
                 # The name's anchor is the target itself, not another object of that name
                 # (the grass patch inside the garden): no relation is checked against it.

@@ -328,3 +328,27 @@ def _at_words(low: str, phrase: str) -> list[int]:
             out.append(i)
         i = low.find(phrase, i + 1)
     return out
+
+
+# How much farther from the other places named than the nearest namesake an object carrying the
+# target's name may lie and still be meant (one namesake across town is another place)
+NAMESAKE_SPREAD_M = 1000.0
+
+
+def by_the_places(own: Sequence[WorldObject],
+                  places: Sequence[Sequence[WorldObject]]) -> list[WorldObject]:
+    """The objects carrying the target's own name that lie by the other places the description
+    names, the nearest first ("the garden above Fontvieille, the Jardin Exotique": the Jardin
+    Exotique by Fontvieille, not the park of that name in a town 4 km off): the places said
+    together are near one another, where a compass fact fades with the distance and leaves the
+    namesakes tied. Unchanged when it names no other place or one object carries the name."""
+    if len(own) < 2 or not places:
+        return list(own)
+
+    def gap(o: WorldObject) -> float:
+        return min(float(o.footprint.distance(x.footprint)) for objs in places for x in objs)
+
+    gaps = {o.id: gap(o) for o in own}
+    nearest = min(gaps.values())
+    kept = [o for o in own if gaps[o.id] <= nearest + NAMESAKE_SPREAD_M]
+    return sorted(kept, key=lambda o: (gaps[o.id], o.id)) if len(kept) < len(own) else list(own)

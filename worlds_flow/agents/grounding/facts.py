@@ -184,8 +184,10 @@ def uses_of(o: WorldObject) -> set[str]:
 def of_kind(o: WorldObject, cls: str, subtype: str | None) -> bool:
     """The object is what the class word names: of that class, or, for a word of an umbrella
     class with its kind ("museum" reads as poi museum), a building whose tags say it houses that
-    kind (a museum mapped on its building: building=yes + tourism=museum)."""
-    if o.is_a(cls):
+    kind (a museum mapped on its building: building=yes + tourism=museum); and an object of an
+    umbrella class whose kind is the class (amenity=swimming_pool, the older tag of a public
+    pool, for "the swimming pool")."""
+    if o.is_a(cls) or o.cls in UMBRELLA_CLASSES and o.subtype == cls:
         return True
     return cls in UMBRELLA_CLASSES and subtype is not None and o.is_a("building") and \
         subtype in uses_of(o)

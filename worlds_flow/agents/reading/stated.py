@@ -147,7 +147,9 @@ class StatedTargetReader(TargetReader):
                 seen = pointed_back(self.sp, sp, m)
                 if seen or stated:
                     t = seen or m
-                    self.s.target, self.s.target_name = t, None
+                    if t is not self.s.target:  # pointing back at the target keeps its name
+                        self.s.target_name = None
+                    self.s.target = t
                     self.s.target_sent = next(k for k, q in enumerate(self.sp)
                                               if t in q.mentions)
                 return

@@ -94,9 +94,32 @@ def name_of_target(s: Structure, sp: SentenceParse) -> None:
                 s.target_name = m if m.kind == "name" else Mention(
                     m.start, m.end, "name", m.phrase, t.cls, t.subtype, None, [], m.head)
             return
-    said = _named_by_copula(sp, t)
+    said = _named_by_copula(sp, t) or _apposed_late(sp, t)
     if said is not None:
         s.target_name = said
+
+
+def _apposed_late(sp: SentenceParse, t: Mention) -> Mention | None:
+    """"this garden hanging on the cliff above X, the NAME, all terraces of ...", "look for the
+    public swimming stadium on the harbour side of the road, the NAME.": a bare "the NAME" set
+    off by a comma at the end of the target's clause, past only the places that locate it,
+    names the target. The name stays an anchor too: grounding takes it as the target's only
+    when its object is of the class sought ("near the river, the Thames" names the river)."""
+    toks = sp.toks
+    for k in range(t.end, len(toks) - 2):
+        if toks[k].low in V.CLAUSE_WORDS or toks[k].low in ("is", "are", "was", ";"):
+            return None
+        if toks[k].low != "," or toks[k + 1].low != "the":
+            continue
+        m = mention_at(sp, k + 2)
+        if m is None or m.kind != "name" or m.start != k + 2 or m.cls not in (None, t.cls):
+            continue
+        ends = m.end >= len(toks) or toks[m.end].punct
+        between = [x for x in sp.mentions if t.end <= x.start < k]
+        located = all(x.kind == "name" or any(r.end <= x.start and r.start >= t.end
+                                              for r in sp.relations) for x in between)
+        return m if ends and located else None
+    return None
 
 
 def _named_by_copula(sp: SentenceParse, t: Mention) -> Mention | None:

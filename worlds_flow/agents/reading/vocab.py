@@ -209,6 +209,8 @@ COMPOUNDS: dict[tuple[str, ...], tuple[str, str | None]] = {
     ("tennis", "court"): ("pitch", "tennis"), ("tennis", "courts"): ("pitch", "tennis"),
     ("basketball", "court"): ("pitch", "basketball"),
     ("swimming", "pool"): ("swimming_pool", None),
+    # a public pool named by its venue ("the swimming stadium", "the old swimming baths")
+    **{("swimming", venue): ("swimming_pool", None) for venue in ("stadium", "baths", "complex")},
     # a fountain's pool is its basin, water the map holds (no swimming pool)
     ("fountain", "pool"): ("water", "fountain"), ("fountain", "basin"): ("water", "fountain"),
     ("wooded", "area"): ("forest", None), ("woodland", "area"): ("forest", None),
