@@ -115,3 +115,29 @@ def test_a_public_pool_named_by_its_venue_is_the_pool_the_map_tags_as_an_amenity
         assert interpret(text)[0].target_class == "swimming_pool", text
     text = "Look for the public swimming stadium by the harbour, the Bagni Aurora."
     assert _leads(objs, text, "aurora01") == ["w:pool"] * 3
+
+
+@pytest.mark.parametrize(("text", "cls", "name"), [
+    ("At the airfield there are three helicopter pads side by side, numbered 1 to 3. Land on "
+     "pad number 2, the middle one.", "poi", "2"),
+    ("Behind the club house there are four tennis courts, numbered 1 to 4. We want court "
+     "number 3.", "pitch", "3"),
+])
+def test_a_number_after_a_noun_of_the_target_names_the_member(text: str, cls: str,
+                                                              name: str) -> None:
+    """Before: "pad number 2" was a house number (a building), and "pads" no object noun, so a
+    building was sought; maps carry a pad's or a court's number as its name."""
+    interp, _ = interpret(text)
+    assert (interp.target_class, interp.target_name) == (cls, name), interp
+
+
+def test_the_numbered_pad_is_the_one_the_map_names_so() -> None:
+    """Before: the pads' row read no class and "number 2" a building: the building named
+    "2" nearby or any building led."""
+    pads = [_obj(f"w:p{n}", "poi", None, box(30 * n, 0, 30 * n + 20, 20),
+                 {"aeroway": "helipad"}, name=str(n)) for n in (1, 2, 3)]
+    objs = [*pads, building("w:b2", box(0, 40, 30, 70), name="2"),
+            _obj("n:air", "poi", "suburb", box(50, -40, 51, -39), name="Lindfield")]
+    text = ("At the heliport in Lindfield there are three helicopter pads side by side, "
+            "numbered 1 to 3. Land on pad number 2, the middle one.")
+    assert _leads(objs, text, "pads01") == ["w:p2"] * 3

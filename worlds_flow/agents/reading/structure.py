@@ -20,6 +20,7 @@ from worlds_flow.agents.reading.anchors import AnchorReader
 from worlds_flow.agents.reading.clauses import one_with_modifiers
 from worlds_flow.agents.reading.generics import Mention
 from worlds_flow.agents.reading.sentence import SentenceParse, Structure, mention_at
+from worlds_flow.agents.reading.target import numbered_member
 from worlds_flow.agents.reading.way import first_met, opens_a_way, way_anchors, way_start
 from worlds_flow.agents.reading.words import is_modifier_word
 
@@ -67,6 +68,7 @@ class Reader(AnchorReader):
     def read(self) -> Structure:
         self.find_target()
         self._stated_target()
+        numbered_member(self.s)
         t = self.s.target
         if t is not None:
             sp = self.sp[self.s.target_sent]

@@ -173,3 +173,25 @@ def vehicle_by_cue(sp: SentenceParse) -> Mention | None:
             sp.mentions = sorted([*sp.mentions, m], key=lambda x: x.start)
             return m
     return None
+
+
+_NUMBER_WORDS = ("number", "no.", "no", "nr")
+
+
+def numbered_member(s: Structure) -> None:
+    """"six helicopter pads in a row, numbered 1 to 6. Go to pad number 4": a number after
+    "number" that follows a noun of the target's class (the target's, or one of the group
+    said) names it: maps carry such numbers as the name (a pad, a court, a gate named "4")."""
+    t = s.target
+    if t is None or s.target_name is not None or t.cls is None:
+        return
+    for sp in s.sentences[s.target_sent:]:
+        toks = sp.toks
+        for k in range(1, len(toks) - 1):
+            said = object_word(toks[k - 1].low) if not toks[k - 1].punct else None
+            if toks[k].low in _NUMBER_WORDS and toks[k + 1].low.isdigit() and said is not None \
+                    and said[0] == t.cls and said[1] in (None, t.subtype):
+                n = toks[k + 1]
+                s.target_name = Mention(k + 1, k + 2, "name", n.text, t.cls, t.subtype, None, [],
+                                        n.low)
+                return

@@ -52,6 +52,8 @@ _PRIOR: dict[str, tuple[str, str | None]] = {
     # it is the shape ("an oval building")
     "field": ("grass", "meadow"),  # open land; a sports field names its sport ("football field")
     "stadium": ("pitch", "stadium"),
+    # a helicopter's landing pad (aeroway=helipad; a named point or area of the map)
+    "helipad": ("poi", "helipad"), "pad": ("poi", "helipad"),
     # the kind of still water the map's water=* tag states (Livingstone Lake: water=lake)
     # an electricity substation stands on its own fenced plot (power=substation, mapped with
     # landuse=industrial)
@@ -209,6 +211,7 @@ COMPOUNDS: dict[tuple[str, ...], tuple[str, str | None]] = {
     ("tennis", "court"): ("pitch", "tennis"), ("tennis", "courts"): ("pitch", "tennis"),
     ("basketball", "court"): ("pitch", "basketball"),
     ("swimming", "pool"): ("swimming_pool", None),
+    ("helicopter", "pad"): ("poi", "helipad"), ("landing", "pad"): ("poi", "helipad"),
     # a public pool named by its venue ("the swimming stadium", "the old swimming baths")
     **{("swimming", venue): ("swimming_pool", None) for venue in ("stadium", "baths", "complex")},
     # a fountain's pool is its basin, water the map holds (no swimming pool)
