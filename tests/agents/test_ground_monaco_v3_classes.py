@@ -141,3 +141,38 @@ def test_the_numbered_pad_is_the_one_the_map_names_so() -> None:
     text = ("At the heliport in Lindfield there are three helicopter pads side by side, "
             "numbered 1 to 3. Land on pad number 2, the middle one.")
     assert _leads(objs, text, "pads01") == ["w:p2"] * 3
+
+
+def test_a_name_in_brackets_after_an_anchor_is_that_anchor_not_the_target() -> None:
+    """Before: "(Forte Vecchio)" after the place the opener locates by was the first name no
+    relation took, so it was read as the target's own name and no lawn was sought."""
+    interp, _ = interpret("Up on the hill, right beside the Old Fort (Forte Vecchio), there's "
+                          "a small lawn.")
+    assert (interp.target_class, interp.target_name) == ("grass", None), interp
+
+
+@pytest.fixture(scope="module")
+def fort_gardens() -> list[WorldObject]:
+    """"Forte Vecchio" (the map's name of the Old Fort) with two gardens against it, one
+    tagged access=private; "Old Fort Lane" 300 m off with a garden against it."""
+    return [_obj("r:fort", "poi", None, box(0, 0, 80, 60), name="Forte Vecchio"),
+            _obj("w:priv", "park", "garden", box(81, 0, 120, 40), {"access": "private"}),
+            _obj("w:open", "park", "garden", box(0, 61, 40, 100)),
+            _obj("w:lane", "road", "residential", box(400, 0, 600, 4), name="Old Fort Lane"),
+            _obj("w:lanegarden", "park", "garden", box(450, 5, 490, 45))]
+
+
+def test_a_bracketed_alias_stands_for_the_object_the_map_names_exactly(
+        fort_gardens: list[WorldObject]) -> None:
+    """Before: "Old Fort" matched "Old Fort Lane" loosely, so the garden against the lane
+    passed "right beside" and led; the bracketed "Forte Vecchio" is the name the map holds."""
+    text = "Right beside the Old Fort (Forte Vecchio) there's a garden."
+    assert set(_leads(fort_gardens, text, "fort01")) <= {"w:priv", "w:open"}
+
+
+def test_a_private_place_is_the_one_the_map_tags_access_private(
+        fort_gardens: list[WorldObject]) -> None:
+    """Before: "private" was no fact, so the two gardens against the fort tied."""
+    text = "Right beside the Old Fort (Forte Vecchio) there's a private garden."
+    assert interpret(text)[0].attributes.get("access") == "private"
+    assert _leads(fort_gardens, text, "fort02") == ["w:priv"] * 3

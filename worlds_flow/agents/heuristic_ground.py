@@ -23,6 +23,7 @@ from dataclasses import dataclass, field, replace
 from worlds_flow.agents.geometry import is_direction
 from worlds_flow.agents.grounding.anchors import (
     LINE_CLASSES,
+    bracketed_aliases,
     by_the_other_places,
     by_the_places,
     joined_name,
@@ -130,6 +131,8 @@ def ground(
         if joined:  # one name split at its "and": both halves are that object
             g.anchor_objects[a.phrase] = g.anchor_objects[b.phrase] = joined
             g.unresolved = [p for p in g.unresolved if p not in (a.phrase, b.phrase)]
+    bracketed_aliases(sws, named, g.anchor_objects, instruction, turns)
+    g.unresolved = [p for p in g.unresolved if p not in g.anchor_objects]
     leads = [(a, g.anchor_objects[a.phrase][0]) for a in named if a.phrase in g.anchor_objects]
     for a in generic:
         again = said_again(a, leads, instruction) if instruction else None

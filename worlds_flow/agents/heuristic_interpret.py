@@ -25,6 +25,7 @@ from dataclasses import dataclass, field
 from worlds_flow.agents.reading import attributes as A
 from worlds_flow.agents.reading import surfaces as S
 from worlds_flow.agents.reading import vocab as V
+from worlds_flow.agents.reading.access import access_of
 from worlds_flow.agents.reading.generics import Mention
 from worlds_flow.agents.reading.measures import read_area
 from worlds_flow.agents.reading.picks import member_words, pick_words, picks_one
@@ -363,6 +364,10 @@ def parse_instruction(text: str) -> Parse:
     p.attributes = A.to_dict(attrs, vehicle=vehicle)
     if area is not None and not vehicle:
         p.attributes["area"] = area
+    access = access_of(st.sentences[st.target_sent].toks, t.start, t.end) \
+        if t is not None and not vehicle else None
+    if access is not None:  # "a private garden": access=private on the map
+        p.attributes["access"] = access
     if attrs.colour_options:
         p.colour_options = tuple(attrs.colour_options)
         key = "colour" if "colour" in p.attributes else next(

@@ -352,3 +352,28 @@ def by_the_places(own: Sequence[WorldObject],
     nearest = min(gaps.values())
     kept = [o for o in own if gaps[o.id] <= nearest + NAMESAKE_SPREAD_M]
     return sorted(kept, key=lambda o: (gaps[o.id], o.id)) if len(kept) < len(own) else list(own)
+
+
+def bracketed_aliases(sws: StructuredWorldState, named: Sequence[ParsedAnchor],
+                      anchor_objects: dict[str, list[WorldObject]], instruction: str,
+                      turns: list[int]) -> None:
+    """"next to the Prince's Palace (Palais Princier)": a name in brackets after another is
+    the same object's other name; when only one of the two is a name the map holds exactly,
+    both stand for its object (the other, matched only loosely, found a street "Rue des
+    Princes"). In place."""
+    low = instruction.lower()
+    for a, b in zip(named, named[1:], strict=False):
+        if f"{a.phrase} ({b.phrase})".lower() not in low:
+            continue
+        exact = {x.phrase: bool(x.phrase in anchor_objects and _exactly_named(sws, x, turns))
+                 for x in (a, b)}
+        if exact[a.phrase] != exact[b.phrase]:
+            held, loose = (a, b) if exact[a.phrase] else (b, a)
+            anchor_objects[loose.phrase] = anchor_objects[held.phrase]
+
+
+def _exactly_named(sws: StructuredWorldState, a: ParsedAnchor, turns: list[int]) -> bool:
+    """The map holds an object whose own name is the phrase (not only a loose match)."""
+    want = normalize_name(a.phrase)
+    return any(n == want for o, _s in name_match(sws, a.phrase, turns)[:5]
+               for n, _w in own_names(o))

@@ -169,6 +169,9 @@ def levels_wanted(interp: Interpretation) -> float | None:
 
 
 SUBTYPE_OPEN = 0.5  # the value of a subtype fact the map leaves open (building=yes)
+# Facts the map may leave open (a subtype building=yes; an access it does not tag): open, they
+# contradict nothing and count as met, for half the bonus of a full match
+OPEN_KEYS = ("subtype", "access")
 # tags that say what it is for (power=substation on an industrial plot)
 _USE_KEYS = ("amenity", "tourism", "shop", "leisure", "parking", "power")
 # Classes that gather many kinds of things (amenity=bank, =restaurant, =statue; shop=*; a
@@ -258,10 +261,25 @@ def stated_facts(o: WorldObject, interp: Interpretation, grounded, sws,
     return list(zip(keys, vals, why, strict=True))
 
 
+# What the map's access=* says of a place only some may enter
+_CLOSED = {"private", "no", "customers", "members", "permit"}
+
+
+def access_fact(o: WorldObject, want: str) -> float:
+    """A stated access ("a private garden"): 1 when the map's access tag says it, 0 when it
+    says the place is open to all, 0.5 when the map leaves it unsaid (most private pools carry
+    no tag)."""
+    have = o.tags.get("access")
+    if have is None:
+        return SUBTYPE_OPEN
+    closed = have in _CLOSED
+    return 1.0 if closed == (want in _CLOSED) else 0.0
+
+
 def facts_met(facts: Sequence[tuple[str, float, str]]) -> set[str]:
     """The keys of the facts a candidate meets (a subtype the map leaves open contradicts
     nothing, so it counts as met)."""
-    return {k for k, v, _w in facts if v >= FACT_OK or k == "subtype" and v == SUBTYPE_OPEN}
+    return {k for k, v, _w in facts if v >= FACT_OK or k in OPEN_KEYS and v == SUBTYPE_OPEN}
 
 
 def _more_facts(o: WorldObject, interp: Interpretation, sws, pool: Sequence[WorldObject],
@@ -296,6 +314,11 @@ def _more_facts(o: WorldObject, interp: Interpretation, sws, pool: Sequence[Worl
         vals.append(size_fact(o, pool, size))
         keys.append("size")
         why.append(f"{o.area:.0f} m² ({size} asked)")
+    access = interp.attributes.get("access")
+    if access:
+        vals.append(access_fact(o, access))
+        keys.append("access")
+        why.append(f"access {o.tags.get('access') or 'not mapped'} ({access} asked)")
     if interp.attributes.get("area"):
         v, text = area_fact(o, interp.attributes["area"])
         vals.append(v)
@@ -317,15 +340,16 @@ def score_candidate(o: WorldObject, interp: Interpretation, grounded, sws,
         stated = stated_facts(o, interp, grounded, sws, pool)
     vals = [v for _k, v, _w in stated]
     why = [w for _k, _v, w in stated if w]
-    open_subtype = any(k == "subtype" and v == SUBTYPE_OPEN for k, v, _w in stated)
+    opened = [v for k, v, _w in stated if k in OPEN_KEYS and v == SUBTYPE_OPEN]
+    open_subtype = bool(opened)
     if vals:
         s = 0.2 + 0.55 * sum(vals) / len(vals)
         # A subtype the map leaves open (building=yes for "the houses") contradicts nothing: a
         # candidate that satisfies the other facts is a full match (in the superlative set), with
         # half the bonus, below one whose tags confirm the subtype.
         known = list(vals)
-        if open_subtype:
-            known.remove(SUBTYPE_OPEN)
+        for v in opened:
+            known.remove(v)
         if known and all(v >= FACT_OK for v in known):
             if open_subtype:
                 s += ALL_FACTS_BONUS / 2

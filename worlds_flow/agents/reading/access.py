@@ -60,3 +60,20 @@ def comes_in_from(toks: list[Tok], k: int, is_target: Callable[[int], bool]) -> 
         j -= 1
     verb = next((i for i in range(j + 1, k) if toks[i].low in _ACCESS_VERBS), None)
     return verb is not None and any(is_target(i) for i in range(verb + 1, k))
+
+
+# Who may go in, as the map's access=* tags it, said before the target's noun
+_ACCESS_WORDS = {"private": "private"}
+
+
+def access_of(toks: list[Tok], start: int, end: int) -> str | None:
+    """"a private garden", "the private pool behind X": a word of who may go in within the
+    target's noun phrase (after its article) is the map's access tag; None otherwise."""
+    k = start - 1
+    while k >= 0 and k >= start - 3 and not toks[k].punct and toks[k].low not in (
+            "the", "a", "an", "this", "that", "its", "their"):
+        k -= 1
+    for t in toks[max(k, 0):end]:
+        if t.low in _ACCESS_WORDS:
+            return _ACCESS_WORDS[t.low]
+    return None

@@ -99,6 +99,18 @@ def mention_at(sp: SentenceParse, k: int) -> Mention | None:
     return m
 
 
+def also_called(sp: SentenceParse, m: Mention) -> Mention | None:
+    """"the Prince's Palace (Palais Princier)": a name in brackets right after a mention is
+    the same object's other name (its own language's, the map's), no object of its own."""
+    toks = sp.toks
+    k = m.end
+    if k + 2 >= len(toks) or toks[k].low != "(":
+        return None
+    alias = next((x for x in sp.mentions if x.start == k + 1 and x.kind == "name"), None)
+    return alias if alias is not None and alias.end < len(toks) and \
+        toks[alias.end].low == ")" else None
+
+
 def mention_before(sp: SentenceParse, k: int) -> Mention | None:
     """The mention ending right before token k, skipping participles ("a black car parked")."""
     j = k

@@ -8,7 +8,12 @@ from __future__ import annotations
 from worlds_flow.agents.reading import vocab as V
 from worlds_flow.agents.reading.clauses import FRAME_START, one_with_modifiers
 from worlds_flow.agents.reading.generics import Mention
-from worlds_flow.agents.reading.sentence import SentenceParse, mention_at, mention_before
+from worlds_flow.agents.reading.sentence import (
+    SentenceParse,
+    also_called,
+    mention_at,
+    mention_before,
+)
 from worlds_flow.agents.reading.target import name_of_target, named_target, vehicle_by_cue
 from worlds_flow.agents.reading.way import opens_a_way
 from worlds_flow.agents.reading.wholes import NamedWholeReader
@@ -145,6 +150,9 @@ class TargetReader(NamedWholeReader):
                         lead.end < m.start and sp.toks[lead.end].low == "of" and not (
                             r.start and sp.toks[r.start - 1].low in SPEAKERS):
                     objs.add(lead.start)
+                alias = also_called(sp, m)
+                if alias is not None:  # "next to the Prince's Palace (Palais Princier)"
+                    objs.add(alias.start)
         for k, t in enumerate(sp.toks):
             if t.low in ("named", "called", "as", "than"):
                 m = mention_at(sp, k + 1)
