@@ -459,6 +459,9 @@ COMMON = {
     "please", "lower", "upper", "roofed", "windows", "doors", "roof", "walls", "wall", "bin",
     "that's", "there's", "what's", "who's", "aren't", "isn't", "don't",
     "i'm", "im", "we're", "they're", "let's", "want", "need", "searching", "trying",
+    # a speaker's contractions ("I'd say around 2300 m2", "You'll see it"): a pronoun, no name
+    "i'd", "i'll", "i've", "we'd", "we'll", "we've", "you'd", "you'll", "you've", "they'd",
+    "they'll", "they've", "he's", "she's", "it'll", "it'd",
     "public", "private", "pedestrian", "residential", "commercial", "historic", "modern",
     "shopping", "among", "amongst", "pick", "choose", "high", "storeys", "stories", "floors",
     "adjoining", "stands", "stand", "lies", "lie", "sits", "sit", "touch", "touches", "do",
