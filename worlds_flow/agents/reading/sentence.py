@@ -183,7 +183,15 @@ def norm_relation(rel: str, m: Mention, target: Mention | None, words: str = "")
         if cls == "building" and vehicle_target:
             return "on_top_of"
         # "on the industrial estate", "on the farm": within the land it names
-        return "inside" if cls in ("grass", "park", "plaza", "landuse") else "near"
+        if cls in ("grass", "park", "plaza", "landuse"):
+            return "inside"
+        if cls is None and m.named and target is not None and target.cls is not None and \
+                target.cls not in _BUILT and not vehicle_target:
+            # "the tree on the Miradouro X", "a bench on the Y Esplanade": a name the words give
+            # no class is a place one stands on (a terrace, a pier, a square); inside a street
+            # or a point it is still only a distance (`geometry._inside_no_area`)
+            return "inside"
+        return "near"
     if rel == "at":
         return "inside" if cls in ("parking", "park", "plaza", "grass") else "near"
     if rel == "along" and cls not in ("road", "waterway", "railway", "grass"):
