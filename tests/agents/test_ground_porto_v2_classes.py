@@ -54,3 +54,37 @@ def test_a_tree_on_a_place_the_words_give_no_class_stands_inside_it(terrace) -> 
     assert [(a.phrase, a.relation) for a in interp.anchors][0] == ("Bastião Alto", "inside")
     g = ground(interp, parse, terrace, seed=0, instruction=text)
     assert g.candidates[0].object_id == "osm:node/10", g.candidates
+
+
+def _parking(oid: str, x: float, y: float, name: str | None = None) -> WorldObject:
+    return _obj(oid, box(x, y, x + 30, y + 30), "parking", "surface", {"amenity": "parking"},
+                name)
+
+
+@pytest.fixture(scope="module")
+def yards() -> StructuredWorldState:
+    """The chapel "Elm Chapel" and three car parks all named "Birch Yard", 200, 340 and 500 m
+    east of it, with unnamed car parks beside the chapel."""
+    objs = [
+        building("osm:way/1", box(0, 0, 20, 20), "chapel", tags={"amenity": "place_of_worship"},
+                 name="Elm Chapel"),
+        _parking("osm:way/2", 220, 0, "Birch Yard"),
+        _parking("osm:way/3", 360, 0, "Birch Yard"),
+        _parking("osm:way/4", 520, 0, "Birch Yard"),
+        _parking("osm:way/5", 30, 0),
+        _parking("osm:way/6", 0, 30),
+    ]
+    prior = PriorLayer.from_objects(objs, LocalFrame(41.15, -8.60), source="memory:yards",
+                                    content_hash="yards00001")
+    return StructuredWorldState(prior)
+
+
+@pytest.mark.parametrize("seed", [0, 1, 2])
+def test_the_nearest_of_the_named_ones_from_the_start(yards, seed: int) -> None:
+    """Before: the "(there are 3 of them)" clause left no class sought, so the car parks by the
+    chapel (any parking, a vehicle's place) were sought."""
+    text = ("Starting from the Elm Chapel, head for the nearest of the car parks called Birch "
+            "Yard (there are 3 of them in the area).")
+    interp, parse = interpret(text)
+    g = ground(interp, parse, yards, seed=seed, instruction=text)
+    assert g.candidates[0].object_id == "osm:way/2", g.candidates

@@ -18,3 +18,29 @@ def test_a_speakers_contraction_is_no_place(text: str, want: set[str]) -> None:
     were named anchors near which the target was checked (and failed, a kilometre off)."""
     interp, _ = interpret(text)
     assert {a.phrase for a in interp.anchors if a.named} == want, interp.anchors
+
+
+@pytest.mark.parametrize("text", [
+    "Starting from the Elm Chapel, head for the car park called Birch Yard (there are 3 of them "
+    "in the area).",
+    "Head for the car park next to Oak Hall; there are three of them.",
+    "Go to the end of Ash Street, there you will see a van.",
+])
+def test_there_are_n_of_them_introduces_no_object(text: str) -> None:
+    """Before: after a route verb, a "there are" clause was taken to introduce the sought object,
+    so "(there are 3 of them)" left nothing sought (no class). A "there" clause that introduces
+    an object still opens the target ("there you will see a van")."""
+    interp, _ = interpret(text)
+    assert interp.target_class in ("parking", "vehicle"), interp
+
+
+@pytest.mark.parametrize(("text", "kind"), [
+    ("Starting from the Elm Chapel, head for the nearest of the car parks called Birch Yard.",
+     "closest_to"),
+    ("From Oak Hall, take the farthest of the three cafes.", "farthest_from"),
+])
+def test_the_nearest_of_the_group_is_a_superlative(text: str, kind: str) -> None:
+    """Before: "nearest"/"farthest" followed by "of the ..." was no superlative (only "the
+    larger of the two" was), so the group's members were not ranked from the place said."""
+    interp, _ = interpret(text)
+    assert interp.superlative is not None and interp.superlative.kind == kind, interp

@@ -252,6 +252,9 @@ def superlative_in(words: list[str]) -> str | None:
         if w in V.SUPERLATIVE_WORDS and V.SUPERLATIVE_WORDS[w] not in ("closest_to",
                                                                        "farthest_from"):
             return V.SUPERLATIVE_WORDS[w]
+        if w in V.SUPERLATIVE_WORDS and nxt == "of":
+            # "the nearest of the car parks called X": measured from the place said first
+            return V.SUPERLATIVE_WORDS[w]
         if w in V.COMPARATIVE_WORDS and (nxt in ("of", "one", "ones") or i and words[i - 1] in (
                 "the",)) and not (i > 1 and words[i - 2] in _MULTIPLIERS):
             return V.COMPARATIVE_WORDS[w]

@@ -116,10 +116,14 @@ class TargetReader(NamedWholeReader):
             # X, there you will see a van": what "there is / you will see" introduces is sought
             for k in range(2, len(toks) - 1):
                 nxt = toks[k + 1].low
-                if toks[k].low == "there's" or toks[k].low == "there" and nxt in (
-                        "is", "are", "'s", "you", "stands", "sits"):
+                # (only where an object follows: "(there are 3 of them)" counts the sought
+                # ones, it introduces none)
+                new = any(m.kind == "generic" and m.start > k for m in sp.mentions)
+                if (toks[k].low == "there's" or toks[k].low == "there" and nxt in (
+                        "is", "are", "'s", "you", "stands", "sits")) and new:
                     return k
-                if toks[k].low == "you" and nxt in ("will", "'ll", "can", "should", "see", "find"):
+                if toks[k].low == "you" and nxt in ("will", "'ll", "can", "should", "see",
+                                                    "find") and new:
                     return k
                 if toks[k].low in _INVERTED and toks[k - 1].low == "," and nxt in ("a", "an"):
                     return k + 1  # "Follow X ...; just past Y, on the east bank, is a mill"
