@@ -44,3 +44,17 @@ def test_the_nearest_of_the_group_is_a_superlative(text: str, kind: str) -> None
     larger of the two" was), so the group's members were not ranked from the place said."""
     interp, _ = interpret(text)
     assert interp.superlative is not None and interp.superlative.kind == kind, interp
+
+
+@pytest.mark.parametrize(("text", "want"), [
+    ("Tree on the Bastião Alto nearest the Santa Halde.", "inside"),
+    ("The statue on the Belvedere Alto.", "inside"),
+    ("The car park of about 5000 m2 right on the Cais Halde.", "near"),
+    ("The building on the Belvedere Alto.", "near"),
+])
+def test_on_a_name_of_no_class(text: str, want: str) -> None:
+    """Before: "on" a name the words give no class was near for any target, so a tree "on the
+    X" was ranked among trees off the terrace too; a car park or a building "on" such a place
+    lies beside it and stays near."""
+    interp, _ = interpret(text)
+    assert interp.anchors[0].relation == want, interp.anchors

@@ -134,6 +134,8 @@ def pointed_back(sents: list[SentenceParse], sp: SentenceParse, m: Mention) -> M
 
 # Targets that stand around an open square, not on its paving.
 _BUILT = ("building", "place_of_worship")
+# Things that stand on a place (a tree, a statue), not areas beside it.
+_STANDING = ("tree", "poi")
 
 
 _COMPARED_GAP = 3  # words between "than" and the mention: "than the little X courtyard"
@@ -185,11 +187,12 @@ def norm_relation(rel: str, m: Mention, target: Mention | None, words: str = "")
         # "on the industrial estate", "on the farm": within the land it names
         if cls in ("grass", "park", "plaza", "landuse"):
             return "inside"
-        if cls is None and m.named and target is not None and target.cls is not None and \
-                target.cls not in _BUILT and not vehicle_target:
-            # "the tree on the Miradouro X", "a bench on the Y Esplanade": a name the words give
-            # no class is a place one stands on (a terrace, a pier, a square); inside a street
-            # or a point it is still only a distance (`geometry._inside_no_area`)
+        if cls is None and m.named and target is not None and target.cls in _STANDING:
+            # "the tree on the Miradouro X", "a statue on the Y Esplanade": a name the words
+            # give no class is a place such a thing stands on (a terrace, a pier, a square);
+            # inside a street or a point it is still only a distance
+            # (`geometry._inside_no_area`). An area "on" it ("the car park right on the Cais
+            # X") lies along it, not in it: near.
             return "inside"
         return "near"
     if rel == "at":
