@@ -58,3 +58,18 @@ def test_on_a_name_of_no_class(text: str, want: str) -> None:
     lies beside it and stays near."""
     interp, _ = interpret(text)
     assert interp.anchors[0].relation == want, interp.anchors
+
+
+@pytest.mark.parametrize(("text", "cls", "want"), [
+    ("Walking along Elm Street you come to the Oak Church; the church built against its west "
+     "side, also on Elm Street, is the one to go to.", "place_of_worship",
+     {("Elm Street", "along"), ("Oak Church", "west_of")}),
+    ("Walking along Elm Street you come to Oak Hall; the chapel west of it is the one.",
+     "place_of_worship", {("Elm Street", "along"), ("Oak Hall", "west_of")}),
+])
+def test_a_walk_ends_at_its_semicolon(text: str, cls: str, want: set[tuple[str, str]]) -> None:
+    """Before: a walk opener ("Walking along X you come to Y") ended only at a comma, so the
+    sought church after the semicolon was skipped with it and nothing was sought."""
+    interp, _ = interpret(text)
+    assert interp.target_class == cls, interp
+    assert {(a.phrase, a.relation) for a in interp.anchors} == want, interp.anchors

@@ -129,8 +129,10 @@ class TargetReader(NamedWholeReader):
                     return k + 1  # "Follow X ...; just past Y, on the east bank, is a mill"
             if first.endswith("ing") and route_verb(first):
                 # "Walking north up X from Y, the NAME is the building on your right": the
-                # way walked ends at its comma, what follows is about the sought object
-                comma = next((k for k, t in enumerate(toks) if k > 1 and t.low == ","), None)
+                # way walked ends at its comma (or semicolon: "Walking along X you come to Y;
+                # the church ..."), what follows is about the sought object
+                comma = next((k for k, t in enumerate(toks) if k > 1 and t.low in (",", ";")),
+                             None)
                 if comma is not None and comma + 1 < len(toks):
                     return comma + 1
         return 0
