@@ -88,3 +88,30 @@ def test_the_nearest_of_the_named_ones_from_the_start(yards, seed: int) -> None:
     interp, parse = interpret(text)
     g = ground(interp, parse, yards, seed=seed, instruction=text)
     assert g.candidates[0].object_id == "osm:way/2", g.candidates
+
+
+@pytest.fixture(scope="module")
+def quay() -> StructuredWorldState:
+    """The quay "Elm Quay" with two car parks side by side on it (5600 and 4800 m2, touching)
+    and a small one behind."""
+    objs = [
+        _obj("osm:way/1", box(0, 0, 300, 20), "plaza", "pedestrian",
+             {"highway": "pedestrian", "area": "yes"}, "Elm Quay"),
+        _obj("osm:way/2", box(0, 20, 80, 90), "parking", "surface", {"amenity": "parking"}),
+        _obj("osm:way/3", box(80, 20, 140, 100), "parking", "surface", {"amenity": "parking"}),
+        _obj("osm:way/4", box(150, 30, 160, 40), "parking", "surface", {"amenity": "parking"}),
+    ]
+    prior = PriorLayer.from_objects(objs, LocalFrame(41.14, -8.62), source="memory:quay",
+                                    content_hash="quay000001")
+    return StructuredWorldState(prior)
+
+
+@pytest.mark.parametrize("seed", [0, 1, 2])
+def test_a_bit_smaller_than_the_look_alike(quay, seed: int) -> None:
+    """Before: both big car parks met the quay and the area, and "a bit smaller than the ferry
+    car park that it touches" was not read, so the larger one could lead."""
+    text = ("The car park of about 5000 m2 right on the Elm Quay, a bit smaller than the ferry "
+            "car park that it touches.")
+    interp, parse = interpret(text)
+    g = ground(interp, parse, quay, seed=seed, instruction=text)
+    assert g.candidates[0].object_id == "osm:way/3", g.candidates

@@ -73,3 +73,19 @@ def test_a_walk_ends_at_its_semicolon(text: str, cls: str, want: set[tuple[str, 
     interp, _ = interpret(text)
     assert interp.target_class == cls, interp
     assert {(a.phrase, a.relation) for a in interp.anchors} == want, interp.anchors
+
+
+@pytest.mark.parametrize(("text", "kind"), [
+    ("The car park of about 5000 m2 right on the Elm Quay, a bit smaller than the ferry car park "
+     "that it touches.", "smallest"),
+    ("A garden of about 2000 m2 by Oak Hall, much bigger than the little rose garden beside it.",
+     "largest"),
+    ("The car park next to Oak Hall, a bit smaller than the church beside it.", None),
+])
+def test_compared_with_a_look_alike_of_its_class(text: str, kind: str | None) -> None:
+    """Before: "smaller than the X car park" said nothing of the target, so the two car parks
+    that both meet every stated fact tied. Set against a thing of another class (a church), the
+    comparison picks nothing out of the target's look-alikes."""
+    interp, _ = interpret(text)
+    got = interp.superlative.kind if interp.superlative is not None else None
+    assert got == kind, interp

@@ -29,7 +29,13 @@ from worlds_flow.agents.reading.access import access_of
 from worlds_flow.agents.reading.generics import Mention
 from worlds_flow.agents.reading.measures import read_area
 from worlds_flow.agents.reading.picks import member_words, pick_words, picks_one
-from worlds_flow.agents.reading.sentence import Found, Structure, norm_relation, pointed_back
+from worlds_flow.agents.reading.sentence import (
+    Found,
+    Structure,
+    compared_extreme,
+    norm_relation,
+    pointed_back,
+)
 from worlds_flow.agents.reading.storeys import elided_levels
 from worlds_flow.agents.reading.structure import Reader
 from worlds_flow.agents.reading.tokens import normalise, sentences, tokenise
@@ -400,6 +406,9 @@ def parse_instruction(text: str) -> Parse:
         p.superlative = (attrs.superlative, None)
     else:
         kind = next((k for w in st.target_clauses if (k := A.superlative_in(w))), None)
+        if kind is None and t is not None and 0 <= st.target_sent < len(st.sentences):
+            # "a bit smaller than the X car park": the smaller of the look-alikes
+            kind = compared_extreme(st.sentences[st.target_sent], t)
         if kind is not None:  # "the larger of the two", "pick the smaller one"
             p.superlative = (kind, None)
     if p.superlative is not None:

@@ -10,6 +10,7 @@ from worlds_flow.agents.reading.generics import Mention
 from worlds_flow.agents.reading.mentions import Chunker
 from worlds_flow.agents.reading.relations import OrdOcc, RelOcc, find_ordinals, find_relations
 from worlds_flow.agents.reading.tokens import Tok
+from worlds_flow.agents.reading.vocab import COMPARATIVE_WORDS
 
 _PARTICIPLES = {"parked", "located", "situated", "sitting", "standing", "found", "placed",
                 "is", "are", "was", "were", "that", "which", "directly", "right", "just", "also",
@@ -153,6 +154,22 @@ def compared_with(sp: SentenceParse, m: Mention) -> bool:
         if t.punct or not t.low.isalpha() or any(r.start <= k < r.end for r in sp.relations):
             return False
     return False
+
+
+def compared_extreme(sp: SentenceParse, t: Mention) -> str | None:
+    """"a bit smaller than the congress centre car park that it touches", "much bigger than the
+    little X courtyard": the target is set against a look-alike of its own class, so of the
+    candidates that meet every stated fact it is the smaller (larger) one; the superlative kind
+    of the comparative, else None (a thing of another class says nothing of the target's set)."""
+    for m in sp.mentions:
+        if m is t or m.kind != "generic" or m.cls is None or m.cls != t.cls or \
+                not compared_with(sp, m):
+            continue
+        k = next(k for k in range(m.start - 1, -1, -1) if sp.toks[k].low == "than")
+        kind = COMPARATIVE_WORDS.get(sp.toks[k - 1].low) if k else None
+        if kind in ("largest", "smallest"):
+            return kind
+    return None
 
 
 def norm_relation(rel: str, m: Mention, target: Mention | None, words: str = "") -> str:
