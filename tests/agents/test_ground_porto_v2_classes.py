@@ -115,3 +115,47 @@ def test_a_bit_smaller_than_the_look_alike(quay, seed: int) -> None:
     interp, parse = interpret(text)
     g = ground(interp, parse, quay, seed=seed, instruction=text)
     assert g.candidates[0].object_id == "osm:way/3", g.candidates
+
+
+@pytest.fixture(scope="module")
+def split_quay() -> StructuredWorldState:
+    """A quay "Ash Quay" the map holds as two pedestrian areas 300 m apart, a 1000 m2 car park
+    beside the western piece and a 200 m2 one beside the eastern piece."""
+    objs = [
+        _obj("osm:way/1", box(0, 0, 100, 20), "plaza", "pedestrian",
+             {"highway": "pedestrian", "area": "yes"}, "Ash Quay"),
+        _obj("osm:way/2", box(400, 0, 480, 20), "plaza", "pedestrian",
+             {"highway": "pedestrian", "area": "yes"}, "Ash Quay"),
+        _obj("osm:way/3", box(20, 20, 70, 40), "parking", "surface", {"amenity": "parking"}),
+        _obj("osm:way/4", box(420, 20, 440, 30), "parking", "surface", {"amenity": "parking"}),
+    ]
+    prior = PriorLayer.from_objects(objs, LocalFrame(41.14, -8.62), source="memory:squay",
+                                    content_hash="squay00001")
+    return StructuredWorldState(prior)
+
+
+@pytest.mark.parametrize("seed", range(6))
+def test_a_place_in_pieces_is_every_piece(split_quay, seed: int) -> None:
+    """Before: the seed picked one piece of "Ash Quay" as the anchor, and the Reasoners that took
+    the eastern one never had the 1000 m2 car park, which is beside the western one."""
+    text = "The car park of about 1000 m2 right beside Ash Quay."
+    interp, parse = interpret(text)
+    g = ground(interp, parse, split_quay, seed=seed, instruction=text)
+    assert {o.id for o in g.anchor_objects["Ash Quay"]} == {"osm:way/1", "osm:way/2"}
+    assert g.candidates[0].object_id == "osm:way/3", g.candidates
+
+
+def test_along_a_street_of_segments_of_two_kinds_holds_for_any() -> None:
+    """Guard for the pieces rule: a street's segments may differ in kind (secondary and
+    tertiary ways of one Rua), and 'along' it still holds when it holds for any segment."""
+    from shapely.geometry import LineString
+
+    from worlds_flow.agents.geometry import Outcome, check_relation
+
+    def road(oid: str, x0: float, sub: str) -> WorldObject:
+        return _obj(oid, LineString([(x0, 0), (x0 + 100, 0)]), "road", sub,
+                    {"highway": sub, "name": "Rua Halde"}, "Rua Halde")
+
+    segs = [road("osm:way/1", 0, "secondary"), road("osm:way/2", 100, "tertiary")]
+    lot = _obj("osm:way/3", box(150, 5, 170, 20), "parking", "surface", {"amenity": "parking"})
+    assert check_relation(lot, segs, "along")[0] is Outcome.PASS

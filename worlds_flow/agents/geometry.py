@@ -265,10 +265,14 @@ _LINE_CLASSES = ("road", "railway", "waterway")
 
 
 def _one_line(anchors: Sequence[WorldObject]) -> bool:
-    """All anchors are segments of one named street (or railway, waterway)."""
+    """All anchors are segments of one named street (or railway, waterway), or pieces of one
+    named place of one kind (`grounding.anchors.pieces_of`)."""
     first = anchors[0]
-    return first.cls in _LINE_CLASSES and bool(first.name) and all(
-        a.cls == first.cls and a.name == first.name for a in anchors)
+    if not first.name or not all(a.cls == first.cls and a.name == first.name for a in anchors):
+        return False
+    return first.cls in _LINE_CLASSES or all(  # (a street's segments may differ in kind)
+        a.subtype == first.subtype and a.footprint.geom_type in ("Polygon", "MultiPolygon")
+        for a in anchors)
 
 
 SIDE_CONF = 0.9  # a compass relation held because the area lies straight behind the object

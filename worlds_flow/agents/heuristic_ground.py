@@ -28,6 +28,7 @@ from worlds_flow.agents.grounding.anchors import (
     by_the_places,
     joined_name,
     own_name,
+    pieces_of,
     relation_for,
     resolve_generic,
     resolve_named,
@@ -117,10 +118,14 @@ def ground(
         elif objs and any(b.named and b.phrase != a.phrase for b in parse.anchors):
             objs = [by_the_other_places(sws, a, objs[0], _other_places(sws, a, parse, turns),
                                         radius_m, turns)]
+        elif objs and a.phrase != parse.target_name:
+            # nothing else named to choose by: a place in a few pieces is every piece
+            objs = pieces_of(sws, a, objs[0], turns)
         if objs:
             g.anchor_objects[a.phrase] = objs
-            # generic anchors are sought around it: every segment of a street, else its lead
-            resolved.extend(objs if objs[0].cls in ("road", "railway", "waterway") else objs[:1])
+            # generic anchors are sought around it: every segment of a street or piece of a
+            # place (`pieces_of`), else its lead
+            resolved.extend(objs)
             pair = second_objects(sws, a, objs[0], rng, turns, radius_m)
             if pair:  # "between A and B" / "across X from Y": [A, B] / [Y, X's segments]
                 g.anchor_objects[a.phrase] = [objs[0], *pair]

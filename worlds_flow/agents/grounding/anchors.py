@@ -43,6 +43,24 @@ def resolve_named(sws: StructuredWorldState, a: ParsedAnchor, rng: random.Random
 
 
 LINE_CLASSES = ("road", "railway", "waterway")
+PIECES = 3  # at most this many areas of one kind sharing a name are one place's pieces
+
+
+def pieces_of(sws: StructuredWorldState, a: ParsedAnchor, lead: WorldObject,
+              turns: list[int]) -> list[WorldObject]:
+    """A place the map holds in a few pieces of one kind that share its name (a quay mapped as
+    two pedestrian areas 140 m apart): with nothing else to tell them apart, every piece is the
+    anchor, as every segment of a street is, the lead first; the seed no longer decides which
+    one the target is sought by. More than ``PIECES`` such areas are namesakes (the branches of
+    a bank), and the seed still picks."""
+    if lead.cls in LINE_CLASSES or lead.footprint.geom_type not in ("Polygon", "MultiPolygon"):
+        return [lead]
+    tied, _hits = named_ties(sws, a, turns)
+    same = [o for o in tied if o.cls == lead.cls and o.subtype == lead.subtype
+            and o.name == lead.name and o.footprint.geom_type in ("Polygon", "MultiPolygon")]
+    if len(same) > PIECES or len(same) < 2:
+        return [lead]
+    return [lead, *(o for o in same if o.id != lead.id)]
 
 
 def street_part(segments: Sequence[WorldObject], refs: Sequence[WorldObject],
