@@ -89,3 +89,13 @@ def test_compared_with_a_look_alike_of_its_class(text: str, kind: str | None) ->
     interp, _ = interpret(text)
     got = interp.superlative.kind if interp.superlative is not None else None
     assert got == kind, interp
+
+
+def test_there_is_an_object_the_vocabulary_lacks_still_opens_the_target() -> None:
+    """Guard for the count rule: "there is an unnamed paved open area there" after a route verb
+    introduces the sought object, whatever its noun; only a count ("there are 3 of them") does
+    not. (ebdba51 took any "there is" with no known noun after it as a count: the street the way
+    reached became the target.)"""
+    interp, _ = interpret("Go along Elm Lane to where Oak Close joins it; there is an unnamed "
+                          "paved open area there of about 900 m2, right against Ash Hall.")
+    assert interp.target_class != "road" and interp.target_name is None, interp

@@ -15,6 +15,7 @@ from worlds_flow.agents.reading.sentence import (
     mention_before,
 )
 from worlds_flow.agents.reading.target import name_of_target, named_target, vehicle_by_cue
+from worlds_flow.agents.reading.tokens import Tok
 from worlds_flow.agents.reading.way import opens_a_way
 from worlds_flow.agents.reading.wholes import NamedWholeReader
 from worlds_flow.agents.reading.words import object_word, route_verb
@@ -88,6 +89,18 @@ def _answer_of_which(sp: SentenceParse, cands: list[Mention]) -> list[Mention]:
 SPEAKERS = {"i", "we", "you", "i'm", "we're", "you're"}
 
 
+def _counts_them(toks: list[Tok], k: int) -> bool:
+    """"(there are 3 of them in the area)", "there are three": the "there" clause at k counts
+    the sought ones, it introduces no object of its own."""
+    j = k + (1 if toks[k].low == "there's" else 2)
+    w = toks[j].low if j < len(toks) else ""
+    if not (w.isdigit() or w in V.NUMBER_WORDS and w not in ("a", "an")):
+        return False
+    after = [t.low for t in toks[j + 1:j + 3]]
+    return not after or toks[j + 1].punct or after in (["of", "them"], ["of", "those"],
+                                                      ["of", "these"])
+
+
 class TargetReader(NamedWholeReader):
     """Finds `Structure.target` (and its sentence) over the clause reading."""
 
@@ -116,14 +129,10 @@ class TargetReader(NamedWholeReader):
             # X, there you will see a van": what "there is / you will see" introduces is sought
             for k in range(2, len(toks) - 1):
                 nxt = toks[k + 1].low
-                # (only where an object follows: "(there are 3 of them)" counts the sought
-                # ones, it introduces none)
-                new = any(m.kind == "generic" and m.start > k for m in sp.mentions)
                 if (toks[k].low == "there's" or toks[k].low == "there" and nxt in (
-                        "is", "are", "'s", "you", "stands", "sits")) and new:
+                        "is", "are", "'s", "you", "stands", "sits")) and not _counts_them(toks, k):
                     return k
-                if toks[k].low == "you" and nxt in ("will", "'ll", "can", "should", "see",
-                                                    "find") and new:
+                if toks[k].low == "you" and nxt in ("will", "'ll", "can", "should", "see", "find"):
                     return k
                 if toks[k].low in _INVERTED and toks[k - 1].low == "," and nxt in ("a", "an"):
                     return k + 1  # "Follow X ...; just past Y, on the east bank, is a mill"
