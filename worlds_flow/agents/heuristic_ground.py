@@ -26,6 +26,7 @@ from worlds_flow.agents.grounding.anchors import (
     bracketed_aliases,
     by_the_other_places,
     by_the_places,
+    gap_to,
     joined_name,
     own_name,
     pieces_of,
@@ -113,8 +114,7 @@ def ground(
                 b = resolve_named(sws, replace(a.second, relation=a.relation),
                                   random.Random(0), turns, keep=None, corner_second=True)
                 if b:
-                    objs = sorted(objs, key=lambda o: min(
-                        float(o.footprint.distance(x.footprint)) for x in b))
+                    objs = sorted(objs, key=lambda o: gap_to(o, b))
         elif objs and any(b.named and b.phrase != a.phrase for b in parse.anchors):
             objs = [by_the_other_places(sws, a, objs[0], _other_places(sws, a, parse, turns),
                                         radius_m, turns)]

@@ -4,7 +4,7 @@ one near the named ones), the relation a Reasoner checks for it, and the target'
 from __future__ import annotations
 
 import random
-from collections.abc import Sequence
+from collections.abc import Iterable, Sequence
 from dataclasses import replace
 
 from worlds_flow.agents.grounding.facts import UMBRELLA_CLASSES, of_kind
@@ -189,16 +189,19 @@ def by_the_other_places(sws: StructuredWorldState, a: ParsedAnchor, lead: WorldO
     """A name two far-apart places carry (the Wittelsbacherbrunnen of the Residenz courtyard, a
     point, and the one at Lenbachplatz, an area 690 m off): the one by the description's other
     places ("Inside the Residenz ... the Wittelsbacherbrunnen fountain") is meant, whatever its
-    extent. ``lead`` stays when it lies within ``radius`` of one of them, or no other does."""
-    def gap(o: WorldObject) -> float:
-        return min(float(o.footprint.distance(r.footprint)) for r in refs)
-
-    if not refs or gap(lead) <= radius:
+    extent. ``lead`` stays when it lies within ``radius`` of one of them, or no other does.
+    The same idea for the target's own name is `by_the_places`."""
+    if not refs or gap_to(lead, refs) <= radius:
         return lead
     same = [o for o, s in name_match(sws, a.phrase, turns) if s >= 1.0 and o.id != lead.id
             and o.cls not in LINE_CLASSES and all(r.id != o.id for r in refs)]
-    near = sorted((gap(o), o.id, o) for o in same if gap(o) <= radius)
+    near = sorted((g, o.id, o) for o in same if (g := gap_to(o, refs)) <= radius)
     return near[0][2] if near else lead
+
+
+def gap_to(o: WorldObject, refs: Iterable[WorldObject]) -> float:
+    """Metres from ``o``'s footprint to the nearest of ``refs`` (footprint to footprint)."""
+    return min(float(o.footprint.distance(r.footprint)) for r in refs)
 
 
 def extent_rank(o: WorldObject) -> int:
@@ -359,14 +362,11 @@ def by_the_places(own: Sequence[WorldObject],
     names, the nearest first ("the garden above Fontvieille, the Jardin Exotique": the Jardin
     Exotique by Fontvieille, not the park of that name in a town 4 km off): the places said
     together are near one another, where a compass fact fades with the distance and leaves the
-    namesakes tied. Unchanged when it names no other place or one object carries the name."""
+    namesakes tied. Unchanged when it names no other place or one object carries the name.
+    The same idea for an anchor's name is `by_the_other_places`."""
     if len(own) < 2 or not places:
         return list(own)
-
-    def gap(o: WorldObject) -> float:
-        return min(float(o.footprint.distance(x.footprint)) for objs in places for x in objs)
-
-    gaps = {o.id: gap(o) for o in own}
+    gaps = {o.id: gap_to(o, [x for objs in places for x in objs]) for o in own}
     nearest = min(gaps.values())
     kept = [o for o in own if gaps[o.id] <= nearest + NAMESAKE_SPREAD_M]
     return sorted(kept, key=lambda o: (gaps[o.id], o.id)) if len(kept) < len(own) else list(own)
