@@ -9,7 +9,7 @@ from types import MappingProxyType
 
 from shapely.geometry import LineString, box
 
-from worlds_flow.agents.geometry import parse_geo
+from worlds_flow.agents.geometric_requests import parse_geo
 from worlds_flow.agents.heuristic_ask import ask
 from worlds_flow.agents.heuristic_ground import ground
 from worlds_flow.agents.heuristic_interpret import interpret

@@ -4,7 +4,8 @@ from __future__ import annotations
 
 import pytest
 
-from worlds_flow.agents.geometry import check_relation, geo_tag, geometric_verdicts, parse_geo
+from worlds_flow.agents.geometric_requests import geo_tag, parse_geo
+from worlds_flow.agents.geometry import check_relation, geometric_verdicts
 from worlds_flow.records import Outcome, Request
 
 

@@ -11,10 +11,12 @@ from types import MappingProxyType
 import pytest
 from shapely.geometry import LineString, box
 
-from worlds_flow.agents.geometry import check_relation, parse_geo, superlative_rank
+from worlds_flow.agents.geometric_requests import parse_geo
+from worlds_flow.agents.geometry import check_relation
 from worlds_flow.agents.heuristic_ask import ask
 from worlds_flow.agents.heuristic_ground import ground
 from worlds_flow.agents.heuristic_interpret import interpret, parse_from_interpretation
+from worlds_flow.agents.superlatives import superlative_rank
 from worlds_flow.geo import LocalFrame
 from worlds_flow.records import Anchor, Candidate, Interpretation, Outcome, Superlative
 from worlds_flow.sws.model import WorldObject

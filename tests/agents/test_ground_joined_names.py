@@ -11,7 +11,7 @@ from types import MappingProxyType
 import pytest
 from shapely.geometry import box
 
-from worlds_flow.agents.geometry import parse_geo
+from worlds_flow.agents.geometric_requests import parse_geo
 from worlds_flow.agents.heuristic_ask import ask
 from worlds_flow.agents.heuristic_ground import ground
 from worlds_flow.agents.heuristic_interpret import interpret

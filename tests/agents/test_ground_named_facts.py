@@ -12,7 +12,8 @@ from types import MappingProxyType
 import pytest
 from shapely.geometry import LineString, box
 
-from worlds_flow.agents.geometry import check_relation, geo_tag, geometric_verdicts, parse_geo
+from worlds_flow.agents.geometric_requests import geo_tag, parse_geo
+from worlds_flow.agents.geometry import check_relation, geometric_verdicts
 from worlds_flow.agents.heuristic_ask import ask
 from worlds_flow.agents.heuristic_ground import ground
 from worlds_flow.agents.heuristic_interpret import interpret

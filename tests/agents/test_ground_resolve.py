@@ -10,7 +10,8 @@ import pytest
 from shapely.geometry import LineString, Polygon, box
 
 from worlds_flow.agents.base import make_agents
-from worlds_flow.agents.geometry import check_relation, geo_tag, parse_geo
+from worlds_flow.agents.geometric_requests import geo_tag, parse_geo
+from worlds_flow.agents.geometry import check_relation
 from worlds_flow.agents.heuristic_ground import ground
 from worlds_flow.agents.heuristic_interpret import parse_from_interpretation
 from worlds_flow.geo import LocalFrame, commitment_point

@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 from worlds_flow.agents.base import AgentsConfig, make_agents
-from worlds_flow.agents.geometry import parse_geo
+from worlds_flow.agents.geometric_requests import parse_geo
 from worlds_flow.agents.heuristic_reasoner import cite
 from worlds_flow.records import Candidate, Outcome, Verdict
 from worlds_flow.sws.records import AgentRecordStore

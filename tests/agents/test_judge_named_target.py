@@ -5,7 +5,7 @@ the target, which is no evidence that it is the target."""
 from __future__ import annotations
 
 from worlds_flow.agents.base import make_agents
-from worlds_flow.agents.geometry import geo_tag
+from worlds_flow.agents.geometric_requests import geo_tag
 from worlds_flow.agents.grounding.facts import OWN_NAME_NOTE
 from worlds_flow.records import (
     Candidate,

@@ -10,7 +10,7 @@ import pytest
 from langchain_core.messages import HumanMessage, ToolMessage
 
 from worlds_flow.agents.base import AgentsConfig, Usage, make_agents
-from worlds_flow.agents.geometry import parse_geo
+from worlds_flow.agents.geometric_requests import parse_geo
 from worlds_flow.agents.llm import GroundOut, make_llm_agents, run_tool_loop
 from worlds_flow.errors import AgentError, ConfigError
 from worlds_flow.records import Observation, Outcome, Request, Verdict, View

@@ -16,7 +16,7 @@ from __future__ import annotations
 from collections import defaultdict
 from collections.abc import Sequence
 
-from worlds_flow.agents.geometry import parse_geo
+from worlds_flow.agents.geometric_requests import parse_geo
 from worlds_flow.agents.grounding.facts import NAMED_TARGET_NOTE, OWN_NAME_NOTE
 from worlds_flow.records import Outcome, ReasonerRecord, Verdict
 

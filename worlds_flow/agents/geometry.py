@@ -2,10 +2,8 @@
 Reasoner asks ("does it border the river road?") are answered by computation on footprints,
 independently of the vision model, and accompany the Examiner's visual verdicts.
 
-A geometric request carries its predicate in a machine-readable tag at the end of its question,
-e.g. ``"Is the building adjacent to Priory Road? [geo:adjacent osm:way/7]"`` or
-``"... [geo:within=50 osm:way/7]"``; `geo_tag` writes it, `parse_geo` reads it, so both backends
-(rules and an LLM whose structured reply names the relation and anchor ids) produce the same thing.
+The request's tag (`geometric_requests`) names the relation; superlatives over a set rank by
+`superlatives.superlative_rank`.
 
 Relations (all in the local ENU frame, metres):
 - adjacent / next_to: the SWS `adjacent`/`overlaps` relation, or a footprint gap (lines measured
@@ -34,7 +32,6 @@ Relations that need a viewpoint (behind, in front of, facing) have no geometric 
 from __future__ import annotations
 
 import math
-import re
 from collections.abc import Sequence
 from typing import TYPE_CHECKING
 from weakref import WeakKeyDictionary
@@ -45,6 +42,8 @@ from shapely.geometry import LineString, Point
 from shapely.geometry.base import BaseGeometry
 from shapely.ops import nearest_points
 
+from worlds_flow.agents.geometric_requests import DIRS, parse_geo
+from worlds_flow.agents.superlatives import SET_MEASURES, superlative_rank
 from worlds_flow.errors import UnknownIdError
 from worlds_flow.geo import bearing_deg
 from worlds_flow.records import Outcome, Request, Verdict
@@ -60,73 +59,6 @@ NEAR_M = 60.0
 ALONG_M = 15.0
 ACROSS_M = 80.0
 END_M = 30.0
-_DIRS = {
-    "north": 0.0,
-    "northeast": 45.0,
-    "east": 90.0,
-    "southeast": 135.0,
-    "south": 180.0,
-    "southwest": 225.0,
-    "west": 270.0,
-    "northwest": 315.0,
-}
-GEOMETRIC_RELATIONS = (
-    "adjacent",
-    "next_to",
-    "inside",
-    "on_top_of",
-    "in_parking_of",
-    "contains",
-    "overlaps",
-    "within",
-    "near",
-    "along",
-    "between",
-    "across_from",
-    "at_end_of",
-    "at_corner_of",
-    *(f"{d}_of" for d in _DIRS),
-    *(f"{k}_of" for k in ("largest", "smallest", "tallest", "lowest", "longest", "shortest",
-                          "widest", "narrowest")),
-    "closest_to",
-    "farthest_from",
-    "levels",
-)
-# Superlatives over a set: the anchors of ``<kind>_of`` are the other members of the set; those of
-# closest_to / farthest_from are the reference object first, then the other members.
-_SET_MEASURES = {
-    "largest": ("area", True), "smallest": ("area", False),
-    "tallest": ("levels", True), "lowest": ("levels", False),
-    "longest": ("length", True), "shortest": ("length", False),
-    "widest": ("width", True), "narrowest": ("width", False),
-    "closest_to": ("distance", False), "farthest_from": ("distance", True),
-}
-_TAG_RE = re.compile(r"\[geo:([a-z_]+)(?:=([0-9.]+))?((?:\s+[^\s\]]+)*)\]\s*$")
-
-
-def geo_tag(relation: str, anchor_ids: Sequence[str], param: float | None = None) -> str:
-    """The machine-readable predicate tag appended to a geometric request's question."""
-    if relation not in GEOMETRIC_RELATIONS:
-        raise ValueError(f"no geometric check for relation {relation!r}")
-    p = "" if param is None else f"={param:g}"
-    return f"[geo:{relation}{p}{''.join(' ' + i for i in anchor_ids)}]"
-
-
-def parse_geo(question: str) -> tuple[str, tuple[str, ...], float | None] | None:
-    """(relation, anchor ids, parameter) from a question's tag, or None if it has none."""
-    m = _TAG_RE.search(question)
-    if m is None or m.group(1) not in GEOMETRIC_RELATIONS:
-        return None
-    return m.group(1), tuple(m.group(3).split()), None if m.group(2) is None else float(m.group(2))
-
-
-def has_geometric_check(relation: str | None) -> bool:
-    return relation in GEOMETRIC_RELATIONS
-
-
-def is_direction(relation: str | None) -> bool:
-    """A compass relation ("west of X", "northeast of X")."""
-    return relation is not None and relation.endswith("_of") and relation[:-3] in _DIRS
 
 
 def _end_points(g: BaseGeometry) -> list[Point]:
@@ -135,45 +67,6 @@ def _end_points(g: BaseGeometry) -> list[Point]:
     if g.geom_type == "MultiLineString":
         return [p for part in g.geoms for p in _end_points(part)]
     return []
-
-
-def _extent(o: WorldObject) -> tuple[float, float]:
-    """(length, width) of the object's minimum rotated rectangle."""
-    r = o.footprint.minimum_rotated_rectangle
-    if r.geom_type != "Polygon":
-        return (float(o.footprint.length), 0.0)
-    xs, ys = r.exterior.coords.xy
-    a = math.hypot(xs[1] - xs[0], ys[1] - ys[0])
-    b = math.hypot(xs[2] - xs[1], ys[2] - ys[1])
-    return (max(a, b), min(a, b))
-
-
-def superlative_rank(objs: Sequence[WorldObject], kind: str,
-                     ref: WorldObject | None = None) -> list[WorldObject]:
-    """``objs`` ordered best first for a superlative ("largest", "tallest", "closest_to" ...);
-    objects the measure cannot be read for (untagged storeys) are left out; [] for an unknown
-    kind or a distance superlative without its reference object."""
-    if kind not in _SET_MEASURES:
-        return []
-    measure, high = _SET_MEASURES[kind]
-    if measure == "distance" and ref is None:
-        return []
-    vals: list[tuple[float, WorldObject]] = []
-    for o in objs:
-        if measure == "area":
-            # a point has no mapped size (an entrance node tagged building=entrance)
-            v: float | None = o.area if o.area > 0 else None
-        elif measure == "levels":
-            v = building_levels(o)
-        elif measure in ("length", "width"):
-            v = _extent(o)[0 if measure == "length" else 1]
-        else:
-            assert ref is not None
-            v = float(shapely.distance(o.footprint, ref.footprint))
-        if v is not None:
-            vals.append((v, o))
-    vals.sort(key=lambda t: ((-t[0] if high else t[0]), t[1].id))
-    return [o for _v, o in vals]
 
 
 def buildings_on(obj: WorldObject, sws: StructuredWorldState | None) -> list[WorldObject] | None:
@@ -332,12 +225,12 @@ def check_relation(
     if relation == "levels":
         return _levels_check(obj, param)
     kind = relation[:-3] if relation.endswith("_of") else relation
-    if len(anchors) > 1 and kind not in _SET_MEASURES and relation not in _TWO_PLACE and \
+    if len(anchors) > 1 and kind not in SET_MEASURES and relation not in _TWO_PLACE and \
             _one_line(anchors):
         results = [check_relation(obj, [x], relation, param, sws) for x in anchors]
         return max(results, key=lambda r: (r[0] is Outcome.PASS, r[0] is Outcome.UNKNOWN,
                                            r[1]))
-    if kind in _SET_MEASURES:
+    if kind in SET_MEASURES:
         if kind in ("closest_to", "farthest_from") and not anchors:
             return Outcome.UNKNOWN, 0.2, f"{kind.replace('_', ' ')} needs its reference object"
         ref = anchors[0] if kind in ("closest_to", "farthest_from") else None
@@ -393,8 +286,8 @@ def check_relation(
         if gap <= 1.5 * limit:
             return Outcome.UNKNOWN, 0.5, f"{gap:.1f} m from the anchor, near the {limit:g} m limit"
         return Outcome.FAIL, 0.9, f"{gap:.1f} m from the anchor > {limit:g} m"
-    if relation.endswith("_of") and relation[:-3] in _DIRS:
-        want = _DIRS[relation[:-3]]
+    if relation.endswith("_of") and relation[:-3] in DIRS:
+        want = DIRS[relation[:-3]]
         if math.hypot(ox - ax, oy - ay) < 1e-6:
             return Outcome.UNKNOWN, 0.3, "same centroid as the anchor"
         got = bearing_deg(ox - ax, oy - ay)

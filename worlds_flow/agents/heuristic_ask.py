@@ -9,7 +9,7 @@ count too: a map fact asked like a relation).
 
 from __future__ import annotations
 
-from worlds_flow.agents.geometry import geo_tag, has_geometric_check
+from worlds_flow.agents.geometric_requests import geo_tag, has_geometric_check
 from worlds_flow.agents.grounding.facts import (
     ALL_FACTS_BONUS,
     FULL_MATCH_NOTE,

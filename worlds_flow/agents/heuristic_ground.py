@@ -20,7 +20,7 @@ import random
 import re
 from dataclasses import dataclass, field, replace
 
-from worlds_flow.agents.geometry import is_direction
+from worlds_flow.agents.geometric_requests import is_direction
 from worlds_flow.agents.grounding.anchors import (
     LINE_CLASSES,
     bracketed_aliases,

@@ -15,7 +15,7 @@ from typing import Any
 import numpy as np
 
 from worlds_flow.agents.base import AgentsConfig, Usage
-from worlds_flow.agents.geometry import GEOMETRIC_RELATIONS, geo_tag
+from worlds_flow.agents.geometric_requests import GEOMETRIC_RELATIONS, geo_tag
 from worlds_flow.agents.llm_loop import run_tool_loop
 from worlds_flow.agents.llm_schemas import (
     CLASSES,

@@ -7,13 +7,8 @@ from __future__ import annotations
 import math
 from collections.abc import Sequence
 
-from worlds_flow.agents.geometry import (
-    NEAR_M,
-    buildings_on,
-    check_relation,
-    has_geometric_check,
-    is_direction,
-)
+from worlds_flow.agents.geometric_requests import has_geometric_check, is_direction
+from worlds_flow.agents.geometry import NEAR_M, buildings_on, check_relation
 from worlds_flow.agents.reading.measures import area_bounds
 from worlds_flow.records import Interpretation, Outcome
 from worlds_flow.sws.model import WorldObject, building_levels

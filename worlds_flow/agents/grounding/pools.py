@@ -7,7 +7,8 @@ from collections.abc import Sequence
 
 import shapely
 
-from worlds_flow.agents.geometry import NEAR_M, fraction_inside, is_direction
+from worlds_flow.agents.geometric_requests import is_direction
+from worlds_flow.agents.geometry import NEAR_M, fraction_inside
 from worlds_flow.agents.grounding.facts import (
     UMBRELLA_CLASSES,
     apart,

@@ -9,13 +9,13 @@ from collections.abc import Mapping, Sequence
 import shapely
 from shapely.geometry.base import BaseGeometry
 
-from worlds_flow.agents.geometry import superlative_rank
 from worlds_flow.agents.grounding.facts import (
     FULL_MATCH_NOTE,
     TIE_BAND,
     UNKNOWN_FACT,
     facts_met,
 )
+from worlds_flow.agents.superlatives import superlative_rank
 from worlds_flow.records import Interpretation, Ordinal
 from worlds_flow.sws.model import WorldObject
 
@@ -110,7 +110,7 @@ def apply_superlative(scored: list[tuple[float, WorldObject, str]], interp: Inte
                        grounded, own: frozenset[str] = frozenset(),
                        stated: Mapping[str, Sequence[tuple[str, float, str]]] | None = None,
                        ) -> list[tuple[float, WorldObject, str]]:
-    """The superlative as a predicate over the candidate set (`geometry.superlative_rank`): the
+    """The superlative as a predicate over the candidate set (`superlatives.superlative_rank`): the
     extreme member of the set is the answer, so it stands SUPERLATIVE_BONUS above the best
     member of the set (one whose tags confirm more may score higher on its own); the rest of
     the set keeps its score. A set of one that no full match gave (`superlative_set` with
