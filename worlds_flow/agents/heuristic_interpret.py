@@ -28,6 +28,7 @@ from worlds_flow.agents.reading import vocab as V
 from worlds_flow.agents.reading.access import access_of
 from worlds_flow.agents.reading.generics import Mention
 from worlds_flow.agents.reading.measures import read_area
+from worlds_flow.agents.reading.name_heads import ROAD_HEADS
 from worlds_flow.agents.reading.picks import member_words, pick_words, picks_one
 from worlds_flow.agents.reading.sentence import (
     Found,
@@ -116,7 +117,7 @@ def _near_same(a: str, b: str) -> bool:
     if a == b:
         return True
     long, short = (a, b) if len(a) > len(b) else (b, a)
-    if long.startswith(short + " ") and long[len(short) + 1:] in V.ROAD_HEADS | {"side"}:
+    if long.startswith(short + " ") and long[len(short) + 1:] in ROAD_HEADS | {"side"}:
         return True  # "Pentlands Close" / "Pentlands Close Road"
     if min(len(a), len(b)) < 6 or abs(len(a) - len(b)) > 1:
         return False

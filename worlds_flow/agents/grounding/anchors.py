@@ -10,7 +10,7 @@ from dataclasses import replace
 from worlds_flow.agents.grounding.facts import UMBRELLA_CLASSES, of_kind
 from worlds_flow.agents.grounding.names import name_match, own_names
 from worlds_flow.agents.heuristic_interpret import Parse, ParsedAnchor
-from worlds_flow.agents.reading.vocab import ROAD_HEADS
+from worlds_flow.agents.reading.name_heads import ROAD_HEADS
 from worlds_flow.agents.reading.words import object_word
 from worlds_flow.records import Interpretation
 from worlds_flow.sws.model import WorldObject

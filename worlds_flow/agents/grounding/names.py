@@ -4,7 +4,7 @@ names the street it stands on, so an address only answers a phrase nothing is na
 
 from __future__ import annotations
 
-from worlds_flow.agents.reading.vocab import ROAD_HEADS, SQUARE_PREFIXES, STREET_PREFIXES
+from worlds_flow.agents.reading.name_heads import ROAD_HEADS, SQUARE_PREFIXES, STREET_PREFIXES
 from worlds_flow.agents.reading.words import object_word
 from worlds_flow.sws.model import WorldObject
 from worlds_flow.sws.names import field_weight, normalize_name, trigrams

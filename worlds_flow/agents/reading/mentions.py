@@ -23,6 +23,7 @@ from worlds_flow.agents.reading.generics import (
     Mention,
     span_text,
 )
+from worlds_flow.agents.reading.name_heads import NAME_HEADS, ROAD_HEADS
 from worlds_flow.agents.reading.streets import (
     abbreviated_street_at,
     core_end,
@@ -178,7 +179,7 @@ class Chunker(GenericPhrases):
     def _titled_road_at(self, k: int) -> bool:
         """A capitalised street suffix at token k ("St", "Lane", "Ave.")."""
         return k < len(self.toks) and self.toks[k].cap and \
-            self.toks[k].low.rstrip(".") in V.ROAD_HEADS
+            self.toks[k].low.rstrip(".") in ROAD_HEADS
 
     def _name_number(self, j: int) -> bool:
         """A bare number right after a capitalised name word that ends the phrase ("Bentall 4,",
@@ -265,7 +266,7 @@ class Chunker(GenericPhrases):
                 j += 1
                 continue
             if not known(t.low) and not self.rel_start(j) and not t.low[:1].isdigit() and \
-                    not _verb_or_adverb(t.low) and toks[j - 1].low not in V.ROAD_HEADS:
+                    not _verb_or_adverb(t.low) and toks[j - 1].low not in ROAD_HEADS:
                 j += 1  # "Helsingin tuomiokirkko", "West Midlands police custody Suite"
                 continue  # (not "Via Roma counting", "until Elm Road ends")
             if self._name_number(j):
@@ -292,7 +293,7 @@ class Chunker(GenericPhrases):
         if sentence_first and pair and (tuple(pair) in V.COMPOUNDS or (
                 pair[0], pair[1].rstrip("s")) in V.COMPOUNDS):
             return None  # "Tennis courts. ...", "Swimming pool next to ...": a generic compound
-        if all(known(w) or w in V.NAME_HEADS for w in words) and not any(
+        if all(known(w) or w in NAME_HEADS for w in words) and not any(
                 toks[k].cap and k > 0 and (not known(toks[k].low) or toks[k].low in
                                            V.TRADE_NOUNS) for k in range(i, j)):
             # only vocabulary words: "Brown buildings", "The Avenue" (a capitalised head alone)
@@ -300,7 +301,7 @@ class Chunker(GenericPhrases):
                           name_head(toks[k].low)]
             last = toks[j - 1]
             all_caps = all(toks[k].cap for k in range(i, j))
-            road = last.low.rstrip("s") in V.ROAD_HEADS or last.low in V.ROAD_HEADS
+            road = last.low.rstrip("s") in ROAD_HEADS or last.low in ROAD_HEADS
             # "the Golden Lane Pool", "the Green Street Market": a titled place name inside
             # a capitalised run that ends in an object noun is a name of its own
             inner_head = any(name_head(toks[k].low) is not None for k in range(i + 1, j - 1))

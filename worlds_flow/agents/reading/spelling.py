@@ -7,6 +7,7 @@ from __future__ import annotations
 from functools import lru_cache
 
 from worlds_flow.agents.reading import vocab as V
+from worlds_flow.agents.reading.name_heads import ROAD_HEADS
 from worlds_flow.agents.reading.words import known, name_head
 
 # Nouns long enough that one slip cannot turn another word into them by chance ("car", "lot").
@@ -68,7 +69,7 @@ def misspelt_preposition(low: str) -> str | None:
 
 
 # Street words long enough that one slip of them is no other word ("Stret", "Avenu", "Stree").
-_ROAD_HEADS = frozenset(w for w in V.ROAD_HEADS if len(w) >= 6)
+_ROAD_HEADS = frozenset(w for w in ROAD_HEADS if len(w) >= 6)
 # Abbreviations of street words as other languages' writers shorten them ("SW 5th Av").
 _ROAD_SHORTS = {"av": "ave", "str": "street"}
 

@@ -12,6 +12,15 @@ from __future__ import annotations
 import re
 
 from worlds_flow.agents.reading import vocab as V
+from worlds_flow.agents.reading.name_heads import (
+    ONE_WORD_STREET_SUFFIXES,
+    ROAD_HEADS,
+    ROUTE_WORDS,
+    SQUARE_PREFIXES,
+    SQUARE_SUFFIXES,
+    STREET_PREFIXES,
+    STREET_SUFFIXES,
+)
 from worlds_flow.agents.reading.tokens import COMPASS, Tok
 from worlds_flow.agents.reading.words import known, object_word
 
@@ -41,7 +50,7 @@ _NO_STREET_NAMERS = {"vehicle", "parking", "road", "grass"}
 
 
 def _suffix(t: Tok) -> bool:
-    return t.low.rstrip(".") in V.ROAD_HEADS and not t.punct
+    return t.low.rstrip(".") in ROAD_HEADS and not t.punct
 
 
 def _numbered_suffix(t: Tok) -> bool:
@@ -61,7 +70,7 @@ def numbered_street_end(toks: list[Tok], i: int) -> int | None:
     t = toks[k]
     if _ROUTE_TOKEN.fullmatch(t.low) and t.cap:
         return compass_suffix_end(toks, k + 1)
-    if t.low.rstrip(".") in V.ROUTE_WORDS and (t.cap or t.low == "route") and k + 1 < n and \
+    if t.low.rstrip(".") in ROUTE_WORDS and (t.cap or t.low == "route") and k + 1 < n and \
             _ROUTE_NUMBER.fullmatch(toks[k + 1].low):
         return compass_suffix_end(toks, k + 2)  # "Rt. 30", "Route 9", "Hwy 101"
     if (t.text in COMPASS or t.cap and t.low in _COMPASS_WORDS) and k + 1 < n and \
@@ -96,10 +105,10 @@ def is_street_name(words: list[str]) -> bool:
     if not words:
         return False
     last = words[-1]
-    return words[0] in V.STREET_PREFIXES and len(words) >= 2 or any(
-        last.endswith(s) and len(last) >= len(s) + 3 for s in V.STREET_SUFFIXES) or (
+    return words[0] in STREET_PREFIXES and len(words) >= 2 or any(
+        last.endswith(s) and len(last) >= len(s) + 3 for s in STREET_SUFFIXES) or (
         len(words) == 1 and "-" not in last and any(
-            last.endswith(s) and len(last) >= len(s) + 3 for s in V.ONE_WORD_STREET_SUFFIXES))
+            last.endswith(s) and len(last) >= len(s) + 3 for s in ONE_WORD_STREET_SUFFIXES))
 
 
 def is_square_name(words: list[str]) -> bool:
@@ -109,9 +118,9 @@ def is_square_name(words: list[str]) -> bool:
     words = [w for w in words if w != "the"]
     if len(words) < 2:
         return bool(words) and any(words[0].endswith(s) and len(words[0]) >= len(s) + 3
-                                   for s in V.SQUARE_SUFFIXES)
+                                   for s in SQUARE_SUFFIXES)
     first, nxt = words[0], words[1]
-    return first in V.SQUARE_PREFIXES or first == "place" and (
+    return first in SQUARE_PREFIXES or first == "place" and (
         nxt in ("du", "de", "des", "d'") or nxt.startswith("d'"))
 
 

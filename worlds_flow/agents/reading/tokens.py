@@ -9,6 +9,7 @@ from __future__ import annotations
 import re
 from dataclasses import dataclass
 
+from worlds_flow.agents.reading.name_heads import ROAD_HEADS
 from worlds_flow.agents.reading.speech import fluent
 from worlds_flow.agents.reading.spelling import (
     misspelt_noun,
@@ -23,7 +24,6 @@ from worlds_flow.agents.reading.vocab import (
     DETERMINERS,
     LABEL_WORDS,
     MATERIAL_WORDS,
-    ROAD_HEADS,
     ROOF_SHAPE_WORDS,
     SIZE_WORDS,
     SUPERLATIVE_WORDS,

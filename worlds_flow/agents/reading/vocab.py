@@ -1,4 +1,5 @@
-"""The reading's vocabulary: object nouns (-> SWS class), name heads, modifiers, relation phrases.
+"""The reading's vocabulary: object nouns (-> SWS class), modifiers, relation phrases
+(the heads of proper names are `name_heads`).
 
 Colours and vehicle types are the perception lexicon's (`worlds_flow.perception.lexicon`), so the
 concepts the Reasoners propose are the ones the segmenter knows; this table adds what the map and
@@ -330,59 +331,6 @@ UNIT_WORDS = {"car": "car", "cars": "car", "vehicle": "car", "vehicles": "car", 
               "spot": "spot", "spots": "spot", "space": "spot", "spaces": "spot",
               "parking": "parking", "lot": "parking", "van": "car", "door": "building",
               "doors": "building"}  # "two doors down from X": the second building from X
-
-# --- name heads: the last word of a proper name says its class ----------------------------------
-ROAD_HEADS = {"road", "roads", "street", "st", "drive", "lane", "avenue", "ave", "way", "close",
-              "place", "crescent", "terrace", "gardens", "grove", "walk", "row", "hill",
-              "parade", "causeway", "boulevard", "highway", "mews", "rd", "pl", "cres", "ter",
-              # British street types that are ordinary words elsewhere ("Station Approach",
-              # "Church Rise", "Mill Vale"): they end a capitalised name only
-              "approach", "rise", "vale",
-              # the North-American street suffixes, written out and abbreviated
-              "blvd", "dr", "ln", "ct", "hwy", "pkwy", "parkway", "freeway", "expressway"}
-# Words that make a route number a road's name ("Route 9", "Rt. 30", "Hwy 101").
-ROUTE_WORDS = {"route", "rt", "rte", "hwy", "highway", "interstate", "us", "sr"}
-# Street names that carry their class in the word itself (Klenzestraße, Keskuskatu,
-# Mannerheimintie, Kalverstraat) or lead with it (Rua do Sol, Avenida da Liberdade, Rue de Rivoli).
-STREET_SUFFIXES = ("straße", "strasse", "gasse", "allee", "katu", "tie", "kuja", "straat", "gatan",
-                   "vägen", "gade", "vej")
-# "-gate" is the same Norse street word, but only where it is the whole name: the one-word street
-# names of northern English towns (Westgate, Kirkgate, Briggate); in a longer or hyphenated name it
-# is a place or a dedication ("St Giles-without-Cripplegate" is a church).
-ONE_WORD_STREET_SUFFIXES = ("gate",)
-STREET_PREFIXES = {"rua", "avenida", "travessa", "calçada", "rue", "via", "calle", "viale",
-                   "alameda", "estrada", "viela", "beco", "paseo", "carrer", "avinguda", "strada",
-                   "corso", "boulevard", "chemin"}
-# Square names that carry their class in a leading word or a suffix (Piazza Navona, Praça do
-# Comércio, Marienplatz, Rembrandtplein, Kauppatori)
-SQUARE_PREFIXES = {"piazza", "piazzale", "plaza", "praça", "plaça", "largo", "plac", "placa"}
-SQUARE_SUFFIXES = ("platz", "plein", "torget", "tori", "plads")
-NAME_HEADS: dict[str, tuple[str, str | None]] = {
-    **{w: ("road", None) for w in ROAD_HEADS},
-    "square": ("plaza", None), "plaza": ("plaza", None), "bridge": ("road", None),
-    "building": ("building", None), "buildings": ("building", None), "house": ("building", None),
-    "hall": ("building", None), "tower": ("building", None), "lodge": ("building", None),
-    "cottage": ("building", None), "court": ("building", None), "suite": ("building", None),
-    "centre": ("building", None), "center": ("building", None), "hotel": ("building", "hotel"),
-    "station": ("building", "train_station"), "market": ("building", None),
-    "hospital": ("building", "hospital"), "yard": ("building", None),
-    "library": ("building", None), "museum": ("building", None), "gallery": ("building", None),
-    "laboratory": ("building", None), "school": ("school", None), "college": ("school", None),
-    "university": ("school", None), "church": ("place_of_worship", None),
-    "chapel": ("place_of_worship", None), "cathedral": ("place_of_worship", None),
-    "mosque": ("place_of_worship", None), "temple": ("place_of_worship", None),
-    "park": ("park", None), "garden": ("park", None), "gardens_park": ("park", None),
-    "rec": ("park", None),  # "Ashfield Rec": a recreation ground
-    "river": ("waterway", "river"),
-    "canal": ("waterway", "canal"), "lake": ("water", None), "pond": ("water", None),
-    "store": ("shop", None), "shop": ("shop", None), "supermarket": ("shop", "supermarket"),
-    "pub": ("amenity", "pub"), "inn": ("amenity", "pub"), "cafe": ("amenity", "cafe"),
-    "restaurant": ("amenity", "restaurant"), "motors": ("shop", "car"),
-    "ground": ("pitch", None),  # "X Recreation Ground", "X Cricket Ground": a sports ground
-    **TRADE_NOUNS,
-}
-# Heads that close a name but may follow it as a generic noun ("the One Stop building").
-GENERIC_NAME_TAILS = {"building", "buildings", "road", "street"}
 
 # --- modifiers ---------------------------------------------------------------------------
 SIZE_WORDS = {"big": "large", "large": "large", "huge": "large", "massive": "large",

@@ -8,6 +8,7 @@ import re
 from functools import lru_cache
 
 from worlds_flow.agents.reading import vocab as V
+from worlds_flow.agents.reading.name_heads import NAME_HEADS
 
 _MOD_OK = {"very", "multi", "light", "dark", "bright", "big", "large", "small", "long",
             "narrow", "tall", "open", "massive", "other", "another", "same", "identically",
@@ -133,4 +134,4 @@ def known(low: str) -> bool:
 def name_head(low: str) -> tuple[str, str | None] | None:
     """(class, subtype) a proper name ending in this word has ("Road", "Church", "Hotel")."""
     low = low.rstrip("'.")
-    return V.NAME_HEADS.get(low) or (V.NAME_HEADS.get(low[:-1]) if low.endswith("s") else None)
+    return NAME_HEADS.get(low) or (NAME_HEADS.get(low[:-1]) if low.endswith("s") else None)
