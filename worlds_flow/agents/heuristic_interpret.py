@@ -14,7 +14,9 @@ The pipeline (package `worlds_flow.agents.reading`), each stage testable on its 
    with its relation (inverse where the anchor is the clause's subject: "It has a tree behind it").
 5. `attributes`: the target's own colours (whole / roof / walls), size, shape, material, storeys.
 
-This module turns that into the `Parse` grounding consumes and the shared `Interpretation`.
+This module turns that into the `Parse` grounding consumes and the shared `Interpretation`,
+with the target's fall-backs (`picks`: a member picked from a group; `vehicles`: a vehicle
+said later or cued by a verb).
 """
 
 from __future__ import annotations
@@ -29,7 +31,14 @@ from worlds_flow.agents.reading.access import access_of
 from worlds_flow.agents.reading.generics import Mention
 from worlds_flow.agents.reading.measures import read_area
 from worlds_flow.agents.reading.name_heads import ROAD_HEADS
-from worlds_flow.agents.reading.picks import member_words, pick_words, picks_one
+from worlds_flow.agents.reading.picks import (
+    group_size,
+    member_words,
+    pick_words,
+    picked_from_a_list,
+    picked_number,
+    picks_one,
+)
 from worlds_flow.agents.reading.sentence import (
     Found,
     Structure,
@@ -40,11 +49,15 @@ from worlds_flow.agents.reading.sentence import (
 from worlds_flow.agents.reading.storeys import elided_levels
 from worlds_flow.agents.reading.structure import Reader
 from worlds_flow.agents.reading.tokens import normalise, sentences, tokenise
-from worlds_flow.agents.reading.words import colour_of, object_word
+from worlds_flow.agents.reading.vehicles import (
+    vehicle_fallback,
+    vehicle_feature,
+    vehicle_said_later,
+)
+from worlds_flow.agents.reading.words import object_word
 from worlds_flow.perception import lexicon
 from worlds_flow.records import Anchor, Interpretation, Ordinal, Superlative
 
-_VEHICLE_CUES = ("parked", "driving", "headlights", "windshield", "tail lights")
 _SOUGHT = (("the", "target", "is"), ("target", "is"), ("take", "me", "to"),
            ("bring", "me", "to"), ("fly", "to"), ("go", "to"),
            ("head", "to"), ("find",), ("locate",), ("show", "me"), ("search", "for"),
@@ -202,100 +215,12 @@ def _sought_override(st: Structure) -> Mention | None:
                     continue  # "there's a soccer field, ..., find that field": the target
                 if m is not None and m.kind == "generic" and m.cls != t.cls and m is not t:
                     return m
-    return _vehicle_said_later(st) or _picked_from_a_list(st)
+    return vehicle_said_later(st) or picked_from_a_list(st)
 
 
-def _picked_from_a_list(st: Structure) -> Mention | None:
-    """"Three cars on the drive: a red hatchback, a black estate and a white SUV. Ignore the
-    hatchback and the estate; it's the SUV I mean": a group named first, then a later "it's the
-    X" picks one member; the listed mention of X (with its colour) is sought."""
-    t = st.target
-    if t is None or not (t.plural or (t.number or 1) > 1):
-        return None
-    listed = [m for sp in st.sentences for m in sp.mentions
-              if m.kind == "generic" and m.cls == t.cls and m is not t and not m.plural]
-    for sp in st.sentences[st.target_sent + 1:]:
-        low = [x.low for x in sp.toks]
-        for i, w in enumerate(low):
-            if w not in ("it's", "mean") and low[i:i + 2] not in (["it", "is"], ["it", "'s"]):
-                continue
-            m = next((x for x in sp.mentions if x.start in (i + 1, i + 2) and x in listed), None)
-            if m is not None:
-                return next((x for x in listed if x.head == m.head and x.mods), m)
-    return None
-
-
-_NEW_CLAUSE = ("there", "there's", "which", "but")  # words that open a clause of its own
 _GROUP_UNITS = ("row", "column", "lane", "parking")  # ordinals of a group, not of the target
 
 
-def _picked_number(st: Structure) -> int | None:
-    """"I want the two closest to X", "the three largest": a count right before the superlative
-    picks that many of the group."""
-    for words in st.target_clauses:
-        for i, w in enumerate(words[1:], 1):
-            n = V.NUMBER_WORDS.get(words[i - 1]) or (int(words[i - 1]) if words[i - 1].isdigit()
-                                                      else None)
-            if w in V.SUPERLATIVE_WORDS and words[i - 2:i - 1] == ["the"] and n and n > 1:
-                return n
-    return None
-
-
-def _group_size(t: Mention | None) -> int | None:
-    """"the larger of the two pools", "the smallest of the three parks": the number said of the
-    plural group the superlative picks one from."""
-    if t is None or not t.plural:
-        return None
-    n = next((V.NUMBER_WORDS.get(w) or (int(w) if w.isdigit() else None) for w in t.mods
-              if w in V.NUMBER_WORDS or w.isdigit()), None)
-    return n if n is not None and n >= 2 else None
-
-
-def _vehicle_said_later(st: Structure) -> Mention | None:
-    """"Parking lot behind X. ..., it's the fourth row, sixth car from the left: a dark blue
-    pickup": a place that holds vehicles named first, then "it's" a vehicle in a later
-    sentence: the vehicle is sought (the one a colon sets off names it best), the place holds
-    it."""
-    t = st.target
-    if t is None or t.vehicle or t.cls not in V.VEHICLE_PLACES:
-        return None
-    for sp in st.sentences[st.target_sent + 1:]:
-        low = [x.low for x in sp.toks]
-        k = next((i for i, w in enumerate(low) if w == "it's" or w == "it" and low[i + 1:i + 2]
-                  in (["is"], ["'s"])), None)
-        # the copula's own clause: "It is small and there are 12 cars in it" lists contents
-        stop = next((j for j in range(k + 1, len(low)) if low[j] in _NEW_CLAUSE), len(low)) \
-            if k is not None else 0
-        said = [m for m in sp.mentions if k is not None and k < m.start < stop and m.vehicle]
-        if said:
-            return next((m for m in said if low[m.start - 1] == ":"), said[0])
-    return None
-
-
-def _vehicle_fallback(text: str, st: Structure) -> tuple[str, list[str]] | None:
-    """"A black cat parked ...": an unknown noun with a colour and a vehicle cue is a vehicle."""
-    low = text.lower()
-    if not any(c in low for c in _VEHICLE_CUES):
-        return None
-    words = re.findall(r"[\w'\-]+", low)
-    for i in range(1, len(words)):
-        c = colour_of(words[i - 1])
-        if c is not None and object_word(words[i]) is None and words[i] not in V.COMMON:
-            return f"{words[i - 1]} {words[i]}", [c]
-    return ("vehicle", [])
-
-
-def _vehicle_feature(st: Structure, context: list[str]) -> str | None:
-    """The concept ("beige suv") of the first vehicle besides the target, unless it is a
-    neighbour stated as visual context."""
-    for sp in st.sentences:
-        for m in sp.mentions:
-            if not m.vehicle or m is st.target or m.phrase in context:
-                continue
-            vt = m.subtype if m.subtype in lexicon.VEHICLE_TYPES else "car"
-            cols = A.from_words(m.mods, vehicle=True).colours
-            return f"{cols[0]} {vt}" if cols else vt
-    return None
 
 
 # --------------------------------------------------------------------------------------------
@@ -314,7 +239,7 @@ def parse_instruction(text: str) -> Parse:
         t = over
     attrs = A.Attrs()
     if t is None:
-        fb = _vehicle_fallback(norm, st)
+        fb = vehicle_fallback(norm, st)
         if fb is not None:
             p.target, cols = fb
             p.target_class = "vehicle"
@@ -415,8 +340,8 @@ def parse_instruction(text: str) -> Parse:
     if p.superlative is not None:
         # "Two white cars ...; find the one closer to X": one of them is sought ("... I want the
         # two closest to X": two of them)
-        p.count = _picked_number(st) or 1
-        p.among = _group_size(st.target) if p.count == 1 else None
+        p.count = picked_number(st) or 1
+        p.among = group_size(st.target) if p.count == 1 else None
     if st.target_name is not None and over is None:  # "the X school" is named "X"
         p.target_name = re.sub(r"\s+(building|buildings|school|church|house|hotel|park)$", "",
                                st.target_name.phrase)
@@ -429,7 +354,7 @@ def parse_instruction(text: str) -> Parse:
     if p.count > 1 and len(places) == 1:
         p.count = 1  # "Of the row of towers ..., pick the second from the right": one of them
     if p.target_class in V.VEHICLE_PLACES and t is not None:
-        feature = _vehicle_feature(st, p.context)
+        feature = vehicle_feature(st, p.context)
         if feature:
             p.attributes["contains"] = feature
     if p.context:

@@ -1,10 +1,12 @@
 """A pick from a plural target: "the row of terraced houses ..., the end one on the right",
 "Of the buildings along X, we want the nine-storey commercial one": one member is sought, and
-the pick's words are that member's."""
+the pick's words are that member's. Also the member a later "it's the X" picks from a listed
+group, and the numbers of a superlative's pick ("the two closest to X", "the larger of the two")."""
 
 from __future__ import annotations
 
 from worlds_flow.agents.reading import vocab as V
+from worlds_flow.agents.reading.generics import Mention
 from worlds_flow.agents.reading.sentence import Structure
 
 
@@ -42,3 +44,45 @@ def member_words(mods: list[str]) -> list[str]:
     k = next((i for i in range(1, len(mods)) if mods[i] == "of" and mods[i - 1] in
               V.GROUP_NOUNS), None)
     return mods if k is None else mods[k + 1:]
+
+
+def picked_from_a_list(st: Structure) -> Mention | None:
+    """"Three cars on the drive: a red hatchback, a black estate and a white SUV. Ignore the
+    hatchback and the estate; it's the SUV I mean": a group named first, then a later "it's the
+    X" picks one member; the listed mention of X (with its colour) is sought."""
+    t = st.target
+    if t is None or not (t.plural or (t.number or 1) > 1):
+        return None
+    listed = [m for sp in st.sentences for m in sp.mentions
+              if m.kind == "generic" and m.cls == t.cls and m is not t and not m.plural]
+    for sp in st.sentences[st.target_sent + 1:]:
+        low = [x.low for x in sp.toks]
+        for i, w in enumerate(low):
+            if w not in ("it's", "mean") and low[i:i + 2] not in (["it", "is"], ["it", "'s"]):
+                continue
+            m = next((x for x in sp.mentions if x.start in (i + 1, i + 2) and x in listed), None)
+            if m is not None:
+                return next((x for x in listed if x.head == m.head and x.mods), m)
+    return None
+
+
+def picked_number(st: Structure) -> int | None:
+    """"I want the two closest to X", "the three largest": a count right before the superlative
+    picks that many of the group."""
+    for words in st.target_clauses:
+        for i, w in enumerate(words[1:], 1):
+            n = V.NUMBER_WORDS.get(words[i - 1]) or (int(words[i - 1]) if words[i - 1].isdigit()
+                                                      else None)
+            if w in V.SUPERLATIVE_WORDS and words[i - 2:i - 1] == ["the"] and n and n > 1:
+                return n
+    return None
+
+
+def group_size(t: Mention | None) -> int | None:
+    """"the larger of the two pools", "the smallest of the three parks": the number said of the
+    plural group the superlative picks one from."""
+    if t is None or not t.plural:
+        return None
+    n = next((V.NUMBER_WORDS.get(w) or (int(w) if w.isdigit() else None) for w in t.mods
+              if w in V.NUMBER_WORDS or w.isdigit()), None)
+    return n if n is not None and n >= 2 else None

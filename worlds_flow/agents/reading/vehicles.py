@@ -1,0 +1,63 @@
+"""Vehicles in a description: the one said later in the place named first, the unknown noun
+a vehicle cue makes one ("a black cat parked ..."), and the vehicle a place holds."""
+
+from __future__ import annotations
+
+import re
+
+from worlds_flow.agents.reading import attributes as A
+from worlds_flow.agents.reading import vocab as V
+from worlds_flow.agents.reading.generics import Mention
+from worlds_flow.agents.reading.sentence import Structure
+from worlds_flow.agents.reading.words import colour_of, object_word
+from worlds_flow.perception import lexicon
+
+_VEHICLE_CUES = ("parked", "driving", "headlights", "windshield", "tail lights")
+_NEW_CLAUSE = ("there", "there's", "which", "but")  # words that open a clause of its own
+
+
+def vehicle_said_later(st: Structure) -> Mention | None:
+    """"Parking lot behind X. ..., it's the fourth row, sixth car from the left: a dark blue
+    pickup": a place that holds vehicles named first, then "it's" a vehicle in a later
+    sentence: the vehicle is sought (the one a colon sets off names it best), the place holds
+    it."""
+    t = st.target
+    if t is None or t.vehicle or t.cls not in V.VEHICLE_PLACES:
+        return None
+    for sp in st.sentences[st.target_sent + 1:]:
+        low = [x.low for x in sp.toks]
+        k = next((i for i, w in enumerate(low) if w == "it's" or w == "it" and low[i + 1:i + 2]
+                  in (["is"], ["'s"])), None)
+        # the copula's own clause: "It is small and there are 12 cars in it" lists contents
+        stop = next((j for j in range(k + 1, len(low)) if low[j] in _NEW_CLAUSE), len(low)) \
+            if k is not None else 0
+        said = [m for m in sp.mentions if k is not None and k < m.start < stop and m.vehicle]
+        if said:
+            return next((m for m in said if low[m.start - 1] == ":"), said[0])
+    return None
+
+
+def vehicle_fallback(text: str, st: Structure) -> tuple[str, list[str]] | None:
+    """"A black cat parked ...": an unknown noun with a colour and a vehicle cue is a vehicle."""
+    low = text.lower()
+    if not any(c in low for c in _VEHICLE_CUES):
+        return None
+    words = re.findall(r"[\w'\-]+", low)
+    for i in range(1, len(words)):
+        c = colour_of(words[i - 1])
+        if c is not None and object_word(words[i]) is None and words[i] not in V.COMMON:
+            return f"{words[i - 1]} {words[i]}", [c]
+    return ("vehicle", [])
+
+
+def vehicle_feature(st: Structure, context: list[str]) -> str | None:
+    """The concept ("beige suv") of the first vehicle besides the target, unless it is a
+    neighbour stated as visual context."""
+    for sp in st.sentences:
+        for m in sp.mentions:
+            if not m.vehicle or m is st.target or m.phrase in context:
+                continue
+            vt = m.subtype if m.subtype in lexicon.VEHICLE_TYPES else "car"
+            cols = A.from_words(m.mods, vehicle=True).colours
+            return f"{cols[0]} {vt}" if cols else vt
+    return None
