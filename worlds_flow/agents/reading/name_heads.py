@@ -56,5 +56,3 @@ NAME_HEADS: dict[str, tuple[str, str | None]] = {
     "ground": ("pitch", None),  # "X Recreation Ground", "X Cricket Ground": a sports ground
     **TRADE_NOUNS,
 }
-# Heads that close a name but may follow it as a generic noun ("the One Stop building").
-GENERIC_NAME_TAILS = {"building", "buildings", "road", "street"}
