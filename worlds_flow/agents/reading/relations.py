@@ -429,5 +429,8 @@ def find_ordinals(toks: list[Tok]) -> list[OrdOcc]:
         if w in V.EXTREME_WORDS:
             unit = next((V.UNIT_WORDS[x] for x in low[i + 1:i + 3] if x in V.UNIT_WORDS), None)
             out.append(OrdOcc(1, unit, V.EXTREME_WORDS[w], i, i + 1))
+        elif w in V.SIDE_ADJECTIVES and i and low[i - 1] == "the" and low[i + 1:i + 2] in (
+                ["one"], ["ones"]):
+            out.append(OrdOcc(1, None, V.SIDE_ADJECTIVES[w], i, i + 2))  # "the western one"
         i += 1
     return out

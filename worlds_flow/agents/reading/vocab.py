@@ -199,11 +199,11 @@ COMPOUNDS: dict[tuple[str, ...], tuple[str, str | None]] = {
         ("retail", "retail"), ("industrial", "industrial"), ("office", "office"),
         ("apartment", "apartments")) for noun in ("building", "buildings")},
     ("storage", "units"): ("building", "garages"), ("storage", "unit"): ("building", "garages"),
-    # a field sport before "ground" / "field" names its pitch ("the cricket ground", "a rugby
-    # field"): sport=* as the map tags it, or none where the word leaves it open (rugby union
-    # or league, field or ice hockey)
+    # a field sport before "ground" / "field" / "pitch" names its pitch ("the cricket ground",
+    # "a rugby field", "a soccer pitch"): sport=* as the map tags it, or none where the word
+    # leaves it open (rugby union or league, field or ice hockey)
     **{(sport, head): ("pitch", tag) for sport, tag in _FIELD_SPORTS.items()
-       for head in ("ground", "field")},
+       for head in ("ground", "field", "pitch")},
     ("football", "ground"): ("pitch", "soccer"), ("football", "pitch"): ("pitch", "soccer"),
     ("football", "field"): ("pitch", "soccer"), ("soccer", "field"): ("pitch", "soccer"),
     ("sports", "ground"): ("pitch", None), ("sports", "field"): ("pitch", None),
@@ -364,7 +364,11 @@ ORDINAL_WORDS = {"first": 1, "second": 2, "third": 3, "fourth": 4, "fifth": 5, "
                  "twelfth": 12, "last": -1, "final": -1}
 EXTREME_WORDS = {"leftmost": "left", "rightmost": "right", "topmost": "top",
                  "bottommost": "bottom", "rearmost": "back", "frontmost": "front",
-                 "uppermost": "top", "lowermost": "bottom"}
+                 "uppermost": "top", "lowermost": "bottom", "westernmost": "west",
+                 "easternmost": "east", "northernmost": "north", "southernmost": "south"}
+# Compass adjectives: before "one" ("Take the western one") they pick the member of a group that
+# lies farthest that way, as "the westernmost" does.
+SIDE_ADJECTIVES = {"western": "west", "eastern": "east", "northern": "north", "southern": "south"}
 SIDE_WORDS = {"left", "right", "top", "bottom", "front", "back", "rear", "north", "south",
               "east", "west", "start", "end"}
 LEVEL_WORDS = {"storey", "storeys", "story", "stories", "level", "levels", "floor", "floors"}

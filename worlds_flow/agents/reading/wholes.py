@@ -20,6 +20,12 @@ _HAS = {"has", "have", "contains", "holds"}
 _PIECES = {"pieces", "parts", "sections", "halves", "bits", "polygons", "areas", "shapes"}
 
 
+def _picks_by(word: str) -> bool:
+    """A word that picks one of a group before "one" ("the smaller one", "the western one")."""
+    return word in V.SUPERLATIVE_WORDS or word in V.COMPARATIVE_WORDS or \
+        word in V.EXTREME_WORDS or word in V.SIDE_ADJECTIVES
+
+
 class NamedWholeReader(ObjectReader):
     """Reads a target sought as a part, a piece or one of the contents of a named object."""
 
@@ -81,12 +87,12 @@ class NamedWholeReader(ObjectReader):
         # ("X has several lawns inside it; find the biggest of them")
         later = [t.low for t in toks[held.end:]] + [t.low for p in self.sp[si + 1:] for t in p.toks]
         # "... the biggest of them", or of the count said before ("has three pitches ... the
-        # biggest of the three"); "... Take the one that is nearest to X": "the one" picks one
-        # of them as well
+        # biggest of the three"); "... Take the one that is nearest to X", "Take the western
+        # one", "the smaller one": "the (...) one" picks one of them as well
         counts = {str(held.number), *(w for w, n in V.NUMBER_WORDS.items() if n == held.number)} \
             if held.number is not None else set()
         if not any(a == "of" and (b in ("them", "these", "those") or b == "the" and c in counts)
-                   or a == "the" and b == "one"
+                   or a == "the" and (b == "one" or c == "one" and _picks_by(b))
                    for a, b, c in zip(later, later[1:], [*later[2:], ""], strict=False)):
             return False
         # one of them is sought, not all ("has three courts ... the smallest of them")
