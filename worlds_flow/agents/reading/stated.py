@@ -81,6 +81,7 @@ class StatedTargetReader(TargetReader):
         if self._target_by_copula_after(t):
             return
         self._found_against_it()
+        self._requested_of_the_listed()
         self._placed_against_it()
         self._pointed_target()
         self._pointed_by_noun()
@@ -209,6 +210,26 @@ class StatedTargetReader(TargetReader):
         """A dash stands before token i (dashes set clauses off but are no tokens)."""
         gap = self.text[sp.toks[i - 1].end:sp.toks[i].start]
         return any(d in gap for d in ("-", "–", "—"))
+
+    def _requested_of_the_listed(self) -> None:
+        """"There are a soccer pitch and tennis courts side by side here; I want the tennis
+        courts, ...": objects of one class but of two kinds were set out, and a later request
+        names the other kind; that one is sought, the first is its anchor."""
+        t = self.s.target
+        if t is None or t.subtype is None:
+            return
+        said = [m for q in self.sp[:self.s.target_sent + 1] for m in q.mentions if m is not t]
+        for si in range(self.s.target_sent + 1, len(self.sp)):
+            sp = self.sp[si]
+            low = [x.low for x in sp.toks]
+            verb = next((len(v) for v in _REQUESTS if tuple(low[:len(v)]) == v), 0)
+            m = mention_at(sp, verb) if verb else None
+            if m is None or m.kind != "generic" or m.cls != t.cls or m.subtype in (
+                    None, t.subtype) or not any(x.cls == m.cls and x.subtype == m.subtype
+                                                for x in said):
+                continue
+            self.s.target, self.s.target_sent, self.s.target_name = m, si, None
+            return
 
     def _found_against_it(self) -> None:
         """"There's a tall tower on the corner. Find the smaller building right behind it": a
