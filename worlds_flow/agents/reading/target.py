@@ -11,6 +11,9 @@ from worlds_flow.agents.reading.sentence import SentenceParse, Structure, mentio
 from worlds_flow.agents.reading.words import colour_of, is_modifier_word, object_word
 
 _APPOSITION_MARKS = (",", ":", "-", "–", "—")  # what sets off a description of the name
+# Words that open a clause of time or place: a name after them is where something happens on the
+# way ("stop where X comes in", "until X crosses"), not the sought object named first
+_WHERE_WORDS = {"where", "when", "until", "till", "once"}
 
 
 def named_target(s: Structure, sp: SentenceParse, start: int, objs: set[int],
@@ -22,6 +25,8 @@ def named_target(s: Structure, sp: SentenceParse, start: int, objs: set[int],
                   and m.kind != "pronoun"), None)
     if first is None or first.kind != "name":
         return None
+    if first.start and sp.toks[first.start - 1].low in _WHERE_WORDS:
+        return None  # "stop where West 8th Avenue comes in: the small church": a place on the way
     # "X, a six-storey building", "X: a 33-storey tower", "X - the old mill": its class
     appos = next((m for m in cands if m.start == first.end or m.start > first.end
                   and m.start > 0 and sp.toks[m.start - 1].low in _APPOSITION_MARKS), None)
