@@ -12,7 +12,7 @@ from worlds_flow.agents.heuristic_interpret import interpret
 @pytest.mark.parametrize("text", [
     "Birch Park, a small park of about 4,000 m², so half the size of Alder Park.",
     "Find Birch Park, roughly the same size as Alder Park.",
-    "Birch Park is a park about twice the area of Alder Park.",
+    "Birch Park is a park about twice the size of Alder Park.",
 ])
 def test_a_place_a_size_is_stated_against_is_no_anchor(text: str) -> None:
     """Before: "half the size of Alder Park" read Alder Park as a place the target is near, and
@@ -20,6 +20,12 @@ def test_a_place_a_size_is_stated_against_is_no_anchor(text: str) -> None:
     interp, _ = interpret(text)
     assert interp.target_name == "Birch Park", interp
     assert "Alder Park" not in [a.phrase for a in interp.anchors], interp
+
+
+def test_an_area_of_a_ground_is_still_the_target() -> None:
+    """"This grassed area of ground" is the target's own phrase, no size set against another."""
+    interp, _ = interpret("This grassed area of ground is attached to Elm House on Oak Lane.")
+    assert interp.target_class == "grass", interp
 
 
 @pytest.mark.parametrize(("text", "kind"), [

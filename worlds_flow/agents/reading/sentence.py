@@ -142,8 +142,9 @@ _STANDING = ("tree", "poi")
 _COMPARED_GAP = 3  # words between "than" and the mention: "than the little X courtyard"
 
 
-# Nouns of a size a mention is measured against ("half the size of X")
-_SIZE_NOUNS = {"size", "area", "footprint"}
+# Nouns of a size a mention is measured against ("half the size of X"; not "area": "an area of
+# grass" is the target itself)
+_SIZE_NOUNS = {"size"}
 
 
 def compared_with(sp: SentenceParse, m: Mention) -> bool:
@@ -170,7 +171,7 @@ def compared_extreme(sp: SentenceParse, t: Mention) -> str | None:
         if m is t or m.kind != "generic" or m.cls is None or m.cls != t.cls or \
                 not compared_with(sp, m):
             continue
-        k = next(k for k in range(m.start - 1, -1, -1) if sp.toks[k].low == "than")
+        k = next((k for k in range(m.start - 1, -1, -1) if sp.toks[k].low == "than"), 0)
         kind = COMPARATIVE_WORDS.get(sp.toks[k - 1].low) if k else None
         if kind in ("largest", "smallest"):
             return kind
