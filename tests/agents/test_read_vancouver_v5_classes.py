@@ -55,12 +55,6 @@ def test_a_compass_pick_out_of_a_group_counts_from_that_side(text: str, side: st
     assert [(o.n, o.side) for o in interp.ordinals] == [(1, side)], interp
 
 
-def test_a_soccer_pitch_carries_its_sport() -> None:
-    """Before: "soccer pitch" had no sport (only "football pitch", "soccer field" had)."""
-    interp, _ = interpret("The soccer pitch north of Elm School.")
-    assert (interp.target_class, interp.target_subtype) == ("pitch", "soccer"), interp
-
-
 def test_a_request_for_the_other_listed_kind_seeks_it() -> None:
     """Before: "There are a soccer pitch and tennis courts ...; I want the tennis courts, ..."
     sought the soccer pitch (said first), and the tennis courts' places were read of it."""

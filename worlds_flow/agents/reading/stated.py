@@ -216,7 +216,7 @@ class StatedTargetReader(TargetReader):
         courts, ...": objects of one class but of two kinds were set out, and a later request
         names the other kind; that one is sought, the first is its anchor."""
         t = self.s.target
-        if t is None or t.subtype is None:
+        if t is None:
             return
         said = [m for q in self.sp[:self.s.target_sent + 1] for m in q.mentions if m is not t]
         for si in range(self.s.target_sent + 1, len(self.sp)):

@@ -201,11 +201,9 @@ COMPOUNDS: dict[tuple[str, ...], tuple[str, str | None]] = {
     ("storage", "units"): ("building", "garages"), ("storage", "unit"): ("building", "garages"),
     # a field sport before "ground" / "field" names its pitch ("the cricket ground", "a rugby
     # field"): sport=* as the map tags it, or none where the word leaves it open (rugby union
-    # or league, field or ice hockey); before "pitch" only a sport that decides the tag ("a
-    # soccer pitch"; "a rugby pitch" keeps its words)
+    # or league, field or ice hockey)
     **{(sport, head): ("pitch", tag) for sport, tag in _FIELD_SPORTS.items()
        for head in ("ground", "field")},
-    **{(sport, "pitch"): ("pitch", tag) for sport, tag in _FIELD_SPORTS.items() if tag},
     ("football", "ground"): ("pitch", "soccer"), ("football", "pitch"): ("pitch", "soccer"),
     ("football", "field"): ("pitch", "soccer"), ("soccer", "field"): ("pitch", "soccer"),
     ("sports", "ground"): ("pitch", None), ("sports", "field"): ("pitch", None),
