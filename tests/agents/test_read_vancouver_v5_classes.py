@@ -75,3 +75,18 @@ def test_a_name_in_a_clause_of_the_way_is_not_the_targets(text: str) -> None:
     assert interp.target_class == "place_of_worship", interp
     assert interp.target_name is None, interp
     assert "Oak Avenue" in [a.phrase for a in interp.anchors], interp
+
+
+@pytest.mark.parametrize("text", [
+    "From Elm Street, go past the school toward the multi-storey car park; it is the parking "
+    "structure just north of Alder Garden.",
+    "Walk toward the parking garage. It is the parking structure north of Alder Garden.",
+])
+def test_what_it_names_before_the_stated_target_is_the_target_itself(text: str) -> None:
+    """Before: "... toward the multi-storey car park; it is the parking structure ..." kept the
+    car park "it" names as an anchor near the target (the target itself, restated), so a
+    Reasoner checked the target against the nearest other multi-storey car park."""
+    interp, _ = interpret(text)
+    assert interp.target_class == "parking", interp
+    assert [a.phrase for a in interp.anchors if a.cls == "parking"] == [], interp
+    assert "Alder Garden" in [a.phrase for a in interp.anchors], interp

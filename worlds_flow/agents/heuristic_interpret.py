@@ -45,6 +45,7 @@ from worlds_flow.agents.reading.sentence import (
     compared_extreme,
     norm_relation,
     pointed_back,
+    restated_by_it,
 )
 from worlds_flow.agents.reading.storeys import elided_levels
 from worlds_flow.agents.reading.structure import Reader
@@ -311,7 +312,8 @@ def parse_instruction(text: str) -> Parse:
             p.target_subtype in lexicon.VEHICLE_TYPES:
         p.attributes["vehicle_type"] = p.target_subtype
     # --- anchors ----------------------------------------------------------------------------------
-    found = [f for f in st.anchors if f.mention is not t]
+    said = restated_by_it(st.sentences, st.target_sent, t) if t is not None else None
+    found = [f for f in st.anchors if f.mention is not t and f.mention is not said]
     if over is not None:  # the sought object was first mentioned as a place of the vehicle
         found = [f for f in found if f.mention.named or f.mention.cls != t.cls]
         if first is not None and first.cls != t.cls and not first.vehicle:

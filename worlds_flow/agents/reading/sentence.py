@@ -132,6 +132,35 @@ def pointed_back(sents: list[SentenceParse], sp: SentenceParse, m: Mention) -> M
     return seen[-1] if seen else None
 
 
+def restated_by_it(sents: list[SentenceParse], si: int, t: Mention) -> Mention | None:
+    """"... go past the hospital toward the multi-storey parkade; it is the parking structure
+    just north of X": the target stated by "it is the <noun>" restates the object "it" names,
+    the last one said before "it" (of the target's class, its subtype not another): that one is
+    the target itself, no anchor beside it."""
+    sp = sents[si] if 0 <= si < len(sents) else None
+    if sp is None or not any(x is t for x in sp.mentions):
+        return None  # a target found in another sentence (a vehicle named later)
+    j = t.start - (t.start > 0 and sp.toks[t.start - 1].low == "the")  # its article
+    if t.det != "the" and j == t.start:
+        return None
+    lead = [x.low for x in sp.toks[max(0, j - 2):j]]
+    if lead == ["it", "is"]:
+        k = j - 2
+    elif lead[-1:] == ["it's"]:
+        k = j - 1
+    else:
+        return None
+    before = [x for x in sp.mentions if x.end <= k]
+    if k == 0 and si > 0:
+        before = list(sents[si - 1].mentions)
+    elif any(not x.punct for x in sp.toks[before[-1].end:k]) if before else True:
+        return None  # "it" follows its object only across a clause break ("...; it is")
+    m = before[-1] if before else None
+    if m is None or m.kind != "generic" or m.cls != t.cls or \
+            m.subtype not in (None, t.subtype) and t.subtype is not None:
+        return None
+    return m
+
 
 # Targets that stand around an open square, not on its paving.
 _BUILT = ("building", "place_of_worship")
