@@ -90,3 +90,13 @@ def test_what_it_names_before_the_stated_target_is_the_target_itself(text: str) 
     assert interp.target_class == "parking", interp
     assert [a.phrase for a in interp.anchors if a.cls == "parking"] == [], interp
     assert "Alder Garden" in [a.phrase for a in interp.anchors], interp
+
+
+def test_both_streets_are_the_two_named_streets() -> None:
+    """Before: "near both streets" was a third, generic road anchor (grounded to the segments of
+    one street nearest the first named one, kilometres off), and the street one came down stayed
+    'along' (15 m), so the church 25 m from it failed two facts."""
+    interp, _ = interpret("Coming down Elm Street, stop where Oak Avenue comes in: the small "
+                          "church near both streets, about 250 m².")
+    assert [(a.phrase, a.relation) for a in interp.anchors] == [
+        ("Elm Street", "near"), ("Oak Avenue", "near")], interp

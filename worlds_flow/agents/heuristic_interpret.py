@@ -22,7 +22,7 @@ said later or cued by a verb).
 from __future__ import annotations
 
 import re
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 
 from worlds_flow.agents.reading import attributes as A
 from worlds_flow.agents.reading import surfaces as S
@@ -187,6 +187,23 @@ def _dedupe(found: list[Found]) -> list[Found]:
     return out
 
 
+def _both_named(found: list[Found]) -> list[Found]:
+    """"Coming down Oak Street, stop where West 8th Avenue comes in: the small church near both
+    streets": "both <class nouns>" names the two places of that class said before, no third
+    object; what it says of the target holds of each of them (near each street, not along the
+    way one came down)."""
+    for f in found:
+        m = f.mention
+        if m.named or not m.plural or "both" not in (m.det, *m.mods) or m.cls is None:
+            continue
+        named = [g for g in found if g.mention.named and g.mention.cls == m.cls and not g.refine]
+        if len(named) != 2:
+            continue
+        return [replace(g, relation=f.relation) if any(g is x for x in named) else g
+                for g in found if g is not f]
+    return found
+
+
 def _parsed(m: Mention, relation: str, second: Mention | None = None) -> ParsedAnchor:
     return ParsedAnchor(phrase=m.phrase, relation=relation, named=m.named, head_class=m.cls,
                         head_subtype=m.subtype, vehicle=m.vehicle,
@@ -323,7 +340,7 @@ def parse_instruction(text: str) -> Parse:
             if named is not None and named.phrase == first.phrase:
                 first = named
             found.insert(0, Found(first, norm_relation("inside", first, t) if inside else "near"))
-    found = _dedupe(found)
+    found = _both_named(_dedupe(found))
     p.anchors = [_parsed(f.mention, f.relation, f.second) for f in found]
     p.context = list(dict.fromkeys(st.context))[:6]
     index = {id(f.mention): i for i, f in enumerate(found)}
