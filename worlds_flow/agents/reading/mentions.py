@@ -67,6 +67,11 @@ _TITLE_PREPOSITIONS = {"at", "in", "on"}
 _NAME_NUMBER = re.compile(r"\d{1,4}[a-z]?")  # "4", "39", "2b": tells numbered siblings apart
 
 
+def _vehicle_word(low: str) -> bool:
+    ow = object_word(low)
+    return ow is not None and ow[0] == "vehicle"
+
+
 def _verb_or_adverb(low: str) -> bool:
     """An English participle or adverb ("counting", "-ly"): it follows a name, never ends one."""
     return len(low) > 4 and low.endswith(("ing", "ly"))
@@ -119,7 +124,9 @@ class Chunker(GenericPhrases):
     def _paired_name(self, i: int, j: int) -> bool:
         """"the Fox and Hounds": after "the", two single capitalised words of no known class
         joined by "and" (at token j) are one name, as pubs are named; not after "between" ("between
-        the Odeon and Boots" names two places), nor vocabulary words ("the Park and Ride")."""
+        the Odeon and Boots" names two places), nor vocabulary words ("the Park and Ride"). A
+        vehicle noun may be one of the two ("the Coach and Horses"): a vehicle is no map place,
+        so a capitalised one there is a name's word."""
         toks = self.toks
         if j != i + 1 or i == 0 or toks[i - 1].low != "the" or j + 1 >= len(toks):
             return False
@@ -129,8 +136,8 @@ class Chunker(GenericPhrases):
             return False
         if self._between_open(i) or i > 1 and toks[i - 2].low in ("both", "either", "neither"):
             return False  # "adjoining both the Hofbräuhaus and Schuhbeck's": two places
-        return all(not known(w.low) and name_head(w.low) is None and not w.low.endswith(".")
-                   for w in (a, b))
+        return all(name_head(w.low) is None and not w.low.endswith(".") and (
+            not known(w.low) or _vehicle_word(w.low)) for w in (a, b))
 
     def _between_open(self, i: int) -> bool:
         """A "between" before token i still waits for its "and": neither an "and" nor another

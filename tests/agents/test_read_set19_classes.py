@@ -1,0 +1,18 @@
+"""Reading classes of issue 11 found by blind reading set 19. Invented sentences."""
+
+from __future__ import annotations
+
+import pytest
+
+from worlds_flow.agents.heuristic_interpret import interpret
+
+
+@pytest.mark.parametrize(("text", "name"), [
+    ("The blue van in the car park of the Coach and Horses on Elm Road.", "Coach and Horses"),
+    ("A white car parked outside the Bus and Anchor, next to a bin.", "Bus and Anchor"),
+])
+def test_a_pub_name_may_hold_a_vehicle_noun(text: str, name: str) -> None:
+    """Before: a word of the vocabulary never joined "the A and B" as one name, so the vehicle
+    noun "Coach" was read as a coach (context) and "Horses" alone as the anchor."""
+    interp, _ = interpret(text)
+    assert name in [a.phrase for a in interp.anchors], interp.anchors
