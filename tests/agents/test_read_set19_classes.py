@@ -16,3 +16,16 @@ def test_a_pub_name_may_hold_a_vehicle_noun(text: str, name: str) -> None:
     noun "Coach" was read as a coach (context) and "Horses" alone as the anchor."""
     interp, _ = interpret(text)
     assert name in [a.phrase for a in interp.anchors], interp.anchors
+
+
+@pytest.mark.parametrize(("text", "street"), [
+    ("A small building with a red roof behind Ash House. The road in front of the building is "
+     "Elm Street.", "Elm Street"),
+    ("A car park at the right side of the building named Oak Hall, the road in front of the car "
+     "park is Birch Road. only two cars are parked in it", "Birch Road"),
+])
+def test_the_road_in_front_of_the_target_is_its_street(text: str, street: str) -> None:
+    """Before: the converse of "the road in front of it" put the target behind the named road;
+    the street a place fronts is the one it stands along."""
+    interp, _ = interpret(text)
+    assert (street, "along") in [(a.phrase, a.relation) for a in interp.anchors], interp.anchors

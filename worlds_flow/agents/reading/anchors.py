@@ -79,7 +79,7 @@ class AnchorReader(ImplicitAnchorReader):
                 else None
             if r is None or named is None:
                 continue
-            rel = self._converse(r, self._part_relation(sp, r, obj))
+            rel = self._fronted_street(self._converse(r, self._part_relation(sp, r, obj)), named)
             self._add(Found(named, norm_relation(rel, named, self.s.target)), replace=True)
             return {m.start, named.start}
         return set()
@@ -148,8 +148,9 @@ class AnchorReader(ImplicitAnchorReader):
                     self.s.context.append(subj.phrase)  # "the market stalls are around it"
                     break
                 if obj is not None and self.target_ref(obj) and subj is not None:
-                    rel = self._converse(r, self._part_relation(sp, r, obj))
                     named = self._copula_name(sp, obj)
+                    rel = self._fronted_street(
+                        self._converse(r, self._part_relation(sp, r, obj)), named)
                     self._add(Found(named or subj, norm_relation(rel, named or subj,
                                                                   self.s.target)))
                     break
@@ -282,8 +283,9 @@ class AnchorReader(ImplicitAnchorReader):
                     used.add(prev.start)
                     continue
                 if prev is not None and not self.target_ref(prev):
-                    rel = self._converse(r, self._part_relation(sp, r, obj))
                     named = self._copula_name(sp, obj) if prev.kind == "generic" else None
+                    rel = self._fronted_street(
+                        self._converse(r, self._part_relation(sp, r, obj)), named)
                     x = named or prev
                     self._add(Found(x, norm_relation(rel, x, self.s.target)), replace=True)
                     used.add(prev.start)

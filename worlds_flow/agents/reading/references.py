@@ -236,6 +236,12 @@ class ReferenceReader(StatedTargetReader):
         return "next_to" if r.words in _FAR_SIDE else V.INVERSE.get(rel, rel)
 
     @staticmethod
+    def _fronted_street(rel: str, named: Mention | None) -> str:
+        """"The road in front of the building is Lorimer Street": the street a place fronts is
+        the one it stands on (along), not one it lies behind."""
+        return "along" if rel == "behind" and named is not None and named.cls == "road" else rel
+
+    @staticmethod
     def _rim_or_covered(r: RelOcc, m: Mention) -> bool:
         """``m`` is placed around the target or under it (not a street or water it spans)."""
         return r.words in _AROUND or (r.words in _UNDER and m.cls not in _SPANNED)
