@@ -29,3 +29,16 @@ def test_the_road_in_front_of_the_target_is_its_street(text: str, street: str) -
     the street a place fronts is the one it stands along."""
     interp, _ = interpret(text)
     assert (street, "along") in [(a.phrase, a.relation) for a in interp.anchors], interp.anchors
+
+
+@pytest.mark.parametrize("text", [
+    "This is a two storey building with a grey roof on Elm Road. There is a Greggs on the ground "
+    "floor.",
+    "A tall building on the corner of Oak Lane and Elm Road. There's a Costa on the ground floor.",
+])
+def test_a_named_place_on_a_floor_with_no_owner_is_in_the_target(text: str) -> None:
+    """Before: "the ground floor" is no mention (a storey), so the named shop placed on it was
+    no anchor at all; a floor with no owner is the target's own."""
+    interp, _ = interpret(text)
+    assert [a.relation for a in interp.anchors if a.phrase in ("Greggs", "Costa")] == [
+        "contains"], interp.anchors

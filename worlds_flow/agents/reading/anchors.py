@@ -26,6 +26,7 @@ from worlds_flow.agents.reading.sentence import (
     norm_relation,
     roofless,
 )
+from worlds_flow.agents.reading.storeys import storey_at
 from worlds_flow.agents.reading.way import direction_from
 from worlds_flow.agents.reading.words import is_modifier_word, route_verb
 
@@ -125,6 +126,14 @@ class AnchorReader(ImplicitAnchorReader):
             own_its = False
             for r in sp.relations:
                 obj = self._object_of(sp, r)
+                said = mention_before(sp, r.start) if obj is None else None
+                if said is not None and said.kind == "name" and (
+                        said is subj or sp.toks[0].low == "there's") and \
+                        storey_at([t.low for t in sp.toks], r.end):
+                    # "There is a Subway on the ground floor": a floor with no owner is the
+                    # target's, so the named place is in it
+                    self._add(Found(said, "contains"))
+                    break
                 if obj is not None and r.words in ("from", "off", "off of") and \
                         not self.target_ref(obj) and comes_in_from(sp.toks, r.start,
                                                                    targets.__contains__):

@@ -1,5 +1,6 @@
 """Storey counts said of a group, not of the target ("a cluster of blocks; most have three
-storeys"), and the target's own count with its noun left out ("the one with only two")."""
+storeys"), the target's own count with its noun left out ("the one with only two"), and a
+storey named without an owner ("on the ground floor")."""
 
 from __future__ import annotations
 
@@ -10,6 +11,18 @@ NUM = {**V.NUMBER_WORDS, **{str(i): i for i in range(1, 100)}}
 # Subjects of a group ("most have three storeys", "all of them are four-storey"): what the
 # clause says is the group's, the target's look-alikes', not the target's.
 _GROUP = {"most", "all", "many", "others", "rest", "some", "several", "each", "both"}
+
+
+# Words that name one storey of a building ("the ground floor", "the top level")
+_STOREY_WORDS = {"ground", "first", "second", "third", "top", "upper", "lower", "bottom"}
+
+
+def storey_at(words: list[str], k: int) -> bool:
+    """Words from ``k`` name a storey and no owner ("the ground floor.", "ground level"): a
+    floor of the building the sentence is about."""
+    k += words[k:k + 1] == ["the"]
+    return words[k:k + 1] != [] and words[k] in _STOREY_WORDS and words[k + 1:k + 2] != [] and \
+        words[k + 1] in V.LEVEL_WORDS and words[k + 2:k + 3] != ["of"]
 
 
 def group_fact(words: list[str], k: int) -> bool:
