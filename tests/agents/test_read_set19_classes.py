@@ -42,3 +42,14 @@ def test_a_named_place_on_a_floor_with_no_owner_is_in_the_target(text: str) -> N
     interp, _ = interpret(text)
     assert [a.relation for a in interp.anchors if a.phrase in ("Greggs", "Costa")] == [
         "contains"], interp.anchors
+
+
+@pytest.mark.parametrize(("text", "relation"), [
+    ("This is the footpath that goes round the left side of the church.", "left_of"),
+    ("The narrow path that runs round the back of the school.", "behind"),
+])
+def test_round_after_a_verb_of_extent_is_around(text: str, relation: str) -> None:
+    """Before: "round" (British "around") was no relation, so the way going round a side of
+    a place had no anchor, or only what followed ("to the back")."""
+    interp, _ = interpret(text)
+    assert [a.relation for a in interp.anchors] == [relation], interp.anchors

@@ -213,6 +213,10 @@ def find_relations(toks: list[Tok], blocked: set[int]) -> list[RelOcc]:
         if hit and hit.words == "across" and i and extent_verb(toks[i - 1].low):
             # "a footpath that goes across the park", "cuts across the green": through it
             hit = RelOcc(i, i + 1, "inside", "across")
+        if hit is None and toks[i].low == "round" and i and extent_verb(toks[i - 1].low) and \
+                toks[i + 1:i + 2] and toks[i + 1].low in ("the", "its"):
+            hit = RelOcc(i, i + 1, "near", "around")  # "the road that goes round the left side
+            # of it": "around" as the British say it (not "a round roof")
         if hit and hit.words == "over" and i and route_verb(toks[i - 1].low):
             hit = RelOcc(i, i + 1, "near", "over")  # "I flew over X": passed it, not on top
         if hit is None and toks[i].low in _BARE_SUPERLATIVES and i + 1 < len(toks) and (
