@@ -53,3 +53,16 @@ def test_round_after_a_verb_of_extent_is_around(text: str, relation: str) -> Non
     a place had no anchor, or only what followed ("to the back")."""
     interp, _ = interpret(text)
     assert [a.relation for a in interp.anchors] == [relation], interp.anchors
+
+
+@pytest.mark.parametrize("text", [
+    "Standing in front of the church, this is the small road that goes round the left side of "
+    "it to the back.",
+    "Standing in front of Ash House, it is the path along the left side of it.",
+])
+def test_where_the_viewer_stands_gives_way_to_the_stated_side(text: str) -> None:
+    """Before: an opening "Standing in front of X," was read as the target's own relation (in
+    front of X), and the side of X the sentence then states was lost; where the viewer stands
+    is a view frame, as "If you stand in front of X, ..." already was."""
+    interp, _ = interpret(text)
+    assert [a.relation for a in interp.anchors] == ["left_of"], interp.anchors

@@ -250,8 +250,9 @@ class ClauseReader:
         return None
 
     def _in_frame(self, sp: SentenceParse, k: int) -> bool:
-        """Token k lies in a view frame: after "if / when / while", "viewed", "looking", or in
-        an opening "Facing X from Y," (`_faced_from`), up to the frame's comma."""
+        """Token k lies in a view frame: after "if / when / while", "viewed", "looking", in
+        an opening "Facing X from Y," (`_faced_from`) or "Standing in front of X," (where the
+        viewer stands), up to the frame's comma."""
         toks = sp.toks
         if k == 0 and _faced_from(toks):
             return True
@@ -259,7 +260,7 @@ class ClauseReader:
             if toks[j].low in (",", ";"):
                 return False
             if toks[j].low in FRAME_START or toks[j].low in ("viewed", "looking") or (
-                    j == 0 and _faced_from(toks)):
+                    j == 0 and (_faced_from(toks) or toks[0].low == "standing")):
                 return True
         return False
 
