@@ -66,3 +66,11 @@ def test_where_the_viewer_stands_gives_way_to_the_stated_side(text: str) -> None
     is a view frame, as "If you stand in front of X, ..." already was."""
     interp, _ = interpret(text)
     assert [a.relation for a in interp.anchors] == ["left_of"], interp.anchors
+
+
+def test_a_couple_of_is_a_quantity_not_a_coupe() -> None:
+    """Before: "couple" was no word of the vocabulary, so the spelling guess made it one slip of
+    "coupe" and the car sought was read as a coupe."""
+    interp, _ = interpret("There are a couple of cars in the car park behind the bank; it is "
+                          "the blue one.")
+    assert (interp.target_class, interp.target) == ("vehicle", "cars"), interp

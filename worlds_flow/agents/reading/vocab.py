@@ -424,6 +424,8 @@ COMMON = {
     "about", "approximately", "roughly", "nearly", "almost", "maybe", "perhaps", "probably",
     "until", "till", "earlier", "later", "today", "yesterday", "ago", "again", "already",
     "still", "now", "nowadays", "once", "tonight", "tomorrow",
+    # quantities ("a couple of trees"): no noun, nor one slip of one ("coupe")
+    "couple",
     # requests that open a sentence ("Search one house of two floors ..."): a verb, no name
     "search", "locate", "identify", "ignore",
     # where a street ends or starts ("where the Rue des Arts ends"): no name word
