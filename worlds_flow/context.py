@@ -10,6 +10,7 @@ here is the policy view: the mission's scoring target is removed before a contex
 from __future__ import annotations
 
 import os
+import secrets
 import signal
 import threading
 from collections import Counter
@@ -50,8 +51,12 @@ class FlowContext:
     calls: Counter[str] = field(default_factory=Counter)  # per-process node call counter
     stage_s: dict[str, float] = field(default_factory=dict)  # wall per stage (runner fills it)
     setup_s: float = 0.0
+    # Names this context's usage file in the run folder: unique even when two contexts of one
+    # process drive the same run one after the other (an id() can be reused once freed).
+    session: str = field(default_factory=lambda: f"{os.getpid()}-{secrets.token_hex(6)}")
     _lock: threading.Lock = field(default_factory=threading.Lock, repr=False)
     _say_lock: threading.Lock = field(default_factory=threading.Lock, repr=False)
+    _usage_lock: threading.Lock = field(default_factory=threading.Lock, repr=False)
 
     def sws(self, runtime: RuntimeLayer | None = None) -> StructuredWorldState:
         """The SWS as the agents see it: the prior plus this step's runtime layer."""
@@ -60,6 +65,14 @@ class FlowContext:
     def count(self, node: str) -> None:
         with self._lock:
             self.calls[node] += 1
+
+    def save_usage(self) -> None:
+        """This process's model usage on the run, per task, to the run folder. Each node saves it
+        as it returns, before LangGraph saves the node's writes: a task whose writes survive a
+        kill is never re-run, so its counts must already be on disk. (Snapshot and write under
+        one lock, so parallel Reasoners never leave an older snapshot last.)"""
+        with self._usage_lock:
+            self.run.save_usage(self.session, self.agents.usage.snapshot())
 
     def say(self, line: str) -> None:
         """One progress line, whole: the L Reasoners run in parallel threads, and a printed

@@ -14,6 +14,8 @@ Nodes live in ``worlds_flow.nodes`` (one module per stage); services come from t
 
 from __future__ import annotations
 
+import functools
+from collections.abc import Callable
 from typing import Any
 
 from langgraph.graph import END, START, StateGraph
@@ -21,6 +23,7 @@ from langgraph.runtime import Runtime
 from langgraph.types import Send
 
 from worlds_flow.context import FlowContext
+from worlds_flow.nodes.common import ctx_of
 from worlds_flow.nodes.examine import examine
 from worlds_flow.nodes.finalize import finalize
 from worlds_flow.nodes.judge import extends, judge
@@ -45,8 +48,6 @@ def launch_reasoners(state: FlowState, runtime: Runtime[FlowContext]) -> list[Se
     input; a graph started from Studio with an empty input takes L from the config.)"""
     launched = state.launched
     if not launched:
-        from worlds_flow.nodes.common import ctx_of
-
         launched = [f"r{i}" for i in range(ctx_of(runtime).cfg.flow.reasoners.launched)]
     return [
         Send("reason", {"reasoner_id": rid, "index": i, "seed": reasoner_seed(state.seed, i)})
@@ -66,18 +67,32 @@ def after_judge(state: FlowState) -> str:
     return "tour" if extends(state) else "finalize"
 
 
+Node = Callable[[Any, Runtime[FlowContext]], dict[str, Any]]
+
+
+def saving_usage(node: Node) -> Node:
+    """``node``, saving the process's model usage as it returns (`FlowContext.save_usage`),
+    before LangGraph saves the node's writes. Saved by the runner after each step instead, a kill
+    in between lost the counts of a task the resumed run never repeats (demo-v1 001 k1 resumed
+    after its examine step: 3 requests instead of 6)."""
+
+    @functools.wraps(node)
+    def run(state: Any, runtime: Runtime[FlowContext]) -> dict[str, Any]:
+        out = node(state, runtime)
+        ctx_of(runtime).save_usage()
+        return out
+
+    return run
+
+
 def build_graph(context_schema: type = FlowContext) -> StateGraph:
     """``context_schema``: FlowContext for the runner; Studio's server passes its own small schema
     (`worlds_flow.studio.StudioContext`) that the nodes turn into a FlowContext."""
     g = StateGraph(FlowState, context_schema=context_schema)
-    g.add_node("reason", reason)
-    g.add_node("retain", retain)
-    g.add_node("tour", tour)
-    g.add_node("observe", observe)
-    g.add_node("examine", examine)
-    g.add_node("update", update)
-    g.add_node("judge", judge)
-    g.add_node("finalize", finalize)
+    for name, node in (("reason", reason), ("retain", retain), ("tour", tour),
+                       ("observe", observe), ("examine", examine), ("update", update),
+                       ("judge", judge), ("finalize", finalize)):
+        g.add_node(name, saving_usage(node))
 
     g.add_conditional_edges(START, launch_reasoners, ["reason"])
     g.add_edge("reason", "retain")

@@ -10,7 +10,6 @@ runtime context. `worlds_flow.runner` (run, resume, fork) sets a run up and call
 from __future__ import annotations
 
 import math
-import os
 import time
 from dataclasses import asdict, dataclass, field
 from typing import Any
@@ -91,12 +90,7 @@ def drive(graph: Any, inp: Any, config: dict[str, Any], ctx: FlowContext) -> Non
         names = [k for k in chunk if not k.startswith("__")] if isinstance(chunk, dict) else []
         for name in set(names):
             ctx.stage_s[name] = ctx.stage_s.get(name, 0.0) + (now - t) / len(set(names))
-        ctx.run.save_usage(_session(ctx), ctx.agents.usage.snapshot())
         t = now
-
-
-def _session(ctx: FlowContext) -> str:
-    return f"{os.getpid()}-{id(ctx):x}"
 
 
 def _run_usage(ctx: FlowContext) -> dict[str, Any]:
@@ -104,7 +98,7 @@ def _run_usage(ctx: FlowContext) -> dict[str, Any]:
     worked on it (a killed one's up to its last finished task; a task it was in re-ran here)."""
     from worlds_flow.agents.base import Usage
 
-    ctx.run.save_usage(_session(ctx), ctx.agents.usage.snapshot())
+    ctx.save_usage()
     return Usage.merge_snapshots(ctx.run.usage_sessions()).as_dict()
 
 
