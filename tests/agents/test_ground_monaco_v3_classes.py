@@ -176,3 +176,23 @@ def test_a_private_place_is_the_one_the_map_tags_access_private(
     text = "Right beside the Old Fort (Forte Vecchio) there's a private garden."
     assert interpret(text)[0].attributes.get("access") == "private"
     assert _leads(fort_gardens, text, "fort02") == ["w:priv"] * 3
+
+
+def test_an_access_no_candidate_is_tagged_with_tells_none_apart() -> None:
+    """Before: "private" was checked against every garden at the open value when none carries
+    access=*, which halved each full match's bonus and narrowed the gap to the garden that
+    misses "right beside" (monaco-unseen-v2 010 kept its pool but flew a second stop). Now the
+    scores are those of the same text without the word."""
+    objs = [_obj("r:fort", "poi", None, box(0, 0, 80, 60), name="Forte Vecchio"),
+            _obj("w:near", "park", "garden", box(81, 0, 120, 40)),
+            _obj("w:far", "park", "garden", box(0, 90, 40, 130))]
+    sws = _world(objs, "fort03")
+
+    def scores(text: str) -> list[tuple[str, float]]:
+        interp, parse = interpret(text)
+        g = ground(interp, parse, sws, seed=0, instruction=text)
+        return [(c.object_id, round(c.score, 6)) for c in g.candidates]
+
+    plain = scores("Right beside the Forte Vecchio there's a garden.")
+    assert plain[0][0] == "w:near"
+    assert scores("Right beside the Forte Vecchio there's a private garden.") == plain

@@ -310,7 +310,10 @@ def _more_facts(o: WorldObject, interp: Interpretation, sws, pool: Sequence[Worl
         keys.append("size")
         why.append(f"{o.area:.0f} m² ({size} asked)")
     access = interp.attributes.get("access")
-    if access:
+    # An access no candidate's map tags (most pools carry none) tells none apart: asked at the
+    # open value of every one, it would only halve each full match's bonus and flatten the gaps
+    # the other facts make.
+    if access and any("access" in p.tags for p in (pool or (o,))):
         vals.append(access_fact(o, access))
         keys.append("access")
         why.append(f"access {o.tags.get('access') or 'not mapped'} ({access} asked)")
