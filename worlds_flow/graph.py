@@ -89,10 +89,14 @@ def build_graph(context_schema: type = FlowContext) -> StateGraph:
     """``context_schema``: FlowContext for the runner; Studio's server passes its own small schema
     (`worlds_flow.studio.StudioContext`) that the nodes turn into a FlowContext."""
     g = StateGraph(FlowState, context_schema=context_schema)
-    for name, node in (("reason", reason), ("retain", retain), ("tour", tour),
-                       ("observe", observe), ("examine", examine), ("update", update),
-                       ("judge", judge), ("finalize", finalize)):
-        g.add_node(name, saving_usage(node))
+    g.add_node("reason", saving_usage(reason))
+    g.add_node("retain", saving_usage(retain))
+    g.add_node("tour", saving_usage(tour))
+    g.add_node("observe", saving_usage(observe))
+    g.add_node("examine", saving_usage(examine))
+    g.add_node("update", saving_usage(update))
+    g.add_node("judge", saving_usage(judge))
+    g.add_node("finalize", saving_usage(finalize))
 
     g.add_conditional_edges(START, launch_reasoners, ["reason"])
     g.add_edge("reason", "retain")
