@@ -59,6 +59,7 @@ from worlds_flow.agents.grounding.predicates import (
     counted_from,
     ranked_from,
 )
+from worlds_flow.agents.grounding.unnamed import unnamed_anchors
 from worlds_flow.agents.heuristic_interpret import Parse, ParsedAnchor
 from worlds_flow.records import Anchor, Candidate, Interpretation
 from worlds_flow.sws.model import WorldObject
@@ -139,6 +140,9 @@ def ground(
     bracketed_aliases(sws, named, g.anchor_objects, instruction, turns)
     g.unresolved = [p for p in g.unresolved if p not in g.anchor_objects]
     leads = [(a, g.anchor_objects[a.phrase][0]) for a in named if a.phrase in g.anchor_objects]
+    # Nothing named to seek the generic anchors around: they are sought by the objects sought
+    unnamed = unnamed_anchors(sws, interp, generic, turns, radius_m) \
+        if generic and not named and turns[0] < max_turns else {}
     for a in generic:
         again = said_again(a, leads, instruction) if instruction else None
         if again is not None:  # "X; ... against the church": the church is X
@@ -149,6 +153,7 @@ def ground(
                 if a.second is not None and a.second.named else [])
         objs = (_capitalised(sws, a, instruction, rng, turns)
                 or resolve_generic(sws, a, [*resolved, *pair], turns, radius_m)
+                or unnamed.get(a.phrase, [])
                 if turns[0] < max_turns else [])
         if objs:
             g.anchor_objects[a.phrase] = [objs[0], *pair] if pair else objs

@@ -1,0 +1,95 @@
+"""Generic anchors of a description that names no place ("the tennis courts on the school
+grounds just south of the soccer pitch"): with nothing named to seek them around, they are the
+objects of their class that lie by objects of the class sought, the objects sought by one of
+every anchor's class first (bounded: one STRtree query per anchor, caps on objects and pairs).
+The final ranking then checks each candidate's stated relations against them as for any anchor
+(`grounding.facts.relation_facts`)."""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+
+import shapely
+from shapely.strtree import STRtree
+
+from worlds_flow.agents.grounding.facts import relation_facts
+from worlds_flow.agents.heuristic_interpret import ParsedAnchor
+from worlds_flow.records import Interpretation
+from worlds_flow.sws.model import WorldObject
+from worlds_flow.sws.state import StructuredWorldState
+from worlds_flow.tools.sws import find_objects
+
+CLASS_CAP = 2000  # objects of one class taken from the map
+PAIR_CAP = 4000  # (anchor object, object sought) pairs kept per anchor
+RANKED_CAP = 60  # objects sought whose relations are checked to choose the anchor objects
+KEEP = 8  # anchor objects kept per anchor
+
+
+def _of_class(sws: StructuredWorldState, cls: str, subtype: str | None,
+              turns: list[int]) -> list[WorldObject]:
+    turns[0] += 1
+    hits = [o for o, _s in find_objects(sws, cls=cls, subtype=subtype, limit=CLASS_CAP)
+            if o.subtype != "underground"]  # not visible from above
+    if not hits and subtype is not None:
+        return _of_class(sws, cls, None, turns)
+    return hits
+
+
+def unnamed_anchors(sws: StructuredWorldState, interp: Interpretation,
+                    generic: Sequence[ParsedAnchor], turns: list[int],
+                    radius: float) -> dict[str, list[WorldObject]]:
+    """Phrase -> the objects each generic anchor is taken as, when no anchor is named: those by
+    the objects sought that have an object of every anchor's class (else of the most classes)
+    within ``radius``, ordered by how well those objects meet the stated relations. An anchor of
+    the class sought with no kind stated ("the pitch" by tennis courts) is of another kind."""
+    if interp.target_class is None or not interp.in_prior:
+        return {}
+    anchors = [a for a in generic if a.head_class is not None]
+    if not anchors:
+        return {}
+    sought = _of_class(sws, interp.target_class, interp.target_subtype, turns)
+    if not sought:
+        return {}
+    tree = STRtree([o.footprint for o in sought])
+    near: dict[str, dict[int, list[WorldObject]]] = {}
+    for a in anchors:
+        assert a.head_class is not None
+        objs = _of_class(sws, a.head_class, a.head_subtype, turns)
+        if a.head_class == interp.target_class and a.head_subtype is None and \
+                interp.target_subtype is not None:
+            objs = [o for o in objs if o.subtype != interp.target_subtype]
+        if not objs:
+            continue
+        pairs = tree.query([o.footprint for o in objs], predicate="dwithin", distance=radius)
+        by: dict[int, list[WorldObject]] = {}
+        for i, j in list(zip(pairs[0].tolist(), pairs[1].tolist(), strict=True))[:PAIR_CAP]:
+            if objs[i].id != sought[j].id:
+                by.setdefault(j, []).append(objs[i])
+        near[a.phrase] = by
+    met = {j: sum(j in by for by in near.values()) for j in range(len(sought))}
+    most = max(met.values(), default=0)
+    if most == 0:
+        return {}
+    chosen = sorted((j for j, n in met.items() if n == most), key=lambda j: sought[j].id)
+    chosen = chosen[:RANKED_CAP]
+    by_phrase = {a.phrase: a for a in anchors}
+    scored: list[tuple[float, int]] = []
+    for j in chosen:
+        grounded = [(by_phrase[p], by[j]) for p, by in near.items() if j in by]
+        vals = [v for _k, v, _w in relation_facts(sought[j], grounded, sws)]
+        scored.append((sum(vals) / len(vals) if vals else 0.0, j))
+    scored.sort(key=lambda t: (-t[0], sought[t[1]].id))
+    out: dict[str, list[WorldObject]] = {}
+    for p, by in near.items():
+        kept: dict[str, WorldObject] = {}
+        for _s, j in scored:
+            target = sought[j].footprint
+            objs = by.get(j, [])
+            gaps = shapely.distance([o.footprint for o in objs], target).tolist() if objs else []
+            for _g, o in sorted(zip(gaps, objs, strict=True), key=lambda t: (t[0], t[1].id)):
+                kept.setdefault(o.id, o)
+            if len(kept) >= KEEP:
+                break
+        if kept:
+            out[p] = list(kept.values())[:KEEP]
+    return out
