@@ -74,3 +74,21 @@ def test_a_named_anchor_keeps_its_own_search(playing_fields) -> None:
     assert any(a.named for a in parse.anchors), parse.anchors
     g = ground(interp, parse, playing_fields, seed=0, instruction=text)
     assert "soccer pitch" not in g.anchor_objects, g.anchor_objects
+
+
+def test_an_anchor_of_the_class_and_kind_sought_places_nothing() -> None:
+    """A park west of "the botanical garden", both read as parks of no kind: every park is by
+    some park, so the anchor tells none apart and stays unplaced (helsinki-unseen-v3 001 took
+    a park by some park, arbitrary among the map's parks)."""
+    parks = [WorldObject(id=oid, cls="park", subtype=None, footprint=geom,
+                         tags=MappingProxyType({"leisure": "park"}))
+             for oid, geom in (("k:garden", box(0, 0, 100, 100)), ("k:west", box(-60, 20, -10, 80)),
+                               ("k:far", box(3000, 0, 3050, 50)))]
+    sws = StructuredWorldState(PriorLayer.from_objects(
+        parks, LocalFrame(60.2, 24.9), source="memory:parks", content_hash="parks0000001"))
+    text = "there's a small park on the west side of the botanical garden. head there please"
+    interp, parse = interpret(text)
+    assert [(a.head_class, a.head_subtype) for a in parse.anchors] == [
+        (interp.target_class, interp.target_subtype)], (interp, parse.anchors)
+    g = ground(interp, parse, sws, seed=0, instruction=text)
+    assert "botanical garden" not in g.anchor_objects, g.anchor_objects

@@ -41,10 +41,14 @@ def unnamed_anchors(sws: StructuredWorldState, interp: Interpretation,
     """Phrase -> the objects each generic anchor is taken as, when no anchor is named: those by
     the objects sought that have an object of every anchor's class (else of the most classes)
     within ``radius``, ordered by how well those objects meet the stated relations. An anchor of
-    the class sought with no kind stated ("the pitch" by tennis courts) is of another kind."""
+    the class sought with no kind stated ("the pitch" by tennis courts) is of another kind; one
+    of the very class and kind sought places nothing."""
     if interp.target_class is None or not interp.in_prior:
         return {}
-    anchors = [a for a in generic if a.head_class is not None]
+    # An anchor of the class and kind sought ("a small park west of the garden", both parks of
+    # no kind) is any neighbour of any object sought: nothing to place the target by.
+    anchors = [a for a in generic if a.head_class is not None and not (
+        a.head_class == interp.target_class and a.head_subtype == interp.target_subtype)]
     if not anchors:
         return {}
     sought = _of_class(sws, interp.target_class, interp.target_subtype, turns)
