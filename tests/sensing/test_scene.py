@@ -6,12 +6,17 @@ import json
 
 import numpy as np
 import pytest
+from shapely.geometry import Point, box
 from shapely.strtree import STRtree
 
 from worlds_flow.errors import ConfigError, MapError, UnknownIdError
 from worlds_flow.sim.scene import Scene
 from worlds_flow.sim.scenegen.generate import generate_scene
+from worlds_flow.sim.scenegen.landscape import MIN_MAPPED_CANOPY_M
 from worlds_flow.sim.scenegen.vehicles import VEHICLE_SIZES
+from worlds_flow.sws.prior import PriorLayer
+
+from .conftest import FRAME, _obj
 
 
 def test_deterministic_for_a_seed(world):
@@ -86,3 +91,28 @@ def test_geojson_round_trip(world, tmp_path):
     bad.write_text('{"type": "FeatureCollection", "features": []}')
     with pytest.raises(MapError):
         Scene.load_geojson(bad)
+
+
+def test_every_mapped_tree_is_rendered_its_canopy_shrunk_to_fit():
+    """A mapped tree is ground truth: one by a wall, one under the eaves, two a pace apart and one
+    beside a pool are all drawn (the generator dropped any whose crown touched a building, pool or
+    another crown, so a mapped target by a church was never seen: porto-unseen-v1 012)."""
+    church = box(0, 0, 30, 20)
+    trees = {"osm:node/1": Point(32.0, 10.0),  # 2 m from the wall
+             "osm:node/2": Point(29.5, 10.0),  # under the eaves, inside the outline
+             "osm:node/3": Point(10.0, 40.0), "osm:node/4": Point(11.5, 40.0),  # 1.5 m apart
+             "osm:node/5": Point(60.0, 0.0),  # 3 m from a pool
+             "osm:node/6": Point(60.0, 60.0)}  # in the open
+    objs = [_obj("osm:way/1", "building", "church", church, building="church"),
+            _obj("osm:way/2", "swimming_pool", None, box(63, -5, 70, 5),
+                 leisure="swimming_pool")]
+    objs += [_obj(i, "tree", None, p, natural="tree") for i, p in trees.items()]
+    prior = PriorLayer.from_objects(objs, FRAME, source="memory:trees", content_hash="trees01")
+    drawn = {it.on: it for it in generate_scene(prior, 0).of_kind("tree")}
+    assert set(trees) <= set(drawn)
+    radius = {i: float(drawn[i].attributes["radius_m"]) for i in trees}
+    assert all(r >= MIN_MAPPED_CANOPY_M - 1e-9 for r in radius.values())
+    assert radius["osm:node/1"] <= 2.0 + 1e-9 and not drawn["osm:node/1"].footprint.intersects(
+        church.buffer(-0.01))
+    assert radius["osm:node/3"] <= 0.75 + MIN_MAPPED_CANOPY_M and radius["osm:node/5"] <= 3.0
+    assert radius["osm:node/6"] >= 2.5  # room to spare: the drawn crown

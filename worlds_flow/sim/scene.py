@@ -8,8 +8,9 @@ deterministically for a seed:
   parkings get them on their top deck) and along the kerbs of streets (bumper gaps of 0.8-3 m, never
   on another road's carriageway, a building, water or a parking lot), with no two overlapping;
 - swimming pools in the yards of houses (plus every pool the map has), trees in parks, woods and
-  along streets (plus every mapped tree whose canopy clears the buildings: one that would touch a
-  building is dropped, a known gap), courts on mapped pitches and a few in large parks;
+  along streets (plus every mapped tree: its canopy shrunk to clear buildings, pools, placed items
+  and its mapped neighbours, down to a 1 m crown that overhangs them), courts on mapped pitches
+  and a few in large parks;
 - a roof colour and shape (flat, gable, hip) per building, keyed by the building's id, and a surface
   colour per landuse area.
 

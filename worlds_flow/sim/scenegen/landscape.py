@@ -1,6 +1,7 @@
 """Landscape items of the truth layer: swimming pools (every mapped one, plus some in house yards),
-courts (on mapped pitches, plus a few in large parks) and trees (mapped ones, in parks, woods and
-grass, and lining streets), kept clear of buildings, roads and what is already placed.
+courts (on mapped pitches, plus a few in large parks) and trees (in parks, woods and grass, and
+lining streets), kept clear of buildings, roads and what is already placed; every mapped tree is
+drawn, its canopy shrunk to fit.
 """
 
 from __future__ import annotations
@@ -145,17 +146,18 @@ def place_trees(site: Site, taken: STRtree) -> list[Draft]:
             on += [road.id] * len(s)
     if not cx:
         return []
-    canopies = shapely.buffer(shapely.points(np.column_stack([cx, cy])), np.array(rr),
-                              quad_segs=4)
-    bad = np.zeros(len(canopies), dtype=bool)
-    qi, _ = site.blocker_tree.query(canopies, predicate="intersects")
-    bad[qi] = True
-    qi, _ = site.road_tree.query(canopies, predicate="intersects")
     mapped = np.array([site.prior.get(i) is not None and site.prior.get(i).cls == "tree"
                        for i in on])
-    bad[qi[~mapped[qi]]] = True  # generated trees stay off carriageways; mapped ones are kept
-    qi, _ = taken.query(canopies, predicate="intersects")
-    bad[qi] = True
+    centres = shapely.points(np.column_stack([cx, cy]))
+    radii = np.array(rr)
+    radii[mapped] = _mapped_canopy_radii(site, taken, centres[mapped], radii[mapped])
+    canopies = shapely.buffer(centres, radii, quad_segs=4)
+    # A mapped tree is ground truth: always rendered (its canopy shrunk above); generated trees
+    # stay clear of buildings, water, lots, pools, carriageways and what is placed.
+    bad = np.zeros(len(canopies), dtype=bool)
+    for index in (site.blocker_tree, site.road_tree, taken):
+        qi, _ = index.query(canopies, predicate="intersects")
+        bad[qi[~mapped[qi]]] = True
     # thin overlapping canopies (keep the first)
     ok = np.flatnonzero(~bad)
     kept: list[int] = []
@@ -163,10 +165,44 @@ def place_trees(site: Site, taken: STRtree) -> list[Draft]:
     pairs = tree.query(canopies[ok], predicate="intersects")
     drop = set()
     for a_i, b_i in zip(*pairs, strict=True):
-        if a_i < b_i and a_i not in drop:
+        if a_i < b_i and a_i not in drop and not mapped[ok[b_i]]:
             inter = canopies[ok[a_i]].intersection(canopies[ok[b_i]]).area
             if inter > 0.25 * min(canopies[ok[a_i]].area, canopies[ok[b_i]].area):
                 drop.add(int(b_i))
     kept = [int(ok[i]) for i in range(len(ok)) if i not in drop]
     return [Draft("tree", "deciduous", "dark green", canopies[k], None, on[k],
-                   {"radius_m": f"{rr[k]:.2f}"}) for k in kept]
+                   {"radius_m": f"{radii[k]:.2f}"}) for k in kept]
+
+
+MIN_MAPPED_CANOPY_M = 1.0
+"""The smallest canopy radius of a mapped tree: one closer than this to a roof or a neighbour
+overlaps it, as real crowns overhang eaves and each other."""
+
+
+def _mapped_canopy_radii(site: Site, taken: STRtree, centres: np.ndarray,
+                         radii: np.ndarray) -> np.ndarray:
+    """The canopy radius of each mapped tree: its drawn one, shrunk to the clearance from the
+    nearest building, water, lot, pool or placed item and to half the gap to the nearest other
+    mapped tree (so a row of street trees stays a row of crowns), never under
+    `MIN_MAPPED_CANOPY_M`. The generator used to drop a tree whose crown touched any of them, so
+    a mapped target by a church was never seen (porto-unseen-v1 012)."""
+    out = radii.copy()
+    if not len(centres):
+        return out
+    for index, halve in ((site.blocker_tree, False), (taken, False), (STRtree(centres), True)):
+        if not len(index.geometries):
+            continue
+        if halve:
+            qi, qj = index.query(centres, predicate="dwithin", distance=2 * float(radii.max()))
+            keep = qi != qj
+            qi, qj = qi[keep], qj[keep]
+        else:
+            qi, qj = index.query(shapely.buffer(centres, radii, quad_segs=4),
+                                 predicate="intersects")
+        if not len(qi):
+            continue
+        # to the outline: a tree inside a lot or a courtyard's outline keeps its room to the edge
+        edge = index.geometries[qj] if halve else shapely.boundary(index.geometries[qj])
+        gap = shapely.distance(centres[qi], edge) / (2.0 if halve else 1.0)
+        np.minimum.at(out, qi, gap)
+    return np.maximum(out, MIN_MAPPED_CANOPY_M)
