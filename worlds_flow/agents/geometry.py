@@ -168,6 +168,15 @@ def _one_line(anchors: Sequence[WorldObject]) -> bool:
         for a in anchors)
 
 
+def _square_and_its_roads(anchors: Sequence[WorldObject]) -> bool:
+    """A square's area followed by the road segments that carry its name
+    (`grounding.anchors.ringing_roads`)."""
+    first = anchors[0]
+    return first.cls == "plaza" and bool(first.name) and first.footprint.geom_type in (
+        "Polygon", "MultiPolygon") and all(a.cls == "road" and a.name == first.name
+                                          for a in anchors[1:])
+
+
 SIDE_CONF = 0.9  # a compass relation held because the area lies straight behind the object
 
 
@@ -228,6 +237,12 @@ def check_relation(
     if len(anchors) > 1 and kind not in SET_MEASURES and relation not in _TWO_PLACE and \
             _one_line(anchors):
         results = [check_relation(obj, [x], relation, param, sws) for x in anchors]
+        return max(results, key=lambda r: (r[0] is Outcome.PASS, r[0] is Outcome.UNKNOWN,
+                                           r[1]))
+    if relation == "inside" and len(anchors) > 1 and _square_and_its_roads(anchors):
+        # in the square's area, or among the roads of its name that ring it
+        results = [check_relation(obj, [anchors[0]], relation, param, sws),
+                   check_relation(obj, list(anchors[1:]), relation, param, sws)]
         return max(results, key=lambda r: (r[0] is Outcome.PASS, r[0] is Outcome.UNKNOWN,
                                            r[1]))
     if kind in SET_MEASURES:
