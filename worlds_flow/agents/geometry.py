@@ -168,7 +168,7 @@ def _one_line(anchors: Sequence[WorldObject]) -> bool:
         for a in anchors)
 
 
-def _square_and_its_roads(anchors: Sequence[WorldObject]) -> bool:
+def square_and_its_roads(anchors: Sequence[WorldObject]) -> bool:
     """A square's area followed by the road segments that carry its name
     (`grounding.anchors.ringing_roads`)."""
     first = anchors[0]
@@ -239,8 +239,8 @@ def check_relation(
         results = [check_relation(obj, [x], relation, param, sws) for x in anchors]
         return max(results, key=lambda r: (r[0] is Outcome.PASS, r[0] is Outcome.UNKNOWN,
                                            r[1]))
-    if relation == "inside" and len(anchors) > 1 and _square_and_its_roads(anchors):
-        # in the square's area, or among the roads of its name that ring it
+    if relation == "inside" and len(anchors) > 1 and square_and_its_roads(anchors):
+        # in the square's area, or by the roads of its name that ring it
         results = [check_relation(obj, [anchors[0]], relation, param, sws),
                    check_relation(obj, list(anchors[1:]), relation, param, sws)]
         return max(results, key=lambda r: (r[0] is Outcome.PASS, r[0] is Outcome.UNKNOWN,

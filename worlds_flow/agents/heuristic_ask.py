@@ -10,6 +10,7 @@ count too: a map fact asked like a relation).
 from __future__ import annotations
 
 from worlds_flow.agents.geometric_requests import geo_tag, has_geometric_check
+from worlds_flow.agents.geometry import square_and_its_roads
 from worlds_flow.agents.grounding.facts import (
     ALL_FACTS_BONUS,
     FULL_MATCH_NOTE,
@@ -187,6 +188,8 @@ def ask(
             if len(a.object_ids) > 1 and rel not in ("between", "across_from", "at_corner_of") \
                     and sws.get(a.object_ids[0]).cls in ("road", "railway", "waterway"):
                 ids = a.object_ids  # a street is all its segments, for the Examiner too
+            if rel == "inside" and square_and_its_roads([sws.get(i) for i in a.object_ids]):
+                ids = a.object_ids  # a square is its area and the roads that ring it
             if rel in ("across_from", "at_corner_of") and a.second is not None and \
                     a.second.object_ids:
                 ids = a.object_ids[:9]  # [Y, X's segments] / [A, B's segments]: both places
