@@ -120,6 +120,8 @@ _PRIOR: dict[str, tuple[str, str | None]] = {
     "weir": ("waterway", "weir"), "mast": ("poi", "mast"),
     # a pier or jetty is man_made=pier, drawn as an area (a landuse area of the SWS) or a line
     "pier": ("landuse", "pier"), "jetty": ("landuse", "pier"),
+    # a beach is natural=beach, a landuse area of the SWS (often unnamed: "the beach at X")
+    "beach": ("landuse", "beach"),
 }
 # Modifiers that stand for the whole noun when no noun follows them ("parked in the multi-storey
 # on X"): the object they name (before a noun they stay its modifier: "a multi-storey office").
