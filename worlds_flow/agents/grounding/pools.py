@@ -32,6 +32,7 @@ PARKABLE_ROADS = ("primary", "secondary", "tertiary", "residential", "unclassifi
 
 STREET_POOL = 300  # candidates kept per street segment anchor
 STOREY_REACH = 4  # x the radius: how far out objects of a stated storey count are sought
+STOREY_POOL = 5000  # objects with a storey count scanned when nothing else places the target
 WAY_REACH = 8  # x the radius: how far out "the first marina west of X" is sought
 
 
@@ -136,6 +137,13 @@ def target_pool(sws: StructuredWorldState, interp: Interpretation,
             for hit, _s in hits:
                 if hit.id not in {x.id for x in objs}:
                     pool.setdefault(hit.id, hit)
+    if not pool and storeys is not None:
+        # "The 13-storey tower in the centre": with nothing placing it, the storey count is the
+        # fact that finds it; every object of the class with that count, wherever it stands
+        turns[0] += 1
+        pool = {o.id: o for o, _ in find_objects(sws, cls=cls, tags=["building:levels"],
+                                                 limit=STOREY_POOL)
+                if building_levels(o) == storeys}
     if not pool:
         turns[0] += 1
         hits = find_objects(sws, cls=cls, subtype=interp.target_subtype, limit=4 * cap)

@@ -1,0 +1,44 @@
+"""Reading and grounding classes of issue 11 found by blind munich-unseen-v3 and
+helsinki-unseen-v3. Invented sentences on invented maps (no ../shared needed)."""
+
+from __future__ import annotations
+
+from types import MappingProxyType
+
+from shapely.geometry import box
+
+from tests.agents.invented_maps import building
+from worlds_flow.agents.heuristic_ground import ground
+from worlds_flow.agents.heuristic_interpret import interpret
+from worlds_flow.geo import LocalFrame
+from worlds_flow.sws.model import WorldObject
+from worlds_flow.sws.prior import PriorLayer
+from worlds_flow.sws.state import StructuredWorldState
+
+
+def _obj(oid: str, cls: str, sub: str | None, geom, tags: dict[str, str] | None = None,
+         **names: str) -> WorldObject:
+    return WorldObject(id=oid, cls=cls, subtype=sub, footprint=geom, also=(),
+                       names=MappingProxyType(names), tags=MappingProxyType(tags or {}))
+
+
+def _world(objs: list[WorldObject], tag: str) -> StructuredWorldState:
+    return StructuredWorldState(PriorLayer.from_objects(objs, LocalFrame(60.1, 24.9),
+                                                        source=f"memory:{tag}", content_hash=tag))
+
+
+def _ids(objs: list[WorldObject], text: str, tag: str) -> list[str]:
+    interp, parse = interpret(text)
+    sws = _world(objs, tag)
+    return [c.object_id for c in ground(interp, parse, sws, seed=0, instruction=text).candidates]
+
+
+def test_a_storey_count_alone_finds_its_building_however_far() -> None:
+    """Before: with no anchor, the pool was the first buildings the map lists (here the 60
+    larger low blocks), so the one 13-storey tower 1 km off was never a
+    candidate (helsinki-v3 011)."""
+    objs = [building(f"w:b{i}", box(40 * i, 0, 40 * i + 30, 30), levels=4) for i in range(60)]
+    objs.append(building("w:tower", box(1000, 1000, 1012, 1012), levels=13))
+    objs.append(building("w:tall", box(1100, 1000, 1112, 1012), levels=12))
+    ids = _ids(objs, "The 13-storey tower in the centre. Fly to it.", "storeys01")
+    assert ids[0] == "w:tower", ids
