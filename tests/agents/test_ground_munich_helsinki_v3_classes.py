@@ -42,3 +42,25 @@ def test_a_storey_count_alone_finds_its_building_however_far() -> None:
     objs.append(building("w:tall", box(1100, 1000, 1112, 1012), levels=12))
     ids = _ids(objs, "The 13-storey tower in the centre. Fly to it.", "storeys01")
     assert ids[0] == "w:tower", ids
+
+
+def _relations(text: str) -> dict[str, str]:
+    interp, _ = interpret(text)
+    return {a.phrase: a.relation for a in interp.anchors}
+
+
+def test_a_compass_side_said_later_of_a_place_first_only_near_is_its_relation() -> None:
+    """Before: "Coming up from Karvaplatz" made Karvaplatz "near", and the later "north of
+    Karvaplatz" was dropped as the same anchor again, so a tree 44 m north of a large square
+    failed "near" and the Judge went to a runtime object (munich-v3 009)."""
+    rel = _relations("Coming up from Karvaplatz, look for the old oak on the edge of the "
+                     "Velden Garten, north of Karvaplatz.")
+    assert rel.get("Karvaplatz") == "north_of", rel
+    assert rel.get("Velden Garten") == "next_to", rel
+
+
+def test_a_stated_relation_first_still_stands_over_a_later_one() -> None:
+    """Guard: "next to X ... west of X" keeps the first stated relation (only a bare "near"
+    gives way to a compass side)."""
+    rel = _relations("The kiosk next to Karvaplatz, just west of Karvaplatz.")
+    assert rel.get("Karvaplatz") == "next_to", rel

@@ -182,7 +182,7 @@ def _dedupe(found: list[Found]) -> list[Found]:
                          None)
         if clash is None:
             out.append(f)
-        elif out[clash].weak and not f.weak:
+        elif out[clash].weak and not f.weak or _refines_near(out[clash], f):
             out[clash] = f
     return out
 
@@ -202,6 +202,14 @@ def _both_named(found: list[Found]) -> list[Found]:
         return [replace(g, relation=f.relation) if any(g is x for x in named) else g
                 for g in found if g is not f]
     return found
+
+
+def _refines_near(kept: Found, later: Found) -> bool:
+    """A compass side said later of an anchor first only "near" ("Coming up from X, ... north
+    of X"): the side is the stated relation, "near" only its vaguest reading."""
+    rel = later.relation
+    return kept.relation == "near" and not later.weak and later.second is None and \
+        rel.endswith("_of") and rel[:-3] in V.DIRECTIONS
 
 
 def _parsed(m: Mention, relation: str, second: Mention | None = None) -> ParsedAnchor:
