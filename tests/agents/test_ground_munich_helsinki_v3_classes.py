@@ -64,3 +64,17 @@ def test_a_stated_relation_first_still_stands_over_a_later_one() -> None:
     gives way to a compass side)."""
     rel = _relations("The kiosk next to Karvaplatz, just west of Karvaplatz.")
     assert rel.get("Karvaplatz") == "next_to", rel
+
+
+def test_a_lower_case_name_after_a_relation_is_an_anchor() -> None:
+    """Before: in a text wholly in lower case, a place name with no article and a hyphenated
+    one ("sendlinger-tor-platz") were no mention at all, so the playground north of the square
+    had no anchor and any playground of the map was as good (munich-v3 010, 415 m off)."""
+    assert _relations("the playground just north of vellinger-tor-platz") == {
+        "vellinger-tor-platz": "north_of"}
+    assert _relations("the kiosk north of karvaplatz") == {"karvaplatz": "north_of"}
+
+
+def test_a_hyphenated_compound_of_known_words_is_no_name() -> None:
+    """Guard: "a two-storey house north of the lidl": the compound is a modifier."""
+    assert _relations("a two-storey house north of the lidl") == {"lidl": "north_of"}

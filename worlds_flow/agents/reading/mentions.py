@@ -77,6 +77,19 @@ def _verb_or_adverb(low: str) -> bool:
     return len(low) > 4 and low.endswith(("ing", "ly"))
 
 
+# What a lone lower-case name follows: an article, or the last word of a relation phrase
+_BEFORE_LONE_NAME = frozenset({"the", "of", "to", "from", "near", "beside", "behind", "inside",
+                               "opposite", "outside", "past"})
+
+
+def _name_word(w: str) -> bool:
+    """One word, or a hyphenated compound of words not all in the vocabulary
+    ("sendlinger-tor-platz"; "two-storey" is a modifier)."""
+    parts = w.split("-")
+    return all(p.isalpha() for p in parts) and (len(parts) == 1 or not all(
+        known(p) for p in parts))
+
+
 def _participle(low: str) -> bool:
     """A past participle that describes a building ("detached", "terraced", "thatched",
     "whitewashed"): an English word of its kind, no unknown word of a lower-case name."""
@@ -407,11 +420,13 @@ class Chunker(GenericPhrases):
     def _lone_lower_name(self, i: int) -> bool:
         """"next to the aldi on copperfield way": in a text written wholly in lower case,
         capitals tell no name apart, so a word outside the vocabulary (no name head: "the hill"
-        is generic) that is the whole noun phrase after "the" is a name of its own."""
+        is generic) that is the whole noun phrase after "the", or after the preposition of a
+        relation ("just north of sendlinger-tor-platz"), is a name of its own."""
         toks = self.toks
         w = toks[i].low
-        if i == 0 or toks[i - 1].low != "the" or self.text != self.text.lower() or \
-                not w.isalpha() or known(w) or name_head(w) is not None or _participle(w) or \
+        if i == 0 or toks[i - 1].low not in _BEFORE_LONE_NAME or \
+                self.text != self.text.lower() or not _name_word(w) or known(w) or \
+                name_head(w) is not None or _participle(w) or \
                 _verb_or_adverb(w):  # (a vocabulary word used as a noun, "the green", is no name)
             return False
         return i + 1 >= len(toks) or toks[i + 1].punct or self.rel_start(i + 1)
