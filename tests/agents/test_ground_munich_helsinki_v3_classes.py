@@ -78,3 +78,15 @@ def test_a_lower_case_name_after_a_relation_is_an_anchor() -> None:
 def test_a_hyphenated_compound_of_known_words_is_no_name() -> None:
     """Guard: "a two-storey house north of the lidl": the compound is a modifier."""
     assert _relations("a two-storey house north of the lidl") == {"lidl": "north_of"}
+
+
+def test_a_preposition_opening_a_lower_case_text_is_no_modifier() -> None:
+    """Before: "inside" (no word of the vocabulary) was taken as a modifier of the lower-case
+    park after it, so "inside vaisaniemi park" was the target and the playground said after
+    "there's" was never sought (helsinki-v3 001, a park 542 m off committed)."""
+    interp, _ = interpret("inside vaisaniemi park there's a small playground, about 400 "
+                          "square metres, on the west side of the botanical garden. head there "
+                          "please")
+    assert (interp.target_class, interp.target_subtype) == ("park", "playground"), interp
+    assert {a.phrase: a.relation for a in interp.anchors}.get("vaisaniemi park") == "inside", \
+        interp.anchors

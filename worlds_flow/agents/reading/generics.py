@@ -121,8 +121,10 @@ class GenericPhrases:
                 return None
             if self.rel_start(k) and object_word(t.low) is None and (
                     k > start_mods or det is None and k + 1 < len(toks)
-                    and toks[k + 1].low in V.DETERMINERS):
-                return None  # "beside a terraced house": the relation's object follows it
+                    and toks[k + 1].low in V.DETERMINERS or not known(t.low)):
+                # "beside a terraced house": the relation's object follows it; a preposition
+                # and nothing else ("inside kaisaniemi park") is no modifier of what follows
+                return None
             if t.low in NO_MENTION_BEFORE:
                 return None
             if (t.low in V.MEASURE_NOUNS or t.low in V.GROUP_NOUNS) and self._measure_of(k):
