@@ -7,6 +7,7 @@ import random
 from collections.abc import Iterable, Sequence
 from dataclasses import replace
 
+from worlds_flow.agents.geometry import fraction_inside
 from worlds_flow.agents.grounding.facts import UMBRELLA_CLASSES, of_kind
 from worlds_flow.agents.grounding.names import name_match, own_names
 from worlds_flow.agents.heuristic_interpret import Parse, ParsedAnchor
@@ -127,7 +128,17 @@ def named_ties(sws: StructuredWorldState, a: ParsedAnchor, turns: list[int],
     top = min(kinds)
     tied = [o for o, k in zip(tied, kinds, strict=True) if k == top]
     tied.sort(key=lambda o: (-o.area, o.id))
+    if top == 0:
+        # A stall or a platform inside the market it is named after is a part of that place,
+        # not the place ("inside the Viktualienmarkt" is inside the market, not its 43 m2
+        # platform): an area lying within a larger one of the ties gives way to it.
+        tied = [o for i, o in enumerate(tied)
+                if not any(fraction_inside(o.footprint, b.footprint) >= PART_INSIDE
+                           for b in tied[:i] if b.area > o.area)]
     return tied, hits
+
+
+PART_INSIDE = 0.9  # share of an area within a larger namesake that makes it that place's part
 
 
 def _street_of(sws: StructuredWorldState, phrase: str,
