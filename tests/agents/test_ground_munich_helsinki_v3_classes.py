@@ -93,12 +93,15 @@ def test_a_preposition_opening_a_lower_case_text_is_no_modifier() -> None:
 
 
 def test_a_part_inside_its_namesake_place_is_no_anchor_of_inside() -> None:
-    """Before: the market, its square and a 43 m2 platform in it all carry the market's name;
-    the seed picked the platform for most Reasoners, "inside" failed for the named fountain
-    and the Judge committed another fountain 61 m off (munich-v3 012)."""
+    """Before: the market, its square, a 43 m2 platform in it, a tram platform and a footway
+    by it all carry the market's name; the seed picked a platform for most Reasoners, "inside"
+    failed for the named fountain and the Judge committed another fountain 61 m off
+    (munich-v3 012)."""
     objs = [_obj("w:market", "amenity", "marketplace", box(0, 0, 160, 120), name="Kornmarkt"),
             _obj("r:square", "plaza", "pedestrian", box(10, 10, 150, 110), name="Kornmarkt"),
             _obj("w:platform", "poi", "platform", box(100, 90, 107, 96), name="Kornmarkt"),
+            _obj("w:stop", "poi", "platform", box(170, 0, 176, 7), name="Kornmarkt"),
+            _obj("w:path", "road", "footway", box(163, 50, 168, 57), name="Kornmarkt"),
             _obj("n:lenz", "water", "fountain", Point(40, 40), name="Lenz-Brunnen"),
             _obj("n:f2", "water", "fountain", Point(103, 93)),
             _obj("n:f3", "water", "fountain", Point(120, 60))]
@@ -107,5 +110,5 @@ def test_a_part_inside_its_namesake_place_is_no_anchor_of_inside() -> None:
     sws = _world(objs, "market01")
     for seed in range(6):
         g = ground(interp, parse, sws, seed=seed, instruction=text)
-        assert g.anchor_objects["Kornmarkt"][0].id != "w:platform", seed
+        assert g.anchor_objects["Kornmarkt"][0].id in ("w:market", "r:square"), seed
         assert g.candidates[0].object_id == "n:lenz", (seed, g.candidates)

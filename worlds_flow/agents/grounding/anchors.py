@@ -129,16 +129,19 @@ def named_ties(sws: StructuredWorldState, a: ParsedAnchor, turns: list[int],
     tied = [o for o, k in zip(tied, kinds, strict=True) if k == top]
     tied.sort(key=lambda o: (-o.area, o.id))
     if top == 0:
-        # A stall or a platform inside the market it is named after is a part of that place,
-        # not the place ("inside the Viktualienmarkt" is inside the market, not its 43 m2
-        # platform): an area lying within a larger one of the ties gives way to it.
+        # A square inside the market it is named after is a part of that place, and a 43 m2
+        # tram platform or footway named after a 2 ha market is a stop or a path at it: neither
+        # is the place ("inside the Viktualienmarkt" is inside the market). An area lying
+        # within a larger one of the ties, or a sliver of the largest, gives way to it.
         tied = [o for i, o in enumerate(tied)
-                if not any(fraction_inside(o.footprint, b.footprint) >= PART_INSIDE
-                           for b in tied[:i] if b.area > o.area)]
+                if o.area >= PART_SHARE * tied[0].area
+                and not any(fraction_inside(o.footprint, b.footprint) >= PART_INSIDE
+                            for b in tied[:i] if b.area > o.area)]
     return tied, hits
 
 
 PART_INSIDE = 0.9  # share of an area within a larger namesake that makes it that place's part
+PART_SHARE = 0.02  # an area this much smaller than its largest namesake is no rival of it
 
 
 def _street_of(sws: StructuredWorldState, phrase: str,
