@@ -112,3 +112,18 @@ def test_a_part_inside_its_namesake_place_is_no_anchor_of_inside() -> None:
         g = ground(interp, parse, sws, seed=seed, instruction=text)
         assert g.anchor_objects["Kornmarkt"][0].id in ("w:market", "r:square"), seed
         assert g.candidates[0].object_id == "n:lenz", (seed, g.candidates)
+
+
+def test_an_object_inside_a_place_another_name_matches_as_well_stays_an_anchor() -> None:
+    """Guard: "the square by the Venner equestrian statue": the phrase matches the statue
+    and the square it stands in about equally; the statue (its own name) is no part of the
+    square's name and stays the anchor (helsinki-v3 003)."""
+    objs = [_obj("r:sq", "plaza", "pedestrian", box(0, 0, 60, 60), name="Vennerin aukio"),
+            _obj("w:statue", "poi", "memorial", box(28, 28, 33, 33),
+                 name="Marsalkka Vennerin ratsastajapatsas"),
+            _obj("r:sq2", "plaza", "pedestrian", box(300, 0, 360, 60))]
+    text = "Go to Vennerin aukio, the square by the Venner equestrian statue."
+    interp, parse = interpret(text)
+    sws = _world(objs, "statue01")
+    g = ground(interp, parse, sws, seed=0, instruction=text)
+    assert g.anchor_objects["Venner equestrian"][0].id == "w:statue", g.anchor_objects

@@ -133,10 +133,11 @@ def named_ties(sws: StructuredWorldState, a: ParsedAnchor, turns: list[int],
         # tram platform or footway named after a 2 ha market is a stop or a path at it: neither
         # is the place ("inside the Viktualienmarkt" is inside the market). An area lying
         # within a larger one of the ties, or a sliver of the largest, gives way to it.
+        # (Only of one name: a statue in the square that a phrase matches as well as the
+        # square's own name is an object of its own.)
         tied = [o for i, o in enumerate(tied)
-                if o.area >= PART_SHARE * tied[0].area
-                and not any(fraction_inside(o.footprint, b.footprint) >= PART_INSIDE
-                            for b in tied[:i] if b.area > o.area)]
+                if not any(b.name == o.name and (o.area < PART_SHARE * b.area or fraction_inside(
+                    o.footprint, b.footprint) >= PART_INSIDE) for b in tied[:i] if b.area > o.area)]
     return tied, hits
 
 
