@@ -162,8 +162,10 @@ def ask(
             # Nor does what a building houses ("the school building": amenity=school), which
             # nothing seen from above shows either.
             if sub and subtype_fact(obj, sub) < 1.0 and sub not in USE_SUBTYPES and not (
-                    obj.is_a("building") and sub in USE_KINDS) and sub not in STILL_WATERS:
-                # (nor does a lake look unlike a pond from above: the map's tag says it)
+                    obj.is_a("building") and sub in USE_KINDS) and sub not in STILL_WATERS \
+                    and interp.target_class != "place_of_worship":
+                # (nor does a lake look unlike a pond from above, nor a synagogue unlike a
+                # church: the map's tag says it)
                 add(oid, f"Is {label} a {sub.replace('_', ' ')}?", None, "visual")
         sup = _superlative_request(interp, grounded, candidates, oid)
         if sup is not None:

@@ -28,6 +28,7 @@ from worlds_flow.agents.reading import attributes as A
 from worlds_flow.agents.reading import surfaces as S
 from worlds_flow.agents.reading import vocab as V
 from worlds_flow.agents.reading.access import access_of
+from worlds_flow.agents.reading.faiths import faith_of
 from worlds_flow.agents.reading.generics import Mention
 from worlds_flow.agents.reading.measures import read_area
 from worlds_flow.agents.reading.name_heads import ROAD_HEADS
@@ -326,6 +327,9 @@ def parse_instruction(text: str) -> Parse:
         if t is not None and not vehicle else None
     if access is not None:  # "a private garden": access=private on the map
         p.attributes["access"] = access
+    if t is not None and p.target_class == "place_of_worship" and p.target_subtype is None:
+        # "the synagogue", "the greek orthodox church": religion / denomination on the map
+        p.target_subtype = faith_of(st.sentences[st.target_sent].toks, t.start, t.end)
     if attrs.colour_options:
         p.colour_options = tuple(attrs.colour_options)
         key = "colour" if "colour" in p.attributes else next(

@@ -9,6 +9,7 @@ from collections.abc import Sequence
 
 from worlds_flow.agents.geometric_requests import has_geometric_check, is_direction
 from worlds_flow.agents.geometry import NEAR_M, buildings_on, check_relation
+from worlds_flow.agents.reading.faiths import RELIGIONS, same_faith
 from worlds_flow.agents.reading.measures import area_bounds
 from worlds_flow.records import Interpretation, Outcome
 from worlds_flow.sws.model import WorldObject, building_levels
@@ -198,11 +199,23 @@ def subtype_fact(o: WorldObject, sub: str) -> float:
     the class: natural=water with no water=* is just "water", any pond or lake; and no use
     tag), else 0.1 (a building=yes that houses a pub is no open match for "the market")."""
     uses = uses_of(o)
-    if sub in {o.subtype, o.tags.get("building"), *uses} or o.is_a(sub):
+    if sub in {o.subtype, o.tags.get("building"), o.tags.get("religion"), *uses} or o.is_a(sub):
         return 1.0
+    if o.is_a("place_of_worship") and sub not in RELIGIONS.values():
+        return faith_fact(o, sub)
     if sub in STILL_WATERS and o.subtype in STILL_WATERS:
         return SUBTYPE_OPEN  # people call a small lake a pond, and mappers too: no contradiction
     return SUBTYPE_OPEN if o.subtype in (None, "yes", o.cls) and not uses else 0.1
+
+
+def faith_fact(o: WorldObject, denomination: str) -> float:
+    """A stated denomination ("the greek orthodox church") against the map's denomination tag:
+    1 when it says it (or a branch of it), open when the map leaves it unsaid, else 0.1 (a
+    roman_catholic church is not the greek orthodox one)."""
+    have = o.tags.get("denomination")
+    if have is None:
+        return SUBTYPE_OPEN
+    return 1.0 if same_faith(have, denomination) else 0.1
 
 
 # Kinds of still water (water=*) the words "lake" / "pond" name: the map's tag confirms the word

@@ -135,6 +135,9 @@ def normalise(text: str) -> str:
     # "the park and ride"): one modifier, so the "and" joins no two objects
     t = re.sub(r"\b(pay|park)\s+(?:and|&|n)\s+(display|ride)\b", r"\1-and-\2", t, flags=re.I)
     t = re.sub(r"\bkeep(?:ing)? an eye on\b", "watch", t, flags=re.I)  # a request: its object
+    # "the jewish place of worship": one noun (the map's amenity=place_of_worship), not a "place"
+    # (a street's head word) of something
+    t = re.sub(r"\b(place|house)(s?) of worship\b", r"\1\2-of-worship", t, flags=re.I)
     # "there is a Greggs on the opposite side of the road": across the road from the target (the
     # road only parts them)
     t = re.sub(r"(\bthere(?: is|'s| are) [^.,;]+?) (?:on the (?:opposite|other|far) side of|across)"

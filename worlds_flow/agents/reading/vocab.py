@@ -41,6 +41,7 @@ _PRIOR: dict[str, tuple[str, str | None]] = {
     "church": ("place_of_worship", None), "chapel": ("place_of_worship", None),
     "cathedral": ("place_of_worship", None), "mosque": ("place_of_worship", None),
     "temple": ("place_of_worship", None), "synagogue": ("place_of_worship", None),
+    "place-of-worship": ("place_of_worship", None), "house-of-worship": ("place_of_worship", None),
     "school": ("school", None), "college": ("school", None), "university": ("school", None),
     "shop": ("shop", None), "store": ("shop", None), "supermarket": ("shop", "supermarket"),
     "parking": ("parking", None), "lot": ("parking", "surface"), "carpark": ("parking", None),

@@ -1,0 +1,44 @@
+"""Whose place of worship it is: "the synagogue", "the greek orthodox church", "the mosque". The
+map tags it (religion=jewish, denomination=greek_orthodox), so the word is a map fact that
+singles the place out among the churches around, not a look from above. Read into the target's
+subtype; `grounding.facts.subtype_fact` checks it against those tags."""
+
+from __future__ import annotations
+
+from worlds_flow.agents.reading.tokens import Tok
+from worlds_flow.agents.reading.vocab import DENOMINATIONS
+
+# Nouns that say the faith themselves (the map's religion=*)
+FAITH_NOUNS = {"synagogue": "jewish", "synagogues": "jewish", "mosque": "muslim",
+               "mosques": "muslim"}
+# Adjectives of a faith (religion=*)
+RELIGIONS = {"jewish": "jewish", "muslim": "muslim", "islamic": "muslim", "buddhist": "buddhist",
+             "hindu": "hindu", "sikh": "sikh"}
+# A nation before a denomination ("orthodox", "catholic": `vocab.DENOMINATIONS`, the map's
+# denomination=*) is part of it ("greek orthodox": greek_orthodox)
+_DENOMINATION_NATIONS = {"greek", "russian", "serbian", "romanian", "bulgarian", "armenian",
+                         "roman", "old", "ethiopian", "georgian", "ukrainian", "syriac"}
+_ARTICLES = ("the", "a", "an", "this", "that", "its", "their")
+
+
+def faith_of(toks: list[Tok], start: int, end: int) -> str | None:
+    """The religion or denomination the target's noun phrase (tokens start..end, back to its
+    article) states: "jewish" for "the synagogue", "greek_orthodox" for "the greek orthodox
+    church"; None when it states none."""
+    k = start - 1
+    while k >= 0 and k >= start - 3 and not toks[k].punct and toks[k].low not in _ARTICLES:
+        k -= 1
+    words = [t.low for t in toks[max(k, 0):end]]
+    for i, w in enumerate(words):
+        if w in DENOMINATIONS:
+            nation = words[i - 1] if i > 0 and words[i - 1] in _DENOMINATION_NATIONS else None
+            return w if nation is None else f"{nation}_{w}"
+        if w in RELIGIONS:
+            return RELIGIONS[w]
+    return next((FAITH_NOUNS[w] for w in reversed(words) if w in FAITH_NOUNS), None)
+
+
+def same_faith(have: str, said: str) -> bool:
+    """A mapped denomination is the one said, or a branch of it: "catholic" names
+    roman_catholic, "orthodox" greek_orthodox."""
+    return have == said or have.endswith(f"_{said}")
