@@ -88,3 +88,13 @@ def test_the_stated_faith_singles_the_target_out(parish, text: str, want: str) -
         assert g.candidates[0].object_id == want, g.candidates
         rest = g.candidates[1:]  # (the synagogue's faith is the map's subtype: it stands alone)
         assert not rest or g.candidates[0].score - rest[0].score > 0.1, g.candidates  # no tie
+
+
+@pytest.mark.parametrize("order", ["Go to", "Fly to", "Find", "Head for"])
+def test_an_order_to_go_to_the_one_closest_picks_it(order: str) -> None:
+    interp, _parse = interpret(f"There are four little ponds in the Rose Garden, each about "
+                               f"50 m2. {order} the one closest to the Tambosi cafe.")
+    assert interp.target_class == "water", interp
+    assert interp.superlative is not None and interp.superlative.kind == "closest_to", interp
+    anchor = interp.anchors[interp.superlative.anchor]
+    assert anchor.phrase.startswith("Tambosi"), interp.anchors

@@ -23,6 +23,9 @@ from worlds_flow.agents.reading.words import colour_of, is_modifier_word, known
 
 _VERBS = {"is", "are", "was", "were", "'s", "has", "have", "there", "it", "it's", "its"}
 _CLASS_WORDS = {"place", "one", "thing", "structure", "building"}  # nouns of no one class
+# Orders to go somewhere or find something: "Go to / Fly over / Find the one closest to X"
+_GOING_TO = (["go", "to"], ["fly", "to"], ["fly", "over"], ["head", "to"], ["head", "for"],
+             ["get", "to"], ["move", "to"], ["navigate", "to"], ["find"], ["locate"])
 FRAME_START = {"if", "when", "while", "whilst"}
 # Participles that open a view frame without "if" ("Looking at X from Y, this is ...")
 VIEW_OPENERS = {"looking", "facing", "viewed", "seen", "standing"}
@@ -226,6 +229,9 @@ class ClauseReader:
             return True
         if lead[:1] in (["take"], ["want"]) and lead[1:3] in (["the", "one"], ["the", "ones"]):
             return True  # "Take the one that is nearest to X" (not "take the first left")
+        verb = next((len(v) for v in _GOING_TO if lead[:len(v)] == v), 0)
+        if verb and lead[verb:verb + 2] in (["the", "one"], ["the", "ones"]):
+            return True  # "Go to the one closest to X": the flight's goal is the pick
         if lead[:1] in (["find"], ["locate"]) and lead[1:2] == ["the"] and lead[2:3] and (
                 lead[2] in V.SUPERLATIVE_WORDS or lead[2] in V.COMPARATIVE_WORDS):
             return True  # "Find the smallest of them": a pick out of the group, not a new object
