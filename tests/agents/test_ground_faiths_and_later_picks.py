@@ -66,6 +66,13 @@ def test_a_church_of_no_stated_faith_has_none() -> None:
     assert (interp.target_class, interp.target_subtype) == ("place_of_worship", None), interp
 
 
+def test_a_denomination_inside_the_targets_name_is_the_names() -> None:
+    """"Saint Paul's Anglican Church": the name singles it out; its word is no map tag to meet
+    (an Old Catholic church the map tags catholic would fail "old_catholic")."""
+    interp, _parse = interpret("Saint Paul's Anglican Church, the church on Mill Lane")
+    assert interp.target_subtype is None, interp
+
+
 def test_the_denomination_is_the_maps_tag_or_a_branch_of_it(parish) -> None:
     assert subtype_fact(parish.get("w:greek"), "greek_orthodox") == 1.0
     assert subtype_fact(parish.get("w:greek"), "orthodox") == 1.0

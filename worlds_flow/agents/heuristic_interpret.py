@@ -327,9 +327,14 @@ def parse_instruction(text: str) -> Parse:
         if t is not None and not vehicle else None
     if access is not None:  # "a private garden": access=private on the map
         p.attributes["access"] = access
-    if t is not None and p.target_class == "place_of_worship" and p.target_subtype is None:
-        # "the synagogue", "the greek orthodox church": religion / denomination on the map
-        p.target_subtype = faith_of(st.sentences[st.target_sent].toks, t.start, t.end)
+    faith = faith_of(st.sentences[st.target_sent].toks, t.start, t.end) \
+        if t is not None and p.target_class == "place_of_worship" else None
+    if faith is not None and p.target_subtype is None and not (
+            st.target_name is not None and
+            set(faith.split("_")) <= set(st.target_name.phrase.lower().split())):
+        # "the synagogue", "the greek orthodox church": religion / denomination on the map (a
+        # word of its name, "St Paul's Anglican Church", is the name's: the name decides)
+        p.target_subtype = faith
     if attrs.colour_options:
         p.colour_options = tuple(attrs.colour_options)
         key = "colour" if "colour" in p.attributes else next(
