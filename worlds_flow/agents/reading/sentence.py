@@ -169,6 +169,7 @@ _STANDING = ("tree", "poi")
 
 
 _COMPARED_GAP = 3  # words between "than" and the mention: "than the little X courtyard"
+_SIZE_WORDS = {"big", "large", "small", "wide", "long"}  # "as big as X"
 
 
 # Nouns of a size a mention is measured against ("half the size of X"; not "area": "an area of
@@ -180,12 +181,15 @@ def compared_with(sp: SentenceParse, m: Mention) -> bool:
     """The mention is what the target is compared with ("far smaller than St. Michael", "so much
     bigger than the little X courtyard"): a look-alike set against the target, not a place it
     stands by nor the target itself; so is what its size is stated against ("half the size of
-    Nelson Park"). Only the article and describing words of the compared noun phrase stand
-    between "than" (or "size of") and it."""
+    Nelson Park", "as big as X"). Only the article and describing words of the compared noun
+    phrase stand between "than" (or "size of", "as big as") and it."""
     for k in range(m.start - 1, max(-1, m.start - 2 - _COMPARED_GAP), -1):
         t = sp.toks[k]
         if t.low == "than" or t.low in ("of", "as") and k and sp.toks[k - 1].low in _SIZE_NOUNS:
             return True  # "well under half the size of X", "the same size as X"
+        if t.low == "as" and k >= 2 and sp.toks[k - 1].low in _SIZE_WORDS and \
+                sp.toks[k - 2].low == "as":
+            return True  # "as big as X"
         if t.punct or not t.low.isalpha() or any(r.start <= k < r.end for r in sp.relations):
             return False
     return False
