@@ -98,6 +98,16 @@ def target_pool(sws: StructuredWorldState, interp: Interpretation,
                     if of_kind(hit, cls, interp.target_subtype) and hit.id not in {
                             x.id for x in objs}:
                         pool.setdefault(hit.id, hit)
+    if cls not in UMBRELLA_CLASSES and interp.target_subtype:
+        # "the beer garden by X": a garden of a kind the map tags as its use (amenity=biergarten)
+        # is an object of the umbrella class, not of the class the noun names: those join.
+        for _a, objs in grounded:
+            for o in objs:
+                turns[0] += 1
+                for hit in nearest(sws, "amenity", o, radius, 4 * cap):
+                    if hit.subtype == interp.target_subtype and hit.id not in {
+                            x.id for x in objs}:
+                        pool.setdefault(hit.id, hit)
     if len(grounded) >= 2:
         # Objects near every anchor ("on X Street, close to Y") are kept whatever their rank
         # by distance to any one of them.

@@ -193,6 +193,8 @@ COMPOUNDS: dict[tuple[str, ...], tuple[str, str | None]] = {
     ("parking", "lot"): ("parking", "surface"), ("parking", "area"): ("parking", "surface"),
     ("parking", "garage"): ("parking", "multi-storey"), ("parking", "deck"): ("parking", None),
     ("parking", "structure"): ("parking", "multi-storey"), ("car", "park"): ("parking", None),
+    # a pub's or an inn's garden: the map's amenity=biergarten (`grounding.pools` finds it so)
+    ("beer", "garden"): ("park", "biergarten"),
     ("housing", "complex"): ("building", "apartments"),
     ("apartment", "complex"): ("building", "apartments"),
     ("apartment", "building"): ("building", "apartments"),
