@@ -11,9 +11,11 @@ from types import MappingProxyType
 import pytest
 from shapely.geometry import box
 
+from worlds_flow.agents.base import make_agents
 from worlds_flow.agents.heuristic_ground import ground
 from worlds_flow.agents.heuristic_interpret import interpret
 from worlds_flow.geo import LocalFrame
+from worlds_flow.records import Candidate, Interpretation, Outcome, ReasonerRecord, Verdict
 from worlds_flow.sws.model import WorldObject
 from worlds_flow.sws.prior import PriorLayer
 from worlds_flow.sws.state import StructuredWorldState
@@ -72,3 +74,18 @@ def test_the_beer_garden_is_the_maps_biergarten_not_a_garden_beside_it(palace) -
         assert g.candidates[0].object_id == "w:beer", g.candidates
         court = next((c for c in g.candidates if c.object_id == "w:court"), None)
         assert court is None or g.candidates[0].score - court.score > 0.1, g.candidates
+
+
+def test_the_judge_commits_the_biergarten_the_readings_lead_with(palace) -> None:
+    """The readings lead with the amenity=biergarten and a look passed it: the Judge's pool of
+    the class sought (park) keeps it, not only the parks behind it."""
+    interp = Interpretation(target="garden", target_class="park", target_subtype="biergarten",
+                            in_prior=True)
+    recs = [ReasonerRecord(reasoner_id=f"r{k}", seed=k, interpretation=interp, candidates=(
+        Candidate(object_id="w:beer", score=1.0, justification=""),
+        Candidate(object_id="w:court", score=0.4, justification=""))) for k in range(3)]
+    vs = [Verdict(request_id="r0:q1", object_id="w:beer", observation_ref="p0s0",
+                  outcome=Outcome.PASS, confidence=0.95, source="geometric")]
+    d = make_agents().judge.decide(instruction="x", records=recs, verdicts=vs, sws=palace,
+                                   pass_index=0, extensions_left=0)
+    assert d.action == "commit" and d.target_id == "w:beer", d.ranking

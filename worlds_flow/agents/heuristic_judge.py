@@ -41,6 +41,7 @@ from worlds_flow.agents.evidence import (
     score_objects,
     views,
 )
+from worlds_flow.agents.grounding.facts import UMBRELLA_CLASSES
 from worlds_flow.agents.heuristic_reasoner import matching_spec, sought_specs
 from worlds_flow.errors import UnknownIdError
 from worlds_flow.records import Candidate, JudgeDecision, Outcome, ReasonerRecord, Verdict
@@ -98,7 +99,12 @@ class HeuristicJudge:
         if target_cls:
             # Commit to the class sought: a vehicle the Examiner found in the lot sought is
             # evidence for the lot, not a target; a lot is only the fallback for a vehicle.
-            of_cls = [i for i in pool if objs[i].is_a(target_cls) and score[i] > 0]
+            # (An object of an umbrella class of the kind sought is of it: the beer garden
+            # sought as a garden is the map's amenity=biergarten, `grounding.pools`.)
+            sub = next((r.interpretation.target_subtype for r in records
+                        if r.interpretation.target_subtype), None)
+            of_cls = [i for i in pool if score[i] > 0 and (objs[i].is_a(target_cls) or (
+                sub is not None and objs[i].cls in UMBRELLA_CLASSES and objs[i].subtype == sub))]
             found = bool(of_cls) or not absent
             if of_cls:
                 pool = of_cls
