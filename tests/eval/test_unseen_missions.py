@@ -40,6 +40,7 @@ MON3 = BENCH / "episodes" / "monaco-unseen-v3.json"
 VAN5 = BENCH / "episodes" / "vancouver-unseen-v5.json"
 HEL3 = BENCH / "episodes" / "helsinki_centre-unseen-v3.json"
 MUN3 = BENCH / "episodes" / "munich_altstadt-unseen-v3.json"
+V8 = BENCH / "episodes" / "london_city-unseen-v8.json"
 # Each hand-written set: its map and the fewest missions it holds.
 SETS = {V2: ("london_city", 20), V3: ("london_city", 20), VAN1: ("vancouver", 15),
         MON1: ("monaco", 12), VAN2: ("vancouver", 15), MON2: ("monaco", 12),
@@ -50,12 +51,13 @@ SETS = {V2: ("london_city", 20), V3: ("london_city", 20), VAN1: ("vancouver", 15
         HEL2: ("helsinki_centre", 15), V7: ("london_city", 20),
         POR2: ("porto_centre", 15), MON3: ("monaco", 15),
         VAN5: ("vancouver", 20), HEL3: ("helsinki_centre", 15),
-        MUN3: ("munich_altstadt", 15)}
+        MUN3: ("munich_altstadt", 15),
+        V8: ("london_city", 20)}
 SET_IDS = ["v2", "v3", "vancouver-v1", "monaco-v1", "vancouver-v2", "monaco-v2", "v4",
            "vancouver-v3", "v5", "munich-v1", "helsinki-v1", "porto-v1", "v6",
            "vancouver-v4", "munich-v2", "helsinki-v2", "v7", "porto-v2",
            "monaco-v3", "vancouver-v5", "helsinki-v3",
-           "munich-v3"]
+           "munich-v3", "v8"]
 _COLOUR = re.compile(r"\b(red|blue|grey|gray|white|brown|green|black|yellow|orange|beige|silver)\b")
 
 
@@ -86,7 +88,8 @@ def test_unseen_sets_reuse_no_target() -> None:
         "helsinki_centre-unseen-v2.json", "london_city-unseen-v7.json",
         "porto_centre-unseen-v2.json", "monaco-unseen-v3.json",
         "vancouver-unseen-v5.json", "helsinki_centre-unseen-v3.json",
-        "munich_altstadt-unseen-v3.json")]
+        "munich_altstadt-unseen-v3.json",
+        "london_city-unseen-v8.json")]
     older: set[str | None] = set()
     for s in sets:
         ids = [e.target_id for e in s.episodes]
@@ -104,7 +107,8 @@ def test_unseen_configs_use_the_protocol_budget() -> None:
                  "vancouver-unseen-v4.yaml", "munich-unseen-v2.yaml", "helsinki-unseen-v2.yaml",
                  "london-unseen-v7.yaml", "porto-unseen-v2.yaml",
                  "monaco-unseen-v3.yaml", "vancouver-unseen-v5.yaml",
-                 "helsinki-unseen-v3.yaml", "munich-unseen-v3.yaml"):
+                 "helsinki-unseen-v3.yaml", "munich-unseen-v3.yaml",
+                 "london-unseen-v8.yaml"):
         cfg, _ = load_bench_config(BENCH / name)
         assert cfg.budgets == (200,), name
         assert cfg.mission["contract"]["action_budget"] == 200, name
