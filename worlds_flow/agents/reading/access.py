@@ -1,7 +1,7 @@
 """The target's way in: "The main gate is on Bristol Road", "you drive into it from Vicarage
 Road". An entrance lies on the target's edge, so the place it is on, or the road one comes in
-from, locates the target itself. Token-level tests here; `anchors.AnchorReader` turns them into
-anchors."""
+from, locates the target itself. Token-level tests here; `others.OtherSentenceReader` turns them
+into anchors."""
 
 from __future__ import annotations
 

@@ -2,21 +2,14 @@
 with its relation, from the clauses about the target, inverse relations from clauses that place
 something against it, coreference, and the anchors of ordinals and trailing "with ..." phrases.
 Anchors that no relation phrase names as its object (bare sides, places on the way) are read
-below this, in `implicit`."""
+below this, in `implicit`; relations to a car park and its owner in `parking`, what a relation
+to the target or "it" places against it in `set_against`, and sentences about something other
+than the target in `others`."""
 
 from __future__ import annotations
 
-from dataclasses import replace
-
-from worlds_flow.agents.reading import sides
 from worlds_flow.agents.reading import vocab as V
-from worlds_flow.agents.reading.access import (
-    comes_in_from,
-    entrance_verb,
-    joined_entrance_verb,
-)
-from worlds_flow.agents.reading.implicit import ImplicitAnchorReader
-from worlds_flow.agents.reading.relations import bare_side_at
+from worlds_flow.agents.reading.others import OtherSentenceReader
 from worlds_flow.agents.reading.sentence import (
     Found,
     SentenceParse,
@@ -26,144 +19,18 @@ from worlds_flow.agents.reading.sentence import (
     norm_relation,
     roofless,
 )
-from worlds_flow.agents.reading.storeys import storey_at
 from worlds_flow.agents.reading.way import direction_from
 from worlds_flow.agents.reading.words import is_modifier_word, route_verb
 
-# Relations that place the target beside a place, not in it
-_PLACING = ("next_to", "behind", "in_front_of", "across_from", "left_of", "right_of", "facing",
-            "north_of", "south_of", "east_of", "west_of")
-_DRIVES = {"drive", "driveway", "forecourt"}  # a private drive of a building is its parking
 
-
-class AnchorReader(ImplicitAnchorReader):
+class AnchorReader(OtherSentenceReader):
     """Collects `Structure.anchors` / `context` / `ordinals` sentence by sentence."""
-
-    def _entrance_on(self, sp: SentenceParse, verb: int | None) -> set[int]:
-        """The place the target's way in (whose verb is at token verb) is on or faces places
-        the target; the starts of the mentions it took."""
-        r = next((r for r in sp.relations if r.start in (verb, (verb or 0) + 1)), None) \
-            if verb is not None else None
-        obj = self._object_of(sp, r) if r is not None else None
-        if r is None or obj is None or self.target_ref(obj):
-            return set()
-        self._add(Found(obj, norm_relation(r.relation, obj, self.s.target)))
-        return {obj.start}
-
-    def _joined_copula_place(self, sp: SentenceParse) -> set[int]:
-        """A clause joined after another whose subject is a place set against the target and
-        named by its copula ("... and the road beside it is Hadfield Street", "... and the road
-        at the back is X", at the target's own side): that name stands to the target as the
-        place does, as when the clause is its own sentence. The starts of the mentions it
-        took."""
-        toks = sp.toks
-        for k in range(1, len(toks) - 1):
-            if toks[k].low not in ("and", "but", ",", ";"):
-                continue
-            m = mention_at(sp, k + 1)
-            r = next((r for r in sp.relations if m is not None and r.start == m.end), None)
-            obj = self._object_of(sp, r) if r is not None else None
-            side = bare_side_at(toks, m.end) if m is not None and obj is None else None
-            if m is None or (obj is None and side is None) or m.kind != "generic" or \
-                    m.vehicle or self.target_ref(m):
-                continue
-            if any(x.end <= k and not x.vehicle and not self.target_ref(x) for x in sp.mentions):
-                continue  # "there is a pond in it, and the road behind it ...": the pond's
-            if side is not None:  # "... and the road at the back is X": the target's back
-                named = sides.placed_on_side(sp, side[0])
-                if named is None or named.kind != "name":
-                    continue
-                rel = V.INVERSE.get(side[1], side[1])
-                self._add(Found(named, norm_relation(rel, named, self.s.target)), replace=True)
-                return {m.start, named.start}
-            named = self._copula_name(sp, obj) if obj is not None and self.target_ref(obj) \
-                else None
-            if r is None or named is None:
-                continue
-            rel = self._fronted_street(self._converse(r, self._part_relation(sp, r, obj)), named)
-            self._add(Found(named, norm_relation(rel, named, self.s.target)), replace=True)
-            return {m.start, named.start}
-        return set()
 
     def anchors_of_sentence(self, si: int, sp: SentenceParse) -> None:
         kind, subj = self._sentence_subject(si, sp)
         frame_obj = self._frame_first(sp)
         used: set[int] = set()
-        if kind == "other" and subj is not None and subj.vehicle:
-            self.s.context.append(" ".join(t.text for t in sp.toks)[:80])
-            self._joined_copula_place(sp)  # "Few cars are parked and the road beside it is X"
-            return
-        if kind == "fronted":
-            r = sp.relations[0]
-            obj = self._object_of(sp, r)
-            rest = [t.low for t in sp.toks]
-            k = next((j for j in range(r.end, len(rest)) if rest[j] in ("is", "are")), None)
-            if obj is not None and self.target_ref(obj) and k is not None:
-                x = mention_at(sp, k + 1)
-                if x is not None and not self.target_ref(x):
-                    rel = self._converse(r, self._part_relation(sp, r, obj))
-                    # "To the north of the pitch there is a playground and a car park": each
-                    for y in (x, *self._coordinated(sp, x)):
-                        self._add(Found(y, norm_relation(rel, y, self.s.target)))
-            return
-        if kind == "other" and self._said_of_an_anchor(subj):
-            # "- where: gravel lot beside the mill - lot is off Quarry Road": what a later
-            # sentence says of an anchor places the target too (near what holds it)
-            for r in sp.relations:
-                obj = self._object_of(sp, r)
-                if obj is not None and obj is not subj and not self.target_ref(obj):
-                    self._add(Found(obj, norm_relation(self._part_relation(sp, r, obj), obj,
-                                                       self.s.target)))
-            return
-        if kind == "other" and subj is None and entrance_verb(sp.toks) is not None:
-            # "The main gate is on Bristol Road": the target's way in is on its edge
-            self._entrance_on(sp, entrance_verb(sp.toks))
-            return
-        if kind == "other":  # "The car park is at the back and the entrance faces X"
-            used.update(self._entrance_on(sp, joined_entrance_verb(sp.toks)))
-        if kind == "other":
-            targets = {m.start for m in sp.mentions if self.target_ref(m)}
-            own_its = False
-            for r in sp.relations:
-                obj = self._object_of(sp, r)
-                said = mention_before(sp, r.start) if obj is None else None
-                if said is not None and said.kind == "name" and (
-                        said is subj or sp.toks[0].low == "there's") and \
-                        storey_at([t.low for t in sp.toks], r.end):
-                    # "There is a Subway on the ground floor": a floor with no owner is the
-                    # target's, so the named place is in it
-                    self._add(Found(said, "contains"))
-                    break
-                if obj is not None and r.words in ("from", "off", "off of") and \
-                        not self.target_ref(obj) and comes_in_from(sp.toks, r.start,
-                                                                   targets.__contains__):
-                    # "you drive into it from Vicarage Road": the road one comes in from
-                    self._add(Found(obj, norm_relation(r.relation, obj, self.s.target)))
-                    continue
-                end = self.possessive_part_end(sp, r) if obj is None else None
-                if end is not None and subj is not None and subj.kind != "pronoun" and \
-                        not subj.vehicle and not any(subj.end <= m.start < r.start and not
-                                                     self._of_the_target(sp, subj, m)
-                                                     for m in sp.mentions):
-                    # "Colmore Row runs along its north side": "its" is the target's (nothing
-                    # is its own side's), so the target lies south of the subject
-                    rel = self._part_relation(sp, r, subj, end)
-                    self._add(Found(subj, norm_relation(V.INVERSE.get(rel, rel), subj,
-                                                        self.s.target)))
-                    own_its = True  # (nor does the side refine the subject's relation)
-                    break
-                if obj is not None and self.target_ref(obj) and subj is not None and \
-                        self._rim_or_covered(r, subj):
-                    self.s.context.append(subj.phrase)  # "the market stalls are around it"
-                    break
-                if obj is not None and self.target_ref(obj) and subj is not None:
-                    named = self._copula_name(sp, obj)
-                    rel = self._fronted_street(
-                        self._converse(r, self._part_relation(sp, r, obj)), named)
-                    self._add(Found(named or subj, norm_relation(rel, named or subj,
-                                                                  self.s.target)))
-                    break
-            self._bare_sides(sp, set(), own_its=own_its)
+        if self._anchors_of_other(sp, kind, subj, used):
             return
         # --- a clause about the target ---------------------------------------------------------
         self.s.target_clauses.append([t.low for t in sp.toks])
@@ -228,83 +95,7 @@ class AnchorReader(ImplicitAnchorReader):
                 used.add(counted.start)
                 continue
             if obj.kind == "pronoun" or self.target_ref(obj):
-                if frame_obj is not None and obj.kind == "pronoun" and obj.head == "it":
-                    self._add(Found(frame_obj, self._part_relation(sp, r, obj)))
-                    continue
-                placed = sides.placed_after_it(sp, r, obj)
-                if placed is not None and placed is not self.s.target and not self.target_ref(
-                        placed) and not placed.vehicle:
-                    # ", behind it the small park", "next to it is X": X stands there
-                    if self._rim_or_covered(r, placed):
-                        self.s.context.append(placed.phrase)  # "under it is a bench"
-                        used.add(placed.start)
-                        continue
-                    rel = self._converse(r, self._part_relation(sp, r, obj))
-                    self._add(Found(placed, norm_relation(rel, placed, self.s.target)))
-                    used.add(placed.start)
-                    continue
-                if obj.kind == "pronoun" and obj.head == "it" and self._target_after(sp, obj):
-                    # "there is a small island and on it a white building": on the island
-                    ante = self._antecedent(sp)
-                    if ante is not None and not self.target_ref(ante):
-                        rel = self._part_relation(sp, r, obj)
-                        self._add(Found(ante, norm_relation(rel, ante, self.s.target)))
-                        used.add(ante.start)
-                    continue
-                prev = mention_before(sp, r.start)
-                said = self._object_just_placed(sp, r) if prev is None and \
-                    obj.kind == "pronoun" and obj.head == "it" else None
-                if said is not None:  # "the garden just south of the hall, touching it"
-                    # (beside the relation it adds to, as "joined onto the north side of X")
-                    self._add(Found(said, norm_relation(self._part_relation(sp, r, obj), said,
-                                                        self.s.target), refine=True))
-                    continue
-                if prev is not None and self._rim_or_covered(r, prev) and \
-                        not self.target_ref(prev):
-                    # "a pitch with a running track around it": what runs round the target is
-                    # its rim, in the same place, and says nothing of where it is
-                    self.s.context.append(prev.phrase)
-                    used.add(prev.start)
-                    continue
-                if prev is not None and self._with_another(sp, prev):
-                    used.add(prev.start)  # "a small island with trees on it": on the island
-                    continue
-                if prev is not None and r.words in ("on", "in") and self.own_ground(sp, prev):
-                    self.s.context.append(prev.phrase)  # "..., a few trees on it"
-                    used.add(prev.start)
-                    continue
-                ante = self._antecedent(sp) if prev is self.s.target and \
-                    obj.kind == "pronoun" and obj.head == "it" else None
-                if ante is not None:  # "... there is a fountain; the target is the lawn north
-                    # of it": "it" is the fountain, the target stands to it as stated
-                    self._add(Found(ante, self._part_relation(sp, r, obj)), replace=True)
-                    used.add(ante.start)
-                    continue
-                held = next((g for g in self.s.anchors if g.mention is prev
-                             or g.second is prev), None)
-                if held is not None and (held.second is prev or held.relation not in (
-                        "inside", "near", "at")):
-                    continue  # "between X and the lower building next to it": about X
-                if prev is not None and compared_with(sp, prev):
-                    # "much bigger than the little Küchenhof courtyard right beside it": where
-                    # the look-alike lies says which one the target is set against, not a place
-                    # to check it by (a bare "courtyard" is any courtyard, the target's too)
-                    used.add(prev.start)
-                    continue
-                if prev is not None and not self.target_ref(prev):
-                    named = self._copula_name(sp, obj) if prev.kind == "generic" else None
-                    rel = self._fronted_street(
-                        self._converse(r, self._part_relation(sp, r, obj)), named)
-                    x = named or prev
-                    self._add(Found(x, norm_relation(rel, x, self.s.target)), replace=True)
-                    used.add(prev.start)
-                    first = next((y for y in sp.mentions if y.end == prev.start - 1), None) \
-                        if prev.start and sp.toks[prev.start - 1].low == "and" else None
-                    if first is not None and first.kind == "generic" and not self.target_ref(
-                            first) and not first.vehicle:
-                        # "It has four garden beds and four trees inside it": both are in it
-                        self._add(Found(first, norm_relation(rel, first, self.s.target)))
-                        used.add(first.start)
+                self._relation_to_it(sp, r, obj, frame_obj, used)
                 continue
             span = self._span_end(sp, r, obj)
             if span is not None:  # "runs from the tennis courts to the playground": between
@@ -338,48 +129,8 @@ class AnchorReader(ImplicitAnchorReader):
                 used.add(obj.start)
                 continue
             rel = self._part_relation(sp, r, obj)
-            nxt_m = mention_at(sp, obj.end)
-            if obj.kind == "name" and obj.cls == "road" and nxt_m is not None and \
-                    nxt_m.kind == "generic" and nxt_m.cls == "parking" and not nxt_m.plural:
-                # "across the road from the Marsh Lane car park": a street owns no parking; the
-                # car park is named after the street it is on, and the relation is to it
-                named = replace(obj, end=nxt_m.end, phrase=f"{obj.phrase} {nxt_m.phrase}",
-                                cls="parking", subtype=nxt_m.subtype, head=nxt_m.head)
-                # its parts are a car park's: "in the corner of the Mill Street car park" is
-                # inside that area, not at the street's corner
-                rel = self._part_relation(sp, r, named)
-                self._add(Found(named, norm_relation(rel, named, self.s.target)))
-                used.update({obj.start, nxt_m.start})
+            if self._parking_relation(sp, r, obj, rel, used):
                 continue
-            if obj.kind == "name" and nxt_m is not None and nxt_m.kind == "generic" and \
-                    nxt_m.cls == "parking" and (rel in ("inside", "on", "at", "near") or any(
-                        t.low in ("row", "rows", "section") for t in sp.toks[r.end:obj.start])
-                        or sides.part_phrase(r.words) and self._holds_the_vehicle(sp, obj)):
-                # "in the Custody Suite parking lot", "in the back row of the Tesco car park";
-                # "parked at the back of the Asda car park": a part of the car park holds it
-                self._add(Found(obj, "in_parking_of"))
-                used.update({obj.start, nxt_m.start})
-                continue
-            if obj.kind == "name" and nxt_m is not None and nxt_m.kind == "generic" and \
-                    nxt_m.cls == "parking" and rel in _PLACING:
-                # "next to the Bunnings car park": the car park is placed, and it is Bunnings'
-                self._add(Found(nxt_m, norm_relation(rel, nxt_m, self.s.target)))
-                self._add(Found(obj, "in_parking_of"))
-                used.update({obj.start, nxt_m.start})
-                continue
-            # "the parking lot of X" / "... for X" / "the drive of X": X's parking; "the car
-            # park at Whitfield Station" is the named place's own ("at the back" is a side)
-            if obj.kind == "generic" and (obj.cls == "parking" or obj.head in _DRIVES):
-                nxt = sp.toks[obj.end].low if obj.end < len(sp.toks) else ""
-                owner = mention_at(sp, obj.end + 1) if nxt in ("of", "for", "at") else None
-                owner = None if nxt == "at" and owner is not None and owner.kind != "name" \
-                    else owner
-                owner = self._named_after(sp, owner) if owner is not None else None
-                if owner is not None and owner.cls not in ("parking", "road") and \
-                        not owner.vehicle:
-                    self._add(Found(owner, "in_parking_of"))
-                    used.update({obj.start, owner.start})
-                    continue
             if rel == "across_from" and obj.end + 1 < len(sp.toks) and \
                     sp.toks[obj.end].low == "from":
                 y = mention_at(sp, obj.end + 1)
@@ -432,7 +183,10 @@ class AnchorReader(ImplicitAnchorReader):
             # verbless note about the target is where the target is
             self._add(Found(m, norm_relation("at", m, self.s.target)))
             used.add(m.start)
-        # named mentions stated without a relation: "these cars are on X", "... as the X"
+        self._named_without_relation(sp, used)
+
+    def _named_without_relation(self, sp: SentenceParse, used: set[int]) -> None:
+        """Named mentions stated without a relation: "these cars are on X", "... as the X"."""
         for m in sp.mentions:
             if m.kind == "name" and m.start not in used and m is not self.s.target and not any(
                     f.mention is m or f.second is m for f in self.s.anchors):

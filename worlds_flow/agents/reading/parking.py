@@ -1,0 +1,71 @@
+"""Relations to a named place's parking and to a car park's owner: "in the back row of the Tesco
+car park", "next to the Bunnings car park", "across the road from the Marsh Lane car park", "the
+parking lot of X", "the drive of X". Apart from `anchors` because each reads the mention after
+a relation's object (a car park named after its owner or street), not the object alone."""
+
+from __future__ import annotations
+
+from dataclasses import replace
+
+from worlds_flow.agents.reading import sides
+from worlds_flow.agents.reading.generics import Mention
+from worlds_flow.agents.reading.implicit import ImplicitAnchorReader
+from worlds_flow.agents.reading.relations import RelOcc
+from worlds_flow.agents.reading.sentence import Found, SentenceParse, mention_at, norm_relation
+
+# Relations that place the target beside a place, not in it
+_PLACING = ("next_to", "behind", "in_front_of", "across_from", "left_of", "right_of", "facing",
+            "north_of", "south_of", "east_of", "west_of")
+_DRIVES = {"drive", "driveway", "forecourt"}  # a private drive of a building is its parking
+
+
+class ParkingReader(ImplicitAnchorReader):
+    """Reads a relation whose object is a car park of a named place, or its owner."""
+
+    def _parking_relation(self, sp: SentenceParse, r: RelOcc, obj: Mention, rel: str,
+                          used: set[int]) -> bool:
+        """Relation ``r`` (its relation ``rel``) to ``obj`` is to a car park and its owner:
+        adds that anchor; whether the relation was taken."""
+        nxt_m = mention_at(sp, obj.end)
+        if obj.kind == "name" and obj.cls == "road" and nxt_m is not None and \
+                nxt_m.kind == "generic" and nxt_m.cls == "parking" and not nxt_m.plural:
+            # "across the road from the Marsh Lane car park": a street owns no parking; the
+            # car park is named after the street it is on, and the relation is to it
+            named = replace(obj, end=nxt_m.end, phrase=f"{obj.phrase} {nxt_m.phrase}",
+                            cls="parking", subtype=nxt_m.subtype, head=nxt_m.head)
+            # its parts are a car park's: "in the corner of the Mill Street car park" is
+            # inside that area, not at the street's corner
+            rel = self._part_relation(sp, r, named)
+            self._add(Found(named, norm_relation(rel, named, self.s.target)))
+            used.update({obj.start, nxt_m.start})
+            return True
+        if obj.kind == "name" and nxt_m is not None and nxt_m.kind == "generic" and \
+                nxt_m.cls == "parking" and (rel in ("inside", "on", "at", "near") or any(
+                    t.low in ("row", "rows", "section") for t in sp.toks[r.end:obj.start])
+                    or sides.part_phrase(r.words) and self._holds_the_vehicle(sp, obj)):
+            # "in the Custody Suite parking lot", "in the back row of the Tesco car park";
+            # "parked at the back of the Asda car park": a part of the car park holds it
+            self._add(Found(obj, "in_parking_of"))
+            used.update({obj.start, nxt_m.start})
+            return True
+        if obj.kind == "name" and nxt_m is not None and nxt_m.kind == "generic" and \
+                nxt_m.cls == "parking" and rel in _PLACING:
+            # "next to the Bunnings car park": the car park is placed, and it is Bunnings'
+            self._add(Found(nxt_m, norm_relation(rel, nxt_m, self.s.target)))
+            self._add(Found(obj, "in_parking_of"))
+            used.update({obj.start, nxt_m.start})
+            return True
+        # "the parking lot of X" / "... for X" / "the drive of X": X's parking; "the car
+        # park at Whitfield Station" is the named place's own ("at the back" is a side)
+        if obj.kind == "generic" and (obj.cls == "parking" or obj.head in _DRIVES):
+            nxt = sp.toks[obj.end].low if obj.end < len(sp.toks) else ""
+            owner = mention_at(sp, obj.end + 1) if nxt in ("of", "for", "at") else None
+            owner = None if nxt == "at" and owner is not None and owner.kind != "name" \
+                else owner
+            owner = self._named_after(sp, owner) if owner is not None else None
+            if owner is not None and owner.cls not in ("parking", "road") and \
+                    not owner.vehicle:
+                self._add(Found(owner, "in_parking_of"))
+                used.update({obj.start, owner.start})
+                return True
+        return False
