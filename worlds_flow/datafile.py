@@ -32,14 +32,26 @@ class BadDataFile(Exception):
 @contextmanager
 def no_gc() -> Iterator[None]:
     """Pause the cyclic GC while allocating tens of thousands of long-lived objects (the objects,
-    their tag dicts): its generation-0 scans would otherwise cost more than building them."""
+    their tag dicts): its generation-0 scans would otherwise cost more than building them.
+
+    On a normal exit what the block made is moved straight to the oldest generation
+    (``gc.freeze`` then ``gc.unfreeze``: two list splices), where it would land anyway after
+    surviving two scans: otherwise the first allocation after the block runs a generation-0
+    scan over all of it (0.03 s on vancouver's build) and a generation-1 scan follows. A full
+    collection still sees it. On an exception the block's objects are garbage: they stay young,
+    so the next young collection frees them."""
     was = gc.isenabled()
     gc.disable()
     try:
         yield
-    finally:
+    except BaseException:
         if was:
             gc.enable()
+        raise
+    if was:
+        gc.freeze()
+        gc.unfreeze()
+        gc.enable()
 
 
 def write(path: Path, magic: bytes, doc: dict[str, Any]) -> Path:
