@@ -83,6 +83,32 @@ def _of_them(lead: list[str]) -> bool:
     return w.isdigit() or w in V.NUMBER_WORDS or w in ("both", "all", "several", "many", "some")
 
 
+def group_opener_end(low: list[str]) -> int:
+    """Where the pick starts after an opener that points back to a group said before ("Of
+    those three, go to the largest", "Of these, ..."): the token after its comma, else 0."""
+    if low[:1] != ["of"] or "," not in low[1:6]:
+        return 0
+    k = low.index(",")
+    words = low[1:k]
+    back = {"those", "these", "them", "the", "all", "both"}
+    ok = all(w in back or w in V.NUMBER_WORDS or w.isdigit() for w in words) and any(
+        w in ("those", "these", "them") or w in V.NUMBER_WORDS or w.isdigit() for w in words)
+    return k + 1 if ok else 0
+
+
+def _goes_to_the_extreme(lead: list[str]) -> bool:
+    """"Go to the largest", "fly to the smaller one": an order to go to a superlative with no
+    noun of its own is a pick out of the group said before ("go to the largest building" names
+    another object)."""
+    verb = next((len(v) for v in _GOING_TO if lead[:len(v)] == v), 0)
+    if not verb or lead[verb:verb + 1] != ["the"] or len(lead) <= verb + 1:
+        return False
+    w = lead[verb + 1]
+    after = lead[verb + 2:verb + 3]
+    return (w in V.SUPERLATIVE_WORDS or w in V.COMPARATIVE_WORDS) and (
+        not after or after[0] in ("one", "of", ".", "!", ";", ","))
+
+
 class ClauseReader:
     """Per-sentence parses of one normalised text, and what each clause says of whom."""
 
@@ -150,8 +176,10 @@ class ClauseReader:
             if "is" in low or "are" in low or "there" in low:
                 return "fronted", None
             return "target", None  # a fragment that goes on describing the target
-        if self._picks_the_target([t.low for t in toks[:4]]) or ordinal_fragment(
-                [t.low for t in toks[:2]]):
+        picked = [t.low for t in toks]
+        picked = picked[group_opener_end(picked):]
+        if self._picks_the_target(picked[:4]) or _goes_to_the_extreme(picked[:6]) or \
+                ordinal_fragment(picked[:2]):
             return "target", None
         lead = [t.low for t in toks[:3]]
         labelled = toks[0].low in V.LOCATION_LABELS | V.ATTRIBUTE_LABELS and lead[1:2] == [":"]

@@ -30,6 +30,22 @@ def roofless(m: Mention, words: list[str]) -> bool:
     return m.cls in _OPEN_AREAS and names_roof(words)
 
 
+# "in this part of the City", "this area of town": the part of the map the speaker is in, which is
+# the mission's reach; the place after "of" is no anchor of the target
+_REGION_NOUNS = {"part", "area", "bit", "section", "quarter", "district", "neighbourhood",
+                 "neighborhood"}
+
+
+def in_the_region_said(toks: list[Tok], m: Mention) -> bool:
+    """Is ``m`` the X of "this part of (the) X": the region the mission ranges over, no place
+    the target is related to ("Of all the patches of grass in this part of the City ...")."""
+    k = m.start - 1
+    if k >= 0 and toks[k].low == "the":
+        k -= 1
+    return k >= 2 and toks[k].low == "of" and toks[k - 1].low in _REGION_NOUNS and \
+        toks[k - 2].low in ("this", "these")
+
+
 # Points the map files under roads: one waits at them, nobody goes along them
 _ROAD_POINTS = {"bus_stop"}
 
@@ -75,7 +91,8 @@ def parse_sentence(text: str, toks: list[Tok]) -> SentenceParse:
                and toks[i - 1].low not in {".", "!", "?"} and t.low not in ("in", "on", "at")}
     rels = find_relations(toks, blocked)
     starts = {r.start for r in rels if r.relation not in ("with", "for", "from")}
-    mentions = Chunker(text, toks, lambda k: k in starts).mentions()
+    mentions = [m for m in Chunker(text, toks, lambda k: k in starts).mentions()
+                if not in_the_region_said(toks, m)]
     inside = set()
     for m in mentions:
         inside.update(range(m.start, m.end))
