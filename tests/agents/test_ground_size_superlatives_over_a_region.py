@@ -91,3 +91,24 @@ def test_a_pick_after_a_group_opener_is_the_targets_superlative(city, text: str)
     assert interp.superlative is not None and interp.superlative.kind == "largest", interp
     g = ground(interp, parse, city, seed=0, instruction=text)
     assert g.candidates[0].object_id == "osm:way/11", g.candidates
+
+
+@pytest.mark.parametrize(("text", "cls"), [
+    ("A children's nursery near the Corn Market; the mapped plot is small, around 120 m2, "
+     "roughly half a tennis court.", ("school", "kindergarten")),
+    ("A day nursery next to the church.", ("school", "kindergarten")),
+    ("A plant nursery beside the canal.", ("shop", "garden_centre")),
+])
+def test_a_nursery_is_the_maps_kindergarten(text: str, cls: tuple[str, str]) -> None:
+    """Before: "nursery" was no object noun, so the tennis court the size was set against was
+    sought."""
+    interp, _ = interpret(text)
+    assert (interp.target_class, interp.target_subtype) == cls, interp
+
+
+def test_a_nursery_sized_against_a_court_is_found(city) -> None:
+    text = ("A children's nursery near the Corn Market; the mapped plot is small, around "
+            "120 m2, roughly half a tennis court.")
+    interp, parse = interpret(text)
+    g = ground(interp, parse, city, seed=0, instruction=text)
+    assert g.candidates[0].object_id == "osm:way/21", g.candidates

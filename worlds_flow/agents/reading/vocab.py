@@ -90,6 +90,9 @@ _PRIOR: dict[str, tuple[str, str | None]] = {
     "theater": ("amenity", "theatre"),
     "gallery": ("poi", "gallery"), "bank": ("amenity", "bank"),
     "pharmacy": ("amenity", "pharmacy"), "kindergarten": ("school", "kindergarten"),
+    # a (children's, day) nursery is what the map tags amenity=kindergarten ("a plant
+    # nursery" is a garden centre: `COMPOUNDS`)
+    "nursery": ("school", "kindergarten"),
     "barrier": ("amenity", "barrier"),
     "market": ("amenity", "marketplace"), "marketplace": ("amenity", "marketplace"),
     # generic places people locate by, as the map tags them
@@ -290,6 +293,10 @@ COMPOUNDS: dict[tuple[str, ...], tuple[str, str | None]] = {
     ("retail", "unit"): ("building", "retail"), ("retail", "units"): ("building", "retail"),
     ("market", "place"): ("plaza", "marketplace"), ("goods", "yard"): ("landuse", "railway"),
     ("garden", "bed"): ("park", "garden"),  # a flower bed, mapped as a small garden
+    ("plant", "nursery"): ("shop", "garden_centre"), ("garden", "nursery"): ("shop",
+                                                                           "garden_centre"),
+    ("tree", "nursery"): ("shop", "garden_centre"), ("nursery", "school"): ("school",
+                                                                          "kindergarten"),
     ("garden", "centre"): ("shop", "garden_centre"), ("garden", "center"): ("shop",
                                                                          "garden_centre"),
     ("baseball", "diamond"): ("pitch", "baseball"), ("baseball", "field"): ("pitch", "baseball"),
