@@ -93,6 +93,17 @@ def test_a_pick_after_a_group_opener_is_the_targets_superlative(city, text: str)
     assert g.candidates[0].object_id == "osm:way/11", g.candidates
 
 
+def test_the_biggest_on_a_side_ranges_over_that_whole_side(city) -> None:
+    """Before: only the lawns within the near radius joined the pool and the compass relation
+    faded with the distance, so the small lawn beside the square was "the biggest"."""
+    text = "The biggest patch of lawn north of Elm Place."
+    interp, parse = interpret(text)
+    g = ground(interp, parse, city, seed=0, instruction=text)
+    ids = [c.object_id for c in g.candidates]
+    assert ids[0] == "osm:way/4", g.candidates
+    assert "osm:way/5" not in ids[:1]  # the larger lawn south of it is on the wrong side
+
+
 @pytest.mark.parametrize(("text", "cls"), [
     ("A children's nursery near the Corn Market; the mapped plot is small, around 120 m2, "
      "roughly half a tennis court.", ("school", "kindergarten")),

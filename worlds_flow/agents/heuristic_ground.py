@@ -57,6 +57,7 @@ from worlds_flow.agents.grounding.predicates import (
     apply_ordinal,
     apply_superlative,
     counted_from,
+    measured_from,
     ranked_from,
 )
 from worlds_flow.agents.grounding.unnamed import unnamed_anchors
@@ -234,7 +235,7 @@ def ground(
                      if (own_obj is None or objs[0] is not own_obj) and (
                          a.phrase not in counted or is_direction(a.relation))]
             own_ids = frozenset(o.id for o in own_set)
-            stated = {o.id: stated_facts(o, interp, facts, sws, pool, ranked_from(interp))
+            stated = {o.id: stated_facts(o, interp, facts, sws, pool, measured_from(interp))
                       for o in pool}
             scored = [score_candidate(o, interp, facts, sws, pool, own_ids, stated[o.id])
                       for o in pool]

@@ -39,9 +39,10 @@ def relation_values(o: WorldObject, grounded, sws, *,
 def relation_facts(o: WorldObject, grounded, sws, *, skip_context_class: bool = False,
                    ranked: str | None = None) -> list[tuple[str, float, str]]:
     """`relation_values` as (fact key, value, reason): the key names the anchor, so the same
-    fact can be compared across candidates (`stated_facts`). ``ranked``: the anchor a distance
-    superlative ranks by; a compass relation to it does not fade with distance ("the first
-    marina west of X": the ranking says how far)."""
+    fact can be compared across candidates (`stated_facts`). ``ranked``: the anchor the
+    superlative's set is measured out from (`predicates.measured_from`); a compass relation to
+    it does not fade with distance ("the first marina west of X", "the biggest lawn north of
+    X": the ranking says how far)."""
     facts: list[tuple[str, float, str]] = []
     for a, objs in grounded:
         rel = a.relation

@@ -16,7 +16,7 @@ from worlds_flow.agents.grounding.facts import (
     of_kind,
     stated_contents,
 )
-from worlds_flow.agents.grounding.predicates import ranked_from
+from worlds_flow.agents.grounding.predicates import measured_from, ranked_from
 from worlds_flow.agents.heuristic_interpret import ParsedAnchor
 from worlds_flow.records import Interpretation
 from worlds_flow.sws.model import WorldObject, building_levels
@@ -136,11 +136,12 @@ def target_pool(sws: StructuredWorldState, interp: Interpretation,
             for hit in nearest(sws, cls, objs[0], STOREY_REACH * radius, 300):
                 if building_levels(hit) == storeys and hit.id not in {x.id for x in objs}:
                     pool.setdefault(hit.id, hit)
-    ranked = ranked_from(interp)
+    ranked = measured_from(interp)
     for a, objs in grounded:
         if a.phrase == ranked and is_direction(a.relation):
             # "Start from X and go west. The first marina you come to ...": the nearest one in
-            # that direction, however far the way goes (the direction and the ranking decide)
+            # that direction, however far the way goes (the direction and the ranking decide);
+            # "the biggest lawn north of X": every lawn on that side (`measured_from`)
             turns[0] += 1
             hits = find_objects(sws, cls=cls, subtype=interp.target_subtype, near=objs[0].id,
                                 within_m=WAY_REACH * radius, limit=4 * cap)

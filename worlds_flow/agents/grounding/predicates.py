@@ -9,17 +9,20 @@ from collections.abc import Mapping, Sequence
 import shapely
 from shapely.geometry.base import BaseGeometry
 
+from worlds_flow.agents.geometric_requests import is_direction
 from worlds_flow.agents.grounding.facts import (
     FULL_MATCH_NOTE,
     TIE_BAND,
     UNKNOWN_FACT,
     facts_met,
 )
-from worlds_flow.agents.superlatives import superlative_rank
+from worlds_flow.agents.superlatives import SET_MEASURES, superlative_rank
 from worlds_flow.records import Interpretation, Ordinal
 from worlds_flow.sws.model import WorldObject
 
 SUPERLATIVE_BONUS = 0.25
+# Superlatives by the object's own size (area, storeys, extent), not by a distance
+SIZE_KINDS = frozenset(k for k, (m, _h) in SET_MEASURES.items() if m != "distance")
 # The note on a candidate that made up a group of a stated size (`filled_group`): the Reasoner
 # asks the superlative of it as of a full match.
 GROUP_NOTE = "one of the group said"
@@ -230,6 +233,20 @@ def ranked_from(interp: Interpretation) -> str | None:
         return None
     k = sup.anchor if sup.anchor is not None else 0
     return interp.anchors[k].phrase if 0 <= k < len(interp.anchors) else None
+
+
+def measured_from(interp: Interpretation) -> str | None:
+    """The anchor the superlative's set is measured out from: a distance superlative's own
+    (`ranked_from`), or the one compass anchor of a size superlative ("the biggest lawn north
+    of Karlsplatz": every lawn on that side, however far; the measure picks among them, so the
+    side is no nearness that fades). None when another anchor places the target too."""
+    ranked = ranked_from(interp)
+    sup = interp.superlative
+    if ranked is not None or sup is None or sup.kind not in SIZE_KINDS:
+        return ranked
+    if len(interp.anchors) != 1 or not is_direction(interp.anchors[0].relation):
+        return None
+    return interp.anchors[0].phrase
 
 
 def apply_ordinal(scored: list[tuple[float, WorldObject, str]], interp: Interpretation,
