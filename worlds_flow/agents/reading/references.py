@@ -23,6 +23,8 @@ from worlds_flow.agents.reading.sentence import (
 )
 from worlds_flow.agents.reading.stated import StatedTargetReader
 
+# What may open the clause of "the other one, in Y, ...": the sentence's start or a clause break
+_CLAUSE_OPENINGS = {";", ",", ".", ":", "and", "but", "while", "whereas", "-"}
 _ROAD_PLACES = {"roundabout", "junction", "crossroads", "bridge"}
 # Nouns that name only a class, so they may refer back to any earlier object of it
 _CLASS_NOUNS = {"building", "buildings", "structure", "road", "street", "lot", "area", "place"}
@@ -85,6 +87,8 @@ class ReferenceReader(StatedTargetReader):
         target is not, so it is no anchor of the target. The clause runs back from the relation
         to "not" with no comma, dash or other relation between."""
         starts = {o.start for o in sp.relations}
+        if self._placed_other(sp, r, starts):
+            return True
         for k in range(r.start - 1, max(r.start - 6, -1), -1):
             t = sp.toks[k]
             if t.punct or k in starts or self._dashed(sp, k + 1):
@@ -92,6 +96,23 @@ class ReferenceReader(StatedTargetReader):
             if t.low == "not":
                 return sp.toks[k + 1].low in V.DETERMINERS
         return False
+
+    @staticmethod
+    def _placed_other(sp: SentenceParse, r: RelOcc, starts: set[int]) -> bool:
+        """"The smaller of the two pitches, by X; the other one, in Y Park, is ten times its
+        size": a clause opened by "the other one" (or "the other N") places the look-alike the
+        target is set against, so its place is no place of the target. The opening runs back
+        from the relation, past commas and a copula, to "the other" at a clause's start."""
+        toks = sp.toks
+        k = r.start - 1
+        while k >= 0 and toks[k].low in (",", "is", "are", "lies", "sits", "stands"):
+            k -= 1
+        if k >= 0 and toks[k].low not in ("other", "others"):
+            k -= 1  # the noun after "the other": "one", "pitch", ...
+        if k < 1 or toks[k].low not in ("other", "others") or toks[k - 1].low != "the" or \
+                any(s in starts for s in range(k, r.start)):
+            return False
+        return k == 1 or toks[k - 2].low in _CLAUSE_OPENINGS
 
     def _counted_from(self, sp: SentenceParse, r: RelOcc, obj: Mention) -> Mention | None:
         """The place a count of buildings starts from ("two doors down from the pub", "3 houses
