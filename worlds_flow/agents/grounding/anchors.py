@@ -39,8 +39,36 @@ def resolve_named(sws: StructuredWorldState, a: ParsedAnchor, rng: random.Random
         # A street is many segments sharing one name: keep them all (bounded).
         same_name = [o for o, _s in hits if o.name == lead.name and o.cls == lead.cls]
         rest = [o for o in same_name if o is not lead]
+        rest = [*rest, *pedestrian_stretches(same_name, [o for o, _s in hits])]
         return [lead, *(rest if keep is None else rest[:keep - 1])]
     return [lead]
+
+
+STRETCH_GAP_M = 20.0  # a pedestrian area of a street's name this close to it is a stretch of it
+
+
+def pedestrian_stretches(segments: Sequence[WorldObject],
+                         named: Sequence[WorldObject]) -> list[WorldObject]:
+    """The pedestrian areas that carry a street's name and join its ways: the map draws a
+    pedestrianised stretch of a street as an area (highway=pedestrian), not as a way, so what
+    stands on that stretch lies by the area (helsinki-unseen-v2 002: Rautatalo on the Keskuskatu
+    pedestrian area, 165 m from the street's ways). Chained: an area joining an added one is
+    a stretch too."""
+    if not segments:
+        return []
+    name = segments[0].name
+    areas = [o for o in named if o.cls == "plaza" and o.subtype == "pedestrian"
+             and o.name == name and o.footprint.geom_type in ("Polygon", "MultiPolygon")]
+    held: list[WorldObject] = list(segments)
+    out: list[WorldObject] = []
+    for _ in range(len(areas)):
+        more = [o for o in areas if o not in out and any(
+            float(o.footprint.distance(h.footprint)) <= STRETCH_GAP_M for h in held)]
+        if not more:
+            break
+        out.extend(more)
+        held.extend(more)
+    return out
 
 
 LINE_CLASSES = ("road", "railway", "waterway")
