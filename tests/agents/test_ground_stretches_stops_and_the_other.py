@@ -11,6 +11,7 @@ import pytest
 from shapely.geometry import LineString, Point, box
 
 from tests.agents.invented_maps import building
+from worlds_flow.agents.grounding.pools import near_any
 from worlds_flow.agents.heuristic_ground import ground
 from worlds_flow.agents.heuristic_interpret import interpret
 from worlds_flow.geo import LocalFrame
@@ -88,3 +89,25 @@ def test_a_street_is_its_pedestrian_stretch_too(town, seed: int) -> None:
     assert top.object_id == "osm:way/10"
     assert "Mill Street: pass" in top.justification, top.justification
 
+
+@pytest.mark.parametrize("seed", range(3))
+def test_a_stop_named_by_points_is_every_platform_of_it(town, seed: int) -> None:
+    """Before: "the Elm Cross stops" was one of the stop points (the seed's pick), 130 m from
+    the pitch by another platform: no pitch lay near it and the buildings around were sought
+    as the place of an unmapped one (helsinki-unseen-v2 013)."""
+    text = "The small pitch by the Elm Cross stops."
+    interp, parse = interpret(text)
+    g = ground(interp, parse, town, seed=seed, instruction=text)
+    stop = next(a for a in g.anchors if a.phrase == "Elm Cross")
+    assert {"osm:node/20", "osm:node/21", "osm:node/22"} <= set(stop.object_ids), stop
+    assert g.candidates[0].object_id == "osm:way/30", g.candidates
+
+
+def test_a_pool_by_any_object_of_an_anchor_is_near_it(town) -> None:
+    """Before: only the anchor's lead object counted, so a pitch 22 m from one platform of a
+    stop and 250 m from the platform that leads was "no pitch mapped near the anchors" and the
+    places an unmapped one might be in were sought instead."""
+    pitch = town.get("osm:way/30")
+    stops = [town.get("osm:node/20"), town.get("osm:node/22")]
+    _interp, parse = interpret("The small pitch by the Elm Cross stops.")
+    assert near_any([pitch], [(parse.anchors[0], stops)], 120.0)

@@ -71,6 +71,20 @@ def pedestrian_stretches(segments: Sequence[WorldObject],
     return out
 
 
+STOP_KINDS = ("bus_stop", "tram_stop", "platform", "stop_position", "halt")
+STOP_SPREAD_M = 250.0  # the platforms of one named stop lie within this of its named point
+
+
+def stops_of(lead: WorldObject, named: Sequence[WorldObject]) -> list[WorldObject]:
+    """A place named by points only (a stop, or the district a stop is named after) is every
+    stop point of that name around it: the map draws a stop as one point per platform, on
+    each side of the road or the square ("by the Hakaniemi stops", helsinki-unseen-v2 013: the
+    pitch 30 m from one platform and 160 m from the point the seed picked)."""
+    return [o for o in named if o.id != lead.id and o.name == lead.name
+            and o.subtype in STOP_KINDS and extent_rank(o) == 2
+            and float(o.footprint.distance(lead.footprint)) <= STOP_SPREAD_M]
+
+
 LINE_CLASSES = ("road", "railway", "waterway")
 PIECES = 3  # at most this many areas of one kind sharing a name are one place's pieces
 
@@ -81,8 +95,12 @@ def pieces_of(sws: StructuredWorldState, a: ParsedAnchor, lead: WorldObject,
     two pedestrian areas 140 m apart): with nothing else to tell them apart, every piece is the
     anchor, as every segment of a street is, the lead first; the seed no longer decides which
     one the target is sought by. More than ``PIECES`` such areas are namesakes (the branches of
-    a bank), and the seed still picks."""
-    if lead.cls in LINE_CLASSES or lead.footprint.geom_type not in ("Polygon", "MultiPolygon"):
+    a bank), and the seed still picks. A place named by points only is its stops (`stops_of`)."""
+    if lead.cls in LINE_CLASSES:
+        return [lead]
+    if extent_rank(lead) == 2:
+        return [lead, *stops_of(lead, [o for o, _s in named_ties(sws, a, turns)[1]])]
+    if lead.footprint.geom_type not in ("Polygon", "MultiPolygon"):
         return [lead]
     tied, hits = named_ties(sws, a, turns)
     if lead.cls == "plaza" and a.relation == "inside":

@@ -37,8 +37,10 @@ WAY_REACH = 8  # x the radius: how far out "the first marina west of X" is sough
 
 
 def near_any(pool: Sequence[WorldObject], grounded, radius: float) -> bool:
-    return any(o.footprint.distance(objs[0].footprint) <= radius
-               for o in pool for _a, objs in grounded)
+    """Some object of the pool lies within the radius of an anchor: of any of its objects, as
+    the pool is sought around each (every stop of a named stop, `anchors.stops_of`)."""
+    return any(o.footprint.distance(x.footprint) <= radius
+               for o in pool for _a, objs in grounded for x in objs)
 
 
 def places_pool(sws: StructuredWorldState,
