@@ -19,7 +19,7 @@ from worlds_flow.agents.reading.sentence import (
     norm_relation,
     roofless,
 )
-from worlds_flow.agents.reading.way import direction_from
+from worlds_flow.agents.reading.way import direction_from, walk_start
 from worlds_flow.agents.reading.words import is_modifier_word, route_verb
 
 
@@ -108,6 +108,9 @@ class AnchorReader(OtherSentenceReader):
                 used.add(obj.start)
                 continue
             if r.relation == "from" and obj.kind != "name":
+                continue
+            if walk_start(sp, r, obj):  # "Walking north up X from the Esplanade, ...": no anchor
+                used.add(obj.start)
                 continue
             if obj.kind == "generic" and self._coref(obj) is not None and obj.det == "the" and \
                     r.relation != "between":  # "between the hotel and X": a second place

@@ -11,6 +11,7 @@ from worlds_flow.agents.reading import vocab as V
 from worlds_flow.agents.reading.generics import Mention
 from worlds_flow.agents.reading.relations import RelOcc
 from worlds_flow.agents.reading.sentence import Found, SentenceParse, mention_at
+from worlds_flow.agents.reading.words import route_verb
 
 # Where a way ends: "until you reach / get to / come to / hit B"
 _UNTIL = ("until", "till", "til")
@@ -77,6 +78,23 @@ def direction_from(sp: SentenceParse, r: RelOcc, obj: Mention) -> str | None:
         d = next((w for w in words[1:4] if w in V.DIRECTIONS), None)
         return f"{d}_of" if d else "near"
     return None
+
+
+def walk_start(sp: SentenceParse, r: RelOcc, obj: Mention) -> bool:
+    """"Walking north up Keskuskatu from the Esplanade, X is on your right": the place a walk
+    along a named street starts from, in the walk that opens the sentence, says which end the
+    walk sets out from, not where the target is (which may lie anywhere ahead along the street,
+    far beyond "near"); it is no anchor, as a generic start ("from the bridge") is none. A part
+    of a place ("from the south-west corner of X") is a spot the walk starts at, and stays."""
+    toks = sp.toks
+    if r.relation != "from" or not toks or not toks[0].low.endswith("ing") or \
+            not route_verb(toks[0].low):
+        return False
+    if any(t.low not in ("from", "the") for t in toks[r.start:obj.start]):
+        return False
+    if any(t.low in (",", ";", ".") for t in toks[1:r.start]):
+        return False
+    return any(m.cls == "road" and m.end <= r.start for m in sp.mentions)
 
 
 def way_start(sp: SentenceParse) -> Mention | None:
