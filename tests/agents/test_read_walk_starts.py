@@ -29,3 +29,20 @@ def test_a_part_of_a_place_the_walk_starts_at_stays() -> None:
     interp, _ = interpret("Walking south down Mill Street from the south-west corner of Oak "
                           "Square, the two-storey house right away on your right.")
     assert "Oak Square" in [a.phrase for a in interp.anchors], interp
+
+
+@pytest.mark.parametrize("text", [
+    "Count from Elm Hall on Oak Square: 1 street north of it, across Mill Road, stands the "
+    "library building.",
+    "Count from Elm Hall: two streets north of it, across Mill Road, stands the library building.",
+])
+def test_streets_counted_from_a_start_place_the_target_that_way_of_it(text: str) -> None:
+    """Before: "Count" was read as a name and the whole text as the target, with no class (and
+    once the directive was read, "1 street north of it" put the target south of the street
+    counted): the streets are counted from the start, so the target is north of it
+    (helsinki-unseen-v2 009)."""
+    interp, _ = interpret(text)
+    assert interp.target_class == "building", interp
+    rel = {a.phrase: a.relation for a in interp.anchors}
+    assert rel.get("Elm Hall") == "north_of" and "Count" not in rel, interp
+    assert not any("street" in p for p in rel), interp

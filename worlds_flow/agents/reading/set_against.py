@@ -19,6 +19,7 @@ from worlds_flow.agents.reading.sentence import (
     mention_before,
     norm_relation,
 )
+from worlds_flow.agents.reading.way import counted_way, way_start
 
 
 class SetAgainstReader(ParkingReader):
@@ -65,6 +66,18 @@ class SetAgainstReader(ParkingReader):
         against the target (or the antecedent "it" names) is the anchor."""
         if frame_obj is not None and obj.kind == "pronoun" and obj.head == "it":
             self._add(Found(frame_obj, self._part_relation(sp, r, obj)))
+            return
+        prev = mention_before(sp, r.start)
+        start = way_start(sp)
+        if obj.kind == "pronoun" and obj.head == "it" and prev is not None and \
+                counted_way(sp, prev) and start is not None and start.end <= prev.start and \
+                not self.target_ref(start):
+            # "Count from X: 1 street north of it, ... stands the library": the streets are
+            # counted from X, so the target lies that way of X (no longer just near it); the
+            # counted streets are no place
+            used.add(prev.start)
+            self._add(Found(start, norm_relation(self._part_relation(sp, r, obj), start,
+                                                 self.s.target)), replace=True)
             return
         placed = sides.placed_after_it(sp, r, obj)
         if placed is not None and placed is not self.s.target and not self.target_ref(

@@ -16,7 +16,7 @@ from worlds_flow.agents.reading.sentence import (
 )
 from worlds_flow.agents.reading.target import name_of_target, named_target, vehicle_by_cue
 from worlds_flow.agents.reading.tokens import Tok
-from worlds_flow.agents.reading.way import opens_a_way
+from worlds_flow.agents.reading.way import counted_way, opens_a_way
 from worlds_flow.agents.reading.wholes import NamedWholeReader
 from worlds_flow.agents.reading.words import object_word, route_verb
 
@@ -46,22 +46,6 @@ def _corrected(sp: SentenceParse) -> Mention | None:
             phrase = " ".join(t.text for t in toks[a:b])
             return Mention(a, b, "generic", phrase, m.cls, m.subtype, "the", mods, m.head)
     return None
-
-
-_COMPASS_RELATIONS = {f"{d}_of" for d in ("north", "south", "east", "west", "northeast",
-                                           "northwest", "southeast", "southwest")}
-# Units a way is counted in ("1 street north of it", "two blocks east of X")
-_WAY_UNITS = {"street", "streets", "block", "blocks"}
-
-
-def _counted_way(sp: SentenceParse, m: Mention) -> bool:
-    """"1 street north of it, across X, stands the library": a count of streets or blocks
-    right before a relation says how far along it the target lies; it is no object."""
-    toks = sp.toks
-    w = toks[m.start].low if m.start < len(toks) else ""
-    counted = w.isdigit() or w in V.NUMBER_WORDS and w not in ("a", "an")
-    return m.head in _WAY_UNITS and counted and any(
-        r.start == m.end and r.relation in _COMPASS_RELATIONS for r in sp.relations)
 
 
 def _past_a_count(sp: SentenceParse, cands: list[Mention]) -> list[Mention]:
@@ -191,7 +175,7 @@ class TargetReader(NamedWholeReader):
                 self.s.target, self.s.target_sent = fixed, si
                 return
             cands = [m for m in sp.mentions if m.start >= start and m.kind == "generic"
-                     and m.start not in objs and not negated(sp, m) and not _counted_way(sp, m)]
+                     and m.start not in objs and not negated(sp, m) and not counted_way(sp, m)]
             cands = _past_a_count(sp, cands)
             if self._pieces_of_named(sp, si) or not cands and self._part_of_named(sp, si):
                 return

@@ -460,9 +460,10 @@ LOCATION_LABELS = {"location", "position", "where", "landmark", "landmarks", "de
                    "description", "notes", "note", "place", "spot", "street", "road", "address"}
 ROAD_LABELS = {"street", "road", "address"}  # "Street: Elm Way": the target is along it
 # Verbs of directions ("Go east along X", "Start at the town hall", "Take the second left"): a
-# route to the target, never its name, capitalised at a sentence start or not.
+# route to the target, never its name, capitalised at a sentence start or not ("Count from X:
+# 1 street north of it ..." sets where a way is counted from, as "Start from X" does).
 ROUTE_VERBS = {"go", "walk", "head", "drive", "fly", "follow", "continue", "travel", "move",
-               "start", "turn", "take", "keep", "cross", "pass"}
+               "start", "turn", "take", "keep", "cross", "pass", "count"}
 # Lower-case modifiers of a generic road, never the start of a lower-case name ("the main road").
 ROAD_MODIFIERS = {"main", "busy", "major", "minor", "quiet", "local", "side", "back", "little",
                   "narrow", "wide", "small", "big", "long", "short", "same", "other", "first"}

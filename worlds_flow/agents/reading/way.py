@@ -80,6 +80,22 @@ def direction_from(sp: SentenceParse, r: RelOcc, obj: Mention) -> str | None:
     return None
 
 
+_COMPASS_RELATIONS = {f"{d}_of" for d in ("north", "south", "east", "west", "northeast",
+                                           "northwest", "southeast", "southwest")}
+# Units a way is counted in ("1 street north of it", "two blocks east of X")
+_WAY_UNITS = {"street", "streets", "block", "blocks"}
+
+
+def counted_way(sp: SentenceParse, m: Mention) -> bool:
+    """"1 street north of it, across X, stands the library": a count of streets or blocks
+    right before a relation says how far along it the target lies; it is no object."""
+    toks = sp.toks
+    w = toks[m.start].low if m.start < len(toks) else ""
+    counted = w.isdigit() or w in V.NUMBER_WORDS and w not in ("a", "an")
+    return m.head in _WAY_UNITS and counted and any(
+        r.start == m.end and r.relation in _COMPASS_RELATIONS for r in sp.relations)
+
+
 def walk_start(sp: SentenceParse, r: RelOcc, obj: Mention) -> bool:
     """"Walking north up Keskuskatu from the Esplanade, X is on your right": the place a walk
     along a named street starts from, in the walk that opens the sentence, says which end the
