@@ -7,6 +7,8 @@ import random
 from collections.abc import Iterable, Sequence
 from dataclasses import replace
 
+from shapely.geometry import Point
+
 from worlds_flow.agents.geometry import fraction_inside
 from worlds_flow.agents.grounding.facts import UMBRELLA_CLASSES, of_kind
 from worlds_flow.agents.grounding.names import name_match, own_names
@@ -44,30 +46,40 @@ def resolve_named(sws: StructuredWorldState, a: ParsedAnchor, rng: random.Random
     return [lead]
 
 
-STRETCH_GAP_M = 20.0  # a pedestrian area of a street's name this close to it is a stretch of it
+STRETCH_END_M = 5.0  # a pedestrian area of a street's name this close to a dead end of it goes on
+STRETCH_GAP_M = 20.0  # ... and one this close to such an area goes on from that one
 
 
 def pedestrian_stretches(segments: Sequence[WorldObject],
                          named: Sequence[WorldObject]) -> list[WorldObject]:
-    """The pedestrian areas that carry a street's name and join its ways: the map draws a
-    pedestrianised stretch of a street as an area (highway=pedestrian), not as a way, so what
-    stands on that stretch lies by the area (helsinki-unseen-v2 002: Rautatalo on the Keskuskatu
-    pedestrian area, 165 m from the street's ways). Chained: an area joining an added one is
-    a stretch too."""
+    """The pedestrian areas that carry a street's name and go on where its ways end: the map
+    draws a pedestrianised stretch of a street as an area (highway=pedestrian), not as a way,
+    so what stands on that stretch lies by the area (helsinki-unseen-v2 002: Rautatalo on the
+    Keskuskatu pedestrian area, 165 m from the street's ways). An area at a dead end of the
+    ways, then any area joining an added one; an area of the name alongside a way is no
+    stretch (the class the words say, the road, stays the street)."""
     if not segments:
         return []
     name = segments[0].name
     areas = [o for o in named if o.cls == "plaza" and o.subtype == "pedestrian"
              and o.name == name and o.footprint.geom_type in ("Polygon", "MultiPolygon")]
-    held: list[WorldObject] = list(segments)
-    out: list[WorldObject] = []
+    if not areas:
+        return []
+    ends: dict[tuple[float, float], int] = {}
+    for o in segments:
+        for line in getattr(o.footprint, "geoms", [o.footprint]):
+            cs = list(line.coords)
+            for e in (cs[0], cs[-1]):
+                key = (round(e[0], 1), round(e[1], 1))
+                ends[key] = ends.get(key, 0) + 1
+    dead = [Point(e) for e, n in ends.items() if n == 1]
+    out = [o for o in areas if any(float(o.footprint.distance(e)) <= STRETCH_END_M for e in dead)]
     for _ in range(len(areas)):
         more = [o for o in areas if o not in out and any(
-            float(o.footprint.distance(h.footprint)) <= STRETCH_GAP_M for h in held)]
+            float(o.footprint.distance(h.footprint)) <= STRETCH_GAP_M for h in out)]
         if not more:
             break
         out.extend(more)
-        held.extend(more)
     return out
 
 
