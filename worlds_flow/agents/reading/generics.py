@@ -166,9 +166,9 @@ class GenericPhrases:
                 head = toks[end - 1].low if toks[k].low not in V.CAR_MAKES else toks[k].low
                 if head == "ground" and end < len(toks) and toks[end].low in V.LEVEL_WORDS:
                     return None  # "on (the) ground floor", "at ground level": a storey
-                if head == "lot" and end < len(toks) and toks[end].low == "of" and \
+                if head in ("lot", "lots") and end < len(toks) and toks[end].low == "of" and \
                         end - k == 1:
-                    return None  # "a lot of trees": a quantity
+                    return None  # "a lot of trees", "lots of trees": a quantity
                 if head in ("bank", "banks", "grounds", "yard") and end < len(toks) and \
                         toks[end].low == "of" or head in ("bank", "banks") and mods[-1:] and (
                             mods[-1] in V.DIRECTIONS or mods[-1] in _SIDES_OF_WATER):

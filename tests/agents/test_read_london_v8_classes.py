@@ -1,0 +1,50 @@
+"""Reading and grounding classes of issue 11 found by blind london-unseen-v8: named small places
+and objects at a named place. Invented sentences and invented maps."""
+
+from __future__ import annotations
+
+from types import MappingProxyType
+
+import pytest
+from shapely.geometry import LineString
+
+from worlds_flow.agents.heuristic_interpret import interpret
+from worlds_flow.geo import LocalFrame
+from worlds_flow.sws.classify import classify_area
+from worlds_flow.sws.model import WorldObject
+from worlds_flow.sws.prior import PriorLayer
+from worlds_flow.sws.state import StructuredWorldState
+
+
+def _mapped(oid: str, geom, tags: dict[str, str]) -> WorldObject:
+    """An object classified from its tags by the loader's own rule."""
+    classified = classify_area(tags)
+    assert classified is not None, tags
+    cls, subtype, also = classified
+    names = {"name": tags["name"]} if "name" in tags else {}
+    return WorldObject(id=oid, cls=cls, subtype=subtype, footprint=geom, also=also,
+                       names=MappingProxyType(names), tags=MappingProxyType(tags))
+
+
+def _road(oid: str, coords: list[tuple[float, float]], name: str) -> WorldObject:
+    return WorldObject(id=oid, cls="road", subtype="residential", footprint=LineString(coords),
+                       also=(), names=MappingProxyType({"name": name}),
+                       tags=MappingProxyType({"highway": "residential", "name": name}))
+
+
+def _world(objs: list[WorldObject], tag: str) -> StructuredWorldState:
+    return StructuredWorldState(PriorLayer.from_objects(objs, LocalFrame(51.5, -0.1),
+                                                        source=f"memory:{tag}", content_hash=tag))
+
+
+@pytest.mark.parametrize("text", [
+    "Lots of trees around Elm Gardens. Pick the single tree closest to the fountain there.",
+    "There are lots of trees in Elm Gardens. Pick the tree closest to the fountain.",
+])
+def test_lots_of_is_a_quantity(text: str) -> None:
+    """Before: "lots" was read as parking lots (the target a car park, the trees its anchor),
+    as "a lot of trees" already was not."""
+    interp, _ = interpret(text)
+    assert interp.target_class == "tree", interp
+    assert interp.superlative is not None and interp.superlative.kind == "closest_to", interp
+    assert "fountain" in [a.phrase for a in interp.anchors], interp.anchors
