@@ -48,3 +48,15 @@ def test_lots_of_is_a_quantity(text: str) -> None:
     assert interp.target_class == "tree", interp
     assert interp.superlative is not None and interp.superlative.kind == "closest_to", interp
     assert "fountain" in [a.phrase for a in interp.anchors], interp.anchors
+
+
+@pytest.mark.parametrize("text", [
+    "I'm looking for a primary school's grounds, a bit over 3,000 m2. It's on Elm Lane.",
+    "Find the school's grounds on Elm Lane.",
+])
+def test_a_school_s_grounds_are_the_school(text: str) -> None:
+    """Before: "a primary school's grounds" read as a place named so (a pitch), "the school's
+    grounds" as grass; "the school grounds" already read as the school's mapped area."""
+    interp, _ = interpret(text)
+    assert interp.target_class == "school", interp
+    assert [a.phrase for a in interp.anchors] == ["Elm Lane"], interp.anchors

@@ -136,7 +136,8 @@ class GenericPhrases:
                 return Mention(i, k + 1, "generic", span_text(self.text, toks, start_mods, k + 1),
                                "grass", "village_green", det, mods, "green")
             ow = self._compound(k) or (object_word(t.low) or self._tree_at(k)
-                                       or self._elliptic_at(k) or _make(t, det, mods), 1)
+                                       or self._elliptic_at(k) or self._owner_of_site(k)
+                                       or _make(t, det, mods), 1)
             if ow[0] is not None:
                 # the head is the last object noun of the run ("brick houses", "duplex house")
                 n = ow[1]
@@ -207,6 +208,15 @@ class GenericPhrases:
             mods.append(t.low)
             k += 1
         return None
+
+    def _owner_of_site(self, k: int) -> tuple[str, str | None] | None:
+        """"a primary school's grounds": an object noun's possessive before a noun of its land
+        names that object's own area, as "the school grounds" does (not grass of a place)."""
+        low = self.toks[k].low
+        if not low.endswith("'s") or k + 1 >= len(self.toks) or \
+                self.toks[k + 1].low not in _SITE_NOUNS:
+            return None
+        return object_word(low[:-2])
 
     def _model_end(self, end: int) -> int:
         """Past the lower-case model words typed after a make ("vw golf", "ford transit"):

@@ -410,6 +410,8 @@ class Chunker(GenericPhrases):
             elif known(toks[j].low) and colour_of(toks[j].low) is None and \
                     object_word(toks[j].low) is None:
                 break
+            elif toks[j].low.endswith("'s") and object_word(toks[j].low[:-2]) is not None:
+                break  # "a primary school's grounds": an object's own land, no name
             j += 1
         if best is None and self._lone_lower_name(i):
             best = i + 1
