@@ -6,8 +6,9 @@ from __future__ import annotations
 from types import MappingProxyType
 
 import pytest
-from shapely.geometry import LineString
+from shapely.geometry import LineString, box
 
+from worlds_flow.agents.heuristic_ground import ground
 from worlds_flow.agents.heuristic_interpret import interpret
 from worlds_flow.geo import LocalFrame
 from worlds_flow.sws.classify import classify_area
@@ -60,3 +61,31 @@ def test_a_school_s_grounds_are_the_school(text: str) -> None:
     interp, _ = interpret(text)
     assert interp.target_class == "school", interp
     assert [a.phrase for a in interp.anchors] == ["Elm Lane"], interp.anchors
+
+
+_MEANT = ("Could you take me over to Elm Inn? I mean the little park itself, roughly 2,500 m2, "
+          "not the chapel or the buildings around it.")
+
+
+def test_i_mean_the_park_says_which_namesake() -> None:
+    """Before: "Elm Inn" read as a pub (its name's head word) and "I mean the little park" was
+    lost: the Judge took the pub of that name."""
+    interp, _ = interpret(_MEANT)
+    assert (interp.target_class, interp.target_name) == ("park", "Elm Inn"), interp
+    assert interp.attributes.get("area"), interp.attributes
+
+
+def test_i_mean_the_park_grounds_the_park_of_the_name() -> None:
+    """The park carrying the name leads, not the pub or the chapel of that name by it."""
+    sws = _world([
+        _mapped("park", box(0, 0, 50, 50), {"leisure": "park", "name": "Elm Inn"}),
+        _mapped("pub", box(60, 0, 80, 20), {"building": "yes", "amenity": "pub",
+                                            "name": "Elm Inn"}),
+        _mapped("chapel", box(0, 60, 20, 80), {"building": "chapel",
+                                               "amenity": "place_of_worship",
+                                               "name": "Elm Inn Chapel"}),
+        _mapped("other", box(300, 300, 350, 350), {"leisure": "park"}),
+    ], "v8-meant")
+    interp, parse = interpret(_MEANT)
+    g = ground(interp, parse, sws, seed=0, instruction=_MEANT)
+    assert g.candidates and g.candidates[0].object_id == "park", g.candidates

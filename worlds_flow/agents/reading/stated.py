@@ -78,7 +78,7 @@ class StatedTargetReader(TargetReader):
                             self.s.target_name = None
                         self.s.target = m
                         return
-        if self._target_by_copula_after(t):
+        if self._meant_of_the_name() or self._target_by_copula_after(t):
             return
         self._found_against_it()
         self._requested_of_the_listed()
@@ -114,6 +114,26 @@ class StatedTargetReader(TargetReader):
                         self.s.target_name = None  # a landmark on the way, not its name
                     self.s.target = m
                     return True
+        return False
+
+    def _meant_of_the_name(self) -> bool:
+        """"Take me over to Lincoln's Inn? I mean the little park itself, ...": a name read as
+        the sought object, then a later "I mean the <X>": the name stays the target's own, and
+        X says which of its namesakes is sought (its class, its size), not the class the name's
+        head word reads as ("Inn": a pub)."""
+        t, name = self.s.target, self.s.target_name
+        if t is None or name is None or (name.start, name.end) != (t.start, t.end):
+            return False
+        for si in range(self.s.target_sent + 1, len(self.sp)):
+            sp = self.sp[si]
+            low = [x.low for x in sp.toks]
+            if low[:2] != ["i", "mean"]:
+                continue
+            m = mention_at(sp, 3 if low[2:3] == [","] else 2)
+            if m is not None and m.kind == "generic" and m.cls not in (None, t.cls) and \
+                    not m.vehicle:
+                self.s.target, self.s.target_sent = m, si
+                return True
         return False
 
     @staticmethod
