@@ -6,7 +6,7 @@ from __future__ import annotations
 from types import MappingProxyType
 
 import pytest
-from shapely.geometry import LineString, box
+from shapely.geometry import LineString, Point, box
 
 from worlds_flow.agents.heuristic_ground import ground
 from worlds_flow.agents.heuristic_interpret import interpret
@@ -89,3 +89,31 @@ def test_i_mean_the_park_grounds_the_park_of_the_name() -> None:
     interp, parse = interpret(_MEANT)
     g = ground(interp, parse, sws, seed=0, instruction=_MEANT)
     assert g.candidates and g.candidates[0].object_id == "park", g.candidates
+
+
+_OFF = "So there's a pedestrian square called Ash Place, just off Elm Street."
+
+
+def test_just_off_a_street_is_near_it() -> None:
+    """Before: "just off X" read as along X (15 m): the square called Ash Place, 40 m back from
+    the street, failed it, and an unnamed square on the street was committed."""
+    interp, _ = interpret(_OFF)
+    assert interp.target_class == "plaza" and interp.target_name == "Ash Place", interp
+    assert ("near", "Elm Street") in [(a.relation, a.phrase) for a in interp.anchors], \
+        interp.anchors
+
+
+def test_just_off_grounds_the_square_of_the_name() -> None:
+    sws = _world([
+        _road("elm", [(-200, 0), (200, 0)], "Elm Street"),
+        _road("ash", [(60, 20), (60, 120)], "Ash Place"),
+        _mapped("named", box(0, 40, 40, 80), {"highway": "pedestrian", "area": "yes",
+                                              "name": "Ash Place"}),
+        _mapped("onstreet", box(100, 5, 140, 30), {"highway": "pedestrian", "area": "yes"}),
+        _mapped("tree", Point(500, 500).buffer(2), {"natural": "tree"}),
+    ], "v8-off")
+    interp, parse = interpret(_OFF)
+    g = ground(interp, parse, sws, seed=0, instruction=_OFF)
+    top = g.candidates[0]
+    assert top.object_id == "named", g.candidates
+    assert "fail" not in top.justification, top.justification

@@ -101,7 +101,10 @@ RELATION_PHRASES: tuple[tuple[str, str], ...] = (
     ("near", "near"), ("nearby", "near"), ("by", "near"), ("beneath", "under"),
     ("under", "under"), ("underneath", "under"), ("over", "on_top_of"),
     ("below", "south_of"), ("above", "north_of"),
-    ("off of", "along"), ("off", "along"), ("onto", "on"), ("on", "on"), ("in", "inside"),
+    # "just off X": a short way from X, not on it ("a square just off Farringdon Street" lies
+    # 40 m back from the street); a plain "off X" is on a side of it
+    ("just off of", "near"), ("just off", "near"), ("off of", "along"), ("off", "along"),
+    ("onto", "on"), ("on", "on"), ("in", "inside"),
     ("at", "at"),
     ("facing", "facing"), ("faces", "facing"), ("face", "facing"), ("towards", "near"),
     # "parked outside the chippy": at its front, on the street side (an open area has none:
