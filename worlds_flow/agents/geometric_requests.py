@@ -43,6 +43,7 @@ GEOMETRIC_RELATIONS = (
     "closest_to",
     "farthest_from",
     "levels",
+    "area",
 )
 _TAG_RE = re.compile(r"\[geo:([a-z_]+)(?:=([0-9.]+))?((?:\s+[^\s\]]+)*)\]\s*$")
 
@@ -56,11 +57,31 @@ def geo_tag(relation: str, anchor_ids: Sequence[str], param: float | None = None
 
 
 def parse_geo(question: str) -> tuple[str, tuple[str, ...], float | None] | None:
-    """(relation, anchor ids, parameter) from a question's tag, or None if it has none."""
+    """(relation, anchor ids, parameter) from a question's tag, or None if it has none. An
+    area's parameter is its bounds (`area_asked`), no number."""
     m = _TAG_RE.search(question)
     if m is None or m.group(1) not in GEOMETRIC_RELATIONS:
         return None
-    return m.group(1), tuple(m.group(3).split()), None if m.group(2) is None else float(m.group(2))
+    param = None if m.group(2) is None or m.group(1) == "area" else float(m.group(2))
+    return m.group(1), tuple(m.group(3).split()), param
+
+
+def area_tag(bounds: str) -> str:
+    """The tag of a stated area ("140..260", "3000..", "..400": m², either end open), a map fact
+    of the object's own like its storeys."""
+    return f"[geo:area={bounds}]"
+
+
+def area_asked(question: str) -> tuple[float | None, float | None] | None:
+    """The (low, high) bounds of an area tag, None when the question carries none."""
+    m = _TAG_RE.search(question)
+    if m is None or m.group(1) != "area" or m.group(2) is None or ".." not in m.group(2):
+        return None
+    lo, hi = m.group(2).split("..", 1)
+    try:
+        return (float(lo) if lo else None), (float(hi) if hi else None)
+    except ValueError:
+        return None
 
 
 def has_geometric_check(relation: str | None) -> bool:

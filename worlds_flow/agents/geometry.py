@@ -26,6 +26,8 @@ Relations (all in the local ENU frame, metres):
 - levels=N (no anchor): the object's mapped storey count (``building:levels``) is N; UNKNOWN when
   the map has none. A stated storey count is a map fact like a relation: asked as a check, its
   verdict reaches the Judge instead of only the Reasoners' prior ranking.
+- area=LO..HI (no anchor): the object's mapped area lies in the stated bounds; UNKNOWN for a
+  point or a line, which maps none (a fountain's node beside the basin sought), or just outside.
 Relations that need a viewpoint (behind, in front of, facing) have no geometric check (None).
 """
 
@@ -42,7 +44,7 @@ from shapely.geometry import LineString, Point
 from shapely.geometry.base import BaseGeometry
 from shapely.ops import nearest_points
 
-from worlds_flow.agents.geometric_requests import DIRS, parse_geo
+from worlds_flow.agents.geometric_requests import DIRS, area_asked, parse_geo
 from worlds_flow.agents.superlatives import SET_MEASURES, superlative_rank
 from worlds_flow.errors import UnknownIdError
 from worlds_flow.geo import bearing_deg
@@ -90,6 +92,29 @@ def _levels_check(obj: WorldObject, want: float | None) -> tuple[Outcome, float,
     if have == want:
         return Outcome.PASS, 0.9, f"{have:g} storeys ({want:g} asked)"
     return Outcome.FAIL, 0.9, f"{have:g} storeys ({want:g} asked)"
+
+
+# How far past a stated area's nearer end a mapped one stays open (mapped outlines are no
+# surveys): beyond it the area fails
+AREA_SLACK = 1.67
+
+
+def area_check(obj: WorldObject,
+               bounds: tuple[float | None, float | None] | None) -> tuple[Outcome, float, str]:
+    """The stated area against the mapped one (m²)."""
+    if bounds is None:
+        return Outcome.UNKNOWN, 0.0, "no area asked"
+    lo, hi = bounds
+    asked = f"{lo or 0:g}..{'' if hi is None else f'{hi:g}'} m² asked"
+    have = obj.area
+    if have <= 0.0:
+        return Outcome.UNKNOWN, 0.3, f"no area mapped ({asked})"
+    over = max(lo / have if lo else 1.0, have / hi if hi else 1.0)
+    if over <= 1.0:
+        return Outcome.PASS, 0.9, f"{have:.0f} m² ({asked})"
+    if over <= AREA_SLACK:
+        return Outcome.UNKNOWN, 0.4, f"{have:.0f} m², just outside ({asked})"
+    return Outcome.FAIL, 0.8, f"{have:.0f} m² ({asked})"
 
 
 _LINES = ("road", "railway", "waterway")
@@ -400,7 +425,8 @@ def geometric_verdicts(
             source="geometric",
             rationale=e.message,
         )
-    outcome, conf, why = check_relation(obj, anchors, relation, param, sws)
+    outcome, conf, why = area_check(obj, area_asked(request.question)) if relation == "area" \
+        else check_relation(obj, anchors, relation, param, sws)
     return Verdict(
         request_id=request.request_id,
         object_id=request.object_id,

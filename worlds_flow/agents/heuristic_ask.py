@@ -9,14 +9,16 @@ count too: a map fact asked like a relation).
 
 from __future__ import annotations
 
-from worlds_flow.agents.geometric_requests import geo_tag, has_geometric_check
+from worlds_flow.agents.geometric_requests import area_tag, geo_tag, has_geometric_check
 from worlds_flow.agents.geometry import square_and_its_roads
 from worlds_flow.agents.grounding.facts import (
     ALL_FACTS_BONUS,
+    FACT_OK,
     FULL_MATCH_NOTE,
     OWN_NAME_NOTE,
     STILL_WATERS,
     TIE_BAND,
+    area_fact,
     levels_wanted,
     subtype_fact,
 )
@@ -129,6 +131,10 @@ def ask(
         asked = [c for c in asked if c.object_id in own]
     scores = sorted((c.score for c in candidates), reverse=True)
     alone = full and (len(scores) < 2 or scores[0] - scores[1] > TIE_BAND)
+    area = attrs.get("area")
+    if area is not None and len({area_fact(sws.get(c.object_id), area)[0] >= FACT_OK
+                                 for c in asked}) < 2:
+        area = None  # every candidate asked meets the stated area, or none: it tells none apart
     for cand in asked:
         oid = cand.object_id
         label = _label(sws, oid)
@@ -207,6 +213,11 @@ def ask(
             # Nothing distinguishing stated: ask whether it is what is sought at all.
             concept = interp.concepts[0] if interp.concepts else None
             add(oid, f"Is {label} the {interp.target}?", concept, "visual")
+        if area is not None:
+            # A stated area that tells the candidates apart is a map fact of the object's own,
+            # as its storeys are: its check reaches the Judge ("the fountain basin, about 200
+            # m2": the basin's outline, not the fountain's node in the square, which maps none).
+            add(oid, f"Does {label} cover {area} m²? {area_tag(area)}", None, "geometric")
         if alone and cand.score < best - TIE_BAND and all(
                 r.kind == "geometric" for r in out[n_before:]):
             # Behind a lone leader that satisfies every stated map fact, a look-alike asked only
