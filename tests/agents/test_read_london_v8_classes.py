@@ -117,3 +117,11 @@ def test_just_off_grounds_the_square_of_the_name() -> None:
     top = g.candidates[0]
     assert top.object_id == "named", g.candidates
     assert "fail" not in top.justification, top.justification
+
+
+
+def test_i_mean_another_object_by_the_name_is_not_of_that_name() -> None:
+    """"I mean the pond next to it" places another object by the named one: the pond is never
+    sought under the park's name (the rule reads only "I mean the <X> (itself)")."""
+    interp, _ = interpret("Could you take me over to Elm Park? I mean the pond next to it.")
+    assert not (interp.target_class == "water" and interp.target_name == "Elm Park"), interp

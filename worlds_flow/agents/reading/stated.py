@@ -120,7 +120,8 @@ class StatedTargetReader(TargetReader):
         """"Take me over to Lincoln's Inn? I mean the little park itself, ...": a name read as
         the sought object, then a later "I mean the <X>": the name stays the target's own, and
         X says which of its namesakes is sought (its class, its size), not the class the name's
-        head word reads as ("Inn": a pub)."""
+        head word reads as ("Inn": a pub). Only X itself: "I mean the pond in it" seeks another
+        object, at the named one."""
         t, name = self.s.target, self.s.target_name
         if t is None or name is None or (name.start, name.end) != (t.start, t.end):
             return False
@@ -131,7 +132,8 @@ class StatedTargetReader(TargetReader):
                 continue
             m = mention_at(sp, 3 if low[2:3] == [","] else 2)
             if m is not None and m.kind == "generic" and m.cls not in (None, t.cls) and \
-                    not m.vehicle:
+                    not m.vehicle and (m.end >= len(low) or low[m.end] == "itself"
+                                       or sp.toks[m.end].punct):
                 self.s.target, self.s.target_sent = m, si
                 return True
         return False
