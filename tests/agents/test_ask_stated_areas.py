@@ -89,13 +89,15 @@ def test_a_stated_area_that_tells_them_apart_is_asked() -> None:
     assert verdicts["node"].outcome is Outcome.UNKNOWN, verdicts
 
 
-def test_an_area_every_candidate_meets_is_not_asked() -> None:
-    """No request is spent on a fact that tells no candidate apart."""
+def test_an_area_among_outlines_is_not_asked() -> None:
+    """Among outlines only, grounding's ranking on their areas stands: no request is spent (an
+    area the reading gave the target from an anchor, "between a large garden, well over 3000
+    m2, and ...", would otherwise reach the Judge as the target's own: london-unseen-v6 010)."""
     sws = StructuredWorldState(PriorLayer.from_objects([
         _mapped("square", box(0, 0, 100, 100), {"highway": "pedestrian", "area": "yes",
                                                 "name": "Elm Platz"}),
         _mapped("a", box(10, 10, 24, 24), {"amenity": "fountain"}),
-        _mapped("b", box(60, 60, 74, 74), {"amenity": "fountain"}),
+        _mapped("b", box(60, 60, 64, 64), {"amenity": "fountain"}),
     ], LocalFrame(48.1, 11.6), source="memory:areas-same", content_hash="areas-same"))
     reqs = _requests(sws)
     assert reqs and not any("[geo:area" in r.question for r in reqs), [r.question for r in reqs]

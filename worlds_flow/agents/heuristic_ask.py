@@ -132,9 +132,13 @@ def ask(
     scores = sorted((c.score for c in candidates), reverse=True)
     alone = full and (len(scores) < 2 or scores[0] - scores[1] > TIE_BAND)
     area = attrs.get("area")
-    if area is not None and len({area_fact(sws.get(c.object_id), area)[0] >= FACT_OK
-                                 for c in asked}) < 2:
-        area = None  # every candidate asked meets the stated area, or none: it tells none apart
+    if area is not None and not (
+            any(sws.get(c.object_id).area <= 0.0 for c in asked)
+            and any(area_fact(sws.get(c.object_id), area)[0] >= FACT_OK for c in asked)):
+        # Only an outline that meets the stated area beside a point or a line that maps none
+        # is told apart by asking it: grounding ranks outlines on their areas already, and a
+        # point passes "inside X" better than any outline.
+        area = None
     for cand in asked:
         oid = cand.object_id
         label = _label(sws, oid)
@@ -214,9 +218,9 @@ def ask(
             concept = interp.concepts[0] if interp.concepts else None
             add(oid, f"Is {label} the {interp.target}?", concept, "visual")
         if area is not None:
-            # A stated area that tells the candidates apart is a map fact of the object's own,
-            # as its storeys are: its check reaches the Judge ("the fountain basin, about 200
-            # m2": the basin's outline, not the fountain's node in the square, which maps none).
+            # The stated area is then a map fact of the object's own, as its storeys are: its
+            # check reaches the Judge ("the fountain basin, about 200 m2": the basin's outline,
+            # not the fountain's node in the square, which maps none).
             add(oid, f"Does {label} cover {area} m²? {area_tag(area)}", None, "geometric")
         if alone and cand.score < best - TIE_BAND and all(
                 r.kind == "geometric" for r in out[n_before:]):
