@@ -45,8 +45,7 @@ class AnchorReader(OtherSentenceReader):
             # "It's the parking lot for the Baptist church": its parking; "the pitches of the
             # school", "the garden of the church": on its grounds, which they may lie in,
             # overlap or border (near holds for all three)
-            parking = self.s.target is not None and self.s.target.cls == "parking"
-            self._add(Found(owner, "in_parking_of" if parking else "near"))
+            self._add(Found(owner, self._owner_relation(sp)))
             used.add(owner.start)
         for r in sp.relations:
             if r.relation in ("with", "for") or self._vehicle_clause(sp, r):

@@ -261,11 +261,24 @@ class GenericPhrases:
         nxt = toks[k + 1]
         if nxt.low == ",":  # "facing the green, next to ...", not "the green, white car"
             return k + 2 >= len(toks) or colour_of(toks[k + 2].low) is None
+        if nxt.low in ("and", "or") and self._another_place_after(k + 2):
+            return True  # "between the bowling green and Ulverley Street", not "green and white"
         if nxt.low in ("and", "or", "one", "ones") or is_modifier_word(nxt.low) or \
                 self._compound(k) or object_word(nxt.low) is not None or \
                 nxt.low in V.FEATURE_NOUNS or nxt.low in V.PART_NOUNS:
             return False  # "the green space", "the green roof", "the green one"
         return nxt.punct or self.rel_start(k + 1) or nxt.low in V.COMMON or nxt.cap
+
+    def _another_place_after(self, k: int) -> bool:
+        """After "the green and": a second place ("the church", "Elm Street") rather than a
+        second colour of one thing ("green and white", "a green and a white car")."""
+        toks = self.toks
+        if k < len(toks) and toks[k].low in V.DETERMINERS and toks[k].low != "one":
+            k += 1
+        if k >= len(toks) or toks[k].punct or colour_of(toks[k].low) is not None:
+            return False
+        ow = object_word(toks[k].low)
+        return toks[k].cap or ow is not None and ow[0] != "vehicle"
 
     def _compound(self, k: int) -> tuple[tuple[str, str | None], int] | None:
         """A two-word class noun at k ("paved area", "tennis courts"), also with "open" between

@@ -115,6 +115,10 @@ class Chunker(GenericPhrases):
         if t.text.isupper() and len(t.text) > 1 and (ow := object_word(t.low)) is not None and \
                 ow[0] == "vehicle":
             return False  # "the SUV": a vehicle type's acronym, no name
+        if t.low in V.NUMBER_WORDS and not first and self.toks[i - 1].low == "the" and \
+                i + 1 < len(self.toks) and self.toks[i + 1].cap and \
+                not self.toks[i + 1].punct and not known(self.toks[i + 1].low):
+            return True  # "the Three Horseshoes", "the Two Brewers": a name opens with a number
         if t.low in ("the", "one") and not first:
             return i + 1 < len(self.toks) and self.toks[i + 1].cap and not self.toks[i + 1].punct
         if first and t.low in V.LABEL_WORDS and i + 1 < len(self.toks) and (

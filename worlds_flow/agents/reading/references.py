@@ -15,6 +15,7 @@ from worlds_flow.agents.reading import vocab as V
 from worlds_flow.agents.reading.generics import Mention
 from worlds_flow.agents.reading.relations import RelOcc
 from worlds_flow.agents.reading.sentence import (
+    ROAD_POINTS,
     Found,
     SentenceParse,
     mention_at,
@@ -28,6 +29,8 @@ _CLAUSE_OPENINGS = {";", ",", ".", ":", "and", "but", "while", "whereas", "-"}
 _ROAD_PLACES = {"roundabout", "junction", "crossroads", "bridge"}
 # Nouns that name only a class, so they may refer back to any earlier object of it
 _CLASS_NOUNS = {"building", "buildings", "structure", "road", "street", "lot", "area", "place"}
+# Sides of its owner a sought "X of Y" may be named by ("the back garden of the house")
+_OWNER_SIDES = {"back": "behind", "rear": "behind", "front": "in_front_of"}
 # Classes a brand name of no stated class is read as when a later bare noun says so ("the car
 # park of the Aldi ... the shop entrance": shops are named by their brand)
 _PREMISES = {"shop"}
@@ -192,8 +195,9 @@ class ReferenceReader(StatedTargetReader):
                 w for w in m.mods if w not in ("very",)]:
             return None
         for f in self.s.anchors:
-            if m.head in _ROAD_PLACES and f.mention.head != m.head:
-                continue  # "the road just before the roundabout": a place on it, another object
+            if (m.head in _ROAD_PLACES or m.subtype in ROAD_POINTS) and \
+                    f.mention.head != m.head:
+                continue  # "the road just before the roundabout" / "the bus stop": a place on it
             if f.mention.cls == m.cls and f.mention is not m and (
                     f.mention.named or f.mention.head == m.head or m.head in _CLASS_NOUNS) and \
                     not m.compound_of_another(f.mention):  # not "the church hall"
@@ -224,6 +228,15 @@ class ReferenceReader(StatedTargetReader):
                 owner.vehicle or t.vehicle:
             return None
         return owner
+
+    def _owner_relation(self, sp: SentenceParse) -> str:
+        """How the sought "X of Y" stands to its owner Y: its parking; "the back garden of the
+        third house" lies behind it, "the front garden" in front; else on its grounds (near)."""
+        t = self.s.target
+        if t is None or t.cls == "parking":
+            return "in_parking_of"
+        before = [x.low for x in sp.toks[max(0, t.start - 1):t.start]]
+        return next((_OWNER_SIDES[w] for w in (*t.mods, *before) if w in _OWNER_SIDES), "near")
 
     def _owner_of(self, sp: SentenceParse, obj: Mention) -> Mention | None:
         """Y of an anchor "X of Y" that is an object of its own ("the gym of the school", "the

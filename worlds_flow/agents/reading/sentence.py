@@ -47,7 +47,7 @@ def in_the_region_said(toks: list[Tok], m: Mention) -> bool:
 
 
 # Points the map files under roads: one waits at them, nobody goes along them
-_ROAD_POINTS = {"bus_stop"}
+ROAD_POINTS = {"bus_stop"}
 
 
 @dataclass
@@ -241,7 +241,7 @@ def norm_relation(rel: str, m: Mention, target: Mention | None, words: str = "")
         return rel
     if cls == "road" and rel == "inside" and m.head in _ROAD_AREAS and not vehicle_target:
         return "inside"  # "a kiosk in the middle of the roundabout": on its island
-    if cls == "road" and m.subtype in _ROAD_POINTS and rel in ("on", "at", "inside", "along"):
+    if cls == "road" and m.subtype in ROAD_POINTS and rel in ("on", "at", "inside", "along"):
         return "near"  # "waiting at the bus stop": beside the stop, not along a road
     if cls == "road" and rel in ("on", "at", "inside", "along", "left_of", "right_of",
                                  "on_side_of"):
@@ -270,6 +270,8 @@ def norm_relation(rel: str, m: Mention, target: Mention | None, words: str = "")
         return "near"
     if rel == "at":
         return "inside" if cls in ("parking", "park", "plaza", "grass") else "near"
+    if rel == "along" and words in ("up", "down") and m.named:
+        return "along"  # "come up Moss Bank", "walking down Moss Side": a name one goes up is a way
     if rel == "along" and cls not in ("road", "waterway", "railway", "grass"):
         return "near"
     if rel in ("from", "for"):

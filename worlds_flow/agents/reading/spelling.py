@@ -84,3 +84,17 @@ def misspelt_road_head(low: str) -> str | None:
         return None
     fits = _slips_of(low, _ROAD_HEADS)
     return next(iter(fits)) if len(fits) == 1 else None
+
+
+# One-word colour names long enough that one slip of them is no other word ("blu", "yelow").
+_COLOURS = frozenset(w for w in V.COLOUR_WORDS if len(w) >= 4 and " " not in w)
+
+
+@lru_cache(maxsize=4096)
+def misspelt_colour(low: str) -> str | None:
+    """The colour word a word outside the vocabulary is one slip of ("blu" -> blue); None when
+    it is none, a known word or name head, or a slip of colours of two palette names."""
+    if len(low) < 3 or not low.isalpha() or known(low) or name_head(low) is not None:
+        return None
+    fits = _slips_of(low, _COLOURS)
+    return next(iter(fits)) if len({V.COLOUR_WORDS[w] for w in fits}) == 1 else None

@@ -12,6 +12,7 @@ from dataclasses import dataclass
 from worlds_flow.agents.reading.name_heads import ROAD_HEADS
 from worlds_flow.agents.reading.speech import fluent
 from worlds_flow.agents.reading.spelling import (
+    misspelt_colour,
     misspelt_noun,
     misspelt_preposition,
     misspelt_road_head,
@@ -313,7 +314,7 @@ def tokenise(text: str) -> list[Tok]:
                 fixed.append(Tok(w, w, t.start, t.end, t.sent))
         else:
             fixed.append(t)
-    return _split_picks(_fix_road_heads(_fix_nouns(_fix_prepositions(fixed))))
+    return _split_picks(_fix_road_heads(_fix_colours(_fix_nouns(_fix_prepositions(fixed)))))
 
 
 def _fix_road_heads(toks: list[Tok]) -> list[Tok]:
@@ -356,6 +357,20 @@ def _fix_nouns(toks: list[Tok]) -> list[Tok]:
         noun = misspelt_noun(t.low)
         if noun is not None:
             out[k] = Tok(t.text, noun, t.start, t.end, t.sent)
+    return out
+
+
+def _fix_colours(toks: list[Tok]) -> list[Tok]:
+    """A lower-case slip of a colour word before an object noun ("blu car parked ...") reads as
+    the colour, so the target keeps its colour; elsewhere an unknown word may be a name."""
+    out = list(toks)
+    for k in range(len(toks) - 1):
+        t = toks[k]
+        if t.cap or object_word(toks[k + 1].low) is None:
+            continue
+        colour = misspelt_colour(t.low)
+        if colour is not None:
+            out[k] = Tok(t.text, colour, t.start, t.end, t.sent)
     return out
 
 
