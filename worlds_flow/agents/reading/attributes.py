@@ -123,6 +123,8 @@ def colour_at(words: list[str], i: int) -> tuple[str | None, int]:
     if w in ("light", "dark") and i + 1 < len(words) and words[i + 1] in (
             "colored", "coloured", "color", "colour"):
         return None, i + 2
+    if w in _FINISHES and i + 1 < len(words) and words[i + 1] in _ROOF_NOUNS:
+        return None, i + 1  # "a steep slate roof": the roof's material, not its colour
     return colour_of(w), i + 1
 
 

@@ -200,7 +200,7 @@ class GenericPhrases:
                 return Mention(i, end + (1 if part else 0), "generic", phrase, head_cls[0],
                                head_cls[1], det, mods, head, plural, number, part)
             if not is_modifier_word(t.low) and t.low not in ("and", ",", "or") and (
-                    known(t.low) or t.cap):
+                    known(t.low) or t.cap) and not self._make_of_vehicle(k):
                 return None
             if t.low in ("and", "or") and not (mods and (colour_of(mods[-1]) is not None
                                                          or mods[-1] == ",")):
@@ -251,6 +251,15 @@ class GenericPhrases:
             if not is_modifier_word(toks[j].low) and (known(toks[j].low) or toks[j].cap):
                 return False  # (an unknown word is a modifier, as in `_generic_at`: "terraced")
         return False
+
+    def _make_of_vehicle(self, i: int) -> bool:
+        """One capitalised word between a colour and a vehicle noun ("a white Transit van",
+        "the silver Sprinter van") is the vehicle's make or model, no name."""
+        toks = self.toks
+        if i == 0 or i + 1 >= len(toks) or colour_of(toks[i - 1].low) is None:
+            return False
+        ow = object_word(toks[i + 1].low)
+        return ow is not None and ow[0] == "vehicle" and not toks[i + 1].cap
 
     def _noun_green(self, k: int) -> bool:
         """"facing the green", "the village green": "green" as a noun (a village green) when no

@@ -115,6 +115,8 @@ class Chunker(GenericPhrases):
         if t.text.isupper() and len(t.text) > 1 and (ow := object_word(t.low)) is not None and \
                 ow[0] == "vehicle":
             return False  # "the SUV": a vehicle type's acronym, no name
+        if self._make_of_vehicle(i):
+            return False  # "white Transit van": the van's make or model, no place
         if t.low in V.NUMBER_WORDS and not first and self.toks[i - 1].low == "the" and \
                 i + 1 < len(self.toks) and self.toks[i + 1].cap and \
                 not self.toks[i + 1].punct and not known(self.toks[i + 1].low):

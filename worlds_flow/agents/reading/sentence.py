@@ -181,8 +181,9 @@ def restated_by_it(sents: list[SentenceParse], si: int, t: Mention) -> Mention |
 
 # Targets that stand around an open square, not on its paving.
 _BUILT = ("building", "place_of_worship")
-# Things that stand on a place (a tree, a statue), not areas beside it.
-_STANDING = ("tree", "poi")
+# Things that stand on a place (a tree, a statue) or are marked out on its ground (a cricket
+# pitch on a common), not areas beside it.
+_STANDING = ("tree", "poi", "pitch")
 
 
 _COMPARED_GAP = 3  # words between "than" and the mention: "than the little X courtyard"

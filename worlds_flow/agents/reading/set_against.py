@@ -122,9 +122,10 @@ class SetAgainstReader(ParkingReader):
             used.add(prev.start)
             return
         ante = self._antecedent(sp) if prev is self.s.target and \
-            obj.kind == "pronoun" and obj.head == "it" else None
-        if ante is not None:  # "... there is a fountain; the target is the lawn north
-            # of it": "it" is the fountain, the target stands to it as stated
+            obj.kind == "pronoun" and obj.head in ("it", "them") else None
+        if ante is not None and (obj.head == "it" or ante.plural):
+            # "... there is a fountain; the target is the lawn north of it": "it" is the
+            # fountain ("them" the allotments), the target stands to it as stated
             self._add(Found(ante, self._part_relation(sp, r, obj)), replace=True)
             used.add(ante.start)
             return
