@@ -33,6 +33,7 @@ from worlds_flow.agents.reading.generics import Mention
 from worlds_flow.agents.reading.measures import read_area
 from worlds_flow.agents.reading.name_heads import ROAD_HEADS
 from worlds_flow.agents.reading.picks import (
+    compared_with_one,
     group_size,
     member_words,
     pick_words,
@@ -365,7 +366,8 @@ def parse_instruction(text: str) -> Parse:
         kind, ref = st.superlative
         p.superlative = (kind, index.get(id(ref)) if ref is not None else None)
     elif attrs.superlative is not None:
-        p.superlative = (attrs.superlative, None)
+        if not compared_with_one(st):  # "the smaller building behind it (the tower)": no pick
+            p.superlative = (attrs.superlative, None)
     else:
         kind = next((k for w in st.target_clauses if (k := A.superlative_in(w))), None)
         if kind is None and t is not None and 0 <= st.target_sent < len(st.sentences):

@@ -86,3 +86,19 @@ def group_size(t: Mention | None) -> int | None:
     n = next((V.NUMBER_WORDS.get(w) or (int(w) if w.isdigit() else None) for w in t.mods
               if w in V.NUMBER_WORDS or w.isdigit()), None)
     return n if n is not None and n >= 2 else None
+
+
+def compared_with_one(st: Structure) -> bool:
+    """"On the corner of A and B there's a tall office tower. Find the smaller building right
+    behind it": a comparative of the target with no group of its kind said, beside one object
+    of that kind it is placed by, compares the two (smaller than the tower); no pick among
+    candidates ("the larger of the two parks", "There are two ponds; the bigger one" pick)."""
+    t = st.target
+    if t is None or t.plural or not any(w in V.COMPARATIVE_WORDS for w in t.mods):
+        return False
+    kind = [m for sp in st.sentences for m in sp.mentions
+            if m is not t and m.kind == "generic" and m.cls == t.cls]
+    if any(m.plural for m in kind):
+        return False
+    placed = {id(f.mention) for f in st.anchors}
+    return any(id(m) in placed for m in kind)

@@ -1,4 +1,5 @@
-"""Reading classes of issue 11 left on held-out reading set 10. Invented sentences."""
+"""Reading classes of issue 11 left on the older held-out reading sets (4, 10). Invented
+sentences."""
 
 from __future__ import annotations
 
@@ -57,3 +58,25 @@ def test_a_capitalised_word_between_a_colour_and_a_vehicle_is_its_make(
     interp, _ = interpret(text)
     assert (interp.attributes.get("colour"), interp.target_class) == (colour, "vehicle")
     assert not [a for a in interp.anchors if a.phrase in ("Transit", "Sprinter")], interp.anchors
+
+
+@pytest.mark.parametrize("text", [
+    "On the corner of Elm Street and Oak Street there's a tall office tower. Find the smaller "
+    "building right behind it.",
+    "the smaller house next to the big white house on Elm Road",
+])
+def test_a_comparative_beside_one_of_its_kind_compares_the_two(text: str) -> None:
+    """Before: "the smaller building behind it (the tower)" was read as the smallest of the
+    candidates; with one other building placed and no group of them, it is smaller than that."""
+    interp, _ = interpret(text)
+    assert interp.superlative is None, interp.superlative
+
+
+@pytest.mark.parametrize(("text", "kind"), [
+    ("There are two ponds in the park. Go to the bigger one.", "largest"),
+    ("The larger park next to the school.", "largest"),
+    ("There are two houses on Elm Road; the smaller house is next to the church.", "smallest"),
+])
+def test_a_comparative_among_candidates_still_picks(text: str, kind: str) -> None:
+    interp, _ = interpret(text)
+    assert interp.superlative is not None and interp.superlative.kind == kind, interp
