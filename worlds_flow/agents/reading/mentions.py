@@ -29,6 +29,8 @@ from worlds_flow.agents.reading.streets import (
     core_end,
     is_square_name,
     is_street_name,
+    leading_head,
+    lower_leading_name_end,
     numbered_street_end,
 )
 from worlds_flow.agents.reading.tokens import COMPASS, field_label_end
@@ -64,6 +66,7 @@ _SERVING_HEADS = {"school", "college", "academy", "university", "hospital", "ins
                   "centre", "center", "home", "society", "foundation", "library"}
 # Prepositions that stand inside a shop's or pub's name ("Pets at Home")
 _TITLE_PREPOSITIONS = {"at", "in", "on"}
+_ROMANCE_LINKS = _CONNECTORS - {"of", "the", "and"}  # "de", "do", "du" ... inside a name
 _NAME_NUMBER = re.compile(r"\d{1,4}[a-z]?")  # "4", "39", "2b": tells numbered siblings apart
 
 
@@ -218,7 +221,16 @@ class Chunker(GenericPhrases):
         if j + 1 >= len(toks):
             return True
         nxt = toks[j + 1]
-        return nxt.punct or nxt.cap or self.rel_start(j + 1) or nxt.low in ("-", "–", "—")
+        return nxt.punct or nxt.cap or self.rel_start(j + 1) or nxt.low in ("-", "–", "—") or \
+            self._dated(j + 1)
+
+    def _dated(self, j: int) -> bool:
+        """A Romance article or preposition at j, then a capitalised word: a date or number
+        inside the name goes on ("Campo 24 de Agosto", "Rua 31 de Janeiro", "Rue du 4
+        Septembre"); "of", "and" and "the" do not ("Terminal 2 of the airport")."""
+        toks = self.toks
+        return toks[j].low in _ROMANCE_LINKS and j + 1 < len(toks) and toks[j + 1].cap and \
+            not toks[j + 1].punct
 
     def _dedication(self, i: int) -> bool:
         """A name after "<object noun> of" ("the church of St. Anne and St. Agnes", "the
@@ -276,6 +288,11 @@ class Chunker(GenericPhrases):
                     break
                 if nxt.cap and not nxt.punct:
                     j += 1
+                    continue
+                if t.low in _ROMANCE_LINKS and _NAME_NUMBER.fullmatch(nxt.low) and \
+                        j + 2 < len(toks) and (toks[j + 2].cap and not toks[j + 2].punct
+                                               or self._dated(j + 2)):
+                    j += 2  # "Rue du 4 Septembre", "Jardín del 2 de Mayo": a date in the name
                     continue
                 if (t.low == "of" and not known(nxt.low) and j + 2 < len(toks)
                         and not toks[j + 2].punct):
@@ -360,6 +377,10 @@ class Chunker(GenericPhrases):
             cls, sub = ow  # "Mill Lane Pool" is a pool, not the lane inside its name
         if cls is None and is_square_name([t.low for t in toks[a:b]]):
             cls = "plaza"  # "Place du Marché", "Piazza Navona": a square, not a street
+        head = toks[b - 1].low
+        if cls is None and (lead := leading_head([t.low for t in toks[a:b]])) is not None:
+            cls, sub = lead  # "Jardim do Campo 24 de Agosto": a garden, its head "jardim"
+            head = next(t.low for t in toks[a:b] if t.low != "the")
         for k in range(b - 1, a - 1, -1):
             if cls is not None:
                 break
@@ -379,7 +400,7 @@ class Chunker(GenericPhrases):
                 if ow is not None and ow[0] != "vehicle":
                     cls, sub = ow
                     break
-        head, b = toks[b - 1].low, full
+        b = full
         if toks[a].text == "the" and b > a + 1:
             a += 1  # a lower-case article is not part of the name; "The Broadway" keeps it
         phrase = span_text(self.text, toks, a, b)
@@ -392,6 +413,9 @@ class Chunker(GenericPhrases):
         t = toks[i]
         if abbreviated_street_at(toks, i):
             return self._make_name(i, i + 2)
+        lead = lower_leading_name_end(toks, i)
+        if lead is not None:
+            return self._make_name(i, lead)
         if t.cap or t.punct or known(t.low) and colour_of(t.low) is None \
                 or t.low in V.ROAD_MODIFIERS:
             return None

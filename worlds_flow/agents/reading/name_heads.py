@@ -32,6 +32,21 @@ STREET_PREFIXES = {"rua", "avenida", "travessa", "calçada", "rue", "via", "call
 # Comércio, Marienplatz, Rembrandtplein, Kauppatori)
 SQUARE_PREFIXES = {"piazza", "piazzale", "plaza", "praça", "plaça", "largo", "plac", "placa"}
 SQUARE_SUFFIXES = ("platz", "plein", "torget", "tori", "plads")
+# Class words other languages write before a name (Jardim de João Chagas, Igreja de São
+# Francisco, Parc de la Tête d'Or, Chiesa di San Marco): the first word says its class.
+# ("Parque" is no such word: a "Parque Estacionamento" is a car park.)
+LEADING_HEADS: dict[str, tuple[str, str | None]] = {
+    **{w: ("park", None) for w in ("jardim", "jardín", "jardin", "giardino", "giardini",
+                                   "parc", "parco")},
+    **{w: ("place_of_worship", None) for w in (
+        "igreja", "iglesia", "église", "eglise", "chiesa", "capela", "capilla", "chapelle",
+        "cappella", "basílica", "basilique", "catedral", "cathédrale", "cattedrale")},
+    **{w: ("water", "fountain") for w in ("chafariz", "fuente", "fontaine", "fontana")},
+    **{w: ("school", None) for w in ("escola", "escuela", "école", "scuola", "liceu", "liceo")},
+}
+# The articles and prepositions inside such names ("do Campo", "della Signoria", "du Marché")
+NAME_LINKS = frozenset({"de", "do", "da", "dos", "das", "du", "des", "del", "della", "delle",
+                        "dello", "dei", "degli", "di", "la", "le", "les", "el", "los", "las"})
 NAME_HEADS: dict[str, tuple[str, str | None]] = {
     **{w: ("road", None) for w in ROAD_HEADS},
     "square": ("plaza", None), "plaza": ("plaza", None), "bridge": ("road", None),

@@ -3,7 +3,8 @@ numbered streets ("5th Ave", "W 42nd st", "10th Street"), route numbers ("Rt. 30
 "Hwy 101", "I-95") and compass affixes ("Peachtree St NE"). An ordinal or a number is a
 modifier elsewhere ("the 3rd row"), and a compass letter a direction ("the NE corner"); followed
 by a street suffix (or after a route word) they are part of one name. Also the names whose own
-words say they are streets elsewhere ("Klenzestraße", "Rua do Sol"), lower-case abbreviated
+words say they are streets elsewhere ("Klenzestraße", "Rua do Sol"), or lead with their class
+("Jardim de João Chagas", also written in lower case), lower-case abbreviated
 street names ("station rd": the noun names the street) and bare house numbers ("number 14").
 """
 
@@ -13,6 +14,8 @@ import re
 
 from worlds_flow.agents.reading import vocab as V
 from worlds_flow.agents.reading.name_heads import (
+    LEADING_HEADS,
+    NAME_LINKS,
     ONE_WORD_STREET_SUFFIXES,
     ROAD_HEADS,
     ROUTE_WORDS,
@@ -122,6 +125,38 @@ def is_square_name(words: list[str]) -> bool:
     first, nxt = words[0], words[1]
     return first in SQUARE_PREFIXES or first == "place" and (
         nxt in ("du", "de", "des", "d'") or nxt.startswith("d'"))
+
+
+def leading_head(words: list[str]) -> tuple[str, str | None] | None:
+    """The class a name's first word says in another language ("Jardim de João Chagas": a
+    park, "Igreja de São Francisco": a church); None for a lone word."""
+    words = [w for w in words if w != "the"]
+    return LEADING_HEADS.get(words[0]) if len(words) >= 2 else None
+
+
+# The class words that lead a name in another language (streets, squares, parks, churches)
+_LEADING_WORDS = (STREET_PREFIXES | SQUARE_PREFIXES | set(LEADING_HEADS)) - {"via", "boulevard"}
+
+
+def lower_leading_name_end(toks: list[Tok], i: int) -> int | None:
+    """"jardim de joão chagas", "rua de santa catarina", "piazza della signoria": a leading
+    class word of another language, then its article or preposition and words outside the
+    vocabulary, is a name when written in lower case too (where no capital marks it). The end
+    of the name, or None."""
+    if toks[i].cap or toks[i].low not in _LEADING_WORDS:
+        return None
+    j, end = i + 1, None
+    while j < len(toks) and not toks[j].punct and not toks[j].cap:
+        w = toks[j].low
+        if w in NAME_LINKS and j + 1 < len(toks) and not toks[j + 1].punct and \
+                not known(toks[j + 1].low):
+            j += 1
+        elif not known(w) and w not in NAME_LINKS and not w[:1].isdigit():
+            j += 1
+            end = j
+        else:
+            break
+    return end
 
 
 def abbreviated_street_at(toks: list[Tok], i: int) -> bool:

@@ -1,0 +1,50 @@
+"""Names of southern Europe (issue 11, blind porto-unseen-v3): a class word that leads the name
+("Jardim de ...", "Iglesia de ...", "Piazza della ..."), written in lower case too, a date
+inside it ("Campo 24 de Agosto"), a name set right after the target's noun, a direction taken
+from a place said first; and the named object whose kind is the one sought under another class
+(leisure=sports_centre mapped as a pitch)."""
+
+from __future__ import annotations
+
+from worlds_flow.agents.heuristic_interpret import interpret
+
+
+def _anchors(text: str) -> list[tuple[str, str, str | None]]:
+    return [(a.phrase, a.relation, a.cls) for a in interpret(text)[0].anchors]
+
+
+def test_a_lower_case_name_led_by_its_class_word_is_the_target() -> None:
+    """Before: "giardino di boboli" (no capital) was no name: no class, no anchor, an aborted
+    mission with no candidate."""
+    interp, _ = interpret("giardino di boboli")
+    assert (interp.target_class, interp.target_name) == ("park", "giardino di boboli")
+    interp, _ = interpret("piazza della signoria")
+    assert (interp.target_class, interp.target_name) == ("plaza", "piazza della signoria")
+
+
+def test_a_lower_case_street_led_by_its_class_word_is_an_anchor() -> None:
+    assert _anchors("the cafe on calle de alcalá near the bank")[0] == (
+        "calle de alcalá", "along", "road")
+
+
+def test_the_leading_class_word_gives_a_name_its_class() -> None:
+    """Before: "Iglesia de San Nicolás" had no class (its last word is no head word)."""
+    interp, _ = interpret("The Iglesia de San Nicolás")
+    assert interp.target_class == "place_of_worship"
+    assert _anchors("The bench by the Chiesa di San Marco.")[0][2] == "place_of_worship"
+
+
+def test_a_car_park_named_parque_stays_a_car_park() -> None:
+    """"Parque" also leads car parks' names: it gives no class of its own."""
+    text = "Find the multi-storey car park named Parque Estacionamento Pte. Luiz I."
+    assert _anchors(text)[0][2] == "parking"
+
+
+def test_a_date_inside_a_name_keeps_it_whole() -> None:
+    """Before: "Rue du 4 Septembre" broke at the number into "Rue du" and nothing."""
+    assert _anchors("The cafe next to Rue du 4 Septembre.")[0][0] == "Rue du 4 Septembre"
+    interp, _ = interpret("There is a garden, the Jardín del 2 de Mayo, just east of the "
+                          "station. Fly to the garden.")
+    assert interp.target_name == "Jardín del 2 de Mayo"
+    assert _anchors("the park by Avenida 5 de Outubro")[0][0] == "Avenida 5 de Outubro"
+
