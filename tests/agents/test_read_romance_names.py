@@ -48,3 +48,26 @@ def test_a_date_inside_a_name_keeps_it_whole() -> None:
     assert interp.target_name == "Jardín del 2 de Mayo"
     assert _anchors("the park by Avenida 5 de Outubro")[0][0] == "Avenida 5 de Outubro"
 
+
+def test_a_name_right_after_the_target_noun_is_its_own() -> None:
+    """Before: "Go to the square, Plaza de Oriente." took the square as one near the Plaza de
+    Oriente: the square itself was never a candidate."""
+    assert interpret("Go to the square, Plaza de Oriente.")[0].target_name == "Plaza de Oriente"
+    text = "near the bus station there is a sports centre, Club Deportivo Alameda. go there"
+    assert interpret(text)[0].target_name == "Club Deportivo Alameda"
+
+
+def test_a_name_of_no_class_after_a_definite_target_says_where_it_is() -> None:
+    assert interpret("Tallest building, Canary Wharf.")[0].target_name is None
+
+
+def test_a_direction_from_a_place_said_first_locates_the_target() -> None:
+    """Before: "Coming from X, go south: the nearest car park" read the car park as near X."""
+    text = "Coming from the Giardino di Boboli, go south: the nearest car park on that side."
+    assert _anchors(text) == [("Giardino di Boboli", "south_of", "park")]
+    assert _anchors("Go west from the Rose Garden to the nearest car park.")[0][:2] == (
+        "Rose Garden", "west_of")
+    # a way with no direction after the comma says nothing of where the target lies
+    text = "From the Oberanger, go onto Sankt-Jakobs-Platz. On the square there is a playground."
+    assert "Oberanger" not in [a for a, _r, _c in _anchors(text)]
+

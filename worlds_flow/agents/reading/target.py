@@ -108,17 +108,24 @@ def _apposed_late(sp: SentenceParse, t: Mention) -> Mention | None:
     """"this garden hanging on the cliff above X, the NAME, all terraces of ...", "look for the
     public swimming stadium on the harbour side of the road, the NAME.": a bare "the NAME" set
     off by a comma at the end of the target's clause, past only the places that locate it,
-    names the target. The name stays an anchor too: grounding takes it as the target's only
+    names the target; so does a NAME right after its noun ("Go to the square, Praça X.").
+    The name stays an anchor too: grounding takes it as the target's only
     when its object is of the class sought ("near the river, the Thames" names the river)."""
     toks = sp.toks
     for k in range(t.end, len(toks) - 2):
         if toks[k].low in V.CLAUSE_WORDS or toks[k].low in ("is", "are", "was", ";"):
             return None
-        if toks[k].low != "," or toks[k + 1].low != "the":
+        if toks[k].low != ",":
             continue
-        m = mention_at(sp, k + 2)
-        if m is None or m.kind != "name" or m.start != k + 2 or m.cls not in (None, t.cls):
+        # "Go to the square, Praça X.", "there is a sports centre, Sport Clube X.": right
+        # after the target's noun a name needs no "the" when its own words say the class or the
+        # target is introduced ("a"); "Tallest building, Canary Wharf." says where it is
+        at = k + 2 if toks[k + 1].low == "the" else k + 1 if k == t.end else None
+        m = mention_at(sp, at) if at is not None else None
+        if m is None or m.kind != "name" or m.start != at or m.cls not in (None, t.cls):
             continue
+        if at == k + 1 and m.cls is None and t.det not in ("a", "an"):
+            return None
         ends = m.end >= len(toks) or toks[m.end].punct
         between = [x for x in sp.mentions if t.end <= x.start < k]
         located = all(x.kind == "name" or any(r.end <= x.start and r.start >= t.end

@@ -67,16 +67,23 @@ _GOING = ("go", "head", "walk", "drive", "fly", "travel", "continue")
 
 
 def direction_from(sp: SentenceParse, r: RelOcc, obj: Mention) -> str | None:
-    """"From the cathedral go south ...", "Start from X and go west": the way leaves its start
+    """"From the cathedral go south ...", "Start from X and go west", "Coming from X, go
+    south", "Go south from X": the way leaves its start
     in that direction, so what it leads to lies that way of the start (near it, with none)."""
     if r.relation != "from":
         return None
-    words = [t.low for t in sp.toks[obj.end:obj.end + 5]]
+    words = [t.low for t in sp.toks[obj.end:obj.end + 6]]
+    comma = words[:1] == [","]  # "Coming from X, go south: ...", only with its direction
+    if comma:
+        words = words[1:]
     if words[:1] in (["and"], ["then"]):
         words = words[1:]
     if words and words[0] in _GOING:
         d = next((w for w in words[1:4] if w in V.DIRECTIONS), None)
-        return f"{d}_of" if d else "near"
+        return f"{d}_of" if d else None if comma else "near"
+    before = [t.low for t in sp.toks[max(0, r.start - 2):r.start]]
+    if len(before) == 2 and before[0] in _GOING and before[1] in V.DIRECTIONS:
+        return f"{before[1]}_of"  # "Go south from X to the nearest car park"
     return None
 
 
