@@ -6,7 +6,17 @@ from a place said first; and the named object whose kind is the one sought under
 
 from __future__ import annotations
 
+from types import MappingProxyType
+
+from shapely.geometry import box
+
+from tests.agents.invented_maps import building
+from worlds_flow.agents.heuristic_ground import ground
 from worlds_flow.agents.heuristic_interpret import interpret
+from worlds_flow.geo import LocalFrame
+from worlds_flow.sws.model import WorldObject
+from worlds_flow.sws.prior import PriorLayer
+from worlds_flow.sws.state import StructuredWorldState
 
 
 def _anchors(text: str) -> list[tuple[str, str, str | None]]:
@@ -71,3 +81,21 @@ def test_a_direction_from_a_place_said_first_locates_the_target() -> None:
     text = "From the Oberanger, go onto Sankt-Jakobs-Platz. On the square there is a playground."
     assert "Oberanger" not in [a for a, _r, _c in _anchors(text)]
 
+
+def test_the_named_object_of_the_kind_sought_is_the_target_under_another_class() -> None:
+    """Before: "a sports centre, Club X" read as a building, so the pitch the map tags
+    leisure=sports_centre, named Club X, was no candidate: its two buildings were."""
+    club = WorldObject(id="osm:way/1", cls="pitch", subtype="sports_centre",
+                       footprint=box(0, 0, 60, 40), also=(),
+                       names=MappingProxyType({"name": "Club Deportivo Alameda"}),
+                       tags=MappingProxyType({"leisure": "sports_centre",
+                                              "name": "Club Deportivo Alameda"}))
+    objs = [club,
+            building("osm:way/2", box(5, 5, 25, 35), tags={"leisure": "sports_centre"}),
+            building("osm:way/3", box(35, 5, 55, 35), tags={"leisure": "sports_centre"})]
+    prior = PriorLayer.from_objects(objs, LocalFrame(41.14, -8.61), source="memory:club",
+                                    content_hash="club001")
+    text = "There is a sports centre, Club Deportivo Alameda. go there"
+    interp, parse = interpret(text)
+    g = ground(interp, parse, StructuredWorldState(prior), seed=0, instruction=text)
+    assert g.candidates[0].object_id == "osm:way/1", g.candidates

@@ -182,6 +182,7 @@ def ground(
         if lead.cls not in ("road", "railway", "waterway") and (
                 interp.target_class is None
                 or of_kind(lead, interp.target_class, interp.target_subtype)
+                or _same_kind(interp, lead)
                 or _class_from_name(interp, own, lead)
                 or _kin_named(interp, own, lead, instruction)):
             own_obj = lead
@@ -276,6 +277,13 @@ def _capitalised(sws: StructuredWorldState, a: ParsedAnchor, instruction: str,
         return []
     objs = resolve_named(sws, replace(a, named=True), rng, turns, keep=None)
     return [o for o in objs if o.name and normalize_name(o.name) == normalize_name(a.phrase)]
+
+
+def _same_kind(interp: Interpretation, lead: WorldObject) -> bool:
+    """The named object is of the very kind the words name, mapped under another class ("a
+    sports centre, Sport Clube X": leisure=sports_centre, a pitch, where "sports centre" reads
+    as a building): the kind is the more precise of the two statements."""
+    return interp.target_subtype is not None and lead.subtype == interp.target_subtype
 
 
 def _class_from_name(interp: Interpretation, own: ParsedAnchor, lead: WorldObject) -> bool:
