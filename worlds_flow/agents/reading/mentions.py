@@ -3,8 +3,8 @@
 A *name* is a run of capitalised words (connectors "of", "the", "and" inside it when a capital
 follows; an "and" after a complete name such as "... Road and ..." joins two names), possibly with
 unknown lower-case words ("Helsingin tuomiokirkko", "West Midlands police custody Suite") and a
-generic head after it ("the One Stop building"); or a lower-case run ending in a name head
-("leslie road", "silver street", "the jesus college squash courts building"). Class words inside
+generic head after it ("the One Stop building"); or a lower-case name (`lower_names`: "leslie
+road", "the jesus college squash courts building", "jardim de joão chagas"). Class words inside
 a name ("Temple Place", "Tennis Court Terrace", "One Stop") are part of it: the name's class is
 its last head word's.
 
@@ -19,18 +19,16 @@ import re
 from worlds_flow.agents.reading import vocab as V
 from worlds_flow.agents.reading.generics import (
     NO_MENTION_BEFORE,
-    GenericPhrases,
     Mention,
     span_text,
 )
+from worlds_flow.agents.reading.lower_names import LowerNames, verb_or_adverb
 from worlds_flow.agents.reading.name_heads import NAME_HEADS, ROAD_HEADS
 from worlds_flow.agents.reading.streets import (
-    abbreviated_street_at,
     core_end,
     is_square_name,
     is_street_name,
     leading_head,
-    lower_leading_name_end,
     numbered_street_end,
 )
 from worlds_flow.agents.reading.tokens import COMPASS, field_label_end
@@ -49,13 +47,6 @@ from worlds_flow.agents.reading.words import (
 _TITLE_HEADS = {"hall", "halls"}
 _CONNECTORS = {"of", "the", "and", "de", "la", "le", "du", "del", "da", "von", "der", "des", "do",
                "dos", "das"}
-# Road heads that end a lower-case name ("leslie road"); verbs and common words ("walk north",
-# "the way", "close to") only end a capitalised one.
-_LOWER_ROAD_HEADS = {"road", "roads", "street", "streets", "lane", "avenue", "ave", "rd",
-                     "gardens", "crescent", "terrace", "boulevard", "causeway", "parade", "mews",
-                     "drive", "grove"}
-# Words after "close" that make it the adjective ("close to", "close by"), not a Close.
-_CLOSE_ADVERBS = {"to", "by", "together", "enough", "up", "behind", "beside"}
 _CAP_PART_BREAK = {"side", "edge", "corner", "front", "back", "part", "section", "entrance",
                    "top", "bottom", "middle", "half"}
 _PART_DETERMINERS = {"the", "its", "their", "this", "that", "a", "an"}
@@ -75,35 +66,11 @@ def _vehicle_word(low: str) -> bool:
     return ow is not None and ow[0] == "vehicle"
 
 
-def _verb_or_adverb(low: str) -> bool:
-    """An English participle or adverb ("counting", "-ly"): it follows a name, never ends one."""
-    return len(low) > 4 and low.endswith(("ing", "ly"))
-
-
-# What a lone lower-case name follows: an article, or the last word of a relation phrase
-_BEFORE_LONE_NAME = frozenset({"the", "of", "to", "from", "near", "beside", "behind", "inside",
-                               "opposite", "outside", "past"})
-
-
-def _name_word(w: str) -> bool:
-    """One word, or a hyphenated compound of words not all in the vocabulary
-    ("sendlinger-tor-platz"; "two-storey" is a modifier)."""
-    parts = w.split("-")
-    return all(p.isalpha() for p in parts) and (len(parts) == 1 or not all(
-        known(p) for p in parts))
-
-
-def _participle(low: str) -> bool:
-    """A past participle that describes a building ("detached", "terraced", "thatched",
-    "whitewashed"): an English word of its kind, no unknown word of a lower-case name."""
-    return len(low) > 5 and low.endswith("ed")
-
-
 # A road's number ("A38", "M6", "B4127", "I-95") or a motorway junction's ("J6")
 _ROAD_NUMBER = re.compile(r"(?:[ABM]\d{1,4}(?:\(M\))?|I-\d{1,3}|J\d{1,2}[a-z]?)")
 
 
-class Chunker(GenericPhrases):
+class Chunker(LowerNames):
     """Finds the mentions of one sentence (token list) of the normalised text: its names, and
     the generic phrases of `GenericPhrases`."""
 
@@ -309,7 +276,7 @@ class Chunker(GenericPhrases):
                 j += 1
                 continue
             if not known(t.low) and not self.rel_start(j) and not t.low[:1].isdigit() and \
-                    not _verb_or_adverb(t.low) and toks[j - 1].low not in ROAD_HEADS:
+                    not verb_or_adverb(t.low) and toks[j - 1].low not in ROAD_HEADS:
                 j += 1  # "Helsingin tuomiokirkko", "West Midlands police custody Suite"
                 continue  # (not "Via Roma counting", "until Elm Road ends")
             if self._name_number(j):
@@ -405,64 +372,6 @@ class Chunker(GenericPhrases):
             a += 1  # a lower-case article is not part of the name; "The Broadway" keeps it
         phrase = span_text(self.text, toks, a, b)
         return Mention(a, b, "name", phrase, cls, sub, head=head)
-
-    def _lower_name_at(self, i: int) -> Mention | None:
-        """A lower-case name ending in a name head: "leslie road", "silver street", "the jesus
-        college squash courts building" (the longest run that ends in a head)."""
-        toks = self.toks
-        t = toks[i]
-        if abbreviated_street_at(toks, i):
-            return self._make_name(i, i + 2)
-        lead = lower_leading_name_end(toks, i)
-        if lead is not None:
-            return self._make_name(i, lead)
-        if t.cap or t.punct or known(t.low) and colour_of(t.low) is None \
-                or t.low in V.ROAD_MODIFIERS:
-            return None
-        best = None
-        j = i
-        while j < len(toks) and j - i < 7 and not toks[j].punct and not toks[j].cap \
-                and not self.rel_start(j):
-            h = name_head(toks[j].low)
-            if h is not None and j > i:
-                words = [x.low for x in toks[i:j]]
-                road = toks[j].low in _LOWER_ROAD_HEADS  # not "walk", "way", "close"
-                unknown = sum(not known(w) and name_head(w) is None and not _participle(w)
-                              for w in words)
-                if h[0] == "road" and unknown == len(words) and not (
-                        toks[j].low == "close" and j + 1 < len(toks)
-                        and toks[j + 1].low in _CLOSE_ADVERBS):
-                    # "the turn onto elm close", "on copperfield way": a street word that is
-                    # also a common word ("close", "way", "walk") after nothing but name words
-                    road = True
-                if road or unknown >= 2:  # "the public building" is no name; "leslie road" is
-                    best = j + 1
-            elif known(toks[j].low) and colour_of(toks[j].low) is None and \
-                    object_word(toks[j].low) is None:
-                break
-            elif toks[j].low.endswith("'s") and object_word(toks[j].low[:-2]) is not None:
-                break  # "a primary school's grounds": an object's own land, no name
-            j += 1
-        if best is None and self._lone_lower_name(i):
-            best = i + 1
-        if best is None or tuple(x.low for x in toks[best - 2:best]) in V.COMPOUNDS:
-            return None  # "the tennis courts": a generic compound, not a name
-        return self._make_name(i, best)
-
-    def _lone_lower_name(self, i: int) -> bool:
-        """"next to the aldi on copperfield way": in a text written wholly in lower case,
-        capitals tell no name apart, so a word outside the vocabulary (no name head: "the hill"
-        is generic) that is the whole noun phrase after "the", or after the preposition of a
-        relation ("just north of sendlinger-tor-platz"), is a name of its own."""
-        toks = self.toks
-        w = toks[i].low
-        if i == 0 or toks[i - 1].low not in _BEFORE_LONE_NAME or \
-                self.text != self.text.lower() or not _name_word(w) or known(w) or \
-                name_head(w) is not None or _participle(w) or \
-                _verb_or_adverb(w):  # (a vocabulary word used as a noun, "the green", is no name)
-            return False
-        return i + 1 >= len(toks) or toks[i + 1].punct or self.rel_start(i + 1)
-
 
     def _street(self, i: int, end: int) -> Mention:
         """A numbered street or route ("5th Ave", "Rt. 30"): a name of class road."""

@@ -1,0 +1,108 @@
+"""Lower-case names: where no capital marks a name, a run ending in a name head ("leslie road",
+"the jesus college squash courts building"), a class word of another language leading its
+article and name words ("jardim de joão chagas", `streets.lower_leading_name_end`), or, in a text
+written wholly in lower case, a lone word outside the vocabulary ("next to the aldi"). Part of
+the chunker (`mentions.Chunker`), which makes the name's mention."""
+
+from __future__ import annotations
+
+from worlds_flow.agents.reading import vocab as V
+from worlds_flow.agents.reading.generics import GenericPhrases, Mention
+from worlds_flow.agents.reading.streets import abbreviated_street_at, lower_leading_name_end
+from worlds_flow.agents.reading.words import colour_of, known, name_head, object_word
+
+# Road heads that end a lower-case name ("leslie road"); verbs and common words ("walk north",
+# "the way", "close to") only end a capitalised one.
+_LOWER_ROAD_HEADS = {"road", "roads", "street", "streets", "lane", "avenue", "ave", "rd",
+                     "gardens", "crescent", "terrace", "boulevard", "causeway", "parade", "mews",
+                     "drive", "grove"}
+# Words after "close" that make it the adjective ("close to", "close by"), not a Close.
+_CLOSE_ADVERBS = {"to", "by", "together", "enough", "up", "behind", "beside"}
+
+
+def verb_or_adverb(low: str) -> bool:
+    """An English participle or adverb ("counting", "-ly"): it follows a name, never ends one."""
+    return len(low) > 4 and low.endswith(("ing", "ly"))
+
+
+# What a lone lower-case name follows: an article, or the last word of a relation phrase
+_BEFORE_LONE_NAME = frozenset({"the", "of", "to", "from", "near", "beside", "behind", "inside",
+                               "opposite", "outside", "past"})
+
+
+def _name_word(w: str) -> bool:
+    """One word, or a hyphenated compound of words not all in the vocabulary
+    ("sendlinger-tor-platz"; "two-storey" is a modifier)."""
+    parts = w.split("-")
+    return all(p.isalpha() for p in parts) and (len(parts) == 1 or not all(
+        known(p) for p in parts))
+
+
+def _participle(low: str) -> bool:
+    """A past participle that describes a building ("detached", "terraced", "thatched",
+    "whitewashed"): an English word of its kind, no unknown word of a lower-case name."""
+    return len(low) > 5 and low.endswith("ed")
+
+
+class LowerNames(GenericPhrases):
+    """The lower-case names of one sentence; `mentions.Chunker` gives `_make_name`."""
+
+    def _make_name(self, a: int, b: int) -> Mention:
+        raise NotImplementedError
+
+    def _lower_name_at(self, i: int) -> Mention | None:
+        """A lower-case name ending in a name head: "leslie road", "silver street", "the jesus
+        college squash courts building" (the longest run that ends in a head)."""
+        toks = self.toks
+        t = toks[i]
+        if abbreviated_street_at(toks, i):
+            return self._make_name(i, i + 2)
+        lead = lower_leading_name_end(toks, i)
+        if lead is not None:
+            return self._make_name(i, lead)
+        if t.cap or t.punct or known(t.low) and colour_of(t.low) is None \
+                or t.low in V.ROAD_MODIFIERS:
+            return None
+        best = None
+        j = i
+        while j < len(toks) and j - i < 7 and not toks[j].punct and not toks[j].cap \
+                and not self.rel_start(j):
+            h = name_head(toks[j].low)
+            if h is not None and j > i:
+                words = [x.low for x in toks[i:j]]
+                road = toks[j].low in _LOWER_ROAD_HEADS  # not "walk", "way", "close"
+                unknown = sum(not known(w) and name_head(w) is None and not _participle(w)
+                              for w in words)
+                if h[0] == "road" and unknown == len(words) and not (
+                        toks[j].low == "close" and j + 1 < len(toks)
+                        and toks[j + 1].low in _CLOSE_ADVERBS):
+                    # "the turn onto elm close", "on copperfield way": a street word that is
+                    # also a common word ("close", "way", "walk") after nothing but name words
+                    road = True
+                if road or unknown >= 2:  # "the public building" is no name; "leslie road" is
+                    best = j + 1
+            elif known(toks[j].low) and colour_of(toks[j].low) is None and \
+                    object_word(toks[j].low) is None:
+                break
+            elif toks[j].low.endswith("'s") and object_word(toks[j].low[:-2]) is not None:
+                break  # "a primary school's grounds": an object's own land, no name
+            j += 1
+        if best is None and self._lone_lower_name(i):
+            best = i + 1
+        if best is None or tuple(x.low for x in toks[best - 2:best]) in V.COMPOUNDS:
+            return None  # "the tennis courts": a generic compound, not a name
+        return self._make_name(i, best)
+
+    def _lone_lower_name(self, i: int) -> bool:
+        """"next to the aldi on copperfield way": in a text written wholly in lower case,
+        capitals tell no name apart, so a word outside the vocabulary (no name head: "the hill"
+        is generic) that is the whole noun phrase after "the", or after the preposition of a
+        relation ("just north of sendlinger-tor-platz"), is a name of its own."""
+        toks = self.toks
+        w = toks[i].low
+        if i == 0 or toks[i - 1].low not in _BEFORE_LONE_NAME or \
+                self.text != self.text.lower() or not _name_word(w) or known(w) or \
+                name_head(w) is not None or _participle(w) or \
+                verb_or_adverb(w):  # (a vocabulary word used as a noun, "the green", is no name)
+            return False
+        return i + 1 >= len(toks) or toks[i + 1].punct or self.rel_start(i + 1)
