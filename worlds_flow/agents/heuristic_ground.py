@@ -26,6 +26,7 @@ from worlds_flow.agents.grounding.anchors import (
     bracketed_aliases,
     by_the_other_places,
     by_the_places,
+    distinct,
     gap_to,
     joined_name,
     own_name,
@@ -46,6 +47,7 @@ from worlds_flow.agents.grounding.facts import (
     separate_own,
     stated_facts,
 )
+from worlds_flow.agents.grounding.names import written_name
 from worlds_flow.agents.grounding.pools import (
     basins_pool,
     context_pool,
@@ -100,6 +102,11 @@ def ground(
     rng = random.Random(seed * 7919 + 17)
     g = Grounding()
     turns = [0]
+    # A name written in lower case ("inside kaisaniemi park") is a name: matched as one, before
+    # any generic resolution
+    parse = replace(parse, anchors=[replace(a, named=True) if not a.named and not a.vehicle
+                                    and written_name(sws, a.phrase, turns) else a
+                                    for a in parse.anchors])
     named = [a for a in parse.anchors if a.named]
     generic = [a for a in parse.anchors if not a.named]
     resolved: list[WorldObject] = []
@@ -152,9 +159,11 @@ def ground(
         # "across Elm Street from the church": the church is sought around the street
         pair = (second_objects(sws, a, None, rng, turns, radius_m)
                 if a.second is not None and a.second.named else [])
+        taken = [o.id for p, objs in g.anchor_objects.items() for o in objs if p != a.phrase]
         objs = (_capitalised(sws, a, instruction, rng, turns)
-                or resolve_generic(sws, a, [*resolved, *pair], turns, radius_m)
-                or unnamed.get(a.phrase, [])
+                or resolve_generic(sws, a, [*resolved, *pair], turns, radius_m, taken,
+                                   interp)
+                or distinct(unnamed.get(a.phrase, []), taken)
                 if turns[0] < max_turns else [])
         if objs:
             g.anchor_objects[a.phrase] = [objs[0], *pair] if pair else objs

@@ -14,7 +14,7 @@ from worlds_flow.agents.grounding.facts import UMBRELLA_CLASSES, of_kind
 from worlds_flow.agents.grounding.names import name_match, own_names
 from worlds_flow.agents.heuristic_interpret import Parse, ParsedAnchor
 from worlds_flow.agents.reading.name_heads import ROAD_HEADS
-from worlds_flow.agents.reading.words import object_word
+from worlds_flow.agents.reading.words import known, object_word
 from worlds_flow.records import Interpretation
 from worlds_flow.sws.model import WorldObject
 from worlds_flow.sws.names import normalize_name
@@ -306,12 +306,31 @@ def extent_rank(o: WorldObject) -> int:
 SPORT_CLASSES = ("pitch",)
 
 
+def distinct(objs: Sequence[WorldObject], taken: Iterable[str]) -> list[WorldObject]:
+    """``objs`` less those another anchor of the description stands for (``taken`` ids): two
+    anchors said apart ("inside kaisaniemi park ... west of the botanical garden") are two
+    objects, unless no other object fits."""
+    ids = set(taken)
+    return [o for o in objs if o.id not in ids] or list(objs)
+
+
+def not_the_kind_sought(a: ParsedAnchor, o: WorldObject, interp: Interpretation | None) -> bool:
+    """An anchor of the class sought with no kind stated ("the pitch" by tennis courts, "the
+    botanical garden" by a playground) is of another kind than the one sought: ``o`` is not
+    of the kind sought, when a kind is."""
+    return interp is None or not (
+        a.head_class == interp.target_class and a.head_subtype is None
+        and interp.target_subtype is not None and o.subtype == interp.target_subtype)
+
+
 def resolve_generic(sws: StructuredWorldState, a: ParsedAnchor,
                     around: Sequence[WorldObject], turns: list[int],
-                    radius: float) -> list[WorldObject]:
+                    radius: float, taken: Iterable[str] = (),
+                    interp: Interpretation | None = None) -> list[WorldObject]:
     """The nearest few objects of the anchor's class (of its kind, for an umbrella class: "the
     bank" is amenity=bank, not the nearest amenity; for a pitch, its sport) around the named
-    anchors, every segment of a named street included."""
+    anchors, every segment of a named street included; none another anchor stands for
+    (``taken``: `distinct`), none of the kind sought (`not_the_kind_sought`)."""
     if a.head_class is None or not around:
         return []
     kinds: list[str | None] = [None]
@@ -324,12 +343,13 @@ def resolve_generic(sws: StructuredWorldState, a: ParsedAnchor,
             for o, s in find_objects(sws, cls=a.head_class, subtype=kind, near=anchor.id,
                                      within_m=radius, limit=10):
                 d = s.distance_m or 0.0
-                if o.subtype == "underground":  # not visible from above
-                    continue
+                if o.subtype == "underground" or not not_the_kind_sought(a, o, interp):
+                    continue  # (not visible from above)
                 if o.id not in out or d < out[o.id][0]:
                     out[o.id] = (d, o)
         if out:
-            return [o for _d, o in sorted(out.values(), key=lambda t: (t[0], t[1].id))][:3]
+            near = [o for _d, o in sorted(out.values(), key=lambda t: (t[0], t[1].id))]
+            return distinct(near, taken)[:3]
     return []
 
 
@@ -419,9 +439,13 @@ def said_again(a: ParsedAnchor, named: Sequence[tuple[ParsedAnchor, WorldObject]
             for i in _at_words(low, f"{det} {a.phrase.lower()}")]
     if not said:
         return None
+    # A word that qualifies the noun and is no word of the name ("the botanical garden" after
+    # Kaisaniemi Park) says another object of the class, not the named one again.
+    qualifiers = {w for w in normalize_name(a.phrase).split()[:-1] if not known(w)}
     for b, lead in named:
         i = low.find(b.phrase.lower())
-        if 0 <= i < said[-1] and of_kind(lead, a.head_class, a.head_subtype):
+        if 0 <= i < said[-1] and of_kind(lead, a.head_class, a.head_subtype) and qualifiers <= {
+                w for n, _w in own_names(lead) for w in n.split()}:
             return lead
     return None
 

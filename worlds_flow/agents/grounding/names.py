@@ -5,7 +5,7 @@ names the street it stands on, so an address only answers a phrase nothing is na
 from __future__ import annotations
 
 from worlds_flow.agents.reading.name_heads import ROAD_HEADS, SQUARE_PREFIXES, STREET_PREFIXES
-from worlds_flow.agents.reading.words import object_word
+from worlds_flow.agents.reading.words import known, object_word
 from worlds_flow.sws.model import WorldObject
 from worlds_flow.sws.names import field_weight, normalize_name, trigrams
 from worlds_flow.sws.state import StructuredWorldState
@@ -145,3 +145,15 @@ def name_match(sws: StructuredWorldState, phrase: str,
     # Nothing is named so: objects whose address is the phrase (find's 0.85 address weight).
     return [(o, s) for o, s in hits if s >= NAME_MIN_SCORE]
 
+
+
+def written_name(sws: StructuredWorldState, phrase: str, turns: list[int]) -> bool:
+    """A phrase the reading took as generic that is a name all the same, written in lower case
+    ("inside kaisaniemi park": the park the map names Kaisaniemi Park): it holds a word the
+    reading's vocabulary does not know, and an object's own name is exactly the phrase (without
+    its article). A phrase of known words only ("the playground", "the small park") names no
+    one object, whatever the map calls so."""
+    forms = phrase_forms(phrase)
+    if all(known(w) for f in forms for w in f.split()):
+        return False
+    return any(n in forms for o, _s in name_match(sws, phrase, turns) for n, _w in own_names(o))

@@ -12,6 +12,7 @@ from collections.abc import Sequence
 import shapely
 from shapely.strtree import STRtree
 
+from worlds_flow.agents.grounding.anchors import not_the_kind_sought
 from worlds_flow.agents.grounding.facts import relation_facts
 from worlds_flow.agents.heuristic_interpret import ParsedAnchor
 from worlds_flow.records import Interpretation
@@ -59,9 +60,7 @@ def unnamed_anchors(sws: StructuredWorldState, interp: Interpretation,
     for a in anchors:
         assert a.head_class is not None
         objs = _of_class(sws, a.head_class, a.head_subtype, turns)
-        if a.head_class == interp.target_class and a.head_subtype is None and \
-                interp.target_subtype is not None:
-            objs = [o for o in objs if o.subtype != interp.target_subtype]
+        objs = [o for o in objs if not_the_kind_sought(a, o, interp)]
         if not objs:
             continue
         pairs = tree.query([o.footprint for o in objs], predicate="dwithin", distance=radius)

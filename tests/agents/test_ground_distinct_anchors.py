@@ -1,0 +1,76 @@
+"""Generic anchors resolved to distinct, well-chosen objects (issue 11, helsinki-unseen-v3 001:
+"inside kaisaniemi park there's a small playground, about 400 square metres, on the west side of
+the botanical garden"). Before, both lower-case anchors were generic and both resolved to one park
+of the map. Now a name written in lower case is matched as a name, a qualified noun said after it
+("the botanical garden") is another object, and two anchors stand for two objects. Invented
+sentences and maps."""
+
+from __future__ import annotations
+
+from types import MappingProxyType
+
+import pytest
+from shapely.geometry import box
+
+from worlds_flow.agents.heuristic_ground import ground
+from worlds_flow.agents.heuristic_interpret import interpret
+from worlds_flow.geo import LocalFrame
+from worlds_flow.sws.model import WorldObject
+from worlds_flow.sws.prior import PriorLayer
+from worlds_flow.sws.state import StructuredWorldState
+
+
+def _park(oid: str, geom, kind: str = "park", **names: str) -> WorldObject:
+    return WorldObject(id=oid, cls="park", subtype=kind, footprint=geom,
+                       names=MappingProxyType(dict(names)),
+                       tags=MappingProxyType({"leisure": kind}))
+
+
+def _world(objs: list[WorldObject], tag: str) -> StructuredWorldState:
+    return StructuredWorldState(PriorLayer.from_objects(
+        objs, LocalFrame(60.17, 24.94), source=f"memory:{tag}", content_hash=tag))
+
+
+@pytest.fixture(scope="module")
+def two_parks() -> StructuredWorldState:
+    """Varvik Park (Finnish name, English name:en) with a botanical garden in its east part and
+    a 400 m2 playground just west of the garden; a decoy park far east, of no such name, with
+    a garden and a 400 m2 playground just west of it (first by id)."""
+    return _world([
+        _park("k:varvik", box(0, 0, 400, 300), name="Varvikin puisto",
+              **{"name:en": "Varvik Park"}),
+        _park("k:garden", box(250, 50, 380, 250), "garden",
+              name="Varvikin kasvitieteellinen puutarha"),
+        _park("t:target", box(200, 130, 220, 150), "playground"),
+        _park("t:north", box(300, 265, 320, 285), "playground"),
+        _park("a:decoy_park", box(2000, 0, 2300, 300)),
+        _park("a:decoy_garden", box(2150, 50, 2250, 250), "garden"),
+        _park("a:decoy_play", box(2100, 140, 2120, 160), "playground"),
+    ], "varvik01")
+
+
+TEXT = ("inside varvik park there's a small playground, about 400 square metres, on the west side "
+        "of the botanical garden. head there please")
+
+
+def test_a_lower_case_name_is_the_named_object_and_the_other_anchor_another(
+        two_parks: StructuredWorldState) -> None:
+    """Before: 'varvik park' was generic like 'botanical garden', both were sought by the
+    playgrounds, and the decoy (first by id) led as often as the playground of Varvik Park."""
+    interp, parse = interpret(TEXT)
+    assert [a.named for a in parse.anchors] == [False, False], parse.anchors  # lower case
+    for seed in range(3):
+        g = ground(interp, parse, two_parks, seed=seed, instruction=TEXT)
+        assert [o.id for o in g.anchor_objects["varvik park"]] == ["k:varvik"], g.anchor_objects
+        assert g.anchor_objects["botanical garden"][0].id == "k:garden", g.anchor_objects
+        assert g.candidates[0].object_id == "t:target", g.candidates
+
+
+def test_a_phrase_of_known_words_is_no_name(two_parks: StructuredWorldState) -> None:
+    """'the park' names no one object, even where one is mapped with the name "Park"."""
+    sws = _world([_park("k:park", box(0, 0, 100, 100), name="Park"),
+                  _park("t:play", box(110, 40, 130, 60), "playground")], "varvik02")
+    text = "the small playground just east of the park"
+    interp, parse = interpret(text)
+    g = ground(interp, parse, sws, seed=0, instruction=text)
+    assert not any(a.named for a in g.anchors), g.anchors
