@@ -1,9 +1,10 @@
 """Generic anchors resolved to distinct, well-chosen objects (issue 11, helsinki-unseen-v3 001:
 "inside kaisaniemi park there's a small playground, about 400 square metres, on the west side of
-the botanical garden"). Before, both lower-case anchors were generic and both resolved to one park
-of the map. Now a name written in lower case is matched as a name, a qualified noun said after it
-("the botanical garden") is another object, and two anchors stand for two objects. Invented
-sentences and maps."""
+the botanical garden"). Before, both lower-case anchors were generic, both resolved to one park
+of the map, and the first 60 equally placed playgrounds were taken by id order. Now a name
+written in lower case is matched as a name, a qualified noun said after it ("the botanical
+garden") is another object, two anchors stand for two objects, and a cap on the objects sought
+orders them by what the reading states first. Invented sentences and maps."""
 
 from __future__ import annotations
 
@@ -74,3 +75,41 @@ def test_a_phrase_of_known_words_is_no_name(two_parks: StructuredWorldState) -> 
     interp, parse = interpret(text)
     g = ground(interp, parse, sws, seed=0, instruction=text)
     assert not any(a.named for a in g.anchors), g.anchors
+
+
+def test_two_generic_anchors_are_two_objects() -> None:
+    """Nothing named: 'the big park' and 'the botanical garden' are both parks of no kind,
+    sought by the playgrounds; before, both were resolved to the same objects (the garden the
+    playground lies in and west of at once)."""
+    sws = _world([
+        _park("k:big", box(0, 0, 400, 300)),
+        _park("k:garden", box(250, 50, 380, 250), "garden"),
+        _park("t:target", box(200, 130, 220, 150), "playground"),
+    ], "varvik03")
+    text = "in the big park there is a small playground on the west side of the botanical garden"
+    interp, parse = interpret(text)
+    assert [a.phrase for a in parse.anchors] == ["big park", "botanical garden"], parse.anchors
+    g = ground(interp, parse, sws, seed=0, instruction=text)
+    first = g.anchor_objects["big park"][0].id
+    assert g.anchor_objects["botanical garden"][0].id != first, g.anchor_objects
+
+
+def test_a_cap_on_the_objects_sought_keeps_the_stated_size_first() -> None:
+    """Seventy 100 m2 playgrounds, each just west of a garden, and the one of about 400 m2,
+    last by id: the cap on the objects sought took the first 60 by id, so the 400 m2 one and
+    its garden were never looked at and it was not even a candidate."""
+    objs: list[WorldObject] = []
+    for i in range(70):
+        x, y = 300.0 * (i % 10), 300.0 * (i // 10)
+        objs += [_park(f"p:{i:02d}", box(x, y, x + 10, y + 10), "playground"),
+                 _park(f"g:{i:02d}", box(x + 20, y - 20, x + 60, y + 30), "garden")]
+    x, y = 3000.0, 3000.0
+    objs += [_park("z:target", box(x, y, x + 20, y + 20), "playground"),
+             _park("z:garden", box(x + 30, y - 20, x + 70, y + 40), "garden")]
+    sws = _world(objs, "varvik04")
+    text = "a small playground, about 400 square metres, on the west side of a garden"
+    interp, parse = interpret(text)
+    assert interp.attributes.get("area"), interp
+    g = ground(interp, parse, sws, seed=0, instruction=text)
+    assert g.anchor_objects["garden"][0].id == "z:garden", g.anchor_objects
+    assert g.candidates[0].object_id == "z:target", g.candidates

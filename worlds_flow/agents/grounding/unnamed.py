@@ -12,8 +12,8 @@ from collections.abc import Sequence
 import shapely
 from shapely.strtree import STRtree
 
-from worlds_flow.agents.grounding.anchors import not_the_kind_sought
-from worlds_flow.agents.grounding.facts import relation_facts
+from worlds_flow.agents.grounding.anchors import distinct, not_the_kind_sought
+from worlds_flow.agents.grounding.facts import area_fact, relation_facts
 from worlds_flow.agents.heuristic_interpret import ParsedAnchor
 from worlds_flow.records import Interpretation
 from worlds_flow.sws.model import WorldObject
@@ -34,6 +34,24 @@ def _of_class(sws: StructuredWorldState, cls: str, subtype: str | None,
     if not hits and subtype is not None:
         return _of_class(sws, cls, None, turns)
     return hits
+
+
+def stated_order(sought: Sequence[WorldObject], chosen: Sequence[int],
+                 near: dict[str, dict[int, list[WorldObject]]],
+                 interp: Interpretation) -> list[int]:
+    """The objects sought in the order of what the reading states, before any cap: the stated
+    area met first (`area_fact`), then the nearest to the objects of the anchors (the sum over
+    the anchors of the gap to the nearest one); never the map's id order, which says nothing
+    (helsinki-unseen-v3 001 capped 60 equal parks by id and lost the playground)."""
+    area = interp.attributes.get("area")
+
+    def key(j: int) -> tuple[float, float, str]:
+        fit = area_fact(sought[j], area)[0] if area else 1.0
+        gaps = [min(shapely.distance([o.footprint for o in by[j]], sought[j].footprint).tolist())
+                for by in near.values() if by.get(j)]
+        return (-fit, sum(gaps), sought[j].id)
+
+    return sorted(chosen, key=key)
 
 
 def unnamed_anchors(sws: StructuredWorldState, interp: Interpretation,
@@ -73,26 +91,58 @@ def unnamed_anchors(sws: StructuredWorldState, interp: Interpretation,
     most = max(met.values(), default=0)
     if most == 0:
         return {}
-    chosen = sorted((j for j, n in met.items() if n == most), key=lambda j: sought[j].id)
+    chosen = stated_order(sought, [j for j, n in met.items() if n == most], near, interp)
     chosen = chosen[:RANKED_CAP]
     by_phrase = {a.phrase: a for a in anchors}
     scored: list[tuple[float, int]] = []
+    taken: dict[int, dict[str, list[WorldObject]]] = {}
     for j in chosen:
-        grounded = [(by_phrase[p], by[j]) for p, by in near.items() if j in by]
+        taken[j] = paired(sought[j], [(by_phrase[p], by[j]) for p, by in near.items() if j in by],
+                          sws)
+        grounded = [(by_phrase[p], objs) for p, objs in taken[j].items()]
         vals = [v for _k, v, _w in relation_facts(sought[j], grounded, sws)]
         scored.append((sum(vals) / len(vals) if vals else 0.0, j))
-    scored.sort(key=lambda t: (-t[0], sought[t[1]].id))
+    rank = {j: i for i, j in enumerate(chosen)}  # equal relations: the stated order decides
+    scored.sort(key=lambda t: (-t[0], rank[t[1]]))
     out: dict[str, list[WorldObject]] = {}
-    for p, by in near.items():
+    for p in near:
+        # The lead of each of the best objects sought first, then their other objects: a tie of
+        # many equally good objects sought must not fill the cap with the first one's neighbours
         kept: dict[str, WorldObject] = {}
-        for _s, j in scored:
-            target = sought[j].footprint
-            objs = by.get(j, [])
-            gaps = shapely.distance([o.footprint for o in objs], target).tolist() if objs else []
-            for _g, o in sorted(zip(gaps, objs, strict=True), key=lambda t: (t[0], t[1].id)):
-                kept.setdefault(o.id, o)
-            if len(kept) >= KEEP:
-                break
+        for o in [taken[j][p][0] for _s, j in scored if p in taken[j]] + [
+                o for _s, j in scored for o in taken[j].get(p, [])[1:]]:
+            kept.setdefault(o.id, o)
         if kept:
             out[p] = list(kept.values())[:KEEP]
+    return out
+
+
+def paired(sought: WorldObject, lists: Sequence[tuple[ParsedAnchor, list[WorldObject]]],
+           sws: StructuredWorldState) -> dict[str, list[WorldObject]]:
+    """Phrase -> the objects each anchor stands for by one object sought, the nearest first:
+    two anchors are two objects ("in the big park ... west of the botanical garden": not the
+    park for both), so each anchor's lead is the one that best meets its relation of those no
+    other anchor leads with (best value first; an anchor left with none keeps its own best),
+    and no anchor holds another's lead while it has objects of its own."""
+    best: list[tuple[float, int, str, WorldObject]] = []
+    nearest: list[list[WorldObject]] = []
+    for k, (a, objs) in enumerate(lists):
+        gaps = shapely.distance([o.footprint for o in objs], sought.footprint).tolist()
+        nearest.append([o for _g, o in sorted(zip(gaps, objs, strict=True),
+                                              key=lambda t: (t[0], t[1].id))])
+        for o in nearest[k][:KEEP]:
+            facts = relation_facts(sought, [(a, [o])], sws)
+            best.append((facts[0][1] if facts else 0.0, k, o.id, o))
+    best.sort(key=lambda t: (-t[0], t[1], t[2]))
+    lead: dict[int, WorldObject] = {}
+    for _v, k, oid, o in best:
+        if k not in lead and all(x.id != oid for x in lead.values()):
+            lead[k] = o
+    for _v, k, _oid, o in best:
+        lead.setdefault(k, o)
+    out: dict[str, list[WorldObject]] = {}
+    for k, (a, _objs) in enumerate(lists):
+        others = {x.id for i, x in lead.items() if i != k}
+        out[a.phrase] = [lead[k], *distinct([o for o in nearest[k] if o.id != lead[k].id],
+                                            others)]
     return out
