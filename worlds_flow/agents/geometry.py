@@ -228,16 +228,30 @@ def _on_side(obj: WorldObject, anchor: WorldObject, want: float) -> bool:
 # "in the Temple" puts the object within the district the point stands for, so containment is
 # measured as a distance from it, this far.
 PLACE_NODE_M = 300.0
-_AREA_PLACES = frozenset({"quarter", "neighbourhood", "city_block", "locality", "borough",
-                          "suburb", "square"})
+# How far the land a place node stands for reaches from it: a district's few blocks, a
+# settlement's streets and houses by its kind (round figures: the village named at its centre
+# reaches its beach a kilometre off)
+PLACE_REACH_M: dict[str, float] = {
+    **dict.fromkeys(("quarter", "neighbourhood", "city_block", "locality", "borough", "suburb",
+                     "square", "hamlet"), PLACE_NODE_M),
+    "isolated_dwelling": 100.0, "village": 1500.0, "town": 2500.0, "city": 5000.0,
+}
+
+
+def place_reach(o: WorldObject) -> float | None:
+    """Metres around its node that a place mapped as a point stands for (`PLACE_REACH_M`);
+    None for anything else (an area has its own extent)."""
+    if o.footprint.geom_type != "Point":
+        return None
+    return PLACE_REACH_M.get(o.subtype or "")
 
 
 def _inside_no_area(gap: float, anchor: WorldObject) -> tuple[Outcome, float, str]:
     """"inside" an anchor mapped as a point or as lines: no area to be inside, only the distance
-    to it (a district's radius for a place node, the near distance for any other point, and for
+    to it (a place's reach for a place node, the near distance for any other point, and for
     a square the map names only on the roads that ring it: "in New Square")."""
     point = anchor.footprint.geom_type == "Point"
-    limit = PLACE_NODE_M if point and anchor.subtype in _AREA_PLACES else NEAR_M
+    limit = place_reach(anchor) or NEAR_M
     what = "the point that marks it" if point else "the lines that mark it"
     if gap <= limit:
         return Outcome.PASS, 0.7, f"{gap:.1f} m from {what} <= {limit:g} m"
@@ -321,6 +335,8 @@ def check_relation(
         limit = (
             param if param is not None else {"near": NEAR_M, "along": ALONG_M}.get(relation, NEAR_M)
         )
+        if param is None and relation == "near":
+            limit = max(limit, place_reach(anchors[0]) or 0.0)  # near a village: in its land
         if gap <= limit:
             return Outcome.PASS, 0.9, f"{gap:.1f} m from the anchor <= {limit:g} m"
         if gap <= 1.5 * limit:

@@ -9,7 +9,7 @@ from dataclasses import replace
 
 from shapely.geometry import Point
 
-from worlds_flow.agents.geometry import fraction_inside
+from worlds_flow.agents.geometry import fraction_inside, place_reach
 from worlds_flow.agents.grounding.facts import UMBRELLA_CLASSES, of_kind
 from worlds_flow.agents.grounding.names import name_match, own_names
 from worlds_flow.agents.heuristic_interpret import Parse, ParsedAnchor
@@ -185,6 +185,9 @@ def named_ties(sws: StructuredWorldState, a: ParsedAnchor, turns: list[int],
     kinds = [extent_rank(o) for o in tied]
     top = min(kinds)
     tied = [o for o, k in zip(tied, kinds, strict=True) if k == top]
+    # Of points, a place's node is the place its name stands for: the station and the
+    # city-limit sign named "Cap d'Ail" carry the village's name
+    tied = [o for o in tied if place_reach(o) is not None] or tied
     tied.sort(key=lambda o: (-o.area, o.id))
     if top == 0:
         # A square inside the market it is named after is a part of that place, and a 43 m2
@@ -302,8 +305,9 @@ def extent_rank(o: WorldObject) -> int:
 
 
 # Classes whose kind the map always tags (a pitch's sport): "the basketball court" beside a
-# tennis court is the court tagged basketball, not the nearest pitch (the tennis court itself).
-SPORT_CLASSES = ("pitch",)
+# tennis court is the court tagged basketball, not the nearest pitch (the tennis court itself);
+# a land cover's kind is what it is ("the beach" is natural=beach, not the peak nearer by).
+SPORT_CLASSES = ("pitch", "landuse")
 
 
 def distinct(objs: Sequence[WorldObject], taken: Iterable[str]) -> list[WorldObject]:
@@ -329,7 +333,8 @@ def resolve_generic(sws: StructuredWorldState, a: ParsedAnchor,
                     interp: Interpretation | None = None) -> list[WorldObject]:
     """The nearest few objects of the anchor's class (of its kind, for an umbrella class: "the
     bank" is amenity=bank, not the nearest amenity; for a pitch, its sport) around the named
-    anchors, every segment of a named street included; none another anchor stands for
+    anchors (as far as a place mapped as a point reaches: `place_reach`), every segment of a named
+    street included; none another anchor stands for
     (``taken``: `distinct`), none of the kind sought (`not_the_kind_sought`)."""
     if a.head_class is None or not around:
         return []
@@ -341,7 +346,8 @@ def resolve_generic(sws: StructuredWorldState, a: ParsedAnchor,
         for anchor in around[:12]:
             turns[0] += 1
             for o, s in find_objects(sws, cls=a.head_class, subtype=kind, near=anchor.id,
-                                     within_m=radius, limit=10):
+                                     within_m=max(radius, place_reach(anchor) or 0.0),
+                                     limit=10):
                 d = s.distance_m or 0.0
                 if o.subtype == "underground" or not not_the_kind_sought(a, o, interp):
                     continue  # (not visible from above)
