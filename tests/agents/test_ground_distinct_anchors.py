@@ -11,7 +11,7 @@ from __future__ import annotations
 from types import MappingProxyType
 
 import pytest
-from shapely.geometry import box
+from shapely.geometry import Point, box
 
 from worlds_flow.agents.heuristic_ground import ground
 from worlds_flow.agents.heuristic_interpret import interpret
@@ -113,3 +113,22 @@ def test_a_cap_on_the_objects_sought_keeps_the_stated_size_first() -> None:
     g = ground(interp, parse, sws, seed=0, instruction=text)
     assert g.anchor_objects["garden"][0].id == "z:garden", g.anchor_objects
     assert g.candidates[0].object_id == "z:target", g.candidates
+
+
+def test_a_noun_said_with_a_name_is_that_named_object() -> None:
+    """"the Kivi fountain" is read as the name and a generic fountain: one object, so the
+    fountain is Kivi, not the other fountain 30 m off (munich-unseen-v2 006 took another
+    fountain for 'the Wittelsbacherbrunnen fountain' once anchors were kept distinct)."""
+    def fountain(oid: str, x: float, **names: str) -> WorldObject:
+        return WorldObject(id=oid, cls="water", subtype="fountain", footprint=Point(x, 50),
+                           names=MappingProxyType(dict(names)),
+                           tags=MappingProxyType({"amenity": "fountain"}))
+    sws = _world([_park("k:varvik", box(-200, -200, 300, 300), name="Varvik Park"),
+                  fountain("f:kivi", 50, name="Kivi"), fountain("f:other", 130),
+                  _park("t:garden", box(0, 0, 100, 100), "garden")], "varvik05")
+    text = "Inside Varvik Park there's a small garden with the Kivi fountain in it"
+    interp, parse = interpret(text)
+    if "fountain" not in [a.phrase for a in parse.anchors]:
+        pytest.skip(f"read without the generic fountain: {parse.anchors}")
+    g = ground(interp, parse, sws, seed=0, instruction=text)
+    assert g.anchor_objects["fountain"][0].id == "f:kivi", g.anchor_objects

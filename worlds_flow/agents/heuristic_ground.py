@@ -151,6 +151,7 @@ def ground(
     # Nothing named to seek the generic anchors around: they are sought by the objects sought
     unnamed = unnamed_anchors(sws, interp, generic, turns, radius_m) \
         if generic and not named and turns[0] < max_turns else {}
+    low = instruction.lower()
     for a in generic:
         again = said_again(a, leads, instruction) if instruction else None
         if again is not None:  # "X; ... against the church": the church is X
@@ -159,7 +160,10 @@ def ground(
         # "across Elm Street from the church": the church is sought around the street
         pair = (second_objects(sws, a, None, rng, turns, radius_m)
                 if a.second is not None and a.second.named else [])
-        taken = [o.id for p, objs in g.anchor_objects.items() for o in objs if p != a.phrase]
+        # (Not the name it is said with: "the Wittelsbacherbrunnen fountain" is one object.)
+        said_with = {b.phrase for b in named if f"{b.phrase} {a.phrase}".lower() in low}
+        taken = [o.id for p, objs in g.anchor_objects.items() for o in objs
+                 if p != a.phrase and p not in said_with]
         objs = (_capitalised(sws, a, instruction, rng, turns)
                 or resolve_generic(sws, a, [*resolved, *pair], turns, radius_m, taken,
                                    interp)
