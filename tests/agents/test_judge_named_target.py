@@ -4,6 +4,9 @@ the target, which is no evidence that it is the target."""
 
 from __future__ import annotations
 
+from shapely.geometry import LineString, box
+
+from tests.agents.conftest import FRAME, obj
 from worlds_flow.agents.base import make_agents
 from worlds_flow.agents.geometric_requests import geo_tag
 from worlds_flow.agents.grounding.facts import OWN_NAME_NOTE
@@ -15,6 +18,8 @@ from worlds_flow.records import (
     Request,
     Verdict,
 )
+from worlds_flow.sws.prior import PriorLayer
+from worlds_flow.sws.state import StructuredWorldState
 
 
 def _rec(rid: str, cands: list[tuple[str, str]], reqs: tuple[Request, ...] = ()
@@ -42,3 +47,38 @@ def test_a_pass_beside_the_named_target_does_not_outweigh_it(sws) -> None:
     d = make_agents().judge.decide(instruction="x", records=recs, verdicts=vs, sws=sws,
                                    pass_index=0, extensions_left=0)
     assert d.action == "commit" and d.target_id == "osm:way/5", d.ranking
+
+
+# --- a named venue of the class sought (monaco-unseen-v3 002) ------------------------------------
+def _venue_world() -> StructuredWorldState:
+    """A public pool mapped as a named amenity=swimming_pool (the venue) holding its unnamed
+    basin (leisure=swimming_pool), beside a road."""
+    objs = [
+        obj("osm:way/20", "amenity", "swimming_pool", box(0, 0, 60, 50), "Stade Nautique",
+            amenity="swimming_pool"),
+        obj("osm:way/21", "swimming_pool", None, box(10, 10, 50, 30), leisure="swimming_pool"),
+        obj("osm:way/22", "road", "primary", LineString([(-50, -10), (100, -10)]), "Quay Road",
+            highway="primary"),
+        obj("osm:way/23", "amenity", "restaurant", box(70, 0, 80, 10), "Le Quai",
+            amenity="restaurant"),
+    ]
+    return StructuredWorldState(PriorLayer.from_objects(
+        objs, FRAME, source="memory:venue-world", content_hash="venueworld01"))
+
+
+def test_a_pool_mapped_by_its_kind_is_of_the_class_sought() -> None:
+    """The public pool is mapped as amenity=swimming_pool, the older tag: the Judge's class pool
+    takes it as a swimming pool (`grounding.facts.of_kind`, the grounding's own rule), so the
+    named venue every reading ranks first is not passed over for an unnamed basin ranked
+    second, of the class by its leisure tag only."""
+    named = f"{OWN_NAME_NOTE} ('Stade Nautique')"
+    interp = Interpretation(target="public pool", target_class="swimming_pool", in_prior=True,
+                            concepts=("pool",))
+    recs = [ReasonerRecord(
+        reasoner_id=f"r{k}", seed=k, interpretation=interp,
+        candidates=(Candidate(object_id="osm:way/20", score=1.0, justification=named),
+                    Candidate(object_id="osm:way/21", score=0.4, justification="")))
+        for k in range(3)]
+    d = make_agents().judge.decide(instruction="x", records=recs, verdicts=[],
+                                   sws=_venue_world(), pass_index=0, extensions_left=0)
+    assert d.action == "commit" and d.target_id == "osm:way/20", d.ranking

@@ -41,7 +41,7 @@ from worlds_flow.agents.evidence import (
     score_objects,
     views,
 )
-from worlds_flow.agents.grounding.facts import UMBRELLA_CLASSES
+from worlds_flow.agents.grounding.facts import UMBRELLA_CLASSES, of_kind
 from worlds_flow.agents.heuristic_reasoner import matching_spec, sought_specs
 from worlds_flow.errors import UnknownIdError
 from worlds_flow.records import Candidate, JudgeDecision, Outcome, ReasonerRecord, Verdict
@@ -87,6 +87,16 @@ class HeuristicJudge:
         target_cls = next((r.interpretation.target_class for r in records
                            if r.interpretation.target_class), None)
         absent = any(not r.interpretation.in_prior for r in records)
+        sub = next((r.interpretation.target_subtype for r in records
+                    if r.interpretation.target_subtype), None)
+
+        def of_class(o: WorldObject) -> bool:
+            # What the class word names (`grounding.facts.of_kind`: the public pool mapped as
+            # amenity=swimming_pool), and an object of an umbrella class of the kind sought (the
+            # beer garden sought as a garden is the map's amenity=biergarten, `grounding.pools`).
+            return target_cls is not None and (of_kind(o, target_cls, sub) or (
+                sub is not None and o.cls in UMBRELLA_CLASSES and o.subtype == sub))
+
         if target_cls:
             for oid, add in self._seen_near_anchors(records, sws, target_cls).items():
                 o = sws.get(oid)
@@ -99,12 +109,7 @@ class HeuristicJudge:
         if target_cls:
             # Commit to the class sought: a vehicle the Examiner found in the lot sought is
             # evidence for the lot, not a target; a lot is only the fallback for a vehicle.
-            # (An object of an umbrella class of the kind sought is of it: the beer garden
-            # sought as a garden is the map's amenity=biergarten, `grounding.pools`.)
-            sub = next((r.interpretation.target_subtype for r in records
-                        if r.interpretation.target_subtype), None)
-            of_cls = [i for i in pool if score[i] > 0 and (objs[i].is_a(target_cls) or (
-                sub is not None and objs[i].cls in UMBRELLA_CLASSES and objs[i].subtype == sub))]
+            of_cls = [i for i in pool if score[i] > 0 and of_class(objs[i])]
             found = bool(of_cls) or not absent
             if of_cls:
                 pool = of_cls
