@@ -11,6 +11,7 @@ from worlds_flow.agents.base import make_agents
 from worlds_flow.agents.geometric_requests import geo_tag
 from worlds_flow.agents.grounding.facts import OWN_NAME_NOTE
 from worlds_flow.records import (
+    Anchor,
     Candidate,
     Interpretation,
     Outcome,
@@ -19,6 +20,7 @@ from worlds_flow.records import (
     Verdict,
 )
 from worlds_flow.sws.prior import PriorLayer
+from worlds_flow.sws.runtime import Detection, PerceptionWriter, RuntimeLayer
 from worlds_flow.sws.state import StructuredWorldState
 
 
@@ -82,3 +84,38 @@ def test_a_pool_mapped_by_its_kind_is_of_the_class_sought() -> None:
     d = make_agents().judge.decide(instruction="x", records=recs, verdicts=[],
                                    sws=_venue_world(), pass_index=0, extensions_left=0)
     assert d.action == "commit" and d.target_id == "osm:way/20", d.ranking
+
+
+def _pool_seen(x0: float, y0: float, x1: float, y1: float) -> Detection:
+    return Detection(concept="pool", cls="swimming_pool", score=0.9, observation_ref="p0s0",
+                     footprint_wkt=box(x0, y0, x1, y1).wkt)
+
+
+def test_a_named_venue_of_the_kind_sought_is_committed_not_its_basin_seen() -> None:
+    """"the public swimming stadium ..., the Stade Nautique": every reading ranks the named
+    amenity=swimming_pool first (a pool by its kind, the older tag of a public pool); perception
+    saw the basin inside it. The basin seen is the named venue seen, not a rival: the Judge
+    commits to the venue, neither to the detection (which names the basin) nor to a
+    neighbour."""
+    base = _venue_world()
+    layer, (seen,) = PerceptionWriter().apply(RuntimeLayer(), [_pool_seen(12, 12, 48, 28)])
+    world = base.with_runtime(layer)
+    named = f"{OWN_NAME_NOTE} ('Stade Nautique')"
+    interp = Interpretation(
+        target="public stadium", target_class="swimming_pool", in_prior=True, concepts=("pool",),
+        anchors=(Anchor(phrase="Quay Road", relation="along", object_ids=("osm:way/22",)),
+                 Anchor(phrase="Stade Nautique", relation="near", object_ids=("osm:way/20",))))
+    along = Request(request_id="r0:q1", reasoner_id="r0", object_id="osm:way/20",
+                    question=f"Is it along Quay Road? {geo_tag('along', ['osm:way/22'])}",
+                    kind="geometric")
+    recs = [ReasonerRecord(
+        reasoner_id=f"r{k}", seed=k, interpretation=interp, requests=(along,) if k == 0 else (),
+        candidates=(Candidate(object_id="osm:way/20", score=1.0, justification=named),
+                    Candidate(object_id="osm:way/23", score=0.49, justification="")))
+        for k in range(3)]
+    vs = [Verdict(request_id="r0:q1", object_id="osm:way/20", observation_ref="p0s0",
+                  outcome=Outcome.UNKNOWN, confidence=0.5, source="geometric")]
+    d = make_agents().judge.decide(instruction="x", records=recs, verdicts=vs, sws=world,
+                                   pass_index=0, extensions_left=2)
+    assert d.action == "commit" and d.target_id == "osm:way/20", d.ranking
+    assert seen not in {c.object_id for c in d.ranking}

@@ -26,13 +26,18 @@ W_SOURCE = {"visual": 1.0, "geometric": 0.6}
 _SIGN = {Outcome.PASS: 1.0, Outcome.FAIL: -1.0, Outcome.UNKNOWN: 0.0}
 
 
+def named_targets(records: Sequence[ReasonerRecord]) -> set[str]:
+    """Objects some Reasoner proposes as the target the instruction names ("Lasipalatsi on
+    Postikatu", "the swimming stadium, the Stade Nautique")."""
+    return {c.object_id for r in records for c in r.candidates
+            if NAMED_TARGET_NOTE in c.justification}
+
+
 def anchor_only(records: Sequence[ReasonerRecord]) -> set[str]:
     """Objects the instruction uses to locate the target (anchors) that no Reasoner proposes as
-    the target itself (a named target: "Lasipalatsi on Postikatu"). They are never committed."""
+    the target itself (a named target). They are never committed."""
     anchors = {i for r in records for a in r.interpretation.anchors for i in a.object_ids}
-    named = {c.object_id for r in records for c in r.candidates
-             if NAMED_TARGET_NOTE in c.justification}
-    return anchors - named
+    return anchors - named_targets(records)
 
 
 def readable(records: Sequence[ReasonerRecord]) -> bool:

@@ -11,7 +11,9 @@ Score of an object (any object with a world position, prior or runtime):
   ``W_OTHER`` (a detected vehicle in a requested parking lot, a different building that has the
   asked roof), which is how the Judge can select an object absent from every initial ranking;
 - when the target is absent from the prior (a vehicle), only objects of its class are committable
-  while one is known; context objects (parking lots, roads) remain a fallback.
+  while one is known; context objects (parking lots, roads) remain a fallback;
+- what perception saw on the object the description names, of the kind sought (the basin inside
+  the named public pool), is that object seen: its credit goes to the named object.
 
 Commit when the best score >= ``commit_min_score`` and leads the runner-up by ``commit_margin``;
 otherwise, with extensions left, extend over the leading objects whose questions are still open,
@@ -37,10 +39,12 @@ from worlds_flow.agents.evidence import (
     anchor_only,
     asked_kinds,
     examined,
+    named_targets,
     readable,
     score_objects,
     views,
 )
+from worlds_flow.agents.geometry import fraction_inside
 from worlds_flow.agents.grounding.facts import UMBRELLA_CLASSES, of_kind
 from worlds_flow.agents.heuristic_reasoner import matching_spec, sought_specs
 from worlds_flow.errors import UnknownIdError
@@ -98,8 +102,15 @@ class HeuristicJudge:
                 sub is not None and o.cls in UMBRELLA_CLASSES and o.subtype == sub))
 
         if target_cls:
+            named = [objs[i] for i in named_targets(records) if i in objs and of_class(objs[i])]
             for oid, add in self._seen_near_anchors(records, sws, target_cls).items():
                 o = sws.get(oid)
+                # What perception saw on the object the description names, of the kind sought
+                # (the basin of the named public pool), is that object seen, not a rival.
+                host = next((n for n in named if fraction_inside(o.footprint, n.footprint)
+                             >= 0.5), None)
+                if host is not None:
+                    oid, o = host.id, host
                 objs[oid] = o
                 score[oid] = score.get(oid, 0.0) + add
                 passes[oid] = passes.get(oid, 0) + 1
