@@ -12,6 +12,9 @@ Score of an object (any object with a world position, prior or runtime):
   asked roof), which is how the Judge can select an object absent from every initial ranking;
 - when the target is absent from the prior (a vehicle), only objects of its class are committable
   while one is known; context objects (parking lots, roads) remain a fallback;
+- an object whose map tags state another kind than the words (parking=surface for "the
+  multi-storey parkade", `grounding.facts.settled_against`) is not committed while one of the
+  stated kind, or one the map leaves open, is a candidate;
 - what perception saw on the object the description names, of the kind sought (the basin inside
   the named public pool), is that object seen: its credit goes to the named object.
 
@@ -45,7 +48,7 @@ from worlds_flow.agents.evidence import (
     views,
 )
 from worlds_flow.agents.geometry import fraction_inside
-from worlds_flow.agents.grounding.facts import UMBRELLA_CLASSES, of_kind
+from worlds_flow.agents.grounding.facts import UMBRELLA_CLASSES, of_kind, settled_against
 from worlds_flow.agents.heuristic_reasoner import matching_spec, sought_specs
 from worlds_flow.errors import UnknownIdError
 from worlds_flow.records import Candidate, JudgeDecision, Outcome, ReasonerRecord, Verdict
@@ -124,6 +127,11 @@ class HeuristicJudge:
             found = bool(of_cls) or not absent
             if of_cls:
                 pool = of_cls
+            if of_cls and sub is not None:
+                # A kind the map settles (parking=surface for "the multi-storey parkade") is
+                # not overturned by any tally of views and checks: such an object is not the
+                # target while one of the stated kind, or one the map leaves open, is left.
+                pool = [i for i in pool if not settled_against(objs[i], sub)] or pool
         # An anchor locates the target; it is not the target (while anything else is left).
         anchors = anchor_only(records)
         pool = [i for i in pool if i not in anchors] or pool

@@ -209,6 +209,17 @@ def subtype_fact(o: WorldObject, sub: str) -> float:
     return SUBTYPE_OPEN if o.subtype in (None, "yes", o.cls) and not uses else 0.1
 
 
+def settled_against(o: WorldObject, sub: str) -> bool:
+    """The map states another kind of the object than the words (parking=surface for "the
+    multi-storey parkade", sport=tennis for "the soccer pitch"): its tag settles it, and nothing
+    seen or measured makes it the kind stated. Not a kind the map leaves open (no subtype, or
+    one that only restates the class), nor a building's use: building=commercial, =residential
+    are loose kinds that hold offices and houses (`subtype_fact` weighs those)."""
+    if o.is_a("building") or o.subtype in (None, "yes", o.cls):
+        return False
+    return subtype_fact(o, sub) < SUBTYPE_OPEN
+
+
 def faith_fact(o: WorldObject, denomination: str) -> float:
     """A stated denomination ("the greek orthodox church") against the map's denomination tag:
     1 when it says it (or a branch of it), open when the map leaves it unsaid, else 0.1 (a
