@@ -56,11 +56,22 @@ def _factor(unit: str) -> float:
     return 1.0
 
 
+def _set_aside(text: str, at: int) -> bool:
+    """The clause the measure at ``at`` ends in sets a look-alike aside ("skip the huge pitch of
+    about 3 hectares; ..."): the measure is that look-alike's."""
+    clause = re.split(r"[,;:.!?()]", text[:at])[-1]
+    return any(w in V.SET_ASIDE for w in re.findall(r"[a-z]+", clause.lower()))
+
+
 def read_area(text: str) -> tuple[str, str | None]:
     """The text without its first stated area, and that area's bounds (``"LO..HI"`` m²), or the
     text unchanged and None. A trailing comma pair of an aside ("the walk, over 1000 square
-    metres, between ...") keeps one comma."""
+    metres, between ...") keeps one comma. A measure of a look-alike set aside is dropped from
+    the text and the next one read."""
     m = _MEASURE.search(text)
+    while m is not None and _set_aside(text, m.start()):
+        text = (text[:m.start()] + " " + text[m.end():]).replace("  ", " ")
+        m = _MEASURE.search(text)
     if m is None:
         return text, None
     if m.group("num")[:1].isupper() or m.group("unit")[:1].isupper():

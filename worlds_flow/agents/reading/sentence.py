@@ -10,7 +10,7 @@ from worlds_flow.agents.reading.generics import Mention
 from worlds_flow.agents.reading.mentions import Chunker
 from worlds_flow.agents.reading.relations import OrdOcc, RelOcc, find_ordinals, find_relations
 from worlds_flow.agents.reading.tokens import Tok
-from worlds_flow.agents.reading.vocab import COMPARATIVE_WORDS
+from worlds_flow.agents.reading.vocab import COMPARATIVE_WORDS, SET_ASIDE
 
 _PARTICIPLES = {"parked", "located", "situated", "sitting", "standing", "found", "placed",
                 "is", "are", "was", "were", "that", "which", "directly", "right", "just", "also",
@@ -137,13 +137,20 @@ def mention_before(sp: SentenceParse, k: int) -> Mention | None:
     return next((m for m in reversed(sp.mentions) if m.end == j), None)
 
 
+def negated(sp: SentenceParse, m: Mention) -> bool:
+    """"Not the church itself, the garden beside it", "not a house but the shed", "skip the big
+    pitch": a look-alike the description rules out is never the sought object."""
+    return m.start > 0 and sp.toks[m.start - 1].low in ("not", "never", *SET_ASIDE)
+
+
 def pointed_back(sents: list[SentenceParse], sp: SentenceParse, m: Mention) -> Mention | None:
     """"... there's a soccer field, ..., please find that field": the mention a demonstrative
     "that/this <noun>" points back to, the last one of its head said before it (of its own
-    kind where several are: "that tennis court" after a tennis and a basketball court)."""
+    kind where several are: "that tennis court" after a tennis and a basketball court), not one
+    ruled out ("skip the big pitch; the small pitch is the target")."""
     k = next((i for i, q in enumerate(sents) if q is sp), len(sents) - 1)
     seen = [x for q in sents[:k + 1] for x in q.mentions if (q is not sp or x.end <= m.start)
-            and x.kind == "generic" and x.head == m.head and x is not m]
+            and x.kind == "generic" and x.head == m.head and x is not m and not negated(q, x)]
     seen = [x for x in seen if m.subtype in (None, x.subtype) and set(m.mods) <= set(x.mods)
             ] or seen
     return seen[-1] if seen else None

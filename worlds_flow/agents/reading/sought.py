@@ -13,6 +13,7 @@ from worlds_flow.agents.reading.sentence import (
     also_called,
     mention_at,
     mention_before,
+    negated,
 )
 from worlds_flow.agents.reading.target import name_of_target, named_target, vehicle_by_cue
 from worlds_flow.agents.reading.tokens import Tok
@@ -23,12 +24,6 @@ from worlds_flow.agents.reading.words import object_word, route_verb
 _PARTICIPLES = {"hidden", "tucked", "set", "built", "sat", "stood"}
 # Verbs of a locative inversion ("..., on the east bank, is a mill"): what follows is placed
 _INVERTED = {"is", "are", "stands", "sits", "lies", "stood", "sat"}
-
-
-def negated(sp: SentenceParse, m: Mention) -> bool:
-    """"Not the church itself, the garden beside it", "not a house but the shed": a look-alike
-    the description rules out is never the sought object."""
-    return m.start > 0 and sp.toks[m.start - 1].low in ("not", "never")
 
 
 def _corrected(sp: SentenceParse) -> Mention | None:

@@ -104,7 +104,8 @@ class StatedTargetReader(TargetReader):
                           and m.cls is not None and m.start not in objs
                           and not any(w in _VERBS_OF_SUBJECT for w in low[m.end:j])), None)
                 said = [x for q in self.sp[:si + 1] for x in q.mentions
-                        if q is not sp or x.end <= (m.start if m is not None else 0)]
+                        if (q is not sp or x.end <= (m.start if m is not None else 0))
+                        and not negated(q, x)]
                 if m is not None and any(x.head == m.head for x in said):
                     return False  # "The kiosk is the target": the one said before (pointed_by_noun)
                 if m is not None and (m is t or t is None or m.cls != t.cls):

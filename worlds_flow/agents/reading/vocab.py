@@ -397,6 +397,9 @@ INVERSE = {"behind": "in_front_of", "in_front_of": "behind", "left_of": "right_o
 DETERMINERS = {"a", "an", "the", "this", "that", "these", "those", "my", "your", "its", "their",
                "his", "her", "our", "another", "one", "some", "any", "each", "every", "said"}
 PRONOUNS = {"it", "them", "they", "this", "these", "those", "itself"}
+# Verbs that set a look-alike aside ("skip the huge stadium pitch; the nearest one ... is the
+# target"): what they take is not sought, nor is its measure the target's
+SET_ASIDE = frozenset({"skip", "ignore", "forget", "disregard"})
 # Words that never belong to a proper name (function words, verbs and adjectives of
 # descriptions); unknown lowercase words may continue a name ("Helsingin tuomiokirkko").
 COMMON = {
@@ -439,7 +442,7 @@ COMMON = {
     # quantities ("a couple of trees"): no noun, nor one slip of one ("coupe")
     "couple",
     # requests that open a sentence ("Search one house of two floors ..."): a verb, no name
-    "search", "locate", "identify", "ignore",
+    "search", "locate", "identify", *SET_ASIDE,
     # where a street ends or starts ("where the Rue des Arts ends"): no name word
     "ends", "stops", "begins", "starts",
     # the interjections and short forms of texting ("... behind the X pub lol", "u cant miss it")
