@@ -1,8 +1,9 @@
-"""A look-alike set aside (issue 11, blind monaco-unseen-v3 009: "From the Stade Municipal in
-Fontvieille, head northeast: skip the huge stadium pitch of about 3 hectares; the nearest
-ordinary football pitch in that direction (about 7,500 m2, ...), an unnamed one, is the
-target."): what "skip" / "ignore" / "forget" takes is not sought and its measure is not the
-target's. Invented sentences, one failure class per test."""
+"""A look-alike set aside and a heading from the start (issue 11, blind monaco-unseen-v3 009:
+"From the Stade Municipal in Fontvieille, head northeast: skip the huge stadium pitch of about 3
+hectares; the nearest ordinary football pitch in that direction (about 7,500 m2, ...), an
+unnamed one, is the target."): what "skip" / "ignore" / "forget" takes is not sought and its
+measure is not the target's; "From X, head <direction>" places the target that way of X, also
+with the comma and X's own place between. Invented sentences, one failure class per test."""
 
 from __future__ import annotations
 
@@ -36,3 +37,16 @@ def test_the_measure_of_a_look_alike_set_aside_is_not_the_targets() -> None:
     # Guard: a measure in a clause that sets nothing aside stays the target's
     p = parse_instruction("The pitch of about 3 hectares beside the river.")
     assert p.attributes.get("area") == "21000..39000", p.attributes
+
+
+@pytest.mark.parametrize(("text", "rel", "anchor"), [
+    ("From the town hall, go north to the bakery.", "north_of", "town hall"),
+    ("From St Aldric in Westbury, head northeast: the nearest pitch in that direction is the "
+     "target.", "northeast_of", "St Aldric"),
+])
+def test_a_heading_from_the_start_places_the_target_that_way(
+        text: str, rel: str, anchor: str) -> None:
+    """Before: the start's own place ("in Westbury") ended the way, so the start was near (the
+    comma alone is main's rule for "Coming from X, go south")."""
+    p = parse_instruction(text)
+    assert (anchor, rel) in [(a.phrase, a.relation) for a in p.anchors], p.anchors

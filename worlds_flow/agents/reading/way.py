@@ -68,13 +68,19 @@ _GOING = ("go", "head", "walk", "drive", "fly", "travel", "continue")
 
 def direction_from(sp: SentenceParse, r: RelOcc, obj: Mention) -> str | None:
     """"From the cathedral go south ...", "Start from X and go west", "Coming from X, go
-    south", "Go south from X": the way leaves its start
-    in that direction, so what it leads to lies that way of the start (near it, with none)."""
+    south", "Go south from X", "From the Stade Municipal in Fontvieille, head northeast": the
+    way leaves its start in that direction, so what it leads to lies that way of the start
+    (near it, with none). The place the start is in is passed over, like the comma."""
     if r.relation != "from":
         return None
-    words = [t.low for t in sp.toks[obj.end:obj.end + 6]]
-    comma = words[:1] == [","]  # "Coming from X, go south: ...", only with its direction
-    if comma:
+    k = obj.end
+    if k < len(sp.toks) and sp.toks[k].low == "in":
+        where = mention_at(sp, k + 1)
+        k = where.end if where is not None and where.kind == "name" else k
+    words = [t.low for t in sp.toks[k:k + 6]]
+    # "Coming from X, go south: ...", "From X in P, head ...": only with its direction
+    comma = words[:1] == [","] or k > obj.end
+    if words[:1] == [","]:
         words = words[1:]
     if words[:1] in (["and"], ["then"]):
         words = words[1:]
