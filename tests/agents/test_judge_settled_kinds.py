@@ -10,7 +10,15 @@ from shapely.geometry import LineString, box
 from tests.agents.conftest import FRAME, obj
 from worlds_flow.agents.base import make_agents
 from worlds_flow.agents.grounding.facts import settled_against
-from worlds_flow.records import Candidate, Interpretation, Outcome, ReasonerRecord, Verdict
+from worlds_flow.agents.heuristic_ask import ask
+from worlds_flow.records import (
+    Anchor,
+    Candidate,
+    Interpretation,
+    Outcome,
+    ReasonerRecord,
+    Verdict,
+)
 from worlds_flow.sws.prior import PriorLayer
 from worlds_flow.sws.state import StructuredWorldState
 
@@ -78,3 +86,20 @@ def test_only_a_kind_the_map_states_otherwise_is_settled() -> None:
     office = obj("osm:way/42", "building", "commercial", box(0, 0, 10, 10),
                  building="commercial")
     assert not settled_against(office, "office")
+
+
+def test_no_stop_is_spent_on_a_lot_the_map_settles_as_another_kind() -> None:
+    """Ask: the surface lots stand within the ask band of the Parkade on the relations, but the
+    Judge never commits them while the Parkade is a candidate, so no question (and no stop, a
+    flight of 230 m in vancouver-unseen-v5 009) is spent on them."""
+    interp = Interpretation(target="parkade", target_class="parking",
+                            target_subtype="multi-storey", in_prior=True,
+                            anchors=(Anchor(phrase="Burrard Street", relation="near",
+                                            object_ids=("osm:way/34",)),))
+    cands = tuple(Candidate(object_id=i, score=s, justification="")
+                  for i, s in (("osm:way/30", 0.6), ("osm:way/31", 0.48), ("osm:way/32", 0.47)))
+    reqs = ask(interp, interp.anchors, cands, _lots_world(), reasoner_id="r0")
+    assert reqs and {q.object_id for q in reqs} == {"osm:way/30"}, reqs
+    # Guard: with only lots of another kind, they are asked (the Judge falls back on them)
+    reqs = ask(interp, interp.anchors, cands[1:], _lots_world(), reasoner_id="r0")
+    assert {q.object_id for q in reqs} == {"osm:way/31", "osm:way/32"}, reqs

@@ -20,6 +20,7 @@ from worlds_flow.agents.grounding.facts import (
     TIE_BAND,
     area_fact,
     levels_wanted,
+    settled_against,
     subtype_fact,
 )
 from worlds_flow.agents.grounding.predicates import GROUP_NOTE, ranked_from
@@ -123,6 +124,12 @@ def ask(
     asked = [c for c in candidates if c.score >= best - ASK_BAND and not (
         full and FULL_MATCH_NOTE not in c.justification
         and c.score < best - ALL_FACTS_BONUS - TIE_BAND)][:n_cand]
+    sub = interp.target_subtype
+    if sub:
+        # One the map's tags settle as another kind (a surface lot for "the multi-storey
+        # parkade") is never committed while one of the stated kind, or one the map leaves
+        # open, is a candidate (the Judge's rule): no stop is spent on it.
+        asked = [c for c in asked if not settled_against(sws.get(c.object_id), sub)] or asked
     if len(own) == 1 and any(c.object_id in own and c.score >= best and FULL_MATCH_NOTE in
                              c.justification for c in candidates):
         # The one object the description names leads and satisfies every stated map fact: an
@@ -166,7 +173,6 @@ def ask(
             if "colour" in attrs and "roof_colour" not in attrs:
                 c = attrs["colour"]
                 add(oid, f"Is {label} {c} seen from above?", f"{c} roof", "visual")
-            sub = interp.target_subtype
             # A subtype a use tag already states (building=retail + amenity=marketplace for
             # "the market hall") needs no look: the question would crowd out a relation check.
             # Nor does what a building houses ("the school building": amenity=school), which
