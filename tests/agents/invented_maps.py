@@ -1,5 +1,5 @@
-"""Objects of the invented maps the grounding tests build (no ../shared needed): a building
-classified from its tags by the loader's own rule, as a real map's would be."""
+"""Objects of the invented maps the grounding tests build (no ../shared needed): a building, or
+any object, classified from its tags by the loader's own rule, as a real map's would be."""
 
 from __future__ import annotations
 
@@ -23,3 +23,14 @@ def building(oid: str, geom: BaseGeometry, use: str = "yes", levels: int | None 
     cls, subtype, also = classified
     return WorldObject(id=oid, cls=cls, subtype=subtype, footprint=geom, also=also,
                        names=MappingProxyType(dict(names)), tags=MappingProxyType(tags))
+
+
+def mapped(oid: str, geom: BaseGeometry, tags: dict[str, str]) -> WorldObject:
+    """Any object classified from its OSM ``tags`` by the loader's own rule (its name from
+    tags["name"])."""
+    classified = classify_area(tags)
+    assert classified is not None, tags
+    cls, subtype, also = classified
+    names = {"name": tags["name"]} if "name" in tags else {}
+    return WorldObject(id=oid, cls=cls, subtype=subtype, footprint=geom, also=also,
+                       names=MappingProxyType(names), tags=MappingProxyType(tags))

@@ -9,6 +9,7 @@ from types import MappingProxyType
 
 from shapely.geometry import LineString, Point, box
 
+from tests.agents.invented_maps import mapped
 from worlds_flow.agents.geometric_requests import area_asked, area_tag, parse_geo
 from worlds_flow.agents.geometry import area_check, geometric_verdicts
 from worlds_flow.agents.heuristic_ask import ask
@@ -16,28 +17,18 @@ from worlds_flow.agents.heuristic_ground import ground
 from worlds_flow.agents.heuristic_interpret import interpret
 from worlds_flow.geo import LocalFrame
 from worlds_flow.records import Outcome, Request
-from worlds_flow.sws.classify import classify_area
 from worlds_flow.sws.model import WorldObject
 from worlds_flow.sws.prior import PriorLayer
 from worlds_flow.sws.state import StructuredWorldState
 
 
-def _mapped(oid: str, geom, tags: dict[str, str]) -> WorldObject:
-    classified = classify_area(tags)
-    assert classified is not None, tags
-    cls, subtype, also = classified
-    names = {"name": tags["name"]} if "name" in tags else {}
-    return WorldObject(id=oid, cls=cls, subtype=subtype, footprint=geom, also=also,
-                       names=MappingProxyType(names), tags=MappingProxyType(tags))
-
-
 def _square_with_fountains(basin_side: float) -> StructuredWorldState:
     """A named square with a fountain's node in it and a fountain basin (an area) at its edge."""
     objs = [
-        _mapped("square", box(0, 0, 100, 100), {"highway": "pedestrian", "area": "yes",
+        mapped("square", box(0, 0, 100, 100), {"highway": "pedestrian", "area": "yes",
                                                 "name": "Elm Platz"}),
-        _mapped("node", Point(50, 50), {"amenity": "fountain"}),
-        _mapped("basin", box(90, 40, 90 + basin_side, 40 + basin_side),
+        mapped("node", Point(50, 50), {"amenity": "fountain"}),
+        mapped("basin", box(90, 40, 90 + basin_side, 40 + basin_side),
                 {"amenity": "fountain"}),
         WorldObject(id="road", cls="road", subtype="residential",
                     footprint=LineString([(-50, -10), (150, -10)]), also=(),
@@ -56,8 +47,8 @@ def test_an_area_tag_reads_back_its_bounds() -> None:
 
 
 def test_the_area_check_tells_a_node_from_an_outline() -> None:
-    basin = _mapped("b", box(0, 0, 14, 14), {"amenity": "fountain"})  # 196 m²
-    node = _mapped("n", Point(0, 0), {"amenity": "fountain"})
+    basin = mapped("b", box(0, 0, 14, 14), {"amenity": "fountain"})  # 196 m²
+    node = mapped("n", Point(0, 0), {"amenity": "fountain"})
     assert area_check(basin, (140.0, 260.0))[0] is Outcome.PASS
     assert area_check(node, (140.0, 260.0))[0] is Outcome.UNKNOWN
     assert area_check(basin, (1000.0, None))[0] is Outcome.FAIL
@@ -94,10 +85,10 @@ def test_an_area_among_outlines_is_not_asked() -> None:
     area the reading gave the target from an anchor, "between a large garden, well over 3000
     m2, and ...", would otherwise reach the Judge as the target's own: london-unseen-v6 010)."""
     sws = StructuredWorldState(PriorLayer.from_objects([
-        _mapped("square", box(0, 0, 100, 100), {"highway": "pedestrian", "area": "yes",
+        mapped("square", box(0, 0, 100, 100), {"highway": "pedestrian", "area": "yes",
                                                 "name": "Elm Platz"}),
-        _mapped("a", box(10, 10, 24, 24), {"amenity": "fountain"}),
-        _mapped("b", box(60, 60, 64, 64), {"amenity": "fountain"}),
+        mapped("a", box(10, 10, 24, 24), {"amenity": "fountain"}),
+        mapped("b", box(60, 60, 64, 64), {"amenity": "fountain"}),
     ], LocalFrame(48.1, 11.6), source="memory:areas-same", content_hash="areas-same"))
     reqs = _requests(sws)
     assert reqs and not any("[geo:area" in r.question for r in reqs), [r.question for r in reqs]

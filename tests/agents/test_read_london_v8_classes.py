@@ -8,23 +8,13 @@ from types import MappingProxyType
 import pytest
 from shapely.geometry import LineString, Point, box
 
+from tests.agents.invented_maps import mapped
 from worlds_flow.agents.heuristic_ground import ground
 from worlds_flow.agents.heuristic_interpret import interpret
 from worlds_flow.geo import LocalFrame
-from worlds_flow.sws.classify import classify_area
 from worlds_flow.sws.model import WorldObject
 from worlds_flow.sws.prior import PriorLayer
 from worlds_flow.sws.state import StructuredWorldState
-
-
-def _mapped(oid: str, geom, tags: dict[str, str]) -> WorldObject:
-    """An object classified from its tags by the loader's own rule."""
-    classified = classify_area(tags)
-    assert classified is not None, tags
-    cls, subtype, also = classified
-    names = {"name": tags["name"]} if "name" in tags else {}
-    return WorldObject(id=oid, cls=cls, subtype=subtype, footprint=geom, also=also,
-                       names=MappingProxyType(names), tags=MappingProxyType(tags))
 
 
 def _road(oid: str, coords: list[tuple[float, float]], name: str) -> WorldObject:
@@ -78,13 +68,13 @@ def test_i_mean_the_park_says_which_namesake() -> None:
 def test_i_mean_the_park_grounds_the_park_of_the_name() -> None:
     """The park carrying the name leads, not the pub or the chapel of that name by it."""
     sws = _world([
-        _mapped("park", box(0, 0, 50, 50), {"leisure": "park", "name": "Elm Inn"}),
-        _mapped("pub", box(60, 0, 80, 20), {"building": "yes", "amenity": "pub",
+        mapped("park", box(0, 0, 50, 50), {"leisure": "park", "name": "Elm Inn"}),
+        mapped("pub", box(60, 0, 80, 20), {"building": "yes", "amenity": "pub",
                                             "name": "Elm Inn"}),
-        _mapped("chapel", box(0, 60, 20, 80), {"building": "chapel",
+        mapped("chapel", box(0, 60, 20, 80), {"building": "chapel",
                                                "amenity": "place_of_worship",
                                                "name": "Elm Inn Chapel"}),
-        _mapped("other", box(300, 300, 350, 350), {"leisure": "park"}),
+        mapped("other", box(300, 300, 350, 350), {"leisure": "park"}),
     ], "v8-meant")
     interp, parse = interpret(_MEANT)
     g = ground(interp, parse, sws, seed=0, instruction=_MEANT)
@@ -107,10 +97,10 @@ def test_just_off_grounds_the_square_of_the_name() -> None:
     sws = _world([
         _road("elm", [(-200, 0), (200, 0)], "Elm Street"),
         _road("ash", [(60, 20), (60, 120)], "Ash Place"),
-        _mapped("named", box(0, 40, 40, 80), {"highway": "pedestrian", "area": "yes",
+        mapped("named", box(0, 40, 40, 80), {"highway": "pedestrian", "area": "yes",
                                               "name": "Ash Place"}),
-        _mapped("onstreet", box(100, 5, 140, 30), {"highway": "pedestrian", "area": "yes"}),
-        _mapped("tree", Point(500, 500).buffer(2), {"natural": "tree"}),
+        mapped("onstreet", box(100, 5, 140, 30), {"highway": "pedestrian", "area": "yes"}),
+        mapped("tree", Point(500, 500).buffer(2), {"natural": "tree"}),
     ], "v8-off")
     interp, parse = interpret(_OFF)
     g = ground(interp, parse, sws, seed=0, instruction=_OFF)
