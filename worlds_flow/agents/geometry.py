@@ -195,7 +195,7 @@ def _one_line(anchors: Sequence[WorldObject]) -> bool:
 
 def square_and_its_roads(anchors: Sequence[WorldObject]) -> bool:
     """A square's area followed by the road segments that carry its name
-    (`grounding.anchors.ringing_roads`)."""
+    (`grounding.parts.ringing_roads`)."""
     first = anchors[0]
     return first.cls == "plaza" and bool(first.name) and first.footprint.geom_type in (
         "Polygon", "MultiPolygon") and all(a.cls == "road" and a.name == first.name

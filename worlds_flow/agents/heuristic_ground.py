@@ -22,22 +22,16 @@ from dataclasses import dataclass, field, replace
 
 from worlds_flow.agents.geometric_requests import is_direction
 from worlds_flow.agents.grounding.anchors import (
-    LINE_CLASSES,
     bracketed_aliases,
     by_the_other_places,
     by_the_places,
-    distinct,
-    gap_to,
     joined_name,
     own_name,
     pieces_of,
-    relation_for,
-    resolve_generic,
     resolve_named,
     said_again,
     same_named,
     second_objects,
-    street_part,
 )
 from worlds_flow.agents.grounding.facts import (
     TIE_BAND,
@@ -47,7 +41,9 @@ from worlds_flow.agents.grounding.facts import (
     separate_own,
     stated_facts,
 )
+from worlds_flow.agents.grounding.generic import distinct, gap_to, relation_for, resolve_generic
 from worlds_flow.agents.grounding.names import written_name
+from worlds_flow.agents.grounding.parts import LINE_CLASSES, street_part
 from worlds_flow.agents.grounding.pools import (
     basins_pool,
     context_pool,

@@ -1,17 +1,25 @@
-"""Anchors: resolve each phrase of the reading to map objects (a named one by its name, a generic
-one near the named ones), the relation a Reasoner checks for it, and the target's own name."""
+"""Anchors: resolve each named phrase of the reading to map objects by its name (every part of a
+street or square: `grounding.parts`; a generic one near the named ones: `grounding.generic`),
+and the target's own name."""
 
 from __future__ import annotations
 
 import random
-from collections.abc import Iterable, Sequence
+from collections.abc import Sequence
 from dataclasses import replace
 
-from shapely.geometry import Point
-
 from worlds_flow.agents.geometry import fraction_inside, place_reach
-from worlds_flow.agents.grounding.facts import UMBRELLA_CLASSES, of_kind
+from worlds_flow.agents.grounding.facts import of_kind
+from worlds_flow.agents.grounding.generic import extent_rank, gap_to, resolve_generic
 from worlds_flow.agents.grounding.names import name_match, own_names
+from worlds_flow.agents.grounding.parts import (
+    LINE_CLASSES,
+    STREET_SEGMENTS,
+    pedestrian_stretches,
+    ringing_roads,
+    stops_of,
+    street_part,
+)
 from worlds_flow.agents.heuristic_interpret import Parse, ParsedAnchor
 from worlds_flow.agents.reading.name_heads import ROAD_HEADS
 from worlds_flow.agents.reading.words import known, object_word
@@ -22,9 +30,6 @@ from worlds_flow.sws.state import StructuredWorldState
 from worlds_flow.tools.sws import find_objects
 
 TIE_MARGIN = 0.06
-
-
-STREET_SEGMENTS = 8  # segments of a long street kept by the part of it near the other places named
 
 
 def resolve_named(sws: StructuredWorldState, a: ParsedAnchor, rng: random.Random,
@@ -46,58 +51,6 @@ def resolve_named(sws: StructuredWorldState, a: ParsedAnchor, rng: random.Random
     return [lead]
 
 
-STRETCH_END_M = 5.0  # a pedestrian area of a street's name this close to a dead end of it goes on
-STRETCH_GAP_M = 20.0  # ... and one this close to such an area goes on from that one
-
-
-def pedestrian_stretches(segments: Sequence[WorldObject],
-                         named: Sequence[WorldObject]) -> list[WorldObject]:
-    """The pedestrian areas that carry a street's name and go on where its ways end: the map
-    draws a pedestrianised stretch of a street as an area (highway=pedestrian), not as a way,
-    so what stands on that stretch lies by the area (helsinki-unseen-v2 002: Rautatalo on the
-    Keskuskatu pedestrian area, 165 m from the street's ways). An area at a dead end of the
-    ways, then any area joining an added one; an area of the name alongside a way is no
-    stretch (the class the words say, the road, stays the street)."""
-    if not segments:
-        return []
-    name = segments[0].name
-    areas = [o for o in named if o.cls == "plaza" and o.subtype == "pedestrian"
-             and o.name == name and o.footprint.geom_type in ("Polygon", "MultiPolygon")]
-    if not areas:
-        return []
-    ends: dict[tuple[float, float], int] = {}
-    for o in segments:
-        for line in getattr(o.footprint, "geoms", [o.footprint]):
-            cs = list(line.coords)
-            for e in (cs[0], cs[-1]):
-                key = (round(e[0], 1), round(e[1], 1))
-                ends[key] = ends.get(key, 0) + 1
-    dead = [Point(e) for e, n in ends.items() if n == 1]
-    out = [o for o in areas if any(float(o.footprint.distance(e)) <= STRETCH_END_M for e in dead)]
-    for _ in range(len(areas)):
-        more = [o for o in areas if o not in out and any(
-            float(o.footprint.distance(h.footprint)) <= STRETCH_GAP_M for h in out)]
-        if not more:
-            break
-        out.extend(more)
-    return out
-
-
-STOP_KINDS = ("bus_stop", "tram_stop", "platform", "stop_position", "halt")
-STOP_SPREAD_M = 250.0  # the platforms of one named stop lie within this of its named point
-
-
-def stops_of(lead: WorldObject, named: Sequence[WorldObject]) -> list[WorldObject]:
-    """A place named by points only (a stop, or the district a stop is named after) is every
-    stop point of that name around it: the map draws a stop as one point per platform, on
-    each side of the road or the square ("by the Hakaniemi stops", helsinki-unseen-v2 013: the
-    pitch 30 m from one platform and 160 m from the point the seed picked)."""
-    return [o for o in named if o.id != lead.id and o.name == lead.name
-            and o.subtype in STOP_KINDS and extent_rank(o) == 2
-            and float(o.footprint.distance(lead.footprint)) <= STOP_SPREAD_M]
-
-
-LINE_CLASSES = ("road", "railway", "waterway")
 PIECES = 3  # at most this many areas of one kind sharing a name are one place's pieces
 
 
@@ -122,31 +75,6 @@ def pieces_of(sws: StructuredWorldState, a: ParsedAnchor, lead: WorldObject,
     if len(same) > PIECES or len(same) < 2:
         return [lead]
     return [lead, *(o for o in same if o.id != lead.id)]
-
-
-RING_M = 60.0  # the roads that carry a square's name within this of its area ring it
-
-
-def ringing_roads(square: WorldObject, named: Sequence[WorldObject]) -> list[WorldObject]:
-    """The road segments that carry a square's name beside its area: the map draws a square
-    as a pedestrian area among carriageways named after it, so what stands on the square's
-    traffic islands lies between them, not in the area (munich-unseen-v2 005, a basin 59 m
-    from the area and 33 m from a footway of the square's name)."""
-    return [o for o in named if o.cls == "road" and o.name == square.name
-            and float(o.footprint.distance(square.footprint)) <= RING_M]
-
-
-def street_part(segments: Sequence[WorldObject], refs: Sequence[WorldObject],
-                keep: int = STREET_SEGMENTS) -> list[WorldObject]:
-    """The ``keep`` segments of a long street nearest the other places the description names
-    ("the hotel on Avenue X just west of Y": the part of the avenue by Y), the nearest first;
-    every segment when it names no other place ("the tallest building on Fleet Street": the
-    whole street, 16 ways on the map): nothing says which part is meant, and a fixed first few
-    would fail "along" for the objects by the rest of it."""
-    if len(segments) <= keep or not refs:
-        return list(segments)
-    return sorted(segments, key=lambda o: (min(float(o.footprint.distance(r.footprint))
-                                               for r in refs), o.id))[:keep]
 
 
 def named_ties(sws: StructuredWorldState, a: ParsedAnchor, turns: list[int],
@@ -287,91 +215,6 @@ def by_the_other_places(sws: StructuredWorldState, a: ParsedAnchor, lead: WorldO
             and o.cls not in LINE_CLASSES and all(r.id != o.id for r in refs)]
     near = sorted((g, o.id, o) for o in same if (g := gap_to(o, refs)) <= radius)
     return near[0][2] if near else lead
-
-
-def gap_to(o: WorldObject, refs: Iterable[WorldObject]) -> float:
-    """Metres from ``o``'s footprint to the nearest of ``refs`` (footprint to footprint)."""
-    return min(float(o.footprint.distance(r.footprint)) for r in refs)
-
-
-def extent_rank(o: WorldObject) -> int:
-    """0 areas, 1 lines, 2 points (and transit stops / stands named after a place)."""
-    t = o.footprint.geom_type
-    if t in ("Polygon", "MultiPolygon") and o.area > 0:
-        return 0
-    if t in ("LineString", "MultiLineString"):
-        return 1
-    return 2
-
-
-# Classes whose kind the map always tags (a pitch's sport): "the basketball court" beside a
-# tennis court is the court tagged basketball, not the nearest pitch (the tennis court itself);
-# a land cover's kind is what it is ("the beach" is natural=beach, not the peak nearer by).
-SPORT_CLASSES = ("pitch", "landuse")
-
-
-def distinct(objs: Sequence[WorldObject], taken: Iterable[str]) -> list[WorldObject]:
-    """``objs`` less those another anchor of the description stands for (``taken`` ids): two
-    anchors said apart ("inside kaisaniemi park ... west of the botanical garden") are two
-    objects, unless no other object fits."""
-    ids = set(taken)
-    return [o for o in objs if o.id not in ids] or list(objs)
-
-
-def not_the_kind_sought(a: ParsedAnchor, o: WorldObject, interp: Interpretation | None) -> bool:
-    """An anchor of the class sought with no kind stated ("the pitch" by tennis courts, "the
-    botanical garden" by a playground) is of another kind than the one sought: ``o`` is not
-    of the kind sought, when a kind is."""
-    return interp is None or not (
-        a.head_class == interp.target_class and a.head_subtype is None
-        and interp.target_subtype is not None and o.subtype == interp.target_subtype)
-
-
-def resolve_generic(sws: StructuredWorldState, a: ParsedAnchor,
-                    around: Sequence[WorldObject], turns: list[int],
-                    radius: float, taken: Iterable[str] = (),
-                    interp: Interpretation | None = None) -> list[WorldObject]:
-    """The nearest few objects of the anchor's class (of its kind, for an umbrella class: "the
-    bank" is amenity=bank, not the nearest amenity; for a pitch, its sport) around the named
-    anchors (as far as a place mapped as a point reaches: `place_reach`), every segment of a named
-    street included; none another anchor stands for
-    (``taken``: `distinct`), none of the kind sought (`not_the_kind_sought`)."""
-    if a.head_class is None or not around:
-        return []
-    kinds: list[str | None] = [None]
-    if a.head_class in (*UMBRELLA_CLASSES, *SPORT_CLASSES) and a.head_subtype:
-        kinds = [a.head_subtype, None]  # of its kind; any of the class when none is mapped
-    for kind in kinds:
-        out: dict[str, tuple[float, WorldObject]] = {}
-        for anchor in around[:12]:
-            turns[0] += 1
-            for o, s in find_objects(sws, cls=a.head_class, subtype=kind, near=anchor.id,
-                                     within_m=max(radius, place_reach(anchor) or 0.0),
-                                     limit=10):
-                d = s.distance_m or 0.0
-                if o.subtype == "underground" or not not_the_kind_sought(a, o, interp):
-                    continue  # (not visible from above)
-                if o.id not in out or d < out[o.id][0]:
-                    out[o.id] = (d, o)
-        if out:
-            near = [o for _d, o in sorted(out.values(), key=lambda t: (t[0], t[1].id))]
-            return distinct(near, taken)[:3]
-    return []
-
-
-def relation_for(a: ParsedAnchor, rng: random.Random) -> str:
-    """The relation to check; viewpoint relations (behind, in front of, facing) have two readings
-    (next to / near) and the seed picks one."""
-    if a.relation in ("behind", "in_front_of", "facing"):
-        return rng.choice(("next_to", "near"))
-    if a.relation in ("under", "on", "at"):
-        return "near"
-    # Neighbour relations of the reading's vocabulary (records.RELATIONS) without a check of
-    # their own: the next house, a building attached to X, the side of X, left / right of X (no
-    # viewer frame from above) are all "next to" on the map.
-    if a.relation in ("next_door", "attached_to", "on_side_of", "left_of", "right_of"):
-        return "next_to"
-    return a.relation
 
 
 # How descriptions open before naming their target ("Find the X, ...", "Go to X, the square ...",

@@ -38,7 +38,7 @@ WAY_REACH = 8  # x the radius: how far out "the first marina west of X" is sough
 
 def near_any(pool: Sequence[WorldObject], grounded, radius: float) -> bool:
     """Some object of the pool lies within the radius of an anchor: of any of its objects, as
-    the pool is sought around each (every stop of a named stop, `anchors.stops_of`;
+    the pool is sought around each (every stop of a named stop, `parts.stops_of`;
     any of the beaches "the beach at Cap d'Ail" may be)."""
     return any(o.footprint.distance(x.footprint) <= radius
                for o in pool for _a, objs in grounded for x in objs)

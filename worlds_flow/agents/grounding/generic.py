@@ -1,0 +1,101 @@
+"""Generic anchors ("the parking lot", "the bank"): the nearest objects of the anchor's class
+around the named ones, the relation a Reasoner checks for an anchor, and the footprint measures
+named anchors use as well (`gap_to`, `extent_rank`)."""
+
+from __future__ import annotations
+
+import random
+from collections.abc import Iterable, Sequence
+
+from worlds_flow.agents.geometry import place_reach
+from worlds_flow.agents.grounding.facts import UMBRELLA_CLASSES
+from worlds_flow.agents.heuristic_interpret import ParsedAnchor
+from worlds_flow.records import Interpretation
+from worlds_flow.sws.model import WorldObject
+from worlds_flow.sws.state import StructuredWorldState
+from worlds_flow.tools.sws import find_objects
+
+
+def gap_to(o: WorldObject, refs: Iterable[WorldObject]) -> float:
+    """Metres from ``o``'s footprint to the nearest of ``refs`` (footprint to footprint)."""
+    return min(float(o.footprint.distance(r.footprint)) for r in refs)
+
+
+def extent_rank(o: WorldObject) -> int:
+    """0 areas, 1 lines, 2 points (and transit stops / stands named after a place)."""
+    t = o.footprint.geom_type
+    if t in ("Polygon", "MultiPolygon") and o.area > 0:
+        return 0
+    if t in ("LineString", "MultiLineString"):
+        return 1
+    return 2
+
+
+# Classes whose kind the map always tags (a pitch's sport): "the basketball court" beside a
+# tennis court is the court tagged basketball, not the nearest pitch (the tennis court itself);
+# a land cover's kind is what it is ("the beach" is natural=beach, not the peak nearer by).
+SPORT_CLASSES = ("pitch", "landuse")
+
+
+def distinct(objs: Sequence[WorldObject], taken: Iterable[str]) -> list[WorldObject]:
+    """``objs`` less those another anchor of the description stands for (``taken`` ids): two
+    anchors said apart ("inside kaisaniemi park ... west of the botanical garden") are two
+    objects, unless no other object fits."""
+    ids = set(taken)
+    return [o for o in objs if o.id not in ids] or list(objs)
+
+
+def not_the_kind_sought(a: ParsedAnchor, o: WorldObject, interp: Interpretation | None) -> bool:
+    """An anchor of the class sought with no kind stated ("the pitch" by tennis courts, "the
+    botanical garden" by a playground) is of another kind than the one sought: ``o`` is not
+    of the kind sought, when a kind is."""
+    return interp is None or not (
+        a.head_class == interp.target_class and a.head_subtype is None
+        and interp.target_subtype is not None and o.subtype == interp.target_subtype)
+
+
+def resolve_generic(sws: StructuredWorldState, a: ParsedAnchor,
+                    around: Sequence[WorldObject], turns: list[int],
+                    radius: float, taken: Iterable[str] = (),
+                    interp: Interpretation | None = None) -> list[WorldObject]:
+    """The nearest few objects of the anchor's class (of its kind, for an umbrella class: "the
+    bank" is amenity=bank, not the nearest amenity; for a pitch, its sport) around the named
+    anchors (as far as a place mapped as a point reaches: `place_reach`), every segment of a named
+    street included; none another anchor stands for
+    (``taken``: `distinct`), none of the kind sought (`not_the_kind_sought`)."""
+    if a.head_class is None or not around:
+        return []
+    kinds: list[str | None] = [None]
+    if a.head_class in (*UMBRELLA_CLASSES, *SPORT_CLASSES) and a.head_subtype:
+        kinds = [a.head_subtype, None]  # of its kind; any of the class when none is mapped
+    for kind in kinds:
+        out: dict[str, tuple[float, WorldObject]] = {}
+        for anchor in around[:12]:
+            turns[0] += 1
+            for o, s in find_objects(sws, cls=a.head_class, subtype=kind, near=anchor.id,
+                                     within_m=max(radius, place_reach(anchor) or 0.0),
+                                     limit=10):
+                d = s.distance_m or 0.0
+                if o.subtype == "underground" or not not_the_kind_sought(a, o, interp):
+                    continue  # (not visible from above)
+                if o.id not in out or d < out[o.id][0]:
+                    out[o.id] = (d, o)
+        if out:
+            near = [o for _d, o in sorted(out.values(), key=lambda t: (t[0], t[1].id))]
+            return distinct(near, taken)[:3]
+    return []
+
+
+def relation_for(a: ParsedAnchor, rng: random.Random) -> str:
+    """The relation to check; viewpoint relations (behind, in front of, facing) have two readings
+    (next to / near) and the seed picks one."""
+    if a.relation in ("behind", "in_front_of", "facing"):
+        return rng.choice(("next_to", "near"))
+    if a.relation in ("under", "on", "at"):
+        return "near"
+    # Neighbour relations of the reading's vocabulary (records.RELATIONS) without a check of
+    # their own: the next house, a building attached to X, the side of X, left / right of X (no
+    # viewer frame from above) are all "next to" on the map.
+    if a.relation in ("next_door", "attached_to", "on_side_of", "left_of", "right_of"):
+        return "next_to"
+    return a.relation
