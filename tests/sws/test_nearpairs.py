@@ -211,3 +211,79 @@ def test_relations_equal_the_all_relate_path(monkeypatch) -> None:
             for a, b in zip(fast.csr[name], slow.csr[name], strict=True):
                 assert np.array_equal(a, b), name
     assert fast.pair_counts()["contains"] > 0
+
+
+def _relate_reading(geoms: np.ndarray, reach: np.ndarray) -> dict[str, set[tuple[int, int]]]:
+    """The module rule read from one DE-9IM matrix per intersecting pair, over every pair: the
+    reference the predicates (`touches`, `contains` where an envelope allows) must equal."""
+    out: dict[str, set[tuple[int, int]]] = {name: set() for name in relations.RELATIONS}
+    n = len(geoms)
+    i, j = np.triu_indices(n, 1)
+    d = shapely.distance(geoms[i], geoms[j])
+    for a, b, dist in zip(i.tolist(), j.tolist(), d.tolist(), strict=True):
+        if dist > GAP + reach[a] + reach[b]:
+            continue
+        m = shapely.relate(geoms[a], geoms[b]) if dist == 0.0 else "FF*FF****"
+        ii = m[0] != "F"
+        areal = (geoms[a].geom_type.endswith("Polygon"), geoms[b].geom_type.endswith("Polygon"))
+        c_ab = areal[0] and ii and m[6] == "F" and m[7] == "F"
+        c_ba = areal[1] and ii and m[2] == "F" and m[5] == "F"
+        for src, dst, holds in ((a, b, c_ab), (b, a, c_ba)):
+            if holds:
+                out["contains"].add((src, dst))
+                out["inside"].add((dst, src))
+        if not (c_ab or c_ba):
+            name = "overlaps" if ii else "adjacent"
+            out[name] |= {(a, b), (b, a)}
+    return out
+
+
+def _touching_cases() -> tuple[np.ndarray, np.ndarray]:
+    """Touching pairs of every kind the predicates must read as a DE-9IM matrix does: shared
+    walls, a room inside its building sharing a wall, equal footprints, a line along a wall or
+    inside an area up to its ring, lines meeting end to end, at a vertex, crossing, overlapping,
+    a closed line, multi-part footprints, points on a ring and inside."""
+    sq = shapely.box(0, 0, 10, 10)
+    geoms = [
+        sq,
+        shapely.box(10, 0, 20, 10),  # shares a wall
+        shapely.box(0, 0, 5, 5),  # inside sq, two walls on its ring
+        shapely.box(0, 0, 10, 10),  # equal to sq
+        shapely.box(5, 5, 15, 15),  # overlaps sq and its neighbour
+        LineString([(0, 0), (10, 0)]),  # along sq's wall
+        LineString([(2, 2), (8, 8), (10, 10)]),  # inside sq up to its corner
+        LineString([(10, 10), (20, 20)]),  # end to end with the previous, at sq's corner
+        LineString([(15, 5), (25, 5)]),  # from inside the neighbour out
+        LineString([(20, 0), (20, 10), (30, 10)]),  # along the neighbour's outer wall
+        LineString([(-5, 5), (5, 5), (5, -5)]),  # crossing sq's ring twice
+        LineString([(-5, 5), (0, 5)]),  # ends on sq's wall
+        LineString([(0, 5), (0, 5.0001), (-3, 9)]),  # starts on the wall, leaves
+        LineString([(30, 0), (40, 0), (40, 10), (30, 0)]),  # a closed line
+        LineString([(35, -5), (35, 20)]),  # crosses the closed line
+        MultiPolygon([shapely.box(0, 10, 5, 15), shapely.box(30, 10, 35, 15)]),  # two walls
+        MultiLineString([[(5, 10), (5, 20)], [(40, 10), (45, 10)]]),  # one part on a ring
+        Point(10, 5),  # on two rings
+        Point(3, 3),  # inside three areas
+        Point(20, 20),  # a line's end
+    ]
+    g = np.array(geoms, dtype=object)
+    return g, np.where(np.isin(shapely.get_type_id(g), (1, 5)), 2.0, 0.0)
+
+
+def test_touching_pairs_read_as_one_de9im_matrix() -> None:
+    """`touches` and `contains` where an envelope allows it give the relations one DE-9IM matrix
+    per touching pair gives (the reading before), on the touching cases and a random city."""
+    rng = np.random.default_rng(11)
+    city = [shapely.box(x, y, x + w, y + h) for x, y, w, h in rng.integers(0, 60, (120, 4)) + 1]
+    roads = [LineString(rng.integers(0, 120, (5, 2)).astype(float)) for _ in range(15)]
+    random_city = np.array(city + roads, dtype=object)
+    random_reach = np.where(np.isin(shapely.get_type_id(random_city), (1, 5)), 1.5, 0.0)
+    for geoms, reach in (_touching_cases(), (random_city, random_reach)):
+        ids = [str(k) for k in range(len(geoms))]
+        fast = relations.compute_relation_index(ids, geoms, reach)
+        want = _relate_reading(geoms, reach)
+        for name in relations.RELATIONS:
+            ptr, idx = fast.csr[name]
+            got = {(a, int(b)) for a in range(len(geoms)) for b in idx[ptr[a] : ptr[a + 1]]}
+            assert got == want[name], name
+        assert all(want[name] for name in relations.RELATIONS)

@@ -197,7 +197,7 @@ def near_pairs(geoms: np.ndarray, reach: np.ndarray, gap: float) -> NearPairs:
     step 1 alone: a single-part footprint B (point, line, polygon: connected; whole, or a cut line)
     whose first point lies in a cut polygon A while no piece of A's boundary is at distance 0 from
     B lies, all of it, in A's interior (connected, it cannot cross a boundary it never meets); A
-    contains B, B does not contain A, their interiors meet, and no DE-9IM matrix is needed (the
+    contains B, B does not contain A, their interiors meet, and no GEOS predicate is needed (the
     footprints inside a park or a large landuse cost a fifth to a third of a city's relate
     time)."""
     n = len(geoms)

@@ -20,14 +20,15 @@ answers an object's row (its four relations) on first ask from the prior's STRtr
 (`RelationIndex.on_demand`). Both paths classify pairs with the same function (`_classify`):
 
 - a row: the candidates whose envelope lies within the largest possible threshold, their exact
-  ``shapely.distance`` (in the pair's (lower, higher) position order), then ``shapely.relate`` for
-  the touching ones (distance 0);
+  ``shapely.distance`` (in the pair's (lower, higher) position order), then ``shapely.touches``
+  and, where one envelope holds the other's, ``shapely.contains`` for the touching ones
+  (distance 0);
 - the whole map (`compute_relation_index`; whole-map counts and exports, `RelationIndex.force`):
   `sws.nearpairs.near_pairs` gives every pair within its gap with the same GEOS distance (bbox
   STRtree candidates over pieces of long footprints, pruned by the exact envelope gap) and the
-  pairs it proves to lie one in the other's interior (contains without a DE-9IM matrix), then
-  vectorised ``shapely.relate`` over the other touching pairs (contains both ways and touches
-  from one DE-9IM matrix); the result is stored as CSR integer arrays, never as an n² table.
+  pairs it proves to lie one in the other's interior (contains without a GEOS predicate), then
+  the same two vectorised predicates over the other touching pairs; the result is stored as CSR
+  integer arrays, never as an n² table.
 
 tests/sws/test_relations_on_demand.py checks on every ../shared map that every row equals the
 whole-map pass.
@@ -312,11 +313,20 @@ def _csr(src: np.ndarray, dst: np.ndarray, n: int) -> tuple[np.ndarray, np.ndarr
     return indptr, dst.astype(np.int32)
 
 
-def _de9im(matrices: np.ndarray) -> np.ndarray:
-    """(n, 9) uint32 code points of DE-9IM strings (``"212101212"``), for vectorised tests."""
-    if len(matrices) == 0:
-        return np.zeros((0, 9), dtype=np.uint32)
-    return np.asarray(matrices, dtype="U9").view(np.uint32).reshape(-1, 9)
+def _areal_holds(
+    geoms: np.ndarray, a: np.ndarray, b: np.ndarray, ba: np.ndarray, bb: np.ndarray
+) -> np.ndarray:
+    """Per pair, whether the areal footprint ``geoms[a]`` (Polygon, MultiPolygon) contains
+    ``geoms[b]`` (``shapely.contains``, T*****FF*); False for any other kind. GEOS is asked only
+    where ``a``'s envelope (``ba``) holds ``b``'s (``bb``), which containment needs: about one
+    touching pair in five."""
+    tid = shapely.get_type_id(geoms[a])
+    ask = ((tid == 3) | (tid == 6)) & np.all(ba[:, :2] <= bb[:, :2], axis=1)
+    ask &= np.all(ba[:, 2:] >= bb[:, 2:], axis=1)
+    k = np.flatnonzero(ask)
+    out = np.zeros(len(a), dtype=bool)
+    out[k] = pairwise(shapely.contains, geoms[a[k]], geoms[b[k]])
+    return out
 
 
 def _classify(
@@ -329,8 +339,8 @@ def _classify(
 ) -> dict[str, tuple[np.ndarray, np.ndarray]]:
     """The module rule over pairs (qi < qj) with their exact distance: directed (src, dst) pairs
     per relation. ``container`` names, per pair, the footprint proved to hold the other in its
-    interior (contains, nothing else; -1 where not proved: a touching pair gets a DE-9IM
-    matrix)."""
+    interior (contains, nothing else; -1 where not proved: a touching pair gets ``touches`` and,
+    where an envelope allows it, ``contains``)."""
     thr = ADJACENT_GAP_M + hw[qi] + hw[qj]
     touching = dist == 0.0
     close = ~touching & (dist <= thr)
@@ -341,16 +351,15 @@ def _classify(
     in_dst = np.where(qi[inside] == in_src, qj[inside], qi[inside])
     touching &= ~inside
     ti, tj = qi[touching], qj[touching]
-    # One DE-9IM matrix per touching pair answers contains both ways and touches (the same
-    # patterns GEOS's predicates test): one GEOS relate instead of three predicate calls.
-    gi, gj = geoms[ti], geoms[tj]
-    m = _de9im(pairwise(shapely.relate, gi, gj))
-    f = ord("F")
-    ii_ = m[:, 0] != f  # interiors intersect
-    ti_, tj_ = shapely.get_type_id(gi), shapely.get_type_id(gj)
-    c_ij = ((ti_ == 3) | (ti_ == 6)) & ii_ & (m[:, 6] == f) & (m[:, 7] == f)  # Polygon, Multi-
-    c_ji = ((tj_ == 3) | (tj_ == 6)) & ii_ & (m[:, 2] == f) & (m[:, 5] == f)
-    contained = c_ij | c_ji  # T*****FF* / T*F**F*** of an areal container
+    # A touching pair intersects, so its interiors meet exactly where it does not "touch"
+    # (II = F while some point of the intersection lies in I∩B, B∩I or B∩B): one predicate, as
+    # dear as a DE-9IM matrix but releasing the GIL (`pairwise` runs it on every core; a matrix
+    # string does not), then `contains` only where an envelope holds the other.
+    ii_ = ~pairwise(shapely.touches, geoms[ti], geoms[tj])
+    b = shapely.bounds(geoms)
+    c_ij = _areal_holds(geoms, ti, tj, b[ti], b[tj])
+    c_ji = _areal_holds(geoms, tj, ti, b[tj], b[ti])
+    contained = c_ij | c_ji
     ov = ii_ & ~contained
     adj_touch = ~ii_ & ~contained  # intersecting without shared interior: they touch
 
