@@ -316,10 +316,10 @@ def _csr(src: np.ndarray, dst: np.ndarray, n: int) -> tuple[np.ndarray, np.ndarr
 def _areal_holds(
     geoms: np.ndarray, a: np.ndarray, b: np.ndarray, ba: np.ndarray, bb: np.ndarray
 ) -> np.ndarray:
-    """Per pair, whether the areal footprint ``geoms[a]`` (Polygon, MultiPolygon) contains
-    ``geoms[b]`` (``shapely.contains``, T*****FF*); False for any other kind. GEOS is asked only
-    where ``a``'s envelope (``ba``) holds ``b``'s (``bb``), which containment needs: about one
-    touching pair in five."""
+    """Per pair whose interiors meet, whether the areal footprint ``geoms[a]`` (Polygon,
+    MultiPolygon) contains ``geoms[b]`` (``shapely.contains``, T*****FF*); False for any other
+    kind. GEOS is asked only where ``a``'s envelope (``ba``) holds ``b``'s (``bb``), which
+    containment needs: with the shared interior, one touching pair in five to seven."""
     tid = shapely.get_type_id(geoms[a])
     ask = ((tid == 3) | (tid == 6)) & np.all(ba[:, :2] <= bb[:, :2], axis=1)
     ask &= np.all(ba[:, 2:] >= bb[:, 2:], axis=1)
@@ -352,13 +352,17 @@ def _classify(
     touching &= ~inside
     ti, tj = qi[touching], qj[touching]
     # A touching pair intersects, so its interiors meet exactly where it does not "touch"
-    # (II = F while some point of the intersection lies in I∩B, B∩I or B∩B): one predicate, as
-    # dear as a DE-9IM matrix but releasing the GIL (`pairwise` runs it on every core; a matrix
-    # string does not), then `contains` only where an envelope holds the other.
+    # (II = F while some point of the intersection lies in I∩B, B∩I or B∩B): one predicate,
+    # a little cheaper than a DE-9IM matrix and releasing the GIL (`pairwise` runs it on every
+    # core; a matrix string holds it), then `contains` only where it can hold.
     ii_ = ~pairwise(shapely.touches, geoms[ti], geoms[tj])
+    # containment needs shared interior (T*****FF*): only those pairs are asked
+    mi, mj = ti[ii_], tj[ii_]
     b = shapely.bounds(geoms)
-    c_ij = _areal_holds(geoms, ti, tj, b[ti], b[tj])
-    c_ji = _areal_holds(geoms, tj, ti, b[tj], b[ti])
+    c_ij = np.zeros(len(ti), dtype=bool)
+    c_ji = np.zeros(len(ti), dtype=bool)
+    c_ij[ii_] = _areal_holds(geoms, mi, mj, b[mi], b[mj])
+    c_ji[ii_] = _areal_holds(geoms, mj, mi, b[mj], b[mi])
     contained = c_ij | c_ji
     ov = ii_ & ~contained
     adj_touch = ~ii_ & ~contained  # intersecting without shared interior: they touch
