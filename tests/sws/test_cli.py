@@ -117,5 +117,6 @@ def test_bench_sws_smoke(capsys: pytest.CaptureFixture[str], small_world_path: P
     assert rc == 0
     assert "cold build (s)" in out and "Find p50 all (ms)" in out
     assert "floor: pyosmium pass" in out and "cold / floor" in out
+    assert "relations forced CPU (s, all threads)" in out and "relations all / parse, CPU" in out
     rc, _out, err = run(capsys, "bench", "sws", "/no/such.osm.pbf", "--runs", "1", "--no-osmnx")
     assert rc == 2 and "map not found" in err

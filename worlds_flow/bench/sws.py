@@ -9,7 +9,8 @@ ones are skipped):
 - relations, which the build no longer computes (a prior answers an object's relations when first
   asked): the whole-map pass forced after each cold build (what a relation count or an export
   pays), and on the warm prior the rows the Find / Inspect queries below ask, each with its
-  ratio to the parse;
+  ratio to the parse (the forced pass also in CPU seconds of all threads, against the parse's:
+  steadier on a busy machine, where its threads wait for a core);
 - the floor, in the same run and also in fresh subprocesses, interleaved with the cold builds: one
   pyosmium pass with location index, area assembly and WKB geometry of every way, area and tagged
   node, and nothing else (`_floor`). Printed: cold / floor, relations / parse;
@@ -111,12 +112,16 @@ def _child_build(path: str) -> dict[str, Any]:
     cpu = time.process_time() - c
     rss = _peak_rss_mb()
     t = time.perf_counter()
+    c = time.process_time()
     prior.relations.force()  # type: ignore[attr-defined]  # the whole-map pass, off the build
     force_s = time.perf_counter() - t
+    force_cpu = time.process_time() - c
     return {
         "build_s": dt,
         "build_cpu_s": cpu,
         "relations_all_s": force_s,
+        "relations_all_cpu_s": force_cpu,
+        "parse_cpu_s": prior.stats["parse_cpu_s"],
         "rss_mb": rss,
         "rss_before_mb": rss0,
         "objects": len(prior),
@@ -315,6 +320,12 @@ def bench_map(path: Path, runs: int, *, osmnx: bool, workdir: Path) -> dict[str,
     parse = ph.get("parse") or float("nan")
     res["relations_all_s"] = _median([c["relations_all_s"] for c in cold])
     res["relations_all_vs_parse"] = res["relations_all_s"] / parse
+    # the same in CPU seconds of all threads (the pass's GEOS calls run on every core), per run
+    res["relations_all_cpu_s"] = _median([c["relations_all_cpu_s"] for c in cold])
+    res["parse_cpu_s"] = _median([c["parse_cpu_s"] for c in cold])
+    res["relations_all_vs_parse_cpu"] = _median(
+        [c["relations_all_cpu_s"] / (c["parse_cpu_s"] or float("nan")) for c in cold]
+    )
 
     os.environ["WORLDS_CACHE"] = str(workdir / "cache")
     load_prior(path)  # populate the cache

@@ -19,6 +19,8 @@ def print_table(results: list[dict[str, Any]]) -> None:
         ("  cold / floor", "ratio_vs_pyosmium", 2),
         ("relations, whole map forced (s)", "relations_all_s", 3),
         ("  relations all / parse", "relations_all_vs_parse", 2),
+        ("relations forced CPU (s, all threads)", "relations_all_cpu_s", 3),
+        ("  relations all / parse, CPU", "relations_all_vs_parse_cpu", 2),
         ("relation rows the queries asked", "relation_rows_asked", 0),
         ("  their time on demand (s)", "relation_rows_s", 3),
         ("  rows asked / parse", "relation_rows_vs_parse", 3),
@@ -90,8 +92,8 @@ def print_table(results: list[dict[str, Any]]) -> None:
             (
                 f"{r['map']} relations, all forced <= parse",
                 r["relations_all_vs_parse"] <= 1.0,
-                f"{r['relations_all_vs_parse']:.2f}x; off the build, asked rows "
-                f"{r['relation_rows_vs_parse']:.3f}x",
+                f"{r['relations_all_vs_parse']:.2f}x, CPU {r['relations_all_vs_parse_cpu']:.2f}x; "
+                f"off the build, asked rows {r['relation_rows_vs_parse']:.3f}x",
             ),
         ]
     if "london_city" in by:

@@ -231,9 +231,11 @@ def build_prior(path: Path, bbox: BBox | None, *, content_hash: str = "uncached"
 
 def _build_prior(path: Path, bbox: BBox | None, *, content_hash: str) -> PriorLayer:
     t = time.perf_counter()
+    parse_cpu = time.process_time()
     timings: dict[str, float] = {}
     col, header_bbox = read_osm(path)
     timings["parse"] = time.perf_counter() - t
+    parse_cpu = time.process_time() - parse_cpu  # all threads: libosmium's reader pool too
 
     t1 = time.perf_counter()
     # one vectorised from_wkb over the bytes (4x faster than shapely's hex path)
@@ -319,6 +321,7 @@ def _build_prior(path: Path, bbox: BBox | None, *, content_hash: str) -> PriorLa
         "dropped_outside_bbox": int(len(keep) - keep.sum()),
         "bbox_source": "argument" if bbox else ("header" if header_bbox else "data extent"),
         "timings_s": {k2: round(v, 4) for k2, v in timings.items()},
+        "parse_cpu_s": round(parse_cpu, 4),
         "build_s": round(time.perf_counter() - t, 4),
     }
     prior = PriorLayer(
