@@ -30,7 +30,7 @@ from worlds_flow.agents.reading.vocab import (
     SUPERLATIVE_WORDS,
     VEHICLE_NOUNS,
 )
-from worlds_flow.agents.reading.words import object_word
+from worlds_flow.agents.reading.words import name_head, object_word
 
 # Misspellings of function words seen in how people write (not names: names are matched fuzzily
 # by grounding).
@@ -170,9 +170,10 @@ def normalise(text: str) -> str:
     # "of" may be a name: "South West Trains")
     t = re.sub(r"\b(north|south)[\s-]+(east|west)\b", r"\1\2", t)
     # "on the church's north side" = "on the north side of the church" (a possessed part)
-    t = re.sub(r"\b(the|a|its) ([a-z]+)'s ((?:(?:far|north|south|east|west|northeast|northwest"
-               r"|southeast|southwest|left|right|back|front|rear|near|other)(?:ern)? )?"
-               r"(?:side|end|corner|edge|front|back|rear|entrance))\b", r"the \3 of \1 \2", t)
+    t = re.sub(r"\b(the|a|its) ([a-z]+)'s " + _POSSESSED_PART, r"the \3 of \1 \2", t)
+    # so is a name that ends in a name head: "on Ruscombe Lane's east side" = "on the east side
+    # of Ruscombe Lane" (a name with no head keeps its "'s": "Sainsbury's" may be its name)
+    t = re.sub(r"\b((?:[A-Z][\w.'-]*\s+)*[A-Z][\w.-]*)'s " + _POSSESSED_PART, _named_part, t)
     # "the NE corner of", "the W side": a compass abbreviation before a part word is a direction
     # ("S of X", "the W shore" in a tasking order)
     t = re.sub(r"\b(NE|NW|SE|SW|N|S|E|W)\.?(?=\s+(?:corner|side|end|edge|part|half|entrance|shore"
@@ -192,6 +193,26 @@ def normalise(text: str) -> str:
     t = re.sub(r"\b([Ii])ts(?= (?:a|an|the)\b)", r"\1t's", t)
     t = _learner_grammar(t)
     return re.sub(r"\s+", " ", t).strip()
+
+
+# A part of an object said with a possessive ("the church's north side", "X's far end")
+_POSSESSED_PART = (r"((?:(?:far|north|south|east|west|northeast|northwest|southeast|southwest"
+                   r"|left|right|back|front|rear|near|other)(?:ern)? )?"
+                   r"(?:side|end|corner|edge|front|back|rear|entrance))\b")
+# Capitalised words before a name that are no part of it ("On X's east side")
+_LEADS = {"on", "at", "in", "by", "near", "along", "from", "to", "the", "past", "behind", "off"}
+
+
+def _named_part(m: re.Match[str]) -> str:
+    """"Ruscombe Lane's east side" -> "the east side of Ruscombe Lane" when the name ends in a
+    name head; else as written."""
+    words = m.group(1).split()
+    lead = 0
+    while lead < len(words) - 1 and words[lead].lower() in _LEADS:
+        lead += 1
+    if lead == len(words) - 1 or name_head(words[-1].lower()) is None:
+        return m.group(0)
+    return " ".join([*words[:lead], "the", m.group(2), "of", *words[lead:]])
 
 
 _SIDES = r"(?:left|right|front|back|rear|north|south|east|west|northeast|northwest|southeast" \

@@ -1,0 +1,26 @@
+"""Reading classes that blind set 21 found misread (issue 11), on invented sentences: a name's
+possessed side ("on Hollin Road's north side"); a slip of a part noun ("in the midle of");
+a lone lower-case street after "on" in a wholly lower-case text; a vehicle along a part of a
+named car park; "the restaurant" that is the named place whose car park it is; a counted unit
+that opens the sentence before a vehicle on the drive of one of them."""
+
+from __future__ import annotations
+
+import pytest
+
+from tests.agents.reading_views import flat_anchors
+
+
+@pytest.mark.parametrize(("text", "expected"), [
+    ("the red van on Hollin Road's north side", [("Hollin Road", "north_of")]),
+    ("At Bexley Street's far end, a small shed with a green roof",
+     [("Bexley Street", "at_end_of")]),
+])
+def test_a_named_places_possessed_side_is_the_side_of_that_place(
+        text: str, expected: list[tuple[str, str]]) -> None:
+    assert flat_anchors(text) == expected, flat_anchors(text)
+
+
+def test_a_name_with_no_name_head_keeps_its_apostrophe() -> None:
+    # "Sainsbury's" may be the name itself: the possessive is not taken off it
+    assert [p for p, _r in flat_anchors("the car at Sainsbury's far end")] == ["Sainsbury's"]
