@@ -24,3 +24,12 @@ def test_a_named_places_possessed_side_is_the_side_of_that_place(
 def test_a_name_with_no_name_head_keeps_its_apostrophe() -> None:
     # "Sainsbury's" may be the name itself: the possessive is not taken off it
     assert [p for p, _r in flat_anchors("the car at Sainsbury's far end")] == ["Sainsbury's"]
+
+
+@pytest.mark.parametrize(("text", "expected"), [
+    ("the bench in the midle of the square", [("square", "inside")]),
+    ("the kiosk in the cornr of the car park", [("car park", "inside")]),
+])
+def test_a_slip_of_a_part_noun_before_of_still_finds_the_object(
+        text: str, expected: list[tuple[str, str]]) -> None:
+    assert flat_anchors(text) == expected, flat_anchors(text)

@@ -68,6 +68,20 @@ def misspelt_preposition(low: str) -> str | None:
     return next(iter(fits)) if len(fits) == 1 else None
 
 
+# Part nouns long enough that one slip of them is no other word ("midle", "cornr", "bottm")
+_PARTS = frozenset(w for w in V.PART_NOUNS if len(w) >= 5)
+
+
+@lru_cache(maxsize=4096)
+def misspelt_part(low: str) -> str | None:
+    """The part noun a word outside the vocabulary is one slip of ("midle" -> middle, in "in
+    the midle of the green"); None when it is none, several, or a known word or name head."""
+    if len(low) < 4 or not low.isalpha() or known(low) or name_head(low) is not None:
+        return None
+    fits = _slips_of(low, _PARTS)
+    return next(iter(fits)) if len(fits) == 1 else None
+
+
 # Street words long enough that one slip of them is no other word ("Stret", "Avenu", "Stree").
 _ROAD_HEADS = frozenset(w for w in ROAD_HEADS if len(w) >= 6)
 # Abbreviations of street words as other languages' writers shorten them ("SW 5th Av").

@@ -14,6 +14,7 @@ from worlds_flow.agents.reading.speech import fluent
 from worlds_flow.agents.reading.spelling import (
     misspelt_colour,
     misspelt_noun,
+    misspelt_part,
     misspelt_preposition,
     misspelt_road_head,
 )
@@ -335,7 +336,8 @@ def tokenise(text: str) -> list[Tok]:
                 fixed.append(Tok(w, w, t.start, t.end, t.sent))
         else:
             fixed.append(t)
-    return _split_picks(_fix_road_heads(_fix_colours(_fix_nouns(_fix_prepositions(fixed)))))
+    return _split_picks(_fix_road_heads(_fix_colours(_fix_nouns(_fix_parts(
+        _fix_prepositions(fixed))))))
 
 
 def _fix_road_heads(toks: list[Tok]) -> list[Tok]:
@@ -364,6 +366,20 @@ def _fix_prepositions(toks: list[Tok]) -> list[Tok]:
         prep = misspelt_preposition(t.low)
         if prep is not None:
             out[k] = Tok(t.text, prep, t.start, t.end, t.sent)
+    return out
+
+
+def _fix_parts(toks: list[Tok]) -> list[Tok]:
+    """A slip of a part noun between an article and "of" ("in the midle of the green") reads
+    as the part, so the relation to the object after "of" is found."""
+    out = list(toks)
+    for k in range(1, len(toks) - 1):
+        t = toks[k]
+        if toks[k - 1].low not in ("the", "a") or toks[k + 1].low != "of":
+            continue
+        part = misspelt_part(t.low)
+        if part is not None:
+            out[k] = Tok(t.text, part, t.start, t.end, t.sent)
     return out
 
 
