@@ -33,3 +33,12 @@ def test_a_name_with_no_name_head_keeps_its_apostrophe() -> None:
 def test_a_slip_of_a_part_noun_before_of_still_finds_the_object(
         text: str, expected: list[tuple[str, str]]) -> None:
     assert flat_anchors(text) == expected, flat_anchors(text)
+
+
+def test_a_lone_lower_case_name_after_on_is_a_name() -> None:
+    phrases = [p for p, _r in flat_anchors("grey car outside the pub on millbrook, next to a bin")]
+    assert "millbrook" in phrases, phrases
+
+
+def test_a_known_word_after_on_in_a_capitalised_text_is_no_name() -> None:
+    assert flat_anchors("The car parked on gravel, near the Red Lion") == [("Red Lion", "near")]

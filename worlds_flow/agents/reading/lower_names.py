@@ -27,7 +27,7 @@ def verb_or_adverb(low: str) -> bool:
 
 # What a lone lower-case name follows: an article, or the last word of a relation phrase
 _BEFORE_LONE_NAME = frozenset({"the", "of", "to", "from", "near", "beside", "behind", "inside",
-                               "opposite", "outside", "past"})
+                               "opposite", "outside", "past", "on"})
 
 
 def _name_word(w: str) -> bool:
