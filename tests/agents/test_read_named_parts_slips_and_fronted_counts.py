@@ -42,3 +42,8 @@ def test_a_lone_lower_case_name_after_on_is_a_name() -> None:
 
 def test_a_known_word_after_on_in_a_capitalised_text_is_no_name() -> None:
     assert flat_anchors("The car parked on gravel, near the Red Lion") == [("Red Lion", "near")]
+
+
+def test_a_vehicle_along_a_part_of_a_named_car_park_is_in_its_parking() -> None:
+    text = "the silver car parked along the north edge of the Asda car park"
+    assert flat_anchors(text) == [("Asda", "in_parking_of")], flat_anchors(text)

@@ -8,6 +8,7 @@ from __future__ import annotations
 from dataclasses import replace
 
 from worlds_flow.agents.reading import sides
+from worlds_flow.agents.reading import vocab as V
 from worlds_flow.agents.reading.generics import Mention
 from worlds_flow.agents.reading.implicit import ImplicitAnchorReader
 from worlds_flow.agents.reading.relations import RelOcc
@@ -42,9 +43,12 @@ class ParkingReader(ImplicitAnchorReader):
         if obj.kind == "name" and nxt_m is not None and nxt_m.kind == "generic" and \
                 nxt_m.cls == "parking" and (rel in ("inside", "on", "at", "near") or any(
                     t.low in ("row", "rows", "section") for t in sp.toks[r.end:obj.start])
-                    or sides.part_phrase(r.words) and self._holds_the_vehicle(sp, obj)):
+                    or (sides.part_phrase(r.words) or rel == "along" and any(
+                        t.low in V.PART_NOUNS for t in sp.toks[r.end:obj.start]))
+                    and self._holds_the_vehicle(sp, obj)):
             # "in the Custody Suite parking lot", "in the back row of the Tesco car park";
-            # "parked at the back of the Asda car park": a part of the car park holds it
+            # "parked at the back of the Asda car park", "along the bottom of the Toby Carvery
+            # car park": a part of the car park holds it
             self._add(Found(obj, "in_parking_of"))
             used.update({obj.start, nxt_m.start})
             return True
