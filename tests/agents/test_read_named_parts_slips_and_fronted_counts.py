@@ -9,6 +9,7 @@ from __future__ import annotations
 import pytest
 
 from tests.agents.reading_views import flat_anchors
+from worlds_flow.agents.heuristic_interpret import interpret
 
 
 @pytest.mark.parametrize(("text", "expected"), [
@@ -47,3 +48,26 @@ def test_a_known_word_after_on_in_a_capitalised_text_is_no_name() -> None:
 def test_a_vehicle_along_a_part_of_a_named_car_park_is_in_its_parking() -> None:
     text = "the silver car parked along the north edge of the Asda car park"
     assert flat_anchors(text) == [("Asda", "in_parking_of")], flat_anchors(text)
+
+
+@pytest.mark.parametrize("text", [
+    "The two white cars in the Harvester car park off Mardale Road, the ones closest to the "
+    "restaurant",
+    "the black car in the Harvester car park, the one nearest the pub",
+])
+def test_the_eatery_is_the_named_place_whose_car_park_it_is(text: str) -> None:
+    interp = interpret(text)[0]
+    assert [a.phrase for a in interp.anchors if not a.named] == [], interp.anchors
+    sup = interp.superlative
+    assert sup is not None and sup.kind == "closest_to" and \
+        interp.anchors[sup.anchor].phrase == "Harvester", (sup, interp.anchors)
+
+
+@pytest.mark.parametrize("text", [
+    # two names of no known class: which one "the pub" is cannot be told
+    "the black car in the Harvester car park next to the Bellwether, the one nearest the pub",
+    # a name that holds no car park of the target: the cafe is a place of its own
+    "the blue car at the Bellwether, closest to the cafe",
+])
+def test_an_eatery_is_its_own_place_when_no_one_car_park_owner_is_named(text: str) -> None:
+    assert [a.phrase for a in interpret(text)[0].anchors if not a.named], interpret(text)[0]

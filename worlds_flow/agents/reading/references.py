@@ -34,6 +34,9 @@ _OWNER_SIDES = {"back": "behind", "rear": "behind", "front": "in_front_of"}
 # Classes a brand name of no stated class is read as when a later bare noun says so ("the car
 # park of the Aldi ... the shop entrance": shops are named by their brand)
 _PREMISES = {"shop"}
+# Places that serve the customers who park at them: a name of no known class that holds the car
+# park may be one
+_EATERIES = {"restaurant", "pub", "cafe", "bar", "fast_food"}
 # Classes of lines: a phrase after a street says where the target is on it, not where the street is
 _LINES = ("road", "railway", "waterway")
 # Bare locatives that, right after a noun phrase, say where that object is ("the park on X")
@@ -204,9 +207,12 @@ class ReferenceReader(StatedTargetReader):
                 return f.mention  # "the building" after "the One Stop building"
             if m.cls == "parking" and f.relation == "in_parking_of":
                 return f.mention  # "the parking lot" after "the parking lot of X"
-        unsaid = [f.mention for f in self.s.anchors if f.mention.named and f.mention.cls is None]
-        if len(unsaid) == 1 and m.cls in _PREMISES:
-            return unsaid[0]  # "the car park of the Aldi ... the shop entrance": the Aldi's
+        unsaid = [f for f in self.s.anchors if f.mention.named and f.mention.cls is None]
+        if len(unsaid) == 1 and (m.cls in _PREMISES or m.subtype in _EATERIES and
+                                 unsaid[0].relation == "in_parking_of"):
+            # "the car park of the Aldi ... the shop entrance": the Aldi's; "in the Brewers
+            # Fayre car park ..., closest to the restaurant": the one whose car park it is
+            return unsaid[0].mention
         return None
 
     def _holds_the_vehicle(self, sp: SentenceParse, m: Mention) -> bool:
