@@ -71,3 +71,23 @@ def test_the_eatery_is_the_named_place_whose_car_park_it_is(text: str) -> None:
 ])
 def test_an_eatery_is_its_own_place_when_no_one_car_park_owner_is_named(text: str) -> None:
     assert [a.phrase for a in interpret(text)[0].anchors if not a.named], interpret(text)[0]
+
+
+def test_a_vehicle_after_an_opening_count_of_houses_is_sought() -> None:
+    interp = interpret("3 houses to the left of the Red Lion, the white van on the drive of the "
+                       "house")[0]
+    assert (interp.target_class, interp.target_subtype) == ("vehicle", "van"), interp
+    assert [(a.phrase, a.relation) for a in interp.anchors] == [
+        ("Red Lion", "left_of"), ("house", "in_parking_of")], interp.anchors
+
+
+def test_a_house_after_an_opening_count_of_houses_is_still_the_house() -> None:
+    interp = interpret("Two houses to the left of the Red Lion, the semi-detached house with a "
+                       "blue door")[0]
+    assert interp.target_class == "building", interp
+
+
+def test_the_drive_of_a_house_repeats_no_street_named_before() -> None:
+    text = "The grey car on Hexham Road, parked on the drive of the house"
+    assert flat_anchors(text) == [("Hexham Road", "along"), ("house", "in_parking_of")], \
+        flat_anchors(text)

@@ -112,7 +112,9 @@ class AnchorReader(OtherSentenceReader):
                 used.add(obj.start)
                 continue
             if obj.kind == "generic" and self._coref(obj) is not None and obj.det == "the" and \
-                    r.relation != "between":  # "between the hotel and X": a second place
+                    r.relation != "between" and self._owner_of(sp, obj) is None:
+                # "between the hotel and X": a second place; "the drive of the house" says
+                # whose it is, so it repeats no street named before
                 used.add(obj.start)
                 continue
             located = self.anchors_of_anchor(sp, r, obj)

@@ -46,11 +46,13 @@ def _corrected(sp: SentenceParse) -> Mention | None:
 def _past_a_count(sp: SentenceParse, cands: list[Mention]) -> list[Mention]:
     """"Two houses to the left of X, the semi-detached house ...": the counted unit of an
     ordinal that opens the sentence is how to find the target, not the target; the mention of
-    the same class after it is."""
+    the same class after it is, or a vehicle after it ("2 houses to the right of X, the blue car
+    on the drive of the house"): it stands at one of the counted units."""
     counted = {o.start for o in sp.ordinals if o.anchor_tok is not None}
     if not cands or cands[0].start not in counted:
         return cands
-    rest = [m for m in cands[1:] if m.start not in counted and m.cls == cands[0].cls]
+    rest = [m for m in cands[1:] if m.start not in counted and (
+        m.cls == cands[0].cls or m.vehicle)]
     return rest or cands
 
 
