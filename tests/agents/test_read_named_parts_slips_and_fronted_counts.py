@@ -2,7 +2,10 @@
 possessed side ("on Hollin Road's north side"); a slip of a part noun ("in the midle of");
 a lone lower-case street after "on" in a wholly lower-case text; a vehicle along a part of a
 named car park; "the restaurant" that is the named place whose car park it is; a counted unit
-that opens the sentence before a vehicle on the drive of one of them."""
+that opens the sentence before a vehicle on the drive of one of them. And two of the leftovers
+of set 4: what lies "off" a junction is beside it, and the places of an object that a later
+request is set against ("There's a tower at the corner of A and B. Find the building behind
+it") locate the target through it."""
 
 from __future__ import annotations
 
@@ -91,3 +94,15 @@ def test_the_drive_of_a_house_repeats_no_street_named_before() -> None:
     text = "The grey car on Hexham Road, parked on the drive of the house"
     assert flat_anchors(text) == [("Hexham Road", "along"), ("house", "in_parking_of")], \
         flat_anchors(text)
+
+
+@pytest.mark.parametrize(("text", "expected"), [
+    ("the petrol station right off the motorway exit", [("motorway exit", "next_to")]),
+    ("the car park off the junction", [("junction", "next_to")]),
+    # a street one is off stays the street it is along; "just off" stays a distance
+    ("the car park off Mardale Road", [("Mardale Road", "along")]),
+    ("the shop just off the roundabout", [("roundabout", "near")]),
+])
+def test_what_lies_off_a_junction_is_beside_it(
+        text: str, expected: list[tuple[str, str]]) -> None:
+    assert flat_anchors(text) == expected, flat_anchors(text)

@@ -48,6 +48,8 @@ def in_the_region_said(toks: list[Tok], m: Mention) -> bool:
 
 # Points the map files under roads: one waits at them, nobody goes along them
 ROAD_POINTS = {"bus_stop"}
+# Where roads meet or leave one another: what lies "off" one is beside it, not along a street
+_JUNCTION_HEADS = {"exit", "junction", "roundabout", "crossroads", "intersection", "interchange"}
 
 
 @dataclass
@@ -249,6 +251,9 @@ def norm_relation(rel: str, m: Mention, target: Mention | None, words: str = "")
         return rel
     if cls == "road" and rel == "inside" and m.head in _ROAD_AREAS and not vehicle_target:
         return "inside"  # "a kiosk in the middle of the roundabout": on its island
+    if cls == "road" and m.kind == "generic" and m.head in _JUNCTION_HEADS and \
+            words == "off":
+        return "next_to"  # "right off the interstate exit": beside the exit
     if cls == "road" and m.subtype in ROAD_POINTS and rel in ("on", "at", "inside", "along"):
         return "near"  # "waiting at the bus stop": beside the stop, not along a road
     if cls == "road" and rel in ("on", "at", "inside", "along", "left_of", "right_of",
