@@ -106,3 +106,15 @@ def test_the_drive_of_a_house_repeats_no_street_named_before() -> None:
 def test_what_lies_off_a_junction_is_beside_it(
         text: str, expected: list[tuple[str, str]]) -> None:
     assert flat_anchors(text) == expected, flat_anchors(text)
+
+
+@pytest.mark.parametrize(("text", "expected"), [
+    ("There is a tall tower at the corner of Elm Road and Oak Street. Find the smaller "
+     "building behind it",
+     [("tall tower", "behind"), ("Elm Road", "at_corner_of"), ("Oak Street", "at_corner_of")]),
+    ("On Elm Road there's a big office block. Find the small building right next to it",
+     [("big office block", "next_to"), ("Elm Road", "along")]),
+])
+def test_the_places_of_an_object_a_request_is_set_against_locate_the_target(
+        text: str, expected: list[tuple[str, str]]) -> None:
+    assert flat_anchors(text) == expected, flat_anchors(text)

@@ -189,6 +189,24 @@ class AnchorReader(OtherSentenceReader):
             used.add(m.start)
         self._named_without_relation(sp, used)
 
+    def _anchors_of_the_placed(self) -> None:
+        """"On the corner of A and B there's a tall tower. Find the smaller building right
+        behind it": the places that the sentence before puts the tower at locate the target
+        through it (the tower's own anchors), as a flat reading of an anchor's anchor."""
+        if self.s.placed is None:
+            return
+        si, placed = self.s.placed
+        sp = self.sp[si]
+        for r in sp.relations:
+            obj = self._object_of(sp, r)
+            if r.relation in ("with", "for") or r.relation.startswith("SUP:") or obj is None \
+                    or obj is placed or obj.kind == "pronoun" or obj.vehicle or \
+                    self.target_ref(obj) or any(f.mention is obj for f in self.s.anchors):
+                continue
+            rel = self._part_relation(sp, r, obj)
+            second = self._second(sp, obj) if rel in ("between", "at_corner_of") else None
+            self._add(Found(obj, norm_relation(rel, obj, placed, r.words), second=second))
+
     def _named_without_relation(self, sp: SentenceParse, used: set[int]) -> None:
         """Named mentions stated without a relation: "these cars are on X", "... as the X"."""
         for m in sp.mentions:

@@ -86,6 +86,9 @@ class Structure:
     post_words: list[str] = field(default_factory=list)  # what follows the target head
     with_words: list[list[str]] = field(default_factory=list)  # "..., with a grey roof"
     sentences: list[SentenceParse] = field(default_factory=list)
+    # the object a later request is set against, and its sentence ("On the corner of A and B
+    # there's a tall tower. Find the smaller building right behind it": the tower, sentence 0)
+    placed: tuple[int, Mention] | None = None
 
 
 def parse_sentence(text: str, toks: list[Tok]) -> SentenceParse:

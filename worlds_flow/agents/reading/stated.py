@@ -271,5 +271,6 @@ class StatedTargetReader(TargetReader):
             objs = [self._object_of(sp, r) for r in sp.relations if r.start >= m.end]
             if any(o is not None and o.kind == "pronoun" and o.head in ("it", "them")
                    for o in objs):
+                self.s.placed = (self.s.target_sent, t)
                 self.s.target, self.s.target_sent, self.s.target_name = m, si, None
                 return

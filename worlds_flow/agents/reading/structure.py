@@ -167,6 +167,7 @@ class Reader(AnchorReader):
                             # "the school - not the primary school on X, the big secondary
                             # school behind Y": what follows the ruled-out one is the target
                             self.s.copula.append(m)
+        self._anchors_of_the_placed()
         self._way_before()
         self._apposed_names()
         self.route_ends()
