@@ -5,7 +5,8 @@ named car park; "the restaurant" that is the named place whose car park it is; a
 that opens the sentence before a vehicle on the drive of one of them. And two of the leftovers
 of set 4: what lies "off" a junction is beside it, and the places of an object that a later
 request is set against ("There's a tower at the corner of A and B. Find the building behind
-it") locate the target through it."""
+it") locate the target through it. And one of set 10: a chimney that opens a description is
+sought, a structure of its own."""
 
 from __future__ import annotations
 
@@ -118,3 +119,21 @@ def test_what_lies_off_a_junction_is_beside_it(
 def test_the_places_of_an_object_a_request_is_set_against_locate_the_target(
         text: str, expected: list[tuple[str, str]]) -> None:
     assert flat_anchors(text) == expected, flat_anchors(text)
+
+
+@pytest.mark.parametrize(("text", "attributes"), [
+    ("The old chimney next to the canal", {}),
+    ("a tall brick chimney by the railway, all that is left of the works",
+     {"size": "tall", "material": "brick"}),
+])
+def test_a_description_that_opens_with_a_chimney_seeks_it(
+        text: str, attributes: dict[str, str]) -> None:
+    interp = interpret(text)[0]
+    assert (interp.target_class, interp.target_subtype) == ("landuse", "chimney"), interp
+    assert dict(interp.attributes) == attributes, interp.attributes
+
+
+def test_a_chimney_a_building_has_is_still_its_feature() -> None:
+    interp = interpret("a red house with a tall chimney, next to the canal")[0]
+    assert interp.target_class == "building" and not any(
+        "chimney" in a.phrase for a in interp.anchors), interp

@@ -1,6 +1,7 @@
 """Who the sought object is when the words do not say it with a plain noun phrase: a target
 named first ("Find the X, a six-storey building"), a name given to it ("the park called X"), a
-misspelt vehicle ("A black cat parked ...")."""
+misspelt vehicle ("A black cat parked ..."), a feature that stands on its own ("a tall brick
+chimney standing on its own ...")."""
 
 from __future__ import annotations
 
@@ -185,6 +186,26 @@ def vehicle_by_cue(sp: SentenceParse) -> Mention | None:
             sp.mentions = sorted([*sp.mentions, m], key=lambda x: x.start)
             return m
     return None
+
+
+def feature_standing_alone(sp: SentenceParse) -> Mention | None:
+    """"a tall brick chimney standing on its own in the yard of the old mill": a description
+    that opens with a feature noun that also stands on its own (`vocab.STANDING_FEATURES`),
+    after no more than an article and modifiers, seeks that structure."""
+    low = [t.low for t in sp.toks]
+    k = 1 if low[:1] in (["a"], ["an"], ["the"], ["this"]) else 0
+    j = k
+    while j < len(low) and j - k < 4 and low[j] not in V.STANDING_FEATURES and (
+            is_modifier_word(low[j]) or low[j].isalpha() and low[j] not in V.COMMON and
+            object_word(low[j]) is None):  # "the old chimney"
+        j += 1
+    if j >= len(low) or low[j] not in V.STANDING_FEATURES:
+        return None
+    cls, subtype = V.STANDING_FEATURES[low[j]]
+    m = Mention(k, j + 1, "generic", " ".join(t.text for t in sp.toks[k:j + 1]), cls, subtype,
+                low[k - 1] if k else None, low[k:j], low[j])
+    sp.mentions = sorted([*sp.mentions, m], key=lambda x: x.start)
+    return m
 
 
 _NUMBER_WORDS = ("number", "no.", "no", "nr")

@@ -335,6 +335,9 @@ FEATURE_NOUNS = {"door", "doors", "window", "windows", "roof", "roofs", "wall", 
                  "panels", "trim", "space", "spaces", "spot", "spots", "bin", "bins", "light",
                  "lights", "design", "designs", "chimney", "sign", "lines", "marking", "markings",
                  "entrance", "units", "bed", "box", "object", "container", "containers"}
+# Features of a building that also stand on their own as a structure the map holds
+# (man_made=chimney: a landuse object of the SWS): sought when a description opens with one
+STANDING_FEATURES = {"chimney": ("landuse", "chimney")}
 UNIT_WORDS = {"car": "car", "cars": "car", "vehicle": "car", "vehicles": "car", "house": "house",
               "houses": "house", "home": "house", "homes": "house", "building": "building",
               "buildings": "building", "row": "row", "rows": "row", "column": "column",
