@@ -42,7 +42,7 @@ from worlds_flow.agents.grounding.facts import (
     stated_facts,
 )
 from worlds_flow.agents.grounding.generic import distinct, gap_to, relation_for, resolve_generic
-from worlds_flow.agents.grounding.names import written_name
+from worlds_flow.agents.grounding.names import numbered_as, written_name
 from worlds_flow.agents.grounding.parts import LINE_CLASSES, street_part
 from worlds_flow.agents.grounding.pools import (
     basins_pool,
@@ -297,9 +297,11 @@ def _same_kind(interp: Interpretation, lead: WorldObject) -> bool:
 
 def _class_from_name(interp: Interpretation, own: ParsedAnchor, lead: WorldObject) -> bool:
     """The class sought is only the head word of the target's own name ("Pigeon Park" read as a
-    park) and the map holds an object of exactly that name: a name is no class statement (the
-    square named a park, the building named a pool), so the named object's class is sought."""
-    if lead.name is None or normalize_name(lead.name) != normalize_name(own.phrase):
+    park) and the map holds an object of exactly that name (or that name after a house number,
+    "25 Cannon Street Gardens"): a name is no class statement (the square named a park, the
+    building named a pool, the garden named as a street), so the named object's class is sought."""
+    if lead.name is None or normalize_name(lead.name) != normalize_name(own.phrase) and \
+            not numbered_as(normalize_name(lead.name), normalize_name(own.phrase)):
         return False
     words = normalize_name(own.phrase).split()
     return (own.head_class == interp.target_class and len(words) > 1

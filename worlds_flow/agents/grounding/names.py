@@ -60,6 +60,19 @@ def bare_forms(forms: set[str]) -> set[str]:
 _STREET_WORDS = frozenset({*ROAD_HEADS, *STREET_PREFIXES, *SQUARE_PREFIXES})
 
 
+def numbered_as(name: str, form: str) -> bool:
+    """The normalised ``name`` is ``form`` with a house number before it: a place named after
+    its address ("25 Cannon Street Gardens") is what the phrase without the number names."""
+    words = name.split()
+    return len(words) > 1 and words[0].isdigit() and " ".join(words[1:]) == form
+
+
+def numbered(forms: set[str], hits: list[tuple[WorldObject, float]]) -> set[str]:
+    """The names among ``hits`` numbered as one of ``forms``: they come before the class word
+    is dropped from the phrase ("Cannon Street" is the street the gardens are on)."""
+    return {n for o, _s in hits for n, _w in own_names(o) if any(numbered_as(n, f) for f in forms)}
+
+
 def street_words_only(form: str) -> bool:
     """The phrase is only street-type words ("rue", "the avenue"): no street's own name."""
     words = [w for w in form.split() if w not in ("the", "a", "an")]
@@ -123,7 +136,7 @@ def name_match(sws: StructuredWorldState, phrase: str,
                 if o.id not in seen:
                     seen.add(o.id)
                     hits.append((o, sc.score or 0.0))
-    for tier in ({full}, forms - {full}, bare):
+    for tier in ({full}, forms - {full}, numbered(forms, hits), bare):
         exact = [(o, 1.0) for o, _s in hits if any(n in tier for n, _w in own_names(o))]
         if exact:
             return exact

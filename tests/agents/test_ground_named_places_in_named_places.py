@@ -1,0 +1,67 @@
+"""Failure classes of the blind london-unseen-v9 set (issue 11), one rule per test, on invented
+sentences and an invented map: a place named after its address ("25 X Street Gardens") said
+without its number; a named place inside a named whole."""
+
+from __future__ import annotations
+
+from types import MappingProxyType
+
+import pytest
+from shapely.geometry import LineString, box
+
+from tests.agents.invented_maps import mapped
+from worlds_flow.agents.heuristic_ground import ground
+from worlds_flow.agents.heuristic_interpret import interpret
+from worlds_flow.geo import LocalFrame
+from worlds_flow.sws.model import WorldObject
+from worlds_flow.sws.prior import PriorLayer
+from worlds_flow.sws.state import StructuredWorldState
+
+
+def _road(oid: str, x0: float, x1: float, y: float, name: str) -> WorldObject:
+    return WorldObject(id=oid, cls="road", subtype="tertiary",
+                       footprint=LineString([(x0, y), (x1, y)]),
+                       names=MappingProxyType({"name": name}),
+                       tags=MappingProxyType({"highway": "tertiary", "name": name}))
+
+
+@pytest.fixture(scope="module")
+def city() -> StructuredWorldState:
+    """Bell Street (a street of two ways) and, beside it, the garden mapped "12 Bell Street
+    Gardens", another unnamed garden and footways; Harvest Gardens, a garden with a lawn of the
+    same name inside it, and an unnamed lawn of the same size east of it."""
+    objs = [
+        _road("osm:way/1", 0, 200, 0, "Bell Street"),
+        _road("osm:way/2", 200, 400, 0, "Bell Street"),
+        mapped("osm:way/10", box(100, 10, 140, 40), {"leisure": "garden",
+                                                     "name": "12 Bell Street Gardens"}),
+        mapped("osm:way/11", box(250, 10, 270, 30), {"leisure": "garden"}),
+        mapped("osm:way/12", LineString([(150, 5), (150, 60)]), {"highway": "footway"}),
+        mapped("osm:way/20", box(500, 0, 560, 40), {"leisure": "garden",
+                                                    "name": "Harvest Gardens"}),
+        mapped("osm:way/21", box(510, 10, 530, 30), {"landuse": "grass",
+                                                     "name": "Harvest Gardens"}),
+        mapped("osm:way/22", box(600, 10, 620, 30), {"landuse": "grass"}),
+        mapped("osm:way/30", box(380, 60, 440, 120), {"amenity": "place_of_worship",
+                                                      "building": "cathedral",
+                                                      "name": "St Agnes Cathedral"}),
+    ]
+    prior = PriorLayer.from_objects(objs, LocalFrame(51.5, -0.1), source="memory:v9",
+                                    content_hash="v9named001")
+    return StructuredWorldState(prior)
+
+
+def _leading(city: StructuredWorldState, text: str, seed: int = 0) -> str:
+    interp, parse = interpret(text)
+    g = ground(interp, parse, city, seed=seed, instruction=text)
+    assert g.candidates, (interp, g.unresolved)
+    return g.candidates[0].object_id
+
+
+# --- a place named after its address, said without the number -----------------------------------
+@pytest.mark.parametrize("text", ["12 Bell Street Gardens.", "Bell Street Gardens."])
+def test_a_place_named_after_its_address_is_what_its_name_names(city, text: str) -> None:
+    """"Bell Street Gardens" lost its class word to the street before the garden mapped "12
+    Bell Street Gardens" was matched (london-unseen-v9 000 flew to the footways of Cannon
+    Street): the name after a house number is the name, and a name is no class statement."""
+    assert _leading(city, text) == "osm:way/10"
