@@ -41,7 +41,7 @@ def city() -> StructuredWorldState:
                                                     "name": "Harvest Gardens"}),
         mapped("osm:way/21", box(510, 10, 530, 30), {"landuse": "grass",
                                                      "name": "Harvest Gardens"}),
-        mapped("osm:way/22", box(600, 10, 620, 30), {"landuse": "grass"}),
+        mapped("osm:way/22", box(565, 80, 585, 100), {"landuse": "grass"}),
         mapped("osm:way/30", box(380, 60, 440, 120), {"amenity": "place_of_worship",
                                                       "building": "cathedral",
                                                       "name": "St Agnes Cathedral"}),
@@ -65,3 +65,25 @@ def test_a_place_named_after_its_address_is_what_its_name_names(city, text: str)
     Bell Street Gardens" was matched (london-unseen-v9 000 flew to the footways of Cannon
     Street): the name after a house number is the name, and a name is no class statement."""
     assert _leading(city, text) == "osm:way/10"
+
+
+# --- a part inside a named whole whose name ends in a street word --------------------------------
+def test_inside_a_name_of_a_street_word_that_is_an_area_noun_is_inside_that_area() -> None:
+    """"Gardens" ends street names in Britain, but no one is inside a street: "inside Festival
+    Gardens" is the garden (london-unseen-v9 006 read it "along" a road); "in X Gardens" stays
+    the street's address. A spaced dash ends a name ("St Paul's Cathedral - only about ...")."""
+    interp, _parse = interpret("The lawn inside Harvest Gardens, east of St Agnes Cathedral - "
+                               "only about 400 m2, not the whole garden.")
+    got = {(a.phrase, a.relation, a.cls) for a in interp.anchors}
+    assert got == {("Harvest Gardens", "inside", "park"),
+                   ("St Agnes Cathedral", "east_of", "place_of_worship")}, interp.anchors
+    interp, _parse = interpret("The house in Rutland Gardens.")
+    assert [(a.relation, a.cls) for a in interp.anchors] == [("along", "road")], interp.anchors
+
+
+@pytest.mark.parametrize("seed", range(3))
+def test_the_lawn_inside_a_named_garden_is_its_lawn(city, seed: int) -> None:
+    """The lawn the garden holds, not a lawn of the same size outside it."""
+    text = ("The lawn inside Harvest Gardens, east of St Agnes Cathedral - only about 400 m2, "
+            "not the whole garden.")
+    assert _leading(city, text, seed) == "osm:way/21"

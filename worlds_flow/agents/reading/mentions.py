@@ -45,6 +45,11 @@ from worlds_flow.agents.reading.words import (
 # Object nouns that close a titled name all the same ("the Memorial Hall" is a name, as it
 # was before "hall" was a noun of its own)
 _TITLE_HEADS = {"hall", "halls"}
+# Street-type words that are area nouns too ("Gardens", "Square"), and the prepositions that put
+# the target within the area: what a name of such a head is there.
+_INTO_AREA = {"inside", "within"}
+_DASH = re.compile(r"[-\u2013\u2014]")
+_AREA_HEADS = {"park", "plaza", "grass"}
 _CONNECTORS = {"of", "the", "and", "de", "la", "le", "du", "del", "da", "von", "der", "des", "do",
                "dos", "das"}
 _CAP_PART_BREAK = {"side", "edge", "corner", "front", "back", "part", "section", "entrance",
@@ -222,8 +227,8 @@ class Chunker(LowerNames):
         j = i + 1
         while j < len(toks):
             t = toks[j]
-            if t.punct:
-                break
+            if t.punct or _DASH.search(self.text[toks[j - 1].end:t.start]):
+                break  # "St Paul's Cathedral - only about 430 m2": a spaced dash ends the name
             if t.low == "parking" and j + 1 < len(toks) and toks[j + 1].low in ("lot", "area"):
                 break  # "the Police Custody Suite Parking lot": the name, then its parking
             if t.cap:
@@ -359,6 +364,9 @@ class Chunker(LowerNames):
                 break
         if cls is None and is_street_name([t.low for t in toks[a:b]]):
             cls = "road"
+        if cls == "road" and a > 0 and toks[a - 1].low in _INTO_AREA and \
+                (ow := object_word(toks[b - 1].low)) is not None and ow[0] in _AREA_HEADS:
+            cls, sub = ow  # "inside Festival Gardens": no one is inside a street; the garden
         if cls is None and b - a == 1 and _ROAD_NUMBER.fullmatch(toks[a].text):
             cls = "road"  # "the A38", "M6", "J6": a numbered road or its junction
         if cls is None:
