@@ -87,3 +87,18 @@ def test_the_lawn_inside_a_named_garden_is_its_lawn(city, seed: int) -> None:
     text = ("The lawn inside Harvest Gardens, east of St Agnes Cathedral - only about 400 m2, "
             "not the whole garden.")
     assert _leading(city, text, seed) == "osm:way/21"
+
+
+# --- a descriptor word that opens a street's name -----------------------------------------------
+@pytest.mark.parametrize("text", [
+    "Come down Middle Harrow Lane and look for the Pear Court garden, beside the fountain.",
+    "Walk along Upper Harrow Street and look for the Pear Court garden."])
+def test_a_descriptor_word_opening_a_street_name_is_the_names(text: str) -> None:
+    """"Middle" of "Middle Temple Lane" was read as a part word, the street as "Temple Lane",
+    and "down Middle ..." made the lane the target (london-unseen-v9 002): a descriptor word
+    before a capitalised name that ends in a street word opens the name ("High St" did)."""
+    interp, _parse = interpret(text)
+    assert (interp.target_class, interp.target_name) == ("park", "Pear Court garden"), interp
+    streets = [a for a in interp.anchors if a.cls == "road"]
+    assert [(a.phrase.split()[0], a.relation) for a in streets] == [
+        (text.split()[2], "along")], interp.anchors

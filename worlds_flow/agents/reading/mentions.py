@@ -111,8 +111,11 @@ class Chunker(LowerNames):
         if t.text in COMPASS and not (self._titled_road_at(i + 1) or self._titled_road_at(i + 2)
                                       and self.toks[i + 1].cap):
             return False  # "the NE corner": a direction, not a name ("E Colfax Ave" is one)
-        if self._titled_road_at(i + 1) and (is_modifier_word(t.low) or t.low in V.PART_NOUNS):
-            return True  # "High St", "Long Lane", "Back Road": a descriptor word named a street
+        if (self._titled_road_at(i + 1) or self._titled_road_at(i + 2) and self.toks[i + 1].cap
+                and not self.toks[i + 1].punct) and (is_modifier_word(t.low)
+                                                    or t.low in V.PART_NOUNS):
+            return True  # "High St", "Long Lane", "Middle Temple Lane": a descriptor word that
+            # opens a capitalised street name is the name's
         return not (t.low in V.COMMON or t.low in V.DETERMINERS or t.low in V.PART_NOUNS)
 
     def _paired_name(self, i: int, j: int) -> bool:
