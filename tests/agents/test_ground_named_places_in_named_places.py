@@ -29,7 +29,8 @@ def _road(oid: str, x0: float, x1: float, y: float, name: str) -> WorldObject:
 def city() -> StructuredWorldState:
     """Bell Street (a street of two ways) and, beside it, the garden mapped "12 Bell Street
     Gardens", another unnamed garden and footways; Harvest Gardens, a garden with a lawn of the
-    same name inside it, and an unnamed lawn of the same size east of it."""
+    same name inside it, and an unnamed lawn of the same size east of it; the square Garden
+    Court with one fountain in it and, 20 m outside it, a fountain that carries its name."""
     objs = [
         _road("osm:way/1", 0, 200, 0, "Bell Street"),
         _road("osm:way/2", 200, 400, 0, "Bell Street"),
@@ -45,6 +46,11 @@ def city() -> StructuredWorldState:
         mapped("osm:way/30", box(380, 60, 440, 120), {"amenity": "place_of_worship",
                                                       "building": "cathedral",
                                                       "name": "St Agnes Cathedral"}),
+        mapped("osm:relation/40", box(700, 0, 740, 40), {"highway": "pedestrian", "area": "yes",
+                                                         "name": "Garden Court"}),
+        mapped("osm:way/41", box(710, 10, 712, 12), {"amenity": "fountain"}),
+        mapped("osm:way/42", box(760, 10, 765, 15), {"amenity": "fountain",
+                                                     "name": "Garden Court Fountain"}),
     ]
     prior = PriorLayer.from_objects(objs, LocalFrame(51.5, -0.1), source="memory:v9",
                                     content_hash="v9named001")
@@ -102,3 +108,20 @@ def test_a_descriptor_word_opening_a_street_name_is_the_names(text: str) -> None
     streets = [a for a in interp.anchors if a.cls == "road"]
     assert [(a.phrase.split()[0], a.relation) for a in streets] == [
         (text.split()[2], "along")], interp.anchors
+
+
+# --- the one object a named place has, pointed back at ------------------------------------------
+@pytest.mark.parametrize("text", [
+    "Garden Court in the Old Quarter has one fountain in it. Go to that fountain.",
+    "Garden Court has one fountain in it. Go to that fountain."])
+def test_the_one_object_a_named_court_has_is_sought_inside_it(city, text: str) -> None:
+    """"Fountain Court" (two vocabulary words, capitalised at a sentence's start) was read as a
+    pitch, and "X has one fountain in it. Go to that fountain" left X only near the fountain
+    (london-unseen-v9 004 flew to the Elm Court Fountain beside the court): a capitalised
+    court after a capitalised word is a name, and the one object a named place has, pointed
+    back at ("that fountain"), is inside that place, as a group it has picked from was."""
+    interp, _parse = interpret(text)
+    court = [a for a in interp.anchors if a.phrase == "Garden Court"]
+    assert [(a.relation, a.named) for a in court] == [("inside", True)], interp.anchors
+    assert interp.target_subtype == "fountain", interp
+    assert _leading(city, text) == "osm:way/41"

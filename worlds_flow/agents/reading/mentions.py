@@ -48,6 +48,9 @@ _TITLE_HEADS = {"hall", "halls"}
 # Street-type words that are area nouns too ("Gardens", "Square"), and the prepositions that put
 # the target within the area: what a name of such a head is there.
 _INTO_AREA = {"inside", "within"}
+# "Fountain Court", "Garden Court": a capitalised court after a capitalised word, at a sentence's
+# start too, names a court among buildings (a yard, a square); "Tennis Court" is a pitch
+_COURTS = {"court"}
 _DASH = re.compile(r"[-\u2013\u2014]")
 _AREA_HEADS = {"park", "plaza", "grass"}
 _CONNECTORS = {"of", "the", "and", "de", "la", "le", "du", "del", "da", "von", "der", "des", "do",
@@ -328,6 +331,8 @@ class Chunker(LowerNames):
                            V.SIZE_WORDS) and not (i == 0 or toks[i - 1].low in {".", "!", "?"})
                       and (object_word(last.low) is None or last.low in _TITLE_HEADS)
                       or j - i >= 2 and all_caps and road
+                      or j - i == 2 and all_caps and last.low in _COURTS
+                      and (toks[i].low, last.low) not in V.COMPOUNDS
                       or j - i >= 3 and all_caps and inner_head and not sentence_first)
             # "Church Lane", "Park Road", "Green Street" are names; "Brown Buildings" is not
             if not (caps_heads and toks[i].low == "the" and i > 0) and not titled:

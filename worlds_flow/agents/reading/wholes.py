@@ -76,16 +76,26 @@ class NamedWholeReader(ObjectReader):
         not the target; the plural object is sought, inside the place."""
         toks, ms = sp.toks, sp.mentions
         name = ms[0] if ms else None
-        if name is None or name.kind != "name" or name.start > 1 or name.end >= len(toks) or \
-                toks[name.end].low not in _HAS:
+        if name is None or name.kind != "name" or name.start > 1 or name.end >= len(toks):
             return False
-        held = next((m for m in ms[1:] if m.start > name.end), None)
-        if held is None or held.kind != "generic" or not held.plural or held.cls is None or \
-                held.start > name.end + 3:
+        verb = self._has_verb(sp, name)
+        if verb is None:
+            return False
+        held = next((m for m in ms[1:] if m.start > verb), None)
+        if held is None or held.kind != "generic" or held.cls is None or held.start > verb + 2:
             return False
         # the pick may follow in a later sentence or, after a clause break, in the same one
         # ("X has several lawns inside it; find the biggest of them")
         later = [t.low for t in toks[held.end:]] + [t.low for p in self.sp[si + 1:] for t in p.toks]
+        if not held.plural:
+            # "Fountain Court has one fountain in it. Go to that fountain.": the one object it
+            # has, pointed back at, is sought inside it
+            if not any(a in ("that", "this") and b == held.head for a, b in zip(
+                    later, later[1:], strict=False)):
+                return False
+            self.s.target, self.s.target_sent = held, si
+            self.s.anchors.append(Found(name, "inside"))
+            return True
         # "... the biggest of them", or of the count said before ("has three pitches ... the
         # biggest of the three"); "... Take the one that is nearest to X", "Take the western
         # one", "the smaller one": "the (...) one" picks one of them as well
@@ -101,3 +111,17 @@ class NamedWholeReader(ObjectReader):
         self.s.target, self.s.target_sent = one, si
         self.s.anchors.append(Found(name, "inside"))  # the objects it has are inside it
         return True
+
+    def _has_verb(self, sp: SentenceParse, name: Mention) -> int | None:
+        """The token of the verb by which the named place at the sentence's start holds what
+        follows: right after the name, or after the place the name is in ("Fountain Court in
+        the Temple has ..."); None where the sentence says no such thing."""
+        toks = sp.toks
+        if toks[name.end].low in _HAS:
+            return name.end
+        if toks[name.end].low not in ("in", "inside", "within") or len(sp.mentions) < 2:
+            return None
+        where = sp.mentions[1]
+        if where.start > name.end + 2 or where.end >= len(toks) or toks[where.end].low not in _HAS:
+            return None
+        return where.end
