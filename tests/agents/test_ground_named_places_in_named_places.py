@@ -83,6 +83,9 @@ def test_inside_a_name_of_a_street_word_that_is_an_area_noun_is_inside_that_area
     got = {(a.phrase, a.relation, a.cls) for a in interp.anchors}
     assert got == {("Harvest Gardens", "inside", "park"),
                    ("St Agnes Cathedral", "east_of", "place_of_worship")}, interp.anchors
+    interp, _parse = interpret("The grass between the Bell Hall and the AETP - Creche do Rio.")
+    assert interp.anchors[0].second is not None and \
+        interp.anchors[0].second.phrase == "AETP - Creche do Rio", interp.anchors
     interp, _parse = interpret("The house in Rutland Gardens.")
     assert [(a.relation, a.cls) for a in interp.anchors] == [("along", "road")], interp.anchors
 

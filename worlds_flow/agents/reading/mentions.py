@@ -233,8 +233,9 @@ class Chunker(LowerNames):
         j = i + 1
         while j < len(toks):
             t = toks[j]
-            if t.punct or _DASH.search(self.text[toks[j - 1].end:t.start]):
-                break  # "St Paul's Cathedral - only about 430 m2": a spaced dash ends the name
+            if t.punct or not t.cap and _DASH.search(self.text[toks[j - 1].end:t.start]):
+                break  # "St Paul's Cathedral - only about 430 m2": a spaced dash before a
+                # lower-case word ends the name ("AETP - Creche e Jardim" is one name)
             if t.low == "parking" and j + 1 < len(toks) and toks[j + 1].low in ("lot", "area"):
                 break  # "the Police Custody Suite Parking lot": the name, then its parking
             if t.cap:
