@@ -96,8 +96,10 @@ class TargetReader(NamedWholeReader):
         if not toks:
             return 0
         first = toks[0].low
-        # past an adverb of the relation ("Diagonally across X from Y, ...", "Directly opposite")
-        lead = 1 if len(toks) > 1 and first.endswith("ly") and object_word(first) is None else 0
+        # past an adverb of the relation ("Diagonally across X from Y, ...", "Directly opposite");
+        # "Fly up X to the park, just south of Y" opens with a verb of going, not an adverb
+        lead = 1 if len(toks) > 1 and first.endswith("ly") and object_word(first) is None \
+            and first not in V.ROUTE_VERBS else 0
         starts_rel = any(r.start == lead for r in sp.relations) and first not in ("with",)
         if first in FRAME_START or starts_rel or first == "with":
             for k, t in enumerate(toks):
