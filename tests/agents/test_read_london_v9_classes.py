@@ -4,6 +4,7 @@ an area bound kept close to its figure. Invented sentences."""
 
 from __future__ import annotations
 
+from tests.agents.reading_views import anchors_of
 from worlds_flow.agents.heuristic_interpret import interpret
 
 
@@ -16,3 +17,17 @@ def test_fly_opening_a_route_is_no_adverb() -> None:
     assert ("car park", "south_of") in [(a.phrase, a.relation) for a in interp.anchors], interp
     assert interpret("Diagonally across Elm Road, just past the bank, there is a small shop."
                      )[0].target_class == "shop"
+
+
+def test_a_name_set_right_after_the_class_noun_is_the_targets() -> None:
+    """Before (v9 012): "the church Saint Nicholas Cole Abbey" gave no target name, the name
+    stayed only a "near" anchor and grounding sought a church near that church."""
+    text = "Along Elm Street, the church Saint Anne Abbey, across from the Bank building."
+    interp, _ = interpret(text)
+    assert (interp.target_class, interp.target_name) == ("place_of_worship", "Saint Anne Abbey")
+    assert interpret("The church of St Olaf.")[0].target_name == "St Olaf"
+    # an anchor so named stays the named anchor, of the noun's class
+    assert ("St Olaf", "south_of", "place_of_worship") in anchors_of(
+        "The red house south of the church St Olaf.")
+    # a name of another class after the noun is another object
+    assert interpret("The school Elm Street runs past.")[0].target_name is None

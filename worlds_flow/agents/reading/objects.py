@@ -44,11 +44,14 @@ def dedication(sp: SentenceParse, m: Mention) -> Mention | None:
     (`ReferenceReader._owner_of`)."""
     k = m.end
     if m.kind != "generic" or m.det != "the" or m.part or m.plural or \
-            m.cls not in _DEDICATED or name_head(m.head) is None or k + 1 >= len(sp.toks) \
-            or sp.toks[k].low != "of":
+            m.cls not in _DEDICATED or name_head(m.head) is None or k + 1 >= len(sp.toks):
         return None
-    y = mention_at(sp, k + 1)
-    return y if y is not None and y.kind == "name" and y.cls in (None, m.cls) else None
+    # "the church of Saint Nicholas", or the name set right after the noun: "the church Saint
+    # Nicholas Cole Abbey"
+    at = k + 1 if sp.toks[k].low == "of" else k
+    y = mention_at(sp, at)
+    return y if y is not None and y.kind == "name" and y.start == at and \
+        y.cls in (None, m.cls) else None
 
 
 def _side_phrase_end(sp: SentenceParse, k: int) -> int:
