@@ -31,3 +31,19 @@ def test_a_name_set_right_after_the_class_noun_is_the_targets() -> None:
         "The red house south of the church St Olaf.")
     # a name of another class after the noun is another object
     assert interpret("The school Elm Street runs past.")[0].target_name is None
+
+
+def test_the_city_is_no_place_of_the_map() -> None:
+    """Before (v9 011): "in the City" was a named anchor "City", fuzzily matched to "City of
+    London Primary Academy"; the Examiner failed the named cathedral on "inside" it and the
+    Judge committed a church that was never asked. In lower case it was never an anchor."""
+    text = "The biggest church in the City: St Mary's Cathedral."
+    interp, _ = interpret(text)
+    assert interp.target_name == "St Mary's Cathedral", interp
+    assert [a.phrase for a in interp.anchors] == ["St Mary's Cathedral"], interp.anchors
+    assert [a.phrase for a in interpret("The biggest church in the city.")[0].anchors] == []
+    # a name that only opens with the word stays whole
+    assert interpret("Go to the City of London School, on Elm Street."
+                     )[0].target_name == "City of London School"
+    assert ("City Road", "along", "road") in anchors_of("The bank on City Road.")
+    assert ("City Arms", "near", None) in anchors_of("The bank near the City Arms.")

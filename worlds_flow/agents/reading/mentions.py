@@ -78,6 +78,10 @@ def _vehicle_word(low: str) -> bool:
 _ROAD_NUMBER = re.compile(r"(?:[ABM]\d{1,4}(?:\(M\))?|I-\d{1,3}|J\d{1,2}[a-z]?)")
 
 
+# The settlement a description is set in, capitalised as its people write it ("the City")
+_REGION_WORDS = {"city", "town"}
+
+
 class Chunker(LowerNames):
     """Finds the mentions of one sentence (token list) of the normalised text: its names, and
     the generic phrases of `GenericPhrases`."""
@@ -298,6 +302,9 @@ class Chunker(LowerNames):
         # trim trailing connectors
         while j > i + 1 and toks[j - 1].low in _CONNECTORS:
             j -= 1
+        if j == i + 1 and i and toks[i - 1].low == "the" and toks[i].low in _REGION_WORDS:
+            return None  # "the biggest church in the City": the city the map is of, as in
+            # lower case, not a place of it ("City Road", "the City of London School" are names)
         words = [t.low for t in toks[i:j]]
         make = next((k for k in range(i, j) if words[k - i] in V.CAR_MAKES), None)
         if make is not None and all(is_modifier_word(w) for w in words[:make - i]) and all(
