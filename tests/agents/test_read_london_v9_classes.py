@@ -4,6 +4,8 @@ an area bound kept close to its figure. Invented sentences."""
 
 from __future__ import annotations
 
+import pytest
+
 from tests.agents.reading_views import anchors_of
 from worlds_flow.agents.heuristic_interpret import interpret
 
@@ -47,3 +49,17 @@ def test_the_city_is_no_place_of_the_map() -> None:
                      )[0].target_name == "City of London School"
     assert ("City Road", "along", "road") in anchors_of("The bank on City Road.")
     assert ("City Arms", "near", None) in anchors_of("The bank near the City Arms.")
+
+
+@pytest.mark.parametrize(("text", "area"), [
+    ("The four-storey school building on Elm Square, a small one, not much over 100 m2.",
+     "100..130"),
+    ("The smallest garden, a bit under 600 m2, at the Elm Road end.", "420..600"),
+    ("A garden just over 500 m2 beside the church.", "500..650"),
+    ("A garden over 500 m2 beside the church.", "500.."),
+    ("A garden under 500 m2 beside the church.", "..500"),
+])
+def test_a_bound_kept_close_to_its_figure(text: str, area: str) -> None:
+    """Before (v9 016): "not much over 100 m2" read as at least 100 m2, so a 180 m2 and a 200 m2
+    building of the same storeys by the square matched the size as well as the 115 m2 school."""
+    assert interpret(text)[0].attributes.get("area") == area

@@ -30,8 +30,11 @@ _BOUND = "|".join(re.escape(b) for b in sorted((*_AT_LEAST, *_AT_MOST, *_ABOUT),
 _WORD_NUMBERS = {k: v for k, v in V.NUMBER_WORDS.items() if k not in ("single",)}
 _NUMBER = r"\d[\d,]*(?:\.\d+)?|half\s+an?|" + "|".join(sorted(_WORD_NUMBERS, key=len,
                                                                   reverse=True))
+# Words that keep a bound close to its figure ("not much over 100 m2", "just under a hectare")
+_CLOSE = r"not\s+much|just|only\s+just|a\s+little|a\s+bit|slightly"
 _MEASURE = re.compile(
     rf"(?:,\s*)?\b(?:(?:of|covering|measuring|with\s+an\s+area\s+of|an\s+area\s+of)\s+)?"
+    rf"(?:(?P<close>{_CLOSE})\s+)?"
     rf"(?:(?P<bound>{_BOUND})\s+)?(?P<num>{_NUMBER})\s*(?P<unit>{_UNIT})",
     re.IGNORECASE)
 BAND = 0.3  # a figure stated without a bound ("about 700 m2") holds within 30 % of it
@@ -81,10 +84,13 @@ def read_area(text: str) -> tuple[str, str | None]:
         return text, None
     sq_m = value * _factor(m.group("unit"))
     bound = (m.group("bound") or "").lower()
+    # a bound kept close to its figure is a band on that side of it: "a small one, not much
+    # over 100 m2" is no 200 m2 building
+    close = m.group("close") is not None
     if bound in _AT_LEAST:
-        bounds = f"{sq_m:g}.."
+        bounds = f"{sq_m:g}..{sq_m * (1 + BAND):g}" if close else f"{sq_m:g}.."
     elif bound in _AT_MOST:
-        bounds = f"..{sq_m:g}"
+        bounds = f"{sq_m * (1 - BAND):g}..{sq_m:g}" if close else f"..{sq_m:g}"
     else:
         bounds = f"{sq_m * (1 - BAND):g}..{sq_m * (1 + BAND):g}"
     rest = text[:m.start()] + ("," if m.group(0).startswith(",") else " ") + text[m.end():]
