@@ -194,12 +194,12 @@ def _one_line(anchors: Sequence[WorldObject]) -> bool:
 
 
 def square_and_its_roads(anchors: Sequence[WorldObject]) -> bool:
-    """A square's area followed by the road segments that carry its name
-    (`grounding.parts.ringing_roads`)."""
+    """A square's area (its paving, or the garden in its middle) followed by the road segments
+    that carry its name (`grounding.parts.ringing_roads`)."""
     first = anchors[0]
-    return first.cls == "plaza" and bool(first.name) and first.footprint.geom_type in (
-        "Polygon", "MultiPolygon") and all(a.cls == "road" and a.name == first.name
-                                          for a in anchors[1:])
+    return len(anchors) > 1 and bool(first.name) and first.cls not in _LINE_CLASSES and \
+        first.footprint.geom_type in ("Polygon", "MultiPolygon") and all(
+            a.cls == "road" and a.name == first.name for a in anchors[1:])
 
 
 SIDE_CONF = 0.9  # a compass relation held because the area lies straight behind the object
@@ -278,8 +278,9 @@ def check_relation(
         results = [check_relation(obj, [x], relation, param, sws) for x in anchors]
         return max(results, key=lambda r: (r[0] is Outcome.PASS, r[0] is Outcome.UNKNOWN,
                                            r[1]))
-    if relation == "inside" and len(anchors) > 1 and square_and_its_roads(anchors):
-        # in the square's area, or by the roads of its name that ring it
+    if kind not in SET_MEASURES and relation not in _TWO_PLACE and \
+            square_and_its_roads(anchors):
+        # in (on, by ...) the square's area, or by the roads of its name that ring it
         results = [check_relation(obj, [anchors[0]], relation, param, sws),
                    check_relation(obj, list(anchors[1:]), relation, param, sws)]
         return max(results, key=lambda r: (r[0] is Outcome.PASS, r[0] is Outcome.UNKNOWN,

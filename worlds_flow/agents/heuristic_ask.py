@@ -206,7 +206,8 @@ def ask(
             if len(a.object_ids) > 1 and rel not in ("between", "across_from", "at_corner_of") \
                     and sws.get(a.object_ids[0]).cls in ("road", "railway", "waterway"):
                 ids = a.object_ids  # a street is all its segments, for the Examiner too
-            if rel == "inside" and square_and_its_roads([sws.get(i) for i in a.object_ids]):
+            if rel not in ("between", "across_from", "at_corner_of") and \
+                    square_and_its_roads([sws.get(i) for i in a.object_ids]):
                 ids = a.object_ids  # a square is its area and the roads that ring it
             if rel in ("across_from", "at_corner_of") and a.second is not None and \
                     a.second.object_ids:

@@ -70,6 +70,12 @@ def pieces_of(sws: StructuredWorldState, a: ParsedAnchor, lead: WorldObject,
     tied, hits = named_ties(sws, a, turns)
     if lead.cls == "plaza" and a.relation == "inside":
         return [lead, *ringing_roads(lead, [o for o, _s in hits])]
+    roads = ringing_roads(lead, [o for o, _s in hits]) \
+        if a.head_class == "plaza" and lead.cls != "plaza" else []
+    if roads:
+        # "the school building on Charterhouse Square": the map names the square on the garden
+        # in its middle and on the roads that ring it; the square is all of them
+        return [lead, *roads]
     same = [o for o in tied if o.cls == lead.cls and o.subtype == lead.subtype
             and o.name == lead.name and o.footprint.geom_type in ("Polygon", "MultiPolygon")]
     if len(same) > PIECES or len(same) < 2:
