@@ -1,0 +1,59 @@
+"""Reading and grounding classes of issue 11 found by blind munich-unseen-v4. Invented sentences
+on an invented map, one rule per test:
+
+- a name written right after the sought object's noun ("the church St. X") is its own name;
+- a verb of going after a name ("From X head south") ends the name;
+- a garage or parking said underground is a car park (parking=underground), not a building;
+- "the surface lot closest to X" ranks every lot of that kind, not only those within the radius.
+"""
+
+from __future__ import annotations
+
+import pytest
+from shapely.geometry import Point, box
+
+from tests.agents.invented_maps import building, mapped
+from worlds_flow.agents.heuristic_ground import ground
+from worlds_flow.agents.heuristic_interpret import interpret, parse_instruction
+from worlds_flow.geo import LocalFrame
+from worlds_flow.sws.prior import PriorLayer
+from worlds_flow.sws.state import StructuredWorldState
+
+
+@pytest.fixture(scope="module")
+def town() -> StructuredWorldState:
+    """The church 'St. Lorenz am Graben' with the church 'Heilig Kreuz' 30 m east of it; the
+    square 'Rosenplatz' with a garage building 20 m north and an underground car park node 15 m
+    south; the church 'Marktkirche' 1 km off, a multi-storey car park 60 m from it and surface lots
+    200 m and 320 m from it."""
+    church = {"amenity": "place_of_worship", "religion": "christian"}
+    objs = [
+        building("w:lorenz", box(0, 0, 30, 20), "church", tags={**church},
+                 name="St. Lorenz am Graben"),
+        building("w:kreuz", box(60, 0, 90, 20), "church", tags={**church}, name="Heilig Kreuz"),
+        mapped("w:rosen", box(0, 300, 60, 360), {"highway": "pedestrian", "area": "yes",
+                                                 "place": "square", "name": "Rosenplatz"}),
+        building("w:garage", box(0, 380, 20, 390), "garage"),
+        mapped("n:under", Point(30, 285), {"amenity": "parking", "parking": "underground"}),
+        building("w:markt", box(1000, 0, 1040, 30), "church", tags={**church},
+                 name="Marktkirche"),
+        mapped("n:deck", Point(1100, 0), {"amenity": "parking", "parking": "multi-storey"}),
+        mapped("w:lot1", box(1240, 0, 1260, 10), {"amenity": "parking", "parking": "surface"}),
+        mapped("w:lot2", box(1360, 0, 1380, 10), {"amenity": "parking", "parking": "surface"}),
+    ]
+    return StructuredWorldState(PriorLayer.from_objects(
+        objs, LocalFrame(48.1, 11.5), source="memory:munich-v4", content_hash="munichv4a01"))
+
+
+def _leads(sws: StructuredWorldState, text: str) -> list[str]:
+    interp, parse = interpret(text)
+    return [ground(interp, parse, sws, seed=s, instruction=text).candidates[0].object_id
+            for s in range(3)]
+
+
+def test_a_name_right_after_the_sought_noun_is_its_own(town: StructuredWorldState) -> None:
+    """Before: "the church St. Lorenz am Graben" read the name as a place near the church, so
+    the named church was an anchor only and the church beside it the one sought."""
+    text = "go to the church St. Lorenz am Graben"
+    assert parse_instruction(text).target_name == "St. Lorenz am Graben"
+    assert _leads(town, text) == ["w:lorenz"] * 3
