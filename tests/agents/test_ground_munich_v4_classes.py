@@ -57,3 +57,11 @@ def test_a_name_right_after_the_sought_noun_is_its_own(town: StructuredWorldStat
     text = "go to the church St. Lorenz am Graben"
     assert parse_instruction(text).target_name == "St. Lorenz am Graben"
     assert _leads(town, text) == ["w:lorenz"] * 3
+
+
+def test_a_verb_of_going_ends_the_name_before_it() -> None:
+    """Before: "From Lindenstraße head south" read one name "Lindenstraße head" (an unknown
+    lower-case word continues a name), so the street did not resolve and "south" was lost."""
+    p = parse_instruction("From Lindenstraße head south to the church Marienkirche St. Clara.")
+    assert [(a.phrase, a.relation) for a in p.anchors][0] == ("Lindenstraße", "south_of")
+    assert p.target_name == "Marienkirche St. Clara"

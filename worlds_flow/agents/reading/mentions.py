@@ -292,9 +292,10 @@ class Chunker(LowerNames):
                 j += 1
                 continue
             if not known(t.low) and not self.rel_start(j) and not t.low[:1].isdigit() and \
-                    not verb_or_adverb(t.low) and toks[j - 1].low not in ROAD_HEADS:
+                    not verb_or_adverb(t.low) and not route_verb(t.low) and \
+                    toks[j - 1].low not in ROAD_HEADS:
                 j += 1  # "Helsingin tuomiokirkko", "West Midlands police custody Suite"
-                continue  # (not "Via Roma counting", "until Elm Road ends")
+                continue  # (not "Via Roma counting", "until Elm Road ends", "X head south")
             if self._name_number(j):
                 j += 1  # "Bentall 4", "Terminal 2": the number is part of the name
                 continue
