@@ -65,3 +65,13 @@ def test_a_verb_of_going_ends_the_name_before_it() -> None:
     p = parse_instruction("From Lindenstraße head south to the church Marienkirche St. Clara.")
     assert [(a.phrase, a.relation) for a in p.anchors][0] == ("Lindenstraße", "south_of")
     assert p.target_name == "Marienkirche St. Clara"
+
+
+@pytest.mark.parametrize("text", ["the underground garage near Rosenplatz",
+                                  "Find the underground parking by Rosenplatz."])
+def test_an_underground_garage_is_a_car_park(town: StructuredWorldState, text: str) -> None:
+    """Before: "underground garage" read a garage building (building=garage), so the
+    underground car park by the square was never a candidate."""
+    interp, _ = interpret(text)
+    assert (interp.target_class, interp.target_subtype) == ("parking", "underground")
+    assert _leads(town, text) == ["n:under"] * 3

@@ -196,6 +196,9 @@ COMPOUNDS: dict[tuple[str, ...], tuple[str, str | None]] = {
     ("parking", "lot"): ("parking", "surface"), ("parking", "area"): ("parking", "surface"),
     ("parking", "garage"): ("parking", "multi-storey"), ("parking", "deck"): ("parking", None),
     ("parking", "structure"): ("parking", "multi-storey"), ("car", "park"): ("parking", None),
+    # a garage or parking below ground is a car park (parking=underground), never a building
+    ("underground", "garage"): ("parking", "underground"),
+    ("underground", "parking"): ("parking", "underground"),
     # a pub's or an inn's garden: the map's amenity=biergarten (`grounding.pools` finds it so)
     ("beer", "garden"): ("park", "biergarten"),
     ("housing", "complex"): ("building", "apartments"),
