@@ -75,3 +75,10 @@ def test_an_underground_garage_is_a_car_park(town: StructuredWorldState, text: s
     interp, _ = interpret(text)
     assert (interp.target_class, interp.target_subtype) == ("parking", "underground")
     assert _leads(town, text) == ["n:under"] * 3
+
+
+def test_the_closest_of_a_kind_is_sought_beyond_the_radius(town: StructuredWorldState) -> None:
+    """Before: only lots within the 120 m radius of the church were ranked; none of them is a
+    surface lot, so the closest surface lot (200 m off) was never a candidate."""
+    text = "Find the surface parking lot that is closest to the Marktkirche."
+    assert _leads(town, text) == ["w:lot1"] * 3

@@ -139,8 +139,19 @@ def target_pool(sws: StructuredWorldState, interp: Interpretation,
             for hit in nearest(sws, cls, objs[0], STOREY_REACH * radius, 300):
                 if building_levels(hit) == storeys and hit.id not in {x.id for x in objs}:
                     pool.setdefault(hit.id, hit)
+    closest = ranked_from(interp) if interp.superlative is not None and \
+        interp.superlative.kind == "closest_to" else None
     ranked = measured_from(interp)
     for a, objs in grounded:
+        if a.phrase == closest:
+            # "the surface parking lot closest to X": the closest of the kind sought, however
+            # far it is, when none of that kind stands within the radius (the nearest few join)
+            turns[0] += 1
+            hits = find_objects(sws, cls=cls, subtype=interp.target_subtype, near=objs[0].id,
+                                within_m=WAY_REACH * radius, limit=cap)
+            for hit, _s in hits:
+                if hit.id not in {x.id for x in objs}:
+                    pool.setdefault(hit.id, hit)
         if a.phrase == ranked and is_direction(a.relation):
             # "Start from X and go west. The first marina you come to ...": the nearest one in
             # that direction, however far the way goes (the direction and the ranking decide);
