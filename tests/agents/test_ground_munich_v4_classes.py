@@ -4,7 +4,8 @@ on an invented map, one rule per test:
 - a name written right after the sought object's noun ("the church St. X") is its own name;
 - a verb of going after a name ("From X head south") ends the name;
 - a garage or parking said underground is a car park (parking=underground), not a building;
-- "the surface lot closest to X" ranks every lot of that kind, not only those within the radius.
+- "the surface lot closest to X" ranks every lot of that kind, not only those within the radius;
+- a point just outside an area's outline is not ruled out of it ("the fountain in the park").
 """
 
 from __future__ import annotations
@@ -13,9 +14,11 @@ import pytest
 from shapely.geometry import Point, box
 
 from tests.agents.invented_maps import building, mapped
+from worlds_flow.agents.geometry import check_relation
 from worlds_flow.agents.heuristic_ground import ground
 from worlds_flow.agents.heuristic_interpret import interpret, parse_instruction
 from worlds_flow.geo import LocalFrame
+from worlds_flow.records import Outcome
 from worlds_flow.sws.prior import PriorLayer
 from worlds_flow.sws.state import StructuredWorldState
 
@@ -82,3 +85,13 @@ def test_the_closest_of_a_kind_is_sought_beyond_the_radius(town: StructuredWorld
     surface lot, so the closest surface lot (200 m off) was never a candidate."""
     text = "Find the surface parking lot that is closest to the Marktkirche."
     assert _leads(town, text) == ["w:lot1"] * 3
+
+
+def test_a_point_just_outside_an_areas_outline_is_not_ruled_out_of_it() -> None:
+    """Before: a fountain's node mapped 8 m outside the park it stands in failed "inside the
+    park" outright, and the Judge passed over the named fountain for an unnamed basin."""
+    park = mapped("w:park", box(0, 0, 60, 60), {"leisure": "park"})
+    edge = mapped("n:edge", Point(68, 30), {"amenity": "fountain"})
+    far = mapped("n:far", Point(100, 30), {"amenity": "fountain"})
+    assert check_relation(edge, [park], "inside")[0] is Outcome.UNKNOWN
+    assert check_relation(far, [park], "inside")[0] is Outcome.FAIL

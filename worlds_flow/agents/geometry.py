@@ -9,6 +9,7 @@ Relations (all in the local ENU frame, metres):
 - adjacent / next_to: the SWS `adjacent`/`overlaps` relation, or a footprint gap (lines measured
   from their kerb, `sws.relations.half_width`) <= ADJACENT_GAP_M;
 - inside / on_top_of / in_parking_of: >= 50 % of the object's footprint lies in the anchor
+  (a point within POINT_EDGE_M outside the outline: UNKNOWN, not FAIL)
   (in_parking_of also passes when the object is a parking area within NEAR_M of the anchor);
 - contains, overlaps: shapely predicates;
 - within=D, near (=NEAR_M), along (=ALONG_M): footprint distance <= D;
@@ -61,6 +62,9 @@ NEAR_M = 60.0
 ALONG_M = 15.0
 ACROSS_M = 80.0
 END_M = 30.0
+# A point mapped this close outside an area's outline may still mark something in it (the node of
+# a park's fountain set by the path at its edge): "inside" is then neither held nor ruled out
+POINT_EDGE_M = 10.0
 
 
 def _end_points(g: BaseGeometry) -> list[Point]:
@@ -325,6 +329,8 @@ def check_relation(
             return Outcome.PASS, round(0.6 + 0.4 * f, 3), f"{100 * f:.0f} % of it inside the anchor"
         if f > 0.1:
             return Outcome.UNKNOWN, 0.5, f"only {100 * f:.0f} % of it inside the anchor"
+        if relation == "inside" and g.geom_type == "Point" and gap <= POINT_EDGE_M:
+            return Outcome.UNKNOWN, 0.5, f"a point {gap:.1f} m outside the anchor's outline"
         return Outcome.FAIL, 0.9, f"{100 * f:.0f} % of it inside the anchor"
     if relation == "contains":
         ok = bool(shapely.covers(g, a))
