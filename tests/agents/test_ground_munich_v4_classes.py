@@ -5,7 +5,8 @@ on an invented map, one rule per test:
 - a verb of going after a name ("From X head south") ends the name;
 - a garage or parking said underground is a car park (parking=underground), not a building;
 - "the surface lot closest to X" ranks every lot of that kind, not only those within the radius;
-- a point just outside an area's outline is not ruled out of it ("the fountain in the park").
+- a point just outside an area's outline is not ruled out of it ("the fountain in the park");
+- "between X and Y, the closer of the two to X" ranks the ones between by their gap to X.
 """
 
 from __future__ import annotations
@@ -95,3 +96,32 @@ def test_a_point_just_outside_an_areas_outline_is_not_ruled_out_of_it() -> None:
     far = mapped("n:far", Point(100, 30), {"amenity": "fountain"})
     assert check_relation(edge, [park], "inside")[0] is Outcome.UNKNOWN
     assert check_relation(far, [park], "inside")[0] is Outcome.FAIL
+
+
+@pytest.fixture(scope="module")
+def market() -> StructuredWorldState:
+    """The market square 'Krautmarkt' (120 x 60 m) holding the fountains 'Apfelbrunnen' (10, 30)
+    and 'Birnenbrunnen' (110, 30), two unnamed fountains between them, at (40, 42) (12 m off the
+    line) and (75, 32) (2 m off it), and one at (10, 50), beside the Apfelbrunnen only."""
+    fountain = {"amenity": "fountain"}
+    objs = [mapped("w:markt", box(0, 0, 120, 60), {"highway": "pedestrian", "area": "yes",
+                                                   "place": "square", "name": "Krautmarkt"}),
+            mapped("n:apfel", Point(10, 30), {**fountain, "name": "Apfelbrunnen"}),
+            mapped("n:birne", Point(110, 30), {**fountain, "name": "Birnenbrunnen"}),
+            mapped("n:near", Point(40, 42), fountain),
+            mapped("n:mid", Point(75, 32), fountain),
+            mapped("n:side", Point(10, 50), fountain)]
+    return StructuredWorldState(PriorLayer.from_objects(
+        objs, LocalFrame(48.1, 11.5), source="memory:krautmarkt", content_hash="krautmarkt01"))
+
+
+def test_the_closer_of_the_two_ranks_the_ones_between(market: StructuredWorldState) -> None:
+    """Before: "the closer of the two to the Apfelbrunnen" read no pick (a comparative standing
+    as the noun); and once read, the place said again was no anchor index, and the pick
+    measured from it dropped the "between" it is said with."""
+    text = ("The Krautmarkt has five fountains; go to the one between the Apfelbrunnen and the "
+            "Birnenbrunnen, the closer of the two to the Apfelbrunnen.")
+    interp, _ = interpret(text)
+    assert interp.superlative is not None and interp.superlative.kind == "closest_to"
+    assert interp.anchors[interp.superlative.anchor or 0].phrase == "Apfelbrunnen"
+    assert _leads(market, text) == ["n:near"] * 3

@@ -240,10 +240,12 @@ def ground(
             # not next to it): the count is its relation (`grounding.predicates.apply_ordinal`).
             # Nor is the anchor a distance superlative ranks by (`ranked_from`).
             counted = {counted_from(interp), ranked_from(interp)}
-            # (A direction from the ranked anchor stays: "the first marina west of X".)
+            # (A direction from the ranked anchor stays: "the first marina west of X"; so does
+            # "between" it and a second place: "between X and Y, the closer of the two to X".)
             facts = [(a, objs) for a, objs in grounded
                      if (own_obj is None or objs[0] is not own_obj) and (
-                         a.phrase not in counted or is_direction(a.relation))]
+                         a.phrase not in counted or is_direction(a.relation)
+                         or a.relation == "between" and a.phrase == ranked_from(interp))]
             own_ids = frozenset(o.id for o in own_set)
             stated = {o.id: stated_facts(o, interp, facts, sws, pool, measured_from(interp))
                       for o in pool}

@@ -364,7 +364,11 @@ def parse_instruction(text: str) -> Parse:
     index = {id(f.mention): i for i, f in enumerate(found)}
     if st.superlative is not None:
         kind, ref = st.superlative
-        p.superlative = (kind, index.get(id(ref)) if ref is not None else None)
+        at = None if ref is None else index.get(id(ref), next(
+            # "between the X and the Y, the closer of the two to the X": the place said again
+            # is the anchor already read (merged with it by `_dedupe`)
+            (i for i, f in enumerate(found) if _key(f.mention.phrase) == _key(ref.phrase)), None))
+        p.superlative = (kind, at)
     elif attrs.superlative is not None:
         if not compared_with_one(st):  # "the smaller building behind it (the tower)": no pick
             p.superlative = (attrs.superlative, None)

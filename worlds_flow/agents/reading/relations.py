@@ -276,7 +276,7 @@ def _split_superlative(toks: list[Tok], i: int, blocked: set[int]) -> RelOcc | N
         w = toks[k].low
         if toks[k].punct or k in blocked:
             return None
-        if V.SUPERLATIVE_WORDS.get(w) in want:
+        if (V.SUPERLATIVE_WORDS.get(w) or _nominal_comparative(toks, k)) in want:
             noun = toks[i - 1].low
             if k >= i - 5 and (object_word(noun) is not None or noun in ("one", "ones")) or \
                     _noun_with_of_phrase(toks, k, i):
@@ -286,15 +286,28 @@ def _split_superlative(toks: list[Tok], i: int, blocked: set[int]) -> RelOcc | N
 
 
 _OF_PHRASE_WORDS = 4  # "of that size", "of about that size", "of the same kind"
+# Comparatives of distance, read as their superlative where they head a pick of a group
+_DISTANCE_COMPARATIVES = {"closer": "closest_to", "nearer": "closest_to",
+                          "farther": "farthest_from", "further": "farthest_from"}
+
+
+def _nominal_comparative(toks: list[Tok], k: int) -> str | None:
+    """"the closer of the two to X", "the farther of them from Y": a distance comparative
+    standing as the noun of a pick from a group (after "the", before "of") ranks the group as
+    its superlative does; the kind, else None."""
+    if 0 < k < len(toks) - 1 and toks[k - 1].low == "the" and toks[k + 1].low == "of":
+        return _DISTANCE_COMPARATIVES.get(toks[k].low)
+    return None
 
 
 def _noun_with_of_phrase(toks: list[Tok], k: int, i: int) -> bool:
     """The superlative at k heads a noun phrase whose noun carries an "of" phrase before the
     "to"/"from" at i ("the closest park of that size to X", "the nearest one of them to the
     gate"): the noun stands right after the superlative (or one word later), then "of"."""
-    for n in (k + 1, k + 2):
+    for n in (k, k + 1, k + 2):
+        # (n == k: the superlative is the noun itself, "the closest of them to the gate")
         if n + 1 < i and toks[n + 1].low == "of" and i - (n + 2) <= _OF_PHRASE_WORDS and (
-                object_word(toks[n].low) is not None or toks[n].low in ("one", "ones")):
+                n == k or object_word(toks[n].low) is not None or toks[n].low in ("one", "ones")):
             return True
     return False
 
