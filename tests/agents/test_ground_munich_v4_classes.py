@@ -88,6 +88,15 @@ def test_the_closest_of_a_kind_is_sought_beyond_the_radius(town: StructuredWorld
     assert _leads(town, text) == ["w:lot1"] * 3
 
 
+def test_the_closest_within_the_radius_asks_for_no_far_ones(town: StructuredWorldState) -> None:
+    """Before: the nearest few of the kind joined however far even with one of that kind within
+    the radius (munich-unseen-v4 014: 7 trees asked about instead of 1)."""
+    text = "Find the car park closest to the Marktkirche."
+    interp, parse = interpret(text)
+    g = ground(interp, parse, town, seed=0, instruction=text)
+    assert [c.object_id for c in g.candidates] == ["n:deck"]
+
+
 def test_a_point_just_outside_an_areas_outline_is_not_ruled_out_of_it() -> None:
     """Before: a fountain's node mapped 8 m outside the park it stands in failed "inside the
     park" outright, and the Judge passed over the named fountain for an unnamed basin."""

@@ -15,6 +15,7 @@ from worlds_flow.agents.grounding.facts import (
     levels_wanted,
     of_kind,
     stated_contents,
+    subtype_fact,
 )
 from worlds_flow.agents.grounding.predicates import measured_from, ranked_from
 from worlds_flow.agents.heuristic_interpret import ParsedAnchor
@@ -139,13 +140,14 @@ def target_pool(sws: StructuredWorldState, interp: Interpretation,
             for hit in nearest(sws, cls, objs[0], STOREY_REACH * radius, 300):
                 if building_levels(hit) == storeys and hit.id not in {x.id for x in objs}:
                     pool.setdefault(hit.id, hit)
+    # "the surface parking lot closest to X": the closest of the kind sought, however far it
+    # is, when none of that kind stands within the radius (the nearest few join)
     closest = ranked_from(interp) if interp.superlative is not None and \
-        interp.superlative.kind == "closest_to" else None
+        interp.superlative.kind == "closest_to" and not any(
+            _of_kind_sought(o, cls, interp.target_subtype) for o in pool.values()) else None
     ranked = measured_from(interp)
     for a, objs in grounded:
         if a.phrase == closest:
-            # "the surface parking lot closest to X": the closest of the kind sought, however
-            # far it is, when none of that kind stands within the radius (the nearest few join)
             turns[0] += 1
             hits = find_objects(sws, cls=cls, subtype=interp.target_subtype, near=objs[0].id,
                                 within_m=WAY_REACH * radius, limit=cap)
@@ -176,6 +178,11 @@ def target_pool(sws: StructuredWorldState, interp: Interpretation,
             hits = find_objects(sws, cls=cls, limit=4 * cap)
         pool = {o.id: o for o, _ in hits}
     return list(pool.values())
+
+
+def _of_kind_sought(o: WorldObject, cls: str, subtype: str | None) -> bool:
+    """Of the class sought, and of the kind stated or one the map leaves open."""
+    return of_kind(o, cls, subtype) and (subtype is None or subtype_fact(o, subtype) >= 0.5)
 
 
 # A pool the map holds as still water (an ornamental or reflecting pool: natural=water with no
