@@ -7,8 +7,11 @@ from types import MappingProxyType
 
 from shapely.geometry.base import BaseGeometry
 
+from worlds_flow.geo import LocalFrame
 from worlds_flow.sws.classify import classify_area
 from worlds_flow.sws.model import WorldObject
+from worlds_flow.sws.prior import PriorLayer
+from worlds_flow.sws.state import StructuredWorldState
 
 
 def building(oid: str, geom: BaseGeometry, use: str = "yes", levels: int | None = None,
@@ -34,3 +37,10 @@ def mapped(oid: str, geom: BaseGeometry, tags: dict[str, str]) -> WorldObject:
     names = {"name": tags["name"]} if "name" in tags else {}
     return WorldObject(id=oid, cls=cls, subtype=subtype, footprint=geom, also=also,
                        names=MappingProxyType(names), tags=MappingProxyType(tags))
+
+
+def world(objs: list[WorldObject], tag: str,
+          origin: tuple[float, float] = (51.5, -0.1)) -> StructuredWorldState:
+    """An SWS over ``objs`` (local metres) in a frame at ``origin`` (lat, lon), keyed by ``tag``."""
+    return StructuredWorldState(PriorLayer.from_objects(objs, LocalFrame(*origin),
+                                                        source=f"memory:{tag}", content_hash=tag))

@@ -13,11 +13,10 @@ from types import MappingProxyType
 import pytest
 from shapely.geometry import Point, box
 
+from tests.agents.invented_maps import world
 from worlds_flow.agents.heuristic_ground import ground
 from worlds_flow.agents.heuristic_interpret import interpret
-from worlds_flow.geo import LocalFrame
 from worlds_flow.sws.model import WorldObject
-from worlds_flow.sws.prior import PriorLayer
 from worlds_flow.sws.state import StructuredWorldState
 
 
@@ -28,8 +27,7 @@ def _park(oid: str, geom, kind: str = "park", **names: str) -> WorldObject:
 
 
 def _world(objs: list[WorldObject], tag: str) -> StructuredWorldState:
-    return StructuredWorldState(PriorLayer.from_objects(
-        objs, LocalFrame(60.17, 24.94), source=f"memory:{tag}", content_hash=tag))
+    return world(objs, tag, (60.17, 24.94))
 
 
 @pytest.fixture(scope="module")

@@ -8,12 +8,10 @@ from types import MappingProxyType
 import pytest
 from shapely.geometry import box
 
-from tests.agents.invented_maps import building
+from tests.agents.invented_maps import building, world
 from worlds_flow.agents.heuristic_ground import ground
 from worlds_flow.agents.heuristic_interpret import interpret
-from worlds_flow.geo import LocalFrame
 from worlds_flow.sws.model import WorldObject
-from worlds_flow.sws.prior import PriorLayer
 from worlds_flow.sws.state import StructuredWorldState
 
 
@@ -24,8 +22,7 @@ def _obj(oid: str, cls: str, sub: str | None, geom, tags: dict[str, str] | None 
 
 
 def _world(objs: list[WorldObject], tag: str) -> StructuredWorldState:
-    return StructuredWorldState(PriorLayer.from_objects(objs, LocalFrame(43.7, 7.4),
-                                                        source=f"memory:{tag}", content_hash=tag))
+    return world(objs, tag, (43.7, 7.4))
 
 
 def _leads(objs: list[WorldObject], text: str, tag: str, seeds: range = range(3)) -> list[str]:

@@ -7,12 +7,10 @@ from types import MappingProxyType
 
 from shapely.geometry import Point, box
 
-from tests.agents.invented_maps import building
+from tests.agents.invented_maps import building, world
 from worlds_flow.agents.heuristic_ground import ground
 from worlds_flow.agents.heuristic_interpret import interpret
-from worlds_flow.geo import LocalFrame
 from worlds_flow.sws.model import WorldObject
-from worlds_flow.sws.prior import PriorLayer
 from worlds_flow.sws.state import StructuredWorldState
 
 
@@ -23,8 +21,7 @@ def _obj(oid: str, cls: str, sub: str | None, geom, tags: dict[str, str] | None 
 
 
 def _world(objs: list[WorldObject], tag: str) -> StructuredWorldState:
-    return StructuredWorldState(PriorLayer.from_objects(objs, LocalFrame(60.1, 24.9),
-                                                        source=f"memory:{tag}", content_hash=tag))
+    return world(objs, tag, (60.1, 24.9))
 
 
 def _ids(objs: list[WorldObject], text: str, tag: str) -> list[str]:

@@ -10,14 +10,13 @@ from types import MappingProxyType
 
 from shapely.geometry import LineString, box
 
+from tests.agents.invented_maps import world
 from worlds_flow.agents.geometry import check_relation
 from worlds_flow.agents.grounding.facts import apart
 from worlds_flow.agents.heuristic_ground import ground
 from worlds_flow.agents.heuristic_interpret import interpret
-from worlds_flow.geo import LocalFrame
 from worlds_flow.records import Outcome
 from worlds_flow.sws.model import WorldObject
-from worlds_flow.sws.prior import PriorLayer
 from worlds_flow.sws.state import StructuredWorldState
 
 
@@ -27,8 +26,7 @@ def _obj(oid: str, cls: str, sub: str | None, geom, **names: str) -> WorldObject
 
 
 def _world(objs: list[WorldObject], tag: str) -> StructuredWorldState:
-    return StructuredWorldState(PriorLayer.from_objects(objs, LocalFrame(51.5, -0.1),
-                                                        source=f"memory:{tag}", content_hash=tag))
+    return world(objs, tag)
 
 
 def _first_candidate(objs: list[WorldObject], text: str, tag: str) -> str:
