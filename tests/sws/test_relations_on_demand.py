@@ -46,6 +46,24 @@ def test_the_build_computes_no_relation_and_an_ask_computes_one_row(
     assert counts["contains"] == counts["inside"] > 0
 
 
+def test_a_row_reads_the_envelopes_of_its_own_pairs_only(monkeypatch) -> None:
+    """A row's work follows the row, not the map: after the prior's envelopes are at hand, a
+    row asks GEOS for no envelope of the whole map (on vancouver that was 2.5 ms of each row's
+    ~3 ms)."""
+    prior = load_prior(paths.demo_map(), use_cache=False)
+    prior.related(prior.ids[0], "adjacent")  # the prior's envelopes and STRtree, once
+    sizes: list[int] = []
+    bounds = shapely.bounds
+
+    def counted(geoms, **kw):  # type: ignore[no-untyped-def]
+        sizes.append(int(np.size(geoms)))
+        return bounds(geoms, **kw)
+
+    monkeypatch.setattr(shapely, "bounds", counted)
+    prior.related(prior.ids[1], "adjacent")
+    assert sizes and max(sizes) < len(prior) // 2, (sizes, len(prior))
+
+
 def test_rows_equal_the_whole_map_pass_on_the_small_world(small_prior: PriorLayer) -> None:
     _rows_equal_whole_map(load_prior(small_prior.source, use_cache=False))
 

@@ -358,11 +358,13 @@ def _classify(
     ii_ = ~pairwise(shapely.touches, geoms[ti], geoms[tj])
     # containment needs shared interior (T*****FF*): only those pairs are asked
     mi, mj = ti[ii_], tj[ii_]
-    b = shapely.bounds(geoms)
+    # envelopes of these pairs only: an on-demand row passes the whole map's footprints, whose
+    # envelopes cost 2.5 ms on vancouver, more than the rest of the row
+    bi, bj = shapely.bounds(geoms[mi]), shapely.bounds(geoms[mj])
     c_ij = np.zeros(len(ti), dtype=bool)
     c_ji = np.zeros(len(ti), dtype=bool)
-    c_ij[ii_] = _areal_holds(geoms, mi, mj, b[mi], b[mj])
-    c_ji[ii_] = _areal_holds(geoms, mj, mi, b[mj], b[mi])
+    c_ij[ii_] = _areal_holds(geoms, mi, mj, bi, bj)
+    c_ji[ii_] = _areal_holds(geoms, mj, mi, bj, bi)
     contained = c_ij | c_ji
     ov = ii_ & ~contained
     adj_touch = ~ii_ & ~contained  # intersecting without shared interior: they touch
