@@ -92,3 +92,20 @@ def test_hand_built_relations_stay_as_given() -> None:
     assert prior.related("a", "contains") == ("b",) and prior.related("b", "inside") == ()
     with pytest.raises(ValueError):
         RelationIndex(["a"])
+
+
+def test_csr_orders_pairs_as_a_lexsort_does() -> None:
+    """The CSR arrays come from one sort of a combined key: the same rows, each ascending, as
+    the lexsort they replaced, repeated pairs and empty input included."""
+    from worlds_flow.sws.relations import _csr
+
+    rng = np.random.default_rng(7)
+    for n, m in ((0, 0), (1, 3), (5, 40), (300, 5_000)):
+        src = rng.integers(0, max(n, 1), m)
+        dst = rng.integers(0, max(n, 1), m)
+        order = np.lexsort((dst, src))
+        want = np.zeros(n + 1, dtype=np.int64)
+        np.cumsum(np.bincount(src, minlength=n), out=want[1:])
+        ptr, idx = _csr(src, dst, n)
+        assert np.array_equal(ptr, want) and idx.dtype == np.int32
+        assert np.array_equal(idx, dst[order])
