@@ -98,17 +98,16 @@ def half_width(obj: WorldObject) -> float:
 def half_widths(
     classes: Sequence[str], subtypes: Sequence[str | None], geoms: np.ndarray
 ) -> np.ndarray:
-    """Per-object half-width (m): nonzero only for line footprints of roads, railways, waterways."""
-    hw = np.array(
-        [
-            HALF_WIDTH_M.get((c, s), _CLASS_HALF_WIDTH.get(c, 0.0))
-            for c, s in zip(classes, subtypes, strict=True)
-        ],
-        dtype=float,
-    )
-    if len(hw):
-        lineal = np.isin(shapely.get_type_id(geoms), (1, 5))  # LineString, MultiLineString
-        hw[~lineal] = 0.0
+    """Per-object half-width (m): nonzero only for line footprints of roads, railways, waterways.
+    Only the lines are looked up (a third of a city's objects or fewer); the rest stay 0."""
+    hw = np.zeros(len(classes))
+    if not len(hw):
+        return hw
+    lineal = np.flatnonzero(np.isin(shapely.get_type_id(geoms), (1, 5))).tolist()
+    hw[lineal] = [
+        HALF_WIDTH_M.get((classes[i], subtypes[i]), _CLASS_HALF_WIDTH.get(classes[i], 0.0))
+        for i in lineal
+    ]
     return hw
 
 
