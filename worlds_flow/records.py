@@ -106,10 +106,11 @@ RELATIONS: tuple[str, ...] = (
     "northeast_of", "northwest_of", "southeast_of", "southwest_of",
 )
 # Keys of `Interpretation.attributes` (values are strings; colours are lexicon palette or family
-# names, several colours of one surface joined by " and ": "brown and gray").
+# names, several colours of one surface joined by " and ": "brown and gray"; ``area`` is "LO..HI"
+# m², ``area_against`` "LO..HI x NAME", shares of the area of the object so named).
 ATTRIBUTE_KEYS: tuple[str, ...] = (
     "colour", "roof_colour", "wall_colour", "roof_shape", "material", "levels", "size", "shape",
-    "vehicle_type", "contains", "context", "area",
+    "vehicle_type", "contains", "context", "area", "area_against",
 )
 SUPERLATIVE_KINDS: tuple[str, ...] = (
     "closest_to", "farthest_from", "largest", "smallest", "tallest", "lowest", "longest",

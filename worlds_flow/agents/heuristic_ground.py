@@ -59,6 +59,7 @@ from worlds_flow.agents.grounding.predicates import (
     ranked_from,
 )
 from worlds_flow.agents.grounding.unnamed import unnamed_anchors
+from worlds_flow.agents.grounding.yardsticks import area_by_yardstick
 from worlds_flow.agents.heuristic_interpret import Parse, ParsedAnchor
 from worlds_flow.records import Anchor, Candidate, Interpretation
 from worlds_flow.sws.model import WorldObject
@@ -78,6 +79,7 @@ class Grounding:
     unresolved: list[str] = field(default_factory=list)
     anchor_objects: dict[str, list[WorldObject]] = field(default_factory=dict)  # phrase -> objects
     target_class: str | None = None  # the class sought, when grounding settled it (a named target)
+    area: str | None = None  # the area bounds (m²) of a size stated against a named object
 
 
 def ground(
@@ -98,6 +100,9 @@ def ground(
     rng = random.Random(seed * 7919 + 17)
     g = Grounding()
     turns = [0]
+    g.area = area_by_yardstick(sws, interp, turns)  # "a bit larger than X": X's area, shared
+    if g.area is not None:
+        interp = interp.model_copy(update={"attributes": {**interp.attributes, "area": g.area}})
     # A name written in lower case ("inside kaisaniemi park") is a name: matched as one, before
     # any generic resolution
     parse = replace(parse, anchors=[replace(a, named=True) if not a.named and not a.vehicle

@@ -58,6 +58,7 @@ from worlds_flow.agents.reading.vehicles import (
     vehicle_said_later,
 )
 from worlds_flow.agents.reading.words import object_word
+from worlds_flow.agents.reading.yardsticks import area_against
 from worlds_flow.perception import lexicon
 from worlds_flow.records import Anchor, Interpretation, Ordinal, Superlative
 
@@ -324,6 +325,8 @@ def parse_instruction(text: str) -> Parse:
     p.attributes = A.to_dict(attrs, vehicle=vehicle)
     if area is not None and not vehicle:
         p.attributes["area"] = area
+    elif not vehicle and (against := area_against(st)) is not None:  # "larger than X"
+        p.attributes["area_against"] = against
     access = access_of(st.sentences[st.target_sent].toks, t.start, t.end) \
         if t is not None and not vehicle else None
     if access is not None:  # "a private garden": access=private on the map

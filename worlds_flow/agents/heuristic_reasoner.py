@@ -75,6 +75,8 @@ class HeuristicReasoner:
             update: dict = {"anchors": anchors}
             if g.target_class is not None and interp.target_class is None:
                 update.update(target_class=g.target_class, in_prior=True)  # a named target
+            if g.area is not None:  # "a bit larger than X": the area asked, in m²
+                update["attributes"] = {**interp.attributes, "area": g.area}
             interp = interp.model_copy(update=update)
             requests = ask(interp, anchors, tuple(cands), sws, reasoner_id=reasoner_id,
                            max_requests=self.cfg.max_requests,

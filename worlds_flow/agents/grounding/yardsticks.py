@@ -1,0 +1,34 @@
+"""A size stated against a named object (`reading.yardsticks`: ``area_against``, "a bit larger
+than Max-Joseph-Platz"): the object is found by its name, of whatever class, and its mapped
+area makes the share stated the target's area in square metres, the ``area`` every stated-area
+rule already applies (`facts.area_fact`). The yardstick may lie anywhere; it places nothing."""
+
+from __future__ import annotations
+
+from worlds_flow.agents.grounding.anchors import named_ties
+from worlds_flow.agents.heuristic_interpret import ParsedAnchor
+from worlds_flow.agents.reading.measures import area_bounds
+from worlds_flow.records import Interpretation
+from worlds_flow.sws.state import StructuredWorldState
+
+
+def _end(share: float | None, area: float) -> str:
+    return "" if share is None else f"{share * area:.0f}"
+
+
+def area_by_yardstick(sws: StructuredWorldState, interp: Interpretation,
+                      turns: list[int]) -> str | None:
+    """The target's area bounds (``"LO..HI"`` m²) from a size stated against a named object,
+    or None: no such size, an area stated in figures (the figures decide), or no object of
+    that name with an outline. Of the objects the name fits about equally well, the largest
+    outline is the place (a square over the street of its name)."""
+    said = interp.attributes.get("area_against")
+    if not said or interp.attributes.get("area"):
+        return None
+    share, _x, name = said.partition(" x ")
+    tied, _hits = named_ties(sws, ParsedAnchor(phrase=name, relation="near", named=True), turns)
+    area = max((o.area for o in tied), default=0.0)
+    if area <= 0.0:
+        return None
+    lo, hi = area_bounds(share)
+    return f"{_end(lo, area)}..{_end(hi, area)}"

@@ -1,0 +1,85 @@
+"""A size stated against a named object ("a bit larger than Max-Joseph-Platz", "about the size
+of St. Anna", "half the size of Alder Park"), of any class: the reading cannot know that
+object's area, so it states the target's as a share of it, the attribute ``area_against``
+(``"LO..HI x NAME"``, either end open), which grounding turns into square metres once the name
+is resolved (`grounding.yardsticks`). A look-alike of the target's own class named by no name
+("smaller than the car park beside it") is a pick among the candidates instead
+(`sentence.compared_extreme`)."""
+
+from __future__ import annotations
+
+from worlds_flow.agents.reading import vocab as V
+from worlds_flow.agents.reading.generics import Mention
+from worlds_flow.agents.reading.measures import BAND
+from worlds_flow.agents.reading.sentence import SentenceParse, Structure, compared_with
+
+_LARGER = {"larger", "bigger", "greater"}
+_SMALLER = {"smaller"}
+# Words that keep a comparative close to its yardstick ("a bit larger than X": larger, within
+# the band a hedged figure holds)
+_CLOSE = {"bit", "little", "slightly", "somewhat", "marginally", "touch", "tad", "just"}
+_NEGATED = {"no", "not", "never"}  # "no larger than X": another bound, not read
+# Shares of the yardstick said before "the size of X" / "as big as X"
+_SHARES = {"half": 0.5, "quarter": 0.25, "third": 1 / 3, "twice": 2.0, "double": 2.0,
+           "same": 1.0}
+_SIZE_WORDS = {"big", "large", "small"}  # "as big as X"
+_GAP = 3  # describing words between the keyword and the name ("than the little X")
+
+
+def _share_before(words: list[str]) -> float:
+    """The share of the yardstick the words before "the size of" / "as big as" state: "half",
+    "a quarter", "twice", "three times"; 1 when none ("about the size of X")."""
+    for k in range(len(words) - 1, max(-1, len(words) - 4), -1):
+        w = words[k]
+        if w in _SHARES:
+            return _SHARES[w]
+        if w == "times" and k:
+            n = V.NUMBER_WORDS.get(words[k - 1]) or (
+                int(words[k - 1]) if words[k - 1].isdigit() else None)
+            return float(n) if n else 1.0
+    return 1.0
+
+
+def _band(share: float) -> str:
+    return f"{share * (1 - BAND):.3g}..{share * (1 + BAND):.3g}"
+
+
+def share_said(sp: SentenceParse, m: Mention) -> str | None:
+    """The bounds (``"LO..HI"``, shares of the named object's area) the words before ``m``
+    state, or None when they state no size."""
+    words = [t.low for t in sp.toks]
+    for k in range(m.start - 1, max(-1, m.start - 2 - _GAP), -1):
+        w = words[k]
+        if w == "than" and k:
+            before = words[max(0, k - 4):k - 1]
+            if _NEGATED & set(before):
+                return None
+            close = bool(_CLOSE & set(before))
+            if words[k - 1] in _LARGER:
+                return f"1..{1 + BAND:g}" if close else "1.."
+            if words[k - 1] in _SMALLER:
+                return f"{1 - BAND:g}..1" if close else "..1"
+            return None  # "taller than X", "further than X": no area
+        if w in ("of", "as") and k and words[k - 1] == "size":
+            return _band(_share_before(words[:k - 1]))  # "about half the size of X"
+        if w == "as" and k >= 2 and words[k - 1] in _SIZE_WORDS and words[k - 2] == "as":
+            return _band(_share_before(words[:k - 2]))  # "twice as big as X"
+    return None
+
+
+def area_against(st: Structure) -> str | None:
+    """``"LO..HI x NAME"``: the target's size stated against a named object in the sentence
+    that says the target or one about it ("It is a bit larger than X"), else None."""
+    t = st.target
+    if t is None:
+        return None
+    for i, sp in enumerate(st.sentences):
+        if i != st.target_sent and not (sp.toks and sp.toks[0].low == "it"):
+            continue
+        for m in sp.mentions:
+            if m is t or not m.named or not compared_with(sp, m):
+                continue
+            share = share_said(sp, m)
+            if share is not None:
+                return f"{share} x {m.phrase}"
+    return None
