@@ -51,6 +51,29 @@ def test_a_name_of_another_class_after_of_keeps_both_anchors() -> None:
     assert [g[0] for g in got] == ["gym", "Ashby School"], got
 
 
+@pytest.mark.parametrize(("text", "name", "cls"), [
+    ("Go to the church St. Jakob am Anger.", "St. Jakob am Anger", "place_of_worship"),
+    ("Go to the church of Saint Mary.", "Saint Mary", "place_of_worship"),
+    ("Fly to the park Hofgarten.", "Hofgarten", "park"),
+])
+def test_one_rule_names_the_target_by_the_name_after_its_noun(text: str, name: str,
+                                                              cls: str) -> None:
+    """A dedication ("the church of Saint Mary") and a name right after the noun ("the park
+    Hofgarten") are one rule (`objects.dedication`): the name is the target's own, of the
+    noun's class. Before the two were folded, "the park Hofgarten" kept a classless name."""
+    interp, parse = interpret(text)
+    assert interp.target_name == name, interp
+    assert [(a.phrase, a.head_class) for a in parse.anchors] == [(name, cls)], parse.anchors
+
+
+@pytest.mark.parametrize("text", ["Find the car Elm Street.", "Go to the church St. Mary Street.",
+                                  "Find the park of Elm Lane."])
+def test_a_street_after_the_noun_names_no_target(text: str) -> None:
+    """"the car Elm Street" says where the car is; "of" names only what names end in."""
+    interp, _parse = interpret(text)
+    assert interp.target_name is None, interp
+
+
 # --- "Find the smallest of them" ---------------------------------------------------------------
 @pytest.mark.parametrize(("text", "kind"), [
     ("There are a few sheds near Ashby Park. Find the smallest of them.", "smallest"),

@@ -12,6 +12,7 @@ from worlds_flow.agents.reading.clauses import ClauseReader
 from worlds_flow.agents.reading.generics import Mention
 from worlds_flow.agents.reading.relations import RelOcc, bare_side_at
 from worlds_flow.agents.reading.sentence import SentenceParse, mention_at
+from worlds_flow.agents.reading.streets import is_square_name, is_street_name
 from worlds_flow.agents.reading.words import extent_verb, name_head
 
 # A house's own ground ("in the back garden of my house"): on the way to the house, whose side
@@ -37,21 +38,26 @@ _PART_REL = {"end": "at_end_of", "corner": "at_corner_of", "front": "in_front_of
 
 
 def dedication(sp: SentenceParse, m: Mention) -> Mention | None:
-    """The name of "the church of Saint Andrew", "the chapel of St Anne": a dedication or
-    title after a definite noun that proper names end in is the name of that very object, so
-    the name (with the noun's class) is the one object meant; None when ``m`` bears none. "the
-    gym of Ashby School", whose name says another class, keeps both
-    (`ReferenceReader._owner_of`)."""
+    """The object's own name said after its definite noun: a dedication or title ("the church
+    of Saint Andrew", "the chapel of St Anne", after a noun that proper names end in) or a name
+    set right after the noun ("the church St. Jakob am Anger", "the fountain Fortunabrunnen", a
+    close apposition). The name (with the noun's class) is the one object meant; None when
+    ``m`` bears none. A name whose own words say another class ("the gym of Ashby School"
+    keeps both: `ReferenceReader._owner_of`) or a street or square ("the car Elm Street" says
+    where the car is) is another object."""
     k = m.end
     if m.kind != "generic" or m.det != "the" or m.part or m.plural or \
-            m.cls not in _DEDICATED or name_head(m.head) is None or k + 1 >= len(sp.toks):
+            m.cls in (None, "vehicle") or k >= len(sp.toks):
         return None
-    # "the church of Saint Nicholas", or the name set right after the noun: "the church Saint
-    # Nicholas Cole Abbey"
-    at = k + 1 if sp.toks[k].low == "of" else k
+    of = sp.toks[k].low == "of"
+    if of and (m.cls not in _DEDICATED or name_head(m.head) is None):
+        return None
+    at = k + 1 if of else k
     y = mention_at(sp, at)
-    return y if y is not None and y.kind == "name" and y.start == at and \
-        y.cls in (None, m.cls) else None
+    if y is None or y.kind != "name" or y.start != at or y.cls not in (None, m.cls):
+        return None
+    words = [x.low for x in sp.toks[y.start:y.end]]
+    return None if is_street_name(words) or is_square_name(words) else y
 
 
 def _side_phrase_end(sp: SentenceParse, k: int) -> int:

@@ -9,7 +9,6 @@ from worlds_flow.agents.reading import vocab as V
 from worlds_flow.agents.reading.generics import Mention
 from worlds_flow.agents.reading.objects import dedication
 from worlds_flow.agents.reading.sentence import SentenceParse, Structure, mention_at
-from worlds_flow.agents.reading.streets import is_square_name, is_street_name
 from worlds_flow.agents.reading.words import colour_of, is_modifier_word, object_word
 
 _APPOSITION_MARKS = (",", ":", "-", "–", "—")  # what sets off a description of the name
@@ -64,7 +63,8 @@ def with_words_before_name(sp: SentenceParse, name: Mention, target: Mention) ->
 
 def name_of_target(s: Structure, sp: SentenceParse) -> None:
     """"the little park called X", "the KPMG office building", "..., named X", "the church of
-    Saint X" (a dedication names the target itself, no object beside it)."""
+    Saint X", "the church St. X" (a dedication or a name right after the noun names the target
+    itself, no object beside it: `objects.dedication`)."""
     t = s.target
     if t is None:
         return
@@ -80,10 +80,6 @@ def name_of_target(s: Structure, sp: SentenceParse) -> None:
     if before is not None:
         s.target_name = before
         s.target = with_words_before_name(sp, before, t)
-        return
-    after = _name_right_after(sp, t)
-    if after is not None:
-        s.target_name = after
         return
     colon = next((k for k in range(t.end, len(toks) - 1) if toks[k].low == ":"), None)
     one = t.number == 1 or t.det == "one" or t.start > 0 and toks[t.start - 1].low in ("one", "1")
@@ -108,20 +104,6 @@ def name_of_target(s: Structure, sp: SentenceParse) -> None:
     said = _named_by_copula(sp, t) or _apposed_late(sp, t)
     if said is not None:
         s.target_name = said
-
-
-def _name_right_after(sp: SentenceParse, t: Mention) -> Mention | None:
-    """"Go to the church St. Jakob am Anger", "the fountain Fortunabrunnen": a name written
-    right after the sought object's noun, with no word or comma between, is its own name (a
-    close apposition), when its own words say no other class and no street ("the car Elm
-    Street" says where the car is)."""
-    if t.det != "the" or t.cls in (None, "vehicle"):
-        return None
-    m = next((x for x in sp.mentions if x.kind == "name" and x.start == t.end), None)
-    if m is None or m.cls not in (None, t.cls):
-        return None
-    words = [x.low for x in sp.toks[m.start:m.end]]
-    return None if is_street_name(words) or is_square_name(words) else m
 
 
 def _apposed_late(sp: SentenceParse, t: Mention) -> Mention | None:
