@@ -218,7 +218,9 @@ def ask(
                 if len(ids) < 2:
                     continue
             anchor_label = _label(sws, ids[0])
-            add(oid, f"Is {label} {_rel_words(rel)} {anchor_label}? {geo_tag(rel, ids)}",
+            reach = a.within_m if rel == "near" else None  # "within about 30 m of X"
+            words = _rel_words(rel) if reach is None else f"within {reach:g} m of"
+            add(oid, f"Is {label} {words} {anchor_label}? {geo_tag(rel, ids, reach)}",
                 None, "geometric")
         if len(out) == n_before:
             # Nothing distinguishing stated: ask whether it is what is sought at all.

@@ -184,7 +184,7 @@ def ground(
                             named=a.second.named, cls=a.second.head_class)
         g.anchors.append(Anchor(phrase=a.phrase, relation=read.relation, object_ids=ids,
                                 named=a.named, cls=a.head_class, subtype=a.head_subtype,
-                                second=second))
+                                second=second, within_m=a.within_m))
         if a.phrase in g.anchor_objects:
             grounded.append((read, g.anchor_objects[a.phrase]))
     unmapped = False

@@ -41,6 +41,7 @@ from worlds_flow.agents.reading.picks import (
     picked_number,
     picks_one,
 )
+from worlds_flow.agents.reading.reach import stated_reach
 from worlds_flow.agents.reading.sentence import (
     Found,
     Structure,
@@ -89,6 +90,7 @@ class ParsedAnchor:
     head_subtype: str | None = None
     vehicle: bool = False  # a neighbouring vehicle ("between a white car and ..."): visual context
     second: ParsedAnchor | None = None  # the other object of "between A and B" / "across B from A"
+    within_m: float | None = None  # "within about 30 m of X": the reach of near X
 
 
 @dataclass
@@ -215,10 +217,12 @@ def _refines_near(kept: Found, later: Found) -> bool:
         rel.endswith("_of") and rel[:-3] in V.DIRECTIONS
 
 
-def _parsed(m: Mention, relation: str, second: Mention | None = None) -> ParsedAnchor:
+def _parsed(m: Mention, relation: str, second: Mention | None = None,
+            within_m: float | None = None) -> ParsedAnchor:
     return ParsedAnchor(phrase=m.phrase, relation=relation, named=m.named, head_class=m.cls,
                         head_subtype=m.subtype, vehicle=m.vehicle,
-                        second=None if second is None else _parsed(second, relation))
+                        second=None if second is None else _parsed(second, relation),
+                        within_m=within_m)
 
 
 # --------------------------------------------------------------------------------------------
@@ -362,7 +366,8 @@ def parse_instruction(text: str) -> Parse:
                 first = named
             found.insert(0, Found(first, norm_relation("inside", first, t) if inside else "near"))
     found = _both_named(_dedupe(found))
-    p.anchors = [_parsed(f.mention, f.relation, f.second) for f in found]
+    p.anchors = [_parsed(f.mention, f.relation, f.second, stated_reach(st.sentences, f.mention)
+                         if f.relation == "near" else None) for f in found]
     p.context = list(dict.fromkeys(st.context))[:6]
     index = {id(f.mention): i for i, f in enumerate(found)}
     if st.superlative is not None:
@@ -443,7 +448,7 @@ def concepts_for(p: Parse) -> tuple[str, ...]:
 
 def _anchor_record(a: ParsedAnchor) -> Anchor:
     return Anchor(phrase=a.phrase, relation=a.relation, named=a.named, cls=a.head_class,
-                  subtype=a.head_subtype,
+                  subtype=a.head_subtype, within_m=a.within_m,
                   second=None if a.second is None else _anchor_record(a.second))
 
 
@@ -479,7 +484,7 @@ def interpret(text: str, *, seed: int = 0) -> tuple[Interpretation, Parse]:
 
 def _parsed_anchor(a: Anchor) -> ParsedAnchor:
     return ParsedAnchor(phrase=a.phrase, relation=a.relation or "near", named=a.named,
-                        head_class=a.cls, head_subtype=a.subtype,
+                        head_class=a.cls, head_subtype=a.subtype, within_m=a.within_m,
                         second=None if a.second is None else _parsed_anchor(a.second))
 
 

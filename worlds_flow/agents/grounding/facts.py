@@ -66,7 +66,8 @@ def relation_facts(o: WorldObject, grounded, sws, *, skip_context_class: bool = 
         # [Y, X's segments] of "across X from Y", [A, B's segments] of "the corner of A and B".
         for anchor in ([objs[0]] if across or rel == "between" else objs):
             use = objs[:2] if rel == "between" else (objs if across else [anchor])
-            out, conf, text = check_relation(o, use, rel, None, sws)
+            reach = a.within_m if rel == "near" else None  # "within about 30 m of X"
+            out, conf, text = check_relation(o, use, rel, reach, sws)
             val = conf if out is Outcome.PASS else (UNKNOWN_FACT if out is Outcome.UNKNOWN
                                                     else 0.0)
             # People say "next to" of things tens of metres apart: closeness still ranks.

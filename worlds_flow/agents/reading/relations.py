@@ -14,6 +14,7 @@ import re
 from dataclasses import dataclass
 
 from worlds_flow.agents.reading import vocab as V
+from worlds_flow.agents.reading.reach import within_distance
 from worlds_flow.agents.reading.tokens import Tok
 from worlds_flow.agents.reading.words import extent_verb, gaze_verb, object_word, route_verb
 
@@ -194,6 +195,7 @@ def _viewer_goes(toks: list[Tok], v: int) -> bool:
 def find_relations(toks: list[Tok], blocked: set[int]) -> list[RelOcc]:
     """Relation phrases of one sentence, longest first, never inside a name (``blocked``)."""
     out: list[RelOcc] = []
+    lows = [t.low for t in toks]
     i = 0
     while i < len(toks):
         if i in blocked:
@@ -210,6 +212,9 @@ def find_relations(toks: list[Tok], blocked: set[int]) -> list[RelOcc]:
                 "top", "bottom", "upper", "lower"):
             # "Bottom right of the playing fields": a corner of X (a map frame), inside it
             hit = RelOcc(i - 1, hit.end, "inside", f"{toks[i - 1].low} {hit.words}")
+        said = within_distance(lows, i) if hit is not None and hit.words == "within" else None
+        if said is not None:  # "within about 30 m of X": near X, that far (`reach`)
+            hit = RelOcc(i, said[1], "near", " ".join(lows[i:said[1]]))
         if hit and _request_particle(toks, i):
             hit = None  # imperative "Look at the tall block", "check on my car": its object
             # is the sought one
