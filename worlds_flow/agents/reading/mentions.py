@@ -66,6 +66,10 @@ _SERVING_HEADS = {"school", "college", "academy", "university", "hospital", "ins
 # Prepositions that stand inside a shop's or pub's name ("Pets at Home")
 _TITLE_PREPOSITIONS = {"at", "in", "on"}
 _ROMANCE_LINKS = _CONNECTORS - {"of", "the", "and"}  # "de", "do", "du" ... inside a name
+# A saint's name said with where its church stands: "St Andrew by the Wardrobe", "St Martin
+# within Ludgate", "St Botolph without Aldgate", "St Peter upon Cornhill"
+_SAINT_WORDS = {"st", "saint", "saints", "ss", "ste"}
+_DEDICATION_PLACES = {"by", "within", "without", "upon"}
 _NAME_NUMBER = re.compile(r"\d{1,4}[a-z]?")  # "4", "39", "2b": tells numbered siblings apart
 
 
@@ -152,6 +156,20 @@ class Chunker(LowerNames):
         return k is not None and not any(self.toks[j].low in ("and", "&") or self.rel_start(j)
                                          for j in range(k + 1, i))
 
+    def _dedication_place(self, i: int, j: int) -> bool:
+        """"St Andrew by the Wardrobe": the lower-case word of place at token j ("by the",
+        "within", "without", "upon") and the capitalised word after it go on with a saint's name
+        (a saint and at least one word, none possessive): the church's own name, not a place by
+        it ("St Paul's by the river" is near the river)."""
+        toks = self.toks
+        if toks[i].low.rstrip(".") not in _SAINT_WORDS or j - i < 2 or \
+                toks[j - 1].low.endswith(("'s", "'")) or j + 1 >= len(toks):
+            return False
+        k = j + 2 if toks[j].low == "by" and toks[j + 1].low == "the" else j + 1
+        if toks[j].low == "by" and k == j + 1:
+            return False  # "St Mary by Ludgate Hill": "by" alone says near
+        return k < len(toks) and toks[k].cap and not toks[k].punct
+
     def _titled_phrase(self, j: int) -> bool:
         """"the Pets at Home": a preposition at token j between a capitalised word and one
         capitalised common noun that ends the run, with no article (a place after "at" needs
@@ -195,7 +213,8 @@ class Chunker(LowerNames):
     def _name_number(self, j: int) -> bool:
         """A bare number right after a capitalised name word that ends the phrase ("Bentall 4,",
         "Terminal 2 on X", "Pier 39 Plaza"): it tells that object from its numbered siblings, so
-        it belongs to the name; not a count or a distance ("X Road 3 doors down", "200 m")."""
+        it belongs to the name; so before a verb of going ("From Midtown 322 go west"; not
+        "3 turns", a noun); not a count or a distance ("X Road 3 doors down", "200 m")."""
         toks = self.toks
         t = toks[j]
         if not (_NAME_NUMBER.fullmatch(t.low) and toks[j - 1].cap and not toks[j - 1].punct):
@@ -204,7 +223,7 @@ class Chunker(LowerNames):
             return True
         nxt = toks[j + 1]
         return nxt.punct or nxt.cap or self.rel_start(j + 1) or nxt.low in ("-", "–", "—") or \
-            self._dated(j + 1)
+            self._dated(j + 1) or route_verb(nxt.low) and not nxt.low.endswith("s")
 
     def _dated(self, j: int) -> bool:
         """A Romance article or preposition at j, then a capitalised word: a date or number
@@ -254,6 +273,9 @@ class Chunker(LowerNames):
             if t.low == "for" and toks[j - 1].cap and toks[j - 1].low in _SERVING_HEADS and \
                     j + 1 < len(toks) and toks[j + 1].cap and not toks[j + 1].punct:
                 j += 1  # "City of London School for Girls": one name
+                continue
+            if t.low in _DEDICATION_PLACES and self._dedication_place(i, j):
+                j += 2 if toks[j + 1].low == "the" else 1  # "St Andrew by the Wardrobe"
                 continue
             if t.low in _TITLE_PREPOSITIONS and self._titled_phrase(j):
                 j += 2  # "Pets at Home": a preposition inside a shop's name

@@ -38,6 +38,27 @@ def pick_words(st: Structure) -> list[str]:
     return []
 
 
+def picked_name(st: Structure) -> Mention | None:
+    """"Two places of worship stand here: St Andrew by the Wardrobe and a Scientology one. I
+    need the Scientology one": a capitalised word of the pick ("the X one") after a counted
+    group names the picked member (the map's "Church of Scientology"); the other members listed
+    are places by it."""
+    t = st.target
+    if t is None or not t.plural or not picks_one(st):
+        return None
+    words = pick_words(st)
+    for sp in st.sentences[st.target_sent:]:
+        low = [x.low for x in sp.toks]
+        for i in range(len(low) - len(words) - 1):
+            if low[i] != "the" or low[i + 1:i + 2 + len(words)] != [*words, "one"]:
+                continue
+            m = next((x for x in sp.mentions if x.kind == "name" and x.start == i + 1 and
+                      x.end == i + 1 + len(words)), None)
+            if m is not None and m.cls in (None, t.cls):
+                return m
+    return None
+
+
 def member_words(mods: list[str]) -> list[str]:
     """The modifiers of a picked member of "a long row of brick houses": the words after the
     group noun's "of" ("long" is the row's, "brick" each house's)."""

@@ -8,6 +8,7 @@ from __future__ import annotations
 from worlds_flow.agents.reading import vocab as V
 from worlds_flow.agents.reading.generics import Mention
 from worlds_flow.agents.reading.objects import dedication
+from worlds_flow.agents.reading.picks import picked_name
 from worlds_flow.agents.reading.sentence import SentenceParse, Structure, mention_at
 from worlds_flow.agents.reading.words import colour_of, is_modifier_word, object_word
 
@@ -68,6 +69,10 @@ def name_of_target(s: Structure, sp: SentenceParse) -> None:
     t = s.target
     if t is None:
         return
+    picked = picked_name(s)
+    if picked is not None:
+        s.target_name = picked
+        return
     own = dedication(sp, t)
     if own is not None:
         if own.cls is None:
@@ -83,8 +88,9 @@ def name_of_target(s: Structure, sp: SentenceParse) -> None:
         return
     colon = next((k for k in range(t.end, len(toks) - 1) if toks[k].low == ":"), None)
     one = t.number == 1 or t.det == "one" or t.start > 0 and toks[t.start - 1].low in ("one", "1")
-    if colon is not None and (one or not any(t.end <= m.start < colon and m.cls is not None
-                                             for m in sp.mentions)):
+    listed = (t.number or 1) > 1  # "Two places of worship ...: A and a B one": its members
+    if colon is not None and not listed and (one or not any(
+            t.end <= m.start < colon and m.cls is not None for m in sp.mentions)):
         # "Just one market hall in this part of town: Vanha Kauppahalli": the name a colon
         # sets after the sought object (counted as the one there is, or with no other object
         # between them) is its own

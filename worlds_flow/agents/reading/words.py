@@ -26,7 +26,8 @@ def object_word(low: str) -> tuple[str, str | None] | None:
     """(class, subtype) of a single object noun, vehicles first; plurals too."""
     low = low.rstrip("'")
     for w in (low, low[:-1] if low.endswith("s") else None,
-              low[:-2] if low.endswith("es") else None):
+              low[:-2] if low.endswith("es") else None,
+              low.replace("s-of-", "-of-", 1) if "s-of-" in low else None):  # "places-of-worship"
         if not w:
             continue
         if w in V._VEHICLES:
