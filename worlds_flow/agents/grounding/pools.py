@@ -130,6 +130,15 @@ def target_pool(sws: StructuredWorldState, interp: Interpretation,
             if i not in anchor_ids:
                 pool.setdefault(i, objs_by[i])
     storeys = levels_wanted(interp)
+    if storeys is not None and grounded:
+        # "From Midtown 322 go west, the 9-storey building there": among the City's blocks the
+        # nearest few (`nearest`) may all stand closer than the one of the stated storey count
+        # 81 m off; every one of that count within the radius joins (the relations rank them)
+        for _a, objs in grounded:
+            turns[0] += 1
+            for hit in nearest(sws, cls, objs[0], radius, 300):
+                if building_levels(hit) == storeys and hit.id not in {x.id for x in objs}:
+                    pool.setdefault(hit.id, hit)
     if storeys is not None and grounded and ranked_from(interp) is not None:
         # The set a distance superlative ranks is every object of a stated storey count ("the
         # one of the two 42-storey towers farther from the church", "of the 11-storey blocks,
