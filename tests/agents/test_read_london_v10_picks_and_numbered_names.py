@@ -29,6 +29,20 @@ def test_the_member_a_pick_names_is_sought_by_that_name() -> None:
         "St Andrew by the Wardrobe"], interp.anchors
 
 
+@pytest.mark.parametrize(("text", "faith"), [
+    ("There are two churches here: St Mary and a Baptist one. I need the Baptist one.",
+     "baptist"),
+    ("Two churches stand here: St Bride's and a Methodist one. I want the methodist one.",
+     "methodist"),
+])
+def test_the_faith_a_pick_says_is_the_picked_members(text: str, faith: str) -> None:
+    """Before: the colon's "St Mary" was read as the group's own name and the pick's faith was
+    lost (only the target's own noun phrase was read for one)."""
+    interp, _ = interpret(text)
+    assert (interp.target_class, interp.target_subtype) == ("place_of_worship", faith), interp
+    assert interp.target_name is None, interp
+
+
 @pytest.mark.parametrize(("text", "name"), [
     ("Find the garden next to St Botolph without Aldgate.", "St Botolph without Aldgate"),
     ("The fountain outside St Peter upon Cornhill.", "St Peter upon Cornhill"),
@@ -55,13 +69,21 @@ def test_by_after_a_possessive_or_without_its_article_stays_near(text: str,
 @pytest.mark.parametrize(("text", "phrase", "relation"), [
     (WEST, "Midtown 322", "west_of"),
     ("From Terminal 2 head south to the car park.", "Terminal 2", "south_of"),
+    ("The car park behind Gate 20 is small.", "Gate 20", "behind"),
 ])
-def test_a_number_before_a_verb_of_going_ends_the_name(text: str, phrase: str,
+def test_a_number_before_a_verb_of_going_or_a_copula_ends_the_name(text: str, phrase: str,
                                                        relation: str) -> None:
     """Before: "Midtown 322 go west" cut the name before its number, and "From Midtown 322 go"
-    read no direction (near "Midtown")."""
+    read no direction (near "Midtown"); so did "Gate 20 is", "Lounge 33 and" (the map's names
+    end in such numbers)."""
     interp, _ = interpret(text)
     assert [(a.phrase, a.relation) for a in interp.anchors] == [(phrase, relation)], interp
+
+
+def test_a_number_before_and_ends_the_name() -> None:
+    interp, _ = interpret("The cafe beside Lounge 33 and close to the river.")
+    assert [(a.phrase, a.relation) for a in interp.anchors] == [
+        ("Lounge 33", "next_to"), ("river", "near")], interp.anchors
 
 
 @pytest.fixture(scope="module")

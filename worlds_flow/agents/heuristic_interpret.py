@@ -28,7 +28,7 @@ from worlds_flow.agents.reading import attributes as A
 from worlds_flow.agents.reading import surfaces as S
 from worlds_flow.agents.reading import vocab as V
 from worlds_flow.agents.reading.access import access_of
-from worlds_flow.agents.reading.faiths import faith_of
+from worlds_flow.agents.reading.faiths import faith_in, faith_of
 from worlds_flow.agents.reading.generics import Mention
 from worlds_flow.agents.reading.measures import read_area
 from worlds_flow.agents.reading.name_heads import ROAD_HEADS
@@ -337,6 +337,10 @@ def parse_instruction(text: str) -> Parse:
         p.attributes["access"] = access
     faith = faith_of(st.sentences[st.target_sent].toks, t.start, t.end) \
         if t is not None and p.target_class == "place_of_worship" else None
+    if faith is None and p.target_class == "place_of_worship" and t is not None and \
+            t.plural and picks_one(st):
+        faith = faith_in(pick_words(st))  # "Two churches here: A and a Methodist one. I need
+        # the Methodist one": the picked member's
     if faith is not None and p.target_subtype is None and not (
             st.target_name is not None and
             set(faith.split("_")) <= set(st.target_name.phrase.lower().split())):

@@ -28,7 +28,12 @@ def faith_of(toks: list[Tok], start: int, end: int) -> str | None:
     k = start - 1
     while k >= 0 and k >= start - 3 and not toks[k].punct and toks[k].low not in _ARTICLES:
         k -= 1
-    words = [t.low for t in toks[max(k, 0):end]]
+    return faith_in([t.low for t in toks[max(k, 0):end]])
+
+
+def faith_in(words: list[str]) -> str | None:
+    """The religion or denomination some words of the target state ("greek orthodox church";
+    a pick's "the Methodist one")."""
     for i, w in enumerate(words):
         if w in DENOMINATIONS:
             nation = words[i - 1] if i > 0 and words[i - 1] in _DENOMINATION_NATIONS else None

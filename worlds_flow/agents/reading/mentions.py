@@ -70,6 +70,9 @@ _ROMANCE_LINKS = _CONNECTORS - {"of", "the", "and"}  # "de", "do", "du" ... insi
 # within Ludgate", "St Botolph without Aldgate", "St Peter upon Cornhill"
 _SAINT_WORDS = {"st", "saint", "saints", "ss", "ste"}
 _DEDICATION_PLACES = {"by", "within", "without", "upon"}
+# Words that follow a whole noun phrase, never a count's number (a count needs its noun: "3
+# doors"): "Gate 20 is ...", "Lounge 33 and the bank"
+_AFTER_A_NAME = V.CLAUSE_WORDS | {"is", "was", "has", "stands", "and", "or", "then"}
 _NAME_NUMBER = re.compile(r"\d{1,4}[a-z]?")  # "4", "39", "2b": tells numbered siblings apart
 
 
@@ -214,7 +217,8 @@ class Chunker(LowerNames):
         """A bare number right after a capitalised name word that ends the phrase ("Bentall 4,",
         "Terminal 2 on X", "Pier 39 Plaza"): it tells that object from its numbered siblings, so
         it belongs to the name; so before a verb of going ("From Midtown 322 go west"; not
-        "3 turns", a noun); not a count or a distance ("X Road 3 doors down", "200 m")."""
+        "3 turns", a noun), a copula, a conjunction or a clause word ("Gate 20 is ..."); not a
+        count or a distance ("X Road 3 doors down", "200 m")."""
         toks = self.toks
         t = toks[j]
         if not (_NAME_NUMBER.fullmatch(t.low) and toks[j - 1].cap and not toks[j - 1].punct):
@@ -223,7 +227,8 @@ class Chunker(LowerNames):
             return True
         nxt = toks[j + 1]
         return nxt.punct or nxt.cap or self.rel_start(j + 1) or nxt.low in ("-", "–", "—") or \
-            self._dated(j + 1) or route_verb(nxt.low) and not nxt.low.endswith("s")
+            self._dated(j + 1) or route_verb(nxt.low) and not nxt.low.endswith("s") or \
+            nxt.low in _AFTER_A_NAME
 
     def _dated(self, j: int) -> bool:
         """A Romance article or preposition at j, then a capitalised word: a date or number
