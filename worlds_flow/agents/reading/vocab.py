@@ -252,13 +252,18 @@ COMPOUNDS: dict[tuple[str, ...], tuple[str, str | None]] = {
     ("sports", "center"): ("building", "sports_centre"),
     ("leisure", "centre"): ("building", "sports_centre"),
     ("leisure", "center"): ("building", "sports_centre"),
+    # a gym by its other names: the map tags it leisure=sports_centre or =fitness_centre
+    ("fitness", "centre"): ("building", "sports_centre"),
+    ("fitness", "center"): ("building", "sports_centre"),
+    ("fitness", "club"): ("building", "sports_centre"),
+    ("health", "club"): ("building", "sports_centre"),
     ("community", "centre"): ("building", None), ("community", "center"): ("building", None),
     ("office", "block"): ("building", "office"), ("office", "blocks"): ("building", "office"),
-    ("pedestrian", "area"): ("plaza", "pedestrian"),
-    ("pedestrian", "zone"): ("plaza", "pedestrian"),
-    ("pedestrian", "square"): ("plaza", "pedestrian"),
-    ("pedestrian", "courtyard"): ("plaza", "pedestrian"),
-    ("pedestrian", "street"): ("plaza", "pedestrian"),
+    # "pedestrian" turns a way or a place of any kind into the pedestrian area the map draws
+    # (highway=pedestrian as an area): "the pedestrian terrace" is no street of houses
+    **{("pedestrian", noun): ("plaza", "pedestrian")
+       for noun in ("area", "zone", "square", "courtyard", "street", "walk", "precinct",
+                    "terrace", "mall", "way", "plaza")},
     ("railway", "station"): ("building", "train_station"),
     # stations that are no railway's: the map tags them amenity=*
     ("police", "station"): ("amenity", "police"), ("fire", "station"): ("amenity", "fire_station"),
@@ -280,8 +285,6 @@ COMPOUNDS: dict[tuple[str, ...], tuple[str, str | None]] = {
     # paving makes the open space a square, not a sports court or a lawn ("a paved court")
     **{("paved", noun): ("plaza", None) for noun in ("area", "court", "space", "yard",
                                                      "courtyard", "square", "patch")},
-    ("pedestrian", "walk"): ("plaza", "pedestrian"),
-    ("pedestrian", "precinct"): ("plaza", "pedestrian"),
     ("slip", "road"): ("road", "motorway_link"), ("off", "ramp"): ("road", "motorway_link"),
     ("on", "ramp"): ("road", "motorway_link"), ("interstate", "exit"): ("road", "motorway_link"),
     ("highway", "exit"): ("road", "motorway_link"), ("motorway", "exit"): ("road", "motorway_link"),
