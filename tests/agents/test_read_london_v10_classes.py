@@ -69,3 +69,17 @@ def test_the_named_pedestrian_terrace_is_the_area_not_the_road(kestrel_estate) -
         g = ground(interp, parse, kestrel_estate, seed=seed, instruction=text)
         assert g.candidates[0].object_id == "p:terrace", g.candidates
 
+
+def test_the_named_fitness_centre_is_the_sports_centre_not_a_building_by_it(
+        kestrel_estate) -> None:
+    """Before (v10 009): "the Kestrel fitness centre" was sought as a building near the sports
+    centre named Kestrel (the flats beside it were committed): the named object is of the kind
+    the words say when its tags say it is for that kind (leisure=sports_centre), though its
+    subtype is its sport."""
+    text = ("The Kestrel fitness centre, the large one of about 2,800 m2 - not the health club "
+            "further south.")
+    interp, parse = interpret(text)
+    assert [a.phrase for a in interp.anchors] == ["Kestrel fitness centre"], interp.anchors
+    for seed in range(3):
+        g = ground(interp, parse, kestrel_estate, seed=seed, instruction=text)
+        assert g.candidates[0].object_id == "g:kestrel", g.candidates

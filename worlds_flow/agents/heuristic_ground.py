@@ -40,6 +40,7 @@ from worlds_flow.agents.grounding.facts import (
     score_context,
     separate_own,
     stated_facts,
+    uses_of,
 )
 from worlds_flow.agents.grounding.generic import distinct, gap_to, relation_for, resolve_generic
 from worlds_flow.agents.grounding.names import numbered_as, written_name
@@ -298,8 +299,11 @@ def _capitalised(sws: StructuredWorldState, a: ParsedAnchor, instruction: str,
 def _same_kind(interp: Interpretation, lead: WorldObject) -> bool:
     """The named object is of the very kind the words name, mapped under another class ("a
     sports centre, Sport Clube X": leisure=sports_centre, a pitch, where "sports centre" reads
-    as a building): the kind is the more precise of the two statements."""
-    return interp.target_subtype is not None and lead.subtype == interp.target_subtype
+    as a building): the kind is the more precise of the two statements. The kind may be what
+    the object is for rather than its subtype ("the X fitness centre": leisure=sports_centre
+    with sport=fitness, whose subtype is the sport)."""
+    return interp.target_subtype is not None and (lead.subtype == interp.target_subtype
+                                                  or interp.target_subtype in uses_of(lead))
 
 
 def _class_from_name(interp: Interpretation, own: ParsedAnchor, lead: WorldObject) -> bool:
