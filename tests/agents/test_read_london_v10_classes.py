@@ -40,7 +40,8 @@ def kestrel_estate() -> StructuredWorldState:
     """Kestrel Terrace drawn twice, as a service road and as the pedestrian area around it
     (70 x 70 m), the Heron Centre building beside it; the Kestrel gym (leisure=sports_centre,
     sport=fitness, 50 x 56 m) with a block of flats of its size next to it, and the Kestrel
-    Health Club (leisure=sports_centre) 300 m south."""
+    Health Club (leisure=sports_centre) 300 m south; Osprey Fitness (leisure=fitness_centre)
+    with a building beside it."""
     objs = [
         WorldObject(id="r:service", cls="road", subtype="service",
                     footprint=LineString([(0, 35), (70, 35)]),
@@ -54,6 +55,9 @@ def kestrel_estate() -> StructuredWorldState:
         building("b:flats", box(355, 0, 405, 56), "apartments", name="Wren House"),
         mapped("g:club", box(300, -320, 320, -300),
                {"leisure": "sports_centre", "name": "Kestrel Health Club"}),
+        mapped("g:osprey", box(600, 0, 615, 20), {"leisure": "fitness_centre",
+                                                  "name": "Osprey Fitness"}),
+        building("b:osprey", box(620, 0, 660, 20)),
     ]
     return world(objs, "kestrel10")
 
@@ -83,3 +87,12 @@ def test_the_named_fitness_centre_is_the_sports_centre_not_a_building_by_it(
     for seed in range(3):
         g = ground(interp, parse, kestrel_estate, seed=seed, instruction=text)
         assert g.candidates[0].object_id == "g:kestrel", g.candidates
+
+
+def test_a_named_gym_mapped_as_a_fitness_centre_is_the_target(kestrel_estate) -> None:
+    """Before: "the Osprey Fitness gym" sought a building near the object named Osprey Fitness:
+    leisure=fitness_centre is the kind people call a gym, a sports centre (`KIN_KINDS`)."""
+    for text in ("The Osprey Fitness gym.", "The Osprey Fitness health club."):
+        interp, parse = interpret(text)
+        g = ground(interp, parse, kestrel_estate, seed=0, instruction=text)
+        assert g.candidates[0].object_id == "g:osprey", (text, g.candidates)

@@ -296,14 +296,22 @@ def _capitalised(sws: StructuredWorldState, a: ParsedAnchor, instruction: str,
     return [o for o in objs if o.name and normalize_name(o.name) == normalize_name(a.phrase)]
 
 
+# Kinds the map tags one for another: a gym is leisure=sports_centre or leisure=fitness_centre.
+KIN_KINDS: tuple[frozenset[str], ...] = (frozenset({"sports_centre", "fitness_centre"}),)
+
+
 def _same_kind(interp: Interpretation, lead: WorldObject) -> bool:
     """The named object is of the very kind the words name, mapped under another class ("a
     sports centre, Sport Clube X": leisure=sports_centre, a pitch, where "sports centre" reads
     as a building): the kind is the more precise of the two statements. The kind may be what
     the object is for rather than its subtype ("the X fitness centre": leisure=sports_centre
-    with sport=fitness, whose subtype is the sport)."""
-    return interp.target_subtype is not None and (lead.subtype == interp.target_subtype
-                                                  or interp.target_subtype in uses_of(lead))
+    with sport=fitness, whose subtype is the sport), or a kind the map tags for it
+    (`KIN_KINDS`: "the X gym" mapped leisure=fitness_centre)."""
+    sub = interp.target_subtype
+    if sub is None:
+        return False
+    kinds = {lead.subtype, *uses_of(lead)}
+    return sub in kinds or any(sub in kin and kin & kinds for kin in KIN_KINDS)
 
 
 def _class_from_name(interp: Interpretation, own: ParsedAnchor, lead: WorldObject) -> bool:
