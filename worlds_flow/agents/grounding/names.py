@@ -4,6 +4,8 @@ names the street it stands on, so an address only answers a phrase nothing is na
 
 from __future__ import annotations
 
+import re
+
 from worlds_flow.agents.reading.name_heads import ROAD_HEADS, SQUARE_PREFIXES, STREET_PREFIXES
 from worlds_flow.agents.reading.words import known, object_word
 from worlds_flow.sws.model import WorldObject
@@ -12,6 +14,8 @@ from worlds_flow.sws.state import StructuredWorldState
 from worlds_flow.tools.sws import find_objects
 
 NAME_MIN_SCORE = 0.72
+# A figure written before a capitalised word ("3 Store", "Platform 9 Cafe"): a name's words.
+FIGURE_LED = re.compile(r"(?:^|\s)\d+\s+[A-Z]")
 
 
 def edit_distance(a: str, b: str) -> int:
@@ -165,8 +169,9 @@ def written_name(sws: StructuredWorldState, phrase: str, turns: list[int]) -> bo
     ("inside kaisaniemi park": the park the map names Kaisaniemi Park): it holds a word the
     reading's vocabulary does not know, and an object's own name is exactly the phrase (without
     its article). A phrase of known words only ("the playground", "the small park") names no
-    one object, whatever the map calls so."""
+    one object, whatever the map calls so. A figure before a capitalised word is the name's, no
+    count ("near to 3 Store": the shop the map names "3 Store", not some store)."""
     forms = phrase_forms(phrase)
-    if all(known(w) for f in forms for w in f.split()):
+    if all(known(w) for f in forms for w in f.split()) and not FIGURE_LED.search(phrase):
         return False
     return any(n in forms for o, _s in name_match(sws, phrase, turns) for n, _w in own_names(o))
