@@ -15,7 +15,14 @@ from __future__ import annotations
 
 from collections.abc import Sequence
 
-from worlds_flow.agents.evidence import anchor_only, asked_kinds, examined, score_objects, views
+from worlds_flow.agents.evidence import (
+    a_view_can_tell,
+    anchor_only,
+    asked_kinds,
+    examined,
+    score_objects,
+    views,
+)
 from worlds_flow.errors import UnknownIdError
 from worlds_flow.records import JudgeDecision, ReasonerRecord, Verdict
 from worlds_flow.sws.model import WorldObject
@@ -93,7 +100,8 @@ def tie_extension(d: JudgeDecision, records: Sequence[ReasonerRecord],
                   extensions_left: int, margin: float,
                   use_visual: bool = True) -> tuple[JudgeDecision, str | None]:
     """A commitment whose target ties with other committable objects, while an extension is
-    left, becomes an extension over the tied objects not yet seen from two views."""
+    left, becomes an extension over the tied objects not yet seen from two views that a view can
+    tell apart (`a_view_can_tell`)."""
     if d.action != "commit" or d.target_id is None or extensions_left <= 0:
         return d, None
     tied = tied_with(d.target_id, records, verdicts, sws, margin=margin, use_visual=use_visual)
@@ -101,9 +109,10 @@ def tie_extension(d: JudgeDecision, records: Sequence[ReasonerRecord],
         return d, None
     seen = views(verdicts)
     asked = asked_kinds(records)
-    # A view answers what the eye is asked; the map's answers (geometric) are the same from any.
+    # A view answers what the eye is asked; the map's answers (geometric) are the same from any,
+    # and an object no request is about gets none (`a_view_can_tell`).
     look = [i for i in [d.target_id, *tied][:MAX_TIED] if seen.get(i, 0) < 2
-            and asked.get(i) != "geometric"]
+            and a_view_can_tell(i, asked, sws)]
     if not look:
         return d, None  # no tied object can look different: another pass cannot separate them
     note = (f"commitment to {d.target_id} on a {len(tied) + 1}-way tie (margin {margin:g}) "

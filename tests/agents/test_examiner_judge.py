@@ -269,6 +269,22 @@ def test_judge_does_not_extend_where_no_view_can_answer(sws) -> None:
     assert d.action == "extend" and set(d.extension_object_ids) == {"osm:way/5", "osm:way/6"}
 
 
+def test_judge_does_not_extend_over_a_tie_of_objects_no_request_is_about(sws) -> None:
+    """The one object asked failed; the two ranked next tie on the vote, never asked: a view of
+    them gets no verdict (the Examiner answers requests only), so another pass cannot separate
+    them. Synthetic munich v1 012 and demo 015 flew two extensions of four stops each that
+    served no request, and the budget ran out before the commitment leg."""
+    judge = make_agents().judge
+    recs = [_record(r, ["osm:way/5"]).model_copy(update={"candidates": tuple(
+        Candidate(object_id=i, score=0.5, justification="") for i in order)})
+        for r, order in (("r0", ["osm:way/5", "osm:way/6", "osm:way/12"]),
+                         ("r1", ["osm:way/5", "osm:way/12", "osm:way/6"]))]
+    vs = [_v("r0:q1", "osm:way/5", Outcome.FAIL, 0.9), _v("r1:q1", "osm:way/5", Outcome.FAIL, 0.9)]
+    d = judge.decide(instruction="x", records=recs, verdicts=vs, sws=sws, pass_index=0,
+                     extensions_left=2)
+    assert d.action == "commit" and d.target_id in ("osm:way/6", "osm:way/12"), d
+
+
 def test_an_unseen_target_never_falls_back_on_a_candidate_nothing_examined(sws) -> None:
     """The demo capped at 35 m: no yellow SUV was seen, the lot the instruction names (an anchor)
     passed its map check and failed its visual ones, and a far lot no request was about led the

@@ -64,6 +64,14 @@ def _record(rid: str, order: tuple[str, ...], named: str | None = None) -> Reaso
     return ReasonerRecord(reasoner_id=rid, seed=0, interpretation=interp, candidates=cands)
 
 
+def _asked(r: ReasonerRecord, kind: str) -> ReasonerRecord:
+    """``r`` asking one question of ``kind`` about each of its candidates."""
+    return r.model_copy(update={"requests": tuple(
+        Request(request_id=f"{r.reasoner_id}:q{k}", reasoner_id=r.reasoner_id,
+                object_id=c.object_id, question="?", kind=kind)  # type: ignore[arg-type]
+        for k, c in enumerate(r.candidates))})
+
+
 def _verdicts(*ids: str, outcome: Outcome = Outcome.PASS) -> list[Verdict]:
     return [Verdict(request_id=f"q{k}", object_id=i, observation_ref="p0s0", outcome=outcome,
                     confidence=0.9, source="geometric") for k, i in enumerate(ids)]
@@ -106,9 +114,11 @@ def _state(records: list[ReasonerRecord], verdicts: list[Verdict], used: int = 0
 
 # --- the node with a stub backend ----------------------------------------------------------------
 def test_a_commitment_on_a_tie_becomes_an_extension_over_the_tied_objects(prior) -> None:
-    # Three Reasoners, each leading with a different house; every house passes the same checks.
-    recs = [_record("r0", HOUSES), _record("r1", HOUSES[1:] + HOUSES[:1]),
-            _record("r2", HOUSES[2:] + HOUSES[:2])]
+    # Three Reasoners, each leading with a different house and asking the eye about each; every
+    # house passes the same checks.
+    recs = [_asked(r, "visual") for r in (_record("r0", HOUSES),
+                                          _record("r1", HOUSES[1:] + HOUSES[:1]),
+                                          _record("r2", HOUSES[2:] + HOUSES[:2]))]
     stub = StubJudge(HOUSES[0])
     out, tr = _run_node(prior, stub, _state(recs, _verdicts(*HOUSES)))
     d = out["decisions"][0]
@@ -189,17 +199,16 @@ def test_a_tie_of_objects_asked_only_map_questions_is_not_looked_at_again(prior)
     """A view answers what the eye is asked; a geometric question has the map's answer from
     any view, so houses asked only those stay tied however often they are flown to (monaco v2
     004 flew two extensions over two buildings that passed every map fact)."""
-    def asked(r: ReasonerRecord, kind: str) -> ReasonerRecord:
-        return r.model_copy(update={"requests": tuple(
-            Request(request_id=f"{r.reasoner_id}:q{k}", reasoner_id=r.reasoner_id,
-                    object_id=c.object_id, question="?", kind=kind)  # type: ignore[arg-type]
-            for k, c in enumerate(r.candidates))})
-
     base = [_record("r0", HOUSES), _record("r1", HOUSES[1:] + HOUSES[:1]),
             _record("r2", HOUSES[2:] + HOUSES[:2])]
     out, tr = _run_node(prior, StubJudge(HOUSES[0]),
-                        _state([asked(r, "geometric") for r in base], _verdicts(*HOUSES)))
+                        _state([_asked(r, "geometric") for r in base], _verdicts(*HOUSES)))
     assert out["decisions"][0].action == "commit" and tr["guard"] is None
     out, tr = _run_node(prior, StubJudge(HOUSES[0]),
-                        _state([asked(r, "visual") for r in base], _verdicts(*HOUSES)))
+                        _state([_asked(r, "visual") for r in base], _verdicts(*HOUSES)))
     assert out["decisions"][0].action == "extend" and "3-way tie" in tr["guard"]
+    # No request is about them: a view of them gets no verdict at all (synthetic munich v1 012
+    # and demo 015 flew two extensions of four stops each that served no request, and the
+    # budget ran out before the commitment leg)
+    out, tr = _run_node(prior, StubJudge(HOUSES[0]), _state(base, _verdicts(*HOUSES)))
+    assert out["decisions"][0].action == "commit" and tr["guard"] is None, tr

@@ -19,6 +19,8 @@ from collections.abc import Sequence
 from worlds_flow.agents.geometric_requests import parse_geo
 from worlds_flow.agents.grounding.facts import NAMED_TARGET_NOTE, OWN_NAME_NOTE
 from worlds_flow.records import Outcome, ReasonerRecord, Verdict
+from worlds_flow.sws.model import Provenance
+from worlds_flow.sws.state import StructuredWorldState
 
 W_VOTE = 0.3
 W_OTHER = 0.9
@@ -132,3 +134,13 @@ def asked_kinds(records: Sequence[ReasonerRecord]) -> dict[str, str]:
             if out.get(q.object_id) != "visual":
                 out[q.object_id] = q.kind
     return out
+
+
+def a_view_can_tell(oid: str, asked: dict[str, str], sws: StructuredWorldState) -> bool:
+    """Whether another view of ``oid`` can change its tally: a question about it is for the eye
+    (the map answers a geometric one alike from any view), or perception saw it (a runtime node,
+    whose detections another view adds to). A map object no request is about gets no verdict
+    from any view: the Examiner answers requests only."""
+    if oid in asked:
+        return asked[oid] == "visual"
+    return sws.exists(oid) and sws.get(oid).provenance is Provenance.RUNTIME

@@ -39,6 +39,7 @@ from collections.abc import Sequence
 
 from worlds_flow.agents.base import AgentsConfig, Usage, timed_role
 from worlds_flow.agents.evidence import (
+    a_view_can_tell,
     anchor_only,
     asked_kinds,
     examined,
@@ -171,9 +172,10 @@ class HeuristicJudge:
                 judged = {v.object_id for v in verdicts}
                 open_ids = [i for i in open_ids if i in judged]
             # A closer view only changes what the eye answers: the map's answers (geometric
-            # verdicts) are the same from any view, so a tie of objects asked only those stays.
+            # verdicts) are the same from any view, so a tie of objects asked only those stays,
+            # as does one of objects never asked (`a_view_can_tell`).
             tied = [i for i in ranked[:4] if score[best] - score[i] < self.cfg.commit_margin
-                    and seen.get(i, 0) < 2 and asked.get(i) != "geometric"]
+                    and seen.get(i, 0) < 2 and a_view_can_tell(i, asked, sws)]
             if not open_ids and len(tied) > 1:
                 # A tie with an extension left is never committed: look again at the tied
                 # objects (closer views) so the next verdicts can separate them.
