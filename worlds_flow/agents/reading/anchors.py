@@ -9,6 +9,7 @@ than the target in `others`."""
 from __future__ import annotations
 
 from worlds_flow.agents.reading import vocab as V
+from worlds_flow.agents.reading.attributes import names_roof
 from worlds_flow.agents.reading.others import OtherSentenceReader
 from worlds_flow.agents.reading.sentence import (
     Found,
@@ -259,9 +260,11 @@ class AnchorReader(OtherSentenceReader):
                     [tk.low, *(t.low for t in toks[a:b])] for a, b in _features_after(sp, end))):
                 if prev is not None and not self.target_ref(prev) and prev.kind != "pronoun" \
                         and not any(prev is m for m in self.s.copula) and not roofless(prev,
-                                                                                       words):
+                                                                                       words) \
+                        and not (prev.named and names_roof(words)):
                     continue  # (an apposition "..., a tower block with a flat roof" is the
-                    # target's)
+                    # target's; so is a roof said after a name, which needs no description
+                    # to pick its object: "the building next to X that has a green roof")
                 self.s.with_words.append(words)
 
 
