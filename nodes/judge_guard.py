@@ -23,6 +23,7 @@ from worlds_flow.agents.evidence import (
     score_objects,
     views,
 )
+from worlds_flow.agents.heuristic_reasoner import sought_specs
 from worlds_flow.errors import UnknownIdError
 from worlds_flow.records import JudgeDecision, ReasonerRecord, Verdict
 from worlds_flow.sws.model import WorldObject
@@ -111,8 +112,9 @@ def tie_extension(d: JudgeDecision, records: Sequence[ReasonerRecord],
     asked = asked_kinds(records)
     # A view answers what the eye is asked; the map's answers (geometric) are the same from any,
     # and an object no request is about gets none (`a_view_can_tell`).
+    presence = bool(sought_specs([c for r in records for c in r.interpretation.concepts]))
     look = [i for i in [d.target_id, *tied][:MAX_TIED] if seen.get(i, 0) < 2
-            and a_view_can_tell(i, asked, sws)]
+            and a_view_can_tell(i, asked, sws, presence)]
     if not look:
         return d, None  # no tied object can look different: another pass cannot separate them
     note = (f"commitment to {d.target_id} on a {len(tied) + 1}-way tie (margin {margin:g}) "

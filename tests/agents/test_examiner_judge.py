@@ -285,6 +285,32 @@ def test_judge_does_not_extend_over_a_tie_of_objects_no_request_is_about(sws) ->
     assert d.action == "commit" and d.target_id in ("osm:way/6", "osm:way/12"), d
 
 
+def test_a_view_can_still_find_a_sought_presence_in_a_lot_no_request_is_about(sws) -> None:
+    """"The car park with a blue van in it": perception's van in a lot counts for the lot with
+    no verdict (the Reasoners' runtime evidence), so a tie of lots never asked is looked at
+    again (synthetic demo-v1 022 found the van so); with no presence sought, it is not."""
+    judge = make_agents().judge
+
+    def recs(concepts: tuple[str, ...]) -> list[ReasonerRecord]:
+        out = []
+        for r, order in (("r0", ["osm:way/5", "osm:way/3", "osm:way/4"]),
+                         ("r1", ["osm:way/5", "osm:way/4", "osm:way/3"])):
+            rec = _record(r, ["osm:way/5"], cls="parking")
+            out.append(rec.model_copy(update={
+                "interpretation": rec.interpretation.model_copy(update={"concepts": concepts}),
+                "candidates": tuple(Candidate(object_id=i, score=0.5, justification="")
+                                    for i in order)}))
+        return out
+
+    vs = [_v("r0:q1", "osm:way/5", Outcome.FAIL, 0.9), _v("r1:q1", "osm:way/5", Outcome.FAIL, 0.9)]
+    d = judge.decide(instruction="x", records=recs(("blue van", "parking lot")), verdicts=vs,
+                     sws=sws, pass_index=0, extensions_left=2)
+    assert d.action == "extend" and set(d.extension_object_ids) == {"osm:way/3", "osm:way/4"}, d
+    d = judge.decide(instruction="x", records=recs(("parking lot",)), verdicts=vs, sws=sws,
+                     pass_index=0, extensions_left=2)
+    assert d.action == "commit" and d.target_id in ("osm:way/3", "osm:way/4"), d
+
+
 def test_an_unseen_target_never_falls_back_on_a_candidate_nothing_examined(sws) -> None:
     """The demo capped at 35 m: no yellow SUV was seen, the lot the instruction names (an anchor)
     passed its map check and failed its visual ones, and a far lot no request was about led the

@@ -136,11 +136,14 @@ def asked_kinds(records: Sequence[ReasonerRecord]) -> dict[str, str]:
     return out
 
 
-def a_view_can_tell(oid: str, asked: dict[str, str], sws: StructuredWorldState) -> bool:
+def a_view_can_tell(oid: str, asked: dict[str, str], sws: StructuredWorldState,
+                    presence: bool) -> bool:
     """Whether another view of ``oid`` can change its tally: a question about it is for the eye
-    (the map answers a geometric one alike from any view), or perception saw it (a runtime node,
-    whose detections another view adds to). A map object no request is about gets no verdict
-    from any view: the Examiner answers requests only."""
+    (the map answers a geometric one alike from any view), or perception may find something in
+    it: what it saw (a runtime node, whose detections another view adds to), or, when a
+    presence is sought (``presence``: a vehicle, a pool, a tree, a court), any object, as what
+    it finds there counts for the place without a verdict. Else a map object no request is
+    about gets nothing from any view: the Examiner answers requests only."""
     if oid in asked:
         return asked[oid] == "visual"
-    return sws.exists(oid) and sws.get(oid).provenance is Provenance.RUNTIME
+    return presence or (sws.exists(oid) and sws.get(oid).provenance is Provenance.RUNTIME)

@@ -162,6 +162,7 @@ class HeuristicJudge:
             # gives the same verdicts, and every extension costs the movement budget.
             open_ids = [i for i in open_ids if seen.get(i, 0) < 2]
             asked = asked_kinds(records)
+            presence = bool(sought_specs([c for r in records for c in r.interpretation.concepts]))
             if found:
                 # Another look answers only the questions asked: an object no request is about
                 # gets no verdict from any view (a look-alike ranked below, never asked).
@@ -175,7 +176,7 @@ class HeuristicJudge:
             # verdicts) are the same from any view, so a tie of objects asked only those stays,
             # as does one of objects never asked (`a_view_can_tell`).
             tied = [i for i in ranked[:4] if score[best] - score[i] < self.cfg.commit_margin
-                    and seen.get(i, 0) < 2 and a_view_can_tell(i, asked, sws)]
+                    and seen.get(i, 0) < 2 and a_view_can_tell(i, asked, sws, presence)]
             if not open_ids and len(tied) > 1:
                 # A tie with an extension left is never committed: look again at the tied
                 # objects (closer views) so the next verdicts can separate them.
