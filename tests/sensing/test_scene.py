@@ -116,3 +116,16 @@ def test_every_mapped_tree_is_rendered_its_canopy_shrunk_to_fit():
         church.buffer(-0.01))
     assert radius["osm:node/3"] <= 0.75 + MIN_MAPPED_CANOPY_M and radius["osm:node/5"] <= 3.0
     assert radius["osm:node/6"] >= 2.5  # room to spare: the drawn crown
+
+
+def test_scene_generation_leaves_no_prior_footprint_prepared(world):
+    """The prior is shared by the K Reasoner threads; a footprint prepared in place (as
+    shapely.contains_xy does to a lone geometry) carries a GEOS index built lazily on first use,
+    which two threads racing on crashed `worlds bench run` (general protection faults in GEOS)."""
+    import shapely
+
+    fps = np.array([o.footprint for o in world.objects], dtype=object)
+    assert not shapely.is_prepared(fps).any()
+    scene = generate_scene(world, 7)
+    assert scene.of_kind("tree")  # the park is planted (the path that prepared its footprint)
+    assert not shapely.is_prepared(fps).any()

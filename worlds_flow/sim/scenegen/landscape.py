@@ -113,7 +113,10 @@ def place_trees(site: Site, taken: STRtree) -> list[Draft]:
         x0, y0, x1, y1 = o.footprint.bounds
         px = rng.uniform(x0, x1, 4 * n + 8)
         py = rng.uniform(y0, y1, 4 * n + 8)
-        keep = shapely.contains_xy(o.footprint, px, py)
+        # an array, not the footprint itself: shapely.contains_xy prepares a lone geometry in
+        # place, and a prepared prior footprint is then shared by the Reasoner threads (GEOS
+        # builds a prepared geometry's index lazily, not thread-safe: native crashes)
+        keep = shapely.contains_xy(np.array([o.footprint], dtype=object), px, py)
         px, py = px[keep][:n], py[keep][:n]
         cx += px.tolist()
         cy += py.tolist()
