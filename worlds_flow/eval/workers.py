@@ -27,8 +27,9 @@ import importlib
 import os
 import sys
 import time
-from collections.abc import Iterator, Sequence
-from concurrent.futures import FIRST_COMPLETED, ProcessPoolExecutor, wait
+from collections.abc import Callable, Iterator, Sequence
+from concurrent.futures import FIRST_COMPLETED, Future, ProcessPoolExecutor, wait
+from concurrent.futures.process import BrokenProcessPool
 from contextlib import contextmanager, suppress
 from multiprocessing import get_context
 from pathlib import Path
@@ -213,13 +214,41 @@ def _ping() -> dict[str, Any]:
     return worker_info()
 
 
+def died_row(task: dict[str, Any]) -> dict[str, Any]:
+    """The results.jsonl row of a task whose worker process died under it (or with the pool):
+    an error row, so a rerun runs it again."""
+    ep = task["episode"]
+    return {"episode_id": ep["episode_id"], "arm": task["arm"]["name"], "map": ep.get("map"),
+            "target_kind": ep.get("target_kind"), "status": "error",
+            "error": "worker process died (killed by a signal: a native crash, the OOM killer)"}
+
+
+class WorkerDiedError(WorldsError):
+    """A pool worker died by a signal; the tasks it and the broken pool left are recorded as
+    errors in results.jsonl, the finished ones kept."""
+
+    def __init__(self, tasks: Sequence[dict[str, Any]]) -> None:
+        names = ", ".join(f"{t['arm']['name']} {t['episode']['episode_id']}" for t in tasks[:8])
+        more = f" (+{len(tasks) - 8} more)" if len(tasks) > 8 else ""
+        super().__init__(
+            f"a worker process died by a signal (a native crash or a kill) while these tasks ran "
+            f"or waited: {names}{more}",
+            where="worlds bench run (local process pool)",
+            fix="rerun the same command with the same --out: finished tasks in results.jsonl "
+                "are skipped, the ones recorded as errors run again",
+        )
+
+
 class Pool:
     """N spawned worker processes (no forked threads or sqlite handles), warmed by the
-    initializer; entering returns once every worker is warm."""
+    initializer; entering returns once every worker is warm. ``task_fn`` (module level, so a
+    worker can import it) runs one task; tests pass a fake one."""
 
-    def __init__(self, samples: Sequence[dict[str, Any]], workers: int) -> None:
+    def __init__(self, samples: Sequence[dict[str, Any]], workers: int,
+                 task_fn: Callable[[dict[str, Any]], dict[str, Any]] = _run_task) -> None:
         self.samples = list(samples)
         self.workers = workers
+        self.task_fn = task_fn
         self.setup_s = 0.0
         self.ready_at = 0.0
         self.info: list[dict[str, Any]] = []
@@ -250,11 +279,20 @@ class Pool:
 
     def run(self, tasks: Sequence[dict[str, Any]]) -> Iterator[dict[str, Any]]:
         assert self._pool is not None, "use Pool as a context manager"
-        pending = {self._pool.submit(_run_task, t) for t in tasks}
+        task_of: dict[Future[dict[str, Any]], dict[str, Any]] = {
+            self._pool.submit(self.task_fn, t): t for t in tasks}
+        pending = set(task_of)
+        broken: list[dict[str, Any]] = []
         while pending:
             finished, pending = wait(pending, return_when=FIRST_COMPLETED)
             for f in finished:
-                yield f.result()
+                if isinstance(f.exception(), BrokenProcessPool):
+                    broken.append(task_of[f])
+                else:
+                    yield f.result()
+        if broken:  # every unfinished task's future breaks with the pool: record, then stop
+            yield from (died_row(t) for t in broken)
+            raise WorkerDiedError(broken)
 
 
 class _Actor:
