@@ -40,3 +40,29 @@ def test_a_worker_killed_by_a_signal_records_its_task_and_names_it(workers: int)
     assert [r["episode_id"] for r in died] == ["d/002"]
     assert "died" in died[0]["error"]
     assert "k1 d/002" in str(err.value) and "--out" in str(err.value)
+
+
+_CRASH_IN_PROCESS = """
+import os, signal, sys
+from pathlib import Path
+from worlds_flow.eval import workers
+workers._run_task = lambda t: os.kill(os.getpid(), signal.SIGSEGV)
+ex = workers.InProcess([])
+ex.in_flight = Path(sys.argv[1])
+list(ex.run([{"episode": {"episode_id": "d/007", "map": "demo"}, "arm": {"name": "k1"}}]))
+"""
+
+
+def test_an_in_process_run_killed_by_a_signal_is_named_by_the_next_run(tmp_path) -> None:
+    """With one worker the driver dies with its task; the next run says which task it was."""
+    import subprocess
+    import sys
+
+    from worlds_flow.eval.suite import IN_FLIGHT_FILE, report_died
+
+    p = subprocess.run([sys.executable, "-c", _CRASH_IN_PROCESS, str(tmp_path / IN_FLIGHT_FILE)],
+                       capture_output=True, timeout=120, check=False)
+    assert p.returncode == -signal.SIGSEGV
+    msg = report_died(tmp_path)
+    assert msg is not None and "k1 d/007" in msg and "runs again" in msg
+    assert report_died(tmp_path) is None  # said once

@@ -45,6 +45,10 @@ def bench_run(
     ] = False,
 ) -> None:
     """Run arms over the episode sets (resumable), then write results.jsonl, report.md, plots."""
+    import faulthandler
+
+    if not faulthandler.is_enabled():  # a native crash then prints every thread's Python stack
+        faulthandler.enable()
     from worlds_flow.errors import ConfigError
     from worlds_flow.eval.arms import LABELS
     from worlds_flow.eval.report import write_report

@@ -21,6 +21,7 @@ never contend for it; a line cut by a kill is ignored on read and its task runs 
 
 from __future__ import annotations
 
+import json
 import os
 import sys
 import time
@@ -37,10 +38,11 @@ from worlds_flow.eval.executor import DEFAULT_BUDGET, SHORT_BUDGET
 from worlds_flow.eval.outcome import score_outcome
 from worlds_flow.eval.report import read_results
 from worlds_flow.eval.throughput import footprint, thread_sched, timeline, tree_cpu
-from worlds_flow.eval.workers import make_executor, setup_keys
+from worlds_flow.eval.workers import InProcess, make_executor, setup_keys
 from worlds_flow.fileio import atomic_write_text, dumps_json
 
 RESULTS_FILE = "results.jsonl"
+IN_FLIGHT_FILE = "in_flight.json"  # the in-process worker's running task (`report_died`)
 
 
 class BenchConfig(BaseModel):
@@ -257,6 +259,24 @@ def _append(path: Path, row: dict[str, Any]) -> None:
         os.fsync(f.fileno())
 
 
+def report_died(out: Path) -> str | None:
+    """The warning for a previous in-process run whose driver died during a task (a native
+    crash or a kill leaves `IN_FLIGHT_FILE`; a task that returns removes it), or None. The task
+    has no row in results.jsonl, so this run runs it again; the finished rows are kept."""
+    path = out / IN_FLIGHT_FILE
+    if not path.exists():
+        return None
+    try:
+        t = json.loads(path.read_text(encoding="utf-8"))
+        what = f"{t['arm']} {t['episode_id']} (pid {t['pid']})"
+    except (OSError, ValueError, KeyError, TypeError):
+        what = "an unknown task"
+    path.unlink(missing_ok=True)
+    return (f"[bench] the previous run died during {what}: no Python error, so a native crash "
+            f"(faulthandler wrote its threads' stacks to that run's stderr) or a kill; it runs "
+            f"again now")
+
+
 def run_suite(
     cfg: BenchConfig,
     base_dir: Path,
@@ -287,6 +307,9 @@ def run_suite(
         mission=cfg.mission,
         runs_dir=runs,
     )
+    died = report_died(out)
+    if died is not None:
+        print(died, file=sys.stderr, flush=True)
     n_workers = workers or cfg.workers
     kind = executor or cfg.executor
     bar = Progress(len(tasks)) if progress else None
@@ -308,6 +331,8 @@ def run_suite(
         with make_executor(kind, setup_keys(tasks), n_workers, cfg.ray_address,
                            spawn=spawn) as ex:
             setup_s, ready_at, worker_info = ex.setup_s, ex.ready_at, ex.info
+            if isinstance(ex, InProcess):
+                ex.in_flight = out / IN_FLIGHT_FILE
             c0, snap0 = time.process_time(), tree_cpu(os.getpid())
             for row in ex.run(tasks):
                 _append(results, row)

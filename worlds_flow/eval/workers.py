@@ -36,6 +36,7 @@ from pathlib import Path
 from typing import Any
 
 from worlds_flow.errors import ConfigError, WorldsError
+from worlds_flow.fileio import atomic_write_text, dumps_json
 
 WARM_LIMIT = 2  # distinct mission set-ups (map, scene, perception) warmed per worker
 BARRIER_TIMEOUT_S = 900.0
@@ -159,10 +160,13 @@ def _run_task(task: dict[str, Any]) -> dict[str, Any]:
 
 
 class InProcess:
-    """One worker: the driver process."""
+    """One worker: the driver process. A native crash ends the driver with its task, so the task
+    in flight is written to ``in_flight`` (when set) before it runs and removed after: the next
+    run names the task that died (`eval.suite.report_died`)."""
 
     def __init__(self, samples: Sequence[dict[str, Any]]) -> None:
         self.samples = list(samples)
+        self.in_flight: Path | None = None
         self.setup_s = 0.0
         self.ready_at = 0.0
         self.info: list[dict[str, Any]] = []
@@ -179,7 +183,14 @@ class InProcess:
 
     def run(self, tasks: Sequence[dict[str, Any]]) -> Iterator[dict[str, Any]]:
         for t in tasks:
-            yield _run_task(t)
+            if self.in_flight is not None:
+                ep = t["episode"]
+                atomic_write_text(self.in_flight, dumps_json(
+                    {"episode_id": ep["episode_id"], "arm": t["arm"]["name"], "pid": os.getpid()}))
+            row = _run_task(t)
+            if self.in_flight is not None:
+                self.in_flight.unlink(missing_ok=True)
+            yield row
 
 
 def end_without_teardown() -> None:
