@@ -52,10 +52,11 @@ def misspelt_noun(low: str) -> str | None:
 
 
 # One-word prepositions of place long enough that one slip of them is no other word
-# ("Oppposite", "bhind", "betwen"); short ones ("near", "by") are not guessed.
+# ("Oppposite", "bhind", "betwen"), and "in front" run together ("infornt" = "infront");
+# short ones ("near", "by") are not guessed.
 _PREPOSITIONS = frozenset({"opposite", "behind", "beside", "between", "across", "alongside",
                            "outside", "inside", "underneath", "beneath", "facing", "towards",
-                           "overlooking", "adjacent"})
+                           "overlooking", "adjacent", "infront"})
 
 
 @lru_cache(maxsize=4096)

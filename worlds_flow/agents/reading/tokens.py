@@ -358,14 +358,16 @@ def _fix_prepositions(toks: list[Tok]) -> list[Tok]:
     """A slip of a preposition of place before an article ("Oppposite the fire station", "bhind
     the pub") reads as the preposition, so the relation and its object are found; a capital does
     not make it a name (a sentence opens with it)."""
-    out = list(toks)
-    for k in range(len(toks) - 1):
-        t = toks[k]
-        if toks[k + 1].low not in ("the", "a", "an"):
-            continue
-        prep = misspelt_preposition(t.low)
-        if prep is not None:
-            out[k] = Tok(t.text, prep, t.start, t.end, t.sent)
+    out: list[Tok] = []
+    for k, t in enumerate(toks):
+        after = toks[k + 1].low if k + 1 < len(toks) else ""
+        prep = misspelt_preposition(t.low) if after in ("the", "a", "an", "of") else None
+        if prep is None or (after == "of" and prep != "infront"):
+            out.append(t)
+        else:  # "infornt of the pub": a slip of "infront", which is "in front" (of)
+            words = _TYPOS.get(prep, prep).split()
+            words += ["of"] if words[-1] == "front" and after != "of" else []
+            out.extend(Tok(w, w, t.start, t.end, t.sent) for w in words)
     return out
 
 
