@@ -12,6 +12,21 @@ from tests.agents.reading_views import flat_anchors
 from worlds_flow.agents.heuristic_interpret import parse_instruction
 
 
+@pytest.mark.parametrize(("text", "expected"), [
+    ("East side of Ridley Road, a white van parked by a lamp post", ("Ridley Road", "east_of")),
+    ("North side of the Corn Exchange, a red car", ("Corn Exchange", "north_of")),
+])
+def test_a_compass_side_opening_the_sentence_places_the_target(
+        text: str, expected: tuple[str, str]) -> None:
+    assert expected in flat_anchors(text), flat_anchors(text)
+
+
+def test_a_bare_compass_side_inside_a_sentence_ends_a_phrase_begun_before_it() -> None:
+    text = ("The small garden by the Kestrel Museum; there is a bigger garden on the other, east "
+            "side of the museum, it is not that one.")
+    assert all(r != "east_of" for _p, r in flat_anchors(text)), flat_anchors(text)
+
+
 @pytest.mark.parametrize("text", [
     "the blue van parked infornt of the Co-op",
     "the blue van parked infrnot the Co-op",

@@ -25,12 +25,18 @@ def _dir_phrases() -> list[tuple[str, str]]:
     out = []
     for d in _D:
         for ern in ("", "ern"):
-            for pre in ("on the", "at the", "to the", "the", "on", "in the"):
-                out.append((f"{pre} {d}{ern} side of", f"{d}_of"))
+            for pre in ("on the", "at the", "to the", "the", "on", "in the", ""):
+                # (nothing before it: "West side of X, a yellow car ...", `_OPENING_ONLY`)
+                out.append((f"{pre} {d}{ern} side of".lstrip(), f"{d}_of"))
         out += [(f"to the {d} of", f"{d}_of"), (f"{d} of", f"{d}_of"),
                 (f"on the {d} of", f"{d}_of")]
     return out
 
+
+# A compass side with nothing before it places the target only where it opens the sentence
+# ("West side of Harcastle Lane, a yellow car"); inside one it ends a phrase that began before
+# it ("a bigger garden on the other, east side of the museum": the look-alike's side).
+_OPENING_ONLY = frozenset((f"{d}{ern}", "side", "of") for d in _D for ern in ("", "ern"))
 
 _SIDES = [(f"{pre} {side}{s} of", rel) for side, rel in (("left", "left_of"),
                                                          ("right", "right_of"))
@@ -205,7 +211,8 @@ def find_relations(toks: list[Tok], blocked: set[int]) -> list[RelOcc]:
         for words, rel in _BY_FIRST.get(toks[i].low, ()):
             n = len(words)
             if tuple(t.low for t in toks[i:i + n]) == words and not any(
-                    k in blocked for k in range(i, i + n)):
+                    k in blocked for k in range(i, i + n)) and (i == 0 or
+                                                               words not in _OPENING_ONLY):
                 hit = RelOcc(i, i + n, rel, " ".join(words))
                 break
         if hit and hit.relation in ("left_of", "right_of") and i and toks[i - 1].low in (
