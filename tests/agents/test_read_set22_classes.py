@@ -33,3 +33,19 @@ def test_a_bare_compass_side_inside_a_sentence_ends_a_phrase_begun_before_it() -
 ])
 def test_a_slip_of_infront_is_in_front_of(text: str) -> None:
     assert flat_anchors(text) == [("Co-op", "in_front_of")], flat_anchors(text)
+
+
+@pytest.mark.parametrize(("text", "expected"), [
+    ("black car second from the right, car park of the Morrisons off Dale Road",
+     [("Morrisons", "in_parking_of"), ("Dale Road", "along")]),
+    ("a silver estate by the trolley bay, the car park of the Brewers Fayre",
+     [("Brewers Fayre", "in_parking_of")]),
+])
+def test_a_car_park_named_without_its_preposition_after_a_comma_holds_the_target(
+        text: str, expected: list[tuple[str, str]]) -> None:
+    assert flat_anchors(text) == expected, flat_anchors(text)
+
+
+def test_a_car_park_opening_the_description_is_still_the_target() -> None:
+    p = parse_instruction("The car park of the Morrisons off Dale Road")
+    assert p.target_class == "parking", p.target_class

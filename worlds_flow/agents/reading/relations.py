@@ -130,6 +130,11 @@ _STATED = {p for p, _r in RELATION_PHRASES}
 _ARTICLE_LEFT_OUT = tuple((p.replace(" the ", " ", 1), r) for p, r in RELATION_PHRASES
                           if len(p.split()) >= 4 and p.split()[1] == "the" and
                           p.replace(" the ", " ", 1) not in _STATED)
+# A verbless fragment names the place without its preposition (", car park of the Asda off
+# X"): after a comma "car park of" / "the car park of" is "in the car park of".
+_PREPOSITION_LEFT_OUT = tuple(sorted(
+    {w for p, r in RELATION_PHRASES if r == "in_parking_of" and p.startswith("in the ")
+     for w in (tuple(p.split()[2:]), tuple(p.split()[1:]))}, key=lambda w: -len(w)))
 _BY_FIRST: dict[str, list[tuple[tuple[str, ...], str]]] = {}
 for _p, _r in sorted(RELATION_PHRASES + _ARTICLE_LEFT_OUT, key=lambda t: -len(t[0].split())):
     _w = tuple(_p.split())
@@ -215,6 +220,12 @@ def find_relations(toks: list[Tok], blocked: set[int]) -> list[RelOcc]:
                                                                words not in _OPENING_ONLY):
                 hit = RelOcc(i, i + n, rel, " ".join(words))
                 break
+        if hit is None and i and toks[i - 1].low == ",":
+            words = next((w for w in _PREPOSITION_LEFT_OUT if tuple(
+                t.low for t in toks[i:i + len(w)]) == w and not any(
+                    k in blocked for k in range(i, i + len(w)))), None)
+            if words is not None:  # (from the comma: its nouns start no mention of their own)
+                hit = RelOcc(i - 1, i + len(words), "in_parking_of", " ".join(words))
         if hit and hit.relation in ("left_of", "right_of") and i and toks[i - 1].low in (
                 "top", "bottom", "upper", "lower"):
             # "Bottom right of the playing fields": a corner of X (a map frame), inside it
