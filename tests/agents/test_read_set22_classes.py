@@ -49,3 +49,9 @@ def test_a_car_park_named_without_its_preposition_after_a_comma_holds_the_target
 def test_a_car_park_opening_the_description_is_still_the_target() -> None:
     p = parse_instruction("The car park of the Morrisons off Dale Road")
     assert p.target_class == "parking", p.target_class
+
+
+def test_its_car_park_after_a_named_place_is_that_place_s_parking() -> None:
+    text = "The white van parked nearest the Red Lion in its car park off Hawley Road"
+    assert flat_anchors(text) == [("Red Lion", "in_parking_of"), ("Hawley Road", "along")], \
+        flat_anchors(text)

@@ -59,6 +59,17 @@ class ParkingReader(ImplicitAnchorReader):
             self._add(Found(obj, "in_parking_of"))
             used.update({obj.start, nxt_m.start})
             return True
+        t = self.s.target
+        owner = next((f.mention for f in reversed(self.s.anchors) if f.mention.named and
+                      f.mention.cls not in ("road", "parking")), None) \
+            if obj.kind == "generic" and obj.cls == "parking" and obj.det in ("its", "their") \
+            and t is not None and t.vehicle else None
+        if owner is not None:
+            # "farthest from the Greene King in its car park": a vehicle owns no car park, so
+            # "its" is the place named before, whose parking holds the target
+            self._add(Found(owner, "in_parking_of"), replace=True)
+            used.add(obj.start)
+            return True
         # "the parking lot of X" / "... for X" / "the drive of X": X's parking; "the car
         # park at Whitfield Station" is the named place's own ("at the back" is a side)
         if obj.kind == "generic" and (obj.cls == "parking" or obj.head in _DRIVES):
