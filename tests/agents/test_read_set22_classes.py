@@ -36,6 +36,17 @@ def test_a_slip_of_infront_is_in_front_of(text: str) -> None:
 
 
 @pytest.mark.parametrize(("text", "expected"), [
+    ("white van parked behind the brindle ferret on tamsin st",
+     [("brindle ferret", "behind"), ("tamsin st", "along")]),
+    ("blue car in the row by the hedge, in the car park of the lidl",
+     [("lidl", "in_parking_of")]),
+])
+def test_lower_case_names_of_two_words_and_barriers(
+        text: str, expected: list[tuple[str, str]]) -> None:
+    assert flat_anchors(text) == expected, flat_anchors(text)
+
+
+@pytest.mark.parametrize(("text", "expected"), [
     ("black car second from the right, car park of the Morrisons off Dale Road",
      [("Morrisons", "in_parking_of"), ("Dale Road", "along")]),
     ("a silver estate by the trolley bay, the car park of the Brewers Fayre",

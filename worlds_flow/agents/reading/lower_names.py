@@ -87,22 +87,31 @@ class LowerNames(GenericPhrases):
             elif toks[j].low.endswith("'s") and object_word(toks[j].low[:-2]) is not None:
                 break  # "a primary school's grounds": an object's own land, no name
             j += 1
-        if best is None and self._lone_lower_name(i):
-            best = i + 1
+        if best is None:
+            best = self._lone_lower_name(i)
         if best is None or tuple(x.low for x in toks[best - 2:best]) in V.COMPOUNDS:
             return None  # "the tennis courts": a generic compound, not a name
         return self._make_name(i, best)
 
-    def _lone_lower_name(self, i: int) -> bool:
-        """"next to the aldi on copperfield way": in a text written wholly in lower case,
-        capitals tell no name apart, so a word outside the vocabulary (no name head: "the hill"
-        is generic) that is the whole noun phrase after "the", or after the preposition of a
-        relation ("just north of sendlinger-tor-platz"), is a name of its own."""
+    def _lone_lower_name(self, i: int) -> int | None:
+        """"next to the aldi on copperfield way", "in front of the paddy power on X": in a text
+        written wholly in lower case, capitals tell no name apart, so a run of one to three
+        words outside the vocabulary (no name head: "the hill" is generic) that is the whole
+        noun phrase after "the", or after the preposition of a relation ("just north of
+        sendlinger-tor-platz"), is a name of its own; the end of the run, or None."""
         toks = self.toks
-        w = toks[i].low
-        if i == 0 or toks[i - 1].low not in _BEFORE_LONE_NAME or \
-                self.text != self.text.lower() or not _name_word(w) or known(w) or \
-                name_head(w) is not None or _participle(w) or \
-                verb_or_adverb(w):  # (a vocabulary word used as a noun, "the green", is no name)
-            return False
-        return i + 1 >= len(toks) or toks[i + 1].punct or self.rel_start(i + 1)
+        if i == 0 or toks[i - 1].low not in _BEFORE_LONE_NAME or self.text != self.text.lower():
+            return None
+        j = i
+        while j < len(toks) and j - i < 3 and self._outside_vocabulary(toks[j].low):
+            j += 1
+        done = j >= len(toks) or toks[j].punct or self.rel_start(j)
+        return j if j > i and done else None
+
+    @staticmethod
+    def _outside_vocabulary(w: str) -> bool:
+        """A word of no English noun phrase the reader knows: no vocabulary word, name head,
+        participle, adverb or barrier (a vocabulary word used as a noun, "the green", is no
+        name, nor is "the hedge")."""
+        return _name_word(w) and not known(w) and name_head(w) is None and \
+            not _participle(w) and not verb_or_adverb(w) and w not in V.BARRIERS

@@ -327,6 +327,9 @@ MEASURE_NOUNS: dict[str, str | None] = {
     "triangle": "triangular", "rectangle": "rectangular", "square": "square", "circle": "round",
     "strip": None, "patch": None, "plot": None, "stretch": None, "expanse": None,
     "piece": None, "bit": None}
+# The barriers that bound a row or a plot ("the row by the hedge"): seen from above, never a
+# name, in a text written wholly in lower case too (they are no map object of the SWS either)
+BARRIERS = {"hedge", "hedges", "hedgerow", "fence", "fences", "railings"}
 # Nouns of a group of like objects ("a long terrace of houses", "a row of garages"): the object is
 # what follows "of", and what is said of the group (its size) is said of the target
 GROUP_NOUNS = {"terrace", "row", "parade", "line", "cluster", "group", "string"}
