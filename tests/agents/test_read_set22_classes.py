@@ -12,6 +12,12 @@ from tests.agents.reading_views import flat_anchors
 from worlds_flow.agents.heuristic_interpret import parse_instruction
 
 
+def test_a_row_of_trees_along_the_target_is_its_edge_not_an_anchor() -> None:
+    p = parse_instruction("The lawn beside the Copperfield Library, with a row of trees along it")
+    assert [a.phrase for a in p.anchors] == ["Copperfield Library"], p.anchors
+    assert "row of trees" in p.context, p.context
+
+
 @pytest.mark.parametrize(("text", "expected"), [
     ("East side of Ridley Road, a white van parked by a lamp post", ("Ridley Road", "east_of")),
     ("North side of the Corn Exchange, a red car", ("Corn Exchange", "north_of")),

@@ -283,8 +283,11 @@ class ReferenceReader(StatedTargetReader):
 
     @staticmethod
     def _rim_or_covered(r: RelOcc, m: Mention) -> bool:
-        """``m`` is placed around the target or under it (not a street or water it spans)."""
-        return r.words in _AROUND or (r.words in _UNDER and m.cls not in _SPANNED)
+        """``m`` is placed around the target or under it (not a street or water it spans), or
+        is a row of trees along it ("the garden ..., with a row of trees along it"): its edge."""
+        return r.words in _AROUND or (r.words in _UNDER and m.cls not in _SPANNED) or (
+            r.words == "along" and m.cls == "tree" and not V.GROUP_NOUNS.isdisjoint(
+                m.phrase.lower().split()))
 
     def _spliced(self, sp: SentenceParse, r: RelOcc) -> Found | None:
         """"An L-shaped building near X, the car park of the building is at its front": a
