@@ -12,6 +12,18 @@ from tests.agents.reading_views import flat_anchors
 from worlds_flow.agents.heuristic_interpret import parse_instruction
 
 
+def test_the_road_in_front_of_an_anchor_building_is_a_place_of_the_target() -> None:
+    text = ("A small lawn at the back of the building named Pellow House. The road in front of "
+            "the building is Carrow Street.")
+    assert flat_anchors(text) == [("Pellow House", "behind"), ("Carrow Street", "near")], \
+        flat_anchors(text)
+
+
+def test_the_road_in_front_of_the_target_is_still_the_street_it_is_on() -> None:
+    text = "This is a red house. The road in front of the house is Carrow Street."
+    assert flat_anchors(text) == [("Carrow Street", "along")], flat_anchors(text)
+
+
 def test_a_row_of_trees_along_the_target_is_its_edge_not_an_anchor() -> None:
     p = parse_instruction("The lawn beside the Copperfield Library, with a row of trees along it")
     assert [a.phrase for a in p.anchors] == ["Copperfield Library"], p.anchors

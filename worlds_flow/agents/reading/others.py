@@ -115,6 +115,14 @@ class OtherSentenceReader(SetAgainstReader):
                     self._add(Found(named or subj, norm_relation(rel, named or subj,
                                                                   self.s.target)))
                     break
+                named = self._copula_name(sp, obj) if obj is not None and subj is not None \
+                    and subj.kind == "generic" and self._coref(obj) is not None else None
+                if named is not None and not named.vehicle:
+                    # "... behind the building named Halsworth House. The road in front of the
+                    # building is Tregony Street": a place named beside an anchor; read flat
+                    # (an anchor's anchor), the target is near it
+                    self._add(Found(named, "near"))
+                    break
             self._bare_sides(sp, set(), own_its=own_its)
             return True
         return False
