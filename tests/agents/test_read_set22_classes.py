@@ -84,3 +84,21 @@ def test_its_car_park_after_a_named_place_is_that_place_s_parking() -> None:
     text = "The white van parked nearest the Red Lion in its car park off Hawley Road"
     assert flat_anchors(text) == [("Red Lion", "in_parking_of"), ("Hawley Road", "along")], \
         flat_anchors(text)
+
+
+@pytest.mark.parametrize("text", [
+    "the white van is the second car in the row nearest the fence, in the car park of the Co-op",
+    "Silver hatchback, fourth in the row closest to the railings of the Spar car park",
+])
+def test_a_row_picked_by_no_map_object_is_no_superlative_of_the_target(text: str) -> None:
+    assert parse_instruction(text).superlative is None, parse_instruction(text).superlative
+
+
+@pytest.mark.parametrize(("text", "kind"), [
+    ("The two red cars parked at the far end of the lot, closest to the dumpsters", "closest_to"),
+    ("Grey car, 2nd from the end of the row nearest to the entrance of the Tesco car park",
+     "closest_to"),
+])
+def test_a_pick_by_a_non_map_object_or_a_row_by_a_map_object_stands(text: str, kind: str) -> None:
+    sup = parse_instruction(text).superlative
+    assert sup is not None and sup[0] == kind, sup

@@ -57,8 +57,11 @@ class AnchorReader(OtherSentenceReader):
                     used.add(ruled_out.start)  # nor is it a name stated without a relation
                 continue
             obj = self._object_of(sp, r)
-            if obj is None and r.relation.startswith("SUP:") and self.s.superlative is None:
-                # "closest to the dumpsters": the pick stands though its object is no map object
+            if obj is None and r.relation.startswith("SUP:") and self.s.superlative is None \
+                    and not (r.start and sp.toks[r.start - 1].low in ("row", "rows")):
+                # "closest to the dumpsters": the pick stands though its object is no map
+                # object; "the third car in the row nearest the hedge" picks the row the count
+                # runs along by something no map holds, not the target among others
                 self.s.superlative = (r.relation[4:], None)
             spliced = self._spliced(sp, r) if obj is None else None
             if spliced is not None:  # "..., the car park of the building is at its front"
