@@ -102,3 +102,15 @@ def test_a_row_picked_by_no_map_object_is_no_superlative_of_the_target(text: str
 def test_a_pick_by_a_non_map_object_or_a_row_by_a_map_object_stands(text: str, kind: str) -> None:
     sup = parse_instruction(text).superlative
     assert sup is not None and sup[0] == kind, sup
+
+
+@pytest.mark.parametrize(("text", "side"), [
+    ("The red car in front of the yellow house, the fourth house on the right on Birch Lane.",
+     "right"),
+    ("The yellow house, the 4th house on the left after you turn onto Birch Lane.", "left"),
+])
+def test_a_counted_restatement_on_a_side_is_a_count_not_a_neighbour(text: str,
+                                                                     side: str) -> None:
+    p = parse_instruction(text)
+    assert all(a.relation not in ("left_of", "right_of") for a in p.anchors), p.anchors
+    assert [(o.n, o.side) for o in p.ordinals] == [(4, side)], p.ordinals

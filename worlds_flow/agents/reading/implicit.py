@@ -7,6 +7,8 @@ door every anchor goes through, lives here as both add anchors."""
 
 from __future__ import annotations
 
+import re
+
 from worlds_flow.agents.reading import sides
 from worlds_flow.agents.reading import vocab as V
 from worlds_flow.agents.reading.generics import Mention
@@ -30,6 +32,12 @@ def _own_garden(m: Mention, target: Mention) -> bool:
     """A garden said of a house as one it has (no name, no "the"): the house's own."""
     return target.cls == "building" and target.subtype == "house" and m.kind == "generic" and \
         m.head in ("garden", "gardens") and m.det in _HAD and m.cls in ("park", "grass")
+
+def _counted(m: Mention) -> bool:
+    """"the fourth house on the right": a mention picked by a count, whose bare side is the
+    side the count starts from (`relations.find_ordinals` reads it), not a place beside it."""
+    return any(w in V.ORDINAL_WORDS or re.fullmatch(r"\d+(st|nd|rd|th)", w) for w in m.mods)
+
 
 class ImplicitAnchorReader(ReferenceReader):
     """Admits anchors into `Structure.anchors` / `context`, and reads those stated without a
@@ -154,8 +162,8 @@ class ImplicitAnchorReader(ReferenceReader):
                 continue  # "next to X on the left side": qualifies the stated relation
             prev = self.owner_for_target(sp, sides.owner_of_with(sp, k) or mention_before(sp, k))
             if prev is None or self.target_ref(prev) or prev.start in used or prev.kind == \
-                    "pronoun":
-                continue
+                    "pronoun" or _counted(prev):
+                continue  # ("..., the fourth house on the right": the side the count runs from)
             rel = V.INVERSE.get(hit[1], hit[1])  # "There is Elm Drive to the left": right_of
             if sides.travelled(sp, prev):  # "the 3rd house after the turn onto X on the right"
                 rel = norm_relation(hit[1], prev, self.s.target)  # the target's side of X
