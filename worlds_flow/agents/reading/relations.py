@@ -194,6 +194,14 @@ _VIEWER = {"you", "you're", "we", "we're", "i", "i'm"}
 _AUXILIARIES = {"are", "am", "will", "'ll", "can", "just", "first", "then", "have", "'ve"}
 
 
+def _speaker_is(toks: list[Tok], i: int) -> bool:
+    """The word at i follows the speaker and a form of "be" ("I'm after", "we are after"): the
+    speaker's wish, not the viewer's way."""
+    prev = [t.low for t in toks[max(0, i - 2):i]]
+    return bool(prev) and (prev[-1] in ("i'm", "we're") or len(prev) == 2 and prev[0] in (
+        "i", "we") and prev[1] in ("am", "are", "'m", "'re", "was", "were"))
+
+
 def _viewer_goes(toks: list[Tok], v: int) -> bool:
     """The verb of going at token v is the viewer's: its subject is "you" / "we" / "I", or it
     opens its clause (an imperative "Come out of ..." or a participle "Coming out of ...")."""
@@ -236,6 +244,9 @@ def find_relations(toks: list[Tok], blocked: set[int]) -> list[RelOcc]:
         if hit and _request_particle(toks, i):
             hit = None  # imperative "Look at the tall block", "check on my car": its object
             # is the sought one
+        if hit and hit.words == "after" and _speaker_is(toks, i):
+            hit = None  # "I'm after the building with 9 storeys": what the speaker seeks, no
+            # place passed on the way
         if hit and hit.words == "across" and i and extent_verb(toks[i - 1].low):
             # "a footpath that goes across the park", "cuts across the green": through it
             hit = RelOcc(i, i + 1, "inside", "across")
