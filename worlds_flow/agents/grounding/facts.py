@@ -207,6 +207,10 @@ def subtype_fact(o: WorldObject, sub: str) -> float:
         return faith_fact(o, sub)
     if sub in STILL_WATERS and o.subtype in STILL_WATERS:
         return SUBTYPE_OPEN  # people call a small lake a pond, and mappers too: no contradiction
+    if sub in MONUMENTS and o.subtype in MONUMENTS:
+        # "the Havis Amanda statue" is a tourism=artwork, artwork_type=sculpture
+        kinds = {o.tags.get("artwork_type"), o.tags.get("memorial"), o.tags.get("historic")}
+        return 1.0 if kinds & MONUMENTS.get(sub, frozenset()) else SUBTYPE_OPEN
     return SUBTYPE_OPEN if o.subtype in (None, "yes", o.cls) and not uses else 0.1
 
 
@@ -229,6 +233,16 @@ def faith_fact(o: WorldObject, denomination: str) -> float:
     if have is None:
         return SUBTYPE_OPEN
     return 1.0 if same_faith(have, denomination) else 0.1
+
+
+# What people call a statue or a monument the map tags as a work of art or a memorial
+# (tourism=artwork + artwork_type=*, historic=memorial + memorial=*): one of these kinds leaves
+# the word open, and the object's own type tag, if one of the word's kinds, confirms it.
+_STATUES = frozenset({"statue", "sculpture", "bust"})
+_MEMORIALS = frozenset({"monument", "memorial"})
+MONUMENTS: dict[str, frozenset[str]] = {
+    "statue": _STATUES, "sculpture": _STATUES, "bust": _STATUES,
+    "monument": _MEMORIALS, "memorial": _MEMORIALS, "artwork": _STATUES | _MEMORIALS}
 
 
 # Kinds of still water (water=*) the words "lake" / "pond" name: the map's tag confirms the word
