@@ -8,6 +8,7 @@ from shapely.geometry import Point, box
 from tests.agents.conftest import FRAME, obj
 from worlds_flow.agents.base import make_agents
 from worlds_flow.agents.grounding.facts import NAMED_TARGET_NOTE, settled_against, subtype_fact
+from worlds_flow.agents.heuristic_ground import ground
 from worlds_flow.agents.heuristic_interpret import interpret
 from worlds_flow.records import Candidate, Interpretation, Outcome, ReasonerRecord, Verdict
 from worlds_flow.sws.prior import PriorLayer
@@ -80,3 +81,39 @@ def test_the_judge_commits_the_named_statue() -> None:
                                        sws=_sculpture_world(), pass_index=1,
                                        extensions_left=extensions_left)
         assert d.action == "commit" and d.target_id == "osm:node/1", d
+
+
+@pytest.mark.parametrize("text", [
+    "There are two underground car park points named Oak Yard on the map. Go to the one south "
+    "of Elm Hall.",
+    "Find the bus stop marker called Oak Yard, next to the bank.",
+])
+def test_a_name_after_how_the_map_draws_it_is_the_targets(text: str) -> None:
+    """Before: a word for how the map draws the object ("points", "marker") between the class
+    noun and "named" hid the name, so the two same-named car parks were never candidates
+    (helsinki v4 013: recall miss)."""
+    interp, _ = interpret(text)
+    assert "Oak Yard" in {a.phrase for a in interp.anchors if a.named}, interp
+    assert interp.target_class in ("parking", "road"), interp
+
+
+def test_a_named_car_park_point_is_a_candidate() -> None:
+    """Grounding: both car parks of the name are candidates, and the stated side ranks them."""
+    objs = [
+        obj("osm:node/10", "parking", "underground", Point(0, -150), "Oak Yard",
+            amenity="parking", parking="underground"),
+        obj("osm:node/11", "parking", "underground", Point(0, 150), "Oak Yard",
+            amenity="parking", parking="underground"),
+        obj("osm:way/12", "parking", "surface", box(80, -20, 110, 10), amenity="parking",
+            parking="surface"),
+        obj("osm:way/13", "building", "university", box(-20, -20, 20, 20), "Elm Hall",
+            building="university"),
+    ]
+    world = StructuredWorldState(PriorLayer.from_objects(
+        objs, FRAME, source="memory:oak-yard", content_hash="oakyard01"))
+    interp, parse = interpret("There are two underground car park points named Oak Yard on "
+                              "the map. Go to the one south of Elm Hall, the university "
+                              "building.")
+    cands = ground(interp, parse, world, seed=0).candidates
+    assert {"osm:node/10", "osm:node/11"} <= {c.object_id for c in cands}, cands
+    assert max(cands, key=lambda c: c.score).object_id == "osm:node/10", cands

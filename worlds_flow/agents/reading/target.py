@@ -62,6 +62,13 @@ def with_words_before_name(sp: SentenceParse, name: Mention, target: Mention) ->
     return target
 
 
+# Words for how the map draws an object, set after its class noun ("two underground car park
+# points named Kluuvi", "the bus stop marker called X"): the name is still the object's.
+MAP_MARKS = frozenset({"point", "points", "marker", "markers", "pin", "pins", "node", "nodes",
+                       "icon", "icons", "symbol", "symbols", "entry", "entries", "feature",
+                       "features", "label", "labels"})
+
+
 def name_of_target(s: Structure, sp: SentenceParse) -> None:
     """"the little park called X", "the KPMG office building", "..., named X", "the church of
     Saint X", "the church St. X" (a dedication or a name right after the noun names the target
@@ -99,7 +106,8 @@ def name_of_target(s: Structure, sp: SentenceParse) -> None:
             s.target_name = m
             return
     for k in range(t.end, len(toks) - 1):
-        if toks[k].low in ("called", "named") and (k == t.end or toks[k - 1].low == ","):
+        if toks[k].low in ("called", "named") and (k == t.end or toks[k - 1].low == "," or (
+                k == t.end + 1 and toks[t.end].low in MAP_MARKS)):
             m = mention_at(sp, k + 1)
             if m is not None and (m.kind == "name" or _capitalised(sp, m)):
                 # "a paved court called Fountain Court": capitalised object nouns after
