@@ -187,7 +187,7 @@ class GenericPhrases:
                                and m not in ("a", "an", "one")), None)
                 if number is None:
                     number = next((int(m) for m in counts if m.isdigit()), None)
-                plural = head.endswith("s") and not head.endswith("ss") and head not in (
+                plural = head.endswith("s") and not head.endswith(("ss", "us")) and head not in (
                     "bus", "gas", *_SITE_NOUNS) and not (
                         head_cls[0] == "railway" and head in _RAIL_PAIRS) \
                     or (number or 1) > 1 or head == "flats" or "s-of-" in head

@@ -43,6 +43,7 @@ _PRIOR: dict[str, tuple[str, str | None]] = {
     "temple": ("place_of_worship", None), "synagogue": ("place_of_worship", None),
     "place-of-worship": ("place_of_worship", None), "house-of-worship": ("place_of_worship", None),
     "school": ("school", None), "college": ("school", None), "university": ("school", None),
+    "campus": ("school", None),  # the grounds of a college or university (amenity=college)
     "shop": ("shop", None), "store": ("shop", None), "supermarket": ("shop", "supermarket"),
     "parking": ("parking", None), "lot": ("parking", "surface"), "carpark": ("parking", None),
     "parkade": ("parking", "multi-storey"),  # the Canadian word for a parking structure
