@@ -2,6 +2,9 @@
 
 from __future__ import annotations
 
+from dataclasses import replace
+from types import MappingProxyType
+
 import pytest
 from shapely.geometry import Point, box
 
@@ -117,3 +120,41 @@ def test_a_named_car_park_point_is_a_candidate() -> None:
     cands = ground(interp, parse, world, seed=0).candidates
     assert {"osm:node/10", "osm:node/11"} <= {c.object_id for c in cands}, cands
     assert max(cands, key=lambda c: c.score).object_id == "osm:node/10", cands
+
+
+def _campus_world() -> StructuredWorldState:
+    college = obj("osm:way/20", "school", "college", box(100, -60, 200, 30),
+                  "Ruotsalainen kirjainten koulu", amenity="college")
+    college = replace(college, names=MappingProxyType({
+        "name": "Ruotsalainen kirjainten koulu", "name:en": "Swedish school of letters"}))
+    objs = [
+        college,
+        obj("osm:way/21", "park", "park", box(-100, -100, 50, 100), "Elm Park", leisure="park"),
+        obj("osm:way/22", "building", "yes", box(120, -40, 170, 0), building="yes"),
+        obj("osm:way/23", "building", "yes", box(60, -140, 110, -110), building="yes"),
+    ]
+    return StructuredWorldState(PriorLayer.from_objects(
+        objs, FRAME, source="memory:campus", content_hash="campus01"))
+
+
+def test_a_campus_reads_as_a_school_and_is_one() -> None:
+    """Before: "campus" was no object noun, and read as a plural ("-s")."""
+    interp, _ = interpret("the campus east of Elm Park")
+    assert (interp.target_class, interp.count) == ("school", 1), interp
+
+
+def test_a_named_college_called_a_campus_block_is_the_target() -> None:
+    """Before: "the Swedish school of social sciences, the whole campus block ... east of
+    Kaisaniemi Park" sought a building, and the college the name (name:en) resolves to, a school
+    area, was of no class the words said: never a candidate (helsinki v4 009: recall miss)."""
+    text = ("ok so the Swedish school of letters, the whole campus block of roughly 9,000 m2 "
+            "east of Elm Park, that's where I want to go")
+    interp, parse = interpret(text)
+    assert (interp.target_class, interp.target_subtype) == ("building", "school"), interp
+    g = ground(interp, parse, _campus_world(), seed=0, instruction=text)
+    assert g.candidates and g.candidates[0].object_id == "osm:way/20", g.candidates
+    assert g.target_class == "school"
+    # The Reasoner's record seeks the named object's class, so the Judge can commit to it
+    rec = make_agents().reasoner.plan(text, _campus_world(), reasoner_id="r0", seed=0)
+    assert rec.interpretation.target_class == "school", rec.interpretation
+    assert rec.candidates[0].object_id == "osm:way/20"

@@ -198,13 +198,15 @@ def ground(
                 interp.target_class is None
                 or of_kind(lead, interp.target_class, interp.target_subtype)
                 or _same_kind(interp, lead)
+                or _use_of_named(interp, lead)
                 or _class_from_name(interp, own, lead)
                 or _kin_named(interp, own, lead, instruction)):
             own_obj = lead
             if interp.target_class is None or not lead.is_a(interp.target_class):
                 # No class read, or the class word names what the named object houses (the
                 # museum mapped on its building): the class sought is the named object's own.
-                kind = lead.subtype if lead.subtype == interp.target_class else \
+                kind = lead.subtype if lead.subtype == interp.target_class or \
+                    _use_of_named(interp, lead) else \
                     interp.target_subtype  # amenity=swimming_pool for "the swimming pool"
                 interp = interp.model_copy(update={"target_class": lead.cls, "in_prior": True,
                                                    "target_subtype": kind})
@@ -312,6 +314,15 @@ def _same_kind(interp: Interpretation, lead: WorldObject) -> bool:
         return False
     kinds = {lead.subtype, *uses_of(lead)}
     return sub in kinds or any(sub in kin and kin & kinds for kin in KIN_KINDS)
+
+
+def _use_of_named(interp: Interpretation, lead: WorldObject) -> bool:
+    """The words call the named object a building of a use ("the Swedish school of social
+    sciences, the whole campus block": a building for a school) and the map holds it as an
+    object of that use's class (amenity=college, a school area): the use is what it is."""
+    sub = interp.target_subtype
+    return interp.target_class == "building" and sub is not None and not lead.is_a("building") \
+        and lead.is_a(sub)
 
 
 def _class_from_name(interp: Interpretation, own: ParsedAnchor, lead: WorldObject) -> bool:

@@ -73,8 +73,11 @@ class HeuristicReasoner:
                 "object_ids": tuple(i for i in a.object_ids if sws.exists(i))})
                 for a in g.anchors)
             update: dict = {"anchors": anchors}
-            if g.target_class is not None and interp.target_class is None:
-                update.update(target_class=g.target_class, in_prior=True)  # a named target
+            if g.target_class is not None and (
+                    interp.target_class is None or g.target_class == interp.target_subtype):
+                # a named target; or one the words call a building of its use, mapped as an
+                # object of that use's class ("the X school, the whole campus block" a college)
+                update.update(target_class=g.target_class, in_prior=True)
             if g.area is not None:  # "a bit larger than X": the area asked, in m²
                 update["attributes"] = {**interp.attributes, "area": g.area}
             interp = interp.model_copy(update=update)
