@@ -57,7 +57,7 @@ def test_llm_anchor_phrases_get_name_and_class() -> None:
 
         class A:
             def __init__(self, p: str, r: str | None) -> None:
-                self.phrase, self.relation = p, r
+                self.phrase, self.relation, self.within_m = p, r, None
 
         anchors = [A("the Old Mill", "behind"), A("a parking lot", None), A(" ", "near")]
 
@@ -83,3 +83,58 @@ def test_bench_scores_an_llm_reader_against_gold() -> None:
                          "relation": "along"}], "superlative": None, "ordinals": []}
     scores, crashes = bi.score_reader(read, ["A red car on Elm Road"], [gold])
     assert crashes == 0 and scores[0].whole, scores[0].errors
+
+
+def test_llm_reader_returns_a_stated_reach_and_a_size_against_a_named_object(sws) -> None:
+    """The reply schema carries what the rule grammar reads (`Anchor.within_m`, the
+    ``area_against`` attribute), so a model can say it and grounding receives it."""
+    pytest.importorskip("langchain_core", reason="the llm extra is not installed")
+    from worlds_flow.agents.llm_loop import inline_schema
+    from worlds_flow.agents.llm_schemas import InterpretOut
+
+    from .scripted import ScriptedChatModel, final
+
+    bounded = inline_schema(InterpretOut, bounded=True)  # json mode's grammar
+    assert {"area", "area_against"} <= set(bounded["properties"]["attributes"]["properties"])
+    assert "within_m" in bounded["properties"]["anchors"]["items"]["properties"]
+    reply = {"target": "the parking lot", "target_class": "parking",
+             "attributes": {"area_against": "1..1.3 x Hotel Alpha"},
+             "anchors": [{"phrase": "Hotel Alpha", "relation": "near", "within_m": 30}],
+             "in_prior": True}
+    model = ScriptedChatModel(steps=[final(reply)])
+    cfg = AgentsConfig(interpreter="llm", model="scripted")
+    reader = LLMInterpreter(cfg, chat_model_obj=model)
+    interp, parse = reader.interpret("a lot a bit larger than Hotel Alpha, within about 30 m of "
+                                     "it", sws, reasoner_id="r0", seed=0)
+    assert interp.anchors[0].within_m == 30.0 and parse.anchors[0].within_m == 30.0
+    assert interp.attributes["area_against"] == "1..1.3 x Hotel Alpha"
+    assert "`within_m`" in model.seen[0][-1].content  # the prompt names the field
+
+
+def test_llm_reader_sizes_not_in_the_records_form_are_sent_back_then_dropped(sws) -> None:
+    """A stated size grounding could not read ("bigger than X", no "LO..HI") goes back to the
+    model as an error; after the bounded repairs the rest of the reading is kept without it."""
+    pytest.importorskip("langchain_core", reason="the llm extra is not installed")
+    from pydantic import ValidationError
+
+    from worlds_flow.agents.llm_schemas import InterpretOut
+
+    from .scripted import ScriptedChatModel, final
+
+    bad = {"target": "the parking lot", "target_class": "parking",
+           "attributes": {"colour": "grey", "area_against": "bigger than Hotel Alpha",
+                          "area": "700"},
+           "anchors": [{"phrase": "Hotel Alpha", "relation": "near"}], "in_prior": True}
+    model = ScriptedChatModel(steps=[final(bad), final(bad)])
+    cfg = AgentsConfig(interpreter="llm", model="scripted", max_invalid_replies=1)
+    reader = LLMInterpreter(cfg, chat_model_obj=model)
+    interp, _parse = reader.interpret("a grey lot bigger than Hotel Alpha", sws,
+                                      reasoner_id="r0", seed=0)
+    assert interp.attributes == {"colour": "grey"} and interp.anchors[0].phrase == "Hotel Alpha"
+    repair = str(model.seen[1][-1].content)
+    assert "attributes.area: '700' is not" in repair
+    assert "attributes.area_against: 'bigger than Hotel Alpha' is not" in repair
+    for reach in (-5, 0, float("inf")):  # a reach is a distance, metres > 0
+        with pytest.raises(ValidationError, match="within_m"):
+            InterpretOut.model_validate({"target": "x",
+                                         "anchors": [{"phrase": "A", "within_m": reach}]})

@@ -79,6 +79,29 @@ def test_plan_with_tools_rejects_unknown_ids_and_stores_none(sws) -> None:
     assert {"find", "inspect", "record"} <= set(model.bound_tools[0])
 
 
+def test_plan_keeps_a_stated_reach_and_drops_a_size_grounding_cannot_read(sws) -> None:
+    """The record holds the model's ``within_m`` (through the ground reply's anchors, matched by
+    phrase) and its ``area_against``; a stated area not in the "LO..HI" form is sent back, then
+    dropped, and the rest of the reading stands."""
+    interp = dict(INTERPRET, target="parking lot", target_class="parking", in_prior=True,
+                  attributes={"area_against": "1..1.3 x Hotel Alpha", "area": "about 700 m2"},
+                  anchors=[{"phrase": "Hotel Alpha", "relation": "near", "within_m": 30}])
+    ground = {"anchors": [{"phrase": "Hotel Alpha", "relation": "near",
+                           "object_ids": ["osm:way/1"]}],
+              "candidates": [{"object_id": "osm:way/3", "score": 0.8, "justification": "lot"}]}
+    cfg = CFG.model_copy(update={"max_invalid_replies": 1})
+    agents, model = _agents([final(interp), final(interp), final(ground), final({"requests": []})],
+                            cfg)
+    rec = agents.reasoner.plan("a lot a bit larger than Hotel Alpha, within 30 m of it", sws,
+                               reasoner_id="r0", seed=0)
+    a = rec.interpretation.anchors[0]
+    assert a.object_ids == ("osm:way/1",) and a.within_m == 30.0
+    assert rec.interpretation.attributes == {"area_against": "1..1.3 x Hotel Alpha"}
+    repair = str(model.seen[1][-1].content)  # the error sent back
+    assert repair.startswith("error: attributes.area: 'about 700 m2'")
+    assert "area_against" not in repair
+
+
 def test_turn_cap_forces_a_final_answer(sws) -> None:
     from worlds_flow.tools.sws import make_sws_tools
 

@@ -38,7 +38,8 @@ class HeuristicInterpreter:
         return interpret(instruction, seed=seed)
 
 
-def _anchor_from_phrase(phrase: str, relation: str | None) -> Anchor:
+def _anchor_from_phrase(phrase: str, relation: str | None,
+                        within_m: float | None = None) -> Anchor:
     """An llm anchor phrase with the fields grounding uses: a capitalised word after the article
     makes it a name; its last object noun gives its class."""
     body = re.sub(r"^(?:the|a|an)\s+", "", phrase.strip(), flags=re.I)
@@ -49,7 +50,8 @@ def _anchor_from_phrase(phrase: str, relation: str | None) -> Anchor:
         if ow is not None:
             cls = ow[0]
             break
-    return Anchor(phrase=body or phrase, relation=relation or "near", named=named, cls=cls)
+    return Anchor(phrase=body or phrase, relation=relation or "near", named=named, cls=cls,
+                  within_m=within_m)
 
 
 def interpretation_from_llm(out: Any) -> Interpretation:
@@ -59,8 +61,8 @@ def interpretation_from_llm(out: Any) -> Interpretation:
     return Interpretation(
         target=out.target or "?", target_class=out.target_class,
         target_subtype=out.target_subtype, attributes=dict(out.attributes),
-        anchors=tuple(_anchor_from_phrase(a.phrase, a.relation) for a in out.anchors
-                      if a.phrase.strip()),
+        anchors=tuple(_anchor_from_phrase(a.phrase, a.relation, a.within_m)
+                      for a in out.anchors if a.phrase.strip()),
         readings=tuple(out.readings), concepts=tuple(out.concepts), in_prior=out.in_prior)
 
 
@@ -89,7 +91,7 @@ class LLMInterpreter:
             out = r.interpret(instruction, sws, reasoner_id=reasoner_id, seed=seed)
         else:
             from worlds_flow.agents.llm_roles import _CLASSES, _RELATIONS
-            from worlds_flow.agents.llm_schemas import CLASSES, InterpretOut
+            from worlds_flow.agents.llm_schemas import CLASSES, InterpretOut, prune_interpret
 
             def valid_class(o: Any) -> str | None:
                 if o.target_class not in CLASSES:
@@ -102,7 +104,7 @@ class LLMInterpreter:
                 instruction=instruction))
             out = r._loop(msgs, sws=sws, tools=(), schema=InterpretOut, role="reasoner",
                           stage="interpret", max_turns=1, bind=r._seed_bind(seed),
-                          essential=valid_class, agent=reasoner_id)
+                          prune=prune_interpret, essential=valid_class, agent=reasoner_id)
         interp = interpretation_from_llm(out)
         return interp, parse_from_interpretation(interp)
 

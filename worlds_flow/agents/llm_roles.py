@@ -27,6 +27,7 @@ from worlds_flow.agents.llm_schemas import (
     JudgeOut,
     ReviseOut,
     UpdateOut,
+    prune_interpret,
 )
 from worlds_flow.agents.llm_transport import ModelSession
 from worlds_flow.agents.llm_views import encode_png, set_of_mark_views
@@ -109,8 +110,8 @@ class LLMReasoner(_Role):
         interp_out = self._loop(self._msgs(self.prompts["reasoner_interpret"].render(
             reasoner_id=reasoner_id, classes=_CLASSES, relations=_RELATIONS,
             instruction=instruction)), sws=sws, tools=(), schema=InterpretOut, role="reasoner",
-            stage="interpret", max_turns=1, bind=bind, essential=valid_class,
-            agent=reasoner_id)
+            stage="interpret", max_turns=1, bind=bind, prune=prune_interpret,
+            essential=valid_class, agent=reasoner_id)
         # --- Ground (find / inspect / record) ---------------------------------------------------
         store = AgentRecordStore(sws)
         tools = make_sws_tools(lambda: sws, store=store, agent_id=reasoner_id)
@@ -143,9 +144,11 @@ class LLMReasoner(_Role):
         cands.update({c.object_id: c for c in _cands(g.candidates)})
         ranked = tuple(sorted(cands.values(), key=lambda c: (-c.score, c.object_id))
                        )[: self.cfg.max_candidates]
-        anchors = tuple(Anchor(phrase=a.phrase, relation=a.relation,
+        reach = {a.phrase: a.within_m for a in interp_out.anchors}  # grounding keeps the phrase
+        anchors = tuple(Anchor(phrase=a.phrase, relation=a.relation, within_m=reach.get(a.phrase),
                                object_ids=tuple(a.object_ids)) for a in g.anchors) or tuple(
-            Anchor(phrase=a.phrase, relation=a.relation) for a in interp_out.anchors)
+            Anchor(phrase=a.phrase, relation=a.relation, within_m=a.within_m)
+            for a in interp_out.anchors)
         interp = Interpretation(
             target=interp_out.target, target_class=interp_out.target_class,
             target_subtype=interp_out.target_subtype, attributes=interp_out.attributes,

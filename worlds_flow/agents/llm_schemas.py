@@ -1,14 +1,17 @@
-"""What the llm roles reply (pydantic schemas; json mode sends them as the grammar), and the id
+"""What the llm roles reply (pydantic schemas; json mode sends them as the grammar), and the
 checks that prune a reply: each unknown id is named with close valid ids and the id namespaces that
-exist at this point (no ``rt:`` ids before perception made any)."""
+exist at this point (no ``rt:`` ids before perception made any); a stated size not in the records'
+form is named too (grounding reads it with `reading.measures.area_bounds`)."""
 
 from __future__ import annotations
 
+import math
 from collections.abc import Sequence
 from typing import Literal
 
 from pydantic import BaseModel, ConfigDict, Field
 
+from worlds_flow.agents.reading.measures import area_bounds
 from worlds_flow.records import Outcome
 from worlds_flow.sws.model import PRIOR_CLASSES, RUNTIME_CLASSES
 from worlds_flow.sws.state import StructuredWorldState
@@ -33,6 +36,8 @@ class PhraseOut(_Out):
 
     phrase: str
     relation: str | None = None
+    # "within about 30 m of X": the reach of ``near``, metres (`Anchor.within_m`)
+    within_m: float | None = Field(None, gt=0.0, allow_inf_nan=False)
 
 
 class InterpretOut(_Out):
@@ -44,6 +49,38 @@ class InterpretOut(_Out):
     readings: list[str] = Field(default_factory=list)
     concepts: list[str] = Field(default_factory=list, max_length=12)
     in_prior: bool = True
+
+
+# The attributes whose value grounding parses: "LO..HI" m² / "LO..HI x NAME" (`records`)
+STATED_SIZES: tuple[str, ...] = ("area", "area_against")
+
+
+def _size_problem(key: str, value: str) -> str | None:
+    """Why a stated size is not in the records' form ("LO..HI", either end open, and for
+    ``area_against`` " x NAME" after it), or None when it is."""
+    bounds, x, name = value.partition(" x ") if key == "area_against" else (value, "", "")
+    form = '"LO..HI x NAME"' if key == "area_against" else '"LO..HI" square metres'
+    problem = f"attributes.{key}: {value!r} is not {form}, either end open (dropped)"
+    if key == "area_against" and not (x and name.strip()):
+        return problem
+    if ".." not in bounds:
+        return problem
+    try:
+        lo, hi = area_bounds(bounds)
+    except ValueError:
+        return problem
+    ends = [v for v in (lo, hi) if v is not None]
+    return problem if not ends or any(not math.isfinite(v) or v < 0.0 for v in ends) else None
+
+
+def prune_interpret(o: InterpretOut) -> tuple[InterpretOut, list[str]]:
+    """The reading without stated sizes grounding could not read, one message per dropped one."""
+    bad = {k: p for k in STATED_SIZES
+           if k in o.attributes and (p := _size_problem(k, o.attributes[k])) is not None}
+    if not bad:
+        return o, []
+    kept = {k: v for k, v in o.attributes.items() if k not in bad}
+    return o.model_copy(update={"attributes": kept}), list(bad.values())
 
 
 class CandidateOut(_Out):
@@ -171,4 +208,4 @@ class IdHints:
 
 __all__ = ["AnchorOut", "AskOut", "CandidateOut", "EvidenceOut", "ExamineOut", "GroundOut",
            "IdHints", "InterpretOut", "JudgeOut", "RequestOut", "ReviseOut", "UpdateOut",
-           "VerdictOut"]
+           "VerdictOut", "prune_interpret"]
