@@ -25,7 +25,9 @@ from __future__ import annotations
 
 import importlib
 import os
+import shutil
 import sys
+import tempfile
 import time
 from collections.abc import Callable, Iterator, Sequence
 from concurrent.futures import FIRST_COMPLETED, Future, ProcessPoolExecutor, wait
@@ -36,10 +38,21 @@ from pathlib import Path
 from typing import Any
 
 from worlds_flow.errors import ConfigError, WorldsError
+from worlds_flow.eval.worker_death import (
+    POOL_ENDED,
+    WorkerDiedError,
+    culprits,
+    died_row,
+    died_why,
+    how_it_ended,
+    running,
+    tracked,
+)
 from worlds_flow.fileio import atomic_write_text, dumps_json
 
 WARM_LIMIT = 2  # distinct mission set-ups (map, scene, perception) warmed per worker
 BARRIER_TIMEOUT_S = 900.0
+MAX_POOL_RESTARTS = 3  # new pools after a worker's death, per run: a crash on every task stops
 WORKER_THREADS = 1  # native threads per worker: one worker, one CPU
 # Read by the native libraries when they load: set in a spawned worker's environment before it
 # imports numpy/cv2 (and re-applied at run time by `pin_threads` for libraries already loaded).
@@ -210,7 +223,9 @@ def end_without_teardown() -> None:
 
 def _pool_init(samples: list[dict[str, Any]], barrier: Any) -> None:
     import atexit
+    import faulthandler
 
+    faulthandler.enable()  # a native crash prints this worker's Python stacks to its stderr
     atexit.register(end_without_teardown)
     try:
         warm_up(samples)
@@ -225,48 +240,35 @@ def _ping() -> dict[str, Any]:
     return worker_info()
 
 
-def died_row(task: dict[str, Any]) -> dict[str, Any]:
-    """The results.jsonl row of a task whose worker process died under it (or with the pool):
-    an error row, so a rerun runs it again."""
-    ep = task["episode"]
-    return {"episode_id": ep["episode_id"], "arm": task["arm"]["name"], "map": ep.get("map"),
-            "target_kind": ep.get("target_kind"), "status": "error",
-            "error": "worker process died (killed by a signal: a native crash, the OOM killer)"}
-
-
-class WorkerDiedError(WorldsError):
-    """A pool worker died by a signal; the tasks it and the broken pool left are recorded as
-    errors in results.jsonl, the finished ones kept."""
-
-    def __init__(self, tasks: Sequence[dict[str, Any]]) -> None:
-        names = ", ".join(f"{t['arm']['name']} {t['episode']['episode_id']}" for t in tasks[:8])
-        more = f" (+{len(tasks) - 8} more)" if len(tasks) > 8 else ""
-        super().__init__(
-            f"a worker process died by a signal (a native crash or a kill) while these tasks ran "
-            f"or waited: {names}{more}",
-            where="worlds bench run (local process pool)",
-            fix="rerun the same command with the same --out: finished tasks in results.jsonl "
-                "are skipped, the ones recorded as errors run again",
-        )
-
-
 class Pool:
     """N spawned worker processes (no forked threads or sqlite handles), warmed by the
     initializer; entering returns once every worker is warm. ``task_fn`` (module level, so a
     worker can import it) runs one task; tests pass a fake one."""
 
     def __init__(self, samples: Sequence[dict[str, Any]], workers: int,
-                 task_fn: Callable[[dict[str, Any]], dict[str, Any]] = _run_task) -> None:
+                 task_fn: Callable[[dict[str, Any]], dict[str, Any]] = _run_task,
+                 max_restarts: int = MAX_POOL_RESTARTS) -> None:
         self.samples = list(samples)
         self.workers = workers
         self.task_fn = task_fn
+        self.max_restarts = max_restarts
+        self.restarts = 0  # pools started after a break, over this executor's life
         self.setup_s = 0.0
         self.ready_at = 0.0
         self.info: list[dict[str, Any]] = []
         self._pool: ProcessPoolExecutor | None = None
+        self._track: Path | None = None  # the workers' running-task files (`tracked`)
 
     def __enter__(self) -> Pool:
         t0 = time.perf_counter()
+        self._track = Path(tempfile.mkdtemp(prefix="worlds-pool-"))
+        self._start()
+        self.setup_s = time.perf_counter() - t0
+        self.ready_at = time.time()
+        return self
+
+    def _start(self) -> None:
+        """A new executor whose workers are all warm (at entry, and after each break)."""
         ctx = get_context("spawn")
         barrier = ctx.Barrier(self.workers)
         self._pool = ProcessPoolExecutor(
@@ -279,31 +281,64 @@ class Pool:
         with spawn_env(thread_env()):
             pings = [self._pool.submit(_ping) for _ in range(self.workers)]
         self.info = [p.result(timeout=BARRIER_TIMEOUT_S) for p in pings]
-        self.setup_s = time.perf_counter() - t0
-        self.ready_at = time.time()
-        return self
 
     def __exit__(self, *exc: object) -> None:
         if self._pool is not None:
             self._pool.shutdown(wait=True, cancel_futures=True)
             self._pool = None
+        if self._track is not None:
+            shutil.rmtree(self._track, ignore_errors=True)
+            self._track = None
+
+    def _broken(self) -> dict[int, int | None]:
+        """Shut the broken executor down (it has ended and joined its workers); pid -> exit
+        code of each of its workers."""
+        assert self._pool is not None
+        procs = dict(getattr(self._pool, "_processes", None) or {})  # no public accessor
+        self._pool.shutdown(wait=True, cancel_futures=True)
+        self._pool = None
+        return {pid: p.exitcode for pid, p in procs.items()}
 
     def run(self, tasks: Sequence[dict[str, Any]]) -> Iterator[dict[str, Any]]:
-        assert self._pool is not None, "use Pool as a context manager"
-        task_of: dict[Future[dict[str, Any]], dict[str, Any]] = {
-            self._pool.submit(self.task_fn, t): t for t in tasks}
-        pending = set(task_of)
-        broken: list[dict[str, Any]] = []
-        while pending:
-            finished, pending = wait(pending, return_when=FIRST_COMPLETED)
-            for f in finished:
-                if isinstance(f.exception(), BrokenProcessPool):
-                    broken.append(task_of[f])
-                else:
-                    yield f.result()
-        if broken:  # every unfinished task's future breaks with the pool: record, then stop
-            yield from (died_row(t) for t in broken)
-            raise WorkerDiedError(broken)
+        """Yield each task's row. When a worker dies the pool breaks: its task becomes an error
+        row naming the signal, a new pool is started (at most `max_restarts` times in all, each
+        logged on stderr) and the tasks the break cut off or left queued run on it."""
+        assert self._pool is not None and self._track is not None, "use Pool as a context manager"
+        left = list(range(len(tasks)))
+        while left:
+            track = str(self._track)
+            fut: dict[Future[dict[str, Any]], int] = {
+                self._pool.submit(tracked, self.task_fn, track, i, tasks[i]): i for i in left}
+            pending = set(fut)
+            cut: list[int] = []
+            while pending:
+                finished, pending = wait(pending, return_when=FIRST_COMPLETED)
+                for f in finished:
+                    if isinstance(f.exception(), BrokenProcessPool):
+                        cut.append(fut[f])
+                    else:
+                        yield f.result()
+            if not cut:
+                return
+            codes = self._broken()
+            at = running(self._track)
+            dead = culprits(codes, at)
+            pid_of = {i: pid for pid, i in at.items()}
+            for i, code in sorted(dead.items()):
+                yield died_row(tasks[i], died_why(code, pid_of[i]))
+            left = sorted(set(cut) - set(dead))
+            ends = ", ".join(f"pid {pid} {how_it_ended(c)}" for pid, c in sorted(codes.items())
+                             if c != POOL_ENDED) or "no worker but by the pool's SIGTERM"
+            if self.restarts >= self.max_restarts:
+                why = (f"not run: the worker pool broke {self.restarts + 1} times, over the "
+                       f"limit of {self.max_restarts} restarts ({ends})")
+                yield from (died_row(tasks[i], why) for i in left)
+                raise WorkerDiedError([tasks[i] for i in sorted(set(cut))], self.restarts)
+            self.restarts += 1
+            print(f"[bench] a worker died ({ends}); restarting the pool ({self.restarts} of at "
+                  f"most {self.max_restarts}) for the {len(left)} task(s) it left",
+                  file=sys.stderr, flush=True)
+            self._start()
 
 
 class _Actor:
