@@ -176,13 +176,37 @@ def test_persistent_500_and_unreachable_server_are_clear_errors(stub, sws) -> No
         _loop(stub, cfg, sws, tools=[])
     assert "worlds resume" in e.value.message and len(stub.requests) == 3
     dead = _cfg(stub, base_url=f"http://127.0.0.1:{free_port()}/v1", max_retries=1)
-    with pytest.raises(ServiceError, match="unreachable or timed out after 2 attempts") as e:
+    with pytest.raises(ServiceError, match="unreachable after 2 attempts") as e:
         _loop(stub, dead, sws, tools=[])
     assert "worlds model serve" in e.value.message
     stub.script(error(404, "model 'stub-model' not found"))
     with pytest.raises(ServiceError, match="HTTP 404") as e:  # not retried
         _loop(stub, cfg, sws, tools=[])
     assert len(stub.requests) == 1 and "/v1/models" in e.value.message
+
+
+def test_a_server_slower_than_the_timeout_is_named_slow_with_the_setting_to_raise(
+        stub, sws) -> None:
+    """A server that accepts the request but replies after agents.timeout_s (a loaded CPU) is
+    not "unreachable": the error says it is slow, names the timeout and how to raise it."""
+    import threading
+
+    release = threading.Event()
+
+    def silent(body: dict) -> tuple[int, dict]:
+        release.wait(30)  # answers only once the client gave up (bounded)
+        return error(500, "too late")
+
+    stub.script(silent, silent)
+    try:
+        with pytest.raises(ServiceError, match="no reply within agents.timeout_s = 0.2 s, "
+                           "2 times") as e:
+            _loop(stub, _cfg(stub, max_retries=1, timeout_s=0.2), sws, tools=[])
+    finally:
+        release.set()
+    assert "agents.timeout_s=600" in e.value.message and "worlds resume" in e.value.message
+    assert "unreachable" not in e.value.message and e.value.exit_code == 2
+    assert len(stub.requests) == 2
 
 
 def test_context_overflow_names_both_sizes(stub, sws) -> None:
@@ -293,7 +317,7 @@ def test_a_mission_against_a_dead_server_stops_with_a_clear_error_and_keeps_its_
                "--set", "agents.max_retries=1", "--set", "agents.retry_backoff_s=0.01"])
     err = capsys.readouterr().err
     assert rc == 2 and "Traceback" not in err
-    assert "unreachable or timed out after 2 attempts" in err and "worlds resume" in err
+    assert "unreachable after 2 attempts" in err and "worlds resume" in err
     trace = RunFolder("dead", tmp_path).read_trace()
     errors = [e for e in trace if e["node"] == "model_error"]
     assert {e["attempt"] for e in errors} == {1, 2}  # bounded: 1 retry per call (parallel L=2)

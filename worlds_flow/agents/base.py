@@ -67,7 +67,10 @@ class AgentsConfig(BaseModel):
     api_key_env: str = Field("OPENAI_API_KEY", description="environment variable holding the key")
     temperature: float = Field(0.7, ge=0.0, le=2.0)
     max_tokens: int = Field(4096, gt=0)
-    timeout_s: float = Field(120.0, gt=0)
+    timeout_s: float = Field(120.0, gt=0, description="seconds one attempt waits for the whole "
+                             "reply (prompt + up to max_tokens generated): a slow server (a "
+                             "loaded CPU) needs more; one call waits at most (max_retries + 1) "
+                             "x timeout_s")
     examiner_model: str | None = Field(None, description="multimodal Examiner model (or model)")
     judge_model: str | None = Field(None, description="model for the Judge (default: model)")
     max_invalid_replies: int = Field(3, ge=0, description="bounded retries after a reply that is "

@@ -1,7 +1,10 @@
 """One model request, made robust: retries, clear errors, accounting and the reply journal.
 
 - Retries: connection errors, timeouts, 429 and 5xx are retried at most ``agents.max_retries``
-  times with exponential backoff and full jitter; the attempt count goes into the trace. Other 4xx
+  times with exponential backoff and full jitter; the attempt count goes into the trace. One
+  attempt waits at most ``agents.timeout_s`` for the whole reply, so one call at most
+  (max_retries + 1) x timeout_s plus the backoffs; a server slower than timeout_s on every
+  attempt is a `ServiceError` that says so (raise timeout_s), not "unreachable". Other 4xx
   (wrong model name, bad key) stop the run with a `ServiceError` saying what the server answered;
   a prompt longer than the server's window is a `ContextOverflowError` naming both sizes.
 - Accounting: prompt / completion / cached-prompt tokens as the server reports them (OpenAI
@@ -86,6 +89,12 @@ def _is_transport(e: BaseException) -> bool:
     """An HTTP / connection failure (the client libraries' error classes, wrapped or not)."""
     mods = {c.__module__.split(".")[0] for c in type(e).__mro__}
     return bool(mods & set(_TRANSPORT_MODULES)) or isinstance(e, ConnectionError | TimeoutError)
+
+
+def _timed_out(e: BaseException) -> bool:
+    """The server accepted the request but sent no reply within ``agents.timeout_s`` (openai's
+    APITimeoutError, httpx's ReadTimeout, ...): slow, not unreachable."""
+    return isinstance(e, TimeoutError) or any("Timeout" in c.__name__ for c in type(e).__mro__)
 
 
 def _retryable(e: BaseException) -> bool:
@@ -229,9 +238,18 @@ class ModelSession:
             raise ServiceError(f"the model server answered HTTP {code}: {msg}", where=where,
                                fix="check agents.model (GET /v1/models lists the served names), "
                                "agents.base_url and the key in agents.api_key_env")
+        if attempts > self.cfg.max_retries and code is None and _timed_out(e):
+            raise ServiceError(
+                f"the model server sent no reply within agents.timeout_s = "
+                f"{self.cfg.timeout_s:g} s, {attempts} times: it accepts the request but "
+                f"answers slower than that (a loaded CPU, a long prompt, up to agents.max_tokens "
+                f"= {self.cfg.max_tokens} tokens to generate)", where=where,
+                fix="raise agents.timeout_s (--set agents.timeout_s=600; one call waits at most "
+                "(agents.max_retries + 1) x agents.timeout_s), or lower agents.max_tokens or the "
+                "server's load, then `worlds resume RUN` continues from the last checkpoint")
         if attempts > self.cfg.max_retries:
             what = (f"the model server answered HTTP {code} {attempts} times: {msg}" if code else
-                    f"the model server is unreachable or timed out after {attempts} attempts "
+                    f"the model server is unreachable after {attempts} attempts "
                     f"({type(e).__name__}: {msg})")
             raise ServiceError(what, where=where,
                                fix="start it (worlds model serve) or fix agents.base_url, then "
