@@ -31,7 +31,7 @@ agents:
   max_tokens: 160
   tool_result_chars: 1200       # find results are long; the window is 4096 per slot
   context_items: 8             # runtime objects, detections, verdicts per prompt
-  timeout_s: 120
+  timeout_s: 600                # per attempt; a loaded 2-core CPU took 134 s for one call
   max_retries: 3
   max_invalid_replies: 1
   fallback: heuristic

@@ -16,7 +16,7 @@ response_format: llguidance            # llama.cpp: the json_schema as a compact
                                        # none = validate and repair (bounded) where neither exists
 temperature: 0.2
 max_tokens: 160                        # small model, ~10-30 tokens/s on 2 CPU cores
-timeout_s: 120
+timeout_s: 600                         # per attempt: a loaded 2-core CPU took 134 s for one call
 max_retries: 3                         # transport retries (unreachable, 429, 5xx, timeouts)
 max_invalid_replies: 2                 # repair rounds for a reply that does not validate
 fallback: heuristic                    # a role that still fails hands over to the heuristic one

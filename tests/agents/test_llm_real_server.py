@@ -34,6 +34,11 @@ pytest.importorskip("langchain_openai", reason="the llm extra is not installed")
 REPO = Path(__file__).resolve().parents[2]
 MISSION = REPO / "configs" / "missions" / "helsinki_yellow_suv_local_llm.yaml"
 KILL_AT = 3  # the third request sent: both Reasoners have made their first call by then
+# The one time bound of a `worlds` process here, and of each of its model requests: a request
+# may take the whole process's time. The mission's 120 s per request was a machine-speed bound:
+# on this 2-core machine at load ~13 one call took 134 s (it timed out, was retried, and the
+# protocol checks saw a model_error). The protocol does not depend on how slow the CPU is.
+PROCESS_TIMEOUT_S = 900
 
 
 @pytest.fixture(scope="module")
@@ -49,7 +54,7 @@ def server():
         yield srv.base_url
 
 
-def _worlds(args: list[str], env: dict[str, str], timeout: int = 600):
+def _worlds(args: list[str], env: dict[str, str], timeout: int = PROCESS_TIMEOUT_S):
     return subprocess.run([sys.executable, "-m", "worlds_flow", *args], env=env,
                           capture_output=True, text=True, timeout=timeout)
 
@@ -61,7 +66,7 @@ def resumed(server, tmp_path_factory):
     env = {**os.environ, "WORLDS_RUNS": str(runs), "WORLDS_CACHE": str(runs.parent / "cache")}
     # CI budget on a loaded 2-core machine: 2 grounding turns, no extension pass
     sets = ["--set", f"agents.base_url={server}", "--set", "flow.max_extensions=0",
-            "--set", "agents.grounding_turns=2"]
+            "--set", "agents.grounding_turns=2", "--set", f"agents.timeout_s={PROCESS_TIMEOUT_S}"]
     killed = _worlds(["run", str(MISSION), "--run-id", "llm", *sets],
                      {**env, KILL_AT_CALL_ENV: str(KILL_AT)})
     assert killed.returncode == -signal.SIGKILL, killed.stderr[-2000:]
