@@ -80,6 +80,10 @@ class Grounding:
     unresolved: list[str] = field(default_factory=list)
     anchor_objects: dict[str, list[WorldObject]] = field(default_factory=dict)  # phrase -> objects
     target_class: str | None = None  # the class sought, when grounding settled it (a named target)
+    # The class the words gave is only the head of the target's own name ("Barbican Library"
+    # read as a building): the named object's kind (an amenity=library point) is sought.
+    class_from_name: bool = False
+    target_subtype: str | None = None  # the named object's subtype, with `class_from_name`
     area: str | None = None  # the area bounds (m²) of a size stated against a named object
 
 
@@ -205,12 +209,15 @@ def ground(
             if interp.target_class is None or not lead.is_a(interp.target_class):
                 # No class read, or the class word names what the named object houses (the
                 # museum mapped on its building): the class sought is the named object's own.
+                g.class_from_name = interp.target_class is not None and \
+                    _class_from_name(interp, own, lead)
                 kind = lead.subtype if lead.subtype == interp.target_class or \
-                    _use_of_named(interp, lead) else \
+                    _use_of_named(interp, lead) or g.class_from_name else \
                     interp.target_subtype  # amenity=swimming_pool for "the swimming pool"
                 interp = interp.model_copy(update={"target_class": lead.cls, "in_prior": True,
                                                    "target_subtype": kind})
                 g.target_class = lead.cls
+                g.target_subtype = kind if g.class_from_name else None
             own_set = by_the_places(
                 same_named(sws, own, lead, interp.target_class or lead.cls, turns),
                 [objs for a, objs in grounded if a.named and a.phrase != own.phrase])

@@ -74,10 +74,15 @@ class HeuristicReasoner:
                 for a in g.anchors)
             update: dict = {"anchors": anchors}
             if g.target_class is not None and (
-                    interp.target_class is None or g.target_class == interp.target_subtype):
+                    interp.target_class is None or g.target_class == interp.target_subtype
+                    or g.class_from_name):
                 # a named target; or one the words call a building of its use, mapped as an
-                # object of that use's class ("the X school, the whole campus block" a college)
+                # object of that use's class ("the X school, the whole campus block" a college);
+                # or one whose class the words read only from its name's head ("Barbican
+                # Library": the library point the map names so, not the building around it)
                 update.update(target_class=g.target_class, in_prior=True)
+                if g.class_from_name:
+                    update["target_subtype"] = g.target_subtype
             if g.area is not None:  # "a bit larger than X": the area asked, in m²
                 update["attributes"] = {**interp.attributes, "area": g.area}
             interp = interp.model_copy(update=update)
