@@ -69,3 +69,18 @@ def test_a_named_building_the_words_call_a_building_stays_a_building() -> None:
     rec = make_agents().reasoner.plan(text, sws, reasoner_id="r0", seed=0)
     assert rec.interpretation.target_class == "building", rec.interpretation
 
+
+def test_a_named_object_found_after_the_way_there_is_sought() -> None:
+    """Before: "Head down to the river and find Blackfriars Millennium Pier" sought the river
+    (the way there), the pier only an anchor (london-unseen-v11 004: recall miss)."""
+    interp, _ = interpret("Head down to the river and find Elm Pier, roughly 560 m2.")
+    assert (interp.target_class, interp.target_subtype, interp.target_name) == (
+        "landuse", "pier", "Elm Pier"), interp
+    assert ("river", "near") in {(a.phrase, a.relation) for a in interp.anchors}, interp
+
+
+def test_a_generic_object_found_after_the_way_there_is_still_sought() -> None:
+    """Guard: the same order with a class noun ("find the fountain") already sought it."""
+    interp, _ = interpret("Go to the park and find the fountain.")
+    assert (interp.target_class, interp.target_subtype) == ("water", "fountain"), interp
+    assert [(a.phrase, a.relation) for a in interp.anchors] == [("park", "near")], interp

@@ -148,9 +148,16 @@ def _sought_override(st: Structure) -> Mention | None:
                 n = len(verb)
                 if tuple(low[i:i + n]) != verb or i + n >= len(low):
                     continue
+                m = next((x for x in sp.mentions if x.start == i + n), None)
+                if m is not None and m.kind == "name" and m.cls is not None and \
+                        m.cls != t.cls and i > t.end and sp is st.sentences[st.target_sent]:
+                    # "Head down to the river and find Blackfriars Millennium Pier": the way
+                    # there, then the object sought by its own name (its head says its class)
+                    st.target_name = m
+                    return Mention(m.start, m.end, "generic", m.phrase, m.cls, m.subtype, None,
+                                   [], m.head)
                 if low[i + n] not in ("that", "this", "the", "said"):
                     continue
-                m = next((x for x in sp.mentions if x.start == i + n), None)
                 if m is not None and m.det in ("that", "this") and pointed_back(
                         st.sentences, sp, m) is t:
                     continue  # "there's a soccer field, ..., find that field": the target
@@ -305,7 +312,8 @@ def parse_instruction(text: str) -> Parse:
         # two closest to X": two of them)
         p.count = picked_number(st) or 1
         p.among = group_size(st.target) if p.count == 1 else None
-    if st.target_name is not None and over is None:  # "the X school" is named "X"
+    if st.target_name is not None and (over is None or over.phrase == st.target_name.phrase):
+        # "the X school" is named "X"; so is the object a later request seeks by name
         p.target_name = re.sub(r"\s+(building|buildings|school|church|house|hotel|park)$", "",
                                st.target_name.phrase)
     for o, anchor in st.ordinals:
