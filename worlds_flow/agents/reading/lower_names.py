@@ -38,6 +38,11 @@ def _name_word(w: str) -> bool:
         known(p) for p in parts))
 
 
+# English words of a thing's age and setting ("the old indoor swimming hall"): outside the
+# vocabulary (a capitalised "Old", "New" opens many names), yet no words of a lower-case name
+_AGE_AND_SETTING = frozenset({"old", "new", "former", "ancient", "indoor", "outdoor"})
+
+
 def _participle(low: str) -> bool:
     """A past participle that describes a building ("detached", "terraced", "thatched",
     "whitewashed"): an English word of its kind, no unknown word of a lower-case name."""
@@ -72,7 +77,7 @@ class LowerNames(GenericPhrases):
                 words = [x.low for x in toks[i:j]]
                 road = toks[j].low in _LOWER_ROAD_HEADS  # not "walk", "way", "close"
                 unknown = sum(not known(w) and name_head(w) is None and not _participle(w)
-                              for w in words)
+                              and w not in _AGE_AND_SETTING for w in words)
                 if h[0] == "road" and unknown == len(words) and not (
                         toks[j].low == "close" and j + 1 < len(toks)
                         and toks[j + 1].low in _CLOSE_ADVERBS):

@@ -29,6 +29,10 @@ from worlds_flow.agents.reading.words import object_word, route_verb
 _PARTICIPLES = {"hidden", "tucked", "set", "built", "sat", "stood"}
 # Verbs of a locative inversion ("..., on the east bank, is a mill"): what follows is placed
 _INVERTED = {"is", "are", "stands", "sits", "lies", "stood", "sat"}
+# What "you" does after a locating opener that introduces the sought object ("On the east side
+# of X you will find a small house", "Coming along X you reach the old swimming hall, NAME"):
+# what is found, seen or reached is sought, the words after it about that object.
+_YOU_FIND = ("will", "'ll", "can", "should", "find", "see", "would", "reach")
 
 
 def _corrected(sp: SentenceParse) -> Mention | None:
@@ -107,8 +111,8 @@ class TargetReader(NamedWholeReader):
                     if t.low == "," and any(r.start == k + 1 for r in sp.relations):
                         continue  # "In X Park, between A and B, there is ...": one more place
                     return k + (1 if t.low == "," else 0)
-                if k > 1 and t.low == "you" and k + 1 < len(toks) and toks[k + 1].low in (
-                        "will", "'ll", "can", "should", "find", "see", "'ll", "would"):
+                if k > 1 and t.low == "you" and k + 1 < len(toks) and toks[k + 1].low in \
+                        _YOU_FIND:
                     return k  # "On the east side of X you will find a small house"
         if first in V.ROUTE_VERBS or first in _PARTICIPLES or (
                 len(first) > 4 and first.endswith(("ed", "ing")) and object_word(first) is None
@@ -120,7 +124,7 @@ class TargetReader(NamedWholeReader):
                 if (toks[k].low == "there's" or toks[k].low == "there" and nxt in (
                         "is", "are", "'s", "you", "stands", "sits")) and not _counts_them(toks, k):
                     return k
-                if toks[k].low == "you" and nxt in ("will", "'ll", "can", "should", "see", "find"):
+                if toks[k].low == "you" and nxt in _YOU_FIND:
                     return k
                 if toks[k].low in _INVERTED and toks[k - 1].low == "," and nxt in ("a", "an"):
                     return k + 1  # "Follow X ...; just past Y, on the east bank, is a mill"

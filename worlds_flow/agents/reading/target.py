@@ -124,10 +124,12 @@ def _apposed_late(sp: SentenceParse, t: Mention) -> Mention | None:
     """"this garden hanging on the cliff above X, the NAME, all terraces of ...", "look for the
     public swimming stadium on the harbour side of the road, the NAME.": a bare "the NAME" set
     off by a comma at the end of the target's clause, past only the places that locate it,
-    names the target; so does a NAME right after its noun ("Go to the square, Praça X.").
-    The name stays an anchor too: grounding takes it as the target's only
+    names the target; so does a NAME right after its noun ("Go to the square, Praça X.", "the
+    clock tower of the central railway station, Rautatieaseman kellotorni": its noun with the
+    whole it is part of). The name stays an anchor too: grounding takes it as the target's only
     when its object is of the class sought ("near the river, the Thames" names the river)."""
     toks = sp.toks
+    own_end = _past_whole(sp, t)
     for k in range(t.end, len(toks) - 2):
         if toks[k].low in V.CLAUSE_WORDS or toks[k].low in ("is", "are", "was", ";"):
             return None
@@ -135,19 +137,32 @@ def _apposed_late(sp: SentenceParse, t: Mention) -> Mention | None:
             continue
         # "Go to the square, Praça X.", "there is a sports centre, Sport Clube X.": right
         # after the target's noun a name needs no "the" when its own words say the class or the
-        # target is introduced ("a"); "Tallest building, Canary Wharf." says where it is
-        at = k + 2 if toks[k + 1].low == "the" else k + 1 if k == t.end else None
+        # target is introduced or definite ("a", "the swimming hall, Yrjönkadun uimahalli");
+        # "Tallest building, Canary Wharf." says where it is
+        at = k + 2 if toks[k + 1].low == "the" else k + 1 if k in (t.end, own_end) else None
         m = mention_at(sp, at) if at is not None else None
         if m is None or m.kind != "name" or m.start != at or m.cls not in (None, t.cls):
             continue
-        if at == k + 1 and m.cls is None and t.det not in ("a", "an"):
+        if at == k + 1 and m.cls is None and t.det not in ("a", "an", "the"):
             return None
         ends = m.end >= len(toks) or toks[m.end].punct
-        between = [x for x in sp.mentions if t.end <= x.start < k]
+        past = own_end if k >= own_end else t.end  # (the whole it is part of locates it)
+        between = [x for x in sp.mentions if past <= x.start < k]
         located = all(x.kind == "name" or any(r.end <= x.start and r.start >= t.end
                                               for r in sp.relations) for x in between)
         return m if ends and located else None
     return None
+
+
+def _past_whole(sp: SentenceParse, t: Mention) -> int:
+    """Where the target's noun phrase ends past the whole it is part of ("the clock tower of the
+    central railway station"): the end of the generic after "of the", else the noun's end."""
+    k = t.end
+    if k + 1 < len(sp.toks) and sp.toks[k].low == "of" and sp.toks[k + 1].low == "the":
+        m = mention_at(sp, k + 1)
+        if m is not None and m.kind == "generic" and m.start in (k + 1, k + 2):
+            return m.end
+    return k
 
 
 def _named_by_copula(sp: SentenceParse, t: Mention) -> Mention | None:

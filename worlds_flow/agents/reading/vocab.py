@@ -226,7 +226,8 @@ COMPOUNDS: dict[tuple[str, ...], tuple[str, str | None]] = {
     ("swimming", "pool"): ("swimming_pool", None),
     ("helicopter", "pad"): ("poi", "helipad"), ("landing", "pad"): ("poi", "helipad"),
     # a public pool named by its venue ("the swimming stadium", "the old swimming baths")
-    **{("swimming", venue): ("swimming_pool", None) for venue in ("stadium", "baths", "complex")},
+    **{("swimming", venue): ("swimming_pool", None) for venue in (
+        "stadium", "baths", "complex", "hall")},
     # a fountain's pool is its basin, water the map holds (no swimming pool)
     ("fountain", "pool"): ("water", "fountain"), ("fountain", "basin"): ("water", "fountain"),
     ("wooded", "area"): ("forest", None), ("woodland", "area"): ("forest", None),
