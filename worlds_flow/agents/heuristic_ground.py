@@ -204,7 +204,8 @@ def ground(
                 or _same_kind(interp, lead)
                 or _use_of_named(interp, lead)
                 or _class_from_name(interp, own, lead)
-                or _kin_named(interp, own, lead, instruction)):
+                or _kin_named(interp, own, lead, instruction)
+                or _mapped_otherwise(interp, lead)):
             own_obj = lead
             if interp.target_class is None or not lead.is_a(interp.target_class):
                 # No class read, or the class word names what the named object houses (the
@@ -321,6 +322,23 @@ def _same_kind(interp: Interpretation, lead: WorldObject) -> bool:
         return False
     kinds = {lead.subtype, *uses_of(lead)}
     return sub in kinds or any(sub in kin and kin & kinds for kin in KIN_KINDS)
+
+
+# The sport a class word names a venue of ("the swimming hall", "the swimming baths" read as a
+# swimming pool): maps hold such a hall as a sports centre of that sport (a pitch of it).
+SPORT_OF_CLASS = {"swimming_pool": "swimming"}
+
+
+def _mapped_otherwise(interp: Interpretation, lead: WorldObject) -> bool:
+    """The named object is what the words call it, drawn by the map under another class: a
+    sports centre of the sport the class word's venue is for ("the old swimming hall, NAME":
+    leisure=sports_centre with sport=swimming), or a part of a building for a building word
+    ("the clock tower of the station, NAME": man_made=tower with building:part)."""
+    kind = interp.target_class
+    sport = SPORT_OF_CLASS.get(kind or "")
+    if sport is not None and lead.is_a("pitch") and lead.subtype == sport:
+        return True
+    return kind == "building" and lead.tags.get("building:part") not in (None, "no")
 
 
 def _use_of_named(interp: Interpretation, lead: WorldObject) -> bool:
