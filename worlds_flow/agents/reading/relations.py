@@ -15,6 +15,7 @@ from dataclasses import dataclass
 
 from worlds_flow.agents.reading import vocab as V
 from worlds_flow.agents.reading.reach import within_distance
+from worlds_flow.agents.reading.side_picks import side_pick
 from worlds_flow.agents.reading.tokens import Tok
 from worlds_flow.agents.reading.words import extent_verb, gaze_verb, object_word, route_verb
 
@@ -483,8 +484,8 @@ def find_ordinals(toks: list[Tok]) -> list[OrdOcc]:
         if w in V.EXTREME_WORDS:
             unit = next((V.UNIT_WORDS[x] for x in low[i + 1:i + 3] if x in V.UNIT_WORDS), None)
             out.append(OrdOcc(1, unit, V.EXTREME_WORDS[w], i, i + 1))
-        elif w in V.SIDE_ADJECTIVES and i and low[i - 1] == "the" and low[i + 1:i + 2] in (
-                ["one"], ["ones"]):
-            out.append(OrdOcc(1, None, V.SIDE_ADJECTIVES[w], i, i + 2))  # "the western one"
+        elif (pick := side_pick(low, i)) is not None:
+            # "the western one", "the one further north", "not the one further south"
+            out.append(OrdOcc(1, None, *pick))
         i += 1
     return out

@@ -1,0 +1,36 @@
+"""The member of a group of look-alikes picked by where it lies (issue 11): "the western one",
+"the one further north", "the one in the north"; and a look-alike ruled out that way ("not the
+one further south", "not the southern one"), which picks the member that lies farthest the
+other way, the only other one of the two the words compare."""
+
+from __future__ import annotations
+
+from worlds_flow.agents.reading import vocab as V
+
+_COMPASS = ("north", "south", "east", "west")
+_OPPOSITE = {"north": "south", "south": "north", "east": "west", "west": "east"}
+_FURTHER = ("further", "farther", "more")
+_IN = ("in", "to", "on", "at")
+
+
+def side_pick(low: list[str], i: int) -> tuple[str, int, int] | None:
+    """(side, start, end) of the pick by side whose key word is at ``i`` ("western" of "the
+    western one", "one" of "the one further north"), or None; "not" before its "the" turns
+    the side to the opposite one."""
+    if not i or low[i - 1] != "the":
+        return None
+    w = low[i]
+    side = end = None
+    if w in V.SIDE_ADJECTIVES and low[i + 1:i + 2] in (["one"], ["ones"]):
+        side, end = V.SIDE_ADJECTIVES[w], i + 2
+    elif w in ("one", "ones"):
+        nxt = low[i + 1:i + 4]
+        if len(nxt) >= 2 and nxt[0] in _FURTHER and nxt[1] in _COMPASS:
+            side, end = nxt[1], i + 3
+        elif len(nxt) == 3 and nxt[0] in _IN and nxt[1] == "the" and nxt[2] in _COMPASS:
+            side, end = nxt[2], i + 4
+    if side is None or end is None:
+        return None
+    if i > 1 and low[i - 2] == "not":
+        return _OPPOSITE[side], i - 2, end
+    return side, i, end
