@@ -63,3 +63,18 @@ def test_a_look_alike_ruled_out_by_where_it_lies(text: str, want: str) -> None:
     northern one), so the northern church ranked first; ruling one out picks the one lying
     farthest the other way."""
     assert _ranked(text)[0] == want
+
+
+@pytest.mark.parametrize("text", ["the car park next to a gym near Elm Park",
+                                  "the car park next to a gym"])
+def test_a_building_word_of_a_use_is_an_object_the_map_tags_for_it(text: str) -> None:
+    """Before: "a gym" was the nearest buildings of any use (the gym, tagged
+    leisure=fitness_centre, the farthest of them), so the car park by a plain building won."""
+    assert _ranked(text)[0] == "osm:way/24"
+
+
+def test_a_house_stays_any_building() -> None:
+    """Guard: a building's form is no use: "a house" is still the nearest buildings."""
+    interp, parse = interpret("the car park next to a house near Elm Park")
+    g = ground(interp, parse, _world(), seed=0)
+    assert {"osm:way/20", "osm:way/21", "osm:way/22"} & set(g.anchors[0].object_ids), g.anchors

@@ -40,7 +40,7 @@ from worlds_flow.agents.grounding.facts import (
     score_context,
     separate_own,
     stated_facts,
-    uses_of,
+    used_as,
 )
 from worlds_flow.agents.grounding.generic import distinct, gap_to, relation_for, resolve_generic
 from worlds_flow.agents.grounding.names import numbered_as, written_name
@@ -306,10 +306,6 @@ def _capitalised(sws: StructuredWorldState, a: ParsedAnchor, instruction: str,
     return [o for o in objs if o.name and normalize_name(o.name) == normalize_name(a.phrase)]
 
 
-# Kinds the map tags one for another: a gym is leisure=sports_centre or leisure=fitness_centre.
-KIN_KINDS: tuple[frozenset[str], ...] = (frozenset({"sports_centre", "fitness_centre"}),)
-
-
 def _same_kind(interp: Interpretation, lead: WorldObject) -> bool:
     """The named object is of the very kind the words name, mapped under another class ("a
     sports centre, Sport Clube X": leisure=sports_centre, a pitch, where "sports centre" reads
@@ -317,11 +313,7 @@ def _same_kind(interp: Interpretation, lead: WorldObject) -> bool:
     the object is for rather than its subtype ("the X fitness centre": leisure=sports_centre
     with sport=fitness, whose subtype is the sport), or a kind the map tags for it
     (`KIN_KINDS`: "the X gym" mapped leisure=fitness_centre)."""
-    sub = interp.target_subtype
-    if sub is None:
-        return False
-    kinds = {lead.subtype, *uses_of(lead)}
-    return sub in kinds or any(sub in kin and kin & kinds for kin in KIN_KINDS)
+    return interp.target_subtype is not None and used_as(lead, interp.target_subtype)
 
 
 # The sport a class word names a venue of ("the swimming hall", "the swimming baths" read as a

@@ -182,6 +182,21 @@ def uses_of(o: WorldObject) -> set[str]:
     return {v for k in _USE_KEYS if (v := o.tags.get(k)) is not None}
 
 
+# Kinds the map tags one for another: a gym is leisure=sports_centre or leisure=fitness_centre.
+KIN_KINDS: tuple[frozenset[str], ...] = (frozenset({"sports_centre", "fitness_centre"}),)
+
+
+def kin_of(kind: str) -> set[str]:
+    """The kind and the kinds the map tags for it (`KIN_KINDS`)."""
+    return {kind}.union(*(kin for kin in KIN_KINDS if kind in kin))
+
+
+def used_as(o: WorldObject, kind: str) -> bool:
+    """The map says the object is of that kind or for that use, or for a use it tags for it
+    (`KIN_KINDS`: a gym mapped leisure=fitness_centre), whatever its class."""
+    return bool(kin_of(kind) & {o.subtype, *uses_of(o)})
+
+
 def of_kind(o: WorldObject, cls: str, subtype: str | None) -> bool:
     """The object is what the class word names: of that class, or, for a word of an umbrella
     class with its kind ("museum" reads as poi museum), a building whose tags say it houses that

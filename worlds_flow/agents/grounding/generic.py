@@ -8,7 +8,7 @@ import random
 from collections.abc import Iterable, Sequence
 
 from worlds_flow.agents.geometry import place_reach
-from worlds_flow.agents.grounding.facts import UMBRELLA_CLASSES
+from worlds_flow.agents.grounding.facts import UMBRELLA_CLASSES, kin_of, uses_of
 from worlds_flow.agents.heuristic_interpret import ParsedAnchor
 from worlds_flow.records import Interpretation
 from worlds_flow.sws.model import WorldObject
@@ -65,6 +65,10 @@ def resolve_generic(sws: StructuredWorldState, a: ParsedAnchor,
     (``taken``: `distinct`), none of the kind sought (`not_the_kind_sought`)."""
     if a.head_class is None or not around:
         return []
+    if a.head_class == "building" and a.head_subtype:
+        used = _of_use(sws, a, around, turns, radius, interp)
+        if used:
+            return distinct(used, taken)[:3]
     kinds: list[str | None] = [None]
     if a.head_class in (*UMBRELLA_CLASSES, *SPORT_CLASSES) and a.head_subtype:
         kinds = [a.head_subtype, None]  # of its kind; any of the class when none is mapped
@@ -84,6 +88,29 @@ def resolve_generic(sws: StructuredWorldState, a: ParsedAnchor,
             near = [o for _d, o in sorted(out.values(), key=lambda t: (t[0], t[1].id))]
             return distinct(near, taken)[:3]
     return []
+
+
+USE_LIMIT = 40  # objects of any class looked at around each named anchor for a use
+
+
+def _of_use(sws: StructuredWorldState, a: ParsedAnchor, around: Sequence[WorldObject],
+            turns: list[int], radius: float, interp: Interpretation | None) -> list[WorldObject]:
+    """"the car park next to a gym near X": a building word of a use is the nearest objects
+    whose use tags say it (`kin_of`: a building with leisure=fitness_centre, a sports centre
+    drawn as a pitch), not the nearest building of any use; none when none is mapped there
+    (then any building, as before). A building's form ("house") is no use and keeps that."""
+    kinds = kin_of(a.head_subtype or "")
+    out: dict[str, tuple[float, WorldObject]] = {}
+    for anchor in around[:12]:
+        turns[0] += 1
+        for o, s in find_objects(sws, near=anchor.id, limit=USE_LIMIT,
+                                 within_m=max(radius, place_reach(anchor) or 0.0)):
+            d = s.distance_m or 0.0
+            if o.id == anchor.id or not kinds & uses_of(o) or not not_the_kind_sought(a, o, interp):
+                continue
+            if o.id not in out or d < out[o.id][0]:
+                out[o.id] = (d, o)
+    return [o for _d, o in sorted(out.values(), key=lambda t: (t[0], t[1].id))]
 
 
 def relation_for(a: ParsedAnchor, rng: random.Random) -> str:

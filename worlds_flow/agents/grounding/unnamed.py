@@ -12,7 +12,7 @@ from collections.abc import Sequence
 import shapely
 from shapely.strtree import STRtree
 
-from worlds_flow.agents.grounding.facts import area_fact, relation_facts
+from worlds_flow.agents.grounding.facts import area_fact, kin_of, relation_facts, uses_of
 from worlds_flow.agents.grounding.generic import distinct, not_the_kind_sought
 from worlds_flow.agents.heuristic_interpret import ParsedAnchor
 from worlds_flow.records import Interpretation
@@ -34,6 +34,23 @@ def _of_class(sws: StructuredWorldState, cls: str, subtype: str | None,
     if not hits and subtype is not None:
         return _of_class(sws, cls, None, turns)
     return hits
+
+
+# The classes a venue of a use is drawn as (a gym: a building with leisure=fitness_centre, a
+# sports centre as a pitch, a leisure area)
+_USE_CLASSES = ("building", "pitch", "landuse", "amenity", "poi")
+
+
+def _of_use(sws: StructuredWorldState, kind: str, turns: list[int]) -> list[WorldObject]:
+    """"the car park next to a gym": the objects whose use tags say the building word's use
+    (`kin_of`), not every building; none when the map tags none (then the class, as before)."""
+    kinds = kin_of(kind)
+    out: list[WorldObject] = []
+    for cls in _USE_CLASSES:
+        turns[0] += 1
+        out.extend(o for o, _s in find_objects(sws, cls=cls, limit=CLASS_CAP)
+                   if kinds & uses_of(o) and o.subtype != "underground")
+    return out
 
 
 def stated_order(sought: Sequence[WorldObject], chosen: Sequence[int],
@@ -77,7 +94,8 @@ def unnamed_anchors(sws: StructuredWorldState, interp: Interpretation,
     near: dict[str, dict[int, list[WorldObject]]] = {}
     for a in anchors:
         assert a.head_class is not None
-        objs = _of_class(sws, a.head_class, a.head_subtype, turns)
+        objs = (_of_use(sws, a.head_subtype, turns) if a.head_class == "building" and
+                a.head_subtype else []) or _of_class(sws, a.head_class, a.head_subtype, turns)
         objs = [o for o in objs if not_the_kind_sought(a, o, interp)]
         if not objs:
             continue
