@@ -78,3 +78,22 @@ def test_a_house_stays_any_building() -> None:
     interp, parse = interpret("the car park next to a house near Elm Park")
     g = ground(interp, parse, _world(), seed=0)
     assert {"osm:way/20", "osm:way/21", "osm:way/22"} & set(g.anchors[0].object_ids), g.anchors
+
+
+@pytest.mark.parametrize("text", [
+    "the square north of the cathedral, no larger than Elm Square",
+    "a square north of the cathedral that is not bigger than Elm Square",
+])
+def test_a_size_no_larger_than_a_named_object(text: str) -> None:
+    """Before: "no larger than X" was read as no bound, and the square of 1500 m2 (or the
+    yardstick itself) ranked first."""
+    interp, _ = interpret(text)
+    assert interp.attributes.get("area_against") == "..1 x Elm Square", interp
+    ranked = _ranked(text)
+    assert ranked[0] == "osm:way/13", ranked
+
+
+def test_the_yardstick_is_no_candidate() -> None:
+    """Before: "smaller than Elm Square" kept Elm Square itself (1000 m2 within "..1000")."""
+    assert "osm:way/11" not in _ranked("a square north of the cathedral, smaller than "
+                                       "Elm Square")

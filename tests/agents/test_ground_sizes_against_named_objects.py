@@ -43,6 +43,7 @@ def town() -> StructuredWorldState:
     ("about the size of St. Veit", "0.7..1.3 x St. Veit"),
     ("half the size of Lindenplatz", "0.35..0.65 x Lindenplatz"),
     ("twice as big as Lindenplatz", "1.4..2.6 x Lindenplatz"),
+    ("no larger than Lindenplatz", "..1 x Lindenplatz"),  # the other bound
 ])
 def test_a_size_against_a_named_object_is_a_share_of_its_area(said: str, share: str) -> None:
     """Before: the comparison was read as nothing (the named object only dropped as no
@@ -52,7 +53,7 @@ def test_a_size_against_a_named_object_is_a_share_of_its_area(said: str, share: 
     assert [a.phrase for a in interp.anchors] == ["Alderbrunnen"], interp.anchors
 
 
-@pytest.mark.parametrize("said", ["no larger than Lindenplatz", "taller than St. Veit"])
+@pytest.mark.parametrize("said", ["taller than St. Veit", "no taller than St. Veit"])
 def test_no_share_is_read_where_no_size_is_stated(said: str) -> None:
     interp, _parse = interpret(f"the park near the Alderbrunnen fountain, {said}")
     assert "area_against" not in interp.attributes, interp.attributes

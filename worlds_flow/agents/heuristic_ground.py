@@ -105,7 +105,8 @@ def ground(
     rng = random.Random(seed * 7919 + 17)
     g = Grounding()
     turns = [0]
-    g.area = area_by_yardstick(sws, interp, turns)  # "a bit larger than X": X's area, shared
+    # "a bit larger than X": X's area, shared; X itself is no candidate
+    g.area, yardstick = area_by_yardstick(sws, interp, turns)
     if g.area is not None:
         interp = interp.model_copy(update={"attributes": {**interp.attributes, "area": g.area}})
     # A name written in lower case ("inside kaisaniemi park") is a name: matched as one, before
@@ -233,7 +234,8 @@ def ground(
         g.unresolved.append("no readable target class and no anchor")
         return g
     if interp.in_prior and interp.target_class is not None:
-        pool = target_pool(sws, interp, grounded, turns, radius_m, max_candidates)
+        pool = [o for o in target_pool(sws, interp, grounded, turns, radius_m, max_candidates)
+                if o.id not in yardstick]
         basins = basins_pool(sws, interp, grounded, turns, radius_m, max_candidates) \
             if grounded and not near_any(pool, grounded, radius_m) else []
         if basins:

@@ -17,18 +17,21 @@ def _end(share: float | None, area: float) -> str:
 
 
 def area_by_yardstick(sws: StructuredWorldState, interp: Interpretation,
-                      turns: list[int]) -> str | None:
+                      turns: list[int]) -> tuple[str | None, frozenset[str]]:
     """The target's area bounds (``"LO..HI"`` m²) from a size stated against a named object,
     or None: no such size, an area stated in figures (the figures decide), or no object of
     that name with an outline. Of the objects the name fits about equally well, the largest
-    outline is the place (a square over the street of its name)."""
+    outline is the place (a square over the street of its name). Also the ids of the objects
+    so named: the yardstick is another object than the one compared with it ("no larger than
+    Elm Square" is not Elm Square), so none of them is a candidate."""
     said = interp.attributes.get("area_against")
     if not said or interp.attributes.get("area"):
-        return None
+        return None, frozenset()
     share, _x, name = said.partition(" x ")
     tied, _hits = named_ties(sws, ParsedAnchor(phrase=name, relation="near", named=True), turns)
+    ids = frozenset(o.id for o in tied)
     area = max((o.area for o in tied), default=0.0)
     if area <= 0.0:
-        return None
+        return None, ids
     lo, hi = area_bounds(share)
-    return f"{_end(lo, area)}..{_end(hi, area)}"
+    return f"{_end(lo, area)}..{_end(hi, area)}", ids

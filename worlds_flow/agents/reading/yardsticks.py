@@ -18,7 +18,9 @@ _SMALLER = {"smaller"}
 # Words that keep a comparative close to its yardstick ("a bit larger than X": larger, within
 # the band a hedged figure holds)
 _CLOSE = {"bit", "little", "slightly", "somewhat", "marginally", "touch", "tad", "just"}
-_NEGATED = {"no", "not", "never"}  # "no larger than X": another bound, not read
+# "no larger than X", "not bigger than X": the other bound (at most X's area; "not much
+# larger than X": at most a little above it)
+_NEGATED = {"no", "not", "never"}
 # Shares of the yardstick said before "the size of X" / "as big as X"
 _SHARES = {"half": 0.5, "quarter": 0.25, "third": 1 / 3, "twice": 2.0, "double": 2.0,
            "same": 1.0}
@@ -52,9 +54,14 @@ def share_said(sp: SentenceParse, m: Mention) -> str | None:
         w = words[k]
         if w == "than" and k:
             before = words[max(0, k - 4):k - 1]
-            if _NEGATED & set(before):
-                return None
             close = bool(_CLOSE & set(before))
+            if _NEGATED & set(before):
+                close = "much" in before
+                if words[k - 1] in _LARGER:
+                    return f"..{1 + BAND:g}" if close else "..1"
+                if words[k - 1] in _SMALLER:
+                    return f"{1 - BAND:g}.." if close else "1.."
+                return None
             if words[k - 1] in _LARGER:
                 return f"1..{1 + BAND:g}" if close else "1.."
             if words[k - 1] in _SMALLER:
