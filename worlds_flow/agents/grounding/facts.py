@@ -209,6 +209,11 @@ def of_kind(o: WorldObject, cls: str, subtype: str | None) -> bool:
         subtype in uses_of(o)
 
 
+# Tag values mappers write for a kind the reading names by another value: sport=football is
+# how much of Europe tags the soccer pitch (the reading's "football pitch" is sport=soccer).
+MAP_SPELLINGS: dict[str, str] = {"football": "soccer"}
+
+
 def subtype_fact(o: WorldObject, sub: str) -> float:
     """The subtype the words imply (house, office, hotel ...), read from the map's tags: 1 when a
     tag says it or the object is of the class it names (a "school building" the map classes as a
@@ -216,7 +221,8 @@ def subtype_fact(o: WorldObject, sub: str) -> float:
     the class: natural=water with no water=* is just "water", any pond or lake; and no use
     tag), else 0.1 (a building=yes that houses a pub is no open match for "the market")."""
     uses = uses_of(o)
-    if sub in {o.subtype, o.tags.get("building"), o.tags.get("religion"), *uses} or o.is_a(sub):
+    if sub in {o.subtype, MAP_SPELLINGS.get(o.subtype or ""), o.tags.get("building"),
+               o.tags.get("religion"), *uses} or o.is_a(sub):
         return 1.0
     if o.is_a("place_of_worship") and sub not in RELIGIONS.values():
         return faith_fact(o, sub)
