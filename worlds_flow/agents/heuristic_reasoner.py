@@ -159,8 +159,13 @@ class HeuristicReasoner:
             return bool(absent and target_cls and sws.get(oid).is_a(target_cls))
 
         # Once an object of an absent target's class has support, it leads the context objects.
+        # Equal scores keep the order they held: a candidate's score is capped at 1, so two full
+        # matches read alike while the order still holds what ranked one first (the ordinal
+        # "the western one of the pair", a superlative); the id would undo it.
+        held = {c.object_id: k for k, c in enumerate(record.candidates)}
         ranked = tuple(sorted(scored.values(), key=lambda c: (
-            -(is_target(c.object_id) and c.score > 0), -c.score, c.object_id)))
+            -(is_target(c.object_id) and c.score > 0), -c.score,
+            held.get(c.object_id, len(held)), c.object_id)))
         return record.model_copy(update={"candidates": ranked, "evidence": tuple(notes)})
 
     def _runtime_evidence(self, record: ReasonerRecord, sws: StructuredWorldState, note) -> None:
