@@ -60,3 +60,21 @@ def test_equal_evidence_keeps_the_western_one_of_the_pair_first() -> None:
           for k, oid in enumerate(("osm:way/52", "osm:way/51"))]
     new = agents.reasoner.update(rec, vs, sws)
     assert new.leading.object_id == "osm:way/52", new.candidates
+
+
+def test_a_lower_case_french_square_and_boulevard_are_names() -> None:
+    """Before: "place" and "boulevard" (English words too) led no lower-case name, so the whole
+    description read as nothing: no class, no anchor, no candidate, no commitment."""
+    interp, _ = interpret("place de la liberation, beausoleil, on boulevard de la republique")
+    assert (interp.target_class, interp.target_name) == ("plaza", "place de la liberation")
+    assert ("boulevard de la republique", "along", "road") in [
+        (a.phrase, a.relation, a.cls) for a in interp.anchors]
+    interp, _ = interpret("the cafe on boulevard des moulins")
+    assert [(a.phrase, a.cls) for a in interp.anchors] == [("boulevard des moulins", "road")]
+
+
+def test_the_english_place_and_boulevard_stay_common_words() -> None:
+    """Guard: without the French article after it the word leads no name."""
+    assert interpret("the place where the road ends")[0].target_name is None
+    interp, _ = interpret("go along the boulevard to the park")
+    assert interp.target_class == "park" and interp.target_name is None

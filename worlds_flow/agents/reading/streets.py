@@ -136,6 +136,10 @@ def leading_head(words: list[str]) -> tuple[str, str | None] | None:
 
 # The class words that lead a name in another language (streets, squares, parks, churches)
 _LEADING_WORDS = (STREET_PREFIXES | SQUARE_PREFIXES | set(LEADING_HEADS)) - {"via", "boulevard"}
+# French class words that are English words too ("the place where", "along the boulevard"): in
+# lower case they lead a name only right before its article ("place de la liberation",
+# "boulevard des moulins"), as "Place" does capitalised (`is_square_name`)
+_LINKED_LEADING_WORDS = frozenset({"place", "boulevard"})
 
 
 def lower_leading_name_end(toks: list[Tok], i: int) -> int | None:
@@ -143,7 +147,11 @@ def lower_leading_name_end(toks: list[Tok], i: int) -> int | None:
     class word of another language, then its article or preposition and words outside the
     vocabulary, is a name when written in lower case too (where no capital marks it). The end
     of the name, or None."""
-    if toks[i].cap or toks[i].low not in _LEADING_WORDS:
+    if toks[i].cap:
+        return None
+    if toks[i].low not in _LEADING_WORDS and not (
+            toks[i].low in _LINKED_LEADING_WORDS and i + 1 < len(toks)
+            and toks[i + 1].low in NAME_LINKS):
         return None
     j, end = i + 1, None
     while j < len(toks) and not toks[j].punct and not toks[j].cap:
