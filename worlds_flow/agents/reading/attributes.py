@@ -438,7 +438,7 @@ def object_free(nxt: str) -> bool:
 _FRAGMENT_WORDS = {"with", "a", "an", "and", "or", "roof", "roofs", "roofed", "wall", "walls",
                    "coloured", "colored", "single", "shaped", "shape", "both",
                    # how a material is left ("bare concrete", "exposed brick")
-                   "bare", "exposed", "raw", "plain", "unpainted"} | DEGREE | _HEDGES
+                   "bare", "exposed", "raw", "plain", "unpainted"} | DEGREE | _HEDGES | _FOCUS
 
 
 def _fragment_word(words: list[str], i: int) -> int | None:

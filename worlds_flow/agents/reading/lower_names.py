@@ -103,13 +103,19 @@ class LowerNames(GenericPhrases):
         written wholly in lower case, capitals tell no name apart, so a run of one to three
         words outside the vocabulary (no name head: "the hill" is generic) that is the whole
         noun phrase after "the", or after the preposition of a relation ("just north of
-        sendlinger-tor-platz"), is a name of its own; the end of the run, or None."""
+        sendlinger-tor-platz"), is a name of its own; the end of the run, or None. Two such
+        words joined by "and" are one name ("at the back of the fox and hounds"), as pubs are
+        named."""
         toks = self.toks
         if i == 0 or toks[i - 1].low not in _BEFORE_LONE_NAME or self.text != self.text.lower():
             return None
         j = i
+        between = [t.low for t in toks[max(0, i - 3):i]]  # "between the aldi and lidl" is two
         while j < len(toks) and j - i < 3 and self._outside_vocabulary(toks[j].low):
             j += 1
+            if j + 1 < len(toks) and toks[j].low == "and" and j - i == 1 and \
+                    self._outside_vocabulary(toks[j + 1].low) and "between" not in between:
+                j += 1  # "the fox and hounds": the word after "and" is the name's too
         done = j >= len(toks) or toks[j].punct or self.rel_start(j)
         return j if j > i and done else None
 

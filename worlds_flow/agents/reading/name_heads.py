@@ -11,8 +11,8 @@ ROAD_HEADS = {"road", "roads", "street", "st", "drive", "lane", "avenue", "ave",
               "place", "crescent", "terrace", "gardens", "grove", "walk", "row", "hill",
               "parade", "causeway", "boulevard", "highway", "mews", "rd", "pl", "cres", "ter",
               # British street types that are ordinary words elsewhere ("Station Approach",
-              # "Church Rise", "Mill Vale"): they end a capitalised name only
-              "approach", "rise", "vale",
+              # "Church Rise", "Mill Vale", "Lapwing Quay"): they end a capitalised name only
+              "approach", "rise", "vale", "quay",
               # the North-American street suffixes, written out and abbreviated
               "blvd", "dr", "ln", "ct", "hwy", "pkwy", "parkway", "freeway", "expressway"}
 # Words that make a route number a road's name ("Route 9", "Rt. 30", "Hwy 101").

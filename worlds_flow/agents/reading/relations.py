@@ -255,6 +255,11 @@ def find_relations(toks: list[Tok], blocked: set[int]) -> list[RelOcc]:
                 toks[i + 1:i + 2] and toks[i + 1].low in ("the", "its"):
             hit = RelOcc(i, i + 1, "near", "around")  # "the road that goes round the left side
             # of it": "around" as the British say it (not "a round roof")
+        if hit is None and toks[i].low == "crossing" and i and toks[i + 1:i + 2] and \
+                toks[i + 1].low in ("the", "a", "an"):
+            # "the footpaths crossing the playing field": a way across an area runs inside it
+            # (not the noun: "just past the zebra crossing", "the level crossing on X")
+            hit = RelOcc(i, i + 1, "inside", "crossing")
         if hit and hit.words == "over" and i and route_verb(toks[i - 1].low):
             hit = RelOcc(i, i + 1, "near", "over")  # "I flew over X": passed it, not on top
         if hit is None and toks[i].low in _BARE_SUPERLATIVES and i + 1 < len(toks) and (

@@ -91,6 +91,21 @@ def _counts_them(toks: list[Tok], k: int) -> bool:
                                                       ["of", "these"])
 
 
+# What the viewer sees, a side of which places a thing ("at the left of the view").
+_VIEWS = {"view", "image", "picture", "screen", "photo", "frame"}
+
+
+def _view_framed(toks: list[Tok]) -> int:
+    """End of an opening clause that places something in the view ("Railway at the left of the
+    view, ...", "River along the top of the image, ..."): a frame, like "With X at the left of
+    the view,", so what follows its comma is sought; 0 when the sentence opens otherwise."""
+    comma = next((k for k, t in enumerate(toks) if t.low in (",", ";")), None)
+    if comma is None or comma < 4 or comma + 1 >= len(toks):
+        return 0
+    tail = [t.low for t in toks[comma - 3:comma]]
+    return comma + 1 if tail[:2] == ["of", "the"] and tail[2] in _VIEWS else 0
+
+
 class TargetReader(NamedWholeReader):
     """Finds `Structure.target` (and its sentence) over the clause reading."""
 
@@ -104,6 +119,9 @@ class TargetReader(NamedWholeReader):
         # "Fly up X to the park, just south of Y" opens with a verb of going, not an adverb
         lead = 1 if len(toks) > 1 and first.endswith("ly") and object_word(first) is None \
             and first not in V.ROUTE_VERBS else 0
+        framed = _view_framed(toks)
+        if framed:  # "Railway at the left of the view, the grey van ...": where X lies in view
+            return framed
         starts_rel = any(r.start == lead for r in sp.relations) and first not in ("with",)
         if first in FRAME_START or starts_rel or first == "with":
             for k, t in enumerate(toks):

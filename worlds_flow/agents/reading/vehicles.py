@@ -14,6 +14,9 @@ from worlds_flow.perception import lexicon
 
 _VEHICLE_CUES = ("parked", "driving", "headlights", "windshield", "tail lights")
 _NEW_CLAUSE = ("there", "there's", "which", "but")  # words that open a clause of its own
+# A British car body that is another thing too (a housing estate): a colour before it says the
+# car ("silver estate under the big tree"), itself a vehicle cue.
+_CAR_BODIES = {"estate"}
 
 
 def vehicle_said_later(st: Structure) -> Mention | None:
@@ -40,10 +43,12 @@ def vehicle_said_later(st: Structure) -> Mention | None:
 def vehicle_fallback(text: str, st: Structure) -> tuple[str, list[str]] | None:
     """"A black cat parked ...": an unknown noun with a colour and a vehicle cue is a vehicle."""
     low = text.lower()
-    if not any(c in low for c in _VEHICLE_CUES):
-        return None
     words = re.findall(r"[\w'\-]+", low)
-    for i in range(1, len(words)):
+    bodies = [i for i in range(1, len(words)) if words[i] in _CAR_BODIES and
+              colour_of(words[i - 1]) is not None]
+    if not any(c in low for c in _VEHICLE_CUES) and not bodies:
+        return None
+    for i in bodies or range(1, len(words)):
         c = colour_of(words[i - 1])
         if c is not None and object_word(words[i]) is None and words[i] not in V.COMMON:
             return f"{words[i - 1]} {words[i]}", [c]
