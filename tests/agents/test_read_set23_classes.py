@@ -63,3 +63,21 @@ def test_a_way_crossing_an_area_lies_inside_it() -> None:
 ])
 def test_a_crossing_noun_is_no_relation(text: str) -> None:
     assert all(r != "inside" for _p, r in flat_anchors(text)), flat_anchors(text)
+
+
+@pytest.mark.parametrize("text", [
+    "A red car 3rd from the left in the row nearest the building, car park of the Oddfellows "
+    "Hall off Kestrel Road",
+    "a white van in the car park of the Lidl on Mardle Street. it is in the row closest to the "
+    "shop, the second space from the left",
+])
+def test_a_row_by_the_car_parks_own_owner_is_no_pick_and_no_new_place(text: str) -> None:
+    p = parse_instruction(text)
+    assert p.superlative is None, p.superlative
+    assert all(a.phrase not in ("building", "shop") for a in p.anchors), flat_anchors(text)
+
+
+def test_a_row_by_another_thing_than_the_owner_still_picks() -> None:
+    p = parse_instruction("Grey car, 3rd from the end of the row nearest to the entrance of the "
+                          "Lidl car park")
+    assert p.superlative is not None and p.superlative[0] == "closest_to", p.superlative

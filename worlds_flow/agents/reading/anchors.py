@@ -82,6 +82,13 @@ class AnchorReader(OtherSentenceReader):
                     "this", "that", "the", "same"):
                 used.add(obj.start)
                 continue  # "the tallest building in this block": a city block, no building
+            if r.relation.startswith("SUP:") and r.start and sp.toks[r.start - 1].low in (
+                    "row", "rows") and self._the_lots_owner(obj):
+                # "5th from the right in the row nearest the building, car park of the X club",
+                # "in the car park of the Aldi ... the row nearest to the shop entrance": a row
+                # by the owner itself says where in its car park the count runs, no pick
+                used.add(obj.start)
+                continue
             if r.relation.startswith("SUP:"):
                 ref = self._coref(obj)
                 if ref is None and not self.target_ref(obj):

@@ -84,3 +84,19 @@ class ParkingReader(ImplicitAnchorReader):
                 used.update({obj.start, owner.start})
                 return True
         return False
+
+    def _the_lots_owner(self, m: Mention) -> bool:
+        """``m`` is the owner of the car park the target is in, or its own building: a bare
+        definite noun of it ("the shop" after "the car park of the Aldi"), or "the building"
+        where a named place's car park is said anywhere ("..., car park of the X club")."""
+        ref = self._coref(m)
+        if ref is not None:
+            return any(f.mention is ref and f.relation == "in_parking_of" for f in self.s.anchors)
+        if m.kind != "generic" or m.det != "the" or m.mods or m.head not in ("building", "shop"):
+            return False
+        for sp in self.s.sentences:
+            for r in sp.relations:
+                owner = self._object_of(sp, r) if r.relation == "in_parking_of" else None
+                if owner is not None and owner.named:
+                    return True
+        return False
