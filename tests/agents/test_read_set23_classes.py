@@ -81,3 +81,20 @@ def test_a_row_by_another_thing_than_the_owner_still_picks() -> None:
     p = parse_instruction("Grey car, 3rd from the end of the row nearest to the entrance of the "
                           "Lidl car park")
     assert p.superlative is not None and p.superlative[0] == "closest_to", p.superlative
+
+
+@pytest.mark.parametrize(("text", "had"), [
+    ("the lawn, the long one, with the birch in the middle, next to Holm Lane", "birch"),
+    ("The small square with a statue in the centre, off Mardle Street", "statue"),
+])
+def test_what_an_open_target_has_in_the_middle_it_contains(text: str, had: str) -> None:
+    assert (had, "contains") in flat_anchors(text), flat_anchors(text)
+
+
+@pytest.mark.parametrize("text", [
+    "there is a big brown building with a courtyard in the middle, facing the park",
+    "Small pond next to the clubhouse, has a fountain in the middle.",
+    "A red car in the middle, with a van next to it",
+])
+def test_a_buildings_middle_or_a_later_remark_adds_no_place(text: str) -> None:
+    assert all(r != "contains" for _p, r in flat_anchors(text)), flat_anchors(text)

@@ -10,7 +10,9 @@ from __future__ import annotations
 
 from worlds_flow.agents.reading import vocab as V
 from worlds_flow.agents.reading.attributes import names_roof
+from worlds_flow.agents.reading.generics import Mention
 from worlds_flow.agents.reading.others import OtherSentenceReader
+from worlds_flow.agents.reading.relations import RelOcc
 from worlds_flow.agents.reading.sentence import (
     Found,
     SentenceParse,
@@ -75,6 +77,11 @@ class AnchorReader(OtherSentenceReader):
                 self._add(Found(ante, norm_relation(self._part_relation(sp, r, ante, end), ante,
                                                     self.s.target)))
                 used.add(ante.start)
+                continue
+            had = self._held_in_its_middle(sp, r) if obj is None else None
+            if had is not None:  # "the park with the pond in the middle": in the middle of it
+                self._add(Found(had, "contains"))
+                used.add(had.start)
                 continue
             if obj is None or obj is self.s.target or self._arrangement(r, obj):
                 continue
@@ -199,6 +206,26 @@ class AnchorReader(OtherSentenceReader):
             self._add(Found(m, norm_relation("at", m, self.s.target)))
             used.add(m.start)
         self._named_without_relation(sp, used)
+
+    def _held_in_its_middle(self, sp: SentenceParse, r: RelOcc) -> Mention | None:
+        """The thing a "with" gives an open target, placed "in the middle" with no "of" ("the
+        park, the small one, with the pond in the middle, ..."): the middle is the target's
+        own, as in "with a pond in the middle of it", so the target contains it (a building's
+        middle is its own courtyard, no object beside it)."""
+        toks = sp.toks
+        t = self.s.target
+        if t is None or t.vehicle or t.cls == "building":
+            return None
+        part = [t.low for t in toks[r.end:r.end + 2]]
+        if r.relation != "inside" or part[:1] != ["the"] or part[1:] not in (
+                ["middle"], ["centre"], ["center"]) or not (
+                r.end + 2 >= len(toks) or toks[r.end + 2].punct):
+            return None
+        had = mention_before(sp, r.start)
+        if had is None or had.end != r.start or had.kind != "generic" or had.vehicle or \
+                self.target_ref(had) or not had.start or toks[had.start - 1].low != "with":
+            return None
+        return had
 
     def _anchors_of_the_placed(self) -> None:
         """"On the corner of A and B there's a tall tower. Find the smaller building right
