@@ -98,3 +98,13 @@ def test_what_an_open_target_has_in_the_middle_it_contains(text: str, had: str) 
 ])
 def test_a_buildings_middle_or_a_later_remark_adds_no_place(text: str) -> None:
     assert all(r != "contains" for _p, r in flat_anchors(text)), flat_anchors(text)
+
+
+def test_a_car_park_listed_after_the_vehicle_with_its_own_place_holds_it() -> None:
+    text = "A red van next to a black car, and a car park behind the Old Mill on Holm Lane"
+    assert ("car park", "inside") in flat_anchors(text), flat_anchors(text)
+
+
+def test_a_car_park_the_vehicle_is_placed_against_keeps_its_relation() -> None:
+    text = "A red van next to a black car, across from a car park behind the Old Mill"
+    assert ("car park", "inside") not in flat_anchors(text), flat_anchors(text)

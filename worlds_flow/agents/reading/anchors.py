@@ -38,6 +38,9 @@ class AnchorReader(OtherSentenceReader):
         # --- a clause about the target ---------------------------------------------------------
         self.s.target_clauses.append([t.low for t in sp.toks])
         used.update(self._joined_copula_place(sp))  # "It is empty and the road beside it is X"
+        lot = self._lot_listed(si, sp)
+        if lot is not None:  # "A white car ..., and a parking lot between A and B": in it
+            self._add(Found(lot, "inside"))
         used.update(self.listed_with_lookalikes(sp))
         held = self._labelled_place(si, sp)
         if held is not None:  # "Where: gravel lot beside the mill": the target is at the lot

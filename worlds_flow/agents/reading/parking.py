@@ -100,3 +100,19 @@ class ParkingReader(ImplicitAnchorReader):
                 if owner is not None and owner.named:
                     return True
         return False
+
+    def _lot_listed(self, si: int, sp: SentenceParse) -> Mention | None:
+        """A car park listed after a sought vehicle with a place of its own ("A white car
+        between two other white cars, ..., and a parking lot between A and B"): no relation
+        ties the two, and the car stands in it."""
+        t = self.s.target
+        if t is None or not t.vehicle or si != self.s.target_sent:
+            return None
+        low = [x.low for x in sp.toks]
+        for m in sp.mentions:
+            if m.kind == "generic" and m.cls == "parking" and not m.plural and \
+                    m.start >= t.end + 2 and low[m.start - 2:m.start] == [",", "and"] and \
+                    any(r.start == m.end for r in sp.relations) and \
+                    not any(f.mention is m for f in self.s.anchors):
+                return m
+        return None
