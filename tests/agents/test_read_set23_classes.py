@@ -108,3 +108,13 @@ def test_a_car_park_listed_after_the_vehicle_with_its_own_place_holds_it() -> No
 def test_a_car_park_the_vehicle_is_placed_against_keeps_its_relation() -> None:
     text = "A red van next to a black car, across from a car park behind the Old Mill"
     assert ("car park", "inside") not in flat_anchors(text), flat_anchors(text)
+
+
+def test_the_end_of_a_houses_driveway_is_a_way_the_target_ends() -> None:
+    text = "A green van. It is at the end of the driveway of the white bungalow on Holm Lane."
+    assert ("driveway", "at_end_of") in flat_anchors(text), flat_anchors(text)
+
+
+def test_a_driveway_with_no_end_is_no_way_of_its_own() -> None:
+    text = "A green van on the driveway of the white bungalow on Holm Lane."
+    assert all(p != "driveway" for p, _r in flat_anchors(text)), flat_anchors(text)

@@ -109,6 +109,9 @@ class AnchorReader(OtherSentenceReader):
                 self.s.superlative = (r.relation[4:], ref)
                 used.add(obj.start)
                 continue
+            drive = self._end_of_a_drive(sp, r, obj)
+            if drive is not None:  # "at the end of the driveway of the yellow house": its end
+                self._add(Found(drive, "at_end_of"))
             counted = self._counted_from(sp, r, obj)
             if counted is not None:  # "two doors down from the pub": counted from the pub
                 self._add(Found(counted, "near" if r.relation == "from" else r.relation))
@@ -209,6 +212,20 @@ class AnchorReader(OtherSentenceReader):
             self._add(Found(m, norm_relation("at", m, self.s.target)))
             used.add(m.start)
         self._named_without_relation(sp, used)
+
+    def _end_of_a_drive(self, sp: SentenceParse, r: RelOcc, obj: Mention) -> Mention | None:
+        """The drive of ``obj`` whose end a relation names ("It's at the end of the driveway of
+        the yellow house"): a way of its own (a service road), which the target ends, besides
+        the house it serves; a driveway said with no end is only the house's own."""
+        words = [t.low for t in sp.toks[r.end:obj.start]]
+        if r.relation != "at_end_of" or "end" not in r.words.split():
+            return None  # (not "the far end of" a street named as the way)
+        k = next((r.end + i for i, w in enumerate(words) if w == "driveway"), None)
+        if k is None or sp.toks[k - 1].low not in ("the", "its") or \
+                sp.toks[k + 1].low != "of":
+            return None
+        return Mention(k - 1, k + 1, "generic", sp.toks[k].low, "road", "service", "the", [],
+                       sp.toks[k].low)
 
     def _held_in_its_middle(self, sp: SentenceParse, r: RelOcc) -> Mention | None:
         """The thing a "with" gives an open target, placed "in the middle" with no "of" ("the
