@@ -32,6 +32,7 @@ from worlds_flow.agents.reading.access import access_of
 from worlds_flow.agents.reading.faiths import faith_in, faith_of
 from worlds_flow.agents.reading.generics import Mention
 from worlds_flow.agents.reading.measures import read_area
+from worlds_flow.agents.reading.paving import GROUND_CLASSES, surface_of
 from worlds_flow.agents.reading.picks import (
     compared_with_one,
     group_size,
@@ -250,6 +251,10 @@ def parse_instruction(text: str) -> Parse:
         if t is not None and not vehicle else None
     if access is not None:  # "a private garden": access=private on the map
         p.attributes["access"] = access
+    surface = surface_of(st.sentences[st.target_sent].toks, t.start, t.end) \
+        if t is not None and p.target_class in GROUND_CLASSES else None
+    if surface is not None:  # "car parks with asphalt surface": surface=asphalt on the map
+        p.attributes["surface"] = surface
     faith = faith_of(st.sentences[st.target_sent].toks, t.start, t.end) \
         if t is not None and p.target_class == "place_of_worship" else None
     if faith is None and p.target_class == "place_of_worship" and t is not None and \

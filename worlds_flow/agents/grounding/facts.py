@@ -167,9 +167,11 @@ def levels_wanted(interp: Interpretation) -> float | None:
 
 
 SUBTYPE_OPEN = 0.5  # the value of a subtype fact the map leaves open (building=yes)
-# Facts the map may leave open (a subtype building=yes; an access it does not tag): open, they
-# contradict nothing and count as met, for half the bonus of a full match
-OPEN_KEYS = ("subtype", "access")
+# Facts the map may leave open (a subtype building=yes; an access or a surface it does not tag):
+# open, they contradict nothing and count as met, for half the bonus of a full match
+OPEN_KEYS = ("subtype", "access", "surface")
+# The stated facts that are tags of the object itself (`tag_facts`)
+TAG_KEYS = ("access", "surface")
 # tags that say what it is for (power=substation on an industrial plot)
 _USE_KEYS = ("amenity", "tourism", "shop", "leisure", "parking", "power")
 # Classes that gather many kinds of things (amenity=bank, =restaurant, =statue; shop=*; a
@@ -332,6 +334,44 @@ def access_fact(o: WorldObject, want: str) -> float:
     return 1.0 if closed == (want in _CLOSED) else 0.0
 
 
+# surface=* values of each family a writer names by its look ("a paved square")
+_SURFACE_KINDS = {"paved": {"paved", "asphalt", "concrete", "paving_stones", "sett",
+                            "cobblestone", "concrete:plates", "concrete:lanes"},
+                  "unpaved": {"unpaved", "gravel", "fine_gravel", "compacted", "dirt", "ground",
+                              "grass", "earth", "pebblestone"},
+                  "sett": {"sett", "cobblestone", "unhewn_cobblestone"}}
+
+
+def surface_fact(o: WorldObject, want: str) -> float:
+    """A stated surface ("car parks with asphalt surface"): 1 when the map's surface tag says it
+    (or one of the family the word names: "paved" of asphalt), 0 when it says another, open when
+    the map leaves it unsaid."""
+    have = o.tags.get("surface")
+    if have is None:
+        return SUBTYPE_OPEN
+    return 1.0 if have == want or have in _SURFACE_KINDS.get(want, ()) else 0.0
+
+
+def tag_facts(o: WorldObject, interp: Interpretation,
+              pool: Sequence[WorldObject]) -> list[tuple[str, float, str]]:
+    """The stated tags of the object itself (access, surface) as (key, value, reason). A tag no
+    candidate's map carries (most pools carry no access) tells none apart: asked at the open
+    value of every one, it would only halve each full match's bonus and flatten the gaps the
+    other facts make, so it is left out."""
+    out: list[tuple[str, float, str]] = []
+    for key, check in (("access", access_fact), ("surface", surface_fact)):
+        want = interp.attributes.get(key)
+        if want and any(key in p.tags for p in (pool or (o,))):
+            out.append((key, check(o, want),
+                        f"{key} {o.tags.get(key) or 'not mapped'} ({want} asked)"))
+    return out
+
+
+def leaves_tags_open(facts: Sequence[tuple[str, float, str]]) -> bool:
+    """Some stated tag of the object (access, surface) the map leaves unsaid for it."""
+    return any(k in TAG_KEYS and v == SUBTYPE_OPEN for k, v, _w in facts)
+
+
 def facts_met(facts: Sequence[tuple[str, float, str]]) -> set[str]:
     """The keys of the facts a candidate meets (a subtype the map leaves open contradicts
     nothing, so it counts as met)."""
@@ -370,14 +410,10 @@ def _more_facts(o: WorldObject, interp: Interpretation, sws, pool: Sequence[Worl
         vals.append(size_fact(o, pool, size))
         keys.append("size")
         why.append(f"{o.area:.0f} m² ({size} asked)")
-    access = interp.attributes.get("access")
-    # An access no candidate's map tags (most pools carry none) tells none apart: asked at the
-    # open value of every one, it would only halve each full match's bonus and flatten the gaps
-    # the other facts make.
-    if access and any("access" in p.tags for p in (pool or (o,))):
-        vals.append(access_fact(o, access))
-        keys.append("access")
-        why.append(f"access {o.tags.get('access') or 'not mapped'} ({access} asked)")
+    for k, v, w in tag_facts(o, interp, pool):
+        keys.append(k)
+        vals.append(v)
+        why.append(w)
     if interp.attributes.get("area"):
         v, text = area_fact(o, interp.attributes["area"])
         vals.append(v)

@@ -15,6 +15,7 @@ from worlds_flow.agents.grounding.facts import (
     TIE_BAND,
     UNKNOWN_FACT,
     facts_met,
+    leaves_tags_open,
 )
 from worlds_flow.agents.superlatives import SET_MEASURES, superlative_rank
 from worlds_flow.records import Interpretation, Ordinal
@@ -44,10 +45,14 @@ def filled_group(members: list[WorldObject], scored: list[tuple[float, WorldObje
     if among is None or stated is None or len(members) != 1:
         return members
     have = {m.id for m in members}
+    # "two private car parks with asphalt surface ... the larger of the two": the member's map
+    # says its stated tags, so the other one of the group carries them too
+    tagged = not leaves_tags_open(stated.get(members[0].id, ()))
 
     def borderline(facts: Sequence[tuple[str, float, str]]) -> bool:
         met = facts_met(facts)
-        return all(k in met if k in _OWN_FACTS else v >= UNKNOWN_FACT for k, v, _r in facts)
+        return all(k in met if k in _OWN_FACTS else v >= UNKNOWN_FACT for k, v, _r in facts) \
+            and not (tagged and leaves_tags_open(facts))
 
     rest = [o for _s, o, _w in sorted(scored, key=lambda t: (-t[0], t[1].id))
             if o.id not in have and borderline(stated.get(o.id, ()))]
@@ -77,6 +82,12 @@ def superlative_members(scored: list[tuple[float, WorldObject, str]],
     if len(named) >= 2:
         scored = named
     full = [o for _s, o, why in scored if FULL_MATCH_NOTE in why]
+    # Of the full matches, those whose map says every stated tag (surface=asphalt of "the larger
+    # of the two asphalt car parks") are the group: one whose surface is unmapped may be
+    # asphalt, but ranked beside them it makes "the largest" of a thing the words do not say.
+    tagged = [o for o in full if stated is not None and not leaves_tags_open(stated.get(o.id, ()))]
+    if tagged:
+        return tagged
     if full:
         return full
     if not scored:

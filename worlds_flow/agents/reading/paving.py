@@ -1,0 +1,43 @@
+"""What the target's ground is laid with, as the map's surface=* tags it: "an asphalt car park",
+"car parks with asphalt surface", "a gravel-surfaced yard". Said of a place one stands on (a car
+park, a square, a pitch), not of a building ("a concrete building" is its material)."""
+
+from __future__ import annotations
+
+from worlds_flow.agents.reading.tokens import Tok
+
+# Surface words as the map's surface=* values
+SURFACE_WORDS = {"asphalt": "asphalt", "tarmac": "asphalt", "tarmacked": "asphalt",
+                 "gravel": "gravel", "gravelled": "gravel", "graveled": "gravel",
+                 "cobbled": "sett", "cobblestone": "sett", "cobblestones": "sett",
+                 "paved": "paved", "unpaved": "unpaved"}
+# Classes of ground one stands on, that carry a surface tag
+GROUND_CLASSES = frozenset({"parking", "plaza", "pitch", "road"})
+_SURFACE_NOUNS = {"surface", "surfaced", "surfacing"}
+_CLAUSE_END = {".", ";", "!", "?"}
+_ARTICLES = {"the", "a", "an", "this", "that", "its", "their"}
+_AFTER = 8  # how far after the head a "with asphalt surface" may stand
+
+
+def surface_of(toks: list[Tok], start: int, end: int) -> str | None:
+    """The surface said of the target whose noun phrase is toks[start:end]: a surface word
+    before its head ("an asphalt car park"), or after it in its clause, joined to a surface noun
+    ("with asphalt surface", "asphalt-surfaced", "surfaced with gravel"); None otherwise."""
+    k = start - 1
+    while k >= 0 and k >= start - 3 and not toks[k].punct and toks[k].low not in _ARTICLES:
+        k -= 1
+    for t in toks[max(k, 0):end]:
+        if t.low in SURFACE_WORDS:
+            return SURFACE_WORDS[t.low]
+    after = toks[end:end + _AFTER]
+    after = after[:next((i for i, t in enumerate(after) if t.low in _CLAUSE_END), len(after))]
+    for i, t in enumerate(after):
+        head, _dash, tail = t.low.partition("-")
+        if head in SURFACE_WORDS and tail in _SURFACE_NOUNS:
+            return SURFACE_WORDS[head]  # "asphalt-surfaced"
+        if t.low not in SURFACE_WORDS:
+            continue
+        near = {x.low for x in after[max(i - 2, 0):i + 2]}
+        if near & _SURFACE_NOUNS:
+            return SURFACE_WORDS[t.low]
+    return None
