@@ -431,6 +431,24 @@ class Chunker(LowerNames):
         m.cls, m.subtype = "road", None
         return m
 
+    def _feature_of(self, m: Mention) -> None:
+        """"near the Carter Lane Gardens drinking fountain": a name, then at once a lower-case
+        noun of a small thing, in a relation's object, is one anchor: the thing of that class the
+        name is of (the map names the fountain after its garden; none so named: the place
+        itself). The name stays the phrase; the noun gives the class (in place, on ``m``).
+        A car park is left to `parking` ("the Tesco car park" is the shop's)."""
+        toks = self.toks
+        k = m.end
+        a = m.start - (m.start > 0 and toks[m.start - 1].low == "the")
+        if k >= len(toks) or toks[k].cap or toks[k].punct or toks[k].low in V.DETERMINERS or \
+                not any(self.rel_start(j) for j in range(max(a - 3, 0), a)):
+            return
+        g = self._generic_at(k)
+        if g is None or g.start != k or g.mods or g.cls in (None, "vehicle", "parking") or \
+                g.plural:
+            return
+        m.end, m.cls, m.subtype, m.head = g.end, g.cls, g.subtype, g.head
+
     # -- all -------------------------------------------------------------------------------
     def mentions(self) -> list[Mention]:
         out: list[Mention] = []
@@ -469,6 +487,8 @@ class Chunker(LowerNames):
             if m is None:
                 i += 1
                 continue
+            if m.kind == "name":
+                self._feature_of(m)
             if out and m.start < out[-1].end:
                 m.start = out[-1].end
             out.append(m)
