@@ -334,17 +334,15 @@ def access_fact(o: WorldObject, want: str) -> float:
     return 1.0 if closed == (want in _CLOSED) else 0.0
 
 
-# surface=* values of each family a writer names by its look ("a paved square")
-_SURFACE_KINDS = {"paved": {"paved", "asphalt", "concrete", "paving_stones", "sett",
-                            "cobblestone", "concrete:plates", "concrete:lanes"},
-                  "unpaved": {"unpaved", "gravel", "fine_gravel", "compacted", "dirt", "ground",
+# surface=* values of each family a writer names by its look ("an unpaved pitch")
+_SURFACE_KINDS = {"unpaved": {"unpaved", "gravel", "fine_gravel", "compacted", "dirt", "ground",
                               "grass", "earth", "pebblestone"},
                   "sett": {"sett", "cobblestone", "unhewn_cobblestone"}}
 
 
 def surface_fact(o: WorldObject, want: str) -> float:
     """A stated surface ("car parks with asphalt surface"): 1 when the map's surface tag says it
-    (or one of the family the word names: "paved" of asphalt), 0 when it says another, open when
+    (or one of the family the word names: "unpaved" of gravel), 0 when it says another, open when
     the map leaves it unsaid."""
     have = o.tags.get("surface")
     if have is None:

@@ -73,6 +73,10 @@ _DEDICATION_PLACES = {"by", "within", "without", "upon"}
 # Words that follow a whole noun phrase, never a count's number (a count needs its noun: "3
 # doors"): "Gate 20 is ...", "Lounge 33 and the bank"
 _AFTER_A_NAME = V.CLAUSE_WORDS | {"is", "was", "has", "stands", "and", "or", "then"}
+# A small feature named after the place it stands in, as the map tags it: "the Carter Lane
+# Gardens drinking fountain" is amenity=drinking_water (a fountain named for itself, "London's
+# first drinking fountain", may be amenity=fountain: the target keeps the noun's class)
+_NAMED_FEATURES = {("drinking", "fountain"): ("amenity", "drinking_water")}
 _NAME_NUMBER = re.compile(r"\d{1,4}[a-z]?")  # "4", "39", "2b": tells numbered siblings apart
 
 
@@ -444,10 +448,13 @@ class Chunker(LowerNames):
                 not any(self.rel_start(j) for j in range(max(a - 3, 0), a)):
             return
         g = self._generic_at(k)
-        if g is None or g.start != k or g.mods or g.cls in (None, "vehicle", "parking") or \
+        if g is None or g.start != k or g.cls in (None, "vehicle", "parking") or \
                 g.plural:
             return
         m.end, m.cls, m.subtype, m.head = g.end, g.cls, g.subtype, g.head
+        kind = _NAMED_FEATURES.get((g.mods[-1] if g.mods else "", g.head))
+        if kind is not None:
+            m.cls, m.subtype = kind
 
     # -- all -------------------------------------------------------------------------------
     def mentions(self) -> list[Mention]:

@@ -6,11 +6,12 @@ from __future__ import annotations
 
 from worlds_flow.agents.reading.tokens import Tok
 
-# Surface words as the map's surface=* values
+# Surface words as the map's surface=* values. Not "paved": it is what a square or a walk is
+# ("the paved pedestrian square"), no tag that tells one apart from its neighbours.
 SURFACE_WORDS = {"asphalt": "asphalt", "tarmac": "asphalt", "tarmacked": "asphalt",
                  "gravel": "gravel", "gravelled": "gravel", "graveled": "gravel",
                  "cobbled": "sett", "cobblestone": "sett", "cobblestones": "sett",
-                 "paved": "paved", "unpaved": "unpaved"}
+                 "unpaved": "unpaved"}
 # Classes of ground one stands on, that carry a surface tag
 GROUND_CLASSES = frozenset({"parking", "plaza", "pitch", "road"})
 _SURFACE_NOUNS = {"surface", "surfaced", "surfacing"}

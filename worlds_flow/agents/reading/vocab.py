@@ -230,9 +230,6 @@ COMPOUNDS: dict[tuple[str, ...], tuple[str, str | None]] = {
         "stadium", "baths", "complex", "hall")},
     # a fountain's pool is its basin, water the map holds (no swimming pool)
     ("fountain", "pool"): ("water", "fountain"), ("fountain", "basin"): ("water", "fountain"),
-    # a fountain to drink from is amenity=drinking_water, no water feature
-    ("drinking", "fountain"): ("amenity", "drinking_water"),
-    ("drinking", "fountains"): ("amenity", "drinking_water"),
     ("wooded", "area"): ("forest", None), ("woodland", "area"): ("forest", None),
     ("green", "area"): ("grass", None), ("grassy", "area"): ("grass", None),
     ("grassed", "area"): ("grass", None), ("grass", "area"): ("grass", None),
