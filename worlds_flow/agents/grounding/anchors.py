@@ -9,7 +9,7 @@ from collections.abc import Sequence
 from dataclasses import replace
 
 from worlds_flow.agents.geometry import fraction_inside, place_reach
-from worlds_flow.agents.grounding.facts import of_kind
+from worlds_flow.agents.grounding.facts import UMBRELLA_CLASSES, of_kind, uses_of
 from worlds_flow.agents.grounding.generic import extent_rank, gap_to, resolve_generic
 from worlds_flow.agents.grounding.names import name_match, own_names
 from worlds_flow.agents.grounding.parts import (
@@ -106,16 +106,16 @@ def named_ties(sws: StructuredWorldState, a: ParsedAnchor, turns: list[int],
         hits = [(o, s) for o, s in hits if o.cls == "road"] or _street_of(sws, a.phrase, turns) \
             or hits
     if a.head_class is not None:
-        same = [(o, s + 0.05) for o, s in hits if o.is_a(a.head_class)]
-        hits = sorted(same + [(o, s) for o, s in hits if not o.is_a(a.head_class)],
+        same = [(o, s + 0.05) for o, s in hits if said_kind(o, a)]
+        hits = sorted(same + [(o, s) for o, s in hits if not said_kind(o, a)],
                       key=lambda t: (-t[1], t[0].id))
     best = hits[0][1]
     tied = [o for o, s in hits if s >= best - TIE_MARGIN]
     # The class the words say comes first ("Keskuskatu" is the street, not the pedestrian area
     # of that name beside it); then a place is named by its footprint: stops and stands named
     # after it (points) come last; among equally good footprints the seed picks which leads.
-    if a.head_class is not None and any(o.is_a(a.head_class) for o in tied):
-        tied = [o for o in tied if o.is_a(a.head_class)]
+    if a.head_class is not None and any(said_kind(o, a) for o in tied):
+        tied = [o for o in tied if said_kind(o, a)]
     kinds = [extent_rank(o) for o in tied]
     top = min(kinds)
     tied = [o for o, k in zip(tied, kinds, strict=True) if k == top]
@@ -134,6 +134,15 @@ def named_ties(sws: StructuredWorldState, a: ParsedAnchor, turns: list[int],
                 if not any(b.name == o.name and (o.area < PART_SHARE * b.area or fraction_inside(
                     o.footprint, b.footprint) >= PART_INSIDE) for b in tied[:i] if b.area > o.area)]
     return tied, hits
+
+
+def said_kind(o: WorldObject, a: ParsedAnchor) -> bool:
+    """The object is of the class the words give the name; of an umbrella class (amenity, poi,
+    shop), of the kind said too: "the Arden Gardens bench" is no drinking fountain named so."""
+    if not o.is_a(a.head_class or ""):
+        return False
+    return a.head_class not in UMBRELLA_CLASSES or a.head_subtype is None or \
+        o.subtype == a.head_subtype or a.head_subtype in uses_of(o)
 
 
 PART_INSIDE = 0.9  # share of an area within a larger namesake that makes it that place's part

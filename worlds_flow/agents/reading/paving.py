@@ -28,8 +28,9 @@ def surface_of(toks: list[Tok], start: int, end: int) -> str | None:
     while k >= 0 and k >= start - 3 and not toks[k].punct and toks[k].low not in _ARTICLES:
         k -= 1
     for t in toks[max(k, 0):end]:
-        if t.low in SURFACE_WORDS:
-            return SURFACE_WORDS[t.low]
+        head, _dash, tail = t.low.partition("-")
+        if t.low in SURFACE_WORDS or head in SURFACE_WORDS and tail in _SURFACE_NOUNS:
+            return SURFACE_WORDS[head]  # "an asphalt car park", "a gravel-surfaced yard"
     after = toks[end:end + _AFTER]
     after = after[:next((i for i, t in enumerate(after) if t.low in _CLAUSE_END), len(after))]
     for i, t in enumerate(after):
