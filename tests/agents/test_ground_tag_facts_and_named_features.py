@@ -10,6 +10,7 @@ import pytest
 from shapely.geometry import Point, box
 
 from tests.agents.invented_maps import mapped, world
+from worlds_flow.agents.heuristic_ask import ask
 from worlds_flow.agents.heuristic_ground import ground
 from worlds_flow.agents.heuristic_interpret import interpret
 
@@ -57,6 +58,10 @@ def test_the_larger_of_two_asphalt_car_parks_is_among_those_the_map_says_are_asp
     assert g.candidates[0].object_id == "w:asphalt", g.candidates
     gravel = next(c for c in g.candidates if c.object_id == "w:gravel")
     assert gravel.score < g.candidates[0].score
+    # nor is "the largest" asked of it against those the words do not say (a FAIL against the
+    # untagged 213 m2 one dropped it in the run)
+    reqs = ask(interp, tuple(g.anchors), tuple(g.candidates), _car_parks(), reasoner_id="r0")
+    assert not any("largest_of" in q.question and "w:bare" in q.question for q in reqs), reqs
 
 
 def test_a_surface_no_candidate_tags_is_not_asked() -> None:

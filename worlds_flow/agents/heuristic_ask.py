@@ -22,6 +22,7 @@ from worlds_flow.agents.grounding.facts import (
     levels_wanted,
     settled_against,
     subtype_fact,
+    tag_left_open,
 )
 from worlds_flow.agents.grounding.predicates import GROUP_NOTE, ranked_from
 from worlds_flow.agents.reading.vocab import USE_KINDS
@@ -65,8 +66,11 @@ def _superlative_request(interp: Interpretation, grounded: list[Anchor],
     # Over the set grounding ranked (`grounding.predicates.superlative_set`): the candidates that
     # satisfy every stated map fact, not every candidate (the largest building of the area is
     # not "the larger of the two on X Street").
-    members = [c.object_id for c in candidates if FULL_MATCH_NOTE in c.justification
-               or GROUP_NOTE in c.justification]
+    # (of the full matches, those whose map says every stated tag, when some does, as grounding
+    # ranked them)
+    full = [c for c in candidates if FULL_MATCH_NOTE in c.justification]
+    full = [c for c in full if not tag_left_open(c.justification)] or full
+    members = [c.object_id for c in candidates if c in full or GROUP_NOTE in c.justification]
     if not members:
         top = max((c.score for c in candidates), default=0.0)
         members = [c.object_id for c in candidates if c.score >= top - 2 * TIE_BAND]

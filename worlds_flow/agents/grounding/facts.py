@@ -350,6 +350,14 @@ def surface_fact(o: WorldObject, want: str) -> float:
     return 1.0 if have == want or have in _SURFACE_KINDS.get(want, ()) else 0.0
 
 
+UNTAGGED = "not mapped"  # the reason's word for a stated tag the map leaves unsaid
+
+
+def tag_left_open(why: str) -> bool:
+    """A candidate's reason says the map leaves one of its stated tags unsaid (`tag_facts`)."""
+    return any(f"{key} {UNTAGGED} (" in why for key in TAG_KEYS)
+
+
 def tag_facts(o: WorldObject, interp: Interpretation,
               pool: Sequence[WorldObject]) -> list[tuple[str, float, str]]:
     """The stated tags of the object itself (access, surface) as (key, value, reason). A tag no
@@ -361,7 +369,7 @@ def tag_facts(o: WorldObject, interp: Interpretation,
         want = interp.attributes.get(key)
         if want and any(key in p.tags for p in (pool or (o,))):
             out.append((key, check(o, want),
-                        f"{key} {o.tags.get(key) or 'not mapped'} ({want} asked)"))
+                        f"{key} {o.tags.get(key) or UNTAGGED} ({want} asked)"))
     return out
 
 
