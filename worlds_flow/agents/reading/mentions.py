@@ -439,7 +439,8 @@ class Chunker(LowerNames):
         """"near the Carter Lane Gardens drinking fountain": a name, then at once a lower-case
         noun of a small thing, in a relation's object, is one anchor: the thing of that class the
         name is of (the map names the fountain after its garden; none so named: the place
-        itself). The name stays the phrase; the noun gives the class (in place, on ``m``).
+        itself; a street's name ("the Elm Road pavilion") is where the thing stands, and stays an
+        anchor of its own). The name stays the phrase; the noun gives the class (in place).
         A car park is left to `parking` ("the Tesco car park" is the shop's)."""
         toks = self.toks
         k = m.end
@@ -451,6 +452,9 @@ class Chunker(LowerNames):
         if g is None or g.start != k or g.cls in (None, "vehicle", "parking") or \
                 g.plural:
             return
+        last = object_word(toks[m.end - 1].low)
+        if m.cls == "road" and (last is None or last[0] not in _AREA_HEADS):
+            return  # "behind the Elm Road pavilion": a thing on a street, not named after it
         m.end, m.cls, m.subtype, m.head = g.end, g.cls, g.subtype, g.head
         kind = _NAMED_FEATURES.get((g.mods[-1] if g.mods else "", g.head))
         if kind is not None:
