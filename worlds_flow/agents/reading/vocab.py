@@ -308,6 +308,10 @@ COMPOUNDS: dict[tuple[str, ...], tuple[str, str | None]] = {
     ("garden", "centre"): ("shop", "garden_centre"), ("garden", "center"): ("shop",
                                                                          "garden_centre"),
     ("baseball", "diamond"): ("pitch", "baseball"), ("baseball", "field"): ("pitch", "baseball"),
+    # lawn bowls is played on a green the map tags leisure=pitch, sport=bowls ("the bowling
+    # green", "two lawn bowling pitches": "lawn" before it is a modifier of the compound)
+    **{(sport, head): ("pitch", "bowls") for sport in ("bowling", "bowls")
+       for head in ("green", "pitch", "lawn", "rink")},
     # the buildings of a sports ground, which people locate its pitches by
     ("changing", "room"): ("building", None), ("club", "house"): ("building", None),
     ("sports", "hall"): ("building", "sports_centre"),
