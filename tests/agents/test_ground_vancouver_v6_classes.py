@@ -83,3 +83,44 @@ def test_a_bowling_green_is_a_bowls_pitch(text: str) -> None:
     assert (interp.target_class, interp.target_subtype) == ("pitch", "bowls"), interp
 
 
+def test_a_named_park_before_a_colon_holds_the_target(parks: StructuredWorldState) -> None:
+    """Before: "Oak Park: of its three baseball fields, ..." read the park as the named target
+    (a colon sets off a description of a name), so no pitch was a candidate (vancouver v6
+    007)."""
+    text = ("Oak Park: of its three baseball fields, the one closest to the Oak Park Community "
+            "Centre.")
+    interp, _ = interpret(text)
+    assert (interp.target_class, interp.target_subtype, interp.target_name) == (
+        "pitch", "baseball", None), interp
+    assert ("Oak Park", "inside") in [(a.phrase, a.relation) for a in interp.anchors]
+    assert _leads(parks, text) == ["w:ball-mid"] * 3
+
+
+@pytest.mark.parametrize("text", [
+    "Davie Village Community Garden: a small garden along Burrard Street.",
+    "Elm Park: a big green park by the sea.",
+])
+def test_an_apposition_after_the_colon_still_describes_the_name(text: str) -> None:
+    """Guard: "X: a small garden" (an indefinite noun right after the colon, or the name's own
+    head noun) describes the named object, which stays the target."""
+    interp, _ = interpret(text)
+    assert interp.target_name == text.split(":")[0], interp
+
+
+def test_go_there_points_at_what_the_park_has(parks: StructuredWorldState) -> None:
+    """Before: "Birch Park has a parking lot by the Harbour Museum -- go there." read the park
+    as the target (only "that lot" pointed back at the one object a place has), so no lot was a
+    candidate (vancouver v6 011)."""
+    text = "Birch Park has a parking lot by the Harbour Museum -- go there."
+    interp, _ = interpret(text)
+    assert interp.target_class == "parking", interp
+    assert ("Birch Park", "inside") in [(a.phrase, a.relation) for a in interp.anchors]
+    assert _leads(parks, text) == ["w:lot-in"] * 3
+
+
+def test_there_is_points_at_nothing() -> None:
+    """Guard: "there is" after what the place has introduces another object, no pointer back."""
+    interp, _ = interpret("Birch Park has a parking lot. There is a museum by the gate.")
+    assert interp.target_class != "parking", interp
+
+

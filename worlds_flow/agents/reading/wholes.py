@@ -12,7 +12,7 @@ from worlds_flow.agents.reading import vocab as V
 from worlds_flow.agents.reading.generics import Mention
 from worlds_flow.agents.reading.objects import ObjectReader
 from worlds_flow.agents.reading.sentence import Found, SentenceParse, mention_at
-from worlds_flow.agents.reading.words import is_modifier_word
+from worlds_flow.agents.reading.words import is_modifier_word, route_verb
 
 # Verbs by which a named place holds objects ("X has several courts")
 _HAS = {"has", "have", "contains", "holds"}
@@ -24,6 +24,16 @@ def _picks_by(word: str) -> bool:
     """A word that picks one of a group before "one" ("the smaller one", "the western one")."""
     return word in V.SUPERLATIVE_WORDS or word in V.COMPARATIVE_WORDS or \
         word in V.EXTREME_WORDS or word in V.SIDE_ADJECTIVES
+
+
+# Classes of a named place that holds other objects ("Douglas Park: ...", the place's pitches)
+_HOLDERS = {"park", "school", "landuse", "grass"}
+
+
+def _points_there(verb: str, word: str) -> bool:
+    """"go there", "take me there": a going to the place last said, not "there is" (which
+    says what else is there)."""
+    return word == "there" and (route_verb(verb) or verb == "me")
 
 
 class NamedWholeReader(ObjectReader):
@@ -88,10 +98,11 @@ class NamedWholeReader(ObjectReader):
         # ("X has several lawns inside it; find the biggest of them")
         later = [t.low for t in toks[held.end:]] + [t.low for p in self.sp[si + 1:] for t in p.toks]
         if not held.plural:
-            # "Fountain Court has one fountain in it. Go to that fountain.": the one object it
-            # has, pointed back at, is sought inside it
-            if not any(a in ("that", "this") and b == held.head for a, b in zip(
-                    later, later[1:], strict=False)):
+            # "Fountain Court has one fountain in it. Go to that fountain.", "Hadden Park has a
+            # parking lot by X -- go there": the one object it has, pointed back at, is sought
+            # inside it
+            if not any(a in ("that", "this") and b == held.head or _points_there(a, b)
+                       for a, b in zip(later, later[1:], strict=False)):
                 return False
             self.s.target, self.s.target_sent = held, si
             self.s.anchors.append(Found(name, "inside"))
@@ -110,6 +121,25 @@ class NamedWholeReader(ObjectReader):
         ms[ms.index(held)] = one  # the mention is the target ("lawns inside it": not an anchor)
         self.s.target, self.s.target_sent = one, si
         self.s.anchors.append(Found(name, "inside"))  # the objects it has are inside it
+        return True
+
+    def _place_before_colon(self, sp: SentenceParse, si: int, cands: list[Mention]) -> bool:
+        """"Douglas Park: of its four baseball fields, the one closest to X": a named place
+        that heads the sentence before a colon, then an object of another class, is where that
+        object is (as "In Douglas Park, ..."), not the target; "X: a 33-storey tower", an
+        object of the name's own class, still describes the named one (`target.named_target`)."""
+        toks, ms = sp.toks, sp.mentions
+        name = ms[0] if ms else None
+        if name is None or name.kind != "name" or name.cls not in _HOLDERS or \
+                name.start > 1 or name.end + 1 >= len(toks) or toks[name.end].low != ":":
+            return False
+        held = next((m for m in cands if m.start > name.end), None)
+        if held is None or held.cls is None or held.cls == name.cls or \
+                held.start == name.end + 1 and held.det in ("a", "an") or \
+                held.head.rstrip("s") == name.head.rstrip("s"):
+            return False  # "X Community Garden: a small garden": an apposition describing X
+        self.s.target, self.s.target_sent = held, si
+        self.s.anchors.append(Found(name, "inside"))  # the object said is inside the place
         return True
 
     def _has_verb(self, sp: SentenceParse, name: Mention) -> int | None:
