@@ -124,3 +124,11 @@ def test_there_is_points_at_nothing() -> None:
     assert interp.target_class != "parking", interp
 
 
+def test_a_way_walked_ends_at_its_colon(parks: StructuredWorldState) -> None:
+    """Before: "coming along X:" ran on to the first comma, past "the little plaza in Ash Park
+    on that side", so the yardstick "two tennis courts" was sought (vancouver v6 012)."""
+    text = ("coming along East 9th Avenue: the little plaza in Ash Park on that side, roughly "
+            "two tennis courts in size, around 560 m2")
+    interp, _ = interpret(text)
+    assert interp.target_class == "plaza", interp
+    assert _leads(parks, text) == ["w:plaza"] * 3

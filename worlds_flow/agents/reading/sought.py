@@ -149,9 +149,10 @@ class TargetReader(NamedWholeReader):
             if first.endswith("ing") and route_verb(first):
                 # "Walking north up X from Y, the NAME is the building on your right": the
                 # way walked ends at its comma (or semicolon: "Walking along X you come to Y;
-                # the church ..."), what follows is about the sought object
-                comma = next((k for k, t in enumerate(toks) if k > 1 and t.low in (",", ";")),
-                             None)
+                # the church ...", or colon: "coming along X: the little plaza ..., roughly
+                # two tennis courts in size"), what follows is about the sought object
+                comma = next((k for k, t in enumerate(toks) if k > 1
+                              and t.low in (",", ";", ":")), None)
                 if comma is not None and comma + 1 < len(toks):
                     return comma + 1
         return 0
