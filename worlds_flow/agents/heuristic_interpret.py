@@ -51,6 +51,7 @@ from worlds_flow.agents.reading.sentence import (
     norm_relation,
     pointed_back,
     restated_by_it,
+    restates_ground,
 )
 from worlds_flow.agents.reading.storeys import elided_levels
 from worlds_flow.agents.reading.structure import Reader
@@ -214,7 +215,7 @@ def parse_instruction(text: str) -> Parse:
         attrs.merge(A.appositive_attrs(st.post_words))
         for m in st.copula:
             said = A.from_words(m.mods, vehicle=vehicle)
-            if m.cls != t.cls and not {m.cls, t.cls} <= _BUILT_KINDS:
+            if not restates_ground(m, t) and not {m.cls, t.cls} <= _BUILT_KINDS:
                 # "It is a large block": its size, not another thing's colour ("The chapel is a
                 # small grey building": a building's kind names the same building)
                 said.colours, said.colour_options = [], []

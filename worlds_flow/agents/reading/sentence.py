@@ -207,6 +207,12 @@ _SIZE_WORDS = {"big", "large", "small", "wide", "long"}  # "as big as X"
 _SIZE_NOUNS = {"size"}
 
 
+def restates_ground(m: Mention, t: Mention) -> bool:
+    """"The bowling green ..., it's the big green lawn": a noun of the target's class, or of
+    the grass a pitch is marked out on, says the target again (its colour is the target's)."""
+    return m.cls == t.cls or (m.cls, t.cls) == ("grass", "pitch")
+
+
 def compared_with(sp: SentenceParse, m: Mention) -> bool:
     """The mention is what the target is compared with ("far smaller than St. Michael", "so much
     bigger than the little X courtyard"): a look-alike set against the target, not a place it

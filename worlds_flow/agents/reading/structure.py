@@ -19,7 +19,12 @@ from worlds_flow.agents.reading import vocab as V
 from worlds_flow.agents.reading.anchors import AnchorReader
 from worlds_flow.agents.reading.clauses import one_with_modifiers
 from worlds_flow.agents.reading.generics import Mention
-from worlds_flow.agents.reading.sentence import SentenceParse, Structure, mention_at
+from worlds_flow.agents.reading.sentence import (
+    SentenceParse,
+    Structure,
+    mention_at,
+    restates_ground,
+)
 from worlds_flow.agents.reading.target import numbered_member
 from worlds_flow.agents.reading.way import first_met, opens_a_way, way_anchors, way_start
 from worlds_flow.agents.reading.words import is_modifier_word
@@ -111,8 +116,8 @@ class Reader(AnchorReader):
                                                          "one", t.cls, t.subtype, "the", mods,
                                                          "one"))
                         if si == self.s.target_sent and not (
-                                m is not None and m.kind == "generic" and m.cls == t.cls and
-                                _restating_copula(sp, j)):
+                                m is not None and m.kind == "generic" and
+                                restates_ground(m, t) and _restating_copula(sp, j)):
                             continue  # its own sentence's copula is _copula_of_target's, but
                             # "the cricket oval ..., it's the big green oval" restates it
                         if m is not None and m.kind == "generic" and not m.vehicle or (
