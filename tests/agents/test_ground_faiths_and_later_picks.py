@@ -11,7 +11,7 @@ from types import MappingProxyType
 import pytest
 from shapely.geometry import box
 
-from worlds_flow.agents.grounding.facts import SUBTYPE_OPEN, subtype_fact
+from worlds_flow.agents.grounding.kinds import SUBTYPE_OPEN, subtype_fact
 from worlds_flow.agents.heuristic_ground import ground
 from worlds_flow.agents.heuristic_interpret import interpret
 from worlds_flow.geo import LocalFrame

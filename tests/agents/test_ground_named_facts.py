@@ -133,7 +133,7 @@ def test_a_building_that_houses_the_kind_sought_is_of_that_kind(town) -> None:
 
 def test_a_building_housing_another_use_is_no_open_match_for_a_subtype(town) -> None:
     """building=yes leaves "the market" open; building=yes + amenity=theatre does not."""
-    from worlds_flow.agents.grounding.facts import SUBTYPE_OPEN, subtype_fact
+    from worlds_flow.agents.grounding.kinds import SUBTYPE_OPEN, subtype_fact
 
     assert subtype_fact(town.get("osm:way/10"), "marketplace") < SUBTYPE_OPEN  # commercial
     assert subtype_fact(town.get("osm:way/21"), "marketplace") < SUBTYPE_OPEN  # a theatre

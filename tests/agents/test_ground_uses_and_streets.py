@@ -15,7 +15,8 @@ from shapely.geometry import LineString, Point, box
 
 from tests.agents.invented_maps import building
 from worlds_flow.agents.geometry import check_relation
-from worlds_flow.agents.grounding.facts import FULL_MATCH_NOTE, subtype_fact
+from worlds_flow.agents.grounding.facts import FULL_MATCH_NOTE
+from worlds_flow.agents.grounding.kinds import subtype_fact
 from worlds_flow.agents.heuristic_ask import ask
 from worlds_flow.agents.heuristic_ground import ground
 from worlds_flow.agents.heuristic_interpret import interpret

@@ -10,7 +10,8 @@ from shapely.geometry import Point, box
 
 from tests.agents.conftest import FRAME, obj
 from worlds_flow.agents.base import make_agents
-from worlds_flow.agents.grounding.facts import NAMED_TARGET_NOTE, settled_against, subtype_fact
+from worlds_flow.agents.grounding.facts import NAMED_TARGET_NOTE
+from worlds_flow.agents.grounding.kinds import settled_against, subtype_fact
 from worlds_flow.agents.heuristic_ground import ground
 from worlds_flow.agents.heuristic_interpret import interpret
 from worlds_flow.records import Candidate, Interpretation, Outcome, ReasonerRecord, Verdict

@@ -70,7 +70,7 @@ def _venue_world() -> StructuredWorldState:
 
 def test_a_pool_mapped_by_its_kind_is_of_the_class_sought() -> None:
     """The public pool is mapped as amenity=swimming_pool, the older tag: the Judge's class pool
-    takes it as a swimming pool (`grounding.facts.of_kind`, the grounding's own rule), so the
+    takes it as a swimming pool (`grounding.kinds.of_kind`, the grounding's own rule), so the
     named venue every reading ranks first is not passed over for an unnamed basin ranked
     second, of the class by its leisure tag only."""
     named = f"{OWN_NAME_NOTE} ('Stade Nautique')"

@@ -9,7 +9,7 @@ from shapely.geometry import LineString, box
 
 from tests.agents.conftest import FRAME, obj
 from worlds_flow.agents.base import make_agents
-from worlds_flow.agents.grounding.facts import settled_against
+from worlds_flow.agents.grounding.kinds import settled_against
 from worlds_flow.agents.heuristic_ask import ask
 from worlds_flow.records import (
     Anchor,

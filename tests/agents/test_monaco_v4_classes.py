@@ -10,7 +10,7 @@ from shapely.geometry import LineString, box
 
 from tests.agents.conftest import FRAME, obj
 from worlds_flow.agents.base import make_agents
-from worlds_flow.agents.grounding.facts import settled_against, subtype_fact
+from worlds_flow.agents.grounding.kinds import settled_against, subtype_fact
 from worlds_flow.agents.heuristic_interpret import interpret
 from worlds_flow.records import Outcome, Verdict
 from worlds_flow.sws.prior import PriorLayer

@@ -12,7 +12,7 @@ import pytest
 from shapely.geometry import Point, Polygon, box
 
 from worlds_flow.agents.geometry import check_relation, fraction_inside
-from worlds_flow.agents.grounding.facts import SUBTYPE_OPEN, subtype_fact
+from worlds_flow.agents.grounding.kinds import SUBTYPE_OPEN, subtype_fact
 from worlds_flow.agents.heuristic_interpret import interpret
 from worlds_flow.records import Outcome
 from worlds_flow.sws.model import WorldObject

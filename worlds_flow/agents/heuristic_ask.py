@@ -16,14 +16,12 @@ from worlds_flow.agents.grounding.facts import (
     FACT_OK,
     FULL_MATCH_NOTE,
     OWN_NAME_NOTE,
-    STILL_WATERS,
     TIE_BAND,
     area_fact,
     levels_wanted,
-    settled_against,
-    subtype_fact,
     tag_left_open,
 )
+from worlds_flow.agents.grounding.kinds import STILL_WATERS, settled_against, subtype_fact
 from worlds_flow.agents.grounding.predicates import GROUP_NOTE, ranked_from
 from worlds_flow.agents.reading.vocab import USE_KINDS
 from worlds_flow.records import Anchor, Candidate, Interpretation, Request

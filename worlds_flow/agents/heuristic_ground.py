@@ -35,14 +35,13 @@ from worlds_flow.agents.grounding.anchors import (
 )
 from worlds_flow.agents.grounding.facts import (
     TIE_BAND,
-    of_kind,
     score_candidate,
     score_context,
     separate_own,
     stated_facts,
-    used_as,
 )
 from worlds_flow.agents.grounding.generic import distinct, gap_to, relation_for, resolve_generic
+from worlds_flow.agents.grounding.kinds import of_kind, used_as
 from worlds_flow.agents.grounding.names import numbered_as, written_name
 from worlds_flow.agents.grounding.parts import LINE_CLASSES, street_part
 from worlds_flow.agents.grounding.pools import (

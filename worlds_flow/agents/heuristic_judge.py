@@ -13,7 +13,7 @@ Score of an object (any object with a world position, prior or runtime):
 - when the target is absent from the prior (a vehicle), only objects of its class are committable
   while one is known; context objects (parking lots, roads) remain a fallback;
 - an object whose map tags state another kind than the words (parking=surface for "the
-  multi-storey parkade", `grounding.facts.settled_against`) is not committed while one of the
+  multi-storey parkade", `grounding.kinds.settled_against`) is not committed while one of the
   stated kind, or one the map leaves open, is a candidate;
 - what perception saw on the object the description names, of the kind sought (the basin inside
   the named public pool), is that object seen: its credit goes to the named object.
@@ -49,7 +49,7 @@ from worlds_flow.agents.evidence import (
     views,
 )
 from worlds_flow.agents.geometry import fraction_inside
-from worlds_flow.agents.grounding.facts import UMBRELLA_CLASSES, of_kind, settled_against
+from worlds_flow.agents.grounding.kinds import UMBRELLA_CLASSES, of_kind, settled_against
 from worlds_flow.agents.heuristic_reasoner import matching_spec, sought_specs
 from worlds_flow.errors import UnknownIdError
 from worlds_flow.records import Candidate, JudgeDecision, Outcome, ReasonerRecord, Verdict
@@ -99,7 +99,7 @@ class HeuristicJudge:
                     if r.interpretation.target_subtype), None)
 
         def of_class(o: WorldObject) -> bool:
-            # What the class word names (`grounding.facts.of_kind`: the public pool mapped as
+            # What the class word names (`grounding.kinds.of_kind`: the public pool mapped as
             # amenity=swimming_pool), and an object of an umbrella class of the kind sought (the
             # beer garden sought as a garden is the map's amenity=biergarten, `grounding.pools`).
             return target_cls is not None and (of_kind(o, target_cls, sub) or (

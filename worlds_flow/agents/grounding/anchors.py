@@ -9,8 +9,8 @@ from collections.abc import Sequence
 from dataclasses import replace
 
 from worlds_flow.agents.geometry import fraction_inside, place_reach
-from worlds_flow.agents.grounding.facts import UMBRELLA_CLASSES, of_kind, uses_of
 from worlds_flow.agents.grounding.generic import extent_rank, gap_to, resolve_generic
+from worlds_flow.agents.grounding.kinds import UMBRELLA_CLASSES, of_kind, uses_of
 from worlds_flow.agents.grounding.names import name_match, own_names
 from worlds_flow.agents.grounding.parts import (
     LINE_CLASSES,

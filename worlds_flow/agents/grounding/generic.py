@@ -8,7 +8,7 @@ import random
 from collections.abc import Iterable, Sequence
 
 from worlds_flow.agents.geometry import place_reach
-from worlds_flow.agents.grounding.facts import UMBRELLA_CLASSES, kin_of, uses_of
+from worlds_flow.agents.grounding.kinds import UMBRELLA_CLASSES, kin_of, uses_of
 from worlds_flow.agents.heuristic_interpret import ParsedAnchor
 from worlds_flow.records import Interpretation
 from worlds_flow.sws.model import WorldObject

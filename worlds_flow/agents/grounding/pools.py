@@ -9,14 +9,8 @@ import shapely
 
 from worlds_flow.agents.geometric_requests import is_direction
 from worlds_flow.agents.geometry import NEAR_M, fraction_inside
-from worlds_flow.agents.grounding.facts import (
-    UMBRELLA_CLASSES,
-    apart,
-    levels_wanted,
-    of_kind,
-    stated_contents,
-    subtype_fact,
-)
+from worlds_flow.agents.grounding.facts import apart, levels_wanted, stated_contents
+from worlds_flow.agents.grounding.kinds import UMBRELLA_CLASSES, of_kind, subtype_fact
 from worlds_flow.agents.grounding.predicates import measured_from, ranked_from
 from worlds_flow.agents.heuristic_interpret import ParsedAnchor
 from worlds_flow.records import Interpretation

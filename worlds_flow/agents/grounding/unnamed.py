@@ -12,8 +12,9 @@ from collections.abc import Sequence
 import shapely
 from shapely.strtree import STRtree
 
-from worlds_flow.agents.grounding.facts import area_fact, kin_of, relation_facts, uses_of
+from worlds_flow.agents.grounding.facts import area_fact, relation_facts
 from worlds_flow.agents.grounding.generic import distinct, not_the_kind_sought
+from worlds_flow.agents.grounding.kinds import kin_of, uses_of
 from worlds_flow.agents.heuristic_interpret import ParsedAnchor
 from worlds_flow.records import Interpretation
 from worlds_flow.sws.model import WorldObject

@@ -1,7 +1,7 @@
 """Whose place of worship it is: "the synagogue", "the greek orthodox church", "the mosque". The
 map tags it (religion=jewish, denomination=greek_orthodox), so the word is a map fact that
 singles the place out among the churches around, not a look from above. Read into the target's
-subtype; `grounding.facts.subtype_fact` checks it against those tags."""
+subtype; `grounding.kinds.subtype_fact` checks it against those tags."""
 
 from __future__ import annotations
 

@@ -1,0 +1,109 @@
+"""What the map says an object is: its uses, its kind among an umbrella class's, and the
+subtype the words imply (a faith, a still water, a monument) read from its tags."""
+
+from __future__ import annotations
+
+from worlds_flow.agents.reading.faiths import RELIGIONS, same_faith
+from worlds_flow.sws.model import WorldObject
+
+SUBTYPE_OPEN = 0.5  # the value of a subtype fact the map leaves open (building=yes)
+
+# tags that say what it is for (power=substation on an industrial plot)
+_USE_KEYS = ("amenity", "tourism", "shop", "leisure", "parking", "power")
+# Classes that gather many kinds of things (amenity=bank, =restaurant, =statue; shop=*; a
+# tourism=museum point): objects of them are found by the kind the words name, not by the class.
+UMBRELLA_CLASSES = ("amenity", "poi", "shop")
+
+
+def uses_of(o: WorldObject) -> set[str]:
+    """What the map's tags say the object is for (amenity / tourism / shop / ... values)."""
+    return {v for k in _USE_KEYS if (v := o.tags.get(k)) is not None}
+
+
+# Kinds the map tags one for another: a gym is leisure=sports_centre or leisure=fitness_centre.
+KIN_KINDS: tuple[frozenset[str], ...] = (frozenset({"sports_centre", "fitness_centre"}),)
+
+
+def kin_of(kind: str) -> set[str]:
+    """The kind and the kinds the map tags for it (`KIN_KINDS`)."""
+    return {kind}.union(*(kin for kin in KIN_KINDS if kind in kin))
+
+
+def used_as(o: WorldObject, kind: str) -> bool:
+    """The map says the object is of that kind or for that use, or for a use it tags for it
+    (`KIN_KINDS`: a gym mapped leisure=fitness_centre), whatever its class."""
+    return bool(kin_of(kind) & {o.subtype, *uses_of(o)})
+
+
+def of_kind(o: WorldObject, cls: str, subtype: str | None) -> bool:
+    """The object is what the class word names: of that class, or, for a word of an umbrella
+    class with its kind ("museum" reads as poi museum), a building whose tags say it houses that
+    kind (a museum mapped on its building: building=yes + tourism=museum); and an object of an
+    umbrella class whose kind is the class (amenity=swimming_pool, the older tag of a public
+    pool, for "the swimming pool")."""
+    if o.is_a(cls) or o.cls in UMBRELLA_CLASSES and o.subtype == cls:
+        return True
+    return cls in UMBRELLA_CLASSES and subtype is not None and o.is_a("building") and \
+        subtype in uses_of(o)
+
+
+# Tag values mappers write for a kind the reading names by another value: sport=football is
+# how much of Europe tags the soccer pitch (the reading's "football pitch" is sport=soccer).
+MAP_SPELLINGS: dict[str, str] = {"football": "soccer"}
+
+
+def subtype_fact(o: WorldObject, sub: str) -> float:
+    """The subtype the words imply (house, office, hotel ...), read from the map's tags: 1 when a
+    tag says it or the object is of the class it names (a "school building" the map classes as a
+    school), 0.5 when the map leaves it open (building=yes, or a subtype that only restates
+    the class: natural=water with no water=* is just "water", any pond or lake; and no use
+    tag), else 0.1 (a building=yes that houses a pub is no open match for "the market")."""
+    uses = uses_of(o)
+    if sub in {o.subtype, MAP_SPELLINGS.get(o.subtype or ""), o.tags.get("building"),
+               o.tags.get("religion"), *uses} or o.is_a(sub):
+        return 1.0
+    if o.is_a("place_of_worship") and sub not in RELIGIONS.values():
+        return faith_fact(o, sub)
+    if sub in STILL_WATERS and o.subtype in STILL_WATERS:
+        return SUBTYPE_OPEN  # people call a small lake a pond, and mappers too: no contradiction
+    if sub in MONUMENTS and o.subtype in MONUMENTS:
+        # "the Havis Amanda statue" is a tourism=artwork, artwork_type=sculpture
+        kinds = {o.tags.get("artwork_type"), o.tags.get("memorial"), o.tags.get("historic")}
+        return 1.0 if kinds & MONUMENTS.get(sub, frozenset()) else SUBTYPE_OPEN
+    return SUBTYPE_OPEN if o.subtype in (None, "yes", o.cls) and not uses else 0.1
+
+
+def settled_against(o: WorldObject, sub: str) -> bool:
+    """The map states another kind of the object than the words (parking=surface for "the
+    multi-storey parkade", sport=tennis for "the soccer pitch"): its tag settles it, and nothing
+    seen or measured makes it the kind stated. Not a kind the map leaves open (no subtype, or
+    one that only restates the class), nor a building's use: building=commercial, =residential
+    are loose kinds that hold offices and houses (`subtype_fact` weighs those)."""
+    if o.is_a("building") or o.subtype in (None, "yes", o.cls):
+        return False
+    return subtype_fact(o, sub) < SUBTYPE_OPEN
+
+
+def faith_fact(o: WorldObject, denomination: str) -> float:
+    """A stated denomination ("the greek orthodox church") against the map's denomination tag:
+    1 when it says it (or a branch of it), open when the map leaves it unsaid, else 0.1 (a
+    roman_catholic church is not the greek orthodox one)."""
+    have = o.tags.get("denomination")
+    if have is None:
+        return SUBTYPE_OPEN
+    return 1.0 if same_faith(have, denomination) else 0.1
+
+
+# What people call a statue or a monument the map tags as a work of art or a memorial
+# (tourism=artwork + artwork_type=*, historic=memorial + memorial=*): one of these kinds leaves
+# the word open, and the object's own type tag, if one of the word's kinds, confirms it.
+_STATUES = frozenset({"statue", "sculpture", "bust"})
+_MEMORIALS = frozenset({"monument", "memorial"})
+MONUMENTS: dict[str, frozenset[str]] = {
+    "statue": _STATUES, "sculpture": _STATUES, "bust": _STATUES,
+    "monument": _MEMORIALS, "memorial": _MEMORIALS, "artwork": _STATUES | _MEMORIALS}
+
+
+# Kinds of still water (water=*) the words "lake" / "pond" name: the map's tag confirms the word
+# the description uses, the other kind leaves it open.
+STILL_WATERS = frozenset({"lake", "pond", "reservoir", "basin", "natural"})
