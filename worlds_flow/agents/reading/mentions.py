@@ -22,8 +22,15 @@ from worlds_flow.agents.reading.generics import (
     Mention,
     span_text,
 )
-from worlds_flow.agents.reading.lower_names import LowerNames, verb_or_adverb
+from worlds_flow.agents.reading.lower_names import verb_or_adverb
 from worlds_flow.agents.reading.name_heads import NAME_HEADS, ROAD_HEADS
+from worlds_flow.agents.reading.name_links import (
+    CONNECTORS,
+    DEDICATION_PLACES,
+    NAME_NUMBER,
+    ROMANCE_LINKS,
+    NameLinks,
+)
 from worlds_flow.agents.reading.streets import (
     core_end,
     is_square_name,
@@ -53,8 +60,6 @@ _INTO_AREA = {"inside", "within"}
 _COURTS = {"court"}
 _DASH = re.compile(r"[-\u2013\u2014]")
 _AREA_HEADS = {"park", "plaza", "grass"}
-_CONNECTORS = {"of", "the", "and", "de", "la", "le", "du", "del", "da", "von", "der", "des", "do",
-               "dos", "das"}
 _CAP_PART_BREAK = {"side", "edge", "corner", "front", "back", "part", "section", "entrance",
                    "top", "bottom", "middle", "half"}
 _PART_DETERMINERS = {"the", "its", "their", "this", "that", "a", "an"}
@@ -65,24 +70,10 @@ _SERVING_HEADS = {"school", "college", "academy", "university", "hospital", "ins
                   "centre", "center", "home", "society", "foundation", "library"}
 # Prepositions that stand inside a shop's or pub's name ("Pets at Home")
 _TITLE_PREPOSITIONS = {"at", "in", "on"}
-_ROMANCE_LINKS = _CONNECTORS - {"of", "the", "and"}  # "de", "do", "du" ... inside a name
-# A saint's name said with where its church stands: "St Andrew by the Wardrobe", "St Martin
-# within Ludgate", "St Botolph without Aldgate", "St Peter upon Cornhill"
-_SAINT_WORDS = {"st", "saint", "saints", "ss", "ste"}
-_DEDICATION_PLACES = {"by", "within", "without", "upon"}
-# Words that follow a whole noun phrase, never a count's number (a count needs its noun: "3
-# doors"): "Gate 20 is ...", "Lounge 33 and the bank"
-_AFTER_A_NAME = V.CLAUSE_WORDS | {"is", "was", "has", "stands", "and", "or", "then"}
 # A small feature named after the place it stands in, as the map tags it: "the Carter Lane
 # Gardens drinking fountain" is amenity=drinking_water (a fountain named for itself, "London's
 # first drinking fountain", may be amenity=fountain: the target keeps the noun's class)
 _NAMED_FEATURES = {("drinking", "fountain"): ("amenity", "drinking_water")}
-_NAME_NUMBER = re.compile(r"\d{1,4}[a-z]?")  # "4", "39", "2b": tells numbered siblings apart
-
-
-def _vehicle_word(low: str) -> bool:
-    ow = object_word(low)
-    return ow is not None and ow[0] == "vehicle"
 
 
 # A road's number ("A38", "M6", "B4127", "I-95") or a motorway junction's ("J6")
@@ -93,7 +84,7 @@ _ROAD_NUMBER = re.compile(r"(?:[ABM]\d{1,4}(?:\(M\))?|I-\d{1,3}|J\d{1,2}[a-z]?)"
 _REGION_WORDS = {"city", "town"}
 
 
-class Chunker(LowerNames):
+class Chunker(NameLinks):
     """Finds the mentions of one sentence (token list) of the normalised text: its names, and
     the generic phrases of `GenericPhrases`."""
 
@@ -136,61 +127,6 @@ class Chunker(LowerNames):
             # opens a capitalised street name is the name's
         return not (t.low in V.COMMON or t.low in V.DETERMINERS or t.low in V.PART_NOUNS)
 
-    def _paired_name(self, i: int, j: int) -> bool:
-        """"the Fox and Hounds": after "the", two single capitalised words of no known class
-        joined by "and" (at token j) are one name, as pubs are named; not after "between" ("between
-        the Odeon and Boots" names two places), nor vocabulary words ("the Park and Ride"). A
-        vehicle noun may be one of the two ("the Coach and Horses"): a vehicle is no map place,
-        so a capitalised one there is a name's word."""
-        toks = self.toks
-        if j != i + 1 or i == 0 or toks[i - 1].low != "the" or j + 1 >= len(toks):
-            return False
-        a, b = toks[i], toks[j + 1]
-        after = toks[j + 2] if j + 2 < len(toks) else None
-        if not b.cap or b.punct or after is not None and after.cap and not after.punct:
-            return False
-        if self._between_open(i) or i > 1 and toks[i - 2].low in ("both", "either", "neither"):
-            return False  # "adjoining both the Hofbräuhaus and Schuhbeck's": two places
-        return all(name_head(w.low) is None and not w.low.endswith(".") and (
-            not known(w.low) or _vehicle_word(w.low)) for w in (a, b))
-
-    def _between_open(self, i: int) -> bool:
-        """A "between" before token i still waits for its "and": neither an "and" nor another
-        relation stands between them ("between the Odeon and Boots"). One whose pair was closed
-        earlier ("between a red car and a van in the car park of the Fox and Hounds", "between
-        two vans behind the X") does not govern what follows."""
-        k = next((k for k in range(i - 1, -1, -1) if self.toks[k].low == "between"), None)
-        return k is not None and not any(self.toks[j].low in ("and", "&") or self.rel_start(j)
-                                         for j in range(k + 1, i))
-
-    def _dedication_place(self, i: int, j: int) -> bool:
-        """"St Andrew by the Wardrobe": the lower-case word of place at token j ("by the",
-        "within", "without", "upon") and the capitalised word after it go on with a saint's name
-        (a saint and at least one word, none possessive): the church's own name, not a place by
-        it ("St Paul's by the river" is near the river)."""
-        toks = self.toks
-        if toks[i].low.rstrip(".") not in _SAINT_WORDS or j - i < 2 or \
-                toks[j - 1].low.endswith(("'s", "'")) or j + 1 >= len(toks):
-            return False
-        k = j + 2 if toks[j].low == "by" and toks[j + 1].low == "the" else j + 1
-        if toks[j].low == "by" and k == j + 1:
-            return False  # "St Mary by Ludgate Hill": "by" alone says near
-        return k < len(toks) and toks[k].cap and not toks[k].punct
-
-    def _titled_phrase(self, j: int) -> bool:
-        """"the Pets at Home": a preposition at token j between a capitalised word and one
-        capitalised common noun that ends the run, with no article (a place after "at" needs
-        one: "at the Home"), is a phrase inside a name; "the Aldi on Kilnsey Road", "the Costa
-        at Kingsway" (a street, a proper word) are two places."""
-        toks = self.toks
-        if not toks[j - 1].cap or toks[j - 1].punct or j + 1 >= len(toks):
-            return False
-        w = toks[j + 1]
-        ow = object_word(w.low)
-        if not w.cap or w.punct or ow is None or ow[0] == "vehicle" or name_head(w.low):
-            return False
-        return j + 2 >= len(toks) or toks[j + 2].punct or not toks[j + 2].cap
-
     def _descriptor_opening(self, i: int) -> bool:
         """A capitalised word opening a sentence before two or more lower-case words that end
         in an object noun is the noun phrase's first modifier, not a name ("Charming detached
@@ -216,42 +152,6 @@ class Chunker(LowerNames):
         """A capitalised street suffix at token k ("St", "Lane", "Ave.")."""
         return k < len(self.toks) and self.toks[k].cap and \
             self.toks[k].low.rstrip(".") in ROAD_HEADS
-
-    def _name_number(self, j: int) -> bool:
-        """A bare number right after a capitalised name word that ends the phrase ("Bentall 4,",
-        "Terminal 2 on X", "Pier 39 Plaza"): it tells that object from its numbered siblings, so
-        it belongs to the name; so before a verb of going ("From Midtown 322 go west"; not
-        "3 turns", a noun), a copula, a conjunction or a clause word ("Gate 20 is ..."); not a
-        count or a distance ("X Road 3 doors down", "200 m")."""
-        toks = self.toks
-        t = toks[j]
-        if not (_NAME_NUMBER.fullmatch(t.low) and toks[j - 1].cap and not toks[j - 1].punct):
-            return False
-        if j + 1 >= len(toks):
-            return True
-        nxt = toks[j + 1]
-        return nxt.punct or nxt.cap or self.rel_start(j + 1) or nxt.low in ("-", "–", "—") or \
-            self._dated(j + 1) or route_verb(nxt.low) and not nxt.low.endswith("s") or \
-            nxt.low in _AFTER_A_NAME
-
-    def _dated(self, j: int) -> bool:
-        """A Romance article or preposition at j, then a capitalised word: a date or number
-        inside the name goes on ("Campo 24 de Agosto", "Rua 31 de Janeiro", "Rue du 4
-        Septembre"); "of", "and" and "the" do not ("Terminal 2 of the airport")."""
-        toks = self.toks
-        return toks[j].low in _ROMANCE_LINKS and j + 1 < len(toks) and toks[j + 1].cap and \
-            not toks[j + 1].punct
-
-    def _dedication(self, i: int) -> bool:
-        """A name after "<object noun> of" ("the church of St. Anne and St. Agnes", "the
-        school of Saints Peter and Paul") is a dedication or title that may hold an "and"; a
-        part noun ("the corner of A and B") or "between" is not one."""
-        toks = self.toks
-        if i < 2 or toks[i - 1].low != "of":
-            return False
-        prev = toks[i - 2].low
-        return object_word(prev) is not None and prev not in V.PART_NOUNS and \
-            name_head(prev) is not None
 
     def _name_at(self, i: int) -> Mention | None:
         toks = self.toks
@@ -283,13 +183,13 @@ class Chunker(LowerNames):
                     j + 1 < len(toks) and toks[j + 1].cap and not toks[j + 1].punct:
                 j += 1  # "City of London School for Girls": one name
                 continue
-            if t.low in _DEDICATION_PLACES and self._dedication_place(i, j):
+            if t.low in DEDICATION_PLACES and self._dedication_place(i, j):
                 j += 2 if toks[j + 1].low == "the" else 1  # "St Andrew by the Wardrobe"
                 continue
             if t.low in _TITLE_PREPOSITIONS and self._titled_phrase(j):
                 j += 2  # "Pets at Home": a preposition inside a shop's name
                 continue
-            if t.low in _CONNECTORS and j + 1 < len(toks):
+            if t.low in CONNECTORS and j + 1 < len(toks):
                 nxt = toks[j + 1]
                 after_head = name_head(toks[j - 1].low) is not None
                 if t.low == "and" and self._paired_name(i, j):
@@ -303,7 +203,7 @@ class Chunker(LowerNames):
                 if nxt.cap and not nxt.punct:
                     j += 1
                     continue
-                if t.low in _ROMANCE_LINKS and _NAME_NUMBER.fullmatch(nxt.low) and \
+                if t.low in ROMANCE_LINKS and NAME_NUMBER.fullmatch(nxt.low) and \
                         j + 2 < len(toks) and (toks[j + 2].cap and not toks[j + 2].punct
                                                or self._dated(j + 2)):
                     j += 2  # "Rue du 4 Septembre", "Jardín del 2 de Mayo": a date in the name
@@ -313,7 +213,7 @@ class Chunker(LowerNames):
                     j += 1
                     continue
                 if (t.low in ("and", "of") and nxt.low == "the" or t.low != "and" and nxt.low in
-                        _CONNECTORS - {"and"}) and j + 2 < len(toks) and toks[j + 2].cap:
+                        CONNECTORS - {"and"}) and j + 2 < len(toks) and toks[j + 2].cap:
                     j += 2  # "St. Teresa of the Child Jesus", "Our Lady and the English Martyrs"
                     continue  # "Place de la Concorde", "Huis van der Valk"
                 break
@@ -332,7 +232,7 @@ class Chunker(LowerNames):
                 continue
             break
         # trim trailing connectors
-        while j > i + 1 and toks[j - 1].low in _CONNECTORS:
+        while j > i + 1 and toks[j - 1].low in CONNECTORS:
             j -= 1
         if j == i + 1 and i and toks[i - 1].low == "the" and toks[i].low in _REGION_WORDS:
             return None  # "the biggest church in the City": the city the map is of, as in
