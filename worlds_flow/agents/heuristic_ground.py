@@ -41,7 +41,7 @@ from worlds_flow.agents.grounding.facts import (
     stated_facts,
 )
 from worlds_flow.agents.grounding.generic import distinct, gap_to, relation_for, resolve_generic
-from worlds_flow.agents.grounding.kinds import of_kind, used_as
+from worlds_flow.agents.grounding.kinds import of_kind, used_as, where_it_stands
 from worlds_flow.agents.grounding.names import numbered_as, written_name
 from worlds_flow.agents.grounding.parts import LINE_CLASSES, street_part
 from worlds_flow.agents.grounding.pools import (
@@ -113,6 +113,10 @@ def ground(
     parse = replace(parse, anchors=[replace(a, named=True) if not a.named and not a.vehicle
                                     and written_name(sws, a.phrase, turns) else a
                                     for a in parse.anchors])
+    # "the pier on the river": where every object of the kind stands tells none apart
+    parse = replace(parse, anchors=[a for a in parse.anchors if a.named or a.second is not None
+                                    or is_direction(a.relation)
+                                    or not where_it_stands(interp.target_subtype, a.head_class)])
     named = [a for a in parse.anchors if a.named]
     generic = [a for a in parse.anchors if not a.named]
     resolved: list[WorldObject] = []

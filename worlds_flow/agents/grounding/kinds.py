@@ -104,6 +104,18 @@ MONUMENTS: dict[str, frozenset[str]] = {
     "monument": _MEMORIALS, "memorial": _MEMORIALS, "artwork": _STATUES | _MEMORIALS}
 
 
+# Where every object of a kind stands: a pier or a jetty is built out over the water. "The pier on
+# the river" says what a pier is, not which one (and the map may hold that water only as a
+# buried stream, or not at all): no place to seek it by.
+STANDS_ON: dict[str, frozenset[str]] = {"pier": frozenset({"waterway", "water"})}
+
+
+def where_it_stands(subtype: str | None, place_cls: str | None) -> bool:
+    """An unnamed place of class ``place_cls`` is where every object of kind ``subtype`` stands
+    (`STANDS_ON`)."""
+    return subtype is not None and place_cls in STANDS_ON.get(subtype, frozenset())
+
+
 # Kinds of still water (water=*) the words "lake" / "pond" name: the map's tag confirms the word
 # the description uses, the other kind leaves it open.
 STILL_WATERS = frozenset({"lake", "pond", "reservoir", "basin", "natural"})

@@ -1,0 +1,76 @@
+"""Issue 11, london-unseen-v12 006 / 010 / 011, four classes. Where every object of the kind
+stands ("the pier on the river") tells none apart; a column is a monument's form ("a tall
+column standing in the square"), not the unit a car park's rows are counted in; "Find it, it's
+north of X" places the target (no restart of "it" in "it, it's"); a name the map gives to a few
+pieces, or one resolved without its class word ("the X Bar gateway"), is the piece by the other
+places, the piece that holds one of them first. Invented sentences and maps."""
+
+from __future__ import annotations
+
+from types import MappingProxyType
+
+from shapely.geometry import LineString, box
+
+from tests.agents.invented_maps import mapped
+from worlds_flow.agents.heuristic_ground import ground
+from worlds_flow.agents.heuristic_interpret import interpret
+from worlds_flow.geo import LocalFrame
+from worlds_flow.sws.model import WorldObject
+from worlds_flow.sws.prior import PriorLayer
+from worlds_flow.sws.state import StructuredWorldState
+
+SEEDS = (0, 7919, 15838, 23757, 31676)  # the five Reasoners' seeds
+
+
+def _world(objs: list[WorldObject], tag: str) -> StructuredWorldState:
+    return StructuredWorldState(PriorLayer.from_objects(objs, LocalFrame(51.51, -0.1),
+                                                        source=f"memory:{tag}", content_hash=tag))
+
+
+def _line(oid: str, cls: str, sub: str, geom, name: str) -> WorldObject:
+    return WorldObject(id=oid, cls=cls, subtype=sub, footprint=geom, also=(),
+                       names=MappingProxyType({"name": name}),
+                       tags=MappingProxyType({"name": name}))
+
+
+def _leads(sws: StructuredWorldState, text: str) -> list[str]:
+    out = []
+    for seed in SEEDS:
+        interp, parse = interpret(text, seed=seed)
+        g = ground(interp, parse, sws, seed=seed, instruction=text)
+        out.append(g.candidates[0].object_id)
+    return out
+
+
+def _anchor_ids(sws: StructuredWorldState, text: str, phrase: str) -> list[tuple[str, ...]]:
+    out = []
+    for seed in SEEDS:
+        interp, parse = interpret(text, seed=seed)
+        g = ground(interp, parse, sws, seed=seed, instruction=text)
+        out.append(next(a.object_ids for a in g.anchors if a.phrase == phrase))
+    return out
+
+
+# --- a pier on the river ------------------------------------------------------------------------
+def _piers() -> StructuredWorldState:
+    stream = _line("w:fleet", "waterway", "river", LineString([(0, 0), (0, 300)]), "The Fleet")
+    big = mapped("w:big", box(20, -10, 60, 4), {"man_made": "pier", "area": "yes"})  # 560 m²
+    mid = mapped("w:mid", box(400, -10, 417, 0), {"man_made": "pier", "area": "yes"})  # 170 m²
+    tiny = mapped("w:tiny", box(600, -10, 604, -6), {"man_made": "pier", "area": "yes"})
+    shop = mapped("w:shop", box(10, 40, 23, 53), {"landuse": "retail"})  # 169 m², by the stream
+    return _world([stream, big, mid, tiny, shop], "piers-v12")
+
+
+def test_the_pier_on_the_river_is_sought_by_its_size_not_by_a_stream() -> None:
+    """Before: "the river" was the one waterway the map holds (a buried stream), every pier
+    but the large one lay beyond reach of it, and the landuse plots by the stream led."""
+    text = "find the pier on the river that is roughly 170 square metres"
+    assert _leads(_piers(), text) == ["w:mid"] * len(SEEDS)
+
+
+def test_a_named_river_still_places_the_pier() -> None:
+    """Guard: a named river is a place the words choose, not what a pier is."""
+    interp, parse = interpret("the pier on The Fleet")
+    g = ground(interp, parse, _piers(), seed=0, instruction="the pier on The Fleet")
+    assert [a.object_ids for a in g.anchors] == [("w:fleet",)]
+
