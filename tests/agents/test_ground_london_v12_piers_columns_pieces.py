@@ -9,9 +9,11 @@ from __future__ import annotations
 
 from types import MappingProxyType
 
-from shapely.geometry import LineString, box
+from shapely.geometry import LineString, Point, box
 
 from tests.agents.invented_maps import mapped
+from tests.agents.reading_views import anchors_of
+from worlds_flow.agents.grounding.kinds import subtype_fact
 from worlds_flow.agents.heuristic_ground import ground
 from worlds_flow.agents.heuristic_interpret import interpret
 from worlds_flow.geo import LocalFrame
@@ -73,4 +75,32 @@ def test_a_named_river_still_places_the_pier() -> None:
     interp, parse = interpret("the pier on The Fleet")
     g = ground(interp, parse, _piers(), seed=0, instruction="the pier on The Fleet")
     assert [a.object_ids for a in g.anchors] == [("w:fleet",)]
+
+
+# --- a column -----------------------------------------------------------------------------------
+def test_a_column_standing_in_a_square_is_sought() -> None:
+    """Before: "column" was no object word, and "the square" it stands in was the target."""
+    interp, _p = interpret("In Elm Square there's a tall column standing in the square.")
+    assert (interp.target_class, interp.target_subtype) == ("poi", "column")
+    assert [(a.phrase, a.relation) for a in interp.anchors] == [("Elm Square", "inside")]
+
+
+def test_a_counted_column_of_cars_is_no_monument() -> None:
+    """Guard: the column a car park's rows are counted in, and a portico's columns."""
+    for text in ("red car at the top of the 3rd column from the left in the car park of the "
+                 "Elm Tavern", "the blue car in the leftmost column of cars in the parking lot",
+                 "It's the parking lot for the church. The church is the white one with the "
+                 "columns."):
+        assert all(a[2] != "poi" for a in anchors_of(text)), text
+
+
+def test_a_column_is_a_monument_of_that_form() -> None:
+    """Its form tag confirms the word (memorial=column, artwork_type=column); a monument whose
+    form the map leaves unsaid is an open match; a museum is none."""
+    def poi(tags: dict[str, str]) -> WorldObject:
+        return mapped("n:x", Point(0, 0), {"name": "X", **tags})
+    assert subtype_fact(poi({"historic": "memorial", "memorial": "column"}), "column") == 1.0
+    assert subtype_fact(poi({"tourism": "artwork", "artwork_type": "column"}), "column") == 1.0
+    assert subtype_fact(poi({"historic": "monument"}), "column") == 0.5
+    assert subtype_fact(poi({"tourism": "museum"}), "column") < 0.5
 

@@ -101,7 +101,9 @@ _STATUES = frozenset({"statue", "sculpture", "bust"})
 _MEMORIALS = frozenset({"monument", "memorial"})
 MONUMENTS: dict[str, frozenset[str]] = {
     "statue": _STATUES, "sculpture": _STATUES, "bust": _STATUES,
-    "monument": _MEMORIALS, "memorial": _MEMORIALS, "artwork": _STATUES | _MEMORIALS}
+    "monument": _MEMORIALS, "memorial": _MEMORIALS, "artwork": _STATUES | _MEMORIALS,
+    # a column or an obelisk is a monument's form: memorial=column, artwork_type=obelisk say it
+    "column": frozenset({"column"}), "obelisk": frozenset({"obelisk"})}
 
 
 # Where every object of a kind stands: a pier or a jetty is built out over the water. "The pier on

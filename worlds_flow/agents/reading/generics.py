@@ -180,6 +180,13 @@ class GenericPhrases:
                 if head in ("lane", "lanes") and (end < len(toks) and toks[end].low == "of" or any(
                         m in V.ORDINAL_WORDS or m[:1].isdigit() for m in mods)):
                     return None  # "the third lane (of the car park)": a part; "a narrow lane"
+                if head_cls[0] == "poi" and head in V.UNIT_WORDS and (
+                        end < len(toks) and toks[end].low in ("of", "from")
+                        or head.endswith("s") or any(
+                            m in V.ORDINAL_WORDS or m[:1].isdigit() or m.endswith("most")
+                            for m in mods)):
+                    return None  # "the 3rd column of cars", "the leftmost column": a unit a
+                    # group is counted in, no monument; nor "the columns" of a portico
                 # a count of the objects, not of their storeys ("the 4 storey office block")
                 counts = [m for k, m in enumerate(mods) if mods[k + 1:k + 2] == [] or
                           mods[k + 1] not in V.LEVEL_WORDS]

@@ -87,6 +87,9 @@ _PRIOR: dict[str, tuple[str, str | None]] = {
     "cafe": ("amenity", "cafe"), "library": ("amenity", "library"), "museum": ("poi", "museum"),
     # the map tags statues and monuments historic=* / tourism=artwork: the poi class
     "statue": ("poi", "statue"), "monument": ("poi", "monument"),
+    # a column or an obelisk standing as a monument: historic=monument / =memorial (memorial=column
+    # says its form when tagged) or tourism=artwork (artwork_type=column)
+    "column": ("poi", "column"), "obelisk": ("poi", "obelisk"),
     "cinema": ("amenity", "cinema"), "theatre": ("amenity", "theatre"),
     "theater": ("amenity", "theatre"),
     "gallery": ("poi", "gallery"), "bank": ("amenity", "bank"),
