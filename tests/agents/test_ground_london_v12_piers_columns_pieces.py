@@ -16,6 +16,7 @@ from tests.agents.reading_views import anchors_of
 from worlds_flow.agents.grounding.kinds import subtype_fact
 from worlds_flow.agents.heuristic_ground import ground
 from worlds_flow.agents.heuristic_interpret import interpret
+from worlds_flow.agents.reading.speech import fluent
 from worlds_flow.geo import LocalFrame
 from worlds_flow.sws.model import WorldObject
 from worlds_flow.sws.prior import PriorLayer
@@ -103,4 +104,17 @@ def test_a_column_is_a_monument_of_that_form() -> None:
     assert subtype_fact(poi({"tourism": "artwork", "artwork_type": "column"}), "column") == 1.0
     assert subtype_fact(poi({"historic": "monument"}), "column") == 0.5
     assert subtype_fact(poi({"tourism": "museum"}), "column") < 0.5
+
+
+# --- "Find it, it's north of X" -----------------------------------------------------------------
+def test_it_said_twice_is_no_restart() -> None:
+    """Before: "it, it's" read as the restart "it, it" and left "Find it's north of X"."""
+    assert fluent("Find it, it's north of Elm Bar.") == "Find it, it's north of Elm Bar."
+    assert fluent("the, the red car") == "the red car"
+
+
+def test_a_request_for_it_opens_a_clause_about_the_target() -> None:
+    """Before: "Find it, it's north of X" was a sentence of another subject: no anchor."""
+    got = anchors_of("There's a statue. Find it, it's north of Elm Bar.")
+    assert ("Elm Bar", "north_of") in [a[:2] for a in got], got
 

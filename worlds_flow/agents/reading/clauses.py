@@ -109,6 +109,14 @@ def _goes_to_the_extreme(lead: list[str]) -> bool:
         not after or after[0] in ("one", "of", ".", "!", ";", ","))
 
 
+def _goes_to_it(lead: list[str]) -> bool:
+    """"Find it, it's north of X", "Go to it: it stands by Y": an order to go to "it" (the
+    object said before) opens a clause about the target; what follows places it."""
+    verb = next((len(v) for v in _GOING_TO if lead[:len(v)] == v), 0)
+    return bool(verb) and lead[verb:verb + 2] in (["it", ","], ["it", ":"], ["it", ";"],
+                                                  ["it", "-"], ["it", "."])
+
+
 class ClauseReader:
     """Per-sentence parses of one normalised text, and what each clause says of whom."""
 
@@ -179,7 +187,7 @@ class ClauseReader:
         picked = [t.low for t in toks]
         picked = picked[group_opener_end(picked):]
         if self._picks_the_target(picked[:4]) or _goes_to_the_extreme(picked[:6]) or \
-                ordinal_fragment(picked[:2]):
+                ordinal_fragment(picked[:2]) or _goes_to_it(picked[:4]):
             return "target", None
         lead = [t.low for t in toks[:3]]
         labelled = toks[0].low in V.LOCATION_LABELS | V.ATTRIBUTE_LABELS and lead[1:2] == [":"]

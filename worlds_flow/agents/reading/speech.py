@@ -37,8 +37,10 @@ _HEDGED_AFTER = frozenset({"it", "them", "of", "in", "on", "at", "by", "to", "fr
 _ASIDE = re.compile(r"(?:,\s*)?\b(?:I think|I guess|I believe|you know)\b(?:\s*,)?(?=\s|$)",
                     re.I)
 _WORD = r"[\w'-]+"
-# A restart repeats one to three words ("the, the", "on the, on the", "it's a, it's a").
-_RESTART = re.compile(r"\b(" + _WORD + r"(?:\s+" + _WORD + r"){0,2})(?:\s*,\s*|\s+)(\1)\b", re.I)
+# A restart repeats one to three whole words ("the, the", "on the, on the", "it's a, it's a"),
+# not a word's start ("Find it, it's north of X" says "it" twice, no restart).
+_RESTART = re.compile(r"(?<![\w'-])(" + _WORD + r"(?:\s+" + _WORD + r"){0,2})(?:\s*,\s*|\s+)(\1)"
+                      r"(?![\w'-])", re.I)
 # Capitalised words said twice may be a name ("Walla Walla"); a capitalised restart is a
 # pronoun's or an article's.
 _CAPITAL_RESTARTS = frozenset({"it", "it's", "its", "the", "we", "we're", "i", "i'm", "there",
