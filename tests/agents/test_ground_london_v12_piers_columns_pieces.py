@@ -11,7 +11,7 @@ from types import MappingProxyType
 
 from shapely.geometry import LineString, Point, box
 
-from tests.agents.invented_maps import mapped
+from tests.agents.invented_maps import building, mapped
 from tests.agents.reading_views import anchors_of
 from worlds_flow.agents.grounding.kinds import subtype_fact
 from worlds_flow.agents.heuristic_ground import ground
@@ -118,3 +118,40 @@ def test_a_request_for_it_opens_a_clause_about_the_target() -> None:
     got = anchors_of("There's a statue. Find it, it's north of Elm Bar.")
     assert ("Elm Bar", "north_of") in [a[:2] for a in got], got
 
+
+# --- a name in pieces, a name resolved without its class word ----------------------------------
+def _gardens() -> StructuredWorldState:
+    park = mapped("w:park", box(0, 0, 60, 45), {"leisure": "park",
+                                                "name": "Elm Embankment Gardens"})
+    paved = mapped("w:paved", box(150, 0, 180, 27), {"highway": "pedestrian", "area": "yes",
+                                                    "name": "Elm Embankment Gardens"})
+    ada = mapped("n:ada", Point(30, 20), {"historic": "monument", "name": "Ada Lovelace"})
+    other = mapped("n:other", Point(45, 30), {"historic": "monument", "name": "Other Person"})
+    return _world([park, paved, ada, other], "gardens-v12")
+
+
+def test_the_piece_of_a_name_that_holds_the_named_target_is_the_anchor() -> None:
+    """Before: the seed chose between the garden the statue stands in and the paved piece of
+    the same name 90 m off, the statue failed "along" the paved piece, and the Judge committed
+    another statue of the garden."""
+    text = "the Ada Lovelace monument in Elm Embankment Gardens"
+    assert _anchor_ids(_gardens(), text, "Elm Embankment Gardens") == [("w:park",)] * len(SEEDS)
+    assert _leads(_gardens(), text) == ["n:ada"] * len(SEEDS)
+
+
+def _gateway() -> StructuredWorldState:
+    square = mapped("w:sq", box(0, 0, 80, 60), {"highway": "pedestrian", "area": "yes",
+                                                "name": "Elm Square"})
+    here = building("w:bar", box(30, -15, 45, -5), name="Harrow Bar")
+    far = building("w:bar2", box(900, 0, 920, 30), name="Harrow Bar")
+    column = mapped("n:col", Point(38, 30), {"historic": "monument", "name": "Elm Column"})
+    west = mapped("n:west", Point(5, 5), {"historic": "monument", "name": "Shepherd"})
+    return _world([square, here, far, column, west], "gateway-v12")
+
+
+def test_a_name_resolved_without_its_class_word_is_the_one_by_the_other_places() -> None:
+    """Before: "the Harrow Bar gateway" matched no name as written, so the namesakes by the
+    other places were never looked for and the seed kept the one 900 m off."""
+    text = "the monument in Elm Square just north of the Harrow Bar gateway"
+    assert _anchor_ids(_gateway(), text, "Harrow Bar gateway") == [("w:bar",)] * len(SEEDS)
+    assert _leads(_gateway(), text) == ["n:col"] * len(SEEDS)

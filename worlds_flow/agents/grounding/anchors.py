@@ -223,11 +223,22 @@ def by_the_other_places(sws: StructuredWorldState, a: ParsedAnchor, lead: WorldO
     point, and the one at Lenbachplatz, an area 690 m off): the one by the description's other
     places ("Inside the Residenz ... the Wittelsbacherbrunnen fountain") is meant, whatever its
     extent. ``lead`` stays when it lies within ``radius`` of one of them, or no other does.
+    The namesakes are those the name resolved among (`named_ties`: "the Temple Bar gateway" is
+    Temple Bar). Within ``radius``, a piece that holds one of them ("the John Stuart Mill
+    monument in Victoria Embankment Gardens": the garden piece the statue stands in, not the
+    pedestrian piece of that name 90 m off) is meant over a lead that only lies beside them.
     The same idea for the target's own name is `by_the_places`."""
-    if not refs or gap_to(lead, refs) <= radius:
+    if not refs:
         return lead
-    same = [o for o, s in name_match(sws, a.phrase, turns) if s >= 1.0 and o.id != lead.id
+    gap = gap_to(lead, refs)
+    if gap <= 0.0:
+        return lead
+    same = [o for o, s in named_ties(sws, a, turns)[1] if s >= 1.0 and o.id != lead.id
             and o.cls not in LINE_CLASSES and all(r.id != o.id for r in refs)]
+    if gap <= radius:
+        holding = sorted((o for o in same if o.footprint.geom_type in (
+            "Polygon", "MultiPolygon") and gap_to(o, refs) <= 0.0), key=lambda o: o.id)
+        return holding[0] if holding else lead
     near = sorted((g, o.id, o) for o in same if (g := gap_to(o, refs)) <= radius)
     return near[0][2] if near else lead
 
