@@ -53,6 +53,7 @@ from worlds_flow.agents.grounding.pools import (
 )
 from worlds_flow.agents.grounding.predicates import (
     apply_ordinal,
+    apply_region,
     apply_superlative,
     counted_from,
     measured_from,
@@ -272,6 +273,7 @@ def ground(
                       for o in pool}
             scored = [score_candidate(o, interp, facts, sws, pool, own_ids, stated[o.id])
                       for o in pool]
+            scored = apply_region(scored, interp)
             if interp.superlative is not None:
                 scored = apply_superlative(scored, interp, grounded, own_ids, stated)
             if interp.ordinals:

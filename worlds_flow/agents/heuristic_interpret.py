@@ -43,6 +43,7 @@ from worlds_flow.agents.reading.picks import (
     picks_one,
 )
 from worlds_flow.agents.reading.reach import stated_reach
+from worlds_flow.agents.reading.region import region_of
 from worlds_flow.agents.reading.rementions import both_named, dedupe, phrase_key
 from worlds_flow.agents.reading.sentence import (
     Found,
@@ -256,6 +257,12 @@ def parse_instruction(text: str) -> Parse:
         if t is not None and p.target_class in GROUND_CLASSES else None
     if surface is not None:  # "car parks with asphalt surface": surface=asphalt on the map
         p.attributes["surface"] = surface
+    own = st.sentences[st.target_sent] if st.sentences else None
+    region = region_of(own.toks, t.end, {m.start for m in own.mentions}) \
+        if t is not None and not vehicle and own is not None and \
+        any(m is t for m in own.mentions) else None
+    if region is not None:  # "... sit side by side up in the north-west": that part of the area
+        p.attributes["region"] = region
     faith = faith_of(st.sentences[st.target_sent].toks, t.start, t.end) \
         if t is not None and p.target_class == "place_of_worship" else None
     if faith is None and p.target_class == "place_of_worship" and t is not None and \

@@ -280,3 +280,33 @@ def apply_ordinal(scored: list[tuple[float, WorldObject, str]], interp: Interpre
     top = set_top(scored, members)
     return [(max(s, top) + ORDINAL_BONUS, o, f"{why}; {winners[o.id]}") if o.id in winners
             else (s, o, why) for s, o, why in scored]
+
+
+# How much the part of the area said ("up in the north-west") lifts the candidate lying farthest
+# that way over the one lying farthest the other way: half the full-match bonus, a soft rank that
+# no stated fact, superlative or ordinal gives way to (the words place the group, not its member)
+REGION_WEIGHT = 0.1
+
+
+def apply_region(scored: list[tuple[float, WorldObject, str]], interp: Interpretation
+                 ) -> list[tuple[float, WorldObject, str]]:
+    """The compass part of the mission area the words place the target in (the attribute
+    ``region``, `reading.region`) as a soft rank over the candidates' own spread: each is lifted
+    by REGION_WEIGHT times how far along that direction it lies, from the candidate farthest
+    the other way (0) to the one farthest that way (1). Never a filter: a lone candidate or a
+    pool with no spread that way is left as it is."""
+    side = _FROM_SIDE.get(interp.attributes.get("region") or "")
+    if side is None or len(scored) < 2:
+        return scored
+    # _FROM_SIDE's measure grows away from its side (a count from it): its negation grows toward it
+    at = {o.id: -(side[0] * o.centroid[0] + side[1] * o.centroid[1]) for _s, o, _w in scored}
+    lo, hi = min(at.values()), max(at.values())
+    if hi - lo <= 0.0:
+        return scored
+    region = interp.attributes["region"]
+    out = []
+    for s, o, why in scored:
+        t = (at[o.id] - lo) / (hi - lo)
+        out.append((s + REGION_WEIGHT * t, o, f"{why}; {100 * t:.0f} % of the way to the "
+                    f"{region} of the {len(scored)} candidates"))
+    return out
