@@ -65,3 +65,18 @@ def test_a_superlative_still_picks_the_member_of_the_group_the_region_places() -
     interp, parse = interpret(text)
     g = ground(interp, parse, _car_parks(), seed=0, instruction=text)
     assert g.candidates[0].object_id == "w:nw-big", g.candidates
+
+
+def test_the_region_lowers_what_lies_away_and_lifts_nothing() -> None:
+    """A lift brought the look-alikes beside a leader already at the capped top of the scale up
+    to it (london-unseen-v11 016: the untagged 204 m2 car park beside the asphalt one came within
+    the asking band, passed "the largest" and was committed): no candidate scores higher for
+    the region said than without it, and the one farthest from it scores lower."""
+    plain, said = "A car park.", "A car park up in the north-west."
+    scores = []
+    for text in (plain, said):
+        interp, parse = interpret(text)
+        g = ground(interp, parse, _car_parks(), seed=0, instruction=text)
+        scores.append({c.object_id: c.score for c in g.candidates})
+    assert all(scores[1][k] <= scores[0][k] + 0.02 for k in scores[0]), scores  # jitter aside
+    assert scores[1]["w:se"] < scores[0]["w:se"] - 0.05, scores

@@ -282,8 +282,8 @@ def apply_ordinal(scored: list[tuple[float, WorldObject, str]], interp: Interpre
             else (s, o, why) for s, o, why in scored]
 
 
-# How much the part of the area said ("up in the north-west") lifts the candidate lying farthest
-# that way over the one lying farthest the other way: half the full-match bonus, a soft rank that
+# How far the part of the area said ("up in the north-west") lowers the candidate lying farthest
+# the other way below the one lying farthest that way: half the full-match bonus, a soft rank that
 # no stated fact, superlative or ordinal gives way to (the words place the group, not its member)
 REGION_WEIGHT = 0.1
 
@@ -291,10 +291,12 @@ REGION_WEIGHT = 0.1
 def apply_region(scored: list[tuple[float, WorldObject, str]], interp: Interpretation
                  ) -> list[tuple[float, WorldObject, str]]:
     """The compass part of the mission area the words place the target in (the attribute
-    ``region``, `reading.region`) as a soft rank over the candidates' own spread: each is lifted
-    by REGION_WEIGHT times how far along that direction it lies, from the candidate farthest
-    the other way (0) to the one farthest that way (1). Never a filter: a lone candidate or a
-    pool with no spread that way is left as it is."""
+    ``region``, `reading.region`) as a soft rank over the candidates' own spread: each is lowered
+    by REGION_WEIGHT times how far it lies from that side, from the candidate farthest that way
+    (0) to the one farthest the other way (1). Lowered, not lifted: a lift would bring the
+    look-alikes beside the target up to a leader already at the top of the scale (scores are
+    capped at 1), and close the gaps the stated facts made. Never a filter: a lone candidate or
+    a pool with no spread that way is left as it is."""
     side = _FROM_SIDE.get(interp.attributes.get("region") or "")
     if side is None or len(scored) < 2:
         return scored
@@ -307,6 +309,6 @@ def apply_region(scored: list[tuple[float, WorldObject, str]], interp: Interpret
     out = []
     for s, o, why in scored:
         t = (at[o.id] - lo) / (hi - lo)
-        out.append((s + REGION_WEIGHT * t, o, f"{why}; {100 * t:.0f} % of the way to the "
-                    f"{region} of the {len(scored)} candidates"))
+        out.append((s - REGION_WEIGHT * (1.0 - t), o, f"{why}; {100 * t:.0f} % of the way to "
+                    f"the {region} of the {len(scored)} candidates"))
     return out
