@@ -138,3 +138,22 @@ def test_llm_reader_sizes_not_in_the_records_form_are_sent_back_then_dropped(sws
         with pytest.raises(ValidationError, match="within_m"):
             InterpretOut.model_validate({"target": "x",
                                          "anchors": [{"phrase": "A", "within_m": reach}]})
+
+
+def test_llm_reply_grammar_carries_the_map_tags_and_region_the_rule_grammar_reads() -> None:
+    """A stated access or surface ("a private car park with asphalt surface") and a region of the
+    area ("up in the north-west") are attributes grounding checks (`records.ATTRIBUTE_KEYS`):
+    json mode's grammar gives a model those keys, and the prompt names every key it gives.
+    Before: the grammar's fixed keys left them out, so a model under it could not say them."""
+    pytest.importorskip("langchain_core", reason="the llm extra is not installed")
+    from worlds_flow.prompts import load_prompt
+
+    from worlds_flow.agents.llm_loop import inline_schema
+    from worlds_flow.agents.llm_schemas import InterpretOut
+    from worlds_flow.records import ATTRIBUTE_KEYS
+
+    keys = set(inline_schema(InterpretOut, bounded=True)["properties"]["attributes"]["properties"])
+    assert {"access", "surface", "region"} <= keys
+    assert keys <= set(ATTRIBUTE_KEYS)
+    text = load_prompt("reasoner_interpret").text
+    assert all(k in text for k in keys), sorted(k for k in keys if k not in text)

@@ -63,7 +63,7 @@ MAX_ITEMS = 3  # grammar bounds: a small model under a grammar can otherwise lis
 MAX_CHARS = 48  # until max_tokens cuts the JSON (pydantic still validates the reply's values)
 _STR = {"type": "string", "maxLength": 60}
 ATTRIBUTE_KEYS = {k: _STR for k in ("colour", "roof_colour", "roof_shape", "vehicle_type", "size",
-                                    "area", "area_against")}
+                                    "area", "area_against", "access", "surface", "region")}
 EVIDENCE_KEYS = {"object_id": _STR, "note": _STR, "weight": {"type": "number"}}
 # Id fields: in json mode the grammar allows only ids that appeared in the conversation (the
 # prompt and the tool results), the rule "cite only ids from a tool result" made structural.
