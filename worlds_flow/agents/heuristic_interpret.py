@@ -31,6 +31,7 @@ from worlds_flow.agents.reading import vocab as V
 from worlds_flow.agents.reading.access import access_of
 from worlds_flow.agents.reading.faiths import faith_in, faith_of
 from worlds_flow.agents.reading.generics import Mention
+from worlds_flow.agents.reading.locality import locality_after
 from worlds_flow.agents.reading.measures import read_area
 from worlds_flow.agents.reading.paving import GROUND_CLASSES, surface_of
 from worlds_flow.agents.reading.picks import (
@@ -287,6 +288,11 @@ def parse_instruction(text: str) -> Parse:
         p.attributes["vehicle_type"] = p.target_subtype
     # --- anchors ----------------------------------------------------------------------------------
     said = restated_by_it(st.sentences, st.target_sent, t) if t is not None else None
+    name = st.target_name or t
+    town = locality_after(own, name) if name is not None and own is not None and any(
+        (m.start, m.end, m.named) == (name.start, name.end, True) for m in own.mentions) else None
+    if town is not None:  # "place de la liberation, beausoleil, on ...": the town it lies in
+        st.anchors.append(Found(town, "inside"))
     found = [f for f in st.anchors if f.mention is not t and f.mention is not said]
     if over is not None:  # the sought object was first mentioned as a place of the vehicle
         found = [f for f in found if f.mention.named or f.mention.cls != t.cls]
