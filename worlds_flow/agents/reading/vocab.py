@@ -189,8 +189,10 @@ def _use_kinds() -> frozenset[str]:
 USE_KINDS = _use_kinds()
 
 
-# Field sports and the sport=* tag their pitch carries (None: the word does not decide it)
-_FIELD_SPORTS: dict[str, str | None] = {
+# Field sports and the sport=* tag their pitch carries (None: the word does not decide it); a word
+# other than its tag ("football": sport=soccer) is also how mappers spell that tag
+# (`grounding.kinds.MAP_SPELLINGS`)
+FIELD_SPORTS: dict[str, str | None] = {
     "cricket": "cricket", "football": "soccer", "soccer": "soccer", "rugby": None,
     "hockey": None, "baseball": "baseball", "softball": "softball", "lacrosse": "lacrosse",
     "polo": "polo", "sports": None}
@@ -217,11 +219,9 @@ COMPOUNDS: dict[tuple[str, ...], tuple[str, str | None]] = {
     # a field sport before "ground" / "field" names its pitch ("the cricket ground", "a rugby
     # field"): sport=* as the map tags it, or none where the word leaves it open (rugby union
     # or league, field or ice hockey)
-    **{(sport, head): ("pitch", tag) for sport, tag in _FIELD_SPORTS.items()
+    **{(sport, head): ("pitch", tag) for sport, tag in FIELD_SPORTS.items()
        for head in ("ground", "field")},
-    ("football", "ground"): ("pitch", "soccer"), ("football", "pitch"): ("pitch", "soccer"),
-    ("football", "field"): ("pitch", "soccer"), ("soccer", "field"): ("pitch", "soccer"),
-    ("sports", "ground"): ("pitch", None), ("sports", "field"): ("pitch", None),
+    ("football", "pitch"): ("pitch", "soccer"),
     ("school", "yard"): ("school", None), ("school", "playground"): ("school", None),
     ("cricket", "oval"): ("pitch", "cricket"), ("football", "oval"): ("pitch", "soccer"),
     ("tennis", "court"): ("pitch", "tennis"), ("tennis", "courts"): ("pitch", "tennis"),
