@@ -92,6 +92,10 @@ class AnchorReader(OtherSentenceReader):
                     "this", "that", "the", "same"):
                 used.add(obj.start)
                 continue  # "the tallest building in this block": a city block, no building
+            if r.relation in ("on", "inside") and obj.head == "ground" and not obj.mods and \
+                    obj.det == "the":
+                used.add(obj.start)
+                continue  # "cars parked on the ground": the surface things stand on, no place
             if r.relation.startswith("SUP:") and r.start and sp.toks[r.start - 1].low in (
                     "row", "rows") and self._the_lots_owner(obj):
                 # "5th from the right in the row nearest the building, car park of the X club",

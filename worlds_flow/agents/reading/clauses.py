@@ -29,6 +29,8 @@ _GOING_TO = (["go", "to"], ["fly", "to"], ["fly", "over"], ["head", "to"], ["hea
 FRAME_START = {"if", "when", "while", "whilst"}
 # Participles that open a view frame without "if" ("Looking at X from Y, this is ...")
 VIEW_OPENERS = {"looking", "facing", "viewed", "seen", "standing"}
+# Words by which the target's sentence gives it things ("a building ..., with a lot of cars")
+_HAVING = {"with", "has", "having"}
 
 
 def one_with_modifiers(lead: list[str]) -> list[str] | None:
@@ -198,6 +200,10 @@ class ClauseReader:
         if toks[0].low == "there" and len(toks) > 1 and toks[1].low in ("is", "are", "'s"):
             k = 2
         m = mention_at(sp, k)
+        held = m if m is not None or [t.low for t in toks[k:k + 2]] != ["the", "parked"] else \
+            mention_at(sp, k + 2)  # "The parked cars are above X"
+        if held is not None and self._its_vehicles(held):
+            return "target", held  # "..., with cars parked on its ground. The parked cars are"
         if m is None and k == 0 and toks[0].low in ("it's", "its"):
             return "target", None
         low = [t.low for t in toks]
@@ -305,6 +311,17 @@ class ClauseReader:
                     j == 0 and (_faced_from(toks) or toks[0].low == "standing")):
                 return True
         return False
+
+    def _its_vehicles(self, m: Mention) -> bool:
+        """m restates the vehicles a target the map holds is said to have ("a large building
+        ..., with a fair amount of cars parked on the ground. The parked cars are above X"):
+        they stand on it, so where they stand is where it stands."""
+        t = self.s.target
+        if t is None or t.vehicle or m.kind != "generic" or not m.vehicle or not m.plural:
+            return False
+        sp = self.sp[self.s.target_sent]
+        return any(v.vehicle and v.head == m.head and v.start > t.end and _HAVING & {
+            x.low for x in sp.toks[max(v.start - 5, t.end):v.start]} for v in sp.mentions)
 
     def _vehicle_clause(self, sp: SentenceParse, r: RelOcc) -> bool:
         """A relation inside a relative clause of a neighbour car ("the blue car that is parked
