@@ -62,6 +62,7 @@ from worlds_flow.agents.grounding.predicates import (
 from worlds_flow.agents.grounding.unnamed import unnamed_anchors
 from worlds_flow.agents.grounding.yardsticks import area_by_yardstick
 from worlds_flow.agents.heuristic_interpret import Parse, ParsedAnchor
+from worlds_flow.agents.reading.words import object_word
 from worlds_flow.records import Anchor, Candidate, Interpretation
 from worlds_flow.sws.model import WorldObject
 from worlds_flow.sws.names import normalize_name
@@ -354,12 +355,25 @@ def _class_from_name(interp: Interpretation, own: ParsedAnchor, lead: WorldObjec
     park) and the map holds an object of exactly that name (or that name after a house number,
     "25 Cannon Street Gardens"): a name is no class statement (the square named a park, the
     building named a pool, the garden named as a street), so the named object's class is sought."""
-    if lead.name is None or normalize_name(lead.name) != normalize_name(own.phrase) and \
-            not numbered_as(normalize_name(lead.name), normalize_name(own.phrase)):
+    if lead.name is None:
         return False
-    words = normalize_name(own.phrase).split()
+    name, words = normalize_name(lead.name), normalize_name(own.phrase).split()
+    if name != " ".join(words) and not numbered_as(name, " ".join(words)) and \
+            not _named_before_its_noun(name, words, lead):
+        return False
     return (own.head_class == interp.target_class and len(words) > 1
             and normalize_name(interp.target) == words[-1])
+
+
+def _named_before_its_noun(name: str, words: list[str], lead: WorldObject) -> bool:
+    """"Society of Genealogists library": the map names the object without the class noun the
+    words set after its name, and the object is of the kind that noun names (an
+    amenity=library): the noun is no part of the name, so the words say what the map says."""
+    said = object_word(words[-1]) if len(words) > 1 else None
+    if said is None or name != " ".join(words[:-1]):
+        return False
+    cls, sub = said
+    return used_as(lead, sub) if sub is not None else lead.is_a(cls)
 
 
 # Classes people call one another: a park is "the big lawn", a lawn "the green".

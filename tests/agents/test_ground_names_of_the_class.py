@@ -1,0 +1,67 @@
+"""A name and a class noun where the name is not the class's words (issue 11, blind
+london-unseen-v12 005 / 015 / 017), one rule per test, on invented sentences and maps:
+"NAME CLASSNOUN" whose map name is NAME alone (the library "Society of Genealogists"); "CLASS
+NAME", a name set right after the class noun (the pedestrian area the map names after its
+street), read as the target's name and as the place, the map deciding; "X at NAME" where the map
+gives the place's name to the object itself (a drinking water point named after its garden);
+and "drinking water" as the words of the map's amenity=drinking_water."""
+
+from __future__ import annotations
+
+import pytest
+from shapely.geometry import LineString, Point, box
+
+from tests.agents.invented_maps import building, mapped, world
+from worlds_flow.agents.heuristic_ground import ground
+from worlds_flow.agents.heuristic_interpret import interpret
+from worlds_flow.sws.state import StructuredWorldState
+
+
+def _lead(text: str, sws: StructuredWorldState, seed: int = 0) -> str:
+    interp, parse = interpret(text)
+    g = ground(interp, parse, sws, seed=seed, instruction=text)
+    assert g.candidates, g
+    return g.candidates[0].object_id
+
+
+@pytest.fixture(scope="module")
+def town() -> StructuredWorldState:
+    """The library "Guild of Clockmakers" (an amenity=library area, no building tag) among
+    unnamed buildings; "Fuller Street" (two segments) with a pedestrian area of that name on
+    it and an unnamed one of its size beside it, "Mill Lane" with only an unnamed pedestrian area
+    by it; "Arden Gardens", a park, with two drinking water points in it, one named after the
+    garden, the other after a church; "Rook Gardens", a park with one unnamed drinking water
+    point."""
+    return world([
+        mapped("w:lib", box(0, 0, 20, 18), {"amenity": "library",
+                                            "name": "Guild of Clockmakers"}),
+        building("w:b1", box(25, 0, 45, 18)), building("w:b2", box(0, 25, 20, 45)),
+        building("w:b3", box(-30, 0, -5, 18), levels=6),
+        mapped("w:fs1", LineString([(200, 0), (300, 0)]), {"highway": "residential",
+                                                           "name": "Fuller Street"}),
+        mapped("w:fs2", LineString([(300, 0), (380, 0)]), {"highway": "residential",
+                                                           "name": "Fuller Street"}),
+        mapped("w:fsp", box(300, 5, 330, 30), {"highway": "pedestrian", "area": "yes",
+                                               "name": "Fuller Street"}),
+        mapped("w:plz", box(250, 5, 280, 30), {"highway": "pedestrian", "area": "yes"}),
+        mapped("w:ml", LineString([(200, 300), (400, 300)]), {"highway": "residential",
+                                                              "name": "Mill Lane"}),
+        mapped("w:mlp", box(290, 305, 320, 330), {"highway": "pedestrian", "area": "yes"}),
+        mapped("w:park", box(600, 0, 720, 60), {"leisure": "park", "name": "Arden Gardens"}),
+        mapped("n:dw1", Point(610, 30), {"amenity": "drinking_water", "name": "St Olave"}),
+        mapped("n:dw2", Point(700, 30), {"amenity": "drinking_water", "name": "Arden Gardens"}),
+        mapped("w:rook", box(600, 300, 700, 360), {"leisure": "park", "name": "Rook Gardens"}),
+        mapped("n:dw3", Point(650, 330), {"amenity": "drinking_water"}),
+    ], "names-of-the-class")
+
+
+@pytest.mark.parametrize("text", ["Guild of Clockmakers library please",
+                                  "the Guild of Clockmakers library"])
+def test_the_library_named_without_its_noun_is_the_target(town: StructuredWorldState,
+                                                          text: str) -> None:
+    """Before: read as a building named with its noun, and a building near the library led;
+    the map names the amenity=library without the noun."""
+    interp, parse = interpret(text)
+    g = ground(interp, parse, town, seed=0, instruction=text)
+    assert g.candidates[0].object_id == "w:lib", g.candidates
+    assert (g.target_class, g.target_subtype) == ("amenity", "library")
