@@ -65,3 +65,22 @@ def test_the_library_named_without_its_noun_is_the_target(town: StructuredWorldS
     g = ground(interp, parse, town, seed=0, instruction=text)
     assert g.candidates[0].object_id == "w:lib", g.candidates
     assert (g.target_class, g.target_subtype) == ("amenity", "library")
+
+
+def test_a_name_right_after_the_class_noun_is_read_as_the_targets_too() -> None:
+    interp, _ = interpret("pedestrian plaza Fuller Street, about 750 m2")
+    assert interp.target_class == "plaza" and interp.target_name == "Fuller Street", interp
+    assert [a.phrase for a in interp.anchors] == ["Fuller Street"], interp.anchors
+    car, _ = interpret("the red car Fuller Street")  # where the car is, not its name
+    assert car.target_name is None, car
+
+
+def test_the_pedestrian_area_the_map_names_after_its_street(town: StructuredWorldState) -> None:
+    """Before: the name was only the street, and the named area, a piece of it, an anchor."""
+    for seed in range(3):
+        assert _lead("pedestrian plaza Fuller Street, about 750 m2", town, seed) == "w:fsp"
+
+
+def test_no_object_of_the_class_so_named_leaves_the_place(town: StructuredWorldState) -> None:
+    """"the pedestrian plaza Mill Lane": no plaza carries the name; the one by the street."""
+    assert _lead("the pedestrian plaza Mill Lane", town) == "w:mlp"

@@ -93,6 +93,10 @@ def name_of_target(s: Structure, sp: SentenceParse) -> None:
         s.target_name = before
         s.target = with_words_before_name(sp, before, t)
         return
+    after = _named_right_after(sp, t)
+    if after is not None:
+        s.target_name = after
+        return
     colon = next((k for k in range(t.end, len(toks) - 1) if toks[k].low == ":"), None)
     one = t.number == 1 or t.det == "one" or t.start > 0 and toks[t.start - 1].low in ("one", "1")
     listed = (t.number or 1) > 1  # "Two places of worship ...: A and a B one": its members
@@ -118,6 +122,19 @@ def name_of_target(s: Structure, sp: SentenceParse) -> None:
     said = _named_by_copula(sp, t) or _apposed_late(sp, t)
     if said is not None:
         s.target_name = said
+
+
+def _named_right_after(sp: SentenceParse, t: Mention) -> Mention | None:
+    """"pedestrian plaza John Carpenter Street": a name set right after the sought noun, with no
+    word between, is the object's own name (the map names a pedestrian area after its street)
+    or the street it stands on. It is read as both: the target's name, and the place it stays
+    an anchor of; grounding lets the map decide (`own_name`: the object of the class sought
+    that carries the name, else the place so named). Not after a vehicle ("the car Elm
+    Street" is where the car is) nor a noun of no class."""
+    if t.vehicle or t.cls is None or t.plural or t.end >= len(sp.toks):
+        return None
+    y = mention_at(sp, t.end)
+    return y if y is not None and y.kind == "name" and y.start == t.end else None
 
 
 def _apposed_late(sp: SentenceParse, t: Mention) -> Mention | None:
