@@ -84,3 +84,22 @@ def test_the_pedestrian_area_the_map_names_after_its_street(town: StructuredWorl
 def test_no_object_of_the_class_so_named_leaves_the_place(town: StructuredWorldState) -> None:
     """"the pedestrian plaza Mill Lane": no plaza carries the name; the one by the street."""
     assert _lead("the pedestrian plaza Mill Lane", town) == "w:mlp"
+
+
+def test_drinking_water_is_the_maps_kind() -> None:
+    for text in ("drinking water fountain at Arden Gardens", "the drinking water fountain"):
+        interp, _ = interpret(text)
+        assert (interp.target_class, interp.target_subtype) == ("amenity", "drinking_water")
+    # a drinking fountain may be mapped amenity=fountain: the noun's class stays
+    interp, _ = interpret("the drinking fountain")
+    assert (interp.target_class, interp.target_subtype) == ("water", "fountain"), interp
+
+
+def test_the_object_named_after_its_place(town: StructuredWorldState) -> None:
+    """Before: both points stood in the garden, equally; the map names one after it."""
+    for seed in range(3):
+        assert _lead("drinking water fountain at Arden Gardens", town, seed) == "n:dw2"
+
+
+def test_none_named_after_the_place_keeps_the_place(town: StructuredWorldState) -> None:
+    assert _lead("drinking water fountain at Rook Gardens", town) == "n:dw3"

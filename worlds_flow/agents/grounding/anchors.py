@@ -5,6 +5,7 @@ and the target's own name."""
 from __future__ import annotations
 
 import random
+import re
 from collections.abc import Sequence
 from dataclasses import replace
 
@@ -280,7 +281,44 @@ def own_name(sws: StructuredWorldState, interp: Interpretation, parse: Parse,
     own = named_target(instruction, parse.anchors) if instruction else None
     if own is not None and anchor_objects.get(own.phrase):
         return own, anchor_objects[own.phrase]
+    return named_at_its_place(sws, interp, parse, instruction, turns)
+
+
+# Words that say only where a thing is ("at X", "in X", "on X"): they would say the same of a
+# thing the map names after its place.
+PLACE_WORDS = frozenset({"at", "in", "on", "inside", "within"})
+
+
+def named_at_its_place(sws: StructuredWorldState, interp: Interpretation, parse: Parse,
+                       instruction: str, turns: list[int],
+                       ) -> tuple[ParsedAnchor | None, list[WorldObject]]:
+    """"drinking water fountain at Carter Lane Gardens": the map may give the place's name to
+    the object itself (a drinking_water point named Carter Lane Gardens) rather than to a place
+    around it. An object of the kind sought that carries the place's exact name is the target
+    named so; without one, the name stays the place the candidates are sought at. Only after a
+    word of place (`PLACE_WORDS`): "near X", "next to X" say X is another object, as does a
+    place the words call a thing of the class sought. (None, []) when no such object is mapped."""
+    kind = interp.target_class
+    if kind is None:
+        return None, []
+    for a in parse.anchors:
+        if not a.named or a.second is not None or a.head_class == kind or \
+                not _after_place_word(instruction, a.phrase):
+            continue  # ("the chapel in St Paul's Cathedral": a place of the class is another)
+        want = normalize_name(a.phrase)
+        sought = replace(a, head_class=kind, head_subtype=interp.target_subtype)
+        tied, _hits = named_ties(sws, sought, turns)
+        objs = [o for o in tied if said_kind(o, sought) and o.cls not in LINE_CLASSES
+                and any(n == want for n, _w in own_names(o))]
+        if objs:
+            return a, objs
     return None, []
+
+
+def _after_place_word(instruction: str, phrase: str) -> bool:
+    """The phrase is said right after a word of place ("at the X", "in X")."""
+    m = re.search(r"\b(\w+)\s+(?:the\s+)?" + re.escape(phrase.lower()), instruction.lower())
+    return m is not None and m.group(1) in PLACE_WORDS
 
 
 def named_target(instruction: str, anchors: Sequence[ParsedAnchor]) -> ParsedAnchor | None:

@@ -151,7 +151,8 @@ class GenericPhrases:
                     mods.extend(x.low for x in toks[k:end])
                     use_noun = head_cls
                     k, end, head_cls = end, end + nxt[1], nxt[0]
-                if use_noun is not None and toks[end - 1].low in _SITE_NOUNS:
+                if use_noun is not None and toks[end - 1].low in _SITE_NOUNS or \
+                        use_noun in V.KINDS_BEFORE_A_NOUN:
                     head_cls = use_noun  # "the school grounds": the school's mapped area
                 if toks[end - 1].low in V.CAR_MAKES and head_cls[0] == "vehicle":
                     end = self._model_end(end)  # "white ford transit": the make's model
