@@ -281,7 +281,7 @@ def own_name(sws: StructuredWorldState, interp: Interpretation, parse: Parse,
     own = named_target(instruction, parse.anchors) if instruction else None
     if own is not None and anchor_objects.get(own.phrase):
         return own, anchor_objects[own.phrase]
-    return named_at_its_place(sws, interp, parse, instruction, turns)
+    return named_at_its_place(sws, interp, parse, instruction, anchor_objects, turns)
 
 
 # Words that say only where a thing is ("at X", "in X", "on X"): they would say the same of a
@@ -290,14 +290,16 @@ PLACE_WORDS = frozenset({"at", "in", "on", "inside", "within"})
 
 
 def named_at_its_place(sws: StructuredWorldState, interp: Interpretation, parse: Parse,
-                       instruction: str, turns: list[int],
-                       ) -> tuple[ParsedAnchor | None, list[WorldObject]]:
+                       instruction: str, anchor_objects: dict[str, list[WorldObject]],
+                       turns: list[int]) -> tuple[ParsedAnchor | None, list[WorldObject]]:
     """"drinking water fountain at Carter Lane Gardens": the map may give the place's name to
-    the object itself (a drinking_water point named Carter Lane Gardens) rather than to a place
-    around it. An object of the kind sought that carries the place's exact name is the target
-    named so; without one, the name stays the place the candidates are sought at. Only after a
-    word of place (`PLACE_WORDS`): "near X", "next to X" say X is another object, as does a
-    place the words call a thing of the class sought. (None, []) when no such object is mapped."""
+    the object itself (a drinking_water point named Carter Lane Gardens) as well as to the
+    place around it (the garden). An object of the kind sought that carries the place's exact
+    name, while the place so named is of another kind, is the target named so; otherwise the
+    name is the place. Not a place itself of the kind sought: it holds the others ("the garden
+    at Lincoln's Inn", "the playground inside X park"), nor one the words call a thing of that
+    kind; only after a word of place (`PLACE_WORDS`): "near X", "next to X" say X is another
+    object. (None, []) when no such object is mapped."""
     kind = interp.target_class
     if kind is None:
         return None, []
@@ -305,8 +307,11 @@ def named_at_its_place(sws: StructuredWorldState, interp: Interpretation, parse:
         if not a.named or a.second is not None or a.head_class == kind or \
                 not _after_place_word(instruction, a.phrase):
             continue  # ("the chapel in St Paul's Cathedral": a place of the class is another)
+        place = anchor_objects.get(a.phrase, [])
         want = normalize_name(a.phrase)
         sought = replace(a, head_class=kind, head_subtype=interp.target_subtype)
+        if not place or said_kind(place[0], sought):
+            continue
         tied, _hits = named_ties(sws, sought, turns)
         objs = [o for o in tied if said_kind(o, sought) and o.cls not in LINE_CLASSES
                 and any(n == want for n, _w in own_names(o))]
