@@ -19,6 +19,9 @@ from worlds_flow.agents.reading.words import (
 )
 
 NO_MENTION_BEFORE = {"empty", "free", "vacant"}  # "an empty lot": a free parking spot
+# Compounds that say the map's own kind, which a noun after them only shapes ("a drinking
+# water fountain", "the drinking water tap": amenity=drinking_water, no ornamental fountain)
+_KINDS_BEFORE_A_NOUN = frozenset({("amenity", "drinking_water")})
 _SIDES_OF_WATER = {"far", "near", "other", "opposite", "left", "right"}  # "the far bank"
 # What a "<goods> bank" collects: a recycling container ("the bottle bank", "a clothes bank"),
 # street furniture as a bin is, no bank and no map place
@@ -152,7 +155,7 @@ class GenericPhrases:
                     use_noun = head_cls
                     k, end, head_cls = end, end + nxt[1], nxt[0]
                 if use_noun is not None and toks[end - 1].low in _SITE_NOUNS or \
-                        use_noun in V.KINDS_BEFORE_A_NOUN:
+                        use_noun in _KINDS_BEFORE_A_NOUN:
                     head_cls = use_noun  # "the school grounds": the school's mapped area
                 if toks[end - 1].low in V.CAR_MAKES and head_cls[0] == "vehicle":
                     end = self._model_end(end)  # "white ford transit": the make's model

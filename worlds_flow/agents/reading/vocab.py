@@ -197,10 +197,6 @@ FIELD_SPORTS: dict[str, str | None] = {
     "hockey": None, "baseball": "baseball", "softball": "softball", "lacrosse": "lacrosse",
     "polo": "polo", "sports": None}
 
-# Compounds that say the map's own kind, which the noun after them only shapes ("a drinking
-# water fountain", "the drinking water tap" are amenity=drinking_water, not an ornamental
-# fountain): the kind stays the compound's, not the last noun's.
-KINDS_BEFORE_A_NOUN = frozenset({("amenity", "drinking_water")})
 # Multi-word object nouns (matched before single words; the last word is the head).
 COMPOUNDS: dict[tuple[str, ...], tuple[str, str | None]] = {
     ("parking", "lot"): ("parking", "surface"), ("parking", "area"): ("parking", "surface"),
@@ -237,8 +233,7 @@ COMPOUNDS: dict[tuple[str, ...], tuple[str, str | None]] = {
         "stadium", "baths", "complex", "hall")},
     # a fountain's pool is its basin, water the map holds (no swimming pool)
     ("fountain", "pool"): ("water", "fountain"), ("fountain", "basin"): ("water", "fountain"),
-    # the words of the map's own tag (amenity=drinking_water): "a drinking water fountain"
-    ("drinking", "water"): ("amenity", "drinking_water"),
+    ("drinking", "water"): ("amenity", "drinking_water"),  # the words of the map's own tag
     ("wooded", "area"): ("forest", None), ("woodland", "area"): ("forest", None),
     ("green", "area"): ("grass", None), ("grassy", "area"): ("grass", None),
     ("grassed", "area"): ("grass", None), ("grass", "area"): ("grass", None),
