@@ -103,6 +103,16 @@ def test_the_object_named_after_its_place(town: StructuredWorldState) -> None:
         assert _lead("drinking water fountain at Arden Gardens", town, seed) == "n:dw2"
 
 
+def test_the_place_stays_where_the_others_are_sought(town: StructuredWorldState) -> None:
+    """The garden stays the anchor, so the other candidates are still checked against it
+    (london-unseen-v9 006: re-pointed at the lawn named after its garden, the anchor dropped
+    "inside Festival Gardens" for every other lawn, and one outside it won)."""
+    text = "drinking water fountain at Arden Gardens"
+    interp, parse = interpret(text)
+    g = ground(interp, parse, town, seed=0, instruction=text)
+    assert g.anchors[0].object_ids[:1] == ("w:park",), g.anchors
+
+
 def test_none_named_after_the_place_keeps_the_place(town: StructuredWorldState) -> None:
     assert _lead("drinking water fountain at Rook Gardens", town) == "n:dw3"
 

@@ -199,7 +199,8 @@ def ground(
         if a.phrase in g.anchor_objects:
             grounded.append((read, g.anchor_objects[a.phrase]))
     unmapped = False
-    own, own_objs = own_name(sws, interp, parse, instruction, g.anchor_objects, rng, turns)
+    own, own_objs, at_place = own_name(sws, interp, parse, instruction, g.anchor_objects, rng,
+                                       turns)
     own_obj = None
     own_set: list[WorldObject] = []  # every object that carries the target's own name
     if own is not None and own_objs:
@@ -229,7 +230,8 @@ def ground(
                 same_named(sws, own, lead, interp.target_class or lead.cls, turns),
                 [objs for a, objs in grounded if a.named and a.phrase != own.phrase])
             own_obj = lead = own_set[0]
-            if own.phrase in g.anchor_objects and g.anchor_objects[own.phrase][0] is not lead:
+            if own.phrase in g.anchor_objects and g.anchor_objects[own.phrase][0] is not lead \
+                    and not at_place:  # (the place it is at stays where the others are sought)
                 # The name's anchor is the target itself, not another object of that name
                 # (the grass patch inside the garden): no relation is checked against it.
                 _own_anchor(g, grounded, own.phrase, lead)

@@ -256,9 +256,12 @@ OPENERS = frozenset({
 
 def own_name(sws: StructuredWorldState, interp: Interpretation, parse: Parse,
              instruction: str, anchor_objects: dict[str, list[WorldObject]],
-             rng: random.Random, turns: list[int]) -> tuple[ParsedAnchor | None, list[WorldObject]]:
+             rng: random.Random, turns: list[int],
+             ) -> tuple[ParsedAnchor | None, list[WorldObject], bool]:
     """The target's own name and the objects it resolves to: the reading's ``target_name``
-    (matched like any named anchor), else a name the description opens with."""
+    (matched like any named anchor), else a name the description opens with, else the name
+    of the place it is at that the map gives it too (`named_at_its_place`; the third value
+    says so: that name's anchor stays the place)."""
     if interp.target_name:
         want = normalize_name(interp.target_name)
         same = next((a for a in parse.anchors if a.named and normalize_name(a.phrase) == want),
@@ -272,16 +275,17 @@ def own_name(sws: StructuredWorldState, interp: Interpretation, parse: Parse,
             # in it; the name's own head word, "Gardens", reads as a street).
             typed = resolve_named(sws, replace(a, head_class=kind), rng, turns)
             if typed and typed[0].is_a(kind):
-                return a, typed
+                return a, typed, False
         if objs:
-            return a, objs
+            return a, objs, False
         objs = resolve_named(sws, a, rng, turns)
         if objs:
-            return a, objs
+            return a, objs, False
     own = named_target(instruction, parse.anchors) if instruction else None
     if own is not None and anchor_objects.get(own.phrase):
-        return own, anchor_objects[own.phrase]
-    return named_at_its_place(sws, interp, parse, instruction, anchor_objects, turns)
+        return own, anchor_objects[own.phrase], False
+    at, objs = named_at_its_place(sws, interp, parse, instruction, anchor_objects, turns)
+    return at, objs, at is not None
 
 
 # Words that say only where a thing is ("at X", "in X", "on X"): they would say the same of a
