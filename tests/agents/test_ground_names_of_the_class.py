@@ -31,7 +31,7 @@ def town() -> StructuredWorldState:
     it and an unnamed one of its size beside it, "Mill Lane" with only an unnamed pedestrian area
     by it; "Arden Gardens", a park, with two drinking water points in it, one named after the
     garden, the other after a church; "Rook Gardens", a park with one unnamed drinking water
-    point; "Mere Inn", a park, with a 300 m2 garden in it."""
+    point; "Mere Inn", an attraction, and its park of the same name with a 300 m2 garden."""
     return world([
         mapped("w:lib", box(0, 0, 20, 18), {"amenity": "library",
                                             "name": "Guild of Clockmakers"}),
@@ -54,6 +54,7 @@ def town() -> StructuredWorldState:
         mapped("n:dw3", Point(650, 330), {"amenity": "drinking_water"}),
         mapped("w:inn", box(900, 0, 1000, 80), {"leisure": "park", "name": "Mere Inn"}),
         mapped("w:inng", box(910, 10, 930, 25), {"leisure": "garden"}),
+        mapped("r:inn", box(950, -10, 1060, 90), {"tourism": "attraction", "name": "Mere Inn"}),
     ], "names-of-the-class")
 
 
@@ -118,5 +119,8 @@ def test_none_named_after_the_place_keeps_the_place(town: StructuredWorldState) 
 
 
 def test_a_place_of_the_kind_sought_holds_the_target(town: StructuredWorldState) -> None:
-    """"At Mere Inn, the garden of about 300 m2": the park so named holds the garden sought."""
-    assert _lead("At Mere Inn, find the garden of about 300 square metres", town) == "w:inng"
+    """"At Mere Inn, the garden of about 300 m2": the park so named holds the garden sought,
+    whichever of the name's two equal places (the attraction, its park) a seed takes."""
+    for seed in range(6):
+        assert _lead("At Mere Inn, find the garden of about 300 square metres", town,
+                     seed) == "w:inng", seed

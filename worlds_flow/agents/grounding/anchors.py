@@ -301,8 +301,10 @@ def named_at_its_place(sws: StructuredWorldState, interp: Interpretation, parse:
     place around it (the garden). An object of the kind sought that carries the place's exact
     name, while the place so named is of another kind, is the target named so; otherwise the
     name is the place. Not a place itself of the kind sought: it holds the others ("the garden
-    at Lincoln's Inn", "the playground inside X park"), nor one the words call a thing of that
-    kind; only after a word of place (`PLACE_WORDS`): "near X", "next to X" say X is another
+    at Lincoln's Inn", "the playground inside X park"), nor an object the name stands for as
+    well as for the place (one of its ties: the Inn's park named as the Inn, which the seed
+    may pick as the place), nor a place the words call a thing of that kind; only after a
+    word of place (`PLACE_WORDS`): "near X", "next to X" say X is another
     object. (None, []) when no such object is mapped."""
     kind = interp.target_class
     if kind is None:
@@ -316,9 +318,10 @@ def named_at_its_place(sws: StructuredWorldState, interp: Interpretation, parse:
         sought = replace(a, head_class=kind, head_subtype=interp.target_subtype)
         if not place or said_kind(place[0], sought):
             continue
+        places = {o.id for o in named_ties(sws, a, turns)[0]}
         tied, _hits = named_ties(sws, sought, turns)
         objs = [o for o in tied if said_kind(o, sought) and o.cls not in LINE_CLASSES
-                and any(n == want for n, _w in own_names(o))]
+                and o.id not in places and any(n == want for n, _w in own_names(o))]
         if objs:
             return a, objs
     return None, []
