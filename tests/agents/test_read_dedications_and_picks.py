@@ -66,12 +66,19 @@ def test_one_rule_names_the_target_by_the_name_after_its_noun(text: str, name: s
     assert [(a.phrase, a.head_class) for a in parse.anchors] == [(name, cls)], parse.anchors
 
 
-@pytest.mark.parametrize("text", ["Find the car Elm Street.", "Go to the church St. Mary Street.",
-                                  "Find the park of Elm Lane."])
+@pytest.mark.parametrize("text", ["Find the car Elm Street.", "Find the park of Elm Lane."])
 def test_a_street_after_the_noun_names_no_target(text: str) -> None:
     """"the car Elm Street" says where the car is; "of" names only what names end in."""
     interp, _parse = interpret(text)
     assert interp.target_name is None, interp
+
+
+def test_a_street_right_after_the_noun_stays_its_place() -> None:
+    """"the church St. Mary Street": the street is where the church is, unless the map names
+    a church so (`target._named_right_after`: read as both, grounding decides); it stays the
+    anchor, of the street's class."""
+    _interp, parse = interpret("Go to the church St. Mary Street.")
+    assert [(a.phrase, a.head_class) for a in parse.anchors] == [("St. Mary Street", "road")]
 
 
 # --- "Find the smallest of them" ---------------------------------------------------------------
