@@ -130,11 +130,18 @@ def _named_right_after(sp: SentenceParse, t: Mention) -> Mention | None:
     or the street it stands on. It is read as both: the target's name, and the place it stays
     an anchor of; grounding lets the map decide (`own_name`: the object of the class sought
     that carries the name, else the place so named). Not after a vehicle ("the car Elm
-    Street" is where the car is) nor a noun of no class."""
-    if t.vehicle or t.cls is None or t.plural or t.end >= len(sp.toks):
+    Street" is where the car is) nor a noun of no class; nor a name that goes on into a clause
+    ("the school Elm Street runs past": the street is its subject): the name ends the phrase, at
+    a mark, the end, or a relation."""
+    toks = sp.toks
+    if t.vehicle or t.cls is None or t.plural or t.end >= len(toks):
         return None
     y = mention_at(sp, t.end)
-    return y if y is not None and y.kind == "name" and y.start == t.end else None
+    if y is None or y.kind != "name" or y.start != t.end:
+        return None
+    k = y.end
+    ends = k >= len(toks) or toks[k].punct or any(r.start == k for r in sp.relations)
+    return y if ends else None
 
 
 def _apposed_late(sp: SentenceParse, t: Mention) -> Mention | None:
