@@ -35,7 +35,7 @@ def _own_garden(m: Mention, target: Mention) -> bool:
 
 def _counted(m: Mention) -> bool:
     """"the fourth house on the right": a mention picked by a count, whose bare side is the
-    side the count starts from (`relations.find_ordinals` reads it), not a place beside it."""
+    side the count starts from (`ordinals.find_ordinals` reads it), not a place beside it."""
     return any(w in V.ORDINAL_WORDS or re.fullmatch(r"\d+(st|nd|rd|th)", w) for w in m.mods)
 
 

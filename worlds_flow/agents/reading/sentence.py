@@ -8,7 +8,8 @@ from dataclasses import dataclass, field
 from worlds_flow.agents.reading.attributes import names_roof
 from worlds_flow.agents.reading.generics import Mention
 from worlds_flow.agents.reading.mentions import Chunker
-from worlds_flow.agents.reading.relations import OrdOcc, RelOcc, find_ordinals, find_relations
+from worlds_flow.agents.reading.ordinals import OrdOcc, find_ordinals
+from worlds_flow.agents.reading.relations import RelOcc, find_relations
 from worlds_flow.agents.reading.tokens import Tok
 from worlds_flow.agents.reading.vocab import COMPARATIVE_WORDS, SET_ASIDE
 
