@@ -9,6 +9,7 @@ from __future__ import annotations
 from worlds_flow.agents.reading import vocab as V
 from worlds_flow.agents.reading.generics import GenericPhrases, Mention
 from worlds_flow.agents.reading.streets import abbreviated_street_at, lower_leading_name_end
+from worlds_flow.agents.reading.tokens import Tok
 from worlds_flow.agents.reading.words import colour_of, known, name_head, object_word
 
 # Road heads that end a lower-case name ("leslie road"); verbs and common words ("walk north",
@@ -33,7 +34,7 @@ _BEFORE_LONE_NAME = frozenset({"the", "of", "to", "from", "near", "beside", "beh
 def _name_word(w: str) -> bool:
     """One word, or a hyphenated compound of words not all in the vocabulary
     ("sendlinger-tor-platz"; "two-storey" is a modifier)."""
-    parts = w.split("-")
+    parts = w.replace("&", "-").split("-")  # ("m&s": a chain in text-speak)
     return all(p.isalpha() for p in parts) and (len(parts) == 1 or not all(
         known(p) for p in parts))
 
@@ -47,6 +48,22 @@ def _participle(low: str) -> bool:
     """A past participle that describes a building ("detached", "terraced", "thatched",
     "whitewashed"): an English word of its kind, no unknown word of a lower-case name."""
     return len(low) > 5 and low.endswith("ed")
+
+
+# Words that say which of a place's car parks is meant ("the staff car park", "the overflow
+# carpark"): outside the vocabulary, yet no owner's name before a car-park noun
+_LOT_KINDS = frozenset({"staff", "visitor", "visitors", "customer", "customers", "main",
+                        "overflow", "disabled", "council", "underground", "gravel", "long-stay",
+                        "short-stay", "resident", "residents", "members", "patient",
+                        "patients"})
+
+
+def _lot_noun_at(toks: list[Tok], j: int) -> bool:
+    """A car-park noun starts at token ``j`` ("car park", "parking lot"): in a lower-case text
+    the words between "the" and it are its owner's name ("the wimpy carpark", "the m&s
+    carpark"), as "the Aldi car park" is Aldi's."""
+    return [t.low for t in toks[j:j + 2]] in (["car", "park"], ["car", "parks"],
+                                              ["parking", "lot"], ["parking", "area"])
 
 
 class LowerNames(GenericPhrases):
@@ -111,12 +128,19 @@ class LowerNames(GenericPhrases):
             return None
         j = i
         between = [t.low for t in toks[max(0, i - 3):i]]  # "between the aldi and lidl" is two
-        while j < len(toks) and j - i < 3 and self._outside_vocabulary(toks[j].low):
+        while j < len(toks) and j - i < 3 and (self._outside_vocabulary(toks[j].low) or (
+                j == i and toks[i - 1].low == "the" and _name_word(toks[i].low) and
+                not known(toks[i].low) and verb_or_adverb(toks[i].low) and i + 1 < len(toks)
+                and self._outside_vocabulary(toks[i + 1].low))):
+            # ("the jolly sailor", "the flying horse": an -ly or -ing word between "the" and
+            # a name word is the name's first word, as pubs are named, no adverb)
             j += 1
             if j + 1 < len(toks) and toks[j].low == "and" and j - i == 1 and \
                     self._outside_vocabulary(toks[j + 1].low) and "between" not in between:
                 j += 1  # "the fox and hounds": the word after "and" is the name's too
-        done = j >= len(toks) or toks[j].punct or self.rel_start(j)
+        done = j >= len(toks) or toks[j].punct or self.rel_start(j) or (
+            toks[i - 1].low == "the" and _lot_noun_at(toks, j)
+            and not any(t.low in _LOT_KINDS for t in toks[i:j]))
         return j if j > i and done else None
 
     @staticmethod

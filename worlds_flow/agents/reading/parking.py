@@ -42,7 +42,8 @@ class ParkingReader(ImplicitAnchorReader):
             return True
         if obj.kind == "name" and nxt_m is not None and nxt_m.kind == "generic" and \
                 nxt_m.cls == "parking" and (rel in ("inside", "on", "at", "near") or any(
-                    t.low in ("row", "rows", "section") for t in sp.toks[r.end:obj.start])
+                    t.low in ("row", "rows", "column", "columns", "section")
+                    for t in sp.toks[r.end:obj.start])
                     or (sides.part_phrase(r.words) or rel == "along" and any(
                         t.low in V.PART_NOUNS for t in sp.toks[r.end:obj.start]))
                     and self._holds_the_vehicle(sp, obj)):

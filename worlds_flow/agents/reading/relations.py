@@ -236,6 +236,11 @@ def find_relations(toks: list[Tok], blocked: set[int]) -> list[RelOcc]:
                 "top", "bottom", "upper", "lower"):
             # "Bottom right of the playing fields": a corner of X (a map frame), inside it
             hit = RelOcc(i - 1, hit.end, "inside", f"{toks[i - 1].low} {hit.words}")
+        if hit and hit.relation in ("left_of", "right_of") and i >= 3 and \
+                [t.low for t in toks[i - 2:i]] == ["from", "the"] and \
+                V.UNIT_WORDS.get(toks[i - 3].low) in ("row", "column", "lane", "car", "spot"):
+            hit = None  # "the first column from the right of the Aldi car park": the side the
+            # line is counted from, and "of" the place that holds the line (no side of it)
         said = within_distance(lows, i) if hit is not None and hit.words == "within" else None
         if said is not None:  # "within about 30 m of X": near X, that far (`reach`)
             hit = RelOcc(i, said[1], "near", " ".join(lows[i:said[1]]))

@@ -39,7 +39,10 @@ _TYPOS = {"acroos": "across", "accross": "across", "acorss": "across", "th": "th
           "teh": "the", "infront": "in front", "besides": "beside", "nextto": "next to",
           "opposit": "opposite", "behing": "behind", "inbetween": "in between",
           "respectivly": "respectively", "collage": "college", "theres": "there is",
-          "thats": "that is", "whats": "what is"}
+          "thats": "that is", "whats": "what is",
+          # text-speak short forms of function words ("3rd frm left", "nxt to", "a bin nd a
+          # car", "abt 15 spaces")
+          "frm": "from", "nxt": "next", "nd": "and", "abt": "about", "acces": "access"}
 _ABBREV = ("st", "dr", "mt", "rd", "ave", "av", "jr", "sr", "ft", "no", "nr", "sq", "ln", "pl",
            "cres", "ter", "blvd", "ct", "hwy", "pkwy", "rt", "rte")
 
@@ -54,7 +57,8 @@ _TOKEN_RE = re.compile(
     r"|\s+(?:and|or|&|near|by|next|opposite|on|at|in|to|across|past|behind|between|beside"
     r"|outside|off|just|from|with|facing)\b|\s*,))"  # "Hanover St. and X", "Elm St. across"
     r"|(?:(?<![\w.])(?:Rt|Rte|Hwy|No)\.(?=\s*\d))"  # "Rt. 30", "No. 22": before a number
-    r"|[^\W_][\w'\-]*(?<!-)"  # words: "Mary-Le-Bow", "Kettle's", "Friars'", "18-storey", "3rd"
+    # words: "Mary-Le-Bow", "Kettle's", "Friars'", "18-storey", "3rd", "m&s"
+    r"|[^\W_][\w'\-]*(?<!-)(?:&[^\W_]+)?"
     r"|[.,;:!?()&]"
 )
 
@@ -115,8 +119,12 @@ def normalise(text: str) -> str:
     # "&" between capitalised words is part of one name ("Rose & Crown", "Marks & Spencer");
     # elsewhere it is "and" ("red & white")
     t = re.sub(r"\b([A-Z][\w'.]*)\s*&\s*(?=[A-Z])", r"\1 & ", t).replace(" & ", " \x00 ")
+    # so is "&" inside one lower-case word of short parts, as text-speak writes a chain ("the
+    # m&s carpark", "b&q"): one word, a name's
+    t = re.sub(r"\b([a-z]{1,3})&(?=[a-z]{1,3}\b)", "\\1\x00", t)
     t = t.replace("&", " and ").replace("\x00", "&")
     t = re.sub(r"\s*=\s*", ": ", t)  # form notation: "Target = the office block"
+    t = re.sub(r"\b([Cc])ar-?(parks?)\b", r"\1ar \2", t)  # "carpark": "car park", as it is read
     # "the Burrard and Georgia intersection" is "the intersection of Burrard and Georgia"
     t = re.sub(r"\bthe ((?:[A-Z][\w'.]*\s+)+)and ((?:[A-Z][\w'.]*\s+)+)"
                r"(intersection|junction|crossroads|corner)\b",

@@ -353,7 +353,8 @@ JUNCTION_VERBS = {"meets", "meet", "joins", "crosses"}
 FEATURE_NOUNS = {"door", "doors", "window", "windows", "roof", "roofs", "wall", "walls", "panel",
                  "panels", "trim", "space", "spaces", "spot", "spots", "bin", "bins", "light",
                  "lights", "design", "designs", "chimney", "sign", "lines", "marking", "markings",
-                 "entrance", "units", "bed", "box", "object", "container", "containers"}
+                 "entrance", "units", "bed", "box", "object", "container", "containers",
+                 "trolley", "trolleys"}  # (a car park's trolleys: what is seen by the car)
 # Features of a building that also stand on their own as a structure the map holds
 # (man_made=chimney: a landuse object of the SWS): sought when a description opens with one
 STANDING_FEATURES = {"chimney": ("landuse", "chimney")}

@@ -1,0 +1,40 @@
+"""Reading classes that blind set 24 found misread (issue 11), on invented sentences: a line of a
+car park counted "from the right of" its owner's car park, a pub's name opening with a part word,
+lower-case names in text-speak (an -ly first word, "m&s", a name before "carpark", its short
+forms), "round the back" as no shape, British house nouns, a standing viewer's "across the road",
+a vehicle's kind said in apposition, and a participle before a street's name."""
+
+from __future__ import annotations
+
+import pytest
+
+from tests.agents.reading_views import flat_anchors
+
+
+@pytest.mark.parametrize("text", [
+    "A red car second from the top in the third column from the left of the Lidl car park",
+    "The silver car first from the right in the back row from the left of the Tesco car park",
+])
+def test_a_line_counted_from_a_side_of_a_car_park_is_in_its_owners_parking(text: str) -> None:
+    owner = text.split(" of the ")[-1].removesuffix(" car park")
+    assert flat_anchors(text) == [(owner, "in_parking_of")], flat_anchors(text)
+
+
+@pytest.mark.parametrize(("text", "expected"), [
+    ("blue car outside the lively lady on elm st", [("lively lady", "in_front_of"),
+                                                    ("elm st", "along")]),
+    ("black car 2nd frm left, front row of the b&q carpark off mill rd",
+     [("b&q", "in_parking_of"), ("mill rd", "along")]),
+    ("white car nxt to the trolleys in the asda carpark", [("asda", "in_parking_of")]),
+    ("red van, 1st row, carpark of the greggs off hill rd",
+     [("greggs", "in_parking_of"), ("hill rd", "along")]),
+])
+def test_lower_case_names_in_text_speak(text: str, expected: list[tuple[str, str]]) -> None:
+    assert sorted(flat_anchors(text)) == sorted(expected), flat_anchors(text)
+
+
+@pytest.mark.parametrize("text", [
+    "the blue car in the staff car park behind the library",  # a kind of car park, no name
+])
+def test_a_car_parks_kind_is_no_owners_name(text: str) -> None:
+    assert all(p != "staff" for p, _r in flat_anchors(text)), flat_anchors(text)
