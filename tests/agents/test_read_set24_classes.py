@@ -38,3 +38,13 @@ def test_lower_case_names_in_text_speak(text: str, expected: list[tuple[str, str
 ])
 def test_a_car_parks_kind_is_no_owners_name(text: str) -> None:
     assert all(p != "staff" for p, _r in flat_anchors(text)), flat_anchors(text)
+
+
+@pytest.mark.parametrize(("text", "expected"), [
+    ("Red car outside the end of terrace house on Elm Street",
+     [("end-terrace house", "in_front_of"), ("Elm Street", "along")]),
+    ("The front garden of the semi on Elm Street",
+     [("semi-detached house", "in_front_of"), ("Elm Street", "along")]),
+])
+def test_british_house_nouns(text: str, expected: list[tuple[str, str]]) -> None:
+    assert flat_anchors(text) == expected, flat_anchors(text)

@@ -125,6 +125,12 @@ def normalise(text: str) -> str:
     t = t.replace("&", " and ").replace("\x00", "&")
     t = re.sub(r"\s*=\s*", ": ", t)  # form notation: "Target = the office block"
     t = re.sub(r"\b([Cc])ar-?(parks?)\b", r"\1ar \2", t)  # "carpark": "car park", as it is read
+    # "the end of terrace house", "an end-of-terrace": a kind of house, no end of anything
+    t = re.sub(r"\b(end)[\s-]+of[\s-]+(terrace)d?\b", r"\1-\2", t, flags=re.I)
+    # "the semi on X": the British noun of a semi-detached house ("semi detached house" is said
+    # out in full already)
+    t = re.sub(r"\b(semi)(s?)\b(?![\s-]*detached)", lambda m: m.group(1) + "-detached house"
+               + m.group(2), t, flags=re.I)
     # "the Burrard and Georgia intersection" is "the intersection of Burrard and Georgia"
     t = re.sub(r"\bthe ((?:[A-Z][\w'.]*\s+)+)and ((?:[A-Z][\w'.]*\s+)+)"
                r"(intersection|junction|crossroads|corner)\b",

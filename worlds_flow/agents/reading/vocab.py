@@ -33,6 +33,7 @@ _PRIOR: dict[str, tuple[str, str | None]] = {
     "house": ("building", "house"), "home": ("building", "house"),
     "townhouse": ("building", "house"), "bungalow": ("building", "house"),
     "cottage": ("building", "house"), "duplex": ("building", "house"),
+    "end-terrace": ("building", "house"),  # British: "the end-terrace" (end of a terrace)
     "apartment": ("building", "apartments"), "flats": ("building", "apartments"),
     "tower": ("building", None), "warehouse": ("building", "warehouse"),
     "garage": ("building", "garage"), "shed": ("building", "shed"),
