@@ -48,3 +48,10 @@ def test_a_car_parks_kind_is_no_owners_name(text: str) -> None:
 ])
 def test_british_house_nouns(text: str, expected: list[tuple[str, str]]) -> None:
     assert flat_anchors(text) == expected, flat_anchors(text)
+
+
+def test_a_standing_viewer_across_the_road_is_across_from_where_they_stand() -> None:
+    text = "If you're standing at the front of the Boots facing Elm Street, it's the bench " \
+           "across the road"
+    assert flat_anchors(text) == [("Boots", "across_from"), ("Elm Street", "next_to")], \
+        flat_anchors(text)

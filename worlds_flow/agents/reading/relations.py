@@ -14,7 +14,13 @@ from dataclasses import dataclass
 from worlds_flow.agents.reading import vocab as V
 from worlds_flow.agents.reading.reach import within_distance
 from worlds_flow.agents.reading.tokens import Tok
-from worlds_flow.agents.reading.words import extent_verb, gaze_verb, object_word, route_verb
+from worlds_flow.agents.reading.words import (
+    extent_verb,
+    gaze_verb,
+    name_head,
+    object_word,
+    route_verb,
+)
 
 _D = V.DIRECTIONS
 
@@ -290,21 +296,40 @@ def find_relations(toks: list[Tok], blocked: set[int]) -> list[RelOcc]:
     return _crossed_from_origin(toks, out)
 
 
+_STANDING = ("standing", "stand", "stood")
+
+
 def _crossed_from_origin(toks: list[Tok], out: list[RelOcc]) -> list[RelOcc]:
-    """"Coming out of the bank, it is the house straight across the road": a road crossed with
-    no "from" is crossed from where the viewer stands, the place they come out of, so the
-    target is across from that place (not only near it)."""
-    origin = next((k for k, h in enumerate(out) if h.words == "out of"), None)
+    """"Coming out of the bank, it is the house straight across the road", "If you're standing
+    at the front of X facing Y Street, it's the tree across the road": a road crossed with no
+    "from" is crossed from where the viewer stands, the place they come out of or stand at, so
+    the target is across from that place (not only near it); the street they face is the road
+    crossed, so the target is next to it."""
+    origin = next((k for k, h in enumerate(out) if h.words == "out of" or (
+        h.start and toks[h.start - 1].low in _STANDING)), None)
     if origin is None:
         return out
-    for h in out[origin + 1:]:
+    for k, h in enumerate(out[origin + 1:], origin + 1):
         road = [t.low for t in toks[h.end:h.end + 3]]
         if h.words == "across" and road[:1] == ["the"] and len(road) > 1 and \
                 object_word(road[1]) == ("road", None) and road[2:] != ["from"]:
             o = out[origin]
             out[origin] = RelOcc(o.start, o.end, "across_from", o.words)
+            for j in range(origin + 1, k):
+                f = out[j]
+                if f.relation == "facing" and _faces_a_street(toks, f.end):
+                    out[j] = RelOcc(f.start, f.end, "next_to", f.words)
             break
     return out
+
+
+def _faces_a_street(toks: list[Tok], i: int) -> bool:
+    """The capitalised name from token i ends in a street word ("facing Hollinsclough
+    Street")."""
+    k = i
+    while k < len(toks) and toks[k].cap and not toks[k].punct:
+        k += 1
+    return k > i and (name_head(toks[k - 1].low) or (None,))[0] == "road"
 
 
 def _split_superlative(toks: list[Tok], i: int, blocked: set[int]) -> RelOcc | None:
