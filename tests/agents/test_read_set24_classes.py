@@ -20,6 +20,14 @@ def test_a_line_counted_from_a_side_of_a_car_park_is_in_its_owners_parking(text:
     assert flat_anchors(text) == [(owner, "in_parking_of")], flat_anchors(text)
 
 
+@pytest.mark.parametrize(("text", "name"), [
+    ("A blue car parked outside the Half Crown, next to a bin", "Half Crown"),
+    ("The grey van outside the Top Hat on Mill Lane", "Top Hat"),
+])
+def test_a_pubs_name_may_open_with_a_part_word(text: str, name: str) -> None:
+    assert (name, "in_front_of") in flat_anchors(text), flat_anchors(text)
+
+
 @pytest.mark.parametrize(("text", "expected"), [
     ("blue car outside the lively lady on elm st", [("lively lady", "in_front_of"),
                                                     ("elm st", "along")]),
@@ -55,3 +63,8 @@ def test_a_standing_viewer_across_the_road_is_across_from_where_they_stand() -> 
            "across the road"
     assert flat_anchors(text) == [("Boots", "across_from"), ("Elm Street", "next_to")], \
         flat_anchors(text)
+
+
+def test_a_participle_before_a_streets_name_is_not_the_names() -> None:
+    text = "The footpath linking Elm Road and Oak Lane"
+    assert [p for p, _r in flat_anchors(text)] == ["Elm Road", "Oak Lane"], flat_anchors(text)

@@ -105,6 +105,11 @@ class Chunker(NameLinks):
                 i + 1 < len(self.toks) and self.toks[i + 1].cap and \
                 not self.toks[i + 1].punct and not known(self.toks[i + 1].low):
             return True  # "the Three Horseshoes", "the Two Brewers": a name opens with a number
+        if t.low in V.PART_NOUNS and not first and self.toks[i - 1].low == "the" and \
+                i + 1 < len(self.toks) and self.toks[i + 1].cap and \
+                not self.toks[i + 1].punct and not known(self.toks[i + 1].low):
+            return True  # "outside the Half Moon", "the Top Hat": a pub's name opens with a part
+            # word, capitalised mid-sentence before a word that is no noun of ours
         if t.low in ("the", "one") and not first:
             return i + 1 < len(self.toks) and self.toks[i + 1].cap and not self.toks[i + 1].punct
         if first and t.low in V.LABEL_WORDS and i + 1 < len(self.toks) and (
@@ -277,10 +282,12 @@ class Chunker(NameLinks):
             # "Church Lane", "Park Road", "Green Street" are names; "Brown Buildings" is not
             if not (caps_heads and toks[i].low == "the" and i > 0) and not titled:
                 return None
-        # left extension over unknown lower-case words ("gonville Place Road")
+        # left extension over unknown lower-case words ("gonville Place Road"; not a verb's
+        # participle: "the two lanes joining Coldharbour Road and ...")
         a = i
         while a > 0 and not toks[a - 1].punct and not toks[a - 1].cap and not known(
-                toks[a - 1].low) and not self.rel_start(a - 1):
+                toks[a - 1].low) and not self.rel_start(a - 1) and \
+                not verb_or_adverb(toks[a - 1].low):
             a -= 1
         return self._make_name(a, j)
 
