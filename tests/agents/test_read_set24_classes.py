@@ -9,6 +9,7 @@ from __future__ import annotations
 import pytest
 
 from tests.agents.reading_views import flat_anchors
+from worlds_flow.agents.heuristic_interpret import parse_instruction
 
 
 @pytest.mark.parametrize("text", [
@@ -46,6 +47,14 @@ def test_lower_case_names_in_text_speak(text: str, expected: list[tuple[str, str
 ])
 def test_a_car_parks_kind_is_no_owners_name(text: str) -> None:
     assert all(p != "staff" for p, _r in flat_anchors(text)), flat_anchors(text)
+
+
+@pytest.mark.parametrize(("text", "key", "value"), [
+    ("the small car park round the back of the Swan", "shape", None),
+    ("the pond, round and small, by the gate", "shape", "round"),  # still a shape
+])
+def test_round_before_an_article_is_no_shape(text: str, key: str, value: str | None) -> None:
+    assert parse_instruction(text).attributes.get(key) == value, parse_instruction(text).attributes
 
 
 @pytest.mark.parametrize(("text", "expected"), [

@@ -15,7 +15,7 @@ from dataclasses import dataclass, field
 from worlds_flow.agents.reading import vocab as V
 from worlds_flow.agents.reading.storeys import NUM as _NUM
 from worlds_flow.agents.reading.storeys import group_fact
-from worlds_flow.agents.reading.words import colour_of, object_word, shape_of
+from worlds_flow.agents.reading.words import colour_of, object_word, shape_at, shape_of
 
 _SURFACES = {"surface", "paint", "paintwork", "finish", "body", "colour", "color"}
 _HEDGES = {"about", "around", "roughly", "some", "approximately", "nearly", "almost", "maybe"}
@@ -291,8 +291,8 @@ def _predicative(words: list[str], k: int, a: Attrs) -> None:
             continue
         if w in V.SIZE_WORDS and w != "short":
             size = size or V.SIZE_WORDS[w]
-        elif shape_of(w) is not None:
-            shape = shape or shape_of(w)
+        elif shape_at(words, k) is not None:
+            shape = shape or shape_at(words, k)
         else:
             break
         k += 1
@@ -400,7 +400,8 @@ def _contact_clause(before: list[str]) -> bool:
 def _adjective(words: list[str], k: int) -> bool:
     """A size, shape or colour word at k."""
     w = words[k]
-    return colour_at(words, k)[0] is not None or w in V.SIZE_WORDS or shape_of(w) is not None
+    return colour_at(words, k)[0] is not None or w in V.SIZE_WORDS or \
+        shape_at(words, k) is not None
 
 
 def adjective_fragment(words: list[str]) -> bool:

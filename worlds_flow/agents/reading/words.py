@@ -110,6 +110,15 @@ def shape_of(low: str) -> str | None:
         f"{m.group(1)}_shaped"
 
 
+def shape_at(words: list[str], k: int) -> str | None:
+    """The shape word at k; "round" before an article is the preposition ("the car park round
+    the back", as the British say "around"), no shape."""
+    if words[k] == "round" and words[k + 1:k + 2] and words[k + 1] in (
+            "the", "a", "an", "its", "their", "this", "that", "my", "your", "our"):
+        return None
+    return shape_of(words[k])
+
+
 @lru_cache(maxsize=4096)
 def is_modifier_word(low: str) -> bool:
     """A word that may stand before a head noun (colour, size, count, material, ...)."""
