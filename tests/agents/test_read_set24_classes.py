@@ -74,6 +74,12 @@ def test_a_standing_viewer_across_the_road_is_across_from_where_they_stand() -> 
         flat_anchors(text)
 
 
+def test_a_vehicles_kind_said_in_apposition_is_its_type() -> None:
+    text = "By the church on Elm Road, the biggest vehicle in the row, a grey minibus"
+    assert parse_instruction(text).attributes.get("vehicle_type") == "van", \
+        parse_instruction(text).attributes
+
+
 def test_a_participle_before_a_streets_name_is_not_the_names() -> None:
     text = "The footpath linking Elm Road and Oak Lane"
     assert [p for p, _r in flat_anchors(text)] == ["Elm Road", "Oak Lane"], flat_anchors(text)

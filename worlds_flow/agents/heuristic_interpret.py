@@ -225,6 +225,8 @@ def parse_instruction(text: str) -> Parse:
             if t.head in ("ground", "area") and m.cls not in (None, "vehicle", t.cls):
                 p.target_class, p.target_subtype = m.cls, m.subtype  # "this area is the footpath"
                 attrs.merge(A.from_words(m.mods, vehicle=vehicle))
+            if vehicle and m.vehicle and p.target_subtype is None and m.subtype is not None:
+                p.target_subtype = m.subtype  # "the longest vehicle ..., a white minibus"
         for words in st.target_clauses[1:]:
             attrs.merge(A.from_words(words, vehicle=vehicle, post=True))
         for words in st.target_clauses:
