@@ -2,7 +2,8 @@
 car park counted "from the right of" its owner's car park, a pub's name opening with a part word,
 lower-case names in text-speak (an -ly first word, "m&s", a name before "carpark", its short
 forms), "round the back" as no shape, British house nouns, a standing viewer's "across the road",
-a vehicle's kind said in apposition, and a participle before a street's name."""
+a vehicle's kind said in apposition, a participle before a street's name, and a road counted on
+a side."""
 
 from __future__ import annotations
 
@@ -83,3 +84,12 @@ def test_a_vehicles_kind_said_in_apposition_is_its_type() -> None:
 def test_a_participle_before_a_streets_name_is_not_the_names() -> None:
     text = "The footpath linking Elm Road and Oak Lane"
     assert [p for p, _r in flat_anchors(text)] == ["Elm Road", "Oak Lane"], flat_anchors(text)
+
+
+@pytest.mark.parametrize(("text", "expected"), [
+    ("Walking down Elm Street from the church, the third road on your right", (3, "road", "right")),
+    ("Going north on Elm Street, the lane is the first turning on the left", (1, "road", "left")),
+])
+def test_a_road_counted_on_a_side_is_an_ordinal(text: str, expected: tuple[int, str, str]) -> None:
+    ords = [(o.n, o.unit, o.side) for o in parse_instruction(text).ordinals]
+    assert ords == [expected], ords

@@ -366,7 +366,8 @@ UNIT_WORDS = {"car": "car", "cars": "car", "vehicle": "car", "vehicles": "car", 
               "line": "row", "lines": "row",  # "second line" of a car park: its second row
               "spot": "spot", "spots": "spot", "space": "spot", "spaces": "spot",
               "parking": "parking", "lot": "parking", "van": "car", "door": "building",
-              "doors": "building"}  # "two doors down from X": the second building from X
+              "doors": "building",  # "two doors down from X": the second building from X
+              "road": "road", "roads": "road", "turning": "road"}  # "the second road on your left"
 
 # --- modifiers ---------------------------------------------------------------------------
 SIZE_WORDS = {"big": "large", "large": "large", "huge": "large", "massive": "large",
