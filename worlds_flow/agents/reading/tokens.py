@@ -126,6 +126,8 @@ def normalise(text: str) -> str:
     t = re.sub(r"\s*=\s*", ": ", t)  # form notation: "Target = the office block"
     t = re.sub(r"\b([Cc])ar-?(parks?)\b", r"\1ar \2", t)  # "carpark": "car park", as it is read
     # "the end of terrace house", "an end-of-terrace": a kind of house, no end of anything
+    t = re.sub(r"\b(end)[\s-]+of[\s-]+(terrace)d?\b(?!\s+(?:house|home|cottage)s?\b)",
+               r"\1-\2 house", t, flags=re.I)
     t = re.sub(r"\b(end)[\s-]+of[\s-]+(terrace)d?\b", r"\1-\2", t, flags=re.I)
     # "the semi on X": the British noun of a semi-detached house ("semi detached house" is said
     # out in full already)

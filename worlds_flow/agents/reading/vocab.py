@@ -33,7 +33,6 @@ _PRIOR: dict[str, tuple[str, str | None]] = {
     "house": ("building", "house"), "home": ("building", "house"),
     "townhouse": ("building", "house"), "bungalow": ("building", "house"),
     "cottage": ("building", "house"), "duplex": ("building", "house"),
-    "end-terrace": ("building", "house"),  # British: "the end-terrace" (end of a terrace)
     "apartment": ("building", "apartments"), "flats": ("building", "apartments"),
     "tower": ("building", None), "warehouse": ("building", "warehouse"),
     "garage": ("building", "garage"), "shed": ("building", "shed"),
@@ -354,8 +353,7 @@ JUNCTION_VERBS = {"meets", "meet", "joins", "crosses"}
 FEATURE_NOUNS = {"door", "doors", "window", "windows", "roof", "roofs", "wall", "walls", "panel",
                  "panels", "trim", "space", "spaces", "spot", "spots", "bin", "bins", "light",
                  "lights", "design", "designs", "chimney", "sign", "lines", "marking", "markings",
-                 "entrance", "units", "bed", "box", "object", "container", "containers",
-                 "trolley", "trolleys"}  # (a car park's trolleys: what is seen by the car)
+                 "entrance", "units", "bed", "box", "object", "container", "containers", "trolleys"}
 # Features of a building that also stand on their own as a structure the map holds
 # (man_made=chimney: a landuse object of the SWS): sought when a description opens with one
 STANDING_FEATURES = {"chimney": ("landuse", "chimney")}
@@ -364,10 +362,10 @@ UNIT_WORDS = {"car": "car", "cars": "car", "vehicle": "car", "vehicles": "car", 
               "buildings": "building", "row": "row", "rows": "row", "column": "column",
               "columns": "column", "lane": "lane", "lanes": "lane", "aisle": "row",
               "line": "row", "lines": "row",  # "second line" of a car park: its second row
-              "spot": "spot", "spots": "spot", "space": "spot", "spaces": "spot",
+              "spot": "spot", "spots": "spot", "space": "spot", "spaces": "spot", "road": "road",
+              "roads": "road", "turning": "road",  # "the second road / turning on your left"
               "parking": "parking", "lot": "parking", "van": "car", "door": "building",
-              "doors": "building",  # "two doors down from X": the second building from X
-              "road": "road", "roads": "road", "turning": "road"}  # "the second road on your left"
+              "doors": "building"}  # "two doors down from X": the second building from X
 
 # --- modifiers ---------------------------------------------------------------------------
 SIZE_WORDS = {"big": "large", "large": "large", "huge": "large", "massive": "large",
