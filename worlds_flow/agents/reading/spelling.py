@@ -14,6 +14,12 @@ from worlds_flow.agents.reading.words import known, name_head
 _NOUNS = frozenset(w for w in (*V._VEHICLES, *V._PRIOR) if len(w) >= 4 and " " not in w)
 
 
+def _vocabulary(low: str) -> bool:
+    """A word of the reading's own vocabulary, a measure or group noun included ("a patch of
+    grass" is no slip of "path"): never read as a slip of another word."""
+    return known(low) or low in V.MEASURE_NOUNS or low in V.GROUP_NOUNS
+
+
 def _deletions(w: str) -> set[str]:
     return {w[:i] + w[i + 1:] for i in range(1, len(w))}  # the first letter is never slipped
 
@@ -42,7 +48,7 @@ def misspelt_noun(low: str) -> str | None:
     """The one noun a word outside the vocabulary is a slip of: a letter left out ("truk"), one
     too many ("buildding") or two swapped ("feild"); a substitution ("horse"/"house") is a word of
     its own too often, and the first letter is kept. None when no or several nouns fit."""
-    if len(low) < 4 or not low.isalpha() or known(low) or name_head(low) is not None:
+    if len(low) < 4 or not low.isalpha() or _vocabulary(low) or name_head(low) is not None:
         return None
     fits = set(_by_deletion().get(low, ()))  # a letter left out (indexed: many nouns)
     fits |= {d for d in _deletions(low) if d in _NOUNS}  # a letter too many
@@ -63,7 +69,7 @@ _PREPOSITIONS = frozenset({"opposite", "behind", "beside", "between", "across", 
 def misspelt_preposition(low: str) -> str | None:
     """The preposition of place a word outside the vocabulary is one slip of ("oppposite" ->
     opposite); None when it is none, several, or a known word or name head."""
-    if len(low) < 5 or not low.isalpha() or known(low) or name_head(low) is not None:
+    if len(low) < 5 or not low.isalpha() or _vocabulary(low) or name_head(low) is not None:
         return None
     fits = _slips_of(low, _PREPOSITIONS)
     return next(iter(fits)) if len(fits) == 1 else None
@@ -77,7 +83,7 @@ _PARTS = frozenset(w for w in V.PART_NOUNS if len(w) >= 5)
 def misspelt_part(low: str) -> str | None:
     """The part noun a word outside the vocabulary is one slip of ("midle" -> middle, in "in
     the midle of the green"); None when it is none, several, or a known word or name head."""
-    if len(low) < 4 or not low.isalpha() or known(low) or name_head(low) is not None:
+    if len(low) < 4 or not low.isalpha() or _vocabulary(low) or name_head(low) is not None:
         return None
     fits = _slips_of(low, _PARTS)
     return next(iter(fits)) if len(fits) == 1 else None
@@ -95,7 +101,7 @@ def misspelt_road_head(low: str) -> str | None:
     ("Burnside Stret" -> street, "5th Av" -> ave); None when it is none or a known word."""
     if low in _ROAD_SHORTS:
         return _ROAD_SHORTS[low]
-    if len(low) < 5 or not low.isalpha() or known(low) or name_head(low) is not None:
+    if len(low) < 5 or not low.isalpha() or _vocabulary(low) or name_head(low) is not None:
         return None
     fits = _slips_of(low, _ROAD_HEADS)
     return next(iter(fits)) if len(fits) == 1 else None
@@ -109,7 +115,7 @@ _COLOURS = frozenset(w for w in V.COLOUR_WORDS if len(w) >= 4 and " " not in w)
 def misspelt_colour(low: str) -> str | None:
     """The colour word a word outside the vocabulary is one slip of ("blu" -> blue); None when
     it is none, a known word or name head, or a slip of colours of two palette names."""
-    if len(low) < 3 or not low.isalpha() or known(low) or name_head(low) is not None:
+    if len(low) < 3 or not low.isalpha() or _vocabulary(low) or name_head(low) is not None:
         return None
     fits = _slips_of(low, _COLOURS)
     return next(iter(fits)) if len({V.COLOUR_WORDS[w] for w in fits}) == 1 else None
