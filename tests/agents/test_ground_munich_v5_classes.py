@@ -49,6 +49,24 @@ def _leads(sws: StructuredWorldState, text: str) -> list[str]:
             for s in range(3)]
 
 
+@pytest.mark.parametrize(("name", "cls"), [
+    ("Löwenbrunnen", ("water", "fountain")), ("Liesl-Karlstadt-Brunnen", ("water", "fountain")),
+    ("Marienkirche", ("place_of_worship", None)),
+    ("Amtsgebäude Lindenstraße", ("building", None))])
+def test_a_german_compound_says_the_class_of_its_name(name: str,
+                                                      cls: tuple[str, str | None]) -> None:
+    """Before: a name ending in -brunnen or -kirche had no class, and "Amtsgebäude Lindenstraße"
+    read a street (its last word's -straße)."""
+    a = parse_instruction(f"the tree near the {name}").anchors[0]
+    assert (a.phrase, a.head_class, a.head_subtype) == (name, *cls)
+
+
+def test_a_street_compound_stays_a_street() -> None:
+    """A compound street name with a class word inside it is still the street."""
+    a = parse_instruction("the tree near the Brunnenstraße").anchors[0]
+    assert a.head_class == "road"
+
+
 @pytest.mark.parametrize("text", ["the patch of grass near Marktgasse",
                                   "a patch of lawn near Marktgasse"])
 def test_a_measure_noun_is_no_slip(text: str) -> None:

@@ -32,6 +32,7 @@ from worlds_flow.agents.reading.name_links import (
     NameLinks,
 )
 from worlds_flow.agents.reading.streets import (
+    compound_head,
     core_end,
     is_square_name,
     is_street_name,
@@ -317,6 +318,8 @@ class Chunker(NameLinks):
             if h is not None:
                 cls, sub = h
                 break
+        if cls is None and (comp := compound_head([t.low for t in toks[a:b]])) is not None:
+            cls, sub = comp  # "Merkurbrunnen": a fountain; "Justizgebäude X-straße": a building
         if cls is None and is_street_name([t.low for t in toks[a:b]]):
             cls = "road"
         if cls == "road" and a > 0 and toks[a - 1].low in _INTO_AREA and \

@@ -44,6 +44,13 @@ LEADING_HEADS: dict[str, tuple[str, str | None]] = {
     **{w: ("water", "fountain") for w in ("chafariz", "fuente", "fontaine", "fontana")},
     **{w: ("school", None) for w in ("escola", "escuela", "école", "scuola", "liceu", "liceo")},
 }
+# Class words German writes into a compound name (Merkurbrunnen, Frauenkirche, Justizgebäude):
+# the name's last word, or the first of a longer one ("Justizgebäude Maxburgstraße": the court
+# building on that street, not the street), says its class.
+COMPOUND_HEADS: dict[str, tuple[str, str | None]] = {
+    "brunnen": ("water", "fountain"), "kirche": ("place_of_worship", None),
+    "gebäude": ("building", None), "gebaeude": ("building", None),
+}
 # The articles and prepositions inside such names ("do Campo", "della Signoria", "du Marché")
 NAME_LINKS = frozenset({"de", "do", "da", "dos", "das", "du", "des", "del", "della", "delle",
                         "dello", "dei", "degli", "di", "la", "le", "les", "el", "los", "las"})

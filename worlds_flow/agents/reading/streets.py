@@ -14,6 +14,7 @@ import re
 
 from worlds_flow.agents.reading import vocab as V
 from worlds_flow.agents.reading.name_heads import (
+    COMPOUND_HEADS,
     LEADING_HEADS,
     NAME_LINKS,
     ONE_WORD_STREET_SUFFIXES,
@@ -125,6 +126,18 @@ def is_square_name(words: list[str]) -> bool:
     first, nxt = words[0], words[1]
     return first in SQUARE_PREFIXES or first == "place" and (
         nxt in ("du", "de", "des", "d'") or nxt.startswith("d'"))
+
+
+def compound_head(words: list[str]) -> tuple[str, str | None] | None:
+    """The class a German compound says inside a name: its last word ("Merkurbrunnen": a
+    fountain) or, in a longer name, its first ("Justizgebäude Maxburgstraße": a building,
+    whatever street it is named for); None where no such compound is in it."""
+    words = [w for w in words if w != "the"]
+    for w in (words[-1:] + words[:1] if len(words) >= 2 else words):
+        for suffix, head in COMPOUND_HEADS.items():
+            if w.endswith(suffix) and len(w) >= len(suffix) + 3:
+                return head
+    return None
 
 
 def leading_head(words: list[str]) -> tuple[str, str | None] | None:
