@@ -49,6 +49,17 @@ def _leads(sws: StructuredWorldState, text: str) -> list[str]:
             for s in range(3)]
 
 
+def test_an_opener_of_its_own_sentence_is_no_name(town: StructuredWorldState) -> None:
+    """Before: "Hi!" read a place named "Hi" as the target's name, and the fountain named in the
+    next sentence was lost."""
+    text = ("Hi! Could you fly over to the Löwenbrunnen? It's a little fountain right by the "
+            "street called Marktgasse.")
+    p = parse_instruction(text)
+    assert p.target_name == "Löwenbrunnen"
+    assert "Hi" not in [a.phrase for a in p.anchors]
+    assert _leads(town, text) == ["n:loewe"] * 3
+
+
 @pytest.mark.parametrize(("name", "cls"), [
     ("Löwenbrunnen", ("water", "fountain")), ("Liesl-Karlstadt-Brunnen", ("water", "fountain")),
     ("Marienkirche", ("place_of_worship", None)),

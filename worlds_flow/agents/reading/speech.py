@@ -16,11 +16,12 @@ _FILLER = re.compile(r"(\s*,\s*)?\b" + _FILLERS + r"\b(\s*,)?(?=\s|$)", re.I)
 _OPEN_WORD = re.compile(r"\b(the|a|an|of|on|in|at|to|from|by|with|behind|between|and|or|for|"
                         r"into|onto|near|it's|there's|it is|there is)\s*,\s*(?=\w)", re.I)
 # Words a spoken description opens with before its content ("okay so", "Hi, yes, so", "Roger,"):
-# at the start of a sentence, before a comma or a lower-case word (a capital may begin a name);
+# at the start of a sentence, before a comma, a lower-case word (a capital may begin a name) or
+# the stop that ends it ("Hi! Could you ..."):
 # "Copy shop ...", "Well kept garden ..." open with a word of the description itself.
 _OPENER_WORDS = r"(?:okay|ok|yeah|yes|yep|so|alright|all right|hi|hello|hey|roger|copy that)"
 _OPENER = re.compile(r"(^|[.!?]\s+)(?:(?i:" + _OPENER_WORDS +
-                     r")\b(?:\s*,\s*|\s+(?=[a-z]|I\b|I')))+")
+                     r")\b(?:\s*,\s*|\s*[!.]+\s+|\s+(?=[a-z]|I\b|I')))+")
 # A radio call: "<station>, this is <caller>[ <number>]," names the speakers, not the target.
 _CALL_SIGN = re.compile(r"(^|[.!?]\s+)(?:[A-Z][\w-]*\s+){0,2}[A-Z][\w-]*\s*,\s*this is\s+"
                         r"(?:[A-Z][\w-]*\s+){0,2}[A-Z][\w-]*(?:\s+(?:[a-z]+|\d+))?\s*[,.]\s*")
