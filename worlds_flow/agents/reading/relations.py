@@ -177,6 +177,10 @@ class RelOcc:
 
 # Requests whose preposition belongs to the verb ("look at X", "check on X", "zoom in on X"):
 # X is what is sought, not a place of it.
+# Verbs of keeping to a way ("Follow Rua X", "following the river"): at a clause's start their
+# object is the way there, read as "along" it
+_FOLLOWING = {"follow", "following"}
+_CLAUSE_OPENINGS = {",", ";", ":", "and", "then"}
 _REQUEST_PARTICLES = {"look": ("at",), "check": ("on",), "focus": ("on",), "zoom": ("in", "on")}
 
 
@@ -281,6 +285,12 @@ def find_relations(toks: list[Tok], blocked: set[int]) -> list[RelOcc]:
                 i + 1 < len(toks) and (toks[i + 1].low in ("the", "a", "this", "that") or
                                        toks[i + 1].cap):
             # "go down the main road", "looking down Wharf Lane": along it
+            hit = RelOcc(i, i + 1, "along", toks[i].low)
+        if hit is None and toks[i].low in _FOLLOWING and (
+                i == 0 or toks[i - 1].low in _CLAUSE_OPENINGS) and i + 1 < len(toks) and (
+                toks[i + 1].low in ("the", "this", "that") or toks[i + 1].cap):
+            # "Follow Rua X; the car park along the street ...": the way there, along it (an
+            # imperative's object, never the target named first)
             hit = RelOcc(i, i + 1, "along", toks[i].low)
         if hit is None and toks[i].low == "out" and i and route_verb(toks[i - 1].low) and \
                 toks[i + 1:i + 2] and toks[i + 1].low == "of" and _viewer_goes(toks, i - 1):

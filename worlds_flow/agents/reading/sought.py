@@ -122,7 +122,9 @@ class TargetReader(NamedWholeReader):
         framed = _view_framed(toks)
         if framed:  # "Railway at the left of the view, the grey van ...": where X lies in view
             return framed
-        starts_rel = any(r.start == lead for r in sp.relations) and first not in ("with",)
+        # (a way kept to, "Follow X ...", is no locating opener: its clause is read below)
+        starts_rel = any(r.start == lead for r in sp.relations) and first not in ("with",) \
+            and first not in V.ROUTE_VERBS
         if first in FRAME_START or starts_rel or first == "with":
             for k, t in enumerate(toks):
                 if k and (t.low == "," or t.low in ("this", "there", "there's") and k > 1):
@@ -146,6 +148,13 @@ class TargetReader(NamedWholeReader):
                     return k
                 if toks[k].low in _INVERTED and toks[k - 1].low == "," and nxt in ("a", "an"):
                     return k + 1  # "Follow X ...; just past Y, on the east bank, is a mill"
+            if any(r.start == 0 for r in sp.relations) and not first.endswith("ing"):
+                # "Follow Rua X; the multi-storey car park along the street ...": the way kept
+                # to ends at its semicolon (or colon), what follows is about the sought object
+                stop = next((k for k, t in enumerate(toks) if k > 1 and t.low in (";", ":")),
+                            None)
+                if stop is not None and stop + 1 < len(toks):
+                    return stop + 1
             if first.endswith("ing") and route_verb(first):
                 # "Walking north up X from Y, the NAME is the building on your right": the
                 # way walked ends at its comma (or semicolon: "Walking along X you come to Y;

@@ -163,7 +163,10 @@ def _apposed_late(sp: SentenceParse, t: Mention) -> Mention | None:
         # after the target's noun a name needs no "the" when its own words say the class or the
         # target is introduced or definite ("a", "the swimming hall, Yrjönkadun uimahalli");
         # "Tallest building, Canary Wharf." says where it is
-        at = k + 2 if toks[k + 1].low == "the" else k + 1 if k in (t.end, own_end) else None
+        # Past the places, a bare NAME set off on both sides names it too ("the multi-storey
+        # car park along the street, Parque X, is where I want to go")
+        at = k + 2 if toks[k + 1].low == "the" else k + 1 if k in (t.end, own_end) or \
+            _set_off(sp, k + 1) else None
         m = mention_at(sp, at) if at is not None else None
         if m is None or m.kind != "name" or m.start != at or m.cls not in (None, t.cls):
             continue
@@ -176,6 +179,15 @@ def _apposed_late(sp: SentenceParse, t: Mention) -> Mention | None:
                                               for r in sp.relations) for x in between)
         return m if ends and located else None
     return None
+
+
+def _set_off(sp: SentenceParse, k: int) -> bool:
+    """The name at k is closed by a comma before its clause's verb (", NAME, is ..."): an
+    apposition, not the start of a new clause."""
+    m = mention_at(sp, k)
+    toks = sp.toks
+    return m is not None and m.kind == "name" and m.end + 1 < len(toks) and \
+        toks[m.end].low == "," and toks[m.end + 1].low in ("is", "are")
 
 
 def _past_whole(sp: SentenceParse, t: Mention) -> int:

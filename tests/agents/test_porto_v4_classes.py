@@ -1,0 +1,65 @@
+"""Failure classes of blind porto-unseen-v4 (issue 11), on invented maps: a street an opening
+"Follow X" keeps to is the way there, not the target named first, and the bare name set off
+after the target's places is the target's own (003); a stated area is met only within its
+bounds, so the garden 34 % under "roughly 1,100 m2" does not out-rank the one of that size by
+its closer compass fact (006)."""
+
+from __future__ import annotations
+
+import pytest
+from shapely.geometry import LineString, box
+
+from tests.agents.conftest import FRAME, obj
+from worlds_flow.agents.heuristic_ground import ground
+from worlds_flow.agents.heuristic_interpret import interpret
+from worlds_flow.sws.prior import PriorLayer
+from worlds_flow.sws.state import StructuredWorldState
+
+
+@pytest.mark.parametrize("text", [
+    "Follow Rua Alta; the multi-storey car park along the street, Parque Alto, is where I want "
+    "to go.",
+    "Follow Rua Alta to the car park.",
+    "Follow Elm Street; the car park is where I want to go.",
+])
+def test_a_street_followed_first_is_the_way_not_the_target(text: str) -> None:
+    """Before: the street the opening "Follow" keeps to was read as the target named first
+    (target "alta", a road; the Judge then committed the street)."""
+    interp, _parse = interpret(text)
+    assert interp.target_class == "parking", interp
+    street = next(a for a in interp.anchors if a.cls == "road")
+    assert street.relation == "along" and street.named
+
+
+def test_a_bare_name_set_off_after_the_targets_places_is_its_own() -> None:
+    """Before: ", Parque Alto," after "along the street" was only an anchor near the car park;
+    the name after a locating phrase needed "the"."""
+    text = "The multi-storey car park along Rua Alta, Parque Alto, is where I want to go."
+    assert interpret(text)[0].target_name == "Parque Alto"
+    # Guard: a name of another class set off there names that place ("the street, Rua X,")
+    other = "The car park along the street, Rua Baixa, is where I want to go."
+    assert interpret(other)[0].target_name is None
+
+
+def _street_world() -> StructuredWorldState:
+    objs = [
+        obj("osm:way/1", "road", "secondary", LineString([(0, 0), (300, 0)]), "Rua Alta",
+            highway="secondary"),
+        obj("osm:way/2", "parking", "surface", box(20, 5, 60, 35), amenity="parking",
+            parking="surface"),
+        obj("osm:way/3", "parking", "multi-storey", box(120, 8, 150, 40), "Parque Alto",
+            amenity="parking", parking="multi-storey"),
+        obj("osm:way/4", "parking", "surface", box(200, 5, 240, 30), amenity="parking",
+            parking="surface"),
+    ]
+    return StructuredWorldState(PriorLayer.from_objects(objs, FRAME, source="memory:porto-v4a",
+                                                        content_hash="portov4a01"))
+
+
+@pytest.mark.parametrize("seed", [0, 1, 2])
+def test_the_named_car_park_along_the_street_followed_leads(seed: int) -> None:
+    text = "Follow Rua Alta; the multi-storey car park along the street, Parque Alto, is where I " \
+        "want to go."
+    interp, parse = interpret(text)
+    g = ground(interp, parse, _street_world(), seed=seed, instruction=text)
+    assert g.candidates[0].object_id == "osm:way/3", g.candidates
