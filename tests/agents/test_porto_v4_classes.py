@@ -10,6 +10,7 @@ import pytest
 from shapely.geometry import LineString, box
 
 from tests.agents.conftest import FRAME, obj
+from worlds_flow.agents.grounding.facts import FACT_OK, area_fact
 from worlds_flow.agents.heuristic_ground import ground
 from worlds_flow.agents.heuristic_interpret import interpret
 from worlds_flow.sws.prior import PriorLayer
@@ -63,3 +64,34 @@ def test_the_named_car_park_along_the_street_followed_leads(seed: int) -> None:
     interp, parse = interpret(text)
     g = ground(interp, parse, _street_world(), seed=seed, instruction=text)
     assert g.candidates[0].object_id == "osm:way/3", g.candidates
+
+
+def test_an_area_just_outside_its_bounds_is_not_met() -> None:
+    """Before: 726 m2 against "roughly 1,100" (770..1430) scored 0.91, a met fact."""
+    garden = obj("osm:way/9", "park", "garden", box(0, 0, 26, 28), leisure="garden")
+    assert area_fact(garden, "770..1430")[0] < FACT_OK
+    inside = obj("osm:way/8", "park", "garden", box(0, 0, 33, 33.3), leisure="garden")
+    assert area_fact(inside, "770..1430")[0] >= 1.0
+
+
+def _gardens_world() -> StructuredWorldState:
+    # The home (40 x 40 m); a 728 m2 garden against its north side; a 1100 m2 garden 24 m off
+    # to the north-north-east (30 degrees off north, not straight behind the home)
+    objs = [
+        obj("osm:way/20", "building", "yes", box(0, 0, 40, 40), "Lar do Monte", building="yes"),
+        obj("osm:way/21", "park", "garden", box(0, 40, 26, 68), leisure="garden"),
+        obj("osm:way/22", "park", "garden", box(38.5, 64, 71.5, 97.3), leisure="garden"),
+    ]
+    return StructuredWorldState(PriorLayer.from_objects(objs, FRAME, source="memory:porto-v4b",
+                                                        content_hash="portov4b01"))
+
+
+@pytest.mark.parametrize("seed", [0, 1, 2])
+def test_the_garden_of_the_stated_area_leads_the_one_outside_it(seed: int) -> None:
+    """Before: the 728 m2 garden met both facts (north side 0.95, area 0.91) and took the bonus;
+    the one of the stated size, 30 degrees off north (0.68), led by none."""
+    text = "small garden just north of the Lar do Monte, roughly 1,100 m2"
+    interp, parse = interpret(text)
+    assert interp.attributes.get("area") == "770..1430"
+    g = ground(interp, parse, _gardens_world(), seed=seed, instruction=text)
+    assert g.candidates[0].object_id == "osm:way/22", g.candidates

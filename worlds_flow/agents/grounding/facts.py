@@ -8,7 +8,7 @@ import math
 from collections.abc import Sequence
 
 from worlds_flow.agents.geometric_requests import has_geometric_check, is_direction
-from worlds_flow.agents.geometry import NEAR_M, buildings_on, check_relation
+from worlds_flow.agents.geometry import AREA_SLACK, NEAR_M, buildings_on, check_relation
 from worlds_flow.agents.grounding.kinds import SUBTYPE_OPEN, of_kind, subtype_fact
 from worlds_flow.agents.reading.measures import area_bounds
 from worlds_flow.records import Interpretation, Outcome
@@ -185,17 +185,27 @@ def size_fact(o: WorldObject, pool: Sequence[WorldObject], size: str) -> float:
     return max(frac, rank) if size == "large" else max(1.0 - frac, 1.0 - rank)
 
 
+# A mapped area just outside the stated bounds: below FACT_OK, so not met (the Examiner's
+# UNKNOWN, `geometry.area_check`), fading to 0 at AREA_SLACK x beyond the nearer end.
+AREA_OUTSIDE = 0.7
+
+
 def area_fact(o: WorldObject, bounds: str) -> tuple[float, str]:
     """A stated area ("about 700 square metres", "more than a hectare": `reading.measures`)
-    against the mapped one: 1 within the bounds, falling to 0 at 1.67 x beyond the nearer end
-    (mapped outlines are not surveys); 0.4 for a point or a line, which maps no area."""
+    against the mapped one: 1 or more within the bounds (more towards their middle), below
+    FACT_OK outside them, falling to 0 at AREA_SLACK x beyond the nearer end; 0.4 for a point
+    or a line, which maps no area. The bounds already hold the hedge ("roughly 1,100 m2": 30 %
+    either way): a 726 m2 garden is no match for it, beside one of 1111 m2."""
     lo, hi = area_bounds(bounds)
     have = o.area
     asked = f"{bounds} m² asked"
     if have <= 0.0:
         return 0.4, f"no area mapped ({asked})"
     over = max(lo / have if lo else 1.0, have / hi if hi else 1.0)
-    return max(0.0, 1.0 - 1.5 * (over - 1.0)), f"{have:.0f} m² ({asked})"
+    if over <= 1.0:
+        return 1.0 + 1.5 * (1.0 - over), f"{have:.0f} m² ({asked})"
+    fade = max(0.0, (AREA_SLACK - over) / (AREA_SLACK - 1.0))
+    return AREA_OUTSIDE * fade, f"{have:.0f} m², outside ({asked})"
 
 
 # The justification of a candidate that satisfies every stated map fact (the superlative set).
