@@ -95,3 +95,29 @@ def test_the_garden_of_the_stated_area_leads_the_one_outside_it(seed: int) -> No
     assert interp.attributes.get("area") == "770..1430"
     g = ground(interp, parse, _gardens_world(), seed=seed, instruction=text)
     assert g.candidates[0].object_id == "osm:way/22", g.candidates
+
+
+def _four_gardens_world() -> StructuredWorldState:
+    # Three gardens line Elm Street (561, 750 and 1080 m2); a 513 m2 one stands 76 m off it
+    objs = [
+        obj("osm:way/30", "road", "residential", LineString([(0, 0), (200, 0)]), "Elm Street",
+            highway="residential"),
+        obj("osm:way/31", "park", "garden", box(0, 2, 20, 30.05), leisure="garden"),
+        obj("osm:way/32", "park", "garden", box(40, 2, 65, 32), leisure="garden"),
+        obj("osm:way/33", "park", "garden", box(80, 2, 110, 38), leisure="garden"),
+        obj("osm:way/34", "park", "garden", box(130, 76, 149, 103), leisure="garden"),
+    ]
+    return StructuredWorldState(PriorLayer.from_objects(objs, FRAME, source="memory:porto-v4c",
+                                                        content_hash="portov4c01"))
+
+
+@pytest.mark.parametrize("seed", [0, 1, 2])
+def test_a_size_superlative_beside_a_stated_area_ranks_the_full_matches(seed: int) -> None:
+    """Before: the one garden meeting the street and "a bit under 600 m2" was made up to a group
+    of four with the 513 m2 one only borderline near the street, which then was "the smallest"."""
+    text = "Four gardens line Elm Street. The one I mean is the smallest of the four, a bit " \
+        "under 600 m2."
+    interp, parse = interpret(text)
+    assert interp.superlative is not None and interp.superlative.among == 4
+    g = ground(interp, parse, _four_gardens_world(), seed=seed, instruction=text)
+    assert g.candidates[0].object_id == "osm:way/31", g.candidates

@@ -131,7 +131,12 @@ def apply_superlative(scored: list[tuple[float, WorldObject, str]], interp: Inte
     ``stated``) is the answer too: nothing else meets what the candidates can meet."""
     sup = interp.superlative
     assert sup is not None
-    members = superlative_set(scored, own, stated, sup.among)
+    # A stated area says how large the target is: a size superlative beside it ("the smallest
+    # of the four, a bit under 600 m2") ranks the full matches only; a group made up of
+    # look-alikes of that size that only borderline-meet the places would out-rank the one
+    # that meets them all.
+    sized = sup.kind in SIZE_KINDS and bool(interp.attributes.get("area"))
+    members = superlative_set(scored, own, stated, None if sized else sup.among)
     alone = len(members) == 1 and not any(FULL_MATCH_NOTE in why for _s, _o, why in scored) \
         and members == meeting_what_some_meet(scored, stated)
     ref = None
