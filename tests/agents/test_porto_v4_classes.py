@@ -10,6 +10,7 @@ import pytest
 from shapely.geometry import LineString, box
 
 from tests.agents.conftest import FRAME, obj
+from worlds_flow.agents.base import make_agents
 from worlds_flow.agents.grounding.facts import FACT_OK, area_fact
 from worlds_flow.agents.heuristic_ground import ground
 from worlds_flow.agents.heuristic_interpret import interpret
@@ -96,6 +97,16 @@ def test_the_garden_of_the_stated_area_leads_the_one_outside_it(seed: int) -> No
     g = ground(interp, parse, _gardens_world(), seed=seed, instruction=text)
     assert g.candidates[0].object_id == "osm:way/22", g.candidates
 
+
+
+def test_candidates_split_on_the_stated_area_are_asked_it() -> None:
+    """Before: the area was asked only beside a point or a line, so after the tour the compass
+    verdicts alone re-ranked the two gardens (the one against the home's north side passes
+    more surely) and the Judge committed the one outside the stated area."""
+    text = "small garden just north of the Lar do Monte, roughly 1,100 m2"
+    rec = make_agents().reasoner.plan(text, _gardens_world(), reasoner_id="r0", seed=0)
+    asked = {r.object_id for r in rec.requests if "geo:area=770..1430" in r.question}
+    assert asked >= {"osm:way/21", "osm:way/22"}, [r.question for r in rec.requests]
 
 def _four_gardens_world() -> StructuredWorldState:
     # Three gardens line Elm Street (561, 750 and 1080 m2); a 513 m2 one stands 76 m off it

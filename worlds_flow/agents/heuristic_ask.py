@@ -141,12 +141,19 @@ def ask(
     scores = sorted((c.score for c in candidates), reverse=True)
     alone = full and (len(scores) < 2 or scores[0] - scores[1] > TIE_BAND)
     area = attrs.get("area")
-    if area is not None and not (
-            any(sws.get(c.object_id).area <= 0.0 for c in asked)
-            and any(area_fact(sws.get(c.object_id), area)[0] >= FACT_OK for c in asked)):
-        # Only an outline that meets the stated area beside a point or a line that maps none
-        # is told apart by asking it: grounding ranks outlines on their areas already, and a
-        # point passes "inside X" better than any outline.
+    fits = [area_fact(sws.get(c.object_id), area)[0] for c in asked] if area is not None else []
+    meets = [v >= FACT_OK for v in fits]
+    outlines = [sws.get(c.object_id).area > 0.0 for c in asked]
+    if area is not None and not (any(meets) and (not all(outlines) or not all(meets) and all(
+            v > 0.0 for v in fits))):
+        # Only candidates split on the stated area are told apart by asking it: an outline that
+        # meets it beside a point or a line that maps none (a point passes "inside X" better
+        # than any outline), or beside an outline just outside it (within AREA_SLACK: none
+        # fails it). The verdicts of the other checks re-rank them after the tour; without the
+        # area's, a compass check the one just outside passes more surely (against the anchor's
+        # side, 0.90; the other 34 degrees off, 0.65) outweighs the area grounding ranked them
+        # by. Among outlines one of which fails it, grounding's ranking stands (an area the
+        # reading gave the target from an anchor, london-unseen-v6 010, would reach the Judge).
         area = None
     for cand in asked:
         oid = cand.object_id
