@@ -30,7 +30,7 @@ def test_a_street_followed_first_is_the_way_not_the_target(text: str) -> None:
     interp, _parse = interpret(text)
     assert interp.target_class == "parking", interp
     street = next(a for a in interp.anchors if a.cls == "road")
-    assert street.relation == "along" and street.named
+    assert street.relation == "near" and street.named  # what a route follows is near it
 
 
 def test_a_bare_name_set_off_after_the_targets_places_is_its_own() -> None:

@@ -178,7 +178,7 @@ class RelOcc:
 # Requests whose preposition belongs to the verb ("look at X", "check on X", "zoom in on X"):
 # X is what is sought, not a place of it.
 # Verbs of keeping to a way ("Follow Rua X", "following the river"): at a clause's start their
-# object is the way there, read as "along" it
+# object is the way there (what a route follows is near the target), never the target
 _FOLLOWING = {"follow", "following"}
 _CLAUSE_OPENINGS = {",", ";", ":", "and", "then"}
 _REQUEST_PARTICLES = {"look": ("at",), "check": ("on",), "focus": ("on",), "zoom": ("in", "on")}
@@ -289,9 +289,9 @@ def find_relations(toks: list[Tok], blocked: set[int]) -> list[RelOcc]:
         if hit is None and toks[i].low in _FOLLOWING and (
                 i == 0 or toks[i - 1].low in _CLAUSE_OPENINGS) and i + 1 < len(toks) and (
                 toks[i + 1].low in ("the", "this", "that") or toks[i + 1].cap):
-            # "Follow Rua X; the car park along the street ...": the way there, along it (an
-            # imperative's object, never the target named first)
-            hit = RelOcc(i, i + 1, "along", toks[i].low)
+            # "Follow Rua X; the car park along the street ...": the way there, near what it
+            # leads to (an imperative's object, never the target named first)
+            hit = RelOcc(i, i + 1, "near", toks[i].low)
         if hit is None and toks[i].low == "out" and i and route_verb(toks[i - 1].low) and \
                 toks[i + 1:i + 2] and toks[i + 1].low == "of" and _viewer_goes(toks, i - 1):
             # "If you come out of the station onto X, ...": where the viewer's way (and the
