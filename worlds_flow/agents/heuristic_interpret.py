@@ -57,12 +57,13 @@ from worlds_flow.agents.reading.sentence import (
 )
 from worlds_flow.agents.reading.storeys import elided_levels
 from worlds_flow.agents.reading.structure import Reader
-from worlds_flow.agents.reading.tokens import normalise, sentences, tokenise
+from worlds_flow.agents.reading.tokens import Tok, normalise, sentences, tokenise
 from worlds_flow.agents.reading.vehicles import (
     vehicle_fallback,
     vehicle_feature,
     vehicle_said_later,
 )
+from worlds_flow.agents.reading.wholes import HOLDING_VERBS
 from worlds_flow.agents.reading.words import object_word
 from worlds_flow.agents.reading.yardsticks import area_against
 from worlds_flow.perception import lexicon
@@ -140,6 +141,11 @@ def _parsed(m: Mention, relation: str, second: Mention | None = None,
 # --------------------------------------------------------------------------------------------
 # Target fall-backs
 # --------------------------------------------------------------------------------------------
+def _has_after(toks: list[Tok], k: int) -> bool:
+    """A verb of holding right after a place ("Oppenheimer Park has one playground")."""
+    return k < len(toks) and toks[k].low in HOLDING_VERBS
+
+
 def _sought_override(st: Structure) -> Mention | None:
     """A later request naming what is sought ("...; take me to that parking area")."""
     t = st.target
@@ -165,8 +171,9 @@ def _sought_override(st: Structure) -> Mention | None:
                 if m is not None and m.det in ("that", "this") and pointed_back(
                         st.sentences, sp, m) is t:
                     continue  # "there's a soccer field, ..., find that field": the target
-                if m is not None and m.kind == "generic" and m.cls != t.cls and m is not t:
-                    return m
+                if m is not None and m.kind == "generic" and m is not t and (
+                        m.cls != t.cls or m.subtype not in (None, t.subtype)):
+                    return m  # another kind: a playground sought in a park said first
     return vehicle_said_later(st) or picked_from_a_list(st)
 
 
@@ -298,9 +305,11 @@ def parse_instruction(text: str) -> Parse:
     found = [f for f in st.anchors if f.mention is not t and f.mention is not said]
     if over is not None:  # the sought object was first mentioned as a place of the vehicle
         found = [f for f in found if f.mention.named or f.mention.cls != t.cls]
-        if first is not None and first.cls != t.cls and not first.vehicle:
-            # "... you see a car park by the river, the target is the red van": it holds the van
-            inside = t.vehicle and first.cls in ("parking", "road", "plaza")
+        has = first is not None and _has_after(st.sentences[st.target_sent].toks, first.end)
+        if first is not None and not first.vehicle and (first.cls != t.cls or has):
+            # "... you see a car park by the river, the target is the red van": it holds the van;
+            # "X has one field and one playground, go to the playground": X holds what it has
+            inside = has or t.vehicle and first.cls in ("parking", "road", "plaza")
             named = st.target_name  # "Elm Street, outside X. It's the red car": Elm Street holds it
             if named is not None and named.phrase == first.phrase:
                 first = named

@@ -15,7 +15,7 @@ from worlds_flow.agents.reading.sentence import Found, SentenceParse, mention_at
 from worlds_flow.agents.reading.words import is_modifier_word, route_verb
 
 # Verbs by which a named place holds objects ("X has several courts")
-_HAS = {"has", "have", "contains", "holds"}
+HOLDING_VERBS = {"has", "have", "contains", "holds"}
 # What a named object mapped in several objects is made of ("X is two pieces on the map")
 _PIECES = {"pieces", "parts", "sections", "halves", "bits", "polygons", "areas", "shapes"}
 
@@ -147,11 +147,12 @@ class NamedWholeReader(ObjectReader):
         follows: right after the name, or after the place the name is in ("Fountain Court in
         the Temple has ..."); None where the sentence says no such thing."""
         toks = sp.toks
-        if toks[name.end].low in _HAS:
+        if toks[name.end].low in HOLDING_VERBS:
             return name.end
         if toks[name.end].low not in ("in", "inside", "within") or len(sp.mentions) < 2:
             return None
         where = sp.mentions[1]
-        if where.start > name.end + 2 or where.end >= len(toks) or toks[where.end].low not in _HAS:
+        if where.start > name.end + 2 or where.end >= len(toks) or \
+                toks[where.end].low not in HOLDING_VERBS:
             return None
         return where.end

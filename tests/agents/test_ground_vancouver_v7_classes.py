@@ -1,0 +1,55 @@
+"""Reading classes of issue 11 found by blind vancouver-unseen-v7. Invented sentences on an
+invented map, one rule per test:
+
+- "X has a Y and a Z, go to the Z": a later request for another kind than the named place said
+  first (a playground in a park) seeks that kind, inside the place that has it.
+"""
+
+from __future__ import annotations
+
+import pytest
+from shapely.geometry import LineString, box
+
+from tests.agents.invented_maps import mapped, world
+from worlds_flow.agents.heuristic_ground import ground
+from worlds_flow.agents.heuristic_interpret import interpret
+from worlds_flow.sws.state import StructuredWorldState
+
+
+@pytest.fixture(scope="module")
+def parks() -> StructuredWorldState:
+    """Elm Park on Jackson Avenue with a baseball pitch and a playground."""
+    objs = [
+        mapped("w:elm", box(0, 0, 200, 200), {"leisure": "park", "name": "Elm Park"}),
+        mapped("w:avenue", LineString([(-20, -10), (220, -10)]),
+               {"highway": "residential", "name": "Jackson Avenue"}),
+        mapped("w:ball", box(10, 10, 90, 90), {"leisure": "pitch", "sport": "baseball"}),
+        mapped("w:play", box(120, 120, 145, 145), {"leisure": "playground"}),
+    ]
+    return world(objs, "vancouver-v7-parks")
+
+
+def _leads(sws: StructuredWorldState, text: str) -> list[str]:
+    interp, parse = interpret(text)
+    return [ground(interp, parse, sws, seed=s, instruction=text).candidates[0].object_id
+            for s in range(3)]
+
+
+def test_the_last_named_thing_is_sought(parks: StructuredWorldState) -> None:
+    """Before: the named park stayed the target (the later "go to the playground" was taken
+    only for another class than the park's, and a playground is a park=playground), so the
+    park itself was committed (vancouver v7 014)."""
+    text = ("coming in off Jackson Avenue: Elm Park has one baseball field and one playground, "
+            "go to the playground")
+    interp, _ = interpret(text)
+    assert (interp.target_class, interp.target_subtype, interp.target_name) == (
+        "park", "playground", None), interp
+    assert ("Elm Park", "inside") in [(a.phrase, a.relation) for a in interp.anchors]
+    assert _leads(parks, text) == ["w:play"] * 3
+
+
+def test_the_park_sought_by_its_own_kind_stays_the_target() -> None:
+    """Guard: "Elm Park ... go to the park" asks for the named park itself."""
+    interp, _ = interpret("Elm Park has one playground, go to the park")
+    assert interp.target_name == "Elm Park", interp
+
