@@ -2,7 +2,9 @@
 invented map, one rule per test:
 
 - "X has a Y and a Z, go to the Z": a later request for another kind than the named place said
-  first (a playground in a park) seeks that kind, inside the place that has it.
+  first (a playground in a park) seeks that kind, inside the place that has it;
+- "a bike park" is a pitch for cycling, and a multi-valued sport tag
+  (sport=bmx;mountain_biking;cycling) holds each of its sports.
 """
 
 from __future__ import annotations
@@ -18,13 +20,19 @@ from worlds_flow.sws.state import StructuredWorldState
 
 @pytest.fixture(scope="module")
 def parks() -> StructuredWorldState:
-    """Elm Park on Jackson Avenue with a baseball pitch and a playground."""
+    """Elm Park on Jackson Avenue with a baseball pitch and a playground; Oak Park with a lawn and
+    a 2,000 m2 dirt track tagged sport=bmx;mountain_biking;cycling, beside a tennis court."""
     objs = [
         mapped("w:elm", box(0, 0, 200, 200), {"leisure": "park", "name": "Elm Park"}),
         mapped("w:avenue", LineString([(-20, -10), (220, -10)]),
                {"highway": "residential", "name": "Jackson Avenue"}),
         mapped("w:ball", box(10, 10, 90, 90), {"leisure": "pitch", "sport": "baseball"}),
         mapped("w:play", box(120, 120, 145, 145), {"leisure": "playground"}),
+        mapped("w:oak", box(400, 0, 700, 300), {"leisure": "park", "name": "Oak Park"}),
+        mapped("w:lawn", box(410, 200, 500, 290), {"landuse": "grass"}),
+        mapped("w:bikes", box(550, 50, 600, 90),
+               {"leisure": "pitch", "sport": "bmx;mountain_biking;cycling", "surface": "dirt"}),
+        mapped("w:tennis", box(610, 50, 645, 67), {"leisure": "pitch", "sport": "tennis"}),
     ]
     return world(objs, "vancouver-v7-parks")
 
@@ -53,3 +61,12 @@ def test_the_park_sought_by_its_own_kind_stays_the_target() -> None:
     interp, _ = interpret("Elm Park has one playground, go to the park")
     assert interp.target_name == "Elm Park", interp
 
+
+def test_a_bike_park_is_a_cycling_pitch(parks: StructuredWorldState) -> None:
+    """Before: "a bike park" read a park (its head), so the anchor park itself was committed;
+    and sport=bmx;mountain_biking;cycling matched no single sport (vancouver v7 007)."""
+    text = ("There is a bike park inside Oak Park, a dirt track for bmx and mountain biking. "
+            "Go there.")
+    interp, _ = interpret(text)
+    assert (interp.target_class, interp.target_subtype) == ("pitch", "cycling"), interp
+    assert _leads(parks, text) == ["w:bikes"] * 3

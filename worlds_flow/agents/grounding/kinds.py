@@ -62,8 +62,9 @@ def subtype_fact(o: WorldObject, sub: str) -> float:
     the class: natural=water with no water=* is just "water", any pond or lake; and no use
     tag), else 0.1 (a building=yes that houses a pub is no open match for "the market")."""
     uses = uses_of(o)
-    if sub in {o.subtype, MAP_SPELLINGS.get(o.subtype or ""), o.tags.get("building"),
-               o.tags.get("religion"), *uses} or o.is_a(sub):
+    # a multi-valued tag holds each of its values (sport=bmx;mountain_biking;cycling)
+    if sub in {*(o.subtype or "").split(";"), MAP_SPELLINGS.get(o.subtype or ""),
+               o.tags.get("building"), o.tags.get("religion"), *uses} or o.is_a(sub):
         return 1.0
     if o.is_a("place_of_worship") and sub not in RELIGIONS.values():
         return faith_fact(o, sub)

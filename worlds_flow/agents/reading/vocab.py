@@ -225,7 +225,7 @@ COMPOUNDS: dict[tuple[str, ...], tuple[str, str | None]] = {
     ("school", "yard"): ("school", None), ("school", "playground"): ("school", None),
     ("cricket", "oval"): ("pitch", "cricket"), ("football", "oval"): ("pitch", "soccer"),
     ("tennis", "court"): ("pitch", "tennis"), ("tennis", "courts"): ("pitch", "tennis"),
-    ("basketball", "court"): ("pitch", "basketball"),
+    ("basketball", "court"): ("pitch", "basketball"), ("bike", "park"): ("pitch", "cycling"),
     ("swimming", "pool"): ("swimming_pool", None),
     ("helicopter", "pad"): ("poi", "helipad"), ("landing", "pad"): ("poi", "helipad"),
     # a public pool named by its venue ("the swimming stadium", "the old swimming baths")
