@@ -4,7 +4,9 @@ invented map, one rule per test:
 - "X has a Y and a Z, go to the Z": a later request for another kind than the named place said
   first (a playground in a park) seeks that kind, inside the place that has it;
 - "a bike park" is a pitch for cycling, and a multi-valued sport tag
-  (sport=bmx;mountain_biking;cycling) holds each of its sports.
+  (sport=bmx;mountain_biking;cycling) holds each of its sports;
+- "Ukrainian Orthodox church": a capitalised nation and denomination before a lower-case noun
+  are the place's faith (denomination=ukrainian_orthodox), not its name.
 """
 
 from __future__ import annotations
@@ -70,3 +72,24 @@ def test_a_bike_park_is_a_cycling_pitch(parks: StructuredWorldState) -> None:
     interp, _ = interpret(text)
     assert (interp.target_class, interp.target_subtype) == ("pitch", "cycling"), interp
     assert _leads(parks, text) == ["w:bikes"] * 3
+
+
+@pytest.mark.parametrize(("text", "faith"), [
+    ("Ukrainian Orthodox church right next to the Elm Centre, a bit over 400 m2",
+     "ukrainian_orthodox"),
+    ("The small Old Catholic church on Elm Street.", "old_catholic"),
+    ("the Greek Orthodox church next to the school", "greek_orthodox"),
+])
+def test_a_capitalised_denomination_is_the_faith(text: str, faith: str) -> None:
+    """Before: "Ukrainian Orthodox church" read the name "Ukrainian Orthodox" (two capitalised
+    words), so the Catholic church whose name holds "Ukrainian" was committed (vancouver v7
+    008); lower-case "greek orthodox church" was already the faith."""
+    interp, _ = interpret(text)
+    assert (interp.target_class, interp.target_subtype, interp.target_name) == (
+        "place_of_worship", faith, None), interp
+
+
+def test_a_denomination_before_a_capitalised_head_is_a_name() -> None:
+    """Guard: "the Greek Orthodox Cathedral" capitalises its head: a name."""
+    interp, _ = interpret("the Greek Orthodox Cathedral next to the school")
+    assert interp.target_name == "Greek Orthodox Cathedral", interp

@@ -21,6 +21,14 @@ _DENOMINATION_NATIONS = {"greek", "russian", "serbian", "romanian", "bulgarian",
 _ARTICLES = ("the", "a", "an", "this", "that", "its", "their")
 
 
+def opens_a_faith(toks: list[Tok], i: int) -> bool:
+    """A nation before a denomination before a lower-case noun ("Ukrainian Orthodox church"):
+    the faith of the noun's place, capitalised as adjectives of nations are, not a name ("the
+    Greek Orthodox Cathedral" keeps its capitalised head, and is one)."""
+    return i + 2 < len(toks) and toks[i].low in _DENOMINATION_NATIONS and \
+        toks[i + 1].low in DENOMINATIONS and not toks[i + 2].cap and not toks[i + 2].punct
+
+
 def faith_of(toks: list[Tok], start: int, end: int) -> str | None:
     """The religion or denomination the target's noun phrase (tokens start..end, back to its
     article) states: "jewish" for "the synagogue", "greek_orthodox" for "the greek orthodox

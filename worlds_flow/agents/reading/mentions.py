@@ -17,6 +17,7 @@ from __future__ import annotations
 import re
 
 from worlds_flow.agents.reading import vocab as V
+from worlds_flow.agents.reading.faiths import opens_a_faith
 from worlds_flow.agents.reading.generics import (
     NO_MENTION_BEFORE,
     Mention,
@@ -95,7 +96,7 @@ class Chunker(NameLinks):
         if not t.cap or t.punct or t.low.endswith("."):
             return t.cap and t.low.endswith(".") and len(t.low) <= 4  # "St." "W."
         first = i == 0 or self.toks[i - 1].low in {".", "!", "?", ":", ";", "("}
-        if KIND_OF.fullmatch(t.low):
+        if KIND_OF.fullmatch(t.low) or opens_a_faith(self.toks, i):
             return False
         if t.text.isupper() and len(t.text) > 1 and (ow := object_word(t.low)) is not None and \
                 ow[0] == "vehicle":
