@@ -264,11 +264,11 @@ def own_name(sws: StructuredWorldState, interp: Interpretation, parse: Parse,
     says so: that name's anchor stays the place)."""
     if interp.target_name:
         want = normalize_name(interp.target_name)
+        kind = interp.target_class
         same = next((a for a in parse.anchors if a.named and normalize_name(a.phrase) == want),
-                    None)
+                    None) or _with_class_word(parse, want, anchor_objects, interp)
         a = same or ParsedAnchor(phrase=interp.target_name, relation="near", named=True)
         objs = anchor_objects.get(a.phrase, []) if same is not None else []
-        kind = interp.target_class
         if kind is not None and not (objs and of_kind(objs[0], kind, interp.target_subtype)):
             # The name is the target's: of the objects so named, the one of the class sought
             # ("Orchard Gardens, the garden ...": the garden, not the grass patch of that name
@@ -331,6 +331,22 @@ def _after_place_word(instruction: str, phrase: str) -> bool:
     """The phrase is said right after a word of place ("at the X", "in X")."""
     m = re.search(r"\b(\w+)\s+(?:the\s+)?" + re.escape(phrase.lower()), instruction.lower())
     return m is not None and m.group(1) in PLACE_WORDS
+
+
+def _with_class_word(parse: Parse, want: str, anchor_objects: dict[str, list[WorldObject]],
+                     interp: Interpretation) -> ParsedAnchor | None:
+    """The named anchor that is the target's name with its class word ("Kaisaniemi park" for
+    the name "Kaisaniemi" the reading kept), when its object is of the kind sought: the name as
+    written found the place (the map's "Kaisaniemi Park"), where the bare word may be the exact
+    name of other things (the district, its metro station)."""
+    for a in parse.anchors:
+        words = normalize_name(a.phrase).split()
+        objs = anchor_objects.get(a.phrase, [])
+        if a.named and len(words) > 1 and " ".join(words[:-1]) == want and \
+                object_word(words[-1]) is not None and objs and interp.target_class and \
+                of_kind(objs[0], interp.target_class, interp.target_subtype):
+            return a
+    return None
 
 
 def named_target(instruction: str, anchors: Sequence[ParsedAnchor]) -> ParsedAnchor | None:
