@@ -60,10 +60,12 @@ def test_no_share_is_read_where_no_size_is_stated(said: str) -> None:
 
 
 def test_an_area_in_figures_is_the_size_read() -> None:
-    interp, _parse = interpret("the park near the Alderbrunnen fountain, about 3,600 m2, a bit "
-                               "larger than Lindenplatz")
+    """The figures give the size; the comparison is kept, so the yardstick is no candidate
+    (`test_helsinki_v5_classes`), and grounding asks the figures' area."""
+    text = "the park near the Alderbrunnen fountain, about 3,600 m2, a bit larger than Lindenplatz"
+    interp, _parse = interpret(text)
     assert interp.attributes.get("area") == "2520..4680", interp.attributes
-    assert "area_against" not in interp.attributes
+    assert interp.attributes.get("area_against") == "1..1.3 x Lindenplatz", interp.attributes
 
 
 @pytest.mark.parametrize(("text", "want"), [

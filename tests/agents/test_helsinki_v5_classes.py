@@ -50,3 +50,35 @@ def test_a_place_named_with_its_class_word_is_the_target(town, text: str) -> Non
     name of the district and the station, so the park itself was not the named target; every
     playground in it passed "near Elmwood park" and outranked the park (helsinki v5 000)."""
     assert _top(town, text) == ["w:park"] * 3
+
+
+def test_figures_and_a_yardstick_are_both_read() -> None:
+    """Before: with the area in figures, "a bit bigger than Old Square" was dropped."""
+    interp, _ = interpret("a pedestrian square of about 3,400 m2, a bit bigger than Old Square")
+    assert interp.attributes.get("area") == "2380..4420", interp.attributes
+    assert interp.attributes.get("area_against") == "1..1.3 x Old Square", interp.attributes
+
+
+def test_a_yardstick_in_the_sentence_of_the_pick_is_read() -> None:
+    """"There are a few Ys in X. Fly to the unnamed one, a little bigger than Z": the pick's
+    sentence speaks of the member sought (before: only the target's own sentence was read)."""
+    interp, _ = interpret("There are a few playgrounds inside Elmwood Park. Fly to the unnamed "
+                          "one of roughly 450 m2, a little bigger than Elmwood Play.")
+    assert interp.attributes.get("area_against") == "1..1.3 x Elmwood Play", interp.attributes
+
+
+@pytest.mark.parametrize(("text", "want", "yardstick"), [
+    ("a pedestrian square of about 3,400 m2, a bit bigger than Old Square, go to it",
+     "w:square", "w:old-square"),
+    ("There are a few playgrounds inside Elmwood Park. Fly to the unnamed one of roughly "
+     "450 m2, a little bigger than Elmwood Play.", "w:play-441", "w:play-named"),
+])
+def test_the_yardstick_of_a_size_in_figures_is_no_candidate(town, text: str, want: str,
+                                                             yardstick: str) -> None:
+    """Before: the figures' band held the yardstick too (3,000 m² in 2,380..4,420; 400 m² in
+    315..585) and it tied with the target, the Judge committing to it (helsinki v5 010, 013)."""
+    interp, parse = interpret(text)
+    for seed in range(3):
+        g = ground(interp, parse, town, seed=seed, instruction=text)
+        assert g.candidates[0].object_id == want, g.candidates
+        assert yardstick not in [c.object_id for c in g.candidates]

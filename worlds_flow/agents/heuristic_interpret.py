@@ -257,7 +257,9 @@ def parse_instruction(text: str) -> Parse:
     p.attributes = A.to_dict(attrs, vehicle=vehicle)
     if area is not None and not vehicle:
         p.attributes["area"] = area
-    elif not vehicle and (against := area_against(st)) is not None:  # "larger than X"
+    if not vehicle and (against := area_against(st)) is not None:  # "larger than X"
+        # with figures too ("about 7,300 m2, a bit bigger than X") the figures give the size,
+        # and X is still another object than the target (`grounding.yardsticks`)
         p.attributes["area_against"] = against
     access = access_of(st.sentences[st.target_sent].toks, t.start, t.end) \
         if t is not None and not vehicle else None

@@ -23,15 +23,16 @@ def area_by_yardstick(sws: StructuredWorldState, interp: Interpretation,
     that name with an outline. Of the objects the name fits about equally well, the largest
     outline is the place (a square over the street of its name). Also the ids of the objects
     so named: the yardstick is another object than the one compared with it ("no larger than
-    Elm Square" is not Elm Square), so none of them is a candidate."""
+    Elm Square" is not Elm Square, nor is "about 7,300 m2, a bit bigger than Elm Square"), so
+    none of them is a candidate."""
     said = interp.attributes.get("area_against")
-    if not said or interp.attributes.get("area"):
+    if not said:
         return None, frozenset()
     share, _x, name = said.partition(" x ")
     tied, _hits = named_ties(sws, ParsedAnchor(phrase=name, relation="near", named=True), turns)
     ids = frozenset(o.id for o in tied)
     area = max((o.area for o in tied), default=0.0)
-    if area <= 0.0:
+    if area <= 0.0 or interp.attributes.get("area"):
         return None, ids
     lo, hi = area_bounds(share)
     return f"{_end(lo, area)}..{_end(hi, area)}", ids

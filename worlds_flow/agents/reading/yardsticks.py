@@ -11,6 +11,7 @@ from __future__ import annotations
 from worlds_flow.agents.reading import vocab as V
 from worlds_flow.agents.reading.generics import Mention
 from worlds_flow.agents.reading.measures import BAND
+from worlds_flow.agents.reading.picks import picks_one
 from worlds_flow.agents.reading.sentence import SentenceParse, Structure, compared_with
 
 _LARGER = {"larger", "bigger", "greater"}
@@ -74,14 +75,27 @@ def share_said(sp: SentenceParse, m: Mention) -> str | None:
     return None
 
 
+def _picks_there(st: Structure, sp: SentenceParse) -> bool:
+    """The sentence holds the pick of one member from the plural target ("There are a few
+    playgrounds in X. Fly to the unnamed one, a little bigger than Y"): it speaks of the
+    member sought."""
+    t = st.target
+    if t is None or not t.plural or not picks_one(st):
+        return False
+    low = [x.low for x in sp.toks]
+    return any(w == "the" and "one" in low[i + 1:i + 4] for i, w in enumerate(low))
+
+
 def area_against(st: Structure) -> str | None:
     """``"LO..HI x NAME"``: the target's size stated against a named object in the sentence
-    that says the target or one about it ("It is a bit larger than X"), else None."""
+    that says the target or one about it ("It is a bit larger than X", "... Fly to the unnamed
+    one, a bit larger than X"), else None."""
     t = st.target
     if t is None:
         return None
     for i, sp in enumerate(st.sentences):
-        if i != st.target_sent and not (sp.toks and sp.toks[0].low == "it"):
+        if i != st.target_sent and not (sp.toks and sp.toks[0].low == "it") and \
+                not (i > st.target_sent and _picks_there(st, sp)):
             continue
         for m in sp.mentions:
             if m is t or not m.named or not compared_with(sp, m):
