@@ -243,6 +243,11 @@ def test_kill_9_mid_post_landing_mission_then_resume_loses_and_repeats_no_captur
 
     r = RunResult.from_dict(json.loads(q.stdout))
     assert r.resumed
+    # the resumed mission flies from its first stop, each arrival at its stop: ArduPilot re-enters
+    # AUTO at the item the killed run's mission had reached, which had counted a far-off item's
+    # MISSION_ITEM_REACHED as the first stop's (196 m away) and then timed out on the next
+    arrivals = json.loads((runs / "pl-killed" / "flight.json").read_text())["arrivals"]
+    assert arrivals and all(a["horizontal_error_m"] <= 2.0 for a in arrivals), arrivals
     _same_decisions(r, synthetic)
     trace = _trace(r.run_dir)
     legs = [(e["pass_index"], e["stop"]) for e in trace if e["node"] == "flight"]

@@ -297,6 +297,11 @@ class Vehicle:
             self.cmd.set_mode("GUIDED")
         self.mission.upload(items, (ll[0], ll[1], 0.0))
         offset = 1 if self.mission.home_slot else 0
+        if self.link.flavour == "ardupilot":
+            # ArduPilot re-enters AUTO at the item it last ran (MIS_RESTART 0, the default), and a
+            # new upload keeps that index: a resumed run's mission would start where the killed
+            # one's had got to, skipping stops. Point it at the first stop before AUTO.
+            self.cmd.long(MAV.MAV_CMD_DO_SET_MISSION_CURRENT, offset)
         arrivals: list[Arrival] = []
         t_wall, t_sim = time.monotonic(), self.link.sim_time_s()
         with self.link.listen("MISSION_ITEM_REACHED") as q:
