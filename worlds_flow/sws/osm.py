@@ -12,7 +12,8 @@ Pipeline (timings of each phase land in ``prior.stats["timings_s"]``):
    (``osmium.geom.WKBFactory``). Each line way is checked for nodes missing from the file
    (clipped extracts): those ways are skipped and counted in ``stats["incomplete_ways"]``
    (``stats["ways"]``: line ways read).
-2. classify: `sws.classify` (documented tag -> class rule) on the tag dict of each candidate.
+2. classify: `sws.classify` (documented tag -> class rule), once per distinct tag map: objects
+   with equal tags share one record (class, read-only tags and name fields).
 3. clip: to the area of interest (explicit bbox, else the file header's bbox: real extracts spill
    far beyond it), in WGS84, with vectorised ``shapely.contains``/``intersection``.
 4. project: all coordinates at once through `LocalFrame.to_local` (ENU metres around the bbox
@@ -44,7 +45,6 @@ import shapely
 from worlds_flow.datafile import no_gc
 from worlds_flow.errors import MapError
 from worlds_flow.geo import LocalFrame
-from worlds_flow.sws.classify import names_of
 from worlds_flow.sws.model import prior_objects
 from worlds_flow.sws.names import NameIndex
 from worlds_flow.sws.osm_pass import BBox, read_osm
@@ -241,17 +241,10 @@ def _build_prior(path: Path, bbox: BBox | None, *, content_hash: str) -> PriorLa
     # one vectorised from_wkb over the bytes (4x faster than shapely's hex path)
     line_area = shapely.from_wkb(col.wkb) if col.wkb else np.zeros(0, dtype=object)
     col.wkb.clear()  # the geometries hold it now: lower peak RSS
-    pts = (
-        shapely.points(np.column_stack([col.pt_lon, col.pt_lat]))
-        if col.pt_ids
-        else np.zeros(0, dtype=object)
-    )
+    pts = shapely.points(col.point_lonlat()) if col.pt_ids else np.zeros(0, dtype=object)
     geoms = np.concatenate([np.asarray(line_area, dtype=object), np.asarray(pts, dtype=object)])
     ids = col.ids + col.pt_ids
-    classes = col.cls + col.pt_cls
-    subs = col.sub + col.pt_sub
-    alsos = col.also + col.pt_also
-    tags = col.tags + col.pt_tags
+    records = col.records + col.pt_records
     if len(geoms):
         # single-part MultiPolygons left (the parse unwraps little-endian ones) become Polygons
         single = (shapely.get_type_id(geoms) == 6) & (shapely.get_num_geometries(geoms) == 1)
@@ -298,11 +291,12 @@ def _build_prior(path: Path, bbox: BBox | None, *, content_hash: str) -> PriorLa
     t4 = time.perf_counter()
     if len(kidx) < len(ids):  # the clip dropped some: keep the columns aligned with geoms
         pick = kidx.tolist()
-        ids, classes, subs, alsos, tags = (
-            list(map(col_.__getitem__, pick)) for col_ in (ids, classes, subs, alsos, tags)
-        )
-    cents = _centroids(geoms).tolist()
-    names = [names_of(d) for d in tags]
+        ids, records = (list(map(col_.__getitem__, pick)) for col_ in (ids, records))
+    # the columns, unzipped in C: objects with equal tags share their records' views
+    tags, names, classified = zip(*records, strict=True)
+    classes, subs, alsos = zip(*classified, strict=True)
+    c = _centroids(geoms)
+    cents = list(zip(c[:, 0].tolist(), c[:, 1].tolist(), strict=True))  # tuples, made in C
     objects = prior_objects(ids, classes, subs, geoms, names, tags, alsos, cents)
     timings["objects"] = time.perf_counter() - t4
     t6 = time.perf_counter()
