@@ -169,10 +169,19 @@ def load_prior(
 def _clip(geoms: np.ndarray, box: BBox) -> tuple[np.ndarray, np.ndarray]:
     """Geometries clipped to ``box`` (WGS84); returns (clipped, kept mask). Areas stay areas, lines
     lines."""
+    # Envelopes decide all but the objects near the box's edge (2 % of porto's): an envelope in
+    # the box's interior is contained, one apart from the box misses it; NaN (empty) envelopes
+    # and the rest take GEOS's predicates.
+    w, s, e, n = box
+    b = shapely.bounds(geoms)
+    within = (b[:, 0] > w) & (b[:, 2] < e) & (b[:, 1] > s) & (b[:, 3] < n)
+    apart = (b[:, 2] < w) | (b[:, 0] > e) | (b[:, 3] < s) | (b[:, 1] > n)
+    edge = np.flatnonzero(~(within | apart))
     aoi = shapely.box(*box)
     shapely.prepare(aoi)
-    inside = shapely.contains(aoi, geoms)
-    hit = shapely.intersects(aoi, geoms)
+    inside, hit = within.copy(), within.copy()
+    inside[edge] = shapely.contains(aoi, geoms[edge])
+    hit[edge] = shapely.intersects(aoi, geoms[edge])
     spill = hit & ~inside
     out = geoms.copy()
     if spill.any():
