@@ -6,6 +6,8 @@ from __future__ import annotations
 import bz2
 import gzip
 import math
+import subprocess
+import sys
 from pathlib import Path
 
 import pytest
@@ -173,3 +175,23 @@ def test_empty_and_bad_bbox(small_world_path: Path) -> None:
         load_prior(small_world_path, (25.1, 60.0, 25.0, 60.1))
     with pytest.raises(MapError, match="four numbers"):
         load_prior(small_world_path, "1,2,3")
+
+
+def test_cold_build_imports_no_project_module(small_world_path: Path) -> None:
+    """Everything a cold build and its content hash use is imported with the loader: the build's
+    clock (and `worlds bench sws`, which times it after the imports, like its pyosmium floor)
+    pays for work, not for loading a module (10-18 ms where bytecode is not cached). In a fresh
+    interpreter, so the modules other tests loaded do not hide one."""
+    code = (
+        "import sys\n"
+        "from pathlib import Path\n"
+        "from worlds_flow.sws.osm import build_prior, content_hash\n"
+        "before = set(sys.modules)\n"
+        f"p = Path({str(small_world_path)!r})\n"
+        "build_prior(p, None, content_hash=content_hash(p, None))\n"
+        "print(sorted(m for m in set(sys.modules) - before if m.startswith('worlds_flow')))\n"
+    )
+    out = subprocess.run(
+        [sys.executable, "-c", code], capture_output=True, text=True, check=True, timeout=120
+    )
+    assert out.stdout.strip().splitlines()[-1] == "[]"

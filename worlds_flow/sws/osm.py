@@ -45,6 +45,7 @@ import shapely
 from worlds_flow.datafile import no_gc
 from worlds_flow.errors import MapError
 from worlds_flow.geo import LocalFrame
+from worlds_flow.sws import cache  # every load and content hash uses it: imported with the loader
 from worlds_flow.sws.model import prior_objects
 from worlds_flow.sws.names import NameIndex
 from worlds_flow.sws.osm_pass import BBox, read_osm
@@ -60,9 +61,7 @@ the hash. tests/sws/test_real_maps.py pins a fingerprint of the output to this n
 
 def code_version() -> str:
     """The code part of the content hash: loader output version and cache format."""
-    from worlds_flow.sws.cache import CACHE_FORMAT
-
-    return f"loader-v{LOADER_VERSION}-cache-v{CACHE_FORMAT}"
+    return f"loader-v{LOADER_VERSION}-cache-v{cache.CACHE_FORMAT}"
 
 
 def parse_bbox(spec: str | BBox | None, *, where: str = "--bbox") -> BBox | None:
@@ -137,8 +136,6 @@ def load_prior(
     a
     missing, unsupported or corrupt file and for a bbox with nothing in it.
     """
-    from worlds_flow.sws import cache
-
     t0 = time.perf_counter()
     p = _check_path(path)
     box = parse_bbox(bbox, where="bbox")
