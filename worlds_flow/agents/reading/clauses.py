@@ -26,6 +26,9 @@ _CLASS_WORDS = {"place", "one", "thing", "structure", "building"}  # nouns of no
 # Orders to go somewhere or find something: "Go to / Fly over / Find the one closest to X"
 _GOING_TO = (["go", "to"], ["fly", "to"], ["fly", "over"], ["head", "to"], ["head", "for"],
              ["get", "to"], ["move", "to"], ["navigate", "to"], ["find"], ["locate"])
+# Orders to take one of a group said before ("Take the one nearest to X", "take the larger of
+# the two"): a pick, as an order to go there is (not "take the first left")
+_TAKING = (["take"], ["want"])
 FRAME_START = {"if", "when", "while", "whilst"}
 # Participles that open a view frame without "if" ("Looking at X from Y, this is ...")
 VIEW_OPENERS = {"looking", "facing", "viewed", "seen", "standing"}
@@ -99,10 +102,10 @@ def group_opener_end(low: list[str]) -> int:
 
 
 def _goes_to_the_extreme(lead: list[str]) -> bool:
-    """"Go to the largest", "fly to the smaller one": an order to go to a superlative with no
-    noun of its own is a pick out of the group said before ("go to the largest building" names
-    another object)."""
-    verb = next((len(v) for v in _GOING_TO if lead[:len(v)] == v), 0)
+    """"Go to the largest", "fly to the smaller one", "take the larger of the two": an order to
+    go to (or take) a superlative with no noun of its own is a pick out of the group said
+    before ("go to the largest building" names another object)."""
+    verb = next((len(v) for v in (*_GOING_TO, *_TAKING) if lead[:len(v)] == v), 0)
     if not verb or lead[verb:verb + 1] != ["the"] or len(lead) <= verb + 1:
         return False
     w = lead[verb + 1]
@@ -269,7 +272,7 @@ class ClauseReader:
         want is the smallest of them", "We want the largest", "Pick the smaller one"."""
         if lead[:2] == ["the", "one"] or lead[:1] in (["pick"], ["choose"], ["select"]):
             return True
-        if lead[:1] in (["take"], ["want"]) and lead[1:3] in (["the", "one"], ["the", "ones"]):
+        if lead[:1] in _TAKING and lead[1:3] in (["the", "one"], ["the", "ones"]):
             return True  # "Take the one that is nearest to X" (not "take the first left")
         verb = next((len(v) for v in _GOING_TO if lead[:len(v)] == v), 0)
         if verb and lead[verb:verb + 2] in (["the", "one"], ["the", "ones"]):

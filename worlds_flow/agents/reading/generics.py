@@ -201,7 +201,9 @@ class GenericPhrases:
                 plural = head.endswith("s") and not head.endswith(("ss", "us")) and head not in (
                     "bus", "gas", *_SITE_NOUNS) and not (
                         head_cls[0] == "railway" and head in _RAIL_PAIRS) \
-                    or (number or 1) > 1 or head == "flats" or "s-of-" in head
+                    or (number or 1) > 1 or head == "flats" or "s-of-" in head \
+                    or any(w in V.MEASURE_PLURALS and mods[j + 1:j + 2] == ["of"]
+                           for j, w in enumerate(mods))  # "patches of lawn": several
                 phrase = span_text(self.text, toks, start_mods, end)
                 use = next((V.USE_ADJECTIVES[m] for m in mods if m in V.USE_ADJECTIVES), None)
                 if head_cls == ("building", None) and use is not None:

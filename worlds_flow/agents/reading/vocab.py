@@ -337,6 +337,11 @@ MEASURE_NOUNS: dict[str, str | None] = {
     "triangle": "triangular", "rectangle": "rectangular", "square": "square", "circle": "round",
     "strip": None, "patch": None, "plot": None, "stretch": None, "expanse": None,
     "piece": None, "bit": None}
+# Their plurals ("four patches of lawn", "strips of grass"): a group of such pieces, each one of
+# the object that follows "of"
+MEASURE_PLURALS = frozenset(w + ("es" if w.endswith(("ch", "sh")) else "s") for w in MEASURE_NOUNS)
+MEASURE_NOUNS |= {w + ("es" if w.endswith(("ch", "sh")) else "s"): v
+                  for w, v in MEASURE_NOUNS.items()}
 # The barriers that bound a row or a plot ("the row by the hedge"): seen from above, never a
 # name, in a text written wholly in lower case too (they are no map object of the SWS either)
 BARRIERS = {"hedge", "hedges", "hedgerow", "fence", "fences", "railings"}
