@@ -72,6 +72,11 @@ def _superlative_request(interp: Interpretation, grounded: list[Anchor],
     if not members:
         top = max((c.score for c in candidates), default=0.0)
         members = [c.object_id for c in candidates if c.score >= top - 2 * TIE_BAND]
+    if oid not in members:
+        # One outside the set is not its extreme whatever it measures: "closest of them" asked
+        # against the set alone (a lone full match) would pass a lake that misses the stated
+        # kind and size but lies nearer the anchor than the pond that meets them.
+        return None
     others = [i for i in members if i != oid][:7]
     if sup.kind in ("closest_to", "farthest_from"):
         k = sup.anchor if sup.anchor is not None else 0
