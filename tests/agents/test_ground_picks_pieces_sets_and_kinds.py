@@ -24,7 +24,7 @@ from worlds_flow.agents.geometry import geometric_verdicts
 from worlds_flow.agents.heuristic_ask import ask
 from worlds_flow.agents.heuristic_ground import ground
 from worlds_flow.agents.heuristic_interpret import interpret
-from worlds_flow.records import Outcome
+from worlds_flow.records import Anchor, Candidate, Outcome
 from worlds_flow.sws.state import StructuredWorldState
 
 
@@ -181,3 +181,30 @@ def test_a_garden_places_a_park_where_gardens_are_mapped() -> None:
     ]
     text = "there's a small park on the west side of the garden. head there please"
     assert _leads(world(objs, "read29-garden-anchor"), text) == ["w:west"] * 3
+
+
+def test_a_place_that_locates_them_is_no_member_of_the_set() -> None:
+    """"In Elm Inn there are two gardens; I want the bigger one": with no full match, the set a
+    superlative ranks is the leading band of the objects sought, never the place the reading
+    locates them by, though it is a candidate by its name. Before: the band was the Inn's park
+    alone, so the two gardens were asked nothing of their size and the small one, placed a
+    little better, was committed (london-unseen-v6 014, once a superlative was asked only of its
+    set; before that both were asked "largest of [the Inn]")."""
+    sws = world([
+        mapped("w:inn", box(0, 0, 60, 45), {"leisure": "park", "name": "Elm Inn"}),
+        mapped("w:big", box(100, 0, 160, 61), {"leisure": "garden"}),
+        mapped("w:small", box(170, 0, 188, 18), {"leisure": "garden"}),
+    ], "read29-inn")
+    interp, _ = interpret("In Elm Inn there are two gardens; I want the bigger one.")
+    assert interp.superlative is not None and interp.superlative.kind == "largest", interp
+    cands = (Candidate(object_id="w:inn", score=0.73, justification="named in the instruction"),
+             Candidate(object_id="w:big", score=0.53, justification="its map subtype is garden"),
+             Candidate(object_id="w:small", score=0.51, justification="its map subtype is garden"))
+    inn = Anchor(phrase="Elm Inn", relation="inside", object_ids=("w:inn",), named=True)
+    reqs = ask(interp, (inn,), cands, sws, reasoner_id="r0")
+    sizes = {r.object_id: (parse_geo(r.question), geometric_verdicts(r, sws)) for r in reqs
+             if (g := parse_geo(r.question)) is not None and g[0] == "largest_of"}
+    assert set(sizes) == {"w:big", "w:small"}, reqs
+    assert sizes["w:big"][0][1] == ("w:small",) and sizes["w:small"][0][1] == ("w:big",)
+    assert sizes["w:big"][1].outcome is Outcome.PASS and sizes["w:small"][1].outcome is \
+        Outcome.FAIL

@@ -70,8 +70,13 @@ def _superlative_request(interp: Interpretation, grounded: list[Anchor],
     full = [c for c in full if not tag_left_open(c.justification)] or full
     members = [c.object_id for c in candidates if c in full or GROUP_NOTE in c.justification]
     if not members:
-        top = max((c.score for c in candidates), default=0.0)
-        members = [c.object_id for c in candidates if c.score >= top - 2 * TIE_BAND]
+        # Else the leading band of the objects sought: a place the reading locates them by is
+        # none of them, though a candidate by its name ("the bigger of the two gardens in
+        # Lincoln's Inn" ranks the gardens, not the Inn's park)
+        placing = {i for a in grounded for i in a.object_ids}
+        sought = [c for c in candidates if c.object_id not in placing] or list(candidates)
+        top = max((c.score for c in sought), default=0.0)
+        members = [c.object_id for c in sought if c.score >= top - 2 * TIE_BAND]
     if oid not in members:
         # One outside the set is not its extreme whatever it measures: "closest of them" asked
         # against the set alone (a lone full match) would pass a lake that misses the stated
