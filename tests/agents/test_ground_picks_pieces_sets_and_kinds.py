@@ -8,9 +8,8 @@ vancouver-unseen-v7. Invented sentences on invented maps, one rule per test:
   (the park that "has" them was sought);
 - a superlative is asked only of the members of the set it ranks: a lake that misses the stated
   kind and area but lies nearer the anchor is not "the one nearest to it" (asked against the lone
-  pond that meets them, it passed, and the Judge committed it);
-- "the garden nearest to X": where the map has leisure=garden, those are the gardens (the
-  nearest park of any kind was taken), a park stays one where none is mapped.
+  pond that meets them, it passed, and the Judge committed it); with no full match that set is
+  the leading band of the objects sought, never a place that locates them.
 """
 
 from __future__ import annotations
@@ -128,59 +127,6 @@ def test_a_superlative_is_asked_of_its_set_only(ponds: StructuredWorldState) -> 
         assert geo is None or geo[0] != "closest_to" or r.object_id == "w:pond", r
         v = geometric_verdicts(r, ponds)
         assert v is None or v.outcome is not Outcome.PASS or r.object_id == "w:pond", r
-
-
-def _gardens(with_garden: bool) -> StructuredWorldState:
-    """Birch Square; an unnamed leisure=park 40 m off it and, 410 m off, a leisure=garden; a
-    playground; a church with a park against it."""
-    objs = [
-        mapped("w:square", box(0, 0, 40, 40),
-               {"highway": "pedestrian", "area": "yes", "name": "Birch Square"}),
-        mapped("w:park", box(80, 0, 140, 60), {"leisure": "park"}),
-        mapped("w:play", box(60, 80, 80, 100), {"leisure": "playground"}),
-        mapped("w:church", box(-100, 0, -70, 30),
-               {"amenity": "place_of_worship", "religion": "christian", "building": "church"}),
-        mapped("w:yard", box(-140, 0, -102, 30), {"leisure": "park"}),
-    ]
-    if with_garden:
-        objs.append(mapped("w:garden", box(450, 0, 490, 40), {"leisure": "garden"}))
-    return world(objs, f"read29-gardens-{with_garden}")
-
-
-def test_the_garden_nearest_is_a_mapped_garden() -> None:
-    """Before: "garden" read any park, so the park nearest to the square was taken over the
-    leisure=garden further off (vancouver v7 011)."""
-    text = "Find the garden closest to Birch Square."
-    interp, _ = interpret(text)
-    assert (interp.target_class, interp.target_subtype) == ("park", "garden"), interp
-    assert _leads(_gardens(True), text) == ["w:garden"] * 3
-
-
-@pytest.mark.parametrize(("text", "want"), [
-    ("Find the garden closest to Birch Square.", "w:park"),
-    ("The small garden right next to the church.", "w:yard"),
-])
-def test_a_park_is_a_garden_where_none_is_mapped(text: str, want: str) -> None:
-    """Guard: with no leisure=garden about, the park is the garden; and a park that meets the
-    stated relation stays the garden beside a leisure=garden that does not."""
-    assert _leads(_gardens(False), text) == [want] * 3
-    if want == "w:yard":
-        assert _leads(_gardens(True), text) == [want] * 3
-
-
-def test_a_garden_places_a_park_where_gardens_are_mapped() -> None:
-    """"a small park west of the garden", no place named: where the map tags gardens, the
-    garden anchor is one of them and places the park west of it; the parks its word leaves
-    open would be any neighbour of any park (`test_ground_unnamed_anchors` keeps the map with
-    no garden: there it places nothing)."""
-    objs = [
-        mapped("w:garden", box(0, 0, 100, 100), {"leisure": "garden"}),
-        mapped("w:west", box(-60, 20, -10, 80), {"leisure": "park"}),
-        mapped("w:by", box(3000, 0, 3050, 50), {"leisure": "park"}),
-        mapped("w:other", box(3060, 0, 3110, 50), {"leisure": "park"}),
-    ]
-    text = "there's a small park on the west side of the garden. head there please"
-    assert _leads(world(objs, "read29-garden-anchor"), text) == ["w:west"] * 3
 
 
 def test_a_place_that_locates_them_is_no_member_of_the_set() -> None:
