@@ -10,6 +10,7 @@ from dataclasses import dataclass
 from worlds_flow.agents.reading import vocab as V
 from worlds_flow.agents.reading.side_picks import side_pick
 from worlds_flow.agents.reading.tokens import Tok
+from worlds_flow.agents.reading.words import object_word
 
 
 @dataclass
@@ -39,6 +40,43 @@ def _card(low: str) -> int | None:
 _COUNTED_ON_FROM = ("after", "past")
 
 
+# Words between a count and where it runs from: "third along in the row", "the second one
+# parked on your right", "the 2nd car down from the pub"
+_ALONG = ("along", "down", "up", "back", "over", "away")
+
+
+def _counted_noun(tok: Tok) -> str | None:
+    """A lower-case object noun after an ordinal ("second tree", "3rd back garden"): a count of
+    those, when a side or a place it runs from follows (alone, "the first church" may be
+    none)."""
+    if tok.cap or object_word(tok.low) is None:
+        return None
+    low = tok.low
+    return low[:-1] if low.endswith("s") and object_word(low[:-1]) is not None else low
+
+
+def _past_a_verb(low: list[str], k: int) -> int:
+    """Past a participle or an adverb of place between a count and its row or side."""
+    if k < len(low) and (low[k] in _ALONG or (low[k].endswith("ed") and len(low[k]) > 3)) and \
+            k + 1 < len(low) and low[k + 1] in ("in", "on", "from", *_ALONG):
+        k += 1
+        if low[k] in _ALONG and k + 1 < len(low) and low[k + 1] in ("in", "on", "from"):
+            k += 1  # "parked along in ..."
+    return k
+
+
+def _named_end(toks: list[Tok], m: int) -> int | None:
+    """"from the X end (of ...)": the index of "from" when a place names the end a count runs
+    from, with the article after "from" (so the anchor after "from" is that place)."""
+    low = [t.low for t in toks]
+    if m + 3 >= len(low) or low[m] != "from" or low[m + 1] != "the":
+        return None
+    for e in range(m + 3, min(m + 6, len(low))):
+        if low[e] == "end":
+            return m if all(not toks[x].punct for x in range(m + 2, e)) else None
+    return None
+
+
 def find_ordinals(toks: list[Tok]) -> list[OrdOcc]:
     low = [t.low for t in toks]
     out: list[OrdOcc] = []
@@ -55,22 +93,41 @@ def find_ordinals(toks: list[Tok]) -> list[OrdOcc]:
                 nums.append(_num(low[j + 1]) or 0)
                 j += 2
             unit = None
+            placed = False  # a unit that alone makes no count: a noun of any kind, or "one"
+            in_row = False
             k = j
             while k < n_t and k - j <= 3 and not toks[k].punct:
                 if low[k] in V.UNIT_WORDS:
                     unit = V.UNIT_WORDS[low[k]]
                     k += 1
                     break
+                if low[k] == "from" and k > j and low[k - 1] not in (*_ALONG, *V.SIDE_WORDS) and \
+                        not any(t.cap for t in toks[j:k]):
+                    unit, placed = low[k - 1], True  # "the 2nd lamp post from the right"
+                    break
                 if low[k] in ("from", "of", "in", "on", "to", "and", "that", "is"):
                     break
+                if (noun := _counted_noun(toks[k])) is not None:
+                    unit, placed = noun, True  # "the second tree from the right"
+                    k += 1
+                    break
+                if k == j and low[k] in ("one", "ones"):
+                    placed = True  # "the second one parked on your right": the thing sought
+                    k += 1
+                    break
                 k += 1
-            if unit is None:
+            if unit is None and not placed:
                 k = j
-            if unit is None and low[j:j + 2] == ["in", "the"] and j + 4 < n_t and low[j + 2] in (
-                    "row", "line", "queue", "column") and low[j + 3] == "of" and \
-                    low[j + 4] in V.UNIT_WORDS:
-                unit = V.UNIT_WORDS[low[j + 4]]  # "3rd in the row of cars": the 3rd car
-                k = j + 5
+            k = _past_a_verb(low, k)
+            if unit is None and low[k:k + 2] == ["in", "the"] and k + 4 < n_t and low[k + 2] in (
+                    "row", "line", "queue", "column") and low[k + 3] == "of" and \
+                    low[k + 4] in V.UNIT_WORDS:
+                unit = V.UNIT_WORDS[low[k + 4]]  # "3rd (along) in the row of cars": the 3rd car
+                placed = False
+                k += 5
+            elif unit is None and low[k:k + 2] == ["in", "the"] and k + 2 < n_t and \
+                    low[k + 2] in ("row", "line", "queue"):
+                in_row = True  # "third in the row on Mill Lane": of the thing sought
             side = None
             m = k
             # "3rd column of cars from the left", "the first of three spots"
@@ -98,7 +155,14 @@ def find_ordinals(toks: list[Tok]) -> list[OrdOcc]:
                 side = low[m + 2]
                 if m + 3 < n_t and low[m + 3] in _COUNTED_ON_FROM:
                     m += 3  # "the third house on your right after the church": from the church
-            if unit is not None or side is not None:
+            end = _named_end(toks, m) if side is None else None
+            if end is not None:
+                m = end  # "5th from the Barclays end of the row": counted from the Barclays
+            elif side is None and unit is None and m < n_t and low[m] == "from" and \
+                    low[m - 1] in _ALONG:
+                end = m  # "the house second along from the corner": counted from the corner
+            if (unit is not None and not placed) or side is not None or end is not None or \
+                    in_row:
                 anchor = m + 1 if m < n_t and low[m] in ("from", *_COUNTED_ON_FROM) else None
                 for x in nums:
                     out.append(OrdOcc(x, unit, side, i, m, anchor))
@@ -129,4 +193,24 @@ def find_ordinals(toks: list[Tok]) -> list[OrdOcc]:
             # "the western one", "the one further north", "not the one further south"
             out.append(OrdOcc(1, None, *pick))
         i += 1
+    return _counted_later(toks, out)
+
+
+def _counted_later(toks: list[Tok], out: list[OrdOcc]) -> list[OrdOcc]:
+    """A count said before where it runs from: "third along in the row ..., counting from the
+    corner with X" runs from X, "..., counting from the left" from the left."""
+    low = [t.low for t in toks]
+    for c in range(len(low) - 2):
+        if low[c] not in ("counting", "counted") or low[c + 1] != "from":
+            continue
+        for o in out:
+            if o.end > c or o.side is not None or o.anchor_tok is not None:
+                continue
+            if low[c + 2] == "the" and c + 3 < len(low) and low[c + 3] in V.SIDE_WORDS and \
+                    not toks[c + 3].cap:
+                o.side = low[c + 3]
+            elif low[c + 2] in ("left", "right"):
+                o.side = low[c + 2]
+            else:
+                o.anchor_tok = c + 2
     return out

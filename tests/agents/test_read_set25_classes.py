@@ -1,0 +1,54 @@
+"""Reading classes that blind set 25 found misread (issue 11), on invented sentences: counts along
+a row that is no car-park grid (of a noun of any kind, "one", "along in the row", "from the X
+end", "counting from X" said after the count)."""
+
+from __future__ import annotations
+
+import pytest
+
+from worlds_flow.agents.heuristic_interpret import parse_instruction
+
+
+def _ordinals(text: str) -> list[tuple[int, str | None, str | None]]:
+    return [(o.n, o.unit, o.side) for o in parse_instruction(text).ordinals]
+
+
+@pytest.mark.parametrize(("text", "expected"), [
+    ("The fourth shed from the left behind the cottages on Holly Lane", (4, "shed", "left")),
+    ("the 2nd lamp post from the right outside the chemist", (2, None, "right")),
+    ("the third bench from the left by the pond in Elm Park", (3, "bench", "left")),
+    ("the blue car, the second one parked on your left as you go down Mill Lane",
+     (2, None, "left")),
+    ("the red car that is third along in the row of cars on Tanner Street", (3, "car", None)),
+    ("the white van fourth in the queue on Hay Street, counting from the left",
+     (4, None, "left")),
+])
+def test_a_count_of_any_noun_or_of_one_along_a_row(
+        text: str, expected: tuple[int, str | None, str | None]) -> None:
+    got = _ordinals(text)
+    assert len(got) == 1 and got[0][0] == expected[0] and got[0][2] == expected[2], got
+    if expected[1] is not None:
+        assert got[0][1] == expected[1], got
+
+
+@pytest.mark.parametrize(("text", "n", "place"), [
+    ("Grey car 4th from the Greggs end of the row parked along Mill Lane", 4, "Greggs"),
+    ("the red car that is second along in the row on Tanner Street, counting from the corner "
+     "with Ash Grove", 2, "Ash Grove"),
+    ("the house third along from the Red Lion on Mill Lane", 3, "Red Lion"),
+])
+def test_a_count_runs_from_the_place_it_names(text: str, n: int, place: str) -> None:
+    p = parse_instruction(text)
+    assert [o.n for o in p.ordinals] == [n], p.ordinals
+    o = p.ordinals[0]
+    assert o.side is None and o.anchor is not None and p.anchors[o.anchor].phrase == place, (
+        p.ordinals, p.anchors)
+
+
+@pytest.mark.parametrize("text", [
+    "the first church on First Avenue",  # a name's ordinal, and a noun with no side: no count
+    "the second house on Mill Lane",  # a unit word keeps its count with no side
+])
+def test_a_noun_count_needs_a_side_or_a_place(text: str) -> None:
+    got = _ordinals(text)
+    assert got == ([(2, "house", None)] if "house" in text else []), got
