@@ -1,11 +1,12 @@
 """Reading classes that blind set 25 found misread (issue 11), on invented sentences: counts along
 a row that is no car-park grid (of a noun of any kind, "one", "along in the row", "from the X
-end", "counting from X" said after the count)."""
+end", "counting from X" said after the count), and what stands at the end of a named car park."""
 
 from __future__ import annotations
 
 import pytest
 
+from tests.agents.reading_views import flat_anchors
 from worlds_flow.agents.heuristic_interpret import parse_instruction
 
 
@@ -52,3 +53,19 @@ def test_a_count_runs_from_the_place_it_names(text: str, n: int, place: str) -> 
 def test_a_noun_count_needs_a_side_or_a_place(text: str) -> None:
     got = _ordinals(text)
     assert got == ([(2, "house", None)] if "house" in text else []), got
+
+
+@pytest.mark.parametrize(("text", "lot_relation", "owner"), [
+    ("The small shed at the far end of the Wickes car park off Dale Road", "at_end_of", "Wickes"),
+    ("the tree at the end of the car park of the Red Lion", "at_end_of", "Red Lion"),
+    ("the bungalow behind the car park of the Plough on Mill Lane", "behind", "Plough"),
+])
+def test_what_stands_by_or_at_the_end_of_a_named_car_park_is_placed_by_the_car_park(
+        text: str, lot_relation: str, owner: str) -> None:
+    got = flat_anchors(text)
+    assert ("car park", lot_relation) in got and (owner, "in_parking_of") in got, got
+
+
+def test_a_vehicle_at_the_end_of_a_named_car_park_is_in_it() -> None:
+    text = "the red car parked at the far end of the Tesco car park"
+    assert flat_anchors(text) == [("Tesco", "in_parking_of")], flat_anchors(text)

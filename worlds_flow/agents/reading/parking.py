@@ -17,6 +17,8 @@ from worlds_flow.agents.reading.sentence import Found, SentenceParse, mention_at
 # Relations that place the target beside a place, not in it
 _PLACING = ("next_to", "behind", "in_front_of", "across_from", "left_of", "right_of", "facing",
             "north_of", "south_of", "east_of", "west_of")
+# ... and its end: what stands at the end of a car park is beside it, not in it
+_BESIDE_A_LOT = (*_PLACING, "at_end_of")
 _DRIVES = {"drive", "driveway", "forecourt"}  # a private drive of a building is its parking
 
 
@@ -44,7 +46,7 @@ class ParkingReader(ImplicitAnchorReader):
                 nxt_m.cls == "parking" and (rel in ("inside", "on", "at", "near") or any(
                     t.low in ("row", "rows", "column", "columns", "section")
                     for t in sp.toks[r.end:obj.start])
-                    or (sides.part_phrase(r.words) or rel == "along" and any(
+                    or (sides.part_phrase(r.words) or rel == "at_end_of" or rel == "along" and any(
                         t.low in V.PART_NOUNS for t in sp.toks[r.end:obj.start]))
                     and self._holds_the_vehicle(sp, obj)):
             # "in the Custody Suite parking lot", "in the back row of the Tesco car park";
@@ -54,8 +56,9 @@ class ParkingReader(ImplicitAnchorReader):
             used.update({obj.start, nxt_m.start})
             return True
         if obj.kind == "name" and nxt_m is not None and nxt_m.kind == "generic" and \
-                nxt_m.cls == "parking" and rel in _PLACING:
-            # "next to the Bunnings car park": the car park is placed, and it is Bunnings'
+                nxt_m.cls == "parking" and rel in _BESIDE_A_LOT:
+            # "next to the Bunnings car park", "at the far end of the Dobbies car park": the
+            # car park is placed, and it is Bunnings'
             self._add(Found(nxt_m, norm_relation(rel, nxt_m, self.s.target)))
             self._add(Found(obj, "in_parking_of"))
             used.update({obj.start, nxt_m.start})
@@ -81,6 +84,9 @@ class ParkingReader(ImplicitAnchorReader):
             owner = self._named_after(sp, owner) if owner is not None else None
             if owner is not None and owner.cls not in ("parking", "road") and \
                     not owner.vehicle:
+                if rel in _BESIDE_A_LOT and not (t is not None and t.vehicle):
+                    # "the shed behind the car park of the Red Lion": placed by the car park
+                    self._add(Found(obj, norm_relation(rel, obj, t)))
                 self._add(Found(owner, "in_parking_of"))
                 used.update({obj.start, owner.start})
                 return True
