@@ -69,3 +69,13 @@ def test_what_stands_by_or_at_the_end_of_a_named_car_park_is_placed_by_the_car_p
 def test_a_vehicle_at_the_end_of_a_named_car_park_is_in_it() -> None:
     text = "the red car parked at the far end of the Tesco car park"
     assert flat_anchors(text) == [("Tesco", "in_parking_of")], flat_anchors(text)
+
+
+@pytest.mark.parametrize("text", [
+    "The blue van parked at the end of Hob Lane next to the recycling centre",
+    "the skip lorry beside the recycling site off Kiln Road",
+])
+def test_a_recycling_centre_is_a_place(text: str) -> None:
+    assert any(a.head_class == "amenity" and a.head_subtype == "recycling" and
+               a.relation == "next_to" for a in parse_instruction(text).anchors), (
+        parse_instruction(text).anchors)

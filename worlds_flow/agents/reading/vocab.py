@@ -274,6 +274,10 @@ COMPOUNDS: dict[tuple[str, ...], tuple[str, str | None]] = {
     # stations that are no railway's: the map tags them amenity=*
     ("police", "station"): ("amenity", "police"), ("fire", "station"): ("amenity", "fire_station"),
     ("bus", "station"): ("amenity", "bus_station"),
+    # a recycling centre (the tip) is a yard of its own, amenity=recycling (recycling_type=
+    # centre); a "recycling bank" or "recycling bins" are containers, no place (`generics`)
+    **{("recycling", noun): ("amenity", "recycling")
+       for noun in ("centre", "center", "site", "depot", "yard")},
     ("petrol", "station"): ("amenity", "fuel"), ("gas", "station"): ("amenity", "fuel"),
     ("corner", "shop"): ("shop", "convenience"), ("bus", "stop"): ("road", "bus_stop"),
     ("railway", "line"): ("railway", None), ("railway", "track"): ("railway", None),
