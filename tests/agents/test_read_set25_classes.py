@@ -79,3 +79,13 @@ def test_a_recycling_centre_is_a_place(text: str) -> None:
     assert any(a.head_class == "amenity" and a.head_subtype == "recycling" and
                a.relation == "next_to" for a in parse_instruction(text).anchors), (
         parse_instruction(text).anchors)
+
+
+@pytest.mark.parametrize(("text", "cls"), [
+    ("the house behind the petrol staion on Mill Lane", "amenity"),
+    ("the white van outside the leisure cenre on Mill Lane", "building"),
+    ("the tree next to the bus shleter on Kiln Road", "amenity"),
+])
+def test_a_slip_in_the_end_of_a_compound(text: str, cls: str) -> None:
+    first = parse_instruction(text).anchors[0]
+    assert first.head_class == cls and first.relation != "near", parse_instruction(text).anchors

@@ -57,6 +57,27 @@ def misspelt_noun(low: str) -> str | None:
     return next(iter(fits)) if len(fits) == 1 else None
 
 
+@lru_cache(maxsize=1)
+def _compound_ends() -> dict[str, frozenset[str]]:
+    out: dict[str, set[str]] = {}
+    for words in V.COMPOUNDS:
+        if len(words) == 2 and len(words[1]) >= 4:
+            out.setdefault(words[0], set()).add(words[1])
+    return {k: frozenset(v) for k, v in out.items()}
+
+
+@lru_cache(maxsize=4096)
+def misspelt_compound_end(first: str, low: str) -> str | None:
+    """The word a slip after the first word of a compound stands for: the one word that ends
+    a compound of it ("the petrol staion" -> station, "the car prak" -> park); None when it
+    is none or several, or a known word."""
+    ends = _compound_ends().get(first)
+    if not ends or len(low) < 4 or not low.isalpha() or _vocabulary(low):
+        return None
+    fits = _slips_of(low, ends)
+    return next(iter(fits)) if len(fits) == 1 else None
+
+
 # One-word prepositions of place long enough that one slip of them is no other word
 # ("Oppposite", "bhind", "betwen"), and "in front" run together ("infornt" = "infront");
 # short ones ("near", "by") are not guessed.

@@ -13,6 +13,7 @@ from worlds_flow.agents.reading.name_heads import ROAD_HEADS
 from worlds_flow.agents.reading.speech import fluent
 from worlds_flow.agents.reading.spelling import (
     misspelt_colour,
+    misspelt_compound_end,
     misspelt_noun,
     misspelt_part,
     misspelt_preposition,
@@ -403,13 +404,16 @@ def _fix_parts(toks: list[Tok]) -> list[Tok]:
 
 def _fix_nouns(toks: list[Tok]) -> list[Tok]:
     """A lower-case slip of an object noun after an article or an adjective ("the white truk",
-    "the feild") reads as the noun; elsewhere an unknown word may be a name."""
+    "the feild"), or of the end of a compound after its first word ("the petrol staion"),
+    reads as the noun; elsewhere an unknown word may be a name."""
     out = list(toks)
     for k in range(1, len(toks)):
         t, prev = toks[k], toks[k - 1].low
-        if t.cap or not (prev in DETERMINERS or prev in COLOUR_WORDS or prev in SIZE_WORDS):
+        if t.cap:
             continue
-        noun = misspelt_noun(t.low)
+        noun = misspelt_compound_end(prev, t.low)  # "the petrol staion", no other station
+        if noun is None and (prev in DETERMINERS or prev in COLOUR_WORDS or prev in SIZE_WORDS):
+            noun = misspelt_noun(t.low)
         if noun is not None:
             out[k] = Tok(t.text, noun, t.start, t.end, t.sent)
     return out
