@@ -89,3 +89,15 @@ def test_a_recycling_centre_is_a_place(text: str) -> None:
 def test_a_slip_in_the_end_of_a_compound(text: str, cls: str) -> None:
     first = parse_instruction(text).anchors[0]
     assert first.head_class == cls and first.relation != "near", parse_instruction(text).anchors
+
+
+@pytest.mark.parametrize(("text", "cls", "passed"), [
+    ("Walking along Tenter Street from the station you'll pass the Greggs and the van is just "
+     "after it", "vehicle", "Greggs"),
+    ("Driving down Mill Lane you pass the Oddfellows and the house is right after it, a white "
+     "one", "building", "Oddfellows"),
+])
+def test_what_you_pass_on_the_way_is_no_target(text: str, cls: str, passed: str) -> None:
+    p = parse_instruction(text)
+    assert p.target_class == cls and p.target_name is None, (p.target_class, p.target_name)
+    assert passed in [a.phrase for a in p.anchors], p.anchors

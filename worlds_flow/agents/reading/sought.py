@@ -75,6 +75,7 @@ def _answer_of_which(sp: SentenceParse, cands: list[Mention]) -> list[Mention]:
     return later + [m for m in cands if m not in later] if later else cands
 
 
+_PASSED = {"pass", "passes", "passed", "passing"}  # (of a way's landmark, said by its walker)
 # Who means the sought one ("the one I'm after is", "I'm after the old church of X")
 SPEAKERS = {"i", "we", "you", "i'm", "we're", "you're"}
 
@@ -144,8 +145,8 @@ class TargetReader(NamedWholeReader):
                 if (toks[k].low == "there's" or toks[k].low == "there" and nxt in (
                         "is", "are", "'s", "you", "stands", "sits")) and not _counts_them(toks, k):
                     return k
-                if toks[k].low == "you" and nxt in _YOU_FIND:
-                    return k
+                if toks[k].low == "you" and nxt in _YOU_FIND or toks[k].low == "you'll":
+                    return k  # (what "you'll pass / see" comes to is read from there)
                 if toks[k].low in _INVERTED and toks[k - 1].low == "," and nxt in ("a", "an"):
                     return k + 1  # "Follow X ...; just past Y, on the east bank, is a mill"
             if any(r.start == 0 for r in sp.relations) and not first.endswith("ing"):
@@ -189,7 +190,10 @@ class TargetReader(NamedWholeReader):
                 if alias is not None:  # "next to the Prince's Palace (Palais Princier)"
                     objs.add(alias.start)
         for k, t in enumerate(sp.toks):
-            if t.low in ("named", "called", "as", "than"):
+            if t.low in ("named", "called", "as", "than") or t.low in _PASSED and any(
+                    x.low in SPEAKERS or x.low == "you'll" for x in sp.toks[max(0, k - 3):k]):
+                # "Walking down X you'll pass the Y and the car is just after it": what one
+                # passes on the way is a landmark, never the object sought
                 m = mention_at(sp, k + 1)
                 if m:
                     objs.add(m.start)
