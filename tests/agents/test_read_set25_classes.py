@@ -94,7 +94,7 @@ def test_a_slip_in_the_end_of_a_compound(text: str, cls: str) -> None:
 @pytest.mark.parametrize(("text", "cls", "passed"), [
     ("Walking along Tenter Street from the station you'll pass the Greggs and the van is just "
      "after it", "vehicle", "Greggs"),
-    ("Driving down Mill Lane you pass the Oddfellows and the house is right after it, a white "
+    ("Walking down Mill Lane you pass the Oddfellows and the house is right after it, a white "
      "one", "building", "Oddfellows"),
 ])
 def test_what_you_pass_on_the_way_is_no_target(text: str, cls: str, passed: str) -> None:

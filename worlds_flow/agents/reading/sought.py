@@ -145,7 +145,8 @@ class TargetReader(NamedWholeReader):
                 if (toks[k].low == "there's" or toks[k].low == "there" and nxt in (
                         "is", "are", "'s", "you", "stands", "sits")) and not _counts_them(toks, k):
                     return k
-                if toks[k].low == "you" and nxt in _YOU_FIND or toks[k].low == "you'll":
+                if toks[k].low == "you" and (nxt in _YOU_FIND or nxt in _PASSED) or \
+                        toks[k].low == "you'll":
                     return k  # (what "you'll pass / see" comes to is read from there)
                 if toks[k].low in _INVERTED and toks[k - 1].low == "," and nxt in ("a", "an"):
                     return k + 1  # "Follow X ...; just past Y, on the east bank, is a mill"
