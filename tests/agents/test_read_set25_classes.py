@@ -101,3 +101,20 @@ def test_what_you_pass_on_the_way_is_no_target(text: str, cls: str, passed: str)
     p = parse_instruction(text)
     assert p.target_class == cls and p.target_name is None, (p.target_class, p.target_name)
     assert passed in [a.phrase for a in p.anchors], p.anchors
+
+
+@pytest.mark.parametrize(("text", "near"), [
+    ("Green car between two vans in the Iceland car park on Hob Lane, in the row nearest the road",
+     None),
+    ("a silver estate in the Lidl car park, in the row closest to the church", "church"),
+])
+def test_the_row_nearest_a_place_ranks_no_target(text: str, near: str | None) -> None:
+    p = parse_instruction(text)
+    assert p.superlative is None, p.superlative
+    if near is not None:
+        assert (near, "near") in flat_anchors(text), flat_anchors(text)
+
+
+def test_cars_in_a_line_closest_to_a_place_are_still_ranked() -> None:
+    p = parse_instruction("The two blue cars parked in a line closest to the entrance of the Argos")
+    assert p.superlative is not None and p.superlative[0] == "closest_to", p.superlative

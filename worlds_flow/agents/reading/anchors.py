@@ -103,6 +103,16 @@ class AnchorReader(OtherSentenceReader):
                 # by the owner itself says where in its car park the count runs, no pick
                 used.add(obj.start)
                 continue
+            if r.relation.startswith("SUP:") and r.start > 1 and [
+                    t.low for t in sp.toks[r.start - 2:r.start]] in (["the", "row"], [
+                        "the", "line"]) and not sp.ordinals:
+                # "parked ... in the row nearest the road": the pick is of the row it stands
+                # in, nothing counts along it, so the target is ranked by nothing; the place
+                # is still near it ("three cars parked in a line closest to X" are ranked)
+                if self._coref(obj) is None and not self.target_ref(obj):
+                    self._add(Found(obj, "near"))
+                used.add(obj.start)
+                continue
             if r.relation.startswith("SUP:"):
                 ref = self._coref(obj)
                 if ref is None and not self.target_ref(obj):
