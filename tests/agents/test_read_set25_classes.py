@@ -118,3 +118,21 @@ def test_the_row_nearest_a_place_ranks_no_target(text: str, near: str | None) ->
 def test_cars_in_a_line_closest_to_a_place_are_still_ranked() -> None:
     p = parse_instruction("The two blue cars parked in a line closest to the entrance of the Argos")
     assert p.superlative is not None and p.superlative[0] == "closest_to", p.superlative
+
+
+@pytest.mark.parametrize(("text", "feature"), [
+    ("The back garden of the end house on Moss Lane, the one with a pond in it", "pond"),
+    ("Semi detached house on the corner of Ash Road and Elm Close, a garage on the side",
+     "garage"),
+    ("The second back garden from the right behind the houses on Hale Road, the one with a "
+     "shed in it", "shed"),
+])
+def test_what_a_house_or_its_garden_has_of_its_own_is_context(text: str, feature: str) -> None:
+    p = parse_instruction(text)
+    assert all(feature not in a.phrase for a in p.anchors), p.anchors
+    assert any(feature in c for c in p.context), p.context
+
+
+def test_the_shed_a_thing_stands_by_is_still_a_place() -> None:
+    text = "the swimming pool in the back garden of my house on Poppy Close, next to the shed"
+    assert ("shed", "next_to") in flat_anchors(text), flat_anchors(text)

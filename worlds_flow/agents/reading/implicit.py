@@ -33,6 +33,22 @@ def _own_garden(m: Mention, target: Mention) -> bool:
     return target.cls == "building" and target.subtype == "house" and m.kind == "generic" and \
         m.head in ("garden", "gardens") and m.det in _HAD and m.cls in ("park", "grass")
 
+# What a house or its garden has of its own: outbuildings and garden features too small or too
+# private for the map to hold apart ("a garage on the side", "the one with a pond in it")
+_OWN_FEATURES = {"shed", "sheds", "garage", "conservatory", "greenhouse", "summerhouse", "pond",
+                 "trampoline", "porch", "extension", "carport"}
+_GARDENS = {"garden", "gardens", "yard", "backyard"}
+
+
+def _own_feature(m: Mention, target: Mention) -> bool:
+    """A feature said of a house or a garden as one it has (no name, no "the"): its own,
+    which locates nothing beyond it (a "the shed" it stands by is a place)."""
+    own = target.cls == "building" and target.subtype == "house" or \
+        target.head in _GARDENS and target.cls in ("park", "grass")
+    return own and m.kind == "generic" and m.head in _OWN_FEATURES and m.det in _HAD and \
+        not m.plural
+
+
 def _counted(m: Mention) -> bool:
     """"the fourth house on the right": a mention picked by a count, whose bare side is the
     side the count starts from (`ordinals.find_ordinals` reads it), not a place beside it."""
@@ -69,7 +85,8 @@ class ImplicitAnchorReader(ReferenceReader):
             self.s.context.append(f.mention.phrase)
             return
         t = self.s.target
-        if t is not None and _own_garden(f.mention, t) and f.second is None:
+        if t is not None and (_own_garden(f.mention, t) or _own_feature(f.mention, t)) and \
+                f.second is None:
             self.s.context.append(f.mention.phrase)  # "a small garden at the back": the
             return  # house's own plot, which the map seldom holds and which locates nothing
         if t is not None and self._lookalike(f.mention) and f.second is None:
