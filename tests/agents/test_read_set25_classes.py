@@ -136,3 +136,14 @@ def test_what_a_house_or_its_garden_has_of_its_own_is_context(text: str, feature
 def test_the_shed_a_thing_stands_by_is_still_a_place() -> None:
     text = "the swimming pool in the back garden of my house on Poppy Close, next to the shed"
     assert ("shed", "next_to") in flat_anchors(text), flat_anchors(text)
+
+
+@pytest.mark.parametrize(("text", "key", "value"), [
+    ("Cottage with a red roof on the corner of Ash Road and Elm Close, yellow walls and a porch "
+     "at the front", "wall_colour", "yellow"),
+    ("The bungalow on Hale Road, a brown roof and a tree in the front garden", "roof_colour",
+     "brown"),
+])
+def test_a_surface_listed_before_another_thing_the_target_has(text: str, key: str,
+                                                              value: str) -> None:
+    assert parse_instruction(text).attributes.get(key) == value, parse_instruction(text).attributes

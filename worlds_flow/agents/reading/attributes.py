@@ -487,6 +487,12 @@ def fragment_attrs(words: list[str], *, vehicle: bool) -> Attrs:
                 break
             attr = attr or seg[i] not in _FRAGMENT_WORDS or colour_at(seg, i)[0] is not None
             i = e
+        if seg and i < len(seg) and attr:
+            # "..., white walls and a garage on the side": the surface listed before another
+            # thing the target has is still the target's
+            cut = max((k for k in range(1, i) if seg[k] == "and"), default=0)
+            if cut and seg[cut - 1] in ("roof", "roofs", "wall", "walls"):
+                seg, i = seg[:cut], cut
         if seg and i == len(seg) and attr:
             said = from_words(seg, vehicle=vehicle)
             if said.levels is not None:
