@@ -147,3 +147,20 @@ def test_the_shed_a_thing_stands_by_is_still_a_place() -> None:
 def test_a_surface_listed_before_another_thing_the_target_has(text: str, key: str,
                                                               value: str) -> None:
     assert parse_instruction(text).attributes.get(key) == value, parse_instruction(text).attributes
+
+
+@pytest.mark.parametrize(("text", "cls", "street"), [
+    ("As you come over the bridge on Holt Lane the cottage with the porch is on your right",
+     "building", "Holt Lane"),
+    ("As you drive along Wick Road the chapel is on your left", "place_of_worship", "Wick Road"),
+])
+def test_the_subject_after_a_comma_free_as_you_clause_is_sought(text: str, cls: str,
+                                                                street: str) -> None:
+    p = parse_instruction(text)
+    assert p.target_class == cls, (p.target_class, p.target)
+    assert (street, "along") in flat_anchors(text), flat_anchors(text)
+
+
+def test_a_street_still_modifies_a_noun_with_no_article_of_its_own() -> None:
+    assert flat_anchors("the red car behind the Canterbury Road warehouses") == [
+        ("warehouses", "behind"), ("Canterbury Road", "along")]

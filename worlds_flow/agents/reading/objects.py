@@ -169,8 +169,9 @@ class ObjectReader(ClauseReader):
     def street_before(sp: SentenceParse, m: Mention) -> Mention | None:
         """The street whose name stands before a generic noun as its modifier ("the Canterbury
         Road warehouses", "the High Street shops"): the objects are on that street."""
-        if m.kind != "generic" or m.vehicle or m.cls in ("parking", "road"):
-            return None
+        if m.kind != "generic" or m.vehicle or m.cls in ("parking", "road") or \
+                sp.toks[m.start].low in V.DETERMINERS:
+            return None  # ("on Pellow Lane the bungalow ... is": a noun with its own article)
         return next((x for x in sp.mentions if x.end == m.start and x.kind == "name"
                      and x.cls == "road"), None)
 

@@ -123,6 +123,9 @@ class TargetReader(NamedWholeReader):
         framed = _view_framed(toks)
         if framed:  # "Railway at the left of the view, the grey van ...": where X lies in view
             return framed
+        said = self._after_a_comma_free_clause(sp)
+        if said:  # "As you come round the bend on X the bungalow ... is on your left"
+            return said
         # (a way kept to, "Follow X ...", is no locating opener: its clause is read below)
         starts_rel = any(r.start == lead for r in sp.relations) and first not in ("with",) \
             and first not in V.ROUTE_VERBS
@@ -167,6 +170,25 @@ class TargetReader(NamedWholeReader):
                 if comma is not None and comma + 1 < len(toks):
                     return comma + 1
         return 0
+
+    def _after_a_comma_free_clause(self, sp: SentenceParse) -> int:
+        """Start of the main clause's subject after "As / When / If you ..." with no comma
+        before its verb ("As you come round the bend on X the bungalow with the conservatory
+        is on your left"): the last mention before the first "is / are / sits / stands" that
+        is no relation's object; 0 when the sentence opens otherwise or a comma ends the
+        clause first (read as before)."""
+        toks = sp.toks
+        if len(toks) < 4 or toks[0].low not in (*FRAME_START, "as", "once") or \
+                toks[1].low != "you":
+            return 0
+        verb = next((k for k in range(3, len(toks)) if toks[k].punct or toks[k].low in (
+            *_INVERTED, "'s")), None)
+        if verb is None or toks[verb].punct:
+            return 0
+        objs = {m.start for r in sp.relations if (m := self._object_of(sp, r)) is not None}
+        subj = next((m for m in reversed(sp.mentions) if m.end <= verb and
+                     m.start not in objs and m.kind != "pronoun"), None)
+        return subj.start if subj is not None and subj.start > 2 else 0
 
     def _relation_objects(self, sp: SentenceParse) -> set[int]:
         objs: set[int] = set()
