@@ -164,3 +164,14 @@ def test_the_subject_after_a_comma_free_as_you_clause_is_sought(text: str, cls: 
 def test_a_street_still_modifies_a_noun_with_no_article_of_its_own() -> None:
     assert flat_anchors("the red car behind the Canterbury Road warehouses") == [
         ("warehouses", "behind"), ("Canterbury Road", "along")]
+
+
+@pytest.mark.parametrize("text", [
+    "Coming down Fore Street, take the second right after the Spar and the blue car is parked at "
+    "the end on the right",
+    "Go along Mill Lane, take the first left and the bungalow is at the end",
+])
+def test_the_end_of_a_counted_turning_is_the_end_of_that_way(text: str) -> None:
+    p = parse_instruction(text)
+    assert any(a.head_class == "road" and not a.named and a.relation == "at_end_of"
+               for a in p.anchors), p.anchors

@@ -198,6 +198,19 @@ class ImplicitAnchorReader(ReferenceReader):
                 if m is not None and m.kind != "pronoun" and m.cls == "road" and \
                         m.end < len(toks) and toks[m.end].low in ("ends", "end", "stops"):
                     self._add(Found(m, "at_end_of"))
+        sp = self.sp[self.s.target_sent] if self.s.target is not None else None
+        low = [t.low for t in sp.toks] if sp is not None else []
+        for o in sp.ordinals if sp is not None else ():
+            # "take the first left after the Shell garage and the white van is parked at the
+            # end on the left": the end is the end of the way taken, which is no name
+            ends = [k for k in range(o.end, len(low) - 2) if low[k:k + 3] == ["at", "the", "end"]
+                    and (k + 3 >= len(low) or low[k + 3] != "of")]
+            if o.unit != "road" or not ends or not o.start or low[o.start - 1] != "the":
+                continue
+            words = " ".join(low[o.start - 1:o.end])
+            way = Mention(o.start - 1, o.end, "generic", words, "road", None, "the", [],
+                          low[o.end - 1])
+            self._add(Found(way, "at_end_of"))
 
     def _opening_side(self, si: int, sp: SentenceParse) -> None:
         """"The bakery is on the corner. Next door, there's a narrow house" (also "Opposite,"
