@@ -175,3 +175,9 @@ def test_the_end_of_a_counted_turning_is_the_end_of_that_way(text: str) -> None:
     p = parse_instruction(text)
     assert any(a.head_class == "road" and not a.named and a.relation == "at_end_of"
                for a in p.anchors), p.anchors
+
+
+def test_what_you_pass_is_sought_when_nothing_else_is() -> None:
+    p = parse_instruction("Coming along Ash Row you pass the Ash Row Depot right beside the "
+                          "road. It's a walled yard, about 900 square metres.")
+    assert p.target_name == "Ash Row Depot", (p.target_name, p.target_class)

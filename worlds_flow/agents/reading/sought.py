@@ -213,13 +213,19 @@ class TargetReader(NamedWholeReader):
                 if alias is not None:  # "next to the Prince's Palace (Palais Princier)"
                     objs.add(alias.start)
         for k, t in enumerate(sp.toks):
-            if t.low in ("named", "called", "as", "than") or t.low in _PASSED and any(
-                    x.low in SPEAKERS or x.low == "you'll" for x in sp.toks[max(0, k - 3):k]):
-                # "Walking down X you'll pass the Y and the car is just after it": what one
-                # passes on the way is a landmark, never the object sought
+            if t.low in ("named", "called", "as", "than"):
                 m = mention_at(sp, k + 1)
                 if m:
                     objs.add(m.start)
+        for k, t in enumerate(sp.toks):
+            m = mention_at(sp, k + 1) if t.low in _PASSED and any(
+                x.low in SPEAKERS or x.low == "you'll" for x in sp.toks[max(0, k - 3):k]) else None
+            if m is not None and any(x.kind == "generic" and x.start >= m.end and x.start not in
+                                     objs for x in sp.mentions):
+                # "Walking down X you'll pass the Y and the car is just after it": what one
+                # passes on the way is a landmark when another object is sought after it
+                # ("you pass the X Substation right beside the road. It's ..." seeks it)
+                objs.add(m.start)
         return objs
 
     def find_target(self) -> None:
