@@ -33,6 +33,22 @@ def _own_garden(m: Mention, target: Mention) -> bool:
     return target.cls == "building" and target.subtype == "house" and m.kind == "generic" and \
         m.head in ("garden", "gardens") and m.det in _HAD and m.cls in ("park", "grass")
 
+# What a house or its garden has of its own: outbuildings and garden features too small or too
+# private for the map to hold apart ("a garage on the side", "the one with a pond in it")
+_OWN_FEATURES = {"shed", "sheds", "garage", "conservatory", "greenhouse", "summerhouse", "pond",
+                 "trampoline", "porch", "extension", "carport"}
+_GARDENS = {"garden", "gardens", "yard", "backyard"}
+
+
+def _own_feature(m: Mention, target: Mention) -> bool:
+    """A feature said of a house or a garden as one it has (no name, no "the"): its own,
+    which locates nothing beyond it (a "the shed" it stands by is a place)."""
+    own = target.cls == "building" and target.subtype == "house" or \
+        target.head in _GARDENS and target.cls in ("park", "grass")
+    return own and m.kind == "generic" and m.head in _OWN_FEATURES and m.det in _HAD and \
+        not m.plural
+
+
 def _counted(m: Mention) -> bool:
     """"the fourth house on the right": a mention picked by a count, whose bare side is the
     side the count starts from (`ordinals.find_ordinals` reads it), not a place beside it."""
@@ -69,7 +85,8 @@ class ImplicitAnchorReader(ReferenceReader):
             self.s.context.append(f.mention.phrase)
             return
         t = self.s.target
-        if t is not None and _own_garden(f.mention, t) and f.second is None:
+        if t is not None and (_own_garden(f.mention, t) or _own_feature(f.mention, t)) and \
+                f.second is None:
             self.s.context.append(f.mention.phrase)  # "a small garden at the back": the
             return  # house's own plot, which the map seldom holds and which locates nothing
         if t is not None and self._lookalike(f.mention) and f.second is None:
@@ -181,6 +198,19 @@ class ImplicitAnchorReader(ReferenceReader):
                 if m is not None and m.kind != "pronoun" and m.cls == "road" and \
                         m.end < len(toks) and toks[m.end].low in ("ends", "end", "stops"):
                     self._add(Found(m, "at_end_of"))
+        sp = self.sp[self.s.target_sent] if self.s.target is not None else None
+        low = [t.low for t in sp.toks] if sp is not None else []
+        for o in sp.ordinals if sp is not None else ():
+            # "take the first left after the Shell garage and the white van is parked at the
+            # end on the left": the end is the end of the way taken, which is no name
+            ends = [k for k in range(o.end, len(low) - 2) if low[k:k + 3] == ["at", "the", "end"]
+                    and (k + 3 >= len(low) or low[k + 3] != "of")]
+            if o.unit != "road" or not ends or not o.start or low[o.start - 1] != "the":
+                continue
+            words = " ".join(low[o.start - 1:o.end])
+            way = Mention(o.start - 1, o.end, "generic", words, "road", None, "the", [],
+                          low[o.end - 1])
+            self._add(Found(way, "at_end_of"))
 
     def _opening_side(self, si: int, sp: SentenceParse) -> None:
         """"The bakery is on the corner. Next door, there's a narrow house" (also "Opposite,"

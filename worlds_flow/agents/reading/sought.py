@@ -75,6 +75,7 @@ def _answer_of_which(sp: SentenceParse, cands: list[Mention]) -> list[Mention]:
     return later + [m for m in cands if m not in later] if later else cands
 
 
+_PASSED = {"pass", "passes", "passed", "passing"}  # (of a way's landmark, said by its walker)
 # Who means the sought one ("the one I'm after is", "I'm after the old church of X")
 SPEAKERS = {"i", "we", "you", "i'm", "we're", "you're"}
 
@@ -122,6 +123,9 @@ class TargetReader(NamedWholeReader):
         framed = _view_framed(toks)
         if framed:  # "Railway at the left of the view, the grey van ...": where X lies in view
             return framed
+        said = self._after_a_comma_free_clause(sp)
+        if said:  # "As you come round the bend on X the bungalow ... is on your left"
+            return said
         # (a way kept to, "Follow X ...", is no locating opener: its clause is read below)
         starts_rel = any(r.start == lead for r in sp.relations) and first not in ("with",) \
             and first not in V.ROUTE_VERBS
@@ -144,8 +148,9 @@ class TargetReader(NamedWholeReader):
                 if (toks[k].low == "there's" or toks[k].low == "there" and nxt in (
                         "is", "are", "'s", "you", "stands", "sits")) and not _counts_them(toks, k):
                     return k
-                if toks[k].low == "you" and nxt in _YOU_FIND:
-                    return k
+                if toks[k].low == "you" and (nxt in _YOU_FIND or nxt in _PASSED) or \
+                        toks[k].low == "you'll":
+                    return k  # (what "you'll pass / see" comes to is read from there)
                 if toks[k].low in _INVERTED and toks[k - 1].low == "," and nxt in ("a", "an"):
                     return k + 1  # "Follow X ...; just past Y, on the east bank, is a mill"
             if any(r.start == 0 for r in sp.relations) and not first.endswith("ing"):
@@ -165,6 +170,25 @@ class TargetReader(NamedWholeReader):
                 if comma is not None and comma + 1 < len(toks):
                     return comma + 1
         return 0
+
+    def _after_a_comma_free_clause(self, sp: SentenceParse) -> int:
+        """Start of the main clause's subject after "As / When / If you ..." with no comma
+        before its verb ("As you come round the bend on X the bungalow with the conservatory
+        is on your left"): the last mention before the first "is / are / sits / stands" that
+        is no relation's object; 0 when the sentence opens otherwise or a comma ends the
+        clause first (read as before)."""
+        toks = sp.toks
+        if len(toks) < 4 or toks[0].low not in (*FRAME_START, "as", "once") or \
+                toks[1].low != "you":
+            return 0
+        verb = next((k for k in range(3, len(toks)) if toks[k].punct or toks[k].low in (
+            *_INVERTED, "'s")), None)
+        if verb is None or toks[verb].punct:
+            return 0
+        objs = {m.start for r in sp.relations if (m := self._object_of(sp, r)) is not None}
+        subj = next((m for m in reversed(sp.mentions) if m.end <= verb and
+                     m.start not in objs and m.kind != "pronoun"), None)
+        return subj.start if subj is not None and subj.start > 2 else 0
 
     def _relation_objects(self, sp: SentenceParse) -> set[int]:
         objs: set[int] = set()
@@ -193,6 +217,15 @@ class TargetReader(NamedWholeReader):
                 m = mention_at(sp, k + 1)
                 if m:
                     objs.add(m.start)
+        for k, t in enumerate(sp.toks):
+            m = mention_at(sp, k + 1) if t.low in _PASSED and any(
+                x.low in SPEAKERS or x.low == "you'll" for x in sp.toks[max(0, k - 3):k]) else None
+            if m is not None and any(x.kind == "generic" and x.start >= m.end and x.start not in
+                                     objs for x in sp.mentions):
+                # "Walking down X you'll pass the Y and the car is just after it": what one
+                # passes on the way is a landmark when another object is sought after it
+                # ("you pass the X Substation right beside the road. It's ..." seeks it)
+                objs.add(m.start)
         return objs
 
     def find_target(self) -> None:
