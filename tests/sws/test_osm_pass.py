@@ -138,3 +138,25 @@ def test_one_record_per_distinct_tag_map() -> None:
     with pytest.raises(TypeError):
         tags["x"] = "y"  # type: ignore[index]  # read-only views: shared by every equal object
     assert len(c[1]) == 0
+
+
+def test_line_point_count_from_the_hex_length() -> None:
+    """The parse reads a way's point count from its WKB hex's length (9-byte header, 16 bytes a
+    point): the count field osmium writes, on every line of a real map."""
+    import osmium
+
+    m = paths.shared_map("london_city")
+    if m is None or not m.is_file():
+        pytest.skip("../shared/data/osm/london_city.osm.pbf is absent")
+    wkb = osmium.geom.WKBFactory()
+    fp = osmium.FileProcessor(str(m)).with_locations()
+    fp = fp.with_filter(osmium.filter.KeyFilter("highway").enable_for(osmium.osm.WAY))
+    counts = []
+    for o in fp.with_filter(osmium.filter.EntityFilter(osmium.osm.WAY)):
+        try:
+            g = wkb.create_linestring(o)
+        except Exception:  # noqa: S112 - fewer than 2 usable nodes: the parse skips it too
+            continue
+        counts.append(((len(g) - 18) >> 5, int.from_bytes(bytes.fromhex(g[10:18]), "little")))
+    assert len(counts) > 1000
+    assert all(a == b for a, b in counts)

@@ -182,11 +182,16 @@ assert _FIELDS == (
 ), "WorldObject fields changed: update prior_objects"  # fmt: skip
 
 
-def read_only_maps(maps: Iterable[Mapping[str, str]]) -> list[Mapping[str, str]]:
-    """A read-only view of each map (what `prior_objects` stores); the empty ones share one view:
+def read_only(m: Mapping[str, str]) -> Mapping[str, str]:
+    """A read-only view of the map (what `prior_objects` stores); the empty ones share one view:
     most objects of a city have no name fields, and each view is one more object for the
     cyclic GC to scan."""
-    return [m and MappingProxyType(m) or _EMPTY_MAP for m in maps]
+    return m and MappingProxyType(m) or _EMPTY_MAP
+
+
+def read_only_maps(maps: Iterable[Mapping[str, str]]) -> list[Mapping[str, str]]:
+    """`read_only` of each map."""
+    return list(map(read_only, maps))
 
 
 def prior_objects(

@@ -28,7 +28,7 @@ from worlds_flow.sws.classify import (
     is_line_way,
     names_of,
 )
-from worlds_flow.sws.model import read_only_maps
+from worlds_flow.sws.model import read_only
 
 BBox = tuple[float, float, float, float]
 
@@ -88,9 +88,10 @@ class _Distinct(dict[TagItems, Record]):
         self.rule = rule
 
     def __missing__(self, items: TagItems) -> Record:
-        d = dict(items)
-        tags, names = read_only_maps((d, names_of(d)))
-        rec = self[items] = (tags, names, self.rule(d))
+        # unpacked pair by pair: dict(items) would copy each Tag into a list first (a tuple
+        # subclass is no exact tuple), a third of the dict's cost
+        d = {k: v for k, v in items}
+        rec = self[items] = (read_only(d), read_only(names_of(d)), self.rule(d))
         return rec
 
 
@@ -181,12 +182,13 @@ def read_osm(path: Path) -> tuple[Collected, BBox | None]:
             elif kind is way_t:  # a way with a highway, railway or waterway key
                 ways += 1
                 # Fast path: the WKB has as many points as the way has nodes (the factory drops
-                # nodes without a location, and repeated nodes); else check every node.
+                # nodes without a location, and repeated nodes); else check every node. The
+                # count follows from the hex's length (a 9-byte header, 16 bytes a point).
                 try:
                     g = line_wkb(o)
-                    npts = int.from_bytes(bytes.fromhex(g[10:18]), "little")
                 except Exception:  # fewer than 2 usable nodes
-                    g, npts = "", -1
+                    g = ""
+                npts = (len(g) - 18) >> 5 if g else -1
                 nn = len(o.nodes) if data is None else data.nodes().size(data)
                 if npts != nn and not all(n.location.valid() for n in o.nodes):
                     incomplete += 1
