@@ -121,7 +121,9 @@ def test_a_superlative_is_asked_of_its_set_only(ponds: StructuredWorldState) -> 
     assert g.candidates[0].object_id == "w:pond"
     reqs = ask(interp, tuple(g.anchors), g.candidates, ponds, reasoner_id="r0")
     asked = {r.object_id for r in reqs}
-    assert {"w:lake", "w:tiny"} <= asked  # still looked at
+    # nor looked at: outside the set and under its member on the map facts, neither can be
+    # the one nearest (test_ask_superlative_outsiders)
+    assert asked == {"w:pond"}, reqs
     for r in reqs:
         geo = parse_geo(r.question)
         assert geo is None or geo[0] != "closest_to" or r.object_id == "w:pond", r

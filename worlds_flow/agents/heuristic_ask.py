@@ -54,13 +54,8 @@ def _rel_words(rel: str) -> str:
     return _REL_WORDS.get(rel, rel.replace("_", " "))
 
 
-def _superlative_request(interp: Interpretation, grounded: list[Anchor],
-                         candidates: tuple[Candidate, ...], oid: str) -> str | None:
-    """The geometric tag of "is it the largest / tallest / closest to A of the candidates?":
-    a superlative is a predicate over the candidate set, answered on the graph."""
-    sup = interp.superlative
-    if sup is None:
-        return None
+def _superlative_members(grounded: list[Anchor], candidates: tuple[Candidate, ...]) -> list[str]:
+    """The candidates a superlative ranks, as grounding ranked them."""
     # Over the set grounding ranked (`grounding.predicates.superlative_set`): the candidates that
     # satisfy every stated map fact, not every candidate (the largest building of the area is
     # not "the larger of the two on X Street").
@@ -77,6 +72,17 @@ def _superlative_request(interp: Interpretation, grounded: list[Anchor],
         sought = [c for c in candidates if c.object_id not in placing] or list(candidates)
         top = max((c.score for c in sought), default=0.0)
         members = [c.object_id for c in sought if c.score >= top - 2 * TIE_BAND]
+    return members
+
+
+def _superlative_request(interp: Interpretation, members: list[str], grounded: list[Anchor],
+                         oid: str) -> str | None:
+    """The geometric tag of "is it the largest / tallest / closest to A of the candidates?":
+    a superlative is a predicate over the candidate set (`_superlative_members`), answered on
+    the graph."""
+    sup = interp.superlative
+    if sup is None:
+        return None
     if oid not in members:
         # One outside the set is not its extreme whatever it measures: "closest of them" asked
         # against the set alone (a lone full match) would pass a lake that misses the stated
@@ -148,6 +154,14 @@ def ask(
         # unnamed look-alike that satisfies them too cannot match better (no eye reads a name
         # from above), so no stop is spent on it.
         asked = [c for c in asked if c.object_id in own]
+    members = _superlative_members(grounded, candidates) if interp.superlative else []
+    if members:
+        # One outside the set a superlative ranks that trails its best member by more than a
+        # tie cannot be the extreme the words ask for, and the map facts already rank it under:
+        # no stop is spent on it (asked nothing of the superlative, it got the look "is it the
+        # X?", which tells nothing of which one is the extreme, and a stop of its own).
+        top = max(c.score for c in candidates if c.object_id in members)
+        asked = [c for c in asked if c.object_id in members or c.score >= top - TIE_BAND] or asked
     scores = sorted((c.score for c in candidates), reverse=True)
     alone = full and (len(scores) < 2 or scores[0] - scores[1] > TIE_BAND)
     area = attrs.get("area")
@@ -202,7 +216,7 @@ def ask(
                 # (nor does a lake look unlike a pond from above, nor a synagogue unlike a
                 # church: the map's tag says it)
                 add(oid, f"Is {label} a {sub.replace('_', ' ')}?", None, "visual")
-        sup = _superlative_request(interp, grounded, candidates, oid)
+        sup = _superlative_request(interp, members, grounded, oid)
         if sup is not None:
             what = interp.superlative.kind.replace("_", " ") if interp.superlative else ""
             add(oid, f"Is {label} the {what} of the candidates? {sup}", None, "geometric")
