@@ -118,8 +118,10 @@ def ask(
     context = set(context_ids)
     out: list[Request] = []
 
+    no_looks: set[str] = set()  # candidates asked nothing that needs a look of their own
+
     def add(object_id: str, question: str, concept: str | None, kind: str) -> None:
-        if len(out) < max_requests:
+        if len(out) < max_requests and not (kind == "visual" and object_id in no_looks):
             out.append(Request(request_id=f"{reasoner_id}:q{len(out) + 1}",
                                reasoner_id=reasoner_id, object_id=object_id, question=question,
                                concept=concept, kind=kind))  # type: ignore[arg-type]
@@ -158,10 +160,12 @@ def ask(
     if members:
         # One outside the set a superlative ranks that trails its best member by more than a
         # tie cannot be the extreme the words ask for, and the map facts already rank it under:
-        # no stop is spent on it (asked nothing of the superlative, it got the look "is it the
-        # X?", which tells nothing of which one is the extreme, and a stop of its own).
+        # no look is spent on it (asked nothing of the superlative, it got the look "is it the
+        # X?", which tells nothing of which one is the extreme, and a stop of its own). What the
+        # map answers of it is still asked: that needs it only seen, from any stop.
         top = max(c.score for c in candidates if c.object_id in members)
-        asked = [c for c in asked if c.object_id in members or c.score >= top - TIE_BAND] or asked
+        no_looks.update(c.object_id for c in asked
+                        if c.object_id not in members and c.score < top - TIE_BAND)
     scores = sorted((c.score for c in candidates), reverse=True)
     alone = full and (len(scores) < 2 or scores[0] - scores[1] > TIE_BAND)
     area = attrs.get("area")
