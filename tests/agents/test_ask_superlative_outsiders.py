@@ -59,8 +59,9 @@ def test_an_outsider_within_a_tie_of_the_set_is_still_asked() -> None:
 
 def test_an_outsider_keeps_what_the_map_answers_of_it() -> None:
     """The outsider's relation check (behind two members that tie) needs it only seen, from any
-    stop, and its verdict reaches the Judge (asked nothing at all, the Judge ranked a detection beside the target and
-    extended: porto-unseen-v4 010 SPL 1.0 -> 0.82), so it stays; only the look goes."""
+    stop, and its verdict reaches the Judge (asked nothing at all, the Judge ranked a detection
+    beside the target and extended: porto-unseen-v4 010 SPL 1.0 -> 0.82), so it stays; only the
+    look goes."""
     sws = world([
         mapped("w:river", LineString([(-50, -40), (400, -40)]),
                {"waterway": "river", "name": "Elm River"}),
