@@ -430,10 +430,18 @@ def bracketed_aliases(sws: StructuredWorldState, named: Sequence[ParsedAnchor],
     """"next to the Prince's Palace (Palais Princier)": a name in brackets after another is
     the same object's other name; when only one of the two is a name the map holds exactly,
     both stand for its object (the other, matched only loosely, found a street "Rue des
-    Princes"). In place."""
+    Princes"). An object whose own name is the whole "A (B)" as written ("the Cais de Gaia
+    (Teleférico de Gaia) building") is the one both stand for, before a namesake of A alone (a
+    plaza "Cais de Gaia" 550 m off), as `joined_name` takes "A and B" whole. In place."""
     low = instruction.lower()
     for a, b in zip(named, named[1:], strict=False):
         if f"{a.phrase} ({b.phrase})".lower() not in low:
+            continue
+        whole = normalize_name(f"{a.phrase} ({b.phrase})")
+        held = [o for o, _s in name_match(sws, f"{a.phrase} ({b.phrase})", turns)
+                if any(n == whole for n, _w in own_names(o))]
+        if held:
+            anchor_objects[a.phrase] = anchor_objects[b.phrase] = held
             continue
         exact = {x.phrase: bool(x.phrase in anchor_objects and _exactly_named(sws, x, turns))
                  for x in (a, b)}
