@@ -9,7 +9,10 @@ vancouver-unseen-v7. Invented sentences on invented maps, one rule per test:
 - a superlative is asked only of the members of the set it ranks: a lake that misses the stated
   kind and area but lies nearer the anchor is not "the one nearest to it" (asked against the lone
   pond that meets them, it passed, and the Judge committed it); with no full match that set is
-  the leading band of the objects sought, never a place that locates them.
+  the leading band of the objects sought, never a place that locates them;
+- "the garden nearest to X": where the map has leisure=garden, those are the gardens (the
+  nearest park of any kind was taken), a park stays one where none is mapped; a kind every
+  candidate's map confirms tells none apart and is left out of the score (read30).
 """
 
 from __future__ import annotations
@@ -131,6 +134,59 @@ def test_a_superlative_is_asked_of_its_set_only(ponds: StructuredWorldState) -> 
         assert v is None or v.outcome is not Outcome.PASS or r.object_id == "w:pond", r
 
 
+def _gardens(with_garden: bool) -> StructuredWorldState:
+    """Birch Square; an unnamed leisure=park 40 m off it and, 410 m off, a leisure=garden; a
+    playground; a church with a park against it."""
+    objs = [
+        mapped("w:square", box(0, 0, 40, 40),
+               {"highway": "pedestrian", "area": "yes", "name": "Birch Square"}),
+        mapped("w:park", box(80, 0, 140, 60), {"leisure": "park"}),
+        mapped("w:play", box(60, 80, 80, 100), {"leisure": "playground"}),
+        mapped("w:church", box(-100, 0, -70, 30),
+               {"amenity": "place_of_worship", "religion": "christian", "building": "church"}),
+        mapped("w:yard", box(-140, 0, -102, 30), {"leisure": "park"}),
+    ]
+    if with_garden:
+        objs.append(mapped("w:garden", box(450, 0, 490, 40), {"leisure": "garden"}))
+    return world(objs, f"read29-gardens-{with_garden}")
+
+
+def test_the_garden_nearest_is_a_mapped_garden() -> None:
+    """Before: "garden" read any park, so the park nearest to the square was taken over the
+    leisure=garden further off (vancouver v7 011)."""
+    text = "Find the garden closest to Birch Square."
+    interp, _ = interpret(text)
+    assert (interp.target_class, interp.target_subtype) == ("park", "garden"), interp
+    assert _leads(_gardens(True), text) == ["w:garden"] * 3
+
+
+@pytest.mark.parametrize(("text", "want"), [
+    ("Find the garden closest to Birch Square.", "w:park"),
+    ("The small garden right next to the church.", "w:yard"),
+])
+def test_a_park_is_a_garden_where_none_is_mapped(text: str, want: str) -> None:
+    """Guard: with no leisure=garden about, the park is the garden; and a park that meets the
+    stated relation stays the garden beside a leisure=garden that does not."""
+    assert _leads(_gardens(False), text) == [want] * 3
+    if want == "w:yard":
+        assert _leads(_gardens(True), text) == [want] * 3
+
+
+def test_a_garden_places_a_park_where_gardens_are_mapped() -> None:
+    """"a small park west of the garden", no place named: where the map tags gardens, the
+    garden anchor is one of them and places the park west of it; the parks its word leaves
+    open would be any neighbour of any park (`test_ground_unnamed_anchors` keeps the map with
+    no garden: there it places nothing)."""
+    objs = [
+        mapped("w:garden", box(0, 0, 100, 100), {"leisure": "garden"}),
+        mapped("w:west", box(-60, 20, -10, 80), {"leisure": "park"}),
+        mapped("w:by", box(3000, 0, 3050, 50), {"leisure": "park"}),
+        mapped("w:other", box(3060, 0, 3110, 50), {"leisure": "park"}),
+    ]
+    text = "there's a small park on the west side of the garden. head there please"
+    assert _leads(world(objs, "read29-garden-anchor"), text) == ["w:west"] * 3
+
+
 def test_a_place_that_locates_them_is_no_member_of_the_set() -> None:
     """"In Elm Inn there are two gardens; I want the bigger one": with no full match, the set a
     superlative ranks is the leading band of the objects sought, never the place the reading
@@ -156,3 +212,26 @@ def test_a_place_that_locates_them_is_no_member_of_the_set() -> None:
     assert sizes["w:big"][0][1] == ("w:small",) and sizes["w:small"][0][1] == ("w:big",)
     assert sizes["w:big"][1].outcome is Outcome.PASS and sizes["w:small"][1].outcome is \
         Outcome.FAIL
+
+
+def test_a_kind_every_candidate_confirms_is_left_out_of_the_score() -> None:
+    """Four gardens by Elm House, all leisure=garden: the kind tells none apart, so "garden"
+    ranks them as "park" does (no kind stated). Before (the garden kinds of 3b32764): a fact at
+    1.0 in every mean flattened the gaps the relation and area make, an 89 m2 garden came into
+    the asked band and the stated area went unasked (porto-unseen-v4 006, lost)."""
+    sws = world([
+        mapped("w:house", box(0, 0, 30, 30), {"building": "yes", "name": "Elm House"}),
+        mapped("w:target", box(-40, 50, -7, 84), {"leisure": "garden"}),    # 1122 m2, 34 off
+        mapped("w:north", box(0, 45, 27, 72), {"leisure": "garden"}),       # 729 m2, north
+        mapped("w:south", box(20, -60, 50, -30), {"leisure": "garden"}),    # 900 m2, south
+        mapped("w:tiny", box(20, 50, 29, 60), {"leisure": "garden"}),       # 90 m2, north
+    ], "read30-gardens")
+
+    def scores(text: str) -> dict[str, float]:
+        interp, parse = interpret(text)
+        g = ground(interp, parse, sws, seed=0, instruction=text)
+        return {c.object_id: round(c.score, 6) for c in g.candidates}
+
+    said = scores("small garden just north of Elm House, roughly 1,100 m2")
+    assert said == scores("small park just north of Elm House, roughly 1,100 m2"), said
+    assert max(said, key=said.__getitem__) == "w:target", said

@@ -77,9 +77,10 @@ def test_a_named_anchor_keeps_its_own_search(playing_fields) -> None:
 
 
 def test_an_anchor_of_the_class_and_kind_sought_places_nothing() -> None:
-    """A park west of "the botanical garden", both read as parks of no kind: every park is by
-    some park, so the anchor tells none apart and stays unplaced (helsinki-unseen-v3 001 took
-    a park by some park, arbitrary among the map's parks)."""
+    """A park west of "the botanical garden", a park of no kind by a garden on a map that tags
+    no park a garden: every park is by some park, so the anchor tells none apart and stays
+    unplaced (helsinki-unseen-v3 001 took a park by some park, arbitrary among the map's
+    parks). (Before issue 11's vancouver v7 011 both read as parks of no kind.)"""
     parks = [WorldObject(id=oid, cls="park", subtype=None, footprint=geom,
                          tags=MappingProxyType({"leisure": "park"}))
              for oid, geom in (("k:garden", box(0, 0, 100, 100)), ("k:west", box(-60, 20, -10, 80)),
@@ -89,6 +90,6 @@ def test_an_anchor_of_the_class_and_kind_sought_places_nothing() -> None:
     text = "there's a small park on the west side of the botanical garden. head there please"
     interp, parse = interpret(text)
     assert [(a.head_class, a.head_subtype) for a in parse.anchors] == [
-        (interp.target_class, interp.target_subtype)], (interp, parse.anchors)
+        (interp.target_class, "garden")], (interp, parse.anchors)
     g = ground(interp, parse, sws, seed=0, instruction=text)
     assert "botanical garden" not in g.anchor_objects, g.anchor_objects

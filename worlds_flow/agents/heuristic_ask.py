@@ -21,7 +21,7 @@ from worlds_flow.agents.grounding.facts import (
     levels_wanted,
     tag_left_open,
 )
-from worlds_flow.agents.grounding.kinds import STILL_WATERS, settled_against, subtype_fact
+from worlds_flow.agents.grounding.kinds import loosely_named, settled_against, subtype_fact
 from worlds_flow.agents.grounding.predicates import GROUP_NOTE, ranked_from
 from worlds_flow.agents.reading.vocab import USE_KINDS
 from worlds_flow.records import Anchor, Candidate, Interpretation, Request
@@ -215,10 +215,10 @@ def ask(
             # Nor does what a building houses ("the school building": amenity=school), which
             # nothing seen from above shows either.
             if sub and subtype_fact(obj, sub) < 1.0 and sub not in USE_SUBTYPES and not (
-                    obj.is_a("building") and sub in USE_KINDS) and sub not in STILL_WATERS \
+                    obj.is_a("building") and sub in USE_KINDS) and not loosely_named(sub) \
                     and interp.target_class != "place_of_worship":
-                # (nor does a lake look unlike a pond from above, nor a synagogue unlike a
-                # church: the map's tag says it)
+                # (nor does a lake look unlike a pond from above, nor a park unlike a garden,
+                # nor a synagogue unlike a church: the map's tag says it)
                 add(oid, f"Is {label} a {sub.replace('_', ' ')}?", None, "visual")
         sup = _superlative_request(interp, members, grounded, oid)
         if sup is not None:

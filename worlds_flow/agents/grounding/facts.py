@@ -9,7 +9,12 @@ from collections.abc import Sequence
 
 from worlds_flow.agents.geometric_requests import has_geometric_check, is_direction
 from worlds_flow.agents.geometry import AREA_SLACK, NEAR_M, buildings_on, check_relation
-from worlds_flow.agents.grounding.kinds import SUBTYPE_OPEN, of_kind, subtype_fact
+from worlds_flow.agents.grounding.kinds import (
+    SUBTYPE_OPEN,
+    of_kind,
+    states_another_kind,
+    subtype_fact,
+)
 from worlds_flow.agents.reading.measures import area_bounds
 from worlds_flow.records import Interpretation, Outcome
 from worlds_flow.sws.model import WorldObject, building_levels
@@ -261,11 +266,15 @@ def surface_fact(o: WorldObject, want: str) -> float:
 
 
 UNTAGGED = "not mapped"  # the reason's word for a stated tag the map leaves unsaid
+# The reason of a stated kind the map leaves open by tagging another one the word also covers
+# (leisure=park for "the garden": `kinds.states_another_kind`)
+KIND_OPEN_NOTE = "its map kind is"
 
 
 def tag_left_open(why: str) -> bool:
-    """A candidate's reason says the map leaves one of its stated tags unsaid (`tag_facts`)."""
-    return any(f"{key} {UNTAGGED} (" in why for key in TAG_KEYS)
+    """A candidate's reason says the map leaves one of its stated tags unsaid (`tag_facts`), or
+    tags another kind than the one stated that the word leaves open (`KIND_OPEN_NOTE`)."""
+    return any(f"{key} {UNTAGGED} (" in why for key in TAG_KEYS) or KIND_OPEN_NOTE in why
 
 
 def tag_facts(o: WorldObject, interp: Interpretation,
@@ -284,14 +293,25 @@ def tag_facts(o: WorldObject, interp: Interpretation,
 
 
 def leaves_tags_open(facts: Sequence[tuple[str, float, str]]) -> bool:
-    """Some stated tag of the object (access, surface) the map leaves unsaid for it."""
-    return any(k in TAG_KEYS and v == SUBTYPE_OPEN for k, v, _w in facts)
+    """Some stated tag of the object (access, surface) the map leaves unsaid for it, or a
+    stated kind it leaves open by tagging another (a park for "the garden"): beside those whose
+    map says them, such a one is no member of the group the words set out."""
+    return any(k in TAG_KEYS and v == SUBTYPE_OPEN or k == "subtype" and
+               w.startswith(KIND_OPEN_NOTE) for k, v, w in facts)
 
 
 def facts_met(facts: Sequence[tuple[str, float, str]]) -> set[str]:
     """The keys of the facts a candidate meets (a subtype the map leaves open contradicts
     nothing, so it counts as met)."""
     return {k for k, v, _w in facts if v >= FACT_OK or k in OPEN_KEYS and v == SUBTYPE_OPEN}
+
+
+def _kind_of_every_one(pool: Sequence[WorldObject], sub: str) -> bool:
+    """Every candidate's map confirms the stated kind (the pool of "the garden" once the map has
+    gardens): the kind tells none apart, and as a fact at 1.0 in each mean it would only flatten
+    the gaps the other facts make (as a tag no candidate carries, `tag_facts`), so it is left
+    out."""
+    return bool(pool) and all(subtype_fact(p, sub) >= 1.0 for p in pool)
 
 
 def _more_facts(o: WorldObject, interp: Interpretation, sws, pool: Sequence[WorldObject],
@@ -313,11 +333,14 @@ def _more_facts(o: WorldObject, interp: Interpretation, sws, pool: Sequence[Worl
                                                          else 0.0))
             why.append(f"{have:g} storeys ({want_levels:g} asked)")
         keys.append("levels")
-    if interp.target_subtype:
+    if interp.target_subtype and not _kind_of_every_one(pool, interp.target_subtype):
         v = subtype_fact(o, interp.target_subtype)
         vals.append(v)
         keys.append("subtype")
-        why.append(f"its map subtype is {interp.target_subtype}" if v >= 1.0 else "")
+        sub = interp.target_subtype
+        why.append(f"its map subtype is {sub}" if v >= 1.0 else
+                   f"{KIND_OPEN_NOTE} {o.subtype} ({sub} asked)" if states_another_kind(o, sub)
+                   else "")
     size = interp.attributes.get("size")
     # A stated area is how large it is: "a small plot of about 700 m²" is small by that figure,
     # not by its rank among the plots around.

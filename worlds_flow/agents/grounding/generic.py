@@ -46,11 +46,11 @@ def distinct(objs: Sequence[WorldObject], taken: Iterable[str]) -> list[WorldObj
 
 
 def not_the_kind_sought(a: ParsedAnchor, o: WorldObject, interp: Interpretation | None) -> bool:
-    """An anchor of the class sought with no kind stated ("the pitch" by tennis courts, "the
-    botanical garden" by a playground) is of another kind than the one sought: ``o`` is not
+    """An anchor of the class sought with no kind stated or another one ("the pitch" by tennis
+    courts, "the garden" by a playground) is of another kind than the one sought: ``o`` is not
     of the kind sought, when a kind is."""
     return interp is None or not (
-        a.head_class == interp.target_class and a.head_subtype is None
+        a.head_class == interp.target_class and a.head_subtype != interp.target_subtype
         and interp.target_subtype is not None and o.subtype == interp.target_subtype)
 
 

@@ -5,6 +5,7 @@ from __future__ import annotations
 
 from worlds_flow.agents.reading.faiths import RELIGIONS, same_faith
 from worlds_flow.agents.reading.vocab import FIELD_SPORTS
+from worlds_flow.sws.classify import classify_area
 from worlds_flow.sws.model import WorldObject
 
 SUBTYPE_OPEN = 0.5  # the value of a subtype fact the map leaves open (building=yes)
@@ -70,11 +71,28 @@ def subtype_fact(o: WorldObject, sub: str) -> float:
         return faith_fact(o, sub)
     if sub in STILL_WATERS and o.subtype in STILL_WATERS:
         return SUBTYPE_OPEN  # people call a small lake a pond, and mappers too: no contradiction
+    if o.subtype in LOOSE_KINDS.get(sub, ()):
+        return SUBTYPE_OPEN  # a park many call a garden ("X Gardens", leisure=park)
     if sub in MONUMENTS and o.subtype in MONUMENTS:
         # "the Havis Amanda statue" is a tourism=artwork, artwork_type=sculpture
         kinds = {o.tags.get("artwork_type"), o.tags.get("memorial"), o.tags.get("historic")}
         return 1.0 if kinds & MONUMENTS.get(sub, frozenset()) else SUBTYPE_OPEN
     return SUBTYPE_OPEN if o.subtype in (None, "yes", o.cls) and not uses else 0.1
+
+
+def states_another_kind(o: WorldObject, sub: str) -> bool:
+    """The map tags the object's kind, in the very tag that would say the stated one, with
+    another value the stated word leaves open (leisure=park for "the garden", tagged
+    leisure=garden): not a kind it leaves unsaid (building=yes, natural=water with no water=*,
+    where no tag of the stated kind's key is there to say it)."""
+    if o.subtype in (None, "yes") or subtype_fact(o, sub) != SUBTYPE_OPEN:
+        return False
+    for key, value in o.tags.items():
+        if value == o.subtype:
+            sibling = classify_area({key: sub})
+            if sibling is not None and sibling[:2] == (o.cls, sub):
+                return True
+    return False
 
 
 def settled_against(o: WorldObject, sub: str) -> bool:
@@ -120,6 +138,19 @@ def where_it_stands(subtype: str | None, place_cls: str | None) -> bool:
     """An unnamed place of class ``place_cls`` is where every object of kind ``subtype`` stands
     (`STANDS_ON`)."""
     return subtype is not None and place_cls in STANDS_ON.get(subtype, frozenset())
+
+
+# Kinds a word leaves open beside the one it names: people call a park a garden (London's
+# "X Gardens" are often leisure=park), so leisure=park leaves "the garden" open (no 0.1 of
+# another use), while leisure=garden confirms it (`states_another_kind`: where the map has
+# gardens, those first)
+LOOSE_KINDS: dict[str, frozenset[str]] = {"garden": frozenset({"park"})}
+
+
+def loosely_named(sub: str | None) -> bool:
+    """Nothing seen from above tells the kind the word names from the kinds it leaves open (a
+    lake from a pond, a park from a garden): the map's tag says it, no look does."""
+    return sub is not None and (sub in STILL_WATERS or sub in LOOSE_KINDS)
 
 
 # Kinds of still water (water=*) the words "lake" / "pond" name: the map's tag confirms the word

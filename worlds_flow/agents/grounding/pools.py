@@ -10,7 +10,12 @@ import shapely
 from worlds_flow.agents.geometric_requests import is_direction
 from worlds_flow.agents.geometry import NEAR_M, fraction_inside
 from worlds_flow.agents.grounding.facts import apart, levels_wanted, stated_contents
-from worlds_flow.agents.grounding.kinds import UMBRELLA_CLASSES, of_kind, subtype_fact
+from worlds_flow.agents.grounding.kinds import (
+    UMBRELLA_CLASSES,
+    of_kind,
+    states_another_kind,
+    subtype_fact,
+)
 from worlds_flow.agents.grounding.predicates import measured_from, ranked_from
 from worlds_flow.agents.heuristic_interpret import ParsedAnchor
 from worlds_flow.records import Interpretation
@@ -184,8 +189,10 @@ def target_pool(sws: StructuredWorldState, interp: Interpretation,
 
 
 def _of_kind_sought(o: WorldObject, cls: str, subtype: str | None) -> bool:
-    """Of the class sought, and of the kind stated or one the map leaves open."""
-    return of_kind(o, cls, subtype) and (subtype is None or subtype_fact(o, subtype) >= 0.5)
+    """Of the class sought, and of the kind stated or one the map leaves unsaid (not a park
+    for "the garden nearest to X": the nearest leisure=garden is sought, however far)."""
+    return of_kind(o, cls, subtype) and (subtype is None or subtype_fact(o, subtype) >= 0.5
+                                         and not states_another_kind(o, subtype))
 
 
 # A pool the map holds as still water (an ornamental or reflecting pool: natural=water with no

@@ -14,7 +14,7 @@ from shapely.strtree import STRtree
 
 from worlds_flow.agents.grounding.facts import area_fact, relation_facts
 from worlds_flow.agents.grounding.generic import distinct, not_the_kind_sought
-from worlds_flow.agents.grounding.kinds import kin_of, uses_of
+from worlds_flow.agents.grounding.kinds import LOOSE_KINDS, kin_of, uses_of
 from worlds_flow.agents.heuristic_interpret import ParsedAnchor
 from worlds_flow.records import Interpretation
 from worlds_flow.sws.model import WorldObject
@@ -29,9 +29,13 @@ KEEP = 8  # anchor objects kept per anchor
 
 def _of_class(sws: StructuredWorldState, cls: str, subtype: str | None,
               turns: list[int]) -> list[WorldObject]:
-    turns[0] += 1
-    hits = [o for o, _s in find_objects(sws, cls=cls, subtype=subtype, limit=CLASS_CAP)
-            if o.subtype != "underground"]  # not visible from above
+    """The objects of the class and kind, and of the kinds the word leaves open (the parks a
+    "garden" may be: `kinds.LOOSE_KINDS`); of the class when the map tags none of them."""
+    hits: list[WorldObject] = []
+    for kind in (subtype, *sorted(LOOSE_KINDS.get(subtype or "", ()))):
+        turns[0] += 1
+        hits += [o for o, _s in find_objects(sws, cls=cls, subtype=kind, limit=CLASS_CAP)
+                 if o.subtype != "underground"]  # not visible from above
     if not hits and subtype is not None:
         return _of_class(sws, cls, None, turns)
     return hits
@@ -98,6 +102,11 @@ def unnamed_anchors(sws: StructuredWorldState, interp: Interpretation,
         objs = (_of_use(sws, a.head_subtype, turns) if a.head_class == "building" and
                 a.head_subtype else []) or _of_class(sws, a.head_class, a.head_subtype, turns)
         objs = [o for o in objs if not_the_kind_sought(a, o, interp)]
+        if a.head_class == interp.target_class and a.head_subtype is not None:
+            # Of the class sought, a kind stated tells it apart by that kind only ("a park west
+            # of the garden": a leisure=garden); the kinds its word leaves open, or the whole
+            # class where the map tags none of its kind, are any neighbour of any object sought
+            objs = [o for o in objs if o.subtype == a.head_subtype]
         if not objs:
             continue
         pairs = tree.query([o.footprint for o in objs], predicate="dwithin", distance=radius)

@@ -47,7 +47,7 @@ _PRIOR: dict[str, tuple[str, str | None]] = {
     "shop": ("shop", None), "store": ("shop", None), "supermarket": ("shop", "supermarket"),
     "parking": ("parking", None), "lot": ("parking", "surface"), "carpark": ("parking", None),
     "parkade": ("parking", "multi-storey"),  # the Canadian word for a parking structure
-    "park": ("park", None), "garden": ("park", None), "playground": ("park", "playground"),
+    "park": ("park", None), "garden": ("park", "garden"), "playground": ("park", "playground"),
     "rec": ("park", None),  # British clipping of "recreation ground" ("the rec")
     "pool": ("swimming_pool", None), "tree": ("tree", None),
     "pitch": ("pitch", None), "court": ("pitch", None),
