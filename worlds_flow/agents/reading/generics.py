@@ -91,10 +91,13 @@ _SITE_NOUNS = {"grounds"}
 class GenericPhrases:
     """The generic noun phrases of one sentence (token list) of the normalised text."""
 
-    def __init__(self, text: str, toks: list[Tok], is_relation_start) -> None:
+    def __init__(self, text: str, toks: list[Tok], is_relation_start,
+                 in_relation=None) -> None:
         self.text = text
         self.toks = toks
         self.rel_start = is_relation_start  # index -> bool: a relation phrase starts here
+        # index -> bool: a word of a relation phrase ("against" of "up against"), never a name's
+        self.in_relation = in_relation or is_relation_start
 
     def _tree_at(self, k: int) -> tuple[str, str | None] | None:
         """A lower-case tree kind ending a phrase ("the huge old oak standing ..."), not the

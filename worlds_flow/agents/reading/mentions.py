@@ -285,10 +285,11 @@ class Chunker(NameLinks):
             if not (caps_heads and toks[i].low == "the" and i > 0) and not titled:
                 return None
         # left extension over unknown lower-case words ("gonville Place Road"; not a verb's
-        # participle: "the two lanes joining Coldharbour Road and ...")
+        # participle: "the two lanes joining Coldharbour Road and ..."; nor a relation's word:
+        # "right up against X" places the target next to X)
         a = i
         while a > 0 and not toks[a - 1].punct and not toks[a - 1].cap and not known(
-                toks[a - 1].low) and not self.rel_start(a - 1) and \
+                toks[a - 1].low) and not self.in_relation(a - 1) and \
                 not verb_or_adverb(toks[a - 1].low):
             a -= 1
         return self._make_name(a, j)

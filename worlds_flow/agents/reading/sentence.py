@@ -97,7 +97,10 @@ def parse_sentence(text: str, toks: list[Tok]) -> SentenceParse:
                and toks[i - 1].low not in {".", "!", "?"} and t.low not in ("in", "on", "at")}
     rels = find_relations(toks, blocked)
     starts = {r.start for r in rels if r.relation not in ("with", "for", "from")}
-    mentions = [m for m in Chunker(text, toks, lambda k: k in starts).mentions()
+    spans = {k for r in rels if r.relation not in ("with", "for", "from")
+             for k in range(r.start, r.end)}
+    mentions = [m for m in Chunker(text, toks, lambda k: k in starts,
+                                   lambda k: k in spans).mentions()
                 if not in_the_region_said(toks, m)]
     inside = set()
     for m in mentions:
