@@ -64,6 +64,31 @@ def relations_to_own_targets(records: Sequence[ReasonerRecord]) -> set[str]:
     return out
 
 
+def guessed_relations_of_own_target(records: Sequence[ReasonerRecord]) -> set[str]:
+    """Geometric requests about the one object the readings take as the target by its own name
+    whose relation is to a generic anchor only ("the National X Memorial ... right by the
+    river": the waterway nearest the named street): which object of a class the words mean is
+    the reading's guess, the name is not, so failing such a check does not rule the named
+    object out. Where several objects carry the name, the relation is what tells them apart."""
+    own = {c.object_id for r in records for c in r.candidates
+           if OWN_NAME_NOTE in c.justification}
+    if len(own) != 1:
+        return set()
+    out: set[str] = set()
+    for r in records:
+        anchors = r.interpretation.anchors
+        named = {i for a in anchors if a.named for i in a.object_ids}
+        generic = [set(a.object_ids) for a in anchors if not a.named and a.object_ids]
+        for q in r.requests:
+            geo = parse_geo(q.question)
+            if geo is None or q.object_id not in own:
+                continue
+            ids = set(geo[1])
+            if ids and not ids & named and any(ids <= g for g in generic):
+                out.add(q.request_id)
+    return out
+
+
 def score_objects(
     records: Sequence[ReasonerRecord],
     verdicts: Sequence[Verdict],
@@ -81,12 +106,17 @@ def score_objects(
     for oid in list(score):
         why[oid].append(f"vote {score[oid]:.2f}")
     beside_target = relations_to_own_targets(records)
+    guessed = guessed_relations_of_own_target(records)
     # The latest verdict per (request, observation) counts once.
     for v in verdicts:
         if v.source == "visual" and not use_visual:
             continue
         if v.source == "geometric" and v.request_id in beside_target:
             why[v.object_id].append(f"{v.request_id}: a relation to a named target, no weight")
+            continue
+        if v.outcome is Outcome.FAIL and v.request_id in guessed:
+            why[v.object_id].append(f"{v.request_id}: a generic anchor fails the named target, "
+                                    "no weight")
             continue
         w = W_SOURCE.get(v.source, 0.5) * v.confidence
         s = _SIGN[v.outcome]
