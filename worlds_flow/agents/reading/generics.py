@@ -5,6 +5,7 @@ is a generic building. The `Mention` record is shared with the names (`mentions`
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass, field
 
 from worlds_flow.agents.reading import vocab as V
@@ -91,8 +92,8 @@ _SITE_NOUNS = {"grounds"}
 class GenericPhrases:
     """The generic noun phrases of one sentence (token list) of the normalised text."""
 
-    def __init__(self, text: str, toks: list[Tok], is_relation_start,
-                 in_relation=None) -> None:
+    def __init__(self, text: str, toks: list[Tok], is_relation_start: Callable[[int], bool],
+                 in_relation: Callable[[int], bool] | None = None) -> None:
         self.text = text
         self.toks = toks
         self.rel_start = is_relation_start  # index -> bool: a relation phrase starts here
