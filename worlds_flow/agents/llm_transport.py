@@ -108,7 +108,8 @@ class ModelSession:
     """Shared by the three roles of one backend: transport policy, journal, trace, usage."""
 
     def __init__(self, cfg: AgentsConfig, usage: Usage, *, sleep: Callable[[float], None] =
-                 time.sleep, rng: random.Random | None = None) -> None:
+                 time.sleep, rng: random.Random | None = None,
+                 kill: Callable[[], None] | None = None) -> None:
         self.cfg = cfg
         self.usage = usage
         self.trace: Trace | None = None
@@ -119,6 +120,7 @@ class ModelSession:
         self._rng = rng or random.Random(0x5EED)
         self.where = cfg.base_url or cfg.model_provider
         self._sent = 0
+        self._kill = kill or (lambda: os.kill(os.getpid(), 9))
 
     # --- run binding -------------------------------------------------------------------------
     def attach(self, root: Path, trace: Trace | None) -> None:
@@ -146,14 +148,21 @@ class ModelSession:
                        cached_tokens=u.get("cached_tokens", 0),
                        latency_s=e.get("latency_s", 0.0), retries=max(0, e.get("attempts", 1) - 1))
 
-    def _write(self, e: dict[str, Any]) -> None:
-        if self.journal is None:
-            return
+    def _journal_reply(self, e: dict[str, Any]) -> None:
+        """Count the reply and append it to the journal in one step under the lock: parallel
+        Reasoners' replies are numbered without a lost count, and the kill hook at the Nth finds
+        exactly the N-1 before it on disk."""
         line = json.dumps(e, default=str) + "\n"
-        with self._lock, self.journal.open("a", encoding="utf-8") as f:
-            f.write(line)
-            f.flush()
-            os.fsync(f.fileno())
+        with self._lock:
+            self._sent += 1
+            if os.environ.get(KILL_AT_CALL_ENV) == str(self._sent):
+                self._kill()
+            if self.journal is None:
+                return
+            with self.journal.open("a", encoding="utf-8") as f:
+                f.write(line)
+                f.flush()
+                os.fsync(f.fileno())
 
     # --- one request -------------------------------------------------------------------------
     def invoke(self, runner: Any, messages: list[Any], *, role: str, stage: str, mode: str,
@@ -190,9 +199,6 @@ class ModelSession:
                 delay = self.cfg.retry_backoff_s * (2 ** (attempts - 1))
                 self._sleep(self._rng.uniform(0.5 * delay, delay))  # bounded, jittered
         dt = time.perf_counter() - t0
-        self._sent += 1
-        if os.environ.get(KILL_AT_CALL_ENV) == str(self._sent):
-            os.kill(os.getpid(), 9)
         u = usage_of(ai)
         entry = {"key": key, "role": role, "stage": stage, "agent": agent, "mode": mode,
                  "model": model_name,
@@ -202,7 +208,7 @@ class ModelSession:
                            "tool_calls": [{"name": c["name"], "args": c.get("args"),
                                            "id": c.get("id")}
                                           for c in (getattr(ai, "tool_calls", None) or [])]}}
-        self._write(entry)
+        self._journal_reply(entry)
         self._account(entry)
         self.usage.add(role, stage=stage,
                        tool_calls=len(getattr(ai, "tool_calls", None) or []))
