@@ -23,7 +23,7 @@ from worlds_flow.agents.grounding.facts import (
 )
 from worlds_flow.agents.grounding.kinds import loosely_named, settled_against, subtype_fact
 from worlds_flow.agents.grounding.predicates import GROUP_NOTE, ranked_from
-from worlds_flow.agents.reading.vocab import USE_KINDS
+from worlds_flow.agents.reading.nouns import USE_KINDS
 from worlds_flow.records import Anchor, Candidate, Interpretation, Request
 from worlds_flow.sws.state import StructuredWorldState
 

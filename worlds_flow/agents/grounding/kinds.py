@@ -4,7 +4,7 @@ subtype the words imply (a faith, a still water, a monument) read from its tags.
 from __future__ import annotations
 
 from worlds_flow.agents.reading.faiths import RELIGIONS, same_faith
-from worlds_flow.agents.reading.vocab import FIELD_SPORTS
+from worlds_flow.agents.reading.nouns import FIELD_SPORTS
 from worlds_flow.sws.classify import classify_area
 from worlds_flow.sws.model import WorldObject
 
@@ -51,7 +51,7 @@ def of_kind(o: WorldObject, cls: str, subtype: str | None) -> bool:
 
 # Tag values mappers write for a kind the reading names by another value: sport=football is
 # how much of Europe tags the soccer pitch (the reading's "football pitch" is sport=soccer). The
-# reading's own table of sport words and their tags says which (`reading.vocab.FIELD_SPORTS`).
+# reading's own table of sport words and their tags says which (`reading.nouns.FIELD_SPORTS`).
 MAP_SPELLINGS: dict[str, str] = {word: tag for word, tag in FIELD_SPORTS.items()
                                  if tag is not None and tag != word}
 

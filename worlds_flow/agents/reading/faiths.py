@@ -5,8 +5,8 @@ subtype; `grounding.kinds.subtype_fact` checks it against those tags."""
 
 from __future__ import annotations
 
+from worlds_flow.agents.reading.modifiers import DENOMINATIONS
 from worlds_flow.agents.reading.tokens import Tok
-from worlds_flow.agents.reading.vocab import DENOMINATIONS
 
 # Nouns that say the faith themselves (the map's religion=*)
 FAITH_NOUNS = {"synagogue": "jewish", "synagogues": "jewish", "mosque": "muslim",
@@ -14,7 +14,7 @@ FAITH_NOUNS = {"synagogue": "jewish", "synagogues": "jewish", "mosque": "muslim"
 # Adjectives of a faith (religion=*)
 RELIGIONS = {"jewish": "jewish", "muslim": "muslim", "islamic": "muslim", "buddhist": "buddhist",
              "hindu": "hindu", "sikh": "sikh"}
-# A nation before a denomination ("orthodox", "catholic": `vocab.DENOMINATIONS`, the map's
+# A nation before a denomination ("orthodox", "catholic": `modifiers.DENOMINATIONS`, the map's
 # denomination=*) is part of it ("greek orthodox": greek_orthodox)
 _DENOMINATION_NATIONS = {"greek", "russian", "serbian", "romanian", "bulgarian", "armenian",
                          "roman", "old", "ethiopian", "georgian", "ukrainian", "syriac"}

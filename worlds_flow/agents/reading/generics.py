@@ -247,7 +247,7 @@ class GenericPhrases:
 
     def _elliptic_at(self, k: int) -> tuple[str, str | None] | None:
         """"the multi-storey on Bradford Street": a modifier standing for its noun when the
-        phrase ends after it (`vocab.ELLIPTIC_NOUNS`)."""
+        phrase ends after it (`nouns.ELLIPTIC_NOUNS`)."""
         toks = self.toks
         noun = V.ELLIPTIC_NOUNS.get(toks[k].low)
         if noun is None:

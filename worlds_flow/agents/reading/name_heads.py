@@ -1,11 +1,11 @@
 """Name heads: the last word of a proper name says its class ("Priory Road", "St Mary's
 Church", "Marienplatz"), and the street and square words other languages write before or
-into a name. Part of the reading's vocabulary (`vocab`), whose trades a name may end in.
+into a name. Part of the reading's vocabulary (`vocab`), whose trades (`nouns`) a name may end in.
 """
 
 from __future__ import annotations
 
-from worlds_flow.agents.reading.vocab import TRADE_NOUNS
+from worlds_flow.agents.reading.nouns import TRADE_NOUNS
 
 ROAD_HEADS = {"road", "roads", "street", "st", "drive", "lane", "avenue", "ave", "way", "close",
               "place", "crescent", "terrace", "gardens", "grove", "walk", "row", "hill",

@@ -6,12 +6,13 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 
 from worlds_flow.agents.reading.attributes import names_roof
+from worlds_flow.agents.reading.discourse import SET_ASIDE
 from worlds_flow.agents.reading.generics import Mention
 from worlds_flow.agents.reading.mentions import Chunker
+from worlds_flow.agents.reading.modifiers import COMPARATIVE_WORDS
 from worlds_flow.agents.reading.ordinals import OrdOcc, find_ordinals
 from worlds_flow.agents.reading.relations import RelOcc, find_relations
 from worlds_flow.agents.reading.tokens import Tok
-from worlds_flow.agents.reading.vocab import COMPARATIVE_WORDS, SET_ASIDE
 
 _PARTICIPLES = {"parked", "located", "situated", "sitting", "standing", "found", "placed",
                 "is", "are", "was", "were", "that", "which", "directly", "right", "just", "also",

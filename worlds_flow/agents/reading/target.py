@@ -256,7 +256,7 @@ def vehicle_by_cue(sp: SentenceParse) -> Mention | None:
 
 def feature_standing_alone(sp: SentenceParse) -> Mention | None:
     """"a tall brick chimney standing on its own in the yard of the old mill": a description
-    that opens with a feature noun that also stands on its own (`vocab.STANDING_FEATURES`),
+    that opens with a feature noun that also stands on its own (`nouns.STANDING_FEATURES`),
     after no more than an article and modifiers, seeks that structure."""
     low = [t.low for t in sp.toks]
     k = 1 if low[:1] in (["a"], ["an"], ["the"], ["this"]) else 0

@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import re
 
-from worlds_flow.agents.reading.vocab import COMPASS
+from worlds_flow.agents.reading.modifiers import COMPASS
 from worlds_flow.agents.reading.words import colour_of, object_word
 
 # Field labels by what their value is. Labels the form reader already knows ("Target:",

@@ -9,7 +9,18 @@ from __future__ import annotations
 import re
 from dataclasses import dataclass
 
+from worlds_flow.agents.reading.discourse import DETERMINERS, LABEL_WORDS
+from worlds_flow.agents.reading.modifiers import (
+    COLOUR_WORDS,
+    COMPARATIVE_WORDS,
+    COMPASS,
+    MATERIAL_WORDS,
+    ROOF_SHAPE_WORDS,
+    SIZE_WORDS,
+    SUPERLATIVE_WORDS,
+)
 from worlds_flow.agents.reading.name_heads import ROAD_HEADS
+from worlds_flow.agents.reading.nouns import VEHICLE_NOUNS
 from worlds_flow.agents.reading.speech import fluent
 from worlds_flow.agents.reading.spelling import (
     misspelt_colour,
@@ -20,18 +31,6 @@ from worlds_flow.agents.reading.spelling import (
     misspelt_road_head,
 )
 from worlds_flow.agents.reading.tasking import order_as_description, trade_words
-from worlds_flow.agents.reading.vocab import (
-    COLOUR_WORDS,
-    COMPARATIVE_WORDS,
-    COMPASS,
-    DETERMINERS,
-    LABEL_WORDS,
-    MATERIAL_WORDS,
-    ROOF_SHAPE_WORDS,
-    SIZE_WORDS,
-    SUPERLATIVE_WORDS,
-    VEHICLE_NOUNS,
-)
 from worlds_flow.agents.reading.words import name_head, object_word
 
 # Misspellings of function words seen in how people write (not names: names are matched fuzzily

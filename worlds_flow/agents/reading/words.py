@@ -9,13 +9,14 @@ from functools import lru_cache
 
 from worlds_flow.agents.reading import vocab as V
 from worlds_flow.agents.reading.name_heads import NAME_HEADS
+from worlds_flow.perception import lexicon
 
 _MOD_OK = {"very", "multi", "light", "dark", "bright", "big", "large", "small", "long",
             "narrow", "tall", "open", "massive", "other", "another", "same", "identically",
             "colored", "coloured", "color", "colour", "first", "second", "third", "last",
             "final", "few", "lower", "upper", "roofed", "roof", "lane", "one", "two", "three",
             "both", "multiple", "several", "many", "lot", "little", *V.USE_ADJECTIVES}
-_LEX_VEHICLES = V.lexicon.vehicle_type_words()
+_LEX_VEHICLES = lexicon.vehicle_type_words()
 
 # "a Transit-type van", "a Tudor-style house": a make or style named as a kind, not a name
 KIND_OF = re.compile(r"[\w']+-(type|style|like)")

@@ -1,0 +1,138 @@
+"""The reading's multi-word object nouns ("car park", "cricket ground", "pedestrian street"):
+matched before single words, the last word is the head. Entries are general English, never
+words of one description.
+"""
+
+from __future__ import annotations
+
+from worlds_flow.agents.reading.nouns import FIELD_SPORTS
+
+# Multi-word object nouns (matched before single words; the last word is the head).
+COMPOUNDS: dict[tuple[str, ...], tuple[str, str | None]] = {
+    ("parking", "lot"): ("parking", "surface"), ("parking", "area"): ("parking", "surface"),
+    ("parking", "garage"): ("parking", "multi-storey"), ("parking", "deck"): ("parking", None),
+    ("parking", "structure"): ("parking", "multi-storey"), ("car", "park"): ("parking", None),
+    # a garage or parking below ground is a car park (parking=underground), never a building
+    ("underground", "garage"): ("parking", "underground"),
+    ("underground", "parking"): ("parking", "underground"),
+    # a pub's or an inn's garden: the map's amenity=biergarten (`grounding.pools` finds it so)
+    ("beer", "garden"): ("park", "biergarten"),
+    ("housing", "complex"): ("building", "apartments"),
+    ("apartment", "complex"): ("building", "apartments"),
+    ("apartment", "building"): ("building", "apartments"),
+    # the building=* use a plain adjective states ("a public building" is building=public)
+    **{(use, noun): ("building", sub) for use, sub in (
+        ("public", "public"), ("residential", "residential"), ("commercial", "commercial"),
+        ("retail", "retail"), ("industrial", "industrial"), ("office", "office"),
+        ("apartment", "apartments")) for noun in ("building", "buildings")},
+    ("storage", "units"): ("building", "garages"), ("storage", "unit"): ("building", "garages"),
+    # a field sport before "ground" / "field" names its pitch ("the cricket ground", "a rugby
+    # field"): sport=* as the map tags it, or none where the word leaves it open (rugby union
+    # or league, field or ice hockey)
+    **{(sport, head): ("pitch", tag) for sport, tag in FIELD_SPORTS.items()
+       for head in ("ground", "field")},
+    ("football", "pitch"): ("pitch", "soccer"),
+    ("school", "yard"): ("school", None), ("school", "playground"): ("school", None),
+    ("cricket", "oval"): ("pitch", "cricket"), ("football", "oval"): ("pitch", "soccer"),
+    ("tennis", "court"): ("pitch", "tennis"), ("tennis", "courts"): ("pitch", "tennis"),
+    ("basketball", "court"): ("pitch", "basketball"), ("bike", "park"): ("pitch", "cycling"),
+    ("swimming", "pool"): ("swimming_pool", None),
+    ("helicopter", "pad"): ("poi", "helipad"), ("landing", "pad"): ("poi", "helipad"),
+    # a public pool named by its venue ("the swimming stadium", "the old swimming baths")
+    **{("swimming", venue): ("swimming_pool", None) for venue in (
+        "stadium", "baths", "complex", "hall")},
+    # a fountain's pool is its basin, water the map holds (no swimming pool)
+    ("fountain", "pool"): ("water", "fountain"), ("fountain", "basin"): ("water", "fountain"),
+    ("drinking", "water"): ("amenity", "drinking_water"),  # the words of the map's own tag
+    ("wooded", "area"): ("forest", None), ("woodland", "area"): ("forest", None),
+    ("green", "area"): ("grass", None), ("grassy", "area"): ("grass", None),
+    ("grassed", "area"): ("grass", None), ("grass", "area"): ("grass", None),
+    ("lawn", "area"): ("grass", None), ("ground", "area"): ("grass", None),
+    ("open", "ground"): ("grass", None), ("open", "space"): ("park", None),
+    ("green", "space"): ("grass", None), ("grassy", "patch"): ("grass", None),
+    ("grass", "patch"): ("grass", None),
+    ("grassy", "strip"): ("grass", None), ("grass", "strip"): ("grass", None),
+    ("grassy", "field"): ("grass", None), ("grass", "field"): ("grass", None),
+    ("play", "area"): ("park", "playground"),
+    # a community garden of plots is mapped landuse=allotments
+    ("community", "garden"): ("landuse", "allotments"),
+    ("community", "gardens"): ("landuse", "allotments"),
+    ("train", "station"): ("building", "train_station"),
+    ("car", "parks"): ("parking", None), ("town", "hall"): ("building", "townhall"),
+    ("city", "hall"): ("building", "townhall"), ("shopping", "centre"): ("building", "retail"),
+    ("shopping", "center"): ("building", "retail"), ("shopping", "mall"): ("building", "retail"),
+    # a department store fills a building of its own (building=retail under shop=*)
+    ("department", "store"): ("building", "retail"),
+    ("department", "stores"): ("building", "retail"),
+    ("sports", "centre"): ("building", "sports_centre"),
+    ("sports", "center"): ("building", "sports_centre"),
+    ("leisure", "centre"): ("building", "sports_centre"),
+    ("leisure", "center"): ("building", "sports_centre"),
+    # a gym by its other names: the map tags it leisure=sports_centre or =fitness_centre
+    ("fitness", "centre"): ("building", "sports_centre"),
+    ("fitness", "center"): ("building", "sports_centre"),
+    ("fitness", "club"): ("building", "sports_centre"),
+    ("health", "club"): ("building", "sports_centre"),
+    ("community", "centre"): ("building", None), ("community", "center"): ("building", None),
+    ("office", "block"): ("building", "office"), ("office", "blocks"): ("building", "office"),
+    # "pedestrian" turns a way or a place of any kind into the pedestrian area the map draws
+    # (highway=pedestrian as an area): "the pedestrian terrace" is no street of houses
+    **{("pedestrian", noun): ("plaza", "pedestrian")
+       for noun in ("area", "zone", "square", "courtyard", "street", "walk", "precinct",
+                    "terrace", "mall", "way", "plaza")},
+    ("railway", "station"): ("building", "train_station"),
+    # stations that are no railway's: the map tags them amenity=*
+    ("police", "station"): ("amenity", "police"), ("fire", "station"): ("amenity", "fire_station"),
+    ("bus", "station"): ("amenity", "bus_station"),
+    # a recycling centre (the tip) is a yard of its own, amenity=recycling (recycling_type=
+    # centre); a "recycling bank" or "recycling bins" are containers, no place (`generics`)
+    **{("recycling", noun): ("amenity", "recycling")
+       for noun in ("centre", "center", "site", "depot", "yard")},
+    ("petrol", "station"): ("amenity", "fuel"), ("gas", "station"): ("amenity", "fuel"),
+    ("corner", "shop"): ("shop", "convenience"), ("bus", "stop"): ("road", "bus_stop"),
+    ("railway", "line"): ("railway", None), ("railway", "track"): ("railway", None),
+    # where a road crosses a railway (railway=level_crossing, a node of the line)
+    ("level", "crossing"): ("railway", "level_crossing"),
+    ("railway", "crossing"): ("railway", "level_crossing"),
+    ("rail", "line"): ("railway", None), ("war", "memorial"): ("poi", "memorial"),
+    ("playing", "fields"): ("pitch", None), ("playing", "field"): ("pitch", None),
+    ("golf", "course"): ("landuse", "golf_course"), ("running", "track"): ("pitch", "running"),
+    ("athletics", "track"): ("pitch", "running"), ("housing", "estate"): ("landuse", "residential"),
+    ("industrial", "estate"): ("landuse", "industrial"),
+    # a plot of land named by its use is that landuse=* (a substation's plot: landuse=industrial)
+    **{(use, noun): ("landuse", use) for use in ("industrial", "residential", "commercial",
+                                                  "retail") for noun in ("plot", "site")},
+    # paving makes the open space a square, not a sports court or a lawn ("a paved court")
+    **{("paved", noun): ("plaza", None) for noun in ("area", "court", "space", "yard",
+                                                     "courtyard", "square", "patch")},
+    ("slip", "road"): ("road", "motorway_link"), ("off", "ramp"): ("road", "motorway_link"),
+    ("on", "ramp"): ("road", "motorway_link"), ("interstate", "exit"): ("road", "motorway_link"),
+    ("highway", "exit"): ("road", "motorway_link"), ("motorway", "exit"): ("road", "motorway_link"),
+    # a vehicle word as the modifier of a place: the compound is the place ("a car wash")
+    ("car", "wash"): ("amenity", "car_wash"), ("bus", "shelter"): ("amenity", "shelter"),
+    ("post", "office"): ("amenity", "post_office"), ("high", "school"): ("school", None),
+    # vehicles named by their body ("a white box truck"): the type is the head's
+    ("box", "truck"): ("vehicle", "truck"), ("pickup", "truck"): ("vehicle", "truck"),
+    ("flatbed", "truck"): ("vehicle", "truck"), ("tow", "truck"): ("vehicle", "truck"),
+    ("dump", "truck"): ("vehicle", "truck"), ("delivery", "truck"): ("vehicle", "truck"),
+    ("delivery", "van"): ("vehicle", "van"), ("panel", "van"): ("vehicle", "van"),
+    ("retail", "unit"): ("building", "retail"), ("retail", "units"): ("building", "retail"),
+    ("market", "place"): ("plaza", "marketplace"), ("goods", "yard"): ("landuse", "railway"),
+    ("garden", "bed"): ("park", "garden"),  # a flower bed, mapped as a small garden
+    ("plant", "nursery"): ("shop", "garden_centre"), ("garden", "nursery"): ("shop",
+                                                                           "garden_centre"),
+    ("tree", "nursery"): ("shop", "garden_centre"), ("nursery", "school"): ("school",
+                                                                          "kindergarten"),
+    ("garden", "centre"): ("shop", "garden_centre"), ("garden", "center"): ("shop",
+                                                                         "garden_centre"),
+    ("baseball", "diamond"): ("pitch", "baseball"), ("baseball", "field"): ("pitch", "baseball"),
+    # lawn bowls is played on a green the map tags leisure=pitch, sport=bowls ("the bowling
+    # green", "two lawn bowling pitches": "lawn" before it is a modifier of the compound)
+    **{(sport, head): ("pitch", "bowls") for sport in ("bowling", "bowls")
+       for head in ("green", "pitch", "lawn", "rink")},
+    # the buildings of a sports ground, which people locate its pitches by
+    ("changing", "room"): ("building", None), ("club", "house"): ("building", None),
+    ("sports", "hall"): ("building", "sports_centre"),
+    # a hall named for who uses it is a building of its own, not the church or the village
+    **{(user, "hall"): ("building", None) for user in ("church", "village", "parish", "scout")},
+}

@@ -1,0 +1,240 @@
+"""The reading's object nouns: the words that name a thing of the map (-> SWS class, subtype) and
+the nouns that name no object of their own (parts, features, pieces, groups, units counted).
+
+Vehicle types are the perception lexicon's (`worlds_flow.perception.lexicon`), so the vehicles the
+Reasoners propose are the ones the segmenter knows. Multi-word nouns are `compounds`; the heads of
+proper names are `name_heads`. Entries are general English, never words of one description.
+"""
+
+from __future__ import annotations
+
+from worlds_flow.perception import lexicon
+
+VEHICLE_TYPES = lexicon.VEHICLE_TYPES
+
+# --- object nouns -> (class, subtype); "vehicle" is not in the prior ---------------------------
+_VEHICLES = {
+    "car": "car", "sedan": "car", "hatchback": "car", "coupe": "car", "taxi": "car", "cab": "car",
+    "vehicle": None, "automobile": "car", "wagon": "car", "suv": "suv", "jeep": "suv",
+    "van": "van", "minivan": "van", "minibus": "van", "truck": "truck", "lorry": "truck",
+    "pickup": "truck", "ute": "truck", "bus": "bus", "coach": "bus",  # ute: an Australian pickup
+    "ambulance": "van",  # a van-bodied vehicle seen from above
+    # craft on water: sought as vehicles, of no road vehicle's type
+    "boat": None, "dinghy": None, "canoe": None, "kayak": None,
+}
+VEHICLE_NOUNS = tuple(_VEHICLES)
+# Car makes: a capitalised make ("a grey Honda Civic", "the red Ford") names a car.
+CAR_MAKES = {"honda", "toyota", "ford", "nissan", "volkswagen", "vw", "bmw", "audi", "mercedes",
+             "chevrolet", "chevy", "hyundai", "kia", "mazda", "subaru", "tesla", "volvo", "dodge",
+             "fiat", "peugeot", "renault", "vauxhall", "skoda", "citroen", "lexus"}
+_PRIOR: dict[str, tuple[str, str | None]] = {
+    "building": ("building", None), "structure": ("building", None), "block": ("building", None),
+    "house": ("building", "house"), "home": ("building", "house"),
+    "townhouse": ("building", "house"), "bungalow": ("building", "house"),
+    "cottage": ("building", "house"), "duplex": ("building", "house"),
+    "apartment": ("building", "apartments"), "flats": ("building", "apartments"),
+    "tower": ("building", None), "warehouse": ("building", "warehouse"),
+    "garage": ("building", "garage"), "shed": ("building", "shed"),
+    "hotel": ("building", "hotel"), "office": ("building", "office"),
+    "hospital": ("building", "hospital"), "station": ("building", "train_station"),
+    "church": ("place_of_worship", None), "chapel": ("place_of_worship", None),
+    "cathedral": ("place_of_worship", None), "mosque": ("place_of_worship", None),
+    "temple": ("place_of_worship", None), "synagogue": ("place_of_worship", None),
+    "place-of-worship": ("place_of_worship", None), "house-of-worship": ("place_of_worship", None),
+    "school": ("school", None), "college": ("school", None), "university": ("school", None),
+    "campus": ("school", None),  # the grounds of a college or university (amenity=college)
+    "shop": ("shop", None), "store": ("shop", None), "supermarket": ("shop", "supermarket"),
+    "parking": ("parking", None), "lot": ("parking", "surface"), "carpark": ("parking", None),
+    "parkade": ("parking", "multi-storey"),  # the Canadian word for a parking structure
+    "park": ("park", None), "garden": ("park", "garden"), "playground": ("park", "playground"),
+    "rec": ("park", None),  # British clipping of "recreation ground" ("the rec")
+    "pool": ("swimming_pool", None), "tree": ("tree", None),
+    "pitch": ("pitch", None), "court": ("pitch", None),
+    "oval": ("pitch", None),  # Australian: the sports ground ("the cricket oval"); before a noun
+    # it is the shape ("an oval building")
+    "field": ("grass", "meadow"),  # open land; a sports field names its sport ("football field")
+    "stadium": ("pitch", "stadium"),
+    # a helicopter's landing pad (aeroway=helipad; a named point or area of the map)
+    "helipad": ("poi", "helipad"), "pad": ("poi", "helipad"),
+    # the kind of still water the map's water=* tag states (Livingstone Lake: water=lake)
+    # an electricity substation stands on its own fenced plot (power=substation, mapped with
+    # landuse=industrial)
+    "substation": ("landuse", "substation"),
+    "pond": ("water", "pond"), "lake": ("water", "lake"),
+    # the map classes a fountain and its basin as water (amenity=fountain, water=basin); what
+    # kind of water=* it is the map may leave open (natural=water alone)
+    "fountain": ("water", "fountain"), "basin": ("water", "basin"),
+    # woods as the map tags them (natural=wood, landuse=forest)
+    "forest": ("forest", None), "woods": ("forest", None), "woodland": ("forest", None),
+    "copse": ("forest", None),
+    "square": ("plaza", None), "plaza": ("plaza", None),
+    # an open paved yard people walk through, mapped as a pedestrian area or a square
+    "courtyard": ("plaza", None),
+    "road": ("road", None), "street": ("road", None), "avenue": ("road", None),
+    "bridge": ("road", None), "drive": ("road", "service"), "footpath": ("road", "footway"),
+    "alleyway": ("road", "service"), "passageway": ("road", "footway"),
+    "path": ("road", "footway"), "sidewalk": ("road", "footway"), "alley": ("road", "service"),
+    "footbridge": ("road", "footway"), "walkway": ("road", "footway"),
+    "roundabout": ("road", None), "junction": ("road", None), "crossroads": ("road", None),
+    "cycleway": ("road", "cycleway"), "pavement": ("road", "footway"),
+    "grass": ("grass", None), "lawn": ("grass", None), "meadow": ("grass", "meadow"),
+    "ground": ("grass", None),
+    "river": ("waterway", "river"), "canal": ("waterway", "canal"),
+    "stream": ("waterway", "stream"), "creek": ("waterway", "stream"),
+    "brook": ("waterway", "stream"), "water": ("water", None), "sea": ("water", None),
+    "restaurant": ("amenity", "restaurant"), "pub": ("amenity", "pub"),
+    "cafe": ("amenity", "cafe"), "library": ("amenity", "library"), "museum": ("poi", "museum"),
+    # the map tags statues and monuments historic=* / tourism=artwork: the poi class
+    "statue": ("poi", "statue"), "monument": ("poi", "monument"),
+    # a column or an obelisk standing as a monument: historic=monument / =memorial (memorial=column
+    # says its form when tagged) or tourism=artwork (artwork_type=column)
+    "column": ("poi", "column"), "obelisk": ("poi", "obelisk"),
+    "cinema": ("amenity", "cinema"), "theatre": ("amenity", "theatre"),
+    "theater": ("amenity", "theatre"),
+    "gallery": ("poi", "gallery"), "bank": ("amenity", "bank"),
+    "pharmacy": ("amenity", "pharmacy"), "kindergarten": ("school", "kindergarten"),
+    # a (children's, day) nursery is what the map tags amenity=kindergarten ("a plant
+    # nursery" is a garden centre: `COMPOUNDS`)
+    "nursery": ("school", "kindergarten"),
+    "barrier": ("amenity", "barrier"),
+    "market": ("amenity", "marketplace"), "marketplace": ("amenity", "marketplace"),
+    # generic places people locate by, as the map tags them
+    "towpath": ("road", "path"), "railway": ("railway", None), "allotment": ("landuse",
+                                                                         "allotments"),
+    "clubhouse": ("building", None), "pavilion": ("building", None),
+    # a hall is a building of its own (a livery hall, a church hall, a concert hall)
+    "hall": ("building", None),
+    "memorial": ("poi", "memorial"), "bench": ("amenity", "bench"),
+    "highway": ("road", None), "motorway": ("road", "motorway"), "freeway": ("road", "motorway"),
+    "interstate": ("road", "motorway"), "ramp": ("road", "motorway_link"),
+    "barn": ("building", "barn"), "farmhouse": ("building", "farmhouse"),
+    "mill": ("building", "industrial"), "factory": ("building", "industrial"),
+    "farm": ("landuse", "farmyard"), "farmyard": ("landuse", "farmyard"),
+    "island": ("landuse", "island"), "hut": ("building", "hut"),
+    "highschool": ("school", None),  # "high school" written as one word
+    # everyday nouns of places and things seen from above, informal ones too ("the chippy")
+    "unit": ("building", None), "vicarage": ("building", "house"),
+    "rectory": ("building", "house"), "sawmill": ("building", "industrial"),
+    "chippy": ("amenity", "fast_food"), "takeaway": ("amenity", "fast_food"),
+    # the map tags a marina leisure=marina, a landuse area (its basin may be natural=water
+    # beside it, without the name)
+    "marina": ("landuse", "marina"), "diamond": ("pitch", "baseball"),
+    # burial grounds, as the map tags them (landuse=cemetery / religious)
+    "churchyard": ("landuse", "religious"), "graveyard": ("landuse", "cemetery"),
+    "cemetery": ("landuse", "cemetery"),
+    "track": ("railway", "rail"), "lane": ("road", "lane"),
+    # structures the map tags man_made=* / waterway=* (a weir, a mast)
+    "weir": ("waterway", "weir"), "mast": ("poi", "mast"),
+    # a pier or jetty is man_made=pier, drawn as an area (a landuse area of the SWS) or a line
+    "pier": ("landuse", "pier"), "jetty": ("landuse", "pier"),
+    # a beach is natural=beach, a landuse area of the SWS (often unnamed: "the beach at X")
+    "beach": ("landuse", "beach"),
+}
+# Modifiers that stand for the whole noun when no noun follows them ("parked in the multi-storey
+# on X"): the object they name (before a noun they stay its modifier: "a multi-storey office").
+ELLIPTIC_NOUNS = {"multi-storey": ("parking", "multi-storey"),
+                  "multi-story": ("parking", "multi-storey"),
+                  "multistorey": ("parking", "multi-storey")}
+# Trees by their kind ("the old oak"). They also begin street names ("oak grove road", "Elm
+# Close", "Willow lane"), so they are no vocabulary words: only a lower-case one that no name
+# head follows is a tree (`generics`).
+TREE_WORDS = {"oak": "oak", "beech": "beech", "sycamore": "sycamore", "chestnut": "chestnut",
+              "birch": "birch", "willow": "willow", "elm": "elm", "poplar": "poplar",
+              "yew": "yew", "pine": "pine", "cedar": "cedar", "maple": "maple"}
+# Everyday trades people locate by ("facing the bakery", "next to the gym").
+# Capitalised inside a sentence they stay (part of) a name, as before they were known
+# ("next to Corner Bakery").
+TRADE_NOUNS: dict[str, tuple[str, str | None]] = {
+    "bakery": ("shop", "bakery"), "butcher": ("shop", "butcher"), "butchers": ("shop", "butcher"),
+    "newsagent": ("shop", "newsagent"), "florist": ("shop", "florist"),
+    "chemist": ("shop", "chemist"), "grocer": ("shop", "greengrocer"),
+    "gym": ("building", "sports_centre"), "kiosk": ("building", "kiosk"),
+    # practices and services, as the map tags them (amenity=dentist, shop=hairdresser ...)
+    "dentist": ("amenity", "dentist"), "dentists": ("amenity", "dentist"),
+    "doctors": ("amenity", "doctors"), "vets": ("amenity", "veterinary"),
+    "optician": ("shop", "optician"), "opticians": ("shop", "optician"),
+    "hairdresser": ("shop", "hairdresser"), "hairdressers": ("shop", "hairdresser"),
+    "barber": ("shop", "hairdresser"), "barbers": ("shop", "hairdresser"),
+    "launderette": ("shop", "laundry")}
+_PRIOR.update(TRADE_NOUNS)
+# Adjectives of use that state building=* before any building noun, also after another modifier
+# ("a 17-storey residential block", "the tall commercial tower").
+USE_ADJECTIVES = {"public": "public", "residential": "residential", "commercial": "commercial",
+                  "retail": "retail", "industrial": "industrial", "office": "office",
+                  "apartment": "apartments"}
+# Classes of what a building is for: a noun of one before a building noun says its use ("the
+# school building", "the hotel tower", "the museum building"), which the map states as a tag
+# (amenity=school, building=hotel, tourism=museum): the building's subtype cue, not a modifier.
+_FUNCTION_CLASSES = ("building", "school", "place_of_worship", "amenity", "poi", "shop")
+
+
+def building_use(noun: tuple[str, str | None]) -> tuple[str, str | None] | None:
+    """("building", use) for an object noun's (class, subtype) that names a building's use: the
+    subtype when the noun has one (hotel -> hotel, museum -> museum), else its class (school ->
+    school, church -> place_of_worship); None for other nouns (a car park, a garden)."""
+    cls, sub = noun
+    if cls not in _FUNCTION_CLASSES or (cls == "building" and sub is None):
+        return None
+    return ("building", sub or cls)
+
+
+def _use_kinds() -> frozenset[str]:
+    return frozenset(sub or cls for cls, sub in _PRIOR.values()
+                     if cls in _FUNCTION_CLASSES and cls != "building")
+
+
+# What a building houses (school, place_of_worship, museum, bank ...): tags say it, nothing seen
+# from above does.
+USE_KINDS = _use_kinds()
+
+
+# Field sports and the sport=* tag their pitch carries (None: the word does not decide it); a word
+# other than its tag ("football": sport=soccer) is also how mappers spell that tag
+# (`grounding.kinds.MAP_SPELLINGS`)
+FIELD_SPORTS: dict[str, str | None] = {
+    "cricket": "cricket", "football": "soccer", "soccer": "soccer", "rugby": None,
+    "hockey": None, "baseball": "baseball", "softball": "softball", "lacrosse": "lacrosse",
+    "polo": "polo", "sports": None}
+
+# Places where a vehicle stands: a vehicle mentioned with one of these is a feature of it.
+VEHICLE_PLACES = ("parking", "road", "plaza")
+
+# Nouns that are part of an object ("the edge of the building", "the grass edge") and nouns that
+# are a feature of one ("garage doors", "parking space"): neither is an object of the map.
+PART_NOUNS = {"edge", "side", "end", "corner", "front", "back", "rear", "top", "bottom", "part",
+              "section", "middle", "center", "centre", "half", "entrance", "driveway",
+              "roof", "rooftop", "curb", "kerb", "row", "column", "lane", "aisle", "line",
+              "area", "grounds"}  # "inside the grounds of X": inside X
+# Nouns of a piece of surface with a shape ("a triangle of grass", "a strip of lawn"): the
+# object is what follows "of"; the noun gives its shape (None: no shape word of its own).
+MEASURE_NOUNS: dict[str, str | None] = {
+    "triangle": "triangular", "rectangle": "rectangular", "square": "square", "circle": "round",
+    "strip": None, "patch": None, "plot": None, "stretch": None, "expanse": None,
+    "piece": None, "bit": None}
+# Their plurals ("four patches of lawn", "strips of grass"): a group of such pieces, each one of
+# the object that follows "of"
+MEASURE_PLURALS = frozenset(w + ("es" if w.endswith(("ch", "sh")) else "s") for w in MEASURE_NOUNS)
+MEASURE_NOUNS |= {w + ("es" if w.endswith(("ch", "sh")) else "s"): v
+                  for w, v in MEASURE_NOUNS.items()}
+# The barriers that bound a row or a plot ("the row by the hedge"): seen from above, never a
+# name, in a text written wholly in lower case too (they are no map object of the SWS either)
+BARRIERS = {"hedge", "hedges", "hedgerow", "fence", "fences", "railings"}
+# Nouns of a group of like objects ("a long terrace of houses", "a row of garages"): the object is
+# what follows "of", and what is said of the group (its size) is said of the target
+GROUP_NOUNS = {"terrace", "row", "parade", "line", "cluster", "group", "string"}
+FEATURE_NOUNS = {"door", "doors", "window", "windows", "roof", "roofs", "wall", "walls", "panel",
+                 "panels", "trim", "space", "spaces", "spot", "spots", "bin", "bins", "light",
+                 "lights", "design", "designs", "chimney", "sign", "lines", "marking", "markings",
+                 "entrance", "units", "bed", "box", "object", "container", "containers", "trolleys"}
+# Features of a building that also stand on their own as a structure the map holds
+# (man_made=chimney: a landuse object of the SWS): sought when a description opens with one
+STANDING_FEATURES = {"chimney": ("landuse", "chimney")}
+UNIT_WORDS = {"car": "car", "cars": "car", "vehicle": "car", "vehicles": "car", "house": "house",
+              "houses": "house", "home": "house", "homes": "house", "building": "building",
+              "buildings": "building", "row": "row", "rows": "row", "column": "column",
+              "columns": "column", "lane": "lane", "lanes": "lane", "aisle": "row",
+              "line": "row", "lines": "row",  # "second line" of a car park: its second row
+              "spot": "spot", "spots": "spot", "space": "spot", "spaces": "spot", "road": "road",
+              "roads": "road", "turning": "road",  # "the second road / turning on your left"
+              "parking": "parking", "lot": "parking", "van": "car", "door": "building",
+              "doors": "building"}  # "two doors down from X": the second building from X
