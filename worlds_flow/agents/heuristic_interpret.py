@@ -13,6 +13,7 @@ The pipeline (package `worlds_flow.agents.reading`), each stage testable on its 
    are skipped, relation objects never are the target), each clause's subject, and every anchor
    with its relation (inverse where the anchor is the clause's subject: "It has a tree behind it").
 5. `attributes`: the target's own colours (whole / roof / walls), size, shape, material, storeys.
+   `predicated`: what its clauses and fragments say of it ("it is small and red").
 
 This module turns that into the `Parse` grounding consumes and the shared `Interpretation`,
 one anchor per object (`rementions`: a place said again is the anchor already read), with the
@@ -26,6 +27,7 @@ import re
 from dataclasses import dataclass, field
 
 from worlds_flow.agents.reading import attributes as A
+from worlds_flow.agents.reading import predicated as P
 from worlds_flow.agents.reading import surfaces as S
 from worlds_flow.agents.reading import vocab as V
 from worlds_flow.agents.reading.access import access_of
@@ -221,7 +223,7 @@ def parse_instruction(text: str) -> Parse:
             if use is not None and use[0] == t.cls and p.target_subtype is None:
                 p.target_subtype = use[1]
         attrs.merge(A.from_words(st.post_words, vehicle=vehicle, post=True))
-        attrs.merge(A.appositive_attrs(st.post_words))
+        attrs.merge(P.appositive_attrs(st.post_words))
         for m in st.copula:
             said = A.from_words(m.mods, vehicle=vehicle)
             if not restates_ground(m, t) and not {m.cls, t.cls} <= _BUILT_KINDS:
@@ -243,14 +245,14 @@ def parse_instruction(text: str) -> Parse:
         for words in st.with_words:
             attrs.merge(A.from_words(words, vehicle=vehicle, post=True))
             if not vehicle:  # "with roof of tiles red"
-                attrs.merge(A.appositive_attrs(words[1:]))
+                attrs.merge(P.appositive_attrs(words[1:]))
         if not vehicle and attrs.levels is None:
             attrs.levels = elided_levels([st.post_words, *st.target_clauses])
         for words in st.target_clauses:
-            attrs.merge(A.predicate_attrs(words, vehicle=vehicle, head=t.head,
+            attrs.merge(P.predicate_attrs(words, vehicle=vehicle, head=t.head,
                                           plural=t.plural or (t.number or 1) > 1))
         for words in st.target_clauses:
-            attrs.merge(A.fragment_attrs(words, vehicle=vehicle))
+            attrs.merge(P.fragment_attrs(words, vehicle=vehicle))
         if vehicle and not attrs.colours:
             parts = [c for w in st.target_clauses for c in S.vehicle_part_colours(w)]
             attrs.colours = list(dict.fromkeys(parts))
@@ -333,7 +335,7 @@ def parse_instruction(text: str) -> Parse:
         if not compared_with_one(st):  # "the smaller building behind it (the tower)": no pick
             p.superlative = (attrs.superlative, None)
     else:
-        kind = next((k for w in st.target_clauses if (k := A.superlative_in(w))), None)
+        kind = next((k for w in st.target_clauses if (k := P.superlative_in(w))), None)
         if kind is None and t is not None and 0 <= st.target_sent < len(st.sentences):
             # "a bit smaller than the X car park": the smaller of the look-alikes
             kind = compared_extreme(st.sentences[st.target_sent], t)

@@ -9,8 +9,8 @@ from __future__ import annotations
 import re
 
 from worlds_flow.agents.reading import vocab as V
-from worlds_flow.agents.reading.attributes import adjective_fragment
 from worlds_flow.agents.reading.generics import Mention
+from worlds_flow.agents.reading.predicated import adjective_fragment
 from worlds_flow.agents.reading.relations import RelOcc
 from worlds_flow.agents.reading.sentence import (
     SentenceParse,
