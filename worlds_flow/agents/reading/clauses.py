@@ -29,6 +29,16 @@ _GOING_TO = (["go", "to"], ["fly", "to"], ["fly", "over"], ["head", "to"], ["hea
 # Orders to take one of a group said before ("Take the one nearest to X", "take the larger of
 # the two"): a pick, as an order to go there is (not "take the first left")
 _TAKING = (["take"], ["want"])
+# Orders to be taken somewhere ("Take me to", "bring us to"): the speaker's going there
+_TAKEN_BY = {"take", "bring", "get", "lead", "guide", "fly"}
+
+
+def as_going(lead: list[str]) -> list[str]:
+    """"Take me to the one closest to X", "bring us to the biggest one": an order to be taken
+    somewhere is an order to go there, read as "go to ..." (the words after it unchanged)."""
+    if lead[:1] and lead[0] in _TAKEN_BY and lead[1:3] in (["me", "to"], ["us", "to"]):
+        return ["go", "to", *lead[3:]]
+    return lead
 FRAME_START = {"if", "when", "while", "whilst"}
 # Participles that open a view frame without "if" ("Looking at X from Y, this is ...")
 VIEW_OPENERS = {"looking", "facing", "viewed", "seen", "standing"}
@@ -190,7 +200,7 @@ class ClauseReader:
                 return "fronted", None
             return "target", None  # a fragment that goes on describing the target
         picked = [t.low for t in toks]
-        picked = picked[group_opener_end(picked):]
+        picked = as_going(picked[group_opener_end(picked):])
         if self._picks_the_target(picked[:4]) or _goes_to_the_extreme(picked[:6]) or \
                 ordinal_fragment(picked[:2]) or _goes_to_it(picked[:4]):
             return "target", None

@@ -227,6 +227,9 @@ class Reader(AnchorReader):
                 if g is not None:
                     self.s.anchors.remove(g)
                 f.mention = replace(n, cls=m.cls, subtype=m.subtype)
+                if self.s.superlative is not None and self.s.superlative[1] is m:
+                    # "the one closest to the church, Vanha kirkko": the pick is by the named one
+                    self.s.superlative = (self.s.superlative[0], f.mention)
 
     @staticmethod
     def _copula_of_target(sp: SentenceParse, t: Mention) -> Mention | None:

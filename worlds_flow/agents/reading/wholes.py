@@ -26,6 +26,19 @@ def _picks_by(word: str) -> bool:
         word in V.EXTREME_WORDS or word in V.SIDE_ADJECTIVES
 
 
+# Quantities said before the objects a place holds ("X has lots of lawns", "a couple of
+# ponds"): no noun of their own (`generics` reads none), so the objects' noun follows them
+_QUANTITIES = (("a", "lot", "of"), ("lots", "of"), ("plenty", "of"), ("loads", "of"),
+               ("a", "couple", "of"), ("a", "number", "of"), ("a", "bunch", "of"),
+               ("a", "handful", "of"), ("dozens", "of"), ("a", "few"))
+
+
+def past_a_quantity(low: list[str], k: int) -> int:
+    """The token after a quantity phrase that starts at k ("lots of", "a couple of"); k where
+    none starts there."""
+    return k + next((len(q) for q in _QUANTITIES if tuple(low[k:k + len(q)]) == q), 0)
+
+
 # Classes of a named place that holds other objects ("Douglas Park: ...", the place's pitches)
 _HOLDERS = {"park", "school", "landuse", "grass"}
 
@@ -92,7 +105,9 @@ class NamedWholeReader(ObjectReader):
         if verb is None:
             return False
         held = next((m for m in ms[1:] if m.start > verb), None)
-        if held is None or held.kind != "generic" or held.cls is None or held.start > verb + 2:
+        gap = past_a_quantity([t.low for t in toks], verb + 1) - verb - 1  # "has lots of lawns"
+        if held is None or held.kind != "generic" or held.cls is None or \
+                held.start > verb + 2 + gap:
             return False
         # the pick may follow in a later sentence or, after a clause break, in the same one
         # ("X has several lawns inside it; find the biggest of them")
@@ -104,6 +119,7 @@ class NamedWholeReader(ObjectReader):
             if not any(a in ("that", "this") and b == held.head or _points_there(a, b)
                        for a, b in zip(later, later[1:], strict=False)):
                 return False
+            self._name_the_apposed(sp, name, verb)
             self.s.target, self.s.target_sent = held, si
             self.s.anchors.append(Found(name, "inside"))
             return True
@@ -119,6 +135,7 @@ class NamedWholeReader(ObjectReader):
         # one of them is sought, not all ("has three courts ... the smallest of them")
         one = replace(held, number=None, plural=False)
         ms[ms.index(held)] = one  # the mention is the target ("lawns inside it": not an anchor)
+        self._name_the_apposed(sp, name, verb)
         self.s.target, self.s.target_sent = one, si
         self.s.anchors.append(Found(name, "inside"))  # the objects it has are inside it
         return True
@@ -147,6 +164,10 @@ class NamedWholeReader(ObjectReader):
         follows: right after the name, or after the place the name is in ("Fountain Court in
         the Temple has ..."); None where the sentence says no such thing."""
         toks = sp.toks
+        said = self._apposed_kind(sp, name)
+        if said is not None and said.end + 1 < len(toks) and toks[said.end + 1].low in \
+                HOLDING_VERBS:
+            return said.end + 1  # "Ruttopuisto, the old church park, has three memorials"
         if toks[name.end].low in HOLDING_VERBS:
             return name.end
         if toks[name.end].low not in ("in", "inside", "within") or len(sp.mentions) < 2:
@@ -156,3 +177,27 @@ class NamedWholeReader(ObjectReader):
                 toks[where.end].low not in HOLDING_VERBS:
             return None
         return where.end
+
+    @staticmethod
+    def _apposed_kind(sp: SentenceParse, name: Mention) -> Mention | None:
+        """", the old church park," right after a name: a generic set off by commas on both
+        sides, which says what the named object is; None where no such apposition follows."""
+        toks = sp.toks
+        if name.end + 2 >= len(toks) or toks[name.end].low != ",":
+            return None
+        m = mention_at(sp, name.end + 1)
+        if m is None or m.kind != "generic" or m.cls is None or m.vehicle or \
+                m.end >= len(toks) or toks[m.end].low != ",":
+            return None
+        return m
+
+    def _name_the_apposed(self, sp: SentenceParse, name: Mention, verb: int) -> None:
+        """"Ruttopuisto, the old church park, has ...": the apposition before the verb is the
+        named place again, no object of its own; it says the place's class where the name's
+        own words do not."""
+        said = self._apposed_kind(sp, name)
+        if said is None or said.end + 1 != verb:
+            return
+        if name.cls is None:
+            name.cls, name.subtype = said.cls, said.subtype
+        sp.mentions.remove(said)
