@@ -73,3 +73,31 @@ def test_a_place_named_with_an_apposition_of_its_own_class_is_still_the_target()
     no pick of the objects it holds, the park stays the target."""
     interp, _ = interpret("Rowan Green, the old market park, has a fountain in the middle.")
     assert interp.target_class == "park", interp
+
+
+@pytest.mark.parametrize("text", [
+    "Lady Rowan stands in a small round pond at the end of Elm Walk. Go to the pond itself, "
+    "not the statue.",
+    "The bronze statue stands in a small round pond at the end of Elm Walk. Fly to the pond "
+    "itself, not the statue.",
+    "A bronze statue stands in a small round pond at the end of Elm Walk. Take me to the pond, "
+    "not the statue.",
+])
+def test_the_thing_itself_not_the_other_is_sought(text: str) -> None:
+    """Before: "Go to the pond itself, not the statue" after a sentence that placed the statue
+    in the pond left the statue (or its name) the target; the pond said before is sought, with
+    its words, and the ruled-out statue is no target; the statue that stands in it is its
+    anchor (the pond contains it)."""
+    interp, _ = interpret(text)
+    assert (interp.target_class, interp.target_subtype) == ("water", "pond"), interp
+    assert "round" in interp.target or interp.attributes.get("shape") == "round", interp
+    anchors = [(a.phrase, a.relation) for a in interp.anchors]
+    assert ("Elm Walk", "at_end_of") in anchors, anchors
+    assert [a for a in anchors if a[1] == "contains"] in ([("Lady Rowan", "contains")], [
+        ("bronze statue", "contains")], [("A bronze statue", "contains")]), anchors
+
+
+def test_a_request_for_the_thing_itself_guard() -> None:
+    """Guard: with no earlier mention to point back to, "the pond itself" is the pond sought."""
+    interp, _ = interpret("Go to the pond itself, not the statue beside it.")
+    assert interp.target_class == "water", interp

@@ -170,9 +170,10 @@ def _sought_override(st: Structure) -> Mention | None:
                                    [], m.head)
                 if low[i + n] not in ("that", "this", "the", "said"):
                     continue
-                if m is not None and m.det in ("that", "this") and pointed_back(
+                if m is not None and m.det in ("that", "this", "the") and pointed_back(
                         st.sentences, sp, m) is t:
                     continue  # "there's a soccer field, ..., find that field": the target
+                    # ("... in a little fountain pool. Go to the pool itself": the one said)
                 if m is not None and m.kind == "generic" and m is not t and (
                         m.cls != t.cls or m.subtype not in (None, t.subtype)):
                     return m  # another kind: a playground sought in a park said first

@@ -25,6 +25,9 @@ from worlds_flow.agents.reading.sentence import (
 from worlds_flow.agents.reading.way import direction_from, walk_start
 from worlds_flow.agents.reading.words import is_modifier_word, route_verb
 
+# Verbs by which a thing stands somewhere ("a statue stands in the pool")
+_STANDING_VERBS = {"stands", "sits", "lies", "stand", "sit", "lie", "rises", "towers"}
+
 
 class AnchorReader(OtherSentenceReader):
     """Collects `Structure.anchors` / `context` / `ordinals` sentence by sentence."""
@@ -85,6 +88,12 @@ class AnchorReader(OtherSentenceReader):
             if had is not None:  # "the park with the pond in the middle": in the middle of it
                 self._add(Found(had, "contains"))
                 used.add(had.start)
+                continue
+            placer = self._placed_in_target(sp, r) if obj is self.s.target else None
+            if placer is not None:  # "Havis Amanda stands in a little pool" (the pool sought)
+                rel = self._converse(r, self._part_relation(sp, r, obj))
+                self._add(Found(placer, norm_relation(rel, placer, self.s.target)))
+                used.add(placer.start)
                 continue
             if obj is None or obj is self.s.target or self._arrangement(r, obj):
                 continue
@@ -260,6 +269,18 @@ class AnchorReader(OtherSentenceReader):
                 self.target_ref(had) or not had.start or toks[had.start - 1].low != "with":
             return None
         return had
+
+    def _placed_in_target(self, sp: SentenceParse, r: RelOcc) -> Mention | None:
+        """"A statue stands in a little pool ... Go to the pool itself": the target is the object
+        of a relation, so the clause's subject (right before the relation, past a verb of
+        standing) is placed against it: an anchor, by the converse relation."""
+        if r.relation.startswith("SUP:"):
+            return None
+        k = r.start - (1 if r.start and sp.toks[r.start - 1].low in _STANDING_VERBS else 0)
+        m = mention_before(sp, k)
+        if m is None or m.kind == "pronoun" or m.vehicle or self.target_ref(m):
+            return None
+        return m
 
     def _anchors_of_the_placed(self) -> None:
         """"On the corner of A and B there's a tall tower. Find the smaller building right

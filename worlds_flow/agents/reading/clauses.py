@@ -39,6 +39,16 @@ def as_going(lead: list[str]) -> list[str]:
     if lead[:1] and lead[0] in _TAKEN_BY and lead[1:3] in (["me", "to"], ["us", "to"]):
         return ["go", "to", *lead[3:]]
     return lead
+
+
+def order_end(lead: list[str]) -> int:
+    """Length of an order to go to or find something that opens ``lead`` ("go to", "fly to",
+    "take me to", "find"); 0 where none does."""
+    taken = as_going(lead)
+    verb = next((len(v) for v in _GOING_TO if taken[:len(v)] == v), 0)
+    return verb + len(lead) - len(taken) if verb else 0
+
+
 FRAME_START = {"if", "when", "while", "whilst"}
 # Participles that open a view frame without "if" ("Looking at X from Y, this is ...")
 VIEW_OPENERS = {"looking", "facing", "viewed", "seen", "standing"}

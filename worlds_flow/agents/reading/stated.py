@@ -6,6 +6,7 @@ re-read the whole description once the first target is known, where `sought` fin
 
 from __future__ import annotations
 
+from worlds_flow.agents.reading.clauses import order_end
 from worlds_flow.agents.reading.generics import Mention
 from worlds_flow.agents.reading.sentence import (
     SentenceParse,
@@ -14,10 +15,21 @@ from worlds_flow.agents.reading.sentence import (
     pointed_back,
 )
 from worlds_flow.agents.reading.sought import SPEAKERS, TargetReader, negated
+from worlds_flow.agents.reading.target import name_of_target
 
 # Requests that name the sought object ("Find the ...", "Look for the ...")
 _REQUESTS = (("find",), ("locate",), ("look", "for"), ("search", "for"), ("show", "me"),
              ("i", "want"), ("we", "want"), ("pick",))
+# What sets a requested object against a ruled-out one ("the pool itself, not the statue")
+_AGAINST = (("itself",), ("not",), (",", "not"), ("rather", "than"), (",", "rather", "than"),
+            ("instead", "of"), (",", "instead", "of"))
+
+
+def _set_against(after: list[str]) -> bool:
+    """The words right after a requested object stress it or set it against another."""
+    return any(tuple(after[:len(a)]) == a for a in _AGAINST)
+
+
 # Verbs whose subject a mention before them is (so it is not the subject of a later one)
 _VERBS_OF_SUBJECT = {"is", "are", "was", "were", "'s", "has", "have"}
 # Clauses that point back at the sought object ("..., that is the one", "..., this is what I
@@ -78,7 +90,8 @@ class StatedTargetReader(TargetReader):
                             self.s.target_name = None
                         self.s.target = m
                         return
-        if self._meant_of_the_name() or self._target_by_copula_after(t):
+        if self._meant_of_the_name() or self._itself_not_the_other() or \
+                self._target_by_copula_after(t):
             return
         self._found_against_it()
         self._requested_of_the_listed()
@@ -137,6 +150,30 @@ class StatedTargetReader(TargetReader):
                                        or sp.toks[m.end].punct):
                 self.s.target, self.s.target_sent = m, si
                 return True
+        return False
+
+    def _itself_not_the_other(self) -> bool:
+        """"X stands in a little fountain pool ... Go to the pool itself, not the statue": a
+        request for an object "itself" or set against a ruled-out one ("not the Y", "rather
+        than the Y") names the sought object: the one of its noun said before (with its
+        words), else itself; what it is set against is no target. The name read as the target
+        goes with it unless it is that object's own."""
+        for sp in self.sp:
+            low = [x.low for x in sp.toks]
+            verb = order_end(low) or next((len(v) for v in (*_REQUESTS, ("i", "mean"))
+                                           if tuple(low[:len(v)]) == v), 0)
+            # (a plain look-up: `mention_at` gives "the X named Y" the noun's class)
+            m = next((x for x in sp.mentions if x.start == verb), None) if verb else None
+            if m is None or m.kind != "generic" or m.cls is None or \
+                    not _set_against(low[m.end:m.end + 4]):
+                continue
+            x = pointed_back(self.sp, sp, m) or m
+            if x is self.s.target:
+                return False
+            xi = next(k for k, q in enumerate(self.sp) if any(y is x for y in q.mentions))
+            self.s.target, self.s.target_sent, self.s.target_name = x, xi, None
+            name_of_target(self.s, self.sp[xi])
+            return True
         return False
 
     @staticmethod

@@ -185,7 +185,7 @@ class NamedWholeReader(ObjectReader):
         toks = sp.toks
         if name.end + 2 >= len(toks) or toks[name.end].low != ",":
             return None
-        m = mention_at(sp, name.end + 1)
+        m = next((x for x in sp.mentions if x.start == name.end + 1), None)
         if m is None or m.kind != "generic" or m.cls is None or m.vehicle or \
                 m.end >= len(toks) or toks[m.end].low != ",":
             return None
