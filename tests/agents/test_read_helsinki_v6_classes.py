@@ -101,3 +101,27 @@ def test_a_request_for_the_thing_itself_guard() -> None:
     """Guard: with no earlier mention to point back to, "the pond itself" is the pond sought."""
     interp, _ = interpret("Go to the pond itself, not the statue beside it.")
     assert interp.target_class == "water", interp
+
+
+@pytest.mark.parametrize(("text", "cls", "place"), [
+    ("Rowan Square - the Ash monument on it.", ("poi", "monument"), "Rowan Square"),
+    ("Elm Gardens: the old oak tree in the middle of it.", ("tree", None), "Elm Gardens"),
+    ("Birch Park, the pond in it.", ("water", "pond"), "Birch Park"),
+])
+def test_a_terse_label_place_then_the_thing_on_it(text: str, cls: tuple[str, str | None],
+                                                  place: str) -> None:
+    """Before: "Rowan Square - the Ash monument on it." read the square as the target and the
+    monument as a place near it (a dash is no token, so no apposition was seen); the thing
+    "on it" is sought, inside the place it stands on, and a name leading its noun is its own
+    (not what "it" names)."""
+    interp, _ = interpret(text)
+    assert (interp.target_class, interp.target_subtype) == cls, interp
+    assert (place, "inside") in [(a.phrase, a.relation) for a in interp.anchors], interp
+    assert interp.target_name in (None, "Ash"), interp
+
+
+def test_a_place_described_with_a_thing_on_it_stays_the_target() -> None:
+    """Guard: "Rowan Square - a paved square with a fountain in the middle of it" describes
+    the square (the fountain is what it has)."""
+    interp, _ = interpret("Rowan Square - a paved square with a fountain in the middle of it.")
+    assert interp.target_class == "plaza", interp

@@ -150,6 +150,11 @@ class ClauseReader:
         self.sp = [parse_sentence(text, s) for s in sents]
         self.s = Structure(sentences=self.sp)
 
+    def _dashed(self, sp: SentenceParse, i: int) -> bool:
+        """A dash stands before token i (dashes set clauses off but are no tokens)."""
+        gap = self.text[sp.toks[i - 1].end:sp.toks[i].start]
+        return any(d in gap for d in ("-", "–", "—"))
+
     def target_ref(self, m: Mention | None) -> bool:
         """Is this mention the target itself ("it", "this house", "the car")?"""
         t = self.s.target
@@ -186,8 +191,9 @@ class ClauseReader:
             for m in q.mentions:
                 if q is sp and t is not None and m.start >= t.start:
                     continue
-                if m is not t and m.kind in ("generic", "name") and not m.vehicle:
-                    before.append((q, m))
+                if m is not t and m.kind in ("generic", "name") and not m.vehicle and not (
+                        t is not None and m is self.s.target_name and m.end == t.start):
+                    before.append((q, m))  # (not the name that leads the target's noun)
             if q is sp:
                 break
         introduced = [m for q, m in before if m.start >= 2 and q.toks[m.start - 2].low == "there"

@@ -126,7 +126,10 @@ class SetAgainstReader(ParkingReader):
         if ante is not None and (obj.head == "it" or ante.plural):
             # "... there is a fountain; the target is the lawn north of it": "it" is the
             # fountain ("them" the allotments), the target stands to it as stated
-            self._add(Found(ante, self._part_relation(sp, r, obj)), replace=True)
+            rel = self._part_relation(sp, r, obj)
+            if rel in ("on", "at"):  # a weak preposition, read by the class of what "it"
+                rel = norm_relation(rel, ante, self.s.target)  # names: on a square is in it
+            self._add(Found(ante, rel), replace=True)
             used.add(ante.start)
             return
         held = next((g for g in self.s.anchors if g.mention is prev

@@ -261,8 +261,8 @@ class TargetReader(NamedWholeReader):
                 if si + 1 < len(self.sp):
                     continue
             cands = _answer_of_which(sp, cands)
-            if held is None and (self._contents_of_named(sp, si) or
-                                 self._place_before_colon(sp, si, cands)):
+            if held is None and (self._contents_of_named(sp, si) or self._thing_on_named(sp, si)
+                                 or self._place_before_colon(sp, si, cands)):
                 return
             if held is not None and not (cands and (self._introduced(sp, cands[0]) or
                                                     opens_a_way(self.sp[held[0]]))):

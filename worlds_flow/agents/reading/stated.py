@@ -266,11 +266,6 @@ class StatedTargetReader(TargetReader):
                     self.s.target, self.s.target_sent, self.s.target_name = m, si, None
                 return
 
-    def _dashed(self, sp: SentenceParse, i: int) -> bool:
-        """A dash stands before token i (dashes set clauses off but are no tokens)."""
-        gap = self.text[sp.toks[i - 1].end:sp.toks[i].start]
-        return any(d in gap for d in ("-", "–", "—"))
-
     def _requested_of_the_listed(self) -> None:
         """"There are a soccer pitch and tennis courts side by side here; I want the tennis
         courts, ...": objects of one class but of two kinds were set out, and a later request

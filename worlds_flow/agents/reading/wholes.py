@@ -11,7 +11,7 @@ from dataclasses import replace
 from worlds_flow.agents.reading import vocab as V
 from worlds_flow.agents.reading.generics import Mention
 from worlds_flow.agents.reading.objects import ObjectReader
-from worlds_flow.agents.reading.sentence import Found, SentenceParse, mention_at
+from worlds_flow.agents.reading.sentence import Found, SentenceParse, mention_at, norm_relation
 from worlds_flow.agents.reading.words import is_modifier_word, route_verb
 
 # Verbs by which a named place holds objects ("X has several courts")
@@ -138,6 +138,37 @@ class NamedWholeReader(ObjectReader):
         self._name_the_apposed(sp, name, verb)
         self.s.target, self.s.target_sent = one, si
         self.s.anchors.append(Found(name, "inside"))  # the objects it has are inside it
+        return True
+
+    def _thing_on_named(self, sp: SentenceParse, si: int) -> bool:
+        """"Senate Square - the Alexander II monument on it.", "X: the old oak in the middle of
+        it": a terse label, a named place set off by a dash, colon or comma, then a thing placed
+        against "it" (the place): the thing is sought, the place is its anchor by that
+        relation. A name right before the thing's noun is the thing's own ("Alexander II")."""
+        toks, ms = sp.toks, sp.mentions
+        name = ms[0] if ms else None
+        if name is None or name.kind != "name" or name.start > 1 or name.end + 3 >= len(toks):
+            return False
+        k = name.end + 1 if toks[name.end].low in (",", ":") else name.end \
+            if self._dashed(sp, name.end) else None
+        thing = next((m for m in ms if m.kind == "generic" and k is not None and m.start >= k),
+                     None)
+        if k is None or thing is None or thing.cls is None or thing.vehicle:
+            return False
+        between = [m for m in ms if k <= m.start < thing.start]
+        if any(m.kind != "name" for m in between) or any(t.punct for t in toks[k:thing.start]):
+            return False
+        r = next((r for r in sp.relations if r.start == thing.end), None)
+        it = self._object_of(sp, r) if r is not None and not r.relation.startswith("SUP:") \
+            else None
+        if r is None or it is None or it.kind != "pronoun" or it.head != "it":
+            return False
+        self.s.target, self.s.target_sent = thing, si
+        own = between[-1] if between and between[-1].end == thing.start else None
+        if own is not None:  # "the Alexander II monument": the monument's own name
+            self.s.target_name = own
+        self.s.anchors.append(Found(name, norm_relation(self._part_relation(sp, r, it), name,
+                                                        thing)))
         return True
 
     def _place_before_colon(self, sp: SentenceParse, si: int, cands: list[Mention]) -> bool:
