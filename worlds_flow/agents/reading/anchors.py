@@ -89,7 +89,8 @@ class AnchorReader(OtherSentenceReader):
                 self._add(Found(had, "contains"))
                 used.add(had.start)
                 continue
-            placer = self._placed_in_target(sp, r) if obj is self.s.target else None
+            placer = self._placed_in_target(sp, r) if obj is not None and \
+                obj is self.s.target else None
             if placer is not None:  # "Havis Amanda stands in a little pool" (the pool sought)
                 rel = self._converse(r, self._part_relation(sp, r, obj))
                 self._add(Found(placer, norm_relation(rel, placer, self.s.target)))
