@@ -5,8 +5,9 @@
 # 001, 004, 014); a hedge (003 'I think', 008 'maybe'); two sentences (002, 003, 005, 007, 008,
 # 009, 010, 011, 012); a route as turns from a named street (011: along Aleksanterinkatu, left onto
 # Unioninkatu); typos in names (002 'Nyrkeilijät' for Nyrkkeilijät, 011 'Unionikatu' for
-# Unioninkatu); a local alias (010 'Ruttopuisto', the park's loc_name); English names where the map
-# has name:en (000 Alexander II, 012 Kaisaniemi park); sizes in m2 (006, 007, 008, 011) and against
+# Unioninkatu); local aliases (010 'Ruttopuisto', the park's loc_name; 014 'Espa park', the
+# short_name of Esplanadinpuisto); English names where the map has name:en (000 Alexander II, 012
+# Kaisaniemi park); sizes in m2 (006, 007, 008, 011) and against
 # a named object (007, half of Senaatintori); counts (009 two piers, 010 three memorials, 012 lots
 # of lawns); storey counts (013 ten, 014 two); "between" (004); "across X from Y" (011); "facing"
 # (014); "at the end of" (005, 014); "next door to" (006); superlatives (009 bigger of two, 010
