@@ -9,6 +9,7 @@ from __future__ import annotations
 import re
 from dataclasses import dataclass
 
+from worlds_flow.agents.reading.corrections import corrected
 from worlds_flow.agents.reading.name_heads import ROAD_HEADS
 from worlds_flow.agents.reading.speech import fluent
 from worlds_flow.agents.reading.spelling import (
@@ -200,6 +201,7 @@ def normalise(text: str) -> str:
     # a side corrected mid-sentence ("on the left - no, sorry, the right - of the path", "north,
     # I mean south, of X"): only the corrected side is meant
     t = _CORRECTED_SIDE.sub(lambda m: m.group(2) + (" " if m.group(3) else ""), t)
+    t = corrected(t)  # "the white car ..., no wait, the grey one": the grey car is meant
     # "Building top is flat": seen from above, a building's top is its roof
     t = re.sub(r"\btop (?=(?:is|are) (?:" + "|".join(ROOF_SHAPE_WORDS) + r")\b)", "roof ", t,
                flags=re.I)

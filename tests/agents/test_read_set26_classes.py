@@ -1,0 +1,39 @@
+"""Failure classes of the blind held-out set 26 (issue 11): a value taken back mid-sentence ("the
+white car ..., no wait, the grey one behind it", "the black roof, no sorry I mean the brown
+roof"). Invented sentences, one failure class per test."""
+
+from __future__ import annotations
+
+import pytest
+
+from tests.agents.reading_views import flat_anchors
+from worlds_flow.agents.heuristic_interpret import parse_instruction
+
+
+@pytest.mark.parametrize(("text", "key", "value"), [
+    ("The red van by the bakery on Pell Street, no sorry, the blue one in front of it",
+     "colour", "blue"),
+    ("the cottage with the green roof by Dunmore Lane, no wait I mean the red roof", "roof_colour",
+     "red"),
+    ("a black car outside the Oddbins, actually no the white one sorry", "colour", "white"),
+])
+def test_a_corrected_value_replaces_the_one_taken_back(text: str, key: str, value: str) -> None:
+    """Before: the value taken back was the target's (red van, green roof, black car)."""
+    p = parse_instruction(text)
+    assert p.attributes.get(key) == value, p.attributes
+
+
+def test_a_corrected_side_of_a_part_sets_the_relation() -> None:
+    """Before: "the back garden of the house, no wait I mean the front garden" placed the garden
+    behind the house."""
+    anchors = flat_anchors("the back garden of the house on Eske Road, no wait I mean the front "
+                           "garden, with the pond")
+    assert ("house", "in_front_of") in anchors, anchors
+
+
+def test_no_correction_without_a_word_that_takes_back() -> None:
+    """Guard: "I mean" alone restates, and "no" before a noun is no correction."""
+    p = parse_instruction("the pond, the small one I mean, by the church")
+    assert p.attributes.get("size") == "small", p.attributes
+    p = parse_instruction("a white house with no garage, the big one on Elm Road")
+    assert p.attributes.get("colour") == "white", p.attributes

@@ -1,0 +1,87 @@
+"""A value taken back mid-sentence: "the white car ..., no wait, the grey one behind it", "with
+the black roof, no sorry I mean the brown roof", "the back garden of X, no wait I mean the
+front garden". The speaker means the corrected words in the place of the ones they replace;
+read as written, the taken-back value becomes the target's and the correction a second object
+(or a second roof). Apart from `tokens` because it rewrites a phrase, not a spelling."""
+
+from __future__ import annotations
+
+import re
+
+from worlds_flow.agents.reading import vocab as V
+from worlds_flow.agents.reading.words import colour_of
+
+# Words that take back what was just said; a correction holds at least one of _RETRACTING
+# ("I mean" alone restates: "the pond, the small one I mean" keeps both).
+_MARK_WORDS = r"(?:no|nope|wait|sorry|actually|actualy|i mean|or rather|my mistake|my bad)"
+_RETRACTING = {"no", "nope", "wait", "sorry", "rather", "mistake", "bad"}
+_CORRECTION = re.compile(
+    r"(?P<cut>\s*(?:[,\u2013\u2014-]\s*)?)\b(?P<mark>" + _MARK_WORDS + r"(?:[\s,]+" + _MARK_WORDS
+    + r")*)[\s,]+(?:its\s+|it's\s+|it is\s+)?(?:the|a|an)\s+(?P<words>[a-z][a-z' ]*)", re.I)
+# Modifiers a correction swaps: sides and parts ("back garden" -> "front garden")
+_SIDE_MODS = {"front", "back", "rear", "left", "right", "near", "far", "top", "bottom",
+              *V.DIRECTIONS, *V.SIDE_ADJECTIVES}
+_SHADES = {"dark", "light", "pale", "bright", "deep"}
+
+
+def _kind(word: str) -> str | None:
+    """What a modifier says (a colour, a side, a size), so that a correction replaces the
+    modifier of its own kind."""
+    if word in _SHADES or colour_of(word) is not None:
+        return "colour"
+    if word in _SIDE_MODS:
+        return "side"
+    if word in V.SIZE_WORDS:
+        return "size"
+    return None
+
+
+def _replaced(before: str, mods: list[str], head: str) -> str | None:
+    """`before` with the modifiers of the last phrase the correction restates (the same head
+    noun, or for "one" the last modifier of the same kind before a noun) set to `mods`."""
+    kind = _kind(mods[-1])
+    words = list(re.finditer(r"[A-Za-z][\w'-]*", before))
+    for k in range(len(words) - 1, 0, -1):
+        w = words[k].group(0).lower()
+        if head != "one" and w != head and w != head + "s":
+            continue
+        j = k
+        while j > 0 and _kind(words[j - 1].group(0).lower()) is not None:
+            j -= 1
+        if j == k:
+            continue
+        if head == "one" and _kind(words[k - 1].group(0).lower()) != kind:
+            continue
+        if head != "one" and not any(_kind(x.group(0).lower()) == kind for x in words[j:k]):
+            continue
+        return before[:words[j].start()] + " ".join(mods) + before[words[k - 1].end():]
+    return None
+
+
+def corrected(text: str) -> str:
+    """The text with each correction applied: the restated phrase takes the corrected
+    modifiers and the correction clause goes (up to its comma or stop); a correction with no
+    earlier phrase to restate is left as written."""
+    pos = 0
+    while (m := _CORRECTION.search(text, pos)) is not None:
+        pos = m.end()
+        said = {w.lower() for w in re.findall(r"[a-z]+", m.group("mark"), re.I)}
+        if not said & _RETRACTING or not m.group("cut").strip() and len(said) < 2:
+            continue
+        words = m.group("words").split()
+        mods = []
+        for w in words:
+            if _kind(w.lower()) is None:
+                break
+            mods.append(w)
+        if not mods or len(mods) == len(words):
+            continue
+        head = words[len(mods)].lower()
+        fixed = _replaced(text[:m.start()], mods, head)
+        if fixed is None:
+            continue
+        stop = re.search(r"[,.;!?]", text[m.end():])
+        rest = text[m.end() + stop.start():] if stop else ""
+        text = fixed + rest
+        pos = len(fixed)
+    return text
