@@ -37,3 +37,32 @@ def test_no_correction_without_a_word_that_takes_back() -> None:
     assert p.attributes.get("size") == "small", p.attributes
     p = parse_instruction("a white house with no garage, the big one on Elm Road")
     assert p.attributes.get("colour") == "white", p.attributes
+
+
+@pytest.mark.parametrize("text", [
+    "a blue Fiesta with a black roof outside the Greggs",
+    "Red Astra parked by the church on Mill Lane",
+    "the car you want is on your left, a green Polo",
+])
+def test_a_car_model_after_a_colour_is_the_car_sought(text: str) -> None:
+    """Before: the model was a named anchor ("Red Astra", "Polo"), "a blue Fiesta" a village
+    green, and the colour of an apposed model was lost."""
+    p = parse_instruction(text)
+    assert p.target_class == "vehicle", p.target
+    assert p.attributes.get("colour") in ("blue", "red", "green"), p.attributes
+    assert not any(a.phrase.split()[-1] in ("Fiesta", "Astra", "Polo") for a in p.anchors), \
+        p.anchors
+
+
+def test_a_model_word_without_a_colour_stays_a_name() -> None:
+    """Guard: "the Polo Ground" is a place, not a car."""
+    p = parse_instruction("the car park behind the Polo Ground")
+    assert p.target_class == "parking", p.target
+    assert any(a.phrase == "Polo Ground" for a in p.anchors), p.anchors
+
+
+def test_carry_on_is_a_route_verb() -> None:
+    """Before: "Carry" opening the sentence was a named anchor, and "on" read as a relation."""
+    p = parse_instruction("Carry on down Elm Road and the van is on your left")
+    assert p.target_class == "vehicle", p.target
+    assert ("Elm Road", "along") in [(a.phrase, a.relation) for a in p.anchors], p.anchors

@@ -67,14 +67,14 @@ class Mention:
         return first is None or first[0] not in (other.cls, "vehicle")
 
 
-_OWNERS = {"my", "our", "your", "his", "her", "their"}
+_OWNERS = V.OWNERS
 _RAIL_PAIRS = {"tracks", "rails"}  # "the railway tracks": the rails of one line, no count
 
 
 def _make(t: Tok, det: str | None, mods: list[str]) -> tuple[str, str | None] | None:
     """A car typed by its make in lower case ("silver toyota", "my vw"): a car, when a colour or
     an owner says so ("past the ford" is a river crossing; a capitalised make is a name's)."""
-    if t.cap or t.low not in V.CAR_MAKES:
+    if t.cap or t.low not in V.CAR_MAKES and t.low not in V.CAR_MODELS:
         return None
     said = det in _OWNERS or bool(mods) and colour_of(mods[-1]) is not None
     return ("vehicle", "car") if said else None
@@ -291,8 +291,9 @@ class GenericPhrases:
             return True  # "between the bowling green and Ulverley Street", not "green and white"
         if nxt.low in ("and", "or", "one", "ones") or is_modifier_word(nxt.low) or \
                 self._compound(k) or object_word(nxt.low) is not None or \
-                nxt.low in V.FEATURE_NOUNS or nxt.low in V.PART_NOUNS:
-            return False  # "the green space", "the green roof", "the green one"
+                nxt.low in V.FEATURE_NOUNS or nxt.low in V.PART_NOUNS or \
+                nxt.low in V.CAR_MAKES or nxt.low in V.CAR_MODELS:
+            return False  # "the green space", "the green roof", "the green one", "a green Mini"
         return nxt.punct or self.rel_start(k + 1) or nxt.low in V.COMMON or nxt.cap
 
     def _another_place_after(self, k: int) -> bool:

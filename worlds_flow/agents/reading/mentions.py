@@ -246,6 +246,10 @@ class Chunker(NameLinks):
             # lower case, not a place of it ("City Road", "the City of London School" are names)
         words = [t.low for t in toks[i:j]]
         make = next((k for k in range(i, j) if words[k - i] in V.CAR_MAKES), None)
+        if make is None and words[-1] in V.CAR_MODELS and (
+                any(colour_of(w) is not None for w in words[:-1]) or i > 0 and (
+                    colour_of(toks[i - 1].low) is not None or toks[i - 1].low in V.OWNERS)):
+            make = j - 1  # "a green Mini", "Silver Corsa": a model after a colour is a car
         if make is not None and all(is_modifier_word(w) for w in words[:make - i]) and all(
                 toks[k].cap for k in range(make, j)):
             # "Grey Honda Civic", "a red Ford": a car named by its make (and model)
@@ -253,8 +257,11 @@ class Chunker(NameLinks):
             while a > 0 and not toks[a - 1].cap and is_modifier_word(toks[a - 1].low) and \
                     toks[a - 1].low not in V.DETERMINERS:
                 a -= 1
-            return Mention(a, j, "generic", span_text(self.text, toks, a, j), "vehicle", "car",
-                           None, [t.low for t in toks[a:make]], words[-1])
+            # its article is the mention's, as a generic's is ("..., a green Ford": an
+            # apposition restating the car sought)
+            det = toks[a - 1].low if a > 0 and toks[a - 1].low in V.DETERMINERS else None
+            return Mention(a - (det is not None), j, "generic", span_text(self.text, toks, a, j),
+                           "vehicle", "car", det, [t.low for t in toks[a:make]], words[-1])
         sentence_first = i == 0 or toks[i - 1].low in {".", "!", "?", ":", ";"}
         pair = words if len(words) == 2 else (
             [words[0], toks[j].low] if len(words) == 1 and j < len(toks) else [])

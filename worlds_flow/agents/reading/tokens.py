@@ -155,6 +155,11 @@ def normalise(text: str) -> str:
     # "the park and ride"): one modifier, so the "and" joins no two objects
     t = re.sub(r"\b(pay|park)\s+(?:and|&|n)\s+(display|ride)\b", r"\1-and-\2", t, flags=re.I)
     t = re.sub(r"\bkeep(?:ing)? an eye on\b", "watch", t, flags=re.I)  # a request: its object
+    # "Carry on along X": the phrasal verb of going on (its "on" is no relation, nor "Carry" a
+    # name at a sentence start)
+    t = re.sub(r"\b([Cc])arr(?:y|ies|ied|ying) on\b(?=\s+(?:along|down|up|past|over|through|"
+               r"towards?|to|until|till|straight|round|around|across|for|by|into)\b)",
+               lambda m: "Continue" if m.group(1) == "C" else "continue", t)
     # "the jewish place of worship": one noun (the map's amenity=place_of_worship), not a "place"
     # (a street's head word) of something
     t = re.sub(r"\b(place|house)(s?) of worship\b", r"\1\2-of-worship", t, flags=re.I)

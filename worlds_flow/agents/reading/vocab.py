@@ -28,6 +28,14 @@ VEHICLE_NOUNS = tuple(_VEHICLES)
 CAR_MAKES = {"honda", "toyota", "ford", "nissan", "volkswagen", "vw", "bmw", "audi", "mercedes",
              "chevrolet", "chevy", "hyundai", "kia", "mazda", "subaru", "tesla", "volvo", "dodge",
              "fiat", "peugeot", "renault", "vauxhall", "skoda", "citroen", "lexus"}
+# Car models said without their make ("a green Mini", "Silver Corsa"): many are words or names
+# of other things too (a golf course, a polo ground), so a model names a car only after a colour
+# or an owner.
+CAR_MODELS = {"mini", "corsa", "fiesta", "focus", "astra", "golf", "polo", "clio", "micra",
+              "yaris", "punto", "civic", "qashqai", "juke", "kuga", "octavia", "fabia", "passat",
+              "prius", "insignia", "mondeo", "megane", "picanto", "zafira", "jazz", "aygo",
+              "corolla", "beetle", "cayenne", "defender", "discovery", "evoque", "tiguan"}
+OWNERS = {"my", "our", "your", "his", "her", "their"}
 _PRIOR: dict[str, tuple[str, str | None]] = {
     "building": ("building", None), "structure": ("building", None), "block": ("building", None),
     "house": ("building", "house"), "home": ("building", "house"),
