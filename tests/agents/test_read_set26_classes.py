@@ -66,3 +66,32 @@ def test_carry_on_is_a_route_verb() -> None:
     p = parse_instruction("Carry on down Elm Road and the van is on your left")
     assert p.target_class == "vehicle", p.target
     assert ("Elm Road", "along") in [(a.phrase, a.relation) for a in p.anchors], p.anchors
+
+
+def _counts(text: str) -> list[tuple[int, str | None]]:
+    return [(o.n, o.side) for o in parse_instruction(text).ordinals]
+
+
+@pytest.mark.parametrize(("text", "count"), [
+    ("Blue car on Eske Road, its the third one in from the corner", (3, None)),
+    ("Second tree in from the lych gate, a small oak", (2, None)),
+    ("Counting from the right its the fifth van along outside the depot", (5, "right")),
+    ("Go down Mill Hill and its the red car on your right, not the first one, the third one",
+     (3, "right")),
+])
+def test_a_count_in_words_is_an_ordinal(text: str, count: tuple[int, str | None]) -> None:
+    """Before: "Nth one in from", a "counting from the SIDE" said before the count and "not the
+    first one, the Nth one" gave no ordinal (or one with no side)."""
+    assert count in _counts(text), _counts(text)
+
+
+def test_the_place_a_count_runs_from_is_an_anchor() -> None:
+    """Before: "counting from the chapel end" / "third house along from the church" left the
+    chapel and the church out of the anchors."""
+    anchors = flat_anchors("The fourth house along Elm Row counting from the chapel end")
+    assert ("chapel", "near") in anchors, anchors
+    anchors = flat_anchors("the third house along from the church on Elm Road")
+    assert ("church", "near") in anchors, anchors
+    # Guard: a ruled-out count gives no ordinal of its own
+    assert (1, "right") not in _counts("its the red car on your right, not the first one, the "
+                                       "third one")

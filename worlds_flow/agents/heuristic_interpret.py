@@ -33,6 +33,7 @@ from worlds_flow.agents.reading.faiths import faith_in, faith_of
 from worlds_flow.agents.reading.generics import Mention
 from worlds_flow.agents.reading.locality import locality_after
 from worlds_flow.agents.reading.measures import read_area
+from worlds_flow.agents.reading.ordinals import GROUP_UNITS
 from worlds_flow.agents.reading.paving import GROUND_CLASSES, surface_of
 from worlds_flow.agents.reading.picks import (
     compared_with_one,
@@ -175,10 +176,6 @@ def _sought_override(st: Structure) -> Mention | None:
                         m.cls != t.cls or m.subtype not in (None, t.subtype)):
                     return m  # another kind: a playground sought in a park said first
     return vehicle_said_later(st) or picked_from_a_list(st)
-
-
-_GROUP_UNITS = ("row", "column", "lane", "parking")  # ordinals of a group, not of the target
-
 
 
 
@@ -353,7 +350,7 @@ def parse_instruction(text: str) -> Parse:
             continue
         p.ordinals.append(Ordinal(n=o.n, unit=o.unit, side=o.side,
                                   anchor=index.get(id(anchor)) if anchor is not None else None))
-    places = [o for o in p.ordinals if o.unit not in _GROUP_UNITS and o.anchor is None]
+    places = [o for o in p.ordinals if o.unit not in GROUP_UNITS and o.anchor is None]
     if p.count > 1 and len(places) == 1:
         p.count = 1  # "Of the row of towers ..., pick the second from the right": one of them
     if p.target_class in V.VEHICLE_PLACES and t is not None:

@@ -11,6 +11,7 @@ from __future__ import annotations
 from worlds_flow.agents.reading import vocab as V
 from worlds_flow.agents.reading.attributes import names_roof
 from worlds_flow.agents.reading.generics import Mention
+from worlds_flow.agents.reading.ordinals import GROUP_UNITS
 from worlds_flow.agents.reading.others import OtherSentenceReader
 from worlds_flow.agents.reading.relations import RelOcc
 from worlds_flow.agents.reading.sentence import (
@@ -308,6 +309,13 @@ class AnchorReader(OtherSentenceReader):
                     anchor = next((f.mention for f in reversed(self.s.anchors)
                                    if f.mention in sp.mentions and f.mention.end <= o.start),
                                   anchor)
+                if anchor is not None and anchor.kind == "generic" and not anchor.vehicle and \
+                        o.unit not in GROUP_UNITS and not self.target_ref(anchor) and \
+                        not any(f.mention is anchor for f in self.s.anchors):
+                    # "counting from the chapel end", "third tree in from the gate": where the
+                    # count runs from locates the target (a name is an anchor already); a
+                    # count of rows from X puts the row, not the target, by X
+                    self.s.anchors.append(Found(anchor, "near"))
                 if anchor is None and o.anchor_tok is not None:
                     anchor = next((m for m in sp.mentions if m.start >= o.anchor_tok), None)
                 self.s.ordinals.append((o, anchor))

@@ -36,6 +36,8 @@ def _card(low: str) -> int | None:
     return V.NUMBER_WORDS.get(low) if low not in ("a", "an") else None
 
 
+# Units of a count of groups ("the 3rd row"), not of the target's own kind
+GROUP_UNITS = ("row", "column", "lane", "parking")
 # A count of the places one passes starts at what follows these ("the 2nd left after the pub")
 _COUNTED_ON_FROM = ("after", "past")
 
@@ -56,7 +58,10 @@ def _counted_noun(tok: Tok) -> str | None:
 
 
 def _past_a_verb(low: list[str], k: int) -> int:
-    """Past a participle or an adverb of place between a count and its row or side."""
+    """Past a participle or an adverb of place between a count and its row or side ("the
+    fourth one in from the corner": "in" counts inwards from the corner)."""
+    if low[k:k + 2] == ["in", "from"]:
+        return k + 1
     if k < len(low) and (low[k] in _ALONG or (low[k].endswith("ed") and len(low[k]) > 3)) and \
             k + 1 < len(low) and low[k + 1] in ("in", "on", "from", *_ALONG):
         k += 1
@@ -77,10 +82,19 @@ def _named_end(toks: list[Tok], m: int) -> int | None:
     return None
 
 
+def _side_said_before(low: list[str], i: int) -> str | None:
+    """The side of the last "on your / the left / right" before token i."""
+    for k in range(i - 3, -1, -1):
+        if low[k] == "on" and low[k + 1] in ("your", "the") and low[k + 2] in ("left", "right"):
+            return low[k + 2]
+    return None
+
+
 def find_ordinals(toks: list[Tok]) -> list[OrdOcc]:
     low = [t.low for t in toks]
     out: list[OrdOcc] = []
     n_t = len(toks)
+    ruled = False  # a count ruled out before ("not the first one")
     i = 0
     while i < n_t:
         w = low[i]
@@ -158,9 +172,20 @@ def find_ordinals(toks: list[Tok]) -> list[OrdOcc]:
             end = _named_end(toks, m) if side is None else None
             if end is not None:
                 m = end  # "5th from the Barclays end of the row": counted from the Barclays
-            elif side is None and unit is None and m < n_t and low[m] == "from" and \
-                    low[m - 1] in _ALONG:
-                end = m  # "the house second along from the corner": counted from the corner
+            elif side is None and m < n_t and low[m] == "from" and low[m - 1] in (*_ALONG, "in"):
+                end = m  # "the house second along from the corner": counted from the corner;
+                # "third tree in from X", "the fourth one in from the corner": counted from X
+            if placed and unit is None and side is None and end is None and \
+                    low[j:j + 1] == ["one"]:
+                if low[max(0, i - 2):i] == ["not", "the"]:
+                    ruled = True  # "not the first one, ...": a count ruled out
+                elif ruled:
+                    # "..., not the first one, the second one": the count meant, along the
+                    # side the sought one was said to be on ("the blue car on your left")
+                    side = _side_said_before(low, i)
+                    out.append(OrdOcc(n, None, side, i, j + 1))
+                    i = j + 1
+                    continue
             if (unit is not None and not placed) or side is not None or end is not None or \
                     in_row:
                 anchor = m + 1 if m < n_t and low[m] in ("from", *_COUNTED_ON_FROM) else None
@@ -198,13 +223,15 @@ def find_ordinals(toks: list[Tok]) -> list[OrdOcc]:
 
 def _counted_later(toks: list[Tok], out: list[OrdOcc]) -> list[OrdOcc]:
     """A count said before where it runs from: "third along in the row ..., counting from the
-    corner with X" runs from X, "..., counting from the left" from the left."""
+    corner with X" runs from X, "..., counting from the left" from the left; or after it:
+    "Counting from the left it's the sixth car along" (the first count that follows)."""
     low = [t.low for t in toks]
     for c in range(len(low) - 2):
         if low[c] not in ("counting", "counted") or low[c + 1] != "from":
             continue
+        later = next((o for o in out if o.start > c), None)
         for o in out:
-            if o.end > c or o.side is not None or o.anchor_tok is not None:
+            if o.end > c and o is not later or o.side is not None or o.anchor_tok is not None:
                 continue
             if low[c + 2] == "the" and c + 3 < len(low) and low[c + 3] in V.SIDE_WORDS and \
                     not toks[c + 3].cap:
