@@ -95,3 +95,44 @@ def test_the_place_a_count_runs_from_is_an_anchor() -> None:
     # Guard: a ruled-out count gives no ordinal of its own
     assert (1, "right") not in _counts("its the red car on your right, not the first one, the "
                                        "third one")
+
+
+def test_a_bench_by_the_target_is_context() -> None:
+    """Before: "next to a bench" made the bench an anchor (every gold set reads a bench as
+    context, as it does bins and containers)."""
+    p = parse_instruction("The oak at the corner of Elm Road and Mill Lane, next to a bench")
+    assert all(a.phrase != "bench" for a in p.anchors), p.anchors
+    assert "bench" in p.context, p.context
+    # Guard: a bench sought is still the target, with its anchors
+    p = parse_instruction("The bench next to the old church in the square")
+    assert p.target.endswith("bench") and any(a.phrase == "old church" for a in p.anchors)
+
+
+@pytest.mark.parametrize(("text", "expected"), [
+    ("Tennis court at the northern end of the playing fields behind the school",
+     ("playing fields", "at_end_of")),
+    ("the house at the southern end of Elm Road", ("Elm Road", "at_end_of")),
+])
+def test_a_compass_adjective_before_a_part_is_its_direction(
+        text: str, expected: tuple[str, str]) -> None:
+    """Before: "the northern end of X" lost X (or read it near)."""
+    assert expected in flat_anchors(text), flat_anchors(text)
+
+
+def test_a_bus_depot_is_a_place_not_a_bus() -> None:
+    """Before: "the bus depot gates" read a bus (context) and no place."""
+    anchors = flat_anchors("White van parked facing the bus depot gates on Elm Road")
+    assert ("bus depot", "facing") in anchors, anchors
+
+
+def test_a_street_set_off_at_the_end_is_the_targets() -> None:
+    """Before: "..., Tockwith Street" at the end was read near, not along."""
+    anchors = flat_anchors("Black car parked between the Boots and the Oxfam, Elm Street")
+    assert ("Elm Street", "along") in anchors, anchors
+
+
+def test_one_side_and_the_other_is_between() -> None:
+    """Before: "with A on one side of it and B on the other" read A and B near."""
+    anchors = flat_anchors("Black car with the Boots on one side of it and the Oxfam on the "
+                           "other")
+    assert ("Boots", "between") in anchors and ("Oxfam", "between") in anchors, anchors

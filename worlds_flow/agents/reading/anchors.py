@@ -298,6 +298,10 @@ class AnchorReader(OtherSentenceReader):
                 if prev == ":" and m.cls == "road" and sp.toks[0].low in V.ROAD_LABELS:
                     self._add(Found(m, "along"))  # "Street: Bridgewater Way"
                     continue
+                if prev == "," and m.cls == "road" and (m.end >= len(sp.toks) or sp.toks[
+                        m.end].low in (".", "!", "?")):
+                    self._add(Found(m, "along"))  # "Black car parked by X, Tockwith Street":
+                    continue  # a street set off at the end is the one the target is on
                 self._add(Found(m, "near", weak=True))
 
     def ordinals(self) -> None:

@@ -49,6 +49,15 @@ def _own_feature(m: Mention, target: Mention) -> bool:
         not m.plural
 
 
+# Street furniture: a seat or a box on the pavement locates nothing the map can be asked for
+# (the gold's "bins, containers" are context too); it is sought itself only as the target
+_FURNITURE = {"bench"}
+
+
+def _furniture(m: Mention, target: Mention) -> bool:
+    return m.kind == "generic" and m.subtype in _FURNITURE and target.subtype != m.subtype
+
+
 def _counted(m: Mention) -> bool:
     """"the fourth house on the right": a mention picked by a count, whose bare side is the
     side the count starts from (`ordinals.find_ordinals` reads it), not a place beside it."""
@@ -89,6 +98,9 @@ class ImplicitAnchorReader(ReferenceReader):
                 f.second is None:
             self.s.context.append(f.mention.phrase)  # "a small garden at the back": the
             return  # house's own plot, which the map seldom holds and which locates nothing
+        if t is not None and _furniture(f.mention, t) and f.second is None:
+            self.s.context.append(f.mention.phrase)  # "the tree ..., next to a bench"
+            return
         if t is not None and self._lookalike(f.mention) and f.second is None:
             self.s.context.append(f.mention.phrase)  # "two more courts beside it": look-alikes
             return

@@ -155,6 +155,9 @@ def normalise(text: str) -> str:
     # "the park and ride"): one modifier, so the "and" joins no two objects
     t = re.sub(r"\b(pay|park)\s+(?:and|&|n)\s+(display|ride)\b", r"\1-and-\2", t, flags=re.I)
     t = re.sub(r"\bkeep(?:ing)? an eye on\b", "watch", t, flags=re.I)  # a request: its object
+    # "with A on one side (of it) and B on the other": A and B are on its two sides, between
+    t = re.sub(r"\bwith ([^,;.]+?) on (?:one|either) side(?: of (?:it|them))? and ([^,;.]+?) on "
+               r"the other(?: side)?\b", r"between \1 and \2", t, flags=re.I)
     # "Carry on along X": the phrasal verb of going on (its "on" is no relation, nor "Carry" a
     # name at a sentence start)
     t = re.sub(r"\b([Cc])arr(?:y|ies|ied|ying) on\b(?=\s+(?:along|down|up|past|over|through|"
@@ -192,6 +195,11 @@ def normalise(text: str) -> str:
     # "thats got" written without the apostrophe: a possessive is never followed by "got")
     # "south west of" / "north-east of" -> one compass word (a capitalised pair not followed by
     # "of" may be a name: "South West Trains")
+    # "the northern end of X", "the south-eastern corner": before a part word the compass
+    # adjective says the part's direction, as the compass word does ("the north end of X")
+    t = re.sub(r"\b(?:(north|south)[\s-]?)?(north|south|east|west)ern(?=\s+(?:end|part|half|edge|"
+               r"corner|tip|side|section|fringe|boundary)\b)",
+               lambda m: (m.group(1) or "") + m.group(2), t, flags=re.I)
     t = re.sub(r"\b(north|south)[\s-]+(east|west)\b", r"\1\2", t)
     # "on the church's north side" = "on the north side of the church" (a possessed part)
     t = re.sub(r"\b(the|a|its) ([a-z]+)'s " + _POSSESSED_PART, r"the \3 of \1 \2", t)

@@ -282,6 +282,9 @@ COMPOUNDS: dict[tuple[str, ...], tuple[str, str | None]] = {
     # stations that are no railway's: the map tags them amenity=*
     ("police", "station"): ("amenity", "police"), ("fire", "station"): ("amenity", "fire_station"),
     ("bus", "station"): ("amenity", "bus_station"),
+    # where buses or trams are kept (landuse=depot): a yard, no vehicle
+    ("bus", "depot"): ("landuse", "depot"), ("tram", "depot"): ("landuse", "depot"),
+    ("bus", "garage"): ("landuse", "depot"),
     # a recycling centre (the tip) is a yard of its own, amenity=recycling (recycling_type=
     # centre); a "recycling bank" or "recycling bins" are containers, no place (`generics`)
     **{("recycling", noun): ("amenity", "recycling")
