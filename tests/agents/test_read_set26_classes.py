@@ -136,3 +136,21 @@ def test_one_side_and_the_other_is_between() -> None:
     anchors = flat_anchors("Black car with the Boots on one side of it and the Oxfam on the "
                            "other")
     assert ("Boots", "between") in anchors and ("Oxfam", "between") in anchors, anchors
+
+
+def test_turn_into_a_road_is_a_route_not_the_target() -> None:
+    """Before: "Turn into X and take the footpath ..." sought the road X (a name opening the
+    description), "into" being no relation."""
+    p = parse_instruction("Turn into Eske Close and take the narrow footpath at the far end")
+    assert p.target.endswith("footpath"), p.target
+    assert ("Eske Close", "along") in [(a.phrase, a.relation) for a in p.anchors], p.anchors
+    assert ("car park", "inside") in flat_anchors("the red car that drove into the car park")
+
+
+@pytest.mark.parametrize("text", [
+    "the little footpath at the end of Eske Close, it goes through to the park",
+    "the alley off Mill Lane that leads to the park",
+])
+def test_where_a_way_comes_out_is_next_to_it(text: str) -> None:
+    """Before: "it goes through to the park", "that leads to the park" left the park out."""
+    assert ("park", "next_to") in flat_anchors(text), flat_anchors(text)

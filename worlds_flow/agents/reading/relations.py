@@ -84,6 +84,11 @@ RELATION_PHRASES: tuple[tuple[str, str], ...] = (
     ("back side of", "behind"), ("back side from", "behind"),
     ("in between", "between"), ("between", "between"),
     ("next door to", "next_door"), ("right next to", "next_to"), ("next to", "next_to"),
+    # where a way comes out ("the footpath ..., it goes through to the park", "an alley that
+    # leads to the church"): it meets that place at its end
+    *((f"{verb} {via}{to}", "next_to") for verb in ("leads", "lead", "goes", "runs", "comes out")
+      for via in ("", "through ", "down ", "up ", "out ") for to in ("to", "onto", "into")
+      if not (verb == "comes out" and via == "out ")),
     ("adjacent to", "next_to"), ("beside", "next_to"), ("alongside", "along"),
     ("attached to", "attached_to"), ("connected to", "attached_to"), ("joined to", "attached_to"),
     ("joined onto", "attached_to"), ("joined on to", "attached_to"), ("built onto", "attached_to"),
@@ -115,7 +120,7 @@ RELATION_PHRASES: tuple[tuple[str, str], ...] = (
     # "just off X": a short way from X, not on it ("a square just off Farringdon Street" lies
     # 40 m back from the street); a plain "off X" is on a side of it
     ("just off of", "near"), ("just off", "near"), ("off of", "along"), ("off", "along"),
-    ("onto", "on"), ("on", "on"), ("in", "inside"),
+    ("onto", "on"), ("on", "on"), ("into", "inside"), ("in", "inside"),
     ("at", "at"),
     ("facing", "facing"), ("faces", "facing"), ("face", "facing"), ("towards", "near"),
     # "parked outside the chippy": at its front, on the street side (an open area has none:
