@@ -17,6 +17,7 @@ from __future__ import annotations
 import re
 
 from worlds_flow.agents.reading import vocab as V
+from worlds_flow.agents.reading.discourse import OWNERS
 from worlds_flow.agents.reading.faiths import opens_a_faith
 from worlds_flow.agents.reading.generics import (
     NO_MENTION_BEFORE,
@@ -32,6 +33,7 @@ from worlds_flow.agents.reading.name_links import (
     ROMANCE_LINKS,
     NameLinks,
 )
+from worlds_flow.agents.reading.nouns import CAR_MODELS
 from worlds_flow.agents.reading.streets import (
     compound_head,
     core_end,
@@ -246,9 +248,9 @@ class Chunker(NameLinks):
             # lower case, not a place of it ("City Road", "the City of London School" are names)
         words = [t.low for t in toks[i:j]]
         make = next((k for k in range(i, j) if words[k - i] in V.CAR_MAKES), None)
-        if make is None and words[-1] in V.CAR_MODELS and (
+        if make is None and words[-1] in CAR_MODELS and (
                 any(colour_of(w) is not None for w in words[:-1]) or i > 0 and (
-                    colour_of(toks[i - 1].low) is not None or toks[i - 1].low in V.OWNERS)):
+                    colour_of(toks[i - 1].low) is not None or toks[i - 1].low in OWNERS)):
             make = j - 1  # "a green Mini", "Silver Corsa": a model after a colour is a car
         if make is not None and all(is_modifier_word(w) for w in words[:make - i]) and all(
                 toks[k].cap for k in range(make, j)):
