@@ -154,3 +154,14 @@ def test_turn_into_a_road_is_a_route_not_the_target() -> None:
 def test_where_a_way_comes_out_is_next_to_it(text: str) -> None:
     """Before: "it goes through to the park", "that leads to the park" left the park out."""
     assert ("park", "next_to") in flat_anchors(text), flat_anchors(text)
+
+
+@pytest.mark.parametrize("text", [
+    "You'll see two vans outside the Boots on Elm Street, its the white one not the one by the "
+    "gate",
+    "There are two vans outside the bakery, not the red one, the white one",
+])
+def test_a_member_ruled_out_is_no_second_pick(text: str) -> None:
+    """Before: "not the one by the gate" counted as a second pick, so both vans were sought."""
+    p = parse_instruction(text)
+    assert (p.count, p.attributes.get("colour")) == (1, "white"), (p.count, p.attributes)

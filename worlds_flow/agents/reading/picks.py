@@ -22,8 +22,14 @@ def picks_one(st: Structure) -> bool:
         x.low for sp in st.sentences[st.target_sent + 1:] for x in sp.toks]
     picks = [i for i, w in enumerate(low) if w == "the" and "one" in low[i + 1:i + 4] and not any(
         x.isdigit() or x in V.NUMBER_WORDS and x != "one"
-        for x in low[i + 1:i + 1 + low[i + 1:i + 4].index("one")])]
+        for x in low[i + 1:i + 1 + low[i + 1:i + 4].index("one")]) and not _ruled_out(low, i)]
     return len(picks) == 1
+
+
+def _ruled_out(low: list[str], i: int) -> bool:
+    """"..., its the white one not the one by the gate": "not the ... one" rules a member out,
+    it picks none."""
+    return i > 0 and low[i - 1] == "not"
 
 
 def pick_words(st: Structure) -> list[str]:
@@ -33,7 +39,7 @@ def pick_words(st: Structure) -> list[str]:
     low = [x.low for x in st.sentences[st.target_sent].toks[t.end:]] + [
         x.low for sp in st.sentences[st.target_sent + 1:] for x in sp.toks]
     for i, w in enumerate(low):
-        if w == "the" and "one" in low[i + 1:i + 4]:
+        if w == "the" and "one" in low[i + 1:i + 4] and not _ruled_out(low, i):
             return low[i + 1:i + 1 + low[i + 1:i + 4].index("one")]
     return []
 
