@@ -165,3 +165,12 @@ def test_a_member_ruled_out_is_no_second_pick(text: str) -> None:
     """Before: "not the one by the gate" counted as a second pick, so both vans were sought."""
     p = parse_instruction(text)
     assert (p.count, p.attributes.get("colour")) == (1, "white"), (p.count, p.attributes)
+
+
+@pytest.mark.parametrize("text", [
+    "The red car outside the Boots, Elm Road",
+    "The red car outside the post office, Elm Road, the small one",
+])
+def test_a_street_written_as_an_address_after_a_place_is_kept(text: str) -> None:
+    """Before: the street after "the Boots," was dropped (read as the place's alias)."""
+    assert ("Elm Road", "along") in flat_anchors(text), flat_anchors(text)

@@ -291,6 +291,10 @@ class AnchorReader(OtherSentenceReader):
                     continue
                 if prev == "," and m.start >= 2 and any(f.mention.end == m.start - 1
                                                         for f in self.s.anchors):
+                    if m.cls == "road" and _ends_clause(sp, m):
+                        # "outside the Boots, Elm Road": the street the place (and so the
+                        # target) is on, written as an address
+                        self._add(Found(m, "along"))
                     continue
                 if self._holds_the_vehicle(sp, m):
                     self._add(Found(m, "in_parking_of"))  # "..., Costco lot off Route 9"
@@ -298,8 +302,7 @@ class AnchorReader(OtherSentenceReader):
                 if prev == ":" and m.cls == "road" and sp.toks[0].low in V.ROAD_LABELS:
                     self._add(Found(m, "along"))  # "Street: Bridgewater Way"
                     continue
-                if prev == "," and m.cls == "road" and (m.end >= len(sp.toks) or sp.toks[
-                        m.end].low in (".", "!", "?")):
+                if prev == "," and m.cls == "road" and _ends_clause(sp, m):
                     self._add(Found(m, "along"))  # "Black car parked by X, Tockwith Street":
                     continue  # a street set off at the end is the one the target is on
                 self._add(Found(m, "near", weak=True))
@@ -349,6 +352,12 @@ class AnchorReader(OtherSentenceReader):
                     # target's; so is a roof said after a name, which needs no description
                     # to pick its object: "the building next to X that has a green roof")
                 self.s.with_words.append(words)
+
+
+def _ends_clause(sp: SentenceParse, m: Mention) -> bool:
+    """m ends its sentence or its comma's clause ("..., Elm Road." / "..., Elm Road, the red
+    one")."""
+    return m.end >= len(sp.toks) or sp.toks[m.end].low in (".", "!", "?", ",", ";")
 
 
 def _features_after(sp: SentenceParse, end: int) -> list[tuple[int, int]]:
