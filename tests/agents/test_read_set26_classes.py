@@ -174,3 +174,12 @@ def test_a_member_ruled_out_is_no_second_pick(text: str) -> None:
 def test_a_street_written_as_an_address_after_a_place_is_kept(text: str) -> None:
     """Before: the street after "the Boots," was dropped (read as the place's alias)."""
     assert ("Elm Road", "along") in flat_anchors(text), flat_anchors(text)
+
+
+@pytest.mark.parametrize(("text", "n"), [
+    ("the third cottage along Elm Row", 3),
+    ("the fourth bungalow down Elm Road on the left", 4),
+])
+def test_a_count_of_any_noun_along_a_way_is_an_ordinal(text: str, n: int) -> None:
+    """Before: only the unit words ("house", "car") counted along a way; "cottage" gave none."""
+    assert (n, None) in _counts(text), _counts(text)

@@ -132,6 +132,9 @@ def find_ordinals(toks: list[Tok]) -> list[OrdOcc]:
                 k += 1
             if unit is None and not placed:
                 k = j
+            # "the third cottage along Elm Row", "the second tree down the path": a count of
+            # those nouns along a way, as "the fifth house along X" is
+            along_a_way = unit is not None and k < n_t and low[k] in ("along", "down", "up")
             k = _past_a_verb(low, k)
             if unit is None and low[k:k + 2] == ["in", "the"] and k + 4 < n_t and low[k + 2] in (
                     "row", "line", "queue", "column") and low[k + 3] == "of" and \
@@ -186,8 +189,8 @@ def find_ordinals(toks: list[Tok]) -> list[OrdOcc]:
                     out.append(OrdOcc(n, None, side, i, j + 1))
                     i = j + 1
                     continue
-            if (unit is not None and not placed) or side is not None or end is not None or \
-                    in_row:
+            if (unit is not None and (not placed or along_a_way)) or side is not None or \
+                    end is not None or in_row:
                 anchor = m + 1 if m < n_t and low[m] in ("from", *_COUNTED_ON_FROM) else None
                 for x in nums:
                     out.append(OrdOcc(x, unit, side, i, m, anchor))
