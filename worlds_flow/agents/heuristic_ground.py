@@ -370,9 +370,15 @@ def _class_from_name(interp: Interpretation, own: ParsedAnchor, lead: WorldObjec
 def _named_before_its_noun(name: str, words: list[str], lead: WorldObject) -> bool:
     """"Society of Genealogists library": the map names the object without the class noun the
     words set after its name, and the object is of the kind that noun names (an
-    amenity=library): the noun is no part of the name, so the words say what the map says."""
+    amenity=library): the noun is no part of the name, so the words say what the map says.
+    Words that only qualify the noun may stand between ("amos rex art museum" for the
+    tourism=museum point "Amos Rex"): no object noun, so no other thing the name could be of."""
     said = object_word(words[-1]) if len(words) > 1 else None
-    if said is None or name != " ".join(words[:-1]):
+    if said is None:
+        return False
+    k = len(name.split())
+    if not 0 < k < len(words) or name != " ".join(words[:k]) or any(
+            object_word(w) is not None for w in words[k:-1]):
         return False
     cls, sub = said
     return used_as(lead, sub) if sub is not None else lead.is_a(cls)

@@ -65,6 +65,10 @@ def resolve_generic(sws: StructuredWorldState, a: ParsedAnchor,
     (``taken``: `distinct`), none of the kind sought (`not_the_kind_sought`)."""
     if a.head_class is None or not around:
         return []
+    if a.head_subtype is None:
+        built = _of_structure(sws, a, around, turns, radius, interp)
+        if built:
+            return distinct(built, taken)[:3]
     if a.head_class == "building" and a.head_subtype:
         used = _of_use(sws, a, around, turns, radius, interp)
         if used:
@@ -88,6 +92,46 @@ def resolve_generic(sws: StructuredWorldState, a: ParsedAnchor,
             near = [o for _d, o in sorted(out.values(), key=lambda t: (t[0], t[1].id))]
             return distinct(near, taken)[:3]
     return []
+
+
+def _structure_of(a: ParsedAnchor) -> str:
+    """The anchor's head noun, singular ("the railway station clock towers": tower)."""
+    w = a.phrase.lower().split()[-1] if a.phrase.strip() else ""
+    return w[:-1] if w.endswith("s") and not w.endswith("ss") else w
+
+
+def _of_structure(sws: StructuredWorldState, a: ParsedAnchor, around: Sequence[WorldObject],
+                  turns: list[int], radius: float,
+                  interp: Interpretation | None) -> list[WorldObject]:
+    """"the clock tower", "the tower": a structure the map tags man_made=<noun> is that structure
+    whatever else the map says of it (a building part, so no building; a building=tower; a bare
+    man_made=tower): the nearest objects tagged so, or building=<noun>, or with a
+    <noun>:type, of any class, those whose type is said first (tower:type=clock for "the
+    clock tower"). None when the map tags no man_made=<noun> there (a house is never man_made:
+    "the house" stays any building)."""
+    w = _structure_of(a)
+    if not w.isalpha():
+        return []
+    said = set(a.phrase.lower().split())
+    out: dict[str, tuple[int, float, WorldObject]] = {}
+    made = False
+    for anchor in around[:12]:
+        reach = max(radius, place_reach(anchor) or 0.0)
+        for tags in ({"man_made": w}, {"building": w}, [f"{w}:type"]):
+            turns[0] += 1
+            for o, s in find_objects(sws, near=anchor.id, within_m=reach, tags=tags,
+                                     limit=10):
+                if o.id == anchor.id or not not_the_kind_sought(a, o, interp):
+                    continue
+                made = made or o.tags.get("man_made") == w
+                kinds = (o.tags.get(f"{w}:type") or "").split(";")
+                typed = 0 if any(k and set(k.split("_")) <= said for k in kinds) else 1
+                d = s.distance_m or 0.0
+                if o.id not in out or (typed, d) < out[o.id][:2]:
+                    out[o.id] = (typed, d, o)
+    if not made:
+        return []
+    return [o for _t, _d, o in sorted(out.values(), key=lambda t: (t[0], t[1], t[2].id))]
 
 
 USE_LIMIT = 40  # objects of any class looked at around each named anchor for a use

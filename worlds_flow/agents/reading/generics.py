@@ -17,6 +17,7 @@ from worlds_flow.agents.reading.words import (
     known,
     name_head,
     object_word,
+    verb_or_adverb,
 )
 
 NO_MENTION_BEFORE = {"empty", "free", "vacant"}  # "an empty lot": a free parking spot
@@ -152,12 +153,15 @@ class GenericPhrases:
                 head_cls = ow[0]
                 use_noun: tuple[str, str | None] | None = None  # "the school building"
                 while end < len(toks):
-                    nxt = self._compound(end) or (object_word(toks[end].low), 1)
+                    # "the railway station clock tower": a word outside the vocabulary
+                    # qualifies the noun after it; the earlier nouns say whose it is, no use
+                    q = 1 if self._qualifier_at(end) else 0
+                    nxt = self._compound(end + q) or (object_word(toks[end + q].low), 1)
                     if nxt[0] is None or toks[end].cap and not toks[k].cap:
                         break
-                    mods.extend(x.low for x in toks[k:end])
-                    use_noun = head_cls
-                    k, end, head_cls = end, end + nxt[1], nxt[0]
+                    mods.extend(x.low for x in toks[k:end + q])
+                    use_noun = None if q else head_cls
+                    k, end, head_cls = end + q, end + q + nxt[1], nxt[0]
                 if use_noun is not None and toks[end - 1].low in _SITE_NOUNS or \
                         use_noun in _KINDS_BEFORE_A_NOUN:
                     head_cls = use_noun  # "the school grounds": the school's mapped area
@@ -225,6 +229,17 @@ class GenericPhrases:
             mods.append(t.low)
             k += 1
         return None
+
+    def _qualifier_at(self, j: int) -> bool:
+        """A lower-case word outside the vocabulary right before an object noun, after one
+        ("station clock tower", "museum gift shop"): it qualifies that noun, so the noun
+        phrase goes on to it; not a name, a verb or adverb (`verb_or_adverb`) or a relation."""
+        toks = self.toks
+        if j + 1 >= len(toks) or toks[j].cap or toks[j].punct or toks[j + 1].cap or \
+                not toks[j].low.isalpha() or known(toks[j].low) or \
+                verb_or_adverb(toks[j].low) or self.in_relation(j):
+            return False
+        return (self._compound(j + 1) or (object_word(toks[j + 1].low), 1))[0] is not None
 
     def _owner_of_site(self, k: int) -> tuple[str, str | None] | None:
         """"a primary school's grounds": an object noun's possessive before a noun of its land

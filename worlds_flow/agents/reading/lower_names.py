@@ -10,7 +10,13 @@ from worlds_flow.agents.reading import vocab as V
 from worlds_flow.agents.reading.generics import GenericPhrases, Mention
 from worlds_flow.agents.reading.streets import abbreviated_street_at, lower_leading_name_end
 from worlds_flow.agents.reading.tokens import Tok
-from worlds_flow.agents.reading.words import colour_of, known, name_head, object_word
+from worlds_flow.agents.reading.words import (
+    colour_of,
+    known,
+    name_head,
+    object_word,
+    verb_or_adverb,
+)
 
 # Road heads that end a lower-case name ("leslie road"); verbs and common words ("walk north",
 # "the way", "close to") only end a capitalised one.
@@ -19,11 +25,6 @@ _LOWER_ROAD_HEADS = {"road", "roads", "street", "streets", "lane", "avenue", "av
                      "drive", "grove"}
 # Words after "close" that make it the adjective ("close to", "close by"), not a Close.
 _CLOSE_ADVERBS = {"to", "by", "together", "enough", "up", "behind", "beside"}
-
-
-def verb_or_adverb(low: str) -> bool:
-    """An English participle or adverb ("counting", "-ly"): it follows a name, never ends one."""
-    return len(low) > 4 and low.endswith(("ing", "ly"))
 
 
 # What a lone lower-case name follows: an article, or the last word of a relation phrase

@@ -23,7 +23,6 @@ from worlds_flow.agents.reading.generics import (
     Mention,
     span_text,
 )
-from worlds_flow.agents.reading.lower_names import verb_or_adverb
 from worlds_flow.agents.reading.name_heads import NAME_HEADS, ROAD_HEADS
 from worlds_flow.agents.reading.name_links import (
     CONNECTORS,
@@ -49,6 +48,7 @@ from worlds_flow.agents.reading.words import (
     name_head,
     object_word,
     route_verb,
+    verb_or_adverb,
 )
 
 # Object nouns that close a titled name all the same ("the Memorial Hall" is a name, as it

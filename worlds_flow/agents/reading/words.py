@@ -141,6 +141,11 @@ def known(low: str) -> bool:
             or low in V.DIRECTIONS)
 
 
+def verb_or_adverb(low: str) -> bool:
+    """An English participle or adverb ("counting", "-ly"): it follows a name, never ends one."""
+    return len(low) > 4 and low.endswith(("ing", "ly"))
+
+
 @lru_cache(maxsize=4096)
 def name_head(low: str) -> tuple[str, str | None] | None:
     """(class, subtype) a proper name ending in this word has ("Road", "Church", "Hotel")."""
