@@ -66,9 +66,13 @@ def test_an_object_noun_between_name_and_noun_is_another_thing() -> None:
     from worlds_flow.agents.heuristic_ground import _named_before_its_noun
 
     museum = mapped("n:m", Point(0, 0), {"tourism": "museum", "name": "Orrin Vale"})
-    assert _named_before_its_noun("orrin vale", "orrin vale art museum".split(), museum)
-    assert not _named_before_its_noun("orrin vale", "orrin vale hall museum".split(), museum)
-    assert not _named_before_its_noun("orrin vale", "orrin vale art gallery".split(), museum)
+
+    def named(words: str) -> bool:
+        return _named_before_its_noun("orrin vale", words.split(), museum)
+
+    assert named("orrin vale art museum")
+    assert not named("orrin vale hall museum")
+    assert not named("orrin vale art gallery")  # (a gallery is no museum)
 
 
 @pytest.mark.parametrize("text", [

@@ -112,6 +112,9 @@ def _of_structure(sws: StructuredWorldState, a: ParsedAnchor, around: Sequence[W
     w = _structure_of(a)
     if not w.isalpha():
         return []
+    turns[0] += 1  # (one look whether the map tags the structure at all, before any near it)
+    if not find_objects(sws, tags={"man_made": w}, limit=1):
+        return []
     said = set(a.phrase.lower().split())
     out: dict[str, tuple[int, float, WorldObject]] = {}
     made = False
