@@ -11,6 +11,7 @@ from __future__ import annotations
 from worlds_flow.agents.reading import vocab as V
 from worlds_flow.agents.reading.attributes import names_roof
 from worlds_flow.agents.reading.generics import Mention
+from worlds_flow.agents.reading.ordinals import GROUP_UNITS
 from worlds_flow.agents.reading.others import OtherSentenceReader
 from worlds_flow.agents.reading.relations import RelOcc
 from worlds_flow.agents.reading.sentence import (
@@ -312,6 +313,10 @@ class AnchorReader(OtherSentenceReader):
                     continue
                 if prev == "," and m.start >= 2 and any(f.mention.end == m.start - 1
                                                         for f in self.s.anchors):
+                    if m.cls == "road" and _ends_clause(sp, m):
+                        # "outside the Boots, Elm Road": the street the place (and so the
+                        # target) is on, written as an address
+                        self._add(Found(m, "along"))
                     continue
                 if self._holds_the_vehicle(sp, m):
                     self._add(Found(m, "in_parking_of"))  # "..., Costco lot off Route 9"
@@ -319,6 +324,9 @@ class AnchorReader(OtherSentenceReader):
                 if prev == ":" and m.cls == "road" and sp.toks[0].low in V.ROAD_LABELS:
                     self._add(Found(m, "along"))  # "Street: Bridgewater Way"
                     continue
+                if prev == "," and m.cls == "road" and _ends_clause(sp, m):
+                    self._add(Found(m, "along"))  # "Black car parked by X, Tockwith Street":
+                    continue  # a street set off at the end is the one the target is on
                 self._add(Found(m, "near", weak=True))
 
     def ordinals(self) -> None:
@@ -330,6 +338,13 @@ class AnchorReader(OtherSentenceReader):
                     anchor = next((f.mention for f in reversed(self.s.anchors)
                                    if f.mention in sp.mentions and f.mention.end <= o.start),
                                   anchor)
+                if anchor is not None and anchor.kind == "generic" and not anchor.vehicle and \
+                        o.unit not in GROUP_UNITS and not self.target_ref(anchor) and \
+                        not any(f.mention is anchor for f in self.s.anchors):
+                    # "counting from the chapel end", "third tree in from the gate": where the
+                    # count runs from locates the target (a name is an anchor already); a
+                    # count of rows from X puts the row, not the target, by X
+                    self.s.anchors.append(Found(anchor, "near"))
                 if anchor is None and o.anchor_tok is not None:
                     anchor = next((m for m in sp.mentions if m.start >= o.anchor_tok), None)
                 self.s.ordinals.append((o, anchor))
@@ -359,6 +374,12 @@ class AnchorReader(OtherSentenceReader):
                     # target's; so is a roof said after a name, which needs no description
                     # to pick its object: "the building next to X that has a green roof")
                 self.s.with_words.append(words)
+
+
+def _ends_clause(sp: SentenceParse, m: Mention) -> bool:
+    """m ends its sentence or its comma's clause ("..., Elm Road." / "..., Elm Road, the red
+    one")."""
+    return m.end >= len(sp.toks) or sp.toks[m.end].low in (".", "!", "?", ",", ";")
 
 
 def _features_after(sp: SentenceParse, end: int) -> list[tuple[int, int]]:

@@ -7,6 +7,7 @@ from __future__ import annotations
 
 DETERMINERS = {"a", "an", "the", "this", "that", "these", "those", "my", "your", "its", "their",
                "his", "her", "our", "another", "one", "some", "any", "each", "every", "said"}
+OWNERS = {"my", "our", "your", "his", "her", "their"}  # determiners that say whose it is
 PRONOUNS = {"it", "them", "they", "this", "these", "those", "itself"}
 # Verbs that set a look-alike aside ("skip the huge stadium pitch; the nearest one ... is the
 # target"): what they take is not sought, nor is its measure the target's

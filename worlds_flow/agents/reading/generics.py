@@ -9,6 +9,8 @@ from collections.abc import Callable
 from dataclasses import dataclass, field
 
 from worlds_flow.agents.reading import vocab as V
+from worlds_flow.agents.reading.discourse import OWNERS
+from worlds_flow.agents.reading.nouns import CAR_MODELS
 from worlds_flow.agents.reading.streets import house_number_at
 from worlds_flow.agents.reading.tokens import Tok
 from worlds_flow.agents.reading.words import (
@@ -17,6 +19,7 @@ from worlds_flow.agents.reading.words import (
     known,
     name_head,
     object_word,
+    verb_or_adverb,
 )
 
 NO_MENTION_BEFORE = {"empty", "free", "vacant"}  # "an empty lot": a free parking spot
@@ -67,16 +70,15 @@ class Mention:
         return first is None or first[0] not in (other.cls, "vehicle")
 
 
-_OWNERS = {"my", "our", "your", "his", "her", "their"}
 _RAIL_PAIRS = {"tracks", "rails"}  # "the railway tracks": the rails of one line, no count
 
 
 def _make(t: Tok, det: str | None, mods: list[str]) -> tuple[str, str | None] | None:
     """A car typed by its make in lower case ("silver toyota", "my vw"): a car, when a colour or
     an owner says so ("past the ford" is a river crossing; a capitalised make is a name's)."""
-    if t.cap or t.low not in V.CAR_MAKES:
+    if t.cap or t.low not in V.CAR_MAKES and t.low not in CAR_MODELS:
         return None
-    said = det in _OWNERS or bool(mods) and colour_of(mods[-1]) is not None
+    said = det in OWNERS or bool(mods) and colour_of(mods[-1]) is not None
     return ("vehicle", "car") if said else None
 
 
@@ -152,12 +154,15 @@ class GenericPhrases:
                 head_cls = ow[0]
                 use_noun: tuple[str, str | None] | None = None  # "the school building"
                 while end < len(toks):
-                    nxt = self._compound(end) or (object_word(toks[end].low), 1)
+                    # "the railway station clock tower": a word outside the vocabulary
+                    # qualifies the noun after it; the earlier nouns say whose it is, no use
+                    q = 1 if self._qualifier_at(end) else 0
+                    nxt = self._compound(end + q) or (object_word(toks[end + q].low), 1)
                     if nxt[0] is None or toks[end].cap and not toks[k].cap:
                         break
-                    mods.extend(x.low for x in toks[k:end])
-                    use_noun = head_cls
-                    k, end, head_cls = end, end + nxt[1], nxt[0]
+                    mods.extend(x.low for x in toks[k:end + q])
+                    use_noun = None if q else head_cls
+                    k, end, head_cls = end + q, end + q + nxt[1], nxt[0]
                 if use_noun is not None and toks[end - 1].low in _SITE_NOUNS or \
                         use_noun in _KINDS_BEFORE_A_NOUN:
                     head_cls = use_noun  # "the school grounds": the school's mapped area
@@ -226,6 +231,17 @@ class GenericPhrases:
             k += 1
         return None
 
+    def _qualifier_at(self, j: int) -> bool:
+        """A lower-case word outside the vocabulary right before an object noun, after one
+        ("station clock tower", "museum gift shop"): it qualifies that noun, so the noun
+        phrase goes on to it; not a name, a verb or adverb (`verb_or_adverb`) or a relation."""
+        toks = self.toks
+        if j + 1 >= len(toks) or toks[j].cap or toks[j].punct or toks[j + 1].cap or \
+                not toks[j].low.isalpha() or known(toks[j].low) or \
+                verb_or_adverb(toks[j].low) or self.in_relation(j):
+            return False
+        return (self._compound(j + 1) or (object_word(toks[j + 1].low), 1))[0] is not None
+
     def _owner_of_site(self, k: int) -> tuple[str, str | None] | None:
         """"a primary school's grounds": an object noun's possessive before a noun of its land
         names that object's own area, as "the school grounds" does (not grass of a place)."""
@@ -291,8 +307,9 @@ class GenericPhrases:
             return True  # "between the bowling green and Ulverley Street", not "green and white"
         if nxt.low in ("and", "or", "one", "ones") or is_modifier_word(nxt.low) or \
                 self._compound(k) or object_word(nxt.low) is not None or \
-                nxt.low in V.FEATURE_NOUNS or nxt.low in V.PART_NOUNS:
-            return False  # "the green space", "the green roof", "the green one"
+                nxt.low in V.FEATURE_NOUNS or nxt.low in V.PART_NOUNS or \
+                nxt.low in V.CAR_MAKES or nxt.low in CAR_MODELS:
+            return False  # "the green space", "the green roof", "the green one", "a green Mini"
         return nxt.punct or self.rel_start(k + 1) or nxt.low in V.COMMON or nxt.cap
 
     def _another_place_after(self, k: int) -> bool:

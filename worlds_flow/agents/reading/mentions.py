@@ -17,13 +17,13 @@ from __future__ import annotations
 import re
 
 from worlds_flow.agents.reading import vocab as V
+from worlds_flow.agents.reading.discourse import OWNERS
 from worlds_flow.agents.reading.faiths import opens_a_faith
 from worlds_flow.agents.reading.generics import (
     NO_MENTION_BEFORE,
     Mention,
     span_text,
 )
-from worlds_flow.agents.reading.lower_names import verb_or_adverb
 from worlds_flow.agents.reading.name_heads import NAME_HEADS, ROAD_HEADS
 from worlds_flow.agents.reading.name_links import (
     CONNECTORS,
@@ -32,6 +32,7 @@ from worlds_flow.agents.reading.name_links import (
     ROMANCE_LINKS,
     NameLinks,
 )
+from worlds_flow.agents.reading.nouns import CAR_MODELS
 from worlds_flow.agents.reading.streets import (
     compound_head,
     core_end,
@@ -49,6 +50,7 @@ from worlds_flow.agents.reading.words import (
     name_head,
     object_word,
     route_verb,
+    verb_or_adverb,
 )
 
 # Object nouns that close a titled name all the same ("the Memorial Hall" is a name, as it
@@ -246,6 +248,10 @@ class Chunker(NameLinks):
             # lower case, not a place of it ("City Road", "the City of London School" are names)
         words = [t.low for t in toks[i:j]]
         make = next((k for k in range(i, j) if words[k - i] in V.CAR_MAKES), None)
+        if make is None and words[-1] in CAR_MODELS and (
+                any(colour_of(w) is not None for w in words[:-1]) or i > 0 and (
+                    colour_of(toks[i - 1].low) is not None or toks[i - 1].low in OWNERS)):
+            make = j - 1  # "a green Mini", "Silver Corsa": a model after a colour is a car
         if make is not None and all(is_modifier_word(w) for w in words[:make - i]) and all(
                 toks[k].cap for k in range(make, j)):
             # "Grey Honda Civic", "a red Ford": a car named by its make (and model)
@@ -253,8 +259,11 @@ class Chunker(NameLinks):
             while a > 0 and not toks[a - 1].cap and is_modifier_word(toks[a - 1].low) and \
                     toks[a - 1].low not in V.DETERMINERS:
                 a -= 1
-            return Mention(a, j, "generic", span_text(self.text, toks, a, j), "vehicle", "car",
-                           None, [t.low for t in toks[a:make]], words[-1])
+            # its article is the mention's, as a generic's is ("..., a green Ford": an
+            # apposition restating the car sought)
+            det = toks[a - 1].low if a > 0 and toks[a - 1].low in V.DETERMINERS else None
+            return Mention(a - (det is not None), j, "generic", span_text(self.text, toks, a, j),
+                           "vehicle", "car", det, [t.low for t in toks[a:make]], words[-1])
         sentence_first = i == 0 or toks[i - 1].low in {".", "!", "?", ":", ";"}
         pair = words if len(words) == 2 else (
             [words[0], toks[j].low] if len(words) == 1 and j < len(toks) else [])
