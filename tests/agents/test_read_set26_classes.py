@@ -183,3 +183,14 @@ def test_a_street_written_as_an_address_after_a_place_is_kept(text: str) -> None
 def test_a_count_of_any_noun_along_a_way_is_an_ordinal(text: str, n: int) -> None:
     """Before: only the unit words ("house", "car") counted along a way; "cottage" gave none."""
     assert (n, None) in _counts(text), _counts(text)
+
+
+@pytest.mark.parametrize("text", [
+    "Go down Elm Road and turn left onto Mill Lane. The red van is parked on that road.",
+    "Come down Elm Road from the church and turn off into Mill Lane. The little car park is on "
+    "that street.",
+])
+def test_the_road_a_way_turns_into_is_the_one_said_again(text: str) -> None:
+    """Before: "that road" / "that street" stayed a generic road (and "Come down X" opened no
+    way), so the road turned into was lost."""
+    assert ("Mill Lane", "along") in flat_anchors(text), flat_anchors(text)

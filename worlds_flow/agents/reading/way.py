@@ -28,8 +28,9 @@ def opens_a_way(sp: SentenceParse) -> bool:
     its start perhaps said first ("From X turn into Y", "From the station, walk north")."""
     if not sp.toks:
         return False
-    if sp.toks[0].low in V.ROUTE_VERBS:
-        return True
+    if sp.toks[0].low in V.ROUTE_VERBS or sp.toks[0].low == "come" and len(sp.toks) > 1 and \
+            sp.toks[1].low in ("down", "along", "up", "over", "through", "past", "round"):
+        return True  # "Come down X from Y and turn into Z": a way, as "Go down X" is
     start = mention_at(sp, 1) if sp.toks[0].low == "from" else None
     if start is None:
         return False
@@ -154,9 +155,22 @@ def way_anchors(sp: SentenceParse) -> list[Found]:
                 out.append(Found(obj, "at_corner_of", second=end))
             elif end is not None:
                 out.append(Found(end, "near"))
+        elif r.relation in ("inside", "on") and obj.cls == "road" and _turned_into(sp, r):
+            out.append(Found(obj, "along"))  # "... and turn off into Y. The car park is on
+            # that street": the way goes on along Y
         elif direction_from(sp, r, obj) is not None:
             out.append(Found(obj, direction_from(sp, r, obj) or "near"))
     return out
+
+
+_TURNS = ("turn", "turns", "turning", "turned")
+
+
+def _turned_into(sp: SentenceParse, r: RelOcc) -> bool:
+    """"turn into Y", "turn off onto Y", "turn left into Y": the road the way turns into."""
+    low = [t.low for t in sp.toks[max(0, r.start - 2):r.start]]
+    return bool(low) and (low[-1] in _TURNS or len(low) == 2 and low[0] in _TURNS and low[1] in (
+        "off", "left", "right"))
 
 
 def first_met(sp: SentenceParse, t: Mention) -> bool:
