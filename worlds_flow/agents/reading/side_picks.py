@@ -1,16 +1,26 @@
 """The member of a group of look-alikes picked by where it lies (issue 11): "the western one",
-"the one further north", "the one in the north"; and a look-alike ruled out that way ("not the
-one further south", "not the southern one"), which picks the member that lies farthest the
-other way, the only other one of the two the words compare."""
+"the north one", "the left one", "the one further north", "the one in the north"; and a
+look-alike ruled out that way ("not the one further south", "not the southern one"), which
+picks the member that lies farthest the other way, the only other one of the two the words
+compare."""
 
 from __future__ import annotations
 
 from worlds_flow.agents.reading import vocab as V
 
 _COMPASS = ("north", "south", "east", "west")
-_OPPOSITE = {"north": "south", "south": "north", "east": "west", "west": "east"}
+_OPPOSITE = {"north": "south", "south": "north", "east": "west", "west": "east", "left": "right",
+             "right": "left"}
 _FURTHER = ("further", "farther", "more")
 _IN = ("in", "to", "on", "at")
+# Bare side words that pick one of a group before "one" ("the north one", "the left one"): the
+# compass point or hand is the side it lies on, as "the northern one" says
+_BARE_SIDES = {**{c: c for c in _COMPASS}, "left": "left", "right": "right"}
+
+
+def picks_a_side(word: str) -> bool:
+    """A word that names the side of a pick before "one" ("western", "north", "left")."""
+    return word in V.SIDE_ADJECTIVES or word in _BARE_SIDES
 
 
 def side_pick(low: list[str], i: int) -> tuple[str, int, int] | None:
@@ -21,8 +31,10 @@ def side_pick(low: list[str], i: int) -> tuple[str, int, int] | None:
         return None
     w = low[i]
     side = end = None
-    if w in V.SIDE_ADJECTIVES and low[i + 1:i + 2] in (["one"], ["ones"]):
-        side, end = V.SIDE_ADJECTIVES[w], i + 2
+    if w in ("left", "right") and i > 1 and low[i - 2] in ("is", "'s", "was", "be"):
+        return None  # "it is the right one": the one meant, no side
+    if picks_a_side(w) and low[i + 1:i + 2] in (["one"], ["ones"]):
+        side, end = V.SIDE_ADJECTIVES.get(w) or _BARE_SIDES[w], i + 2
     elif w in ("one", "ones"):
         nxt = low[i + 1:i + 4]
         if len(nxt) >= 2 and nxt[0] in _FURTHER and nxt[1] in _COMPASS:

@@ -12,6 +12,7 @@ from worlds_flow.agents.reading import vocab as V
 from worlds_flow.agents.reading.generics import Mention
 from worlds_flow.agents.reading.objects import ObjectReader
 from worlds_flow.agents.reading.sentence import Found, SentenceParse, mention_at, norm_relation
+from worlds_flow.agents.reading.side_picks import picks_a_side
 from worlds_flow.agents.reading.words import is_modifier_word, route_verb
 
 # Verbs by which a named place holds objects ("X has several courts")
@@ -23,7 +24,7 @@ _PIECES = {"pieces", "parts", "sections", "halves", "bits", "polygons", "areas",
 def _picks_by(word: str) -> bool:
     """A word that picks one of a group before "one" ("the smaller one", "the western one")."""
     return word in V.SUPERLATIVE_WORDS or word in V.COMPARATIVE_WORDS or \
-        word in V.EXTREME_WORDS or word in V.SIDE_ADJECTIVES
+        word in V.EXTREME_WORDS or picks_a_side(word)
 
 
 # Quantities said before the objects a place holds ("X has lots of lawns", "a couple of
