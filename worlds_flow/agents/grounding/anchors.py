@@ -351,11 +351,13 @@ def _with_class_word(parse: Parse, want: str, anchor_objects: dict[str, list[Wor
 
 def named_target(instruction: str, anchors: Sequence[ParsedAnchor]) -> ParsedAnchor | None:
     """The named anchor the description opens with ("Lasipalatsi on Postikatu", "Find the
-    Erzbischöfliche Finanzkammer, a six-storey building ..."): the target's own name."""
+    Erzbischöfliche Finanzkammer, a six-storey building ..."): the target's own name. Not a
+    name the reading places the target inside ("The X has two towers. Go to the north one."):
+    what holds the target is another object."""
     low = instruction.lower()
     best: tuple[int, ParsedAnchor] | None = None
     for a in anchors:
-        if not a.named:
+        if not a.named or a.relation == "inside":
             continue
         i = low.find(a.phrase.lower())
         if i < 0:
