@@ -1,6 +1,7 @@
 """Reading classes of issue 11 (blind munich-unseen-v6): a pick of one of the objects a named
-place holds by a bare side word ("Go to the north one", "the left one"). Invented sentences
-and names."""
+place holds by a bare side word ("Go to the north one", "the left one"), and the place that
+holds them no named target; a terse label of lower-case names ("kettlewick, ashby"). Invented
+sentences, names and maps."""
 
 from __future__ import annotations
 
@@ -49,6 +50,49 @@ def test_the_place_holding_the_picked_objects_is_no_named_target() -> None:
         building("osm:way/4", box(100, 0, 130, 30)),
     ], "elmchurch001")
     text = "The Elm Church has two towers. Go to the north one."
+    interp, parse = interpret(text)
+    g = ground(interp, parse, sws, seed=0, instruction=text)
+    assert g.candidates and g.candidates[0].object_id == "osm:way/2", g.candidates
+
+
+@pytest.mark.parametrize(("text", "first", "place"), [
+    ("kettlewick, ashby", "kettlewick", "ashby"),
+    ("kettlewick, ashby.", "kettlewick", "ashby"),
+    ("Kettlewick, Ashby", "Kettlewick", "Ashby"),
+    ("Kettlewick Fountain, Ashby Square", "Kettlewick Fountain", "Ashby Square"),
+])
+def test_a_terse_label_of_names_names_the_target_then_its_place(text: str, first: str,
+                                                                place: str) -> None:
+    """Before: "kettlewick, ashby" (no vocabulary word, lower case) read no name at all, and a
+    second name after a comma was dropped as a restatement of the first; the first name is
+    the target's own, each later one a place it is at."""
+    interp, _ = interpret(text)
+    assert interp.target_name == first, interp
+    assert place in [a.phrase for a in interp.anchors], interp
+
+
+def test_a_lower_case_sentence_with_vocabulary_words_opens_no_name() -> None:
+    """Guard: "hey, could you take me to the tower" is no label of names ("hey" no name)."""
+    interp, _ = interpret("hey, could you take me to the tower")
+    assert interp.target_name is None and interp.target_class == "building", interp
+
+
+def test_a_terse_label_of_names_grounds_the_first_name_in_the_place() -> None:
+    """Before: "kettlewick, ashby" had no target class and no anchor (unresolved); the object
+    the map names Kettlewick, in the square Ashby, is the target."""
+    from shapely.geometry import Point, box
+
+    from tests.agents.invented_maps import mapped, world
+    from worlds_flow.agents.heuristic_ground import ground
+
+    sws = world([
+        mapped("osm:way/1", box(0, 0, 80, 60), {"place": "square", "highway": "pedestrian",
+                                                "area": "yes", "name": "Ashby"}),
+        mapped("osm:way/2", Point(40, 30).buffer(3), {"amenity": "fountain",
+                                                      "name": "Kettlewick"}),
+        mapped("osm:way/3", Point(300, 30).buffer(3), {"amenity": "fountain"}),
+    ], "ashby0000001")
+    text = "kettlewick, ashby"
     interp, parse = interpret(text)
     g = ground(interp, parse, sws, seed=0, instruction=text)
     assert g.candidates and g.candidates[0].object_id == "osm:way/2", g.candidates

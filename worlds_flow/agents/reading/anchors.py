@@ -313,7 +313,11 @@ class AnchorReader(OtherSentenceReader):
                     continue
                 if prev == "," and m.start >= 2 and any(f.mention.end == m.start - 1
                                                         for f in self.s.anchors):
-                    if m.cls == "road" and _ends_clause(sp, m):
+                    if _names_listed(sp):
+                        # "fischbrunnen, marienplatz": a label of names only, the target's
+                        # own first, then the place it is at (no restatement of the first)
+                        self._add(Found(m, norm_relation("at", m, self.s.target)))
+                    elif m.cls == "road" and _ends_clause(sp, m):
                         # "outside the Boots, Elm Road": the street the place (and so the
                         # target) is on, written as an address
                         self._add(Found(m, "along"))
@@ -374,6 +378,20 @@ class AnchorReader(OtherSentenceReader):
                     # target's; so is a roof said after a name, which needs no description
                     # to pick its object: "the building next to X that has a green roof")
                 self.s.with_words.append(words)
+
+
+def _names_listed(sp: SentenceParse) -> bool:
+    """A terse label of names set apart by commas, nothing else ("Fischbrunnen, Marienplatz",
+    "kettlewick, ashby."): no relation, no verb, each item one name."""
+    toks, j = sp.toks, 0
+    if sp.relations or len(sp.mentions) < 2:
+        return False
+    for m in sp.mentions:
+        if m.kind != "name" or m.start not in (j, j + 1) or (
+                m.start == j + 1 and toks[j].low not in ((",", "the") if j else ("the",))):
+            return False
+        j = m.end
+    return j == len(toks) or j + 1 == len(toks) and toks[j].low == "."
 
 
 def _ends_clause(sp: SentenceParse, m: Mention) -> bool:

@@ -125,7 +125,8 @@ class LowerNames(GenericPhrases):
         words joined by "and" are one name ("at the back of the fox and hounds"), as pubs are
         named."""
         toks = self.toks
-        if i == 0 or toks[i - 1].low not in _BEFORE_LONE_NAME or self.text != self.text.lower():
+        if self.text != self.text.lower() or not (
+                i and toks[i - 1].low in _BEFORE_LONE_NAME or self._terse_names(i)):
             return None
         j = i
         between = [t.low for t in toks[max(0, i - 3):i]]  # "between the aldi and lidl" is two
@@ -143,6 +144,14 @@ class LowerNames(GenericPhrases):
             toks[i - 1].low == "the" and _lot_noun_at(toks, j)
             and not any(t.low in _LOT_KINDS for t in toks[i:j]))
         return j if j > i and done else None
+
+    def _terse_names(self, i: int) -> bool:
+        """"fischbrunnen, marienplatz": a terse text of lower-case names set apart by commas,
+        no word of the vocabulary in it, opens a name at its start and after each comma (the
+        first the target's own, the rest its places: grounding keeps those the map names)."""
+        toks = self.toks
+        return (i == 0 or toks[i - 1].low == ",") and all(
+            t.punct and t.low in (",", ".") or self._outside_vocabulary(t.low) for t in toks)
 
     @staticmethod
     def _outside_vocabulary(w: str) -> bool:
