@@ -96,3 +96,48 @@ def test_a_terse_label_of_names_grounds_the_first_name_in_the_place() -> None:
     interp, parse = interpret(text)
     g = ground(interp, parse, sws, seed=0, instruction=text)
     assert g.candidates and g.candidates[0].object_id == "osm:way/2", g.candidates
+
+
+@pytest.mark.parametrize("text", [
+    "hey, could you take me to the Kettlewick? the church just off Ashby Square",
+    "Take me to the Kettlewick. The church just off Ashby Square.",
+    "Find Kettlewick. The old church just off Ashby Square.",
+])
+def test_a_named_target_restated_by_a_fragment_takes_its_class(text: str) -> None:
+    """Before: a name of no class, then a verbless "the church just off X", left the target
+    with no class (or the church with the name dropped); the fragment restates the named
+    target: its noun gives the class, the name stays the target's."""
+    interp, _ = interpret(text)
+    assert interp.target_class == "place_of_worship", interp
+    assert interp.target_name == "Kettlewick", interp
+    assert [a.phrase for a in interp.anchors] == ["Ashby Square"], interp
+
+
+def test_a_fragment_about_another_object_by_the_name_is_no_restatement() -> None:
+    """Guard: "Kettlewick is on the corner. The narrow building next door." states where the
+    name is: the building next door is another object, not Kettlewick."""
+    interp, _ = interpret("Kettlewick is on the corner. The narrow building next door.")
+    assert interp.target_name != "Kettlewick" or interp.target_class != "building", interp
+
+
+def test_the_restated_class_picks_among_the_objects_of_that_name() -> None:
+    """Before: "Kettlewick" matched both a church (its local name) and a tower part named so;
+    with no class the part ranked first. The church the fragment says is the target."""
+    from shapely.geometry import box
+
+    from tests.agents.invented_maps import mapped, world
+    from worlds_flow.agents.heuristic_ground import ground
+
+    sws = world([
+        mapped("osm:way/1", box(0, 0, 80, 60), {"place": "square", "highway": "pedestrian",
+                                                "area": "yes", "name": "Ashby Square"}),
+        mapped("osm:way/2", box(90, 0, 130, 50), {"amenity": "place_of_worship",
+                                                  "building": "church", "name": "St. Ann",
+                                                  "loc_name": "Kettlewick"}),
+        mapped("osm:way/3", box(90, 50, 98, 58), {"building:part": "tower",
+                                                  "name": "Kettlewick"}),
+    ], "kettle000001")
+    text = "hey, could you take me to the Kettlewick? the church just off Ashby Square"
+    interp, parse = interpret(text)
+    g = ground(interp, parse, sws, seed=0, instruction=text)
+    assert g.candidates and g.candidates[0].object_id == "osm:way/2", g.candidates

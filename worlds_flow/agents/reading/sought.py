@@ -264,6 +264,13 @@ class TargetReader(NamedWholeReader):
             if held is None and (self._contents_of_named(sp, si) or self._thing_on_named(sp, si)
                                  or self._place_before_colon(sp, si, cands)):
                 return
+            if held is not None and cands and _restates(sp, cands[0]) and \
+                    self._said_of_nothing_else(sp, held):
+                # "... take me to the Alter Peter? the church just off X": a verbless "the
+                # <noun> ..." after the name says what the named target is (its class)
+                self.s.target, self.s.target_sent = cands[0], si
+                self.s.target_name = held[1]
+                return
             if held is not None and not (cands and (self._introduced(sp, cands[0]) or
                                                     opens_a_way(self.sp[held[0]]))):
                 continue
@@ -290,6 +297,16 @@ class TargetReader(NamedWholeReader):
         elif asked is not None:
             self.s.target_sent, self.s.target = asked
 
+    def _said_of_nothing_else(self, sp: SentenceParse, held: tuple[int, Mention]) -> bool:
+        """A fragment that restates the name held: the name's sentence states nothing of it
+        ("X is on the corner. The narrow building next door": a landmark, then another
+        object), and each relation of the fragment has an object of its own ("next door"
+        alone is next to the name)."""
+        name_sp = self.sp[held[0]]
+        if any(t.low in ("is", "are", "'s", "was") for t in name_sp.toks[held[1].end:]):
+            return False
+        return all(self._object_of(sp, r) is not None for r in sp.relations)
+
     def _meeting_point(self, sp: SentenceParse) -> Mention | None:
         """The place of "Meet (me/us) at/by/outside X": the description leads there."""
         toks = sp.toks
@@ -313,3 +330,16 @@ class TargetReader(NamedWholeReader):
         lead = [t.low for t in sp.toks[max(0, m.start - 2):m.start]]
         return lead[-1:] in (["there's"], ["see"], ["find"]) or lead == ["there", "is"] or \
             lead == ["there", "are"]
+
+
+# Words that make a sentence a clause of its own, no restating fragment ("The church is ...")
+_CLAUSE_WORDS = frozenset({"is", "are", "was", "were", "'s", "has", "have", "there", "it",
+                           "it's", "you", "we", "i", "go", "take", "find", "fly"})
+
+
+def _restates(sp: SentenceParse, m: Mention) -> bool:
+    """The sentence is a verbless fragment opening with "the <noun>" ("the church just off
+    Marienplatz"): it restates an object named before, with the class its noun says."""
+    low = [t.low for t in sp.toks]
+    return m.start == 0 and m.det == "the" and m.cls is not None and not m.vehicle and \
+        not any(w in _CLAUSE_WORDS or route_verb(w) for w in low)
