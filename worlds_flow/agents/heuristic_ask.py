@@ -10,7 +10,7 @@ count too: a map fact asked like a relation).
 from __future__ import annotations
 
 from worlds_flow.agents.geometric_requests import area_tag, geo_tag, has_geometric_check
-from worlds_flow.agents.geometry import square_and_its_roads
+from worlds_flow.agents.geometry import check_relation, square_and_its_roads
 from worlds_flow.agents.grounding.facts import (
     ALL_FACTS_BONUS,
     FACT_OK,
@@ -24,7 +24,8 @@ from worlds_flow.agents.grounding.facts import (
 from worlds_flow.agents.grounding.kinds import loosely_named, settled_against, subtype_fact
 from worlds_flow.agents.grounding.predicates import GROUP_NOTE, ranked_from
 from worlds_flow.agents.reading.nouns import USE_KINDS
-from worlds_flow.records import Anchor, Candidate, Interpretation, Request
+from worlds_flow.records import Anchor, Candidate, Interpretation, Outcome, Request
+from worlds_flow.sws.model import WorldObject
 from worlds_flow.sws.state import StructuredWorldState
 
 ASK_BAND = 0.35  # ask about candidates within this score of the leader
@@ -246,6 +247,13 @@ def ask(
             if rel not in ("between", "across_from", "at_corner_of") and \
                     square_and_its_roads([sws.get(i) for i in a.object_ids]):
                 ids = a.object_ids  # a square is its area and the roads that ring it
+            if len(ids) == 1 and len(a.object_ids) > 1 and not a.named and \
+                    rel not in ("between", "across_from", "at_corner_of"):
+                # "with six trees in it": any of the trees the phrase found will do, so the
+                # check names the one that bears the relation best for this candidate (as its
+                # map fact was taken), not the first found, which may lie in a look-alike
+                ids = (_best_for(obj, a.object_ids, rel, a.within_m if rel == "near" else None,
+                                 sws),)
             if rel in ("across_from", "at_corner_of") and a.second is not None and \
                     a.second.object_ids:
                 ids = a.object_ids[:9]  # [Y, X's segments] / [A, B's segments]: both places
@@ -277,3 +285,18 @@ def ask(
             # a look-alike with no verdict for one still open and fly to it.)
             del out[n_before:]
     return tuple(out)
+
+
+_OUTCOME_RANK = {Outcome.PASS: 2, Outcome.UNKNOWN: 1, Outcome.FAIL: 0}
+
+
+def _best_for(obj: WorldObject, ids: tuple[str, ...], rel: str, reach: float | None,
+              sws: StructuredWorldState) -> str:
+    """Of a generic anchor's objects, the one the relation holds best of for ``obj``: a pass
+    before an unknown before a fail, then the surer check, then the nearer object; the first
+    on a tie."""
+    def key(i: str) -> tuple[int, float, float]:
+        anchor = sws.get(i)
+        out, conf, _text = check_relation(obj, [anchor], rel, reach, sws)
+        return (-_OUTCOME_RANK.get(out, 0), -conf, float(obj.footprint.distance(anchor.footprint)))
+    return min(ids, key=key)
