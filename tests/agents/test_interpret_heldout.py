@@ -38,7 +38,8 @@ BLIND_SIZES = {"heldout3": 40, "heldout4": 40, "heldout5": 30, "heldout6": 30,
                "heldout15": 30, "heldout16": 30, "heldout17": 30,
                "heldout18": 30, "heldout19": 30, "heldout20": 30,
                "heldout21": 30, "heldout22": 30, "heldout23": 30,
-               "heldout24": 30, "heldout25": 30, "heldout26": 30}
+               "heldout24": 30, "heldout25": 30, "heldout26": 30,
+               "heldout27": 30}
 BLIND_SETS = tuple(BLIND_SIZES)
 
 
