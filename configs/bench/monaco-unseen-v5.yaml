@@ -18,7 +18,7 @@
 # same). No ordinal ("the second ...") was written: the fact schema has no ordinal to check it
 # with; no "at the end of" / "next door to" either (the pairs that read so on this map fail the
 # next_to / at_end_of checks or would be odd phrasing).
-# No target is of class building: ten are not buildings at all (gardens/parks 001, 004, 006, 007,
+# No target is of class building: eleven are not buildings at all (gardens/parks 001, 004, 006, 007,
 # 010, a dog park 008, a pedestrian promenade 002, a pond 011, two trees 012, 014, a tennis court
 # 013) and four are places of worship mapped as church buildings (000, 003, 005, 009); none is a
 # target of any earlier set on any map. target_xy is worlds_flow.geo.commitment_point(footprint)
