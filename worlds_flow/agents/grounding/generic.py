@@ -5,7 +5,7 @@ named anchors use as well (`gap_to`, `extent_rank`)."""
 from __future__ import annotations
 
 import random
-from collections.abc import Iterable, Sequence
+from collections.abc import Callable, Iterable, Sequence
 
 from worlds_flow.agents.geometry import place_reach
 from worlds_flow.agents.grounding.kinds import UMBRELLA_CLASSES, kin_of, uses_of
@@ -94,28 +94,38 @@ def resolve_generic(sws: StructuredWorldState, a: ParsedAnchor,
     return []
 
 
-def _structure_of(a: ParsedAnchor) -> str:
-    """The anchor's head noun, singular ("the railway station clock towers": tower)."""
-    w = a.phrase.lower().split()[-1] if a.phrase.strip() else ""
+def structure_noun(phrase: str) -> str:
+    """A phrase's head noun, singular ("the railway station clock towers": tower)."""
+    w = phrase.lower().split()[-1] if phrase.strip() else ""
     return w[:-1] if w.endswith("s") and not w.endswith("ss") else w
 
 
 def _of_structure(sws: StructuredWorldState, a: ParsedAnchor, around: Sequence[WorldObject],
                   turns: list[int], radius: float,
                   interp: Interpretation | None) -> list[WorldObject]:
-    """"the clock tower", "the tower": a structure the map tags man_made=<noun> is that structure
-    whatever else the map says of it (a building part, so no building; a building=tower; a bare
-    man_made=tower): the nearest objects tagged so, or building=<noun>, or with a
-    <noun>:type, of any class, those whose type is said first (tower:type=clock for "the
-    clock tower"). None when the map tags no man_made=<noun> there (a house is never man_made:
-    "the house" stays any building)."""
-    w = _structure_of(a)
-    if not w.isalpha():
+    """"the clock tower", "the tower": the structures of the anchor's noun around the named
+    anchors (`of_structure`), none of the kind sought (`not_the_kind_sought`)."""
+    return of_structure(sws, a.phrase, around, turns, radius,
+                        keep=lambda o: not_the_kind_sought(a, o, interp))
+
+
+def of_structure(sws: StructuredWorldState, phrase: str, around: Sequence[WorldObject],
+                 turns: list[int], radius: float,
+                 keep: Callable[[WorldObject], bool] = lambda _o: True) -> list[WorldObject]:
+    """A structure the map tags man_made=<noun> is that structure whatever else the map says of
+    it (a building part, so no building; a building=tower; a bare man_made=tower): the
+    nearest objects around ``around`` tagged so, or building=<noun>, or with a <noun>:type,
+    of any class, those whose type the phrase says first (tower:type=clock for "the clock
+    tower"). None when the map tags no man_made=<noun> there (a house is never
+    man_made: "the house" stays any building). One mechanism for an anchor of the word and for
+    a target of it (`pools.target_pool`)."""
+    w = structure_noun(phrase)
+    if not w.isalpha() or not around:
         return []
     turns[0] += 1  # (one look whether the map tags the structure at all, before any near it)
     if not find_objects(sws, tags={"man_made": w}, limit=1):
         return []
-    said = set(a.phrase.lower().split())
+    said = set(phrase.lower().split())
     out: dict[str, tuple[int, float, WorldObject]] = {}
     made = False
     for anchor in around[:12]:
@@ -124,7 +134,7 @@ def _of_structure(sws: StructuredWorldState, a: ParsedAnchor, around: Sequence[W
             turns[0] += 1
             for o, s in find_objects(sws, near=anchor.id, within_m=reach, tags=tags,
                                      limit=10):
-                if o.id == anchor.id or not not_the_kind_sought(a, o, interp):
+                if o.id == anchor.id or not keep(o):
                     continue
                 made = made or o.tags.get("man_made") == w
                 kinds = (o.tags.get(f"{w}:type") or "").split(";")

@@ -10,6 +10,7 @@ import shapely
 from worlds_flow.agents.geometric_requests import is_direction
 from worlds_flow.agents.geometry import NEAR_M, fraction_inside
 from worlds_flow.agents.grounding.facts import apart, levels_wanted, stated_contents
+from worlds_flow.agents.grounding.generic import of_structure
 from worlds_flow.agents.grounding.kinds import (
     UMBRELLA_CLASSES,
     of_kind,
@@ -91,6 +92,14 @@ def target_pool(sws: StructuredWorldState, interp: Interpretation,
                         fraction_inside(hit.footprint, ag) >= 0.5 for ag in anchor_geoms):
                     continue
                 pool[hit.id] = hit
+    anchor_ids = {x.id for _a, objs in grounded for x in objs}
+    # "The X has two towers. Go to the north one.": the towers are man_made=tower building
+    # parts (no building of the SWS); a structure the map tags so is what the word names,
+    # whatever its class, as for an anchor of the word (`of_structure`)
+    for hit in of_structure(sws, interp.target, [x for _a, objs in grounded for x in objs],
+                            turns, radius):
+        if hit.id not in anchor_ids:
+            pool.setdefault(hit.id, hit)
     if cls in UMBRELLA_CLASSES and interp.target_subtype:
         # "the museum on X": a museum is often mapped on its building (building=yes +
         # tourism=museum), not as a point of its umbrella class: those buildings join.
