@@ -24,7 +24,8 @@ SURFACES = {"surface", "paint", "paintwork", "finish", "body", "colour", "color"
 # finish or material between them.
 FINISHES = {"tiled", "tile", "rendered", "corrugated", "painted", "slate", "copper", "metal",
             "shingled", "clad", "stucco", "plastered", "glass", "brick", "stone", "concrete",
-            "wooden", "wood", "timber", "tin", "zinc", "lead", "pebbledashed", "panelled"}
+            "wooden", "wood", "timber", "tin", "zinc", "lead", "pebbledashed", "panelled",
+            "felt", "felted"}
 _ROOF_KINDS = frozenset(V.ROOF_SHAPE_WORDS)
 WALL_NOUNS = {"wall", "walls", "brick", "bricks", "facade", "siding", "frontage", "front",
               "render", "cladding", "shopfront", "storefront"}

@@ -289,6 +289,11 @@ def fragment_attrs(words: list[str], *, vehicle: bool) -> Attrs:
             cut = max((k for k in range(1, i) if seg[k] == "and"), default=0)
             if cut and seg[cut - 1] in ("roof", "roofs", "wall", "walls"):
                 seg, i = seg[:cut], cut
+            elif (w := next((k for k in range(1, i) if seg[k] == "with"), 0)) and \
+                    colour_at(seg, 0)[0] is not None:
+                # "..., white with a blue stripe": the colour before "with" is the whole's;
+                # the stripe (a door, a sign) is a feature of it with no attribute of its own
+                seg, i = seg[:w], w
         if seg and i == len(seg) and attr:
             said = from_words(seg, vehicle=vehicle)
             if said.levels is not None:

@@ -131,7 +131,9 @@ class TargetReader(NamedWholeReader):
             and first not in V.ROUTE_VERBS
         if first in FRAME_START or starts_rel or first == "with":
             for k, t in enumerate(toks):
-                if k and (t.low == "," or t.low in ("this", "there", "there's") and k > 1):
+                if k and (t.low == "," or t.low in ("this", "there", "there's", "it's") and k > 1):
+                    # ("In the queue along X it's the third car ..., dark blue": the main
+                    # clause opens at "it's" before any comma)
                     if t.low == "," and any(r.start == k + 1 for r in sp.relations):
                         continue  # "In X Park, between A and B, there is ...": one more place
                     return k + (1 if t.low == "," else 0)
