@@ -1,6 +1,7 @@
 """Failure classes of the blind held-out set 27 (issue 11): a colour set after the noun phrase
 with a comma ("..., dark blue", "..., white with a blue stripe"), a roof colour with its covering
-between ("a green felt roof"). Invented sentences, one failure class per test."""
+between ("a green felt roof"); a car body word that names other things too ("Silver estate in the
+car park of X"). Invented sentences, one failure class per test."""
 
 from __future__ import annotations
 
@@ -39,3 +40,19 @@ def test_a_roof_colour_with_its_felt_between() -> None:
     p = parse_instruction("The hut behind the pond on Eske Road, it has a red felt roof")
     assert p.attributes.get("roof_colour") == "red", p.attributes
     assert "colour" not in p.attributes, p.attributes
+
+
+@pytest.mark.parametrize("text", [
+    "Dark green estate in the car park of the Swan on Pell Street",
+    "my estate outside the chemist on Eske Road",
+])
+def test_a_body_word_after_a_colour_or_an_owner_is_a_car(text: str) -> None:
+    """Before: "estate" was no object noun, so the car park was read as the target."""
+    p = parse_instruction(text)
+    assert p.target_class == "vehicle", p.target
+
+
+def test_an_estate_without_a_colour_stays_land() -> None:
+    """Guard: "the housing estate" is a place, not a car."""
+    p = parse_instruction("the shop on the housing estate by the Swan")
+    assert p.target_class == "shop", p.target

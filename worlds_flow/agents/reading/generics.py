@@ -10,7 +10,7 @@ from dataclasses import dataclass, field
 
 from worlds_flow.agents.reading import vocab as V
 from worlds_flow.agents.reading.discourse import OWNERS
-from worlds_flow.agents.reading.nouns import CAR_MODELS
+from worlds_flow.agents.reading.nouns import CAR_BODIES, CAR_MODELS
 from worlds_flow.agents.reading.streets import house_number_at
 from worlds_flow.agents.reading.tokens import Tok
 from worlds_flow.agents.reading.words import (
@@ -76,7 +76,7 @@ _RAIL_PAIRS = {"tracks", "rails"}  # "the railway tracks": the rails of one line
 def _make(t: Tok, det: str | None, mods: list[str]) -> tuple[str, str | None] | None:
     """A car typed by its make in lower case ("silver toyota", "my vw"): a car, when a colour or
     an owner says so ("past the ford" is a river crossing; a capitalised make is a name's)."""
-    if t.cap or t.low not in V.CAR_MAKES and t.low not in CAR_MODELS:
+    if t.cap or t.low not in V.CAR_MAKES | CAR_MODELS | CAR_BODIES:
         return None
     said = det in OWNERS or bool(mods) and colour_of(mods[-1]) is not None
     return ("vehicle", "car") if said else None
@@ -308,7 +308,7 @@ class GenericPhrases:
         if nxt.low in ("and", "or", "one", "ones") or is_modifier_word(nxt.low) or \
                 self._compound(k) or object_word(nxt.low) is not None or \
                 nxt.low in V.FEATURE_NOUNS or nxt.low in V.PART_NOUNS or \
-                nxt.low in V.CAR_MAKES or nxt.low in CAR_MODELS:
+                nxt.low in V.CAR_MAKES or nxt.low in CAR_MODELS or nxt.low in CAR_BODIES:
             return False  # "the green space", "the green roof", "the green one", "a green Mini"
         return nxt.punct or self.rel_start(k + 1) or nxt.low in V.COMMON or nxt.cap
 

@@ -34,6 +34,9 @@ CAR_MODELS = {"mini", "corsa", "fiesta", "focus", "astra", "golf", "polo", "clio
               "yaris", "punto", "civic", "qashqai", "juke", "kuga", "octavia", "fabia", "passat",
               "prius", "insignia", "mondeo", "megane", "picanto", "zafira", "jazz", "aygo",
               "corolla", "beetle", "cayenne", "defender", "discovery", "evoque", "tiguan"}
+# Car body words that name other things too ("a housing estate"): like a model, a car only
+# after a colour or an owner ("Silver estate in the car park of X", "my estate").
+CAR_BODIES = {"estate"}
 _PRIOR: dict[str, tuple[str, str | None]] = {
     "building": ("building", None), "structure": ("building", None), "block": ("building", None),
     "house": ("building", "house"), "home": ("building", "house"),
