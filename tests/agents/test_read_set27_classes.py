@@ -1,12 +1,15 @@
 """Failure classes of the blind held-out set 27 (issue 11): a colour set after the noun phrase
 with a comma ("..., dark blue", "..., white with a blue stripe"), a roof colour with its covering
 between ("a green felt roof"); a car body word that names other things too ("Silver estate in the
-car park of X"). Invented sentences, one failure class per test."""
+car park of X"); a target stated after a ruled-out look-alike ("Its not the car on the drive its
+the black one", "Not the Royal Mail van, the silver one", "Not the front garden but the back
+one, of the house"). Invented sentences, one failure class per test."""
 
 from __future__ import annotations
 
 import pytest
 
+from tests.agents.reading_views import flat_anchors
 from worlds_flow.agents.heuristic_interpret import parse_instruction
 
 
@@ -56,3 +59,31 @@ def test_an_estate_without_a_colour_stays_land() -> None:
     """Guard: "the housing estate" is a place, not a car."""
     p = parse_instruction("the shop on the housing estate by the Swan")
     assert p.target_class == "shop", p.target
+
+
+def test_the_one_after_its_ends_a_ruled_out_clause() -> None:
+    """Before: with no comma after "not the van by the gate", no target was read."""
+    p = parse_instruction("Its not the van by the gate its the white one outside the chemist on "
+                          "Eske Road")
+    assert p.target_class == "vehicle", p.target
+    assert p.attributes.get("colour") == "white", p.attributes
+
+
+def test_a_name_typing_the_ruled_out_one_is_no_anchor() -> None:
+    """Before: "Parcelforce" of the ruled-out lorry was a named anchor near the target."""
+    p = parse_instruction("Not the Parcelforce lorry, the blue one outside the Swan on Pell Street")
+    assert p.attributes.get("colour") == "blue", p.attributes
+    assert [a.phrase for a in p.anchors] == ["Swan", "Pell Street"], p.anchors
+
+
+def test_the_side_picked_after_but_places_it_against_its_owner() -> None:
+    """Before: "but the front one, of the cottage" lost the cottage and the side."""
+    anchors = flat_anchors("Not the back garden but the front one, of the cottage on Eske Road")
+    assert ("cottage", "in_front_of") in anchors, anchors
+
+
+def test_a_name_typing_the_target_stays_an_anchor() -> None:
+    """Guard: a name before the target's own noun ("the Tesco van") is not ruled out."""
+    p = parse_instruction("the Tesco van on Pell Street")
+    assert "Tesco" in [a.phrase for a in p.anchors], p.anchors
+

@@ -22,6 +22,7 @@ from worlds_flow.agents.reading.sentence import (
     mention_before,
     norm_relation,
     roofless,
+    types_a_ruled_out,
 )
 from worlds_flow.agents.reading.way import direction_from, walk_start
 from worlds_flow.agents.reading.words import is_modifier_word, route_verb
@@ -310,6 +311,9 @@ class AnchorReader(OtherSentenceReader):
                 prev = sp.toks[m.start - 1].low if m.start else ""
                 if prev in ("named", "called") and m is not self.s.target_name or \
                         compared_with(sp, m):
+                    continue
+                if types_a_ruled_out(sp, m):
+                    self.s.context.append(f"{m.phrase} {sp.toks[m.end].low}")
                     continue
                 if prev == "," and m.start >= 2 and any(f.mention.end == m.start - 1
                                                         for f in self.s.anchors):

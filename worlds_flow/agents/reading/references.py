@@ -227,9 +227,12 @@ class ReferenceReader(StatedTargetReader):
         t = self.s.target
         if t is None or si != self.s.target_sent or t.end + 1 >= len(sp.toks):
             return None
-        if sp.toks[t.end].low not in (("for", "of") if t.cls == "parking" else ("of",)):
+        k = t.end + (sp.toks[t.end].low == "," and sp.toks[t.end - 1].low == "one")
+        # ("not the front garden but the back one, of the house": the owner set off after "one")
+        if k + 1 >= len(sp.toks) or sp.toks[k].low not in (
+                ("for", "of") if t.cls == "parking" else ("of",)):
             return None
-        owner = mention_at(sp, t.end + 1)
+        owner = mention_at(sp, k + 1)
         if owner is None or owner.kind == "pronoun" or owner.cls == t.cls or \
                 owner.vehicle or t.vehicle:
             return None

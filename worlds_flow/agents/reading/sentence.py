@@ -149,8 +149,38 @@ def mention_before(sp: SentenceParse, k: int) -> Mention | None:
 
 def negated(sp: SentenceParse, m: Mention) -> bool:
     """"Not the church itself, the garden beside it", "not a house but the shed", "skip the big
-    pitch": a look-alike the description rules out is never the sought object."""
-    return m.start > 0 and sp.toks[m.start - 1].low in ("not", "never", *SET_ASIDE)
+    pitch": a look-alike the description rules out is never the sought object (its words
+    before the head are its own: "Not the Royal Mail van", "not the front garden")."""
+    k = phrase_start(sp, m)
+    return k > 0 and sp.toks[k - 1].low in ("not", "never", *SET_ASIDE)
+
+
+def types_a_ruled_out(sp: SentenceParse, m: Mention) -> bool:
+    """m is a name that types a ruled-out look-alike ("Not the Royal Mail van, the silver one"):
+    a word of that van, no place of the target's."""
+    return m.kind == "name" and any(
+        x.kind == "generic" and x.start == m.end and phrase_start(sp, x) <= m.start and
+        negated(sp, x) for x in sp.mentions)
+
+
+# Words of a noun phrase before its head that are no modifier words: its article and the side
+# of its owner it is on ("the front garden", "the back one")
+_LEADS = {"the", "a", "an", "that", "this", "front", "back", "rear"}
+
+
+def phrase_start(sp: SentenceParse, m: Mention) -> int:
+    """First token of the noun phrase m heads: back over its article, side words and a name
+    that types it ("the Royal Mail van")."""
+    k = m.start
+    while k > max(0, m.start - 6):
+        name = next((x for x in sp.mentions if x.kind == "name" and x.end == k), None)
+        if name is not None:
+            k = name.start
+        elif sp.toks[k - 1].low in _LEADS:
+            k -= 1
+        else:
+            break
+    return k
 
 
 def pointed_back(sents: list[SentenceParse], sp: SentenceParse, m: Mention) -> Mention | None:

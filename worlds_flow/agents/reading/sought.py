@@ -36,17 +36,25 @@ _YOU_FIND = ("will", "'ll", "can", "should", "find", "see", "would", "reach")
 
 
 def _corrected(sp: SentenceParse) -> Mention | None:
-    """"Not the white car, the silver one next to it": a ruled-out look-alike, then "the <mods>
-    one" after its comma is the sought object, of the look-alike's class (not its colour)."""
+    """"Not the white car, the silver one next to it", "not the front garden but the back one",
+    "its not the car on the drive its the black one": a ruled-out look-alike, then "the <mods>
+    one" after the comma, "but" or "it's" that ends its clause is the sought object, of the
+    look-alike's class (not its colour)."""
     toks = sp.toks
     for m in sp.mentions:
-        if m.kind != "generic" or not negated(sp, m) or m.end + 3 >= len(toks) or \
-                toks[m.end].low != ",":
+        if m.kind != "generic" or not negated(sp, m):
             continue
-        lead = [t.low for t in toks[m.end + 1:m.end + 6]]
-        mods = one_with_modifiers(lead)
+        end = next((k for k in range(m.end, min(m.end + 8, len(toks))) if toks[k].low in (
+            ",", ";", "but", "it's")), None)
+        if end is None:
+            continue
+        while end + 1 < len(toks) and toks[end + 1].low in ("but", "it's"):
+            end += 1  # ", but it's the ..."
+        lead = [t.low for t in toks[end + 1:end + 6]]
+        mods = one_with_modifiers(lead) or (lead[1:2] if lead[:1] == ["the"] and lead[1:2] in (
+            ["front"], ["back"], ["rear"]) and lead[2:3] == ["one"] else None)
         if mods:
-            a, b = m.end + 1, m.end + 3 + len(mods)
+            a, b = end + 1, end + 3 + len(mods)
             phrase = " ".join(t.text for t in toks[a:b])
             return Mention(a, b, "generic", phrase, m.cls, m.subtype, "the", mods, m.head)
     return None
