@@ -3,7 +3,8 @@ with a comma ("..., dark blue", "..., white with a blue stripe"), a roof colour 
 between ("a green felt roof"); a car body word that names other things too ("Silver estate in the
 car park of X"); a target stated after a ruled-out look-alike ("Its not the car on the drive its
 the black one", "Not the Royal Mail van, the silver one", "Not the front garden but the back
-one, of the house"). Invented sentences, one failure class per test."""
+one, of the house"); an anchor given by its storeys ("beside the two storey health centre",
+"behind the three storey one"). Invented sentences, one failure class per test."""
 
 from __future__ import annotations
 
@@ -87,3 +88,25 @@ def test_a_name_typing_the_target_stays_an_anchor() -> None:
     p = parse_instruction("the Tesco van on Pell Street")
     assert "Tesco" in [a.phrase for a in p.anchors], p.anchors
 
+
+@pytest.mark.parametrize(("text", "anchor"), [
+    ("The bungalow with a red roof behind the two storey one on Pell Street", "two storey one"),
+    ("The garage behind the tall one on Eske Road", "tall one"),
+])
+def test_another_one_described_after_a_relation_is_an_anchor(text: str, anchor: str) -> None:
+    """Before: "the <modifiers> one" after a relation was no mention, so no anchor."""
+    p = parse_instruction(text)
+    assert (anchor, "behind") in [(a.phrase, a.relation) for a in p.anchors], p.anchors
+
+
+def test_a_pick_of_two_after_a_relation_is_no_anchor() -> None:
+    """Guard: "next to the bigger one" compares two; no other object is named."""
+    p = parse_instruction("The shed next to the bigger one on Eske Road")
+    assert [a.phrase for a in p.anchors] == ["Eske Road"], p.anchors
+
+
+def test_a_health_centre_is_a_place() -> None:
+    """Before: "health centre" was no object noun, so the anchor was lost."""
+    p = parse_instruction("Red van parked beside the three storey health centre on Pell Street")
+    assert any(a.phrase.endswith("health centre") and a.relation == "next_to"
+               for a in p.anchors), p.anchors

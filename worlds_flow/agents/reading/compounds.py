@@ -73,6 +73,9 @@ COMPOUNDS: dict[tuple[str, ...], tuple[str, str | None]] = {
     ("fitness", "center"): ("building", "sports_centre"),
     ("fitness", "club"): ("building", "sports_centre"),
     ("health", "club"): ("building", "sports_centre"),
+    # a health or medical centre is a doctors' practice (amenity=doctors)
+    ("health", "centre"): ("amenity", "doctors"), ("health", "center"): ("amenity", "doctors"),
+    ("medical", "centre"): ("amenity", "doctors"), ("medical", "center"): ("amenity", "doctors"),
     ("community", "centre"): ("building", None), ("community", "center"): ("building", None),
     ("office", "block"): ("building", "office"), ("office", "blocks"): ("building", "office"),
     # "pedestrian" turns a way or a place of any kind into the pedestrian area the map draws

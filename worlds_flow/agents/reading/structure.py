@@ -74,6 +74,7 @@ class Reader(AnchorReader):
         self.find_target()
         self._stated_target()
         numbered_member(self.s)
+        self._another_one()
         t = self.s.target
         if t is not None:
             sp = self.sp[self.s.target_sent]
@@ -179,6 +180,33 @@ class Reader(AnchorReader):
         self._with_phrases()
         self.ordinals()
         return self.s
+
+    def _another_one(self) -> None:
+        """"The single storey building ... behind the three storey one": "the <modifiers> one"
+        after a relation is another object of the target's kind, told by what describes it (a
+        storey count too), and an anchor like any; a vehicle's neighbour car is context."""
+        t = self.s.target
+        if t is None or t.vehicle:
+            return
+        for sp in self.sp:
+            for r in sp.relations:
+                k = r.end
+                if r.relation == "with" or any(m.start <= k < m.end for m in sp.mentions):
+                    continue
+                lead = [x.low for x in sp.toks[k:k + 6]]
+                one = next((j for j in range(2, min(5, len(lead))) if lead[j] == "one"), None)
+                if lead[:1] != ["the"] or one is None:
+                    continue
+                mods = lead[1:one]
+                storeys = len(mods) == 2 and (mods[0] in V.NUMBER_WORDS or mods[0] == "single") \
+                    and mods[1] in V.LEVEL_WORDS
+                if not storeys and _one_described(lead) != mods or any(
+                        w in V.COMPARATIVE_WORDS or w in V.SUPERLATIVE_WORDS for w in mods):
+                    continue  # "behind the bigger one": a pick of two, no anchor of its own
+                phrase = " ".join(x.text for x in sp.toks[k + 1:k + one + 1])
+                sp.mentions.append(Mention(k, k + one + 1, "generic", phrase, t.cls, t.subtype,
+                                           "the", mods, "one"))
+            sp.mentions.sort(key=lambda m: m.start)
 
     def _way_before(self) -> None:
         """"Head to the corner of A and B. The little park on that corner ...": a route
