@@ -4,7 +4,8 @@ between ("a green felt roof"); a car body word that names other things too ("Sil
 car park of X"); a target stated after a ruled-out look-alike ("Its not the car on the drive its
 the black one", "Not the Royal Mail van, the silver one", "Not the front garden but the back
 one, of the house"); an anchor given by its storeys ("beside the two storey health centre",
-"behind the three storey one"). Invented sentences, one failure class per test."""
+"behind the three storey one"); the street a row is counted along from its named end ("from the
+A Road end of B Close"). Invented sentences, one failure class per test."""
 
 from __future__ import annotations
 
@@ -110,3 +111,10 @@ def test_a_health_centre_is_a_place() -> None:
     p = parse_instruction("Red van parked beside the three storey health centre on Pell Street")
     assert any(a.phrase.endswith("health centre") and a.relation == "next_to"
                for a in p.anchors), p.anchors
+
+
+def test_the_street_of_a_named_end_is_the_one_counted_along() -> None:
+    """Before: "from the Mill Road end of Ash Close" left Ash Close only near the target."""
+    anchors = flat_anchors("Third cottage from the Mill Road end of Ash Close, with the red door")
+    assert ("Ash Close", "along") in anchors, anchors
+    assert ("Mill Road", "near") in anchors, anchors

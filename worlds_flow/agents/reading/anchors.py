@@ -332,6 +332,12 @@ class AnchorReader(OtherSentenceReader):
                 if prev == ":" and m.cls == "road" and sp.toks[0].low in V.ROAD_LABELS:
                     self._add(Found(m, "along"))  # "Street: Bridgewater Way"
                     continue
+                if m.cls == "road" and m.start >= 2 and [
+                        x.low for x in sp.toks[m.start - 2:m.start]] == ["end", "of"]:
+                    # "Second bungalow from the A Road end of B Close": counted along B from
+                    # the end where A meets it, so the target is on B
+                    self._add(Found(m, "along"))
+                    continue
                 if prev == "," and m.cls == "road" and _ends_clause(sp, m):
                     self._add(Found(m, "along"))  # "Black car parked by X, Tockwith Street":
                     continue  # a street set off at the end is the one the target is on
