@@ -5,7 +5,8 @@ car park of X"); a target stated after a ruled-out look-alike ("Its not the car 
 the black one", "Not the Royal Mail van, the silver one", "Not the front garden but the back
 one, of the house"); an anchor given by its storeys ("beside the two storey health centre",
 "behind the three storey one"); the street a row is counted along from its named end ("from the
-A Road end of B Close"). Invented sentences, one failure class per test."""
+A Road end of B Close"); a size set against a named anchor restated by its head noun ("left of
+Penwortham Hotel, ... more small than hotel"). Invented sentences, one failure class per test."""
 
 from __future__ import annotations
 
@@ -118,3 +119,18 @@ def test_the_street_of_a_named_end_is_the_one_counted_along() -> None:
     anchors = flat_anchors("Third cottage from the Mill Road end of Ash Close, with the red door")
     assert ("Ash Close", "along") in anchors, anchors
     assert ("Mill Road", "near") in anchors, anchors
+
+
+@pytest.mark.parametrize("text", [
+    "The shed left of Ash House, it is more small than house",
+    "The hut beside the Swan Hotel, smaller than the hotel",
+])
+def test_a_size_against_the_named_anchor_restated_is_no_pick(text: str) -> None:
+    """Before: "smaller than the hotel" read the hotel as a look-alike and picked the smallest."""
+    assert parse_instruction(text).superlative is None
+
+
+def test_a_size_against_a_look_alike_still_picks() -> None:
+    """Guard: "smaller than the pond by the church" sets it against another pond."""
+    p = parse_instruction("The pond north of Elm Park, a bit smaller than the pond by the church")
+    assert p.superlative is not None and p.superlative[0] == "smallest", p.superlative

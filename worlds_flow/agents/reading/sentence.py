@@ -273,13 +273,20 @@ def compared_extreme(sp: SentenceParse, t: Mention) -> str | None:
     of the comparative, else None (a thing of another class says nothing of the target's set)."""
     for m in sp.mentions:
         if m is t or m.kind != "generic" or m.cls is None or m.cls != t.cls or \
-                not compared_with(sp, m):
+                not compared_with(sp, m) or _restates_a_name(sp, m):
             continue
         k = next((k for k in range(m.start - 1, -1, -1) if sp.toks[k].low == "than"), 0)
         kind = COMPARATIVE_WORDS.get(sp.toks[k - 1].low) if k else None
         if kind in ("largest", "smallest"):
             return kind
     return None
+
+
+def _restates_a_name(sp: SentenceParse, m: Mention) -> bool:
+    """"left of Penwortham Hotel, ... more small than hotel": a bare noun that is the head of
+    a name said before it is that one named object (a yardstick), no set of look-alikes."""
+    return not m.mods and any(n.kind == "name" and n.end <= m.start and
+                              n.phrase.lower().split()[-1] == m.head for n in sp.mentions)
 
 
 def norm_relation(rel: str, m: Mention, target: Mention | None, words: str = "") -> str:
