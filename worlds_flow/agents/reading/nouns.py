@@ -35,7 +35,8 @@ CAR_MODELS = {"mini", "corsa", "fiesta", "focus", "astra", "golf", "polo", "clio
               "prius", "insignia", "mondeo", "megane", "picanto", "zafira", "jazz", "aygo",
               "corolla", "beetle", "cayenne", "defender", "discovery", "evoque", "tiguan"}
 # Car body words that name other things too ("a housing estate"): like a model, a car only
-# after a colour or an owner ("Silver estate in the car park of X", "my estate").
+# after a colour or an owner ("Silver estate in the car park of X", "my estate"); after a
+# colour, itself a vehicle cue (`vehicles.vehicle_fallback`).
 CAR_BODIES = {"estate"}
 _PRIOR: dict[str, tuple[str, str | None]] = {
     "building": ("building", None), "structure": ("building", None), "block": ("building", None),

@@ -8,15 +8,13 @@ import re
 from worlds_flow.agents.reading import attributes as A
 from worlds_flow.agents.reading import vocab as V
 from worlds_flow.agents.reading.generics import Mention
+from worlds_flow.agents.reading.nouns import CAR_BODIES
 from worlds_flow.agents.reading.sentence import Structure
 from worlds_flow.agents.reading.words import colour_of, object_word
 from worlds_flow.perception import lexicon
 
 _VEHICLE_CUES = ("parked", "driving", "headlights", "windshield", "tail lights")
 _NEW_CLAUSE = ("there", "there's", "which", "but")  # words that open a clause of its own
-# A British car body that is another thing too (a housing estate): a colour before it says the
-# car ("silver estate under the big tree"), itself a vehicle cue.
-_CAR_BODIES = {"estate"}
 
 
 def vehicle_said_later(st: Structure) -> Mention | None:
@@ -44,7 +42,7 @@ def vehicle_fallback(text: str, st: Structure) -> tuple[str, list[str]] | None:
     """"A black cat parked ...": an unknown noun with a colour and a vehicle cue is a vehicle."""
     low = text.lower()
     words = re.findall(r"[\w'\-]+", low)
-    bodies = [i for i in range(1, len(words)) if words[i] in _CAR_BODIES and
+    bodies = [i for i in range(1, len(words)) if words[i] in CAR_BODIES and
               colour_of(words[i - 1]) is not None]
     if not any(c in low for c in _VEHICLE_CUES) and not bodies:
         return None
