@@ -6,7 +6,9 @@ the black one", "Not the Royal Mail van, the silver one", "Not the front garden 
 one, of the house"); an anchor given by its storeys ("beside the two storey health centre",
 "behind the three storey one"); the street a row is counted along from its named end ("from the
 A Road end of B Close"); a size set against a named anchor restated by its head noun ("left of
-Penwortham Hotel, ... more small than hotel"). Invented sentences, one failure class per test."""
+Penwortham Hotel, ... more small than hotel"); a run-on whose vehicle comes only in its last
+sentence ("... Its the red car parked on your left", "... is the blue car I mean"). Invented
+sentences, one failure class per test."""
 
 from __future__ import annotations
 
@@ -134,3 +136,25 @@ def test_a_size_against_a_look_alike_still_picks() -> None:
     """Guard: "smaller than the pond by the church" sets it against another pond."""
     p = parse_instruction("The pond north of Elm Park, a bit smaller than the pond by the church")
     assert p.superlative is not None and p.superlative[0] == "smallest", p.superlative
+
+
+@pytest.mark.parametrize(("text", "colour", "landmark"), [
+    ("Go past the church and the bakery on Elm Road. Its the silver van parked on your right by "
+     "the bus stop", "silver", "bakery"),
+    ("Walk through the park from the gate on Mill Lane. Second one along by the pond is the white "
+     "car I mean", "white", "park"),
+])
+def test_a_vehicle_named_in_a_later_sentence_is_sought(text: str, colour: str,
+                                                       landmark: str) -> None:
+    """Before: the first place of the way there (the bakery, the park) was the target."""
+    p = parse_instruction(text)
+    assert p.target_class == "vehicle", p.target
+    assert p.attributes.get("colour") == colour, p.attributes
+    assert landmark in [a.phrase for a in p.anchors], p.anchors
+
+
+def test_a_later_building_restating_a_place_keeps_it() -> None:
+    """Guard: "Its the building with ..." after a pub says the pub again."""
+    p = parse_instruction("There is a pub on Elm Road with a beer garden. Its the building with "
+                          "the green door")
+    assert p.target_class == "amenity", p.target

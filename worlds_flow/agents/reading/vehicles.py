@@ -9,7 +9,7 @@ from worlds_flow.agents.reading import attributes as A
 from worlds_flow.agents.reading import vocab as V
 from worlds_flow.agents.reading.generics import Mention
 from worlds_flow.agents.reading.nouns import CAR_BODIES
-from worlds_flow.agents.reading.sentence import Structure
+from worlds_flow.agents.reading.sentence import SentenceParse, Structure, mention_at
 from worlds_flow.agents.reading.words import colour_of, object_word
 from worlds_flow.perception import lexicon
 
@@ -23,10 +23,15 @@ def vehicle_said_later(st: Structure) -> Mention | None:
     sentence: the vehicle is sought (the one a colon sets off names it best), the place holds
     it."""
     t = st.target
-    if t is None or t.vehicle or t.cls not in V.VEHICLE_PLACES:
+    if t is None or t.vehicle:
         return None
     for sp in st.sentences[st.target_sent + 1:]:
         low = [x.low for x in sp.toks]
+        meant = _vehicle_meant(sp, low)
+        if meant is not None:
+            return meant
+        if t.cls not in V.VEHICLE_PLACES:
+            continue
         k = next((i for i, w in enumerate(low) if w == "it's" or w == "it" and low[i + 1:i + 2]
                   in (["is"], ["'s"])), None)
         # the copula's own clause: "It is small and there are 12 cars in it" lists contents
@@ -35,6 +40,26 @@ def vehicle_said_later(st: Structure) -> Mention | None:
         said = [m for m in sp.mentions if k is not None and k < m.start < stop and m.vehicle]
         if said:
             return next((m for m in said if low[m.start - 1] == ":"), said[0])
+    return None
+
+
+# Who means the object a run-on's last sentence names ("... is the blue car I mean")
+_MEANING = (["i", "mean"], ["i", "want"], ["we", "want"], ["you", "want"], ["i", "need"])
+
+
+def _vehicle_meant(sp: SentenceParse, low: list[str]) -> Mention | None:
+    """"... past the X. Its the red car parked on your left", "Third one along on your right is
+    the blue car I mean": a later sentence that opens with "it's the <vehicle>" or says "is the
+    <vehicle> I mean" names the vehicle sought, whatever place was read first (a landmark on
+    the way there)."""
+    k = 1 if low[:1] == ["it's"] else 2 if low[:2] == ["it", "is"] else 0
+    m = mention_at(sp, k) if k else None
+    if m is not None and m.vehicle:
+        return m
+    for j, w in enumerate(low):
+        m = mention_at(sp, j + 1) if w in ("is", "'s") else None
+        if m is not None and m.vehicle and low[m.end:m.end + 2] in _MEANING:
+            return m
     return None
 
 
