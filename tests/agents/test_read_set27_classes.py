@@ -7,8 +7,8 @@ one, of the house"); an anchor given by its storeys ("beside the two storey heal
 "behind the three storey one"); the street a row is counted along from its named end ("from the
 A Road end of B Close"); a size set against a named anchor restated by its head noun ("left of
 Penwortham Hotel, ... more small than hotel"); a run-on whose vehicle comes only in its last
-sentence ("... Its the red car parked on your left", "... is the blue car I mean"). Invented
-sentences, one failure class per test."""
+sentence ("... Its the red car parked on your left", "... is the blue car I mean"), where "you
+drive in" is no driveway. Invented sentences, one failure class per test."""
 
 from __future__ import annotations
 
@@ -158,3 +158,11 @@ def test_a_later_building_restating_a_place_keeps_it() -> None:
     p = parse_instruction("There is a pub on Elm Road with a beer garden. Its the building with "
                           "the green door")
     assert p.target_class == "amenity", p.target
+
+
+def test_a_noun_word_after_a_subject_pronoun_is_its_verb() -> None:
+    """Before: "you drive in" read a driveway, an anchor the car was along."""
+    p = parse_instruction("From the Ash Road entrance you drive in and go past the bins. Its the "
+                          "red car by the wall")
+    assert p.target_class == "vehicle", p.target
+    assert "drive" not in [a.phrase for a in p.anchors], p.anchors

@@ -73,6 +73,11 @@ class Mention:
 _RAIL_PAIRS = {"tracks", "rails"}  # "the railway tracks": the rails of one line, no count
 
 
+# Subject pronouns: a bare noun word right after one is its verb ("you drive in and ..."); not
+# "I", which is also a regnal number ("the Alexander I memorial")
+_SUBJECTS = {"you", "we", "they"}
+
+
 def _make(t: Tok, det: str | None, mods: list[str]) -> tuple[str, str | None] | None:
     """A car typed by its make in lower case ("silver toyota", "my vw"): a car, when a colour or
     an owner says so ("past the ford" is a river crossing; a capitalised make is a name's)."""
@@ -117,6 +122,8 @@ class GenericPhrases:
     # -- generic noun phrases ---------------------------------------------------------------------
     def _generic_at(self, i: int) -> Mention | None:
         toks = self.toks
+        if i and toks[i - 1].low in _SUBJECTS and toks[i].low not in V.DETERMINERS:
+            return None  # "you drive in", "we park by it": a verb after its subject, no noun
         k = i
         det = None
         if toks[k].low in V.DETERMINERS and not (toks[k].low == "one" and toks[k].cap and k > 0):
