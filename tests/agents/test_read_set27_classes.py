@@ -8,7 +8,8 @@ one, of the house"); an anchor given by its storeys ("beside the two storey heal
 A Road end of B Close"); a size set against a named anchor restated by its head noun ("left of
 Penwortham Hotel, ... more small than hotel"); a run-on whose vehicle comes only in its last
 sentence ("... Its the red car parked on your left", "... is the blue car I mean"), where "you
-drive in" is no driveway. Invented sentences, one failure class per test."""
+drive in" is no driveway, and a way told ("you come off the roundabout onto X") gives the road it
+goes on along. Invented sentences, one failure class per test."""
 
 from __future__ import annotations
 
@@ -166,3 +167,10 @@ def test_a_noun_word_after_a_subject_pronoun_is_its_verb() -> None:
                           "red car by the wall")
     assert p.target_class == "vehicle", p.target
     assert "drive" not in [a.phrase for a in p.anchors], p.anchors
+
+
+def test_a_way_told_onto_a_road_goes_on_along_it() -> None:
+    """Before: "You come off the ring road onto Mill Lane." was no way, so Mill Lane was lost."""
+    anchors = flat_anchors("You come off the ring road onto Mill Lane. Its the blue van outside "
+                           "the chemist")
+    assert ("Mill Lane", "along") in anchors, anchors

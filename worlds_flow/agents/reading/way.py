@@ -31,6 +31,9 @@ def opens_a_way(sp: SentenceParse) -> bool:
     if sp.toks[0].low in V.ROUTE_VERBS or sp.toks[0].low == "come" and len(sp.toks) > 1 and \
             sp.toks[1].low in ("down", "along", "up", "over", "through", "past", "round"):
         return True  # "Come down X from Y and turn into Z": a way, as "Go down X" is
+    if sp.toks[0].low == "you" and len(sp.toks) > 2 and (
+            sp.toks[1].low in V.ROUTE_VERBS or sp.toks[1].low == "come"):
+        return True  # "you come off the roundabout onto X": the way told, not bidden
     start = mention_at(sp, 1) if sp.toks[0].low == "from" else None
     if start is None:
         return False
@@ -155,9 +158,10 @@ def way_anchors(sp: SentenceParse) -> list[Found]:
                 out.append(Found(obj, "at_corner_of", second=end))
             elif end is not None:
                 out.append(Found(end, "near"))
-        elif r.relation in ("inside", "on") and obj.cls == "road" and _turned_into(sp, r):
+        elif r.relation in ("inside", "on") and obj.cls == "road" and (
+                _turned_into(sp, r) or r.words == "onto"):
             out.append(Found(obj, "along"))  # "... and turn off into Y. The car park is on
-            # that street": the way goes on along Y
+            # that street", "come off the roundabout onto Y": the way goes on along Y
         elif direction_from(sp, r, obj) is not None:
             out.append(Found(obj, direction_from(sp, r, obj) or "near"))
     return out
