@@ -9,7 +9,8 @@ A Road end of B Close"); a size set against a named anchor restated by its head 
 Penwortham Hotel, ... more small than hotel"); a run-on whose vehicle comes only in its last
 sentence ("... Its the red car parked on your left", "... is the blue car I mean"), where "you
 drive in" is no driveway, and a way told ("you come off the roundabout onto X") gives the road it
-goes on along. Invented sentences, one failure class per test."""
+goes on along; a count after the noun ("The van fourth in line from the X junction"). Invented
+sentences, one failure class per test."""
 
 from __future__ import annotations
 
@@ -174,3 +175,11 @@ def test_a_way_told_onto_a_road_goes_on_along_it() -> None:
     anchors = flat_anchors("You come off the ring road onto Mill Lane. Its the blue van outside "
                            "the chemist")
     assert ("Mill Lane", "along") in anchors, anchors
+
+
+def test_a_count_in_line_after_the_noun() -> None:
+    """Before: "second in line from the Mill Lane junction" after the noun was no count."""
+    p = parse_instruction("The lorry second in line from the Mill Lane junction on Elm Road, red")
+    assert [o.n for o in p.ordinals] == [2], p.ordinals
+    assert p.ordinals[0].anchor is not None and \
+        p.anchors[p.ordinals[0].anchor].phrase == "Mill Lane", p.ordinals

@@ -145,6 +145,9 @@ def find_ordinals(toks: list[Tok]) -> list[OrdOcc]:
             elif unit is None and low[k:k + 2] == ["in", "the"] and k + 2 < n_t and \
                     low[k + 2] in ("row", "line", "queue"):
                 in_row = True  # "third in the row on Mill Lane": of the thing sought
+            elif unit is None and low[k:k + 3] in (["in", "line", "from"], ["in", "queue", "from"]):
+                in_row = True  # "The van fourth in line from the X junction": counted from X
+                k += 2
             side = None
             m = k
             # "3rd column of cars from the left", "the first of three spots"
