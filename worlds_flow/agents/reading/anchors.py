@@ -22,6 +22,7 @@ from worlds_flow.agents.reading.sentence import (
     mention_before,
     norm_relation,
     roofless,
+    types_a_ruled_out,
 )
 from worlds_flow.agents.reading.way import direction_from, walk_start
 from worlds_flow.agents.reading.words import is_modifier_word, route_verb
@@ -311,6 +312,9 @@ class AnchorReader(OtherSentenceReader):
                 if prev in ("named", "called") and m is not self.s.target_name or \
                         compared_with(sp, m):
                     continue
+                if types_a_ruled_out(sp, m):
+                    self.s.context.append(f"{m.phrase} {sp.toks[m.end].low}")
+                    continue
                 if prev == "," and m.start >= 2 and any(f.mention.end == m.start - 1
                                                         for f in self.s.anchors):
                     if _names_listed(sp):
@@ -327,6 +331,12 @@ class AnchorReader(OtherSentenceReader):
                     continue
                 if prev == ":" and m.cls == "road" and sp.toks[0].low in V.ROAD_LABELS:
                     self._add(Found(m, "along"))  # "Street: Bridgewater Way"
+                    continue
+                if m.cls == "road" and m.start >= 2 and [
+                        x.low for x in sp.toks[m.start - 2:m.start]] == ["end", "of"]:
+                    # "Second bungalow from the A Road end of B Close": counted along B from
+                    # the end where A meets it, so the target is on B
+                    self._add(Found(m, "along"))
                     continue
                 if prev == "," and m.cls == "road" and _ends_clause(sp, m):
                     self._add(Found(m, "along"))  # "Black car parked by X, Tockwith Street":
