@@ -79,3 +79,25 @@ def test_other_structure_words_find_their_structures(abbey: StructuredWorldState
     was a candidate (and the chimney part, of the class its word reads, stays found)."""
     g = _grounded(text, abbey)
     assert g.candidates and g.candidates[0].object_id == want, g.candidates
+
+
+def test_the_judge_commits_to_a_tower_part_the_reasoners_ask_about(
+        abbey: StructuredWorldState) -> None:
+    """Before: both tower parts passed their checks, yet the Judge kept only objects of the
+    class the word reads (building) and committed to a plain building no one asked about."""
+    from worlds_flow.agents.base import make_agents
+    from worlds_flow.records import Outcome, ReasonerRecord, Verdict
+
+    text = "Saint Ortwin Abbey has two towers. Go to the north one."
+    recs = []
+    for k in range(3):
+        g = _grounded(text, abbey, k)
+        interp, _ = interpret(text)
+        recs.append(ReasonerRecord(reasoner_id=f"r{k}", seed=k, interpretation=interp,
+                                   candidates=tuple(g.candidates)))
+    vs = [Verdict(request_id=f"r{k}:q{n}", object_id=oid, observation_ref="p0s0",
+                  outcome=Outcome.PASS, confidence=1.0, source="geometric")
+          for k in range(3) for n, oid in enumerate(("w:north", "w:south"), 1)]
+    d = make_agents().judge.decide(instruction=text, records=recs, verdicts=vs, sws=abbey,
+                                   pass_index=0, extensions_left=2)
+    assert d.action == "commit" and d.target_id == "w:north", d.ranking

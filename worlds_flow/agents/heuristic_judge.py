@@ -49,7 +49,13 @@ from worlds_flow.agents.evidence import (
     views,
 )
 from worlds_flow.agents.geometry import fraction_inside
-from worlds_flow.agents.grounding.kinds import UMBRELLA_CLASSES, of_kind, settled_against
+from worlds_flow.agents.grounding.kinds import (
+    UMBRELLA_CLASSES,
+    is_structure,
+    of_kind,
+    settled_against,
+    structure_noun,
+)
 from worlds_flow.agents.heuristic_reasoner import matching_spec, sought_specs
 from worlds_flow.errors import UnknownIdError
 from worlds_flow.records import Candidate, JudgeDecision, Outcome, ReasonerRecord, Verdict
@@ -97,13 +103,18 @@ class HeuristicJudge:
         absent = any(not r.interpretation.in_prior for r in records)
         sub = next((r.interpretation.target_subtype for r in records
                     if r.interpretation.target_subtype), None)
+        noun = structure_noun(next((r.interpretation.target for r in records
+                                    if r.interpretation.target), ""))
 
         def of_class(o: WorldObject) -> bool:
             # What the class word names (`grounding.kinds.of_kind`: the public pool mapped as
             # amenity=swimming_pool), and an object of an umbrella class of the kind sought (the
-            # beer garden sought as a garden is the map's amenity=biergarten, `grounding.pools`).
+            # beer garden sought as a garden is the map's amenity=biergarten, `grounding.pools`),
+            # and the structure the noun names whatever its class (the towers of a cathedral
+            # drawn as man_made=tower building parts, `grounding.generic.of_structure`).
             return target_cls is not None and (of_kind(o, target_cls, sub) or (
-                sub is not None and o.cls in UMBRELLA_CLASSES and o.subtype == sub))
+                sub is not None and o.cls in UMBRELLA_CLASSES and o.subtype == sub)
+                or is_structure(o, noun))
 
         if target_cls:
             named = [objs[i] for i in named_targets(records) if i in objs and of_class(objs[i])]

@@ -8,7 +8,12 @@ import random
 from collections.abc import Callable, Iterable, Sequence
 
 from worlds_flow.agents.geometry import place_reach
-from worlds_flow.agents.grounding.kinds import UMBRELLA_CLASSES, kin_of, uses_of
+from worlds_flow.agents.grounding.kinds import (
+    UMBRELLA_CLASSES,
+    kin_of,
+    structure_noun,
+    uses_of,
+)
 from worlds_flow.agents.heuristic_interpret import ParsedAnchor
 from worlds_flow.records import Interpretation
 from worlds_flow.sws.model import WorldObject
@@ -92,12 +97,6 @@ def resolve_generic(sws: StructuredWorldState, a: ParsedAnchor,
             near = [o for _d, o in sorted(out.values(), key=lambda t: (t[0], t[1].id))]
             return distinct(near, taken)[:3]
     return []
-
-
-def structure_noun(phrase: str) -> str:
-    """A phrase's head noun, singular ("the railway station clock towers": tower)."""
-    w = phrase.lower().split()[-1] if phrase.strip() else ""
-    return w[:-1] if w.endswith("s") and not w.endswith("ss") else w
 
 
 def _of_structure(sws: StructuredWorldState, a: ParsedAnchor, around: Sequence[WorldObject],

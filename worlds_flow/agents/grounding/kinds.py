@@ -22,6 +22,20 @@ def uses_of(o: WorldObject) -> set[str]:
     return {v for k in _USE_KEYS if (v := o.tags.get(k)) is not None}
 
 
+def structure_noun(phrase: str) -> str:
+    """A phrase's head noun, singular ("the railway station clock towers": tower)."""
+    w = phrase.lower().split()[-1] if phrase.strip() else ""
+    return w[:-1] if w.endswith("s") and not w.endswith("ss") else w
+
+
+def is_structure(o: WorldObject, noun: str) -> bool:
+    """The map's tags say the object is that structure, whatever its class: man_made=<noun>,
+    building=<noun>, or a <noun>:type (a tower drawn as a building part, man_made=tower: a
+    landuse object of the SWS, is the tower "the tower" names)."""
+    return bool(noun) and noun.isalpha() and (
+        noun in (o.tags.get("man_made"), o.tags.get("building")) or f"{noun}:type" in o.tags)
+
+
 # Kinds the map tags one for another: a gym is leisure=sports_centre or leisure=fitness_centre.
 KIN_KINDS: tuple[frozenset[str], ...] = (frozenset({"sports_centre", "fitness_centre"}),)
 
