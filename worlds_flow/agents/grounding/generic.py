@@ -10,6 +10,7 @@ from collections.abc import Callable, Iterable, Sequence
 from worlds_flow.agents.geometry import place_reach
 from worlds_flow.agents.grounding.kinds import (
     UMBRELLA_CLASSES,
+    drawn_as,
     kin_of,
     structure_noun,
     uses_of,
@@ -84,15 +85,17 @@ def resolve_generic(sws: StructuredWorldState, a: ParsedAnchor,
     for kind in kinds:
         out: dict[str, tuple[float, WorldObject]] = {}
         for anchor in around[:12]:
-            turns[0] += 1
-            for o, s in find_objects(sws, cls=a.head_class, subtype=kind, near=anchor.id,
-                                     within_m=max(radius, place_reach(anchor) or 0.0),
-                                     limit=10):
-                d = s.distance_m or 0.0
-                if o.subtype == "underground" or not not_the_kind_sought(a, o, interp):
-                    continue  # (not visible from above)
-                if o.id not in out or d < out[o.id][0]:
-                    out[o.id] = (d, o)
+            # (and the river's surface, for "the river": `drawn_as`)
+            for cls, sub in [(a.head_class, kind), *drawn_as(a.head_class, a.head_subtype)]:
+                turns[0] += 1
+                for o, s in find_objects(sws, cls=cls, subtype=sub, near=anchor.id,
+                                         within_m=max(radius, place_reach(anchor) or 0.0),
+                                         limit=10):
+                    d = s.distance_m or 0.0
+                    if o.subtype == "underground" or not not_the_kind_sought(a, o, interp):
+                        continue  # (not visible from above)
+                    if o.id not in out or d < out[o.id][0]:
+                        out[o.id] = (d, o)
         if out:
             near = [o for _d, o in sorted(out.values(), key=lambda t: (t[0], t[1].id))]
             return distinct(near, taken)[:3]

@@ -36,6 +36,22 @@ def is_structure(o: WorldObject, noun: str) -> bool:
         noun in (o.tags.get("man_made"), o.tags.get("building")) or f"{noun}:type" in o.tags)
 
 
+# A watercourse the map may hold as its water surface beside, or instead of, its line: a river's
+# area (water=river, waterway=riverbank), a canal's (water=canal). "By the river" is by either
+# (london_city holds its stretch of the Thames only as the area, and the line nearest the
+# Embankment is the last 13 m of a buried stream).
+WATER_SURFACES: dict[str, tuple[str, ...]] = {"river": ("river", "riverbank"),
+                                              "canal": ("canal",), "stream": ("stream",)}
+
+
+def drawn_as(cls: str, subtype: str | None) -> list[tuple[str, str]]:
+    """The other (class, kind) pairs an object of the words is mapped as: a watercourse's
+    surface (`WATER_SURFACES`), for a waterway word."""
+    if cls != "waterway":
+        return []
+    return [("water", k) for k in WATER_SURFACES.get(subtype or "", ())]
+
+
 # Kinds the map tags one for another: a gym is leisure=sports_centre or leisure=fitness_centre.
 KIN_KINDS: tuple[frozenset[str], ...] = (frozenset({"sports_centre", "fitness_centre"}),)
 
