@@ -72,7 +72,9 @@ ATTRIBUTE_LABELS = {"colour", "color", "colours", "colors", "roof", "walls", "wa
                     "shape", "material", "storeys", "stories", "floors", "levels", "height"}
 LABEL_WORDS = {"target", "object", "vehicle", "item", "location", "position", "where",
                "landmark", "landmarks", "details", "description", "notes", "note", "place",
-               "spot", "subject", "what", "street", "road", "address", *ATTRIBUTE_LABELS}
+               "spot", "subject", "what", "street", "road", "address",
+               "point",  # "Meeting point:", "Drop-off Point:": a field, no place of the map
+               *ATTRIBUTE_LABELS}
 LOCATION_LABELS = {"location", "position", "where", "landmark", "landmarks", "details",
                    "description", "notes", "note", "place", "spot", "street", "road", "address"}
 ROAD_LABELS = {"street", "road", "address"}  # "Street: Elm Way": the target is along it

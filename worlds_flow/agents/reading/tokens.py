@@ -32,7 +32,7 @@ from worlds_flow.agents.reading.spelling import (
     misspelt_road_head,
 )
 from worlds_flow.agents.reading.tasking import order_as_description, trade_words
-from worlds_flow.agents.reading.words import name_head, object_word
+from worlds_flow.agents.reading.words import known, name_head, object_word
 
 # Misspellings of function words seen in how people write (not names: names are matched fuzzily
 # by grounding).
@@ -325,7 +325,7 @@ def field_label_end(toks: list[Tok], i: int) -> int | None:
     for k in range(i + 1, min(i + 5, len(toks))):
         if not toks[k].punct:
             continue
-        if toks[k].low != ":":
+        if toks[k].low != ":" or _a_name(toks[i:k]):
             return None
         if toks[k - 1].low in LABEL_WORDS and k <= i + 3:
             return k + 1
@@ -334,6 +334,18 @@ def field_label_end(toks: list[Tok], i: int) -> int | None:
             return k + 1
         return None
     return None
+
+
+def _a_name(words: list[Tok]) -> bool:
+    """"Harlow Street:", "Elm Green:": a heading of two or more capitalised words, one before
+    the last no word of the vocabulary (a name's own word), none a label word but a last one
+    that ends place names (`name_head`: Street, Road), is a place's name, not a field's label
+    ("Subject Vehicle:", "Target Street:", "Car Park:", "Drop-off Point:")."""
+    last = words[-1].low if words else ""
+    return len(words) >= 2 and all(t.cap for t in words) and \
+        any(not known(t.low) for t in words[:-1]) and \
+        not any(t.low in LABEL_WORDS for t in words[:-1]) and \
+        (last not in LABEL_WORDS or name_head(last) is not None)
 
 
 def _clause_after(toks: list[Tok], k: int) -> list[Tok]:

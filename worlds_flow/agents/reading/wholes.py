@@ -176,10 +176,13 @@ class NamedWholeReader(ObjectReader):
         """"Douglas Park: of its four baseball fields, the one closest to X": a named place
         that heads the sentence before a colon, then an object of another class, is where that
         object is (as "In Douglas Park, ..."), not the target; "X: a 33-storey tower", an
-        object of the name's own class, still describes the named one (`target.named_target`)."""
+        object of the name's own class, still describes the named one (`target.named_target`).
+        A place of any class heads so: the grounds a park or a school holds the object in,
+        a street it stands along ("Harlow Street: the red car outside number 12"), any other
+        name it is at ("Elm Green: the car by the gate", `norm_relation`)."""
         toks, ms = sp.toks, sp.mentions
         name = ms[0] if ms else None
-        if name is None or name.kind != "name" or name.cls not in _HOLDERS or \
+        if name is None or name.kind != "name" or \
                 name.start > 1 or name.end + 1 >= len(toks) or toks[name.end].low != ":":
             return False
         held = next((m for m in cands if m.start > name.end), None)
@@ -188,7 +191,10 @@ class NamedWholeReader(ObjectReader):
                 held.head.rstrip("s") == name.head.rstrip("s"):
             return False  # "X Community Garden: a small garden": an apposition describing X
         self.s.target, self.s.target_sent = held, si
-        self.s.anchors.append(Found(name, "inside"))  # the object said is inside the place
+        # (the object said is inside the grounds, along the street, else at the place)
+        rel = "inside" if name.cls in _HOLDERS else "along" if name.cls == "road" else \
+            norm_relation("at", name, held)
+        self.s.anchors.append(Found(name, rel))
         return True
 
     def _has_verb(self, sp: SentenceParse, name: Mention) -> int | None:
