@@ -56,7 +56,11 @@ def colour_of(low: str) -> str | None:
     return None
 
 
-_GONE = {"went", "drove", "flew", "came", "come", "coming", "moving", "rode"}
+_GONE = {"went", "drove", "flew", "came", "come", "coming", "moving", "rode",
+         # verbs of going whose base form is also a noun ("the cycle lane", "a bike ride", "a
+         # jog"): only their -ing / -ed forms say a going ("Cycling down X, ...")
+         "cycling", "cycled", "riding", "biking", "biked", "jogging", "jogged", "strolling",
+         "strolled", "wandering", "wandered", "hiking", "hiked"}
 
 
 @lru_cache(maxsize=4096)
