@@ -42,6 +42,8 @@ _PRIOR: dict[str, tuple[str, str | None]] = {
     "apartment": ("building", "apartments"), "flats": ("building", "apartments"),
     "tower": ("building", None), "warehouse": ("building", "warehouse"),
     "garage": ("building", "garage"), "shed": ("building", "shed"),
+    # a greenhouse is building=greenhouse on the map (a glasshouse the same)
+    "greenhouse": ("building", "greenhouse"), "glasshouse": ("building", "greenhouse"),
     "hotel": ("building", "hotel"), "office": ("building", "office"),
     "hospital": ("building", "hospital"), "station": ("building", "train_station"),
     "church": ("place_of_worship", None), "chapel": ("place_of_worship", None),
