@@ -74,3 +74,18 @@ def test_the_rivers_line_stays_beside_its_surface(quay: StructuredWorldState) ->
     g = _grounded("the memorial on Corran Quay next to the canal", quay)
     canal = next(a for a in g.anchors if a.phrase == "canal")
     assert not {"r:river", "w:bank"} & set(canal.object_ids), g.anchors
+
+
+def test_with_nothing_named_the_river_is_its_surface_too() -> None:
+    """"the bench right by the river", no place named: the benches by objects of the river's
+    class. Before: the map's only river is its surface, so the class fell back to any
+    waterway (a drain 300 m off) and the bench by the drain led."""
+    sws = world([
+        mapped("r:river", box(0, -105, 600, -5), {"natural": "water", "water": "river"}),
+        mapped("n:by", Point(300, -2), {"amenity": "bench", "name": "Quay Bench"}),
+        mapped("n:drain", Point(300, 303), {"amenity": "bench", "name": "Ditch Bench"}),
+        _line("w:drain", LineString([(200, 300), (400, 300)]), {"waterway": "drain",
+                                                                 "name": "Mill Drain"}),
+    ], "ground35-river-unnamed")
+    g = _grounded("the bench right by the river", sws)
+    assert g.candidates and g.candidates[0].object_id == "n:by", g.candidates

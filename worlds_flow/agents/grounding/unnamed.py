@@ -14,7 +14,7 @@ from shapely.strtree import STRtree
 
 from worlds_flow.agents.grounding.facts import area_fact, relation_facts
 from worlds_flow.agents.grounding.generic import distinct, not_the_kind_sought
-from worlds_flow.agents.grounding.kinds import LOOSE_KINDS, kin_of, uses_of
+from worlds_flow.agents.grounding.kinds import LOOSE_KINDS, drawn_as, kin_of, uses_of
 from worlds_flow.agents.heuristic_interpret import ParsedAnchor
 from worlds_flow.records import Interpretation
 from worlds_flow.sws.model import WorldObject
@@ -29,12 +29,15 @@ KEEP = 8  # anchor objects kept per anchor
 
 def _of_class(sws: StructuredWorldState, cls: str, subtype: str | None,
               turns: list[int]) -> list[WorldObject]:
-    """The objects of the class and kind, and of the kinds the word leaves open (the parks a
-    "garden" may be: `kinds.LOOSE_KINDS`); of the class when the map tags none of them."""
+    """The objects of the class and kind, of the kinds the word leaves open (the parks a
+    "garden" may be: `kinds.LOOSE_KINDS`), and of the classes it is also drawn as (a river's
+    surface: `kinds.drawn_as`); of the class when the map tags none of them."""
     hits: list[WorldObject] = []
-    for kind in (subtype, *sorted(LOOSE_KINDS.get(subtype or "", ()))):
+    # (and a river's surface, for "the river": `drawn_as`)
+    for c, kind in [*((cls, k) for k in (subtype, *sorted(LOOSE_KINDS.get(subtype or "", ())))),
+                    *drawn_as(cls, subtype)]:
         turns[0] += 1
-        hits += [o for o, _s in find_objects(sws, cls=cls, subtype=kind, limit=CLASS_CAP)
+        hits += [o for o, _s in find_objects(sws, cls=c, subtype=kind, limit=CLASS_CAP)
                  if o.subtype != "underground"]  # not visible from above
     if not hits and subtype is not None:
         return _of_class(sws, cls, None, turns)
