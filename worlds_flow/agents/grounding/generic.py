@@ -8,7 +8,13 @@ import random
 from collections.abc import Callable, Iterable, Sequence
 
 from worlds_flow.agents.geometry import place_reach
-from worlds_flow.agents.grounding.kinds import UMBRELLA_CLASSES, kin_of, uses_of
+from worlds_flow.agents.grounding.kinds import (
+    UMBRELLA_CLASSES,
+    drawn_as,
+    kin_of,
+    structure_noun,
+    uses_of,
+)
 from worlds_flow.agents.heuristic_interpret import ParsedAnchor
 from worlds_flow.records import Interpretation
 from worlds_flow.sws.model import WorldObject
@@ -79,25 +85,21 @@ def resolve_generic(sws: StructuredWorldState, a: ParsedAnchor,
     for kind in kinds:
         out: dict[str, tuple[float, WorldObject]] = {}
         for anchor in around[:12]:
-            turns[0] += 1
-            for o, s in find_objects(sws, cls=a.head_class, subtype=kind, near=anchor.id,
-                                     within_m=max(radius, place_reach(anchor) or 0.0),
-                                     limit=10):
-                d = s.distance_m or 0.0
-                if o.subtype == "underground" or not not_the_kind_sought(a, o, interp):
-                    continue  # (not visible from above)
-                if o.id not in out or d < out[o.id][0]:
-                    out[o.id] = (d, o)
+            # (and the river's surface, for "the river": `drawn_as`)
+            for cls, sub in [(a.head_class, kind), *drawn_as(a.head_class, a.head_subtype)]:
+                turns[0] += 1
+                for o, s in find_objects(sws, cls=cls, subtype=sub, near=anchor.id,
+                                         within_m=max(radius, place_reach(anchor) or 0.0),
+                                         limit=10):
+                    d = s.distance_m or 0.0
+                    if o.subtype == "underground" or not not_the_kind_sought(a, o, interp):
+                        continue  # (not visible from above)
+                    if o.id not in out or d < out[o.id][0]:
+                        out[o.id] = (d, o)
         if out:
             near = [o for _d, o in sorted(out.values(), key=lambda t: (t[0], t[1].id))]
             return distinct(near, taken)[:3]
     return []
-
-
-def structure_noun(phrase: str) -> str:
-    """A phrase's head noun, singular ("the railway station clock towers": tower)."""
-    w = phrase.lower().split()[-1] if phrase.strip() else ""
-    return w[:-1] if w.endswith("s") and not w.endswith("ss") else w
 
 
 def _of_structure(sws: StructuredWorldState, a: ParsedAnchor, around: Sequence[WorldObject],
