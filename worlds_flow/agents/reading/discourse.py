@@ -39,6 +39,8 @@ COMMON = {
     "can", "will", "would", "should", "could", "get", "see", "find", "go", "fly", "take",
     "please", "lower", "upper", "roofed", "windows", "doors", "roof", "walls", "wall", "bin",
     "that's", "there's", "what's", "who's", "aren't", "isn't", "don't",
+    # a question's contracted word ("Where's the X?", "How's ..."): asks for the name, no word of it
+    "where's", "which's", "how's", "when's", "why's",
     "i'm", "im", "we're", "they're", "let's", "want", "need", "searching", "trying",
     # a speaker's contractions ("I'd say around 2300 m2", "You'll see it"): a pronoun, no name
     "i'd", "i'll", "i've", "we'd", "we'll", "we've", "you'd", "you'll", "you've", "they'd",

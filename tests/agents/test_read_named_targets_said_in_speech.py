@@ -1,0 +1,27 @@
+"""Targets named the way people speak (issue 11, monaco-unseen-v5): a question that names the
+sought object ("Where's the X?"), a name the speaker gives it ("I think it's called X: a small
+church ..."), a name taken back ("X - no, sorry, I mean Y"), and a clause that names a noun
+("the small park ... is X"). Invented sentences and names, one failure class per test."""
+
+from __future__ import annotations
+
+from worlds_flow.agents.heuristic_interpret import parse_instruction
+
+
+def _name(text: str) -> str | None:
+    p = parse_instruction(text)
+    return None if p.target_name is None else p.target_name
+
+
+def test_a_question_names_the_sought_object() -> None:
+    for text in ("Where's the Chapelle des Moulins? It's on Rue Verte, I think.",
+                 "Where is the Chapelle des Moulins? It's on Rue Verte.",
+                 "Can you find the Chapelle des Moulins? It's on Rue Verte."):
+        p = parse_instruction(text)
+        assert (p.target_class, p.target_name) == ("place_of_worship", "Chapelle des Moulins"), \
+            (text, p.target, p.target_name)
+        assert [a.phrase for a in p.anchors if a.relation != "near"] == ["Rue Verte"], p.anchors
+    # a question with a generic noun keeps it, and no question word becomes a name
+    p = parse_instruction("Where's the small pond? It's beside Rue Verte.")
+    assert (p.target_class, p.target_name) == ("water", None), (p.target, p.target_name)
+    assert [a.phrase for a in p.anchors] == ["Rue Verte"], p.anchors
