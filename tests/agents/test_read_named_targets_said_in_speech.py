@@ -25,3 +25,16 @@ def test_a_question_names_the_sought_object() -> None:
     p = parse_instruction("Where's the small pond? It's beside Rue Verte.")
     assert (p.target_class, p.target_name) == ("water", None), (p.target, p.target_name)
     assert [a.phrase for a in p.anchors] == ["Rue Verte"], p.anchors
+
+
+def test_a_name_the_speaker_gives_it_is_the_targets_own() -> None:
+    for text in ("I think it's called the Maison Verte: a small chapel on Rue Haute, right up "
+                 "against the bakery.",
+                 "There's a small chapel on Rue Haute. I think it's called Maison Verte.",
+                 "The small chapel on Rue Haute; it is called the Maison Verte."):
+        p = parse_instruction(text)
+        assert (p.target_class, p.target_name) == ("place_of_worship", "Maison Verte"), \
+            (text, p.target, p.target_name)
+    # Guard: a name of a place beside it is still only a place ("near the Maison Verte")
+    p = parse_instruction("The small chapel on Rue Haute near the Maison Verte.")
+    assert (p.target_class, p.target_name) == ("place_of_worship", None), p.target_name

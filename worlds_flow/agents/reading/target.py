@@ -119,9 +119,35 @@ def name_of_target(s: Structure, sp: SentenceParse) -> None:
                 s.target_name = m if m.kind == "name" else Mention(
                     m.start, m.end, "name", m.phrase, t.cls, t.subtype, None, [], m.head)
             return
-    said = _named_by_copula(sp, t) or _apposed_late(sp, t)
+    said = _named_by_copula(sp, t) or _apposed_late(sp, t) or called_by_speaker(s)
     if said is not None:
         s.target_name = said
+
+
+_CALLED = ("called", "named")
+
+
+def called_by_speaker(s: Structure) -> Mention | None:
+    """"I think it's called the Temple X: a small church on ...", "There's a small chapel on Y.
+    It is called Z": "it" is the sought object, so the name the speaker gives it is its own,
+    before its noun or in a later sentence (read as written, the name was a place beside it)."""
+    t = s.target
+    if t is None:
+        return None
+    for sp in s.sentences[max(s.target_sent, 0):]:
+        low = [x.low for x in sp.toks]
+        for k in range(1, len(low) - 1):
+            said = low[k - 1] in ("it's", "its") or k > 1 and low[k - 2] == "it" and \
+                low[k - 1] in ("is", "'s", "was")
+            if not said or low[k] not in _CALLED:
+                continue
+            m = mention_at(sp, k + 1)
+            if m is None or m.kind != "name":
+                continue
+            if m.cls is None:
+                m = Mention(m.start, m.end, "name", m.phrase, t.cls, t.subtype, None, [], m.head)
+            return m
+    return None
 
 
 def _named_right_after(sp: SentenceParse, t: Mention) -> Mention | None:
