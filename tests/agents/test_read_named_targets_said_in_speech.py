@@ -38,3 +38,16 @@ def test_a_name_the_speaker_gives_it_is_the_targets_own() -> None:
     # Guard: a name of a place beside it is still only a place ("near the Maison Verte")
     p = parse_instruction("The small chapel on Rue Haute near the Maison Verte.")
     assert (p.target_class, p.target_name) == ("place_of_worship", None), p.target_name
+
+
+def test_a_name_taken_back_is_neither_target_nor_anchor() -> None:
+    for text in ("Chapelle Rose - no, sorry, I mean the Chapelle Bleue, on Rue Haute beside the "
+                 "bakery.",
+                 "Go to the Chapelle Rose, no wait, the Chapelle Bleue on Rue Haute."):
+        p = parse_instruction(text)
+        assert p.target_name == "Chapelle Bleue", (text, p.target_name)
+        assert all("Rose" not in a.phrase for a in p.anchors), p.anchors
+    # Guard: a value taken back still swaps the value, and a place that is not taken back stays
+    p = parse_instruction("The white car by the Chapelle Rose, no wait, the grey one.")
+    assert p.attributes.get("colour") == "gray", p.attributes
+    assert [a.phrase for a in p.anchors] == ["Chapelle Rose"], p.anchors

@@ -2,13 +2,16 @@
 the black roof, no sorry I mean the brown roof", "the back garden of X, no wait I mean the
 front garden". The speaker means the corrected words in the place of the ones they replace;
 read as written, the taken-back value becomes the target's and the correction a second object
-(or a second roof). Apart from `tokens` because it rewrites a phrase, not a spelling."""
+(or a second roof). So with a name taken back ("Église X - no, sorry, I mean the Église Y"): the
+withdrawn name is neither the target nor a place beside it. Apart from `tokens` because it
+rewrites a phrase, not a spelling."""
 
 from __future__ import annotations
 
 import re
 
 from worlds_flow.agents.reading import vocab as V
+from worlds_flow.agents.reading.discourse import CONNECTORS
 from worlds_flow.agents.reading.words import colour_of
 
 # Words that take back what was just said; a correction holds at least one of _RETRACTING
@@ -58,10 +61,58 @@ def _replaced(before: str, mods: list[str], head: str) -> str | None:
     return None
 
 
+# A correction that restates a name: its marks, then the corrected name (capitalised)
+_NAME_CORRECTION = re.compile(
+    r"(?P<cut>\s*(?:[,\u2013\u2014-]\s*)?)\b(?P<mark>(?i:" + _MARK_WORDS + r"(?:[\s,]+"
+    + _MARK_WORDS + r")*))[\s,]+(?:(?i:its|it's|it is)\s+)?(?P<det>(?i:the)\s+)?(?=[^\W\d_a-z])")
+
+
+def _name_start(before: str) -> int | None:
+    """Where the name that ends `before` starts: the run of capitalised words (and the
+    connectors inside a name, "Église des Carmes") back to a word of no name ("Find", "near")
+    or a mark; None when `before` does not end in a capitalised word."""
+    words = list(re.finditer(r"\S+", before))
+    start = None
+    for w in reversed(words):
+        text = w.group(0)
+        if text[-1] in ",;:!?" or text[-1] == "." and len(text) > 4:
+            break
+        low = text.lower()
+        if text[0].isupper() and low not in V.COMMON:
+            start = w.start()
+        elif low not in CONNECTORS or start is None:
+            break
+    return start
+
+
+def _names_corrected(text: str) -> str:
+    """"Église X - no, sorry, I mean the Église Y, on ...": the withdrawn name and the marks go,
+    and the corrected name stands in its place (a determiner said once)."""
+    pos = 0
+    while (m := _NAME_CORRECTION.search(text, pos)) is not None:
+        pos = m.end()
+        said = {w.lower() for w in re.findall(r"[a-z]+", m.group("mark"), re.I)}
+        if not said & _RETRACTING or not m.group("cut").strip() and len(said) < 2:
+            continue
+        before = text[:m.start()]
+        start = _name_start(before) if before[-1:].isalnum() else None
+        if start is None:
+            continue
+        head = before[:start]
+        det = m.group("det") or ""
+        if det and re.search(r"\b(?:the|a|an)\s+$", head, re.I):
+            det = ""  # "the X - no, the Y": one article
+        text = head + det + text[m.end():]
+        pos = len(head)
+    return text
+
+
 def corrected(text: str) -> str:
     """The text with each correction applied: the restated phrase takes the corrected
     modifiers and the correction clause goes (up to its comma or stop); a correction with no
-    earlier phrase to restate is left as written."""
+    earlier phrase to restate is left as written. A name taken back is replaced by the new one
+    (`_names_corrected`)."""
+    text = _names_corrected(text)
     pos = 0
     while (m := _CORRECTION.search(text, pos)) is not None:
         pos = m.end()

@@ -65,6 +65,9 @@ COMMON = {
     "lol", "lmao", "omg", "btw", "pls", "plz", "thx", "idk", "tbh", "imo", "u", "ur", "cant",
     "dont", "wont",
 }
+# The lower-case words inside a proper name ("City of London", "Place de la Concorde")
+CONNECTORS = {"of", "the", "and", "de", "la", "le", "du", "del", "da", "von", "der", "des", "do",
+              "dos", "das"}
 # Labels of form-style writing ("Target: black sedan. Location: 3rd spot ..."): before a colon
 # (or "Target is ...") at a sentence start they name a field, not a place. The location labels
 # open a clause about the target.

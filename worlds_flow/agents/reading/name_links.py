@@ -7,11 +7,10 @@ from __future__ import annotations
 import re
 
 from worlds_flow.agents.reading import vocab as V
+from worlds_flow.agents.reading.discourse import CONNECTORS
 from worlds_flow.agents.reading.lower_names import LowerNames
 from worlds_flow.agents.reading.words import known, name_head, object_word, route_verb
 
-CONNECTORS = {"of", "the", "and", "de", "la", "le", "du", "del", "da", "von", "der", "des", "do",
-              "dos", "das"}
 ROMANCE_LINKS = CONNECTORS - {"of", "the", "and"}  # "de", "do", "du" ... inside a name
 # A saint's name said with where its church stands: "St Andrew by the Wardrobe", "St Martin
 # within Ludgate", "St Botolph without Aldgate", "St Peter upon Cornhill"
