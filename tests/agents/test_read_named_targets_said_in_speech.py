@@ -51,3 +51,14 @@ def test_a_name_taken_back_is_neither_target_nor_anchor() -> None:
     p = parse_instruction("The white car by the Chapelle Rose, no wait, the grey one.")
     assert p.attributes.get("colour") == "gray", p.attributes
     assert [a.phrase for a in p.anchors] == ["Chapelle Rose"], p.anchors
+
+
+def test_a_way_of_street_names_ends_at_its_semicolon() -> None:
+    p = parse_instruction("Take Elm Road and turn off into Oak Lane; the small park on it is "
+                          "Rose Garden.")
+    assert (p.target_class, p.target_name) == ("park", "Rose Garden"), (p.target, p.target_name)
+    assert {a.phrase for a in p.anchors} >= {"Elm Road", "Oak Lane"}, p.anchors
+    # Guard: a route verb with an object of its own is no way of names
+    p = parse_instruction("Take the small park; the one on Elm Road.")
+    assert p.target_class == "park", p.target
+

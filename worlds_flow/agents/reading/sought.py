@@ -153,13 +153,12 @@ class TargetReader(NamedWholeReader):
                     return k  # (what "you'll pass / see" comes to is read from there)
                 if toks[k].low in _INVERTED and toks[k - 1].low == "," and nxt in ("a", "an"):
                     return k + 1  # "Follow X ...; just past Y, on the east bank, is a mill"
-            if any(r.start == 0 for r in sp.relations) and not first.endswith("ing"):
+            stop = next((k for k, t in enumerate(toks) if k > 1 and t.low in (";", ":")), None)
+            if stop is not None and stop + 1 < len(toks) and not first.endswith("ing") and (
+                    any(r.start == 0 for r in sp.relations) or _way_of_names(sp, stop)):
                 # "Follow Rua X; the multi-storey car park along the street ...": the way kept
                 # to ends at its semicolon (or colon), what follows is about the sought object
-                stop = next((k for k, t in enumerate(toks) if k > 1 and t.low in (";", ":")),
-                            None)
-                if stop is not None and stop + 1 < len(toks):
-                    return stop + 1
+                return stop + 1
             if first.endswith("ing") and route_verb(first):
                 # "Walking north up X from Y, the NAME is the building on your right": the
                 # way walked ends at its comma (or semicolon: "Walking along X you come to Y;
@@ -330,6 +329,15 @@ class TargetReader(NamedWholeReader):
         lead = [t.low for t in sp.toks[max(0, m.start - 2):m.start]]
         return lead[-1:] in (["there's"], ["see"], ["find"]) or lead == ["there", "is"] or \
             lead == ["there", "are"]
+
+
+def _way_of_names(sp: SentenceParse, stop: int) -> bool:
+    """"Take X and turn off into Y; the small park on it ...": a route verb's clause that names
+    only the streets of the way (no object noun of its own) tells the way, not the sought
+    object, as "Follow X;" does."""
+    said = [m for m in sp.mentions if m.start < stop]
+    return sp.toks[0].low in V.ROUTE_VERBS and bool(said) and all(
+        m.kind == "name" and m.cls == "road" or m.kind == "pronoun" for m in said)
 
 
 # Words that make a sentence a clause of its own, no restating fragment ("The church is ...")
