@@ -62,3 +62,9 @@ def test_a_way_of_street_names_ends_at_its_semicolon() -> None:
     p = parse_instruction("Take the small park; the one on Elm Road.")
     assert p.target_class == "park", p.target
 
+
+def test_a_names_words_are_no_attribute_of_the_target() -> None:
+    p = parse_instruction("The small park on it is Square Rose.")
+    assert p.target_name == "Square Rose" and "shape" not in p.attributes, p.attributes
+    # Guard: the same word said of it, not in a name, is its shape
+    assert parse_instruction("The park on it is square.").attributes.get("shape") == "square"

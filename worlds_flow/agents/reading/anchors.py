@@ -30,6 +30,20 @@ from worlds_flow.agents.reading.words import is_modifier_word, route_verb
 _STANDING_VERBS = {"stands", "sits", "lies", "stand", "sit", "lie", "rises", "towers"}
 
 
+# What stands for a name's words in a clause read for attributes
+NAME_WORD = "<name>"
+
+
+def _names_masked(sp: SentenceParse) -> list[str]:
+    """The clause's words with those of its names masked: "the small park on it is Square X"
+    says the park's name, not its shape (a name's words are no attribute of the target)."""
+    words = [t.low for t in sp.toks]
+    for m in sp.mentions:
+        if m.kind == "name":
+            words[m.start:m.end] = [NAME_WORD] * (m.end - m.start)
+    return words
+
+
 class AnchorReader(OtherSentenceReader):
     """Collects `Structure.anchors` / `context` / `ordinals` sentence by sentence."""
 
@@ -40,7 +54,7 @@ class AnchorReader(OtherSentenceReader):
         if self._anchors_of_other(sp, kind, subj, used):
             return
         # --- a clause about the target ---------------------------------------------------------
-        self.s.target_clauses.append([t.low for t in sp.toks])
+        self.s.target_clauses.append(_names_masked(sp))
         used.update(self._joined_copula_place(sp))  # "It is empty and the road beside it is X"
         lot = self._lot_listed(si, sp)
         if lot is not None:  # "A white car ..., and a parking lot between A and B": in it
