@@ -13,6 +13,7 @@ from worlds_flow.agents.reading.attributes import names_roof
 from worlds_flow.agents.reading.generics import Mention
 from worlds_flow.agents.reading.ordinals import GROUP_UNITS
 from worlds_flow.agents.reading.others import OtherSentenceReader
+from worlds_flow.agents.reading.picks import contact_pick
 from worlds_flow.agents.reading.relations import RelOcc
 from worlds_flow.agents.reading.sentence import (
     Found,
@@ -74,6 +75,8 @@ class AnchorReader(OtherSentenceReader):
         for r in sp.relations:
             if r.relation in ("with", "for") or self._vehicle_clause(sp, r):
                 continue
+            if contact_pick(self.s, [x.low for x in sp.toks], r.start, r.relation):
+                r = RelOcc(r.start, r.end, "SUP:closest_to", r.words)  # "the one up against X"
             if self._of_a_lookalike(sp, r):
                 ruled_out = self._object_of(sp, r)
                 if ruled_out is not None:

@@ -129,3 +129,39 @@ def compared_with_one(st: Structure) -> bool:
         return False
     placed = {id(f.mention) for f in st.anchors}
     return any(id(m) in placed for m in kind)
+
+
+# Relations of contact: the member said to touch a place is the one nearest it
+_CONTACT = ("next_to", "attached_to")
+_CONTACT_ADVERBS = {"right", "just", "directly", "immediately", "hard"}
+
+
+def contact_pick(st: Structure, toks: list[str], start: int, relation: str) -> bool:
+    """"a few tennis courts ... Take the one right up against the church": "the one" touching a
+    place picks, among the held members, the one nearest it (as "the one closest to X" does);
+    read as a relation of the target it holds for none of them more than for another. Not when
+    two members are listed ("the one with X and the one next to it") nor when a pick was said
+    before it ("The larger of the two ..., the one just beside X": that one is the larger)."""
+    t = st.target
+    if relation not in _CONTACT or t is None or not (t.plural or (t.number or 1) > 1) or \
+            not picks_one(st):
+        return False
+    k = start
+    while k > 0 and toks[k - 1] in _CONTACT_ADVERBS:
+        k -= 1
+    if k < 2 or toks[k - 1] != "one" or toks[k - 2] not in ("the", "that"):
+        return False
+    return not _picked_before(st, toks, k - 2)
+
+
+def _picked_before(st: Structure, toks: list[str], at: int) -> bool:
+    """A superlative or comparative said before "the one" at token `at` of its sentence, or in
+    an earlier sentence: the pick is made already."""
+    for sp in st.sentences:
+        low = [x.low for x in sp.toks]
+        upto = at if low == toks else len(low)
+        if any(w in V.SUPERLATIVE_WORDS or w in V.COMPARATIVE_WORDS for w in low[:upto]):
+            return True
+        if low == toks:
+            return False
+    return False
