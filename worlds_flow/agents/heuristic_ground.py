@@ -40,7 +40,13 @@ from worlds_flow.agents.grounding.facts import (
     separate_own,
     stated_facts,
 )
-from worlds_flow.agents.grounding.generic import distinct, gap_to, relation_for, resolve_generic
+from worlds_flow.agents.grounding.generic import (
+    distinct,
+    gap_to,
+    holding_as_many,
+    relation_for,
+    resolve_generic,
+)
 from worlds_flow.agents.grounding.kinds import of_kind, used_as, where_it_stands
 from worlds_flow.agents.grounding.names import numbered_as, written_name
 from worlds_flow.agents.grounding.parts import LINE_CLASSES, street_part
@@ -181,6 +187,8 @@ def ground(
                                    interp)
                 or distinct(unnamed.get(a.phrase, []), taken)
                 if turns[0] < max_turns else [])
+        if objs and not pair:
+            objs = holding_as_many(sws, a, objs, interp)  # "Four ponds sit in the park"
         if objs:
             g.anchor_objects[a.phrase] = [objs[0], *pair] if pair else objs
         else:

@@ -8,7 +8,7 @@ import random
 from collections.abc import Callable, Iterable, Sequence
 
 from worlds_flow.agents.geometry import place_reach
-from worlds_flow.agents.grounding.kinds import UMBRELLA_CLASSES, kin_of, uses_of
+from worlds_flow.agents.grounding.kinds import UMBRELLA_CLASSES, kin_of, of_kind, uses_of
 from worlds_flow.agents.heuristic_interpret import ParsedAnchor
 from worlds_flow.records import Interpretation
 from worlds_flow.sws.model import WorldObject
@@ -92,6 +92,28 @@ def resolve_generic(sws: StructuredWorldState, a: ParsedAnchor,
             near = [o for _d, o in sorted(out.values(), key=lambda t: (t[0], t[1].id))]
             return distinct(near, taken)[:3]
     return []
+
+
+def stated_group(interp: Interpretation) -> int | None:
+    """How many objects of the kind sought the words say there are ("Four ponds ...", "the
+    biggest of the four"), if more than one."""
+    n = interp.count if interp.count > 1 else (
+        interp.superlative.among if interp.superlative is not None else None)
+    return n if n is not None and n > 1 else None
+
+
+def holding_as_many(sws: StructuredWorldState, a: ParsedAnchor, objs: list[WorldObject],
+                    interp: Interpretation) -> list[WorldObject]:
+    """"Four ponds sit in the small park off X": of a generic place's members, the ones that
+    hold as many objects of the kind sought as the words say sit in it (from the prior's
+    containment); all of them when none does, or the words state no group."""
+    n = stated_group(interp)
+    if n is None or a.relation != "inside" or len(objs) < 2 or interp.target_class is None:
+        return objs
+    cls, subtype = interp.target_class, interp.target_subtype
+    held = [o for o in objs if sum(1 for i in sws.prior.related(o.id, "contains")
+                                   if of_kind(sws.get(i), cls, subtype)) == n]
+    return held or objs
 
 
 def structure_noun(phrase: str) -> str:
