@@ -51,6 +51,10 @@ def test_a_name_taken_back_is_neither_target_nor_anchor() -> None:
     p = parse_instruction("The white car by the Chapelle Rose, no wait, the grey one.")
     assert p.attributes.get("colour") == "gray", p.attributes
     assert [a.phrase for a in p.anchors] == ["Chapelle Rose"], p.anchors
+    # Guard: "no wait I mean the front garden" after a name takes back no name ("I" is none)
+    p = parse_instruction("The back garden of the house on Rue Verte, no wait I mean the front "
+                          "garden.")
+    assert "Rue Verte" in [a.phrase for a in p.anchors], p.anchors
 
 
 def test_a_way_of_street_names_ends_at_its_semicolon() -> None:

@@ -64,7 +64,8 @@ def _replaced(before: str, mods: list[str], head: str) -> str | None:
 # A correction that restates a name: its marks, then the corrected name (capitalised)
 _NAME_CORRECTION = re.compile(
     r"(?P<cut>\s*(?:[,\u2013\u2014-]\s*)?)\b(?P<mark>(?i:" + _MARK_WORDS + r"(?:[\s,]+"
-    + _MARK_WORDS + r")*))[\s,]+(?:(?i:its|it's|it is)\s+)?(?P<det>(?i:the)\s+)?(?=[^\W\d_a-z])")
+    + _MARK_WORDS + r")*))[\s,]+(?:(?i:its|it's|it is)\s+)?(?P<det>(?i:the)\s+)?"
+    r"(?!I\b)(?=[^\W\d_a-z])")  # (a capital that is no "I": "no wait I mean the front one")
 
 
 def _name_start(before: str) -> int | None:
