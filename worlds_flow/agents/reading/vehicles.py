@@ -8,15 +8,13 @@ import re
 from worlds_flow.agents.reading import attributes as A
 from worlds_flow.agents.reading import vocab as V
 from worlds_flow.agents.reading.generics import Mention
-from worlds_flow.agents.reading.sentence import Structure
+from worlds_flow.agents.reading.nouns import CAR_BODIES
+from worlds_flow.agents.reading.sentence import SentenceParse, Structure, mention_at
 from worlds_flow.agents.reading.words import colour_of, object_word
 from worlds_flow.perception import lexicon
 
 _VEHICLE_CUES = ("parked", "driving", "headlights", "windshield", "tail lights")
 _NEW_CLAUSE = ("there", "there's", "which", "but")  # words that open a clause of its own
-# A British car body that is another thing too (a housing estate): a colour before it says the
-# car ("silver estate under the big tree"), itself a vehicle cue.
-_CAR_BODIES = {"estate"}
 
 
 def vehicle_said_later(st: Structure) -> Mention | None:
@@ -25,10 +23,15 @@ def vehicle_said_later(st: Structure) -> Mention | None:
     sentence: the vehicle is sought (the one a colon sets off names it best), the place holds
     it."""
     t = st.target
-    if t is None or t.vehicle or t.cls not in V.VEHICLE_PLACES:
+    if t is None or t.vehicle:
         return None
     for sp in st.sentences[st.target_sent + 1:]:
         low = [x.low for x in sp.toks]
+        meant = _vehicle_meant(sp, low)
+        if meant is not None:
+            return meant
+        if t.cls not in V.VEHICLE_PLACES:
+            continue
         k = next((i for i, w in enumerate(low) if w == "it's" or w == "it" and low[i + 1:i + 2]
                   in (["is"], ["'s"])), None)
         # the copula's own clause: "It is small and there are 12 cars in it" lists contents
@@ -40,11 +43,31 @@ def vehicle_said_later(st: Structure) -> Mention | None:
     return None
 
 
+# Who means the object a run-on's last sentence names ("... is the blue car I mean")
+_MEANING = (["i", "mean"], ["i", "want"], ["we", "want"], ["you", "want"], ["i", "need"])
+
+
+def _vehicle_meant(sp: SentenceParse, low: list[str]) -> Mention | None:
+    """"... past the X. Its the red car parked on your left", "Third one along on your right is
+    the blue car I mean": a later sentence that opens with "it's the <vehicle>" or says "is the
+    <vehicle> I mean" names the vehicle sought, whatever place was read first (a landmark on
+    the way there)."""
+    k = 1 if low[:1] == ["it's"] else 2 if low[:2] == ["it", "is"] else 0
+    m = mention_at(sp, k) if k else None
+    if m is not None and m.vehicle:
+        return m
+    for j, w in enumerate(low):
+        m = mention_at(sp, j + 1) if w in ("is", "'s") else None
+        if m is not None and m.vehicle and low[m.end:m.end + 2] in _MEANING:
+            return m
+    return None
+
+
 def vehicle_fallback(text: str, st: Structure) -> tuple[str, list[str]] | None:
     """"A black cat parked ...": an unknown noun with a colour and a vehicle cue is a vehicle."""
     low = text.lower()
     words = re.findall(r"[\w'\-]+", low)
-    bodies = [i for i in range(1, len(words)) if words[i] in _CAR_BODIES and
+    bodies = [i for i in range(1, len(words)) if words[i] in CAR_BODIES and
               colour_of(words[i - 1]) is not None]
     if not any(c in low for c in _VEHICLE_CUES) and not bodies:
         return None
