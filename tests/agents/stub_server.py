@@ -6,6 +6,7 @@ from __future__ import annotations
 
 import json
 import threading
+import time
 from collections.abc import Callable
 from http.server import BaseHTTPRequestHandler, ThreadingHTTPServer
 from typing import Any
@@ -71,6 +72,14 @@ class StubServer:
         self.answers = list(answers)
         self.requests = []
         return self
+
+    def received(self, n: int, within_s: float = 10.0) -> int:
+        """How many requests the stub has recorded, waiting (bounded) until there are ``n``: a
+        client that gave up before a loaded handler thread read its request has still sent it."""
+        end = time.monotonic() + within_s
+        while len(self.requests) < n and time.monotonic() < end:
+            time.sleep(0.02)
+        return len(self.requests)
 
     def __enter__(self) -> StubServer:
         self.thread.start()

@@ -206,7 +206,7 @@ def test_a_server_slower_than_the_timeout_is_named_slow_with_the_setting_to_rais
         release.set()
     assert "agents.timeout_s=600" in e.value.message and "worlds resume" in e.value.message
     assert "unreachable" not in e.value.message and e.value.exit_code == 2
-    assert len(stub.requests) == 2
+    assert stub.received(2) == 2  # the handlers may read them after the client gave up
 
 
 def test_context_overflow_names_both_sizes(stub, sws) -> None:
