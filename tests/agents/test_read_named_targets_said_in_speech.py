@@ -72,3 +72,17 @@ def test_a_names_words_are_no_attribute_of_the_target() -> None:
     assert p.target_name == "Square Rose" and "shape" not in p.attributes, p.attributes
     # Guard: the same word said of it, not in a name, is its shape
     assert parse_instruction("The park on it is square.").attributes.get("shape") == "square"
+
+
+def test_a_way_opened_with_no_verb_ends_at_its_semicolon() -> None:
+    for text in ("Up Elm Road, then turn into Oak Lane; the small park right there, by the "
+                 "Old Mill, is Rose Garden.",
+                 "Down Elm Road and left into Oak Lane; the small park on it is Rose Garden.",
+                 "Along Elm Road, then right into Oak Lane; the small park there is Rose Garden."):
+        p = parse_instruction(text)
+        assert (p.target_class, p.target_name) == ("park", "Rose Garden"), \
+            (text, p.target, p.target_name)
+        assert {a.phrase for a in p.anchors} >= {"Elm Road", "Oak Lane"}, p.anchors
+    # Guard: a way with no semicolon runs on into what is sought
+    p = parse_instruction("Up Elm Road, then turn into Oak Lane and find the red van by the gate.")
+    assert p.target_class == "vehicle", p.target
