@@ -42,3 +42,27 @@ def test_a_way_along_a_road_to_a_road_ends_at_their_corner() -> None:
     corner = [(a.phrase, a.second.phrase if a.second else None) for a in interp.anchors
               if a.relation == "at_corner_of"]
     assert corner == [("Oak Street", "Pine Road")], interp
+
+
+@pytest.mark.parametrize("text", [
+    "Can you find Place du Moulin? It's where the Tramway du Parc comes out, on Rue Haute.",
+    "The small square is where the Elm Tramway starts.",
+    "Look for the little plaza where the Funiculaire Bleu ends, on Rue Haute.",
+])
+def test_where_a_named_way_comes_out_or_ends_is_at_its_end(text: str) -> None:
+    """Before: the verb joined the way's name ("Tramway du Parc comes"), and the place was only
+    near it, though it lies where the way comes out (at its end)."""
+    interp, _ = interpret(text)
+    ends = [a.phrase for a in interp.anchors if a.relation == "at_end_of"]
+    assert len(ends) == 1 and ends[0] in ("Tramway du Parc", "Elm Tramway", "Funiculaire Bleu"), \
+        interp.anchors
+    assert not any(a.phrase.endswith(("comes", "starts", "ends")) for a in interp.anchors)
+
+
+@pytest.mark.parametrize("text", ["The small square where the Elm Fountain runs over the steps.",
+                                  "The bench by the Elm Fountain goes unnoticed."])
+def test_a_verb_after_a_name_is_no_name_word(text: str) -> None:
+    """Before: an unknown lower-case word continued the name ("Elm Fountain runs"), though a
+    verb's -s form follows a name, never ends one."""
+    interp, _ = interpret(text)
+    assert "Elm Fountain" in [a.phrase for a in interp.anchors], interp.anchors

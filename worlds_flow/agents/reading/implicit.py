@@ -208,8 +208,17 @@ class ImplicitAnchorReader(ReferenceReader):
             for k in range(len(toks) - 2):
                 m = mention_at(sp, k + 1) if toks[k].low in ("until", "till", "where") else None
                 if m is not None and m.kind != "pronoun" and m.cls == "road" and \
-                        m.end < len(toks) and toks[m.end].low in ("ends", "end", "stops"):
+                        m.end < len(toks) and toks[m.end].low in ("ends", "end", "stops") or \
+                        m is not None and toks[k].low == "where" and _a_named_way_ends(sp, m):
                     self._add(Found(m, "at_end_of"))
+        for sp in self.sp[self.s.target_sent + 1:]:
+            # "Can you find X? It's where the funicular comes out": said of the target after it
+            low = [t.low for t in sp.toks]
+            if low[:1] == ["it's"] or low[:2] == ["it", "is"]:
+                for k in range(1, len(low) - 2):
+                    m = mention_at(sp, k + 1) if low[k] == "where" else None
+                    if m is not None and _a_named_way_ends(sp, m):
+                        self._add(Found(m, "at_end_of"))
         sp = self.sp[self.s.target_sent] if self.s.target is not None else None
         low = [t.low for t in sp.toks] if sp is not None else []
         for o in sp.ordinals if sp is not None else ():
@@ -241,3 +250,20 @@ class ImplicitAnchorReader(ReferenceReader):
         subj = before[0] if before else None
         if subj is not None and subj.kind != "pronoun" and not subj.vehicle and subj.start <= 1:
             self._add(Found(subj, hit[1]))
+
+
+def _a_named_way_ends(sp: SentenceParse, m: Mention) -> bool:
+    """"It's where the Funicular X comes out", "where X starts / begins": a named way (a
+    street, a railway, a river; no building) said to end or begin there has the place at its
+    end, not only near it ("where X meets Y" is a junction, read elsewhere)."""
+    toks = sp.toks
+    if m.kind != "name" or m.cls not in (None, "road", "waterway") or m.end >= len(toks):
+        return False
+    verb = toks[m.end].low
+    if verb == "comes":
+        return m.end + 1 < len(toks) and toks[m.end + 1].low in ("out", "up")
+    return verb in _ENDS_THERE
+
+
+# Verbs that a way ends or begins at a place with ("where X ends / starts / emerges")
+_ENDS_THERE = frozenset({"ends", "starts", "begins", "stops", "finishes", "emerges"})

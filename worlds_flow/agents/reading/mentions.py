@@ -50,6 +50,7 @@ from worlds_flow.agents.reading.words import (
     name_head,
     object_word,
     route_verb,
+    said_of_a_way,
     verb_or_adverb,
 )
 
@@ -233,7 +234,7 @@ class Chunker(NameLinks):
                 continue
             if not known(t.low) and not self.rel_start(j) and not t.low[:1].isdigit() and \
                     not verb_or_adverb(t.low) and not route_verb(t.low) and \
-                    toks[j - 1].low not in ROAD_HEADS:
+                    not said_of_a_way(t.low) and toks[j - 1].low not in ROAD_HEADS:
                 j += 1  # "Helsingin tuomiokirkko", "West Midlands police custody Suite"
                 continue  # (not "Via Roma counting", "until Elm Road ends", "X head south")
             if self._name_number(j):

@@ -101,6 +101,18 @@ def extent_verb(low: str) -> bool:
     return any(low in (v, f"{v}s", f"{v}es", f"{v}ing", f"{v}{v[-1]}ing") for v in _EXTENT_VERBS)
 
 
+# Verbs of where a way ends or begins ("where the funicular comes out", "where X starts")
+_WAY_END_VERBS = ("come", "end", "start", "begin", "finish", "emerge", "stop")
+
+
+@lru_cache(maxsize=4096)
+def said_of_a_way(low: str) -> bool:
+    """The -s form of a verb of going, of a way's extent or of its end ("comes", "runs",
+    "ends"): it follows a name ("where the Elm Tramway comes out"), never ends one."""
+    return low.endswith("s") and (extent_verb(low) or low[:-1] in _WAY_END_VERBS or
+                                  low.endswith("es") and low[:-2] in _WAY_END_VERBS)
+
+
 @lru_cache(maxsize=4096)
 def shape_of(low: str) -> str | None:
     """A shape word -> its value: "round", "L-shaped"; any "<thing>-shaped" is that shape
