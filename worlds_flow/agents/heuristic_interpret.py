@@ -66,7 +66,7 @@ from worlds_flow.agents.reading.vehicles import (
     vehicle_feature,
     vehicle_said_later,
 )
-from worlds_flow.agents.reading.wholes import HOLDING_VERBS
+from worlds_flow.agents.reading.wholes import HOLDING_VERBS, member_kind
 from worlds_flow.agents.reading.words import object_word
 from worlds_flow.agents.reading.yardsticks import area_against
 from worlds_flow.perception import lexicon
@@ -217,7 +217,7 @@ def parse_instruction(text: str) -> Parse:
             # words say (its storeys, its use) is the picked member's
             mods = pick_words(st)
             attrs.merge(A.from_words(mods, vehicle=vehicle))
-            use = next((V.COMPOUNDS[(w, t.head)] for w in mods if (w, t.head) in V.COMPOUNDS), None)
+            use = next((u for w in mods if (u := member_kind(w, t.head)) is not None), None)
             if use is not None and use[0] == t.cls and p.target_subtype is None:
                 p.target_subtype = use[1]
         attrs.merge(A.from_words(st.post_words, vehicle=vehicle, post=True))

@@ -271,6 +271,7 @@ class TargetReader(NamedWholeReader):
                     continue
             cands = _answer_of_which(sp, cands)
             if held is None and (self._contents_of_named(sp, si) or self._thing_on_named(sp, si)
+                                 or self._contents_by_inversion(sp, si)
                                  or self._place_before_colon(sp, si, cands)):
                 return
             if held is not None and cands and _restates(sp, cands[0]) and \

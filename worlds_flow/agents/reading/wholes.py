@@ -50,6 +50,44 @@ def _points_there(verb: str, word: str) -> bool:
     return word == "there" and (route_verb(verb) or verb == "me")
 
 
+def _picked_from(held: Mention, later: list[str]) -> bool:
+    """The words after a plural held noun pick one of its members: "the biggest of them", "of
+    the three" (the count said before), "the one ...", "the western one", "the football one"
+    (a word that with the held noun names a kind: a football pitch)."""
+    counts = {str(held.number), *(w for w, n in V.NUMBER_WORDS.items() if n == held.number)} \
+        if held.number is not None else set()
+    return any(a == "of" and (b in ("them", "these", "those") or b == "the" and c in counts)
+               or a == "the" and (b == "one" or c == "one" and (
+                   _picks_by(b) or member_kind(b, held.head) is not None))
+               for a, b, c in zip(later, later[1:], [*later[2:], ""], strict=False))
+
+
+def member_kind(word: str, head: str) -> tuple[str, str | None] | None:
+    """(class, subtype) of a member of a group of ``head`` picked by ``word`` ("the football
+    one" of "three pitches": a football pitch, sport=soccer), or None where the two words make
+    no compound noun; the group's noun may be plural."""
+    for noun in (head, head[:-2] if head.endswith("es") else head, head.rstrip("s")):
+        if (word, noun) in V.COMPOUNDS:
+            return V.COMPOUNDS[(word, noun)]
+    return None
+
+
+def picked_member(held: Mention, later: list[str]) -> Mention:
+    """One member of the plural held noun, sought: of the kind a "the <word> one" pick names
+    ("three pitches ... the football one": a football pitch, sport=soccer), else of the held
+    noun's own kind."""
+    one = replace(held, number=None, plural=False)
+    for a, b, c in zip(later, later[1:], [*later[2:], ""], strict=False):
+        kind = member_kind(b, held.head) if a == "the" and c == "one" else None
+        if kind is not None and kind[0] == held.cls:
+            return replace(one, subtype=kind[1] or held.subtype, mods=[*held.mods, b])
+    return one
+
+
+# Words that open a locative inversion ("Inside X are three pitches", "On X is a pond")
+_INVERTED_OPENERS = ("in", "inside", "within", "on")
+
+
 class NamedWholeReader(ObjectReader):
     """Reads a target sought as a part, a piece or one of the contents of a named object."""
 
@@ -127,18 +165,41 @@ class NamedWholeReader(ObjectReader):
         # "... the biggest of them", or of the count said before ("has three pitches ... the
         # biggest of the three"); "... Take the one that is nearest to X", "Take the western
         # one", "the smaller one": "the (...) one" picks one of them as well
-        counts = {str(held.number), *(w for w, n in V.NUMBER_WORDS.items() if n == held.number)} \
-            if held.number is not None else set()
-        if not any(a == "of" and (b in ("them", "these", "those") or b == "the" and c in counts)
-                   or a == "the" and (b == "one" or c == "one" and _picks_by(b))
-                   for a, b, c in zip(later, later[1:], [*later[2:], ""], strict=False)):
+        if not _picked_from(held, later):
             return False
         # one of them is sought, not all ("has three courts ... the smallest of them")
-        one = replace(held, number=None, plural=False)
+        one = picked_member(held, later)
         ms[ms.index(held)] = one  # the mention is the target ("lawns inside it": not an anchor)
         self._name_the_apposed(sp, name, verb)
         self.s.target, self.s.target_sent = one, si
         self.s.anchors.append(Found(name, "inside"))  # the objects it has are inside it
+        return True
+
+    def _contents_by_inversion(self, sp: SentenceParse, si: int) -> bool:
+        """"Inside the X grounds are three pitches - go to the football one": a held set said
+        by locative inversion (in / inside / on a named place, then are / is, then the plural
+        objects) and then a pick of one of them reads as "X has three pitches. Go to ...": a
+        member is sought, inside the place."""
+        toks, ms = sp.toks, sp.mentions
+        low = [t.low for t in toks]
+        k = 1 + (low[1:2] == ["the"]) if low[:1] and low[0] in _INVERTED_OPENERS else None
+        name = ms[0] if ms and k is not None and ms[0].start == k else None
+        if name is None or name.kind != "name" or low[name.end:name.end + 1] not in (
+                ["are"], ["is"]):
+            return False
+        verb = name.end
+        held = next((m for m in ms[1:] if m.start > verb), None)
+        gap = past_a_quantity(low, verb + 1) - verb - 1
+        if held is None or held.kind != "generic" or held.cls is None or not held.plural or \
+                held.start > verb + 2 + gap:
+            return False
+        later = low[held.end:] + [t.low for p in self.sp[si + 1:] for t in p.toks]
+        if not _picked_from(held, later):
+            return False
+        one = picked_member(held, later)
+        ms[ms.index(held)] = one
+        self.s.target, self.s.target_sent = one, si
+        self.s.anchors.append(Found(name, "inside"))
         return True
 
     def _thing_on_named(self, sp: SentenceParse, si: int) -> bool:
