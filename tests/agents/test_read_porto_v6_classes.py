@@ -40,3 +40,35 @@ def test_an_inversion_with_no_pick_still_counts_the_group() -> None:
     """Guard: 'Inside X are three pitches.' with no pick seeks the three."""
     interp, _ = interpret("Inside Elm Academy are three pitches.")
     assert interp.target_class == "pitch" and interp.count == 3, interp
+
+
+@pytest.mark.parametrize(("text", "kind"), [
+    ("Elm Court has four car parks. Biggest one, about 500 m2.", "largest"),
+    ("Rowan Park has three ponds in it. Smallest of them.", "smallest"),
+    ("Elm Court has two lawns. The bigger one, maybe 300 m2.", "largest"),
+])
+def test_a_verbless_fragment_picks_from_the_held_set(text: str, kind: str) -> None:
+    """Before: a pick said as a verbless fragment ('Biggest one, ...', 'Smallest of them.')
+    with no 'the' before its pick word was no pick, so the named place was the target."""
+    interp, _ = interpret(text)
+    assert interp.target_class in ("parking", "water", "grass"), interp
+    assert interp.target_name is None, interp
+    assert interp.superlative is not None and interp.superlative.kind == kind, interp
+
+
+def test_a_fragment_picks_by_side_too() -> None:
+    """'The north one.' as a sentence of its own picks one of the held set by its side."""
+    interp, _ = interpret("Rowan Park has three ponds. The north one.")
+    assert interp.target_class == "water" and interp.target_name is None, interp
+
+
+def test_held_objects_placed_against_it_take_that_relation() -> None:
+    """Before: 'X has four private car parks backing onto it' left the named building as the
+    target; the car parks are sought, next to it (not inside a building), and private."""
+    interp, _ = interpret("The Ashby Court House has four private car parks backing onto it. "
+                          "Biggest one, maybe 600 m2.")
+    assert interp.target_class == "parking", interp
+    assert interp.attributes.get("access") == "private", interp
+    assert [(a.phrase, a.relation) for a in interp.anchors] == [
+        ("Ashby Court House", "next_to")], interp
+    assert interp.superlative is not None and interp.superlative.kind == "largest", interp

@@ -66,6 +66,11 @@ def comes_in_from(toks: list[Tok], k: int, is_target: Callable[[int], bool]) -> 
 _ACCESS_WORDS = {"private": "private"}
 
 
+def is_access_word(word: str) -> bool:
+    """A word of who may go in ("private"), as `access_of` reads it."""
+    return word in _ACCESS_WORDS
+
+
 def access_of(toks: list[Tok], start: int, end: int) -> str | None:
     """"a private garden", "the private pool behind X": a word of who may go in within the
     target's noun phrase (after its article) is the map's access tag; None otherwise."""

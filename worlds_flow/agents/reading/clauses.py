@@ -311,6 +311,9 @@ class ClauseReader:
         if lead[:1] == ["the"] and lead[1:2] and (lead[1] in V.SUPERLATIVE_WORDS or lead[1] in
                                                   V.COMPARATIVE_WORDS) and lead[2:3] == ["of"]:
             return True  # "The bigger of the two is the one I mean": a pick out of the group
+        if lead[:1] and (lead[0] in V.SUPERLATIVE_WORDS or lead[0] in V.COMPARATIVE_WORDS) and \
+                lead[1:3] in (["of", "them"], ["of", "these"], ["of", "those"]):
+            return True  # "Smallest of them.": a verbless pick out of the group
         return lead[:1] in (["we"], ["you"], ["i"]) and len(lead) > 1 and lead[1] in (
             "want", "need", "seek", "mean", "are", "'re", "am", "'m") and (
             lead[1] not in ("are", "'re", "am", "'m") or lead[2:3] == ["looking"])

@@ -9,6 +9,7 @@ from __future__ import annotations
 from dataclasses import replace
 
 from worlds_flow.agents.reading import vocab as V
+from worlds_flow.agents.reading.access import is_access_word
 from worlds_flow.agents.reading.generics import Mention
 from worlds_flow.agents.reading.objects import ObjectReader
 from worlds_flow.agents.reading.sentence import Found, SentenceParse, mention_at, norm_relation
@@ -60,6 +61,21 @@ def _picked_from(held: Mention, later: list[str]) -> bool:
                or a == "the" and (b == "one" or c == "one" and (
                    _picks_by(b) or member_kind(b, held.head) is not None))
                for a, b, c in zip(later, later[1:], [*later[2:], ""], strict=False))
+
+
+def _fragment_pick(openings: list[list[str]]) -> bool:
+    """A later sentence that is a verbless pick with no article: "Biggest one, maybe 600 m2.",
+    "Smallest of them.", "North one." (its first words)."""
+    return any(len(w) >= 2 and _picks_by(w[0]) and (
+        w[1] in ("one", "ones") or w[1:3] in (["of", "them"], ["of", "these"], ["of", "those"]))
+        for w in openings)
+
+
+def _said_of_the_held(low: list[str], start: int, held: Mention) -> bool:
+    """The words from ``start`` to the held noun only count or describe it ("has four private
+    car parks": the count, then who may go in)."""
+    return all(w.isdigit() or w in V.NUMBER_WORDS or is_modifier_word(w) or is_access_word(w)
+               for w in low[start:held.start])
 
 
 def member_kind(word: str, head: str) -> tuple[str, str | None] | None:
@@ -144,9 +160,11 @@ class NamedWholeReader(ObjectReader):
         if verb is None:
             return False
         held = next((m for m in ms[1:] if m.start > verb), None)
-        gap = past_a_quantity([t.low for t in toks], verb + 1) - verb - 1  # "has lots of lawns"
+        low = [t.low for t in toks]
+        gap = past_a_quantity(low, verb + 1) - verb - 1  # "has lots of lawns"
         if held is None or held.kind != "generic" or held.cls is None or \
-                held.start > verb + 2 + gap:
+                held.start > verb + 2 + gap and not (
+                    held.plural and _said_of_the_held(low, verb + 1 + gap, held)):
             return False
         # the pick may follow in a later sentence or, after a clause break, in the same one
         # ("X has several lawns inside it; find the biggest of them")
@@ -165,15 +183,27 @@ class NamedWholeReader(ObjectReader):
         # "... the biggest of them", or of the count said before ("has three pitches ... the
         # biggest of the three"); "... Take the one that is nearest to X", "Take the western
         # one", "the smaller one": "the (...) one" picks one of them as well
-        if not _picked_from(held, later):
+        if not (_picked_from(held, later) or
+                _fragment_pick([[t.low for t in p.toks[:3]] for p in self.sp[si + 1:]])):
             return False
         # one of them is sought, not all ("has three courts ... the smallest of them")
         one = picked_member(held, later)
         ms[ms.index(held)] = one  # the mention is the target ("lawns inside it": not an anchor)
         self._name_the_apposed(sp, name, verb)
         self.s.target, self.s.target_sent = one, si
-        self.s.anchors.append(Found(name, "inside"))  # the objects it has are inside it
+        # the objects it has are inside it, unless placed against it ("backing onto it")
+        self.s.anchors.append(Found(name, self._held_against_it(sp, held, name) or "inside"))
         return True
+
+    def _held_against_it(self, sp: SentenceParse, held: Mention, name: Mention) -> str | None:
+        """"X has four car parks backing onto it": the relation by which the held objects
+        lie against the place ("it"), not inside it; None where no such relation follows."""
+        r = next((r for r in sp.relations if r.start == held.end), None)
+        it = self._object_of(sp, r) if r is not None and not r.relation.startswith("SUP:") \
+            else None
+        if r is None or it is None or it.kind != "pronoun" or it.head != "it":
+            return None
+        return norm_relation(r.relation, name, held)
 
     def _contents_by_inversion(self, sp: SentenceParse, si: int) -> bool:
         """"Inside the X grounds are three pitches - go to the football one": a held set said
