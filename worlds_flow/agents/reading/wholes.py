@@ -9,6 +9,7 @@ from __future__ import annotations
 from dataclasses import replace
 
 from worlds_flow.agents.reading import vocab as V
+from worlds_flow.agents.reading.access import is_access_word
 from worlds_flow.agents.reading.generics import Mention
 from worlds_flow.agents.reading.objects import ObjectReader
 from worlds_flow.agents.reading.sentence import Found, SentenceParse, mention_at, norm_relation
@@ -48,6 +49,59 @@ def _points_there(verb: str, word: str) -> bool:
     """"go there", "take me there": a going to the place last said, not "there is" (which
     says what else is there)."""
     return word == "there" and (route_verb(verb) or verb == "me")
+
+
+def _picked_from(held: Mention, later: list[str]) -> bool:
+    """The words after a plural held noun pick one of its members: "the biggest of them", "of
+    the three" (the count said before), "the one ...", "the western one", "the football one"
+    (a word that with the held noun names a kind: a football pitch)."""
+    counts = {str(held.number), *(w for w, n in V.NUMBER_WORDS.items() if n == held.number)} \
+        if held.number is not None else set()
+    return any(a == "of" and (b in ("them", "these", "those") or b == "the" and c in counts)
+               or a == "the" and (b == "one" or c == "one" and (
+                   _picks_by(b) or member_kind(b, held.head) is not None))
+               for a, b, c in zip(later, later[1:], [*later[2:], ""], strict=False))
+
+
+def _fragment_pick(openings: list[list[str]]) -> bool:
+    """A later sentence that is a verbless pick with no article: "Biggest one, maybe 600 m2.",
+    "Smallest of them.", "North one." (its first words)."""
+    return any(len(w) >= 2 and _picks_by(w[0]) and (
+        w[1] in ("one", "ones") or w[1:3] in (["of", "them"], ["of", "these"], ["of", "those"]))
+        for w in openings)
+
+
+def _said_of_the_held(low: list[str], start: int, held: Mention) -> bool:
+    """The words from ``start`` to the held noun only count or describe it ("has four private
+    car parks": the count, then who may go in)."""
+    return all(w.isdigit() or w in V.NUMBER_WORDS or is_modifier_word(w) or is_access_word(w)
+               for w in low[start:held.start])
+
+
+def member_kind(word: str, head: str) -> tuple[str, str | None] | None:
+    """(class, subtype) of a member of a group of ``head`` picked by ``word`` ("the football
+    one" of "three pitches": a football pitch, sport=soccer), or None where the two words make
+    no compound noun; the group's noun may be plural."""
+    for noun in (head, head[:-2] if head.endswith("es") else head, head.rstrip("s")):
+        if (word, noun) in V.COMPOUNDS:
+            return V.COMPOUNDS[(word, noun)]
+    return None
+
+
+def picked_member(held: Mention, later: list[str]) -> Mention:
+    """One member of the plural held noun, sought: of the kind a "the <word> one" pick names
+    ("three pitches ... the football one": a football pitch, sport=soccer), else of the held
+    noun's own kind."""
+    one = replace(held, number=None, plural=False)
+    for a, b, c in zip(later, later[1:], [*later[2:], ""], strict=False):
+        kind = member_kind(b, held.head) if a == "the" and c == "one" else None
+        if kind is not None and kind[0] == held.cls:
+            return replace(one, subtype=kind[1] or held.subtype, mods=[*held.mods, b])
+    return one
+
+
+# Words that open a locative inversion ("Inside X are three pitches", "On X is a pond")
+_INVERTED_OPENERS = ("in", "inside", "within", "on")
 
 
 class NamedWholeReader(ObjectReader):
@@ -106,9 +160,11 @@ class NamedWholeReader(ObjectReader):
         if verb is None:
             return False
         held = next((m for m in ms[1:] if m.start > verb), None)
-        gap = past_a_quantity([t.low for t in toks], verb + 1) - verb - 1  # "has lots of lawns"
+        low = [t.low for t in toks]
+        gap = past_a_quantity(low, verb + 1) - verb - 1  # "has lots of lawns"
         if held is None or held.kind != "generic" or held.cls is None or \
-                held.start > verb + 2 + gap:
+                held.start > verb + 2 + gap and not (
+                    held.plural and _said_of_the_held(low, verb + 1 + gap, held)):
             return False
         # the pick may follow in a later sentence or, after a clause break, in the same one
         # ("X has several lawns inside it; find the biggest of them")
@@ -127,18 +183,53 @@ class NamedWholeReader(ObjectReader):
         # "... the biggest of them", or of the count said before ("has three pitches ... the
         # biggest of the three"); "... Take the one that is nearest to X", "Take the western
         # one", "the smaller one": "the (...) one" picks one of them as well
-        counts = {str(held.number), *(w for w, n in V.NUMBER_WORDS.items() if n == held.number)} \
-            if held.number is not None else set()
-        if not any(a == "of" and (b in ("them", "these", "those") or b == "the" and c in counts)
-                   or a == "the" and (b == "one" or c == "one" and _picks_by(b))
-                   for a, b, c in zip(later, later[1:], [*later[2:], ""], strict=False)):
+        if not (_picked_from(held, later) or
+                _fragment_pick([[t.low for t in p.toks[:3]] for p in self.sp[si + 1:]])):
             return False
         # one of them is sought, not all ("has three courts ... the smallest of them")
-        one = replace(held, number=None, plural=False)
+        one = picked_member(held, later)
         ms[ms.index(held)] = one  # the mention is the target ("lawns inside it": not an anchor)
         self._name_the_apposed(sp, name, verb)
         self.s.target, self.s.target_sent = one, si
-        self.s.anchors.append(Found(name, "inside"))  # the objects it has are inside it
+        # the objects it has are inside it, unless placed against it ("backing onto it")
+        self.s.anchors.append(Found(name, self._held_against_it(sp, held, name) or "inside"))
+        return True
+
+    def _held_against_it(self, sp: SentenceParse, held: Mention, name: Mention) -> str | None:
+        """"X has four car parks backing onto it": the relation by which the held objects
+        lie against the place ("it"), not inside it; None where no such relation follows."""
+        r = next((r for r in sp.relations if r.start == held.end), None)
+        it = self._object_of(sp, r) if r is not None and not r.relation.startswith("SUP:") \
+            else None
+        if r is None or it is None or it.kind != "pronoun" or it.head != "it":
+            return None
+        return norm_relation(r.relation, name, held)
+
+    def _contents_by_inversion(self, sp: SentenceParse, si: int) -> bool:
+        """"Inside the X grounds are three pitches - go to the football one": a held set said
+        by locative inversion (in / inside / on a named place, then are / is, then the plural
+        objects) and then a pick of one of them reads as "X has three pitches. Go to ...": a
+        member is sought, inside the place."""
+        toks, ms = sp.toks, sp.mentions
+        low = [t.low for t in toks]
+        k = 1 + (low[1:2] == ["the"]) if low[:1] and low[0] in _INVERTED_OPENERS else None
+        name = ms[0] if ms and k is not None and ms[0].start == k else None
+        if name is None or name.kind != "name" or low[name.end:name.end + 1] not in (
+                ["are"], ["is"]):
+            return False
+        verb = name.end
+        held = next((m for m in ms[1:] if m.start > verb), None)
+        gap = past_a_quantity(low, verb + 1) - verb - 1
+        if held is None or held.kind != "generic" or held.cls is None or not held.plural or \
+                held.start > verb + 2 + gap:
+            return False
+        later = low[held.end:] + [t.low for p in self.sp[si + 1:] for t in p.toks]
+        if not _picked_from(held, later):
+            return False
+        one = picked_member(held, later)
+        ms[ms.index(held)] = one
+        self.s.target, self.s.target_sent = one, si
+        self.s.anchors.append(Found(name, "inside"))
         return True
 
     def _thing_on_named(self, sp: SentenceParse, si: int) -> bool:
