@@ -100,6 +100,11 @@ COMPOUNDS: dict[tuple[str, ...], tuple[str, str | None]] = {
     # where a road crosses a railway (railway=level_crossing, a node of the line)
     ("level", "crossing"): ("railway", "level_crossing"),
     ("railway", "crossing"): ("railway", "level_crossing"),
+    # where people cross a road on foot (a highway=crossing node, or a highway=footway with
+    # footway=crossing where drawn as a way: the highway kind left open): the British kinds by
+    # their signals, and the plain words
+    **{(kind, "crossing"): ("road", None) for kind in (
+        "zebra", "pelican", "puffin", "toucan", "pedestrian", "school")},
     ("rail", "line"): ("railway", None), ("war", "memorial"): ("poi", "memorial"),
     ("playing", "fields"): ("pitch", None), ("playing", "field"): ("pitch", None),
     ("golf", "course"): ("landuse", "golf_course"), ("running", "track"): ("pitch", "running"),

@@ -142,6 +142,14 @@ _PRIOR: dict[str, tuple[str, str | None]] = {
     "pier": ("landuse", "pier"), "jetty": ("landuse", "pier"),
     # a beach is natural=beach, a landuse area of the SWS (often unnamed: "the beach at X")
     "beach": ("landuse", "beach"),
+    # British everyday places people locate by: a park's bandstand (a small roofed structure);
+    # a lay-by beside a road (amenity=parking, its parking=* left open: mappers say layby,
+    # street_side or lane); a dead-end street; the regional words for a narrow footpath
+    # between buildings (ginnel, snicket, jitty, twitten, vennel, wynd)
+    "bandstand": ("building", None), "lay-by": ("parking", None), "layby": ("parking", None),
+    "cul-de-sac": ("road", None),
+    **{w: ("road", "footway") for w in ("ginnel", "snicket", "jitty", "twitten", "vennel",
+                                          "wynd")},
 }
 # Modifiers that stand for the whole noun when no noun follows them ("parked in the multi-storey
 # on X"): the object they name (before a noun they stay its modifier: "a multi-storey office").
@@ -168,7 +176,10 @@ TRADE_NOUNS: dict[str, tuple[str, str | None]] = {
     "optician": ("shop", "optician"), "opticians": ("shop", "optician"),
     "hairdresser": ("shop", "hairdresser"), "hairdressers": ("shop", "hairdresser"),
     "barber": ("shop", "hairdresser"), "barbers": ("shop", "hairdresser"),
-    "launderette": ("shop", "laundry")}
+    "launderette": ("shop", "laundry"),
+    # the British bookmaker's (shop=bookmaker), said "the bookies" or "the bookie's"
+    "bookies": ("shop", "bookmaker"), "bookie's": ("shop", "bookmaker"),
+    "bookmakers": ("shop", "bookmaker"), "bookmaker": ("shop", "bookmaker")}
 _PRIOR.update(TRADE_NOUNS)
 # Adjectives of use that state building=* before any building noun, also after another modifier
 # ("a 17-storey residential block", "the tall commercial tower").

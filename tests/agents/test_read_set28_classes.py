@@ -1,0 +1,26 @@
+"""Failure classes of the blind held-out set 28 (issue 11): British everyday nouns of the places
+people locate by (the bookies, a bandstand, a zebra crossing, a lay-by, a cul-de-sac, a ginnel or
+snicket). Invented sentences, one failure class per test."""
+
+from __future__ import annotations
+
+import pytest
+
+from worlds_flow.agents.heuristic_interpret import parse_instruction
+
+
+@pytest.mark.parametrize(("text", "phrase", "cls"), [
+    ("The blue car outside the bookies on Hallam Road", "bookies", "shop"),
+    ("Bench just south of the bandstand in Netherby Gardens", "bandstand", "building"),
+    ("Grey van waiting at the zebra crossing by Aldwick Library", "zebra crossing", "road"),
+    ("A white lorry parked in the layby on Fenwick Lane", "layby", "parking"),
+    ("The bungalow at the end of the cul-de-sac behind Oakhurst School", "cul-de-sac", "road"),
+    ("The shed at the end of the snicket behind the Crown pub", "snicket", "road"),
+    ("Red car at the top of the ginnel next to Scar Top Chapel", "ginnel", "road"),
+])
+def test_british_place_nouns_are_anchors(text: str, phrase: str, cls: str) -> None:
+    """Before: the noun was no object noun, so the place it names was no anchor."""
+    p = parse_instruction(text)
+    hit = [a for a in p.anchors if a.phrase == phrase]
+    assert hit, p.anchors
+    assert hit[0].head_class == cls, hit
