@@ -24,3 +24,20 @@ def test_british_place_nouns_are_anchors(text: str, phrase: str, cls: str) -> No
     hit = [a for a in p.anchors if a.phrase == phrase]
     assert hit, p.anchors
     assert hit[0].head_class == cls, hit
+
+
+@pytest.mark.parametrize(("text", "cls", "anchors"), [
+    ("Articulated lorry parked on Fenwick Lane next to the Crown", "vehicle",
+     ["Fenwick Lane", "Crown"]),
+    ("Detached house at the end of Morley Close", "building", ["Morley Close"]),
+    ("Semi on Morley Close with a blue door", "building", ["Morley Close"]),
+    ("Abandoned van behind the Crown on Fenwick Lane", "vehicle", ["Crown", "Fenwick Lane"]),
+])
+def test_a_participle_opening_a_sentence_is_no_name(text: str, cls: str,
+                                                    anchors: list[str]) -> None:
+    """Before: the capitalised first word ("Articulated", "Semi-detached") was read as a name:
+    an extra anchor and the target's own name."""
+    p = parse_instruction(text)
+    assert p.target_class == cls, p.target
+    assert p.target_name is None, p.target_name
+    assert [a.phrase for a in p.anchors] == anchors, p.anchors

@@ -142,6 +142,11 @@ def normalise(text: str) -> str:
     # an adverb, not a name, when it ends in -ly and a lower-case word follows
     t = re.sub(r"(^|[.!?]\s+)([A-Z][a-z]+ly)(?=\s+[a-z])",
                lambda m: m.group(1) + m.group(2).lower(), t)
+    # "Articulated lorry in ...", "Detached house at ...", "Abandoned van ...": so is a
+    # participle before a lower-case noun (no street's: "Mildred road" keeps its name)
+    t = re.sub(r"(^|[.!?]\s+)([A-Z][a-z]+(?:-[a-z]+)*[a-z]{2}ed)(?=\s+([a-z]+)\b)",
+               lambda m: m.group(0) if m.group(3) in ROAD_HEADS
+               else m.group(1) + m.group(2).lower(), t)
     # "Queen St / Albert Rd": a slash after a street name joins two streets (a corner)
     t = re.sub(r"\b(" + "|".join(sorted(ROAD_HEADS)) + r")\.?\s*/\s*(?=[A-Z])", r"\1 and ", t,
                flags=re.I)
