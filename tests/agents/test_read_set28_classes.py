@@ -6,6 +6,7 @@ from __future__ import annotations
 
 import pytest
 
+from tests.agents.reading_views import flat_anchors
 from worlds_flow.agents.heuristic_interpret import parse_instruction
 
 
@@ -41,3 +42,14 @@ def test_a_participle_opening_a_sentence_is_no_name(text: str, cls: str,
     assert p.target_class == cls, p.target
     assert p.target_name is None, p.target_name
     assert [a.phrase for a in p.anchors] == anchors, p.anchors
+
+
+@pytest.mark.parametrize(("text", "anchor"), [
+    ("The red van outside the cottages that overlook Bramley Green", "Bramley Green"),
+    ("Tall office block overlooking Fenwick Park", "Fenwick Park"),
+    ("The house that overlooks the pond on Morley Close", "pond"),
+])
+def test_overlooking_a_place_is_facing_it(text: str, anchor: str) -> None:
+    """Before: "overlook" was no relation word (it was glued to the name after it) and
+    "overlooking" / "overlooks" read as plain `near`."""
+    assert (anchor, "facing") in flat_anchors(text)

@@ -95,7 +95,8 @@ RELATION_PHRASES: tuple[tuple[str, str], ...] = (
     ("touching", "attached_to"), ("adjoining", "attached_to"), ("touches", "attached_to"),
     ("touch", "attached_to"), ("abutting", "attached_to"),
     ("backing onto", "next_to"), ("backs onto", "next_to"), ("back onto", "next_to"),
-    ("overlooking", "near"), ("overlooks", "near"),
+    # a building that overlooks a place looks out onto it: it faces it
+    ("overlooking", "facing"), ("overlooks", "facing"), ("overlook", "facing"),
     ("covered by", "under"), ("covered in", "contains"), ("covered with", "contains"),
     ("surrounded by", "near"),
     ("not far from", "near"), ("not too far from", "near"), ("not very far from", "near"),
