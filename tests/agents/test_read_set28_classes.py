@@ -53,3 +53,16 @@ def test_overlooking_a_place_is_facing_it(text: str, anchor: str) -> None:
     """Before: "overlook" was no relation word (it was glued to the name after it) and
     "overlooking" / "overlooks" read as plain `near`."""
     assert (anchor, "facing") in flat_anchors(text)
+
+
+@pytest.mark.parametrize(("text", "attr", "value"), [
+    ("the shops are like basically the small block behind Aldwick Library", "size", "small"),
+    ("the car is literally the red one outside the Crown", "colour", "red"),
+    ("the van is basically white with a blue stripe, outside the Crown", "colour", "white"),
+])
+def test_a_spoken_manner_adverb_is_no_word_of_the_description(text: str, attr: str,
+                                                              value: str) -> None:
+    """Before: the adverb (and a "like" before it) between the copula and what it predicates
+    hid the predicate."""
+    p = parse_instruction(text)
+    assert p.attributes.get(attr) == value, p.attributes

@@ -34,6 +34,10 @@ _LIKE = re.compile(r"(\b[\w']+)?(\s*,?\s*)\blike\b\s*,?(?=\s+(?:the|a|an|on|in|a
 # or a copula "like" compares ("a tower like a church", "it is like a castle")
 _HEDGED_AFTER = frozenset({"it", "them", "of", "in", "on", "at", "by", "to", "from", "with",
                            "there"})
+# A spoken hedge adverb ("like basically the tall block", "its literally the red one"): the
+# speaker's manner, no word of what is described (a "like" right before it hedges too).
+_MANNER = re.compile(r"(?:\s*,)?(?:\s*\blike\b\s*,?)?\s*\b(?:basically|literally|honestly)\b"
+                     r"(?:\s*,)?(?=\s|$)", re.I)
 # "I think", "you know": the speaker's comment on the sentence, not part of it.
 _ASIDE = re.compile(r"(?:,\s*)?\b(?:I think|I guess|I believe|you know)\b(?:\s*,)?(?=\s|$)",
                     re.I)
@@ -68,6 +72,7 @@ def fluent(text: str) -> str:
     t = _FILLER.sub(lambda m: "," if m.group(1) or m.group(2) else " ", text)
     t = _CALL_SIGN.sub(lambda m: m.group(1), t)
     t = _ASIDE.sub(",", t)
+    t = _MANNER.sub(" ", t)
     t = _LIKE.sub(_hedge, t)
     t = re.sub(r"\s*,(?:\s*,)+", ",", t)  # the commas a removed filler leaves
     prev = None
