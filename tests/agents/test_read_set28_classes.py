@@ -66,3 +66,17 @@ def test_a_spoken_manner_adverb_is_no_word_of_the_description(text: str, attr: s
     hid the predicate."""
     p = parse_instruction(text)
     assert p.attributes.get(attr) == value, p.attributes
+
+
+@pytest.mark.parametrize(("text", "attr", "value"), [
+    ("Row of garages behind the Crown on Fenwick Lane, they have flat roofs", "roof_shape",
+     "flat"),
+    ("Two sheds behind the Crown, theyve got red roofs", "roof_colour", "red"),
+    ("The pair of cottages on Morley Close, they've got green roofs", "roof_colour", "green"),
+])
+def test_they_have_of_a_group_target_states_its_features(text: str, attr: str,
+                                                         value: str) -> None:
+    """Before: only "has" / "with" gave the target features, so a group's "they have ..." (and
+    "theyve got" written without the apostrophe) was lost."""
+    p = parse_instruction(text)
+    assert p.attributes.get(attr) == value, p.attributes

@@ -382,13 +382,15 @@ class AnchorReader(OtherSentenceReader):
 
     def _with_phrases(self) -> None:
         """"with/has/having ..." stated of the target later in its sentence ("this is the
-        building attached to it directly to the left with a grey roof")."""
+        building attached to it directly to the left with a grey roof"); of a group, "they
+        have ..." ("a row of garages ..., they have flat roofs")."""
         if self.s.target is None:
             return
         sp = self.sp[self.s.target_sent]
         toks = sp.toks
         for k, tk in enumerate(toks):
-            if tk.low not in ("with", "has", "having") or k < self.s.target.end:
+            if k < self.s.target.end or tk.low not in ("with", "has", "having") and not (
+                    tk.low == "have" and toks[k - 1].low in _GROUP_SUBJECTS):
                 continue
             end = k + 1
             while end < len(toks) and not toks[end].punct and not any(
@@ -405,6 +407,10 @@ class AnchorReader(OtherSentenceReader):
                     # target's; so is a roof said after a name, which needs no description
                     # to pick its object: "the building next to X that has a green roof")
                 self.s.with_words.append(words)
+
+
+# The subjects of a clause about a group ("they have flat roofs", "both have red doors")
+_GROUP_SUBJECTS = frozenset({"they", "these", "those", "both", "all"})
 
 
 def _names_listed(sp: SentenceParse) -> bool:

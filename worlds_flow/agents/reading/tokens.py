@@ -193,10 +193,11 @@ def normalise(text: str) -> str:
     # "red-roofed", "brick-walled", "grey-coloured": the colour and its surface as two words
     t = re.sub(r"(?<=[a-z])-(roofed|roof|roofs|walled|walls|wall|coloured|colored|painted)\b",
                r" \1", t, flags=re.I)
-    t = re.sub(r"\b(it|this|that|they)(?:'s|s| has| have|'ve) got\b",
+    t = re.sub(r"\b(it|this|that|they)(?:'s|s| has| have|'?ve) got\b",
                lambda m: m.group(1) + (" have" if m.group(1).lower() == "they" else " has"),
                t, flags=re.I)  # "it's got a grey roof" = "it has a grey roof" (also "its got",
-    # "thats got" written without the apostrophe: a possessive is never followed by "got")
+    # "thats got", "theyve got" written without the apostrophe: a possessive is never followed
+    # by "got")
     # "south west of" / "north-east of" -> one compass word (a capitalised pair not followed by
     # "of" may be a name: "South West Trains")
     # "the northern end of X", "the south-eastern corner": before a part word the compass
