@@ -80,3 +80,13 @@ def test_they_have_of_a_group_target_states_its_features(text: str, attr: str,
     "theyve got" written without the apostrophe) was lost."""
     p = parse_instruction(text)
     assert p.attributes.get(attr) == value, p.attributes
+
+
+@pytest.mark.parametrize(("text", "anchor"), [
+    ("The red car on the Oakfield estate by the shops", "Oakfield estate"),
+    ("Bungalow on the Kirkby Moor Estate next to the Crown", "Kirkby Moor Estate"),
+])
+def test_on_a_named_estate_is_inside_it(text: str, anchor: str) -> None:
+    """Before: "estate" was no name head, so the named estate had no class and "on" it read as
+    plain `near`."""
+    assert (anchor, "inside") in flat_anchors(text)

@@ -76,5 +76,8 @@ NAME_HEADS: dict[str, tuple[str, str | None]] = {
     "pub": ("amenity", "pub"), "inn": ("amenity", "pub"), "cafe": ("amenity", "cafe"),
     "restaurant": ("amenity", "restaurant"), "motors": ("shop", "car"),
     "ground": ("pitch", None),  # "X Recreation Ground", "X Cricket Ground": a sports ground
+    # "the Bretherdale estate", "Fenwick Industrial Estate": a named estate is land of one use
+    # (landuse=residential / =industrial), the use left to the map
+    "estate": ("landuse", None),
     **TRADE_NOUNS,
 }
