@@ -90,3 +90,17 @@ def test_on_a_named_estate_is_inside_it(text: str, anchor: str) -> None:
     """Before: "estate" was no name head, so the named estate had no class and "on" it read as
     plain `near`."""
     assert (anchor, "inside") in flat_anchors(text)
+
+
+@pytest.mark.parametrize(("text", "anchors"), [
+    ("Red car behind the Crown, end of the cul-de-sac off Morley Lane",
+     [("Crown", "behind"), ("cul-de-sac", "at_end_of"), ("Morley Lane", "next_to")]),
+    ("Detached house, end of Mossop Close", [("Mossop Close", "at_end_of")]),
+    ("The white van at the end of the cul-de-sac off Fenwick Road",
+     [("cul-de-sac", "at_end_of"), ("Fenwick Road", "next_to")]),
+])
+def test_a_fragment_at_the_end_of_a_way_off_another(text: str,
+                                                    anchors: list[tuple[str, str]]) -> None:
+    """Before: ", end of X" (no "at") was no relation, and a way "off" a street put the target
+    along that street, not at the end of the way that leaves it."""
+    assert flat_anchors(text) == anchors

@@ -227,6 +227,9 @@ class AnchorReader(OtherSentenceReader):
             if rel == "facing" and framed:
                 rel = "near"  # "If you're facing X, this is ...": the viewer faces X, the
                 # target is only in view of it ("Facing X, the tower ...": the tower faces it)
+            if r.words in ("off", "off of") and _a_way_off(sp, r, self.s.target):
+                rel = "next_to"  # "the cul-de-sac off X": that way leaves X where it meets
+                # it; the target, on the way, is not along X
             f = Found(named or obj, norm_relation(rel, obj, self.s.target, r.words),
                       weak=framed, second=second, refine=side_of_attached)
             self._add(f, replace=named is not None)
@@ -407,6 +410,14 @@ class AnchorReader(OtherSentenceReader):
                     # target's; so is a roof said after a name, which needs no description
                     # to pick its object: "the building next to X that has a green roof")
                 self.s.with_words.append(words)
+
+
+def _a_way_off(sp: SentenceParse, r: RelOcc, target: Mention | None) -> bool:
+    """"The house at the end of the close off X": what comes "off" X right before it is a way
+    of its own (a generic road other than the target)."""
+    m = mention_before(sp, r.start)
+    return m is not None and m is not target and m.kind == "generic" and m.cls == "road" and \
+        m.end == r.start
 
 
 # The subjects of a clause about a group ("they have flat roofs", "both have red doors")

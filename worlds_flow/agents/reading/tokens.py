@@ -130,6 +130,10 @@ def normalise(text: str) -> str:
     t = re.sub(r"\b(end)[\s-]+of[\s-]+(terrace)d?\b(?!\s+(?:house|home|cottage)s?\b)",
                r"\1-\2 house", t, flags=re.I)
     t = re.sub(r"\b(end)[\s-]+of[\s-]+(terrace)d?\b", r"\1-\2", t, flags=re.I)
+    # "Semi on X, end of the cul-de-sac", "Bottom of Mill Lane, the red car": a verbless
+    # fragment that opens on a part word is where the target stands ("at the end of")
+    t = re.sub(r"(^|[,;.!?]\s*)(?:the\s+)?(?:very\s+)?(end|bottom|top|far end) of\b",
+               lambda m: f"{m.group(1)}at the {m.group(2).lower()} of", t, flags=re.I)
     # "the semi on X": the British noun of a semi-detached house ("semi detached house" is said
     # out in full already)
     t = re.sub(r"\b(semi)(s?)\b(?![\s-]*detached)", lambda m: m.group(1) + "-detached house"
