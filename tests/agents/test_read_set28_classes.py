@@ -104,3 +104,24 @@ def test_a_fragment_at_the_end_of_a_way_off_another(text: str,
     """Before: ", end of X" (no "at") was no relation, and a way "off" a street put the target
     along that street, not at the end of the way that leaves it."""
     assert flat_anchors(text) == anchors
+
+
+@pytest.mark.parametrize(("text", "anchor"), [
+    ("Of the two sheds behind the Crown its the one nearest Fenwick Lane", "Fenwick Lane"),
+    ("The bench closest Morley Close in Netherby Park", "Morley Close"),
+])
+def test_a_bare_superlative_before_a_name(text: str, anchor: str) -> None:
+    """Before: "nearest" / "closest" without "to" took its object only after an article (the
+    check for a name after it could never hold), so the pick was lost."""
+    p = parse_instruction(text)
+    assert p.superlative is not None and p.superlative[0] == "closest_to", p.superlative
+    assert p.anchors[p.superlative[1]].phrase == anchor, (p.superlative, p.anchors)
+
+
+def test_a_row_fragment_picks_the_row_not_the_target() -> None:
+    """The bare superlative of a row said as a fragment ("..., row nearest X") picks the row the
+    car stands in, as "in the row nearest X" does: no superlative of the target."""
+    for text in ("Red car in the Lidl car park, row nearest the road",
+                 "White van in the Lidl car park, row nearest Fenwick Road"):
+        p = parse_instruction(text)
+        assert p.superlative is None, (text, p.superlative)

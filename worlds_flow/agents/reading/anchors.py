@@ -132,12 +132,13 @@ class AnchorReader(OtherSentenceReader):
                 # by the owner itself says where in its car park the count runs, no pick
                 used.add(obj.start)
                 continue
-            if r.relation.startswith("SUP:") and r.start > 1 and [
-                    t.low for t in sp.toks[r.start - 2:r.start]] in (["the", "row"], [
-                        "the", "line"]) and not sp.ordinals:
-                # "parked ... in the row nearest the road": the pick is of the row it stands
-                # in, nothing counts along it, so the target is ranked by nothing; the place
-                # is still near it ("three cars parked in a line closest to X" are ranked)
+            if r.relation.startswith("SUP:") and r.start and sp.toks[r.start - 1].low in (
+                    "row", "line") and (r.start == 1 or sp.toks[r.start - 2].low in (
+                        "the", ",", ";", ":")) and not sp.ordinals:
+                # "parked ... in the row nearest the road", "..., row nearest X": the pick is
+                # of the row it stands in, nothing counts along it, so the target is ranked by
+                # nothing; the place is still near it ("three cars parked in a line closest
+                # to X" are ranked)
                 if self._coref(obj) is None and not self.target_ref(obj):
                     self._add(Found(obj, "near"))
                 used.add(obj.start)

@@ -281,8 +281,9 @@ def find_relations(toks: list[Tok], blocked: set[int]) -> list[RelOcc]:
         if hit and hit.words == "over" and i and route_verb(toks[i - 1].low):
             hit = RelOcc(i, i + 1, "near", "over")  # "I flew over X": passed it, not on top
         if hit is None and toks[i].low in _BARE_SUPERLATIVES and i + 1 < len(toks) and (
-                toks[i + 1].low in ("the", "a", "an") or toks[i + 1].cap) and i + 1 not in blocked:
-            # "the end one nearest the bridge": a superlative preposition without its "to"
+                toks[i + 1].low in ("the", "a", "an") or toks[i + 1].cap) and i not in blocked:
+            # "the end one nearest the bridge", "the one closest Mill Lane": a superlative
+            # preposition without its "to" (a name may follow; "Nearest" inside one is no word)
             hit = RelOcc(i, i + 1, _BARE_SUPERLATIVES[toks[i].low], toks[i].low)
         if (hit is None or hit.words == "from") and toks[i].low in ("to", "from"):
             hit = _split_superlative(toks, i, blocked) or hit
