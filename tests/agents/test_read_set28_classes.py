@@ -125,3 +125,16 @@ def test_a_row_fragment_picks_the_row_not_the_target() -> None:
                  "White van in the Lidl car park, row nearest Fenwick Road"):
         p = parse_instruction(text)
         assert p.superlative is None, (text, p.superlative)
+
+
+@pytest.mark.parametrize(("text", "anchor"), [
+    ("The bench about 5 metres from the pond in Netherby Park", ("pond", "near")),
+    ("The shed roughly 20 ft from the clubhouse", ("clubhouse", "near")),
+    ("Red van 30 m up from the chemist on Fenwick Road", ("chemist", "near")),
+    ("Grey car parked on the same side of Morley Lane as the Crown", ("Morley Lane", "along")),
+])
+def test_a_distance_from_a_place_and_the_same_side_of_a_street(
+        text: str, anchor: tuple[str, str]) -> None:
+    """Before: the distance was cut and "from" a generic place left no anchor (a route's start),
+    and "on the same side of X" was no relation (X read near)."""
+    assert anchor in flat_anchors(text)

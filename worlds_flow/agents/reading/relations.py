@@ -56,6 +56,9 @@ RELATION_PHRASES: tuple[tuple[str, str], ...] = (
     ("across the intersection from", "across_from"),
     ("on the far side of", "across_from"), ("on the other side of", "across_from"),
     ("on the opposite side of", "across_from"),
+    # "parked ... on the same side of X (as Y)": on X's kerb by Y, along it (beside a place
+    # that is no way: near it)
+    ("on the same side of", "along"),
     ("across from", "across_from"), ("opposite of", "across_from"), ("opposite to", "across_from"),
     ("opposite", "across_from"), ("across", "across_from"),
     ("at the intersection of", "at_corner_of"), ("at the intersection with", "at_corner_of"),

@@ -98,10 +98,14 @@ def trade_words(text: str) -> str:
     t = re.sub(r"\b(\d+)\s?x\s+(?=[a-z])", r"\1 ", t)  # "2x cars"
     t = re.sub(r"\b([NSEW])-?bound\b", lambda m: COMPASS[m.group(1)] + "bound", t)
     # a distance before a side or "off" measures the gap, no object and no count
-    t = re.sub(r"\b\d+(?:\.\d+)?\s?(?:m|km|metres|meters|yds|yards|mi|miles)\s+(?=(?:[NSEW]{1,2}|"
-               r"north|south|east|west|northeast|northwest|southeast|southwest|off|from)\b)",
+    t = re.sub(r"\b\d+(?:\.\d+)?\s?(?:m|km|metres|meters|yds|yards|mi|miles|ft|feet)\s+(?=(?:"
+               r"[NSEW]{1,2}|north|south|east|west|northeast|northwest|southeast|southwest|off)\b)",
                "", t, flags=re.I)
-    return t
+    # so before "from": "about 10 metres from the clubhouse", "20 m up from X" place the
+    # target a short way from the place (near it), which no route starts at
+    return re.sub(r"\b\d+(?:\.\d+)?\s?(?:m|km|metres|meters|yds|yards|mi|miles|ft|feet)\s+"
+                  r"(?:(?:up|down|along|away|back|on)\s+)?from\b", "a short distance from", t,
+                  flags=re.I)
 
 
 def _on_its_roof(value: str) -> str:
