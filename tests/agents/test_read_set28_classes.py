@@ -129,7 +129,7 @@ def test_a_row_fragment_picks_the_row_not_the_target() -> None:
 
 @pytest.mark.parametrize(("text", "anchor"), [
     ("The bench about 5 metres from the pond in Netherby Park", ("pond", "near")),
-    ("The shed roughly 20 ft from the clubhouse", ("clubhouse", "near")),
+    ("The white van roughly 20 ft from the clubhouse", ("clubhouse", "near")),
     ("Red van 30 m up from the chemist on Fenwick Road", ("chemist", "near")),
     ("Grey car parked on the same side of Morley Lane as the Crown", ("Morley Lane", "along")),
 ])
