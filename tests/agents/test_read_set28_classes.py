@@ -138,3 +138,19 @@ def test_a_distance_from_a_place_and_the_same_side_of_a_street(
     """Before: the distance was cut and "from" a generic place left no anchor (a route's start),
     and "on the same side of X" was no relation (X read near)."""
     assert anchor in flat_anchors(text)
+
+
+@pytest.mark.parametrize(("text", "surface"), [
+    ("the car park behind the Crown is gravel", "gravel"),
+    ("a car park next to the village hall, its tarmac not gravel", "asphalt"),
+    ("theres a car park by the bowling green gravel i think not tarmac", "gravel"),
+])
+def test_a_surface_said_of_the_target_after_its_noun(text: str, surface: str) -> None:
+    """Before: a surface word after the head counted only beside "surface"/"surfaced", so a
+    predicated one ("is gravel", "gravel, not tarmac") was lost."""
+    assert parse_instruction(text).attributes.get("surface") == surface
+
+
+def test_a_surface_of_another_noun_or_ruled_out_is_not_the_targets() -> None:
+    for text in ("a car park next to the gravel path", "the car park by the church is not gravel"):
+        assert "surface" not in parse_instruction(text).attributes, text

@@ -17,7 +17,7 @@ GROUND_CLASSES = frozenset({"parking", "plaza", "pitch", "road"})
 _SURFACE_NOUNS = {"surface", "surfaced", "surfacing"}
 _CLAUSE_END = {".", ";", "!", "?"}
 _ARTICLES = {"the", "a", "an", "this", "that", "its", "their"}
-_AFTER = 8  # how far after the head a "with asphalt surface" may stand
+_AFTER = 12  # how far after the head a "with asphalt surface" or "is gravel" may stand
 
 
 def surface_of(toks: list[Tok], start: int, end: int) -> str | None:
@@ -40,6 +40,24 @@ def surface_of(toks: list[Tok], start: int, end: int) -> str | None:
         if t.low not in SURFACE_WORDS:
             continue
         near = {x.low for x in after[max(i - 2, 0):i + 2]}
-        if near & _SURFACE_NOUNS:
+        if near & _SURFACE_NOUNS or _predicated(after, i):
             return SURFACE_WORDS[t.low]
     return None
+
+
+# Words after which a surface word is said of the subject ("the car park is gravel", ", its
+# tarmac")
+_COPULAS = {"is", "are", "it's", "its", "was", ","}
+
+
+def _predicated(after: list[Tok], i: int) -> bool:
+    """The surface word at i is predicated of the target, not a modifier of another noun ("the
+    gravel path"): after a copula, or set against a surface ruled out ("gravel, not tarmac")."""
+    if i and after[i - 1].low in ("not", "no"):
+        return False  # the ruled-out one
+    rest = [t.low for t in after[i + 1:i + 4] if t.low != ","]
+    if rest[:1] == ["not"] and rest[1:2] and rest[1] in SURFACE_WORDS:
+        return True
+    nxt = after[i + 1].low if i + 1 < len(after) else ""
+    return i > 0 and after[i - 1].low in _COPULAS and (nxt == "" or after[i + 1].punct or
+                                                     nxt in ("and", "not", "but"))
