@@ -136,6 +136,18 @@ def test_scorer_compares_colours_as_sets_and_building_colour_as_roof() -> None:
     assert bi.score_reading(g, r).whole
 
 
+def test_scorer_neither_counts_nor_misses_an_unscored_key() -> None:
+    """The README's read-but-not-scored keys (access, surface, region): a gold reading that
+    states one required is not wrong for a reading that leaves it out, nor right for one that
+    has it."""
+    g = {**_G, "target": {"class": "parking"}, "attributes": {"surface": "gravel"},
+         "anchors": [], "ordinals": []}
+    for attrs in ({}, {"surface": "gravel"}, {"surface": "asphalt"}):
+        s = bi.score_reading(g, Interpretation(target="p", target_class="parking",
+                                               attributes=attrs))
+        assert s.whole and s.attr_fn == 0 and s.attr_tp == 0, (attrs, s.errors)
+
+
 def test_scorer_compares_roof_shapes_as_one_value_per_shape() -> None:
     """"gabled" in a gold reading and "gable" in a reading (or "pitched", "hipped" / "hip") are
     the same roof: the scorer compares canonical shapes, not spellings."""

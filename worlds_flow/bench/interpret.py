@@ -201,7 +201,9 @@ def score_reading(gold: dict[str, Any], interp: Interpretation) -> ReadingScore:
     if not s.class_ok:
         s.errors.append(f"class {interp.target_class} != {gt['class']}")
     # --- attributes ---------------------------------------------------------------------------
-    req: dict[str, Any] = dict(gold["attributes"])
+    # the keys the README reads but does not score (access, surface, region) neither help
+    # nor hurt, wherever the gold states them
+    req: dict[str, Any] = {k: v for k, v in gold["attributes"].items() if k in SCORED_ATTRIBUTES}
     opt: dict[str, Any] = dict(gold.get("optional_attributes", {}))
     vehicle = "vehicle" in want_cls
     got = {k: v for k, v in interp.attributes.items() if k in SCORED_ATTRIBUTES}
