@@ -154,3 +154,19 @@ def test_a_surface_said_of_the_target_after_its_noun(text: str, surface: str) ->
 def test_a_surface_of_another_noun_or_ruled_out_is_not_the_targets() -> None:
     for text in ("a car park next to the gravel path", "the car park by the church is not gravel"):
         assert "surface" not in parse_instruction(text).attributes, text
+
+
+@pytest.mark.parametrize(("text", "colour"), [
+    ("The lorry on Fenwick Road by the Crown, red cab and a grey trailer", "red and gray"),
+    ("The truck in the yard of Mossop Timber, green cab with a white container",
+     "green and white"),
+])
+def test_two_coloured_parts_of_a_vehicle_are_its_colours(text: str, colour: str) -> None:
+    """Before: "red cab" was read as a second vehicle (a cab is a taxi too), so the target's
+    colours were lost; now two coloured body parts listed together are its colours in order."""
+    assert parse_instruction(text).attributes.get("colour") == colour
+
+
+def test_a_coloured_cab_alone_is_still_another_vehicle() -> None:
+    p = parse_instruction("The lorry behind a blue cab on Fenwick Road")
+    assert "colour" not in p.attributes, p.attributes

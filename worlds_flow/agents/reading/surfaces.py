@@ -9,9 +9,15 @@ from worlds_flow.agents.reading import vocab as V
 from worlds_flow.agents.reading.attributes import DEGREE, Attrs, colour_at, colour_runs
 from worlds_flow.agents.reading.words import object_word
 
+# The parts a vehicle's body is made of, seen from above, that people colour one by one ("a
+# blue cab and a white trailer", "red cab with a silver tank")
+_BODY_PARTS = {"cab", "trailer", "body", "tank", "container", "tipper", "box", "bonnet", "hood"}
+
 
 def vehicle_part_colours(words: list[str]) -> list[str]:
-    """"Its hood is blue and the roof is white" -> [blue, white] (a two-tone vehicle)."""
+    """"Its hood is blue and the roof is white" -> [blue, white] (a two-tone vehicle); so are
+    two coloured parts listed together ("blue cab and a white trailer": a part alone may be
+    another vehicle, "behind a blue cab")."""
     out: list[str] = []
     for i, w in enumerate(words):
         if w in ("hood", "bonnet", "roof", "top", "body", "trunk", "boot", "side", "doors") and \
@@ -19,6 +25,14 @@ def vehicle_part_colours(words: list[str]) -> list[str]:
             c, _ = colour_at(words, i + 2)
             if c and c not in out:
                 out.append(c)
+    if out:
+        return out
+    parts = [(s, e, cols) for s, e, cols, _alt in colour_runs(words)
+             if e < len(words) and words[e] in _BODY_PARTS]
+    for (_s1, e1, c1), (s2, e2, c2) in zip(parts, parts[1:], strict=False):
+        between = [w for w in words[e1 + 1:s2] if w not in ("a", "an", "the")]
+        if words[e1] != words[e2] and between in (["and"], ["with"]):
+            return list(dict.fromkeys([*c1, *c2]))
     return out
 
 
