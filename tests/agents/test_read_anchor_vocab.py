@@ -17,7 +17,7 @@ from worlds_flow.agents.heuristic_interpret import parse_instruction
     ("The red car near the bus stop.", "road", "near"),
     ("A tree beside the war memorial.", "poi", "next_to"),
     ("A warehouse backing onto the railway line.", "railway", "next_to"),
-    ("The cottage overlooking the playing fields.", "pitch", "near"),
+    ("The cottage overlooking the playing fields.", "pitch", "facing"),  # set 7, 28 gold
 ])
 def test_generic_anchor_is_read_with_its_class(text: str, cls: str, relation: str) -> None:
     p = parse_instruction(text)
