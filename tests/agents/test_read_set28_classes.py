@@ -170,3 +170,18 @@ def test_two_coloured_parts_of_a_vehicle_are_its_colours(text: str, colour: str)
 def test_a_coloured_cab_alone_is_still_another_vehicle() -> None:
     p = parse_instruction("The lorry behind a blue cab on Fenwick Road")
     assert "colour" not in p.attributes, p.attributes
+
+
+@pytest.mark.parametrize(("text", "cls", "anchor"), [
+    ("there is a big church on the left the van is parked behind it", "vehicle", "big church"),
+    ("There's a row of garages on Mossop Lane. The van is right in front of the last garage.",
+     "vehicle", "last garage"),
+    ("theres a pub on the corner the tree is next to the pub", "tree", "pub"),
+])
+def test_an_object_placed_against_the_one_introduced_is_sought(text: str, cls: str,
+                                                              anchor: str) -> None:
+    """Before: the object introduced by "there is" stayed the target, and the one a later clause
+    places against it ("the van is parked behind it") was lost or read as context."""
+    p = parse_instruction(text)
+    assert p.target_class == cls, p.target
+    assert anchor in [a.phrase for a in p.anchors], p.anchors

@@ -17,6 +17,9 @@ from worlds_flow.agents.reading.sentence import (
 from worlds_flow.agents.reading.sought import SPEAKERS, TargetReader, negated
 from worlds_flow.agents.reading.target import name_of_target
 
+# Words between a placed object's copula and its relation ("the car is parked just outside")
+_PLACED_WORDS = {"parked", "stood", "standing", "sitting", "stopped", "waiting", "right", "just",
+                 "directly"}
 # Requests that name the sought object ("Find the ...", "Look for the ...")
 _REQUESTS = (("find",), ("locate",), ("look", "for"), ("search", "for"), ("show", "me"),
              ("i", "want"), ("we", "want"), ("pick",))
@@ -96,6 +99,7 @@ class StatedTargetReader(TargetReader):
         self._found_against_it()
         self._requested_of_the_listed()
         self._placed_against_it()
+        self._placed_by_the_introduced()
         self._pointed_target()
         self._pointed_by_noun()
 
@@ -239,6 +243,38 @@ class StatedTargetReader(TargetReader):
             if m is not None and m.kind == "generic" and (not m.vehicle or t.vehicle):
                 self.s.target, self.s.target_name = m, None
                 return
+
+    def _placed_by_the_introduced(self) -> None:
+        """"... and there's a row of shops on the right, the car is outside the third shop",
+        "There is a big church on the left. The van is parked behind it": after an object
+        introduced by "there is", a definite object of another class that a clause of its own
+        places against it ("the X is <relation> it / the shop") is the one the description leads
+        to; the one introduced is its anchor."""
+        t = self.s.target
+        if t is None:
+            return
+        sp0 = self.sp[self.s.target_sent]
+        lead = [x.low for x in sp0.toks[max(0, t.start - 2):t.start]]
+        if not (lead[-1:] == ["there's"] or lead[-2:-1] == ["there"]):
+            return
+        for si in range(self.s.target_sent, len(self.sp)):
+            sp = self.sp[si]
+            low = [x.low for x in sp.toks]
+            for m in sp.mentions:
+                if si == self.s.target_sent and m.start < t.end or m.kind != "generic" or \
+                        m.det != "the" or m.cls is None or m.cls == t.cls or \
+                        low[m.end:m.end + 1] not in (["is"], ["'s"], ["are"]):
+                    continue
+                k = m.end + 1
+                while k < len(low) and low[k] in _PLACED_WORDS:
+                    k += 1
+                r = next((r for r in sp.relations if r.start == k), None)
+                obj = self._object_of(sp, r) if r is not None and r.relation not in (
+                    "with", "for") and not r.relation.startswith("SUP:") else None
+                if obj is not None and (obj is t or obj.kind == "pronoun" and obj.head in (
+                        "it", "them") or obj.kind == "generic" and obj.cls == t.cls):
+                    self.s.target, self.s.target_sent, self.s.target_name = m, si, None
+                    return
 
     def _pointed_target(self) -> None:
         """"... there is this long low building with a flat roof, that is the one, ...", "...
