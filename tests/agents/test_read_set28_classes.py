@@ -185,3 +185,20 @@ def test_an_object_placed_against_the_one_introduced_is_sought(text: str, cls: s
     p = parse_instruction(text)
     assert p.target_class == cls, p.target
     assert anchor in [a.phrase for a in p.anchors], p.anchors
+
+
+@pytest.mark.parametrize(("text", "attr", "value"), [
+    ("the van outside the second house along its white with a red stripe", "colour", "white"),
+    ("car parked by the chippy its quite small", "size", "small"),
+    ("the car outside the bakery its dark blue", "colour", "dark blue"),
+])
+def test_its_opening_a_run_on_clause_is_it_is(text: str, attr: str, value: str) -> None:
+    """Before: "its" without its apostrophe opened a clause only after a comma or "and", so in a
+    run-on with no punctuation what it said of the target was lost."""
+    p = parse_instruction(text)
+    assert p.attributes.get(attr) == value, p.attributes
+
+
+def test_its_after_a_preposition_stays_a_possessive() -> None:
+    p = parse_instruction("the car outside the shop with its black door")
+    assert "colour" not in p.attributes, p.attributes

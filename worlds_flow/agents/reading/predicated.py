@@ -146,10 +146,12 @@ def predicate_attrs(words: list[str], *, vehicle: bool, head: str | None = None,
     for i, w in enumerate(words):
         if w in ("is", "are", "looks") and i and (words[i - 1] in subjects or _contact_clause(
                 words[:i])) or \
-                w == "its" and i + 1 < len(words) and (i == 0 or words[i - 1] in (
-                    ",", ";", "and") and adjective_fragment(words[i + 1:])) or w == "it's":
-            # "Its rectangular", "..., its white and round": the apostrophe left out (the
-            # possessive "its white roof" has a noun after the adjectives)
+                w == "its" and i + 1 < len(words) and (i == 0 or (
+                    words[i - 1] in (",", ";", "and") or _run_on_before(words[i - 1])) and
+                    adjective_fragment(words[i + 1:])) or w == "it's":
+            # "Its rectangular", "..., its white and round", a run-on "... the third shop
+            # along its black": the apostrophe left out (the possessive "its white roof" has a
+            # noun after the adjectives; "with its", "on its" are a possessive's)
             _predicative(words, i + 1, a)
         if w in ("is", "it's", "'s") and i + 1 < len(words) and (
                 i == 0 or words[i - 1] in ("it", "this", "which", "that", "one", "colour",
@@ -182,6 +184,19 @@ def predicate_attrs(words: list[str], *, vehicle: bool, head: str | None = None,
         if w in ("fewest", "least") and i and words[i - 1] == "the" and a.superlative is None:
             a.superlative = "smallest"
     return a
+
+
+# Words a possessive "its" follows ("with its black door", "has its", "on its roof")
+_BEFORE_A_POSSESSIVE = {"with", "of", "on", "in", "at", "by", "from", "to", "into", "onto",
+                        "under", "over", "behind", "near", "beside", "for", "about", "through",
+                        "has", "have", "had", "having", "is", "are", "was", "were", "see",
+                        "and", "or", "but", "not", "all", "its", "their", "the", "a", "an"}
+
+
+def _run_on_before(w: str) -> bool:
+    """A run-on with no comma: "its" after a word that ends the clause before it (a noun, "along",
+    "there") opens a clause of its own, "it's"."""
+    return w.isalpha() and w not in _BEFORE_A_POSSESSIVE
 
 
 def _contact_clause(before: list[str]) -> bool:
