@@ -1,11 +1,12 @@
 # The seventh unseen check set on helsinki_centre: 15 hand-written missions (5 easy / 5 medium /
 # 5 hard), issue 11's generality check, measured once mid-round by the lead. Written BLIND to the
 # grounding and reading rules (the writer opened nothing under worlds_flow/agents, its tests, or
-# the git log of reading fixes). Habits varied away from v4-v6 (no opening of theirs reused):
-# terse, lower case (000, 014); a question (001 'Where is ...?'); two short sentences with the
+# the git log of reading fixes). Habits varied away from v4-v6 (no opening of theirs, nor of
+# porto-unseen-v6's or monaco-unseen-v5's, reused):
+# terse, lower case (000, 014); a question (001 'is that ...?'); two short sentences with the
 # class only in the second (002 '... It's a memorial sculpture.'); two sentences (001, 008, 010,
-# 011); a hedge (008 'I think'); a route as turns from a named street (012: up Unioninkatu, right
-# into Rauhankatu); the street it is on and the corner it is at (007 on Mannerheimintie at the
+# 011, 013); a hedge (008 '..., I think.'); a route as turns from a named street (012: north on Unioninkatu,
+# right into Rauhankatu); the street it is on and the corner it is at (007 on Mannerheimintie at the
 # corner of Pohjoisesplanadi); a landmark by what it is NOT (005 not Kamppi Chapel, 013 not the
 # church); a target named only by what it is next to plus its size (004, 006, 012); names without
 # diacritics (000 'lonnrot', 'lonnrotinpuistikko'; 003 'Yrjonkatu'); anchors in their Swedish
