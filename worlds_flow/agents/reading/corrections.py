@@ -27,6 +27,14 @@ _SIDE_MODS = {"front", "back", "rear", "left", "right", "near", "far", "top", "b
 _SHADES = {"dark", "light", "pale", "bright", "deep"}
 
 
+def _takes_back(m: re.Match[str]) -> bool:
+    """Whether a matched correction's marks take something back: at least one retracting word,
+    and, with no dash or comma before them, at least two marks ("no wait"), so that a lone "no"
+    inside a sentence ("no parking") is no correction."""
+    said = {w.lower() for w in re.findall(r"[a-z]+", m.group("mark"), re.I)}
+    return bool(said & _RETRACTING) and (bool(m.group("cut").strip()) or len(said) >= 2)
+
+
 def _kind(word: str) -> str | None:
     """What a modifier says (a colour, a side, a size), so that a correction replaces the
     modifier of its own kind."""
@@ -92,8 +100,7 @@ def _names_corrected(text: str) -> str:
     pos = 0
     while (m := _NAME_CORRECTION.search(text, pos)) is not None:
         pos = m.end()
-        said = {w.lower() for w in re.findall(r"[a-z]+", m.group("mark"), re.I)}
-        if not said & _RETRACTING or not m.group("cut").strip() and len(said) < 2:
+        if not _takes_back(m):
             continue
         before = text[:m.start()]
         start = _name_start(before) if before[-1:].isalnum() else None
@@ -117,8 +124,7 @@ def corrected(text: str) -> str:
     pos = 0
     while (m := _CORRECTION.search(text, pos)) is not None:
         pos = m.end()
-        said = {w.lower() for w in re.findall(r"[a-z]+", m.group("mark"), re.I)}
-        if not said & _RETRACTING or not m.group("cut").strip() and len(said) < 2:
+        if not _takes_back(m):
             continue
         words = m.group("words").split()
         mods = []
