@@ -205,6 +205,12 @@ class AnchorReader(OtherSentenceReader):
             if rel == "across_from" and obj.end + 1 < len(sp.toks) and \
                     sp.toks[obj.end].low == "from":
                 y = mention_at(sp, obj.end + 1)
+                if y is not None and y.kind == "pronoun" and y.head == "it":
+                    y = self._antecedent(sp)  # "Across the water from it there's ...": what
+                    # "it" names, the object said before (`_antecedent`)
+                    y = y if y is not None and not self.target_ref(y) else None
+                    if y is not None:
+                        self.placed_by_it(y)
                 y = self._dedicated(sp, y) if y is not None else None
                 if y is not None:
                     self._add(Found(y, "across_from", second=obj))
@@ -314,8 +320,9 @@ class AnchorReader(OtherSentenceReader):
             obj = self._object_of(sp, r)
             if r.relation in ("with", "for") or r.relation.startswith("SUP:") or obj is None \
                     or obj is placed or obj.kind == "pronoun" or obj.vehicle or \
-                    self.target_ref(obj) or any(f.mention is obj for f in self.s.anchors):
-                continue
+                    self.target_ref(obj) or any(x is obj or x is not None and self.refers_to(
+                        x, obj) for f in self.s.anchors for x in (f.mention, f.second)):
+                continue  # (an anchor already, or said again: "the water" after the canal)
             rel = self._part_relation(sp, r, obj)
             second = self._second(sp, obj) if rel in ("between", "at_corner_of") else None
             self._add(Found(obj, norm_relation(rel, obj, placed, r.words), second=second))

@@ -68,6 +68,24 @@ def one_with_modifiers(lead: list[str]) -> list[str] | None:
     return mods if ok else None
 
 
+# Words of age and height that describe a "one" as its modifiers do ("the low red-brick one")
+_AGE_AND_HEIGHT = {"low", "old", "new", "older", "newer"}
+
+
+def one_described(lead: list[str]) -> list[str] | None:
+    """The modifiers of "the <modifiers> one" (or "a tall one", "the blue ones") when all of them
+    describe (size, colour, material, shape, age: "the low red brick one"); None otherwise."""
+    if lead[:1] not in (["the"], ["a"], ["an"]):
+        return None
+    one = next((k for k in range(2, min(6, len(lead))) if lead[k] in ("one", "ones")), None)
+    if one is None:
+        return None
+    mods = lead[1:one]
+    ok = all(is_modifier_word(w) and w not in V.ORDINAL_WORDS and w not in V.NUMBER_WORDS
+             or w in _AGE_AND_HEIGHT for w in mods)
+    return mods if ok else None
+
+
 def ordinal_fragment(lead: list[str]) -> bool:
     """A sentence opening with a count of rows or cars ("second row from the top, 7th car ...",
     "3rd spot from the right"): it places the target."""

@@ -29,6 +29,9 @@ _CLAUSE_OPENINGS = {";", ",", ".", ":", "and", "but", "while", "whereas", "-"}
 _ROAD_PLACES = {"roundabout", "junction", "crossroads", "bridge"}
 # Nouns that name only a class, so they may refer back to any earlier object of it
 _CLASS_NOUNS = {"building", "buildings", "structure", "road", "street", "lot", "area", "place"}
+# Nouns of a kind that name an object of any of its classes ("across the water from it" after
+# "along the canal": the canal)
+_KIND_NOUNS = {"water": ("water", "waterway")}
 # Sides of its owner a sought "X of Y" may be named by ("the back garden of the house")
 _OWNER_SIDES = {"back": "behind", "rear": "behind", "front": "in_front_of"}
 # Classes a brand name of no stated class is read as when a later bare noun says so ("the car
@@ -191,6 +194,21 @@ class ReferenceReader(StatedTargetReader):
             f.mention.cls == subj.cls or f.mention.kind == "name" and f.mention.cls is None
             and subj.cls not in (None, "vehicle", "road")) for f in self.s.anchors)
 
+    @staticmethod
+    def refers_to(m: Mention, x: Mention) -> bool:
+        """Whether the definite bare generic ``m`` ("the building", "the water") names ``x``,
+        said before it: of its class (a noun of a kind, "water", of any class of that kind),
+        by a name, its head noun or a class noun; not a place on a road ("the road just before
+        the roundabout", "the bus stop") nor a compound of another thing ("the church hall")."""
+        if m.kind != "generic" or m.det not in ("the", "that") or [
+                w for w in m.mods if w not in ("very",)] or x is m:
+            return False
+        if (m.head in _ROAD_PLACES or m.subtype in ROAD_POINTS) and x.head != m.head:
+            return False
+        kind = x.cls == m.cls or x.cls in _KIND_NOUNS.get(m.head, ())
+        return kind and (x.named or x.head == m.head or m.head in _CLASS_NOUNS or
+                         m.head in _KIND_NOUNS) and not m.compound_of_another(x)
+
     def _coref(self, m: Mention) -> Mention | None:
         """An earlier anchor a definite bare generic refers to ("the building" after "the One
         Stop building")."""
@@ -198,12 +216,7 @@ class ReferenceReader(StatedTargetReader):
                 w for w in m.mods if w not in ("very",)]:
             return None
         for f in self.s.anchors:
-            if (m.head in _ROAD_PLACES or m.subtype in ROAD_POINTS) and \
-                    f.mention.head != m.head:
-                continue  # "the road just before the roundabout" / "the bus stop": a place on it
-            if f.mention.cls == m.cls and f.mention is not m and (
-                    f.mention.named or f.mention.head == m.head or m.head in _CLASS_NOUNS) and \
-                    not m.compound_of_another(f.mention):  # not "the church hall"
+            if self.refers_to(m, f.mention):
                 return f.mention  # "the building" after "the One Stop building"
             if m.cls == "parking" and f.relation == "in_parking_of":
                 return f.mention  # "the parking lot" after "the parking lot of X"
@@ -268,10 +281,22 @@ class ReferenceReader(StatedTargetReader):
         return owner is not None and owner.kind != "pronoun" and not self.target_ref(owner)
 
     def _target_after(self, sp: SentenceParse, obj: Mention) -> bool:
-        """The target follows "REL it" ("on it a white building", "next to it is the house")."""
+        """The target follows "REL it" ("on it a white building", "next to it is the house",
+        "Behind it there's a low one")."""
         k = obj.end + (1 if obj.end < len(sp.toks) and sp.toks[obj.end].low in (
             "is", "are", "stands", "sits") else 0)
+        if [x.low for x in sp.toks[k:k + 2]] in (["there", "is"], ["there", "are"]):
+            k += 2
         return mention_at(sp, k) is self.s.target
+
+    def placed_by_it(self, ante: Mention) -> None:
+        """"There's a long brick one along the canal by X. Across the water from it there's a
+        small one ...": the target is set against what "it" names, said in a sentence before
+        its own, so the places that sentence puts it at locate the target through it
+        (`Structure.placed`, as for "Find the smaller building right behind it")."""
+        ai = next((k for k, q in enumerate(self.sp) if any(x is ante for x in q.mentions)), None)
+        if ai is not None and ai < self.s.target_sent and self.s.placed is None:
+            self.s.placed = (ai, ante)
 
     @staticmethod
     def _converse(r: RelOcc, rel: str) -> str:

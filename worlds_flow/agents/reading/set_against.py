@@ -98,6 +98,7 @@ class SetAgainstReader(ParkingReader):
                 rel = self._part_relation(sp, r, obj)
                 self._add(Found(ante, norm_relation(rel, ante, self.s.target)))
                 used.add(ante.start)
+                self.placed_by_it(ante)
             return
         prev = mention_before(sp, r.start)
         said = self._object_just_placed(sp, r) if prev is None and \

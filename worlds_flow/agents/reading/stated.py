@@ -6,7 +6,7 @@ re-read the whole description once the first target is known, where `sought` fin
 
 from __future__ import annotations
 
-from worlds_flow.agents.reading.clauses import order_end
+from worlds_flow.agents.reading.clauses import one_described, order_end
 from worlds_flow.agents.reading.generics import Mention
 from worlds_flow.agents.reading.sentence import (
     SentenceParse,
@@ -191,10 +191,11 @@ class StatedTargetReader(TargetReader):
         """"... falls across the plaza in front of X - that plaza is what I'm after": a
         demonstrative with a class noun that points back ("that plaza is what/the one ...")
         names the sought object: the last one of that noun named before, also a relation's
-        object."""
+        object; so does "that <modifiers> one is the <noun>" (`_pointing_one`)."""
         for sp in self.sp:
             low = [x.low for x in sp.toks]
-            for m in sp.mentions:
+            one = self._pointing_one(sp)
+            for m in ([one] if one is not None else sp.mentions):
                 # "That tennis court is the target", "The kiosk is the target": the statement
                 # the other way round names the sought object as well
                 stated = m.kind == "generic" and m.det in ("that", "this", "the") and \
@@ -202,10 +203,12 @@ class StatedTargetReader(TargetReader):
                 if not stated and (m.kind != "generic" or m.det not in ("that", "this") or
                         low[m.end:m.end + 2] not in (["is", "what"], ["is", "the"], ["'s", "the"])):
                     continue
-                if not stated and low[m.end + 1] == "the" and \
+                if not stated and m is not one and low[m.end + 1] == "the" and \
                         "one" not in low[m.end + 2:m.end + 4]:
                     continue  # "that plaza is the one", not "that plaza is the market"
                 seen = pointed_back(self.sp, sp, m)
+                if seen is not None and m is one:
+                    seen.subtype = one.subtype  # "... is the shed I mean": the kind meant
                 if seen or stated:
                     t = seen or m
                     if t is not self.s.target:  # pointing back at the target keeps its name
@@ -214,6 +217,53 @@ class StatedTargetReader(TargetReader):
                     self.s.target_sent = next(k for k, q in enumerate(self.sp)
                                               if t in q.mentions)
                 return
+
+    def _pointing_one(self, sp: SentenceParse) -> Mention | None:
+        """"There's a long brick one by the canal and it's not that. Across the water from it
+        there's a small one with white walls. That white one is the building I mean": "that
+        <modifiers> one is the <noun>" at a clause's start points back as "that <noun>" does,
+        and its noun says the kind of every "one" said before it (ones of a kind, told apart by
+        what describes them): those become mentions of that kind, among which `pointed_back`
+        finds the one meant. The pointer as a mention ("that white one", of the noun's class);
+        None where the sentence has no such clause."""
+        low = [x.low for x in sp.toks]
+        for k in range(len(low) - 3):
+            if low[k] not in ("that", "this") or k and low[k - 1] not in (",", ";", "and", "-"):
+                continue
+            mods = one_described(["the", *low[k + 1:k + 6]])
+            if mods is None or low[k + 1 + len(mods)] != "one":
+                continue
+            j = k + 2 + len(mods)
+            noun = mention_at(sp, j + 1) if low[j:j + 2] in (["is", "the"], ["'s", "the"]) \
+                else None
+            if noun is None or noun.kind != "generic" or noun.cls is None or \
+                    noun.end < len(low) and low[noun.end] not in SPEAKERS and \
+                    not sp.toks[noun.end].punct:
+                continue
+            for q in self.sp:
+                if q is sp:
+                    break
+                self._give_ones(q, noun)
+            phrase = " ".join(x.text for x in sp.toks[k:j])
+            return Mention(k, j, "generic", phrase, noun.cls, noun.subtype, low[k], mods, "one")
+        return None
+
+    @staticmethod
+    def _give_ones(sp: SentenceParse, kind: Mention) -> None:
+        """Each "a / the <describing words> one" of the sentence that no mention covers becomes
+        a mention of ``kind``'s class ("a long red brick one", "a small one"); its subtype only
+        the one meant takes."""
+        low = [x.low for x in sp.toks]
+        for k in range(len(low) - 1):
+            mods = one_described(low[k:k + 6])
+            if mods is None or low[k + 1 + len(mods)] != "one" or \
+                    any(m.start <= k + 1 + len(mods) and k < m.end for m in sp.mentions):
+                continue
+            end = k + 2 + len(mods)
+            phrase = " ".join(x.text for x in sp.toks[k + 1:end])
+            sp.mentions.append(Mention(k, end, "generic", phrase, kind.cls, None, low[k], mods,
+                                       "one"))
+        sp.mentions.sort(key=lambda m: m.start)
 
     def _placed_against_it(self) -> None:
         """"there is a big church and behind it a small white house", "There is a school on X

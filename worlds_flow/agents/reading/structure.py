@@ -17,7 +17,7 @@ from dataclasses import replace
 
 from worlds_flow.agents.reading import vocab as V
 from worlds_flow.agents.reading.anchors import AnchorReader
-from worlds_flow.agents.reading.clauses import one_with_modifiers
+from worlds_flow.agents.reading.clauses import one_described, one_with_modifiers
 from worlds_flow.agents.reading.generics import Mention
 from worlds_flow.agents.reading.sentence import (
     SentenceParse,
@@ -27,24 +27,7 @@ from worlds_flow.agents.reading.sentence import (
 )
 from worlds_flow.agents.reading.target import numbered_member
 from worlds_flow.agents.reading.way import first_met, opens_a_way, way_anchors, way_start
-from worlds_flow.agents.reading.words import is_modifier_word
 
-
-def _one_described(lead: list[str]) -> list[str] | None:
-    """The modifiers of "the <modifiers> one" (or "a tall one", "the blue ones") when all of them
-    describe (size, colour, material, shape, age: "the low red brick one"); None otherwise."""
-    if lead[:1] not in (["the"], ["a"], ["an"]):
-        return None
-    one = next((k for k in range(2, min(6, len(lead))) if lead[k] in ("one", "ones")), None)
-    if one is None:
-        return None
-    mods = lead[1:one]
-    ok = all(is_modifier_word(w) and w not in V.ORDINAL_WORDS and w not in V.NUMBER_WORDS
-             or w in _AGE_AND_HEIGHT for w in mods)
-    return mods if ok else None
-
-
-_AGE_AND_HEIGHT = {"low", "old", "new", "older", "newer"}
 # Open grounds the map tells apart by their use (a park, a lawn, a pitch, a square): a
 # description that restates one as another ("the top playground, an artificial pitch") says
 # which the map holds.
@@ -108,7 +91,7 @@ class Reader(AnchorReader):
                         if j and sp.toks[j - 1].low == "there":
                             continue  # "there is a much bigger garden ...": a new object
                         m = mention_at(sp, j + 1)
-                        mods = _one_described([x.low for x in sp.toks[j + 1:j + 8]])
+                        mods = one_described([x.low for x in sp.toks[j + 1:j + 8]])
                         if mods and m is not None and m.end == j + 2 + len(mods):
                             m = None  # "the oval one": a shape word read as a noun before "one"
                         if m is None and mods and t is not None:
@@ -136,7 +119,7 @@ class Reader(AnchorReader):
                         after = [w for w in lead[len(mods) + 2:len(mods) + 5] if w != ","] \
                             if mods else []
                         bare = lead[:1] not in (["the"], ["a"], ["an"], ["not"])
-                        described = _one_described(["the", *lead] if bare else lead) \
+                        described = one_described(["the", *lead] if bare else lead) \
                             if tk.low == "," and lead[:1] != ["a"] else None
                         if described and m is not None and m.end == j + 2 - bare + len(
                                 described):
@@ -200,7 +183,7 @@ class Reader(AnchorReader):
                 mods = lead[1:one]
                 storeys = len(mods) == 2 and (mods[0] in V.NUMBER_WORDS or mods[0] == "single") \
                     and mods[1] in V.LEVEL_WORDS
-                if not storeys and _one_described(lead) != mods or any(
+                if not storeys and one_described(lead) != mods or any(
                         w in V.COMPARATIVE_WORDS or w in V.SUPERLATIVE_WORDS for w in mods):
                     continue  # "behind the bigger one": a pick of two, no anchor of its own
                 phrase = " ".join(x.text for x in sp.toks[k + 1:k + one + 1])

@@ -1,0 +1,42 @@
+"""Cross-sentence references (issue 11, held-out set 27's run-ons): a thing introduced in one
+sentence with no class ("There's a tall grey one ...") and pointed back to in a later one ("That
+red one is the house I mean", "from it"): the target's class comes from the pointer, its
+describing words and places from the sentence that introduced it, and the one it is set
+against ("Behind it ...", "Across the water from it ...") is an anchor whose own places locate
+the target through it. Invented sentences, one failure class per test."""
+
+from __future__ import annotations
+
+import pytest
+
+from tests.agents.reading_views import flat_anchors
+from worlds_flow.agents.heuristic_interpret import parse_instruction
+
+
+@pytest.mark.parametrize(("text", "cls", "attrs", "anchors"), [
+    ("Theres a tall grey one on the corner of Melling Street and its not that. Behind it theres "
+     "a low one with a red roof. That red one is the house I mean", "building",
+     {"roof_colour": "red"}, {"tall grey one": "behind", "Melling Street": "at_corner_of"}),
+    ("There is a big white one beside the river near Kelso Road but its not that. Across the "
+     "water from it there is a narrow one with a green roof. That green one is the building we "
+     "want", "building", {"roof_colour": "green", "size": "narrow"},
+     {"big white one": "across_from", "water": "across_from", "Kelso Road": "near"}),
+])
+def test_a_one_pointed_back_to_takes_the_pointers_class(text: str, cls: str,
+                                                        attrs: dict[str, str],
+                                                        anchors: dict[str, str]) -> None:
+    """Before: "one" was no mention, so the pointer's noun ("the house") was the whole target,
+    with no describing words and no places."""
+    p = parse_instruction(text)
+    assert p.target_class == cls, p.target
+    for k, v in attrs.items():
+        assert p.attributes.get(k) == v, p.attributes
+    got = dict(flat_anchors(text))
+    assert got == anchors, got
+
+
+def test_the_one_ruled_out_is_no_target_without_a_pointer() -> None:
+    """Guard: with no pointer, "a small one" is still no mention, and the shed named is sought."""
+    p = parse_instruction("Theres a small one by the gate. The shed behind the pond is the one")
+    assert p.target_class == "building", p.target
+    assert "small" not in p.target, p.target
