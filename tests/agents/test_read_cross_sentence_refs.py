@@ -40,3 +40,17 @@ def test_the_one_ruled_out_is_no_target_without_a_pointer() -> None:
     p = parse_instruction("Theres a small one by the gate. The shed behind the pond is the one")
     assert p.target_class == "building", p.target
     assert "small" not in p.target, p.target
+
+
+@pytest.mark.parametrize(("text", "anchors"), [
+    ("Past the bakery there's a patch between the sheds. The small tree growing in that patch is "
+     "the one", {"bakery": "near", "sheds": "between"}),
+    ("Behind the library there is a gap between the garages. The narrow path through that gap "
+     "is the one", {"library": "behind", "garages": "between"}),
+])
+def test_that_noun_of_no_class_points_back_to_where_it_was_put(text: str,
+                                                               anchors: dict[str, str]) -> None:
+    """Before: "that patch" / "that gap" names no map object, so the places the sentence before
+    put it at were lost and the target had no anchor."""
+    got = dict(flat_anchors(text))
+    assert got == anchors, got

@@ -16,6 +16,7 @@ from worlds_flow.agents.reading.sentence import (
 )
 from worlds_flow.agents.reading.sought import SPEAKERS, TargetReader, negated
 from worlds_flow.agents.reading.target import name_of_target
+from worlds_flow.agents.reading.words import known
 
 # Requests that name the sought object ("Find the ...", "Look for the ...")
 _REQUESTS = (("find",), ("locate",), ("look", "for"), ("search", "for"), ("show", "me"),
@@ -64,6 +65,16 @@ def _states_the_target(low: list[str], i: int) -> int:
             if low[j] in (",", ";", ":", ".", "?", "!", "the", "a", "an"):
                 return 0
     return 0
+
+
+def _classless_noun(w: str) -> bool:
+    """A lower-case noun of no map class and no word of the reading's ("gap", "patch")."""
+    return w.isalpha() and not known(w)
+
+
+def _covered(sp: SentenceParse, a: int, b: int) -> bool:
+    """Whether a mention of the sentence covers any token in [a, b)."""
+    return any(m.start < b and a < m.end for m in sp.mentions)
 
 
 class StatedTargetReader(TargetReader):
@@ -264,6 +275,36 @@ class StatedTargetReader(TargetReader):
             sp.mentions.append(Mention(k, end, "generic", phrase, kind.cls, None, low[k], mods,
                                        "one"))
         sp.mentions.sort(key=lambda m: m.start)
+
+    def placed_by_pointer(self) -> None:
+        """"After the garage on the corner there's a gap between the houses. The little lane
+        going through that gap ... is the one": "that <noun>" in the target's own sentence
+        points back, as "that plaza" does (`pointed_back`), to "a <noun>" said in a sentence
+        before; a noun of no map class (a gap, a patch) is no object to find, so where that
+        sentence puts it locates the target (`Structure.placed`, as for "it")."""
+        t, si = self.s.target, self.s.target_sent
+        if t is None or self.s.placed is not None or not 0 < si < len(self.sp):
+            return
+        sp = self.sp[si]
+        low = [x.low for x in sp.toks]
+        for k in range(len(low) - 1):
+            w = low[k + 1]
+            if low[k] not in ("that", "this") or not _classless_noun(w) or \
+                    _covered(sp, k, k + 2):
+                continue
+            for q in self.sp[:si]:
+                ql = [x.low for x in q.toks]
+                for j in range(len(ql) - 1):
+                    if ql[j] in ("a", "an") and ql[j + 1] == w and not _covered(q, j, j + 2):
+                        q.mentions.append(Mention(j, j + 2, "generic", q.toks[j + 1].text,
+                                                  det=ql[j], head=w))
+                        q.mentions.sort(key=lambda m: m.start)
+            pointer = Mention(k, k + 2, "generic", sp.toks[k + 1].text, det=low[k], head=w)
+            seen = pointed_back(self.sp, sp, pointer)
+            if seen is not None:
+                qi = next(i for i, q in enumerate(self.sp) if any(x is seen for x in q.mentions))
+                self.s.placed = (qi, seen)
+                return
 
     def _placed_against_it(self) -> None:
         """"there is a big church and behind it a small white house", "There is a school on X

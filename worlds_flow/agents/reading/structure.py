@@ -58,6 +58,7 @@ class Reader(AnchorReader):
         self._stated_target()
         numbered_member(self.s)
         self._another_one()
+        self.placed_by_pointer()
         t = self.s.target
         if t is not None:
             sp = self.sp[self.s.target_sent]
