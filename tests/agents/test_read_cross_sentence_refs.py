@@ -3,7 +3,9 @@ sentence with no class ("There's a tall grey one ...") and pointed back to in a 
 red one is the house I mean", "from it"): the target's class comes from the pointer, its
 describing words and places from the sentence that introduced it, and the one it is set
 against ("Behind it ...", "Across the water from it ...") is an anchor whose own places locate
-the target through it. Invented sentences, one failure class per test."""
+the target through it; so does a thing of no map class pointed back to ("a gap ... that gap").
+A route sentence before with no end ("walk north up X for a bit") leaves the target by its road.
+Invented sentences, one failure class per test."""
 
 from __future__ import annotations
 
@@ -54,3 +56,24 @@ def test_that_noun_of_no_class_points_back_to_where_it_was_put(text: str,
     put it at were lost and the target had no anchor."""
     got = dict(flat_anchors(text))
     assert got == anchors, got
+
+
+@pytest.mark.parametrize(("text", "road", "relation"), [
+    ("Walk north up Tarrant Road for a bit. The little lane on the left after the chapel is the "
+     "one", "Tarrant Road", "next_to"),
+    ("Head south down Corby Street for a while. Its the blue car outside the bakery",
+     "Corby Street", "along"),
+])
+def test_a_way_with_no_end_leaves_the_target_by_its_road(text: str, road: str,
+                                                        relation: str) -> None:
+    """Before: a way with no end ("walk up X for a bit") gave no anchor, and "north up X" was
+    no way at all; a road sought off it meets it (next_to), anything else is along it."""
+    got = dict(flat_anchors(text))
+    assert got.get(road) == relation, got
+
+
+def test_a_way_that_turns_into_another_road_leaves_the_first() -> None:
+    """Guard: "Walk up A and turn into B": the target is along B, not A."""
+    got = dict(flat_anchors("Walk up Tarrant Road and turn into Mill Lane. The shop on the left "
+                            "is the one"))
+    assert got == {"Mill Lane": "along"}, got

@@ -286,10 +286,11 @@ def find_relations(toks: list[Tok], blocked: set[int]) -> list[RelOcc]:
         if (hit is None or hit.words == "from") and toks[i].low in ("to", "from"):
             hit = _split_superlative(toks, i, blocked) or hit
         if hit is None and toks[i].low in ("down", "up") and i and (
-                route_verb(toks[i - 1].low) or gaze_verb(toks[i - 1].low)) and \
+                route_verb(toks[i - 1].low) or gaze_verb(toks[i - 1].low) or
+                i > 1 and toks[i - 1].low in _D and route_verb(toks[i - 2].low)) and \
                 i + 1 < len(toks) and (toks[i + 1].low in ("the", "a", "this", "that") or
                                        toks[i + 1].cap):
-            # "go down the main road", "looking down Wharf Lane": along it
+            # "go down the main road", "looking down Wharf Lane", "walk north up X": along it
             hit = RelOcc(i, i + 1, "along", toks[i].low)
         if hit is None and toks[i].low in _FOLLOWING and (
                 i == 0 or toks[i - 1].low in _CLAUSE_OPENINGS) and i + 1 < len(toks) and (

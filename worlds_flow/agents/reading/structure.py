@@ -201,6 +201,10 @@ class Reader(AnchorReader):
             if not opens_a_way(sp):
                 continue
             for f in way_anchors(sp):
+                if t is not None and t.cls == "road" and f.relation == "along" and \
+                        f.mention.cls == "road":
+                    f = replace(f, relation="next_to")  # a lane off the road walked meets it,
+                    # it does not run along it
                 self._add(f)
                 said = next((g for g in self.s.anchors if g is not f and
                              self._coref(g.mention) is f.mention), None)

@@ -140,8 +140,9 @@ def way_anchors(sp: SentenceParse) -> list[Found]:
     """The places of a way sentence, as they locate what a later sentence introduces: the
     corner or end it goes to ("Head to the corner of A and B": at the corner of A and B), the
     road it follows up to a crossing road ("along A until you reach B": at their corner) or to
-    the place it leads to ("Walk down A to the church": near the church), the direction it
-    takes from its start ("Start from X and go west": west of X)."""
+    the place it leads to ("Walk down A to the church": near the church), or with no end the
+    last named road it goes along ("walk up A for a bit": along A), the direction it takes from
+    its start ("Start from X and go west": west of X)."""
     out: list[Found] = []
     for r in sp.relations:
         obj = mention_at(sp, r.end)
@@ -158,6 +159,9 @@ def way_anchors(sp: SentenceParse) -> list[Found]:
                 out.append(Found(obj, "at_corner_of", second=end))
             elif end is not None:
                 out.append(Found(end, "near"))
+            elif obj.cls == "road" and obj.named and not _goes_on(sp, r):
+                out.append(Found(obj, "along"))  # "walk north up X for a bit. After the
+                # garage ...": the way ends somewhere along X, where the next sentence goes on
         elif r.relation in ("inside", "on") and obj.cls == "road" and (
                 _turned_into(sp, r) or r.words == "onto"):
             out.append(Found(obj, "along"))  # "... and turn off into Y. The car park is on
@@ -168,6 +172,13 @@ def way_anchors(sp: SentenceParse) -> list[Found]:
 
 
 _TURNS = ("turn", "turns", "turning", "turned")
+
+
+def _goes_on(sp: SentenceParse, r: RelOcc) -> bool:
+    """The way goes on past the road of ``r`` to another road said after it ("up A and turn
+    into B", "along A onto B"): A is left behind."""
+    return any(x.start > r.start and (o := mention_at(sp, x.end)) is not None and o.cls == "road"
+               for x in sp.relations)
 
 
 def _turned_into(sp: SentenceParse, r: RelOcc) -> bool:
