@@ -193,7 +193,18 @@ def pointed_back(sents: list[SentenceParse], sp: SentenceParse, m: Mention) -> M
             and x.kind == "generic" and x.head == m.head and x is not m and not negated(q, x)]
     seen = [x for x in seen if m.subtype in (None, x.subtype) and set(m.mods) <= set(x.mods)
             ] or seen
+    if not seen and m.head == "one":
+        seen = _member_described(sents[:k + 1], sp, m)
     return seen[-1] if seen else None
+
+
+def _member_described(sents: list[SentenceParse], sp: SentenceParse, m: Mention) -> list[Mention]:
+    """"A silver car and a black car are parked by X. The black one is the car": a described
+    "one" of a noun's class points back to the member of that class said before with its words
+    (its colour, its material), not to another member; none where no member has them all."""
+    return [x for q in sents for x in q.mentions if (q is not sp or x.end <= m.start)
+            and x.kind == "generic" and x.cls == m.cls and m.cls is not None and m.mods
+            and not x.plural and set(m.mods) <= set(x.mods) and not negated(q, x)]
 
 
 def restated_by_it(sents: list[SentenceParse], si: int, t: Mention) -> Mention | None:

@@ -211,7 +211,8 @@ class StatedTargetReader(TargetReader):
                 # the other way round names the sought object as well
                 stated = m.kind == "generic" and m.det in ("that", "this", "the") and \
                     low[m.end:m.end + 3] in (["is", "the", "target"], ["is", "our", "target"])
-                if not stated and (m.kind != "generic" or m.det not in ("that", "this") or
+                if not stated and (m.kind != "generic" or m.det not in ("that", "this") and
+                                   m is not one or
                         low[m.end:m.end + 2] not in (["is", "what"], ["is", "the"], ["'s", "the"])):
                     continue
                 if not stated and m is not one and low[m.end + 1] == "the" and \
@@ -239,8 +240,10 @@ class StatedTargetReader(TargetReader):
         None where the sentence has no such clause."""
         low = [x.low for x in sp.toks]
         for k in range(len(low) - 3):
-            if low[k] not in ("that", "this") or k and low[k - 1] not in (",", ";", "and", "-"):
-                continue
+            if not (low[k] in ("that", "this") or low[k] == "the" and k == 0 and
+                    any(q is not sp for q in self.sp[:1])) or \
+                    k and low[k - 1] not in (",", ";", "and", "-"):
+                continue  # "The black one is the car" opens a later sentence
             mods = one_described(["the", *low[k + 1:k + 6]])
             if mods is None or low[k + 1 + len(mods)] != "one":
                 continue
