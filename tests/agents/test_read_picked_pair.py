@@ -33,3 +33,16 @@ def test_a_pick_no_member_has_changes_nothing() -> None:
     p = parse_instruction("A blue van and a white van are parked beside the garage. The yellow "
                           "one is the van")
     assert p.attributes.get("colour") != "white", p.attributes
+
+
+@pytest.mark.parametrize(("text", "kind"), [
+    ("Beside the church are two lawns, a big one and a small one with a bench. The small one is "
+     "the lawn I mean", "smallest"),
+    ("Opposite the school are two car parks, a small one and a big one. The big one is the car "
+     "park I mean", "largest"),
+])
+def test_a_member_picked_by_its_size_is_a_superlative(text: str, kind: str) -> None:
+    """Before: "the small one" of two said with a big one gave a size only, no pick of the
+    smaller of the pair."""
+    p = parse_instruction(text)
+    assert p.superlative is not None and p.superlative[0] == kind, p.superlative

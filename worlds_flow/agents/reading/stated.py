@@ -77,6 +77,24 @@ def _covered(sp: SentenceParse, a: int, b: int) -> bool:
     return any(m.start < b and a < m.end for m in sp.mentions)
 
 
+# A size word of a member picked from a pair, and the comparative that picks it ("the small one")
+_PAIR_PICKS = {"small": "smaller", "little": "smaller", "big": "bigger", "large": "larger",
+               "short": "shorter", "long": "longer", "tall": "taller", "wide": "wider",
+               "narrow": "narrower"}
+
+
+def _picked_by_size(sents: list[SentenceParse], seen: Mention) -> None:
+    """"Two gardens, a big one and a small one ... The small one is the garden I mean": a member
+    pointed back to by its size word, beside another of its kind said with another size word,
+    is the smaller (bigger) of them, a superlative over the candidates, not a size of its own
+    only."""
+    w = next((x for x in seen.mods if x in _PAIR_PICKS), None)
+    others = [x for q in sents for x in q.mentions if x is not seen and x.cls == seen.cls and
+              x.head == seen.head and any(y in _PAIR_PICKS and y != w for y in x.mods)]
+    if w is not None and others and _PAIR_PICKS[w] not in seen.mods:
+        seen.mods = [_PAIR_PICKS[w], *seen.mods]
+
+
 class StatedTargetReader(TargetReader):
     """Replaces `Structure.target` by the object a later statement or pointer names."""
 
@@ -221,6 +239,7 @@ class StatedTargetReader(TargetReader):
                 seen = pointed_back(self.sp, sp, m)
                 if seen is not None and m is one:
                     seen.subtype = one.subtype  # "... is the shed I mean": the kind meant
+                    _picked_by_size(self.sp, seen)
                 if seen or stated:
                     t = seen or m
                     if t is not self.s.target:  # pointing back at the target keeps its name
