@@ -141,6 +141,9 @@ class TargetReader(NamedWholeReader):
         starts_rel = any(r.start == lead for r in sp.relations) and first not in ("with",) \
             and first not in V.ROUTE_VERBS
         if first in FRAME_START or starts_rel or first == "with":
+            heading = _colon_ended_place(toks)
+            if heading:  # "On X at the corner of Y: the small lawn by Z, about 180 m2"
+                return heading
             for k, t in enumerate(toks):
                 if k and (t.low == "," or t.low in ("this", "there", "there's", "it's") and k > 1):
                     # ("In the queue along X it's the third car ..., dark blue": the main
@@ -350,6 +353,19 @@ def _way_of_names(sp: SentenceParse, stop: int) -> bool:
     only the streets of the way (no object noun of its own) tells the way, not the sought
     object, as "Follow X;" does."""
     return sp.toks[0].low in V.ROUTE_VERBS and _names_only_streets(sp, stop)
+
+
+def _colon_ended_place(toks: list[Tok]) -> int:
+    """Start of what follows a locating opener that ends at a colon before any comma ("On X at
+    the corner of Y: the small lawn by Z, about 180 m2"): the colon sets off the place as a
+    heading, so the sought object follows it (the first comma would end the opener only within
+    the target's own words); 0 when no such colon comes first."""
+    for k, t in enumerate(toks):
+        if t.low in (",", ";", ".", "(", "-"):
+            return 0
+        if t.low == ":":
+            return k + 1 if k > 1 and k + 1 < len(toks) else 0
+    return 0
 
 
 def _names_only_streets(sp: SentenceParse, stop: int) -> bool:

@@ -1,0 +1,34 @@
+"""Headings and way clauses that end at a colon (issue 11, blind helsinki-unseen-v7): "On X at the
+corner of Y: the small lawn ...", "Walk north on X and turn right into Y: the ...". Invented
+sentences, one failure class per test."""
+
+from __future__ import annotations
+
+from tests.agents.reading_views import flat_anchors
+from worlds_flow.agents.heuristic_interpret import parse_instruction
+
+
+def test_a_locating_opener_ended_by_a_colon_sets_off_the_sought_object() -> None:
+    text = "On Elm Road at the corner of Oak Lane: the small lawn by the Old Mill, about 90 m2."
+    p = parse_instruction(text)
+    assert p.target_class == "grass" and p.attributes.get("size") == "small", (p.target,
+                                                                               p.attributes)
+    got = flat_anchors(text)
+    assert {("Elm Road", "along"), ("Oak Lane", "at_corner_of")} <= set(got), got
+    # Guard: an opener ended by its comma is read as before
+    p = parse_instruction("On Elm Road, the small lawn by the Old Mill: about 90 m2.")
+    assert p.target_class == "grass", p.target
+
+
+def test_the_street_walked_before_a_turn_is_passed_through() -> None:
+    for text in ("Walk north on Elm Road and turn right into Oak Lane: the small lawn by the "
+                 "library.",
+                 "Head down Elm Road, then turn left into Oak Lane; the small lawn by the "
+                 "library."):
+        got = flat_anchors(text)
+        assert ("Oak Lane", "along") in got and ("Elm Road", "along") not in got, (text, got)
+        assert ("Elm Road", "near") in got, (text, got)
+    # Guard: a way with no colon or semicolon runs on, its first street read as before
+    got = flat_anchors("Walk north on Elm Road and turn right into Oak Lane and find the small "
+                       "lawn by the library.")
+    assert ("Elm Road", "along") in got, got
