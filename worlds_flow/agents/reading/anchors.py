@@ -25,7 +25,7 @@ from worlds_flow.agents.reading.sentence import (
     roofless,
     types_a_ruled_out,
 )
-from worlds_flow.agents.reading.way import direction_from, walk_start
+from worlds_flow.agents.reading.way import direction_from, walk_start, walked_before_a_turn
 from worlds_flow.agents.reading.words import is_modifier_word, route_verb
 
 # Verbs by which a thing stands somewhere ("a statue stands in the pool")
@@ -196,6 +196,12 @@ class AnchorReader(OtherSentenceReader):
                                                        for t in sp.toks[obj.end:]):
                 # "Coming up Ludgate Hill, turn left at the church; the hall behind it": the
                 # street walked is left at the turn, so the target is near it, not along it
+                self._add(Found(obj, "near"))
+                used.add(obj.start)
+                continue
+            if walked_before_a_turn(sp, r, obj):
+                # "Walk north on X and turn right into Y: the little lawn ...": X is left at
+                # the turn, so the target is near it, as after "Take X and turn off into Y;"
                 self._add(Found(obj, "near"))
                 used.add(obj.start)
                 continue

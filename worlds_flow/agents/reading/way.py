@@ -130,6 +130,27 @@ def walk_start(sp: SentenceParse, r: RelOcc, obj: Mention) -> bool:
     return any(m.cls == "road" and m.end <= r.start for m in sp.mentions)
 
 
+def walked_before_a_turn(sp: SentenceParse, r: RelOcc, obj: Mention) -> bool:
+    """"Walk north on X and turn right into Y: the little lawn ...", "Head down X, then turn
+    left into Y;": the street a bidden way follows first (a relation that opens the way, after
+    its verb and perhaps a direction) is left where the way turns into the next street, and the
+    way ends at its colon or semicolon, so only the street turned into is the target's; the
+    first one is passed through, as in "Take X and turn off into Y;"."""
+    toks = sp.toks
+    if not toks or toks[0].low not in V.ROUTE_VERBS or obj.cls != "road" or obj.kind != "name":
+        return False
+    if not all(t.low in V.DIRECTIONS for t in toks[1:r.start]):
+        return False
+    stop = next((k for k in range(obj.end, len(toks)) if toks[k].low in (";", ":")), None)
+    if stop is None:
+        return False
+    turn = next((q for q in sp.relations if obj.end <= q.start < stop and q.relation in (
+        "inside", "on") and _turned_into(sp, q)), None)
+    nxt = mention_at(sp, turn.end) if turn is not None else None
+    return nxt is not None and nxt.cls == "road" and nxt.end <= stop and all(
+        t.low in _TURN_WORDS for t in toks[obj.end:turn.start])
+
+
 def way_start(sp: SentenceParse) -> Mention | None:
     """"Start from X ...", "Go west from X": where the way starts."""
     r = next((r for r in sp.relations if r.relation == "from"), None)
@@ -168,6 +189,8 @@ def way_anchors(sp: SentenceParse) -> list[Found]:
 
 
 _TURNS = ("turn", "turns", "turning", "turned")
+# What may join a way's first street to its turn into the next ("..., then turn left into")
+_TURN_WORDS = frozenset({",", "and", "then", "off", "left", "right", *_TURNS})
 
 
 def _turned_into(sp: SentenceParse, r: RelOcc) -> bool:
