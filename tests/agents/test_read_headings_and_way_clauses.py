@@ -32,3 +32,14 @@ def test_the_street_walked_before_a_turn_is_passed_through() -> None:
     got = flat_anchors("Walk north on Elm Road and turn right into Oak Lane and find the small "
                        "lawn by the library.")
     assert ("Elm Road", "along") in got, got
+
+
+def test_a_lower_case_name_heading_is_the_street_that_points_back_to() -> None:
+    text = "marjan kotikuja: the five-storey block, tallest on that street"
+    p = parse_instruction(text)
+    assert (p.target_class, p.attributes.get("levels")) == ("building", "5"), p.target
+    got = flat_anchors(text)
+    assert got == [("marjan kotikuja", "along")], got
+    # Guard: a heading of known words is a field's label, no place
+    p = parse_instruction("drop-off point: the grey van")
+    assert p.target_class == "vehicle" and not p.anchors, p.anchors

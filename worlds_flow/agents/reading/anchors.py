@@ -14,6 +14,7 @@ from worlds_flow.agents.reading.generics import Mention
 from worlds_flow.agents.reading.ordinals import GROUP_UNITS
 from worlds_flow.agents.reading.others import OtherSentenceReader
 from worlds_flow.agents.reading.picks import contact_pick
+from worlds_flow.agents.reading.references import street_pointed_back
 from worlds_flow.agents.reading.relations import RelOcc
 from worlds_flow.agents.reading.sentence import (
     Found,
@@ -223,6 +224,8 @@ class AnchorReader(OtherSentenceReader):
                 used.add(obj.start)
                 continue
             obj = self._named_after(sp, obj)
+            back = street_pointed_back(sp, obj)  # "X: the block, tallest on that street"
+            obj = back or obj
             second = self._second(sp, obj) if rel in ("between", "at_corner_of") else None
             named = self._name_said_before(obj) if second is not None else None
             # "joined onto the north side of X": attached to X, and on its north side (the
@@ -235,7 +238,7 @@ class AnchorReader(OtherSentenceReader):
                 # target is only in view of it ("Facing X, the tower ...": the tower faces it)
             f = Found(named or obj, norm_relation(rel, obj, self.s.target, r.words),
                       weak=framed, second=second, refine=side_of_attached)
-            self._add(f, replace=named is not None)
+            self._add(f, replace=named is not None or back is not None)
             used.add(obj.start)
             owner = self._owner_of(sp, obj)
             if owner is not None:  # "next to the gym of the high school": on the school's site

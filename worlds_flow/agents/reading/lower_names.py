@@ -9,7 +9,7 @@ from __future__ import annotations
 from worlds_flow.agents.reading import vocab as V
 from worlds_flow.agents.reading.generics import GenericPhrases, Mention
 from worlds_flow.agents.reading.streets import abbreviated_street_at, lower_leading_name_end
-from worlds_flow.agents.reading.tokens import Tok
+from worlds_flow.agents.reading.tokens import Tok, lower_name_heading_end
 from worlds_flow.agents.reading.words import (
     colour_of,
     known,
@@ -111,7 +111,7 @@ class LowerNames(GenericPhrases):
                 break  # "a primary school's grounds": an object's own land, no name
             j += 1
         if best is None:
-            best = self._lone_lower_name(i)
+            best = self._lone_lower_name(i) or lower_name_heading_end(toks, i)
         if best is None or tuple(x.low for x in toks[best - 2:best]) in V.COMPOUNDS:
             return None  # "the tennis courts": a generic compound, not a name
         return self._make_name(i, best)

@@ -410,3 +410,21 @@ class ReferenceReader(StatedTargetReader):
             return None
         o = self._object_of(sp, r0)
         return o if o is not None and o.kind != "pronoun" and not self.target_ref(o) else None
+
+
+# Nouns of a way that "that" points back to a named street with ("tallest on that street")
+_WAY_NOUNS = frozenset({"street", "road", "lane", "avenue"})
+
+
+def street_pointed_back(sp: SentenceParse, obj: Mention) -> Mention | None:
+    """"john stenbergin ranta: the seven-storey block, tallest on that street": "that street"
+    points back to the place named before it in its sentence (a street, or a name of no class
+    the noun then gives one), so the relation is to that name; None when no name comes before
+    or the noun says more ("that narrow street")."""
+    if obj.kind != "generic" or obj.det != "that" or obj.mods or obj.head not in _WAY_NOUNS:
+        return None
+    name = next((m for m in reversed(sp.mentions) if m.end <= obj.start and m.kind == "name"
+                 and m.cls in (None, "road")), None)
+    if name is not None and name.cls is None:
+        name.cls, name.subtype = obj.cls, obj.subtype
+    return name

@@ -325,7 +325,7 @@ def field_label_end(toks: list[Tok], i: int) -> int | None:
     for k in range(i + 1, min(i + 5, len(toks))):
         if not toks[k].punct:
             continue
-        if toks[k].low != ":" or _a_name(toks[i:k]):
+        if toks[k].low != ":" or _a_name(toks[i:k]) or lower_name_heading_end(toks, i):
             return None
         if toks[k - 1].low in LABEL_WORDS and k <= i + 3:
             return k + 1
@@ -346,6 +346,23 @@ def _a_name(words: list[Tok]) -> bool:
         any(not known(t.low) for t in words[:-1]) and \
         not any(t.low in LABEL_WORDS for t in words[:-1]) and \
         (last not in LABEL_WORDS or name_head(last) is not None)
+
+
+def lower_name_heading_end(toks: list[Tok], i: int) -> int | None:
+    """"john stenbergin ranta: the seven-storey block ...": a lower-case heading at a sentence
+    start of two to four words, two or more of them outside the vocabulary (a name's own words;
+    "drop-off point:", "service job:" are labels of known words), and no label word, is a
+    place's name, as "Harlow Street:" is (`_a_name`); the end of the name, or None."""
+    if i > 0 and toks[i - 1].low not in (".", "!", "?", ";"):
+        return None
+    k = next((k for k in range(i, min(i + 5, len(toks))) if toks[k].punct), None)
+    if k is None or k - i < 2 or toks[k].low != ":" or k + 1 >= len(toks):
+        return None
+    words = toks[i:k]
+    if any(t.cap or not t.low.isalpha() or t.low in LABEL_WORDS for t in words):
+        return None
+    unknown = sum(not known(t.low) and name_head(t.low) is None for t in words)
+    return k if unknown >= 2 else None
 
 
 def _clause_after(toks: list[Tok], k: int) -> list[Tok]:
