@@ -26,8 +26,8 @@ def test_the_street_walked_before_a_turn_is_passed_through() -> None:
                  "Head down Elm Road, then turn left into Oak Lane; the small lawn by the "
                  "library."):
         got = flat_anchors(text)
-        assert ("Oak Lane", "along") in got and ("Elm Road", "along") not in got, (text, got)
-        assert ("Elm Road", "near") in got, (text, got)
+        assert ("Oak Lane", "along") in got, (text, got)
+        assert "Elm Road" not in [phrase for phrase, _ in got], (text, got)
     # Guard: a way with no colon or semicolon runs on, its first street read as before
     got = flat_anchors("Walk north on Elm Road and turn right into Oak Lane and find the small "
                        "lawn by the library.")

@@ -202,8 +202,7 @@ class AnchorReader(OtherSentenceReader):
                 continue
             if walked_before_a_turn(sp, r, obj):
                 # "Walk north on X and turn right into Y: the little lawn ...": X is left at
-                # the turn, so the target is near it, as after "Take X and turn off into Y;"
-                self._add(Found(obj, "near"))
+                # the turn, so it is no anchor: the target may lie anywhere along Y, far from X
                 used.add(obj.start)
                 continue
             rel = self._part_relation(sp, r, obj)
