@@ -43,3 +43,17 @@ def test_a_lower_case_name_heading_is_the_street_that_points_back_to() -> None:
     # Guard: a heading of known words is a field's label, no place
     p = parse_instruction("drop-off point: the grey van")
     assert p.target_class == "vehicle" and not p.anchors, p.anchors
+
+
+def test_a_place_where_a_named_bridge_lands_then_a_dash_sets_off_the_sought_object() -> None:
+    text = ("Elm Quay, where Ostbrücke lands on the harbour side - a lawn of about 400 m2 right "
+            "against the bridge.")
+    p = parse_instruction(text)
+    assert p.target_class == "grass" and p.target_name is None, (p.target, p.target_name)
+    got = flat_anchors(text)
+    # the -s verb after "where NAME" ends the name; "the bridge" is the bridge named before it
+    assert ("Ostbrücke", "next_to") in got and ("Elm Quay", "near") in got, got
+    assert not any(phrase in ("bridge", "Ostbrücke lands") for phrase, _ in got), got
+    # Guard: a dash after a name with no "where" clause sets off the named target's description
+    p = parse_instruction("Elm Quay - the long street by the harbour.")
+    assert p.target_name == "Elm Quay", p.target_name

@@ -36,12 +36,13 @@ from worlds_flow.agents.reading.nouns import CAR_MODELS
 from worlds_flow.agents.reading.streets import (
     compound_head,
     core_end,
+    is_bridge_name,
     is_square_name,
     is_street_name,
     leading_head,
     numbered_street_end,
 )
-from worlds_flow.agents.reading.tokens import COMPASS, field_label_end
+from worlds_flow.agents.reading.tokens import COMPASS, Tok, field_label_end
 from worlds_flow.agents.reading.words import (
     KIND_OF,
     colour_of,
@@ -234,7 +235,8 @@ class Chunker(NameLinks):
                 continue
             if not known(t.low) and not self.rel_start(j) and not t.low[:1].isdigit() and \
                     not verb_or_adverb(t.low) and not route_verb(t.low) and \
-                    not said_of_a_way(t.low) and toks[j - 1].low not in ROAD_HEADS:
+                    not said_of_a_way(t.low) and toks[j - 1].low not in ROAD_HEADS and \
+                    not verb_of_where(toks, i, j):
                 j += 1  # "Helsingin tuomiokirkko", "West Midlands police custody Suite"
                 continue  # (not "Via Roma counting", "until Elm Road ends", "X head south")
             if self._name_number(j):
@@ -332,6 +334,8 @@ class Chunker(NameLinks):
                 break
         if cls is None and (comp := compound_head([t.low for t in toks[a:b]])) is not None:
             cls, sub = comp  # "Merkurbrunnen": a fountain; "Justizgebäude X-straße": a building
+        if cls is None and is_bridge_name([t.low for t in toks[a:b]]):
+            cls, head = "road", "bridge"  # "Pitkäsilta": a bridge, "the bridge" later
         if cls is None and is_street_name([t.low for t in toks[a:b]]):
             cls = "road"
         if cls == "road" and a > 0 and toks[a - 1].low in _INTO_AREA and \
@@ -427,3 +431,14 @@ class Chunker(NameLinks):
             out.append(m)
             i = max(m.end, i + 1)
         return out
+
+
+def verb_of_where(toks: list[Tok], i: int, j: int) -> bool:
+    """"where Elmsilta lands on the east side", "where the Elm Tunnel surfaces": after
+    "where", the name a clause opens with is its subject, so a lower-case -s word after it is
+    the clause's verb, never a word of the name (which ends before it); the verbs of a way's
+    end (`said_of_a_way`) are only some of them."""
+    w = toks[j].low
+    start = i - (i > 0 and toks[i - 1].low == "the")
+    return start > 0 and toks[start - 1].low == "where" and not toks[j].cap and len(w) > 3 and \
+        w.endswith("s") and not w.endswith(("'s", "ss", "us"))

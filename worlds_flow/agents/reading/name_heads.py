@@ -21,6 +21,9 @@ ROUTE_WORDS = {"route", "rt", "rte", "hwy", "highway", "interstate", "us", "sr"}
 # Mannerheimintie, Kalverstraat) or lead with it (Rua do Sol, Avenida da Liberdade, Rue de Rivoli).
 STREET_SUFFIXES = ("straße", "strasse", "gasse", "allee", "katu", "tie", "kuja", "straat", "gatan",
                    "vägen", "gade", "vej")
+# Bridge names that carry their class in the word itself (Pitkäsilta, Oberbaumbrücke,
+# Magere Brug, Västerbron): a bridge, a way of the map as "X Bridge" is
+BRIDGE_SUFFIXES = ("silta", "brücke", "bruecke", "brug", "bron")
 # "-gate" is the same Norse street word, but only where it is the whole name: the one-word street
 # names of northern English towns (Westgate, Kirkgate, Briggate); in a longer or hyphenated name it
 # is a place or a dedication ("St Giles-without-Cripplegate" is a church).

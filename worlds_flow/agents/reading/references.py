@@ -419,9 +419,16 @@ _WAY_NOUNS = frozenset({"street", "road", "lane", "avenue"})
 def street_pointed_back(sp: SentenceParse, obj: Mention) -> Mention | None:
     """"john stenbergin ranta: the seven-storey block, tallest on that street": "that street"
     points back to the place named before it in its sentence (a street, or a name of no class
-    the noun then gives one), so the relation is to that name; None when no name comes before
-    or the noun says more ("that narrow street")."""
-    if obj.kind != "generic" or obj.det != "that" or obj.mods or obj.head not in _WAY_NOUNS:
+    the noun then gives one), so the relation is to that name; so does "the bridge" to a bridge
+    named before it ("Elm Bridge", "Pitkäsilta"); None when no name comes before or the noun
+    says more ("that narrow street")."""
+    if obj.kind != "generic" or obj.mods:
+        return None
+    if obj.det == "the" and obj.head == "bridge":
+        # "where Pitkäsilta lands ... right against the bridge": the bridge named before
+        return next((m for m in reversed(sp.mentions) if m.end <= obj.start and m.kind == "name"
+                     and m.head == obj.head), None)
+    if obj.det != "that" or obj.head not in _WAY_NOUNS:
         return None
     name = next((m for m in reversed(sp.mentions) if m.end <= obj.start and m.kind == "name"
                  and m.cls in (None, "road")), None)

@@ -134,6 +134,10 @@ class TargetReader(NamedWholeReader):
         said = self._after_a_comma_free_clause(sp)
         if said:  # "As you come round the bend on X the bungalow ... is on your left"
             return said
+        dashed = _dash_after_places(sp, next((k for k in range(2, len(toks))
+                                             if self._dashed(sp, k)), None))
+        if dashed:  # "X, where Y lands on the Z side - a lawn of some 700 m2 ..."
+            return dashed
         bare = _way_with_no_verb(sp)
         if bare:  # "Up X, then turn into Y; the little square ... is NAME"
             return bare
@@ -353,6 +357,24 @@ def _way_of_names(sp: SentenceParse, stop: int) -> bool:
     only the streets of the way (no object noun of its own) tells the way, not the sought
     object, as "Follow X;" does."""
     return sp.toks[0].low in V.ROUTE_VERBS and _names_only_streets(sp, stop)
+
+
+def _dash_after_places(sp: SentenceParse, dash: int | None) -> int:
+    """Start of what follows the first dash (before token ``dash``) after a sentence opening of
+    names only, placed by a "where" clause ("X, where Y lands on the Z side - a lawn of some
+    700 m2 right against the bridge"): the names say where, the dash sets off the sought
+    object, a noun phrase with its article; 0 otherwise ("X - the square next to Y" describes
+    the named X, `target.name_of_target`)."""
+    toks = sp.toks
+    if dash is None or not sp.mentions or sp.mentions[0].start != 0 or \
+            sp.mentions[0].kind != "name" or toks[dash].low not in ("a", "an", "the") or \
+            not any(t.low == "where" for t in toks[1:dash]):
+        return 0
+    after = mention_at(sp, dash)
+    before = [m for m in sp.mentions if m.end <= dash]
+    if after is None or after.kind != "generic" or any(m.kind != "name" for m in before):
+        return 0
+    return dash
 
 
 def _colon_ended_place(toks: list[Tok]) -> int:

@@ -14,6 +14,7 @@ import re
 
 from worlds_flow.agents.reading import vocab as V
 from worlds_flow.agents.reading.name_heads import (
+    BRIDGE_SUFFIXES,
     COMPOUND_HEADS,
     LEADING_HEADS,
     NAME_LINKS,
@@ -113,6 +114,14 @@ def is_street_name(words: list[str]) -> bool:
         last.endswith(s) and len(last) >= len(s) + 3 for s in STREET_SUFFIXES) or (
         len(words) == 1 and "-" not in last and any(
             last.endswith(s) and len(last) >= len(s) + 3 for s in ONE_WORD_STREET_SUFFIXES))
+
+
+def is_bridge_name(words: list[str]) -> bool:
+    """A proper name whose last word says it is a bridge by a bridge suffix ("Pitkäsilta",
+    "Oberbaumbrücke"): its head is "bridge", as in "Elm Bridge"."""
+    words = [w for w in words if w != "the"]
+    return bool(words) and any(words[-1].endswith(s) and len(words[-1]) >= len(s) + 3
+                               for s in BRIDGE_SUFFIXES)
 
 
 def is_square_name(words: list[str]) -> bool:
