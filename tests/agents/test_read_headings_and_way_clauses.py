@@ -57,3 +57,16 @@ def test_a_place_where_a_named_bridge_lands_then_a_dash_sets_off_the_sought_obje
     # Guard: a dash after a name with no "where" clause sets off the named target's description
     p = parse_instruction("Elm Quay - the long street by the harbour.")
     assert p.target_name == "Elm Quay", p.target_name
+
+
+def test_the_held_object_meant_not_the_place_that_has_it_is_sought_beside_it() -> None:
+    text = ("Elm Chapel has a lawn right beside it, the biggest of the three lawns round the Old "
+            "Mill. The lawn, not the chapel.")
+    p = parse_instruction(text)
+    assert (p.target_class, p.target_name) == ("grass", None), (p.target, p.target_name)
+    assert p.superlative is not None and p.superlative[0] == "largest", p.superlative
+    got = flat_anchors(text)
+    assert ("Elm Chapel", "next_to") in got and ("Old Mill", "near") in got, got
+    # Guard: with no sentence saying which is meant, the named place is read as before
+    p = parse_instruction("Elm Chapel has a lawn right beside it.")
+    assert p.target_name == "Elm Chapel", (p.target, p.target_name)

@@ -63,6 +63,16 @@ def _picked_from(held: Mention, later: list[str]) -> bool:
                for a, b, c in zip(later, later[1:], [*later[2:], ""], strict=False))
 
 
+# Adverbs of closeness between a held object and its relation ("a lawn right beside it")
+_CLOSE_ADVERBS = frozenset({"right", "just", "directly", "immediately"})
+
+
+def _meant_not_the_other(held: Mention, later: list[SentenceParse]) -> bool:
+    """A later sentence "The lawn, not the church." says which of the two said before is
+    meant: the held object (its noun first), not the place that has it."""
+    return any([t.low for t in p.toks[:4]] == ["the", held.head, ",", "not"] for p in later)
+
+
 def _fragment_pick(openings: list[list[str]]) -> bool:
     """A later sentence that is a verbless pick with no article: "Biggest one, maybe 600 m2.",
     "Smallest of them.", "North one." (its first words)."""
@@ -174,11 +184,13 @@ class NamedWholeReader(ObjectReader):
             # parking lot by X -- go there": the one object it has, pointed back at, is sought
             # inside it
             if not any(a in ("that", "this") and b == held.head or _points_there(a, b)
-                       for a, b in zip(later, later[1:], strict=False)):
+                       for a, b in zip(later, later[1:], strict=False)) and \
+                    not _meant_not_the_other(held, self.sp[si + 1:]):
                 return False
             self._name_the_apposed(sp, name, verb)
             self.s.target, self.s.target_sent = held, si
-            self.s.anchors.append(Found(name, "inside"))
+            # ("X has a lawn right beside it. The lawn, not the church.": beside it, not in it)
+            self.s.anchors.append(Found(name, self._held_against_it(sp, held, name) or "inside"))
             return True
         # "... the biggest of them", or of the count said before ("has three pitches ... the
         # biggest of the three"); "... Take the one that is nearest to X", "Take the western
@@ -198,7 +210,8 @@ class NamedWholeReader(ObjectReader):
     def _held_against_it(self, sp: SentenceParse, held: Mention, name: Mention) -> str | None:
         """"X has four car parks backing onto it": the relation by which the held objects
         lie against the place ("it"), not inside it; None where no such relation follows."""
-        r = next((r for r in sp.relations if r.start == held.end), None)
+        at = held.end + (held.end < len(sp.toks) and sp.toks[held.end].low in _CLOSE_ADVERBS)
+        r = next((r for r in sp.relations if r.start == at), None)  # ("right beside it")
         it = self._object_of(sp, r) if r is not None and not r.relation.startswith("SUP:") \
             else None
         if r is None or it is None or it.kind != "pronoun" or it.head != "it":
