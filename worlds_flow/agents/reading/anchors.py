@@ -14,6 +14,7 @@ from worlds_flow.agents.reading.generics import Mention
 from worlds_flow.agents.reading.ordinals import GROUP_UNITS
 from worlds_flow.agents.reading.others import OtherSentenceReader
 from worlds_flow.agents.reading.picks import contact_pick
+from worlds_flow.agents.reading.references import street_pointed_back
 from worlds_flow.agents.reading.relations import RelOcc
 from worlds_flow.agents.reading.sentence import (
     Found,
@@ -25,7 +26,7 @@ from worlds_flow.agents.reading.sentence import (
     roofless,
     types_a_ruled_out,
 )
-from worlds_flow.agents.reading.way import direction_from, walk_start
+from worlds_flow.agents.reading.way import direction_from, walk_start, walked_before_a_turn
 from worlds_flow.agents.reading.words import is_modifier_word, route_verb
 
 # Verbs by which a thing stands somewhere ("a statue stands in the pool")
@@ -200,12 +201,23 @@ class AnchorReader(OtherSentenceReader):
                 self._add(Found(obj, "near"))
                 used.add(obj.start)
                 continue
+            if walked_before_a_turn(sp, r, obj):
+                # "Walk north on X and turn right into Y: the little lawn ...": X is left at
+                # the turn, so it is no anchor: the target may lie anywhere along Y, far from X
+                used.add(obj.start)
+                continue
             rel = self._part_relation(sp, r, obj)
             if self._parking_relation(sp, r, obj, rel, used):
                 continue
             if rel == "across_from" and obj.end + 1 < len(sp.toks) and \
                     sp.toks[obj.end].low == "from":
                 y = mention_at(sp, obj.end + 1)
+                if y is not None and y.kind == "pronoun" and y.head == "it":
+                    y = self._antecedent(sp)  # "Across the water from it there's ...": what
+                    # "it" names, the object said before (`_antecedent`)
+                    y = y if y is not None and not self.target_ref(y) else None
+                    if y is not None:
+                        self.placed_by_it(y)
                 y = self._dedicated(sp, y) if y is not None else None
                 if y is not None:
                     self._add(Found(y, "across_from", second=obj))
@@ -218,6 +230,8 @@ class AnchorReader(OtherSentenceReader):
                 used.add(obj.start)
                 continue
             obj = self._named_after(sp, obj)
+            back = street_pointed_back(sp, obj)  # "X: the block, tallest on that street"
+            obj = back or obj
             second = self._second(sp, obj) if rel in ("between", "at_corner_of") else None
             named = self._name_said_before(obj) if second is not None else None
             # "joined onto the north side of X": attached to X, and on its north side (the
@@ -233,7 +247,7 @@ class AnchorReader(OtherSentenceReader):
                 # it; the target, on the way, is not along X
             f = Found(named or obj, norm_relation(rel, obj, self.s.target, r.words),
                       weak=framed, second=second, refine=side_of_attached)
-            self._add(f, replace=named is not None)
+            self._add(f, replace=named is not None or back is not None)
             used.add(obj.start)
             owner = self._owner_of(sp, obj)
             if owner is not None:  # "next to the gym of the high school": on the school's site
@@ -318,8 +332,9 @@ class AnchorReader(OtherSentenceReader):
             obj = self._object_of(sp, r)
             if r.relation in ("with", "for") or r.relation.startswith("SUP:") or obj is None \
                     or obj is placed or obj.kind == "pronoun" or obj.vehicle or \
-                    self.target_ref(obj) or any(f.mention is obj for f in self.s.anchors):
-                continue
+                    self.target_ref(obj) or any(x is obj or x is not None and self.refers_to(
+                        x, obj) for f in self.s.anchors for x in (f.mention, f.second)):
+                continue  # (an anchor already, or said again: "the water" after the canal)
             rel = self._part_relation(sp, r, obj)
             second = self._second(sp, obj) if rel in ("between", "at_corner_of") else None
             self._add(Found(obj, norm_relation(rel, obj, placed, r.words), second=second))

@@ -6,7 +6,7 @@ re-read the whole description once the first target is known, where `sought` fin
 
 from __future__ import annotations
 
-from worlds_flow.agents.reading.clauses import order_end
+from worlds_flow.agents.reading.clauses import one_described, order_end
 from worlds_flow.agents.reading.generics import Mention
 from worlds_flow.agents.reading.sentence import (
     SentenceParse,
@@ -16,6 +16,7 @@ from worlds_flow.agents.reading.sentence import (
 )
 from worlds_flow.agents.reading.sought import SPEAKERS, TargetReader, negated
 from worlds_flow.agents.reading.target import name_of_target
+from worlds_flow.agents.reading.words import known
 
 # Words between a placed object's copula and its relation ("the car is parked just outside")
 _PLACED_WORDS = {"parked", "stood", "standing", "sitting", "stopped", "waiting", "right", "just",
@@ -67,6 +68,34 @@ def _states_the_target(low: list[str], i: int) -> int:
             if low[j] in (",", ";", ":", ".", "?", "!", "the", "a", "an"):
                 return 0
     return 0
+
+
+def _classless_noun(w: str) -> bool:
+    """A lower-case noun of no map class and no word of the reading's ("gap", "patch")."""
+    return w.isalpha() and not known(w)
+
+
+def _covered(sp: SentenceParse, a: int, b: int) -> bool:
+    """Whether a mention of the sentence covers any token in [a, b)."""
+    return any(m.start < b and a < m.end for m in sp.mentions)
+
+
+# A size word of a member picked from a pair, and the comparative that picks it ("the small one")
+_PAIR_PICKS = {"small": "smaller", "little": "smaller", "big": "bigger", "large": "larger",
+               "short": "shorter", "long": "longer", "tall": "taller", "wide": "wider",
+               "narrow": "narrower"}
+
+
+def _picked_by_size(sents: list[SentenceParse], seen: Mention) -> None:
+    """"Two gardens, a big one and a small one ... The small one is the garden I mean": a member
+    pointed back to by its size word, beside another of its kind said with another size word,
+    is the smaller (bigger) of them, a superlative over the candidates, not a size of its own
+    only."""
+    w = next((x for x in seen.mods if x in _PAIR_PICKS), None)
+    others = [x for q in sents for x in q.mentions if x is not seen and x.cls == seen.cls and
+              x.head == seen.head and any(y in _PAIR_PICKS and y != w for y in x.mods)]
+    if w is not None and others and _PAIR_PICKS[w] not in seen.mods:
+        seen.mods = [_PAIR_PICKS[w], *seen.mods]
 
 
 class StatedTargetReader(TargetReader):
@@ -195,21 +224,26 @@ class StatedTargetReader(TargetReader):
         """"... falls across the plaza in front of X - that plaza is what I'm after": a
         demonstrative with a class noun that points back ("that plaza is what/the one ...")
         names the sought object: the last one of that noun named before, also a relation's
-        object."""
+        object; so does "that <modifiers> one is the <noun>" (`_pointing_one`)."""
         for sp in self.sp:
             low = [x.low for x in sp.toks]
-            for m in sp.mentions:
+            one = self._pointing_one(sp)
+            for m in ([one] if one is not None else sp.mentions):
                 # "That tennis court is the target", "The kiosk is the target": the statement
                 # the other way round names the sought object as well
                 stated = m.kind == "generic" and m.det in ("that", "this", "the") and \
                     low[m.end:m.end + 3] in (["is", "the", "target"], ["is", "our", "target"])
-                if not stated and (m.kind != "generic" or m.det not in ("that", "this") or
+                if not stated and (m.kind != "generic" or m.det not in ("that", "this") and
+                                   m is not one or
                         low[m.end:m.end + 2] not in (["is", "what"], ["is", "the"], ["'s", "the"])):
                     continue
-                if not stated and low[m.end + 1] == "the" and \
+                if not stated and m is not one and low[m.end + 1] == "the" and \
                         "one" not in low[m.end + 2:m.end + 4]:
                     continue  # "that plaza is the one", not "that plaza is the market"
                 seen = pointed_back(self.sp, sp, m)
+                if seen is not None and m is one:
+                    seen.subtype = one.subtype  # "... is the shed I mean": the kind meant
+                    _picked_by_size(self.sp, seen)
                 if seen or stated:
                     t = seen or m
                     if t is not self.s.target:  # pointing back at the target keeps its name
@@ -217,6 +251,85 @@ class StatedTargetReader(TargetReader):
                     self.s.target = t
                     self.s.target_sent = next(k for k, q in enumerate(self.sp)
                                               if t in q.mentions)
+                return
+
+    def _pointing_one(self, sp: SentenceParse) -> Mention | None:
+        """"There's a long brick one by the canal and it's not that. Across the water from it
+        there's a small one with white walls. That white one is the building I mean": "that
+        <modifiers> one is the <noun>" at a clause's start points back as "that <noun>" does,
+        and its noun says the kind of every "one" said before it (ones of a kind, told apart by
+        what describes them): those become mentions of that kind, among which `pointed_back`
+        finds the one meant. The pointer as a mention ("that white one", of the noun's class);
+        None where the sentence has no such clause."""
+        low = [x.low for x in sp.toks]
+        for k in range(len(low) - 3):
+            if not (low[k] in ("that", "this") or low[k] == "the" and k == 0 and
+                    any(q is not sp for q in self.sp[:1])) or \
+                    k and low[k - 1] not in (",", ";", "and", "-"):
+                continue  # "The black one is the car" opens a later sentence
+            mods = one_described(["the", *low[k + 1:k + 6]])
+            if mods is None or low[k + 1 + len(mods)] != "one":
+                continue
+            j = k + 2 + len(mods)
+            noun = mention_at(sp, j + 1) if low[j:j + 2] in (["is", "the"], ["'s", "the"]) \
+                else None
+            if noun is None or noun.kind != "generic" or noun.cls is None or \
+                    noun.end < len(low) and low[noun.end] not in SPEAKERS and \
+                    not sp.toks[noun.end].punct:
+                continue
+            for q in self.sp:
+                if q is sp:
+                    break
+                self._give_ones(q, noun)
+            phrase = " ".join(x.text for x in sp.toks[k:j])
+            return Mention(k, j, "generic", phrase, noun.cls, noun.subtype, low[k], mods, "one")
+        return None
+
+    @staticmethod
+    def _give_ones(sp: SentenceParse, kind: Mention) -> None:
+        """Each "a / the <describing words> one" of the sentence that no mention covers becomes
+        a mention of ``kind``'s class ("a long red brick one", "a small one"); its subtype only
+        the one meant takes."""
+        low = [x.low for x in sp.toks]
+        for k in range(len(low) - 1):
+            mods = one_described(low[k:k + 6])
+            if mods is None or low[k + 1 + len(mods)] != "one" or \
+                    any(m.start <= k + 1 + len(mods) and k < m.end for m in sp.mentions):
+                continue
+            end = k + 2 + len(mods)
+            phrase = " ".join(x.text for x in sp.toks[k + 1:end])
+            sp.mentions.append(Mention(k, end, "generic", phrase, kind.cls, None, low[k], mods,
+                                       "one"))
+        sp.mentions.sort(key=lambda m: m.start)
+
+    def placed_by_pointer(self) -> None:
+        """"After the garage on the corner there's a gap between the houses. The little lane
+        going through that gap ... is the one": "that <noun>" in the target's own sentence
+        points back, as "that plaza" does (`pointed_back`), to "a <noun>" said in a sentence
+        before; a noun of no map class (a gap, a patch) is no object to find, so where that
+        sentence puts it locates the target (`Structure.placed`, as for "it")."""
+        t, si = self.s.target, self.s.target_sent
+        if t is None or self.s.placed is not None or not 0 < si < len(self.sp):
+            return
+        sp = self.sp[si]
+        low = [x.low for x in sp.toks]
+        for k in range(len(low) - 1):
+            w = low[k + 1]
+            if low[k] not in ("that", "this") or not _classless_noun(w) or \
+                    _covered(sp, k, k + 2):
+                continue
+            for q in self.sp[:si]:
+                ql = [x.low for x in q.toks]
+                for j in range(len(ql) - 1):
+                    if ql[j] in ("a", "an") and ql[j + 1] == w and not _covered(q, j, j + 2):
+                        q.mentions.append(Mention(j, j + 2, "generic", q.toks[j + 1].text,
+                                                  det=ql[j], head=w))
+                        q.mentions.sort(key=lambda m: m.start)
+            pointer = Mention(k, k + 2, "generic", sp.toks[k + 1].text, det=low[k], head=w)
+            seen = pointed_back(self.sp, sp, pointer)
+            if seen is not None:
+                qi = next(i for i, q in enumerate(self.sp) if any(x is seen for x in q.mentions))
+                self.s.placed = (qi, seen)
                 return
 
     def _placed_against_it(self) -> None:
