@@ -202,3 +202,15 @@ def test_its_opening_a_run_on_clause_is_it_is(text: str, attr: str, value: str) 
 def test_its_after_a_preposition_stays_a_possessive() -> None:
     p = parse_instruction("the car outside the shop with its black door")
     assert "colour" not in p.attributes, p.attributes
+
+
+@pytest.mark.parametrize(("text", "cls", "sub"), [
+    ("The lorries outside the Crown on Fenwick Road", "vehicle", "truck"),
+    ("Three lorries parked in the yard of Mossop Timber", "vehicle", "truck"),
+    ("The nurseries on Morley Close", "school", "kindergarten"),
+])
+def test_a_plural_in_ies_is_its_noun(text: str, cls: str, sub: str) -> None:
+    """Before: only "-s" and "-es" plurals were read, so "lorries" named nothing (the vehicle
+    fell back to a plain vehicle of no type)."""
+    p = parse_instruction(text)
+    assert (p.target_class, p.target_subtype) == (cls, sub), p.target

@@ -28,6 +28,7 @@ def object_word(low: str) -> tuple[str, str | None] | None:
     low = low.rstrip("'")
     for w in (low, low[:-1] if low.endswith("s") else None,
               low[:-2] if low.endswith("es") else None,
+              low[:-3] + "y" if low.endswith("ies") else None,  # "lorries", "nurseries"
               low.replace("s-of-", "-of-", 1) if "s-of-" in low else None):  # "places-of-worship"
         if not w:
             continue
