@@ -214,3 +214,16 @@ def test_a_plural_in_ies_is_its_noun(text: str, cls: str, sub: str) -> None:
     fell back to a plain vehicle of no type)."""
     p = parse_instruction(text)
     assert (p.target_class, p.target_subtype) == (cls, sub), p.target
+
+
+@pytest.mark.parametrize(("text", "kind"), [
+    ("Two vans outside the Crown on Fenwick Road. One is big and one is small. It's the big one.",
+     "largest"),
+    ("Two sheds behind Mossop Hall. One is tall and one is short. Its the tall one", "tallest"),
+])
+def test_its_the_size_one_of_a_pair_told_apart_by_size(text: str, kind: str) -> None:
+    """Before: the pick "It's the big one" of a pair said "one is big and one is small" was no
+    superlative, and both stayed sought (count 2)."""
+    p = parse_instruction(text)
+    assert p.superlative is not None and p.superlative[0] == kind, p.superlative
+    assert p.count == 1, p.count

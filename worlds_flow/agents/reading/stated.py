@@ -6,6 +6,7 @@ re-read the whole description once the first target is known, where `sought` fin
 
 from __future__ import annotations
 
+from worlds_flow.agents.reading import vocab as V
 from worlds_flow.agents.reading.clauses import one_described, order_end
 from worlds_flow.agents.reading.generics import Mention
 from worlds_flow.agents.reading.sentence import (
@@ -129,6 +130,7 @@ class StatedTargetReader(TargetReader):
         self._requested_of_the_listed()
         self._placed_against_it()
         self._placed_by_the_introduced()
+        self._pair_pick_of_the_group()
         self._pointed_target()
         self._pointed_by_noun()
 
@@ -355,6 +357,26 @@ class StatedTargetReader(TargetReader):
             m = mention_at(sp, k)
             if m is not None and m.kind == "generic" and (not m.vehicle or t.vehicle):
                 self.s.target, self.s.target_name = m, None
+                return
+
+    def _pair_pick_of_the_group(self) -> None:
+        """"Two lorries are parked ... One is long and one is short. Its the short one": a
+        group of two told apart by size words ("one is long and one is short"), then a clause
+        that is only "it's the <size> one", seeks one of them, the shorter (longer ...): the
+        group's noun, no longer a group, picked by the comparative (`_picked_by_size`)."""
+        t = self.s.target
+        if t is None or not t.plural:
+            return
+        said = {low[k + 2] for q in self.sp for low in [[x.low for x in q.toks]]
+                for k in range(len(low) - 2) if low[k:k + 2] in (["one", "is"], ["one", "'s"])
+                and low[k + 2] in _PAIR_PICKS}
+        for sp in self.sp[self.s.target_sent + 1:]:
+            low = [x.low for x in sp.toks if not x.punct]
+            if len(low) == 4 and low[:2] == ["it's", "the"] and low[3] == "one" and \
+                    low[2] in _PAIR_PICKS and said - {low[2]}:
+                t.mods = [_PAIR_PICKS[low[2]], *(w for w in t.mods if not (
+                    w.isdigit() or w in V.NUMBER_WORDS))]
+                t.plural, t.number = False, None
                 return
 
     def _placed_by_the_introduced(self) -> None:
