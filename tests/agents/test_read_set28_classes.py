@@ -227,3 +227,11 @@ def test_its_the_size_one_of_a_pair_told_apart_by_size(text: str, kind: str) -> 
     p = parse_instruction(text)
     assert p.superlative is not None and p.superlative[0] == kind, p.superlative
     assert p.count == 1, p.count
+
+
+def test_a_wall_finish_describes_a_one_pointed_back_to() -> None:
+    """Before: "pebbledash" was no describing word, so "The pebbledash one is the house I mean"
+    pointed back to nothing and the other house stayed the target."""
+    p = parse_instruction("On Mossop Road theres a white rendered cottage with a thatched one "
+                          "next to it. The thatched one is the house I mean")
+    assert p.target == "thatched one", p.target

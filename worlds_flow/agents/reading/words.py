@@ -16,6 +16,10 @@ _MOD_OK = {"very", "multi", "light", "dark", "bright", "big", "large", "small", 
             "colored", "coloured", "color", "colour", "first", "second", "third", "last",
             "final", "few", "lower", "upper", "roofed", "roof", "lane", "one", "two", "three",
             "both", "multiple", "several", "many", "lot", "little", *V.USE_ADJECTIVES}
+# How a house's walls are finished ("a pebbledash one", "the rendered house", "a thatched
+# cottage"): words that describe it and tell it apart, with no attribute value of their own
+_WALL_FINISHES = {"pebbledash", "pebbledashed", "pebble-dashed", "rendered", "stuccoed",
+                  "whitewashed", "half-timbered", "thatched", "weatherboarded"}
 _LEX_VEHICLES = lexicon.vehicle_type_words()
 
 # "a Transit-type van", "a Tudor-style house": a make or style named as a kind, not a name
@@ -147,7 +151,8 @@ def is_modifier_word(low: str) -> bool:
             or bool(re.fullmatch(r"\d+(st|nd|rd|th)?", low))
             or bool(re.fullmatch(r"[\w]+-(shaped|storey|story|level|colou?red)", low))
             or bool(KIND_OF.fullmatch(low)) or low in V.DENOMINATIONS
-            or low.endswith("-colored") or low.endswith("-coloured") or low in V.LEVEL_WORDS)
+            or low.endswith("-colored") or low.endswith("-coloured") or low in V.LEVEL_WORDS
+            or low in _WALL_FINISHES)
 
 
 @lru_cache(maxsize=4096)
