@@ -121,7 +121,8 @@ def fingerprint(prior: PriorLayer) -> str:
 # new fingerprints here.
 FINGERPRINTS = {2: {"small_world": "821f027a83a06b3d", "demo": "68c93b5f7df1c6f9"},
                 3: {"small_world": "821f027a83a06b3d", "demo": "35b95d0d154e5a53"},
-                4: {"small_world": "821f027a83a06b3d", "demo": "35b95d0d154e5a53"}}
+                4: {"small_world": "821f027a83a06b3d", "demo": "35b95d0d154e5a53"},
+                5: {"small_world": "821f027a83a06b3d", "demo": "35b95d0d154e5a53"}}
 
 
 def test_loader_output_pinned_to_version(demo_prior: PriorLayer, small_prior: PriorLayer) -> None:

@@ -51,9 +51,10 @@ rule's class when it has one (shop, amenity, place_of_worship, parking, ...), el
 
 from __future__ import annotations
 
+import re
 from collections.abc import Mapping
 
-# Keys copied into WorldObject.names (plus every addr:* key).
+# Keys copied into WorldObject.names (plus every other-language name and every addr:* key).
 NAME_KEYS: tuple[str, ...] = (
     "name",
     "alt_name",
@@ -146,13 +147,25 @@ Classified = tuple[str, str | None, tuple[str, ...]]
 _NAME_KEY_SET = frozenset(NAME_KEYS)
 
 
+# A name in another language ("name:sv", "alt_name:fi", "name:zh-Hant"): a bilingual city names
+# each street twice (Helsinki's Eteläranta is also Södra Kajen), and either name is the street.
+LANGUAGE_NAME = re.compile(
+    r"(?:alt_|old_|official_|short_|loc_)?name:[a-z]{2,3}(?:-[A-Za-z]{2,8})?")
+
+
 def names_of(tags: Mapping[str, str]) -> dict[str, str]:
-    """The name fields Find searches: NAME_KEYS (in that order), then every ``addr:*`` key (in
-    tag order). Most objects of a city have neither, so both are ruled out first by tests that
-    run in C (a set test over the keys, one substring search over them joined): 2.7x faster than
-    testing each key, and this runs once per object of a city."""
+    """The name fields Find searches: NAME_KEYS (in that order), then the names in other
+    languages (`LANGUAGE_NAME`) and every ``addr:*`` key (in tag order). Most objects of a city
+    have none of them, so all are ruled out first by tests that run in C (a set test over the
+    keys, substring searches over them joined): 2.7x faster than testing each key, and this runs
+    once per object of a city."""
     out = {k: tags[k] for k in NAME_KEYS if k in tags} if not _NAME_KEY_SET.isdisjoint(tags) else {}
-    if "addr:" in "\n".join(tags):  # a key may hold "addr:" inside it: the loop decides
+    keys = "\n".join(tags)
+    if "name:" in keys:  # a key may hold "name:" inside it ("name:etymology"): the pattern decides
+        for k, v in tags.items():
+            if k not in out and LANGUAGE_NAME.fullmatch(k):
+                out[k] = v
+    if "addr:" in keys:  # a key may hold "addr:" inside it: the loop decides
         for k, v in tags.items():
             if k.startswith("addr:"):
                 out[k] = v
