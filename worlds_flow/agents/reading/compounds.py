@@ -83,6 +83,8 @@ COMPOUNDS: dict[tuple[str, ...], tuple[str, str | None]] = {
     **{("pedestrian", noun): ("plaza", "pedestrian")
        for noun in ("area", "zone", "square", "courtyard", "street", "walk", "precinct",
                     "terrace", "mall", "way", "plaza")},
+    # a walking street is a pedestrian street (the "walking street" of many cities' names)
+    ("walking", "street"): ("plaza", "pedestrian"), ("walking", "streets"): ("plaza", "pedestrian"),
     ("railway", "station"): ("building", "train_station"),
     # stations that are no railway's: the map tags them amenity=*
     ("police", "station"): ("amenity", "police"), ("fire", "station"): ("amenity", "fire_station"),

@@ -22,6 +22,7 @@ from worlds_flow.agents.reading.modifiers import (
 )
 from worlds_flow.agents.reading.name_heads import ROAD_HEADS
 from worlds_flow.agents.reading.nouns import VEHICLE_NOUNS
+from worlds_flow.agents.reading.restated import restated_places
 from worlds_flow.agents.reading.speech import fluent
 from worlds_flow.agents.reading.spelling import (
     misspelt_colour,
@@ -107,6 +108,7 @@ def _joined_shape(m: re.Match[str]) -> str:
 def normalise(text: str) -> str:
     text = fluent(text)  # a transcribed instruction: its fillers, restarts and call signs go
     text = order_as_description(trade_words(text))  # a tasking order: its fields and short forms
+    text = restated_places(text)  # "On X, the Y walking street, ...": one place named twice
     # a bulleted list ("- what: pickup truck\n- where: ..."): each item is a sentence of its own
     t = re.sub(r"^\s*[-\u2022*\u00b7]\s+", "", text)
     t = re.sub(r"(?<![.!?;:])\s*\n\s*[-\u2022*\u00b7]\s+", ". ", t)
