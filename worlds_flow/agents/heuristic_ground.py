@@ -180,8 +180,11 @@ def ground(
                 if a.second is not None and a.second.named else [])
         # (Not the name it is said with: "the Wittelsbacherbrunnen fountain" is one object.)
         said_with = {b.phrase for b in named if f"{b.phrase} {a.phrase}".lower() in low}
+        # (Nor what that name stands for when another name stands for it too: "On X, the Y
+        # walking street": X and Y name one street, whose pedestrian piece the kind is.)
+        own = {o.id for p in said_with for o in g.anchor_objects.get(p, ())}
         taken = [o.id for p, objs in g.anchor_objects.items() for o in objs
-                 if p != a.phrase and p not in said_with]
+                 if p != a.phrase and p not in said_with and o.id not in own]
         objs = (_capitalised(sws, a, instruction, rng, turns)
                 or resolve_generic(sws, a, [*resolved, *pair], turns, radius_m, taken,
                                    interp)
