@@ -33,6 +33,7 @@ from worlds_flow.agents.reading import vocab as V
 from worlds_flow.agents.reading.access import access_of
 from worlds_flow.agents.reading.faiths import faith_in, faith_of
 from worlds_flow.agents.reading.generics import Mention
+from worlds_flow.agents.reading.held_places import holding_verb_after, placing_the_holder
 from worlds_flow.agents.reading.locality import locality_after
 from worlds_flow.agents.reading.measures import read_area
 from worlds_flow.agents.reading.ordinals import GROUP_UNITS
@@ -60,13 +61,13 @@ from worlds_flow.agents.reading.sentence import (
 )
 from worlds_flow.agents.reading.storeys import elided_levels
 from worlds_flow.agents.reading.structure import Reader
-from worlds_flow.agents.reading.tokens import Tok, normalise, sentences, tokenise
+from worlds_flow.agents.reading.tokens import normalise, sentences, tokenise
 from worlds_flow.agents.reading.vehicles import (
     vehicle_fallback,
     vehicle_feature,
     vehicle_said_later,
 )
-from worlds_flow.agents.reading.wholes import HOLDING_VERBS, member_kind
+from worlds_flow.agents.reading.wholes import member_kind
 from worlds_flow.agents.reading.words import object_word
 from worlds_flow.agents.reading.yardsticks import area_against
 from worlds_flow.perception import lexicon
@@ -144,11 +145,6 @@ def _parsed(m: Mention, relation: str, second: Mention | None = None,
 # --------------------------------------------------------------------------------------------
 # Target fall-backs
 # --------------------------------------------------------------------------------------------
-def _has_after(toks: list[Tok], k: int) -> bool:
-    """A verb of holding right after a place ("Oppenheimer Park has one playground")."""
-    return k < len(toks) and toks[k].low in HOLDING_VERBS
-
-
 def _sought_override(st: Structure) -> Mention | None:
     """A later request naming what is sought ("...; take me to that parking area")."""
     t = st.target
@@ -307,7 +303,11 @@ def parse_instruction(text: str) -> Parse:
     found = [f for f in st.anchors if f.mention is not t and f.mention is not said]
     if over is not None:  # the sought object was first mentioned as a place of the vehicle
         found = [f for f in found if f.mention.named or f.mention.cls != t.cls]
-        has = first is not None and _has_after(st.sentences[st.target_sent].toks, first.end)
+        own_sent = st.sentences[st.target_sent]
+        verb = None if first is None else holding_verb_after(own_sent.toks, first)
+        has = verb is not None
+        if verb is not None and verb > first.end:  # "the lawns beside X has a tree on it"
+            found = placing_the_holder(found, own_sent.mentions, first, verb)
         if first is not None and not first.vehicle and (first.cls != t.cls or has):
             # "... you see a car park by the river, the target is the red van": it holds the van;
             # "X has one field and one playground, go to the playground": X holds what it has
