@@ -235,3 +235,11 @@ def test_a_wall_finish_describes_a_one_pointed_back_to() -> None:
     p = parse_instruction("On Mossop Road theres a white rendered cottage with a thatched one "
                           "next to it. The thatched one is the house I mean")
     assert p.target == "thatched one", p.target
+
+
+def test_what_follows_the_speakers_pick_is_said_of_the_one_picked() -> None:
+    """Before: "... is the house I mean and it has a grey roof" read the roof as part of the
+    pointer's clause, so the picked house lost its roof colour."""
+    p = parse_instruction("On Mossop Road theres a white cottage with a thatched one next "
+                          "door. The thatched one is the house I mean and it has a grey roof")
+    assert p.attributes.get("roof_colour") == "gray", p.attributes

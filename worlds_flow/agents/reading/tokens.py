@@ -132,6 +132,10 @@ def normalise(text: str) -> str:
     t = re.sub(r"\b(end)[\s-]+of[\s-]+(terrace)d?\b(?!\s+(?:house|home|cottage)s?\b)",
                r"\1-\2 house", t, flags=re.I)
     t = re.sub(r"\b(end)[\s-]+of[\s-]+(terrace)d?\b", r"\1-\2", t, flags=re.I)
+    # "The pebbledash one is the house I mean and it has a grey roof": what follows the
+    # speaker's pick is a sentence of its own about the one picked
+    t = re.sub(r"\b(I|we) (mean|want)\s*,?\s+and (it|it's|its|it is)\b",
+               lambda m: f"{m.group(1)} {m.group(2)}. {m.group(3).capitalize()}", t, flags=re.I)
     # "Semi on X, end of the cul-de-sac", "Bottom of Mill Lane, the red car": a verbless
     # fragment that opens on a part word is where the target stands ("at the end of")
     t = re.sub(r"(^|[,;.!?]\s*)(?:the\s+)?(?:very\s+)?(end|bottom|top|far end) of\b",
