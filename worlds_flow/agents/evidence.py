@@ -8,7 +8,9 @@ has visual verdicts from. The heuristic Judge ranks by it; the judge node's guar
 vote is the mean over records of 1 / (1 + rank); a verdict counts +1 (PASS) / -1 (FAIL) / 0
 (UNKNOWN), visual weight 1.0, geometric 0.6; the object a verdict names as ``other_object_id``
 receives PASS credit at ``W_OTHER``. A geometric check of a relation to an object another reading
-takes as the target by its own name carries no weight (`relations_to_own_targets`).
+takes as the target by its own name carries no weight (`relations_to_own_targets`). An object a
+reading takes as the target by its own name, which the map gives it exactly, gains ``W_NAME`` per
+such reading (`exact_own_names`).
 """
 
 from __future__ import annotations
@@ -18,13 +20,21 @@ from collections.abc import Sequence
 
 from worlds_flow.agents.geometric_requests import parse_geo
 from worlds_flow.agents.grounding.facts import NAMED_TARGET_NOTE, OWN_NAME_NOTE
+from worlds_flow.agents.grounding.names import own_names
+from worlds_flow.errors import UnknownIdError
 from worlds_flow.records import Outcome, ReasonerRecord, Verdict
 from worlds_flow.sws.model import Provenance
+from worlds_flow.sws.names import normalize_name
 from worlds_flow.sws.state import StructuredWorldState
 
 W_VOTE = 0.3
 W_OTHER = 0.9
 W_SOURCE = {"visual": 1.0, "geometric": 0.6}
+# The target's exact name on the map is the strongest map fact: worth two geometric checks passed,
+# so a look-alike that passes one relation the named object misses ("beside" 3.4 m against a 3 m
+# limit, the end of a funicular whose last piece the map spells otherwise) does not outrank it,
+# while one that passes two it fails still does.
+W_NAME = 2 * W_SOURCE["geometric"]
 _SIGN = {Outcome.PASS: 1.0, Outcome.FAIL: -1.0, Outcome.UNKNOWN: 0.0}
 
 
@@ -89,13 +99,38 @@ def guessed_relations_of_own_target(records: Sequence[ReasonerRecord]) -> set[st
     return out
 
 
+def exact_own_names(records: Sequence[ReasonerRecord],
+                    sws: StructuredWorldState) -> dict[str, int]:
+    """Per object, the readings that take it as the target by its own name (``OWN_NAME_NOTE``)
+    where the map gives it that name exactly, not a near-spelling or a longer name that holds
+    it ("Largo X" stated, "Largo X" mapped): counted per reading, as its verdicts are."""
+    out: dict[str, int] = defaultdict(int)
+    for r in records:
+        it = r.interpretation
+        stated = {normalize_name(a.phrase) for a in it.anchors if a.named}
+        if it.target_name:
+            stated.add(normalize_name(it.target_name))
+        for c in r.candidates:
+            if OWN_NAME_NOTE not in c.justification:
+                continue
+            try:
+                o = sws.get(c.object_id)
+            except UnknownIdError:
+                continue
+            if any(n in stated for n, _w in own_names(o)):
+                out[c.object_id] += 1
+    return dict(out)
+
+
 def score_objects(
     records: Sequence[ReasonerRecord],
     verdicts: Sequence[Verdict],
     *,
     use_visual: bool = True,
+    sws: StructuredWorldState | None = None,
 ) -> tuple[dict[str, float], dict[str, int], dict[str, list[str]]]:
-    """Per object: score, number of PASS verdicts, and the reasons (for the ranking)."""
+    """Per object: score, number of PASS verdicts, and the reasons (for the ranking). With
+    ``sws``, the target's exact name counts (`exact_own_names`)."""
     score: dict[str, float] = defaultdict(float)
     passes: dict[str, int] = defaultdict(int)
     why: dict[str, list[str]] = defaultdict(list)
@@ -105,6 +140,9 @@ def score_objects(
             score[c.object_id] += W_VOTE / (1 + rank) / n
     for oid in list(score):
         why[oid].append(f"vote {score[oid]:.2f}")
+    for oid, k in (exact_own_names(records, sws) if sws is not None else {}).items():
+        score[oid] += W_NAME * k
+        why[oid].append(f"its exact name, as the target (+{W_NAME * k:.2f})")
     beside_target = relations_to_own_targets(records)
     guessed = guessed_relations_of_own_target(records)
     # The latest verdict per (request, observation) counts once.

@@ -3,8 +3,11 @@ extend, or make no commitment (paper §III-C "Adjudication").
 
 Score of an object (any object with a world position, prior or runtime):
 
-    score = W_VOTE * vote + Σ_verdicts w(source) * s(outcome) * confidence
+    score = W_VOTE * vote + W_NAME * exact names + Σ_verdicts w(source) * s(outcome) * confidence
 
+- exact names: the readings that take the object as the target by its own name, which the map
+  gives it exactly (`evidence.exact_own_names`): the strongest map fact, worth two geometric
+  checks, so a look-alike passing the one relation the named object narrowly misses stays below;
 - vote: the Reasoners' initial agreement, mean over records of 1 / (1 + rank) (0 when unranked);
 - a verdict about the object counts +1 (PASS) / -1 (FAIL) / 0 (UNKNOWN), visual weight 1.0,
   geometric 0.6; the object a verdict names as ``other_object_id`` receives PASS credit at
@@ -88,7 +91,8 @@ class HeuristicJudge:
             return JudgeDecision(pass_index=pass_index, action="none", ranking=(), via=via,
                                  rationale="no readable target class and no anchor: "
                                            "no commitment")
-        score, passes, why = score_objects(records, verdicts, use_visual=self.cfg.examiner)
+        score, passes, why = score_objects(records, verdicts, use_visual=self.cfg.examiner,
+                                           sws=sws)
         # Only objects that exist and have a world position can be selected.
         objs: dict[str, WorldObject] = {}
         for oid in score:
