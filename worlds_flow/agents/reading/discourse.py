@@ -14,6 +14,9 @@ PRONOUNS = {"it", "them", "they", "this", "these", "those", "itself"}
 SET_ASIDE = frozenset({"skip", "ignore", "forget", "disregard"})
 # Verbs that join two streets at a junction ("the corner where A meets B").
 JUNCTION_VERBS = {"meets", "meet", "joins", "crosses"}
+# Verbs by which a named place holds objects ("X has several courts", "X holds four ponds"): a
+# verb after a name, never a word of it.
+HOLDING_VERBS = {"has", "have", "contains", "contain", "holds", "hold"}
 # Words that never belong to a proper name (function words, verbs and adjectives of
 # descriptions); unknown lowercase words may continue a name ("Helsingin tuomiokirkko").
 COMMON = {
@@ -49,7 +52,7 @@ COMMON = {
     "shopping", "among", "amongst", "pick", "choose", "high", "storeys", "stories", "floors",
     "adjoining", "stands", "stand", "lies", "lie", "sits", "sit", "touch", "touches", "do",
     "pass", "passing", "start", "turn", "keep", "reach", "reaches", "hit", "come", "arrive",
-    "does", *JUNCTION_VERBS,
+    "does", *JUNCTION_VERBS, *HOLDING_VERBS,
     # hedges and words of time: they open or follow a name, never belong to one ("About 50 m
     # north of ...", "until X ends", "I passed X earlier")
     "about", "approximately", "roughly", "nearly", "almost", "maybe", "perhaps", "probably",

@@ -10,14 +10,13 @@ from dataclasses import replace
 
 from worlds_flow.agents.reading import vocab as V
 from worlds_flow.agents.reading.access import is_access_word
+from worlds_flow.agents.reading.discourse import HOLDING_VERBS
 from worlds_flow.agents.reading.generics import Mention
 from worlds_flow.agents.reading.objects import ObjectReader
 from worlds_flow.agents.reading.sentence import Found, SentenceParse, mention_at, norm_relation
 from worlds_flow.agents.reading.side_picks import picks_a_side
 from worlds_flow.agents.reading.words import is_modifier_word, route_verb
 
-# Verbs by which a named place holds objects ("X has several courts")
-HOLDING_VERBS = {"has", "have", "contains", "holds"}
 # What a named object mapped in several objects is made of ("X is two pieces on the map")
 _PIECES = {"pieces", "parts", "sections", "halves", "bits", "polygons", "areas", "shapes"}
 
@@ -54,10 +53,13 @@ def _points_there(verb: str, word: str) -> bool:
 def _picked_from(held: Mention, later: list[str]) -> bool:
     """The words after a plural held noun pick one of its members: "the biggest of them", "of
     the three" (the count said before), "the one ...", "the western one", "the football one"
-    (a word that with the held noun names a kind: a football pitch)."""
+    (a word that with the held noun names a kind: a football pitch), "of the lawns" (its
+    noun)."""
     counts = {str(held.number), *(w for w, n in V.NUMBER_WORDS.items() if n == held.number)} \
         if held.number is not None else set()
-    return any(a == "of" and (b in ("them", "these", "those") or b == "the" and c in counts)
+    noun = held.head.rstrip("s")
+    return any(a == "of" and (b in ("them", "these", "those") or b == "the" and (
+        c in counts or bool(noun) and c.rstrip("s") == noun))
                or a == "the" and (b == "one" or c == "one" and (
                    _picks_by(b) or member_kind(b, held.head) is not None))
                for a, b, c in zip(later, later[1:], [*later[2:], ""], strict=False))
@@ -76,6 +78,36 @@ def _said_of_the_held(low: list[str], start: int, held: Mention) -> bool:
     car parks": the count, then who may go in)."""
     return all(w.isdigit() or w in V.NUMBER_WORDS or is_modifier_word(w) or is_access_word(w)
                for w in low[start:held.start])
+
+
+def _held_list(sp: SentenceParse, first: Mention) -> list[Mention]:
+    """The plural groups a place holds, listed from ``first`` ("four ponds and three plots",
+    "two courts, a pavilion and three lawns"): generic mentions of a class joined by "and" or a
+    comma."""
+    out = [first]
+    low = [t.low for t in sp.toks]
+    for m in sp.mentions[sp.mentions.index(first) + 1:]:
+        if m.kind != "generic" or m.cls is None or \
+                low[out[-1].end:m.start] not in (["and"], [","], [",", "and"]):
+            break
+        out.append(m)
+    return out
+
+
+def _group_picked(listed: list[Mention], later: list[str]) -> Mention:
+    """Of the groups a place holds, the one a later pick names: by its count ("the biggest of
+    the three": the group of three) or by its noun ("the biggest of the plots"); the first where
+    the pick says neither, or names several."""
+    if len(listed) == 1:
+        return listed[0]
+    said = [a == "the" and b for a, b in zip(later, later[1:], strict=False)]
+    by_count = [m for m in listed if m.plural and m.number is not None and any(
+        b and (b == str(m.number) or V.NUMBER_WORDS.get(b) == m.number) for b in said)]
+    if len(by_count) == 1:
+        return by_count[0]
+    by_noun = [m for m in listed if m.head and m.head.rstrip("s") in
+               {w.rstrip("s") for w in later}]
+    return by_noun[0] if len(by_noun) == 1 else listed[0]
 
 
 def member_kind(word: str, head: str) -> tuple[str, str | None] | None:
@@ -166,6 +198,10 @@ class NamedWholeReader(ObjectReader):
                 held.start > verb + 2 + gap and not (
                     held.plural and _said_of_the_held(low, verb + 1 + gap, held)):
             return False
+        # "X holds four ponds and three plots. Go to the biggest of the three plots.": of the
+        # objects it holds, the pick's count or noun says which group the pick is from
+        held = _group_picked(_held_list(sp, held), [t.low for p in self.sp[si + 1:]
+                                                     for t in p.toks])
         # the pick may follow in a later sentence or, after a clause break, in the same one
         # ("X has several lawns inside it; find the biggest of them")
         later = [t.low for t in toks[held.end:]] + [t.low for p in self.sp[si + 1:] for t in p.toks]
