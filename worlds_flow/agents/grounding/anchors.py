@@ -18,6 +18,7 @@ from worlds_flow.agents.grounding.parts import (
     STREET_SEGMENTS,
     pedestrian_stretches,
     ringing_roads,
+    spelled_otherwise,
     stops_of,
     street_part,
 )
@@ -48,7 +49,10 @@ def resolve_named(sws: StructuredWorldState, a: ParsedAnchor, rng: random.Random
         same_name = [o for o, _s in hits if o.name == lead.name and o.cls == lead.cls]
         rest = [o for o in same_name if o is not lead]
         rest = [*rest, *pedestrian_stretches(same_name, [o for o, _s in hits])]
-        return [lead, *(rest if keep is None else rest[:keep - 1])]
+        kept = [lead, *(rest if keep is None else rest[:keep - 1])]
+        # (and the pieces of it the map spells otherwise: "Funicular de X" of "... dos X")
+        return [*kept, *spelled_otherwise(
+            kept, [o for o, _s in find_objects(sws, name=a.phrase, limit=40)])]
     return [lead]
 
 

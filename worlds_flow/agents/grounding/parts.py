@@ -1,7 +1,8 @@
 """The parts of a named place the map draws as many objects: a street's segments (the part of a
 long street near the other places named) and the pedestrian areas that go on where its ways end,
-the platforms of a named stop, the roads that ring a named square. A named anchor is all of its
-parts (`grounding.anchors.resolve_named`, `pieces_of`)."""
+the platforms of a named stop, the roads that ring a named square, the pieces of a way the map
+spells otherwise. A named anchor is all of its parts (`grounding.anchors.resolve_named`,
+`pieces_of`)."""
 
 from __future__ import annotations
 
@@ -10,10 +11,44 @@ from collections.abc import Sequence
 from shapely.geometry import Point
 
 from worlds_flow.agents.grounding.generic import extent_rank
+from worlds_flow.agents.grounding.names import edit_distance, typo_budget
 from worlds_flow.sws.model import WorldObject
+from worlds_flow.sws.names import normalize_name
 
 LINE_CLASSES = ("road", "railway", "waterway")
 STREET_SEGMENTS = 8  # segments of a long street kept by the part of it near the other places named
+
+
+JOIN_M = 1.0  # a piece of a way this close to another piece goes on from it
+
+
+def spelled_otherwise(pieces: Sequence[WorldObject],
+                      others: Sequence[WorldObject]) -> list[WorldObject]:
+    """Pieces of one way that the map names in a near-spelling of its name (the last piece of
+    the "Funicular dos X" mapped as "Funicular de X", where it comes out on the square): of
+    ``others``, those of the pieces' class and subtype whose name is within the typo budget of
+    theirs and that meet a piece (or one such piece that does). The exact name leaves them out
+    (`names.name_match`), so "at the end of" the way would miss its real end. A way so spelled
+    that meets none is another way."""
+    lead = pieces[0]
+    if lead.name is None:
+        return []
+    want = normalize_name(lead.name)
+    ids = {o.id for o in pieces}
+    pool = [o for o in others if o.id not in ids and o.cls == lead.cls and
+            o.subtype == lead.subtype and o.name is not None and
+            0 < edit_distance(normalize_name(o.name), want) <= typo_budget(want)]
+    got, out = list(pieces), []
+    grew = True
+    while grew and pool:
+        grew = False
+        for o in list(pool):
+            if any(o.footprint.distance(p.footprint) <= JOIN_M for p in got):
+                got.append(o)
+                out.append(o)
+                pool.remove(o)
+                grew = True
+    return out
 
 
 STRETCH_END_M = 5.0  # a pedestrian area of a street's name this close to a dead end of it goes on
