@@ -3,12 +3,13 @@ any object, classified from its tags by the loader's own rule, as a real map's w
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from types import MappingProxyType
 
 from shapely.geometry.base import BaseGeometry
 
 from worlds_flow.geo import LocalFrame
-from worlds_flow.sws.classify import classify_area
+from worlds_flow.sws.classify import classify_area, names_of
 from worlds_flow.sws.model import WorldObject
 from worlds_flow.sws.prior import PriorLayer
 from worlds_flow.sws.state import StructuredWorldState
@@ -37,6 +38,18 @@ def mapped(oid: str, geom: BaseGeometry, tags: dict[str, str]) -> WorldObject:
     names = {"name": tags["name"]} if "name" in tags else {}
     return WorldObject(id=oid, cls=cls, subtype=subtype, footprint=geom, also=also,
                        names=MappingProxyType(names), tags=MappingProxyType(tags))
+
+
+def tagged(oid: str, geom: BaseGeometry,
+           classify: Callable[[dict[str, str]], tuple | None] = classify_area,
+           **tags: str) -> WorldObject:
+    """Any object (point, line or area by ``classify``) from its OSM ``tags``, its names from every
+    name field the loader reads (name:sv, alt_name, ...), as a real map's would be."""
+    classified = classify(tags)
+    assert classified is not None, tags
+    cls, subtype, also = classified
+    return WorldObject(id=oid, cls=cls, subtype=subtype, footprint=geom, also=also,
+                       names=MappingProxyType(names_of(tags)), tags=MappingProxyType(tags))
 
 
 def world(objs: list[WorldObject], tag: str,

@@ -7,16 +7,13 @@ Invented sentences and map."""
 
 from __future__ import annotations
 
-from types import MappingProxyType
-
 import pytest
 from shapely.geometry import Point, box
 
-from tests.agents.invented_maps import building, world
+from tests.agents.invented_maps import building, tagged, world
 from worlds_flow.agents.heuristic_ground import ground
 from worlds_flow.agents.heuristic_interpret import interpret
 from worlds_flow.sws.classify import classify_area, classify_point
-from worlds_flow.sws.model import WorldObject
 
 TEXT = "Just one of the two lawns next to the train station has a tree on it. Find that tree."
 
@@ -38,21 +35,15 @@ def test_a_holding_verb_right_after_the_place_still_holds() -> None:
     assert [(a.head_class, a.relation) for a in parse.anchors] == [("grass", "inside")]
 
 
-def _obj(oid: str, geom, classify, **tags: str) -> WorldObject:
-    cls, subtype, also = classify(tags)
-    return WorldObject(id=oid, cls=cls, subtype=subtype, footprint=geom, also=also,
-                       names=MappingProxyType({}), tags=MappingProxyType(tags))
-
-
 def test_the_tree_on_the_lawn_by_the_place_is_the_candidate() -> None:
     objs = [
         building("osm:way/1", box(0, 0, 60, 40), use="train_station"),
-        _obj("osm:way/2", box(70, 0, 110, 30), classify_area, landuse="grass"),  # 10 m off
-        _obj("osm:way/3", box(0, 50, 40, 80), classify_area, landuse="grass"),  # 10 m off
-        _obj("osm:way/4", box(200, 0, 240, 30), classify_area, landuse="grass"),  # far
-        _obj("osm:node/10", Point(95, 15), classify_point, natural="tree"),  # on lawn 2
-        _obj("osm:node/11", Point(220, 15), classify_point, natural="tree"),  # on the far lawn
-        _obj("osm:node/12", Point(63, 20), classify_point, natural="tree"),  # by the station
+        tagged("osm:way/2", box(70, 0, 110, 30), classify_area, landuse="grass"),  # 10 m off
+        tagged("osm:way/3", box(0, 50, 40, 80), classify_area, landuse="grass"),  # 10 m off
+        tagged("osm:way/4", box(200, 0, 240, 30), classify_area, landuse="grass"),  # far
+        tagged("osm:node/10", Point(95, 15), classify_point, natural="tree"),  # on lawn 2
+        tagged("osm:node/11", Point(220, 15), classify_point, natural="tree"),  # on the far lawn
+        tagged("osm:node/12", Point(63, 20), classify_point, natural="tree"),  # by the station
     ]
     sws = world(objs, "lawns0001")
     interp, parse = interpret(TEXT)

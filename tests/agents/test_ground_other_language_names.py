@@ -6,27 +6,17 @@ quay failed 'near'. Invented map, names kept by the loader's own rule (`names_of
 
 from __future__ import annotations
 
-from types import MappingProxyType
-
 from shapely.geometry import LineString, Point, box
 
-from tests.agents.invented_maps import world
+from tests.agents.invented_maps import tagged, world
 from worlds_flow.agents.heuristic_ground import ground
 from worlds_flow.agents.heuristic_interpret import interpret
 from worlds_flow.sws.classify import classify_area, classify_line, classify_point, names_of
 from worlds_flow.sws.model import WorldObject
 
 
-def _obj(oid: str, geom, classify, **tags: str) -> WorldObject:
-    classified = classify(tags)
-    assert classified is not None, tags
-    cls, subtype, also = classified
-    return WorldObject(id=oid, cls=cls, subtype=subtype, footprint=geom, also=also,
-                       names=MappingProxyType(names_of(tags)), tags=MappingProxyType(tags))
-
-
 def _quay(oid: str, line: LineString) -> WorldObject:
-    return _obj(oid, line, classify_line, highway="secondary", name="Rantakatu",
+    return tagged(oid, line, classify_line, highway="secondary", name="Rantakatu",
                 **{"name:fi": "Rantakatu", "name:sv": "Strandgatan"})
 
 
@@ -36,11 +26,11 @@ def test_a_street_named_in_its_other_language_is_every_piece_of_it() -> None:
         _quay("osm:way/2", LineString([(150, 0), (300, 0)])),
         _quay("osm:way/3", LineString([(300, 0), (450, 0)])),
         # the named pond 25 m off the far piece; a bandstand whose Swedish address is alike
-        _obj("osm:node/10", Point(420, -25), classify_point, natural="water",
+        tagged("osm:node/10", Point(420, -25), classify_point, natural="water",
              name="Sorsalampi", **{"name:sv": "Ankdammen"}),
-        _obj("osm:way/11", box(0, 150, 10, 160), classify_area, building="yes",
+        tagged("osm:way/11", box(0, 150, 10, 160), classify_area, building="yes",
              name="Soittolava", **{"addr:street:sv": "Strandvägen", "addr:street": "Puistotie"}),
-        _obj("osm:way/12", box(100, -60, 110, -50), classify_area, natural="water",
+        tagged("osm:way/12", box(100, -60, 110, -50), classify_area, natural="water",
              water="basin"),
     ]
     sws = world(objs, "strandgatan01", origin=(60.17, 24.95))

@@ -7,15 +7,13 @@ street, not the five on its pedestrian piece. Invented sentences and map."""
 
 from __future__ import annotations
 
-from types import MappingProxyType
-
 from shapely.geometry import LineString, Point, box
 
-from tests.agents.invented_maps import world
+from tests.agents.invented_maps import tagged, world
 from worlds_flow.agents.heuristic_ground import ground
 from worlds_flow.agents.heuristic_interpret import interpret
 from worlds_flow.agents.reading.restated import restated_places
-from worlds_flow.sws.classify import classify_area, classify_line, classify_point, names_of
+from worlds_flow.sws.classify import classify_area, classify_line, classify_point
 from worlds_flow.sws.model import WorldObject
 
 TEXT = ("On Strandgatan, the Rantakatu walking street, four trees stand in a row. The one "
@@ -37,29 +35,21 @@ def test_only_an_apposition_of_a_name_and_a_kind_is_a_restatement() -> None:
         assert restated_places(text) == text
 
 
-def _obj(oid: str, geom, classify, **tags: str) -> WorldObject:
-    classified = classify(tags)
-    assert classified is not None, tags
-    cls, subtype, also = classified
-    return WorldObject(id=oid, cls=cls, subtype=subtype, footprint=geom, also=also,
-                       names=MappingProxyType(names_of(tags)), tags=MappingProxyType(tags))
-
-
 def _tree(oid: str, x: float, y: float) -> WorldObject:
-    return _obj(oid, Point(x, y), classify_point, natural="tree")
+    return tagged(oid, Point(x, y), classify_point, natural="tree")
 
 
 def test_the_superlative_ranks_the_group_on_the_kind_of_piece_said() -> None:
     names = {"name": "Rantakatu", "name:sv": "Strandgatan"}
     objs = [
-        _obj("osm:way/1", LineString([(0, 0), (100, 0)]), classify_line, highway="residential",
+        tagged("osm:way/1", LineString([(0, 0), (100, 0)]), classify_line, highway="residential",
              **names),
-        _obj("osm:way/2", box(100, -10, 250, 10), classify_area, highway="pedestrian",
+        tagged("osm:way/2", box(100, -10, 250, 10), classify_area, highway="pedestrian",
              area="yes", **names),
-        _obj("osm:way/3", LineString([(250, 0), (350, 0)]), classify_line,
+        tagged("osm:way/3", LineString([(250, 0), (350, 0)]), classify_line,
              highway="residential", **names),
-        _obj("osm:way/4", box(100, 60, 200, 80), classify_area, highway="pedestrian", area="yes"),
-        _obj("osm:way/5", box(30, -40, 60, -15), classify_area, building="retail",
+        tagged("osm:way/4", box(100, 60, 200, 80), classify_area, highway="pedestrian", area="yes"),
+        tagged("osm:way/5", box(30, -40, 60, -15), classify_area, building="retail",
              name="Kauppahalli"),
         *(_tree(f"osm:node/{10 + i}", x, 0) for i, x in enumerate((120, 150, 180, 210))),
         _tree("osm:node/20", 60, 6), _tree("osm:node/21", 80, 6),  # along the road piece
