@@ -8,8 +8,9 @@ from __future__ import annotations
 
 from worlds_flow.agents.reading import vocab as V
 from worlds_flow.agents.reading.generics import GenericPhrases, Mention
+from worlds_flow.agents.reading.headings import lower_name_heading_end
 from worlds_flow.agents.reading.streets import abbreviated_street_at, lower_leading_name_end
-from worlds_flow.agents.reading.tokens import Tok, lower_name_heading_end
+from worlds_flow.agents.reading.tokens import Tok
 from worlds_flow.agents.reading.words import (
     colour_of,
     known,

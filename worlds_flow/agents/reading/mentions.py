@@ -24,6 +24,7 @@ from worlds_flow.agents.reading.generics import (
     Mention,
     span_text,
 )
+from worlds_flow.agents.reading.headings import field_label_end
 from worlds_flow.agents.reading.name_heads import NAME_HEADS, ROAD_HEADS
 from worlds_flow.agents.reading.name_links import (
     CONNECTORS,
@@ -42,7 +43,7 @@ from worlds_flow.agents.reading.streets import (
     leading_head,
     numbered_street_end,
 )
-from worlds_flow.agents.reading.tokens import COMPASS, Tok, field_label_end
+from worlds_flow.agents.reading.tokens import COMPASS, Tok
 from worlds_flow.agents.reading.words import (
     KIND_OF,
     colour_of,

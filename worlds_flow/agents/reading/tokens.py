@@ -10,7 +10,7 @@ import re
 from dataclasses import dataclass
 
 from worlds_flow.agents.reading.corrections import corrected
-from worlds_flow.agents.reading.discourse import DETERMINERS, LABEL_WORDS
+from worlds_flow.agents.reading.discourse import DETERMINERS
 from worlds_flow.agents.reading.modifiers import (
     COLOUR_WORDS,
     COMPARATIVE_WORDS,
@@ -33,7 +33,7 @@ from worlds_flow.agents.reading.spelling import (
     misspelt_road_head,
 )
 from worlds_flow.agents.reading.tasking import order_as_description, trade_words
-from worlds_flow.agents.reading.words import known, name_head, object_word
+from worlds_flow.agents.reading.words import name_head, object_word
 
 # Misspellings of function words seen in how people write (not names: names are matched fuzzily
 # by grounding).
@@ -327,68 +327,6 @@ def _learner_grammar(t: str) -> str:
     if verb is None or not _VEHICLE_WORD.search(t[:verb.start()]):
         return t  # "This is park next to the river": a park, the article left out
     return t[:verb.start()] + verb.group(1) + " parked" + t[verb.end():]
-
-
-def field_label_end(toks: list[Tok], i: int) -> int | None:
-    """Where the text after a form field's label begins: one to three words at a sentence start,
-    the last a label word, then a colon ("Vehicle:", "Subject vehicle:", "Target location:").
-    The label names a field, no object of the map. So does a heading of up to four words before
-    a colon when the object itself is named after the colon and the heading's last word names no
-    object ("Drop-off: grey van", "Service job: the outdoor pool", "Area for checking: the
-    track"); "Car park: the multi-storey one" names its object before the colon."""
-    if i > 0 and toks[i - 1].low not in (".", "!", "?", ";"):
-        return None
-    for k in range(i + 1, min(i + 5, len(toks))):
-        if not toks[k].punct:
-            continue
-        if toks[k].low != ":" or _a_name(toks[i:k]) or lower_name_heading_end(toks, i):
-            return None
-        if toks[k - 1].low in LABEL_WORDS and k <= i + 3:
-            return k + 1
-        if object_word(toks[k - 1].low) is None and any(
-                object_word(t.low) is not None for t in _clause_after(toks, k + 1)):
-            return k + 1
-        return None
-    return None
-
-
-def _a_name(words: list[Tok]) -> bool:
-    """"Harlow Street:", "Elm Green:": a heading of two or more capitalised words, one before
-    the last no word of the vocabulary (a name's own word), none a label word but a last one
-    that ends place names (`name_head`: Street, Road), is a place's name, not a field's label
-    ("Subject Vehicle:", "Target Street:", "Car Park:", "Drop-off Point:")."""
-    last = words[-1].low if words else ""
-    return len(words) >= 2 and all(t.cap for t in words) and \
-        any(not known(t.low) for t in words[:-1]) and \
-        not any(t.low in LABEL_WORDS for t in words[:-1]) and \
-        (last not in LABEL_WORDS or name_head(last) is not None)
-
-
-def lower_name_heading_end(toks: list[Tok], i: int) -> int | None:
-    """"john stenbergin ranta: the seven-storey block ...": a lower-case heading at a sentence
-    start of two to four words, two or more of them outside the vocabulary (a name's own words;
-    "drop-off point:", "service job:" are labels of known words), and no label word, is a
-    place's name, as "Harlow Street:" is (`_a_name`); the end of the name, or None."""
-    if i > 0 and toks[i - 1].low not in (".", "!", "?", ";"):
-        return None
-    k = next((k for k in range(i, min(i + 5, len(toks))) if toks[k].punct), None)
-    if k is None or k - i < 2 or toks[k].low != ":" or k + 1 >= len(toks):
-        return None
-    words = toks[i:k]
-    if any(t.cap or not t.low.isalpha() or t.low in LABEL_WORDS for t in words):
-        return None
-    unknown = sum(not known(t.low) and name_head(t.low) is None for t in words)
-    return k if unknown >= 2 else None
-
-
-def _clause_after(toks: list[Tok], k: int) -> list[Tok]:
-    """The tokens from k up to the next punctuation mark."""
-    out: list[Tok] = []
-    for t in toks[k:]:
-        if t.punct:
-            break
-        out.append(t)
-    return out
 
 
 def tokenise(text: str) -> list[Tok]:
