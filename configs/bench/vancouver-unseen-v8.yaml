@@ -22,9 +22,9 @@
 # along, between, across from, at the corner of); a tag (denomination Anglican); sizes; storey
 # counts; no colours or appearance; no direction from the start. No ordinal was written: the fact
 # schema has no ordinal to check it with; no "at the end of" either (none found that read naturally).
-# Nineteen targets are not buildings (000-013, 015-019: five parks, two places of worship, a
+# Nineteen targets are not buildings (000-013, 015-019: four parks, two places of worship, a
 # lighthouse, a dog park, a playground, a water playground, a roof lawn, a lawn, two plazas, a lake,
-# a pond, a fountain pool, an aquarium pool, a tree) and one is a building (014); none is a target
+# a pond, a small pool, an aquarium pool, a tree) and one is a building (014); none is a target
 # of any earlier set on any map. target_xy is worlds_flow.geo.commitment_point(footprint)
 # (WorldObject.scoring_point), where CityNav measures success; starts are 187-456 m from the
 # target, over the map, at 50 m AGL. Every stated fact is checked on the map with a uniqueness
