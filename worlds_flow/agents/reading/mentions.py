@@ -47,6 +47,7 @@ from worlds_flow.agents.reading.tokens import COMPASS, Tok
 from worlds_flow.agents.reading.words import (
     KIND_OF,
     colour_of,
+    heading_word,
     is_modifier_word,
     known,
     name_head,
@@ -127,6 +128,8 @@ class Chunker(NameLinks):
             return False  # "Subject vehicle: white van"
         if first and route_verb(t.low) and not self._titled_road_at(i + 1):
             return False  # "Start at the town hall.", "Turn left at X" ("Cross Street" is one)
+        if first and heading_word(t.low) and not self._titled_road_at(i + 1):
+            return False  # "Westbound on X, turn ...": the way's direction ("Eastbound Rd" is one)
         if first and self.rel_start(i):
             return False  # "Beside the mill there's ...": a capitalised relation opens it
         if t.text in COMPASS and not (self._titled_road_at(i + 1) or self._titled_road_at(i + 2)

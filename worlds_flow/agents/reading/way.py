@@ -11,7 +11,7 @@ from worlds_flow.agents.reading import vocab as V
 from worlds_flow.agents.reading.generics import Mention
 from worlds_flow.agents.reading.relations import RelOcc
 from worlds_flow.agents.reading.sentence import Found, SentenceParse, mention_at
-from worlds_flow.agents.reading.words import route_verb
+from worlds_flow.agents.reading.words import heading_word, route_verb
 
 # Where a way ends: "until you reach / get to / come to / hit B"
 _UNTIL = ("until", "till", "til")
@@ -137,8 +137,10 @@ def walked_before_a_turn(sp: SentenceParse, r: RelOcc, obj: Mention) -> bool:
     way ends at its colon or semicolon, so only the street turned into is the target's; the
     first one is passed through, as in "Take X and turn off into Y;"."""
     toks = sp.toks
-    if not toks or toks[0].low not in V.ROUTE_VERBS or obj.cls != "road" or obj.kind != "name":
+    if not toks or obj.cls != "road" or obj.kind != "name":
         return False
+    if toks[0].low not in V.ROUTE_VERBS:
+        return _headed_before_a_turn(sp, r, obj)
     if not all(t.low in V.DIRECTIONS for t in toks[1:r.start]):
         return False
     stop = next((k for k in range(obj.end, len(toks)) if toks[k].low in (";", ":")), None)
@@ -149,6 +151,24 @@ def walked_before_a_turn(sp: SentenceParse, r: RelOcc, obj: Mention) -> bool:
     nxt = mention_at(sp, turn.end) if turn is not None else None
     return nxt is not None and nxt.cls == "road" and nxt.end <= stop and all(
         t.low in _TURN_WORDS for t in toks[obj.end:turn.start])
+
+
+def _headed_before_a_turn(sp: SentenceParse, r: RelOcc, obj: Mention) -> bool:
+    """"Westbound on X, turn right just before the bridge into Y Park; the pond there": a way
+    opened by the direction it heads in follows X up to a turn into a named place, and ends at
+    its semicolon (or colon); X is left at the turn (where along it, a relation between the turn
+    and "into" may say), so only the place turned into is the target's."""
+    toks = sp.toks
+    if r.start != 1 or not heading_word(toks[0].low):
+        return False
+    stop = next((k for k in range(obj.end, len(toks)) if toks[k].low in (";", ":")), None)
+    turn = next((k for k in range(obj.end, stop or 0) if toks[k].low in _TURNS), None)
+    if stop is None or turn is None or any(t.low not in _TURN_WORDS for t in toks[obj.end:turn]):
+        return False
+    into = next((q for q in sp.relations if turn < q.start < stop and q.words in (
+        "into", "onto")), None)
+    nxt = mention_at(sp, into.end) if into is not None else None
+    return nxt is not None and nxt.kind == "name" and nxt.end <= stop
 
 
 def way_start(sp: SentenceParse) -> Mention | None:

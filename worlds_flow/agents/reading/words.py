@@ -80,6 +80,13 @@ def route_verb(low: str) -> bool:
     return False
 
 
+def heading_word(low: str) -> bool:
+    """"Westbound", "north-bound": the direction one travels in, said as one word; like a verb
+    of going it opens a way ("Westbound on X, turn right into Y; ..."), never a name."""
+    stem = low.removesuffix("bound").rstrip("-")
+    return low.endswith("bound") and stem in V.DIRECTIONS
+
+
 _GAZE_VERBS = ("look", "face", "gaze", "stare")
 
 

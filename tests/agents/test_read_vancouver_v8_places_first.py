@@ -1,0 +1,24 @@
+"""A place named first, the target said after it (issue 11, blind vancouver-unseen-v8): a way
+opened by the direction it heads in ("Northbound on X, turn left ... into Y Park; the pond
+there"). Invented sentences, one failure class per test."""
+
+from __future__ import annotations
+
+from tests.agents.reading_views import flat_anchors
+from worlds_flow.agents.heuristic_interpret import parse_instruction
+
+
+def test_a_way_opened_by_its_heading_ends_at_the_turn_into_a_place() -> None:
+    for text in ("Northbound on Elm Road, turn left just past the bridge into Willow Park; the "
+                 "pond there, about 900 m2.",
+                 "Eastbound on Elm Road, turn right into Willow Park: the small lawn by the gate."):
+        p = parse_instruction(text)
+        assert p.target_class in ("water", "grass"), (text, p.target)
+        got = flat_anchors(text)
+        assert ("Willow Park", "inside") in got, (text, got)
+        assert "Elm Road" not in [phrase for phrase, _ in got], (text, got)
+        assert not any(phrase.lower().endswith("bound") for phrase, _ in got), (text, got)
+    # Guard: a heading with no turn keeps its street ("the lawn along Elm Road")
+    got = flat_anchors("Northbound on Elm Road; the small lawn by the gate.")
+    assert "Elm Road" in [phrase for phrase, _ in got], got
+
