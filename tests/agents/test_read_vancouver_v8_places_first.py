@@ -22,3 +22,16 @@ def test_a_way_opened_by_its_heading_ends_at_the_turn_into_a_place() -> None:
     got = flat_anchors("Northbound on Elm Road; the small lawn by the gate.")
     assert "Elm Road" in [phrase for phrase, _ in got], got
 
+
+def test_a_place_said_to_be_with_objects_holds_them() -> None:
+    for text, cls in (("Maple Park is small, with four lawns. The biggest of them, about 60 m2.",
+                       "grass"),
+                      ("Willow Park is quite long with two ponds; find the smaller one.",
+                       "water")):
+        p = parse_instruction(text)
+        assert p.target_class == cls and "Park" not in p.target, (text, p.target)
+        got = flat_anchors(text)
+        assert any(a == "inside" and "Park" in ph for ph, a in got), (text, got)
+    # Guard: "with" said after the named place's neighbour keeps the place the target
+    p = parse_instruction("Maple Park is next to the school with two ponds.")
+    assert p.target_class == "park", p.target

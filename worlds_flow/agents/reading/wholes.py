@@ -90,6 +90,26 @@ def _said_of_the_held(low: list[str], start: int, held: Mention) -> bool:
                for w in low[start:held.start])
 
 
+# Words that say what a named place is before "with" ("X is tiny, with three lawns")
+_BEING = ("is", "'s", "was")
+
+
+def _with_after_its_predicate(sp: SentenceParse, name: Mention) -> int | None:
+    """The token of "with" after a predicate of the named place that names nothing ("X is
+    tiny, with three lawns", "X is quite small with two ponds"): what it is with, it holds, as
+    "X has three lawns" says; None where the sentence goes on otherwise."""
+    toks = sp.toks
+    if toks[name.end].low not in _BEING:
+        return None
+    for k in range(name.end + 1, min(len(toks), name.end + 6)):
+        if toks[k].low == "with":
+            said = any(name.end < m.start < k for m in sp.mentions)
+            return None if said or k == name.end + 1 else k
+        if toks[k].punct and toks[k].low != ",":
+            return None
+    return None
+
+
 def _held_list(sp: SentenceParse, first: Mention) -> list[Mention]:
     """The plural groups a place holds, listed from ``first`` ("four ponds and three plots",
     "two courts, a pavilion and three lawns"): generic mentions of a class joined by "and" or a
@@ -348,6 +368,9 @@ class NamedWholeReader(ObjectReader):
             return said.end + 1  # "Ruttopuisto, the old church park, has three memorials"
         if toks[name.end].low in HOLDING_VERBS:
             return name.end
+        withal = _with_after_its_predicate(sp, name)
+        if withal is not None:
+            return withal  # "X is tiny, with three lawns": "with" holds them, as "has" does
         if toks[name.end].low not in ("in", "inside", "within") or len(sp.mentions) < 2:
             return None
         where = sp.mentions[1]
