@@ -35,3 +35,17 @@ def test_a_place_said_to_be_with_objects_holds_them() -> None:
     # Guard: "with" said after the named place's neighbour keeps the place the target
     p = parse_instruction("Maple Park is next to the school with two ponds.")
     assert p.target_class == "park", p.target
+
+
+def test_the_object_there_after_a_named_place_is_sought_at_it() -> None:
+    for text, sub in (("Alder Park, along the canal. The children's playground there, about "
+                       "250 m2.", "playground"),
+                      ("Birch Park, by the bridge. The little pond there, roughly 600 m2.",
+                       "pond")):
+        p = parse_instruction(text)
+        assert p.target_subtype == sub and p.target_name is None, (text, p.target)
+        assert any(a.relation == "near" and a.phrase.endswith(" Park") for a in p.anchors), (
+            text, p.anchors)
+    # Guard: "the park there" restates a park: the named park stays the target
+    p = parse_instruction("Birch Park, by the bridge. The park there is small.")
+    assert p.target_class == "park" and p.target_name is not None, p.target

@@ -9,6 +9,7 @@ from worlds_flow.agents.reading import vocab as V
 from worlds_flow.agents.reading.clauses import FRAME_START, one_with_modifiers
 from worlds_flow.agents.reading.generics import Mention
 from worlds_flow.agents.reading.sentence import (
+    Found,
     SentenceParse,
     also_called,
     mention_at,
@@ -304,6 +305,15 @@ class TargetReader(NamedWholeReader):
                 held, self.s.target_name = (si, named), None
                 held_target, self.s.target = self.s.target, None
                 continue
+            there = _thing_there(self.sp[si + 1]) if named is not None and \
+                si + 1 < len(self.sp) else None
+            if there is not None and named is not None and \
+                    (there.cls, there.subtype) != (named.cls, named.subtype):
+                # "X Park, by the river. The pond there, ...": the named place is where the
+                # sought object is ("there" points back at it), not the target
+                self.s.target, self.s.target_sent, self.s.target_name = there, si + 1, None
+                self.s.anchors.append(Found(named, "near"))
+                return
             if named is not None:
                 self.s.target_sent = si
                 return
@@ -414,6 +424,16 @@ def _way_with_no_verb(sp: SentenceParse) -> int:
             not any(t.low == "into" for t in toks[2:stop]):
         return 0
     return stop + 1 if _names_only_streets(sp, stop) else 0
+
+
+def _thing_there(sp: SentenceParse) -> Mention | None:
+    """"The little pond there, about 300 m2": a sentence that opens with "the <noun> there"
+    names an object at the place said before; None where it opens otherwise."""
+    m = sp.mentions[0] if sp.mentions else None
+    if m is None or m.start != 0 or m.kind != "generic" or m.det != "the" or m.cls is None or \
+            m.vehicle or m.end >= len(sp.toks) or sp.toks[m.end].low != "there":
+        return None
+    return m
 
 
 # Words that make a sentence a clause of its own, no restating fragment ("The church is ...")
