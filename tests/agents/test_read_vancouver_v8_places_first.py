@@ -44,7 +44,7 @@ def test_the_object_there_after_a_named_place_is_sought_at_it() -> None:
                        "pond")):
         p = parse_instruction(text)
         assert p.target_subtype == sub and p.target_name is None, (text, p.target)
-        assert any(a.relation == "near" and a.phrase.endswith(" Park") for a in p.anchors), (
+        assert any(a.relation == "inside" and a.phrase.endswith(" Park") for a in p.anchors), (
             text, p.anchors)
     # Guard: "the park there" restates a park: the named park stays the target
     p = parse_instruction("Birch Park, by the bridge. The park there is small.")

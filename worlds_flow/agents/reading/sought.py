@@ -24,7 +24,7 @@ from worlds_flow.agents.reading.target import (
 )
 from worlds_flow.agents.reading.tokens import Tok
 from worlds_flow.agents.reading.way import counted_way, opens_a_way
-from worlds_flow.agents.reading.wholes import NamedWholeReader
+from worlds_flow.agents.reading.wholes import HOLDERS, NamedWholeReader
 from worlds_flow.agents.reading.words import object_word, route_verb
 
 _PARTICIPLES = {"hidden", "tucked", "set", "built", "sat", "stood"}
@@ -312,7 +312,7 @@ class TargetReader(NamedWholeReader):
                 # "X Park, by the river. The pond there, ...": the named place is where the
                 # sought object is ("there" points back at it), not the target
                 self.s.target, self.s.target_sent, self.s.target_name = there, si + 1, None
-                self.s.anchors.append(Found(named, "near"))
+                self.s.anchors.append(Found(named, "inside" if named.cls in HOLDERS else "near"))
                 return
             if named is not None:
                 self.s.target_sent = si

@@ -41,7 +41,7 @@ def past_a_quantity(low: list[str], k: int) -> int:
 
 
 # Classes of a named place that holds other objects ("Douglas Park: ...", the place's pitches)
-_HOLDERS = {"park", "school", "landuse", "grass"}
+HOLDERS = {"park", "school", "landuse", "grass"}
 
 
 def _points_there(verb: str, word: str) -> bool:
@@ -352,7 +352,7 @@ class NamedWholeReader(ObjectReader):
             return False  # "X Community Garden: a small garden": an apposition describing X
         self.s.target, self.s.target_sent = held, si
         # (the object said is inside the grounds, along the street, else at the place)
-        rel = "inside" if name.cls in _HOLDERS else "along" if name.cls == "road" else \
+        rel = "inside" if name.cls in HOLDERS else "along" if name.cls == "road" else \
             norm_relation("at", name, held)
         self.s.anchors.append(Found(name, rel))
         return True
