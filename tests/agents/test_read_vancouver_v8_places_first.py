@@ -49,3 +49,18 @@ def test_the_object_there_after_a_named_place_is_sought_at_it() -> None:
     # Guard: "the park there" restates a park: the named park stays the target
     p = parse_instruction("Birch Park, by the bridge. The park there is small.")
     assert p.target_class == "park" and p.target_name is not None, p.target
+
+
+def test_what_it_is_after_a_named_area_is_sought_in_it() -> None:
+    for text, cls in (("Cedar Island, next to the ferry pier. It's a small lawn, about 200 m2.",
+                       "grass"),
+                      ("Oak Industrial Estate, by the canal. It is a car park, about 900 m2.",
+                       "parking")):
+        p = parse_instruction(text)
+        assert p.target_class == cls and p.target_name is None, (text, p.target, p.target_class)
+        got = flat_anchors(text)
+        assert any(a == "inside" for _, a in got), (text, got)
+        assert len(got) >= 2, (text, got)  # the first sentence's place is kept
+    # Guard: "It's a small island" restates the island, which stays the target
+    p = parse_instruction("Cedar Island, next to the ferry pier. It's a small island.")
+    assert p.target_name is not None, p.target

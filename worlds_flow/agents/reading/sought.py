@@ -314,6 +314,14 @@ class TargetReader(NamedWholeReader):
                 self.s.target, self.s.target_sent, self.s.target_name = there, si + 1, None
                 self.s.anchors.append(Found(named, "inside" if named.cls in HOLDERS else "near"))
                 return
+            it = _what_it_is(self.sp[si + 1], named) if named is not None and \
+                si + 1 < len(self.sp) else None
+            if it is not None and named is not None:
+                # "X Island, right by Y. It's a paved square": no island is a square, so "it"
+                # is the sought object, which the first sentence places; the island is where
+                self.s.target, self.s.target_sent, self.s.target_name = it, si, None
+                self.s.anchors.append(Found(named, "inside"))
+                return
             if named is not None:
                 self.s.target_sent = si
                 return
@@ -432,6 +440,24 @@ def _thing_there(sp: SentenceParse) -> Mention | None:
     m = sp.mentions[0] if sp.mentions else None
     if m is None or m.start != 0 or m.kind != "generic" or m.det != "the" or m.cls is None or \
             m.vehicle or m.end >= len(sp.toks) or sp.toks[m.end].low != "there":
+        return None
+    return m
+
+
+# Named areas of many objects, never themselves one square or lawn ("X Island. It's a lawn"); a
+# churchyard may be one ("X Churchyard. It's a little park": the churchyard is the park)
+_AREAS_OF_PLACES = frozenset({"island", "residential", "industrial", "commercial", "retail"})
+
+
+def _what_it_is(sp: SentenceParse, named: Mention) -> Mention | None:
+    """"It's a paved square, ...": the object a sentence after a named area of many objects says
+    "it" is, where that is no land use (a square, a lawn, a car park in the area); None where the
+    sentence opens otherwise or restates the area ("It's an industrial estate")."""
+    low = [t.low for t in sp.toks[:3]]
+    k = 1 if low[:1] == ["it's"] else 2 if low[:2] == ["it", "is"] else 0
+    m = mention_at(sp, k) if k and named.subtype in _AREAS_OF_PLACES else None
+    if m is None or m.kind != "generic" or m.det not in ("a", "an") or m.cls is None or \
+            m.cls == named.cls or m.vehicle:
         return None
     return m
 
