@@ -54,6 +54,10 @@ COMPOUNDS: dict[tuple[str, ...], tuple[str, str | None]] = {
     ("grassy", "strip"): ("grass", None), ("grass", "strip"): ("grass", None),
     ("grassy", "field"): ("grass", None), ("grass", "field"): ("grass", None),
     ("play", "area"): ("park", "playground"),
+    # a fenced place where dogs may run off the leash is the map's leisure=dog_park ("the dog
+    # run", "an off-leash area")
+    **{(dog, noun): ("park", "dog_park") for dog in ("dog", "dogs", "off-leash")
+       for noun in ("park", "area", "run", "enclosure", "pen", "zone")},
     # a community garden of plots is mapped landuse=allotments
     ("community", "garden"): ("landuse", "allotments"),
     ("community", "gardens"): ("landuse", "allotments"),

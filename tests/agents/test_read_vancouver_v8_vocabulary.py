@@ -1,0 +1,19 @@
+"""Vocabulary of the end-of-round blind set's misses (issue 11, vancouver-unseen-v8): the words
+people say for a place the map tags by another name. Invented sentences, one class per test."""
+
+from __future__ import annotations
+
+import pytest
+
+from worlds_flow.agents.heuristic_interpret import parse_instruction
+
+
+@pytest.mark.parametrize("text", [
+    "The off-leash area behind the community centre, about 600 m2.",
+    "A fenced dog run at the north end of the green.",
+    "The dog park next to the tennis courts.",
+    "The small off-leash dog area inside Alder Park.",
+])
+def test_a_place_where_dogs_run_free_is_a_dog_park(text: str) -> None:
+    p = parse_instruction(text)
+    assert (p.target_class, p.target_subtype) == ("park", "dog_park"), (p.target, p)
