@@ -17,3 +17,13 @@ from worlds_flow.agents.heuristic_interpret import parse_instruction
 def test_a_place_where_dogs_run_free_is_a_dog_park(text: str) -> None:
     p = parse_instruction(text)
     assert (p.target_class, p.target_subtype) == ("park", "dog_park"), (p.target, p)
+
+
+@pytest.mark.parametrize(("text", "name"), [
+    ("Chapel Square, the small park across Elm Street from the post office.", "Chapel Square"),
+    ("Fly to Market Plaza, a little park beside the school.", "Market Plaza"),
+])
+def test_a_name_of_object_words_described_by_an_apposition_is_a_name(text: str,
+                                                                      name: str) -> None:
+    p = parse_instruction(text)
+    assert (p.target_class, p.target_name) == ("park", name), (p.target, p)

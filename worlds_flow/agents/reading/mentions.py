@@ -293,7 +293,8 @@ class Chunker(NameLinks):
                       or j - i >= 2 and all_caps and road
                       or j - i == 2 and all_caps and last.low in _COURTS
                       and (toks[i].low, last.low) not in V.COMPOUNDS
-                      or j - i >= 3 and all_caps and inner_head and not sentence_first)
+                      or j - i >= 3 and all_caps and inner_head and not sentence_first
+                      or self._described_name(i, j))
             # "Church Lane", "Park Road", "Green Street" are names; "Brown Buildings" is not
             if not (caps_heads and toks[i].low == "the" and i > 0) and not titled:
                 return None
@@ -306,6 +307,19 @@ class Chunker(NameLinks):
                 not verb_or_adverb(toks[a - 1].low):
             a -= 1
         return self._make_name(a, j)
+
+    def _described_name(self, i: int, j: int) -> bool:
+        """"Cathedral Square, the little park ...": a capitalised run of object words ending in
+        "Square" / "Plaza", set off by an apposition that says what it is, is that place's name
+        (many a Square is a park; a generic noun is not described again). "the one", "the two"
+        after it name no kind: no apposition."""
+        toks = self.toks
+        head = object_word(toks[j - 1].low)
+        return j - i >= 2 and all(toks[k].cap for k in range(i, j)) and \
+            name_head(toks[j - 1].low) is not None and head is not None and \
+            head[0] == "plaza" and j + 1 < len(toks) and \
+            toks[j].low == "," and toks[j + 1].low in ("the", "a", "an") and any(
+                not t.punct and object_word(t.low) is not None for t in toks[j + 2:j + 5])
 
     def _make_name(self, a: int, b: int) -> Mention:
         toks = self.toks
