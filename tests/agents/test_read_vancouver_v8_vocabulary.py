@@ -27,3 +27,13 @@ def test_a_name_of_object_words_described_by_an_apposition_is_a_name(text: str,
                                                                       name: str) -> None:
     p = parse_instruction(text)
     assert (p.target_class, p.target_name) == ("park", name), (p.target, p)
+
+
+def test_the_one_name_a_group_is_all_called_is_the_targets() -> None:
+    p = parse_instruction("Two ponds in the garden are both called Mirror Pond. The smaller one.")
+    assert (p.target_class, p.target_name) == ("water", "Mirror Pond"), (p.target, p)
+
+
+def test_an_aquarium_is_a_place_to_locate_by() -> None:
+    p = parse_instruction("The largest tank at the aquarium, near the seawall.")
+    assert ("aquarium", "poi") in [(a.phrase, a.head_class) for a in p.anchors], p.anchors

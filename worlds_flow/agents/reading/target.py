@@ -244,11 +244,23 @@ def _named_by_copula(sp: SentenceParse, t: Mention) -> Mention | None:
                 low == "that" and any(r.end == k for r in sp.relations)):
             return None
         if low in ("is", "are"):
-            j = k + 2 if toks[k + 1].low in ("called", "named") else k + 1
+            j = _after_the_naming_verb(sp, k + 1)
             m = mention_at(sp, j)
             ends = m is not None and (m.end >= len(toks) or toks[m.end].punct)
             return m if m is not None and m.kind == "name" and ends else None
     return None
+
+_GROUP_WORDS = ("all", "both", "each")
+
+
+def _after_the_naming_verb(sp: SentenceParse, k: int) -> int:
+    """Where the name starts after a copula at k-1: past "called" / "named", and past the
+    quantifier a group's one name is said with ("three ponds there are all called X")."""
+    toks = sp.toks
+    q = k + 1 if k + 1 < len(toks) and toks[k].low in _GROUP_WORDS and \
+        toks[k + 1].low in _CALLED else k
+    return q + 1 if q < len(toks) and toks[q].low in _CALLED else k
+
 
 def _sets_off_a_place(sp: SentenceParse, k: int) -> bool:
     """The comma at k sets off a place said of the subject (", north of it on X Court,") or
