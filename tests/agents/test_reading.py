@@ -12,6 +12,7 @@ import string
 import pytest
 
 from worlds_flow.agents.heuristic_interpret import interpret, parse_from_interpretation
+from worlds_flow.agents.reading.tokens import ascii_digits
 from worlds_flow.records import Interpretation
 
 
@@ -399,3 +400,29 @@ def test_on_a_street_whose_name_says_street_is_along(text: str, street: str) -> 
     interp, _ = interpret(text)
     rel = {a.phrase: a.relation for a in interp.anchors}
     assert rel.get(street) == "along", rel
+
+
+# Found by mutating the mission and heldout texts (a dropped "m" before "²", two instructions run
+# together): each raised inside the reader before the fixes beside it (`ascii_digits`, the
+# target's own words, relation objects of another sentence, a predicate cut after "and")
+_MUTATED = [
+    "The lawn of about 400 ², next to the Elm Library.",
+    "Fly west over the canal to The Linden hotel; the swimming pool near it is the target. The "
+    "red van -- sorry, the white one -- parked next to the bins behind Ashgrove Motors on Pellow "
+    "Road",
+    "Going up Cedar Lane, look for Weavers' Hall; the target is the yard just west of the hall, "
+    "touching it. Coming up Ash Hill, turn right at the chapel of St Anne Within Ash; the hall "
+    "right behind the chapel, east of it on Mercers Court, is Mercers' Hall.",
+    "the shed behind the bakery on elm road, its fairly small and",  # cut off after "and"
+]
+
+
+@pytest.mark.parametrize("text", _MUTATED)
+def test_mutated_instructions_never_crash(text: str) -> None:
+    it, _ = interpret(text)
+    assert it.target
+
+
+def test_a_superscript_digit_is_read_as_its_digit() -> None:
+    assert ascii_digits("about 400 ² and 7,500 m³") == "about 400 2 and 7,500 m3"
+    assert ascii_digits("plain ascii 42") == "plain ascii 42"

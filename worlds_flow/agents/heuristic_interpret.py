@@ -52,6 +52,7 @@ from worlds_flow.agents.reading.region import region_of
 from worlds_flow.agents.reading.rementions import both_named, dedupe, phrase_key
 from worlds_flow.agents.reading.sentence import (
     Found,
+    SentenceParse,
     Structure,
     compared_extreme,
     norm_relation,
@@ -145,6 +146,18 @@ def _parsed(m: Mention, relation: str, second: Mention | None = None,
 # --------------------------------------------------------------------------------------------
 # Target fall-backs
 # --------------------------------------------------------------------------------------------
+def _words_of_target(st: Structure, t: Mention) -> SentenceParse | None:
+    """The sentence whose words hold the target's noun phrase, for what is read around those
+    words (access, surface, faith). The sentence that places the target (`target_sent`) may be
+    another ("X Island, right by Y. It's a paved square"), and its words are then not the
+    target's: indexing them by the target's span reads the wrong words or runs off their end."""
+    own = next((sp for sp in st.sentences if any(m is t for m in sp.mentions)), None)
+    if own is None and 0 <= st.target_sent < len(st.sentences) and \
+            t.end <= len(st.sentences[st.target_sent].toks):
+        own = st.sentences[st.target_sent]  # a mention rebuilt from the placing sentence's
+    return own
+
+
 def _sought_override(st: Structure) -> Mention | None:
     """A later request naming what is sought ("...; take me to that parking area")."""
     t = st.target
@@ -257,12 +270,13 @@ def parse_instruction(text: str) -> Parse:
         # with figures too ("about 7,300 m2, a bit bigger than X") the figures give the size,
         # and X is still another object than the target (`grounding.yardsticks`)
         p.attributes["area_against"] = against
-    access = access_of(st.sentences[st.target_sent].toks, t.start, t.end) \
-        if t is not None and not vehicle else None
+    words = _words_of_target(st, t) if t is not None else None
+    access = access_of(words.toks, t.start, t.end) \
+        if t is not None and words is not None and not vehicle else None
     if access is not None:  # "a private garden": access=private on the map
         p.attributes["access"] = access
-    surface = surface_of(st.sentences[st.target_sent].toks, t.start, t.end) \
-        if t is not None and p.target_class in GROUND_CLASSES else None
+    surface = surface_of(words.toks, t.start, t.end) \
+        if t is not None and words is not None and p.target_class in GROUND_CLASSES else None
     if surface is not None:  # "car parks with asphalt surface": surface=asphalt on the map
         p.attributes["surface"] = surface
     own = st.sentences[st.target_sent] if st.sentences else None
@@ -271,8 +285,8 @@ def parse_instruction(text: str) -> Parse:
         any(m is t for m in own.mentions) else None
     if region is not None:  # "... sit side by side up in the north-west": that part of the area
         p.attributes["region"] = region
-    faith = faith_of(st.sentences[st.target_sent].toks, t.start, t.end) \
-        if t is not None and p.target_class == "place_of_worship" else None
+    faith = faith_of(words.toks, t.start, t.end) \
+        if t is not None and words is not None and p.target_class == "place_of_worship" else None
     if faith is None and p.target_class == "place_of_worship" and t is not None and \
             t.plural and picks_one(st):
         faith = faith_in(pick_words(st))  # "Two churches here: A and a Methodist one. I need
@@ -334,9 +348,10 @@ def parse_instruction(text: str) -> Parse:
             p.superlative = (attrs.superlative, None)
     else:
         kind = next((k for w in st.target_clauses if (k := P.superlative_in(w))), None)
-        if kind is None and t is not None and 0 <= st.target_sent < len(st.sentences):
+        words = _words_of_target(st, t) if t is not None else None
+        if kind is None and t is not None and words is not None:
             # "a bit smaller than the X car park": the smaller of the look-alikes
-            kind = compared_extreme(st.sentences[st.target_sent], t)
+            kind = compared_extreme(words, t)
         if kind is not None:  # "the larger of the two", "pick the smaller one"
             p.superlative = (kind, None)
     if p.superlative is not None:

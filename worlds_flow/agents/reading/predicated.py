@@ -231,7 +231,8 @@ def adjective_fragment(words: list[str]) -> bool:
             k = e if c is not None else k + 1
             continue
         break
-    if seen and k >= 2 and words[k - 1] in ("and", "but") and words[k] in _CLAUSE_OPENERS:
+    if seen and 2 <= k < len(words) and words[k - 1] in ("and", "but") and \
+            words[k] in _CLAUSE_OPENERS:
         return True  # "its quite big and there is a shelter": a new clause, not "big and X roof"
     return seen and (k >= len(words) or words[k] in (",", ".", ";", "with", "!"))
 

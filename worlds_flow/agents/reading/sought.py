@@ -216,6 +216,9 @@ class TargetReader(NamedWholeReader):
             if r.relation in ("for",):
                 continue  # "I'm looking for a building ..."
             m = self._object_of(sp, r)
+            if m is not None and not any(x is m for x in sp.mentions):
+                continue  # "look for X Hall; ... north of the hall": the object is an earlier
+                # sentence's mention, and its token span is that sentence's, not this one's
             if m is not None:
                 objs.add(m.start)
                 # "south of the church St Olaf": the class noun before the name is that object

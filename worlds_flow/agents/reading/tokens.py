@@ -7,6 +7,7 @@ Cars", "C.Hóspedes"): such tokens keep their period, so names are not cut at it
 from __future__ import annotations
 
 import re
+import unicodedata
 from dataclasses import dataclass
 
 from worlds_flow.agents.reading.corrections import corrected
@@ -105,7 +106,17 @@ def _joined_shape(m: re.Match[str]) -> str:
     return m.group(0) if w.endswith("ly") or w in _NOT_SHAPES else f"{w}-shaped"
 
 
+def ascii_digits(text: str) -> str:
+    """Digits of other forms as ASCII ("7,500 ²" after a dropped "m"): a superscript is a digit
+    to `str.isdigit` but not to `int`, so every count and size reader would otherwise raise."""
+    if text.isascii():
+        return text
+    return "".join(str(unicodedata.digit(c)) if c.isdigit() and not c.isascii() else c
+                   for c in text)
+
+
 def normalise(text: str) -> str:
+    text = ascii_digits(text)
     text = fluent(text)  # a transcribed instruction: its fillers, restarts and call signs go
     text = order_as_description(trade_words(text))  # a tasking order: its fields and short forms
     text = restated_places(text)  # "On X, the Y walking street, ...": one place named twice
