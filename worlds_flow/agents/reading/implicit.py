@@ -58,6 +58,16 @@ def _furniture(m: Mention, target: Mention) -> bool:
     return m.kind == "generic" and m.subtype in _FURNITURE and target.subtype != m.subtype
 
 
+# Street furniture the map may hold (a bus or trolley shelter): beside a parked vehicle it is seen
+# as its neighbour cars are, at the vehicle's own scale, and the golds read it as context; a hut
+# or a kiosk beside one stands against it as one mapped object against another (an anchor)
+_VEHICLE_FURNITURE = {"shelter"}
+
+
+def _furniture_by_a_vehicle(m: Mention, target: Mention) -> bool:
+    return target.vehicle and m.kind == "generic" and m.subtype in _VEHICLE_FURNITURE
+
+
 def _counted(m: Mention) -> bool:
     """"the fourth house on the right": a mention picked by a count, whose bare side is the
     side the count starts from (`ordinals.find_ordinals` reads it), not a place beside it."""
@@ -98,7 +108,8 @@ class ImplicitAnchorReader(ReferenceReader):
                 f.second is None:
             self.s.context.append(f.mention.phrase)  # "a small garden at the back": the
             return  # house's own plot, which the map seldom holds and which locates nothing
-        if t is not None and _furniture(f.mention, t) and f.second is None:
+        if t is not None and (_furniture(f.mention, t) or _furniture_by_a_vehicle(
+                f.mention, t)) and f.second is None:
             self.s.context.append(f.mention.phrase)  # "the tree ..., next to a bench"
             return
         if t is not None and self._lookalike(f.mention) and f.second is None:
