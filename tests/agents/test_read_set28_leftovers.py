@@ -17,3 +17,17 @@ def test_a_shelter_beside_a_vehicle_is_context() -> None:
     p = parse_instruction("the kiosk next to the bus shelter on Orrin Lane")
     assert any(a.phrase == "bus shelter" and a.relation == "next_to" for a in p.anchors), \
         p.anchors
+
+
+def test_a_side_in_a_walkers_frame_places_no_anchor_beside_the_target() -> None:
+    """Before: "you're heading up X and there are some cottages on the left" made the cottages
+    a right_of anchor beside the counted one the van stands in front of (the side is the side
+    of the way the cottages lie on; the van's relation is its own phrase's)."""
+    p = parse_instruction("so you're heading up Parnell Street and there are some cottages on "
+                          "the left, the van is parked in front of the second cottage")
+    got = {(a.phrase, a.relation) for a in p.anchors}
+    assert got == {("Parnell Street", "along"), ("second cottage", "in_front_of")}, got
+    # Guard: with no walk told, "there is X to the left" still places the target beside X
+    p = parse_instruction("The red shed at the end of Parnell Street. There is a chapel to the "
+                          "left.")
+    assert ("chapel", "right_of") in {(a.phrase, a.relation) for a in p.anchors}, p.anchors

@@ -154,8 +154,9 @@ class ImplicitAnchorReader(ReferenceReader):
             if not (seen or there):
                 continue
             m = mention_at(sp, k + 1 if seen or tk.low == "there's" else k + 2)
-            if m is None or m.kind != "generic" or m.vehicle or m is t or self.target_ref(m):
-                continue
+            if m is None or m.kind != "generic" or m.vehicle or m is t or self.target_ref(m) or \
+                    there and sides.member_after(sp, m) is not None:
+                continue  # ("there is a row of shops ... outside the third shop": the member's)
             inside = t.vehicle and m.cls in ("parking", "road", "plaza")
             self._add(Found(m, "inside" if inside else "near", weak=there))
 
@@ -204,6 +205,9 @@ class ImplicitAnchorReader(ReferenceReader):
             if prev is None or self.target_ref(prev) or prev.start in used or prev.kind == \
                     "pronoun" or _counted(prev):
                 continue  # ("..., the fourth house on the right": the side the count runs from)
+            if sides.walker_side(sp, prev):
+                used.add(prev.start)  # "youre walking down X, theres a church on the right":
+                continue  # the walker's side of the way; the target's relation is its own
             rel = V.INVERSE.get(hit[1], hit[1])  # "There is Elm Drive to the left": right_of
             if sides.travelled(sp, prev):  # "the 3rd house after the turn onto X on the right"
                 rel = norm_relation(hit[1], prev, self.s.target)  # the target's side of X

@@ -11,8 +11,10 @@ from worlds_flow.agents.reading import vocab as V
 from worlds_flow.agents.reading.generics import Mention
 from worlds_flow.agents.reading.relations import RelOcc
 from worlds_flow.agents.reading.sentence import SentenceParse, mention_at, mention_before
+from worlds_flow.agents.reading.words import route_verb
 
 _TRAVEL_WORDS = {"onto", "into", "down", "up", "along"}
+_WALKERS = {"you", "youre", "you're", "ur"}  # the reader, told a walk ("you're walking down X")
 
 
 def part_phrase(words: str) -> bool:
@@ -85,3 +87,29 @@ def travelled(sp: SentenceParse, m: Mention) -> bool:
     if k >= 0 and sp.toks[k].low == "the":
         k -= 1
     return m.cls == "road" and k >= 0 and sp.toks[k].low in _TRAVEL_WORDS
+
+
+def walker_side(sp: SentenceParse, m: Mention) -> bool:
+    """"youre walking down X and theres a row of shops on the right": in a walk told to its
+    walker (a verb of going after "you" / "you're", or opening the sentence: "Walking down X"),
+    a side after "there is M" is the side of the way M lies on, in the walker's frame; it says
+    nothing of the target's side of M, which the target's own phrase states ("the car is
+    outside the third shop")."""
+    low = [t.low for t in sp.toks]
+    if low[m.start - 2:m.start] not in (["there", "is"], ["there", "are"]):
+        return False
+    return any(route_verb(w) and (j == 0 and w.endswith("ing") or low[j - 1] in _WALKERS or
+                                  low[max(j - 2, 0):j] == ["you", "are"])
+               for j, w in enumerate(low[:m.start - 2]))
+
+
+def member_after(sp: SentenceParse, m: Mention) -> Mention | None:
+    """"there is a row of shops ..., the car is outside the third shop": a later mention of one
+    of M's own kind ("shop" of "shops") is one member of M, the place the target's own relation
+    is to, so M adds no place of its own."""
+    if m.kind != "generic" or not m.plural:
+        return None
+    one = m.head.removesuffix("es") if m.head.endswith(("ches", "shes", "sses")) else \
+        m.head.removesuffix("s")
+    return next((x for x in sp.mentions if x.start >= m.end and x.kind == "generic" and
+                 x.cls == m.cls and not x.plural and x.head == one), None)
