@@ -97,6 +97,8 @@ def subtype_fact(o: WorldObject, sub: str) -> float:
     if sub in {*(o.subtype or "").split(";"), MAP_SPELLINGS.get(o.subtype or ""),
                o.tags.get("building"), o.tags.get("religion"), *uses} or o.is_a(sub):
         return 1.0
+    if o.is_a("water") and o.subtype in WATER_SURFACES.get(sub, ()):
+        return 1.0  # a river's surface drawn as waterway=riverbank is the river (`drawn_as`)
     if o.is_a("place_of_worship") and sub not in RELIGIONS.values():
         return faith_fact(o, sub)
     if sub in STILL_WATERS and o.subtype in STILL_WATERS:

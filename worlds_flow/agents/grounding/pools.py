@@ -13,6 +13,7 @@ from worlds_flow.agents.grounding.facts import apart, levels_wanted, stated_cont
 from worlds_flow.agents.grounding.generic import of_structure
 from worlds_flow.agents.grounding.kinds import (
     UMBRELLA_CLASSES,
+    drawn_as,
     of_kind,
     states_another_kind,
     subtype_fact,
@@ -92,6 +93,8 @@ def target_pool(sws: StructuredWorldState, interp: Interpretation,
                         fraction_inside(hit.footprint, ag) >= 0.5 for ag in anchor_geoms):
                     continue
                 pool[hit.id] = hit
+    for hit in surfaces_sought(sws, interp, grounded, turns, radius, cap):
+        pool.setdefault(hit.id, hit)
     anchor_ids = {x.id for _a, objs in grounded for x in objs}
     # "The X has two towers. Go to the north one.": the towers are man_made=tower building
     # parts (no building of the SWS); a structure the map tags so is what the word names,
@@ -194,7 +197,29 @@ def target_pool(sws: StructuredWorldState, interp: Interpretation,
         if not hits and interp.target_subtype:
             hits = find_objects(sws, cls=cls, limit=4 * cap)
         pool = {o.id: o for o, _ in hits}
+        pool.update((o.id, o) for o in surfaces_sought(sws, interp, [], turns, radius, cap))
     return list(pool.values())
+
+
+def surfaces_sought(sws: StructuredWorldState, interp: Interpretation,
+                    grounded: list[tuple[ParsedAnchor, list[WorldObject]]], turns: list[int],
+                    radius: float, cap: int) -> list[WorldObject]:
+    """"the stretch of the river between A Bridge and B Bridge": a river sought is also the
+    surface the map may hold it as (water=river, waterway=riverbank: `kinds.drawn_as`), as an
+    anchor "the river" is; near the anchors, or anywhere when none is grounded."""
+    assert interp.target_class is not None
+    out: list[WorldObject] = []
+    for c, kind in drawn_as(interp.target_class, interp.target_subtype):
+        if not grounded:
+            turns[0] += 1
+            out += [o for o, _s in find_objects(sws, cls=c, subtype=kind, limit=4 * cap)]
+        for _a, objs in grounded:
+            for o in objs:
+                turns[0] += 1
+                out += [h for h, _s in find_objects(sws, cls=c, subtype=kind, near=o.id,
+                                                    within_m=radius, limit=4 * cap)
+                        if h.id not in {x.id for x in objs}]
+    return out
 
 
 def _of_kind_sought(o: WorldObject, cls: str, subtype: str | None) -> bool:
