@@ -31,3 +31,20 @@ def test_a_side_in_a_walkers_frame_places_no_anchor_beside_the_target() -> None:
     p = parse_instruction("The red shed at the end of Parnell Street. There is a chapel to the "
                           "left.")
     assert ("chapel", "right_of") in {(a.phrase, a.relation) for a in p.anchors}, p.anchors
+
+
+def test_a_street_name_heading_of_everyday_words_is_the_street_the_target_is_on() -> None:
+    """Before: "Market Street:", "Mill Road:" (every word an everyday one, the last a label's
+    word) stayed a form field's label, so the street the van is on was no anchor; "Harlow
+    Street:" (a name's own word) already was one."""
+    for text, street in (("Market Street: the white van outside the bakery", "Market Street"),
+                         ("Mill Road: the white van outside the bakery", "Mill Road")):
+        p = parse_instruction(text)
+        got = {(a.phrase, a.relation) for a in p.anchors}
+        assert (street, "along") in got, got
+        assert p.target_class == "vehicle", p.target_class
+    # Guard: everyday words that end in no way word, or a label before the way word, are labels
+    for text in ("Car Park: the white van outside the bakery",
+                 "Target Street: the white van outside the bakery"):
+        p = parse_instruction(text)
+        assert {a.phrase for a in p.anchors} == {"bakery"}, (text, p.anchors)

@@ -5,7 +5,7 @@ context, as mentions and lower-case names do."""
 
 from __future__ import annotations
 
-from worlds_flow.agents.reading.discourse import LABEL_WORDS
+from worlds_flow.agents.reading.discourse import LABEL_WORDS, ROAD_LABELS
 from worlds_flow.agents.reading.tokens import Tok
 from worlds_flow.agents.reading.words import known, name_head, object_word
 
@@ -40,9 +40,21 @@ def _a_name(words: list[Tok]) -> bool:
     ("Subject Vehicle:", "Target Street:", "Car Park:", "Drop-off Point:")."""
     last = words[-1].low if words else ""
     return len(words) >= 2 and all(t.cap for t in words) and \
-        any(not known(t.low) for t in words[:-1]) and \
+        (any(not known(t.low) for t in words[:-1]) or _a_street_name(words)) and \
         not any(t.low in LABEL_WORDS for t in words[:-1]) and \
         (last not in LABEL_WORDS or name_head(last) is not None)
+
+
+def _a_street_name(words: list[Tok]) -> bool:
+    """"Station Road:", "High Street:": capitalised words that end in a way word name a street
+    even when every word is an everyday one and the way word is a label's ("Street:", "Road:"
+    alone are labels); as a heading it is the street the target is on. Everyday words that end
+    in no way word stay a label ("Car Park:", "Drop-off Point:"), as do ones whose way word is
+    another label's ("Meeting Place:")."""
+    last = words[-1].low
+    head = name_head(last)
+    return head is not None and head[0] == "road" and (
+        last not in LABEL_WORDS or last in ROAD_LABELS)
 
 
 def lower_name_heading_end(toks: list[Tok], i: int) -> int | None:
