@@ -48,3 +48,20 @@ def test_a_street_name_heading_of_everyday_words_is_the_street_the_target_is_on(
                  "Target Street: the white van outside the bakery"):
         p = parse_instruction(text)
         assert {a.phrase for a in p.anchors} == {"bakery"}, (text, p.anchors)
+
+
+def test_a_part_on_one_side_of_a_whole_is_sought_inside_it_on_that_side() -> None:
+    """Before: "the east wing of Marlow House" sought the house itself (near its own name), and
+    "the southern tower of the cathedral" a tower near the cathedral with no side."""
+    p = parse_instruction("the east wing of Marlow House")
+    got = {(a.phrase, a.relation) for a in p.anchors}
+    assert got == {("Marlow House", "inside"), ("Marlow House", "east_of")}, got
+    assert p.target_class == "building", p.target_class
+    p = parse_instruction("the southern tower of the cathedral on Quay Street")
+    got = {(a.phrase, a.relation) for a in p.anchors}
+    assert {("cathedral", "inside"), ("cathedral", "south_of"), ("Quay Street", "along")} <= \
+        got, got
+    assert p.target.endswith("tower") and p.target_class == "building", p.target
+    # Guard: a part with no side keeps its reading ("the centre part of X": inside X only)
+    p = parse_instruction("the centre part of Marlow House")
+    assert {(a.phrase, a.relation) for a in p.anchors} == {("Marlow House", "inside")}, p.anchors

@@ -266,7 +266,8 @@ class TargetReader(NamedWholeReader):
             cands = [m for m in sp.mentions if m.start >= start and m.kind == "generic"
                      and m.start not in objs and not negated(sp, m) and not counted_way(sp, m)]
             cands = _past_a_count(sp, cands)
-            if self._pieces_of_named(sp, si) or not cands and self._part_of_named(sp, si):
+            if self._side_part_of(sp, si) or self._pieces_of_named(sp, si) or \
+                    not cands and self._part_of_named(sp, si):
                 return
             if not cands:
                 # a generic after "of" at the start: "A row of storage units"

@@ -166,8 +166,46 @@ def picked_member(held: Mention, later: list[str]) -> Mention:
 _INVERTED_OPENERS = ("in", "inside", "within", "on")
 
 
+# A whole's pieces named by the side they stand on ("the east wing of X", "the north part of X"),
+# of the whole's own kind, and structures that stand as parts of a building ("the northern tower
+# of X"), of their own class
+_SIDE_PIECES = {"wing", "part", "section", "half"}
+_SIDE_STRUCTURES = {"tower", "towers"}
+
+
 class NamedWholeReader(ObjectReader):
     """Reads a target sought as a part, a piece or one of the contents of a named object."""
+
+    def _side_part_of(self, sp: SentenceParse, si: int) -> bool:
+        """"the northern tower of St Aldric's", "the east wing of the hospital on Elm Road": a
+        part of X on one side of it is sought, not X (whose name or noun the part noun left
+        unread took as the target's). The part lies inside X, on that side of it: X is an
+        anchor (inside, refined by the side); the target is the structure the noun names, or,
+        for a piece (a wing, a part), one of X's own kind."""
+        toks = sp.toks
+        k = 0
+        while k < len(toks) and toks[k].low in V.DETERMINERS:
+            k += 1
+        if k + 3 >= len(toks) or toks[k + 2].low != "of":
+            return False
+        side = V.SIDE_ADJECTIVES.get(toks[k].low, toks[k].low)
+        noun = toks[k + 1].low
+        whole = mention_at(sp, k + 3)
+        if side not in V.DIRECTIONS or noun not in _SIDE_PIECES | _SIDE_STRUCTURES or \
+                whole is None or whole.kind == "pronoun" or whole.cls is None or whole.vehicle:
+            return False
+        if noun in _SIDE_PIECES:
+            part = Mention(whole.start, whole.end, "generic", whole.phrase, whole.cls,
+                           whole.subtype, "the", [toks[k].low], whole.head)
+        else:
+            own = next((m for m in sp.mentions if m.start <= k + 1 < m.end), None)
+            if own is None or own.kind != "generic" or own.cls is None:
+                return False
+            part = own
+        self.s.target, self.s.target_sent = part, si
+        self.s.anchors.append(Found(whole, "inside"))
+        self.s.anchors.append(Found(whole, f"{side}_of", refine=True))
+        return True
 
     def _part_of_named(self, sp: SentenceParse, si: int) -> bool:
         """"The centre part of The Bridge of Sighs", "the lower, 17-storey part of X Tower":
