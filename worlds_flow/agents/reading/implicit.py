@@ -58,6 +58,16 @@ def _furniture(m: Mention, target: Mention) -> bool:
     return m.kind == "generic" and m.subtype in _FURNITURE and target.subtype != m.subtype
 
 
+# Street furniture the map may hold (a bus or trolley shelter): beside a parked vehicle it is seen
+# as its neighbour cars are, at the vehicle's own scale, and the golds read it as context; a hut
+# or a kiosk beside one stands against it as one mapped object against another (an anchor)
+_VEHICLE_FURNITURE = {"shelter"}
+
+
+def _furniture_by_a_vehicle(m: Mention, target: Mention) -> bool:
+    return target.vehicle and m.kind == "generic" and m.subtype in _VEHICLE_FURNITURE
+
+
 def _counted(m: Mention) -> bool:
     """"the fourth house on the right": a mention picked by a count, whose bare side is the
     side the count starts from (`ordinals.find_ordinals` reads it), not a place beside it."""
@@ -98,7 +108,8 @@ class ImplicitAnchorReader(ReferenceReader):
                 f.second is None:
             self.s.context.append(f.mention.phrase)  # "a small garden at the back": the
             return  # house's own plot, which the map seldom holds and which locates nothing
-        if t is not None and _furniture(f.mention, t) and f.second is None:
+        if t is not None and (_furniture(f.mention, t) or _furniture_by_a_vehicle(
+                f.mention, t)) and f.second is None:
             self.s.context.append(f.mention.phrase)  # "the tree ..., next to a bench"
             return
         if t is not None and self._lookalike(f.mention) and f.second is None:
@@ -143,8 +154,9 @@ class ImplicitAnchorReader(ReferenceReader):
             if not (seen or there):
                 continue
             m = mention_at(sp, k + 1 if seen or tk.low == "there's" else k + 2)
-            if m is None or m.kind != "generic" or m.vehicle or m is t or self.target_ref(m):
-                continue
+            if m is None or m.kind != "generic" or m.vehicle or m is t or self.target_ref(m) or \
+                    there and sides.member_after(sp, m) is not None:
+                continue  # ("there is a row of shops ... outside the third shop": the member's)
             inside = t.vehicle and m.cls in ("parking", "road", "plaza")
             self._add(Found(m, "inside" if inside else "near", weak=there))
 
@@ -193,6 +205,9 @@ class ImplicitAnchorReader(ReferenceReader):
             if prev is None or self.target_ref(prev) or prev.start in used or prev.kind == \
                     "pronoun" or _counted(prev):
                 continue  # ("..., the fourth house on the right": the side the count runs from)
+            if sides.walker_side(sp, prev):
+                used.add(prev.start)  # "youre walking down X, theres a church on the right":
+                continue  # the walker's side of the way; the target's relation is its own
             rel = V.INVERSE.get(hit[1], hit[1])  # "There is Elm Drive to the left": right_of
             if sides.travelled(sp, prev):  # "the 3rd house after the turn onto X on the right"
                 rel = norm_relation(hit[1], prev, self.s.target)  # the target's side of X
