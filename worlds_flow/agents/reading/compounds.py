@@ -102,6 +102,9 @@ COMPOUNDS: dict[tuple[str, ...], tuple[str, str | None]] = {
        for noun in ("centre", "center", "site", "depot", "yard")},
     ("petrol", "station"): ("amenity", "fuel"), ("gas", "station"): ("amenity", "fuel"),
     ("corner", "shop"): ("shop", "convenience"), ("bus", "stop"): ("road", "bus_stop"),
+    # the trade said with its shop's "-s" or "-'s" as well ("the dry cleaners"): shop=dry_cleaning
+    **{("dry", noun): ("shop", "dry_cleaning")
+       for noun in ("cleaner", "cleaners", "cleaner's", "cleaning")},
     ("railway", "line"): ("railway", None), ("railway", "track"): ("railway", None),
     # where a road crosses a railway (railway=level_crossing, a node of the line)
     ("level", "crossing"): ("railway", "level_crossing"),

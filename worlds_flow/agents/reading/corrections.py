@@ -19,7 +19,7 @@ from worlds_flow.agents.reading.words import colour_of
 _MARK_WORDS = r"(?:no|nope|wait|sorry|actually|actualy|i mean|or rather|my mistake|my bad)"
 _RETRACTING = {"no", "nope", "wait", "sorry", "rather", "mistake", "bad"}
 _CORRECTION = re.compile(
-    r"(?P<cut>\s*(?:[,\u2013\u2014-]\s*)?)\b(?P<mark>" + _MARK_WORDS + r"(?:[\s,]+" + _MARK_WORDS
+    r"(?P<cut>\s*(?:[,\u2013\u2014-]+\s*)?)\b(?P<mark>" + _MARK_WORDS + r"(?:[\s,]+" + _MARK_WORDS
     + r")*)[\s,]+(?:its\s+|it's\s+|it is\s+)?(?:the|a|an)\s+(?P<words>[a-z][a-z' ]*)", re.I)
 # Modifiers a correction swaps: sides and parts ("back garden" -> "front garden")
 _SIDE_MODS = {"front", "back", "rear", "left", "right", "near", "far", "top", "bottom",
@@ -138,8 +138,58 @@ def corrected(text: str) -> str:
         fixed = _replaced(text[:m.start()], mods, head)
         if fixed is None:
             continue
-        stop = re.search(r"[,.;!?]", text[m.end():])
-        rest = text[m.end() + stop.start():] if stop else ""
-        text = fixed + rest
+        text = fixed + _after_clause(text, m.end(), _dashed(m))
         pos = len(fixed)
+    return _relations_corrected(text)
+
+
+def _dashed(m: re.Match[str]) -> bool:
+    """Whether a correction opens with a dash ("the blue car -- sorry, the grey one -- parked
+    ..."): then a dash, not only a comma, closes it."""
+    return bool(re.search(r"[\u2013\u2014-]", m.group("cut")))
+
+
+def _after_clause(text: str, end: int, dashed: bool) -> str:
+    """What follows a correction clause that ends at or after `end`: from its comma or stop on,
+    or, for a clause set off by dashes, whatever the closing dash leads back to (the sentence
+    goes on: "-- sorry, the grey one -- parked next to X"); "" when nothing closes it."""
+    closes = r"[,.;!?]|\s[\u2013\u2014-]+\s|--|[\u2013\u2014]" if dashed else r"[,.;!?]"
+    stop = re.search(closes, text[end:])
+    if stop is None:
+        return ""
+    if stop.group(0) in ",.;!?":
+        return text[end + stop.start():]
+    return " " + text[end + stop.end():].lstrip()
+
+
+# A withdrawn place said again with its relation: "in front of the chemist, no, in front of
+# the bakery next door to it" (the relation words restated, or not: "behind the shop, sorry,
+# the pub"). `rel` is the one to three words before the withdrawn phrase.
+_RELATION_CORRECTION = re.compile(
+    r"\b(?P<rel>(?:[a-z]+\s+){1,3}?)(?P<old>(?:the|a|an)\s+[^,;.!?\u2013\u2014]+?)"
+    r"(?P<cut>\s*[,\u2013\u2014-]+\s*)(?P<mark>" + _MARK_WORDS + r"(?:[\s,]+" + _MARK_WORDS
+    + r")*)[\s,]+(?:(?P=rel))?(?P<new>(?:the|a|an)\s+)", re.I)
+# "it" as the object of a place word, not a subject ("it is red", "its roof")
+_OBJECT_IT = re.compile(r"(?<=\s)it\b(?!\s*(?:'s|is|has|was|s)\b)(?!')", re.I)
+
+
+def _relations_corrected(text: str) -> str:
+    """A place taken back and said again: the new place stands where the withdrawn one was,
+    and an "it" in the correction's clause points back at the withdrawn one, which still
+    places the new ("in front of the chemist, no, in front of the bakery next door to it" =
+    "in front of the bakery next door to the chemist")."""
+    pos = 0
+    while (m := _RELATION_CORRECTION.search(text, pos)) is not None:
+        pos = m.end()
+        if not _takes_back(m):
+            continue
+        old = m.group("old").strip()
+        stop = re.search(r"[,.;!?]|\s[\u2013\u2014-]+\s|--", text[m.start("new"):])
+        end = m.start("new") + (stop.start() if stop else len(text) - m.start("new"))
+        clause = _OBJECT_IT.sub(old, text[m.start("new"):end], count=1)
+        rest = text[end:]
+        if stop is not None and stop.group(0) not in ",.;!?" and _dashed(m):
+            rest = " " + text[end + len(stop.group(0)):].lstrip()  # the closing dash goes
+        text = text[:m.start("old")] + clause + rest
+        pos = m.start("old") + len(clause)
     return text
