@@ -9,6 +9,7 @@ from __future__ import annotations
 import re
 
 from worlds_flow.agents.reading import vocab as V
+from worlds_flow.agents.reading.attributes import FINISHES, ROOF_NOUNS, WALL_NOUNS
 from worlds_flow.agents.reading.generics import Mention
 from worlds_flow.agents.reading.predicated import adjective_fragment
 from worlds_flow.agents.reading.relations import RelOcc
@@ -306,8 +307,12 @@ class ClauseReader:
                 and all(is_modifier_word(w) or not known(w) for w in m.mods) and \
                 not nxt.endswith(("ed", "ing"))  # (a model's name is no word: "red transit van")
             return m.mods if ok else None
-        if len(head) < 2 or not all(is_modifier_word(w) for w in head[:-1]):
+        if len(head) < 2 or not all(is_modifier_word(w) or w in FINISHES for w in head[:-1]):
             return None
+        if head[-1] in ROOF_NOUNS or head[-1] in WALL_NOUNS - {"front", "brick", "bricks"}:
+            # "Brown roof.", "Grey slate roof.", "White siding.": a surface of the target's,
+            # said alone (its colour and finish with it)
+            return head if any(colour_of(w) or w in V.ROOF_SHAPE_WORDS for w in head) else None
         return head[:-1] if head[-1] in _CLASS_WORDS else None
 
     @staticmethod

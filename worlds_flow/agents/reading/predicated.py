@@ -252,6 +252,10 @@ _FRAGMENT_WORDS = {"with", "a", "an", "and", "or", "roof", "roofs", "roofed", "w
                    # how a material is left ("bare concrete", "exposed brick")
                    "bare", "exposed", "raw", "plain", "unpainted"} | DEGREE | _HEDGES | _FOCUS
 
+# A surface's finish and its other nouns ("green felt roof", "gray siding", "white render"): a
+# fragment's words too ("front" only where the attribute reader takes it as the walls)
+_SURFACE_WORDS = FINISHES | WALL_NOUNS - {"front"}
+
 
 def _fragment_word(words: list[str], i: int) -> int | None:
     """End of the attribute word at i ("dark green", "two-storey", "L-shaped"), else None."""
@@ -261,6 +265,7 @@ def _fragment_word(words: list[str], i: int) -> int | None:
         return e
     if w in V.SIZE_WORDS or w in V.SHAPE_WORDS or w in V.MATERIAL_WORDS or \
             w in V.ROOF_SHAPE_WORDS or w in V.LEVEL_WORDS or w in _NUM or w in _FRAGMENT_WORDS \
+            or w in _SURFACE_WORDS \
             or w in V.ATTRIBUTE_LABELS \
             or shape_of(w) is not None or re.fullmatch(r"\w+-(storey|story|level|floor)s?", w):
         return i + 1
