@@ -102,6 +102,9 @@ COMPOUNDS: dict[tuple[str, ...], tuple[str, str | None]] = {
        for noun in ("centre", "center", "site", "depot", "yard")},
     ("petrol", "station"): ("amenity", "fuel"), ("gas", "station"): ("amenity", "fuel"),
     ("corner", "shop"): ("shop", "convenience"), ("bus", "stop"): ("road", "bus_stop"),
+    # a house on a street corner ("the corner house"): a house, not the corner of one
+    **{("corner", noun): ("building", "house") for noun in ("house", "cottage", "terrace")},
+    ("corner", "building"): ("building", None), ("corner", "property"): ("building", None),
     # the trade said with its shop's "-s" or "-'s" as well ("the dry cleaners"): shop=dry_cleaning
     **{("dry", noun): ("shop", "dry_cleaning")
        for noun in ("cleaner", "cleaners", "cleaner's", "cleaning")},

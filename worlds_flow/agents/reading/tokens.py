@@ -22,6 +22,7 @@ from worlds_flow.agents.reading.modifiers import (
 )
 from worlds_flow.agents.reading.name_heads import ROAD_HEADS
 from worlds_flow.agents.reading.nouns import VEHICLE_NOUNS
+from worlds_flow.agents.reading.part_wholes import roofs_as_wholes
 from worlds_flow.agents.reading.restated import restated_places
 from worlds_flow.agents.reading.speech import fluent
 from worlds_flow.agents.reading.spelling import (
@@ -230,6 +231,7 @@ def normalise(text: str) -> str:
     # I mean south, of X"): only the corrected side is meant
     t = _CORRECTED_SIDE.sub(lambda m: m.group(2) + (" " if m.group(3) else ""), t)
     t = corrected(t)  # "the white car ..., no wait, the grey one": the grey car is meant
+    t = roofs_as_wholes(t)  # "the flat roof of the garage": the garage with its flat roof
     # "Building top is flat": seen from above, a building's top is its roof
     t = re.sub(r"\btop (?=(?:is|are) (?:" + "|".join(ROOF_SHAPE_WORDS) + r")\b)", "roof ", t,
                flags=re.I)
