@@ -261,5 +261,6 @@ UNIT_WORDS = {"car": "car", "cars": "car", "vehicle": "car", "vehicles": "car", 
               "line": "row", "lines": "row",  # "second line" of a car park: its second row
               "spot": "spot", "spots": "spot", "space": "spot", "spaces": "spot", "road": "road",
               "roads": "road", "turning": "road",  # "the second road / turning on your left"
-              "parking": "parking", "lot": "parking", "van": "car", "door": "building",
+              "parking": "parking", "lot": "parking", "van": "car", "vans": "car",
+              "door": "building",
               "doors": "building"}  # "two doors down from X": the second building from X

@@ -70,6 +70,17 @@ def _past_a_verb(low: list[str], k: int) -> int:
     return k
 
 
+def _past_group_words(toks: list[Tok], m: int) -> int:
+    """Past up to two lower-case words said of a counted group before its noun ("the five
+    parked cars", "the three red houses"): the noun's index, or m where none is there."""
+    for k in range(m, min(m + 3, len(toks))):
+        if toks[k].low in V.UNIT_WORDS:
+            return k
+        if toks[k].punct or toks[k].cap or toks[k].low in ("from", "of", "on", "in", "and"):
+            break
+    return m
+
+
 def _named_end(toks: list[Tok], m: int) -> int | None:
     """"from the X end (of ...)": the index of "from" when a place names the end a count runs
     from, with the article after "from" (so the anchor after "from" is that place)."""
@@ -150,15 +161,20 @@ def find_ordinals(toks: list[Tok]) -> list[OrdOcc]:
                 k += 2
             side = None
             m = k
-            # "3rd column of cars from the left", "the first of three spots"
-            if m + 1 < n_t and low[m] == "of" and m + 2 < n_t and (
-                    low[m + 1] in V.UNIT_WORDS or _card(low[m + 1]) is not None):
-                m += 2
+            # "3rd column of cars from the left", "the first of three spots", "the second of
+            # the three houses", "the third of the five parked cars"
+            q = m + 2 if low[m:m + 1] == ["of"] and low[m + 1:m + 2] in (
+                ["the"], ["these"], ["those"]) and unit is None else m + 1
+            if m + 1 < n_t and low[m] == "of" and q + 1 < n_t and (
+                    low[q] in V.UNIT_WORDS or _card(low[q]) is not None):
+                m = q + 1
                 if unit is None and low[m - 1] in V.UNIT_WORDS:
                     unit = V.UNIT_WORDS[low[m - 1]]
-                elif unit is None and m < n_t and low[m] in V.UNIT_WORDS:
-                    unit = V.UNIT_WORDS[low[m]]
-                    m += 1
+                elif unit is None:
+                    m = _past_group_words(toks, m)
+                    if m < n_t and low[m] in V.UNIT_WORDS:
+                        unit = V.UNIT_WORDS[low[m]]
+                        m += 1
             if m + 2 < n_t and low[m] == "from" and low[m + 1] == "the" and low[m + 2] in \
                     V.SIDE_WORDS and not (toks[m + 2].cap and m + 3 < n_t and toks[m + 3].cap):
                 side = low[m + 2]
