@@ -353,9 +353,12 @@ def parse_instruction(text: str) -> Parse:
             continue
         p.ordinals.append(Ordinal(n=o.n, unit=o.unit, side=o.side,
                                   anchor=index.get(id(anchor)) if anchor is not None else None))
-    places = [o for o in p.ordinals if o.unit not in GROUP_UNITS and o.anchor is None]
+    places = [o for o, anchor in st.ordinals if o.n >= 1 and o.unit not in GROUP_UNITS and (
+        anchor is None or index.get(id(anchor)) is None or o.rank)]
     if p.count > 1 and len(places) == 1:
-        p.count = 1  # "Of the row of towers ..., pick the second from the right": one of them
+        # "Of the row of towers ..., pick the second from the right", "the 2nd of the three
+        # houses, counting from the church": one of them (a rank counted from a place too)
+        p.count = 1
     if p.target_class in V.VEHICLE_PLACES and t is not None:
         feature = vehicle_feature(st, p.context)
         if feature:

@@ -21,6 +21,7 @@ class OrdOcc:
     start: int
     end: int
     anchor_tok: int | None = None  # token index where the anchor mention starts ("... of X")
+    rank: bool = False  # said with an ordinal word ("the 2nd of the three"): one member
 
 
 def _num(low: str) -> int | None:
@@ -212,7 +213,7 @@ def find_ordinals(toks: list[Tok]) -> list[OrdOcc]:
                     end is not None or in_row:
                 anchor = m + 1 if m < n_t and low[m] in ("from", *_COUNTED_ON_FROM) else None
                 for x in nums:
-                    out.append(OrdOcc(x, unit, side, i, m, anchor))
+                    out.append(OrdOcc(x, unit, side, i, m, anchor, rank=True))
                 i = max(m, i + 1)
                 continue
         c = _card(w)
