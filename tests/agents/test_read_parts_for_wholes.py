@@ -25,3 +25,11 @@ def test_the_corner_house_is_a_house() -> None:
     assert ("corner house", "in_front_of") in anchors, anchors
     anchors = flat_anchors("a white van outside the corner house")
     assert ("corner house", "in_front_of") in anchors, anchors
+
+
+def test_a_house_number_before_a_street_named_after_a_place_is_a_building() -> None:
+    # "Mill", "Church" are object nouns, here the first word of the street's name
+    anchors = flat_anchors("the shed behind number 3 Church Road")
+    assert ("number 3", "behind") in anchors, anchors
+    # Guard: a vehicle after the number is that vehicle's number
+    assert parse_instruction("the number 9 bus outside the school").target_class == "vehicle"

@@ -205,11 +205,15 @@ def abbreviated_street_at(toks: list[Tok], i: int) -> bool:
 
 def house_number_at(toks: list[Tok], i: int) -> bool:
     """"outside number 14", "No. 22": an address names a building (a generic one: the map
-    seldom has the number), unless a vehicle follows ("the number 9 bus") or an object noun
-    comes before ("pad number 4", "court no. 2": the number of that object, `numbered_member`)."""
+    seldom has the number), unless a vehicle or a lower-case object noun follows ("the number 9
+    bus") or an object noun comes before ("pad number 4", "court no. 2": the number of that
+    object, `numbered_member`)."""
     if toks[i].low not in ("number", "no.", "no", "nr") or i + 1 >= len(toks) or \
             not toks[i + 1].low.isdigit():
         return False
     if i > 0 and not toks[i - 1].punct and object_word(toks[i - 1].low) is not None:
         return False
-    return not (i + 2 < len(toks) and object_word(toks[i + 2].low) is not None)
+    after = object_word(toks[i + 2].low) if i + 2 < len(toks) else None
+    # a capitalised noun after the number begins the street's name ("number 14 Mill Avenue"),
+    # unless it is a vehicle ("the Number 9 Bus")
+    return after is None or toks[i + 2].cap and after[0] != "vehicle"
