@@ -59,6 +59,7 @@ from worlds_flow.agents.grounding.kinds import (
     settled_against,
     structure_noun,
 )
+from worlds_flow.agents.grounding.structure_names import named_as, structure_heads
 from worlds_flow.agents.heuristic_reasoner import matching_spec, sought_specs
 from worlds_flow.errors import UnknownIdError
 from worlds_flow.records import Candidate, JudgeDecision, Outcome, ReasonerRecord, Verdict
@@ -110,6 +111,8 @@ class HeuristicJudge:
         noun = structure_noun(next((r.interpretation.target for r in records
                                     if r.interpretation.target), ""))
 
+        heads = structure_heads(sws, noun) if target_cls else frozenset()
+
         def of_class(o: WorldObject) -> bool:
             # What the class word names (`grounding.kinds.of_kind`: the public pool mapped as
             # amenity=swimming_pool), and an object of an umbrella class of the kind sought (the
@@ -118,7 +121,7 @@ class HeuristicJudge:
             # drawn as man_made=tower building parts, `grounding.generic.of_structure`).
             return target_cls is not None and (of_kind(o, target_cls, sub) or (
                 sub is not None and o.cls in UMBRELLA_CLASSES and o.subtype == sub)
-                or is_structure(o, noun))
+                or is_structure(o, noun) or named_as(o, heads))
 
         if target_cls:
             named = [objs[i] for i in named_targets(records) if i in objs and of_class(objs[i])]

@@ -16,6 +16,7 @@ from worlds_flow.agents.grounding.kinds import (
     structure_noun,
     uses_of,
 )
+from worlds_flow.agents.grounding.structure_names import named_as, structure_heads
 from worlds_flow.agents.heuristic_interpret import ParsedAnchor
 from worlds_flow.records import Interpretation
 from worlds_flow.sws.model import WorldObject
@@ -169,6 +170,14 @@ def of_structure(sws: StructuredWorldState, phrase: str, around: Sequence[WorldO
                     out[o.id] = (typed, d, o)
     if not made:
         return []
+    # (and those the map names with its tagged ones' word, untagged: `structure_names`)
+    heads = structure_heads(sws, w)
+    for anchor in around[:12] if heads else ():
+        turns[0] += 1
+        for o, s in find_objects(sws, cls="poi", near=anchor.id,
+                                 within_m=max(radius, place_reach(anchor) or 0.0), limit=40):
+            if o.id != anchor.id and o.id not in out and keep(o) and named_as(o, heads):
+                out[o.id] = (1, s.distance_m or 0.0, o)
     return [o for _t, _d, o in sorted(out.values(), key=lambda t: (t[0], t[1], t[2].id))]
 
 
