@@ -32,9 +32,12 @@ _NUMBER = r"\d[\d,]*(?:\.\d+)?|half\s+an?|" + "|".join(sorted(_WORD_NUMBERS, key
                                                                   reverse=True))
 # Words that keep a bound close to its figure ("not much over 100 m2", "just under a hectare")
 _CLOSE = r"not\s+much|just|only\s+just|a\s+little|a\s+bit|slightly"
+# A bound denied ("none over 300 m2", "none of them bigger than", "not over"): the other side
+# of the figure bounds the target (and each of a group the words set out)
+_DENIED = r"none(?:\s+of\s+(?:them|which|these|those|the\s+\w+))?(?:\s+(?:is|are))?|not|neither"
 _MEASURE = re.compile(
     rf"(?:,\s*)?\b(?:(?:of|covering|measuring|with\s+an\s+area\s+of|an\s+area\s+of)\s+)?"
-    rf"(?:(?P<close>{_CLOSE})\s+)?"
+    rf"(?:(?P<denied>{_DENIED})\s+)?(?:(?P<close>{_CLOSE})\s+)?"
     rf"(?:(?P<bound>{_BOUND})\s+)?(?P<num>{_NUMBER})\s*(?P<unit>{_UNIT})",
     re.IGNORECASE)
 BAND = 0.3  # a figure stated without a bound ("about 700 m2") holds within 30 % of it
@@ -87,6 +90,11 @@ def read_area(text: str) -> tuple[str, str | None]:
     # a bound kept close to its figure is a band on that side of it: "a small one, not much
     # over 100 m2" is no 200 m2 building
     close = m.group("close") is not None
+    if m.group("denied") and bound in (*_AT_LEAST, *_AT_MOST):
+        # "none over 300 m2": at most 300; "not under a hectare": at least one (no band: the
+        # words deny one side, they do not put the figure near)
+        close = False
+        bound = _AT_MOST[0] if bound in _AT_LEAST else _AT_LEAST[0]
     if bound in _AT_LEAST:
         bounds = f"{sq_m:g}..{sq_m * (1 + BAND):g}" if close else f"{sq_m:g}.."
     elif bound in _AT_MOST:
