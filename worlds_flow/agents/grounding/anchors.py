@@ -138,7 +138,21 @@ def named_ties(sws: StructuredWorldState, a: ParsedAnchor, turns: list[int],
         tied = [o for i, o in enumerate(tied)
                 if not any(b.name == o.name and (o.area < PART_SHARE * b.area or fraction_inside(
                     o.footprint, b.footprint) >= PART_INSIDE) for b in tied[:i] if b.area > o.area)]
+    if named_after(a, tied):
+        return [], hits
     return tied, hits
+
+
+def named_after(a: ParsedAnchor, tied: Sequence[WorldObject]) -> bool:
+    """"inside Granville Island" where the map holds no island of that name but a market, a
+    hotel and a brewery named "Granville Island ...": a place's name that leads the names of
+    several different objects, none of the kind the words say, is the place they are named
+    after, and none of them is it (the words' own kind before a name's mere words)."""
+    if a.head_class is None or len(tied) < 2 or any(said_kind(o, a) for o in tied):
+        return False
+    want = normalize_name(a.phrase).removeprefix("the ")
+    names = {normalize_name(o.name or "") for o in tied}
+    return len(names) >= 2 and all(n.startswith(want + " ") for n in names)
 
 
 def said_kind(o: WorldObject, a: ParsedAnchor) -> bool:
@@ -391,10 +405,18 @@ def said_again(a: ParsedAnchor, named: Sequence[tuple[ParsedAnchor, WorldObject]
     qualifiers = {w for w in normalize_name(a.phrase).split()[:-1] if not known(w)}
     for b, lead in named:
         i = low.find(b.phrase.lower())
-        if 0 <= i < said[-1] and of_kind(lead, a.head_class, a.head_subtype) and qualifiers <= {
-                w for n, _w in own_names(lead) for w in n.split()}:
+        if 0 <= i < said[-1] and of_kind(lead, a.head_class, a.head_subtype) and _of_the_use(
+                lead, a) and qualifiers <= {w for n, _w in own_names(lead) for w in n.split()}:
             return lead
     return None
+
+
+def _of_the_use(o: WorldObject, a: ParsedAnchor) -> bool:
+    """A word of an umbrella class names a use ("the public market": amenity=marketplace): the
+    named object is that noun again only when its tags say that use, not any other use of the
+    class (a brewery's restaurant, amenity=restaurant, is no market)."""
+    return a.head_class not in UMBRELLA_CLASSES or a.head_subtype is None or \
+        a.head_subtype in {o.subtype, *uses_of(o)}
 
 
 def _at_words(low: str, phrase: str) -> list[int]:

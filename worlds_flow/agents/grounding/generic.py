@@ -100,6 +100,13 @@ def resolve_generic(sws: StructuredWorldState, a: ParsedAnchor,
         if out:
             near = [o for _d, o in sorted(out.values(), key=lambda t: (t[0], t[1].id))]
             return distinct(near, taken)[:3]
+        if kind is not None and a.head_class in UMBRELLA_CLASSES:
+            # "the public market": none of the class is of that kind, but a building whose tags
+            # say the use (building=yes + amenity=marketplace) is the market, before the
+            # nearest amenity of any kind
+            used = _of_use(sws, a, around, turns, radius, interp)
+            if used:
+                return distinct(used, taken)[:3]
     return []
 
 
