@@ -80,10 +80,20 @@ def _picks_there(st: Structure, sp: SentenceParse) -> bool:
     playgrounds in X. Fly to the unnamed one, a little bigger than Y"): it speaks of the
     member sought."""
     t = st.target
-    if t is None or not t.plural or not picks_one(st):
+    if t is None or not t.plural:
         return False
     low = [x.low for x in sp.toks]
-    return any(w == "the" and "one" in low[i + 1:i + 4] for i, w in enumerate(low))
+    return picks_one(st) and any(w == "the" and "one" in low[i + 1:i + 4]
+                                 for i, w in enumerate(low)) or _superlative_pick(low)
+
+
+def _superlative_pick(low: list[str]) -> bool:
+    """"Three pools ... Go to the biggest, a bit over twice the size of X": "the" and a
+    superlative with no noun of its own picks the member sought of the plural target, and what
+    the sentence says of size is that member's."""
+    return any(w == "the" and low[i + 1] in V.SUPERLATIVE_WORDS and (
+        i + 2 >= len(low) or not low[i + 2].isalpha() or low[i + 2] == "one")
+        for i, w in enumerate(low[:-1]))
 
 
 def area_against(st: Structure) -> str | None:
