@@ -313,6 +313,7 @@ class TargetReader(NamedWholeReader):
                 # sought object is ("there" points back at it), not the target
                 self.s.target, self.s.target_sent, self.s.target_name = there, si + 1, None
                 self.s.anchors.append(Found(named, "inside" if named.cls in HOLDERS else "near"))
+                self._placed_there(si, named)
                 return
             it = _what_it_is(self.sp[si + 1], named) if named is not None and \
                 si + 1 < len(self.sp) else None
@@ -334,6 +335,14 @@ class TargetReader(NamedWholeReader):
             self.s.target = held_target
         elif asked is not None:
             self.s.target_sent, self.s.target = asked
+
+    def _placed_there(self, si: int, named: Mention) -> None:
+        """"Harbour Green Park, by the Seawall. The kids' water playground there": what the
+        sentence of the place says of where the place is ("by the Seawall") places the object
+        there too, as the places said of an object "it" points back at do
+        (`Structure.placed`: the flat reading of an anchor's anchor)."""
+        if self.s.placed is None:
+            self.s.placed = (si, named)
 
     def _said_of_nothing_else(self, sp: SentenceParse, held: tuple[int, Mention]) -> bool:
         """A fragment that restates the name held: the name's sentence states nothing of it
