@@ -60,3 +60,17 @@ def test_the_member_about_twice_the_yardstick_leads(zoo: StructuredWorldState) -
     for seed in range(3):
         g = ground(interp, parse, zoo, seed=seed, instruction=text)
         assert g.candidates[0].object_id == "p:koi220", g.candidates
+
+
+def test_the_yardstick_pool_held_as_water_is_no_candidate(zoo: StructuredWorldState) -> None:
+    """"... twice the size of the Heron Pond pool" where the map holds the pools as still water
+    (natural=water, no swimming pool): the yardstick is another object than the one compared
+    with it, among the basins sought as well. Before, the Heron Pond was a candidate."""
+    text = ("Three pools at the zoo are all called Koi. Go to the biggest, a bit over twice the "
+            "size of the Heron Pond pool.")
+    interp, parse = interpret(text)
+    assert interp.target_class == "swimming_pool"
+    assert interp.attributes.get("area_against", "").endswith("x Heron Pond"), interp.attributes
+    g = ground(interp, parse, zoo, seed=0, instruction=text)
+    ids = [c.object_id for c in g.candidates]
+    assert "p:koi220" in ids and "p:heron" not in ids, ids

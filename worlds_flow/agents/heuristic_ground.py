@@ -254,7 +254,8 @@ def ground(
     if interp.in_prior and interp.target_class is not None:
         pool = [o for o in target_pool(sws, interp, grounded, turns, radius_m, max_candidates)
                 if o.id not in yardstick]
-        basins = basins_pool(sws, interp, grounded, turns, radius_m, max_candidates) \
+        basins = [o for o in basins_pool(sws, interp, grounded, turns, radius_m, max_candidates)
+                  if o.id not in yardstick] \
             if grounded and not near_any(pool, grounded, radius_m) else []
         if basins:
             # "the two pools next to X" with no swimming pool mapped there: the map holds an
