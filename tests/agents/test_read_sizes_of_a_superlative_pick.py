@@ -74,3 +74,18 @@ def test_the_yardstick_pool_held_as_water_is_no_candidate(zoo: StructuredWorldSt
     g = ground(interp, parse, zoo, seed=0, instruction=text)
     ids = [c.object_id for c in g.candidates]
     assert "p:koi220" in ids and "p:heron" not in ids, ids
+
+
+def test_pools_held_as_water_carry_the_targets_own_name(zoo: StructuredWorldState) -> None:
+    """"Three pools ... are all called Koi": the map holds the pools as still water; each
+    pool-sized basin named Koi is a pool of that name, the target's own, no anchor the others are
+    sought near. Before, the name was an anchor (one Koi pond) and no pond carried the name as
+    the target's."""
+    text = ("Three pools at the zoo are all called Koi. Go to the biggest, a bit over twice the "
+            "size of the Heron Pond pool.")
+    interp, parse = interpret(text)
+    for seed in range(3):
+        g = ground(interp, parse, zoo, seed=seed, instruction=text)
+        named = [c.object_id for c in g.candidates if "as the target" in c.justification]
+        assert sorted(named) == ["p:koi130", "p:koi220", "p:koi80"], g.candidates
+        assert g.candidates[0].object_id == "p:koi220", g.candidates

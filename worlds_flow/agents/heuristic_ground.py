@@ -51,6 +51,8 @@ from worlds_flow.agents.grounding.kinds import of_kind, used_as, where_it_stands
 from worlds_flow.agents.grounding.names import numbered_as, written_name
 from worlds_flow.agents.grounding.parts import LINE_CLASSES, street_part
 from worlds_flow.agents.grounding.pools import (
+    BASIN_KINDS,
+    BASIN_MAX_M2,
     basins_pool,
     context_pool,
     near_any,
@@ -352,7 +354,19 @@ def _mapped_otherwise(interp: Interpretation, lead: WorldObject) -> bool:
     sport = SPORT_OF_CLASS.get(kind or "")
     if sport is not None and lead.is_a("pitch") and lead.subtype == sport:
         return True
+    if _named_basin(interp, lead):
+        return True
     return kind == "building" and lead.tags.get("building:part") not in (None, "no")
+
+
+def _named_basin(interp: Interpretation, lead: WorldObject) -> bool:
+    """"Three pools at the aquarium are all called Dolphins": an aquarium's or a garden's pools
+    are mapped as still water (natural=water), not as swimming pools; a pool-sized basin that
+    carries the name is the pool named, as the basins are sought where no swimming pool is
+    mapped (`pools.basins_pool`)."""
+    return interp.target_class == "swimming_pool" and lead.is_a("water") and \
+        lead.subtype in BASIN_KINDS and lead.footprint.geom_type != "Point" and \
+        lead.footprint.area <= BASIN_MAX_M2
 
 
 def _use_of_named(interp: Interpretation, lead: WorldObject) -> bool:
