@@ -55,6 +55,7 @@ from worlds_flow.agents.grounding.pools import (
     context_pool,
     near_any,
     places_pool,
+    ranks_the_class,
     target_pool,
 )
 from worlds_flow.agents.grounding.predicates import (
@@ -261,8 +262,8 @@ def ground(
             # ornamental pool as still water (natural=water), and those are sought
             interp = interp.model_copy(update={"target_class": "water", "target_subtype": None})
             g.target_class, pool = "water", basins
-        if grounded and interp.target_class in DETECTABLE and not near_any(pool, grounded,
-                                                                            radius_m):
+        if grounded and interp.target_class in DETECTABLE and not near_any(
+                pool, grounded, radius_m) and not ranks_the_class(interp, pool):
             # Pools, trees and courts are often unmapped (a pool in a back yard): with none
             # mapped near the anchors, look for it at the places it would be in or beside.
             unmapped = True

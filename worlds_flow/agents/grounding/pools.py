@@ -5,6 +5,7 @@ from __future__ import annotations
 
 from collections.abc import Sequence
 
+import numpy as np
 import shapely
 
 from worlds_flow.agents.geometric_requests import is_direction
@@ -165,10 +166,9 @@ def target_pool(sws: StructuredWorldState, interp: Interpretation,
     ranked = measured_from(interp)
     for a, objs in grounded:
         if a.phrase == closest:
+            # (over every member of the kind the map holds, however far: `closest_of_class`)
             turns[0] += 1
-            hits = find_objects(sws, cls=cls, subtype=interp.target_subtype, near=objs[0].id,
-                                within_m=WAY_REACH * radius, limit=cap)
-            for hit, _s in hits:
+            for hit in closest_of_class(sws, cls, interp.target_subtype, objs[0], cap):
                 if hit.id not in {x.id for x in objs}:
                     pool.setdefault(hit.id, hit)
         if a.phrase == ranked and is_direction(a.relation):
@@ -195,6 +195,43 @@ def target_pool(sws: StructuredWorldState, interp: Interpretation,
             hits = find_objects(sws, cls=cls, limit=4 * cap)
         pool = {o.id: o for o, _ in hits}
     return list(pool.values())
+
+
+def closest_of_class(sws: StructuredWorldState, cls: str, subtype: str | None,
+                     anchor: WorldObject, k: int) -> list[WorldObject]:
+    """The ``k`` prior objects of ``cls`` (and ``subtype``, as Find filters it) whose footprints
+    come closest to the anchor's, over every member of the kind wherever it stands (one
+    vectorised GEOS distance over the class mask): "the tree closest to X" over a class with
+    many members (the city's trees, the closest 1.7 km off) is no superlative over the few a
+    radius or a find limit kept."""
+    prior = sws.prior
+    if not len(prior):
+        return []
+    mask = prior.class_mask(cls)
+    if subtype is not None:
+        mask = mask & prior.subtype_mask(subtype)
+    idx = np.flatnonzero(mask)
+    if cls in AREA_CLASSES:  # (a lone point of a footprint class is a part or a marker)
+        idx = idx[shapely.get_type_id(prior.footprints[idx]) != 0]
+    if not len(idx):
+        return []
+    gaps = shapely.distance(prior.footprints[idx], anchor.footprint)
+    if len(idx) > k:  # the k nearest (and any tied with the k-th), then by (gap, id)
+        keep = gaps <= np.partition(gaps, k - 1)[k - 1]
+        idx, gaps = idx[keep], gaps[keep]
+    ids = prior.ids
+    order = sorted(range(len(idx)), key=lambda i: (gaps[i], ids[idx[i]]))
+    return [prior.objects[idx[i]] for i in order[:k]]
+
+
+def ranks_the_class(interp: Interpretation, pool: Sequence[WorldObject]) -> bool:
+    """A closest-to superlative ranks members of the class the map holds (`closest_of_class`):
+    the map answers it, however far the closest stands, so it is no unmapped pool or tree
+    to look for at the places around the anchor."""
+    sup = interp.superlative
+    cls = interp.target_class
+    return sup is not None and sup.kind == "closest_to" and ranked_from(interp) is not None \
+        and cls is not None and any(o.is_a(cls) for o in pool)
 
 
 def _of_kind_sought(o: WorldObject, cls: str, subtype: str | None) -> bool:
