@@ -66,6 +66,7 @@ from worlds_flow.agents.grounding.predicates import (
     measured_from,
     ranked_from,
 )
+from worlds_flow.agents.grounding.sides import nearest_on_the_side
 from worlds_flow.agents.grounding.unnamed import unnamed_anchors
 from worlds_flow.agents.grounding.yardsticks import area_by_yardstick
 from worlds_flow.agents.heuristic_interpret import Parse, ParsedAnchor
@@ -286,6 +287,7 @@ def ground(
             own_ids = frozenset(o.id for o in own_set)
             stated = {o.id: stated_facts(o, interp, facts, sws, pool, measured_from(interp))
                       for o in pool}
+            stated = nearest_on_the_side(stated, pool, facts, sws, measured_from(interp))
             scored = [score_candidate(o, interp, facts, sws, pool, own_ids, stated[o.id])
                       for o in pool]
             scored = apply_region(scored, interp)

@@ -139,10 +139,12 @@ def settled_against(o: WorldObject, sub: str) -> bool:
 def faith_fact(o: WorldObject, denomination: str) -> float:
     """A stated denomination ("the greek orthodox church") against the map's denomination tag:
     1 when it says it (or a branch of it), open when the map leaves it unsaid, else 0.1 (a
-    roman_catholic church is not the greek orthodox one)."""
+    roman_catholic church is not the greek orthodox one). The denominations read are Christian
+    churches' (`reading.modifiers.DENOMINATIONS`): a place the map gives another religion (a
+    muslim prayer room, religion=muslim, no denomination) is settled against one, not open."""
     have = o.tags.get("denomination")
     if have is None:
-        return SUBTYPE_OPEN
+        return SUBTYPE_OPEN if o.tags.get("religion") in (None, "christian") else 0.1
     return 1.0 if same_faith(have, denomination) else 0.1
 
 
