@@ -57,6 +57,7 @@ from worlds_flow.agents.grounding.pools import (
     context_pool,
     near_any,
     places_pool,
+    ranks_the_class,
     target_pool,
 )
 from worlds_flow.agents.grounding.predicates import (
@@ -67,6 +68,7 @@ from worlds_flow.agents.grounding.predicates import (
     measured_from,
     ranked_from,
 )
+from worlds_flow.agents.grounding.sides import nearest_on_the_side
 from worlds_flow.agents.grounding.unnamed import unnamed_anchors
 from worlds_flow.agents.grounding.yardsticks import area_by_yardstick
 from worlds_flow.agents.heuristic_interpret import Parse, ParsedAnchor
@@ -264,8 +266,8 @@ def ground(
             # ornamental pool as still water (natural=water), and those are sought
             interp = interp.model_copy(update={"target_class": "water", "target_subtype": None})
             g.target_class, pool = "water", basins
-        if grounded and interp.target_class in DETECTABLE and not near_any(pool, grounded,
-                                                                            radius_m):
+        if grounded and interp.target_class in DETECTABLE and not near_any(
+                pool, grounded, radius_m) and not ranks_the_class(interp, pool):
             # Pools, trees and courts are often unmapped (a pool in a back yard): with none
             # mapped near the anchors, look for it at the places it would be in or beside.
             unmapped = True
@@ -288,6 +290,7 @@ def ground(
             own_ids = frozenset(o.id for o in own_set)
             stated = {o.id: stated_facts(o, interp, facts, sws, pool, measured_from(interp))
                       for o in pool}
+            stated = nearest_on_the_side(stated, pool, facts, sws, measured_from(interp))
             scored = [score_candidate(o, interp, facts, sws, pool, own_ids, stated[o.id])
                       for o in pool]
             scored = apply_region(scored, interp)
