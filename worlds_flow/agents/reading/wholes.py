@@ -13,6 +13,8 @@ from worlds_flow.agents.reading.access import is_access_word
 from worlds_flow.agents.reading.discourse import HOLDING_VERBS
 from worlds_flow.agents.reading.generics import Mention
 from worlds_flow.agents.reading.objects import ObjectReader
+from worlds_flow.agents.reading.ordinals import OrdOcc
+from worlds_flow.agents.reading.part_picks import part_pick
 from worlds_flow.agents.reading.sentence import Found, SentenceParse, mention_at, norm_relation
 from worlds_flow.agents.reading.side_picks import picks_a_side
 from worlds_flow.agents.reading.words import is_modifier_word, route_verb
@@ -182,6 +184,8 @@ class NamedWholeReader(ObjectReader):
         unread took as the target's). The part lies inside X, on that side of it: X is an
         anchor (inside, refined by the side); the target is the structure the noun names, or,
         for a piece (a wing, a part), one of X's own kind."""
+        if self._picked_part_of(sp, si):
+            return True
         toks = sp.toks
         k = 0
         while k < len(toks) and toks[k].low in V.DETERMINERS:
@@ -205,6 +209,20 @@ class NamedWholeReader(ObjectReader):
         self.s.target, self.s.target_sent = part, si
         self.s.anchors.append(Found(whole, "inside"))
         self.s.anchors.append(Found(whole, f"{side}_of", refine=True))
+        return True
+
+    def _picked_part_of(self, sp: SentenceParse, si: int) -> bool:
+        """"the northern of the two towers of X", "the taller of X's two towers": one of X's
+        parts is sought, inside X (`part_picks`); a side word ranks the parts against each
+        other, as "the western one" picks one of a group (an ordinal from that side), not by
+        where X's middle lies; a measure word is the superlative the clause reads already."""
+        pick = part_pick(sp)
+        if pick is None:
+            return False
+        self.s.target, self.s.target_sent = pick.part, si
+        self.s.anchors.append(Found(pick.whole, "inside"))
+        if pick.side is not None and not any(o.side == pick.side for o in sp.ordinals):
+            self.s.ordinals.append((OrdOcc(1, None, pick.side, pick.at, pick.at + 1), None))
         return True
 
     def _part_of_named(self, sp: SentenceParse, si: int) -> bool:
