@@ -15,22 +15,59 @@ from worlds_flow.agents.reading.sentence import SentenceParse, mention_at
 from worlds_flow.agents.reading.side_picks import picks_a_side
 from worlds_flow.agents.reading.words import object_word
 
-# A whole's parts, in the plural ("the two wings of X"): pieces of the whole's own kind, and
-# structures that stand as parts of a building, of their own class
-PIECES = {"wings": "wing", "parts": "part", "sections": "section", "halves": "half"}
-STRUCTURES = {"towers": "tower"}
+# A whole's pieces ("the east wing of X", "the two halves of X"), of the whole's own kind
+PIECES = {"wing", "part", "section", "half"}
+# Structures that stand as parts of a building, which the map tags as its towers (a steeple or
+# belfry is man_made=tower with tower:type=bell_tower; a spire is a tower's roof): the tower
+TOWERS = {"tower": "tower", "spire": "tower", "steeple": "tower", "belfry": "tower",
+          "campanile": "tower"}
+# A building joined onto the whole ("the west annex of X"): no part inside it, attached to it
+ANNEXES = {"annex", "annexe", "extension"}
 _BARE = {"north": "north", "south": "south", "east": "east", "west": "west", "left": "left",
          "right": "right"}
 
 
+def singular(low: str) -> str:
+    """A part noun's singular ("belfries", "annexes", "halves", "towers")."""
+    if low.endswith("ies"):
+        return low[:-3] + "y"
+    if low.endswith("xes") or low == "halves":
+        return {"halves": "half"}.get(low, low[:-2])
+    return low[:-1] if low.endswith("s") else low
+
+
+def is_part_noun(low: str) -> bool:
+    """A noun naming one of a whole's parts, singular or plural."""
+    w = singular(low)
+    return w in PIECES or w in TOWERS or w in ANNEXES or low in ANNEXES
+
+
+def part_of(noun: str, at: int, whole: Mention) -> tuple[Mention, str] | None:
+    """The part ``noun`` (at token ``at``) names of ``whole``, and where it lies to the whole:
+    a piece is one of the whole's kind, inside it; a tower (a steeple, a spire) is the tower,
+    inside it; an annex is a building, attached to it."""
+    w = noun if noun in ANNEXES else singular(noun)
+    if w in PIECES:
+        return Mention(whole.start, whole.end, "generic", whole.phrase, whole.cls,
+                       whole.subtype, "the", [], whole.head), "inside"
+    head = TOWERS.get(w) or ("building" if w in ANNEXES else None)
+    word = object_word(head) if head is not None else None
+    if word is None:
+        return None
+    return Mention(at, at + 1, "generic", head, word[0], word[1], "the", [], head), \
+        "attached_to" if w in ANNEXES else "inside"
+
+
 @dataclass
 class PartPick:
-    """The part sought (`part`), the whole it is one of the parts of (`whole`), and the side the
+    """The part sought (`part`), the whole it is one of the parts of (`whole`) and how it lies
+    to it (`relation`: inside, or attached_to for an annex), and the side the
     pick word names (None for a measure: "the taller of the two"); `at` is the pick word's
     token."""
 
     part: Mention
     whole: Mention
+    relation: str
     side: str | None
     at: int
 
@@ -55,12 +92,11 @@ def _possessed(m: Mention) -> Mention | None:
 
 
 def _group(toks: list, j: int) -> tuple[str, int] | None:
-    """The parts' noun at ``j``, past a count ("two towers"): (its singular, the token after)."""
+    """The parts' noun at ``j``, past a count ("two towers"): (the noun, its token)."""
     if j < len(toks) and (toks[j].low.isdigit() or toks[j].low in V.NUMBER_WORDS):
         j += 1
-    if j < len(toks) and toks[j].low in PIECES | STRUCTURES:
-        low = toks[j].low
-        return (PIECES | STRUCTURES)[low], j + 1
+    if j < len(toks) and is_part_noun(toks[j].low) and toks[j].low.endswith("s"):
+        return toks[j].low, j
     return None
 
 
@@ -85,7 +121,8 @@ def part_pick(sp: SentenceParse) -> PartPick | None:
         j += 1
     group = _group(toks, j)
     if group is not None:  # "... of the two towers of X"
-        noun, after = group
+        noun, at = group
+        after = at + 1
         if after + 1 < len(toks) and toks[after].low == "of":
             whole = mention_at(sp, after + 1)
     else:  # "... of X's two towers"
@@ -94,16 +131,10 @@ def part_pick(sp: SentenceParse) -> PartPick | None:
         group = _group(toks, owner.end) if owner is not None else None
         if owned is None or group is None:
             return None
-        whole, noun = owned, group[0]
+        whole, (noun, at) = owned, group
     if whole is None or whole.kind == "pronoun" or whole.cls is None or whole.vehicle:
         return None
-    if noun in PIECES.values():
-        part = Mention(whole.start, whole.end, "generic", whole.phrase, whole.cls,
-                       whole.subtype, "the", [], whole.head)
-    else:
-        word = object_word(noun)
-        if word is None:
-            return None
-        cls, subtype = word
-        part = Mention(k, k + 1, "generic", noun, cls, subtype, "the", [], noun)
-    return PartPick(part, whole, side, k)
+    got = part_of(noun, at, whole)
+    if got is None:
+        return None
+    return PartPick(got[0], whole, got[1], side, k)

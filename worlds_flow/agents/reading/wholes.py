@@ -14,7 +14,7 @@ from worlds_flow.agents.reading.discourse import HOLDING_VERBS
 from worlds_flow.agents.reading.generics import Mention
 from worlds_flow.agents.reading.objects import ObjectReader
 from worlds_flow.agents.reading.ordinals import OrdOcc
-from worlds_flow.agents.reading.part_picks import part_pick
+from worlds_flow.agents.reading.part_picks import is_part_noun, part_of, part_pick
 from worlds_flow.agents.reading.sentence import Found, SentenceParse, mention_at, norm_relation
 from worlds_flow.agents.reading.side_picks import picks_a_side
 from worlds_flow.agents.reading.words import is_modifier_word, route_verb
@@ -168,13 +168,6 @@ def picked_member(held: Mention, later: list[str]) -> Mention:
 _INVERTED_OPENERS = ("in", "inside", "within", "on")
 
 
-# A whole's pieces named by the side they stand on ("the east wing of X", "the north part of X"),
-# of the whole's own kind, and structures that stand as parts of a building ("the northern tower
-# of X"), of their own class
-_SIDE_PIECES = {"wing", "part", "section", "half"}
-_SIDE_STRUCTURES = {"tower", "towers"}
-
-
 class NamedWholeReader(ObjectReader):
     """Reads a target sought as a part, a piece or one of the contents of a named object."""
 
@@ -195,19 +188,20 @@ class NamedWholeReader(ObjectReader):
         side = V.SIDE_ADJECTIVES.get(toks[k].low, toks[k].low)
         noun = toks[k + 1].low
         whole = mention_at(sp, k + 3)
-        if side not in V.DIRECTIONS or noun not in _SIDE_PIECES | _SIDE_STRUCTURES or \
+        if side not in V.DIRECTIONS or not is_part_noun(noun) or \
                 whole is None or whole.kind == "pronoun" or whole.cls is None or whole.vehicle:
             return False
-        if noun in _SIDE_PIECES:
-            part = Mention(whole.start, whole.end, "generic", whole.phrase, whole.cls,
-                           whole.subtype, "the", [toks[k].low], whole.head)
-        else:
-            own = next((m for m in sp.mentions if m.start <= k + 1 < m.end), None)
-            if own is None or own.kind != "generic" or own.cls is None:
-                return False
-            part = own
+        got = part_of(noun, k + 1, whole)
+        if got is None:
+            return False
+        part, relation = got
+        own = next((m for m in sp.mentions if m.start <= k + 1 < m.end), None)
+        if part.start == whole.start:  # a piece: one of the whole's kind, on that side
+            part.mods = [toks[k].low]
+        elif own is not None and own.kind == "generic" and own.cls == part.cls:
+            part = own  # "the northern tower": the tower the words name
         self.s.target, self.s.target_sent = part, si
-        self.s.anchors.append(Found(whole, "inside"))
+        self.s.anchors.append(Found(whole, relation))
         self.s.anchors.append(Found(whole, f"{side}_of", refine=True))
         return True
 
@@ -220,7 +214,7 @@ class NamedWholeReader(ObjectReader):
         if pick is None:
             return False
         self.s.target, self.s.target_sent = pick.part, si
-        self.s.anchors.append(Found(pick.whole, "inside"))
+        self.s.anchors.append(Found(pick.whole, pick.relation))
         if pick.side is not None and not any(o.side == pick.side for o in sp.ordinals):
             self.s.ordinals.append((OrdOcc(1, None, pick.side, pick.at, pick.at + 1), None))
         return True
