@@ -27,6 +27,28 @@ _BARE = {"north": "north", "south": "south", "east": "east", "west": "west", "le
          "right": "right"}
 
 
+def _compass(word: str) -> str | None:
+    """A compass word or adjective, one or two points ("north", "northern", "north-eastern",
+    "northeastern"): its direction."""
+    w = word.replace("-", "")
+    w = w[:-3] if w.endswith("ern") else w
+    return w if w in V.DIRECTIONS else None
+
+
+def side_at(low: list[str], k: int) -> tuple[str, int] | None:
+    """The side a part is named by at ``k`` and how many words say it: one ("east",
+    "northern", "north-eastern") or two ("north eastern", which the text's own folding of
+    "north east" leaves apart before an adjective ending; a capitalised "North East tower of X"
+    is one name, unread here)."""
+    if k + 1 < len(low) and low[k] in ("north", "south") and \
+            low[k + 1].startswith(("east", "west")):
+        two = _compass(low[k] + low[k + 1])
+        if two is not None:
+            return two, 2
+    one = _compass(low[k]) if k < len(low) else None
+    return (one, 1) if one is not None else None
+
+
 def singular(low: str) -> str:
     """A part noun's singular ("belfries", "annexes", "halves", "towers")."""
     if low.endswith("ies"):
@@ -109,10 +131,13 @@ def part_pick(sp: SentenceParse) -> PartPick | None:
         k += 1
     if k == 0 or k >= len(toks):
         return None
-    picks, side = _pick_word(toks[k].low)
+    low = [t.low for t in toks]
+    compass = side_at(low, k)
+    picks, side = (True, compass[0]) if compass is not None else _pick_word(low[k])
     if not picks:
         return None
-    j = k + 1 + (toks[k + 1].low in ("one", "ones") if k + 1 < len(toks) else 0)
+    j = k + (compass[1] if compass is not None else 1)
+    j += low[j] in ("one", "ones") if j < len(low) else 0
     if j >= len(toks) or toks[j].low != "of":
         return None
     j += 1

@@ -14,7 +14,7 @@ from worlds_flow.agents.reading.discourse import HOLDING_VERBS
 from worlds_flow.agents.reading.generics import Mention
 from worlds_flow.agents.reading.objects import ObjectReader
 from worlds_flow.agents.reading.ordinals import OrdOcc
-from worlds_flow.agents.reading.part_picks import is_part_noun, part_of, part_pick
+from worlds_flow.agents.reading.part_picks import is_part_noun, part_of, part_pick, side_at
 from worlds_flow.agents.reading.sentence import Found, SentenceParse, mention_at, norm_relation
 from worlds_flow.agents.reading.side_picks import picks_a_side
 from worlds_flow.agents.reading.words import is_modifier_word, route_verb
@@ -183,21 +183,24 @@ class NamedWholeReader(ObjectReader):
         k = 0
         while k < len(toks) and toks[k].low in V.DETERMINERS:
             k += 1
-        if k + 3 >= len(toks) or toks[k + 2].low != "of":
+        said = side_at([t.low for t in toks], k)
+        if said is None:
             return False
-        side = V.SIDE_ADJECTIVES.get(toks[k].low, toks[k].low)
-        noun = toks[k + 1].low
-        whole = mention_at(sp, k + 3)
-        if side not in V.DIRECTIONS or not is_part_noun(noun) or \
+        side, j = said[0], k + said[1]  # the part noun's token
+        if j + 2 >= len(toks) or toks[j + 1].low != "of":
+            return False
+        noun = toks[j].low
+        whole = mention_at(sp, j + 2)
+        if not is_part_noun(noun) or \
                 whole is None or whole.kind == "pronoun" or whole.cls is None or whole.vehicle:
             return False
-        got = part_of(noun, k + 1, whole)
+        got = part_of(noun, j, whole)
         if got is None:
             return False
         part, relation = got
-        own = next((m for m in sp.mentions if m.start <= k + 1 < m.end), None)
+        own = next((m for m in sp.mentions if m.start <= j < m.end), None)
         if part.start == whole.start:  # a piece: one of the whole's kind, on that side
-            part.mods = [toks[k].low]
+            part.mods = [toks[k].low if said[1] == 1 else side]
         elif own is not None and own.kind == "generic" and own.cls == part.cls:
             part = own  # "the northern tower": the tower the words name
         self.s.target, self.s.target_sent = part, si
