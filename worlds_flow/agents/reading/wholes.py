@@ -13,6 +13,8 @@ from worlds_flow.agents.reading.access import is_access_word
 from worlds_flow.agents.reading.discourse import HOLDING_VERBS
 from worlds_flow.agents.reading.generics import Mention
 from worlds_flow.agents.reading.objects import ObjectReader
+from worlds_flow.agents.reading.ordinals import OrdOcc
+from worlds_flow.agents.reading.part_picks import is_part_noun, part_of, part_pick, side_at
 from worlds_flow.agents.reading.sentence import Found, SentenceParse, mention_at, norm_relation
 from worlds_flow.agents.reading.side_picks import picks_a_side
 from worlds_flow.agents.reading.words import is_modifier_word, route_verb
@@ -166,13 +168,6 @@ def picked_member(held: Mention, later: list[str]) -> Mention:
 _INVERTED_OPENERS = ("in", "inside", "within", "on")
 
 
-# A whole's pieces named by the side they stand on ("the east wing of X", "the north part of X"),
-# of the whole's own kind, and structures that stand as parts of a building ("the northern tower
-# of X"), of their own class
-_SIDE_PIECES = {"wing", "part", "section", "half"}
-_SIDE_STRUCTURES = {"tower", "towers"}
-
-
 class NamedWholeReader(ObjectReader):
     """Reads a target sought as a part, a piece or one of the contents of a named object."""
 
@@ -182,29 +177,49 @@ class NamedWholeReader(ObjectReader):
         unread took as the target's). The part lies inside X, on that side of it: X is an
         anchor (inside, refined by the side); the target is the structure the noun names, or,
         for a piece (a wing, a part), one of X's own kind."""
+        if self._picked_part_of(sp, si):
+            return True
         toks = sp.toks
         k = 0
         while k < len(toks) and toks[k].low in V.DETERMINERS:
             k += 1
-        if k + 3 >= len(toks) or toks[k + 2].low != "of":
+        said = side_at([t.low for t in toks], k)
+        if said is None:
             return False
-        side = V.SIDE_ADJECTIVES.get(toks[k].low, toks[k].low)
-        noun = toks[k + 1].low
-        whole = mention_at(sp, k + 3)
-        if side not in V.DIRECTIONS or noun not in _SIDE_PIECES | _SIDE_STRUCTURES or \
+        side, j = said[0], k + said[1]  # the part noun's token
+        if j + 2 >= len(toks) or toks[j + 1].low != "of":
+            return False
+        noun = toks[j].low
+        whole = mention_at(sp, j + 2)
+        if not is_part_noun(noun) or \
                 whole is None or whole.kind == "pronoun" or whole.cls is None or whole.vehicle:
             return False
-        if noun in _SIDE_PIECES:
-            part = Mention(whole.start, whole.end, "generic", whole.phrase, whole.cls,
-                           whole.subtype, "the", [toks[k].low], whole.head)
-        else:
-            own = next((m for m in sp.mentions if m.start <= k + 1 < m.end), None)
-            if own is None or own.kind != "generic" or own.cls is None:
-                return False
-            part = own
+        got = part_of(noun, j, whole)
+        if got is None:
+            return False
+        part, relation = got
+        own = next((m for m in sp.mentions if m.start <= j < m.end), None)
+        if part.start == whole.start:  # a piece: one of the whole's kind, on that side
+            part.mods = [toks[k].low if said[1] == 1 else side]
+        elif own is not None and own.kind == "generic" and own.cls == part.cls:
+            part = own  # "the northern tower": the tower the words name
         self.s.target, self.s.target_sent = part, si
-        self.s.anchors.append(Found(whole, "inside"))
+        self.s.anchors.append(Found(whole, relation))
         self.s.anchors.append(Found(whole, f"{side}_of", refine=True))
+        return True
+
+    def _picked_part_of(self, sp: SentenceParse, si: int) -> bool:
+        """"the northern of the two towers of X", "the taller of X's two towers": one of X's
+        parts is sought, inside X (`part_picks`); a side word ranks the parts against each
+        other, as "the western one" picks one of a group (an ordinal from that side), not by
+        where X's middle lies; a measure word is the superlative the clause reads already."""
+        pick = part_pick(sp)
+        if pick is None:
+            return False
+        self.s.target, self.s.target_sent = pick.part, si
+        self.s.anchors.append(Found(pick.whole, pick.relation))
+        if pick.side is not None and not any(o.side == pick.side for o in sp.ordinals):
+            self.s.ordinals.append((OrdOcc(1, None, pick.side, pick.at, pick.at + 1), None))
         return True
 
     def _part_of_named(self, sp: SentenceParse, si: int) -> bool:
