@@ -33,6 +33,21 @@ _TAKING = (["take"], ["want"])
 _TAKEN_BY = {"take", "bring", "get", "lead", "guide", "fly"}
 
 
+# Participles that place a thing where it stands ("Parked on X", "Standing outside Y")
+_PLACING = {"parked", "stood", "standing", "sitting", "sat", "stopped", "waiting", "located",
+            "situated", "pulled", "left"}
+
+
+def _placing_fragment(sp: SentenceParse) -> bool:
+    """A verbless sentence opening with a participle of standing ("Parked 10 m past the bump
+    on X", "Standing outside the church") says where the object of the sentence before stands,
+    as one that opens with the relation does ("On X"); one with a verb of its own ("Parked
+    beside it is a van") places another."""
+    low = [t.low for t in sp.toks]
+    return bool(low) and low[0] in _PLACING and not any(w in _VERBS for w in low[1:]) and \
+        any(0 < r.start <= 6 for r in sp.relations)
+
+
 def as_going(lead: list[str]) -> list[str]:
     """"Take me to the one closest to X", "bring us to the biggest one": an order to be taken
     somewhere is an order to go there, read as "go to ..." (the words after it unchanged)."""
@@ -233,6 +248,8 @@ class ClauseReader:
             if "is" in low or "are" in low or "there" in low:
                 return "fronted", None
             return "target", None  # a fragment that goes on describing the target
+        if si > self.s.target_sent and _placing_fragment(sp):
+            return "target", None  # "Blue car. Parked 10 m past the bump on X": where it stands
         picked = [t.low for t in toks]
         picked = as_going(picked[group_opener_end(picked):])
         if self._picks_the_target(picked[:4]) or _goes_to_the_extreme(picked[:6]) or \

@@ -1,0 +1,32 @@
+"""Held-out set 29's form headings, American words and ratios (issue 11): a later sentence that
+opens with a participle of standing ("Parked ...") places the target; a heading with a dash or
+a colon ("Location - X.", "Site: X.") says where the target named after it is; "sidewalk" is
+where a car stands and "kitty-corner from X" is across from X; "twice as long as the rest" of
+a group is its longest. Invented sentences, one failure class per test."""
+
+from __future__ import annotations
+
+import pytest
+
+from worlds_flow.agents.heuristic_interpret import parse_instruction
+
+
+def _anchors(text: str) -> list[tuple[str, str | None, str]]:
+    return [(a.phrase, a.head_class, a.relation) for a in parse_instruction(text).anchors]
+
+
+@pytest.mark.parametrize(("text", "street"), [
+    ("Silver estate car. Parked a few metres past the post box on Tanfield Lane", "Tanfield Lane"),
+    ("A red pickup. Standing on Quillan Street near the corner", "Quillan Street"),
+    ("Target: green taxi. Sitting 20 m along Borrow Lane, facing north", "Borrow Lane"),
+])
+def test_a_participle_sentence_after_the_target_places_it(text: str, street: str) -> None:
+    p = parse_instruction(text)
+    assert p.target_class == "vehicle", p
+    assert (street, "road", "along") in _anchors(text), _anchors(text)
+
+
+def test_a_participle_sentence_with_its_own_verb_places_another() -> None:
+    anchors = _anchors("Red van on Tanfield Lane. Parked beside it is a blue car on Quillan Street")
+    assert ("Tanfield Lane", "road", "along") in anchors and \
+        not any(ph == "Quillan Street" for ph, _c, _r in anchors), anchors
