@@ -30,3 +30,31 @@ def test_a_participle_sentence_with_its_own_verb_places_another() -> None:
     anchors = _anchors("Red van on Tanfield Lane. Parked beside it is a blue car on Quillan Street")
     assert ("Tanfield Lane", "road", "along") in anchors and \
         not any(ph == "Quillan Street" for ph, _c, _r in anchors), anchors
+
+
+@pytest.mark.parametrize(("text", "cls", "place", "rel"), [
+    ("Location - Hallam Rise Allotments. The small green shed by the water butt", "building",
+     "Hallam Rise Allotments", "inside"),
+    ("Location: Hallam Rise Allotments. The small green shed by the water butt", "building",
+     "Hallam Rise Allotments", "inside"),
+    ("Location: Tarnwick Leisure Centre car park. Vehicle: red hatchback in the bays by the road",
+     "vehicle", "Tarnwick Leisure Centre", "in_parking_of"),
+])
+def test_a_location_heading_says_where_the_object_after_it_is(text: str, cls: str, place: str,
+                                                              rel: str) -> None:
+    p = parse_instruction(text)
+    assert p.target_class == cls, p
+    assert any(ph == place and r == rel for ph, _c, r in _anchors(text)), _anchors(text)
+
+
+def test_a_label_set_off_by_a_dash_is_a_field_label() -> None:
+    text = "Target - grey van. On Pellow Street by the post box"
+    assert parse_instruction(text).target_class == "vehicle"
+    anchors = _anchors(text)
+    assert ("Pellow Street", "road", "along") in anchors, anchors
+    assert not any("Target" in ph for ph, _c, _r in anchors), anchors
+
+
+def test_a_name_ending_in_a_label_word_before_a_dash_stays_a_name() -> None:
+    p = parse_instruction("The Copper Roof - the lawn of about 500 m2 beside the Oriel Cafe.")
+    assert (p.target_class, p.target_name) == ("grass", "Copper Roof"), p

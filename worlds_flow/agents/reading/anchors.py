@@ -11,6 +11,7 @@ from __future__ import annotations
 from worlds_flow.agents.reading import vocab as V
 from worlds_flow.agents.reading.attributes import names_roof
 from worlds_flow.agents.reading.generics import Mention
+from worlds_flow.agents.reading.headings import place_heading
 from worlds_flow.agents.reading.ordinals import GROUP_UNITS
 from worlds_flow.agents.reading.others import OtherSentenceReader
 from worlds_flow.agents.reading.picks import contact_pick
@@ -27,6 +28,7 @@ from worlds_flow.agents.reading.sentence import (
     types_a_ruled_out,
 )
 from worlds_flow.agents.reading.way import direction_from, walk_start, walked_before_a_turn
+from worlds_flow.agents.reading.wholes import HOLDERS
 from worlds_flow.agents.reading.words import is_modifier_word, route_verb
 
 # Verbs by which a thing stands somewhere ("a statue stands in the pool")
@@ -367,6 +369,9 @@ class AnchorReader(OtherSentenceReader):
                     continue
                 if prev == ":" and m.cls == "road" and sp.toks[0].low in V.ROAD_LABELS:
                     self._add(Found(m, "along"))  # "Street: Bridgewater Way"
+                    continue
+                if prev == ":" and m.cls in HOLDERS and place_heading(sp.toks):
+                    self._add(Found(m, "inside"))  # "Location: X Allotments": in its grounds
                     continue
                 if m.cls == "road" and m.start >= 2 and [
                         x.low for x in sp.toks[m.start - 2:m.start]] == ["end", "of"]:

@@ -5,9 +5,20 @@ context, as mentions and lower-case names do."""
 
 from __future__ import annotations
 
+import re
+from typing import TYPE_CHECKING
+
 from worlds_flow.agents.reading.discourse import LABEL_WORDS
-from worlds_flow.agents.reading.tokens import Tok
 from worlds_flow.agents.reading.words import known, name_head, object_word
+
+if TYPE_CHECKING:  # (the tokeniser reads `dashed_labels` before it makes tokens)
+    from worlds_flow.agents.reading.tokens import Tok
+
+# The labels of a form's field for where the object is ("Location:", "Where:")
+_PLACE_LABELS = {"location", "where", "place", "position"}
+# "Location - X.", "Target - blue hatchback.": one to three words at a sentence start, the last
+# a label word, then a dash set off by spaces
+_DASHED_LABEL = re.compile(r"(^|[.!?;]\s+)((?:[A-Za-z]+\s+){0,2}([A-Za-z]+))\s+[-\u2013\u2014]+\s+")
 
 
 def field_label_end(toks: list[Tok], i: int) -> int | None:
@@ -70,3 +81,31 @@ def _clause_after(toks: list[Tok], k: int) -> list[Tok]:
             break
         out.append(t)
     return out
+
+
+def dashed_labels(text: str) -> str:
+    """"Location - Rockbourne Allotments.", "Target - blue hatchback.": a form's field label set
+    off by a spaced dash is the label before a colon ("Location:"), so the heading is read as
+    one (a dash after a name, "X Park - the square by Y", describes the named place)."""
+    return _DASHED_LABEL.sub(lambda m: f"{m.group(1)}{m.group(2)}: " if _a_label(
+        m.group(2).split()) else m.group(0), text)
+
+
+def _a_label(words: list[str]) -> bool:
+    """A field's label: its last word a label word, each one before it a label word too or in
+    lower case ("Subject vehicle", "Target location"); "The Living Roof", "Elm Roof" are
+    names ending in a label word."""
+    return words[-1].lower() in LABEL_WORDS and all(
+        w.lower() in LABEL_WORDS or w.islower() and w not in ("the", "a", "an")
+        for w in words[:-1])
+
+
+def place_heading(toks: list[Tok]) -> bool:
+    """"Location: Rockbourne Allotments.", "Where: the X car park.": a sentence of a location
+    label and then a place only (no relation word before it: "Location: behind X" places the
+    target itself) heads the form: it says where the object named after it is, and names no
+    sought object of its own (`sought`, with a later sentence that names one)."""
+    if len(toks) < 3 or toks[1].low != ":" or toks[0].low not in _PLACE_LABELS:
+        return False
+    k = 3 if toks[2].low in ("the", "a", "an") else 2
+    return k < len(toks) and (toks[k].cap or object_word(toks[k].low) is not None)

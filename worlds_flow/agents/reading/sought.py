@@ -8,6 +8,7 @@ from __future__ import annotations
 from worlds_flow.agents.reading import vocab as V
 from worlds_flow.agents.reading.clauses import FRAME_START, one_with_modifiers
 from worlds_flow.agents.reading.generics import Mention
+from worlds_flow.agents.reading.headings import field_label_end, place_heading
 from worlds_flow.agents.reading.sentence import (
     Found,
     SentenceParse,
@@ -254,6 +255,8 @@ class TargetReader(NamedWholeReader):
         held_target: Mention | None = None  # the target that name gave, if it had a class
         asked: tuple[int, Mention] | None = None  # the class a question asks for
         for si, sp in enumerate(self.sp):
+            if self._heads_the_form(si):
+                continue  # "Location: X. The long shed ...": where the object after it is
             start = self._opener_end(sp)
             objs = self._relation_objects(sp)
             meet = self._meeting_point(sp)
@@ -334,6 +337,19 @@ class TargetReader(NamedWholeReader):
             self.s.target = held_target
         elif asked is not None:
             self.s.target_sent, self.s.target = asked
+
+    def _heads_the_form(self, si: int) -> bool:
+        """A location heading ("Location: X car park.", `headings.place_heading`) of places only
+        before a sentence that opens with an object of its own ("The long shed ...", "Vehicle:
+        white minibus ..."): the object is sought there, the heading says where it is."""
+        sp = self.sp[si]
+        if si + 1 >= len(self.sp) or not place_heading(sp.toks) or sp.relations or \
+                any(m.vehicle for m in sp.mentions):
+            return False
+        nxt = self.sp[si + 1]
+        k = field_label_end(nxt.toks, 0) or 0 if nxt.toks else 0
+        m = mention_at(nxt, k)
+        return m is not None and m.kind == "generic" and m.cls is not None
 
     def _said_of_nothing_else(self, sp: SentenceParse, held: tuple[int, Mention]) -> bool:
         """A fragment that restates the name held: the name's sentence states nothing of it

@@ -69,8 +69,8 @@ class Reader(AnchorReader):
             if said is not None:  # "The building is a large grey building with ...": its own
                 self.s.copula.append(said)
         for si, sp in enumerate(self.sp):
-            if si < self.s.target_sent:
-                continue
+            if si < self.s.target_sent and not self._heads_the_form(si):
+                continue  # (a location heading before it places the target: "Location: X.")
             self.anchors_of_sentence(si, sp)
             kind, _subj = self._sentence_subject(si, sp)
             frag = self.describing_fragment([x.low for x in sp.toks], mention_at(sp, 0)) \

@@ -11,6 +11,7 @@ from dataclasses import dataclass
 
 from worlds_flow.agents.reading.corrections import corrected
 from worlds_flow.agents.reading.discourse import DETERMINERS
+from worlds_flow.agents.reading.headings import dashed_labels
 from worlds_flow.agents.reading.modifiers import (
     COLOUR_WORDS,
     COMPARATIVE_WORDS,
@@ -127,6 +128,7 @@ def normalise(text: str) -> str:
     t = re.sub(r"\b([a-z]{1,3})&(?=[a-z]{1,3}\b)", "\\1\x00", t)
     t = t.replace("&", " and ").replace("\x00", "&")
     t = re.sub(r"\s*=\s*", ": ", t)  # form notation: "Target = the office block"
+    t = dashed_labels(t)  # "Location - X.": a field label set off by a dash
     t = re.sub(r"\b([Cc])ar-?(parks?)\b", r"\1ar \2", t)  # "carpark": "car park", as it is read
     # "the end of terrace house", "an end-of-terrace": a kind of house, no end of anything
     t = re.sub(r"\b(end)[\s-]+of[\s-]+(terrace)d?\b(?!\s+(?:house|home|cottage)s?\b)",
