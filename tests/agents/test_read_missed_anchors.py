@@ -24,9 +24,10 @@ def test_in_the_corner_of_one_area_is_inside_it() -> None:
 
 def test_the_pavement_of_a_named_road_is_that_road() -> None:
     assert flat_anchors("A red van parked on the pavement on Elm Road.") == [("Elm Road", "along")]
-    # Guard: with no named road the pavement is the only street said
-    assert ("pavement", "along") in flat_anchors("A red van parked on the pavement outside "
-                                                 "number 5.")
+    # Guard: with nothing else said the pavement is the only place said (beside a place,
+    # "outside number 5", it is where on the street the van stands: context in every gold
+    # that says so, optional in the others)
+    assert ("pavement", "along") in flat_anchors("A red van parked on the pavement.")
 
 
 def test_the_changing_rooms_of_a_sports_ground_are_a_building() -> None:

@@ -58,3 +58,21 @@ def test_a_label_set_off_by_a_dash_is_a_field_label() -> None:
 def test_a_name_ending_in_a_label_word_before_a_dash_stays_a_name() -> None:
     p = parse_instruction("The Copper Roof - the lawn of about 500 m2 beside the Oriel Cafe.")
     assert (p.target_class, p.target_name) == ("grass", "Copper Roof"), p
+
+
+@pytest.mark.parametrize("text", [
+    "Is that the silver sedan parked on the sidewalk across from the Harlan Bakery?",
+    "a red car parked half on the pavement outside the Olney Chapel",
+])
+def test_the_pavement_a_car_stands_on_is_no_anchor_beside_a_place(text: str) -> None:
+    anchors = _anchors(text)
+    assert len(anchors) == 1 and anchors[0][2] in ("across_from", "in_front_of"), anchors
+
+
+@pytest.mark.parametrize("text", [
+    "The white pickup kitty-corner from the Marlow Diner",
+    "The white pickup catty corner to the Marlow Diner",
+])
+def test_kitty_corner_from_a_place_is_across_from_it(text: str) -> None:
+    assert [(ph, r) for ph, _c, r in _anchors(text)] == [("Marlow Diner", "across_from")], \
+        _anchors(text)

@@ -59,6 +59,9 @@ RELATION_PHRASES: tuple[tuple[str, str], ...] = (
     # "parked ... on the same side of X (as Y)": on X's kerb by Y, along it (beside a place
     # that is no way: near it)
     ("on the same side of", "along"),
+    # the American "kitty-corner from X": diagonally across the crossing from it
+    *((f"{w}{sep}corner {p}", "across_from") for w in ("kitty", "catty", "cater")
+      for sep in ("-", " ") for p in ("from", "to")),
     ("across from", "across_from"), ("opposite of", "across_from"), ("opposite to", "across_from"),
     ("opposite", "across_from"), ("across", "across_from"),
     ("at the intersection of", "at_corner_of"), ("at the intersection with", "at_corner_of"),

@@ -66,10 +66,13 @@ def dedupe(found: list[Found]) -> list[Found]:
         return False
 
     named_road = any(f.mention.named and f.mention.cls == "road" for f in found)
+    placed = any(not _the_road(f.mention) for f in found)
     for f in found:
         m = f.mention
         if named_road and _the_road(m):
             continue  # "on the left side of the road ... on Station Road": that road, named
+        if placed and _the_road(m) and m.head in _ROAD_EDGES:
+            continue  # "parked on the sidewalk across from X": where on the street it stands
         if f.refine:
             out.append(f)
             continue
