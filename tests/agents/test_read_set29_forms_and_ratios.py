@@ -76,3 +76,20 @@ def test_the_pavement_a_car_stands_on_is_no_anchor_beside_a_place(text: str) -> 
 def test_kitty_corner_from_a_place_is_across_from_it(text: str) -> None:
     assert [(ph, r) for ph, _c, r in _anchors(text)] == [("Marlow Diner", "across_from")], \
         _anchors(text)
+
+
+@pytest.mark.parametrize(("text", "kind"), [
+    ("Of the three grey lorries at the depot it's the one about twice as long as the others",
+     "longest"),
+    ("Of the five huts by the lake, the one half as big as the rest", "smallest"),
+    ("Of the two barns its the one roughly three times the size of the other", "largest"),
+    ("Of the cottages on Pell Lane it is the one taller than all the others", "tallest"),
+])
+def test_a_ratio_against_the_rest_of_the_group_is_its_extreme(text: str, kind: str) -> None:
+    p = parse_instruction(text)
+    assert p.superlative is not None and p.superlative[0] == kind, p.superlative
+
+
+def test_a_ratio_against_a_named_object_is_no_extreme_of_the_group() -> None:
+    assert parse_instruction("The car park twice the size of the Corby Road car park"
+                             ).superlative is None

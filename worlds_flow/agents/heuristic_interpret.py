@@ -47,6 +47,7 @@ from worlds_flow.agents.reading.picks import (
     picked_number,
     picks_one,
 )
+from worlds_flow.agents.reading.ratios import extreme_against_the_rest
 from worlds_flow.agents.reading.reach import stated_reach
 from worlds_flow.agents.reading.region import region_of
 from worlds_flow.agents.reading.rementions import both_named, dedupe, phrase_key
@@ -333,7 +334,8 @@ def parse_instruction(text: str) -> Parse:
         if not compared_with_one(st):  # "the smaller building behind it (the tower)": no pick
             p.superlative = (attrs.superlative, None)
     else:
-        kind = next((k for w in st.target_clauses if (k := P.superlative_in(w))), None)
+        kind = next((k for w in st.target_clauses if (k := P.superlative_in(w))), None) or \
+            next((k for w in st.target_clauses if (k := extreme_against_the_rest(w))), None)
         if kind is None and t is not None and 0 <= st.target_sent < len(st.sentences):
             # "a bit smaller than the X car park": the smaller of the look-alikes
             kind = compared_extreme(st.sentences[st.target_sent], t)
