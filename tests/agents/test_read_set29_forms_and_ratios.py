@@ -93,3 +93,9 @@ def test_a_ratio_against_the_rest_of_the_group_is_its_extreme(text: str, kind: s
 def test_a_ratio_against_a_named_object_is_no_extreme_of_the_group() -> None:
     assert parse_instruction("The car park twice the size of the Corby Road car park"
                              ).superlative is None
+
+
+def test_a_bowling_alley_is_a_building_no_lane() -> None:
+    anchors = _anchors("The grey car in the alley behind the bowling alley on Fenn Street")
+    assert ("bowling alley", "building", "behind") in anchors, anchors
+    assert ("alley", "road", "along") in anchors, anchors  # Guard: a lone alley is a lane

@@ -147,6 +147,10 @@ COMPOUNDS: dict[tuple[str, ...], tuple[str, str | None]] = {
     # green", "two lawn bowling pitches": "lawn" before it is a modifier of the compound)
     **{(sport, head): ("pitch", "bowls") for sport in ("bowling", "bowls")
        for head in ("green", "pitch", "lawn", "rink")},
+    # tenpin bowling is played indoors: the map's leisure=bowling_alley, on its building (no
+    # back lane, which a lone "alley" is)
+    ("bowling", "alley"): ("building", "bowling_alley"),
+    ("bowling", "alleys"): ("building", "bowling_alley"),
     # the buildings of a sports ground, which people locate its pitches by
     ("changing", "room"): ("building", None), ("club", "house"): ("building", None),
     ("sports", "hall"): ("building", "sports_centre"),
