@@ -217,6 +217,9 @@ class TargetReader(NamedWholeReader):
             if r.relation in ("for",):
                 continue  # "I'm looking for a building ..."
             m = self._object_of(sp, r)
+            if m is not None and not any(x is m for x in sp.mentions):
+                continue  # "look for X Hall; ... north of the hall": the object is an earlier
+                # sentence's mention, and its token span is that sentence's, not this one's
             if m is not None:
                 objs.add(m.start)
                 # "south of the church St Olaf": the class noun before the name is that object
@@ -269,7 +272,8 @@ class TargetReader(NamedWholeReader):
             cands = [m for m in sp.mentions if m.start >= start and m.kind == "generic"
                      and m.start not in objs and not negated(sp, m) and not counted_way(sp, m)]
             cands = _past_a_count(sp, cands)
-            if self._pieces_of_named(sp, si) or not cands and self._part_of_named(sp, si):
+            if self._side_part_of(sp, si) or self._pieces_of_named(sp, si) or \
+                    not cands and self._part_of_named(sp, si):
                 return
             if not cands:
                 # a generic after "of" at the start: "A row of storage units"
