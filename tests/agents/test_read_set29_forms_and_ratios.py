@@ -99,3 +99,14 @@ def test_a_bowling_alley_is_a_building_no_lane() -> None:
     anchors = _anchors("The grey car in the alley behind the bowling alley on Fenn Street")
     assert ("bowling alley", "building", "behind") in anchors, anchors
     assert ("alley", "road", "along") in anchors, anchors  # Guard: a lone alley is a lane
+
+
+@pytest.mark.parametrize("text", [
+    "Location: behind the Carrow Library. Vehicle: red van.",
+    "Where: behind the Carrow Library. A red van with a ladder on top",
+])
+def test_a_location_heading_of_a_relation_places_the_object_after_it(text: str) -> None:
+    p = parse_instruction(text)
+    assert p.target_class == "vehicle", p
+    assert ("Carrow Library", "behind") in [(ph, r) for ph, _c, r in _anchors(text)], \
+        _anchors(text)

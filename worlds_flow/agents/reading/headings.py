@@ -117,7 +117,13 @@ def place_heading(toks: list[Tok]) -> bool:
     label and then a place only (no relation word before it: "Location: behind X" places the
     target itself) heads the form: it says where the object named after it is, and names no
     sought object of its own (`sought`, with a later sentence that names one)."""
-    if len(toks) < 3 or toks[1].low != ":" or toks[0].low not in _PLACE_LABELS:
+    if not location_label(toks):
         return False
     k = 3 if toks[2].low in ("the", "a", "an") else 2
     return k < len(toks) and (toks[k].cap or object_word(toks[k].low) is not None)
+
+
+def location_label(toks: list[Tok]) -> bool:
+    """The sentence opens with the label of a field for where the object is ("Location:",
+    "Where:"), and something follows it."""
+    return len(toks) >= 3 and toks[1].low == ":" and toks[0].low in _PLACE_LABELS

@@ -8,7 +8,7 @@ from __future__ import annotations
 from worlds_flow.agents.reading import vocab as V
 from worlds_flow.agents.reading.clauses import FRAME_START, one_with_modifiers
 from worlds_flow.agents.reading.generics import Mention
-from worlds_flow.agents.reading.headings import field_label_end, place_heading
+from worlds_flow.agents.reading.headings import field_label_end, location_label, place_heading
 from worlds_flow.agents.reading.sentence import (
     Found,
     SentenceParse,
@@ -343,12 +343,14 @@ class TargetReader(NamedWholeReader):
             self.s.target_sent, self.s.target = asked
 
     def _heads_the_form(self, si: int) -> bool:
-        """A location heading ("Location: X car park.", `headings.place_heading`) of places only
-        before a sentence that opens with an object of its own ("The long shed ...", "Vehicle:
-        white minibus ..."): the object is sought there, the heading says where it is."""
+        """A location heading ("Location: X car park.", `headings.place_heading`) of places only,
+        or of a relation right after its label ("Where: outside the X pub."), before a sentence
+        that opens with an object of its own ("The long shed ...", "Vehicle: white minibus
+        ..."): the object is sought there, the heading says where it is."""
         sp = self.sp[si]
-        if si + 1 >= len(self.sp) or not place_heading(sp.toks) or sp.relations or \
-                any(m.vehicle for m in sp.mentions):
+        placed = location_label(sp.toks) and any(r.start == 2 for r in sp.relations)
+        if si + 1 >= len(self.sp) or not (placed or place_heading(sp.toks) and not sp.relations) \
+                or any(m.vehicle for m in sp.mentions):
             return False
         nxt = self.sp[si + 1]
         k = field_label_end(nxt.toks, 0) or 0 if nxt.toks else 0
