@@ -24,7 +24,12 @@ from worlds_flow.agents.reading.target import (
     vehicle_by_cue,
 )
 from worlds_flow.agents.reading.tokens import Tok
-from worlds_flow.agents.reading.way import counted_way, opens_a_way
+from worlds_flow.agents.reading.way import (
+    counted_way,
+    opens_a_way,
+    way_of_names,
+    way_with_no_verb,
+)
 from worlds_flow.agents.reading.wholes import HOLDERS, NamedWholeReader
 from worlds_flow.agents.reading.words import object_word, route_verb
 
@@ -140,7 +145,7 @@ class TargetReader(NamedWholeReader):
                                              if self._dashed(sp, k)), None))
         if dashed:  # "X, where Y lands on the Z side - a lawn of some 700 m2 ..."
             return dashed
-        bare = _way_with_no_verb(sp)
+        bare = way_with_no_verb(sp)
         if bare:  # "Up X, then turn into Y; the little square ... is NAME"
             return bare
         # (a way kept to, "Follow X ...", is no locating opener: its clause is read below)
@@ -177,7 +182,7 @@ class TargetReader(NamedWholeReader):
                     return k + 1  # "Follow X ...; just past Y, on the east bank, is a mill"
             stop = next((k for k, t in enumerate(toks) if k > 1 and t.low in (";", ":")), None)
             if stop is not None and stop + 1 < len(toks) and not first.endswith("ing") and (
-                    any(r.start == 0 for r in sp.relations) or _way_of_names(sp, stop)):
+                    any(r.start == 0 for r in sp.relations) or way_of_names(sp, stop)):
                 # "Follow Rua X; the multi-storey car park along the street ...": the way kept
                 # to ends at its semicolon (or colon), what follows is about the sought object
                 return stop + 1
@@ -401,13 +406,6 @@ class TargetReader(NamedWholeReader):
             lead == ["there", "are"]
 
 
-def _way_of_names(sp: SentenceParse, stop: int) -> bool:
-    """"Take X and turn off into Y; the small park on it ...": a route verb's clause that names
-    only the streets of the way (no object noun of its own) tells the way, not the sought
-    object, as "Follow X;" does."""
-    return sp.toks[0].low in V.ROUTE_VERBS and _names_only_streets(sp, stop)
-
-
 def _dash_after_places(sp: SentenceParse, dash: int | None) -> int:
     """Start of what follows the first dash (before token ``dash``) after a sentence opening of
     names only, placed by a "where" clause ("X, where Y lands on the Z side - a lawn of some
@@ -437,32 +435,6 @@ def _colon_ended_place(toks: list[Tok]) -> int:
         if t.low == ":":
             return k + 1 if k > 1 and k + 1 < len(toks) else 0
     return 0
-
-
-def _names_only_streets(sp: SentenceParse, stop: int) -> bool:
-    """Whether what is said before `stop` names streets (or points back) and nothing else."""
-    said = [m for m in sp.mentions if m.start < stop]
-    return bool(said) and all(
-        m.kind == "name" and m.cls == "road" or m.kind == "pronoun" for m in said)
-
-
-# Words that open a way said with no verb ("Up X, then turn into Y;", "Along X ...")
-_WAY_WORDS = frozenset({"up", "down", "along"})
-
-
-def _way_with_no_verb(sp: SentenceParse) -> int:
-    """Start of what follows a way said with no verb of going ("Up X, then turn into Y; the
-    little square ... is NAME", "Down X and left into Y;"): like "Take X and turn off into
-    Y;", a clause of street names and a turn into the next ends at its semicolon (or colon)
-    and tells the way, not the sought object; 0 when the sentence opens otherwise."""
-    toks = sp.toks
-    if len(toks) < 4 or toks[0].low not in _WAY_WORDS:
-        return 0
-    stop = next((k for k, t in enumerate(toks) if k > 1 and t.low in (";", ":")), None)
-    if stop is None or stop + 1 >= len(toks) or \
-            not any(t.low == "into" for t in toks[2:stop]):
-        return 0
-    return stop + 1 if _names_only_streets(sp, stop) else 0
 
 
 def _thing_there(sp: SentenceParse) -> Mention | None:

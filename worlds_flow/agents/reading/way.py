@@ -235,3 +235,36 @@ def first_met(sp: SentenceParse, t: Mention) -> bool:
     """"The first marina you come to": the target is the first of its kind on the way."""
     low = [x.low for x in sp.toks]
     return "first" in t.mods and any(tuple(low[t.end:t.end + len(m)]) == m for m in _MET)
+
+
+def way_of_names(sp: SentenceParse, stop: int) -> bool:
+    """"Take X and turn off into Y; the small park on it ...": a route verb's clause that names
+    only the streets of the way (no object noun of its own) tells the way, not the sought
+    object, as "Follow X;" does."""
+    return sp.toks[0].low in V.ROUTE_VERBS and _names_only_streets(sp, stop)
+
+
+def _names_only_streets(sp: SentenceParse, stop: int) -> bool:
+    """Whether what is said before `stop` names streets (or points back) and nothing else."""
+    said = [m for m in sp.mentions if m.start < stop]
+    return bool(said) and all(
+        m.kind == "name" and m.cls == "road" or m.kind == "pronoun" for m in said)
+
+
+# Words that open a way said with no verb ("Up X, then turn into Y;", "Along X ...")
+_WAY_WORDS = frozenset({"up", "down", "along"})
+
+
+def way_with_no_verb(sp: SentenceParse) -> int:
+    """Start of what follows a way said with no verb of going ("Up X, then turn into Y; the
+    little square ... is NAME", "Down X and left into Y;"): like "Take X and turn off into
+    Y;", a clause of street names and a turn into the next ends at its semicolon (or colon)
+    and tells the way, not the sought object; 0 when the sentence opens otherwise."""
+    toks = sp.toks
+    if len(toks) < 4 or toks[0].low not in _WAY_WORDS:
+        return 0
+    stop = next((k for k, t in enumerate(toks) if k > 1 and t.low in (";", ":")), None)
+    if stop is None or stop + 1 >= len(toks) or \
+            not any(t.low == "into" for t in toks[2:stop]):
+        return 0
+    return stop + 1 if _names_only_streets(sp, stop) else 0
