@@ -31,6 +31,7 @@ from worlds_flow.agents.reading import predicated as P
 from worlds_flow.agents.reading import surfaces as S
 from worlds_flow.agents.reading import vocab as V
 from worlds_flow.agents.reading.access import access_of
+from worlds_flow.agents.reading.addresses import address_class, target_address
 from worlds_flow.agents.reading.faiths import faith_in, faith_of
 from worlds_flow.agents.reading.generics import Mention
 from worlds_flow.agents.reading.held_places import holding_verb_after, placing_the_holder
@@ -215,6 +216,10 @@ def parse_instruction(text: str) -> Parse:
     else:
         p.target_class, p.target_subtype = t.cls, t.subtype
         p.target = " ".join([*t.mods, t.head]).strip()
+        said_is = address_class(t, st.copula)
+        if said_is is not None:  # "Number 9 on X. It's the car park there": a car park
+            p.target_class, p.target_subtype = said_is.cls, said_is.subtype
+            p.target = " ".join([*said_is.mods, said_is.head]).strip()
         if t.plural and not picks_one(st):
             p.count = max(2, t.number or 2)
     vehicle = p.target_class == "vehicle"
@@ -315,6 +320,9 @@ def parse_instruction(text: str) -> Parse:
     if town is not None:  # "place de la liberation, beausoleil, on ...": the town it lies in
         st.anchors.append(Found(town, "inside"))
     found = [f for f in st.anchors if f.mention is not t and f.mention is not said]
+    number = target_address(st, t, found) if t is not None and not vehicle else None
+    if number is not None:  # "Number 9 on X", "the car park at number 9 on X"
+        p.attributes["address"] = number
     if over is not None:  # the sought object was first mentioned as a place of the vehicle
         found = [f for f in found if f.mention.named or f.mention.cls != t.cls]
         own_sent = st.sentences[st.target_sent]

@@ -9,6 +9,7 @@ from collections.abc import Sequence
 
 from worlds_flow.agents.geometric_requests import has_geometric_check, is_direction
 from worlds_flow.agents.geometry import AREA_SLACK, NEAR_M, buildings_on, check_relation
+from worlds_flow.agents.grounding.addresses import address_fact, stated_streets
 from worlds_flow.agents.grounding.kinds import (
     SUBTYPE_OPEN,
     of_kind,
@@ -227,6 +228,9 @@ def stated_facts(o: WorldObject, interp: Interpretation, grounded, sws,
     anchors, storeys, subtype, size, area. A fact met counts as ``value >= FACT_OK``; a subtype
     the map leaves open is SUBTYPE_OPEN (`facts_met`). ``ranked``: as for `relation_facts`."""
     facts = relation_facts(o, grounded, sws, ranked=ranked)
+    number = interp.attributes.get("address")
+    if number:  # "Number 9 on X": its addr:housenumber (and addr:street)
+        facts.append(("address", *address_fact(o, number, stated_streets(grounded))))
     vals = [v for _k, v, _w in facts]
     why = [w for _k, _v, w in facts]
     keys = [k for k, _v, _w in facts]

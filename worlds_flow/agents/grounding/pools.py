@@ -9,6 +9,7 @@ import shapely
 
 from worlds_flow.agents.geometric_requests import is_direction
 from worlds_flow.agents.geometry import NEAR_M, fraction_inside
+from worlds_flow.agents.grounding.addresses import addressed
 from worlds_flow.agents.grounding.facts import apart, levels_wanted, stated_contents
 from worlds_flow.agents.grounding.generic import of_structure
 from worlds_flow.agents.grounding.kinds import (
@@ -181,6 +182,8 @@ def target_pool(sws: StructuredWorldState, interp: Interpretation,
             for hit, _s in hits:
                 if hit.id not in {x.id for x in objs}:
                     pool.setdefault(hit.id, hit)
+    for hit in addressed(sws, interp, grounded, turns):  # "Number 9 on X", whatever its class
+        pool.setdefault(hit.id, hit)
     if not pool and storeys is not None:
         # "The 13-storey tower in the centre": with nothing placing it, the storey count is the
         # fact that finds it; every object of the class with that count, wherever it stands

@@ -203,11 +203,15 @@ def abbreviated_street_at(toks: list[Tok], i: int) -> bool:
     return ow is not None and ow[0] != "vehicle" or not known(w)
 
 
+# The words a street number is written after ("number 14", "No. 22", "Nr 5")
+HOUSE_NUMBER_WORDS = frozenset({"number", "no.", "no", "nr"})
+
+
 def house_number_at(toks: list[Tok], i: int) -> bool:
     """"outside number 14", "No. 22": an address names a building (a generic one: the map
     seldom has the number), unless a vehicle follows ("the number 9 bus") or an object noun
     comes before ("pad number 4", "court no. 2": the number of that object, `numbered_member`)."""
-    if toks[i].low not in ("number", "no.", "no", "nr") or i + 1 >= len(toks) or \
+    if toks[i].low not in HOUSE_NUMBER_WORDS or i + 1 >= len(toks) or \
             not toks[i + 1].low.isdigit():
         return False
     if i > 0 and not toks[i - 1].punct and object_word(toks[i - 1].low) is not None:

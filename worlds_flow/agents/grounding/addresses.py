@@ -1,0 +1,67 @@
+"""A street number as a map fact (issue 11): "Number 9 on X" is the object whose addr:housenumber
+holds 9 and whose addr:street (where mapped) is the street the words put it on. The map seldom
+numbers every house, so a candidate with no number mapped is left open; one numbered otherwise,
+or on another street, is not the target. The object so addressed joins the candidates whatever
+its class ("Number 9 on X": the number, not the class noun, says which)."""
+
+from __future__ import annotations
+
+import re
+
+from worlds_flow.records import Interpretation
+from worlds_flow.sws.model import WorldObject
+from worlds_flow.sws.names import normalize_name
+from worlds_flow.sws.state import StructuredWorldState
+
+# A number the map leaves open: neither met nor failed (`facts.UNKNOWN_FACT`)
+NUMBER_OPEN = 0.35
+_RANGE = re.compile(r"(\d+)\s*[-–]\s*(\d+)")
+
+
+def mapped_numbers(value: str) -> set[str]:
+    """The street numbers one addr:housenumber holds: "9", "9;11", "9, 11", "7-11" (a range
+    spans its numbers), lower case ("9a")."""
+    out: set[str] = set()
+    for part in re.split(r"[;,]", value):
+        p = part.strip().lower()
+        r = _RANGE.fullmatch(p)
+        if r is not None and int(r.group(2)) - int(r.group(1)) <= 50:
+            out.update(str(n) for n in range(int(r.group(1)), int(r.group(2)) + 1))
+        elif p:
+            out.add(p)
+    return out
+
+
+def stated_streets(grounded) -> set[str]:
+    """The normalised names of the named streets the words put the target on (its address's
+    street, when the map gives one)."""
+    return {normalize_name(o.name) for a, objs in grounded if a.named for o in objs
+            if o.cls == "road" and o.name}
+
+
+def address_fact(o: WorldObject, number: str, streets: set[str]) -> tuple[float, str]:
+    """1 when the object's address is the number (on a stated street, where its address names
+    one), 0 when it is another, NUMBER_OPEN when the map gives it no number."""
+    have = o.names.get("addr:housenumber")
+    if not have:
+        return NUMBER_OPEN, f"no street number mapped ({number} asked)"
+    if number.lower() not in mapped_numbers(have):
+        return 0.0, f"its street number is {have} ({number} asked)"
+    street = o.names.get("addr:street")
+    if street and streets and normalize_name(street) not in streets:
+        return 0.0, f"number {have} of {street}, another street"
+    return 1.0, f"its address is number {have}" + (f" {street}" if street else "")
+
+
+def addressed(sws: StructuredWorldState, interp: Interpretation, grounded,
+              turns: list[int]) -> list[WorldObject]:
+    """The objects at the stated address (its number on a stated street), whatever their class:
+    they join the target's candidates."""
+    number = interp.attributes.get("address")
+    streets = stated_streets(grounded)
+    if not number or not streets:
+        return []
+    turns[0] += 1
+    return [o for o in sws.objects() if o.names.get("addr:housenumber")
+            and address_fact(o, number, streets)[0] >= 1.0
+            and normalize_name(o.names.get("addr:street", "")) in streets]

@@ -1,0 +1,56 @@
+"""A street number the words give the target (issue 11): "Number 9 on X. It's the multi-storey
+car park there", "No. 12 X Street", "the car park at number 9 on X". The number and its street
+are a map fact (addr:housenumber, addr:street) of the object at that address, whatever its
+class: the address stands for the target ("Number 9" is no class of its own, so the class a
+later "it's the car park" gives is the target's), and the street after it is the one it stands
+along."""
+
+from __future__ import annotations
+
+from worlds_flow.agents.reading.generics import Mention
+from worlds_flow.agents.reading.sentence import Found, Structure
+from worlds_flow.agents.reading.streets import HOUSE_NUMBER_WORDS
+
+
+def is_address(m: Mention | None) -> bool:
+    """A mention that is only a street number ("Number 9", "No. 12"): `streets.house_number_at`."""
+    return m is not None and m.kind == "generic" and m.head in HOUSE_NUMBER_WORDS
+
+
+def _number_of(m: Mention) -> str:
+    return m.phrase.split()[-1].lower()
+
+
+def address_class(t: Mention, copula: list[Mention]) -> Mention | None:
+    """What an address target is, as a later copula says it ("Number 9 on X. It's the car
+    park there"): the first copula mention of a map class, else None."""
+    if not is_address(t):
+        return None
+    return next((m for m in copula if m.kind == "generic" and m.cls not in (None, "vehicle")),
+                None)
+
+
+def target_address(st: Structure, t: Mention, found: list[Found]) -> str | None:
+    """The street number of the target: its own mention is the address ("Number 9 on X"), or
+    the target stands "at" one ("the car park at number 9 on X": that anchor is the target's
+    address, dropped from ``found`` in place). A street named right after the address ("No. 12
+    X Street") is the street it stands along (its relation set so in ``found``)."""
+    sp = st.sentences[st.target_sent] if 0 <= st.target_sent < len(st.sentences) else None
+    if sp is None:
+        return None
+    addr = t if is_address(t) and any(m is t for m in sp.mentions) else None
+    if addr is None:
+        at = next((f for f in found if is_address(f.mention) and f.relation == "near"
+                   and any(m is f.mention for m in sp.mentions)
+                   and f.mention.start >= 1 and sp.toks[f.mention.start - 1].low == "at"
+                   and f.mention.start - 1 == t.end), None)
+        if at is None:
+            return None
+        found.remove(at)
+        addr = at.mention
+    for f in found:
+        m = f.mention
+        if m.named and f.relation == "near" and m.start == addr.end and \
+                any(x is m for x in sp.mentions) and m.cls == "road":
+            f.relation = "along"  # "No. 12 X Street": the street it stands on
+    return _number_of(addr)
