@@ -38,6 +38,21 @@ def typo_budget(norm: str) -> int:
     return 1 if n <= 8 else (2 if n <= 16 else 3)
 
 
+# Ways of writing "Saint" before a name, by language and abbreviation ("St John", "Sankt
+# Johann", "Skt. Peter", "Sint Jan", "Sainte Anne"): one word for the comparison. Never the
+# name's last word, where "St" is a street ("Elm St").
+_SAINT_FORMS = {"saint": "st", "sankt": "st", "skt": "st", "sint": "st", "st": "st",
+                "sainte": "ste", "ste": "ste"}
+
+
+def saint_folded(norm: str) -> str:
+    """The normalised name with its saint written one way ("sankt johann nepomuk" -> "st johann
+    nepomuk"): a name written in English or abbreviated is the same name."""
+    words = norm.split()
+    return " ".join(_SAINT_FORMS.get(w, w) if k < len(words) - 1 else w
+                    for k, w in enumerate(words))
+
+
 def phrase_forms(phrase: str) -> set[str]:
     """The normalised phrase, also without a leading article ("the Ateneum")."""
     q = normalize_name(phrase)
@@ -146,17 +161,24 @@ def name_match(sws: StructuredWorldState, phrase: str,
             return exact
     if all(street_words_only(f) for f in forms):
         return []  # "Rue", "Avenue": a word of hundreds of street names names none of them
+    # The same name with its saint written otherwise ("Saint Peter" for "St. Peter")
+    folded = {saint_folded(f) for f in forms | bare}
+    same = [(o, 1.0) for o, _s in hits if any(saint_folded(n) in folded for n, _w in own_names(o))]
+    if same:
+        return same
     scored = [(o, own_name_score(forms, o)) for o, _s in hits]
     good = [(o, s) for o, s in scored if s >= NAME_MIN_SCORE]
     if good:
         return sorted(good, key=lambda t: (-t[1], t[0].id))
-    q = max(forms, key=len)
+    # Within the typo budget of the phrase as written, or without its class noun ("St John
+    # Nepomuk church" is Sankt Johann Nepomuk: the saint folded, "John" two edits off "Johann")
+    qs = sorted({saint_folded(max(forms, key=len))} | {saint_folded(b) for b in bare})
     near = []
     for o, _s in hits:
-        d = min((edit_distance(q, n) for n, _w in own_names(o) if not numbers_differ(q, n)),
-                default=99)
-        if d <= typo_budget(q):
-            near.append((o, NAME_MIN_SCORE + 0.05 * (typo_budget(q) - d)))
+        slack = max((typo_budget(q) - edit_distance(q, saint_folded(n)) for q in qs
+                     for n, _w in own_names(o) if not numbers_differ(q, n)), default=-1)
+        if slack >= 0:
+            near.append((o, NAME_MIN_SCORE + 0.05 * slack))
     if near:
         return near
     # Nothing is named so: objects whose address is the phrase (find's 0.85 address weight).
