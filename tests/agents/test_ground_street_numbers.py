@@ -78,3 +78,13 @@ def test_mapped_numbers_read_lists_and_ranges() -> None:
     assert mapped_numbers("9;11") == {"9", "11"}
     assert mapped_numbers("7-11") == {"7", "8", "9", "10", "11"}
     assert mapped_numbers("12A") == {"12a"}
+
+
+def test_the_number_written_after_the_street() -> None:
+    interp, _p = interpret("The car park at Quillgate Road 7.")
+    assert interp.attributes.get("address") == "7"
+    assert [(a.phrase, a.relation) for a in interp.anchors] == [("Quillgate Road", "along")]
+    assert _top("Quillgate Road 7, the multi-storey car park.")[0] == CAR_PARK
+    # a name with a number that is no street is no address
+    interp, _p = interpret("The car park next to Platform 9.")
+    assert "address" not in interp.attributes

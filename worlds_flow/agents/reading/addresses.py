@@ -7,9 +7,15 @@ along."""
 
 from __future__ import annotations
 
+import re
+from dataclasses import replace
+
 from worlds_flow.agents.reading.generics import Mention
+from worlds_flow.agents.reading.name_heads import ROAD_HEADS
 from worlds_flow.agents.reading.sentence import Found, Structure
-from worlds_flow.agents.reading.streets import HOUSE_NUMBER_WORDS
+from worlds_flow.agents.reading.streets import HOUSE_NUMBER_WORDS, is_street_name
+
+_NUMBER = re.compile(r"\d+[a-z]?")
 
 
 def is_address(m: Mention | None) -> bool:
@@ -38,6 +44,9 @@ def target_address(st: Structure, t: Mention, found: list[Found]) -> str | None:
     sp = st.sentences[st.target_sent] if 0 <= st.target_sent < len(st.sentences) else None
     if sp is None:
         return None
+    numbered = _street_then_number(found)
+    if numbered is not None:
+        return numbered
     addr = t if is_address(t) and any(m is t for m in sp.mentions) else None
     if addr is None:
         at = next((f for f in found if is_address(f.mention) and f.relation == "near"
@@ -54,3 +63,23 @@ def target_address(st: Structure, t: Mention, found: list[Found]) -> str | None:
                 any(x is m for x in sp.mentions) and m.cls == "road":
             f.relation = "along"  # "No. 12 X Street": the street it stands on
     return _number_of(addr)
+
+
+def _street_then_number(found: list[Found]) -> str | None:
+    """"the car park at Hochbrückenstraße 9", "Elm Road 12, the cafe": a street name with its
+    number after it, where the target is (near or along it), is the target's address; the
+    anchor becomes the street alone, along which it stands (replaced in ``found``). Only a
+    name whose words before the number say it is a street ("Platform 9" is no address)."""
+    for k, f in enumerate(found):
+        m = f.mention
+        words = m.phrase.split()
+        if not m.named or f.relation not in ("near", "along") or len(words) < 2 or \
+                not _NUMBER.fullmatch(words[-1].lower()):
+            continue
+        street = [w.lower() for w in words[:-1]]
+        if not (is_street_name(street) or street[-1].rstrip(".") in ROAD_HEADS):
+            continue
+        found[k] = replace(f, relation="along", mention=replace(
+            m, end=m.end - 1, phrase=" ".join(words[:-1]), cls="road", subtype=None))
+        return words[-1].lower()
+    return None
