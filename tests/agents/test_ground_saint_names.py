@@ -52,3 +52,16 @@ def test_a_street_abbreviation_at_the_end_is_no_saint() -> None:
     assert saint_folded("sankt johann nepomuk") == "st johann nepomuk"
     assert saint_folded("saint peter") == saint_folded("skt peter") == "st peter"
     assert saint_folded("elm saint") == "elm saint"
+
+
+def test_a_class_noun_dropped_leaves_no_other_word_within_the_typo_budget() -> None:
+    objs = [
+        tagged("osm:way/1", box(0, 0, 60, 60), classify_area, building="hotel",
+               name="Corvala Bay"),
+        tagged("osm:way/2", box(200, 0, 210, 10), classify_area, building="hotel",
+               name="Corvala Beach Hotel"),
+    ]
+    sws = world(objs, "corvala01", origin=(43.74, 7.43))
+    # "corvala bay hotel" is 3 edits off "corvala beach hotel" (budget 3), but "bay" is no
+    # variant of "beach": no typo match, so the name's shorter forms decide (`anchors`)
+    assert name_match(sws, "Corvala Bay hotel building", [0]) == []

@@ -53,6 +53,13 @@ def saint_folded(norm: str) -> str:
                     for k, w in enumerate(words))
 
 
+def word_variants(q: str, n: str) -> bool:
+    """As many words, each the same or a variant of it that keeps its first three letters
+    ("john" / "johann"), not another word ("bay" / "beach")."""
+    a, b = q.split(), n.split()
+    return len(a) == len(b) and all(x == y or x[:3] == y[:3] for x, y in zip(a, b, strict=True))
+
+
 def phrase_forms(phrase: str) -> set[str]:
     """The normalised phrase, also without a leading article ("the Ateneum")."""
     q = normalize_name(phrase)
@@ -170,13 +177,16 @@ def name_match(sws: StructuredWorldState, phrase: str,
     good = [(o, s) for o, s in scored if s >= NAME_MIN_SCORE]
     if good:
         return sorted(good, key=lambda t: (-t[1], t[0].id))
-    # Within the typo budget of the phrase as written, or without its class noun ("St John
-    # Nepomuk church" is Sankt Johann Nepomuk: the saint folded, "John" two edits off "Johann")
-    qs = sorted({saint_folded(max(forms, key=len))} | {saint_folded(b) for b in bare})
+    # Within the typo budget of the phrase as written, or without its class noun, word for
+    # word ("St John Nepomuk church" is Sankt Johann Nepomuk: the saint folded, "John" two
+    # edits off "Johann"; "Monte Carlo Bay hotel" is no Monte Carlo Beach Hotel)
+    whole = saint_folded(max(forms, key=len))
+    qs = [(whole, False)] + [(saint_folded(b), True) for b in sorted(bare)]
     near = []
     for o, _s in hits:
-        slack = max((typo_budget(q) - edit_distance(q, saint_folded(n)) for q in qs
-                     for n, _w in own_names(o) if not numbers_differ(q, n)), default=-1)
+        slack = max((typo_budget(q) - edit_distance(q, saint_folded(n)) for q, by_word in qs
+                     for n, _w in own_names(o) if not numbers_differ(q, n)
+                     and (not by_word or word_variants(q, saint_folded(n)))), default=-1)
         if slack >= 0:
             near.append((o, NAME_MIN_SCORE + 0.05 * slack))
     if near:
