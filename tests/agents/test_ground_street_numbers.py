@@ -88,3 +88,16 @@ def test_the_number_written_after_the_street() -> None:
     # a name with a number that is no street is no address
     interp, _p = interpret("The car park next to Platform 9.")
     assert "address" not in interp.attributes
+
+
+def test_an_anchor_that_is_a_street_number_is_the_object_numbered_so() -> None:
+    sws = _map()
+    garages = [tagged("osm:way/30", box(20, 16, 30, 24), classify_area, building="garage"),
+               tagged("osm:way/31", box(66, 16, 76, 24), classify_area, building="garage")]
+    sws = world([*sws.objects(), *garages], "quillgate02", origin=(48.14, 11.58))
+    text = "The garage beside number 5 on Quillgate Road."
+    interp, parse = interpret(text)
+    g = ground(interp, parse, sws, seed=0, instruction=text)
+    number = next(a for a in g.anchors if a.phrase == "number 5")
+    assert number.object_ids[0] == "osm:way/11", number
+    assert g.candidates[0].object_id == "osm:way/31", g.candidates

@@ -21,6 +21,7 @@ import re
 from dataclasses import dataclass, field, replace
 
 from worlds_flow.agents.geometric_requests import is_direction
+from worlds_flow.agents.grounding.addresses import address_anchor
 from worlds_flow.agents.grounding.anchors import (
     bracketed_aliases,
     by_the_other_places,
@@ -186,6 +187,8 @@ def ground(
         taken = [o.id for p, objs in g.anchor_objects.items() for o in objs
                  if p != a.phrase and p not in said_with and o.id not in own]
         objs = (_capitalised(sws, a, instruction, rng, turns)
+                or address_anchor(sws, a.phrase, [(b, g.anchor_objects[b.phrase]) for b in named
+                                                  if b.phrase in g.anchor_objects], turns)
                 or resolve_generic(sws, a, [*resolved, *pair], turns, radius_m, taken,
                                    interp)
                 or distinct(unnamed.get(a.phrase, []), taken)

@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import re
 
+from worlds_flow.agents.reading.streets import HOUSE_NUMBER_WORDS
 from worlds_flow.records import Interpretation
 from worlds_flow.sws.model import WorldObject
 from worlds_flow.sws.names import normalize_name
@@ -16,6 +17,7 @@ from worlds_flow.sws.state import StructuredWorldState
 # A number the map leaves open: neither met nor failed (`facts.UNKNOWN_FACT`)
 NUMBER_OPEN = 0.35
 _RANGE = re.compile(r"(\d+)\s*[-–]\s*(\d+)")
+_NUMBER = re.compile(r"\d+[a-z]?")
 
 
 def mapped_numbers(value: str) -> set[str]:
@@ -58,8 +60,25 @@ def addressed(sws: StructuredWorldState, interp: Interpretation, grounded,
     """The objects at the stated address (its number on a stated street), whatever their class:
     they join the target's candidates."""
     number = interp.attributes.get("address")
-    streets = stated_streets(grounded)
-    if not number or not streets:
+    return at_number(sws, number, stated_streets(grounded), turns) if number else []
+
+
+def address_anchor(sws: StructuredWorldState, phrase: str, grounded,
+                   turns: list[int]) -> list[WorldObject]:
+    """The object an anchor that is a street number stands for ("the garage beside number 5
+    on X": the one numbered 5 on X), on the named streets of ``grounded``; none where the
+    phrase is no street number or nothing is mapped at it (the nearest buildings decide)."""
+    words = phrase.lower().split()
+    if len(words) != 2 or words[0] not in HOUSE_NUMBER_WORDS or \
+            not _NUMBER.fullmatch(words[1]):
+        return []
+    return at_number(sws, words[1], stated_streets(grounded), turns)
+
+
+def at_number(sws: StructuredWorldState, number: str, streets: set[str],
+              turns: list[int]) -> list[WorldObject]:
+    """The objects whose address is ``number`` on one of ``streets``."""
+    if not streets:
         return []
     turns[0] += 1
     return [o for o in sws.objects() if o.names.get("addr:housenumber")
