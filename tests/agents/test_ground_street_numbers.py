@@ -101,3 +101,11 @@ def test_an_anchor_that_is_a_street_number_is_the_object_numbered_so() -> None:
     number = next(a for a in g.anchors if a.phrase == "number 5")
     assert number.object_ids[0] == "osm:way/11", number
     assert g.candidates[0].object_id == "osm:way/31", g.candidates
+
+
+def test_a_street_number_set_off_after_the_target_is_its_own() -> None:
+    interp, _p = interpret("Quillgate Road has two car parks. The one by the tall building, "
+                           "number 7.")
+    assert interp.attributes.get("address") == "7"
+    interp, _p = interpret("The car park by number 7, with a red roof.")
+    assert "address" not in interp.attributes

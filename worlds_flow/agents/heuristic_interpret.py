@@ -31,7 +31,11 @@ from worlds_flow.agents.reading import predicated as P
 from worlds_flow.agents.reading import surfaces as S
 from worlds_flow.agents.reading import vocab as V
 from worlds_flow.agents.reading.access import access_of
-from worlds_flow.agents.reading.addresses import address_class, target_address
+from worlds_flow.agents.reading.addresses import (
+    address_class,
+    afterthought_number,
+    target_address,
+)
 from worlds_flow.agents.reading.faiths import faith_in, faith_of
 from worlds_flow.agents.reading.generics import Mention
 from worlds_flow.agents.reading.held_places import holding_verb_after, placing_the_holder
@@ -320,7 +324,8 @@ def parse_instruction(text: str) -> Parse:
     if town is not None:  # "place de la liberation, beausoleil, on ...": the town it lies in
         st.anchors.append(Found(town, "inside"))
     found = [f for f in st.anchors if f.mention is not t and f.mention is not said]
-    number = target_address(st, t, found) if t is not None and not vehicle else None
+    number = (target_address(st, t, found) or afterthought_number(st.target_clauses)) \
+        if t is not None and not vehicle else None
     if number is not None:  # "Number 9 on X", "the car park at number 9 on X"
         p.attributes["address"] = number
     if over is not None:  # the sought object was first mentioned as a place of the vehicle

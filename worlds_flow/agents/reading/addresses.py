@@ -83,3 +83,19 @@ def _street_then_number(found: list[Found]) -> str | None:
             m, end=m.end - 1, phrase=" ".join(words[:-1]), cls="road", subtype=None))
         return words[-1].lower()
     return None
+
+
+_CLAUSE_ENDS = {".", "!", "?", ";"}
+
+
+def afterthought_number(clauses: list[list[str]]) -> str | None:
+    """"The one right by the theatre, number 38.": a street number set off at the end of a
+    clause about the target, with nothing after it, is the target's own (the number of a
+    place it is by would be said with that place: "by number 38")."""
+    for words in clauses:
+        for i, w in enumerate(words[:-2]):
+            if w == "," and words[i + 1] in HOUSE_NUMBER_WORDS and \
+                    _NUMBER.fullmatch(words[i + 2]) and (
+                        i + 3 == len(words) or words[i + 3] in _CLAUSE_ENDS):
+                return words[i + 2]
+    return None
