@@ -38,6 +38,28 @@ def typo_budget(norm: str) -> int:
     return 1 if n <= 8 else (2 if n <= 16 else 3)
 
 
+# Ways of writing "Saint" before a name, by language and abbreviation ("St John", "Sankt
+# Johann", "Skt. Peter", "Sint Jan", "Sainte Anne"): one word for the comparison. Never the
+# name's last word, where "St" is a street ("Elm St").
+_SAINT_FORMS = {"saint": "st", "sankt": "st", "skt": "st", "sint": "st", "st": "st",
+                "sainte": "ste", "ste": "ste"}
+
+
+def saint_folded(norm: str) -> str:
+    """The normalised name with its saint written one way ("sankt johann nepomuk" -> "st johann
+    nepomuk"): a name written in English or abbreviated is the same name."""
+    words = norm.split()
+    return " ".join(_SAINT_FORMS.get(w, w) if k < len(words) - 1 else w
+                    for k, w in enumerate(words))
+
+
+def word_variants(q: str, n: str) -> bool:
+    """As many words, each the same or a variant of it that keeps its first three letters
+    ("john" / "johann"), not another word ("bay" / "beach")."""
+    a, b = q.split(), n.split()
+    return len(a) == len(b) and all(x == y or x[:3] == y[:3] for x, y in zip(a, b, strict=True))
+
+
 def phrase_forms(phrase: str) -> set[str]:
     """The normalised phrase, also without a leading article ("the Ateneum")."""
     q = normalize_name(phrase)
@@ -146,17 +168,27 @@ def name_match(sws: StructuredWorldState, phrase: str,
             return exact
     if all(street_words_only(f) for f in forms):
         return []  # "Rue", "Avenue": a word of hundreds of street names names none of them
+    # The same name with its saint written otherwise ("Saint Peter" for "St. Peter")
+    folded = {saint_folded(f) for f in forms | bare}
+    same = [(o, 1.0) for o, _s in hits if any(saint_folded(n) in folded for n, _w in own_names(o))]
+    if same:
+        return same
     scored = [(o, own_name_score(forms, o)) for o, _s in hits]
     good = [(o, s) for o, s in scored if s >= NAME_MIN_SCORE]
     if good:
         return sorted(good, key=lambda t: (-t[1], t[0].id))
-    q = max(forms, key=len)
+    # Within the typo budget of the phrase as written, or without its class noun, word for
+    # word ("St John Nepomuk church" is Sankt Johann Nepomuk: the saint folded, "John" two
+    # edits off "Johann"; "Monte Carlo Bay hotel" is no Monte Carlo Beach Hotel)
+    whole = saint_folded(max(forms, key=len))
+    qs = [(whole, False)] + [(saint_folded(b), True) for b in sorted(bare)]
     near = []
     for o, _s in hits:
-        d = min((edit_distance(q, n) for n, _w in own_names(o) if not numbers_differ(q, n)),
-                default=99)
-        if d <= typo_budget(q):
-            near.append((o, NAME_MIN_SCORE + 0.05 * (typo_budget(q) - d)))
+        slack = max((typo_budget(q) - edit_distance(q, saint_folded(n)) for q, by_word in qs
+                     for n, _w in own_names(o) if not numbers_differ(q, n)
+                     and (not by_word or word_variants(q, saint_folded(n)))), default=-1)
+        if slack >= 0:
+            near.append((o, NAME_MIN_SCORE + 0.05 * slack))
     if near:
         return near
     # Nothing is named so: objects whose address is the phrase (find's 0.85 address weight).
