@@ -64,6 +64,7 @@ POR6 = BENCH / "episodes" / "porto_centre-unseen-v6.json"
 HEL7 = BENCH / "episodes" / "helsinki_centre-unseen-v7.json"
 VAN8 = BENCH / "episodes" / "vancouver-unseen-v8.json"
 MUN7 = BENCH / "episodes" / "munich_altstadt-unseen-v7.json"
+MON6 = BENCH / "episodes" / "monaco-unseen-v6.json"
 # Each hand-written set: its map and the fewest missions it holds.
 SETS = {V2: ("london_city", 20), V3: ("london_city", 20), VAN1: ("vancouver", 15),
         MON1: ("monaco", 12), VAN2: ("vancouver", 15), MON2: ("monaco", 12),
@@ -86,7 +87,8 @@ SETS = {V2: ("london_city", 20), V3: ("london_city", 20), VAN1: ("vancouver", 15
         V14: ("london_city", 20), HEL6: ("helsinki_centre", 15),
         MUN6: ("munich_altstadt", 20), MON5: ("monaco", 15),
         POR6: ("porto_centre", 20), HEL7: ("helsinki_centre", 15),
-        VAN8: ("vancouver", 20), MUN7: ("munich_altstadt", 15)}
+        VAN8: ("vancouver", 20), MUN7: ("munich_altstadt", 15),
+        MON6: ("monaco", 20)}
 SET_IDS = ["v2", "v3", "vancouver-v1", "monaco-v1", "vancouver-v2", "monaco-v2", "v4",
            "vancouver-v3", "v5", "munich-v1", "helsinki-v1", "porto-v1", "v6",
            "vancouver-v4", "munich-v2", "helsinki-v2", "v7", "porto-v2",
@@ -95,7 +97,7 @@ SET_IDS = ["v2", "v3", "vancouver-v1", "monaco-v1", "vancouver-v2", "monaco-v2",
            "vancouver-v6", "monaco-v4", "v12", "porto-v4",
            "munich-v5", "helsinki-v5", "vancouver-v7", "v13", "porto-v5", "v14",
            "helsinki-v6", "munich-v6", "monaco-v5", "porto-v6", "helsinki-v7",
-           "vancouver-v8", "munich-v7"]
+           "vancouver-v8", "munich-v7", "monaco-v6"]
 _COLOUR = re.compile(r"\b(red|blue|grey|gray|white|brown|green|black|yellow|orange|beige|silver)\b")
 
 
@@ -138,7 +140,8 @@ def test_unseen_sets_reuse_no_target() -> None:
         "london_city-unseen-v14.json", "helsinki_centre-unseen-v6.json",
         "munich_altstadt-unseen-v6.json", "monaco-unseen-v5.json",
         "porto_centre-unseen-v6.json", "helsinki_centre-unseen-v7.json",
-        "vancouver-unseen-v8.json", "munich_altstadt-unseen-v7.json")]
+        "vancouver-unseen-v8.json", "munich_altstadt-unseen-v7.json",
+        "monaco-unseen-v6.json")]
     older: set[str | None] = set()
     for s in sets:
         ids = [e.target_id for e in s.episodes]
@@ -168,7 +171,8 @@ def test_unseen_configs_use_the_protocol_budget() -> None:
                  "london-unseen-v14.yaml", "helsinki-unseen-v6.yaml",
                  "munich-unseen-v6.yaml", "monaco-unseen-v5.yaml",
                  "porto-unseen-v6.yaml", "helsinki-unseen-v7.yaml",
-                 "vancouver-unseen-v8.yaml", "munich-unseen-v7.yaml"):
+                 "vancouver-unseen-v8.yaml", "munich-unseen-v7.yaml",
+                 "monaco-unseen-v6.yaml"):
         cfg, _ = load_bench_config(BENCH / name)
         assert cfg.budgets == (200,), name
         assert cfg.mission["contract"]["action_budget"] == 200, name
