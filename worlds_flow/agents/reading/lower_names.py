@@ -142,6 +142,7 @@ class LowerNames(GenericPhrases):
                     self._outside_vocabulary(toks[j + 1].low) and "between" not in between:
                 j += 1  # "the fox and hounds": the word after "and" is the name's too
         done = j >= len(toks) or toks[j].punct or self.rel_start(j) or (
+            self._terse_names(i) and self._class_word_ends_item(j)) or (
             toks[i - 1].low == "the" and _lot_noun_at(toks, j)
             and not any(t.low in _LOT_KINDS for t in toks[i:j]))
         return j if j > i and done else None
@@ -151,8 +152,38 @@ class LowerNames(GenericPhrases):
         no word of the vocabulary in it, opens a name at its start and after each comma (the
         first the target's own, the rest its places: grounding keeps those the map names)."""
         toks = self.toks
-        return (i == 0 or toks[i - 1].low == ",") and all(
-            t.punct and t.low in (",", ".") or self._outside_vocabulary(t.low) for t in toks)
+        if not (i == 0 or toks[i - 1].low == ","):
+            return False
+        k = 0
+        while k < len(toks):
+            end = next((x for x in range(k, len(toks)) if toks[x].low in (",", ".")), len(toks))
+            if not self._terse_item(k, end):
+                return False
+            k = end + 1
+        return True
+
+    def _terse_item(self, a: int, b: int) -> bool:
+        """One comma's item of a terse label: names only ("fischbrunnen"), a name then the
+        class word of what it names ("malizia statue, place du palais": the statue named
+        Malizia, as "Malizia statue" is), or a lower-case name led by a class word of another
+        language ("place du palais", `streets.lower_leading_name_end`)."""
+        toks = self.toks
+        if a == b:
+            return b == len(toks) or toks[b].low == "."
+        words = [t.low for t in toks[a:b]]
+        if all(self._outside_vocabulary(w) for w in words):
+            return True
+        if len(words) >= 2 and all(self._outside_vocabulary(w) for w in words[:-1]) and \
+                self._class_word_ends_item(b - 1):
+            return True
+        return lower_leading_name_end(toks, a) == b
+
+    def _class_word_ends_item(self, j: int) -> bool:
+        """Token ``j`` is an object's class word that ends its comma's item ("statue" in
+        "malizia statue, ...")."""
+        toks = self.toks
+        return j < len(toks) and object_word(toks[j].low) is not None and (
+            j + 1 == len(toks) or toks[j + 1].low in (",", "."))
 
     @staticmethod
     def _outside_vocabulary(w: str) -> bool:
