@@ -34,6 +34,7 @@ COMMON = {
     "both", "either", "each", "every", "all", "some", "any", "one", "ones", "two", "three",
     "first", "second", "third", "last", "final", "far", "close", "up", "down", "off", "out",
     "into", "onto", "over", "under", "above", "below", "along", "around", "toward", "towards",
+    "through",
     "when", "where", "while", "if", "then", "than", "as", "so", "but", "because", "like",
     "looks", "look", "visible", "seen", "named", "called", "entrance", "opposite", "part",
     "section", "area", "type", "kind", "identically", "colored", "coloured", "color", "colour",

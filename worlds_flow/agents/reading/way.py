@@ -244,27 +244,43 @@ def way_of_names(sp: SentenceParse, stop: int) -> bool:
     return sp.toks[0].low in V.ROUTE_VERBS and _names_only_streets(sp, stop)
 
 
-def _names_only_streets(sp: SentenceParse, stop: int) -> bool:
-    """Whether what is said before `stop` names streets (or points back) and nothing else."""
-    said = [m for m in sp.mentions if m.start < stop]
+def _names_only_streets(sp: SentenceParse, stop: int, start: int = 0) -> bool:
+    """Whether what is said from `start` to `stop` names streets (or points back) and nothing
+    else."""
+    said = [m for m in sp.mentions if start <= m.start < stop]
     return bool(said) and all(
         m.kind == "name" and m.cls == "road" or m.kind == "pronoun" for m in said)
 
 
 # Words that open a way said with no verb ("Up X, then turn into Y;", "Along X ...")
 _WAY_WORDS = frozenset({"up", "down", "along"})
+# Words that open a heading of where a way passes ("Through the old town: up X, ...")
+_PASSAGE_WORDS = frozenset({"through", "across"})
+
+
+def _passage_heading_end(sp: SentenceParse) -> int:
+    """"Through the old village: up X, then turn onto Y; ...": a heading of where the way
+    passes, up to its colon, sets the scene of the way that follows it; the token after the
+    colon, or 0 with no such heading."""
+    toks = sp.toks
+    if not toks or toks[0].low not in _PASSAGE_WORDS:
+        return 0
+    k = next((k for k, t in enumerate(toks) if t.punct), None)
+    return k + 1 if k is not None and 1 < k <= 6 and toks[k].low == ":" else 0
 
 
 def way_with_no_verb(sp: SentenceParse) -> int:
     """Start of what follows a way said with no verb of going ("Up X, then turn into Y; the
-    little square ... is NAME", "Down X and left into Y;"): like "Take X and turn off into
-    Y;", a clause of street names and a turn into the next ends at its semicolon (or colon)
-    and tells the way, not the sought object; 0 when the sentence opens otherwise."""
+    little square ... is NAME", "Down X and left into Y;", "Through the old village: up X,
+    then turn onto Y;"): like "Take X and turn off into Y;", a clause of street names and a
+    turn into (or onto) the next ends at its semicolon (or colon) and tells the way, not the
+    sought object; 0 when the sentence opens otherwise."""
     toks = sp.toks
-    if len(toks) < 4 or toks[0].low not in _WAY_WORDS:
+    h = _passage_heading_end(sp)
+    if len(toks) < h + 4 or toks[h].low not in _WAY_WORDS:
         return 0
-    stop = next((k for k, t in enumerate(toks) if k > 1 and t.low in (";", ":")), None)
+    stop = next((k for k, t in enumerate(toks) if k > h + 1 and t.low in (";", ":")), None)
     if stop is None or stop + 1 >= len(toks) or \
-            not any(t.low == "into" for t in toks[2:stop]):
+            not any(t.low in ("into", "onto") for t in toks[h + 2:stop]):
         return 0
-    return stop + 1 if _names_only_streets(sp, stop) else 0
+    return stop + 1 if _names_only_streets(sp, stop, h) else 0
