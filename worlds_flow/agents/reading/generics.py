@@ -87,6 +87,14 @@ def _make(t: Tok, det: str | None, mods: list[str]) -> tuple[str, str | None] | 
     return ("vehicle", "car") if said else None
 
 
+def _count_after_a_plural(mods: list[str], low: str) -> bool:
+    """"Up in the hills two viewpoints ...": a count after a word outside the vocabulary opens
+    a noun phrase of its own (the place said before it has no comma); after a word of ours
+    ("the first two houses", "a row of three houses") it counts the same phrase."""
+    return low in V.NUMBER_WORDS and low not in ("a", "an", "one") and bool(mods) and \
+        mods[-1].isalpha() and not known(mods[-1])
+
+
 def span_text(text: str, toks: list[Tok], a: int, b: int) -> str:
     return text[toks[a].start:toks[b - 1].end]
 
@@ -141,7 +149,7 @@ class GenericPhrases:
                 # "beside a terraced house": the relation's object follows it; a preposition
                 # and nothing else ("inside kaisaniemi park") is no modifier of what follows
                 return None
-            if t.low in NO_MENTION_BEFORE:
+            if t.low in NO_MENTION_BEFORE or _count_after_a_plural(mods, t.low):
                 return None
             if (t.low in V.MEASURE_NOUNS or t.low in V.GROUP_NOUNS) and self._measure_of(k):
                 # "a little triangle of grass": grass, triangular; "a long terrace of houses"

@@ -98,6 +98,7 @@ _PRIOR: dict[str, tuple[str, str | None]] = {
     "restaurant": ("amenity", "restaurant"), "pub": ("amenity", "pub"),
     "cafe": ("amenity", "cafe"), "library": ("amenity", "library"), "museum": ("poi", "museum"),
     "aquarium": ("poi", "aquarium"),  # tourism=aquarium, a poi as a museum is
+    "viewpoint": ("poi", "viewpoint"),  # tourism=viewpoint: a named point (a table d'orientation)
     # the map tags statues and monuments historic=* / tourism=artwork: the poi class
     "statue": ("poi", "statue"), "monument": ("poi", "monument"),
     # a column or an obelisk standing as a monument: historic=monument / =memorial (memorial=column

@@ -234,7 +234,7 @@ def _named_by_copula(sp: SentenceParse, t: Mention) -> Mention | None:
     a semicolon, its places set off by commas ("...; the hall directly behind the church, north
     of it on X Court, is Stationers' Hall")."""
     toks = sp.toks
-    if t.start != 0 and toks[t.start - 1].low != ";":
+    if t.start != 0 and toks[t.start - 1].low != ";" and not _after_an_opening_place(sp, t):
         return None
     for k in range(t.end, len(toks) - 1):
         low = toks[k].low
@@ -248,9 +248,47 @@ def _named_by_copula(sp: SentenceParse, t: Mention) -> Mention | None:
             m = mention_at(sp, j)
             ends = m is not None and (m.end >= len(toks) or toks[m.end].punct)
             return m if m is not None and m.kind == "name" and ends else None
+        shared = _shared_name(sp, k + 1) if low in _SHARING else None
+        if shared is not None:
+            return shared
     return None
 
+# "two viewpoints share the name X", "both bear the same name, X": a group's one name said by
+# a verb of having, not a copula
+_SHARING = ("share", "shares", "bear", "bears", "have", "has")
+
+
+def _shared_name(sp: SentenceParse, k: int) -> Mention | None:
+    """The name after "the (same) name" at k that closes the clause, without the word "name"
+    (the phrase grammar may glue that lower-case word onto the capitalised name after it)."""
+    toks = sp.toks
+    j = k + 1 if k < len(toks) and toks[k].low == "the" else k
+    j = j + 1 if j < len(toks) and toks[j].low == "same" else j
+    if j >= len(toks) or toks[j].low != "name":
+        return None
+    j = j + 1 if j + 1 < len(toks) and toks[j + 1].low in (",", ":") else j
+    m = next((x for x in sp.mentions if x.kind == "name" and x.start in (j, j + 1)), None)
+    if m is None or m.end < len(toks) and not toks[m.end].punct or m.end <= j + 1:
+        return None
+    if m.start == j + 1:
+        return m
+    words = toks[j + 1:m.end]
+    own = Mention(j + 1, m.end, "name", " ".join(x.text for x in words), m.cls, m.subtype,
+                  None, [], m.head)
+    sp.mentions = [own if x is m else x for x in sp.mentions]  # no place beside the target
+    return own
+
 _GROUP_WORDS = ("all", "both", "each")
+_ADVERBS_OF_PLACE = ("up", "down", "out", "over", "back")
+
+
+def _after_an_opening_place(sp: SentenceParse, t: Mention) -> bool:
+    """"Up in the hills two viewpoints share the name X": a place said first, the subject
+    after it (a comma or none between), opens the sentence as the subject itself would."""
+    toks = sp.toks
+    r = next((r for r in sp.relations if r.start <= 1 and r.end < t.start), None)
+    return r is not None and (r.start == 0 or toks[0].low in _ADVERBS_OF_PLACE) and all(
+        not x.punct or x.low == "," for x in toks[r.end:t.start])
 
 
 def _after_the_naming_verb(sp: SentenceParse, k: int) -> int:
