@@ -120,7 +120,7 @@ def named_ties(sws: StructuredWorldState, a: ParsedAnchor, turns: list[int],
     # of that name beside it); then a place is named by its footprint: stops and stands named
     # after it (points) come last; among equally good footprints the seed picks which leads.
     if a.head_class is not None and any(said_kind(o, a) for o in tied):
-        tied = [o for o in tied if said_kind(o, a)]
+        tied = _held_points([o for o in tied if said_kind(o, a)], tied)
     kinds = [extent_rank(o) for o in tied]
     top = min(kinds)
     tied = [o for o, k in zip(tied, kinds, strict=True) if k == top]
@@ -141,6 +141,15 @@ def named_ties(sws: StructuredWorldState, a: ParsedAnchor, turns: list[int],
     if named_after(a, tied):
         return [], hits
     return tied, hits
+
+
+def _held_points(kind: list[WorldObject], tied: Sequence[WorldObject]) -> list[WorldObject]:
+    """"the Miradouro X viewpoint": a point of the kind said that lies inside an area named as
+    well as it (the viewpoint node inside the terrace "Miradouro X") marks that area; the area,
+    its footprint, is the place named."""
+    return list(dict.fromkeys(next((b for b in tied if b not in kind and b.area > 0 and
+                                    b.footprint.covers(o.footprint)), o)
+                              if o.area == 0 else o for o in kind))
 
 
 def named_after(a: ParsedAnchor, tied: Sequence[WorldObject]) -> bool:
