@@ -10,6 +10,8 @@ from worlds_flow.agents.reading import vocab as V
 
 # Ratios said in a word ("twice as long"), else a number before "times" ("three times")
 _MULTIPLES = {"twice": 2.0, "double": 2.0, "thrice": 3.0, "triple": 3.0, "half": 0.5}
+# Fractions said after "a" / "one" ("not even a third the size of the other")
+_FRACTIONS = {"third": 1 / 3, "quarter": 0.25, "fourth": 0.25, "fifth": 0.2, "tenth": 0.1}
 # "as long as": the adjective's extreme; "the size of": the measure's
 _ADJECTIVES = {"big": "largest", "large": "largest", "small": "smallest", "little": "smallest",
                "long": "longest", "short": "shortest", "tall": "tallest", "high": "tallest",
@@ -37,6 +39,8 @@ def _ratio_at(words: list[str], i: int) -> tuple[float, int] | None:
     w = words[i]
     if w in _MULTIPLES:
         return _MULTIPLES[w], i + 1
+    if w in ("a", "one") and words[i + 1:i + 2] and words[i + 1] in _FRACTIONS:
+        return _FRACTIONS[words[i + 1]], i + 2
     n = float(w) if w.isdigit() else V.NUMBER_WORDS.get(w) if w not in ("a", "an") else None
     if n is not None and words[i + 1:i + 2] == ["times"]:
         return float(n), i + 2
