@@ -19,7 +19,8 @@ def test_the_area_holding_the_named_point_is_the_anchor() -> None:
     sws = world([
         tagged("w:terrace", box(0, 0, 40, 20), highway="pedestrian", area="yes",
                name="Miradouro do Alto"),
-        tagged("n:view", Point(20, 10), classify_point, tourism="viewpoint", name="Miradouro do Alto"),
+        tagged("n:view", Point(20, 10), classify_point, tourism="viewpoint",
+               name="Miradouro do Alto"),
         tagged("w:east", box(42, 0, 62, 20), amenity="place_of_worship", building="church",
                religion="christian"),
         tagged("w:south", box(15, -20, 25, -6), amenity="place_of_worship", building="church",
