@@ -143,13 +143,18 @@ def named_ties(sws: StructuredWorldState, a: ParsedAnchor, turns: list[int],
     return tied, hits
 
 
+# Kinds of point that mark the place one stands at, not an object standing in it: the map's
+# viewpoint node inside a terrace is the terrace (a drinking fountain in a park stays itself)
+_PLACE_MARKS = {"viewpoint"}
+
+
 def _held_points(kind: list[WorldObject], tied: Sequence[WorldObject]) -> list[WorldObject]:
-    """"the Miradouro X viewpoint": a point of the kind said that lies inside an area named as
-    well as it (the viewpoint node inside the terrace "Miradouro X") marks that area; the area,
-    its footprint, is the place named."""
+    """"the Miradouro X viewpoint": a point of the kind said that marks a place to stand
+    (`_PLACE_MARKS`) inside an area named as well as it (the viewpoint node inside the terrace
+    "Miradouro X") marks that area; the area, its footprint, is the place named."""
     return list(dict.fromkeys(next((b for b in tied if b not in kind and b.area > 0 and
                                     b.footprint.covers(o.footprint)), o)
-                              if o.area == 0 else o for o in kind))
+                              if o.area == 0 and o.subtype in _PLACE_MARKS else o for o in kind))
 
 
 def named_after(a: ParsedAnchor, tied: Sequence[WorldObject]) -> bool:
