@@ -6,7 +6,14 @@ from __future__ import annotations
 
 import re
 
-from worlds_flow.agents.reading.name_heads import ROAD_HEADS, SQUARE_PREFIXES, STREET_PREFIXES
+from worlds_flow.agents.reading.name_heads import (
+    LEADING_HEADS,
+    NAME_HEADS,
+    NAME_LINKS,
+    ROAD_HEADS,
+    SQUARE_PREFIXES,
+    STREET_PREFIXES,
+)
 from worlds_flow.agents.reading.words import known, object_word
 from worlds_flow.sws.model import WorldObject
 from worlds_flow.sws.names import field_weight, normalize_name, trigrams
@@ -81,6 +88,48 @@ def bare_forms(forms: set[str]) -> set[str]:
         if len(words) >= 3 and object_word(words[0]) is not None:
             out.add(" ".join(words[1:]))
     return out - forms
+
+
+def _classes_of(word: str) -> set[str]:
+    """The classes an English class noun may say ("gardens": a park, or a street's name)."""
+    said = {object_word(word), NAME_HEADS.get(word)}
+    return {c[0] for c in said if c is not None}
+
+
+def _leading_class(word: str) -> str | None:
+    """The class another language's leading class word says ("eglise", "jardins")."""
+    head = LEADING_HEADS.get(word) or LEADING_HEADS.get(word[:-1] if word.endswith("s") else "")
+    return head[0] if head is not None else None
+
+
+def class_word_swapped(forms: set[str], name: str) -> bool:
+    """The phrase names in English word order what the map names in its own language: the
+    class noun last in the phrase ("St Joseph church", "the Café de Paris gardens") is the
+    class word first in the name, of the same class ("Eglise Saint-Joseph", "Jardins du Cafe de
+    Paris"), the rest the same (its saint written one way, the name's articles after the class
+    word dropped). A name of another class ("Saint-Joseph" the bus stop) is no such match."""
+    words = name.split()
+    if len(words) < 2:
+        return False
+    cls = _leading_class(words[0])
+    if cls is None:
+        return False
+    rest = words[1:]
+    while len(rest) > 1 and rest[0] in NAME_LINKS:
+        rest = rest[1:]
+    own = saint_folded(" ".join(rest))
+    for f in forms:
+        fw = f.split()
+        if len(fw) >= 2 and cls in _classes_of(fw[-1]) and saint_folded(" ".join(fw[:-1])) == own:
+            return True
+    return False
+
+
+def swapped(forms: set[str], hits: list[tuple[WorldObject, float]]) -> set[str]:
+    """The names among ``hits`` that are the phrase with its class word in the map's language
+    (`class_word_swapped`): they come before the phrase without its class word, which a name
+    of any class may carry ("Saint-Joseph" the bus stop beside "Eglise Saint-Joseph")."""
+    return {n for o, _s in hits for n, _w in own_names(o) if class_word_swapped(forms, n)}
 
 
 _STREET_WORDS = frozenset({*ROAD_HEADS, *STREET_PREFIXES, *SQUARE_PREFIXES})
@@ -162,7 +211,7 @@ def name_match(sws: StructuredWorldState, phrase: str,
                 if o.id not in seen:
                     seen.add(o.id)
                     hits.append((o, sc.score or 0.0))
-    for tier in ({full}, forms - {full}, numbered(forms, hits), bare):
+    for tier in ({full}, forms - {full}, numbered(forms, hits), swapped(forms, hits), bare):
         exact = [(o, 1.0) for o, _s in hits if any(n in tier for n, _w in own_names(o))]
         if exact:
             return exact
