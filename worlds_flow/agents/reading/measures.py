@@ -25,6 +25,7 @@ _AT_MOST = ("less than", "under", "below", "smaller than", "at most", "no more t
             "not more than", "up to")
 _ABOUT = ("about", "around", "roughly", "approximately", "some", "nearly", "almost", "circa",
           "approx.", "approx", "~")
+_ABOUT_RE = "|".join(re.escape(b) for b in sorted(_ABOUT, key=len, reverse=True))
 _BOUND = "|".join(re.escape(b) for b in sorted((*_AT_LEAST, *_AT_MOST, *_ABOUT), key=len,
                                                reverse=True))
 _WORD_NUMBERS = {k: v for k, v in V.NUMBER_WORDS.items() if k not in ("single",)}
@@ -41,6 +42,20 @@ _MEASURE = re.compile(
     rf"(?:(?P<bound>{_BOUND})\s+)?(?P<num>{_NUMBER})\s*(?P<unit>{_UNIT})",
     re.IGNORECASE)
 BAND = 0.3  # a figure stated without a bound ("about 700 m2") holds within 30 % of it
+# Things of a standard size people measure a place by ("about as big as a football pitch":
+# 105 x 68 m; a tennis court 23.77 x 10.97 m; a basketball court 28 x 15 m; an Olympic pool
+# 50 x 25 m), in square metres
+KNOWN_SIZES = {"football pitch": 7140.0, "football field": 7140.0, "soccer pitch": 7140.0,
+               "soccer field": 7140.0, "tennis court": 261.0, "basketball court": 420.0,
+               "olympic pool": 1250.0, "olympic swimming pool": 1250.0}
+_SHARE_WORDS = {"half": 0.5, "a third": 1 / 3, "a third of": 1 / 3, "a quarter": 0.25,
+                "a quarter of": 0.25, "twice": 2.0, "two": 2.0, "three": 3.0, "four": 4.0}
+_SHARES_RE = "|".join(sorted(_SHARE_WORDS, key=len, reverse=True))
+_THINGS_RE = "|".join(sorted(KNOWN_SIZES, key=len, reverse=True))
+_YARDSTICK = re.compile(
+    rf"(?:,\s*)?\b(?:(?:{_ABOUT_RE})\s+)?(?:(?P<share>{_SHARES_RE})\s+)?"
+    r"(?:the\s+size\s+of|as\s+(?:big|large)\s+as)\s+(?P<count>an?|one|two|three|four)\s+"
+    rf"(?P<thing>{_THINGS_RE})(?:e?s)?\b", re.IGNORECASE)
 
 
 def _number(text: str) -> float | None:
@@ -79,7 +94,7 @@ def read_area(text: str) -> tuple[str, str | None]:
         text = (text[:m.start()] + " " + text[m.end():]).replace("  ", " ")
         m = _MEASURE.search(text)
     if m is None:
-        return text, None
+        return yardstick_area(text)
     if m.group("num")[:1].isupper() or m.group("unit")[:1].isupper():
         return text, None  # a name ("Ten Acre Wood", "Half Hectare Farm"), no measure
     value = _number(m.group("num"))
@@ -105,6 +120,24 @@ def read_area(text: str) -> tuple[str, str | None]:
     rest = re.sub(r",\s*,", ",", rest)
     rest = re.sub(r"\s+([,.;])", r"\1", rest)
     return re.sub(r"\s{2,}", " ", rest).strip(), bounds
+
+
+def yardstick_area(text: str) -> tuple[str, str | None]:
+    """The text without a size stated against a thing of standard size ("about as big as a
+    football pitch", "the size of two tennis courts", "half the size of a football pitch"), and
+    the band around that size (``"LO..HI"`` m²), or the text unchanged and None: a known size
+    is a figure the words give in other units."""
+    m = _YARDSTICK.search(text)
+    if m is None:
+        return text, None
+    share = _SHARE_WORDS.get(" ".join((m.group("share") or "").lower().split()), 1.0)
+    count = _SHARE_WORDS.get(m.group("count").lower(), 1.0)
+    sq_m = share * count * KNOWN_SIZES[" ".join(m.group("thing").lower().split())]
+    rest = text[:m.start()] + ("," if m.group(0).startswith(",") else " ") + text[m.end():]
+    rest = re.sub(r",\s*([,.;!?]|$)", r"\1", rest)  # (the clause it ended)
+    rest = re.sub(r"\s+([,.;])", r"\1", rest)
+    return re.sub(r"\s{2,}", " ", rest).strip(), \
+        f"{sq_m * (1 - BAND):g}..{sq_m * (1 + BAND):g}"
 
 
 def area_bounds(value: str) -> tuple[float | None, float | None]:
