@@ -111,3 +111,18 @@ def test_a_pool_by_any_object_of_an_anchor_is_near_it(town) -> None:
     stops = [town.get("osm:node/20"), town.get("osm:node/22")]
     _interp, parse = interpret("The small pitch by the Elm Cross stops.")
     assert near_any([pitch], [(parse.anchors[0], stops)], 120.0)
+
+
+def test_a_street_piece_drawn_as_an_area_has_no_ends_and_raises_nothing() -> None:
+    """Found by mutating mission texts on munich_altstadt ("fischbrunnen, 's marienplatz"): a
+    road-class piece of the name drawn as a polygon raised NotImplementedError (a polygon has no
+    coordinate sequence); its ways' ends still decide the stretch."""
+    from worlds_flow.agents.grounding.parts import pedestrian_stretches
+
+    way = _o("osm:way/1", "road", LineString([(0, 300), (0, 400)]), "unclassified",
+             name="Elm Platz")
+    piece = _o("osm:way/2", "road", box(-10, 400, 10, 420), "pedestrian", name="Elm Platz")
+    stretch = _o("osm:way/3", "plaza", box(-10, 200, 10, 298), "pedestrian", name="Elm Platz")
+    aside = _o("osm:way/4", "plaza", box(200, 200, 220, 298), "pedestrian", name="Elm Platz")
+    out = pedestrian_stretches([way, piece], [way, piece, stretch, aside])
+    assert [o.id for o in out] == ["osm:way/3"]

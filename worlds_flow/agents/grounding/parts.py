@@ -73,6 +73,8 @@ def pedestrian_stretches(segments: Sequence[WorldObject],
     ends: dict[tuple[float, float], int] = {}
     for o in segments:
         for line in getattr(o.footprint, "geoms", [o.footprint]):
+            if line.geom_type != "LineString":
+                continue  # a street's piece the map draws as an area has no ends to go on from
             cs = list(line.coords)
             for e in (cs[0], cs[-1]):
                 key = (round(e[0], 1), round(e[1], 1))
