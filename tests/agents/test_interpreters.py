@@ -157,3 +157,37 @@ def test_llm_reply_grammar_carries_the_map_tags_and_region_the_rule_grammar_read
     assert keys <= set(ATTRIBUTE_KEYS)
     text = load_prompt("reasoner_interpret").text
     assert all(k in text for k in keys), sorted(k for k in keys if k not in text)
+
+
+def test_llm_reader_can_state_storeys_and_a_street_number_grounding_checks(sws) -> None:
+    """Grounding checks a stated storey count against building:levels and a street number against
+    addr:housenumber (`grounding.facts`), so json mode's grammar gives a model ``levels`` and
+    ``address`` and the prompt says their form; a value not in digits ("number 9", "six") is sent
+    back and then dropped, since it would match no object. Before: the grammar's fixed keys left
+    both out, so a model under it could never say "an 18-storey block" or "number 9 on X"."""
+    pytest.importorskip("langchain_core", reason="the llm extra is not installed")
+    from worlds_flow.prompts import load_prompt
+
+    from worlds_flow.agents.llm_loop import inline_schema
+    from worlds_flow.agents.llm_schemas import InterpretOut, prune_interpret
+
+    from .scripted import ScriptedChatModel, final
+
+    keys = set(inline_schema(InterpretOut, bounded=True)["properties"]["attributes"]["properties"])
+    assert {"levels", "address"} <= keys
+    text = load_prompt("reasoner_interpret").text
+    assert '-> "18"' in text and '-> "9"' in text  # the form each takes, by example
+    reply = {"target": "the block", "target_class": "building",
+             "attributes": {"levels": "18", "address": "12a"},
+             "anchors": [{"phrase": "Baker Street", "relation": "along"}], "in_prior": True}
+    reader = LLMInterpreter(AgentsConfig(interpreter="llm", model="scripted"),
+                            chat_model_obj=ScriptedChatModel(steps=[final(reply)]))
+    interp, _parse = reader.interpret("the 18-storey block at number 12a Baker Street", sws,
+                                      reasoner_id="r0", seed=0)
+    assert interp.attributes["levels"] == "18" and interp.attributes["address"] == "12a"
+    bad = InterpretOut.model_validate({"target": "x", "attributes": {
+        "levels": "six", "address": "number 9", "colour": "grey"}})
+    pruned, why = prune_interpret(bad)
+    assert pruned.attributes == {"colour": "grey"}
+    assert any("attributes.levels: 'six'" in w for w in why)
+    assert any("attributes.address: 'number 9'" in w for w in why)

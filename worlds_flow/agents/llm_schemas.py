@@ -1,11 +1,13 @@
 """What the llm roles reply (pydantic schemas; json mode sends them as the grammar), and the
 checks that prune a reply: each unknown id is named with close valid ids and the id namespaces that
 exist at this point (no ``rt:`` ids before perception made any); a stated size not in the records'
-form is named too (grounding reads it with `reading.measures.area_bounds`)."""
+form is named too (grounding reads it with `reading.measures.area_bounds`), and so is a storey
+count or street number not in digits."""
 
 from __future__ import annotations
 
 import math
+import re
 from collections.abc import Sequence
 from typing import Literal
 
@@ -73,10 +75,31 @@ def _size_problem(key: str, value: str) -> str | None:
     return problem if not ends or any(not math.isfinite(v) or v < 0.0 for v in ends) else None
 
 
+# The attributes grounding compares with a map number: a storey count with building:levels, a
+# street number with addr:housenumber ("9", "12a"); "number 9" or "six" would match no object
+STATED_NUMBERS: dict[str, tuple[re.Pattern[str], str]] = {
+    "levels": (re.compile(r"[1-9]\d{0,2}"), "a storey count in digits: \"18\""),
+    "address": (re.compile(r"\d{1,5}[a-z]?", re.IGNORECASE),
+                "a street number alone: \"9\", \"12a\""),
+}
+
+
+def _number_problem(key: str, value: str) -> str | None:
+    """Why a stated storey count or street number is not in the form grounding compares, or
+    None when it is."""
+    pattern, form = STATED_NUMBERS[key]
+    if pattern.fullmatch(value.strip()):
+        return None
+    return f"attributes.{key}: {value!r} is not {form} (dropped)"
+
+
 def prune_interpret(o: InterpretOut) -> tuple[InterpretOut, list[str]]:
-    """The reading without stated sizes grounding could not read, one message per dropped one."""
+    """The reading without stated sizes and numbers grounding could not read, one message per
+    dropped one."""
     bad = {k: p for k in STATED_SIZES
            if k in o.attributes and (p := _size_problem(k, o.attributes[k])) is not None}
+    bad |= {k: p for k in STATED_NUMBERS
+            if k in o.attributes and (p := _number_problem(k, o.attributes[k])) is not None}
     if not bad:
         return o, []
     kept = {k: v for k, v in o.attributes.items() if k not in bad}
