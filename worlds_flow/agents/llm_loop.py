@@ -62,8 +62,8 @@ def content_text(content: Any) -> str:
 MAX_ITEMS = 3  # grammar bounds: a small model under a grammar can otherwise list or babble
 MAX_CHARS = 48  # until max_tokens cuts the JSON (pydantic still validates the reply's values)
 _STR = {"type": "string", "maxLength": 60}
-# The attribute keys the grammar gives a model: those the interpret prompt names, which include every
-# key grounding checks against the map (storeys as building:levels, a street number as
+# The attribute keys the grammar gives a model: those the interpret prompt names, which include
+# every key grounding checks against the map (storeys as building:levels, a street number as
 # addr:housenumber); a key the grammar leaves out is one a model under it can never say.
 ATTRIBUTE_KEYS = {k: _STR for k in ("colour", "roof_colour", "wall_colour", "roof_shape",
                                     "vehicle_type", "size", "levels", "area", "area_against",
