@@ -139,6 +139,7 @@ COMPOUNDS: dict[tuple[str, ...], tuple[str, str | None]] = {
     ("flatbed", "truck"): ("vehicle", "truck"), ("tow", "truck"): ("vehicle", "truck"),
     ("dump", "truck"): ("vehicle", "truck"), ("delivery", "truck"): ("vehicle", "truck"),
     ("delivery", "van"): ("vehicle", "van"), ("panel", "van"): ("vehicle", "van"),
+    ("people", "carrier"): ("vehicle", "van"),  # the British minivan (`nouns`: "mpv")
     ("retail", "unit"): ("building", "retail"), ("retail", "units"): ("building", "retail"),
     ("market", "place"): ("plaza", "marketplace"), ("goods", "yard"): ("landuse", "railway"),
     ("garden", "bed"): ("park", "garden"),  # a flower bed, mapped as a small garden

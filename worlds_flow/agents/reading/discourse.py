@@ -52,6 +52,8 @@ COMMON = {
     "public", "private", "pedestrian", "residential", "commercial", "historic", "modern",
     "shopping", "among", "amongst", "pick", "choose", "high", "storeys", "stories", "floors",
     "adjoining", "stands", "stand", "lies", "lie", "sits", "sit", "touch", "touches", "do",
+    # their past forms, as British speech places a thing ("sat in the lay-by"): no name word
+    "sat", "stood",
     "pass", "passing", "start", "turn", "keep", "reach", "reaches", "hit", "come", "arrive",
     "does", *JUNCTION_VERBS, *HOLDING_VERBS,
     # hedges and words of time: they open or follow a name, never belong to one ("About 50 m

@@ -10,7 +10,7 @@ from dataclasses import dataclass, field
 
 from worlds_flow.agents.reading import vocab as V
 from worlds_flow.agents.reading.discourse import OWNERS
-from worlds_flow.agents.reading.nouns import CAR_BODIES, CAR_MODELS
+from worlds_flow.agents.reading.nouns import CAR_BODIES, CAR_MODELS, model_type
 from worlds_flow.agents.reading.streets import house_number_at
 from worlds_flow.agents.reading.tokens import Tok
 from worlds_flow.agents.reading.words import (
@@ -84,7 +84,7 @@ def _make(t: Tok, det: str | None, mods: list[str]) -> tuple[str, str | None] | 
     if t.cap or t.low not in V.CAR_MAKES | CAR_MODELS | CAR_BODIES:
         return None
     said = det in OWNERS or bool(mods) and colour_of(mods[-1]) is not None
-    return ("vehicle", "car") if said else None
+    return ("vehicle", model_type([t.low])) if said else None
 
 
 def _count_after_a_plural(mods: list[str], low: str) -> bool:
@@ -183,6 +183,7 @@ class GenericPhrases:
                     head_cls = use_noun  # "the school grounds": the school's mapped area
                 if toks[end - 1].low in V.CAR_MAKES and head_cls[0] == "vehicle":
                     end = self._model_end(end)  # "white ford transit": the make's model
+                    head_cls = ("vehicle", model_type([x.low for x in toks[k:end]]))
                 if end < len(toks) and toks[end].low in V.FEATURE_NOUNS and \
                         toks[end].low not in V.PART_NOUNS:
                     return None  # "garage doors", "parking space"

@@ -33,7 +33,7 @@ from worlds_flow.agents.reading.name_links import (
     ROMANCE_LINKS,
     NameLinks,
 )
-from worlds_flow.agents.reading.nouns import CAR_MODELS
+from worlds_flow.agents.reading.nouns import CAR_MODELS, model_type
 from worlds_flow.agents.reading.streets import (
     compound_head,
     core_end,
@@ -270,7 +270,8 @@ class Chunker(NameLinks):
             # apposition restating the car sought)
             det = toks[a - 1].low if a > 0 and toks[a - 1].low in V.DETERMINERS else None
             return Mention(a - (det is not None), j, "generic", span_text(self.text, toks, a, j),
-                           "vehicle", "car", det, [t.low for t in toks[a:make]], words[-1])
+                           "vehicle", model_type(words), det, [t.low for t in toks[a:make]],
+                           words[-1])
         sentence_first = i == 0 or toks[i - 1].low in {".", "!", "?", ":", ";"}
         pair = words if len(words) == 2 else (
             [words[0], toks[j].low] if len(words) == 1 and j < len(toks) else [])

@@ -19,6 +19,14 @@ _VEHICLES = {
     "van": "van", "minivan": "van", "minibus": "van", "truck": "truck", "lorry": "truck",
     "pickup": "truck", "ute": "truck", "bus": "bus", "coach": "bus",  # ute: an Australian pickup
     "ambulance": "van",  # a van-bodied vehicle seen from above
+    # the British minivan (a multi-purpose vehicle): van-bodied, as "minivan" is
+    "mpv": "van", "people-carrier": "van",
+    # the British off-roader spelt out (the lexicon has "4x4")
+    "four-by-four": "suv",
+    # a car named by its doors or seats ("a two-door", "a seven-seater"): a car of no type
+    **{f"{n}-{body}": "car" for n in ("two", "three", "four", "five", "six", "seven", "eight",
+                                      "nine", "2", "3", "4", "5", "6", "7", "8", "9")
+       for body in ("door", "seater")},
     # craft on water: sought as vehicles, of no road vehicle's type
     "boat": None, "dinghy": None, "canoe": None, "kayak": None,
 }
@@ -27,13 +35,26 @@ VEHICLE_NOUNS = tuple(_VEHICLES)
 CAR_MAKES = {"honda", "toyota", "ford", "nissan", "volkswagen", "vw", "bmw", "audi", "mercedes",
              "chevrolet", "chevy", "hyundai", "kia", "mazda", "subaru", "tesla", "volvo", "dodge",
              "fiat", "peugeot", "renault", "vauxhall", "skoda", "citroen", "lexus"}
+# Models of a vehicle type other than a car ("a white Transit", "Ford Transit"): the model
+# says the type, as its noun would
+MODEL_TYPES = {"transit": "van", "sprinter": "van", "vivaro": "van", "transporter": "van",
+               "trafic": "van", "berlingo": "van", "ducato": "van", "crafter": "van",
+               "movano": "van", "hilux": "truck", "navara": "truck"}
 # Car models said without their make ("a green Mini", "Silver Corsa"): many are words or names
 # of other things too (a golf course, a polo ground), so a model names a car only after a colour
 # or an owner.
 CAR_MODELS = {"mini", "corsa", "fiesta", "focus", "astra", "golf", "polo", "clio", "micra",
               "yaris", "punto", "civic", "qashqai", "juke", "kuga", "octavia", "fabia", "passat",
               "prius", "insignia", "mondeo", "megane", "picanto", "zafira", "jazz", "aygo",
-              "corolla", "beetle", "cayenne", "defender", "discovery", "evoque", "tiguan"}
+              "corolla", "beetle", "cayenne", "defender", "discovery", "evoque", "tiguan",
+             *MODEL_TYPES}
+
+
+def model_type(words: list[str]) -> str:
+    """The vehicle type a make's or model's words say ("ford transit": van); a car else."""
+    return next((MODEL_TYPES[w] for w in words if w in MODEL_TYPES), "car")
+
+
 # Car body words that name other things too ("a housing estate"): like a model, a car only
 # after a colour or an owner ("Silver estate in the car park of X", "my estate"); after a
 # colour, itself a vehicle cue (`vehicles.vehicle_fallback`).

@@ -1,0 +1,42 @@
+"""Held-out set 30's British vehicle words, shaded colours and sizes (issue 11): a people
+carrier, an MPV, a four-by-four, a car named by its doors or seats ("a two-door", "a
+seven-seater") are vehicles of their type; a van's or pickup's model ("a white Transit", "Ford
+Transit") says the type as its noun would, and "sat" places it rather than ending a name.
+Invented sentences, one failure class per test."""
+
+from __future__ import annotations
+
+import pytest
+
+from worlds_flow.agents.heuristic_interpret import interpret
+
+
+@pytest.mark.parametrize(("text", "vtype", "colour"), [
+    ("Silver people carrier on the drive of the vicarage on Tallow Road", "van", "silver"),
+    ("Red MPV parked outside the post office on Tallow Road", "van", "red"),
+    ("Black four-by-four by the post office on Tallow Road", "suv", "black"),
+    ("Blue three-door by the post office on Tallow Road", None, "blue"),
+    ("Grey eight-seater by the post office on Tallow Road", None, "gray"),
+])
+def test_british_body_words_name_a_vehicle(text: str, vtype: str | None, colour: str) -> None:
+    i, _p = interpret(text)
+    assert i.target_class == "vehicle", i
+    assert i.attributes.get("vehicle_type") == vtype and i.attributes.get("colour") == colour, i
+
+
+@pytest.mark.parametrize("text", [
+    "Yellow Ford Transit sat by the gate of Ormsby Timber Yard",
+    "A yellow Transit sat by the gate of Ormsby Timber Yard",
+    "yellow ford transit parked by the gate of Ormsby Timber Yard",
+    "Yellow Mercedes Sprinter parked by the gate of Ormsby Timber Yard",
+])
+def test_a_van_model_says_the_vehicle_type(text: str) -> None:
+    i, _p = interpret(text)
+    assert i.target_class == "vehicle", i
+    assert i.attributes.get("vehicle_type") == "van" and i.attributes.get("colour") == "yellow", i
+    assert all("Transit" not in a.phrase and "Sprinter" not in a.phrase for a in i.anchors), i
+
+
+def test_a_car_model_stays_a_car() -> None:
+    i, _p = interpret("Yellow Ford Fiesta sat by the gate of Ormsby Timber Yard")
+    assert i.target_class == "vehicle" and "vehicle_type" not in i.attributes, i
