@@ -40,3 +40,43 @@ def test_a_van_model_says_the_vehicle_type(text: str) -> None:
 def test_a_car_model_stays_a_car() -> None:
     i, _p = interpret("Yellow Ford Fiesta sat by the gate of Ormsby Timber Yard")
     assert i.target_class == "vehicle" and "vehicle_type" not in i.attributes, i
+
+
+# --- colours with a shade or a tint --------------------------------------------------------
+@pytest.mark.parametrize(("text", "key", "colour"), [
+    ("Small hatchback, pale silvery blue, parked by the gate of Ormsby Timber Yard", "colour",
+     "blue"),
+    ("Small hatchback, light greeny blue, parked by the gate of Ormsby Timber Yard", "colour",
+     "light blue"),
+    ("Small hatchback, dark navy, parked by the gate of Ormsby Timber Yard", "colour",
+     "dark blue"),
+    ("The cottage with the dark slate roof across the lane from Ormsby Timber Yard",
+     "roof_colour", "dark gray"),
+])
+def test_a_shade_or_tint_before_a_colour_shades_it(text: str, key: str, colour: str) -> None:
+    i, _p = interpret(text)
+    assert i.attributes.get(key) == colour, i
+
+
+def test_a_house_with_its_roof_stated_has_its_colour_on_the_walls() -> None:
+    i, _p = interpret("The cream cottage with the dark slate roof beside Ormsby Timber Yard")
+    assert i.attributes.get("wall_colour") == "beige" and "colour" not in i.attributes, i
+    assert i.attributes.get("roof_colour") == "dark gray", i
+
+
+# --- a vehicle's colour said apart from its noun phrase --------------------------------------
+@pytest.mark.parametrize(("text", "colour"), [
+    ("A long estate car in dark red, parked by the gate of Ormsby Timber Yard", "dark red"),
+    ("A hatchback painted in yellow on Tallow Road by the post office", "yellow"),
+    ("Counting the cars parked along Tallow Road its the second one from the right, silver",
+     "silver"),
+])
+def test_a_colour_said_apart_is_the_vehicles(text: str, colour: str) -> None:
+    i, _p = interpret(text)
+    assert i.target_class == "vehicle" and i.attributes.get("colour") == colour, i
+
+
+def test_a_name_after_in_is_no_colour() -> None:
+    i, _p = interpret("The hatchback in White Hart Lane by the post office")
+    assert "colour" not in i.attributes, i
+

@@ -36,6 +36,7 @@ from worlds_flow.agents.reading.addresses import (
     afterthought_number,
     target_address,
 )
+from worlds_flow.agents.reading.colours_said_apart import closing_colour, colour_it_is_in
 from worlds_flow.agents.reading.faiths import faith_in, faith_of
 from worlds_flow.agents.reading.generics import Mention
 from worlds_flow.agents.reading.held_places import holding_verb_after, placing_the_holder
@@ -218,6 +219,8 @@ def parse_instruction(text: str) -> Parse:
             p.target, cols = fb
             p.target_class = "vehicle"
             attrs.colours = cols
+            for words in st.target_clauses[:1] if not cols else []:
+                attrs.merge(closing_colour(words))  # "..., the fourth one from the left, black"
     else:
         p.target_class, p.target_subtype = t.cls, t.subtype
         p.target = " ".join([*t.mods, t.head]).strip()
@@ -270,6 +273,9 @@ def parse_instruction(text: str) -> Parse:
                                           plural=t.plural or (t.number or 1) > 1))
         for words in st.target_clauses:
             attrs.merge(P.fragment_attrs(words, vehicle=vehicle))
+        if vehicle and not attrs.colours:
+            for words in st.target_clauses[:1]:
+                attrs.merge(colour_it_is_in(words, t.head))  # "a seven-seater in dark navy"
         if vehicle and not attrs.colours:
             parts = [c for w in st.target_clauses for c in S.vehicle_part_colours(w)]
             attrs.colours = list(dict.fromkeys(parts))

@@ -17,6 +17,7 @@ from worlds_flow.agents.reading import vocab as V
 from worlds_flow.agents.reading.storeys import NUM as _NUM
 from worlds_flow.agents.reading.storeys import group_fact
 from worlds_flow.agents.reading.words import colour_of, shape_of
+from worlds_flow.perception import lexicon
 
 SURFACES = {"surface", "paint", "paintwork", "finish", "body", "colour", "color"}
 # Words that may stand between a colour and the surface it colours: "a flat grey roof" has the
@@ -114,9 +115,40 @@ def colour_at(words: list[str], i: int) -> tuple[str | None, int]:
     if w in ("light", "dark") and i + 1 < len(words) and words[i + 1] in (
             "colored", "coloured", "color", "colour"):
         return None, i + 2
+    if w in _SHADES and i + 1 < len(words):
+        shaded = _shaded_at(w, words, i + 1)
+        if shaded[0] is not None:
+            return shaded
     if w in FINISHES and i + 1 < len(words) and words[i + 1] in ROOF_NOUNS:
         return None, i + 1  # "a steep slate roof": the roof's material, not its colour
+    if _tint(w) and i + 1 < len(words) and colour_of(words[i + 1]) is not None:
+        return colour_at(words, i + 1)  # "silvery grey", "reddish brown": the second is the hue
     return colour_of(w), i + 1
+
+
+_SHADES = ("light", "dark")
+
+
+def _tint(w: str) -> bool:
+    """"silvery", "greeny", "reddish": a colour adjective made of a colour word, which tints
+    the colour word after it rather than naming a second colour."""
+    return w.endswith("ish") and colour_of(w) is not None or \
+        w.endswith("y") and colour_of(w[:-1]) is not None
+
+
+def _shaded_at(shade: str, words: list[str], i: int) -> tuple[str | None, int]:
+    """"dark navy", "light silvery grey", "dark slate roof": a shade word before a colour (a
+    tinted one, or a finish that names a colour) shades it where the palette has that shade,
+    else the colour stands as named ("navy" is dark blue already)."""
+    if words[i] in FINISHES and colour_of(words[i]) is not None:
+        c, k = colour_of(words[i]), i + 1  # (a finish's colour only with a shade said)
+    else:
+        c, k = colour_at(words, i)
+    if c is None:
+        return None, i
+    family = lexicon.colour_family(c) or c
+    shaded = f"{shade} {family}"
+    return (shaded if shaded in lexicon.COLOUR_BY_NAME else c), k
 
 
 def _levels(words: list[str]) -> int | None:
