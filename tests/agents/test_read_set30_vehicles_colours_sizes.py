@@ -80,3 +80,15 @@ def test_a_name_after_in_is_no_colour() -> None:
     i, _p = interpret("The hatchback in White Hart Lane by the post office")
     assert "colour" not in i.attributes, i
 
+
+# --- a building's surfaces listed as facts ---------------------------------------------------
+def test_a_roof_shape_before_the_roofs_colour_is_the_roofs() -> None:
+    i, _p = interpret("Shed with a flat dark green roof behind Ormsby Timber Yard")
+    assert i.attributes.get("roof_shape") == "flat", i
+    assert i.attributes.get("roof_colour") == "dark green", i
+
+
+def test_a_listed_brick_colour_is_the_walls() -> None:
+    i, _p = interpret("House; three storeys; yellow brick; next to Ormsby Timber Yard")
+    assert i.attributes.get("wall_colour") == "yellow" and "colour" not in i.attributes, i
+    assert i.attributes.get("material") == "brick", i

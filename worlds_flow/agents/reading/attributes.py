@@ -162,6 +162,16 @@ def _levels(words: list[str]) -> int | None:
     return None
 
 
+def _shapes_roof(words: list[str], i: int, roof_idx: set[int]) -> bool:
+    """The roof-shape word at i is the roof's: the roof next ("a flat roof", "a flat tiled
+    roof"), or past the roof's colour ("a flat light grey roof")."""
+    j = i + 1
+    if j < len(words):
+        c, e = colour_at(words, j)
+        j = e if c is not None else j
+    return j in roof_idx or j + 1 in roof_idx
+
+
 def from_words(words: list[str], *, vehicle: bool, post: bool = False) -> Attrs:
     """Attributes in a run of lower-case words: the target's modifiers, or (``post``) what
     follows its head or a clause about it, where only roof / wall colours and size words count
@@ -212,7 +222,7 @@ def from_words(words: list[str], *, vehicle: bool, post: bool = False) -> Attrs:
                     ["type"], ["style"], ["shape"], ["form"]):
             a.roof_shape = V.ROOF_SHAPE_WORDS[w]  # "red tile roof gable type": named after it
         if post:
-            if w in V.ROOF_SHAPE_WORDS and not vehicle and (i + 1 in roof_idx or i + 2 in roof_idx):
+            if w in V.ROOF_SHAPE_WORDS and not vehicle and _shapes_roof(words, i, roof_idx):
                 a.roof_shape = V.ROOF_SHAPE_WORDS[w]
             elif w in V.SHAPE_WORDS and len(w) > 1 and words[i + 1:i + 2] in (["shape"], ["form"]):
                 a.shape = a.shape or V.SHAPE_WORDS[w]  # "with round shape", "of square form"
@@ -234,7 +244,7 @@ def from_words(words: list[str], *, vehicle: bool, post: bool = False) -> Attrs:
             a.shape = shape_of(w)
         elif w in V.MATERIAL_WORDS and not vehicle and a.material is None:
             a.material = V.MATERIAL_WORDS[w]
-        elif w in V.ROOF_SHAPE_WORDS and not vehicle and (i + 1 in roof_idx or i + 2 in roof_idx):
+        elif w in V.ROOF_SHAPE_WORDS and not vehicle and _shapes_roof(words, i, roof_idx):
             a.roof_shape = V.ROOF_SHAPE_WORDS[w]
         elif w in V.SUPERLATIVE_WORDS and a.superlative is None and not (
                 i + 1 < len(words) and words[i + 1] in ("to", "from")):

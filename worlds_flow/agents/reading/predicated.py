@@ -319,5 +319,7 @@ def fragment_attrs(words: list[str], *, vehicle: bool) -> Attrs:
             said = from_words(seg, vehicle=vehicle)
             if said.levels is not None:
                 said.size = None  # "five storeys high" states its height in storeys only
+            if said.wall and said.colours == said.wall and not vehicle:
+                said.colours = []  # "...; brown brick; ...": a fact of the walls alone
             a.merge(said)
     return a
