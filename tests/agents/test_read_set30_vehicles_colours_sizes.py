@@ -37,6 +37,18 @@ def test_a_van_model_says_the_vehicle_type(text: str) -> None:
     assert all("Transit" not in a.phrase and "Sprinter" not in a.phrase for a in i.anchors), i
 
 
+@pytest.mark.parametrize(("text", "vtype"), [
+    ("White pick-up by the post office on Tallow Road", "truck"),
+    ("Blue HGV by the post office on Tallow Road", "truck"),
+    ("Orange tipper by the post office on Tallow Road", "truck"),
+    ("Cream campervan by the post office on Tallow Road", "van"),
+    ("Red convertible by the post office on Tallow Road", None),
+])
+def test_british_trade_and_body_words_name_a_vehicle(text: str, vtype: str | None) -> None:
+    i, _p = interpret(text)
+    assert i.target_class == "vehicle" and i.attributes.get("vehicle_type") == vtype, i
+
+
 def test_a_car_model_stays_a_car() -> None:
     i, _p = interpret("Yellow Ford Fiesta sat by the gate of Ormsby Timber Yard")
     assert i.target_class == "vehicle" and "vehicle_type" not in i.attributes, i

@@ -23,6 +23,11 @@ _VEHICLES = {
     "mpv": "van", "people-carrier": "van",
     # the British off-roader spelt out (the lexicon has "4x4")
     "four-by-four": "suv",
+    # bodies and British trade words of cars, vans and lorries ("a white pick-up", "an HGV")
+    "convertible": "car", "cabriolet": "car", "roadster": "car", "limousine": "car",
+    "limo": "car", "supermini": "car", "minicab": "car",
+    "campervan": "van", "camper-van": "van", "motorhome": "van",
+    "pick-up": "truck", "hgv": "truck", "tipper": "truck", "artic": "truck", "flatbed": "truck",
     # a car named by its doors or seats ("a two-door", "a seven-seater"): a car of no type
     **{f"{n}-{body}": "car" for n in ("two", "three", "four", "five", "six", "seven", "eight",
                                       "nine", "2", "3", "4", "5", "6", "7", "8", "9")
