@@ -57,7 +57,7 @@ def test_a_car_model_stays_a_car() -> None:
 # --- colours with a shade or a tint --------------------------------------------------------
 @pytest.mark.parametrize(("text", "key", "colour"), [
     ("Small hatchback, pale silvery blue, parked by the gate of Ormsby Timber Yard", "colour",
-     "blue"),
+     "light blue"),
     ("Small hatchback, light greeny blue, parked by the gate of Ormsby Timber Yard", "colour",
      "light blue"),
     ("Small hatchback, dark navy, parked by the gate of Ormsby Timber Yard", "colour",
@@ -68,6 +68,15 @@ def test_a_car_model_stays_a_car() -> None:
 def test_a_shade_or_tint_before_a_colour_shades_it(text: str, key: str, colour: str) -> None:
     i, _p = interpret(text)
     assert i.attributes.get(key) == colour, i
+
+
+@pytest.mark.parametrize(("words", "colour"), [
+    ("pale blue", "light blue"), ("deep red", "dark red"), ("metallic blue", "blue"),
+    ("matt black", "black"), ("light brown", "beige"), ("metallic", "silver"),
+])
+def test_pale_deep_and_a_paint_finish_before_a_hue(words: str, colour: str) -> None:
+    i, _p = interpret(f"A {words} hatchback by the gate of Ormsby Timber Yard")
+    assert i.attributes.get("colour") == colour, i
 
 
 def test_a_house_with_its_roof_stated_has_its_colour_on_the_walls() -> None:

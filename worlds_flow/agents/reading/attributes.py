@@ -105,9 +105,10 @@ def colour_runs(words: list[str]) -> list[tuple[int, int, list[str], bool]]:
 
 def colour_at(words: list[str], i: int) -> tuple[str | None, int]:
     w = words[i]
-    if w in ("very", "bright", "pale", "deep") and i + 1 < len(words):
+    if w in ("very", "bright", *_PAINT_FINISHES) and i + 1 < len(words):
         c, k = colour_at(words, i + 1)
-        return c, k
+        if c is not None or w not in _PAINT_FINISHES:
+            return c, k  # "metallic blue", "matt black": the paint's finish, then its hue
     if i + 1 < len(words):
         two = f"{w} {words[i + 1]}"
         if two in V.COLOUR_WORDS:
@@ -116,8 +117,8 @@ def colour_at(words: list[str], i: int) -> tuple[str | None, int]:
             "colored", "coloured", "color", "colour"):
         return None, i + 2
     if w in _SHADES and i + 1 < len(words):
-        shaded = _shaded_at(w, words, i + 1)
-        if shaded[0] is not None:
+        shaded = _shaded_at(_SHADES[w], words, i + 1)
+        if shaded[0] is not None or w in ("pale", "deep"):
             return shaded
     if w in FINISHES and i + 1 < len(words) and words[i + 1] in ROOF_NOUNS:
         return None, i + 1  # "a steep slate roof": the roof's material, not its colour
@@ -126,7 +127,11 @@ def colour_at(words: list[str], i: int) -> tuple[str | None, int]:
     return colour_of(w), i + 1
 
 
-_SHADES = ("light", "dark")
+# Shade words and the palette's shade each says ("pale blue" is light blue, "deep red" dark red)
+_SHADES = {"light": "light", "dark": "dark", "pale": "light", "deep": "dark"}
+# How a vehicle's paint is finished: before a hue it names no colour of its own ("metallic"
+# alone is silver)
+_PAINT_FINISHES = ("metallic", "matt", "matte", "gloss", "glossy", "pearl")
 
 
 def _tint(w: str) -> bool:
