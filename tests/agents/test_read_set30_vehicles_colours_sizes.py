@@ -49,6 +49,17 @@ def test_british_trade_and_body_words_name_a_vehicle(text: str, vtype: str | Non
     assert i.target_class == "vehicle" and i.attributes.get("vehicle_type") == vtype, i
 
 
+@pytest.mark.parametrize(("text", "vtype"), [
+    ("Grey Nissan Qashqai by the gate of Ormsby Timber Yard", "suv"),
+    ("a grey qashqai by the gate of Ormsby Timber Yard", "suv"),
+    ("Silver Ford Galaxy by the gate of Ormsby Timber Yard", "van"),
+    ("Black Porsche Cayenne by the gate of Ormsby Timber Yard", "suv"),
+])
+def test_an_suv_or_people_carrier_model_says_its_type(text: str, vtype: str) -> None:
+    i, _p = interpret(text)
+    assert i.target_class == "vehicle" and i.attributes.get("vehicle_type") == vtype, i
+
+
 def test_a_car_model_stays_a_car() -> None:
     i, _p = interpret("Yellow Ford Fiesta sat by the gate of Ormsby Timber Yard")
     assert i.target_class == "vehicle" and "vehicle_type" not in i.attributes, i

@@ -39,20 +39,24 @@ VEHICLE_NOUNS = tuple(_VEHICLES)
 # Car makes: a capitalised make ("a grey Honda Civic", "the red Ford") names a car.
 CAR_MAKES = {"honda", "toyota", "ford", "nissan", "volkswagen", "vw", "bmw", "audi", "mercedes",
              "chevrolet", "chevy", "hyundai", "kia", "mazda", "subaru", "tesla", "volvo", "dodge",
-             "fiat", "peugeot", "renault", "vauxhall", "skoda", "citroen", "lexus"}
+             "fiat", "peugeot", "renault", "vauxhall", "skoda", "citroen", "lexus", "porsche"}
 # Models of a vehicle type other than a car ("a white Transit", "Ford Transit"): the model
 # says the type, as its noun would
 MODEL_TYPES = {"transit": "van", "sprinter": "van", "vivaro": "van", "transporter": "van",
                "trafic": "van", "berlingo": "van", "ducato": "van", "crafter": "van",
-               "movano": "van", "hilux": "truck", "navara": "truck"}
+               "movano": "van", "hilux": "truck", "navara": "truck",
+               # people carriers are van-bodied, as "people carrier" is (`compounds`)
+               "zafira": "van", "galaxy": "van", "sharan": "van", "touran": "van",
+               # off-roaders and crossovers
+               "qashqai": "suv", "juke": "suv", "kuga": "suv", "tiguan": "suv", "evoque": "suv",
+               "defender": "suv", "discovery": "suv", "cayenne": "suv", "freelander": "suv",
+               "rav4": "suv", "x-trail": "suv", "sportage": "suv", "tucson": "suv"}
 # Car models said without their make ("a green Mini", "Silver Corsa"): many are words or names
 # of other things too (a golf course, a polo ground), so a model names a car only after a colour
 # or an owner.
 CAR_MODELS = {"mini", "corsa", "fiesta", "focus", "astra", "golf", "polo", "clio", "micra",
-              "yaris", "punto", "civic", "qashqai", "juke", "kuga", "octavia", "fabia", "passat",
-              "prius", "insignia", "mondeo", "megane", "picanto", "zafira", "jazz", "aygo",
-              "corolla", "beetle", "cayenne", "defender", "discovery", "evoque", "tiguan",
-             *MODEL_TYPES}
+              "yaris", "punto", "civic", "octavia", "fabia", "passat", "prius", "insignia",
+              "mondeo", "megane", "picanto", "jazz", "aygo", "corolla", "beetle", *MODEL_TYPES}
 
 
 def model_type(words: list[str]) -> str:
