@@ -17,6 +17,7 @@ from worlds_flow.agents.reading import vocab as V
 from worlds_flow.agents.reading.storeys import NUM as _NUM
 from worlds_flow.agents.reading.storeys import group_fact
 from worlds_flow.agents.reading.words import colour_of, shape_of
+from worlds_flow.perception import lexicon
 
 SURFACES = {"surface", "paint", "paintwork", "finish", "body", "colour", "color"}
 # Words that may stand between a colour and the surface it colours: "a flat grey roof" has the
@@ -104,9 +105,10 @@ def colour_runs(words: list[str]) -> list[tuple[int, int, list[str], bool]]:
 
 def colour_at(words: list[str], i: int) -> tuple[str | None, int]:
     w = words[i]
-    if w in ("very", "bright", "pale", "deep") and i + 1 < len(words):
+    if w in ("very", "bright", *_PAINT_FINISHES) and i + 1 < len(words):
         c, k = colour_at(words, i + 1)
-        return c, k
+        if c is not None or w not in _PAINT_FINISHES:
+            return c, k  # "metallic blue", "matt black": the paint's finish, then its hue
     if i + 1 < len(words):
         two = f"{w} {words[i + 1]}"
         if two in V.COLOUR_WORDS:
@@ -114,9 +116,44 @@ def colour_at(words: list[str], i: int) -> tuple[str | None, int]:
     if w in ("light", "dark") and i + 1 < len(words) and words[i + 1] in (
             "colored", "coloured", "color", "colour"):
         return None, i + 2
+    if w in _SHADES and i + 1 < len(words):
+        shaded = _shaded_at(_SHADES[w], words, i + 1)
+        if shaded[0] is not None or w in ("pale", "deep"):
+            return shaded
     if w in FINISHES and i + 1 < len(words) and words[i + 1] in ROOF_NOUNS:
         return None, i + 1  # "a steep slate roof": the roof's material, not its colour
+    if _tint(w) and i + 1 < len(words) and colour_of(words[i + 1]) is not None:
+        return colour_at(words, i + 1)  # "silvery grey", "reddish brown": the second is the hue
     return colour_of(w), i + 1
+
+
+# Shade words and the palette's shade each says ("pale blue" is light blue, "deep red" dark red)
+_SHADES = {"light": "light", "dark": "dark", "pale": "light", "deep": "dark"}
+# How a vehicle's paint is finished: before a hue it names no colour of its own ("metallic"
+# alone is silver)
+_PAINT_FINISHES = ("metallic", "matt", "matte", "gloss", "glossy", "pearl")
+
+
+def _tint(w: str) -> bool:
+    """"silvery", "greeny", "reddish": a colour adjective made of a colour word, which tints
+    the colour word after it rather than naming a second colour."""
+    return w.endswith("ish") and colour_of(w) is not None or \
+        w.endswith("y") and colour_of(w[:-1]) is not None
+
+
+def _shaded_at(shade: str, words: list[str], i: int) -> tuple[str | None, int]:
+    """"dark navy", "light silvery grey", "dark slate roof": a shade word before a colour (a
+    tinted one, or a finish that names a colour) shades it where the palette has that shade,
+    else the colour stands as named ("navy" is dark blue already)."""
+    if words[i] in FINISHES and colour_of(words[i]) is not None:
+        c, k = colour_of(words[i]), i + 1  # (a finish's colour only with a shade said)
+    else:
+        c, k = colour_at(words, i)
+    if c is None:
+        return None, i
+    family = lexicon.colour_family(c) or c
+    shaded = f"{shade} {family}"
+    return (shaded if shaded in lexicon.COLOUR_BY_NAME else c), k
 
 
 def _levels(words: list[str]) -> int | None:
@@ -128,6 +165,16 @@ def _levels(words: list[str]) -> int | None:
                 "a", "an") and not group_fact(words, i - 1):
             return _NUM[words[i - 1]]
     return None
+
+
+def _shapes_roof(words: list[str], i: int, roof_idx: set[int]) -> bool:
+    """The roof-shape word at i is the roof's: the roof next ("a flat roof", "a flat tiled
+    roof"), or past the roof's colour ("a flat light grey roof")."""
+    j = i + 1
+    if j < len(words):
+        c, e = colour_at(words, j)
+        j = e if c is not None else j
+    return j in roof_idx or j + 1 in roof_idx
 
 
 def from_words(words: list[str], *, vehicle: bool, post: bool = False) -> Attrs:
@@ -180,7 +227,7 @@ def from_words(words: list[str], *, vehicle: bool, post: bool = False) -> Attrs:
                     ["type"], ["style"], ["shape"], ["form"]):
             a.roof_shape = V.ROOF_SHAPE_WORDS[w]  # "red tile roof gable type": named after it
         if post:
-            if w in V.ROOF_SHAPE_WORDS and not vehicle and (i + 1 in roof_idx or i + 2 in roof_idx):
+            if w in V.ROOF_SHAPE_WORDS and not vehicle and _shapes_roof(words, i, roof_idx):
                 a.roof_shape = V.ROOF_SHAPE_WORDS[w]
             elif w in V.SHAPE_WORDS and len(w) > 1 and words[i + 1:i + 2] in (["shape"], ["form"]):
                 a.shape = a.shape or V.SHAPE_WORDS[w]  # "with round shape", "of square form"
@@ -202,7 +249,7 @@ def from_words(words: list[str], *, vehicle: bool, post: bool = False) -> Attrs:
             a.shape = shape_of(w)
         elif w in V.MATERIAL_WORDS and not vehicle and a.material is None:
             a.material = V.MATERIAL_WORDS[w]
-        elif w in V.ROOF_SHAPE_WORDS and not vehicle and (i + 1 in roof_idx or i + 2 in roof_idx):
+        elif w in V.ROOF_SHAPE_WORDS and not vehicle and _shapes_roof(words, i, roof_idx):
             a.roof_shape = V.ROOF_SHAPE_WORDS[w]
         elif w in V.SUPERLATIVE_WORDS and a.superlative is None and not (
                 i + 1 < len(words) and words[i + 1] in ("to", "from")):
