@@ -60,7 +60,9 @@ def _corrected(sp: SentenceParse) -> Mention | None:
         lead = [t.low for t in toks[end + 1:end + 6]]
         mods = one_with_modifiers(lead) or (lead[1:2] if lead[:1] == ["the"] and lead[1:2] in (
             ["front"], ["back"], ["rear"]) and lead[2:3] == ["one"] else None)
-        if mods:
+        if mods is None and lead[:2] == ["the", "one"]:
+            mods = []  # "Not the bench by the gate, the one further in, ...": placed, not described
+        if mods is not None:
             a, b = end + 1, end + 3 + len(mods)
             phrase = " ".join(t.text for t in toks[a:b])
             return Mention(a, b, "generic", phrase, m.cls, m.subtype, "the", mods, m.head)

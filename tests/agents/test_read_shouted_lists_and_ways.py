@@ -1,0 +1,26 @@
+"""Reading classes that blind set 30 found misread (issue 11), on invented sentences: a
+look-alike ruled out first ("Not the bench by the fountain, the one further along, ...") and
+then a bare "the one" placed by what follows is the sought object, of the look-alike's class,
+and the ruled-out one's places are no anchors."""
+
+from __future__ import annotations
+
+import pytest
+
+from tests.agents.reading_views import flat_anchors
+from worlds_flow.agents.heuristic_interpret import parse_instruction
+
+
+@pytest.mark.parametrize(("text", "cls", "placed", "withdrawn"), [
+    ("Not the bench by the fountain, the one further along, next to the pond in Haddow Park",
+     "amenity", "Haddow Park", "fountain"),
+    ("Not the shed by the garage, the one at the far end of Pellow Lane", "building",
+     "Pellow Lane", "garage"),
+])
+def test_a_bare_one_after_a_ruled_out_look_alike_is_sought(text: str, cls: str, placed: str,
+                                                           withdrawn: str) -> None:
+    p = parse_instruction(text)
+    assert p.target_class == cls, p
+    got = [ph for ph, _r in flat_anchors(text)]
+    assert placed in got, got
+    assert not any(withdrawn in ph for ph in got), got
