@@ -1,7 +1,9 @@
 """Reading classes that blind set 30 found misread (issue 11), on invented sentences: a
 look-alike ruled out first ("Not the bench by the fountain, the one further along, ...") and
 then a bare "the one" placed by what follows is the sought object, of the look-alike's class,
-and the ruled-out one's places are no anchors."""
+and the ruled-out one's places are no anchors; a slip of a preposition of place before a name
+with no article ("oposite Hollinwood Garage") reads as the preposition, as it does before an
+article."""
 
 from __future__ import annotations
 
@@ -24,3 +26,12 @@ def test_a_bare_one_after_a_ruled_out_look_alike_is_sought(text: str, cls: str, 
     got = [ph for ph, _r in flat_anchors(text)]
     assert placed in got, got
     assert not any(withdrawn in ph for ph in got), got
+
+
+@pytest.mark.parametrize(("text", "place", "rel"), [
+    ("Blue van parked oposite Hollinwood Garage on Tannery Lane", "Hollinwood Garage",
+     "across_from"),
+    ("The bench bhind Marlow Lodge, by the gate", "Marlow Lodge", "behind"),
+])
+def test_a_slip_of_a_preposition_before_a_name(text: str, place: str, rel: str) -> None:
+    assert (place, rel) in flat_anchors(text), flat_anchors(text)

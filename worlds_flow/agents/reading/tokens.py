@@ -36,7 +36,7 @@ from worlds_flow.agents.reading.spelling import (
     misspelt_road_head,
 )
 from worlds_flow.agents.reading.tasking import order_as_description, trade_words
-from worlds_flow.agents.reading.words import name_head, object_word
+from worlds_flow.agents.reading.words import known, name_head, object_word
 
 # Misspellings of function words seen in how people write (not names: names are matched fuzzily
 # by grounding).
@@ -383,14 +383,21 @@ def _fix_road_heads(toks: list[Tok]) -> list[Tok]:
     return out
 
 
+def _name_word_at(toks: list[Tok], k: int) -> bool:
+    """Token k opens a name with no article: a capitalised word, or one outside the vocabulary
+    ("oposite goldthorn farm shop", in a text with no capitals)."""
+    return k < len(toks) and toks[k].low.isalpha() and (toks[k].cap or not known(toks[k].low))
+
+
 def _fix_prepositions(toks: list[Tok]) -> list[Tok]:
-    """A slip of a preposition of place before an article ("Oppposite the fire station", "bhind
-    the pub") reads as the preposition, so the relation and its object are found; a capital does
-    not make it a name (a sentence opens with it)."""
+    """A slip of a preposition of place before an article or a name ("Oppposite the fire
+    station", "bhind the pub", "OPOSITE X FARM SHOP") reads as the preposition, so the relation
+    and its object are found; a capital does not make it a name (a sentence opens with it)."""
     out: list[Tok] = []
     for k, t in enumerate(toks):
         after = toks[k + 1].low if k + 1 < len(toks) else ""
-        prep = misspelt_preposition(t.low) if after in ("the", "a", "an", "of") else None
+        prep = misspelt_preposition(t.low) if after in ("the", "a", "an", "of") or \
+            _name_word_at(toks, k + 1) else None
         if prep is None or (after == "of" and prep != "infront"):
             out.append(t)
         else:  # "infornt of the pub": a slip of "infront", which is "in front" (of)
