@@ -3,7 +3,8 @@ look-alike ruled out first ("Not the bench by the fountain, the one further alon
 then a bare "the one" placed by what follows is the sought object, of the look-alike's class,
 and the ruled-out one's places are no anchors; a slip of a preposition of place before a name
 with no article ("oposite Hollinwood Garage") reads as the preposition, as it does before an
-article."""
+article; a text written all in capitals is read as one in lower case (its names found without
+capitals), not as one name of all its words."""
 
 from __future__ import annotations
 
@@ -35,3 +36,18 @@ def test_a_bare_one_after_a_ruled_out_look_alike_is_sought(text: str, cls: str, 
 ])
 def test_a_slip_of_a_preposition_before_a_name(text: str, place: str, rel: str) -> None:
     assert (place, rel) in flat_anchors(text), flat_anchors(text)
+
+
+@pytest.mark.parametrize(("text", "cls", "names"), [
+    ("SILVER HATCHBACK PARKED OUTSIDE THE BAKERY ON THE CORNER OF MILLSTONE ROAD AND FELLGATE "
+     "STREET", "vehicle", {"millstone road", "fellgate street"}),
+    ("GREY STONE BARN WITH A RED ROOF AT THE END OF HOLLOWAY LANE NEXT TO THE DUCK POND",
+     "building", {"holloway lane"}),
+])
+def test_a_text_all_in_capitals_is_read_as_in_lower_case(text: str, cls: str,
+                                                          names: set[str]) -> None:
+    p = parse_instruction(text)
+    assert p.target_class == cls, p
+    got = {ph.lower() for ph, _r in flat_anchors(text)}
+    assert names <= got, got
+    assert all(len(ph.split()) <= 4 for ph in got), got  # no one name of the whole text

@@ -66,6 +66,7 @@ from worlds_flow.agents.reading.sentence import (
     restated_by_it,
     restates_ground,
 )
+from worlds_flow.agents.reading.shouted import unshouted
 from worlds_flow.agents.reading.storeys import elided_levels
 from worlds_flow.agents.reading.structure import Reader
 from worlds_flow.agents.reading.tokens import normalise, sentences, tokenise
@@ -202,7 +203,8 @@ def _sought_override(st: Structure) -> Mention | None:
 # --------------------------------------------------------------------------------------------
 def parse_instruction(text: str) -> Parse:
     """Rule-based reading of one instruction. Never raises on free text."""
-    text, area = read_area(text)  # "about 700 square metres": no count, no square to stand on
+    # "RED BRICK HALL ON THE CORNER OF A AND B": names found as in a lower-case text
+    text, area = read_area(unshouted(text))  # "about 700 square metres": no count, no square
     norm = normalise(text)
     st = Reader(norm, sentences(tokenise(norm))).read()
     p = Parse()
