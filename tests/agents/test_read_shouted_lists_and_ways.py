@@ -4,7 +4,9 @@ then a bare "the one" placed by what follows is the sought object, of the look-a
 and the ruled-out one's places are no anchors; a slip of a preposition of place before a name
 with no article ("oposite Hollinwood Garage") reads as the preposition, as it does before an
 article; a text written all in capitals is read as one in lower case (its names found without
-capitals), not as one name of all its words."""
+capitals), not as one name of all its words; in a text written wholly in lower case, a word
+outside the vocabulary right after a preposition, with no article, opens the name of the class
+word that ends it ("behind hollinwood garage", "the side gate of tanfield meadows")."""
 
 from __future__ import annotations
 
@@ -51,3 +53,18 @@ def test_a_text_all_in_capitals_is_read_as_in_lower_case(text: str, cls: str,
     got = {ph.lower() for ph, _r in flat_anchors(text)}
     assert names <= got, got
     assert all(len(ph.split()) <= 4 for ph in got), got  # no one name of the whole text
+
+
+@pytest.mark.parametrize(("text", "name"), [
+    ("the blue van parked behind hollinwood garage with its doors open", "hollinwood garage"),
+    ("go in the side gate of tanfield meadows and the bench is by the pond", "tanfield meadows"),
+])
+def test_a_bare_lower_case_name_after_a_preposition(text: str, name: str) -> None:
+    got = [(a.phrase, a.named) for a in parse_instruction(text).anchors]
+    assert (name, True) in got, got
+
+
+def test_a_lower_case_generic_keeps_its_article() -> None:
+    got = [(a.phrase, a.named) for a in parse_instruction(
+        "the blue van parked behind the old garage with its doors open").anchors]
+    assert ("old garage", False) in got, got

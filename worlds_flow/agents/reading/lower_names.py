@@ -103,8 +103,12 @@ class LowerNames(GenericPhrases):
                     # "the turn onto elm close", "on copperfield way": a street word that is
                     # also a common word ("close", "way", "walk") after nothing but name words
                     road = True
-                if road or unknown >= 2:  # "the public building" is no name; "leslie road" is
+                if road or unknown >= 2 or self._bare_lower_name(i, words):
+                    # "the public building" is no name; "leslie road" is
                     best = j + 1
+            elif j > i and (ow := object_word(toks[j].low)) is not None and ow[0] != "vehicle" \
+                    and self._bare_lower_name(i, [x.low for x in toks[i:j]]):
+                best = j + 1  # "of hesketh fields": a class word ends a bare name too
             elif known(toks[j].low) and colour_of(toks[j].low) is None and \
                     object_word(toks[j].low) is None:
                 break
@@ -116,6 +120,16 @@ class LowerNames(GenericPhrases):
         if best is None or tuple(x.low for x in toks[best - 2:best]) in V.COMPOUNDS:
             return None  # "the tennis courts": a generic compound, not a name
         return self._make_name(i, best)
+
+    def _bare_lower_name(self, i: int, words: list[str]) -> bool:
+        """"the main gate of hesketh fields", "opposite goldthorn farm shop": in a text written
+        wholly in lower case, a word outside the vocabulary right after a preposition, with no
+        article, opens the name of the class word that ends the run (a generic noun phrase has
+        its article there: "opposite the derelict garage")."""
+        toks = self.toks
+        return self.text == self.text.lower() and i > 0 and toks[i - 1].low != "the" and \
+            toks[i - 1].low in _BEFORE_LONE_NAME and self._outside_vocabulary(words[0]) and \
+            words[0] not in _AGE_AND_SETTING
 
     def _lone_lower_name(self, i: int) -> int | None:
         """"next to the aldi on copperfield way", "in front of the paddy power on X": in a text
