@@ -6,7 +6,8 @@ with no article ("oposite Hollinwood Garage") reads as the preposition, as it do
 article; a text written all in capitals is read as one in lower case (its names found without
 capitals), not as one name of all its words; in a text written wholly in lower case, a word
 outside the vocabulary right after a preposition, with no article, opens the name of the class
-word that ends it ("behind hollinwood garage", "the side gate of tanfield meadows")."""
+word that ends it ("behind hollinwood garage", "the side gate of tanfield meadows"); a word of
+how far along a way ("Halfway along X, ...") is no name at a sentence start."""
 
 from __future__ import annotations
 
@@ -68,3 +69,13 @@ def test_a_lower_case_generic_keeps_its_article() -> None:
     got = [(a.phrase, a.named) for a in parse_instruction(
         "the blue van parked behind the old garage with its doors open").anchors]
     assert ("old garage", False) in got, got
+
+
+@pytest.mark.parametrize("text", [
+    "Halfway along Tolley Road on the right, the red van outside the bakery",
+    "Midway along Tolley Road, a red van outside the bakery",
+])
+def test_how_far_along_is_no_name(text: str) -> None:
+    got = [ph for ph, _r in flat_anchors(text)]
+    assert "Tolley Road" in got, got
+    assert not any(ph.lower().startswith(("halfway", "midway")) for ph in got), got

@@ -59,6 +59,8 @@ COMMON = {
     "about", "approximately", "roughly", "nearly", "almost", "maybe", "perhaps", "probably",
     "until", "till", "earlier", "later", "today", "yesterday", "ago", "again", "already",
     "still", "now", "nowadays", "once", "tonight", "tomorrow",
+    # how far along a way ("Halfway along X on the left, ..."): no name word at a sentence start
+    "halfway", "midway", "partway",
     # quantities ("a couple of trees"): no noun, nor one slip of one ("coupe")
     "couple",
     # requests that open a sentence ("Search one house of two floors ..."): a verb, no name
