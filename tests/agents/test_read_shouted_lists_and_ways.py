@@ -7,7 +7,8 @@ article; a text written all in capitals is read as one in lower case (its names 
 capitals), not as one name of all its words; in a text written wholly in lower case, a word
 outside the vocabulary right after a preposition, with no article, opens the name of the class
 word that ends it ("behind hollinwood garage", "the side gate of tanfield meadows"); a word of
-how far along a way ("Halfway along X, ...") is no name at a sentence start."""
+how far along a way ("Halfway along X, ...") is no name at a sentence start, and a way gone up
+or down after it or after a verb ("halfway down X", "as you go up haddon hill") is along."""
 
 from __future__ import annotations
 
@@ -79,3 +80,11 @@ def test_how_far_along_is_no_name(text: str) -> None:
     got = [ph for ph, _r in flat_anchors(text)]
     assert "Tolley Road" in got, got
     assert not any(ph.lower().startswith(("halfway", "midway")) for ph in got), got
+
+
+@pytest.mark.parametrize(("text", "way"), [
+    ("Halfway down Tolley Road, the red van outside the bakery", "Tolley Road"),
+    ("ok the van is on the right as you go up haddon hill just past the chemist", "haddon hill"),
+])
+def test_a_way_gone_up_or_down_is_along(text: str, way: str) -> None:
+    assert (way, "along") in flat_anchors(text), flat_anchors(text)

@@ -17,6 +17,7 @@ from worlds_flow.agents.reading.tokens import Tok
 from worlds_flow.agents.reading.words import (
     extent_verb,
     gaze_verb,
+    known,
     name_head,
     object_word,
     route_verb,
@@ -293,11 +294,7 @@ def find_relations(toks: list[Tok], blocked: set[int]) -> list[RelOcc]:
             hit = RelOcc(i, i + 1, _BARE_SUPERLATIVES[toks[i].low], toks[i].low)
         if (hit is None or hit.words == "from") and toks[i].low in ("to", "from"):
             hit = _split_superlative(toks, i, blocked) or hit
-        if hit is None and toks[i].low in ("down", "up") and i and (
-                route_verb(toks[i - 1].low) or gaze_verb(toks[i - 1].low) or
-                i > 1 and toks[i - 1].low in _D and route_verb(toks[i - 2].low)) and \
-                i + 1 < len(toks) and (toks[i + 1].low in ("the", "a", "this", "that") or
-                                       toks[i + 1].cap):
+        if hit is None and _up_or_down_a_way(toks, i):
             # "go down the main road", "looking down Wharf Lane", "walk north up X": along it
             hit = RelOcc(i, i + 1, "along", toks[i].low)
         if hit is None and toks[i].low in _FOLLOWING and (
@@ -321,6 +318,24 @@ def find_relations(toks: list[Tok], blocked: set[int]) -> list[RelOcc]:
 
 
 _STANDING = ("standing", "stand", "stood")
+# How far along a way the target is ("halfway down X"): the way is gone along, as after a verb
+_PART_WAY = {"halfway", "midway", "partway"}
+
+
+def _up_or_down_a_way(toks: list[Tok], i: int) -> bool:
+    """"go down the main road", "looking down Wharf Lane", "walk north up X", "halfway up X",
+    "as you go down crundle hill": "up" / "down" after a verb of going or looking (or a word of
+    how far along) before the way's article or name; a name in a text with no capitals is a
+    word outside the vocabulary."""
+    if toks[i].low not in ("down", "up") or not i or i + 1 >= len(toks):
+        return False
+    before = toks[i - 1].low
+    if not (route_verb(before) or gaze_verb(before) or before in _PART_WAY or
+            i > 1 and before in _D and route_verb(toks[i - 2].low)):
+        return False
+    nxt = toks[i + 1]
+    return nxt.low in ("the", "a", "this", "that") or nxt.cap or nxt.low.isalpha() and not (
+        known(nxt.low) or name_head(nxt.low) is not None)
 
 
 def _crossed_from_origin(toks: list[Tok], out: list[RelOcc]) -> list[RelOcc]:
