@@ -8,7 +8,9 @@ capitals), not as one name of all its words; in a text written wholly in lower c
 outside the vocabulary right after a preposition, with no article, opens the name of the class
 word that ends it ("behind hollinwood garage", "the side gate of tanfield meadows"); a word of
 how far along a way ("Halfway along X, ...") is no name at a sentence start, and a way gone up
-or down after it or after a verb ("halfway down X", "as you go up haddon hill") is along."""
+or down after it or after a verb ("halfway down X", "as you go up haddon hill") is along; the
+place arrived at in "before you get to X" / "just after you reach X" is the object of "before" /
+"after", as in "before X"."""
 
 from __future__ import annotations
 
@@ -88,3 +90,11 @@ def test_how_far_along_is_no_name(text: str) -> None:
 ])
 def test_a_way_gone_up_or_down_is_along(text: str, way: str) -> None:
     assert (way, "along") in flat_anchors(text), flat_anchors(text)
+
+
+@pytest.mark.parametrize(("text", "place"), [
+    ("The bench is on the left just before you get to the car park", "car park"),
+    ("The red van on the left just after you reach the bridge", "bridge"),
+])
+def test_a_place_arrived_at_is_the_object_of_before_or_after(text: str, place: str) -> None:
+    assert (place, "near") in flat_anchors(text), flat_anchors(text)

@@ -232,6 +232,20 @@ def _viewer_goes(toks: list[Tok], v: int) -> bool:
     return k < 0 or toks[k].low in _VIEWER or toks[k].low in (",", ";", "and", "then")
 
 
+_BEFORE_OR_PAST = {"before", "just before", "after", "just after", "just past"}
+_ARRIVALS = (("get", "to"), ("come", "to"), ("reach",), ("hit",), ("arrive", "at"))
+
+
+def _arriving(toks: list[Tok], k: int) -> int:
+    """"before you get to the car park", "just after we reach the bridge": the words of the
+    viewer's arriving at token k (their count; 0 if none), so the place arrived at is the
+    object of "before" / "after", as in "before the car park"."""
+    if k >= len(toks) or toks[k].low not in _VIEWER:
+        return 0
+    lows = tuple(t.low for t in toks[k + 1:k + 3])
+    return next((1 + len(v) for v in _ARRIVALS if lows[:len(v)] == v), 0)
+
+
 def find_relations(toks: list[Tok], blocked: set[int]) -> list[RelOcc]:
     """Relation phrases of one sentence, longest first, never inside a name (``blocked``)."""
     out: list[RelOcc] = []
@@ -249,6 +263,8 @@ def find_relations(toks: list[Tok], blocked: set[int]) -> list[RelOcc]:
                                                                words not in _OPENING_ONLY):
                 hit = RelOcc(i, i + n, rel, " ".join(words))
                 break
+        if hit and hit.words in _BEFORE_OR_PAST and (n := _arriving(toks, hit.end)):
+            hit = RelOcc(i, hit.end + n, hit.relation, hit.words)  # "before you get to X"
         if hit is None and i and toks[i - 1].low == ",":
             words = next((w for w in _PREPOSITION_LEFT_OUT if tuple(
                 t.low for t in toks[i:i + len(w)]) == w and not any(
