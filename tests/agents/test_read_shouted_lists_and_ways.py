@@ -10,7 +10,8 @@ word that ends it ("behind hollinwood garage", "the side gate of tanfield meadow
 how far along a way ("Halfway along X, ...") is no name at a sentence start, and a way gone up
 or down after it or after a verb ("halfway down X", "as you go up haddon hill") is along; the
 place arrived at in "before you get to X" / "just after you reach X" is the object of "before" /
-"after", as in "before X"."""
+"after", as in "before X"; a way that comes out on a road ("it comes out halfway along X")
+meets it, next to it."""
 
 from __future__ import annotations
 
@@ -98,3 +99,11 @@ def test_a_way_gone_up_or_down_is_along(text: str, way: str) -> None:
 ])
 def test_a_place_arrived_at_is_the_object_of_before_or_after(text: str, place: str) -> None:
     assert (place, "near") in flat_anchors(text), flat_anchors(text)
+
+
+@pytest.mark.parametrize(("text", "road"), [
+    ("The alley that comes out on Tanner Street by the chip shop", "Tanner Street"),
+    ("Footpath past the allotments, it comes out halfway along Pike Lane", "Pike Lane"),
+])
+def test_a_way_that_comes_out_on_a_road_meets_it(text: str, road: str) -> None:
+    assert (road, "next_to") in flat_anchors(text), flat_anchors(text)

@@ -246,6 +246,16 @@ def _arriving(toks: list[Tok], k: int) -> int:
     return next((1 + len(v) for v in _ARRIVALS if lows[:len(v)] == v), 0)
 
 
+_COME = {"come", "comes", "came", "coming"}
+
+
+def _comes_out(toks: list[Tok], i: int) -> bool:
+    """"the footpath ... comes out halfway along X", "an alley that comes out on Y": a way that
+    comes out on a road meets it there (next to it), it does not run along it."""
+    k = i - 1 - (i > 1 and toks[i - 1].low in _PART_WAY)
+    return k >= 1 and toks[k].low == "out" and toks[k - 1].low in _COME
+
+
 def find_relations(toks: list[Tok], blocked: set[int]) -> list[RelOcc]:
     """Relation phrases of one sentence, longest first, never inside a name (``blocked``)."""
     out: list[RelOcc] = []
@@ -263,6 +273,8 @@ def find_relations(toks: list[Tok], blocked: set[int]) -> list[RelOcc]:
                                                                words not in _OPENING_ONLY):
                 hit = RelOcc(i, i + n, rel, " ".join(words))
                 break
+        if hit and hit.relation in ("along", "on") and _comes_out(toks, i):
+            hit = RelOcc(i, hit.end, "next_to", hit.words)  # "it comes out halfway along X"
         if hit and hit.words in _BEFORE_OR_PAST and (n := _arriving(toks, hit.end)):
             hit = RelOcc(i, hit.end + n, hit.relation, hit.words)  # "before you get to X"
         if hit is None and i and toks[i - 1].low == ",":
