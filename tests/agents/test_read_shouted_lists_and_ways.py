@@ -11,7 +11,8 @@ how far along a way ("Halfway along X, ...") is no name at a sentence start, and
 or down after it or after a verb ("halfway down X", "as you go up haddon hill") is along; the
 place arrived at in "before you get to X" / "just after you reach X" is the object of "before" /
 "after", as in "before X"; a way that comes out on a road ("it comes out halfway along X")
-meets it, next to it."""
+meets it, next to it; in a text with no capitals, the subject and verb of a relative clause
+("... that the locals use") are no name."""
 
 from __future__ import annotations
 
@@ -107,3 +108,13 @@ def test_a_place_arrived_at_is_the_object_of_before_or_after(text: str, place: s
 ])
 def test_a_way_that_comes_out_on_a_road_meets_it(text: str, road: str) -> None:
     assert (road, "next_to") in flat_anchors(text), flat_anchors(text)
+
+
+@pytest.mark.parametrize("text", [
+    "the small car park at the end of pike lane that the locals use",
+    "the bench at the end of tarn lane that the postmen use",
+])
+def test_a_lower_case_relative_clause_is_no_name(text: str) -> None:
+    got = [ph for ph, _r in flat_anchors(text)]
+    assert not any(ph.endswith("use") for ph in got), got
+    assert any(ph.endswith(("pike lane", "tarn lane")) for ph in got), got

@@ -159,6 +159,10 @@ class LowerNames(GenericPhrases):
             self._terse_names(i) and self._class_word_ends_item(j)) or (
             toks[i - 1].low == "the" and _lot_noun_at(toks, j)
             and not any(t.low in _LOT_KINDS for t in toks[i:j]))
+        if j - i >= 2 and i >= 2 and toks[i - 1].low == "the" and \
+                toks[i - 2].low in V.CLAUSE_WORDS:
+            return None  # "the car park that the dog walkers use": a relative clause's subject
+            # and verb (its object the noun before "that"), no name
         return j if j > i and done else None
 
     def _terse_names(self, i: int) -> bool:
