@@ -12,7 +12,7 @@ or down after it or after a verb ("halfway down X", "as you go up haddon hill") 
 place arrived at in "before you get to X" / "just after you reach X" is the object of "before" /
 "after", as in "before X"; a way that comes out on a road ("it comes out halfway along X")
 meets it, next to it; in a text with no capitals, the subject and verb of a relative clause
-("... that the locals use") are no name."""
+("... that the locals use") are no name; almshouses and maisonettes are buildings."""
 
 from __future__ import annotations
 
@@ -118,3 +118,12 @@ def test_a_lower_case_relative_clause_is_no_name(text: str) -> None:
     got = [ph for ph, _r in flat_anchors(text)]
     assert not any(ph.endswith("use") for ph in got), got
     assert any(ph.endswith(("pike lane", "tarn lane")) for ph in got), got
+
+
+@pytest.mark.parametrize(("text", "noun"), [
+    ("The bench outside the almshouses on Tarn Lane", "almshouses"),
+    ("The red car parked outside the maisonettes on Kell Street", "maisonettes"),
+])
+def test_british_dwellings_are_buildings(text: str, noun: str) -> None:
+    got = [(a.phrase, a.head_class) for a in parse_instruction(text).anchors]
+    assert (noun, "building") in got, got

@@ -43,6 +43,8 @@ _PRIOR: dict[str, tuple[str, str | None]] = {
     "house": ("building", "house"), "home": ("building", "house"),
     "townhouse": ("building", "house"), "bungalow": ("building", "house"),
     "cottage": ("building", "house"), "duplex": ("building", "house"),
+    # British kinds of dwelling ("in front of the almshouses", "the maisonette above the shop")
+    "almshouse": ("building", "house"), "maisonette": ("building", "apartments"),
     "apartment": ("building", "apartments"), "flats": ("building", "apartments"),
     "tower": ("building", None), "warehouse": ("building", "warehouse"),
     "garage": ("building", "garage"), "shed": ("building", "shed"),
