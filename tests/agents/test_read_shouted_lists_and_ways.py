@@ -12,7 +12,9 @@ or down after it or after a verb ("halfway down X", "as you go up haddon hill") 
 place arrived at in "before you get to X" / "just after you reach X" is the object of "before" /
 "after", as in "before X"; a way that comes out on a road ("it comes out halfway along X")
 meets it, next to it; in a text with no capitals, the subject and verb of a relative clause
-("... that the locals use") are no name; almshouses and maisonettes are buildings."""
+("... that the locals use") are no name; almshouses and maisonettes are buildings; a street
+number listed as an item of its own after a sought garden ("Front garden; ...; number 14 X
+Road") is the house the garden is in front of (behind, for a back garden)."""
 
 from __future__ import annotations
 
@@ -127,3 +129,12 @@ def test_a_lower_case_relative_clause_is_no_name(text: str) -> None:
 def test_british_dwellings_are_buildings(text: str, noun: str) -> None:
     got = [(a.phrase, a.head_class) for a in parse_instruction(text).anchors]
     assert (noun, "building") in got, got
+
+
+@pytest.mark.parametrize(("text", "house", "rel"), [
+    ("Front garden; low wall round it; number 14 Ashby Road", "number 14", "in_front_of"),
+    ("Back garden, number 6 Pell Street, the one with the trampoline", "number 6", "behind"),
+])
+def test_a_street_number_listed_with_a_garden_is_its_house(text: str, house: str,
+                                                           rel: str) -> None:
+    assert (house, rel) in flat_anchors(text), flat_anchors(text)

@@ -34,6 +34,7 @@ from worlds_flow.agents.reading.access import access_of
 from worlds_flow.agents.reading.addresses import (
     address_class,
     afterthought_number,
+    house_of_the_plot,
     target_address,
 )
 from worlds_flow.agents.reading.faiths import faith_in, faith_of
@@ -331,6 +332,8 @@ def parse_instruction(text: str) -> Parse:
         if t is not None and not vehicle else None
     if number is not None:  # "Number 9 on X", "the car park at number 9 on X"
         p.attributes["address"] = number
+    elif t is not None and (house := house_of_the_plot(st, t, found)) is not None:
+        found.insert(0, house)  # "Front garden; ...; number 31 X Road": that house's garden
     if over is not None:  # the sought object was first mentioned as a place of the vehicle
         found = [f for f in found if f.mention.named or f.mention.cls != t.cls]
         own_sent = st.sentences[st.target_sent]

@@ -99,3 +99,30 @@ def afterthought_number(clauses: list[list[str]]) -> str | None:
                         i + 3 == len(words) or words[i + 3] in _CLAUSE_ENDS):
                 return words[i + 2]
     return None
+
+
+# The side of its house a plot is on ("the front garden", "the back yard")
+_PLOT_SIDES = {"front": "in_front_of", "back": "behind", "rear": "behind"}
+_ITEM_ENDS = {";", ","}
+
+
+def house_of_the_plot(st: Structure, t: Mention, found: list[Found]) -> Found | None:
+    """"Front garden; big hedge all round it; number 31 X Road": in a list of facts, an item that
+    is only a street number (its street perhaps after it) names the house whose plot the sought
+    garden is, when the target is no building (a building's own number is its address): the
+    target lies in front of that house (a front garden), behind it (a back one), else by it."""
+    sp = st.sentences[st.target_sent] if 0 <= st.target_sent < len(st.sentences) else None
+    if sp is None or t.cls in (None, "vehicle", "building", "place_of_worship", "school", "shop"):
+        return None
+    toks = sp.toks
+    for m in sp.mentions:
+        if not is_address(m) or m.start <= t.end or toks[m.start - 1].low not in _ITEM_ENDS or \
+                any(f.mention is m for f in found):
+            continue
+        end = next((x.end for x in sp.mentions if x.start == m.end and x.cls == "road"), m.end)
+        if end < len(toks) and toks[end].low not in _ITEM_ENDS | {"."}:
+            continue  # "..., number 31 is next door": a clause of its own, not an item
+        before = [x.low for x in toks[max(0, t.start - 1):t.start]]
+        side = next((_PLOT_SIDES[w] for w in (*t.mods, *before) if w in _PLOT_SIDES), "near")
+        return Found(m, side)
+    return None
