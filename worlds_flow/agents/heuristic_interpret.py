@@ -34,6 +34,7 @@ from worlds_flow.agents.reading.access import access_of
 from worlds_flow.agents.reading.addresses import (
     address_class,
     afterthought_number,
+    house_of_the_plot,
     target_address,
 )
 from worlds_flow.agents.reading.colours_said_apart import closing_colour, colour_it_is_in
@@ -67,6 +68,7 @@ from worlds_flow.agents.reading.sentence import (
     restated_by_it,
     restates_ground,
 )
+from worlds_flow.agents.reading.shouted import unshouted
 from worlds_flow.agents.reading.storeys import elided_levels
 from worlds_flow.agents.reading.structure import Reader
 from worlds_flow.agents.reading.tokens import normalise, sentences, tokenise
@@ -203,7 +205,8 @@ def _sought_override(st: Structure) -> Mention | None:
 # --------------------------------------------------------------------------------------------
 def parse_instruction(text: str) -> Parse:
     """Rule-based reading of one instruction. Never raises on free text."""
-    text, area = read_area(text)  # "about 700 square metres": no count, no square to stand on
+    # "RED BRICK HALL ON THE CORNER OF A AND B": names found as in a lower-case text
+    text, area = read_area(unshouted(text))  # "about 700 square metres": no count, no square
     norm = normalise(text)
     st = Reader(norm, sentences(tokenise(norm))).read()
     p = Parse()
@@ -335,6 +338,8 @@ def parse_instruction(text: str) -> Parse:
         if t is not None and not vehicle else None
     if number is not None:  # "Number 9 on X", "the car park at number 9 on X"
         p.attributes["address"] = number
+    elif t is not None and (house := house_of_the_plot(st, t, found)) is not None:
+        found.insert(0, house)  # "Front garden; ...; number 31 X Road": that house's garden
     if over is not None:  # the sought object was first mentioned as a place of the vehicle
         found = [f for f in found if f.mention.named or f.mention.cls != t.cls]
         own_sent = st.sentences[st.target_sent]

@@ -17,6 +17,7 @@ from worlds_flow.agents.reading.tokens import Tok
 from worlds_flow.agents.reading.words import (
     extent_verb,
     gaze_verb,
+    known,
     name_head,
     object_word,
     route_verb,
@@ -231,6 +232,30 @@ def _viewer_goes(toks: list[Tok], v: int) -> bool:
     return k < 0 or toks[k].low in _VIEWER or toks[k].low in (",", ";", "and", "then")
 
 
+_BEFORE_OR_PAST = {"before", "just before", "after", "just after", "just past"}
+_ARRIVALS = (("get", "to"), ("come", "to"), ("reach",), ("hit",), ("arrive", "at"))
+
+
+def _arriving(toks: list[Tok], k: int) -> int:
+    """"before you get to the car park", "just after we reach the bridge": the words of the
+    viewer's arriving at token k (their count; 0 if none), so the place arrived at is the
+    object of "before" / "after", as in "before the car park"."""
+    if k >= len(toks) or toks[k].low not in _VIEWER:
+        return 0
+    lows = tuple(t.low for t in toks[k + 1:k + 3])
+    return next((1 + len(v) for v in _ARRIVALS if lows[:len(v)] == v), 0)
+
+
+_COME = {"come", "comes", "came", "coming"}
+
+
+def _comes_out(toks: list[Tok], i: int) -> bool:
+    """"the footpath ... comes out halfway along X", "an alley that comes out on Y": a way that
+    comes out on a road meets it there (next to it), it does not run along it."""
+    k = i - 1 - (i > 1 and toks[i - 1].low in _PART_WAY)
+    return k >= 1 and toks[k].low == "out" and toks[k - 1].low in _COME
+
+
 def find_relations(toks: list[Tok], blocked: set[int]) -> list[RelOcc]:
     """Relation phrases of one sentence, longest first, never inside a name (``blocked``)."""
     out: list[RelOcc] = []
@@ -248,6 +273,10 @@ def find_relations(toks: list[Tok], blocked: set[int]) -> list[RelOcc]:
                                                                words not in _OPENING_ONLY):
                 hit = RelOcc(i, i + n, rel, " ".join(words))
                 break
+        if hit and hit.relation in ("along", "on") and _comes_out(toks, i):
+            hit = RelOcc(i, hit.end, "next_to", hit.words)  # "it comes out halfway along X"
+        if hit and hit.words in _BEFORE_OR_PAST and (n := _arriving(toks, hit.end)):
+            hit = RelOcc(i, hit.end + n, hit.relation, hit.words)  # "before you get to X"
         if hit is None and i and toks[i - 1].low == ",":
             words = next((w for w in _PREPOSITION_LEFT_OUT if tuple(
                 t.low for t in toks[i:i + len(w)]) == w and not any(
@@ -293,11 +322,7 @@ def find_relations(toks: list[Tok], blocked: set[int]) -> list[RelOcc]:
             hit = RelOcc(i, i + 1, _BARE_SUPERLATIVES[toks[i].low], toks[i].low)
         if (hit is None or hit.words == "from") and toks[i].low in ("to", "from"):
             hit = _split_superlative(toks, i, blocked) or hit
-        if hit is None and toks[i].low in ("down", "up") and i and (
-                route_verb(toks[i - 1].low) or gaze_verb(toks[i - 1].low) or
-                i > 1 and toks[i - 1].low in _D and route_verb(toks[i - 2].low)) and \
-                i + 1 < len(toks) and (toks[i + 1].low in ("the", "a", "this", "that") or
-                                       toks[i + 1].cap):
+        if hit is None and _up_or_down_a_way(toks, i):
             # "go down the main road", "looking down Wharf Lane", "walk north up X": along it
             hit = RelOcc(i, i + 1, "along", toks[i].low)
         if hit is None and toks[i].low in _FOLLOWING and (
@@ -321,6 +346,24 @@ def find_relations(toks: list[Tok], blocked: set[int]) -> list[RelOcc]:
 
 
 _STANDING = ("standing", "stand", "stood")
+# How far along a way the target is ("halfway down X"): the way is gone along, as after a verb
+_PART_WAY = {"halfway", "midway", "partway"}
+
+
+def _up_or_down_a_way(toks: list[Tok], i: int) -> bool:
+    """"go down the main road", "looking down Wharf Lane", "walk north up X", "halfway up X",
+    "as you go down crundle hill": "up" / "down" after a verb of going or looking (or a word of
+    how far along) before the way's article or name; a name in a text with no capitals is a
+    word outside the vocabulary."""
+    if toks[i].low not in ("down", "up") or not i or i + 1 >= len(toks):
+        return False
+    before = toks[i - 1].low
+    if not (route_verb(before) or gaze_verb(before) or before in _PART_WAY or
+            i > 1 and before in _D and route_verb(toks[i - 2].low)):
+        return False
+    nxt = toks[i + 1]
+    return nxt.low in ("the", "a", "this", "that") or nxt.cap or nxt.low.isalpha() and not (
+        known(nxt.low) or name_head(nxt.low) is not None)
 
 
 def _crossed_from_origin(toks: list[Tok], out: list[RelOcc]) -> list[RelOcc]:
