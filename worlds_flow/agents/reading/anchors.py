@@ -27,6 +27,7 @@ from worlds_flow.agents.reading.sentence import (
     roofless,
     types_a_ruled_out,
 )
+from worlds_flow.agents.reading.vertical import vertical_relation
 from worlds_flow.agents.reading.way import direction_from, walk_start, walked_before_a_turn
 from worlds_flow.agents.reading.wholes import HOLDERS
 from worlds_flow.agents.reading.words import is_modifier_word, route_verb
@@ -247,7 +248,8 @@ class AnchorReader(OtherSentenceReader):
             if r.words in ("off", "off of") and _a_way_off(sp, r, self.s.target):
                 rel = "next_to"  # "the cul-de-sac off X": that way leaves X where it meets
                 # it; the target, on the way, is not along X
-            f = Found(named or obj, norm_relation(rel, obj, self.s.target, r.words),
+            f = Found(named or obj, norm_relation(vertical_relation(sp, r, obj, rel), obj,
+                                                  self.s.target, r.words),
                       weak=framed, second=second, refine=side_of_attached)
             self._add(f, replace=named is not None or back is not None)
             used.add(obj.start)
@@ -263,7 +265,8 @@ class AnchorReader(OtherSentenceReader):
                 used.add(second.start)
             else:
                 for other in self._coordinated(sp, obj):  # "next to X and a tree"
-                    self._add(Found(other, norm_relation(rel, other, self.s.target)))
+                    self._add(Found(other, norm_relation(vertical_relation(sp, r, other, rel),
+                                                         other, self.s.target)))
                     used.add(other.start)
         self._bare_sides(sp, used, own_its=self.subject_owns_its(si, sp))
         self._opening_side(si, sp)
