@@ -23,6 +23,9 @@ _AT_LEAST = ("more than", "over", "at least", "above", "bigger than", "larger th
              "greater than", "upwards of", "in excess of", "no less than", "not less than")
 _AT_MOST = ("less than", "under", "below", "smaller than", "at most", "no more than",
             "not more than", "up to")
+# A share or figure the words say the target does not reach: at most it ("not even a third the
+# size of X"), close below it where it falls just short ("not quite half")
+_SHORT_OF = {"not even": False, "not quite": True}
 _ABOUT = ("about", "around", "roughly", "approximately", "some", "nearly", "almost", "circa",
           "approx.", "approx", "~")
 _ABOUT_RE = "|".join(re.escape(b) for b in sorted(_ABOUT, key=len, reverse=True))
@@ -53,7 +56,8 @@ _SHARE_WORDS = {"half": 0.5, "a third": 1 / 3, "a third of": 1 / 3, "a quarter":
 _SHARES_RE = "|".join(sorted(_SHARE_WORDS, key=len, reverse=True))
 _THINGS_RE = "|".join(sorted(KNOWN_SIZES, key=len, reverse=True))
 _YARDSTICK = re.compile(
-    rf"(?:,\s*)?\b(?:(?:{_ABOUT_RE})\s+)?(?:(?P<share>{_SHARES_RE})\s+)?"
+    rf"(?:,\s*)?\b(?:(?P<bound>(?:(?:{_CLOSE})\s+)?(?:{_BOUND}|not\s+even|not\s+quite))\s+)?"
+    rf"(?:(?P<share>{_SHARES_RE})\s+)?"
     r"(?:the\s+size\s+of|as\s+(?:big|large)\s+as)\s+(?P<count>an?|one|two|three|four)\s+"
     rf"(?P<thing>{_THINGS_RE})(?:e?s)?\b", re.IGNORECASE)
 
@@ -110,12 +114,7 @@ def read_area(text: str) -> tuple[str, str | None]:
         # words deny one side, they do not put the figure near)
         close = False
         bound = _AT_MOST[0] if bound in _AT_LEAST else _AT_LEAST[0]
-    if bound in _AT_LEAST:
-        bounds = f"{sq_m:g}..{sq_m * (1 + BAND):g}" if close else f"{sq_m:g}.."
-    elif bound in _AT_MOST:
-        bounds = f"{sq_m * (1 - BAND):g}..{sq_m:g}" if close else f"..{sq_m:g}"
-    else:
-        bounds = f"{sq_m * (1 - BAND):g}..{sq_m * (1 + BAND):g}"
+    bounds = bounds_said(sq_m, bound, close)
     rest = text[:m.start()] + ("," if m.group(0).startswith(",") else " ") + text[m.end():]
     rest = re.sub(r",\s*,", ",", rest)
     rest = re.sub(r"\s+([,.;])", r"\1", rest)
@@ -137,7 +136,35 @@ def yardstick_area(text: str) -> tuple[str, str | None]:
     rest = re.sub(r",\s*([,.;!?]|$)", r"\1", rest)  # (the clause it ended)
     rest = re.sub(r"\s+([,.;])", r"\1", rest)
     return re.sub(r"\s{2,}", " ", rest).strip(), \
-        f"{sq_m * (1 - BAND):g}..{sq_m * (1 + BAND):g}"
+        bounds_said(sq_m, *bound_before((m.group("bound") or "").lower().split()))
+
+
+def bounds_said(value: float, bound: str, close: bool, digits: str = "g") -> str:
+    """``"LO..HI"`` around ``value`` said with ``bound`` (a phrase of `_AT_LEAST` / `_AT_MOST`,
+    else none: a band around it), kept ``close`` to it or not: "over 100" is "100..", "a bit
+    over 100" "100..130", "about 100" "70..130". ``digits``: the format of each end."""
+    lo: float | None = value * (1 - BAND)
+    hi: float | None = value * (1 + BAND)
+    if bound in _AT_LEAST:
+        lo, hi = value, (hi if close else None)
+    elif bound in _AT_MOST:
+        lo, hi = (lo if close else None), value
+    return f"{'' if lo is None else format(lo, digits)}..{'' if hi is None else format(hi, digits)}"
+
+
+def bound_before(words: list[str]) -> tuple[str, bool]:
+    """The bound (a phrase of `_AT_LEAST` / `_AT_MOST`, or "") the words just before a figure or
+    a share end in, and whether a word keeps it close: "a bit over twice the size of X" is a
+    band above twice, "just under half" one below half, "well over twice" open above it, "not
+    even a third" at most a third."""
+    said = " ".join(words)
+    for bound in sorted((*_AT_LEAST, *_AT_MOST, *_SHORT_OF), key=len, reverse=True):
+        if said == bound or said.endswith(" " + bound):
+            if bound in _SHORT_OF:
+                return _AT_MOST[0], _SHORT_OF[bound]
+            before = said[:len(said) - len(bound)].strip()
+            return bound, re.search(rf"(?:^|\s)(?:{_CLOSE})$", before) is not None
+    return "", False
 
 
 def area_bounds(value: str) -> tuple[float | None, float | None]:

@@ -10,7 +10,7 @@ from __future__ import annotations
 
 from worlds_flow.agents.reading import vocab as V
 from worlds_flow.agents.reading.generics import Mention
-from worlds_flow.agents.reading.measures import BAND
+from worlds_flow.agents.reading.measures import BAND, bound_before, bounds_said
 from worlds_flow.agents.reading.picks import picks_one
 from worlds_flow.agents.reading.sentence import SentenceParse, Structure, compared_with
 
@@ -29,22 +29,22 @@ _SIZE_WORDS = {"big", "large", "small"}  # "as big as X"
 _GAP = 3  # describing words between the keyword and the name ("than the little X")
 
 
-def _share_before(words: list[str]) -> float:
-    """The share of the yardstick the words before "the size of" / "as big as" state: "half",
-    "a quarter", "twice", "three times"; 1 when none ("about the size of X")."""
+def _share_before(words: list[str]) -> str:
+    """The bounds (``"LO..HI"``, shares of the yardstick) the words before "the size of" / "as
+    big as" state: "half", "a quarter", "twice", "three times", with the bound said before it
+    ("a bit over twice": a band above twice, "well over twice": at least twice, `bound_before`);
+    a band around 1 when they state no share ("about the size of X")."""
     for k in range(len(words) - 1, max(-1, len(words) - 4), -1):
         w = words[k]
-        if w in _SHARES:
-            return _SHARES[w]
+        share = _SHARES.get(w)
+        start = k - 1 if k and words[k - 1] in ("a", "one") else k
         if w == "times" and k:
             n = V.NUMBER_WORDS.get(words[k - 1]) or (
                 int(words[k - 1]) if words[k - 1].isdigit() else None)
-            return float(n) if n else 1.0
-    return 1.0
-
-
-def _band(share: float) -> str:
-    return f"{share * (1 - BAND):.3g}..{share * (1 + BAND):.3g}"
+            share, start = (float(n) if n else None), k - 1
+        if share is not None:
+            return bounds_said(share, *bound_before(words[:start]), digits=".3g")
+    return bounds_said(1.0, "", False, digits=".3g")
 
 
 def share_said(sp: SentenceParse, m: Mention) -> str | None:
@@ -69,9 +69,9 @@ def share_said(sp: SentenceParse, m: Mention) -> str | None:
                 return f"{1 - BAND:g}..1" if close else "..1"
             return None  # "taller than X", "further than X": no area
         if w in ("of", "as") and k and words[k - 1] == "size":
-            return _band(_share_before(words[:k - 1]))  # "about half the size of X"
+            return _share_before(words[:k - 1])  # "about half the size of X"
         if w == "as" and k >= 2 and words[k - 1] in _SIZE_WORDS and words[k - 2] == "as":
-            return _band(_share_before(words[:k - 2]))  # "twice as big as X"
+            return _share_before(words[:k - 2])  # "twice as big as X"
     return None
 
 
