@@ -82,7 +82,9 @@ def test_a_way_opened_with_no_verb_ends_at_its_semicolon() -> None:
         p = parse_instruction(text)
         assert (p.target_class, p.target_name) == ("park", "Rose Garden"), \
             (text, p.target, p.target_name)
-        assert {a.phrase for a in p.anchors} >= {"Elm Road", "Oak Lane"}, p.anchors
+        # the way passes Elm Road up to its turn into Oak Lane (`way.passed_before_a_turn`)
+        phrases = {a.phrase for a in p.anchors}
+        assert "Oak Lane" in phrases and "Elm Road" not in phrases, p.anchors
     # Guard: a way with no semicolon runs on into what is sought
     p = parse_instruction("Up Elm Road, then turn into Oak Lane and find the red van by the gate.")
     assert p.target_class == "vehicle", p.target

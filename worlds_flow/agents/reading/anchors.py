@@ -28,7 +28,12 @@ from worlds_flow.agents.reading.sentence import (
     types_a_ruled_out,
 )
 from worlds_flow.agents.reading.vertical import vertical_relation
-from worlds_flow.agents.reading.way import direction_from, walk_start, walked_before_a_turn
+from worlds_flow.agents.reading.way import (
+    direction_from,
+    passed_before_a_turn,
+    walk_start,
+    walked_before_a_turn,
+)
 from worlds_flow.agents.reading.wholes import HOLDERS
 from worlds_flow.agents.reading.words import is_modifier_word, route_verb
 
@@ -385,6 +390,8 @@ class AnchorReader(OtherSentenceReader):
                 if prev == "," and m.cls == "road" and _ends_clause(sp, m):
                     self._add(Found(m, "along"))  # "Black car parked by X, Tockwith Street":
                     continue  # a street set off at the end is the one the target is on
+                if passed_before_a_turn(sp, m):
+                    continue  # "Up X, then turn onto Y; the church on that street"
                 self._add(Found(m, "near", weak=True))
 
     def ordinals(self) -> None:

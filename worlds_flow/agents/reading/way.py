@@ -140,9 +140,34 @@ def walked_before_a_turn(sp: SentenceParse, r: RelOcc, obj: Mention) -> bool:
     if not toks or obj.cls != "road" or obj.kind != "name":
         return False
     if toks[0].low not in V.ROUTE_VERBS:
-        return _headed_before_a_turn(sp, r, obj)
+        return _headed_before_a_turn(sp, r, obj) or passed_before_a_turn(sp, obj)
     if not all(t.low in V.DIRECTIONS for t in toks[1:r.start]):
         return False
+    return _turns_into_a_street(sp, obj)
+
+
+# The words that open a way with its verb left out ("Through the old village: up X, then turn
+# onto Y;"): the way goes along X as "Go up X" does
+_WAY_PARTICLES = ("up", "down", "along")
+
+
+def passed_before_a_turn(sp: SentenceParse, m: Mention) -> bool:
+    """"Up X, then turn onto Y; the church on that street", "Through the old village: up X,
+    then turn onto Y;": a way told with its verb left out (its particle opens the sentence or
+    follows a colon) follows the named street X up to a turn into the next street, so X is
+    passed through, as in "Head up X, then turn onto Y;" (`walked_before_a_turn`): only the
+    street turned into is the target's."""
+    toks = sp.toks
+    k = m.start - 1
+    if m.cls != "road" or m.kind != "name" or k < 0 or toks[k].low not in _WAY_PARTICLES:
+        return False
+    return (k == 0 or toks[k - 1].low == ":") and _turns_into_a_street(sp, m)
+
+
+def _turns_into_a_street(sp: SentenceParse, obj: Mention) -> bool:
+    """Right after obj the way turns into a named street ("X, then turn onto Y") and ends at
+    its colon or semicolon."""
+    toks = sp.toks
     stop = next((k for k in range(obj.end, len(toks)) if toks[k].low in (";", ":")), None)
     if stop is None:
         return False
@@ -225,10 +250,11 @@ def _goes_on(sp: SentenceParse, r: RelOcc) -> bool:
 
 
 def _turned_into(sp: SentenceParse, r: RelOcc) -> bool:
-    """"turn into Y", "turn off onto Y", "turn left into Y": the road the way turns into."""
+    """"turn into Y", "turn off onto Y", "turn left into Y", and with the verb left out, "(and /
+    then) left into Y": the road the way turns into."""
     low = [t.low for t in sp.toks[max(0, r.start - 2):r.start]]
-    return bool(low) and (low[-1] in _TURNS or len(low) == 2 and low[0] in _TURNS and low[1] in (
-        "off", "left", "right"))
+    return bool(low) and (low[-1] in _TURNS or len(low) == 2 and low[1] in (
+        "off", "left", "right") and low[0] in (*_TURNS, "and", "then", ","))
 
 
 def first_met(sp: SentenceParse, t: Mention) -> bool:
