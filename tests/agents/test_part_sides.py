@@ -12,20 +12,21 @@ from worlds_flow.agents.heuristic_ground import ground
 from worlds_flow.agents.heuristic_interpret import interpret, parse_instruction
 
 
-@pytest.mark.parametrize(("text", "relations"), [
-    ("the north-eastern tower of Holm Chapel",
-     {("Holm Chapel", "inside"), ("Holm Chapel", "northeast_of")}),
-    ("the north eastern wing of Marlow House",
-     {("Marlow House", "inside"), ("Marlow House", "northeast_of")}),
-    ("the southwestern tower of Holm Chapel",
-     {("Holm Chapel", "inside"), ("Holm Chapel", "southwest_of")}),
-    ("the south-western of the two towers of Holm Chapel", {("Holm Chapel", "inside")}),
+@pytest.mark.parametrize(("text", "relations", "side"), [
+    ("the north-eastern tower of Holm Chapel", {("Holm Chapel", "inside")}, "northeast"),
+    ("the north eastern wing of Marlow House", {("Marlow House", "inside")}, "northeast"),
+    ("the southwestern tower of Holm Chapel", {("Holm Chapel", "inside")}, "southwest"),
+    ("the south-western of the two towers of Holm Chapel", {("Holm Chapel", "inside")},
+     "southwest"),
 ])
-def test_a_two_point_side_places_the_part_of_the_whole(text: str, relations: set) -> None:
-    """Before: the part noun with its side took X as an anchor 'near' only (or sought X)."""
+def test_a_two_point_side_places_the_part_of_the_whole(text: str, relations: set,
+                                                        side: str) -> None:
+    """Before: the part noun with its side took X as an anchor 'near' only (or sought X). The
+    side is the side within X, counted from it (fixl38b)."""
     p = parse_instruction(text)
     assert p.target_class == "building", (p.target, p.target_class)
     assert {(a.phrase, a.relation) for a in p.anchors} == relations, p.anchors
+    assert [(o.n, o.side) for o in p.ordinals] == [(1, side)], p.ordinals
 
 
 @pytest.mark.parametrize(("text", "expected"), [

@@ -12,19 +12,22 @@ from worlds_flow.agents.heuristic_ground import ground
 from worlds_flow.agents.heuristic_interpret import interpret, parse_instruction
 
 
-@pytest.mark.parametrize(("text", "relations"), [
-    ("the northern spire of Holm Chapel", {("Holm Chapel", "inside"), ("Holm Chapel", "north_of")}),
-    ("the south steeple of the cathedral", {("cathedral", "inside"), ("cathedral", "south_of")}),
-    ("the east belfry of Holm Chapel", {("Holm Chapel", "inside"), ("Holm Chapel", "east_of")}),
-    ("the western of the two belfries of Holm Chapel", {("Holm Chapel", "inside")}),
+@pytest.mark.parametrize(("text", "relations", "side"), [
+    ("the northern spire of Holm Chapel", {("Holm Chapel", "inside")}, "north"),
+    ("the south steeple of the cathedral", {("cathedral", "inside")}, "south"),
+    ("the east belfry of Holm Chapel", {("Holm Chapel", "inside")}, "east"),
+    ("the western of the two belfries of Holm Chapel", {("Holm Chapel", "inside")}, "west"),
     ("the west annex of Marlow House", {("Marlow House", "attached_to"),
-                                        ("Marlow House", "west_of")}),
+                                        ("Marlow House", "west_of")}, None),
 ])
-def test_a_side_part_word_is_a_part_of_the_whole(text: str, relations: set) -> None:
-    """Before: the whole itself was sought, near its own name."""
+def test_a_side_part_word_is_a_part_of_the_whole(text: str, relations: set,
+                                                 side: str | None) -> None:
+    """Before: the whole itself was sought, near its own name. A part inside X is on its side
+    within X (counted from it, fixl38b); an annex, outside X, on that side of X."""
     p = parse_instruction(text)
     assert p.target_class == "building", (p.target, p.target_class)
     assert {(a.phrase, a.relation) for a in p.anchors} == relations, p.anchors
+    assert [(o.n, o.side) for o in p.ordinals] == ([(1, side)] if side else []), p.ordinals
 
 
 def _map() -> list:

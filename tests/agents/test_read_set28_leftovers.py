@@ -55,12 +55,13 @@ def test_a_part_on_one_side_of_a_whole_is_sought_inside_it_on_that_side() -> Non
     "the southern tower of the cathedral" a tower near the cathedral with no side."""
     p = parse_instruction("the east wing of Marlow House")
     got = {(a.phrase, a.relation) for a in p.anchors}
-    assert got == {("Marlow House", "inside"), ("Marlow House", "east_of")}, got
+    assert got == {("Marlow House", "inside")}, got  # on the east side within it:
+    assert [(o.n, o.side) for o in p.ordinals] == [(1, "east")], p.ordinals  # fixl38b
     assert p.target_class == "building", p.target_class
     p = parse_instruction("the southern tower of the cathedral on Quay Street")
     got = {(a.phrase, a.relation) for a in p.anchors}
-    assert {("cathedral", "inside"), ("cathedral", "south_of"), ("Quay Street", "along")} <= \
-        got, got
+    assert {("cathedral", "inside"), ("Quay Street", "along")} <= got, got
+    assert [(o.n, o.side) for o in p.ordinals] == [(1, "south")], p.ordinals
     assert p.target.endswith("tower") and p.target_class == "building", p.target
     # Guard: a part with no side keeps its reading ("the centre part of X": inside X only)
     p = parse_instruction("the centre part of Marlow House")

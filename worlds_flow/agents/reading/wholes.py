@@ -174,9 +174,12 @@ class NamedWholeReader(ObjectReader):
     def _side_part_of(self, sp: SentenceParse, si: int) -> bool:
         """"the northern tower of St Aldric's", "the east wing of the hospital on Elm Road": a
         part of X on one side of it is sought, not X (whose name or noun the part noun left
-        unread took as the target's). The part lies inside X, on that side of it: X is an
-        anchor (inside, refined by the side); the target is the structure the noun names, or,
-        for a piece (a wing, a part), one of X's own kind."""
+        unread took as the target's). The part lies inside X and the side is the side within
+        X, as "the northern of the two towers of X" says it: the part farthest that way of X's
+        parts (an ordinal from that side), not one north of X's middle (the Theatinerkirche's
+        two towers both stand at its east end). An annex, joined onto X, lies on that side of
+        X. The target is the structure the noun names, or, for a piece (a wing, a part), one of
+        X's own kind."""
         if self._picked_part_of(sp, si):
             return True
         toks = sp.toks
@@ -205,7 +208,10 @@ class NamedWholeReader(ObjectReader):
             part = own  # "the northern tower": the tower the words name
         self.s.target, self.s.target_sent = part, si
         self.s.anchors.append(Found(whole, relation))
-        self.s.anchors.append(Found(whole, f"{side}_of", refine=True))
+        if relation == "inside":  # the side within X: the part farthest that way of X's parts
+            self.s.ordinals.append((OrdOcc(1, None, side, k, j), None))
+        else:  # a part joined onto X lies outside it, on that side of it
+            self.s.anchors.append(Found(whole, f"{side}_of", refine=True))
         return True
 
     def _picked_part_of(self, sp: SentenceParse, si: int) -> bool:
