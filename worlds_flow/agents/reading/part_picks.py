@@ -11,57 +11,20 @@ from dataclasses import dataclass
 from worlds_flow.agents.reading import vocab as V
 from worlds_flow.agents.reading.generics import Mention
 from worlds_flow.agents.reading.name_heads import NAME_HEADS
+from worlds_flow.agents.reading.part_nouns import (
+    ANNEXES,
+    PIECES,
+    TOWERS,
+    is_part_noun,
+    side_at,
+    singular,
+)
 from worlds_flow.agents.reading.sentence import SentenceParse, mention_at
 from worlds_flow.agents.reading.side_picks import picks_a_side
 from worlds_flow.agents.reading.words import object_word
 
-# A whole's pieces ("the east wing of X", "the two halves of X"), of the whole's own kind
-PIECES = {"wing", "part", "section", "half"}
-# Structures that stand as parts of a building, which the map tags as its towers (a steeple or
-# belfry is man_made=tower with tower:type=bell_tower; a spire is a tower's roof): the tower
-TOWERS = {"tower": "tower", "spire": "tower", "steeple": "tower", "belfry": "tower",
-          "campanile": "tower"}
-# A building joined onto the whole ("the west annex of X"): no part inside it, attached to it
-ANNEXES = {"annex", "annexe", "extension"}
 _BARE = {"north": "north", "south": "south", "east": "east", "west": "west", "left": "left",
          "right": "right"}
-
-
-def _compass(word: str) -> str | None:
-    """A compass word or adjective, one or two points ("north", "northern", "north-eastern",
-    "northeastern"): its direction."""
-    w = word.replace("-", "")
-    w = w[:-3] if w.endswith("ern") else w
-    return w if w in V.DIRECTIONS else None
-
-
-def side_at(low: list[str], k: int) -> tuple[str, int] | None:
-    """The side a part is named by at ``k`` and how many words say it: one ("east",
-    "northern", "north-eastern") or two ("north eastern", which the text's own folding of
-    "north east" leaves apart before an adjective ending; a capitalised "North East tower of X"
-    is one name, unread here)."""
-    if k + 1 < len(low) and low[k] in ("north", "south") and \
-            low[k + 1].startswith(("east", "west")):
-        two = _compass(low[k] + low[k + 1])
-        if two is not None:
-            return two, 2
-    one = _compass(low[k]) if k < len(low) else None
-    return (one, 1) if one is not None else None
-
-
-def singular(low: str) -> str:
-    """A part noun's singular ("belfries", "annexes", "halves", "towers")."""
-    if low.endswith("ies"):
-        return low[:-3] + "y"
-    if low.endswith("xes") or low == "halves":
-        return {"halves": "half"}.get(low, low[:-2])
-    return low[:-1] if low.endswith("s") else low
-
-
-def is_part_noun(low: str) -> bool:
-    """A noun naming one of a whole's parts, singular or plural."""
-    w = singular(low)
-    return w in PIECES or w in TOWERS or w in ANNEXES or low in ANNEXES
 
 
 def part_of(noun: str, at: int, whole: Mention) -> tuple[Mention, str] | None:

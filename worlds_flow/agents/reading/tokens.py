@@ -24,6 +24,7 @@ from worlds_flow.agents.reading.modifiers import (
 )
 from worlds_flow.agents.reading.name_heads import ROAD_HEADS
 from worlds_flow.agents.reading.nouns import VEHICLE_NOUNS
+from worlds_flow.agents.reading.part_nouns import capitalised_side_part
 from worlds_flow.agents.reading.part_wholes import roofs_as_wholes
 from worlds_flow.agents.reading.restated import restated_places
 from worlds_flow.agents.reading.speech import fluent
@@ -366,7 +367,16 @@ def tokenise(text: str) -> list[Tok]:
         else:
             fixed.append(t)
     return _split_picks(_fix_road_heads(_fix_colours(_fix_nouns(_fix_parts(
-        _fix_prepositions(fixed))))))
+        _fix_side_parts(_fix_prepositions(fixed)))))))
+
+
+def _fix_side_parts(toks: list[Tok]) -> list[Tok]:
+    """"the North East Tower of X", "the East Wing of X": a capitalised side and part noun
+    before "of" are the part on that side of X (`part_nouns.capitalised_side_part`), read as
+    if written in lower case, not one name with X's."""
+    low = capitalised_side_part([t.low for t in toks], [t.cap for t in toks])
+    return [Tok(t.low, t.low, t.start, t.end, t.sent) if k in low else t
+            for k, t in enumerate(toks)]
 
 
 def _fix_road_heads(toks: list[Tok]) -> list[Tok]:

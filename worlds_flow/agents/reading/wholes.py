@@ -14,7 +14,8 @@ from worlds_flow.agents.reading.discourse import HOLDING_VERBS
 from worlds_flow.agents.reading.generics import Mention
 from worlds_flow.agents.reading.objects import ObjectReader
 from worlds_flow.agents.reading.ordinals import OrdOcc
-from worlds_flow.agents.reading.part_picks import is_part_noun, part_of, part_pick, side_at
+from worlds_flow.agents.reading.part_nouns import is_part_noun, side_at
+from worlds_flow.agents.reading.part_picks import part_of, part_pick
 from worlds_flow.agents.reading.sentence import Found, SentenceParse, mention_at, norm_relation
 from worlds_flow.agents.reading.side_picks import picks_a_side
 from worlds_flow.agents.reading.words import is_modifier_word, route_verb
