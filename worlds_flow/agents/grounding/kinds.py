@@ -3,7 +3,7 @@ subtype the words imply (a faith, a still water, a monument) read from its tags.
 
 from __future__ import annotations
 
-from worlds_flow.agents.reading.faiths import RELIGIONS, same_faith
+from worlds_flow.agents.reading.faiths import RELIGIONS, named_faith, same_faith
 from worlds_flow.agents.reading.nouns import FIELD_SPORTS
 from worlds_flow.sws.classify import classify_area
 from worlds_flow.sws.model import WorldObject
@@ -139,14 +139,19 @@ def settled_against(o: WorldObject, sub: str) -> bool:
 
 
 def faith_fact(o: WorldObject, denomination: str) -> float:
-    """A stated denomination ("the greek orthodox church") against the map's denomination tag:
-    1 when it says it (or a branch of it), open when the map leaves it unsaid, else 0.1 (a
-    roman_catholic church is not the greek orthodox one). The denominations read are Christian
-    churches' (`reading.modifiers.DENOMINATIONS`): a place the map gives another religion (a
-    muslim prayer room, religion=muslim, no denomination) is settled against one, not open."""
+    """A stated denomination ("the greek orthodox church") against the map's denomination tag,
+    or where it tags none, against the one a word of the place's name says ("X Lutheran
+    Church", `reading.faiths.named_faith`; the mapper wrote it there): 1 when it says it (or a
+    branch of it), open when neither says one, else 0.1 (a roman_catholic church is not the
+    greek orthodox one). The denominations read are Christian churches'
+    (`reading.modifiers.DENOMINATIONS`): a place the map gives another religion (a muslim
+    prayer room, religion=muslim, no denomination) is settled against one, not open."""
     have = o.tags.get("denomination")
+    if have is None and o.tags.get("religion") not in (None, "christian"):
+        return 0.1
+    have = have or named_faith(o.names.values())
     if have is None:
-        return SUBTYPE_OPEN if o.tags.get("religion") in (None, "christian") else 0.1
+        return SUBTYPE_OPEN
     return 1.0 if same_faith(have, denomination) else 0.1
 
 

@@ -5,6 +5,9 @@ subtype; `grounding.kinds.subtype_fact` checks it against those tags."""
 
 from __future__ import annotations
 
+import re
+from collections.abc import Iterable
+
 from worlds_flow.agents.reading.modifiers import DENOMINATIONS
 from worlds_flow.agents.reading.tokens import Tok
 
@@ -55,3 +58,16 @@ def same_faith(have: str, said: str) -> bool:
     """A mapped denomination is the one said, or a branch of it: "catholic" names
     roman_catholic, "orthodox" greek_orthodox."""
     return have == said or have.endswith(f"_{said}")
+
+
+def named_faith(names: Iterable[str]) -> str | None:
+    """The denomination a word of a place's name says, where its map tags none ("St Paul's
+    Lutheran Church", "Grace Baptist Chapel", "Greek Orthodox Cathedral of St Sophia"): the
+    words of `modifiers.DENOMINATIONS` (and a nation before one), as the words of a description
+    are read. Only those English words: a name's compound in another language ("Lutherkirche",
+    "Evangelische Kirche") says no denomination here, so such a place is left open."""
+    for name in names:
+        said = faith_in(re.findall(r"[a-z]+", name.lower()))
+        if said is not None and said.split("_")[-1] in DENOMINATIONS:
+            return said
+    return None
