@@ -404,7 +404,8 @@ def test_on_a_street_whose_name_says_street_is_along(text: str, street: str) -> 
 
 # Found by mutating the mission and heldout texts (a dropped "m" before "²", two instructions run
 # together): each raised inside the reader before the fixes beside it (`ascii_digits`, the
-# target's own words, relation objects of another sentence, a predicate cut after "and")
+# target's own words, relation objects of another sentence, a predicate cut after "and", a
+# name said after the sentence taken as said before it)
 _MUTATED = [
     "The lawn of about 400 ², next to the Elm Library.",
     "Fly west over the canal to The Linden hotel; the swimming pool near it is the target. The "
@@ -414,6 +415,11 @@ _MUTATED = [
     "touching it. Coming up Ash Hill, turn right at the chapel of St Anne Within Ash; the hall "
     "right behind the chapel, east of it on Mercers Court, is Mercers' Hall.",
     "the shed behind the bakery on elm road, its fairly small and",  # cut off after "and"
+    # two run together: "the road" of the first is no name said in the second (`objects`'s
+    # `_name_by_its_head` took a later sentence's "Birch Road" for it, and the way rules then
+    # read that mention's words in the first sentence)
+    "A bench facing the Grand Hotel across the road. A blue car parked in the lot of the shop "
+    "off Birch Road",
 ]
 
 

@@ -141,8 +141,12 @@ class ObjectReader(ClauseReader):
                 k + 2 < len(toks) and not toks[k + 2].punct):
             return None
         head = toks[k + 1].low
-        named = [x for q in self.sp for x in q.mentions if x.kind == "name" and x.head == head
-                 and len(x.phrase.split()) > 1 and (q is not sp or x.end <= k)]
+        named: list[Mention] = []
+        for q in self.sp:  # said before: the sentences up to this one, and this one up to k
+            named += [x for x in q.mentions if x.kind == "name" and x.head == head
+                      and len(x.phrase.split()) > 1 and (q is not sp or x.end <= k)]
+            if q is sp:
+                break
         return named[-1] if named else None
 
     def _of_name_said_before(self, sp: SentenceParse, m: Mention) -> Mention:

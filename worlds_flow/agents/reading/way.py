@@ -137,8 +137,8 @@ def walked_before_a_turn(sp: SentenceParse, r: RelOcc, obj: Mention) -> bool:
     way ends at its colon or semicolon, so only the street turned into is the target's; the
     first one is passed through, as in "Take X and turn off into Y;"."""
     toks = sp.toks
-    if not toks or obj.cls != "road" or obj.kind != "name":
-        return False
+    if not toks or obj.cls != "road" or obj.kind != "name" or obj not in sp.mentions:
+        return False  # a street said in another sentence is not on this sentence's way
     if toks[0].low not in V.ROUTE_VERBS:
         return _headed_before_a_turn(sp, r, obj) or passed_before_a_turn(sp, obj)
     if not all(t.low in V.DIRECTIONS for t in toks[1:r.start]):
@@ -159,7 +159,8 @@ def passed_before_a_turn(sp: SentenceParse, m: Mention) -> bool:
     street turned into is the target's."""
     toks = sp.toks
     k = m.start - 1
-    if m.cls != "road" or m.kind != "name" or k < 0 or toks[k].low not in _WAY_PARTICLES:
+    if m.cls != "road" or m.kind != "name" or k < 0 or m not in sp.mentions or \
+            toks[k].low not in _WAY_PARTICLES:
         return False
     return (k == 0 or toks[k - 1].low == ":") and _turns_into_a_street(sp, m)
 
