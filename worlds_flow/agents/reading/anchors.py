@@ -12,6 +12,7 @@ from worlds_flow.agents.reading import vocab as V
 from worlds_flow.agents.reading.attributes import names_roof
 from worlds_flow.agents.reading.generics import Mention
 from worlds_flow.agents.reading.headings import place_heading
+from worlds_flow.agents.reading.last_before import last_before
 from worlds_flow.agents.reading.ordinals import GROUP_UNITS
 from worlds_flow.agents.reading.others import OtherSentenceReader
 from worlds_flow.agents.reading.picks import contact_pick
@@ -81,6 +82,8 @@ class AnchorReader(OtherSentenceReader):
                 continue
             if contact_pick(self.s, [x.low for x in sp.toks], r.start, r.relation):
                 r = RelOcc(r.start, r.end, "SUP:closest_to", r.words)  # "the one up against X"
+            elif (last := last_before(self.s, [x.low for x in sp.toks], r)) is not None:
+                r = last  # "the last X before B": the X closest to B
             if self._of_a_lookalike(sp, r):
                 ruled_out = self._object_of(sp, r)
                 if ruled_out is not None:
