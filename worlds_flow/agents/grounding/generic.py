@@ -14,6 +14,7 @@ from worlds_flow.agents.grounding.kinds import (
     kin_of,
     of_kind,
     structure_noun,
+    use_tags,
     uses_of,
 )
 from worlds_flow.agents.grounding.structure_names import named_as, structure_heads
@@ -105,7 +106,8 @@ def resolve_generic(sws: StructuredWorldState, a: ParsedAnchor,
             # "the public market": none of the class is of that kind, but a building whose tags
             # say the use (building=yes + amenity=marketplace) is the market, before the
             # nearest amenity of any kind
-            used = _of_use(sws, a, around, turns, radius, interp)
+            used = _of_use(sws, a, around, turns, radius, interp) or _tagged_for_use(
+                sws, a, around, turns, radius, interp)
             if used:
                 return distinct(used, taken)[:3]
     return []
@@ -205,6 +207,31 @@ def _of_use(sws: StructuredWorldState, a: ParsedAnchor, around: Sequence[WorldOb
                                  within_m=max(radius, place_reach(anchor) or 0.0)):
             d = s.distance_m or 0.0
             if o.id == anchor.id or not kinds & uses_of(o) or not not_the_kind_sought(a, o, interp):
+                continue
+            if o.id not in out or d < out[o.id][0]:
+                out[o.id] = (d, o)
+    return [o for _d, o in sorted(out.values(), key=lambda t: (t[0], t[1].id))]
+
+
+def _tagged_for_use(sws: StructuredWorldState, a: ParsedAnchor, around: Sequence[WorldObject],
+                    turns: list[int], radius: float,
+                    interp: Interpretation | None) -> list[WorldObject]:
+    """"between the pharmacy and the X bakery": in a dense block the nearest USE_LIMIT objects
+    around the named anchors may all stand closer than the building whose tags say the use
+    (amenity=pharmacy on a building=yes 53 m off), so `_of_use` finds none and the nearest
+    amenity of any use (a restaurant) would stand for it; the objects tagged for the use, sought
+    by their tags within the same reach, are it."""
+    anchors = list(around[:12])
+    if not anchors or not a.head_subtype:
+        return []
+    reach = max(max(radius, place_reach(o) or 0.0) for o in anchors)
+    out: dict[str, tuple[float, WorldObject]] = {}
+    for tags in use_tags(a.head_subtype):
+        turns[0] += 1
+        for o, s in find_objects(sws, near=[o.id for o in anchors], tags=tags, within_m=reach,
+                                 limit=10):
+            d = s.distance_m or 0.0
+            if o.id in {x.id for x in anchors} or not not_the_kind_sought(a, o, interp):
                 continue
             if o.id not in out or d < out[o.id][0]:
                 out[o.id] = (d, o)

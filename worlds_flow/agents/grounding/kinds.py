@@ -22,6 +22,12 @@ def uses_of(o: WorldObject) -> set[str]:
     return {v for k in _USE_KEYS if (v := o.tags.get(k)) is not None}
 
 
+def use_tags(kind: str) -> list[dict[str, str]]:
+    """The tag filters that say an object is for that kind or a kin of it ("pharmacy":
+    amenity=pharmacy, shop=pharmacy, ...), whatever its class."""
+    return [{k: v} for k in _USE_KEYS for v in sorted(kin_of(kind))]
+
+
 def structure_noun(phrase: str) -> str:
     """A phrase's head noun, singular ("the railway station clock towers": tower)."""
     w = phrase.lower().split()[-1] if phrase.strip() else ""
