@@ -21,6 +21,7 @@ from worlds_flow.agents.grounding.structure_names import named_as, structure_hea
 from worlds_flow.agents.heuristic_interpret import ParsedAnchor
 from worlds_flow.records import Interpretation
 from worlds_flow.sws.model import WorldObject
+from worlds_flow.sws.names import normalize_name
 from worlds_flow.sws.state import StructuredWorldState
 from worlds_flow.tools.sws import find_objects
 
@@ -101,7 +102,7 @@ def resolve_generic(sws: StructuredWorldState, a: ParsedAnchor,
                         out[o.id] = (d, o)
         if out:
             near = [o for _d, o in sorted(out.values(), key=lambda t: (t[0], t[1].id))]
-            return distinct(near, taken)[:3]
+            return distinct(_named_after(near, around), taken)[:3]
         if kind is not None and a.head_class in UMBRELLA_CLASSES:
             # "the public market": none of the class is of that kind, but a building whose tags
             # say the use (building=yes + amenity=marketplace) is the market, before the
@@ -111,6 +112,20 @@ def resolve_generic(sws: StructuredWorldState, a: ParsedAnchor,
             if used:
                 return distinct(used, taken)[:3]
     return []
+
+
+def _named_after(near: list[WorldObject], around: Sequence[WorldObject]) -> list[WorldObject]:
+    """"the garden on Largo de Soares dos Reis": of the gardens around the named place, the one
+    the map names after it ("Jardim do Largo de Soares dos Reis") is the one said, before the
+    nearer nameless ones; the rest keep their order (nearest first)."""
+    names = {n for o in around if o.name and len((n := normalize_name(o.name)).split()) > 1}
+    if not names:
+        return near
+
+    def after(o: WorldObject) -> bool:
+        own = f" {normalize_name(o.name)} " if o.name else ""
+        return any(f" {n} " in own for n in names) and o.id not in {x.id for x in around}
+    return sorted(near, key=lambda o: not after(o))
 
 
 def stated_group(interp: Interpretation) -> int | None:
