@@ -11,6 +11,7 @@ import unicodedata
 from dataclasses import dataclass
 
 from worlds_flow.agents.reading.corrections import corrected
+from worlds_flow.agents.reading.denied_first import denied_first
 from worlds_flow.agents.reading.discourse import DETERMINERS
 from worlds_flow.agents.reading.headings import dashed_labels
 from worlds_flow.agents.reading.modifiers import (
@@ -244,6 +245,7 @@ def normalise(text: str) -> str:
     # I mean south, of X"): only the corrected side is meant
     t = _CORRECTED_SIDE.sub(lambda m: m.group(2) + (" " if m.group(3) else ""), t)
     t = corrected(t)  # "the white car ..., no wait, the grey one": the grey car is meant
+    t = denied_first(t)  # "It isn't X I want -- it's the Y inside it": the Y inside X
     t = roofs_as_wholes(t)  # "the flat roof of the garage": the garage with its flat roof
     # "Building top is flat": seen from above, a building's top is its roof
     t = re.sub(r"\btop (?=(?:is|are) (?:" + "|".join(ROOF_SHAPE_WORDS) + r")\b)", "roof ", t,
