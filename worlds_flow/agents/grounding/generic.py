@@ -14,12 +14,14 @@ from worlds_flow.agents.grounding.kinds import (
     kin_of,
     of_kind,
     structure_noun,
+    use_tags,
     uses_of,
 )
 from worlds_flow.agents.grounding.structure_names import named_as, structure_heads
 from worlds_flow.agents.heuristic_interpret import ParsedAnchor
 from worlds_flow.records import Interpretation
 from worlds_flow.sws.model import WorldObject
+from worlds_flow.sws.names import normalize_name
 from worlds_flow.sws.state import StructuredWorldState
 from worlds_flow.tools.sws import find_objects
 
@@ -100,15 +102,30 @@ def resolve_generic(sws: StructuredWorldState, a: ParsedAnchor,
                         out[o.id] = (d, o)
         if out:
             near = [o for _d, o in sorted(out.values(), key=lambda t: (t[0], t[1].id))]
-            return distinct(near, taken)[:3]
+            return distinct(_named_after(near, around), taken)[:3]
         if kind is not None and a.head_class in UMBRELLA_CLASSES:
             # "the public market": none of the class is of that kind, but a building whose tags
             # say the use (building=yes + amenity=marketplace) is the market, before the
             # nearest amenity of any kind
-            used = _of_use(sws, a, around, turns, radius, interp)
+            used = _of_use(sws, a, around, turns, radius, interp) or _tagged_for_use(
+                sws, a, around, turns, radius, interp)
             if used:
                 return distinct(used, taken)[:3]
     return []
+
+
+def _named_after(near: list[WorldObject], around: Sequence[WorldObject]) -> list[WorldObject]:
+    """"the garden on Largo de Soares dos Reis": of the gardens around the named place, the one
+    the map names after it ("Jardim do Largo de Soares dos Reis") is the one said, before the
+    nearer nameless ones; the rest keep their order (nearest first)."""
+    names = {n for o in around if o.name and len((n := normalize_name(o.name)).split()) > 1}
+    if not names:
+        return near
+
+    def after(o: WorldObject) -> bool:
+        own = f" {normalize_name(o.name)} " if o.name else ""
+        return any(f" {n} " in own for n in names) and o.id not in {x.id for x in around}
+    return sorted(near, key=lambda o: not after(o))
 
 
 def stated_group(interp: Interpretation) -> int | None:
@@ -205,6 +222,31 @@ def _of_use(sws: StructuredWorldState, a: ParsedAnchor, around: Sequence[WorldOb
                                  within_m=max(radius, place_reach(anchor) or 0.0)):
             d = s.distance_m or 0.0
             if o.id == anchor.id or not kinds & uses_of(o) or not not_the_kind_sought(a, o, interp):
+                continue
+            if o.id not in out or d < out[o.id][0]:
+                out[o.id] = (d, o)
+    return [o for _d, o in sorted(out.values(), key=lambda t: (t[0], t[1].id))]
+
+
+def _tagged_for_use(sws: StructuredWorldState, a: ParsedAnchor, around: Sequence[WorldObject],
+                    turns: list[int], radius: float,
+                    interp: Interpretation | None) -> list[WorldObject]:
+    """"between the pharmacy and the X bakery": in a dense block the nearest USE_LIMIT objects
+    around the named anchors may all stand closer than the building whose tags say the use
+    (amenity=pharmacy on a building=yes 53 m off), so `_of_use` finds none and the nearest
+    amenity of any use (a restaurant) would stand for it; the objects tagged for the use, sought
+    by their tags within the same reach, are it."""
+    anchors = list(around[:12])
+    if not anchors or not a.head_subtype:
+        return []
+    reach = max(max(radius, place_reach(o) or 0.0) for o in anchors)
+    out: dict[str, tuple[float, WorldObject]] = {}
+    for tags in use_tags(a.head_subtype):
+        turns[0] += 1
+        for o, s in find_objects(sws, near=[o.id for o in anchors], tags=tags, within_m=reach,
+                                 limit=10):
+            d = s.distance_m or 0.0
+            if o.id in {x.id for x in anchors} or not not_the_kind_sought(a, o, interp):
                 continue
             if o.id not in out or d < out[o.id][0]:
                 out[o.id] = (d, o)
