@@ -11,6 +11,7 @@ import re
 from worlds_flow.agents.reading import vocab as V
 from worlds_flow.agents.reading.attributes import FINISHES, ROOF_NOUNS, WALL_NOUNS
 from worlds_flow.agents.reading.generics import Mention
+from worlds_flow.agents.reading.lead_places import places_what_follows
 from worlds_flow.agents.reading.predicated import adjective_fragment
 from worlds_flow.agents.reading.relations import RelOcc
 from worlds_flow.agents.reading.sentence import (
@@ -244,6 +245,8 @@ class ClauseReader:
         toks = sp.toks
         if not toks:
             return "other", None
+        if si + 1 == self.s.target_sent and places_what_follows(sp):
+            return "target", None  # "Right by X. It's a bench": where the target is
         if any(r.start == 0 for r in sp.relations) and toks[0].low not in ("with",):
             low = [t.low for t in toks]
             if "is" in low or "are" in low or "there" in low:

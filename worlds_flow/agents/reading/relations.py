@@ -120,6 +120,9 @@ RELATION_PHRASES: tuple[tuple[str, str], ...] = (
     ("the one further from", "SUP:farthest_from"), ("further from", "SUP:farthest_from"),
     ("farther from", "SUP:farthest_from"), ("further away from", "SUP:farthest_from"),
     ("furthest from", "SUP:farthest_from"), ("farthest away from", "SUP:farthest_from"),
+    # "halfway down the steps", "midway along X": somewhere along the way, not at one end
+    *((f"{w} {p}", "along") for w in ("halfway", "midway", "partway", "part way")
+      for p in ("down", "up", "along")),
     ("along", "along"), ("behind", "behind"), ("inside", "inside"), ("within", "inside"),
     ("near", "near"), ("nearby", "near"), ("by", "near"), ("beneath", "under"),
     ("under", "under"), ("underneath", "under"), ("over", "on_top_of"),

@@ -19,6 +19,7 @@ from worlds_flow.agents.reading import vocab as V
 from worlds_flow.agents.reading.anchors import AnchorReader
 from worlds_flow.agents.reading.clauses import one_described, one_with_modifiers
 from worlds_flow.agents.reading.generics import Mention
+from worlds_flow.agents.reading.lead_places import places_what_follows
 from worlds_flow.agents.reading.sentence import (
     SentenceParse,
     Structure,
@@ -69,8 +70,10 @@ class Reader(AnchorReader):
             if said is not None:  # "The building is a large grey building with ...": its own
                 self.s.copula.append(said)
         for si, sp in enumerate(self.sp):
-            if si < self.s.target_sent and not self._heads_the_form(si):
-                continue  # (a location heading before it places the target: "Location: X.")
+            if si < self.s.target_sent and not self._heads_the_form(si) and not (
+                    si + 1 == self.s.target_sent and places_what_follows(sp)):
+                continue  # (a location heading before it places the target: "Location: X.",
+                # as a place said alone does: "Right in the middle of X. It's the fountain")
             self.anchors_of_sentence(si, sp)
             kind, _subj = self._sentence_subject(si, sp)
             frag = self.describing_fragment([x.low for x in sp.toks], mention_at(sp, 0)) \
