@@ -17,6 +17,12 @@ _CLAUSE = frozenset({"is", "are", "was", "were", "'s", "it's", "there", "there's
                      "take", "head", "walk", "follow"})
 
 
+def leads_a_place(low: str) -> bool:
+    """"Just by X, there's a pitch", "Right in the middle of X, ...": the word sharpens the
+    relation after it, so the locating opener begins past it."""
+    return low in _LEADS
+
+
 def places_what_follows(sp: SentenceParse) -> bool:
     """The sentence is a place alone: it opens with a relation (past a leading adverb), holds
     no clause word, and every mention in it comes after that relation (its object, or a later
@@ -28,3 +34,4 @@ def places_what_follows(sp: SentenceParse) -> bool:
     if any(w not in _LEADS for w in low[:first.start]) or any(w in _CLAUSE for w in low):
         return False
     return all(m.start >= first.end for m in sp.mentions)
+

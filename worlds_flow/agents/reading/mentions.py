@@ -34,6 +34,7 @@ from worlds_flow.agents.reading.name_links import (
     NameLinks,
 )
 from worlds_flow.agents.reading.nouns import CAR_MODELS, model_type
+from worlds_flow.agents.reading.sites import site_end
 from worlds_flow.agents.reading.streets import (
     compound_head,
     core_end,
@@ -329,6 +330,7 @@ class Chunker(NameLinks):
         toks = self.toks
         cls = sub = None
         full, b = b, core_end(toks, a, b)  # "Peachtree St NE": a street, by "St"
+        b = site_end(toks, a, b)  # "the Seminário Maior grounds": the seminary's own land
         tail = tuple(t.low for t in toks[max(a, b - 2):b])
         last = toks[b - 1].low
         if len(tail) == 2 and tail in V.COMPOUNDS:

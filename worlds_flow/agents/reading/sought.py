@@ -9,6 +9,7 @@ from worlds_flow.agents.reading import vocab as V
 from worlds_flow.agents.reading.clauses import FRAME_START, one_with_modifiers
 from worlds_flow.agents.reading.generics import Mention
 from worlds_flow.agents.reading.headings import field_label_end, location_label, place_heading
+from worlds_flow.agents.reading.lead_places import leads_a_place
 from worlds_flow.agents.reading.sentence import (
     Found,
     SentenceParse,
@@ -133,7 +134,8 @@ class TargetReader(NamedWholeReader):
         first = toks[0].low
         # past an adverb of the relation ("Diagonally across X from Y, ...", "Directly opposite");
         # "Fly up X to the park, just south of Y" opens with a verb of going, not an adverb
-        lead = 1 if len(toks) > 1 and first.endswith("ly") and object_word(first) is None \
+        lead = 1 if len(toks) > 1 and (first.endswith("ly") or leads_a_place(first) and not any(
+            r.start == 0 for r in sp.relations)) and object_word(first) is None \
             and first not in V.ROUTE_VERBS else 0
         framed = _view_framed(toks)
         if framed:  # "Railway at the left of the view, the grey van ...": where X lies in view
