@@ -5,6 +5,7 @@ from __future__ import annotations
 
 from worlds_flow.agents.reading.faiths import RELIGIONS, same_faith
 from worlds_flow.agents.reading.nouns import FIELD_SPORTS
+from worlds_flow.agents.reading.streets import compound_head, leading_head
 from worlds_flow.sws.classify import classify_area
 from worlds_flow.sws.model import WorldObject
 
@@ -86,6 +87,15 @@ MAP_SPELLINGS: dict[str, str] = {word: tag for word, tag in FIELD_SPORTS.items()
                                  if tag is not None and tag != word}
 
 
+def name_says_kind(o: WorldObject, sub: str) -> bool:
+    """The object's own name says the kind in its class word ("Chafariz dos Poveiros", a
+    fountain; "Merkurbrunnen"), of the class the map gives it: mappers draw a fountain's basin
+    as a pond (natural=water, water=pond), and its name still says what it is."""
+    words = (o.name or "").lower().split()
+    head = (leading_head(words) or compound_head(words)) if words else None
+    return head is not None and head[1] == sub and o.is_a(head[0])
+
+
 def subtype_fact(o: WorldObject, sub: str) -> float:
     """The subtype the words imply (house, office, hotel ...), read from the map's tags: 1 when a
     tag says it or the object is of the class it names (a "school building" the map classes as a
@@ -97,6 +107,8 @@ def subtype_fact(o: WorldObject, sub: str) -> float:
     if sub in {*(o.subtype or "").split(";"), MAP_SPELLINGS.get(o.subtype or ""),
                o.tags.get("building"), o.tags.get("religion"), *uses} or o.is_a(sub):
         return 1.0
+    if name_says_kind(o, sub):
+        return 1.0  # "Chafariz dos Poveiros", drawn as a pond: its name says it is a fountain
     if o.is_a("water") and o.subtype in WATER_SURFACES.get(sub, ()):
         return 1.0  # a river's surface drawn as waterway=riverbank is the river (`drawn_as`)
     if o.is_a("place_of_worship") and sub not in RELIGIONS.values():
