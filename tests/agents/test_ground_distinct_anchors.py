@@ -57,7 +57,9 @@ def test_a_lower_case_name_is_the_named_object_and_the_other_anchor_another(
     """Before: 'varvik park' was generic like 'botanical garden', both were sought by the
     playgrounds, and the decoy (first by id) led as often as the playground of Varvik Park."""
     interp, parse = interpret(TEXT)
-    assert [a.named for a in parse.anchors] == [False, False], parse.anchors  # lower case
+    # "inside varvik park": an unknown word after a preposition with no article opens a name
+    # even in lower case (`reading.lower_names`, set 30); "the botanical garden" stays generic
+    assert [a.named for a in parse.anchors] == [True, False], parse.anchors
     for seed in range(3):
         g = ground(interp, parse, two_parks, seed=seed, instruction=TEXT)
         assert [o.id for o in g.anchor_objects["varvik park"]] == ["k:varvik"], g.anchor_objects
