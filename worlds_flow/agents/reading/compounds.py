@@ -102,6 +102,9 @@ COMPOUNDS: dict[tuple[str, ...], tuple[str, str | None]] = {
        for noun in ("centre", "center", "site", "depot", "yard")},
     ("petrol", "station"): ("amenity", "fuel"), ("gas", "station"): ("amenity", "fuel"),
     ("corner", "shop"): ("shop", "convenience"), ("bus", "stop"): ("road", "bus_stop"),
+    # a tram's stop is the map's railway=tram_stop, a point of interest (no highway=* point)
+    ("tram", "stop"): ("poi", "tram_stop"), ("streetcar", "stop"): ("poi", "tram_stop"),
+    ("trolley", "stop"): ("poi", "tram_stop"),
     # a house on a street corner ("the corner house"): a house, not the corner of one
     **{("corner", noun): ("building", "house") for noun in ("house", "cottage", "terrace")},
     ("corner", "building"): ("building", None), ("corner", "property"): ("building", None),
