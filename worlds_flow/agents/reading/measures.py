@@ -34,6 +34,13 @@ _BOUND = "|".join(re.escape(b) for b in sorted((*_AT_LEAST, *_AT_MOST, *_ABOUT),
 _WORD_NUMBERS = {k: v for k, v in V.NUMBER_WORDS.items() if k not in ("single",)}
 _NUMBER = r"\d[\d,]*(?:\.\d+)?|half\s+an?|" + "|".join(sorted(_WORD_NUMBERS, key=len,
                                                                   reverse=True))
+# A part of one unit said in words ("three quarters of a hectare", "a third of an acre"): its
+# count and the part of the unit each is; matched before the "a" of the unit alone
+_PARTS = {"half": 2, "halves": 2, "third": 3, "thirds": 3, "quarter": 4, "quarters": 4,
+          "fifth": 5, "fifths": 5}
+_PART_COUNTS = {"a": 1, "one": 1, "two": 2, "three": 3, "four": 4}
+_PART_OF_A_UNIT = (rf"(?:{'|'.join(_PART_COUNTS)})\s+(?:{'|'.join(_PARTS)})\s+of\s+an?")
+_NUMBER = _PART_OF_A_UNIT + "|" + _NUMBER
 # Words that keep a bound close to its figure ("not much over 100 m2", "just under a hectare")
 _CLOSE = r"not\s+much|just|only\s+just|a\s+little|a\s+bit|slightly"
 # A bound denied ("none over 300 m2", "none of them bigger than", "not over"): the other side
@@ -64,6 +71,9 @@ _YARDSTICK = re.compile(
 
 def _number(text: str) -> float | None:
     t = text.lower().strip()
+    part = part_of_a_unit(t)
+    if part is not None:
+        return part
     if t.startswith("half"):
         return 0.5
     if t in _WORD_NUMBERS:
@@ -72,6 +82,15 @@ def _number(text: str) -> float | None:
         return float(t.replace(",", ""))
     except ValueError:
         return None
+
+
+def part_of_a_unit(text: str) -> float | None:
+    """The share of one unit "three quarters of a" (0.75), "a third of an" says; None for
+    other words."""
+    words = text.lower().split()
+    if len(words) != 4 or words[0] not in _PART_COUNTS or words[1] not in _PARTS:
+        return None
+    return _PART_COUNTS[words[0]] / _PARTS[words[1]]
 
 
 def _factor(unit: str) -> float:

@@ -176,6 +176,8 @@ _PRIOR: dict[str, tuple[str, str | None]] = {
     "pier": ("landuse", "pier"), "jetty": ("landuse", "pier"),
     # a beach is natural=beach, a landuse area of the SWS (often unnamed: "the beach at X")
     "beach": ("landuse", "beach"),
+    # heath (open land of heather and low scrub) is natural=heath, a landuse area of the SWS
+    "heath": ("landuse", "heath"), "heathland": ("landuse", "heath"),
     # British everyday places people locate by: a park's bandstand (a small roofed structure);
     # a lay-by beside a road (amenity=parking, its parking=* left open: mappers say layby,
     # street_side or lane); a dead-end street; the regional words for a narrow footpath

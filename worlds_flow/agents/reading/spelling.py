@@ -57,6 +57,12 @@ def misspelt_noun(low: str) -> str | None:
     return next(iter(fits)) if len(fits) == 1 else None
 
 
+def opens_a_compound(low: str, after: str) -> bool:
+    """The word and the one after it are a multi-word noun ("health club", "tram stop"): the
+    first is no slip of another noun ("a health club" is no heath)."""
+    return (low, after) in V.COMPOUNDS
+
+
 @lru_cache(maxsize=1)
 def _compound_ends() -> dict[str, frozenset[str]]:
     out: dict[str, set[str]] = {}

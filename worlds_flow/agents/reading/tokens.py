@@ -36,6 +36,7 @@ from worlds_flow.agents.reading.spelling import (
     misspelt_part,
     misspelt_preposition,
     misspelt_road_head,
+    opens_a_compound,
 )
 from worlds_flow.agents.reading.tasking import order_as_description, trade_words
 from worlds_flow.agents.reading.words import known, name_head, object_word
@@ -443,7 +444,8 @@ def _fix_nouns(toks: list[Tok]) -> list[Tok]:
         if t.cap:
             continue
         noun = misspelt_compound_end(prev, t.low)  # "the petrol staion", no other station
-        if noun is None and (prev in DETERMINERS or prev in COLOUR_WORDS or prev in SIZE_WORDS):
+        if noun is None and (prev in DETERMINERS or prev in COLOUR_WORDS or prev in SIZE_WORDS) \
+                and not (k + 1 < len(toks) and opens_a_compound(t.low, toks[k + 1].low)):
             noun = misspelt_noun(t.low)
         if noun is not None:
             out[k] = Tok(t.text, noun, t.start, t.end, t.sent)
