@@ -51,11 +51,18 @@ WATER_SURFACES: dict[str, tuple[str, ...]] = {"river": ("river", "riverbank"),
                                               "canal": ("canal",), "stream": ("stream",)}
 
 
+# Ways the map may hold as their area beside, or instead of, their line: a broad flight of steps
+# is drawn as the steps' area (landuse=steps, a landuse object of the SWS) around the
+# highway=steps line up its middle.
+WAY_AREAS: dict[tuple[str, str], tuple[tuple[str, str], ...]] = {
+    ("road", "steps"): (("landuse", "steps"),)}
+
+
 def drawn_as(cls: str, subtype: str | None) -> list[tuple[str, str]]:
     """The other (class, kind) pairs an object of the words is mapped as: a watercourse's
-    surface (`WATER_SURFACES`), for a waterway word."""
+    surface (`WATER_SURFACES`), for a waterway word; a way's area (`WAY_AREAS`)."""
     if cls != "waterway":
-        return []
+        return list(WAY_AREAS.get((cls, subtype or ""), ()))
     return [("water", k) for k in WATER_SURFACES.get(subtype or "", ())]
 
 

@@ -71,6 +71,8 @@ class Mention:
 
 
 _RAIL_PAIRS = {"tracks", "rails"}  # "the railway tracks": the rails of one line, no count
+# "the steps", "a flight of stairs": one flight, mapped as one highway=steps, no count
+ONE_FLIGHT = {"steps", "stairs"}
 
 
 # Subject pronouns: a bare noun word right after one is its verb ("you drive in and ..."); not
@@ -194,6 +196,10 @@ class GenericPhrases:
                 part = toks[end].low if end < len(toks) and toks[end].low in V.PART_NOUNS \
                     and toks[end].low not in {"row", "lane", "area"} else None
                 head = toks[end - 1].low if toks[k].low not in V.CAR_MAKES else toks[k].low
+                before = toks[end - 2].low if end >= 2 else ""
+                if head in ONE_FLIGHT and (before == "few" or before.isdigit() or
+                                           before in V.NUMBER_WORDS and before not in ("a", "an")):
+                    return None  # "a few steps off X", "twenty steps from it": paces
                 if head == "ground" and end < len(toks) and toks[end].low in V.LEVEL_WORDS:
                     return None  # "on (the) ground floor", "at ground level": a storey
                 if head in ("lot", "lots") and end < len(toks) and toks[end].low == "of" and \
@@ -224,7 +230,7 @@ class GenericPhrases:
                 if number is None:
                     number = next((int(m) for m in counts if m.isdigit()), None)
                 plural = head.endswith("s") and not head.endswith(("ss", "us")) and head not in (
-                    "bus", "gas", *_SITE_NOUNS) and not (
+                    "bus", "gas", *_SITE_NOUNS, *ONE_FLIGHT) and not (
                         head_cls[0] == "railway" and head in _RAIL_PAIRS) \
                     or (number or 1) > 1 or head == "flats" or "s-of-" in head \
                     or any(w in V.MEASURE_PLURALS and mods[j + 1:j + 2] == ["of"]

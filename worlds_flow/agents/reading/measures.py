@@ -32,8 +32,13 @@ _ABOUT_RE = "|".join(re.escape(b) for b in sorted(_ABOUT, key=len, reverse=True)
 _BOUND = "|".join(re.escape(b) for b in sorted((*_AT_LEAST, *_AT_MOST, *_ABOUT), key=len,
                                                reverse=True))
 _WORD_NUMBERS = {k: v for k, v in V.NUMBER_WORDS.items() if k not in ("single",)}
-_NUMBER = r"\d[\d,]*(?:\.\d+)?|half\s+an?|" + "|".join(sorted(_WORD_NUMBERS, key=len,
-                                                                  reverse=True))
+# A figure said in words of hundreds or thousands ("roughly a thousand square metres", "two
+# hundred m2", "a few thousand square metres"): the count times the scale word
+_SCALES = {"hundred": 100.0, "thousand": 1000.0}
+_SCALED = re.compile(rf"(?P<count>a\s+few|{'|'.join(sorted(_WORD_NUMBERS, key=len, reverse=True))})"
+                     rf"\s+(?P<scale>{'|'.join(_SCALES)})", re.IGNORECASE)
+_NUMBER = _SCALED.pattern.replace("?P<count>", "?:").replace("?P<scale>", "?:") + \
+    r"|\d[\d,]*(?:\.\d+)?|half\s+an?|" + "|".join(sorted(_WORD_NUMBERS, key=len, reverse=True))
 # Words that keep a bound close to its figure ("not much over 100 m2", "just under a hectare")
 _CLOSE = r"not\s+much|just|only\s+just|a\s+little|a\s+bit|slightly"
 # A bound denied ("none over 300 m2", "none of them bigger than", "not over"): the other side
@@ -62,8 +67,21 @@ _YARDSTICK = re.compile(
     rf"(?P<thing>{_THINGS_RE})(?:e?s)?\b", re.IGNORECASE)
 
 
+def scaled_number(text: str) -> float | None:
+    """A figure of hundreds or thousands said in words ("a thousand": 1000, "a few hundred":
+    300, "two thousand"), or None."""
+    m = _SCALED.fullmatch(" ".join(text.lower().split()))
+    if m is None:
+        return None
+    count = m.group("count")
+    return (3.0 if count.startswith("a ") else float(_WORD_NUMBERS[count])) * \
+        _SCALES[m.group("scale")]
+
+
 def _number(text: str) -> float | None:
     t = text.lower().strip()
+    if (scaled := scaled_number(t)) is not None:
+        return scaled
     if t.startswith("half"):
         return 0.5
     if t in _WORD_NUMBERS:

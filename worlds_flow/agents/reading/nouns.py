@@ -182,6 +182,10 @@ _PRIOR: dict[str, tuple[str, str | None]] = {
     # between buildings (ginnel, snicket, jitty, twitten, vennel, wynd)
     "bandstand": ("building", None), "lay-by": ("parking", None), "layby": ("parking", None),
     "cul-de-sac": ("road", None),
+    # a flight of steps is highway=steps: a line up its middle, or an area of the steps
+    # (`grounding.kinds.drawn_as`)
+    **{w: ("road", "steps") for w in ("steps", "stairs", "staircase", "stairway", "stairways",
+                                        "staircases")},
     **{w: ("road", "footway") for w in ("ginnel", "snicket", "jitty", "twitten", "vennel",
                                           "wynd")},
 }
