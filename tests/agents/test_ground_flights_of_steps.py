@@ -53,3 +53,25 @@ def test_the_area_of_the_steps_leads() -> None:
         g = ground(interp, parse, sws, seed=seed, instruction=text)
         assert g.candidates[0].object_id == "w:flight", g.candidates
         assert "w:church" not in [c.object_id for c in g.candidates[:1]]
+
+
+def test_the_judge_commits_to_the_area_of_the_steps() -> None:
+    """Before: every Reasoner led the steps' area and its check passed, yet the Judge kept only
+    objects of the class the word reads (road) and committed a line of steps."""
+    from worlds_flow.agents.base import make_agents
+    from worlds_flow.records import Outcome, ReasonerRecord, Verdict
+
+    text = ("The big flight of steps that runs up from Torget Lund to the cathedral, roughly a "
+            "thousand square metres of stairs.")
+    sws = _world()
+    recs = []
+    for k in range(3):
+        interp, parse = interpret(text)
+        g = ground(interp, parse, sws, seed=k, instruction=text)
+        recs.append(ReasonerRecord(reasoner_id=f"r{k}", seed=k, interpretation=interp,
+                                   candidates=tuple(g.candidates)))
+    vs = [Verdict(request_id=f"r{k}:q1", object_id="w:flight", observation_ref="p0s0",
+                  outcome=Outcome.PASS, confidence=0.85, source="geometric") for k in range(3)]
+    d = make_agents().judge.decide(instruction=text, records=recs, verdicts=vs, sws=sws,
+                                   pass_index=0, extensions_left=2)
+    assert d.action == "commit" and d.target_id == "w:flight", d.ranking

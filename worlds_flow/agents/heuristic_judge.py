@@ -54,6 +54,7 @@ from worlds_flow.agents.evidence import (
 from worlds_flow.agents.geometry import fraction_inside
 from worlds_flow.agents.grounding.kinds import (
     UMBRELLA_CLASSES,
+    drawn_as,
     is_structure,
     of_kind,
     settled_against,
@@ -118,10 +119,13 @@ class HeuristicJudge:
             # amenity=swimming_pool), and an object of an umbrella class of the kind sought (the
             # beer garden sought as a garden is the map's amenity=biergarten, `grounding.pools`),
             # and the structure the noun names whatever its class (the towers of a cathedral
-            # drawn as man_made=tower building parts, `grounding.generic.of_structure`).
+            # drawn as man_made=tower building parts, `grounding.generic.of_structure`), and
+            # what the map draws the kind as (a broad flight of steps as its landuse=steps area,
+            # a river as its surface: `grounding.kinds.drawn_as`).
             return target_cls is not None and (of_kind(o, target_cls, sub) or (
                 sub is not None and o.cls in UMBRELLA_CLASSES and o.subtype == sub)
-                or is_structure(o, noun) or named_as(o, heads))
+                or is_structure(o, noun) or named_as(o, heads)
+                or (o.cls, o.subtype) in drawn_as(target_cls, sub))
 
         if target_cls:
             named = [objs[i] for i in named_targets(records) if i in objs and of_class(objs[i])]
