@@ -115,6 +115,9 @@ _PRIOR: dict[str, tuple[str, str | None]] = {
     "square": ("plaza", None), "plaza": ("plaza", None),
     # an open paved yard people walk through, mapped as a pedestrian area or a square
     "courtyard": ("plaza", None),
+    # the paved flat at the top, foot or end of a flight of steps, mapped as the pedestrian area
+    # it is (highway=pedestrian, area=yes; "a landing pad" is a helipad: `COMPOUNDS`)
+    "landing": ("plaza", None),
     "road": ("road", None), "street": ("road", None), "avenue": ("road", None),
     "bridge": ("road", None), "drive": ("road", "service"), "footpath": ("road", "footway"),
     "alleyway": ("road", "service"), "passageway": ("road", "footway"),
