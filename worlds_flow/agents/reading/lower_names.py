@@ -28,6 +28,10 @@ _LOWER_ROAD_HEADS = {"road", "roads", "street", "streets", "lane", "avenue", "av
 _CLOSE_ADVERBS = {"to", "by", "together", "enough", "up", "behind", "beside"}
 
 
+# The one-word places of a terse label's item ("freemason's grave in kaisaniemi park": the grave's
+# name, then the park it is in, as a comma sets them apart in "malizia statue, place du palais")
+_TERSE_PLACES = frozenset({"in", "at", "on", "inside"})
+
 # What a lone lower-case name follows: an article, or the last word of a relation phrase
 _BEFORE_LONE_NAME = frozenset({"the", "of", "to", "from", "near", "beside", "behind", "inside",
                                "opposite", "outside", "past", "on"})
@@ -145,7 +149,9 @@ class LowerNames(GenericPhrases):
             return None
         j = i
         between = [t.low for t in toks[max(0, i - 3):i]]  # "between the aldi and lidl" is two
+        terse = self._terse_names(i)
         while j < len(toks) and j - i < 3 and (self._outside_vocabulary(toks[j].low) or (
+                terse and self._own_word(toks[j].low)) or (
                 j == i and toks[i - 1].low == "the" and _name_word(toks[i].low) and
                 not known(toks[i].low) and verb_or_adverb(toks[i].low) and i + 1 < len(toks)
                 and self._outside_vocabulary(toks[i + 1].low))):
@@ -155,8 +161,10 @@ class LowerNames(GenericPhrases):
             if j + 1 < len(toks) and toks[j].low == "and" and j - i == 1 and \
                     self._outside_vocabulary(toks[j + 1].low) and "between" not in between:
                 j += 1  # "the fox and hounds": the word after "and" is the name's too
+        # (a class word ends a terse label's name in its own item, not in a place's: after
+        # "in", "kaisaniemi park" is the park's whole name)
         done = j >= len(toks) or toks[j].punct or self.rel_start(j) or (
-            self._terse_names(i) and self._class_word_ends_item(j)) or (
+            terse and self._class_word_ends_item(j) and (i == 0 or toks[i - 1].low == ",")) or (
             toks[i - 1].low == "the" and _lot_noun_at(toks, j)
             and not any(t.low in _LOT_KINDS for t in toks[i:j]))
         if j - i >= 2 and i >= 2 and toks[i - 1].low == "the" and \
@@ -168,13 +176,16 @@ class LowerNames(GenericPhrases):
     def _terse_names(self, i: int) -> bool:
         """"fischbrunnen, marienplatz": a terse text of lower-case names set apart by commas,
         no word of the vocabulary in it, opens a name at its start and after each comma (the
-        first the target's own, the rest its places: grounding keeps those the map names)."""
+        first the target's own, the rest its places: grounding keeps those the map names). A
+        place's one-word preposition sets an item apart as a comma does ("freemason's grave in
+        kaisaniemi park")."""
         toks = self.toks
-        if not (i == 0 or toks[i - 1].low == ","):
+        if not (i == 0 or toks[i - 1].low in (",", *_TERSE_PLACES)):
             return False
         k = 0
         while k < len(toks):
-            end = next((x for x in range(k, len(toks)) if toks[x].low in (",", ".")), len(toks))
+            end = next((x for x in range(k, len(toks)) if toks[x].low in (",", ".") or (
+                x > k and toks[x].low in _TERSE_PLACES)), len(toks))
             if not self._terse_item(k, end):
                 return False
             k = end + 1
@@ -189,9 +200,9 @@ class LowerNames(GenericPhrases):
         if a == b:
             return b == len(toks) or toks[b].low == "."
         words = [t.low for t in toks[a:b]]
-        if all(self._outside_vocabulary(w) for w in words):
+        if all(self._own_word(w) for w in words):
             return True
-        if len(words) >= 2 and all(self._outside_vocabulary(w) for w in words[:-1]) and \
+        if len(words) >= 2 and all(self._own_word(w) for w in words[:-1]) and \
                 self._class_word_ends_item(b - 1):
             return True
         return lower_leading_name_end(toks, a) == b
@@ -202,6 +213,11 @@ class LowerNames(GenericPhrases):
         toks = self.toks
         return j < len(toks) and object_word(toks[j].low) is not None and (
             j + 1 == len(toks) or toks[j + 1].low in (",", "."))
+
+    def _own_word(self, w: str) -> bool:
+        """A word of a terse label's name: outside the vocabulary, or its possessive
+        ("freemason's grave", as "Freemason's Grave" is named)."""
+        return self._outside_vocabulary(w) or w.endswith("'s") and self._outside_vocabulary(w[:-2])
 
     @staticmethod
     def _outside_vocabulary(w: str) -> bool:
