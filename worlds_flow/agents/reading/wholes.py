@@ -399,13 +399,34 @@ class NamedWholeReader(ObjectReader):
         object of the name's own class, still describes the named one (`target.named_target`).
         A place of any class heads so: the grounds a park or a school holds the object in,
         a street it stands along ("Harlow Street: the red car outside number 12"), any other
-        name it is at ("Elm Green: the car by the gate", `norm_relation`)."""
+        name it is at ("Elm Green: the car by the gate", `norm_relation`). So does a place
+        before an object named after it, and a street so before a comma too
+        (`_street_before_comma`: "Fabianinkatu, the Helsingin pörssi stock exchange"): that
+        name is the target's own."""
         toks, ms = sp.toks, sp.mentions
         name = ms[0] if ms else None
         if name is None or name.kind != "name" or \
-                name.start > 1 or name.end + 1 >= len(toks) or toks[name.end].low != ":":
+                name.start > 1 or name.end + 1 >= len(toks) or not (
+                    toks[name.end].low == ":" or _street_before_comma(sp, name)):
             return False
         held = next((m for m in cands if m.start > name.end), None)
+        named = next((m for m in ms if m.start > name.end), None)
+        if named is not None and named.kind == "name" and named.start == name.end + 2 and (
+                held is None or held.start > named.start) and named.cls != name.cls:
+            # "Fabianinkatu, the Helsingin pörssi stock exchange -- in X": the object named
+            # after the heading is the target, along the street
+            # (its class: a noun said of it after the name, "X, the Jardim Y: the garden with
+            # ...", else the name's own head)
+            self.s.target = held if held is not None and held.cls == named.cls else \
+                None if named.cls is None else Mention(
+                    named.start, named.end, "generic", named.phrase, named.cls, named.subtype,
+                    None, [], named.head)
+            self.s.target_sent, self.s.target_name = si, named
+            self.s.anchors.append(Found(name, "along" if name.cls == "road" else
+                                        norm_relation("at", name, named)))
+            return True
+        if toks[name.end].low != ":":
+            return False  # "Lauderdale Place, the pedestrian square": the square's own name
         if held is None or held.cls is None or held.cls == name.cls or \
                 held.start == name.end + 1 and held.det in ("a", "an") or \
                 held.head.rstrip("s") == name.head.rstrip("s"):
@@ -462,3 +483,13 @@ class NamedWholeReader(ObjectReader):
         if name.cls is None:
             name.cls, name.subtype = said.cls, said.subtype
         sp.mentions.remove(said)
+
+
+def _street_before_comma(sp: SentenceParse, name: Mention) -> bool:
+    """"Fabianinkatu, the Helsingin pörssi ...": a street's name opening the sentence, then a
+    comma and an article before another name, heads it as a colon does. Before an object's
+    noun it may be that object's own name ("Lauderdale Place, the pedestrian square",
+    "Spielplatz X, the fenced playground"), so only another name makes it a heading."""
+    toks = sp.toks
+    return name.start == 0 and name.cls == "road" and toks[name.end].low == "," and \
+        toks[name.end + 1].low in ("the", "a", "an")
