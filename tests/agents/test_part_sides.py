@@ -34,6 +34,8 @@ def test_a_two_point_side_places_the_part_of_the_whole(text: str, relations: set
     ("the south western tower of Holm Chapel", "w:sw"),
     ("the south-western of the two towers of Holm Chapel", "w:sw"),
     ("the north-eastern of Holm Chapel's two towers", "w:ne"),
+    ("the North East Tower of Holm Chapel", "w:ne"),  # capitalised (fixl38b): not one name
+    ("the South West Tower of Holm Chapel", "w:sw"),
 ])
 def test_the_tower_at_that_corner_of_the_whole_leads(text: str, expected: str) -> None:
     """Before: either tower, only near the chapel."""
