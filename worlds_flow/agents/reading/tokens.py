@@ -28,6 +28,7 @@ from worlds_flow.agents.reading.nouns import VEHICLE_NOUNS
 from worlds_flow.agents.reading.part_nouns import capitalised_side_part
 from worlds_flow.agents.reading.part_wholes import roofs_as_wholes
 from worlds_flow.agents.reading.restated import restated_places
+from worlds_flow.agents.reading.short_forms import SHORT_FORMS, unstopped
 from worlds_flow.agents.reading.speech import fluent
 from worlds_flow.agents.reading.spelling import (
     misspelt_colour,
@@ -50,7 +51,8 @@ _TYPOS = {"acroos": "across", "accross": "across", "acorss": "across", "th": "th
           "thats": "that is", "whats": "what is",
           # text-speak short forms of function words ("3rd frm left", "nxt to", "a bin nd a
           # car", "abt 15 spaces")
-          "frm": "from", "nxt": "next", "nd": "and", "abt": "about", "acces": "access"}
+          "frm": "from", "nxt": "next", "nd": "and", "abt": "about", "acces": "access",
+          **SHORT_FORMS}  # a note-taker's short forms ("opp", "wht", "cts")
 _ABBREV = ("st", "dr", "mt", "rd", "ave", "av", "jr", "sr", "ft", "no", "nr", "sq", "ln", "pl",
            "cres", "ter", "blvd", "ct", "hwy", "pkwy", "rt", "rte")
 
@@ -123,7 +125,8 @@ def ascii_digits(text: str) -> str:
 def normalise(text: str) -> str:
     text = ascii_digits(text)
     text = fluent(text)  # a transcribed instruction: its fillers, restarts and call signs go
-    text = order_as_description(trade_words(text))  # a tasking order: its fields and short forms
+    # a tasking order: its fields and short forms ("opp. X": no sentence ends at the period)
+    text = order_as_description(trade_words(unstopped(text)))
     text = restated_places(text)  # "On X, the Y walking street, ...": one place named twice
     # a bulleted list ("- what: pickup truck\n- where: ..."): each item is a sentence of its own
     t = re.sub(r"^\s*[-\u2022*\u00b7]\s+", "", text)
