@@ -33,7 +33,7 @@ from worlds_flow.agents.reading.name_links import (
     ROMANCE_LINKS,
     NameLinks,
 )
-from worlds_flow.agents.reading.nouns import CAR_MODELS, model_type
+from worlds_flow.agents.reading.nouns import CAR_MODELS, NAME_PARTS_AFTER, model_type
 from worlds_flow.agents.reading.sites import site_end
 from worlds_flow.agents.reading.streets import (
     compound_head,
@@ -238,8 +238,9 @@ class Chunker(NameLinks):
                 # that opens a relation ("Klenzestraße close to Nero": "close" is no Close)
                 j += 1
                 continue
-            if not known(t.low) and not self.rel_start(j) and not t.low[:1].isdigit() and \
-                    not verb_or_adverb(t.low) and not route_verb(t.low) and \
+            if not known(t.low) and t.low not in NAME_PARTS_AFTER and not self.rel_start(j) and \
+                    not t.low[:1].isdigit() and not verb_or_adverb(t.low) and \
+                    not route_verb(t.low) and \
                     not said_of_a_way(t.low) and toks[j - 1].low not in ROAD_HEADS and \
                     not verb_of_where(toks, i, j):
                 j += 1  # "Helsingin tuomiokirkko", "West Midlands police custody Suite"

@@ -292,7 +292,13 @@ GROUP_NOUNS = {"terrace", "row", "parade", "line", "cluster", "group", "string"}
 FEATURE_NOUNS = {"door", "doors", "window", "windows", "roof", "roofs", "wall", "walls", "panel",
                  "panels", "trim", "space", "spaces", "spot", "spots", "bin", "bins", "light",
                  "lights", "design", "designs", "chimney", "sign", "lines", "marking", "markings",
-                 "entrance", "units", "bed", "box", "object", "container", "containers", "trolleys"}
+                 "entrance", "units", "bed", "box", "object", "container", "containers", "trolleys",
+                 # the marked bays of a parking ("in the parking bays in front of X"): no
+                 # object of their own
+                 "bay", "bays"}
+# A named place's ways in, said after its name ("the Harlock Park gates"): the place's own, no
+# word of its name
+NAME_PARTS_AFTER = {"gate", "gates"}
 # Features of a building that also stand on their own as a structure the map holds
 # (man_made=chimney: a landuse object of the SWS): sought when a description opens with one
 STANDING_FEATURES = {"chimney": ("landuse", "chimney")}
