@@ -124,6 +124,8 @@ RELATION_PHRASES: tuple[tuple[str, str], ...] = (
     # "halfway down the steps", "midway along X": somewhere along the way, not at one end
     *((f"{w} {p}", "along") for w in ("halfway", "midway", "partway", "part way")
       for p in ("down", "up", "along")),
+    # "the grass median down the middle of X Blvd": a strip running the way's length, along it
+    *((f"{p} the {w} of", "along") for p in ("down", "up") for w in ("middle", "centre", "center")),
     ("along", "along"), ("behind", "behind"), ("inside", "inside"), ("within", "inside"),
     ("near", "near"), ("nearby", "near"), ("by", "near"), ("beneath", "under"),
     ("under", "under"), ("underneath", "under"), ("over", "on_top_of"),
