@@ -33,7 +33,7 @@ from worlds_flow.agents.reading.name_links import (
     ROMANCE_LINKS,
     NameLinks,
 )
-from worlds_flow.agents.reading.nouns import CAR_MODELS, NAME_PARTS_AFTER, model_type
+from worlds_flow.agents.reading.nouns import CAR_BODIES, CAR_MODELS, NAME_PARTS_AFTER, model_type
 from worlds_flow.agents.reading.sites import site_end
 from worlds_flow.agents.reading.streets import (
     compound_head,
@@ -72,6 +72,15 @@ _AREA_HEADS = {"park", "plaza", "grass"}
 _CAP_PART_BREAK = {"side", "edge", "corner", "front", "back", "part", "section", "entrance",
                    "top", "bottom", "middle", "half"}
 _PART_DETERMINERS = {"the", "its", "their", "this", "that", "a", "an"}
+
+
+def _body_word(toks: list[Tok], k: int) -> bool:
+    """A car's lower-case body word ending a make's name ("Volvo estate"), no place's noun
+    after it ("the Volvo estate car park")."""
+    return toks[k].low in CAR_BODIES and not (
+        k + 1 < len(toks) and object_word(toks[k + 1].low) is not None)
+
+
 # Institutions named for whom or what they serve: "School for Girls", "Hospital for Sick
 # Children", "Institute for Fiscal Studies": "for" and a capital after one of these heads go on
 # with the name.
@@ -262,8 +271,9 @@ class Chunker(NameLinks):
                     colour_of(toks[i - 1].low) is not None or toks[i - 1].low in OWNERS)):
             make = j - 1  # "a green Mini", "Silver Corsa": a model after a colour is a car
         if make is not None and all(is_modifier_word(w) for w in words[:make - i]) and all(
-                toks[k].cap for k in range(make, j)):
-            # "Grey Honda Civic", "a red Ford": a car named by its make (and model)
+                toks[k].cap or k == j - 1 > make and _body_word(toks, k) for k in range(make, j)):
+            # "Grey Honda Civic", "a red Ford": a car named by its make (and model); "a grey
+            # Volvo estate": and its body ("estate" is no housing estate's name after a make)
             a = i
             while a > 0 and not toks[a - 1].cap and is_modifier_word(toks[a - 1].low) and \
                     toks[a - 1].low not in V.DETERMINERS:

@@ -265,6 +265,8 @@ class ObjectReader(ClauseReader):
         rel = r.relation
         if rel == "between":
             return rel  # "between the back of A and B": between A and B, whichever side
+        if rel == "across_from" and r.words in ("out of", "from"):
+            return rel  # "From the front doors of X look across the square": across from X
         # "in the north corner of the park": a corner of one area, inside it (a corner of two
         # streets, "in the corner of A and B", is their junction)
         area_corner = rel == "inside" and obj.cls != "road" and [

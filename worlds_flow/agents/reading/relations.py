@@ -373,18 +373,20 @@ def _up_or_down_a_way(toks: list[Tok], i: int) -> bool:
 
 def _crossed_from_origin(toks: list[Tok], out: list[RelOcc]) -> list[RelOcc]:
     """"Coming out of the bank, it is the house straight across the road", "If you're standing
-    at the front of X facing Y Street, it's the tree across the road": a road crossed with no
-    "from" is crossed from where the viewer stands, the place they come out of or stand at, so
-    the target is across from that place (not only near it); the street they face is the road
-    crossed, so the target is next to it."""
+    at the front of X facing Y Street, it's the tree across the road", "From the doors of X look
+    straight across the square": a road or square crossed with no "from" is crossed from where
+    the viewer stands, the place they come out of, stand at or start from, so the target is
+    across from that place (not only near it); the street they face is the road crossed, so the
+    target is next to it."""
     origin = next((k for k, h in enumerate(out) if h.words == "out of" or (
-        h.start and toks[h.start - 1].low in _STANDING)), None)
+        h.start and toks[h.start - 1].low in _STANDING) or h.words == "from" and (
+            h.start == 0 or toks[h.start - 1].low in (".", "!", "?"))), None)
     if origin is None:
         return out
     for k, h in enumerate(out[origin + 1:], origin + 1):
         road = [t.low for t in toks[h.end:h.end + 3]]
         if h.words == "across" and road[:1] == ["the"] and len(road) > 1 and \
-                object_word(road[1]) == ("road", None) and road[2:] != ["from"]:
+                object_word(road[1]) in _CROSSED and road[2:] != ["from"]:
             o = out[origin]
             out[origin] = RelOcc(o.start, o.end, "across_from", o.words)
             for j in range(origin + 1, k):
@@ -393,6 +395,11 @@ def _crossed_from_origin(toks: list[Tok], out: list[RelOcc]) -> list[RelOcc]:
                     out[j] = RelOcc(f.start, f.end, "next_to", f.words)
             break
     return out
+
+
+# What a viewer looks or walks straight across from where they stand: a road or a square ("From
+# the doors of X look straight across the square": the target is across from X)
+_CROSSED = (("road", None), ("plaza", None))
 
 
 def _faces_a_street(toks: list[Tok], i: int) -> bool:
