@@ -24,4 +24,4 @@ def test_the_gates_of_a_named_place_are_its_own(text: str, phrase: str, relation
 ])
 def test_parking_bays_are_no_anchor_of_their_own(text: str) -> None:
     got = anchors_of(text)
-    assert [c for _p, _r, c in got] == [next(c for _p, _r, c in got)] and len(got) == 1, got
+    assert [c for _p, _r, c in got if c == "parking"] == [] and len(got) == 1, got
