@@ -136,7 +136,7 @@ class Anchor(Record):
     cls: str | None = None  # SWS class of the anchor (road, building, ...), when the words say it
     subtype: str | None = None
     second: Anchor | None = None
-    within_m: float | None = None  # "within about 30 m of X": the reach of ``near``, metres
+    within_m: float | None = None  # "within 30 m of X", "off X Road": the reach of near/along, m
 
 
 class Superlative(Record):

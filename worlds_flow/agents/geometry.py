@@ -12,7 +12,8 @@ Relations (all in the local ENU frame, metres):
   (a point within POINT_EDGE_M outside the outline: UNKNOWN, not FAIL)
   (in_parking_of also passes when the object is a parking area within NEAR_M of the anchor);
 - contains, overlaps: shapely predicates;
-- within=D, near (=NEAR_M), along (=ALONG_M): footprint distance <= D;
+- within=D, near (=NEAR_M), along (=ALONG_M; "off X" states a wider reach, `REACHED`):
+  footprint distance <= D;
 - <dir>_of (north_of ... northwest_of): bearing from the anchor's centroid to the object's within
   ±45° of the direction (PASS), ±67.5° (UNKNOWN), else FAIL;
 - between (two anchors): the object's centroid projects inside the segment joining the anchors'
@@ -62,6 +63,9 @@ NEAR_M = 60.0
 ALONG_M = 15.0
 ACROSS_M = 80.0
 END_M = 30.0
+# Relations whose limit an anchor's stated reach replaces ("within 30 m of X": near; "off X
+# Road": along, a plot's depth back from the kerb)
+REACHED = ("near", "along")
 # A point mapped this close outside an area's outline may still mark something in it (the node of
 # a park's fountain set by the path at its edge): "inside" is then neither held nor ruled out
 POINT_EDGE_M = 10.0

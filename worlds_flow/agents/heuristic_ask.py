@@ -10,7 +10,7 @@ count too: a map fact asked like a relation).
 from __future__ import annotations
 
 from worlds_flow.agents.geometric_requests import area_tag, geo_tag, has_geometric_check
-from worlds_flow.agents.geometry import check_relation, square_and_its_roads
+from worlds_flow.agents.geometry import REACHED, check_relation, square_and_its_roads
 from worlds_flow.agents.grounding.facts import (
     ALL_FACTS_BONUS,
     FACT_OK,
@@ -252,7 +252,7 @@ def ask(
                 # "with six trees in it": any of the trees the phrase found will do, so the
                 # check names the one that bears the relation best for this candidate (as its
                 # map fact was taken), not the first found, which may lie in a look-alike
-                ids = (_best_for(obj, a.object_ids, rel, a.within_m if rel == "near" else None,
+                ids = (_best_for(obj, a.object_ids, rel, a.within_m if rel in REACHED else None,
                                  sws),)
             if rel in ("across_from", "at_corner_of") and a.second is not None and \
                     a.second.object_ids:
@@ -263,7 +263,7 @@ def ask(
                 if len(ids) < 2:
                     continue
             anchor_label = _label(sws, ids[0])
-            reach = a.within_m if rel == "near" else None  # "within about 30 m of X"
+            reach = a.within_m if rel in REACHED else None  # "within about 30 m of X"
             words = _rel_words(rel) if reach is None else f"within {reach:g} m of"
             add(oid, f"Is {label} {words} {anchor_label}? {geo_tag(rel, ids, reach)}",
                 None, "geometric")

@@ -55,7 +55,7 @@ from worlds_flow.agents.reading.picks import (
     picks_one,
 )
 from worlds_flow.agents.reading.ratios import extreme_against_the_rest
-from worlds_flow.agents.reading.reach import stated_reach
+from worlds_flow.agents.reading.reach import anchor_reach
 from worlds_flow.agents.reading.region import region_of
 from worlds_flow.agents.reading.rementions import both_named, dedupe, phrase_key
 from worlds_flow.agents.reading.sentence import (
@@ -110,7 +110,7 @@ class ParsedAnchor:
     head_subtype: str | None = None
     vehicle: bool = False  # a neighbouring vehicle ("between a white car and ..."): visual context
     second: ParsedAnchor | None = None  # the other object of "between A and B" / "across B from A"
-    within_m: float | None = None  # "within about 30 m of X": the reach of near X
+    within_m: float | None = None  # "within 30 m of X", "off X Road": reach of near / along
 
 
 @dataclass
@@ -356,8 +356,8 @@ def parse_instruction(text: str) -> Parse:
                 first = named
             found.insert(0, Found(first, norm_relation("inside", first, t) if inside else "near"))
     found = both_named(dedupe(found))
-    p.anchors = [_parsed(f.mention, f.relation, f.second, stated_reach(st.sentences, f.mention)
-                         if f.relation == "near" else None) for f in found]
+    p.anchors = [_parsed(f.mention, f.relation, f.second,
+                         anchor_reach(st.sentences, f.mention, f.relation)) for f in found]
     p.context = list(dict.fromkeys(st.context))[:6]
     index = {id(f.mention): i for i, f in enumerate(found)}
     if st.superlative is not None:

@@ -8,7 +8,13 @@ import math
 from collections.abc import Sequence
 
 from worlds_flow.agents.geometric_requests import has_geometric_check, is_direction
-from worlds_flow.agents.geometry import AREA_SLACK, NEAR_M, buildings_on, check_relation
+from worlds_flow.agents.geometry import (
+    AREA_SLACK,
+    NEAR_M,
+    REACHED,
+    buildings_on,
+    check_relation,
+)
 from worlds_flow.agents.grounding.addresses import address_fact, stated_streets
 from worlds_flow.agents.grounding.kinds import (
     SUBTYPE_OPEN,
@@ -72,7 +78,7 @@ def relation_facts(o: WorldObject, grounded, sws, *, skip_context_class: bool = 
         # [Y, X's segments] of "across X from Y", [A, B's segments] of "the corner of A and B".
         for anchor in ([objs[0]] if across or rel == "between" else objs):
             use = objs[:2] if rel == "between" else (objs if across else [anchor])
-            reach = a.within_m if rel == "near" else None  # "within about 30 m of X"
+            reach = a.within_m if rel in REACHED else None  # "within about 30 m of X"
             out, conf, text = check_relation(o, use, rel, reach, sws)
             val = conf if out is Outcome.PASS else (UNKNOWN_FACT if out is Outcome.UNKNOWN
                                                     else 0.0)
