@@ -12,6 +12,7 @@ from collections.abc import Sequence
 import shapely
 from shapely.strtree import STRtree
 
+from worlds_flow.agents.grounding.belonging import beside_owner
 from worlds_flow.agents.grounding.facts import area_fact, relation_facts
 from worlds_flow.agents.grounding.generic import distinct, not_the_kind_sought
 from worlds_flow.agents.grounding.kinds import LOOSE_KINDS, drawn_as, kin_of, uses_of
@@ -105,6 +106,7 @@ def unnamed_anchors(sws: StructuredWorldState, interp: Interpretation,
         objs = (_of_use(sws, a.head_subtype, turns) if a.head_class == "building" and
                 a.head_subtype else []) or _of_class(sws, a.head_class, a.head_subtype, turns)
         objs = [o for o in objs if not_the_kind_sought(a, o, interp)]
+        objs = beside_owner(sws, a, objs, turns)  # "the cathedral steps": a cathedral's
         if a.head_class == interp.target_class and a.head_subtype is not None:
             # Of the class sought, a kind stated tells it apart by that kind only ("a park west
             # of the garden": a leisure=garden); the kinds its word leaves open, or the whole

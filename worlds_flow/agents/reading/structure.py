@@ -18,6 +18,7 @@ from dataclasses import replace
 from worlds_flow.agents.reading import vocab as V
 from worlds_flow.agents.reading.anchors import AnchorReader
 from worlds_flow.agents.reading.clauses import one_described, one_with_modifiers
+from worlds_flow.agents.reading.compass_ends import compass_ends
 from worlds_flow.agents.reading.generics import Mention
 from worlds_flow.agents.reading.lead_places import places_what_follows
 from worlds_flow.agents.reading.sentence import (
@@ -164,6 +165,8 @@ class Reader(AnchorReader):
         self._way_before()
         self._apposed_names()
         self.route_ends()
+        for f in compass_ends(self.sp, self.s.anchors):  # "at the east end of X"
+            self._add(f)
         self._with_phrases()
         self.ordinals()
         return self.s
