@@ -52,6 +52,12 @@ def joined_entrance_verb(toks: list[Tok]) -> int | None:
     return None
 
 
+def is_entrance_noun(word: str) -> bool:
+    """A noun of a way in ("gate", "entrance"): "in the main gate of X" goes into X, so what
+    follows its "of" is the place the relation is to (a gate lies on its place's edge)."""
+    return word in _ENTRANCE_NOUNS and word != "way"
+
+
 def comes_in_from(toks: list[Tok], k: int, is_target: Callable[[int], bool]) -> bool:
     """Token k ("from", "off") ends a clause of coming into the target: an access verb, then
     the target itself ("you drive into it from X", "we turn into the car park off X")."""

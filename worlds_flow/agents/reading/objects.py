@@ -8,6 +8,7 @@ lean on it only for which mentions are the target and what "it" names."""
 from __future__ import annotations
 
 from worlds_flow.agents.reading import vocab as V
+from worlds_flow.agents.reading.access import is_entrance_noun
 from worlds_flow.agents.reading.clauses import ClauseReader
 from worlds_flow.agents.reading.generics import Mention
 from worlds_flow.agents.reading.relations import RelOcc, bare_side_at
@@ -126,7 +127,7 @@ class ObjectReader(ClauseReader):
                     or w in ("intersection", "junction", "point", "crossing", "bank", "banks")
                     or w in ("from", "far", "very", "back", "left", "right", "one", "other",
                              "first", "middle", "both", "much") or w[:1].isdigit()
-                    or w in V.COMPARATIVE_WORDS):
+                    or w in V.COMPARATIVE_WORDS or is_entrance_noun(w)):
                 j += 1
                 continue
             return None
