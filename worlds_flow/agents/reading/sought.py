@@ -222,6 +222,7 @@ class TargetReader(NamedWholeReader):
 
     def _relation_objects(self, sp: SentenceParse) -> set[int]:
         objs: set[int] = set()
+        joined: list[Mention] = []
         for r in sp.relations:
             if r.relation in ("for",):
                 continue  # "I'm looking for a building ..."
@@ -245,6 +246,14 @@ class TargetReader(NamedWholeReader):
                 alias = also_called(sp, m)
                 if alias is not None:  # "next to the Prince's Palace (Palais Princier)"
                     objs.add(alias.start)
+                joined += self._coordinated(sp, m)
+        for b in joined:
+            if any(x.kind == "generic" and x.start >= b.end and x.start not in objs
+                   for x in sp.mentions):
+                # "past the tennis courts and the playground and it's the big lawn": each place
+                # joined by "and" to a relation's object is one too (as `_coordinated` reads
+                # its anchors), when another object is sought after it
+                objs.add(b.start)
         for k, t in enumerate(sp.toks):
             if t.low in ("named", "called", "as", "than"):
                 m = mention_at(sp, k + 1)
