@@ -43,3 +43,21 @@ def test_the_named_object_leads_not_a_car_park_in_the_place() -> None:
     for seed in range(3):
         g = ground(interp, parse, sws, seed=seed, instruction=text)
         assert g.candidates[0].object_id == "n:cross", g.candidates
+
+
+# A class word before the place's preposition ends the target's item as it does before a comma
+# ("malizia statue, place du palais"): the statue named Malizia, inside the park
+CLASS_WORD_BEFORE_THE_PLACE = (
+    ("vellmor statue in tallmark park", "vellmor", "statue", "tallmark park"),
+    ("ostrander fountain at grellplatz", "ostrander", "fountain", "grellplatz"),
+)
+
+
+@pytest.mark.parametrize(("text", "name", "noun", "place"), CLASS_WORD_BEFORE_THE_PLACE)
+def test_a_class_word_before_the_place_ends_the_targets_name(text: str, name: str, noun: str,
+                                                             place: str) -> None:
+    interp, _parse = interpret(text)
+    assert interp.target_name == name, interp
+    assert interp.target == noun, interp
+    assert place in {a.phrase for a in interp.anchors}, interp.anchors
+

@@ -209,10 +209,12 @@ class LowerNames(GenericPhrases):
 
     def _class_word_ends_item(self, j: int) -> bool:
         """Token ``j`` is an object's class word that ends its comma's item ("statue" in
-        "malizia statue, ...")."""
+        "malizia statue, ...", or before a place's preposition: "malizia statue in X"), not the
+        last word of a compound ("baseball diamond in riley park": no diamond named Baseball)."""
         toks = self.toks
         return j < len(toks) and object_word(toks[j].low) is not None and (
-            j + 1 == len(toks) or toks[j + 1].low in (",", "."))
+            j + 1 == len(toks) or toks[j + 1].low in (",", ".", *_TERSE_PLACES)) and not (
+            j and (toks[j - 1].low, toks[j].low) in V.COMPOUNDS)
 
     def _own_word(self, w: str) -> bool:
         """A word of a terse label's name: outside the vocabulary, or its possessive
