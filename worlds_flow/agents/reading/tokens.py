@@ -18,7 +18,6 @@ from worlds_flow.agents.reading.modifiers import (
     COLOUR_WORDS,
     COMPARATIVE_WORDS,
     COMPASS,
-    MATERIAL_WORDS,
     ROOF_SHAPE_WORDS,
     SIZE_WORDS,
     SUPERLATIVE_WORDS,
@@ -39,6 +38,7 @@ from worlds_flow.agents.reading.spelling import (
     opens_a_compound,
 )
 from worlds_flow.agents.reading.tasking import order_as_description, trade_words
+from worlds_flow.agents.reading.typed_colours import typed_colours
 from worlds_flow.agents.reading.words import known, name_head, object_word
 
 # Misspellings of function words seen in how people write (not names: names are matched fuzzily
@@ -92,14 +92,6 @@ class Tok:
     @property
     def punct(self) -> bool:
         return self.low in {".", ",", ";", ":", "!", "?", "(", ")"}
-
-
-def _split_colour_compound(m: re.Match[str]) -> str:
-    a, b = m.group(1).lower(), m.group(2).lower()
-    if a in COLOUR_WORDS and (b in COLOUR_WORDS or b in MATERIAL_WORDS) or \
-            f"{a} {b}" in COLOUR_WORDS:
-        return f"{m.group(1)} {m.group(2)}"
-    return m.group(0)
 
 
 # Words before "shaped" that are no shape ("it was shaped by", "an oddly shaped plot")
@@ -214,9 +206,9 @@ def normalise(text: str) -> str:
     t = re.sub(r"\bshaped like (?:an? |the letter )?([A-Z])\b", r"\1-shaped", t)
     # any other shape typed with a space ("rectangle shaped", "kidney shaped"): one word too
     t = re.sub(r"\b([a-z]{3,}) shaped\b(?! like\b)", _joined_shape, t)
-    # "navy-blue", "red-brick", "grey-stone": a colour joined to a colour or a material is two
-    # words the attribute reader knows ("dark-red" is already "dark red" above)
-    t = re.sub(r"\b([A-Za-z]+)-([A-Za-z]+)\b", _split_colour_compound, t)
+    # "navy-blue", "red-brick": two words the attribute reader knows ("dark-red" is already
+    # "dark red" above); "off white": the shade "off-white"
+    t = typed_colours(t)
     # "red-roofed", "brick-walled", "grey-coloured": the colour and its surface as two words
     t = re.sub(r"(?<=[a-z])-(roofed|roof|roofs|walled|walls|wall|coloured|colored|painted)\b",
                r" \1", t, flags=re.I)
