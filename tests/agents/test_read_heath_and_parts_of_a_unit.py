@@ -59,3 +59,22 @@ def test_a_word_of_a_multi_word_noun_is_no_slip_of_heath() -> None:
     """"health" is a word of "health club" / "health centre", so no slip of "heath"."""
     assert parse_instruction("A health club near the church.").target_subtype == "sports_centre"
     assert parse_instruction("The health centre by the park.").target_subtype == "doctors"
+
+
+@pytest.mark.parametrize(("text", "sq_m"), [
+    ("A quarter of a hectare, the lawn by the chapel.", 2500.0),
+    ("Half a hectare, the paddock behind Tolley Farm.", 5000.0),
+    ("The yard by the mill. Three quarters of an acre, walled.", 0.75 * 4046.86),
+])
+def test_a_measure_opening_a_sentence_is_no_name(text: str, sq_m: float) -> None:
+    """Before: its capital, the sentence's, read it as a name ("Ten Acre Wood") and no area."""
+    _rest, bounds = read_area(text)
+    assert bounds is not None, text
+    lo, hi = area_bounds(bounds)
+    assert lo == pytest.approx(0.7 * sq_m, rel=1e-3) and hi == pytest.approx(1.3 * sq_m, rel=1e-3)
+
+
+@pytest.mark.parametrize("text", ["The barn by Ten Acre Wood.", "Two Acre Field, by the mill.",
+                                  "The copse at Half Hectare Farm."])
+def test_a_measure_capitalised_as_a_name_is_still_a_name(text: str) -> None:
+    assert read_area(text) == (text, None)

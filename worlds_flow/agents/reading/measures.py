@@ -125,6 +125,16 @@ def _set_aside(text: str, at: int) -> bool:
     return any(w in V.SET_ASIDE for w in re.findall(r"[a-z]+", clause.lower()))
 
 
+def _said_as_a_name(text: str, m: re.Match[str]) -> bool:
+    """The measure's words are capitalised as a name's ("Ten Acre Wood", "Half Hectare Farm"):
+    its unit, or its figure where no sentence opens ("A quarter of a hectare, the lawn by X"
+    is a measure, its capital the sentence's)."""
+    if m.group("unit")[:1].isupper():
+        return True
+    opens = re.search(r"(?:^|[.!?]\s+)$", text[:m.start("num")]) is not None
+    return m.group("num")[:1].isupper() and not opens
+
+
 def read_area(text: str) -> tuple[str, str | None]:
     """The text without its first stated area, and that area's bounds (``"LO..HI"`` m²), or the
     text unchanged and None. A trailing comma pair of an aside ("the walk, over 1000 square
@@ -136,7 +146,7 @@ def read_area(text: str) -> tuple[str, str | None]:
         m = _MEASURE.search(text)
     if m is None:
         return yardstick_area(text)
-    if m.group("num")[:1].isupper() or m.group("unit")[:1].isupper():
+    if _said_as_a_name(text, m):
         return text, None  # a name ("Ten Acre Wood", "Half Hectare Farm"), no measure
     value = _number(m.group("num"))
     if value is None or value <= 0:
