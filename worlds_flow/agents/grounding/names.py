@@ -205,12 +205,15 @@ def name_match(sws: StructuredWorldState, phrase: str,
     full = normalize_name(phrase)
     bare = bare_forms(forms)
     if bare:
-        seen = {o.id for o, _s in hits}
+        at = {o.id: k for k, (o, _s) in enumerate(hits)}
         for b in sorted(bare):
             for o, sc in find_objects(sws, name=b, limit=20):
-                if o.id not in seen:
-                    seen.add(o.id)
+                k = at.get(o.id)
+                if k is None:
+                    at[o.id] = len(hits)
                     hits.append((o, sc.score or 0.0))
+                elif (sc.score or 0.0) > hits[k][1]:
+                    hits[k] = (o, sc.score or 0.0)  # the better of its two matches
     for tier in ({full}, forms - {full}, numbered(forms, hits), swapped(forms, hits), bare):
         exact = [(o, 1.0) for o, _s in hits if any(n in tier for n, _w in own_names(o))]
         if exact:
@@ -240,8 +243,25 @@ def name_match(sws: StructuredWorldState, phrase: str,
             near.append((o, NAME_MIN_SCORE + 0.05 * slack))
     if near:
         return near
-    # Nothing is named so: objects whose address is the phrase (find's 0.85 address weight).
-    return [(o, s) for o, s in hits if s >= NAME_MIN_SCORE]
+    # Nothing is named so: objects whose address is the phrase (find's 0.85 address weight),
+    # or whose name only the phrase without its class noun matches
+    return best_written(forms, bare, [(o, s) for o, s in hits if s >= NAME_MIN_SCORE])
+
+
+def best_written(forms: set[str], bare: set[str], hits: list[tuple[WorldObject, float]],
+                 ) -> list[tuple[WorldObject, float]]:
+    """Of objects whose own names the phrase without its class noun (``bare``) matches equally
+    well, only those the phrase as written (``forms``) matches best: "Seminário Maior grounds"
+    as "Seminário Maior" matches the seminary named "Seminário Maior de ..." as well as a
+    church and a museum whose alt_name holds the words; the phrase itself is nearest the
+    seminary's name, so no seed picks the church. Matches by address stay as they are."""
+    own = {o.id for o, _s in hits if bare and own_name_score(bare, o) >= NAME_MIN_SCORE}
+    written = {o.id: own_name_score(forms, o) for o, _s in hits if o.id in own}
+    top: dict[float, float] = {}
+    for o, s in hits:
+        if o.id in own:
+            top[s] = max(top.get(s, 0.0), written[o.id])
+    return [(o, s) for o, s in hits if o.id not in own or written[o.id] >= top[s]]
 
 
 
