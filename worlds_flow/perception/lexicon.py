@@ -74,6 +74,10 @@ COLOUR_SYNONYMS: dict[str, str] = {
     "slate": "dark gray",
     "graphite": "dark gray",
     "anthracite": "dark gray",
+    "gunmetal": "dark gray",  # car paints: the dark metallic greys
+    "gunmetal grey": "dark gray",
+    "gunmetal gray": "dark gray",
+    "pewter": "gray",
     "silvery": "silver",
     "metallic": "silver",
     "maroon": "dark red",
@@ -86,6 +90,7 @@ COLOUR_SYNONYMS: dict[str, str] = {
     "cream": "beige",
     "sand": "beige",
     "khaki": "beige",
+    "champagne": "beige",  # the pale gold metallic of car paints
     "golden": "yellow",
     "gold": "yellow",
     "lime": "light green",

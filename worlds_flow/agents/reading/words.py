@@ -156,7 +156,7 @@ def is_modifier_word(low: str) -> bool:
             or low in V.NUMBER_WORDS or low in V.ORDINAL_WORDS or low in V.SUPERLATIVE_WORDS
             or low in V.EXTREME_WORDS or low in V.COMPARATIVE_WORDS
             or bool(re.fullmatch(r"\d+(st|nd|rd|th)?", low))
-            or bool(re.fullmatch(r"[\w]+-(shaped|storey|story|level|colou?red)", low))
+            or bool(re.fullmatch(r"[\w]+-(shaped|storey|story|level|colou?red|toned?)", low))
             or bool(KIND_OF.fullmatch(low)) or low in V.DENOMINATIONS
             or low.endswith("-colored") or low.endswith("-coloured") or low in V.LEVEL_WORDS
             or low in _WALL_FINISHES)
