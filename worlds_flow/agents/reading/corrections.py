@@ -12,7 +12,7 @@ import re
 
 from worlds_flow.agents.reading import vocab as V
 from worlds_flow.agents.reading.discourse import CONNECTORS
-from worlds_flow.agents.reading.words import colour_of
+from worlds_flow.agents.reading.words import colour_of, object_word
 
 # Words that take back what was just said; a correction holds at least one of _RETRACTING
 # ("I mean" alone restates: "the pond, the small one I mean" keeps both).
@@ -29,10 +29,12 @@ _SHADES = {"dark", "light", "pale", "bright", "deep"}
 
 def _takes_back(m: re.Match[str]) -> bool:
     """Whether a matched correction's marks take something back: at least one retracting word,
-    and, with no dash or comma before them, at least two marks ("no wait"), so that a lone "no"
+    and, with no dash or comma before them, at least two marks ("no wait") or a "sorry" (speech
+    written down with no commas: "the red one sorry the orange one"), so that a lone "no"
     inside a sentence ("no parking") is no correction."""
     said = {w.lower() for w in re.findall(r"[a-z]+", m.group("mark"), re.I)}
-    return bool(said & _RETRACTING) and (bool(m.group("cut").strip()) or len(said) >= 2)
+    return bool(said & _RETRACTING) and (bool(m.group("cut").strip()) or len(said) >= 2
+                                         or "sorry" in said)
 
 
 def _kind(word: str) -> str | None:
@@ -138,9 +140,43 @@ def corrected(text: str) -> str:
         fixed = _replaced(text[:m.start()], mods, head)
         if fixed is None:
             continue
-        text = fixed + _after_clause(text, m.end(), _dashed(m))
+        if m.group("cut").strip():
+            text = fixed + _after_clause(text, m.end(), _dashed(m))
+        else:  # no comma or dash to close it: the correction ends with its head noun
+            spans = list(re.finditer(r"\S+", m.group("words")))
+            text = fixed + text[m.start("words") + spans[len(mods)].end():]
         pos = len(fixed)
-    return _relations_corrected(text)
+    return _relations_corrected(_bare_colours_corrected(text))
+
+
+# A colour taken back with no noun said again: "with the blue roof no actually more like grey
+# behind X", "the red car, sorry, dark red, by X"
+_BARE_COLOUR = re.compile(
+    r"(?P<cut>\s*(?:[,\u2013\u2014-]+\s*)?)\b(?P<mark>" + _MARK_WORDS + r"(?:[\s,]+" + _MARK_WORDS
+    + r")*)[\s,]+(?:(?:more|rather)\s+like\s+|more\s+|like\s+|kind\s+of\s+|sort\s+of\s+)?"
+    r"(?P<mods>(?:(?:" + "|".join(sorted(_SHADES)) + r")\s+)?[a-z]+)\b(?!\s+(?:one|ones)\b)", re.I)
+
+
+def _bare_colours_corrected(text: str) -> str:
+    """A correction that says only a colour ("no actually more like grey"): the colour said
+    last before it takes the new value and the marks go; the sentence goes on after it."""
+    pos = 0
+    while (m := _BARE_COLOUR.search(text, pos)) is not None:
+        pos = m.end()
+        mods = m.group("mods").split()
+        if not _takes_back(m) or any(_kind(w.lower()) != "colour" for w in mods) \
+                or all(colour_of(w.lower()) is None for w in mods):
+            continue
+        nxt = re.match(r"\s*([a-z]+)", text[m.end():], re.I)
+        if nxt is not None and (object_word(nxt.group(1).lower()) is not None
+                                or nxt.group(1).lower() in V.PART_NOUNS):
+            continue  # a noun follows: the correction names its own thing ("grey roof")
+        fixed = _replaced(text[:m.start()], mods, "one")
+        if fixed is None:
+            continue
+        text = fixed + text[m.end():]
+        pos = len(fixed)
+    return text
 
 
 def _dashed(m: re.Match[str]) -> bool:
