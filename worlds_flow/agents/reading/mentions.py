@@ -208,7 +208,7 @@ class Chunker(NameLinks):
             if t.low in CONNECTORS and j + 1 < len(toks):
                 nxt = toks[j + 1]
                 after_head = name_head(toks[j - 1].low) is not None
-                if t.low == "and" and self._paired_name(i, j):
+                if t.low == "and" and (self._paired_name(i, j) or self._trading_pair(i, j)):
                     j += 2  # "the Fox and Hounds", "the Horse and Groom": one name
                     continue
                 if t.low == "and" and (after_head or "of" not in [x.low for x in toks[i:j]]) \

@@ -48,6 +48,25 @@ class NameLinks(LowerNames):
         return all(name_head(w.low) is None and not w.low.endswith(".") and (
             not known(w.low) or _vehicle_word(w.low)) for w in (a, b))
 
+    def _trading_pair(self, i: int, j: int) -> bool:
+        """"Lanchester Cash and Carry", "Ormsby Bed and Breakfast": a run of two or more
+        capitalised words of no known class, "and" (at token j) and one more such word that the
+        name ends with, as traders are named; not after an open "between" (which names two
+        places), nor when a word names a class ("Mill Road and Tallow": two roads) or is the
+        reading's own vocabulary."""
+        toks = self.toks
+        if j < i + 2 or j + 1 >= len(toks):
+            return False
+        b = toks[j + 1]
+        after = toks[j + 2] if j + 2 < len(toks) else None
+        if not b.cap or b.punct or after is not None and after.cap and not after.punct:
+            return False
+        if self._between_open(i):
+            return False
+        words = [*toks[i:j], b]
+        return all(w.cap and not w.punct and name_head(w.low) is None and not w.low.endswith(".")
+                   for w in words) and not known(toks[j - 1].low) and not known(b.low)
+
     def _between_open(self, i: int) -> bool:
         """A "between" before token i still waits for its "and": neither an "and" nor another
         relation stands between them ("between the Odeon and Boots"). One whose pair was closed
