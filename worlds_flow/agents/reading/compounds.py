@@ -65,6 +65,10 @@ COMPOUNDS: dict[tuple[str, ...], tuple[str, str | None]] = {
     ("car", "parks"): ("parking", None), ("town", "hall"): ("building", "townhall"),
     ("city", "hall"): ("building", "townhall"), ("shopping", "centre"): ("building", "retail"),
     ("shopping", "center"): ("building", "retail"), ("shopping", "mall"): ("building", "retail"),
+    # the American row of shops with a parking lot before it (shop=mall / landuse=retail)
+    ("strip", "mall"): ("shop", "mall"), ("strip", "malls"): ("shop", "mall"),
+    ("convenience", "store"): ("shop", "convenience"), ("grocery", "store"): ("shop",
+                                                                            "supermarket"),
     # a department store fills a building of its own (building=retail under shop=*)
     ("department", "store"): ("building", "retail"),
     ("department", "stores"): ("building", "retail"),

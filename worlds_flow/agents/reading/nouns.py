@@ -222,7 +222,11 @@ TRADE_NOUNS: dict[str, tuple[str, str | None]] = {
     "launderette": ("shop", "laundry"),
     # the British bookmaker's (shop=bookmaker), said "the bookies" or "the bookie's"
     "bookies": ("shop", "bookmaker"), "bookie's": ("shop", "bookmaker"),
-    "bookmakers": ("shop", "bookmaker"), "bookmaker": ("shop", "bookmaker")}
+    "bookmakers": ("shop", "bookmaker"), "bookmaker": ("shop", "bookmaker"),
+    # the American words for the same trades and places (a laundromat is a launderette)
+    "laundromat": ("shop", "laundry"), "drugstore": ("shop", "chemist"),
+    "diner": ("amenity", "restaurant"), "firehouse": ("amenity", "fire_station"),
+    "crosswalk": ("road", None)}  # a highway=crossing, as "zebra crossing" (`compounds`)
 _PRIOR.update(TRADE_NOUNS)
 # Adjectives of use that state building=* before any building noun, also after another modifier
 # ("a 17-storey residential block", "the tall commercial tower").

@@ -26,7 +26,7 @@ from worlds_flow.agents.reading.stated import StatedTargetReader
 
 # What may open the clause of "the other one, in Y, ...": the sentence's start or a clause break
 _CLAUSE_OPENINGS = {";", ",", ".", ":", "and", "but", "while", "whereas", "-"}
-_ROAD_PLACES = {"roundabout", "junction", "crossroads", "bridge"}
+_ROAD_PLACES = {"roundabout", "junction", "crossroads", "bridge", "crosswalk", "crossing"}
 # Nouns that name only a class, so they may refer back to any earlier object of it
 _CLASS_NOUNS = {"building", "buildings", "structure", "road", "street", "lot", "area", "place"}
 # Nouns of a kind that name an object of any of its classes ("across the water from it" after
