@@ -125,8 +125,9 @@ class GenericPhrases:
             return None
         nxt = self.toks[k + 1] if k + 1 < len(self.toks) else None
         if nxt is not None and not nxt.punct and (name_head(nxt.low) is not None or
-                                                  not known(nxt.low)):
-            return None
+                                                  not known(nxt.low)
+                                                  and not verb_or_adverb(nxt.low)):
+            return None  # (a participle goes on with the tree: "a willow leaning over ...")
         return ("tree", V.TREE_WORDS[t.low])
 
     # -- generic noun phrases ---------------------------------------------------------------------
