@@ -104,6 +104,9 @@ RELATION_PHRASES: tuple[tuple[str, str], ...] = (
     ("backing onto", "next_to"), ("backs onto", "next_to"), ("back onto", "next_to"),
     # a building that overlooks a place looks out onto it: it faces it
     ("overlooking", "facing"), ("overlooks", "facing"), ("overlook", "facing"),
+    # a tree that leans or hangs over water or a wall grows at its edge, not on top of it
+    ("leaning over", "next_to"), ("leans over", "next_to"), ("hanging over", "next_to"),
+    ("hangs over", "next_to"), ("overhanging", "next_to"), ("overhangs", "next_to"),
     ("covered by", "under"), ("covered in", "contains"), ("covered with", "contains"),
     ("surrounded by", "near"),
     ("not far from", "near"), ("not too far from", "near"), ("not very far from", "near"),
