@@ -30,3 +30,19 @@ def test_a_colour_said_again_alone_replaces_the_withdrawn_one(text: str, roof: s
     i, _p = interpret(text)
     assert i.target_class == "building" and i.attributes.get("roof_colour") == roof, i
     assert [a.phrase for a in i.anchors] == ["Ormsby Timber Yard"], i
+
+
+@pytest.mark.parametrize(("text", "colour"), [
+    ("the red van I mean the white van by the gate of Ormsby Timber Yard", "white"),
+    ("a green hatchback, I mean a black one, by the gate of Ormsby Timber Yard", "black"),
+])
+def test_a_lone_i_mean_before_another_value_corrects(text: str, colour: str) -> None:
+    i, _p = interpret(text)
+    assert i.target_class == "vehicle" and i.attributes.get("colour") == colour, i
+    assert [a.phrase for a in i.anchors] == ["Ormsby Timber Yard"], i
+
+
+def test_i_mean_with_the_same_value_restates() -> None:
+    i, _p = interpret("the grey car, I mean the grey one next to the gate of Ormsby Timber Yard")
+    assert i.attributes.get("colour") == "gray", i
+    assert [a.phrase for a in i.anchors] == ["Ormsby Timber Yard"], i

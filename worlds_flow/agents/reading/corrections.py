@@ -37,6 +37,13 @@ def _takes_back(m: re.Match[str]) -> bool:
                                          or "sorry" in said)
 
 
+def _says_instead(m: re.Match[str]) -> bool:
+    """A correction of a modifier may also open with a lone "I mean" ("the red van I mean the
+    white van"): said before a phrase whose modifier stands for another of its own kind said
+    earlier (`_replaced`), it can only take that one back (the same value restates)."""
+    return _takes_back(m) or " ".join(m.group("mark").lower().split()) == "i mean"
+
+
 def _kind(word: str) -> str | None:
     """What a modifier says (a colour, a side, a size), so that a correction replaces the
     modifier of its own kind."""
@@ -126,7 +133,7 @@ def corrected(text: str) -> str:
     pos = 0
     while (m := _CORRECTION.search(text, pos)) is not None:
         pos = m.end()
-        if not _takes_back(m):
+        if not _says_instead(m):
             continue
         words = m.group("words").split()
         mods = []
@@ -138,8 +145,8 @@ def corrected(text: str) -> str:
             continue
         head = words[len(mods)].lower()
         fixed = _replaced(text[:m.start()], mods, head)
-        if fixed is None:
-            continue
+        if fixed is None or not _takes_back(m) and fixed == text[:m.start()]:
+            continue  # ("the grey car, I mean the grey one next to X" restates: no change)
         if m.group("cut").strip():
             text = fixed + _after_clause(text, m.end(), _dashed(m))
         else:  # no comma or dash to close it: the correction ends with its head noun
@@ -164,7 +171,7 @@ def _bare_colours_corrected(text: str) -> str:
     while (m := _BARE_COLOUR.search(text, pos)) is not None:
         pos = m.end()
         mods = m.group("mods").split()
-        if not _takes_back(m) or any(_kind(w.lower()) != "colour" for w in mods) \
+        if not _says_instead(m) or any(_kind(w.lower()) != "colour" for w in mods) \
                 or all(colour_of(w.lower()) is None for w in mods):
             continue
         nxt = re.match(r"\s*([a-z]+)", text[m.end():], re.I)
@@ -172,7 +179,7 @@ def _bare_colours_corrected(text: str) -> str:
                                 or nxt.group(1).lower() in V.PART_NOUNS):
             continue  # a noun follows: the correction names its own thing ("grey roof")
         fixed = _replaced(text[:m.start()], mods, "one")
-        if fixed is None:
+        if fixed is None or not _takes_back(m) and fixed == text[:m.start()]:
             continue
         text = fixed + text[m.end():]
         pos = len(fixed)
