@@ -15,6 +15,8 @@ from worlds_flow.agents.heuristic_interpret import interpret
     ("a pewter saloon by the gate of Ormsby Timber Yard", "gray"),
     ("Champagne colored hatchback by the gate of Ormsby Timber Yard", "beige"),
     ("a champagne-coloured saloon by the gate of Ormsby Timber Yard", "beige"),
+    ("Pearl hatchback by the gate of Ormsby Timber Yard", "white"),
+    ("a mustard coloured saloon by the gate of Ormsby Timber Yard", "yellow"),
 ])
 def test_a_paint_colour_word_is_its_palette_colour(text: str, colour: str) -> None:
     i, _p = interpret(text)

@@ -91,6 +91,8 @@ COLOUR_SYNONYMS: dict[str, str] = {
     "sand": "beige",
     "khaki": "beige",
     "champagne": "beige",  # the pale gold metallic of car paints
+    "ivory": "white", "pearl": "white",  # the off-whites of paints
+    "mustard": "yellow", "lilac": "purple",
     "golden": "yellow",
     "gold": "yellow",
     "lime": "light green",
