@@ -204,8 +204,9 @@ class GenericPhrases:
                 if head == "ground" and end < len(toks) and toks[end].low in V.LEVEL_WORDS:
                     return None  # "on (the) ground floor", "at ground level": a storey
                 if head in ("lot", "lots") and end < len(toks) and toks[end].low == "of" and \
-                        end - k == 1:
-                    return None  # "a lot of trees", "lots of trees": a quantity
+                        end - k == 1 and det in (None, "a"):
+                    return None  # "a lot of trees", "lots of trees": a quantity ("the lot of
+                    # the store" is its parking lot)
                 if head in ("bank", "banks", "grounds", "yard") and end < len(toks) and \
                         toks[end].low == "of" or head in ("bank", "banks") and mods[-1:] and (
                             mods[-1] in V.DIRECTIONS or mods[-1] in _SIDES_OF_WATER):

@@ -282,10 +282,6 @@ class ObjectReader(ClauseReader):
                     rel = f"{w}_of"
         if "back" in words and "side" in words:
             rel = "behind"
-        if "driveway" in words and r.relation in ("inside", "on", "at") and \
-                self.s.target is not None and self.s.target.vehicle:
-            rel = "in_parking_of"  # "parked in the driveway of the house": the house's own
-            # parking, as "on the drive of X" (`parking`); beside it only for other targets
         if ("edge" in words or "border" in words) and self.s.target is not None and \
                 not self.s.target.vehicle and rel in ("on", "at", "near", "along", "inside"):
             rel = "next_to"  # "a building on the edge of the square" borders it
