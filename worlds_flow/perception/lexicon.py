@@ -74,6 +74,10 @@ COLOUR_SYNONYMS: dict[str, str] = {
     "slate": "dark gray",
     "graphite": "dark gray",
     "anthracite": "dark gray",
+    "gunmetal": "dark gray",  # car paints: the dark metallic greys
+    "gunmetal grey": "dark gray",
+    "gunmetal gray": "dark gray",
+    "pewter": "gray",
     "silvery": "silver",
     "metallic": "silver",
     "maroon": "dark red",
@@ -86,6 +90,9 @@ COLOUR_SYNONYMS: dict[str, str] = {
     "cream": "beige",
     "sand": "beige",
     "khaki": "beige",
+    "champagne": "beige",  # the pale gold metallic of car paints
+    "ivory": "white", "pearl": "white",  # the off-whites of paints
+    "mustard": "yellow", "lilac": "purple",
     "golden": "yellow",
     "gold": "yellow",
     "lime": "light green",
