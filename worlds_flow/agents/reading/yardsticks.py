@@ -26,6 +26,8 @@ _NEGATED = {"no", "not", "never"}
 _SHARES = {"half": 0.5, "quarter": 0.25, "third": 1 / 3, "twice": 2.0, "double": 2.0,
            "same": 1.0}
 _SIZE_WORDS = {"big", "large", "small"}  # "as big as X"
+# A later sentence's subject that is the target's pronoun ("It is ...", "It's ...": one token)
+_ITS = {"it", "it's"}
 _GAP = 3  # describing words between the keyword and the name ("than the little X")
 
 
@@ -98,13 +100,14 @@ def _superlative_pick(low: list[str]) -> bool:
 
 def area_against(st: Structure) -> str | None:
     """``"LO..HI x NAME"``: the target's size stated against a named object in the sentence
-    that says the target or one about it ("It is a bit larger than X", "... Fly to the unnamed
+    that says the target or one about it ("It is a bit larger than X", "It's about a quarter
+    the size of X", "... Fly to the unnamed
     one, a bit larger than X"), else None."""
     t = st.target
     if t is None:
         return None
     for i, sp in enumerate(st.sentences):
-        if i != st.target_sent and not (sp.toks and sp.toks[0].low == "it") and \
+        if i != st.target_sent and not (sp.toks and sp.toks[0].low in _ITS) and \
                 not (i > st.target_sent and _picks_there(st, sp)):
             continue
         for m in sp.mentions:
