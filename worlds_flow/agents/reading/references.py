@@ -12,6 +12,7 @@ A and B").
 from __future__ import annotations
 
 from worlds_flow.agents.reading import vocab as V
+from worlds_flow.agents.reading.bracketed import bracket_placed
 from worlds_flow.agents.reading.generics import Mention
 from worlds_flow.agents.reading.relations import RelOcc
 from worlds_flow.agents.reading.sentence import (
@@ -407,6 +408,10 @@ class ReferenceReader(StatedTargetReader):
         SUV in the parking lot next to Hotel Alpha"), when it states containment ("next to the
         statue in Place X": in the square too) and when it names a street ("the third house
         from the hotel on Elm Street" is on that street)."""
+        bracketed = bracket_placed(sp, r)
+        if bracketed is not None and not self.target_ref(bracketed) and \
+                not r.relation.startswith("SUP:"):
+            return [Found(obj, "near")]  # "in X (the one on Y)": which X, near Y as well
         held = self.located_anchor(sp, r)
         if held is None or r.relation.startswith("SUP:") or r.relation in _CONTAINING:
             return None
