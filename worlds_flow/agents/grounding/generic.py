@@ -17,6 +17,7 @@ from worlds_flow.agents.grounding.kinds import (
     use_tags,
     uses_of,
 )
+from worlds_flow.agents.grounding.storeyed import of_the_storeys
 from worlds_flow.agents.grounding.structure_names import named_as, structure_heads
 from worlds_flow.agents.heuristic_interpret import ParsedAnchor
 from worlds_flow.records import Interpretation
@@ -71,10 +72,14 @@ def resolve_generic(sws: StructuredWorldState, a: ParsedAnchor,
     """The nearest few objects of the anchor's class (of its kind, for an umbrella class: "the
     bank" is amenity=bank, not the nearest amenity; for a pitch, its sport) around the named
     anchors (as far as a place mapped as a point reaches: `place_reach`), every segment of a named
-    street included; none another anchor stands for
+    street included, those of the storey count said first (`of_the_storeys`); none another
+    anchor stands for
     (``taken``: `distinct`), none of the kind sought (`not_the_kind_sought`)."""
     if a.head_class is None or not around:
         return []
+    storeyed = distinct(of_the_storeys(sws, a, around, turns, radius), taken)
+    if storeyed:  # "the eighteen-storey block on X": the one mapped with that count
+        return storeyed[:3]
     if a.head_subtype is None:
         built = _of_structure(sws, a, around, turns, radius, interp)
         if built:

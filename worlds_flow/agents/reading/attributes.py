@@ -156,7 +156,9 @@ def _shaded_at(shade: str, words: list[str], i: int) -> tuple[str | None, int]:
     return (shaded if shaded in lexicon.COLOUR_BY_NAME else c), k
 
 
-def _levels(words: list[str]) -> int | None:
+def levels_in(words: list[str]) -> int | None:
+    """The storey count the words state ("a six-storey building", "of nine storeys"), of the
+    thing they describe (not a group's: `group_fact`), or None."""
     for i, w in enumerate(words):
         m = re.fullmatch(r"(\w+)-(storey|story|level|floor)s?", w)
         if m and m.group(1) in _NUM and not group_fact(words, i):
@@ -255,7 +257,7 @@ def from_words(words: list[str], *, vehicle: bool, post: bool = False) -> Attrs:
                 i + 1 < len(words) and words[i + 1] in ("to", "from")):
             a.superlative = V.SUPERLATIVE_WORDS[w]
     if not vehicle:
-        a.levels = _levels(words)  # "a six-storey building", "... of nine storeys"
+        a.levels = levels_in(words)  # "a six-storey building", "... of nine storeys"
     return a
 
 
