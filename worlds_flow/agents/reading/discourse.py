@@ -54,6 +54,9 @@ COMMON = {
     "adjoining", "stands", "stand", "lies", "lie", "sits", "sit", "touch", "touches", "do",
     # their past forms, as British speech places a thing ("sat in the lay-by"): no name word
     "sat", "stood",
+    # an adverb of place that opens a locating phrase ("Somewhere between A and B is ..."):
+    # no name, though capitalised at a sentence's start
+    "somewhere",
     "pass", "passing", "start", "turn", "keep", "reach", "reaches", "hit", "come", "arrive",
     "does", *JUNCTION_VERBS, *HOLDING_VERBS,
     # hedges and words of time: they open or follow a name, never belong to one ("About 50 m

@@ -160,6 +160,8 @@ class TargetReader(NamedWholeReader):
             if heading:  # "On X at the corner of Y: the small lawn by Z, about 180 m2"
                 return heading
             for k, t in enumerate(toks):
+                if _inverted_at(toks, k):
+                    return k + 1  # "Between A and B is a little garden, about 15 by 12 m"
                 if k and (t.low == "," or t.low in ("this", "there", "there's", "it's") and k > 1):
                     # ("In the queue along X it's the third car ..., dark blue": the main
                     # clause opens at "it's" before any comma)
@@ -408,6 +410,15 @@ class TargetReader(NamedWholeReader):
         lead = [t.low for t in sp.toks[max(0, m.start - 2):m.start]]
         return lead[-1:] in (["there's"], ["see"], ["find"]) or lead == ["there", "is"] or \
             lead == ["there", "are"]
+
+
+def _inverted_at(toks: list[Tok], k: int) -> bool:
+    """"Between A and B is a little garden, about 15 by 12 metres": a locating opener's own
+    verb ("is", "stands", ... then "a") before any comma puts the place first and the sought
+    object after the verb (an inversion of "a little garden is between A and B"), so the
+    comma that follows sets off what is said of that object, not the end of the opener."""
+    return k > 1 and toks[k].low in _INVERTED and toks[k - 1].low != "," and \
+        k + 1 < len(toks) and toks[k + 1].low in ("a", "an")
 
 
 def _dash_after_places(sp: SentenceParse, dash: int | None) -> int:
