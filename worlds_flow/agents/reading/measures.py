@@ -135,7 +135,8 @@ def read_area(text: str) -> tuple[str, str | None]:
         text = (text[:m.start()] + " " + text[m.end():]).replace("  ", " ")
         m = _MEASURE.search(text)
     if m is None:
-        return yardstick_area(text)
+        text, sides = dimensions_area(text)
+        return (text, sides) if sides is not None else yardstick_area(text)
     if m.group("num")[:1].isupper() or m.group("unit")[:1].isupper():
         return text, None  # a name ("Ten Acre Wood", "Half Hectare Farm"), no measure
     value = _number(m.group("num"))
@@ -156,6 +157,36 @@ def read_area(text: str) -> tuple[str, str | None]:
     rest = re.sub(r",\s*,", ",", rest)
     rest = re.sub(r"\s+([,.;])", r"\1", rest)
     return re.sub(r"\s{2,}", " ", rest).strip(), bounds
+
+
+# Metres (or feet) per unit of a side's length ("15 by 12 metres", "10 m x 9 m", "50 by 30 ft")
+_SIDE_UNITS = {"m": 1.0, "metre": 1.0, "metres": 1.0, "meter": 1.0, "meters": 1.0,
+               "ft": 0.3048, "foot": 0.3048, "feet": 0.3048}
+_SIDE_UNIT = "|".join(sorted(_SIDE_UNITS, key=len, reverse=True))
+_SIDE = r"\d+(?:\.\d+)?|" + "|".join(sorted(_WORD_NUMBERS, key=len, reverse=True))
+_DIMENSIONS = re.compile(
+    rf"(?:,\s*)?\b(?:(?:of|measuring)\s+)?(?:(?P<bound>{_BOUND})\s+)?(?P<a>{_SIDE})\s*"
+    rf"(?:(?:{_SIDE_UNIT})\b\.?\s*)?(?:by|x|\u00d7)\s*(?P<b>{_SIDE})\s*(?P<unit>{_SIDE_UNIT})\b",
+    re.IGNORECASE)
+
+
+def dimensions_area(text: str) -> tuple[str, str | None]:
+    """The text without a size stated by its two sides ("roughly 10 by 9 metres", "about 15 m x
+    12 m"), and the band around their product (``"LO..HI"`` m²), or the text unchanged and
+    None: the sides of a place are its area in other words, so the second figure is no
+    distance and neither is a count."""
+    m = _DIMENSIONS.search(text)
+    if m is None:
+        return text, None
+    a, b = _number(m.group("a")), _number(m.group("b"))
+    if a is None or b is None or a <= 0 or b <= 0:
+        return text, None
+    side = _SIDE_UNITS[m.group("unit").lower()]
+    rest = text[:m.start()] + ("," if m.group(0).startswith(",") else " ") + text[m.end():]
+    rest = re.sub(r",\s*([,.;!?]|$)", r"\1", rest)  # (the clause it ended)
+    rest = re.sub(r"\s+([,.;])", r"\1", rest)
+    return re.sub(r"\s{2,}", " ", rest).strip(), \
+        bounds_said(a * side * b * side, (m.group("bound") or "").lower(), False)
 
 
 def yardstick_area(text: str) -> tuple[str, str | None]:
