@@ -186,10 +186,17 @@ class LowerNames(GenericPhrases):
         while k < len(toks):
             end = next((x for x in range(k, len(toks)) if toks[x].low in (",", ".") or (
                 x > k and toks[x].low in _TERSE_PLACES)), len(toks))
-            if not self._terse_item(k, end):
+            if not (self._terse_item(k, end) or k > 0 and self._placing_item(k)):
                 return False
             k = end + 1
         return True
+
+    def _placing_item(self, k: int) -> bool:
+        """A terse label's later item that says where the named thing is ("giuseppe mazzini
+        shrine, where laystall street meets clerkenwell road", "fischbrunnen, near
+        marienplatz"): a place clause or a relation, whose own names the road heads and
+        relation objects tell, so it leaves the label's first item a name."""
+        return self.toks[k].low == "where" or self.rel_start(k)
 
     def _terse_item(self, a: int, b: int) -> bool:
         """One comma's item of a terse label: names only ("fischbrunnen"), a name then the
