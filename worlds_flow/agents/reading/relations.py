@@ -109,6 +109,9 @@ RELATION_PHRASES: tuple[tuple[str, str], ...] = (
     ("not far from", "near"), ("not too far from", "near"), ("not very far from", "near"),
     ("a short walk from", "near"), ("a short distance from", "near"), ("a few steps from", "near"),
     ("a stone's throw from", "near"), ("within walking distance of", "near"),
+    # "set back from Vine Hill": a little way off the street, not on it (a yard behind its
+    # frontage)
+    ("set back from", "near"), ("set back off", "near"),
     ("in the vicinity of", "near"), ("in the neighbourhood of", "near"),
     ("in the neighborhood of", "near"), ("close by", "near"), ("near by", "near"),
     ("close to", "near"), ("near to", "near"), ("right near", "near"),
