@@ -6,6 +6,7 @@ words of one description.
 from __future__ import annotations
 
 from worlds_flow.agents.reading.nouns import FIELD_SPORTS
+from worlds_flow.agents.reading.regional_places import REGIONAL_COMPOUNDS
 
 # Multi-word object nouns (matched before single words; the last word is the head).
 COMPOUNDS: dict[tuple[str, ...], tuple[str, str | None]] = {
@@ -171,3 +172,5 @@ COMPOUNDS: dict[tuple[str, ...], tuple[str, str | None]] = {
     # a hall named for who uses it is a building of its own, not the church or the village
     **{(user, "hall"): ("building", None) for user in ("church", "village", "parish", "scout")},
 }
+# the car yard, the nature strip, the milk bar, the petrol bunk
+COMPOUNDS.update(REGIONAL_COMPOUNDS)

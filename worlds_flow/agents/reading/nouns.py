@@ -8,6 +8,7 @@ proper names are `name_heads`. Entries are general English, never words of one d
 
 from __future__ import annotations
 
+from worlds_flow.agents.reading.regional_places import REGIONAL_NOUNS
 from worlds_flow.perception import lexicon
 
 VEHICLE_TYPES = lexicon.VEHICLE_TYPES
@@ -228,6 +229,7 @@ TRADE_NOUNS: dict[str, tuple[str, str | None]] = {
     "diner": ("amenity", "restaurant"), "firehouse": ("amenity", "fire_station"),
     "crosswalk": ("road", None)}  # a highway=crossing, as "zebra crossing" (`compounds`)
 _PRIOR.update(TRADE_NOUNS)
+_PRIOR.update(REGIONAL_NOUNS)  # the servo, the boreen, the nullah
 # Adjectives of use that state building=* before any building noun, also after another modifier
 # ("a 17-storey residential block", "the tall commercial tower").
 USE_ADJECTIVES = {"public": "public", "residential": "residential", "commercial": "commercial",
