@@ -13,6 +13,7 @@ from dataclasses import dataclass
 
 from worlds_flow.agents.reading import vocab as V
 from worlds_flow.agents.reading.reach import within_distance
+from worlds_flow.agents.reading.regional_relations import REGIONAL_RELATION_PHRASES
 from worlds_flow.agents.reading.tokens import Tok
 from worlds_flow.agents.reading.words import (
     extent_verb,
@@ -50,7 +51,7 @@ _SIDES = [(f"{pre} {side}{s} of", rel) for side, rel in (("left", "left_of"),
 
 # (phrase, relation). "SUP:" = a superlative; "PART" phrases are handled by the structure.
 RELATION_PHRASES: tuple[tuple[str, str], ...] = (
-    *_dir_phrases(), *_SIDES,
+    *_dir_phrases(), *_SIDES, *REGIONAL_RELATION_PHRASES,
     ("left of", "left_of"), ("right of", "right_of"),
     ("across the street from", "across_from"), ("across the road from", "across_from"),
     ("across the intersection with", "across_from"),

@@ -44,7 +44,8 @@ from worlds_flow.agents.reading.words import known, name_head, object_word
 
 # Misspellings of function words seen in how people write (not names: names are matched fuzzily
 # by grounding).
-_TYPOS = {"acroos": "across", "accross": "across", "acorss": "across", "th": "the",
+_TYPOS = {"acroos": "across", "accross": "across", "acorss": "across",
+          "acros": "across", "th": "the",
           "teh": "the", "infront": "in front", "besides": "beside", "nextto": "next to",
           "opposit": "opposite", "behing": "behind", "inbetween": "in between",
           "respectivly": "respectively", "collage": "college", "theres": "there is",
