@@ -33,7 +33,13 @@ from worlds_flow.agents.reading.name_links import (
     ROMANCE_LINKS,
     NameLinks,
 )
-from worlds_flow.agents.reading.nouns import CAR_BODIES, CAR_MODELS, NAME_PARTS_AFTER, model_type
+from worlds_flow.agents.reading.nouns import (
+    CAR_BODIES,
+    CAR_MODELS,
+    MODEL_SAID_AFTER,
+    NAME_PARTS_AFTER,
+    model_type,
+)
 from worlds_flow.agents.reading.sites import site_end
 from worlds_flow.agents.reading.streets import (
     compound_head,
@@ -268,7 +274,9 @@ class Chunker(NameLinks):
         make = next((k for k in range(i, j) if words[k - i] in V.CAR_MAKES), None)
         if make is None and words[-1] in CAR_MODELS and (
                 any(colour_of(w) is not None for w in words[:-1]) or i > 0 and (
-                    colour_of(toks[i - 1].low) is not None or toks[i - 1].low in OWNERS)):
+                    colour_of(toks[i - 1].low) is not None or toks[i - 1].low in OWNERS or
+                    i > 1 and toks[i - 1].low in ("a", "an") and
+                    toks[i - 2].low in MODEL_SAID_AFTER)):
             make = j - 1  # "a green Mini", "Silver Corsa": a model after a colour is a car
         if make is not None and all(is_modifier_word(w) for w in words[:make - i]) and all(
                 toks[k].cap or k == j - 1 > make and _body_word(toks, k) for k in range(make, j)):

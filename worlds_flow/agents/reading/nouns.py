@@ -33,6 +33,10 @@ _VEHICLES = {
     **{f"{n}-{body}": "car" for n in ("two", "three", "four", "five", "six", "seven", "eight",
                                       "nine", "2", "3", "4", "5", "6", "7", "8", "9")
        for body in ("door", "seater")},
+    # Australian, Indian: the four-wheel drive (an SUV); a tempo or an auto-rickshaw is a small
+    # goods or passenger carrier of no road vehicle's type of ours
+    "4wd": "suv", "tempo": None, "tempos": None, "rickshaw": None, "auto-rickshaw": None,
+    "autorickshaw": None, "tuk-tuk": None,
     # craft on water: sought as vehicles, of no road vehicle's type
     "boat": None, "dinghy": None, "canoe": None, "kayak": None,
 }
@@ -51,13 +55,24 @@ MODEL_TYPES = {"transit": "van", "sprinter": "van", "vivaro": "van", "transporte
                # off-roaders and crossovers
                "qashqai": "suv", "juke": "suv", "kuga": "suv", "tiguan": "suv", "evoque": "suv",
                "defender": "suv", "discovery": "suv", "cayenne": "suv", "freelander": "suv",
-               "rav4": "suv", "x-trail": "suv", "sportage": "suv", "tucson": "suv"}
+               "rav4": "suv", "x-trail": "suv", "sportage": "suv", "tucson": "suv",
+               # Australian and Indian ones: utes, off-roaders, people carriers, vans
+               "ranger": "truck", "triton": "truck", "d-max": "truck", "landcruiser": "suv",
+               "prado": "suv", "pajero": "suv", "bolero": "suv", "scorpio": "suv",
+               "fortuner": "suv", "creta": "suv", "innova": "van", "ertiga": "van",
+               "hiace": "van", "kombi": "van"}
 # Car models said without their make ("a green Mini", "Silver Corsa"): many are words or names
 # of other things too (a golf course, a polo ground), so a model names a car only after a colour
 # or an owner.
 CAR_MODELS = {"mini", "corsa", "fiesta", "focus", "astra", "golf", "polo", "clio", "micra",
               "yaris", "punto", "civic", "octavia", "fabia", "passat", "prius", "insignia",
-              "mondeo", "megane", "picanto", "jazz", "aygo", "corolla", "beetle", *MODEL_TYPES}
+              "mondeo", "megane", "picanto", "jazz", "aygo", "corolla", "beetle",
+              # Australian and Indian cars ("a white Commodore", "Red Alto")
+              "commodore", "falcon", "barina", "camry", "alto", "swift", "santro", "indica",
+              "nano", "dzire", "baleno", "wagonr", *MODEL_TYPES}
+# The words a model follows as what the target is said to be ("I reckon it's a Falcon", "looks
+# like a Corolla"): a car, as after a colour
+MODEL_SAID_AFTER = {"is", "its", "it's", "like", "probably", "maybe"}
 
 
 def model_type(words: list[str]) -> str:
