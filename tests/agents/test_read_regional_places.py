@@ -23,3 +23,23 @@ def test_a_regional_place_word_is_a_generic_anchor(text: str, phrase: str, cls: 
     i, _p = interpret(text)
     found = [a for a in i.anchors if a.phrase == phrase]
     assert found and not found[0].named and found[0].cls == cls, i
+
+
+@pytest.mark.parametrize("text", [
+    "White ute on the footpath outside Ormsby Bakery on Tallow Road",
+    "Red hatchback parked up on the path beside Ormsby Bakery",
+])
+def test_a_vehicle_on_the_footpath_beside_a_place_is_on_its_pavement(text: str) -> None:
+    i, _p = interpret(text)
+    assert i.target_class == "vehicle", i
+    assert "Ormsby Bakery" in [a.phrase for a in i.anchors], i
+    assert not any(a.phrase in ("footpath", "path") for a in i.anchors), i
+
+
+@pytest.mark.parametrize(("text", "phrase"), [
+    ("Red car on the footpath", "footpath"),  # the only place said: kept
+    ("The tree beside the footpath behind Ormsby Church", "footpath"),  # no vehicle
+])
+def test_a_footpath_stays_an_anchor_where_it_is_the_place(text: str, phrase: str) -> None:
+    i, _p = interpret(text)
+    assert phrase in [a.phrase for a in i.anchors], i

@@ -355,7 +355,7 @@ def parse_instruction(text: str) -> Parse:
             if named is not None and named.phrase == first.phrase:
                 first = named
             found.insert(0, Found(first, norm_relation("inside", first, t) if inside else "near"))
-    found = both_named(dedupe(found))
+    found = both_named(dedupe(found, vehicle))
     p.anchors = [_parsed(f.mention, f.relation, f.second,
                          anchor_reach(st.sentences, f.mention, f.relation)) for f in found]
     p.context = list(dict.fromkeys(st.context))[:6]

@@ -50,10 +50,22 @@ def _the_road(m: Mention) -> bool:
         "road", "street", *_ROAD_EDGES)
 
 
-def dedupe(found: list[Found]) -> list[Found]:
+# The ways a parked vehicle stands on when it is on the pavement (Australian and Irish English:
+# "pulled up on the footpath", "parked up on the path")
+_FOOTWAYS = ("footpath", "path")
+
+
+def _stood_on(m: Mention, f: Found) -> bool:
+    return m.kind == "generic" and m.det == "the" and not m.mods and m.head in _FOOTWAYS and \
+        f.relation == "along"
+
+
+def dedupe(found: list[Found], vehicle: bool = False) -> list[Found]:
     """One anchor per object: a name mentioned again (or misspelt: "Botolph Laine") is the same
     anchor, and its first stated relation stands; a frame or bare mention gives way to a stated
-    one. A refinement ("on its east side") is kept beside the relation it refines."""
+    one. A refinement ("on its east side") is kept beside the relation it refines. A ``vehicle``
+    target on "the footpath" beside another place is on the pavement there, as on "the
+    sidewalk"."""
     out: list[Found] = []
 
     def same(m: Mention, g: Found) -> bool:
@@ -66,12 +78,13 @@ def dedupe(found: list[Found]) -> list[Found]:
         return False
 
     named_road = any(f.mention.named and f.mention.cls == "road" for f in found)
-    placed = any(not _the_road(f.mention) for f in found)
+    placed = any(not _the_road(f.mention) and not (vehicle and _stood_on(f.mention, f))
+                 for f in found)
     for f in found:
         m = f.mention
         if named_road and _the_road(m):
             continue  # "on the left side of the road ... on Station Road": that road, named
-        if placed and _the_road(m) and m.head in _ROAD_EDGES:
+        if placed and (_the_road(m) and m.head in _ROAD_EDGES or vehicle and _stood_on(m, f)):
             continue  # "parked on the sidewalk across from X": where on the street it stands
         if f.refine:
             out.append(f)
