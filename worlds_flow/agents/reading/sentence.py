@@ -52,6 +52,8 @@ def in_the_region_said(toks: list[Tok], m: Mention) -> bool:
 ROAD_POINTS = {"bus_stop"}
 # Where roads meet or leave one another: what lies "off" one is beside it, not along a street
 _JUNCTION_HEADS = {"exit", "junction", "roundabout", "crossroads", "intersection", "interchange"}
+# Where ways cross (no area of their own, as a roundabout's island is): "at" one is at a corner
+_CROSSINGS = {"crossroads", "junction", "intersection"}
 
 
 @dataclass
@@ -316,6 +318,8 @@ def norm_relation(rel: str, m: Mention, target: Mention | None, words: str = "")
     if cls == "road" and m.kind == "generic" and m.head in _JUNCTION_HEADS and \
             words == "off":
         return "next_to"  # "right off the interstate exit": beside the exit
+    if cls == "road" and m.kind == "generic" and m.head in _CROSSINGS and rel in ("on", "at"):
+        return "at_corner_of"  # "the cottage at the crossroads": on a corner of the meeting ways
     if cls == "road" and m.subtype in ROAD_POINTS and rel in ("on", "at", "inside", "along"):
         return "near"  # "waiting at the bus stop": beside the stop, not along a road
     if cls == "road" and rel in ("on", "at", "inside", "along", "left_of", "right_of",
