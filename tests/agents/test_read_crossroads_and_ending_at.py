@@ -17,3 +17,11 @@ def test_at_a_crossing_of_ways_is_at_its_corner(text: str, phrase: str) -> None:
     i, _p = interpret(text)
     assert [a.relation for a in i.anchors if a.phrase == phrase] == ["at_corner_of"], i
 
+
+@pytest.mark.parametrize(("text", "phrase"), [
+    ("A gravel lane ending at the village green behind Ormsby Church", "village green"),
+    ("The lane that ends at the church in Ormsby", "church"),
+])
+def test_a_way_ending_at_a_place_is_beside_it(text: str, phrase: str) -> None:
+    i, _p = interpret(text)
+    assert [a.relation for a in i.anchors if a.phrase == phrase] == ["next_to"], i

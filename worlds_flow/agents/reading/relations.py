@@ -97,6 +97,7 @@ RELATION_PHRASES: tuple[tuple[str, str], ...] = (
     *((f"{verb} {via}{to}", "next_to") for verb in ("leads", "lead", "goes", "runs", "comes out")
       for via in ("", "through ", "down ", "up ", "out ") for to in ("to", "onto", "into")
       if not (verb == "comes out" and via == "out ")),
+    *((f"{verb} at", "next_to") for verb in ("ends", "ending", "end", "finishes", "finishing")),
     ("adjacent to", "next_to"), ("beside", "next_to"), ("alongside", "along"),
     ("attached to", "attached_to"), ("connected to", "attached_to"), ("joined to", "attached_to"),
     ("joined onto", "attached_to"), ("joined on to", "attached_to"), ("built onto", "attached_to"),
