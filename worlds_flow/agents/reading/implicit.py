@@ -20,6 +20,7 @@ from worlds_flow.agents.reading.sentence import (
     mention_at,
     mention_before,
     norm_relation,
+    phrase_start,
 )
 
 # Words that state what the target has ("with a tree in it", "It has five trees in it")
@@ -68,6 +69,19 @@ def _furniture_by_a_vehicle(m: Mention, target: Mention) -> bool:
     return target.vehicle and m.kind == "generic" and m.subtype in _VEHICLE_FURNITURE
 
 
+def _denied_place(sps: list[SentenceParse], m: Mention) -> bool:
+    """"the tree at the back of the hall, not behind the church itself": a place the target is
+    said not to stand by (its relation phrase right after "not") locates it nowhere; one an "it"
+    points back to after it is still the place ("not in front of X but opposite it")."""
+    sp = next((q for q in sps if any(x is m for x in q.mentions)), None)
+    if sp is None:
+        return False
+    k = phrase_start(sp, m)
+    r = next((r for r in sp.relations if r.end == k), None)
+    return r is not None and r.start > 0 and sp.toks[r.start - 1].low == "not" and \
+        not any(t.low == "it" for t in sp.toks[m.end:])
+
+
 def _counted(m: Mention) -> bool:
     """"the fourth house on the right": a mention picked by a count, whose bare side is the
     side the count starts from (`ordinals.find_ordinals` reads it), not a place beside it."""
@@ -111,6 +125,9 @@ class ImplicitAnchorReader(ReferenceReader):
         if t is not None and (_furniture(f.mention, t) or _furniture_by_a_vehicle(
                 f.mention, t)) and f.second is None:
             self.s.context.append(f.mention.phrase)  # "the tree ..., next to a bench"
+            return
+        if _denied_place(self.sp, f.mention) and f.second is None:
+            self.s.context.append(f.mention.phrase)  # "..., not behind the church itself"
             return
         if t is not None and self._lookalike(f.mention) and f.second is None:
             self.s.context.append(f.mention.phrase)  # "two more courts beside it": look-alikes
