@@ -36,6 +36,7 @@ COMPOUNDS: dict[tuple[str, ...], tuple[str, str | None]] = {
     ("cricket", "oval"): ("pitch", "cricket"), ("football", "oval"): ("pitch", "soccer"),
     ("tennis", "court"): ("pitch", "tennis"), ("tennis", "courts"): ("pitch", "tennis"),
     ("basketball", "court"): ("pitch", "basketball"), ("bike", "park"): ("pitch", "cycling"),
+    ("skate", "park"): ("pitch", "skateboard"),  # leisure=pitch, sport=skateboard
     ("swimming", "pool"): ("swimming_pool", None),
     ("helicopter", "pad"): ("poi", "helipad"), ("landing", "pad"): ("poi", "helipad"),
     # a public pool named by its venue ("the swimming stadium", "the old swimming baths")

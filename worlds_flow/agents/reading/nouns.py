@@ -135,6 +135,7 @@ _PRIOR: dict[str, tuple[str, str | None]] = {
     "aquarium": ("poi", "aquarium"),  # tourism=aquarium, a poi as a museum is
     "viewpoint": ("poi", "viewpoint"),  # tourism=viewpoint: a named point (a table d'orientation)
     "lookout": ("poi", "viewpoint"),  # a place to look out from: tourism=viewpoint
+    "skatepark": ("pitch", "skateboard"),  # leisure=pitch, sport=skateboard (`compounds`)
     # the map tags statues and monuments historic=* / tourism=artwork: the poi class
     "statue": ("poi", "statue"), "monument": ("poi", "monument"),
     # a column or an obelisk standing as a monument: historic=monument / =memorial (memorial=column
