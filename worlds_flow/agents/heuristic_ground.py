@@ -27,7 +27,6 @@ from worlds_flow.agents.grounding.anchors import (
     by_the_other_places,
     by_the_places,
     joined_name,
-    own_name,
     pieces_of,
     resolve_named,
     said_again,
@@ -50,6 +49,7 @@ from worlds_flow.agents.grounding.generic import (
 )
 from worlds_flow.agents.grounding.kinds import of_kind, used_as, where_it_stands
 from worlds_flow.agents.grounding.names import class_word_swapped, numbered_as, written_name
+from worlds_flow.agents.grounding.own_name import own_name
 from worlds_flow.agents.grounding.parts import LINE_CLASSES, street_part
 from worlds_flow.agents.grounding.pools import (
     BASIN_KINDS,
