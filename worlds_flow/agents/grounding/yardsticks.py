@@ -5,10 +5,14 @@ rule already applies (`facts.area_fact`). The yardstick may lie anywhere; it pla
 
 from __future__ import annotations
 
+from collections.abc import Sequence
+
 from worlds_flow.agents.grounding.anchors import named_ties
+from worlds_flow.agents.grounding.kinds import of_kind
 from worlds_flow.agents.heuristic_interpret import ParsedAnchor
 from worlds_flow.agents.reading.measures import area_bounds
 from worlds_flow.records import Interpretation
+from worlds_flow.sws.model import WorldObject
 from worlds_flow.sws.state import StructuredWorldState
 
 
@@ -29,10 +33,26 @@ def area_by_yardstick(sws: StructuredWorldState, interp: Interpretation,
     if not said:
         return None, frozenset()
     share, _x, name = said.partition(" x ")
-    tied, _hits = named_ties(sws, ParsedAnchor(phrase=name, relation="near", named=True), turns)
+    one = name.startswith("the ") and name.endswith(" one")  # "the Hastings Park one"
+    tied, _hits = named_ties(sws, ParsedAnchor(phrase=name[4:-4] if one else name,
+                                               relation="near", named=True), turns)
+    if one:
+        tied = held_of_kind(sws, tied, interp)
     ids = frozenset(o.id for o in tied)
     area = max((o.area for o in tied), default=0.0)
     if area <= 0.0 or interp.attributes.get("area"):
         return None, ids
     lo, hi = area_bounds(share)
     return f"{_end(lo, area)}..{_end(hi, area)}", ids
+
+
+def held_of_kind(sws: StructuredWorldState, places: Sequence[WorldObject],
+                 interp: Interpretation) -> list[WorldObject]:
+    """The things of the kind sought that the places so named hold (the prior's containment):
+    "the Hastings Park one" is the skate park in Hastings Park, not the park."""
+    kind = interp.target_class
+    if kind is None:
+        return []
+    return [x for p in places if sws.prior.index_of(p.id) is not None
+            for i in sws.prior.related(p.id, "contains")
+            if i != p.id and of_kind(x := sws.get(i), kind, interp.target_subtype)]

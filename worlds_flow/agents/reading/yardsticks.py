@@ -1,10 +1,11 @@
 """A size stated against a named object ("a bit larger than Max-Joseph-Platz", "about the size
 of St. Anna", "half the size of Alder Park"), of any class: the reading cannot know that
 object's area, so it states the target's as a share of it, the attribute ``area_against``
-(``"LO..HI x NAME"``, either end open), which grounding turns into square metres once the name
-is resolved (`grounding.yardsticks`). A look-alike of the target's own class named by no name
-("smaller than the car park beside it") is a pick among the candidates instead
-(`sentence.compared_extreme`)."""
+(``"LO..HI x NAME"``, either end open; ``"... x the NAME one"`` for the thing of the target's
+kind at NAME, "a third the size of the Hastings Park one", `_the_one`), which grounding turns
+into square metres once the name is resolved (`grounding.yardsticks`). A look-alike of the
+target's own class named by no name ("smaller than the car park beside it") is a pick among
+the candidates instead (`sentence.compared_extreme`)."""
 
 from __future__ import annotations
 
@@ -115,5 +116,17 @@ def area_against(st: Structure) -> str | None:
                 continue
             share = share_said(sp, m)
             if share is not None:
-                return f"{share} x {m.phrase}"
+                return f"{share} x {_the_one(sp, m) or m.phrase}"
+    return None
+
+
+def _the_one(sp: SentenceParse, m: Mention) -> str | None:
+    """"a third the size of the Hastings Park one": a name between "the" and "one" is where
+    the yardstick is, and "one" the target's kind (the skate park at that park, not the park):
+    ``"the NAME one"``, which grounding resolves to the thing of that kind at NAME; None when
+    the name is the yardstick itself."""
+    toks = sp.toks
+    if m.start and toks[m.start - 1].low == "the" and m.end < len(toks) and \
+            toks[m.end].text == "one":
+        return f"the {m.phrase} one"
     return None
