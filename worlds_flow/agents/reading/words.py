@@ -52,7 +52,10 @@ def colour_of(low: str) -> str | None:
     if low in V.COLOUR_WORDS:
         return V.COLOUR_WORDS[low]
     if "-" in low:  # a shade named by a thing: "petrol-blue", "bottle-green" is that colour
-        return colour_of(low.rsplit("-", 1)[1])
+        head, tail = low.rsplit("-", 1)
+        if tail in ("ish", "y"):  # a hedged colour said apart: "silver-ish", "red-ish", "green-y"
+            return colour_of(head)
+        return colour_of(tail)
     m = re.fullmatch(r"([a-z]+?)(?:d?ish)", low)
     if m:
         base = {"redd": "red", "blu": "blue", "purpl": "purple", "whit": "white"}.get(

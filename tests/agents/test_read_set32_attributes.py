@@ -1,0 +1,21 @@
+"""Attributes said the way held-out set 32's annotators said them (issue 11): a hedged colour
+with its "-ish" said apart ("silver-ish", "Red-ish") is that colour, and opening a sentence it is
+no name. Invented sentences, one failure class per test."""
+
+from __future__ import annotations
+
+import pytest
+
+from worlds_flow.agents.heuristic_interpret import interpret
+
+
+@pytest.mark.parametrize(("text", "colour"), [
+    ("a silver-ish saloon by the gate of Ormsby Timber Yard", "silver"),
+    ("Red-ish hatchback by the gate of Ormsby Timber Yard", "red"),
+    ("Blue-ish estate car by the gate of Ormsby Timber Yard", "blue"),
+])
+def test_a_colour_with_ish_said_apart_is_that_colour(text: str, colour: str) -> None:
+    i, _p = interpret(text)
+    assert i.target_class == "vehicle" and i.attributes.get("colour") == colour, i
+    assert [a.phrase for a in i.anchors] == ["Ormsby Timber Yard"], i
+
