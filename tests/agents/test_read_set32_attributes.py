@@ -1,6 +1,7 @@
 """Attributes said the way held-out set 32's annotators said them (issue 11): a hedged colour
 with its "-ish" said apart ("silver-ish", "Red-ish") is that colour, and opening a sentence it is
-no name. Invented sentences, one failure class per test."""
+no name; storeys counted as the ground floor plus the upper ones ("ground plus one", "G+4") are
+the storeys in all. Invented sentences, one failure class per test."""
 
 from __future__ import annotations
 
@@ -19,3 +20,13 @@ def test_a_colour_with_ish_said_apart_is_that_colour(text: str, colour: str) -> 
     assert i.target_class == "vehicle" and i.attributes.get("colour") == colour, i
     assert [a.phrase for a in i.anchors] == ["Ormsby Timber Yard"], i
 
+
+@pytest.mark.parametrize(("text", "levels"), [
+    ("A ground plus one house with a red roof by the gate of Ormsby Timber Yard", 2),
+    ("The block is G+4, flat roof, by the gate of Ormsby Timber Yard", 5),
+    ("a G + 2 office block with a flat roof by the gate of Ormsby Timber Yard", 3),
+])
+def test_ground_plus_upper_floors_is_the_storeys_in_all(text: str, levels: int) -> None:
+    i, _p = interpret(text)
+    assert i.target_class == "building" and str(i.attributes.get("levels")) == str(levels), i
+    assert [a.phrase for a in i.anchors] == ["Ormsby Timber Yard"], i

@@ -4,9 +4,26 @@ storey named without an owner ("on the ground floor")."""
 
 from __future__ import annotations
 
+import re
+
 from worlds_flow.agents.reading import vocab as V
 
 NUM = {**V.NUMBER_WORDS, **{str(i): i for i in range(1, 100)}}
+
+# "ground plus two", "G+3", "G + 1": the ground floor and the floors above it, as Irish and
+# Indian English count a building's storeys (a number, then no storey noun of its own)
+_GROUND_PLUS = re.compile(
+    r"\b(?:ground(?: floor)?\s+plus|G\s*\+)\s*(\d{1,2}|"
+    + "|".join(w for w in V.NUMBER_WORDS if w not in ("a", "an", "single"))
+    + r")\b(?!\s*(?:storey|story|floor|level)s?\b)", re.I)
+
+
+def floors_counted(text: str) -> str:
+    """"Ground plus two, grey walls", "Building is G+3": the storeys in all, written as the
+    reader counts them ("3-storey"), so the count is the building's and "ground" names no
+    pitch, "G" no place."""
+    return _GROUND_PLUS.sub(lambda m: f"{NUM[m.group(1).lower()] + 1}-storey", text)
+
 
 # Subjects of a group ("most have three storeys", "all of them are four-storey"): what the
 # clause says is the group's, the target's look-alikes', not the target's.

@@ -38,6 +38,7 @@ from worlds_flow.agents.reading.spelling import (
     misspelt_road_head,
     opens_a_compound,
 )
+from worlds_flow.agents.reading.storeys import floors_counted
 from worlds_flow.agents.reading.tasking import order_as_description, trade_words
 from worlds_flow.agents.reading.typed_colours import typed_colours
 from worlds_flow.agents.reading.words import known, name_head, object_word
@@ -115,7 +116,7 @@ def ascii_digits(text: str) -> str:
 
 
 def normalise(text: str) -> str:
-    text = ascii_digits(text)
+    text = floors_counted(ascii_digits(text))  # "ground plus two", "G+3": storeys in all
     text = fluent(text)  # a transcribed instruction: its fillers, restarts and call signs go
     # a tasking order: its fields and short forms ("opp. X": no sentence ends at the period)
     text = order_as_description(trade_words(unstopped(text)))
