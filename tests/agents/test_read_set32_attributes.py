@@ -1,7 +1,8 @@
 """Attributes said the way held-out set 32's annotators said them (issue 11): a hedged colour
 with its "-ish" said apart ("silver-ish", "Red-ish") is that colour, and opening a sentence it is
 no name; storeys counted as the ground floor plus the upper ones ("ground plus one", "G+4") are
-the storeys in all. Invented sentences, one failure class per test."""
+the storeys in all; a wall covering ("grey roughcast") or a wash ("whitewashed") gives the
+walls' colour. Invented sentences, one failure class per test."""
 
 from __future__ import annotations
 
@@ -29,4 +30,16 @@ def test_a_colour_with_ish_said_apart_is_that_colour(text: str, colour: str) -> 
 def test_ground_plus_upper_floors_is_the_storeys_in_all(text: str, levels: int) -> None:
     i, _p = interpret(text)
     assert i.target_class == "building" and str(i.attributes.get("levels")) == str(levels), i
+    assert [a.phrase for a in i.anchors] == ["Ormsby Timber Yard"], i
+
+
+@pytest.mark.parametrize(("text", "wall"), [
+    ("A bungalow with grey roughcast by the gate of Ormsby Timber Yard", "gray"),
+    ("a cottage with cream weatherboards by the gate of Ormsby Timber Yard", "beige"),
+    ("Whitewashed bungalow by the gate of Ormsby Timber Yard", "white"),
+    ("a cottage with limewashed walls by the gate of Ormsby Timber Yard", "white"),
+])
+def test_a_wall_covering_or_wash_gives_the_walls_colour(text: str, wall: str) -> None:
+    i, _p = interpret(text)
+    assert i.target_class == "building" and i.attributes.get("wall_colour") == wall, i
     assert [a.phrase for a in i.anchors] == ["Ormsby Timber Yard"], i

@@ -29,7 +29,13 @@ FINISHES = {"tiled", "tile", "rendered", "corrugated", "painted", "slate", "copp
             "felt", "felted"}
 _ROOF_KINDS = frozenset(V.ROOF_SHAPE_WORDS)
 WALL_NOUNS = {"wall", "walls", "brick", "bricks", "facade", "siding", "frontage", "front",
-              "render", "cladding", "shopfront", "storefront"}
+              "render", "cladding", "shopfront", "storefront",
+              # what a wall is covered with ("grey pebbledash", "white weatherboards")
+              "pebbledash", "pebble-dash", "roughcast", "harling", "weatherboard",
+              "weatherboards", "weatherboarding", "clapboard", "clapboards"}
+# A wash that is a colour of the walls ("a whitewashed cottage", "limewashed walls")
+_WASHES = {"whitewashed": "white", "whitewash": "white", "limewashed": "white",
+           "limewash": "white"}
 # What a front is the front of, said before it ("the blue shop front"): still the walls' colour
 _FRONT_KINDS = {"shop", "store"}
 _NOT_WALL_AFTER_FRONT = {"door", "doors", "garden", "gardens", "yard", "window", "windows",
@@ -221,6 +227,8 @@ def from_words(words: list[str], *, vehicle: bool, post: bool = False) -> Attrs:
             target.append(cols[0])
         else:
             target.extend(cols)
+    if not vehicle and not a.wall:
+        a.wall.extend(dict.fromkeys(_WASHES[w] for w in words if w in _WASHES))
     for i, w in enumerate(words):
         if i in roof_idx and w in V.ROOF_SHAPE_WORDS and not vehicle and a.roof_shape is None:
             a.roof_shape = V.ROOF_SHAPE_WORDS[w]  # "a grey dome": a domed roof
