@@ -2,7 +2,8 @@
 with its "-ish" said apart ("silver-ish", "Red-ish") is that colour, and opening a sentence it is
 no name; storeys counted as the ground floor plus the upper ones ("ground plus one", "G+4") are
 the storeys in all; a wall covering ("grey roughcast") or a wash ("whitewashed") gives the
-walls' colour. Invented sentences, one failure class per test."""
+walls' colour; a thing "either side of it" is one generic "between" anchor. Invented
+sentences, one failure class per test."""
 
 from __future__ import annotations
 
@@ -43,3 +44,21 @@ def test_a_wall_covering_or_wash_gives_the_walls_colour(text: str, wall: str) ->
     i, _p = interpret(text)
     assert i.target_class == "building" and i.attributes.get("wall_colour") == wall, i
     assert [a.phrase for a in i.anchors] == ["Ormsby Timber Yard"], i
+
+
+@pytest.mark.parametrize(("text", "cls"), [
+    ("A bowls green with a tennis court either side of it, inside Ormsby Recreation Ground",
+     "pitch"),
+    ("a barn at the edge of Ormsby Recreation Ground, either side of it are car parks", "parking"),
+    ("A chapel with car parks on both sides, inside Ormsby Recreation Ground", "parking"),
+])
+def test_a_thing_either_side_is_one_between_anchor(text: str, cls: str) -> None:
+    i, _p = interpret(text)
+    between = [a for a in i.anchors if a.relation == "between"]
+    assert len(between) == 1 and between[0].cls == cls and not between[0].named, i
+    assert "Ormsby Recreation Ground" in [a.phrase for a in i.anchors], i
+
+
+def test_a_way_lined_with_things_on_both_sides_is_not_between_them() -> None:
+    i, _p = interpret("A footpath across Ormsby Recreation Ground, lined with trees on both sides")
+    assert [a.relation for a in i.anchors if a.relation == "between"] == [], i

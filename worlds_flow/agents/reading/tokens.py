@@ -13,6 +13,7 @@ from dataclasses import dataclass
 from worlds_flow.agents.reading.corrections import corrected
 from worlds_flow.agents.reading.denied_first import denied_first
 from worlds_flow.agents.reading.discourse import DETERMINERS
+from worlds_flow.agents.reading.either_side import flanked
 from worlds_flow.agents.reading.headings import dashed_labels
 from worlds_flow.agents.reading.modifiers import (
     COLOUR_WORDS,
@@ -117,6 +118,7 @@ def ascii_digits(text: str) -> str:
 
 def normalise(text: str) -> str:
     text = floors_counted(ascii_digits(text))  # "ground plus two", "G+3": storeys in all
+    text = flanked(text)  # "with a tennis court either side of it": between two of them
     text = fluent(text)  # a transcribed instruction: its fillers, restarts and call signs go
     # a tasking order: its fields and short forms ("opp. X": no sentence ends at the period)
     text = order_as_description(trade_words(unstopped(text)))
