@@ -2,8 +2,9 @@
 with its "-ish" said apart ("silver-ish", "Red-ish") is that colour, and opening a sentence it is
 no name; storeys counted as the ground floor plus the upper ones ("ground plus one", "G+4") are
 the storeys in all; a wall covering ("grey roughcast") or a wash ("whitewashed") gives the
-walls' colour; a thing "either side of it" is one generic "between" anchor. Invented
-sentences, one failure class per test."""
+walls' colour; a thing "either side of it" is one generic "between" anchor; a bracketed aside
+about an anchor ("(the hut is the big one)") gives the target nothing. Invented sentences, one
+failure class per test."""
 
 from __future__ import annotations
 
@@ -62,3 +63,19 @@ def test_a_thing_either_side_is_one_between_anchor(text: str, cls: str) -> None:
 def test_a_way_lined_with_things_on_both_sides_is_not_between_them() -> None:
     i, _p = interpret("A footpath across Ormsby Recreation Ground, lined with trees on both sides")
     assert [a.relation for a in i.anchors if a.relation == "between"] == [], i
+
+
+@pytest.mark.parametrize("text", [
+    "A birch behind the scout hut (the hut is the big one with the green roof) on Ormsby Lane",
+    "A bench beside the bandstand on Ormsby Lane (the bandstand is the large white one)",
+])
+def test_a_bracketed_aside_about_an_anchor_gives_the_target_nothing(text: str) -> None:
+    i, _p = interpret(text)
+    assert i.target_class in ("tree", "amenity"), i
+    assert not {"size", "colour", "roof_colour"} & set(i.attributes), i
+    assert "Ormsby Lane" in [a.phrase for a in i.anchors], i
+
+
+def test_an_aside_about_the_target_still_gives_its_size() -> None:
+    i, _p = interpret("A van parked on Ormsby Lane (it is the big one)")
+    assert i.attributes.get("size") == "large", i
