@@ -3,8 +3,9 @@ with its "-ish" said apart ("silver-ish", "Red-ish") is that colour, and opening
 no name; storeys counted as the ground floor plus the upper ones ("ground plus one", "G+4") are
 the storeys in all; a wall covering ("grey roughcast") or a wash ("whitewashed") gives the
 walls' colour; a thing "either side of it" is one generic "between" anchor; a bracketed aside
-about an anchor ("(the hut is the big one)") gives the target nothing. Invented sentences, one
-failure class per test."""
+about an anchor ("(the hut is the big one)") gives the target nothing; a pick named in
+apposition ("the maroon one, small estate car") gives the target its colour. Invented sentences,
+one failure class per test."""
 
 from __future__ import annotations
 
@@ -79,3 +80,14 @@ def test_a_bracketed_aside_about_an_anchor_gives_the_target_nothing(text: str) -
 def test_an_aside_about_the_target_still_gives_its_size() -> None:
     i, _p = interpret("A van parked on Ormsby Lane (it is the big one)")
     assert i.attributes.get("size") == "large", i
+
+
+@pytest.mark.parametrize(("text", "colour"), [
+    ("Not the red one, the maroon one, small estate car by the gate of Ormsby Timber Yard",
+     "dark red"),
+    ("The green one, a little pickup by the gate of Ormsby Timber Yard", "green"),
+])
+def test_a_pick_named_in_apposition_gives_the_target_its_colour(text: str, colour: str) -> None:
+    i, _p = interpret(text)
+    assert i.target_class == "vehicle" and i.attributes.get("colour") == colour, i
+    assert [a.phrase for a in i.anchors] == ["Ormsby Timber Yard"], i

@@ -10,6 +10,7 @@ import re
 import unicodedata
 from dataclasses import dataclass
 
+from worlds_flow.agents.reading.apposed_one import apposed_ones
 from worlds_flow.agents.reading.asides import asides_after
 from worlds_flow.agents.reading.corrections import corrected
 from worlds_flow.agents.reading.denied_first import denied_first
@@ -135,6 +136,7 @@ def normalise(text: str) -> str:
     t = re.sub(r"\(\s*(?:maybe|possibly|perhaps|probably|or|could be)\b[^()]*\)", " ", t,
                flags=re.I)
     t = asides_after(t)  # "(the church is the big one ...)": a sentence about the church
+    t = apposed_ones(t)  # "the cream one, little hatchback": the cream little hatchback
     # "&" between capitalised words is part of one name ("Rose & Crown", "Marks & Spencer");
     # elsewhere it is "and" ("red & white")
     t = re.sub(r"\b([A-Z][\w'.]*)\s*&\s*(?=[A-Z])", r"\1 & ", t).replace(" & ", " \x00 ")
