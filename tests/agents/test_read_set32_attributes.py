@@ -4,8 +4,9 @@ no name; storeys counted as the ground floor plus the upper ones ("ground plus o
 the storeys in all; a wall covering ("grey roughcast") or a wash ("whitewashed") gives the
 walls' colour; a thing "either side of it" is one generic "between" anchor; a bracketed aside
 about an anchor ("(the hut is the big one)") gives the target nothing; a pick named in
-apposition ("the maroon one, small estate car") gives the target its colour. Invented sentences,
-one failure class per test."""
+apposition ("the maroon one, small estate car") gives the target its colour; the storeys of what
+the target is compared with ("as tall as the three storey house") are not its own. Invented
+sentences, one failure class per test."""
 
 from __future__ import annotations
 
@@ -91,3 +92,13 @@ def test_a_pick_named_in_apposition_gives_the_target_its_colour(text: str, colou
     i, _p = interpret(text)
     assert i.target_class == "vehicle" and i.attributes.get("colour") == colour, i
     assert [a.phrase for a in i.anchors] == ["Ormsby Timber Yard"], i
+
+
+@pytest.mark.parametrize("text", [
+    "A birch on Ormsby Lane, about as tall as the three storey house behind it",
+    "A hut on Ormsby Lane, about as high as the two storey cottage opposite",
+])
+def test_a_storey_count_of_what_the_target_is_compared_with_is_not_its_own(text: str) -> None:
+    i, _p = interpret(text)
+    assert "levels" not in i.attributes, i
+    assert "Ormsby Lane" in [a.phrase for a in i.anchors], i

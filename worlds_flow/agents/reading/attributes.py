@@ -15,7 +15,7 @@ from dataclasses import dataclass, field
 
 from worlds_flow.agents.reading import vocab as V
 from worlds_flow.agents.reading.storeys import NUM as _NUM
-from worlds_flow.agents.reading.storeys import group_fact
+from worlds_flow.agents.reading.storeys import compared_count, group_fact
 from worlds_flow.agents.reading.words import colour_of, shape_of
 from worlds_flow.perception import lexicon
 
@@ -167,10 +167,10 @@ def levels_in(words: list[str]) -> int | None:
     thing they describe (not a group's: `group_fact`), or None."""
     for i, w in enumerate(words):
         m = re.fullmatch(r"(\w+)-(storey|story|level|floor)s?", w)
-        if m and m.group(1) in _NUM and not group_fact(words, i):
+        if m and m.group(1) in _NUM and not group_fact(words, i) and not compared_count(words, i):
             return _NUM[m.group(1)]
         if w in V.LEVEL_WORDS and i and words[i - 1] in _NUM and words[i - 1] not in (
-                "a", "an") and not group_fact(words, i - 1):
+                "a", "an") and not group_fact(words, i - 1) and not compared_count(words, i - 1):
             return _NUM[words[i - 1]]
     return None
 

@@ -24,7 +24,7 @@ from worlds_flow.agents.reading.attributes import (
     from_words,
 )
 from worlds_flow.agents.reading.storeys import NUM as _NUM
-from worlds_flow.agents.reading.storeys import group_fact
+from worlds_flow.agents.reading.storeys import compared_count, group_fact
 from worlds_flow.agents.reading.words import object_word, shape_at, shape_of
 
 _HEDGES = {"about", "around", "roughly", "some", "approximately", "nearly", "almost", "maybe"}
@@ -177,7 +177,8 @@ def predicate_attrs(words: list[str], *, vehicle: bool, head: str | None = None,
         if w in ("storeys", "stories", "floors", "levels", "storey", "story", "floor",
                  "level") and i:
             j = i - 1
-            if words[j] in _NUM and words[j] not in ("a", "an") and not group_fact(words, j):
+            if words[j] in _NUM and words[j] not in ("a", "an") and not group_fact(words, j) \
+                    and not compared_count(words, j):
                 a.levels = _NUM[words[j]]
         if w == "most" and i and words[i - 1] == "the" and a.superlative is None:
             a.superlative = "largest"  # "the car park with the most spaces"

@@ -48,6 +48,16 @@ def group_fact(words: list[str], k: int) -> bool:
         w in _GROUP for w in words[max(0, k - 5):k - 1])
 
 
+def compared_count(words: list[str], k: int) -> bool:
+    """The count at ``k`` is that of what the target is compared with ("about as tall as the
+    two storey house behind it", "taller than the three-storey block"): "as" or "than", then
+    its article and a describing word at most, right before."""
+    j = k - 1
+    while j >= 0 and k - j <= 3 and words[j] in ("the", "a", "an", "that", "this", "old", "new"):
+        j -= 1
+    return j >= 0 and words[j] in ("as", "than")
+
+
 def elided_levels(clauses: list[list[str]]) -> int | None:
     """"...; most have three storeys. The target is the one with only two": after a storey count
     of the group, a bare number after "with" is the target's own count, its noun left out."""
