@@ -15,7 +15,7 @@ from dataclasses import dataclass, field
 
 from worlds_flow.agents.reading import vocab as V
 from worlds_flow.agents.reading.storeys import NUM as _NUM
-from worlds_flow.agents.reading.storeys import group_fact
+from worlds_flow.agents.reading.storeys import compared_count, group_fact
 from worlds_flow.agents.reading.words import colour_of, shape_of
 from worlds_flow.perception import lexicon
 
@@ -29,7 +29,13 @@ FINISHES = {"tiled", "tile", "rendered", "corrugated", "painted", "slate", "copp
             "felt", "felted"}
 _ROOF_KINDS = frozenset(V.ROOF_SHAPE_WORDS)
 WALL_NOUNS = {"wall", "walls", "brick", "bricks", "facade", "siding", "frontage", "front",
-              "render", "cladding", "shopfront", "storefront"}
+              "render", "cladding", "shopfront", "storefront",
+              # what a wall is covered with ("grey pebbledash", "white weatherboards")
+              "pebbledash", "pebble-dash", "roughcast", "harling", "weatherboard",
+              "weatherboards", "weatherboarding", "clapboard", "clapboards"}
+# A wash that is a colour of the walls ("a whitewashed cottage", "limewashed walls")
+_WASHES = {"whitewashed": "white", "whitewash": "white", "limewashed": "white",
+           "limewash": "white"}
 # What a front is the front of, said before it ("the blue shop front"): still the walls' colour
 _FRONT_KINDS = {"shop", "store"}
 _NOT_WALL_AFTER_FRONT = {"door", "doors", "garden", "gardens", "yard", "window", "windows",
@@ -161,10 +167,10 @@ def levels_in(words: list[str]) -> int | None:
     thing they describe (not a group's: `group_fact`), or None."""
     for i, w in enumerate(words):
         m = re.fullmatch(r"(\w+)-(storey|story|level|floor)s?", w)
-        if m and m.group(1) in _NUM and not group_fact(words, i):
+        if m and m.group(1) in _NUM and not group_fact(words, i) and not compared_count(words, i):
             return _NUM[m.group(1)]
         if w in V.LEVEL_WORDS and i and words[i - 1] in _NUM and words[i - 1] not in (
-                "a", "an") and not group_fact(words, i - 1):
+                "a", "an") and not group_fact(words, i - 1) and not compared_count(words, i - 1):
             return _NUM[words[i - 1]]
     return None
 
@@ -221,6 +227,8 @@ def from_words(words: list[str], *, vehicle: bool, post: bool = False) -> Attrs:
             target.append(cols[0])
         else:
             target.extend(cols)
+    if not vehicle and not a.wall:
+        a.wall.extend(dict.fromkeys(_WASHES[w] for w in words if w in _WASHES))
     for i, w in enumerate(words):
         if i in roof_idx and w in V.ROOF_SHAPE_WORDS and not vehicle and a.roof_shape is None:
             a.roof_shape = V.ROOF_SHAPE_WORDS[w]  # "a grey dome": a domed roof

@@ -4,9 +4,26 @@ storey named without an owner ("on the ground floor")."""
 
 from __future__ import annotations
 
+import re
+
 from worlds_flow.agents.reading import vocab as V
 
 NUM = {**V.NUMBER_WORDS, **{str(i): i for i in range(1, 100)}}
+
+# "ground plus two", "G+3", "G + 1": the ground floor and the floors above it, as Irish and
+# Indian English count a building's storeys (a number, then no storey noun of its own)
+_GROUND_PLUS = re.compile(
+    r"\b(?:ground(?: floor)?\s+plus|G\s*\+)\s*(\d{1,2}|"
+    + "|".join(w for w in V.NUMBER_WORDS if w not in ("a", "an", "single"))
+    + r")\b(?!\s*(?:storey|story|floor|level)s?\b)", re.I)
+
+
+def floors_counted(text: str) -> str:
+    """"Ground plus two, grey walls", "Building is G+3": the storeys in all, written as the
+    reader counts them ("3-storey"), so the count is the building's and "ground" names no
+    pitch, "G" no place."""
+    return _GROUND_PLUS.sub(lambda m: f"{NUM[m.group(1).lower()] + 1}-storey", text)
+
 
 # Subjects of a group ("most have three storeys", "all of them are four-storey"): what the
 # clause says is the group's, the target's look-alikes', not the target's.
@@ -29,6 +46,16 @@ def group_fact(words: list[str], k: int) -> bool:
     """The count at ``k`` is predicated of a group: a group subject, then a verb, right before."""
     return k > 1 and words[k - 1] in ("have", "has", "are", "is") and any(
         w in _GROUP for w in words[max(0, k - 5):k - 1])
+
+
+def compared_count(words: list[str], k: int) -> bool:
+    """The count at ``k`` is that of what the target is compared with ("about as tall as the
+    two storey house behind it", "taller than the three-storey block"): "as" or "than", then
+    its article and a describing word at most, right before."""
+    j = k - 1
+    while j >= 0 and k - j <= 3 and words[j] in ("the", "a", "an", "that", "this", "old", "new"):
+        j -= 1
+    return j >= 0 and words[j] in ("as", "than")
 
 
 def elided_levels(clauses: list[list[str]]) -> int | None:

@@ -10,9 +10,12 @@ import re
 import unicodedata
 from dataclasses import dataclass
 
+from worlds_flow.agents.reading.apposed_one import apposed_ones
+from worlds_flow.agents.reading.asides import asides_after
 from worlds_flow.agents.reading.corrections import corrected
 from worlds_flow.agents.reading.denied_first import denied_first
 from worlds_flow.agents.reading.discourse import DETERMINERS
+from worlds_flow.agents.reading.either_side import flanked
 from worlds_flow.agents.reading.headings import dashed_labels
 from worlds_flow.agents.reading.modifiers import (
     COLOUR_WORDS,
@@ -38,6 +41,7 @@ from worlds_flow.agents.reading.spelling import (
     misspelt_road_head,
     opens_a_compound,
 )
+from worlds_flow.agents.reading.storeys import floors_counted
 from worlds_flow.agents.reading.tasking import order_as_description, trade_words
 from worlds_flow.agents.reading.typed_colours import typed_colours
 from worlds_flow.agents.reading.words import known, name_head, object_word
@@ -116,7 +120,8 @@ def ascii_digits(text: str) -> str:
 
 
 def normalise(text: str) -> str:
-    text = ascii_digits(text)
+    text = floors_counted(ascii_digits(text))  # "ground plus two", "G+3": storeys in all
+    text = flanked(text)  # "with a tennis court either side of it": between two of them
     text = fluent(text)  # a transcribed instruction: its fillers, restarts and call signs go
     # a tasking order: its fields and short forms ("opp. X": no sentence ends at the period)
     text = order_as_description(trade_words(unstopped(text)))
@@ -131,6 +136,8 @@ def normalise(text: str) -> str:
     # sentence at its "?" nor cuts the relation that follows it off the target
     t = re.sub(r"\(\s*(?:maybe|possibly|perhaps|probably|or|could be)\b[^()]*\)", " ", t,
                flags=re.I)
+    t = asides_after(t)  # "(the church is the big one ...)": a sentence about the church
+    t = apposed_ones(t)  # "the cream one, little hatchback": the cream little hatchback
     # "&" between capitalised words is part of one name ("Rose & Crown", "Marks & Spencer");
     # elsewhere it is "and" ("red & white")
     t = re.sub(r"\b([A-Z][\w'.]*)\s*&\s*(?=[A-Z])", r"\1 & ", t).replace(" & ", " \x00 ")
