@@ -120,7 +120,8 @@ class LowerNames(GenericPhrases):
                 break  # "a primary school's grounds": an object's own land, no name
             j += 1
         if best is None:
-            best = self._lone_lower_name(i) or lower_name_heading_end(toks, i)
+            best = self._lone_lower_name(i) or self._between_lower_name(i) or \
+                lower_name_heading_end(toks, i)
         if best is None or tuple(x.low for x in toks[best - 2:best]) in V.COMPOUNDS:
             return None  # "the tennis courts": a generic compound, not a name
         return self._make_name(i, best)
@@ -129,11 +130,12 @@ class LowerNames(GenericPhrases):
         """"the main gate of hesketh fields", "opposite goldthorn farm shop": in a text written
         wholly in lower case, a word outside the vocabulary right after a preposition, with no
         article, opens the name of the class word that ends the run (a generic noun phrase has
-        its article there: "opposite the derelict garage")."""
+        its article there: "opposite the derelict garage"); so does one opening the text, as a
+        label opens with what it names ("oppenheimer park, between ...")."""
         toks = self.toks
-        return self.text == self.text.lower() and i > 0 and toks[i - 1].low != "the" and \
-            toks[i - 1].low in _BEFORE_LONE_NAME and self._outside_vocabulary(words[0]) and \
-            words[0] not in _AGE_AND_SETTING
+        return self.text == self.text.lower() and (i == 0 or toks[i - 1].low != "the" and
+                                                   toks[i - 1].low in _BEFORE_LONE_NAME) and \
+            self._outside_vocabulary(words[0]) and words[0] not in _AGE_AND_SETTING
 
     def _lone_lower_name(self, i: int) -> int | None:
         """"next to the aldi on copperfield way", "in front of the paddy power on X": in a text
@@ -172,6 +174,36 @@ class LowerNames(GenericPhrases):
             return None  # "the car park that the dog walkers use": a relative clause's subject
             # and verb (its object the noun before "that"), no name
         return j if j > i and done else None
+
+    def _between_lower_name(self, i: int) -> int | None:
+        """"between powell and cordova": in a text written wholly in lower case, the one to
+        three words outside the vocabulary right after "between", up to its "and", are the
+        first place's name, and those after that "and", up to a stop or a relation, the
+        second's (streets are said without their class word); the end of the run, or None."""
+        toks = self.toks
+        if self.text != self.text.lower() or i == 0:
+            return None
+        first = toks[i - 1].low == "between"
+        if not first and not (toks[i - 1].low in ("and", "&") and
+                              self._between_member_before(i - 1)):
+            return None
+        j = i
+        while j < len(toks) and j - i < 3 and self._outside_vocabulary(toks[j].low):
+            j += 1
+        if j == i:
+            return None
+        if first:
+            return j if j < len(toks) and toks[j].low in ("and", "&") else None
+        return j if j >= len(toks) or toks[j].punct or self.rel_start(j) else None
+
+    def _between_member_before(self, k: int) -> bool:
+        """The words before token ``k`` (an "and") back to a "between" are all outside the
+        vocabulary: the first member of a lower-case "between A and B"."""
+        toks = self.toks
+        j = k - 1
+        while j >= 0 and k - j <= 3 and self._outside_vocabulary(toks[j].low):
+            j -= 1
+        return j < k - 1 and j >= 0 and toks[j].low == "between"
 
     def _terse_names(self, i: int) -> bool:
         """"fischbrunnen, marienplatz": a terse text of lower-case names set apart by commas,
