@@ -8,7 +8,7 @@ from __future__ import annotations
 import re
 from collections.abc import Iterable
 
-from worlds_flow.agents.reading.modifiers import DENOMINATIONS
+from worlds_flow.agents.reading.modifiers import DENOMINATIONS, ORDINAL_WORDS
 from worlds_flow.agents.reading.tokens import Tok
 
 # Nouns that say the faith themselves (the map's religion=*)
@@ -71,3 +71,17 @@ def named_faith(names: Iterable[str]) -> str | None:
         if said is not None and said.split("_")[-1] in DENOMINATIONS:
             return said
     return None
+
+
+def denomination_named(words: list[str]) -> bool:
+    """A name of two or more words ending in a denomination ("First Baptist", "Grace
+    Methodist") is a church's short name, its class word left unsaid as people say it: the name
+    stands for a place of worship, as "First Baptist Church" does."""
+    return len(words) > 1 and words[-1] in DENOMINATIONS
+
+
+def ordinal_church_name(toks: list[Tok], i: int) -> bool:
+    """"First Baptist", "Second Presbyterian": a capitalised ordinal before a capitalised
+    denomination opens a church's name (congregations are numbered so), no ordinal of a pick."""
+    return i + 1 < len(toks) and toks[i].cap and toks[i + 1].cap and \
+        toks[i].low in ORDINAL_WORDS and toks[i + 1].low in DENOMINATIONS

@@ -18,7 +18,11 @@ import re
 
 from worlds_flow.agents.reading import vocab as V
 from worlds_flow.agents.reading.discourse import OWNERS
-from worlds_flow.agents.reading.faiths import opens_a_faith
+from worlds_flow.agents.reading.faiths import (
+    denomination_named,
+    opens_a_faith,
+    ordinal_church_name,
+)
 from worlds_flow.agents.reading.generics import (
     NO_MENTION_BEFORE,
     Mention,
@@ -114,6 +118,8 @@ class Chunker(NameLinks):
         first = i == 0 or self.toks[i - 1].low in {".", "!", "?", ":", ";", "("}
         if KIND_OF.fullmatch(t.low) or opens_a_faith(self.toks, i):
             return False
+        if ordinal_church_name(self.toks, i):
+            return True  # "First Baptist": a church's name, no pick's ordinal
         if t.text.isupper() and len(t.text) > 1 and (ow := object_word(t.low)) is not None and \
                 ow[0] == "vehicle":
             return False  # "the SUV": a vehicle type's acronym, no name
@@ -312,6 +318,7 @@ class Chunker(NameLinks):
                       or j - i >= 3 and all_caps and inner_head and not sentence_first
                       or self._described_name(i, j))
             # "Church Lane", "Park Road", "Green Street" are names; "Brown Buildings" is not
+            titled = titled or ordinal_church_name(toks, i)  # "First Baptist"
             if not (caps_heads and toks[i].low == "the" and i > 0) and not titled:
                 return None
         # left extension over unknown lower-case words ("gonville Place Road"; not a verb's
@@ -373,6 +380,8 @@ class Chunker(NameLinks):
         if cls == "road" and a > 0 and toks[a - 1].low in _INTO_AREA and \
                 (ow := object_word(toks[b - 1].low)) is not None and ow[0] in _AREA_HEADS:
             cls, sub = ow  # "inside Festival Gardens": no one is inside a street; the garden
+        if cls is None and denomination_named([t.low for t in toks[a:b]]):
+            cls = "place_of_worship"  # "First Baptist": a church said without "Church"
         if cls is None and b - a == 1 and _ROAD_NUMBER.fullmatch(toks[a].text):
             cls = "road"  # "the A38", "M6", "J6": a numbered road or its junction
         if cls is None:
