@@ -8,15 +8,12 @@ from __future__ import annotations
 import re
 from collections.abc import Iterable
 
-from worlds_flow.agents.reading.modifiers import DENOMINATIONS, ORDINAL_WORDS
+from worlds_flow.agents.reading.modifiers import DENOMINATIONS, ORDINAL_WORDS, RELIGIONS
 from worlds_flow.agents.reading.tokens import Tok
 
 # Nouns that say the faith themselves (the map's religion=*)
 FAITH_NOUNS = {"synagogue": "jewish", "synagogues": "jewish", "mosque": "muslim",
                "mosques": "muslim"}
-# Adjectives of a faith (religion=*)
-RELIGIONS = {"jewish": "jewish", "muslim": "muslim", "islamic": "muslim", "buddhist": "buddhist",
-             "hindu": "hindu", "sikh": "sikh"}
 # A nation before a denomination ("orthodox", "catholic": `modifiers.DENOMINATIONS`, the map's
 # denomination=*) is part of it ("greek orthodox": greek_orthodox)
 _DENOMINATION_NATIONS = {"greek", "russian", "serbian", "romanian", "bulgarian", "armenian",

@@ -67,6 +67,10 @@ INVERSE = {"behind": "in_front_of", "in_front_of": "behind", "left_of": "right_o
 DENOMINATIONS = {"baptist", "methodist", "catholic", "anglican", "presbyterian", "lutheran",
                  "orthodox", "evangelical", "quaker", "unitarian", "pentecostal",
                  "congregational", "wesleyan", "protestant", "episcopal", "reformed"}
+# Adjectives of a faith (the map's religion=*): like a denomination, a capitalised adjective of
+# a generic noun ("the Buddhist temple", "the Sikh gurdwara"), not a name of its own
+RELIGIONS = {"jewish": "jewish", "muslim": "muslim", "islamic": "muslim", "buddhist": "buddhist",
+             "hindu": "hindu", "sikh": "sikh"}
 
 # compass letters, as sides and directions are written out ("the NE corner", "W 42nd St",
 # "Peachtree St NE", "S of X", "N-bound")

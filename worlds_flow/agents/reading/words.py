@@ -8,6 +8,7 @@ import re
 from functools import lru_cache
 
 from worlds_flow.agents.reading import vocab as V
+from worlds_flow.agents.reading.modifiers import RELIGIONS
 from worlds_flow.agents.reading.name_heads import NAME_HEADS
 from worlds_flow.perception import lexicon
 
@@ -157,7 +158,7 @@ def is_modifier_word(low: str) -> bool:
             or low in V.EXTREME_WORDS or low in V.COMPARATIVE_WORDS
             or bool(re.fullmatch(r"\d+(st|nd|rd|th)?", low))
             or bool(re.fullmatch(r"[\w]+-(shaped|storey|story|level|colou?red|toned?)", low))
-            or bool(KIND_OF.fullmatch(low)) or low in V.DENOMINATIONS
+            or bool(KIND_OF.fullmatch(low)) or low in V.DENOMINATIONS or low in RELIGIONS
             or low.endswith("-colored") or low.endswith("-coloured") or low in V.LEVEL_WORDS
             or low in _WALL_FINISHES)
 
