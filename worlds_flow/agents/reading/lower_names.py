@@ -111,7 +111,7 @@ class LowerNames(GenericPhrases):
                     # "the public building" is no name; "leslie road" is
                     best = j + 1
             elif j > i and (ow := object_word(toks[j].low)) is not None and ow[0] != "vehicle" \
-                    and self._bare_lower_name(i, [x.low for x in toks[i:j]]):
+                    and self._bare_lower_name(i, [x.low for x in toks[i:j]], opening=False):
                 best = j + 1  # "of hesketh fields": a class word ends a bare name too
             elif known(toks[j].low) and colour_of(toks[j].low) is None and \
                     object_word(toks[j].low) is None:
@@ -126,14 +126,17 @@ class LowerNames(GenericPhrases):
             return None  # "the tennis courts": a generic compound, not a name
         return self._make_name(i, best)
 
-    def _bare_lower_name(self, i: int, words: list[str]) -> bool:
+    def _bare_lower_name(self, i: int, words: list[str], opening: bool = True) -> bool:
         """"the main gate of hesketh fields", "opposite goldthorn farm shop": in a text written
         wholly in lower case, a word outside the vocabulary right after a preposition, with no
         article, opens the name of the class word that ends the run (a generic noun phrase has
-        its article there: "opposite the derelict garage"); so does one opening the text, as a
-        label opens with what it names ("oppenheimer park, between ...")."""
+        its article there: "opposite the derelict garage"); so does one opening the text before
+        a name head (``opening``), as a label opens with what it names ("oppenheimer park,
+        between ..."); before a class word, the terse label's rule names the object ("malizia
+        statue": the statue named Malizia)."""
         toks = self.toks
-        return self.text == self.text.lower() and (i == 0 or toks[i - 1].low != "the" and
+        return self.text == self.text.lower() and (i == 0 and opening or i > 0 and
+                                                   toks[i - 1].low != "the" and
                                                    toks[i - 1].low in _BEFORE_LONE_NAME) and \
             self._outside_vocabulary(words[0]) and words[0] not in _AGE_AND_SETTING
 
