@@ -9,17 +9,9 @@ from __future__ import annotations
 import pytest
 from shapely.geometry import LineString, Point, box
 
+from tests.agents.grounding_views import lead_of as _lead
 from tests.agents.invented_maps import building, mapped, world
-from worlds_flow.agents.heuristic_ground import ground
-from worlds_flow.agents.heuristic_interpret import interpret
 from worlds_flow.sws.state import StructuredWorldState
-
-
-def _lead(text: str, sws: StructuredWorldState, seed: int = 0) -> str:
-    interp, parse = interpret(text)
-    g = ground(interp, parse, sws, seed=seed, instruction=text)
-    assert g.candidates, g
-    return g.candidates[0].object_id
 
 
 @pytest.fixture(scope="module")
