@@ -38,6 +38,10 @@ COMPOUNDS: dict[tuple[str, ...], tuple[str, str | None]] = {
     ("tennis", "court"): ("pitch", "tennis"), ("tennis", "courts"): ("pitch", "tennis"),
     ("basketball", "court"): ("pitch", "basketball"), ("bike", "park"): ("pitch", "cycling"),
     ("skate", "park"): ("pitch", "skateboard"),  # leisure=pitch, sport=skateboard
+    # a ramp or a bowl to skate on is the same pitch, no motorway slip road ("the skate ramp")
+    **{(skate, head): ("pitch", "skateboard") for skate in ("skate", "skateboard")
+       for head in ("ramp", "ramps", "bowl")},
+    ("skateboard", "park"): ("pitch", "skateboard"),
     ("swimming", "pool"): ("swimming_pool", None),
     ("helicopter", "pad"): ("poi", "helipad"), ("landing", "pad"): ("poi", "helipad"),
     # a public pool named by its venue ("the swimming stadium", "the old swimming baths")
