@@ -38,16 +38,18 @@ def _own_garden(m: Mention, target: Mention) -> bool:
 # private for the map to hold apart ("a garage on the side", "the one with a pond in it")
 _OWN_FEATURES = {"shed", "sheds", "garage", "conservatory", "greenhouse", "summerhouse", "pond",
                  "trampoline", "porch", "extension", "carport"}
-_GARDENS = {"garden", "gardens", "yard", "backyard"}
+_GARDENS = {"garden", "gardens", "yard", "backyard", "allotment", "allotments"}
 
 
-def _own_feature(m: Mention, target: Mention) -> bool:
+def _own_feature(m: Mention, target: Mention, relation: str) -> bool:
     """A feature said of a house or a garden as one it has (no name, no "the"): its own,
-    which locates nothing beyond it (a "the shed" it stands by is a place)."""
+    which locates nothing beyond it (a "the shed" it stands by is a place). What the garden
+    is said to have in it (``relation`` contains: "the community garden with the shed in
+    it") is its own with "the" too; a garden is a park, a lawn or an allotment."""
     own = target.cls == "building" and target.subtype == "house" or \
-        target.head in _GARDENS and target.cls in ("park", "grass")
-    return own and m.kind == "generic" and m.head in _OWN_FEATURES and m.det in _HAD and \
-        not m.plural
+        target.head in _GARDENS and target.cls in ("park", "grass", "landuse")
+    had = m.det in _HAD or m.det == "the" and relation == "contains"
+    return own and m.kind == "generic" and m.head in _OWN_FEATURES and had and not m.plural
 
 
 # Street furniture: a seat or a box on the pavement locates nothing the map can be asked for
@@ -118,7 +120,7 @@ class ImplicitAnchorReader(ReferenceReader):
             self.s.context.append(f.mention.phrase)
             return
         t = self.s.target
-        if t is not None and (_own_garden(f.mention, t) or _own_feature(f.mention, t)) and \
+        if t is not None and (_own_garden(f.mention, t) or _own_feature(f.mention, t, f.relation)) and \
                 f.second is None:
             self.s.context.append(f.mention.phrase)  # "a small garden at the back": the
             return  # house's own plot, which the map seldom holds and which locates nothing
