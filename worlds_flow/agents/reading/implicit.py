@@ -120,8 +120,8 @@ class ImplicitAnchorReader(ReferenceReader):
             self.s.context.append(f.mention.phrase)
             return
         t = self.s.target
-        if t is not None and (_own_garden(f.mention, t) or _own_feature(f.mention, t, f.relation)) and \
-                f.second is None:
+        if t is not None and f.second is None and (
+                _own_garden(f.mention, t) or _own_feature(f.mention, t, f.relation)):
             self.s.context.append(f.mention.phrase)  # "a small garden at the back": the
             return  # house's own plot, which the map seldom holds and which locates nothing
         if t is not None and (_furniture(f.mention, t) or _furniture_by_a_vehicle(
