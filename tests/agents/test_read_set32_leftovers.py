@@ -9,6 +9,8 @@ from __future__ import annotations
 import pytest
 
 from worlds_flow.agents.heuristic_interpret import interpret
+from worlds_flow.agents.reading.attributes import from_words, to_dict
+from worlds_flow.agents.reading.predicated import appositive_attrs
 
 
 @pytest.mark.parametrize("text", [
@@ -34,3 +36,44 @@ def test_what_a_garden_has_in_it_is_its_own(text: str) -> None:
 def test_a_shed_a_garden_stands_by_is_still_a_place() -> None:
     i, _p = interpret("the community garden next to the shed, behind Harlow Court")
     assert ("shed", "next_to") in [(a.phrase, a.relation) for a in i.anchors], i
+
+
+@pytest.mark.parametrize("text", [
+    "The playground opposite Kellyvale Temple, having light green compound wall and three trees",
+    "The school opposite Kellyvale Temple, having red boundary wall",
+    "The house opposite Kellyvale Temple, with a pink garden wall",
+])
+def test_a_boundary_walls_colour_is_not_the_targets(text: str) -> None:
+    i, _p = interpret(text)
+    assert not {"colour", "wall_colour"} & set(i.attributes), i
+    assert [a.phrase for a in i.anchors] == ["Kellyvale Temple"], i
+
+
+def test_a_predicated_colour_before_a_surface_is_the_surfaces() -> None:
+    assert to_dict(appositive_attrs(["red", "compound", "wall"]), vehicle=False) == {}
+    assert to_dict(from_words(["red", "compound", "wall"], vehicle=False, post=True),
+                   vehicle=False) == {}
+
+
+@pytest.mark.parametrize(("text", "wall"), [
+    ("Building is G+2 with dark green glass in front, near to Halloran Motors", "dark green"),
+    ("Office block with blue glass in front, next to Halloran Motors", "blue"),
+])
+def test_coloured_glass_on_its_front_is_the_walls_colour(text: str, wall: str) -> None:
+    i, _p = interpret(text)
+    assert i.target_class == "building" and i.attributes.get("wall_colour") == wall, i
+    assert [a.phrase for a in i.anchors] == ["Halloran Motors"], i
+
+
+def test_a_glass_roofs_colour_stays_the_roofs() -> None:
+    i, _p = interpret("The hall with a green glass roof, next to Halloran Motors")
+    assert i.attributes.get("roof_colour") == "green" and "wall_colour" not in i.attributes, i
+
+
+@pytest.mark.parametrize("text", [
+    "The tallest one on Halloran Street, it is dark blue glass tower with a flat roof",
+    "A dark blue glass tower next to Halloran Motors",
+])
+def test_a_glass_tower_is_all_glass_its_colour_the_wholes(text: str) -> None:
+    i, _p = interpret(text)
+    assert i.attributes.get("colour") == "dark blue" and "wall_colour" not in i.attributes, i

@@ -16,7 +16,7 @@ from dataclasses import dataclass, field
 from worlds_flow.agents.reading import vocab as V
 from worlds_flow.agents.reading.storeys import NUM as _NUM
 from worlds_flow.agents.reading.storeys import compared_count, group_fact
-from worlds_flow.agents.reading.words import colour_of, shape_of
+from worlds_flow.agents.reading.words import colour_of, object_word, shape_of
 from worlds_flow.perception import lexicon
 
 SURFACES = {"surface", "paint", "paintwork", "finish", "body", "colour", "color"}
@@ -33,6 +33,32 @@ WALL_NOUNS = {"wall", "walls", "brick", "bricks", "facade", "siding", "frontage"
               # what a wall is covered with ("grey pebbledash", "white weatherboards")
               "pebbledash", "pebble-dash", "roughcast", "harling", "weatherboard",
               "weatherboards", "weatherboarding", "clapboard", "clapboards"}
+# Glass the target has is its walls seen from above ("with blue-grey glass in front"), unless
+# a noun follows it or it ends the modifiers before one: "a dark blue glass tower" is all glass
+_GLASS = {"glass", "glazing"}
+# What makes a wall a plot's boundary, not the target's own walls ("a red compound wall", "the
+# boundary wall", "a pink garden wall"): its colour is the boundary's, no attribute of the target
+_BOUNDARY_KINDS = {"compound", "boundary", "perimeter", "garden", "yard", "retaining"}
+_BOUNDARY_HEADS = {"wall", "walls", "fence", "fences", "railing", "railings"}
+
+
+def walls_at(words: list[str], i: int, *, post: bool) -> bool:
+    """The word at i names the target's walls ("brown walls", "white render", "a blue shop
+    front", "blue glass in front"); "front" only where no door, garden or "of" follows; glass
+    ending the words only where they follow the head (``post``: "with blue glass"), not where
+    they are a head's modifiers ("dark blue glass" of "a dark blue glass tower")."""
+    w = words[i]
+    if w in _GLASS:
+        return object_word(words[i + 1]) is None if i + 1 < len(words) else post
+    return w in WALL_NOUNS and not (
+        w == "front" and (i + 1 >= len(words) or words[i + 1] in _NOT_WALL_AFTER_FRONT))
+
+
+def boundary_after(words: list[str], k: int) -> bool:
+    """The words at k name a plot's boundary wall or fence ("compound wall", "boundary
+    fence"), so a colour just before them is the boundary's."""
+    return words[k:k + 1] != [] and words[k] in _BOUNDARY_KINDS and \
+        words[k + 1:k + 2] != [] and words[k + 1] in _BOUNDARY_HEADS
 # A wash that is a colour of the walls ("a whitewashed cottage", "limewashed walls")
 _WASHES = {"whitewashed": "white", "whitewash": "white", "limewashed": "white",
            "limewash": "white"}
@@ -191,8 +217,7 @@ def from_words(words: list[str], *, vehicle: bool, post: bool = False) -> Attrs:
     ("with a red line on the roof" gives no colour of the whole)."""
     a = Attrs()
     roof_idx = {i for i, w in enumerate(words) if w in ROOF_NOUNS}
-    wall_idx = {i for i, w in enumerate(words) if w in WALL_NOUNS and not (
-        w == "front" and (i + 1 >= len(words) or words[i + 1] in _NOT_WALL_AFTER_FRONT))}
+    wall_idx = {i for i in range(len(words)) if walls_at(words, i, post=post)}
     for s, e, cols, alt in colour_runs(words):
         e0 = e
         while e < len(words) and e - e0 < 2 and (words[e] in FINISHES | _ROOF_KINDS and (
@@ -204,6 +229,8 @@ def from_words(words: list[str], *, vehicle: bool, post: bool = False) -> Attrs:
             e = e0
         nxt = words[e] if e < len(words) else ""
         nxt2 = words[e + 1] if e + 1 < len(words) else ""
+        if boundary_after(words, e):
+            continue  # "having red compound wall": the plot's wall, not the target
         if vehicle:
             target = a.colours
         elif s >= 2 and words[s - 1] in ("is", "are") and s - 2 in roof_idx:
@@ -213,7 +240,7 @@ def from_words(words: list[str], *, vehicle: bool, post: bool = False) -> Attrs:
             target = a.roof
         elif e in wall_idx and nxt not in ("building", "house") and nxt2 not in (
                 "building", "house"):
-            target = a.wall if nxt in WALL_NOUNS - {"brick", "bricks"} else a.colours
+            target = a.wall if nxt in (WALL_NOUNS | _GLASS) - {"brick", "bricks"} else a.colours
             if nxt in ("brick", "bricks") and not a.wall and not vehicle:
                 a.wall.extend(cols)  # "a red-brick school": red walls (and, seen whole, red)
         else:

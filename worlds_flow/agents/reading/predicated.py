@@ -19,9 +19,11 @@ from worlds_flow.agents.reading.attributes import (
     SURFACES,
     WALL_NOUNS,
     Attrs,
+    boundary_after,
     colour_at,
     colour_runs,
     from_words,
+    walls_at,
 )
 from worlds_flow.agents.reading.storeys import NUM as _NUM
 from worlds_flow.agents.reading.storeys import compared_count, group_fact
@@ -96,9 +98,12 @@ def _predicative(words: list[str], k: int, a: Attrs) -> None:
         return
     nxt = words[k] if k < n else ""
     if not object_free(nxt) or nxt in ("roof", "roofs", "wall", "walls", "brick", "bricks") or \
-            nxt in V.FEATURE_NOUNS and nxt not in SURFACES:
+            nxt in V.FEATURE_NOUNS and nxt not in SURFACES or \
+            words[k - 1] != "," and (nxt != "front" and k < n and walls_at(words, k, post=True) or
+                                     boundary_after(words, k)):
         return  # "it is a small red car" is the copula mention's; "red brick" is the wall's;
-        # "(with) white lines", "red doors": the colour of a feature of it
+        # "(with) white lines", "red doors": the colour of a feature of it; "(with) blue
+        # glass", "(having) red compound wall": of its walls, of its plot's wall
     if words[k - 1] != "," and (nxt in ROOF_NOUNS or (
             nxt in V.ROOF_SHAPE_WORDS or nxt in V.MATERIAL_WORDS or nxt in FINISHES) and any(
             w in ROOF_NOUNS for w in words[k + 1:k + 3])):
