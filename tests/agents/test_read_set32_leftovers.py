@@ -77,3 +77,23 @@ def test_a_glass_roofs_colour_stays_the_roofs() -> None:
 def test_a_glass_tower_is_all_glass_its_colour_the_wholes(text: str) -> None:
     i, _p = interpret(text)
     assert i.attributes.get("colour") == "dark blue" and "wall_colour" not in i.attributes, i
+
+
+@pytest.mark.parametrize(("text", "levels", "wall"), [
+    ("Ground plus one, grey pebbledash and a slate roof, the end one on Corrib Lane facing the "
+     "school", "2", "gray"),
+    ("Two storeys, red brick walls, facing the school on Corrib Lane", "2", "red"),
+    ("White walls and a red tiled roof, the end one on Corrib Lane facing the school", None,
+     "white"),
+])
+def test_an_opening_of_storeys_and_surfaces_alone_seeks_a_building(
+        text: str, levels: str | None, wall: str) -> None:
+    i, _p = interpret(text)
+    assert i.target_class == "building" and i.attributes.get("levels") == levels, i
+    assert i.attributes.get("wall_colour") == wall, i
+    assert {a.phrase for a in i.anchors} == {"Corrib Lane", "school"}, i
+
+
+def test_an_opening_place_alone_seeks_no_building() -> None:
+    i, _p = interpret("Next to the school on Corrib Lane")
+    assert i.target_class is None, i

@@ -19,9 +19,9 @@ from worlds_flow.agents.reading.sentence import (
     negated,
 )
 from worlds_flow.agents.reading.target import (
-    feature_standing_alone,
     name_of_target,
     named_target,
+    sought_without_its_noun,
     vehicle_by_cue,
 )
 from worlds_flow.agents.reading.tokens import Tok
@@ -300,7 +300,7 @@ class TargetReader(NamedWholeReader):
                 cands = [m for m in sp.mentions if m.kind == "generic" and m.start >= start
                          and sp.toks[m.start - 1].low == "of" and m.start <= 4] if sp.toks else []
             if not cands and si == 0:
-                typo = vehicle_by_cue(sp) or feature_standing_alone(sp)
+                typo = vehicle_by_cue(sp) or sought_without_its_noun(sp)
                 if typo is not None:
                     cands = [typo]
             if cands and self._asks_which(sp, cands[0]):

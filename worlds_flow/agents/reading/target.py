@@ -1,11 +1,22 @@
 """Who the sought object is when the words do not say it with a plain noun phrase: a target
 named first ("Find the X, a six-storey building"), a name given to it ("the park called X"), a
 misspelt vehicle ("A black cat parked ..."), a feature that stands on its own ("a tall brick
-chimney standing on its own ...")."""
+chimney standing on its own ..."), a building said by its storeys and surfaces alone ("Ground
+plus two, grey pebbledash and a slate roof, ...")."""
 
 from __future__ import annotations
 
 from worlds_flow.agents.reading import vocab as V
+from worlds_flow.agents.reading.attributes import (
+    DEGREE,
+    FINISHES,
+    ROOF_NOUNS,
+    WALL_NOUNS,
+    colour_at,
+    levels_in,
+    names_roof,
+    walls_at,
+)
 from worlds_flow.agents.reading.generics import Mention
 from worlds_flow.agents.reading.objects import dedication
 from worlds_flow.agents.reading.picks import picked_name
@@ -346,6 +357,43 @@ def feature_standing_alone(sp: SentenceParse) -> Mention | None:
     cls, subtype = V.STANDING_FEATURES[low[j]]
     m = Mention(k, j + 1, "generic", " ".join(t.text for t in sp.toks[k:j + 1]), cls, subtype,
                 low[k - 1] if k else None, low[k:j], low[j])
+    sp.mentions = sorted([*sp.mentions, m], key=lambda x: x.start)
+    return m
+
+
+def sought_without_its_noun(sp: SentenceParse) -> Mention | None:
+    """The object a first sentence with no noun of it seeks: a standing feature
+    (`feature_standing_alone`) or a building said by its surfaces (`built_by_its_surfaces`)."""
+    return feature_standing_alone(sp) or built_by_its_surfaces(sp)
+
+
+# Words that join the surfaces listed in such an opening ("grey pebbledash and a slate roof")
+_LIST_WORDS = {",", "and", "a", "an", "with"}
+_STOREY_NOUNS = {"storey", "storeys", "story", "stories", "floor", "floors", "level", "levels"}
+
+
+def built_by_its_surfaces(sp: SentenceParse) -> Mention | None:
+    """"Ground plus two, grey pebbledash and a slate roof, the end one of the terrace on X",
+    "Two storeys, red brick walls, facing the church": a description that opens with what
+    only a building has (its storey count, its coloured roof or walls) and no noun of the
+    object seeks a building; the opening words are its modifiers (its storeys, its colours)."""
+    low = [t.low for t in sp.toks]
+    j = 0
+    while j < len(low) and (low[j] in _LIST_WORDS or low[j] in DEGREE or low[j] in _STOREY_NOUNS
+                            or is_modifier_word(low[j]) or low[j] in ROOF_NOUNS
+                            or low[j] in WALL_NOUNS or low[j] in FINISHES):
+        j += 1
+    while j and low[j - 1] in _LIST_WORDS:
+        j -= 1
+    words = low[:j]
+    coloured = any(colour_at(words, i)[0] is not None or w in FINISHES
+                   for i, w in enumerate(words))
+    surfaced = names_roof(words) or any(walls_at(words, i, post=True) for i in range(j))
+    if not words or not (levels_in(words) is not None or coloured and surfaced) or \
+            j < len(low) and object_word(low[j]) is not None:
+        return None
+    m = Mention(0, j, "generic", " ".join(t.text for t in sp.toks[:j]), "building", None, None,
+                words, "")
     sp.mentions = sorted([*sp.mentions, m], key=lambda x: x.start)
     return m
 
