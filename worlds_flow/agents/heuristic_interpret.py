@@ -28,7 +28,6 @@ from dataclasses import dataclass, field
 
 from worlds_flow.agents.reading import attributes as A
 from worlds_flow.agents.reading import predicated as P
-from worlds_flow.agents.reading import surfaces as S
 from worlds_flow.agents.reading import vocab as V
 from worlds_flow.agents.reading.access import access_of
 from worlds_flow.agents.reading.addresses import (
@@ -37,7 +36,7 @@ from worlds_flow.agents.reading.addresses import (
     house_of_the_plot,
     target_address,
 )
-from worlds_flow.agents.reading.colours_said_apart import closing_colour, colour_it_is_in
+from worlds_flow.agents.reading.colours_said_apart import closing_colour
 from worlds_flow.agents.reading.faiths import faith_in, faith_of
 from worlds_flow.agents.reading.generics import Mention
 from worlds_flow.agents.reading.held_places import holding_verb_after, placing_the_holder
@@ -48,7 +47,6 @@ from worlds_flow.agents.reading.paving import GROUND_CLASSES, surface_of
 from worlds_flow.agents.reading.picks import (
     compared_with_one,
     group_size,
-    member_words,
     pick_words,
     picked_from_a_list,
     picked_number,
@@ -66,18 +64,16 @@ from worlds_flow.agents.reading.sentence import (
     norm_relation,
     pointed_back,
     restated_by_it,
-    restates_ground,
 )
 from worlds_flow.agents.reading.shouted import unshouted
-from worlds_flow.agents.reading.storeys import elided_levels
 from worlds_flow.agents.reading.structure import Reader
+from worlds_flow.agents.reading.target_attributes import read_target_attrs
 from worlds_flow.agents.reading.tokens import normalise, sentences, tokenise
 from worlds_flow.agents.reading.vehicles import (
     vehicle_fallback,
     vehicle_feature,
     vehicle_said_later,
 )
-from worlds_flow.agents.reading.wholes import member_kind
 from worlds_flow.agents.reading.words import object_word
 from worlds_flow.agents.reading.yardsticks import area_against
 from worlds_flow.perception import lexicon
@@ -88,7 +84,6 @@ _SOUGHT = (("the", "target", "is"), ("target", "is"), ("take", "me", "to"),
            ("head", "to"), ("find",), ("locate",), ("show", "me"), ("search", "for"),
            ("look", "for"), ("looking", "for"))
 _VIEWER_RELATIONS = ("in_front_of", "behind", "facing", "left_of", "right_of")
-_BUILT_KINDS = {"building", "place_of_worship", "school", "shop"}  # classes of one building
 
 
 def canonical_colour(word: str) -> str:
@@ -235,53 +230,8 @@ def parse_instruction(text: str) -> Parse:
             p.count = max(2, t.number or 2)
     vehicle = p.target_class == "vehicle"
     if t is not None:
-        picked = t.plural and picks_one(st)
-        attrs = A.from_words(member_words(t.mods) if picked else t.mods, vehicle=vehicle)
-        if picked:
-            # "Of the buildings along X, the nine-storey commercial one": what the pick's
-            # words say (its storeys, its use) is the picked member's
-            mods = pick_words(st)
-            attrs.merge(A.from_words(mods, vehicle=vehicle))
-            use = next((u for w in mods if (u := member_kind(w, t.head)) is not None), None)
-            if use is not None and use[0] == t.cls and p.target_subtype is None:
-                p.target_subtype = use[1]
-        attrs.merge(A.from_words(st.post_words, vehicle=vehicle, post=True))
-        attrs.merge(P.appositive_attrs(st.post_words))
-        for m in st.copula:
-            said = A.from_words(m.mods, vehicle=vehicle)
-            if not restates_ground(m, t) and not {m.cls, t.cls} <= _BUILT_KINDS:
-                # "It is a large block": its size, not another thing's colour ("The chapel is a
-                # small grey building": a building's kind names the same building)
-                said.colours, said.colour_options = [], []
-            attrs.merge(said)
-            if t.head in ("ground", "area") and m.cls not in (None, "vehicle", t.cls):
-                p.target_class, p.target_subtype = m.cls, m.subtype  # "this area is the footpath"
-                attrs.merge(A.from_words(m.mods, vehicle=vehicle))
-            if vehicle and m.vehicle and p.target_subtype is None and m.subtype is not None:
-                p.target_subtype = m.subtype  # "the longest vehicle ..., a white minibus"
-        for words in st.target_clauses[1:]:
-            attrs.merge(A.from_words(words, vehicle=vehicle, post=True))
-        for words in st.target_clauses:
-            if not vehicle:
-                attrs.merge(S.surface_predicate(words))
-                attrs.merge(S.built_of(words))
-        for words in st.with_words:
-            attrs.merge(A.from_words(words, vehicle=vehicle, post=True))
-            if not vehicle:  # "with roof of tiles red"
-                attrs.merge(P.appositive_attrs(words[1:]))
-        if not vehicle and attrs.levels is None:
-            attrs.levels = elided_levels([st.post_words, *st.target_clauses])
-        for words in st.target_clauses:
-            attrs.merge(P.predicate_attrs(words, vehicle=vehicle, head=t.head,
-                                          plural=t.plural or (t.number or 1) > 1))
-        for words in st.target_clauses:
-            attrs.merge(P.fragment_attrs(words, vehicle=vehicle))
-        if vehicle and not attrs.colours:
-            for words in st.target_clauses[:1]:
-                attrs.merge(colour_it_is_in(words, t.head))  # "a seven-seater in dark navy"
-        if vehicle and not attrs.colours:
-            parts = [c for w in st.target_clauses for c in S.vehicle_part_colours(w)]
-            attrs.colours = list(dict.fromkeys(parts))
+        attrs, p.target_class, p.target_subtype = read_target_attrs(
+            st, t, p.target_class, p.target_subtype, vehicle=vehicle)
     p.attributes = A.to_dict(attrs, vehicle=vehicle)
     if area is not None and not vehicle:
         p.attributes["area"] = area
