@@ -97,3 +97,19 @@ def test_an_opening_of_storeys_and_surfaces_alone_seeks_a_building(
 def test_an_opening_place_alone_seeks_no_building() -> None:
     i, _p = interpret("Next to the school on Corrib Lane")
     assert i.target_class is None, i
+
+
+@pytest.mark.parametrize(("text", "colour"), [
+    ("there are two white cars parked outside Hallam Bakery and then a 3rd one which is "
+     "silver, thats the one", "silver"),
+    ("Two red vans outside Hallam Bakery and a third one, blue, that's it", "blue"),
+])
+def test_a_one_beyond_the_counted_group_has_none_of_its_words(text: str, colour: str) -> None:
+    i, _p = interpret(text)
+    assert i.target_class == "vehicle" and i.attributes.get("colour") == colour, i
+    assert i.count == 1 and [a.phrase for a in i.anchors] == ["Hallam Bakery"], i
+
+
+def test_a_member_of_the_counted_group_keeps_its_words() -> None:
+    i, _p = interpret("there are two white cars parked outside Hallam Bakery, the 2nd one")
+    assert i.attributes.get("colour") == "white", i

@@ -47,6 +47,7 @@ from worlds_flow.agents.reading.paving import GROUND_CLASSES, surface_of
 from worlds_flow.agents.reading.picks import (
     compared_with_one,
     group_size,
+    one_beyond_the_group,
     pick_words,
     picked_from_a_list,
     picked_number,
@@ -226,7 +227,7 @@ def parse_instruction(text: str) -> Parse:
         if said_is is not None:  # "Number 9 on X. It's the car park there": a car park
             p.target_class, p.target_subtype = said_is.cls, said_is.subtype
             p.target = " ".join([*said_is.mods, said_is.head]).strip()
-        if t.plural and not picks_one(st):
+        if t.plural and not picks_one(st) and not one_beyond_the_group(st):
             p.count = max(2, t.number or 2)
     vehicle = p.target_class == "vehicle"
     if t is not None:

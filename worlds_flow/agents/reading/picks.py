@@ -26,6 +26,26 @@ def picks_one(st: Structure) -> bool:
     return len(picks) == 1
 
 
+def one_beyond_the_group(st: Structure) -> bool:
+    """"there are two white cars outside X and then a 3rd one which is silver": a counted
+    plural target, then "a/the <N+1>th one" picks a member beyond the group counted, so none of
+    the group's modifiers (its colour, its size) is the picked one's own."""
+    t = st.target
+    if t is None or not t.plural or not t.number:
+        return False
+    low = [x.low for x in st.sentences[st.target_sent].toks[t.end:]] + [
+        x.low for sp in st.sentences[st.target_sent + 1:] for x in sp.toks]
+    nth = _ordinal(t.number + 1)
+    return any(low[i] in ("a", "an", "the") and low[i + 1] in nth and low[i + 2] == "one"
+               for i in range(len(low) - 2))
+
+
+def _ordinal(n: int) -> set[str]:
+    """The ways an ordinal is written: "third", "3rd" (and the "3th" of a slip)."""
+    suffix = "th" if 10 <= n % 100 <= 20 else {1: "st", 2: "nd", 3: "rd"}.get(n % 10, "th")
+    return {w for w, k in V.ORDINAL_WORDS.items() if k == n} | {f"{n}{suffix}", f"{n}th"}
+
+
 def _ruled_out(low: list[str], i: int) -> bool:
     """"..., its the white one not the one by the gate": "not the ... one" rules a member out,
     it picks none."""

@@ -10,7 +10,12 @@ from worlds_flow.agents.reading import predicated as P
 from worlds_flow.agents.reading import surfaces as S
 from worlds_flow.agents.reading.colours_said_apart import colour_it_is_in
 from worlds_flow.agents.reading.generics import Mention
-from worlds_flow.agents.reading.picks import member_words, pick_words, picks_one
+from worlds_flow.agents.reading.picks import (
+    member_words,
+    one_beyond_the_group,
+    pick_words,
+    picks_one,
+)
 from worlds_flow.agents.reading.sentence import Structure, restates_ground
 from worlds_flow.agents.reading.storeys import elided_levels
 from worlds_flow.agents.reading.wholes import member_kind
@@ -24,7 +29,9 @@ def read_target_attrs(st: Structure, t: Mention, cls: str | None, subtype: str |
     the words refine them (a pick's use: "the nine-storey commercial one"; a copula about a
     "ground" or an "area": "this area is the footpath")."""
     picked = t.plural and picks_one(st)
-    attrs = A.from_words(member_words(t.mods) if picked else t.mods, vehicle=vehicle)
+    # ("two white cars ..., then a 3rd one which is silver": the group's words are not its own)
+    own = [] if one_beyond_the_group(st) else member_words(t.mods) if picked else t.mods
+    attrs = A.from_words(own, vehicle=vehicle)
     if picked:
         # "Of the buildings along X, the nine-storey commercial one": what the pick's
         # words say (its storeys, its use) is the picked member's
