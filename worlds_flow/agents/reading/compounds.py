@@ -27,6 +27,11 @@ COMPOUNDS: dict[tuple[str, ...], tuple[str, str | None]] = {
         ("retail", "retail"), ("industrial", "industrial"), ("office", "office"),
         ("apartment", "apartments")) for noun in ("building", "buildings")},
     ("storage", "units"): ("building", "garages"), ("storage", "unit"): ("building", "garages"),
+    # a utility's building (telecom=exchange, a pumping station): a building of no use tag
+    ("telephone", "exchange"): ("building", None), ("pumping", "station"): ("building", None),
+    # where caravans stand is a site (tourism=caravan_site), no vehicle
+    ("caravan", "park"): ("poi", "caravan_site"), ("caravan", "site"): ("poi", "caravan_site"),
+    ("trailer", "park"): ("poi", "caravan_site"),
     # a field sport before "ground" / "field" names its pitch ("the cricket ground", "a rugby
     # field"): sport=* as the map tags it, or none where the word leaves it open (rugby union
     # or league, field or ice hockey)

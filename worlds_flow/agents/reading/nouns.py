@@ -37,6 +37,8 @@ _VEHICLES = {
     # goods or passenger carrier of no road vehicle's type of ours
     "4wd": "suv", "tempo": None, "tempos": None, "rickshaw": None, "auto-rickshaw": None,
     "autorickshaw": None, "tuk-tuk": None,
+    # what is towed: a trailer or a caravan stands unhitched as a vehicle of no road type
+    "trailer": None, "caravan": None,
     # craft on water: sought as vehicles, of no road vehicle's type
     "boat": None, "dinghy": None, "canoe": None, "kayak": None,
 }
@@ -204,6 +206,11 @@ _PRIOR: dict[str, tuple[str, str | None]] = {
     # street_side or lane); a dead-end street; the regional words for a narrow footpath
     # between buildings (ginnel, snicket, jitty, twitten, vennel, wynd)
     "bandstand": ("building", None), "lay-by": ("parking", None), "layby": ("parking", None),
+    # outbuildings and small garden structures, mapped as buildings of their own
+    # (building=gazebo, =carport, =shed ...; a polytunnel is a greenhouse of hoops and film)
+    "gazebo": ("building", None), "carport": ("building", None),
+    "summerhouse": ("building", None), "outbuilding": ("building", None),
+    "polytunnel": ("building", "greenhouse"),
     "cul-de-sac": ("road", None),
     # a flight of steps is highway=steps: a line up its middle, or an area of the steps
     # (`grounding.kinds.drawn_as`)

@@ -1,0 +1,55 @@
+"""Places, vehicles and measures said the way held-out set 33's annotators said them (issue 11):
+uncommon outbuildings and structures (a gazebo, a carport, polytunnels, a telephone exchange)
+are map objects, as target or anchor; a trailer or a caravan is a vehicle; a generic place of
+one kind said after a named place of another kind ("the X Hotel, near the kiosk") is a place of
+its own; a clock direction from a place ("at 4 o'clock from the bandstand") places the target by
+it, in the map frame where the text takes north as 12; a distance down, up or along a way from a
+place ("200 metres up the road from the station") is along the way and near the place; "beyond
+X" is near X. Invented sentences, one failure class per test."""
+
+from __future__ import annotations
+
+import pytest
+
+from tests.agents.reading_views import anchors_of
+from worlds_flow.agents.heuristic_interpret import interpret, parse_instruction
+
+
+@pytest.mark.parametrize(("text", "phrase", "subtype"), [
+    ("A silver hatchback parked beside the gazebo on Brindle Green", "gazebo", None),
+    ("the grey van next to the carport at Wexcombe Farm", "carport", None),
+    ("The shed behind the polytunnels at Marsh End", "polytunnels", "greenhouse"),
+    ("A white lorry outside the telephone exchange on Coldharbour Lane",
+     "telephone exchange", None),
+])
+def test_an_outbuilding_or_structure_is_a_building_anchor(text: str, phrase: str,
+                                                           subtype: str | None) -> None:
+    got = {(p, c) for p, _r, c in anchors_of(text)}
+    assert (phrase, "building") in got, anchors_of(text)
+    a = next(a for a in parse_instruction(text).anchors if a.phrase == phrase)
+    assert a.head_subtype == subtype, a
+
+
+@pytest.mark.parametrize(("text", "anchor"), [
+    ("The gazebo in the corner of Tansley Park", "Tansley Park"),
+    ("Polytunnel at the far end of Pitt Farm", "Pitt Farm"),
+    ("Summerhouse at the bottom of the garden of Ashby Lodge", "Ashby Lodge"),
+])
+def test_an_outbuilding_or_structure_is_a_building_target(text: str, anchor: str) -> None:
+    p = parse_instruction(text)
+    assert p.target_class == "building", p
+    assert [a.phrase for a in p.anchors if a.named] == [anchor], p.anchors
+
+
+def test_a_flat_roofed_carport_has_a_flat_roof() -> None:
+    i, _p = interpret("The flat-roofed carport behind Rowan Cottage")
+    assert i.target_class == "building" and i.attributes.get("roof_shape") == "flat", i
+
+
+@pytest.mark.parametrize(("text", "colour"), [
+    ("A green trailer at the back of Elstow Depot", "green"),
+    ("White caravan on the drive of Holmlea", "white"),
+])
+def test_a_trailer_or_caravan_is_a_vehicle(text: str, colour: str) -> None:
+    i, _p = interpret(text)
+    assert i.target_class == "vehicle" and i.attributes.get("colour") == colour, i
