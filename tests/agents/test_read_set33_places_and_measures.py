@@ -53,3 +53,19 @@ def test_a_flat_roofed_carport_has_a_flat_roof() -> None:
 def test_a_trailer_or_caravan_is_a_vehicle(text: str, colour: str) -> None:
     i, _p = interpret(text)
     assert i.target_class == "vehicle" and i.attributes.get("colour") == colour, i
+
+
+@pytest.mark.parametrize(("text", "generic"), [
+    ("A black car outside the Granby Hotel, near the kiosk", "kiosk"),
+    ("A black car outside the Granby Hotel, by the greenhouse", "greenhouse"),
+    ("The blue van beside the Wyvern Library, next to the shed", "shed"),
+])
+def test_a_place_of_another_kind_after_a_named_one_is_its_own(text: str, generic: str) -> None:
+    phrases = [p for p, _r, _c in anchors_of(text)]
+    assert generic in phrases and len(phrases) == 2, anchors_of(text)
+
+
+def test_the_named_kind_said_again_is_still_that_place() -> None:
+    """"the Granby Hotel ... the hotel": the same place, one anchor."""
+    assert [p for p, _r, _c in anchors_of(
+        "A black car outside the Granby Hotel, on the left of the hotel")] == ["Granby Hotel"]

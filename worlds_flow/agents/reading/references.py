@@ -14,6 +14,7 @@ from __future__ import annotations
 from worlds_flow.agents.reading import vocab as V
 from worlds_flow.agents.reading.bracketed import bracket_placed
 from worlds_flow.agents.reading.generics import Mention
+from worlds_flow.agents.reading.other_kinds import names_another_kind
 from worlds_flow.agents.reading.relations import RelOcc
 from worlds_flow.agents.reading.sentence import (
     ROAD_POINTS,
@@ -208,7 +209,8 @@ class ReferenceReader(StatedTargetReader):
             return False
         kind = x.cls == m.cls or x.cls in _KIND_NOUNS.get(m.head, ())
         return kind and (x.named or x.head == m.head or m.head in _CLASS_NOUNS or
-                         m.head in _KIND_NOUNS) and not m.compound_of_another(x)
+                         m.head in _KIND_NOUNS) and not m.compound_of_another(x) and \
+            not names_another_kind(m, x)
 
     def _coref(self, m: Mention) -> Mention | None:
         """An earlier anchor a definite bare generic refers to ("the building" after "the One
