@@ -69,3 +69,17 @@ def test_the_named_kind_said_again_is_still_that_place() -> None:
     """"the Granby Hotel ... the hotel": the same place, one anchor."""
     assert [p for p, _r, _c in anchors_of(
         "A black car outside the Granby Hotel, on the left of the hotel")] == ["Granby Hotel"]
+
+
+@pytest.mark.parametrize(("text", "phrase", "relation"), [
+    ("A blue car at 4 o'clock from the bandstand, facing the pavilion", "bandstand", "near"),
+    ("The red van at 8 o'clock from the statue when you look from the gate", "statue", "near"),
+    ("The oak at 9 o'clock from Hartley chapel, taking north as 12 o'clock", "Hartley chapel",
+     "west_of"),
+    ("The hut at 1 o'clock from the war memorial if north is 12 o'clock", "war memorial",
+     "northeast_of"),
+])
+def test_a_clock_direction_from_a_place_places_the_target_by_it(text: str, phrase: str,
+                                                                relation: str) -> None:
+    got = {(p, r) for p, r, _c in anchors_of(text)}
+    assert (phrase, relation) in got, anchors_of(text)

@@ -12,6 +12,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 from worlds_flow.agents.reading import vocab as V
+from worlds_flow.agents.reading.clock_faces import clock_direction
 from worlds_flow.agents.reading.reach import within_distance
 from worlds_flow.agents.reading.regional_relations import REGIONAL_RELATION_PHRASES
 from worlds_flow.agents.reading.tokens import Tok
@@ -278,8 +279,9 @@ def find_relations(toks: list[Tok], blocked: set[int]) -> list[RelOcc]:
         if i in blocked:
             i += 1
             continue
-        hit = None
-        for words, rel in _BY_FIRST.get(toks[i].low, ()):
+        clock = clock_direction(lows, i)  # "at 4 o'clock from X": before "at" alone
+        hit = None if clock is None else RelOcc(i, clock[0], clock[1], " ".join(lows[i:clock[0]]))
+        for words, rel in _BY_FIRST.get(toks[i].low, ()) if hit is None else ():
             n = len(words)
             if tuple(t.low for t in toks[i:i + n]) == words and not any(
                     k in blocked for k in range(i, i + n)) and (i == 0 or
