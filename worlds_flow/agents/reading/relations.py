@@ -15,6 +15,17 @@ from worlds_flow.agents.reading import vocab as V
 from worlds_flow.agents.reading.clock_faces import clock_direction
 from worlds_flow.agents.reading.reach import within_distance
 from worlds_flow.agents.reading.regional_relations import REGIONAL_RELATION_PHRASES
+from worlds_flow.agents.reading.relation_verbs import (
+    BEFORE_OR_PAST,
+    CLAUSE_OPENINGS,
+    FOLLOWING,
+    PART_WAY,
+    arriving,
+    comes_out,
+    request_particle,
+    speaker_is,
+    viewer_goes,
+)
 from worlds_flow.agents.reading.tokens import Tok
 from worlds_flow.agents.reading.words import (
     extent_verb,
@@ -202,74 +213,6 @@ class RelOcc:
     words: str
 
 
-# Requests whose preposition belongs to the verb ("look at X", "check on X", "zoom in on X"):
-# X is what is sought, not a place of it.
-# Verbs of keeping to a way ("Follow Rua X", "following the river"): at a clause's start their
-# object is the way there (what a route follows is near the target), never the target
-_FOLLOWING = {"follow", "following"}
-_CLAUSE_OPENINGS = {",", ";", ":", "and", "then"}
-_REQUEST_PARTICLES = {"look": ("at",), "check": ("on",), "focus": ("on",), "zoom": ("in", "on")}
-
-
-def _request_particle(toks: list[Tok], i: int) -> bool:
-    """Token i is the particle of an imperative request verb (at the start of its clause)."""
-    k = i - 1
-    if k >= 1 and toks[k].low == "in" and toks[k - 1].low == "zoom":
-        k -= 1  # "zoom in on"
-    if k >= 0 and toks[k].low == "eyes" and toks[i].low == "on":
-        # radio talk: "we need eyes on the bus", "get eyes on X": X is the one to watch
-        return k == 0 or toks[k - 1].low in ("need", "get", "put", "keep", "want", "have")
-    if k < 0 or toks[i].low not in _REQUEST_PARTICLES.get(toks[k].low, ()):
-        return False
-    return k == 0 or toks[k - 1].low in ("please", "and", "then", ",", "pls", "just", "you", "to")
-    # (also "can you check on ...", "I need you to look at ...")
-
-
-_VIEWER = {"you", "you're", "we", "we're", "i", "i'm"}
-_AUXILIARIES = {"are", "am", "will", "'ll", "can", "just", "first", "then", "have", "'ve"}
-
-
-def _speaker_is(toks: list[Tok], i: int) -> bool:
-    """The word at i follows the speaker and a form of "be" ("I'm after", "we are after"): the
-    speaker's wish, not the viewer's way."""
-    prev = [t.low for t in toks[max(0, i - 2):i]]
-    return bool(prev) and (prev[-1] in ("i'm", "we're") or len(prev) == 2 and prev[0] in (
-        "i", "we") and prev[1] in ("am", "are", "'m", "'re", "was", "were"))
-
-
-def _viewer_goes(toks: list[Tok], v: int) -> bool:
-    """The verb of going at token v is the viewer's: its subject is "you" / "we" / "I", or it
-    opens its clause (an imperative "Come out of ..." or a participle "Coming out of ...")."""
-    k = v - 1
-    while k >= 0 and toks[k].low in _AUXILIARIES:
-        k -= 1
-    return k < 0 or toks[k].low in _VIEWER or toks[k].low in (",", ";", "and", "then")
-
-
-_BEFORE_OR_PAST = {"before", "just before", "after", "just after", "just past"}
-_ARRIVALS = (("get", "to"), ("come", "to"), ("reach",), ("hit",), ("arrive", "at"))
-
-
-def _arriving(toks: list[Tok], k: int) -> int:
-    """"before you get to the car park", "just after we reach the bridge": the words of the
-    viewer's arriving at token k (their count; 0 if none), so the place arrived at is the
-    object of "before" / "after", as in "before the car park"."""
-    if k >= len(toks) or toks[k].low not in _VIEWER:
-        return 0
-    lows = tuple(t.low for t in toks[k + 1:k + 3])
-    return next((1 + len(v) for v in _ARRIVALS if lows[:len(v)] == v), 0)
-
-
-_COME = {"come", "comes", "came", "coming"}
-
-
-def _comes_out(toks: list[Tok], i: int) -> bool:
-    """"the footpath ... comes out halfway along X", "an alley that comes out on Y": a way that
-    comes out on a road meets it there (next to it), it does not run along it."""
-    k = i - 1 - (i > 1 and toks[i - 1].low in _PART_WAY)
-    return k >= 1 and toks[k].low == "out" and toks[k - 1].low in _COME
-
-
 def find_relations(toks: list[Tok], blocked: set[int]) -> list[RelOcc]:
     """Relation phrases of one sentence, longest first, never inside a name (``blocked``)."""
     out: list[RelOcc] = []
@@ -288,9 +231,9 @@ def find_relations(toks: list[Tok], blocked: set[int]) -> list[RelOcc]:
                                                                words not in _OPENING_ONLY):
                 hit = RelOcc(i, i + n, rel, " ".join(words))
                 break
-        if hit and hit.relation in ("along", "on") and _comes_out(toks, i):
+        if hit and hit.relation in ("along", "on") and comes_out(toks, i):
             hit = RelOcc(i, hit.end, "next_to", hit.words)  # "it comes out halfway along X"
-        if hit and hit.words in _BEFORE_OR_PAST and (n := _arriving(toks, hit.end)):
+        if hit and hit.words in BEFORE_OR_PAST and (n := arriving(toks, hit.end)):
             hit = RelOcc(i, hit.end + n, hit.relation, hit.words)  # "before you get to X"
         if hit is None and i and toks[i - 1].low == ",":
             words = next((w for w in _PREPOSITION_LEFT_OUT if tuple(
@@ -310,10 +253,10 @@ def find_relations(toks: list[Tok], blocked: set[int]) -> list[RelOcc]:
         said = within_distance(lows, i) if hit is not None and hit.words == "within" else None
         if said is not None:  # "within about 30 m of X": near X, that far (`reach`)
             hit = RelOcc(i, said[1], "near", " ".join(lows[i:said[1]]))
-        if hit and _request_particle(toks, i):
+        if hit and request_particle(toks, i):
             hit = None  # imperative "Look at the tall block", "check on my car": its object
             # is the sought one
-        if hit and hit.words == "after" and _speaker_is(toks, i):
+        if hit and hit.words == "after" and speaker_is(toks, i):
             hit = None  # "I'm after the building with 9 storeys": what the speaker seeks, no
             # place passed on the way
         if hit and hit.words == "across" and i and extent_verb(toks[i - 1].low):
@@ -340,14 +283,14 @@ def find_relations(toks: list[Tok], blocked: set[int]) -> list[RelOcc]:
         if hit is None and _up_or_down_a_way(toks, i):
             # "go down the main road", "looking down Wharf Lane", "walk north up X": along it
             hit = RelOcc(i, i + 1, "along", toks[i].low)
-        if hit is None and toks[i].low in _FOLLOWING and (
-                i == 0 or toks[i - 1].low in _CLAUSE_OPENINGS) and i + 1 < len(toks) and (
+        if hit is None and toks[i].low in FOLLOWING and (
+                i == 0 or toks[i - 1].low in CLAUSE_OPENINGS) and i + 1 < len(toks) and (
                 toks[i + 1].low in ("the", "this", "that") or toks[i + 1].cap):
             # "Follow Rua X; the car park along the street ...": the way there, near what it
             # leads to (an imperative's object, never the target named first)
             hit = RelOcc(i, i + 1, "near", toks[i].low)
         if hit is None and toks[i].low == "out" and i and route_verb(toks[i - 1].low) and \
-                toks[i + 1:i + 2] and toks[i + 1].low == "of" and _viewer_goes(toks, i - 1):
+                toks[i + 1:i + 2] and toks[i + 1].low == "of" and viewer_goes(toks, i - 1):
             # "If you come out of the station onto X, ...": where the viewer's way (and the
             # count) starts, so the target is near it ("four roads come out of it" is no way
             # of the viewer's: they are the target's own arms)
@@ -361,8 +304,6 @@ def find_relations(toks: list[Tok], blocked: set[int]) -> list[RelOcc]:
 
 
 _STANDING = ("standing", "stand", "stood")
-# How far along a way the target is ("halfway down X"): the way is gone along, as after a verb
-_PART_WAY = {"halfway", "midway", "partway"}
 
 
 def _up_or_down_a_way(toks: list[Tok], i: int) -> bool:
@@ -373,7 +314,7 @@ def _up_or_down_a_way(toks: list[Tok], i: int) -> bool:
     if toks[i].low not in ("down", "up") or not i or i + 1 >= len(toks):
         return False
     before = toks[i - 1].low
-    if not (route_verb(before) or gaze_verb(before) or before in _PART_WAY or
+    if not (route_verb(before) or gaze_verb(before) or before in PART_WAY or
             i > 1 and before in _D and route_verb(toks[i - 2].low)):
         return False
     nxt = toks[i + 1]
