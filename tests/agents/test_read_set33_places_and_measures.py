@@ -83,3 +83,14 @@ def test_a_clock_direction_from_a_place_places_the_target_by_it(text: str, phras
                                                                 relation: str) -> None:
     got = {(p, r) for p, r, _c in anchors_of(text)}
     assert (phrase, relation) in got, anchors_of(text)
+
+
+@pytest.mark.parametrize(("text", "way", "place"), [
+    ("The bakery about 200 metres up the road from the station", "road", "station"),
+    ("A grey car 50 yards down the street from Mellor School", "street", "Mellor School"),
+    ("A bungalow some 300 m along the lane from the chapel", "lane", "chapel"),
+    ("The white van a short way up the road from the pub", "road", "pub"),
+])
+def test_a_distance_down_a_way_from_a_place(text: str, way: str, place: str) -> None:
+    got = {(p, r) for p, r, _c in anchors_of(text)}
+    assert (way, "along") in got and (place, "near") in got, anchors_of(text)

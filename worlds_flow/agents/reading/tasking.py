@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import re
 
+from worlds_flow.agents.reading.measured_ways import measured_ways
 from worlds_flow.agents.reading.modifiers import COMPASS
 from worlds_flow.agents.reading.words import colour_of, object_word
 
@@ -101,6 +102,7 @@ def trade_words(text: str) -> str:
     t = re.sub(r"\b\d+(?:\.\d+)?\s?(?:m|km|metres|meters|yds|yards|mi|miles|ft|feet)\s+(?=(?:"
                r"[NSEW]{1,2}|north|south|east|west|northeast|northwest|southeast|southwest|off)\b)",
                "", t, flags=re.I)
+    t = measured_ways(t)  # "200 m up the road from X": along the road, near X
     # so before "from": "about 10 metres from the clubhouse", "20 m up from X" place the
     # target a short way from the place (near it), which no route starts at
     return re.sub(r"\b\d+(?:\.\d+)?\s?(?:m|km|metres|meters|yds|yards|mi|miles|ft|feet)\s+"
