@@ -94,3 +94,11 @@ def test_a_clock_direction_from_a_place_places_the_target_by_it(text: str, phras
 def test_a_distance_down_a_way_from_a_place(text: str, way: str, place: str) -> None:
     got = {(p, r) for p, r, _c in anchors_of(text)}
     assert (way, "along") in got and (place, "near") in got, anchors_of(text)
+
+
+@pytest.mark.parametrize(("text", "phrase"), [
+    ("A blue car just beyond the bridge", "bridge"),
+    ("The barn beyond the church on the left", "church"),
+])
+def test_beyond_a_place_is_near_it(text: str, phrase: str) -> None:
+    assert (phrase, "near") in {(p, r) for p, r, _c in anchors_of(text)}, anchors_of(text)

@@ -133,7 +133,7 @@ RELATION_PHRASES: tuple[tuple[str, str], ...] = (
     ("in the neighborhood of", "near"), ("close by", "near"), ("near by", "near"),
     ("close to", "near"), ("near to", "near"), ("right near", "near"),
     ("just before", "near"), ("just past", "near"), ("just after", "near"), ("before", "near"),
-    ("past", "near"), ("after", "near"),
+    ("past", "near"), ("after", "near"), ("just beyond", "near"), ("beyond", "near"),
     ("the one closest to", "SUP:closest_to"), ("closest to", "SUP:closest_to"),
     ("nearest to", "SUP:closest_to"), ("farthest from", "SUP:farthest_from"),
     ("the one closer to", "SUP:closest_to"), ("closer to", "SUP:closest_to"),
