@@ -102,3 +102,18 @@ def test_a_distance_down_a_way_from_a_place(text: str, way: str, place: str) -> 
 ])
 def test_beyond_a_place_is_near_it(text: str, phrase: str) -> None:
     assert (phrase, "near") in {(p, r) for p, r, _c in anchors_of(text)}, anchors_of(text)
+
+
+@pytest.mark.parametrize(("text", "phrase"), [
+    ("The greenhouse next to the polytunnels at Marsh End", "polytunnels"),
+    ("A bungalow behind the almshouses on Crane Street", "almshouses"),
+])
+def test_a_narrower_noun_of_the_targets_kind_is_another_object(text: str, phrase: str) -> None:
+    """"the polytunnels" of a greenhouse sought: another object of that kind, an anchor."""
+    assert phrase in [p for p, _r, _c in anchors_of(text)], anchors_of(text)
+
+
+def test_the_kinds_own_word_is_still_the_target() -> None:
+    """"The cottage ... The house has a red door": the cottage said again, no anchor."""
+    assert [p for p, _r, _c in anchors_of("The cottage on Mill Lane. The house has a red door")
+            ] == ["Mill Lane"]

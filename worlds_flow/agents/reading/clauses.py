@@ -12,6 +12,7 @@ from worlds_flow.agents.reading import vocab as V
 from worlds_flow.agents.reading.attributes import FINISHES, ROOF_NOUNS, WALL_NOUNS
 from worlds_flow.agents.reading.generics import Mention
 from worlds_flow.agents.reading.lead_places import places_what_follows
+from worlds_flow.agents.reading.other_kinds import a_narrower_noun
 from worlds_flow.agents.reading.predicated import adjective_fragment
 from worlds_flow.agents.reading.relations import RelOcc
 from worlds_flow.agents.reading.sentence import (
@@ -208,7 +209,7 @@ class ClauseReader:
         # its own use) is another object, as is a compound of the class noun ("the church hall")
         return m.det == "the" and same and not [w for w in m.mods if w not in ("very",)] and (
             m.subtype in (None, t.subtype) or (t.subtype is None and m.subtype == "house")) and \
-            not m.compound_of_another(t)
+            not m.compound_of_another(t) and not a_narrower_noun(m, t)
 
     def subject_owns_its(self, si: int, sp: SentenceParse) -> bool:
         """"It has vans parked in the yard on its north side": in a later sentence whose

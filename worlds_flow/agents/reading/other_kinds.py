@@ -16,3 +16,17 @@ def names_another_kind(m: Mention, x: Mention) -> bool:
         return False
     kind = x.subtype or (object_word(x.head) or (None, None))[1]
     return kind is not None and kind != m.subtype
+
+
+def _singular(word: str) -> str:
+    return word[:-1] if word.endswith("s") and not word.endswith("ss") else word
+
+
+def a_narrower_noun(m: Mention, t: Mention) -> bool:
+    """``m`` names the target's kind by a noun of its own, neither the target's noun nor the
+    kind's own word ("next to the polytunnels" of a greenhouse sought; "the house" of a cottage
+    and "the greenhouses" of a greenhouse are the kind's words): the writer tells another object
+    of that kind, no second name of the target."""
+    if m.kind != "generic" or m.subtype is None or m.subtype != t.subtype:
+        return False
+    return _singular(m.head) not in (_singular(t.head), m.subtype)
