@@ -2,10 +2,11 @@
 uncommon outbuildings and structures (a gazebo, a carport, polytunnels, a telephone exchange)
 are map objects, as target or anchor; a trailer or a caravan is a vehicle; a generic place of
 one kind said after a named place of another kind ("the X Hotel, near the kiosk") is a place of
-its own; a clock direction from a place ("at 4 o'clock from the bandstand") places the target by
-it, in the map frame where the text takes north as 12; a distance down, up or along a way from a
-place ("200 metres up the road from the station") is along the way and near the place; "beyond
-X" is near X. Invented sentences, one failure class per test."""
+its own, as is a noun of its own for the target's kind ("next to the polytunnels" of a
+greenhouse); a clock direction from a place ("at 4 o'clock from the bandstand") places the
+target by it, in the map frame where the text takes north as 12; a distance down, up or along a
+way from a place ("200 metres up the road from the station") is along the way and near the
+place; "beyond X" is near X. Invented sentences, one failure class per test."""
 
 from __future__ import annotations
 
