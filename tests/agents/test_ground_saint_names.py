@@ -65,3 +65,21 @@ def test_a_class_noun_dropped_leaves_no_other_word_within_the_typo_budget() -> N
     # "corvala bay hotel" is 3 edits off "corvala beach hotel" (budget 3), but "bay" is no
     # variant of "beach": no typo match, so the name's shorter forms decide (`anchors`)
     assert name_match(sws, "Corvala Bay hotel building", [0]) == []
+
+
+def test_an_abbreviated_saint_a_possessive_and_a_hyphen_name_the_church() -> None:
+    """"St. Marrow's-Kellby" is the church the map names "Saint Marrows Kellby Church": the
+    saint written one way, the possessive and the hyphen only punctuation, the class noun the
+    phrase leaves out one more word of the name (vancouver-unseen-v9 016's class)."""
+    objs = [
+        tagged("osm:way/1", box(0, 0, 30, 40), classify_area, building="church",
+               amenity="place_of_worship", religion="christian",
+               name="Saint Marrows Kellby Church"),
+        tagged("osm:way/2", box(100, 0, 130, 40), classify_area, building="church",
+               amenity="place_of_worship", religion="christian", name="Kellby Chapel"),
+        tagged("osm:way/3", LineString([(0, 60), (300, 60)]), classify_line,
+               highway="footway", name="St. Marrow's Walk"),
+    ]
+    sws = world(objs, "marrows01", origin=(49.28, -123.12))
+    hits = name_match(sws, "St. Marrow's-Kellby", [0])
+    assert [o.id for o, _s in hits][:1] == ["osm:way/1"], hits

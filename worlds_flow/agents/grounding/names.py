@@ -172,10 +172,13 @@ def own_names(o: WorldObject) -> list[tuple[str, float]]:
 def own_name_score(forms: set[str], o: WorldObject) -> float:
     """The Find scoring rule (`sws.query`) over the object's own names only: 1 exact, 0.9 every
     word of the phrase is a word of the name, 0.8 a substring, else the trigram Dice x 0.75;
-    times the field weight."""
+    times the field weight. Both with their saint written one way (`saint_folded`): "St.
+    Andrew's-Wesley" holds every word of "Saint Andrews Wesley Church" but the class noun."""
     best = 0.0
-    for n, w in own_names(o):
-        for q in forms:
+    for n0, w in own_names(o):
+        n = saint_folded(n0)
+        for q0 in forms:
+            q = saint_folded(q0)
             if numbers_differ(q, n):
                 continue
             if n == q:
