@@ -27,6 +27,7 @@ from worlds_flow.agents.grounding.anchors import (
     by_the_other_places,
     by_the_places,
     joined_name,
+    other_places,
     pieces_of,
     resolve_named,
     said_again,
@@ -140,7 +141,7 @@ def ground(
         objs = resolve_named(sws, a, rng, turns, keep=None)
         if objs and objs[0].cls in LINE_CLASSES:
             # every segment of a street, the part nearest the other places named
-            objs = street_part(objs, _other_places(sws, a, parse, turns))
+            objs = street_part(objs, other_places(sws, a, parse, turns))
             if a.relation == "at_corner_of" and a.second is not None and a.second.named:
                 # "the corner of A and B" is where they meet: the part of A at B leads
                 b = resolve_named(sws, replace(a.second, relation=a.relation),
@@ -148,7 +149,7 @@ def ground(
                 if b:
                     objs = sorted(objs, key=lambda o: gap_to(o, b))
         elif objs and any(b.named and b.phrase != a.phrase for b in parse.anchors):
-            objs = [by_the_other_places(sws, a, objs[0], _other_places(sws, a, parse, turns),
+            objs = [by_the_other_places(sws, a, objs[0], other_places(sws, a, parse, turns),
                                         radius_m, turns)]
         elif objs and a.phrase != parse.target_name:
             # nothing else named to choose by: a place in a few pieces is every piece
@@ -438,20 +439,6 @@ def _kin_named(interp: Interpretation, own: ParsedAnchor, lead: WorldObject,
     m = re.match(r"\s*[,:\u2013\u2014-]\s*((?:[\w'-]+\s+){0,4}?)" + re.escape(head) + r"\b",
                  instruction[i + len(own.phrase):].lower()) if i >= 0 and head else None
     return m is not None and not any(w in m.group(1).split() for w in ("has", "have", "with"))
-
-
-def _other_places(sws: StructuredWorldState, a: ParsedAnchor, parse: Parse,
-                  turns: list[int]) -> list[WorldObject]:
-    """The lead objects of the other named places of the description (not streets): where the
-    part of street ``a`` it is about lies."""
-    out: list[WorldObject] = []
-    for b in parse.anchors:
-        if b is a or not b.named or b.phrase == a.phrase:
-            continue
-        objs = resolve_named(sws, b, random.Random(0), turns, keep=1)  # the seed stays unspent
-        if objs and objs[0].cls not in LINE_CLASSES:
-            out.append(objs[0])
-    return out
 
 
 def _own_anchor(g: Grounding, grounded: list[tuple[ParsedAnchor, list[WorldObject]]],

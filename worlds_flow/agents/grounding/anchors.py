@@ -21,7 +21,7 @@ from worlds_flow.agents.grounding.parts import (
     stops_of,
     street_part,
 )
-from worlds_flow.agents.heuristic_interpret import ParsedAnchor
+from worlds_flow.agents.heuristic_interpret import Parse, ParsedAnchor
 from worlds_flow.agents.reading.name_heads import ROAD_HEADS
 from worlds_flow.agents.reading.words import known, object_word
 from worlds_flow.sws.model import WorldObject
@@ -245,6 +245,20 @@ def second_objects(sws: StructuredWorldState, a: ParsedAnchor, first: WorldObjec
         objs = resolve_generic(sws, b, [first], turns, radius) if first is not None else []
     objs = [o for o in objs if first is None or o.id != first.id]
     return objs[:1] if a.relation == "between" else objs
+
+
+def other_places(sws: StructuredWorldState, a: ParsedAnchor, parse: Parse,
+                  turns: list[int]) -> list[WorldObject]:
+    """The lead objects of the other named places of the description (not streets): where the
+    part of street ``a`` it is about lies."""
+    out: list[WorldObject] = []
+    for b in parse.anchors:
+        if b is a or not b.named or b.phrase == a.phrase:
+            continue
+        objs = resolve_named(sws, b, random.Random(0), turns, keep=1)  # the seed stays unspent
+        if objs and objs[0].cls not in LINE_CLASSES:
+            out.append(objs[0])
+    return out
 
 
 def by_the_other_places(sws: StructuredWorldState, a: ParsedAnchor, lead: WorldObject,
