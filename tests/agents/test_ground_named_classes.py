@@ -4,7 +4,8 @@ own name gives way to the class of the object the map gives that exact name (a s
 park); a bare name at a corner of two streets is the street ("the corner of Larch and Mill
 Street"), not a building called just that; a class word written as a name inside a sentence ("the
 Parkade") is the object the map so names; look-alikes of a named full match are not flown to;
-the corner of A and B is checked at the part of A that meets B."""
+the corner of A and B is checked at the part of A that meets B; a bare name after "at" is the
+street it begins when the other places named lie by that street, not by the object so named."""
 
 from __future__ import annotations
 
@@ -13,13 +14,14 @@ from types import MappingProxyType
 import pytest
 from shapely.geometry import LineString, box
 
-from tests.agents.invented_maps import building
+from tests.agents.invented_maps import building, tagged, world
 from worlds_flow.agents.grounding.facts import FULL_MATCH_NOTE, OWN_NAME_NOTE
 from worlds_flow.agents.heuristic_ask import ask
 from worlds_flow.agents.heuristic_ground import ground
 from worlds_flow.agents.heuristic_interpret import interpret
 from worlds_flow.geo import LocalFrame
 from worlds_flow.records import Candidate, Interpretation
+from worlds_flow.sws.classify import classify_area, classify_line
 from worlds_flow.sws.model import WorldObject
 from worlds_flow.sws.prior import PriorLayer
 from worlds_flow.sws.state import StructuredWorldState
@@ -141,3 +143,45 @@ def test_the_corner_of_a_and_b_is_checked_at_the_part_of_a_at_b(grid, seed: int)
     g = ground(interp, parse, grid, seed=seed, instruction=text)
     assert g.anchor_objects["Ash Street"][0].id == "osm:way/43"
     assert g.candidates[0].object_id == "osm:node/51"
+
+
+def _bare_street_town() -> StructuredWorldState:
+    """"Morrow Street" in two ways along y = 0, with "Quill Hall" and an unnamed chapel by it; a
+    hospital building named just "Morrow" 170 m north, with "Pell House" and a second chapel
+    beside it."""
+    church = {"building": "church", "amenity": "place_of_worship", "religion": "christian"}
+    objs = [
+        tagged("osm:way/1", LineString([(0, 0), (200, 0)]), classify_line,
+               highway="residential", name="Morrow Street"),
+        tagged("osm:way/2", LineString([(200, 0), (400, 0)]), classify_line,
+               highway="residential", name="Morrow Street"),
+        tagged("osm:way/3", box(150, 200, 190, 240), classify_area, building="hospital",
+               name="Morrow"),
+        tagged("osm:way/4", box(240, 10, 270, 40), classify_area, building="yes",
+               name="Quill Hall"),
+        tagged("osm:way/5", box(280, 10, 300, 30), classify_area, **church),
+        tagged("osm:way/6", box(200, 200, 230, 230), classify_area, building="yes",
+               name="Pell House"),
+        tagged("osm:way/7", box(150, 250, 170, 270), classify_area, **church),
+    ]
+    return world(objs, "morrow01", origin=(49.28, -123.12))
+
+
+@pytest.mark.parametrize("seed", range(3))
+def test_a_bare_name_after_at_is_the_street_by_the_other_places(seed: int) -> None:
+    """"at Morrow" beside Quill Hall, which lies on Morrow Street: the street, named bare as
+    people name streets, not the hospital building "Morrow" 170 m off."""
+    text = "The chapel next to Quill Hall, at Morrow."
+    interp, parse = interpret(text)
+    g = ground(interp, parse, _bare_street_town(), seed=seed, instruction=text)
+    assert g.anchor_objects["Morrow"][0].cls == "road", g.anchor_objects["Morrow"]
+    assert g.candidates[0].object_id == "osm:way/5"
+
+
+def test_a_bare_name_by_the_other_places_stays_the_object_so_named() -> None:
+    """Beside Pell House the building named "Morrow" lies by the other place named: it is meant."""
+    text = "The chapel next to Pell House, at Morrow."
+    interp, parse = interpret(text)
+    g = ground(interp, parse, _bare_street_town(), seed=0, instruction=text)
+    assert [o.id for o in g.anchor_objects["Morrow"]] == ["osm:way/3"]
+    assert g.candidates[0].object_id == "osm:way/7"

@@ -33,6 +33,7 @@ from worlds_flow.agents.grounding.anchors import (
     said_again,
     same_named,
     second_objects,
+    street_by_the_places,
 )
 from worlds_flow.agents.grounding.facts import (
     TIE_BAND,
@@ -138,7 +139,8 @@ def ground(
         if turns[0] >= max_turns:
             g.unresolved.append(a.phrase)
             continue
-        objs = resolve_named(sws, a, rng, turns, keep=None)
+        objs = street_by_the_places(sws, a, resolve_named(sws, a, rng, turns, keep=None), parse,
+                                    radius_m, turns)
         if objs and objs[0].cls in LINE_CLASSES:
             # every segment of a street, the part nearest the other places named
             objs = street_part(objs, other_places(sws, a, parse, turns))

@@ -261,6 +261,24 @@ def other_places(sws: StructuredWorldState, a: ParsedAnchor, parse: Parse,
     return out
 
 
+def street_by_the_places(sws: StructuredWorldState, a: ParsedAnchor, objs: list[WorldObject],
+                         parse: Parse, radius: float, turns: list[int]) -> list[WorldObject]:
+    """"First Baptist ..., at Burrard": a bare name (no class word) that with a street-type word
+    is a street's name (`_street_of`: Burrard Street) is that street when the description's
+    other places lie within ``radius`` of it and the object named exactly so (a hospital
+    building "Burrard" 200 m off) lies farther: people name a street bare. ``objs`` else."""
+    if not objs or objs[0].cls in LINE_CLASSES or a.head_class is not None \
+            or a.relation == "at_corner_of":
+        return objs
+    streets = [o for o, _s in _street_of(sws, a.phrase, turns)]
+    if not streets:
+        return objs
+    refs = other_places(sws, a, parse, turns)
+    if refs and min(gap_to(o, refs) for o in streets) <= radius < gap_to(objs[0], refs):
+        return streets
+    return objs
+
+
 def by_the_other_places(sws: StructuredWorldState, a: ParsedAnchor, lead: WorldObject,
                         refs: Sequence[WorldObject], radius: float,
                         turns: list[int]) -> WorldObject:
