@@ -132,7 +132,8 @@ def subtype_fact(o: WorldObject, sub: str) -> float:
         return SUBTYPE_OPEN  # a park many call a garden ("X Gardens", leisure=park)
     if sub in MONUMENTS and o.subtype in MONUMENTS:
         # "the Havis Amanda statue" is a tourism=artwork, artwork_type=sculpture
-        kinds = {o.tags.get("artwork_type"), o.tags.get("memorial"), o.tags.get("historic")}
+        kinds = {o.tags.get("artwork_type"), o.tags.get("memorial"), o.tags.get("historic"),
+                 o.tags.get("monument")}
         return 1.0 if kinds & MONUMENTS.get(sub, frozenset()) else SUBTYPE_OPEN
     return SUBTYPE_OPEN if o.subtype in (None, "yes", o.cls) and not uses else 0.1
 
@@ -189,7 +190,9 @@ MONUMENTS: dict[str, frozenset[str]] = {
     "statue": _STATUES, "sculpture": _STATUES, "bust": _STATUES,
     "monument": _MEMORIALS, "memorial": _MEMORIALS, "artwork": _STATUES | _MEMORIALS,
     # a column or an obelisk is a monument's form: memorial=column, artwork_type=obelisk say it
-    "column": frozenset({"column"}), "obelisk": frozenset({"obelisk"})}
+    "column": frozenset({"column"}), "obelisk": frozenset({"obelisk"}),
+    # a totem pole: historic=monument + monument=totem_pole, or tourism=artwork
+    "totem_pole": frozenset({"totem_pole"})}
 
 
 # Where every object of a kind stands: a pier or a jetty is built out over the water. "The pier on

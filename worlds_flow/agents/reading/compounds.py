@@ -127,6 +127,8 @@ COMPOUNDS: dict[tuple[str, ...], tuple[str, str | None]] = {
     **{(kind, "crossing"): ("road", None) for kind in (
         "zebra", "pelican", "puffin", "toucan", "pedestrian", "school")},
     ("rail", "line"): ("railway", None), ("war", "memorial"): ("poi", "memorial"),
+    # a monument's form the map tags in monument=* (historic=monument, monument=totem_pole)
+    ("totem", "pole"): ("poi", "totem_pole"),
     ("playing", "fields"): ("pitch", None), ("playing", "field"): ("pitch", None),
     ("golf", "course"): ("landuse", "golf_course"), ("running", "track"): ("pitch", "running"),
     ("athletics", "track"): ("pitch", "running"), ("housing", "estate"): ("landuse", "residential"),
