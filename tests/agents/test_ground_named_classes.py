@@ -185,3 +185,13 @@ def test_a_bare_name_by_the_other_places_stays_the_object_so_named() -> None:
     g = ground(interp, parse, _bare_street_town(), seed=0, instruction=text)
     assert [o.id for o in g.anchor_objects["Morrow"]] == ["osm:way/3"]
     assert g.candidates[0].object_id == "osm:way/7"
+
+
+def test_the_targets_own_bare_name_is_no_street() -> None:
+    """"Find Morrow pool": "Morrow" names the pool sought, not Morrow Street beside Quill Hall
+    (the target's own name is grounded as the target's, `own_name`)."""
+    text = "Find Morrow pool. It is next to Quill Hall."
+    interp, parse = interpret(text)
+    assert parse.target_name == "Morrow"
+    g = ground(interp, parse, _bare_street_town(), seed=0, instruction=text)
+    assert all(o.cls != "road" for o in g.anchor_objects.get("Morrow", ()))

@@ -266,9 +266,10 @@ def street_by_the_places(sws: StructuredWorldState, a: ParsedAnchor, objs: list[
     """"First Baptist ..., at Burrard": a bare name (no class word) that with a street-type word
     is a street's name (`_street_of`: Burrard Street) is that street when the description's
     other places lie within ``radius`` of it and the object named exactly so (a hospital
-    building "Burrard" 200 m off) lies farther: people name a street bare. ``objs`` else."""
+    building "Burrard" 200 m off) lies farther: people name a street bare. ``objs`` else, and
+    for the target's own name ("Find Templeton pool": the pool, no street Templeton Drive)."""
     if not objs or objs[0].cls in LINE_CLASSES or a.head_class is not None \
-            or a.relation == "at_corner_of":
+            or a.relation == "at_corner_of" or a.phrase == parse.target_name:
         return objs
     streets = [o for o, _s in _street_of(sws, a.phrase, turns)]
     if not streets:
