@@ -259,10 +259,13 @@ def _tagged_for_use(sws: StructuredWorldState, a: ParsedAnchor, around: Sequence
 
 
 def relation_for(a: ParsedAnchor, rng: random.Random) -> str:
-    """The relation to check; viewpoint relations (behind, in front of, facing) have two readings
-    (next to / near) and the seed picks one."""
+    """The relation to check; viewpoint relations (behind, in front of) have two readings (next
+    to / near) and the seed picks one. A thing facing or overlooking X looks onto it across some
+    space (a street, a slope: "the lookout overlooking the rock" 30 m off it): near, never
+    touching (the seed's pick is still drawn, so each Reasoner's later draws stay its own)."""
     if a.relation in ("behind", "in_front_of", "facing"):
-        return rng.choice(("next_to", "near"))
+        pick = rng.choice(("next_to", "near"))
+        return "near" if a.relation == "facing" else pick
     if a.relation in ("under", "on", "at"):
         return "near"
     # Neighbour relations of the reading's vocabulary (records.RELATIONS) without a check of
