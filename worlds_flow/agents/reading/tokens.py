@@ -10,6 +10,7 @@ import re
 import unicodedata
 from dataclasses import dataclass
 
+from worlds_flow.agents.reading.abbreviated_names import unabbreviated
 from worlds_flow.agents.reading.apposed_one import apposed_ones
 from worlds_flow.agents.reading.asides import asides_after
 from worlds_flow.agents.reading.corrections import corrected
@@ -121,6 +122,7 @@ def ascii_digits(text: str) -> str:
 
 def normalise(text: str) -> str:
     text = floors_counted(ascii_digits(text))  # "ground plus two", "G+3": storeys in all
+    text = unabbreviated(text)  # "St.-Anna-Kirche", "Blumenstr.": no sentence ends in a name
     text = flanked(text)  # "with a tennis court either side of it": between two of them
     text = fluent(text)  # a transcribed instruction: its fillers, restarts and call signs go
     # a tasking order: its fields and short forms ("opp. X": no sentence ends at the period)
