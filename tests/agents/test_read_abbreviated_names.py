@@ -41,3 +41,14 @@ def test_a_sentence_still_ends_after_a_shortened_street_at_its_end() -> None:
     i, _p = interpret("The bakery on Lindenstr. It has a red awning.")
     assert i.target_class == "shop" or i.target == "bakery", i
     assert [a.phrase for a in i.anchors] == ["Lindenstraße"], i.anchors
+
+
+@pytest.mark.parametrize(("text", "street"), [
+    ("the only building with a Lindenstraße address", "Lindenstraße"),
+    ("the house with a Rosenallee frontage, four storeys", "Rosenallee"),
+    ("the only seven-storey block with a Bergmann-Str. address", "Bergmann-Straße"),
+])
+def test_a_noun_after_a_street_named_by_its_suffix_is_no_part_of_the_name(
+        text: str, street: str) -> None:
+    # as after "Elm Street" ("an Elm Street address"): the street's name ends at its street word
+    assert street in [ph for ph, _rel in flat_anchors(text)], flat_anchors(text)

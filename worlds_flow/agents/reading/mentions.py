@@ -261,11 +261,12 @@ class Chunker(NameLinks):
                 continue
             if not known(t.low) and t.low not in NAME_PARTS_AFTER and not self.rel_start(j) and \
                     not t.low[:1].isdigit() and not verb_or_adverb(t.low) and \
-                    not route_verb(t.low) and \
-                    not said_of_a_way(t.low) and toks[j - 1].low not in ROAD_HEADS and \
-                    not verb_of_where(toks, i, j):
+                    not route_verb(t.low) and not said_of_a_way(t.low) and \
+                    toks[j - 1].low not in ROAD_HEADS and not is_street_name([toks[j - 1].low]) \
+                    and not verb_of_where(toks, i, j):
                 j += 1  # "Helsingin tuomiokirkko", "West Midlands police custody Suite"
-                continue  # (not "Via Roma counting", "until Elm Road ends", "X head south")
+                continue  # (not "Via Roma counting", "until Elm Road ends", "X head south",
+                # "a Klenzestraße address": a name ends at its street word or suffix)
             if self._name_number(j):
                 j += 1  # "Bentall 4", "Terminal 2": the number is part of the name
                 continue
