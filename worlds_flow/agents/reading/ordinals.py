@@ -75,8 +75,8 @@ def _past_group_words(toks: list[Tok], m: int) -> int:
     """Past up to two lower-case words said of a counted group before its noun ("the five
     parked cars", "the three red houses"): the noun's index, or m where none is there."""
     for k in range(m, min(m + 3, len(toks))):
-        if toks[k].low in V.UNIT_WORDS:
-            return k
+        if toks[k].low in V.UNIT_WORDS or _counted_noun(toks[k]) is not None:
+            return k  # "the five parked cars", "the four greenhouses"
         if toks[k].punct or toks[k].cap or toks[k].low in ("from", "of", "on", "in", "and"):
             break
     return m
@@ -173,8 +173,8 @@ def find_ordinals(toks: list[Tok]) -> list[OrdOcc]:
                     unit = V.UNIT_WORDS[low[m - 1]]
                 elif unit is None:
                     m = _past_group_words(toks, m)
-                    if m < n_t and low[m] in V.UNIT_WORDS:
-                        unit = V.UNIT_WORDS[low[m]]
+                    if m < n_t and (low[m] in V.UNIT_WORDS or _counted_noun(toks[m])):
+                        unit = V.UNIT_WORDS.get(low[m]) or _counted_noun(toks[m])
                         m += 1
             if m + 2 < n_t and low[m] == "from" and low[m + 1] == "the" and low[m + 2] in \
                     V.SIDE_WORDS and not (toks[m + 2].cap and m + 3 < n_t and toks[m + 3].cap):

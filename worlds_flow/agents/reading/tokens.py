@@ -16,6 +16,7 @@ from worlds_flow.agents.reading.corrections import corrected
 from worlds_flow.agents.reading.denied_first import denied_first
 from worlds_flow.agents.reading.discourse import DETERMINERS
 from worlds_flow.agents.reading.either_side import flanked
+from worlds_flow.agents.reading.from_the_end import counted_from_the_end
 from worlds_flow.agents.reading.headings import dashed_labels
 from worlds_flow.agents.reading.learner_grammar import learner_grammar
 from worlds_flow.agents.reading.modifiers import (
@@ -126,6 +127,7 @@ def normalise(text: str) -> str:
     # a tasking order: its fields and short forms ("opp. X": no sentence ends at the period)
     text = order_as_description(trade_words(unstopped(text)))
     text = restated_places(text)  # "On X, the Y walking street, ...": one place named twice
+    text = counted_from_the_end(text)  # "the penultimate van": the 2nd van from the end
     # a bulleted list ("- what: pickup truck\n- where: ..."): each item is a sentence of its own
     t = re.sub(r"^\s*[-\u2022*\u00b7]\s+", "", text)
     t = re.sub(r"(?<![.!?;:])\s*\n\s*[-\u2022*\u00b7]\s+", ". ", t)
