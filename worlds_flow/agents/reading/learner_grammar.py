@@ -7,6 +7,7 @@ from __future__ import annotations
 import re
 
 from worlds_flow.agents.reading.nouns import VEHICLE_NOUNS
+from worlds_flow.perception.lexicon import canonical_colour
 
 # Relation words written with an "of" they do not take ("beside of", "near of")
 _SPARE_OF = re.compile(r"\b(beside|besides|near|behind|nearby|inside|outside|between)\s+of\b",
@@ -26,13 +27,39 @@ _PLACE_WORDS = (r"(?=\s+(?:in|on|at|near|next|beside|behind|by|outside|opposite|
 _VEHICLE_WORD = re.compile(r"\b(?:" + "|".join(VEHICLE_NOUNS) + r")s?\b", re.I)
 
 
+_SHADE = r"(?:(?:light|dark|pale|deep|bright)\s+)?"
+# "Jeep with colour dark green", "a van with the colour white and blue": the colour said after
+# the noun "colour", as "of dark green colour" says it
+_WITH_COLOUR = re.compile(r"\bwith (?:the |a )?colou?r (?:of )?(" + _SHADE + r"([a-z]+)(?: and "
+                          + _SHADE + r"([a-z]+))?)\b", re.I)
+# "..., the colour is white and blue", "colour is grey, it is ...": the thing said before is
+# that colour, as "it is white and blue" says it
+_COLOUR_IS = re.compile(r"(^|[,;]\s*)(?:the |its )?colou?r (?:is|was) (?=" + _SHADE
+                        + r"([a-z]+)\b)", re.I)
+
+
+def colour_said_as_a_noun(t: str) -> str:
+    """A colour said with the noun "colour" in a learner's order ("with colour dark green",
+    "the colour is white and blue"), read as the colour of the thing described."""
+    def _with(m: re.Match[str]) -> str:
+        if canonical_colour(m.group(2).lower()) is None or (
+                m.group(3) and canonical_colour(m.group(3).lower()) is None):
+            return m.group(0)
+        return f"of {m.group(1)} colour"
+
+    def _is(m: re.Match[str]) -> str:
+        return m.group(0) if canonical_colour(m.group(2).lower()) is None else m.group(1) + "it is "
+    return _COLOUR_IS.sub(_is, _WITH_COLOUR.sub(_with, t))
+
+
 def learner_grammar(t: str) -> str:
     """The common slips of English written as a second language, read as meant: a spare "of"
     ("beside of the shop", "between of A and B"), a preposition put for another ("in the left
     of", "next of", "faced to"), "in front" with no "of" before its object ("in front the
-    hospital"), and the bare verb "park" after "is" once a vehicle was named ("the car ..., it is
-    park in front of X": it is parked there)."""
-    t = _SPARE_OF.sub(r"\1", t)
+    hospital"), a colour said with the noun "colour" ("with colour dark green"), and the bare
+    verb "park" after "is" once a vehicle was named ("the car ..., it is park in front of X":
+    it is parked there)."""
+    t = colour_said_as_a_noun(_SPARE_OF.sub(r"\1", t))
     for said, meant in _FOR_PREPOSITION:
         t = said.sub(meant, t)
     # "on the street side of Broadway": along that road (its kerb), no second street
