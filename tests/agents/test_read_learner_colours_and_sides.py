@@ -29,3 +29,40 @@ def test_a_colour_of_a_part_stays_the_parts() -> None:
     """"with colour of the walls": no colour word follows, nothing is read."""
     p = parse_instruction("The house with colour of the walls like the church, near the school")
     assert "colour" not in p.attributes, p.attributes
+
+
+@pytest.mark.parametrize(("text", "anchors"), [
+    ("House of 2 floors, on left from it is small playground and on right from it is the Tolsey "
+     "pub", {"small playground": "right_of", "Tolsey pub": "left_of"}),
+    ("Van is standing behind from the Orvell bakery", {"Orvell bakery": "behind"}),
+    ("Bungalow with grey roof, behind from it is big playground, at the end of Orme Lane",
+     {"big playground": "in_front_of", "Orme Lane": "at_end_of"}),
+])
+def test_a_side_said_in_a_learners_order_is_that_side(text: str,
+                                                      anchors: dict[str, str]) -> None:
+    """Before: "on left from it is X" placed X nowhere (X is to the target's left: the target
+    is right of X); "behind from X" read near X."""
+    got = {a.phrase: a.relation for a in parse_instruction(text).anchors}
+    assert got == anchors, got
+
+
+@pytest.mark.parametrize(("text", "phrase", "cls"), [
+    ("Van is standing in front of bakery Morandi on the street Velsk",
+     "Morandi", "shop"),
+    ("Car is parked behind from supermarket Halvik, next to the bins", "Halvik", "shop"),
+    ("The bus is waiting outside library Drennick", "Drennick", "amenity"),
+    ("Basketball court behind from swimming pool Osterlind", "Osterlind", "swimming_pool"),
+])
+def test_a_kind_before_its_name_with_the_article_dropped_is_one_place(text: str, phrase: str,
+                                                                      cls: str) -> None:
+    """Before: "bakery Morandi" with no article read as two anchors, "bakery" and "Morandi"."""
+    got = [(a.phrase, a.head_class) for a in parse_instruction(text).anchors]
+    assert got[0] == (phrase, cls), got
+    assert not any(p.lower() in ("bakery", "supermarket", "library") for p, _c in got), got
+
+
+def test_more_near_of_one_of_two_is_the_closest() -> None:
+    """Before: "this one is more near of the river" (of two courts) gave no superlative."""
+    p = parse_instruction("Football pitch behind the school, there are two pitches and this one is "
+                          "more near of the canal")
+    assert p.superlative is not None and p.superlative[0] == "closest_to", p.superlative

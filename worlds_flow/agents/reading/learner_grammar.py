@@ -6,11 +6,14 @@ from __future__ import annotations
 
 import re
 
+from worlds_flow.agents.reading import vocab as V
 from worlds_flow.agents.reading.nouns import VEHICLE_NOUNS
+from worlds_flow.agents.reading.words import object_word
 from worlds_flow.perception.lexicon import canonical_colour
 
 # Relation words written with an "of" they do not take ("beside of", "near of")
-_SPARE_OF = re.compile(r"\b(beside|besides|near|behind|nearby|inside|outside|between)\s+of\b",
+_SPARE_OF = re.compile(r"\b(beside|besides|near|nearer|closer|behind|nearby|inside|outside|"
+                       r"between)\s+of\b",
                        re.I)
 # Prepositions a learner puts for the English ones: "in the left of X" (to the left of), "next
 # of X" (next to), "faced to X" (facing)
@@ -52,6 +55,32 @@ def colour_said_as_a_noun(t: str) -> str:
     return _COLOUR_IS.sub(_is, _WITH_COLOUR.sub(_with, t))
 
 
+# "on left from it is a park": the side of it a thing is on, "to the left of it"
+_SIDE_FROM_IT = re.compile(r"\b(?:on|at|to|in) (?:the )?(left|right)(?: side)? from (it|them)\b",
+                           re.I)
+# "behind from X", "in front from X": a "from" the relation does not take
+_SPARE_FROM = re.compile(r"\b(behind|in front|next|close|near|nearer|closer) from\b", re.I)
+# A relation word a place follows ("in front of hotel X"): the article a learner leaves out
+_BEFORE_A_PLACE = re.compile(r"\b(in front of|behind|near|next to|beside|opposite|outside|"
+                             r"close to|at|by|from) ([a-z]+(?: [a-z]+)?) (?=[A-Z][a-z])")
+
+
+def _the_kind_before_its_name(m: re.Match[str]) -> str:
+    """"in front of hotel Vyshgorod", "behind sport hall X": "the hotel Vyshgorod", a kind (an
+    object noun, with a word before it) said before its name, as "the hotel X" is read (one
+    place, not "hotel" and "X")."""
+    words = m.group(2).split()
+    if object_word(words[-1]) is None or any(
+            w in V.DETERMINERS or w in _NOT_A_KINDS_WORD for w in words[:-1]):
+        return m.group(0)
+    return f"{m.group(1)} the {m.group(2)} "
+
+
+# Words that say no kind before a noun ("near it ...", "at least ...", "from there ...")
+_NOT_A_KINDS_WORD = {"it", "them", "there", "here", "and", "or", "of", "to", "in", "on", "is",
+                     "are", "least", "most", "about", "around", "where", "which", "what"}
+
+
 def learner_grammar(t: str) -> str:
     """The common slips of English written as a second language, read as meant: a spare "of"
     ("beside of the shop", "between of A and B"), a preposition put for another ("in the left
@@ -60,6 +89,11 @@ def learner_grammar(t: str) -> str:
     verb "park" after "is" once a vehicle was named ("the car ..., it is park in front of X":
     it is parked there)."""
     t = colour_said_as_a_noun(_SPARE_OF.sub(r"\1", t))
+    t = _SPARE_FROM.sub(r"\1", _SIDE_FROM_IT.sub(r"to the \1 of \2", t))
+    t = _BEFORE_A_PLACE.sub(_the_kind_before_its_name, t)
+    # "this one is more near of the river": the comparative of "near" said with "more"
+    t = re.sub(r"\bmore (near|close)(?: (?:of|to)\b)?", lambda m: {"near": "nearer", "close":
+               "closer"}[m.group(1).lower()] + " to", t, flags=re.I)
     for said, meant in _FOR_PREPOSITION:
         t = said.sub(meant, t)
     # "on the street side of Broadway": along that road (its kerb), no second street
