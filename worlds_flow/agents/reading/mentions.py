@@ -29,6 +29,7 @@ from worlds_flow.agents.reading.generics import (
     span_text,
 )
 from worlds_flow.agents.reading.headings import field_label_end
+from worlds_flow.agents.reading.name_ends import body_word, verb_of_where
 from worlds_flow.agents.reading.name_heads import NAME_HEADS, ROAD_HEADS
 from worlds_flow.agents.reading.name_links import (
     CONNECTORS,
@@ -38,7 +39,6 @@ from worlds_flow.agents.reading.name_links import (
     NameLinks,
 )
 from worlds_flow.agents.reading.nouns import (
-    CAR_BODIES,
     CAR_MODELS,
     MODEL_SAID_AFTER,
     NAME_PARTS_AFTER,
@@ -54,7 +54,7 @@ from worlds_flow.agents.reading.streets import (
     leading_head,
     numbered_street_end,
 )
-from worlds_flow.agents.reading.tokens import COMPASS, Tok
+from worlds_flow.agents.reading.tokens import COMPASS
 from worlds_flow.agents.reading.words import (
     KIND_OF,
     colour_of,
@@ -82,13 +82,6 @@ _AREA_HEADS = {"park", "plaza", "grass"}
 _CAP_PART_BREAK = {"side", "edge", "corner", "front", "back", "part", "section", "entrance",
                    "top", "bottom", "middle", "half"}
 _PART_DETERMINERS = {"the", "its", "their", "this", "that", "a", "an"}
-
-
-def _body_word(toks: list[Tok], k: int) -> bool:
-    """A car's lower-case body word ending a make's name ("Volvo estate"), no place's noun
-    after it ("the Volvo estate car park")."""
-    return toks[k].low in CAR_BODIES and not (
-        k + 1 < len(toks) and object_word(toks[k + 1].low) is not None)
 
 
 # Institutions named for whom or what they serve: "School for Girls", "Hospital for Sick
@@ -285,7 +278,7 @@ class Chunker(NameLinks):
                     toks[i - 2].low in MODEL_SAID_AFTER)):
             make = j - 1  # "a green Mini", "Silver Corsa": a model after a colour is a car
         if make is not None and all(is_modifier_word(w) for w in words[:make - i]) and all(
-                toks[k].cap or k == j - 1 > make and _body_word(toks, k) for k in range(make, j)):
+                toks[k].cap or k == j - 1 > make and body_word(toks, k) for k in range(make, j)):
             # "Grey Honda Civic", "a red Ford": a car named by its make (and model); "a grey
             # Volvo estate": and its body ("estate" is no housing estate's name after a make)
             a = i
@@ -480,14 +473,3 @@ class Chunker(NameLinks):
             out.append(m)
             i = max(m.end, i + 1)
         return out
-
-
-def verb_of_where(toks: list[Tok], i: int, j: int) -> bool:
-    """"where Elmsilta lands on the east side", "where the Elm Tunnel surfaces": after
-    "where", the name a clause opens with is its subject, so a lower-case -s word after it is
-    the clause's verb, never a word of the name (which ends before it); the verbs of a way's
-    end (`said_of_a_way`) are only some of them."""
-    w = toks[j].low
-    start = i - (i > 0 and toks[i - 1].low == "the")
-    return start > 0 and toks[start - 1].low == "where" and not toks[j].cap and len(w) > 3 and \
-        w.endswith("s") and not w.endswith(("'s", "ss", "us"))

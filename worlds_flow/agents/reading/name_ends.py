@@ -1,0 +1,27 @@
+"""Where a capitalised name's run of words ends: a car's body word after its make ("Volvo
+estate"), a verb after "where" ("where Elmsilta lands"). Apart from `mentions` because these are
+tests on single words at a name's end, not the chunking of a sentence into mentions."""
+
+from __future__ import annotations
+
+from worlds_flow.agents.reading.nouns import CAR_BODIES
+from worlds_flow.agents.reading.tokens import Tok
+from worlds_flow.agents.reading.words import object_word
+
+
+def body_word(toks: list[Tok], k: int) -> bool:
+    """A car's lower-case body word ending a make's name ("Volvo estate"), no place's noun
+    after it ("the Volvo estate car park")."""
+    return toks[k].low in CAR_BODIES and not (
+        k + 1 < len(toks) and object_word(toks[k + 1].low) is not None)
+
+
+def verb_of_where(toks: list[Tok], i: int, j: int) -> bool:
+    """"where Elmsilta lands on the east side", "where the Elm Tunnel surfaces": after
+    "where", the name a clause opens with is its subject, so a lower-case -s word after it is
+    the clause's verb, never a word of the name (which ends before it); the verbs of a way's
+    end (`said_of_a_way`) are only some of them."""
+    w = toks[j].low
+    start = i - (i > 0 and toks[i - 1].low == "the")
+    return start > 0 and toks[start - 1].low == "where" and not toks[j].cap and len(w) > 3 and \
+        w.endswith("s") and not w.endswith(("'s", "ss", "us"))
