@@ -66,3 +66,14 @@ def test_more_near_of_one_of_two_is_the_closest() -> None:
     p = parse_instruction("Football pitch behind the school, there are two pitches and this one is "
                           "more near of the canal")
     assert p.superlative is not None and p.superlative[0] == "closest_to", p.superlative
+
+
+@pytest.mark.parametrize(("text", "phrase", "cls"), [
+    ("The blue van outside Mirtoft post office, near the bank", "Mirtoft post office", "amenity"),
+    ("The grey car parked near Orbey post office on Tull Street", "Orbey post office",
+     "amenity"),
+])
+def test_a_lower_case_compound_after_a_name_is_its_head(text: str, phrase: str, cls: str) -> None:
+    """Before: the name was cut inside the compound ("Mirtoft post"), its class lost."""
+    got = [(a.phrase, a.head_class) for a in parse_instruction(text).anchors]
+    assert got[0] == (phrase, cls), got

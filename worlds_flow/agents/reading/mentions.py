@@ -29,7 +29,7 @@ from worlds_flow.agents.reading.generics import (
     span_text,
 )
 from worlds_flow.agents.reading.headings import field_label_end
-from worlds_flow.agents.reading.name_ends import body_word, verb_of_where
+from worlds_flow.agents.reading.name_ends import body_word, compound_head_end, verb_of_where
 from worlds_flow.agents.reading.name_heads import NAME_HEADS, ROAD_HEADS
 from worlds_flow.agents.reading.name_links import (
     CONNECTORS,
@@ -257,7 +257,8 @@ class Chunker(NameLinks):
                     not route_verb(t.low) and \
                     not said_of_a_way(t.low) and toks[j - 1].low not in ROAD_HEADS and \
                     not verb_of_where(toks, i, j):
-                j += 1  # "Helsingin tuomiokirkko", "West Midlands police custody Suite"
+                j = compound_head_end(toks, j)  # "Helsingin tuomiokirkko", "West Midlands
+                # police custody Suite"; "Zell post office" (no "Zell post" and an office)
                 continue  # (not "Via Roma counting", "until Elm Road ends", "X head south")
             if self._name_number(j):
                 j += 1  # "Bentall 4", "Terminal 2": the number is part of the name

@@ -1,9 +1,11 @@
 """Where a capitalised name's run of words ends: a car's body word after its make ("Volvo
-estate"), a verb after "where" ("where Elmsilta lands"). Apart from `mentions` because these are
+estate"), a verb after "where" ("where Elmsilta lands"), a lower-case compound head ("Zell post
+office"). Apart from `mentions` because these are
 tests on single words at a name's end, not the chunking of a sentence into mentions."""
 
 from __future__ import annotations
 
+from worlds_flow.agents.reading import vocab as V
 from worlds_flow.agents.reading.nouns import CAR_BODIES
 from worlds_flow.agents.reading.tokens import Tok
 from worlds_flow.agents.reading.words import object_word
@@ -25,3 +27,11 @@ def verb_of_where(toks: list[Tok], i: int, j: int) -> bool:
     start = i - (i > 0 and toks[i - 1].low == "the")
     return start > 0 and toks[start - 1].low == "where" and not toks[j].cap and len(w) > 3 and \
         w.endswith("s") and not w.endswith(("'s", "ss", "us"))
+
+
+def compound_head_end(toks: list[Tok], k: int) -> int:
+    """The index past a name's lower-case word at k: past the word after it too where the two
+    are one compound noun ("Zell post office": not "Zell post" and an office after it)."""
+    if k + 1 < len(toks) and not toks[k + 1].cap and (toks[k].low, toks[k + 1].low) in V.COMPOUNDS:
+        return k + 2
+    return k + 1
