@@ -77,3 +77,10 @@ def test_a_lower_case_compound_after_a_name_is_its_head(text: str, phrase: str, 
     """Before: the name was cut inside the compound ("Mirtoft post"), its class lost."""
     got = [(a.phrase, a.head_class) for a in parse_instruction(text).anchors]
     assert got[0] == (phrase, cls), got
+
+
+def test_the_closer_of_the_two_keeps_its_of() -> None:
+    """"the closer of the two to X" is English: its "of" names the group picked from."""
+    p = parse_instruction("Two benches by the pond; go to the one between the oak and the yew, "
+                          "the closer of the two to the oak")
+    assert p.superlative is not None and p.superlative[0] == "closest_to", p.superlative

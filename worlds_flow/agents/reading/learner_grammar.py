@@ -12,8 +12,7 @@ from worlds_flow.agents.reading.words import object_word
 from worlds_flow.perception.lexicon import canonical_colour
 
 # Relation words written with an "of" they do not take ("beside of", "near of")
-_SPARE_OF = re.compile(r"\b(beside|besides|near|nearer|closer|behind|nearby|inside|outside|"
-                       r"between)\s+of\b",
+_SPARE_OF = re.compile(r"\b(beside|besides|near|behind|nearby|inside|outside|between)\s+of\b",
                        re.I)
 # Prepositions a learner puts for the English ones: "in the left of X" (to the left of), "next
 # of X" (next to), "faced to X" (facing)
