@@ -39,3 +39,8 @@ def test_a_count_back_from_the_end_is_an_ordinal_from_the_end(text: str, n: int,
 def test_last_week_is_no_count() -> None:
     """"the one I saw last week": a time, not a place in a row."""
     assert _ordinals("the blue car outside the bank, the one before last week's market") == []
+
+
+def test_next_to_the_last_one_is_a_place_beside_it() -> None:
+    """"next to the last house on X": beside that house, no count back from the end."""
+    assert _ordinals("the red car parked next to the last house on Dunlin Street") == []

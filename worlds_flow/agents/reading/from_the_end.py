@@ -14,9 +14,10 @@ from worlds_flow.agents.reading.words import object_word
 
 _ORDINAL = r"(?:" + "|".join(V.ORDINAL_WORDS) + r"|\d+(?:st|nd|rd|th))"
 # "second-to-last", "next to last", "third from last", "penultimate"; "last but one / two";
-# "the one before (the) last"
+# "the one before (the) last" ("next to the last house" is a place beside it, no count)
 _FROM_LAST = re.compile(
-    r"\b(?:(?P<ord>" + _ORDINAL + r"|next)[\s-]+(?:to|from)[\s-]+(?:the[\s-]+)?last"
+    r"\b(?:(?P<ord>" + _ORDINAL + r")[\s-]+(?:to|from)[\s-]+(?:the[\s-]+)?last"
+    r"|(?P<next>next)[\s-]+to[\s-]+last"
     r"|(?P<pen>penultimate)"
     r"|last[\s-]+but[\s-]+(?P<but>one|two|three|\d+)"
     r"|(?P<one>one|1)[\s-]+before[\s-]+(?:the[\s-]+)?last)\b(?![\s-]+(?:week|year|time|night)\b)",
@@ -28,14 +29,12 @@ _WORD = re.compile(r"\s+([a-z][a-z-]*)\b")
 
 
 def _count(m: re.Match[str]) -> int:
-    if m.group("pen") or m.group("one"):
+    if m.group("pen") or m.group("one") or m.group("next"):
         return 2
     if m.group("but"):
         w = m.group("but").lower()
         return (int(w) if w.isdigit() else _BUT[w]) + 1
     w = m.group("ord").lower()
-    if w == "next":
-        return 2
     return V.ORDINAL_WORDS.get(w) or int(re.match(r"\d+", w).group(0))  # type: ignore[union-attr]
 
 
