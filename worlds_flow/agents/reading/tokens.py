@@ -17,6 +17,7 @@ from worlds_flow.agents.reading.corrections import corrected
 from worlds_flow.agents.reading.denied_first import denied_first
 from worlds_flow.agents.reading.discourse import DETERMINERS
 from worlds_flow.agents.reading.either_side import flanked
+from worlds_flow.agents.reading.from_the_end import counted_from_the_end
 from worlds_flow.agents.reading.headings import dashed_labels
 from worlds_flow.agents.reading.learner_grammar import learner_grammar
 from worlds_flow.agents.reading.modifiers import (
@@ -28,6 +29,7 @@ from worlds_flow.agents.reading.modifiers import (
     SUPERLATIVE_WORDS,
 )
 from worlds_flow.agents.reading.name_heads import ROAD_HEADS
+from worlds_flow.agents.reading.pairs_told_apart import meant_member_first
 from worlds_flow.agents.reading.part_nouns import capitalised_side_part
 from worlds_flow.agents.reading.part_wholes import roofs_as_wholes
 from worlds_flow.agents.reading.restated import restated_places
@@ -130,6 +132,7 @@ def normalise(text: str) -> str:
     # a tasking order: its fields and short forms ("opp. X": no sentence ends at the period)
     text = order_as_description(trade_words(unstopped(text)))
     text = restated_places(text)  # "On X, the Y walking street, ...": one place named twice
+    text = counted_from_the_end(text)  # "the penultimate van": the 2nd van from the end
     # a bulleted list ("- what: pickup truck\n- where: ..."): each item is a sentence of its own
     t = re.sub(r"^\s*[-\u2022*\u00b7]\s+", "", text)
     t = re.sub(r"(?<![.!?;:])\s*\n\s*[-\u2022*\u00b7]\s+", ". ", t)
@@ -253,6 +256,7 @@ def normalise(text: str) -> str:
     # a side corrected mid-sentence ("on the left - no, sorry, the right - of the path", "north,
     # I mean south, of X"): only the corrected side is meant
     t = _CORRECTED_SIDE.sub(lambda m: m.group(2) + (" " if m.group(3) else ""), t)
+    t = meant_member_first(t)  # "A red car and a blue car ..., I mean the blue one"
     t = corrected(t)  # "the white car ..., no wait, the grey one": the grey car is meant
     t = denied_first(t)  # "It isn't X I want -- it's the Y inside it": the Y inside X
     t = roofs_as_wholes(t)  # "the flat roof of the garage": the garage with its flat roof
