@@ -44,6 +44,7 @@ from worlds_flow.agents.reading.held_places import holding_verb_after, placing_t
 from worlds_flow.agents.reading.locality import locality_after
 from worlds_flow.agents.reading.measures import read_area
 from worlds_flow.agents.reading.ordinals import GROUP_UNITS
+from worlds_flow.agents.reading.owners import owned_by_a_whole
 from worlds_flow.agents.reading.paving import GROUND_CLASSES, surface_of
 from worlds_flow.agents.reading.picks import (
     compared_with_one,
@@ -355,7 +356,7 @@ def parse_instruction(text: str) -> Parse:
             if named is not None and named.phrase == first.phrase:
                 first = named
             found.insert(0, Found(first, norm_relation("inside", first, t) if inside else "near"))
-    found = both_named(dedupe(found, vehicle))
+    found = both_named(dedupe(owned_by_a_whole(st, t, found), vehicle))
     p.anchors = [_parsed(f.mention, f.relation, f.second,
                          anchor_reach(st.sentences, f.mention, f.relation)) for f in found]
     p.context = list(dict.fromkeys(st.context))[:6]

@@ -14,6 +14,7 @@ from worlds_flow.agents.reading.name_heads import (
     SQUARE_PREFIXES,
     STREET_PREFIXES,
 )
+from worlds_flow.agents.reading.owners import possessor
 from worlds_flow.agents.reading.words import known, object_word
 from worlds_flow.sws.model import WorldObject
 from worlds_flow.sws.names import field_weight, normalize_name, trigrams
@@ -214,7 +215,15 @@ def name_match(sws: StructuredWorldState, phrase: str,
                     hits.append((o, sc.score or 0.0))
                 elif (sc.score or 0.0) > hits[k][1]:
                     hits[k] = (o, sc.score or 0.0)  # the better of its two matches
-    for tier in ({full}, forms - {full}, numbered(forms, hits), swapped(forms, hits), bare):
+    # "the Abbey's": the owner a possessive names, exactly, when no name carries the 's
+    owner = possessor(phrase.strip())
+    owned = phrase_forms(owner) if owner is not None else set()
+    if owned:
+        seen = {o.id for o, _s in hits}
+        hits += [(o, sc.score or 0.0) for o, sc in find_objects(sws, name=owner, limit=20)
+                 if o.id not in seen]
+    for tier in ({full}, forms - {full}, numbered(forms, hits), swapped(forms, hits), bare,
+                 owned):
         exact = [(o, 1.0) for o, _s in hits if any(n in tier for n, _w in own_names(o))]
         if exact:
             return exact

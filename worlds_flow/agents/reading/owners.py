@@ -1,0 +1,67 @@
+"""A whole said as the owner of the target: "the biggest pond of Fernhill Park" (a pick among
+the whole's parts), "the Abbey's three ponds" (a possessive). The target is one of the whole's
+parts, so it lies inside the whole; found without a relation word, the whole was read as a
+place the target is only near (a look-alike just outside it won the pick), and a possessive
+owner opening the description as the target's own name. Apart from `anchors` so the rule reads
+the finished anchors of the target's sentence."""
+
+from __future__ import annotations
+
+from dataclasses import replace
+
+from worlds_flow.agents.reading import vocab as V
+from worlds_flow.agents.reading.generics import Mention
+from worlds_flow.agents.reading.sentence import Found, SentenceParse, Structure
+
+POSSESSIVE_ENDS = ("'s", "\u2019s")
+# Targets whose "of" names what they show or whom they honour ("the statue of Queen Anne", "the
+# church of St Mary"), not a whole they are part of
+_DEPICTING = {"statue", "bust", "memorial", "monument", "sculpture", "plaque", "mural",
+              "portrait", "church", "chapel", "cathedral", "abbey", "temple", "shrine"}
+
+
+def possessor(phrase: str) -> str | None:
+    """The owner a possessive phrase names ("the Abbey's": "the Abbey"), else None."""
+    for end in POSSESSIVE_ENDS:
+        if phrase.endswith(end) and len(phrase) > len(end):
+            return phrase[:-len(end)]
+    return None
+
+
+def _owns_by_possessive(m: Mention, t: Mention) -> bool:
+    """"The Abbey's three ponds": the owner stands right before the target's noun phrase."""
+    return possessor(m.phrase) is not None and m.end == t.start
+
+
+def _owns_the_pick(sp: SentenceParse, m: Mention, t: Mention) -> bool:
+    """"the largest courtyard of the Residenz": a superlative pick whose "of" names a whole, the
+    set the pick runs over (a bare "the X of Y" may name a likeness or a dedication)."""
+    toks = sp.toks
+    at = t.end
+    if at >= len(toks) or toks[at].low != "of":
+        return False
+    at += 1
+    if at < len(toks) and toks[at].low == "the":
+        at += 1
+    return m.start == at and any(w in V.SUPERLATIVE_WORDS for w in t.mods)
+
+
+def owned_by_a_whole(st: Structure, t: Mention | None, found: list[Found]) -> list[Found]:
+    """The anchors with a whole owning the target placed as holding it ("inside"); a possessive
+    owner read as the target's own name is that name no longer (the structure's
+    ``target_name`` is cleared)."""
+    if t is None or t.vehicle or t.cls == "parking" or t.head in _DEPICTING or not st.sentences:
+        return found
+    sp = st.sentences[st.target_sent]
+    if not any(m is t for m in sp.mentions):
+        return found
+    out: list[Found] = []
+    for f in found:
+        m = f.mention
+        if f.relation == "near" and m.named and any(x is m for x in sp.mentions) and (
+                _owns_by_possessive(m, t) or _owns_the_pick(sp, m, t)):
+            f = replace(f, relation="inside", weak=False)
+            if st.target_name is m:
+                st.target_name = None
+        out.append(f)
+    return out
