@@ -18,6 +18,9 @@ COMPOUNDS: dict[tuple[str, ...], tuple[str, str | None]] = {
     ("underground", "parking"): ("parking", "underground"),
     # a pub's or an inn's garden: the map's amenity=biergarten (`grounding.pools` finds it so)
     ("beer", "garden"): ("park", "biergarten"),
+    # a lawn the words call a park's ("the park lawns") is the park's own green, which maps
+    # draw as its leisure=park pieces (`KIN_CLASSES`: people call a park a lawn)
+    ("park", "lawn"): ("park", None), ("park", "lawns"): ("park", None),
     ("housing", "complex"): ("building", "apartments"),
     ("apartment", "complex"): ("building", "apartments"),
     ("apartment", "building"): ("building", "apartments"),

@@ -39,12 +39,13 @@ _SCALED = re.compile(rf"(?P<count>a\s+few|{'|'.join(sorted(_WORD_NUMBERS, key=le
                      rf"\s+(?P<scale>{'|'.join(_SCALES)})", re.IGNORECASE)
 _NUMBER = _SCALED.pattern.replace("?P<count>", "?:").replace("?P<scale>", "?:") + \
     r"|\d[\d,]*(?:\.\d+)?|half\s+an?|" + "|".join(sorted(_WORD_NUMBERS, key=len, reverse=True))
-# A part of one unit said in words ("three quarters of a hectare", "a third of an acre"): its
-# count and the part of the unit each is; matched before the "a" of the unit alone
+# A part of one unit said in words ("three quarters of a hectare", "a third of an acre", or
+# straight before the unit, "a quarter hectare"): its count and the part of the unit each is;
+# matched before the "a" of the unit alone
 _PARTS = {"half": 2, "halves": 2, "third": 3, "thirds": 3, "quarter": 4, "quarters": 4,
           "fifth": 5, "fifths": 5}
 _PART_COUNTS = {"a": 1, "one": 1, "two": 2, "three": 3, "four": 4}
-_PART_OF_A_UNIT = (rf"(?:{'|'.join(_PART_COUNTS)})\s+(?:{'|'.join(_PARTS)})\s+of\s+an?")
+_PART_OF_A_UNIT = (rf"(?:{'|'.join(_PART_COUNTS)})\s+(?:{'|'.join(_PARTS)})(?:\s+of\s+an?)?")
 _NUMBER = _PART_OF_A_UNIT + "|" + _NUMBER
 # Words that keep a bound close to its figure ("not much over 100 m2", "just under a hectare")
 _CLOSE = r"not\s+much|just|only\s+just|a\s+little|a\s+bit|slightly"
@@ -103,10 +104,10 @@ def _number(text: str) -> float | None:
 
 
 def part_of_a_unit(text: str) -> float | None:
-    """The share of one unit "three quarters of a" (0.75), "a third of an" says; None for
-    other words."""
+    """The share of one unit "three quarters of a" (0.75), "a third of an" or "a quarter" (before
+    its unit) says; None for other words."""
     words = text.lower().split()
-    if len(words) != 4 or words[0] not in _PART_COUNTS or words[1] not in _PARTS:
+    if len(words) not in (2, 4) or words[0] not in _PART_COUNTS or words[1] not in _PARTS:
         return None
     return _PART_COUNTS[words[0]] / _PARTS[words[1]]
 
