@@ -1,8 +1,9 @@
 """A whole said as the owner of the target ("the biggest pond of Fernhill Park", "the Abbey's
-three ponds"): the target is one of the whole's parts, so it lies inside the whole, and a
-possessive owner opening the description is no name of the target. Read as a place the target
-is only near (blind munich-unseen-v8 009, 011; issue 11), a look-alike just outside the whole
-won the pick, and "the Abbey's" was matched, by its 's, to a street named after the whole.
+three ponds"). A pick whose "of" names a whole runs over the whole's parts, so the target lies
+inside it: read as a place the target is only near (blind munich-unseen-v8 009; issue 11), a
+look-alike just outside the whole won the pick. A possessive owner is matched by its owner's
+name: "the Abbey's" was matched, by its 's, to a street named after the whole (011), so the
+ponds of the whole farther from that street failed "near" and the pick ran over the rest.
 Invented sentences and an invented map, objects classified by the loader's own rule."""
 
 from __future__ import annotations
@@ -29,16 +30,6 @@ def test_the_picked_part_of_a_named_whole_lies_inside_it() -> None:
     assert _relations("The biggest pond of Fernhill Park, a good acre.") == {
         "Fernhill Park": "inside"}
     assert _relations("The tallest tower of the Old Mint.") == {"Old Mint": "inside"}
-
-
-def test_a_possessive_owner_is_the_whole_not_the_target_name() -> None:
-    text = ("The Abbey's three small ponds sit round the bandstand -- take the one nearest the "
-            "Rose Cafe.")
-    interp, _parse = interpret(text)
-    assert interp.target_class == "water"
-    assert interp.target_name is None
-    rel = {a.phrase: a.relation for a in interp.anchors}
-    assert rel.get("Abbey's") == "inside", rel
 
 
 def test_an_unpicked_of_phrase_and_a_named_dedication_stay_as_they_were() -> None:
@@ -88,5 +79,5 @@ def test_a_possessive_owner_resolves_to_the_whole_named_so() -> None:
     interp, parse = interpret(text)
     g = ground(interp, parse, sws, seed=0, instruction=text)
     owner = next(a for a in g.anchors if a.phrase == "Abbey's")
-    assert list(owner.object_ids) == ["osm:way/1"], g.anchors
+    assert list(owner.object_ids) == ["osm:way/1"], g.anchors  # before: the Abbeystrasse
     assert g.candidates[0].object_id == "osm:way/10", g.candidates

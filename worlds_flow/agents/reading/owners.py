@@ -1,9 +1,11 @@
-"""A whole said as the owner of the target: "the biggest pond of Fernhill Park" (a pick among
-the whole's parts), "the Abbey's three ponds" (a possessive). The target is one of the whole's
-parts, so it lies inside the whole; found without a relation word, the whole was read as a
-place the target is only near (a look-alike just outside it won the pick), and a possessive
-owner opening the description as the target's own name. Apart from `anchors` so the rule reads
-the finished anchors of the target's sentence."""
+"""A whole said as the owner of the target: "the biggest pond of Fernhill Park", a pick among
+the whole's parts. The pick runs over the whole's parts, so the target lies inside the whole;
+found without a relation word, the whole was read as a place the target is only near, and a
+look-alike just outside it won the pick. A possessive owner ("the Abbey's ponds", "Ateneum's
+lawn", "X's offices") says no more than near: a park's pond lies in it, a museum's lawn beside
+it, a firm's offices are its building; only its name is read (`possessor`, for the grounding's
+name match). Apart from `anchors` so the rule reads the finished anchors of the target's
+sentence."""
 
 from __future__ import annotations
 
@@ -28,11 +30,6 @@ def possessor(phrase: str) -> str | None:
     return None
 
 
-def _owns_by_possessive(m: Mention, t: Mention) -> bool:
-    """"The Abbey's three ponds": the owner stands right before the target's noun phrase."""
-    return possessor(m.phrase) is not None and m.end == t.start
-
-
 def _owns_the_pick(sp: SentenceParse, m: Mention, t: Mention) -> bool:
     """"the largest courtyard of the Residenz": a superlative pick whose "of" names a whole, the
     set the pick runs over (a bare "the X of Y" may name a likeness or a dedication)."""
@@ -47,9 +44,8 @@ def _owns_the_pick(sp: SentenceParse, m: Mention, t: Mention) -> bool:
 
 
 def owned_by_a_whole(st: Structure, t: Mention | None, found: list[Found]) -> list[Found]:
-    """The anchors with a whole owning the target placed as holding it ("inside"); a possessive
-    owner read as the target's own name is that name no longer (the structure's
-    ``target_name`` is cleared)."""
+    """The anchors with a whole whose parts a pick runs over placed as holding the target
+    ("inside")."""
     if t is None or t.vehicle or t.cls == "parking" or t.head in _DEPICTING or not st.sentences:
         return found
     sp = st.sentences[st.target_sent]
@@ -59,9 +55,7 @@ def owned_by_a_whole(st: Structure, t: Mention | None, found: list[Found]) -> li
     for f in found:
         m = f.mention
         if f.relation == "near" and m.named and any(x is m for x in sp.mentions) and (
-                _owns_by_possessive(m, t) or _owns_the_pick(sp, m, t)):
+                _owns_the_pick(sp, m, t)):
             f = replace(f, relation="inside", weak=False)
-            if st.target_name is m:
-                st.target_name = None
         out.append(f)
     return out
