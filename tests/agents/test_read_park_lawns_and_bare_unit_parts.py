@@ -33,6 +33,12 @@ def test_a_part_written_before_the_unit_is_that_part_of_it(text: str, sq_m: floa
     assert "quarter" not in rest and "third" not in rest, rest
 
 
+def test_a_part_after_a_whole_count_is_no_part_alone() -> None:
+    """"three and a half hectares" is not half a hectare."""
+    _rest, bounds = read_area("a park of roughly three and a half hectares")
+    assert bounds is None or area_bounds(bounds)[0] > 10000.0, bounds
+
+
 def test_a_park_lawn_is_the_park() -> None:
     """Before: landuse=grass sought."""
     for text in ("The park lawn by the Old Cross.", "Two park lawns beside the Guildhall."):

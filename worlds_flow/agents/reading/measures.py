@@ -45,7 +45,9 @@ _NUMBER = _SCALED.pattern.replace("?P<count>", "?:").replace("?P<scale>", "?:") 
 _PARTS = {"half": 2, "halves": 2, "third": 3, "thirds": 3, "quarter": 4, "quarters": 4,
           "fifth": 5, "fifths": 5}
 _PART_COUNTS = {"a": 1, "one": 1, "two": 2, "three": 3, "four": 4}
-_PART_OF_A_UNIT = (rf"(?:{'|'.join(_PART_COUNTS)})\s+(?:{'|'.join(_PARTS)})(?:\s+of\s+an?)?")
+# ("three and a half hectares" is no half: the part straight before the unit follows no "and")
+_PART_OF_A_UNIT = (rf"(?:{'|'.join(_PART_COUNTS)})\s+(?:{'|'.join(_PARTS)})\s+of\s+an?|"
+                   rf"(?<!\band\s)(?:{'|'.join(_PART_COUNTS)})\s+(?:{'|'.join(_PARTS)})")
 _NUMBER = _PART_OF_A_UNIT + "|" + _NUMBER
 # Words that keep a bound close to its figure ("not much over 100 m2", "just under a hectare")
 _CLOSE = r"not\s+much|just|only\s+just|a\s+little|a\s+bit|slightly"
