@@ -94,7 +94,10 @@ def _superlative_request(interp: Interpretation, members: list[str], grounded: l
         k = sup.anchor if sup.anchor is not None else 0
         ref = (interp.anchors[k].object_ids[:1] if 0 <= k < len(interp.anchors) else ()) or \
             next((a.object_ids[:1] for a in grounded), ())
-        if not ref or not others:
+        # the reference is not a member of the set it ranks (it is its own nearest, 0 m);
+        # a candidate that is the reference itself is an anchor, not asked the superlative
+        others = [i for i in others if i not in ref]
+        if not ref or not others or oid in ref:
             return None
         return geo_tag(sup.kind, [*ref, *others])
     rel = f"{sup.kind}_of"

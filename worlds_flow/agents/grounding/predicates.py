@@ -145,6 +145,9 @@ def apply_superlative(scored: list[tuple[float, WorldObject, str]], interp: Inte
         phrases = [a.phrase for a in interp.anchors]
         want = phrases[k] if 0 <= k < len(phrases) else None
         ref = next((objs[0] for a, objs in grounded if a.phrase == want), grounded[0][1][0])
+        # "the one nearest X" where X is one of the kind sought: X is never its own nearest
+        # (0 m), the set ranked is the others ("not that one itself, the one beside it")
+        members = [m for m in members if m.id != ref.id]
     ranked = superlative_rank(members, sup.kind, ref)
     if not ranked or len(members) < 2 and not alone:
         return scored
