@@ -7,7 +7,8 @@ The request's tag (`geometric_requests`) names the relation; superlatives over a
 
 Relations (all in the local ENU frame, metres):
 - adjacent / next_to: the SWS `adjacent`/`overlaps` relation, or a footprint gap (lines measured
-  from their kerb, `sws.relations.half_width`; a point from POINT_EDGE_M round it) <= ADJACENT_GAP_M;
+  from their kerb, `sws.relations.half_width`; a point from POINT_EDGE_M round it)
+  <= ADJACENT_GAP_M;
 - inside / on_top_of / in_parking_of: >= 50 % of the object's footprint lies in the anchor
   (a point within POINT_EDGE_M outside the outline: UNKNOWN, not FAIL)
   (in_parking_of also passes when the object is a parking area within NEAR_M of the anchor);
