@@ -146,8 +146,11 @@ class SetAgainstReader(ParkingReader):
             return
         if prev is not None and not self.target_ref(prev):
             named = self._copula_name(sp, obj) if prev.kind == "generic" else None
-            rel = self._fronted_street(
-                self._converse(r, self._part_relation(sp, r, obj)), named)
+            part = self._part_relation(sp, r, obj)
+            if part in ("on", "at") and self.s.target is not None and norm_relation(
+                    part, self.s.target, prev) == "inside":
+                part = "inside"  # "the square with the statue on it": on an area is in it
+            rel = self._fronted_street(self._converse(r, part), named)
             x = named or prev
             self._add(Found(x, norm_relation(rel, x, self.s.target)), replace=True)
             used.add(prev.start)
