@@ -42,6 +42,7 @@ from worlds_flow.agents.reading.generics import Mention
 from worlds_flow.agents.reading.held_places import holding_verb_after, placing_the_holder
 from worlds_flow.agents.reading.locality import locality_after
 from worlds_flow.agents.reading.measures import read_area
+from worlds_flow.agents.reading.numbered_steps import unnumbered
 from worlds_flow.agents.reading.ordinals import GROUP_UNITS
 from worlds_flow.agents.reading.owners import owned_by_a_whole
 from worlds_flow.agents.reading.paving import GROUND_CLASSES, surface_of
@@ -203,7 +204,7 @@ def _sought_override(st: Structure) -> Mention | None:
 def parse_instruction(text: str) -> Parse:
     """Rule-based reading of one instruction. Never raises on free text."""
     # "RED BRICK HALL ON THE CORNER OF A AND B": names found as in a lower-case text
-    text, area = read_area(unshouted(text))  # "about 700 square metres": no count, no square
+    text, area = read_area(unnumbered(unshouted(text)))  # "about 700 m2": no count, no square
     norm = normalise(text)
     st = Reader(norm, sentences(tokenise(norm))).read()
     p = Parse()
