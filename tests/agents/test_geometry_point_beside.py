@@ -44,3 +44,14 @@ def test_a_statue_node_60_m_off_is_not_and_outlines_keep_their_gap() -> None:
     sws = _square()
     assert _next_to(sws, "n:far", "w:hotel") is Outcome.FAIL
     assert _next_to(sws, "w:kiosk", "w:hotel") is Outcome.FAIL
+
+
+def test_an_anchor_node_is_not_widened() -> None:
+    """Guard: 'the building beside the X shop' (the shop a node inside its own building): the
+    buildings 11 m from the node do not pass, only the node's point as drawn is measured."""
+    sws = world([
+        mapped("w:shopblock", box(0, 0, 20, 20), {"building": "retail"}),
+        mapped("n:shop", Point(10, 10), {"shop": "bakery", "name": "Padaria Lua"}),
+        mapped("w:other", box(21, 0, 40, 20), {"building": "yes"}),
+    ], "p40-shop-node")
+    assert _next_to(sws, "w:other", "n:shop") is Outcome.FAIL

@@ -7,8 +7,8 @@ The request's tag (`geometric_requests`) names the relation; superlatives over a
 
 Relations (all in the local ENU frame, metres):
 - adjacent / next_to: the SWS `adjacent`/`overlaps` relation, or a footprint gap (lines measured
-  from their kerb, `sws.relations.half_width`; a point from POINT_EDGE_M round it)
-  <= ADJACENT_GAP_M;
+  from their kerb, `sws.relations.half_width`; a point checked against an outline from
+  POINT_EDGE_M round it) <= ADJACENT_GAP_M;
 - inside / on_top_of / in_parking_of: >= 50 % of the object's footprint lies in the anchor
   (a point within POINT_EDGE_M outside the outline: UNKNOWN, not FAIL)
   (in_parking_of also passes when the object is a parking area within NEAR_M of the anchor);
@@ -316,9 +316,11 @@ def check_relation(
     gap = max(0.0, gap - (half_width(obj) + half_width(anchors[0])))
     if relation in ("adjacent", "next_to"):
         limit = ADJACENT_GAP_M if param is None else param
-        if param is None and "Point" in (g.geom_type, a.geom_type):
-            # a node marks a thing the map draws no outline of (a statue on its plinth, a
-            # kiosk), reaching up to POINT_EDGE_M round it, as "inside" allows a point
+        if param is None and g.geom_type == "Point" and a.geom_type != "Point":
+            # the node checked marks a thing the map draws no outline of (a statue on its
+            # plinth), reaching up to POINT_EDGE_M round it, as "inside" allows a point; an
+            # anchor's node (a shop's, in its building) is not widened: the buildings round it
+            # would all pass
             gap = max(0.0, gap - POINT_EDGE_M)
         if sws is not None and param is None and anchors[0].id in (
                 *sws.prior.related(obj.id, "adjacent"), *sws.prior.related(obj.id, "overlaps")):
