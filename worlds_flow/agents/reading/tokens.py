@@ -45,6 +45,7 @@ from worlds_flow.agents.reading.spelling import (
     opens_a_compound,
 )
 from worlds_flow.agents.reading.storeys import floors_counted
+from worlds_flow.agents.reading.street_type_shorts import street_types_in_full
 from worlds_flow.agents.reading.tasking import order_as_description, trade_words
 from worlds_flow.agents.reading.typed_colours import typed_colours
 from worlds_flow.agents.reading.water_banks import banks_of_water
@@ -125,7 +126,8 @@ def ascii_digits(text: str) -> str:
 
 def normalise(text: str) -> str:
     text = floors_counted(ascii_digits(text))  # "ground plus two", "G+3": storeys in all
-    text = unabbreviated(text)  # "St.-Anna-Kirche", "Blumenstr.": no sentence ends in a name
+    # "St.-Anna-Kirche", "Blumenstr.", "R. do X" (Rua): no sentence ends in a name
+    text = street_types_in_full(unabbreviated(text))
     text = banks_of_water(text)  # "the canal bank": the bank of the canal
     text = flanked(text)  # "with a tennis court either side of it": between two of them
     text = fluent(text)  # a transcribed instruction: its fillers, restarts and call signs go
