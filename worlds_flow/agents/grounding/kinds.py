@@ -3,6 +3,7 @@ subtype the words imply (a faith, a still water, a monument) read from its tags.
 
 from __future__ import annotations
 
+from worlds_flow.agents.grounding.tree_names import tree_kind_fact
 from worlds_flow.agents.reading.faiths import RELIGIONS, named_faith, same_faith
 from worlds_flow.agents.reading.nouns import FIELD_SPORTS
 from worlds_flow.agents.reading.streets import compound_head, leading_head
@@ -115,6 +116,8 @@ def subtype_fact(o: WorldObject, sub: str) -> float:
     school), 0.5 when the map leaves it open (building=yes, or a subtype that only restates
     the class: natural=water with no water=* is just "water", any pond or lake; and no use
     tag), else 0.1 (a building=yes that houses a pub is no open match for "the market")."""
+    if o.is_a("tree") and (tree := tree_kind_fact(o, sub)) is not None:
+        return tree  # "the maple": genus=Acer; "the ginkgo": species=ginkgo_biloba
     uses = uses_of(o)
     # a multi-valued tag holds each of its values (sport=bmx;mountain_biking;cycling)
     if sub in {*(o.subtype or "").split(";"), MAP_SPELLINGS.get(o.subtype or ""),

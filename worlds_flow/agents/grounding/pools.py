@@ -21,6 +21,7 @@ from worlds_flow.agents.grounding.kinds import (
     subtype_fact,
 )
 from worlds_flow.agents.grounding.predicates import measured_from, ranked_from
+from worlds_flow.agents.grounding.tree_names import KIND_TAGS
 from worlds_flow.agents.heuristic_interpret import ParsedAnchor
 from worlds_flow.records import Interpretation
 from worlds_flow.sws.model import WorldObject, building_levels
@@ -124,6 +125,16 @@ def target_pool(sws: StructuredWorldState, interp: Interpretation,
                 for hit in nearest(sws, "amenity", o, radius, 4 * cap):
                     if hit.subtype == interp.target_subtype and hit.id not in {
                             x.id for x in objs}:
+                        pool.setdefault(hit.id, hit)
+    if cls == "tree" and interp.target_subtype:
+        # "the ginkgo in X Park": among hundreds of trees the map leaves untagged, those it tags
+        # with the stated kind (species=ginkgo_biloba, genus=Acer) join, however many stand nearer
+        for _a, objs in grounded:
+            for key in KIND_TAGS:
+                turns[0] += 1
+                for hit, _s in find_objects(sws, cls=cls, tags=[key], near=objs[0].id,
+                                            within_m=radius, limit=STREET_POOL):
+                    if subtype_fact(hit, interp.target_subtype) >= 1.0:
                         pool.setdefault(hit.id, hit)
     if len(grounded) >= 2:
         # Objects near every anchor ("on X Street, close to Y") are kept whatever their rank

@@ -67,6 +67,11 @@ def superlative_set(scored: list[tuple[float, WorldObject, str]],
     return filled_group(superlative_members(scored, own, stated), scored, stated, among)
 
 
+def _says_kind(facts: Sequence[tuple[str, float, str]]) -> bool:
+    """The candidate's map confirms the stated kind (its subtype fact is met in full)."""
+    return any(k == "subtype" and v >= 1.0 for k, v, _w in facts)
+
+
 def superlative_members(scored: list[tuple[float, WorldObject, str]],
                         own: frozenset[str] = frozenset(),
                         stated: Mapping[str, Sequence[tuple[str, float, str]]] | None = None,
@@ -86,6 +91,11 @@ def superlative_members(scored: list[tuple[float, WorldObject, str]],
     # of the two asphalt car parks") are the group: one whose surface is unmapped may be
     # asphalt, but ranked beside them it makes "the largest" of a thing the words do not say.
     tagged = [o for o in full if stated is not None and not leaves_tags_open(stated.get(o.id, ()))]
+    # So too the stated kind: of "the five maples along X", the trees the map tags genus=Acer
+    # are the group, not the untagged ones that only may be maples
+    kinded = [o for o in tagged or full if stated is not None and _says_kind(stated.get(o.id, ()))]
+    if kinded:
+        return kinded
     if tagged:
         return tagged
     if full:

@@ -229,7 +229,10 @@ ELLIPTIC_NOUNS = {"multi-storey": ("parking", "multi-storey"),
 # head follows is a tree (`generics`).
 TREE_WORDS = {"oak": "oak", "beech": "beech", "sycamore": "sycamore", "chestnut": "chestnut",
               "birch": "birch", "willow": "willow", "elm": "elm", "poplar": "poplar",
-              "yew": "yew", "pine": "pine", "cedar": "cedar", "maple": "maple"}
+              "yew": "yew", "pine": "pine", "cedar": "cedar", "maple": "maple",
+              "ginkgo": "ginkgo"}
+# and in the plural ("the third of the five maples"), the kind still singular
+TREE_WORDS.update({k + ("es" if k.endswith("ch") else "s"): k for k in list(TREE_WORDS)})
 # Everyday trades people locate by ("facing the bakery", "next to the gym").
 # Capitalised inside a sentence they stay (part of) a name, as before they were known
 # ("next to Corner Bakery").
