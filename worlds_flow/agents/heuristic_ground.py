@@ -72,6 +72,7 @@ from worlds_flow.agents.grounding.predicates import (
     ranked_from,
 )
 from worlds_flow.agents.grounding.sides import nearest_on_the_side
+from worlds_flow.agents.grounding.street_refs import places_else_streets
 from worlds_flow.agents.grounding.unnamed import unnamed_anchors
 from worlds_flow.agents.grounding.yardsticks import area_by_yardstick
 from worlds_flow.agents.heuristic_interpret import Parse, ParsedAnchor
@@ -151,7 +152,7 @@ def ground(
                 if b:
                     objs = sorted(objs, key=lambda o: gap_to(o, b))
         elif objs and any(b.named and b.phrase != a.phrase for b in parse.anchors):
-            objs = [by_the_other_places(sws, a, objs[0], other_places(sws, a, parse, turns),
+            objs = [by_the_other_places(sws, a, objs[0], places_else_streets(sws, a, parse, turns),
                                         radius_m, turns)]
         elif objs and a.phrase != parse.target_name:
             # nothing else named to choose by: a place in a few pieces is every piece
