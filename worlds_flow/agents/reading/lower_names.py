@@ -33,6 +33,8 @@ _CLOSE_ADVERBS = {"to", "by", "together", "enough", "up", "behind", "beside"}
 _TERSE_PLACES = frozenset({"in", "at", "on", "inside"})
 
 # What a lone lower-case name follows: an article, or the last word of a relation phrase
+# The most words of a terse label's name ("parque ponte maria pia, ..."): a place's full name
+_TERSE_NAME_WORDS = 5
 _BEFORE_LONE_NAME = frozenset({"the", "of", "to", "from", "near", "beside", "behind", "inside",
                                "opposite", "outside", "past", "on"})
 
@@ -155,7 +157,8 @@ class LowerNames(GenericPhrases):
         j = i
         between = [t.low for t in toks[max(0, i - 3):i]]  # "between the aldi and lidl" is two
         terse = self._terse_names(i)
-        while j < len(toks) and j - i < 3 and (self._outside_vocabulary(toks[j].low) or (
+        while j < len(toks) and j - i < (_TERSE_NAME_WORDS if terse else 3) and (
+                self._outside_vocabulary(toks[j].low) or (
                 terse and self._own_word(toks[j].low)) or (
                 j == i and toks[i - 1].low == "the" and _name_word(toks[i].low) and
                 not known(toks[i].low) and verb_or_adverb(toks[i].low) and i + 1 < len(toks)
@@ -231,7 +234,12 @@ class LowerNames(GenericPhrases):
         shrine, where laystall street meets clerkenwell road", "fischbrunnen, near
         marienplatz"): a place clause or a relation, whose own names the road heads and
         relation objects tell, so it leaves the label's first item a name."""
-        return self.toks[k].low == "where" or self.rel_start(k)
+        toks = self.toks
+        end = next((x for x in range(k, len(toks)) if toks[x].low in (",", ".")), len(toks))
+        # ("parque x, gaia side, along y": the side of the town or river it is on)
+        side = end - k >= 2 and toks[end - 1].low == "side" and all(
+            self._outside_vocabulary(t.low) for t in toks[k:end - 1])
+        return toks[k].low == "where" or self.rel_start(k) or side
 
     def _terse_item(self, a: int, b: int) -> bool:
         """One comma's item of a terse label: names only ("fischbrunnen"), a name then the
