@@ -217,9 +217,10 @@ def ask(
             # nothing seen from above shows either.
             if sub and subtype_fact(obj, sub) < 1.0 and sub not in USE_SUBTYPES and not (
                     obj.is_a("building") and sub in USE_KINDS) and not loosely_named(sub) \
-                    and interp.target_class != "place_of_worship":
+                    and interp.target_class != "place_of_worship" and not obj.is_a("tree"):
                 # (nor does a lake look unlike a pond from above, nor a park unlike a garden,
-                # nor a synagogue unlike a church: the map's tag says it)
+                # nor a synagogue unlike a church, nor a plane tree unlike a ginkgo: the map's
+                # tag says it, and a look that passes any tree out-ranks the one tagged so)
                 add(oid, f"Is {label} a {sub.replace('_', ' ')}?", None, "visual")
         sup = _superlative_request(interp, members, grounded, oid)
         if sup is not None:
