@@ -37,6 +37,7 @@ from worlds_flow.agents.reading.addresses import (
     target_address,
 )
 from worlds_flow.agents.reading.colours_said_apart import closing_colour
+from worlds_flow.agents.reading.faced_across import faced_across
 from worlds_flow.agents.reading.faiths import faith_in, faith_of
 from worlds_flow.agents.reading.generics import Mention
 from worlds_flow.agents.reading.held_places import holding_verb_after, placing_the_holder
@@ -307,7 +308,7 @@ def parse_instruction(text: str) -> Parse:
             if named is not None and named.phrase == first.phrase:
                 first = named
             found.insert(0, Found(first, norm_relation("inside", first, t) if inside else "near"))
-    found = both_named(dedupe(owned_by_a_whole(st, t, found), vehicle))
+    found = faced_across(both_named(dedupe(owned_by_a_whole(st, t, found), vehicle)), norm)
     p.anchors = [_parsed(f.mention, f.relation, f.second,
                          anchor_reach(st.sentences, f.mention, f.relation)) for f in found]
     p.context = list(dict.fromkeys(st.context))[:6]
