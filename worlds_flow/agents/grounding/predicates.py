@@ -91,9 +91,11 @@ def superlative_members(scored: list[tuple[float, WorldObject, str]],
     # of the two asphalt car parks") are the group: one whose surface is unmapped may be
     # asphalt, but ranked beside them it makes "the largest" of a thing the words do not say.
     tagged = [o for o in full if stated is not None and not leaves_tags_open(stated.get(o.id, ()))]
-    # So too the stated kind: of "the five maples along X", the trees the map tags genus=Acer
-    # are the group, not the untagged ones that only may be maples
-    kinded = [o for o in tagged or full if stated is not None and _says_kind(stated.get(o.id, ()))]
+    # So too a tree's stated kind: of "the five maples along X", the trees the map tags
+    # genus=Acer are the group, not the untagged ones that only may be maples (a building=yes
+    # is as much a house as one tagged building=house: people call any such block a house)
+    kinded = [o for o in tagged or full if o.is_a("tree") and stated is not None
+              and _says_kind(stated.get(o.id, ()))]
     if kinded:
         return kinded
     if tagged:
