@@ -37,3 +37,23 @@ def test_a_list_of_places_is_no_pair() -> None:
     """"near a bank and a school, it's the school I mean" of a place list after the target."""
     p = parse_instruction("The grey car near the bank and the white van, I mean the van")
     assert p.target_class == "vehicle", p.target
+
+
+@pytest.mark.parametrize(("text", "subtype", "anchor", "other"), [
+    # the first member meant: its neighbour, placed by "next to it", is no anchor
+    ("The wooden barn and the garage next to it behind Pellow Farmhouse, I mean the barn, not "
+     "the garage", "barn", "Pellow Farmhouse", "garage"),
+    ("The bench and the tree beside it in Trevose Square, I mean the bench", "bench",
+     "Trevose Square", "tree"),
+    # the second member meant: the first, said before it, is no anchor either
+    ("The chapel and the hall next to it on Mossel Road, it's the hall I mean, not the chapel",
+     None, "Mossel Road", "chapel"),
+])
+def test_the_member_not_meant_is_no_anchor(text: str, subtype: str | None, anchor: str,
+                                           other: str) -> None:
+    """Before: the member not meant, placed beside the one meant, was read as a next_to
+    anchor of the target (its kind differs from the target's, so it was no look-alike)."""
+    p = parse_instruction(text)
+    assert subtype is None or p.target_subtype == subtype, (p.target, p.target_subtype)
+    phrases = [a.phrase for a in p.anchors]
+    assert anchor in phrases and not any(other in x for x in phrases), phrases

@@ -2,9 +2,12 @@
 beside it in front of X, I mean the black one", "A grey pickup and a white minibus outside X,
 it's the minibus I mean, not the pickup". The member meant is the target, with its own colour
 and kind; the other is context beside it. Read as written, the first member said was the
-target. The text is said again with the member meant first and the pick left out, as "The black
-car and the white car beside it in front of X" reads. Apart from `corrections` because nothing
-is taken back: both members are there, one is picked."""
+target. Of cars the text is said again with the member meant first and the pick left out, as
+"The black car and the white car beside it in front of X" reads (a neighbour car is visual
+context). Of other kinds the member not meant, with what places it by the one meant, is said
+after the rest, as "The carport behind X, not the shed next to it" reads: context, not an
+anchor (a shed is no look-alike of a carport, so it read as a next_to anchor). Apart from
+`corrections` because nothing is taken back: both members are there, one is picked."""
 
 from __future__ import annotations
 
@@ -21,6 +24,8 @@ _PICK = re.compile(
     r"\s*[,;]\s*(?P<pre>" + _MARK + r"\s+)?the\s+(?P<word>[a-z-]+)(?:\s+one)?"
     r"(?P<post>\s+(?:I|we)\s+(?:mean|want|need))?(?:\s*,?\s*not\s+the\s+[a-z-]+(?:\s+one)?)?"
     r"\s*(?=[.!?]|$)", re.I)
+# "next to it", "right beside it": what places the second member by the first
+_BY_IT = re.compile(r"\s+(?:[a-z]+\s+){1,3}?it\b(?!')")
 
 
 def _words(member: str) -> tuple[list[str], str]:
@@ -49,14 +54,28 @@ def meant_member_first(text: str) -> str:
             continue
         one = m.group("one")
         (mods1, noun1), (mods2, noun2) = _words(one), _words(two)
-        if object_word(noun1) is None or object_word(noun2) is None:
+        kind1, kind2 = object_word(noun1), object_word(noun2)
+        if kind1 is None or kind2 is None:
             continue
         word = pick.group("word").lower()
         second = (word == noun2 and noun1 != noun2) or (word in mods2 and word not in mods1)
-        if not second:
+        first = (word == noun1 and noun1 != noun2) or (word in mods1 and word not in mods2)
+        if not (first or second):
             continue
+        if kind1[0] == "vehicle" == kind2[0]:  # a neighbour car is context however placed
+            if first:
+                return text[:pick.start()] + text[pick.end():]
+            if one[:1].isupper():
+                one, two = one[:1].lower() + one[1:], two[:1].upper() + two[1:]
+            return text[:m.start()] + two + " and " + one + text[stop:pick.start()] + \
+                text[pick.end():]
+        # the member not meant, with what places it by the one meant ("next to it"), is said
+        # after the rest as ", not the shed next to it", which places nothing
+        near = _BY_IT.match(text, stop, pick.start())
+        by_it = near.group(0) if near else ""
+        rest = text[stop + len(by_it):pick.start()]
+        meant, other = (one, two) if first else (two, one)
         if one[:1].isupper():
-            one, two = one[:1].lower() + one[1:], two[:1].upper() + two[1:]
-        return text[:m.start()] + two + " and " + one + text[stop:pick.start()] + \
-            text[pick.end():]
+            meant, other = meant[:1].upper() + meant[1:], other[:1].lower() + other[1:]
+        return text[:m.start()] + meant + rest + ", not " + other + by_it + text[pick.end():]
     return text
