@@ -48,7 +48,13 @@ _PART_COUNTS = {"a": 1, "one": 1, "two": 2, "three": 3, "four": 4}
 # ("three and a half hectares" is no half: the part straight before the unit follows no "and")
 _PART_OF_A_UNIT = (rf"(?:{'|'.join(_PART_COUNTS)})\s+(?:{'|'.join(_PARTS)})\s+of\s+an?|"
                    rf"(?<!\band\s)(?:{'|'.join(_PART_COUNTS)})\s+(?:{'|'.join(_PARTS)})")
-_NUMBER = _PART_OF_A_UNIT + "|" + _NUMBER
+# A whole number and a part of a unit ("three and a half hectares", "2 and a quarter acres"):
+# the whole and the part, matched before the whole alone
+_WHOLE = r"\d+|" + "|".join(sorted(_WORD_NUMBERS, key=len, reverse=True))
+_AND_A_PART = rf"(?:{'|'.join(_PART_COUNTS)})\s+(?:{'|'.join(_PARTS)})"
+_MIXED = re.compile(rf"(?P<whole>{_WHOLE})\s+and\s+(?P<part>{_AND_A_PART})", re.IGNORECASE)
+_NUMBER = _MIXED.pattern.replace("?P<whole>", "?:").replace("?P<part>", "?:") + "|" + \
+    _PART_OF_A_UNIT + "|" + _NUMBER
 # Words that keep a bound close to its figure ("not much over 100 m2", "just under a hectare")
 _CLOSE = r"not\s+much|just|only\s+just|a\s+little|a\s+bit|slightly"
 # A bound denied ("none over 300 m2", "none of them bigger than", "not over"): the other side
@@ -90,6 +96,9 @@ def scaled_number(text: str) -> float | None:
 
 def _number(text: str) -> float | None:
     t = text.lower().strip()
+    if (mixed := _MIXED.fullmatch(" ".join(t.split()))) is not None:
+        whole, part = _number(mixed.group("whole")), part_of_a_unit(mixed.group("part"))
+        return whole + part if whole is not None and part is not None else None
     part = part_of_a_unit(t)
     if part is not None:
         return part
