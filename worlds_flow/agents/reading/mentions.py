@@ -29,6 +29,7 @@ from worlds_flow.agents.reading.generics import (
     span_text,
 )
 from worlds_flow.agents.reading.headings import field_label_end
+from worlds_flow.agents.reading.linked_names import head_before_link, linked_place_start
 from worlds_flow.agents.reading.name_ends import body_word, compound_head_end, verb_of_where
 from worlds_flow.agents.reading.name_heads import NAME_HEADS, ROAD_HEADS
 from worlds_flow.agents.reading.name_links import (
@@ -219,6 +220,9 @@ class Chunker(NameLinks):
             if t.low in _TITLE_PREPOSITIONS and self._titled_phrase(j):
                 j += 2  # "Pets at Home": a preposition inside a shop's name
                 continue
+            if (place := linked_place_start(toks, j)) is not None:
+                j = place  # "Hotel an der Oper", "Haus am See": one name
+                continue
             if t.low in CONNECTORS and j + 1 < len(toks):
                 nxt = toks[j + 1]
                 after_head = name_head(toks[j - 1].low) is not None
@@ -354,14 +358,16 @@ class Chunker(NameLinks):
         b = site_end(toks, a, b)  # "the Seminário Maior grounds": the seminary's own land
         tail = tuple(t.low for t in toks[max(a, b - 2):b])
         last = toks[b - 1].low
-        if len(tail) == 2 and tail in V.COMPOUNDS:
+        if (linked := head_before_link([t.low for t in toks[a:b]])) is not None:
+            cls, sub = linked[1]  # "Haus am Park": a building, not the park it is by
+        elif len(tail) == 2 and tail in V.COMPOUNDS:
             cls, sub = V.COMPOUNDS[tail]  # "Fenwick Football Ground" is a football ground
         elif name_head(last) is None and (ow := object_word(last)) is not None and \
                 ow[0] != "vehicle" and b - a > 1:
             cls, sub = ow  # "Mill Lane Pool" is a pool, not the lane inside its name
         if cls is None and is_square_name([t.low for t in toks[a:b]]):
             cls = "plaza"  # "Place du Marché", "Piazza Navona": a square, not a street
-        head = toks[b - 1].low
+        head = toks[b - 1].low if linked is None else linked[0]
         if cls is None and (lead := leading_head([t.low for t in toks[a:b]])) is not None:
             cls, sub = lead  # "Jardim do Campo 24 de Agosto": a garden, its head "jardim"
             head = next(t.low for t in toks[a:b] if t.low != "the")
