@@ -30,7 +30,12 @@ from worlds_flow.agents.reading.generics import (
 )
 from worlds_flow.agents.reading.headings import field_label_end
 from worlds_flow.agents.reading.linked_names import head_before_link, linked_place_start
-from worlds_flow.agents.reading.name_ends import body_word, compound_head_end, verb_of_where
+from worlds_flow.agents.reading.name_ends import (
+    body_word,
+    compound_head_end,
+    verb_of_going_on,
+    verb_of_where,
+)
 from worlds_flow.agents.reading.name_heads import NAME_HEADS, ROAD_HEADS
 from worlds_flow.agents.reading.name_links import (
     CONNECTORS,
@@ -251,7 +256,8 @@ class Chunker(NameLinks):
                     j += 2  # "St. Teresa of the Child Jesus", "Our Lady and the English Martyrs"
                     continue  # "Place de la Concorde", "Huis van der Valk"
                 break
-            if name_head(t.low) is not None and not self.rel_start(j):
+            if name_head(t.low) is not None and not self.rel_start(j) and \
+                    not verb_of_going_on(toks, j):
                 # "Holford drive", "One Stop building", "Castle street road"; not a head word
                 # that opens a relation ("Klenzestraße close to Nero": "close" is no Close)
                 j += 1

@@ -8,7 +8,13 @@ from __future__ import annotations
 from worlds_flow.agents.reading import vocab as V
 from worlds_flow.agents.reading.nouns import CAR_BODIES
 from worlds_flow.agents.reading.tokens import Tok
-from worlds_flow.agents.reading.words import object_word
+from worlds_flow.agents.reading.words import object_word, route_verb
+
+# Words of the way gone that follow a verb of going ("walk straight on", "drive north")
+_WAY_GONE = frozenset({"straight", "on", "past", "along", "down", "up", "through", "towards",
+                       "toward", "into", "across", "over", "around", "round", "ahead",
+                       "forward", "forwards", "back", "left", "right", "to", "until", "till",
+                       *V.DIRECTIONS})
 
 
 def body_word(toks: list[Tok], k: int) -> bool:
@@ -27,6 +33,14 @@ def verb_of_where(toks: list[Tok], i: int, j: int) -> bool:
     start = i - (i > 0 and toks[i - 1].low == "the")
     return start > 0 and toks[start - 1].low == "where" and not toks[j].cap and len(w) > 3 and \
         w.endswith("s") and not w.endswith(("'s", "ss", "us"))
+
+
+def verb_of_going_on(toks: list[Tok], j: int) -> bool:
+    """"From the gate of Ashgrove Park walk straight on": a lower-case verb of going after a
+    name, with a word of the way gone after it, is the instruction's verb, not a road head of
+    the name ("Holford drive" ends the sentence or a clause)."""
+    return not toks[j].cap and route_verb(toks[j].low) and j + 1 < len(toks) and \
+        toks[j + 1].low in _WAY_GONE
 
 
 def compound_head_end(toks: list[Tok], k: int) -> int:
