@@ -32,6 +32,7 @@ from worlds_flow.agents.reading.name_heads import ROAD_HEADS
 from worlds_flow.agents.reading.pairs_told_apart import meant_member_first
 from worlds_flow.agents.reading.part_nouns import capitalised_side_part
 from worlds_flow.agents.reading.part_wholes import roofs_as_wholes
+from worlds_flow.agents.reading.picked_restated import picked_restated
 from worlds_flow.agents.reading.restated import restated_places
 from worlds_flow.agents.reading.short_forms import SHORT_FORMS, unstopped
 from worlds_flow.agents.reading.speech import fluent
@@ -258,6 +259,7 @@ def normalise(text: str) -> str:
     t = _CORRECTED_SIDE.sub(lambda m: m.group(2) + (" " if m.group(3) else ""), t)
     t = meant_member_first(t)  # "A red car and a blue car ..., I mean the blue one"
     t = corrected(t)  # "the white car ..., no wait, the grey one": the grey car is meant
+    t = picked_restated(t)  # ", the 4th one on the left is the big oak": the target again
     t = denied_first(t)  # "It isn't X I want -- it's the Y inside it": the Y inside X
     t = roofs_as_wholes(t)  # "the flat roof of the garage": the garage with its flat roof
     # "Building top is flat": seen from above, a building's top is its roof
