@@ -22,7 +22,13 @@ def test_a_verb_of_going_after_a_name_ends_it(text: str, name: str) -> None:
     assert name in phrases, phrases
 
 
-def test_a_lower_case_road_head_still_goes_on_a_name() -> None:
-    """"the car on Holford drive": a street written in lower case stays one name."""
-    phrases = [a.phrase for a in parse_instruction("The red car parked on Holford drive").anchors]
-    assert phrases == ["Holford drive"], phrases
+@pytest.mark.parametrize("text", [
+    "The red car parked on Penrose drive",
+    "A black car by the kerb. There is Penrose drive to the left.",
+    "The white van on Penrose drive on the right",
+])
+def test_a_lower_case_road_head_still_goes_on_a_name(text: str) -> None:
+    """"the car on Penrose drive", "There is Penrose drive to the left": a street written in
+    lower case stays one name."""
+    phrases = [a.phrase for a in parse_instruction(text).anchors]
+    assert "Penrose drive" in phrases, phrases

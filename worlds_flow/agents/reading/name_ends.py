@@ -10,11 +10,11 @@ from worlds_flow.agents.reading.nouns import CAR_BODIES
 from worlds_flow.agents.reading.tokens import Tok
 from worlds_flow.agents.reading.words import object_word, route_verb
 
-# Words of the way gone that follow a verb of going ("walk straight on", "drive north")
-_WAY_GONE = frozenset({"straight", "on", "past", "along", "down", "up", "through", "towards",
-                       "toward", "into", "across", "over", "around", "round", "ahead",
-                       "forward", "forwards", "back", "left", "right", "to", "until", "till",
-                       *V.DIRECTIONS})
+# Words of the way gone that follow a verb of going ("walk straight on", "drive north"); not
+# "to", "on" or a side, which follow a street's head too ("There is Holford drive to the left")
+_WAY_GONE = frozenset({"straight", "past", "along", "down", "up", "through", "towards",
+                       "toward", "into", "across", "ahead", "forward", "forwards", "until",
+                       "till", *V.DIRECTIONS})
 
 
 def body_word(toks: list[Tok], k: int) -> bool:
@@ -39,8 +39,10 @@ def verb_of_going_on(toks: list[Tok], j: int) -> bool:
     """"From the gate of Ashgrove Park walk straight on": a lower-case verb of going after a
     name, with a word of the way gone after it, is the instruction's verb, not a road head of
     the name ("Holford drive" ends the sentence or a clause)."""
-    return not toks[j].cap and route_verb(toks[j].low) and j + 1 < len(toks) and \
-        toks[j + 1].low in _WAY_GONE
+    nxt = toks[j + 1].low if j + 1 < len(toks) else ""
+    after = toks[j + 2].low if j + 2 < len(toks) else ""
+    return not toks[j].cap and route_verb(toks[j].low) and (
+        nxt in _WAY_GONE or nxt == "on" and after in _WAY_GONE)  # "walk on past the X"
 
 
 def compound_head_end(toks: list[Tok], k: int) -> int:
