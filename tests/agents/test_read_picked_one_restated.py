@@ -33,3 +33,14 @@ def test_a_pick_that_is_another_kind_stays_a_place() -> None:
     r, _p = interpret("The red car outside the houses on Mill Row, the third house on the left "
                       "is the bakery")
     assert r.target_class == "vehicle", r.target
+
+
+@pytest.mark.parametrize("text", [
+    "There are trees either side of the footpath, the 2nd one on the left. It is the big oak",
+    "There are benches both sides of the footpath, the 3rd one on the right. It is the green one",
+])
+def test_a_group_either_side_of_a_way_lines_it(text: str) -> None:
+    """"trees either side of the path": the group (and so the target) is along the way.
+    Before: no anchor (only "on each side of" was read)."""
+    r, _p = interpret(text)
+    assert [(a.phrase, a.relation) for a in r.anchors] == [("footpath", "along")], r.anchors

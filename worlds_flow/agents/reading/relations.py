@@ -146,6 +146,9 @@ RELATION_PHRASES: tuple[tuple[str, str], ...] = (
       for p in ("down", "up", "along")),
     # "the grass median down the middle of X Blvd": a strip running the way's length, along it
     *((f"{p} the {w} of", "along") for p in ("down", "up") for w in ("middle", "centre", "center")),
+    # "trees either side of the path": a group on both sides of a way lines it
+    *((f"{on}{each} side{s} of", "along") for on in ("on ", "") for each, s in (
+        ("either", ""), ("each", ""), ("both", "s"))),
     ("along", "along"), ("behind", "behind"), ("inside", "inside"), ("within", "inside"),
     ("near", "near"), ("nearby", "near"), ("by", "near"), ("beneath", "under"),
     ("under", "under"), ("underneath", "under"), ("over", "on_top_of"),
