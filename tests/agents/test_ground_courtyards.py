@@ -5,35 +5,24 @@ a candidate. Invented map, objects classified by the loader's own rule."""
 
 from __future__ import annotations
 
-from types import MappingProxyType
-
 from shapely.geometry import box
 
+from tests.agents.grounding_views import area_object
 from worlds_flow.agents.heuristic_ground import ground
 from worlds_flow.agents.heuristic_interpret import interpret
 from worlds_flow.geo import LocalFrame
-from worlds_flow.sws.classify import classify_area
-from worlds_flow.sws.model import WorldObject
 from worlds_flow.sws.prior import PriorLayer
 from worlds_flow.sws.state import StructuredWorldState
 
 
-def _area(oid: str, geom, **tags: str) -> WorldObject:
-    classified = classify_area(tags)
-    assert classified is not None
-    cls, subtype, also = classified
-    names = {"name": tags["name"]} if "name" in tags else {}
-    return WorldObject(id=oid, cls=cls, subtype=subtype, footprint=geom, also=also,
-                       names=MappingProxyType(names), tags=MappingProxyType(tags))
-
-
 def test_a_mapped_courtyard_is_a_courtyard_the_words_seek() -> None:
     objs = [
-        _area("osm:relation/1", box(0, 0, 200, 150), tourism="attraction", historic="castle",
+        area_object("osm:relation/1", box(0, 0, 200, 150), tourism="attraction", historic="castle",
               name="Old Palace"),
-        _area("osm:way/10", box(40, 40, 88, 90), man_made="courtyard"),  # 2400 m2, inside
-        _area("osm:way/11", box(100, 40, 118, 57), man_made="courtyard"),  # 306 m2, inside
-        _area("osm:way/12", box(220, 0, 270, 50), highway="pedestrian", area="yes"),  # outside
+        area_object("osm:way/10", box(40, 40, 88, 90), man_made="courtyard"),  # 2400 m2, inside
+        area_object("osm:way/11", box(100, 40, 118, 57), man_made="courtyard"),  # 306 m2, inside
+        area_object("osm:way/12", box(220, 0, 270, 50), highway="pedestrian",
+                    area="yes"),  # outside
     ]
     sws = StructuredWorldState(PriorLayer.from_objects(
         objs, LocalFrame(48.1, 11.6), source="memory:palace", content_hash="palace0001"))

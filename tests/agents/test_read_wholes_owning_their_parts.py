@@ -8,15 +8,12 @@ Invented sentences and an invented map, objects classified by the loader's own r
 
 from __future__ import annotations
 
-from types import MappingProxyType
-
 from shapely.geometry import box
 
+from tests.agents.grounding_views import area_object
 from worlds_flow.agents.heuristic_ground import ground
 from worlds_flow.agents.heuristic_interpret import interpret
 from worlds_flow.geo import LocalFrame
-from worlds_flow.sws.classify import classify_area
-from worlds_flow.sws.model import WorldObject
 from worlds_flow.sws.prior import PriorLayer
 from worlds_flow.sws.state import StructuredWorldState
 
@@ -37,28 +34,19 @@ def test_an_unpicked_of_phrase_and_a_named_dedication_stay_as_they_were() -> Non
     assert _relations("The statue of Queen Anne near the Guildhall.").get("Queen Anne") != "inside"
 
 
-def _area(oid: str, geom, **tags: str) -> WorldObject:
-    classified = classify_area(tags)
-    assert classified is not None
-    cls, subtype, also = classified
-    names = {"name": tags["name"]} if "name" in tags else {}
-    return WorldObject(id=oid, cls=cls, subtype=subtype, footprint=geom, also=also,
-                       names=MappingProxyType(names), tags=MappingProxyType(tags))
-
-
 def _map() -> StructuredWorldState:
     objs = [
-        _area("osm:way/1", box(0, 0, 200, 150), leisure="park", name="Abbey"),
-        _area("osm:way/2", box(-40, 160, 260, 168), highway="residential", area="yes",
+        area_object("osm:way/1", box(0, 0, 200, 150), leisure="park", name="Abbey"),
+        area_object("osm:way/2", box(-40, 160, 260, 168), highway="residential", area="yes",
               name="Abbeystrasse"),
         # three ponds inside the park round the bandstand (way/11 the largest), one just
         # outside it, bigger still
-        _area("osm:way/10", box(60, 60, 67, 67), natural="water", water="pond"),
-        _area("osm:way/11", box(120, 60, 128, 68), natural="water", water="pond"),
-        _area("osm:way/12", box(90, 100, 97, 107), natural="water", water="pond"),
-        _area("osm:way/13", box(205, 60, 215, 70), natural="water", water="pond"),
-        _area("osm:way/20", box(88, 70, 98, 80), leisure="bandstand", name="Bandstand"),
-        _area("osm:way/21", box(170, 40, 180, 50), amenity="cafe", name="Rose Cafe"),
+        area_object("osm:way/10", box(60, 60, 67, 67), natural="water", water="pond"),
+        area_object("osm:way/11", box(120, 60, 128, 68), natural="water", water="pond"),
+        area_object("osm:way/12", box(90, 100, 97, 107), natural="water", water="pond"),
+        area_object("osm:way/13", box(205, 60, 215, 70), natural="water", water="pond"),
+        area_object("osm:way/20", box(88, 70, 98, 80), leisure="bandstand", name="Bandstand"),
+        area_object("osm:way/21", box(170, 40, 180, 50), amenity="cafe", name="Rose Cafe"),
     ]
     return StructuredWorldState(PriorLayer.from_objects(
         objs, LocalFrame(48.1, 11.6), source="memory:abbey", content_hash="abbey00001"))
