@@ -7,7 +7,7 @@ from __future__ import annotations
 
 from shapely.geometry import box
 
-from tests.agents.grounding_views import area_object
+from tests.agents.invented_maps import mapped
 from worlds_flow.agents.heuristic_ground import ground
 from worlds_flow.agents.heuristic_interpret import interpret
 from worlds_flow.geo import LocalFrame
@@ -17,12 +17,12 @@ from worlds_flow.sws.state import StructuredWorldState
 
 def test_a_mapped_courtyard_is_a_courtyard_the_words_seek() -> None:
     objs = [
-        area_object("osm:relation/1", box(0, 0, 200, 150), tourism="attraction", historic="castle",
-              name="Old Palace"),
-        area_object("osm:way/10", box(40, 40, 88, 90), man_made="courtyard"),  # 2400 m2, inside
-        area_object("osm:way/11", box(100, 40, 118, 57), man_made="courtyard"),  # 306 m2, inside
-        area_object("osm:way/12", box(220, 0, 270, 50), highway="pedestrian",
-                    area="yes"),  # outside
+        mapped("osm:relation/1", box(0, 0, 200, 150), dict(tourism="attraction", historic="castle",
+                                                           name="Old Palace")),
+        mapped("osm:way/10", box(40, 40, 88, 90), dict(man_made="courtyard")),  # 2400 m2, inside
+        mapped("osm:way/11", box(100, 40, 118, 57), dict(man_made="courtyard")),  # 306 m2, inside
+        mapped("osm:way/12", box(220, 0, 270, 50), dict(highway="pedestrian",
+                                                        area="yes")),  # outside
     ]
     sws = StructuredWorldState(PriorLayer.from_objects(
         objs, LocalFrame(48.1, 11.6), source="memory:palace", content_hash="palace0001"))

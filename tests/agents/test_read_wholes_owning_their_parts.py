@@ -10,7 +10,7 @@ from __future__ import annotations
 
 from shapely.geometry import box
 
-from tests.agents.grounding_views import area_object
+from tests.agents.invented_maps import mapped
 from worlds_flow.agents.heuristic_ground import ground
 from worlds_flow.agents.heuristic_interpret import interpret
 from worlds_flow.geo import LocalFrame
@@ -36,17 +36,17 @@ def test_an_unpicked_of_phrase_and_a_named_dedication_stay_as_they_were() -> Non
 
 def _map() -> StructuredWorldState:
     objs = [
-        area_object("osm:way/1", box(0, 0, 200, 150), leisure="park", name="Abbey"),
-        area_object("osm:way/2", box(-40, 160, 260, 168), highway="residential", area="yes",
-              name="Abbeystrasse"),
+        mapped("osm:way/1", box(0, 0, 200, 150), dict(leisure="park", name="Abbey")),
+        mapped("osm:way/2", box(-40, 160, 260, 168), dict(highway="residential", area="yes",
+                                                          name="Abbeystrasse")),
         # three ponds inside the park round the bandstand (way/11 the largest), one just
         # outside it, bigger still
-        area_object("osm:way/10", box(60, 60, 67, 67), natural="water", water="pond"),
-        area_object("osm:way/11", box(120, 60, 128, 68), natural="water", water="pond"),
-        area_object("osm:way/12", box(90, 100, 97, 107), natural="water", water="pond"),
-        area_object("osm:way/13", box(205, 60, 215, 70), natural="water", water="pond"),
-        area_object("osm:way/20", box(88, 70, 98, 80), leisure="bandstand", name="Bandstand"),
-        area_object("osm:way/21", box(170, 40, 180, 50), amenity="cafe", name="Rose Cafe"),
+        mapped("osm:way/10", box(60, 60, 67, 67), dict(natural="water", water="pond")),
+        mapped("osm:way/11", box(120, 60, 128, 68), dict(natural="water", water="pond")),
+        mapped("osm:way/12", box(90, 100, 97, 107), dict(natural="water", water="pond")),
+        mapped("osm:way/13", box(205, 60, 215, 70), dict(natural="water", water="pond")),
+        mapped("osm:way/20", box(88, 70, 98, 80), dict(leisure="bandstand", name="Bandstand")),
+        mapped("osm:way/21", box(170, 40, 180, 50), dict(amenity="cafe", name="Rose Cafe")),
     ]
     return StructuredWorldState(PriorLayer.from_objects(
         objs, LocalFrame(48.1, 11.6), source="memory:abbey", content_hash="abbey00001"))
