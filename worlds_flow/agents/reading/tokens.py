@@ -11,6 +11,7 @@ import unicodedata
 from dataclasses import dataclass
 
 from worlds_flow.agents.reading.abbreviated_names import unabbreviated
+from worlds_flow.agents.reading.abbreviation_periods import TOKEN_RE
 from worlds_flow.agents.reading.apposed_one import apposed_ones
 from worlds_flow.agents.reading.asides import asides_after
 from worlds_flow.agents.reading.corrections import corrected
@@ -64,24 +65,7 @@ _TYPOS = {"acroos": "across", "accross": "across", "acorss": "across",
           # car", "abt 15 spaces")
           "frm": "from", "nxt": "next", "nd": "and", "abt": "about", "acces": "access",
           **SHORT_FORMS}  # a note-taker's short forms ("opp", "wht", "cts")
-_ABBREV = ("st", "dr", "mt", "rd", "ave", "av", "jr", "sr", "ft", "no", "nr", "sq", "ln", "pl",
-           "cres", "ter", "blvd", "ct", "hwy", "pkwy", "rt", "rte")
 
-# Capitalised words that open a new sentence after an abbreviation's period ("... Albert Rd.
-# Opposite it is ..."): the period ends the sentence, the name does not run on.
-_OPENERS = ("The", "It", "It's", "Its", "There", "This", "That", "Opposite", "Next", "Behind",
-            "Near", "Across", "Beside", "Between", "Then", "Look", "Find", "Go", "Turn", "Take")
-_TOKEN_RE = re.compile(
-    r"(?:(?<![\w.])[A-Z]\.(?=\s?[A-Z\u00C0-\u024F]))"  # an initial: "W." "C."
-    r"|(?:(?<![\w.])(?:" + "|".join(a.capitalize() for a in _ABBREV) + r")\.(?=\s+"
-    r"(?!(?:" + "|".join(_OPENERS) + r")\b)[A-Z]"
-    r"|\s+(?:and|or|&|near|by|next|opposite|on|at|in|to|across|past|behind|between|beside"
-    r"|outside|off|just|from|with|facing)\b|\s*,))"  # "Hanover St. and X", "Elm St. across"
-    r"|(?:(?<![\w.])(?:Rt|Rte|Hwy|No)\.(?=\s*\d))"  # "Rt. 30", "No. 22": before a number
-    # words: "Mary-Le-Bow", "Kettle's", "Friars'", "18-storey", "3rd", "m&s"
-    r"|[^\W_][\w'\-]*(?<!-)(?:&[^\W_]+)?"
-    r"|[.,;:!?()&]"
-)
 
 
 # An elided article or preposition joined to a capitalised word ("de l'Abbaye", "Quai d'Orsay",
@@ -331,7 +315,7 @@ def tokenise(text: str) -> list[Tok]:
     """Tokens of the normalised text with sentence indices."""
     out: list[Tok] = []
     sent = 0
-    for m in _TOKEN_RE.finditer(text):
+    for m in TOKEN_RE.finditer(text):
         s = m.group(0)
         low = s.lower()
         if low in _TYPOS and " " not in _TYPOS[low]:
