@@ -14,7 +14,9 @@ ROAD_HEADS = {"road", "roads", "street", "st", "drive", "lane", "avenue", "ave",
               # "Church Rise", "Mill Vale", "Lapwing Quay"): they end a capitalised name only
               "approach", "rise", "vale", "quay",
               # the North-American street suffixes, written out and abbreviated
-              "blvd", "dr", "ln", "ct", "hwy", "pkwy", "parkway", "freeway", "expressway"}
+              "blvd", "dr", "ln", "ct", "hwy", "pkwy", "parkway", "freeway", "expressway",
+              # "Str." as German and English writers shorten Straße and Street after a name
+              "str"}
 # Words that make a route number a road's name ("Route 9", "Rt. 30", "Hwy 101").
 ROUTE_WORDS = {"route", "rt", "rte", "hwy", "highway", "interstate", "us", "sr"}
 # Street names that carry their class in the word itself (Klenzestraße, Keskuskatu,
