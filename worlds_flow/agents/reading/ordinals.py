@@ -8,6 +8,7 @@ import re
 from dataclasses import dataclass
 
 from worlds_flow.agents.reading import vocab as V
+from worlds_flow.agents.reading.nouns import TREE_WORDS
 from worlds_flow.agents.reading.side_picks import side_pick
 from worlds_flow.agents.reading.tokens import Tok
 from worlds_flow.agents.reading.words import object_word
@@ -51,7 +52,9 @@ _ALONG = ("along", "down", "up", "back", "over", "away")
 def _counted_noun(tok: Tok) -> str | None:
     """A lower-case object noun after an ordinal ("second tree", "3rd back garden"): a count of
     those, when a side or a place it runs from follows (alone, "the first church" may be
-    none)."""
+    none). A tree by its kind is counted as a tree ("the third of the five maples")."""
+    if not tok.cap and tok.low in TREE_WORDS:
+        return "tree"
     if tok.cap or object_word(tok.low) is None:
         return None
     low = tok.low
