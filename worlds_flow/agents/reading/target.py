@@ -112,10 +112,12 @@ def name_of_target(s: Structure, sp: SentenceParse) -> None:
     one = t.number == 1 or t.det == "one" or t.start > 0 and toks[t.start - 1].low in ("one", "1")
     listed = (t.number or 1) > 1  # "Two places of worship ...: A and a B one": its members
     if colon is not None and not listed and (one or not any(
-            t.end <= m.start < colon and m.cls is not None for m in sp.mentions)):
+            t.end <= m.start < colon and m.cls is not None and not _placed_by(sp, t, m)
+            for m in sp.mentions)):
         # "Just one market hall in this part of town: Vanha Kauppahalli": the name a colon
         # sets after the sought object (counted as the one there is, or with no other object
-        # between them) is its own
+        # between them but the places that locate it: "the garden beside the church: Praça
+        # X", `dashed_names`) is its own
         m = mention_at(sp, colon + 1)
         if m is not None and m.kind == "name":
             s.target_name = m
@@ -212,10 +214,15 @@ def _apposed_late(sp: SentenceParse, t: Mention) -> Mention | None:
         ends = m.end >= len(toks) or toks[m.end].punct
         past = own_end if k >= own_end else t.end  # (the whole it is part of locates it)
         between = [x for x in sp.mentions if past <= x.start < k]
-        located = all(x.kind == "name" or any(r.end <= x.start and r.start >= t.end
-                                              for r in sp.relations) for x in between)
+        located = all(x.kind == "name" or _placed_by(sp, t, x) for x in between)
         return m if ends and located else None
     return None
+
+
+def _placed_by(sp: SentenceParse, t: Mention, x: Mention) -> bool:
+    """x is the object of a relation said after the target's noun ("the garden beside the
+    church"): a place that locates the target, no other object sought."""
+    return any(r.end <= x.start and r.start >= t.end for r in sp.relations)
 
 
 def _set_off(sp: SentenceParse, k: int) -> bool:

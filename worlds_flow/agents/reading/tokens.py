@@ -15,6 +15,7 @@ from worlds_flow.agents.reading.abbreviation_periods import TOKEN_RE
 from worlds_flow.agents.reading.apposed_one import apposed_ones
 from worlds_flow.agents.reading.asides import asides_after
 from worlds_flow.agents.reading.corrections import corrected
+from worlds_flow.agents.reading.dashed_names import dashes_as_colons
 from worlds_flow.agents.reading.denied_first import denied_first
 from worlds_flow.agents.reading.discourse import DETERMINERS
 from worlds_flow.agents.reading.either_side import flanked
@@ -141,6 +142,7 @@ def normalise(text: str) -> str:
     t = t.replace("&", " and ").replace("\x00", "&")
     t = re.sub(r"\s*=\s*", ": ", t)  # form notation: "Target = the office block"
     t = dashed_labels(t)  # "Location - X.": a field label set off by a dash
+    t = dashes_as_colons(t)  # "the garden by the church -- Praça X": a name set off
     t = re.sub(r"\b([Cc])ar-?(parks?)\b", r"\1ar \2", t)  # "carpark": "car park", as it is read
     # "the end of terrace house", "an end-of-terrace": a kind of house, no end of anything
     t = re.sub(r"\b(end)[\s-]+of[\s-]+(terrace)d?\b(?!\s+(?:house|home|cottage)s?\b)",

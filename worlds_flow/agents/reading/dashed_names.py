@@ -1,0 +1,34 @@
+"""A name set off by a free-standing dash ("the garden beside the church -- Praça X, about
+4,000 m2", "the lawn by the library - Orrin Court"): an apposition, as a colon sets one off, so
+the dash ends the phrase before it (the church's name does not run on into the garden's) and the
+name after it is said of the object before (`target.name_of_target` reads a name after a colon
+as the sought object's). A dash inside a name ("AETP - Creche e Jardim": a capitalised word of
+no name head before it) and a dash before a lower-case word or an article (a clause set off,
+`openers`) are left as written."""
+
+from __future__ import annotations
+
+import re
+
+from worlds_flow.agents.reading.words import name_head
+
+# A word, a spaced dash (hyphen, double hyphen, en or em dash), a capitalised word
+_SPACED_DASH = re.compile(
+    r"(?P<word>[^\W\d_][\w'.]*)\s+(?:--?|\u2013|\u2014)\s+(?=(?P<next>[A-Z\u00C0-\u00DE][\w']*))")
+# Capitalised words after a dash that open a clause or a phrase of their own, no name
+_NO_NAME = frozenset({"the", "a", "an", "it", "it's", "its", "this", "that", "there", "these",
+                      "those", "i", "we", "you", "he", "she", "they", "not", "no"})
+
+
+def dashes_as_colons(text: str) -> str:
+    """The text with each dash that sets a name off after a lower-case word or a name's head
+    written as a colon (see the module)."""
+    return _SPACED_DASH.sub(_as_colon, text)
+
+
+def _as_colon(m: re.Match[str]) -> str:
+    word, nxt = m.group("word"), m.group("next")
+    ends_phrase = word[:1].islower() or name_head(word.lower()) is not None
+    if not ends_phrase or nxt.lower() in _NO_NAME:
+        return m.group(0)
+    return word + ": "
