@@ -53,3 +53,15 @@ def test_a_shortened_street_type_before_a_lower_case_word_ends_no_sentence(text:
     assert {t.sent for t in toks[:-1]} == {0}, [(t.text, t.sent) for t in toks]
     street = parse_instruction(text).anchors[0]
     assert street.head_class == "road" and street.phrase.endswith("."), street
+
+
+@pytest.mark.parametrize("text", [
+    "The Elmfield's two ponds sit round the bandstand.",
+    "Larkmoor Park's little lawn, right behind the Orrin Library.",
+])
+def test_a_possessive_name_before_the_sought_noun_is_its_owner_not_its_name(text: str) -> None:
+    interp, parsed = interpret(text)
+    assert interp.target_name is None, interp  # (as gold reads "X Lane's east side": X Lane)
+    assert interp.target_class in ("water", "grass"), interp
+    assert any(a.phrase.rstrip("s").rstrip("'") in ("Elmfield", "Larkmoor Park")
+               for a in parsed.anchors), parsed.anchors

@@ -19,6 +19,7 @@ from worlds_flow.agents.reading.attributes import (
 )
 from worlds_flow.agents.reading.generics import Mention
 from worlds_flow.agents.reading.objects import dedication
+from worlds_flow.agents.reading.owners import possessor
 from worlds_flow.agents.reading.picks import picked_name
 from worlds_flow.agents.reading.sentence import SentenceParse, Structure, mention_at
 from worlds_flow.agents.reading.words import colour_of, is_modifier_word, object_word
@@ -40,6 +41,9 @@ def named_target(s: Structure, sp: SentenceParse, start: int, objs: set[int],
         return None
     if first.start and sp.toks[first.start - 1].low in _WHERE_WORDS:
         return None  # "stop where West 8th Avenue comes in: the small church": a place on the way
+    if possessor(first.phrase) is not None and any(m.start == first.end for m in cands):
+        return None  # "The Elmfield's two ponds": the ponds are the park's, named by their
+        # noun; the owner is a place the target belongs to (`owners`), not its name
     # "X, a six-storey building", "X: a 33-storey tower", "X - the old mill": its class
     appos = next((m for m in cands if m.start == first.end or m.start > first.end
                   and m.start > 0 and sp.toks[m.start - 1].low in _APPOSITION_MARKS), None)
