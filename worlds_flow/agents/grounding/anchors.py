@@ -11,7 +11,7 @@ from dataclasses import replace
 from worlds_flow.agents.geometry import fraction_inside, place_reach
 from worlds_flow.agents.grounding.generic import extent_rank, gap_to, resolve_generic
 from worlds_flow.agents.grounding.kinds import UMBRELLA_CLASSES, of_kind, uses_of
-from worlds_flow.agents.grounding.names import name_match, own_names
+from worlds_flow.agents.grounding.names import linked_namesakes, name_match, own_names
 from worlds_flow.agents.grounding.parts import (
     LINE_CLASSES,
     STREET_SEGMENTS,
@@ -22,7 +22,8 @@ from worlds_flow.agents.grounding.parts import (
     street_part,
 )
 from worlds_flow.agents.heuristic_interpret import Parse, ParsedAnchor
-from worlds_flow.agents.reading.name_heads import ROAD_HEADS
+from worlds_flow.agents.reading.name_heads import NAME_HEADS, ROAD_HEADS
+from worlds_flow.agents.reading.streets import is_square_name
 from worlds_flow.agents.reading.words import known, object_word
 from worlds_flow.sws.model import WorldObject
 from worlds_flow.sws.names import normalize_name
@@ -100,6 +101,13 @@ def named_ties(sws: StructuredWorldState, a: ParsedAnchor, turns: list[int],
             hits = name_match(sws, " ".join(words[:k]), turns)
             if hits:
                 break
+    if a.head_class is not None and not any(of_said_class(o, a) for o, _s in hits):
+        # "Pc. Almeida Garrett": the square "Praça de Almeida Garrett", not the board on a wall
+        # named exactly as written; the class the words say beats the letters of the name
+        kin = linked_namesakes(sws, a.phrase, lambda o: of_said_class(o, a), turns)
+        if kin:
+            ids = {o.id for o, _s in kin}
+            hits = [*kin, *((o, s - 2 * TIE_MARGIN) for o, s in hits if o.id not in ids)]
     if not hits:
         return [], []
     if a.relation == "at_corner_of" and a.head_class in (None, "road") and (
@@ -174,6 +182,19 @@ def said_kind(o: WorldObject, a: ParsedAnchor) -> bool:
         return False
     return a.head_class not in UMBRELLA_CLASSES or a.head_subtype is None or \
         o.subtype == a.head_subtype or a.head_subtype in uses_of(o)
+
+
+def of_said_class(o: WorldObject, a: ParsedAnchor) -> bool:
+    """`said_kind`, or a square said and a road named as one (`square_named`)."""
+    return said_kind(o, a) or a.head_class == "plaza" and square_named(o)
+
+
+def square_named(o: WorldObject) -> bool:
+    """A road whose name says it is a square ("Praça de X", "Place du Marché", "New Square"):
+    the map draws the square as the roads that ring it, so it is of the class square."""
+    words = (o.name or "").lower().split()
+    return o.cls == "road" and bool(words) and (
+        is_square_name(words) or NAME_HEADS.get(words[-1]) == ("plaza", None))
 
 
 PART_INSIDE = 0.9  # share of an area within a larger namesake that makes it that place's part

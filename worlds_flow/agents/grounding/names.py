@@ -5,6 +5,7 @@ names the street it stands on, so an address only answers a phrase nothing is na
 from __future__ import annotations
 
 import re
+from collections.abc import Callable
 
 from worlds_flow.agents.reading.name_heads import (
     LEADING_HEADS,
@@ -59,6 +60,18 @@ def saint_folded(norm: str) -> str:
     words = norm.split()
     return " ".join(_SAINT_FORMS.get(w, w) if k < len(words) - 1 else w
                     for k, w in enumerate(words))
+
+
+# Words that link a name's parts ("Praça de Almeida Garrett", "Platz der Republik"): a name
+# written with or without them is the same name
+LINKING_PARTICLES = NAME_LINKS | {"von", "van", "der", "den", "vom"}
+
+
+def unlinked(norm: str) -> str:
+    """The normalised name without its linking particles (`LINKING_PARTICLES`); a name of
+    particles only stays as it is."""
+    words = [w for w in norm.split() if w not in LINKING_PARTICLES]
+    return " ".join(words) if words else norm
 
 
 def word_variants(q: str, n: str) -> bool:
@@ -258,6 +271,17 @@ def name_match(sws: StructuredWorldState, phrase: str,
     # Nothing is named so: objects whose address is the phrase (find's 0.85 address weight),
     # or whose name only the phrase without its class noun matches
     return best_written(forms, bare, [(o, s) for o, s in hits if s >= NAME_MIN_SCORE])
+
+
+def linked_namesakes(sws: StructuredWorldState, phrase: str, fits: Callable[[WorldObject], bool],
+                     turns: list[int]) -> list[tuple[WorldObject, float]]:
+    """The objects that ``fits`` (of the class the words say) whose own name is the phrase up to
+    its linking particles ("Praça Almeida Garrett" is the square "Praça de Almeida Garrett"),
+    its saint written one way: the same name, so exact (1.0)."""
+    turns[0] += 1
+    want = {saint_folded(unlinked(f)) for f in phrase_forms(phrase)}
+    return [(o, 1.0) for o, _s in find_objects(sws, name=phrase, limit=40)
+            if fits(o) and any(saint_folded(unlinked(n)) in want for n, _w in own_names(o))]
 
 
 def best_written(forms: set[str], bare: set[str], hits: list[tuple[WorldObject, float]],
