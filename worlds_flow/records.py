@@ -110,11 +110,12 @@ RELATIONS: tuple[str, ...] = (
 # m², ``area_against`` "LO..HI x NAME", shares of the area of the object so named; ``access`` and
 # ``surface`` the map's access=* / surface=* the words state; ``region`` a compass part of the
 # searched area that places the target with no landmark: "up in the north-west" -> "northwest";
-# ``address`` the street number the words give it, the map's addr:housenumber: "number 9 on X").
+# ``address`` the street number the words give it, the map's addr:housenumber: "number 9 on X";
+# ``address_street`` the street of its address, the map's addr:street: "with a X Street address").
 ATTRIBUTE_KEYS: tuple[str, ...] = (
     "colour", "roof_colour", "wall_colour", "roof_shape", "material", "levels", "size", "shape",
     "vehicle_type", "contains", "context", "area", "area_against", "access", "surface", "region",
-    "address",
+    "address", "address_street",
 )
 SUPERLATIVE_KINDS: tuple[str, ...] = (
     "closest_to", "farthest_from", "largest", "smallest", "tallest", "lowest", "longest",

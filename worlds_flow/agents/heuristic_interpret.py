@@ -70,6 +70,7 @@ from worlds_flow.agents.reading.sentence import (
     restated_by_it,
 )
 from worlds_flow.agents.reading.shouted import unshouted
+from worlds_flow.agents.reading.street_addresses import address_street
 from worlds_flow.agents.reading.structure import Reader
 from worlds_flow.agents.reading.target_attributes import read_target_attrs
 from worlds_flow.agents.reading.tokens import normalise, sentences, tokenise
@@ -292,6 +293,8 @@ def parse_instruction(text: str) -> Parse:
         if t is not None and not vehicle else None
     if number is not None:  # "Number 9 on X", "the car park at number 9 on X"
         p.attributes["address"] = number
+    if t is not None and (street := address_street(st, found)) is not None:
+        p.attributes["address_street"] = street  # "with a Max-Joseph-Str. address"
     elif t is not None and (house := house_of_the_plot(st, t, found)) is not None:
         found.insert(0, house)  # "Front garden; ...; number 31 X Road": that house's garden
     if over is not None:  # the sought object was first mentioned as a place of the vehicle

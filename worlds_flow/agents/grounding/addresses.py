@@ -55,6 +55,22 @@ def address_fact(o: WorldObject, number: str, streets: set[str]) -> tuple[float,
     return 1.0, f"its address is number {have}" + (f" {street}" if street else "")
 
 
+def street_address_fact(o: WorldObject, street: str, grounded) -> tuple[float, str]:
+    """"with a Max-Joseph-Str. address": 1 when the object's addr:street is that street (its
+    phrase, or the name of a road the phrase resolved to), 0 when it is another street,
+    NUMBER_OPEN when the map gives it no street address (standing by the street is not having
+    an address on it)."""
+    want = {normalize_name(street)} | {normalize_name(x.name) for a, objs in grounded
+                                       if a.named and a.phrase == street for x in objs
+                                       if x.cls == "road" and x.name}
+    have = o.names.get("addr:street")
+    if not have:
+        return NUMBER_OPEN, f"no street address mapped ({street} asked)"
+    if normalize_name(have) not in want:
+        return 0.0, f"its address is on {have} ({street} asked)"
+    return 1.0, f"its address is on {have}"
+
+
 def addressed(sws: StructuredWorldState, interp: Interpretation, grounded,
               turns: list[int]) -> list[WorldObject]:
     """The objects at the stated address (its number on a stated street), whatever their class:

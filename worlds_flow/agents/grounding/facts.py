@@ -15,7 +15,11 @@ from worlds_flow.agents.geometry import (
     buildings_on,
     check_relation,
 )
-from worlds_flow.agents.grounding.addresses import address_fact, stated_streets
+from worlds_flow.agents.grounding.addresses import (
+    address_fact,
+    stated_streets,
+    street_address_fact,
+)
 from worlds_flow.agents.grounding.kinds import (
     SUBTYPE_OPEN,
     of_kind,
@@ -237,6 +241,9 @@ def stated_facts(o: WorldObject, interp: Interpretation, grounded, sws,
     number = interp.attributes.get("address")
     if number:  # "Number 9 on X": its addr:housenumber (and addr:street)
         facts.append(("address", *address_fact(o, number, stated_streets(grounded))))
+    street = interp.attributes.get("address_street")
+    if street:  # "with a Max-Joseph-Str. address": its addr:street
+        facts.append(("address_street", *street_address_fact(o, street, grounded)))
     vals = [v for _k, v, _w in facts]
     why = [w for _k, _v, w in facts]
     keys = [k for k, _v, _w in facts]
