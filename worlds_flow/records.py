@@ -111,11 +111,12 @@ RELATIONS: tuple[str, ...] = (
 # ``surface`` the map's access=* / surface=* the words state; ``region`` a compass part of the
 # searched area that places the target with no landmark: "up in the north-west" -> "northwest";
 # ``address`` the street number the words give it, the map's addr:housenumber: "number 9 on X";
-# ``address_street`` the street of its address, the map's addr:street: "with a X Street address").
+# ``address_street`` the street of its address, the map's addr:street: "with a X Street address";
+# ``height`` "LO..HI" metres, the map's height / est_height: "a hundred-foot totem pole").
 ATTRIBUTE_KEYS: tuple[str, ...] = (
     "colour", "roof_colour", "wall_colour", "roof_shape", "material", "levels", "size", "shape",
     "vehicle_type", "contains", "context", "area", "area_against", "access", "surface", "region",
-    "address", "address_street",
+    "address", "address_street", "height",
 )
 SUPERLATIVE_KINDS: tuple[str, ...] = (
     "closest_to", "farthest_from", "largest", "smallest", "tallest", "lowest", "longest",

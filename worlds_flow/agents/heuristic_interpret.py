@@ -40,6 +40,7 @@ from worlds_flow.agents.reading.colours_said_apart import closing_colour
 from worlds_flow.agents.reading.faced_across import faced_across
 from worlds_flow.agents.reading.faiths import faith_in, faith_of
 from worlds_flow.agents.reading.generics import Mention
+from worlds_flow.agents.reading.heights import read_height
 from worlds_flow.agents.reading.held_places import holding_verb_after, placing_the_holder
 from worlds_flow.agents.reading.locality import locality_after
 from worlds_flow.agents.reading.measures import read_area
@@ -240,6 +241,8 @@ def parse_instruction(text: str) -> Parse:
     p.attributes = A.to_dict(attrs, vehicle=vehicle)
     if area is not None and not vehicle:
         p.attributes["area"] = area
+    if t is not None and not vehicle and (height := read_height(text)) is not None:
+        p.attributes["height"] = height  # "a hundred-foot totem pole": height / est_height
     if not vehicle and (against := area_against(st)) is not None:  # "larger than X"
         # with figures too ("about 7,300 m2, a bit bigger than X") the figures give the size,
         # and X is still another object than the target (`grounding.yardsticks`)

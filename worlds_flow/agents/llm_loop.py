@@ -68,7 +68,7 @@ _STR = {"type": "string", "maxLength": 60}
 ATTRIBUTE_KEYS = {k: _STR for k in ("colour", "roof_colour", "wall_colour", "roof_shape",
                                     "vehicle_type", "size", "levels", "area", "area_against",
                                     "access", "surface", "region", "address",
-                                    "address_street")}
+                                    "address_street", "height")}
 EVIDENCE_KEYS = {"object_id": _STR, "note": _STR, "weight": {"type": "number"}}
 # Id fields: in json mode the grammar allows only ids that appeared in the conversation (the
 # prompt and the tool results), the rule "cite only ids from a tool result" made structural.

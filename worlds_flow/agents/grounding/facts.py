@@ -20,6 +20,7 @@ from worlds_flow.agents.grounding.addresses import (
     stated_streets,
     street_address_fact,
 )
+from worlds_flow.agents.grounding.heights import height_fact
 from worlds_flow.agents.grounding.kinds import (
     SUBTYPE_OPEN,
     of_kind,
@@ -241,6 +242,9 @@ def stated_facts(o: WorldObject, interp: Interpretation, grounded, sws,
     number = interp.attributes.get("address")
     if number:  # "Number 9 on X": its addr:housenumber (and addr:street)
         facts.append(("address", *address_fact(o, number, stated_streets(grounded))))
+    height = interp.attributes.get("height")
+    if height and (said := height_fact(o, height)) is not None:  # "a hundred-foot totem pole"
+        facts.append(("height", *said))
     street = interp.attributes.get("address_street")
     if street:  # "with a Max-Joseph-Str. address": its addr:street
         facts.append(("address_street", *street_address_fact(o, street, grounded)))

@@ -175,6 +175,8 @@ _PRIOR: dict[str, tuple[str, str | None]] = {
     # a hall is a building of its own (a livery hall, a church hall, a concert hall)
     "hall": ("building", None),
     "memorial": ("poi", "memorial"), "bench": ("amenity", "bench"),
+    # a shrine by a path or on a wall is historic=wayside_shrine
+    "shrine": ("poi", "wayside_shrine"),
     "highway": ("road", None), "motorway": ("road", "motorway"), "freeway": ("road", "motorway"),
     "interstate": ("road", "motorway"), "ramp": ("road", "motorway_link"),
     "barn": ("building", "barn"), "farmhouse": ("building", "farmhouse"),
