@@ -67,6 +67,28 @@ def saint_folded(norm: str) -> str:
 LINKING_PARTICLES = NAME_LINKS | {"von", "van", "der", "den", "vom"}
 
 
+_SAINT_SPELLED = {"st": ("Saint",), "ste": ("Sainte",), "saint": ("St",), "sainte": ("Ste",)}
+
+
+def saint_spellings(phrase: str) -> list[str]:
+    """The phrase with its saint written the other way ("St. John's Gate" -> "Saint John's
+    Gate", "Sankt Peter" -> "St Peter"): the name search ranks by letters, so in a city of many
+    "St ..." names the best 40 for one spelling can all miss the object mapped with the other.
+    Never the last word ("Elm St" is a street)."""
+    words = phrase.split()
+    out: list[str] = []
+    for k, w in enumerate(words[:-1]):
+        key = w.lower().rstrip(".")
+        folded = _SAINT_FORMS.get(key)
+        if folded is None:
+            continue
+        both = ("St", "Saint") if folded == "st" else ("Ste", "Sainte")  # "Sankt", "Skt."
+        for other in _SAINT_SPELLED.get(key, both):
+            out.append(" ".join([*words[:k], other, *words[k + 1:]]))
+        break
+    return out
+
+
 def unlinked(norm: str) -> str:
     """The normalised name without its linking particles (`LINKING_PARTICLES`); a name of
     particles only stays as it is."""
@@ -217,6 +239,10 @@ def name_match(sws: StructuredWorldState, phrase: str,
     turns[0] += 1
     forms = phrase_forms(phrase)
     hits = [(o, s.score or 0.0) for o, s in find_objects(sws, name=phrase, limit=40)]
+    for other in saint_spellings(phrase):  # "St. X" may be mapped "Saint X", past 40 "St ..."
+        seen = {o.id for o, _s in hits}
+        hits += [(o, sc.score or 0.0) for o, sc in find_objects(sws, name=other, limit=20)
+                 if o.id not in seen]
     # The more exact form wins: the phrase as written ("The National Archives of Finland"),
     # then without its article, then without a class noun at either end.
     full = normalize_name(phrase)
