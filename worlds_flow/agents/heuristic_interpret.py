@@ -40,6 +40,7 @@ from worlds_flow.agents.reading.colours_said_apart import closing_colour
 from worlds_flow.agents.reading.faced_across import faced_across
 from worlds_flow.agents.reading.faiths import faith_in, faith_of
 from worlds_flow.agents.reading.generics import Mention
+from worlds_flow.agents.reading.heights import read_height
 from worlds_flow.agents.reading.held_places import holding_verb_after, placing_the_holder
 from worlds_flow.agents.reading.locality import locality_after
 from worlds_flow.agents.reading.measures import read_area
@@ -70,6 +71,7 @@ from worlds_flow.agents.reading.sentence import (
     restated_by_it,
 )
 from worlds_flow.agents.reading.shouted import unshouted
+from worlds_flow.agents.reading.street_addresses import address_street
 from worlds_flow.agents.reading.structure import Reader
 from worlds_flow.agents.reading.target_attributes import read_target_attrs
 from worlds_flow.agents.reading.tokens import normalise, sentences, tokenise
@@ -239,6 +241,8 @@ def parse_instruction(text: str) -> Parse:
     p.attributes = A.to_dict(attrs, vehicle=vehicle)
     if area is not None and not vehicle:
         p.attributes["area"] = area
+    if t is not None and not vehicle and (height := read_height(text)) is not None:
+        p.attributes["height"] = height  # "a hundred-foot totem pole": height / est_height
     if not vehicle and (against := area_against(st)) is not None:  # "larger than X"
         # with figures too ("about 7,300 m2, a bit bigger than X") the figures give the size,
         # and X is still another object than the target (`grounding.yardsticks`)
@@ -292,6 +296,8 @@ def parse_instruction(text: str) -> Parse:
         if t is not None and not vehicle else None
     if number is not None:  # "Number 9 on X", "the car park at number 9 on X"
         p.attributes["address"] = number
+    if t is not None and (street := address_street(st, found)) is not None:
+        p.attributes["address_street"] = street  # "with a Max-Joseph-Str. address"
     elif t is not None and (house := house_of_the_plot(st, t, found)) is not None:
         found.insert(0, house)  # "Front garden; ...; number 31 X Road": that house's garden
     if over is not None:  # the sought object was first mentioned as a place of the vehicle

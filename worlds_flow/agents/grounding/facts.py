@@ -15,7 +15,12 @@ from worlds_flow.agents.geometry import (
     buildings_on,
     check_relation,
 )
-from worlds_flow.agents.grounding.addresses import address_fact, stated_streets
+from worlds_flow.agents.grounding.addresses import (
+    address_fact,
+    stated_streets,
+    street_address_fact,
+)
+from worlds_flow.agents.grounding.heights import height_fact
 from worlds_flow.agents.grounding.kinds import (
     SUBTYPE_OPEN,
     of_kind,
@@ -237,6 +242,12 @@ def stated_facts(o: WorldObject, interp: Interpretation, grounded, sws,
     number = interp.attributes.get("address")
     if number:  # "Number 9 on X": its addr:housenumber (and addr:street)
         facts.append(("address", *address_fact(o, number, stated_streets(grounded))))
+    height = interp.attributes.get("height")
+    if height and (said := height_fact(o, height)) is not None:  # "a hundred-foot totem pole"
+        facts.append(("height", *said))
+    street = interp.attributes.get("address_street")
+    if street:  # "with a Max-Joseph-Str. address": its addr:street
+        facts.append(("address_street", *street_address_fact(o, street, grounded)))
     vals = [v for _k, v, _w in facts]
     why = [w for _k, _v, w in facts]
     keys = [k for k, _v, _w in facts]
