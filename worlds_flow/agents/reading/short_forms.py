@@ -9,6 +9,8 @@ from __future__ import annotations
 
 import re
 
+from worlds_flow.agents.reading.name_heads import ROAD_HEADS
+
 # Prepositions of place shortened ("opp the church", "nr X", "btwn A and B")
 _PREPOSITIONS = {"opp": "opposite", "oppo": "opposite", "nr": "near", "bhd": "behind",
                  "bhnd": "behind", "btwn": "between", "betw": "between", "thru": "through",
@@ -37,3 +39,25 @@ _STOPPED = re.compile(r"\b(" + "|".join(_PREPOSITIONS) + r")\.(?=\s+\w)", re.I)
 def unstopped(text: str) -> str:
     """The period after a short preposition dropped ("opp. X" -> "opp X")."""
     return _STOPPED.sub(r"\1", text)
+
+
+# Latin short forms that restate or exemplify what was just said ("Small park, i.e. the
+# hedge-lined lawn", "(e.g. the one w/ 2 storeys)"): their periods end no sentence, and what
+# follows is an apposition of the same object, read as one ("Small park, the hedge-lined lawn")
+_RESTATING = re.compile(r"(?<![\w.])(?:i\.\s?e|e\.\s?g)\.(?:\s*,)?(?=\s)", re.I)
+# "&" after a street's suffix and before another capitalised street ("the corner of Elm Ave &
+# Oak Rd"): two streets, as "and" joins them (a pub's "Rose & Crown" has no suffix before it)
+_SUFFIXES = "|".join(sorted((h.capitalize() for h in ROAD_HEADS), key=len, reverse=True))
+_STREETS_JOINED = re.compile(
+    rf"\b({_SUFFIXES})(\.?)\s*&\s*(?=(?:[A-Z][\w'-]*\s+){{1,3}}(?:{_SUFFIXES})\b)")
+# "&" between lower-case words ("2 vans & a pickup", "red & white"): the word "and" ("m & s"
+# of single letters, like "m&s", is a name's)
+_WORDS_JOINED = re.compile(r"\b([a-z][a-z'-]+|\d+)\s+&\s+(?=[a-z\d])")
+
+
+def spelt_out(text: str) -> str:
+    """The text with the short-hand joiners written out: "i.e." / "e.g." dropped (their
+    apposition stays), "&" between two streets or lower-case words read as "and"."""
+    text = _RESTATING.sub("", text)
+    text = _STREETS_JOINED.sub(r"\1\2 and ", text)
+    return _WORDS_JOINED.sub(r"\1 and ", text)
