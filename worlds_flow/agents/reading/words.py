@@ -175,8 +175,10 @@ def known(low: str) -> bool:
 
 
 def verb_or_adverb(low: str) -> bool:
-    """An English participle or adverb ("counting", "-ly"): it follows a name, never ends one."""
-    return len(low) > 4 and low.endswith(("ing", "ly"))
+    """An English participle or adverb ("counting", "reversed", "-ly"): it follows a name or a
+    noun ("Blue SUV reversed in ..."), never ends one ("-eed" words are nouns: "tweed")."""
+    return len(low) > 4 and (low.endswith(("ing", "ly")) or
+                             low.endswith("ed") and not low.endswith("eed"))
 
 
 @lru_cache(maxsize=4096)

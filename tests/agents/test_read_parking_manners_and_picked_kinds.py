@@ -1,0 +1,25 @@
+"""A short-hand writer's vehicles and buildings (heldout34's register; invented sentences): a
+verb of how a vehicle is parked right after it ("Red SUV backed into ...") ends the noun phrase,
+no word of a name."""
+
+from __future__ import annotations
+
+import pytest
+
+from worlds_flow.agents.heuristic_interpret import parse_instruction
+
+
+@pytest.mark.parametrize(("text", "colour", "vehicle_type", "anchor"), [
+    ("Red SUV backed into the last space of the Crowmere Inn car park", "red", "suv",
+     "Crowmere Inn"),
+    ("Grey MPV nosed in beside the skip behind Dunlow Hall", "gray", "van", "Dunlow Hall"),
+    ("White Ford reversed in against the fence in the Tallow Arms car park", "white", None,
+     "Tallow Arms"),
+])
+def test_a_parking_verb_after_a_capitalised_vehicle_ends_it(
+        text: str, colour: str, vehicle_type: str | None, anchor: str) -> None:
+    p = parse_instruction(text)
+    assert p.target_class == "vehicle", (p.target_class, p.target)
+    assert p.attributes.get("colour") == colour, p.attributes
+    assert p.attributes.get("vehicle_type") == vehicle_type, p.attributes
+    assert [a.phrase for a in p.anchors] == [anchor], [a.phrase for a in p.anchors]
