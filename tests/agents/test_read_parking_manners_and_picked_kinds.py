@@ -1,6 +1,8 @@
 """A short-hand writer's vehicles and buildings (heldout34's register; invented sentences): a
 verb of how a vehicle is parked right after it ("Red SUV backed into ...") ends the noun phrase,
-no word of a name."""
+no word of a name; a list of vehicles of different kinds closed by "; it's the X" seeks the X
+listed (its own colour); a roof-shape participle before a building noun ("a gabled cottage")
+says its roof's shape."""
 
 from __future__ import annotations
 
@@ -23,3 +25,22 @@ def test_a_parking_verb_after_a_capitalised_vehicle_ends_it(
     assert p.attributes.get("colour") == colour, p.attributes
     assert p.attributes.get("vehicle_type") == vehicle_type, p.attributes
     assert [a.phrase for a in p.anchors] == [anchor], [a.phrase for a in p.anchors]
+
+
+@pytest.mark.parametrize(("text", "colour", "vehicle_type"), [
+    ("3 grey cars & a green van parked outside Hollin Forge; it's the van", "green", "van"),
+    ("Two red hatchbacks and a black pickup in the yard of Brackly Mill, it's the pickup",
+     "black", "truck"),
+])
+def test_a_kind_picked_from_a_listed_group_in_the_same_sentence(
+        text: str, colour: str, vehicle_type: str) -> None:
+    p = parse_instruction(text)
+    assert p.count == 1, p.count
+    assert p.attributes.get("colour") == colour, p.attributes
+    assert p.attributes.get("vehicle_type") == vehicle_type, p.attributes
+
+
+def test_a_group_alone_stays_the_target() -> None:
+    """No pick by kind: the plural target is kept ("it's the" names none of the listed)."""
+    p = parse_instruction("2 white vans parked outside Hollin Forge; it's the yard one")
+    assert p.attributes.get("colour") == "white", p.attributes

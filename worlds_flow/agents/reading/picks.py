@@ -96,17 +96,23 @@ def member_words(mods: list[str]) -> list[str]:
 def picked_from_a_list(st: Structure) -> Mention | None:
     """"Three cars on the drive: a red hatchback, a black estate and a white SUV. Ignore the
     hatchback and the estate; it's the SUV I mean": a group named first, then a later "it's the
-    X" picks one member; the listed mention of X (with its colour) is sought."""
+    X" picks one member; the listed mention of X (with its colour) is sought. The pick may close
+    the group's own sentence after a clause break ("2 white vans & a blue pickup in the yard
+    of X; it's the pickup")."""
     t = st.target
     if t is None or not (t.plural or (t.number or 1) > 1):
         return None
     listed = [m for sp in st.sentences for m in sp.mentions
               if m.kind == "generic" and m.cls == t.cls and m is not t and not m.plural]
-    for sp in st.sentences[st.target_sent + 1:]:
+    for sp in st.sentences[st.target_sent:]:
         low = [x.low for x in sp.toks]
+        own = sp is st.sentences[st.target_sent]
         for i, w in enumerate(low):
             if w not in ("it's", "mean") and low[i:i + 2] not in (["it", "is"], ["it", "'s"]):
                 continue
+            opens = i - 1 if w == "mean" else i  # "; I mean the pickup"
+            if own and (opens <= t.end or low[opens - 1] not in (";", ",")):
+                continue  # in the group's sentence only a clause of its own picks
             m = next((x for x in sp.mentions if x.start in (i + 1, i + 2) and x in listed), None)
             if m is not None:
                 return next((x for x in listed if x.head == m.head and x.mods), m)
