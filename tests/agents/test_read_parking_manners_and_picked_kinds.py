@@ -44,3 +44,13 @@ def test_a_group_alone_stays_the_target() -> None:
     """No pick by kind: the plural target is kept ("it's the" names none of the listed)."""
     p = parse_instruction("2 white vans parked outside Hollin Forge; it's the yard one")
     assert p.attributes.get("colour") == "white", p.attributes
+
+
+@pytest.mark.parametrize(("text", "shape"), [
+    ("Gabled cottage w/ a slate roof at the end of Pitter Lane", "gable"),
+    ("A hipped bungalow on the corner of Brenn Rd and Alder St", "hip"),
+])
+def test_a_roof_shape_participle_before_a_building_is_its_roofs(text: str, shape: str) -> None:
+    p = parse_instruction(text)
+    assert p.target_class == "building" and p.attributes.get("roof_shape") == shape, \
+        p.attributes

@@ -69,6 +69,9 @@ _NOT_WALL_AFTER_FRONT = {"door", "doors", "garden", "gardens", "yard", "window",
 DEGREE = {"very", "quite", "fairly", "rather", "pretty", "really", "mostly", "mainly", "all"}
 # A dome or cupola is the roof seen from above ("it has a big grey dome").
 ROOF_NOUNS = {"roof", "roofs", "roofed", "rooftop", "dome", "domes", "cupola"}
+# Roof-shape participles said of a building itself ("a gabled cottage", "the hipped bungalow",
+# "a domed chapel"): its roof has that shape ("sloping", "pitched" are said of grounds too)
+_ROOFED_BUILDING = {"gabled", "hipped", "domed"}
 
 
 @dataclass
@@ -286,8 +289,9 @@ def from_words(words: list[str], *, vehicle: bool, post: bool = False) -> Attrs:
             a.shape = shape_of(w)
         elif w in V.MATERIAL_WORDS and not vehicle and a.material is None:
             a.material = V.MATERIAL_WORDS[w]
-        elif w in V.ROOF_SHAPE_WORDS and not vehicle and _shapes_roof(words, i, roof_idx):
-            a.roof_shape = V.ROOF_SHAPE_WORDS[w]
+        elif w in V.ROOF_SHAPE_WORDS and not vehicle and (
+                _shapes_roof(words, i, roof_idx) or w in _ROOFED_BUILDING):
+            a.roof_shape = V.ROOF_SHAPE_WORDS[w]  # "a flat roof", "a gabled cottage"
         elif w in V.SUPERLATIVE_WORDS and a.superlative is None and not (
                 i + 1 < len(words) and words[i + 1] in ("to", "from")):
             a.superlative = V.SUPERLATIVE_WORDS[w]
