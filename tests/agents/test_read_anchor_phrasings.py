@@ -48,6 +48,17 @@ def test_between_the_back_of_a_and_b_keeps_both() -> None:
 
 
 @pytest.mark.parametrize("text", [
+    "Small garden between Pell Rd and the back of St Orrin's church",
+    "the shed between the pond and the far end of Corbel Lane",
+])
+def test_between_a_and_the_back_of_b_keeps_both(text: str) -> None:
+    """B of "between A and the back of B" is B, as A of "between the back of A and B" is A
+    (heldout34's register; was B "near", the between's second lost)."""
+    flat = flat_anchors(text)
+    assert [r for _p, r in flat] == ["between", "between"], flat
+
+
+@pytest.mark.parametrize("text", [
     "Top left of the park, the small shed beside the pond.",
     "Bottom right of the car park, the white van next to the hedge.",
 ])

@@ -72,6 +72,17 @@ def _side_phrase_end(sp: SentenceParse, k: int) -> int:
     return k
 
 
+def _past_a_part(sp: SentenceParse, k: int) -> int:
+    """Past "the back of" / "the far end of" at token k (k if none): B of "between A and the
+    back of B" is B, whichever side of it (as "between the back of A and B" is A)."""
+    low = [t.low for t in sp.toks[k:k + 4]]
+    if low[:1] != ["the"] or mention_at(sp, k) is not None:
+        return k
+    n = 2 if low[1:2] in (["far"], ["near"], ["very"]) else 1
+    return k + n + 2 if low[n:n + 2] and low[n] in V.PART_NOUNS and low[n + 1:n + 2] == ["of"] \
+        else k
+
+
 class ObjectReader(ClauseReader):
     """What each relation phrase of a clause is to, over the clause reading."""
 
@@ -300,7 +311,7 @@ class ObjectReader(ClauseReader):
         side = _side_phrase_end(sp, m.end)  # "between A on one side and B on the other"
         for j in range(side, min(len(toks), side + 12)):
             if toks[j].low == "and" or toks[j].low in V.JUNCTION_VERBS and j == m.end:
-                b = mention_at(sp, j + 1)
+                b = mention_at(sp, _past_a_part(sp, j + 1))
                 return b if b is not None and b.kind != "pronoun" else None
             if toks[j].low in (";", ".", "that", "which") or any(
                     r.start == j and r.relation not in ("with",) for r in sp.relations):
