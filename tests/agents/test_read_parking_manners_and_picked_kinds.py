@@ -31,9 +31,12 @@ def test_a_parking_verb_after_a_capitalised_vehicle_ends_it(
     ("3 grey cars & a green van parked outside Hollin Forge; it's the van", "green", "van"),
     ("Two red hatchbacks and a black pickup in the yard of Brackly Mill, it's the pickup",
      "black", "truck"),
+    # the member's noun alone ("the estate") is no vehicle mention: the listed one by its noun
+    ("Two silver hatchbacks and a red estate on the drive of Merrow House, it is the estate",
+     "red", None),
 ])
 def test_a_kind_picked_from_a_listed_group_in_the_same_sentence(
-        text: str, colour: str, vehicle_type: str) -> None:
+        text: str, colour: str, vehicle_type: str | None) -> None:
     p = parse_instruction(text)
     assert p.count == 1, p.count
     assert p.attributes.get("colour") == colour, p.attributes

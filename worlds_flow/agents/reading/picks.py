@@ -113,9 +113,13 @@ def picked_from_a_list(st: Structure) -> Mention | None:
             opens = i - 1 if w == "mean" else i  # "; I mean the pickup"
             if own and (opens <= t.end or low[opens - 1] not in (";", ",")):
                 continue  # in the group's sentence only a clause of its own picks
-            m = next((x for x in sp.mentions if x.start in (i + 1, i + 2) and x in listed), None)
-            if m is not None:
-                return next((x for x in listed if x.head == m.head and x.mods), m)
+            m = next((x for x in sp.mentions if x.start in (i + 1, i + 2)), None)
+            # the member by its noun: "it's the estate" alone may read as land, or as nothing
+            noun = m.head if m is not None else next(
+                (x for x in low[i + 1:i + 4] if x not in ("is", "'s", "the", "a", "an")), None)
+            said = next((x for x in listed if x.head == noun and (x.mods or x is m)), None)
+            if said is not None:
+                return said
     return None
 
 
