@@ -12,6 +12,7 @@ import re
 from worlds_flow.agents.reading import sides
 from worlds_flow.agents.reading import vocab as V
 from worlds_flow.agents.reading.generics import Mention
+from worlds_flow.agents.reading.nouns import VEHICLE_FURNITURE
 from worlds_flow.agents.reading.references import ReferenceReader
 from worlds_flow.agents.reading.relations import bare_side_at
 from worlds_flow.agents.reading.sentence import (
@@ -61,14 +62,12 @@ def _furniture(m: Mention, target: Mention) -> bool:
     return m.kind == "generic" and m.subtype in _FURNITURE and target.subtype != m.subtype
 
 
-# Street furniture the map may hold (a bus or trolley shelter): beside a parked vehicle it is seen
-# as its neighbour cars are, at the vehicle's own scale, and the golds read it as context; a hut
-# or a kiosk beside one stands against it as one mapped object against another (an anchor)
-_VEHICLE_FURNITURE = {"shelter"}
+# Street furniture beside a parked vehicle (`nouns.VEHICLE_FURNITURE`) is context; a hut or a
+# kiosk beside one stands against it as one mapped object against another (an anchor)
 
 
 def _furniture_by_a_vehicle(m: Mention, target: Mention) -> bool:
-    return target.vehicle and m.kind == "generic" and m.subtype in _VEHICLE_FURNITURE
+    return target.vehicle and m.kind == "generic" and m.subtype in VEHICLE_FURNITURE
 
 
 def _denied_place(sps: list[SentenceParse], m: Mention) -> bool:

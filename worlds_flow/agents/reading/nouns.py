@@ -319,6 +319,11 @@ MEASURE_NOUNS |= {w + ("es" if w.endswith(("ch", "sh")) else "s"): v
 # The barriers that bound a row or a plot ("the row by the hedge"): seen from above, never a
 # name, in a text written wholly in lower case too (they are no map object of the SWS either)
 BARRIERS = {"hedge", "hedges", "hedgerow", "fence", "fences", "railings"}
+# Street furniture the map may hold at a parked vehicle's own scale (a bus or trolley shelter, a
+# car park's barrier): beside a vehicle, or as the point a row of them is counted from ("the
+# third car from the barrier"), it is seen as the neighbour cars are, and the golds read it as
+# context (`implicit`, `ordinals`)
+VEHICLE_FURNITURE = frozenset({"shelter", "barrier"})
 # Nouns of a group of like objects ("a long terrace of houses", "a row of garages"): the object is
 # what follows "of", and what is said of the group (its size) is said of the target
 GROUP_NOUNS = {"terrace", "row", "parade", "line", "cluster", "group", "string"}

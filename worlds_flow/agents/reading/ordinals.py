@@ -8,6 +8,7 @@ import re
 from dataclasses import dataclass
 
 from worlds_flow.agents.reading import vocab as V
+from worlds_flow.agents.reading.nouns import VEHICLE_FURNITURE
 from worlds_flow.agents.reading.side_picks import side_pick
 from worlds_flow.agents.reading.tokens import Tok
 from worlds_flow.agents.reading.words import object_word
@@ -46,6 +47,16 @@ _COUNTED_ON_FROM = ("after", "past")
 # Words between a count and where it runs from: "third along in the row", "the second one
 # parked on your right", "the 2nd car down from the pub"
 _ALONG = ("along", "down", "up", "back", "over", "away")
+
+
+def _furniture_counted_from(low: list[str], k: int, unit: str | None) -> bool:
+    """"the third car from the barrier", "2nd van from the bus shelter": vehicles counted from
+    street furniture at their own scale, which the golds read as context (as beside a vehicle),
+    so the count has no anchor."""
+    if unit != "car":
+        return False
+    k += 1 if low[k:k + 1] in (["the"], ["a"]) else 0
+    return any(w in VEHICLE_FURNITURE for w in low[k:k + 2])
 
 
 def _counted_noun(tok: Tok) -> str | None:
@@ -211,7 +222,8 @@ def find_ordinals(toks: list[Tok]) -> list[OrdOcc]:
                     continue
             if (unit is not None and (not placed or along_a_way)) or side is not None or \
                     end is not None or in_row:
-                anchor = m + 1 if m < n_t and low[m] in ("from", *_COUNTED_ON_FROM) else None
+                anchor = m + 1 if m < n_t and low[m] in ("from", *_COUNTED_ON_FROM) and \
+                    not _furniture_counted_from(low, m + 1, unit) else None
                 for x in nums:
                     out.append(OrdOcc(x, unit, side, i, m, anchor, rank=True))
                 i = max(m, i + 1)
