@@ -60,3 +60,24 @@ def test_a_tree_of_a_common_kind_is_a_tree() -> None:
         p = parse_instruction(text)
         trees = [a for a in p.anchors if a.head_class == "tree"]
         assert len(trees) == 1 and trees[0].head_subtype == kind, (text, p.anchors)
+
+
+def test_a_tree_of_a_common_kind_matches_its_genus_on_the_map() -> None:
+    """The grounding side of the same class: a stated hawthorn or larch is told by the map's
+    genus and leaf type (a kind with no genus known matched none)."""
+    from types import MappingProxyType
+
+    from shapely.geometry import Point
+
+    from worlds_flow.agents.grounding.tree_names import tree_kind_fact
+    from worlds_flow.sws.model import WorldObject
+
+    def tree(**tags: str) -> WorldObject:
+        return WorldObject(id="t", cls="tree", subtype=None, footprint=Point(0, 0).buffer(2),
+                           tags=MappingProxyType({"natural": "tree", **tags}))
+
+    assert tree_kind_fact(tree(genus="Crataegus"), "hawthorn") == 1.0
+    assert tree_kind_fact(tree(species="Crataegus monogyna"), "hawthorn") == 1.0
+    assert tree_kind_fact(tree(genus="Quercus"), "hawthorn") == 0.1
+    assert tree_kind_fact(tree(leaf_type="broadleaved"), "larch") == 0.1
+    assert tree_kind_fact(tree(leaf_type="needleleaved"), "larch") is None

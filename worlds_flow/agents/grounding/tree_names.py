@@ -18,9 +18,15 @@ GENERA: dict[str, frozenset[str]] = {
     "birch": frozenset({"betula"}), "willow": frozenset({"salix"}),
     "elm": frozenset({"ulmus"}), "poplar": frozenset({"populus"}),
     "yew": frozenset({"taxus"}), "pine": frozenset({"pinus"}), "cedar": frozenset({"cedrus"}),
-    "maple": frozenset({"acer"}), "ginkgo": frozenset({"ginkgo"})}
+    "maple": frozenset({"acer"}), "ginkgo": frozenset({"ginkgo"}),
+    "hawthorn": frozenset({"crataegus"}), "rowan": frozenset({"sorbus"}),
+    "alder": frozenset({"alnus"}), "hornbeam": frozenset({"carpinus"}),
+    "hazel": frozenset({"corylus"}), "holly": frozenset({"ilex"}), "larch": frozenset({"larix"}),
+    "spruce": frozenset({"picea"}), "fir": frozenset({"abies", "pseudotsuga"}),
+    "cypress": frozenset({"cupressus", "chamaecyparis", "cuprocyparis", "cupressocyparis"}),
+    "linden": frozenset({"tilia"})}
 # Leaf types of the needle-bearing kinds; every other kind in GENERA is broadleaved
-_NEEDLED = frozenset({"yew", "pine", "cedar"})
+_NEEDLED = frozenset({"yew", "pine", "cedar", "larch", "spruce", "fir", "cypress"})
 _LATIN_KEYS = ("genus", "species", "taxon")
 _ENGLISH_KEYS = ("species:en", "taxon:en", "genus:en")
 KIND_TAGS = (*_LATIN_KEYS, *_ENGLISH_KEYS)  # the tags that say a tree's kind

@@ -230,9 +230,23 @@ ELLIPTIC_NOUNS = {"multi-storey": ("parking", "multi-storey"),
 TREE_WORDS = {"oak": "oak", "beech": "beech", "sycamore": "sycamore", "chestnut": "chestnut",
               "birch": "birch", "willow": "willow", "elm": "elm", "poplar": "poplar",
               "yew": "yew", "pine": "pine", "cedar": "cedar", "maple": "maple",
-              "ginkgo": "ginkgo"}
+              "ginkgo": "ginkgo",
+              # the hedgerow, wayside and park kinds people name as readily ("the lone
+              # hawthorn", "by the rowan"); not ash, lime, cherry, magnolia or walnut, which are
+              # colours too ("ash grey", "magnolia walls")
+              "hawthorn": "hawthorn", "rowan": "rowan", "alder": "alder",
+              "hornbeam": "hornbeam", "hazel": "hazel", "holly": "holly", "larch": "larch",
+              "spruce": "spruce", "fir": "fir", "cypress": "cypress", "linden": "linden"}
+
+
+def _plural(k: str) -> str:
+    if k.endswith(("ch", "ss")):
+        return k + "es"  # birches, cypresses
+    return k[:-1] + "ies" if k.endswith("y") and k[-2] not in "aeiou" else k + "s"  # hollies
+
+
 # and in the plural ("the third of the five maples"), the kind still singular
-TREE_WORDS.update({k + ("es" if k.endswith("ch") else "s"): k for k in list(TREE_WORDS)})
+TREE_WORDS.update({_plural(k): k for k in list(TREE_WORDS)})
 # Everyday trades people locate by ("facing the bakery", "next to the gym").
 # Capitalised inside a sentence they stay (part of) a name, as before they were known
 # ("next to Corner Bakery").
