@@ -39,6 +39,8 @@ class NameStarts(NameLinks):
             return False  # "the SUV": a vehicle type's acronym, no name
         if self._make_of_vehicle(i):
             return False  # "white Transit van": the van's make or model, no place
+        if first and self._hyphened_kind(i):
+            return False  # "Mid-terrace house on X": the house's kind, no named house
         if t.low in V.NUMBER_WORDS and not first and self.toks[i - 1].low == "the" and \
                 i + 1 < len(self.toks) and self.toks[i + 1].cap and \
                 not self.toks[i + 1].punct and not known(self.toks[i + 1].low):
@@ -71,6 +73,19 @@ class NameStarts(NameLinks):
             return True  # "High St", "Long Lane", "Middle Temple Lane": a descriptor word that
             # opens a capitalised street name is the name's
         return not (t.low in V.COMMON or t.low in V.DETERMINERS or t.low in V.PART_NOUNS)
+
+    def _hyphened_kind(self, i: int) -> bool:
+        """A hyphened word opening a sentence, capitalised only there (its later parts in lower
+        case: "Mid-terrace", "Ex-council", "Low-rise"), before a lower-case object noun says the
+        kind of that object, as "semi-detached" does; a hyphened name capitalises its parts
+        ("Stoke-on-Trent station", "Kaiser-Joseph-Strasse")."""
+        toks = self.toks
+        parts = toks[i].text.split("-")
+        if len(parts) < 2 or not all(p.isalpha() and p.islower() for p in parts[1:]) or \
+                i + 1 >= len(toks):
+            return False
+        nxt = toks[i + 1]
+        return not nxt.cap and not nxt.punct and object_word(nxt.low) is not None
 
     def _descriptor_opening(self, i: int) -> bool:
         """A capitalised word opening a sentence before two or more lower-case words that end
