@@ -2,7 +2,9 @@
 northern end of X Lane"): the target is at an end of X (`at_end_of`) and at the one that lies
 that way, which the end alone leaves open (a stair or a street has two). The side refines the
 end as a second relation to the same anchor (`Found.refine`), the way "on its east side" does;
-the golds read such a phrase as the side, the end accepted."""
+the golds read such a phrase as the side, the end accepted. An area ("the north end of X
+Common", "the southern end of the car park") has no end the way a way has: the target is inside
+it, on that side (the golds read inside or the side there, heldout14 #10, 26 #14, 34 #26)."""
 
 from __future__ import annotations
 
@@ -16,6 +18,8 @@ if TYPE_CHECKING:
     from worlds_flow.agents.reading.sentence import SentenceParse
 
 _ENDS = ("end", "ends", "tip")
+# The classes of a place the target stands in, not at an end of
+_AREAS = {"park", "grass", "pitch", "parking", "forest", "plaza", "landuse"}
 
 
 def end_side(sp: SentenceParse, m: Mention) -> str | None:
@@ -32,14 +36,18 @@ def end_side(sp: SentenceParse, m: Mention) -> str | None:
 
 
 def compass_ends(sentences: list[SentenceParse], anchors: list[Found]) -> list[Found]:
-    """For each end of a way said by its side: the side as a refinement of that end."""
+    """For each end of a way said by its side: the side as a refinement of that end; the end
+    of an area said by its side is made ``inside`` it (in place), the side refining that."""
     out: list[Found] = []
     for f in anchors:
         if f.relation != "at_end_of" or f.refine or f.second is not None:
             continue
         sp = next((sp for sp in sentences if any(x is f.mention for x in sp.mentions)), None)
         side = end_side(sp, f.mention) if sp is not None else None
-        if side is not None and not any(g.mention is f.mention and g.relation == f"{side}_of"
-                                        for g in anchors):
+        if side is None:
+            continue
+        if f.mention.cls in _AREAS:
+            f.relation = "inside"
+        if not any(g.mention is f.mention and g.relation == f"{side}_of" for g in anchors):
             out.append(Found(f.mention, f"{side}_of", refine=True))
     return out

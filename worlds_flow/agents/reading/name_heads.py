@@ -73,6 +73,7 @@ NAME_HEADS: dict[str, tuple[str, str | None]] = {
     "mosque": ("place_of_worship", None), "temple": ("place_of_worship", None),
     "park": ("park", None), "garden": ("park", None), "gardens_park": ("park", None),
     "rec": ("park", None),  # "Ashfield Rec": a recreation ground
+    "common": ("grass", None),  # "Midsummer Common": common land, leisure=common (grass)
     "river": ("waterway", "river"),
     "canal": ("waterway", "canal"), "lake": ("water", None), "pond": ("water", None),
     "store": ("shop", None), "shop": ("shop", None), "supermarket": ("shop", "supermarket"),
