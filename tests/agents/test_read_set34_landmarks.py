@@ -37,15 +37,18 @@ def test_a_hyphened_kind_opening_the_sentence_is_no_name() -> None:
 
 def test_the_compass_end_of_an_area_is_inside_it() -> None:
     """Before: "at the north end of X Common" read at_end_of X beside north_of X: an area has
-    no end the way a street has; the target is inside it, at that side (the golds read inside
-    or the side; at_end_of only for a way)."""
+    no end the way a street has; a tree or a vehicle there is inside it, at that side (the golds
+    read inside or the side; at_end_of only for a way, or a building by a park's end)."""
     p = parse_instruction("The old yew at the north end of Brindleby Common, by the pond")
     rels = {a.relation for a in p.anchors if a.phrase == "Brindleby Common"}
     assert rels == {"inside", "north_of"}, p.anchors
-    p = parse_instruction("The bench at the south end of Quenby Park")
-    rels = {a.relation for a in p.anchors if a.phrase == "Quenby Park"}
+    p = parse_instruction("The silver van at the south end of the car park behind Quenby House")
+    rels = {a.relation for a in p.anchors if a.phrase == "car park"}
     assert rels == {"inside", "south_of"}, p.anchors
-    # Guard: a street's compass end is an end of it
+    # Guards: a street's compass end is an end of it; a building at a park's end stands by it
+    p = parse_instruction("The theatre at the west end of Quenby Park")
+    rels = {a.relation for a in p.anchors if a.phrase == "Quenby Park"}
+    assert rels == {"at_end_of", "west_of"}, p.anchors
     p = parse_instruction("The red car at the east end of Quenby Lane")
     rels = {a.relation for a in p.anchors if a.phrase == "Quenby Lane"}
     assert rels == {"at_end_of", "east_of"}, p.anchors

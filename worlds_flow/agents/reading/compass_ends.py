@@ -3,8 +3,10 @@ northern end of X Lane"): the target is at an end of X (`at_end_of`) and at the 
 that way, which the end alone leaves open (a stair or a street has two). The side refines the
 end as a second relation to the same anchor (`Found.refine`), the way "on its east side" does;
 the golds read such a phrase as the side, the end accepted. An area ("the north end of X
-Common", "the southern end of the car park") has no end the way a way has: the target is inside
-it, on that side (the golds read inside or the side there, heldout14 #10, 26 #14, 34 #26)."""
+Common", "the southern end of the car park") has no end the way a way has: a thing that stands in
+such a place (a vehicle, a tree, a pond, a lawn) is inside it, on that side (the golds read inside
+or the side there, heldout14 #10, 26 #14, 34 #26); a building at a park's end most often stands
+beyond its edge ("the theatre at the west end of the park"), so its end stays."""
 
 from __future__ import annotations
 
@@ -18,8 +20,10 @@ if TYPE_CHECKING:
     from worlds_flow.agents.reading.sentence import SentenceParse
 
 _ENDS = ("end", "ends", "tip")
-# The classes of a place the target stands in, not at an end of
+# The classes of a place the target stands in, not at an end of, and of the targets that stand
+# within such a place
 _AREAS = {"park", "grass", "pitch", "parking", "forest", "plaza", "landuse"}
+_WITHIN_AREAS = {"vehicle", "tree", "forest", "grass", "water", "pitch", "park", "parking"}
 
 
 def end_side(sp: SentenceParse, m: Mention) -> str | None:
@@ -35,9 +39,11 @@ def end_side(sp: SentenceParse, m: Mention) -> str | None:
     return one[0] if one is not None and one[1] == 1 else None
 
 
-def compass_ends(sentences: list[SentenceParse], anchors: list[Found]) -> list[Found]:
+def compass_ends(sentences: list[SentenceParse], anchors: list[Found],
+                 target: Mention | None) -> list[Found]:
     """For each end of a way said by its side: the side as a refinement of that end; the end
-    of an area said by its side is made ``inside`` it (in place), the side refining that."""
+    of an area said by its side, of a ``target`` that stands within one, is made ``inside`` it
+    (in place), the side refining that."""
     out: list[Found] = []
     for f in anchors:
         if f.relation != "at_end_of" or f.refine or f.second is not None:
@@ -46,7 +52,7 @@ def compass_ends(sentences: list[SentenceParse], anchors: list[Found]) -> list[F
         side = end_side(sp, f.mention) if sp is not None else None
         if side is None:
             continue
-        if f.mention.cls in _AREAS:
+        if f.mention.cls in _AREAS and target is not None and target.cls in _WITHIN_AREAS:
             f.relation = "inside"
         if not any(g.mention is f.mention and g.relation == f"{side}_of" for g in anchors):
             out.append(Found(f.mention, f"{side}_of", refine=True))

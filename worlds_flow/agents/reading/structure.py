@@ -165,7 +165,7 @@ class Reader(AnchorReader):
         self._way_before()
         self._apposed_names()
         self.route_ends()
-        for f in compass_ends(self.sp, self.s.anchors):  # "at the east end of X"
+        for f in compass_ends(self.sp, self.s.anchors, self.s.target):  # "at the east end of X"
             self._add(f)
         self._with_phrases()
         self.ordinals()
