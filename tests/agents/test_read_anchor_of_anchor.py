@@ -41,7 +41,8 @@ def test_a_phrase_right_after_an_anchor_locates_that_anchor(text: str, located: 
                                                             end: str) -> None:
     rels = dict(flat_anchors(text))
     assert rels.get(located) == "near", rels
-    assert any(a.relation == "at_end_of" and a.head_class == end
+    # the end of an area that holds the target is inside it, on its side (`compass_ends`)
+    assert any(a.relation == "inside" and a.head_class == end
                for a in parse_instruction(text).anchors), rels
 
 
