@@ -109,8 +109,9 @@ def test_a_bench_by_the_target_is_context() -> None:
 
 
 @pytest.mark.parametrize(("text", "expected"), [
+    # an area's compass end holds the court: inside it, on that side (`compass_ends`)
     ("Tennis court at the northern end of the playing fields behind the school",
-     ("playing fields", "at_end_of")),
+     ("playing fields", "inside")),
     ("the house at the southern end of Elm Road", ("Elm Road", "at_end_of")),
 ])
 def test_a_compass_adjective_before_a_part_is_its_direction(
