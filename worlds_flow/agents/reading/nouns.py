@@ -232,9 +232,23 @@ ELLIPTIC_NOUNS = {"multi-storey": ("parking", "multi-storey"),
 TREE_WORDS = {"oak": "oak", "beech": "beech", "sycamore": "sycamore", "chestnut": "chestnut",
               "birch": "birch", "willow": "willow", "elm": "elm", "poplar": "poplar",
               "yew": "yew", "pine": "pine", "cedar": "cedar", "maple": "maple",
-              "ginkgo": "ginkgo"}
+              "ginkgo": "ginkgo",
+              # the hedgerow, wayside and park kinds people name as readily ("the lone
+              # hawthorn", "by the rowan"); not ash, lime, cherry, magnolia or walnut, which are
+              # colours too ("ash grey", "magnolia walls")
+              "hawthorn": "hawthorn", "rowan": "rowan", "alder": "alder",
+              "hornbeam": "hornbeam", "hazel": "hazel", "holly": "holly", "larch": "larch",
+              "spruce": "spruce", "fir": "fir", "cypress": "cypress", "linden": "linden"}
+
+
+def _plural(k: str) -> str:
+    if k.endswith(("ch", "ss")):
+        return k + "es"  # birches, cypresses
+    return k[:-1] + "ies" if k.endswith("y") and k[-2] not in "aeiou" else k + "s"  # hollies
+
+
 # and in the plural ("the third of the five maples"), the kind still singular
-TREE_WORDS.update({k + ("es" if k.endswith("ch") else "s"): k for k in list(TREE_WORDS)})
+TREE_WORDS.update({_plural(k): k for k in list(TREE_WORDS)})
 # Everyday trades people locate by ("facing the bakery", "next to the gym").
 # Capitalised inside a sentence they stay (part of) a name, as before they were known
 # ("next to Corner Bakery").
@@ -321,6 +335,11 @@ MEASURE_NOUNS |= {w + ("es" if w.endswith(("ch", "sh")) else "s"): v
 # The barriers that bound a row or a plot ("the row by the hedge"): seen from above, never a
 # name, in a text written wholly in lower case too (they are no map object of the SWS either)
 BARRIERS = {"hedge", "hedges", "hedgerow", "fence", "fences", "railings"}
+# Street furniture the map may hold at a parked vehicle's own scale (a bus or trolley shelter, a
+# car park's barrier): beside a vehicle, or as the point a row of them is counted from ("the
+# third car from the barrier"), it is seen as the neighbour cars are, and the golds read it as
+# context (`implicit`, `ordinals`)
+VEHICLE_FURNITURE = frozenset({"shelter", "barrier"})
 # Nouns of a group of like objects ("a long terrace of houses", "a row of garages"): the object is
 # what follows "of", and what is said of the group (its size) is said of the target
 GROUP_NOUNS = {"terrace", "row", "parade", "line", "cluster", "group", "string"}
