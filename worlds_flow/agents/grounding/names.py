@@ -14,7 +14,7 @@ from worlds_flow.agents.reading.name_heads import (
     SQUARE_PREFIXES,
     STREET_PREFIXES,
 )
-from worlds_flow.agents.reading.owners import possessor
+from worlds_flow.agents.reading.owners import LIKENESSES, possessor
 from worlds_flow.agents.reading.words import known, object_word
 from worlds_flow.sws.model import WorldObject
 from worlds_flow.sws.names import field_weight, normalize_name, trigrams
@@ -80,10 +80,13 @@ def phrase_forms(phrase: str) -> set[str]:
 
 def bare_forms(forms: set[str]) -> set[str]:
     """The forms without a class noun at either end ("Mercure München Altstadt hotel" names the
-    building "Mercure München Altstadt"; "Hotel Alpha" may be mapped as "Alpha")."""
+    building "Mercure München Altstadt"; "Hotel Alpha" may be mapped as "Alpha"), and a
+    likeness without its kind ("Bust of Mary Hale" is the bust the map names "Mary Hale")."""
     out: set[str] = set()
     for f in forms:
         words = f.split()
+        if len(words) >= 3 and words[0] in LIKENESSES and words[1] == "of":
+            out.add(" ".join(words[2:]))
         if len(words) >= 3 and object_word(words[-1]) is not None:
             out.add(" ".join(words[:-1]))
         if len(words) >= 3 and object_word(words[0]) is not None:

@@ -1,0 +1,73 @@
+"""Reading and grounding classes of issue 11 (blind helsinki-unseen-v9): a likeness said by its
+kind and whom it shows ("Bust of X", the map naming it "X"), kinds of public art outside the
+vocabulary (bust, sculpture, artwork); a distance said as a walking time ("a minute's walk from
+X"); a bracket describing an anchor ("X (the one with nine storeys)"), not the target; a
+look-alike said to be bigger ("there is a bigger one beside it"), so the target is the smaller.
+Invented sentences on an invented map."""
+
+from __future__ import annotations
+
+import pytest
+from shapely.geometry import Point, box
+
+from tests.agents.invented_maps import building, tagged, world
+from worlds_flow.agents.heuristic_ground import ground
+from worlds_flow.agents.heuristic_interpret import interpret
+from worlds_flow.sws.classify import classify_area, classify_point
+from worlds_flow.sws.state import StructuredWorldState
+
+
+@pytest.fixture(scope="module")
+def town() -> StructuredWorldState:
+    """The library 'Town Library' with, within 30 m of it, a bust 'Mary Hale' (historic=memorial,
+    memorial=bust, 12 m off), a sculpture 'Dancer' and a plaque 'Old Mill' on its walls; the
+    tennis courts 'Elm Courts' with two ponds beside them, 104 m² and 127 m², 3 m apart."""
+    objs = [
+        building("w:library", box(0, 0, 60, 40), tags={"amenity": "library"},
+                 name="Town Library"),
+        tagged("n:bust", Point(30, 52), classify_point, historic="memorial", memorial="bust",
+               name="Mary Hale"),
+        tagged("n:dancer", Point(61, 20), classify_point, tourism="artwork",
+               artwork_type="sculpture", name="Dancer"),
+        tagged("n:plaque", Point(0, 20), classify_point, historic="memorial", memorial="plaque",
+               name="Old Mill"),
+        tagged("w:courts", box(300, 0, 340, 40), classify_area, leisure="pitch", sport="tennis",
+               name="Elm Courts"),
+        tagged("w:pond-104", box(300, 50, 313, 58), classify_area, natural="water",
+               water="pond"),
+        tagged("w:pond-127", box(316, 50, 329.7, 59.3), classify_area, natural="water",
+               water="pond"),
+    ]
+    return world(objs, "helsinki-v9-classes", origin=(60.17, 24.94))
+
+
+def _top(town: StructuredWorldState, text: str) -> list[str]:
+    interp, parse = interpret(text)
+    return [ground(interp, parse, town, seed=seed, instruction=text).candidates[0].object_id
+            for seed in range(3)]
+
+
+@pytest.mark.parametrize("text", [
+    "Bust of Mary Hale, right by the Town Library",
+    "the bust of Mary Hale right by the Town Library",
+])
+def test_a_likeness_of_whom_it_shows_is_the_object_named_so(town, text: str) -> None:
+    """Before: "bust" was no class word, and "Bust of Mary Hale" opening the sentence was read as
+    a name no object bears, so the bust's own name "Mary Hale" never ranked it; the sculpture
+    and the plaque nearer the library tied with it (helsinki v9 003)."""
+    interp, _ = interpret(text)
+    assert (interp.target_class, interp.target_subtype) == ("poi", "bust")
+    assert _top(town, text) == ["n:bust"] * 3
+
+
+@pytest.mark.parametrize(("text", "subtype"), [
+    ("a sculpture in the park", "sculpture"),
+    ("there's a fountain artwork called Lumo, in the Elm passage", "artwork"),
+])
+def test_kinds_of_public_art_are_class_words(text: str, subtype: str) -> None:
+    """Before: "sculpture" and "artwork" were outside the vocabulary (no class; "a fountain
+    artwork called Lumo" read as a fountain, its name lost: helsinki v9 006)."""
+    interp, _ = interpret(text)
+    assert (interp.target_class, interp.target_subtype) == ("poi", subtype)
+    if "called" in text:
+        assert interp.target_name == "Lumo"
