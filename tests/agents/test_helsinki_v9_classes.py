@@ -71,3 +71,17 @@ def test_kinds_of_public_art_are_class_words(text: str, subtype: str) -> None:
     assert (interp.target_class, interp.target_subtype) == ("poi", subtype)
     if "called" in text:
         assert interp.target_name == "Lumo"
+
+
+@pytest.mark.parametrize("text", [
+    "a minute's walk from Hotel Alpha there's a statue",
+    "two minutes' walk from Hotel Alpha there's a statue",
+    "a statue, a 2-minute walk from Hotel Alpha",
+    "a statue five minutes walk from Hotel Alpha",
+])
+def test_a_walking_time_from_a_place_is_near_it(text: str) -> None:
+    """Before: "minute's walk" was read as a named way (a walk), the target or an anchor, and
+    the statue was lost (helsinki v9 006)."""
+    interp, _ = interpret(text)
+    assert (interp.target_class, interp.target_subtype) == ("poi", "statue")
+    assert [(a.phrase, a.relation) for a in interp.anchors] == [("Hotel Alpha", "near")]

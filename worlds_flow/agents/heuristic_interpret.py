@@ -78,6 +78,7 @@ from worlds_flow.agents.reading.vehicles import (
     vehicle_feature,
     vehicle_said_later,
 )
+from worlds_flow.agents.reading.walking_times import walks_said_short
 from worlds_flow.agents.reading.words import object_word
 from worlds_flow.agents.reading.yardsticks import area_against
 from worlds_flow.perception import lexicon
@@ -205,7 +206,8 @@ def _sought_override(st: Structure) -> Mention | None:
 def parse_instruction(text: str) -> Parse:
     """Rule-based reading of one instruction. Never raises on free text."""
     # "RED BRICK HALL ON THE CORNER OF A AND B": names found as in a lower-case text
-    text, area = read_area(unnumbered(unshouted(text)))  # "about 700 m2": no count, no square
+    text, area = read_area(unnumbered(unshouted(walks_said_short(text))))  # "about 700 m2": no
+    # count, no square; "a minute's walk from X": a short walk from X
     norm = normalise(text)
     st = Reader(norm, sentences(tokenise(norm))).read()
     p = Parse()
