@@ -85,3 +85,19 @@ def test_a_walking_time_from_a_place_is_near_it(text: str) -> None:
     interp, _ = interpret(text)
     assert (interp.target_class, interp.target_subtype) == ("poi", "statue")
     assert [(a.phrase, a.relation) for a in interp.anchors] == [("Hotel Alpha", "near")]
+
+
+@pytest.mark.parametrize("text", [
+    "Near Hotel Alpha (the one with nine storeys) there's a statue",
+    "a statue beside Hotel Alpha (which has nine storeys)",
+])
+def test_a_bracket_after_an_anchor_describes_the_anchor(text: str) -> None:
+    """Before: the storeys of the hotel in the bracket were read as the statue's (helsinki v9
+    006: a storey count ranked the target's look-alikes)."""
+    interp, _ = interpret(text)
+    assert "levels" not in interp.attributes, interp.attributes
+
+
+def test_a_bracket_after_the_target_still_describes_it() -> None:
+    interp, _ = interpret("Find Hotel Alpha (the one with nine storeys)")
+    assert interp.attributes.get("levels") == "9"

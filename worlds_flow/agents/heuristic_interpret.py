@@ -36,6 +36,7 @@ from worlds_flow.agents.reading.addresses import (
     house_of_the_plot,
     target_address,
 )
+from worlds_flow.agents.reading.anchor_brackets import anchor_brackets_dropped
 from worlds_flow.agents.reading.colours_said_apart import closing_colour
 from worlds_flow.agents.reading.faced_across import faced_across
 from worlds_flow.agents.reading.faiths import faith_in, faith_of
@@ -216,6 +217,7 @@ def parse_instruction(text: str) -> Parse:
     if over is not None:
         st.target = over
         t = over
+    anchor_brackets_dropped(st)  # "from X (the one with nine storeys)": X's storeys
     attrs = A.Attrs()
     if t is None:
         fb = vehicle_fallback(norm, st)
