@@ -101,3 +101,20 @@ def test_a_bracket_after_an_anchor_describes_the_anchor(text: str) -> None:
 def test_a_bracket_after_the_target_still_describes_it() -> None:
     interp, _ = interpret("Find Hotel Alpha (the one with nine storeys)")
     assert interp.attributes.get("levels") == "9"
+
+
+@pytest.mark.parametrize(("text", "kind"), [
+    ("a pond by Elm Courts, about 100 m2 (there is a bigger one right beside it)", "smallest"),
+    ("a pond by Elm Courts; there's a larger one next to it", "smallest"),
+    ("a pond by Elm Courts, and there is a smaller one beside it", "largest"),
+])
+def test_a_lookalike_said_bigger_makes_the_target_the_smaller(text: str, kind: str) -> None:
+    """Before: "a bigger one" said of the look-alike was read as the target's superlative, the
+    largest of the matching ponds (helsinki v9 009)."""
+    interp, _ = interpret(text)
+    assert interp.superlative is not None and interp.superlative.kind == kind
+
+
+def test_the_smaller_of_two_ponds_is_found(town) -> None:
+    text = "a pond by Elm Courts, about 100 m2 (there is a bigger one right beside it)"
+    assert _top(town, text) == ["w:pond-104"] * 3

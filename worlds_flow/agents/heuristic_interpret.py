@@ -57,7 +57,10 @@ from worlds_flow.agents.reading.picks import (
     picked_number,
     picks_one,
 )
-from worlds_flow.agents.reading.ratios import extreme_against_the_rest
+from worlds_flow.agents.reading.ratios import (
+    extreme_against_a_lookalike,
+    extreme_against_the_rest,
+)
 from worlds_flow.agents.reading.reach import anchor_reach
 from worlds_flow.agents.reading.region import region_of
 from worlds_flow.agents.reading.rementions import both_named, dedupe, phrase_key
@@ -330,7 +333,9 @@ def parse_instruction(text: str) -> Parse:
         if not compared_with_one(st):  # "the smaller building behind it (the tower)": no pick
             p.superlative = (attrs.superlative, None)
     else:
-        kind = next((k for w in st.target_clauses if (k := P.superlative_in(w))), None) or \
+        kind = next((k for w in st.target_clauses if (k := extreme_against_a_lookalike(w))),
+                    None) or \
+            next((k for w in st.target_clauses if (k := P.superlative_in(w))), None) or \
             next((k for w in st.target_clauses if (k := extreme_against_the_rest(w))), None)
         words = _words_of_target(st, t) if t is not None else None
         if kind is None and t is not None and words is not None:

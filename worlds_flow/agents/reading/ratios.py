@@ -70,3 +70,23 @@ def extreme_against_the_rest(words: list[str]) -> str | None:
         if kind is not None and _rest_at(words, k):
             return _OPPOSITE[kind] if ratio < 1 else kind
     return None
+
+
+# What says a look-alike is there beside the target: "there is / there's / there are", "with"
+_LOOKALIKE_SAID = frozenset({"there", "there's", "theres", "with"})
+
+
+def extreme_against_a_lookalike(words: list[str]) -> str | None:
+    """"(there is a bigger one right beside it)", "there's a larger pond next to it", "with a
+    smaller one beside it": a comparative said of another one, a look-alike said to be there
+    (an indefinite article after "there is" or "with"), so the target is the other extreme of
+    the pair (the smaller when the other is bigger); None where no look-alike is so said. Read
+    as the target's own comparative ("the bigger one"), it made the target the larger."""
+    for i, w in enumerate(words):
+        if w not in V.COMPARATIVE_WORDS or i < 2 or words[i - 1] not in ("a", "an"):
+            continue
+        lead = words[max(0, i - 4):i - 1]
+        if words[i + 1:i + 2] == ["than"] or not _LOOKALIKE_SAID & set(lead):
+            continue  # "a bigger one than X" sets it against X (`yardsticks`)
+        return _OPPOSITE.get(V.COMPARATIVE_WORDS[w])
+    return None
