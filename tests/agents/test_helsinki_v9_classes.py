@@ -1,6 +1,6 @@
 """Reading and grounding classes of issue 11 (blind helsinki-unseen-v9): a likeness said by its
 kind and whom it shows ("Bust of X", the map naming it "X"), kinds of public art outside the
-vocabulary (bust, sculpture, artwork); a distance said as a walking time ("a minute's walk from
+vocabulary (bust, artwork); a distance said as a walking time ("a minute's walk from
 X"); a bracket describing an anchor ("X (the one with nine storeys)"), not the target; a
 look-alike said to be bigger ("there is a bigger one beside it"), so the target is the smaller.
 Invented sentences on an invented map."""
@@ -61,12 +61,12 @@ def test_a_likeness_of_whom_it_shows_is_the_object_named_so(town, text: str) -> 
 
 
 @pytest.mark.parametrize(("text", "subtype"), [
-    ("a sculpture in the park", "sculpture"),
+    ("a bust in the park", "bust"),
     ("there's a fountain artwork called Lumo, in the Elm passage", "artwork"),
 ])
 def test_kinds_of_public_art_are_class_words(text: str, subtype: str) -> None:
-    """Before: "sculpture" and "artwork" were outside the vocabulary (no class; "a fountain
-    artwork called Lumo" read as a fountain, its name lost: helsinki v9 006)."""
+    """Before: "bust" and "artwork" were outside the vocabulary (no class; "a fountain artwork
+    called Lumo" read as a fountain, its name lost: helsinki v9 006)."""
     interp, _ = interpret(text)
     assert (interp.target_class, interp.target_subtype) == ("poi", subtype)
     if "called" in text:

@@ -156,9 +156,11 @@ _PRIOR: dict[str, tuple[str, str | None]] = {
     "skatepark": ("pitch", "skateboard"),  # leisure=pitch, sport=skateboard (`compounds`)
     # the map tags statues and monuments historic=* / tourism=artwork: the poi class
     "statue": ("poi", "statue"), "monument": ("poi", "monument"),
-    # the other kinds of public art people name (historic=memorial + memorial=bust,
-    # tourism=artwork + artwork_type=*): the poi class, the kind left to the map's tags
-    "bust": ("poi", "bust"), "sculpture": ("poi", "sculpture"), "artwork": ("poi", "artwork"),
+    # other kinds of public art people name (historic=memorial + memorial=bust, tourism=artwork
+    # + artwork_type=*): the poi class, the kind left to the map's tags. Not "sculpture": as a
+    # class word it splits "the X sculpture" into a name and a class noun, and "the basin with
+    # the X sculpture in it" then reads the sculpture as sought (as "the X statue" does today)
+    "bust": ("poi", "bust"), "artwork": ("poi", "artwork"),
     # a column or an obelisk standing as a monument: historic=monument / =memorial (memorial=column
     # says its form when tagged) or tourism=artwork (artwork_type=column)
     "column": ("poi", "column"), "obelisk": ("poi", "obelisk"),
