@@ -36,6 +36,7 @@ from worlds_flow.agents.reading.addresses import (
     house_of_the_plot,
     target_address,
 )
+from worlds_flow.agents.reading.anchor_brackets import anchor_brackets_dropped
 from worlds_flow.agents.reading.colours_said_apart import closing_colour
 from worlds_flow.agents.reading.faced_across import faced_across
 from worlds_flow.agents.reading.faiths import faith_in, faith_of
@@ -57,7 +58,10 @@ from worlds_flow.agents.reading.picks import (
     picked_number,
     picks_one,
 )
-from worlds_flow.agents.reading.ratios import extreme_against_the_rest
+from worlds_flow.agents.reading.ratios import (
+    extreme_against_a_lookalike,
+    extreme_against_the_rest,
+)
 from worlds_flow.agents.reading.reach import anchor_reach
 from worlds_flow.agents.reading.region import region_of
 from worlds_flow.agents.reading.rementions import both_named, dedupe, phrase_key
@@ -81,6 +85,7 @@ from worlds_flow.agents.reading.vehicles import (
     vehicle_feature,
     vehicle_said_later,
 )
+from worlds_flow.agents.reading.walking_times import walks_said_short
 from worlds_flow.agents.reading.words import object_word
 from worlds_flow.agents.reading.yardsticks import area_against
 from worlds_flow.perception import lexicon
@@ -208,8 +213,9 @@ def _sought_override(st: Structure) -> Mention | None:
 def parse_instruction(text: str) -> Parse:
     """Rule-based reading of one instruction. Never raises on free text."""
     # "RED BRICK HALL ON THE CORNER OF A AND B": names found as in a lower-case text
-    text, area = read_area(unnumbered(spelt_out(unshouted(text))))  # "about 700 m2": no count
-    # (and no square); "i.e." ends no sentence, "A Rd & B St" are two streets
+    text, area = read_area(unnumbered(spelt_out(unshouted(walks_said_short(text)))))  # "about
+    # 700 m2": no count, no square; "i.e." ends no sentence, "A Rd & B St" are two streets;
+    # "a minute's walk from X": a short walk from X
     norm = normalise(text)
     st = Reader(norm, sentences(tokenise(norm))).read()
     p = Parse()
@@ -218,6 +224,7 @@ def parse_instruction(text: str) -> Parse:
     if over is not None:
         st.target = over
         t = over
+    anchor_brackets_dropped(st)  # "from X (the one with nine storeys)": X's storeys
     attrs = A.Attrs()
     if t is None:
         fb = vehicle_fallback(norm, st)
@@ -334,7 +341,9 @@ def parse_instruction(text: str) -> Parse:
         if not compared_with_one(st):  # "the smaller building behind it (the tower)": no pick
             p.superlative = (attrs.superlative, None)
     else:
-        kind = next((k for w in st.target_clauses if (k := P.superlative_in(w))), None) or \
+        kind = next((k for w in st.target_clauses if (k := extreme_against_a_lookalike(w))),
+                    None) or \
+            next((k for w in st.target_clauses if (k := P.superlative_in(w))), None) or \
             next((k for w in st.target_clauses if (k := extreme_against_the_rest(w))), None)
         words = _words_of_target(st, t) if t is not None else None
         if kind is None and t is not None and words is not None:
