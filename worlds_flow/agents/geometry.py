@@ -48,6 +48,7 @@ from shapely.geometry.base import BaseGeometry
 from shapely.ops import nearest_points
 
 from worlds_flow.agents.geometric_requests import DIRS, area_asked, parse_geo
+from worlds_flow.agents.place_pieces import one_line, square_and_its_roads
 from worlds_flow.agents.superlatives import SET_MEASURES, superlative_rank
 from worlds_flow.errors import UnknownIdError
 from worlds_flow.geo import bearing_deg
@@ -188,27 +189,6 @@ def fraction_inside(obj: BaseGeometry, anchor: BaseGeometry) -> float:
 
 
 _TWO_PLACE = ("between", "across_from", "at_corner_of")
-_LINE_CLASSES = ("road", "railway", "waterway")
-
-
-def _one_line(anchors: Sequence[WorldObject]) -> bool:
-    """All anchors are segments of one named street (or railway, waterway), or pieces of one
-    named place of one kind (`grounding.anchors.pieces_of`)."""
-    first = anchors[0]
-    if not first.name or not all(a.cls == first.cls and a.name == first.name for a in anchors):
-        return False
-    return first.cls in _LINE_CLASSES or all(  # (a street's segments may differ in kind)
-        a.subtype == first.subtype and a.footprint.geom_type in ("Polygon", "MultiPolygon")
-        for a in anchors)
-
-
-def square_and_its_roads(anchors: Sequence[WorldObject]) -> bool:
-    """A square's area (its paving, or the garden in its middle) followed by the road segments
-    that carry its name (`grounding.parts.ringing_roads`)."""
-    first = anchors[0]
-    return len(anchors) > 1 and bool(first.name) and first.cls not in _LINE_CLASSES and \
-        first.footprint.geom_type in ("Polygon", "MultiPolygon") and all(
-            a.cls == "road" and a.name == first.name for a in anchors[1:])
 
 
 SIDE_CONF = 0.9  # a compass relation held because the area lies straight behind the object
@@ -283,7 +263,7 @@ def check_relation(
         return _levels_check(obj, param)
     kind = relation[:-3] if relation.endswith("_of") else relation
     if len(anchors) > 1 and kind not in SET_MEASURES and relation not in _TWO_PLACE and \
-            _one_line(anchors):
+            one_line(anchors):
         results = [check_relation(obj, [x], relation, param, sws) for x in anchors]
         return max(results, key=lambda r: (r[0] is Outcome.PASS, r[0] is Outcome.UNKNOWN,
                                            r[1]))
