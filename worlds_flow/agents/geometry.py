@@ -48,7 +48,7 @@ from shapely.geometry.base import BaseGeometry
 from shapely.ops import nearest_points
 
 from worlds_flow.agents.geometric_requests import DIRS, area_asked, parse_geo
-from worlds_flow.agents.place_pieces import one_line, square_and_its_roads
+from worlds_flow.agents.place_pieces import area_then_roads, one_line
 from worlds_flow.agents.superlatives import SET_MEASURES, superlative_rank
 from worlds_flow.errors import UnknownIdError
 from worlds_flow.geo import bearing_deg
@@ -268,10 +268,10 @@ def check_relation(
         return max(results, key=lambda r: (r[0] is Outcome.PASS, r[0] is Outcome.UNKNOWN,
                                            r[1]))
     if kind not in SET_MEASURES and relation not in _TWO_PLACE and \
-            square_and_its_roads(anchors):
+            (pieces := area_then_roads(anchors)) is not None:
         # in (on, by ...) the square's area, or by the roads of its name that ring it
-        results = [check_relation(obj, [anchors[0]], relation, param, sws),
-                   check_relation(obj, list(anchors[1:]), relation, param, sws)]
+        results = [check_relation(obj, pieces[:1], relation, param, sws),
+                   check_relation(obj, pieces[1:], relation, param, sws)]
         return max(results, key=lambda r: (r[0] is Outcome.PASS, r[0] is Outcome.UNKNOWN,
                                            r[1]))
     if kind in SET_MEASURES:

@@ -10,7 +10,7 @@ count too: a map fact asked like a relation).
 from __future__ import annotations
 
 from worlds_flow.agents.geometric_requests import area_tag, geo_tag, has_geometric_check
-from worlds_flow.agents.geometry import REACHED, check_relation, square_and_its_roads
+from worlds_flow.agents.geometry import REACHED, check_relation
 from worlds_flow.agents.grounding.facts import (
     ALL_FACTS_BONUS,
     FACT_OK,
@@ -23,6 +23,7 @@ from worlds_flow.agents.grounding.facts import (
 )
 from worlds_flow.agents.grounding.kinds import loosely_named, settled_against, subtype_fact
 from worlds_flow.agents.grounding.predicates import GROUP_NOTE, ranked_from
+from worlds_flow.agents.place_pieces import square_and_its_roads
 from worlds_flow.agents.reading.nouns import USE_KINDS
 from worlds_flow.records import Anchor, Candidate, Interpretation, Outcome, Request
 from worlds_flow.sws.model import WorldObject

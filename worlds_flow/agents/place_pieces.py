@@ -24,10 +24,24 @@ def one_line(anchors: Sequence[WorldObject]) -> bool:
         for a in anchors)
 
 
+def area_then_roads(anchors: Sequence[WorldObject]) -> list[WorldObject] | None:
+    """A named area and the road segments that carry its name, area first; None when the
+    anchors are not that. A square's area (its paving, or the garden in its middle) and the
+    roads that ring it (`grounding.parts.ringing_roads`); and, in either order, a way and the
+    pedestrian area drawn round it under one name ("St X's Terrace" as a service way and a
+    highway=pedestrian area): something in the paved area stands "on" the place, however far
+    from the way's centreline."""
+    areas = [a for a in anchors if a.cls not in LINE_CLASSES]
+    if len(anchors) < 2 or len(areas) != 1:
+        return None
+    area = areas[0]
+    roads = [a for a in anchors if a is not area]
+    if not area.name or area.footprint.geom_type not in ("Polygon", "MultiPolygon") or \
+            not all(a.cls == "road" and a.name == area.name for a in roads):
+        return None
+    return [area, *roads]
+
+
 def square_and_its_roads(anchors: Sequence[WorldObject]) -> bool:
-    """A square's area (its paving, or the garden in its middle) followed by the road segments
-    that carry its name (`grounding.parts.ringing_roads`)."""
-    first = anchors[0]
-    return len(anchors) > 1 and bool(first.name) and first.cls not in LINE_CLASSES and \
-        first.footprint.geom_type in ("Polygon", "MultiPolygon") and all(
-            a.cls == "road" and a.name == first.name for a in anchors[1:])
+    """A named area and the road segments of its name (`area_then_roads`)."""
+    return area_then_roads(anchors) is not None
