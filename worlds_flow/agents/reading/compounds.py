@@ -5,7 +5,7 @@ words of one description.
 
 from __future__ import annotations
 
-from worlds_flow.agents.reading.nouns import FIELD_SPORTS
+from worlds_flow.agents.reading.nouns import FIELD_SPORTS, MEASURE_NOUNS
 from worlds_flow.agents.reading.regional_places import REGIONAL_COMPOUNDS
 
 # Multi-word object nouns (matched before single words; the last word is the head).
@@ -148,9 +148,10 @@ COMPOUNDS: dict[tuple[str, ...], tuple[str, str | None]] = {
     # a plot of land named by its use is that landuse=* (a substation's plot: landuse=industrial)
     **{(use, noun): ("landuse", use) for use in ("industrial", "residential", "commercial",
                                                   "retail") for noun in ("plot", "site")},
-    # paving makes the open space a square, not a sports court or a lawn ("a paved court")
+    # paving makes the open space a square, not a sports court or a lawn ("a paved court"),
+    # and so it makes a piece said with a plain piece noun ("the paved bit round the back of X")
     **{("paved", noun): ("plaza", None) for noun in ("area", "court", "space", "yard",
-                                                     "courtyard", "square", "patch")},
+                                                     "courtyard", "square", *MEASURE_NOUNS)},
     ("slip", "road"): ("road", "motorway_link"), ("off", "ramp"): ("road", "motorway_link"),
     ("on", "ramp"): ("road", "motorway_link"), ("interstate", "exit"): ("road", "motorway_link"),
     ("highway", "exit"): ("road", "motorway_link"), ("motorway", "exit"): ("road", "motorway_link"),
