@@ -35,6 +35,9 @@ _TERSE_PLACES = frozenset({"in", "at", "on", "inside"})
 # What a lone lower-case name follows: an article, or the last word of a relation phrase
 # The most words of a terse label's name ("parque ponte maria pia, ..."): a place's full name
 _TERSE_NAME_WORDS = 5
+# A saint's title ("st pauls churchyard", "saint anne's"): before a name word, the first word of
+# a name, in lower case too (no road head: "high st" ends in one)
+SAINT_WORDS = frozenset({"st", "saint", "saints", "ss", "ste"})
 _BEFORE_LONE_NAME = frozenset({"the", "of", "to", "from", "near", "beside", "behind", "inside",
                                "opposite", "outside", "past", "on"})
 
@@ -159,7 +162,8 @@ class LowerNames(GenericPhrases):
         terse = self._terse_names(i)
         while j < len(toks) and j - i < (_TERSE_NAME_WORDS if terse else 3) and (
                 self._outside_vocabulary(toks[j].low) or (
-                terse and self._own_word(toks[j].low)) or (
+                terse and (self._own_word(toks[j].low) or j == i and self._saint_at(j) or
+                           j > i > 0 and self._class_word_ends_item(j))) or (
                 j == i and toks[i - 1].low == "the" and _name_word(toks[i].low) and
                 not known(toks[i].low) and verb_or_adverb(toks[i].low) and i + 1 < len(toks)
                 and self._outside_vocabulary(toks[i + 1].low))):
@@ -170,9 +174,9 @@ class LowerNames(GenericPhrases):
                     self._outside_vocabulary(toks[j + 1].low) and "between" not in between:
                 j += 1  # "the fox and hounds": the word after "and" is the name's too
         # (a class word ends a terse label's name in its own item, not in a place's: after
-        # "in", "kaisaniemi park" is the park's whole name)
+        # "in" or a comma, "kaisaniemi park" is the park's whole name, taken in above)
         done = j >= len(toks) or toks[j].punct or self.rel_start(j) or (
-            terse and self._class_word_ends_item(j) and (i == 0 or toks[i - 1].low == ",")) or (
+            terse and self._class_word_ends_item(j) and i == 0) or (
             toks[i - 1].low == "the" and _lot_noun_at(toks, j)
             and not any(t.low in _LOT_KINDS for t in toks[i:j]))
         if j - i >= 2 and i >= 2 and toks[i - 1].low == "the" and \
@@ -249,7 +253,7 @@ class LowerNames(GenericPhrases):
         toks = self.toks
         if a == b:
             return b == len(toks) or toks[b].low == "."
-        words = [t.low for t in toks[a:b]]
+        words = [t.low for t in toks[a + self._saint_at(a):b]]  # ("st pauls churchyard")
         if all(self._own_word(w) for w in words):
             return True
         if len(words) >= 2 and all(self._own_word(w) for w in words[:-1]) and \
@@ -265,6 +269,13 @@ class LowerNames(GenericPhrases):
         return j < len(toks) and object_word(toks[j].low) is not None and (
             j + 1 == len(toks) or toks[j + 1].low in (",", ".", *_TERSE_PLACES)) and not (
             j and (toks[j - 1].low, toks[j].low) in V.COMPOUNDS)
+
+    def _saint_at(self, k: int) -> bool:
+        """Token ``k`` is a saint's title before a word of a name ("st pauls churchyard": the
+        churchyard of St Paul's), which opens a terse label's item as the name word would."""
+        toks = self.toks
+        return toks[k].low in SAINT_WORDS and k + 1 < len(toks) and \
+            self._own_word(toks[k + 1].low)
 
     def _own_word(self, w: str) -> bool:
         """A word of a terse label's name: outside the vocabulary, or its possessive

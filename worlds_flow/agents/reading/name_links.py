@@ -8,13 +8,12 @@ import re
 
 from worlds_flow.agents.reading import vocab as V
 from worlds_flow.agents.reading.discourse import CONNECTORS
-from worlds_flow.agents.reading.lower_names import LowerNames
+from worlds_flow.agents.reading.lower_names import SAINT_WORDS, LowerNames
 from worlds_flow.agents.reading.words import known, name_head, object_word, route_verb
 
 ROMANCE_LINKS = CONNECTORS - {"of", "the", "and"}  # "de", "do", "du" ... inside a name
 # A saint's name said with where its church stands: "St Andrew by the Wardrobe", "St Martin
 # within Ludgate", "St Botolph without Aldgate", "St Peter upon Cornhill"
-_SAINT_WORDS = {"st", "saint", "saints", "ss", "ste"}
 DEDICATION_PLACES = {"by", "within", "without", "upon"}
 # Words that follow a whole noun phrase, never a count's number (a count needs its noun: "3
 # doors"): "Gate 20 is ...", "Lounge 33 and the bank"
@@ -82,7 +81,7 @@ class NameLinks(LowerNames):
         (a saint and at least one word, none possessive): the church's own name, not a place by
         it ("St Paul's by the river" is near the river)."""
         toks = self.toks
-        if toks[i].low.rstrip(".") not in _SAINT_WORDS or j - i < 2 or \
+        if toks[i].low.rstrip(".") not in SAINT_WORDS or j - i < 2 or \
                 toks[j - 1].low.endswith(("'s", "'")) or j + 1 >= len(toks):
             return False
         k = j + 2 if toks[j].low == "by" and toks[j + 1].low == "the" else j + 1
