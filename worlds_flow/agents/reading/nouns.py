@@ -156,6 +156,8 @@ _PRIOR: dict[str, tuple[str, str | None]] = {
     "skatepark": ("pitch", "skateboard"),  # leisure=pitch, sport=skateboard (`compounds`)
     # the map tags statues and monuments historic=* / tourism=artwork: the poi class
     "statue": ("poi", "statue"), "monument": ("poi", "monument"),
+    # a sculpture is tourism=artwork + artwork_type=sculpture (or a memorial's statue)
+    "sculpture": ("poi", "sculpture"),
     # a column or an obelisk standing as a monument: historic=monument / =memorial (memorial=column
     # says its form when tagged) or tourism=artwork (artwork_type=column)
     "column": ("poi", "column"), "obelisk": ("poi", "obelisk"),

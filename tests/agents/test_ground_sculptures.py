@@ -1,0 +1,58 @@
+"""Issue 11 (helsinki-unseen-v9 001 / 005's class): "a sculpture" is the sought object's class
+word, the poi the map tags tourism=artwork + artwork_type=sculpture; before, "sculpture" was no
+object word, so the target fell to a noun of an anchor ("X -- a sculpture inside Y, the rose
+garden": the garden) or to no class at all. Invented sentences and map."""
+
+from __future__ import annotations
+
+from shapely.geometry import LineString, Point, box
+
+from tests.agents.grounding_views import lead_of
+from tests.agents.invented_maps import tagged, world
+from worlds_flow.agents.heuristic_interpret import interpret
+from worlds_flow.sws.classify import classify_area, classify_line, classify_point
+from worlds_flow.sws.state import StructuredWorldState
+
+ZORBLAT = "osm:node/4"
+MAID = "osm:node/7"
+
+
+def _gardens() -> StructuredWorldState:
+    """"Quimby Gardens" (a garden) holding two artworks and a memorial; a little pool by the
+    "Copper Kettle" cafe with a sculpture in it; "Lark Lane" past them."""
+    objs = [
+        tagged("osm:way/1", box(0, 0, 200, 200), classify_area, leisure="garden",
+               name="Quimby Gardens"),
+        tagged("osm:way/2", LineString([(-50, -10), (400, -10)]), classify_line,
+               highway="residential", name="Lark Lane"),
+        tagged("osm:node/3", Point(40, 30), classify_point, historic="memorial",
+               memorial="plaque", name="Ada Voss"),
+        tagged(ZORBLAT, Point(120, 150), classify_point, tourism="artwork",
+               artwork_type="sculpture", name="Zorblat",
+               **{"name:sv": "Zörblatt"}),
+        tagged("osm:node/5", Point(160, 60), classify_point, tourism="artwork",
+               artwork_type="mural", name="Pell Wall"),
+        tagged("osm:way/6", box(300, 20, 304, 26), classify_area, natural="water",
+               water="basin"),
+        tagged(MAID, Point(302, 23), classify_point, tourism="artwork",
+               artwork_type="sculpture", name="Havfrue", **{"name:en": "Merrow Maid"}),
+        tagged("osm:node/8", Point(310, 35), classify_point, amenity="cafe",
+               name="Copper Kettle"),
+    ]
+    return world(objs, "quimby01")
+
+
+def test_a_sculpture_is_read_as_its_class() -> None:
+    for text in ("ZORBLAT -- a sculpture inside Quimby Gardens, the old rose garden.",
+                 "the sculpture in the little pool in front of the Copper Kettle cafe",
+                 "A bronze sculpture by Lark Lane."):
+        interp, _p = interpret(text)
+        assert (interp.target_class, interp.target_subtype) == ("poi", "sculpture"), text
+
+
+def test_the_named_sculpture_in_the_garden_is_the_candidate() -> None:
+    assert lead_of("ZORBLAT -- a sculpture inside Quimby Gardens, the old rose garden.",
+                   _gardens()) == ZORBLAT
+    # the little pool the sculpture stands in is its anchor, not what is sought
+    assert lead_of("the sculpture in the little pool in front of the Copper Kettle cafe",
+                   _gardens()) == MAID
