@@ -9,6 +9,7 @@ import re
 from typing import TYPE_CHECKING
 
 from worlds_flow.agents.reading.discourse import LABEL_WORDS, ROAD_LABELS
+from worlds_flow.agents.reading.name_heads import BRIDGE_SUFFIXES, SQUARE_SUFFIXES, STREET_SUFFIXES
 from worlds_flow.agents.reading.words import known, name_head, object_word
 
 if TYPE_CHECKING:  # (the tokeniser reads `dashed_labels` before it makes tokens)
@@ -50,10 +51,26 @@ def _a_name(words: list[Tok]) -> bool:
     that ends place names (`name_head`: Street, Road), is a place's name, not a field's label
     ("Subject Vehicle:", "Target Street:", "Car Park:", "Drop-off Point:")."""
     last = words[-1].low if words else ""
+    if len(words) == 1:
+        return _a_one_word_name(words[0])
     return len(words) >= 2 and all(t.cap for t in words) and \
         (any(not known(t.low) for t in words[:-1]) or _a_street_name(words)) and \
         not any(t.low in LABEL_WORDS for t in words[:-1]) and \
         (last not in LABEL_WORDS or name_head(last) is not None)
+
+
+def _a_one_word_name(word: Tok) -> bool:
+    """"Sjöjungfru:", "Wendlerstrasse:": one capitalised word (not shouted: "TASK:" is a label)
+    that is no label word and whose own letters say it is a proper name, a letter English
+    words never carry ("ö", "ß", "é") or a place's glued class ending ("-strasse", "-katu",
+    "-platz"), names the sought object or the place it is in, not a form field's label. An
+    English-looking word ("Destination:", "Drop-off:") stays a label: nothing tells it apart."""
+    low = word.low
+    if not word.cap or word.text.isupper() or low in LABEL_WORDS or known(low):
+        return False
+    glued = any(low.endswith(s) and len(low) >= len(s) + 3
+                for s in (*STREET_SUFFIXES, *BRIDGE_SUFFIXES, *SQUARE_SUFFIXES))
+    return glued or any(c.isalpha() and not c.isascii() for c in low)
 
 
 def _a_street_name(words: list[Tok]) -> bool:
