@@ -18,10 +18,24 @@ _GROUND_PLUS = re.compile(
     + r")\b(?!\s*(?:storey|story|floor|level)s?\b)", re.I)
 
 
+# "ground plus four storeys", "G+2 floors": the same count with the upper storeys' noun said
+_GROUND_PLUS_NOUN = re.compile(
+    r"\b(?:ground(?: floor)?\s+plus|G\s*\+)\s*(\d{1,2}|"
+    + "|".join(w for w in V.NUMBER_WORDS if w not in ("a", "an", "single"))
+    + r")\s*(?:more\s+|upper\s+)?(storey|stor(?:y|ie)|floor|level)s?\b", re.I)
+# one spelling of the noun, so its plural is "storeys"
+_LEVEL_NOUN = {"story": "storey", "storie": "storey"}
+
+
 def floors_counted(text: str) -> str:
     """"Ground plus two, grey walls", "Building is G+3": the storeys in all, written as the
     reader counts them ("3-storey"), so the count is the building's and "ground" names no
-    pitch, "G" no place."""
+    pitch, "G" no place. With the upper storeys' noun ("Ground plus four storeys on the
+    corner of ...") the storeys in all with that noun ("5 storeys"), read as any count is: of
+    a building, the object a count of storeys with no noun of its own describes."""
+    text = _GROUND_PLUS_NOUN.sub(lambda m: f"{NUM[m.group(1).lower()] + 1} "
+                                 f"{_LEVEL_NOUN.get(m.group(2).lower(), m.group(2).lower())}s",
+                                 text)
     return _GROUND_PLUS.sub(lambda m: f"{NUM[m.group(1).lower()] + 1}-storey", text)
 
 
