@@ -56,3 +56,30 @@ def test_the_named_sculpture_in_the_garden_is_the_candidate() -> None:
     # the little pool the sculpture stands in is its anchor, not what is sought
     assert lead_of("the sculpture in the little pool in front of the Copper Kettle cafe",
                    _gardens()) == MAID
+
+
+BOXERS = "osm:node/12"
+
+
+def _square_park() -> StructuredWorldState:
+    """"Tilda Park" with a sculpture the map tags amenity=artwork beside tourism=artwork (so the
+    loader gives it the amenity class), a tourism=artwork relief and a bank office beside it."""
+    objs = [
+        tagged("osm:way/10", box(0, 0, 80, 80), classify_area, leisure="park",
+               name="Tilda Park"),
+        tagged("osm:node/11", Point(60, 60), classify_point, tourism="artwork",
+               artwork_type="relief", name="Wave Relief"),
+        tagged(BOXERS, Point(30, 40), classify_point, amenity="artwork", tourism="artwork",
+               name="Brass Boxers"),
+        tagged("osm:node/13", Point(40, 20), classify_point, office="financial",
+               name="Tilda Bank"),
+    ]
+    return world(objs, "tilda01")
+
+
+def test_a_named_artwork_under_another_umbrella_class_is_the_sculpture() -> None:
+    """An artwork is what "sculpture" / "statue" names whichever umbrella class the map puts
+    it under (amenity=artwork beside tourism=artwork): the named one is the target."""
+    for text in ("The Brass Boxers sculpture, the fighters, in Tilda Park.",
+                 "The Brass Boxers statue in Tilda Park."):
+        assert lead_of(text, _square_park()) == BOXERS, text

@@ -87,8 +87,13 @@ def of_kind(o: WorldObject, cls: str, subtype: str | None) -> bool:
     class with its kind ("museum" reads as poi museum), a building whose tags say it houses that
     kind (a museum mapped on its building: building=yes + tourism=museum); and an object of an
     umbrella class whose kind is the class (amenity=swimming_pool, the older tag of a public
-    pool, for "the swimming pool")."""
+    pool, for "the swimming pool"); and a work of art or a memorial for a monument word,
+    whichever umbrella class the map puts it under (amenity=artwork beside tourism=artwork is
+    the sculpture "the X sculpture" names)."""
     if o.is_a(cls) or o.cls in UMBRELLA_CLASSES and o.subtype == cls:
+        return True
+    if cls in UMBRELLA_CLASSES and subtype in MONUMENTS and o.cls in UMBRELLA_CLASSES and \
+            o.subtype in MONUMENTS:
         return True
     return cls in UMBRELLA_CLASSES and subtype is not None and o.is_a("building") and \
         subtype in uses_of(o)
