@@ -428,8 +428,9 @@ class Chunker(NameLinks):
         k = m.end
         a = m.start - (m.start > 0 and toks[m.start - 1].low == "the")
         if k >= len(toks) or toks[k].cap or toks[k].punct or toks[k].low in V.DETERMINERS or \
-                not any(self.rel_start(j) for j in range(max(a - 3, 0), a)):
-            return
+                not any(self.rel_start(j) for j in range(max(a - 3, 0), a)) and not (
+                    a > 0 and toks[a - 1].low == "with"):
+            return  # ("the basin with the Hei vaan statue in it": what it holds is one too)
         g = self._generic_at(k)
         if g is None or g.start != k or g.cls in (None, "vehicle", "parking") or \
                 g.plural:
