@@ -8,7 +8,7 @@ from __future__ import annotations
 import re
 from typing import TYPE_CHECKING
 
-from worlds_flow.agents.reading.discourse import LABEL_WORDS, ROAD_LABELS
+from worlds_flow.agents.reading.discourse import CONNECTORS, LABEL_WORDS, ROAD_LABELS
 from worlds_flow.agents.reading.name_heads import BRIDGE_SUFFIXES, SQUARE_SUFFIXES, STREET_SUFFIXES
 from worlds_flow.agents.reading.words import known, name_head, object_word
 
@@ -49,11 +49,13 @@ def _a_name(words: list[Tok]) -> bool:
     """"Harlow Street:", "Elm Green:": a heading of two or more capitalised words, one before
     the last no word of the vocabulary (a name's own word), none a label word but a last one
     that ends place names (`name_head`: Street, Road), is a place's name, not a field's label
-    ("Subject Vehicle:", "Target Street:", "Car Park:", "Drop-off Point:")."""
+    ("Subject Vehicle:", "Target Street:", "Car Park:", "Drop-off Point:"). A name's
+    lower-case links ("Seamonster and the Mermaid:", "Bank of Lisbon:") leave it a name."""
     last = words[-1].low if words else ""
     if len(words) == 1:
         return _a_one_word_name(words[0])
-    return len(words) >= 2 and all(t.cap for t in words) and \
+    return len(words) >= 2 and words[-1].cap and \
+        all(t.cap or t.low in CONNECTORS for t in words) and \
         (any(not known(t.low) for t in words[:-1]) or _a_street_name(words)) and \
         not any(t.low in LABEL_WORDS for t in words[:-1]) and \
         (last not in LABEL_WORDS or name_head(last) is not None)
