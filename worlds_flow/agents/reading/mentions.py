@@ -42,8 +42,8 @@ from worlds_flow.agents.reading.name_links import (
     DEDICATION_PLACES,
     NAME_NUMBER,
     ROMANCE_LINKS,
-    NameLinks,
 )
+from worlds_flow.agents.reading.named_features import AREA_HEADS, NamedFeatures
 from worlds_flow.agents.reading.nouns import (
     CAR_MODELS,
     MODEL_SAID_AFTER,
@@ -84,7 +84,6 @@ _INTO_AREA = {"inside", "within"}
 # start too, names a court among buildings (a yard, a square); "Tennis Court" is a pitch
 _COURTS = {"court"}
 _DASH = re.compile(r"[-\u2013\u2014]")
-_AREA_HEADS = {"park", "plaza", "grass"}
 _CAP_PART_BREAK = {"side", "edge", "corner", "front", "back", "part", "section", "entrance",
                    "top", "bottom", "middle", "half"}
 _PART_DETERMINERS = {"the", "its", "their", "this", "that", "a", "an"}
@@ -97,10 +96,6 @@ _SERVING_HEADS = {"school", "college", "academy", "university", "hospital", "ins
                   "centre", "center", "home", "society", "foundation", "library"}
 # Prepositions that stand inside a shop's or pub's name ("Pets at Home")
 _TITLE_PREPOSITIONS = {"at", "in", "on"}
-# A small feature named after the place it stands in, as the map tags it: "the Carter Lane
-# Gardens drinking fountain" is amenity=drinking_water (a fountain named for itself, "London's
-# first drinking fountain", may be amenity=fountain: the target keeps the noun's class)
-_NAMED_FEATURES = {("drinking", "fountain"): ("amenity", "drinking_water")}
 
 
 # A road's number ("A38", "M6", "B4127", "I-95") or a motorway junction's ("J6")
@@ -111,7 +106,7 @@ _ROAD_NUMBER = re.compile(r"(?:[ABM]\d{1,4}(?:\(M\))?|I-\d{1,3}|J\d{1,2}[a-z]?)"
 _REGION_WORDS = {"city", "town"}
 
 
-class Chunker(NameLinks):
+class Chunker(NamedFeatures):
     """Finds the mentions of one sentence (token list) of the normalised text: its names, and
     the generic phrases of `GenericPhrases`."""
 
@@ -393,7 +388,7 @@ class Chunker(NameLinks):
         if cls is None and is_street_name([t.low for t in toks[a:b]]):
             cls = "road"
         if cls == "road" and a > 0 and toks[a - 1].low in _INTO_AREA and \
-                (ow := object_word(toks[b - 1].low)) is not None and ow[0] in _AREA_HEADS:
+                (ow := object_word(toks[b - 1].low)) is not None and ow[0] in AREA_HEADS:
             cls, sub = ow  # "inside Festival Gardens": no one is inside a street; the garden
         if cls is None and denomination_named([t.low for t in toks[a:b]]):
             cls = "place_of_worship"  # "First Baptist": a church said without "Church"
@@ -416,32 +411,6 @@ class Chunker(NameLinks):
         m = self._make_name(i, end)
         m.cls, m.subtype = "road", None
         return m
-
-    def _feature_of(self, m: Mention) -> None:
-        """"near the Carter Lane Gardens drinking fountain": a name, then at once a lower-case
-        noun of a small thing, in a relation's object, is one anchor: the thing of that class the
-        name is of (the map names the fountain after its garden; none so named: the place
-        itself; a street's name ("the Elm Road pavilion") is where the thing stands, and stays an
-        anchor of its own). The name stays the phrase; the noun gives the class (in place).
-        A car park is left to `parking` ("the Tesco car park" is the shop's)."""
-        toks = self.toks
-        k = m.end
-        a = m.start - (m.start > 0 and toks[m.start - 1].low == "the")
-        if k >= len(toks) or toks[k].cap or toks[k].punct or toks[k].low in V.DETERMINERS or \
-                not any(self.rel_start(j) for j in range(max(a - 3, 0), a)) and not (
-                    a > 0 and toks[a - 1].low == "with"):
-            return  # ("the basin with the Hei vaan statue in it": what it holds is one too)
-        g = self._generic_at(k)
-        if g is None or g.start != k or g.cls in (None, "vehicle", "parking") or \
-                g.plural:
-            return
-        last = object_word(toks[m.end - 1].low)
-        if m.cls == "road" and (last is None or last[0] not in _AREA_HEADS):
-            return  # "behind the Elm Road pavilion": a thing on a street, not named after it
-        m.end, m.cls, m.subtype, m.head = g.end, g.cls, g.subtype, g.head
-        kind = _NAMED_FEATURES.get((g.mods[-1] if g.mods else "", g.head))
-        if kind is not None:
-            m.cls, m.subtype = kind
 
     # -- all -------------------------------------------------------------------------------
     def mentions(self) -> list[Mention]:
