@@ -6,6 +6,7 @@ from __future__ import annotations
 
 import re
 
+from worlds_flow.agents.grounding.person_names import people_in, person_named
 from worlds_flow.agents.reading.name_heads import (
     LEADING_HEADS,
     NAME_HEADS,
@@ -225,8 +226,17 @@ def name_match(sws: StructuredWorldState, phrase: str,
         seen = {o.id for o, _s in hits}
         hits += [(o, sc.score or 0.0) for o, sc in find_objects(sws, name=owner, limit=20)
                  if o.id not in seen]
+    # "W T Stead's", "Betjeman's": a person the map names in full ("William Thomas Stead")
+    people = people_in(forms, owned)
+    seen = {o.id for o, _s in hits}
+    for _initials, surname in people:
+        hits += [(o, sc.score or 0.0) for o, sc in find_objects(sws, name=surname, limit=20)
+                 if o.id not in seen]
+        seen |= {o.id for o, _s in hits}
+    in_full = {n for o, _s in hits for n, _w in own_names(o)
+               if any(person_named(i, s, n) for i, s in people)}
     for tier in ({full}, forms - {full}, numbered(forms, hits), swapped(forms, hits), bare,
-                 owned):
+                 owned, in_full):
         exact = [(o, 1.0) for o, _s in hits if any(n in tier for n, _w in own_names(o))]
         if exact:
             return exact

@@ -29,6 +29,7 @@ from worlds_flow.agents.reading.generics import (
     span_text,
 )
 from worlds_flow.agents.reading.headings import field_label_end
+from worlds_flow.agents.reading.initials import opens_initials
 from worlds_flow.agents.reading.linked_names import head_before_link, linked_place_start
 from worlds_flow.agents.reading.name_ends import (
     body_word,
@@ -154,8 +155,8 @@ class Chunker(NameLinks):
         if first and self.rel_start(i):
             return False  # "Beside the mill there's ...": a capitalised relation opens it
         if t.text in COMPASS and not (self._titled_road_at(i + 1) or self._titled_road_at(i + 2)
-                                      and self.toks[i + 1].cap):
-            return False  # "the NE corner": a direction, not a name ("E Colfax Ave" is one)
+                                      and self.toks[i + 1].cap or opens_initials(self.toks, i)):
+            return False  # "the NE corner": a direction, not a name ("E Colfax Ave", "W T Stead")
         if (self._titled_road_at(i + 1) or self._titled_road_at(i + 2) and self.toks[i + 1].cap
                 and not self.toks[i + 1].punct) and (is_modifier_word(t.low)
                                                     or t.low in V.PART_NOUNS):

@@ -175,6 +175,8 @@ _PRIOR: dict[str, tuple[str, str | None]] = {
     # a hall is a building of its own (a livery hall, a church hall, a concert hall)
     "hall": ("building", None),
     "memorial": ("poi", "memorial"), "bench": ("amenity", "bench"),
+    # a (blue) plaque is a memorial to the map: historic=memorial, memorial=plaque / blue_plaque
+    "plaque": ("poi", "memorial"),
     "highway": ("road", None), "motorway": ("road", "motorway"), "freeway": ("road", "motorway"),
     "interstate": ("road", "motorway"), "ramp": ("road", "motorway_link"),
     "barn": ("building", "barn"), "farmhouse": ("building", "farmhouse"),
