@@ -69,6 +69,7 @@ from worlds_flow.agents.reading.sentence import (
     pointed_back,
     restated_by_it,
 )
+from worlds_flow.agents.reading.set_off_contents import contents_set_off
 from worlds_flow.agents.reading.shouted import unshouted
 from worlds_flow.agents.reading.structure import Reader
 from worlds_flow.agents.reading.target_attributes import read_target_attrs
@@ -205,7 +206,8 @@ def _sought_override(st: Structure) -> Mention | None:
 def parse_instruction(text: str) -> Parse:
     """Rule-based reading of one instruction. Never raises on free text."""
     # "RED BRICK HALL ON THE CORNER OF A AND B": names found as in a lower-case text
-    text, area = read_area(unnumbered(unshouted(text)))  # "about 700 m2": no count, no square
+    # "the park at X -- the tree in it": the tree, in the park (`set_off_contents`)
+    text, area = read_area(contents_set_off(unnumbered(unshouted(text))))  # "700 m2": no count
     norm = normalise(text)
     st = Reader(norm, sentences(tokenise(norm))).read()
     p = Parse()
