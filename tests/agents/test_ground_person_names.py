@@ -69,6 +69,7 @@ def test_initials_and_titles() -> None:
     assert not person_named(["j", "r"], "quennell", "robert james quennell")  # out of order
     assert not person_named([], "harlow", "dame harlow")  # a title is no given name
     assert not person_named([], "quennell", "quennell walk trust")  # the name goes on
+    assert not person_named([], "quennell", "west quennell")  # a place's name, no given name
 
 
 def test_a_known_word_owner_is_no_person() -> None:

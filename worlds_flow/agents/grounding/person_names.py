@@ -46,14 +46,17 @@ def people_in(forms: set[str], owned: set[str]) -> list[tuple[list[str], str]]:
 
 def person_named(initials: list[str], surname: str, name: str) -> bool:
     """The normalised ``name`` is a person's full name with that surname last, after at least one
-    given name (titles skipped), the given names opening with the initials in order ("w t" /
-    "william thomas stead"; none / "sir john betjeman"); never the surname alone, which the
-    exact tiers answer, nor a name that goes on after it ("John Wesley Highwalk")."""
+    given name (titles skipped), each initial opening one of them in order ("w t" / "william
+    thomas stead"; "t" / the same, known by a middle name; none / "sir john betjeman"); never
+    the surname alone, which the
+    exact tiers answer, nor a name that goes on after it ("John Wesley Highwalk"), nor a
+    place's name of a vocabulary word and the surname ("West Smithfield": no given name)."""
     words = name.split()
     if len(words) < 2 or words[-1] != surname:
         return False
     given = [w for w in words[:-1] if w not in TITLES]
-    if not given or not all(w.isalpha() for w in given) or len(initials) > len(given):
+    if not given or not all(w.isalpha() and not known(w) for w in given) or \
+            len(initials) > len(given):
         return False
     left = iter(given)
     return all(any(g.startswith(i) for g in left) for i in initials)
