@@ -76,3 +76,17 @@ def test_a_known_word_owner_is_no_person() -> None:
     """A possessive on a word of the vocabulary ("the Court's") names no person: no memorial
     named after someone answers it."""
     assert all(o.id not in (HARLOW, QUENNELL) for o, _s in name_match(_map(), "Court's", [0]))
+
+
+def test_a_name_holding_the_possessive_as_written_comes_first() -> None:
+    """"Harlow's" is first the object whose own name holds the word as written ("Harlows Old
+    Bakery", as a mapper writes "Londons first drinking fountain"); a person named in full
+    answers only where no name does."""
+    objs = [
+        tagged("osm:node/1", Point(0, 0), classify_point, historic="memorial",
+               memorial="plaque", name="Dame Edith Harlow"),
+        tagged("osm:node/2", Point(90, 0), classify_point, shop="bakery",
+               name="Harlows Old Bakery"),
+    ]
+    assert [o.id for o, _s in name_match(world(objs, "harlow02"), "Harlow's", [0])] == \
+        ["osm:node/2"]

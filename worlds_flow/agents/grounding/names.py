@@ -226,17 +226,8 @@ def name_match(sws: StructuredWorldState, phrase: str,
         seen = {o.id for o, _s in hits}
         hits += [(o, sc.score or 0.0) for o, sc in find_objects(sws, name=owner, limit=20)
                  if o.id not in seen]
-    # "W T Stead's", "Betjeman's": a person the map names in full ("William Thomas Stead")
-    people = people_in(forms, owned)
-    seen = {o.id for o, _s in hits}
-    for _initials, surname in people:
-        hits += [(o, sc.score or 0.0) for o, sc in find_objects(sws, name=surname, limit=20)
-                 if o.id not in seen]
-        seen |= {o.id for o, _s in hits}
-    in_full = {n for o, _s in hits for n, _w in own_names(o)
-               if any(person_named(i, s, n) for i, s in people)}
     for tier in ({full}, forms - {full}, numbered(forms, hits), swapped(forms, hits), bare,
-                 owned, in_full):
+                 owned):
         exact = [(o, 1.0) for o, _s in hits if any(n in tier for n, _w in own_names(o))]
         if exact:
             return exact
@@ -251,6 +242,11 @@ def name_match(sws: StructuredWorldState, phrase: str,
     good = [(o, s) for o, s in scored if s >= NAME_MIN_SCORE]
     if good:
         return sorted(good, key=lambda t: (-t[1], t[0].id))
+    # "W T Stead's", "Betjeman's": a person the map names in full ("William Thomas Stead"),
+    # when no name holds the phrase as written ("London's first drinking fountain" does)
+    people = in_full(sws, people_in(forms, owned))
+    if people:
+        return people
     # Within the typo budget of the phrase as written, or without its class noun, word for
     # word ("St John Nepomuk church" is Sankt Johann Nepomuk: the saint folded, "John" two
     # edits off "Johann"; "Monte Carlo Bay hotel" is no Monte Carlo Beach Hotel)
@@ -268,6 +264,18 @@ def name_match(sws: StructuredWorldState, phrase: str,
     # Nothing is named so: objects whose address is the phrase (find's 0.85 address weight),
     # or whose name only the phrase without its class noun matches
     return best_written(forms, bare, [(o, s) for o, s in hits if s >= NAME_MIN_SCORE])
+
+
+def in_full(sws: StructuredWorldState, people: list[tuple[list[str], str]],
+            ) -> list[tuple[WorldObject, float]]:
+    """The objects named in full after one of ``people`` (initials, surname): sought by the
+    surname, kept when an own name is that person's (`person_named`)."""
+    out: dict[str, WorldObject] = {}
+    for initials, surname in people:
+        for o, _sc in find_objects(sws, name=surname, limit=20):
+            if any(person_named(initials, surname, n) for n, _w in own_names(o)):
+                out.setdefault(o.id, o)
+    return [(o, 1.0) for o in out.values()]
 
 
 def best_written(forms: set[str], bare: set[str], hits: list[tuple[WorldObject, float]],
