@@ -74,6 +74,7 @@ from worlds_flow.agents.reading.sentence import (
     pointed_back,
     restated_by_it,
 )
+from worlds_flow.agents.reading.set_off_contents import contents_set_off
 from worlds_flow.agents.reading.short_forms import spelt_out
 from worlds_flow.agents.reading.shouted import unshouted
 from worlds_flow.agents.reading.street_addresses import address_street
@@ -213,9 +214,10 @@ def _sought_override(st: Structure) -> Mention | None:
 def parse_instruction(text: str) -> Parse:
     """Rule-based reading of one instruction. Never raises on free text."""
     # "RED BRICK HALL ON THE CORNER OF A AND B": names found as in a lower-case text
-    text, area = read_area(unnumbered(spelt_out(unshouted(walks_said_short(text)))))  # "about
-    # 700 m2": no count, no square; "i.e." ends no sentence, "A Rd & B St" are two streets;
-    # "a minute's walk from X": a short walk from X
+    # "the park at X -- the tree in it": the tree, in the park (`set_off_contents`)
+    text, area = read_area(contents_set_off(unnumbered(spelt_out(unshouted(walks_said_short(
+        text))))))  # "about 700 m2": no count, no square; "i.e." ends no sentence, "A Rd & B St"
+    # are two streets; "a minute's walk from X": a short walk from X
     norm = normalise(text)
     st = Reader(norm, sentences(tokenise(norm))).read()
     p = Parse()

@@ -7,6 +7,7 @@ from __future__ import annotations
 import re
 from collections.abc import Callable
 
+from worlds_flow.agents.grounding.person_names import people_in, person_named
 from worlds_flow.agents.reading.name_heads import (
     LEADING_HEADS,
     NAME_HEADS,
@@ -283,6 +284,11 @@ def name_match(sws: StructuredWorldState, phrase: str,
     good = [(o, s) for o, s in scored if s >= NAME_MIN_SCORE]
     if good:
         return sorted(good, key=lambda t: (-t[1], t[0].id))
+    # "W T Stead's", "Betjeman's": a person the map names in full ("William Thomas Stead"),
+    # when no name holds the phrase as written ("London's first drinking fountain" does)
+    people = in_full(sws, people_in(forms, owned))
+    if people:
+        return people
     # Within the typo budget of the phrase as written, or without its class noun, word for
     # word ("St John Nepomuk church" is Sankt Johann Nepomuk: the saint folded, "John" two
     # edits off "Johann"; "Monte Carlo Bay hotel" is no Monte Carlo Beach Hotel)
@@ -311,6 +317,18 @@ def linked_namesakes(sws: StructuredWorldState, phrase: str, fits: Callable[[Wor
     want = {saint_folded(unlinked(f)) for f in phrase_forms(phrase)}
     return [(o, 1.0) for o, _s in find_objects(sws, name=phrase, limit=40)
             if fits(o) and any(saint_folded(unlinked(n)) in want for n, _w in own_names(o))]
+
+
+def in_full(sws: StructuredWorldState, people: list[tuple[list[str], str]],
+            ) -> list[tuple[WorldObject, float]]:
+    """The objects named in full after one of ``people`` (initials, surname): sought by the
+    surname, kept when an own name is that person's (`person_named`)."""
+    out: dict[str, WorldObject] = {}
+    for initials, surname in people:
+        for o, _sc in find_objects(sws, name=surname, limit=20):
+            if any(person_named(initials, surname, n) for n, _w in own_names(o)):
+                out.setdefault(o.id, o)
+    return [(o, 1.0) for o in out.values()]
 
 
 def best_written(forms: set[str], bare: set[str], hits: list[tuple[WorldObject, float]],

@@ -8,6 +8,7 @@ from __future__ import annotations
 from worlds_flow.agents.reading import vocab as V
 from worlds_flow.agents.reading.faiths import opens_a_faith, ordinal_church_name
 from worlds_flow.agents.reading.headings import field_label_end
+from worlds_flow.agents.reading.initials import opens_initials
 from worlds_flow.agents.reading.name_heads import ROAD_HEADS
 from worlds_flow.agents.reading.name_links import NameLinks
 from worlds_flow.agents.reading.tokens import COMPASS
@@ -65,8 +66,8 @@ class NameStarts(NameLinks):
         if first and self.rel_start(i):
             return False  # "Beside the mill there's ...": a capitalised relation opens it
         if t.text in COMPASS and not (self._titled_road_at(i + 1) or self._titled_road_at(i + 2)
-                                      and self.toks[i + 1].cap):
-            return False  # "the NE corner": a direction, not a name ("E Colfax Ave" is one)
+                                      and self.toks[i + 1].cap or opens_initials(self.toks, i)):
+            return False  # "the NE corner": a direction, not a name ("E Colfax Ave", "W T Stead")
         if (self._titled_road_at(i + 1) or self._titled_road_at(i + 2) and self.toks[i + 1].cap
                 and not self.toks[i + 1].punct) and (is_modifier_word(t.low)
                                                     or t.low in V.PART_NOUNS):

@@ -181,6 +181,8 @@ _PRIOR: dict[str, tuple[str, str | None]] = {
     "memorial": ("poi", "memorial"), "bench": ("amenity", "bench"),
     # a shrine by a path or on a wall is historic=wayside_shrine
     "shrine": ("poi", "wayside_shrine"),
+    # a (blue) plaque is a memorial to the map: historic=memorial, memorial=plaque / blue_plaque
+    "plaque": ("poi", "memorial"),
     "highway": ("road", None), "motorway": ("road", "motorway"), "freeway": ("road", "motorway"),
     "interstate": ("road", "motorway"), "ramp": ("road", "motorway_link"),
     "barn": ("building", "barn"), "farmhouse": ("building", "farmhouse"),
