@@ -45,6 +45,7 @@ from worlds_flow.agents.reading.heights import read_height
 from worlds_flow.agents.reading.held_places import holding_verb_after, placing_the_holder
 from worlds_flow.agents.reading.locality import locality_after
 from worlds_flow.agents.reading.measures import read_area
+from worlds_flow.agents.reading.name_asides import name_asides_dropped
 from worlds_flow.agents.reading.numbered_steps import unnumbered
 from worlds_flow.agents.reading.ordinals import GROUP_UNITS
 from worlds_flow.agents.reading.owners import owned_by_a_whole
@@ -216,8 +217,9 @@ def parse_instruction(text: str) -> Parse:
     # "RED BRICK HALL ON THE CORNER OF A AND B": names found as in a lower-case text
     # "the park at X -- the tree in it": the tree, in the park (`set_off_contents`)
     text, area = read_area(contents_set_off(unnumbered(spelt_out(unshouted(walks_said_short(
-        text))))))  # "about 700 m2": no count, no square; "i.e." ends no sentence, "A Rd & B St"
-    # are two streets; "a minute's walk from X": a short walk from X
+        name_asides_dropped(text)))))))  # "about 700 m2": no count, no square; "i.e." ends no
+    # sentence, "A Rd & B St" are two streets; "a minute's walk from X": a short walk from X;
+    # "St X (a Wren church)": an aside on the name
     norm = normalise(text)
     st = Reader(norm, sentences(tokenise(norm))).read()
     p = Parse()
