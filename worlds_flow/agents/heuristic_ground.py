@@ -304,7 +304,7 @@ def ground(
             if interp.superlative is not None:
                 scored = apply_superlative(scored, interp, grounded, own_ids, stated)
             if interp.ordinals:
-                scored = apply_ordinal(scored, interp, grounded, own_ids)
+                scored = apply_ordinal(scored, interp, grounded, own_ids, stated)
     else:
         pool = context_pool(sws, grounded, turns, radius_m, max_candidates)
         scored = [score_context(o, grounded, sws) for o in pool]

@@ -17,6 +17,7 @@ from worlds_flow.agents.grounding.facts import (
     facts_met,
     leaves_tags_open,
 )
+from worlds_flow.agents.reading.words import object_word
 from worlds_flow.agents.superlatives import SET_MEASURES, superlative_rank
 from worlds_flow.records import Interpretation, Ordinal
 from worlds_flow.sws.model import WorldObject
@@ -242,9 +243,18 @@ def ordinal_orders(members: Sequence[WorldObject], ordinal: Ordinal, interp: Int
     return []
 
 
+def _names_the_class(unit: str, interp: Interpretation) -> bool:
+    """The unit is a noun of the class sought ("the third of the five maples": tree; "the
+    second of the three benches": amenity): a count of point objects as much as of houses."""
+    said = object_word(unit)
+    return said is not None and interp.target_class is not None and \
+        said[0] == interp.target_class
+
+
 def counted_ordinal(interp: Interpretation) -> Ordinal | None:
     """The first ordinal that counts objects of the class sought (not rows or floors)."""
-    return next((o for o in interp.ordinals if o.unit is None or o.unit in _COUNTED_UNITS), None)
+    return next((o for o in interp.ordinals if o.unit is None or o.unit in _COUNTED_UNITS
+                 or _names_the_class(o.unit, interp)), None)
 
 
 def counted_from(interp: Interpretation) -> str | None:
@@ -281,15 +291,18 @@ def measured_from(interp: Interpretation) -> str | None:
 
 
 def apply_ordinal(scored: list[tuple[float, WorldObject, str]], interp: Interpretation,
-                  grounded, own: frozenset[str] = frozenset()
+                  grounded, own: frozenset[str] = frozenset(),
+                  stated: Mapping[str, Sequence[tuple[str, float, str]]] | None = None,
                   ) -> list[tuple[float, WorldObject, str]]:
     """An ordinal as a predicate over the candidate set ("the second building from the corner",
     "the third house from the hotel on Elm Street"): the n-th member of the matching set in each
-    order it may count in (`ordinal_orders`) stands ORDINAL_BONUS above the set's best."""
+    order it may count in (`ordinal_orders`) stands ORDINAL_BONUS above the set's best. A count
+    among trees of a kind ranks the trees whose map says that kind (`superlative_members`):
+    the untagged ones between them only may be of it, and the count is of those the writer saw."""
     ordinal = counted_ordinal(interp)
     if ordinal is None:
         return scored
-    members = superlative_set(scored, own)
+    members = superlative_set(scored, own, stated if interp.target_class == "tree" else None)
     winners: dict[str, str] = {}
     for order in ordinal_orders(members, ordinal, interp, grounded):
         if len(order) >= ordinal.n:
