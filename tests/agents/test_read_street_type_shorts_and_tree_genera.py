@@ -48,3 +48,16 @@ def test_a_tree_kind_finds_the_tree_its_genus_or_species_tag_names() -> None:
         interp, parse = interpret(text)
         ids = [c.object_id for c in ground(interp, parse, sws, seed=0, instruction=text).candidates]
         assert ids[:1] == [want], (text, ids[:5])
+
+
+def test_r_before_a_name_of_two_capitalised_words_is_a_street() -> None:
+    """Before: "R. Inês Barata" (no particle: a street named after a person) read as a river.
+    A one-word name after "R." stays a river ("over R. Cam", as the gold reads it), and so does
+    a name a river word follows."""
+    anchors = anchors_of("the kiosk on R. Inês Barata, by the school")
+    assert [(a, c) for a, _r, c in anchors][:1] == [("Rua Inês Barata", "road")], anchors
+    assert anchors_of("the bar on R. Inês dos Santos")[0][0] == "Rua Inês dos Santos"
+    anchors = anchors_of("the footbridge over R. Wendle, near the lock")
+    assert [a for a, _r, _c in anchors][:1] == ["River Wendle"], anchors
+    assert "Rua" not in str(anchors_of("Fly to the shop by A. Silva & R. Costa Lima."))
+    assert "Rua" not in str(anchors_of("the weir on the R. Little Wendle river"))
