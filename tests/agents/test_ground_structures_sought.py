@@ -26,8 +26,7 @@ def abbey() -> StructuredWorldState:
     (man_made=tower + building:part=tower, 10 x 10 m each, one by the north wall, one by the
     south), plain buildings and a house around it, and a chimney (man_made=chimney) drawn as
     a building part by a works hall north of the square ("Tanner Square"), and a radio mast
-    (man_made=mast, drawn as a small area: a landuse object, where 'mast' reads as a poi)
-    beside it."""
+    (man_made=mast, drawn as a small area) beside it."""
     return world([
         mapped("w:abbey", box(0, 0, 80, 30), {"amenity": "place_of_worship",
                                               "religion": "christian", "building": "church",
@@ -75,7 +74,7 @@ def test_a_building_word_the_map_never_tags_man_made_stays_buildings(
                                             ("the chimney north of Tanner Square", "w:chimney")])
 def test_other_structure_words_find_their_structures(abbey: StructuredWorldState, text: str,
                                                      want: str) -> None:
-    """A mast drawn as an area is a landuse object, where 'mast' reads as a poi: before, none
+    """A mast drawn as an area, a structure of its word: before, none
     was a candidate (and the chimney part, of the class its word reads, stays found)."""
     g = _grounded(text, abbey)
     assert g.candidates and g.candidates[0].object_id == want, g.candidates

@@ -181,6 +181,22 @@ def _parking_subtype(tags: Mapping[str, str]) -> str:
     return "surface"
 
 
+# Structures that stand on their own as a point people name by their kind (a mast): a poi, as
+# the gold readings class them ("a mast" is poi or building, never a land use)
+_POI_STRUCTURES = frozenset({"mast"})
+
+
+def man_made_class(value: str) -> Classified:
+    """The class of a structure tagged man_made=<value>: a mast a poi, the rest (a chimney, a
+    pier, a works) landuse objects of the SWS. The one place that says so: the reader's
+    structure nouns take their class from here, so "a 12-metre mast" seeks the class its masts
+    are loaded in. A courtyard is an open yard people walk through, what other maps draw as a
+    pedestrian area: "the courtyard" finds it among the plazas too."""
+    if value in _POI_STRUCTURES:
+        return ("poi", value, ())
+    return ("landuse", value, ("plaza",) if value == "courtyard" else ())
+
+
 def classify_area(tags: Mapping[str, str]) -> Classified | None:
     """Class of a closed way / multipolygon with these tags, or None when it is not an SWS
     object."""
@@ -248,10 +264,7 @@ def classify_area(tags: Mapping[str, str]) -> Classified | None:
     if "boundary" in tags or tags.get("type") == "boundary":
         return None
     if "man_made" in tags:
-        # A courtyard is an open yard people walk through, what other maps draw as a
-        # pedestrian area: "the courtyard" finds it among the plazas too.
-        yard = ("plaza",) if tags["man_made"] == "courtyard" else ()
-        return ("landuse", tags["man_made"], yard)
+        return man_made_class(tags["man_made"])
     if "name" in tags:
         for k in _POI_KEYS:
             if k in tags:

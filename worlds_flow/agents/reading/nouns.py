@@ -10,6 +10,7 @@ from __future__ import annotations
 
 from worlds_flow.agents.reading.regional_places import REGIONAL_NOUNS
 from worlds_flow.perception import lexicon
+from worlds_flow.sws.classify import man_made_class
 
 VEHICLE_TYPES = lexicon.VEHICLE_TYPES
 
@@ -195,8 +196,8 @@ _PRIOR: dict[str, tuple[str, str | None]] = {
     "churchyard": ("landuse", "religious"), "graveyard": ("landuse", "cemetery"),
     "cemetery": ("landuse", "cemetery"),
     "track": ("railway", "rail"), "lane": ("road", "lane"),
-    # structures the map tags man_made=* / waterway=* (a weir, a mast)
-    "weir": ("waterway", "weir"), "mast": ("poi", "mast"),
+    # structures the map tags man_made=* / waterway=* (a weir, a mast), in the loader's class
+    "weir": ("waterway", "weir"), "mast": man_made_class("mast")[:2],
     # a pier or jetty is man_made=pier, drawn as an area (a landuse area of the SWS) or a line
     "pier": ("landuse", "pier"), "jetty": ("landuse", "pier"),
     # a beach is natural=beach, a landuse area of the SWS (often unnamed: "the beach at X")
@@ -336,7 +337,7 @@ FEATURE_NOUNS = {"door", "doors", "window", "windows", "roof", "roofs", "wall", 
 NAME_PARTS_AFTER = {"gate", "gates"}
 # Features of a building that also stand on their own as a structure the map holds
 # (man_made=chimney: a landuse object of the SWS): sought when a description opens with one
-STANDING_FEATURES = {"chimney": ("landuse", "chimney")}
+STANDING_FEATURES = {"chimney": man_made_class("chimney")[:2]}
 UNIT_WORDS = {"car": "car", "cars": "car", "vehicle": "car", "vehicles": "car", "house": "house",
               "houses": "house", "home": "house", "homes": "house", "building": "building",
               "buildings": "building", "row": "row", "rows": "row", "column": "column",
