@@ -310,6 +310,16 @@ def apply_ordinal(scored: list[tuple[float, WorldObject, str]], interp: Interpre
                                f"{len(members)} matching, counted as stated")
     if not winners or len(winners) == len(members):
         return scored  # every member could be it: the count separates nothing
+    sup = interp.superlative
+    if sup is not None:
+        # "the second of the five maples, the one nearest the bank": the superlative measures
+        # what the count (from either end) only may say; the count lifts the member it picked
+        # too, and none where the two part (a writer's count off by one)
+        picked = f"{sup.kind.replace('_', ' ')} of the "
+        winners = {k: v for k, v in winners.items()
+                   if any(o.id == k and picked in why for _s, o, why in scored)}
+        if not winners:
+            return scored
     top = set_top(scored, members)
     return [(max(s, top) + ORDINAL_BONUS, o, f"{why}; {winners[o.id]}") if o.id in winners
             else (s, o, why) for s, o, why in scored]
