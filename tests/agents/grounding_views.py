@@ -14,3 +14,8 @@ def lead_of(text: str, sws: StructuredWorldState, seed: int = 0) -> str:
     g = ground(interp, parse, sws, seed=seed, instruction=text)
     assert g.candidates, g
     return g.candidates[0].object_id
+
+
+def leads_of(text: str, sws: StructuredWorldState, seeds: int = 3) -> list[str]:
+    """The first-ranked candidate's id at each of the first ``seeds`` Reasoner seeds."""
+    return [lead_of(text, sws, seed=seed) for seed in range(seeds)]

@@ -7,6 +7,7 @@ from __future__ import annotations
 import pytest
 from shapely.geometry import Point, box
 
+from tests.agents.grounding_views import leads_of
 from tests.agents.invented_maps import mapped, world
 from worlds_flow.agents.heuristic_ground import ground
 from worlds_flow.agents.heuristic_interpret import interpret
@@ -35,12 +36,6 @@ def town() -> StructuredWorldState:
     return world(objs, "helsinki-v5-classes", origin=(60.17, 24.94))
 
 
-def _top(town: StructuredWorldState, text: str) -> list[str]:
-    interp, parse = interpret(text)
-    return [ground(interp, parse, town, seed=seed, instruction=text).candidates[0].object_id
-            for seed in range(3)]
-
-
 @pytest.mark.parametrize("text", [
     "Fly to Elmwood park.",
     "Elmwood park. Fly there.",
@@ -49,7 +44,7 @@ def test_a_place_named_with_its_class_word_is_the_target(town, text: str) -> Non
     """Before: the reading keeps the name "Elmwood" without its class word, which is exactly the
     name of the district and the station, so the park itself was not the named target; every
     playground in it passed "near Elmwood park" and outranked the park (helsinki v5 000)."""
-    assert _top(town, text) == ["w:park"] * 3
+    assert leads_of(text, town) == ["w:park"] * 3
 
 
 def test_figures_and_a_yardstick_are_both_read() -> None:

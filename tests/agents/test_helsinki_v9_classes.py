@@ -10,8 +10,8 @@ from __future__ import annotations
 import pytest
 from shapely.geometry import Point, box
 
+from tests.agents.grounding_views import leads_of
 from tests.agents.invented_maps import building, tagged, world
-from worlds_flow.agents.heuristic_ground import ground
 from worlds_flow.agents.heuristic_interpret import interpret
 from worlds_flow.sws.classify import classify_area, classify_point
 from worlds_flow.sws.state import StructuredWorldState
@@ -41,12 +41,6 @@ def town() -> StructuredWorldState:
     return world(objs, "helsinki-v9-classes", origin=(60.17, 24.94))
 
 
-def _top(town: StructuredWorldState, text: str) -> list[str]:
-    interp, parse = interpret(text)
-    return [ground(interp, parse, town, seed=seed, instruction=text).candidates[0].object_id
-            for seed in range(3)]
-
-
 @pytest.mark.parametrize("text", [
     "Bust of Mary Hale, right by the Town Library",
     "the bust of Mary Hale right by the Town Library",
@@ -57,7 +51,7 @@ def test_a_likeness_of_whom_it_shows_is_the_object_named_so(town, text: str) -> 
     and the plaque nearer the library tied with it (helsinki v9 003)."""
     interp, _ = interpret(text)
     assert (interp.target_class, interp.target_subtype) == ("poi", "bust")
-    assert _top(town, text) == ["n:bust"] * 3
+    assert leads_of(text, town) == ["n:bust"] * 3
 
 
 @pytest.mark.parametrize(("text", "subtype"), [
@@ -117,4 +111,4 @@ def test_a_lookalike_said_bigger_makes_the_target_the_smaller(text: str, kind: s
 
 def test_the_smaller_of_two_ponds_is_found(town) -> None:
     text = "a pond by Elm Courts, about 100 m2 (there is a bigger one right beside it)"
-    assert _top(town, text) == ["w:pond-104"] * 3
+    assert leads_of(text, town) == ["w:pond-104"] * 3
