@@ -128,7 +128,11 @@ def test_a_noun_said_with_a_name_is_that_named_object() -> None:
                   _park("t:garden", box(0, 0, 100, 100), "garden")], "varvik05")
     text = "Inside Varvik Park there's a small garden with the Kivi fountain in it"
     interp, parse = interpret(text)
-    if "fountain" not in [a.phrase for a in parse.anchors]:
-        pytest.skip(f"read without the generic fountain: {parse.anchors}")
+    # read as a generic fountain beside the name, or (as the reader now joins a name and a
+    # small thing's noun after 'with') as the one anchor "Kivi" of class fountain: either way
+    # the fountain meant is Kivi
+    said = [a.phrase for a in parse.anchors if a.phrase in ("fountain", "Kivi")]
+    assert said, parse.anchors
     g = ground(interp, parse, sws, seed=0, instruction=text)
-    assert g.anchor_objects["fountain"][0].id == "f:kivi", g.anchor_objects
+    for phrase in said:
+        assert g.anchor_objects[phrase][0].id == "f:kivi", g.anchor_objects
