@@ -15,8 +15,9 @@ import pytest
 
 from worlds_flow.eval.arms import ARMS
 from worlds_flow.eval.episodes import Episode
+from worlds_flow.eval.ray_actors import RayActors
 from worlds_flow.eval.suite import plan_tasks
-from worlds_flow.eval.workers import WORKER_MODULES, Pool, RayActors, setup_keys
+from worlds_flow.eval.workers import WORKER_MODULES, Pool, setup_keys
 from worlds_flow.records import Pose
 
 

@@ -5,8 +5,9 @@ A *task* is one (episode, arm). Its run id derives from the bench name, the arm 
 ``done`` row in results.jsonl is skipped; an interrupted flow run resumes from its checkpoint
 (`runner.run_mission` does that for a known run id); a failed task runs again.
 
-Executors (`eval.workers`): long-lived workers, each warmed once (imports, map/prior, scene,
-renderer, segmenter) before the first task, so per-episode cost is the episode's own work:
+Executors (`eval.executors`, over `eval.workers` and `eval.ray_actors`): long-lived workers,
+each warmed once (imports, map/prior, scene, renderer, segmenter) before the first task, so
+per-episode cost is the episode's own work:
 - ``local``: in this process for one worker, else a process pool (``spawn``: no forked threads or
   sqlite handles) of N workers;
 - ``ray``: N Ray actors running the same task function; ``ray.init(address=...)`` joins a cluster
@@ -35,10 +36,11 @@ from worlds_flow.errors import ConfigError, WorldsError
 from worlds_flow.eval.arms import ARMS, ArmSpec, resolve_arms, run_arm, run_id_for
 from worlds_flow.eval.episodes import Episode, load_episode_set
 from worlds_flow.eval.executor import DEFAULT_BUDGET, SHORT_BUDGET
+from worlds_flow.eval.executors import make_executor
 from worlds_flow.eval.outcome import score_outcome
 from worlds_flow.eval.report import read_results
 from worlds_flow.eval.throughput import footprint, thread_sched, timeline, tree_cpu
-from worlds_flow.eval.workers import InProcess, make_executor, setup_keys
+from worlds_flow.eval.workers import InProcess, setup_keys
 from worlds_flow.fileio import atomic_write_text, dumps_json
 
 RESULTS_FILE = "results.jsonl"
