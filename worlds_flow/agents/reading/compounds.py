@@ -143,6 +143,10 @@ COMPOUNDS: dict[tuple[str, ...], tuple[str, str | None]] = {
     ("totem", "pole"): ("poi", "totem_pole"),
     ("playing", "fields"): ("pitch", None), ("playing", "field"): ("pitch", None),
     ("golf", "course"): ("landuse", "golf_course"), ("running", "track"): ("pitch", "running"),
+    # a miniature golf course (leisure=miniature_golf): "mini" is a car model and "golf" alone
+    # names nothing, so only the compound says it ("the mini golf", "crazy golf course")
+    **{(kind, "golf"): ("landuse", "miniature_golf")
+       for kind in ("mini", "miniature", "crazy", "adventure")},
     ("athletics", "track"): ("pitch", "running"), ("housing", "estate"): ("landuse", "residential"),
     ("industrial", "estate"): ("landuse", "industrial"),
     # a plot of land named by its use is that landuse=* (a substation's plot: landuse=industrial)

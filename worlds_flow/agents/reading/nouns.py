@@ -112,6 +112,7 @@ _PRIOR: dict[str, tuple[str, str | None]] = {
     "parkade": ("parking", "multi-storey"),  # the Canadian word for a parking structure
     "park": ("park", None), "garden": ("park", "garden"), "playground": ("park", "playground"),
     "rec": ("park", None),  # British clipping of "recreation ground" ("the rec")
+    "minigolf": ("landuse", "miniature_golf"),  # one word; "mini golf" is a compound
     "pool": ("swimming_pool", None), "tree": ("tree", None),
     "pitch": ("pitch", None), "court": ("pitch", None),
     "oval": ("pitch", None),  # Australian: the sports ground ("the cricket oval"); before a noun
