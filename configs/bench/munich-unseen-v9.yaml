@@ -35,7 +35,7 @@
 # success; starts are 223-437 m from the target, over land (a building within 120 m and a mapped
 # object within 30 m), at 50 m AGL. Every stated fact is checked on the map with a uniqueness
 # check against look-alikes:
-#   worlds bench check-missions configs/bench/episodes/munich-unseen-v9.json   (15/15)
+#   worlds bench check-missions configs/bench/episodes/munich_altstadt-unseen-v9.json   (15/15)
 # and each relation / size / count / superlative by hand over the SWS (gaps are footprint-to-
 # footprint metres; a street's gap is to its nearest segment of that name; each line is also the
 # mission's meta.verified):
@@ -57,7 +57,7 @@
 # Map data (c) OpenStreetMap contributors, ODbL.
 name: munich-unseen-v9
 episodes:
-  - episodes/munich-unseen-v9.json
+  - episodes/munich_altstadt-unseen-v9.json
 arms: [control]
 budgets: [200]
 workers: 1

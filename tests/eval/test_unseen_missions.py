@@ -73,7 +73,7 @@ MUN8 = BENCH / "episodes" / "munich_altstadt-unseen-v8.json"
 POR8 = BENCH / "episodes" / "porto_centre-unseen-v8.json"
 HEL9 = BENCH / "episodes" / "helsinki_centre-unseen-v9.json"
 V16 = BENCH / "episodes" / "london_city-unseen-v16.json"
-MUN9 = BENCH / "episodes" / "munich-unseen-v9.json"
+MUN9 = BENCH / "episodes" / "munich_altstadt-unseen-v9.json"
 # Each hand-written set: its map and the fewest missions it holds.
 SETS = {V2: ("london_city", 20), V3: ("london_city", 20), VAN1: ("vancouver", 15),
         MON1: ("monaco", 12), VAN2: ("vancouver", 15), MON2: ("monaco", 12),
@@ -160,7 +160,7 @@ def test_unseen_sets_reuse_no_target() -> None:
         "helsinki_centre-unseen-v8.json", "london_city-unseen-v15.json",
         "vancouver-unseen-v9.json", "munich_altstadt-unseen-v8.json",
         "porto_centre-unseen-v8.json", "helsinki_centre-unseen-v9.json",
-        "london_city-unseen-v16.json", "munich-unseen-v9.json")]
+        "london_city-unseen-v16.json", "munich_altstadt-unseen-v9.json")]
     older: set[str | None] = set()
     for s in sets:
         ids = [e.target_id for e in s.episodes]
