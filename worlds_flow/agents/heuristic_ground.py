@@ -50,7 +50,12 @@ from worlds_flow.agents.grounding.generic import (
     resolve_generic,
 )
 from worlds_flow.agents.grounding.kinds import of_kind, used_as, where_it_stands
-from worlds_flow.agents.grounding.names import class_word_swapped, numbered_as, written_name
+from worlds_flow.agents.grounding.names import (
+    class_word_swapped,
+    numbered_as,
+    own_names,
+    written_name,
+)
 from worlds_flow.agents.grounding.own_name import own_name
 from worlds_flow.agents.grounding.parts import LINE_CLASSES, street_part
 from worlds_flow.agents.grounding.pools import (
@@ -392,18 +397,22 @@ def _class_from_name(interp: Interpretation, own: ParsedAnchor, lead: WorldObjec
     """The class sought is only the head word of the target's own name ("Pigeon Park" read as a
     park) and the map holds an object of exactly that name (or that name after a house number,
     "25 Cannon Street Gardens", or that name in the map's language with its class word first,
-    "Jardins du Cafe de Paris" for "the Cafe de Paris gardens"): a name is no class statement
+    "Jardins du Cafe de Paris" for "the Cafe de Paris gardens"), as its main name or another of
+    its own (name:en "Toy Museum" beside name "Spielzeugmuseum"): a name is no class statement
     (the square named a park, the building named a pool, the garden named as a street), so the
     named object's class is sought."""
-    if lead.name is None:
-        return False
-    name, words = normalize_name(lead.name), normalize_name(own.phrase).split()
-    if name != " ".join(words) and not numbered_as(name, " ".join(words)) and \
-            not _named_before_its_noun(name, words, lead) and \
-            not class_word_swapped({" ".join(words)}, name):
+    words = normalize_name(own.phrase).split()
+    if not any(_named_as(name, words, lead) for name, weight in own_names(lead) if weight == 1.0):
         return False
     return (own.head_class == interp.target_class and len(words) > 1
             and normalize_name(interp.target) == words[-1])
+
+
+def _named_as(name: str, words: list[str], lead: WorldObject) -> bool:
+    """The words are the name, or it after a house number, before its noun or class word first."""
+    said = " ".join(words)
+    return name == said or numbered_as(name, said) or _named_before_its_noun(name, words, lead) \
+        or class_word_swapped({said}, name)
 
 
 def _named_before_its_noun(name: str, words: list[str], lead: WorldObject) -> bool:
