@@ -48,3 +48,15 @@ def test_the_anchors_of_a_ruled_out_lookalike_are_no_anchors() -> None:
     # Guard: a comma ends the look-alike; "the silver one next to it" places the sought one
     text = "Not the hotel, the small house next to the bakery."
     assert "bakery" in [p for p, _r, _c in anchors_of(text)]
+
+
+def test_a_prayer_room_is_a_place_of_worship() -> None:
+    """A room or hall kept for prayer is mapped amenity=place_of_worship (often a point in a
+    building of another use); the words read no class at all before (munich-unseen-v9 009,
+    "The Bengali prayer room at ...": no candidate of the class)."""
+    p = parse_instruction("The Tamil prayer room at Lindenweg 4, a few steps from the library.")
+    assert p.target_class == "place_of_worship", p.target
+    p = parse_instruction("the small prayer hall behind the bus depot")
+    assert p.target_class == "place_of_worship", p.target
+    anchors = anchors_of("A bike shelter beside the prayer rooms on Elm Road.")
+    assert any(p == "prayer rooms" and c == "place_of_worship" for p, _r, c in anchors), anchors

@@ -185,6 +185,10 @@ COMPOUNDS: dict[tuple[str, ...], tuple[str, str | None]] = {
     # the buildings of a sports ground, which people locate its pitches by
     ("changing", "room"): ("building", None), ("club", "house"): ("building", None),
     ("sports", "hall"): ("building", "sports_centre"),
+    # a room or a hall kept for prayer (a musalla, a multi-faith room) is mapped as what it is
+    # for, amenity=place_of_worship, often a point in a building of another use
+    **{("prayer", head): ("place_of_worship", None) for head in (
+        "room", "rooms", "hall", "halls", "house")},
     # a hall named for who uses it is a building of its own, not the church or the village
     **{(user, "hall"): ("building", None) for user in ("church", "village", "parish", "scout")},
 }
