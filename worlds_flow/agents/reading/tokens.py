@@ -50,6 +50,7 @@ from worlds_flow.agents.reading.spelling import (
 from worlds_flow.agents.reading.storeys import floors_counted
 from worlds_flow.agents.reading.street_type_shorts import street_types_in_full
 from worlds_flow.agents.reading.tasking import order_as_description, trade_words
+from worlds_flow.agents.reading.tree_genera import genera_lowered
 from worlds_flow.agents.reading.typed_colours import typed_colours
 from worlds_flow.agents.reading.water_banks import banks_of_water
 from worlds_flow.agents.reading.words import known, name_head, object_word
@@ -120,6 +121,7 @@ def normalise(text: str) -> str:
     # a tasking order: its fields and short forms ("opp. X": no sentence ends at the period)
     text = order_as_description(trade_words(unstopped(text)))
     text = restated_places(text)  # "On X, the Y walking street, ...": one place named twice
+    text = genera_lowered(text)  # "twelve Robinia trees": a tree's kind, no name
     text = counted_from_the_end(text)  # "the penultimate van": the 2nd van from the end
     # a bulleted list ("- what: pickup truck\n- where: ..."): each item is a sentence of its own
     t = re.sub(r"^\s*[-\u2022*\u00b7]\s+", "", text)
