@@ -11,7 +11,12 @@ from dataclasses import replace
 from worlds_flow.agents.geometry import fraction_inside, place_reach
 from worlds_flow.agents.grounding.generic import extent_rank, gap_to, resolve_generic
 from worlds_flow.agents.grounding.kinds import UMBRELLA_CLASSES, of_kind, uses_of
-from worlds_flow.agents.grounding.names import linked_namesakes, name_match, own_names
+from worlds_flow.agents.grounding.names import (
+    linked_namesakes,
+    name_match,
+    name_words_kept,
+    own_names,
+)
 from worlds_flow.agents.grounding.parts import (
     LINE_CLASSES,
     STREET_SEGMENTS,
@@ -98,6 +103,8 @@ def named_ties(sws: StructuredWorldState, a: ParsedAnchor, turns: list[int],
         # "Police Custody Suite parking" -> try without the generic last word(s).
         words = a.phrase.split()
         for k in range(len(words) - 1, 0, -1):
+            if not name_words_kept(words, k):
+                break
             hits = name_match(sws, " ".join(words[:k]), turns)
             if hits:
                 break

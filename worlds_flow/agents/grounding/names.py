@@ -203,6 +203,13 @@ def numbers_differ(q: str, n: str) -> bool:
     return bool(want and have and not want <= have)
 
 
+def name_words_kept(words: list[str], k: int) -> bool:
+    """The phrase's first ``k`` words still hold a capitalised word where the phrase has one: a
+    name shortened by its generic last words ("Police Custody Suite parking") stays a name, its
+    lower-case words alone ("old" of "the old Fischer square") are none."""
+    return any(w[:1].isupper() for w in words[:k]) or not any(w[:1].isupper() for w in words)
+
+
 def own_names(o: WorldObject) -> list[tuple[str, float]]:
     """The object's own names (normalised) with their field weight; no addr:* fields."""
     return [(normalize_name(v), field_weight(k)) for k, v in o.names.items()
