@@ -40,6 +40,8 @@ _VEHICLES = {
     "autorickshaw": None, "tuk-tuk": None,
     # what is towed: a trailer or a caravan stands unhitched as a vehicle of no road type
     "trailer": None, "caravan": None,
+    # farm and two-wheeled vehicles: seen from above as vehicles, of no road vehicle's type
+    "tractor": None, "scooter": None, "moped": None,
     # craft on water: sought as vehicles, of no road vehicle's type
     "boat": None, "dinghy": None, "canoe": None, "kayak": None,
 }

@@ -27,7 +27,11 @@ _REST_HEADS = {"rest", "others", "other"}
 
 def _rest_at(words: list[str], k: int) -> bool:
     """"the rest", "the others", "the other (one / two / vans)", "all (of) the others", "any of
-    the others" at token k: the rest of the group, no object of its own."""
+    the others", "anything else", "any other" at token k: the rest of the group, no object of
+    its own."""
+    if words[k:k + 2] in (["anything", "else"], ["everything", "else"], ["any", "other"],
+                          ["every", "other"], ["all", "other"]):
+        return True  # "taller than anything else on X", "bigger than any other car there"
     while k < len(words) and words[k] in ("all", "any", "of", "each"):
         k += 1
     return words[k:k + 1] == ["the"] and words[k + 1:k + 2] != [] and \
