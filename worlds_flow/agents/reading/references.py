@@ -100,12 +100,12 @@ class ReferenceReader(StatedTargetReader):
         starts = {o.start for o in sp.relations}
         if self._placed_other(sp, r, starts):
             return True
-        for k in range(r.start - 1, max(r.start - 6, -1), -1):
-            t = sp.toks[k]
+        for k in range(r.start - 1, max(r.start - 9, -1), -1):  # ("not the small grey-blue
+            t = sp.toks[k]  # one by the road": the look-alike's words may run to seven)
             if t.punct or k in starts or self._dashed(sp, k + 1):
                 return False
-            if t.low == "not":
-                return sp.toks[k + 1].low in V.DETERMINERS
+            if t.low == "not" or t.low in ("neither", "none") and sp.toks[k + 1].low == "of":
+                return sp.toks[k + 1 + (t.low != "not")].low in V.DETERMINERS  # "neither of the"
         return False
 
     @staticmethod

@@ -151,9 +151,12 @@ def mention_before(sp: SentenceParse, k: int) -> Mention | None:
 
 def negated(sp: SentenceParse, m: Mention) -> bool:
     """"Not the church itself, the garden beside it", "not a house but the shed", "skip the big
-    pitch": a look-alike the description rules out is never the sought object (its words
-    before the head are its own: "Not the Royal Mail van", "not the front garden")."""
+    pitch", "neither of the blue vans": a look-alike the description rules out is never the
+    sought object (its words before the head are its own: "Not the Royal Mail van", "not the
+    front garden")."""
     k = phrase_start(sp, m)
+    if k > 1 and sp.toks[k - 1].low == "of" and sp.toks[k - 2].low in ("neither", "none"):
+        return True  # "Neither of the blue vans by the gate; it's the green one"
     return k > 0 and sp.toks[k - 1].low in ("not", "never", *SET_ASIDE)
 
 
