@@ -86,6 +86,8 @@ def _predicative(words: list[str], k: int, a: Attrs) -> None:
         if c is not None:
             cols.append(c)
             k = e
+            if k < n and colour_at(words, k)[0] is not None:
+                k = colour_at(words, k)[1]  # "silver-grey", "blue grey": one shade, the first
             continue
         if w in V.SIZE_WORDS and w != "short":
             size = size or V.SIZE_WORDS[w]
@@ -115,6 +117,13 @@ def _predicative(words: list[str], k: int, a: Attrs) -> None:
         a.colours, a.colour_options = cols[:1], cols  # "white, possibly cream"
     elif cols and not a.colours:
         a.colours = cols
+
+
+def predicative_attrs(words: list[str], k: int) -> Attrs:
+    """The adjectives a copula ending right before token k predicates (`_predicative`)."""
+    a = Attrs()
+    _predicative(words, k, a)
+    return a
 
 
 def appositive_attrs(post: list[str]) -> Attrs:

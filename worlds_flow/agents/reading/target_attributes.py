@@ -18,6 +18,7 @@ from worlds_flow.agents.reading.picks import (
 )
 from worlds_flow.agents.reading.sentence import Structure, restates_ground
 from worlds_flow.agents.reading.storeys import elided_levels
+from worlds_flow.agents.reading.subject_predicates import predicate_past_the_subject
 from worlds_flow.agents.reading.wholes import member_kind
 
 BUILT_KINDS = {"building", "place_of_worship", "school", "shop"}  # classes of one building
@@ -69,6 +70,9 @@ def read_target_attrs(st: Structure, t: Mention, cls: str | None, subtype: str |
     for words in st.target_clauses:
         attrs.merge(P.predicate_attrs(words, vehicle=vehicle, head=t.head,
                                       plural=t.plural or (t.number or 1) > 1))
+    opening = next((sp for sp in st.sentences if any(m is t for m in sp.mentions)), None)
+    if opening is not None:  # "A trailer, which was left beside X, is silver-grey"
+        attrs.merge(predicate_past_the_subject(opening, t))
     for words in st.target_clauses:
         attrs.merge(P.fragment_attrs(words, vehicle=vehicle))
     if vehicle and not attrs.colours:
