@@ -27,6 +27,7 @@ from worlds_flow.agents.reading.sentence import (
     mention_at,
     restates_ground,
 )
+from worlds_flow.agents.reading.street_corners import street_corners
 from worlds_flow.agents.reading.target import numbered_member
 from worlds_flow.agents.reading.way import first_met, opens_a_way, way_anchors, way_start
 
@@ -168,6 +169,7 @@ class Reader(AnchorReader):
         for f in compass_ends(self.sp, self.s.anchors, self.s.target):  # "at the east end of X"
             self._add(f)
         self._with_phrases()
+        street_corners(self.sp, self.s.anchors)  # "the corner house at A Close and B Road"
         self.ordinals()
         return self.s
 
