@@ -14,6 +14,7 @@ from worlds_flow.agents.reading.bare_names import BareNameReader
 from worlds_flow.agents.reading.generics import Mention
 from worlds_flow.agents.reading.last_before import last_before
 from worlds_flow.agents.reading.ordinals import GROUP_UNITS
+from worlds_flow.agents.reading.own_parts import placed_in_its_own_part
 from worlds_flow.agents.reading.picks import contact_pick
 from worlds_flow.agents.reading.references import street_pointed_back
 from worlds_flow.agents.reading.relations import RelOcc
@@ -123,6 +124,9 @@ class AnchorReader(BareNameReader):
                 used.add(placer.start)
                 continue
             if obj is None or obj is self.s.target or self._arrangement(r, obj):
+                continue
+            if placed_in_its_own_part(sp, r, obj, self.s.target):
+                used.add(obj.start)  # "with a fishpond in the middle of its lawn": its own
                 continue
             if r.relation == "inside" and obj.head == "block" and not obj.mods and obj.det in (
                     "this", "that", "the", "same"):

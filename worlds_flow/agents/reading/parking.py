@@ -13,6 +13,7 @@ from worlds_flow.agents.reading.generics import Mention
 from worlds_flow.agents.reading.implicit import ImplicitAnchorReader
 from worlds_flow.agents.reading.relations import RelOcc
 from worlds_flow.agents.reading.sentence import Found, SentenceParse, mention_at, norm_relation
+from worlds_flow.agents.reading.words import object_word
 
 # Relations that place the target beside a place, not in it
 _PLACING = ("next_to", "behind", "in_front_of", "across_from", "left_of", "right_of", "facing",
@@ -74,6 +75,15 @@ class ParkingReader(ImplicitAnchorReader):
             self._add(Found(owner, "in_parking_of"), replace=True)
             used.add(obj.start)
             return True
+        owned = _owner_in_the_noun(sp, obj) if rel in _BESIDE_A_LOT else None
+        if owned is not None:
+            # "next to the clubhouse parking lot", "behind the hotel car park": the car park is
+            # placed, and it is the building's the noun before it names (as "the car park of
+            # the clubhouse" says)
+            self._add(Found(obj, norm_relation(rel, obj, t)))
+            self._add(Found(owned, "in_parking_of"))
+            used.add(obj.start)
+            return True
         # "the parking lot of X" / "... for X" / "the drive of X": X's parking; "the car
         # park at Whitfield Station" is the named place's own ("at the back" is a side)
         if obj.kind == "generic" and (obj.cls == "parking" or obj.head in _DRIVES):
@@ -123,3 +133,22 @@ class ParkingReader(ImplicitAnchorReader):
                     not any(f.mention is m for f in self.s.anchors):
                 return m
         return None
+
+
+# Classes a car park's owner said before its noun may have ("the clubhouse parking lot")
+_OWNER_CLASSES = {"building", "amenity", "school", "shop", "place_of_worship"}
+
+
+def _owner_in_the_noun(sp: SentenceParse, obj: Mention) -> Mention | None:
+    """The building a car park's noun names before its head ("the clubhouse parking lot", "the
+    hotel car park"), as a mention of its own; None where no word before the head is one (a
+    named owner, "the Tesco car park", is a name of its own, `_parking_relation`)."""
+    if obj.kind != "generic" or obj.cls != "parking" or obj.plural or not obj.mods:
+        return None
+    word = obj.mods[-1]
+    kind = object_word(word)
+    k = next((k for k in range(obj.start, obj.end) if sp.toks[k].low == word), None)
+    if kind is None or kind[0] not in _OWNER_CLASSES or k is None or sp.toks[k].cap or \
+            k + 1 >= obj.end or object_word(sp.toks[k + 1].low) is None:
+        return None
+    return Mention(k, k + 1, "generic", word, kind[0], kind[1], "the", [], word)

@@ -1,0 +1,28 @@
+"""A thing the target is said to have, placed in a part of the target's own ("the garden ...,
+with a round fishpond in the middle of its lawn", "the yard with a skip at the end of its
+drive"): the thing and the part are the target's own detail (context), no place the target
+stands by (heldout34 #7's benches, heldout35 #17's lawn). Read as any relation, "its lawn" was an
+anchor the target lay inside."""
+
+from __future__ import annotations
+
+from worlds_flow.agents.reading.generics import Mention
+from worlds_flow.agents.reading.relations import RelOcc
+from worlds_flow.agents.reading.sentence import SentenceParse
+
+
+def placed_in_its_own_part(sp: SentenceParse, r: RelOcc, obj: Mention,
+                           target: Mention | None) -> bool:
+    """``r`` places what a "with" phrase of the target gives it against ``obj``, a part of the
+    target's own ("its lawn"): the target said before the "with" in this sentence, and no
+    punctuation nor other relation between the "with" and ``r``."""
+    if target is None or obj.kind != "generic" or obj.det != "its" or \
+            not any(m is target for m in sp.mentions):
+        return False
+    having = [w for w in sp.relations if w.relation == "with" and w.end <= r.start]
+    if not having:
+        return False
+    w = having[-1]
+    return target.end <= w.start and not any(
+        sp.toks[k].punct for k in range(w.end, r.start)) and not any(
+        o is not r and w.end <= o.start < r.start for o in sp.relations)
