@@ -51,4 +51,9 @@ def predicate_past_the_subject(sp: SentenceParse, t: Mention) -> Attrs:
     if phrase_start(sp, t) != 0 or k + 2 >= len(low):
         return Attrs()
     at = _past_a_parenthesis(low, k) if low[k] == "," else _past_a_modifier(sp, low, k)
-    return Attrs() if at is None else predicative_attrs(low, at)
+    if at is None:
+        return Attrs()
+    for m in sp.mentions:  # "... is Square Rose": a name's words are no adjective of it
+        if m.kind == "name":
+            low[m.start:m.end] = ["<name>"] * (m.end - m.start)
+    return predicative_attrs(low, at)
