@@ -23,7 +23,11 @@ def picks_one(st: Structure) -> bool:
     picks = [i for i, w in enumerate(low) if w == "the" and "one" in low[i + 1:i + 4] and not any(
         x.isdigit() or x in V.NUMBER_WORDS and x != "one"
         for x in low[i + 1:i + 1 + low[i + 1:i + 4].index("one")]) and not _ruled_out(low, i)]
-    return len(picks) == 1
+    # "... there are two sheds. This one has the flat roof": a clause opened by "this one"
+    # points at one of them, as "the one ..." does (which says more where both are said)
+    pointed = [i for i, w in enumerate(low[:-1]) if w in ("this", "that") and
+               low[i + 1] == "one" and (i == 0 or low[i - 1] in (".", ";", ":"))]
+    return len(picks) == 1 or not picks and len(pointed) == 1
 
 
 def one_beyond_the_group(st: Structure) -> bool:
