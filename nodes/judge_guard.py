@@ -4,9 +4,11 @@ while an extension is left becomes an extension over the tied objects (closer vi
 separate them).
 
 Ties and anchors are read from the backend-neutral evidence tally (`agents.evidence`): the
-Reasoners' votes and the Examiner's verdicts, not the Judge's own ranking, so a Judge that reports
-no scores (or all 1.0) is held to the same rule. An anchor is an object the instruction locates
-the target by that no Reasoner proposes as the named target itself. Two objects tie when their
+Reasoners' votes, the Examiner's verdicts and, for ties, the target's exact name on the map (the
+heuristic Judge's own map fact, so the guard never calls a tie what that name decides), not the
+Judge's own ranking, so a Judge that reports no scores (or all 1.0) is held to the same rule. An
+anchor is an object the instruction locates the target by that no Reasoner proposes as the named
+target itself. Two objects tie when their
 tallies differ by less than the Judge's ``commit_margin``; an object already seen from two views
 gains nothing from a third, so a tie among such objects stands and the commitment goes ahead.
 """
@@ -86,10 +88,12 @@ def tied_with(target_id: str, records: Sequence[ReasonerRecord], verdicts: Seque
               sws: StructuredWorldState, *, margin: float,
               use_visual: bool = True) -> list[str]:
     """The committable objects whose tally differs from the target's by less than ``margin``,
-    best first: the evidence does not tell them from it."""
+    best first: the evidence does not tell them from it. The tally holds the target's exact name
+    (`evidence.exact_own_names`), as the Judge's does: a named object that passed every check its
+    unnamed look-alike passed is ahead by its name."""
     anchors = anchor_only(records)
     cls = _sought(records)
-    score, _p, _w = score_objects(records, verdicts, use_visual=use_visual)
+    score, _p, _w = score_objects(records, verdicts, use_visual=use_visual, sws=sws)
     mine = score.get(target_id, 0.0)
     return [i for i in sorted(score, key=lambda i: (-score[i], i))
             if i != target_id and abs(score[i] - mine) < margin

@@ -13,7 +13,7 @@ from worlds_flow.nodes.judge import judge
 from worlds_flow.nodes.judge_guard import refuse_anchor, tie_extension
 
 from worlds_flow.agents.base import AgentBackend, AgentsConfig
-from worlds_flow.agents.grounding.facts import NAMED_TARGET_NOTE
+from worlds_flow.agents.grounding.facts import NAMED_TARGET_NOTE, OWN_NAME_NOTE
 from worlds_flow.context import FlowContext
 from worlds_flow.geo import LocalFrame
 from worlds_flow.planning.contract import Contract
@@ -212,3 +212,40 @@ def test_a_tie_of_objects_asked_only_map_questions_is_not_looked_at_again(prior)
     # budget ran out before the commitment leg)
     out, tr = _run_node(prior, StubJudge(HOUSES[0]), _state(base, _verdicts(*HOUSES)))
     assert out["decisions"][0].action == "commit" and tr["guard"] is None, tr
+
+
+def test_a_target_ahead_by_its_exact_name_is_no_tie(prior) -> None:
+    """The Judge counts the target's exact name on the map as a map fact (`evidence.W_NAME`); the
+    guard reads the same tally, so a named house whose unnamed neighbour passed every check it
+    passed (the house and the street asked of both alike) is ahead by its name, not tied with it,
+    and no tie-breaking extension is flown (munich v8 008 flew a second pass over the named house
+    and its look-alike that the Judge had already told apart by the name)."""
+    named = "osm:way/21"
+    objs = [_o(STREET, "road", LineString([(0, 0), (200, 0)]), "Elm Street"),
+            _o(named, "building", box(20, 5, 45, 25), "Rose Cottage"),
+            _o(HOUSES[1], "building", box(60, 5, 85, 25))]
+    own = PriorLayer.from_objects(objs, LocalFrame(48.1, 11.5), source="memory:guard-name",
+                                  content_hash="guard00002")
+    street = Anchor(phrase="Elm Street", relation="along", named=True, cls="road",
+                    object_ids=(STREET,))
+    interp = Interpretation(target="house", target_class="building", target_name="Rose Cottage",
+                            anchors=(street,))
+    recs = [_asked(ReasonerRecord(
+        reasoner_id=rid, seed=0, interpretation=interp,
+        candidates=(Candidate(object_id=named, score=1.0, justification=OWN_NAME_NOTE),
+                    Candidate(object_id=HOUSES[1], score=0.7,
+                              justification="along Elm Street: pass"))), "visual")
+        for rid in ("r0", "r1", "r2")]
+    verdicts = [Verdict(request_id=f"q{k}", object_id=i, observation_ref="p0s0",
+                        outcome=Outcome.PASS, confidence=0.9, source=src)
+                for k, (i, src) in enumerate([(named, "visual"), (named, "geometric"),
+                                              (HOUSES[1], "visual"), (HOUSES[1], "geometric")])]
+    out, tr = _run_node(own, StubJudge(named), _state(recs, verdicts))
+    assert out["decisions"][0].action == "commit", tr
+    assert out["decisions"][0].target_id == named and tr["guard"] is None, tr
+    # Without the name on the map the two are tied, and the guard still extends.
+    anon = PriorLayer.from_objects([objs[0], _o(named, "building", box(20, 5, 45, 25)), objs[2]],
+                                   LocalFrame(48.1, 11.5), source="memory:guard-anon",
+                                   content_hash="guard00003")
+    out, tr = _run_node(anon, StubJudge(named), _state(recs, verdicts))
+    assert out["decisions"][0].action == "extend" and "tie" in tr["guard"], tr
