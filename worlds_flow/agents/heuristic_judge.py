@@ -20,6 +20,9 @@ Score of an object (any object with a world position, prior or runtime):
   stated kind, or one the map leaves open, is a candidate;
 - what perception saw on the object the description names, of the kind sought (the basin inside
   the named public pool), is that object seen: its credit goes to the named object.
+- while an object of the kind sought that a request is about is still open (a verdict passed
+  it), an object nothing asked about and no verdict names (a tree perception saw near the anchor)
+  is not committed: being seen is no answer to what the requests asked.
 
 Commit when the best score >= ``commit_min_score`` and leads the runner-up by ``commit_margin``;
 otherwise, with extensions left, extend over the leading objects whose questions are still open,
@@ -155,6 +158,8 @@ class HeuristicJudge:
                 # not overturned by any tally of views and checks: such an object is not the
                 # target while one of the stated kind, or one the map leaves open, is left.
                 pool = [i for i in pool if not settled_against(objs[i], sub)] or pool
+            pool = self._requested_while_open(pool, objs, records, verdicts, passes, of_class,
+                                              {n.id for n in named})
         # An anchor locates the target; it is not the target (while anything else is left).
         anchors = anchor_only(records)
         pool = [i for i in pool if i not in anchors] or pool
@@ -257,6 +262,21 @@ class HeuristicJudge:
             if any(a.footprint.distance(node.footprint) <= radius for a in anchors):
                 out[node.id] = round(W_SEEN * node.evidence.confidence, 4)
         return out
+
+    def _requested_while_open(self, pool: list[str], objs: dict[str, WorldObject],
+                              records: Sequence[ReasonerRecord], verdicts: Sequence[Verdict],
+                              passes: dict[str, int], of_class, named: set[str]) -> list[str]:
+        """While an object of the class sought that a request is about is still open (a verdict
+        passed it), the pool holds only what the requests asked about, a verdict names, or a
+        reading names as the target: an object perception saw that nothing asked about (a tree
+        seen near the anchor) has only been seen, and does not outrank the requested one its
+        eye-checks split on. Once every requested object of the class is refuted, it may."""
+        asked = asked_kinds(records)
+        open_ids = [i for i in objs if i in asked and passes.get(i, 0) > 0 and of_class(objs[i])]
+        if not open_ids:
+            return pool
+        spoken = set(asked) | examined(verdicts, use_visual=self.cfg.examiner) | named
+        return [i for i in pool if i in spoken] or open_ids
 
     @staticmethod
     def _open_objects(ids: Sequence[str], verdicts: Sequence[Verdict]) -> list[str]:
