@@ -82,6 +82,26 @@ def used_as(o: WorldObject, kind: str) -> bool:
     return bool(kin_of(kind) & {o.subtype, *uses_of(o)})
 
 
+# Kinds mappers also draw under another class, as a small object of it: many a wayside shrine
+# is tagged amenity=place_of_worship (a point, or a footprint of a few square metres), some with
+# place_of_worship=shrine, not historic=wayside_shrine. (class, the kind's own tag values there).
+ALSO_MAPPED_AS: dict[str, tuple[str, frozenset[str]]] = {
+    "wayside_shrine": ("place_of_worship", frozenset({"shrine", "wayside_shrine"}))}
+SMALL_M2 = 30.0  # a shrine's footprint at most: a chapel or a church is larger
+
+
+def mapped_as_kind(o: WorldObject, kind: str | None) -> bool:
+    """The object is of that kind drawn under another class (`ALSO_MAPPED_AS`): its tags there
+    say so, or it is a point or a footprint no larger than `SMALL_M2`."""
+    cls_values = ALSO_MAPPED_AS.get(kind or "")
+    if cls_values is None or not o.is_a(cls_values[0]):
+        return False
+    cls, values = cls_values
+    if values & {o.tags.get(cls), o.tags.get("building"), o.tags.get("historic")}:
+        return True
+    return o.footprint.area <= SMALL_M2
+
+
 def of_kind(o: WorldObject, cls: str, subtype: str | None) -> bool:
     """The object is what the class word names: of that class, or, for a word of an umbrella
     class with its kind ("museum" reads as poi museum), a building whose tags say it houses that
@@ -92,6 +112,8 @@ def of_kind(o: WorldObject, cls: str, subtype: str | None) -> bool:
     the sculpture "the X sculpture" names)."""
     if o.is_a(cls) or o.cls in UMBRELLA_CLASSES and o.subtype == cls:
         return True
+    if cls in UMBRELLA_CLASSES and mapped_as_kind(o, subtype):
+        return True  # the shrine tagged amenity=place_of_worship
     if cls in UMBRELLA_CLASSES and subtype in MONUMENTS and o.cls in UMBRELLA_CLASSES and \
             o.subtype in MONUMENTS:
         return True
@@ -128,6 +150,8 @@ def subtype_fact(o: WorldObject, sub: str) -> float:
     if sub in {*(o.subtype or "").split(";"), MAP_SPELLINGS.get(o.subtype or ""),
                o.tags.get("building"), o.tags.get("religion"), *uses} or o.is_a(sub):
         return 1.0
+    if mapped_as_kind(o, sub):
+        return 1.0  # a shrine drawn as a small place of worship (`ALSO_MAPPED_AS`)
     if name_says_kind(o, sub):
         return 1.0  # "Chafariz dos Poveiros", drawn as a pond: its name says it is a fountain
     if o.is_a("water") and o.subtype in WATER_SURFACES.get(sub, ()):

@@ -14,8 +14,10 @@ from worlds_flow.agents.grounding.addresses import addressed
 from worlds_flow.agents.grounding.facts import apart, levels_wanted, stated_contents
 from worlds_flow.agents.grounding.generic import of_structure
 from worlds_flow.agents.grounding.kinds import (
+    ALSO_MAPPED_AS,
     UMBRELLA_CLASSES,
     drawn_as,
+    mapped_as_kind,
     of_kind,
     states_another_kind,
     subtype_fact,
@@ -116,6 +118,14 @@ def target_pool(sws: StructuredWorldState, interp: Interpretation,
                     if of_kind(hit, cls, interp.target_subtype) and hit.id not in {
                             x.id for x in objs}:
                         pool.setdefault(hit.id, hit)
+                # and a kind drawn under another class (a shrine as a small place of worship)
+                also = ALSO_MAPPED_AS.get(interp.target_subtype)
+                if also is not None:
+                    turns[0] += 1
+                    for hit in nearest(sws, also[0], o, radius, 4 * cap):
+                        if mapped_as_kind(hit, interp.target_subtype) and hit.id not in {
+                                x.id for x in objs}:
+                            pool.setdefault(hit.id, hit)
     if cls not in UMBRELLA_CLASSES and interp.target_subtype:
         # "the beer garden by X": a garden of a kind the map tags as its use (amenity=biergarten)
         # is an object of the umbrella class, not of the class the noun names: those join.
