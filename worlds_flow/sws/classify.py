@@ -44,9 +44,10 @@ Lines (ways that are not areas): ``highway=*`` -> road (subtype the highway valu
 (river, stream, canal, drain, ditch, ...; not riverbank/dock) -> waterway. A closed highway way is a
 line (a roundabout) unless it carries ``area=yes``.
 
-Points (nodes): ``natural=tree`` -> tree; any other node with a ``name`` (or ``brand``) gets the
-area
-rule's class when it has one (shop, amenity, place_of_worship, parking, ...), else ``poi``.
+Points (nodes): ``natural=tree`` -> tree; an unnamed ``tourism=artwork`` -> poi artwork, an unnamed
+landmark structure (``man_made=obelisk | flagpole | mast | tower | ...``, `LANDMARK_STRUCTURES`)
+-> its man_made class; any other node with a ``name`` (or ``brand``) gets the area rule's class
+when it has one (shop, amenity, place_of_worship, parking, ...), else ``poi``.
 """
 
 from __future__ import annotations
@@ -301,11 +302,29 @@ def classify_line(tags: Mapping[str, str]) -> Classified | None:
     return None
 
 
+# Free-standing structures mapped as a node that people are sent to by their kind, named or not
+# ("the flagpole by the gate", "the obelisk in the square"): not a camera, a street cabinet or a
+# survey point.
+LANDMARK_STRUCTURES = frozenset({
+    "obelisk", "flagpole", "mast", "tower", "chimney", "cross", "maypole", "water_tower",
+    "lighthouse", "windmill", "beacon", "communications_tower"})
+POINT_KEYS: tuple[str, ...] = ("name", "brand", "natural", "man_made", "tourism")
+"""A node is a point object only if it has one of these keys (`classify_point`): the loader drops
+other nodes in C++, before they reach Python."""
+
+
 def classify_point(tags: Mapping[str, str]) -> Classified | None:
-    """Class of a node: trees always, other nodes only when named (a named POI)."""
+    """Class of a node: trees always; a work of art (tourism=artwork) and a landmark structure
+    (`LANDMARK_STRUCTURES`: man_made=obelisk, =flagpole, ...) named or not; other nodes only when
+    named (a named POI)."""
     if tags.get("natural") == "tree":
         return ("tree", tags.get("leaf_type") or tags.get("species") or tags.get("genus"), ())
     if "name" not in tags and "brand" not in tags:
+        if tags.get("tourism") == "artwork":
+            return ("poi", "artwork", ())
+        man_made = tags.get("man_made")
+        if man_made in LANDMARK_STRUCTURES:
+            return man_made_class(man_made)
         return None
     c = classify_area(tags)
     if c is None or c[0] in ("road", "railway"):  # bus stops, stations, crossings

@@ -21,6 +21,7 @@ from worlds_flow.errors import MapError
 from worlds_flow.sws.classify import (
     AREA_KEYS,
     LINE_KEYS,
+    POINT_KEYS,
     Classified,
     classify_area,
     classify_line,
@@ -121,10 +122,10 @@ def read_osm(path: Path) -> tuple[Collected, BBox | None]:
     wkb = osmium.geom.WKBFactory()
     point_wkb, line_wkb, area_wkb = wkb.create_point, wkb.create_linestring, wkb.create_multipolygon
     # Filters run in C++ after the location and area handlers (which see every object), so only
-    # what can become an object reaches Python: named/branded/natural nodes, ways with a line key
-    # (every closed way still reaches the area assembler), and assembled areas with a key that
-    # classify_area reads.
-    node_filter = osmium.filter.KeyFilter("name", "brand", "natural").enable_for(osmium.osm.NODE)
+    # what can become an object reaches Python: nodes with a point key (`POINT_KEYS`), ways with
+    # a line key (every closed way still reaches the area assembler), and assembled areas with a
+    # key that classify_area reads.
+    node_filter = osmium.filter.KeyFilter(*POINT_KEYS).enable_for(osmium.osm.NODE)
     way_filter = osmium.filter.KeyFilter(*LINE_KEYS).enable_for(osmium.osm.WAY)
     area_filter = osmium.filter.KeyFilter(*AREA_KEYS).enable_for(osmium.osm.AREA)
     kinds = osmium.filter.EntityFilter(osmium.osm.NODE | osmium.osm.WAY | osmium.osm.AREA)
@@ -201,7 +202,7 @@ def read_osm(path: Path) -> tuple[Collected, BBox | None]:
                 ids.append(f"osm:way/{oid}")
                 records.append(rec)
                 wkbs.append(bytes.fromhex(g))
-            else:  # a node with a name, brand or natural=* tag
+            else:  # a node with a point key (name, brand, natural, man_made, tourism)
                 rec = points[t]
                 if rec[2] is None:
                     continue
