@@ -44,9 +44,6 @@ from worlds_flow.agents.reading.generics import Mention
 from worlds_flow.agents.reading.heights import read_height
 from worlds_flow.agents.reading.held_places import holding_verb_after, placing_the_holder
 from worlds_flow.agents.reading.locality import locality_after
-from worlds_flow.agents.reading.measures import read_area
-from worlds_flow.agents.reading.name_asides import name_asides_dropped
-from worlds_flow.agents.reading.numbered_steps import unnumbered
 from worlds_flow.agents.reading.ordinals import GROUP_UNITS
 from worlds_flow.agents.reading.owners import owned_by_a_whole
 from worlds_flow.agents.reading.paving import GROUND_CLASSES, surface_of
@@ -59,6 +56,7 @@ from worlds_flow.agents.reading.picks import (
     picked_number,
     picks_one,
 )
+from worlds_flow.agents.reading.prepasses import prepared
 from worlds_flow.agents.reading.ratios import (
     extreme_against_a_lookalike,
     extreme_against_the_rest,
@@ -75,9 +73,6 @@ from worlds_flow.agents.reading.sentence import (
     pointed_back,
     restated_by_it,
 )
-from worlds_flow.agents.reading.set_off_contents import contents_set_off
-from worlds_flow.agents.reading.short_forms import spelt_out
-from worlds_flow.agents.reading.shouted import unshouted
 from worlds_flow.agents.reading.street_addresses import address_street
 from worlds_flow.agents.reading.structure import Reader
 from worlds_flow.agents.reading.target_attributes import read_target_attrs
@@ -87,7 +82,6 @@ from worlds_flow.agents.reading.vehicles import (
     vehicle_feature,
     vehicle_said_later,
 )
-from worlds_flow.agents.reading.walking_times import walks_said_short
 from worlds_flow.agents.reading.words import object_word
 from worlds_flow.agents.reading.yardsticks import area_against
 from worlds_flow.perception import lexicon
@@ -214,12 +208,7 @@ def _sought_override(st: Structure) -> Mention | None:
 # --------------------------------------------------------------------------------------------
 def parse_instruction(text: str) -> Parse:
     """Rule-based reading of one instruction. Never raises on free text."""
-    # "RED BRICK HALL ON THE CORNER OF A AND B": names found as in a lower-case text
-    # "the park at X -- the tree in it": the tree, in the park (`set_off_contents`)
-    text, area = read_area(contents_set_off(unnumbered(spelt_out(unshouted(walks_said_short(
-        name_asides_dropped(text)))))))  # "about 700 m2": no count, no square; "i.e." ends no
-    # sentence, "A Rd & B St" are two streets; "a minute's walk from X": a short walk from X;
-    # "St X (a Wren church)": an aside on the name
+    text, area = prepared(text)  # the raw text's passes (`prepasses`), in their order
     norm = normalise(text)
     st = Reader(norm, sentences(tokenise(norm))).read()
     p = Parse()
