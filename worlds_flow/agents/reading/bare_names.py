@@ -8,6 +8,7 @@ from __future__ import annotations
 from worlds_flow.agents.reading import vocab as V
 from worlds_flow.agents.reading.generics import Mention
 from worlds_flow.agents.reading.headings import place_heading
+from worlds_flow.agents.reading.held_members import HOLDERS
 from worlds_flow.agents.reading.others import OtherSentenceReader
 from worlds_flow.agents.reading.sentence import (
     Found,
@@ -17,7 +18,6 @@ from worlds_flow.agents.reading.sentence import (
     types_a_ruled_out,
 )
 from worlds_flow.agents.reading.way import passed_before_a_turn
-from worlds_flow.agents.reading.wholes import HOLDERS
 
 
 class BareNameReader(OtherSentenceReader):

@@ -8,6 +8,7 @@ from __future__ import annotations
 from worlds_flow.agents.reading.clauses import one_with_modifiers
 from worlds_flow.agents.reading.generics import Mention
 from worlds_flow.agents.reading.headings import field_label_end, location_label, place_heading
+from worlds_flow.agents.reading.held_members import HOLDERS
 from worlds_flow.agents.reading.openers import PASSED, OpenerReader
 from worlds_flow.agents.reading.sentence import (
     Found,
@@ -24,7 +25,6 @@ from worlds_flow.agents.reading.target import (
     vehicle_by_cue,
 )
 from worlds_flow.agents.reading.way import counted_way, opens_a_way
-from worlds_flow.agents.reading.wholes import HOLDERS
 from worlds_flow.agents.reading.words import route_verb
 
 

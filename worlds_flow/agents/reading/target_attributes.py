@@ -10,6 +10,7 @@ from worlds_flow.agents.reading import predicated as P
 from worlds_flow.agents.reading import surfaces as S
 from worlds_flow.agents.reading.colours_said_apart import colour_it_is_in
 from worlds_flow.agents.reading.generics import Mention
+from worlds_flow.agents.reading.held_members import member_kind
 from worlds_flow.agents.reading.picks import (
     member_words,
     one_beyond_the_group,
@@ -18,7 +19,6 @@ from worlds_flow.agents.reading.picks import (
 )
 from worlds_flow.agents.reading.sentence import Structure, restates_ground
 from worlds_flow.agents.reading.storeys import elided_levels
-from worlds_flow.agents.reading.wholes import member_kind
 
 BUILT_KINDS = {"building", "place_of_worship", "school", "shop"}  # classes of one building
 

@@ -6,45 +6,30 @@ the target inside it, where `sought` picks the first object past a locating open
 
 from __future__ import annotations
 
-from dataclasses import replace
-
 from worlds_flow.agents.reading import vocab as V
-from worlds_flow.agents.reading.access import is_access_word
 from worlds_flow.agents.reading.discourse import HOLDING_VERBS
 from worlds_flow.agents.reading.generics import Mention
+from worlds_flow.agents.reading.held_members import (
+    HOLDERS,
+    fragment_pick,
+    group_picked,
+    held_list,
+    meant_not_the_other,
+    past_a_quantity,
+    picked_from,
+    picked_member,
+    said_of_the_held,
+    with_after_its_predicate,
+)
 from worlds_flow.agents.reading.objects import ObjectReader
 from worlds_flow.agents.reading.ordinals import OrdOcc
 from worlds_flow.agents.reading.part_nouns import is_part_noun, side_at
 from worlds_flow.agents.reading.part_picks import part_of, part_pick
 from worlds_flow.agents.reading.sentence import Found, SentenceParse, mention_at, norm_relation
-from worlds_flow.agents.reading.side_picks import picks_a_side
 from worlds_flow.agents.reading.words import is_modifier_word, route_verb
 
 # What a named object mapped in several objects is made of ("X is two pieces on the map")
 _PIECES = {"pieces", "parts", "sections", "halves", "bits", "polygons", "areas", "shapes"}
-
-
-def _picks_by(word: str) -> bool:
-    """A word that picks one of a group before "one" ("the smaller one", "the western one")."""
-    return word in V.SUPERLATIVE_WORDS or word in V.COMPARATIVE_WORDS or \
-        word in V.EXTREME_WORDS or picks_a_side(word)
-
-
-# Quantities said before the objects a place holds ("X has lots of lawns", "a couple of
-# ponds"): no noun of their own (`generics` reads none), so the objects' noun follows them
-_QUANTITIES = (("a", "lot", "of"), ("lots", "of"), ("plenty", "of"), ("loads", "of"),
-               ("a", "couple", "of"), ("a", "number", "of"), ("a", "bunch", "of"),
-               ("a", "handful", "of"), ("dozens", "of"), ("a", "few"))
-
-
-def past_a_quantity(low: list[str], k: int) -> int:
-    """The token after a quantity phrase that starts at k ("lots of", "a couple of"); k where
-    none starts there."""
-    return k + next((len(q) for q in _QUANTITIES if tuple(low[k:k + len(q)]) == q), 0)
-
-
-# Classes of a named place that holds other objects ("Douglas Park: ...", the place's pitches)
-HOLDERS = {"park", "school", "landuse", "grass"}
 
 
 def _points_there(verb: str, word: str) -> bool:
@@ -53,116 +38,8 @@ def _points_there(verb: str, word: str) -> bool:
     return word == "there" and (route_verb(verb) or verb == "me")
 
 
-def _picked_from(held: Mention, later: list[str]) -> bool:
-    """The words after a plural held noun pick one of its members: "the biggest of them", "of
-    the three" (the count said before), "the one ...", "the western one", "the football one"
-    (a word that with the held noun names a kind: a football pitch), "of the lawns" (its
-    noun)."""
-    counts = {str(held.number), *(w for w, n in V.NUMBER_WORDS.items() if n == held.number)} \
-        if held.number is not None else set()
-    noun = held.head.rstrip("s")
-    return any(a == "of" and (b in ("them", "these", "those") or b == "the" and (
-        c in counts or bool(noun) and c.rstrip("s") == noun))
-               or a == "the" and (b == "one" or c == "one" and (
-                   _picks_by(b) or member_kind(b, held.head) is not None))
-               for a, b, c in zip(later, later[1:], [*later[2:], ""], strict=False))
-
-
 # Adverbs of closeness between a held object and its relation ("a lawn right beside it")
 _CLOSE_ADVERBS = frozenset({"right", "just", "directly", "immediately"})
-
-
-def _meant_not_the_other(held: Mention, later: list[SentenceParse]) -> bool:
-    """A later sentence "The lawn, not the church." says which of the two said before is
-    meant: the held object (its noun first), not the place that has it."""
-    return any([t.low for t in p.toks[:4]] == ["the", held.head, ",", "not"] for p in later)
-
-
-def _fragment_pick(openings: list[list[str]]) -> bool:
-    """A later sentence that is a verbless pick with no article: "Biggest one, maybe 600 m2.",
-    "Smallest of them.", "North one." (its first words)."""
-    return any(len(w) >= 2 and _picks_by(w[0]) and (
-        w[1] in ("one", "ones") or w[1:3] in (["of", "them"], ["of", "these"], ["of", "those"]))
-        for w in openings)
-
-
-def _said_of_the_held(low: list[str], start: int, held: Mention) -> bool:
-    """The words from ``start`` to the held noun only count or describe it ("has four private
-    car parks": the count, then who may go in)."""
-    return all(w.isdigit() or w in V.NUMBER_WORDS or is_modifier_word(w) or is_access_word(w)
-               for w in low[start:held.start])
-
-
-# Words that say what a named place is before "with" ("X is tiny, with three lawns")
-_BEING = ("is", "'s", "was")
-
-
-def _with_after_its_predicate(sp: SentenceParse, name: Mention) -> int | None:
-    """The token of "with" after a predicate of the named place that names nothing ("X is
-    tiny, with three lawns", "X is quite small with two ponds"): what it is with, it holds, as
-    "X has three lawns" says; None where the sentence goes on otherwise."""
-    toks = sp.toks
-    if toks[name.end].low not in _BEING:
-        return None
-    for k in range(name.end + 1, min(len(toks), name.end + 6)):
-        if toks[k].low == "with":
-            said = any(name.end < m.start < k for m in sp.mentions)
-            return None if said or k == name.end + 1 else k
-        if toks[k].punct and toks[k].low != ",":
-            return None
-    return None
-
-
-def _held_list(sp: SentenceParse, first: Mention) -> list[Mention]:
-    """The plural groups a place holds, listed from ``first`` ("four ponds and three plots",
-    "two courts, a pavilion and three lawns"): generic mentions of a class joined by "and" or a
-    comma."""
-    out = [first]
-    low = [t.low for t in sp.toks]
-    for m in sp.mentions[sp.mentions.index(first) + 1:]:
-        if m.kind != "generic" or m.cls is None or \
-                low[out[-1].end:m.start] not in (["and"], [","], [",", "and"]):
-            break
-        out.append(m)
-    return out
-
-
-def _group_picked(listed: list[Mention], later: list[str]) -> Mention:
-    """Of the groups a place holds, the one a later pick names: by its count ("the biggest of
-    the three": the group of three) or by its noun ("the biggest of the plots"); the first where
-    the pick says neither, or names several."""
-    if len(listed) == 1:
-        return listed[0]
-    said = [a == "the" and b for a, b in zip(later, later[1:], strict=False)]
-    by_count = [m for m in listed if m.plural and m.number is not None and any(
-        b and (b == str(m.number) or V.NUMBER_WORDS.get(b) == m.number) for b in said)]
-    if len(by_count) == 1:
-        return by_count[0]
-    by_noun = [m for m in listed if m.head and m.head.rstrip("s") in
-               {w.rstrip("s") for w in later}]
-    return by_noun[0] if len(by_noun) == 1 else listed[0]
-
-
-def member_kind(word: str, head: str) -> tuple[str, str | None] | None:
-    """(class, subtype) of a member of a group of ``head`` picked by ``word`` ("the football
-    one" of "three pitches": a football pitch, sport=soccer), or None where the two words make
-    no compound noun; the group's noun may be plural."""
-    for noun in (head, head[:-2] if head.endswith("es") else head, head.rstrip("s")):
-        if (word, noun) in V.COMPOUNDS:
-            return V.COMPOUNDS[(word, noun)]
-    return None
-
-
-def picked_member(held: Mention, later: list[str]) -> Mention:
-    """One member of the plural held noun, sought: of the kind a "the <word> one" pick names
-    ("three pitches ... the football one": a football pitch, sport=soccer), else of the held
-    noun's own kind."""
-    one = replace(held, number=None, plural=False)
-    for a, b, c in zip(later, later[1:], [*later[2:], ""], strict=False):
-        kind = member_kind(b, held.head) if a == "the" and c == "one" else None
-        if kind is not None and kind[0] == held.cls:
-            return replace(one, subtype=kind[1] or held.subtype, mods=[*held.mods, b])
-    return one
 
 
 # Words that open a locative inversion ("Inside X are three pitches", "On X is a pond")
@@ -286,11 +163,11 @@ class NamedWholeReader(ObjectReader):
         gap = past_a_quantity(low, verb + 1) - verb - 1  # "has lots of lawns"
         if held is None or held.kind != "generic" or held.cls is None or \
                 held.start > verb + 2 + gap and not (
-                    held.plural and _said_of_the_held(low, verb + 1 + gap, held)):
+                    held.plural and said_of_the_held(low, verb + 1 + gap, held)):
             return False
         # "X holds four ponds and three plots. Go to the biggest of the three plots.": of the
         # objects it holds, the pick's count or noun says which group the pick is from
-        held = _group_picked(_held_list(sp, held), [t.low for p in self.sp[si + 1:]
+        held = group_picked(held_list(sp, held), [t.low for p in self.sp[si + 1:]
                                                      for t in p.toks])
         # the pick may follow in a later sentence or, after a clause break, in the same one
         # ("X has several lawns inside it; find the biggest of them")
@@ -301,7 +178,7 @@ class NamedWholeReader(ObjectReader):
             # inside it
             if not any(a in ("that", "this") and b == held.head or _points_there(a, b)
                        for a, b in zip(later, later[1:], strict=False)) and \
-                    not _meant_not_the_other(held, self.sp[si + 1:]):
+                    not meant_not_the_other(held, self.sp[si + 1:]):
                 return False
             self._name_the_apposed(sp, name, verb)
             self.s.target, self.s.target_sent = held, si
@@ -311,8 +188,8 @@ class NamedWholeReader(ObjectReader):
         # "... the biggest of them", or of the count said before ("has three pitches ... the
         # biggest of the three"); "... Take the one that is nearest to X", "Take the western
         # one", "the smaller one": "the (...) one" picks one of them as well
-        if not (_picked_from(held, later) or
-                _fragment_pick([[t.low for t in p.toks[:3]] for p in self.sp[si + 1:]])):
+        if not (picked_from(held, later) or
+                fragment_pick([[t.low for t in p.toks[:3]] for p in self.sp[si + 1:]])):
             return False
         # one of them is sought, not all ("has three courts ... the smallest of them")
         one = picked_member(held, later)
@@ -353,7 +230,7 @@ class NamedWholeReader(ObjectReader):
                 held.start > verb + 2 + gap:
             return False
         later = low[held.end:] + [t.low for p in self.sp[si + 1:] for t in p.toks]
-        if not _picked_from(held, later):
+        if not picked_from(held, later):
             return False
         one = picked_member(held, later)
         ms[ms.index(held)] = one
@@ -449,7 +326,7 @@ class NamedWholeReader(ObjectReader):
             return said.end + 1  # "Ruttopuisto, the old church park, has three memorials"
         if toks[name.end].low in HOLDING_VERBS:
             return name.end
-        withal = _with_after_its_predicate(sp, name)
+        withal = with_after_its_predicate(sp, name)
         if withal is not None:
             return withal  # "X is tiny, with three lawns": "with" holds them, as "has" does
         if toks[name.end].low not in ("in", "inside", "within") or len(sp.mentions) < 2:
