@@ -71,6 +71,17 @@ def _counted_noun(tok: Tok) -> str | None:
     return low[:-1] if low.endswith("s") and object_word(low[:-1]) is not None else low
 
 
+def _counted_object(low: list[str], j: int, unit: str | None, placed: bool) -> bool:
+    """The count's noun is an object's, not a unit word, said before a place it runs from: an
+    object noun ("tree", "bench", "lamp post") or "one" right after the ordinal. A word that
+    is no object ("the first thing you see from X") makes no count."""
+    if not placed:
+        return False
+    if unit is None:
+        return low[j:j + 1] in (["one"], ["ones"])
+    return unit == "tree" or object_word(unit) is not None
+
+
 def _past_a_verb(low: list[str], k: int) -> int:
     """Past a participle or an adverb of place between a count and its row or side ("the
     fourth one in from the corner": "in" counts inwards from the corner)."""
@@ -211,6 +222,10 @@ def find_ordinals(toks: list[Tok]) -> list[OrdOcc]:
             elif side is None and m < n_t and low[m] == "from" and low[m - 1] in (*_ALONG, "in"):
                 end = m  # "the house second along from the corner": counted from the corner;
                 # "third tree in from X", "the fourth one in from the corner": counted from X
+            elif side is None and m == k and low[m:m + 1] == ["from"] and \
+                    _counted_object(low, j, unit, placed):
+                end = m  # "the second tree from the fountain": counted from the fountain, as
+                # "the second house from the fountain" is by its unit word
             if placed and unit is None and side is None and end is None and \
                     low[j:j + 1] == ["one"]:
                 if low[max(0, i - 2):i] == ["not", "the"]:
