@@ -49,6 +49,7 @@ from worlds_flow.agents.reading.nouns import (
     MODEL_SAID_AFTER,
     NAME_PARTS_AFTER,
     model_type,
+    venue_noun,
 )
 from worlds_flow.agents.reading.sites import site_end
 from worlds_flow.agents.reading.streets import (
@@ -230,7 +231,8 @@ class Chunker(NameStarts, NamedFeatures):
             return None  # "Tennis courts. ...", "Swimming pool next to ...": a generic compound
         if all(known(w) or w in NAME_HEADS for w in words) and not any(
                 toks[k].cap and k > 0 and (not known(toks[k].low) or toks[k].low in
-                                           V.TRADE_NOUNS) for k in range(i, j)):
+                                           V.TRADE_NOUNS or venue_noun(toks[k].low))
+                for k in range(i, j)):
             # only vocabulary words: "Brown buildings", "The Avenue" (a capitalised head alone)
             caps_heads = [toks[k] for k in range(i, j) if toks[k].cap and
                           name_head(toks[k].low)]
@@ -288,7 +290,7 @@ class Chunker(NameStarts, NamedFeatures):
         elif len(tail) == 2 and tail in V.COMPOUNDS:
             cls, sub = V.COMPOUNDS[tail]  # "Fenwick Football Ground" is a football ground
         elif name_head(last) is None and (ow := object_word(last)) is not None and \
-                ow[0] != "vehicle" and b - a > 1:
+                ow[0] != "vehicle" and b - a > 1 and last not in V.UNCLASSING_NAME_ENDS:
             cls, sub = ow  # "Mill Lane Pool" is a pool, not the lane inside its name
         if cls is None and is_square_name([t.low for t in toks[a:b]]):
             cls = "plaza"  # "Place du Marché", "Piazza Navona": a square, not a street
@@ -321,7 +323,8 @@ class Chunker(NameStarts, NamedFeatures):
         if cls is None:
             for k in range(b - 1, a - 1, -1):
                 ow = object_word(toks[k].low)
-                if ow is not None and ow[0] != "vehicle":
+                if ow is not None and ow[0] != "vehicle" and \
+                        toks[k].low not in V.UNCLASSING_NAME_ENDS:
                     cls, sub = ow
                     break
         b = full

@@ -279,6 +279,26 @@ TRADE_NOUNS: dict[str, tuple[str, str | None]] = {
     "diner": ("amenity", "restaurant"), "firehouse": ("amenity", "fire_station"),
     "crosswalk": ("road", None)}  # a highway=crossing, as "zebra crossing" (`compounds`)
 _PRIOR.update(TRADE_NOUNS)
+# Venues people meet, eat or drink at, as the map tags them ("the bar on Rua X", "the tavern by
+# the bridge", "the bistro facing the square"): the amenity class, as "pub" and "cafe" are.
+VENUE_NOUNS: dict[str, tuple[str, str | None]] = {
+    "bar": ("amenity", "bar"), "tavern": ("amenity", "pub"), "café": ("amenity", "cafe"),
+    "cafeteria": ("amenity", "cafe"), "bistro": ("amenity", "restaurant"),
+    "brasserie": ("amenity", "restaurant"), "pizzeria": ("amenity", "restaurant"),
+    "nightclub": ("amenity", "nightclub")}
+_PRIOR.update(VENUE_NOUNS)
+
+
+def venue_noun(low: str) -> bool:
+    """A venue's noun, singular or plural ("bar", "Bars"): capitalised inside a sentence it
+    stays (part of) a name, as a trade's noun does ("Temple Bar", "Gorsebrook Tavern")."""
+    return low in VENUE_NOUNS or low.endswith("s") and low[:-1] in VENUE_NOUNS
+
+
+# Class nouns that give no class as a name's last word: "Bar" ends the names of old gates and
+# bars across a road ("Temple Bar", "Holborn Bars") as often as a bar's, and a trade it leaves
+# open ("Kittiwake Fish Bar"), so only the common noun says the class.
+UNCLASSING_NAME_ENDS = frozenset({"bar", "bars"})
 _PRIOR.update(REGIONAL_NOUNS)  # the servo, the boreen, the nullah
 # Adjectives of use that state building=* before any building noun, also after another modifier
 # ("a 17-storey residential block", "the tall commercial tower").
