@@ -20,10 +20,19 @@ _NO_NAME = frozenset({"the", "a", "an", "it", "it's", "its", "this", "that", "th
                       "those", "i", "we", "you", "he", "she", "they", "not", "no"})
 
 
+# A spaced dash before "the" and a capitalised name that closes the sentence ("... on the corner
+# of X and Y -- the Hallintorakennus."): that name is said of the object before, as a bare one
+# is; a dash before "the" and anything else opens a phrase or a clause of its own
+_DASHED_CLOSING_NAME = re.compile(
+    r"(?<=[^\W\d_])\s+(?:--?|\u2013|\u2014)\s+(?=the\s+(?:[A-Z\u00C0-\u00DE][\w'-]*\s*){1,4}"
+    r"(?:[.!?]|$))")
+
+
 def dashes_as_colons(text: str) -> str:
-    """The text with each dash that sets a name off after a lower-case word or a name's head
-    written as a colon (see the module)."""
-    return _SPACED_DASH.sub(_as_colon, text)
+    """The text with each dash that sets a name off after a lower-case word or a name's head,
+    or that sets off "the" and a name closing the sentence, written as a colon (see the
+    module)."""
+    return _DASHED_CLOSING_NAME.sub(": ", _SPACED_DASH.sub(_as_colon, text))
 
 
 def _as_colon(m: re.Match[str]) -> str:

@@ -23,6 +23,7 @@ from worlds_flow.agents.reading.held_members import (
 )
 from worlds_flow.agents.reading.objects import ObjectReader
 from worlds_flow.agents.reading.ordinals import OrdOcc
+from worlds_flow.agents.reading.owners import LIKENESSES
 from worlds_flow.agents.reading.part_nouns import is_part_noun, side_at
 from worlds_flow.agents.reading.part_picks import part_of, part_pick
 from worlds_flow.agents.reading.sentence import Found, SentenceParse, mention_at, norm_relation
@@ -309,6 +310,9 @@ class NamedWholeReader(ObjectReader):
                 held.head.rstrip("s") == name.head.rstrip("s"):
             return False  # "X Community Garden: a small garden": an apposition describing X
         self.s.target, self.s.target_sent = held, si
+        if _names_the_likeness(sp, name, held):
+            self.s.target_name = name  # "Merihevonen: the sculpture in the basin by X"
+            return True
         # (the object said is inside the grounds, along the street, else at the place)
         rel = "inside" if name.cls in HOLDERS else "along" if name.cls == "road" else \
             norm_relation("at", name, held)
@@ -360,6 +364,15 @@ class NamedWholeReader(ObjectReader):
         if name.cls is None:
             name.cls, name.subtype = said.cls, said.subtype
         sp.mentions.remove(said)
+
+
+def _names_the_likeness(sp: SentenceParse, name: Mention, held: Mention) -> bool:
+    """A heading name of no class word ("Merihevonen:", "Kultaranta:") before a likeness or a
+    tribute (a statue, a bust, a sculpture, a memorial) is that work's own name: the map names
+    such works individually, and one holds no other object to be found in it. Said back to
+    ("X: the statue in front of it"), the name is a place the work stands at."""
+    return name.cls is None and held.head in LIKENESSES and not any(
+        t.low in ("it", "its") for t in sp.toks[held.end:])
 
 
 def _street_before_comma(sp: SentenceParse, name: Mention) -> bool:
