@@ -46,3 +46,17 @@ def test_the_named_statue_leads() -> None:
     interp, parse = interpret(text)
     g = ground(interp, parse, sws, seed=0, instruction=text)
     assert g.candidates[0].object_id == "n:hallam", g.candidates
+
+
+@pytest.mark.parametrize(("text", "name", "cls"), [
+    ("bench, st kellens close", "st kellens close", "road"),
+    ("the oak on st brannocks way by the pond", "st brannocks way", "road"),
+    ("the car park behind st wendrons school", "st wendrons school", "school"),
+])
+def test_a_lower_case_saint_name_keeps_its_title(text: str, name: str, cls: str) -> None:
+    """A lower-case place opening with a saint's title and ending in a head ("st kellens close",
+    a street; "st wendrons school") is one named place, the title its first word. Before, "st"
+    (a street word too) was left out: "kellens close" was read, or the school was no name."""
+    i, _ = interpret(text)
+    said = [(a.phrase, a.cls, a.named) for a in i.anchors]
+    assert (name, cls, True) in said, said

@@ -93,16 +93,19 @@ class LowerNames(GenericPhrases):
         lead = lower_leading_name_end(toks, i)
         if lead is not None:
             return self._make_name(i, lead)
-        if t.cap or t.punct or known(t.low) and colour_of(t.low) is None \
-                or t.low in V.ROAD_MODIFIERS:
+        # "st kellens close": a saint's title before a name word opens the name (no street's
+        # "st" here: "elm st" ends in one, read from "elm")
+        saint = int(self._saint_at(i))
+        if not saint and (t.cap or t.punct or known(t.low) and colour_of(t.low) is None
+                          or t.low in V.ROAD_MODIFIERS):
             return None
         best = None
-        j = i
+        j = i + saint
         while j < len(toks) and j - i < 7 and not toks[j].punct and not toks[j].cap \
                 and not self.rel_start(j):
             h = name_head(toks[j].low)
-            if h is not None and j > i:
-                words = [x.low for x in toks[i:j]]
+            if h is not None and j > i + saint:
+                words = [x.low for x in toks[i + saint:j]]
                 road = toks[j].low in _LOWER_ROAD_HEADS  # not "walk", "way", "close"
                 unknown = sum(not known(w) and name_head(w) is None and not _participle(w)
                               and w not in _AGE_AND_SETTING for w in words)
@@ -115,8 +118,9 @@ class LowerNames(GenericPhrases):
                 if road or unknown >= 2 or self._bare_lower_name(i, words):
                     # "the public building" is no name; "leslie road" is
                     best = j + 1
-            elif j > i and (ow := object_word(toks[j].low)) is not None and ow[0] != "vehicle" \
-                    and self._bare_lower_name(i, [x.low for x in toks[i:j]], opening=False):
+            elif j > i + saint and (ow := object_word(toks[j].low)) is not None and \
+                    ow[0] != "vehicle" and \
+                    self._bare_lower_name(i, [x.low for x in toks[i + saint:j]], opening=False):
                 best = j + 1  # "of hesketh fields": a class word ends a bare name too
             elif known(toks[j].low) and colour_of(toks[j].low) is None and \
                     object_word(toks[j].low) is None:
