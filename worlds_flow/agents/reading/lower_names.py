@@ -50,9 +50,13 @@ def _name_word(w: str) -> bool:
         known(p) for p in parts))
 
 
-# English words of a thing's age and setting ("the old indoor swimming hall"): outside the
-# vocabulary (a capitalised "Old", "New" opens many names), yet no words of a lower-case name
-_AGE_AND_SETTING = frozenset({"old", "new", "former", "ancient", "indoor", "outdoor"})
+# English words that describe a thing, outside the vocabulary (a capitalised "Old", "New" opens
+# many names), yet no words of a name in lower case: its age and setting ("the old indoor
+# swimming hall"), its fame ("the famous Kivi statue") and the stuff a work is cast or cut in
+# ("the bronze Kivi statue"), which says no material of a building
+DESCRIBING_WORDS = frozenset({"old", "new", "former", "ancient", "indoor", "outdoor",
+                              "famous", "well-known", "historic", "iconic", "celebrated",
+                              "bronze", "marble", "granite"})
 
 
 def _participle(low: str) -> bool:
@@ -108,7 +112,7 @@ class LowerNames(GenericPhrases):
                 words = [x.low for x in toks[i + saint:j]]
                 road = toks[j].low in _LOWER_ROAD_HEADS  # not "walk", "way", "close"
                 unknown = sum(not known(w) and name_head(w) is None and not _participle(w)
-                              and w not in _AGE_AND_SETTING for w in words)
+                              and w not in DESCRIBING_WORDS for w in words)
                 if h[0] == "road" and unknown == len(words) and not (
                         toks[j].low == "close" and j + 1 < len(toks)
                         and toks[j + 1].low in _CLOSE_ADVERBS):
@@ -147,7 +151,7 @@ class LowerNames(GenericPhrases):
         return self.text == self.text.lower() and (i == 0 and opening or i > 0 and
                                                    toks[i - 1].low != "the" and
                                                    toks[i - 1].low in _BEFORE_LONE_NAME) and \
-            self._outside_vocabulary(words[0]) and words[0] not in _AGE_AND_SETTING
+            self._outside_vocabulary(words[0]) and words[0] not in DESCRIBING_WORDS
 
     def _lone_lower_name(self, i: int) -> int | None:
         """"next to the aldi on copperfield way", "in front of the paddy power on X": in a text

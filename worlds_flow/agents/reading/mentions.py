@@ -29,6 +29,7 @@ from worlds_flow.agents.reading.generics import (
 )
 from worlds_flow.agents.reading.headings import field_label_end
 from worlds_flow.agents.reading.linked_names import head_before_link, linked_place_start
+from worlds_flow.agents.reading.lower_names import DESCRIBING_WORDS
 from worlds_flow.agents.reading.name_ends import (
     body_word,
     compound_head_end,
@@ -257,11 +258,12 @@ class Chunker(NameStarts, NamedFeatures):
                 return None
         # left extension over unknown lower-case words ("gonville Place Road"; not a verb's
         # participle: "the two lanes joining Coldharbour Road and ..."; nor a relation's word:
-        # "right up against X" places the target next to X)
+        # "right up against X" places the target next to X; nor a describing word: "the bronze
+        # Kivi statue" is the statue named Kivi)
         a = i
         while a > 0 and not toks[a - 1].punct and not toks[a - 1].cap and not known(
                 toks[a - 1].low) and not self.in_relation(a - 1) and \
-                not verb_or_adverb(toks[a - 1].low):
+                not verb_or_adverb(toks[a - 1].low) and toks[a - 1].low not in DESCRIBING_WORDS:
             a -= 1
         return self._make_name(a, j)
 
