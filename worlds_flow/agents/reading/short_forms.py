@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import re
 
+from worlds_flow.agents.reading.bare_corners import bare_corners_said
 from worlds_flow.agents.reading.name_heads import ROAD_HEADS
 
 # Prepositions of place shortened ("opp the church", "nr X", "btwn A and B")
@@ -57,7 +58,8 @@ _WORDS_JOINED = re.compile(r"\b([a-z][a-z'-]+|\d+)\s+&\s+(?=[a-z\d])")
 
 def spelt_out(text: str) -> str:
     """The text with the short-hand joiners written out: "i.e." / "e.g." dropped (their
-    apposition stays), "&" between two streets or lower-case words read as "and"."""
-    text = _RESTATING.sub("", text)
+    apposition stays), "&" between two streets or lower-case words read as "and", a corner
+    said by two bare street names as "the corner of" them (`bare_corners`)."""
+    text = bare_corners_said(_RESTATING.sub("", text))
     text = _STREETS_JOINED.sub(r"\1\2 and ", text)
     return _WORDS_JOINED.sub(r"\1 and ", text)
