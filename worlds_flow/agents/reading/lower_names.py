@@ -116,7 +116,8 @@ class LowerNames(GenericPhrases):
                     # "the public building" is no name; "leslie road" is
                     best = j + 1
             elif j > i and (ow := object_word(toks[j].low)) is not None and ow[0] != "vehicle" \
-                    and self._bare_lower_name(i, [x.low for x in toks[i:j]], opening=False):
+                    and (self._bare_lower_name(i, [x.low for x in toks[i:j]], opening=False)
+                         or self._lower_opening_label(i, [x.low for x in toks[i:j]])):
                 best = j + 1  # "of hesketh fields": a class word ends a bare name too
             elif known(toks[j].low) and colour_of(toks[j].low) is None and \
                     object_word(toks[j].low) is None:
@@ -140,10 +141,22 @@ class LowerNames(GenericPhrases):
         between ..."); before a class word, the terse label's rule names the object ("malizia
         statue": the statue named Malizia)."""
         toks = self.toks
+        if opening and i == 0 and not toks[0].cap and self._outside_vocabulary(words[0]) and \
+                words[0] not in _AGE_AND_SETTING:
+            return True  # "yaletown park at Mainland and Nelson": `_lower_opening_label`
         return self.text == self.text.lower() and (i == 0 and opening or i > 0 and
                                                    toks[i - 1].low != "the" and
                                                    toks[i - 1].low in _BEFORE_LONE_NAME) and \
             self._outside_vocabulary(words[0]) and words[0] not in _AGE_AND_SETTING
+
+    def _lower_opening_label(self, i: int, words: list[str]) -> bool:
+        """"hastings urban farm, the community garden off of W Hastings St": a description
+        that opens in lower case (its writer capitalises nothing at the start, though later
+        names keep their capitals) opens with its label's name as a lower-case text does; two
+        or more words outside the vocabulary before a class word are that name (one, "dog
+        farm", may be a kind)."""
+        return i == 0 and not self.toks[0].cap and len(words) >= 2 and all(
+            self._outside_vocabulary(w) for w in words) and not _AGE_AND_SETTING & set(words)
 
     def _lone_lower_name(self, i: int) -> int | None:
         """"next to the aldi on copperfield way", "in front of the paddy power on X": in a text
