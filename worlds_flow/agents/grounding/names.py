@@ -8,6 +8,7 @@ import re
 from collections.abc import Callable
 
 from worlds_flow.agents.grounding.person_names import people_in, person_named
+from worlds_flow.agents.grounding.street_spellings import written_in_full
 from worlds_flow.agents.reading.name_heads import (
     LEADING_HEADS,
     NAME_HEADS,
@@ -241,6 +242,12 @@ def name_match(sws: StructuredWorldState, phrase: str,
     >= NAME_MIN_SCORE; else names within the typo budget of the phrase; own names first, an
     address last."""
     turns[0] += 1
+    spelled = written_in_full(phrase)  # "W Hastings St": the map's "West Hastings Street"
+    if spelled is not None:
+        exact = [(o, 1.0) for o, _s in find_objects(sws, name=spelled, limit=40)
+                 if any(n == spelled for n, _w in own_names(o))]
+        if exact:
+            return exact
     forms = phrase_forms(phrase)
     hits = [(o, s.score or 0.0) for o, s in find_objects(sws, name=phrase, limit=40)]
     for other in saint_spellings(phrase):  # "St. X" may be mapped "Saint X", past 40 "St ..."
