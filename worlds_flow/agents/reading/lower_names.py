@@ -154,8 +154,10 @@ class LowerNames(GenericPhrases):
         that opens in lower case (its writer capitalises nothing at the start, though later
         names keep their capitals) opens with its label's name as a lower-case text does; two
         or more words outside the vocabulary before a class word are that name (one, "dog
-        farm", may be a kind)."""
-        return i == 0 and not self.toks[0].cap and len(words) >= 2 and all(
+        farm", may be a kind). (A text wholly in lower case has its terse label's rule:
+        "elias lonnrot statue" the statue named Elias Lonnrot.)"""
+        return i == 0 and not self.toks[0].cap and self.text != self.text.lower() and \
+            len(words) >= 2 and all(
             self._outside_vocabulary(w) for w in words) and not _AGE_AND_SETTING & set(words)
 
     def _lone_lower_name(self, i: int) -> int | None:
