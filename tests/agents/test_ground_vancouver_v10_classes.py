@@ -8,7 +8,9 @@ sentences on an invented map, one rule per test:
   writer capitalises nothing at the start, later names are capitalised) names its target;
 - "off of W Linden St", "E 12th Ave": a street written with a compass letter and a short street
   type, without periods, is the street the map spells in full (West Linden Street), not an
-  object whose address is written so.
+  object whose address is written so;
+- "Actually it's the smaller one of the two.": a stance adverb opening a sentence hides no pick
+  among the target's namesakes.
 """
 
 from __future__ import annotations
@@ -28,7 +30,8 @@ def corner() -> StructuredWorldState:
     surface lots at the corner (2,500 and 2,025 m2) and a larger one 300 m away; two parks of one
     size at the corner (Fernwood Park, Spruce Park); West Linden Street with the Linden Urban
     Garden and another garden plot along it, an office whose address is "W. Linden St."; East
-    12th Avenue and E 8th Avenue."""
+    12th Avenue and E 8th Avenue; two plots named Maple Garden on Alder Street (1,200 and 1,600
+    m2)."""
     road = {"highway": "residential"}
     objs = [
         mapped("w:alder", LineString([(-400, 0), (400, 0)]), {**road, "name": "Alder Street"}),
@@ -52,6 +55,10 @@ def corner() -> StructuredWorldState:
         mapped("w:e8", LineString([(-400, 1200), (400, 1200)]), {**road, "name": "E 8th Avenue"}),
         mapped("w:kiosk12", box(100, 905, 106, 911), {"building": "kiosk"}),
         mapped("w:kiosk8", box(100, 1205, 106, 1211), {"building": "kiosk"}),
+        mapped("w:maple_small", box(-200, 5, -170, 45),
+               {"landuse": "allotments", "name": "Maple Garden"}),
+        mapped("w:maple_big", box(-160, 5, -120, 45),
+               {"landuse": "allotments", "name": "Maple Garden"}),
     ]
     return world(objs, "vancouver-v10-corner")
 
@@ -111,3 +118,14 @@ def test_a_street_with_compass_letter_and_short_type(corner: StructuredWorldStat
     g = ground(interp, parse, corner, seed=0, instruction=text)
     assert g.anchors[0].object_ids[:1] == (street,), g.anchors
     assert _leads(corner, text) == [lead] * 3
+
+
+@pytest.mark.parametrize("opener", ["Actually", "Actually,", "Honestly"])
+def test_a_stance_adverb_opening_a_pick(corner: StructuredWorldState, opener: str) -> None:
+    """Before: "Actually it's the smaller one of the two" read no pick (the adverb, the
+    sentence's first word, hid the copula), so the two namesakes tied (vancouver v10 012, once
+    its "W 6th Ave" resolved to the street)."""
+    text = f"Maple Garden on Alder Street. {opener} it's the smaller one of the two."
+    interp, _ = interpret(text)
+    assert interp.superlative is not None and interp.superlative.kind == "smallest", interp
+    assert _leads(corner, text) == ["w:maple_small"] * 3

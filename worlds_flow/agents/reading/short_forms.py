@@ -11,6 +11,7 @@ import re
 
 from worlds_flow.agents.reading.bare_corners import bare_corners_said
 from worlds_flow.agents.reading.name_heads import ROAD_HEADS
+from worlds_flow.agents.reading.stance_openers import stance_openers_dropped
 
 # Prepositions of place shortened ("opp the church", "nr X", "btwn A and B")
 _PREPOSITIONS = {"opp": "opposite", "oppo": "opposite", "nr": "near", "bhd": "behind",
@@ -59,7 +60,8 @@ _WORDS_JOINED = re.compile(r"\b([a-z][a-z'-]+|\d+)\s+&\s+(?=[a-z\d])")
 def spelt_out(text: str) -> str:
     """The text with the short-hand joiners written out: "i.e." / "e.g." dropped (their
     apposition stays), "&" between two streets or lower-case words read as "and", a corner
-    said by two bare street names as "the corner of" them (`bare_corners`)."""
-    text = bare_corners_said(_RESTATING.sub("", text))
+    said by two bare street names as "the corner of" them (`bare_corners`), a stance adverb
+    opening a restating sentence dropped (`stance_openers`)."""
+    text = stance_openers_dropped(bare_corners_said(_RESTATING.sub("", text)))
     text = _STREETS_JOINED.sub(r"\1\2 and ", text)
     return _WORDS_JOINED.sub(r"\1 and ", text)
