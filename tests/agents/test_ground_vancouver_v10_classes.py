@@ -83,6 +83,13 @@ def test_a_corner_said_by_two_bare_street_names(corner: StructuredWorldState, te
     assert _leads(corner, text) == ["w:lot_big"] * 3
 
 
+def test_a_pair_said_after_a_corner_of_one_of_its_streets() -> None:
+    """Before: "between Birch St and Cedar St" after the corner "at Alder and Birch" was taken
+    for Birch said again and dropped, its Cedar Street lost (vancouver v10 014)."""
+    interp, _ = interpret("the pocket park at Alder and Birch, between Birch St and Cedar St")
+    assert ("Birch St", "between") in [(a.phrase, a.relation) for a in interp.anchors], interp
+
+
 @pytest.mark.parametrize("text", [
     "at Marks & Spencer Oxford Street, the blue door",  # a name goes on: no corner
     "the cafe at The Rose and Crown",  # an article: a name of its own

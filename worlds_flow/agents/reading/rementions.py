@@ -90,6 +90,8 @@ def dedupe(found: list[Found], vehicle: bool = False) -> list[Found]:
             out.append(f)
             continue
         clash = next((i for i, g in enumerate(out) if not g.refine and same(m, g)), None)
+        if clash is not None and f.second is not None and not same(f.second, out[clash]):
+            clash = None  # "at Alder and Birch, between Birch St and Cedar St": a new pair
         if clash is None and not m.named:
             clash = next((i for i, g in enumerate(out) if not g.mention.named and not g.refine
                           and g.mention.cls == m.cls and (g.relation == f.relation or f.weak)),
