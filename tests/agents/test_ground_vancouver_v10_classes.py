@@ -112,6 +112,13 @@ def test_a_lower_case_name_opening_a_description(corner: StructuredWorldState) -
     assert _leads(corner, text) == ["w:urban"] * 3
 
 
+def test_a_sport_before_a_pitch_noun_opening_a_description_is_no_name() -> None:
+    """Guard: "korfball court" opening a lower-case description is a court for that sport, no
+    court named Korfball (heldout32 24's "netball court ... in the grounds of X")."""
+    interp, _ = interpret("korfball court (or tennis, hard to say) in the grounds of Elm School")
+    assert (interp.target_class, interp.target_name) == ("pitch", None), interp
+
+
 @pytest.mark.parametrize(("text", "street", "lead"), [
     ("the community garden off of W Linden St", "w:linden", "w:urban"),
     ("the kiosk on E 12th Ave", "w:e12", "w:kiosk12"),

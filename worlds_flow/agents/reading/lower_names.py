@@ -141,9 +141,12 @@ class LowerNames(GenericPhrases):
         between ..."); before a class word, the terse label's rule names the object ("malizia
         statue": the statue named Malizia)."""
         toks = self.toks
+        head = object_word(toks[len(words)].low) if len(words) < len(toks) else None
         if opening and i == 0 and not toks[0].cap and self._outside_vocabulary(words[0]) and \
-                words[0] not in _AGE_AND_SETTING:
-            return True  # "yaletown park at Mainland and Nelson": `_lower_opening_label`
+                words[0] not in _AGE_AND_SETTING and (head is None or head[0] != "pitch"):
+            # "yaletown park at Mainland and Nelson": `_lower_opening_label` (a word before a
+            # pitch's noun is its sport: "netball court (or basketball ...) in X")
+            return True
         return self.text == self.text.lower() and (i == 0 and opening or i > 0 and
                                                    toks[i - 1].low != "the" and
                                                    toks[i - 1].low in _BEFORE_LONE_NAME) and \
