@@ -123,8 +123,9 @@ class LowerNames(GenericPhrases):
                     # "the public building" is no name; "leslie road" is
                     best = j + 1
             elif j > i + saint and (ow := object_word(toks[j].low)) is not None and \
-                    ow[0] != "vehicle" and \
-                    self._bare_lower_name(i, [x.low for x in toks[i + saint:j]], opening=False):
+                    ow[0] != "vehicle" and (
+                    self._bare_lower_name(i, [x.low for x in toks[i + saint:j]], opening=False)
+                    or self._lower_opening_label(i, [x.low for x in toks[i:j]])):
                 best = j + 1  # "of hesketh fields": a class word ends a bare name too
             elif known(toks[j].low) and colour_of(toks[j].low) is None and \
                     object_word(toks[j].low) is None:
@@ -148,10 +149,27 @@ class LowerNames(GenericPhrases):
         between ..."); before a class word, the terse label's rule names the object ("malizia
         statue": the statue named Malizia)."""
         toks = self.toks
+        head = object_word(toks[len(words)].low) if len(words) < len(toks) else None
+        if opening and i == 0 and not toks[0].cap and self._outside_vocabulary(words[0]) and \
+                words[0] not in DESCRIBING_WORDS and (head is None or head[0] != "pitch"):
+            # "yaletown park at Mainland and Nelson": `_lower_opening_label` (a word before a
+            # pitch's noun is its sport: "netball court (or basketball ...) in X")
+            return True
         return self.text == self.text.lower() and (i == 0 and opening or i > 0 and
                                                    toks[i - 1].low != "the" and
                                                    toks[i - 1].low in _BEFORE_LONE_NAME) and \
             self._outside_vocabulary(words[0]) and words[0] not in DESCRIBING_WORDS
+
+    def _lower_opening_label(self, i: int, words: list[str]) -> bool:
+        """"hastings urban farm, the community garden off of W Hastings St": a description
+        that opens in lower case (its writer capitalises nothing at the start, though later
+        names keep their capitals) opens with its label's name as a lower-case text does; two
+        or more words outside the vocabulary before a class word are that name (one, "dog
+        farm", may be a kind). (A text wholly in lower case has its terse label's rule:
+        "elias lonnrot statue" the statue named Elias Lonnrot.)"""
+        return i == 0 and not self.toks[0].cap and self.text != self.text.lower() and \
+            len(words) >= 2 and all(
+            self._outside_vocabulary(w) for w in words) and not DESCRIBING_WORDS & set(words)
 
     def _lone_lower_name(self, i: int) -> int | None:
         """"next to the aldi on copperfield way", "in front of the paddy power on X": in a text
