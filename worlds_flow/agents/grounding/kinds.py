@@ -242,8 +242,10 @@ def where_it_stands(subtype: str | None, place_cls: str | None) -> bool:
 # Kinds a word leaves open beside the one it names: people call a park a garden (London's
 # "X Gardens" are often leisure=park), so leisure=park leaves "the garden" open (no 0.1 of
 # another use), while leisure=garden confirms it (`states_another_kind`: where the map has
-# gardens, those first)
-LOOSE_KINDS: dict[str, frozenset[str]] = {"garden": frozenset({"park"})}
+# gardens, those first); and people call a pub a bar and a bar a pub (amenity=pub / =bar is a
+# nuance of licence and custom, not of what is seen)
+LOOSE_KINDS: dict[str, frozenset[str]] = {"garden": frozenset({"park"}),
+                                          "bar": frozenset({"pub"}), "pub": frozenset({"bar"})}
 
 
 def loosely_named(sub: str | None) -> bool:
