@@ -7,6 +7,7 @@ from __future__ import annotations
 
 from worlds_flow.agents.reading.nouns import FIELD_SPORTS, MEASURE_NOUNS
 from worlds_flow.agents.reading.regional_places import REGIONAL_COMPOUNDS
+from worlds_flow.sws.classify import man_made_class
 
 # Multi-word object nouns (matched before single words; the last word is the head).
 COMPOUNDS: dict[tuple[str, ...], tuple[str, str | None]] = {
@@ -141,6 +142,8 @@ COMPOUNDS: dict[tuple[str, ...], tuple[str, str | None]] = {
     ("rail", "line"): ("railway", None), ("war", "memorial"): ("poi", "memorial"),
     # a monument's form the map tags in monument=* (historic=monument, monument=totem_pole)
     ("totem", "pole"): ("poi", "totem_pole"),
+    ("flag", "pole"): man_made_class("flagpole")[:2],
+    ("flag", "staff"): man_made_class("flagpole")[:2],
     ("playing", "fields"): ("pitch", None), ("playing", "field"): ("pitch", None),
     ("golf", "course"): ("landuse", "golf_course"), ("running", "track"): ("pitch", "running"),
     # a miniature golf course (leisure=miniature_golf): "mini" is a car model and "golf" alone

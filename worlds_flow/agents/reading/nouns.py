@@ -207,6 +207,8 @@ _PRIOR: dict[str, tuple[str, str | None]] = {
     "track": ("railway", "rail"), "lane": ("road", "lane"),
     # structures the map tags man_made=* / waterway=* (a weir, a mast), in the loader's class
     "weir": ("waterway", "weir"), "mast": man_made_class("mast")[:2],
+    # a flagpole standing on its own is man_made=flagpole (most are unnamed points)
+    "flagpole": man_made_class("flagpole")[:2], "flagstaff": man_made_class("flagpole")[:2],
     # a pier or jetty is man_made=pier, drawn as an area (a landuse area of the SWS) or a line
     "pier": ("landuse", "pier"), "jetty": ("landuse", "pier"),
     # a beach is natural=beach, a landuse area of the SWS (often unnamed: "the beach at X")
