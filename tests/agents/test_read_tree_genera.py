@@ -26,3 +26,23 @@ def test_only_a_genus_before_a_tree_noun_is_lowered() -> None:
     assert genera_lowered("the Tilia cordata tree by Acer Road") == \
         "the tilia cordata tree by Acer Road"
     assert genera_lowered("the Weber trees on Elm Street") == "the Weber trees on Elm Street"
+
+
+def test_a_tree_kind_opening_a_sentence_is_no_name() -> None:
+    """"Oak tree, one of the two called Carvalho ...": the sentence's capital on the kind word
+    made "Oak" the tree's name and a named anchor, so the name given after "called" was lost
+    (blind porto-unseen-v9 009). Invented sentences."""
+    interp, _ = interpret("Oak tree, one of the two called Carvalho in the Escola Verde garden: "
+                          "the one nearest the Casa Azul.")
+    assert interp.target_class == "tree", interp
+    assert interp.target_name == "Carvalho", interp
+    assert "Oak" not in [a.phrase for a in interp.anchors], interp.anchors
+    interp, _ = interpret("Maple tree near the school.")
+    assert interp.target_class == "tree" and interp.target_name is None, interp
+
+
+def test_a_tree_kind_is_lowered_only_where_a_sentence_starts() -> None:
+    assert genera_lowered("Yew tree by the gate. Pine trees line it.") == \
+        "yew tree by the gate. pine trees line it."
+    assert genera_lowered("the Royal Oak tree on Elm Street") == \
+        "the Royal Oak tree on Elm Street"

@@ -128,7 +128,7 @@ def name_of_target(s: Structure, sp: SentenceParse) -> None:
             return
     for k in range(t.end, len(toks) - 1):
         if toks[k].low in ("called", "named") and (k == t.end or toks[k - 1].low == "," or (
-                k == t.end + 1 and toks[t.end].low in MAP_MARKS)):
+                k == t.end + 1 and toks[t.end].low in MAP_MARKS) or _one_of_group(sp, t, k)):
             m = mention_at(sp, k + 1)
             if m is not None and (m.kind == "name" or _capitalised(sp, m)):
                 # "a paved court called Fountain Court": capitalised object nouns after
@@ -142,6 +142,19 @@ def name_of_target(s: Structure, sp: SentenceParse) -> None:
 
 
 _CALLED = ("called", "named")
+
+
+def _one_of_group(sp: SentenceParse, t: Mention, k: int) -> bool:
+    """"the tree, one of the two called X": the name after "called" is the group's, so also the
+    sought one's (its pick among them is read apart)."""
+    toks = sp.toks
+    if not (t.end + 3 <= k and toks[t.end].low == "," and toks[t.end + 1].low == "one"
+            and toks[t.end + 2].low == "of"):
+        return False
+    between = [x.low for x in toks[t.end + 3:k]]
+    return len(between) <= 3 and all(
+        w in ("the", "these", "those") or w in V.NUMBER_WORDS or w.isdigit()
+        or w.rstrip("s") == t.head.lower() or w == t.phrase.lower() + "s" for w in between)
 
 
 def called_by_speaker(s: Structure) -> Mention | None:
