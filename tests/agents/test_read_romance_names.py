@@ -99,3 +99,35 @@ def test_the_named_object_of_the_kind_sought_is_the_target_under_another_class()
     interp, parse = interpret(text)
     g = ground(interp, parse, StructuredWorldState(prior), seed=0, instruction=text)
     assert g.candidates[0].object_id == "osm:way/1", g.candidates
+
+
+def test_another_languages_church_word_after_a_possessive_is_the_targets_class() -> None:
+    """"X's igreja matriz": a half-translated name ("Igreja Matriz de X"), its class word right
+    after the possessive and an adjective after that, as the language writes it. Before, the
+    name had no class (its first and last words are no head words), so the target was read as
+    the whole sentence, the name a named anchor, and a place node named X won over the church
+    (blind porto-unseen-v9 007). Invented sentences and map."""
+    from shapely.geometry import LineString, Point
+
+    from tests.agents.invented_maps import tagged, world
+    from worlds_flow.sws.classify import classify_line, classify_point
+
+    text = "São Tiago's igreja matriz, I think, on Rua das Flores out in Vila Nova."
+    interp, _ = interpret(text)
+    assert interp.target_class == "place_of_worship", interp
+    assert interp.target_name is not None and "Tiago" in interp.target_name, interp
+    assert interp.target != text
+    assert interpret("Santa Clara's capela by the river.")[0].target_class == "place_of_worship"
+    sws = world([
+        tagged("osm:way/1", box(0, 10, 30, 40), amenity="place_of_worship", building="church",
+               religion="christian", name="Igreja Matriz de São Tiago"),
+        tagged("osm:way/2", LineString([(-50, 0), (200, 0)]), classify_line, highway="residential",
+               name="Rua das Flores"),
+        tagged("osm:node/3", Point(60, 30), classify_point, place="neighbourhood",
+               name="São Tiago"),
+        tagged("osm:node/4", Point(100, 100), classify_point, place="suburb", name="Vila Nova"),
+        tagged("osm:way/5", box(40, 10, 70, 40), building="yes", name="Casa São Tiago"),
+    ], "igreja1", origin=(41.13, -8.61))
+    interp, parse = interpret(text)
+    g = ground(interp, parse, sws, seed=0, instruction=text)
+    assert g.candidates and g.candidates[0].object_id == "osm:way/1", g.candidates

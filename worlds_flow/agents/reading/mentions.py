@@ -61,6 +61,7 @@ from worlds_flow.agents.reading.streets import (
     is_street_name,
     leading_head,
     numbered_street_end,
+    possessed_lead,
 )
 from worlds_flow.agents.reading.words import (
     colour_of,
@@ -300,6 +301,8 @@ class Chunker(NameStarts, NamedFeatures):
         if cls is None and (lead := leading_head([t.low for t in toks[a:b]])) is not None:
             cls, sub = lead  # "Jardim do Campo 24 de Agosto": a garden, its head "jardim"
             head = next(t.low for t in toks[a:b] if t.low != "the")
+        if cls is None and (owned := possessed_lead([t.low for t in toks[a:b]])) is not None:
+            head, (cls, sub) = owned  # "Santa Clara's capela": a church, its head "capela"
         for k in range(b - 1, a - 1, -1):
             if cls is not None:
                 break

@@ -156,6 +156,17 @@ def leading_head(words: list[str]) -> tuple[str, str | None] | None:
     return LEADING_HEADS.get(words[0]) if len(words) >= 2 else None
 
 
+def possessed_lead(words: list[str]) -> tuple[str, tuple[str, str | None]] | None:
+    """"Santa Clara's capela", "X's igreja matriz": a half-translated name, its owner said first
+    in the English way and the other language's class word right after the possessive (the head
+    of "Capela de Santa Clara"; an adjective may follow it, as that language writes it). The
+    class word and its class, or None."""
+    for k in range(len(words) - 1):
+        if words[k].endswith(("'s", "\u2019s")) and words[k + 1] in LEADING_HEADS:
+            return words[k + 1], LEADING_HEADS[words[k + 1]]
+    return None
+
+
 # The class words that lead a name in another language (streets, squares, parks, churches)
 _LEADING_WORDS = (STREET_PREFIXES | SQUARE_PREFIXES | set(LEADING_HEADS)) - {"via", "boulevard"}
 # French class words that are English words too ("the place where", "along the boulevard"): in
