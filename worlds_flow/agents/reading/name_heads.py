@@ -5,6 +5,8 @@ into a name. Part of the reading's vocabulary (`vocab`), whose trades (`nouns`) 
 
 from __future__ import annotations
 
+import unicodedata
+
 from worlds_flow.agents.reading.nouns import TRADE_NOUNS
 
 ROAD_HEADS = {"road", "roads", "street", "st", "drive", "lane", "avenue", "ave", "way", "close",
@@ -49,6 +51,17 @@ LEADING_HEADS: dict[str, tuple[str, str | None]] = {
     **{w: ("water", "fountain") for w in ("chafariz", "fuente", "fontaine", "fontana")},
     **{w: ("school", None) for w in ("escola", "escuela", "école", "scuola", "liceu", "liceo")},
 }
+
+def _unaccented(word: str) -> str:
+    """The word as written without its accents ("praca" for "praça")."""
+    return "".join(c for c in unicodedata.normalize("NFD", word) if not unicodedata.combining(c))
+
+
+# Annotators drop the accents of another language's class words ("praca dos poveiros", "calcada
+# de ...", "basilica de ..."): the plain spelling leads a name as the accented one does.
+STREET_PREFIXES |= {_unaccented(w) for w in STREET_PREFIXES}
+SQUARE_PREFIXES |= {_unaccented(w) for w in SQUARE_PREFIXES}
+LEADING_HEADS |= {_unaccented(w): head for w, head in LEADING_HEADS.items()}
 # Class words German writes into a compound name (Merkurbrunnen, Frauenkirche, Justizgebäude):
 # the name's last word, or the first of a longer one ("Justizgebäude Maxburgstraße": the court
 # building on that street, not the street), says its class.
