@@ -8,6 +8,7 @@ proper names are `name_heads`. Entries are general English, never words of one d
 
 from __future__ import annotations
 
+from worlds_flow.agents.reading.borrowed_nouns import BORROWED_NOUNS
 from worlds_flow.agents.reading.regional_places import REGIONAL_NOUNS
 from worlds_flow.perception import lexicon
 from worlds_flow.sws.classify import man_made_class
@@ -305,6 +306,7 @@ def venue_noun(low: str) -> bool:
 # open ("Kittiwake Fish Bar"), so only the common noun says the class.
 UNCLASSING_NAME_ENDS = frozenset({"bar", "bars"})
 _PRIOR.update(REGIONAL_NOUNS)  # the servo, the boreen, the nullah
+_PRIOR.update(BORROWED_NOUNS)  # the jardim, the chafariz, the praca
 # Adjectives of use that state building=* before any building noun, also after another modifier
 # ("a 17-storey residential block", "the tall commercial tower").
 USE_ADJECTIVES = {"public": "public", "residential": "residential", "commercial": "commercial",
