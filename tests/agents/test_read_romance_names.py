@@ -99,3 +99,14 @@ def test_the_named_object_of_the_kind_sought_is_the_target_under_another_class()
     interp, parse = interpret(text)
     g = ground(interp, parse, StructuredWorldState(prior), seed=0, instruction=text)
     assert g.candidates[0].object_id == "osm:way/1", g.candidates
+
+
+def test_a_named_place_then_what_it_has_in_it_is_the_target() -> None:
+    """Before: "X, the one with the pond in it" read the pond as sought and X as its place (as
+    "X, the statue in the middle of it" is): a place said to have the thing is the target."""
+    for text in ("Elm Park, the one with the pond in it", "Elm Park, which has a pond in it"):
+        interp, _ = interpret(text)
+        assert (interp.target_class, interp.target_name) == ("park", "Elm Park"), text
+        assert ("pond", "contains") in [(a.phrase, a.relation) for a in interp.anchors], text
+    interp, _ = interpret("Elm Square, the statue in the middle of it")
+    assert interp.target_class == "poi"

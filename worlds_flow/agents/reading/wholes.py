@@ -45,6 +45,9 @@ _CLOSE_ADVERBS = frozenset({"right", "just", "directly", "immediately"})
 
 # Words that open a locative inversion ("Inside X are three pitches", "On X is a pond")
 _INVERTED_OPENERS = ("in", "inside", "within", "on")
+# Words after a named place that say what it has ("X, the one with a pond in it", "X, which
+# has the fountain in it"): the thing placed against "it" then is the place's, not the sought
+_HAVING = frozenset({"with", "having", "got", *HOLDING_VERBS})
 
 
 class NamedWholeReader(ObjectReader):
@@ -257,6 +260,8 @@ class NamedWholeReader(ObjectReader):
         between = [m for m in ms if k <= m.start < thing.start]
         if any(m.kind != "name" for m in between) or any(t.punct for t in toks[k:thing.start]):
             return False
+        if any(t.low in _HAVING for t in toks[k:thing.start]):
+            return False  # "X, the one with the pond in it": what the named place holds
         r = next((r for r in sp.relations if r.start == thing.end), None)
         it = self._object_of(sp, r) if r is not None and not r.relation.startswith("SUP:") \
             else None
