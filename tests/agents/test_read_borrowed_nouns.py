@@ -24,3 +24,12 @@ def test_a_borrowed_class_noun_gives_an_anchor_its_class() -> None:
 def test_a_name_the_borrowed_word_leads_is_still_a_name() -> None:
     interp, _ = interpret("jardim do lameiro")
     assert (interp.target_class, interp.target_name) == ("park", "jardim do lameiro")
+
+
+def test_a_borrowed_word_inside_a_name_gives_it_no_class() -> None:
+    """"Creche e Jardim Infantil do X" is a kindergarten: "jardim" says a garden only as the
+    name's first word ("Jardim do Lameiro") or as a common noun."""
+    interp, _ = interpret("The lawn between the Instituto Nova and the ABC - Creche e Jardim "
+                          "Infantil Sol Nascente.")
+    second = interp.anchors[0].second
+    assert second is not None and second.cls is None

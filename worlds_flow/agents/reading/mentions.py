@@ -17,6 +17,7 @@ from __future__ import annotations
 import re
 
 from worlds_flow.agents.reading import vocab as V
+from worlds_flow.agents.reading.borrowed_nouns import BORROWED_NOUNS
 from worlds_flow.agents.reading.discourse import OWNERS
 from worlds_flow.agents.reading.faiths import (
     denomination_named,
@@ -326,8 +327,9 @@ class Chunker(NameStarts, NamedFeatures):
             for k in range(b - 1, a - 1, -1):
                 ow = object_word(toks[k].low)
                 if ow is not None and ow[0] != "vehicle" and \
-                        toks[k].low not in V.UNCLASSING_NAME_ENDS:
-                    cls, sub = ow
+                        toks[k].low not in V.UNCLASSING_NAME_ENDS and \
+                        toks[k].low not in BORROWED_NOUNS:  # "Creche e Jardim Infantil": a
+                    cls, sub = ow  # borrowed class word says a class only leading the name
                     break
         b = full
         if toks[a].text == "the" and b > a + 1:
