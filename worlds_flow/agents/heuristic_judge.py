@@ -41,7 +41,7 @@ extends.
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 
 from worlds_flow.agents.base import AgentsConfig, Usage, timed_role
 from worlds_flow.agents.evidence import (
@@ -265,7 +265,8 @@ class HeuristicJudge:
 
     def _requested_while_open(self, pool: list[str], objs: dict[str, WorldObject],
                               records: Sequence[ReasonerRecord], verdicts: Sequence[Verdict],
-                              passes: dict[str, int], of_class, named: set[str]) -> list[str]:
+                              passes: dict[str, int], of_class: Callable[[WorldObject], bool],
+                              named: set[str]) -> list[str]:
         """While an object of the class sought that a request is about is still open (a verdict
         passed it), the pool holds only what the requests asked about, a verdict names, or a
         reading names as the target: an object perception saw that nothing asked about (a tree
