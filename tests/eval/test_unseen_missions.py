@@ -1,5 +1,5 @@
 """The unseen mission sets (configs/bench/london-unseen*.yaml (v1-v16),
-vancouver-unseen*.yaml (v1-v10), monaco-unseen*.yaml (v1-v7), munich-unseen-v1-v9.yaml,
+vancouver-unseen*.yaml (v1-v10), monaco-unseen*.yaml (v1-v7), munich-unseen-v1-v10.yaml,
 helsinki-unseen-v1-v9.yaml, porto-unseen-v1-v9.yaml): every mission's stated facts hold on the
 map and single out its target (and its target_xy is the target's scoring point), the sets share
 no target with each other or with the generated london_city-v1 set, and all are scored under
@@ -77,6 +77,7 @@ MON7 = BENCH / "episodes" / "monaco-unseen-v7.json"
 MUN9 = BENCH / "episodes" / "munich_altstadt-unseen-v9.json"
 POR9 = BENCH / "episodes" / "porto_centre-unseen-v9.json"
 VAN10 = BENCH / "episodes" / "vancouver-unseen-v10.json"
+MUN10 = BENCH / "episodes" / "munich_altstadt-unseen-v10.json"
 # Each hand-written set: its map and the fewest missions it holds.
 SETS = {V2: ("london_city", 20), V3: ("london_city", 20), VAN1: ("vancouver", 15),
         MON1: ("monaco", 12), VAN2: ("vancouver", 15), MON2: ("monaco", 12),
@@ -106,7 +107,7 @@ SETS = {V2: ("london_city", 20), V3: ("london_city", 20), VAN1: ("vancouver", 15
         POR8: ("porto_centre", 20), HEL9: ("helsinki_centre", 15),
         V16: ("london_city", 20), MON7: ("monaco", 15),
         MUN9: ("munich_altstadt", 15), POR9: ("porto_centre", 15),
-        VAN10: ("vancouver", 20)}
+        VAN10: ("vancouver", 20), MUN10: ("munich_altstadt", 15)}
 SET_IDS = ["v2", "v3", "vancouver-v1", "monaco-v1", "vancouver-v2", "monaco-v2", "v4",
            "vancouver-v3", "v5", "munich-v1", "helsinki-v1", "porto-v1", "v6",
            "vancouver-v4", "munich-v2", "helsinki-v2", "v7", "porto-v2",
@@ -118,7 +119,7 @@ SET_IDS = ["v2", "v3", "vancouver-v1", "monaco-v1", "vancouver-v2", "monaco-v2",
            "vancouver-v8", "munich-v7", "monaco-v6", "porto-v7",
            "helsinki-v8", "v15", "vancouver-v9", "munich-v8", "porto-v8",
            "helsinki-v9", "v16", "monaco-v7", "munich-v9", "porto-v9",
-           "vancouver-v10"]
+           "vancouver-v10", "munich-v10"]
 _COLOUR = re.compile(r"\b(red|blue|grey|gray|white|brown|green|black|yellow|orange|beige|silver)\b")
 
 
@@ -168,7 +169,7 @@ def test_unseen_sets_reuse_no_target() -> None:
         "porto_centre-unseen-v8.json", "helsinki_centre-unseen-v9.json",
         "london_city-unseen-v16.json", "monaco-unseen-v7.json",
         "munich_altstadt-unseen-v9.json", "porto_centre-unseen-v9.json",
-        "vancouver-unseen-v10.json")]
+        "vancouver-unseen-v10.json", "munich_altstadt-unseen-v10.json")]
     older: set[str | None] = set()
     for s in sets:
         ids = [e.target_id for e in s.episodes]
@@ -205,7 +206,7 @@ def test_unseen_configs_use_the_protocol_budget() -> None:
                  "porto-unseen-v8.yaml", "helsinki-unseen-v9.yaml",
                  "london-unseen-v16.yaml", "monaco-unseen-v7.yaml",
                  "munich-unseen-v9.yaml", "porto-unseen-v9.yaml",
-                 "vancouver-unseen-v10.yaml"):
+                 "vancouver-unseen-v10.yaml", "munich-unseen-v10.yaml"):
         cfg, _ = load_bench_config(BENCH / name)
         assert cfg.budgets == (200,), name
         assert cfg.mission["contract"]["action_budget"] == 200, name
