@@ -18,6 +18,7 @@ from worlds_flow.agents.reading.picks import (
     picks_one,
 )
 from worlds_flow.agents.reading.sentence import Structure, restates_ground
+from worlds_flow.agents.reading.sport_fields import sport_field_class
 from worlds_flow.agents.reading.storeys import elided_levels
 from worlds_flow.agents.reading.subject_predicates import predicate_past_the_subject
 
@@ -81,5 +82,5 @@ def read_target_attrs(st: Structure, t: Mention, cls: str | None, subtype: str |
     if vehicle and not attrs.colours:
         parts = [c for w in st.target_clauses for c in S.vehicle_part_colours(w)]
         attrs.colours = list(dict.fromkeys(parts))
-
+    cls, subtype = sport_field_class(st, t, cls, subtype)  # "the field in X Park": a pitch
     return attrs, cls, subtype
