@@ -124,12 +124,41 @@ def _names_corrected(text: str) -> str:
     return text
 
 
+# An object noun phrase taken back for another ("a black motorbike? no, a small black car"):
+# the phrase, a question mark, comma or dash, the marks, and the new phrase's article
+_NOUN_CORRECTION = re.compile(
+    r"\b(?P<old>(?:the|a|an)\s+(?:[a-z'-]+\s+){0,3}?(?P<head>[a-z-]+))(?P<cut>\s*[?,\u2013\u2014-]+)"
+    r"\s*(?P<mark>" + _MARK_WORDS + r"(?:[\s,]+" + _MARK_WORDS + r")*)[\s,]+"
+    r"(?=(?:the|a|an)\s+(?P<words>(?:[a-z'-]+\s+){0,3}[a-z'-]+))", re.I)
+
+
+def _nouns_corrected(text: str) -> str:
+    """The text with an object noun taken back for another of another word ("a black motorbike?
+    no, a small black car, parked ..."): the withdrawn phrase and the marks go, so it is neither
+    the target nor a place beside it (a modifier taken back, the same noun said again, is
+    `corrected`'s)."""
+    pos = 0
+    while (m := _NOUN_CORRECTION.search(text, pos)) is not None:
+        pos = m.end()
+        mods = m.group("old").lower().split()[1:-1]
+        if not _takes_back(m) or object_word(m.group("head").lower()) is None or any(
+                _kind(w) is None for w in mods):  # (modifiers only: "behind the bank" is X's)
+            continue
+        new = next((w for w in m.group("words").lower().split() if object_word(w) is not None),
+                   None)
+        if new is None or new.rstrip("s") == m.group("head").lower().rstrip("s"):
+            continue
+        text = text[:m.start("old")] + text[m.end():]
+        pos = m.start("old")
+    return text
+
+
 def corrected(text: str) -> str:
     """The text with each correction applied: the restated phrase takes the corrected
     modifiers and the correction clause goes (up to its comma or stop); a correction with no
     earlier phrase to restate is left as written. A name taken back is replaced by the new one
     (`_names_corrected`)."""
-    text = _names_corrected(text)
+    text = _nouns_corrected(_names_corrected(text))
     pos = 0
     while (m := _CORRECTION.search(text, pos)) is not None:
         pos = m.end()

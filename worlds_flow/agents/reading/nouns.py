@@ -42,7 +42,7 @@ _VEHICLES = {
     # what is towed: a trailer or a caravan stands unhitched as a vehicle of no road type
     "trailer": None, "caravan": None,
     # farm and two-wheeled vehicles: seen from above as vehicles, of no road vehicle's type
-    "tractor": None, "scooter": None, "moped": None,
+    "tractor": None, "scooter": None, "moped": None, "motorbike": None, "motorcycle": None,
     # craft on water: sought as vehicles, of no road vehicle's type
     "boat": None, "dinghy": None, "canoe": None, "kayak": None,
 }
