@@ -18,6 +18,10 @@ OWN_PARTS = (
     ("The garden behind Kelby Cottage, with a round fishpond in the middle of its lawn",
      "lawn"),
     ("The park on Mill Lane with a bench at the edge of its pond", "pond"),
+    # "the lawn" of a target that holds ground is as much its own
+    ("The garden behind Kelby Cottage, with a round fishpond in the middle of the lawn", "lawn"),
+    ("The park with a bandstand in the middle of the lawn, next to Quillon Street", "lawn"),
+    ("The house on Tamar Lane with a trampoline at the end of the garden", "garden"),
 )
 
 
@@ -27,8 +31,12 @@ def test_a_part_of_the_targets_own_is_no_anchor(text: str, part: str) -> None:
     assert all(part not in a.phrase for a in interp.anchors), interp.anchors
 
 
-def test_a_lawn_that_is_not_its_own_still_places_it() -> None:
-    interp, _ = interpret("The bench in the middle of the lawn behind Kelby Cottage")
+@pytest.mark.parametrize("text", [
+    "The bench in the middle of the lawn behind Kelby Cottage",
+    "The fountain with a bench in the middle of the lawn",  # a fountain holds no lawn
+])
+def test_a_lawn_that_is_not_its_own_still_places_it(text: str) -> None:
+    interp, _ = interpret(text)
     assert any(a.cls == "grass" for a in interp.anchors), interp.anchors
 
 
