@@ -13,7 +13,7 @@ from worlds_flow.agents.reading.numbered_steps import unnumbered
 from worlds_flow.agents.reading.set_off_contents import contents_set_off
 from worlds_flow.agents.reading.short_forms import spelt_out
 from worlds_flow.agents.reading.shouted import unshouted
-from worlds_flow.agents.reading.walking_times import walks_said_short
+from worlds_flow.agents.reading.walking_times import walks_as_reach
 
 # The rewrites, in the order they run.
 TEXT_PASSES: tuple[Callable[[str], str], ...] = (
@@ -21,9 +21,9 @@ TEXT_PASSES: tuple[Callable[[str], str], ...] = (
     # written: the aside is told from a bracket after a common noun by that name's capital,
     # which `unshouted` would take away from a text in capitals.
     name_asides_dropped,
-    # "a minute's walk from X": a short walk from X. Blind to case and to the others' rewrites;
+    # "a minute's walk from X": within 80 m of X. Blind to case and to the others' rewrites;
     # early, so that no later pass reads the possessive before "walk" as a name.
-    walks_said_short,
+    walks_as_reach,
     # "RED BRICK HALL ON THE CORNER OF A AND B": read in lower case, where names are found
     # without capitals. Before `spelt_out`, whose "&" between lower-case words then reads a
     # text in capitals as it reads one in lower case.
