@@ -7,6 +7,7 @@ from __future__ import annotations
 
 from collections.abc import Callable
 
+from worlds_flow.agents.reading.door_counts import doors_as_reach
 from worlds_flow.agents.reading.measures import read_area
 from worlds_flow.agents.reading.name_asides import name_asides_dropped
 from worlds_flow.agents.reading.numbered_steps import unnumbered
@@ -24,6 +25,9 @@ TEXT_PASSES: tuple[Callable[[str], str], ...] = (
     # "a minute's walk from X": within 80 m of X. Blind to case and to the others' rewrites;
     # early, so that no later pass reads the possessive before "walk" as a name.
     walks_as_reach,
+    # "a few doors down from X": within 60 m of X. Beside the walks, for the same reason: the
+    # reach is read from the plain "within N m of X" (a counted "two doors down" is left).
+    doors_as_reach,
     # "RED BRICK HALL ON THE CORNER OF A AND B": read in lower case, where names are found
     # without capitals. Before `spelt_out`, whose "&" between lower-case words then reads a
     # text in capitals as it reads one in lower case.
