@@ -64,7 +64,6 @@ from worlds_flow.agents.reading.ratios import (
 from worlds_flow.agents.reading.reach import anchor_reach
 from worlds_flow.agents.reading.region import region_of
 from worlds_flow.agents.reading.rementions import both_named, dedupe, phrase_key
-from worlds_flow.agents.reading.restating_names import restating
 from worlds_flow.agents.reading.sentence import (
     Found,
     SentenceParse,
@@ -72,6 +71,7 @@ from worlds_flow.agents.reading.sentence import (
     compared_extreme,
     norm_relation,
     pointed_back,
+    restated_by_it,
 )
 from worlds_flow.agents.reading.street_addresses import address_street
 from worlds_flow.agents.reading.structure import Reader
@@ -287,7 +287,7 @@ def parse_instruction(text: str) -> Parse:
             p.target_subtype in lexicon.VEHICLE_TYPES:
         p.attributes["vehicle_type"] = p.target_subtype
     # --- anchors ----------------------------------------------------------------------------------
-    said = restating(st.sentences, st.target_sent, t, st.target_name) if t is not None else None
+    said = restated_by_it(st.sentences, st.target_sent, t) if t is not None else None
     name = st.target_name or t
     town = locality_after(own, name) if name is not None and own is not None and any(
         (m.start, m.end, m.named) == (name.start, name.end, True) for m in own.mentions) else None
