@@ -14,7 +14,8 @@ import pytest
 from shapely.geometry import LineString, box
 
 from tests.agents.invented_maps import building
-from worlds_flow.agents.grounding.facts import FACT_OK, FULL_MATCH_NOTE, size_fact
+from worlds_flow.agents.grounding.facts import FACT_OK, FULL_MATCH_NOTE
+from worlds_flow.agents.grounding.object_facts import size_fact
 from worlds_flow.agents.heuristic_ask import ask
 from worlds_flow.agents.heuristic_ground import ground
 from worlds_flow.agents.heuristic_interpret import interpret

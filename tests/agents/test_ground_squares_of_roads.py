@@ -12,7 +12,7 @@ from shapely.geometry import LineString, box
 
 from tests.agents.invented_maps import world
 from worlds_flow.agents.geometry import check_relation
-from worlds_flow.agents.grounding.facts import apart
+from worlds_flow.agents.grounding.relation_facts import apart
 from worlds_flow.agents.heuristic_ground import ground
 from worlds_flow.agents.heuristic_interpret import interpret
 from worlds_flow.records import Outcome

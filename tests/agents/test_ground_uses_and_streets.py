@@ -139,7 +139,7 @@ def test_west_of_a_large_anchor_reaches_as_far_as_half_its_length() -> None:
     """Beside a 180 m station, 80 m off is still beside it: the fade starts at half the anchor's
     longer side when that exceeds the near radius (the demo's lot west of the railway station
     lost a fifth of its score and cost a second stop); a small anchor fades from 60 m as before."""
-    from worlds_flow.agents.grounding.facts import direction_reach
+    from worlds_flow.agents.grounding.relation_facts import direction_reach
 
     station = building("osm:way/900", box(0, 0, 120, 180))
     kiosk = building("osm:way/901", box(0, 0, 10, 10))

@@ -11,7 +11,8 @@ from shapely.geometry import LineString, box
 
 from tests.agents.conftest import FRAME, obj
 from worlds_flow.agents.base import make_agents
-from worlds_flow.agents.grounding.facts import FACT_OK, area_fact
+from worlds_flow.agents.grounding.facts import FACT_OK
+from worlds_flow.agents.grounding.object_facts import area_fact
 from worlds_flow.agents.heuristic_ground import ground
 from worlds_flow.agents.heuristic_interpret import interpret
 from worlds_flow.sws.prior import PriorLayer

@@ -17,11 +17,9 @@ from worlds_flow.agents.grounding.facts import (
     FULL_MATCH_NOTE,
     OWN_NAME_NOTE,
     TIE_BAND,
-    area_fact,
-    levels_wanted,
-    tag_left_open,
 )
 from worlds_flow.agents.grounding.kinds import loosely_named, settled_against, subtype_fact
+from worlds_flow.agents.grounding.object_facts import area_fact, levels_wanted, tag_left_open
 from worlds_flow.agents.grounding.predicates import GROUP_NOTE, ranked_from
 from worlds_flow.agents.place_pieces import square_and_its_roads
 from worlds_flow.agents.reading.nouns import USE_KINDS

@@ -11,7 +11,6 @@ import shapely
 from worlds_flow.agents.geometric_requests import is_direction
 from worlds_flow.agents.geometry import NEAR_M, fraction_inside
 from worlds_flow.agents.grounding.addresses import addressed
-from worlds_flow.agents.grounding.facts import apart, levels_wanted, stated_contents
 from worlds_flow.agents.grounding.generic import of_structure
 from worlds_flow.agents.grounding.kinds import (
     ALSO_MAPPED_AS,
@@ -22,7 +21,9 @@ from worlds_flow.agents.grounding.kinds import (
     states_another_kind,
     subtype_fact,
 )
+from worlds_flow.agents.grounding.object_facts import levels_wanted
 from worlds_flow.agents.grounding.predicates import measured_from, ranked_from
+from worlds_flow.agents.grounding.relation_facts import apart, stated_contents
 from worlds_flow.agents.grounding.tree_names import KIND_TAGS
 from worlds_flow.agents.heuristic_interpret import ParsedAnchor
 from worlds_flow.records import Interpretation

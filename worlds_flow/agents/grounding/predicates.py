@@ -10,13 +10,9 @@ import shapely
 from shapely.geometry.base import BaseGeometry
 
 from worlds_flow.agents.geometric_requests import is_direction
-from worlds_flow.agents.grounding.facts import (
-    FULL_MATCH_NOTE,
-    TIE_BAND,
-    UNKNOWN_FACT,
-    facts_met,
-    leaves_tags_open,
-)
+from worlds_flow.agents.grounding.facts import FULL_MATCH_NOTE, TIE_BAND, facts_met
+from worlds_flow.agents.grounding.object_facts import leaves_tags_open
+from worlds_flow.agents.grounding.relation_facts import UNKNOWN_FACT
 from worlds_flow.agents.reading.words import object_word
 from worlds_flow.agents.superlatives import SET_MEASURES, superlative_rank
 from worlds_flow.records import Interpretation, Ordinal

@@ -1,11 +1,11 @@
 """A compass relation as a map fact over the candidate set: "the greek orthodox church north of
 the Frauenkirche" names the side of the anchor, and the map's own facts (the denomination, the
 storeys, a kind) single the target out on it. The relation's value fades with the distance from
-the anchor (`facts.direction_reach`: of two objects on that side the nearer fits better), which
-beyond a few dozen metres leaves no candidate meeting it, so the one that meets every other fact
-never stands clear of those that meet none, and the tour is spent telling them apart. Of the
-candidates that confirm every other stated fact, the nearest on that side meets the relation as
-the geometry checks it, unfaded; the others still fade behind it."""
+the anchor (`relation_facts.direction_reach`: of two objects on that side the nearer fits
+better), which beyond a few dozen metres leaves no candidate meeting it, so the one that meets
+every other fact never stands clear of those that meet none, and the tour is spent telling them
+apart. Of the candidates that confirm every other stated fact, the nearest on that side meets the
+relation as the geometry checks it, unfaded; the others still fade behind it."""
 
 from __future__ import annotations
 
@@ -15,7 +15,8 @@ import shapely
 
 from worlds_flow.agents.geometric_requests import is_direction
 from worlds_flow.agents.geometry import check_relation
-from worlds_flow.agents.grounding.facts import FACT_OK, TAG_KEYS
+from worlds_flow.agents.grounding.facts import FACT_OK
+from worlds_flow.agents.grounding.object_facts import TAG_KEYS
 from worlds_flow.records import Outcome
 from worlds_flow.sws.model import WorldObject
 

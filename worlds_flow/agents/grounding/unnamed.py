@@ -3,7 +3,7 @@ grounds just south of the soccer pitch"): with nothing named to seek them around
 objects of their class that lie by objects of the class sought, the objects sought by one of
 every anchor's class first (bounded: one STRtree query per anchor, caps on objects and pairs).
 The final ranking then checks each candidate's stated relations against them as for any anchor
-(`grounding.facts.relation_facts`)."""
+(`grounding.relation_facts.relation_facts`)."""
 
 from __future__ import annotations
 
@@ -13,9 +13,10 @@ import shapely
 from shapely.strtree import STRtree
 
 from worlds_flow.agents.grounding.belonging import beside_owner
-from worlds_flow.agents.grounding.facts import area_fact, relation_facts
 from worlds_flow.agents.grounding.generic import distinct, not_the_kind_sought
 from worlds_flow.agents.grounding.kinds import LOOSE_KINDS, drawn_as, kin_of, uses_of
+from worlds_flow.agents.grounding.object_facts import area_fact
+from worlds_flow.agents.grounding.relation_facts import relation_facts
 from worlds_flow.agents.heuristic_interpret import ParsedAnchor
 from worlds_flow.records import Interpretation
 from worlds_flow.sws.model import WorldObject
