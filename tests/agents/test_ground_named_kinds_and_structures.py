@@ -63,12 +63,12 @@ def test_a_museum_point_named_before_a_qualified_noun_is_the_target(
 def test_an_object_noun_between_name_and_noun_is_another_thing() -> None:
     """"orrin vale hall museum": a noun between says the name is of something else (the
     hall), so the museum point is not named by it."""
-    from worlds_flow.agents.heuristic_ground import _named_before_its_noun
+    from worlds_flow.agents.grounding.named_kinds import named_before_its_noun
 
     museum = mapped("n:m", Point(0, 0), {"tourism": "museum", "name": "Orrin Vale"})
 
     def named(words: str) -> bool:
-        return _named_before_its_noun("orrin vale", words.split(), museum)
+        return named_before_its_noun("orrin vale", words.split(), museum)
 
     assert named("orrin vale art museum")
     assert not named("orrin vale hall museum")
