@@ -48,7 +48,7 @@ from shapely.geometry.base import BaseGeometry
 from shapely.ops import nearest_points
 
 from worlds_flow.agents.geometric_requests import DIRS, area_asked, parse_geo
-from worlds_flow.agents.place_pieces import area_then_roads, one_line
+from worlds_flow.agents.place_pieces import area_then_roads, one_line, street_crossing
 from worlds_flow.agents.superlatives import SET_MEASURES, superlative_rank
 from worlds_flow.errors import UnknownIdError
 from worlds_flow.geo import bearing_deg
@@ -396,7 +396,7 @@ def check_relation(
     if relation in ("at_end_of", "at_corner_of"):
         if relation == "at_corner_of" and len(anchors) > 1:
             # "the corner of A and B": where the two streets meet
-            meet = shapely.intersection(a, shapely.union_all([x.footprint for x in anchors[1:]]))
+            meet = street_crossing(anchors, sws)
             if not meet.is_empty:
                 d = float(shapely.distance(g, meet))
                 if d <= END_M:

@@ -7,10 +7,19 @@ from __future__ import annotations
 from collections.abc import Sequence
 from typing import TYPE_CHECKING
 
+import shapely
+from shapely.geometry.base import BaseGeometry
+
+from worlds_flow.sws.names import normalize_name
+
 if TYPE_CHECKING:
     from worlds_flow.sws.model import WorldObject
+    from worlds_flow.sws.state import StructuredWorldState
 
 LINE_CLASSES = ("road", "railway", "waterway")
+# How far from a street's lead way its other ways of that name are sought at a corner: a divided
+# road's carriageways lie a median apart, and the next segment of either joins on.
+CARRIAGEWAY_M = 40.0
 
 
 def one_line(anchors: Sequence[WorldObject]) -> bool:
@@ -45,3 +54,20 @@ def area_then_roads(anchors: Sequence[WorldObject]) -> list[WorldObject] | None:
 def square_and_its_roads(anchors: Sequence[WorldObject]) -> bool:
     """A named area and the road segments of its name (`area_then_roads`)."""
     return area_then_roads(anchors) is not None
+
+
+def street_crossing(anchors: Sequence[WorldObject],
+                    sws: StructuredWorldState | None = None) -> BaseGeometry:
+    """Where the first street meets the others ("the corner of A and B": A's lead way, then B's
+    ways); empty when they do not meet. Every way of A's name beside its lead counts (with the
+    map, ``sws``): a divided road is two one-way carriageways of one name a median apart, and B
+    crosses both, so a lot beside the carriageway that did not lead is at that corner too."""
+    first, other = anchors[0], shapely.union_all([x.footprint for x in anchors[1:]])
+    ways = [first.footprint]
+    if sws is not None and first.name and first.cls in LINE_CLASSES:
+        name = normalize_name(first.name)
+        ways += [o.footprint for o in sws.prior.query_geometry(
+                     first.footprint.buffer(CARRIAGEWAY_M))
+                 if o.id != first.id and o.cls == first.cls and o.name
+                 and normalize_name(o.name) == name]
+    return shapely.intersection(shapely.union_all(ways), other)

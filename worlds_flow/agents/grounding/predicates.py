@@ -13,6 +13,7 @@ from worlds_flow.agents.geometric_requests import is_direction
 from worlds_flow.agents.grounding.facts import FULL_MATCH_NOTE, TIE_BAND, facts_met
 from worlds_flow.agents.grounding.object_facts import leaves_tags_open
 from worlds_flow.agents.grounding.relation_facts import UNKNOWN_FACT
+from worlds_flow.agents.place_pieces import street_crossing
 from worlds_flow.agents.reading.words import object_word
 from worlds_flow.agents.superlatives import SET_MEASURES, superlative_rank
 from worlds_flow.records import Interpretation, Ordinal
@@ -206,8 +207,7 @@ def _reference(ordinal: Ordinal, interp: Interpretation, grounded) -> BaseGeomet
         return None
     a, objs = hit
     if a.relation == "at_corner_of" and a.second is not None and len(objs) > 1:
-        meet = shapely.intersection(objs[0].footprint, shapely.union_all(
-            [o.footprint for o in objs[1:]]))
+        meet = street_crossing(objs)
         if not meet.is_empty:
             return meet.centroid
     return objs[0].footprint
