@@ -124,7 +124,9 @@ FINGERPRINTS = {2: {"small_world": "821f027a83a06b3d", "demo": "68c93b5f7df1c6f9
                 4: {"small_world": "821f027a83a06b3d", "demo": "35b95d0d154e5a53"},
                 5: {"small_world": "821f027a83a06b3d", "demo": "35b95d0d154e5a53"},
                 # unnamed tourism=artwork and landmark man_made nodes are loaded
-                6: {"small_world": "821f027a83a06b3d", "demo": "0cf192f327158e00"}}
+                6: {"small_world": "821f027a83a06b3d", "demo": "0cf192f327158e00"},
+                # reg_name kept as a name (names are not in the fingerprint: objects unchanged)
+                7: {"small_world": "821f027a83a06b3d", "demo": "0cf192f327158e00"}}
 
 
 def test_loader_output_pinned_to_version(demo_prior: PriorLayer, small_prior: PriorLayer) -> None:

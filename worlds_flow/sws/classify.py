@@ -63,6 +63,7 @@ NAME_KEYS: tuple[str, ...] = (
     "official_name",
     "short_name",
     "loc_name",
+    "reg_name",
     "name:en",
     "ref",
     "operator",
@@ -151,7 +152,7 @@ _NAME_KEY_SET = frozenset(NAME_KEYS)
 # A name in another language ("name:sv", "alt_name:fi", "name:zh-Hant"): a bilingual city names
 # each street twice (Helsinki's Eteläranta is also Södra Kajen), and either name is the street.
 LANGUAGE_NAME = re.compile(
-    r"(?:alt_|old_|official_|short_|loc_)?name:[a-z]{2,3}(?:-[A-Za-z]{2,8})?")
+    r"(?:alt_|old_|official_|short_|loc_|reg_)?name:[a-z]{2,3}(?:-[A-Za-z]{2,8})?")
 
 
 def names_of(tags: Mapping[str, str]) -> dict[str, str]:

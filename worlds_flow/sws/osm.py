@@ -52,7 +52,7 @@ from worlds_flow.sws.osm_pass import BBox, read_osm
 from worlds_flow.sws.prior import PriorLayer
 
 SUFFIXES = (".osm", ".osm.pbf", ".pbf", ".osm.bz2", ".osm.gz", ".osm.xml")
-LOADER_VERSION = 6
+LOADER_VERSION = 7
 """Version of what the loader produces (ids, classes, names, tags, geometry, relations). Bump it
 whenever that output changes: it is part of every prior's content hash, so cached priors and the
 hashes that runs and episode sets record stay honest, while refactors that change nothing keep
