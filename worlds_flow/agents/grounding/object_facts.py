@@ -8,10 +8,8 @@ from collections.abc import Sequence
 from worlds_flow.agents.geometry import AREA_SLACK, buildings_on
 from worlds_flow.agents.grounding.kinds import (
     SUBTYPE_OPEN,
-    is_structure,
     of_kind,
     states_another_kind,
-    structure_noun,
     subtype_fact,
 )
 from worlds_flow.agents.reading.measures import area_bounds
@@ -166,25 +164,6 @@ def _kind_of_every_one(pool: Sequence[WorldObject], sub: str) -> bool:
     return bool(pool) and all(subtype_fact(p, sub) >= 1.0 for p in pool)
 
 
-def structure_fact(o: WorldObject, interp: Interpretation,
-                   pool: Sequence[WorldObject]) -> tuple[float, str] | None:
-    """"The tower next to X" read as a building of no stated kind, where the map tags such a
-    structure among the candidates (man_made=tower, as `generic.of_structure` seeks it): one
-    tagged that structure (`kinds.is_structure`) is it for certain (1), any other may be one (a
-    block people call a tower: open, SUBTYPE_OPEN, so nothing is failed), and the tagged one no
-    longer ties with plain building=yes footprints. None when no candidate, or every one, is
-    tagged so (it tells none apart), or a kind is stated."""
-    if interp.target_subtype is not None or not interp.target:
-        return None
-    noun = structure_noun(interp.target)
-    if not any(p.tags.get("man_made") == noun for p in pool) or \
-            all(is_structure(p, noun) for p in pool):
-        return None
-    if is_structure(o, noun):
-        return 1.0, f"its map tags say {noun}"
-    return SUBTYPE_OPEN, ""
-
-
 def more_facts(o: WorldObject, interp: Interpretation, sws, pool: Sequence[WorldObject],
                 keys: list[str], vals: list[float], why: list[str]) -> None:
     """The facts beside the relations (storeys, subtype, size, area), appended in place."""
@@ -212,11 +191,6 @@ def more_facts(o: WorldObject, interp: Interpretation, sws, pool: Sequence[World
         why.append(f"its map subtype is {sub}" if v >= 1.0 else
                    f"{KIND_OPEN_NOTE} {o.subtype} ({sub} asked)" if states_another_kind(o, sub)
                    else "")
-    tagged = structure_fact(o, interp, pool)
-    if tagged is not None:
-        keys.append("subtype")
-        vals.append(tagged[0])
-        why.append(tagged[1])
     size = interp.attributes.get("size")
     # A stated area is how large it is: "a small plot of about 700 m²" is small by that figure,
     # not by its rank among the plots around.
