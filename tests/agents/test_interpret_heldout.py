@@ -41,7 +41,7 @@ BLIND_SIZES = {"heldout3": 40, "heldout4": 40, "heldout5": 30, "heldout6": 30,
                "heldout24": 30, "heldout25": 30, "heldout26": 30,
                "heldout27": 30, "heldout28": 30,
                "heldout29": 30, "heldout30": 30, "heldout31": 30,
-               "heldout32": 30, "heldout33": 30, "heldout34": 30, "heldout35": 30}
+               "heldout32": 30, "heldout33": 30, "heldout34": 30, "heldout35": 30, "heldout36": 30}
 BLIND_SETS = tuple(BLIND_SIZES)
 
 
