@@ -27,6 +27,11 @@ GENERA: dict[str, frozenset[str]] = {
     "linden": frozenset({"tilia"})}
 # Leaf types of the needle-bearing kinds; every other kind in GENERA is broadleaved
 _NEEDLED = frozenset({"yew", "pine", "cedar", "larch", "spruce", "fir", "cypress"})
+# A kind said by its leaves ("a tall conifer"): any needled genus names it, and so does the
+# map's leaf type, which is all many trees carry
+GENERA["conifer"] = frozenset().union(*(GENERA[k] for k in _NEEDLED))
+_LEAF_KINDS = {"conifer": "needleleaved"}
+_NEEDLED |= frozenset(_LEAF_KINDS)
 _LATIN_KEYS = ("genus", "species", "taxon")
 _ENGLISH_KEYS = ("species:en", "taxon:en", "genus:en")
 KIND_TAGS = (*_LATIN_KEYS, *_ENGLISH_KEYS)  # the tags that say a tree's kind
@@ -47,6 +52,8 @@ def tree_kind_fact(o: WorldObject, kind: str) -> float | None:
     if latin or english:
         return 0.1
     leaf = o.tags.get("leaf_type")
+    if kind in _LEAF_KINDS and leaf in ("broadleaved", "needleleaved"):
+        return 1.0 if leaf == _LEAF_KINDS[kind] else 0.1
     if leaf in ("broadleaved", "needleleaved"):
         return 0.1 if (leaf == "needleleaved") != (kind in _NEEDLED) else None
     return None

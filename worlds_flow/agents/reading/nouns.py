@@ -251,7 +251,10 @@ TREE_WORDS = {"oak": "oak", "beech": "beech", "sycamore": "sycamore", "chestnut"
               # colours too ("ash grey", "magnolia walls")
               "hawthorn": "hawthorn", "rowan": "rowan", "alder": "alder",
               "hornbeam": "hornbeam", "hazel": "hazel", "holly": "holly", "larch": "larch",
-              "spruce": "spruce", "fir": "fir", "cypress": "cypress", "linden": "linden"}
+              "spruce": "spruce", "fir": "fir", "cypress": "cypress", "linden": "linden",
+              # a kind by its leaves, as people say it of any needled tree ("a tall conifer");
+              # not "evergreen", which is also said of a hedge
+              "conifer": "conifer"}
 
 
 def _plural(k: str) -> str:

@@ -1,0 +1,44 @@
+"""The plain CityNav register's shorthand and slips (issue 11, held-out set 36): a tree named by
+its leaf kind ("a tall conifer"), street furniture a shop stands by ("next to the cash
+machine"), note-taking abbreviations ("nr the zebra xing"), a possessive written without its
+apostrophe ("the courts surface is green"), the back of a generic building ("at the back of the
+house"), a place a path leads to ("the path that runs down to the school") and a place where two
+ways cross ("where the two lanes meet"). Invented sentences, one failure class per test."""
+
+from __future__ import annotations
+
+from tests.agents.reading_views import anchors_of
+from worlds_flow.agents.heuristic_interpret import parse_instruction
+
+
+def test_a_tree_named_by_its_leaf_kind_is_a_tree() -> None:
+    """Before: "conifer" was no tree word, so the target fell to the road named after it."""
+    p = parse_instruction("A huge conifer just behind the bungalow on the corner of Ashby Road "
+                          "and Mill Lane.")
+    assert (p.target_class, p.target_subtype, p.attributes.get("size")) == (
+        "tree", "conifer", "large"), p.target
+    p = parse_instruction("the row of conifers along the back of Hollins Park")
+    assert p.target_class == "tree", p.target
+    # Guard: a street named after it stays a street
+    anchors = anchors_of("the red car parked on Conifer Close")
+    assert [a for a, _r, _c in anchors] == ["Conifer Close"], anchors
+
+
+def test_a_conifer_is_checked_by_its_leaf_type_and_needled_genera() -> None:
+    """Before: "conifer" named no genus, so every tree's kind was left open."""
+    from types import MappingProxyType
+
+    from shapely.geometry import Point
+
+    from worlds_flow.agents.grounding.tree_names import tree_kind_fact
+    from worlds_flow.sws.model import WorldObject
+
+    def tree(**tags: str) -> WorldObject:
+        return WorldObject(id="t", cls="tree", subtype=None, footprint=Point(0, 0).buffer(2),
+                           tags=MappingProxyType({"natural": "tree", **tags}))
+
+    assert tree_kind_fact(tree(leaf_type="needleleaved"), "conifer") == 1.0
+    assert tree_kind_fact(tree(genus="Picea"), "conifer") == 1.0
+    assert tree_kind_fact(tree(leaf_type="broadleaved"), "conifer") == 0.1
+    assert tree_kind_fact(tree(genus="Quercus"), "conifer") == 0.1
+    assert tree_kind_fact(tree(), "conifer") is None
