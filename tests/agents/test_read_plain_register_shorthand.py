@@ -42,3 +42,15 @@ def test_a_conifer_is_checked_by_its_leaf_type_and_needled_genera() -> None:
     assert tree_kind_fact(tree(leaf_type="broadleaved"), "conifer") == 0.1
     assert tree_kind_fact(tree(genus="Quercus"), "conifer") == 0.1
     assert tree_kind_fact(tree(), "conifer") is None
+
+
+def test_a_cash_machine_by_the_target_is_street_furniture() -> None:
+    """Before: "the ATM" read as a named place (its capitals) and became a required anchor;
+    the golds read a post box, a phone box or a bench on the pavement as context."""
+    for text in ("Shop w/ a red sign on the corner of Farrow St, right next to the ATM",
+                 "The small cafe beside the cashpoint on Morley Road"):
+        phrases = [a for a, _r, _c in anchors_of(text)]
+        assert not any("atm" in a.lower() or "cashpoint" in a.lower() for a in phrases), phrases
+    # Guard: sought itself, it is the target
+    p = parse_instruction("The ATM outside Barlow's Bank on High Street")
+    assert (p.target_class, p.target_subtype) == ("amenity", "atm"), p.target

@@ -53,9 +53,10 @@ def _own_feature(m: Mention, target: Mention, relation: str) -> bool:
     return own and m.kind == "generic" and m.head in _OWN_FEATURES and had and not m.plural
 
 
-# Street furniture: a seat or a box on the pavement locates nothing the map can be asked for
-# (the gold's "bins, containers" are context too); it is sought itself only as the target
-_FURNITURE = {"bench"}
+# Street furniture: a seat, a box or a cash machine on the pavement locates nothing the map can
+# be asked for (the gold's "bins, containers", "post box", "phone box" are context too); it is
+# sought itself only as the target
+_FURNITURE = {"bench", "atm"}
 
 
 def _furniture(m: Mention, target: Mention) -> bool:

@@ -36,8 +36,8 @@ class NameStarts(NameLinks):
         if ordinal_church_name(self.toks, i):
             return True  # "First Baptist": a church's name, no pick's ordinal
         if t.text.isupper() and len(t.text) > 1 and (ow := object_word(t.low)) is not None and \
-                ow[0] == "vehicle":
-            return False  # "the SUV": a vehicle type's acronym, no name
+                (ow[0] == "vehicle" or len(t.text) <= 3):
+            return False  # "the SUV", "the ATM": an object noun's acronym, no name
         if self._make_of_vehicle(i):
             return False  # "white Transit van": the van's make or model, no place
         if first and self._hyphened_kind(i):

@@ -184,6 +184,8 @@ _PRIOR: dict[str, tuple[str, str | None]] = {
     # a hall is a building of its own (a livery hall, a church hall, a concert hall)
     "hall": ("building", None),
     "memorial": ("poi", "memorial"), "bench": ("amenity", "bench"),
+    # a cash machine on the pavement or in a wall, amenity=atm to the map
+    "atm": ("amenity", "atm"), "cashpoint": ("amenity", "atm"),
     # a shrine by a path or on a wall is historic=wayside_shrine
     "shrine": ("poi", "wayside_shrine"),
     # a (blue) plaque is a memorial to the map: historic=memorial, memorial=plaque / blue_plaque
