@@ -54,3 +54,9 @@ def test_a_cash_machine_by_the_target_is_street_furniture() -> None:
     # Guard: sought itself, it is the target
     p = parse_instruction("The ATM outside Barlow's Bank on High Street")
     assert (p.target_class, p.target_subtype) == ("amenity", "atm"), p.target
+
+
+def test_a_crossing_written_xing_is_a_crossing() -> None:
+    """Before: "xing" was no word of ours, so the crossing a note places the car by was lost."""
+    anchors = anchors_of("Grey hatchback nr the zebra xing on Halden Rd")
+    assert ("zebra xing", "near", "road") in anchors, anchors
