@@ -40,14 +40,27 @@ def vehicle_part_colours(words: list[str]) -> list[str]:
 _PREDICATED_WALLS = {"walls", "wall", "front", "facade", "frontage", "siding"}
 
 
-def surface_predicate(words: list[str]) -> Attrs:
+def _owned_by_the_head(words: list[str], i: int, head: str | None) -> bool:
+    """"the hut's roof", "the huts roof", "the courts surface": the target's own noun in the
+    possessive before the part, its apostrophe written or left out (a plain-register slip)."""
+    return head is not None and i >= 2 and words[i - 2] == "the" and \
+        words[i - 1] in (f"{head}'s", f"{head}s'", f"{head}s")
+
+
+# The ground a court or a yard shows, said of it in a clause ("its surface is green"): its
+# colour seen from above, not the map's surface=* (a surface word, "gravel", is `paving`'s)
+_SEEN_SURFACES = {"surface"}
+
+
+def surface_predicate(words: list[str], head: str | None = None) -> Attrs:
     """"its roof is grey and gable", "the one whose roof is green", "its front is painted
-    yellow": the roof or the walls stated in a clause of their own."""
+    yellow", "the courts surface is green": the roof, the walls or the ground seen stated in a
+    clause of their own (``head``: the target's noun, whose possessive owns the part too)."""
     a = Attrs()
     for i, w in enumerate(words):
         owner = i == 0 or i and (words[i - 1] in ("its", "whose", "their") or words[i - 1] ==
                                  "the" and (i == 1 or words[i - 2] in (",", ";", "."))) or (
-            i == 1 and object_word(words[0]) is not None)
+            i == 1 and object_word(words[0]) is not None) or _owned_by_the_head(words, i, head)
         # "...; the roof is red": its roof; "Roof is flat", "Building roof is flat" in a note
         if not (owner and i + 1 < len(words) and words[i + 1] in ("is", "are", "looks",
                                                                    "appears")):
@@ -59,6 +72,10 @@ def surface_predicate(words: list[str]) -> Attrs:
             if runs and all(x in {"painted", "rendered", "all"} | DEGREE for x in
                             rest[:runs[0][0]]):
                 a.wall = runs[0][2]  # "its walls are (painted) white"
+        if w in _SEEN_SURFACES and not a.colours:
+            for _s, _e, cols, _alt in colour_runs(rest)[:1]:
+                if _s == 0:
+                    a.colours = cols  # "its surface is green"
         if w in ("roof", "roofs") and not a.roof:
             for _s, _e, cols, _alt in colour_runs(rest)[:1]:
                 a.roof = cols

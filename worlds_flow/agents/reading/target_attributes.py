@@ -59,7 +59,7 @@ def read_target_attrs(st: Structure, t: Mention, cls: str | None, subtype: str |
         attrs.merge(A.from_words(words, vehicle=vehicle, post=True))
     for words in st.target_clauses:
         if not vehicle:
-            attrs.merge(S.surface_predicate(words))
+            attrs.merge(S.surface_predicate(words, t.head))
             attrs.merge(S.built_of(words))
     for words in st.with_words:
         attrs.merge(A.from_words(words, vehicle=vehicle, post=True))
