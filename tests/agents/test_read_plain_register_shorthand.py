@@ -60,3 +60,28 @@ def test_a_crossing_written_xing_is_a_crossing() -> None:
     """Before: "xing" was no word of ours, so the crossing a note places the car by was lost."""
     anchors = anchors_of("Grey hatchback nr the zebra xing on Halden Rd")
     assert ("zebra xing", "near", "road") in anchors, anchors
+
+
+def test_a_part_of_the_target_said_through_its_possessive_colours_it() -> None:
+    """Before: "the huts roof is red" (or "the hut's roof") gave no roof colour, and "its
+    surface is green" no colour of a court; only "its roof is red" did."""
+    for text in ("The little hut beside Barrow Village Hall, the huts roof is red",
+                 "The little hut beside Barrow Village Hall, the hut's roof is red"):
+        assert parse_instruction(text).attributes.get("roof_colour") == "red", text
+    for text in ("The netball court behind Barrow Village Hall, its surface is blue",
+                 "The netball court behind Barrow Village Hall, the courts surface is blue"):
+        assert parse_instruction(text).attributes.get("colour") == "blue", text
+    # Guard: another object's part is not the target's
+    p = parse_instruction("The little hut beside the chapel, the chapel's roof is red")
+    assert p.attributes.get("roof_colour") is None, p.attributes
+
+
+def test_a_participle_of_enclosing_written_apart_is_one_adjective() -> None:
+    """Before: "the fenced in bowling green": "in" read as a relation, the green as a place the
+    target lay inside and the target nameless."""
+    p = parse_instruction("The fenced in bowling green next to Hartley Cricket Club")
+    assert p.target_class is not None and p.target_class != "road", p.target
+    assert [a.phrase for a in p.anchors] == ["Hartley Cricket Club"], p.anchors
+    # Guard: the verb's own place phrase stays one
+    p = parse_instruction("A white van boxed in by two lorries on Selby Road")
+    assert p.target_class == "vehicle" and "Selby Road" in [a.phrase for a in p.anchors]

@@ -7,6 +7,7 @@ from __future__ import annotations
 
 from collections.abc import Callable
 
+from worlds_flow.agents.reading.enclosed_participles import enclosures_joined
 from worlds_flow.agents.reading.measures import read_area
 from worlds_flow.agents.reading.name_asides import name_asides_dropped
 from worlds_flow.agents.reading.numbered_steps import unnumbered
@@ -28,6 +29,9 @@ TEXT_PASSES: tuple[Callable[[str], str], ...] = (
     # without capitals. Before `spelt_out`, whose "&" between lower-case words then reads a
     # text in capitals as it reads one in lower case.
     unshouted,
+    # "the fenced in tennis court": one adjective, "fenced-in". Blind to case; before the
+    # passes that read sentence ends and starts, as it only joins two words.
+    enclosures_joined,
     # "i.e." / "e.g." end no sentence; "A Rd & B St" are two streets. Before `unnumbered`,
     # which finds its step marks after sentence ends: a restating period is none.
     spelt_out,
