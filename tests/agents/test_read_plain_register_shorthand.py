@@ -7,7 +7,7 @@ ways cross ("where the two lanes meet"). Invented sentences, one failure class p
 
 from __future__ import annotations
 
-from tests.agents.reading_views import anchors_of
+from tests.agents.reading_views import anchors_of, flat_anchors
 from worlds_flow.agents.heuristic_interpret import parse_instruction
 
 
@@ -85,3 +85,17 @@ def test_a_participle_of_enclosing_written_apart_is_one_adjective() -> None:
     # Guard: the verb's own place phrase stays one
     p = parse_instruction("A white van boxed in by two lorries on Selby Road")
     assert p.target_class == "vehicle" and "Selby Road" in [a.phrase for a in p.anchors]
+
+
+def test_an_extension_is_a_building_of_its_own_behind_its_house() -> None:
+    """Before: "extension" was no noun of ours: the target came out nameless (or the road
+    named last) and the house it is built on was lost."""
+    p = parse_instruction("The single-storey extension at the back of the house on Kersey Rd")
+    assert (p.target_class, p.attributes.get("levels")) == ("building", "1"), p.target
+    assert ("house", "behind") in [(a.phrase, a.relation) for a in p.anchors], p.anchors
+
+
+def test_a_corner_written_cnr_is_a_corner() -> None:
+    """Before: "the cnr of A & B" placed the target only near each street."""
+    flat = flat_anchors("Grey estate car on the cnr of Lowther St & Brampton Ave")
+    assert flat == [("Lowther St", "at_corner_of"), ("Brampton Ave", "at_corner_of")], flat

@@ -24,7 +24,8 @@ _NOUNS = {"pk": "park", "pks": "parks", "cts": "courts", "crts": "courts", "crt"
           "ch": "church", "chyd": "churchyard",
           "pkg": "parking", "veh": "vehicle", "vehs": "vehicles", "trk": "truck",
           "trks": "trucks", "rndabt": "roundabout",
-          "xing": "crossing", "xings": "crossings"}  # "the pedestrian xing", as road signs write it
+          "xing": "crossing", "xings": "crossings",  # "the pedestrian xing", as road signs write it
+          "cnr": "corner", "crnr": "corner"}
 # Colour words shortened ("wht van", "blk car", "dk blue", "slvr hatchback")
 _COLOURS = {"wht": "white", "blk": "black", "blck": "black", "gry": "grey", "slv": "silver",
             "slvr": "silver",
