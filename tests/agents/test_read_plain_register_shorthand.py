@@ -99,3 +99,13 @@ def test_a_corner_written_cnr_is_a_corner() -> None:
     """Before: "the cnr of A & B" placed the target only near each street."""
     flat = flat_anchors("Grey estate car on the cnr of Lowther St & Brampton Ave")
     assert flat == [("Lowther St", "at_corner_of"), ("Brampton Ave", "at_corner_of")], flat
+
+
+def test_a_place_a_path_leads_over_to_is_an_anchor() -> None:
+    """Before: "the footpath that goes over to the school" and "the path leading to X" lost the
+    place the path comes out at (only "that leads to X" was read)."""
+    for text in ("the bench near the footpath that goes over to the school",
+                 "the bench near the footpath leading to the school",
+                 "the bench by the track that runs across to the school"):
+        phrases = [a for a, _r, _c in anchors_of(text)]
+        assert "school" in phrases, (text, phrases)

@@ -106,8 +106,12 @@ RELATION_PHRASES: tuple[tuple[str, str], ...] = (
     ("next door to", "next_door"), ("right next to", "next_to"), ("next to", "next_to"),
     # where a way comes out ("the footpath ..., it goes through to the park", "an alley that
     # leads to the church"): it meets that place at its end
-    *((f"{verb} {via}{to}", "next_to") for verb in ("leads", "lead", "goes", "runs", "comes out")
-      for via in ("", "through ", "down ", "up ", "out ") for to in ("to", "onto", "into")
+    # (its participle too, and the way it gets there: "the path leading over to the church",
+    # "the footpath that goes over to X", "a track running across to the farm")
+    *((f"{verb} {via}{to}", "next_to") for verb in ("leads", "lead", "goes", "runs", "comes out",
+                                                    "leading", "running")
+      for via in ("", "through ", "down ", "up ", "out ", "over ", "across ", "round ",
+                  "along ", "back ") for to in ("to", "onto", "into")
       if not (verb == "comes out" and via == "out ")),
     *((f"{verb} at", "next_to") for verb in ("ends", "ending", "end", "finishes", "finishing")),
     ("adjacent to", "next_to"), ("beside", "next_to"), ("alongside", "along"),
