@@ -109,3 +109,15 @@ def test_a_place_a_path_leads_over_to_is_an_anchor() -> None:
                  "the bench by the track that runs across to the school"):
         phrases = [a for a, _r, _c in anchors_of(text)]
         assert "school" in phrases, (text, phrases)
+
+
+def test_where_ways_said_together_cross_is_their_junction() -> None:
+    """Before: "where the two paths meet" gave no anchor at all ("the two paths" follow no
+    relation word); the golds read a crossroads as one generic way at_corner_of."""
+    for text in ("The big oak where the two paths meet", "A bench where the footpaths cross, "
+                 "near the pond in Morley Park"):
+        got = [(r, c) for a, r, c in anchors_of(text) if "paths" in a]
+        assert got == [("at_corner_of", "road")], (text, anchors_of(text))
+    # Guard: a way said alone that crosses an object is no junction
+    assert all(r != "at_corner_of" for _a, r, _c in anchors_of(
+        "The hut where the footpath crosses the stream"))

@@ -23,6 +23,7 @@ from worlds_flow.agents.reading.sentence import (
     norm_relation,
     phrase_start,
 )
+from worlds_flow.agents.reading.ways_crossing import ways_crossing
 
 # Words that state what the target has ("with a tree in it", "It has five trees in it")
 _HAVING = {"with", "has", "have", "having", "got"}
@@ -245,6 +246,8 @@ class ImplicitAnchorReader(ReferenceReader):
                         m.end < len(toks) and toks[m.end].low in ("ends", "end", "stops") or \
                         m is not None and toks[k].low == "where" and _a_named_way_ends(sp, m):
                     self._add(Found(m, "at_end_of"))
+            for m in ways_crossing(sp):  # "..., where the two footpaths cross"
+                self._add(Found(m, "at_corner_of"))
         for sp in self.sp[self.s.target_sent + 1:]:
             # "Can you find X? It's where the funicular comes out": said of the target after it
             low = [t.low for t in sp.toks]
