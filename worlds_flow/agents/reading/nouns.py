@@ -102,8 +102,7 @@ _PRIOR: dict[str, tuple[str, str | None]] = {
     "garage": ("building", "garage"), "shed": ("building", "shed"),
     # built on to a house or a hall: a building of its own from above, mapped as one (or as a
     # part) with no tag of its kind
-    "extension": ("building", "extension"), "annex": ("building", "extension"),
-    "annexe": ("building", "extension"),
+    "extension": ("building", "extension"),
     # a greenhouse is building=greenhouse on the map (a glasshouse the same)
     "greenhouse": ("building", "greenhouse"), "glasshouse": ("building", "greenhouse"),
     "hotel": ("building", "hotel"), "office": ("building", "office"),

@@ -24,7 +24,7 @@ from worlds_flow.agents.reading.held_members import (
 from worlds_flow.agents.reading.objects import ObjectReader
 from worlds_flow.agents.reading.ordinals import OrdOcc
 from worlds_flow.agents.reading.owners import LIKENESSES
-from worlds_flow.agents.reading.part_nouns import is_part_noun, side_at
+from worlds_flow.agents.reading.part_nouns import ANNEXES, is_part_noun, side_at
 from worlds_flow.agents.reading.part_picks import part_of, part_pick
 from worlds_flow.agents.reading.sentence import Found, SentenceParse, mention_at, norm_relation
 from worlds_flow.agents.reading.words import is_modifier_word, route_verb
@@ -86,8 +86,10 @@ class NamedWholeReader(ObjectReader):
         own = next((m for m in sp.mentions if m.start <= j < m.end), None)
         if part.start == whole.start:  # a piece: one of the whole's kind, on that side
             part.mods = [toks[k].low if said[1] == 1 else side]
-        elif own is not None and own.kind == "generic" and own.cls == part.cls:
-            part = own  # "the northern tower": the tower the words name
+        elif own is not None and own.kind == "generic" and own.cls == part.cls and \
+                noun not in ANNEXES:
+            part = own  # "the northern tower": the tower the words name (an annex, "the east
+            # extension of X", is any building joined on: the map tags no kind of it)
         self.s.target, self.s.target_sent = part, si
         self.s.anchors.append(Found(whole, relation))
         if relation == "inside":  # the side within X: the part farthest that way of X's parts
