@@ -23,6 +23,7 @@ from worlds_flow.agents.reading.sentence import (
     norm_relation,
     phrase_start,
 )
+from worlds_flow.agents.reading.ways_crossing import ways_crossing
 
 # Words that state what the target has ("with a tree in it", "It has five trees in it")
 _HAVING = {"with", "has", "have", "having", "got"}
@@ -53,9 +54,10 @@ def _own_feature(m: Mention, target: Mention, relation: str) -> bool:
     return own and m.kind == "generic" and m.head in _OWN_FEATURES and had and not m.plural
 
 
-# Street furniture: a seat or a box on the pavement locates nothing the map can be asked for
-# (the gold's "bins, containers" are context too); it is sought itself only as the target
-_FURNITURE = {"bench"}
+# Street furniture: a seat, a box or a cash machine on the pavement locates nothing the map can
+# be asked for (the gold's "bins, containers", "post box", "phone box" are context too); it is
+# sought itself only as the target
+_FURNITURE = {"bench", "atm"}
 
 
 def _furniture(m: Mention, target: Mention) -> bool:
@@ -244,6 +246,8 @@ class ImplicitAnchorReader(ReferenceReader):
                         m.end < len(toks) and toks[m.end].low in ("ends", "end", "stops") or \
                         m is not None and toks[k].low == "where" and _a_named_way_ends(sp, m):
                     self._add(Found(m, "at_end_of"))
+            for m in ways_crossing(sp):  # "..., where the two footpaths cross"
+                self._add(Found(m, "at_corner_of"))
         for sp in self.sp[self.s.target_sent + 1:]:
             # "Can you find X? It's where the funicular comes out": said of the target after it
             low = [t.low for t in sp.toks]

@@ -100,6 +100,9 @@ _PRIOR: dict[str, tuple[str, str | None]] = {
     "apartment": ("building", "apartments"), "flats": ("building", "apartments"),
     "tower": ("building", None), "warehouse": ("building", "warehouse"),
     "garage": ("building", "garage"), "shed": ("building", "shed"),
+    # built on to a house or a hall: a building of its own from above, mapped as one (or as a
+    # part) with no tag of its kind
+    "extension": ("building", "extension"),
     # a greenhouse is building=greenhouse on the map (a glasshouse the same)
     "greenhouse": ("building", "greenhouse"), "glasshouse": ("building", "greenhouse"),
     "hotel": ("building", "hotel"), "office": ("building", "office"),
@@ -184,6 +187,8 @@ _PRIOR: dict[str, tuple[str, str | None]] = {
     # a hall is a building of its own (a livery hall, a church hall, a concert hall)
     "hall": ("building", None),
     "memorial": ("poi", "memorial"), "bench": ("amenity", "bench"),
+    # a cash machine on the pavement or in a wall, amenity=atm to the map
+    "atm": ("amenity", "atm"), "cashpoint": ("amenity", "atm"),
     # a shrine by a path or on a wall is historic=wayside_shrine
     "shrine": ("poi", "wayside_shrine"),
     # a (blue) plaque is a memorial to the map: historic=memorial, memorial=plaque / blue_plaque
@@ -251,7 +256,10 @@ TREE_WORDS = {"oak": "oak", "beech": "beech", "sycamore": "sycamore", "chestnut"
               # colours too ("ash grey", "magnolia walls")
               "hawthorn": "hawthorn", "rowan": "rowan", "alder": "alder",
               "hornbeam": "hornbeam", "hazel": "hazel", "holly": "holly", "larch": "larch",
-              "spruce": "spruce", "fir": "fir", "cypress": "cypress", "linden": "linden"}
+              "spruce": "spruce", "fir": "fir", "cypress": "cypress", "linden": "linden",
+              # a kind by its leaves, as people say it of any needled tree ("a tall conifer");
+              # not "evergreen", which is also said of a hedge
+              "conifer": "conifer"}
 
 
 def _plural(k: str) -> str:
