@@ -97,6 +97,8 @@ class NameStarts(NameLinks):
             return False
         if name_head(toks[i].low) is not None or object_word(toks[i].low) is not None:
             return False
+        if toks[i].low.endswith(("'s", "\u2019s")):
+            return False  # "Harlow's birthplace plaque": an owner's name, no describing word
         k = i + 1
         while k < len(toks) and k - i <= 4 and not toks[k].cap and not toks[k].punct and \
                 not self.rel_start(k) and toks[k].low not in V.COMMON:
