@@ -22,9 +22,9 @@ _YARDS = {"garden", "gardens", "yard", "yards"}
 # Classes whose objects bear a dedication or title after "of" (churches, schools, halls).
 _DEDICATED = ("place_of_worship", "school", "building")
 _JUNCTION_NOUNS = {"corner", "junction", "intersection", "crossroads"}
-# The land of a named place ("in the gardens of X", "the grounds of X"): a place in them
-# is in X.
-_GROUNDS_OF = {"gardens", "grounds"}
+# The land of a named place ("in the gardens of X", "the grounds of X", "in the churchyard of
+# St X"): a place in them is in X (a churchyard is mapped named after its church, or as its land)
+_GROUNDS_OF = {"gardens", "grounds", "churchyard", "churchyards"}
 _MEASURE_NOUNS = {"footprint", "size", "area", "height", "length", "width", "shape"}
 # The levels of a building ("on the top deck of the car park", "the third floor of X"): a part
 _LEVELS = {"deck", "decks", "level", "floor", "storey"}
