@@ -97,6 +97,11 @@ class LowerNames(GenericPhrases):
         lead = lower_leading_name_end(toks, i)
         if lead is not None:
             return self._make_name(i, lead)
+        end = self._unknown_head_label_end(i)
+        if end is not None:  # "wharf steps arch, on X": the arch's name, whose class is unsaid
+            m = self._make_name(i, end)
+            m.cls = m.subtype = None
+            return m
         # "st kellens close": a saint's title before a name word opens the name (no street's
         # "st" here: "elm st" ends in one, read from "elm")
         saint = int(self._saint_at(i))
@@ -139,6 +144,25 @@ class LowerNames(GenericPhrases):
         if best is None or tuple(x.low for x in toks[best - 2:best]) in V.COMPOUNDS:
             return None  # "the tennis courts": a generic compound, not a name
         return self._make_name(i, best)
+
+    def _unknown_head_label_end(self, i: int) -> int | None:
+        """"wharf steps arch, on the quay": a text wholly in lower case that opens with a label
+        of two to four words ending in a word outside the vocabulary after an object noun. An
+        English compound's last word is its head, so "arch" is what it is and "steps" a word of
+        its name (the arch named Wharf Steps Arch, not a flight of steps); the label's end, when
+        a comma sets it off and the item after it places it, else None."""
+        toks = self.toks
+        if i != 0 or self.text != self.text.lower():
+            return None
+        end = next((x for x in range(len(toks)) if toks[x].punct), len(toks))
+        if not 2 <= end <= 4 or end + 1 >= len(toks) or toks[end].low != ",":
+            return None
+        words = [t.low for t in toks[:end]]
+        if not self._outside_vocabulary(words[-1]) or words[-1] in DESCRIBING_WORDS or \
+                not any(object_word(w) is not None for w in words[:-1]) or any(
+                self.rel_start(k) or toks[k].low in _TERSE_PLACES for k in range(end)):
+            return None
+        return end if self._placing_item(end + 1) else None
 
     def _bare_lower_name(self, i: int, words: list[str], opening: bool = True) -> bool:
         """"the main gate of hesketh fields", "opposite goldthorn farm shop": in a text written
