@@ -35,3 +35,20 @@ def places_what_follows(sp: SentenceParse) -> bool:
         return False
     return all(m.start >= first.end for m in sp.mentions)
 
+
+
+# What sets a pick off after the place it is picked by ("X, Y: the smallest of the ponds ...")
+_SET_OFF = frozenset({":", "-", "\u2013", "\u2014"})
+_BACK = frozenset({"it", "its"})
+
+
+def referred_back(sp: SentenceParse, name_end: int) -> bool:
+    """"quarry walk, eastfield: the smallest of the little ponds beside it": after a colon or
+    a dash, a relation to "it" points back to the name that opens the sentence (before
+    ``name_end``), so that name is where the object is, not the object (nothing is beside
+    itself); `target.named_target` then leaves the target to the noun phrase after the mark."""
+    toks = sp.toks
+    mark = next((k for k in range(name_end, len(toks)) if toks[k].low in _SET_OFF), None)
+    return mark is not None and any(
+        r.start > mark and r.end < len(toks) and toks[r.end].low in _BACK and
+        r.relation not in ("with", "for", "from") for r in sp.relations)

@@ -18,6 +18,7 @@ from worlds_flow.agents.reading.attributes import (
     walls_at,
 )
 from worlds_flow.agents.reading.generics import Mention
+from worlds_flow.agents.reading.lead_places import referred_back
 from worlds_flow.agents.reading.objects import dedication
 from worlds_flow.agents.reading.owners import possessor
 from worlds_flow.agents.reading.picks import picked_name
@@ -41,6 +42,8 @@ def named_target(s: Structure, sp: SentenceParse, start: int, objs: set[int],
         return None
     if first.start and sp.toks[first.start - 1].low in _WHERE_WORDS:
         return None  # "stop where West 8th Avenue comes in: the small church": a place on the way
+    if referred_back(sp, first.end):
+        return None  # "X, Y: the smallest of the ponds beside it": X places the ponds sought
     if possessor(first.phrase) is not None and any(m.start == first.end for m in cands):
         return None  # "The Elmfield's two ponds": the ponds are the park's, named by their
         # noun; the owner is a place the target belongs to (`owners`), not its name
