@@ -29,3 +29,11 @@ def test_an_opening_name_described_after_the_colon_stays_the_target() -> None:
     """"Quarry House: a six-storey building by the pond": the apposition describes the name."""
     interp, _parse = interpret("Quarry House: a six-storey building by the pond")
     assert interp.target_name == "Quarry House", interp
+
+
+def test_it_of_a_later_phrase_is_the_named_target() -> None:
+    """"X in Y: a park ..., much bigger than the rose garden inside it": "it" is the park
+    named first, the rose garden's relation a later phrase's."""
+    interp, _parse = interpret("Parc des Saules in Eastfield: a park of about two hectares, "
+                               "much bigger than the rose garden inside it.")
+    assert interp.target_name == "Parc des Saules", interp

@@ -44,11 +44,14 @@ _BACK = frozenset({"it", "its"})
 
 def referred_back(sp: SentenceParse, name_end: int) -> bool:
     """"quarry walk, eastfield: the smallest of the little ponds beside it": after a colon or
-    a dash, a relation to "it" points back to the name that opens the sentence (before
-    ``name_end``), so that name is where the object is, not the object (nothing is beside
-    itself); `target.named_target` then leaves the target to the noun phrase after the mark."""
+    a dash, the first noun phrase related to "it" points back to the name that opens the
+    sentence (before ``name_end``), so that name is where the object is, not the object
+    (nothing is beside itself); `target.named_target` then leaves the target to that noun
+    phrase. ("X: a park ..., much bigger than the rose garden inside it": "it" is the park, a
+    later phrase's relation.)"""
     toks = sp.toks
     mark = next((k for k in range(name_end, len(toks)) if toks[k].low in _SET_OFF), None)
-    return mark is not None and any(
-        r.start > mark and r.end < len(toks) and toks[r.end].low in _BACK and
+    first = next((m for m in sp.mentions if mark is not None and m.start > mark), None)
+    return first is not None and first.kind == "generic" and any(
+        r.start == first.end and r.end < len(toks) and toks[r.end].low in _BACK and
         r.relation not in ("with", "for", "from") for r in sp.relations)
