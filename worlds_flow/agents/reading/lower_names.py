@@ -94,7 +94,7 @@ class LowerNames(GenericPhrases):
         t = toks[i]
         if abbreviated_street_at(toks, i):
             return self._make_name(i, i + 2)
-        lead = lower_leading_name_end(toks, i)
+        lead = lower_leading_name_end(toks, i, self.rel_start)
         if lead is not None:
             return self._make_name(i, lead)
         # "st kellens close": a saint's title before a name word opens the name (no street's
@@ -285,7 +285,7 @@ class LowerNames(GenericPhrases):
         if len(words) >= 2 and all(self._own_word(w) for w in words[:-1]) and \
                 self._class_word_ends_item(b - 1):
             return True
-        return lower_leading_name_end(toks, a) == b
+        return lower_leading_name_end(toks, a, self.rel_start) == b
 
     def _class_word_ends_item(self, j: int) -> bool:
         """Token ``j`` is an object's class word that ends its comma's item ("statue" in

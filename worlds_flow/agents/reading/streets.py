@@ -11,6 +11,7 @@ street names ("station rd": the noun names the street) and bare house numbers ("
 from __future__ import annotations
 
 import re
+from collections.abc import Callable
 
 from worlds_flow.agents.reading import vocab as V
 from worlds_flow.agents.reading.name_heads import (
@@ -171,33 +172,54 @@ def possessed_lead(words: list[str]) -> tuple[str, tuple[str, str | None]] | Non
 _LEADING_WORDS = (STREET_PREFIXES | SQUARE_PREFIXES | set(LEADING_HEADS)) - {"via", "boulevard"}
 # French class words that are English words too ("the place where", "along the boulevard"): in
 # lower case they lead a name only right before its article ("place de la liberation",
-# "boulevard des moulins"), as "Place" does capitalised (`is_square_name`)
-_LINKED_LEADING_WORDS = frozenset({"place", "boulevard"})
+# "boulevard des moulins", "avenue de la gare"), as "Place" does capitalised (`is_square_name`)
+_LINKED_LEADING_WORDS = frozenset({"place", "boulevard", "avenue"})
 
 
-def lower_leading_name_end(toks: list[Tok], i: int) -> int | None:
+def lower_leading_name_end(toks: list[Tok], i: int,
+                           ends: Callable[[int], bool] | None = None) -> int | None:
     """"jardim de joão chagas", "rua de santa catarina", "piazza della signoria": a leading
     class word of another language, then its article or preposition and words outside the
-    vocabulary, is a name when written in lower case too (where no capital marks it). The end
-    of the name, or None."""
+    vocabulary, is a name when written in lower case too (where no capital marks it); so is a
+    French "square" before two such words (a person's names: "square odile marchetti"), and a
+    day's number after the article before such a word (a date: "avenue du 14 juillet"). A
+    relation phrase (``ends``: "the plaza beside the church") ends the name, its word outside
+    the vocabulary though it is. The end of the name, or None."""
     if toks[i].cap:
         return None
     if toks[i].low not in _LEADING_WORDS and not (
             toks[i].low in _LINKED_LEADING_WORDS and i + 1 < len(toks)
-            and toks[i + 1].low in NAME_LINKS):
+            and toks[i + 1].low in NAME_LINKS) and not _named_square_at(toks, i):
         return None
     j, end = i + 1, None
-    while j < len(toks) and not toks[j].punct and not toks[j].cap:
+    while j < len(toks) and not toks[j].punct and not toks[j].cap and not (
+            ends is not None and ends(j)):
         w = toks[j].low
         if w in NAME_LINKS and j + 1 < len(toks) and not toks[j + 1].punct and \
-                not known(toks[j + 1].low):
+                (not known(toks[j + 1].low) or _dated_at(toks, j + 1)):
             j += 1
-        elif not known(w) and w not in NAME_LINKS and not w[:1].isdigit():
+        elif w not in NAME_LINKS and (not known(w) and not w[:1].isdigit() or _dated_at(toks, j)):
             j += 1
             end = j
         else:
             break
     return end
+
+
+def _dated_at(toks: list[Tok], j: int) -> bool:
+    """Token ``j`` is a day's number after a name's article, a word outside the vocabulary
+    (its month) after it: "du 14 juillet", "de 25 abril" (streets named after dates)."""
+    w = toks[j].low
+    return w.isdigit() and 1 <= int(w) <= 31 and j > 0 and toks[j - 1].low in NAME_LINKS and \
+        j + 1 < len(toks) and toks[j + 1].low.isalpha() and not known(toks[j + 1].low)
+
+
+def _named_square_at(toks: list[Tok], i: int) -> bool:
+    """"square odile marchetti": the French "square" (a small public garden) leads a name
+    before two words outside the vocabulary, a person's given and family names; "the square
+    stone fountain" has a vocabulary word there."""
+    return toks[i].low == "square" and i + 2 < len(toks) and all(
+        t.low.isalpha() and not t.cap and not known(t.low) for t in toks[i + 1:i + 3])
 
 
 def abbreviated_street_at(toks: list[Tok], i: int) -> bool:
