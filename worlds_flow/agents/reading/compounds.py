@@ -102,10 +102,11 @@ COMPOUNDS: dict[tuple[str, ...], tuple[str, str | None]] = {
     ("community", "centre"): ("building", None), ("community", "center"): ("building", None),
     ("office", "block"): ("building", "office"), ("office", "blocks"): ("building", "office"),
     # "pedestrian" turns a way or a place of any kind into the pedestrian area the map draws
-    # (highway=pedestrian as an area): "the pedestrian terrace" is no street of houses
+    # (highway=pedestrian as an area): "the pedestrian terrace" is no street of houses; a deck,
+    # platform or concourse for walkers is the raised one (an area on a layer above the ground)
     **{("pedestrian", noun): ("plaza", "pedestrian")
        for noun in ("area", "zone", "square", "courtyard", "street", "walk", "precinct",
-                    "terrace", "mall", "way", "plaza")},
+                    "terrace", "mall", "way", "plaza", "deck", "platform", "concourse")},
     # a walking street is a pedestrian street (the "walking street" of many cities' names)
     ("walking", "street"): ("plaza", "pedestrian"), ("walking", "streets"): ("plaza", "pedestrian"),
     ("railway", "station"): ("building", "train_station"),
