@@ -38,3 +38,20 @@ def test_a_label_of_known_words_stays_a_label(text: str) -> None:
     head = text.split(":")[0]
     assert head not in phrases and not any(ph.startswith(head.split()[0]) for ph in phrases), \
         phrases
+
+
+@pytest.mark.parametrize(("text", "name", "places"), [
+    ("In Morvan, near the Stade Louvel: Jardin des Cerisiers, the cherry garden",
+     "Jardin des Cerisiers", ["Morvan", "Stade Louvel"]),
+    ("In Tolly, by the town hall: Kessler Gardens, the rose garden", "Kessler Gardens",
+     ["Tolly", "town hall"]),
+])
+def test_a_name_after_a_heading_of_places_is_the_targets_own(
+        text: str, name: str, places: list[str]) -> None:
+    """Before (issue 11, monaco-unseen-v8 003): a heading of two places joined by a comma ("In
+    X, near Y:") ended at the comma after the name, so the apposition after the name was
+    sought and the name became one more anchor."""
+    p = parse_instruction(text)
+    assert p.target_name == name, p
+    assert p.target_class == "park", p
+    assert [a for a, _r in flat_anchors(text) if a != name] == places, flat_anchors(text)

@@ -81,7 +81,7 @@ class OpenerReader(NamedWholeReader):
         starts_rel = any(r.start == lead for r in sp.relations) and first not in ("with",) \
             and first not in V.ROUTE_VERBS
         if first in FRAME_START or starts_rel or first == "with":
-            heading = _colon_ended_place(toks)
+            heading = _colon_ended_place(toks, frozenset(r.start for r in sp.relations))
             if heading:  # "On X at the corner of Y: the small lawn by Z, about 180 m2"
                 return heading
             for k, t in enumerate(toks):
@@ -175,12 +175,16 @@ def _dash_after_places(sp: SentenceParse, dash: int | None) -> int:
     return dash
 
 
-def _colon_ended_place(toks: list[Tok]) -> int:
+def _colon_ended_place(toks: list[Tok], relation_starts: frozenset[int] = frozenset()) -> int:
     """Start of what follows a locating opener that ends at a colon before any comma ("On X at
     the corner of Y: the small lawn by Z, about 180 m2"): the colon sets off the place as a
     heading, so the sought object follows it (the first comma would end the opener only within
-    the target's own words); 0 when no such colon comes first."""
+    the target's own words); a comma before another relation (``relation_starts``) only adds
+    a place to the heading ("In X, near Y: NAME, the garden"); 0 when no such colon comes
+    first."""
     for k, t in enumerate(toks):
+        if t.low == "," and k + 1 in relation_starts:
+            continue
         if t.low in (",", ";", ".", "(", "-"):
             return 0
         if t.low == ":":
