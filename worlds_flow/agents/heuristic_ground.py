@@ -50,6 +50,7 @@ from worlds_flow.agents.grounding.generic import (
     resolve_generic,
 )
 from worlds_flow.agents.grounding.kinds import of_kind, used_as, where_it_stands
+from worlds_flow.agents.grounding.name_led import carries_the_name, led_by_its_class, with_name_led
 from worlds_flow.agents.grounding.names import (
     class_word_swapped,
     numbered_as,
@@ -239,7 +240,8 @@ def ground(
                 or _use_of_named(interp, lead)
                 or _class_from_name(interp, own, lead)
                 or _kin_named(interp, own, lead, instruction)
-                or _mapped_otherwise(interp, lead)):
+                or _mapped_otherwise(interp, lead)
+                or led_by_its_class(interp, own) and carries_the_name(lead, own)):
             own_obj = lead
             if interp.target_class is None or not lead.is_a(interp.target_class):
                 # No class read, or the class word names what the named object houses (the
@@ -254,7 +256,8 @@ def ground(
                 g.target_class = lead.cls
                 g.target_subtype = kind if g.class_from_name else None
             own_set = by_the_places(
-                same_named(sws, own, lead, interp.target_class or lead.cls, turns),
+                with_name_led(same_named(sws, own, lead, interp.target_class or lead.cls, turns),
+                              sws, interp, own),
                 [objs for a, objs in grounded if a.named and a.phrase != own.phrase])
             own_obj = lead = own_set[0]
             if own.phrase in g.anchor_objects and g.anchor_objects[own.phrase][0] is not lead \
