@@ -3,7 +3,9 @@ place, not how the map classes it (issue 11, monaco-unseen-v8 002 and 003). Befo
 leading word made the target a park, so a zoo named "Le Jardin Floral" (said "le jardin floral",
 without its article) was only an anchor and unnamed gardens were the candidates; and a bare name
 point "Jardin des Cerisiers" by the stated stadium lost to a park "Le Jardin des Cerisiers" in
-a town 3 km off. Invented sentences on an invented map."""
+a town 3 km off, and once the stated places chose the point, the Judge still sought a park
+there (its view of grass failed) and committed an unnamed garden. Invented sentences on an
+invented map."""
 
 from __future__ import annotations
 
@@ -43,3 +45,5 @@ def test_the_object_carrying_a_name_led_by_a_class_word_is_the_target(
     for seed in range(2):
         g = ground(reading, parse, town, seed=seed, instruction=text)
         assert g.candidates and g.candidates[0].object_id == target, g.candidates[:3]
+        # its views are checked for what the map holds (a zoo, a name point), not a park
+        assert g.target_class == "poi", g.target_class

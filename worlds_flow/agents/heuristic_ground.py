@@ -50,7 +50,12 @@ from worlds_flow.agents.grounding.generic import (
     resolve_generic,
 )
 from worlds_flow.agents.grounding.kinds import of_kind, used_as, where_it_stands
-from worlds_flow.agents.grounding.name_led import carries_the_name, led_by_its_class, with_name_led
+from worlds_flow.agents.grounding.name_led import (
+    as_its_kind,
+    carries_the_name,
+    led_by_its_class,
+    with_name_led,
+)
 from worlds_flow.agents.grounding.names import (
     class_word_swapped,
     numbered_as,
@@ -260,6 +265,10 @@ def ground(
                               sws, interp, own),
                 [objs for a, objs in grounded if a.named and a.phrase != own.phrase])
             own_obj = lead = own_set[0]
+            if interp.target_class is not None and not lead.is_a(interp.target_class):
+                # a namesake of another class by the places (`name_led`): its class is sought
+                interp = as_its_kind(interp, lead)
+                g.target_class, g.target_subtype = lead.cls, None
             if own.phrase in g.anchor_objects and g.anchor_objects[own.phrase][0] is not lead \
                     and not at_place:  # (the place it is at stays where the others are sought)
                 # The name's anchor is the target itself, not another object of that name

@@ -54,3 +54,10 @@ def with_name_led(namesakes: list[WorldObject], sws: StructuredWorldState,
     return [*namesakes, *(o for o, _s in find_objects(sws, name=own.phrase, limit=40)
                           if o.id not in seen and o.cls not in ("road", "railway", "waterway")
                           and carries_the_name(o, own))]
+
+
+def as_its_kind(interp: Interpretation, lead: WorldObject) -> Interpretation:
+    """The reading seeking the named object's own class (a zoo, a bare name point), not the
+    one the name's leading word says: its views and checks are of what the map holds."""
+    return interp.model_copy(update={"target_class": lead.cls, "target_subtype": lead.subtype,
+                                     "in_prior": True})
