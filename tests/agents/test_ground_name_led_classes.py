@@ -22,7 +22,8 @@ from worlds_flow.sws.state import StructuredWorldState
 @pytest.fixture(scope="module")
 def town() -> StructuredWorldState:
     """A zoo point named Le Jardin Floral among two unnamed gardens; a bare name point Jardin
-    des Cerisiers 30 m from the Stade Louvel; a park Le Jardin des Cerisiers 3 km away."""
+    des Cerisiers 30 m from the Stade Louvel, a bus stop named after it; a park Le Jardin des
+    Cerisiers 3 km away."""
     objs = [tagged("n:zoo", Point(0, 0), classify_point, tourism="zoo",
                    name="Le Jardin Floral"),
             tagged("w:g1", box(60, 0, 120, 60), leisure="garden"),
@@ -31,7 +32,9 @@ def town() -> StructuredWorldState:
             tagged("n:label", Point(520, 610), classify_point, name="Jardin des Cerisiers"),
             tagged("w:park", box(3500, 500, 3540, 540), leisure="park",
                    name="Le Jardin des Cerisiers"),
-            tagged("w:g3", box(650, 650, 700, 700), leisure="garden")]
+            tagged("w:g3", box(650, 650, 700, 700), leisure="garden"),
+            tagged("n:stop", Point(505, 590), classify_point, highway="bus_stop",
+                   name="Jardin des Cerisiers")]
     return world(objs, "nameled01", origin=(43.7, 7.4))
 
 
@@ -47,3 +50,5 @@ def test_the_object_carrying_a_name_led_by_a_class_word_is_the_target(
         assert g.candidates and g.candidates[0].object_id == target, g.candidates[:3]
         # its views are checked for what the map holds (a zoo, a name point), not a park
         assert g.target_class == "poi", g.target_class
+        # (the bus stop named after the garden, nearer the stadium, is no namesake: it ranks
+        # below the named point, asserted first above)

@@ -3,8 +3,8 @@ word is what the name's giver called the place, not how the map classes it. A zo
 Jardin Animalier"; a name label the map holds as a bare point (a cadastre's place name, with no
 class of its own) is named "Jardin des Oliviers" while a park of a similar name lies in another
 town. So an object carrying the name as written (its article aside: the words drop "Le") is the
-target named, whatever its class, and the stated places choose among such namesakes
-(`anchors.by_the_places`)."""
+target named, whatever its class (not a stop or district named after it), and the stated places
+choose between the namesakes of the class and the map's bare names (`anchors.by_the_places`)."""
 
 from __future__ import annotations
 
@@ -37,22 +37,33 @@ def led_by_its_class(interp: Interpretation, own: ParsedAnchor) -> bool:
     return head is not None and head[0] == interp.target_class
 
 
+# Objects named after the place they serve or lie in, never that place: a stop or station
+# ("Jardin Exotique" the bus stop), a district's name point (the suburb "Jardin Exotique")
+_NAMED_AFTER_A_PLACE = frozenset({"bus_stop", "stop_position", "station", "platform", "halt",
+                                  "tram_stop", "stop", "suburb", "neighbourhood", "quarter",
+                                  "locality", "village", "town", "hamlet", "city"})
+
+
 def carries_the_name(o: WorldObject, own: ParsedAnchor) -> bool:
-    """One of the object's own names is the phrase, an article at its start aside."""
+    """One of the object's own names is the phrase, an article at its start aside; not an
+    object named after the place (`_NAMED_AFTER_A_PLACE`)."""
+    if o.subtype in _NAMED_AFTER_A_PLACE:
+        return False
     want = _unarticled(normalize_name(own.phrase))
     return any(_unarticled(n) == want for n, _w in own_names(o))
 
 
 def with_name_led(namesakes: list[WorldObject], sws: StructuredWorldState,
                   interp: Interpretation, own: ParsedAnchor) -> list[WorldObject]:
-    """The namesakes of the class sought, then every other object carrying the name, of any
-    class, when that class is only the one the name's leading word says: candidates for the
-    stated places to choose among."""
+    """The namesakes of the class sought, then every bare name the map holds for it (a point
+    or area with the name and no class of its own: a cadastre's place name), when that class is
+    only the one the name's leading word says: candidates for the stated places to choose
+    among. (A stop, a museum or a district named so is another thing.)"""
     if not led_by_its_class(interp, own):
         return namesakes
     seen = {o.id for o in namesakes}
     return [*namesakes, *(o for o, _s in find_objects(sws, name=own.phrase, limit=40)
-                          if o.id not in seen and o.cls not in ("road", "railway", "waterway")
+                          if o.id not in seen and o.cls == "poi" and o.subtype is None
                           and carries_the_name(o, own))]
 
 
