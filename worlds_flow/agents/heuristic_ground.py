@@ -50,6 +50,12 @@ from worlds_flow.agents.grounding.generic import (
     resolve_generic,
 )
 from worlds_flow.agents.grounding.kinds import of_kind, where_it_stands
+from worlds_flow.agents.grounding.name_led import (
+    as_its_kind,
+    carries_the_name,
+    led_by_its_class,
+    with_name_led,
+)
 from worlds_flow.agents.grounding.named_kinds import (
     class_from_name,
     kin_named,
@@ -238,7 +244,8 @@ def ground(
                 or use_of_named(interp, lead)
                 or class_from_name(interp, own, lead)
                 or kin_named(interp, own, lead, instruction)
-                or mapped_otherwise(interp, lead)):
+                or mapped_otherwise(interp, lead)
+                or led_by_its_class(interp, own) and carries_the_name(lead, own)):
             own_obj = lead
             if interp.target_class is None or not lead.is_a(interp.target_class):
                 # No class read, or the class word names what the named object houses (the
@@ -253,9 +260,14 @@ def ground(
                 g.target_class = lead.cls
                 g.target_subtype = kind if g.class_from_name else None
             own_set = by_the_places(
-                same_named(sws, own, lead, interp.target_class or lead.cls, turns),
+                with_name_led(same_named(sws, own, lead, interp.target_class or lead.cls, turns),
+                              sws, interp, own),
                 [objs for a, objs in grounded if a.named and a.phrase != own.phrase])
             own_obj = lead = own_set[0]
+            if interp.target_class is not None and not lead.is_a(interp.target_class):
+                # a namesake of another class by the places (`name_led`): its class is sought
+                interp = as_its_kind(interp, lead)
+                g.target_class, g.target_subtype = lead.cls, None
             if own.phrase in g.anchor_objects and g.anchor_objects[own.phrase][0] is not lead \
                     and not at_place:  # (the place it is at stays where the others are sought)
                 # The name's anchor is the target itself, not another object of that name
