@@ -78,6 +78,12 @@ def extreme_against_the_rest(words: list[str]) -> str | None:
 
 # What says a look-alike is there beside the target: "there is / there's / there are", "with"
 _LOOKALIKE_SAID = frozenset({"there", "there's", "theres", "with"})
+# ... or the place word it follows ("next to a bigger one", "beside a much larger pond"): the
+# target is placed by another one, a look-alike
+_PLACED_BY = frozenset({"to", "beside", "besides", "by", "alongside", "near", "behind",
+                        "against", "opposite", "past"})
+# Degree words between the article and the comparative ("a much bigger one")
+_DEGREES = frozenset({"much", "far", "slightly", "somewhat", "considerably", "way"})
 
 
 def extreme_against_a_lookalike(words: list[str]) -> str | None:
@@ -85,12 +91,20 @@ def extreme_against_a_lookalike(words: list[str]) -> str | None:
     smaller one beside it": a comparative said of another one, a look-alike said to be there
     (an indefinite article after "there is" or "with"), so the target is the other extreme of
     the pair (the smaller when the other is bigger); None where no look-alike is so said. Read
-    as the target's own comparative ("the bigger one"), it made the target the larger."""
+    as the target's own comparative ("the bigger one"), it made the target the larger. A
+    look-alike is said after a place word too ("next to a much bigger one"), a degree word
+    between its article and its comparative."""
     for i, w in enumerate(words):
-        if w not in V.COMPARATIVE_WORDS or i < 2 or words[i - 1] not in ("a", "an"):
+        if w not in V.COMPARATIVE_WORDS:
             continue
-        lead = words[max(0, i - 4):i - 1]
-        if words[i + 1:i + 2] == ["than"] or not _LOOKALIKE_SAID & set(lead):
+        j = i - 1  # the article, before any degree words ("a much bigger one")
+        while j > 0 and words[j] in _DEGREES:
+            j -= 1
+        if j < 1 or words[j] not in ("a", "an"):
+            continue
+        lead = words[max(0, j - 3):j]
+        if words[i + 1:i + 2] == ["than"] or not (
+                _LOOKALIKE_SAID & set(lead) or words[j - 1] in _PLACED_BY):
             continue  # "a bigger one than X" sets it against X (`yardsticks`)
         return _OPPOSITE.get(V.COMPARATIVE_WORDS[w])
     return None
