@@ -1,12 +1,20 @@
 """Reading and grounding classes of issue 11 (blind monaco-unseen-v8): a look-alike said after a
 relation word, with a degree word before its comparative ("a pitch next to a much bigger one"),
-so the target is the smaller of the pair, not the largest. Invented sentences."""
+so the target is the smaller of the pair, not the largest; an anchor known by its class and
+said by its size ("beside the large tennis court"), so the biggest of that class found there,
+not every one nearby (the target's look-alike among them). Invented sentences on an invented
+map."""
 
 from __future__ import annotations
 
 import pytest
+from shapely.geometry import LineString, box
 
+from tests.agents.grounding_views import leads_of
+from tests.agents.invented_maps import tagged, world
 from worlds_flow.agents.heuristic_interpret import interpret
+from worlds_flow.sws.classify import classify_area, classify_line
+from worlds_flow.sws.state import StructuredWorldState
 
 
 @pytest.mark.parametrize(("text", "kind"), [
@@ -28,3 +36,28 @@ def test_the_target_said_bigger_stays_the_larger() -> None:
     """A comparative the target is said to be ("the pond is the bigger one") stays its own."""
     interp, _ = interpret("the pond by Elm Courts is the bigger one")
     assert interp.superlative is not None and interp.superlative.kind == "largest"
+
+
+@pytest.fixture(scope="module")
+def courts() -> StructuredWorldState:
+    """Elm Road with a small tennis court (432 m2) right on it, and 300 m along, 60-70 m off
+    it, a large tennis court (3,120 m2) with a pitch of no sport (1,140 m2) touching it."""
+    return world([
+        tagged("w:elm-road", LineString([(-50, 0), (400, 0)]), classify_line,
+               highway="tertiary", name="Elm Road"),
+        tagged("w:court-small", box(0, 5, 18, 29), classify_area, leisure="pitch",
+               sport="tennis"),
+        tagged("w:court-big", box(300, 70, 360, 122), classify_area, leisure="pitch",
+               sport="tennis"),
+        tagged("w:pitch-plain", box(262, 60, 300, 90), classify_area, leisure="pitch"),
+    ], "monaco-v8-courts")
+
+
+@pytest.mark.parametrize("text", [
+    "the pitch beside the large tennis court off Elm Road",
+    "a pitch beside the bigger tennis court off Elm Road",
+])
+def test_an_anchor_said_large_is_the_largest_of_its_class_there(courts, text: str) -> None:
+    """Before: "the large tennis court" stood for both tennis courts near Elm Road, so the small
+    one, on the road and one of the anchor's own objects (no fact either way), led."""
+    assert leads_of(text, courts) == ["w:pitch-plain"] * 3
