@@ -2,8 +2,9 @@
 relation word, with a degree word before its comparative ("a pitch next to a much bigger one"),
 so the target is the smaller of the pair, not the largest; an anchor known by its class and
 said by its size ("beside the large tennis court"), so the biggest of that class found there,
-not every one nearby (the target's look-alike among them). Invented sentences on an invented
-map."""
+not every one nearby (the target's look-alike among them); a size said as a share of that
+anchor by its pronoun ("about a third of its size"), the anchor's area shared. Invented
+sentences on invented maps."""
 
 from __future__ import annotations
 
@@ -61,3 +62,45 @@ def test_an_anchor_said_large_is_the_largest_of_its_class_there(courts, text: st
     """Before: "the large tennis court" stood for both tennis courts near Elm Road, so the small
     one, on the road and one of the anchor's own objects (no fact either way), led."""
     assert leads_of(text, courts) == ["w:pitch-plain"] * 3
+
+
+@pytest.mark.parametrize(("text", "anchor"), [
+    ("the pitch alongside the big tennis court off Elm Road, about a third of its size",
+     "big tennis court"),
+    ("a pond by the boating lake, half its size", "boating lake"),
+])
+def test_a_share_of_an_anchor_said_by_its_pronoun_is_read(text: str, anchor: str) -> None:
+    """Before: "about a third of its size" said nothing; now a share of the anchor the target is
+    placed by (not the street after it)."""
+    interp, _ = interpret(text)
+    share, _x, name = interp.attributes.get("area_against", "").partition(" x ")
+    assert name == anchor and share
+
+
+def test_a_subject_of_its_own_keeps_the_share_from_the_anchor() -> None:
+    """"the other one, in X park, is ten times its size": the other one's size, not the
+    target's share of the park."""
+    interp, _ = interpret("the smaller pitch by the bus stops; the other one, in the park, is "
+                          "ten times its size")
+    assert "area_against" not in interp.attributes
+
+
+@pytest.fixture(scope="module")
+def two_pitches() -> StructuredWorldState:
+    """A large tennis court (3,120 m2) on Elm Road with two pitches of no sport touching it: one
+    of 1,140 m2 (a third of the court, about) and one of 3,000 m2."""
+    return world([
+        tagged("w:elm-road", LineString([(-50, 0), (400, 0)]), classify_line,
+               highway="tertiary", name="Elm Road"),
+        tagged("w:court-big", box(300, 20, 360, 72), classify_area, leisure="pitch",
+               sport="tennis"),
+        tagged("w:pitch-third", box(262, 20, 300, 50), classify_area, leisure="pitch"),
+        tagged("w:pitch-large", box(360, 20, 420, 70), classify_area, leisure="pitch"),
+    ], "monaco-v8-two-pitches")
+
+
+def test_a_share_of_an_anchor_picks_the_pitch_of_that_size(two_pitches) -> None:
+    """Before: both pitches touch the court, so the share said was the only thing between
+    them, and it was unread."""
+    text = "the pitch alongside the big tennis court off Elm Road, about a third of its size"
+    assert leads_of(text, two_pitches) == ["w:pitch-third"] * 3

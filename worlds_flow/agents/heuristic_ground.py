@@ -79,7 +79,7 @@ from worlds_flow.agents.grounding.predicates import (
 from worlds_flow.agents.grounding.sides import nearest_on_the_side
 from worlds_flow.agents.grounding.street_refs import places_else_streets
 from worlds_flow.agents.grounding.unnamed import unnamed_anchors
-from worlds_flow.agents.grounding.yardsticks import area_by_yardstick
+from worlds_flow.agents.grounding.yardsticks import area_by_anchor, area_by_yardstick
 from worlds_flow.agents.heuristic_interpret import Parse, ParsedAnchor
 from worlds_flow.agents.reading.words import object_word
 from worlds_flow.records import Anchor, Candidate, Interpretation
@@ -212,6 +212,9 @@ def ground(
             g.anchor_objects[a.phrase] = [objs[0], *pair] if pair else objs
         else:
             g.unresolved.append(a.phrase)
+    if g.area is None and (shared := area_by_anchor(interp, g.anchor_objects)) is not None:
+        g.area = shared  # "about a third of its size": the anchor's area, shared
+        interp = interp.model_copy(update={"attributes": {**interp.attributes, "area": shared}})
     grounded: list[tuple[ParsedAnchor, list[WorldObject]]] = []
     for a in parse.anchors:
         read = replace(a, relation=relation_for(a, rng))  # the reading this Reasoner checks

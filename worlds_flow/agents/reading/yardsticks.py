@@ -5,7 +5,10 @@ object's area, so it states the target's as a share of it, the attribute ``area_
 kind at NAME, "a third the size of the Hastings Park one", `_the_one`), which grounding turns
 into square metres once the name is resolved (`grounding.yardsticks`). A look-alike of the
 target's own class named by no name ("smaller than the car park beside it") is a pick among
-the candidates instead (`sentence.compared_extreme`)."""
+the candidates instead (`sentence.compared_extreme`). A share of an anchor said by a pronoun
+("beside the big tennis court, about a third of its size") is ``"LO..HI x PHRASE"`` with that
+anchor's phrase, turned into square metres once the anchor is found
+(`grounding.yardsticks.area_by_anchor`)."""
 
 from __future__ import annotations
 
@@ -14,6 +17,7 @@ from worlds_flow.agents.reading.generics import Mention
 from worlds_flow.agents.reading.measures import BAND, bound_before, bounds_said
 from worlds_flow.agents.reading.picks import picks_one
 from worlds_flow.agents.reading.sentence import SentenceParse, Structure, compared_with
+from worlds_flow.agents.reading.streets import is_street_name
 
 _LARGER = {"larger", "bigger", "greater"}
 _SMALLER = {"smaller"}
@@ -30,6 +34,14 @@ _SIZE_WORDS = {"big", "large", "small"}  # "as big as X"
 # A later sentence's subject that is the target's pronoun ("It is ...", "It's ...": one token)
 _ITS = {"it", "it's"}
 _GAP = 3  # describing words between the keyword and the name ("than the little X")
+# The pronoun of an anchor and the measure after it ("its size", "their area")
+_OWNERS = {"its", "their"}
+_MEASURES_OWNED = {"size", "area"}
+# The classes whose objects have no size to share (a street, a railway, a river)
+_NO_AREA = {"road", "railway", "waterway"}
+# A verb between the anchor and the share gives the share a subject of its own ("the other
+# one, in X park, is ten times its size": the target's size, set against another)
+_VERBS = {"is", "are", "was", "were", "'s", "being"}
 
 
 def _share_before(words: list[str]) -> str:
@@ -117,6 +129,33 @@ def area_against(st: Structure) -> str | None:
             share = share_said(sp, m)
             if share is not None:
                 return f"{share} x {_the_one(sp, m) or m.phrase}"
+    return _share_of_an_anchor(st, t)
+
+
+def _share_of_an_anchor(st: Structure, t: Mention) -> str | None:
+    """``"LO..HI x PHRASE"``: the target's size said as a share of the anchor said just before
+    "its size" in the target's own sentence ("the pitch beside the big tennis court, about a
+    third of its size"), else None. Unread, the share said nothing, and the anchor's look-alikes
+    of every size stayed level with the target."""
+    if not 0 <= st.target_sent < len(st.sentences):
+        return None
+    sp = st.sentences[st.target_sent]
+    words = [x.low for x in sp.toks]
+    anchors = {id(f.mention) for f in st.anchors}
+    for k, w in enumerate(words[:-1]):
+        if w not in _OWNERS or words[k + 1] not in _MEASURES_OWNED or not any(
+                x in _SHARES and x != "same" or x == "times" for x in words[max(0, k - 4):k]):
+            continue  # ("about its size" may be the target's own: no share, nothing read)
+        # the anchor the target is placed by, first after it ("beside the court off X Road")
+        m = next((m for m in sp.mentions if m is not t and t.start < m.start and m.end <= k
+                  and id(m) in anchors and m.cls not in _NO_AREA
+                  and not is_street_name(m.phrase.lower().split())), None)
+        if m is None:
+            return None
+        if _VERBS & set(words[m.end:k]):
+            return None
+        start = k - 1 if words[k - 1] == "of" else k  # "a third of its size"
+        return f"{_share_before(words[:start])} x {m.phrase}"
     return None
 
 
