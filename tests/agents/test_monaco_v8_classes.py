@@ -21,6 +21,7 @@ from worlds_flow.sws.state import StructuredWorldState
 @pytest.mark.parametrize(("text", "kind"), [
     ("a tennis court of about 600 m2 beside a much larger one, off Elm Road", "smallest"),
     ("a pond next to a far bigger one", "smallest"),
+    ("a pond next to a bigger one", "smallest"),
     ("the playground by a slightly smaller one near Oak Street", "largest"),
     ("a pond by Elm Courts; there's a much larger one next to it", "smallest"),
 ])
@@ -31,6 +32,12 @@ def test_a_lookalike_after_a_relation_word_makes_the_target_the_other(text: str,
     "with" said a look-alike)."""
     interp, _ = interpret(text)
     assert interp.superlative is not None and interp.superlative.kind == kind
+
+
+def test_a_bigger_thing_of_another_kind_beside_it_picks_nothing() -> None:
+    """"a shed next to a bigger building": an anchor of another kind, no look-alike."""
+    interp, _ = interpret("a small shed next to a bigger building on Elm Road")
+    assert interp.superlative is None
 
 
 def test_the_target_said_bigger_stays_the_larger() -> None:

@@ -103,8 +103,10 @@ def extreme_against_a_lookalike(words: list[str]) -> str | None:
         if j < 1 or words[j] not in ("a", "an"):
             continue
         lead = words[max(0, j - 3):j]
-        if words[i + 1:i + 2] == ["than"] or not (
-                _LOOKALIKE_SAID & set(lead) or words[j - 1] in _PLACED_BY):
-            continue  # "a bigger one than X" sets it against X (`yardsticks`)
+        if words[i + 1:i + 2] == ["than"] or not (_LOOKALIKE_SAID & set(lead) or (
+                words[j - 1] in _PLACED_BY and words[i + 1:i + 2] == ["one"])):
+            # "a bigger one than X" sets it against X (`yardsticks`); "a shed next to a bigger
+            # building" places it by another kind of thing, no look-alike
+            continue
         return _OPPOSITE.get(V.COMPARATIVE_WORDS[w])
     return None
