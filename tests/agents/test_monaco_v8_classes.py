@@ -13,6 +13,7 @@ from shapely.geometry import LineString, box
 
 from tests.agents.grounding_views import leads_of
 from tests.agents.invented_maps import tagged, world
+from worlds_flow.agents.heuristic_ground import ground
 from worlds_flow.agents.heuristic_interpret import interpret
 from worlds_flow.sws.classify import classify_area, classify_line
 from worlds_flow.sws.state import StructuredWorldState
@@ -111,3 +112,16 @@ def test_a_share_of_an_anchor_picks_the_pitch_of_that_size(two_pitches) -> None:
     them, and it was unread."""
     text = "the pitch alongside the big tennis court off Elm Road, about a third of its size"
     assert leads_of(text, two_pitches) == ["w:pitch-third"] * 3
+
+
+@pytest.mark.parametrize("text", [
+    "the pitch on the edge of a large tennis court off Elm Road",
+    "a pitch beside the two large tennis courts off Elm Road",
+])
+def test_a_size_that_only_describes_picks_no_anchor(courts, text: str) -> None:
+    """"a large tennis court" (indefinite) or a group of them is described by its size, not
+    set against the others there: every tennis court found stays the anchor's."""
+    interp, parse = interpret(text)
+    g = ground(interp, parse, courts, seed=0, instruction=text)
+    found = next(a.object_ids for a in g.anchors if "tennis" in a.phrase)
+    assert set(found) == {"w:court-small", "w:court-big"}

@@ -77,6 +77,7 @@ from worlds_flow.agents.grounding.predicates import (
     ranked_from,
 )
 from worlds_flow.agents.grounding.sides import nearest_on_the_side
+from worlds_flow.agents.grounding.sized_anchors import of_the_size_said
 from worlds_flow.agents.grounding.street_refs import places_else_streets
 from worlds_flow.agents.grounding.unnamed import unnamed_anchors
 from worlds_flow.agents.grounding.yardsticks import area_by_anchor, area_by_yardstick
@@ -208,6 +209,7 @@ def ground(
                 if turns[0] < max_turns else [])
         if objs and not pair:
             objs = holding_as_many(sws, a, objs, interp)  # "Four ponds sit in the park"
+            objs = of_the_size_said(a, objs, instruction)  # "the large tennis court"
         if objs:
             g.anchor_objects[a.phrase] = [objs[0], *pair] if pair else objs
         else:

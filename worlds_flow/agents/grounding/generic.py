@@ -17,7 +17,6 @@ from worlds_flow.agents.grounding.kinds import (
     use_tags,
     uses_of,
 )
-from worlds_flow.agents.grounding.sized_anchors import of_the_size_said
 from worlds_flow.agents.grounding.storeyed import of_the_storeys
 from worlds_flow.agents.grounding.structure_names import named_as, structure_heads
 from worlds_flow.agents.heuristic_interpret import ParsedAnchor
@@ -108,8 +107,7 @@ def resolve_generic(sws: StructuredWorldState, a: ParsedAnchor,
                         out[o.id] = (d, o)
         if out:
             near = [o for _d, o in sorted(out.values(), key=lambda t: (t[0], t[1].id))]
-            # "the large tennis court": the largest of those found (`of_the_size_said`)
-            return of_the_size_said(a, distinct(_named_after(near, around), taken)[:3])
+            return distinct(_named_after(near, around), taken)[:3]
         if kind is not None and a.head_class in UMBRELLA_CLASSES:
             # "the public market": none of the class is of that kind, but a building whose tags
             # say the use (building=yes + amenity=marketplace) is the market, before the

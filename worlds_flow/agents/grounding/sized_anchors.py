@@ -1,10 +1,13 @@
-"""An anchor known by its class and said by its size ("beside the large tennis court", "behind
-the small car park"): of the objects of that class found around the named places, the size
-picks the one meant, the largest (smallest), not every one nearby. Left as every one nearby,
-a look-alike of the target among them was its own anchor (no fact either way) and led."""
+"""An anchor known by its class and said by its size with a definite article ("beside the large
+tennis court", "behind the small car park"): of the objects of that class found around the
+named places, the size picks the one meant, the largest (smallest), not every one nearby. Left
+as every one nearby, a look-alike of the target among them was its own anchor (no fact either
+way) and led. An indefinite one ("on the edge of a little park") or a group ("two small
+pools", "the four little ponds") is only described by its size: nothing is picked."""
 
 from __future__ import annotations
 
+import re
 from collections.abc import Sequence
 
 from worlds_flow.agents.heuristic_interpret import ParsedAnchor
@@ -31,12 +34,26 @@ def size_said(a: ParsedAnchor) -> str | None:
     return None
 
 
-def of_the_size_said(a: ParsedAnchor, objs: Sequence[WorldObject]) -> list[WorldObject]:
+def _picked_by_its_size(phrase: str, instruction: str) -> bool:
+    """One object said with "the" / "this" / "that" before the phrase ("the big tennis court",
+    "the park's big parking lot"): a size that sets it against the others there."""
+    words = phrase.lower().split()
+    if any(w in V.NUMBER_WORDS for w in words) or words[-1].endswith("s") and \
+            not words[-1].endswith("ss") and len(words[-1]) > 3:
+        return False  # a group ("two small pools", "the little ponds")
+    return re.search(rf"\b(?:the|this|that) {re.escape(phrase.lower())}\b",
+                     instruction.lower()) is not None
+
+
+def of_the_size_said(a: ParsedAnchor, objs: Sequence[WorldObject],
+                     instruction: str) -> list[WorldObject]:
     """``objs`` (the anchor's objects, nearest first) less those the size said sets aside: the
     largest (smallest) and any about as large (small), when it stands clearly apart from the
-    rest; all of them when no size is said, any has no area, or none stands apart."""
+    rest; all of them when no size is said or it only describes (`_picked_by_its_size`), any
+    has no area, or none stands apart."""
     size = size_said(a)
-    if size is None or len(objs) < 2 or any(o.area <= 0.0 for o in objs):
+    if size is None or len(objs) < 2 or any(o.area <= 0.0 for o in objs) or \
+            not _picked_by_its_size(a.phrase, instruction):
         return list(objs)
     if size == "largest":
         top = max(o.area for o in objs)
