@@ -103,10 +103,13 @@ def extreme_against_a_lookalike(words: list[str]) -> str | None:
         if j < 1 or words[j] not in ("a", "an"):
             continue
         lead = words[max(0, j - 3):j]
-        if words[i + 1:i + 2] == ["than"] or not (_LOOKALIKE_SAID & set(lead) or (
-                words[j - 1] in _PLACED_BY and words[i + 1:i + 2] == ["one"])):
+        one = words[i + 1:i + 2] == ["one"]
+        if words[i + 1:i + 2] == ["than"] or not (
+                _LOOKALIKE_SAID & set(lead) and (one or j == i - 1)
+                or words[j - 1] in _PLACED_BY and one):
             # "a bigger one than X" sets it against X (`yardsticks`); "a shed next to a bigger
-            # building" places it by another kind of thing, no look-alike
+            # building" places it by another kind of thing, no look-alike; so may "there is a
+            # much bigger garden on the other side" (a new object, `structure`)
             continue
         return _OPPOSITE.get(V.COMPARATIVE_WORDS[w])
     return None
