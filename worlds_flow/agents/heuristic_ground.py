@@ -83,9 +83,10 @@ from worlds_flow.agents.grounding.predicates import (
     ranked_from,
 )
 from worlds_flow.agents.grounding.sides import nearest_on_the_side
+from worlds_flow.agents.grounding.sized_anchors import of_the_size_said
 from worlds_flow.agents.grounding.street_refs import places_else_streets
 from worlds_flow.agents.grounding.unnamed import unnamed_anchors
-from worlds_flow.agents.grounding.yardsticks import area_by_yardstick
+from worlds_flow.agents.grounding.yardsticks import area_by_anchor, area_by_yardstick
 from worlds_flow.agents.heuristic_interpret import Parse, ParsedAnchor
 from worlds_flow.records import Anchor, Candidate, Interpretation
 from worlds_flow.sws.model import WorldObject
@@ -213,10 +214,14 @@ def ground(
                 if turns[0] < max_turns else [])
         if objs and not pair:
             objs = holding_as_many(sws, a, objs, interp)  # "Four ponds sit in the park"
+            objs = of_the_size_said(a, objs, instruction)  # "the large tennis court"
         if objs:
             g.anchor_objects[a.phrase] = [objs[0], *pair] if pair else objs
         else:
             g.unresolved.append(a.phrase)
+    if g.area is None and (shared := area_by_anchor(interp, g.anchor_objects)) is not None:
+        g.area = shared  # "about a third of its size": the anchor's area, shared
+        interp = interp.model_copy(update={"attributes": {**interp.attributes, "area": shared}})
     grounded: list[tuple[ParsedAnchor, list[WorldObject]]] = []
     for a in parse.anchors:
         read = replace(a, relation=relation_for(a, rng))  # the reading this Reasoner checks
