@@ -25,6 +25,9 @@ from worlds_flow.sws.state import StructuredWorldState
 from worlds_flow.tools.sws import find_objects
 
 NAME_MIN_SCORE = 0.72
+# Who runs an object (operator=VR on a stop) names it no more exactly than its address does
+# ("a road *operated by* St Paul's is not St Paul's"): no exact name, only a fuzzy one (0.85)
+RUN_BY = field_weight("operator")
 # A figure written before a capitalised word ("3 Store", "Platform 9 Cafe"): a name's words.
 FIGURE_LED = re.compile(r"(?:^|\s)\d+\s+[A-Z]")
 
@@ -217,6 +220,11 @@ def own_names(o: WorldObject) -> list[tuple[str, float]]:
             if not k.startswith("addr:")]
 
 
+def naming(o: WorldObject) -> list[str]:
+    """The own names that can name the object exactly: not who runs it (`RUN_BY`)."""
+    return [n for n, w in own_names(o) if w > RUN_BY]
+
+
 def own_name_score(forms: set[str], o: WorldObject) -> float:
     """The Find scoring rule (`sws.query`) over the object's own names only: 1 exact, 0.9 every
     word of the phrase is a word of the name, 0.8 a substring, else the trigram Dice x 0.75;
@@ -284,14 +292,14 @@ def name_match(sws: StructuredWorldState, phrase: str,
                  if o.id not in seen]
     for tier in ({full}, forms - {full}, numbered(forms, hits), swapped(forms, hits), bare,
                  owned):
-        exact = [(o, 1.0) for o, _s in hits if any(n in tier for n, _w in own_names(o))]
+        exact = [(o, 1.0) for o, _s in hits if any(n in tier for n in naming(o))]
         if exact:
             return exact
     if all(street_words_only(f) for f in forms):
         return []  # "Rue", "Avenue": a word of hundreds of street names names none of them
     # The same name with its saint written otherwise ("Saint Peter" for "St. Peter")
     folded = {saint_folded(f) for f in forms | bare}
-    same = [(o, 1.0) for o, _s in hits if any(saint_folded(n) in folded for n, _w in own_names(o))]
+    same = [(o, 1.0) for o, _s in hits if any(saint_folded(n) in folded for n in naming(o))]
     if same:
         return same
     scored = [(o, own_name_score(forms, o)) for o, _s in hits]
