@@ -7,6 +7,7 @@ from __future__ import annotations
 
 from collections.abc import Callable
 
+from worlds_flow.agents.reading.asked_after_naming import asked_after_naming
 from worlds_flow.agents.reading.measures import read_area
 from worlds_flow.agents.reading.name_asides import name_asides_dropped
 from worlds_flow.agents.reading.numbered_steps import unnumbered
@@ -34,6 +35,10 @@ TEXT_PASSES: tuple[Callable[[str], str], ...] = (
     # "1) cross the bridge. 2) find X": the step marks go. Before `contents_set_off`, which
     # reads its place from the text's start, where a first step's mark would stand.
     unnumbered,
+    # "X is a statue in Y -- which bench stands nearest it?": the bench, nearest the X statue.
+    # Whole-text like `contents_set_off`, on the plain text; they never both match (its text
+    # opens with an article and a place, this one with a name and "is a").
+    asked_after_naming,
     # "the park at X -- the tree in it nearest Y": the tree, in the park. Last of the rewrites:
     # it matches the whole text, so it reads the text the others have made plain.
     contents_set_off,
