@@ -40,6 +40,17 @@ def test_a_lawn_that_is_not_its_own_still_places_it(text: str) -> None:
     assert any(a.cls == "grass" for a in interp.anchors), interp.anchors
 
 
+@pytest.mark.parametrize("text", [
+    # what "with" gives is the target's own part (its roof, its door): the place after it
+    # places the target, not the part, so the garden is where the shed stands
+    "Small wooden shed with a red roof at the bottom of the garden behind number 9 Ashcombe Road",
+    "A summer house with a blue door at the end of the garden, next to the hedge",
+])
+def test_a_place_after_the_targets_own_part_places_the_target(text: str) -> None:
+    interp, _ = interpret(text)
+    assert any(a.phrase.endswith("garden") for a in interp.anchors), interp.anchors
+
+
 OWNED_LOTS = (
     ("The tennis courts next to the clubhouse parking lot", "building"),
     ("The shed behind the hotel car park on Mill Lane", "building"),

@@ -17,6 +17,10 @@ from worlds_flow.agents.reading.sentence import SentenceParse
 _HOLDERS = frozenset({"park", "grass", "school", "plaza", "landuse", "building",
                       "place_of_worship", "pitch"})
 _HELD_GROUND = frozenset({"grass", "park", "water"})
+# A built target's own parts: what "with" gives is then no thing standing in the ground ("the
+# shed with a red roof at the bottom of the garden"), so the place after it places the target
+_BUILT_PARTS = frozenset({"roof", "roofs", "wall", "walls", "door", "doors", "window", "windows",
+                          "chimney", "porch", "facade", "trim"})
 
 
 def placed_in_its_own_part(sp: SentenceParse, r: RelOcc, obj: Mention,
@@ -34,6 +38,8 @@ def placed_in_its_own_part(sp: SentenceParse, r: RelOcc, obj: Mention,
     if not having:
         return False
     w = having[-1]
+    if any(sp.toks[k].low in _BUILT_PARTS for k in range(w.end, r.start)):
+        return False
     return target.end <= w.start and not any(
         sp.toks[k].punct for k in range(w.end, r.start)) and not any(
         o is not r and w.end <= o.start < r.start for o in sp.relations)
