@@ -83,3 +83,37 @@ def test_a_named_artwork_under_another_umbrella_class_is_the_sculpture() -> None
     for text in ("The Brass Boxers sculpture, the fighters, in Tilda Park.",
                  "The Brass Boxers statue in Tilda Park."):
         assert lead_of(text, _square_park()) == BOXERS, text
+
+
+def _lane_with_figures() -> StructuredWorldState:
+    """A toy museum on "Pell Gasse" (a pedestrian street) with a bronze "Otter" figure (tagged
+    tourism=attraction, name:en) outside it, a cafe nearby."""
+    objs = [
+        tagged("osm:way/11", LineString([(0, 0), (300, 0)]), classify_line,
+               highway="pedestrian", name="Pell Gasse"),
+        tagged("osm:node/12", Point(100, 12), classify_point, tourism="museum",
+               name="Spielzeugmuseum"),
+        tagged("osm:node/13", Point(100, 4), classify_point, tourism="attraction",
+               name="Fischotter", **{"name:en": "Otter"}),
+        tagged("osm:node/14", Point(140, 5), classify_point, amenity="cafe", name="Blue Cup"),
+    ]
+    return world(objs, "pell01")
+
+
+def test_a_figure_is_read_as_a_sculpture() -> None:
+    """"a fox figure", "the bronze figure": a carved or cast likeness, sought as a sculpture
+    (before, "figure" was no object word: no target class at all)."""
+    for text in ("Outside the toy museum on Pell Gasse there's an otter figure; that one.",
+                 "Find the bronze figure by the old mill."):
+        interp, _p = interpret(text)
+        assert (interp.target_class, interp.target_subtype) == ("poi", "sculpture"), text
+    assert lead_of("Outside the toy museum on Pell Gasse there's an otter figure; that one.",
+                   _lane_with_figures()) == "osm:node/13"
+
+
+def test_a_figure_is_read_as_a_statue_is() -> None:
+    """A figure is a likeness as a statue is: its heading's name is the one it is named by."""
+    for noun in ("statue", "figure"):
+        interp, _p = interpret(f"Der Wanderer: the Hans Kohl {noun} between Lindenweg and "
+                               "Alte Gasse, closer to Lindenweg")
+        assert interp.target_name == "Der Wanderer", noun

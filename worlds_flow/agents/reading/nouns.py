@@ -168,6 +168,8 @@ _PRIOR: dict[str, tuple[str, str | None]] = {
     # + artwork_type=*): the poi class, the kind left to the map's tags; a sculpture is
     # tourism=artwork + artwork_type=sculpture (or a memorial's statue)
     "bust": ("poi", "bust"), "artwork": ("poi", "artwork"), "sculpture": ("poi", "sculpture"),
+    # a figure (a carved or cast likeness of an animal or person: "a boar figure") is a sculpture
+    "figure": ("poi", "sculpture"),
     # a column or an obelisk standing as a monument: historic=monument / =memorial (memorial=column
     # says its form when tagged) or tourism=artwork (artwork_type=column)
     "column": ("poi", "column"), "obelisk": ("poi", "obelisk"),

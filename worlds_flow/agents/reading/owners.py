@@ -18,8 +18,8 @@ from worlds_flow.agents.reading.sentence import Found, SentenceParse, Structure
 POSSESSIVE_ENDS = ("'s", "\u2019s")
 # Likenesses and tributes, whose "of" names whom they show or honour: the map names them after
 # that one ("Statue of Queen Anne" is the statue named "Queen Anne")
-LIKENESSES = frozenset({"statue", "bust", "memorial", "monument", "sculpture", "plaque", "mural",
-                        "portrait"})
+LIKENESSES = frozenset({"statue", "bust", "memorial", "monument", "sculpture", "figure", "plaque",
+                        "mural", "portrait"})
 # Targets whose "of" names what they show or whom they honour ("the statue of Queen Anne", "the
 # church of St Mary"), not a whole they are part of
 _DEPICTING = {*LIKENESSES, "church", "chapel", "cathedral", "abbey", "temple", "shrine"}
