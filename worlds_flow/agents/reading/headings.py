@@ -10,6 +10,7 @@ from typing import TYPE_CHECKING
 
 from worlds_flow.agents.reading.discourse import CONNECTORS, LABEL_WORDS, ROAD_LABELS
 from worlds_flow.agents.reading.name_heads import BRIDGE_SUFFIXES, SQUARE_SUFFIXES, STREET_SUFFIXES
+from worlds_flow.agents.reading.way_headings import way_heading_end
 from worlds_flow.agents.reading.words import known, name_head, object_word
 
 if TYPE_CHECKING:  # (the tokeniser reads `dashed_labels` before it makes tokens)
@@ -31,6 +32,9 @@ def field_label_end(toks: list[Tok], i: int) -> int | None:
     track"); "Car park: the multi-storey one" names its object before the colon."""
     if i > 0 and toks[i - 1].low not in (".", "!", "?", ";"):
         return None
+    way = way_heading_end(toks, i)
+    if way is not None:
+        return way  # "Up the clock tower: the viewpoint in X": a stage of the way, no object
     for k in range(i + 1, min(i + 5, len(toks))):
         if not toks[k].punct:
             continue
