@@ -18,6 +18,10 @@ DENIED = (
     ("Not the Old Sailors' Memorial -- the Fishermen's Memorial, also in Birch Park.",
      "Fishermen's Memorial", "Old Sailors' Memorial"),
     ("Not the Blue Anchor pub, but the Red Lion on Mill Lane.", "Red Lion", "Blue Anchor pub"),
+    # the one meant has its own noun, then "the one on X" in apposition: that "one" is the
+    # meant object's, not the denied object's noun
+    ("Not the Ada-Lovelace-Statue down by Quay Road -- the other Ada Lovelace statue, the one "
+     "on Wren Street.", "Ada Lovelace", "Ada-Lovelace-Statue"),
 )
 
 

@@ -29,6 +29,13 @@ _DENIED_ALONE = re.compile(
 _ONE = re.compile(r"\bones?\b", re.I)
 
 
+def _meant_head(meant: str) -> str:
+    """The one meant up to its first comma: a "the one on X" set after it in apposition ("the
+    other Alpha statue, the one on X") is that object's own, not a "one" taking the denied
+    object's noun."""
+    return meant.split(",", 1)[0]
+
+
 def denied_first(text: str) -> str:
     """The text with each "not X (I want) -- it's Y ... it" said as "It's Y ... X": the one meant
     set against the denied object by its words; one whose second phrase does not point back
@@ -36,7 +43,7 @@ def denied_first(text: str) -> str:
     written ("the silver one next to it", "not the one with the clock tower"): its "one" takes
     the denied object's noun, which `Reader` reads from the words as said."""
     def said(m: re.Match[str]) -> str:
-        if _ONE.search(m.group("meant")) or _ONE.search(m.group("denied")):
+        if _ONE.search(_meant_head(m.group("meant"))) or _ONE.search(m.group("denied")):
             return m.group(0)  # "Not the white car, the silver one next to it": a look-alike
         opening = "It's " if m.group("open")[:1].isupper() else "it's "
         return f"{opening}{m.group('meant')}{m.group('denied').strip()}{m.group('rest')}"
@@ -49,6 +56,7 @@ def _meant_alone(m: re.Match[str]) -> str:
     left unsaid (read as written it was the target, named, and it won). A look-alike's "one"
     ("not the big pond, the small one") stays as written: it takes the denied object's noun."""
     meant = m.group("meant")
-    if _ONE.search(meant) or _ONE.search(m.group("denied")) or re.search(r"\bit\b", meant, re.I):
+    if (_ONE.search(_meant_head(meant)) or _ONE.search(m.group("denied"))
+            or re.search(r"\bit\b", meant, re.I)):
         return m.group(0)
     return (meant[:1].upper() if m.group("open")[:1].isupper() else meant[:1]) + meant[1:]
