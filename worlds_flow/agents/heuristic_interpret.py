@@ -33,6 +33,7 @@ from worlds_flow.agents.reading.access import access_of
 from worlds_flow.agents.reading.addresses import (
     address_class,
     afterthought_number,
+    heading_address,
     house_of_the_plot,
     target_address,
 )
@@ -294,11 +295,16 @@ def parse_instruction(text: str) -> Parse:
     if town is not None:  # "place de la liberation, beausoleil, on ...": the town it lies in
         st.anchors.append(Found(town, "inside"))
     found = [f for f in st.anchors if f.mention is not t and f.mention is not said]
-    number = (target_address(st, t, found) or afterthought_number(st.target_clauses)) \
-        if t is not None and not vehicle else None
+    headed = heading_address(st, found) if t is not None and not vehicle else None
+    if headed is not None:  # "Alphamarkt 3: four storeys of offices": its number and street
+        p.attributes["address_street"] = headed[1]
+        number: str | None = headed[0]
+    else:
+        number = (target_address(st, t, found) or afterthought_number(st.target_clauses)) \
+            if t is not None and not vehicle else None
     if number is not None:  # "Number 9 on X", "the car park at number 9 on X"
         p.attributes["address"] = number
-    if t is not None and (street := address_street(st, found)) is not None:
+    if headed is None and t is not None and (street := address_street(st, found)) is not None:
         p.attributes["address_street"] = street  # "with a Max-Joseph-Str. address"
     elif t is not None and (house := house_of_the_plot(st, t, found)) is not None:
         found.insert(0, house)  # "Front garden; ...; number 31 X Road": that house's garden

@@ -65,6 +65,26 @@ def target_address(st: Structure, t: Mention, found: list[Found]) -> str | None:
     return _number_of(addr)
 
 
+def heading_address(st: Structure, found: list[Found]) -> tuple[str, str] | None:
+    """"Alphamarkt 3: four storeys of offices, ...": a name and a street number heading the
+    target's sentence before a colon is the target's own address, whatever the words of the
+    name (a market or a square gives houses their addresses as a street does): its number and
+    its street's phrase, the anchor dropped from ``found`` in place (the target is at it, not
+    near it); else None."""
+    sp = st.sentences[st.target_sent] if 0 <= st.target_sent < len(st.sentences) else None
+    if sp is None:
+        return None
+    for f in found:
+        m = f.mention
+        words = m.phrase.split()
+        if m.named and m.start == 0 and m.end < len(sp.toks) and sp.toks[m.end].low == ":" \
+                and len(words) >= 2 and _NUMBER.fullmatch(words[-1].lower()) \
+                and any(x is m for x in sp.mentions):
+            found.remove(f)
+            return words[-1].lower(), " ".join(words[:-1])
+    return None
+
+
 def _street_then_number(found: list[Found]) -> str | None:
     """"the car park at Hochbrückenstraße 9", "Elm Road 12, the cafe": a street name with its
     number after it, where the target is (near or along it), is the target's address; the

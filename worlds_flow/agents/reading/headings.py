@@ -15,6 +15,8 @@ from worlds_flow.agents.reading.words import known, name_head, object_word
 if TYPE_CHECKING:  # (the tokeniser reads `dashed_labels` before it makes tokens)
     from worlds_flow.agents.reading.tokens import Tok
 
+# A street number after a street's name ("Elm Road 12", "12a")
+_HOUSE_NUMBER = re.compile(r"\d+[a-z]?")
 # The labels of a form's field for where the object is ("Location:", "Where:")
 _PLACE_LABELS = {"location", "where", "place", "position"}
 # "Location - X.", "Target - blue hatchback.": one to three words at a sentence start, the last
@@ -34,7 +36,8 @@ def field_label_end(toks: list[Tok], i: int) -> int | None:
     for k in range(i + 1, min(i + 5, len(toks))):
         if not toks[k].punct:
             continue
-        if toks[k].low != ":" or _a_name(toks[i:k]) or lower_name_heading_end(toks, i):
+        if toks[k].low != ":" or _a_name(toks[i:k]) or _an_address(toks[i:k]) or \
+                lower_name_heading_end(toks, i):
             return None
         if toks[k - 1].low in LABEL_WORDS and k <= i + 3:
             return k + 1
@@ -59,6 +62,14 @@ def _a_name(words: list[Tok]) -> bool:
         (any(not known(t.low) for t in words[:-1]) or _a_street_name(words)) and \
         not any(t.low in LABEL_WORDS for t in words[:-1]) and \
         (last not in LABEL_WORDS or name_head(last) is not None)
+
+
+def _an_address(words: list[Tok]) -> bool:
+    """"Alphamarkt 3:", "Ostrava Ring 12:": capitalised words, one of them a name's own word
+    (outside the vocabulary), and then a street number head the description with the target's
+    own address, no form field's label ("Platform 9:", "Phase 2:" stay labels)."""
+    return len(words) >= 2 and _HOUSE_NUMBER.fullmatch(words[-1].low) is not None and \
+        all(t.cap for t in words[:-1]) and any(not known(t.low) for t in words[:-1])
 
 
 def _a_one_word_name(word: Tok) -> bool:
