@@ -14,6 +14,22 @@ from worlds_flow.agents.reading.wholes import NamedWholeReader
 from worlds_flow.agents.reading.words import object_word, route_verb
 
 _PARTICIPLES = {"hidden", "tucked", "set", "built", "sat", "stood"}
+def _said_of_an_object_after_a_comma(toks: list[Tok], k: int) -> bool:
+    """"Walking from X towards Y, the first park you reach": a "you" at k after a noun phrase
+    that opens with its article right after the opener's comma, with no punctuation or link
+    word between, opens a clause said of that phrase (the park is what you reach), not the
+    walker's main clause ("Walking along X you reach the shed", "..., and then you reach")."""
+    if toks[k].low not in ("you", "you'll") or k < 3:
+        return False
+    comma = next((c for c in range(k - 1, 0, -1) if toks[c].punct), None)
+    return comma is not None and toks[comma].low == "," and comma + 2 < k and \
+        toks[comma + 1].low in ("the", "a", "an") and \
+        not any(t.low in _CLAUSE_LINKS for t in toks[comma + 1:k])
+
+
+_CLAUSE_LINKS = {"and", "then", "until", "when", "once", "as", "so", "but", "where", "if"}
+
+
 # Verbs of a locative inversion ("..., on the east bank, is a mill"): what follows is placed
 _INVERTED = {"is", "are", "stands", "sits", "lies", "stood", "sat"}
 # What "you" does after a locating opener that introduces the sought object ("On the east side
@@ -106,6 +122,8 @@ class OpenerReader(NamedWholeReader):
                 if (toks[k].low == "there's" or toks[k].low == "there" and nxt in (
                         "is", "are", "'s", "you", "stands", "sits")) and not _counts_them(toks, k):
                     return k
+                if _said_of_an_object_after_a_comma(toks, k):
+                    continue  # "Walking from X, the first park you reach": the park's clause
                 if toks[k].low == "you" and (nxt in _YOU_FIND or nxt in PASSED) or \
                         toks[k].low == "you'll":
                     return k  # (what "you'll pass / see" comes to is read from there)
